@@ -1,0 +1,11 @@
+// Registration of each `eyeplant` subcommand (one file per subcommand).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace eyeplant::cli {
+
+void add_config_command(CLI::App& app);
+void add_simulate_command(CLI::App& app);
+
+}  // namespace eyeplant::cli

@@ -1,0 +1,20 @@
+# core: the science (plant, integrators, simulation, I/O). No DDS in here.
+add_library(eyeplant_core STATIC
+  common/rotation.cpp
+  plant/plant_params.cpp
+  plant/plant_validation.cpp
+  plant/plant_config.cpp
+  plant/plant_state.cpp
+  plant/plant_model.cpp
+  integrate/integrator.cpp
+  integrate/rk4.cpp
+  integrate/cvode.cpp
+  sim/simulation.cpp
+  io/csv.cpp
+)
+target_include_directories(eyeplant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(eyeplant_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE eyeplant_warnings SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+          SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
+target_compile_features(eyeplant_core PUBLIC cxx_std_20)

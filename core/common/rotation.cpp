@@ -1,0 +1,52 @@
+#include "common/rotation.hpp"
+
+#include <cmath>
+
+namespace eyeplant {
+
+Vec3 rvec_from_quat(const Quat& q) {
+  const double w = q.w() >= 0.0 ? q.w() : -q.w();
+  const Vec3 v = q.w() >= 0.0 ? q.vec() : Vec3(-q.vec());
+  return v / w;
+}
+
+Quat quat_from_rvec(const Vec3& r) {
+  const double s = 1.0 / std::sqrt(1.0 + r.squaredNorm());
+  return Quat(s, s * r.x(), s * r.y(), s * r.z());
+}
+
+double rotation_angle(const Quat& q) { return 2.0 * std::atan2(q.vec().norm(), std::abs(q.w())); }
+
+Vec3 log_map(const Quat& q) {
+  const double sign = q.w() >= 0.0 ? 1.0 : -1.0;
+  const Vec3 v = sign * q.vec();
+  const double s = v.norm();
+  const double w = sign * q.w();
+  if (s < 1e-12) return 2.0 * v / w;
+  return (2.0 * std::atan2(s, w) / s) * v;
+}
+
+Vec3 rvec_compose(const Vec3& a, const Vec3& b) { return (a + b + a.cross(b)) / (1.0 - a.dot(b)); }
+
+Vec3 rvec_inverse(const Vec3& r) { return -r; }
+
+Vec3 rvec_rotation_between(const Vec3& r_on, const Vec3& r_goal) {
+  return rvec_compose(r_goal, rvec_inverse(r_on));
+}
+
+Vec3 omega_from_rdot(const Vec3& r, const Vec3& rdot) {
+  return 2.0 * (rdot + r.cross(rdot)) / (1.0 + r.squaredNorm());
+}
+
+Vec3 rdot_from_omega(const Vec3& r, const Vec3& omega) {
+  return 0.5 * (omega + omega.cross(r) + omega.dot(r) * r);
+}
+
+double azimuth_deg(const Vec3& r) { return -2.0 * std::atan(r.z()) * kDegPerRad; }
+double elevation_deg(const Vec3& r) { return -2.0 * std::atan(r.y()) * kDegPerRad; }
+
+Vec3 rvec_from_az_el_deg(double azimuth, double elevation) {
+  return Vec3(0.0, -std::tan(0.5 * elevation / kDegPerRad), -std::tan(0.5 * azimuth / kDegPerRad));
+}
+
+}  // namespace eyeplant

@@ -1,0 +1,17 @@
+#include "integrate/integrator.hpp"
+
+#include "integrate/cvode.hpp"
+#include "integrate/rk4.hpp"
+
+namespace eyeplant {
+
+std::unique_ptr<Integrator> make_integrator(const PlantModel& model, IntegratorKind kind) {
+  if (kind == IntegratorKind::Cvode) return std::make_unique<CvodeIntegrator>(model);
+  return std::make_unique<Rk4Integrator>(model);
+}
+
+std::unique_ptr<Integrator> make_integrator(const PlantModel& model) {
+  return make_integrator(model, model.params().integrator.kind);
+}
+
+}  // namespace eyeplant

@@ -1,0 +1,128 @@
+#include "io/csv.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace eyeplant {
+
+namespace {
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) {
+    const auto b = cell.find_first_not_of(" \t\r");
+    const auto e = cell.find_last_not_of(" \t\r");
+    cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+  }
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+const std::array<std::string, 3> kHeadTorqueColumns = {"tau_hx", "tau_hy", "tau_hz"};
+}  // namespace
+
+int CsvTable::column(const std::string& name) const {
+  for (std::size_t i = 0; i < header.size(); ++i)
+    if (header[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+CsvTable read_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read '" + path + "'");
+  CsvTable t;
+  std::string line;
+  if (!std::getline(in, line)) throw std::invalid_argument("'" + path + "' is empty: a header line is expected");
+  t.header = split(line);
+  for (std::size_t line_no = 2; std::getline(in, line); ++line_no) {
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const auto cells = split(line);
+    if (cells.size() != t.header.size())
+      throw std::invalid_argument("'" + path + "' line " + std::to_string(line_no) + ": " + std::to_string(cells.size()) +
+                                  " values, but the header names " + std::to_string(t.header.size()) + " columns");
+    std::vector<double> row(cells.size());
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      char* end = nullptr;
+      errno = 0;
+      row[c] = std::strtod(cells[c].c_str(), &end);
+      if (cells[c].empty() || *end != '\0' || errno == ERANGE || !std::isfinite(row[c]))
+        throw std::invalid_argument("'" + path + "' line " + std::to_string(line_no) + ", column '" + t.header[c] +
+                                    "': '" + cells[c] + "' is not a finite number");
+    }
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+CommandSequence read_commands_csv(const std::string& path, bool with_head, double sample_ms) {
+  const CsvTable t = read_csv(path);
+  std::vector<std::string> need = {"t_ms"};
+  for (auto n : kCableNames) need.push_back("u_" + std::string(n));
+  if (with_head) need.insert(need.end(), kHeadTorqueColumns.begin(), kHeadTorqueColumns.end());
+  std::vector<int> col;
+  for (const auto& n : need) {
+    const int c = t.column(n);
+    if (c < 0) throw std::invalid_argument("'" + path + "' has no column '" + n + "' (the header must hold " + [&] {
+      std::string all;
+      for (const auto& x : need) all += (all.empty() ? "" : ",") + x;
+      return all;
+    }() + ")");
+    col.push_back(c);
+  }
+  if (!with_head && t.column("tau_hx") >= 0)
+    throw std::invalid_argument("'" + path + "' gives head torques, but the plant has no head (set head.enabled in the configuration)");
+  if (t.rows.empty()) throw std::invalid_argument("'" + path + "' holds no commands");
+
+  CommandSequence seq;
+  seq.t0_ms = t.rows.front()[col[0]];
+  for (std::size_t k = 0; k < t.rows.size(); ++k) {
+    const auto& row = t.rows[k];
+    if (k > 0) {
+      const double step = row[col[0]] - t.rows[k - 1][col[0]];
+      if (std::abs(step - sample_ms) > 1e-6 * sample_ms)
+        throw std::invalid_argument("'" + path + "' line " + std::to_string(k + 2) + ": t_ms goes from " +
+                                    std::to_string(t.rows[k - 1][col[0]]) + " to " + std::to_string(row[col[0]]) +
+                                    "; each row must follow the last by one sample (" + std::to_string(sample_ms) + " ms)");
+    }
+    Vec6 u;
+    for (int m = 0; m < kCables; ++m) u(m) = row[col[1 + m]];
+    seq.u.push_back(u);
+    if (with_head) seq.tau_head.emplace_back(row[col[7]], row[col[8]], row[col[9]]);
+  }
+  return seq;
+}
+
+void write_trajectory_csv(const std::string& path, const Trajectory& traj, double t0_ms, bool with_head,
+                          std::span<const Vec6> commands) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write '" + path + "'");
+  std::fputs("t_ms,r_x,r_y,r_z,w_x,w_y,w_z", f);
+  for (auto n : kCableNames) std::fprintf(f, ",T_%s", std::string(n).c_str());
+  std::fputs(",slack", f);
+  if (with_head) std::fputs(",h_x,h_y,h_z", f);
+  if (!commands.empty())
+    for (auto n : kCableNames) std::fprintf(f, ",u_%s", std::string(n).c_str());
+  std::fputc('\n', f);
+  for (std::size_t k = 0; k < traj.samples.size(); ++k) {
+    const Sample& s = traj.samples[k];
+    std::fprintf(f, "%.6g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g", t0_ms + s.t_ms, s.r.x(), s.r.y(), s.r.z(), s.omega.x(),
+                 s.omega.y(), s.omega.z());
+    for (int m = 0; m < kCables; ++m) std::fprintf(f, ",%.8g", s.tension(m));
+    std::fprintf(f, ",%d", s.slack() ? 1 : 0);
+    if (with_head) std::fprintf(f, ",%.10g,%.10g,%.10g", s.head_r.x(), s.head_r.y(), s.head_r.z());
+    if (!commands.empty()) {
+      const Vec6& u = commands[k < commands.size() ? k : commands.size() - 1];
+      for (int m = 0; m < kCables; ++m) std::fprintf(f, ",%.10g", u(m));
+    }
+    std::fputc('\n', f);
+  }
+  if (std::fclose(f) != 0) throw std::runtime_error("error while writing '" + path + "'");
+}
+
+}  // namespace eyeplant

@@ -1,0 +1,16 @@
+# One test file per core module.
+add_executable(eyeplant_unit_tests
+  test_rotation.cpp
+  test_plant_geometry.cpp
+  test_plant_dynamics.cpp
+  test_integrators.cpp
+  test_head.cpp
+  test_plant_config.cpp
+  test_csv.cpp
+  test_cli.cpp
+  plant_helpers.cpp
+)
+target_link_libraries(eyeplant_unit_tests PRIVATE eyeplant_core eyeplant_warnings GTest::gtest_main)
+target_compile_definitions(eyeplant_unit_tests PRIVATE EYEPLANT_BIN="$<TARGET_FILE:eyeplant>")
+add_dependencies(eyeplant_unit_tests eyeplant)
+gtest_discover_tests(eyeplant_unit_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,126 @@
+// The `eyeplant` tool as a user runs it: a separate process, its exit status and its sentences.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sys/wait.h>
+
+#include "io/csv.hpp"
+#include "plant/plant_config.hpp"
+
+using namespace eyeplant;
+
+namespace {
+struct CliRun {
+  int status;
+  std::string output;
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(EYEPLANT_BIN) + " " + args + " 2>&1";
+  std::FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+std::string temp(const std::string& name) { return ::testing::TempDir() + "/eyeplant_cli_" + name; }
+
+// A rightward pulse-step from the rest commands, n rows.
+std::string write_commands(const std::string& name, int n, double mr_pulse = 0.8) {
+  const std::string path = temp(name);
+  std::ofstream f(path);
+  f << "t_ms,u_IR,u_MR,u_SR,u_LR,u_IO,u_SO\n";
+  for (int t = 0; t < n; ++t) {
+    const bool pulse = t >= 10 && t < 50;
+    f << t << ",2," << (pulse ? mr_pulse : 1.7) << ",2," << (pulse ? 3.0 : 2.3) << ",2,2\n";
+  }
+  return path;
+}
+}  // namespace
+
+TEST(Cli, EverySubcommandHasHelp) {
+  for (const char* sub : {"", "simulate ", "config "}) {
+    const CliRun r = run(std::string(sub) + "--help");
+    EXPECT_EQ(r.status, 0) << sub;
+    EXPECT_NE(r.output.find("--help"), std::string::npos) << sub;
+  }
+  EXPECT_NE(run("simulate --help").output.find("--initial-rvec"), std::string::npos);
+}
+
+TEST(Cli, SimulateWritesOneMoreRowThanCommandsAndSaysWhereTheEyeWent) {
+  const std::string out = temp("out.csv");
+  const CliRun r = run("simulate --commands " + write_commands("ok.csv", 200) + " --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("to azimuth"), std::string::npos);
+  const CsvTable t = read_csv(out);
+  ASSERT_EQ(t.rows.size(), 201u);
+  EXPECT_EQ(t.rows.front()[0], 0.0);
+  EXPECT_EQ(t.rows.back()[0], 200.0);
+  // the eye went right: r_z < 0 at the end
+  EXPECT_LT(t.rows.back()[t.column("r_z")], -0.02);
+}
+
+TEST(Cli, SimulateStartsAtTheInitialRotationVector) {
+  const std::string out = temp("init.csv");
+  const CliRun r = run("simulate --commands " + write_commands("init_in.csv", 5) + " --out " + out + " --initial-rvec 0,-0.1,0.05");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const CsvTable t = read_csv(out);
+  EXPECT_EQ(t.rows.front()[t.column("r_y")], -0.1);
+  EXPECT_EQ(t.rows.front()[t.column("r_z")], 0.05);
+  EXPECT_EQ(t.rows.front()[t.column("w_x")], 0.0);
+}
+
+TEST(Cli, BadInputEndsWithASentence) {
+  const std::string bad = temp("nan.csv");
+  std::ofstream(bad) << "t_ms,u_IR,u_MR,u_SR,u_LR,u_IO,u_SO\n0,2,2,NaN,2,2,2\n";
+  CliRun r = run("simulate --commands " + bad + " --out " + temp("x.csv"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("'u_SR': 'NaN' is not a finite number"), std::string::npos) << r.output;
+
+  r = run("simulate --commands " + write_commands("v.csv", 3) + " --out " + temp("x.csv") + " --initial-rvec 0,zero,0");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("three finite numbers"), std::string::npos) << r.output;
+
+  r = run("simulate --commands /nonexistent.csv --out " + temp("x.csv"));
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("nonexistent.csv"), std::string::npos) << r.output;
+
+  const std::string cfg = temp("bad_config.json");
+  std::ofstream(cfg) << R"({"eye": {"damping_N_m_s": [0.04, -1, 0.04]}})";
+  r = run("config --print --config " + cfg);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("'eye.damping_N_m_s[1]'"), std::string::npos) << r.output;
+}
+
+TEST(Cli, RunawayIsReportedAndTheSamplesSoFarAreKept) {
+  const std::string cfg = temp("wide_spindle.json");
+  std::ofstream(cfg) << R"({"spindle_radius_m": 0.015})";
+  const std::string in = temp("nasal.csv");
+  {
+    std::ofstream f(in);
+    f << "t_ms,u_IR,u_MR,u_SR,u_LR,u_IO,u_SO\n";
+    for (int t = 0; t < 3000; ++t) f << t << ",2,3,2,0,2,2\n";
+  }
+  const std::string out = temp("runaway.csv");
+  const CliRun r = run("simulate --commands " + in + " --out " + out + " --config " + cfg);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("runaway"), std::string::npos) << r.output;
+  const CsvTable t = read_csv(out);
+  EXPECT_GT(t.rows.size(), 10u);
+  EXPECT_LT(t.rows.size(), 3001u);
+}
+
+TEST(Cli, PrintedConfigReproducesThePlant) {
+  const std::string cfg = temp("printed.json");
+  const CliRun printed = run("config --print");
+  ASSERT_EQ(printed.status, 0);
+  std::ofstream(cfg) << printed.output;
+  const CliRun hash_default = run("config --hash");
+  const CliRun hash_file = run("config --hash --config " + cfg);
+  EXPECT_EQ(hash_default.output, hash_file.output);
+  EXPECT_EQ(hash_default.output, plant_hash(default_plant_params()) + "\n");
+  EXPECT_EQ(load_plant_config(cfg).spindle_radius, default_plant_params().spindle_radius);
+}
