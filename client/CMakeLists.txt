@@ -4,5 +4,6 @@ add_executable(eyeplant
   cli_common.cpp
   cmd_config.cpp
   cmd_simulate.cpp
+  cmd_pretension.cpp
 )
 target_link_libraries(eyeplant PRIVATE eyeplant_core eyeplant_warnings CLI11::CLI11 spdlog::spdlog)

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "eyeplant 0.1.0");
   eyeplant::cli::add_config_command(app);
   eyeplant::cli::add_simulate_command(app);
+  eyeplant::cli::add_pretension_command(app);
   spdlog::set_default_logger(spdlog::stderr_color_mt("eyeplant"));
   spdlog::set_pattern("%^%l%$: %v");
   try {

@@ -11,10 +11,14 @@ add_library(eyeplant_core STATIC
   integrate/cvode.cpp
   sim/simulation.cpp
   io/csv.cpp
+  pretension/pretension.cpp
+  pretension/equilibrium_map.cpp
+  common/cache.cpp
+  linearize/linearization.cpp
 )
 target_include_directories(eyeplant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE eyeplant_warnings SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+  PRIVATE eyeplant_warnings NLopt::nlopt SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 target_compile_features(eyeplant_core PUBLIC cxx_std_20)

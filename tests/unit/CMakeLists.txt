@@ -8,6 +8,8 @@ add_executable(eyeplant_unit_tests
   test_plant_config.cpp
   test_csv.cpp
   test_cli.cpp
+  test_pretension.cpp
+  test_linearization.cpp
   plant_helpers.cpp
 )
 target_link_libraries(eyeplant_unit_tests PRIVATE eyeplant_core eyeplant_warnings GTest::gtest_main)
