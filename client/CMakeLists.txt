@@ -5,5 +5,6 @@ add_executable(eyeplant
   cmd_config.cpp
   cmd_simulate.cpp
   cmd_pretension.cpp
+  cmd_plan.cpp
 )
 target_link_libraries(eyeplant PRIVATE eyeplant_core eyeplant_warnings CLI11::CLI11 spdlog::spdlog)

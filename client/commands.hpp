@@ -8,5 +8,6 @@ namespace eyeplant::cli {
 void add_config_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_pretension_command(CLI::App& app);
+void add_plan_command(CLI::App& app);
 
 }  // namespace eyeplant::cli

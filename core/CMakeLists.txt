@@ -15,6 +15,15 @@ add_library(eyeplant_core STATIC
   pretension/equilibrium_map.cpp
   common/cache.cpp
   linearize/linearization.cpp
+  linearize/validity.cpp
+  qp/box_qp.cpp
+  planners/planner.cpp
+  planners/basis.cpp
+  planners/execution.cpp
+  planners/linear/linear_planner.cpp
+  planners/linear/linear_qp.cpp
+  paradigms/targets.cpp
+  io/plan_json.cpp
 )
 target_include_directories(eyeplant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_core

@@ -10,6 +10,8 @@ add_executable(eyeplant_unit_tests
   test_cli.cpp
   test_pretension.cpp
   test_linearization.cpp
+  test_box_qp.cpp
+  test_linear_planner.cpp
   plant_helpers.cpp
 )
 target_link_libraries(eyeplant_unit_tests PRIVATE eyeplant_core eyeplant_warnings GTest::gtest_main)

@@ -7,6 +7,7 @@
 
 #include "io/csv.hpp"
 #include "plant/plant_config.hpp"
+#include <nlohmann/json.hpp>
 
 using namespace eyeplant;
 
@@ -123,4 +124,40 @@ TEST(Cli, PrintedConfigReproducesThePlant) {
   EXPECT_EQ(hash_default.output, hash_file.output);
   EXPECT_EQ(hash_default.output, plant_hash(default_plant_params()) + "\n");
   EXPECT_EQ(load_plant_config(cfg).spindle_radius, default_plant_params().spindle_radius);
+}
+
+TEST(Cli, PretensionPrintsTheRestingCommands) {
+  CliRun r = run("pretension --json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_NEAR(j["u_rad"]["IR"].get<double>(), 2.01, 0.02);
+  EXPECT_LT(std::abs(j["residual_torque_N_m"][0].get<double>()), 1e-9);
+  r = run("pretension --rvec 0.5,0,0");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("cannot be held"), std::string::npos) << r.output;
+}
+
+TEST(Cli, PlanReportsThePhysicsAsJsonAndCsv) {
+  const std::string out = temp("plan.csv");
+  const CliRun r = run("plan --planner linear --goal-deg 15,-5 --durations 90,130,170 --json --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  for (const char* key : {"duration_ms", "final_error_deg", "peak_velocity_deg_s", "slack", "plan_time_ms", "commands"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  const int d = j["duration_ms"].get<int>();
+  EXPECT_GE(j["commands"].size(), static_cast<std::size_t>(d + 100));
+  EXPECT_EQ(j["commands"][0].size(), 6u);
+  const CsvTable t = read_csv(out);
+  EXPECT_EQ(t.rows.size(), j["commands"].size() + 1);
+  EXPECT_LT(j["final_error_deg"].get<double>(), 0.5);
+  // the end of the CSV is where final_error_deg was measured
+  EXPECT_NEAR(t.rows.back()[t.column("r_z")], j["end_rvec"][2].get<double>(), 1e-9);
+}
+
+TEST(Cli, PlanRefusesGoalsOutsideTheRange) {
+  const CliRun r = run("plan --goal-deg 50,0");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("outside the goal range"), std::string::npos) << r.output;
+  EXPECT_NE(run("plan --goal-deg 10").status, 0);
+  EXPECT_NE(run("plan --goal-deg 10,0 --planner quantum").status, 0);
 }

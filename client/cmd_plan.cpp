@@ -1,0 +1,88 @@
+// `eyeplant plan`: plan one saccade, execute it on the physics and report what the physics did.
+#include <cstdio>
+#include <sstream>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "io/csv.hpp"
+#include "io/plan_json.hpp"
+#include "planners/linear/linear_planner.hpp"
+
+namespace eyeplant::cli {
+
+namespace {
+struct PlanCmd {
+  std::string planner = "linear", goal_deg, from_deg = "0,0", out, config, durations;
+  bool json = false;
+  int hold_ms = 150;
+};
+
+std::pair<double, double> parse_az_el(const std::string& text, const std::string& option) {
+  std::istringstream in(text);
+  double az = 0, el = 0;
+  char comma = 0;
+  if (!(in >> az >> comma >> el) || comma != ',' || !(in >> std::ws).eof() || !std::isfinite(az) || !std::isfinite(el))
+    throw CLI::ValidationError(option, "'" + text + "' is not AZ,EL in degrees (two finite numbers)");
+  return {az, el};
+}
+
+std::vector<int> parse_durations(const std::string& text) {
+  std::vector<int> d;
+  std::istringstream in(text);
+  std::string cell;
+  while (std::getline(in, cell, ',')) {
+    try {
+      std::size_t used = 0;
+      d.push_back(std::stoi(cell, &used));
+      if (used != cell.size()) throw std::invalid_argument(cell);
+    } catch (const std::exception&) {
+      throw CLI::ValidationError("--durations", "'" + text + "' is not a comma-separated list of whole milliseconds");
+    }
+  }
+  return d;
+}
+
+void run(const PlanCmd& o) {
+  const PlantModel model(plant_params_or_default(o.config));
+  PlanRequest req;
+  const auto [az, el] = parse_az_el(o.goal_deg, "--goal-deg");
+  const auto [az0, el0] = parse_az_el(o.from_deg, "--from-deg");
+  req.goal = rvec_from_az_el_deg(az, el);
+  req.start = rvec_from_az_el_deg(az0, el0);
+  req.hold_ms = o.hold_ms;
+  if (!o.durations.empty()) req.durations_ms = parse_durations(o.durations);
+  if (o.planner != "linear") throw CLI::ValidationError("--planner", "unknown planner '" + o.planner + "' (known: linear)");
+  const LinearPlanner planner(model);
+  const PlanResult res = planner.plan(req);
+  if (res.status == PlanStatus::InvalidRequest || res.status == PlanStatus::Unreachable)
+    throw std::runtime_error(std::string(to_string(res.status)) + ": " + res.message);
+  if (!o.out.empty()) write_trajectory_csv(o.out, res.execution.trajectory, 0.0, model.has_head());
+  if (o.json) {
+    std::printf("%s\n", plan_to_json(req, res, planner.name()).dump().c_str());
+  } else {
+    const SaccadeMetrics& m = res.execution.metrics;
+    std::printf("%s plan from (%.2f, %.2f) to (%.2f, %.2f) deg: duration %d ms, planned in %.1f ms\n", planner.name().c_str(),
+                az0, el0, az, el, res.duration_ms, res.plan_time_ms);
+    std::printf("physics: final error %.3f deg (3D %.3f deg), peak velocity %.0f deg/s, slack %s, %s (drift %.3f deg)\n",
+                m.final_error_deg, m.final_rotation_error_deg, m.peak_velocity_deg_s, m.slack ? "yes" : "no",
+                m.settles ? "settles" : "does not settle", m.drift_deg);
+  }
+  if (!res.ok()) throw std::runtime_error(res.message);
+}
+}  // namespace
+
+void add_plan_command(CLI::App& app) {
+  auto o = std::make_shared<PlanCmd>();
+  auto* cmd = app.add_subcommand("plan", "Plan a saccade, execute it on the physics plant and report the physics");
+  cmd->add_option("--planner", o->planner, "planner: linear")->capture_default_str();
+  cmd->add_option("--goal-deg", o->goal_deg, "goal AZ,EL in deg (rightward and upward positive, zero torsion)")->required();
+  cmd->add_option("--from-deg", o->from_deg, "start AZ,EL in deg, at rest")->capture_default_str();
+  cmd->add_option("--durations", o->durations, "candidate durations in ms, e.g. 30,50,70 (default 30:20:210)");
+  cmd->add_option("--hold-ms", o->hold_ms, "fixation after the saccade in the executed commands (100-2000 ms)")->capture_default_str();
+  cmd->add_flag("--json", o->json, "print the plan as JSON (figures, costs, commands)");
+  cmd->add_option("--out", o->out, "write the physics trajectory (simulate format)");
+  add_config_option(*cmd, o->config);
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace eyeplant::cli

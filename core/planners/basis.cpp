@@ -1,0 +1,24 @@
+#include "planners/basis.hpp"
+
+#include <cmath>
+
+namespace eyeplant {
+
+int basis_size(int duration_ms) { return static_cast<int>(std::ceil(duration_ms / 14.0)) + 1; }
+
+Eigen::MatrixXd gaussian_basis(int duration_ms, int n) {
+  const double spacing = n > 1 ? static_cast<double>(duration_ms) / (n - 1) : 1.0;
+  Eigen::MatrixXd phi(n, duration_ms + 1);
+  for (int t = 0; t <= duration_ms; ++t) {
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+      const double z = (t - i * spacing) / spacing;
+      phi(i, t) = std::exp(-z * z);
+      sum += phi(i, t);
+    }
+    phi.col(t) /= sum;  // eq. 25: normalized
+  }
+  return phi;
+}
+
+}  // namespace eyeplant

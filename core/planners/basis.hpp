@@ -1,0 +1,16 @@
+// Normalized Gaussian basis of the commands (000 eqs. 24-26): u_t = sum_i mu_i phi_i(t), t = 0..D.
+// N = ceil(D / 14 ms) + 1 functions (the seeds' c = 1/1.4, read as 1 per 14 ms, plus one centred at D),
+// centres evenly spaced over [0, D], common width h equal to the spacing. The functions are positive and
+// sum to one at every t, so u >= 0 holds whenever every weight mu >= 0.
+#pragma once
+
+#include <Eigen/Core>
+
+namespace eyeplant {
+
+int basis_size(int duration_ms);
+
+// N x (D + 1): row i is phi_i(t) for t = 0..D (eq. 25).
+Eigen::MatrixXd gaussian_basis(int duration_ms, int n);
+
+}  // namespace eyeplant

@@ -1,0 +1,116 @@
+#include "planners/linear/linear_planner.hpp"
+
+#include <chrono>
+
+#include "integrate/integrator.hpp"
+#include "planners/basis.hpp"
+#include "planners/duration_search.hpp"
+#include "planners/linear/linear_qp.hpp"
+#include "qp/box_qp.hpp"
+
+namespace eyeplant {
+
+namespace {
+struct Candidate {
+  LinearQp qp;
+  Eigen::VectorXd mu;
+  Costs costs;
+  Vec6 predicted_end;  // the linear model's local state at D + W
+  double kkt = 0.0;
+};
+
+Candidate solve_duration(const LinearSaccade& s, const CostWeights& w, int d, BoxQp& solver) {
+  Candidate c;
+  c.qp = assemble_linear_qp(s, w, d);
+  const Eigen::Index nb = c.qp.phi.rows();
+  // u >= 0 through mu >= 0 (the basis is positive); start from the resting commands.
+  c.mu.resize(kCables * nb);
+  for (int ch = 0; ch < kCables; ++ch) c.mu.segment(ch * nb, nb).setConstant(s.u_start(ch));
+  c.kkt = solver.solve(c.qp.h, c.qp.g, Eigen::VectorXd::Zero(c.mu.size()), c.mu).kkt_residual;
+  c.costs = evaluate_linear(s, basis_commands(c.qp.phi, c.mu), w, d, &c.predicted_end);
+  return c;
+}
+}  // namespace
+
+CostWeights LinearPlannerOptions::default_weights() {
+  CostWeights w;
+  w.duration = 1.0;
+  w.accuracy = 0.33;
+  w.energy = 0.67;
+  w.equilibrium = 0.33;  // = lambda_A: 003 eq. 5.12 is an accuracy term on the state's change after D
+  // Accuracy and equilibrium norms on the local state in deg and deg/s: with Table II's lambda_A = 0.33 on
+  // rad and rad/s, missing a 6 deg goal entirely costs less than 40 ms of duration, and small saccades
+  // are given up (README "Linear planner").
+  w.accuracy_scale = kDegPerRad;
+  w.last_input = 1.0;    // the least power of ten at which a 22 deg saccade settles (drift <= 0.1 deg)
+  w.beta = 1.0 / 147.0;  // 1/ms: beta = 1/D puts the largest marginal duration cost at D = 147 ms (000 Fig. 7b)
+  w.window = 5;
+  return w;
+}
+
+LinearPlanner::LinearPlanner(const PlantModel& model, LinearPlannerOptions options, const EquilibriumMap* map)
+    : model_(model), options_(options), pretension_(model, options.pretension), map_(map) {}
+
+PlanResult LinearPlanner::plan(const PlanRequest& req) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult res;
+  if (std::string why = validate_request(model_, req); !why.empty()) {
+    res.status = PlanStatus::InvalidRequest;
+    res.message = why;
+    return res;
+  }
+  const CostWeights w = req.weights.value_or(options_.weights);
+  Pretension start, goal;
+  try {
+    start = map_ ? map_->solve(pretension_, req.start) : pretension_.solve(req.start);
+    goal = map_ ? map_->solve(pretension_, req.goal) : pretension_.solve(req.goal);
+  } catch (const PretensionError& e) {
+    res.status = PlanStatus::Unreachable;
+    res.message = e.what();
+    return res;
+  }
+  res.rest_start = start.u;
+  res.rest_goal = goal.u;
+
+  // Linearized at the saccade's start (000 VI-A), exact zero-order hold at the sample time.
+  Equilibrium eq;
+  eq.eye_in_head = quat_from_rvec(req.start);
+  eq.u = start.u;
+  PlantParams eye_only = model_.params();
+  eye_only.head.enabled = false;  // the seeds control the eye with the head fixed (003 ch. 5)
+  const PlantModel eye_model(eye_only);
+  const LinearPlant lp = discretize(linearize(eye_model, eq), model_.params().integrator.sample_time);
+  LinearSaccade sac{lp.A, lp.B, start.u, goal.u, Vec6::Zero()};
+  sac.xi_goal.head<3>() = log_map(eq.eye_in_head.conjugate() * quat_from_rvec(req.goal));
+
+  BoxQp qp(kCables * basis_size(1000));
+  const std::vector<int> durations = req.durations_ms.empty() ? default_durations_ms() : req.durations_ms;
+  std::optional<Candidate> best = search_duration<Candidate>(
+      durations, [&](int d) { return std::optional<Candidate>(solve_duration(sac, w, d, qp)); },
+      [&](int d, const Candidate& c) { res.sweep.push_back({d, c.costs}); });
+  if (!best || best->kkt > 1e-6) {
+    res.status = PlanStatus::SolverFailed;
+    res.message = "the QP did not reach its optimum (KKT residual " + std::to_string(best ? best->kkt : -1.0) + ")";
+    return res;
+  }
+  res.duration_ms = best->qp.duration_ms;
+  res.costs = best->costs;
+  res.commands = basis_commands(best->qp.phi, best->mu);
+  res.commands.insert(res.commands.end(), req.hold_ms, goal.u);
+  res.plan_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+
+  auto integrator = make_integrator(model_);
+  res.execution = execute(*integrator, req.start, req.goal, res.commands);
+  const std::size_t k = static_cast<std::size_t>(best->qp.duration_ms + w.window);
+  if (k < res.execution.trajectory.samples.size()) {
+    const Vec3 predicted = rvec_from_quat(eq.eye_in_head * exp_map(best->predicted_end.head<3>()));
+    res.prediction_error_deg = rotation_between_deg(predicted, res.execution.trajectory.samples[k].r);
+  }
+  if (!res.execution.trajectory.ok()) {
+    res.status = PlanStatus::SolverFailed;
+    res.message = "the physics run of the plan stopped: " + res.execution.trajectory.message;
+  }
+  return res;
+}
+
+}  // namespace eyeplant

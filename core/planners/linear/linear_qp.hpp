@@ -1,0 +1,39 @@
+// The QP of one candidate duration on the linear route (000 eq. 23 with 003's terms, eqs. 5.8-5.13),
+// condensed onto the Gaussian basis: min 1/2 mu'H mu + g'mu + constant, mu >= 0.
+#pragma once
+
+#include <vector>
+
+#include "planners/costs.hpp"
+#include "common/types.hpp"
+
+namespace eyeplant {
+
+using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+// A saccade on the discrete linear model: xi_{t+1} = Ad xi_t + Bd (u_t - u_start), xi_0 = 0 at the start's
+// equilibrium; commands on the basis for t = 0..D, then held at u_goal (the goal's pretension).
+struct LinearSaccade {
+  Mat6 ad, bd;
+  Vec6 u_start, u_goal;
+  Vec6 xi_goal;  // [eta_G (rad), 0]: the goal in the start's local coordinates
+};
+
+struct LinearQp {
+  int duration_ms = 0;
+  Eigen::MatrixXd phi;  // N x (D + 1) basis
+  Eigen::MatrixXd h;    // 6N x 6N, channel-major weights mu(c N + i)
+  Eigen::VectorXd g;
+  double constant = 0.0;  // so that the objective equals the weighted costs other than the duration's
+};
+
+LinearQp assemble_linear_qp(const LinearSaccade& s, const CostWeights& w, int duration_ms);
+
+// u_t(c) = sum_i phi(i, t) mu(c N + i), t = 0..D (000 eq. 26).
+std::vector<Vec6> basis_commands(const Eigen::MatrixXd& phi, const Eigen::VectorXd& mu);
+
+// Every cost term by running the linear model over the commands (independent of the assembly);
+// xi_end receives the local state at D + W.
+Costs evaluate_linear(const LinearSaccade& s, const std::vector<Vec6>& u, const CostWeights& w, int duration_ms, Vec6* xi_end = nullptr);
+
+}  // namespace eyeplant

@@ -1,0 +1,7 @@
+# The seeds' figures, measured on the physics: each test prints its figure beside the seeds' and
+# asserts the property (not the seeds' number, which depends on choices the seeds leave open).
+add_executable(eyeplant_validation_tests
+  test_linear_validity.cpp
+)
+target_link_libraries(eyeplant_validation_tests PRIVATE eyeplant_core eyeplant_warnings GTest::gtest_main)
+gtest_discover_tests(eyeplant_validation_tests DISCOVERY_TIMEOUT 60)
