@@ -24,6 +24,14 @@ add_library(eyeplant_core STATIC
   planners/linear/linear_qp.cpp
   paradigms/targets.cpp
   io/plan_json.cpp
+  surrogate/narx.cpp
+  surrogate/rollout.cpp
+  surrogate/training_data.cpp
+  surrogate/training.cpp
+  surrogate/evaluation.cpp
+  surrogate/narx_file.cpp
+  surrogate/default_surrogate.cpp
+  planners/narx/narx_planner.cpp
 )
 target_include_directories(eyeplant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_core
@@ -31,3 +39,5 @@ target_link_libraries(eyeplant_core
   PRIVATE eyeplant_warnings NLopt::nlopt SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 target_compile_features(eyeplant_core PUBLIC cxx_std_20)
+find_package(Threads REQUIRED)
+target_link_libraries(eyeplant_core PUBLIC Threads::Threads)

@@ -1,0 +1,75 @@
+#include "surrogate/narx_file.hpp"
+
+#include <fstream>
+#include <stdexcept>
+
+namespace eyeplant {
+
+namespace {
+template <class V>
+std::vector<double> list(const V& v) {
+  return std::vector<double>(v.data(), v.data() + v.size());
+}
+
+template <class V>
+void fill(V& v, const nlohmann::json& j, const char* field) {
+  const auto x = j.at(field).get<std::vector<double>>();
+  if (static_cast<Eigen::Index>(x.size()) != v.size()) throw std::runtime_error(std::string("field '") + field + "' has the wrong size");
+  for (Eigen::Index i = 0; i < v.size(); ++i) v(i) = x[i];
+}
+}  // namespace
+
+void save_narx(const std::filesystem::path& path, const NarxModel& m, const nlohmann::json& info) {
+  nlohmann::json j = {{"format", kNarxFormat},
+                      {"plant_hash", m.plant_hash},
+                      {"step_ms", m.step_ms},
+                      {"lags", kNarxLags},
+                      {"hidden", m.hidden},
+                      {"in_mean", list(m.in_mean)},
+                      {"in_scale", list(m.in_scale)},
+                      {"out_scale", list(m.out_scale)},
+                      {"state_scale", list(m.state_scale)},
+                      {"weights", list(m.weights())},
+                      {"info", info}};
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error("cannot write the surrogate file '" + path.string() + "'");
+    out << j.dump();
+  }
+  std::filesystem::rename(tmp, path);  // readers never see a half-written file
+}
+
+NarxModel load_narx(const std::filesystem::path& path, const std::string& expected_hash, nlohmann::json* info) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read the surrogate file '" + path.string() + "'");
+  NarxModel m;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    if (j.at("format") != kNarxFormat) throw std::runtime_error("unknown format " + j.at("format").dump());
+    if (j.at("lags").get<int>() != kNarxLags) throw std::runtime_error("it has another number of lags");
+    m.plant_hash = j.at("plant_hash").get<std::string>();
+    m.step_ms = j.at("step_ms").get<int>();
+    const int hidden = j.at("hidden").get<int>();
+    if (hidden < 1 || hidden > kNarxMaxHidden || m.step_ms < 1) throw std::runtime_error("its sizes are out of range");
+    m.initialize(hidden, 0);
+    fill(m.in_mean, j, "in_mean");
+    fill(m.in_scale, j, "in_scale");
+    fill(m.out_scale, j, "out_scale");
+    fill(m.state_scale, j, "state_scale");
+    Eigen::VectorXd w(m.weight_count());
+    fill(w, j, "weights");
+    if (!w.allFinite() || !m.in_scale.allFinite() || (m.in_scale.array() <= 0).any()) throw std::runtime_error("it holds non-finite numbers");
+    m.set_weights(w);
+    if (info) *info = j.value("info", nlohmann::json::object());
+  } catch (const std::exception& e) {
+    throw std::runtime_error("the surrogate file '" + path.string() + "' is corrupt: " + e.what());
+  }
+  if (!expected_hash.empty() && m.plant_hash != expected_hash)
+    throw std::runtime_error("the surrogate file '" + path.string() + "' was trained on another plant (plant hash " + m.plant_hash +
+                             "; this plant's is " + expected_hash + ")");
+  return m;
+}
+
+}  // namespace eyeplant
