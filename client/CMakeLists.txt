@@ -6,5 +6,6 @@ add_executable(eyeplant
   cmd_simulate.cpp
   cmd_pretension.cpp
   cmd_plan.cpp
+  cmd_surrogate.cpp
 )
 target_link_libraries(eyeplant PRIVATE eyeplant_core eyeplant_warnings CLI11::CLI11 spdlog::spdlog)

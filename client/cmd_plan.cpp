@@ -6,13 +6,14 @@
 #include "commands.hpp"
 #include "io/csv.hpp"
 #include "io/plan_json.hpp"
-#include "planners/linear/linear_planner.hpp"
+#include "planners/planner_set.hpp"
+#include <spdlog/spdlog.h>
 
 namespace eyeplant::cli {
 
 namespace {
 struct PlanCmd {
-  std::string planner = "linear", goal_deg, from_deg = "0,0", out, config, durations;
+  std::string planner = "narx", goal_deg, from_deg = "0,0", out, config, durations, surrogate;
   bool json = false;
   int hold_ms = 150;
 };
@@ -43,7 +44,8 @@ std::vector<int> parse_durations(const std::string& text) {
 }
 
 void run(const PlanCmd& o) {
-  const PlantModel model(plant_params_or_default(o.config));
+  PlannerSet set(plant_params_or_default(o.config), o.surrogate, [](const std::string& s) { spdlog::info("{}", s); });
+  const PlantModel& model = set.model();
   PlanRequest req;
   const auto [az, el] = parse_az_el(o.goal_deg, "--goal-deg");
   const auto [az0, el0] = parse_az_el(o.from_deg, "--from-deg");
@@ -51,8 +53,7 @@ void run(const PlanCmd& o) {
   req.start = rvec_from_az_el_deg(az0, el0);
   req.hold_ms = o.hold_ms;
   if (!o.durations.empty()) req.durations_ms = parse_durations(o.durations);
-  if (o.planner != "linear") throw CLI::ValidationError("--planner", "unknown planner '" + o.planner + "' (known: linear)");
-  const LinearPlanner planner(model);
+  const Planner& planner = set.planner(o.planner);
   const PlanResult res = planner.plan(req);
   if (res.status == PlanStatus::InvalidRequest || res.status == PlanStatus::Unreachable)
     throw std::runtime_error(std::string(to_string(res.status)) + ": " + res.message);
@@ -74,7 +75,8 @@ void run(const PlanCmd& o) {
 void add_plan_command(CLI::App& app) {
   auto o = std::make_shared<PlanCmd>();
   auto* cmd = app.add_subcommand("plan", "Plan a saccade, execute it on the physics plant and report the physics");
-  cmd->add_option("--planner", o->planner, "planner: linear")->capture_default_str();
+  cmd->add_option("--planner", o->planner, "planner: narx (on the surrogate) or linear")->capture_default_str();
+  cmd->add_option("--surrogate", o->surrogate, "surrogate model file (default: the plant's cached one, trained on first use)");
   cmd->add_option("--goal-deg", o->goal_deg, "goal AZ,EL in deg (rightward and upward positive, zero torsion)")->required();
   cmd->add_option("--from-deg", o->from_deg, "start AZ,EL in deg, at rest")->capture_default_str();
   cmd->add_option("--durations", o->durations, "candidate durations in ms, e.g. 30,50,70 (default 30:20:210)");

@@ -9,5 +9,6 @@ void add_config_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_pretension_command(CLI::App& app);
 void add_plan_command(CLI::App& app);
+void add_surrogate_command(CLI::App& app);
 
 }  // namespace eyeplant::cli

@@ -32,6 +32,8 @@ add_library(eyeplant_core STATIC
   surrogate/narx_file.cpp
   surrogate/default_surrogate.cpp
   planners/narx/narx_planner.cpp
+  planners/narx/narx_objective.cpp
+  planners/planner_set.cpp
 )
 target_include_directories(eyeplant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_core

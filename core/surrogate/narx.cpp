@@ -50,7 +50,8 @@ Vec6 NarxModel::predict(const Vec6& x0, const Vec6& x1, const Vec6& x2, const Ve
   Eigen::Matrix<double, kNarxInputs, 1> z;
   z << x0, x1, x2, u;
   z = (z - in_mean).cwiseQuotient(in_scale);
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kNarxMaxHidden, 1> h = (w1 * z + b1).array().tanh().matrix();
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kNarxMaxHidden, 1> h = w1 * z + b1;
+  h = fast_tanh(h.array()).matrix();
   return x0 + out_scale.cwiseProduct(w2 * h + b2);
 }
 

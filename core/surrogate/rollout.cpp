@@ -25,7 +25,8 @@ void NarxRollout::forward(const NarxModel& m, int steps) {
     zn = ((zn.colwise() - m.in_mean).array().colwise() / m.in_scale.array()).matrix();
     Eigen::MatrixXd& h = h_[t];
     h.noalias() = m.w1 * zn;
-    h = (h.colwise() + m.b1).array().tanh().matrix();
+    h.colwise() += m.b1;
+    h = fast_tanh(h.array()).matrix();  // on a plain matrix, so that exp vectorizes
     Eigen::MatrixXd& next = states_[t + 3];
     next.noalias() = m.w2 * h;
     next = ((next.colwise() + m.b2).array().colwise() * m.out_scale.array()).matrix() + state(t);

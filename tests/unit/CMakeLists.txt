@@ -13,6 +13,9 @@ add_executable(eyeplant_unit_tests
   test_box_qp.cpp
   test_linear_planner.cpp
   plant_helpers.cpp
+  surrogate_helpers.cpp
+  test_surrogate.cpp
+  test_narx_planner.cpp
 )
 target_link_libraries(eyeplant_unit_tests PRIVATE eyeplant_core eyeplant_warnings GTest::gtest_main)
 target_compile_definitions(eyeplant_unit_tests PRIVATE EYEPLANT_BIN="$<TARGET_FILE:eyeplant>")

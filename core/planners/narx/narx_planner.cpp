@@ -10,25 +10,11 @@
 #include "plant/plant_config.hpp"
 #include "planners/basis.hpp"
 #include "planners/duration_search.hpp"
-#include "surrogate/rollout.hpp"
+#include "planners/narx/narx_objective.hpp"
 
 namespace eyeplant {
 
 namespace {
-// One candidate duration of K surrogate steps: commands u_k = sum_i mu_i phi_i(k), k = 0..K, then the
-// goal's pretension; the surrogate runs from the resting history for K + W steps (002 eqs. S6-S9).
-struct Problem {
-  const NarxModel* net = nullptr;
-  const CostWeights* w = nullptr;
-  NarxRollout* rollout = nullptr;
-  Eigen::MatrixXd phi;  // N x (K + 1)
-  int k_steps = 0;
-  Vec6 x_start, x_goal, u_start, u_goal;
-  bool finite_differences = false;
-  int evaluations = 0;
-  Eigen::VectorXd grad_u;  // scratch: dJ/du_k, channel-major (6 (K + 1))
-};
-
 struct Candidate {
   int steps = 0;
   Eigen::MatrixXd phi;
@@ -37,72 +23,6 @@ struct Candidate {
   Vec6 predicted_end;  // the surrogate's x_{K+W}
   int evaluations = 0;
 };
-
-Vec6 command(const Problem& p, const double* mu, int k) {
-  const int n = static_cast<int>(p.phi.rows());
-  Vec6 u;
-  for (int c = 0; c < kCables; ++c) u(c) = p.phi.col(k).dot(Eigen::Map<const Eigen::VectorXd>(mu + c * n, n));
-  return u;
-}
-
-// Costs at the weights mu; with grad, also dJ/dmu by backpropagation through time.
-Costs evaluate(Problem& p, const double* mu, double* grad) {
-  const CostWeights& w = *p.w;
-  const int k = p.k_steps, steps = k + w.window, n = static_cast<int>(p.phi.rows());
-  NarxRollout& r = *p.rollout;
-  for (int lag = 0; lag < kNarxLags; ++lag) r.history(lag).col(0) = p.x_start;  // resting history repeated
-  Costs c;
-  Vec6 prev = p.u_start;
-  for (int t = 0; t < steps; ++t) {
-    const Vec6 u = t <= k ? command(p, mu, t) : p.u_goal;
-    r.command(t).col(0) = u;
-    if (t <= k) c.energy += (u - prev).squaredNorm();  // 002 eq. S9, from u_{-1} = u_start
-    prev = u;
-  }
-  r.forward(*p.net, steps);
-  for (int t = 1; t <= w.window; ++t) c.accuracy += (p.x_goal - r.state(k + t).col(0)).squaredNorm();  // eq. S8
-  c.last_input = (command(p, mu, k) - p.u_goal).squaredNorm();  // 003 eq. 5.13
-  c.duration = duration_cost(p.net->step_ms * k, w.beta);      // eq. S7
-  c.total = w.duration * c.duration + w.accuracy * c.accuracy + w.energy * c.energy + w.last_input * c.last_input;
-  if (!grad) return c;
-
-  r.zero_state_gradients(steps);
-  for (int t = 1; t <= w.window; ++t) r.state_gradient(k + t).col(0) = 2.0 * w.accuracy * (r.state(k + t).col(0) - p.x_goal);
-  r.backward(*p.net, steps, nullptr);
-  // dJ/du_k: through the surrogate, plus the energy and last-input terms.
-  for (int t = 0; t <= k; ++t) {
-    Vec6 g = r.command_gradient(t).col(0);
-    const Vec6 u = r.command(t).col(0);
-    const Vec6 before = t == 0 ? p.u_start : Vec6(r.command(t - 1).col(0));
-    g += 2.0 * w.energy * (u - before);
-    if (t < k) g -= 2.0 * w.energy * (Vec6(r.command(t + 1).col(0)) - u);
-    if (t == k) g += 2.0 * w.last_input * (u - p.u_goal);
-    p.grad_u.segment(6 * t, 6) = g;
-  }
-  for (int ch = 0; ch < kCables; ++ch)
-    for (int i = 0; i < n; ++i) {
-      double s = 0.0;
-      for (int t = 0; t <= k; ++t) s += p.grad_u(6 * t + ch) * p.phi(i, t);
-      grad[ch * n + i] = s;
-    }
-  return c;
-}
-
-double objective(unsigned n, const double* mu, double* grad, void* data) {
-  Problem& p = *static_cast<Problem*>(data);
-  ++p.evaluations;
-  if (!grad || !p.finite_differences) return evaluate(p, mu, grad).total;
-  // The seeds' recipe: forward differences, one extra rollout per variable.
-  std::vector<double> x(mu, mu + n);
-  const double f0 = evaluate(p, mu, nullptr).total;
-  for (unsigned i = 0; i < n; ++i) {
-    const double h = 1e-6 * std::max(1.0, std::abs(x[i]));
-    x[i] += h;
-    grad[i] = (evaluate(p, x.data(), nullptr).total - f0) / h;
-    x[i] = mu[i];
-  }
-  return f0;
-}
 
 // Weights for the basis of `steps`, resampled from a neighbouring duration's solution (or a step from the
 // start's to the goal's pretension): the same relative position in the saccade keeps the same weight.
@@ -172,7 +92,7 @@ PlanResult NarxPlanner::plan(const PlanRequest& req) const {
   std::vector<int> durations = req.durations_ms.empty() ? default_durations_ms() : req.durations_ms;
   std::sort(durations.begin(), durations.end());  // shortest first: each warm-starts the next
   NarxRollout rollout(surrogate_.hidden, 1, 1000 / step + w.window + 2);
-  Problem p;
+  NarxSaccadeProblem p;
   p.net = &surrogate_;
   p.w = &w;
   p.rollout = &rollout;
@@ -194,7 +114,7 @@ PlanResult NarxPlanner::plan(const PlanRequest& req) const {
     p.evaluations = 0;
     c.mu = initial_weights(previous, n, start.u, goal.u);
     nlopt_opt opt = nlopt_create(options_.algorithm == NarxAlgorithm::Slsqp ? NLOPT_LD_SLSQP : NLOPT_LD_LBFGS, kCables * n);
-    nlopt_set_min_objective(opt, objective, &p);
+    nlopt_set_min_objective(opt, narx_saccade_objective, &p);
     const std::vector<double> lower(kCables * n, 0.0);
     nlopt_set_lower_bounds(opt, lower.data());  // u >= 0 through mu >= 0 (the basis is positive)
     nlopt_set_maxeval(opt, options_.max_evaluations);
@@ -212,7 +132,7 @@ PlanResult NarxPlanner::plan(const PlanRequest& req) const {
       failure = "the optimizer left the bounds at D = " + std::to_string(d) + " ms";
       return std::nullopt;
     }
-    c.costs = evaluate(p, c.mu.data(), nullptr);
+    c.costs = narx_saccade_costs(p, c.mu.data(), nullptr);
     c.predicted_end = rollout.state(c.steps + w.window).col(0);
     c.evaluations = p.evaluations;
     previous = c;
@@ -231,7 +151,7 @@ PlanResult NarxPlanner::plan(const PlanRequest& req) const {
   // The physics gets each surrogate command held over its 3 ms step, then the goal's pretension.
   p.phi = best->phi;
   p.k_steps = best->steps;
-  for (int k = 0; k <= best->steps; ++k) res.commands.insert(res.commands.end(), step, command(p, best->mu.data(), k));
+  for (int k = 0; k <= best->steps; ++k) res.commands.insert(res.commands.end(), step, narx_command(p, best->mu.data(), k));
   res.commands.insert(res.commands.end(), req.hold_ms, goal.u);
   res.plan_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 

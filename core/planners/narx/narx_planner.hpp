@@ -15,8 +15,8 @@ struct NarxPlannerOptions {
   CostWeights weights = default_weights();
   NarxAlgorithm algorithm = NarxAlgorithm::Lbfgs;
   bool finite_differences = false;  // forward-difference gradients, as the seeds' fmincon did (benchmark only)
-  int max_evaluations = 100;        // objective evaluations per duration
-  double ftol_rel = 1e-7;
+  int max_evaluations = 60;         // objective evaluations per duration
+  double ftol_rel = 1e-6;
   PretensionOptions pretension;
   // 002: lambda_D 1, lambda_A 25, lambda_E 0.05 (000 Table II nonlinear: the same ratios); lambda_uacc, beta
   // are this project's (README "Nonlinear planner").

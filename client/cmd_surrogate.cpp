@@ -1,0 +1,76 @@
+// `eyeplant surrogate train | eval`: the NARX surrogate of the plant (002 S11).
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "plant/plant_config.hpp"
+#include "surrogate/default_surrogate.hpp"
+#include "surrogate/narx_file.hpp"
+
+namespace eyeplant::cli {
+
+namespace {
+struct SurrogateCmd {
+  std::string out, file, config;
+  double samples_ms = 0.0, test_ms = 0.0;
+  int hidden = 0;
+  unsigned seed = 0;
+};
+
+void print_evaluation(const NarxEvaluation& e) {
+  static const char* names[6] = {"r_x (rad/2)", "r_y (rad/2)", "r_z (rad/2)", "w_x (rad/s)", "w_y (rad/s)", "w_z (rad/s)"};
+  std::printf("held-out data, %d steps of 3 ms:\n", e.steps);
+  std::printf("component      one-step RMSE   R^2       free-run RMSE   R^2\n");
+  for (int i = 0; i < 6; ++i)
+    std::printf("%-12s %14.3g %9.5f %15.4g %9.5f\n", names[i], e.one_step[i].rmse, e.one_step[i].r2, e.free_run[i].rmse,
+                e.free_run[i].r2);
+  std::printf("worst region of the range: %s (free-run orientation RMSE %.2f deg over %d steps)\n", e.worst_region.c_str(),
+              e.worst_region_rmse_deg, e.worst_region_samples);
+}
+
+void train(const SurrogateCmd& o) {
+  const PlantModel model(plant_params_or_default(o.config));
+  SurrogateRecipe recipe = SurrogateRecipe::default_recipe();
+  if (o.samples_ms > 0) recipe.data.samples_ms = o.samples_ms;
+  if (o.hidden > 0) recipe.training.hidden = o.hidden;
+  if (o.seed > 0) recipe.data.seed = recipe.training.seed = o.seed;
+  const std::filesystem::path path = o.out.empty() ? default_surrogate_path(model.params()) : std::filesystem::path(o.out);
+  const TrainedSurrogate t = train_surrogate(model, recipe, path, [](const std::string& s) { spdlog::info("{}", s); });
+  std::printf("trained in %.1f s (data %.1f s, %d one-step samples; %d runaway episode(s) dropped); written to %s\n",
+              t.report.seconds, t.generation_seconds, t.report.samples, t.runaway_episodes, path.c_str());
+  print_evaluation(t.evaluation);
+}
+
+void eval(const SurrogateCmd& o) {
+  const PlantModel model(plant_params_or_default(o.config));
+  const NarxModel net = load_narx(o.file, plant_hash(model.params()));
+  TrainingDataOptions test = SurrogateRecipe::default_recipe().test;
+  if (o.test_ms > 0) test.samples_ms = o.test_ms;
+  if (o.seed > 0) test.seed = o.seed;
+  print_evaluation(evaluate_narx(net, generate_training_data(model, test)));
+}
+}  // namespace
+
+void add_surrogate_command(CLI::App& app) {
+  auto o = std::make_shared<SurrogateCmd>();
+  auto* cmd = app.add_subcommand("surrogate", "Train or evaluate the NARX surrogate of the plant");
+  cmd->require_subcommand(1);
+  auto* tr = cmd->add_subcommand("train", "Generate pseudo-random plant data and train the surrogate (with progress)");
+  tr->add_option("--out", o->out, "model file (default: the plant's cached default, where every command finds it)");
+  tr->add_option("--samples-ms", o->samples_ms, "simulated training data in ms (default 420000; the seeds used 2e6)")
+      ->check(CLI::Range(21000.0, 1e8));
+  tr->add_option("--hidden", o->hidden, "hidden units (default 55)")->check(CLI::Range(1, 256));
+  tr->add_option("--seed", o->seed, "seed of the data and the initial weights (default 1)")->check(CLI::PositiveNumber);
+  add_config_option(*tr, o->config);
+  tr->callback([o] { train(*o); });
+  auto* ev = cmd->add_subcommand("eval", "Score a surrogate on held-out plant data (one-step and free-run RMSE, R^2)");
+  ev->add_option("file", o->file, "model file")->required()->check(CLI::ExistingFile);
+  ev->add_option("--test-ms", o->test_ms, "held-out data in ms (default 147000)")->check(CLI::Range(21000.0, 1e8));
+  ev->add_option("--seed", o->seed, "seed of the held-out data (default 1000)")->check(CLI::PositiveNumber);
+  add_config_option(*ev, o->config);
+  ev->callback([o] { eval(*o); });
+}
+
+}  // namespace eyeplant::cli

@@ -1,0 +1,81 @@
+// The nonlinear planner's speed (issue 4): p50 / p95 per full plan (all durations) on one core over the
+// 24-target set, beside the seeds' own recipe (forward-difference gradients, SLSQP, 15 iterations,
+// 10 durations) in the same run; and the default surrogate's training time and accuracy (with --full, also
+// the seeds' 2e6 ms data set). Prints figures; not a pass/fail test.
+//   build/bin/eyeplant_bench_narx_planner [--full]
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <vector>
+
+#include "paradigms/targets.hpp"
+#include "planners/narx/narx_planner.hpp"
+#include "surrogate/default_surrogate.hpp"
+
+using namespace eyeplant;
+
+namespace {
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5)];
+}
+
+struct Run {
+  std::vector<double> ms, error;
+  int settled = 0;
+};
+
+Run run(const PlantModel& model, const NarxModel& net, const NarxPlannerOptions& o, const EquilibriumMap& map) {
+  const NarxPlanner planner(model, net, o, &map);
+  Run r;
+  for (const Target& t : targets_24()) {
+    PlanRequest req;
+    req.goal = t.goal;
+    const PlanResult p = planner.plan(req);
+    r.ms.push_back(p.plan_time_ms);
+    r.error.push_back(p.execution.metrics.final_error_deg);
+    r.settled += p.execution.metrics.settles;
+  }
+  return r;
+}
+
+void print_training(const char* label, const TrainedSurrogate& t) {
+  std::printf("  %s: data %.1f s + training %.1f s; free-run R^2 r_y %.4f, r_z %.4f; RMSE r_y %.4f rad/2; worst %s %.2f deg\n",
+              label, t.generation_seconds, t.report.seconds, t.evaluation.free_run[1].r2, t.evaluation.free_run[2].r2,
+              t.evaluation.free_run[1].rmse, t.evaluation.worst_region.c_str(), t.evaluation.worst_region_rmse_deg);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool full = argc > 1 && std::strcmp(argv[1], "--full") == 0;
+  const PlantModel model(default_plant_params());
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "eyeplant-bench";
+  std::printf("surrogate training on %u threads:\n", 2u);
+  const TrainedSurrogate def = train_surrogate(model, SurrogateRecipe::default_recipe(), dir / "default.json");
+  print_training("default recipe (4.2e5 ms)", def);
+  if (full) {
+    SurrogateRecipe r = SurrogateRecipe::default_recipe();
+    r.data.samples_ms = 2.0e6;
+    print_training("seeds' data size (2e6 ms)", train_surrogate(model, r, dir / "full.json"));
+  }
+  const PretensionSolver pretension(model);
+  const EquilibriumMap map = EquilibriumMap::build(pretension);
+  NarxPlannerOptions seeds;
+  seeds.algorithm = NarxAlgorithm::Slsqp;
+  seeds.finite_differences = true;
+  seeds.max_evaluations = 15;
+  NarxPlannerOptions slsqp;
+  slsqp.algorithm = NarxAlgorithm::Slsqp;
+  const Run ours = run(model, def.model, {}, map), exact_slsqp = run(model, def.model, slsqp, map), recipe = run(model, def.model, seeds, map);
+  std::printf("nonlinear planner, 24-target set, 10 durations (30:20:210 ms), one core, per full plan:\n");
+  auto line = [](const char* name, const Run& r) {
+    std::printf("  %-44s p50 %7.1f ms  p95 %7.1f ms | final error p50 %.2f deg, max %.2f deg; settled %d of 24\n", name,
+                percentile(r.ms, 0.5), percentile(r.ms, 0.95), percentile(r.error, 0.5), percentile(r.error, 1.0), r.settled);
+  };
+  line("L-BFGS, exact gradients (default)", ours);
+  line("SLSQP, exact gradients", exact_slsqp);
+  line("seeds' recipe: SLSQP, finite differences, 15 it", recipe);
+  std::printf("  speed-up of the default over the seeds' recipe: %.1fx (p50)\n", percentile(recipe.ms, 0.5) / percentile(ours.ms, 0.5));
+  return 0;
+}

@@ -1,0 +1,82 @@
+// The nonlinear route: exact gradients through the surrogate, and plans that work on the physics.
+#include <gtest/gtest.h>
+
+#include "common/rotation.hpp"
+#include "planners/basis.hpp"
+#include "planners/narx/narx_objective.hpp"
+#include "planners/narx/narx_planner.hpp"
+#include "pretension/pretension.hpp"
+#include "surrogate_helpers.hpp"
+
+using namespace eyeplant;
+
+namespace {
+const PlantModel& model() {
+  static const PlantModel m(default_plant_params());
+  return m;
+}
+}  // namespace
+
+TEST(NarxObjective, GradientIsExact) {
+  const NarxModel& net = test::small_surrogate(model());
+  const CostWeights w = NarxPlannerOptions::default_weights();
+  const PretensionSolver pre(model());
+  const Vec3 goal = rvec_from_az_el_deg(12.0, -6.0);
+  NarxRollout rollout(net.hidden, 1, 60);
+  NarxSaccadeProblem p;
+  p.net = &net;
+  p.w = &w;
+  p.rollout = &rollout;
+  p.k_steps = 30;
+  p.phi = gaussian_basis(p.k_steps, basis_size(90));
+  p.x_start.setZero();
+  p.x_goal << goal, Vec3::Zero();
+  p.u_start = pre.solve(Vec3::Zero()).u;
+  p.u_goal = pre.solve(goal).u;
+  p.grad_u.resize(6 * (p.k_steps + 1));
+  const int n = static_cast<int>(kCables * p.phi.rows());
+  Eigen::VectorXd mu(n), grad(n);
+  for (int i = 0; i < n; ++i) mu(i) = 1.5 + 0.05 * (i % 7);
+  narx_saccade_costs(p, mu.data(), grad.data());
+  for (int i = 0; i < n; i += 5) {
+    const double h = 1e-6;
+    Eigen::VectorXd a = mu, b = mu;
+    a(i) += h;
+    b(i) -= h;
+    const double fd = (narx_saccade_costs(p, a.data(), nullptr).total - narx_saccade_costs(p, b.data(), nullptr).total) / (2 * h);
+    EXPECT_NEAR(grad(i), fd, 1e-6 * (1.0 + std::abs(fd))) << "weight " << i;
+  }
+}
+
+TEST(NarxPlanner, PlansASaccadeThatWorksOnThePhysics) {
+  const NarxPlanner planner(model(), test::small_surrogate(model()));
+  PlanRequest req;
+  req.goal = rvec_from_az_el_deg(15.0, 0.0);
+  const PlanResult r = planner.plan(req);
+  ASSERT_TRUE(r.ok()) << r.message;
+  const SaccadeMetrics& m = r.execution.metrics;
+  EXPECT_LT(m.final_error_deg, 2.0);
+  EXPECT_FALSE(m.slack);
+  EXPECT_GT(m.peak_velocity_deg_s, 100.0);
+  EXPECT_GT(azimuth_deg(r.execution.trajectory.samples.back().r), 13.0);
+  EXPECT_EQ(r.duration_ms % 3, 0);
+  EXPECT_EQ(r.sweep.size(), 10u);
+  for (const DurationCost& d : r.sweep) EXPECT_GE(d.costs.total, r.costs.total);
+  // held over each 3 ms surrogate step, non-negative, ending on the goal's pretension
+  ASSERT_EQ(r.commands.size(), static_cast<std::size_t>(r.duration_ms + 3 + req.hold_ms));
+  for (std::size_t t = 0; t < r.commands.size(); ++t) {
+    EXPECT_GE(r.commands[t].minCoeff(), 0.0);
+    if (t % 3 != 0 && t < static_cast<std::size_t>(r.duration_ms + 3)) {
+      EXPECT_EQ(r.commands[t], r.commands[t - 1]);
+    }
+  }
+  EXPECT_EQ(r.commands.back(), r.rest_goal);
+  EXPECT_LT(r.prediction_error_deg, 3.0);
+}
+
+TEST(NarxPlanner, RefusesASurrogateOfAnotherPlant) {
+  PlantParams other = default_plant_params();
+  other.damping(0) = 0.05;
+  const PlantModel other_model(other);
+  EXPECT_THROW(NarxPlanner(other_model, test::small_surrogate(model())), std::invalid_argument);
+}

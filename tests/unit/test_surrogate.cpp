@@ -1,0 +1,187 @@
+// The NARX surrogate: exact gradients through time, training that learns the plant, the model file.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+
+#include "plant/plant_config.hpp"
+#include "surrogate/evaluation.hpp"
+#include "surrogate/narx_file.hpp"
+#include "surrogate/rollout.hpp"
+#include "surrogate/training.hpp"
+#include "surrogate_helpers.hpp"
+
+using namespace eyeplant;
+
+namespace {
+const PlantModel& model() {
+  static const PlantModel m(default_plant_params());
+  return m;
+}
+
+NarxModel random_network(int hidden, unsigned seed) {
+  NarxModel m;
+  m.initialize(hidden, seed);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> d(0.5, 2.0), c(-0.3, 0.3);
+  for (int i = 0; i < kNarxInputs; ++i) m.in_mean(i) = c(rng), m.in_scale(i) = d(rng);
+  for (int i = 0; i < 6; ++i) m.out_scale(i) = 0.1 * d(rng), m.b2(i) = c(rng);
+  for (Eigen::Index i = 0; i < m.b1.size(); ++i) m.b1(i) = c(rng);
+  return m;
+}
+
+// L = sum_t sum_j |x_t^j - target|^2 over a rollout; returns L and fills the workspace's gradients.
+double rollout_loss(const NarxModel& m, NarxRollout& r, int steps, bool backward, Eigen::VectorXd* grad) {
+  r.forward(m, steps);
+  double loss = 0.0;
+  if (backward) r.zero_state_gradients(steps);
+  for (int t = 1; t <= steps; ++t) {
+    const Eigen::MatrixXd e = r.state(t).array() - 0.1 * t;
+    loss += e.squaredNorm();
+    if (backward) r.state_gradient(t) = 2.0 * e;
+  }
+  if (backward) r.backward(m, steps, grad);
+  return loss;
+}
+}  // namespace
+
+TEST(NarxRollout, GradientsMatchFiniteDifferences) {
+  NarxModel m = random_network(7, 3);
+  const int batch = 3, steps = 8;
+  NarxRollout r(m.hidden, batch, steps);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  for (int lag = 0; lag < 3; ++lag) r.history(lag) = Eigen::MatrixXd::NullaryExpr(6, batch, [&] { return d(rng); });
+  for (int t = 0; t < steps; ++t) r.command(t) = Eigen::MatrixXd::NullaryExpr(6, batch, [&] { return 2.0 + d(rng); });
+  Eigen::VectorXd grad = Eigen::VectorXd::Zero(m.weight_count());
+  rollout_loss(m, r, steps, true, &grad);
+  std::vector<Eigen::MatrixXd> du;
+  for (int t = 0; t < steps; ++t) du.push_back(r.command_gradient(t));
+  // weights
+  const Eigen::VectorXd theta = m.weights();
+  for (Eigen::Index i = 0; i < theta.size(); i += 7) {
+    const double h = 1e-6;
+    Eigen::VectorXd tp = theta, tm = theta;
+    tp(i) += h;
+    tm(i) -= h;
+    m.set_weights(tp);
+    const double fp = rollout_loss(m, r, steps, false, nullptr);
+    m.set_weights(tm);
+    const double fm = rollout_loss(m, r, steps, false, nullptr);
+    EXPECT_NEAR(grad(i), (fp - fm) / (2 * h), 1e-6 * (1.0 + std::abs(grad(i)))) << "weight " << i;
+  }
+  m.set_weights(theta);
+  // commands
+  for (int t = 0; t < steps; t += 3)
+    for (int c = 0; c < 6; c += 2) {
+      const double h = 1e-6, u0 = r.command(t)(c, 1);
+      r.command(t)(c, 1) = u0 + h;
+      const double fp = rollout_loss(m, r, steps, false, nullptr);
+      r.command(t)(c, 1) = u0 - h;
+      const double fm = rollout_loss(m, r, steps, false, nullptr);
+      r.command(t)(c, 1) = u0;
+      EXPECT_NEAR(du[t](c, 1), (fp - fm) / (2 * h), 1e-6 * (1.0 + std::abs(du[t](c, 1)))) << "t " << t << " c " << c;
+    }
+}
+
+TEST(NarxRollout, OneStepMatchesPredict) {
+  const NarxModel m = random_network(9, 4);
+  NarxRollout r(m.hidden, 1, 1);
+  Vec6 x0 = Vec6::Constant(0.1), x1 = Vec6::Constant(-0.2), x2 = Vec6::Constant(0.05), u = Vec6::Constant(2.0);
+  r.history(0).col(0) = x0;
+  r.history(1).col(0) = x1;
+  r.history(2).col(0) = x2;
+  r.command(0).col(0) = u;
+  r.forward(m, 1);
+  EXPECT_LT((Vec6(r.state(1).col(0)) - m.predict(x0, x1, x2, u)).norm(), 1e-14);
+}
+
+TEST(TrainingData, IsReproducibleAndOnTheThreeMillisecondGrid) {
+  TrainingDataOptions o;
+  o.samples_ms = 4.2e4;
+  o.episode_ms = 21000;
+  const TrainingData a = generate_training_data(model(), o), b = generate_training_data(model(), o);
+  ASSERT_EQ(a.episodes.size(), 2u);
+  EXPECT_EQ(a.runaway_episodes, 0);
+  EXPECT_EQ(a.episodes[1].x.back(), b.episodes[1].x.back());
+  EXPECT_EQ(a.episodes[0].steps(), 7000);
+  EXPECT_EQ(static_cast<int>(a.episodes[0].x.size()), 7001);
+  // levels within [0, 3] rad, each held for at least 30 ms (10 steps)
+  const auto& u = a.episodes[0].u;
+  int run = 1, shortest = 1 << 30;
+  for (std::size_t k = 1; k < u.size(); ++k) {
+    EXPECT_GE(u[k].minCoeff(), 0.0);
+    EXPECT_LE(u[k].maxCoeff(), 3.0);
+    if (u[k](MR) == u[k - 1](MR)) ++run;
+    else shortest = std::min(shortest, run), run = 1;
+  }
+  EXPECT_GE(shortest, 10);
+}
+
+TEST(TrainingData, RunawayEpisodesAreDroppedAndCounted) {
+  PlantParams p = default_plant_params();
+  p.spindle_radius = 0.015;  // PHYSICS.md: the eye runs away nasally
+  const PlantModel wide(p);
+  TrainingDataOptions o;
+  o.samples_ms = 2.1e5;
+  const TrainingData d = generate_training_data(wide, o);
+  EXPECT_GT(d.runaway_episodes, 0);
+  EXPECT_GT(d.episodes.size(), 0u);
+  EXPECT_EQ(static_cast<int>(d.episodes.size()) + d.runaway_episodes, 10);
+  for (const Sequence& s : d.episodes)
+    for (const Vec6& x : s.x) EXPECT_LT(2.0 * std::atan(x.head<3>().norm()) * kDegPerRad, p.ranges.runaway_angle_deg);
+}
+
+TEST(NarxTraining, LearnsThePlantBetterThanPersistence) {
+  const NarxModel& net = test::small_surrogate(model());
+  TrainingDataOptions t;
+  t.samples_ms = 2.1e4;
+  t.seed = 77;  // held out
+  const TrainingData test = generate_training_data(model(), t);
+  const NarxEvaluation ev = evaluate_narx(net, test);
+  // free-run fit of the orientation on unseen data
+  EXPECT_GT(ev.free_run[1].r2, 0.9);
+  EXPECT_GT(ev.free_run[2].r2, 0.9);
+  EXPECT_FALSE(ev.worst_region.empty());
+  // one step ahead it beats "the state stays where it is"
+  double persistence = 0.0, narx = 0.0;
+  const Sequence& s = test.episodes[0];
+  for (int k = 2; k < s.steps(); ++k) {
+    persistence += (s.x[k + 1] - s.x[k]).cwiseQuotient(net.out_scale).squaredNorm();
+    narx += (s.x[k + 1] - net.predict(s.x[k], s.x[k - 1], s.x[k - 2], s.u[k])).cwiseQuotient(net.out_scale).squaredNorm();
+  }
+  EXPECT_LT(narx, 0.05 * persistence);
+  EXPECT_EQ(net.weight_count(), 24 * 20 + 20 + 20 * 6 + 6);
+}
+
+TEST(NarxModel, DefaultSizeHasTheSeedsWeightCount) {
+  NarxModel m;
+  m.initialize(55, 1);
+  EXPECT_EQ(m.weight_count(), 1711);  // 002 S11
+}
+
+TEST(NarxFile, RoundTripsAndRefusesOtherPlantsAndCorruptFiles) {
+  const NarxModel& net = test::small_surrogate(model());
+  const std::string path = ::testing::TempDir() + "/eyeplant_narx.json";
+  save_narx(path, net, {{"note", "test"}});
+  nlohmann::json info;
+  const NarxModel back = load_narx(path, plant_hash(model().params()), &info);
+  EXPECT_EQ(back.weights(), net.weights());
+  EXPECT_EQ(info["note"], "test");
+  const Vec6 x = Vec6::Constant(0.01), u = Vec6::Constant(2.0);
+  EXPECT_EQ(back.predict(x, x, x, u), net.predict(x, x, x, u));
+  try {
+    load_narx(path, "0123456789abcdef");
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("trained on another plant"), std::string::npos) << e.what();
+  }
+  std::ofstream(path) << "{\"format\": \"eyeplant-narx/1\", \"weights\": [1, 2";
+  try {
+    load_narx(path, plant_hash(model().params()));
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("corrupt"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_narx(::testing::TempDir() + "/missing.json", ""), std::runtime_error);
+}
