@@ -36,6 +36,8 @@ eyeplant_require(CLI11 libcli11-dev)
 eyeplant_require(spdlog libspdlog-dev)
 
 add_subdirectory(core)
+add_subdirectory(idl)
+add_subdirectory(server)
 add_subdirectory(client)
 
 if(EYEPLANT_BUILD_TESTS)

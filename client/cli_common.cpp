@@ -1,6 +1,8 @@
 #include "cli_common.hpp"
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <sstream>
 
 #include "plant/plant_config.hpp"
@@ -14,6 +16,41 @@ void add_config_option(CLI::App& cmd, std::string& path) {
 
 PlantParams plant_params_or_default(const std::string& path) {
   return path.empty() ? default_plant_params() : load_plant_config(path);
+}
+
+void add_dds_options(CLI::App& cmd, client::RemoteOptions& o) {
+  if (const char* env = std::getenv("EYEPLANT_DDS_CONFIG"); env && *env) {
+    o.dds_config = env;
+  } else if (std::filesystem::exists(EYEPLANT_DEFAULT_DDS_CONFIG)) {
+    o.dds_config = EYEPLANT_DEFAULT_DDS_CONFIG;
+  }
+  cmd.add_option("--domain", o.domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 230));
+  cmd.add_option("--dds-config", o.dds_config, "Cyclone DDS configuration (XML)")->capture_default_str()->check(CLI::ExistingFile);
+}
+
+std::pair<double, double> parse_az_el(const std::string& text, const std::string& option) {
+  std::istringstream in(text);
+  double az = 0, el = 0;
+  char comma = 0;
+  if (!(in >> az >> comma >> el) || comma != ',' || !(in >> std::ws).eof() || !std::isfinite(az) || !std::isfinite(el))
+    throw CLI::ValidationError(option, "'" + text + "' is not AZ,EL in degrees (two finite numbers)");
+  return {az, el};
+}
+
+std::vector<int> parse_durations(const std::string& text) {
+  std::vector<int> d;
+  std::istringstream in(text);
+  std::string cell;
+  while (std::getline(in, cell, ',')) {
+    try {
+      std::size_t used = 0;
+      d.push_back(std::stoi(cell, &used));
+      if (used != cell.size()) throw std::invalid_argument(cell);
+    } catch (const std::exception&) {
+      throw CLI::ValidationError("--durations", "'" + text + "' is not a comma-separated list of whole milliseconds");
+    }
+  }
+  return d;
 }
 
 Vec3 parse_vec3(const std::string& text, const std::string& option) {

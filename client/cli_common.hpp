@@ -6,6 +6,7 @@
 
 #include "common/types.hpp"
 #include "plant/plant_params.hpp"
+#include "remote/remote_client.hpp"
 
 namespace eyeplant::cli {
 
@@ -13,6 +14,13 @@ namespace eyeplant::cli {
 void add_config_option(CLI::App& cmd, std::string& path);
 // The seeds' plant, or the file's.
 PlantParams plant_params_or_default(const std::string& path);
+// Adds --domain N and --dds-config FILE (default: deploy/dds/loopback.xml of this source tree, or the
+// EYEPLANT_DDS_CONFIG environment variable).
+void add_dds_options(CLI::App& cmd, client::RemoteOptions& o);
+// "AZ,EL" in degrees.
+std::pair<double, double> parse_az_el(const std::string& text, const std::string& option);
+// "30,50,70": whole milliseconds.
+std::vector<int> parse_durations(const std::string& text);
 // Parses "a,b,c" into a vector of three finite numbers; throws CLI::ValidationError otherwise.
 Vec3 parse_vec3(const std::string& text, const std::string& option);
 

@@ -1,5 +1,6 @@
 // `eyeplant plan`: plan one saccade, execute it on the physics and report what the physics did.
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "cli_common.hpp"
@@ -14,38 +15,21 @@ namespace eyeplant::cli {
 namespace {
 struct PlanCmd {
   std::string planner = "narx", goal_deg, from_deg = "0,0", out, config, durations, surrogate;
-  bool json = false;
+  bool json = false, remote = false;
   int hold_ms = 150;
+  client::RemoteOptions dds;
 };
 
-std::pair<double, double> parse_az_el(const std::string& text, const std::string& option) {
-  std::istringstream in(text);
-  double az = 0, el = 0;
-  char comma = 0;
-  if (!(in >> az >> comma >> el) || comma != ',' || !(in >> std::ws).eof() || !std::isfinite(az) || !std::isfinite(el))
-    throw CLI::ValidationError(option, "'" + text + "' is not AZ,EL in degrees (two finite numbers)");
-  return {az, el};
-}
-
-std::vector<int> parse_durations(const std::string& text) {
-  std::vector<int> d;
-  std::istringstream in(text);
-  std::string cell;
-  while (std::getline(in, cell, ',')) {
-    try {
-      std::size_t used = 0;
-      d.push_back(std::stoi(cell, &used));
-      if (used != cell.size()) throw std::invalid_argument(cell);
-    } catch (const std::exception&) {
-      throw CLI::ValidationError("--durations", "'" + text + "' is not a comma-separated list of whole milliseconds");
-    }
-  }
-  return d;
+// The plan from a server: the same request, answered over DDS.
+PlanResult plan_remote(const PlanCmd& o, const PlanRequest& req) {
+  client::RemoteClient c(o.dds);
+  c.wait_for_servers();
+  PlanResult out;
+  c.plan_all({req}, o.planner, 1, [&](const client::RemotePlan& p) { out = p.result; });
+  return out;
 }
 
 void run(const PlanCmd& o) {
-  PlannerSet set(plant_params_or_default(o.config), o.surrogate, [](const std::string& s) { spdlog::info("{}", s); });
-  const PlantModel& model = set.model();
   PlanRequest req;
   const auto [az, el] = parse_az_el(o.goal_deg, "--goal-deg");
   const auto [az0, el0] = parse_az_el(o.from_deg, "--from-deg");
@@ -53,16 +37,23 @@ void run(const PlanCmd& o) {
   req.start = rvec_from_az_el_deg(az0, el0);
   req.hold_ms = o.hold_ms;
   if (!o.durations.empty()) req.durations_ms = parse_durations(o.durations);
-  const Planner& planner = set.planner(o.planner);
-  const PlanResult res = planner.plan(req);
+  std::optional<PlannerSet> set;
+  PlanResult res;
+  if (o.remote) {
+    res = plan_remote(o, req);
+  } else {
+    set.emplace(plant_params_or_default(o.config), o.surrogate, [](const std::string& s) { spdlog::info("{}", s); });
+    res = set->planner(o.planner).plan(req);
+  }
+  const bool head = !o.remote && set->model().has_head();
   if (res.status == PlanStatus::InvalidRequest || res.status == PlanStatus::Unreachable)
     throw std::runtime_error(std::string(to_string(res.status)) + ": " + res.message);
-  if (!o.out.empty()) write_trajectory_csv(o.out, res.execution.trajectory, 0.0, model.has_head());
+  if (!o.out.empty()) write_trajectory_csv(o.out, res.execution.trajectory, 0.0, head);
   if (o.json) {
-    std::printf("%s\n", plan_to_json(req, res, planner.name()).dump().c_str());
+    std::printf("%s\n", plan_to_json(req, res, o.planner).dump().c_str());
   } else {
     const SaccadeMetrics& m = res.execution.metrics;
-    std::printf("%s plan from (%.2f, %.2f) to (%.2f, %.2f) deg: duration %d ms, planned in %.1f ms\n", planner.name().c_str(),
+    std::printf("%s plan from (%.2f, %.2f) to (%.2f, %.2f) deg: duration %d ms, planned in %.1f ms\n", o.planner.c_str(),
                 az0, el0, az, el, res.duration_ms, res.plan_time_ms);
     std::printf("physics: final error %.3f deg (3D %.3f deg), peak velocity %.0f deg/s, slack %s, %s (drift %.3f deg)\n",
                 m.final_error_deg, m.final_rotation_error_deg, m.peak_velocity_deg_s, m.slack ? "yes" : "no",
@@ -83,6 +74,8 @@ void add_plan_command(CLI::App& app) {
   cmd->add_option("--hold-ms", o->hold_ms, "fixation after the saccade in the executed commands (100-2000 ms)")->capture_default_str();
   cmd->add_flag("--json", o->json, "print the plan as JSON (figures, costs, commands)");
   cmd->add_option("--out", o->out, "write the physics trajectory (simulate format)");
+  cmd->add_flag("--remote", o->remote, "ask a server over DDS instead of planning in this process");
+  add_dds_options(*cmd, o->dds);
   add_config_option(*cmd, o->config);
   cmd->callback([o] { run(*o); });
 }

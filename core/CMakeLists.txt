@@ -34,6 +34,7 @@ add_library(eyeplant_core STATIC
   planners/narx/narx_planner.cpp
   planners/narx/narx_objective.cpp
   planners/planner_set.cpp
+  io/saccade_table.cpp
 )
 target_include_directories(eyeplant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_core

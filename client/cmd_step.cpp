@@ -1,0 +1,56 @@
+// `eyeplant step`: a command file stepped by a server in a session of its own (simulate's formats).
+#include <cstdio>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "io/csv.hpp"
+
+namespace eyeplant::cli {
+
+namespace {
+struct StepCmd {
+  std::string commands, out, initial_rvec = "0,0,0";
+  bool surrogate = false;
+  client::RemoteOptions dds;
+};
+
+void run(const StepCmd& o) {
+  const CommandSequence seq = read_commands_csv(o.commands, false, o.surrogate ? 3.0 : 1.0);
+  client::RemoteClient c(o.dds);
+  c.wait_for_servers();
+  const std::string server = c.live_servers().front();
+  const client::StepResult r = c.step(server, 0, o.surrogate, parse_vec3(o.initial_rvec, "--initial-rvec"), seq.u);
+  std::FILE* f = std::fopen(o.out.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot write '" + o.out + "'");
+  std::fputs("t_ms,r_x,r_y,r_z,w_x,w_y,w_z,T_IR,T_MR,T_SR,T_LR,T_IO,T_SO,slack\n", f);
+  for (const Sample& s : r.states) {
+    std::fprintf(f, "%.6g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g", seq.t0_ms + s.t_ms, s.r.x(), s.r.y(), s.r.z(), s.omega.x(),
+                 s.omega.y(), s.omega.z());
+    if (o.surrogate) {
+      std::fputs(",,,,,,,\n", f);  // the surrogate predicts no tensions and no slack
+    } else {
+      for (int m = 0; m < kCables; ++m) std::fprintf(f, ",%.8g", s.tension(m));
+      std::fprintf(f, ",%d\n", s.slack() ? 1 : 0);
+    }
+  }
+  std::fclose(f);
+  if (r.status != 0) throw std::runtime_error("server " + server + ": " + r.message + " (the states up to there are in '" + o.out + "')");
+  std::printf("stepped %zu %s step(s) on server %s (session %llu)\n", seq.u.size(), o.surrogate ? "surrogate (3 ms)" : "physics (1 ms)",
+              server.c_str(), static_cast<unsigned long long>(r.session));
+}
+}  // namespace
+
+void add_step_command(CLI::App& app) {
+  auto o = std::make_shared<StepCmd>();
+  auto* cmd = app.add_subcommand("step", "Step a command file on a server (physics at 1 ms, or the surrogate at 3 ms)");
+  cmd->add_option("--commands", o->commands, "input CSV as for simulate (rows 1 ms apart; 3 ms apart with --surrogate)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out, "output CSV in simulate's format (tension and slack empty with --surrogate)")->required();
+  cmd->add_option("--initial-rvec", o->initial_rvec, "start at rest here (half-radians)")->capture_default_str();
+  cmd->add_flag("--surrogate", o->surrogate, "step the NARX surrogate instead of the physics");
+  add_dds_options(*cmd, o->dds);
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace eyeplant::cli

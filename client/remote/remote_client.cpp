@@ -1,0 +1,234 @@
+#include "remote/remote_client.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <deque>
+#include <stdexcept>
+#include <thread>
+
+namespace eyeplant::client {
+
+using namespace eyeplant::wire;
+
+struct RemoteClient::Link {
+  std::string id;
+  bool alive = true;
+  Entity publisher, subscriber, plan_writer, plan_reader, step_writer, step_reader, plan_cond;
+  std::set<std::int64_t> pending;  // request sequence numbers sent here and not answered
+};
+
+namespace {
+std::uint64_t random_id() {
+  std::random_device rd;
+  return (static_cast<std::uint64_t>(rd()) << 32) ^ rd() ^ static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+}
+
+uint32_t matched_writers(dds_entity_t reader) {
+  dds_subscription_matched_status_t st;
+  check(dds_get_subscription_matched_status(reader, &st), "reading the subscription-matched status");
+  return st.current_count;
+}
+}  // namespace
+
+RemoteClient::RemoteClient(const RemoteOptions& o) : opt_(o), client_id_(random_id()) {
+  participant_ = std::make_unique<Participant>(o.domain, o.dds_config);
+  topics_ = std::make_unique<Topics>(participant_->get());
+  Qos q;
+  set_status_qos(q.get(), 1500);
+  status_reader_ = Entity(dds_create_reader(participant_->get(), topics_->status.get(), q.get(), nullptr), "creating the status reader");
+  waitset_ = Entity(dds_create_waitset(participant_->get()), "creating a waitset");
+}
+
+RemoteClient::~RemoteClient() = default;
+
+void RemoteClient::poll_status() {
+  void* samples[16] = {nullptr};
+  dds_sample_info_t infos[16];
+  for (;;) {
+    const dds_return_t n = dds_take(status_reader_.get(), samples, infos, 16, 16);
+    if (n <= 0) break;
+    for (dds_return_t i = 0; i < n; ++i) {
+      const auto& m = *static_cast<const StatusMsg*>(samples[i]);
+      std::string id;
+      if (infos[i].valid_data) {
+        id = read_string(m.server_id);
+      } else {
+        // an invalid sample carries only the key: find the server by its instance
+        StatusMsg key{};
+        if (dds_instance_get_key(status_reader_.get(), infos[i].instance_handle, &key) >= 0) id = read_string(key.server_id);
+      }
+      if (id.empty()) continue;
+      const bool alive = infos[i].instance_state == DDS_IST_ALIVE;
+      auto it = links_.find(id);
+      if (it == links_.end()) {
+        if (!alive) continue;
+        auto l = std::make_unique<Link>();
+        l->id = id;
+        const std::string part = server_partition(id);
+        l->publisher = make_publisher(participant_->get(), part);
+        l->subscriber = make_subscriber(participant_->get(), part);
+        Qos rpc;
+        set_rpc_qos(rpc.get());
+        l->plan_writer = Entity(dds_create_writer(l->publisher.get(), topics_->plan_request.get(), rpc.get(), nullptr), "creating a plan request writer");
+        l->plan_reader = Entity(dds_create_reader(l->subscriber.get(), topics_->plan_reply.get(), rpc.get(), nullptr), "creating a plan reply reader");
+        l->step_writer = Entity(dds_create_writer(l->publisher.get(), topics_->step_request.get(), rpc.get(), nullptr), "creating a step request writer");
+        l->step_reader = Entity(dds_create_reader(l->subscriber.get(), topics_->step_reply.get(), rpc.get(), nullptr), "creating a step reply reader");
+        l->plan_cond = Entity(dds_create_readcondition(l->plan_reader.get(), DDS_ANY_STATE), "creating a read condition");
+        check(dds_waitset_attach(waitset_.get(), l->plan_cond.get(), 0), "attaching to the waitset");
+        spdlog::debug("found server {}", id);
+        links_.emplace(id, std::move(l));
+      } else if (it->second->alive != alive) {
+        it->second->alive = alive;
+        spdlog::info("server {} {}", id, alive ? "is back" : "was lost");
+      }
+    }
+    dds_return_loan(status_reader_.get(), samples, n);
+  }
+}
+
+bool RemoteClient::usable(const Link& l) const {
+  return l.alive && matched_readers(l.plan_writer.get()) > 0 && matched_writers(l.plan_reader.get()) > 0 &&
+         matched_readers(l.step_writer.get()) > 0 && matched_writers(l.step_reader.get()) > 0;
+}
+
+std::vector<std::string> RemoteClient::live_servers() const {
+  std::vector<std::string> ids;
+  for (const auto& [id, l] : links_)
+    if (usable(*l)) ids.push_back(id);
+  return ids;
+}
+
+void RemoteClient::wait_for_servers(std::size_t count) {
+  const auto until = std::chrono::steady_clock::now() + opt_.discovery_timeout;
+  for (;;) {
+    poll_status();
+    if (live_servers().size() >= count) return;
+    if (std::chrono::steady_clock::now() > until)
+      throw std::runtime_error("no eyeplant server answered in domain " + std::to_string(opt_.domain) + " within " +
+                               std::to_string(opt_.discovery_timeout.count() / 1000) + " s (is eyeplant-server running with the same --domain and --dds-config?)");
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+RemoteClient::Link* RemoteClient::pick_server() {
+  Link* best = nullptr;
+  for (auto& [id, l] : links_)
+    if (usable(*l) && (!best || l->pending.size() < best->pending.size())) best = l.get();
+  return best;
+}
+
+void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std::string& planner, int in_flight,
+                            const std::function<void(const RemotePlan&)>& on_reply, const std::set<std::size_t>& skip_in) {
+  const std::set<std::size_t> skip = skip_in;  // a copy: the caller's set may grow as replies are recorded
+  std::deque<std::size_t> todo;
+  for (std::size_t i = 0; i < requests.size(); ++i)
+    if (!skip.count(i)) todo.push_back(i);
+  // sequence number -> request index; one sequence per request, kept across re-sends, so duplicates drop by id
+  std::map<std::int64_t, std::size_t> seq_of_index_rev;
+  std::map<std::size_t, std::int64_t> seq;
+  std::set<std::size_t> answered;
+  std::size_t outstanding = 0;
+  auto last_progress = std::chrono::steady_clock::now();
+  while (answered.size() + skip.size() < requests.size()) {
+    poll_status();
+    // re-queue what a lost server still owed
+    for (auto& [id, l] : links_)
+      if (!l->alive && !l->pending.empty()) {
+        for (std::int64_t s : l->pending) todo.push_front(seq_of_index_rev[s]);
+        spdlog::warn("re-sending {} request(s) pending on lost server {}", l->pending.size(), id);
+        outstanding -= l->pending.size();
+        l->pending.clear();
+      }
+    while (!todo.empty() && outstanding < static_cast<std::size_t>(std::max(1, in_flight))) {
+      Link* l = pick_server();
+      if (!l) break;
+      const std::size_t i = todo.front();
+      todo.pop_front();
+      if (!seq.count(i)) {
+        seq[i] = next_sequence_++;
+        seq_of_index_rev[seq[i]] = i;
+      }
+      const PlanRequestOut out = plan_request_msg(requests[i], planner, {client_id_, seq[i]});
+      check(dds_write(l->plan_writer.get(), &out.msg), "sending a plan request");
+      l->pending.insert(seq[i]);
+      ++outstanding;
+    }
+    dds_attach_t triggered[8];
+    check(dds_waitset_wait(waitset_.get(), triggered, 8, DDS_MSECS(100)), "waiting for replies");
+    for (auto& [id, l] : links_) {
+      void* samples[16] = {nullptr};
+      dds_sample_info_t infos[16];
+      for (;;) {
+        const dds_return_t n = dds_take(l->plan_reader.get(), samples, infos, 16, 16);
+        if (n <= 0) break;
+        for (dds_return_t k = 0; k < n; ++k) {
+          if (!infos[k].valid_data) continue;
+          const auto& m = *static_cast<const PlanReplyMsg*>(samples[k]);
+          if (m.header.client_id != client_id_) continue;  // another client's reply in this partition
+          const auto it = seq_of_index_rev.find(m.header.sequence_number);
+          if (it == seq_of_index_rev.end() || answered.count(it->second)) continue;  // a duplicate
+          if (m.status == eyeplant_srv_dds__STATUS_SHUTTING_DOWN) {
+            // the server is going away: ask another
+            for (auto& [id2, l2] : links_)
+              if (l2->pending.erase(m.header.sequence_number)) --outstanding;
+            todo.push_front(it->second);
+            continue;
+          }
+          answered.insert(it->second);
+          for (auto& [id2, l2] : links_)
+            if (l2->pending.erase(m.header.sequence_number)) --outstanding;
+          on_reply({it->second, plan_result_from(m), read_string(m.server_id)});
+          last_progress = std::chrono::steady_clock::now();
+        }
+        dds_return_loan(l->plan_reader.get(), samples, n);
+      }
+    }
+    if (std::chrono::steady_clock::now() - last_progress > opt_.request_timeout)
+      throw std::runtime_error("no reply for " + std::to_string(opt_.request_timeout.count() / 1000) + " s; " +
+                               std::to_string(requests.size() - answered.size() - skip.size()) + " request(s) unanswered");
+    if (outstanding == 0 && !todo.empty() && !pick_server()) {
+      // every server is gone: wait for one to come (back)
+      wait_for_servers(1);
+      last_progress = std::chrono::steady_clock::now();
+    }
+  }
+}
+
+StepResult RemoteClient::step(const std::string& server_id, std::uint64_t session, bool surrogate, const Vec3& initial,
+                              const std::vector<Vec6>& commands) {
+  poll_status();
+  auto it = links_.find(server_id);
+  if (it == links_.end() || !usable(*it->second)) throw std::runtime_error("server " + server_id + " is not reachable");
+  Link& l = *it->second;
+  std::vector<MotorMsg> cmds;
+  for (const Vec6& u : commands) cmds.push_back(motor_msg(u));
+  StepRequestMsg m{};
+  m.header = {client_id_, next_sequence_++};
+  m.session = session;
+  m.surrogate = surrogate;
+  m.initial_rvec = {initial.x(), initial.y(), initial.z()};
+  m.commands = {static_cast<uint32_t>(cmds.size()), static_cast<uint32_t>(cmds.size()), cmds.empty() ? nullptr : cmds.data(), false};
+  check(dds_write(l.step_writer.get(), &m), "sending a step request");
+  const auto until = std::chrono::steady_clock::now() + opt_.request_timeout;
+  while (std::chrono::steady_clock::now() < until) {
+    void* samples[4] = {nullptr};
+    dds_sample_info_t infos[4];
+    const dds_return_t n = dds_take(l.step_reader.get(), samples, infos, 4, 4);
+    std::optional<StepResult> out;
+    for (dds_return_t k = 0; k < n; ++k) {
+      const auto& r = *static_cast<const StepReplyMsg*>(samples[k]);
+      if (!infos[k].valid_data || r.header.client_id != client_id_ || r.header.sequence_number != m.header.sequence_number) continue;
+      StepResult s{r.status, read_string(r.message), r.session, {}};
+      for (uint32_t j = 0; j < r.states._length; ++j) s.states.push_back(sample_from(r.states._buffer[j]));
+      out = std::move(s);
+    }
+    if (n > 0) dds_return_loan(l.step_reader.get(), samples, n);
+    if (out) return *out;
+    poll_status();
+    if (!l.alive) throw std::runtime_error("server " + server_id + " was lost during a step request");
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  throw std::runtime_error("server " + server_id + " did not answer a step request");
+}
+
+}  // namespace eyeplant::client

@@ -1,0 +1,79 @@
+// A client of eyeplant servers over DDS: finds servers through their status, spreads requests over all
+// live ones (one partition per server), notices a server's loss (its status instance goes not-alive
+// when its liveliness lease or participant lease ends) and re-sends that server's pending requests to
+// another. Plans are deterministic for a request, so a repeat is harmless; duplicate replies are dropped
+// by request id, and every request is answered exactly once.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "planners/planner.hpp"
+#include "wire/convert.hpp"
+
+namespace eyeplant::client {
+
+struct RemoteOptions {
+  dds_domainid_t domain = wire::kDefaultDomain;
+  std::string dds_config;
+  std::chrono::milliseconds discovery_timeout{30000};
+  std::chrono::milliseconds request_timeout{600000};  // a request with no answer for this long fails the batch
+};
+
+struct RemotePlan {
+  std::size_t index = 0;
+  PlanResult result;
+  std::string server_id;
+};
+
+struct StepResult {
+  int32_t status = 0;
+  std::string message;
+  std::uint64_t session = 0;
+  std::vector<Sample> states;
+};
+
+class RemoteClient {
+ public:
+  explicit RemoteClient(const RemoteOptions& options);
+  ~RemoteClient();
+  RemoteClient(const RemoteClient&) = delete;
+  RemoteClient& operator=(const RemoteClient&) = delete;
+
+  std::uint64_t client_id() const { return client_id_; }
+  // Waits until at least `count` servers are live and reachable; throws with a sentence on timeout.
+  void wait_for_servers(std::size_t count = 1);
+  std::vector<std::string> live_servers() const;
+
+  // Plans every request with at most `in_flight` outstanding; on_reply is called once per request as its
+  // reply arrives (any order). `skip` lists indices already answered (a resumed batch).
+  void plan_all(const std::vector<PlanRequest>& requests, const std::string& planner, int in_flight,
+                const std::function<void(const RemotePlan&)>& on_reply, const std::set<std::size_t>& skip = {});
+
+  // One step request, answered by one server (session ids belong to the server that opened them).
+  StepResult step(const std::string& server_id, std::uint64_t session, bool surrogate, const Vec3& initial,
+                  const std::vector<Vec6>& commands);
+
+ private:
+  struct Link;
+  void poll_status();
+  bool usable(const Link& l) const;
+  Link* pick_server();
+
+  RemoteOptions opt_;
+  std::uint64_t client_id_;
+  std::int64_t next_sequence_ = 1;
+  std::unique_ptr<wire::Participant> participant_;
+  std::unique_ptr<wire::Topics> topics_;
+  wire::Entity status_reader_, waitset_;
+  std::map<std::string, std::unique_ptr<Link>> links_;
+};
+
+}  // namespace eyeplant::client

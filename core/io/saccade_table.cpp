@@ -1,0 +1,65 @@
+#include "io/saccade_table.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/csv.hpp"
+
+namespace eyeplant {
+
+namespace {
+constexpr const char* kHeader =
+    "index,name,status,start_az_deg,start_el_deg,goal_az_deg,goal_el_deg,end_az_deg,end_el_deg,end_torsion_deg,"
+    "amplitude_deg,direction_deg,duration_ms,peak_velocity_deg_s,final_error_deg,slack,settles,plan_time_ms,source";
+}
+
+SaccadeTable::SaccadeTable(const std::filesystem::path& dir) : dir_(dir) {
+  std::filesystem::create_directories(dir / "trajectories");
+  const std::filesystem::path path = dir / "saccades.csv";
+  const bool existed = std::filesystem::exists(path) && std::filesystem::file_size(path) > 0;
+  if (existed) {
+    std::ifstream in(path);
+    std::string line;
+    std::getline(in, line);
+    if (line != kHeader) throw std::runtime_error("'" + path.string() + "' is not a saccades.csv of this version; use another --out");
+    while (std::getline(in, line)) {
+      std::istringstream cells(line);
+      std::string first;
+      // a row counts only when complete (an interrupted write leaves a partial last line)
+      if (std::getline(cells, first, ',') && !first.empty() && std::count(line.begin(), line.end(), ',') == 18)
+        done_.insert(std::stoul(first));
+    }
+  }
+  f_ = std::fopen(path.c_str(), "a");
+  if (!f_) throw std::runtime_error("cannot write '" + path.string() + "'");
+  if (!existed) std::fprintf(f_, "%s\n", kHeader);
+  std::fflush(f_);
+}
+
+SaccadeTable::~SaccadeTable() {
+  if (f_) std::fclose(f_);
+}
+
+void SaccadeTable::add(std::size_t index, const std::string& name, const PlanRequest& req, const PlanResult& r,
+                       const std::string& source) {
+  const auto& samples = r.execution.trajectory.samples;
+  const Vec3 end = samples.empty() ? req.start : samples.back().r;
+  // the saccade's rotation (001 eq. 5) from start to end, as horizontal and vertical components
+  const Vec3 rot = rvec_rotation_between(req.start, end);
+  const double h = azimuth_deg(rot), v = elevation_deg(rot);
+  std::fprintf(f_, "%zu,%s,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%d,%.2f,%.4f,%d,%d,%.3f,%s\n", index, name.c_str(),
+               to_string(r.status), azimuth_deg(req.start), elevation_deg(req.start), azimuth_deg(req.goal), elevation_deg(req.goal),
+               azimuth_deg(end), elevation_deg(end), 2.0 * std::atan(end.x()) * kDegPerRad, std::hypot(h, v),
+               std::atan2(v, h) * kDegPerRad, r.duration_ms, r.execution.metrics.peak_velocity_deg_s, r.execution.metrics.final_error_deg,
+               r.execution.metrics.slack ? 1 : 0, r.execution.metrics.settles ? 1 : 0, r.plan_time_ms, source.c_str());
+  std::fflush(f_);
+  if (!samples.empty())
+    write_trajectory_csv((dir_ / "trajectories" / (std::to_string(index) + ".csv")).string(), r.execution.trajectory, 0.0, false,
+                         r.commands);
+  done_.insert(index);
+}
+
+}  // namespace eyeplant

@@ -1,0 +1,63 @@
+#include "wire/entity.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace eyeplant::wire {
+
+DdsError::DdsError(const std::string& what, dds_return_t rc) : std::runtime_error(what + ": " + dds_strretcode(rc)), rc_(rc) {}
+
+dds_return_t check(dds_return_t rc, const std::string& what) {
+  if (rc < 0) throw DdsError(what, rc);
+  return rc;
+}
+
+Entity::Entity(dds_entity_t handle, const std::string& what) : h_(handle) {
+  if (handle < 0) {
+    h_ = 0;
+    throw DdsError(what, handle);
+  }
+}
+
+Entity& Entity::operator=(Entity&& o) noexcept {
+  if (this != &o) {
+    reset();
+    h_ = o.h_;
+    o.h_ = 0;
+  }
+  return *this;
+}
+
+void Entity::reset() {
+  if (h_ > 0) dds_delete(h_);
+  h_ = 0;
+}
+
+Participant::Participant(dds_domainid_t domain, const std::string& config_path) : domain_id_(domain) {
+  if (!config_path.empty()) {
+    std::ifstream in(config_path);
+    if (!in) throw std::runtime_error("cannot read the DDS configuration '" + config_path + "'");
+    std::stringstream xml;
+    xml << in.rdbuf();
+    domain_ = Entity(dds_create_domain(domain, xml.str().c_str()), "creating DDS domain " + std::to_string(domain) + " from '" + config_path + "'");
+  }
+  participant_ = Entity(dds_create_participant(domain, nullptr, nullptr), "creating a DDS participant in domain " + std::to_string(domain));
+}
+
+uint32_t matched_readers(dds_entity_t writer) {
+  dds_publication_matched_status_t st;
+  check(dds_get_publication_matched_status(writer, &st), "reading the publication-matched status");
+  return st.current_count;
+}
+
+bool wait_for_readers(dds_entity_t writer, uint32_t count, std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (matched_readers(writer) < count) {
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+}  // namespace eyeplant::wire

@@ -1,0 +1,43 @@
+#include "wire/topics.hpp"
+
+namespace eyeplant::wire {
+
+std::string server_partition(const std::string& server_id) { return "eyeplant." + server_id; }
+
+void set_rpc_qos(dds_qos_t* q) {
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
+  dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
+  dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+}
+
+void set_status_qos(dds_qos_t* q, int lease_ms) {
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(lease_ms));
+}
+
+namespace {
+Entity topic(dds_entity_t participant, const dds_topic_descriptor_t* desc, const char* name) {
+  return Entity(dds_create_topic(participant, desc, name, nullptr, nullptr), std::string("creating topic ") + name);
+}
+
+Entity with_partition(dds_entity_t participant, const std::string& partition, bool publisher) {
+  Qos q;
+  dds_qset_partition1(q.get(), partition.c_str());
+  return publisher ? Entity(dds_create_publisher(participant, q.get(), nullptr), "creating a publisher in " + partition)
+                   : Entity(dds_create_subscriber(participant, q.get(), nullptr), "creating a subscriber in " + partition);
+}
+}  // namespace
+
+Topics::Topics(dds_entity_t participant)
+    : plan_request(topic(participant, &eyeplant_srv_dds__Plan_Request__desc, kPlanRequestTopic)),
+      plan_reply(topic(participant, &eyeplant_srv_dds__Plan_Response__desc, kPlanReplyTopic)),
+      step_request(topic(participant, &eyeplant_srv_dds__Step_Request__desc, kStepRequestTopic)),
+      step_reply(topic(participant, &eyeplant_srv_dds__Step_Response__desc, kStepReplyTopic)),
+      status(topic(participant, &eyeplant_srv_dds__ServerStatus_desc, kStatusTopic)) {}
+
+Entity make_publisher(dds_entity_t participant, const std::string& partition) { return with_partition(participant, partition, true); }
+Entity make_subscriber(dds_entity_t participant, const std::string& partition) { return with_partition(participant, partition, false); }
+
+}  // namespace eyeplant::wire

@@ -1,0 +1,42 @@
+// eyeplant-server: owns the plant, the surrogate and the planners, and answers over DDS.
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <iostream>
+
+#include "server.hpp"
+
+namespace {
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+}  // namespace
+
+int main(int argc, char** argv) {
+  eyeplant::server::ServerOptions o;
+  CLI::App app{"eyeplant-server: plans saccades and steps the eye plant for clients over DDS"};
+  app.set_version_flag("--version", "eyeplant-server 0.1.0");
+  app.add_option("--config", o.plant_config, "plant configuration (JSON); default: the seeds' plant")->check(CLI::ExistingFile);
+  app.add_option("--domain", o.domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 230));
+  app.add_option("--dds-config", o.dds_config, "Cyclone DDS configuration (XML), e.g. deploy/dds/loopback.xml")->check(CLI::ExistingFile);
+  app.add_option("--workers", o.workers, "worker threads that plan")->capture_default_str()->check(CLI::Range(1, 64));
+  app.add_option("--id", o.id, "server id (default: host-pid); also names its request partition");
+  app.add_option("--surrogate", o.surrogate, "surrogate model file (default: the plant's cached one, trained when absent)")
+      ->check(CLI::ExistingFile);
+  app.add_option("--session-idle-s", o.session_idle_s, "step sessions idle this long expire")->capture_default_str()->check(CLI::Range(1, 86400));
+  app.add_option("--lease-ms", o.lease_ms, "liveliness lease of the status")->capture_default_str()->check(CLI::Range(100, 60000));
+  CLI11_PARSE(app, argc, argv);
+  spdlog::set_default_logger(spdlog::stderr_color_mt("eyeplant-server"));
+  spdlog::set_pattern("%^%l%$: %v");
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    eyeplant::server::run_server(o, g_stop);
+  } catch (const std::exception& e) {
+    std::cerr << "eyeplant-server: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,238 @@
+#include "server.hpp"
+
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+#include <variant>
+#include <vector>
+
+#include "job_queue.hpp"
+#include "plant/plant_config.hpp"
+#include "planners/planner_set.hpp"
+#include "plant/plant_validation.hpp"
+#include "sessions.hpp"
+#include "wire/convert.hpp"
+
+namespace eyeplant::server {
+
+namespace {
+using namespace eyeplant::wire;
+
+struct PlanJob {
+  Header header;
+  std::string planner;
+  PlanRequest request;
+};
+
+struct StepJob {
+  Header header;
+  std::uint64_t session;
+  bool surrogate;
+  Vec3 initial;
+  std::vector<Vec6> commands;
+};
+
+using Job = std::variant<PlanJob, StepJob>;
+
+std::string default_id() {
+  char host[64] = {0};
+  gethostname(host, sizeof host - 1);
+  return std::string(host) + "-" + std::to_string(getpid());
+}
+
+struct StepReplyOut {
+  StepReplyMsg msg{};
+  std::vector<StateMsg> states;
+};
+
+class Service {
+ public:
+  Service(const ServerOptions& o)
+      : opt_(o),
+        id_(o.id.empty() ? default_id() : o.id),
+        planners_(o.plant_config.empty() ? default_plant_params() : load_plant_config(o.plant_config), o.surrogate,
+                  [](const std::string& s) { spdlog::info("{}", s); }),
+        sessions_(planners_, std::chrono::seconds(o.session_idle_s)),
+        participant_(o.domain, o.dds_config),
+        topics_(participant_.get()),
+        sub_(make_subscriber(participant_.get(), server_partition(id_))),
+        pub_(make_publisher(participant_.get(), server_partition(id_))) {
+    planners_.surrogate();  // load (or train and cache) before announcing the server
+    Qos rpc;
+    set_rpc_qos(rpc.get());
+    plan_reader_ = Entity(dds_create_reader(sub_.get(), topics_.plan_request.get(), rpc.get(), nullptr), "creating the plan request reader");
+    step_reader_ = Entity(dds_create_reader(sub_.get(), topics_.step_request.get(), rpc.get(), nullptr), "creating the step request reader");
+    plan_writer_ = Entity(dds_create_writer(pub_.get(), topics_.plan_reply.get(), rpc.get(), nullptr), "creating the plan reply writer");
+    step_writer_ = Entity(dds_create_writer(pub_.get(), topics_.step_reply.get(), rpc.get(), nullptr), "creating the step reply writer");
+    Qos status;
+    set_status_qos(status.get(), o.lease_ms);
+    status_writer_ = Entity(dds_create_writer(participant_.get(), topics_.status.get(), status.get(), nullptr), "creating the status writer");
+    waitset_ = Entity(dds_create_waitset(participant_.get()), "creating a waitset");
+    plan_cond_ = Entity(dds_create_readcondition(plan_reader_.get(), DDS_ANY_STATE), "creating a read condition");
+    step_cond_ = Entity(dds_create_readcondition(step_reader_.get(), DDS_ANY_STATE), "creating a read condition");
+    check(dds_waitset_attach(waitset_.get(), plan_cond_.get(), 0), "attaching to the waitset");
+    check(dds_waitset_attach(waitset_.get(), step_cond_.get(), 1), "attaching to the waitset");
+  }
+
+  void run(const std::atomic<bool>& stop) {
+    std::vector<std::thread> workers;
+    for (int i = 0; i < std::max(1, opt_.workers); ++i) workers.emplace_back([this] { work(); });
+    publish_status();
+    spdlog::info("server {} ready in domain {} (partition {}), {} worker(s), plant {}, surrogate {}", id_, opt_.domain,
+                 server_partition(id_), opt_.workers, plant_hash(planners_.model().params()), surrogate_hash());
+    auto last_status = std::chrono::steady_clock::now();
+    while (!stop) {
+      dds_attach_t triggered[2];
+      check(dds_waitset_wait(waitset_.get(), triggered, 2, DDS_MSECS(200)), "waiting for requests");
+      take_plans();
+      take_steps();
+      if (std::chrono::steady_clock::now() - last_status > std::chrono::seconds(1)) {
+        sessions_.expire_idle();
+        publish_status();
+        last_status = std::chrono::steady_clock::now();
+      }
+    }
+    spdlog::info("server {} stopping: {} queued request(s) get a shutting-down reply, work in flight finishes", id_, queue_.size());
+    stopping_ = true;
+    queue_.close();
+    for (auto& t : workers) t.join();
+    dds_unregister_instance(status_writer_.get(), &status_);
+    spdlog::info("server {} stopped after serving {} request(s)", id_, served_.load());
+  }
+
+ private:
+  std::string surrogate_hash() {
+    const NarxModel& n = planners_.surrogate();
+    std::uint64_t h = 1469598103934665603ull;
+    const Eigen::VectorXd w = n.weights();
+    const auto* bytes = reinterpret_cast<const unsigned char*>(w.data());
+    for (std::size_t i = 0; i < static_cast<std::size_t>(w.size()) * sizeof(double); ++i) h = (h ^ bytes[i]) * 1099511628211ull;
+    char buf[17];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+    return buf;
+  }
+
+  void publish_status() {
+    copy_string(status_.server_id, id_);
+    copy_string(status_.version, "0.1.0");
+    copy_string(status_.partition, server_partition(id_));
+    copy_string(status_.plant_hash, plant_hash(planners_.model().params()));
+    if (status_.surrogate_hash[0] == '\0') copy_string(status_.surrogate_hash, surrogate_hash());
+    copy_string(status_.capabilities, "plan:narx,linear step:physics,surrogate");
+    status_.workers = opt_.workers;
+    status_.queued = static_cast<int32_t>(queue_.size());
+    status_.in_flight = in_flight_.load();
+    status_.served = served_.load();
+    status_.sessions = sessions_.size();
+    check(dds_write(status_writer_.get(), &status_), "publishing the server status");
+  }
+
+  template <class Msg, class Decode>
+  void take_all(dds_entity_t reader, Decode&& decode) {
+    void* samples[32] = {nullptr};
+    dds_sample_info_t infos[32];
+    for (;;) {
+      const dds_return_t n = dds_take(reader, samples, infos, 32, 32);
+      if (n <= 0) break;
+      for (dds_return_t i = 0; i < n; ++i)
+        if (infos[i].valid_data) decode(*static_cast<const Msg*>(samples[i]));
+      dds_return_loan(reader, samples, n);
+    }
+  }
+
+  void take_plans() {
+    take_all<PlanRequestMsg>(plan_reader_.get(), [&](const PlanRequestMsg& m) {
+      queue_.push(PlanJob{m.header, read_string(m.planner), plan_request_from(m)});
+    });
+  }
+
+  void take_steps() {
+    take_all<StepRequestMsg>(step_reader_.get(), [&](const StepRequestMsg& m) {
+      StepJob j{m.header, m.session, m.surrogate, Vec3(m.initial_rvec.x, m.initial_rvec.y, m.initial_rvec.z), {}};
+      for (uint32_t i = 0; i < m.commands._length; ++i) j.commands.push_back(motor_from(m.commands._buffer[i]));
+      queue_.push(std::move(j));
+    });
+  }
+
+  void work() {
+    while (std::optional<Job> job = queue_.pop()) {
+      ++in_flight_;
+      std::visit([this](auto& j) { handle(j); }, *job);
+      --in_flight_;
+      ++served_;
+    }
+  }
+
+  void handle(PlanJob& j) {
+    PlanReplyOut out;
+    if (stopping_) {
+      out = plan_error_msg(j.header, eyeplant_srv_dds__STATUS_SHUTTING_DOWN, "the server is shutting down; send the request to another", id_);
+    } else {
+      try {
+        const Planner& planner = planners_.planner(j.planner);
+        out = plan_reply_msg(planner.plan(j.request), j.header, id_);
+      } catch (const std::invalid_argument& e) {
+        out = plan_error_msg(j.header, eyeplant_srv_dds__STATUS_INVALID_REQUEST, e.what(), id_);
+      } catch (const std::exception& e) {
+        out = plan_error_msg(j.header, eyeplant_srv_dds__STATUS_INTERNAL_ERROR, e.what(), id_);
+      }
+    }
+    write(plan_writer_.get(), &out.msg);
+  }
+
+  void handle(StepJob& j) {
+    StepReplyOut out;
+    out.msg.header = j.header;
+    copy_string(out.msg.server_id, id_);
+    out.msg.surrogate = j.surrogate;
+    if (stopping_) {
+      out.msg.status = eyeplant_srv_dds__STATUS_SHUTTING_DOWN;
+      copy_string(out.msg.message, "the server is shutting down");
+    } else {
+      try {
+        const StepOutcome r = sessions_.step(j.header.client_id, j.session, j.surrogate, j.initial, j.commands);
+        out.msg.session = r.session;
+        out.msg.status = r.status == StepStatus::Ok               ? eyeplant_srv_dds__STATUS_OK
+                         : r.status == StepStatus::InvalidRequest ? eyeplant_srv_dds__STATUS_INVALID_REQUEST
+                         : r.status == StepStatus::UnknownSession ? eyeplant_srv_dds__STATUS_UNKNOWN_SESSION
+                                                                  : eyeplant_srv_dds__STATUS_SOLVER_FAILED;
+        copy_string(out.msg.message, r.message);
+        for (const Sample& s : r.states) out.states.push_back(state_msg(s));
+      } catch (const std::exception& e) {
+        out.msg.status = eyeplant_srv_dds__STATUS_INTERNAL_ERROR;
+        copy_string(out.msg.message, e.what());
+      }
+    }
+    out.msg.states = {static_cast<uint32_t>(out.states.size()), static_cast<uint32_t>(out.states.size()),
+                      out.states.empty() ? nullptr : out.states.data(), false};
+    write(step_writer_.get(), &out.msg);
+  }
+
+  void write(dds_entity_t writer, const void* msg) {
+    const dds_return_t rc = dds_write(writer, msg);
+    if (rc < 0) spdlog::error("server {}: a reply could not be written: {}", id_, dds_strretcode(rc));
+  }
+
+  ServerOptions opt_;
+  std::string id_;
+  PlannerSet planners_;
+  Sessions sessions_;
+  Participant participant_;
+  Topics topics_;
+  Entity sub_, pub_, plan_reader_, step_reader_, plan_writer_, step_writer_, status_writer_, waitset_, plan_cond_, step_cond_;
+  JobQueue<Job> queue_;
+  StatusMsg status_{};
+  std::atomic<int> in_flight_{0};
+  std::atomic<std::uint64_t> served_{0};
+  std::atomic<bool> stopping_{false};
+};
+}  // namespace
+
+void run_server(const ServerOptions& options, const std::atomic<bool>& stop) {
+  Service s(options);
+  s.run(stop);
+}
+
+}  // namespace eyeplant::server
