@@ -17,6 +17,7 @@ struct SurrogateCmd {
   double samples_ms = 0.0, test_ms = 0.0;
   int hidden = 0;
   unsigned seed = 0;
+  bool quick = false;
 };
 
 void print_evaluation(const NarxEvaluation& e) {
@@ -33,6 +34,14 @@ void print_evaluation(const NarxEvaluation& e) {
 void train(const SurrogateCmd& o) {
   const PlantModel model(plant_params_or_default(o.config));
   SurrogateRecipe recipe = SurrogateRecipe::default_recipe();
+  if (o.quick) {  // small and fast, for tests and demos
+    recipe.data.samples_ms = 4.2e4;
+    recipe.training.hidden = 16;
+    recipe.training.one_step_evaluations = 200;
+    recipe.training.free_run_evaluations = 60;
+    recipe.training.windows = 1000;
+    recipe.test.samples_ms = 2.1e4;
+  }
   if (o.samples_ms > 0) recipe.data.samples_ms = o.samples_ms;
   if (o.hidden > 0) recipe.training.hidden = o.hidden;
   if (o.seed > 0) recipe.data.seed = recipe.training.seed = o.seed;
@@ -61,6 +70,7 @@ void add_surrogate_command(CLI::App& app) {
   tr->add_option("--out", o->out, "model file (default: the plant's cached default, where every command finds it)");
   tr->add_option("--samples-ms", o->samples_ms, "simulated training data in ms (default 420000; the seeds used 2e6)")
       ->check(CLI::Range(21000.0, 1e8));
+  tr->add_flag("--quick", o->quick, "a small surrogate trained in seconds (42 s of data, 16 hidden units), for tests and demos");
   tr->add_option("--hidden", o->hidden, "hidden units (default 55)")->check(CLI::Range(1, 256));
   tr->add_option("--seed", o->seed, "seed of the data and the initial weights (default 1)")->check(CLI::PositiveNumber);
   add_config_option(*tr, o->config);

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <optional>
 #include <thread>
 #include <variant>
 #include <vector>
@@ -22,12 +23,14 @@ using namespace eyeplant::wire;
 
 struct PlanJob {
   Header header;
+  std::optional<dds_guid_t> requester;
   std::string planner;
   PlanRequest request;
 };
 
 struct StepJob {
   Header header;
+  std::optional<dds_guid_t> requester;
   std::uint64_t session;
   bool surrogate;
   Vec3 initial;
@@ -96,9 +99,11 @@ class Service {
     }
     spdlog::info("server {} stopping: {} queued request(s) get a shutting-down reply, work in flight finishes", id_, queue_.size());
     stopping_ = true;
+    // withdraw the status first, so that clients stop sending here while the rest is answered
+    const dds_return_t rc = dds_unregister_instance(status_writer_.get(), &status_);
+    if (rc < 0) spdlog::warn("server {}: withdrawing the status failed: {}", id_, dds_strretcode(rc));
     queue_.close();
     for (auto& t : workers) t.join();
-    dds_unregister_instance(status_writer_.get(), &status_);
     spdlog::info("server {} stopped after serving {} request(s)", id_, served_.load());
   }
 
@@ -137,20 +142,20 @@ class Service {
       const dds_return_t n = dds_take(reader, samples, infos, 32, 32);
       if (n <= 0) break;
       for (dds_return_t i = 0; i < n; ++i)
-        if (infos[i].valid_data) decode(*static_cast<const Msg*>(samples[i]));
+        if (infos[i].valid_data) decode(*static_cast<const Msg*>(samples[i]), writer_participant(reader, infos[i].publication_handle));
       dds_return_loan(reader, samples, n);
     }
   }
 
   void take_plans() {
-    take_all<PlanRequestMsg>(plan_reader_.get(), [&](const PlanRequestMsg& m) {
-      queue_.push(PlanJob{m.header, read_string(m.planner), plan_request_from(m)});
+    take_all<PlanRequestMsg>(plan_reader_.get(), [&](const PlanRequestMsg& m, std::optional<dds_guid_t> who) {
+      queue_.push(PlanJob{m.header, who, read_string(m.planner), plan_request_from(m)});
     });
   }
 
   void take_steps() {
-    take_all<StepRequestMsg>(step_reader_.get(), [&](const StepRequestMsg& m) {
-      StepJob j{m.header, m.session, m.surrogate, Vec3(m.initial_rvec.x, m.initial_rvec.y, m.initial_rvec.z), {}};
+    take_all<StepRequestMsg>(step_reader_.get(), [&](const StepRequestMsg& m, std::optional<dds_guid_t> who) {
+      StepJob j{m.header, who, m.session, m.surrogate, Vec3(m.initial_rvec.x, m.initial_rvec.y, m.initial_rvec.z), {}};
       for (uint32_t i = 0; i < m.commands._length; ++i) j.commands.push_back(motor_from(m.commands._buffer[i]));
       queue_.push(std::move(j));
     });
@@ -179,7 +184,7 @@ class Service {
         out = plan_error_msg(j.header, eyeplant_srv_dds__STATUS_INTERNAL_ERROR, e.what(), id_);
       }
     }
-    write(plan_writer_.get(), &out.msg);
+    write(plan_writer_.get(), &out.msg, j.requester);
   }
 
   void handle(StepJob& j) {
@@ -207,10 +212,13 @@ class Service {
     }
     out.msg.states = {static_cast<uint32_t>(out.states.size()), static_cast<uint32_t>(out.states.size()),
                       out.states.empty() ? nullptr : out.states.data(), false};
-    write(step_writer_.get(), &out.msg);
+    write(step_writer_.get(), &out.msg, j.requester);
   }
 
-  void write(dds_entity_t writer, const void* msg) {
+  // Writes a reply once the requester's reply reader is matched (a reply written before would be lost).
+  void write(dds_entity_t writer, const void* msg, const std::optional<dds_guid_t>& requester) {
+    if (requester && !wait_for_reader_of(writer, *requester, std::chrono::seconds(5)))
+      spdlog::warn("server {}: the requester's reply reader is not matched after 5 s; writing anyway", id_);
     const dds_return_t rc = dds_write(writer, msg);
     if (rc < 0) spdlog::error("server {}: a reply could not be written: {}", id_, dds_strretcode(rc));
   }

@@ -1,4 +1,5 @@
 include(GoogleTest)
 add_subdirectory(unit)
 add_subdirectory(validation)
+add_subdirectory(integration)
 add_subdirectory(bench)

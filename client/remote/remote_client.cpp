@@ -13,6 +13,7 @@ using namespace eyeplant::wire;
 struct RemoteClient::Link {
   std::string id;
   bool alive = true;
+  dds_instance_handle_t status_writer = 0;  // the server's incarnation: a restart under the same id changes it
   Entity publisher, subscriber, plan_writer, plan_reader, step_writer, step_reader, plan_cond;
   std::set<std::int64_t> pending;  // request sequence numbers sent here and not answered
 };
@@ -49,16 +50,11 @@ void RemoteClient::poll_status() {
     if (n <= 0) break;
     for (dds_return_t i = 0; i < n; ++i) {
       const auto& m = *static_cast<const StatusMsg*>(samples[i]);
-      std::string id;
-      if (infos[i].valid_data) {
-        id = read_string(m.server_id);
-      } else {
-        // an invalid sample carries only the key: find the server by its instance
-        StatusMsg key{};
-        if (dds_instance_get_key(status_reader_.get(), infos[i].instance_handle, &key) >= 0) id = read_string(key.server_id);
-      }
+      // an invalid sample (an instance that went not-alive) still carries its key, the server id
+      std::string id = read_string(m.server_id);
       if (id.empty()) continue;
       const bool alive = infos[i].instance_state == DDS_IST_ALIVE;
+      const dds_instance_handle_t writer = infos[i].valid_data ? infos[i].publication_handle : 0;
       auto it = links_.find(id);
       if (it == links_.end()) {
         if (!alive) continue;
@@ -76,7 +72,14 @@ void RemoteClient::poll_status() {
         l->plan_cond = Entity(dds_create_readcondition(l->plan_reader.get(), DDS_ANY_STATE), "creating a read condition");
         check(dds_waitset_attach(waitset_.get(), l->plan_cond.get(), 0), "attaching to the waitset");
         spdlog::debug("found server {}", id);
+        l->status_writer = writer;
         links_.emplace(id, std::move(l));
+      } else if (alive && writer != 0 && it->second->status_writer != 0 && writer != it->second->status_writer) {
+        // restarted under the same id: what the old incarnation owed is lost with it
+        spdlog::info("server {} restarted", id);
+        it->second->status_writer = writer;
+        it->second->alive = false;
+        restarted_.push_back(id);
       } else if (it->second->alive != alive) {
         it->second->alive = alive;
         spdlog::info("server {} {}", id, alive ? "is back" : "was lost");
@@ -132,6 +135,15 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
   while (answered.size() + skip.size() < requests.size()) {
     poll_status();
     // re-queue what a lost server still owed
+    for (const std::string& id : restarted_) {
+      Link& l = *links_[id];
+      for (std::int64_t s : l.pending) todo.push_front(seq_of_index_rev[s]);
+      if (!l.pending.empty()) spdlog::warn("re-sending {} request(s) pending on restarted server {}", l.pending.size(), id);
+      outstanding -= l.pending.size();
+      l.pending.clear();
+      l.alive = true;
+    }
+    restarted_.clear();
     for (auto& [id, l] : links_)
       if (!l->alive && !l->pending.empty()) {
         for (std::int64_t s : l->pending) todo.push_front(seq_of_index_rev[s]);
@@ -168,10 +180,11 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
           const auto it = seq_of_index_rev.find(m.header.sequence_number);
           if (it == seq_of_index_rev.end() || answered.count(it->second)) continue;  // a duplicate
           if (m.status == eyeplant_srv_dds__STATUS_SHUTTING_DOWN) {
-            // the server is going away: ask another
+            // the server is going away: send nothing more there, and ask another for all it still owes
             for (auto& [id2, l2] : links_)
               if (l2->pending.erase(m.header.sequence_number)) --outstanding;
             todo.push_front(it->second);
+            l->alive = false;
             continue;
           }
           answered.insert(it->second);

@@ -74,6 +74,7 @@ class RemoteClient {
   std::unique_ptr<wire::Topics> topics_;
   wire::Entity status_reader_, waitset_;
   std::map<std::string, std::unique_ptr<Link>> links_;
+  std::vector<std::string> restarted_;  // servers seen restarting since the last look
 };
 
 }  // namespace eyeplant::client

@@ -1,5 +1,7 @@
 #include "wire/entity.hpp"
 
+#include <algorithm>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <thread>
@@ -43,6 +45,31 @@ Participant::Participant(dds_domainid_t domain, const std::string& config_path) 
     domain_ = Entity(dds_create_domain(domain, xml.str().c_str()), "creating DDS domain " + std::to_string(domain) + " from '" + config_path + "'");
   }
   participant_ = Entity(dds_create_participant(domain, nullptr, nullptr), "creating a DDS participant in domain " + std::to_string(domain));
+}
+
+std::optional<dds_guid_t> writer_participant(dds_entity_t reader, dds_instance_handle_t publication) {
+  dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader, publication);
+  if (!ep) return std::nullopt;
+  const dds_guid_t g = ep->participant_key;
+  dds_builtintopic_free_endpoint(ep);
+  return g;
+}
+
+bool wait_for_reader_of(dds_entity_t writer, const dds_guid_t& participant, std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    dds_instance_handle_t handles[64];
+    const dds_return_t n = dds_get_matched_subscriptions(writer, handles, 64);
+    for (dds_return_t i = 0; i < std::min<dds_return_t>(n, 64); ++i) {
+      dds_builtintopic_endpoint_t* ep = dds_get_matched_subscription_data(writer, handles[i]);
+      if (!ep) continue;
+      const bool same = std::memcmp(&ep->participant_key, &participant, sizeof participant) == 0;
+      dds_builtintopic_free_endpoint(ep);
+      if (same) return true;
+    }
+    if (std::chrono::steady_clock::now() > until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
 }
 
 uint32_t matched_readers(dds_entity_t writer) {

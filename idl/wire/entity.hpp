@@ -5,6 +5,7 @@
 #include <dds/dds.h>
 
 #include <chrono>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -64,6 +65,13 @@ class Participant {
   Entity domain_;
   Entity participant_;
 };
+
+// The participant of the remote writer that wrote a sample read by `reader` (from the sample's
+// publication handle); empty when it is not known (any more).
+std::optional<dds_guid_t> writer_participant(dds_entity_t reader, dds_instance_handle_t publication);
+// Waits until `writer` has matched a reader of participant `participant`: a reply written before that
+// would be lost (discovery is not symmetric in time). False on timeout.
+bool wait_for_reader_of(dds_entity_t writer, const dds_guid_t& participant, std::chrono::milliseconds timeout);
 
 // Waits until `writer` matches at least `count` readers; false on timeout.
 bool wait_for_readers(dds_entity_t writer, uint32_t count, std::chrono::milliseconds timeout);

@@ -1,0 +1,259 @@
+// The DDS service as a user runs it: eyeplant-server and eyeplant clients as separate processes over
+// loopback DDS, each test in its own domain.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <set>
+
+#include "io/csv.hpp"
+#include "process.hpp"
+#include "remote/remote_client.hpp"
+
+using namespace eyeplant;
+using eyeplant::test::Process;
+
+namespace {
+std::string s(int v) { return std::to_string(v); }
+
+struct Env {
+  std::string dir;
+  int domain;
+  Env(const std::string& name, int d) : dir(test::test_dir(name)), domain(d) {
+    setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 1);  // the servers' equilibrium map lands here
+  }
+  std::vector<std::string> dds() const { return {"--domain", s(domain), "--dds-config", EYEPLANT_DDS_CONFIG}; }
+  std::unique_ptr<Process> server(const std::string& id, int workers = 2) const {
+    std::vector<std::string> argv = {EYEPLANT_SERVER_BIN, "--id", id, "--workers", s(workers), "--surrogate", EYEPLANT_TEST_SURROGATE};
+    for (const auto& a : dds()) argv.push_back(a);
+    auto p = std::make_unique<Process>(argv, dir + "/" + id + "-" + s(++starts_) + ".log");
+    const bool ready = test::eventually([&] { return p->output().find("ready in domain") != std::string::npos || !p->running(); },
+                                        std::chrono::seconds(60));
+    EXPECT_TRUE(ready && p->running()) << p->output();
+    return p;
+  }
+  std::vector<std::string> client(std::vector<std::string> args) const {
+    args.insert(args.begin(), EYEPLANT_BIN);
+    for (const auto& a : dds()) args.push_back(a);
+    return args;
+  }
+  mutable int starts_ = 0;
+};
+
+std::string goals_file(const std::string& dir, int n, unsigned seed) {
+  const std::string path = dir + "/goals.csv";
+  std::ofstream f(path);
+  f << "goal_az_deg,goal_el_deg\n";
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> az(-25.0, 25.0), el(-20.0, 20.0);
+  for (int i = 0; i < n; ++i) f << az(rng) << "," << el(rng) << "\n";
+  return path;
+}
+
+// index -> source of every row of a batch's saccades.csv; fails on a repeated index
+std::map<int, std::string> rows(const std::string& out) {
+  std::ifstream in(out + "/saccades.csv");
+  std::string line;
+  std::getline(in, line);
+  std::map<int, std::string> r;
+  while (std::getline(in, line)) {
+    const auto first = line.find(','), last = line.rfind(',');
+    const int i = std::stoi(line.substr(0, first));
+    EXPECT_EQ(r.count(i), 0u) << "index " << i << " answered twice";
+    EXPECT_NE(line.find(",ok,"), std::string::npos) << line;
+    r[i] = line.substr(last + 1);
+  }
+  return r;
+}
+
+std::size_t row_count(const std::string& out) {
+  std::ifstream in(out + "/saccades.csv");
+  return static_cast<std::size_t>(std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
+}
+}  // namespace
+
+TEST(Service, PlanAndStepRoundTrips) {
+  const Env env("roundtrip", 111);
+  auto srv = env.server("s1");
+  // a remote plan equals the local plan with the same surrogate (plans are deterministic)
+  const std::vector<std::string> plan = {"plan", "--planner", "narx", "--goal-deg", "12,-4", "--durations", "51,90", "--json"};
+  auto args = env.client(plan);
+  args.push_back("--remote");
+  const auto [rc, out] = test::run(args, env.dir + "/remote.log");
+  ASSERT_EQ(rc, 0) << out;
+  std::vector<std::string> local = {EYEPLANT_BIN, "plan", "--planner", "narx", "--goal-deg", "12,-4", "--durations", "51,90", "--json",
+                                    "--surrogate", EYEPLANT_TEST_SURROGATE};
+  const auto [rc2, out2] = test::run(local, env.dir + "/local.log");
+  ASSERT_EQ(rc2, 0) << out2;
+  const auto jr = nlohmann::json::parse(out.substr(out.find('{'))), jl = nlohmann::json::parse(out2.substr(out2.find('{')));
+  EXPECT_EQ(jr["status"], "ok");
+  EXPECT_EQ(jr["duration_ms"], jl["duration_ms"]);
+  EXPECT_DOUBLE_EQ(jr["final_error_deg"].get<double>(), jl["final_error_deg"].get<double>());
+  EXPECT_EQ(jr["commands"], jl["commands"]);
+
+  // step on the server's physics = simulate in this process
+  const std::string cmds = env.dir + "/cmds.csv";
+  {
+    std::ofstream f(cmds);
+    f << "t_ms,u_IR,u_MR,u_SR,u_LR,u_IO,u_SO\n";
+    for (int t = 0; t < 120; ++t) f << t << ",2," << (t < 30 ? 1.2 : 1.8) << ",2," << (t < 30 ? 2.8 : 2.2) << ",2,2\n";
+  }
+  const auto [rs, os] = test::run(env.client({"step", "--commands", cmds, "--out", env.dir + "/stepped.csv"}), env.dir + "/step.log");
+  ASSERT_EQ(rs, 0) << os;
+  const auto [rl, ol] = test::run({EYEPLANT_BIN, "simulate", "--commands", cmds, "--out", env.dir + "/simulated.csv"}, env.dir + "/sim.log");
+  ASSERT_EQ(rl, 0) << ol;
+  const CsvTable a = read_csv(env.dir + "/stepped.csv"), b = read_csv(env.dir + "/simulated.csv");
+  ASSERT_EQ(a.rows.size(), 121u);
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  for (std::size_t k = 0; k < a.rows.size(); ++k)
+    for (int c = 0; c < 7; ++c) EXPECT_NEAR(a.rows[k][c], b.rows[k][c], 1e-9) << "row " << k << " col " << c;
+
+  // the surrogate steps 3 ms and leaves tension and slack empty
+  const std::string cmds3 = env.dir + "/cmds3.csv";
+  {
+    std::ofstream f(cmds3);
+    f << "t_ms,u_IR,u_MR,u_SR,u_LR,u_IO,u_SO\n";
+    for (int k = 0; k < 40; ++k) f << 3 * k << ",2,1.6,2,2.4,2,2\n";
+  }
+  const auto [rn, on] = test::run(env.client({"step", "--surrogate", "--commands", cmds3, "--out", env.dir + "/narx.csv"}), env.dir + "/stepn.log");
+  ASSERT_EQ(rn, 0) << on;
+  std::ifstream narx(env.dir + "/narx.csv");
+  std::string header, second, line;
+  std::getline(narx, header);
+  std::getline(narx, second);
+  std::getline(narx, line);
+  EXPECT_EQ(line.substr(0, 2), "3,");
+  EXPECT_NE(line.find(",,,,,,,"), std::string::npos) << line;
+  srv->signal(SIGTERM);
+  EXPECT_EQ(srv->wait(std::chrono::seconds(20)), 0) << srv->output();
+}
+
+TEST(Service, FourBatchClientsAtOnceGetEveryAnswerOnce) {
+  const Env env("four_clients", 112);
+  auto srv = env.server("s1");
+  const std::string goals = goals_file(env.dir, 200, 3);
+  std::vector<std::unique_ptr<Process>> clients;
+  for (int c = 0; c < 4; ++c)
+    clients.push_back(std::make_unique<Process>(
+        env.client({"batch", "--goals", goals, "--out", env.dir + "/out" + s(c), "--planner", "linear", "--durations", "70,130",
+                    "--in-flight", "16"}),
+        env.dir + "/client" + s(c) + ".log"));
+  for (int c = 0; c < 4; ++c) {
+    ASSERT_EQ(clients[c]->wait(std::chrono::seconds(240)), 0) << clients[c]->output();
+    const auto r = rows(env.dir + "/out" + s(c));
+    EXPECT_EQ(r.size(), 200u);
+    EXPECT_EQ(r.begin()->first, 0);
+    EXPECT_EQ(r.rbegin()->first, 199);
+  }
+}
+
+TEST(Service, KilledServerLosesNoPlanAndARestartedOneIsUsedAgain) {
+  const Env env("kill_restart", 113);
+  auto s1 = env.server("s1");
+  auto s2 = env.server("s2");
+  const std::string goals = goals_file(env.dir, 400, 5), out = env.dir + "/out";
+  Process batch(env.client({"batch", "--goals", goals, "--out", out, "--planner", "narx", "--durations", "51,90,129", "--in-flight", "16"}),
+                env.dir + "/batch.log");
+  ASSERT_TRUE(test::eventually([&] { return row_count(out) > 40; }, std::chrono::seconds(120))) << batch.output();
+  s1->signal(SIGKILL);  // no goodbye: the client must notice through the lease
+  ASSERT_EQ(s1->wait(std::chrono::seconds(5)), -2);
+  const std::size_t at_kill = row_count(out);
+  s1 = env.server("s1");  // back under the same id
+  ASSERT_EQ(batch.wait(std::chrono::seconds(240)), 0) << batch.output();
+  const auto r = rows(out);
+  ASSERT_EQ(r.size(), 400u);  // every plan answered exactly once
+  int from_s1_after = 0, from_s2 = 0;
+  std::size_t k = 0;
+  std::vector<std::string> order;
+  std::ifstream in(out + "/saccades.csv");
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    const std::string src = line.substr(line.rfind(',') + 1);
+    if (++k > at_kill + 16 && src == "s1") ++from_s1_after;
+    from_s2 += src == "s2";
+  }
+  EXPECT_GT(from_s2, 0);
+  EXPECT_GT(from_s1_after, 0) << "the restarted server was not used again";
+  EXPECT_NE(batch.output().find("re-sending"), std::string::npos) << batch.output();
+}
+
+TEST(Service, BadRequestsGetReasonsAndTheServerCarriesOn) {
+  const Env env("flood", 114);
+  auto srv = env.server("s1");
+  client::RemoteOptions o;
+  o.domain = env.domain;
+  o.dds_config = EYEPLANT_DDS_CONFIG;
+  client::RemoteClient c(o);
+  c.wait_for_servers();
+  std::vector<PlanRequest> bad;
+  std::vector<std::string> planners;
+  for (int i = 0; i < 50; ++i) {
+    PlanRequest r;
+    r.goal = Vec3(0.0, 0.05, 0.1);
+    switch (i % 6) {
+      case 0: r.goal.y() = NAN; break;
+      case 1: r.goal.z() = INFINITY; break;
+      case 2: r.goal.z() = 0.9; break;          // outside the goal range
+      case 3: r.durations_ms = {5, 100000}; break;
+      case 4: r.hold_ms = -3; break;
+      case 5: r.weights = CostWeights{}; r.weights->beta = -1.0; break;
+    }
+    bad.push_back(r);
+  }
+  std::map<std::size_t, PlanResult> replies;
+  c.plan_all(bad, "linear", 50, [&](const client::RemotePlan& p) { replies[p.index] = p.result; });
+  ASSERT_EQ(replies.size(), bad.size());
+  for (const auto& [i, r] : replies) {
+    EXPECT_EQ(r.status, PlanStatus::InvalidRequest) << i;
+    EXPECT_FALSE(r.message.empty()) << i;
+  }
+  // an unknown planner
+  std::map<std::size_t, PlanResult> unknown;
+  c.plan_all({PlanRequest{}}, "quantum", 1, [&](const client::RemotePlan& p) { unknown[p.index] = p.result; });
+  EXPECT_EQ(unknown[0].status, PlanStatus::InvalidRequest);
+  EXPECT_NE(unknown[0].message.find("unknown planner"), std::string::npos);
+  // unknown session, non-finite commands and initial state
+  const std::string id = c.live_servers().front();
+  client::StepResult st = c.step(id, 987654, false, Vec3::Zero(), {Vec6::Constant(2.0)});
+  EXPECT_EQ(st.status, 4) << st.message;
+  st = c.step(id, 0, false, Vec3::Zero(), {Vec6::Constant(NAN)});
+  EXPECT_EQ(st.status, 1) << st.message;
+  st = c.step(id, 0, false, Vec3(0.0, NAN, 0.0), {Vec6::Constant(2.0)});
+  EXPECT_EQ(st.status, 1) << st.message;
+  // ... and good work still gets done
+  PlanRequest good;
+  good.goal = Vec3(0.0, -0.1, -0.1);
+  good.durations_ms = {90};
+  std::map<std::size_t, PlanResult> ok;
+  c.plan_all({good}, "narx", 1, [&](const client::RemotePlan& p) { ok[p.index] = p.result; });
+  EXPECT_EQ(ok[0].status, PlanStatus::Ok) << ok[0].message;
+  EXPECT_LT(ok[0].execution.metrics.final_error_deg, 3.0);
+  st = c.step(id, 0, false, Vec3::Zero(), std::vector<Vec6>(10, Vec6::Constant(2.0)));
+  EXPECT_EQ(st.status, 0);
+  EXPECT_EQ(st.states.size(), 11u);
+  const std::uint64_t session = st.session;
+  st = c.step(id, session, false, Vec3::Zero(), std::vector<Vec6>(5, Vec6::Constant(2.0)));
+  EXPECT_EQ(st.states.front().t_ms, 10.0);  // the session kept its state
+  EXPECT_TRUE(srv->running());
+}
+
+TEST(Service, StopsCleanlyWithWorkInFlight) {
+  const Env env("graceful", 115);
+  auto s1 = env.server("s1", 1);
+  auto s2 = env.server("s2", 1);
+  const std::string goals = goals_file(env.dir, 120, 9), out = env.dir + "/out";
+  Process batch(env.client({"batch", "--goals", goals, "--out", out, "--planner", "narx", "--durations", "51,90", "--in-flight", "32"}),
+                env.dir + "/batch.log");
+  ASSERT_TRUE(test::eventually([&] { return row_count(out) > 10; }, std::chrono::seconds(120))) << batch.output();
+  s1->signal(SIGTERM);
+  EXPECT_EQ(s1->wait(std::chrono::seconds(30)), 0) << s1->output();
+  EXPECT_NE(s1->output().find("shutting-down reply"), std::string::npos);
+  ASSERT_EQ(batch.wait(std::chrono::seconds(240)), 0) << batch.output();
+  EXPECT_EQ(rows(out).size(), 120u);
+}
