@@ -43,6 +43,8 @@ void run(const PlanCmd& o) {
     res = plan_remote(o, req);
   } else {
     set.emplace(plant_params_or_default(o.config), o.surrogate, [](const std::string& s) { spdlog::info("{}", s); });
+    // refuse a bad request before the surrogate is loaded (or trained)
+    if (const std::string why = validate_request(set->model(), req); !why.empty()) throw std::runtime_error("invalid_request: " + why);
     res = set->planner(o.planner).plan(req);
   }
   const bool head = !o.remote && set->model().has_head();

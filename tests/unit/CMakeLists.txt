@@ -20,4 +20,5 @@ add_executable(eyeplant_unit_tests
 target_link_libraries(eyeplant_unit_tests PRIVATE eyeplant_core eyeplant_warnings GTest::gtest_main)
 target_compile_definitions(eyeplant_unit_tests PRIVATE EYEPLANT_BIN="$<TARGET_FILE:eyeplant>")
 add_dependencies(eyeplant_unit_tests eyeplant)
-gtest_discover_tests(eyeplant_unit_tests DISCOVERY_TIMEOUT 60)
+# caches (equilibrium maps, surrogates) of the tests stay in the build tree
+gtest_discover_tests(eyeplant_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache")
