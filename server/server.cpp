@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <mutex>
 #include <optional>
+#include <set>
 #include <thread>
 #include <variant>
 #include <vector>
@@ -217,14 +219,29 @@ class Service {
 
   // Writes a reply once the requester's reply reader is matched (a reply written before would be lost).
   void write(dds_entity_t writer, const void* msg, const std::optional<dds_guid_t>& requester) {
-    if (requester && !wait_for_reader_of(writer, *requester, std::chrono::seconds(5)))
-      spdlog::warn("server {}: the requester's reply reader is not matched after 5 s; writing anyway", id_);
+    if (requester && !known_requester(writer, *requester)) {
+      if (wait_for_reader_of(writer, *requester, std::chrono::seconds(5))) {
+        std::lock_guard lock(requesters_mutex_);
+        requesters_.insert({writer, guid_key(*requester)});
+      } else {
+        spdlog::warn("server {}: the requester's reply reader is not matched after 5 s; writing anyway", id_);
+      }
+    }
     const dds_return_t rc = dds_write(writer, msg);
     if (rc < 0) spdlog::error("server {}: a reply could not be written: {}", id_, dds_strretcode(rc));
   }
 
+  static std::string guid_key(const dds_guid_t& g) { return std::string(reinterpret_cast<const char*>(g.v), sizeof g.v); }
+  // Requesters whose reply reader this writer has already matched (checked once per client).
+  bool known_requester(dds_entity_t writer, const dds_guid_t& g) {
+    std::lock_guard lock(requesters_mutex_);
+    return requesters_.count({writer, guid_key(g)}) > 0;
+  }
+
   ServerOptions opt_;
   std::string id_;
+  std::mutex requesters_mutex_;
+  std::set<std::pair<dds_entity_t, std::string>> requesters_;
   PlannerSet planners_;
   Sessions sessions_;
   Participant participant_;

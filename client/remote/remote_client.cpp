@@ -14,7 +14,7 @@ struct RemoteClient::Link {
   std::string id;
   bool alive = true;
   dds_instance_handle_t status_writer = 0;  // the server's incarnation: a restart under the same id changes it
-  Entity publisher, subscriber, plan_writer, plan_reader, step_writer, step_reader, plan_cond;
+  Entity publisher, subscriber, plan_writer, plan_reader, step_writer, step_reader, plan_cond, step_cond;
   std::set<std::int64_t> pending;  // request sequence numbers sent here and not answered
 };
 
@@ -38,6 +38,7 @@ RemoteClient::RemoteClient(const RemoteOptions& o) : opt_(o), client_id_(random_
   set_status_qos(q.get(), 1500);
   status_reader_ = Entity(dds_create_reader(participant_->get(), topics_->status.get(), q.get(), nullptr), "creating the status reader");
   waitset_ = Entity(dds_create_waitset(participant_->get()), "creating a waitset");
+  step_waitset_ = Entity(dds_create_waitset(participant_->get()), "creating a waitset");
 }
 
 RemoteClient::~RemoteClient() = default;
@@ -71,6 +72,8 @@ void RemoteClient::poll_status() {
         l->step_reader = Entity(dds_create_reader(l->subscriber.get(), topics_->step_reply.get(), rpc.get(), nullptr), "creating a step reply reader");
         l->plan_cond = Entity(dds_create_readcondition(l->plan_reader.get(), DDS_ANY_STATE), "creating a read condition");
         check(dds_waitset_attach(waitset_.get(), l->plan_cond.get(), 0), "attaching to the waitset");
+        l->step_cond = Entity(dds_create_readcondition(l->step_reader.get(), DDS_ANY_STATE), "creating a read condition");
+        check(dds_waitset_attach(step_waitset_.get(), l->step_cond.get(), 0), "attaching to the waitset");
         spdlog::debug("found server {}", id);
         l->status_writer = writer;
         links_.emplace(id, std::move(l));
@@ -237,9 +240,11 @@ StepResult RemoteClient::step(const std::string& server_id, std::uint64_t sessio
     }
     if (n > 0) dds_return_loan(l.step_reader.get(), samples, n);
     if (out) return *out;
+    if (n > 0) continue;
+    dds_attach_t triggered[4];
+    check(dds_waitset_wait(step_waitset_.get(), triggered, 4, DDS_MSECS(100)), "waiting for a step reply");
     poll_status();
     if (!l.alive) throw std::runtime_error("server " + server_id + " was lost during a step request");
-    std::this_thread::sleep_for(std::chrono::microseconds(200));
   }
   throw std::runtime_error("server " + server_id + " did not answer a step request");
 }

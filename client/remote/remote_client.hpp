@@ -72,7 +72,7 @@ class RemoteClient {
   std::int64_t next_sequence_ = 1;
   std::unique_ptr<wire::Participant> participant_;
   std::unique_ptr<wire::Topics> topics_;
-  wire::Entity status_reader_, waitset_;
+  wire::Entity status_reader_, waitset_, step_waitset_;
   std::map<std::string, std::unique_ptr<Link>> links_;
   std::vector<std::string> restarted_;  // servers seen restarting since the last look
 };

@@ -1,0 +1,103 @@
+// The DDS service's figures (issue 6), printed, not pass/fail:
+//  - step round trip through a server (one 1 ms physics step per request), p50 and p99, beside
+//    Cyclone's own ddsperf ping-pong on the same configuration in the same run;
+//  - plans per second with 1 and 2 workers, with 3 batch client processes at once.
+// Run: build/bin/eyeplant_bench_service [--surrogate FILE]   (default: the plant's cached surrogate)
+#include <signal.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "../integration/process.hpp"
+#include "remote/remote_client.hpp"
+
+using namespace eyeplant;
+using eyeplant::test::Process;
+
+namespace {
+double percentile(std::vector<double> v, double p) {
+  std::sort(v.begin(), v.end());
+  return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5)];
+}
+
+std::unique_ptr<Process> server(const std::string& dir, int domain, int workers, const std::string& surrogate) {
+  std::vector<std::string> argv = {EYEPLANT_SERVER_BIN, "--domain", std::to_string(domain), "--dds-config", EYEPLANT_DDS_CONFIG, "--workers",
+                                   std::to_string(workers), "--id", "bench" + std::to_string(workers)};
+  if (!surrogate.empty()) argv.insert(argv.end(), {"--surrogate", surrogate});
+  auto p = std::make_unique<Process>(argv, dir + "/server" + std::to_string(workers) + ".log");
+  test::eventually([&] { return p->output().find("ready in domain") != std::string::npos; }, std::chrono::seconds(600));
+  return p;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string surrogate = argc > 2 && std::strcmp(argv[1], "--surrogate") == 0 ? argv[2] : "";
+  const std::string dir = test::test_dir("bench_service");
+  // ddsperf ping-pong, same configuration
+  setenv("CYCLONEDDS_URI", "file://" EYEPLANT_DDS_CONFIG, 1);
+  {
+    Process pong({"/usr/bin/ddsperf", "-i", "201", "-D", "8", "pong"}, dir + "/pong.log");
+    const auto [rc, out] = test::run({"/usr/bin/ddsperf", "-i", "201", "-D", "5", "ping"}, dir + "/ping.log");
+    std::smatch m;
+    std::string last;
+    std::istringstream lines(out);
+    for (std::string l; std::getline(lines, l);)
+      if (l.find(" 50% ") != std::string::npos) last = l;
+    if (std::regex_search(last, m, std::regex("50% ([0-9.]+)us 90% [0-9.]+us 99% ([0-9.]+)us")))
+      std::printf("ddsperf ping-pong round trip (12-byte samples): p50 %s us, p99 %s us\n", m[1].str().c_str(), m[2].str().c_str());
+    else
+      std::printf("ddsperf gave no latency line (rc %d)\n", rc);
+  }
+  unsetenv("CYCLONEDDS_URI");
+  const int domain = 202;
+  {
+    auto srv = server(dir, domain, 1, surrogate);
+    client::RemoteOptions o;
+    o.domain = domain;
+    o.dds_config = EYEPLANT_DDS_CONFIG;
+    client::RemoteClient c(o);
+    c.wait_for_servers();
+    const std::string id = c.live_servers().front();
+    client::StepResult first = c.step(id, 0, false, Vec3::Zero(), {Vec6::Constant(2.0)});
+    std::vector<double> us;
+    for (int i = 0; i < 3000; ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const client::StepResult r = c.step(id, first.session, false, Vec3::Zero(), {Vec6::Constant(2.0)});
+      us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+      if (r.status != 0) std::printf("step failed: %s\n", r.message.c_str());
+    }
+    std::printf("step round trip through eyeplant-server (one 1 ms physics step): p50 %.1f us, p99 %.1f us (n = %zu)\n",
+                percentile(us, 0.5), percentile(us, 0.99), us.size());
+  }
+  // throughput: 3 batch clients at once, 60 nonlinear plans each (3 durations)
+  {
+    std::ofstream goals(dir + "/goals.csv");
+    goals << "goal_az_deg,goal_el_deg\n";
+    for (int i = 0; i < 60; ++i) goals << -25.0 + 50.0 * ((i * 37) % 60) / 59.0 << "," << -20.0 + 40.0 * ((i * 17) % 60) / 59.0 << "\n";
+  }
+  for (int workers : {1, 2}) {
+    auto srv = server(dir, domain + workers, workers, surrogate);
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<std::unique_ptr<Process>> clients;
+    for (int c = 0; c < 3; ++c) {
+      const std::string out = dir + "/out" + std::to_string(workers) + "_" + std::to_string(c);
+      std::filesystem::remove_all(out);
+      clients.push_back(std::make_unique<Process>(
+          std::vector<std::string>{EYEPLANT_BIN, "batch", "--goals", dir + "/goals.csv", "--out", out, "--durations", "51,90,129",
+                                   "--domain", std::to_string(domain + workers), "--dds-config", EYEPLANT_DDS_CONFIG, "--in-flight", "8"},
+          out + ".log"));
+    }
+    int failed = 0;
+    for (auto& c : clients) failed += c->wait(std::chrono::seconds(600)) != 0;
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("%d worker(s), 3 clients x 60 nonlinear plans (3 durations each): %.1f plans/s (%.2f s; %d client(s) failed)\n", workers,
+                180.0 / s, s, failed);
+  }
+  return 0;
+}
