@@ -35,6 +35,9 @@ add_library(eyeplant_core STATIC
   planners/narx/narx_objective.cpp
   planners/planner_set.cpp
   io/saccade_table.cpp
+  analysis/regression.cpp
+  analysis/saccade_measures.cpp
+  analysis/population.cpp
 )
 target_include_directories(eyeplant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_core

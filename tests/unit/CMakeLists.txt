@@ -16,6 +16,7 @@ add_executable(eyeplant_unit_tests
   surrogate_helpers.cpp
   test_surrogate.cpp
   test_narx_planner.cpp
+  test_analysis.cpp
 )
 target_link_libraries(eyeplant_unit_tests PRIVATE eyeplant_core eyeplant_warnings GTest::gtest_main)
 target_compile_definitions(eyeplant_unit_tests PRIVATE EYEPLANT_BIN="$<TARGET_FILE:eyeplant>")

@@ -1,0 +1,170 @@
+#include "analysis/population.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+#include "analysis/regression.hpp"
+
+namespace eyeplant {
+
+namespace {
+nlohmann::json line(const LineFit& f) { return {{"a", f.a}, {"b", f.b}, {"r2", f.r2}, {"n", f.n}}; }
+
+double mean(const std::vector<double>& v) {
+  double s = 0.0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / static_cast<double>(v.size());
+}
+
+double sd(const std::vector<double>& v) {
+  const double m = mean(v);
+  double s = 0.0;
+  for (double x : v) s += (x - m) * (x - m);
+  return v.size() > 1 ? std::sqrt(s / static_cast<double>(v.size() - 1)) : 0.0;
+}
+}  // namespace
+
+ListingFit fit_listing_plane(const std::vector<SaccadeRecord>& saccades) {
+  Eigen::Matrix2d ata = Eigen::Matrix2d::Zero();
+  Eigen::Vector2d atb = Eigen::Vector2d::Zero();
+  ListingFit f;
+  for (const SaccadeRecord& s : saccades)
+    for (const Sample& x : s.samples) {
+      const Eigen::Vector2d a(x.r.y(), x.r.z());
+      ata += a * a.transpose();
+      atb += a * x.r.x();
+      ++f.n;
+    }
+  if (f.n < 3 || std::abs(ata.determinant()) < 1e-18) return f;
+  const Eigen::Vector2d c = ata.ldlt().solve(atb);
+  f.alpha = c(0);
+  f.beta = c(1);
+  std::vector<double> res;
+  for (const SaccadeRecord& s : saccades)
+    for (const Sample& x : s.samples) res.push_back(x.r.x() - f.alpha * x.r.y() - f.beta * x.r.z());
+  f.width_deg = sd(res) * 360.0 / kPi;
+  return f;
+}
+
+nlohmann::json analyze_saccades(const std::vector<SaccadeRecord>& saccades) {
+  nlohmann::json j;
+  j["saccades"] = saccades.size();
+  std::vector<SaccadeMeasures> m;
+  for (const SaccadeRecord& s : saccades) m.push_back(measure_saccade(s.samples));
+
+  // accuracy (eq. 6): final azimuth and elevation against the target's
+  std::vector<double> th, ta, pv, pt, err_h, err_v, rel;
+  for (std::size_t i = 0; i < saccades.size(); ++i) {
+    const Vec3 end = saccades[i].samples.back().r, g = saccades[i].goal, st = saccades[i].start;
+    th.push_back(azimuth_deg(end));
+    ta.push_back(azimuth_deg(g));
+    pv.push_back(elevation_deg(end));
+    pt.push_back(elevation_deg(g));
+    err_h.push_back(azimuth_deg(end) - azimuth_deg(g));
+    err_v.push_back(elevation_deg(end) - elevation_deg(g));
+    const double amp = std::hypot(azimuth_deg(g) - azimuth_deg(st), elevation_deg(g) - elevation_deg(st));
+    if (amp > 1.0) rel.push_back(std::hypot(err_h.back(), err_v.back()) / amp);
+  }
+  j["accuracy"] = {{"azimuth", line(fit_line(ta, th))}, {"elevation", line(fit_line(pt, pv))},
+                   {"error_sd_deg", {{"azimuth", sd(err_h)}, {"elevation", sd(err_v)}}}, {"relative_error", mean(rel)}};
+
+  // main sequence (eq. 7) on the velocity-threshold durations; Vpk D with D in s; saturation m / f (eq. 8)
+  std::vector<double> r, d, vd, ttp, dur_s;
+  for (const SaccadeMeasures& x : m)
+    if (x.amplitude_deg > 1.0) {
+      r.push_back(x.amplitude_deg);
+      d.push_back(x.duration_ms);
+      vd.push_back(x.peak_velocity_deg_s * x.duration_ms * 1e-3);
+      ttp.push_back(x.time_to_peak_ms);
+      dur_s.push_back(x.time_to_peak_ms / std::max(1.0, x.duration_ms));
+    }
+  const LineFit df = fit_line(r, d), vf = fit_line(r, vd);
+  j["main_sequence"] = {{"duration_ms", {{"e", df.a}, {"f", df.b}, {"r2", df.r2}}},
+                        {"vpk_times_d_deg", {{"k", vf.a}, {"m", vf.b}, {"r2", vf.r2}}},
+                        {"saturation_deg_s", df.b > 0 ? vf.b / (df.b * 1e-3) : 0.0}};
+  j["skewness"] = {{"time_to_peak_ms", line(fit_line(r, ttp))}, {"time_to_peak_over_duration", mean(dur_s)}};
+
+  // Listing's plane (eq. 11), and torsion by amplitude (000 Table III: SD and max of the deviation)
+  const ListingFit lp = fit_listing_plane(saccades);
+  nlohmann::json bins = nlohmann::json::array();
+  const double edges[4] = {0.0, 10.0, 20.0, 35.0};
+  for (int b = 0; b < 3; ++b) {
+    std::vector<double> dev;
+    double worst = 0.0;
+    for (std::size_t i = 0; i < saccades.size(); ++i) {
+      if (m[i].amplitude_deg < edges[b] || m[i].amplitude_deg >= edges[b + 1]) continue;
+      for (const Sample& x : saccades[i].samples) {
+        const double e = (x.r.x() - lp.alpha * x.r.y() - lp.beta * x.r.z()) * 360.0 / kPi;
+        dev.push_back(e);
+        worst = std::max(worst, std::abs(e));
+      }
+    }
+    bins.push_back({{"amplitude_deg", {edges[b], edges[b + 1]}}, {"sd_deg", sd(dev)}, {"max_deg", worst}, {"samples", dev.size()}});
+  }
+  j["listing_plane"] = {{"alpha", lp.alpha}, {"beta", lp.beta}, {"width_deg", lp.width_deg},
+                        {"tilt_xy_deg", std::atan(lp.alpha) * kDegPerRad}, {"tilt_xz_deg", std::atan(lp.beta) * kDegPerRad},
+                        {"by_amplitude", bins}};
+
+  // curvature (eqs. 9-10): straight |C| < 0.03, curved |C| > 0.15, histogram in 0.05 bins over [-0.5, 0.5]
+  std::vector<int> hist(20, 0);
+  int straight = 0, curved = 0, counted = 0;
+  std::vector<double> hv;
+  for (const SaccadeMeasures& x : m) {
+    if (x.amplitude_deg <= 1.0) continue;
+    ++counted;
+    straight += std::abs(x.curvature) < 0.03;
+    curved += std::abs(x.curvature) > 0.15;
+    ++hist[std::clamp(static_cast<int>(std::floor((x.curvature + 0.5) / 0.05)), 0, 19)];
+    // oblique: direction more than 20 deg away from both cardinal axes
+    const double a = std::fmod(std::abs(x.direction_deg), 90.0);
+    if (a > 20.0 && a < 70.0) hv.push_back(x.hv_velocity_correlation);
+  }
+  j["curvature"] = {{"straight_fraction", counted ? static_cast<double>(straight) / counted : 0.0},
+                    {"curved_fraction", counted ? static_cast<double>(curved) / counted : 0.0},
+                    {"histogram_from_-0.5_by_0.05", hist}};
+  j["hv_velocity_correlation"] = {{"oblique_saccades", hv.size()}, {"mean", mean(hv)}, {"sd", sd(hv)}};
+
+  // muscle synergies: correlations over saccades of the command change from start to end, per pair
+  auto change = [&](int c) {
+    std::vector<double> v;
+    for (const SaccadeRecord& s : saccades)
+      if (!s.commands.empty()) v.push_back(s.commands.back()(c) - s.commands.front()(c));
+    return v;
+  };
+  j["synergies"] = {{"LR_MR", correlation(change(LR), change(MR))}, {"SR_IR", correlation(change(SR), change(IR))},
+                    {"SO_IO", correlation(change(SO), change(IO))}, {"SR_IO", correlation(change(SR), change(IO))},
+                    {"SO_IR", correlation(change(SO), change(IR))}};
+  int slack = 0;
+  for (const SaccadeRecord& s : saccades)
+    for (const Sample& x : s.samples)
+      if (x.slack()) {
+        ++slack;
+        break;
+      }
+  j["saccades_with_slack"] = slack;
+  return j;
+}
+
+nlohmann::json compare_with_seeds(const nlohmann::json& s, const std::string& paradigm) {
+  const bool zero = paradigm == "zero-initial" || paradigm == "targets-24";
+  nlohmann::json rows = nlohmann::json::array();
+  auto row = [&](const std::string& what, double ours, double seeds, const std::string& unit) {
+    rows.push_back({{"property", what}, {"ours", ours}, {"seeds", seeds}, {"gap", ours - seeds}, {"unit", unit}});
+  };
+  row("accuracy slope, azimuth (eq. 6)", s["accuracy"]["azimuth"]["b"], 1.0, "");
+  row("accuracy slope, elevation (eq. 6)", s["accuracy"]["elevation"]["b"], 1.0, "");
+  row("accuracy r^2, azimuth", s["accuracy"]["azimuth"]["r2"], 0.99, "");
+  row("relative error", s["accuracy"]["relative_error"], 0.12, "");
+  row("Vpk D slope m (eq. 7)", s["main_sequence"]["vpk_times_d_deg"]["m"], zero ? 1.448 : 1.583, "");
+  row("saturation m / f (eq. 8)", s["main_sequence"]["saturation_deg_s"], zero ? 413.0 : 494.0, "deg/s");
+  row("Listing's plane width (eq. 11)", s["listing_plane"]["width_deg"], zero ? 0.3 : 0.86, "deg");
+  row("Listing's plane tilt, xy", s["listing_plane"]["tilt_xy_deg"], -6.6, "deg");
+  row("straight saccades (|C| < 0.03)", s["curvature"]["straight_fraction"], 0.48, "");
+  row("curved saccades (|C| > 0.15)", s["curvature"]["curved_fraction"], zero ? 0.0 : 0.07, "");
+  row("H-V velocity correlation, oblique", s["hv_velocity_correlation"]["mean"], 0.82, "");
+  row("synergy LR / MR", s["synergies"]["LR_MR"], -1.0, "");
+  row("synergy SR / IR", s["synergies"]["SR_IR"], -1.0, "");
+  return rows;
+}
+
+}  // namespace eyeplant

@@ -1,0 +1,38 @@
+// The analyses of 001 section 2.3 over a set of executed saccades, on their physics trajectories:
+// accuracy regressions (eq. 6) and relative error; main sequence D = e + f R and Vpk D = k + m R (eq. 7) with
+// the saturation m / f (eq. 8); Listing's plane (eq. 11) with its width and tilt and the torsion by amplitude
+// (000 Table III); curvature (eqs. 9-10) and its histogram; the correlation of the horizontal and vertical
+// velocity of oblique saccades; muscle-pair correlations of the command changes; time to peak velocity.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "analysis/saccade_measures.hpp"
+
+namespace eyeplant {
+
+struct SaccadeRecord {
+  std::string name;
+  Vec3 start = Vec3::Zero(), goal = Vec3::Zero();
+  std::vector<Sample> samples;  // the physics run, 1 ms
+  std::vector<Vec6> commands;   // what drove it, one per sample
+};
+
+struct ListingFit {
+  double alpha = 0.0, beta = 0.0;  // r_x = alpha r_y + beta r_z
+  double width_deg = 0.0;          // SD of the r_x residual, x 360 / pi
+  int n = 0;
+};
+
+// Least squares through the origin over every sample of every saccade.
+ListingFit fit_listing_plane(const std::vector<SaccadeRecord>& saccades);
+
+nlohmann::json analyze_saccades(const std::vector<SaccadeRecord>& saccades);
+
+// Each figure of `summary` beside what the seeds report (../shared/design/VALIDATION.md), as rows of
+// {property, ours, seeds, gap}; `paradigm` selects the seeds' column (zero-initial, continuous, ...).
+nlohmann::json compare_with_seeds(const nlohmann::json& summary, const std::string& paradigm);
+
+}  // namespace eyeplant

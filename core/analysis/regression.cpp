@@ -1,0 +1,42 @@
+#include "analysis/regression.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace eyeplant {
+
+namespace {
+struct Moments {
+  double mx = 0, my = 0, sxx = 0, syy = 0, sxy = 0;
+  int n = 0;
+  Moments(const std::vector<double>& x, const std::vector<double>& y) {
+    if (x.size() != y.size()) throw std::invalid_argument("regression: x and y differ in length");
+    n = static_cast<int>(x.size());
+    for (int i = 0; i < n; ++i) mx += x[i], my += y[i];
+    if (n > 0) mx /= n, my /= n;
+    for (int i = 0; i < n; ++i) {
+      sxx += (x[i] - mx) * (x[i] - mx);
+      syy += (y[i] - my) * (y[i] - my);
+      sxy += (x[i] - mx) * (y[i] - my);
+    }
+  }
+};
+}  // namespace
+
+LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
+  const Moments m(x, y);
+  LineFit f;
+  f.n = m.n;
+  if (m.n < 2 || m.sxx <= 0.0) return f;
+  f.b = m.sxy / m.sxx;
+  f.a = m.my - f.b * m.mx;
+  f.r2 = m.syy > 0.0 ? m.sxy * m.sxy / (m.sxx * m.syy) : 1.0;
+  return f;
+}
+
+double correlation(const std::vector<double>& x, const std::vector<double>& y) {
+  const Moments m(x, y);
+  return m.sxx > 0.0 && m.syy > 0.0 ? m.sxy / std::sqrt(m.sxx * m.syy) : 0.0;
+}
+
+}  // namespace eyeplant

@@ -1,0 +1,125 @@
+// The analyses of 001 section 2.3 on synthetic trajectories with known answers.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "analysis/population.hpp"
+#include "analysis/regression.hpp"
+#include "common/rotation.hpp"
+
+using namespace eyeplant;
+
+namespace {
+// A straight minimum-jerk saccade of duration d_ms from (az0, el0) to (az1, el1) deg, zero torsion.
+std::vector<Sample> synthetic(double az0, double el0, double az1, double el1, double d_ms) {
+  std::vector<Sample> x;
+  const double dh = az1 - az0, dv = el1 - el0;
+  for (int t = -20; t <= static_cast<int>(d_ms) + 40; ++t) {
+    const double s = std::clamp(t / d_ms, 0.0, 1.0);
+    const double p = s * s * s * (10 - 15 * s + 6 * s * s);  // minimum jerk
+    const double h = az0 + p * dh, v = el0 + p * dv;
+    Sample smp;
+    smp.t_ms = static_cast<double>(t);
+    smp.r = rvec_from_az_el_deg(h, v);
+    x.push_back(smp);
+  }
+  for (std::size_t k = 1; k + 1 < x.size(); ++k) {
+    const Vec3 rdot = (x[k + 1].r - x[k - 1].r) / 2e-3;
+    x[k].omega = omega_from_rdot(x[k].r, rdot);
+  }
+  return x;
+}
+}  // namespace
+
+TEST(Regression, RecoversALine) {
+  std::vector<double> x, y;
+  for (int i = 0; i < 20; ++i) x.push_back(i), y.push_back(3.0 - 0.5 * i);
+  const LineFit f = fit_line(x, y);
+  EXPECT_NEAR(f.a, 3.0, 1e-12);
+  EXPECT_NEAR(f.b, -0.5, 1e-12);
+  EXPECT_NEAR(f.r2, 1.0, 1e-12);
+  EXPECT_NEAR(correlation(x, y), -1.0, 1e-12);
+}
+
+TEST(Curvature, StraightIsZeroAndSemicirclesAreHalfInEveryDirection) {
+  for (int k = 0; k < 8; ++k) {
+    const double phi = k * kPi / 4, c = std::cos(phi), s = std::sin(phi);
+    std::vector<double> h, v, hl, vl, hr, vr;
+    for (int i = 0; i <= 200; ++i) {
+      const double a = kPi * i / 200.0;  // a semicircle of radius 1 on the chord from 0 to 2 along phi
+      const double along = 1.0 - std::cos(a), side = std::sin(a);
+      h.push_back(along * c), v.push_back(along * s);
+      hl.push_back(along * c - side * s), vl.push_back(along * s + side * c);  // bulging left of the motion
+      hr.push_back(along * c + side * s), vr.push_back(along * s - side * c);  // bulging right
+    }
+    EXPECT_NEAR(curvature(h, v), 0.0, 1e-12) << k;
+    EXPECT_NEAR(curvature(hl, vl), -0.5, 1e-4) << k;
+    EXPECT_NEAR(curvature(hr, vr), 0.5, 1e-4) << k;
+  }
+  // 001: a rightward semicircle with its arc in the first quadrant (bulging upward) gives C = -0.5
+  std::vector<double> h, v;
+  for (int i = 0; i <= 100; ++i) h.push_back(1.0 - std::cos(kPi * i / 100.0)), v.push_back(std::sin(kPi * i / 100.0));
+  EXPECT_NEAR(curvature(h, v), -0.5, 1e-4);
+}
+
+TEST(SaccadeMeasures, MinimumJerkProfileHasKnownDurationAndPeak) {
+  const std::vector<Sample> x = synthetic(-5.0, 2.0, 15.0, 2.0, 100.0);
+  const SaccadeMeasures m = measure_saccade(x);
+  // measured between the 10 % crossings, which leave out 2 x 0.55 % of the minimum-jerk path
+  EXPECT_NEAR(m.amplitude_deg, 20.0 * (1.0 - 2 * 0.0055), 0.05);
+  EXPECT_NEAR(m.direction_deg, 0.0, 0.5);
+  // 10 % of the minimum-jerk peak speed is crossed at s(1 - s) = 0.079: 0.829 D between the crossings
+  EXPECT_NEAR(m.duration_ms, 82.9, 2.0);
+  EXPECT_NEAR(m.peak_velocity_deg_s, 1.875 * 20.0 / 0.1, 15.0);  // 15/8 R / D
+  EXPECT_NEAR(m.time_to_peak_ms, m.duration_ms / 2, 2.0);         // symmetric
+  EXPECT_NEAR(m.curvature, 0.0, 1e-3);
+  const SaccadeMeasures ob = measure_saccade(synthetic(0, 0, 10, 10, 90.0));
+  EXPECT_NEAR(ob.direction_deg, 45.0, 1.0);
+  EXPECT_GT(ob.hv_velocity_correlation, 0.99);
+}
+
+TEST(ListingPlane, RecoversAKnownTiltAndWidth) {
+  std::mt19937 rng(4);
+  std::normal_distribution<double> noise(0.0, 0.002);
+  std::uniform_real_distribution<double> u(-0.25, 0.25);
+  std::vector<SaccadeRecord> recs(1);
+  for (int i = 0; i < 5000; ++i) {
+    Sample x;
+    x.r.y() = u(rng);
+    x.r.z() = u(rng);
+    x.r.x() = -0.116 * x.r.y() + 0.03 * x.r.z() + noise(rng);
+    recs[0].samples.push_back(x);
+  }
+  const ListingFit f = fit_listing_plane(recs);
+  EXPECT_NEAR(f.alpha, -0.116, 0.003);
+  EXPECT_NEAR(f.beta, 0.03, 0.003);
+  EXPECT_NEAR(f.width_deg, 0.002 * 360.0 / kPi, 0.02);
+}
+
+TEST(Population, MainSequenceAccuracyAndSynergiesOfASyntheticSet) {
+  std::vector<SaccadeRecord> set;
+  for (int i = 0; i < 12; ++i) {
+    const double amp = 4.0 + 2.5 * i, dir = 0.7 * i;
+    SaccadeRecord r;
+    r.goal = rvec_from_az_el_deg(amp * std::cos(dir), amp * std::sin(dir));
+    r.samples = synthetic(0, 0, amp * std::cos(dir), amp * std::sin(dir), 30.0 + 2.0 * amp);  // D = 30 + 2 R
+    const double pulse = 0.05 * amp;
+    r.commands = {Vec6::Constant(2.0), Vec6::Constant(2.0)};
+    r.commands.back()(LR) += pulse;
+    r.commands.back()(MR) -= pulse;
+    r.commands.back()(SR) += 0.3 * pulse * std::sin(dir);
+    r.commands.back()(IR) -= 0.3 * pulse * std::sin(dir);
+    set.push_back(r);
+  }
+  const nlohmann::json s = analyze_saccades(set);
+  EXPECT_NEAR(s["accuracy"]["azimuth"]["b"].get<double>(), 1.0, 1e-3);
+  EXPECT_NEAR(s["accuracy"]["relative_error"].get<double>(), 0.0, 1e-3);
+  // threshold durations are 0.829 of the profile's: f = 2 x 0.829
+  EXPECT_NEAR(s["main_sequence"]["duration_ms"]["f"].get<double>(), 2.0 * 0.829, 0.08);
+  EXPECT_GT(s["main_sequence"]["duration_ms"]["r2"].get<double>(), 0.99);
+  EXPECT_NEAR(s["synergies"]["LR_MR"].get<double>(), -1.0, 1e-9);
+  EXPECT_NEAR(s["synergies"]["SR_IR"].get<double>(), -1.0, 1e-9);
+  EXPECT_NEAR(s["listing_plane"]["width_deg"].get<double>(), 0.0, 1e-9);
+  EXPECT_NEAR(s["curvature"]["straight_fraction"].get<double>(), 1.0, 1e-12);
+  EXPECT_EQ(compare_with_seeds(s, "zero-initial").size(), 13u);
+}
