@@ -13,6 +13,7 @@ add_executable(eyeplant
   cmd_surrogate.cpp
   cmd_step.cpp
   cmd_batch.cpp
+  cmd_experiment.cpp
 )
 target_compile_definitions(eyeplant PRIVATE EYEPLANT_DEFAULT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml")
 target_link_libraries(eyeplant PRIVATE eyeplant_core eyeplant_remote eyeplant_warnings CLI11::CLI11 spdlog::spdlog)

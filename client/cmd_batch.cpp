@@ -11,6 +11,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "io/csv.hpp"
+#include "experiments/experiment.hpp"
 #include "io/saccade_table.hpp"
 #include "paradigms/targets.hpp"
 
@@ -97,18 +98,23 @@ void run(const BatchCmd& o) {
     std::fflush(stdout);
   }, table.done());
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // the same analysis as `eyeplant experiment`, over everything in DIR (this run and any earlier one)
+  const nlohmann::json analysis = write_results(o.out, load_records(o.out), o.experiment.empty() ? "goals" : o.experiment);
   nlohmann::json summary = {{"planner", o.planner}, {"saccades", items.size()}, {"answered_now", errors.size() + failed},
                             {"failed", failed}, {"final_error_deg", {{"p50", percentile(errors, 0.5)}, {"max", percentile(errors, 1.0)}}},
                             {"duration_ms", {{"min", percentile(duration, 0.0)}, {"max", percentile(duration, 1.0)}}},
                             {"peak_velocity_deg_s", {{"min", percentile(peak, 0.0)}, {"max", percentile(peak, 1.0)}}},
                             {"slack", slack}, {"settled", settled}, {"plan_time_ms_p50", percentile(plan_ms, 0.5)},
                             {"wall_s", wall}, {"servers", per_server}};
-  std::ofstream(std::filesystem::path(o.out) / "summary.json") << summary.dump(2) << "\n";
+  nlohmann::json all = analysis;
+  all["batch"] = summary;
+  std::ofstream(std::filesystem::path(o.out) / "summary.json") << all.dump(2) << "\n";
   std::printf("summary: %zu saccade(s) planned in %.1f s on %zu server(s): final error p50 %.3f deg, max %.3f deg; duration %.0f-%.0f ms; "
               "peak velocity %.0f-%.0f deg/s; slack in %d, settled %d, failed %d; plan time p50 %.1f ms; results in %s\n",
               errors.size() + failed, wall, per_server.size(), percentile(errors, 0.5), percentile(errors, 1.0), percentile(duration, 0.0),
               percentile(duration, 1.0), percentile(peak, 0.0), percentile(peak, 1.0), slack, settled, failed, percentile(plan_ms, 0.5),
               o.out.c_str());
+  if (!o.experiment.empty()) print_comparison(analysis);
   if (failed > 0) throw std::runtime_error(std::to_string(failed) + " plan(s) failed; see saccades.csv");
 }
 }  // namespace

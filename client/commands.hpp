@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 namespace eyeplant::cli {
 
@@ -12,5 +13,9 @@ void add_plan_command(CLI::App& app);
 void add_surrogate_command(CLI::App& app);
 void add_step_command(CLI::App& app);
 void add_batch_command(CLI::App& app);
+void add_experiment_command(CLI::App& app);
+
+// The analysis summary beside the seeds' figures, as a table on standard output.
+void print_comparison(const nlohmann::json& summary);
 
 }  // namespace eyeplant::cli

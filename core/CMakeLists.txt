@@ -38,6 +38,8 @@ add_library(eyeplant_core STATIC
   analysis/regression.cpp
   analysis/saccade_measures.cpp
   analysis/population.cpp
+  paradigms/paradigms.cpp
+  experiments/experiment.cpp
 )
 target_include_directories(eyeplant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_core

@@ -33,9 +33,16 @@ SaccadeTable::SaccadeTable(const std::filesystem::path& dir) : dir_(dir) {
         done_.insert(std::stoul(first));
     }
   }
+  bool partial_last_line = false;
+  if (existed) {
+    std::ifstream tail(path, std::ios::binary);
+    tail.seekg(-1, std::ios::end);
+    partial_last_line = tail.get() != '\n';
+  }
   f_ = std::fopen(path.c_str(), "a");
   if (!f_) throw std::runtime_error("cannot write '" + path.string() + "'");
   if (!existed) std::fprintf(f_, "%s\n", kHeader);
+  if (partial_last_line) std::fputc('\n', f_);  // close the interrupted row; it stays incomplete and is ignored
   std::fflush(f_);
 }
 

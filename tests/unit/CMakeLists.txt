@@ -17,6 +17,7 @@ add_executable(eyeplant_unit_tests
   test_surrogate.cpp
   test_narx_planner.cpp
   test_analysis.cpp
+  test_experiments.cpp
 )
 target_link_libraries(eyeplant_unit_tests PRIVATE eyeplant_core eyeplant_warnings GTest::gtest_main)
 target_compile_definitions(eyeplant_unit_tests PRIVATE EYEPLANT_BIN="$<TARGET_FILE:eyeplant>")

@@ -1,0 +1,59 @@
+// `eyeplant experiment NAME`: a paradigm run in process, analysed on the physics, as numbers and figures.
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "experiments/experiment.hpp"
+#include "planners/planner_set.hpp"
+
+namespace eyeplant::cli {
+
+void print_comparison(const nlohmann::json& summary) {
+  std::printf("\n%-40s %12s %12s %12s\n", "property (001 section 2.3)", "eyeplant", "seeds", "gap");
+  for (const auto& r : summary["comparison"])
+    std::printf("%-40s %12.4g %12.4g %12.4g %s\n", r["property"].get<std::string>().c_str(), r["ours"].get<double>(),
+                r["seeds"].get<double>(), r["gap"].get<double>(), r["unit"].get<std::string>().c_str());
+}
+
+namespace {
+struct ExperimentCmd {
+  std::string name, planner = "narx", out, surrogate, config;
+  unsigned seed = 1;
+};
+
+void run(const ExperimentCmd& o) {
+  if (o.name == "list") {
+    for (const auto& n : paradigm_names()) std::printf("%s\n", n.c_str());
+    return;
+  }
+  const Paradigm p = make_paradigm(o.name, o.seed);
+  const std::string out = o.out.empty() ? "experiment-" + o.name : o.out;
+  PlannerSet set(plant_params_or_default(o.config), o.surrogate, [](const std::string& s) { spdlog::info("{}", s); });
+  const Planner& planner = set.planner(o.planner);
+  spdlog::info("{}: {} saccades with the {} planner into {}", o.name, p.goals.size(), o.planner, out);
+  const auto records = run_paradigm(planner, p, out, [&](std::size_t i, const std::string& name, const PlanResult* r) {
+    if (!r) return;
+    if (i % 10 == 0 || i + 1 == p.goals.size())
+      spdlog::info("[{}/{}] {}: D {} ms, error {:.3f} deg", i + 1, p.goals.size(), name, r->duration_ms, r->execution.metrics.final_error_deg);
+  });
+  const nlohmann::json summary = write_results(out, records, o.name);
+  print_comparison(summary);
+  std::printf("\n%zu saccades; results in %s (saccades.csv, trajectories/, summary.json, figures/)\n", records.size(), out.c_str());
+}
+}  // namespace
+
+void add_experiment_command(CLI::App& app) {
+  auto o = std::make_shared<ExperimentCmd>();
+  auto* cmd = app.add_subcommand("experiment", "Run a paradigm of the seeds in process and analyse it (`experiment list` names them)");
+  cmd->add_option("name", o->name, "paradigm, or 'list'")->required();
+  cmd->add_option("--planner", o->planner, "narx or linear")->capture_default_str();
+  cmd->add_option("--out", o->out, "output directory (default experiment-NAME); an existing one is resumed");
+  cmd->add_option("--seed", o->seed, "seed of the paradigm's goals")->capture_default_str();
+  cmd->add_option("--surrogate", o->surrogate, "surrogate model file (default: the plant's cached one)");
+  add_config_option(*cmd, o->config);
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace eyeplant::cli

@@ -1,0 +1,150 @@
+#include "experiments/experiment.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "io/csv.hpp"
+
+namespace eyeplant {
+
+namespace {
+SaccadeRecord record_from(const std::string& name, const PlanRequest& req, const PlanResult& r) {
+  return {name, req.start, req.goal, r.execution.trajectory.samples, r.commands};
+}
+
+SaccadeRecord read_record(const std::filesystem::path& dir, std::size_t index, const std::string& name, const Vec3& goal) {
+  SaccadeRecord rec;
+  rec.name = name;
+  rec.goal = goal;
+  const CsvTable t = read_csv((dir / "trajectories" / (std::to_string(index) + ".csv")).string());
+  const int u0 = t.column("u_IR");
+  for (const auto& row : t.rows) {
+    Sample s;
+    s.t_ms = row[0];
+    s.r = Vec3(row[1], row[2], row[3]);
+    s.omega = Vec3(row[4], row[5], row[6]);
+    for (int m = 0; m < kCables; ++m) s.tension(m) = row[7 + m];
+    if (row[13] != 0.0) s.slack_mask = 1;
+    rec.samples.push_back(s);
+    if (u0 >= 0) rec.commands.push_back(Eigen::Map<const Vec6>(&row[u0]));
+  }
+  if (rec.samples.empty()) throw std::runtime_error("the trajectory of saccade " + std::to_string(index) + " in " + dir.string() + " is empty");
+  rec.start = rec.samples.front().r;
+  return rec;
+}
+}  // namespace
+
+std::vector<SaccadeRecord> load_records(const std::filesystem::path& dir) {
+  std::ifstream in(dir / "saccades.csv");
+  if (!in) throw std::runtime_error("no saccades.csv in " + dir.string());
+  std::string line;
+  std::getline(in, line);
+  std::map<std::size_t, SaccadeRecord> by_index;
+  while (std::getline(in, line)) {
+    std::vector<std::string> c;
+    std::string cell;
+    std::istringstream cells(line);
+    while (std::getline(cells, cell, ',')) c.push_back(cell);
+    if (c.size() != 19 || c[2] != "ok") continue;  // failed plans have no trajectory to analyse
+    const std::size_t i = std::stoul(c[0]);
+    by_index[i] = read_record(dir, i, c[1], rvec_from_az_el_deg(std::stod(c[5]), std::stod(c[6])));
+  }
+  std::vector<SaccadeRecord> out;
+  for (auto& [i, r] : by_index) out.push_back(std::move(r));
+  return out;
+}
+
+std::vector<SaccadeRecord> run_paradigm(const Planner& planner, const Paradigm& p, const std::filesystem::path& dir,
+                                        const ExperimentProgress& progress) {
+  SaccadeTable table(dir);
+  std::vector<SaccadeRecord> records;
+  Vec3 start = Vec3::Zero();
+  for (std::size_t i = 0; i < p.goals.size(); ++i) {
+    if (table.done().count(i)) {  // resumed: read back what the earlier run wrote
+      records.push_back(read_record(dir, i, p.goals[i].name, p.goals[i].goal));
+      if (p.continuous) start = records.back().samples.back().r;
+      if (progress) progress(i, p.goals[i].name, nullptr);
+      continue;
+    }
+    PlanRequest req;
+    req.start = p.continuous ? start : Vec3::Zero();
+    req.goal = p.goals[i].goal;
+    const PlanResult r = planner.plan(req);
+    table.add(i, p.goals[i].name, req, r, planner.name());
+    if (progress) progress(i, p.goals[i].name, &r);
+    if (!r.ok()) throw std::runtime_error("saccade " + std::to_string(i) + " (" + p.goals[i].name + "): " + to_string(r.status) + ": " +
+                                          r.message + "; the saccades before it are in " + dir.string());
+    records.push_back(record_from(p.goals[i].name, req, r));
+    if (p.continuous) start = r.execution.trajectory.samples.back().r;
+  }
+  return records;
+}
+
+namespace {
+// Writes and runs a gnuplot script; '@' in the script stands for the figures directory.
+void plot(const std::filesystem::path& dir, const std::string& name, std::string script) {
+  const std::string figures = (dir / "figures" / "").string();
+  for (std::size_t at = script.find('@'); at != std::string::npos; at = script.find('@', at + figures.size()))
+    script.replace(at, 1, figures);
+  const std::filesystem::path gp = dir / "figures" / (name + ".gp");
+  std::ofstream(gp) << "set terminal pngcairo size 900,700 font ',11'\nset output '" << (dir / "figures" / (name + ".png")).string() << "'\n"
+                    << script;
+  const std::string cmd = "gnuplot '" + gp.string() + "' > /dev/null 2>&1";
+  if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "warning: gnuplot could not draw %s (is gnuplot installed?)\n", name.c_str());
+}
+}  // namespace
+
+nlohmann::json write_results(const std::filesystem::path& dir, const std::vector<SaccadeRecord>& recs, const std::string& paradigm) {
+  nlohmann::json summary = analyze_saccades(recs);
+  summary["paradigm"] = paradigm;
+  summary["comparison"] = compare_with_seeds(summary, paradigm);
+  std::ofstream(dir / "summary.json") << summary.dump(2) << "\n";
+
+  const std::filesystem::path fig = dir / "figures";
+  std::filesystem::create_directories(fig);
+  {  // per-saccade measures and every sample, for the plots
+    std::ofstream m(fig / "measures.dat"), s(fig / "samples.dat"), v(fig / "velocity.dat");
+    m << "# target_az target_el end_az end_el amplitude duration_ms peak_deg_s curvature\n";
+    for (const SaccadeRecord& r : recs) {
+      const SaccadeMeasures x = measure_saccade(r.samples);
+      const Vec3 end = r.samples.back().r;
+      m << azimuth_deg(r.goal) << " " << elevation_deg(r.goal) << " " << azimuth_deg(end) << " " << elevation_deg(end) << " "
+        << x.amplitude_deg << " " << x.duration_ms << " " << x.peak_velocity_deg_s << " " << x.curvature << "\n";
+      for (const Sample& p : r.samples) s << p.r.x() << " " << p.r.y() << " " << p.r.z() << "\n";
+      for (int k = x.onset - 10; k <= x.offset + 20; ++k)
+        if (k >= 0 && k < static_cast<int>(r.samples.size())) v << k - x.onset << " " << r.samples[k].omega.norm() * kDegPerRad << "\n";
+      v << "\n";
+    }
+    std::ofstream c(fig / "commands.dat");
+    if (!recs.empty()) {
+      const SaccadeRecord& big = *std::max_element(recs.begin(), recs.end(), [](const auto& a, const auto& b) {
+        return measure_saccade(a.samples).amplitude_deg < measure_saccade(b.samples).amplitude_deg;
+      });
+      for (std::size_t k = 0; k < big.commands.size(); ++k) {
+        c << k;
+        for (int ch = 0; ch < kCables; ++ch) c << " " << big.commands[k](ch) - big.commands.front()(ch);
+        c << "\n";
+      }
+    }
+  }
+  plot(dir, "endpoints", "set title 'End points (o) and targets (+), deg'\nset xlabel 'azimuth (deg)'\nset ylabel 'elevation (deg)'\nset size ratio -1\n"
+                         "plot '@measures.dat' u 1:2 w p pt 1 ps 1.5 t 'target', '' u 3:4 w p pt 6 t 'end point'\n");
+  plot(dir, "main_sequence", "set multiplot layout 1,2 title 'Main sequence (velocity threshold 10 % of peak)'\nset xlabel 'amplitude (deg)'\n"
+                             "set ylabel 'duration (ms)'\nplot '@measures.dat' u 5:6 w p pt 7 notitle\nset ylabel 'peak velocity (deg/s)'\n"
+                             "plot '@measures.dat' u 5:7 w p pt 7 notitle\nunset multiplot\n");
+  plot(dir, "listing_plane", "set multiplot layout 1,2 title \"Listing's plane: torsion against vertical and horizontal (rad/2)\"\n"
+                             "set xlabel 'r_y'\nset ylabel 'r_x'\nplot '@samples.dat' u 2:1 w d notitle\nset xlabel 'r_z'\n"
+                             "plot '@samples.dat' u 3:1 w d notitle\nunset multiplot\n");
+  plot(dir, "curvature", "set title 'Curvature C (eq. 10)'\nset xlabel 'C'\nset ylabel 'saccades'\nbin(x)=0.05*floor(x/0.05)+0.025\n"
+                         "set boxwidth 0.045\nset style fill solid 0.6\nplot '@measures.dat' u (bin($8)):(1) smooth freq w boxes notitle\n");
+  plot(dir, "velocity_profiles", "set title 'Speed profiles from onset'\nset xlabel 'time from onset (ms)'\nset ylabel '|omega| (deg/s)'\n"
+                                 "plot '@velocity.dat' u 1:2 w l lc rgb '#60306090' notitle\n");
+  plot(dir, "commands", "set title 'Motor commands of the largest saccade, change from rest (rad)'\nset xlabel 'time (ms)'\nset ylabel 'u - u_0 (rad)'\n"
+                        "plot for [c=2:7] '@commands.dat' u 1:c w l t word('IR MR SR LR IO SO', c-1)\n");
+  return summary;
+}
+
+}  // namespace eyeplant

@@ -1,0 +1,27 @@
+// Runs a paradigm with a planner in process, every plan executed on the physics; what an interrupted run
+// already wrote into the output directory is read back, not redone. The same directory layout and the
+// same analysis serve `eyeplant batch`.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <vector>
+
+#include "analysis/population.hpp"
+#include "io/saccade_table.hpp"
+#include "paradigms/paradigms.hpp"
+
+namespace eyeplant {
+
+using ExperimentProgress = std::function<void(std::size_t index, const std::string& name, const PlanResult* result)>;
+
+std::vector<SaccadeRecord> run_paradigm(const Planner& planner, const Paradigm& paradigm, const std::filesystem::path& dir,
+                                        const ExperimentProgress& progress = {});
+
+// The records of the saccades in DIR (saccades.csv and trajectories/), in index order.
+std::vector<SaccadeRecord> load_records(const std::filesystem::path& dir);
+
+// DIR/summary.json (every figure, and each beside the seeds'), DIR/figures/*.png (gnuplot); returns the summary.
+nlohmann::json write_results(const std::filesystem::path& dir, const std::vector<SaccadeRecord>& records, const std::string& paradigm);
+
+}  // namespace eyeplant

@@ -1,0 +1,61 @@
+// Paradigms (001 section 2.2) and the experiment runner: counts, ranges, chaining, resuming.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "experiments/experiment.hpp"
+#include "planners/linear/linear_planner.hpp"
+
+using namespace eyeplant;
+
+TEST(Paradigms, HaveTheSeedsSizesAndRanges) {
+  EXPECT_EQ(make_paradigm("targets-24").goals.size(), 24u);
+  const Paradigm z = make_paradigm("zero-initial", 3), c = make_paradigm("continuous", 3), h = make_paradigm("horizontal-continuous", 3);
+  EXPECT_EQ(z.goals.size(), 199u);
+  EXPECT_EQ(c.goals.size(), 298u);
+  EXPECT_EQ(h.goals.size(), 202u);
+  EXPECT_FALSE(z.continuous);
+  EXPECT_TRUE(c.continuous && h.continuous);
+  for (const Target& t : c.goals) {
+    EXPECT_LE(std::abs(t.goal.y()), 0.3);
+    EXPECT_LE(std::abs(t.goal.z()), 0.3);
+    EXPECT_EQ(t.goal.x(), 0.0);
+  }
+  for (const Target& t : h.goals) {
+    EXPECT_EQ(t.goal.y(), 0.0);
+    const double steps = (t.goal.z() + 0.3) / 0.012;
+    EXPECT_NEAR(steps, std::round(steps), 1e-9);  // on the 0.012 rad/2 grid
+  }
+  EXPECT_EQ(make_paradigm("zero-initial", 3).goals[7].goal, z.goals[7].goal);  // seeded
+  EXPECT_NE(make_paradigm("zero-initial", 4).goals[7].goal, z.goals[7].goal);
+  EXPECT_THROW(make_paradigm("saccadic-dance"), std::invalid_argument);
+}
+
+TEST(Experiment, ContinuousRunChainsAndResumesWithoutRedoing) {
+  const PlantModel model(default_plant_params());
+  const LinearPlanner planner(model);
+  Paradigm p = make_paradigm("continuous", 2);
+  p.goals.resize(6);
+  const std::string dir = ::testing::TempDir() + "/eyeplant_experiment";
+  std::filesystem::remove_all(dir);
+  const auto first = run_paradigm(planner, p, dir);
+  ASSERT_EQ(first.size(), 6u);
+  for (std::size_t i = 1; i < first.size(); ++i) EXPECT_EQ(first[i].start, first[i - 1].samples.back().r);  // chained
+  // interrupt: keep the header, three rows and half of the fourth
+  std::ifstream in(dir + "/saccades.csv");
+  std::string text, line;
+  for (int k = 0; k < 4 && std::getline(in, line); ++k) text += line + "\n";
+  std::getline(in, line);
+  in.close();
+  std::ofstream(dir + "/saccades.csv") << text << line.substr(0, line.size() / 2);
+  int planned = 0;
+  const auto resumed = run_paradigm(planner, p, dir, [&](std::size_t, const std::string&, const PlanResult* r) { planned += r != nullptr; });
+  EXPECT_EQ(planned, 3);  // only the unfinished ones
+  ASSERT_EQ(resumed.size(), 6u);
+  for (std::size_t i = 0; i < 6; ++i) EXPECT_LT((resumed[i].samples.back().r - first[i].samples.back().r).norm(), 1e-8) << i;
+  const auto loaded = load_records(dir);
+  EXPECT_EQ(loaded.size(), 6u);
+  const nlohmann::json s = write_results(dir, loaded, "continuous");
+  EXPECT_EQ(s["saccades"], 6);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/summary.json"));
+}
