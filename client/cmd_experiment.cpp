@@ -40,7 +40,10 @@ void run(const ExperimentCmd& o) {
   });
   const nlohmann::json summary = write_results(out, records, o.name);
   print_comparison(summary);
-  std::printf("\n%zu saccades; results in %s (saccades.csv, trajectories/, summary.json, figures/)\n", records.size(), out.c_str());
+  std::printf("\n%zu of %zu saccades planned and analysed; results in %s (saccades.csv, trajectories/, summary.json, figures/)\n",
+              records.size(), p.goals.size(), out.c_str());
+  if (records.size() < p.goals.size())
+    throw std::runtime_error(std::to_string(p.goals.size() - records.size()) + " plan(s) failed; their status is in saccades.csv");
 }
 }  // namespace
 

@@ -63,9 +63,11 @@ std::vector<SaccadeRecord> run_paradigm(const Planner& planner, const Paradigm& 
   std::vector<SaccadeRecord> records;
   Vec3 start = Vec3::Zero();
   for (std::size_t i = 0; i < p.goals.size(); ++i) {
-    if (table.done().count(i)) {  // resumed: read back what the earlier run wrote
-      records.push_back(read_record(dir, i, p.goals[i].name, p.goals[i].goal));
-      if (p.continuous) start = records.back().samples.back().r;
+    if (table.done().count(i)) {  // resumed: read back what the earlier run wrote (failed plans have no trajectory)
+      if (std::filesystem::exists(dir / "trajectories" / (std::to_string(i) + ".csv"))) {
+        records.push_back(read_record(dir, i, p.goals[i].name, p.goals[i].goal));
+        if (p.continuous) start = records.back().samples.back().r;
+      }
       if (progress) progress(i, p.goals[i].name, nullptr);
       continue;
     }
@@ -75,8 +77,8 @@ std::vector<SaccadeRecord> run_paradigm(const Planner& planner, const Paradigm& 
     const PlanResult r = planner.plan(req);
     table.add(i, p.goals[i].name, req, r, planner.name());
     if (progress) progress(i, p.goals[i].name, &r);
-    if (!r.ok()) throw std::runtime_error("saccade " + std::to_string(i) + " (" + p.goals[i].name + "): " + to_string(r.status) + ": " +
-                                          r.message + "; the saccades before it are in " + dir.string());
+    // a failed plan is recorded and left out of the analyses; in a chain the eye stays where it was
+    if (!r.ok()) continue;
     records.push_back(record_from(p.goals[i].name, req, r));
     if (p.continuous) start = r.execution.trajectory.samples.back().r;
   }

@@ -15,6 +15,7 @@ namespace eyeplant {
 
 using ExperimentProgress = std::function<void(std::size_t index, const std::string& name, const PlanResult* result)>;
 
+// A plan that fails is recorded in saccades.csv with its status and left out of the returned records.
 std::vector<SaccadeRecord> run_paradigm(const Planner& planner, const Paradigm& paradigm, const std::filesystem::path& dir,
                                         const ExperimentProgress& progress = {});
 

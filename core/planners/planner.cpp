@@ -31,9 +31,9 @@ std::string validate_request(const PlantModel& model, const PlanRequest& r) {
   else if (std::abs(r.goal.y()) > range || std::abs(r.goal.z()) > range)
     why << "the goal [" << r.goal.x() << ", " << r.goal.y() << ", " << r.goal.z() << "] lies outside the goal range of +-"
         << range << " rad/2 (ranges.goal_range_half_rad)";
-  else if (std::abs(r.start.y()) > range || std::abs(r.start.z()) > range)
-    why << "the start [" << r.start.x() << ", " << r.start.y() << ", " << r.start.z() << "] lies outside the goal range of +-"
-        << range << " rad/2";
+  else if (2.0 * std::atan(r.start.norm()) * kDegPerRad > model.params().ranges.runaway_angle_deg)
+    why << "the start [" << r.start.x() << ", " << r.start.y() << ", " << r.start.z() << "] lies beyond ranges.runaway_angle_deg = "
+        << model.params().ranges.runaway_angle_deg << " deg";
   else if (std::abs(r.goal.x()) > range || std::abs(r.start.x()) > range)
     why << "the torsion of the start or goal exceeds +-" << range << " rad/2";
   else if (r.hold_ms < 100 || r.hold_ms > 2000) why << "the hold after the saccade must be 100 to 2000 ms (got " << r.hold_ms << ")";
