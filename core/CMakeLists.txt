@@ -18,6 +18,7 @@ add_library(eyeplant_core STATIC
   linearize/validity.cpp
   qp/box_qp.cpp
   planners/planner.cpp
+  planners/plan_steps.cpp
   planners/basis.cpp
   planners/execution.cpp
   planners/linear/linear_planner.cpp

@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "integrate/integrator.hpp"
+#include "planners/plan_steps.hpp"
 #include "planners/basis.hpp"
 #include "planners/duration_search.hpp"
 #include "planners/linear/linear_qp.hpp"
@@ -54,23 +54,9 @@ LinearPlanner::LinearPlanner(const PlantModel& model, LinearPlannerOptions optio
 PlanResult LinearPlanner::plan(const PlanRequest& req) const {
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult res;
-  if (std::string why = validate_request(model_, req); !why.empty()) {
-    res.status = PlanStatus::InvalidRequest;
-    res.message = why;
-    return res;
-  }
-  const CostWeights w = req.weights.value_or(options_.weights);
   Pretension start, goal;
-  try {
-    start = map_ ? map_->solve(pretension_, req.start) : pretension_.solve(req.start);
-    goal = map_ ? map_->solve(pretension_, req.goal) : pretension_.solve(req.goal);
-  } catch (const PretensionError& e) {
-    res.status = PlanStatus::Unreachable;
-    res.message = e.what();
-    return res;
-  }
-  res.rest_start = start.u;
-  res.rest_goal = goal.u;
+  if (!prepare_saccade(model_, pretension_, map_, req, res, start, goal)) return res;
+  const CostWeights w = req.weights.value_or(options_.weights);
 
   // Linearized at the saccade's start (000 VI-A), exact zero-order hold at the sample time.
   Equilibrium eq;
@@ -99,17 +85,8 @@ PlanResult LinearPlanner::plan(const PlanRequest& req) const {
   res.commands.insert(res.commands.end(), req.hold_ms, goal.u);
   res.plan_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
-  auto integrator = make_integrator(model_);
-  res.execution = execute(*integrator, req.start, req.goal, res.commands);
-  const std::size_t k = static_cast<std::size_t>(best->qp.duration_ms + w.window);
-  if (k < res.execution.trajectory.samples.size()) {
-    const Vec3 predicted = rvec_from_quat(eq.eye_in_head * exp_map(best->predicted_end.head<3>()));
-    res.prediction_error_deg = rotation_between_deg(predicted, res.execution.trajectory.samples[k].r);
-  }
-  if (!res.execution.trajectory.ok()) {
-    res.status = PlanStatus::SolverFailed;
-    res.message = "the physics run of the plan stopped: " + res.execution.trajectory.message;
-  }
+  execute_plan(model_, req, rvec_from_quat(eq.eye_in_head * exp_map(best->predicted_end.head<3>())),
+               static_cast<std::size_t>(best->qp.duration_ms + w.window), res);
   return res;
 }
 

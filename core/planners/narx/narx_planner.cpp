@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "integrate/integrator.hpp"
+#include "planners/plan_steps.hpp"
 #include "plant/plant_config.hpp"
 #include "planners/basis.hpp"
 #include "planners/duration_search.hpp"
@@ -70,23 +70,9 @@ NarxPlanner::NarxPlanner(const PlantModel& model, const NarxModel& surrogate, Na
 PlanResult NarxPlanner::plan(const PlanRequest& req) const {
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult res;
-  if (std::string why = validate_request(model_, req); !why.empty()) {
-    res.status = PlanStatus::InvalidRequest;
-    res.message = why;
-    return res;
-  }
-  const CostWeights w = req.weights.value_or(options_.weights);
   Pretension start, goal;
-  try {
-    start = map_ ? map_->solve(pretension_, req.start) : pretension_.solve(req.start);
-    goal = map_ ? map_->solve(pretension_, req.goal) : pretension_.solve(req.goal);
-  } catch (const PretensionError& e) {
-    res.status = PlanStatus::Unreachable;
-    res.message = e.what();
-    return res;
-  }
-  res.rest_start = start.u;
-  res.rest_goal = goal.u;
+  if (!prepare_saccade(model_, pretension_, map_, req, res, start, goal)) return res;
+  const CostWeights w = req.weights.value_or(options_.weights);
 
   const int step = surrogate_.step_ms;
   std::vector<int> durations = req.durations_ms.empty() ? default_durations_ms() : req.durations_ms;
@@ -155,15 +141,7 @@ PlanResult NarxPlanner::plan(const PlanRequest& req) const {
   res.commands.insert(res.commands.end(), req.hold_ms, goal.u);
   res.plan_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
-  auto integrator = make_integrator(model_);
-  res.execution = execute(*integrator, req.start, req.goal, res.commands);
-  const std::size_t at = static_cast<std::size_t>((best->steps + w.window) * step);
-  if (at < res.execution.trajectory.samples.size())
-    res.prediction_error_deg = rotation_between_deg(best->predicted_end.head<3>(), res.execution.trajectory.samples[at].r);
-  if (!res.execution.trajectory.ok()) {
-    res.status = PlanStatus::SolverFailed;
-    res.message = "the physics run of the plan stopped: " + res.execution.trajectory.message;
-  }
+  execute_plan(model_, req, best->predicted_end.head<3>(), static_cast<std::size_t>((best->steps + w.window) * step), res);
   return res;
 }
 
