@@ -20,7 +20,8 @@ SurrogateRecipe SurrogateRecipe::default_recipe() {
   return r;
 }
 
-std::filesystem::path default_surrogate_path(const PlantParams& params) { return plant_cache_dir(params) / "narx-default.json"; }
+// The recipe's version is part of the name, so a changed recipe never reuses an older cached model.
+std::filesystem::path default_surrogate_path(const PlantParams& params) { return plant_cache_dir(params) / "narx-default-r2.json"; }
 
 nlohmann::json evaluation_to_json(const NarxEvaluation& e) {
   static const char* names[6] = {"r_x", "r_y", "r_z", "w_x", "w_y", "w_z"};

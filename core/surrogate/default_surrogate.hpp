@@ -1,5 +1,5 @@
 // The default surrogate of a plant: kept in the cache under the plant's hash
-// ($XDG_CACHE_HOME/eyeplant/<hash>/narx-default.json, else ~/.cache/...), trained on first use when absent.
+// ($XDG_CACHE_HOME/eyeplant/<hash>/narx-default-r2.json, else ~/.cache/...), trained on first use when absent.
 #pragma once
 
 #include <filesystem>

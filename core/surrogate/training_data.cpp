@@ -10,13 +10,14 @@
 #include <thread>
 
 #include "integrate/rk4.hpp"
+#include "pretension/pretension.hpp"
 #include "sim/simulation.hpp"
 
 namespace eyeplant {
 
 namespace {
-std::vector<Vec6> episode_commands(const PlantParams& p, const TrainingDataOptions& o, unsigned seed) {
-  std::mt19937_64 rng(seed);
+// The seeds' recipe: every motor on its own, uniform levels held for uniform times.
+std::vector<Vec6> uniform_levels(const PlantParams& p, const TrainingDataOptions& o, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> level(p.ranges.motor_min, p.ranges.motor_max);
   std::uniform_int_distribution<int> hold(o.hold_min_ms / o.step_ms, o.hold_max_ms / o.step_ms);
   std::vector<Vec6> u(o.episode_ms);
@@ -25,6 +26,25 @@ std::vector<Vec6> episode_commands(const PlantParams& p, const TrainingDataOptio
       const double l = level(rng);
       for (int k = hold(rng) * o.step_ms; k > 0 && t < o.episode_ms; --k, ++t) u[t](m) = l;
     }
+  return u;
+}
+
+// Pretension of random orientations over the goal range, with noise, held for the same random times.
+std::vector<Vec6> goal_directed_levels(const PretensionSolver& pre, const TrainingDataOptions& o, std::mt19937_64& rng) {
+  const double range = pre.model().params().ranges.goal_range;
+  std::uniform_real_distribution<double> goal(-range, range), noise(-o.goal_noise, o.goal_noise);
+  std::uniform_int_distribution<int> hold(o.hold_min_ms / o.step_ms, o.hold_max_ms / o.step_ms);
+  std::vector<Vec6> u(o.episode_ms);
+  for (int t = 0; t < o.episode_ms;) {
+    Vec6 level;
+    try {
+      level = pre.solve(Vec3(0.0, goal(rng), goal(rng))).u;
+    } catch (const PretensionError&) {
+      continue;  // an orientation that cannot be held is drawn again
+    }
+    for (int m = 0; m < kCables; ++m) level(m) = std::max(0.0, level(m) + noise(rng));
+    for (int k = hold(rng) * o.step_ms; k > 0 && t < o.episode_ms; --k, ++t) u[t] = level;
+  }
   return u;
 }
 }  // namespace
@@ -43,8 +63,12 @@ TrainingData generate_training_data(const PlantModel& model, const TrainingDataO
   std::mutex progress_mutex;
   auto worker = [&] {
     Rk4Integrator rk4(model);
+    const PretensionSolver pretension(model);
     for (int e = next++; e < episodes; e = next++) {
-      const std::vector<Vec6> u = episode_commands(model.params(), o, o.seed * 1000003u + static_cast<unsigned>(e));
+      std::mt19937_64 rng(o.seed * 1000003u + static_cast<unsigned>(e));
+      // goal-directed episodes are spread evenly: episode e is one when floor((e + 1) f) > floor(e f)
+      const bool directed = std::floor((e + 1) * o.goal_directed) > std::floor(e * o.goal_directed);
+      const std::vector<Vec6> u = directed ? goal_directed_levels(pretension, o, rng) : uniform_levels(model.params(), o, rng);
       const Trajectory traj = simulate(rk4, PlantState::at_rest(Vec3::Zero()), u);
       if (traj.ok()) {
         Sequence s;

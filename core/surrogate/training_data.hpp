@@ -4,6 +4,11 @@
 // surrogate step); 1 ms physics (RK4), down-sampled to 3 ms. The data come in episodes of 21 s, each
 // from rest at primary position; an episode that leaves the configured range is a runaway: it is
 // dropped and counted, never trained on.
+// The seeds' levels keep the eye within about +-20 deg (1-99 %), while planners move it over the whole goal
+// range (+-33 deg) with commands near the pretension of each orientation. So a fraction of the episodes
+// (`goal_directed`, default one half) holds, instead of uniform levels, the pretension of a random
+// orientation of the goal range (000 eq. 28) plus independent noise uniform in +-`goal_noise` rad per
+// motor, with the same hold times.
 #pragma once
 
 #include <functional>
@@ -20,6 +25,8 @@ struct TrainingDataOptions {
   int step_ms = 3;
   unsigned seed = 1;
   int threads = 2;
+  double goal_directed = 0.5;  // fraction of the episodes (every other one at 0.5)
+  double goal_noise = 0.6;     // rad
 };
 
 // One episode at the surrogate step: x[k] = [r, w] at t = k step_ms, u[k] held over [k, k + 1).
