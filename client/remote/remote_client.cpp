@@ -126,9 +126,9 @@ RemoteClient::Link* RemoteClient::pick_server() {
 void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std::string& planner, int in_flight,
                             const std::function<void(const RemotePlan&)>& on_reply, const std::set<std::size_t>& skip_in) {
   const std::set<std::size_t> skip = skip_in;  // a copy: the caller's set may grow as replies are recorded
-  std::deque<std::size_t> todo;
+  std::deque<std::size_t> waiting;
   for (std::size_t i = 0; i < requests.size(); ++i)
-    if (!skip.count(i)) todo.push_back(i);
+    if (!skip.count(i)) waiting.push_back(i);
   // sequence number -> request index; one sequence per request, kept across re-sends, so duplicates drop by id
   std::map<std::int64_t, std::size_t> seq_of_index_rev;
   std::map<std::size_t, std::int64_t> seq;
@@ -140,7 +140,7 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
     // re-queue what a lost server still owed
     for (const std::string& id : restarted_) {
       Link& l = *links_[id];
-      for (std::int64_t s : l.pending) todo.push_front(seq_of_index_rev[s]);
+      for (std::int64_t s : l.pending) waiting.push_front(seq_of_index_rev[s]);
       if (!l.pending.empty()) spdlog::warn("re-sending {} request(s) pending on restarted server {}", l.pending.size(), id);
       outstanding -= l.pending.size();
       l.pending.clear();
@@ -149,16 +149,16 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
     restarted_.clear();
     for (auto& [id, l] : links_)
       if (!l->alive && !l->pending.empty()) {
-        for (std::int64_t s : l->pending) todo.push_front(seq_of_index_rev[s]);
+        for (std::int64_t s : l->pending) waiting.push_front(seq_of_index_rev[s]);
         spdlog::warn("re-sending {} request(s) pending on lost server {}", l->pending.size(), id);
         outstanding -= l->pending.size();
         l->pending.clear();
       }
-    while (!todo.empty() && outstanding < static_cast<std::size_t>(std::max(1, in_flight))) {
+    while (!waiting.empty() && outstanding < static_cast<std::size_t>(std::max(1, in_flight))) {
       Link* l = pick_server();
       if (!l) break;
-      const std::size_t i = todo.front();
-      todo.pop_front();
+      const std::size_t i = waiting.front();
+      waiting.pop_front();
       if (!seq.count(i)) {
         seq[i] = next_sequence_++;
         seq_of_index_rev[seq[i]] = i;
@@ -186,7 +186,7 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
             // the server is going away: send nothing more there, and ask another for all it still owes
             for (auto& [id2, l2] : links_)
               if (l2->pending.erase(m.header.sequence_number)) --outstanding;
-            todo.push_front(it->second);
+            waiting.push_front(it->second);
             l->alive = false;
             continue;
           }
@@ -202,7 +202,7 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
     if (std::chrono::steady_clock::now() - last_progress > opt_.request_timeout)
       throw std::runtime_error("no reply for " + std::to_string(opt_.request_timeout.count() / 1000) + " s; " +
                                std::to_string(requests.size() - answered.size() - skip.size()) + " request(s) unanswered");
-    if (outstanding == 0 && !todo.empty() && !pick_server()) {
+    if (outstanding == 0 && !waiting.empty() && !pick_server()) {
       // every server is gone: wait for one to come (back)
       wait_for_servers(1);
       last_progress = std::chrono::steady_clock::now();

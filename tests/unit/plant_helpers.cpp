@@ -6,6 +6,11 @@
 
 namespace eyeplant::test {
 
+const PlantModel& default_model() {
+  static const PlantModel m(default_plant_params());
+  return m;
+}
+
 Vec3 elastic_torque(const PlantModel& model, const Vec3& r, const Vec6& u) {
   PlantData d;
   model.eval_cables(quat_from_rvec(r).toRotationMatrix(), u, d);

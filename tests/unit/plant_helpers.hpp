@@ -5,6 +5,9 @@
 
 namespace eyeplant::test {
 
+// The seeds' plant, built once per test process.
+const PlantModel& default_model();
+
 // Eye orientation (rotation vector) at which the elastic torque of constant commands u vanishes,
 // found by Newton's method on the torque with a central-difference Jacobian, from guess r0.
 Vec3 rest_orientation(const PlantModel& model, const Vec6& u, const Vec3& r0 = Vec3::Zero());

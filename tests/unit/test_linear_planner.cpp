@@ -11,13 +11,12 @@
 #include "planners/linear/linear_qp.hpp"
 #include "qp/box_qp.hpp"
 
+#include "plant_helpers.hpp"
+
 using namespace eyeplant;
 
 namespace {
-const PlantModel& model() {
-  static const PlantModel m(default_plant_params());
-  return m;
-}
+const PlantModel& model() { return test::default_model(); }
 
 LinearSaccade saccade(const Vec3& from, const Vec3& to) {
   const PretensionSolver solver(model());

@@ -8,13 +8,12 @@
 #include "pretension/pretension.hpp"
 #include "surrogate_helpers.hpp"
 
+#include "plant_helpers.hpp"
+
 using namespace eyeplant;
 
 namespace {
-const PlantModel& model() {
-  static const PlantModel m(default_plant_params());
-  return m;
-}
+const PlantModel& model() { return test::default_model(); }
 }  // namespace
 
 TEST(NarxObjective, GradientIsExact) {

@@ -9,13 +9,12 @@
 #include "sim/simulation.hpp"
 #include "integrate/cvode.hpp"
 
+#include "plant_helpers.hpp"
+
 using namespace eyeplant;
 
 namespace {
-const PlantModel& model() {
-  static const PlantModel m(default_plant_params());
-  return m;
-}
+const PlantModel& model() { return test::default_model(); }
 }  // namespace
 
 TEST(Pretension, PrimaryPositionMatchesTheSeedsVerticalAndObliqueMotors) {

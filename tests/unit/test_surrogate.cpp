@@ -11,13 +11,12 @@
 #include "surrogate/training.hpp"
 #include "surrogate_helpers.hpp"
 
+#include "plant_helpers.hpp"
+
 using namespace eyeplant;
 
 namespace {
-const PlantModel& model() {
-  static const PlantModel m(default_plant_params());
-  return m;
-}
+const PlantModel& model() { return test::default_model(); }
 
 NarxModel random_network(int hidden, unsigned seed) {
   NarxModel m;
