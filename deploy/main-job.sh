@@ -20,7 +20,7 @@ shown=0
 until grep -q "ready in domain" "$log"; do
   if ! kill -0 "$server" 2>/dev/null; then cat "$log"; echo "eyeplant-server exited before it was ready" >&2; exit 1; fi
   lines=$(wc -l < "$log")
-  if [ "$lines" -gt "$shown" ]; then tail -n +"$((shown + 1))" "$log" | grep -v "evaluation [0-9]*[1-9]," || true; shown=$lines; fi
+  if [ "$lines" -gt "$shown" ]; then tail -n +"$((shown + 1))" "$log"; shown=$lines; fi
   sleep 1
 done
 grep "ready in domain" "$log"

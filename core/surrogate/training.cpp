@@ -82,7 +82,7 @@ double nlopt_objective(unsigned n, const double* theta, double* grad, void* data
   }
   ++o.evaluations;
   o.last = loss;
-  if (*o.progress && (o.evaluations % 10 == 0 || o.evaluations == 1)) (*o.progress)(o.stage, o.evaluations, loss);
+  if (*o.progress && (o.evaluations % 50 == 0 || o.evaluations == 1)) (*o.progress)(o.stage, o.evaluations, loss);
   return loss;
 }
 
