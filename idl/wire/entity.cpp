@@ -42,7 +42,10 @@ Participant::Participant(dds_domainid_t domain, const std::string& config_path) 
     if (!in) throw std::runtime_error("cannot read the DDS configuration '" + config_path + "'");
     std::stringstream xml;
     xml << in.rdbuf();
-    domain_ = Entity(dds_create_domain(domain, xml.str().c_str()), "creating DDS domain " + std::to_string(domain) + " from '" + config_path + "'");
+    const dds_entity_t d = dds_create_domain(domain, xml.str().c_str());
+    // another participant of this process made the domain already: it is shared, with its configuration
+    if (d != DDS_RETCODE_PRECONDITION_NOT_MET)
+      domain_ = Entity(d, "creating DDS domain " + std::to_string(domain) + " from '" + config_path + "'");
   }
   participant_ = Entity(dds_create_participant(domain, nullptr, nullptr), "creating a DDS participant in domain " + std::to_string(domain));
 }

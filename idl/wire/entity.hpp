@@ -53,7 +53,8 @@ class Qos {
 };
 
 // A domain with the configuration of `config_path` (Cyclone DDS XML; empty: Cyclone's defaults or
-// CYCLONEDDS_URI) and one participant in it.
+// CYCLONEDDS_URI) and one participant in it. Further participants of the same domain in one process share
+// the first one's domain, which the first owns: it must be the last to go.
 class Participant {
  public:
   Participant(dds_domainid_t domain, const std::string& config_path);

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <random>
 #include <set>
+#include <thread>
 
 #include "io/csv.hpp"
 #include "process.hpp"
@@ -28,8 +29,9 @@ struct Env {
     setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 1);  // the servers' equilibrium map lands here
   }
   std::vector<std::string> dds() const { return {"--domain", s(domain), "--dds-config", EYEPLANT_DDS_CONFIG}; }
-  std::unique_ptr<Process> server(const std::string& id, int workers = 2) const {
+  std::unique_ptr<Process> server(const std::string& id, int workers = 2, std::vector<std::string> extra = {}) const {
     std::vector<std::string> argv = {EYEPLANT_SERVER_BIN, "--id", id, "--workers", s(workers), "--surrogate", EYEPLANT_TEST_SURROGATE};
+    argv.insert(argv.end(), extra.begin(), extra.end());
     for (const auto& a : dds()) argv.push_back(a);
     auto p = std::make_unique<Process>(argv, dir + "/" + id + "-" + s(++starts_) + ".log");
     const bool ready = test::eventually([&] { return p->output().find("ready in domain") != std::string::npos || !p->running(); },
@@ -256,4 +258,24 @@ TEST(Service, StopsCleanlyWithWorkInFlight) {
   EXPECT_NE(s1->output().find("shutting-down reply"), std::string::npos);
   ASSERT_EQ(batch.wait(std::chrono::seconds(240)), 0) << batch.output();
   EXPECT_EQ(rows(out).size(), 120u);
+}
+
+TEST(Service, IdleSessionsExpireAndSessionsAreNotShared) {
+  const Env env("sessions", 116);
+  auto srv = env.server("s1", 1, {"--session-idle-s", "1"});
+  client::RemoteOptions o;
+  o.domain = env.domain;
+  o.dds_config = EYEPLANT_DDS_CONFIG;
+  client::RemoteClient a(o), b(o);
+  a.wait_for_servers();
+  b.wait_for_servers();
+  const client::StepResult open = a.step("s1", 0, false, Vec3::Zero(), {Vec6::Constant(2.0)});
+  ASSERT_EQ(open.status, 0) << open.message;
+  // another client cannot use it
+  EXPECT_EQ(b.step("s1", open.session, false, Vec3::Zero(), {Vec6::Constant(2.0)}).status, 4);
+  EXPECT_EQ(a.step("s1", open.session, false, Vec3::Zero(), {Vec6::Constant(2.0)}).status, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(2600));  // idle beyond 1 s, and the server's 1 s sweep
+  const client::StepResult late = a.step("s1", open.session, false, Vec3::Zero(), {Vec6::Constant(2.0)});
+  EXPECT_EQ(late.status, 4);
+  EXPECT_NE(late.message.find("expired"), std::string::npos) << late.message;
 }
