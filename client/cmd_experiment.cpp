@@ -6,6 +6,8 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "experiments/experiment.hpp"
+#include "experiments/stimulation.hpp"
+#include <fstream>
 #include "planners/planner_set.hpp"
 
 namespace eyeplant::cli {
@@ -26,6 +28,18 @@ struct ExperimentCmd {
 void run(const ExperimentCmd& o) {
   if (o.name == "list") {
     for (const auto& n : paradigm_names()) std::printf("%s\n", n.c_str());
+    for (const char* n : {"stimulation-lr-mr", "stimulation-so", "half-angle"}) std::printf("%s\n", n);
+    return;
+  }
+  if (o.name == "stimulation-lr-mr" || o.name == "stimulation-so" || o.name == "half-angle") {
+    const std::string out = o.out.empty() ? "experiment-" + o.name : o.out;
+    const PlantModel model(plant_params_or_default(o.config));
+    const PretensionSolver pre(model);
+    const nlohmann::json r = o.name == "stimulation-lr-mr" ? stimulation_lr_mr(pre, out)
+                             : o.name == "stimulation-so" ? stimulation_so(pre, out)
+                                                          : half_angle(pre, out);
+    std::ofstream(std::filesystem::path(out) / "summary.json") << r.dump(2) << "\n";
+    std::printf("%s\n", r.dump(2).c_str());
     return;
   }
   const Paradigm p = make_paradigm(o.name, o.seed);

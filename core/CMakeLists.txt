@@ -41,6 +41,7 @@ add_library(eyeplant_core STATIC
   analysis/population.cpp
   paradigms/paradigms.cpp
   experiments/experiment.cpp
+  experiments/stimulation.cpp
 )
 target_include_directories(eyeplant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_core

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "experiments/experiment.hpp"
+#include "experiments/stimulation.hpp"
 #include "planners/linear/linear_planner.hpp"
 
 using namespace eyeplant;
@@ -58,4 +59,20 @@ TEST(Experiment, ContinuousRunChainsAndResumesWithoutRedoing) {
   const nlohmann::json s = write_results(dir, loaded, "continuous");
   EXPECT_EQ(s["saccades"], 6);
   EXPECT_TRUE(std::filesystem::exists(dir + "/summary.json"));
+}
+
+TEST(Stimulation, LateralAndMedialPulsesLeaveListingsPlaneLinearlyInElevation) {
+  // 001 Fig. 15: the straight-cable plant does not implement the half-angle rule; the torsion a horizontal
+  // pulse elicits grows linearly with the initial elevation, with opposite signs for LR and MR.
+  const PlantModel model(default_plant_params());
+  const PretensionSolver pre(model);
+  const nlohmann::json j = stimulation_lr_mr(pre, ::testing::TempDir() + "/eyeplant_stimulation");
+  EXPECT_GT(j["LR"]["delta_rx_vs_ry"]["slope"].get<double>(), 0.0);
+  EXPECT_LT(j["MR"]["delta_rx_vs_ry"]["slope"].get<double>(), 0.0);
+  EXPECT_GT(j["LR"]["delta_rx_vs_ry"]["r2"].get<double>(), 0.99);
+  EXPECT_GT(j["MR"]["delta_rx_vs_ry"]["r2"].get<double>(), 0.99);
+  EXPECT_GT(j["LR"]["horizontal_movement_deg_at_primary"].get<double>(), 5.0);   // LR turns the eye right
+  EXPECT_LT(j["MR"]["horizontal_movement_deg_at_primary"].get<double>(), -5.0);  // MR turns it left
+  const nlohmann::json so = stimulation_so(pre, ::testing::TempDir() + "/eyeplant_stimulation_so");
+  EXPECT_GT(so["SO"]["delta_rx_vs_rz"]["r2"].get<double>(), 0.99);
 }

@@ -1,0 +1,110 @@
+#include "experiments/stimulation.hpp"
+
+#include <cmath>
+#include <fstream>
+
+#include "analysis/regression.hpp"
+#include "integrate/integrator.hpp"
+#include "sim/simulation.hpp"
+
+namespace eyeplant {
+
+namespace {
+struct Response {
+  Vec3 start;
+  double delta_rx = 0.0;       // over the elicited movement
+  double peak_torsional_w = 0.0;  // rad/s, signed, at the peak horizontal speed
+  double delta_az_deg = 0.0;
+};
+
+Response stimulate(const PretensionSolver& pre, const Vec3& r, int muscle, const StimulationOptions& o, std::ofstream& csv, const std::string& tag) {
+  const PlantModel& model = pre.model();
+  const Vec6 hold = pre.solve(r).u;
+  const double sigma = o.fwhm_ms / 2.355;
+  std::vector<Vec6> u(o.run_ms, hold);
+  for (int t = 0; t < o.run_ms; ++t) u[t](muscle) += o.amplitude_rad * std::exp(-0.5 * std::pow((t - o.t0_ms) / sigma, 2));
+  auto integrator = make_integrator(model);
+  const Trajectory tr = simulate(*integrator, PlantState::at_rest(r), u);
+  const auto& s = tr.samples;
+  const int on = std::max(0, static_cast<int>(std::lround(o.t0_ms - 3 * sigma)));
+  std::size_t peak = on;
+  for (std::size_t k = on; k < s.size(); ++k)
+    if (std::abs(s[k].omega.z()) > std::abs(s[peak].omega.z())) peak = k;
+  std::size_t end = peak;
+  while (end + 1 < s.size() && std::abs(s[end].omega.z()) >= 0.1 * std::abs(s[peak].omega.z())) ++end;
+  Response out;
+  out.start = r;
+  out.delta_rx = s[end].r.x() - s[on].r.x();  // the integral of dr_x/dt over [on, end]
+  out.peak_torsional_w = s[peak].omega.x();
+  out.delta_az_deg = azimuth_deg(s[end].r) - azimuth_deg(s[on].r);
+  for (std::size_t k = 0; k < s.size(); ++k)
+    csv << tag << "," << s[k].t_ms << "," << r.y() << "," << r.z() << "," << s[k].r.x() << "," << s[k].r.y() << "," << s[k].r.z() << ","
+        << s[k].omega.x() << "," << s[k].omega.y() << "," << s[k].omega.z() << "\n";
+  return out;
+}
+
+nlohmann::json fit_json(const LineFit& f) { return {{"intercept", f.a}, {"slope", f.b}, {"r2", f.r2}, {"n", f.n}}; }
+
+std::ofstream open_csv(const std::filesystem::path& dir, const std::string& name) {
+  std::filesystem::create_directories(dir);
+  std::ofstream f(dir / name);
+  f << "muscle,t_ms,start_r_y,start_r_z,r_x,r_y,r_z,w_x,w_y,w_z\n";
+  return f;
+}
+
+std::vector<Vec3> elevations() {
+  std::vector<Vec3> r;
+  for (int el = -30; el <= 30; el += 5) r.push_back(rvec_from_az_el_deg(0.0, el));
+  return r;
+}
+}  // namespace
+
+nlohmann::json stimulation_lr_mr(const PretensionSolver& pre, const std::filesystem::path& dir, const StimulationOptions& o) {
+  std::ofstream csv = open_csv(dir, "stimulation.csv");
+  nlohmann::json j;
+  for (int muscle : {LR, MR}) {
+    std::vector<double> ry, drx, horizontal;
+    for (const Vec3& r : elevations()) {
+      const Response x = stimulate(pre, r, muscle, o, csv, std::string(kCableNames[muscle]));
+      ry.push_back(r.y());
+      drx.push_back(x.delta_rx);
+      horizontal.push_back(x.delta_az_deg);
+    }
+    j[std::string(kCableNames[muscle])] = {{"delta_rx_vs_ry", fit_json(fit_line(ry, drx))}, {"start_ry", ry}, {"delta_rx", drx},
+                                           {"horizontal_movement_deg_at_primary", horizontal[ry.size() / 2]}};
+  }
+  j["seeds"] = {{"LR_slope", 0.16}, {"MR_slope", -0.23}, {"r2", 0.995}};
+  return j;
+}
+
+nlohmann::json stimulation_so(const PretensionSolver& pre, const std::filesystem::path& dir, const StimulationOptions& o) {
+  std::ofstream csv = open_csv(dir, "stimulation.csv");
+  std::vector<double> rz, drx;
+  for (int i = 0; i < 10; ++i) {
+    const Vec3 r = rvec_from_az_el_deg(-22.5 + 5.0 * i, 0.0);
+    // the SO's own torsion needs no horizontal movement: take Delta r_x over the pulse and its return
+    const Response x = stimulate(pre, r, SO, o, csv, "SO");
+    rz.push_back(r.z());
+    drx.push_back(x.delta_rx);
+  }
+  return {{"SO", {{"delta_rx_vs_rz", fit_json(fit_line(rz, drx))}, {"start_rz", rz}, {"delta_rx", drx}}},
+          {"seeds", {{"intercept", -0.04}, {"slope", 0.15}, {"r2", 0.992}}}};
+}
+
+nlohmann::json half_angle(const PretensionSolver& pre, const std::filesystem::path& dir, const StimulationOptions& o) {
+  std::ofstream csv = open_csv(dir, "half_angle.csv");
+  nlohmann::json j;
+  for (int muscle : {LR, MR}) {
+    std::vector<double> ry, wx;
+    for (const Vec3& r : elevations()) {
+      const Response x = stimulate(pre, r, muscle, o, csv, std::string(kCableNames[muscle]));
+      ry.push_back(r.y());
+      wx.push_back(x.peak_torsional_w);
+    }
+    j[std::string(kCableNames[muscle])] = {{"peak_wx_vs_ry", fit_json(fit_line(ry, wx))}, {"start_ry", ry}, {"peak_wx", wx}};
+  }
+  j["seeds"] = {{"rightward", {{"intercept", 0.099}, {"slope", -7.626}}}, {"leftward", {{"intercept", -0.095}, {"slope", 3.416}}}};
+  return j;
+}
+
+}  // namespace eyeplant
