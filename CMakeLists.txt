@@ -34,6 +34,15 @@ eyeplant_require(CycloneDDS cyclonedds-dev)
 eyeplant_require(nlohmann_json nlohmann-json3-dev 3.10)
 eyeplant_require(CLI11 libcli11-dev)
 eyeplant_require(spdlog libspdlog-dev)
+# libmatio ships a pkg-config file only
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(MATIO QUIET IMPORTED_TARGET matio)
+endif()
+if(NOT MATIO_FOUND)
+  message(FATAL_ERROR "eyeplant needs libmatio: install the Debian packages 'libmatio-dev pkg-config' "
+                      "(or run deploy/install-deps.sh, which installs every dependency).")
+endif()
 
 add_subdirectory(core)
 add_subdirectory(idl)

@@ -42,11 +42,12 @@ add_library(eyeplant_core STATIC
   paradigms/paradigms.cpp
   experiments/experiment.cpp
   experiments/stimulation.cpp
+  io/mat_file.cpp
 )
 target_include_directories(eyeplant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE eyeplant_warnings NLopt::nlopt SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+  PRIVATE eyeplant_warnings NLopt::nlopt PkgConfig::MATIO SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 target_compile_features(eyeplant_core PUBLIC cxx_std_20)
 find_package(Threads REQUIRED)

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "io/csv.hpp"
+#include "io/mat_file.hpp"
 
 namespace eyeplant {
 
@@ -104,6 +105,18 @@ nlohmann::json write_results(const std::filesystem::path& dir, const std::vector
   summary["paradigm"] = paradigm;
   summary["comparison"] = compare_with_seeds(summary, paradigm);
   std::ofstream(dir / "summary.json") << summary.dump(2) << "\n";
+  std::vector<std::vector<double>> table;
+  for (const SaccadeRecord& r : recs) {
+    const SaccadeMeasures x = measure_saccade(r.samples);
+    const Vec3 st = r.start, end = r.samples.back().r;
+    table.push_back({azimuth_deg(st), elevation_deg(st), azimuth_deg(r.goal), elevation_deg(r.goal), azimuth_deg(end), elevation_deg(end),
+                     2.0 * std::atan(end.x()) * kDegPerRad, x.amplitude_deg, x.direction_deg, x.duration_ms, x.peak_velocity_deg_s,
+                     x.time_to_peak_ms, x.curvature, x.hv_velocity_correlation});
+  }
+  write_mat((dir / "results.mat").string(), summary,
+            {"start_az_deg", "start_el_deg", "goal_az_deg", "goal_el_deg", "end_az_deg", "end_el_deg", "end_torsion_deg", "amplitude_deg",
+             "direction_deg", "duration_ms", "peak_velocity_deg_s", "time_to_peak_ms", "curvature", "hv_velocity_correlation"},
+            table);
 
   const std::filesystem::path fig = dir / "figures";
   std::filesystem::create_directories(fig);

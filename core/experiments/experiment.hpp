@@ -22,7 +22,8 @@ std::vector<SaccadeRecord> run_paradigm(const Planner& planner, const Paradigm& 
 // The records of the saccades in DIR (saccades.csv and trajectories/), in index order.
 std::vector<SaccadeRecord> load_records(const std::filesystem::path& dir);
 
-// DIR/summary.json (every figure, and each beside the seeds'), DIR/figures/*.png (gnuplot); returns the summary.
+// DIR/summary.json (every figure, and each beside the seeds'), DIR/results.mat (the same for MATLAB, with the
+// per-saccade measures), DIR/figures/*.png (gnuplot); returns the summary.
 nlohmann::json write_results(const std::filesystem::path& dir, const std::vector<SaccadeRecord>& records, const std::string& paradigm);
 
 }  // namespace eyeplant
