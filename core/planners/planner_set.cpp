@@ -13,11 +13,6 @@ PlannerSet::PlannerSet(const PlantParams& params, std::filesystem::path surrogat
       log_(std::move(log)),
       narx_options_(narx_options) {}
 
-const std::vector<std::string>& PlannerSet::names() {
-  static const std::vector<std::string> n = {"linear", "narx"};
-  return n;
-}
-
 const NarxModel& PlannerSet::surrogate() {
   std::call_once(narx_once_, [this] {
     surrogate_ = std::make_unique<NarxModel>(load_or_train_surrogate(model_, surrogate_path_, log_));

@@ -20,7 +20,6 @@ class PlannerSet {
   // surrogate: a model file, or empty for the plant's cached default (trained when absent).
   explicit PlannerSet(const PlantParams& params, std::filesystem::path surrogate = {}, SurrogateLog log = {},
                       NarxPlannerOptions narx_options = {});
-  static const std::vector<std::string>& names();  // "linear", "narx"
 
   const PlantModel& model() const { return model_; }
   // Throws std::invalid_argument naming the known planners for an unknown name; loading the surrogate

@@ -23,7 +23,6 @@ class EquilibriumMap {
   // Pretension at r, warm-started from the nearest node.
   Pretension solve(const PretensionSolver& solver, const Vec3& r) const;
 
-  int size() const { return n_; }
   int held() const;
   void save(const std::filesystem::path& path, const PretensionSolver& solver) const;
   // Throws std::runtime_error when the file is corrupt or belongs to another plant, theta or floor.

@@ -81,13 +81,4 @@ uint32_t matched_readers(dds_entity_t writer) {
   return st.current_count;
 }
 
-bool wait_for_readers(dds_entity_t writer, uint32_t count, std::chrono::milliseconds timeout) {
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  while (matched_readers(writer) < count) {
-    if (std::chrono::steady_clock::now() > until) return false;
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  return true;
-}
-
 }  // namespace eyeplant::wire

@@ -74,8 +74,6 @@ std::optional<dds_guid_t> writer_participant(dds_entity_t reader, dds_instance_h
 // would be lost (discovery is not symmetric in time). False on timeout.
 bool wait_for_reader_of(dds_entity_t writer, const dds_guid_t& participant, std::chrono::milliseconds timeout);
 
-// Waits until `writer` matches at least `count` readers; false on timeout.
-bool wait_for_readers(dds_entity_t writer, uint32_t count, std::chrono::milliseconds timeout);
 uint32_t matched_readers(dds_entity_t writer);
 
 }  // namespace eyeplant::wire
