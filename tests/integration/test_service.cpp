@@ -279,3 +279,23 @@ TEST(Service, IdleSessionsExpireAndSessionsAreNotShared) {
   EXPECT_EQ(late.status, 4);
   EXPECT_NE(late.message.find("expired"), std::string::npos) << late.message;
 }
+
+TEST(Service, InterruptedBatchResumesWithoutRedoing) {
+  const Env env("resume", 117);
+  auto srv = env.server("s1");
+  const std::string goals = goals_file(env.dir, 300, 11), out = env.dir + "/out";
+  const auto args = env.client({"batch", "--goals", goals, "--out", out, "--planner", "narx", "--durations", "51,90", "--in-flight", "4"});
+  {
+    Process first(args, env.dir + "/first.log");
+    ASSERT_TRUE(test::eventually([&] { return row_count(out) > 30; }, std::chrono::seconds(120))) << first.output();
+    first.signal(SIGKILL);
+    first.wait(std::chrono::seconds(5));
+  }
+  const std::size_t before = rows(out).size();
+  ASSERT_GT(before, 20u);
+  ASSERT_LT(before, 300u);
+  Process second(args, env.dir + "/second.log");
+  ASSERT_EQ(second.wait(std::chrono::seconds(240)), 0) << second.output();
+  EXPECT_NE(second.output().find("resuming: " + std::to_string(before)), std::string::npos) << second.output();
+  EXPECT_EQ(rows(out).size(), 300u);  // every goal exactly once across both runs
+}
