@@ -53,6 +53,13 @@ SaccadeTable::~SaccadeTable() {
 void SaccadeTable::add(std::size_t index, const std::string& name, const PlanRequest& req, const PlanResult& r,
                        const std::string& source) {
   const auto& samples = r.execution.trajectory.samples;
+  // the trajectory first, complete (written aside, then renamed), so that a row always has its trajectory
+  if (!samples.empty()) {
+    const std::filesystem::path final_path = dir_ / "trajectories" / (std::to_string(index) + ".csv");
+    const std::filesystem::path tmp = final_path.string() + ".tmp";
+    write_trajectory_csv(tmp.string(), r.execution.trajectory, 0.0, false, r.commands);
+    std::filesystem::rename(tmp, final_path);
+  }
   const Vec3 end = samples.empty() ? req.start : samples.back().r;
   // the saccade's rotation (001 eq. 5) from start to end, as horizontal and vertical components
   const Vec3 rot = rvec_rotation_between(req.start, end);
@@ -63,9 +70,6 @@ void SaccadeTable::add(std::size_t index, const std::string& name, const PlanReq
                std::atan2(v, h) * kDegPerRad, r.duration_ms, r.execution.metrics.peak_velocity_deg_s, r.execution.metrics.final_error_deg,
                r.execution.metrics.slack ? 1 : 0, r.execution.metrics.settles ? 1 : 0, r.plan_time_ms, source.c_str());
   std::fflush(f_);
-  if (!samples.empty())
-    write_trajectory_csv((dir_ / "trajectories" / (std::to_string(index) + ".csv")).string(), r.execution.trajectory, 0.0, false,
-                         r.commands);
   done_.insert(index);
 }
 

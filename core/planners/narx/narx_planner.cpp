@@ -10,7 +10,11 @@
 #include "plant/plant_config.hpp"
 #include "planners/basis.hpp"
 #include "planners/duration_search.hpp"
+#include "linearize/linearization.hpp"
+#include "planners/linear/linear_planner.hpp"
+#include "planners/linear/linear_qp.hpp"
 #include "planners/narx/narx_objective.hpp"
+#include "qp/box_qp.hpp"
 
 namespace eyeplant {
 
@@ -89,6 +93,19 @@ PlanResult NarxPlanner::plan(const PlanRequest& req) const {
   p.finite_differences = options_.finite_differences;
   std::optional<Candidate> previous;
   std::string failure;
+  LinearSaccade linear{};
+  BoxQp box_qp;
+  if (options_.linear_warm_start) {
+    Equilibrium eq;
+    eq.eye_in_head = quat_from_rvec(req.start);
+    eq.u = start.u;
+    PlantParams eye_only = model_.params();
+    eye_only.head.enabled = false;
+    const PlantModel eye_model(eye_only);
+    const LinearPlant lp = discretize(linearize(eye_model, eq), model_.params().integrator.sample_time);
+    linear = {lp.A, lp.B, start.u, goal.u, Vec6::Zero()};
+    linear.xi_goal.head<3>() = log_map(eq.eye_in_head.conjugate() * quat_from_rvec(req.goal));
+  }
   auto solve = [&](int d) -> std::optional<Candidate> {
     Candidate c;
     c.steps = std::max(3, static_cast<int>(std::lround(static_cast<double>(d) / step)));
@@ -98,7 +115,17 @@ PlanResult NarxPlanner::plan(const PlanRequest& req) const {
     p.k_steps = c.steps;
     p.grad_u.resize(6 * (c.steps + 1));
     p.evaluations = 0;
-    c.mu = initial_weights(previous, n, start.u, goal.u);
+    if (options_.linear_warm_start) {
+      // the linear route's optimum for this duration (a QP, ~0.2 ms), resampled onto this basis
+      const LinearQp qp = assemble_linear_qp(linear, LinearPlannerOptions::default_weights(), c.steps * step);
+      Candidate seed;
+      seed.phi = qp.phi;
+      seed.mu = Eigen::VectorXd::Zero(qp.g.size());
+      box_qp.solve(qp.h, qp.g, Eigen::VectorXd::Zero(qp.g.size()), seed.mu);
+      c.mu = initial_weights(seed, n, start.u, goal.u);
+    } else {
+      c.mu = initial_weights(previous, n, start.u, goal.u);
+    }
     nlopt_opt opt = nlopt_create(options_.algorithm == NarxAlgorithm::Slsqp ? NLOPT_LD_SLSQP : NLOPT_LD_LBFGS, kCables * n);
     nlopt_set_min_objective(opt, narx_saccade_objective, &p);
     const std::vector<double> lower(kCables * n, 0.0);

@@ -15,7 +15,11 @@ struct NarxPlannerOptions {
   CostWeights weights = default_weights();
   NarxAlgorithm algorithm = NarxAlgorithm::Lbfgs;
   bool finite_differences = false;  // forward-difference gradients, as the seeds' fmincon did (benchmark only)
-  int max_evaluations = 60;         // objective evaluations per duration
+  // Each duration starts from the linear route's optimum for it (a QP of ~0.2 ms, resampled onto the 3 ms
+  // basis); from there 15 evaluations reach errors at most 0.21 deg on the 24 targets, where a warm start
+  // from the previous duration needed 60 (README "Nonlinear planner").
+  bool linear_warm_start = true;
+  int max_evaluations = 15;         // objective evaluations per duration
   double ftol_rel = 1e-6;
   PretensionOptions pretension;
   // 002: lambda_D 1, lambda_A 25, lambda_E 0.05 (000 Table II nonlinear: the same ratios); lambda_uacc, beta
