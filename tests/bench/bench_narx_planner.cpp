@@ -65,15 +65,21 @@ int main(int argc, char** argv) {
   seeds.algorithm = NarxAlgorithm::Slsqp;
   seeds.finite_differences = true;
   seeds.max_evaluations = 15;
+  seeds.linear_warm_start = false;  // the seeds started from the pretensions, not from the linear route
   NarxPlannerOptions slsqp;
   slsqp.algorithm = NarxAlgorithm::Slsqp;
-  const Run ours = run(model, def.model, {}, map), exact_slsqp = run(model, def.model, slsqp, map), recipe = run(model, def.model, seeds, map);
+  NarxPlannerOptions no_warm;  // the previous duration's weights as the start, 60 evaluations
+  no_warm.linear_warm_start = false;
+  no_warm.max_evaluations = 60;
+  const Run ours = run(model, def.model, {}, map), cold = run(model, def.model, no_warm, map), exact_slsqp = run(model, def.model, slsqp, map),
+            recipe = run(model, def.model, seeds, map);
   std::printf("nonlinear planner, 24-target set, 10 durations (30:20:210 ms), one core, per full plan:\n");
   auto line = [](const char* name, const Run& r) {
     std::printf("  %-44s p50 %7.1f ms  p95 %7.1f ms | final error p50 %.2f deg, max %.2f deg; settled %d of 24\n", name,
                 percentile(r.ms, 0.5), percentile(r.ms, 0.95), percentile(r.error, 0.5), percentile(r.error, 1.0), r.settled);
   };
-  line("L-BFGS, exact gradients (default)", ours);
+  line("L-BFGS, exact gradients, linear warm start", ours);
+  line("L-BFGS, exact gradients, no linear start, 60 ev", cold);
   line("SLSQP, exact gradients", exact_slsqp);
   line("seeds' recipe: SLSQP, finite differences, 15 it", recipe);
   std::printf("  speed-up of the default over the seeds' recipe: %.1fx (p50)\n", percentile(recipe.ms, 0.5) / percentile(ours.ms, 0.5));
