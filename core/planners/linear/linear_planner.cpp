@@ -58,16 +58,7 @@ PlanResult LinearPlanner::plan(const PlanRequest& req) const {
   if (!prepare_saccade(model_, pretension_, map_, req, res, start, goal)) return res;
   const CostWeights w = req.weights.value_or(options_.weights);
 
-  // Linearized at the saccade's start (000 VI-A), exact zero-order hold at the sample time.
-  Equilibrium eq;
-  eq.eye_in_head = quat_from_rvec(req.start);
-  eq.u = start.u;
-  PlantParams eye_only = model_.params();
-  eye_only.head.enabled = false;  // the seeds control the eye with the head fixed (003 ch. 5)
-  const PlantModel eye_model(eye_only);
-  const LinearPlant lp = discretize(linearize(eye_model, eq), model_.params().integrator.sample_time);
-  LinearSaccade sac{lp.A, lp.B, start.u, goal.u, Vec6::Zero()};
-  sac.xi_goal.head<3>() = log_map(eq.eye_in_head.conjugate() * quat_from_rvec(req.goal));
+  const LinearSaccade sac = linearized_saccade(model_, req.start, req.goal, start.u, goal.u);
 
   BoxQp qp(kCables * basis_size(1000));
   const std::vector<int> durations = req.durations_ms.empty() ? default_durations_ms() : req.durations_ms;
@@ -85,7 +76,7 @@ PlanResult LinearPlanner::plan(const PlanRequest& req) const {
   res.commands.insert(res.commands.end(), req.hold_ms, goal.u);
   res.plan_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
-  execute_plan(model_, req, rvec_from_quat(eq.eye_in_head * exp_map(best->predicted_end.head<3>())),
+  execute_plan(model_, req, rvec_from_quat(quat_from_rvec(req.start) * exp_map(best->predicted_end.head<3>())),
                static_cast<std::size_t>(best->qp.duration_ms + w.window), res);
   return res;
 }

@@ -1,11 +1,26 @@
 #include "planners/linear/linear_qp.hpp"
 
+#include "common/rotation.hpp"
+#include "linearize/linearization.hpp"
 #include "planners/basis.hpp"
 
 namespace eyeplant {
 
 namespace {
 using Mat6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
+}
+
+LinearSaccade linearized_saccade(const PlantModel& model, const Vec3& start, const Vec3& goal, const Vec6& u_start, const Vec6& u_goal) {
+  Equilibrium eq;
+  eq.eye_in_head = quat_from_rvec(start);
+  eq.u = u_start;
+  PlantParams eye_only = model.params();
+  eye_only.head.enabled = false;
+  const PlantModel eye_model(eye_only);
+  const LinearPlant lp = discretize(linearize(eye_model, eq), model.params().integrator.sample_time);
+  LinearSaccade s{lp.A, lp.B, u_start, u_goal, Vec6::Zero()};
+  s.xi_goal.head<3>() = log_map(eq.eye_in_head.conjugate() * quat_from_rvec(goal));
+  return s;
 }
 
 std::vector<Vec6> basis_commands(const Eigen::MatrixXd& phi, const Eigen::VectorXd& mu) {

@@ -6,6 +6,7 @@
 
 #include "planners/costs.hpp"
 #include "common/types.hpp"
+#include "plant/plant_model.hpp"
 
 namespace eyeplant {
 
@@ -18,6 +19,11 @@ struct LinearSaccade {
   Vec6 u_start, u_goal;
   Vec6 xi_goal;  // [eta_G (rad), 0]: the goal in the start's local coordinates
 };
+
+// The saccade from rest at `start` (held by u_start) to `goal` (held by u_goal) on the eye plant linearized at
+// the start (000 VI-A) and discretized with the exact zero-order hold at the sample time; the head is held
+// fixed, as the seeds control the eye (003 ch. 5).
+LinearSaccade linearized_saccade(const PlantModel& model, const Vec3& start, const Vec3& goal, const Vec6& u_start, const Vec6& u_goal);
 
 struct LinearQp {
   int duration_ms = 0;

@@ -95,17 +95,7 @@ PlanResult NarxPlanner::plan(const PlanRequest& req) const {
   std::string failure;
   LinearSaccade linear{};
   BoxQp box_qp;
-  if (options_.linear_warm_start) {
-    Equilibrium eq;
-    eq.eye_in_head = quat_from_rvec(req.start);
-    eq.u = start.u;
-    PlantParams eye_only = model_.params();
-    eye_only.head.enabled = false;
-    const PlantModel eye_model(eye_only);
-    const LinearPlant lp = discretize(linearize(eye_model, eq), model_.params().integrator.sample_time);
-    linear = {lp.A, lp.B, start.u, goal.u, Vec6::Zero()};
-    linear.xi_goal.head<3>() = log_map(eq.eye_in_head.conjugate() * quat_from_rvec(req.goal));
-  }
+  if (options_.linear_warm_start) linear = linearized_saccade(model_, req.start, req.goal, start.u, goal.u);
   auto solve = [&](int d) -> std::optional<Candidate> {
     Candidate c;
     c.steps = std::max(3, static_cast<int>(std::lround(static_cast<double>(d) / step)));
