@@ -20,13 +20,7 @@ const PlantModel& model() { return test::default_model(); }
 
 LinearSaccade saccade(const Vec3& from, const Vec3& to) {
   const PretensionSolver solver(model());
-  Equilibrium eq;
-  eq.eye_in_head = quat_from_rvec(from);
-  eq.u = solver.solve(from).u;
-  const LinearPlant d = discretize(linearize(model(), eq), 1e-3);
-  LinearSaccade s{d.A, d.B, eq.u, solver.solve(to).u, Vec6::Zero()};
-  s.xi_goal.head<3>() = log_map(eq.eye_in_head.conjugate() * quat_from_rvec(to));
-  return s;
+  return linearized_saccade(model(), from, to, solver.solve(from).u, solver.solve(to).u);
 }
 }  // namespace
 
