@@ -23,9 +23,8 @@ Candidate solve_duration(const LinearSaccade& s, const CostWeights& w, int d, Bo
   Candidate c;
   c.qp = assemble_linear_qp(s, w, d);
   const Eigen::Index nb = c.qp.phi.rows();
-  // u >= 0 through mu >= 0 (the basis is positive); start from the resting commands.
-  c.mu.resize(kCables * nb);
-  for (int ch = 0; ch < kCables; ++ch) c.mu.segment(ch * nb, nb).setConstant(s.u_start(ch));
+  // u >= 0 through mu >= 0 (the basis is positive)
+  c.mu = Eigen::VectorXd::Zero(kCables * nb);
   c.kkt = solver.solve(c.qp.h, c.qp.g, Eigen::VectorXd::Zero(c.mu.size()), c.mu).kkt_residual;
   c.costs = evaluate_linear(s, basis_commands(c.qp.phi, c.mu), w, d, &c.predicted_end);
   return c;
