@@ -109,7 +109,7 @@ void run(const BatchCmd& o) {
   nlohmann::json all = analysis;
   all["batch"] = summary;
   std::ofstream(std::filesystem::path(o.out) / "summary.json") << all.dump(2) << "\n";
-  std::printf("summary: %zu saccade(s) planned in %.1f s on %zu server(s): final error p50 %.3f deg, max %.3f deg; duration %.0f-%.0f ms; "
+  std::printf("summary: %zu saccade(s) planned in %.2f s on %zu server(s): final error p50 %.3f deg, max %.3f deg; duration %.0f-%.0f ms; "
               "peak velocity %.0f-%.0f deg/s; slack in %d, settled %d, failed %d; plan time p50 %.1f ms; results in %s\n",
               errors.size() + failed, wall, per_server.size(), percentile(errors, 0.5), percentile(errors, 1.0), percentile(duration, 0.0),
               percentile(duration, 1.0), percentile(peak, 0.0), percentile(peak, 1.0), slack, settled, failed, percentile(plan_ms, 0.5),

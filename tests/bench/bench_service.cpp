@@ -94,10 +94,17 @@ int main(int argc, char** argv) {
           out + ".log"));
     }
     int failed = 0;
-    for (auto& c : clients) failed += c->wait(std::chrono::seconds(600)) != 0;
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("%d worker(s), 3 clients x 60 nonlinear plans (3 durations each): %.1f plans/s (%.2f s; %d client(s) failed)\n", workers,
-                180.0 / s, s, failed);
+    double planning = 0.0;  // the longest client's time to its last reply (its analysis and figures come after)
+    for (auto& c : clients) {
+      failed += c->wait(std::chrono::seconds(600)) != 0;
+      std::smatch m;
+      const std::string out = c->output();
+      if (std::regex_search(out, m, std::regex("planned in ([0-9.]+) s"))) planning = std::max(planning, std::stod(m[1].str()));
+    }
+    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::printf("%d worker(s), 3 clients x 60 nonlinear plans (3 durations each): %.1f plans/s (last reply after %.2f s; "
+                "%.2f s with the clients' analyses; %d client(s) failed)\n",
+                workers, 180.0 / planning, planning, total, failed);
   }
   return 0;
 }
