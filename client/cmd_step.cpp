@@ -20,20 +20,9 @@ void run(const StepCmd& o) {
   c.wait_for_servers();
   const std::string server = c.live_servers().front();
   const client::StepResult r = c.step(server, 0, o.surrogate, parse_vec3(o.initial_rvec, "--initial-rvec"), seq.u);
-  std::FILE* f = std::fopen(o.out.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write '" + o.out + "'");
-  std::fputs("t_ms,r_x,r_y,r_z,w_x,w_y,w_z,T_IR,T_MR,T_SR,T_LR,T_IO,T_SO,slack\n", f);
-  for (const Sample& s : r.states) {
-    std::fprintf(f, "%.6g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g", seq.t0_ms + s.t_ms, s.r.x(), s.r.y(), s.r.z(), s.omega.x(),
-                 s.omega.y(), s.omega.z());
-    if (o.surrogate) {
-      std::fputs(",,,,,,,\n", f);  // the surrogate predicts no tensions and no slack
-    } else {
-      for (int m = 0; m < kCables; ++m) std::fprintf(f, ",%.8g", s.tension(m));
-      std::fprintf(f, ",%d\n", s.slack() ? 1 : 0);
-    }
-  }
-  std::fclose(f);
+  Trajectory states;
+  states.samples = r.states;
+  write_trajectory_csv(o.out, states, seq.t0_ms, false, {}, !o.surrogate);  // the surrogate predicts no tensions
   if (r.status != 0) throw std::runtime_error("server " + server + ": " + r.message + " (the states up to there are in '" + o.out + "')");
   std::printf("stepped %zu %s step(s) on server %s (session %llu)\n", seq.u.size(), o.surrogate ? "surrogate (3 ms)" : "physics (1 ms)",
               server.c_str(), static_cast<unsigned long long>(r.session));

@@ -99,7 +99,7 @@ CommandSequence read_commands_csv(const std::string& path, bool with_head, doubl
 }
 
 void write_trajectory_csv(const std::string& path, const Trajectory& traj, double t0_ms, bool with_head,
-                          std::span<const Vec6> commands) {
+                          std::span<const Vec6> commands, bool tensions) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) throw std::runtime_error("cannot write '" + path + "'");
   std::fputs("t_ms,r_x,r_y,r_z,w_x,w_y,w_z", f);
@@ -113,8 +113,12 @@ void write_trajectory_csv(const std::string& path, const Trajectory& traj, doubl
     const Sample& s = traj.samples[k];
     std::fprintf(f, "%.6g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g", t0_ms + s.t_ms, s.r.x(), s.r.y(), s.r.z(), s.omega.x(),
                  s.omega.y(), s.omega.z());
-    for (int m = 0; m < kCables; ++m) std::fprintf(f, ",%.8g", s.tension(m));
-    std::fprintf(f, ",%d", s.slack() ? 1 : 0);
+    if (tensions) {
+      for (int m = 0; m < kCables; ++m) std::fprintf(f, ",%.8g", s.tension(m));
+      std::fprintf(f, ",%d", s.slack() ? 1 : 0);
+    } else {
+      std::fputs(",,,,,,,", f);
+    }
     if (with_head) std::fprintf(f, ",%.10g,%.10g,%.10g", s.head_r.x(), s.head_r.y(), s.head_r.z());
     if (!commands.empty()) {
       const Vec6& u = commands[k < commands.size() ? k : commands.size() - 1];
