@@ -13,10 +13,15 @@
 namespace eyeplant::cli {
 
 void print_comparison(const nlohmann::json& summary) {
-  std::printf("\n%-40s %12s %12s %12s\n", "property (001 section 2.3)", "eyeplant", "seeds", "gap");
-  for (const auto& r : summary["comparison"])
-    std::printf("%-40s %12.4g %12.4g %12.4g %s\n", r["property"].get<std::string>().c_str(), r["ours"].get<double>(),
-                r["seeds"].get<double>(), r["gap"].get<double>(), r["unit"].get<std::string>().c_str());
+  std::printf("\n%-60s %10s %10s %10s\n", "property (001 section 2.3)", "eyeplant", "seeds", "gap");
+  for (const auto& r : summary["comparison"]) {
+    const std::string what = r["property"], unit = r["unit"];
+    if (r["seeds"].is_string())  // a property the seeds state in words
+      std::printf("%-60s %10.4g %10s %10s %s\n", what.c_str(), r["ours"].get<double>(), r["seeds"].get<std::string>().c_str(), "", unit.c_str());
+    else
+      std::printf("%-60s %10.4g %10.4g %10.4g %s\n", what.c_str(), r["ours"].get<double>(), r["seeds"].get<double>(), r["gap"].get<double>(),
+                  unit.c_str());
+  }
 }
 
 namespace {
@@ -38,8 +43,11 @@ void run(const ExperimentCmd& o) {
     const nlohmann::json r = o.name == "stimulation-lr-mr" ? stimulation_lr_mr(pre, out)
                              : o.name == "stimulation-so" ? stimulation_so(pre, out)
                                                           : half_angle(pre, out);
-    std::ofstream(std::filesystem::path(out) / "summary.json") << r.dump(2) << "\n";
-    std::printf("%s\n", r.dump(2).c_str());
+    nlohmann::json summary = r;
+    summary["comparison"] = compare_stimulation_with_seeds(r, o.name);
+    std::ofstream(std::filesystem::path(out) / "summary.json") << summary.dump(2) << "\n";
+    print_comparison(summary);
+    std::printf("\nresults in %s (summary.json, the runs' samples as CSV, figures/)\n", out.c_str());
     return;
   }
   const Paradigm p = make_paradigm(o.name, o.seed);

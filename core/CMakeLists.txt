@@ -39,10 +39,12 @@ add_library(eyeplant_core STATIC
   analysis/regression.cpp
   analysis/saccade_measures.cpp
   analysis/population.cpp
+  analysis/cross_coupling.cpp
   paradigms/paradigms.cpp
   experiments/experiment.cpp
   experiments/stimulation.cpp
   io/mat_file.cpp
+  io/gnuplot.cpp
 )
 target_include_directories(eyeplant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_core

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 
+#include "analysis/cross_coupling.hpp"
 #include "analysis/regression.hpp"
 
 namespace eyeplant {
@@ -82,6 +83,9 @@ nlohmann::json analyze_saccades(const std::vector<SaccadeRecord>& saccades) {
   j["main_sequence"] = {{"duration_ms", {{"e", df.a}, {"f", df.b}, {"r2", df.r2}}},
                         {"vpk_times_d_deg", {{"k", vf.a}, {"m", vf.b}, {"r2", vf.r2}}},
                         {"saturation_deg_s", df.b > 0 ? vf.b / (df.b * 1e-3) : 0.0}};
+  const MainSequence ms{df.a * 1e-3, df.b * 1e-3, vf.a, vf.b};
+  j["cross_coupling"] = cross_coupling(m, ms);
+  j["initial_position"] = initial_position_effect(m);
   j["skewness"] = {{"time_to_peak_ms", line(fit_line(r, ttp))}, {"time_to_peak_over_duration", mean(dur_s)}};
 
   // Listing's plane (eq. 11), and torsion by amplitude (000 Table III: SD and max of the deviation)
@@ -151,9 +155,12 @@ nlohmann::json compare_with_seeds(const nlohmann::json& s, const std::string& pa
   auto row = [&](const std::string& what, double ours, double seeds, const std::string& unit) {
     rows.push_back({{"property", what}, {"ours", ours}, {"seeds", seeds}, {"gap", ours - seeds}, {"unit", unit}});
   };
-  row("accuracy slope, azimuth (eq. 6)", s["accuracy"]["azimuth"]["b"], 1.0, "");
-  row("accuracy slope, elevation (eq. 6)", s["accuracy"]["elevation"]["b"], 1.0, "");
-  row("accuracy r^2, azimuth", s["accuracy"]["azimuth"]["r2"], 0.99, "");
+  auto varies = [](const nlohmann::json& fit) { return fit["r2"].get<double>() != 0.0 || fit["b"].get<double>() != 0.0; };
+  for (const char* axis : {"azimuth", "elevation"})  // a horizontal paradigm has no elevation to regress
+    if (varies(s["accuracy"][axis])) {
+      row(std::string("accuracy slope, ") + axis + " (eq. 6)", s["accuracy"][axis]["b"], 1.0, "");
+      row(std::string("accuracy r^2, ") + axis, s["accuracy"][axis]["r2"], 0.99, "");
+    }
   row("relative error", s["accuracy"]["relative_error"], 0.12, "");
   row("Vpk D slope m (eq. 7)", s["main_sequence"]["vpk_times_d_deg"]["m"], zero ? 1.448 : 1.583, "");
   row("saturation m / f (eq. 8)", s["main_sequence"]["saturation_deg_s"], zero ? 413.0 : 494.0, "deg/s");
@@ -161,9 +168,30 @@ nlohmann::json compare_with_seeds(const nlohmann::json& s, const std::string& pa
   row("Listing's plane tilt, xy", s["listing_plane"]["tilt_xy_deg"], -6.6, "deg");
   row("straight saccades (|C| < 0.03)", s["curvature"]["straight_fraction"], 0.48, "");
   row("curved saccades (|C| > 0.15)", s["curvature"]["curved_fraction"], zero ? 0.0 : 0.07, "");
-  row("H-V velocity correlation, oblique", s["hv_velocity_correlation"]["mean"], 0.82, "");
+  if (s["hv_velocity_correlation"]["oblique_saccades"].get<int>() > 0)
+    row("H-V velocity correlation, oblique", s["hv_velocity_correlation"]["mean"], 0.82, "");
+  // 000 Table III, nonlinear column: SD of the deviation from Listing's plane by amplitude bin
+  const double lp_sd[2][3] = {{0.12, 0.24, 0.18}, {0.32, 0.58, 0.67}};
+  const char* bin_names[3] = {"< 10 deg", "10-20 deg", "20-35 deg"};
+  for (int b = 0; b < 3; ++b)
+    row(std::string("LP deviation SD, ") + bin_names[b] + " (000 Table III)", s["listing_plane"]["by_amplitude"][b]["sd_deg"],
+        lp_sd[zero ? 0 : 1][b], "deg");
   row("synergy LR / MR", s["synergies"]["LR_MR"], -1.0, "");
   row("synergy SR / IR", s["synergies"]["SR_IR"], -1.0, "");
+  // eq. 12: the common-source model's RMS error over the independent model's for the component peak velocities
+  // of oblique saccades; the seeds' data follow the common source (no figure given): below 1 agrees
+  for (const char* c : {"horizontal", "vertical"}) {
+    const auto& x = s["cross_coupling"][c];
+    if (x.value("n", 0) > 0)
+      rows.push_back({{"property", std::string("RMS common source / independent, ") + c + " (eq. 12)"},
+                      {"ours", x["rms_common_source_deg_s"].get<double>() / std::max(1e-9, x["rms_independent_deg_s"].get<double>())},
+                      {"seeds", "< 1"}, {"unit", ""}});
+  }
+  if (!s["initial_position"].is_null()) {  // eq. 16, horizontal saccades of >= 6 deg
+    row("initial position g_Hon (eq. 16)", s["initial_position"]["g_Hon"], 0.39, "");
+    row("r^2 amplitude only (eq. 16)", s["initial_position"]["r2_amplitude"], 0.59, "");
+    row("r^2 amplitude and position (eq. 16)", s["initial_position"]["r2_amplitude_and_position"], 0.74, "");
+  }
   return rows;
 }
 

@@ -39,4 +39,20 @@ double correlation(const std::vector<double>& x, const std::vector<double>& y) {
   return m.sxx > 0.0 && m.syy > 0.0 ? m.sxy / std::sqrt(m.sxx * m.syy) : 0.0;
 }
 
+ZScoreFit fit_z_scores(const std::vector<double>& x1, const std::vector<double>& x2, const std::vector<double>& y) {
+  ZScoreFit f;
+  f.n = static_cast<int>(y.size());
+  const Moments a(x1, y), b(x2, y), c(x1, x2);
+  if (f.n < 4 || a.sxx <= 0.0 || b.sxx <= 0.0 || a.syy <= 0.0) return f;
+  // normal equations of the standardized regression: [1 r12; r12 1] g = [r1y; r2y]
+  const double r1y = a.sxy / std::sqrt(a.sxx * a.syy), r2y = b.sxy / std::sqrt(b.sxx * b.syy);
+  const double r12 = c.sxy / std::sqrt(c.sxx * c.syy);
+  const double det = 1.0 - r12 * r12;
+  if (det <= 1e-12) return f;
+  f.g1 = (r1y - r12 * r2y) / det;
+  f.g2 = (r2y - r12 * r1y) / det;
+  f.r2 = f.g1 * r1y + f.g2 * r2y;
+  return f;
+}
+
 }  // namespace eyeplant

@@ -1,4 +1,5 @@
-// Least-squares line y = a + b x with its coefficient of determination, and Pearson's correlation.
+// Least-squares line y = a + b x with its coefficient of determination, Pearson's correlation, and the
+// two-predictor regression on z-scores.
 #pragma once
 
 #include <vector>
@@ -12,5 +13,13 @@ struct LineFit {
 
 LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y);
 double correlation(const std::vector<double>& x, const std::vector<double>& y);
+
+// Least squares on z-scores (z = (x - mean) / SD): y^ = g1 x1^ + g2 x2^, the form of 001 eq. 16, with the
+// coefficient of determination; all zero when a variable does not vary or n < 4.
+struct ZScoreFit {
+  double g1 = 0.0, g2 = 0.0, r2 = 0.0;
+  int n = 0;
+};
+ZScoreFit fit_z_scores(const std::vector<double>& x1, const std::vector<double>& x2, const std::vector<double>& y);
 
 }  // namespace eyeplant

@@ -1,5 +1,6 @@
 #include "analysis/saccade_measures.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/regression.hpp"
@@ -49,6 +50,11 @@ SaccadeMeasures measure_saccade(const std::vector<Sample>& x, double threshold) 
     vd.push_back((v[k] - v[k - 1]) * (m.dv_deg >= 0 ? 1.0 : -1.0));
   }
   m.hv_velocity_correlation = correlation(hd, vd);
+  for (std::size_t k = 0; k < hd.size(); ++k) {
+    m.peak_h_deg_s = std::max(m.peak_h_deg_s, hd[k] * 1e3 / dt);
+    m.peak_v_deg_s = std::max(m.peak_v_deg_s, vd[k] * 1e3 / dt);
+  }
+  m.start_h_deg = azimuth_deg(x.front().r);
   return m;
 }
 

@@ -30,4 +30,8 @@ nlohmann::json stimulation_so(const PretensionSolver& pretension, const std::fil
 // velocity of the elicited horizontal movement against the initial r_y.
 nlohmann::json half_angle(const PretensionSolver& pretension, const std::filesystem::path& dir, const StimulationOptions& o = {});
 
+// The fits of one of the three results above beside the seeds', as rows of {property, ours, seeds, gap, unit}
+// (the form of compare_with_seeds); `name` is the experiment's (stimulation-lr-mr, stimulation-so, half-angle).
+nlohmann::json compare_stimulation_with_seeds(const nlohmann::json& result, const std::string& name);
+
 }  // namespace eyeplant

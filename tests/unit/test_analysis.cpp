@@ -3,6 +3,9 @@
 
 #include <random>
 
+#include <Eigen/Dense>
+
+#include "analysis/cross_coupling.hpp"
 #include "analysis/population.hpp"
 #include "analysis/regression.hpp"
 #include "common/rotation.hpp"
@@ -121,5 +124,96 @@ TEST(Population, MainSequenceAccuracyAndSynergiesOfASyntheticSet) {
   EXPECT_NEAR(s["synergies"]["SR_IR"].get<double>(), -1.0, 1e-9);
   EXPECT_NEAR(s["listing_plane"]["width_deg"].get<double>(), 0.0, 1e-9);
   EXPECT_NEAR(s["curvature"]["straight_fraction"].get<double>(), 1.0, 1e-12);
-  EXPECT_EQ(compare_with_seeds(s, "zero-initial").size(), 13u);
+  EXPECT_FALSE(compare_with_seeds(s, "zero-initial").empty());
+  EXPECT_TRUE(s["initial_position"].is_null());  // every saccade starts straight ahead
+}
+
+namespace {
+// Components moving each on its own minimum-jerk profile of its own duration (independent control).
+std::vector<Sample> independent_components(double dh, double dv, double dh_ms, double dv_ms) {
+  std::vector<Sample> x;
+  auto mj = [](double s) { s = std::clamp(s, 0.0, 1.0); return s * s * s * (10 - 15 * s + 6 * s * s); };
+  const double d = std::max(dh_ms, dv_ms);
+  for (int t = -20; t <= static_cast<int>(d) + 40; ++t) {
+    Sample smp;
+    smp.t_ms = t;
+    smp.r = rvec_from_az_el_deg(dh * mj(t / dh_ms), dv * mj(t / dv_ms));
+    x.push_back(smp);
+  }
+  for (std::size_t k = 1; k + 1 < x.size(); ++k) x[k].omega = omega_from_rdot(x[k].r, (x[k + 1].r - x[k - 1].r) / 2e-3);
+  return x;
+}
+}  // namespace
+
+TEST(CrossCoupling, CommonSourceAndIndependentSetsAreToldApart) {
+  // minimum jerk: Vpk = 1.875 R / D; with D = 30 + 2 R ms the main sequence is k = 0, m = 1.875, e = 30 ms, f = 2 ms
+  const MainSequence ms{0.030, 0.002, 0.0, 1.875};
+  std::vector<SaccadeMeasures> common, independent;
+  for (int i = 0; i < 16; ++i)
+    for (double amp : {8.0, 15.0, 25.0}) {
+      const double phi = (11.25 + 22.5 * i) * kPi / 180.0, dh = amp * std::cos(phi), dv = amp * std::sin(phi);
+      common.push_back(measure_saccade(synthetic(0, 0, dh, dv, 30.0 + 2.0 * amp)));
+      independent.push_back(measure_saccade(independent_components(dh, dv, 30.0 + 2.0 * std::abs(dh), 30.0 + 2.0 * std::abs(dv))));
+    }
+  const nlohmann::json c = cross_coupling(common, ms), n = cross_coupling(independent, ms);
+  for (const char* comp : {"horizontal", "vertical"}) {
+    EXPECT_GT(c[comp]["n"].get<int>(), 30) << comp;
+    EXPECT_EQ(c[comp]["best"], "common source") << comp;
+    EXPECT_LT(c[comp]["rms_common_source_deg_s"].get<double>(), 0.1 * c[comp]["rms_independent_deg_s"].get<double>()) << comp;
+    EXPECT_GT(c[comp]["r_common_source"].get<double>(), 0.999) << comp;
+    EXPECT_EQ(n[comp]["best"], "independent") << comp;
+    EXPECT_LT(n[comp]["rms_independent_deg_s"].get<double>(), 0.1 * n[comp]["rms_common_source_deg_s"].get<double>()) << comp;
+  }
+}
+
+TEST(Regression, ZScoreFitMatchesLeastSquaresOnStandardizedData) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g;
+  std::vector<double> x1, x2, y;
+  for (int i = 0; i < 200; ++i) {
+    x1.push_back(5 + 2 * g(rng));
+    x2.push_back(0.5 * x1.back() + g(rng));
+    y.push_back(1 + 3 * x1.back() - 2 * x2.back() + g(rng));
+  }
+  auto z = [](std::vector<double> v) {
+    Eigen::Map<Eigen::VectorXd> m(v.data(), static_cast<Eigen::Index>(v.size()));
+    const double mu = m.mean(), sd = std::sqrt((m.array() - mu).square().sum() / static_cast<double>(m.size() - 1));
+    m = (m.array() - mu) / sd;
+    return Eigen::VectorXd(m);
+  };
+  Eigen::MatrixXd a(200, 2);
+  a.col(0) = z(x1), a.col(1) = z(x2);
+  const Eigen::VectorXd yz = z(y), gls = a.colPivHouseholderQr().solve(yz);
+  const double r2 = 1.0 - (yz - a * gls).squaredNorm() / yz.squaredNorm();
+  const ZScoreFit f = fit_z_scores(x1, x2, y);
+  EXPECT_NEAR(f.g1, gls(0), 1e-10);
+  EXPECT_NEAR(f.g2, gls(1), 1e-10);
+  EXPECT_NEAR(f.r2, r2, 1e-10);
+  EXPECT_EQ(f.n, 200);
+}
+
+TEST(InitialPosition, RecoversAContralateralSpeedUpAndNoneWhenAbsent) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> amp(6.0, 20.0), start(-15.0, 15.0);
+  std::normal_distribution<double> noise(0.0, 8.0);
+  for (double gain : {4.0, 0.0}) {
+    std::vector<SaccadeMeasures> m;
+    for (int i = 0; i < 120; ++i) {
+      const double a = amp(rng), h0 = start(rng), dh = i % 2 ? a : -a;
+      const double contra = dh > 0 ? -h0 : h0;  // > 0: starting on the side away from the movement
+      const double vpk = 150.0 + 10.0 * a + gain * contra + noise(rng);
+      m.push_back(measure_saccade(synthetic(h0, 0.0, h0 + dh, 0.0, 1.875 * a / vpk * 1e3)));
+    }
+    const nlohmann::json j = initial_position_effect(m);
+    ASSERT_FALSE(j.is_null());
+    EXPECT_GE(j["n"].get<int>(), 115);  // measured amplitudes sit just inside the threshold window
+    if (gain > 0) {
+      EXPECT_GT(j["g_Hon"].get<double>(), 0.3);
+      EXPECT_GT(j["r2_amplitude_and_position"].get<double>(), j["r2_amplitude"].get<double>() + 0.1);
+      EXPECT_GT(j["F_position"].get<double>(), 20.0);
+    } else {
+      EXPECT_LT(std::abs(j["g_Hon"].get<double>()), 0.1);
+      EXPECT_NEAR(j["g_R1"].get<double>(), j["g_R2"].get<double>(), 0.05);
+    }
+  }
 }

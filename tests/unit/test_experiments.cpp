@@ -1,6 +1,7 @@
 // Paradigms (001 section 2.2) and the experiment runner: counts, ranges, chaining, resuming.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 
 #include "experiments/experiment.hpp"
@@ -59,6 +60,9 @@ TEST(Experiment, ContinuousRunChainsAndResumesWithoutRedoing) {
   const nlohmann::json s = write_results(dir, loaded, "continuous");
   EXPECT_EQ(s["saccades"], 6);
   EXPECT_TRUE(std::filesystem::exists(dir + "/summary.json"));
+  EXPECT_TRUE(s.contains("cross_coupling"));
+  for (const char* f : {"endpoints", "main_sequence", "listing_plane", "cross_coupling", "commands"})
+    EXPECT_TRUE(std::filesystem::exists(dir + "/figures/" + f + ".gp")) << f;
 }
 
 TEST(Stimulation, LateralAndMedialPulsesLeaveListingsPlaneLinearlyInElevation) {
@@ -66,7 +70,15 @@ TEST(Stimulation, LateralAndMedialPulsesLeaveListingsPlaneLinearlyInElevation) {
   // pulse elicits grows linearly with the initial elevation, with opposite signs for LR and MR.
   const PlantModel model(default_plant_params());
   const PretensionSolver pre(model);
-  const nlohmann::json j = stimulation_lr_mr(pre, ::testing::TempDir() + "/eyeplant_stimulation");
+  const std::string dir = ::testing::TempDir() + "/eyeplant_stimulation";
+  const nlohmann::json j = stimulation_lr_mr(pre, dir);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/figures/stimulation_lr_mr.gp"));
+  if (std::system("command -v gnuplot > /dev/null") == 0) {
+    EXPECT_TRUE(std::filesystem::exists(dir + "/figures/stimulation_lr_mr.png"));
+  }
+  const nlohmann::json rows = compare_stimulation_with_seeds(j, "stimulation-lr-mr");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_NEAR(rows[0]["ours"].get<double>(), j["LR"]["delta_rx_vs_ry"]["slope"].get<double>(), 1e-15);
   EXPECT_GT(j["LR"]["delta_rx_vs_ry"]["slope"].get<double>(), 0.0);
   EXPECT_LT(j["MR"]["delta_rx_vs_ry"]["slope"].get<double>(), 0.0);
   EXPECT_GT(j["LR"]["delta_rx_vs_ry"]["r2"].get<double>(), 0.99);

@@ -1,0 +1,72 @@
+#include "analysis/cross_coupling.hpp"
+
+#include <cmath>
+
+#include "analysis/regression.hpp"
+
+namespace eyeplant {
+
+double MainSequence::peak_velocity(double r) const {
+  const double d = e_s + f_s * r;
+  return d > 0.0 ? (k + m * r) / d : 0.0;
+}
+
+namespace {
+struct ModelErrors {
+  double cs = 0.0, printed = 0.0, independent = 0.0;
+  int n = 0;
+  std::vector<double> observed, predicted;
+};
+
+nlohmann::json component_json(const ModelErrors& e) {
+  if (e.n == 0) return {{"n", 0}};
+  const double cs = std::sqrt(e.cs / e.n), pr = std::sqrt(e.printed / e.n), ind = std::sqrt(e.independent / e.n);
+  const char* best = cs <= pr && cs <= ind ? "common source" : pr <= ind ? "common source (as printed)" : "independent";
+  return {{"n", e.n}, {"rms_common_source_deg_s", cs}, {"rms_printed_eq12_deg_s", pr}, {"rms_independent_deg_s", ind},
+          {"r_common_source", correlation(e.observed, e.predicted)}, {"best", best}};
+}
+}  // namespace
+
+nlohmann::json cross_coupling(const std::vector<SaccadeMeasures>& meas, const MainSequence& ms, double min_component_deg) {
+  ModelErrors h, v;
+  const double off_axis = std::sin(10.0 * kPi / 180.0);
+  for (const SaccadeMeasures& x : meas) {
+    if (x.amplitude_deg <= 1.0) continue;
+    const double phi = x.direction_deg * kPi / 180.0;
+    const double c = std::abs(std::cos(phi)), s = std::abs(std::sin(phi));
+    if (c < off_axis || s < off_axis) continue;  // near an axis the three models agree
+    auto add = [&](ModelErrors& e, double component, double share, double observed) {
+      if (component < min_component_deg) return;
+      const double cs = share * ms.peak_velocity(component / share), printed = share * ms.peak_velocity(component),
+                   ind = ms.peak_velocity(component);
+      e.cs += (observed - cs) * (observed - cs);
+      e.printed += (observed - printed) * (observed - printed);
+      e.independent += (observed - ind) * (observed - ind);
+      e.observed.push_back(observed);
+      e.predicted.push_back(cs);
+      ++e.n;
+    };
+    add(h, std::abs(x.dh_deg), c, x.peak_h_deg_s);
+    add(v, std::abs(x.dv_deg), s, x.peak_v_deg_s);
+  }
+  return {{"horizontal", component_json(h)}, {"vertical", component_json(v)}};
+}
+
+nlohmann::json initial_position_effect(const std::vector<SaccadeMeasures>& meas, double min_amplitude_deg) {
+  std::vector<double> amp, pos, vpk;
+  const double off_axis = std::sin(10.0 * kPi / 180.0);
+  for (const SaccadeMeasures& x : meas) {
+    if (x.amplitude_deg < min_amplitude_deg || std::abs(std::sin(x.direction_deg * kPi / 180.0)) > off_axis) continue;
+    amp.push_back(std::abs(x.dh_deg));
+    pos.push_back(x.dh_deg >= 0.0 ? -x.start_h_deg : x.start_h_deg);
+    vpk.push_back(x.peak_velocity_deg_s);
+  }
+  const ZScoreFit both = fit_z_scores(amp, pos, vpk);
+  if (both.n < 4 || both.r2 == 0.0) return nullptr;
+  const double g1 = correlation(amp, vpk);  // the one-predictor regression on z-scores: its slope is r
+  const double f_added = (both.r2 - g1 * g1) / std::max(1e-12, (1.0 - both.r2) / (both.n - 3));
+  return {{"n", both.n}, {"g_R1", g1}, {"r2_amplitude", g1 * g1}, {"g_R2", both.g1}, {"g_Hon", both.g2}, {"r2_amplitude_and_position", both.r2},
+          {"F_position", f_added}};
+}
+
+}  // namespace eyeplant
