@@ -40,6 +40,7 @@ add_library(eyeplant_core STATIC
   analysis/saccade_measures.cpp
   analysis/population.cpp
   analysis/cross_coupling.cpp
+  analysis/direction.cpp
   paradigms/paradigms.cpp
   experiments/experiment.cpp
   experiments/stimulation.cpp

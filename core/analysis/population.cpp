@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "analysis/cross_coupling.hpp"
+#include "analysis/direction.hpp"
 #include "analysis/regression.hpp"
 
 namespace eyeplant {
@@ -86,6 +87,7 @@ nlohmann::json analyze_saccades(const std::vector<SaccadeRecord>& saccades) {
   const MainSequence ms{df.a * 1e-3, df.b * 1e-3, vf.a, vf.b};
   j["cross_coupling"] = cross_coupling(m, ms);
   j["initial_position"] = initial_position_effect(m);
+  j["by_direction"] = direction_dependence(m);
   j["skewness"] = {{"time_to_peak_ms", line(fit_line(r, ttp))}, {"time_to_peak_over_duration", mean(dur_s)}};
 
   // Listing's plane (eq. 11), and torsion by amplitude (000 Table III: SD and max of the deviation)
@@ -187,6 +189,9 @@ nlohmann::json compare_with_seeds(const nlohmann::json& s, const std::string& pa
                       {"ours", x["rms_common_source_deg_s"].get<double>() / std::max(1e-9, x["rms_independent_deg_s"].get<double>())},
                       {"seeds", "< 1"}, {"unit", ""}});
   }
+  if (!s["by_direction"]["vertical_over_horizontal_peak_velocity"].is_null())  // 001 Fig. 11
+    rows.push_back({{"property", "peak velocity vertical / horizontal, same amplitude (Fig. 11)"},
+                    {"ours", s["by_direction"]["vertical_over_horizontal_peak_velocity"]}, {"seeds", "> 1"}, {"unit", ""}});
   if (!s["initial_position"].is_null()) {  // eq. 16, horizontal saccades of >= 6 deg
     row("initial position g_Hon (eq. 16)", s["initial_position"]["g_Hon"], 0.39, "");
     row("r^2 amplitude only (eq. 16)", s["initial_position"]["r2_amplitude"], 0.59, "");

@@ -2,7 +2,8 @@
 // accuracy regressions (eq. 6) and relative error; main sequence D = e + f R and Vpk D = k + m R (eq. 7) with
 // the saturation m / f (eq. 8); Listing's plane (eq. 11) with its width and tilt and the torsion by amplitude
 // (000 Table III); curvature (eqs. 9-10) and its histogram; the correlation of the horizontal and vertical
-// velocity of oblique saccades; cross-coupling (eq. 12) and the initial-position effect (eq. 16);
+// velocity of oblique saccades; cross-coupling (eq. 12), duration and velocity by direction (Fig. 11) and
+// the initial-position effect (eq. 16);
 // muscle-pair correlations of the command changes; time to peak velocity.
 #pragma once
 

@@ -160,6 +160,9 @@ nlohmann::json write_results(const std::filesystem::path& dir, const std::vector
                     "set ylabel 'vertical'\nplot '@measures.dat' u 9:(abs($11) >= 2 && abs(sin($9*pi/180)) > 0.17 ? $13 / V(abs($11)) : 1/0) w p pt 7 ps 0.6 t 'saccades', "
                     "abs(sin(x*pi/180)) w l lw 2 t 'common source, eq. 12 as printed', 1 w l dt 2 lw 2 t 'independent'\nunset multiplot\n");
   }
+  plot_figure(fig, "by_direction", "set title 'Peak velocity by direction (001 Fig. 11), colour = amplitude (deg)'\nset xlabel 'direction (deg)'\n"
+                                   "set ylabel 'peak velocity (deg/s)'\nset xrange [-180:180]\nset xtics 45\nset palette rgb 33,13,10\n"
+                                   "plot '@measures.dat' u 9:7:5 w p pt 7 palette notitle\n");
   if (!summary["initial_position"].is_null())  // eq. 16: horizontal saccades of >= 6 deg, start signed against the movement
     plot_figure(fig, "initial_position",
                 "set title 'Initial position (eq. 16): horizontal saccades >= 6 deg, colour = amplitude (deg)'\n"

@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 
 #include "analysis/cross_coupling.hpp"
+#include "analysis/direction.hpp"
 #include "analysis/population.hpp"
 #include "analysis/regression.hpp"
 #include "common/rotation.hpp"
@@ -215,5 +216,22 @@ TEST(InitialPosition, RecoversAContralateralSpeedUpAndNoneWhenAbsent) {
       EXPECT_LT(std::abs(j["g_Hon"].get<double>()), 0.1);
       EXPECT_NEAR(j["g_R1"].get<double>(), j["g_R2"].get<double>(), 0.05);
     }
+  }
+}
+
+TEST(Direction, VerticalSaccadesFasterThanHorizontalAreSeenPerAmplitudeBin) {
+  for (double vertical_speedup : {1.0, 1.3}) {
+    std::vector<SaccadeMeasures> m;
+    for (int i = 0; i < 8; ++i)
+      for (double amp : {8.0, 15.0, 25.0}) {
+        const double phi = 45.0 * i * kPi / 180.0, d = (30.0 + 2.0 * amp) / (std::abs(std::sin(phi)) > 0.9 ? vertical_speedup : 1.0);
+        m.push_back(measure_saccade(synthetic(0, 0, amp * std::cos(phi), amp * std::sin(phi), d)));
+      }
+    const nlohmann::json j = direction_dependence(m);
+    EXPECT_NEAR(j["vertical_over_horizontal_peak_velocity"].get<double>(), vertical_speedup, 0.02) << vertical_speedup;
+    const auto& bin = j["bins"][1];  // 10-20 deg: the 15 deg saccades, one per sector
+    for (const auto& sector : bin["sectors"]) EXPECT_EQ(sector["n"].get<int>(), 1) << sector.dump();
+    EXPECT_EQ(bin["sectors"][2]["direction_deg"].get<double>(), 90.0);
+    EXPECT_EQ(bin["sectors"][6]["direction_deg"].get<double>(), -90.0);
   }
 }
