@@ -3,6 +3,18 @@ add_library(eyeplant_remote STATIC remote/remote_client.cpp)
 target_include_directories(eyeplant_remote PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_remote PUBLIC eyeplant_wire PRIVATE eyeplant_warnings spdlog::spdlog)
 
+# The robot bridge: serial framing, transports, the 1 kHz loop, and the controller's side of the streams.
+add_library(eyeplant_bridge STATIC
+  bridge/serial_frame.cpp
+  bridge/serial_port.cpp
+  bridge/transport.cpp
+  bridge/bridge.cpp
+  bridge/robot_stream.cpp
+  bridge/robot_run.cpp
+)
+target_include_directories(eyeplant_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(eyeplant_bridge PUBLIC eyeplant_wire eyeplant_core PRIVATE eyeplant_warnings spdlog::spdlog)
+
 add_executable(eyeplant
   main.cpp
   cli_common.cpp
@@ -14,6 +26,9 @@ add_executable(eyeplant
   cmd_step.cpp
   cmd_batch.cpp
   cmd_experiment.cpp
+  cmd_bridge.cpp
+  cmd_firmware.cpp
+  cmd_execute.cpp
 )
 target_compile_definitions(eyeplant PRIVATE EYEPLANT_DEFAULT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml")
-target_link_libraries(eyeplant PRIVATE eyeplant_core eyeplant_remote eyeplant_warnings CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(eyeplant PRIVATE eyeplant_core eyeplant_remote eyeplant_bridge eyeplant_warnings CLI11::CLI11 spdlog::spdlog)

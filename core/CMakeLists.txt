@@ -46,6 +46,8 @@ add_library(eyeplant_core STATIC
   experiments/stimulation.cpp
   io/mat_file.cpp
   io/gnuplot.cpp
+  robot/safety.cpp
+  robot/emulated_robot.cpp
 )
 target_include_directories(eyeplant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_core

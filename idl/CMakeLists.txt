@@ -5,6 +5,7 @@ add_library(eyeplant_wire STATIC
   wire/entity.cpp
   wire/topics.cpp
   wire/convert.cpp
+  wire/robot_topics.cpp
 )
 target_include_directories(eyeplant_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_wire PUBLIC eyeplant_idl CycloneDDS::ddsc eyeplant_core PRIVATE eyeplant_warnings)

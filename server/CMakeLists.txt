@@ -5,3 +5,4 @@ add_executable(eyeplant-server
   sessions.cpp
 )
 target_link_libraries(eyeplant-server PRIVATE eyeplant_wire eyeplant_core eyeplant_warnings CLI11::CLI11 spdlog::spdlog)
+target_compile_definitions(eyeplant-server PRIVATE EYEPLANT_DEFAULT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml")

@@ -5,6 +5,8 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #include "server.hpp"
@@ -20,7 +22,11 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "eyeplant-server 0.1.0");
   app.add_option("--config", o.plant_config, "plant configuration (JSON); default: the seeds' plant")->check(CLI::ExistingFile);
   app.add_option("--domain", o.domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 230));
-  app.add_option("--dds-config", o.dds_config, "Cyclone DDS configuration (XML), e.g. deploy/dds/loopback.xml")->check(CLI::ExistingFile);
+  // the clients' default: the loopback configuration of deploy/ (or EYEPLANT_DDS_CONFIG)
+  const char* env = std::getenv("EYEPLANT_DDS_CONFIG");
+  if (env && *env) o.dds_config = env;
+  else if (std::filesystem::exists(EYEPLANT_DEFAULT_DDS_CONFIG)) o.dds_config = EYEPLANT_DEFAULT_DDS_CONFIG;
+  app.add_option("--dds-config", o.dds_config, "Cyclone DDS configuration (XML)")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--workers", o.workers, "worker threads that plan")->capture_default_str()->check(CLI::Range(1, 64));
   app.add_option("--id", o.id, "server id (default: host-pid); also names its request partition");
   app.add_option("--surrogate", o.surrogate, "surrogate model file (default: the plant's cached one, trained when absent)")

@@ -62,6 +62,11 @@ std::vector<SaccadeRecord> load_records(const std::filesystem::path& dir) {
 
 std::vector<SaccadeRecord> run_paradigm(const Planner& planner, const Paradigm& p, const std::filesystem::path& dir,
                                         const ExperimentProgress& progress) {
+  return run_paradigm([&](const PlanRequest& req) { return planner.plan(req); }, planner.name(), p, dir, progress);
+}
+
+std::vector<SaccadeRecord> run_paradigm(const SaccadeRunner& run, const std::string& source, const Paradigm& p,
+                                        const std::filesystem::path& dir, const ExperimentProgress& progress) {
   SaccadeTable table(dir);
   std::vector<SaccadeRecord> records;
   Vec3 start = Vec3::Zero();
@@ -77,8 +82,8 @@ std::vector<SaccadeRecord> run_paradigm(const Planner& planner, const Paradigm& 
     PlanRequest req;
     req.start = p.continuous ? start : Vec3::Zero();
     req.goal = p.goals[i].goal;
-    const PlanResult r = planner.plan(req);
-    table.add(i, p.goals[i].name, req, r, planner.name());
+    const PlanResult r = run(req);
+    table.add(i, p.goals[i].name, req, r, source);
     if (progress) progress(i, p.goals[i].name, &r);
     // a failed plan is recorded and left out of the analyses; in a chain the eye stays where it was
     if (!r.ok()) continue;

@@ -19,6 +19,12 @@ using ExperimentProgress = std::function<void(std::size_t index, const std::stri
 std::vector<SaccadeRecord> run_paradigm(const Planner& planner, const Paradigm& paradigm, const std::filesystem::path& dir,
                                         const ExperimentProgress& progress = {});
 
+// The same with any way of planning and executing a saccade (e.g. on a robot): `run` returns the plan with
+// `execution` holding the run to analyse and `commands` what drove it; `source` names it in saccades.csv.
+using SaccadeRunner = std::function<PlanResult(const PlanRequest&)>;
+std::vector<SaccadeRecord> run_paradigm(const SaccadeRunner& run, const std::string& source, const Paradigm& paradigm,
+                                        const std::filesystem::path& dir, const ExperimentProgress& progress = {});
+
 // The records of the saccades in DIR (saccades.csv and trajectories/), in index order.
 std::vector<SaccadeRecord> load_records(const std::filesystem::path& dir);
 

@@ -33,6 +33,9 @@ double gaze_angle_deg(const Vec3& a, const Vec3& b);
 // Rotation angle from a to b, deg.
 double rotation_between_deg(const Vec3& a, const Vec3& b);
 
+// The metrics of a run toward `goal`, whoever made it (the physics, or a robot's measurements), sampled every dt_ms.
+SaccadeMetrics measure_run(const Trajectory& run, const Vec3& goal, double dt_ms, const SettleCriterion& settle = {});
+
 Execution execute(Integrator& integrator, const Vec3& start, const Vec3& goal, const std::vector<Vec6>& commands,
                   const SettleCriterion& settle = {});
 

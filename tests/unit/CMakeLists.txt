@@ -19,8 +19,9 @@ add_executable(eyeplant_unit_tests
   test_analysis.cpp
   test_experiments.cpp
   test_mat_file.cpp
+  test_robot.cpp
 )
-target_link_libraries(eyeplant_unit_tests PRIVATE eyeplant_core eyeplant_warnings GTest::gtest_main PkgConfig::MATIO)
+target_link_libraries(eyeplant_unit_tests PRIVATE eyeplant_core eyeplant_bridge eyeplant_warnings GTest::gtest_main PkgConfig::MATIO)
 target_compile_definitions(eyeplant_unit_tests PRIVATE EYEPLANT_BIN="$<TARGET_FILE:eyeplant>")
 add_dependencies(eyeplant_unit_tests eyeplant)
 # caches (equilibrium maps, surrogates) of the tests stay in the build tree

@@ -1,0 +1,85 @@
+#include "bridge/robot_run.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+#include "planners/execution.hpp"
+
+namespace eyeplant::bridge {
+
+namespace {
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(std::floor(p * static_cast<double>(v.size()))));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+Sample to_sample(const MeasuredState& s, double t_ms) {
+  Sample x;
+  x.t_ms = t_ms;
+  x.r = s.r;
+  x.omega = s.w;
+  x.tension = s.tension;
+  if (s.has_tension)
+    for (int m = 0; m < kCables; ++m)
+      if (s.tension(m) <= 0.0) x.slack_mask = static_cast<std::uint8_t>(x.slack_mask | (1u << m));
+  return x;
+}
+}  // namespace
+
+RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const PlanResult& plan, int settle_ms) {
+  if (!plan.ok() || plan.commands.empty()) throw std::invalid_argument("run_on_robot: the plan failed; there is nothing to execute");
+  robot.take_states();  // what came before is not this run's
+  const std::vector<Vec6> settle(static_cast<std::size_t>(std::max(1, settle_ms)), plan.rest_start);
+  robot.stream(settle);
+  const std::vector<SentCommand> sent = robot.stream(plan.commands);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));  // the last states on their way
+  const std::vector<MeasuredState> states = robot.take_states();
+
+  RobotRun run;
+  run.commands_sent = sent.size();
+  const std::uint64_t first = sent.front().sequence, last = sent.back().sequence;
+  // the robot's run: from the last state before the first plan command took effect, through the state after the last
+  const std::size_t none = states.size();
+  std::size_t begin = none, end = none;
+  for (std::size_t k = 0; k < states.size() && end == none; ++k) {
+    if (begin == none && states[k].command_sequence >= first) begin = k;
+    if (states[k].command_sequence == last) end = k + 1;
+  }
+  if (begin == none || end == none)
+    throw std::runtime_error("of " + std::to_string(states.size()) + " robot states received, none shows the plan's commands " +
+                             std::to_string(first) + ".." + std::to_string(last) + " applied (is the bridge in hold or emergency stop?)");
+  const std::size_t from = begin > 0 ? begin - 1 : begin;
+  for (std::size_t k = from; k < end; ++k) {
+    run.measured.samples.push_back(to_sample(states[k], static_cast<double>(k - from)));
+    if (k > from) run.applied.push_back(states[k].motor);
+  }
+  run.start_error_deg = rotation_between_deg(states[from].r, req.start);
+  run.metrics = measure_run(run.measured, req.goal, 1.0);
+
+  std::vector<bool> seen(sent.size(), false);
+  std::vector<double> robot_lat, loop_lat;
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    const MeasuredState& s = states[k];
+    if (k > 0 && s.sequence > states[k - 1].sequence + 1) run.states_missed += s.sequence - states[k - 1].sequence - 1;
+    if (s.command_sequence < first || s.command_sequence > last) continue;
+    const std::size_t i = s.command_sequence - first;
+    if (seen[i]) continue;  // latency to the first state showing the command
+    seen[i] = true;
+    robot_lat.push_back(static_cast<double>(s.stamp_ns - sent[i].stamp_ns) * 1e-3);
+    loop_lat.push_back(static_cast<double>(s.received_ns - sent[i].stamp_ns) * 1e-3);
+  }
+  run.commands_missed = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), false));
+  run.robot_latency_p50_us = percentile(robot_lat, 0.5);
+  run.robot_latency_p99_us = percentile(robot_lat, 0.99);
+  run.loop_latency_p50_us = percentile(loop_lat, 0.5);
+  run.loop_latency_p99_us = percentile(loop_lat, 0.99);
+  std::vector<double> jitter;
+  for (const SentCommand& c : sent) jitter.push_back(static_cast<double>(c.sent_mono_ns - c.scheduled_ns) * 1e-3);
+  run.period_jitter_p99_us = percentile(jitter, 0.99);
+  return run;
+}
+
+}  // namespace eyeplant::bridge

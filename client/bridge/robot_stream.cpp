@@ -1,0 +1,137 @@
+#include "bridge/robot_stream.hpp"
+
+#include <time.h>
+
+#include <stdexcept>
+
+namespace eyeplant::bridge {
+
+namespace {
+using wire::Entity;
+using wire::Qos;
+
+std::int64_t mono_ns() {
+  timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+}  // namespace
+
+RobotStream::RobotStream(dds_domainid_t domain, const std::string& dds_config) : participant_(domain, dds_config), topics_(participant_.get()) {
+  Qos stream, status_q, control_q;
+  wire::set_stream_qos(stream.get());
+  wire::set_robot_status_qos(status_q.get(), 2000);
+  wire::set_robot_control_qos(control_q.get());
+  const dds_entity_t p = participant_.get();
+  cmd_writer_ = Entity(dds_create_writer(p, topics_.command.get(), stream.get(), nullptr), "creating the motor-command writer");
+  state_reader_ = Entity(dds_create_reader(p, topics_.state.get(), stream.get(), nullptr), "creating the eye-state reader");
+  status_reader_ = Entity(dds_create_reader(p, topics_.status.get(), status_q.get(), nullptr), "creating the robot-status reader");
+  control_writer_ = Entity(dds_create_writer(p, topics_.control.get(), control_q.get(), nullptr), "creating the robot-control writer");
+  waitset_ = Entity(dds_create_waitset(p), "creating a waitset");
+  guard_ = Entity(dds_create_guardcondition(p), "creating a guard condition");
+  read_cond_ = Entity(dds_create_readcondition(state_reader_.get(), DDS_ANY_STATE), "creating a read condition");
+  wire::check(dds_waitset_attach(waitset_.get(), read_cond_.get(), 0), "attaching the state reader");
+  wire::check(dds_waitset_attach(waitset_.get(), guard_.get(), 1), "attaching the guard");
+  receiver_ = std::thread([this] { receive_loop(); });
+}
+
+RobotStream::~RobotStream() {
+  stop_ = true;
+  dds_set_guardcondition(guard_.get(), true);
+  if (receiver_.joinable()) receiver_.join();
+}
+
+void RobotStream::receive_loop() {
+  wire::EyeStateMsg msg{};
+  dds_sample_info_t info;
+  while (!stop_) {
+    dds_waitset_wait(waitset_.get(), nullptr, 0, DDS_MSECS(100));
+    void* ptr = &msg;
+    while (dds_take(state_reader_.get(), &ptr, &info, 1, 1) > 0) {
+      if (!info.valid_data) continue;
+      MeasuredState s;
+      s.received_ns = wire::now_ns();
+      s.sequence = msg.sequence_number;
+      s.command_sequence = msg.command_sequence;
+      s.stamp_ns = msg.stamp_ns;
+      s.command_stamp_ns = msg.command_stamp_ns;
+      s.r = Eigen::Map<const Vec3>(msg.r);
+      s.w = Eigen::Map<const Vec3>(msg.w);
+      s.motor = Eigen::Map<const Vec6>(msg.motor);
+      s.tension = Eigen::Map<const Vec6>(msg.tension);
+      s.has_tension = msg.has_tension;
+      std::lock_guard lock(mu_);
+      states_.push_back(s);
+      recent_stamps_[recent_count_++ % recent_stamps_.size()] = s.stamp_ns;
+    }
+  }
+}
+
+std::optional<wire::RobotStatusMsg> RobotStream::status() {
+  wire::RobotStatusMsg msg{};
+  dds_sample_info_t info;
+  void* ptr = &msg;
+  // keep last 1, transient local: read (not take) the newest
+  if (dds_read(status_reader_.get(), &ptr, &info, 1, 1) > 0 && info.valid_data && info.instance_state == DDS_IST_ALIVE) return msg;
+  return std::nullopt;
+}
+
+wire::RobotStatusMsg RobotStream::wait_for_bridge(std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    const auto st = status();
+    if (st && wire::matched_readers(cmd_writer_.get()) > 0 && wire::matched_readers(control_writer_.get()) > 0) return *st;
+    if (std::chrono::steady_clock::now() > until)
+      throw std::runtime_error("no robot bridge answered within " + std::to_string(timeout.count()) +
+                               " ms (is `eyeplant bridge` running in this DDS domain?)");
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+std::vector<SentCommand> RobotStream::stream(std::span<const Vec6> u, std::chrono::microseconds period) {
+  std::vector<SentCommand> sent;
+  sent.reserve(u.size());
+  wire::MotorCommandMsg msg{};
+  const std::int64_t p = std::chrono::duration_cast<std::chrono::nanoseconds>(period).count();
+  std::int64_t next = mono_ns() + p;
+  {
+    std::lock_guard lock(mu_);
+    if (recent_count_ >= recent_stamps_.size()) {
+      // the bridge ticks where its stamps fall earliest within a period (the least delayed of the recent ones)
+      std::int64_t tick_phase = p;
+      for (std::int64_t t : recent_stamps_) tick_phase = std::min(tick_phase, t % p);
+      const std::int64_t offset = wire::now_ns() - mono_ns();  // realtime - monotonic
+      const std::int64_t phase_now = (next + offset) % p;
+      next += ((tick_phase + p / 2 - phase_now) % p + p) % p;
+    }
+  }
+  for (const Vec6& x : u) {
+    timespec ts{static_cast<time_t>(next / 1000000000LL), static_cast<long>(next % 1000000000LL)};
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+    }
+    SentCommand s;
+    s.scheduled_ns = next;
+    s.sent_mono_ns = mono_ns();
+    s.sequence = msg.sequence_number = next_sequence_++;
+    s.stamp_ns = msg.stamp_ns = wire::now_ns();
+    for (int i = 0; i < 6; ++i) msg.u[i] = x(i);
+    wire::check(dds_write(cmd_writer_.get(), &msg), "writing a motor command");
+    sent.push_back(s);
+    next += p;
+  }
+  return sent;
+}
+
+void RobotStream::control(int32_t command) {
+  wire::RobotControlMsg msg{command, control_sequence_++, wire::now_ns()};
+  wire::check(dds_write(control_writer_.get(), &msg), "writing a robot control command");
+}
+
+std::vector<MeasuredState> RobotStream::take_states() {
+  std::lock_guard lock(mu_);
+  std::vector<MeasuredState> out;
+  out.swap(states_);
+  return out;
+}
+
+}  // namespace eyeplant::bridge

@@ -1,0 +1,72 @@
+// The controller's side of the robot streams (what `eyeplant execute` and the benchmark use): a bridge found
+// through its status, motor commands streamed on a 1 kHz clock of our own, and every eye state that comes back
+// taken as it arrives on a thread of its own, so none is lost to the keep-last-1 history.
+#pragma once
+
+#include <array>
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <optional>
+#include <span>
+#include <thread>
+#include <vector>
+
+#include "common/types.hpp"
+#include "wire/robot_topics.hpp"
+
+namespace eyeplant::bridge {
+
+struct MeasuredState {
+  std::uint64_t sequence = 0, command_sequence = 0;
+  std::int64_t stamp_ns = 0, command_stamp_ns = 0, received_ns = 0;
+  Vec3 r = Vec3::Zero(), w = Vec3::Zero();
+  Vec6 motor = Vec6::Zero(), tension = Vec6::Zero();
+  bool has_tension = false;
+};
+
+struct SentCommand {
+  std::uint64_t sequence = 0;
+  std::int64_t stamp_ns = 0;
+  std::int64_t scheduled_ns = 0;  // on our clock (CLOCK_MONOTONIC), for the period jitter
+  std::int64_t sent_mono_ns = 0;
+};
+
+class RobotStream {
+ public:
+  RobotStream(dds_domainid_t domain, const std::string& dds_config);
+  ~RobotStream();
+  RobotStream(const RobotStream&) = delete;
+  RobotStream& operator=(const RobotStream&) = delete;
+
+  // The bridge's newest status, waiting up to `timeout` for one and for the command stream to match it.
+  // Throws with a sentence when no bridge answers.
+  wire::RobotStatusMsg wait_for_bridge(std::chrono::milliseconds timeout);
+  std::optional<wire::RobotStatusMsg> status();
+
+  // Streams `u`, one command per period of `period` on our own clock; returns what was sent. When the bridge's
+  // states are arriving, the clock is phase-locked to its periods: each command goes out half a period after
+  // the bridge's tick, as far as can be from the instant the bridge takes the newest command, so that clock
+  // jitter on either side does not put two commands (one lost) or none into one period.
+  std::vector<SentCommand> stream(std::span<const Vec6> u, std::chrono::microseconds period = std::chrono::microseconds(1000));
+  void control(int32_t command);  // ROBOT_CONTROL_*
+
+  // Every state received since the last call (in arrival order).
+  std::vector<MeasuredState> take_states();
+
+ private:
+  void receive_loop();
+
+  wire::Participant participant_;
+  wire::RobotTopics topics_;
+  wire::Entity cmd_writer_, state_reader_, read_cond_, status_reader_, control_writer_, waitset_, guard_;
+  std::uint64_t next_sequence_ = 1, control_sequence_ = 1;
+  std::mutex mu_;
+  std::vector<MeasuredState> states_;
+  std::array<std::int64_t, 32> recent_stamps_{};  // of the newest states, CLOCK_REALTIME
+  std::size_t recent_count_ = 0;
+  std::atomic<bool> stop_{false};
+  std::thread receiver_;
+};
+
+}  // namespace eyeplant::bridge

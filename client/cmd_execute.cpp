@@ -1,0 +1,141 @@
+// `eyeplant execute`: a server's plan streamed to a robot eye through the bridge at 1 kHz on the plan's clock,
+// the measured state recorded, and planned against measured printed; or a whole paradigm on the robot.
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+
+#include "bridge/robot_run.hpp"
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "experiments/experiment.hpp"
+#include "io/csv.hpp"
+
+namespace eyeplant::cli {
+
+namespace {
+struct ExecuteCmd {
+  std::string goal_deg, from_deg = "0,0", planner = "narx", out, experiment, out_dir;
+  int hold_ms = 150, settle_ms = 500, bridge_timeout_ms = 10000;
+  unsigned seed = 1;
+  bool json = false;
+  client::RemoteOptions dds;
+};
+
+PlanResult plan_one(client::RemoteClient& c, const PlanRequest& req, const std::string& planner) {
+  PlanResult out;
+  c.plan_all({req}, planner, 1, [&](const client::RemotePlan& p) { out = p.result; });
+  return out;
+}
+
+nlohmann::json report(const PlanRequest& req, const PlanResult& plan, const bridge::RobotRun& run) {
+  const SaccadeMeasures planned = measure_saccade(plan.execution.trajectory.samples), measured = measure_saccade(run.measured.samples);
+  const SaccadeMetrics& pm = plan.execution.metrics;
+  const SaccadeMetrics& mm = run.metrics;
+  return {{"goal_deg", {azimuth_deg(req.goal), elevation_deg(req.goal)}},
+          {"from_deg", {azimuth_deg(req.start), elevation_deg(req.start)}},
+          {"planned", {{"duration_ms", plan.duration_ms}, {"final_error_deg", pm.final_error_deg}, {"peak_velocity_deg_s", pm.peak_velocity_deg_s},
+                       {"saccade_duration_ms", planned.duration_ms}, {"slack_samples", pm.slack_samples}}},
+          {"measured", {{"final_error_deg", mm.final_error_deg}, {"peak_velocity_deg_s", mm.peak_velocity_deg_s},
+                        {"saccade_duration_ms", measured.duration_ms}, {"slack_samples", mm.slack_samples}, {"settles", mm.settles},
+                        {"start_error_deg", run.start_error_deg},
+                        {"end_vs_plan_deg", rotation_between_deg(run.measured.samples.back().r, plan.execution.trajectory.samples.back().r)}}},
+          {"stream", {{"commands_sent", run.commands_sent}, {"commands_missed", run.commands_missed}, {"states_missed", run.states_missed},
+                      {"robot_latency_us", {{"p50", run.robot_latency_p50_us}, {"p99", run.robot_latency_p99_us}}},
+                      {"loop_latency_us", {{"p50", run.loop_latency_p50_us}, {"p99", run.loop_latency_p99_us}}},
+                      {"period_jitter_p99_us", run.period_jitter_p99_us}}}};
+}
+
+void print_report(const nlohmann::json& j) {
+  const auto& p = j["planned"];
+  const auto& m = j["measured"];
+  const auto& s = j["stream"];
+  std::printf("%-22s %12s %12s\n", "", "planned", "measured");
+  std::printf("%-22s %12.3f %12.3f\n", "end-point error (deg)", p["final_error_deg"].get<double>(), m["final_error_deg"].get<double>());
+  std::printf("%-22s %12.0f %12.0f\n", "peak velocity (deg/s)", p["peak_velocity_deg_s"].get<double>(), m["peak_velocity_deg_s"].get<double>());
+  std::printf("%-22s %12.0f %12.0f\n", "duration (ms, 10 %)", p["saccade_duration_ms"].get<double>(), m["saccade_duration_ms"].get<double>());
+  std::printf("%-22s %12d %12d\n", "slack samples", p["slack_samples"].get<int>(), m["slack_samples"].get<int>());
+  std::printf("measured end against the planned end: %.4f deg; start off by %.4f deg\n", m["end_vs_plan_deg"].get<double>(),
+              m["start_error_deg"].get<double>());
+  std::printf("stream: %zu commands, %zu missed, %zu states missed; latency to the robot p50 %.0f us p99 %.0f us, round trip p50 %.0f us p99 %.0f us\n",
+              s["commands_sent"].get<std::size_t>(), s["commands_missed"].get<std::size_t>(), s["states_missed"].get<std::size_t>(),
+              s["robot_latency_us"]["p50"].get<double>(), s["robot_latency_us"]["p99"].get<double>(), s["loop_latency_us"]["p50"].get<double>(),
+              s["loop_latency_us"]["p99"].get<double>());
+}
+
+void run(const ExecuteCmd& o) {
+  if (o.goal_deg.empty() == o.experiment.empty()) throw std::runtime_error("give either --goal-deg or --experiment");
+  client::RemoteClient server(o.dds);
+  bridge::RobotStream robot(o.dds.domain, o.dds.dds_config);  // shares the client's DDS domain
+  server.wait_for_servers();
+  const wire::RobotStatusMsg st = robot.wait_for_bridge(std::chrono::milliseconds(o.bridge_timeout_ms));
+  if (st.mode == eyeplant_msg_dds__ROBOT_MODE_ESTOP || st.mode == eyeplant_msg_dds__ROBOT_MODE_FAULT)
+    throw std::runtime_error(std::string("the bridge ") + st.bridge_id + " is in " + (st.mode == eyeplant_msg_dds__ROBOT_MODE_ESTOP ? "emergency stop" : "fault") +
+                             (st.fault[0] ? std::string(": ") + st.fault : std::string()) + "; reset it first");
+  spdlog::info("bridge {} on robot {} at {} Hz", st.bridge_id, st.robot, st.rate_hz);
+
+  auto execute_one = [&](const PlanRequest& req, nlohmann::json* out) {
+    PlanResult plan = plan_one(server, req, o.planner);
+    if (!plan.ok()) return plan;
+    const bridge::RobotRun run = bridge::run_on_robot(robot, req, plan, o.settle_ms);
+    if (out) *out = report(req, plan, run);
+    plan.execution.trajectory = run.measured;  // what is analysed from here on is the robot's run
+    plan.execution.metrics = run.metrics;
+    plan.commands = run.applied;
+    return plan;
+  };
+
+  if (!o.experiment.empty()) {
+    const Paradigm p = make_paradigm(o.experiment, o.seed);
+    const std::string dir = o.out_dir.empty() ? "robot-" + o.experiment : o.out_dir;
+    Vec3 start = Vec3::Zero();  // each plan starts where the robot is
+    const auto records = run_paradigm(
+        [&](const PlanRequest& r) {
+          PlanRequest req = r;
+          req.hold_ms = o.hold_ms;
+          if (p.continuous) req.start = start;
+          const PlanResult res = execute_one(req, nullptr);
+          if (res.ok() && p.continuous) start = res.execution.trajectory.samples.back().r;
+          return res;
+        },
+        "robot:" + std::string(st.robot), p, dir, [&](std::size_t i, const std::string& name, const PlanResult* r) {
+          if (r) spdlog::info("[{}/{}] {}: {}, error {:.3f} deg on the robot", i + 1, p.goals.size(), name, to_string(r->status),
+                              r->execution.metrics.final_error_deg);
+        });
+    print_comparison(write_results(dir, records, o.experiment));
+    std::printf("\n%zu of %zu saccades executed on the robot; results in %s\n", records.size(), p.goals.size(), dir.c_str());
+    return;
+  }
+  PlanRequest req;
+  const auto [az, el] = parse_az_el(o.goal_deg, "--goal-deg");
+  const auto [az0, el0] = parse_az_el(o.from_deg, "--from-deg");
+  req.goal = rvec_from_az_el_deg(az, el);
+  req.start = rvec_from_az_el_deg(az0, el0);
+  req.hold_ms = o.hold_ms;
+  nlohmann::json j;
+  const PlanResult res = execute_one(req, &j);
+  if (!res.ok()) throw std::runtime_error(std::string(to_string(res.status)) + ": " + res.message);
+  if (!o.out.empty()) write_trajectory_csv(o.out, res.execution.trajectory, 0.0, false, res.commands);
+  if (o.json) std::printf("%s\n", j.dump().c_str());
+  else print_report(j);
+}
+}  // namespace
+
+void add_execute_command(CLI::App& app) {
+  auto o = std::make_shared<ExecuteCmd>();
+  auto* cmd = app.add_subcommand("execute", "Plan on a server and execute on the robot through the bridge; planned against measured");
+  cmd->add_option("--goal-deg", o->goal_deg, "goal AZ,EL in deg (rightward and upward positive)");
+  cmd->add_option("--from-deg", o->from_deg, "start AZ,EL in deg: the robot is brought to rest there first")->capture_default_str();
+  cmd->add_option("--experiment", o->experiment, "a paradigm on the robot instead (see `eyeplant experiment list`)");
+  cmd->add_option("--out-dir", o->out_dir, "the paradigm's results (default robot-NAME; an existing one is resumed)");
+  cmd->add_option("--seed", o->seed, "seed of the paradigm's goals")->capture_default_str();
+  cmd->add_option("--planner", o->planner, "narx or linear")->capture_default_str();
+  cmd->add_option("--hold-ms", o->hold_ms, "fixation after the saccade (100-2000 ms)")->capture_default_str();
+  cmd->add_option("--settle-ms", o->settle_ms, "time at the start's pretension before the plan")->capture_default_str()->check(CLI::Range(1, 10000));
+  cmd->add_option("--bridge-timeout-ms", o->bridge_timeout_ms, "how long to wait for a bridge")->capture_default_str();
+  cmd->add_option("--out", o->out, "write the measured trajectory (simulate format, with the applied motor angles)");
+  cmd->add_flag("--json", o->json, "print planned against measured as JSON");
+  add_dds_options(*cmd, o->dds);
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace eyeplant::cli

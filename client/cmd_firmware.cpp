@@ -1,0 +1,104 @@
+// `eyeplant robot-firmware`: an emulated motor firmware on a pseudo-terminal that speaks the bridge's serial
+// framing: it takes motor-command frames, drives the emulated robot on its own 1 kHz clock and answers each
+// period with an eye-state frame. It stands in for the prototype's firmware in tests.
+#include <spdlog/spdlog.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+
+#include "bridge/serial_frame.hpp"
+#include "bridge/serial_port.hpp"
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "pretension/pretension.hpp"
+#include "robot/emulated_robot.hpp"
+
+namespace eyeplant::cli {
+
+void add_emulated_robot_options(CLI::App& cmd, EmulatedRobotOptions& e);
+
+namespace {
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop = true; }
+
+struct FirmwareCmd {
+  std::string link, config;
+  EmulatedRobotOptions emulated;
+  double seconds = 0.0;
+};
+
+void run(const FirmwareCmd& o) {
+  const PlantModel model(plant_params_or_default(o.config));
+  const Vec6 hold = PretensionSolver(model).solve(Vec3::Zero()).u;
+  EmulatedRobot robot(model, o.emulated, Vec3::Zero(), hold);
+  const bridge::PtyPair pty = bridge::open_pty();
+  bridge::SerialPort port(pty.master);
+  std::filesystem::remove(o.link);
+  std::filesystem::create_symlink(pty.slave_path, o.link);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  spdlog::info("robot firmware on {} ({}), ready", o.link, pty.slave_path);
+
+  bridge::FrameParser parser;
+  RobotCommand latest{hold, 0, 0};
+  std::uint32_t frames_out = 0, last_in = 0;
+  std::uint64_t lost_in = 0, periods = 0;
+  std::array<std::uint8_t, 1024> buf;
+  timespec next;
+  clock_gettime(CLOCK_MONOTONIC, &next);
+  const std::uint64_t max_periods = o.seconds > 0 ? static_cast<std::uint64_t>(o.seconds * 1000) : 0;
+  while (!g_stop && (max_periods == 0 || periods < max_periods)) {
+    next.tv_nsec += 1000000;
+    if (next.tv_nsec >= 1000000000) next.tv_nsec -= 1000000000, ++next.tv_sec;
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr) == EINTR) {
+    }
+    for (std::size_t n; (n = port.read_some(buf)) > 0;)
+      parser.feed(std::span<const std::uint8_t>(buf.data(), n),
+                  [&](const bridge::CommandFrame& f) {
+                    if (last_in > 0 && f.sequence > last_in + 1) lost_in += f.sequence - last_in - 1;
+                    last_in = f.sequence;
+                    if (f.u.allFinite()) latest = {f.u, f.command_sequence, 0};
+                  },
+                  [](const bridge::StateFrame&) {});
+    ++periods;
+    RobotMeasurement m;
+    try {
+      m = robot.step(latest);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(std::string("the emulated robot failed: ") + e.what());
+    }
+    bridge::StateFrame s;
+    s.sequence = ++frames_out;
+    s.command_sequence = static_cast<std::uint32_t>(m.command_sequence);
+    s.time_us = static_cast<std::uint32_t>(periods * 1000);
+    s.r = m.r;
+    s.w = m.w;
+    s.motor = m.motor;
+    s.tension = m.tension;
+    bridge::FrameBytes bytes;
+    const std::size_t len = bridge::encode(s, bytes);
+    port.write_all(std::span<const std::uint8_t>(bytes.data(), len));  // nobody listening yet: dropped
+  }
+  std::filesystem::remove(o.link);
+  const auto& c = parser.counters();
+  std::printf("firmware: %llu periods, %llu command frames, %llu rejected (%llu bad CRC, %llu bad length), %llu lost\n",
+              static_cast<unsigned long long>(periods), static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(c.rejected()),
+              static_cast<unsigned long long>(c.bad_crc), static_cast<unsigned long long>(c.bad_length), static_cast<unsigned long long>(lost_in));
+}
+}  // namespace
+
+void add_firmware_command(CLI::App& app) {
+  auto o = std::make_shared<FirmwareCmd>();
+  auto* cmd = app.add_subcommand("robot-firmware", "Emulated robot firmware on a pseudo-terminal, speaking the bridge's serial framing");
+  cmd->add_option("--link", o->link, "make this path a symlink to the pseudo-terminal the bridge opens (serial:PATH)")->required();
+  cmd->add_option("--seconds", o->seconds, "stop after this long (default: at SIGINT / SIGTERM)")->check(CLI::NonNegativeNumber);
+  add_emulated_robot_options(*cmd, o->emulated);
+  add_config_option(*cmd, o->config);
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace eyeplant::cli

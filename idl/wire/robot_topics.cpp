@@ -1,0 +1,45 @@
+#include "wire/robot_topics.hpp"
+
+#include <time.h>
+
+namespace eyeplant::wire {
+
+void set_stream_qos(dds_qos_t* q) {
+  dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+  dds_qset_deadline(q, DDS_MSECS(kStreamDeadlineMs));
+}
+
+void set_robot_status_qos(dds_qos_t* q, int lease_ms) {
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 1);
+  dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
+  dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(lease_ms));
+}
+
+void set_robot_control_qos(dds_qos_t* q) {
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
+  dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+}
+
+namespace {
+Entity topic(dds_entity_t participant, const dds_topic_descriptor_t* desc, const char* name) {
+  return Entity(dds_create_topic(participant, desc, name, nullptr, nullptr), std::string("creating topic ") + name);
+}
+}  // namespace
+
+RobotTopics::RobotTopics(dds_entity_t participant)
+    : command(topic(participant, &eyeplant_msg_dds__MotorCommand__desc, kMotorCommandTopic)),
+      state(topic(participant, &eyeplant_msg_dds__EyeState__desc, kEyeStateTopic)),
+      status(topic(participant, &eyeplant_msg_dds__RobotStatus__desc, kRobotStatusTopic)),
+      control(topic(participant, &eyeplant_msg_dds__RobotControl__desc, kRobotControlTopic)) {}
+
+std::int64_t now_ns() {
+  timespec ts;
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
+}  // namespace eyeplant::wire

@@ -1,0 +1,36 @@
+// The robot streams' topics and QoS (ROS 2 names: rt/ prefix, sensor-data style QoS for the 1 kHz streams).
+#pragma once
+
+#include "eyeplant.h"
+#include "wire/entity.hpp"
+
+namespace eyeplant::wire {
+
+using MotorCommandMsg = eyeplant_msg_dds__MotorCommand_;
+using EyeStateMsg = eyeplant_msg_dds__EyeState_;
+using RobotStatusMsg = eyeplant_msg_dds__RobotStatus_;
+using RobotControlMsg = eyeplant_msg_dds__RobotControl_;
+
+inline constexpr const char* kMotorCommandTopic = "rt/eyeplant/robot/motor_command";
+inline constexpr const char* kEyeStateTopic = "rt/eyeplant/robot/eye_state";
+inline constexpr const char* kRobotStatusTopic = "rt/eyeplant/robot/status";
+inline constexpr const char* kRobotControlTopic = "rt/eyeplant/robot/control";
+
+// A stalled stream is seen within this many milliseconds (five periods at 1 kHz).
+inline constexpr int kStreamDeadlineMs = 5;
+
+// Motor commands and eye state: best effort, keep last 1, volatile, with the stream deadline.
+void set_stream_qos(dds_qos_t* q);
+// Robot status: reliable, transient-local, keep last 1, with a liveliness lease. Control: reliable, keep all.
+void set_robot_status_qos(dds_qos_t* q, int lease_ms);
+void set_robot_control_qos(dds_qos_t* q);
+
+struct RobotTopics {
+  Entity command, state, status, control;
+  explicit RobotTopics(dds_entity_t participant);
+};
+
+// Wall-clock time in ns (CLOCK_REALTIME: the stamps of the robot streams).
+std::int64_t now_ns();
+
+}  // namespace eyeplant::wire

@@ -1,0 +1,165 @@
+// The robot side without DDS: the safety layer, the emulated robot against the physics, the serial framing.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "bridge/serial_frame.hpp"
+#include "plant_helpers.hpp"
+#include "pretension/pretension.hpp"
+#include "robot/emulated_robot.hpp"
+#include "robot/safety.hpp"
+#include "sim/simulation.hpp"
+
+using namespace eyeplant;
+using namespace eyeplant::bridge;
+
+TEST(Safety, ClampsRangeAndSlewAndCountsEach) {
+  SafetyLimits l;
+  l.u_min = 0.0, l.u_max = 4.0, l.max_slew = 100.0, l.hold_timeout_ms = 50;  // 0.1 rad per 1 ms period
+  const Vec6 hold = Vec6::Constant(2.0);
+  SafetyFilter f(l, hold);
+  EXPECT_EQ(f.mode(), RobotMode::Hold);
+  Vec6 c = hold;
+  c(LR) = 9.0;   // beyond the range
+  c(MR) = 1.95;  // within a slew step
+  Vec6 out = f.update(1.0, &c);
+  EXPECT_EQ(f.mode(), RobotMode::Running);
+  EXPECT_NEAR(out(LR), 2.1, 1e-12);  // slew-limited toward the clamped 4.0
+  EXPECT_NEAR(out(MR), 1.95, 1e-12);
+  EXPECT_EQ(f.counters().range_clamps, 1u);
+  EXPECT_EQ(f.counters().slew_clamps, 1u);
+  for (int t = 2; t < 30; ++t) out = f.update(t, &c);
+  EXPECT_NEAR(out(LR), 4.0, 1e-12);  // reaches the range's end, never beyond
+  Vec6 bad = hold;
+  bad(IO) = std::nan("");
+  out = f.update(30.0, &bad);
+  EXPECT_EQ(f.counters().rejected, 1u);
+  EXPECT_TRUE(out.allFinite());
+}
+
+TEST(Safety, HoldsAfterTheTimeoutAndResumesOnTheNextCommand) {
+  SafetyLimits l;
+  l.hold_timeout_ms = 20;
+  const Vec6 hold = Vec6::Constant(2.0);
+  SafetyFilter f(l, hold);
+  Vec6 c = hold;
+  c(SR) += 0.3;
+  f.update(0.0, &c);
+  for (int t = 1; t <= 20; ++t) f.update(t, nullptr);
+  EXPECT_EQ(f.mode(), RobotMode::Running);  // 20 ms without a command: not yet
+  f.update(21.0, nullptr);
+  EXPECT_EQ(f.mode(), RobotMode::Hold);
+  EXPECT_EQ(f.counters().holds, 1u);
+  EXPECT_TRUE(f.output().isApprox(hold));  // 0.3 rad within one period at the default slew
+  f.update(22.0, &c);
+  EXPECT_EQ(f.mode(), RobotMode::Running);
+}
+
+TEST(Safety, EmergencyStopActsInTheNextPeriodAndLatchesUntilReset) {
+  SafetyLimits l;
+  const Vec6 hold = Vec6::Constant(2.0);
+  SafetyFilter f(l, hold);
+  Vec6 c = hold;
+  c(LR) += 1.0;
+  for (int t = 0; t < 5; ++t) f.update(t, &c);
+  ASSERT_TRUE(f.output().isApprox(c));
+  f.emergency_stop();
+  EXPECT_TRUE(f.update(5.0, &c).isApprox(hold));  // commands keep coming: ignored
+  for (int t = 6; t < 100; ++t) EXPECT_TRUE(f.update(t, &c).isApprox(hold));
+  EXPECT_EQ(f.mode(), RobotMode::Estop);
+  f.set_fault(true);
+  f.set_fault(false);
+  f.update(100.0, &c);
+  EXPECT_EQ(f.mode(), RobotMode::Estop);  // a cleared fault does not end the stop
+  f.reset();
+  EXPECT_EQ(f.mode(), RobotMode::Hold);
+  f.update(101.0, &c);
+  EXPECT_EQ(f.mode(), RobotMode::Running);
+}
+
+TEST(EmulatedRobot, NoiseFreeRunIsThePhysicsOfTheAppliedCommandsShiftedByTheLatency) {
+  const PlantModel model(default_plant_params());
+  const Vec6 hold = PretensionSolver(model).solve(Vec3::Zero()).u;
+  std::vector<Vec6> u(300, hold);
+  for (int t = 20; t < 300; ++t) u[t](LR) = hold(LR) + 0.4 * std::sin(0.03 * t), u[t](MR) = hold(MR) - 0.4 * std::sin(0.03 * t);
+  for (int latency : {0, 7}) {
+    EmulatedRobotOptions o;
+    o.latency_periods = latency;
+    EmulatedRobot robot(model, o, Vec3::Zero(), hold);
+    std::vector<RobotMeasurement> m;
+    for (std::size_t t = 0; t < u.size(); ++t) m.push_back(robot.step({u[t], t + 1, 0}));
+    std::vector<Vec6> applied(u.size(), hold);
+    for (std::size_t t = latency; t < u.size(); ++t) applied[t] = u[t - latency];
+    auto integrator = make_integrator(model);
+    const Trajectory ref = simulate(*integrator, PlantState::at_rest(Vec3::Zero()), applied);
+    for (std::size_t t = 0; t < u.size(); ++t) {
+      ASSERT_LT((m[t].r - ref.samples[t + 1].r).norm(), 1e-14) << "latency " << latency << " t " << t;
+      EXPECT_EQ(m[t].command_sequence, t >= static_cast<std::size_t>(latency) ? t + 1 - latency : 0u);
+    }
+  }
+  EmulatedRobotOptions noisy;
+  noisy.noise_r = 1e-3;
+  EmulatedRobot a(model, noisy, Vec3::Zero(), hold), b(model, {}, Vec3::Zero(), hold);
+  std::vector<double> e;
+  for (int t = 0; t < 2000; ++t) e.push_back((a.step({hold, 1, 0}).r - b.step({hold, 1, 0}).r).x());
+  double ss = 0;
+  for (double x : e) ss += x * x;
+  EXPECT_NEAR(std::sqrt(ss / static_cast<double>(e.size())), 1e-3, 1e-4);  // the set SD
+}
+
+TEST(SerialFrame, CrcMatchesTheStandardCheckValue) {
+  const std::string check = "123456789";
+  EXPECT_EQ(crc16_ccitt(std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(check.data()), check.size())), 0x29B1);
+}
+
+TEST(SerialFrame, RoundTripsAndSurvivesGarbageBadCrcTruncationAndSplitting) {
+  StateFrame s;
+  s.sequence = 7;
+  s.command_sequence = 123456;
+  s.time_us = 4000000;
+  s.r = Vec3(0.01, -0.2, 0.3);
+  s.w = Vec3(1, 2, -3);
+  s.motor << 1, 2, 3, 4, 5, 6;
+  s.tension << 3.5, 0, 2, 1, 4, 5;
+  CommandFrame c;
+  c.sequence = 9;
+  c.command_sequence = 77;
+  c.u << 2.0, 2.1, 1.9, 1.8, 2.2, 2.05;
+  FrameBytes fs, fc;
+  const std::size_t ns = encode(s, fs), nc = encode(c, fc);
+  EXPECT_EQ(ns, 3 + 5 + kStatePayload + 2);
+  EXPECT_EQ(nc, 3 + 5 + kCommandPayload + 2);
+
+  std::vector<std::uint8_t> stream;
+  std::mt19937 rng(1);
+  for (int i = 0; i < 200; ++i) stream.push_back(static_cast<std::uint8_t>(rng() & 0x7F));  // garbage (no 0xA5)
+  stream.insert(stream.end(), fs.begin(), fs.begin() + static_cast<std::ptrdiff_t>(ns));  // 1 good state
+  FrameBytes bad = fs;
+  bad[20] ^= 0x10;
+  stream.insert(stream.end(), bad.begin(), bad.begin() + static_cast<std::ptrdiff_t>(ns));  // bad CRC
+  stream.insert(stream.end(), fs.begin(), fs.begin() + 40);                                 // truncated
+  stream.insert(stream.end(), fc.begin(), fc.begin() + static_cast<std::ptrdiff_t>(nc));  // 1 good command
+  stream.push_back(kSync0), stream.push_back(kSync1), stream.push_back(200), stream.push_back(kStateFrame);  // a length that does not fit
+  stream.insert(stream.end(), fs.begin(), fs.begin() + static_cast<std::ptrdiff_t>(ns));  // 1 good state
+
+  for (std::size_t piece : {std::size_t{1}, std::size_t{7}, std::size_t{4096}}) {
+    FrameParser p;
+    std::vector<StateFrame> states;
+    std::vector<CommandFrame> commands;
+    for (std::size_t i = 0; i < stream.size(); i += piece)
+      p.feed(std::span<const std::uint8_t>(stream.data() + i, std::min(piece, stream.size() - i)),
+             [&](const CommandFrame& f) { commands.push_back(f); }, [&](const StateFrame& f) { states.push_back(f); });
+    ASSERT_EQ(states.size(), 2u) << piece;
+    ASSERT_EQ(commands.size(), 1u) << piece;
+    EXPECT_EQ(p.counters().frames, 3u);
+    EXPECT_EQ(p.counters().bad_crc, 2u) << piece;  // the flipped bit and the truncated frame
+    EXPECT_GE(p.counters().bad_length, 1u) << piece;
+    const StateFrame& got = states.back();
+    EXPECT_EQ(got.command_sequence, 123456u);
+    EXPECT_EQ(got.time_us, 4000000u);
+    EXPECT_LT((got.r - s.r).norm(), 1e-7);  // binary32
+    EXPECT_LT((got.tension - s.tension).norm(), 1e-6);
+    EXPECT_EQ(commands[0].command_sequence, 77u);
+    EXPECT_LT((commands[0].u - c.u).norm(), 1e-6);
+  }
+}
