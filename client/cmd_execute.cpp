@@ -27,6 +27,8 @@ PlanResult plan_one(client::RemoteClient& c, const PlanRequest& req, const std::
   return out;
 }
 
+nlohmann::json pct(const bridge::Percentiles& p) { return {{"p50", p.p50}, {"p99", p.p99}, {"max", p.max}}; }
+
 nlohmann::json report(const PlanRequest& req, const PlanResult& plan, const bridge::RobotRun& run) {
   const SaccadeMeasures planned = measure_saccade(plan.execution.trajectory.samples), measured = measure_saccade(run.measured.samples);
   const SaccadeMetrics& pm = plan.execution.metrics;
@@ -39,10 +41,10 @@ nlohmann::json report(const PlanRequest& req, const PlanResult& plan, const brid
                         {"saccade_duration_ms", measured.duration_ms}, {"slack_samples", mm.slack_samples}, {"settles", mm.settles},
                         {"start_error_deg", run.start_error_deg},
                         {"end_vs_plan_deg", rotation_between_deg(run.measured.samples.back().r, plan.execution.trajectory.samples.back().r)}}},
-          {"stream", {{"commands_sent", run.commands_sent}, {"commands_missed", run.commands_missed}, {"states_missed", run.states_missed},
-                      {"robot_latency_us", {{"p50", run.robot_latency_p50_us}, {"p99", run.robot_latency_p99_us}}},
-                      {"loop_latency_us", {{"p50", run.loop_latency_p50_us}, {"p99", run.loop_latency_p99_us}}},
-                      {"period_jitter_p99_us", run.period_jitter_p99_us}}}};
+          {"stream", {{"commands_sent", run.stream.commands_sent}, {"commands_missed", run.stream.commands_missed},
+                      {"states_missed", run.stream.states_missed}, {"robot_latency_us", pct(run.stream.robot_latency_us)},
+                      {"loop_latency_us", pct(run.stream.loop_latency_us)}, {"send_jitter_us", pct(run.stream.send_jitter_us)},
+                      {"bridge_jitter_us", pct(run.stream.bridge_jitter_us)}}}};
 }
 
 void print_report(const nlohmann::json& j) {

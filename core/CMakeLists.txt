@@ -32,6 +32,7 @@ add_library(eyeplant_core STATIC
   surrogate/evaluation.cpp
   surrogate/narx_file.cpp
   surrogate/default_surrogate.cpp
+  surrogate/recorded_data.cpp
   planners/narx/narx_planner.cpp
   planners/narx/narx_objective.cpp
   planners/planner_set.cpp

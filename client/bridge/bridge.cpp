@@ -3,6 +3,7 @@
 #include <sched.h>
 #include <spdlog/spdlog.h>
 #include <sys/mman.h>
+#include <sys/prctl.h>
 #include <time.h>
 
 #include <cmath>
@@ -147,6 +148,7 @@ void run_bridge(const PlantModel& model, const BridgeOptions& o, const std::atom
   };
   publish_status();
   if (o.realtime) try_realtime();
+  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);  // wake at the period, not up to 50 us later (the default slack)
   spdlog::info("bridge {} to the {} robot at {} Hz in domain {}: hold at the pretension of primary position", o.id, robot->name(), o.rate_hz,
                o.domain);
 

@@ -9,11 +9,15 @@
 namespace eyeplant::bridge {
 
 namespace {
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(std::floor(p * static_cast<double>(v.size()))));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
+Percentiles percentiles(std::vector<double> v) {
+  Percentiles p;
+  if (v.empty()) return p;
+  std::sort(v.begin(), v.end());
+  auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size()))))]; };
+  p.p50 = at(0.5);
+  p.p99 = at(0.99);
+  p.max = v.back();
+  return p;
 }
 
 Sample to_sample(const MeasuredState& s, double t_ms) {
@@ -29,6 +33,34 @@ Sample to_sample(const MeasuredState& s, double t_ms) {
 }
 }  // namespace
 
+StreamStats stream_stats(const std::vector<SentCommand>& sent, const std::vector<MeasuredState>& states, double period_us) {
+  StreamStats st;
+  st.commands_sent = sent.size();
+  if (sent.empty()) return st;
+  const std::uint64_t first = sent.front().sequence, last = sent.back().sequence;
+  std::vector<bool> seen(sent.size(), false);
+  std::vector<double> robot_lat, loop_lat, bridge_jitter, send_jitter;
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    const MeasuredState& s = states[k];
+    if (k > 0 && s.sequence > states[k - 1].sequence + 1) st.states_missed += s.sequence - states[k - 1].sequence - 1;
+    if (k > 0 && s.sequence == states[k - 1].sequence + 1)
+      bridge_jitter.push_back(std::abs(static_cast<double>(s.stamp_ns - states[k - 1].stamp_ns) * 1e-3 - period_us));
+    if (s.command_sequence < first || s.command_sequence > last) continue;
+    const std::size_t i = s.command_sequence - first;
+    if (seen[i]) continue;  // latency to the first state showing the command
+    seen[i] = true;
+    robot_lat.push_back(static_cast<double>(s.stamp_ns - sent[i].stamp_ns) * 1e-3);
+    loop_lat.push_back(static_cast<double>(s.received_ns - sent[i].stamp_ns) * 1e-3);
+  }
+  for (const SentCommand& c : sent) send_jitter.push_back(static_cast<double>(c.sent_mono_ns - c.scheduled_ns) * 1e-3);
+  st.commands_missed = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), false));
+  st.robot_latency_us = percentiles(robot_lat);
+  st.loop_latency_us = percentiles(loop_lat);
+  st.send_jitter_us = percentiles(send_jitter);
+  st.bridge_jitter_us = percentiles(bridge_jitter);
+  return st;
+}
+
 RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const PlanResult& plan, int settle_ms) {
   if (!plan.ok() || plan.commands.empty()) throw std::invalid_argument("run_on_robot: the plan failed; there is nothing to execute");
   robot.take_states();  // what came before is not this run's
@@ -39,7 +71,6 @@ RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const PlanResu
   const std::vector<MeasuredState> states = robot.take_states();
 
   RobotRun run;
-  run.commands_sent = sent.size();
   const std::uint64_t first = sent.front().sequence, last = sent.back().sequence;
   // the robot's run: from the last state before the first plan command took effect, through the state after the last
   const std::size_t none = states.size();
@@ -59,26 +90,7 @@ RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const PlanResu
   run.start_error_deg = rotation_between_deg(states[from].r, req.start);
   run.metrics = measure_run(run.measured, req.goal, 1.0);
 
-  std::vector<bool> seen(sent.size(), false);
-  std::vector<double> robot_lat, loop_lat;
-  for (std::size_t k = 0; k < states.size(); ++k) {
-    const MeasuredState& s = states[k];
-    if (k > 0 && s.sequence > states[k - 1].sequence + 1) run.states_missed += s.sequence - states[k - 1].sequence - 1;
-    if (s.command_sequence < first || s.command_sequence > last) continue;
-    const std::size_t i = s.command_sequence - first;
-    if (seen[i]) continue;  // latency to the first state showing the command
-    seen[i] = true;
-    robot_lat.push_back(static_cast<double>(s.stamp_ns - sent[i].stamp_ns) * 1e-3);
-    loop_lat.push_back(static_cast<double>(s.received_ns - sent[i].stamp_ns) * 1e-3);
-  }
-  run.commands_missed = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), false));
-  run.robot_latency_p50_us = percentile(robot_lat, 0.5);
-  run.robot_latency_p99_us = percentile(robot_lat, 0.99);
-  run.loop_latency_p50_us = percentile(loop_lat, 0.5);
-  run.loop_latency_p99_us = percentile(loop_lat, 0.99);
-  std::vector<double> jitter;
-  for (const SentCommand& c : sent) jitter.push_back(static_cast<double>(c.sent_mono_ns - c.scheduled_ns) * 1e-3);
-  run.period_jitter_p99_us = percentile(jitter, 0.99);
+  run.stream = stream_stats(sent, states);
   return run;
 }
 

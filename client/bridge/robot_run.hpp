@@ -8,17 +8,27 @@
 
 namespace eyeplant::bridge {
 
+// How a command stream fared: what went missing, how long commands took to act, how regular both clocks were.
+struct Percentiles {
+  double p50 = 0.0, p99 = 0.0, max = 0.0;
+};
+struct StreamStats {
+  std::size_t commands_sent = 0;
+  std::size_t commands_missed = 0;  // commands no state shows the robot applied
+  std::size_t states_missed = 0;    // gaps in the state sequence
+  Percentiles robot_latency_us;     // command sent -> the robot measured its first period under it
+  Percentiles loop_latency_us;      // command sent -> that state received here
+  Percentiles send_jitter_us;       // our command clock: sent - scheduled
+  Percentiles bridge_jitter_us;     // the bridge's clock: |interval between consecutive states - period|
+};
+StreamStats stream_stats(const std::vector<SentCommand>& sent, const std::vector<MeasuredState>& states, double period_us = 1000.0);
+
 struct RobotRun {
   Trajectory measured;             // one sample per robot period from the first plan command on, t = 0 at its onset
   std::vector<Vec6> applied;       // the motor angles the robot reported over each of those periods
   SaccadeMetrics metrics;          // of the measured run toward the plan's goal
   double start_error_deg = 0.0;    // where the robot was when the plan began, against the plan's start
-  std::size_t commands_sent = 0;
-  std::size_t commands_missed = 0;  // plan commands no state shows the robot applied
-  std::size_t states_missed = 0;    // gaps in the state sequence
-  double robot_latency_p50_us = 0.0, robot_latency_p99_us = 0.0;  // command sent -> robot measured its effect
-  double loop_latency_p50_us = 0.0, loop_latency_p99_us = 0.0;    // command sent -> that state received here
-  double period_jitter_p99_us = 0.0;  // of our own command clock
+  StreamStats stream;                // of the plan's commands
 };
 
 // `plan` must be ok; `settle_ms` of the start pretension come first.

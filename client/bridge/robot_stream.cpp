@@ -1,5 +1,6 @@
 #include "bridge/robot_stream.hpp"
 
+#include <sys/prctl.h>
 #include <time.h>
 
 #include <stdexcept>
@@ -91,6 +92,7 @@ wire::RobotStatusMsg RobotStream::wait_for_bridge(std::chrono::milliseconds time
 std::vector<SentCommand> RobotStream::stream(std::span<const Vec6> u, std::chrono::microseconds period) {
   std::vector<SentCommand> sent;
   sent.reserve(u.size());
+  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);  // wake at the period, not up to 50 us later (the default slack)
   wire::MotorCommandMsg msg{};
   const std::int64_t p = std::chrono::duration_cast<std::chrono::nanoseconds>(period).count();
   std::int64_t next = mono_ns() + p;

@@ -12,3 +12,9 @@ target_compile_definitions(eyeplant_bench_service PRIVATE
   EYEPLANT_SERVER_BIN="$<TARGET_FILE:eyeplant-server>"
   EYEPLANT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml"
   EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/bench-tmp")
+add_executable(eyeplant_bench_bridge bench_bridge.cpp ../integration/process.cpp)
+target_link_libraries(eyeplant_bench_bridge PRIVATE eyeplant_bridge eyeplant_core eyeplant_warnings)
+target_compile_definitions(eyeplant_bench_bridge PRIVATE
+  EYEPLANT_BIN="$<TARGET_FILE:eyeplant>"
+  EYEPLANT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml"
+  EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/bench-tmp")

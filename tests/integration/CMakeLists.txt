@@ -1,6 +1,6 @@
 # Real server and client processes over loopback DDS; each test uses its own domain id.
-add_executable(eyeplant_integration_tests test_service.cpp process.cpp)
-target_link_libraries(eyeplant_integration_tests PRIVATE eyeplant_remote eyeplant_core eyeplant_warnings GTest::gtest_main)
+add_executable(eyeplant_integration_tests test_service.cpp test_robot.cpp process.cpp)
+target_link_libraries(eyeplant_integration_tests PRIVATE eyeplant_remote eyeplant_bridge eyeplant_core eyeplant_warnings GTest::gtest_main)
 target_compile_definitions(eyeplant_integration_tests PRIVATE
   EYEPLANT_BIN="$<TARGET_FILE:eyeplant>"
   EYEPLANT_SERVER_BIN="$<TARGET_FILE:eyeplant-server>"

@@ -1,6 +1,9 @@
 // The robot side without DDS: the safety layer, the emulated robot against the physics, the serial framing.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
 #include <random>
 
 #include "bridge/serial_frame.hpp"
@@ -8,7 +11,11 @@
 #include "pretension/pretension.hpp"
 #include "robot/emulated_robot.hpp"
 #include "robot/safety.hpp"
+#include "plant/plant_config.hpp"
 #include "sim/simulation.hpp"
+#include "surrogate/evaluation.hpp"
+#include "surrogate/narx_file.hpp"
+#include "surrogate/recorded_data.hpp"
 
 using namespace eyeplant;
 using namespace eyeplant::bridge;
@@ -162,4 +169,74 @@ TEST(SerialFrame, RoundTripsAndSurvivesGarbageBadCrcTruncationAndSplitting) {
     EXPECT_EQ(commands[0].command_sequence, 77u);
     EXPECT_LT((commands[0].u - c.u).norm(), 1e-6);
   }
+}
+
+namespace {
+// A recording as `eyeplant bridge --record` writes it, of the emulated robot under pseudo-random held levels
+// about the hold, with the states of `gap_at` .. gap_at + 5 missing.
+std::vector<RobotMeasurement> write_recording(const std::string& path, int periods, int gap_at) {
+  const PlantModel model(default_plant_params());
+  const Vec6 hold = PretensionSolver(model).solve(Vec3::Zero()).u;
+  EmulatedRobot robot(model, {}, Vec3::Zero(), hold);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> level(-0.6, 0.6);
+  std::uniform_int_distribution<int> hold_ms(30, 300);
+  Vec6 u = hold;
+  std::ofstream f(path);
+  f << "tick,t_ms,mode,state_seq,robot_t_ms,r_x,r_y,r_z,w_x,w_y,w_z,motor_IR,motor_MR,motor_SR,motor_LR,motor_IO,motor_SO,applied_seq\n";
+  std::vector<RobotMeasurement> all;
+  for (int t = 0, next = 0; t < periods; ++t) {
+    if (t == next) {
+      for (int m = 0; m < kCables; ++m) u(m) = hold(m) + level(rng);
+      next += hold_ms(rng);
+    }
+    const RobotMeasurement m = robot.step({u, static_cast<std::uint64_t>(t + 1), 0});
+    all.push_back(m);
+    f << t + 1 << "," << t + 1 << ",0,";
+    if (t >= gap_at && t < gap_at + 5) {
+      f << ",,,,,,,,,,,,,,\n";
+      continue;
+    }
+    f << t + 1 << "," << m.t_ms;
+    for (int i = 0; i < 3; ++i) f << "," << std::setprecision(17) << m.r(i);
+    for (int i = 0; i < 3; ++i) f << "," << m.w(i);
+    for (int i = 0; i < 6; ++i) f << "," << m.motor(i);
+    f << "," << t + 1 << "\n";
+  }
+  return all;
+}
+}  // namespace
+
+TEST(RecordedData, CutsEpisodesAtGapsAndResamplesToTheSurrogateStep) {
+  const std::string path = ::testing::TempDir() + "/eyeplant_recording.csv";
+  const auto truth = write_recording(path, 3000, 1500);
+  RecordedDataReport rep;
+  const TrainingData d = training_data_from_recording(path, 3, 300, &rep);
+  EXPECT_EQ(rep.rows, 3000u);
+  EXPECT_EQ(rep.states, 2995u);
+  ASSERT_EQ(d.episodes.size(), 2u);
+  const Sequence& e = d.episodes[0];  // rows 0..1499
+  ASSERT_EQ(e.steps(), 499);
+  for (int k = 0; k < e.steps(); ++k) {
+    const std::size_t i = static_cast<std::size_t>(3 * k);
+    EXPECT_LT((e.x[k].head<3>() - truth[i].r).norm(), 1e-15);
+    const Vec6 mean = (truth[i + 1].motor + truth[i + 2].motor + truth[i + 3].motor) / 3.0;
+    EXPECT_LT((e.u[k] - mean).norm(), 1e-12);
+  }
+  EXPECT_THROW(training_data_from_recording(path, 3, 100000), std::runtime_error);  // no episode long enough
+}
+
+TEST(RecordedData, SurrogateTrainedFromARecordingPredictsTheRobot) {
+  const std::string dir = ::testing::TempDir();
+  const std::string rec = dir + "/eyeplant_recording_long.csv", out = dir + "/eyeplant_robot_narx.json";
+  write_recording(rec, 60000, 30000);
+  const std::string cmd = std::string(EYEPLANT_BIN) + " surrogate train --quick --from-recording " + rec + " --out " + out + " > " + dir +
+                          "/eyeplant_recording_train.log 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  const PlantModel model(default_plant_params());
+  const NarxModel net = load_narx(out, plant_hash(model.params()));
+  const NarxEvaluation e = evaluate_narx(net, training_data_from_recording(rec));
+  EXPECT_GT(e.free_run[2].r2, 0.9);  // r_z, the horizontal component
+  EXPECT_GT(e.free_run[1].r2, 0.9);
+  EXPECT_NE(std::system((std::string(EYEPLANT_BIN) + " surrogate train --from-recording " + rec + " > /dev/null 2>&1").c_str()), 0);  // needs --out
 }

@@ -1,0 +1,279 @@
+// The robot bridge as a user runs it: eyeplant-server, `eyeplant bridge` and `eyeplant execute` (or this
+// test as the controller) as separate processes over loopback DDS, each test in its own domain; the serial
+// path over a pseudo-terminal against the emulated firmware, and against this test feeding it bad frames.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "bridge/robot_stream.hpp"
+#include "bridge/serial_frame.hpp"
+#include "bridge/serial_port.hpp"
+#include "process.hpp"
+#include "sim/simulation.hpp"
+
+using namespace eyeplant;
+using eyeplant::test::Process;
+
+namespace {
+std::string s(int v) { return std::to_string(v); }
+
+std::vector<std::string> dds(int domain) { return {"--domain", s(domain), "--dds-config", EYEPLANT_DDS_CONFIG}; }
+
+std::unique_ptr<Process> start(std::vector<std::string> argv, int domain, const std::string& log, const std::string& ready) {
+  for (const auto& a : dds(domain)) argv.push_back(a);
+  auto p = std::make_unique<Process>(argv, log);
+  const bool ok = test::eventually([&] { return p->output().find(ready) != std::string::npos || !p->running(); }, std::chrono::seconds(60));
+  EXPECT_TRUE(ok && p->running()) << p->output();
+  return p;
+}
+
+std::unique_ptr<Process> start_bridge(const std::string& dir, int domain, std::vector<std::string> extra) {
+  std::vector<std::string> argv = {EYEPLANT_BIN, "bridge"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return start(argv, domain, dir + "/bridge.log", "hold at the pretension");
+}
+
+// The rows of a CSV with empty cells as NaN.
+std::vector<std::vector<double>> csv_rows(const std::string& path, std::vector<std::string>& header) {
+  std::ifstream in(path);
+  std::string line, cell;
+  std::getline(in, line);
+  std::istringstream h(line);
+  header.clear();
+  while (std::getline(h, cell, ',')) header.push_back(cell);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> r;
+    std::istringstream c(line);
+    while (std::getline(c, cell, ',')) r.push_back(cell.empty() ? std::nan("") : std::stod(cell));
+    while (r.size() < header.size()) r.push_back(std::nan(""));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+int column(const std::vector<std::string>& header, const std::string& name) {
+  const auto it = std::find(header.begin(), header.end(), name);
+  return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+}
+
+Vec6 hold_of(const wire::RobotStatusMsg& st) { return Eigen::Map<const Vec6>(st.hold); }
+
+wire::RobotStatusMsg wait_status(bridge::RobotStream& r, const std::function<bool(const wire::RobotStatusMsg&)>& pred,
+                                 std::chrono::milliseconds timeout) {
+  wire::RobotStatusMsg last{};
+  test::eventually(
+      [&] {
+        if (const auto st = r.status()) last = *st;
+        return pred(last);
+      },
+      timeout);
+  return last;
+}
+}  // namespace
+
+TEST(Robot, ExecutedPlanMatchesThePlanAndAPhysicsReplayOfWhatTheRobotReceived) {
+  const std::string dir = test::test_dir("robot_execute");
+  const int domain = 121;
+  setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 1);
+  auto server = start({EYEPLANT_SERVER_BIN, "--id", "s1", "--workers", "1", "--surrogate", EYEPLANT_TEST_SURROGATE}, domain,
+                      dir + "/server.log", "ready in domain");
+  auto br = start_bridge(dir, domain, {"--record", dir + "/record.csv"});
+  std::vector<std::string> argv = {EYEPLANT_BIN, "execute", "--goal-deg", "12,-8", "--json", "--out", dir + "/measured.csv"};
+  for (const auto& a : dds(domain)) argv.push_back(a);
+  const auto [rc, out] = test::run(argv, dir + "/execute.log");
+  ASSERT_EQ(rc, 0) << out;
+  const nlohmann::json j = nlohmann::json::parse(out.substr(out.find('{'), out.rfind('}') - out.find('{') + 1));
+  // the robot (noise-free, no latency) ends where the plan's physics ends when every command reached it in its
+  // own period; one lost to clock jitter (two in one bridge period: the newest wins) leaves the previous one a
+  // period longer, and the end moves by up to a few tenths of a degree
+  const int sent = j["stream"]["commands_sent"], missed = j["stream"]["commands_missed"];
+  EXPECT_GT(sent, 150);
+  EXPECT_LT(missed, sent / 10) << j.dump(2);
+  EXPECT_LT(j["measured"]["end_vs_plan_deg"].get<double>(), missed == 0 ? 1e-3 : 1.0) << j.dump(2);
+  EXPECT_LT(j["measured"]["final_error_deg"].get<double>(), 1.0);
+  EXPECT_LT(j["measured"]["start_error_deg"].get<double>(), 0.01);
+  EXPECT_NEAR(j["measured"]["peak_velocity_deg_s"].get<double>(), j["planned"]["peak_velocity_deg_s"].get<double>(),
+              0.1 * j["planned"]["peak_velocity_deg_s"].get<double>());
+
+  br->signal(SIGTERM);
+  ASSERT_EQ(br->wait(std::chrono::seconds(10)), 0) << br->output();
+  // replay: the emulated robot started at rest at primary position; each period's reported motor angles are
+  // what it held over that period, with their timing (one row per period)
+  std::vector<std::string> h;
+  const auto rows = csv_rows(dir + "/record.csv", h);
+  ASSERT_GT(rows.size(), 700u);  // the settle, the plan, the hold timeout
+  const int m0 = column(h, "motor_IR"), rx = column(h, "r_x");
+  ASSERT_GE(m0, 0);
+  std::vector<Vec6> u;
+  for (const auto& r : rows) u.push_back(Eigen::Map<const Vec6>(&r[static_cast<std::size_t>(m0)]));
+  const PlantModel model(default_plant_params());
+  auto integrator = make_integrator(model);
+  const Trajectory replay = simulate(*integrator, PlantState::at_rest(Vec3::Zero()), u);
+  ASSERT_EQ(replay.samples.size(), rows.size() + 1);
+  double worst = 0.0, moved = 0.0;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const Vec3 r(rows[k][rx], rows[k][rx + 1], rows[k][rx + 2]);
+    worst = std::max(worst, (r - replay.samples[k + 1].r).norm());
+    moved = std::max(moved, r.norm());
+  }
+  EXPECT_GT(moved, 0.1);       // the saccade is in the recording
+  EXPECT_LT(worst, 1e-7) << "half-radians between the measured and the replayed orientation";
+}
+
+TEST(Robot, StoppedCommandStreamBringsTheHoldWithinTheTimeout) {
+  const std::string dir = test::test_dir("robot_hold");
+  const int domain = 122;
+  auto br = start_bridge(dir, domain, {"--hold-timeout-ms", "50"});
+  bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
+  const wire::RobotStatusMsg st = r.wait_for_bridge(std::chrono::seconds(20));
+  EXPECT_EQ(st.mode, eyeplant_msg_dds__ROBOT_MODE_HOLD);  // nothing commanded yet
+  const Vec6 hold = hold_of(st);
+  Vec6 u = hold;
+  u(LR) += 0.3;
+  r.stream(std::vector<Vec6>(300, u));
+  const auto stopped = std::chrono::steady_clock::now();
+  const wire::RobotStatusMsg held = wait_status(r, [](const auto& x) { return x.mode == eyeplant_msg_dds__ROBOT_MODE_HOLD; }, std::chrono::seconds(2));
+  const double after_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - stopped).count();
+  ASSERT_EQ(held.mode, eyeplant_msg_dds__ROBOT_MODE_HOLD);
+  EXPECT_LT(after_ms, 50.0 + 100.0) << "the hold came " << after_ms << " ms after the last command";
+  EXPECT_GE(held.holds, 1u);
+  EXPECT_GE(held.commands_received, 250u);
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const auto states = r.take_states();
+  ASSERT_FALSE(states.empty());
+  bool followed = false;
+  for (const auto& x : states) followed = followed || std::abs(x.motor(LR) - u(LR)) < 1e-12;
+  EXPECT_TRUE(followed);  // while commanded, the motors were where the commands said
+  EXPECT_LT((states.back().motor - hold).norm(), 1e-12);
+}
+
+TEST(Robot, EmergencyStopActsWithinAPeriodAndLatchesUntilReset) {
+  const std::string dir = test::test_dir("robot_estop");
+  const int domain = 123;
+  auto br = start_bridge(dir, domain, {});
+  bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
+  const Vec6 hold = hold_of(r.wait_for_bridge(std::chrono::seconds(20)));
+  Vec6 u = hold;
+  u(MR) += 0.5;
+  std::int64_t estop_ns = 0;
+  std::thread streamer([&] { r.stream(std::vector<Vec6>(600, u)); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  estop_ns = wire::now_ns();
+  r.control(eyeplant_msg_dds__ROBOT_CONTROL_ESTOP);
+  streamer.join();
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const auto states = r.take_states();
+  std::int64_t at_hold_ns = 0;
+  bool commanded_before = false, left_hold_after = false;
+  for (const auto& x : states) {
+    const bool at_hold = (x.motor - hold).norm() < 1e-12;
+    if (x.stamp_ns < estop_ns) commanded_before = commanded_before || !at_hold;
+    else if (at_hold && at_hold_ns == 0) at_hold_ns = x.stamp_ns;
+    else if (at_hold_ns && !at_hold) left_hold_after = true;
+  }
+  EXPECT_TRUE(commanded_before);
+  ASSERT_GT(at_hold_ns, 0);
+  // the stop's own delivery over reliable DDS, then one period
+  EXPECT_LT(static_cast<double>(at_hold_ns - estop_ns) * 1e-6, 5.0) << "ms from the stop to the hold";
+  EXPECT_FALSE(left_hold_after);  // the commands that kept coming were ignored
+  EXPECT_EQ(wait_status(r, [](const auto& x) { return x.mode == eyeplant_msg_dds__ROBOT_MODE_ESTOP; }, std::chrono::seconds(2)).mode,
+            eyeplant_msg_dds__ROBOT_MODE_ESTOP);
+  r.control(eyeplant_msg_dds__ROBOT_CONTROL_RESET);
+  EXPECT_EQ(wait_status(r, [](const auto& x) { return x.mode == eyeplant_msg_dds__ROBOT_MODE_HOLD; }, std::chrono::seconds(2)).mode,
+            eyeplant_msg_dds__ROBOT_MODE_HOLD);
+  r.take_states();
+  r.stream(std::vector<Vec6>(100, u));
+  std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  bool moving_again = false;
+  for (const auto& x : r.take_states()) moving_again = moving_again || std::abs(x.motor(MR) - u(MR)) < 1e-12;
+  EXPECT_TRUE(moving_again);
+}
+
+TEST(Robot, SerialFramingSurvivesGarbageBadCrcAndTruncatedFramesAndCountsThem) {
+  const std::string dir = test::test_dir("robot_serial_garbage");
+  const int domain = 124;
+  const bridge::PtyPair pty = bridge::open_pty();
+  bridge::SerialPort line(pty.master);  // this test is the robot's end
+  auto br = start_bridge(dir, domain, {"--robot", "serial:" + pty.slave_path, "--link-timeout-ms", "5000"});
+  bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
+  const Vec6 hold = hold_of(r.wait_for_bridge(std::chrono::seconds(20)));
+
+  bridge::StateFrame f;
+  f.r = Vec3(0.0, 0.01, -0.02);
+  f.motor = hold;
+  bridge::FrameBytes b;
+  auto send = [&](std::size_t cut, bool corrupt) {
+    const std::size_t n = bridge::encode(f, b);
+    if (corrupt) b[30] ^= 0x40;
+    line.write_all(std::span<const std::uint8_t>(b.data(), std::min(cut, n)));
+  };
+  std::vector<std::uint8_t> garbage(700);
+  for (std::size_t i = 0; i < garbage.size(); ++i) garbage[i] = static_cast<std::uint8_t>((i * 37) % 251);
+  line.write_all(garbage);
+  for (int k = 0; k < 5; ++k) ++f.sequence, send(1000, true);  // bad CRC
+  for (int k = 0; k < 3; ++k) ++f.sequence, send(30, false);    // truncated, each followed by the next frame
+  for (int k = 0; k < 60; ++k) {
+    ++f.sequence;
+    send(1000, false);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  const wire::RobotStatusMsg st =
+      wait_status(r, [](const auto& x) { return x.states_published >= 60 && x.frames_rejected >= 8; }, std::chrono::seconds(3));
+  EXPECT_GE(st.frames_rejected, 8u);
+  EXPECT_GE(st.states_published, 60u);
+  EXPECT_TRUE(br->running());
+  // what the bridge sent meanwhile: whole, valid command frames at the hold
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  bridge::FrameParser p;
+  std::size_t commands = 0;
+  std::array<std::uint8_t, 4096> buf;
+  for (std::size_t n; (n = line.read_some(buf)) > 0;)
+    p.feed(std::span<const std::uint8_t>(buf.data(), n),
+           [&](const bridge::CommandFrame& c) {
+             ++commands;
+             EXPECT_LT((c.u - hold).norm(), 1e-5);
+           },
+           [](const bridge::StateFrame&) {});
+  EXPECT_GT(commands, 20u);
+  EXPECT_EQ(p.counters().rejected(), 0u);
+  br->signal(SIGTERM);
+  EXPECT_EQ(br->wait(std::chrono::seconds(10)), 0) << br->output();
+}
+
+TEST(Robot, EmulatedFirmwareOverAPseudoTerminalFollowsTheCommandStream) {
+  const std::string dir = test::test_dir("robot_firmware");
+  const int domain = 125;
+  const std::string link = dir + "/robot.pty";
+  auto fw = std::make_unique<Process>(std::vector<std::string>{EYEPLANT_BIN, "robot-firmware", "--link", link}, dir + "/firmware.log");
+  ASSERT_TRUE(test::eventually([&] { return fw->output().find("ready") != std::string::npos; }, std::chrono::seconds(20))) << fw->output();
+  auto br = start_bridge(dir, domain, {"--robot", "serial:" + link});
+  bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
+  const Vec6 hold = hold_of(r.wait_for_bridge(std::chrono::seconds(20)));
+  std::vector<Vec6> u(400, hold);
+  for (std::size_t t = 0; t < u.size(); ++t) u[t](LR) += 0.3 * std::sin(0.02 * static_cast<double>(t)), u[t](MR) -= 0.3 * std::sin(0.02 * static_cast<double>(t));
+  r.take_states();
+  const auto sent = r.stream(u);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  const auto states = r.take_states();
+  std::size_t matched = 0;
+  double moved = 0.0;
+  for (const auto& x : states) {
+    if (x.command_sequence < sent.front().sequence || x.command_sequence > sent.back().sequence) continue;
+    const Vec6& want = u[x.command_sequence - sent.front().sequence];
+    EXPECT_LT((x.motor - want).cwiseAbs().maxCoeff(), 1e-6);  // binary32 on the line
+    moved = std::max(moved, std::abs(x.r.z()));
+    ++matched;
+  }
+  EXPECT_GT(matched, 350u);
+  EXPECT_GT(moved, 0.01);  // the eye turned
+  const auto st = r.status();
+  ASSERT_TRUE(st);
+  EXPECT_EQ(st->frames_rejected, 0u);
+  EXPECT_NE(std::string(st->robot).find("serial:"), std::string::npos);
+}
