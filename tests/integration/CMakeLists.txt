@@ -1,6 +1,6 @@
 # Real server and client processes over loopback DDS; each test uses its own domain id.
-add_executable(eyeplant_integration_tests test_service.cpp test_robot.cpp process.cpp)
-target_link_libraries(eyeplant_integration_tests PRIVATE eyeplant_remote eyeplant_bridge eyeplant_core eyeplant_warnings GTest::gtest_main)
+add_executable(eyeplant_integration_tests test_service.cpp process.cpp)
+target_link_libraries(eyeplant_integration_tests PRIVATE eyeplant_remote eyeplant_core eyeplant_warnings GTest::gtest_main)
 target_compile_definitions(eyeplant_integration_tests PRIVATE
   EYEPLANT_BIN="$<TARGET_FILE:eyeplant>"
   EYEPLANT_SERVER_BIN="$<TARGET_FILE:eyeplant-server>"
@@ -16,3 +16,17 @@ add_test(NAME train_test_surrogate
 set_tests_properties(train_test_surrogate PROPERTIES FIXTURES_SETUP test_surrogate)
 gtest_discover_tests(eyeplant_integration_tests DISCOVERY_TIMEOUT 60
   PROPERTIES FIXTURES_REQUIRED test_surrogate TIMEOUT 300)
+
+# The 1 kHz robot loop as separate processes: real time on a 2-core machine, so these run alone (RUN_SERIAL);
+# with other tests beside them a quarter of the commands can miss their period.
+add_executable(eyeplant_robot_tests test_robot.cpp process.cpp)
+target_link_libraries(eyeplant_robot_tests PRIVATE eyeplant_bridge eyeplant_core eyeplant_warnings GTest::gtest_main)
+target_compile_definitions(eyeplant_robot_tests PRIVATE
+  EYEPLANT_BIN="$<TARGET_FILE:eyeplant>"
+  EYEPLANT_SERVER_BIN="$<TARGET_FILE:eyeplant-server>"
+  EYEPLANT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml"
+  EYEPLANT_TEST_SURROGATE="${CMAKE_BINARY_DIR}/test-surrogate.json"
+  EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/integration-tmp")
+add_dependencies(eyeplant_robot_tests eyeplant eyeplant-server)
+gtest_discover_tests(eyeplant_robot_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES FIXTURES_REQUIRED test_surrogate TIMEOUT 120 RUN_SERIAL TRUE)

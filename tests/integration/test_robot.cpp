@@ -143,7 +143,7 @@ TEST(Robot, StoppedCommandStreamBringsTheHoldWithinTheTimeout) {
   ASSERT_EQ(held.mode, eyeplant_msg_dds__ROBOT_MODE_HOLD);
   EXPECT_LT(after_ms, 50.0 + 100.0) << "the hold came " << after_ms << " ms after the last command";
   EXPECT_GE(held.holds, 1u);
-  EXPECT_GE(held.commands_received, 250u);
+  EXPECT_GE(held.commands_received, 200u);  // of 300: the newest wins when two arrive in one period
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
   const auto states = r.take_states();
   ASSERT_FALSE(states.empty());
