@@ -1,5 +1,6 @@
 #include "analysis/cross_coupling.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/regression.hpp"
@@ -52,7 +53,7 @@ nlohmann::json cross_coupling(const std::vector<SaccadeMeasures>& meas, const Ma
   return {{"horizontal", component_json(h)}, {"vertical", component_json(v)}};
 }
 
-nlohmann::json initial_position_effect(const std::vector<SaccadeMeasures>& meas, double min_amplitude_deg) {
+nlohmann::json initial_position_effect(const std::vector<SaccadeMeasures>& meas, double min_amplitude_deg, double min_position_sd_deg) {
   std::vector<double> amp, pos, vpk;
   const double off_axis = std::sin(10.0 * kPi / 180.0);
   for (const SaccadeMeasures& x : meas) {
@@ -61,6 +62,11 @@ nlohmann::json initial_position_effect(const std::vector<SaccadeMeasures>& meas,
     pos.push_back(x.dh_deg >= 0.0 ? -x.start_h_deg : x.start_h_deg);
     vpk.push_back(x.peak_velocity_deg_s);
   }
+  // start positions that hardly vary (a zero-initial paradigm measured on a robot) would fit noise
+  double mean = 0.0, var = 0.0;
+  for (double p : pos) mean += p / static_cast<double>(pos.size());
+  for (double p : pos) var += (p - mean) * (p - mean) / static_cast<double>(std::max<std::size_t>(1, pos.size() - 1));
+  if (pos.size() < 4 || std::sqrt(var) < min_position_sd_deg) return nullptr;
   const ZScoreFit both = fit_z_scores(amp, pos, vpk);
   if (both.n < 4 || both.r2 == 0.0) return nullptr;
   const double g1 = correlation(amp, vpk);  // the one-predictor regression on z-scores: its slope is r

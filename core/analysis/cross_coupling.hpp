@@ -27,7 +27,8 @@ nlohmann::json cross_coupling(const std::vector<SaccadeMeasures>& m, const MainS
 // z-scored peak velocity regressed on the z-scored amplitude alone (g_R1) and on amplitude and initial position
 // (g_R2, g_Hon), with r^2 of both and the F statistic of adding the position. The initial position is signed
 // positive when the eye starts on the side opposite to the movement (001 Fig. 12: leftward saccades are faster
-// from the right), so that one sign serves both directions. Null when the start positions do not vary.
-nlohmann::json initial_position_effect(const std::vector<SaccadeMeasures>& m, double min_amplitude_deg = 6.0);
+// from the right), so that one sign serves both directions. Null when the start positions vary by less than
+// min_position_sd_deg (SD), as in a zero-initial paradigm, where the fit would be of noise.
+nlohmann::json initial_position_effect(const std::vector<SaccadeMeasures>& m, double min_amplitude_deg = 6.0, double min_position_sd_deg = 1.0);
 
 }  // namespace eyeplant

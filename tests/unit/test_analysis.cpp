@@ -217,6 +217,13 @@ TEST(InitialPosition, RecoversAContralateralSpeedUpAndNoneWhenAbsent) {
       EXPECT_NEAR(j["g_R1"].get<double>(), j["g_R2"].get<double>(), 0.05);
     }
   }
+  // starts that differ only by measurement noise: no regression on noise
+  std::vector<SaccadeMeasures> m;
+  for (int i = 0; i < 60; ++i) {
+    const double a = amp(rng), h0 = 1e-3 * noise(rng);
+    m.push_back(measure_saccade(synthetic(h0, 0.0, h0 + (i % 2 ? a : -a), 0.0, 1.875 * a / (150.0 + 10.0 * a) * 1e3)));
+  }
+  EXPECT_TRUE(initial_position_effect(m).is_null());
 }
 
 TEST(Direction, VerticalSaccadesFasterThanHorizontalAreSeenPerAmplitudeBin) {
