@@ -25,7 +25,13 @@ void add_dds_options(CLI::App& cmd, client::RemoteOptions& o) {
     o.dds_config = EYEPLANT_DEFAULT_DDS_CONFIG;
   }
   cmd.add_option("--domain", o.domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 230));
-  cmd.add_option("--dds-config", o.dds_config, "Cyclone DDS configuration (XML)")->capture_default_str()->check(CLI::ExistingFile);
+  cmd.add_option("--dds-config", o.dds_config, "Cyclone DDS configuration (XML), e.g. a role's of deploy/security/make-pki.sh")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  cmd.add_option_function<double>(
+         "--discovery-timeout-s", [&o](double s) { o.discovery_timeout = std::chrono::milliseconds(static_cast<long>(s * 1000)); },
+         "how long to wait for a server (default 30)")
+      ->check(CLI::Range(0.1, 3600.0));
 }
 
 std::pair<double, double> parse_az_el(const std::string& text, const std::string& option) {

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   eyeplant::cli::add_bridge_command(app);
   eyeplant::cli::add_firmware_command(app);
   eyeplant::cli::add_execute_command(app);
+  eyeplant::cli::add_status_command(app);
   spdlog::set_default_logger(spdlog::stderr_color_mt("eyeplant"));
   spdlog::set_pattern("%^%l%$: %v");
   try {

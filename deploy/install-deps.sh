@@ -10,6 +10,7 @@ packages=(
   libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev libmatio-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  openssl libddsc0debian iproute2
 )
 
 missing=()

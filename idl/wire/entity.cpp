@@ -8,7 +8,15 @@
 
 namespace eyeplant::wire {
 
-DdsError::DdsError(const std::string& what, dds_return_t rc) : std::runtime_error(what + ": " + dds_strretcode(rc)), rc_(rc) {}
+namespace {
+std::string explain(dds_return_t rc) {
+  std::string s = dds_strretcode(rc);
+  if (rc == DDS_RETCODE_NOT_ALLOWED_BY_SECURITY) s += " (the DDS Security permissions of this participant do not allow it)";
+  return s;
+}
+}  // namespace
+
+DdsError::DdsError(const std::string& what, dds_return_t rc) : std::runtime_error(what + ": " + explain(rc)), rc_(rc) {}
 
 dds_return_t check(dds_return_t rc, const std::string& what) {
   if (rc < 0) throw DdsError(what, rc);
@@ -42,12 +50,19 @@ Participant::Participant(dds_domainid_t domain, const std::string& config_path) 
     if (!in) throw std::runtime_error("cannot read the DDS configuration '" + config_path + "'");
     std::stringstream xml;
     xml << in.rdbuf();
+    secure_ = xml.str().find("<Security>") != std::string::npos;
     const dds_entity_t d = dds_create_domain(domain, xml.str().c_str());
     // another participant of this process made the domain already: it is shared, with its configuration
     if (d != DDS_RETCODE_PRECONDITION_NOT_MET)
       domain_ = Entity(d, "creating DDS domain " + std::to_string(domain) + " from '" + config_path + "'");
   }
-  participant_ = Entity(dds_create_participant(domain, nullptr, nullptr), "creating a DDS participant in domain " + std::to_string(domain));
+  const dds_entity_t p = dds_create_participant(domain, nullptr, nullptr);
+  if (p < 0 && secure_)
+    throw DdsError("creating a DDS participant in domain " + std::to_string(domain) + " with the DDS Security of '" + config_path +
+                       "' (an identity certificate that is expired, not yet valid or not signed by the configured CA, or a "
+                       "permissions document that does not name it, is refused; Cyclone's log line above says which)",
+                   p);
+  participant_ = Entity(p, "creating a DDS participant in domain " + std::to_string(domain));
 }
 
 std::optional<dds_guid_t> writer_participant(dds_entity_t reader, dds_instance_handle_t publication) {

@@ -63,6 +63,7 @@ class Participant {
 
  private:
   dds_domainid_t domain_id_;
+  bool secure_ = false;
   Entity domain_;
   Entity participant_;
 };

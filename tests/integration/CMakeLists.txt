@@ -1,12 +1,13 @@
 # Real server and client processes over loopback DDS; each test uses its own domain id.
-add_executable(eyeplant_integration_tests test_service.cpp process.cpp)
+add_executable(eyeplant_integration_tests test_service.cpp test_security.cpp process.cpp)
 target_link_libraries(eyeplant_integration_tests PRIVATE eyeplant_remote eyeplant_core eyeplant_warnings GTest::gtest_main)
 target_compile_definitions(eyeplant_integration_tests PRIVATE
   EYEPLANT_BIN="$<TARGET_FILE:eyeplant>"
   EYEPLANT_SERVER_BIN="$<TARGET_FILE:eyeplant-server>"
   EYEPLANT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml"
   EYEPLANT_TEST_SURROGATE="${CMAKE_BINARY_DIR}/test-surrogate.json"
-  EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/integration-tmp")
+  EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/integration-tmp"
+  EYEPLANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(eyeplant_integration_tests eyeplant eyeplant-server)
 
 # A small surrogate, trained once for all the tests that start servers.

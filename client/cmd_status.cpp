@@ -1,0 +1,88 @@
+// `eyeplant status`: what the servers and the robot bridge say of themselves. It reads the two status topics
+// and nothing else, so it runs under the monitor role of deploy/security/make-pki.sh.
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <thread>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "robot/safety.hpp"
+#include "wire/robot_topics.hpp"
+#include "wire/topics.hpp"
+
+namespace eyeplant::cli {
+
+namespace {
+struct StatusCmd {
+  client::RemoteOptions dds;
+  double wait_s = 3.0;
+  bool json = false;
+};
+
+void run(const StatusCmd& o) {
+  wire::Participant participant(o.dds.domain, o.dds.dds_config);
+  const dds_entity_t p = participant.get();
+  wire::Entity server_topic(dds_create_topic(p, &eyeplant_srv_dds__ServerStatus_desc, wire::kStatusTopic, nullptr, nullptr),
+                            std::string("creating topic ") + wire::kStatusTopic);
+  wire::Entity robot_topic(dds_create_topic(p, &eyeplant_msg_dds__RobotStatus__desc, wire::kRobotStatusTopic, nullptr, nullptr),
+                           std::string("creating topic ") + wire::kRobotStatusTopic);
+  wire::Qos sq, rq;
+  wire::set_status_qos(sq.get(), 1500);
+  wire::set_robot_status_qos(rq.get(), 2000);
+  wire::Entity servers(dds_create_reader(p, server_topic.get(), sq.get(), nullptr), "creating the server-status reader");
+  wire::Entity robots(dds_create_reader(p, robot_topic.get(), rq.get(), nullptr), "creating the robot-status reader");
+  std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<long>(o.wait_s * 1000)));  // discovery, and the transient-local samples
+
+  nlohmann::json out = {{"servers", nlohmann::json::array()}, {"bridges", nlohmann::json::array()}};
+  wire::StatusMsg s{};
+  dds_sample_info_t info;
+  void* ptr = &s;
+  std::map<std::string, nlohmann::json> by_id;
+  while (dds_take(servers.get(), &ptr, &info, 1, 1) > 0)
+    if (info.valid_data && info.instance_state == DDS_IST_ALIVE)
+      by_id[s.server_id] = {{"id", s.server_id}, {"version", s.version}, {"partition", s.partition}, {"plant_hash", s.plant_hash},
+                            {"surrogate_hash", s.surrogate_hash}, {"capabilities", s.capabilities}, {"workers", s.workers},
+                            {"queued", s.queued}, {"in_flight", s.in_flight}, {"served", s.served}, {"sessions", s.sessions}};
+  for (auto& [id, j] : by_id) out["servers"].push_back(j);
+  wire::RobotStatusMsg r{};
+  ptr = &r;
+  while (dds_take(robots.get(), &ptr, &info, 1, 1) > 0)
+    if (info.valid_data && info.instance_state == DDS_IST_ALIVE)
+      out["bridges"].push_back({{"id", r.bridge_id}, {"robot", r.robot}, {"mode", robot_mode_name(static_cast<RobotMode>(r.mode))},
+                                {"fault", r.fault}, {"ticks", r.ticks}, {"commands_received", r.commands_received},
+                                {"commands_missed", r.commands_missed}, {"overruns", r.overruns}, {"frames_rejected", r.frames_rejected}});
+  if (o.json) {
+    std::printf("%s\n", out.dump(2).c_str());
+    return;
+  }
+  for (const auto& j : out["servers"])
+    std::printf("server %s (%s): %s, %d workers, %d queued, %d in flight, %llu served, plant %s\n", j["id"].get<std::string>().c_str(),
+                j["version"].get<std::string>().c_str(), j["capabilities"].get<std::string>().c_str(), j["workers"].get<int>(),
+                j["queued"].get<int>(), j["in_flight"].get<int>(), static_cast<unsigned long long>(j["served"].get<std::uint64_t>()),
+                j["plant_hash"].get<std::string>().c_str());
+  for (const auto& j : out["bridges"])
+    std::printf("bridge %s on %s: %s, %llu periods, %llu commands (%llu missed), %llu overruns\n", j["id"].get<std::string>().c_str(),
+                j["robot"].get<std::string>().c_str(), j["mode"].get<std::string>().c_str(),
+                static_cast<unsigned long long>(j["ticks"].get<std::uint64_t>()),
+                static_cast<unsigned long long>(j["commands_received"].get<std::uint64_t>()),
+                static_cast<unsigned long long>(j["commands_missed"].get<std::uint64_t>()),
+                static_cast<unsigned long long>(j["overruns"].get<std::uint64_t>()));
+  if (out["servers"].empty() && out["bridges"].empty()) {
+    char msg[160];
+    std::snprintf(msg, sizeof msg, "no server or bridge status in domain %u within %.1f s", static_cast<unsigned>(o.dds.domain), o.wait_s);
+    throw std::runtime_error(msg);
+  }
+}
+}  // namespace
+
+void add_status_command(CLI::App& app) {
+  auto o = std::make_shared<StatusCmd>();
+  auto* cmd = app.add_subcommand("status", "Show the live servers and robot bridges (reads the status topics only)");
+  cmd->add_option("--wait-s", o->wait_s, "listen this long first")->capture_default_str()->check(CLI::Range(0.1, 600.0));
+  cmd->add_flag("--json", o->json, "print as JSON");
+  add_dds_options(*cmd, o->dds);
+  cmd->callback([o] { run(*o); });
+}
+
+}  // namespace eyeplant::cli
