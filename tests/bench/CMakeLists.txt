@@ -18,3 +18,11 @@ target_compile_definitions(eyeplant_bench_bridge PRIVATE
   EYEPLANT_BIN="$<TARGET_FILE:eyeplant>"
   EYEPLANT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml"
   EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/bench-tmp")
+add_executable(eyeplant_bench_security bench_security.cpp ../integration/process.cpp)
+target_link_libraries(eyeplant_bench_security PRIVATE eyeplant_remote eyeplant_core eyeplant_warnings)
+target_compile_definitions(eyeplant_bench_security PRIVATE
+  EYEPLANT_SERVER_BIN="$<TARGET_FILE:eyeplant-server>"
+  EYEPLANT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml"
+  EYEPLANT_TEST_SURROGATE="${CMAKE_BINARY_DIR}/test-surrogate.json"
+  EYEPLANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/bench-tmp")
