@@ -18,6 +18,8 @@
         <Peer address="10.0.0.3"/>
       </Peers>
       <LeaseDuration>2 s</LeaseDuration>
+      <!-- announce to the peers every second (default 30 s): a host whose link comes back is found again quickly -->
+      <SPDPInterval>1 s</SPDPInterval>
     </Discovery>
   </Domain>
 </CycloneDDS>

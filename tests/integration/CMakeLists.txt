@@ -31,3 +31,15 @@ target_compile_definitions(eyeplant_robot_tests PRIVATE
 add_dependencies(eyeplant_robot_tests eyeplant eyeplant-server)
 gtest_discover_tests(eyeplant_robot_tests DISCOVERY_TIMEOUT 60
   PROPERTIES FIXTURES_REQUIRED test_surrogate TIMEOUT 120 RUN_SERIAL TRUE)
+
+# Several hosts as network namespaces (root only; skipped with a message otherwise).
+add_executable(eyeplant_multihost_tests test_multihost.cpp process.cpp)
+target_link_libraries(eyeplant_multihost_tests PRIVATE eyeplant_warnings GTest::gtest_main)
+target_compile_definitions(eyeplant_multihost_tests PRIVATE
+  EYEPLANT_BIN="$<TARGET_FILE:eyeplant>"
+  EYEPLANT_SERVER_BIN="$<TARGET_FILE:eyeplant-server>"
+  EYEPLANT_MULTIHOST_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/multihost.xml"
+  EYEPLANT_TEST_SURROGATE="${CMAKE_BINARY_DIR}/test-surrogate.json"
+  EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/integration-tmp")
+add_dependencies(eyeplant_multihost_tests eyeplant eyeplant-server)
+gtest_discover_tests(eyeplant_multihost_tests DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED test_surrogate TIMEOUT 400)
