@@ -5,6 +5,7 @@ target_link_libraries(eyeplant_remote PUBLIC eyeplant_wire PRIVATE eyeplant_warn
 
 # The robot bridge: serial framing, transports, the 1 kHz loop, and the controller's side of the streams.
 add_library(eyeplant_bridge STATIC
+  bridge/clock.cpp
   bridge/serial_frame.cpp
   bridge/serial_port.cpp
   bridge/transport.cpp

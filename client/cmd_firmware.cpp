@@ -2,7 +2,6 @@
 // framing: it takes motor-command frames, drives the emulated robot on its own 1 kHz clock and answers each
 // period with an eye-state frame. It stands in for the prototype's firmware in tests.
 #include <spdlog/spdlog.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -10,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "bridge/clock.hpp"
 #include "bridge/serial_frame.hpp"
 #include "bridge/serial_port.hpp"
 #include "cli_common.hpp"
@@ -48,14 +48,12 @@ void run(const FirmwareCmd& o) {
   std::uint32_t frames_out = 0, last_in = 0;
   std::uint64_t lost_in = 0, periods = 0;
   std::array<std::uint8_t, 1024> buf;
-  timespec next;
-  clock_gettime(CLOCK_MONOTONIC, &next);
+  std::int64_t next = bridge::mono_ns();
+  bridge::tighten_timer_slack();
   const std::uint64_t max_periods = o.seconds > 0 ? static_cast<std::uint64_t>(o.seconds * 1000) : 0;
   while (!g_stop && (max_periods == 0 || periods < max_periods)) {
-    next.tv_nsec += 1000000;
-    if (next.tv_nsec >= 1000000000) next.tv_nsec -= 1000000000, ++next.tv_sec;
-    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &next, nullptr) == EINTR) {
-    }
+    next += 1000000;
+    bridge::sleep_until_mono_ns(next);
     for (std::size_t n; (n = port.read_some(buf)) > 0;)
       parser.feed(std::span<const std::uint8_t>(buf.data(), n),
                   [&](const bridge::CommandFrame& f) {

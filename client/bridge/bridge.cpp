@@ -3,7 +3,6 @@
 #include <sched.h>
 #include <spdlog/spdlog.h>
 #include <sys/mman.h>
-#include <sys/prctl.h>
 #include <time.h>
 
 #include <cmath>
@@ -11,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "bridge/clock.hpp"
 #include "bridge/transport.hpp"
 #include "pretension/pretension.hpp"
 #include "wire/convert.hpp"
@@ -25,18 +25,6 @@ const char* const kRecordHeader =
 namespace {
 using wire::Entity;
 using wire::Qos;
-
-std::int64_t mono_ns() {
-  timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
-}
-
-void sleep_until(std::int64_t t_ns) {
-  timespec ts{static_cast<time_t>(t_ns / 1000000000LL), static_cast<long>(t_ns % 1000000000LL)};
-  while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
-  }
-}
 
 void try_realtime() {
   sched_param p{};
@@ -148,7 +136,7 @@ void run_bridge(const PlantModel& model, const BridgeOptions& o, const std::atom
   };
   publish_status();
   if (o.realtime) try_realtime();
-  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);  // wake at the period, not up to 50 us later (the default slack)
+  tighten_timer_slack();
   spdlog::info("bridge {} to the {} robot at {} Hz in domain {}: hold at the pretension of primary position", o.id, robot->name(), o.rate_hz,
                o.domain);
 
@@ -169,7 +157,7 @@ void run_bridge(const PlantModel& model, const BridgeOptions& o, const std::atom
 
   while (!stop && (max_ticks == 0 || c.ticks < max_ticks)) {
     next += period_ns;
-    sleep_until(next);
+    sleep_until_mono_ns(next);
     const std::int64_t now = mono_ns();
     if (now - next > period_ns) ++c.overruns;
     const double t_ms = static_cast<double>(next - start) * 1e-6;
@@ -249,7 +237,7 @@ void run_bridge(const PlantModel& model, const BridgeOptions& o, const std::atom
   safety.hold_now();
   for (int k = 1; k <= 5000 && (safety.output() - hold).cwiseAbs().maxCoeff() > 1e-12; ++k) {
     next += period_ns;
-    sleep_until(next);
+    sleep_until_mono_ns(next);
     try {
       robot->send({safety.update(static_cast<double>(next - start) * 1e-6, nullptr), 0, 0});
     } catch (const std::exception&) {

@@ -1,21 +1,14 @@
 #include "bridge/robot_stream.hpp"
 
-#include <sys/prctl.h>
-#include <time.h>
-
 #include <stdexcept>
+
+#include "bridge/clock.hpp"
 
 namespace eyeplant::bridge {
 
 namespace {
 using wire::Entity;
 using wire::Qos;
-
-std::int64_t mono_ns() {
-  timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
-}
 }  // namespace
 
 RobotStream::RobotStream(dds_domainid_t domain, const std::string& dds_config) : participant_(domain, dds_config), topics_(participant_.get()) {
@@ -92,7 +85,7 @@ wire::RobotStatusMsg RobotStream::wait_for_bridge(std::chrono::milliseconds time
 std::vector<SentCommand> RobotStream::stream(std::span<const Vec6> u, std::chrono::microseconds period) {
   std::vector<SentCommand> sent;
   sent.reserve(u.size());
-  prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL);  // wake at the period, not up to 50 us later (the default slack)
+  tighten_timer_slack();
   wire::MotorCommandMsg msg{};
   const std::int64_t p = std::chrono::duration_cast<std::chrono::nanoseconds>(period).count();
   std::int64_t next = mono_ns() + p;
@@ -108,9 +101,7 @@ std::vector<SentCommand> RobotStream::stream(std::span<const Vec6> u, std::chron
     }
   }
   for (const Vec6& x : u) {
-    timespec ts{static_cast<time_t>(next / 1000000000LL), static_cast<long>(next % 1000000000LL)};
-    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
-    }
+    sleep_until_mono_ns(next);
     SentCommand s;
     s.scheduled_ns = next;
     s.sent_mono_ns = mono_ns();
