@@ -2,7 +2,6 @@
 // framing: it takes motor-command frames, drives the emulated robot on its own 1 kHz clock and answers each
 // period with an eye-state frame. It stands in for the prototype's firmware in tests.
 #include <spdlog/spdlog.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <csignal>
