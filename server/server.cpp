@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 #include <thread>
+#include <unordered_map>
 #include <variant>
 #include <vector>
 
@@ -68,7 +69,13 @@ class Service {
     Qos rpc;
     set_rpc_qos(rpc.get());
     plan_reader_ = Entity(dds_create_reader(sub_.get(), topics_.plan_request.get(), rpc.get(), nullptr), "creating the plan request reader");
-    step_reader_ = Entity(dds_create_reader(sub_.get(), topics_.step_request.get(), rpc.get(), nullptr), "creating the step request reader");
+    // step requests are decoded and enqueued by a listener on Cyclone's receive thread: no hand-over to a reader
+    // thread of our own on the way (plans take the waitset below; they are long anyway)
+    dds_listener_t* listener = dds_create_listener(this);
+    dds_lset_data_available(listener, [](dds_entity_t, void* self) { static_cast<Service*>(self)->take_steps(); });
+    const dds_entity_t step_reader = dds_create_reader(sub_.get(), topics_.step_request.get(), rpc.get(), listener);
+    dds_delete_listener(listener);  // the reader keeps its own copy
+    step_reader_ = Entity(step_reader, "creating the step request reader");
     plan_writer_ = Entity(dds_create_writer(pub_.get(), topics_.plan_reply.get(), rpc.get(), nullptr), "creating the plan reply writer");
     step_writer_ = Entity(dds_create_writer(pub_.get(), topics_.step_reply.get(), rpc.get(), nullptr), "creating the step reply writer");
     Qos status;
@@ -76,9 +83,11 @@ class Service {
     status_writer_ = Entity(dds_create_writer(participant_.get(), topics_.status.get(), status.get(), nullptr), "creating the status writer");
     waitset_ = Entity(dds_create_waitset(participant_.get()), "creating a waitset");
     plan_cond_ = Entity(dds_create_readcondition(plan_reader_.get(), DDS_ANY_STATE), "creating a read condition");
-    step_cond_ = Entity(dds_create_readcondition(step_reader_.get(), DDS_ANY_STATE), "creating a read condition");
     check(dds_waitset_attach(waitset_.get(), plan_cond_.get(), 0), "attaching to the waitset");
-    check(dds_waitset_attach(waitset_.get(), step_cond_.get(), 1), "attaching to the waitset");
+  }
+
+  ~Service() {
+    if (step_reader_) dds_set_listener(step_reader_.get(), nullptr);  // before the members its callback uses go
   }
 
   void run(const std::atomic<bool>& stop) {
@@ -92,7 +101,7 @@ class Service {
       dds_attach_t triggered[2];
       check(dds_waitset_wait(waitset_.get(), triggered, 2, DDS_MSECS(200)), "waiting for requests");
       take_plans();
-      take_steps();
+      take_steps();  // the listener takes them as they come; this only sweeps up
       if (std::chrono::steady_clock::now() - last_status > std::chrono::seconds(1)) {
         sessions_.expire_idle();
         publish_status();
@@ -101,6 +110,8 @@ class Service {
     }
     spdlog::info("server {} stopping: {} queued request(s) get a shutting-down reply, work in flight finishes", id_, queue_.size());
     stopping_ = true;
+    dds_set_listener(step_reader_.get(), nullptr);  // no more callbacks into what is about to go
+    take_steps();
     // withdraw the status first, so that clients stop sending here while the rest is answered
     const dds_return_t rc = dds_unregister_instance(status_writer_.get(), &status_);
     if (rc < 0) spdlog::warn("server {}: withdrawing the status failed: {}", id_, dds_strretcode(rc));
@@ -144,9 +155,19 @@ class Service {
       const dds_return_t n = dds_take(reader, samples, infos, 32, 32);
       if (n <= 0) break;
       for (dds_return_t i = 0; i < n; ++i)
-        if (infos[i].valid_data) decode(*static_cast<const Msg*>(samples[i]), writer_participant(reader, infos[i].publication_handle));
+        if (infos[i].valid_data) decode(*static_cast<const Msg*>(samples[i]), requester_of(reader, infos[i].publication_handle));
       dds_return_loan(reader, samples, n);
     }
+  }
+
+  // The participant of a request's writer, looked up once per writer (the lookup copies the writer's QoS: too
+  // slow for every step request).
+  std::optional<dds_guid_t> requester_of(dds_entity_t reader, dds_instance_handle_t publication) {
+    std::lock_guard lock(writers_mutex_);
+    if (const auto it = writers_.find(publication); it != writers_.end()) return it->second;
+    const std::optional<dds_guid_t> g = writer_participant(reader, publication);
+    if (g) writers_.emplace(publication, *g);
+    return g;
   }
 
   void take_plans() {
@@ -242,11 +263,13 @@ class Service {
   std::string id_;
   std::mutex requesters_mutex_;
   std::set<std::pair<dds_entity_t, std::string>> requesters_;
+  std::mutex writers_mutex_;
+  std::unordered_map<dds_instance_handle_t, dds_guid_t> writers_;  // request writer -> its participant
   PlannerSet planners_;
   Sessions sessions_;
   Participant participant_;
   Topics topics_;
-  Entity sub_, pub_, plan_reader_, step_reader_, plan_writer_, step_writer_, status_writer_, waitset_, plan_cond_, step_cond_;
+  Entity sub_, pub_, plan_reader_, step_reader_, plan_writer_, step_writer_, status_writer_, waitset_, plan_cond_;
   JobQueue<Job> queue_;
   StatusMsg status_{};
   std::atomic<int> in_flight_{0};

@@ -48,6 +48,7 @@ StepOutcome Sessions::step(std::uint64_t client, std::uint64_t id, bool surrogat
       s = std::make_shared<Session>();
       s->surrogate = surrogate;
       s->state = PlantState::at_rest(initial);
+      if (!surrogate) s->integrator = make_integrator(model);
       s->x0 << initial, Vec3::Zero();
       s->x1 = s->x2 = s->x0;
       id = next_id_++;
@@ -92,8 +93,7 @@ StepOutcome Sessions::step(std::uint64_t client, std::uint64_t id, bool surrogat
     }
     return out;
   }
-  auto integrator = make_integrator(model);
-  Trajectory t = simulate(*integrator, s->state, u);
+  Trajectory t = simulate(*s->integrator, s->state, u);
   for (Sample& x : t.samples) x.t_ms += s->t_ms;
   s->t_ms += 1e3 * model.params().integrator.sample_time * static_cast<double>(t.samples.size() - 1);
   s->state = t.final_state;

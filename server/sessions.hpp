@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "integrate/integrator.hpp"
 #include "planners/planner_set.hpp"
 #include "sim/simulation.hpp"
 
@@ -37,6 +38,7 @@ class Sessions {
     std::mutex m;
     bool surrogate = false;
     PlantState state;  // physics
+    std::unique_ptr<Integrator> integrator;  // the session's workspace over the shared model (physics sessions)
     Vec6 x0, x1, x2;   // surrogate history x_k, x_{k-1}, x_{k-2}
     double t_ms = 0.0;
     std::chrono::steady_clock::time_point used;

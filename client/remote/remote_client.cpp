@@ -225,7 +225,7 @@ StepResult RemoteClient::step(const std::string& server_id, std::uint64_t sessio
   m.initial_rvec = {initial.x(), initial.y(), initial.z()};
   m.commands = {static_cast<uint32_t>(cmds.size()), static_cast<uint32_t>(cmds.size()), cmds.empty() ? nullptr : cmds.data(), false};
   check(dds_write(l.step_writer.get(), &m), "sending a step request");
-  const auto until = std::chrono::steady_clock::now() + opt_.request_timeout;
+  const auto sent = std::chrono::steady_clock::now(), until = sent + opt_.request_timeout;
   while (std::chrono::steady_clock::now() < until) {
     void* samples[4] = {nullptr};
     dds_sample_info_t infos[4];
@@ -241,6 +241,12 @@ StepResult RemoteClient::step(const std::string& server_id, std::uint64_t sessio
     if (n > 0) dds_return_loan(l.step_reader.get(), samples, n);
     if (out) return *out;
     if (n > 0) continue;
+    // a step's reply usually comes within a few hundred microseconds: look for it before sleeping on the waitset,
+    // whose wake-up would add tens of microseconds to the round trip
+    if (std::chrono::steady_clock::now() - sent < std::chrono::microseconds(500)) {
+      std::this_thread::yield();
+      continue;
+    }
     dds_attach_t triggered[4];
     check(dds_waitset_wait(step_waitset_.get(), triggered, 4, DDS_MSECS(100)), "waiting for a step reply");
     poll_status();
