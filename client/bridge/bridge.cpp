@@ -200,16 +200,21 @@ void run_bridge(const PlantModel& model, const BridgeOptions& o, const std::atom
       robot->send({u, current_seq, current_stamp});
       robot->receive(got);
     } catch (const std::exception& e) {
-      if (fault.empty()) spdlog::error("robot fault: {}", e.what());
+      if (fault != e.what()) spdlog::error("robot fault: {}", e.what());
       fault = e.what();
       safety.set_fault(true);
     }
     if (got.empty()) {
       ++c.states_missed;
-      if (now - last_state > static_cast<std::int64_t>(o.link_timeout_ms) * 1000000LL && fault.empty()) safety.set_fault(true);
+      if (now - last_state > static_cast<std::int64_t>(o.link_timeout_ms) * 1000000LL) {
+        if (fault.empty()) fault = "no state from the robot for " + std::to_string(o.link_timeout_ms) + " ms";
+        safety.set_fault(true);
+      }
     } else {
       last_state = now;
-      if (fault.empty()) safety.set_fault(false);
+      if (!fault.empty()) spdlog::info("the robot answers again (after: {})", fault);
+      fault.clear();
+      safety.set_fault(false);
     }
     for (const RobotMeasurement& m : got) {
       out.sequence_number = ++state_seq;

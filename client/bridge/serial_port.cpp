@@ -70,7 +70,9 @@ bool SerialPort::write_all(std::span<const std::uint8_t> bytes) {
 
 std::size_t SerialPort::read_some(std::span<std::uint8_t> out) {
   const ssize_t n = ::read(fd_, out.data(), out.size());
-  return n > 0 ? static_cast<std::size_t>(n) : 0;
+  if (n > 0) return static_cast<std::size_t>(n);
+  if (n < 0 && errno != EAGAIN && errno != EINTR) throw std::runtime_error(std::string("the serial line failed: ") + std::strerror(errno));
+  return 0;
 }
 
 PtyPair open_pty() {

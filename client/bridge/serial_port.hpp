@@ -20,7 +20,8 @@ class SerialPort {
 
   // Writes all of `bytes` (waits up to a millisecond for room); false when the line would not take them.
   bool write_all(std::span<const std::uint8_t> bytes);
-  // Reads what is there without waiting; returns the count (0: nothing).
+  // Reads what is there without waiting; returns the count (0: nothing). Throws when the line is gone (e.g. the
+  // other end of a pseudo-terminal closed).
   std::size_t read_some(std::span<std::uint8_t> out);
   int fd() const { return fd_; }
 

@@ -18,7 +18,19 @@ void EmulatedTransport::receive(std::vector<RobotMeasurement>& out) {
   has_pending_ = false;
 }
 
-SerialTransport::SerialTransport(const std::string& device) : device_(device), port_(device) {}
+SerialTransport::SerialTransport(const std::string& device) : device_(device), port_(std::make_unique<SerialPort>(device)) {}
+
+SerialPort& SerialTransport::line() {
+  if (!port_) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now < next_attempt_) throw std::runtime_error("the serial line " + device_ + " is down (reopening it every 0.5 s)");
+    next_attempt_ = now + std::chrono::milliseconds(500);
+    port_ = std::make_unique<SerialPort>(device_);  // throws while the device is not there
+    rejected_before_ += parser_.counters().rejected();
+    parser_ = FrameParser();  // a new line starts mid-stream
+  }
+  return *port_;
+}
 
 void SerialTransport::send(const RobotCommand& c) {
   CommandFrame f;
@@ -29,12 +41,25 @@ void SerialTransport::send(const RobotCommand& c) {
   if (c.sequence > last_command_sequence_) last_command_sequence_ = c.sequence;
   FrameBytes bytes;
   const std::size_t n = encode(f, bytes);
-  if (!port_.write_all(std::span<const std::uint8_t>(bytes.data(), n))) throw std::runtime_error("the serial line " + device_ + " takes no more bytes");
+  SerialPort& port = line();
+  if (!port.write_all(std::span<const std::uint8_t>(bytes.data(), n))) {
+    port_.reset();
+    throw std::runtime_error("the serial line " + device_ + " takes no more bytes");
+  }
 }
 
 void SerialTransport::receive(std::vector<RobotMeasurement>& out) {
+  if (!port_) return;
   std::array<std::uint8_t, 1024> buf;
-  for (std::size_t n; (n = port_.read_some(buf)) > 0;)
+  std::size_t n = 0;
+  for (;;) {
+    try {
+      n = port_->read_some(buf);
+    } catch (const std::exception&) {
+      port_.reset();
+      throw;
+    }
+    if (n == 0) break;
     parser_.feed(std::span<const std::uint8_t>(buf.data(), n), [](const CommandFrame&) {},
                  [&](const StateFrame& s) {
                    RobotMeasurement m;
@@ -52,6 +77,7 @@ void SerialTransport::receive(std::vector<RobotMeasurement>& out) {
                    m.command_stamp_ns = m.command_sequence ? stamps_[m.command_sequence % stamps_.size()] : 0;
                    out.push_back(m);
                  });
+  }
 }
 
 std::unique_ptr<RobotTransport> make_transport(const std::string& robot, const PlantModel& model, const EmulatedRobotOptions& o,

@@ -246,7 +246,7 @@ TEST(Robot, SerialFramingSurvivesGarbageBadCrcAndTruncatedFramesAndCountsThem) {
   EXPECT_EQ(br->wait(std::chrono::seconds(10)), 0) << br->output();
 }
 
-TEST(Robot, EmulatedFirmwareOverAPseudoTerminalFollowsTheCommandStream) {
+TEST(Robot, EmulatedFirmwareOverAPseudoTerminalFollowsTheStreamAndIsFoundAgainAfterARestart) {
   const std::string dir = test::test_dir("robot_firmware");
   const int domain = 125;
   const std::string link = dir + "/robot.pty";
@@ -276,4 +276,18 @@ TEST(Robot, EmulatedFirmwareOverAPseudoTerminalFollowsTheCommandStream) {
   ASSERT_TRUE(st);
   EXPECT_EQ(st->frames_rejected, 0u);
   EXPECT_NE(std::string(st->robot).find("serial:"), std::string::npos);
+
+  // the firmware goes away: a fault, with the reason; it comes back on the same link: found again
+  fw->signal(SIGTERM);
+  ASSERT_EQ(fw->wait(std::chrono::seconds(10)), 0) << fw->output();
+  const auto down = wait_status(r, [](const auto& x) { return x.mode == eyeplant_msg_dds__ROBOT_MODE_FAULT; }, std::chrono::seconds(3));
+  ASSERT_EQ(down.mode, eyeplant_msg_dds__ROBOT_MODE_FAULT);
+  EXPECT_STRNE(down.fault, "");
+  fw = std::make_unique<Process>(std::vector<std::string>{EYEPLANT_BIN, "robot-firmware", "--link", link}, dir + "/firmware2.log");
+  const auto up = wait_status(r, [](const auto& x) { return x.mode == eyeplant_msg_dds__ROBOT_MODE_HOLD; }, std::chrono::seconds(5));
+  ASSERT_EQ(up.mode, eyeplant_msg_dds__ROBOT_MODE_HOLD) << up.fault;
+  r.take_states();
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_GT(r.take_states().size(), 20u);  // states flow again
+  EXPECT_TRUE(br->running());
 }
