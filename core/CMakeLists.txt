@@ -5,6 +5,7 @@ add_library(eyeplant_core STATIC
   plant/plant_validation.cpp
   plant/plant_config.cpp
   plant/plant_state.cpp
+  plant/cable_path.cpp
   plant/plant_model.cpp
   integrate/integrator.cpp
   integrate/rk4.cpp

@@ -1,5 +1,7 @@
 #include "linearize/linearization.hpp"
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -33,8 +35,29 @@ Vec3 Equilibrium::head_torque(const PlantModel& model) const {
 namespace {
 // d tau_body / d eta and d tau_body / d u of the cables at the eye orientation R_bar (eye frame).
 // tau = sum_m Q_m x f_m with f_m = T_m(L_m) phi_m, d_m = R^T P_m - Q_m, and R^T P = (I - eta^) R_bar^T P.
+// Wrapped cables (plant/cable_path.hpp) by central differences of the plant's own torque, R = R_bar exp(eta^).
+void cable_jacobians_numeric(const PlantModel& model, const Mat3& r_bar, const Vec6& u, Mat3& k_eta, Eigen::Matrix<double, 3, 6>& b_u) {
+  PlantData d;
+  auto torque = [&](const Mat3& r, const Vec6& uu) {
+    model.eval_cables(r, uu, d);
+    return Vec3(r.transpose() * d.elastic_torque);
+  };
+  const double h = 1e-7;
+  for (int i = 0; i < 3; ++i) {
+    const Mat3 plus = Eigen::AngleAxisd(h, Vec3::Unit(i)).toRotationMatrix(), minus = plus.transpose();
+    k_eta.col(i) = (torque(r_bar * plus, u) - torque(r_bar * minus, u)) / (2.0 * h);
+  }
+  for (int m = 0; m < kCables; ++m) {
+    Vec6 up = u, um = u;
+    up(m) += 1e-6;
+    um(m) -= 1e-6;
+    b_u.col(m) = (torque(r_bar, up) - torque(r_bar, um)) / 2e-6;
+  }
+}
+
 void cable_jacobians(const PlantModel& model, const Mat3& r_bar, const Vec6& u, Mat3& k_eta, Eigen::Matrix<double, 3, 6>& b_u) {
   const PlantParams& p = model.params();
+  if (p.cable_wrapping) return cable_jacobians_numeric(model, r_bar, u, k_eta, b_u);
   k_eta.setZero();
   b_u.setZero();
   for (int m = 0; m < kCables; ++m) {

@@ -64,7 +64,7 @@ json plant_params_to_json(const PlantParams& p) {
                                            {"head_insertion_mm", vec(c.head_insertion, 1e3)},
                                            {"rest_length_mm", canonical(1e3 * c.rest_length)}};
   }
-  return {
+  json j = {
       {"format", kPlantConfigFormat},
       {"eye", {{"inertia_kg_m2", vec(p.inertia)}, {"damping_N_m_s", vec(p.damping)}, {"radius_m", canonical(p.eye_radius)}}},
       {"cable_stiffness_N", canonical(p.cable_stiffness)},
@@ -88,6 +88,8 @@ json plant_params_to_json(const PlantParams& p) {
         {"cvode_rtol", canonical(p.integrator.cvode_rtol)},
         {"cvode_atol", canonical(p.integrator.cvode_atol)}}},
   };
+  if (p.cable_wrapping) j["cable_wrapping"] = true;  // omitted when off: straight-cable plants keep their hash
+  return j;
 }
 
 PlantParams plant_params_from_json(const json& j, const PlantParams& base) {
@@ -104,6 +106,10 @@ PlantParams plant_params_from_json(const json& j, const PlantParams& base) {
      }},
     {"cable_stiffness_N", [&](const json& v, const std::string& f) { p.cable_stiffness = number(v, f); }},
     {"spindle_radius_m", [&](const json& v, const std::string& f) { p.spindle_radius = number(v, f); }},
+    {"cable_wrapping", [&](const json& v, const std::string& f) {
+       if (!v.is_boolean()) refuse(f, "must be true or false");
+       p.cable_wrapping = v.get<bool>();
+     }},
     {"cables", [&](const json& v, const std::string& f) {
        std::map<std::string, std::function<void(const json&, const std::string&)>> per_cable;
        for (int m = 0; m < kCables; ++m) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "plant/cable_path.hpp"
 #include "plant/plant_validation.hpp"
 
 namespace eyeplant {
@@ -39,20 +40,19 @@ void PlantModel::eval_cables(const Mat3& r_he, const Vec6& u, PlantData& d) cons
   d.slack_mask = 0;
   for (int m = 0; m < kCables; ++m) {
     const CableParams& c = params_.cables[m];
-    const Vec3 q = r_he * c.eye_insertion;  // 003 eq. 3.1
-    const Vec3 span = c.head_insertion - q;
-    const double straight = span.norm();
-    d.insertion[m] = q;
-    d.direction[m] = span * (1.0 / straight);
+    // 003 eq. 3.1; straight (002 eq. S4) or wrapped around the globe (plant/cable_path.hpp)
+    const CablePath path = cable_path(r_he * c.eye_insertion, c.head_insertion, params_.cable_wrapping);
+    d.insertion[m] = path.leaves;
+    d.direction[m] = path.direction;
     // 002 eq. S4 with absolute motor angles: the pretension r_sp u_0 of eq. S5 is part of u.
-    d.length(m) = straight + params_.spindle_radius * u(m);
+    d.length(m) = path.length + params_.spindle_radius * u(m);
     double t = stiffness_per_length_[m] * (d.length(m) - c.rest_length);  // 002 eq. S5
     if (t < 0.0) {  // a cable cannot push: it goes slack
       t = 0.0;
       d.slack_mask = static_cast<std::uint8_t>(d.slack_mask | (1u << m));
     }
     d.tension(m) = t;
-    d.elastic_torque += q.cross(t * d.direction[m]);  // 002 eq. S3
+    d.elastic_torque += path.leaves.cross(t * d.direction[m]);  // 002 eq. S3 (at T where a cable wraps)
   }
 }
 

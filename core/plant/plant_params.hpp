@@ -55,6 +55,9 @@ struct PlantParams {
   double eye_radius = 0.040;             // m (002: an 80 mm eye)
   // m, r_sp of 002 eq. S4; not given in the seeds. The choice and its figures: README "Spindle radius".
   double spindle_radius = 0.010;
+  // Cables wrap around the globe where a straight one would cut through it (PHYSICS.md); off: straight, as in
+  // the seeds and every figure of the README.
+  bool cable_wrapping = false;
   HeadParams head;
   RangeParams ranges;
   IntegratorParams integrator;

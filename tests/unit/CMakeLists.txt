@@ -20,6 +20,7 @@ add_executable(eyeplant_unit_tests
   test_experiments.cpp
   test_mat_file.cpp
   test_robot.cpp
+  test_cable_wrapping.cpp
 )
 target_link_libraries(eyeplant_unit_tests PRIVATE eyeplant_core eyeplant_bridge eyeplant_warnings GTest::gtest_main PkgConfig::MATIO)
 target_compile_definitions(eyeplant_unit_tests PRIVATE EYEPLANT_BIN="$<TARGET_FILE:eyeplant>")

@@ -70,3 +70,13 @@ TEST(PlantConfig, ModelRefusesInvalidParamsToo) {
   p.cable_stiffness = std::nan("");
   EXPECT_THROW(PlantModel{p}, std::invalid_argument);
 }
+
+TEST(PlantConfig, CableWrappingIsAnOptionThatLeavesStraightPlantsTheirHash) {
+  const PlantParams straight = default_plant_params();
+  EXPECT_FALSE(plant_params_to_json(straight).contains("cable_wrapping"));
+  const PlantParams wrapped = plant_params_from_json(json{{"cable_wrapping", true}});
+  EXPECT_TRUE(wrapped.cable_wrapping);
+  EXPECT_TRUE(plant_params_from_json(plant_params_to_json(wrapped)).cable_wrapping);  // round trip
+  EXPECT_NE(plant_hash(wrapped), plant_hash(straight));
+  EXPECT_THROW(plant_params_from_json(json{{"cable_wrapping", 1}}), std::invalid_argument);
+}
