@@ -51,7 +51,7 @@ void run(const StatusCmd& o) {
     if (info.valid_data && info.instance_state == DDS_IST_ALIVE)
       out["bridges"].push_back({{"id", r.bridge_id}, {"robot", r.robot}, {"mode", robot_mode_name(static_cast<RobotMode>(r.mode))},
                                 {"fault", r.fault}, {"ticks", r.ticks}, {"commands_received", r.commands_received},
-                                {"commands_missed", r.commands_missed}, {"overruns", r.overruns}, {"frames_rejected", r.frames_rejected}});
+                                {"commands_missed", r.commands_missed}, {"commands_rejected", r.commands_rejected}, {"overruns", r.overruns}, {"frames_rejected", r.frames_rejected}});
   if (o.json) {
     std::printf("%s\n", out.dump(2).c_str());
     return;

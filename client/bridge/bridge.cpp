@@ -122,6 +122,7 @@ void run_bridge(const PlantModel& model, const BridgeOptions& o, const std::atom
     status.commands_received = c.received;
     status.commands_missed = c.missed;
     status.commands_late = c.late;
+    status.commands_rejected = s.rejected;
     status.range_clamps = s.range_clamps;
     status.slew_clamps = s.slew_clamps;
     status.holds = s.holds;

@@ -137,19 +137,26 @@ TEST(Robot, StoppedCommandStreamBringsTheHoldWithinTheTimeout) {
   const Vec6 hold = hold_of(st);
   Vec6 u = hold;
   u(LR) += 0.3;
-  r.stream(std::vector<Vec6>(300, u));
+  std::vector<Vec6> cmds(300, u);
+  for (int k = 100; k < 105; ++k) cmds[k](IO) = std::nan("");  // broken commands among good ones: ignored and counted
+  r.stream(cmds);
   const auto stopped = std::chrono::steady_clock::now();
   const wire::RobotStatusMsg held = wait_status(r, [](const auto& x) { return x.mode == eyeplant_msg_dds__ROBOT_MODE_HOLD; }, std::chrono::seconds(2));
   const double after_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - stopped).count();
   ASSERT_EQ(held.mode, eyeplant_msg_dds__ROBOT_MODE_HOLD);
   EXPECT_LT(after_ms, 50.0 + 100.0) << "the hold came " << after_ms << " ms after the last command";
   EXPECT_GE(held.holds, 1u);
+  EXPECT_GE(held.commands_rejected, 1u);  // of the 5 (the newest-wins rule may drop some before they are looked at)
+  EXPECT_LE(held.commands_rejected, 5u);
   EXPECT_GE(held.commands_received, 150u);  // of 300: the newest wins when two arrive in one period
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
   const auto states = r.take_states();
   ASSERT_FALSE(states.empty());
   bool followed = false;
-  for (const auto& x : states) followed = followed || std::abs(x.motor(LR) - u(LR)) < 1e-12;
+  for (const auto& x : states) {
+    followed = followed || std::abs(x.motor(LR) - u(LR)) < 1e-12;
+    EXPECT_TRUE(x.motor.allFinite());
+  }
   EXPECT_TRUE(followed);  // while commanded, the motors were where the commands said
   EXPECT_LT((states.back().motor - hold).norm(), 1e-12);
 }
