@@ -80,4 +80,14 @@ Vec3 parse_vec3(const std::string& text, const std::string& option) {
   return v;
 }
 
+PlanRequest plan_request_from(const std::string& goal_deg, const std::string& from_deg, int hold_ms) {
+  PlanRequest req;
+  const auto [az, el] = parse_az_el(goal_deg, "--goal-deg");
+  const auto [az0, el0] = parse_az_el(from_deg, "--from-deg");
+  req.goal = rvec_from_az_el_deg(az, el);
+  req.start = rvec_from_az_el_deg(az0, el0);
+  req.hold_ms = hold_ms;
+  return req;
+}
+
 }  // namespace eyeplant::cli

@@ -107,12 +107,7 @@ void run(const ExecuteCmd& o) {
     std::printf("\n%zu of %zu saccades executed on the robot; results in %s\n", records.size(), p.goals.size(), dir.c_str());
     return;
   }
-  PlanRequest req;
-  const auto [az, el] = parse_az_el(o.goal_deg, "--goal-deg");
-  const auto [az0, el0] = parse_az_el(o.from_deg, "--from-deg");
-  req.goal = rvec_from_az_el_deg(az, el);
-  req.start = rvec_from_az_el_deg(az0, el0);
-  req.hold_ms = o.hold_ms;
+  const PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, o.hold_ms);
   nlohmann::json j;
   const PlanResult res = execute_one(req, &j);
   if (!res.ok()) throw std::runtime_error(std::string(to_string(res.status)) + ": " + res.message);

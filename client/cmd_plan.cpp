@@ -30,12 +30,7 @@ PlanResult plan_remote(const PlanCmd& o, const PlanRequest& req) {
 }
 
 void run(const PlanCmd& o) {
-  PlanRequest req;
-  const auto [az, el] = parse_az_el(o.goal_deg, "--goal-deg");
-  const auto [az0, el0] = parse_az_el(o.from_deg, "--from-deg");
-  req.goal = rvec_from_az_el_deg(az, el);
-  req.start = rvec_from_az_el_deg(az0, el0);
-  req.hold_ms = o.hold_ms;
+  PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, o.hold_ms);
   if (!o.durations.empty()) req.durations_ms = parse_durations(o.durations);
   std::optional<PlannerSet> set;
   PlanResult res;
@@ -56,7 +51,8 @@ void run(const PlanCmd& o) {
   } else {
     const SaccadeMetrics& m = res.execution.metrics;
     std::printf("%s plan from (%.2f, %.2f) to (%.2f, %.2f) deg: duration %d ms, planned in %.1f ms\n", o.planner.c_str(),
-                az0, el0, az, el, res.duration_ms, res.plan_time_ms);
+                azimuth_deg(req.start), elevation_deg(req.start), azimuth_deg(req.goal), elevation_deg(req.goal), res.duration_ms,
+                res.plan_time_ms);
     std::printf("physics: final error %.3f deg (3D %.3f deg), peak velocity %.0f deg/s, slack %s, %s (drift %.3f deg)\n",
                 m.final_error_deg, m.final_rotation_error_deg, m.peak_velocity_deg_s, m.slack ? "yes" : "no",
                 m.settles ? "settles" : "does not settle", m.drift_deg);
