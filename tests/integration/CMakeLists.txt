@@ -1,14 +1,22 @@
 # Real server and client processes over loopback DDS; each test uses its own domain id.
-add_executable(eyeplant_integration_tests test_service.cpp test_security.cpp process.cpp)
-target_link_libraries(eyeplant_integration_tests PRIVATE eyeplant_remote eyeplant_core eyeplant_warnings GTest::gtest_main)
-target_compile_definitions(eyeplant_integration_tests PRIVATE
-  EYEPLANT_BIN="$<TARGET_FILE:eyeplant>"
-  EYEPLANT_SERVER_BIN="$<TARGET_FILE:eyeplant-server>"
-  EYEPLANT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml"
-  EYEPLANT_TEST_SURROGATE="${CMAKE_BINARY_DIR}/test-surrogate.json"
-  EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/integration-tmp"
-  EYEPLANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(eyeplant_integration_tests eyeplant eyeplant-server)
+
+# A test program that starts eyeplant processes: the programs, the configurations and the shared surrogate.
+function(eyeplant_process_tests target)
+  add_executable(${target} ${ARGN} process.cpp)
+  target_link_libraries(${target} PRIVATE eyeplant_warnings GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE
+    EYEPLANT_BIN="$<TARGET_FILE:eyeplant>"
+    EYEPLANT_SERVER_BIN="$<TARGET_FILE:eyeplant-server>"
+    EYEPLANT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml"
+    EYEPLANT_MULTIHOST_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/multihost.xml"
+    EYEPLANT_TEST_SURROGATE="${CMAKE_BINARY_DIR}/test-surrogate.json"
+    EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/integration-tmp"
+    EYEPLANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${target} eyeplant eyeplant-server)
+endfunction()
+
+eyeplant_process_tests(eyeplant_integration_tests test_service.cpp test_security.cpp)
+target_link_libraries(eyeplant_integration_tests PRIVATE eyeplant_remote eyeplant_core)
 
 # A small surrogate, trained once for all the tests that start servers.
 add_test(NAME train_test_surrogate
@@ -20,26 +28,11 @@ gtest_discover_tests(eyeplant_integration_tests DISCOVERY_TIMEOUT 60
 
 # The 1 kHz robot loop as separate processes: real time on a 2-core machine, so these run alone (RUN_SERIAL);
 # with other tests beside them a quarter of the commands can miss their period.
-add_executable(eyeplant_robot_tests test_robot.cpp process.cpp)
-target_link_libraries(eyeplant_robot_tests PRIVATE eyeplant_bridge eyeplant_core eyeplant_warnings GTest::gtest_main)
-target_compile_definitions(eyeplant_robot_tests PRIVATE
-  EYEPLANT_BIN="$<TARGET_FILE:eyeplant>"
-  EYEPLANT_SERVER_BIN="$<TARGET_FILE:eyeplant-server>"
-  EYEPLANT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml"
-  EYEPLANT_TEST_SURROGATE="${CMAKE_BINARY_DIR}/test-surrogate.json"
-  EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/integration-tmp")
-add_dependencies(eyeplant_robot_tests eyeplant eyeplant-server)
+eyeplant_process_tests(eyeplant_robot_tests test_robot.cpp)
+target_link_libraries(eyeplant_robot_tests PRIVATE eyeplant_bridge eyeplant_core)
 gtest_discover_tests(eyeplant_robot_tests DISCOVERY_TIMEOUT 60
   PROPERTIES FIXTURES_REQUIRED test_surrogate TIMEOUT 120 RUN_SERIAL TRUE)
 
 # Several hosts as network namespaces (root only; skipped with a message otherwise).
-add_executable(eyeplant_multihost_tests test_multihost.cpp process.cpp)
-target_link_libraries(eyeplant_multihost_tests PRIVATE eyeplant_warnings GTest::gtest_main)
-target_compile_definitions(eyeplant_multihost_tests PRIVATE
-  EYEPLANT_BIN="$<TARGET_FILE:eyeplant>"
-  EYEPLANT_SERVER_BIN="$<TARGET_FILE:eyeplant-server>"
-  EYEPLANT_MULTIHOST_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/multihost.xml"
-  EYEPLANT_TEST_SURROGATE="${CMAKE_BINARY_DIR}/test-surrogate.json"
-  EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/integration-tmp")
-add_dependencies(eyeplant_multihost_tests eyeplant eyeplant-server)
+eyeplant_process_tests(eyeplant_multihost_tests test_multihost.cpp)
 gtest_discover_tests(eyeplant_multihost_tests DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED test_surrogate TIMEOUT 400)
