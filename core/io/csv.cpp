@@ -1,28 +1,58 @@
 #include "io/csv.hpp"
 
-#include <cerrno>
+#include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
+#include <string_view>
 
 namespace eyeplant {
 
 namespace {
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ',')) {
-    const auto b = cell.find_first_not_of(" \t\r");
-    const auto e = cell.find_last_not_of(" \t\r");
-    cells.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+std::string_view trim(std::string_view cell) {
+  const auto b = cell.find_first_not_of(" \t\r");
+  if (b == std::string_view::npos) return {};
+  return cell.substr(b, cell.find_last_not_of(" \t\r") - b + 1);
+}
+
+// The cells of one line, trimmed; they view `line`.
+std::vector<std::string_view> split(std::string_view line) {
+  std::vector<std::string_view> cells;
+  for (std::size_t from = 0;;) {
+    const std::size_t comma = line.find(',', from);
+    cells.push_back(trim(line.substr(from, comma == std::string_view::npos ? std::string_view::npos : comma - from)));
+    if (comma == std::string_view::npos) break;
+    from = comma + 1;
   }
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
   return cells;
 }
+
+// One row of a trajectory file, built in place and written with one call: std::to_chars with a precision
+// prints what printf's %.<precision>g prints, without printf's multi-precision arithmetic (a batch client
+// writes every trajectory it receives, and this used to be most of its time).
+class RowWriter {
+ public:
+  void number(double v, int precision) {
+    if (p_ != buf_) *p_++ = ',';
+    p_ = std::to_chars(p_, end_, v, std::chars_format::general, precision).ptr;
+  }
+  void text(std::string_view t) {
+    const std::size_t n = std::min<std::size_t>(t.size(), static_cast<std::size_t>(end_ - p_));
+    p_ = std::copy_n(t.data(), n, p_);
+  }
+  void end_line(std::FILE* f) {
+    *p_++ = '\n';
+    std::fwrite(buf_, 1, static_cast<std::size_t>(p_ - buf_), f);
+    p_ = buf_;
+  }
+
+ private:
+  char buf_[1024];  // 26 cells of at most 24 characters each
+  char* p_ = buf_;
+  char* const end_ = buf_ + sizeof buf_ - 1;
+};
 
 const std::array<std::string, 3> kHeadTorqueColumns = {"tau_hx", "tau_hy", "tau_hz"};
 }  // namespace
@@ -39,7 +69,7 @@ CsvTable read_csv(const std::string& path) {
   CsvTable t;
   std::string line;
   if (!std::getline(in, line)) throw std::invalid_argument("'" + path + "' is empty: a header line is expected");
-  t.header = split(line);
+  for (const std::string_view h : split(line)) t.header.emplace_back(h);
   for (std::size_t line_no = 2; std::getline(in, line); ++line_no) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const auto cells = split(line);
@@ -48,12 +78,12 @@ CsvTable read_csv(const std::string& path) {
                                   " values, but the header names " + std::to_string(t.header.size()) + " columns");
     std::vector<double> row(cells.size());
     for (std::size_t c = 0; c < cells.size(); ++c) {
-      char* end = nullptr;
-      errno = 0;
-      row[c] = std::strtod(cells[c].c_str(), &end);
-      if (cells[c].empty() || *end != '\0' || errno == ERANGE || !std::isfinite(row[c]))
+      std::string_view cell = cells[c];
+      if (cell.size() > 1 && cell[0] == '+' && cell[1] != '-') cell.remove_prefix(1);  // strtod took "+1"; from_chars does not
+      const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), row[c]);
+      if (cell.empty() || ec != std::errc() || end != cell.data() + cell.size() || !std::isfinite(row[c]))
         throw std::invalid_argument("'" + path + "' line " + std::to_string(line_no) + ", column '" + t.header[c] +
-                                    "': '" + cells[c] + "' is not a finite number");
+                                    "': '" + std::string(cells[c]) + "' is not a finite number");
     }
     t.rows.push_back(std::move(row));
   }
@@ -109,22 +139,25 @@ void write_trajectory_csv(const std::string& path, const Trajectory& traj, doubl
   if (!commands.empty())
     for (auto n : kCableNames) std::fprintf(f, ",u_%s", std::string(n).c_str());
   std::fputc('\n', f);
+  RowWriter row;
   for (std::size_t k = 0; k < traj.samples.size(); ++k) {
     const Sample& s = traj.samples[k];
-    std::fprintf(f, "%.6g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g", t0_ms + s.t_ms, s.r.x(), s.r.y(), s.r.z(), s.omega.x(),
-                 s.omega.y(), s.omega.z());
+    row.number(t0_ms + s.t_ms, 6);
+    for (int i = 0; i < 3; ++i) row.number(s.r(i), 10);
+    for (int i = 0; i < 3; ++i) row.number(s.omega(i), 10);
     if (tensions) {
-      for (int m = 0; m < kCables; ++m) std::fprintf(f, ",%.8g", s.tension(m));
-      std::fprintf(f, ",%d", s.slack() ? 1 : 0);
+      for (int m = 0; m < kCables; ++m) row.number(s.tension(m), 8);
+      row.text(s.slack() ? ",1" : ",0");
     } else {
-      std::fputs(",,,,,,,", f);
+      row.text(",,,,,,,");
     }
-    if (with_head) std::fprintf(f, ",%.10g,%.10g,%.10g", s.head_r.x(), s.head_r.y(), s.head_r.z());
+    if (with_head)
+      for (int i = 0; i < 3; ++i) row.number(s.head_r(i), 10);
     if (!commands.empty()) {
       const Vec6& u = commands[k < commands.size() ? k : commands.size() - 1];
-      for (int m = 0; m < kCables; ++m) std::fprintf(f, ",%.10g", u(m));
+      for (int m = 0; m < kCables; ++m) row.number(u(m), 10);
     }
-    std::fputc('\n', f);
+    row.end_line(f);
   }
   if (std::fclose(f) != 0) throw std::runtime_error("error while writing '" + path + "'");
 }

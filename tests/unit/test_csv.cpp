@@ -1,7 +1,11 @@
 // Command and trajectory files: the formats of `eyeplant simulate`.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <fstream>
+#include <iterator>
+#include <random>
 
 #include "io/csv.hpp"
 
@@ -72,4 +76,59 @@ TEST(Csv, TrajectoryHasOneRowPerSampleWithTheSimulateColumns) {
   ASSERT_EQ(back.rows.size(), 3u);
   EXPECT_EQ(back.rows[1][13], 1.0);
   EXPECT_EQ(back.rows[2][2], -0.2);
+}
+
+// The trajectory writer formats with std::to_chars; its text must be what printf's %.<p>g gives, cell by cell.
+TEST(Csv, TrajectoryCellsAreWhatPrintfWouldWrite) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> mantissa(-10.0, 10.0);
+  std::uniform_int_distribution<int> exponent(-12, 12);
+  const auto value = [&](std::size_t i) {
+    const double special[] = {0.0, -0.0, 1e-300, -123456789.123456789, 5e-7, 0.1, 1.0 / 3.0, 1e15};
+    return i < std::size(special) ? special[i] : mantissa(rng) * std::pow(10.0, exponent(rng));
+  };
+  Trajectory t;
+  std::vector<Vec6> u;
+  for (std::size_t k = 0; k < 40; ++k) {
+    Sample s;
+    s.t_ms = static_cast<double>(k) + value(k);
+    s.r = Vec3(value(k), value(k + 1), value(k + 2));
+    s.omega = Vec3(value(k + 3), value(k + 4), value(k + 5));
+    for (int m = 0; m < kCables; ++m) s.tension(m) = value(k + 6 + static_cast<std::size_t>(m));
+    s.slack_mask = k % 3 == 0 ? 2 : 0;
+    s.head_r = Vec3(value(k + 1), value(k), value(k + 7));
+    t.samples.push_back(s);
+    Vec6 c;
+    for (int m = 0; m < kCables; ++m) c(m) = value(k + static_cast<std::size_t>(m));
+    u.push_back(c);
+  }
+  const std::string path = ::testing::TempDir() + "/eyeplant_csv_printf.csv";
+  write_trajectory_csv(path, t, 1.5, true, u);
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  for (std::size_t k = 0; k < t.samples.size(); ++k) {
+    const Sample& s = t.samples[k];
+    char expected[1024];
+    int n = std::snprintf(expected, sizeof expected, "%.6g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g", 1.5 + s.t_ms, s.r.x(), s.r.y(),
+                          s.r.z(), s.omega.x(), s.omega.y(), s.omega.z());
+    for (int m = 0; m < kCables; ++m) n += std::snprintf(expected + n, sizeof expected - static_cast<std::size_t>(n), ",%.8g", s.tension(m));
+    n += std::snprintf(expected + n, sizeof expected - static_cast<std::size_t>(n), ",%d,%.10g,%.10g,%.10g", s.slack() ? 1 : 0,
+                       s.head_r.x(), s.head_r.y(), s.head_r.z());
+    for (int m = 0; m < kCables; ++m) n += std::snprintf(expected + n, sizeof expected - static_cast<std::size_t>(n), ",%.10g", u[k](m));
+    ASSERT_TRUE(std::getline(in, line));
+    EXPECT_EQ(line, expected) << "row " << k;
+  }
+}
+
+TEST(Csv, NumbersMayCarrySpacesAndAPlusButNothingElse) {
+  const auto seq = read_commands_csv(write_file("plus.csv", kHeader + " 0 ,+1,1e-3, -2 ,3.5,+0,4\n"), false, 1.0);
+  ASSERT_EQ(seq.u.size(), 1u);
+  EXPECT_EQ(seq.u[0](IR), 1.0);
+  EXPECT_EQ(seq.u[0](MR), 1e-3);
+  EXPECT_EQ(seq.u[0](SR), -2.0);
+  EXPECT_NE(error_of(kHeader + "0,+-1,1,1,1,1,1\n").find("'+-1' is not a finite number"), std::string::npos);
+  EXPECT_NE(error_of(kHeader + "0,1,1e999,1,1,1,1\n").find("'1e999' is not a finite number"), std::string::npos);
+  EXPECT_NE(error_of(kHeader + "0,1,1,2x,1,1,1\n").find("'2x' is not a finite number"), std::string::npos);
+  EXPECT_NE(error_of(kHeader + "0,1,1,,1,1,1\n").find("column 'u_SR': '' is not a finite number"), std::string::npos);
 }
