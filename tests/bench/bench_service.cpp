@@ -31,11 +31,13 @@ struct RoundTrip {
   double p50, p99;
 };
 
-// ddsperf ping-pong on the same DDS configuration (another domain), `mode` "listener" or "waitset" on the ping side.
-std::optional<RoundTrip> ddsperf(const std::string& dir, const std::string& mode, int seconds) {
+// ddsperf ping-pong on the same DDS configuration (another domain), `mode` "listener" or "waitset" on the ping
+// side, samples of `size` bytes (ddsperf's default is 12).
+std::optional<RoundTrip> ddsperf(const std::string& dir, const std::string& mode, int seconds, int size = 12) {
   setenv("CYCLONEDDS_URI", "file://" EYEPLANT_DDS_CONFIG, 1);
   Process pong({"/usr/bin/ddsperf", "-i", "201", "-D", std::to_string(seconds + 3), "pong"}, dir + "/pong.log");
-  const auto [rc, out] = test::run({"/usr/bin/ddsperf", "-i", "201", "-D", std::to_string(seconds), "ping", mode}, dir + "/ping.log");
+  const auto [rc, out] = test::run({"/usr/bin/ddsperf", "-i", "201", "-D", std::to_string(seconds), "ping", "size", std::to_string(size), mode},
+                                  dir + "/ping.log");
   unsetenv("CYCLONEDDS_URI");
   std::string last;
   std::istringstream lines(out);
@@ -68,6 +70,12 @@ int main(int argc, char** argv) {
     if (waitset)
       std::printf("reference: ddsperf ping-pong with one hand-over on the ping side (waitset mode): p50 %.1f us, p99 %.1f us\n",
                   waitset->p50, waitset->p99);
+    // a step request travels in a 204-byte UDP packet and its reply in 368 (strace), ddsperf's 12-byte samples in
+    // 104: 200-byte samples carry as many bytes per round trip as a step
+    const std::optional<RoundTrip> sized = ddsperf(dir, "listener", 3, 200);
+    if (sized)
+      std::printf("reference: ddsperf ping-pong with 200-byte samples (a step's bytes per round trip), listener mode: p50 %.1f us, "
+                  "p99 %.1f us\n", sized->p50, sized->p99);
     auto srv = server(dir, domain, 1, surrogate);
     client::RemoteOptions o;
     o.domain = domain;
