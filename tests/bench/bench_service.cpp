@@ -1,9 +1,10 @@
 // The DDS service's figures (issue 6), printed, not pass/fail:
 //  - step round trip through a server (one 1 ms physics step per request), p50 and p99, in five rounds that
 //    alternate with Cyclone's own ddsperf ping-pong on the same configuration, and their ratio;
-//  - plans per second with 1 and 2 workers, with 3 batch client processes at once.
+//  - plans per second with 1 and 2 workers, with 3 light clients and with 3 batch client processes at once.
 // Run: build/bin/eyeplant_bench_service [--surrogate FILE]   (default: the plant's cached surrogate)
 #include <signal.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -11,11 +12,15 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <map>
+#include <thread>
 #include <optional>
 #include <regex>
 #include <sstream>
 
 #include "../integration/process.hpp"
+#include "common/rotation.hpp"
 #include "remote/remote_client.hpp"
 
 using namespace eyeplant;
@@ -25,6 +30,18 @@ namespace {
 double percentile(std::vector<double> v, double p) {
   std::sort(v.begin(), v.end());
   return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5)];
+}
+
+// utime + stime of a process, from /proc/PID/stat
+double cpu_seconds(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::istringstream fields(stat.substr(stat.rfind(')') + 2));  // after "pid (comm) "
+  std::string f;
+  double ticks = 0.0;
+  for (int i = 3; i <= 15 && fields >> f; ++i)
+    if (i >= 14) ticks += std::stod(f);  // fields 14 and 15
+  return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
 struct RoundTrip {
@@ -113,39 +130,84 @@ int main(int argc, char** argv) {
                   percentile(ratios, 0.5), *std::min_element(ratios.begin(), ratios.end()),
                   *std::max_element(ratios.begin(), ratios.end()), ratios.size());
   }
-  // throughput: 3 batch clients at once, kGoals nonlinear plans each (3 durations); long enough (about a second of
-  // planning per worker count) that one scheduling hiccup does not decide the comparison
+  // Throughput with 1 and 2 workers: three rounds that alternate the two servers, each round with 3 light
+  // clients (threads of this process that only count the replies) and then 3 `eyeplant batch` processes (which
+  // also write every trajectory). kGoals nonlinear plans per client, 3 durations each. The server's CPU time per
+  // plan tells whether the server or the rest of the machine (2 cores shared with the clients) is the limit.
   constexpr int kGoals = 240;
+  std::vector<PlanRequest> requests;
   {
     std::ofstream goals(dir + "/goals.csv");
     goals << "goal_az_deg,goal_el_deg\n";
-    for (int i = 0; i < kGoals; ++i)
-      goals << -25.0 + 50.0 * ((i * 37) % kGoals) / (kGoals - 1.0) << "," << -20.0 + 40.0 * ((i * 17) % kGoals) / (kGoals - 1.0) << "\n";
+    for (int i = 0; i < kGoals; ++i) {
+      const double az = -25.0 + 50.0 * ((i * 37) % kGoals) / (kGoals - 1.0), el = -20.0 + 40.0 * ((i * 17) % kGoals) / (kGoals - 1.0);
+      goals << az << "," << el << "\n";
+      PlanRequest r;
+      r.goal = rvec_from_az_el_deg(az, el);
+      r.durations_ms = {51, 90, 129};
+      requests.push_back(r);
+    }
   }
+  std::map<int, std::unique_ptr<Process>> servers;
+  std::map<int, std::vector<std::unique_ptr<client::RemoteClient>>> light;
   for (int workers : {1, 2}) {
-    auto srv = server(dir, domain + workers, workers, surrogate);
-    const auto t0 = std::chrono::steady_clock::now();
-    std::vector<std::unique_ptr<Process>> clients;
+    servers[workers] = server(dir, domain + workers, workers, surrogate);
+    client::RemoteOptions o;
+    o.domain = domain + workers;
+    o.dds_config = EYEPLANT_DDS_CONFIG;
     for (int c = 0; c < 3; ++c) {
-      const std::string out = dir + "/out" + std::to_string(workers) + "_" + std::to_string(c);
-      std::filesystem::remove_all(out);
-      clients.push_back(std::make_unique<Process>(
-          std::vector<std::string>{EYEPLANT_BIN, "batch", "--goals", dir + "/goals.csv", "--out", out, "--durations", "51,90,129",
-                                   "--domain", std::to_string(domain + workers), "--dds-config", EYEPLANT_DDS_CONFIG, "--in-flight", "8"},
-          out + ".log"));
+      light[workers].push_back(std::make_unique<client::RemoteClient>(o));
+      light[workers].back()->wait_for_servers();
     }
-    int failed = 0;
-    double planning = 0.0;  // the longest client's time to its last reply (its analysis and figures come after)
-    for (auto& c : clients) {
-      failed += c->wait(std::chrono::seconds(600)) != 0;
-      std::smatch m;
-      const std::string out = c->output();
-      if (std::regex_search(out, m, std::regex("planned in ([0-9.]+) s"))) planning = std::max(planning, std::stod(m[1].str()));
-    }
-    const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("%d worker(s), 3 clients x %d nonlinear plans (3 durations each): %.1f plans/s (last reply after %.2f s; "
-                "%.2f s with the clients' analyses; %d client(s) failed)\n",
-                workers, kGoals, 3.0 * kGoals / planning, planning, total, failed);
   }
+  std::map<std::pair<int, bool>, std::vector<double>> rate, cpu_ms;  // (workers, batch clients) -> per round
+  int lost = 0, failed = 0;
+  for (int round = 1; round <= 3; ++round)
+    for (int workers : {1, 2})
+      for (const bool batch : {false, true}) {
+        const double cpu0 = cpu_seconds(servers[workers]->pid());
+        const auto t0 = std::chrono::steady_clock::now();
+        double planning = 0.0;  // until the last reply (a batch client's analysis and figures come after)
+        if (!batch) {
+          std::vector<std::thread> threads;
+          std::vector<std::size_t> answers(3);
+          for (int c = 0; c < 3; ++c)
+            threads.emplace_back([&, c] {
+              std::vector<int> seen(requests.size());
+              light[workers][static_cast<std::size_t>(c)]->plan_all(requests, "narx", 8, [&](const client::RemotePlan& p) { ++seen[p.index]; });
+              answers[static_cast<std::size_t>(c)] = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), 1));
+            });
+          for (auto& t : threads) t.join();
+          planning = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          for (const std::size_t n : answers) lost += static_cast<int>(requests.size() - n);
+        } else {
+          std::vector<std::unique_ptr<Process>> clients;
+          for (int c = 0; c < 3; ++c) {
+            const std::string out = dir + "/out" + std::to_string(workers) + "_" + std::to_string(c);
+            std::filesystem::remove_all(out);
+            clients.push_back(std::make_unique<Process>(
+                std::vector<std::string>{EYEPLANT_BIN, "batch", "--goals", dir + "/goals.csv", "--out", out, "--durations", "51,90,129",
+                                         "--domain", std::to_string(domain + workers), "--dds-config", EYEPLANT_DDS_CONFIG, "--in-flight", "8"},
+                out + ".log"));
+          }
+          for (auto& c : clients) {
+            failed += c->wait(std::chrono::seconds(600)) != 0;
+            std::smatch m;
+            const std::string out = c->output();
+            if (std::regex_search(out, m, std::regex("planned in ([0-9.]+) s"))) planning = std::max(planning, std::stod(m[1].str()));
+          }
+        }
+        const double plans = 3.0 * kGoals;
+        rate[{workers, batch}].push_back(plans / planning);
+        cpu_ms[{workers, batch}].push_back(1e3 * (cpu_seconds(servers[workers]->pid()) - cpu0) / plans);
+      }
+  for (const bool batch : {false, true})
+    for (int workers : {1, 2})
+      std::printf("%d worker(s), 3 %s x %d nonlinear plans (3 durations each): %.0f plans/s median of 3 rounds (%.0f-%.0f), "
+                  "server CPU %.2f ms per plan\n",
+                  workers, batch ? "batch client processes" : "light clients", kGoals, percentile(rate[{workers, batch}], 0.5),
+                  *std::min_element(rate[{workers, batch}].begin(), rate[{workers, batch}].end()),
+                  *std::max_element(rate[{workers, batch}].begin(), rate[{workers, batch}].end()), percentile(cpu_ms[{workers, batch}], 0.5));
+  std::printf("plans not answered exactly once: %d; batch clients failed: %d\n", lost, failed);
   return 0;
 }
