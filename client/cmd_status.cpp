@@ -43,7 +43,8 @@ void run(const StatusCmd& o) {
     if (info.valid_data && info.instance_state == DDS_IST_ALIVE)
       by_id[s.server_id] = {{"id", s.server_id}, {"version", s.version}, {"partition", s.partition}, {"plant_hash", s.plant_hash},
                             {"surrogate_hash", s.surrogate_hash}, {"capabilities", s.capabilities}, {"workers", s.workers},
-                            {"queued", s.queued}, {"in_flight", s.in_flight}, {"served", s.served}, {"sessions", s.sessions}};
+                            {"queued", s.queued}, {"in_flight", s.in_flight}, {"served", s.served}, {"sessions", s.sessions},
+                            {"clients", s.clients}};
   for (auto& [id, j] : by_id) out["servers"].push_back(j);
   wire::RobotStatusMsg r{};
   ptr = &r;
@@ -57,9 +58,10 @@ void run(const StatusCmd& o) {
     return;
   }
   for (const auto& j : out["servers"])
-    std::printf("server %s (%s): %s, %d workers, %d queued, %d in flight, %llu served, plant %s\n", j["id"].get<std::string>().c_str(),
-                j["version"].get<std::string>().c_str(), j["capabilities"].get<std::string>().c_str(), j["workers"].get<int>(),
-                j["queued"].get<int>(), j["in_flight"].get<int>(), static_cast<unsigned long long>(j["served"].get<std::uint64_t>()),
+    std::printf("server %s (%s): %s, %d workers, %d queued, %d in flight, %llu served, %u clients, plant %s\n",
+                j["id"].get<std::string>().c_str(), j["version"].get<std::string>().c_str(), j["capabilities"].get<std::string>().c_str(),
+                j["workers"].get<int>(), j["queued"].get<int>(), j["in_flight"].get<int>(),
+                static_cast<unsigned long long>(j["served"].get<std::uint64_t>()), j["clients"].get<unsigned>(),
                 j["plant_hash"].get<std::string>().c_str());
   for (const auto& j : out["bridges"])
     std::printf("bridge %s on %s: %s, %llu periods, %llu commands (%llu missed), %llu overruns\n", j["id"].get<std::string>().c_str(),

@@ -104,6 +104,7 @@ class Service {
       take_steps();  // the listener takes them as they come; this only sweeps up
       if (std::chrono::steady_clock::now() - last_status > std::chrono::seconds(1)) {
         sessions_.expire_idle();
+        forget_departed();
         publish_status();
         last_status = std::chrono::steady_clock::now();
       }
@@ -144,6 +145,7 @@ class Service {
     status_.in_flight = in_flight_.load();
     status_.served = served_.load();
     status_.sessions = sessions_.size();
+    status_.clients = static_cast<uint32_t>(known_clients());
     check(dds_write(status_writer_.get(), &status_), "publishing the server status");
   }
 
@@ -168,6 +170,31 @@ class Service {
     const std::optional<dds_guid_t> g = writer_participant(reader, publication);
     if (g) writers_.emplace(publication, *g);
     return g;
+  }
+
+  // Drops the request writers and reply readers of clients that have gone: a long-running server would
+  // otherwise keep an entry for every client it ever served.
+  void forget_departed() {
+    std::set<dds_instance_handle_t> live;
+    for (const dds_entity_t r : {plan_reader_.get(), step_reader_.get()})
+      for (const dds_instance_handle_t h : matched_publications(r)) live.insert(h);
+    {
+      std::lock_guard lock(writers_mutex_);
+      std::erase_if(writers_, [&](const auto& w) { return live.count(w.first) == 0; });
+    }
+    for (const dds_entity_t w : {plan_writer_.get(), step_writer_.get()}) {
+      std::set<std::string> readers;
+      for (const dds_guid_t& g : matched_reader_participants(w)) readers.insert(guid_key(g));
+      std::lock_guard lock(requesters_mutex_);
+      std::erase_if(requesters_, [&](const auto& r) { return r.first == w && readers.count(r.second) == 0; });
+    }
+  }
+
+  std::size_t known_clients() {
+    std::set<std::string> participants;
+    std::lock_guard lock(writers_mutex_);
+    for (const auto& [handle, participant] : writers_) participants.insert(guid_key(participant));
+    return participants.size();
   }
 
   void take_plans() {

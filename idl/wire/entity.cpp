@@ -73,18 +73,40 @@ std::optional<dds_guid_t> writer_participant(dds_entity_t reader, dds_instance_h
   return g;
 }
 
+namespace {
+// Every handle dds_get_matched_publications or dds_get_matched_subscriptions lists, however many there are
+// (the count may grow between the calls).
+std::vector<dds_instance_handle_t> all_matched(dds_return_t (*list)(dds_entity_t, dds_instance_handle_t*, size_t), dds_entity_t e,
+                                               const char* what) {
+  std::vector<dds_instance_handle_t> h(16);
+  for (;;) {
+    const dds_return_t n = list(e, h.data(), h.size());
+    if (n < 0) throw DdsError(what, n);
+    if (static_cast<std::size_t>(n) <= h.size()) return {h.begin(), h.begin() + n};
+    h.resize(static_cast<std::size_t>(n) + 16);
+  }
+}
+}  // namespace
+
+std::vector<dds_instance_handle_t> matched_publications(dds_entity_t reader) {
+  return all_matched(dds_get_matched_publications, reader, "listing the writers a reader matches");
+}
+
+std::vector<dds_guid_t> matched_reader_participants(dds_entity_t writer) {
+  std::vector<dds_guid_t> out;
+  for (const dds_instance_handle_t h : all_matched(dds_get_matched_subscriptions, writer, "listing the readers a writer matches"))
+    if (dds_builtintopic_endpoint_t* ep = dds_get_matched_subscription_data(writer, h)) {
+      out.push_back(ep->participant_key);
+      dds_builtintopic_free_endpoint(ep);
+    }
+  return out;
+}
+
 bool wait_for_reader_of(dds_entity_t writer, const dds_guid_t& participant, std::chrono::milliseconds timeout) {
   const auto until = std::chrono::steady_clock::now() + timeout;
   for (;;) {
-    dds_instance_handle_t handles[64];
-    const dds_return_t n = dds_get_matched_subscriptions(writer, handles, 64);
-    for (dds_return_t i = 0; i < std::min<dds_return_t>(n, 64); ++i) {
-      dds_builtintopic_endpoint_t* ep = dds_get_matched_subscription_data(writer, handles[i]);
-      if (!ep) continue;
-      const bool same = std::memcmp(&ep->participant_key, &participant, sizeof participant) == 0;
-      dds_builtintopic_free_endpoint(ep);
-      if (same) return true;
-    }
+    for (const dds_guid_t& g : matched_reader_participants(writer))
+      if (std::memcmp(&g, &participant, sizeof participant) == 0) return true;
     if (std::chrono::steady_clock::now() > until) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }

@@ -8,6 +8,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace eyeplant::wire {
 
@@ -76,5 +77,9 @@ std::optional<dds_guid_t> writer_participant(dds_entity_t reader, dds_instance_h
 bool wait_for_reader_of(dds_entity_t writer, const dds_guid_t& participant, std::chrono::milliseconds timeout);
 
 uint32_t matched_readers(dds_entity_t writer);
+// The remote writers `reader` matches now, and the participants of the readers `writer` matches now (all of
+// them, however many).
+std::vector<dds_instance_handle_t> matched_publications(dds_entity_t reader);
+std::vector<dds_guid_t> matched_reader_participants(dds_entity_t writer);
 
 }  // namespace eyeplant::wire

@@ -299,3 +299,32 @@ TEST(Service, InterruptedBatchResumesWithoutRedoing) {
   EXPECT_NE(second.output().find("resuming: " + std::to_string(before)), std::string::npos) << second.output();
   EXPECT_EQ(rows(out).size(), 300u);  // every goal exactly once across both runs
 }
+
+// A long-running server keeps state per client (the request writers it has seen, the reply readers it has
+// matched); the status counts the clients, and the count falls back once they have gone.
+TEST(Service, ForgetsClientsThatHaveGone) {
+  const Env env("departed", 118);
+  auto srv = env.server("s1", 1);
+  const auto clients = [&] {
+    const auto [rc, out] = test::run(env.client({"status", "--json", "--wait-s", "1"}), env.dir + "/status.log");
+    const auto j = nlohmann::json::parse(out, nullptr, false);
+    return rc == 0 && !j.is_discarded() && j["servers"].size() == 1 ? j["servers"][0]["clients"].get<int>() : -1;
+  };
+  EXPECT_EQ(clients(), 0);
+  {
+    client::RemoteOptions o;
+    o.domain = env.domain;
+    o.dds_config = EYEPLANT_DDS_CONFIG;
+    client::RemoteClient a(o), b(o);
+    a.wait_for_servers();
+    b.wait_for_servers();
+    ASSERT_EQ(a.step("s1", 0, false, Vec3::Zero(), {Vec6::Constant(2.0)}).status, 0);
+    ASSERT_EQ(b.step("s1", 0, true, Vec3::Zero(), {Vec6::Constant(2.0)}).status, 0);
+    // the status reader itself sends no requests; the status is published once a second
+    EXPECT_TRUE(test::eventually([&] { return clients() == 2; }, std::chrono::seconds(10)));
+  }
+  EXPECT_TRUE(test::eventually([&] { return clients() == 0; }, std::chrono::seconds(20)));
+  const auto [rc, out] = test::run(env.client({"plan", "--remote", "--goal-deg", "10,5", "--planner", "linear"}), env.dir + "/plan.log");
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_TRUE(test::eventually([&] { return clients() == 0; }, std::chrono::seconds(20)));
+}

@@ -12,8 +12,10 @@
 using namespace eyeplant;
 
 namespace {
+// named after the test too: CTest runs the tests of this file in parallel processes
 std::string write_file(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/eyeplant_csv_" + name;
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string path = ::testing::TempDir() + "/eyeplant_csv_" + test + "_" + name;
   std::ofstream(path) << text;
   return path;
 }
