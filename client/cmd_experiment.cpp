@@ -6,6 +6,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "experiments/experiment.hpp"
+#include "experiments/preferred_torsion.hpp"
 #include "experiments/stimulation.hpp"
 #include <fstream>
 #include "planners/planner_set.hpp"
@@ -33,7 +34,18 @@ struct ExperimentCmd {
 void run(const ExperimentCmd& o) {
   if (o.name == "list") {
     for (const auto& n : paradigm_names()) std::printf("%s\n", n.c_str());
-    for (const char* n : {"stimulation-lr-mr", "stimulation-so", "half-angle"}) std::printf("%s\n", n);
+    for (const char* n : {"stimulation-lr-mr", "stimulation-so", "half-angle", "preferred-torsion"}) std::printf("%s\n", n);
+    return;
+  }
+  if (o.name == "preferred-torsion") {
+    const std::string out = o.out.empty() ? "experiment-" + o.name : o.out;
+    const PlantModel model(plant_params_or_default(o.config));
+    const PretensionSolver pre(model);
+    nlohmann::json summary = preferred_torsion(pre, out);
+    summary["comparison"] = compare_preferred_torsion_with_seeds(summary);
+    std::ofstream(std::filesystem::path(out) / "summary.json") << summary.dump(2) << "\n";
+    print_comparison(summary);
+    std::printf("\nresults in %s (summary.json, preferred_torsion.csv, figures/)\n", out.c_str());
     return;
   }
   if (o.name == "stimulation-lr-mr" || o.name == "stimulation-so" || o.name == "half-angle") {

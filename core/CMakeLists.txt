@@ -45,6 +45,7 @@ add_library(eyeplant_core STATIC
   analysis/direction.cpp
   paradigms/paradigms.cpp
   experiments/experiment.cpp
+  experiments/preferred_torsion.cpp
   experiments/stimulation.cpp
   io/mat_file.cpp
   io/gnuplot.cpp

@@ -26,26 +26,31 @@ double sd(const std::vector<double>& v) {
 }
 }  // namespace
 
-ListingFit fit_listing_plane(const std::vector<SaccadeRecord>& saccades) {
+ListingFit fit_listing_plane(const std::vector<Vec3>& orientations) {
   Eigen::Matrix2d ata = Eigen::Matrix2d::Zero();
   Eigen::Vector2d atb = Eigen::Vector2d::Zero();
   ListingFit f;
-  for (const SaccadeRecord& s : saccades)
-    for (const Sample& x : s.samples) {
-      const Eigen::Vector2d a(x.r.y(), x.r.z());
-      ata += a * a.transpose();
-      atb += a * x.r.x();
-      ++f.n;
-    }
+  for (const Vec3& r : orientations) {
+    const Eigen::Vector2d a(r.y(), r.z());
+    ata += a * a.transpose();
+    atb += a * r.x();
+  }
+  f.n = static_cast<int>(orientations.size());
   if (f.n < 3 || std::abs(ata.determinant()) < 1e-18) return f;
   const Eigen::Vector2d c = ata.ldlt().solve(atb);
   f.alpha = c(0);
   f.beta = c(1);
   std::vector<double> res;
-  for (const SaccadeRecord& s : saccades)
-    for (const Sample& x : s.samples) res.push_back(x.r.x() - f.alpha * x.r.y() - f.beta * x.r.z());
+  for (const Vec3& r : orientations) res.push_back(r.x() - f.alpha * r.y() - f.beta * r.z());
   f.width_deg = sd(res) * 360.0 / kPi;
   return f;
+}
+
+ListingFit fit_listing_plane(const std::vector<SaccadeRecord>& saccades) {
+  std::vector<Vec3> r;
+  for (const SaccadeRecord& s : saccades)
+    for (const Sample& x : s.samples) r.push_back(x.r);
+  return fit_listing_plane(r);
 }
 
 nlohmann::json analyze_saccades(const std::vector<SaccadeRecord>& saccades) {

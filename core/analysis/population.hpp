@@ -30,6 +30,8 @@ struct ListingFit {
 
 // Least squares through the origin over every sample of every saccade.
 ListingFit fit_listing_plane(const std::vector<SaccadeRecord>& saccades);
+// The same through a set of orientations.
+ListingFit fit_listing_plane(const std::vector<Vec3>& orientations);
 
 nlohmann::json analyze_saccades(const std::vector<SaccadeRecord>& saccades);
 

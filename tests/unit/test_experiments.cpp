@@ -1,10 +1,13 @@
 // Paradigms (001 section 2.2) and the experiment runner: counts, ranges, chaining, resuming.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 
 #include "experiments/experiment.hpp"
+#include "analysis/population.hpp"
+#include "experiments/preferred_torsion.hpp"
 #include "experiments/stimulation.hpp"
 #include "planners/linear/linear_planner.hpp"
 
@@ -87,4 +90,35 @@ TEST(Stimulation, LateralAndMedialPulsesLeaveListingsPlaneLinearlyInElevation) {
   EXPECT_LT(j["MR"]["horizontal_movement_deg_at_primary"].get<double>(), -5.0);  // MR turns it left
   const nlohmann::json so = stimulation_so(pre, ::testing::TempDir() + "/eyeplant_stimulation_so");
   EXPECT_GT(so["SO"]["delta_rx_vs_rz"]["r2"].get<double>(), 0.99);
+}
+
+TEST(PreferredTorsion, EachGazeHoldsCheapestAtItsPreferredTorsion) {
+  // The search against independent pretension solves either side of each optimum, and the plane through
+  // the optima. The seeds' plane tilts leftward in the xy projection (a < 0, 001 Fig. 6); the plant's
+  // asymmetry is the cause they name, so its preferred torsion must tilt the same way.
+  const PlantModel model(default_plant_params());
+  const PretensionSolver pre(model);
+  const std::string dir = ::testing::TempDir() + "/eyeplant_preferred_torsion";
+  PreferredTorsionOptions o;
+  o.step_deg = 20.0;  // a 3 x 3 grid
+  const nlohmann::json j = preferred_torsion(pre, dir, o);
+  ASSERT_EQ(j["grid"].size(), 9u);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/figures/preferred_torsion.gp"));
+  const auto effort = [&](const Vec3& r) { return pre.solve(r).u.squaredNorm(); };
+  std::vector<Vec3> optima;
+  for (const auto& g : j["grid"]) {
+    const Vec3 r(g["preferred_r_x"].get<double>(), g["r_y"].get<double>(), g["r_z"].get<double>());
+    const double at = effort(r);
+    EXPECT_NEAR(at, g["effort_at_preferred"].get<double>(), 1e-6 * at);
+    EXPECT_LE(at, effort(r + Vec3(2e-3, 0, 0)) + 1e-9) << r.transpose();
+    EXPECT_LE(at, effort(r - Vec3(2e-3, 0, 0)) + 1e-9) << r.transpose();
+    EXPECT_LE(at, g["effort_at_zero_torsion"].get<double>() + 1e-9);
+    optima.push_back(r);
+  }
+  const ListingFit plane = fit_listing_plane(optima);
+  EXPECT_NEAR(j["plane"]["alpha"].get<double>(), plane.alpha, 1e-12);
+  EXPECT_LT(plane.alpha, 0.0);
+  EXPECT_LT(plane.width_deg, 1.0);
+  const nlohmann::json rows = compare_preferred_torsion_with_seeds(j);
+  EXPECT_NEAR(rows[1]["ours"].get<double>(), std::atan(plane.alpha) * 180.0 / kPi, 1e-9);
 }

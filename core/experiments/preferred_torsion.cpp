@@ -1,0 +1,97 @@
+#include "experiments/preferred_torsion.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+
+#include "analysis/population.hpp"
+#include "io/gnuplot.hpp"
+
+namespace eyeplant {
+
+namespace {
+// ||u||^2 of the pretension at r; infinite where r cannot be held. `warm` carries the last solution on.
+double effort(const PretensionSolver& pre, const Vec3& r, Vec6& warm) {
+  try {
+    const Pretension p = pre.solve(r, &warm);
+    warm = p.u;
+    return p.u.squaredNorm();
+  } catch (const PretensionError&) {
+    return std::numeric_limits<double>::infinity();
+  }
+}
+
+// Golden-section search for the r_x of least effort at gaze (r_y, r_z).
+double least_effort_torsion(const PretensionSolver& pre, double ry, double rz, const PreferredTorsionOptions& o, Vec6& warm) {
+  const double g = (std::sqrt(5.0) - 1.0) / 2.0;
+  double lo = -o.torsion_span, hi = o.torsion_span;
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+  double f1 = effort(pre, Vec3(x1, ry, rz), warm), f2 = effort(pre, Vec3(x2, ry, rz), warm);
+  while (hi - lo > o.tolerance) {
+    if (f1 <= f2) {
+      hi = x2;
+      x2 = x1;
+      f2 = f1;
+      x1 = hi - g * (hi - lo);
+      f1 = effort(pre, Vec3(x1, ry, rz), warm);
+    } else {
+      lo = x1;
+      x1 = x2;
+      f1 = f2;
+      x2 = lo + g * (hi - lo);
+      f2 = effort(pre, Vec3(x2, ry, rz), warm);
+    }
+  }
+  return 0.5 * (lo + hi);
+}
+}  // namespace
+
+nlohmann::json preferred_torsion(const PretensionSolver& pre, const std::filesystem::path& dir, const PreferredTorsionOptions& o) {
+  std::filesystem::create_directories(dir / "figures");
+  std::ofstream csv(dir / "preferred_torsion.csv");
+  csv << "azimuth_deg,elevation_deg,r_y,r_z,preferred_r_x,effort_at_preferred,effort_at_zero_torsion\n";
+  std::ofstream dat(dir / "figures" / "preferred_torsion.dat");
+  nlohmann::json grid = nlohmann::json::array();
+  std::vector<Vec3> preferred;
+  Vec6 warm = pre.solve(Vec3::Zero()).u;
+  const int n = static_cast<int>(std::lround(o.range_deg / o.step_deg));
+  for (int i = -n; i <= n; ++i) {
+    for (int k = -n; k <= n; ++k) {
+      const double az = k * o.step_deg, el = i * o.step_deg;
+      const Vec3 gaze = rvec_from_az_el_deg(az, el);
+      const double rx = least_effort_torsion(pre, gaze.y(), gaze.z(), o, warm);
+      const double at_pref = effort(pre, Vec3(rx, gaze.y(), gaze.z()), warm), at_zero = effort(pre, gaze, warm);
+      if (!std::isfinite(at_pref)) continue;  // this gaze cannot be held at any torsion searched
+      preferred.emplace_back(rx, gaze.y(), gaze.z());
+      grid.push_back({{"azimuth_deg", az}, {"elevation_deg", el}, {"r_y", gaze.y()}, {"r_z", gaze.z()}, {"preferred_r_x", rx},
+                      {"effort_at_preferred", at_pref}, {"effort_at_zero_torsion", at_zero}});
+      csv << az << "," << el << "," << gaze.y() << "," << gaze.z() << "," << rx << "," << at_pref << "," << at_zero << "\n";
+      dat << gaze.y() << " " << rx << " " << az << "\n";
+    }
+    dat << "\n\n";  // one gnuplot data set per elevation row
+  }
+  dat.close();  // gnuplot reads it below
+  const ListingFit plane = fit_listing_plane(preferred);
+  nlohmann::json j = {{"grid", grid},
+                      {"plane",
+                       {{"alpha", plane.alpha}, {"beta", plane.beta}, {"tilt_xy_deg", std::atan(plane.alpha) * 180.0 / kPi},
+                        {"width_deg", plane.width_deg}, {"n", plane.n}}}};
+  char fit[160];
+  std::snprintf(fit, sizeof fit, "fit(x) = %.6g*x\n", plane.alpha);
+  plot_figure(dir / "figures", "preferred_torsion",
+              std::string(fit) +
+                  "set title \"The torsion of least pretension effort at each gaze (min ||u||^2, 000 eq. 28)\"\nset key top right\n"
+                  "set xlabel 'r_y (rad/2), downward positive'\nset ylabel 'preferred r_x (rad/2)'\n"
+                  "plot '@preferred_torsion.dat' u 1:2 w p pt 7 t 'grid (rows: azimuth -20..20 deg)', fit(x) w l lw 2 t 'plane fit', "
+                  "-0.116*x w l dt 2 t \"seeds' saccade plane (001 Fig. 6)\", 0 w l dt 3 lc rgb 'gray' t 'zero torsion'\n");
+  return j;
+}
+
+nlohmann::json compare_preferred_torsion_with_seeds(const nlohmann::json& j) {
+  const double a = j["plane"]["alpha"], tilt = j["plane"]["tilt_xy_deg"];
+  return nlohmann::json::array(
+      {{{"property", "preferred torsion on r_y, a of eq. 11 (seeds: their saccade plane)"}, {"ours", a}, {"seeds", -0.116}, {"gap", a + 0.116}, {"unit", ""}},
+       {{"property", "tilt of that plane in the xy projection"}, {"ours", tilt}, {"seeds", -6.6}, {"gap", tilt + 6.6}, {"unit", "deg"}}});
+}
+
+}  // namespace eyeplant
