@@ -39,6 +39,13 @@ struct Env {
     EXPECT_TRUE(ready && p->running()) << p->output();
     return p;
   }
+  // options of an in-process client in this test's domain
+  client::RemoteOptions remote() const {
+    client::RemoteOptions o;
+    o.domain = domain;
+    o.dds_config = EYEPLANT_DDS_CONFIG;
+    return o;
+  }
   std::vector<std::string> client(std::vector<std::string> args) const {
     args.insert(args.begin(), EYEPLANT_BIN);
     for (const auto& a : dds()) args.push_back(a);
@@ -188,10 +195,7 @@ TEST(Service, KilledServerLosesNoPlanAndARestartedOneIsUsedAgain) {
 TEST(Service, BadRequestsGetReasonsAndTheServerCarriesOn) {
   const Env env("flood", 114);
   auto srv = env.server("s1");
-  client::RemoteOptions o;
-  o.domain = env.domain;
-  o.dds_config = EYEPLANT_DDS_CONFIG;
-  client::RemoteClient c(o);
+  client::RemoteClient c(env.remote());
   c.wait_for_servers();
   std::vector<PlanRequest> bad;
   std::vector<std::string> planners;
@@ -263,10 +267,7 @@ TEST(Service, StopsCleanlyWithWorkInFlight) {
 TEST(Service, IdleSessionsExpireAndSessionsAreNotShared) {
   const Env env("sessions", 116);
   auto srv = env.server("s1", 1, {"--session-idle-s", "1"});
-  client::RemoteOptions o;
-  o.domain = env.domain;
-  o.dds_config = EYEPLANT_DDS_CONFIG;
-  client::RemoteClient a(o), b(o);
+  client::RemoteClient a(env.remote()), b(env.remote());
   a.wait_for_servers();
   b.wait_for_servers();
   const client::StepResult open = a.step("s1", 0, false, Vec3::Zero(), {Vec6::Constant(2.0)});
@@ -312,10 +313,7 @@ TEST(Service, ForgetsClientsThatHaveGone) {
   };
   EXPECT_EQ(clients(), 0);
   {
-    client::RemoteOptions o;
-    o.domain = env.domain;
-    o.dds_config = EYEPLANT_DDS_CONFIG;
-    client::RemoteClient a(o), b(o);
+    client::RemoteClient a(env.remote()), b(env.remote());
     a.wait_for_servers();
     b.wait_for_servers();
     ASSERT_EQ(a.step("s1", 0, false, Vec3::Zero(), {Vec6::Constant(2.0)}).status, 0);
