@@ -5,24 +5,21 @@ add_executable(eyeplant_bench_linear_planner bench_linear_planner.cpp)
 target_link_libraries(eyeplant_bench_linear_planner PRIVATE eyeplant_core eyeplant_warnings)
 add_executable(eyeplant_bench_narx_planner bench_narx_planner.cpp)
 target_link_libraries(eyeplant_bench_narx_planner PRIVATE eyeplant_core eyeplant_warnings)
-add_executable(eyeplant_bench_service bench_service.cpp ../integration/process.cpp)
-target_link_libraries(eyeplant_bench_service PRIVATE eyeplant_remote eyeplant_core eyeplant_warnings)
-target_compile_definitions(eyeplant_bench_service PRIVATE
-  EYEPLANT_BIN="$<TARGET_FILE:eyeplant>"
-  EYEPLANT_SERVER_BIN="$<TARGET_FILE:eyeplant-server>"
-  EYEPLANT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml"
-  EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/bench-tmp")
-add_executable(eyeplant_bench_bridge bench_bridge.cpp ../integration/process.cpp)
-target_link_libraries(eyeplant_bench_bridge PRIVATE eyeplant_bridge eyeplant_core eyeplant_warnings)
-target_compile_definitions(eyeplant_bench_bridge PRIVATE
-  EYEPLANT_BIN="$<TARGET_FILE:eyeplant>"
-  EYEPLANT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml"
-  EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/bench-tmp")
-add_executable(eyeplant_bench_security bench_security.cpp ../integration/process.cpp)
-target_link_libraries(eyeplant_bench_security PRIVATE eyeplant_remote eyeplant_core eyeplant_warnings)
-target_compile_definitions(eyeplant_bench_security PRIVATE
-  EYEPLANT_SERVER_BIN="$<TARGET_FILE:eyeplant-server>"
-  EYEPLANT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml"
-  EYEPLANT_TEST_SURROGATE="${CMAKE_BINARY_DIR}/test-surrogate.json"
-  EYEPLANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/bench-tmp")
+
+# A benchmark that starts eyeplant processes: the programs, the DDS configuration and the shared surrogate.
+function(eyeplant_process_bench target source)
+  add_executable(${target} ${source} ../integration/process.cpp)
+  target_link_libraries(${target} PRIVATE ${ARGN} eyeplant_core eyeplant_warnings)
+  target_compile_definitions(${target} PRIVATE
+    EYEPLANT_BIN="$<TARGET_FILE:eyeplant>"
+    EYEPLANT_SERVER_BIN="$<TARGET_FILE:eyeplant-server>"
+    EYEPLANT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml"
+    EYEPLANT_TEST_SURROGATE="${CMAKE_BINARY_DIR}/test-surrogate.json"
+    EYEPLANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/bench-tmp")
+  add_dependencies(${target} eyeplant eyeplant-server)
+endfunction()
+
+eyeplant_process_bench(eyeplant_bench_service bench_service.cpp eyeplant_remote)
+eyeplant_process_bench(eyeplant_bench_bridge bench_bridge.cpp eyeplant_bridge)
+eyeplant_process_bench(eyeplant_bench_security bench_security.cpp eyeplant_remote)
