@@ -1,4 +1,20 @@
 include(GoogleTest)
+
+# A program (test or benchmark) that starts eyeplant processes: the programs it runs, the DDS configurations,
+# the shared test surrogate, and `tmp`, the folder under the build tree where it writes.
+function(eyeplant_process_program target tmp)
+  target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration/process.cpp)
+  target_compile_definitions(${target} PRIVATE
+    EYEPLANT_BIN="$<TARGET_FILE:eyeplant>"
+    EYEPLANT_SERVER_BIN="$<TARGET_FILE:eyeplant-server>"
+    EYEPLANT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml"
+    EYEPLANT_MULTIHOST_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/multihost.xml"
+    EYEPLANT_TEST_SURROGATE="${CMAKE_BINARY_DIR}/test-surrogate.json"
+    EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/${tmp}"
+    EYEPLANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${target} eyeplant eyeplant-server)
+endfunction()
+
 add_subdirectory(unit)
 add_subdirectory(validation)
 add_subdirectory(integration)

@@ -6,18 +6,11 @@ target_link_libraries(eyeplant_bench_linear_planner PRIVATE eyeplant_core eyepla
 add_executable(eyeplant_bench_narx_planner bench_narx_planner.cpp)
 target_link_libraries(eyeplant_bench_narx_planner PRIVATE eyeplant_core eyeplant_warnings)
 
-# A benchmark that starts eyeplant processes: the programs, the DDS configuration and the shared surrogate.
+# A benchmark that starts eyeplant processes (see eyeplant_process_program in tests/).
 function(eyeplant_process_bench target source)
-  add_executable(${target} ${source} ../integration/process.cpp)
+  add_executable(${target} ${source})
   target_link_libraries(${target} PRIVATE ${ARGN} eyeplant_core eyeplant_warnings)
-  target_compile_definitions(${target} PRIVATE
-    EYEPLANT_BIN="$<TARGET_FILE:eyeplant>"
-    EYEPLANT_SERVER_BIN="$<TARGET_FILE:eyeplant-server>"
-    EYEPLANT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml"
-    EYEPLANT_TEST_SURROGATE="${CMAKE_BINARY_DIR}/test-surrogate.json"
-    EYEPLANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/bench-tmp")
-  add_dependencies(${target} eyeplant eyeplant-server)
+  eyeplant_process_program(${target} bench-tmp)
 endfunction()
 
 eyeplant_process_bench(eyeplant_bench_service bench_service.cpp eyeplant_remote)

@@ -1,18 +1,10 @@
 # Real server and client processes over loopback DDS; each test uses its own domain id.
 
-# A test program that starts eyeplant processes: the programs, the configurations and the shared surrogate.
+# A test program that starts eyeplant processes (see eyeplant_process_program in tests/).
 function(eyeplant_process_tests target)
-  add_executable(${target} ${ARGN} process.cpp)
+  add_executable(${target} ${ARGN})
   target_link_libraries(${target} PRIVATE eyeplant_warnings GTest::gtest_main)
-  target_compile_definitions(${target} PRIVATE
-    EYEPLANT_BIN="$<TARGET_FILE:eyeplant>"
-    EYEPLANT_SERVER_BIN="$<TARGET_FILE:eyeplant-server>"
-    EYEPLANT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml"
-    EYEPLANT_MULTIHOST_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/multihost.xml"
-    EYEPLANT_TEST_SURROGATE="${CMAKE_BINARY_DIR}/test-surrogate.json"
-    EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/integration-tmp"
-    EYEPLANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(${target} eyeplant eyeplant-server)
+  eyeplant_process_program(${target} integration-tmp)
 endfunction()
 
 eyeplant_process_tests(eyeplant_integration_tests test_service.cpp test_security.cpp)
