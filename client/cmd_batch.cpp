@@ -77,23 +77,24 @@ void run(const BatchCmd& o) {
   std::size_t done = table.done().size();
   std::map<std::string, int> per_server;
   c.plan_all(requests, o.planner, o.in_flight, [&](const client::RemotePlan& p) {
-    table.add(p.index, items[p.index].name, requests[p.index], p.result, p.server_id);
+    const Saccade& r = p.saccade;
+    table.add(p.index, items[p.index].name, requests[p.index], r, p.server_id);
     ++done;
     ++per_server[p.server_id];
-    const SaccadeMetrics& m = p.result.execution.metrics;
-    if (!p.result.ok()) {
+    const SaccadeMetrics& m = r.execution.metrics;
+    if (!r.ok()) {
       ++failed;
-      std::printf("[%zu/%zu] %-6s %s: %s\n", done, items.size(), items[p.index].name.c_str(), to_string(p.result.status), p.result.message.c_str());
+      std::printf("[%zu/%zu] %-6s %s: %s\n", done, items.size(), items[p.index].name.c_str(), to_string(r.status), r.message.c_str());
     } else {
       errors.push_back(m.final_error_deg);
-      plan_ms.push_back(p.result.plan_time_ms);
+      plan_ms.push_back(r.plan.plan_time_ms);
       peak.push_back(m.peak_velocity_deg_s);
-      duration.push_back(p.result.duration_ms);
+      duration.push_back(r.plan.duration_ms);
       slack += m.slack;
       settled += m.settles;
       std::printf("[%zu/%zu] %-6s D %3d ms  error %6.3f deg  peak %4.0f deg/s  slack %s  %s  (%s, %.1f ms)\n", done, items.size(),
-                  items[p.index].name.c_str(), p.result.duration_ms, m.final_error_deg, m.peak_velocity_deg_s, m.slack ? "yes" : "no ",
-                  m.settles ? "settles" : "drifts ", p.server_id.c_str(), p.result.plan_time_ms);
+                  items[p.index].name.c_str(), r.plan.duration_ms, m.final_error_deg, m.peak_velocity_deg_s, m.slack ? "yes" : "no ",
+                  m.settles ? "settles" : "drifts ", p.server_id.c_str(), r.plan.plan_time_ms);
     }
     std::fflush(stdout);
   }, table.done());

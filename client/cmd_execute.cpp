@@ -21,18 +21,21 @@ struct ExecuteCmd {
   client::RemoteOptions dds;
 };
 
-PlanResult plan_one(client::RemoteClient& c, const PlanRequest& req, const std::string& planner) {
-  PlanResult out;
-  c.plan_all({req}, planner, 1, [&](const client::RemotePlan& p) { out = p.result; });
+Saccade plan_one(client::RemoteClient& c, const PlanRequest& req, const std::string& planner) {
+  Saccade out;
+  c.plan_all({req}, planner, 1, [&](const client::RemotePlan& p) { out = p.saccade; });
   return out;
 }
 
 nlohmann::json pct(const bridge::Percentiles& p) { return {{"p50", p.p50}, {"p99", p.p99}, {"max", p.max}}; }
 
-nlohmann::json report(const PlanRequest& req, const PlanResult& plan, const bridge::RobotRun& run) {
-  const SaccadeMeasures planned = measure_saccade(plan.execution.trajectory.samples), measured = measure_saccade(run.measured.samples);
-  const SaccadeMetrics& pm = plan.execution.metrics;
-  const SaccadeMetrics& mm = run.metrics;
+// The physics run the server made of the plan, against the robot's run of it.
+nlohmann::json report(const PlanRequest& req, const Saccade& planned_run, const bridge::RobotRun& run) {
+  const Plan& plan = planned_run.plan;
+  const Trajectory& on_robot = run.execution.trajectory;
+  const SaccadeMeasures planned = measure_saccade(planned_run.execution.trajectory.samples), measured = measure_saccade(on_robot.samples);
+  const SaccadeMetrics& pm = planned_run.execution.metrics;
+  const SaccadeMetrics& mm = run.execution.metrics;
   return {{"goal_deg", {azimuth_deg(req.goal), elevation_deg(req.goal)}},
           {"from_deg", {azimuth_deg(req.start), elevation_deg(req.start)}},
           {"planned", {{"duration_ms", plan.duration_ms}, {"final_error_deg", pm.final_error_deg}, {"peak_velocity_deg_s", pm.peak_velocity_deg_s},
@@ -40,7 +43,7 @@ nlohmann::json report(const PlanRequest& req, const PlanResult& plan, const brid
           {"measured", {{"final_error_deg", mm.final_error_deg}, {"peak_velocity_deg_s", mm.peak_velocity_deg_s},
                         {"saccade_duration_ms", measured.duration_ms}, {"slack_samples", mm.slack_samples}, {"settles", mm.settles},
                         {"start_error_deg", run.start_error_deg},
-                        {"end_vs_plan_deg", rotation_between_deg(run.measured.samples.back().r, plan.execution.trajectory.samples.back().r)}}},
+                        {"end_vs_plan_deg", rotation_between_deg(on_robot.samples.back().r, planned_run.execution.trajectory.samples.back().r)}}},
           {"stream", {{"commands_sent", run.stream.commands_sent}, {"commands_missed", run.stream.commands_missed},
                       {"states_missed", run.stream.states_missed}, {"robot_latency_us", pct(run.stream.robot_latency_us)},
                       {"loop_latency_us", pct(run.stream.loop_latency_us)}, {"send_jitter_us", pct(run.stream.send_jitter_us)},
@@ -69,21 +72,19 @@ void run(const ExecuteCmd& o) {
   client::RemoteClient server(o.dds);
   bridge::RobotStream robot(o.dds.domain, o.dds.dds_config);  // shares the client's DDS domain
   server.wait_for_servers();
-  const wire::RobotStatusMsg st = robot.wait_for_bridge(std::chrono::milliseconds(o.bridge_timeout_ms));
-  if (st.mode == eyeplant_msg_dds__ROBOT_MODE_ESTOP || st.mode == eyeplant_msg_dds__ROBOT_MODE_FAULT)
-    throw std::runtime_error(std::string("the bridge ") + st.bridge_id + " is in " + (st.mode == eyeplant_msg_dds__ROBOT_MODE_ESTOP ? "emergency stop" : "fault") +
-                             (st.fault[0] ? std::string(": ") + st.fault : std::string()) + "; reset it first");
+  const wire::RobotStatusInfo st = robot.wait_for_bridge(std::chrono::milliseconds(o.bridge_timeout_ms));
+  if (st.mode == RobotMode::Estop || st.mode == RobotMode::Fault)
+    throw std::runtime_error("the bridge " + st.bridge_id + " is in " + robot_mode_name(st.mode) + (st.fault.empty() ? "" : ": " + st.fault) +
+                             "; reset it first");
   spdlog::info("bridge {} on robot {} at {} Hz", st.bridge_id, st.robot, st.rate_hz);
 
+  // the server's plan, joined with the robot's run of it (what is analysed from here on)
   auto execute_one = [&](const PlanRequest& req, nlohmann::json* out) {
-    PlanResult plan = plan_one(server, req, o.planner);
-    if (!plan.ok()) return plan;
-    const bridge::RobotRun run = bridge::run_on_robot(robot, req, plan, o.settle_ms);
-    if (out) *out = report(req, plan, run);
-    plan.execution.trajectory = run.measured;  // what is analysed from here on is the robot's run
-    plan.execution.metrics = run.metrics;
-    plan.commands = run.applied;
-    return plan;
+    const Saccade planned = plan_one(server, req, o.planner);
+    if (!planned.ok()) return planned;
+    bridge::RobotRun run = bridge::run_on_robot(robot, req, planned.plan, o.settle_ms);
+    if (out) *out = report(req, planned, run);
+    return join(planned.plan, std::move(run.execution));
   };
 
   if (!o.experiment.empty()) {
@@ -95,11 +96,11 @@ void run(const ExecuteCmd& o) {
           PlanRequest req = r;
           req.hold_ms = o.hold_ms;
           if (p.continuous) req.start = start;
-          const PlanResult res = execute_one(req, nullptr);
+          const Saccade res = execute_one(req, nullptr);
           if (res.ok() && p.continuous) start = res.execution.trajectory.samples.back().r;
           return res;
         },
-        "robot:" + std::string(st.robot), p, dir, [&](std::size_t i, const std::string& name, const PlanResult* r) {
+        "robot:" + st.robot, p, dir, [&](std::size_t i, const std::string& name, const Saccade* r) {
           if (r) spdlog::info("[{}/{}] {}: {}, error {:.3f} deg on the robot", i + 1, p.goals.size(), name, to_string(r->status),
                               r->execution.metrics.final_error_deg);
         });
@@ -109,9 +110,9 @@ void run(const ExecuteCmd& o) {
   }
   const PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, o.hold_ms);
   nlohmann::json j;
-  const PlanResult res = execute_one(req, &j);
+  const Saccade res = execute_one(req, &j);
   if (!res.ok()) throw std::runtime_error(std::string(to_string(res.status)) + ": " + res.message);
-  if (!o.out.empty()) write_trajectory_csv(o.out, res.execution.trajectory, 0.0, false, res.commands);
+  if (!o.out.empty()) write_trajectory_csv(o.out, res.execution.trajectory, 0.0, false, res.driving_commands());
   if (o.json) std::printf("%s\n", j.dump().c_str());
   else print_report(j);
 }

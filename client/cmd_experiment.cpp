@@ -67,10 +67,10 @@ void run(const ExperimentCmd& o) {
   PlannerSet set(plant_params_or_default(o.config), o.surrogate, [](const std::string& s) { spdlog::info("{}", s); });
   const Planner& planner = set.planner(o.planner);
   spdlog::info("{}: {} saccades with the {} planner into {}", o.name, p.goals.size(), o.planner, out);
-  const auto records = run_paradigm(planner, p, out, [&](std::size_t i, const std::string& name, const PlanResult* r) {
+  const auto records = run_paradigm(planner, set.model(), p, out, [&](std::size_t i, const std::string& name, const Saccade* r) {
     if (!r) return;
     if (i % 10 == 0 || i + 1 == p.goals.size())
-      spdlog::info("[{}/{}] {}: D {} ms, error {:.3f} deg", i + 1, p.goals.size(), name, r->duration_ms, r->execution.metrics.final_error_deg);
+      spdlog::info("[{}/{}] {}: D {} ms, error {:.3f} deg", i + 1, p.goals.size(), name, r->plan.duration_ms, r->execution.metrics.final_error_deg);
   });
   const nlohmann::json summary = write_results(out, records, o.name);
   print_comparison(summary);

@@ -21,11 +21,11 @@ struct PlanCmd {
 };
 
 // The plan from a server: the same request, answered over DDS.
-PlanResult plan_remote(const PlanCmd& o, const PlanRequest& req) {
+Saccade plan_remote(const PlanCmd& o, const PlanRequest& req) {
   client::RemoteClient c(o.dds);
   c.wait_for_servers();
-  PlanResult out;
-  c.plan_all({req}, o.planner, 1, [&](const client::RemotePlan& p) { out = p.result; });
+  Saccade out;
+  c.plan_all({req}, o.planner, 1, [&](const client::RemotePlan& p) { out = p.saccade; });
   return out;
 }
 
@@ -33,26 +33,26 @@ void run(const PlanCmd& o) {
   PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, o.hold_ms);
   if (!o.durations.empty()) req.durations_ms = parse_durations(o.durations);
   std::optional<PlannerSet> set;
-  PlanResult res;
+  Saccade res;
   if (o.remote) {
     res = plan_remote(o, req);
   } else {
     set.emplace(plant_params_or_default(o.config), o.surrogate, [](const std::string& s) { spdlog::info("{}", s); });
     // refuse a bad request before the surrogate is loaded (or trained)
     if (const std::string why = validate_request(set->model(), req); !why.empty()) throw std::runtime_error("invalid_request: " + why);
-    res = set->planner(o.planner).plan(req);
+    res = set->plan_and_execute(o.planner, req);
   }
   const bool head = !o.remote && set->model().has_head();
   if (res.status == PlanStatus::InvalidRequest || res.status == PlanStatus::Unreachable)
     throw std::runtime_error(std::string(to_string(res.status)) + ": " + res.message);
   if (!o.out.empty()) write_trajectory_csv(o.out, res.execution.trajectory, 0.0, head);
   if (o.json) {
-    std::printf("%s\n", plan_to_json(req, res, o.planner).dump().c_str());
+    std::printf("%s\n", saccade_to_json(req, res, o.planner).dump().c_str());
   } else {
     const SaccadeMetrics& m = res.execution.metrics;
     std::printf("%s plan from (%.2f, %.2f) to (%.2f, %.2f) deg: duration %d ms, planned in %.1f ms\n", o.planner.c_str(),
-                azimuth_deg(req.start), elevation_deg(req.start), azimuth_deg(req.goal), elevation_deg(req.goal), res.duration_ms,
-                res.plan_time_ms);
+                azimuth_deg(req.start), elevation_deg(req.start), azimuth_deg(req.goal), elevation_deg(req.goal), res.plan.duration_ms,
+                res.plan.plan_time_ms);
     std::printf("physics: final error %.3f deg (3D %.3f deg), peak velocity %.0f deg/s, slack %s, %s (drift %.3f deg)\n",
                 m.final_error_deg, m.final_rotation_error_deg, m.peak_velocity_deg_s, m.slack ? "yes" : "no",
                 m.settles ? "settles" : "does not settle", m.drift_deg);

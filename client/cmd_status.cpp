@@ -8,8 +8,8 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "robot/safety.hpp"
-#include "wire/robot_topics.hpp"
-#include "wire/topics.hpp"
+#include "wire/convert.hpp"
+#include "wire/robot_convert.hpp"
 
 namespace eyeplant::cli {
 
@@ -35,24 +35,22 @@ void run(const StatusCmd& o) {
   std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<long>(o.wait_s * 1000)));  // discovery, and the transient-local samples
 
   nlohmann::json out = {{"servers", nlohmann::json::array()}, {"bridges", nlohmann::json::array()}};
-  wire::StatusMsg s{};
-  dds_sample_info_t info;
-  void* ptr = &s;
   std::map<std::string, nlohmann::json> by_id;
-  while (dds_take(servers.get(), &ptr, &info, 1, 1) > 0)
-    if (info.valid_data && info.instance_state == DDS_IST_ALIVE)
-      by_id[s.server_id] = {{"id", s.server_id}, {"version", s.version}, {"partition", s.partition}, {"plant_hash", s.plant_hash},
-                            {"surrogate_hash", s.surrogate_hash}, {"capabilities", s.capabilities}, {"workers", s.workers},
-                            {"queued", s.queued}, {"in_flight", s.in_flight}, {"served", s.served}, {"sessions", s.sessions},
-                            {"clients", s.clients}};
+  wire::take_each<wire::StatusMsg>(servers.get(), [&](const wire::StatusMsg& m, const dds_sample_info_t& info) {
+    if (!info.valid_data || info.instance_state != DDS_IST_ALIVE) return;
+    const wire::ServerInfo s = wire::server_info_from(m);
+    by_id[s.id] = {{"id", s.id}, {"version", s.version}, {"partition", s.partition}, {"plant_hash", s.plant_hash},
+                   {"surrogate_hash", s.surrogate_hash}, {"capabilities", s.capabilities}, {"workers", s.workers},
+                   {"queued", s.queued}, {"in_flight", s.in_flight}, {"served", s.served}, {"sessions", s.sessions}, {"clients", s.clients}};
+  });
   for (auto& [id, j] : by_id) out["servers"].push_back(j);
-  wire::RobotStatusMsg r{};
-  ptr = &r;
-  while (dds_take(robots.get(), &ptr, &info, 1, 1) > 0)
-    if (info.valid_data && info.instance_state == DDS_IST_ALIVE)
-      out["bridges"].push_back({{"id", r.bridge_id}, {"robot", r.robot}, {"mode", robot_mode_name(static_cast<RobotMode>(r.mode))},
-                                {"fault", r.fault}, {"ticks", r.ticks}, {"commands_received", r.commands_received},
-                                {"commands_missed", r.commands_missed}, {"commands_rejected", r.commands_rejected}, {"overruns", r.overruns}, {"frames_rejected", r.frames_rejected}});
+  wire::take_each<wire::RobotStatusMsg>(robots.get(), [&](const wire::RobotStatusMsg& m, const dds_sample_info_t& info) {
+    if (!info.valid_data || info.instance_state != DDS_IST_ALIVE) return;
+    const wire::RobotStatusInfo r = wire::robot_status_from(m);
+    out["bridges"].push_back({{"id", r.bridge_id}, {"robot", r.robot}, {"mode", robot_mode_name(r.mode)}, {"fault", r.fault}, {"ticks", r.ticks},
+                              {"commands_received", r.commands_received}, {"commands_missed", r.commands_missed},
+                              {"commands_rejected", r.commands_rejected}, {"overruns", r.overruns}, {"frames_rejected", r.frames_rejected}});
+  });
   if (o.json) {
     std::printf("%s\n", out.dump(2).c_str());
     return;

@@ -19,11 +19,11 @@ void run(const StepCmd& o) {
   client::RemoteClient c(o.dds);
   c.wait_for_servers();
   const std::string server = c.live_servers().front();
-  const client::StepResult r = c.step(server, 0, o.surrogate, parse_vec3(o.initial_rvec, "--initial-rvec"), seq.u);
+  const wire::StepAnswer r = c.step(server, 0, o.surrogate, parse_vec3(o.initial_rvec, "--initial-rvec"), seq.u);
   Trajectory states;
   states.samples = r.states;
   write_trajectory_csv(o.out, states, seq.t0_ms, false, {}, !o.surrogate);  // the surrogate predicts no tensions
-  if (r.status != 0) throw std::runtime_error("server " + server + ": " + r.message + " (the states up to there are in '" + o.out + "')");
+  if (r.status != wire::ReplyStatus::Ok) throw std::runtime_error("server " + server + ": " + r.message + " (the states up to there are in '" + o.out + "')");
   std::printf("stepped %zu %s step(s) on server %s (session %llu)\n", seq.u.size(), o.surrogate ? "surrogate (3 ms)" : "physics (1 ms)",
               server.c_str(), static_cast<unsigned long long>(r.session));
 }

@@ -7,11 +7,12 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "common/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"eyeplant: simulation of a six-cable biomimetic robotic eye"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "eyeplant 0.1.0");
+  app.set_version_flag("--version", std::string("eyeplant ") + eyeplant::kVersion);
   eyeplant::cli::add_config_command(app);
   eyeplant::cli::add_simulate_command(app);
   eyeplant::cli::add_pretension_command(app);

@@ -1,62 +1,78 @@
-# core: the science (plant, integrators, simulation, I/O). No DDS in here.
-add_library(eyeplant_core STATIC
-  common/rotation.cpp
-  plant/plant_params.cpp
-  plant/plant_validation.cpp
-  plant/plant_config.cpp
-  plant/plant_state.cpp
-  plant/cable_path.cpp
-  plant/plant_model.cpp
-  integrate/integrator.cpp
-  integrate/rk4.cpp
-  integrate/cvode.cpp
-  sim/simulation.cpp
-  io/csv.cpp
-  pretension/pretension.cpp
-  pretension/equilibrium_map.cpp
-  common/cache.cpp
-  linearize/linearization.cpp
-  linearize/validity.cpp
-  qp/box_qp.cpp
-  planners/planner.cpp
-  planners/plan_steps.cpp
-  planners/basis.cpp
-  planners/execution.cpp
-  planners/linear/linear_planner.cpp
-  planners/linear/linear_qp.cpp
-  paradigms/targets.cpp
-  io/plan_json.cpp
-  surrogate/narx.cpp
-  surrogate/rollout.cpp
-  surrogate/training_data.cpp
-  surrogate/training.cpp
-  surrogate/evaluation.cpp
-  surrogate/narx_file.cpp
-  surrogate/default_surrogate.cpp
-  surrogate/recorded_data.cpp
-  planners/narx/narx_planner.cpp
-  planners/narx/narx_objective.cpp
-  planners/planner_set.cpp
-  io/saccade_table.cpp
-  analysis/regression.cpp
-  analysis/saccade_measures.cpp
-  analysis/population.cpp
-  analysis/cross_coupling.cpp
-  analysis/direction.cpp
-  paradigms/paradigms.cpp
-  experiments/experiment.cpp
-  experiments/preferred_torsion.cpp
-  experiments/stimulation.cpp
-  io/mat_file.cpp
-  io/gnuplot.cpp
-  robot/safety.cpp
-  robot/emulated_robot.cpp
-)
-target_include_directories(eyeplant_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(eyeplant_core
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE eyeplant_warnings NLopt::nlopt PkgConfig::MATIO SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
-          SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
-target_compile_features(eyeplant_core PUBLIC cxx_std_20)
+# core: the science, with no DDS. One static library per folder, linked as the layers of the README's layout:
+#   common <- plant <- {integrate <- sim, pretension, linearize} <- surrogate <- planners (and qp)
+#          <- {paradigms, analysis} <- io <- report <- experiments
+# Each layer's link check (below) links that layer whole against the layers it names and nothing above, so a
+# call into a higher layer fails the build.
 find_package(Threads REQUIRED)
-target_link_libraries(eyeplant_core PUBLIC Threads::Threads)
+
+# The version, from project(), for every program and output that states it.
+configure_file(common/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/common/version.hpp @ONLY)
+
+# eyeplant_layer(NAME SOURCES ... DEPENDS ... [LIBRARIES ...]): the library eyeplant_NAME of core/NAME/.
+function(eyeplant_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;DEPENDS;LIBRARIES" ${ARGN})
+  set(target eyeplant_${name})
+  add_library(${target} STATIC ${L_SOURCES})
+  set(deps)
+  foreach(d IN LISTS L_DEPENDS)
+    list(APPEND deps eyeplant_${d})
+  endforeach()
+  target_link_libraries(${target} PUBLIC ${deps} PRIVATE eyeplant_warnings ${L_LIBRARIES})
+  # the link check: every object of this layer, and only the layers it depends on
+  add_executable(${target}_link_check ${PROJECT_SOURCE_DIR}/core/link_check.cpp)
+  target_link_libraries(${target}_link_check PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${target}>")
+endfunction()
+
+eyeplant_layer(common SOURCES common/rotation.cpp common/hash.cpp common/atomic_file.cpp)
+target_include_directories(eyeplant_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(eyeplant_common PUBLIC Eigen3::Eigen Threads::Threads)
+target_compile_features(eyeplant_common PUBLIC cxx_std_20)
+
+eyeplant_layer(plant DEPENDS common
+  SOURCES plant/plant_params.cpp plant/plant_validation.cpp plant/plant_config.cpp plant/plant_state.cpp plant/plant_ranges.cpp
+          plant/cable_path.cpp plant/plant_model.cpp plant/cache.cpp)
+target_link_libraries(eyeplant_plant PUBLIC nlohmann_json::nlohmann_json)
+
+eyeplant_layer(integrate DEPENDS plant
+  SOURCES integrate/integrator.cpp integrate/rk4.cpp integrate/cvode.cpp
+  LIBRARIES SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
+
+eyeplant_layer(sim DEPENDS integrate SOURCES sim/simulation.cpp)
+
+eyeplant_layer(pretension DEPENDS plant SOURCES pretension/pretension.cpp pretension/equilibrium_map.cpp LIBRARIES NLopt::nlopt)
+
+eyeplant_layer(linearize DEPENDS plant SOURCES linearize/linearization.cpp linearize/validity.cpp)
+
+eyeplant_layer(robot DEPENDS sim SOURCES robot/safety.cpp robot/emulated_robot.cpp)
+
+eyeplant_layer(qp DEPENDS common SOURCES qp/box_qp.cpp)
+
+eyeplant_layer(surrogate DEPENDS pretension sim
+  SOURCES surrogate/narx.cpp surrogate/rollout.cpp surrogate/training_data.cpp surrogate/training.cpp surrogate/evaluation.cpp
+          surrogate/narx_file.cpp surrogate/default_surrogate.cpp surrogate/recorded_data.cpp surrogate/narx_stepper.cpp
+  LIBRARIES NLopt::nlopt)
+
+eyeplant_layer(planners DEPENDS surrogate linearize qp
+  SOURCES planners/cost_table.cpp planners/cost_evaluation.cpp planners/planner.cpp planners/plan_steps.cpp planners/basis.cpp
+          planners/execution.cpp planners/saccade.cpp planners/linear/linear_planner.cpp planners/linear/linear_qp.cpp
+          planners/narx/narx_planner.cpp planners/narx/narx_objective.cpp planners/planner_set.cpp
+  LIBRARIES NLopt::nlopt)
+
+eyeplant_layer(paradigms DEPENDS common SOURCES paradigms/targets.cpp paradigms/paradigms.cpp)
+
+eyeplant_layer(analysis DEPENDS sim
+  SOURCES analysis/regression.cpp analysis/saccade_measures.cpp analysis/population.cpp analysis/cross_coupling.cpp
+          analysis/direction.cpp)
+
+eyeplant_layer(io DEPENDS planners analysis
+  SOURCES io/csv.cpp io/plan_json.cpp io/saccade_table.cpp io/mat_file.cpp
+  LIBRARIES PkgConfig::MATIO)
+
+eyeplant_layer(report DEPENDS analysis SOURCES report/gnuplot.cpp report/paradigm_figures.cpp report/experiment_figures.cpp)
+
+eyeplant_layer(experiments DEPENDS io report paradigms
+  SOURCES experiments/experiment.cpp experiments/preferred_torsion.cpp experiments/stimulation.cpp)
+
+# Everything above, for the programs.
+add_library(eyeplant_core INTERFACE)
+target_link_libraries(eyeplant_core INTERFACE eyeplant_experiments eyeplant_robot)

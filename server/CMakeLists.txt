@@ -1,8 +1,14 @@
-# eyeplant-server: the DDS adapter around core (thin: no science here).
-add_executable(eyeplant-server
-  main.cpp
-  server.cpp
+# The service: a library (endpoint, dispatcher and worker pool, sessions, status) over core and the wire, and
+# eyeplant-server, its program. No science here.
+add_library(eyeplant_service STATIC
+  endpoint.cpp
+  dispatcher.cpp
   sessions.cpp
+  server.cpp
 )
-target_link_libraries(eyeplant-server PRIVATE eyeplant_wire eyeplant_core eyeplant_warnings CLI11::CLI11 spdlog::spdlog)
+target_include_directories(eyeplant_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(eyeplant_service PUBLIC eyeplant_wire eyeplant_planners PRIVATE eyeplant_warnings spdlog::spdlog)
+
+add_executable(eyeplant-server main.cpp)
+target_link_libraries(eyeplant-server PRIVATE eyeplant_service eyeplant_warnings CLI11::CLI11 spdlog::spdlog)
 target_compile_definitions(eyeplant-server PRIVATE EYEPLANT_DEFAULT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml")

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "common/version.hpp"
 #include "server.hpp"
 
 namespace {
@@ -19,7 +20,7 @@ void on_signal(int) { g_stop = true; }
 int main(int argc, char** argv) {
   eyeplant::server::ServerOptions o;
   CLI::App app{"eyeplant-server: plans saccades and steps the eye plant for clients over DDS"};
-  app.set_version_flag("--version", "eyeplant-server 0.1.0");
+  app.set_version_flag("--version", std::string("eyeplant-server ") + eyeplant::kVersion);
   app.add_option("--config", o.plant_config, "plant configuration (JSON); default: the seeds' plant")->check(CLI::ExistingFile);
   app.add_option("--domain", o.domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 230));
   // the clients' default: the loopback configuration of deploy/ (or EYEPLANT_DDS_CONFIG)

@@ -1,7 +1,8 @@
-// eyeplant-server: the DDS adapter around core. A reader thread takes plan and step requests and only
-// decodes and enqueues them; a fixed pool of workers plans and steps, and each reply goes out as soon as
-// its work is done; the server's status (id, version, hashes, load) is published with transient-local
-// durability and a liveliness lease so that clients find it and see it go.
+// eyeplant-server: the DDS adapter around core, as a library (the program is main.cpp). The endpoint decodes
+// requests and hands them to one queue; the dispatcher's workers plan and step; replies go back through the
+// endpoint as soon as each is done; the server's status (id, version, hashes, load, capabilities from the
+// planner registry) is published with transient-local durability and a liveliness lease so that clients find
+// it and see it go.
 #pragma once
 
 #include <atomic>
@@ -22,8 +23,11 @@ struct ServerOptions {
   int lease_ms = 1500;
 };
 
-// Runs until `stop` becomes true; then answers what is queued with a shutting-down status, finishes the
-// work in flight, withdraws its status, and returns.
+// Runs until `stop` becomes true; then withdraws its status, answers what is queued with a shutting-down
+// status, finishes the work in flight, and returns.
 void run_server(const ServerOptions& options, const std::atomic<bool>& stop);
+
+// "plan:linear,narx step:physics,surrogate", from the planner registry.
+std::string server_capabilities();
 
 }  // namespace eyeplant::server

@@ -1,25 +1,31 @@
-// Step sessions: each keeps its own plant (or surrogate) state between step requests; a session
-// belongs to the client that opened it, and expires when idle.
+// Step sessions: each keeps its own plant (or surrogate) state between step requests. A session belongs to the
+// participant that opened it, as DDS identifies that participant (its GUID), not to a number the client
+// writes; it expires when idle. No DDS in here.
 #pragma once
 
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "integrate/integrator.hpp"
 #include "planners/planner_set.hpp"
 #include "sim/simulation.hpp"
+#include "surrogate/narx_stepper.hpp"
+#include "wire/status.hpp"
 
 namespace eyeplant::server {
 
-enum class StepStatus { Ok, InvalidRequest, UnknownSession, Runaway };
+// The identity of a requesting participant (the 16 bytes of its DDS GUID).
+using ClientKey = std::array<std::uint8_t, 16>;
 
 struct StepOutcome {
-  StepStatus status = StepStatus::Ok;
+  wire::ReplyStatus status = wire::ReplyStatus::Ok;
   std::string message;
   std::uint64_t session = 0;
   std::vector<Sample> states;  // the state before the first command, then one per command
@@ -29,24 +35,31 @@ class Sessions {
  public:
   Sessions(PlannerSet& planners, std::chrono::seconds idle);
   // session 0 opens a new one at rest at `initial` (physics: 1 ms steps; surrogate: its 3 ms steps).
-  StepOutcome step(std::uint64_t client, std::uint64_t session, bool surrogate, const Vec3& initial, const std::vector<Vec6>& u);
+  StepOutcome step(const ClientKey& client, std::uint64_t session, bool surrogate, const Vec3& initial, const std::vector<Vec6>& u);
   void expire_idle();
+  // Ends every session of a participant that has gone.
+  void forget(const ClientKey& client);
   std::size_t size() const;
 
  private:
   struct Session {
     std::mutex m;
     bool surrogate = false;
-    PlantState state;  // physics
+    PlantState state;                        // physics
     std::unique_ptr<Integrator> integrator;  // the session's workspace over the shared model (physics sessions)
-    Vec6 x0, x1, x2;   // surrogate history x_k, x_{k-1}, x_{k-2}
+    std::optional<NarxStepper> narx;         // surrogate sessions
     double t_ms = 0.0;
     std::chrono::steady_clock::time_point used;
   };
+  std::shared_ptr<Session> open(const ClientKey& client, bool surrogate, const Vec3& initial, std::uint64_t& id);
+  std::shared_ptr<Session> find(const ClientKey& client, std::uint64_t id) const;
+  void step_physics(Session& s, const std::vector<Vec6>& u, StepOutcome& out);
+  void step_surrogate(Session& s, const std::vector<Vec6>& u, StepOutcome& out);
+
   PlannerSet& planners_;
   std::chrono::seconds idle_;
   mutable std::mutex m_;
-  std::map<std::pair<std::uint64_t, std::uint64_t>, std::shared_ptr<Session>> sessions_;
+  std::map<std::pair<ClientKey, std::uint64_t>, std::shared_ptr<Session>> sessions_;
   std::uint64_t next_id_ = 1;
 };
 

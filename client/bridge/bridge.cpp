@@ -13,7 +13,7 @@
 #include "bridge/clock.hpp"
 #include "bridge/transport.hpp"
 #include "pretension/pretension.hpp"
-#include "wire/convert.hpp"
+#include "wire/robot_convert.hpp"
 
 namespace eyeplant::bridge {
 
@@ -75,184 +75,227 @@ class Recorder {
 struct Counters {
   std::uint64_t ticks = 0, received = 0, missed = 0, late = 0, states = 0, states_missed = 0, overruns = 0;
 };
-}  // namespace
 
-void run_bridge(const PlantModel& model, const BridgeOptions& o, const std::atomic<bool>& stop) {
-  if (!(o.rate_hz >= 10.0 && o.rate_hz <= 10000.0)) throw std::invalid_argument("--rate must be within 10..10000 Hz");
-  const double period_ms = 1e3 / o.rate_hz;
-  SafetyLimits limits = o.limits;
-  limits.period_ms = period_ms;
-  if (o.robot == "emulated" && std::abs(period_ms - 1e3 * model.params().integrator.sample_time) > 1e-9)
-    throw std::invalid_argument("the emulated robot advances one plant sample per period: --rate must be " +
-                                std::to_string(1.0 / model.params().integrator.sample_time) + " Hz for this plant");
+// One bridge between the robot streams and a robot: set up once, then one step() per period.
+class BridgeLoop {
+ public:
+  BridgeLoop(const PlantModel& model, const BridgeOptions& o)
+      : o_(o),
+        limits_(limits_for(model, o)),
+        hold_(PretensionSolver(model).solve(Vec3::Zero()).u),  // the pretension hold at primary position
+        safety_(limits_, hold_),
+        robot_(make_transport(o.robot, model, o.emulated, hold_)),
+        rec_(o.record),
+        participant_(o.domain, o.dds_config),
+        topics_(participant_.get()) {
+    Qos stream, status_q, control_q;
+    wire::set_stream_qos(stream.get());
+    wire::set_robot_status_qos(status_q.get(), 2000);
+    wire::set_robot_control_qos(control_q.get());
+    const dds_entity_t p = participant_.get();
+    cmd_reader_ = Entity(dds_create_reader(p, topics_.command.get(), stream.get(), nullptr), "creating the motor-command reader");
+    state_writer_ = Entity(dds_create_writer(p, topics_.state.get(), stream.get(), nullptr), "creating the eye-state writer");
+    status_writer_ = Entity(dds_create_writer(p, topics_.status.get(), status_q.get(), nullptr), "creating the robot-status writer");
+    control_reader_ = Entity(dds_create_reader(p, topics_.control.get(), control_q.get(), nullptr), "creating the robot-control reader");
+    status_.bridge_id = o.id;
+    status_.robot = robot_->name();
+    status_.u_min = limits_.u_min;
+    status_.u_max = limits_.u_max;
+    status_.max_slew = limits_.max_slew;
+    status_.hold_timeout_ms = limits_.hold_timeout_ms;
+    status_.rate_hz = o.rate_hz;
+    status_.hold = hold_;
+    got_.reserve(64);
+  }
 
-  const Vec6 hold = PretensionSolver(model).solve(Vec3::Zero()).u;  // the pretension hold at primary position
-  SafetyFilter safety(limits, hold);
-  std::unique_ptr<RobotTransport> robot = make_transport(o.robot, model, o.emulated, hold);
-  Recorder rec(o.record);
+  void run(const std::atomic<bool>& stop) {
+    publish_status();
+    if (o_.realtime) try_realtime();
+    tighten_timer_slack();
+    spdlog::info("bridge {} to the {} robot at {} Hz in domain {}: hold at the pretension of primary position", o_.id, robot_->name(),
+                 o_.rate_hz, o_.domain);
+    const std::uint64_t max_ticks = o_.seconds > 0 ? static_cast<std::uint64_t>(std::llround(o_.seconds * o_.rate_hz)) : 0;
+    start_ = next_ = mono_ns();
+    last_state_ = start_;
+    last_mode_ = safety_.mode();
+    while (!stop && (max_ticks == 0 || c_.ticks < max_ticks)) step();
+    park();
+    publish_status();
+    spdlog::info("bridge stopped after {} periods: {} commands ({} missed, {} late), {} states, {} overruns", c_.ticks, c_.received, c_.missed,
+                 c_.late, c_.states, c_.overruns);
+  }
 
-  wire::Participant participant(o.domain, o.dds_config);
-  wire::RobotTopics topics(participant.get());
-  Qos stream, status_q, control_q;
-  wire::set_stream_qos(stream.get());
-  wire::set_robot_status_qos(status_q.get(), 2000);
-  wire::set_robot_control_qos(control_q.get());
-  Entity cmd_reader(dds_create_reader(participant.get(), topics.command.get(), stream.get(), nullptr), "creating the motor-command reader");
-  Entity state_writer(dds_create_writer(participant.get(), topics.state.get(), stream.get(), nullptr), "creating the eye-state writer");
-  Entity status_writer(dds_create_writer(participant.get(), topics.status.get(), status_q.get(), nullptr), "creating the robot-status writer");
-  Entity control_reader(dds_create_reader(participant.get(), topics.control.get(), control_q.get(), nullptr), "creating the robot-control reader");
+ private:
+  static SafetyLimits limits_for(const PlantModel& model, const BridgeOptions& o) {
+    if (!(o.rate_hz >= 10.0 && o.rate_hz <= 10000.0)) throw std::invalid_argument("--rate must be within 10..10000 Hz");
+    SafetyLimits l = o.limits;
+    l.period_ms = 1e3 / o.rate_hz;
+    if (o.robot == "emulated" && std::abs(l.period_ms - 1e3 * model.params().integrator.sample_time) > 1e-9)
+      throw std::invalid_argument("the emulated robot advances one plant sample per period: --rate must be " +
+                                  std::to_string(1.0 / model.params().integrator.sample_time) + " Hz for this plant");
+    return l;
+  }
+  std::int64_t period_ns() const { return static_cast<std::int64_t>(std::llround(1e6 * limits_.period_ms)); }
 
-  wire::RobotStatusMsg status{};
-  wire::copy_string(status.bridge_id, o.id);
-  wire::copy_string(status.robot, robot->name());
-  status.u_min = limits.u_min;
-  status.u_max = limits.u_max;
-  status.max_slew = limits.max_slew;
-  status.hold_timeout_ms = limits.hold_timeout_ms;
-  status.rate_hz = o.rate_hz;
-  for (int i = 0; i < 6; ++i) status.hold[i] = hold(i);
-
-  Counters c;
-  std::string fault;
-  auto publish_status = [&] {
-    const SafetyCounters& s = safety.counters();
-    status.mode = static_cast<int32_t>(safety.mode());
-    wire::copy_string(status.fault, fault);
-    status.ticks = c.ticks;
-    status.commands_received = c.received;
-    status.commands_missed = c.missed;
-    status.commands_late = c.late;
-    status.commands_rejected = s.rejected;
-    status.range_clamps = s.range_clamps;
-    status.slew_clamps = s.slew_clamps;
-    status.holds = s.holds;
-    status.states_published = c.states;
-    status.states_missed = c.states_missed;
-    status.frames_rejected = robot->frames_rejected();
-    status.overruns = c.overruns;
-    dds_requested_deadline_missed_status_t dl{};
-    dds_get_requested_deadline_missed_status(cmd_reader.get(), &dl);
-    status.deadline_missed = dl.total_count;
-    dds_write(status_writer.get(), &status);
-  };
-  publish_status();
-  if (o.realtime) try_realtime();
-  tighten_timer_slack();
-  spdlog::info("bridge {} to the {} robot at {} Hz in domain {}: hold at the pretension of primary position", o.id, robot->name(), o.rate_hz,
-               o.domain);
-
-  wire::MotorCommandMsg cmd{};
-  wire::RobotControlMsg ctl{};
-  wire::EyeStateMsg out{};
-  dds_sample_info_t info;
-  std::vector<RobotMeasurement> got;
-  got.reserve(64);
-  const std::int64_t period_ns = static_cast<std::int64_t>(std::llround(1e6 * period_ms));
-  const std::int64_t start = mono_ns();
-  std::int64_t next = start, last_state = start;
-  std::uint64_t last_seq = 0, current_seq = 0, state_seq = 0;
-  std::int64_t current_stamp = 0;
-  RobotMode last_mode = safety.mode();
-  const std::uint64_t status_every = static_cast<std::uint64_t>(std::max(1.0, o.rate_hz / 10.0));
-  const std::uint64_t max_ticks = o.seconds > 0 ? static_cast<std::uint64_t>(std::llround(o.seconds * o.rate_hz)) : 0;
-
-  while (!stop && (max_ticks == 0 || c.ticks < max_ticks)) {
-    next += period_ns;
-    sleep_until_mono_ns(next);
+  // One period: wait for it, take control and the newest command, exchange with the robot, publish, record.
+  void step() {
+    next_ += period_ns();
+    sleep_until_mono_ns(next_);
     const std::int64_t now = mono_ns();
-    if (now - next > period_ns) ++c.overruns;
-    const double t_ms = static_cast<double>(next - start) * 1e-6;
-    ++c.ticks;
-
-    // control first: an emergency stop acts in this very period
-    void* cptr = &ctl;
-    while (dds_take(control_reader.get(), &cptr, &info, 1, 1) > 0)
-      if (info.valid_data) {
-        if (ctl.command == eyeplant_msg_dds__ROBOT_CONTROL_ESTOP) safety.emergency_stop();
-        else if (ctl.command == eyeplant_msg_dds__ROBOT_CONTROL_RESET) safety.reset();
-        else if (ctl.command == eyeplant_msg_dds__ROBOT_CONTROL_HOLD) safety.hold_now();
-      }
-
-    // the newest command (keep last 1): sequence gaps are missed commands
-    const Vec6* fresh = nullptr;
-    Vec6 fresh_u;
-    void* ptr = &cmd;
-    bool have_cmd = false;
-    if (dds_take(cmd_reader.get(), &ptr, &info, 1, 1) > 0 && info.valid_data) {
-      have_cmd = true;
-      ++c.received;
-      if (last_seq > 0 && cmd.sequence_number > last_seq + 1) c.missed += cmd.sequence_number - last_seq - 1;
-      last_seq = cmd.sequence_number;  // a restarted writer begins again at 1
-      if (wire::now_ns() - cmd.stamp_ns > 2 * period_ns) ++c.late;
-      fresh_u = Eigen::Map<const Vec6>(cmd.u);
-      fresh = &fresh_u;
-    }
-    const Vec6& u = safety.update(t_ms, fresh);
-    if (safety.mode() == RobotMode::Running && have_cmd && fresh_u.allFinite()) {
-      current_seq = cmd.sequence_number;
-      current_stamp = cmd.stamp_ns;
-    } else if (safety.mode() != RobotMode::Running) {
-      current_seq = 0;
-      current_stamp = 0;
-    }
-
-    got.clear();
-    try {
-      robot->send({u, current_seq, current_stamp});
-      robot->receive(got);
-    } catch (const std::exception& e) {
-      if (fault != e.what()) spdlog::error("robot fault: {}", e.what());
-      fault = e.what();
-      safety.set_fault(true);
-    }
-    if (got.empty()) {
-      ++c.states_missed;
-      if (now - last_state > static_cast<std::int64_t>(o.link_timeout_ms) * 1000000LL) {
-        if (fault.empty()) fault = "no state from the robot for " + std::to_string(o.link_timeout_ms) + " ms";
-        safety.set_fault(true);
-      }
-    } else {
-      last_state = now;
-      if (!fault.empty()) spdlog::info("the robot answers again (after: {})", fault);
-      fault.clear();
-      safety.set_fault(false);
-    }
-    for (const RobotMeasurement& m : got) {
-      out.sequence_number = ++state_seq;
-      out.stamp_ns = wire::now_ns();
-      out.command_sequence = m.command_sequence;
-      out.command_stamp_ns = m.command_stamp_ns;
-      for (int i = 0; i < 3; ++i) out.r[i] = m.r(i), out.w[i] = m.w(i);
-      for (int i = 0; i < 6; ++i) out.motor[i] = m.motor(i), out.tension[i] = m.has_tension ? m.tension(i) : 0.0;
-      out.has_tension = m.has_tension;
-      dds_write(state_writer.get(), &out);
-      ++c.states;
-    }
-    if (rec) {
-      if (got.empty()) rec.row(c.ticks, t_ms, safety.mode(), have_cmd ? &cmd : nullptr, u, 0, nullptr);
-      for (std::size_t k = 0; k < got.size(); ++k)
-        rec.row(c.ticks, t_ms, safety.mode(), k == 0 && have_cmd ? &cmd : nullptr, u, state_seq - got.size() + k + 1, &got[k]);
-    }
-    if (safety.mode() != last_mode || c.ticks % status_every == 0) {
-      if (safety.mode() != last_mode) spdlog::info("mode: {}", robot_mode_name(safety.mode()));
-      last_mode = safety.mode();
+    if (now - next_ > period_ns()) ++c_.overruns;
+    const double t_ms = static_cast<double>(next_ - start_) * 1e-6;
+    ++c_.ticks;
+    take_control();  // first: an emergency stop acts in this very period
+    const bool have_cmd = take_command();
+    const Vec6& u = safety_.update(t_ms, have_cmd ? &fresh_u_ : nullptr);
+    track_applied_command(have_cmd);
+    exchange(u, now);
+    publish_states();
+    if (rec_) record(t_ms, have_cmd, u);
+    if (safety_.mode() != last_mode_ || c_.ticks % status_every() == 0) {
+      if (safety_.mode() != last_mode_) spdlog::info("mode: {}", robot_mode_name(safety_.mode()));
+      last_mode_ = safety_.mode();
       publish_status();
     }
   }
-  // leave the robot at the hold, at the slew limit, one period at a time
-  safety.hold_now();
-  for (int k = 1; k <= 5000 && (safety.output() - hold).cwiseAbs().maxCoeff() > 1e-12; ++k) {
-    next += period_ns;
-    sleep_until_mono_ns(next);
-    try {
-      robot->send({safety.update(static_cast<double>(next - start) * 1e-6, nullptr), 0, 0});
-    } catch (const std::exception&) {
-      break;
+
+  void take_control() {
+    wire::take_each<wire::RobotControlMsg>(control_reader_.get(), [&](const wire::RobotControlMsg& m, const dds_sample_info_t& info) {
+      if (!info.valid_data) return;
+      switch (wire::robot_control_from(m.command).value_or(wire::RobotControl::EmergencyStop)) {  // unknown: the safe side
+        case wire::RobotControl::EmergencyStop: safety_.emergency_stop(); break;
+        case wire::RobotControl::Reset: safety_.reset(); break;
+        case wire::RobotControl::Hold: safety_.hold_now(); break;
+      }
+    });
+  }
+
+  // The newest command (keep last 1): sequence gaps are missed commands.
+  bool take_command() {
+    bool have = false;
+    wire::take_each<wire::MotorCommandMsg>(cmd_reader_.get(), [&](const wire::MotorCommandMsg& m, const dds_sample_info_t& info) {
+      if (!info.valid_data) return;
+      have = true;
+      ++c_.received;
+      if (last_seq_ > 0 && m.sequence_number > last_seq_ + 1) c_.missed += m.sequence_number - last_seq_ - 1;
+      last_seq_ = m.sequence_number;  // a restarted writer begins again at 1
+      if (wire::now_ns() - m.stamp_ns > 2 * period_ns()) ++c_.late;
+      cmd_ = m;
+      fresh_u_ = wire::motor_command_u(m);
+    });
+    return have;
+  }
+
+  // The command the motors now follow, for the robot to report back with its states.
+  void track_applied_command(bool have_cmd) {
+    if (safety_.mode() == RobotMode::Running && have_cmd && fresh_u_.allFinite()) {
+      current_seq_ = cmd_.sequence_number;
+      current_stamp_ = cmd_.stamp_ns;
+    } else if (safety_.mode() != RobotMode::Running) {
+      current_seq_ = 0;
+      current_stamp_ = 0;
     }
   }
-  publish_status();
-  spdlog::info("bridge stopped after {} periods: {} commands ({} missed, {} late), {} states, {} overruns", c.ticks, c.received, c.missed,
-               c.late, c.states, c.overruns);
-}
+
+  // Sends u to the robot and takes what it measured; a link that fails or falls silent is a fault.
+  void exchange(const Vec6& u, std::int64_t now) {
+    got_.clear();
+    try {
+      robot_->send({u, current_seq_, current_stamp_});
+      robot_->receive(got_);
+    } catch (const std::exception& e) {
+      if (fault_ != e.what()) spdlog::error("robot fault: {}", e.what());
+      fault_ = e.what();
+      safety_.set_fault(true);
+    }
+    if (got_.empty()) {
+      ++c_.states_missed;
+      if (now - last_state_ > static_cast<std::int64_t>(o_.link_timeout_ms) * 1000000LL) {
+        if (fault_.empty()) fault_ = "no state from the robot for " + std::to_string(o_.link_timeout_ms) + " ms";
+        safety_.set_fault(true);
+      }
+      return;
+    }
+    last_state_ = now;
+    if (!fault_.empty()) spdlog::info("the robot answers again (after: {})", fault_);
+    fault_.clear();
+    safety_.set_fault(false);
+  }
+
+  void publish_states() {
+    for (const RobotMeasurement& m : got_) {
+      const wire::EyeStateMsg out = wire::eye_state_msg(++state_seq_, wire::now_ns(), m);
+      dds_write(state_writer_.get(), &out);
+      ++c_.states;
+    }
+  }
+
+  void record(double t_ms, bool have_cmd, const Vec6& u) {
+    if (got_.empty()) rec_.row(c_.ticks, t_ms, safety_.mode(), have_cmd ? &cmd_ : nullptr, u, 0, nullptr);
+    for (std::size_t k = 0; k < got_.size(); ++k)
+      rec_.row(c_.ticks, t_ms, safety_.mode(), k == 0 && have_cmd ? &cmd_ : nullptr, u, state_seq_ - got_.size() + k + 1, &got_[k]);
+  }
+
+  std::uint64_t status_every() const { return static_cast<std::uint64_t>(std::max(1.0, o_.rate_hz / 10.0)); }
+
+  void publish_status() {
+    const SafetyCounters& s = safety_.counters();
+    status_.mode = safety_.mode();
+    status_.fault = fault_;
+    status_.ticks = c_.ticks;
+    status_.commands_received = c_.received;
+    status_.commands_missed = c_.missed;
+    status_.commands_late = c_.late;
+    status_.commands_rejected = s.rejected;
+    status_.range_clamps = s.range_clamps;
+    status_.slew_clamps = s.slew_clamps;
+    status_.holds = s.holds;
+    status_.states_published = c_.states;
+    status_.states_missed = c_.states_missed;
+    status_.frames_rejected = robot_->frames_rejected();
+    status_.overruns = c_.overruns;
+    dds_requested_deadline_missed_status_t dl{};
+    dds_get_requested_deadline_missed_status(cmd_reader_.get(), &dl);
+    status_.deadline_missed = dl.total_count;
+    const wire::RobotStatusMsg m = wire::robot_status_msg(status_);
+    dds_write(status_writer_.get(), &m);
+  }
+
+  // Leaves the robot at the hold, at the slew limit, one period at a time.
+  void park() {
+    safety_.hold_now();
+    for (int k = 1; k <= 5000 && (safety_.output() - hold_).cwiseAbs().maxCoeff() > 1e-12; ++k) {
+      next_ += period_ns();
+      sleep_until_mono_ns(next_);
+      try {
+        robot_->send({safety_.update(static_cast<double>(next_ - start_) * 1e-6, nullptr), 0, 0});
+      } catch (const std::exception&) {
+        break;
+      }
+    }
+  }
+
+  BridgeOptions o_;
+  SafetyLimits limits_;
+  Vec6 hold_;
+  SafetyFilter safety_;
+  std::unique_ptr<RobotTransport> robot_;
+  Recorder rec_;
+  wire::Participant participant_;
+  wire::RobotTopics topics_;
+  Entity cmd_reader_, state_writer_, status_writer_, control_reader_;
+  wire::RobotStatusInfo status_;
+  Counters c_;
+  std::string fault_;
+  wire::MotorCommandMsg cmd_{};
+  Vec6 fresh_u_ = Vec6::Zero();
+  std::vector<RobotMeasurement> got_;
+  std::int64_t start_ = 0, next_ = 0, last_state_ = 0, current_stamp_ = 0;
+  std::uint64_t last_seq_ = 0, current_seq_ = 0, state_seq_ = 0;
+  RobotMode last_mode_ = RobotMode::Hold;
+};
+}  // namespace
+
+void run_bridge(const PlantModel& model, const BridgeOptions& o, const std::atomic<bool>& stop) { BridgeLoop(model, o).run(stop); }
 
 }  // namespace eyeplant::bridge

@@ -61,7 +61,7 @@ StreamStats stream_stats(const std::vector<SentCommand>& sent, const std::vector
   return st;
 }
 
-RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const PlanResult& plan, int settle_ms) {
+RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const Plan& plan, int settle_ms) {
   if (!plan.ok() || plan.commands.empty()) throw std::invalid_argument("run_on_robot: the plan failed; there is nothing to execute");
   robot.take_states();  // what came before is not this run's
   const std::vector<Vec6> settle(static_cast<std::size_t>(std::max(1, settle_ms)), plan.rest_start);
@@ -84,11 +84,11 @@ RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const PlanResu
                              std::to_string(first) + ".." + std::to_string(last) + " applied (is the bridge in hold or emergency stop?)");
   const std::size_t from = begin > 0 ? begin - 1 : begin;
   for (std::size_t k = from; k < end; ++k) {
-    run.measured.samples.push_back(to_sample(states[k], static_cast<double>(k - from)));
-    if (k > from) run.applied.push_back(states[k].motor);
+    run.execution.trajectory.samples.push_back(to_sample(states[k], static_cast<double>(k - from)));
+    if (k > from) run.execution.applied.push_back(states[k].motor);
   }
   run.start_error_deg = rotation_between_deg(states[from].r, req.start);
-  run.metrics = measure_run(run.measured, req.goal, 1.0);
+  run.execution.metrics = measure_run(run.execution.trajectory, req.goal, 1.0);
 
   run.stream = stream_stats(sent, states);
   return run;

@@ -4,7 +4,7 @@
 #pragma once
 
 #include "bridge/robot_stream.hpp"
-#include "planners/planner.hpp"
+#include "planners/saccade.hpp"
 
 namespace eyeplant::bridge {
 
@@ -24,14 +24,14 @@ struct StreamStats {
 StreamStats stream_stats(const std::vector<SentCommand>& sent, const std::vector<MeasuredState>& states, double period_us = 1000.0);
 
 struct RobotRun {
-  Trajectory measured;             // one sample per robot period from the first plan command on, t = 0 at its onset
-  std::vector<Vec6> applied;       // the motor angles the robot reported over each of those periods
-  SaccadeMetrics metrics;          // of the measured run toward the plan's goal
+  // The measured run: one sample per robot period from the first plan command on, t = 0 at its onset, measured as
+  // the physics run is (planners/execution.hpp), with the motor angles the robot reported over each period.
+  Execution execution;
   double start_error_deg = 0.0;    // where the robot was when the plan began, against the plan's start
-  StreamStats stream;                // of the plan's commands
+  StreamStats stream;              // of the plan's commands
 };
 
 // `plan` must be ok; `settle_ms` of the start pretension come first.
-RobotRun run_on_robot(RobotStream& robot, const PlanRequest& request, const PlanResult& plan, int settle_ms);
+RobotRun run_on_robot(RobotStream& robot, const PlanRequest& request, const Plan& plan, int settle_ms);
 
 }  // namespace eyeplant::bridge

@@ -36,41 +36,28 @@ RobotStream::~RobotStream() {
 }
 
 void RobotStream::receive_loop() {
-  wire::EyeStateMsg msg{};
-  dds_sample_info_t info;
   while (!stop_) {
     dds_waitset_wait(waitset_.get(), nullptr, 0, DDS_MSECS(100));
-    void* ptr = &msg;
-    while (dds_take(state_reader_.get(), &ptr, &info, 1, 1) > 0) {
-      if (!info.valid_data) continue;
+    wire::take_each<wire::EyeStateMsg>(state_reader_.get(), [&](const wire::EyeStateMsg& m, const dds_sample_info_t& info) {
+      if (!info.valid_data) return;
       MeasuredState s;
+      static_cast<wire::EyeState&>(s) = wire::eye_state_from(m);
       s.received_ns = wire::now_ns();
-      s.sequence = msg.sequence_number;
-      s.command_sequence = msg.command_sequence;
-      s.stamp_ns = msg.stamp_ns;
-      s.command_stamp_ns = msg.command_stamp_ns;
-      s.r = Eigen::Map<const Vec3>(msg.r);
-      s.w = Eigen::Map<const Vec3>(msg.w);
-      s.motor = Eigen::Map<const Vec6>(msg.motor);
-      s.tension = Eigen::Map<const Vec6>(msg.tension);
-      s.has_tension = msg.has_tension;
       std::lock_guard lock(mu_);
       states_.push_back(s);
       recent_stamps_[recent_count_++ % recent_stamps_.size()] = s.stamp_ns;
-    }
+    });
   }
 }
 
-std::optional<wire::RobotStatusMsg> RobotStream::status() {
-  wire::RobotStatusMsg msg{};
-  dds_sample_info_t info;
-  void* ptr = &msg;
+std::optional<wire::RobotStatusInfo> RobotStream::status() {
   // keep last 1, transient local: read (not take) the newest
-  if (dds_read(status_reader_.get(), &ptr, &info, 1, 1) > 0 && info.valid_data && info.instance_state == DDS_IST_ALIVE) return msg;
-  return std::nullopt;
+  const std::optional<wire::RobotStatusMsg> m = wire::read_newest<wire::RobotStatusMsg>(status_reader_.get());
+  if (!m) return std::nullopt;
+  return wire::robot_status_from(*m);
 }
 
-wire::RobotStatusMsg RobotStream::wait_for_bridge(std::chrono::milliseconds timeout) {
+wire::RobotStatusInfo RobotStream::wait_for_bridge(std::chrono::milliseconds timeout) {
   const auto until = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     const auto st = status();
@@ -86,7 +73,6 @@ std::vector<SentCommand> RobotStream::stream(std::span<const Vec6> u, std::chron
   std::vector<SentCommand> sent;
   sent.reserve(u.size());
   tighten_timer_slack();
-  wire::MotorCommandMsg msg{};
   const std::int64_t p = std::chrono::duration_cast<std::chrono::nanoseconds>(period).count();
   std::int64_t next = mono_ns() + p;
   {
@@ -105,9 +91,9 @@ std::vector<SentCommand> RobotStream::stream(std::span<const Vec6> u, std::chron
     SentCommand s;
     s.scheduled_ns = next;
     s.sent_mono_ns = mono_ns();
-    s.sequence = msg.sequence_number = next_sequence_++;
-    s.stamp_ns = msg.stamp_ns = wire::now_ns();
-    for (int i = 0; i < 6; ++i) msg.u[i] = x(i);
+    s.sequence = next_sequence_++;
+    s.stamp_ns = wire::now_ns();
+    const wire::MotorCommandMsg msg = wire::motor_command_msg(s.sequence, s.stamp_ns, x);
     wire::check(dds_write(cmd_writer_.get(), &msg), "writing a motor command");
     sent.push_back(s);
     next += p;
@@ -115,8 +101,8 @@ std::vector<SentCommand> RobotStream::stream(std::span<const Vec6> u, std::chron
   return sent;
 }
 
-void RobotStream::control(int32_t command) {
-  wire::RobotControlMsg msg{command, control_sequence_++, wire::now_ns()};
+void RobotStream::control(wire::RobotControl command) {
+  const wire::RobotControlMsg msg = wire::robot_control_msg(command, control_sequence_++, wire::now_ns());
   wire::check(dds_write(control_writer_.get(), &msg), "writing a robot control command");
 }
 

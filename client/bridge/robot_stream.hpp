@@ -13,16 +13,13 @@
 #include <vector>
 
 #include "common/types.hpp"
-#include "wire/robot_topics.hpp"
+#include "wire/robot_convert.hpp"
 
 namespace eyeplant::bridge {
 
-struct MeasuredState {
-  std::uint64_t sequence = 0, command_sequence = 0;
-  std::int64_t stamp_ns = 0, command_stamp_ns = 0, received_ns = 0;
-  Vec3 r = Vec3::Zero(), w = Vec3::Zero();
-  Vec6 motor = Vec6::Zero(), tension = Vec6::Zero();
-  bool has_tension = false;
+// A state from the bridge, and when it arrived here.
+struct MeasuredState : wire::EyeState {
+  std::int64_t received_ns = 0;
 };
 
 struct SentCommand {
@@ -41,15 +38,15 @@ class RobotStream {
 
   // The bridge's newest status, waiting up to `timeout` for one and for the command stream to match it.
   // Throws with a sentence when no bridge answers.
-  wire::RobotStatusMsg wait_for_bridge(std::chrono::milliseconds timeout);
-  std::optional<wire::RobotStatusMsg> status();
+  wire::RobotStatusInfo wait_for_bridge(std::chrono::milliseconds timeout);
+  std::optional<wire::RobotStatusInfo> status();
 
   // Streams `u`, one command per period of `period` on our own clock; returns what was sent. When the bridge's
   // states are arriving, the clock is phase-locked to its periods: each command goes out half a period after
   // the bridge's tick, as far as can be from the instant the bridge takes the newest command, so that clock
   // jitter on either side does not put two commands (one lost) or none into one period.
   std::vector<SentCommand> stream(std::span<const Vec6> u, std::chrono::microseconds period = std::chrono::microseconds(1000));
-  void control(int32_t command);  // ROBOT_CONTROL_*
+  void control(wire::RobotControl command);
 
   // Every state received since the last call (in arrival order).
   std::vector<MeasuredState> take_states();

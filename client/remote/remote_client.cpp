@@ -44,52 +44,47 @@ RemoteClient::RemoteClient(const RemoteOptions& o) : opt_(o), client_id_(random_
 RemoteClient::~RemoteClient() = default;
 
 void RemoteClient::poll_status() {
-  void* samples[16] = {nullptr};
-  dds_sample_info_t infos[16];
-  for (;;) {
-    const dds_return_t n = dds_take(status_reader_.get(), samples, infos, 16, 16);
-    if (n <= 0) break;
-    for (dds_return_t i = 0; i < n; ++i) {
-      const auto& m = *static_cast<const StatusMsg*>(samples[i]);
-      // an invalid sample (an instance that went not-alive) still carries its key, the server id
-      std::string id = read_string(m.server_id);
-      if (id.empty()) continue;
-      const bool alive = infos[i].instance_state == DDS_IST_ALIVE;
-      const dds_instance_handle_t writer = infos[i].valid_data ? infos[i].publication_handle : 0;
-      auto it = links_.find(id);
-      if (it == links_.end()) {
-        if (!alive) continue;
-        auto l = std::make_unique<Link>();
-        l->id = id;
-        const std::string part = server_partition(id);
-        l->publisher = make_publisher(participant_->get(), part);
-        l->subscriber = make_subscriber(participant_->get(), part);
-        Qos rpc;
-        set_rpc_qos(rpc.get());
-        l->plan_writer = Entity(dds_create_writer(l->publisher.get(), topics_->plan_request.get(), rpc.get(), nullptr), "creating a plan request writer");
-        l->plan_reader = Entity(dds_create_reader(l->subscriber.get(), topics_->plan_reply.get(), rpc.get(), nullptr), "creating a plan reply reader");
-        l->step_writer = Entity(dds_create_writer(l->publisher.get(), topics_->step_request.get(), rpc.get(), nullptr), "creating a step request writer");
-        l->step_reader = Entity(dds_create_reader(l->subscriber.get(), topics_->step_reply.get(), rpc.get(), nullptr), "creating a step reply reader");
-        l->plan_cond = Entity(dds_create_readcondition(l->plan_reader.get(), DDS_ANY_STATE), "creating a read condition");
-        check(dds_waitset_attach(waitset_.get(), l->plan_cond.get(), 0), "attaching to the waitset");
-        l->step_cond = Entity(dds_create_readcondition(l->step_reader.get(), DDS_ANY_STATE), "creating a read condition");
-        check(dds_waitset_attach(step_waitset_.get(), l->step_cond.get(), 0), "attaching to the waitset");
-        spdlog::debug("found server {}", id);
-        l->status_writer = writer;
-        links_.emplace(id, std::move(l));
-      } else if (alive && writer != 0 && it->second->status_writer != 0 && writer != it->second->status_writer) {
-        // restarted under the same id: what the old incarnation owed is lost with it
-        spdlog::info("server {} restarted", id);
-        it->second->status_writer = writer;
-        it->second->alive = false;
-        restarted_.push_back(id);
-      } else if (it->second->alive != alive) {
-        it->second->alive = alive;
-        spdlog::info("server {} {}", id, alive ? "is back" : "was lost");
-      }
+  take_each<StatusMsg>(status_reader_.get(), [&](const StatusMsg& m, const dds_sample_info_t& info) {
+    // an invalid sample (an instance that went not-alive) still carries its key, the server id
+    const std::string id = read_string(m.server_id);
+    if (id.empty()) return;
+    const bool alive = info.instance_state == DDS_IST_ALIVE;
+    const dds_instance_handle_t writer = info.valid_data ? info.publication_handle : 0;
+    auto it = links_.find(id);
+    if (it == links_.end()) {
+      if (alive) links_.emplace(id, open_link(id, writer));
+    } else if (alive && writer != 0 && it->second->status_writer != 0 && writer != it->second->status_writer) {
+      // restarted under the same id: what the old incarnation owed is lost with it
+      spdlog::info("server {} restarted", id);
+      it->second->status_writer = writer;
+      it->second->alive = false;
+      restarted_.push_back(id);
+    } else if (it->second->alive != alive) {
+      it->second->alive = alive;
+      spdlog::info("server {} {}", id, alive ? "is back" : "was lost");
     }
-    dds_return_loan(status_reader_.get(), samples, n);
-  }
+  });
+}
+
+std::unique_ptr<RemoteClient::Link> RemoteClient::open_link(const std::string& id, dds_instance_handle_t status_writer) {
+  auto l = std::make_unique<Link>();
+  l->id = id;
+  const std::string part = server_partition(id);
+  l->publisher = make_publisher(participant_->get(), part);
+  l->subscriber = make_subscriber(participant_->get(), part);
+  Qos rpc;
+  set_rpc_qos(rpc.get());
+  l->plan_writer = Entity(dds_create_writer(l->publisher.get(), topics_->plan_request.get(), rpc.get(), nullptr), "creating a plan request writer");
+  l->plan_reader = Entity(dds_create_reader(l->subscriber.get(), topics_->plan_reply.get(), rpc.get(), nullptr), "creating a plan reply reader");
+  l->step_writer = Entity(dds_create_writer(l->publisher.get(), topics_->step_request.get(), rpc.get(), nullptr), "creating a step request writer");
+  l->step_reader = Entity(dds_create_reader(l->subscriber.get(), topics_->step_reply.get(), rpc.get(), nullptr), "creating a step reply reader");
+  l->plan_cond = Entity(dds_create_readcondition(l->plan_reader.get(), DDS_ANY_STATE), "creating a read condition");
+  check(dds_waitset_attach(waitset_.get(), l->plan_cond.get(), 0), "attaching to the waitset");
+  l->step_cond = Entity(dds_create_readcondition(l->step_reader.get(), DDS_ANY_STATE), "creating a read condition");
+  check(dds_waitset_attach(step_waitset_.get(), l->step_cond.get(), 0), "attaching to the waitset");
+  l->status_writer = status_writer;
+  spdlog::debug("found server {}", id);
+  return l;
 }
 
 bool RemoteClient::usable(const Link& l) const {
@@ -125,6 +120,7 @@ RemoteClient::Link* RemoteClient::pick_server() {
 
 void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std::string& planner, int in_flight,
                             const std::function<void(const RemotePlan&)>& on_reply, const std::set<std::size_t>& skip_in) {
+  for (const PlanRequest& r : requests) plan_request_msg({{}, planner, r, {}});  // every bound checked before anything is sent
   const std::set<std::size_t> skip = skip_in;  // a copy: the caller's set may grow as replies are recorded
   std::deque<std::size_t> waiting;
   for (std::size_t i = 0; i < requests.size(); ++i)
@@ -163,7 +159,7 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
         seq[i] = next_sequence_++;
         seq_of_index_rev[seq[i]] = i;
       }
-      const PlanRequestOut out = plan_request_msg(requests[i], planner, {client_id_, seq[i]});
+      const PlanRequestOut out = plan_request_msg({{client_id_, seq[i]}, planner, requests[i], {}});
       check(dds_write(l->plan_writer.get(), &out.msg), "sending a plan request");
       l->pending.insert(seq[i]);
       ++outstanding;
@@ -171,33 +167,23 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
     dds_attach_t triggered[8];
     check(dds_waitset_wait(waitset_.get(), triggered, 8, DDS_MSECS(100)), "waiting for replies");
     for (auto& [id, l] : links_) {
-      void* samples[16] = {nullptr};
-      dds_sample_info_t infos[16];
-      for (;;) {
-        const dds_return_t n = dds_take(l->plan_reader.get(), samples, infos, 16, 16);
-        if (n <= 0) break;
-        for (dds_return_t k = 0; k < n; ++k) {
-          if (!infos[k].valid_data) continue;
-          const auto& m = *static_cast<const PlanReplyMsg*>(samples[k]);
-          if (m.header.client_id != client_id_) continue;  // another client's reply in this partition
-          const auto it = seq_of_index_rev.find(m.header.sequence_number);
-          if (it == seq_of_index_rev.end() || answered.count(it->second)) continue;  // a duplicate
-          if (m.status == eyeplant_srv_dds__STATUS_SHUTTING_DOWN) {
-            // the server is going away: send nothing more there, and ask another for all it still owes
-            for (auto& [id2, l2] : links_)
-              if (l2->pending.erase(m.header.sequence_number)) --outstanding;
-            waiting.push_front(it->second);
-            l->alive = false;
-            continue;
-          }
-          answered.insert(it->second);
-          for (auto& [id2, l2] : links_)
-            if (l2->pending.erase(m.header.sequence_number)) --outstanding;
-          on_reply({it->second, plan_result_from(m), read_string(m.server_id)});
-          last_progress = std::chrono::steady_clock::now();
+      take_each<PlanReplyMsg>(l->plan_reader.get(), [&](const PlanReplyMsg& m, const dds_sample_info_t& info) {
+        if (!info.valid_data || m.header.client_id != client_id_) return;  // another client's reply in this partition
+        const auto it = seq_of_index_rev.find(m.header.sequence_number);
+        if (it == seq_of_index_rev.end() || answered.count(it->second)) return;  // a duplicate
+        for (auto& [id2, l2] : links_)
+          if (l2->pending.erase(m.header.sequence_number)) --outstanding;
+        if (m.status == eyeplant_srv_dds__STATUS_SHUTTING_DOWN) {
+          // the server is going away: send nothing more there, and ask another for all it still owes
+          waiting.push_front(it->second);
+          l->alive = false;
+          return;
         }
-        dds_return_loan(l->plan_reader.get(), samples, n);
-      }
+        answered.insert(it->second);
+        PlanAnswer a = plan_answer_from(m);
+        on_reply({it->second, std::move(a.saccade), std::move(a.server_id)});
+        last_progress = std::chrono::steady_clock::now();
+      });
     }
     if (std::chrono::steady_clock::now() - last_progress > opt_.request_timeout)
       throw std::runtime_error("no reply for " + std::to_string(opt_.request_timeout.count() / 1000) + " s; " +
@@ -210,36 +196,22 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
   }
 }
 
-StepResult RemoteClient::step(const std::string& server_id, std::uint64_t session, bool surrogate, const Vec3& initial,
+StepAnswer RemoteClient::step(const std::string& server_id, std::uint64_t session, bool surrogate, const Vec3& initial,
                               const std::vector<Vec6>& commands) {
+  const StepRequestOut out = step_request_msg({{client_id_, next_sequence_++}, session, surrogate, initial, commands});
   poll_status();
   auto it = links_.find(server_id);
   if (it == links_.end() || !usable(*it->second)) throw std::runtime_error("server " + server_id + " is not reachable");
   Link& l = *it->second;
-  std::vector<MotorMsg> cmds;
-  for (const Vec6& u : commands) cmds.push_back(motor_msg(u));
-  StepRequestMsg m{};
-  m.header = {client_id_, next_sequence_++};
-  m.session = session;
-  m.surrogate = surrogate;
-  m.initial_rvec = {initial.x(), initial.y(), initial.z()};
-  m.commands = {static_cast<uint32_t>(cmds.size()), static_cast<uint32_t>(cmds.size()), cmds.empty() ? nullptr : cmds.data(), false};
-  check(dds_write(l.step_writer.get(), &m), "sending a step request");
+  const std::int64_t sequence = out.msg.header.sequence_number;
+  check(dds_write(l.step_writer.get(), &out.msg), "sending a step request");
   const auto sent = std::chrono::steady_clock::now(), until = sent + opt_.request_timeout;
   while (std::chrono::steady_clock::now() < until) {
-    void* samples[4] = {nullptr};
-    dds_sample_info_t infos[4];
-    const dds_return_t n = dds_take(l.step_reader.get(), samples, infos, 4, 4);
-    std::optional<StepResult> out;
-    for (dds_return_t k = 0; k < n; ++k) {
-      const auto& r = *static_cast<const StepReplyMsg*>(samples[k]);
-      if (!infos[k].valid_data || r.header.client_id != client_id_ || r.header.sequence_number != m.header.sequence_number) continue;
-      StepResult s{r.status, read_string(r.message), r.session, {}};
-      for (uint32_t j = 0; j < r.states._length; ++j) s.states.push_back(sample_from(r.states._buffer[j]));
-      out = std::move(s);
-    }
-    if (n > 0) dds_return_loan(l.step_reader.get(), samples, n);
-    if (out) return *out;
+    std::optional<StepAnswer> answer;
+    const std::size_t n = take_each<StepReplyMsg>(l.step_reader.get(), [&](const StepReplyMsg& r, const dds_sample_info_t& info) {
+      if (info.valid_data && r.header.client_id == client_id_ && r.header.sequence_number == sequence) answer = step_answer_from(r);
+    });
+    if (answer) return std::move(*answer);
     if (n > 0) continue;
     // a step's reply usually comes within a few hundred microseconds: look for it before sleeping on the waitset,
     // whose wake-up would add tens of microseconds to the round trip

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "planners/planner.hpp"
+#include "planners/saccade.hpp"
 #include "wire/convert.hpp"
 
 namespace eyeplant::client {
@@ -29,15 +29,8 @@ struct RemoteOptions {
 
 struct RemotePlan {
   std::size_t index = 0;
-  PlanResult result;
+  Saccade saccade;  // as a local plan_and_execute would have returned it
   std::string server_id;
-};
-
-struct StepResult {
-  int32_t status = 0;
-  std::string message;
-  std::uint64_t session = 0;
-  std::vector<Sample> states;
 };
 
 class RemoteClient {
@@ -58,12 +51,13 @@ class RemoteClient {
                 const std::function<void(const RemotePlan&)>& on_reply, const std::set<std::size_t>& skip = {});
 
   // One step request, answered by one server (session ids belong to the server that opened them).
-  StepResult step(const std::string& server_id, std::uint64_t session, bool surrogate, const Vec3& initial,
-                  const std::vector<Vec6>& commands);
+  wire::StepAnswer step(const std::string& server_id, std::uint64_t session, bool surrogate, const Vec3& initial,
+                        const std::vector<Vec6>& commands);
 
  private:
   struct Link;
   void poll_status();
+  std::unique_ptr<Link> open_link(const std::string& id, dds_instance_handle_t status_writer);
   bool usable(const Link& l) const;
   Link* pick_server();
 

@@ -13,15 +13,15 @@
 
 namespace eyeplant {
 
-using ExperimentProgress = std::function<void(std::size_t index, const std::string& name, const PlanResult* result)>;
+using ExperimentProgress = std::function<void(std::size_t index, const std::string& name, const Saccade* result)>;
 
 // A plan that fails is recorded in saccades.csv with its status and left out of the returned records.
-std::vector<SaccadeRecord> run_paradigm(const Planner& planner, const Paradigm& paradigm, const std::filesystem::path& dir,
-                                        const ExperimentProgress& progress = {});
+std::vector<SaccadeRecord> run_paradigm(const Planner& planner, const PlantModel& model, const Paradigm& paradigm,
+                                        const std::filesystem::path& dir, const ExperimentProgress& progress = {});
 
-// The same with any way of planning and executing a saccade (e.g. on a robot): `run` returns the plan with
-// `execution` holding the run to analyse and `commands` what drove it; `source` names it in saccades.csv.
-using SaccadeRunner = std::function<PlanResult(const PlanRequest&)>;
+// The same with any way of planning and executing a saccade (e.g. through a server, or on a robot): `run` returns
+// the plan joined with the run to analyse; `source` names it in saccades.csv.
+using SaccadeRunner = std::function<Saccade(const PlanRequest&)>;
 std::vector<SaccadeRecord> run_paradigm(const SaccadeRunner& run, const std::string& source, const Paradigm& paradigm,
                                         const std::filesystem::path& dir, const ExperimentProgress& progress = {});
 

@@ -5,7 +5,7 @@
 #include <limits>
 
 #include "analysis/population.hpp"
-#include "io/gnuplot.hpp"
+#include "report/experiment_figures.hpp"
 
 namespace eyeplant {
 
@@ -47,10 +47,9 @@ double least_effort_torsion(const PretensionSolver& pre, double ry, double rz, c
 }  // namespace
 
 nlohmann::json preferred_torsion(const PretensionSolver& pre, const std::filesystem::path& dir, const PreferredTorsionOptions& o) {
-  std::filesystem::create_directories(dir / "figures");
+  std::filesystem::create_directories(dir);
   std::ofstream csv(dir / "preferred_torsion.csv");
   csv << "azimuth_deg,elevation_deg,r_y,r_z,preferred_r_x,effort_at_preferred,effort_at_zero_torsion\n";
-  std::ofstream dat(dir / "figures" / "preferred_torsion.dat");
   nlohmann::json grid = nlohmann::json::array();
   std::vector<Vec3> preferred;
   Vec6 warm = pre.solve(Vec3::Zero()).u;
@@ -66,24 +65,14 @@ nlohmann::json preferred_torsion(const PretensionSolver& pre, const std::filesys
       grid.push_back({{"azimuth_deg", az}, {"elevation_deg", el}, {"r_y", gaze.y()}, {"r_z", gaze.z()}, {"preferred_r_x", rx},
                       {"effort_at_preferred", at_pref}, {"effort_at_zero_torsion", at_zero}});
       csv << az << "," << el << "," << gaze.y() << "," << gaze.z() << "," << rx << "," << at_pref << "," << at_zero << "\n";
-      dat << gaze.y() << " " << rx << " " << az << "\n";
     }
-    dat << "\n\n";  // one gnuplot data set per elevation row
   }
-  dat.close();  // gnuplot reads it below
   const ListingFit plane = fit_listing_plane(preferred);
   nlohmann::json j = {{"grid", grid},
                       {"plane",
                        {{"alpha", plane.alpha}, {"beta", plane.beta}, {"tilt_xy_deg", std::atan(plane.alpha) * 180.0 / kPi},
                         {"width_deg", plane.width_deg}, {"n", plane.n}}}};
-  char fit[160];
-  std::snprintf(fit, sizeof fit, "fit(x) = %.6g*x\n", plane.alpha);
-  plot_figure(dir / "figures", "preferred_torsion",
-              std::string(fit) +
-                  "set title \"The torsion of least pretension effort at each gaze (min ||u||^2, 000 eq. 28)\"\nset key top right\n"
-                  "set xlabel 'r_y (rad/2), downward positive'\nset ylabel 'preferred r_x (rad/2)'\n"
-                  "plot '@preferred_torsion.dat' u 1:2 w p pt 7 t 'grid (rows: azimuth -20..20 deg)', fit(x) w l lw 2 t 'plane fit', "
-                  "-0.116*x w l dt 2 t \"seeds' saccade plane (001 Fig. 6)\", 0 w l dt 3 lc rgb 'gray' t 'zero torsion'\n");
+  plot_preferred_torsion(dir / "figures", j);
   return j;
 }
 

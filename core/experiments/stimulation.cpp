@@ -4,8 +4,8 @@
 #include <fstream>
 
 #include "analysis/regression.hpp"
-#include "io/gnuplot.hpp"
 #include "integrate/integrator.hpp"
+#include "report/experiment_figures.hpp"
 #include "sim/simulation.hpp"
 
 namespace eyeplant {
@@ -53,16 +53,6 @@ std::ofstream open_csv(const std::filesystem::path& dir, const std::string& name
   return f;
 }
 
-// Two series of responses against the start positions, one row per position, for the figures.
-void write_series(const std::filesystem::path& file, const std::vector<double>& x, const std::vector<double>& a, const std::vector<double>& b) {
-  std::ofstream f(file);
-  for (std::size_t i = 0; i < x.size(); ++i) f << x[i] << " " << a[i] << " " << (b.empty() ? 0.0 : b[i]) << "\n";
-}
-
-std::string fit_fn(const std::string& name, const nlohmann::json& fit) {
-  return name + "(x) = " + std::to_string(fit["intercept"].get<double>()) + " + " + std::to_string(fit["slope"].get<double>()) + " * x\n";
-}
-
 std::vector<Vec3> elevations() {
   std::vector<Vec3> r;
   for (int el = -30; el <= 30; el += 5) r.push_back(rvec_from_az_el_deg(0.0, el));
@@ -85,18 +75,8 @@ nlohmann::json stimulation_lr_mr(const PretensionSolver& pre, const std::filesys
                                            {"horizontal_movement_deg_at_primary", horizontal[ry.size() / 2]}};
   }
   j["seeds"] = {{"LR_slope", 0.16}, {"MR_slope", -0.23}, {"r2", 0.995}};
-  const std::filesystem::path fig = dir / "figures";
-  std::filesystem::create_directories(fig);
-  write_series(fig / "delta_rx.dat", j["LR"]["start_ry"], j["LR"]["delta_rx"], j["MR"]["delta_rx"]);
-  plot_figure(fig, "stimulation_lr_mr",
-              fit_fn("lr", j["LR"]["delta_rx_vs_ry"]) + fit_fn("mr", j["MR"]["delta_rx_vs_ry"]) +
-                  "set multiplot layout 1,2 title 'LR / MR stimulation from 13 elevations (001 Fig. 15)'\nset key top left\n"
-                  "set xlabel 'initial r_y (rad/2)'\nset ylabel 'torsion change {/Symbol D}r_x (rad/2)'\n"
-                  "plot '@delta_rx.dat' u 1:2 w p pt 7 lc 1 t 'LR', lr(x) w l lc 1 t 'LR fit', 0.16*x w l dt 2 lc 1 t 'LR, seeds', "
-                  "'' u 1:3 w p pt 5 lc 2 t 'MR', mr(x) w l lc 2 t 'MR fit', -0.23*x w l dt 2 lc 2 t 'MR, seeds'\n"
-                  "set datafile separator ','\nset xlabel 'time (ms)'\nset ylabel 'r_x (rad/2), one trace per elevation'\nset key top right\n"
-                  "plot '" + (dir / "stimulation.csv").string() + "' every ::1 u 2:(strcol(1) eq 'LR' ? $5 : 1/0) w d lc 1 t 'LR', '' every ::1 u 2:(strcol(1) eq 'MR' ? $5 : 1/0) w d lc 2 t 'MR'\n"
-                  "unset multiplot\n");
+  csv.close();
+  plot_stimulation_lr_mr(dir / "figures", j, "../stimulation.csv");
   return j;
 }
 
@@ -112,14 +92,7 @@ nlohmann::json stimulation_so(const PretensionSolver& pre, const std::filesystem
   }
   const nlohmann::json j = {{"SO", {{"delta_rx_vs_rz", fit_json(fit_line(rz, drx))}, {"start_rz", rz}, {"delta_rx", drx}}},
                            {"seeds", {{"intercept", -0.04}, {"slope", 0.15}, {"r2", 0.992}}}};
-  const std::filesystem::path fig = dir / "figures";
-  std::filesystem::create_directories(fig);
-  write_series(fig / "delta_rx.dat", rz, drx, {});
-  plot_figure(fig, "stimulation_so",
-              fit_fn("so", j["SO"]["delta_rx_vs_rz"]) +
-                  "set title 'SO stimulation from 10 horizontal positions (002 Fig. S8)'\nset key top left\n"
-                  "set xlabel 'initial r_z (rad/2)'\nset ylabel 'torsion change {/Symbol D}r_x (rad/2)'\n"
-                  "plot '@delta_rx.dat' u 1:2 w p pt 7 t 'SO', so(x) w l t 'fit', -0.04 + 0.15*x w l dt 2 t 'seeds'\n");
+  plot_stimulation_so(dir / "figures", j);
   return j;
 }
 
@@ -136,16 +109,7 @@ nlohmann::json half_angle(const PretensionSolver& pre, const std::filesystem::pa
     j[std::string(kCableNames[muscle])] = {{"peak_wx_vs_ry", fit_json(fit_line(ry, wx))}, {"start_ry", ry}, {"peak_wx", wx}};
   }
   j["seeds"] = {{"rightward", {{"intercept", 0.099}, {"slope", -7.626}}}, {"leftward", {{"intercept", -0.095}, {"slope", 3.416}}}};
-  const std::filesystem::path fig = dir / "figures";
-  std::filesystem::create_directories(fig);
-  write_series(fig / "peak_wx.dat", j["LR"]["start_ry"], j["LR"]["peak_wx"], j["MR"]["peak_wx"]);
-  plot_figure(fig, "half_angle",
-              fit_fn("lr", j["LR"]["peak_wx_vs_ry"]) + fit_fn("mr", j["MR"]["peak_wx_vs_ry"]) +
-                  "set title 'Half-angle: peak torsional velocity of the elicited movement (002 Figs. S9-S10)'\nset key top right\n"
-                  "set xlabel 'initial r_y (rad/2)'\nset ylabel 'peak {/Symbol w}_x (rad/s)'\n"
-                  "plot '@peak_wx.dat' u 1:2 w p pt 7 lc 1 t 'LR pulse', lr(x) w l lc 1 t 'LR fit', "
-                  "'' u 1:3 w p pt 5 lc 2 t 'MR pulse', mr(x) w l lc 2 t 'MR fit', "
-                  "0.099 - 7.626*x w l dt 2 lc 3 t 'seeds, rightward', -0.095 + 3.416*x w l dt 2 lc 4 t 'seeds, leftward'\n");
+  plot_half_angle(dir / "figures", j);
   return j;
 }
 

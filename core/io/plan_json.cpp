@@ -3,25 +3,37 @@
 namespace eyeplant {
 
 namespace {
-nlohmann::json costs_json(const Costs& c) {
-  return {{"duration", c.duration}, {"accuracy", c.accuracy}, {"energy", c.energy},
-          {"equilibrium", c.equilibrium}, {"last_input", c.last_input}, {"total", c.total}};
-}
 nlohmann::json vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 }  // namespace
 
-nlohmann::json plan_to_json(const PlanRequest& req, const PlanResult& r, const std::string& planner) {
+nlohmann::json costs_to_json(const Costs& c) {
+  nlohmann::json j;
+  for (const CostTermSpec& t : cost_terms()) j[std::string(t.name)] = c[t.term];
+  j["total"] = c.total;
+  return j;
+}
+
+nlohmann::json weights_to_json(const CostWeights& w) {
+  nlohmann::json j;
+  for (const CostTermSpec& t : cost_terms()) j[std::string(t.name)] = w[t.term];
+  j["beta_per_ms"] = w.beta;
+  j["window"] = w.window;
+  return j;
+}
+
+nlohmann::json saccade_to_json(const PlanRequest& req, const Saccade& s, const std::string& planner) {
+  const Plan& p = s.plan;
   nlohmann::json j;
   j["planner"] = planner;
-  j["status"] = to_string(r.status);
-  if (!r.message.empty()) j["message"] = r.message;
+  j["status"] = to_string(s.status);
+  if (!s.message.empty()) j["message"] = s.message;
   j["start_rvec"] = vec(req.start);
   j["goal_rvec"] = vec(req.goal);
   j["start_deg"] = {azimuth_deg(req.start), elevation_deg(req.start)};
   j["goal_deg"] = {azimuth_deg(req.goal), elevation_deg(req.goal)};
-  if (r.status == PlanStatus::InvalidRequest || r.status == PlanStatus::Unreachable) return j;
-  const SaccadeMetrics& m = r.execution.metrics;
-  j["duration_ms"] = r.duration_ms;
+  if (p.status == PlanStatus::InvalidRequest || p.status == PlanStatus::Unreachable) return j;
+  const SaccadeMetrics& m = s.execution.metrics;
+  j["duration_ms"] = p.duration_ms;
   j["final_error_deg"] = m.final_error_deg;
   j["final_rotation_error_deg"] = m.final_rotation_error_deg;
   j["peak_velocity_deg_s"] = m.peak_velocity_deg_s;
@@ -29,20 +41,21 @@ nlohmann::json plan_to_json(const PlanRequest& req, const PlanResult& r, const s
   j["slack_samples"] = m.slack_samples;
   j["settles"] = m.settles;
   j["drift_deg"] = m.drift_deg;
-  j["prediction_error_deg"] = r.prediction_error_deg;
-  j["plan_time_ms"] = r.plan_time_ms;
-  if (!r.execution.trajectory.samples.empty()) {
-    const Vec3 end = r.execution.trajectory.samples.back().r;
+  j["prediction_error_deg"] = s.prediction_error_deg;
+  j["plan_time_ms"] = p.plan_time_ms;
+  if (!s.execution.trajectory.samples.empty()) {
+    const Vec3 end = s.execution.trajectory.samples.back().r;
     j["end_rvec"] = vec(end);
     j["end_deg"] = {azimuth_deg(end), elevation_deg(end)};
   }
-  j["costs"] = costs_json(r.costs);
+  j["weights"] = weights_to_json(p.weights);
+  j["costs"] = costs_to_json(p.costs);
   j["sweep"] = nlohmann::json::array();
-  for (const DurationCost& d : r.sweep) j["sweep"].push_back({{"duration_ms", d.duration_ms}, {"costs", costs_json(d.costs)}});
-  j["rest_start_u"] = vec(r.rest_start);
-  j["rest_goal_u"] = vec(r.rest_goal);
+  for (const DurationCost& d : p.sweep) j["sweep"].push_back({{"duration_ms", d.duration_ms}, {"costs", costs_to_json(d.costs)}});
+  j["rest_start_u"] = vec(p.rest_start);
+  j["rest_goal_u"] = vec(p.rest_goal);
   j["commands"] = nlohmann::json::array();
-  for (const Vec6& u : r.commands) j["commands"].push_back(vec(u));
+  for (const Vec6& u : p.commands) j["commands"].push_back(vec(u));
   return j;
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/atomic_file.hpp"
 #include "io/csv.hpp"
 
 namespace eyeplant {
@@ -50,14 +51,14 @@ SaccadeTable::~SaccadeTable() {
   if (f_) std::fclose(f_);
 }
 
-void SaccadeTable::add(std::size_t index, const std::string& name, const PlanRequest& req, const PlanResult& r,
+void SaccadeTable::add(std::size_t index, const std::string& name, const PlanRequest& req, const Saccade& r,
                        const std::string& source) {
   const auto& samples = r.execution.trajectory.samples;
   // the trajectory first, complete (written aside, then renamed), so that a row always has its trajectory
   if (!samples.empty()) {
     const std::filesystem::path final_path = dir_ / "trajectories" / (std::to_string(index) + ".csv");
-    const std::filesystem::path tmp = final_path.string() + ".tmp";
-    write_trajectory_csv(tmp.string(), r.execution.trajectory, 0.0, false, r.commands);
+    const std::filesystem::path tmp = temporary_beside(final_path);
+    write_trajectory_csv(tmp.string(), r.execution.trajectory, 0.0, false, r.driving_commands());
     std::filesystem::rename(tmp, final_path);
   }
   const Vec3 end = samples.empty() ? req.start : samples.back().r;
@@ -67,8 +68,8 @@ void SaccadeTable::add(std::size_t index, const std::string& name, const PlanReq
   std::fprintf(f_, "%zu,%s,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%d,%.2f,%.4f,%d,%d,%.3f,%s\n", index, name.c_str(),
                to_string(r.status), azimuth_deg(req.start), elevation_deg(req.start), azimuth_deg(req.goal), elevation_deg(req.goal),
                azimuth_deg(end), elevation_deg(end), 2.0 * std::atan(end.x()) * kDegPerRad, std::hypot(h, v),
-               std::atan2(v, h) * kDegPerRad, r.duration_ms, r.execution.metrics.peak_velocity_deg_s, r.execution.metrics.final_error_deg,
-               r.execution.metrics.slack ? 1 : 0, r.execution.metrics.settles ? 1 : 0, r.plan_time_ms, source.c_str());
+               std::atan2(v, h) * kDegPerRad, r.plan.duration_ms, r.execution.metrics.peak_velocity_deg_s, r.execution.metrics.final_error_deg,
+               r.execution.metrics.slack ? 1 : 0, r.execution.metrics.settles ? 1 : 0, r.plan.plan_time_ms, source.c_str());
   std::fflush(f_);
   done_.insert(index);
 }

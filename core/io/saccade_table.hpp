@@ -8,7 +8,7 @@
 #include <set>
 #include <string>
 
-#include "planners/planner.hpp"
+#include "planners/saccade.hpp"
 
 namespace eyeplant {
 
@@ -23,7 +23,7 @@ class SaccadeTable {
   // Indices already in the table (from an earlier, interrupted run).
   const std::set<std::size_t>& done() const { return done_; }
   // Appends one row and writes the trajectory file; flushed at once.
-  void add(std::size_t index, const std::string& name, const PlanRequest& request, const PlanResult& result,
+  void add(std::size_t index, const std::string& name, const PlanRequest& request, const Saccade& saccade,
            const std::string& source);
 
  private:

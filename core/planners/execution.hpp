@@ -26,6 +26,8 @@ struct SaccadeMetrics {
 struct Execution {
   Trajectory trajectory;
   SaccadeMetrics metrics;
+  // What drove the run, one per sample, where it was not the plan's commands (a robot reports what its motors held).
+  std::vector<Vec6> applied;
 };
 
 // Angle between the lines of sight (eye x axis) of two orientations, deg.

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "planners/duration_search.hpp"
+#include "plant/plant_ranges.hpp"
 
 namespace eyeplant {
 
@@ -13,6 +14,7 @@ const char* to_string(PlanStatus s) {
     case PlanStatus::InvalidRequest: return "invalid_request";
     case PlanStatus::Unreachable: return "unreachable";
     case PlanStatus::SolverFailed: return "solver_failed";
+    case PlanStatus::OutOfRange: return "out_of_range";
   }
   return "unknown";
 }
@@ -24,18 +26,17 @@ std::vector<int> default_durations_ms() {
 }
 
 std::string validate_request(const PlantModel& model, const PlanRequest& r) {
-  const double range = model.params().ranges.goal_range;
+  const RangeParams& ranges = model.params().ranges;
+  const double range = ranges.goal_range, range_deg = 2.0 * std::atan(range) * kDegPerRad;
   std::ostringstream why;
-  if (!r.start.allFinite()) why << "the start orientation is not finite";
+  why.precision(4);
+  if (std::string s = orientation_range_violation(ranges, r.start, "the start"); !s.empty()) why << s;
   else if (!r.goal.allFinite()) why << "the goal orientation is not finite";
   else if (std::abs(r.goal.y()) > range || std::abs(r.goal.z()) > range)
-    why << "the goal [" << r.goal.x() << ", " << r.goal.y() << ", " << r.goal.z() << "] lies outside the goal range of +-"
-        << range << " rad/2 (ranges.goal_range_half_rad)";
-  else if (2.0 * std::atan(r.start.norm()) * kDegPerRad > model.params().ranges.runaway_angle_deg)
-    why << "the start [" << r.start.x() << ", " << r.start.y() << ", " << r.start.z() << "] lies beyond ranges.runaway_angle_deg = "
-        << model.params().ranges.runaway_angle_deg << " deg";
+    why << "the goal (azimuth " << azimuth_deg(r.goal) << " deg, elevation " << elevation_deg(r.goal)
+        << " deg) lies outside the goal range of +-" << range_deg << " deg in each (ranges.goal_range_half_rad = " << range << " rad/2)";
   else if (std::abs(r.goal.x()) > range || std::abs(r.start.x()) > range)
-    why << "the torsion of the start or goal exceeds +-" << range << " rad/2";
+    why << "the torsion of the start or goal exceeds +-" << range_deg << " deg";
   else if (r.hold_ms < 100 || r.hold_ms > 2000) why << "the hold after the saccade must be 100 to 2000 ms (got " << r.hold_ms << ")";
   else
     for (int d : r.durations_ms)
@@ -43,15 +44,7 @@ std::string validate_request(const PlantModel& model, const PlanRequest& r) {
         why << "candidate durations must be 10 to 1000 ms (got " << d << ")";
         break;
       }
-  if (r.weights) {
-    const CostWeights& w = *r.weights;
-    for (double v : {w.duration, w.accuracy, w.energy, w.equilibrium, w.last_input, w.beta, w.accuracy_scale})
-      if (!std::isfinite(v) || v < 0.0) {
-        why << "cost weights and beta must be finite and non-negative";
-        break;
-      }
-    if (w.window < 1 || w.window > 100) why << "the accuracy window W must be 1 to 100 samples";
-  }
+  if (why.tellp() == 0) why << cost_weights_violation(r.weights.applied_to(CostWeights{}));
   return why.str();
 }
 

@@ -1,12 +1,13 @@
-// The narrow interface every saccade planner implements (one folder per planner), and what a plan returns.
+// The narrow interface every saccade planner implements (one folder per planner), what it is asked and what a
+// plan is. A plan is not its execution: planners/saccade.hpp runs a plan on the physics (a robot runs it on
+// itself) and joins the two.
 #pragma once
 
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "planners/costs.hpp"
-#include "planners/execution.hpp"
+#include "planners/cost_table.hpp"
+#include "plant/plant_model.hpp"
 
 namespace eyeplant {
 
@@ -14,11 +15,11 @@ struct PlanRequest {
   Vec3 start = Vec3::Zero();  // r_on: the saccade starts at rest here (half-radians)
   Vec3 goal = Vec3::Zero();   // r_G: absolute goal orientation (zero torsion for a 2D goal)
   std::vector<int> durations_ms;  // candidate durations D; empty: the planner's default sweep
-  std::optional<CostWeights> weights;  // empty: the planner's defaults
+  CostOverrides weights;          // what the request changes of the planner's default weights
   int hold_ms = 150;  // fixation after D in the executed commands (at least 100 ms)
 };
 
-enum class PlanStatus { Ok, InvalidRequest, Unreachable, SolverFailed };
+enum class PlanStatus { Ok, InvalidRequest, Unreachable, SolverFailed, OutOfRange };
 const char* to_string(PlanStatus s);
 
 // J(D) of one candidate duration, as the planner's own model predicts it.
@@ -27,17 +28,18 @@ struct DurationCost {
   Costs costs;
 };
 
-struct PlanResult {
+struct Plan {
   PlanStatus status = PlanStatus::Ok;
   std::string message;
   int duration_ms = 0;          // the chosen D
+  CostWeights weights;          // the weights it was planned with (the planner's defaults and the request's changes)
   Costs costs;                  // at the chosen D
   std::vector<DurationCost> sweep;
-  std::vector<Vec6> commands;   // one row per ms from onset through the hold: what the physics was driven with
+  std::vector<Vec6> commands;   // one row per ms from onset through the hold
   Vec6 rest_start = Vec6::Zero(), rest_goal = Vec6::Zero();  // pretension at r_on and at r_G
-  Execution execution;          // the physics run of `commands` and its metrics
-  double prediction_error_deg = 0.0;  // the planner's model against the physics at D + W
-  double plan_time_ms = 0.0;    // the planner's own time (pretension, model, optimization; not the execution)
+  Vec3 predicted_end = Vec3::Zero();  // the planner's model's orientation at sample predicted_at (D + W)
+  std::size_t predicted_at = 0;
+  double plan_time_ms = 0.0;    // the planner's own time (pretension, model, optimization)
   bool ok() const { return status == PlanStatus::Ok; }
 };
 
@@ -45,11 +47,12 @@ class Planner {
  public:
   virtual ~Planner() = default;
   virtual std::string name() const = 0;
+  virtual PlannerKind kind() const = 0;
   // Deterministic for the same request; safe to call from several threads at once.
-  virtual PlanResult plan(const PlanRequest& request) const = 0;
+  virtual Plan plan(const PlanRequest& request) const = 0;
 };
 
-// Checks a request against the plant's ranges; an empty string when it is acceptable.
+// Checks a request against the plant's ranges and the cost table; an empty string when it is acceptable.
 std::string validate_request(const PlantModel& model, const PlanRequest& request);
 
 }  // namespace eyeplant

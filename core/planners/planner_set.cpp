@@ -13,6 +13,17 @@ PlannerSet::PlannerSet(const PlantParams& params, std::filesystem::path surrogat
       log_(std::move(log)),
       narx_options_(narx_options) {}
 
+const std::vector<std::string>& PlannerSet::planner_names() {
+  static const std::vector<std::string> names(kPlannerKindNames.begin(), kPlannerKindNames.end());
+  return names;
+}
+
+std::string PlannerSet::planner_list() {
+  std::string s;
+  for (const std::string& n : planner_names()) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
 const NarxModel& PlannerSet::surrogate() {
   std::call_once(narx_once_, [this] {
     surrogate_ = std::make_unique<NarxModel>(load_or_train_surrogate(model_, surrogate_path_, log_));
@@ -22,12 +33,16 @@ const NarxModel& PlannerSet::surrogate() {
 }
 
 const Planner& PlannerSet::planner(const std::string& name) {
-  if (name == "linear") return linear_;
+  if (name == linear_.name()) return linear_;
   if (name == "narx") {
     surrogate();
     return *narx_;
   }
-  throw std::invalid_argument("unknown planner '" + name + "' (known: linear, narx)");
+  throw std::invalid_argument("unknown planner '" + name + "' (known: " + planner_list() + ")");
+}
+
+Saccade PlannerSet::plan_and_execute(const std::string& planner_name, const PlanRequest& request) {
+  return eyeplant::plan_and_execute(planner(planner_name), model_, request);
 }
 
 }  // namespace eyeplant

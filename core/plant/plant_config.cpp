@@ -7,6 +7,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "common/hash.hpp"
 #include "plant/plant_validation.hpp"
 
 namespace eyeplant {
@@ -177,15 +178,7 @@ PlantParams load_plant_config(const std::string& path) {
 std::string plant_hash(const PlantParams& p) {
   json j = plant_params_to_json(p);
   j.erase("ranges");
-  const std::string canonical = j.dump();
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : canonical) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return hash_hex(j.dump());
 }
 
 }  // namespace eyeplant

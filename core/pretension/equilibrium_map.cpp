@@ -4,7 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "common/cache.hpp"
+#include "plant/cache.hpp"
 #include "plant/plant_config.hpp"
 
 namespace eyeplant {

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "common/rotation.hpp"
+#include "plant/plant_ranges.hpp"
 
 namespace eyeplant {
 
@@ -66,13 +67,9 @@ PretensionSolver::PretensionSolver(const PlantModel& model, PretensionOptions op
 }
 
 Pretension PretensionSolver::solve(const Vec3& r, const Vec6* warm) const {
-  if (!r.allFinite()) throw PretensionError("pretension: the orientation is not finite");
   const PlantParams& pp = model_.params();
-  const double angle_deg = 2.0 * std::atan(r.norm()) * kDegPerRad;
-  if (angle_deg > pp.ranges.runaway_angle_deg)
-    throw PretensionError("the orientation " + describe(r) + " lies " + std::to_string(angle_deg) +
-                          " deg from primary position, beyond ranges.runaway_angle_deg = " +
-                          std::to_string(pp.ranges.runaway_angle_deg) + " deg");
+  if (const std::string why = orientation_range_violation(pp.ranges, r, "pretension: the orientation"); !why.empty())
+    throw PretensionError(why);
   const double floor = pp.ranges.tension_floor;
   PlantData d;
   const Mat3 rot = quat_from_rvec(r).toRotationMatrix();

@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "plant/plant_ranges.hpp"
 #include "sim/simulation.hpp"
 
 namespace eyeplant {
@@ -26,7 +27,9 @@ RobotMeasurement EmulatedRobot::step(const RobotCommand& c) {
 
   integrator_->advance(state_, applied_.u, Vec3::Zero());
   ++periods_;
-  if (is_runaway(model(), state_)) throw std::runtime_error("the emulated eye ran away (beyond ranges.runaway_angle_deg)");
+  if (const std::string why = state_range_violation(model().params().ranges, state_, static_cast<double>(periods_) * 1e3 * model().params().integrator.sample_time);
+      !why.empty())
+    throw std::runtime_error("the emulated robot: " + why);
   model().eval_cables(state_.eye_in_head.toRotationMatrix(), applied_.u, data_);
 
   RobotMeasurement m;

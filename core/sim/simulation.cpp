@@ -1,7 +1,8 @@
 #include "sim/simulation.hpp"
 
-#include <sstream>
 #include <stdexcept>
+
+#include "plant/plant_ranges.hpp"
 
 namespace eyeplant {
 
@@ -18,11 +19,6 @@ Sample observe(const PlantModel& model, const PlantState& s, const Vec6& u, doub
   return out;
 }
 }  // namespace
-
-bool is_runaway(const PlantModel& model, const PlantState& s) {
-  const double angle_deg = rotation_angle(s.eye_in_head) * kDegPerRad;
-  return !(angle_deg <= model.params().ranges.runaway_angle_deg);  // NaN counts as a runaway too
-}
 
 Trajectory simulate(Integrator& integrator, const PlantState& start, std::span<const Vec6> u,
                     std::span<const Vec3> tau_head, const Progress& progress) {
@@ -42,13 +38,9 @@ Trajectory simulate(Integrator& integrator, const PlantState& start, std::span<c
     const Vec6& uk = n == 0 ? Vec6::Zero().eval() : u[k < n ? k : n - 1];
     traj.samples.push_back(observe(model, s, uk, static_cast<double>(k) * dt_ms, data));
     if (traj.samples.back().slack()) ++traj.slack_samples;
-    if (is_runaway(model, s)) {
-      std::ostringstream msg;
-      msg << "the eye left the configured range at t = " << static_cast<double>(k) * dt_ms << " ms: it turned "
-          << rotation_angle(s.eye_in_head) * kDegPerRad << " deg from primary position, beyond ranges.runaway_angle_deg = "
-          << model.params().ranges.runaway_angle_deg << " deg (a runaway)";
+    if (std::string why = state_range_violation(model.params().ranges, s, static_cast<double>(k) * dt_ms); !why.empty()) {
       traj.status = RunStatus::Runaway;
-      traj.message = msg.str();
+      traj.message = std::move(why);
       break;
     }
     if (k == n) break;

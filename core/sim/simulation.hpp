@@ -1,6 +1,7 @@
 // Drives the plant with a command sequence, one sample per command (000: 1 ms, held constant),
 // and records what the seeds expose: the eye's rotation vector and head-frame angular velocity,
-// the cable tensions and whether any cable was slack. A run that leaves the configured range stops.
+// the cable tensions and whether any cable was slack. A run that leaves the configured range
+// (plant/plant_ranges.hpp: beyond the runaway angle, or no longer finite) stops there.
 #pragma once
 
 #include <cstdint>
@@ -35,9 +36,6 @@ struct Trajectory {
 };
 
 using Progress = std::function<void(std::size_t done, std::size_t total)>;
-
-// Rotation of the eye from primary position beyond which a run counts as a runaway (PHYSICS.md).
-bool is_runaway(const PlantModel& model, const PlantState& s);
 
 // tau_head is empty (no head torque) or has one entry per command.
 Trajectory simulate(Integrator& integrator, const PlantState& start, std::span<const Vec6> u,

@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "common/cache.hpp"
+#include "plant/cache.hpp"
 #include "plant/plant_config.hpp"
 #include "surrogate/narx_file.hpp"
 

@@ -4,6 +4,8 @@
 #include <random>
 #include <stdexcept>
 
+#include "common/hash.hpp"
+
 namespace eyeplant {
 
 Eigen::VectorXd NarxModel::weights() const {
@@ -53,6 +55,11 @@ Vec6 NarxModel::predict(const Vec6& x0, const Vec6& x1, const Vec6& x2, const Ve
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kNarxMaxHidden, 1> h = w1 * z + b1;
   h = fast_tanh(h.array()).matrix();
   return x0 + out_scale.cwiseProduct(w2 * h + b2);
+}
+
+std::string surrogate_hash(const NarxModel& model) {
+  const Eigen::VectorXd w = model.weights();
+  return hash_hex(std::string_view(reinterpret_cast<const char*>(w.data()), static_cast<std::size_t>(w.size()) * sizeof(double)));
 }
 
 }  // namespace eyeplant

@@ -50,4 +50,7 @@ struct NarxModel {
   Vec6 predict(const Vec6& x0, const Vec6& x1, const Vec6& x2, const Vec6& u) const;
 };
 
+// The hash of a model's weights (common/hash.hpp): tells two trainings of the same plant apart.
+std::string surrogate_hash(const NarxModel& model);
+
 }  // namespace eyeplant

@@ -1,10 +1,65 @@
 #include "wire/convert.hpp"
 
+#include <stdexcept>
+
 namespace eyeplant::wire {
 
 namespace {
 eyeplant_srv_dds__Vec3 vec_msg(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 Vec3 vec_from(const eyeplant_srv_dds__Vec3& v) { return Vec3(v.x, v.y, v.z); }
+
+// A sequence of an outgoing message pointing at `v`, which must outlive the message.
+template <class Seq, class T>
+void point(Seq& seq, std::vector<T>& v) {
+  seq._length = seq._maximum = static_cast<uint32_t>(v.size());
+  seq._buffer = v.empty() ? nullptr : v.data();
+  seq._release = false;
+}
+
+template <class Seq, class Fn>
+void each(const Seq& seq, Fn&& fn) {
+  for (uint32_t i = 0; i < seq._length; ++i) fn(seq._buffer[i]);
+}
+
+NamedMsg named(std::string_view name, double value) {
+  NamedMsg n{};
+  copy_string(n.name, std::string(name));
+  n.value = value;
+  return n;
+}
+
+std::vector<NamedMsg> weights_msg(const CostWeights& w) {
+  std::vector<NamedMsg> v;
+  for (const CostTermSpec& t : cost_terms()) v.push_back(named(t.name, w[t.term]));
+  return v;
+}
+
+std::vector<NamedMsg> costs_msg(const Costs& c) {
+  std::vector<NamedMsg> v;
+  for (const CostTermSpec& t : cost_terms()) v.push_back(named(t.name, c[t.term]));
+  return v;
+}
+
+// The values of the terms this side knows; a newer peer's other terms are left out.
+template <class Seq, class Fn>
+void read_named(const Seq& seq, Fn&& set) {
+  each(seq, [&](const NamedMsg& n) {
+    if (const std::optional<CostTerm> t = cost_term_named(read_string(n.name))) set(*t, n.value);
+  });
+}
+
+Costs costs_from(const eyeplant_srv_dds__Costs& m) {
+  Costs c;
+  read_named(m.terms, [&](CostTerm t, double v) { c[t] = v; });
+  c.total = m.total;
+  return c;
+}
+
+void bound(std::size_t n, std::size_t max, const std::string& what) {
+  if (n > max)
+    throw std::invalid_argument("a request holds at most " + std::to_string(max) + " " + what + " (the wire's bound); this one has " +
+                                std::to_string(n));
+}
 }  // namespace
 
 MotorMsg motor_msg(const Vec6& u) {
@@ -37,79 +92,65 @@ Sample sample_from(const StateMsg& m) {
   return s;
 }
 
-int32_t status_code(PlanStatus s) {
-  switch (s) {
-    case PlanStatus::Ok: return eyeplant_srv_dds__STATUS_OK;
-    case PlanStatus::InvalidRequest: return eyeplant_srv_dds__STATUS_INVALID_REQUEST;
-    case PlanStatus::Unreachable: return eyeplant_srv_dds__STATUS_UNREACHABLE;
-    case PlanStatus::SolverFailed: return eyeplant_srv_dds__STATUS_SOLVER_FAILED;
-  }
-  return eyeplant_srv_dds__STATUS_INTERNAL_ERROR;
-}
-
-PlanStatus plan_status_from(int32_t code) {
-  switch (code) {
-    case eyeplant_srv_dds__STATUS_OK: return PlanStatus::Ok;
-    case eyeplant_srv_dds__STATUS_INVALID_REQUEST: return PlanStatus::InvalidRequest;
-    case eyeplant_srv_dds__STATUS_UNREACHABLE: return PlanStatus::Unreachable;
-    default: return PlanStatus::SolverFailed;
-  }
-}
-
-PlanRequestOut plan_request_msg(const PlanRequest& r, const std::string& planner, const Header& h) {
+PlanRequestOut plan_request_msg(const PlanCall& c) {
+  const PlanRequest& r = c.request;
+  bound(r.durations_ms.size(), kMaxDurations, "candidate durations");
+  if (c.planner.size() >= sizeof(PlanRequestMsg::planner))
+    throw std::invalid_argument("a planner name has at most " + std::to_string(sizeof(PlanRequestMsg::planner) - 1) +
+                                " characters on the wire ('" + c.planner + "' has " + std::to_string(c.planner.size()) + ")");
   PlanRequestOut out;
   out.durations.assign(r.durations_ms.begin(), r.durations_ms.end());
+  for (const CostTermSpec& t : cost_terms())
+    if (const auto& w = r.weights.lambda[static_cast<int>(t.term)]) out.weights.push_back(named(t.name, *w));
   PlanRequestMsg& m = out.msg;
-  m.header = h;
-  copy_string(m.planner, planner);
+  m.header = c.header;
+  copy_string(m.planner, c.planner);
   m.start = vec_msg(r.start);
   m.goal = vec_msg(r.goal);
-  m.durations_ms._length = m.durations_ms._maximum = static_cast<uint32_t>(out.durations.size());
-  m.durations_ms._buffer = out.durations.empty() ? nullptr : out.durations.data();
-  m.durations_ms._release = false;
+  point(m.durations_ms, out.durations);
   m.hold_ms = r.hold_ms;
-  m.has_weights = r.weights.has_value();
-  if (r.weights) {
-    const CostWeights& w = *r.weights;
-    m.weights = {w.duration, w.accuracy, w.energy, w.equilibrium, w.last_input, w.beta, w.window};
-  }
+  point(m.weights, out.weights);
+  m.has_beta = r.weights.beta.has_value();
+  m.beta = r.weights.beta.value_or(0.0);
+  m.has_window = r.weights.window.has_value();
+  m.window = r.weights.window.value_or(0);
   return out;
 }
 
-PlanRequest plan_request_from(const PlanRequestMsg& m) {
-  PlanRequest r;
+PlanCall plan_call_from(const PlanRequestMsg& m) {
+  PlanCall c;
+  c.header = m.header;
+  c.planner = read_string(m.planner);
+  PlanRequest& r = c.request;
   r.start = vec_from(m.start);
   r.goal = vec_from(m.goal);
-  for (uint32_t i = 0; i < m.durations_ms._length; ++i) r.durations_ms.push_back(m.durations_ms._buffer[i]);
+  each(m.durations_ms, [&](int32_t d) { r.durations_ms.push_back(d); });
   r.hold_ms = m.hold_ms;
-  if (m.has_weights) {
-    CostWeights w;
-    w.duration = m.weights.duration;
-    w.accuracy = m.weights.accuracy;
-    w.energy = m.weights.energy;
-    w.equilibrium = m.weights.equilibrium;
-    w.last_input = m.weights.last_input;
-    w.beta = m.weights.beta;
-    w.window = m.weights.window;
-    r.weights = w;
-  }
-  return r;
+  each(m.weights, [&](const NamedMsg& n) {
+    const std::string name = read_string(n.name);
+    if (const std::optional<CostTerm> t = cost_term_named(name)) r.weights.lambda[static_cast<int>(*t)] = n.value;
+    else if (c.refusal.empty()) c.refusal = "unknown cost term '" + name + "' (the terms are " + cost_term_names() + ")";
+  });
+  if (m.has_beta) r.weights.beta = m.beta;
+  if (m.has_window) r.weights.window = m.window;
+  return c;
 }
 
-PlanReplyOut plan_error_msg(const Header& h, int32_t status, const std::string& message, const std::string& server_id) {
+PlanReplyOut plan_error_msg(const Header& h, ReplyStatus status, const std::string& message, const std::string& server_id) {
   PlanReplyOut out;
   out.msg.header = h;
-  out.msg.status = status;
+  out.msg.status = static_cast<int32_t>(status);
   copy_string(out.msg.message, message);
   copy_string(out.msg.server_id, server_id);
   return out;
 }
 
-PlanReplyOut plan_reply_msg(const PlanResult& r, const Header& h, const std::string& server_id) {
-  PlanReplyOut out = plan_error_msg(h, status_code(r.status), r.message, server_id);
+PlanReplyOut plan_reply_msg(const Header& h, const Saccade& s, const std::string& server_id) {
+  PlanReplyOut out = plan_error_msg(h, reply_status(s.status), s.message, server_id);
   PlanReplyMsg& m = out.msg;
-  const SaccadeMetrics& x = r.execution.metrics;
-  m.duration_ms = r.duration_ms;
+  const Plan& p = s.plan;
+  const SaccadeMetrics& x = s.execution.metrics;
+  m.duration_ms = p.duration_ms;
   m.final_error_deg = x.final_error_deg;
   m.final_rotation_error_deg = x.final_rotation_error_deg;
   m.peak_velocity_deg_s = x.peak_velocity_deg_s;
@@ -117,28 +158,59 @@ PlanReplyOut plan_reply_msg(const PlanResult& r, const Header& h, const std::str
   m.slack_samples = x.slack_samples;
   m.settles = x.settles;
   m.drift_deg = x.drift_deg;
-  m.prediction_error_deg = r.prediction_error_deg;
-  m.plan_time_ms = r.plan_time_ms;
-  m.costs = {r.costs.duration, r.costs.accuracy, r.costs.energy, r.costs.equilibrium, r.costs.last_input, r.costs.total};
-  m.rest_start = motor_msg(r.rest_start);
-  m.rest_goal = motor_msg(r.rest_goal);
-  for (const Vec6& u : r.commands) out.commands.push_back(motor_msg(u));
-  for (const Sample& s : r.execution.trajectory.samples) out.trajectory.push_back(state_msg(s));
-  out.commands.resize(std::min<std::size_t>(out.commands.size(), 4096));  // the type's bounds; plans stay far below
-  out.trajectory.resize(std::min<std::size_t>(out.trajectory.size(), 4097));
-  m.commands = {static_cast<uint32_t>(out.commands.size()), static_cast<uint32_t>(out.commands.size()),
-                out.commands.empty() ? nullptr : out.commands.data(), false};
-  m.trajectory = {static_cast<uint32_t>(out.trajectory.size()), static_cast<uint32_t>(out.trajectory.size()),
-                  out.trajectory.empty() ? nullptr : out.trajectory.data(), false};
+  m.prediction_error_deg = s.prediction_error_deg;
+  m.plan_time_ms = p.plan_time_ms;
+  out.weights = weights_msg(p.weights);
+  point(m.weights, out.weights);
+  m.beta = p.weights.beta;
+  m.window = p.weights.window;
+  out.costs = costs_msg(p.costs);
+  point(m.costs.terms, out.costs);
+  m.costs.total = p.costs.total;
+  const std::size_t sweep = std::min(p.sweep.size(), kMaxSweep);  // the request's durations are bounded the same
+  out.sweep_terms.reserve(sweep);
+  for (std::size_t i = 0; i < sweep; ++i) {
+    out.sweep_terms.push_back(costs_msg(p.sweep[i].costs));
+    DurationCostMsg d{};
+    d.duration_ms = p.sweep[i].duration_ms;
+    point(d.costs.terms, out.sweep_terms.back());
+    d.costs.total = p.sweep[i].costs.total;
+    out.sweep.push_back(d);
+  }
+  point(m.sweep, out.sweep);
+  m.rest_start = motor_msg(p.rest_start);
+  m.rest_goal = motor_msg(p.rest_goal);
+  for (const Vec6& u : p.commands) out.commands.push_back(motor_msg(u));
+  for (const Sample& x2 : s.execution.trajectory.samples) out.trajectory.push_back(state_msg(x2));
+  out.commands.resize(std::min(out.commands.size(), kMaxPlanCommands));  // validated plans stay far below (D + hold <= 3001 ms)
+  out.trajectory.resize(std::min(out.trajectory.size(), kMaxPlanCommands + 1));
+  point(m.commands, out.commands);
+  point(m.trajectory, out.trajectory);
   return out;
 }
 
-PlanResult plan_result_from(const PlanReplyMsg& m) {
-  PlanResult r;
-  r.status = plan_status_from(m.status);
-  r.message = read_string(m.message);
-  r.duration_ms = m.duration_ms;
-  SaccadeMetrics& x = r.execution.metrics;
+PlanAnswer plan_answer_from(const PlanReplyMsg& m) {
+  PlanAnswer a;
+  a.header = m.header;
+  a.status = reply_status_from(m.status);
+  a.server_id = read_string(m.server_id);
+  Saccade& s = a.saccade;
+  s.status = plan_status(a.status);
+  s.message = read_string(m.message);
+  Plan& p = s.plan;
+  p.status = s.status;
+  p.message = s.message;
+  p.duration_ms = m.duration_ms;
+  p.plan_time_ms = m.plan_time_ms;
+  read_named(m.weights, [&](CostTerm t, double v) { p.weights[t] = v; });
+  p.weights.beta = m.beta;
+  p.weights.window = m.window;
+  p.costs = costs_from(m.costs);
+  each(m.sweep, [&](const DurationCostMsg& d) { p.sweep.push_back({d.duration_ms, costs_from(d.costs)}); });
+  p.rest_start = motor_from(m.rest_start);
+  p.rest_goal = motor_from(m.rest_goal);
+  each(m.commands, [&](const MotorMsg& u) { p.commands.push_back(motor_from(u)); });
+  SaccadeMetrics& x = s.execution.metrics;
   x.final_error_deg = m.final_error_deg;
   x.final_rotation_error_deg = m.final_rotation_error_deg;
   x.peak_velocity_deg_s = m.peak_velocity_deg_s;
@@ -146,15 +218,82 @@ PlanResult plan_result_from(const PlanReplyMsg& m) {
   x.slack_samples = m.slack_samples;
   x.settles = m.settles;
   x.drift_deg = m.drift_deg;
-  r.prediction_error_deg = m.prediction_error_deg;
-  r.plan_time_ms = m.plan_time_ms;
-  r.costs = {m.costs.duration, m.costs.accuracy, m.costs.energy, m.costs.equilibrium, m.costs.last_input, m.costs.total};
-  r.rest_start = motor_from(m.rest_start);
-  r.rest_goal = motor_from(m.rest_goal);
-  for (uint32_t i = 0; i < m.commands._length; ++i) r.commands.push_back(motor_from(m.commands._buffer[i]));
-  for (uint32_t i = 0; i < m.trajectory._length; ++i) r.execution.trajectory.samples.push_back(sample_from(m.trajectory._buffer[i]));
-  r.execution.trajectory.slack_samples = m.slack_samples;
-  return r;
+  s.prediction_error_deg = m.prediction_error_deg;
+  each(m.trajectory, [&](const StateMsg& st) { s.execution.trajectory.samples.push_back(sample_from(st)); });
+  s.execution.trajectory.slack_samples = m.slack_samples;
+  return a;
+}
+
+StepRequestOut step_request_msg(const StepCall& c) {
+  bound(c.commands.size(), kMaxStepCommands, "commands per step request");
+  StepRequestOut out;
+  for (const Vec6& u : c.commands) out.commands.push_back(motor_msg(u));
+  StepRequestMsg& m = out.msg;
+  m.header = c.header;
+  m.session = c.session;
+  m.surrogate = c.surrogate;
+  m.initial_rvec = vec_msg(c.initial);
+  point(m.commands, out.commands);
+  return out;
+}
+
+StepCall step_call_from(const StepRequestMsg& m) {
+  StepCall c;
+  c.header = m.header;
+  c.session = m.session;
+  c.surrogate = m.surrogate;
+  c.initial = vec_from(m.initial_rvec);
+  c.commands.reserve(m.commands._length);
+  each(m.commands, [&](const MotorMsg& u) { c.commands.push_back(motor_from(u)); });
+  return c;
+}
+
+StepReplyOut step_reply_msg(const StepAnswer& a) {
+  StepReplyOut out;
+  StepReplyMsg& m = out.msg;
+  m.header = a.header;
+  m.status = static_cast<int32_t>(a.status);
+  copy_string(m.message, a.message);
+  copy_string(m.server_id, a.server_id);
+  m.session = a.session;
+  m.surrogate = a.surrogate;
+  for (const Sample& s : a.states) out.states.push_back(state_msg(s));
+  point(m.states, out.states);
+  return out;
+}
+
+StepAnswer step_answer_from(const StepReplyMsg& m) {
+  StepAnswer a;
+  a.header = m.header;
+  a.status = reply_status_from(m.status);
+  a.message = read_string(m.message);
+  a.server_id = read_string(m.server_id);
+  a.session = m.session;
+  a.surrogate = m.surrogate;
+  each(m.states, [&](const StateMsg& s) { a.states.push_back(sample_from(s)); });
+  return a;
+}
+
+StatusMsg status_msg(const ServerInfo& s) {
+  StatusMsg m{};
+  copy_string(m.server_id, s.id);
+  copy_string(m.version, s.version);
+  copy_string(m.partition, s.partition);
+  copy_string(m.plant_hash, s.plant_hash);
+  copy_string(m.surrogate_hash, s.surrogate_hash);
+  copy_string(m.capabilities, s.capabilities);
+  m.workers = s.workers;
+  m.queued = s.queued;
+  m.in_flight = s.in_flight;
+  m.served = s.served;
+  m.sessions = s.sessions;
+  m.clients = s.clients;
+  return m;
+}
+
+ServerInfo server_info_from(const StatusMsg& m) {
+  return {read_string(m.server_id), read_string(m.version), read_string(m.partition), read_string(m.plant_hash), read_string(m.surrogate_hash),
+          read_string(m.capabilities), m.workers, m.queued, m.in_flight, m.served, m.sessions, m.clients};
 }
 
 }  // namespace eyeplant::wire

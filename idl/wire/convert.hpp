@@ -1,10 +1,15 @@
-// Wire messages to and from core types. Outgoing messages own the storage their sequences point at.
+// The service's messages (plan, step, server status) to and from core types: every request and reply is
+// assembled and read here, and nowhere else. Outgoing messages own the storage their sequences point at (they
+// can be moved, not copied); an outgoing message that would break a bound of the IDL is refused with a sentence
+// that names the bound, before anything is written.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
-#include "planners/planner.hpp"
+#include "planners/saccade.hpp"
+#include "wire/status.hpp"
 #include "wire/topics.hpp"
 
 namespace eyeplant::wire {
@@ -12,6 +17,15 @@ namespace eyeplant::wire {
 using Header = eyeplant_srv_dds__RequestHeader;
 using MotorMsg = eyeplant_srv_dds__MotorCommand;
 using StateMsg = eyeplant_srv_dds__StateSample;
+using NamedMsg = eyeplant_srv_dds__NamedValue;
+using DurationCostMsg = eyeplant_srv_dds__DurationCost;
+
+// The IDL's bounds (idl/eyeplant.idl), so that a peer hears which one a request breaks.
+inline constexpr std::size_t kMaxDurations = 64;
+inline constexpr std::size_t kMaxWeights = 16;
+inline constexpr std::size_t kMaxStepCommands = 10000;
+inline constexpr std::size_t kMaxPlanCommands = 4096;
+inline constexpr std::size_t kMaxSweep = 64;
 
 // Copies into a bounded IDL string, truncating; always NUL-terminated.
 template <std::size_t N>
@@ -28,26 +42,97 @@ std::string read_string(const char (&src)[N]) {
   return std::string(src, n);
 }
 
+// --- plan ---
+struct PlanCall {
+  Header header{};
+  std::string planner;
+  PlanRequest request;
+  std::string refusal;  // set when the message cannot be a request (an unknown cost term): answered invalid_request
+};
 struct PlanRequestOut {
   PlanRequestMsg msg{};
   std::vector<int32_t> durations;
+  std::vector<NamedMsg> weights;
+  PlanRequestOut() = default;
+  PlanRequestOut(PlanRequestOut&&) = default;
+  PlanRequestOut(const PlanRequestOut&) = delete;
 };
-PlanRequestOut plan_request_msg(const PlanRequest& r, const std::string& planner, const Header& h);
-PlanRequest plan_request_from(const PlanRequestMsg& m);
+// Throws std::invalid_argument when the request breaks a bound of the IDL (which one, and its limit).
+PlanRequestOut plan_request_msg(const PlanCall& call);
+PlanCall plan_call_from(const PlanRequestMsg& m);
 
+// A reply as the client sees it: the saccade as a local plan_and_execute would have returned it.
+struct PlanAnswer {
+  Header header{};
+  ReplyStatus status = ReplyStatus::Ok;
+  std::string server_id;
+  Saccade saccade;
+};
 struct PlanReplyOut {
   PlanReplyMsg msg{};
+  std::vector<NamedMsg> weights, costs;
+  std::vector<std::vector<NamedMsg>> sweep_terms;
+  std::vector<DurationCostMsg> sweep;
   std::vector<MotorMsg> commands;
   std::vector<StateMsg> trajectory;
+  PlanReplyOut() = default;
+  PlanReplyOut(PlanReplyOut&&) = default;
+  PlanReplyOut& operator=(PlanReplyOut&&) = default;
+  PlanReplyOut(const PlanReplyOut&) = delete;
 };
-PlanReplyOut plan_reply_msg(const PlanResult& r, const Header& h, const std::string& server_id);
-PlanReplyOut plan_error_msg(const Header& h, int32_t status, const std::string& message, const std::string& server_id);
-// The client's view of a reply: the result as a local plan would have returned it (without the sweep).
-PlanResult plan_result_from(const PlanReplyMsg& m);
+PlanReplyOut plan_reply_msg(const Header& h, const Saccade& s, const std::string& server_id);
+PlanReplyOut plan_error_msg(const Header& h, ReplyStatus status, const std::string& message, const std::string& server_id);
+PlanAnswer plan_answer_from(const PlanReplyMsg& m);
 
-int32_t status_code(PlanStatus s);
-PlanStatus plan_status_from(int32_t code);
+// --- step ---
+struct StepCall {
+  Header header{};
+  std::uint64_t session = 0;  // 0 opens a new session at rest at `initial`
+  bool surrogate = false;
+  Vec3 initial = Vec3::Zero();
+  std::vector<Vec6> commands;
+};
+struct StepRequestOut {
+  StepRequestMsg msg{};
+  std::vector<MotorMsg> commands;
+  StepRequestOut() = default;
+  StepRequestOut(StepRequestOut&&) = default;
+  StepRequestOut(const StepRequestOut&) = delete;
+};
+// Throws std::invalid_argument beyond kMaxStepCommands commands.
+StepRequestOut step_request_msg(const StepCall& call);
+StepCall step_call_from(const StepRequestMsg& m);
 
+struct StepAnswer {
+  Header header{};
+  ReplyStatus status = ReplyStatus::Ok;
+  std::string message, server_id;
+  std::uint64_t session = 0;
+  bool surrogate = false;
+  std::vector<Sample> states;  // the session's state before the first command, then after each
+};
+struct StepReplyOut {
+  StepReplyMsg msg{};
+  std::vector<StateMsg> states;
+  StepReplyOut() = default;
+  StepReplyOut(StepReplyOut&&) = default;
+  StepReplyOut& operator=(StepReplyOut&&) = default;
+  StepReplyOut(const StepReplyOut&) = delete;
+};
+StepReplyOut step_reply_msg(const StepAnswer& a);
+StepAnswer step_answer_from(const StepReplyMsg& m);
+
+// --- server status ---
+struct ServerInfo {
+  std::string id, version, partition, plant_hash, surrogate_hash, capabilities;
+  int32_t workers = 0, queued = 0, in_flight = 0;
+  std::uint64_t served = 0, sessions = 0;
+  std::uint32_t clients = 0;
+};
+StatusMsg status_msg(const ServerInfo& s);
+ServerInfo server_info_from(const StatusMsg& m);
+
+// --- the pieces ---
 StateMsg state_msg(const Sample& s);
 Sample sample_from(const StateMsg& m);
 Vec6 motor_from(const MotorMsg& m);

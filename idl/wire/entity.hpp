@@ -76,6 +76,40 @@ std::optional<dds_guid_t> writer_participant(dds_entity_t reader, dds_instance_h
 // would be lost (discovery is not symmetric in time). False on timeout.
 bool wait_for_reader_of(dds_entity_t writer, const dds_guid_t& participant, std::chrono::milliseconds timeout);
 
+// Every sample `reader` holds now, taken in batches of loaned samples; fn(const Msg&, const dds_sample_info_t&)
+// sees each, invalid ones too (info.valid_data false: an instance that went not-alive still carries its key). The
+// loans go back when each batch is done, also when fn throws. Returns how many were taken.
+template <class Msg, class Fn>
+std::size_t take_each(dds_entity_t reader, Fn&& fn) {
+  constexpr int32_t kBatch = 32;
+  std::size_t taken = 0;
+  for (;;) {
+    void* samples[kBatch] = {nullptr};
+    dds_sample_info_t infos[kBatch];
+    const dds_return_t n = check(dds_take(reader, samples, infos, kBatch, kBatch), "taking samples");
+    if (n == 0) return taken;
+    struct Loan {
+      dds_entity_t reader;
+      void** samples;
+      int32_t n;
+      ~Loan() { dds_return_loan(reader, samples, n); }
+    } loan{reader, samples, n};
+    for (int32_t i = 0; i < n; ++i) fn(*static_cast<const Msg*>(samples[i]), infos[i]);
+    taken += static_cast<std::size_t>(n);
+    if (n < kBatch) return taken;
+  }
+}
+
+// The newest valid sample of an alive instance that `reader` holds, read (left in the reader), if any.
+template <class Msg>
+std::optional<Msg> read_newest(dds_entity_t reader) {
+  Msg m{};
+  void* ptr = &m;
+  dds_sample_info_t info;
+  if (dds_read(reader, &ptr, &info, 1, 1) > 0 && info.valid_data && info.instance_state == DDS_IST_ALIVE) return m;
+  return std::nullopt;
+}
+
 uint32_t matched_readers(dds_entity_t writer);
 // The remote writers `reader` matches now, and the participants of the readers `writer` matches now (all of
 // them, however many).

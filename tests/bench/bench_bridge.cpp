@@ -34,8 +34,8 @@ int main(int argc, char** argv) {
   if (realtime) args.push_back("--realtime");
   test::Process br(args, dir + "/bridge.log");
   bridge::RobotStream robot(domain, EYEPLANT_DDS_CONFIG);
-  const wire::RobotStatusMsg st = robot.wait_for_bridge(std::chrono::seconds(30));
-  const Vec6 hold = Eigen::Map<const Vec6>(st.hold);
+  const wire::RobotStatusInfo st = robot.wait_for_bridge(std::chrono::seconds(30));
+  const Vec6 hold = st.hold;
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // states to phase-lock on
   const std::size_t n = static_cast<std::size_t>(seconds * 1000.0);
   std::vector<Vec6> u(n, hold);

@@ -7,6 +7,7 @@
 
 #include "paradigms/targets.hpp"
 #include "planners/linear/linear_planner.hpp"
+#include "planners/saccade.hpp"
 
 using namespace eyeplant;
 
@@ -29,12 +30,12 @@ int main() {
     for (const Target& t : targets) {
       PlanRequest req;
       req.goal = t.goal;
-      const PlanResult r = planner.plan(req);
+      const Saccade r = plan_and_execute(planner, model, req);
       if (!r.ok()) {
         std::printf("%s: %s\n", t.name.c_str(), r.message.c_str());
         continue;
       }
-      plan_ms.push_back(r.plan_time_ms);
+      plan_ms.push_back(r.plan.plan_time_ms);
       if (round == 0) {
         errors.push_back(r.execution.metrics.final_error_deg);
         slack += r.execution.metrics.slack;

@@ -11,6 +11,7 @@
 
 #include "paradigms/targets.hpp"
 #include "planners/narx/narx_planner.hpp"
+#include "planners/saccade.hpp"
 #include "surrogate/default_surrogate.hpp"
 
 using namespace eyeplant;
@@ -32,8 +33,8 @@ Run run(const PlantModel& model, const NarxModel& net, const NarxPlannerOptions&
   for (const Target& t : targets_24()) {
     PlanRequest req;
     req.goal = t.goal;
-    const PlanResult p = planner.plan(req);
-    r.ms.push_back(p.plan_time_ms);
+    const Saccade p = plan_and_execute(planner, model, req);
+    r.ms.push_back(p.plan.plan_time_ms);
     r.error.push_back(p.execution.metrics.final_error_deg);
     r.settled += p.execution.metrics.settles;
   }

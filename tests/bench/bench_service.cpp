@@ -100,16 +100,16 @@ int main(int argc, char** argv) {
     client::RemoteClient c(o);
     c.wait_for_servers();
     const std::string id = c.live_servers().front();
-    const client::StepResult first = c.step(id, 0, false, Vec3::Zero(), {Vec6::Constant(2.0)});
+    const wire::StepAnswer first = c.step(id, 0, false, Vec3::Zero(), {Vec6::Constant(2.0)});
     std::vector<double> all, ratios;
     for (int round = 1; round <= 5; ++round) {
       const std::optional<RoundTrip> transport = ddsperf(dir, "listener", 2);
       std::vector<double> us;
       for (int i = 0; i < 2000; ++i) {
         const auto t0 = std::chrono::steady_clock::now();
-        const client::StepResult r = c.step(id, first.session, false, Vec3::Zero(), {Vec6::Constant(2.0)});
+        const wire::StepAnswer r = c.step(id, first.session, false, Vec3::Zero(), {Vec6::Constant(2.0)});
         us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
-        if (r.status != 0) std::printf("step failed: %s\n", r.message.c_str());
+        if (r.status != wire::ReplyStatus::Ok) std::printf("step failed: %s\n", r.message.c_str());
       }
       all.insert(all.end(), us.begin(), us.end());
       const double p50 = percentile(us, 0.5);

@@ -63,11 +63,11 @@ int column(const std::vector<std::string>& header, const std::string& name) {
   return it == header.end() ? -1 : static_cast<int>(it - header.begin());
 }
 
-Vec6 hold_of(const wire::RobotStatusMsg& st) { return Eigen::Map<const Vec6>(st.hold); }
+Vec6 hold_of(const wire::RobotStatusInfo& st) { return st.hold; }
 
-wire::RobotStatusMsg wait_status(bridge::RobotStream& r, const std::function<bool(const wire::RobotStatusMsg&)>& pred,
+wire::RobotStatusInfo wait_status(bridge::RobotStream& r, const std::function<bool(const wire::RobotStatusInfo&)>& pred,
                                  std::chrono::milliseconds timeout) {
-  wire::RobotStatusMsg last{};
+  wire::RobotStatusInfo last;
   test::eventually(
       [&] {
         if (const auto st = r.status()) last = *st;
@@ -132,8 +132,8 @@ TEST(Robot, StoppedCommandStreamBringsTheHoldWithinTheTimeout) {
   const int domain = 122;
   auto br = start_bridge(dir, domain, {"--hold-timeout-ms", "50"});
   bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
-  const wire::RobotStatusMsg st = r.wait_for_bridge(std::chrono::seconds(20));
-  EXPECT_EQ(st.mode, eyeplant_msg_dds__ROBOT_MODE_HOLD);  // nothing commanded yet
+  const wire::RobotStatusInfo st = r.wait_for_bridge(std::chrono::seconds(20));
+  EXPECT_EQ(st.mode, RobotMode::Hold);  // nothing commanded yet
   const Vec6 hold = hold_of(st);
   Vec6 u = hold;
   u(LR) += 0.3;
@@ -141,9 +141,9 @@ TEST(Robot, StoppedCommandStreamBringsTheHoldWithinTheTimeout) {
   for (int k = 100; k < 105; ++k) cmds[k](IO) = std::nan("");  // broken commands among good ones: ignored and counted
   r.stream(cmds);
   const auto stopped = std::chrono::steady_clock::now();
-  const wire::RobotStatusMsg held = wait_status(r, [](const auto& x) { return x.mode == eyeplant_msg_dds__ROBOT_MODE_HOLD; }, std::chrono::seconds(2));
+  const wire::RobotStatusInfo held = wait_status(r, [](const auto& x) { return x.mode == RobotMode::Hold; }, std::chrono::seconds(2));
   const double after_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - stopped).count();
-  ASSERT_EQ(held.mode, eyeplant_msg_dds__ROBOT_MODE_HOLD);
+  ASSERT_EQ(held.mode, RobotMode::Hold);
   EXPECT_LT(after_ms, 50.0 + 100.0) << "the hold came " << after_ms << " ms after the last command";
   EXPECT_GE(held.holds, 1u);
   EXPECT_GE(held.commands_rejected, 1u);  // of the 5 (the newest-wins rule may drop some before they are looked at)
@@ -173,7 +173,7 @@ TEST(Robot, EmergencyStopActsWithinAPeriodAndLatchesUntilReset) {
   std::thread streamer([&] { r.stream(std::vector<Vec6>(600, u)); });
   std::this_thread::sleep_for(std::chrono::milliseconds(250));
   estop_ns = wire::now_ns();
-  r.control(eyeplant_msg_dds__ROBOT_CONTROL_ESTOP);
+  r.control(wire::RobotControl::EmergencyStop);
   streamer.join();
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
   const auto states = r.take_states();
@@ -192,11 +192,11 @@ TEST(Robot, EmergencyStopActsWithinAPeriodAndLatchesUntilReset) {
   std::printf("emergency stop to the motors at the hold: %.2f ms\n", stop_ms);
   EXPECT_LT(stop_ms, 20.0) << "ms from the stop to the hold";
   EXPECT_FALSE(left_hold_after);  // the commands that kept coming were ignored
-  EXPECT_EQ(wait_status(r, [](const auto& x) { return x.mode == eyeplant_msg_dds__ROBOT_MODE_ESTOP; }, std::chrono::seconds(2)).mode,
-            eyeplant_msg_dds__ROBOT_MODE_ESTOP);
-  r.control(eyeplant_msg_dds__ROBOT_CONTROL_RESET);
-  EXPECT_EQ(wait_status(r, [](const auto& x) { return x.mode == eyeplant_msg_dds__ROBOT_MODE_HOLD; }, std::chrono::seconds(2)).mode,
-            eyeplant_msg_dds__ROBOT_MODE_HOLD);
+  EXPECT_EQ(wait_status(r, [](const auto& x) { return x.mode == RobotMode::Estop; }, std::chrono::seconds(2)).mode,
+            RobotMode::Estop);
+  r.control(wire::RobotControl::Reset);
+  EXPECT_EQ(wait_status(r, [](const auto& x) { return x.mode == RobotMode::Hold; }, std::chrono::seconds(2)).mode,
+            RobotMode::Hold);
   r.take_states();
   r.stream(std::vector<Vec6>(100, u));
   std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -233,7 +233,7 @@ TEST(Robot, SerialFramingSurvivesGarbageBadCrcAndTruncatedFramesAndCountsThem) {
     send(1000, false);
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  const wire::RobotStatusMsg st =
+  const wire::RobotStatusInfo st =
       wait_status(r, [](const auto& x) { return x.states_published >= 60 && x.frames_rejected >= 8; }, std::chrono::seconds(3));
   EXPECT_GE(st.frames_rejected, 8u);
   EXPECT_GE(st.states_published, 60u);
@@ -290,12 +290,12 @@ TEST(Robot, EmulatedFirmwareOverAPseudoTerminalFollowsTheStreamAndIsFoundAgainAf
   // the firmware goes away: a fault, with the reason; it comes back on the same link: found again
   fw->signal(SIGTERM);
   ASSERT_EQ(fw->wait(std::chrono::seconds(10)), 0) << fw->output();
-  const auto down = wait_status(r, [](const auto& x) { return x.mode == eyeplant_msg_dds__ROBOT_MODE_FAULT; }, std::chrono::seconds(3));
-  ASSERT_EQ(down.mode, eyeplant_msg_dds__ROBOT_MODE_FAULT);
-  EXPECT_STRNE(down.fault, "");
+  const auto down = wait_status(r, [](const auto& x) { return x.mode == RobotMode::Fault; }, std::chrono::seconds(3));
+  ASSERT_EQ(down.mode, RobotMode::Fault);
+  EXPECT_FALSE(down.fault.empty());
   fw = std::make_unique<Process>(std::vector<std::string>{EYEPLANT_BIN, "robot-firmware", "--link", link}, dir + "/firmware2.log");
-  const auto up = wait_status(r, [](const auto& x) { return x.mode == eyeplant_msg_dds__ROBOT_MODE_HOLD; }, std::chrono::seconds(5));
-  ASSERT_EQ(up.mode, eyeplant_msg_dds__ROBOT_MODE_HOLD) << up.fault;
+  const auto up = wait_status(r, [](const auto& x) { return x.mode == RobotMode::Hold; }, std::chrono::seconds(5));
+  ASSERT_EQ(up.mode, RobotMode::Hold) << up.fault;
   r.take_states();
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   EXPECT_GT(r.take_states().size(), 20u);  // states flow again

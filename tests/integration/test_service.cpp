@@ -208,40 +208,40 @@ TEST(Service, BadRequestsGetReasonsAndTheServerCarriesOn) {
       case 2: r.goal.z() = 0.9; break;          // outside the goal range
       case 3: r.durations_ms = {5, 100000}; break;
       case 4: r.hold_ms = -3; break;
-      case 5: r.weights = CostWeights{}; r.weights->beta = -1.0; break;
+      case 5: r.weights.beta = -1.0; break;
     }
     bad.push_back(r);
   }
-  std::map<std::size_t, PlanResult> replies;
-  c.plan_all(bad, "linear", 50, [&](const client::RemotePlan& p) { replies[p.index] = p.result; });
+  std::map<std::size_t, Saccade> replies;
+  c.plan_all(bad, "linear", 50, [&](const client::RemotePlan& p) { replies[p.index] = p.saccade; });
   ASSERT_EQ(replies.size(), bad.size());
   for (const auto& [i, r] : replies) {
     EXPECT_EQ(r.status, PlanStatus::InvalidRequest) << i;
     EXPECT_FALSE(r.message.empty()) << i;
   }
   // an unknown planner
-  std::map<std::size_t, PlanResult> unknown;
-  c.plan_all({PlanRequest{}}, "quantum", 1, [&](const client::RemotePlan& p) { unknown[p.index] = p.result; });
+  std::map<std::size_t, Saccade> unknown;
+  c.plan_all({PlanRequest{}}, "quantum", 1, [&](const client::RemotePlan& p) { unknown[p.index] = p.saccade; });
   EXPECT_EQ(unknown[0].status, PlanStatus::InvalidRequest);
   EXPECT_NE(unknown[0].message.find("unknown planner"), std::string::npos);
   // unknown session, non-finite commands and initial state
   const std::string id = c.live_servers().front();
-  client::StepResult st = c.step(id, 987654, false, Vec3::Zero(), {Vec6::Constant(2.0)});
-  EXPECT_EQ(st.status, 4) << st.message;
+  wire::StepAnswer st = c.step(id, 987654, false, Vec3::Zero(), {Vec6::Constant(2.0)});
+  EXPECT_EQ(st.status, wire::ReplyStatus::UnknownSession) << st.message;
   st = c.step(id, 0, false, Vec3::Zero(), {Vec6::Constant(NAN)});
-  EXPECT_EQ(st.status, 1) << st.message;
+  EXPECT_EQ(st.status, wire::ReplyStatus::InvalidRequest) << st.message;
   st = c.step(id, 0, false, Vec3(0.0, NAN, 0.0), {Vec6::Constant(2.0)});
-  EXPECT_EQ(st.status, 1) << st.message;
+  EXPECT_EQ(st.status, wire::ReplyStatus::InvalidRequest) << st.message;
   // ... and good work still gets done
   PlanRequest good;
   good.goal = Vec3(0.0, -0.1, -0.1);
   good.durations_ms = {90};
-  std::map<std::size_t, PlanResult> ok;
-  c.plan_all({good}, "narx", 1, [&](const client::RemotePlan& p) { ok[p.index] = p.result; });
+  std::map<std::size_t, Saccade> ok;
+  c.plan_all({good}, "narx", 1, [&](const client::RemotePlan& p) { ok[p.index] = p.saccade; });
   EXPECT_EQ(ok[0].status, PlanStatus::Ok) << ok[0].message;
   EXPECT_LT(ok[0].execution.metrics.final_error_deg, 3.0);
   st = c.step(id, 0, false, Vec3::Zero(), std::vector<Vec6>(10, Vec6::Constant(2.0)));
-  EXPECT_EQ(st.status, 0);
+  EXPECT_EQ(st.status, wire::ReplyStatus::Ok);
   EXPECT_EQ(st.states.size(), 11u);
   const std::uint64_t session = st.session;
   st = c.step(id, session, false, Vec3::Zero(), std::vector<Vec6>(5, Vec6::Constant(2.0)));
@@ -270,14 +270,14 @@ TEST(Service, IdleSessionsExpireAndSessionsAreNotShared) {
   client::RemoteClient a(env.remote()), b(env.remote());
   a.wait_for_servers();
   b.wait_for_servers();
-  const client::StepResult open = a.step("s1", 0, false, Vec3::Zero(), {Vec6::Constant(2.0)});
-  ASSERT_EQ(open.status, 0) << open.message;
+  const wire::StepAnswer open = a.step("s1", 0, false, Vec3::Zero(), {Vec6::Constant(2.0)});
+  ASSERT_EQ(open.status, wire::ReplyStatus::Ok) << open.message;
   // another client cannot use it
-  EXPECT_EQ(b.step("s1", open.session, false, Vec3::Zero(), {Vec6::Constant(2.0)}).status, 4);
-  EXPECT_EQ(a.step("s1", open.session, false, Vec3::Zero(), {Vec6::Constant(2.0)}).status, 0);
+  EXPECT_EQ(b.step("s1", open.session, false, Vec3::Zero(), {Vec6::Constant(2.0)}).status, wire::ReplyStatus::UnknownSession);
+  EXPECT_EQ(a.step("s1", open.session, false, Vec3::Zero(), {Vec6::Constant(2.0)}).status, wire::ReplyStatus::Ok);
   std::this_thread::sleep_for(std::chrono::milliseconds(2600));  // idle beyond 1 s, and the server's 1 s sweep
-  const client::StepResult late = a.step("s1", open.session, false, Vec3::Zero(), {Vec6::Constant(2.0)});
-  EXPECT_EQ(late.status, 4);
+  const wire::StepAnswer late = a.step("s1", open.session, false, Vec3::Zero(), {Vec6::Constant(2.0)});
+  EXPECT_EQ(late.status, wire::ReplyStatus::UnknownSession);
   EXPECT_NE(late.message.find("expired"), std::string::npos) << late.message;
 }
 
@@ -316,8 +316,8 @@ TEST(Service, ForgetsClientsThatHaveGone) {
     client::RemoteClient a(env.remote()), b(env.remote());
     a.wait_for_servers();
     b.wait_for_servers();
-    ASSERT_EQ(a.step("s1", 0, false, Vec3::Zero(), {Vec6::Constant(2.0)}).status, 0);
-    ASSERT_EQ(b.step("s1", 0, true, Vec3::Zero(), {Vec6::Constant(2.0)}).status, 0);
+    ASSERT_EQ(a.step("s1", 0, false, Vec3::Zero(), {Vec6::Constant(2.0)}).status, wire::ReplyStatus::Ok);
+    ASSERT_EQ(b.step("s1", 0, true, Vec3::Zero(), {Vec6::Constant(2.0)}).status, wire::ReplyStatus::Ok);
     // the status reader itself sends no requests; the status is published once a second
     EXPECT_TRUE(test::eventually([&] { return clients() == 2; }, std::chrono::seconds(10)));
   }

@@ -43,7 +43,7 @@ TEST(Experiment, ContinuousRunChainsAndResumesWithoutRedoing) {
   p.goals.resize(6);
   const std::string dir = ::testing::TempDir() + "/eyeplant_experiment";
   std::filesystem::remove_all(dir);
-  const auto first = run_paradigm(planner, p, dir);
+  const auto first = run_paradigm(planner, model, p, dir);
   ASSERT_EQ(first.size(), 6u);
   for (std::size_t i = 1; i < first.size(); ++i) EXPECT_EQ(first[i].start, first[i - 1].samples.back().r);  // chained
   // interrupt: keep the header, three rows and half of the fourth
@@ -54,7 +54,7 @@ TEST(Experiment, ContinuousRunChainsAndResumesWithoutRedoing) {
   in.close();
   std::ofstream(dir + "/saccades.csv") << text << line.substr(0, line.size() / 2);
   int planned = 0;
-  const auto resumed = run_paradigm(planner, p, dir, [&](std::size_t, const std::string&, const PlanResult* r) { planned += r != nullptr; });
+  const auto resumed = run_paradigm(planner, model, p, dir, [&](std::size_t, const std::string&, const Saccade* r) { planned += r != nullptr; });
   EXPECT_EQ(planned, 3);  // only the unfinished ones
   ASSERT_EQ(resumed.size(), 6u);
   for (std::size_t i = 0; i < 6; ++i) EXPECT_LT((resumed[i].samples.back().r - first[i].samples.back().r).norm(), 1e-8) << i;

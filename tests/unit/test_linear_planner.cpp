@@ -9,6 +9,7 @@
 #include "planners/basis.hpp"
 #include "planners/linear/linear_planner.hpp"
 #include "planners/linear/linear_qp.hpp"
+#include "planners/saccade.hpp"
 #include "qp/box_qp.hpp"
 
 #include "plant_helpers.hpp"
@@ -36,7 +37,7 @@ TEST(GaussianBasis, IsPositiveAndSumsToOne) {  // 000 eq. 25
 
 TEST(LinearQp, ObjectiveEqualsTheCostsOfTheLinearModel) {
   const LinearSaccade s = saccade(Vec3::Zero(), rvec_from_az_el_deg(15.0, 5.0));
-  const CostWeights w = LinearPlannerOptions::default_weights();
+  const CostWeights w = default_weights(PlannerKind::Linear);
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> level(0.5, 3.0);
   for (int d : {30, 90, 170}) {
@@ -46,14 +47,14 @@ TEST(LinearQp, ObjectiveEqualsTheCostsOfTheLinearModel) {
       for (Eigen::Index i = 0; i < mu.size(); ++i) mu(i) = level(rng);
       const double objective = 0.5 * mu.dot(qp.h * mu) + qp.g.dot(mu) + qp.constant;
       const Costs c = evaluate_linear(s, basis_commands(qp.phi, mu), w, d);
-      EXPECT_NEAR(objective, c.total - w.duration * c.duration, 1e-9 * (1.0 + c.total)) << "D " << d;
+      EXPECT_NEAR(objective, c.total - w[CostTerm::Duration] * c[CostTerm::Duration], 1e-9 * (1.0 + c.total)) << "D " << d;
     }
   }
 }
 
 TEST(LinearQp, SolverReachesTheOptimum) {
   const LinearSaccade s = saccade(rvec_from_az_el_deg(-10.0, 5.0), rvec_from_az_el_deg(20.0, -15.0));
-  const CostWeights w = LinearPlannerOptions::default_weights();
+  const CostWeights w = default_weights(PlannerKind::Linear);
   BoxQp solver;
   for (int d : {30, 110, 210}) {
     const LinearQp qp = assemble_linear_qp(s, w, d);
@@ -69,9 +70,10 @@ TEST(LinearPlanner, PlansAHorizontalSaccadeThatWorksOnThePhysics) {
   const LinearPlanner planner(model());
   PlanRequest req;
   req.goal = rvec_from_az_el_deg(22.0, 0.0);
-  const PlanResult r = planner.plan(req);
-  ASSERT_TRUE(r.ok()) << r.message;
-  const SaccadeMetrics& m = r.execution.metrics;
+  const Saccade s = plan_and_execute(planner, model(), req);
+  ASSERT_TRUE(s.ok()) << s.message;
+  const Plan& r = s.plan;
+  const SaccadeMetrics& m = s.execution.metrics;
   EXPECT_LT(m.final_error_deg, 0.5);
   EXPECT_FALSE(m.slack);
   EXPECT_TRUE(m.settles) << m.drift_deg;
@@ -97,10 +99,10 @@ TEST(LinearPlanner, ReportedTrajectoryIsWhatTheCommandsDo) {
   req.start = rvec_from_az_el_deg(-10.0, 5.0);
   req.goal = rvec_from_az_el_deg(10.0, 10.0);
   req.durations_ms = {70, 110, 150};
-  const PlanResult r = planner.plan(req);
+  const Saccade r = plan_and_execute(planner, model(), req);
   ASSERT_TRUE(r.ok()) << r.message;
   Rk4Integrator rk4(model());
-  const Trajectory replay = simulate(rk4, PlantState::at_rest(req.start), r.commands);
+  const Trajectory replay = simulate(rk4, PlantState::at_rest(req.start), r.plan.commands);
   ASSERT_EQ(replay.samples.size(), r.execution.trajectory.samples.size());
   EXPECT_EQ(replay.samples.back().r, r.execution.trajectory.samples.back().r);
   EXPECT_LT(r.execution.metrics.final_error_deg, 0.5);
@@ -111,7 +113,7 @@ TEST(LinearPlanner, BadRequestsAreRefusedWithAReason) {
   const LinearPlanner planner(model());
   PlanRequest req;
   req.goal = Vec3(0.0, NAN, 0.1);
-  PlanResult r = planner.plan(req);
+  Plan r = planner.plan(req);
   EXPECT_EQ(r.status, PlanStatus::InvalidRequest);
   EXPECT_NE(r.message.find("not finite"), std::string::npos);
   req.goal = Vec3(0.0, 0.0, 0.45);

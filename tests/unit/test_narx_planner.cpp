@@ -5,6 +5,7 @@
 #include "planners/basis.hpp"
 #include "planners/narx/narx_objective.hpp"
 #include "planners/narx/narx_planner.hpp"
+#include "planners/saccade.hpp"
 #include "pretension/pretension.hpp"
 #include "surrogate_helpers.hpp"
 
@@ -18,7 +19,7 @@ const PlantModel& model() { return test::default_model(); }
 
 TEST(NarxObjective, GradientIsExact) {
   const NarxModel& net = test::small_surrogate(model());
-  const CostWeights w = NarxPlannerOptions::default_weights();
+  const CostWeights w = default_weights(PlannerKind::Narx);
   const PretensionSolver pre(model());
   const Vec3 goal = rvec_from_az_el_deg(12.0, -6.0);
   NarxRollout rollout(net.hidden, 1, 60);
@@ -26,13 +27,11 @@ TEST(NarxObjective, GradientIsExact) {
   p.net = &net;
   p.w = &w;
   p.rollout = &rollout;
-  p.k_steps = 30;
-  p.phi = gaussian_basis(p.k_steps, basis_size(90));
+  p.set_duration(30, basis_size(90));
   p.x_start.setZero();
-  p.x_goal << goal, Vec3::Zero();
-  p.u_start = pre.solve(Vec3::Zero()).u;
-  p.u_goal = pre.solve(goal).u;
-  p.grad_u.resize(6 * (p.k_steps + 1));
+  p.setup.x_goal << goal, Vec3::Zero();
+  p.setup.u_start = pre.solve(Vec3::Zero()).u;
+  p.setup.u_goal = pre.solve(goal).u;
   const int n = static_cast<int>(kCables * p.phi.rows());
   Eigen::VectorXd mu(n), grad(n);
   for (int i = 0; i < n; ++i) mu(i) = 1.5 + 0.05 * (i % 7);
@@ -51,13 +50,14 @@ TEST(NarxPlanner, PlansASaccadeThatWorksOnThePhysics) {
   const NarxPlanner planner(model(), test::small_surrogate(model()));
   PlanRequest req;
   req.goal = rvec_from_az_el_deg(15.0, 0.0);
-  const PlanResult r = planner.plan(req);
-  ASSERT_TRUE(r.ok()) << r.message;
-  const SaccadeMetrics& m = r.execution.metrics;
+  const Saccade s = plan_and_execute(planner, model(), req);
+  ASSERT_TRUE(s.ok()) << s.message;
+  const Plan& r = s.plan;
+  const SaccadeMetrics& m = s.execution.metrics;
   EXPECT_LT(m.final_error_deg, 2.0);
   EXPECT_FALSE(m.slack);
   EXPECT_GT(m.peak_velocity_deg_s, 100.0);
-  EXPECT_GT(azimuth_deg(r.execution.trajectory.samples.back().r), 13.0);
+  EXPECT_GT(azimuth_deg(s.execution.trajectory.samples.back().r), 13.0);
   EXPECT_EQ(r.duration_ms % 3, 0);
   EXPECT_EQ(r.sweep.size(), 10u);
   for (const DurationCost& d : r.sweep) EXPECT_GE(d.costs.total, r.costs.total);
@@ -70,7 +70,7 @@ TEST(NarxPlanner, PlansASaccadeThatWorksOnThePhysics) {
     }
   }
   EXPECT_EQ(r.commands.back(), r.rest_goal);
-  EXPECT_LT(r.prediction_error_deg, 3.0);
+  EXPECT_LT(s.prediction_error_deg, 3.0);
 }
 
 TEST(NarxPlanner, RefusesASurrogateOfAnotherPlant) {

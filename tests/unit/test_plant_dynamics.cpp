@@ -5,6 +5,7 @@
 
 #include "integrate/rk4.hpp"
 #include "integrate/cvode.hpp"
+#include "plant/plant_ranges.hpp"
 #include "plant_helpers.hpp"
 #include "sim/simulation.hpp"
 
@@ -102,7 +103,7 @@ TEST(PlantDynamics, QuaternionStaysUnit) {
     for (int m = 0; m < kCables; ++m) u(m) = level(rng);
     rk4.advance(s, u, Vec3::Zero());
     ASSERT_NEAR(s.eye_in_head.norm(), 1.0, 1e-15);
-    ASSERT_FALSE(is_runaway(model, s));
+    ASSERT_TRUE(state_in_range(model.params().ranges, s));
   }
 }
 

@@ -2,10 +2,10 @@
 
 #include <chrono>
 
-#include "planners/plan_steps.hpp"
 #include "planners/basis.hpp"
 #include "planners/duration_search.hpp"
 #include "planners/linear/linear_qp.hpp"
+#include "planners/plan_steps.hpp"
 #include "qp/box_qp.hpp"
 
 namespace eyeplant {
@@ -31,33 +31,15 @@ Candidate solve_duration(const LinearSaccade& s, const CostWeights& w, int d, Bo
 }
 }  // namespace
 
-CostWeights LinearPlannerOptions::default_weights() {
-  CostWeights w;
-  w.duration = 1.0;
-  w.accuracy = 0.33;
-  w.energy = 0.67;
-  w.equilibrium = 0.33;  // = lambda_A: 003 eq. 5.12 is an accuracy term on the state's change after D
-  // Accuracy and equilibrium norms on the local state in deg and deg/s: with Table II's lambda_A = 0.33 on
-  // rad and rad/s, missing a 6 deg goal entirely costs less than 40 ms of duration, and small saccades
-  // are given up (README "Linear planner").
-  w.accuracy_scale = kDegPerRad;
-  w.last_input = 1.0;    // the least power of ten at which a 22 deg saccade settles (drift <= 0.1 deg)
-  w.beta = 1.0 / 147.0;  // 1/ms: beta = 1/D puts the largest marginal duration cost at D = 147 ms (000 Fig. 7b)
-  w.window = 5;
-  return w;
-}
-
 LinearPlanner::LinearPlanner(const PlantModel& model, LinearPlannerOptions options, const EquilibriumMap* map)
     : model_(model), options_(options), pretension_(model, options.pretension), map_(map) {}
 
-PlanResult LinearPlanner::plan(const PlanRequest& req) const {
+Plan LinearPlanner::plan(const PlanRequest& req) const {
   const auto t0 = std::chrono::steady_clock::now();
-  PlanResult res;
-  Pretension start, goal;
-  if (!prepare_saccade(model_, pretension_, map_, req, res, start, goal)) return res;
-  const CostWeights w = req.weights.value_or(options_.weights);
-
-  const LinearSaccade sac = linearized_saccade(model_, req.start, req.goal, start.u, goal.u);
+  Plan res;
+  if (!prepare_saccade(model_, pretension_, map_, kind(), req, res)) return res;
+  const CostWeights& w = res.weights;
+  const LinearSaccade sac = linearized_saccade(model_, req.start, req.goal, res.rest_start, res.rest_goal);
 
   BoxQp qp(kCables * basis_size(1000));
   const std::vector<int> durations = req.durations_ms.empty() ? default_durations_ms() : req.durations_ms;
@@ -72,11 +54,10 @@ PlanResult LinearPlanner::plan(const PlanRequest& req) const {
   res.duration_ms = best->qp.duration_ms;
   res.costs = best->costs;
   res.commands = basis_commands(best->qp.phi, best->mu);
-  res.commands.insert(res.commands.end(), req.hold_ms, goal.u);
+  res.commands.insert(res.commands.end(), req.hold_ms, res.rest_goal);
+  res.predicted_end = rvec_from_quat(quat_from_rvec(req.start) * exp_map(best->predicted_end.head<3>()));
+  res.predicted_at = static_cast<std::size_t>(best->qp.duration_ms + w.window);
   res.plan_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-
-  execute_plan(model_, req, rvec_from_quat(quat_from_rvec(req.start) * exp_map(best->predicted_end.head<3>())),
-               static_cast<std::size_t>(best->qp.duration_ms + w.window), res);
   return res;
 }
 

@@ -1,14 +1,95 @@
 #include "planners/linear/linear_qp.hpp"
 
+#include <algorithm>
+
 #include "common/rotation.hpp"
 #include "linearize/linearization.hpp"
 #include "planners/basis.hpp"
+#include "planners/cost_evaluation.hpp"
 
 namespace eyeplant {
 
 namespace {
 using Mat6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
-}
+
+// The residuals of the cost table as a QP in mu: xi_t = G_t mu + k_t (000 eq. 23 condensed, 003 eq. 5.3) and
+// u_t(c) = phi_t' mu_c. Command residuals are added as they come (one N x N block shared by the six channels);
+// state residuals wait for one forward sweep of the linear model in finish().
+class QpSink final : public ResidualSink {
+ public:
+  QpSink(const LinearSaccade& s, const CostSetup& setup, LinearQp& qp)
+      : s_(s), setup_(setup), qp_(qp), nb_(qp.phi.rows()), shared_(Eigen::MatrixXd::Zero(nb_, nb_)) {}
+  void begin(double weight) { weight_ = weight; }
+
+  void constant(double) override {}  // the duration's cost is added by the outer loop, not the QP
+  void state(int t, const Vec6& target) override { states_.push_back({t, false, target, weight_}); }
+  void state_change(int t) override { states_.push_back({t, true, Vec6::Zero(), weight_}); }
+  void command(int t, const Vec6& target) override { add_command(qp_.phi.col(t), target); }
+  void command_change(int t) override {
+    if (t == 0) add_command(qp_.phi.col(0), s_.u_start);
+    else add_command(qp_.phi.col(t) - qp_.phi.col(t - 1), Vec6::Zero());
+  }
+
+  void finish() {
+    for (int ch = 0; ch < kCables; ++ch) qp_.h.block(ch * nb_, ch * nb_, nb_, nb_) += shared_;
+    if (states_.empty()) return;
+    std::sort(states_.begin(), states_.end(), [](const StateResidual& a, const StateResidual& b) { return a.t < b.t; });
+    const Eigen::Index n = qp_.g.size();
+    const int d = setup_.k;
+    const double s2 = setup_.state_scale * setup_.state_scale;
+    Mat6X gt = Mat6X::Zero(6, n), g_prev(6, n);
+    Vec6 kt = Vec6::Zero(), k_prev;
+    auto next = states_.begin();
+    for (int t = 1; next != states_.end(); ++t) {  // xi_t from xi_{t-1} and u_{t-1}
+      g_prev = gt;
+      k_prev = kt;
+      gt = s_.ad * g_prev;
+      kt = s_.ad * k_prev;
+      if (t - 1 <= d) {
+        for (int ch = 0; ch < kCables; ++ch)
+          for (Eigen::Index i = 0; i < nb_; ++i) gt.col(ch * nb_ + i).noalias() += s_.bd.col(ch) * qp_.phi(i, t - 1);
+        kt -= s_.bd * s_.u_start;
+      } else {
+        kt += s_.bd * (s_.u_goal - s_.u_start);
+      }
+      for (; next != states_.end() && next->t == t; ++next) {
+        if (next->change) add_residual(gt - g_prev, kt - k_prev, s2 * next->weight);
+        else add_residual(gt, kt - next->target, s2 * next->weight);
+      }
+    }
+  }
+
+ private:
+  struct StateResidual {
+    int t;
+    bool change;
+    Vec6 target;
+    double weight;
+  };
+  // weight |v' mu_c - target_c|^2 on every channel c
+  void add_command(const Eigen::VectorXd& v, const Vec6& target) {
+    if (weight_ == 0.0) return;
+    shared_.noalias() += 2.0 * weight_ * v * v.transpose();
+    for (int ch = 0; ch < kCables; ++ch) qp_.g.segment(ch * nb_, nb_) -= 2.0 * weight_ * target(ch) * v;
+    qp_.constant += weight_ * target.squaredNorm();
+  }
+  // weight |gm mu + r|^2
+  void add_residual(const Mat6X& gm, const Vec6& r, double weight) {
+    if (weight == 0.0) return;
+    qp_.h.noalias() += 2.0 * weight * gm.transpose() * gm;
+    qp_.g.noalias() += 2.0 * weight * gm.transpose() * r;
+    qp_.constant += weight * r.squaredNorm();
+  }
+
+  const LinearSaccade& s_;
+  const CostSetup& setup_;
+  LinearQp& qp_;
+  Eigen::Index nb_;
+  Eigen::MatrixXd shared_;
+  std::vector<StateResidual> states_;
+  double weight_ = 0.0;
+};
+}  // namespace
 
 LinearSaccade linearized_saccade(const PlantModel& model, const Vec3& start, const Vec3& goal, const Vec6& u_start, const Vec6& u_goal) {
   Equilibrium eq;
@@ -23,6 +104,19 @@ LinearSaccade linearized_saccade(const PlantModel& model, const Vec3& start, con
   return s;
 }
 
+CostSetup linear_cost_setup(const LinearSaccade& s, const CostWeights& w, int duration_ms) {
+  CostSetup c;
+  c.k = duration_ms;
+  c.window = w.window;
+  c.step_ms = 1.0;
+  c.beta = w.beta;
+  c.state_scale = kLinearStateScale;
+  c.x_goal = s.xi_goal;
+  c.u_start = s.u_start;
+  c.u_goal = s.u_goal;
+  return c;
+}
+
 std::vector<Vec6> basis_commands(const Eigen::MatrixXd& phi, const Eigen::VectorXd& mu) {
   const Eigen::Index n = phi.rows();
   std::vector<Vec6> u(phi.cols());
@@ -32,23 +126,11 @@ std::vector<Vec6> basis_commands(const Eigen::MatrixXd& phi, const Eigen::Vector
 }
 
 Costs evaluate_linear(const LinearSaccade& s, const std::vector<Vec6>& u, const CostWeights& w, int d, Vec6* xi_end) {
-  Costs c;
-  Vec6 xi = Vec6::Zero(), xi_d = Vec6::Zero(), prev = s.u_start;
-  for (int t = 0; t < d + w.window; ++t) {
-    const Vec6 ut = t <= d ? u[t] : s.u_goal;
-    if (t <= d) c.energy += (ut - prev).squaredNorm();  // 000 eq. 22, from u_{-1} = u_start
-    prev = ut;
-    xi = s.ad * xi + s.bd * (ut - s.u_start);           // xi_{t+1}
-    if (t + 1 == d) xi_d = xi;
-    if (t + 1 == d + 1) c.equilibrium = (w.accuracy_scale * (xi - xi_d)).squaredNorm();  // 003 eq. 5.12
-    if (t + 1 > d) c.accuracy += (w.accuracy_scale * (s.xi_goal - xi)).squaredNorm();   // 000 eq. 21
-  }
-  c.last_input = (u[d] - s.u_goal).squaredNorm();  // 003 eq. 5.13
-  c.duration = duration_cost(d, w.beta);           // 000 eq. 20
-  c.total = w.duration * c.duration + w.accuracy * c.accuracy + w.energy * c.energy + w.equilibrium * c.equilibrium +
-            w.last_input * c.last_input;
-  if (xi_end) *xi_end = xi;
-  return c;
+  std::vector<Vec6> xi(static_cast<std::size_t>(d + w.window + 1), Vec6::Zero());
+  for (int t = 0; t < d + w.window; ++t)  // xi_{t+1} = Ad xi_t + Bd (u_t - u_start), u_t = u_goal after D
+    xi[t + 1] = s.ad * xi[t] + s.bd * ((t <= d ? u[t] : s.u_goal) - s.u_start);
+  if (xi_end) *xi_end = xi.back();
+  return evaluate_costs(w, linear_cost_setup(s, w, d), xi, std::span<const Vec6>(u).first(static_cast<std::size_t>(d + 1)));
 }
 
 LinearQp assemble_linear_qp(const LinearSaccade& s, const CostWeights& w, int d) {
@@ -56,47 +138,15 @@ LinearQp assemble_linear_qp(const LinearSaccade& s, const CostWeights& w, int d)
   qp.duration_ms = d;
   const int nb = basis_size(d);
   qp.phi = gaussian_basis(d, nb);
-  const Eigen::Index n = kCables * nb;
-  qp.h = Eigen::MatrixXd::Zero(n, n);
-  qp.g = Eigen::VectorXd::Zero(n);
-  const double s2 = w.accuracy_scale * w.accuracy_scale;
-  auto add_residual = [&](const Mat6X& gm, const Vec6& r, double weight) {  // weight |gm mu + r|^2
-    qp.h.noalias() += 2.0 * weight * gm.transpose() * gm;
-    qp.g.noalias() += 2.0 * weight * gm.transpose() * r;
-    qp.constant += weight * r.squaredNorm();
-  };
-  // xi_t = G_t mu + k_t (000 eq. 23 condensed, 003 eq. 5.3), from xi_0 = 0.
-  Mat6X gt = Mat6X::Zero(6, n), g_prev(6, n);
-  Vec6 kt = Vec6::Zero(), k_prev;
-  for (int t = 0; t < d + w.window; ++t) {
-    g_prev = gt;
-    k_prev = kt;
-    gt = s.ad * g_prev;
-    kt = s.ad * k_prev;
-    if (t <= d) {
-      for (int ch = 0; ch < kCables; ++ch)
-        for (int i = 0; i < nb; ++i) gt.col(ch * nb + i).noalias() += s.bd.col(ch) * qp.phi(i, t);
-      kt -= s.bd * s.u_start;
-    } else {
-      kt += s.bd * (s.u_goal - s.u_start);
-    }
-    if (t + 1 == d + 1) add_residual(gt - g_prev, kt - k_prev, s2 * w.equilibrium);  // 003 eq. 5.12
-    if (t + 1 > d) add_residual(gt, kt - s.xi_goal, s2 * w.accuracy);                // 000 eq. 21
+  qp.h = Eigen::MatrixXd::Zero(kCables * nb, kCables * nb);
+  qp.g = Eigen::VectorXd::Zero(kCables * nb);
+  const CostSetup setup = linear_cost_setup(s, w, d);
+  QpSink sink(s, setup, qp);
+  for (const CostTermSpec& term : cost_terms()) {
+    sink.begin(w[term.term]);
+    term.residuals(setup, sink);
   }
-  // 000 eq. 22 (from u_{-1} = u_start) and 003 eq. 5.13, channel by channel on the basis.
-  const Eigen::VectorXd first = qp.phi.col(0), last = qp.phi.col(d);
-  Eigen::MatrixXd energy = first * first.transpose();
-  for (int t = 1; t <= d; ++t) {
-    const Eigen::VectorXd diff = qp.phi.col(t) - qp.phi.col(t - 1);
-    energy.noalias() += diff * diff.transpose();
-  }
-  for (int ch = 0; ch < kCables; ++ch) {
-    auto hc = qp.h.block(ch * nb, ch * nb, nb, nb);
-    auto gc = qp.g.segment(ch * nb, nb);
-    hc.noalias() += 2.0 * w.energy * energy + 2.0 * w.last_input * last * last.transpose();
-    gc.noalias() -= 2.0 * (w.energy * s.u_start(ch) * first + w.last_input * s.u_goal(ch) * last);
-    qp.constant += w.energy * s.u_start(ch) * s.u_start(ch) + w.last_input * s.u_goal(ch) * s.u_goal(ch);
-  }
+  sink.finish();
   return qp;
 }
 

@@ -1,16 +1,21 @@
 // The QP of one candidate duration on the linear route (000 eq. 23 with 003's terms, eqs. 5.8-5.13),
-// condensed onto the Gaussian basis: min 1/2 mu'H mu + g'mu + constant, mu >= 0.
+// condensed onto the Gaussian basis: min 1/2 mu'H mu + g'mu + constant, mu >= 0. It is assembled from the
+// cost table's residuals (planners/cost_residuals.hpp), exactly: on the linear model every residual is affine
+// in the weights mu.
 #pragma once
 
 #include <vector>
 
-#include "planners/costs.hpp"
-#include "common/types.hpp"
+#include "planners/cost_residuals.hpp"
 #include "plant/plant_model.hpp"
 
 namespace eyeplant {
 
 using Mat6 = Eigen::Matrix<double, 6, 6>;
+
+// The linear route measures its local state (eta in rad, dw in rad/s) in deg and deg/s (the accuracy term of
+// the cost table says why).
+inline constexpr double kLinearStateScale = kDegPerRad;
 
 // A saccade on the discrete linear model: xi_{t+1} = Ad xi_t + Bd (u_t - u_start), xi_0 = 0 at the start's
 // equilibrium; commands on the basis for t = 0..D, then held at u_goal (the goal's pretension).
@@ -24,6 +29,9 @@ struct LinearSaccade {
 // the start (000 VI-A) and discretized with the exact zero-order hold at the sample time; the head is held
 // fixed, as the seeds control the eye (003 ch. 5).
 LinearSaccade linearized_saccade(const PlantModel& model, const Vec3& start, const Vec3& goal, const Vec6& u_start, const Vec6& u_goal);
+
+// The cost table's view of a candidate of D ms on this saccade.
+CostSetup linear_cost_setup(const LinearSaccade& s, const CostWeights& w, int duration_ms);
 
 struct LinearQp {
   int duration_ms = 0;

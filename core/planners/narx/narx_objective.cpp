@@ -1,9 +1,25 @@
 #include "planners/narx/narx_objective.hpp"
 
 #include <cmath>
-#include <vector>
+
+#include "planners/basis.hpp"
+#include "planners/cost_evaluation.hpp"
 
 namespace eyeplant {
+
+void NarxSaccadeProblem::set_duration(int k_steps, int basis_functions) {
+  setup.k = k_steps;
+  setup.window = w->window;
+  setup.step_ms = net->step_ms;
+  setup.beta = w->beta;
+  setup.state_scale = 1.0;  // the surrogate's own state: rad/2 and rad/s, as the seeds
+  phi = gaussian_basis(k_steps, basis_functions);
+  const std::size_t steps = static_cast<std::size_t>(k_steps + w->window);
+  x.assign(steps + 1, Vec6::Zero());
+  dx.assign(steps + 1, Vec6::Zero());
+  u.assign(static_cast<std::size_t>(k_steps + 1), Vec6::Zero());
+  du.assign(u.size(), Vec6::Zero());
+}
 
 Vec6 narx_command(const NarxSaccadeProblem& p, const double* mu, int k) {
   const int n = static_cast<int>(p.phi.rows());
@@ -13,42 +29,30 @@ Vec6 narx_command(const NarxSaccadeProblem& p, const double* mu, int k) {
 }
 
 Costs narx_saccade_costs(NarxSaccadeProblem& p, const double* mu, double* grad) {
-  const CostWeights& w = *p.w;
-  const int k = p.k_steps, steps = k + w.window, n = static_cast<int>(p.phi.rows());
+  const int k = p.setup.k, steps = k + p.setup.window, n = static_cast<int>(p.phi.rows());
   NarxRollout& r = *p.rollout;
   for (int lag = 0; lag < kNarxLags; ++lag) r.history(lag).col(0) = p.x_start;  // resting history repeated
-  Costs c;
-  Vec6 prev = p.u_start;
   for (int t = 0; t < steps; ++t) {
-    const Vec6 u = t <= k ? narx_command(p, mu, t) : p.u_goal;
+    const Vec6 u = t <= k ? narx_command(p, mu, t) : p.setup.u_goal;
     r.command(t).col(0) = u;
-    if (t <= k) c.energy += (u - prev).squaredNorm();  // 002 eq. S9, from u_{-1} = u_start
-    prev = u;
+    if (t <= k) p.u[t] = u;
   }
   r.forward(*p.net, steps);
-  for (int t = 1; t <= w.window; ++t) c.accuracy += (p.x_goal - r.state(k + t).col(0)).squaredNorm();  // eq. S8
-  c.last_input = (narx_command(p, mu, k) - p.u_goal).squaredNorm();  // 003 eq. 5.13
-  c.duration = duration_cost(p.net->step_ms * k, w.beta);      // eq. S7
-  c.total = w.duration * c.duration + w.accuracy * c.accuracy + w.energy * c.energy + w.last_input * c.last_input;
-  if (!grad) return c;
+  for (int t = 0; t <= steps; ++t) p.x[t] = r.state(t).col(0);
+  if (!grad) return evaluate_costs(*p.w, p.setup, p.x, p.u);
 
+  for (Vec6& g : p.dx) g.setZero();
+  for (Vec6& g : p.du) g.setZero();
+  CostGradient g{p.dx, p.du};
+  const Costs c = evaluate_costs(*p.w, p.setup, p.x, p.u, &g);
   r.zero_state_gradients(steps);
-  for (int t = 1; t <= w.window; ++t) r.state_gradient(k + t).col(0) = 2.0 * w.accuracy * (r.state(k + t).col(0) - p.x_goal);
+  for (int t = 1; t <= steps; ++t) r.state_gradient(t).col(0) = p.dx[t];
   r.backward(*p.net, steps, nullptr);
-  // dJ/du_k: through the surrogate, plus the energy and last-input terms.
-  for (int t = 0; t <= k; ++t) {
-    Vec6 g = r.command_gradient(t).col(0);
-    const Vec6 u = r.command(t).col(0);
-    const Vec6 before = t == 0 ? p.u_start : Vec6(r.command(t - 1).col(0));
-    g += 2.0 * w.energy * (u - before);
-    if (t < k) g -= 2.0 * w.energy * (Vec6(r.command(t + 1).col(0)) - u);
-    if (t == k) g += 2.0 * w.last_input * (u - p.u_goal);
-    p.grad_u.segment(6 * t, 6) = g;
-  }
+  for (int t = 0; t <= k; ++t) p.du[t] += r.command_gradient(t).col(0);  // through the surrogate
   for (int ch = 0; ch < kCables; ++ch)
     for (int i = 0; i < n; ++i) {
       double s = 0.0;
-      for (int t = 0; t <= k; ++t) s += p.grad_u(6 * t + ch) * p.phi(i, t);
+      for (int t = 0; t <= k; ++t) s += p.du[t](ch) * p.phi(i, t);
       grad[ch * n + i] = s;
     }
   return c;

@@ -1,8 +1,11 @@
-// The objective of one candidate duration on the surrogate (002 eqs. S6-S9 with 003 eq. 5.13) and its
-// exact gradient with respect to the basis weights, by backpropagation through time.
+// The objective of one candidate duration on the surrogate (002 eqs. S6-S9 with 003 eq. 5.13): the cost
+// table's terms along the surrogate's rollout, and their exact gradient with respect to the basis weights:
+// the table's dJ/dx_t backpropagated through time (BPTT), plus its dJ/du_t, onto the basis.
 #pragma once
 
-#include "planners/costs.hpp"
+#include <vector>
+
+#include "planners/cost_residuals.hpp"
 #include "surrogate/rollout.hpp"
 
 namespace eyeplant {
@@ -14,11 +17,15 @@ struct NarxSaccadeProblem {
   const CostWeights* w = nullptr;
   NarxRollout* rollout = nullptr;
   Eigen::MatrixXd phi;  // N x (K + 1)
-  int k_steps = 0;
-  Vec6 x_start, x_goal, u_start, u_goal;
+  CostSetup setup;      // k = K, the goal, the pretensions (set by set_duration)
+  Vec6 x_start = Vec6::Zero();
   bool finite_differences = false;
   int evaluations = 0;
-  Eigen::VectorXd grad_u;  // scratch: dJ/du_k at 6 k + c, size 6 (K + 1)
+  // workspace, sized by set_duration: x_0..x_{K+W}, u_0..u_K and the cost's gradient with respect to them
+  std::vector<Vec6> x, u, dx, du;
+
+  // Sizes the basis and the workspace for K steps (outside the optimizer's iterations).
+  void set_duration(int k_steps, int basis_functions);
 };
 
 // The command of step k at the weights mu (000 eq. 26).

@@ -6,14 +6,13 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "planners/plan_steps.hpp"
-#include "plant/plant_config.hpp"
+#include "linearize/linearization.hpp"
 #include "planners/basis.hpp"
 #include "planners/duration_search.hpp"
-#include "linearize/linearization.hpp"
-#include "planners/linear/linear_planner.hpp"
 #include "planners/linear/linear_qp.hpp"
 #include "planners/narx/narx_objective.hpp"
+#include "planners/plan_steps.hpp"
+#include "plant/plant_config.hpp"
 #include "qp/box_qp.hpp"
 
 namespace eyeplant {
@@ -52,18 +51,6 @@ Eigen::VectorXd initial_weights(const std::optional<Candidate>& previous, int n,
 }
 }  // namespace
 
-CostWeights NarxPlannerOptions::default_weights() {
-  CostWeights w;
-  w.duration = 1.0;
-  w.accuracy = 25.0;
-  w.energy = 0.05;
-  w.equilibrium = 0.0;
-  w.last_input = 1.0;
-  w.beta = 1.0 / 147.0;
-  w.window = 5;
-  return w;
-}
-
 NarxPlanner::NarxPlanner(const PlantModel& model, const NarxModel& surrogate, NarxPlannerOptions options, const EquilibriumMap* map)
     : model_(model), surrogate_(surrogate), options_(options), pretension_(model, options.pretension), map_(map) {
   if (surrogate.plant_hash != plant_hash(model.params()))
@@ -71,12 +58,11 @@ NarxPlanner::NarxPlanner(const PlantModel& model, const NarxModel& surrogate, Na
                                 plant_hash(model.params()) + ")");
 }
 
-PlanResult NarxPlanner::plan(const PlanRequest& req) const {
+Plan NarxPlanner::plan(const PlanRequest& req) const {
   const auto t0 = std::chrono::steady_clock::now();
-  PlanResult res;
-  Pretension start, goal;
-  if (!prepare_saccade(model_, pretension_, map_, req, res, start, goal)) return res;
-  const CostWeights w = req.weights.value_or(options_.weights);
+  Plan res;
+  if (!prepare_saccade(model_, pretension_, map_, kind(), req, res)) return res;
+  const CostWeights& w = res.weights;
 
   const int step = surrogate_.step_ms;
   std::vector<int> durations = req.durations_ms.empty() ? default_durations_ms() : req.durations_ms;
@@ -87,34 +73,32 @@ PlanResult NarxPlanner::plan(const PlanRequest& req) const {
   p.w = &w;
   p.rollout = &rollout;
   p.x_start << req.start, Vec3::Zero();
-  p.x_goal << req.goal, Vec3::Zero();
-  p.u_start = start.u;
-  p.u_goal = goal.u;
+  p.setup.x_goal << req.goal, Vec3::Zero();
+  p.setup.u_start = res.rest_start;
+  p.setup.u_goal = res.rest_goal;
   p.finite_differences = options_.finite_differences;
   std::optional<Candidate> previous;
   std::string failure;
   LinearSaccade linear{};
   BoxQp box_qp;
-  if (options_.linear_warm_start) linear = linearized_saccade(model_, req.start, req.goal, start.u, goal.u);
+  if (options_.linear_warm_start) linear = linearized_saccade(model_, req.start, req.goal, res.rest_start, res.rest_goal);
   auto solve = [&](int d) -> std::optional<Candidate> {
     Candidate c;
     c.steps = std::max(3, static_cast<int>(std::lround(static_cast<double>(d) / step)));
     const int n = basis_size(c.steps * step);
-    c.phi = gaussian_basis(c.steps, n);
-    p.phi = c.phi;
-    p.k_steps = c.steps;
-    p.grad_u.resize(6 * (c.steps + 1));
+    p.set_duration(c.steps, n);
+    c.phi = p.phi;
     p.evaluations = 0;
     if (options_.linear_warm_start) {
       // the linear route's optimum for this duration (a QP, ~0.2 ms), resampled onto this basis
-      const LinearQp qp = assemble_linear_qp(linear, LinearPlannerOptions::default_weights(), c.steps * step);
+      const LinearQp qp = assemble_linear_qp(linear, default_weights(PlannerKind::Linear), c.steps * step);
       Candidate seed;
       seed.phi = qp.phi;
       seed.mu = Eigen::VectorXd::Zero(qp.g.size());
       box_qp.solve(qp.h, qp.g, Eigen::VectorXd::Zero(qp.g.size()), seed.mu);
-      c.mu = initial_weights(seed, n, start.u, goal.u);
+      c.mu = initial_weights(seed, n, res.rest_start, res.rest_goal);
     } else {
-      c.mu = initial_weights(previous, n, start.u, goal.u);
+      c.mu = initial_weights(previous, n, res.rest_start, res.rest_goal);
     }
     nlopt_opt opt = nlopt_create(options_.algorithm == NarxAlgorithm::Slsqp ? NLOPT_LD_SLSQP : NLOPT_LD_LBFGS, kCables * n);
     nlopt_set_min_objective(opt, narx_saccade_objective, &p);
@@ -153,12 +137,11 @@ PlanResult NarxPlanner::plan(const PlanRequest& req) const {
   res.costs = best->costs;
   // The physics gets each surrogate command held over its 3 ms step, then the goal's pretension.
   p.phi = best->phi;
-  p.k_steps = best->steps;
   for (int k = 0; k <= best->steps; ++k) res.commands.insert(res.commands.end(), step, narx_command(p, best->mu.data(), k));
-  res.commands.insert(res.commands.end(), req.hold_ms, goal.u);
+  res.commands.insert(res.commands.end(), req.hold_ms, res.rest_goal);
+  res.predicted_end = best->predicted_end.head<3>();
+  res.predicted_at = static_cast<std::size_t>((best->steps + w.window) * step);
   res.plan_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-
-  execute_plan(model_, req, best->predicted_end.head<3>(), static_cast<std::size_t>((best->steps + w.window) * step), res);
   return res;
 }
 

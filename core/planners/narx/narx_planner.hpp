@@ -1,6 +1,7 @@
 // The nonlinear route (000 sections VI-B and VII-B, Alg. 1-2; 002 eqs. S6-S10): plan on the NARX surrogate
 // with the commands on the normalized Gaussian basis (000 eqs. 24-27), gradients exact by backpropagation
-// through time, an NLopt algorithm per candidate duration, the outer loop over D; then execute on the physics.
+// through time, an NLopt algorithm per candidate duration, the outer loop over D. Its default weights are the
+// cost table's "narx" column.
 #pragma once
 
 #include "planners/planner.hpp"
@@ -12,7 +13,6 @@ namespace eyeplant {
 enum class NarxAlgorithm { Lbfgs, Slsqp };
 
 struct NarxPlannerOptions {
-  CostWeights weights = default_weights();
   NarxAlgorithm algorithm = NarxAlgorithm::Lbfgs;
   bool finite_differences = false;  // forward-difference gradients, as the seeds' fmincon did (benchmark only)
   // Each duration starts from the linear route's optimum for it (a QP of ~0.2 ms, resampled onto the 3 ms
@@ -22,9 +22,6 @@ struct NarxPlannerOptions {
   int max_evaluations = 15;         // objective evaluations per duration
   double ftol_rel = 1e-6;
   PretensionOptions pretension;
-  // 002: lambda_D 1, lambda_A 25, lambda_E 0.05 (000 Table II nonlinear: the same ratios); lambda_uacc, beta
-  // are this project's (README "Nonlinear planner").
-  static CostWeights default_weights();
 };
 
 class NarxPlanner final : public Planner {
@@ -32,7 +29,8 @@ class NarxPlanner final : public Planner {
   // The surrogate must belong to this plant (its plant hash); `map` (optional) warm-starts the pretension.
   NarxPlanner(const PlantModel& model, const NarxModel& surrogate, NarxPlannerOptions options = {}, const EquilibriumMap* map = nullptr);
   std::string name() const override { return "narx"; }
-  PlanResult plan(const PlanRequest& request) const override;
+  PlannerKind kind() const override { return PlannerKind::Narx; }
+  Plan plan(const PlanRequest& request) const override;
   const NarxPlannerOptions& options() const { return options_; }
 
  private:

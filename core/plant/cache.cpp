@@ -1,4 +1,4 @@
-#include "common/cache.hpp"
+#include "plant/cache.hpp"
 
 #include <cstdlib>
 #include <stdexcept>

@@ -1,0 +1,35 @@
+// The vocabulary in which the cost terms are written: squared residuals of the planned trajectory, in the
+// manner of Crocoddyl's residual models. A candidate duration has the commands u_0..u_K on the planner's grid
+// (the rest of the window held at the goal's pretension) and the states x_0..x_{K+W}; a term names its
+// residuals, and a sink turns them into what its planner needs: the value and its exact gradient along a
+// trajectory (cost_evaluation.hpp), or the quadratic program of the linear route (linear/linear_qp.hpp), which
+// is exact because every residual here is affine in the states and the commands.
+#pragma once
+
+#include "planners/cost_table.hpp"
+
+namespace eyeplant {
+
+struct CostSetup {
+  int k = 0;               // the last planned command is u_K; D = K step_ms
+  int window = kDefaultWindow;  // W: the states x_{K+1}..x_{K+W} after D
+  double step_ms = 1.0;    // of the planner's grid
+  double beta = kDefaultBeta;
+  double state_scale = 1.0;  // multiplies every state residual: the planner's units (README "Linear planner")
+  Vec6 x_goal = Vec6::Zero();  // the goal state in the planner's coordinates
+  Vec6 u_start = Vec6::Zero();  // the start's pretension, u_{-1}
+  Vec6 u_goal = Vec6::Zero();   // the goal's pretension, held after u_K
+  double duration_ms() const { return k * step_ms; }
+};
+
+class ResidualSink {
+ public:
+  virtual ~ResidualSink() = default;
+  virtual void constant(double value) = 0;                // a term of D alone, added as it is
+  virtual void state(int t, const Vec6& target) = 0;      // r = s (x_t - target)
+  virtual void state_change(int t) = 0;                   // r = s (x_t - x_{t-1})
+  virtual void command(int t, const Vec6& target) = 0;    // r = u_t - target, t <= K
+  virtual void command_change(int t) = 0;                 // r = u_t - u_{t-1}, t <= K, u_{-1} = u_start
+};
+
+}  // namespace eyeplant

@@ -1,0 +1,123 @@
+#include "planners/cost_table.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "planners/cost_residuals.hpp"
+
+namespace eyeplant {
+
+namespace {
+// 000 eq. 20 (002 eq. S7): J_D = 1 - 1 / (1 + beta D), D in ms.
+void duration_residuals(const CostSetup& s, ResidualSink& sink) { sink.constant(1.0 - 1.0 / (1.0 + s.beta * s.duration_ms())); }
+
+// 000 eq. 21 (002 eq. S8): sum over the W samples after D of |x_G - x_{D+t}|^2.
+void accuracy_residuals(const CostSetup& s, ResidualSink& sink) {
+  for (int t = s.k + 1; t <= s.k + s.window; ++t) sink.state(t, s.x_goal);
+}
+
+// 000 eq. 22 (002 eq. S9): sum of |u_t - u_{t-1}|^2 over t = 0..D, from the resting command u_{-1}.
+void energy_residuals(const CostSetup& s, ResidualSink& sink) {
+  for (int t = 0; t <= s.k; ++t) sink.command_change(t);
+}
+
+// 003 eq. 5.12: |x_{D+1} - x_D|^2, the state should not move once the saccade is over.
+void equilibrium_residuals(const CostSetup& s, ResidualSink& sink) { sink.state_change(s.k + 1); }
+
+// 003 eq. 5.13: |u_D - u_G|^2, the last command should be the goal's pretension.
+void last_input_residuals(const CostSetup& s, ResidualSink& sink) { sink.command(s.k, s.u_goal); }
+
+const std::array<CostTermSpec, kCostTerms> kTerms = {{
+    {CostTerm::Duration, "duration", "lambda_D", "000 eq. 20, 002 eq. S7", "1 - 1/(1 + beta D), D in ms (beta: --beta, 1/ms)",
+     {1.0, 1.0}, "000 Table II and 002 for both planners", duration_residuals},
+    {CostTerm::Accuracy, "accuracy", "lambda_A", "000 eq. 21, 002 eq. S8",
+     "sum of |x_G - x_t|^2 over the W samples after D (--window); linear: local state in deg and deg/s; narx: rad/2 and rad/s",
+     {0.33, 25.0},
+     "000 Table II (linear) and 002 (narx); the linear route measures in deg because with rad a missed 6 deg goal cost less "
+     "than 40 ms of duration, and small saccades were given up",
+     accuracy_residuals},
+    {CostTerm::Energy, "energy", "lambda_E", "000 eq. 22, 002 eq. S9", "sum of |u_t - u_{t-1}|^2 over t = 0..D, from the resting command, rad^2",
+     {0.67, 0.05}, "000 Table II (linear) and 002 (narx)", energy_residuals},
+    {CostTerm::Equilibrium, "equilibrium", "lambda_eq", "003 eq. 5.12", "|x_{D+1} - x_D|^2, in the units of accuracy", {0.33, 0.0},
+     "linear: equal to lambda_A, being an accuracy term on the state's change after D; narx: off, as in 002", equilibrium_residuals},
+    {CostTerm::LastInput, "last_input", "lambda_uacc", "003 eq. 5.13", "|u_D - u_G|^2, the last command against the goal's pretension, rad^2",
+     {1.0, 1.0},
+     "the least power of ten at which a 22 deg saccade settles (drift <= 0.1 deg over the last 50 ms; 0.1 drifts 0.29 deg)",
+     last_input_residuals},
+}};
+}  // namespace
+
+const std::array<CostTermSpec, kCostTerms>& cost_terms() { return kTerms; }
+
+const CostTermSpec& cost_term(CostTerm t) { return kTerms[static_cast<int>(t)]; }
+
+std::optional<CostTerm> cost_term_named(std::string_view name) {
+  for (const CostTermSpec& s : kTerms)
+    if (s.name == name) return s.term;
+  return std::nullopt;
+}
+
+std::string cost_term_names() {
+  std::string names;
+  for (const CostTermSpec& s : kTerms) names += (names.empty() ? "" : ", ") + std::string(s.name);
+  return names;
+}
+
+CostWeights default_weights(PlannerKind planner) {
+  CostWeights w;
+  for (const CostTermSpec& s : kTerms) w[s.term] = s.default_weight[static_cast<int>(planner)];
+  return w;
+}
+
+bool CostOverrides::empty() const {
+  for (const auto& l : lambda)
+    if (l) return false;
+  return !beta && !window;
+}
+
+CostWeights CostOverrides::applied_to(CostWeights base) const {
+  for (int i = 0; i < kCostTerms; ++i)
+    if (lambda[i]) base.lambda[i] = *lambda[i];
+  if (beta) base.beta = *beta;
+  if (window) base.window = *window;
+  return base;
+}
+
+CostOverrides parse_cost_overrides(std::string_view text) {
+  CostOverrides o;
+  std::size_t from = 0;
+  while (from <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', from), text.size());
+    const std::string_view item = text.substr(from, comma - from);
+    from = comma + 1;
+    if (item.empty()) continue;
+    const std::size_t eq = item.find('=');
+    const std::string_view name = item.substr(0, eq);
+    const std::optional<CostTerm> term = cost_term_named(name);
+    if (!term)
+      throw std::invalid_argument("unknown cost term '" + std::string(name) + "' (the terms are " + cost_term_names() + ")");
+    double v = 0.0;
+    const std::string_view number = eq == std::string_view::npos ? std::string_view() : item.substr(eq + 1);
+    const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), v);
+    if (number.empty() || ec != std::errc() || end != number.data() + number.size() || !std::isfinite(v) || v < 0.0)
+      throw std::invalid_argument("the weight of '" + std::string(name) + "' must be a non-negative number (got '" + std::string(item) + "')");
+    o.lambda[static_cast<int>(*term)] = v;
+  }
+  return o;
+}
+
+std::string cost_weights_violation(const CostWeights& w) {
+  std::ostringstream why;
+  for (const CostTermSpec& s : kTerms)
+    if (!std::isfinite(w[s.term]) || w[s.term] < 0.0) {
+      why << "the weight of '" << s.name << "' must be a finite non-negative number (got " << w[s.term] << ")";
+      return why.str();
+    }
+  if (!std::isfinite(w.beta) || w.beta < 0.0) why << "beta must be a finite non-negative number per ms (got " << w.beta << ")";
+  else if (w.window < 1 || w.window > 100) why << "the accuracy window W must be 1 to 100 samples (got " << w.window << ")";
+  return why.str();
+}
+
+}  // namespace eyeplant

@@ -1,0 +1,82 @@
+// The cost of a saccade as a table of weighted terms (000 eqs. 20-22, 002 eqs. S7-S9, 003 eqs. 5.12-5.13).
+// Each term is declared once, in cost_table.cpp: its name (the key on the command line, in JSON and on the
+// wire), the papers' symbol for its weight, where it is defined, what it measures, its default weight per
+// planner and why, and its residuals (cost_residuals.hpp), from which every planner gets its value and its
+// exact derivative. Planners sum the table; validation, the CLI, JSON, the wire and the docs read it.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "common/types.hpp"
+
+namespace eyeplant {
+
+// The planners that read default weights from the table (their registry names).
+enum class PlannerKind : int { Linear, Narx };
+inline constexpr int kPlannerKinds = 2;
+inline constexpr std::array<std::string_view, kPlannerKinds> kPlannerKindNames = {"linear", "narx"};
+
+enum class CostTerm : int { Duration, Accuracy, Energy, Equilibrium, LastInput };
+inline constexpr int kCostTerms = 5;
+
+struct CostSetup;
+class ResidualSink;
+
+struct CostTermSpec {
+  CostTerm term;
+  std::string_view name;      // "accuracy"
+  std::string_view symbol;    // "lambda_A"
+  std::string_view source;    // "000 eq. 21, 002 eq. S8"
+  std::string_view measures;  // what the term is, in which units
+  std::array<double, kPlannerKinds> default_weight;
+  std::string_view why;       // why those defaults
+  void (*residuals)(const CostSetup& setup, ResidualSink& sink);
+};
+
+// Every term, in CostTerm order.
+const std::array<CostTermSpec, kCostTerms>& cost_terms();
+const CostTermSpec& cost_term(CostTerm t);
+// The term of that name, or empty.
+std::optional<CostTerm> cost_term_named(std::string_view name);
+// "duration, accuracy, energy, equilibrium, last_input"
+std::string cost_term_names();
+
+// The options of the terms that are not weights: the hyperbolic discount of the duration (000 eq. 20) and
+// the accuracy window W (000 eq. 21), the same for every planner (README "Linear planner").
+inline constexpr double kDefaultBeta = 1.0 / 147.0;  // 1/ms: beta = 1/D puts the largest marginal cost at 147 ms (000 Fig. 7b)
+inline constexpr int kDefaultWindow = 5;             // samples of the planner's grid after D
+
+struct CostWeights {
+  std::array<double, kCostTerms> lambda{};
+  double beta = kDefaultBeta;  // 1/ms
+  int window = kDefaultWindow;
+  double operator[](CostTerm t) const { return lambda[static_cast<int>(t)]; }
+  double& operator[](CostTerm t) { return lambda[static_cast<int>(t)]; }
+};
+CostWeights default_weights(PlannerKind planner);
+
+// What a request changes of a planner's defaults; the rest stay.
+struct CostOverrides {
+  std::array<std::optional<double>, kCostTerms> lambda{};
+  std::optional<double> beta;
+  std::optional<int> window;
+  bool empty() const;
+  CostWeights applied_to(CostWeights base) const;
+};
+// "duration=1,accuracy=25,energy=0.05": throws std::invalid_argument naming the known terms for an unknown one.
+CostOverrides parse_cost_overrides(std::string_view text);
+// Why the weights cannot be used (negative, not finite, a window outside 1..100), or empty.
+std::string cost_weights_violation(const CostWeights& w);
+
+// The value of each term (unweighted) and the weighted sum.
+struct Costs {
+  std::array<double, kCostTerms> value{};
+  double total = 0.0;
+  double operator[](CostTerm t) const { return value[static_cast<int>(t)]; }
+  double& operator[](CostTerm t) { return value[static_cast<int>(t)]; }
+};
+
+}  // namespace eyeplant

@@ -1,0 +1,36 @@
+#include "planners/saccade.hpp"
+
+#include "integrate/integrator.hpp"
+
+namespace eyeplant {
+
+Saccade join(Plan plan, Execution execution) {
+  Saccade s;
+  s.plan = std::move(plan);
+  s.execution = std::move(execution);
+  s.status = s.plan.status;
+  s.message = s.plan.message;
+  const Trajectory& run = s.execution.trajectory;
+  if (!s.plan.ok()) return s;
+  if (s.plan.predicted_at < run.samples.size())
+    s.prediction_error_deg = rotation_between_deg(s.plan.predicted_end, run.samples[s.plan.predicted_at].r);
+  if (!run.ok()) {
+    s.status = run.status == RunStatus::Runaway ? PlanStatus::OutOfRange : PlanStatus::SolverFailed;
+    s.message = "the run of the plan stopped: " + run.message;
+  }
+  return s;
+}
+
+Execution execute_plan(const PlantModel& model, const PlanRequest& req, const Plan& plan) {
+  auto integrator = make_integrator(model);
+  return execute(*integrator, req.start, req.goal, plan.commands);
+}
+
+Saccade plan_and_execute(const Planner& planner, const PlantModel& model, const PlanRequest& req) {
+  Plan plan = planner.plan(req);
+  if (!plan.ok()) return join(std::move(plan), {});
+  Execution run = execute_plan(model, req, plan);
+  return join(std::move(plan), std::move(run));
+}
+
+}  // namespace eyeplant

@@ -1,0 +1,20 @@
+// The figures of the stimulation experiments (001 Fig. 15, 002 Figs. S8-S10) and of the plant's preferred
+// torsion, drawn from their results as the experiments return them; data files are written beside them.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+namespace eyeplant {
+
+// DIR/stimulation_lr_mr.png: Delta r_x against r_y with the fits and the seeds' lines, and the r_x traces of
+// `traces_csv` (the runs' samples, relative to DIR).
+void plot_stimulation_lr_mr(const std::filesystem::path& dir, const nlohmann::json& result, const std::string& traces_csv);
+// DIR/stimulation_so.png
+void plot_stimulation_so(const std::filesystem::path& dir, const nlohmann::json& result);
+// DIR/half_angle.png
+void plot_half_angle(const std::filesystem::path& dir, const nlohmann::json& result);
+// DIR/preferred_torsion.png: the preferred r_x of every gaze of the grid against r_y, the plane's fit and the seeds'.
+void plot_preferred_torsion(const std::filesystem::path& dir, const nlohmann::json& result);
+
+}  // namespace eyeplant

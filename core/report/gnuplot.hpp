@@ -1,0 +1,14 @@
+// Figures drawn by gnuplot (Debian's gnuplot-nox): a script is written beside its PNG and run in that folder,
+// so that the script names its data by paths relative to itself and can be run again anywhere the folder goes.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace eyeplant {
+
+// Writes DIR/NAME.gp and draws DIR/NAME.png, running gnuplot in DIR: the script's data files are named relative
+// to DIR. A missing gnuplot is a warning on stderr, never an error: the numbers stand alone.
+void plot_figure(const std::filesystem::path& dir, const std::string& name, const std::string& script);
+
+}  // namespace eyeplant

@@ -1,0 +1,145 @@
+#include "wire/robot_convert.hpp"
+
+#include <stdexcept>
+
+#include "wire/convert.hpp"
+
+namespace eyeplant::wire {
+
+int32_t robot_mode_code(RobotMode m) {
+  switch (m) {
+    case RobotMode::Running: return eyeplant_msg_dds__ROBOT_MODE_RUNNING;
+    case RobotMode::Hold: return eyeplant_msg_dds__ROBOT_MODE_HOLD;
+    case RobotMode::Estop: return eyeplant_msg_dds__ROBOT_MODE_ESTOP;
+    case RobotMode::Fault: return eyeplant_msg_dds__ROBOT_MODE_FAULT;
+  }
+  return eyeplant_msg_dds__ROBOT_MODE_FAULT;
+}
+
+std::optional<RobotMode> robot_mode_from(int32_t code) {
+  switch (code) {
+    case eyeplant_msg_dds__ROBOT_MODE_RUNNING: return RobotMode::Running;
+    case eyeplant_msg_dds__ROBOT_MODE_HOLD: return RobotMode::Hold;
+    case eyeplant_msg_dds__ROBOT_MODE_ESTOP: return RobotMode::Estop;
+    case eyeplant_msg_dds__ROBOT_MODE_FAULT: return RobotMode::Fault;
+  }
+  return std::nullopt;
+}
+
+int32_t robot_control_code(RobotControl c) {
+  switch (c) {
+    case RobotControl::EmergencyStop: return eyeplant_msg_dds__ROBOT_CONTROL_ESTOP;
+    case RobotControl::Reset: return eyeplant_msg_dds__ROBOT_CONTROL_RESET;
+    case RobotControl::Hold: return eyeplant_msg_dds__ROBOT_CONTROL_HOLD;
+  }
+  return eyeplant_msg_dds__ROBOT_CONTROL_ESTOP;
+}
+
+std::optional<RobotControl> robot_control_from(int32_t code) {
+  switch (code) {
+    case eyeplant_msg_dds__ROBOT_CONTROL_ESTOP: return RobotControl::EmergencyStop;
+    case eyeplant_msg_dds__ROBOT_CONTROL_RESET: return RobotControl::Reset;
+    case eyeplant_msg_dds__ROBOT_CONTROL_HOLD: return RobotControl::Hold;
+  }
+  return std::nullopt;
+}
+
+MotorCommandMsg motor_command_msg(std::uint64_t sequence, std::int64_t stamp_ns, const Vec6& u) {
+  MotorCommandMsg m{};
+  m.sequence_number = sequence;
+  m.stamp_ns = stamp_ns;
+  for (int i = 0; i < 6; ++i) m.u[i] = u(i);
+  return m;
+}
+
+Vec6 motor_command_u(const MotorCommandMsg& m) { return Eigen::Map<const Vec6>(m.u); }
+
+EyeStateMsg eye_state_msg(std::uint64_t sequence, std::int64_t stamp_ns, const RobotMeasurement& s) {
+  EyeStateMsg m{};
+  m.sequence_number = sequence;
+  m.stamp_ns = stamp_ns;
+  m.command_sequence = s.command_sequence;
+  m.command_stamp_ns = s.command_stamp_ns;
+  for (int i = 0; i < 3; ++i) m.r[i] = s.r(i), m.w[i] = s.w(i);
+  for (int i = 0; i < 6; ++i) m.motor[i] = s.motor(i), m.tension[i] = s.has_tension ? s.tension(i) : 0.0;
+  m.has_tension = s.has_tension;
+  return m;
+}
+
+EyeState eye_state_from(const EyeStateMsg& m) {
+  EyeState s;
+  s.sequence = m.sequence_number;
+  s.stamp_ns = m.stamp_ns;
+  s.command_sequence = m.command_sequence;
+  s.command_stamp_ns = m.command_stamp_ns;
+  s.r = Eigen::Map<const Vec3>(m.r);
+  s.w = Eigen::Map<const Vec3>(m.w);
+  s.motor = Eigen::Map<const Vec6>(m.motor);
+  s.tension = Eigen::Map<const Vec6>(m.tension);
+  s.has_tension = m.has_tension;
+  return s;
+}
+
+RobotStatusMsg robot_status_msg(const RobotStatusInfo& s) {
+  RobotStatusMsg m{};
+  copy_string(m.bridge_id, s.bridge_id);
+  copy_string(m.robot, s.robot);
+  copy_string(m.fault, s.fault);
+  m.mode = robot_mode_code(s.mode);
+  m.u_min = s.u_min;
+  m.u_max = s.u_max;
+  m.max_slew = s.max_slew;
+  m.hold_timeout_ms = s.hold_timeout_ms;
+  m.rate_hz = s.rate_hz;
+  for (int i = 0; i < 6; ++i) m.hold[i] = s.hold(i);
+  m.ticks = s.ticks;
+  m.commands_received = s.commands_received;
+  m.commands_missed = s.commands_missed;
+  m.commands_late = s.commands_late;
+  m.commands_rejected = s.commands_rejected;
+  m.range_clamps = s.range_clamps;
+  m.slew_clamps = s.slew_clamps;
+  m.holds = s.holds;
+  m.states_published = s.states_published;
+  m.states_missed = s.states_missed;
+  m.frames_rejected = s.frames_rejected;
+  m.overruns = s.overruns;
+  m.deadline_missed = s.deadline_missed;
+  return m;
+}
+
+RobotStatusInfo robot_status_from(const RobotStatusMsg& m) {
+  RobotStatusInfo s;
+  const std::optional<RobotMode> mode = robot_mode_from(m.mode);
+  if (!mode) throw std::invalid_argument("the bridge reports a robot mode this client does not know (" + std::to_string(m.mode) + ")");
+  s.mode = *mode;
+  s.bridge_id = read_string(m.bridge_id);
+  s.robot = read_string(m.robot);
+  s.fault = read_string(m.fault);
+  s.u_min = m.u_min;
+  s.u_max = m.u_max;
+  s.max_slew = m.max_slew;
+  s.hold_timeout_ms = m.hold_timeout_ms;
+  s.rate_hz = m.rate_hz;
+  s.hold = Eigen::Map<const Vec6>(m.hold);
+  s.ticks = m.ticks;
+  s.commands_received = m.commands_received;
+  s.commands_missed = m.commands_missed;
+  s.commands_late = m.commands_late;
+  s.commands_rejected = m.commands_rejected;
+  s.range_clamps = m.range_clamps;
+  s.slew_clamps = m.slew_clamps;
+  s.holds = m.holds;
+  s.states_published = m.states_published;
+  s.states_missed = m.states_missed;
+  s.frames_rejected = m.frames_rejected;
+  s.overruns = m.overruns;
+  s.deadline_missed = m.deadline_missed;
+  return s;
+}
+
+RobotControlMsg robot_control_msg(RobotControl c, std::uint64_t sequence, std::int64_t stamp_ns) {
+  return RobotControlMsg{robot_control_code(c), sequence, stamp_ns};
+}
+
+}  // namespace eyeplant::wire

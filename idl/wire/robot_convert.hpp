@@ -1,0 +1,52 @@
+// The robot streams' messages (motor command, eye state, robot status, robot control) to and from core types.
+// Modes and control commands map by name, explicitly, never by casting a number.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "robot/emulated_robot.hpp"
+#include "robot/safety.hpp"
+#include "wire/robot_topics.hpp"
+
+namespace eyeplant::wire {
+
+int32_t robot_mode_code(RobotMode m);
+// A code from the wire; empty for one this side does not know.
+std::optional<RobotMode> robot_mode_from(int32_t code);
+
+enum class RobotControl { EmergencyStop, Reset, Hold };
+int32_t robot_control_code(RobotControl c);
+std::optional<RobotControl> robot_control_from(int32_t code);
+
+MotorCommandMsg motor_command_msg(std::uint64_t sequence, std::int64_t stamp_ns, const Vec6& u);
+Vec6 motor_command_u(const MotorCommandMsg& m);
+
+// A state as the robot measured it and the bridge stamped it.
+struct EyeState {
+  std::uint64_t sequence = 0, command_sequence = 0;
+  std::int64_t stamp_ns = 0, command_stamp_ns = 0;
+  Vec3 r = Vec3::Zero(), w = Vec3::Zero();
+  Vec6 motor = Vec6::Zero(), tension = Vec6::Zero();
+  bool has_tension = false;
+};
+EyeStateMsg eye_state_msg(std::uint64_t sequence, std::int64_t stamp_ns, const RobotMeasurement& m);
+EyeState eye_state_from(const EyeStateMsg& m);
+
+struct RobotStatusInfo {
+  std::string bridge_id, robot, fault;
+  RobotMode mode = RobotMode::Hold;
+  double u_min = 0.0, u_max = 0.0, max_slew = 0.0, rate_hz = 0.0;
+  int32_t hold_timeout_ms = 0;
+  Vec6 hold = Vec6::Zero();
+  std::uint64_t ticks = 0, commands_received = 0, commands_missed = 0, commands_late = 0, commands_rejected = 0, range_clamps = 0,
+                slew_clamps = 0, holds = 0, states_published = 0, states_missed = 0, frames_rejected = 0, overruns = 0, deadline_missed = 0;
+};
+RobotStatusMsg robot_status_msg(const RobotStatusInfo& s);
+// Throws std::invalid_argument for a mode this side does not know (a newer bridge's).
+RobotStatusInfo robot_status_from(const RobotStatusMsg& m);
+
+RobotControlMsg robot_control_msg(RobotControl c, std::uint64_t sequence, std::int64_t stamp_ns);
+
+}  // namespace eyeplant::wire
