@@ -80,6 +80,26 @@ Vec3 parse_vec3(const std::string& text, const std::string& option) {
   return v;
 }
 
+void add_cost_options(CLI::App& cmd, CostOptions& o) {
+  cmd.add_option("--weights", o.weights,
+                 "cost weights to change, e.g. energy=0,accuracy=30 (terms: " + cost_term_names() + "; `eyeplant costs` lists them)");
+  cmd.add_option("--beta", o.beta, "the duration cost's discount beta, 1/ms (000 eq. 20; default 1/147)")->check(CLI::NonNegativeNumber);
+  cmd.add_option("--window", o.window, "the accuracy window W, samples of the planner's grid after D (000 eq. 21; default 5)")
+      ->check(CLI::Range(1, 100));
+}
+
+CostOverrides cost_overrides(const CostOptions& o) {
+  CostOverrides c;
+  try {
+    c = parse_cost_overrides(o.weights);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError("--weights", e.what());
+  }
+  c.beta = o.beta;
+  c.window = o.window;
+  return c;
+}
+
 PlanRequest plan_request_from(const std::string& goal_deg, const std::string& from_deg, int hold_ms) {
   PlanRequest req;
   const auto [az, el] = parse_az_el(goal_deg, "--goal-deg");

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 
 #include "common/types.hpp"
@@ -26,5 +27,16 @@ PlanRequest plan_request_from(const std::string& goal_deg, const std::string& fr
 std::vector<int> parse_durations(const std::string& text);
 // Parses "a,b,c" into a vector of three finite numbers; throws CLI::ValidationError otherwise.
 Vec3 parse_vec3(const std::string& text, const std::string& option);
+
+// --weights NAME=VALUE,... (the cost table's terms), --beta and --window: what a request changes of the planner's
+// default weights.
+struct CostOptions {
+  std::string weights;
+  std::optional<double> beta;
+  std::optional<int> window;
+};
+void add_cost_options(CLI::App& cmd, CostOptions& o);
+// Throws CLI::ValidationError naming the known terms for an unknown one.
+CostOverrides cost_overrides(const CostOptions& o);
 
 }  // namespace eyeplant::cli

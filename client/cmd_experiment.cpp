@@ -27,8 +27,9 @@ void print_comparison(const nlohmann::json& summary) {
 
 namespace {
 struct ExperimentCmd {
-  std::string name, planner = "narx", out, surrogate, config;
+  std::string name, planner = "narx", out, surrogate, config, durations;
   unsigned seed = 1;
+  CostOptions costs;
 };
 
 void run(const ExperimentCmd& o) {
@@ -63,6 +64,9 @@ void run(const ExperimentCmd& o) {
     return;
   }
   const Paradigm p = make_paradigm(o.name, o.seed);
+  PlanRequest base;
+  base.weights = cost_overrides(o.costs);
+  if (!o.durations.empty()) base.durations_ms = parse_durations(o.durations);
   const std::string out = o.out.empty() ? "experiment-" + o.name : o.out;
   PlannerSet set(plant_params_or_default(o.config), o.surrogate, [](const std::string& s) { spdlog::info("{}", s); });
   const Planner& planner = set.planner(o.planner);
@@ -71,7 +75,7 @@ void run(const ExperimentCmd& o) {
     if (!r) return;
     if (i % 10 == 0 || i + 1 == p.goals.size())
       spdlog::info("[{}/{}] {}: D {} ms, error {:.3f} deg", i + 1, p.goals.size(), name, r->plan.duration_ms, r->execution.metrics.final_error_deg);
-  });
+  }, base);
   const nlohmann::json summary = write_results(out, records, o.name);
   print_comparison(summary);
   std::printf("\n%zu of %zu saccades planned and analysed; results in %s (saccades.csv, trajectories/, summary.json, figures/)\n",
@@ -89,6 +93,8 @@ void add_experiment_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "output directory (default experiment-NAME); an existing one is resumed");
   cmd->add_option("--seed", o->seed, "seed of the paradigm's goals")->capture_default_str();
   cmd->add_option("--surrogate", o->surrogate, "surrogate model file (default: the plant's cached one)");
+  cmd->add_option("--durations", o->durations, "candidate durations in ms, e.g. 30,50,70 (default 30:20:210)");
+  add_cost_options(*cmd, o->costs);
   add_config_option(*cmd, o->config);
   cmd->callback([o] { run(*o); });
 }

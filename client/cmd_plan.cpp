@@ -17,6 +17,7 @@ struct PlanCmd {
   std::string planner = "narx", goal_deg, from_deg = "0,0", out, config, durations, surrogate;
   bool json = false, remote = false;
   int hold_ms = 150;
+  CostOptions costs;
   client::RemoteOptions dds;
 };
 
@@ -32,6 +33,7 @@ Saccade plan_remote(const PlanCmd& o, const PlanRequest& req) {
 void run(const PlanCmd& o) {
   PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, o.hold_ms);
   if (!o.durations.empty()) req.durations_ms = parse_durations(o.durations);
+  req.weights = cost_overrides(o.costs);
   std::optional<PlannerSet> set;
   Saccade res;
   if (o.remote) {
@@ -70,7 +72,8 @@ void add_plan_command(CLI::App& app) {
   cmd->add_option("--from-deg", o->from_deg, "start AZ,EL in deg, at rest")->capture_default_str();
   cmd->add_option("--durations", o->durations, "candidate durations in ms, e.g. 30,50,70 (default 30:20:210)");
   cmd->add_option("--hold-ms", o->hold_ms, "fixation after the saccade in the executed commands (100-2000 ms)")->capture_default_str();
-  cmd->add_flag("--json", o->json, "print the plan as JSON (figures, costs, commands)");
+  add_cost_options(*cmd, o->costs);
+  cmd->add_flag("--json", o->json, "print the plan as JSON (figures, weights, costs, commands)");
   cmd->add_option("--out", o->out, "write the physics trajectory (simulate format)");
   cmd->add_flag("--remote", o->remote, "ask a server over DDS instead of planning in this process");
   add_dds_options(*cmd, o->dds);

@@ -3,11 +3,49 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <exception>
+#include <string>
+#include <vector>
 #include <iostream>
 
 #include "commands.hpp"
 #include "common/version.hpp"
+
+namespace {
+// Edit distance, for "did you mean".
+std::size_t distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> d(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) d[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = d[0];
+    d[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = d[j];
+      d[j] = std::min({d[j] + 1, d[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return d[b.size()];
+}
+
+// A first word that names no subcommand gets a sentence of its own (CLI11 would only say that one is required).
+std::string unknown_subcommand(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2) return {};
+  const std::string word = argv[1];
+  for (const CLI::App* sub : app.get_subcommands({}))
+    if (sub->get_name() == word) return {};
+  if (word == "--help" || word == "-h" || word == "--version") return {};
+  std::string best, names;
+  std::size_t best_d = 3;  // suggest only near misses
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    names += (names.empty() ? "" : ", ") + sub->get_name();
+    if (const std::size_t d = distance(word, sub->get_name()); d < best_d) best_d = d, best = sub->get_name();
+  }
+  return (word.rfind('-', 0) == 0 ? "unknown option '" + word + "' before the subcommand" : "unknown subcommand '" + word + "'") +
+         (best.empty() ? "" : " (did you mean '" + best + "'?)") + "; the subcommands are " + names;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"eyeplant: simulation of a six-cable biomimetic robotic eye"};
@@ -25,12 +63,18 @@ int main(int argc, char** argv) {
   eyeplant::cli::add_firmware_command(app);
   eyeplant::cli::add_execute_command(app);
   eyeplant::cli::add_status_command(app);
+  eyeplant::cli::add_costs_command(app);
   spdlog::set_default_logger(spdlog::stderr_color_mt("eyeplant"));
   spdlog::set_pattern("%^%l%$: %v");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    const std::string unknown = unknown_subcommand(app, argc, argv);
+    std::cerr << "eyeplant" << (app.get_subcommands().empty() ? "" : " " + app.get_subcommands().front()->get_name()) << ": "
+              << (unknown.empty() ? e.what() : unknown) << "\n"
+              << (unknown.empty() ? "Run with --help for the options.\n" : "");
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "eyeplant " << (app.get_subcommands().empty() ? "" : app.get_subcommands().front()->get_name() + ": ")
               << e.what() << "\n";

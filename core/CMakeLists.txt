@@ -21,6 +21,9 @@ function(eyeplant_layer name)
   # the link check: every object of this layer, and only the layers it depends on
   add_executable(${target}_link_check ${PROJECT_SOURCE_DIR}/core/link_check.cpp)
   target_link_libraries(${target}_link_check PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${target}>")
+  set_target_properties(${target}_link_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/link-checks)
+  string(JOIN "," uses ${L_DEPENDS})
+  set_property(GLOBAL APPEND PROPERTY EYEPLANT_LAYERS "${name}:${uses}")
 endfunction()
 
 eyeplant_layer(common SOURCES common/rotation.cpp common/hash.cpp common/atomic_file.cpp)
@@ -72,6 +75,11 @@ eyeplant_layer(report DEPENDS analysis SOURCES report/gnuplot.cpp report/paradig
 
 eyeplant_layer(experiments DEPENDS io report paradigms
   SOURCES experiments/experiment.cpp experiments/preferred_torsion.cpp experiments/stimulation.cpp)
+
+# The layers and what each may use, for the test that checks every #include against them (tests/layers.cmake).
+get_property(layers GLOBAL PROPERTY EYEPLANT_LAYERS)
+string(REPLACE ";" "\n" layers "${layers}")
+file(WRITE ${CMAKE_BINARY_DIR}/core-layers.txt "${layers}\n")
 
 # Everything above, for the programs.
 add_library(eyeplant_core INTERFACE)

@@ -19,3 +19,7 @@ add_subdirectory(unit)
 add_subdirectory(validation)
 add_subdirectory(integration)
 add_subdirectory(bench)
+
+# Every #include of core/ follows the layers the build declares (core/CMakeLists.txt).
+add_test(NAME Layers.CoreIncludesFollowTheLayers
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DLAYERS=${CMAKE_BINARY_DIR}/core-layers.txt -P ${CMAKE_CURRENT_SOURCE_DIR}/layers.cmake)

@@ -1,6 +1,7 @@
 #include "analysis/population.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/cross_coupling.hpp"
@@ -53,16 +54,12 @@ ListingFit fit_listing_plane(const std::vector<SaccadeRecord>& saccades) {
   return fit_listing_plane(r);
 }
 
-nlohmann::json analyze_saccades(const std::vector<SaccadeRecord>& saccades) {
-  nlohmann::json j;
-  j["saccades"] = saccades.size();
-  std::vector<SaccadeMeasures> m;
-  for (const SaccadeRecord& s : saccades) m.push_back(measure_saccade(s.samples));
-
-  // accuracy (eq. 6): final azimuth and elevation against the target's
+namespace {
+// eq. 6: final azimuth and elevation against the target's, and the relative error
+nlohmann::json accuracy(const std::vector<SaccadeRecord>& saccades) {
   std::vector<double> th, ta, pv, pt, err_h, err_v, rel;
-  for (std::size_t i = 0; i < saccades.size(); ++i) {
-    const Vec3 end = saccades[i].samples.back().r, g = saccades[i].goal, st = saccades[i].start;
+  for (const SaccadeRecord& s : saccades) {
+    const Vec3 end = s.samples.back().r, g = s.goal, st = s.start;
     th.push_back(azimuth_deg(end));
     ta.push_back(azimuth_deg(g));
     pv.push_back(elevation_deg(end));
@@ -72,30 +69,41 @@ nlohmann::json analyze_saccades(const std::vector<SaccadeRecord>& saccades) {
     const double amp = std::hypot(azimuth_deg(g) - azimuth_deg(st), elevation_deg(g) - elevation_deg(st));
     if (amp > 1.0) rel.push_back(std::hypot(err_h.back(), err_v.back()) / amp);
   }
-  j["accuracy"] = {{"azimuth", line(fit_line(ta, th))}, {"elevation", line(fit_line(pt, pv))},
-                   {"error_sd_deg", {{"azimuth", sd(err_h)}, {"elevation", sd(err_v)}}}, {"relative_error", mean(rel)}};
+  return {{"azimuth", line(fit_line(ta, th))}, {"elevation", line(fit_line(pt, pv))},
+          {"error_sd_deg", {{"azimuth", sd(err_h)}, {"elevation", sd(err_v)}}}, {"relative_error", mean(rel)}};
+}
 
-  // main sequence (eq. 7) on the velocity-threshold durations; Vpk D with D in s; saturation m / f (eq. 8)
-  std::vector<double> r, d, vd, ttp, dur_s;
+// eq. 7 on the velocity-threshold durations (Vpk D with D in s) and the saturation m / f (eq. 8); the fit itself
+// for the cross-coupling models
+nlohmann::json main_sequence(const std::vector<SaccadeMeasures>& m, MainSequence& fit) {
+  std::vector<double> r, d, vd;
   for (const SaccadeMeasures& x : m)
     if (x.amplitude_deg > 1.0) {
       r.push_back(x.amplitude_deg);
       d.push_back(x.duration_ms);
       vd.push_back(x.peak_velocity_deg_s * x.duration_ms * 1e-3);
-      ttp.push_back(x.time_to_peak_ms);
-      dur_s.push_back(x.time_to_peak_ms / std::max(1.0, x.duration_ms));
     }
   const LineFit df = fit_line(r, d), vf = fit_line(r, vd);
-  j["main_sequence"] = {{"duration_ms", {{"e", df.a}, {"f", df.b}, {"r2", df.r2}}},
-                        {"vpk_times_d_deg", {{"k", vf.a}, {"m", vf.b}, {"r2", vf.r2}}},
-                        {"saturation_deg_s", df.b > 0 ? vf.b / (df.b * 1e-3) : 0.0}};
-  const MainSequence ms{df.a * 1e-3, df.b * 1e-3, vf.a, vf.b};
-  j["cross_coupling"] = cross_coupling(m, ms);
-  j["initial_position"] = initial_position_effect(m);
-  j["by_direction"] = direction_dependence(m);
-  j["skewness"] = {{"time_to_peak_ms", line(fit_line(r, ttp))}, {"time_to_peak_over_duration", mean(dur_s)}};
+  fit = {df.a * 1e-3, df.b * 1e-3, vf.a, vf.b};
+  return {{"duration_ms", {{"e", df.a}, {"f", df.b}, {"r2", df.r2}}},
+          {"vpk_times_d_deg", {{"k", vf.a}, {"m", vf.b}, {"r2", vf.r2}}},
+          {"saturation_deg_s", df.b > 0 ? vf.b / (df.b * 1e-3) : 0.0}};
+}
 
-  // Listing's plane (eq. 11), and torsion by amplitude (000 Table III: SD and max of the deviation)
+// time to peak velocity against amplitude, and its share of the duration
+nlohmann::json skewness(const std::vector<SaccadeMeasures>& m) {
+  std::vector<double> r, ttp, share;
+  for (const SaccadeMeasures& x : m)
+    if (x.amplitude_deg > 1.0) {
+      r.push_back(x.amplitude_deg);
+      ttp.push_back(x.time_to_peak_ms);
+      share.push_back(x.time_to_peak_ms / std::max(1.0, x.duration_ms));
+    }
+  return {{"time_to_peak_ms", line(fit_line(r, ttp))}, {"time_to_peak_over_duration", mean(share)}};
+}
+
+// eq. 11 over every sample, and the torsion's SD and maximum by amplitude bin (000 Table III)
+nlohmann::json listing_plane(const std::vector<SaccadeRecord>& saccades, const std::vector<SaccadeMeasures>& m) {
   const ListingFit lp = fit_listing_plane(saccades);
   nlohmann::json bins = nlohmann::json::array();
   const double edges[4] = {0.0, 10.0, 20.0, 35.0};
@@ -112,47 +120,72 @@ nlohmann::json analyze_saccades(const std::vector<SaccadeRecord>& saccades) {
     }
     bins.push_back({{"amplitude_deg", {edges[b], edges[b + 1]}}, {"sd_deg", sd(dev)}, {"max_deg", worst}, {"samples", dev.size()}});
   }
-  j["listing_plane"] = {{"alpha", lp.alpha}, {"beta", lp.beta}, {"width_deg", lp.width_deg},
-                        {"tilt_xy_deg", std::atan(lp.alpha) * kDegPerRad}, {"tilt_xz_deg", std::atan(lp.beta) * kDegPerRad},
-                        {"by_amplitude", bins}};
+  return {{"alpha", lp.alpha}, {"beta", lp.beta}, {"width_deg", lp.width_deg}, {"tilt_xy_deg", std::atan(lp.alpha) * kDegPerRad},
+          {"tilt_xz_deg", std::atan(lp.beta) * kDegPerRad}, {"by_amplitude", bins}};
+}
 
-  // curvature (eqs. 9-10): straight |C| < 0.03, curved |C| > 0.15, histogram in 0.05 bins over [-0.5, 0.5]
+// eqs. 9-10: straight |C| < 0.03, curved |C| > 0.15, histogram in 0.05 bins over [-0.5, 0.5]
+nlohmann::json curvature_summary(const std::vector<SaccadeMeasures>& m) {
   std::vector<int> hist(20, 0);
   int straight = 0, curved = 0, counted = 0;
-  std::vector<double> hv;
   for (const SaccadeMeasures& x : m) {
     if (x.amplitude_deg <= 1.0) continue;
     ++counted;
     straight += std::abs(x.curvature) < 0.03;
     curved += std::abs(x.curvature) > 0.15;
     ++hist[std::clamp(static_cast<int>(std::floor((x.curvature + 0.5) / 0.05)), 0, 19)];
-    // oblique: direction more than 20 deg away from both cardinal axes
-    const double a = std::fmod(std::abs(x.direction_deg), 90.0);
-    if (a > 20.0 && a < 70.0) hv.push_back(x.hv_velocity_correlation);
   }
-  j["curvature"] = {{"straight_fraction", counted ? static_cast<double>(straight) / counted : 0.0},
-                    {"curved_fraction", counted ? static_cast<double>(curved) / counted : 0.0},
-                    {"histogram_from_-0.5_by_0.05", hist}};
-  j["hv_velocity_correlation"] = {{"oblique_saccades", hv.size()}, {"mean", mean(hv)}, {"sd", sd(hv)}};
+  return {{"straight_fraction", counted ? static_cast<double>(straight) / counted : 0.0},
+          {"curved_fraction", counted ? static_cast<double>(curved) / counted : 0.0}, {"histogram_from_-0.5_by_0.05", hist}};
+}
 
-  // muscle synergies: correlations over saccades of the command change from start to end, per pair
+// the correlation of horizontal and vertical velocity of oblique saccades (more than 20 deg from both axes)
+nlohmann::json hv_correlation(const std::vector<SaccadeMeasures>& m) {
+  std::vector<double> hv;
+  for (const SaccadeMeasures& x : m) {
+    const double a = std::fmod(std::abs(x.direction_deg), 90.0);
+    if (x.amplitude_deg > 1.0 && a > 20.0 && a < 70.0) hv.push_back(x.hv_velocity_correlation);
+  }
+  return {{"oblique_saccades", hv.size()}, {"mean", mean(hv)}, {"sd", sd(hv)}};
+}
+
+// muscle synergies: correlations over saccades of the command change from start to end, per pair
+nlohmann::json synergies(const std::vector<SaccadeRecord>& saccades) {
   auto change = [&](int c) {
     std::vector<double> v;
     for (const SaccadeRecord& s : saccades)
       if (!s.commands.empty()) v.push_back(s.commands.back()(c) - s.commands.front()(c));
     return v;
   };
-  j["synergies"] = {{"LR_MR", correlation(change(LR), change(MR))}, {"SR_IR", correlation(change(SR), change(IR))},
-                    {"SO_IO", correlation(change(SO), change(IO))}, {"SR_IO", correlation(change(SR), change(IO))},
-                    {"SO_IR", correlation(change(SO), change(IR))}};
-  int slack = 0;
-  for (const SaccadeRecord& s : saccades)
-    for (const Sample& x : s.samples)
-      if (x.slack()) {
-        ++slack;
-        break;
-      }
-  j["saccades_with_slack"] = slack;
+  return {{"LR_MR", correlation(change(LR), change(MR))}, {"SR_IR", correlation(change(SR), change(IR))},
+          {"SO_IO", correlation(change(SO), change(IO))}, {"SR_IO", correlation(change(SR), change(IO))},
+          {"SO_IR", correlation(change(SO), change(IR))}};
+}
+
+int saccades_with_slack(const std::vector<SaccadeRecord>& saccades) {
+  return static_cast<int>(std::count_if(saccades.begin(), saccades.end(), [](const SaccadeRecord& s) {
+    return std::any_of(s.samples.begin(), s.samples.end(), [](const Sample& x) { return x.slack(); });
+  }));
+}
+}  // namespace
+
+nlohmann::json analyze_saccades(const std::vector<SaccadeRecord>& saccades) {
+  std::vector<SaccadeMeasures> m;
+  for (const SaccadeRecord& s : saccades) m.push_back(measure_saccade(s.samples));
+  MainSequence fit;
+  nlohmann::json j;
+  j["saccades"] = saccades.size();
+  j["accuracy"] = accuracy(saccades);
+  j["main_sequence"] = main_sequence(m, fit);
+  j["cross_coupling"] = cross_coupling(m, fit);
+  j["initial_position"] = initial_position_effect(m);
+  j["by_direction"] = direction_dependence(m);
+  j["skewness"] = skewness(m);
+  j["listing_plane"] = listing_plane(saccades, m);
+  j["curvature"] = curvature_summary(m);
+  j["hv_velocity_correlation"] = hv_correlation(m);
+  j["synergies"] = synergies(saccades);
+  j["saccades_with_slack"] = saccades_with_slack(saccades);
   return j;
 }
 

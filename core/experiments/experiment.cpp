@@ -61,12 +61,13 @@ std::vector<SaccadeRecord> load_records(const std::filesystem::path& dir) {
 }
 
 std::vector<SaccadeRecord> run_paradigm(const Planner& planner, const PlantModel& model, const Paradigm& p, const std::filesystem::path& dir,
-                                        const ExperimentProgress& progress) {
-  return run_paradigm([&](const PlanRequest& req) { return plan_and_execute(planner, model, req); }, planner.name(), p, dir, progress);
+                                        const ExperimentProgress& progress, const PlanRequest& base) {
+  return run_paradigm([&](const PlanRequest& req) { return plan_and_execute(planner, model, req); }, planner.name(), p, dir, progress,
+                      base);
 }
 
 std::vector<SaccadeRecord> run_paradigm(const SaccadeRunner& run, const std::string& source, const Paradigm& p,
-                                        const std::filesystem::path& dir, const ExperimentProgress& progress) {
+                                        const std::filesystem::path& dir, const ExperimentProgress& progress, const PlanRequest& base) {
   SaccadeTable table(dir);
   std::vector<SaccadeRecord> records;
   Vec3 start = Vec3::Zero();
@@ -79,7 +80,7 @@ std::vector<SaccadeRecord> run_paradigm(const SaccadeRunner& run, const std::str
       if (progress) progress(i, p.goals[i].name, nullptr);
       continue;
     }
-    PlanRequest req;
+    PlanRequest req = base;
     req.start = p.continuous ? start : Vec3::Zero();
     req.goal = p.goals[i].goal;
     const Saccade r = run(req);

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "common/atomic_file.hpp"
 #include "plant/cache.hpp"
 #include "plant/plant_config.hpp"
 
@@ -73,9 +74,7 @@ void EquilibriumMap::save(const std::filesystem::path& path, const PretensionSol
   j["u_rad"] = nlohmann::json::array();
   for (const auto& u : u_)
     j["u_rad"].push_back(u ? nlohmann::json(std::vector<double>(u->data(), u->data() + kCables)) : nlohmann::json());
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  std::ofstream(tmp) << j.dump();
-  std::filesystem::rename(tmp, path);  // never leaves a half-written cache
+  write_file_atomically(path, j.dump());  // never a half-written cache, and two processes never share a temporary
 }
 
 EquilibriumMap EquilibriumMap::load(const std::filesystem::path& path, const PretensionSolver& solver) {

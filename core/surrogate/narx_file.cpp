@@ -3,6 +3,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "common/atomic_file.hpp"
+
 namespace eyeplant {
 
 namespace {
@@ -32,13 +34,7 @@ void save_narx(const std::filesystem::path& path, const NarxModel& m, const nloh
                       {"weights", list(m.weights())},
                       {"info", info}};
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error("cannot write the surrogate file '" + path.string() + "'");
-    out << j.dump();
-  }
-  std::filesystem::rename(tmp, path);  // readers never see a half-written file
+  write_file_atomically(path, j.dump());  // readers never see a half-written file; two writers never collide
 }
 
 NarxModel load_narx(const std::filesystem::path& path, const std::string& expected_hash, nlohmann::json* info) {

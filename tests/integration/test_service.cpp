@@ -326,3 +326,35 @@ TEST(Service, ForgetsClientsThatHaveGone) {
   EXPECT_EQ(rc, 0) << out;
   EXPECT_TRUE(test::eventually([&] { return clients() == 0; }, std::chrono::seconds(20)));
 }
+
+// Every weight of the cost table, beta and the window cross the wire: a remote plan that sets them all is the
+// local plan with the same settings (before the cost table, the linear route's accuracy scale stayed behind).
+TEST(Service, RemotePlanWithEveryWeightSetEqualsTheLocalPlan) {
+  const Env env("weights", 119);
+  auto srv = env.server("s1");
+  const std::vector<std::string> settings = {"--weights", "duration=1.5,accuracy=2,energy=0.4,equilibrium=0.5,last_input=2", "--beta", "0.01",
+                                             "--window", "4", "--durations", "51,90", "--goal-deg", "14,-6", "--json"};
+  for (const std::string planner : {"linear", "narx"}) {
+    std::vector<std::string> remote = {"plan", "--planner", planner, "--remote"};
+    remote.insert(remote.end(), settings.begin(), settings.end());
+    std::vector<std::string> local = {EYEPLANT_BIN, "plan", "--planner", planner, "--surrogate", EYEPLANT_TEST_SURROGATE};
+    local.insert(local.end(), settings.begin(), settings.end());
+    const auto [rc, out] = test::run(env.client(remote), env.dir + "/remote-" + planner + ".log");
+    ASSERT_EQ(rc, 0) << out;
+    const auto [rc2, out2] = test::run(local, env.dir + "/local-" + planner + ".log");
+    ASSERT_EQ(rc2, 0) << out2;
+    const auto jr = nlohmann::json::parse(out.substr(out.find('{'))), jl = nlohmann::json::parse(out2.substr(out2.find('{')));
+    EXPECT_EQ(jr["weights"], jl["weights"]) << planner;
+    EXPECT_EQ(jr["weights"]["accuracy"], 2.0);
+    EXPECT_EQ(jr["weights"]["window"], 4);
+    EXPECT_EQ(jr["weights"]["beta_per_ms"], 0.01);
+    EXPECT_EQ(jr["duration_ms"], jl["duration_ms"]) << planner;
+    EXPECT_EQ(jr["costs"], jl["costs"]) << planner;
+    EXPECT_EQ(jr["sweep"], jl["sweep"]) << planner;
+    EXPECT_EQ(jr["commands"], jl["commands"]) << planner;
+  }
+  // an unknown term is refused before anything is sent, naming the terms
+  const auto [rc, out] = test::run(env.client({"plan", "--remote", "--goal-deg", "5,0", "--weights", "jerk=1"}), env.dir + "/bad.log");
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(out.find("unknown cost term 'jerk' (the terms are duration, accuracy"), std::string::npos) << out;
+}

@@ -21,9 +21,13 @@ add_executable(eyeplant_unit_tests
   test_mat_file.cpp
   test_robot.cpp
   test_cable_wrapping.cpp
+  test_cost_table.cpp
+  test_wire.cpp
+  test_sessions.cpp
 )
-target_link_libraries(eyeplant_unit_tests PRIVATE eyeplant_core eyeplant_bridge eyeplant_warnings GTest::gtest_main PkgConfig::MATIO)
-target_compile_definitions(eyeplant_unit_tests PRIVATE EYEPLANT_BIN="$<TARGET_FILE:eyeplant>")
+target_link_libraries(eyeplant_unit_tests PRIVATE eyeplant_core eyeplant_bridge eyeplant_service eyeplant_warnings GTest::gtest_main
+                      PkgConfig::MATIO)
+target_compile_definitions(eyeplant_unit_tests PRIVATE EYEPLANT_BIN="$<TARGET_FILE:eyeplant>" EYEPLANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(eyeplant_unit_tests eyeplant)
 # caches (equilibrium maps, surrogates) of the tests stay in the build tree
 gtest_discover_tests(eyeplant_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache")

@@ -162,3 +162,24 @@ TEST(Cli, PlanRefusesGoalsOutsideTheRange) {
   EXPECT_NE(run("plan --goal-deg 10").status, 0);
   EXPECT_NE(run("plan --goal-deg 10,0 --planner quantum").status, 0);
 }
+
+// The README's cost table is what `eyeplant costs --markdown` prints from the cost table itself, and the weights
+// a plan is given are refused by name or echoed back.
+TEST(Cli, CostTableIsTheReadmesAndWeightsAreCheckedAgainstIt) {
+  const CliRun table = run("costs --markdown");
+  ASSERT_EQ(table.status, 0) << table.output;
+  std::ifstream in(EYEPLANT_SOURCE_DIR "/README.md");
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(readme.find(table.output), std::string::npos) << "README.md's cost table differs from `eyeplant costs --markdown`:\n"
+                                                          << table.output;
+  const CliRun bad = run("plan --planner linear --goal-deg 10,0 --weights energy=1,jerk=2");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.output.find("unknown cost term 'jerk' (the terms are duration, accuracy, energy, equilibrium, last_input)"), std::string::npos)
+      << bad.output;
+  const CliRun ok = run("plan --planner linear --goal-deg 10,0 --durations 70,90 --weights energy=0.1 --window 3 --json");
+  ASSERT_EQ(ok.status, 0) << ok.output;
+  const auto j = nlohmann::json::parse(ok.output.substr(ok.output.find('{')));
+  EXPECT_EQ(j["weights"]["energy"], 0.1);
+  EXPECT_EQ(j["weights"]["accuracy"], 0.33);  // the linear default stays
+  EXPECT_EQ(j["weights"]["window"], 3);
+}

@@ -1,0 +1,137 @@
+// The service's pieces without DDS: step sessions belong to the participant that opened them and step as the
+// physics and the surrogate do; the job queue hands every job to exactly one worker, in order, and drains on close.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <set>
+#include <thread>
+
+#include "job_queue.hpp"
+#include "sessions.hpp"
+#include "integrate/rk4.hpp"
+#include "surrogate/narx_file.hpp"
+#include "surrogate_helpers.hpp"
+
+using namespace eyeplant;
+using eyeplant::server::ClientKey;
+using eyeplant::server::JobQueue;
+using eyeplant::server::Sessions;
+using eyeplant::wire::ReplyStatus;
+
+namespace {
+// One planner set for the file: the seeds' plant with the tests' small surrogate.
+PlannerSet& planners() {
+  static PlannerSet set = [] {
+    const PlantModel model(default_plant_params());
+    const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / "eyeplant_sessions_surrogate.json";
+    save_narx(path, test::small_surrogate(model));
+    return PlannerSet(default_plant_params(), path);
+  }();
+  return set;
+}
+
+ClientKey key(std::uint8_t b) {
+  ClientKey k{};
+  k.fill(b);
+  return k;
+}
+
+std::vector<Vec6> commands(int n, double lr) {
+  std::vector<Vec6> u(static_cast<std::size_t>(n), Vec6::Constant(2.0));
+  for (Vec6& x : u) x(LR) = lr;
+  return u;
+}
+}  // namespace
+
+TEST(Sessions, StepsContinueThePhysicsAsOneRunWould) {
+  Sessions sessions(planners(), std::chrono::seconds(300));
+  const Vec3 start(0.0, 0.02, -0.03);
+  const auto a = sessions.step(key(1), 0, false, start, commands(30, 2.6));
+  ASSERT_EQ(a.status, ReplyStatus::Ok) << a.message;
+  ASSERT_EQ(a.states.size(), 31u);
+  const auto b = sessions.step(key(1), a.session, false, Vec3::Zero(), commands(20, 1.6));
+  ASSERT_EQ(b.status, ReplyStatus::Ok) << b.message;
+  EXPECT_EQ(b.states.front().t_ms, 30.0);
+  std::vector<Vec6> all = commands(30, 2.6), tail = commands(20, 1.6);
+  all.insert(all.end(), tail.begin(), tail.end());
+  Rk4Integrator rk4(planners().model());
+  const Trajectory once = simulate(rk4, PlantState::at_rest(start), all);
+  EXPECT_EQ(b.states.back().r, once.samples.back().r);
+  EXPECT_EQ(b.states.back().t_ms, once.samples.back().t_ms);
+}
+
+TEST(Sessions, BelongToTheParticipantThatOpenedThem) {
+  Sessions sessions(planners(), std::chrono::seconds(300));
+  const auto own = sessions.step(key(1), 0, false, Vec3::Zero(), commands(5, 2.5));
+  ASSERT_EQ(own.status, ReplyStatus::Ok);
+  // another participant with the owner's session id (whatever it writes as its client id) does not reach it
+  const auto intruder = sessions.step(key(2), own.session, false, Vec3::Zero(), commands(5, 0.0));
+  EXPECT_EQ(intruder.status, ReplyStatus::UnknownSession);
+  EXPECT_TRUE(intruder.states.empty());
+  const auto next = sessions.step(key(1), own.session, false, Vec3::Zero(), commands(1, 2.5));
+  EXPECT_EQ(next.states.front().r, own.states.back().r);  // untouched
+  EXPECT_EQ(sessions.size(), 1u);
+  sessions.forget(key(1));
+  EXPECT_EQ(sessions.size(), 0u);
+  EXPECT_EQ(sessions.step(key(1), own.session, false, Vec3::Zero(), commands(1, 2.0)).status, ReplyStatus::UnknownSession);
+}
+
+TEST(Sessions, SurrogateSessionsFollowTheSurrogateAndKindsDoNotMix) {
+  Sessions sessions(planners(), std::chrono::seconds(300));
+  const std::vector<Vec6> u = commands(8, 2.4);
+  const auto s = sessions.step(key(3), 0, true, Vec3::Zero(), u);
+  ASSERT_EQ(s.status, ReplyStatus::Ok) << s.message;
+  NarxStepper stepper(Vec6::Zero());
+  for (const Vec6& c : u) stepper.step(planners().surrogate(), c);
+  EXPECT_EQ(s.states.back().r, stepper.state().head<3>());
+  EXPECT_EQ(s.states.back().t_ms, 24.0);
+  EXPECT_EQ(sessions.step(key(3), s.session, false, Vec3::Zero(), u).status, ReplyStatus::InvalidRequest);
+}
+
+TEST(Sessions, BadInputIsRefusedAndIdleSessionsExpire) {
+  Sessions sessions(planners(), std::chrono::seconds(0));
+  EXPECT_EQ(sessions.step(key(4), 0, false, Vec3::Zero(), {Vec6::Constant(NAN)}).status, ReplyStatus::InvalidRequest);
+  const auto far = sessions.step(key(4), 0, false, Vec3(0.0, 0.0, 2.0), commands(1, 2.0));
+  EXPECT_EQ(far.status, ReplyStatus::InvalidRequest);
+  EXPECT_NE(far.message.find("runaway_angle_deg"), std::string::npos) << far.message;
+  EXPECT_EQ(sessions.size(), 0u);
+  const auto s = sessions.step(key(4), 0, false, Vec3::Zero(), commands(1, 2.0));
+  ASSERT_EQ(s.status, ReplyStatus::Ok);
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  sessions.expire_idle();
+  EXPECT_EQ(sessions.size(), 0u);
+}
+
+TEST(JobQueue, HandsEachJobToOneWorkerInOrderAndDrainsOnClose) {
+  JobQueue<int> q(std::chrono::microseconds(0));
+  for (int i = 0; i < 3; ++i) q.push(i);
+  EXPECT_EQ(q.size(), 3u);
+  EXPECT_EQ(*q.pop(), 0);  // first in, first out
+  std::atomic<int> sum{0}, count{0};
+  std::vector<std::thread> workers;
+  for (int w = 0; w < 3; ++w)
+    workers.emplace_back([&] {
+      while (std::optional<int> j = q.pop()) {
+        sum += *j;
+        ++count;
+      }
+    });
+  for (int i = 3; i < 1000; ++i) q.push(i);
+  q.close();  // what was queued is still handed out, then pop() returns empty
+  for (auto& t : workers) t.join();
+  EXPECT_EQ(count.load(), 999);
+  EXPECT_EQ(sum.load(), 999 * 1000 / 2);
+  EXPECT_FALSE(q.pop().has_value());
+}
+
+TEST(JobQueue, PopWaitsForAPush) {
+  JobQueue<int> q;
+  std::atomic<bool> got{false};
+  std::thread t([&] { got = q.pop().value_or(-1) == 7; });
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_FALSE(got.load());
+  q.push(7);
+  t.join();
+  EXPECT_TRUE(got.load());
+}
