@@ -1,6 +1,7 @@
 #include "cli_common.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -100,10 +101,25 @@ CostOverrides cost_overrides(const CostOptions& o) {
   return c;
 }
 
-PlanRequest plan_request_from(const std::string& goal_deg, const std::string& from_deg, int hold_ms) {
+namespace {
+void within_goal_range(double az, double el, const RangeParams& ranges, const std::string& option) {
+  const double range = 2.0 * std::atan(ranges.goal_range) * kDegPerRad;
+  for (const auto& [what, v] : {std::pair<const char*, double>{"azimuth", az}, {"elevation", el}})
+    if (std::abs(v) > range) {
+      char why[256];
+      std::snprintf(why, sizeof why, "the %s %g deg lies outside the goal range of +-%.1f deg (ranges.goal_range_half_rad = %g rad/2)", what, v,
+                    range, ranges.goal_range);
+      throw CLI::ValidationError(option, why);
+    }
+}
+}  // namespace
+
+PlanRequest plan_request_from(const std::string& goal_deg, const std::string& from_deg, int hold_ms, const RangeParams& ranges) {
   PlanRequest req;
   const auto [az, el] = parse_az_el(goal_deg, "--goal-deg");
   const auto [az0, el0] = parse_az_el(from_deg, "--from-deg");
+  within_goal_range(az, el, ranges, "--goal-deg");
+  within_goal_range(az0, el0, ranges, "--from-deg");
   req.goal = rvec_from_az_el_deg(az, el);
   req.start = rvec_from_az_el_deg(az0, el0);
   req.hold_ms = hold_ms;

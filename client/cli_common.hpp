@@ -21,8 +21,9 @@ PlantParams plant_params_or_default(const std::string& path);
 void add_dds_options(CLI::App& cmd, client::RemoteOptions& o);
 // "AZ,EL" in degrees.
 std::pair<double, double> parse_az_el(const std::string& text, const std::string& option);
-// The request of --goal-deg AZ,EL and --from-deg AZ,EL (zero torsion, at rest) with the fixation after it.
-PlanRequest plan_request_from(const std::string& goal_deg, const std::string& from_deg, int hold_ms);
+// The request of --goal-deg AZ,EL and --from-deg AZ,EL (zero torsion, at rest) with the fixation after it. Both
+// must lie within the plant's goal range in each angle (refused in degrees, before any angle could wrap).
+PlanRequest plan_request_from(const std::string& goal_deg, const std::string& from_deg, int hold_ms, const RangeParams& ranges);
 // "30,50,70": whole milliseconds.
 std::vector<int> parse_durations(const std::string& text);
 // Parses "a,b,c" into a vector of three finite numbers; throws CLI::ValidationError otherwise.

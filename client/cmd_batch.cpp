@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -44,6 +45,11 @@ std::vector<Item> load_items(const BatchCmd& o) {
     const int gaz = t.column("goal_az_deg"), gel = t.column("goal_el_deg"), saz = t.column("start_az_deg"), sel = t.column("start_el_deg");
     if (gaz < 0 || gel < 0) throw std::invalid_argument("'" + o.goals + "' needs the columns goal_az_deg,goal_el_deg (start_az_deg,start_el_deg optional)");
     for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      // beyond 90 deg an angle would wrap onto another gaze; the server checks its own goal range
+      for (int c : {gaz, gel, saz, sel})
+        if (c >= 0 && std::abs(t.rows[i][c]) >= 90.0)
+          throw std::invalid_argument("'" + o.goals + "' row " + std::to_string(i + 2) + ": " + t.header[c] + " = " +
+                                      std::to_string(t.rows[i][c]) + " deg is not a gaze angle (beyond +-90 deg)");
       PlanRequest r;
       r.goal = rvec_from_az_el_deg(t.rows[i][gaz], t.rows[i][gel]);
       if (saz >= 0 && sel >= 0) r.start = rvec_from_az_el_deg(t.rows[i][saz], t.rows[i][sel]);

@@ -108,7 +108,7 @@ void run(const ExecuteCmd& o) {
     std::printf("\n%zu of %zu saccades executed on the robot; results in %s\n", records.size(), p.goals.size(), dir.c_str());
     return;
   }
-  const PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, o.hold_ms);
+  const PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, o.hold_ms, default_plant_params().ranges);
   nlohmann::json j;
   const Saccade res = execute_one(req, &j);
   if (!res.ok()) throw std::runtime_error(std::string(to_string(res.status)) + ": " + res.message);

@@ -31,7 +31,7 @@ Saccade plan_remote(const PlanCmd& o, const PlanRequest& req) {
 }
 
 void run(const PlanCmd& o) {
-  PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, o.hold_ms);
+  PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, o.hold_ms, plant_params_or_default(o.config).ranges);
   if (!o.durations.empty()) req.durations_ms = parse_durations(o.durations);
   req.weights = cost_overrides(o.costs);
   std::optional<PlannerSet> set;

@@ -16,10 +16,12 @@ struct StepCmd {
 
 void run(const StepCmd& o) {
   const CommandSequence seq = read_commands_csv(o.commands, false, o.surrogate ? 3.0 : 1.0);
+  const Vec3 initial = parse_vec3(o.initial_rvec, "--initial-rvec");
+  wire::step_request_msg({{}, 0, o.surrogate, initial, seq.u});  // the wire's bounds, checked before any server is sought
   client::RemoteClient c(o.dds);
   c.wait_for_servers();
   const std::string server = c.live_servers().front();
-  const wire::StepAnswer r = c.step(server, 0, o.surrogate, parse_vec3(o.initial_rvec, "--initial-rvec"), seq.u);
+  const wire::StepAnswer r = c.step(server, 0, o.surrogate, initial, seq.u);
   Trajectory states;
   states.samples = r.states;
   write_trajectory_csv(o.out, states, seq.t0_ms, false, {}, !o.surrogate);  // the surrogate predicts no tensions

@@ -39,21 +39,39 @@ StepReplyOut answer_step(Sessions& sessions, const StepJob& j, const std::string
   return step_reply_msg(a);
 }
 
-PlanReplyOut refuse_plan(const PlanJob& j, const std::string& id) {
-  return plan_error_msg(j.call.header, ReplyStatus::ShuttingDown, "the server is shutting down; send the request to another", id);
+namespace {
+std::string refusal(ReplyStatus why) {
+  return why == ReplyStatus::ShuttingDown ? "the server is shutting down; send the request to another"
+                                          : "this client has as many requests queued at this server as one may; send more when some are answered";
 }
+}  // namespace
 
-StepReplyOut refuse_step(const StepJob& j, const std::string& id) {
+PlanReplyOut refuse_plan(const PlanJob& j, ReplyStatus why, const std::string& id) { return plan_error_msg(j.call.header, why, refusal(why), id); }
+
+StepReplyOut refuse_step(const StepJob& j, ReplyStatus why, const std::string& id) {
   StepAnswer a;
   a.header = j.call.header;
   a.server_id = id;
   a.surrogate = j.call.surrogate;
-  a.status = ReplyStatus::ShuttingDown;
-  a.message = "the server is shutting down";
+  a.status = why;
+  a.message = refusal(why);
   return step_reply_msg(a);
 }
 
-Dispatcher::Dispatcher(JobQueue<Job>& queue, PlannerSet& planners, Sessions& sessions, Endpoint& endpoint, std::string server_id,
+void submit(Jobs& jobs, Endpoint& endpoint, Job job, const std::string& id) {
+  const std::optional<ClientKey> who = std::visit([](const auto& j) { return j.requester; }, job);
+  if (jobs.push(who.value_or(ClientKey{}), job)) return;
+  const ReplyStatus why = jobs.closed() ? ReplyStatus::ShuttingDown : ReplyStatus::OverLimit;
+  std::visit(
+      [&](const auto& j) {
+        using T = std::decay_t<decltype(j)>;
+        if constexpr (std::is_same_v<T, PlanJob>) endpoint.send(refuse_plan(j, why, id), j.requester);
+        else endpoint.send(refuse_step(j, why, id), j.requester);
+      },
+      job);
+}
+
+Dispatcher::Dispatcher(Jobs& queue, PlannerSet& planners, Sessions& sessions, Endpoint& endpoint, std::string server_id,
                        int workers)
     : planners_(planners), sessions_(sessions), endpoint_(endpoint), id_(std::move(server_id)), queue_(queue) {
   for (int i = 0; i < std::max(1, workers); ++i) workers_.emplace_back([this] { work(); });
@@ -75,9 +93,9 @@ void Dispatcher::work() {
         [this](const auto& j) {
           using T = std::decay_t<decltype(j)>;
           if constexpr (std::is_same_v<T, PlanJob>)
-            endpoint_.send(stopping_ ? refuse_plan(j, id_) : answer_plan(planners_, j, id_), j.requester);
+            endpoint_.send(stopping_ ? refuse_plan(j, ReplyStatus::ShuttingDown, id_) : answer_plan(planners_, j, id_), j.requester);
           else
-            endpoint_.send(stopping_ ? refuse_step(j, id_) : answer_step(sessions_, j, id_), j.requester);
+            endpoint_.send(stopping_ ? refuse_step(j, ReplyStatus::ShuttingDown, id_) : answer_step(sessions_, j, id_), j.requester);
         },
         *job);
     --in_flight_;

@@ -14,6 +14,13 @@ ClientKey key_of(const dds_guid_t& g) {
   std::memcpy(k.data(), g.v, k.size());
   return k;
 }
+
+dds_guid_t guid_of(const ClientKey& k) {
+  dds_guid_t g;
+  std::memcpy(g.v, k.data(), k.size());
+  return g;
+}
+
 }  // namespace
 
 Endpoint::Endpoint(const EndpointOptions& o, const std::string& server_id, std::function<void(PlanJob)> on_plan,
@@ -25,8 +32,7 @@ Endpoint::Endpoint(const EndpointOptions& o, const std::string& server_id, std::
       on_step_(std::move(on_step)),
       participant_(o.domain, o.dds_config),
       topics_(participant_.get()),
-      sub_(make_subscriber(participant_.get(), partition_)),
-      pub_(make_publisher(participant_.get(), partition_)) {
+      sub_(make_subscriber(participant_.get(), partition_)) {
   Qos rpc;
   set_rpc_qos(rpc.get());
   plan_reader_ = Entity(dds_create_reader(sub_.get(), topics_.plan_request.get(), rpc.get(), nullptr), "creating the plan request reader");
@@ -37,40 +43,30 @@ Endpoint::Endpoint(const EndpointOptions& o, const std::string& server_id, std::
   const dds_entity_t step_reader = dds_create_reader(sub_.get(), topics_.step_request.get(), rpc.get(), listener);
   dds_delete_listener(listener);  // the reader keeps its own copy
   step_reader_ = Entity(step_reader, "creating the step request reader");
-  plan_writer_ = Entity(dds_create_writer(pub_.get(), topics_.plan_reply.get(), rpc.get(), nullptr), "creating the plan reply writer");
-  step_writer_ = Entity(dds_create_writer(pub_.get(), topics_.step_reply.get(), rpc.get(), nullptr), "creating the step reply writer");
   Qos status;
   set_status_qos(status.get(), o.lease_ms);
   status_writer_ = Entity(dds_create_writer(participant_.get(), topics_.status.get(), status.get(), nullptr), "creating the status writer");
   waitset_ = Entity(dds_create_waitset(participant_.get()), "creating a waitset");
   plan_cond_ = Entity(dds_create_readcondition(plan_reader_.get(), DDS_ANY_STATE), "creating a read condition");
   check(dds_waitset_attach(waitset_.get(), plan_cond_.get(), 0), "attaching the plan reader to the waitset");
-  // a reply writer that matches a new reader wakes the loop, to send what waited for that reader
-  for (const dds_entity_t w : {plan_writer_.get(), step_writer_.get()}) {
-    check(dds_set_status_mask(w, DDS_PUBLICATION_MATCHED_STATUS), "watching a reply writer's matches");
-    check(dds_waitset_attach(waitset_.get(), w, 1), "attaching a reply writer to the waitset");
-  }
 }
 
 Endpoint::~Endpoint() { stop_listening(); }
 
 void Endpoint::stop_listening() {
-  if (step_reader_) dds_set_listener(step_reader_.get(), nullptr);  // before the members its callback uses go
-  if (step_reader_) take_steps();
+  if (!step_reader_) return;
+  dds_set_listener(step_reader_.get(), nullptr);  // before the members its callback uses go
+  take_steps();
 }
 
 void Endpoint::poll(std::chrono::milliseconds timeout) {
   const bool waiting = waiting_replies() > 0;
-  dds_attach_t triggered[4];
-  check(dds_waitset_wait(waitset_.get(), triggered, 4, DDS_MSECS(waiting ? std::min<long>(10, timeout.count()) : timeout.count())),
+  dds_attach_t triggered[8];
+  check(dds_waitset_wait(waitset_.get(), triggered, 8, DDS_MSECS(waiting ? std::min<long>(5, timeout.count()) : timeout.count())),
         "waiting for requests");
-  for (const dds_entity_t w : {plan_writer_.get(), step_writer_.get()}) {
-    dds_publication_matched_status_t st;
-    dds_get_publication_matched_status(w, &st);  // resets the trigger
-  }
   take_plans();
   take_steps();  // the listener takes them as they come; this only sweeps up
-  if (waiting) flush_outbox();
+  flush_outboxes();
 }
 
 std::optional<ClientKey> Endpoint::requester_of(dds_entity_t reader, dds_instance_handle_t publication) {
@@ -94,60 +90,77 @@ void Endpoint::take_steps() {
   });
 }
 
-bool Endpoint::reader_matched(dds_entity_t writer, const ClientKey& key) {
-  std::lock_guard lock(matched_mutex_);
-  if (matched_.count({writer, key})) return true;
-  for (const dds_guid_t& g : matched_reader_participants(writer)) matched_.insert({writer, key_of(g)});
-  return matched_.count({writer, key}) > 0;
+std::shared_ptr<Endpoint::Channel> Endpoint::channel(const ClientKey& key) {
+  std::lock_guard lock(channels_mutex_);
+  std::shared_ptr<Channel>& c = channels_[key];
+  if (c) return c;
+  c = std::make_shared<Channel>();
+  c->publisher = make_publisher(participant_.get(), reply_partition(id_, guid_of(key)));
+  Qos reply;
+  set_reply_qos(reply.get());
+  c->plan_writer = Entity(dds_create_writer(c->publisher.get(), topics_.plan_reply.get(), reply.get(), nullptr), "creating a plan reply writer");
+  c->step_writer = Entity(dds_create_writer(c->publisher.get(), topics_.step_reply.get(), reply.get(), nullptr), "creating a step reply writer");
+  // the loop wakes when the client's reader matches, to write what waited for it
+  for (const dds_entity_t w : {c->plan_writer.get(), c->step_writer.get()}) {
+    check(dds_set_status_mask(w, DDS_PUBLICATION_MATCHED_STATUS), "watching a reply writer's matches");
+    check(dds_waitset_attach(waitset_.get(), w, 1), "attaching a reply writer to the waitset");
+  }
+  return c;
 }
 
-void Endpoint::write(const Reply& reply) {
-  const dds_return_t rc = std::visit(
-      [&](const auto& r) {
-        using T = std::decay_t<decltype(r)>;
-        return dds_write(std::is_same_v<T, PlanReplyOut> ? plan_writer_.get() : step_writer_.get(), &r.msg);
-      },
-      reply);
-  if (rc < 0) spdlog::error("server {}: a reply could not be written: {}", id_, dds_strretcode(rc));
+void Endpoint::drain(Channel& c) {
+  while (!c.outbox.empty()) {
+    const Reply& r = c.outbox.front();
+    const dds_entity_t w = std::holds_alternative<PlanReplyOut>(r) ? c.plan_writer.get() : c.step_writer.get();
+    if (matched_readers(w) == 0) return;  // discovery is not symmetric in time: a reply written now would be lost
+    const dds_return_t rc = std::visit([&](const auto& x) { return dds_write(w, &x.msg); }, r);
+    if (rc == DDS_RETCODE_TIMEOUT) return;  // the client has not taken what it was sent: no room yet
+    if (rc < 0) spdlog::error("server {}: a reply could not be written: {}", id_, dds_strretcode(rc));
+    c.outbox.pop_front();
+  }
 }
 
 void Endpoint::deliver(Reply reply, const std::optional<ClientKey>& requester) {
-  const dds_entity_t writer = std::holds_alternative<PlanReplyOut>(reply) ? plan_writer_.get() : step_writer_.get();
-  if (!requester || reader_matched(writer, *requester)) {
-    write(reply);
+  if (!requester) {
+    spdlog::warn("server {}: a request came from a participant DDS no longer knows; its reply has nowhere to go", id_);
     return;
   }
-  std::lock_guard lock(outbox_mutex_);
-  std::deque<Reply>& waiting = outbox_[*requester];
-  if (waiting.size() >= opt_.outbox_per_client) {
-    spdlog::warn("server {}: a requester whose reply reader never matched has {} replies waiting; dropping this one", id_,
-                 waiting.size());
+  const std::shared_ptr<Channel> c = channel(*requester);
+  std::lock_guard lock(c->m);
+  if (c->outbox.size() >= opt_.outbox_per_client) {
+    spdlog::warn("server {}: a client that does not take its replies has {} waiting; dropping this one", id_, c->outbox.size());
     return;
   }
-  waiting.push_back(std::move(reply));
+  c->outbox.push_back(std::move(reply));
+  drain(*c);
 }
 
 void Endpoint::send(PlanReplyOut reply, const std::optional<ClientKey>& requester) { deliver(std::move(reply), requester); }
 void Endpoint::send(StepReplyOut reply, const std::optional<ClientKey>& requester) { deliver(std::move(reply), requester); }
 
-void Endpoint::flush_outbox() {
-  std::lock_guard lock(outbox_mutex_);
-  for (auto it = outbox_.begin(); it != outbox_.end();) {
-    std::deque<Reply>& waiting = it->second;
-    while (!waiting.empty()) {
-      const dds_entity_t writer = std::holds_alternative<PlanReplyOut>(waiting.front()) ? plan_writer_.get() : step_writer_.get();
-      if (!reader_matched(writer, it->first)) break;
-      write(waiting.front());
-      waiting.pop_front();
+void Endpoint::flush_outboxes() {
+  std::vector<std::shared_ptr<Channel>> all;
+  {
+    std::lock_guard lock(channels_mutex_);
+    for (const auto& [key, c] : channels_) all.push_back(c);
+  }
+  for (const auto& c : all) {
+    std::lock_guard lock(c->m);
+    for (const dds_entity_t w : {c->plan_writer.get(), c->step_writer.get()}) {
+      dds_publication_matched_status_t st;
+      dds_get_publication_matched_status(w, &st);  // resets the waitset's trigger
     }
-    it = waiting.empty() ? outbox_.erase(it) : std::next(it);
+    drain(*c);
   }
 }
 
 std::size_t Endpoint::waiting_replies() const {
-  std::lock_guard lock(outbox_mutex_);
+  std::lock_guard lock(channels_mutex_);
   std::size_t n = 0;
-  for (const auto& [key, replies] : outbox_) n += replies.size();
+  for (const auto& [key, c] : channels_) {
+    std::lock_guard busy(c->m);
+    n += c->outbox.size();
+  }
   return n;
 }
 
@@ -155,31 +168,25 @@ std::vector<ClientKey> Endpoint::forget_departed() {
   std::set<dds_instance_handle_t> live;
   for (const dds_entity_t r : {plan_reader_.get(), step_reader_.get()})
     for (const dds_instance_handle_t h : matched_publications(r)) live.insert(h);
-  std::set<ClientKey> before, after;
+  std::set<ClientKey> still;
   {
     std::lock_guard lock(writers_mutex_);
-    for (const auto& [h, k] : writers_) before.insert(k);
     std::erase_if(writers_, [&](const auto& w) { return live.count(w.first) == 0; });
-    for (const auto& [h, k] : writers_) after.insert(k);
-  }
-  std::set<ClientKey> readers;
-  {
-    std::lock_guard lock(matched_mutex_);
-    matched_.clear();
-    for (const dds_entity_t w : {plan_writer_.get(), step_writer_.get()})
-      for (const dds_guid_t& g : matched_reader_participants(w)) {
-        matched_.insert({w, key_of(g)});
-        readers.insert(key_of(g));
-      }
+    for (const auto& [h, k] : writers_) still.insert(k);
   }
   std::vector<ClientKey> gone;
-  for (const ClientKey& k : before)
-    if (!after.count(k) && !readers.count(k)) gone.push_back(k);
-  {
-    std::lock_guard lock(outbox_mutex_);  // replies to a participant with no writer and no reader left have no one to go to
-    std::erase_if(outbox_, [&](const auto& kv) { return !after.count(kv.first) && !readers.count(kv.first); });
+  std::lock_guard lock(channels_mutex_);
+  for (auto it = channels_.begin(); it != channels_.end();) {
+    // a client with no request writer left and no reply reader matched has gone; its channel goes with it
+    const bool reading = matched_readers(it->second->plan_writer.get()) + matched_readers(it->second->step_writer.get()) > 0;
+    if (still.count(it->first) || reading) {
+      ++it;
+      continue;
+    }
+    gone.push_back(it->first);
+    for (const dds_entity_t w : {it->second->plan_writer.get(), it->second->step_writer.get()}) dds_waitset_detach(waitset_.get(), w);
+    it = channels_.erase(it);
   }
-  flush_outbox();
   return gone;
 }
 

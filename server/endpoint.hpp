@@ -1,15 +1,18 @@
-// The server's DDS side, in its partition: the request readers (plans through a waitset on the server's loop
-// thread, steps by a listener on Cyclone's receive thread: neither does more than decode and hand on), the
-// reply writers, and the status writer. A reply goes out as soon as its work is done if the requester's reply
-// reader is matched (a reply written before would be lost: discovery is not symmetric in time); otherwise it
-// waits in a bounded outbox per requester, sent when that reader matches and dropped when the requester goes.
-// No worker ever waits for a client.
+// The server's DDS side. Requests come in the server's partition (plans through a waitset on the server's loop
+// thread, steps by a listener on Cyclone's receive thread: neither does more than decode and hand on). Replies
+// go to each client through reply writers of its own, in a partition named by the client's participant GUID
+// (wire::reply_partition), created at its first reply: a client that stops reading fills only its own writers'
+// history and holds back no other client. A reply is written as soon as its work is done if the client's reply
+// reader is matched and its writer has room (writes never block: a full history returns at once); otherwise it
+// waits in a bounded outbox of that client, written when the reader matches or room comes, and dropped when the
+// client goes. No worker ever waits for a client.
 #pragma once
 
 #include <chrono>
 #include <deque>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <unordered_map>
@@ -33,7 +36,7 @@ struct EndpointOptions {
   dds_domainid_t domain = 42;
   std::string dds_config;
   int lease_ms = 1500;
-  std::size_t outbox_per_client = 64;  // replies kept for a requester whose reader has not matched yet
+  std::size_t outbox_per_client = 256;  // replies kept for a client whose reader has not matched, or has no room
 };
 
 class Endpoint {
@@ -45,17 +48,17 @@ class Endpoint {
   Endpoint& operator=(const Endpoint&) = delete;
 
   const std::string& partition() const { return partition_; }
-  // Waits up to `timeout` for plan requests or a newly matched reply reader; hands on what came, sends what waited.
+  // Waits up to `timeout` for plan requests or a newly matched reply reader; hands on what came, writes what waited.
   void poll(std::chrono::milliseconds timeout);
   // Stops the step listener and hands on the step requests still in the reader (when shutting down).
   void stop_listening();
 
-  // From any thread.
+  // From any thread. A reply without a known requester has no channel to go to and is dropped (logged).
   void send(wire::PlanReplyOut reply, const std::optional<ClientKey>& requester);
   void send(wire::StepReplyOut reply, const std::optional<ClientKey>& requester);
 
-  // Once a second: forgets the writers and readers of clients that have gone (and their waiting replies);
-  // returns the participants that went, for their sessions to end.
+  // Once a second: forgets the clients that have gone (their request writers, reply channels and waiting
+  // replies); returns them, for their sessions and queued requests to go too.
   std::vector<ClientKey> forget_departed();
   std::size_t clients() const;
   std::size_t waiting_replies() const;
@@ -65,13 +68,20 @@ class Endpoint {
 
  private:
   using Reply = std::variant<wire::PlanReplyOut, wire::StepReplyOut>;
+  // One client's reply writers, in its own partition, and what waits to be written to it.
+  struct Channel {
+    std::mutex m;
+    wire::Entity publisher, plan_writer, step_writer;
+    std::deque<Reply> outbox;
+  };
   std::optional<ClientKey> requester_of(dds_entity_t reader, dds_instance_handle_t publication);
   void take_plans();
   void take_steps();
-  bool reader_matched(dds_entity_t writer, const ClientKey& key);
+  std::shared_ptr<Channel> channel(const ClientKey& key);  // made at the client's first reply
   void deliver(Reply reply, const std::optional<ClientKey>& requester);
-  void write(const Reply& reply);
-  void flush_outbox();
+  // Writes the channel's waiting replies in order while its reader is matched and its writers have room (c.m held).
+  void drain(Channel& c);
+  void flush_outboxes();
 
   EndpointOptions opt_;
   std::string id_, partition_;
@@ -79,15 +89,13 @@ class Endpoint {
   std::function<void(StepJob)> on_step_;
   wire::Participant participant_;
   wire::Topics topics_;
-  wire::Entity sub_, pub_, plan_reader_, step_reader_, plan_writer_, step_writer_, status_writer_, waitset_, plan_cond_;
+  wire::Entity sub_, plan_reader_, step_reader_, status_writer_, waitset_, plan_cond_;
   wire::StatusMsg status_{};
 
   mutable std::mutex writers_mutex_;
   std::unordered_map<dds_instance_handle_t, ClientKey> writers_;  // request writer -> its participant
-  mutable std::mutex matched_mutex_;
-  std::set<std::pair<dds_entity_t, ClientKey>> matched_;  // reply writer x requester whose reader it matches
-  mutable std::mutex outbox_mutex_;
-  std::map<ClientKey, std::deque<Reply>> outbox_;
+  mutable std::mutex channels_mutex_;  // the map; each channel has its own lock
+  std::map<ClientKey, std::shared_ptr<Channel>> channels_;
 };
 
 }  // namespace eyeplant::server

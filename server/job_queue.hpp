@@ -1,44 +1,68 @@
-// The queue between the DDS reader thread (decode and enqueue only) and the worker pool. An idle worker looks
-// for work for a short while before it blocks: a request that follows its predecessor's reply closely (a step
-// session) then starts without a futex wake-up, which costs tens of microseconds on a busy machine.
+// The queue between the endpoint (decode and enqueue only) and the worker pool, fair between clients: each
+// client's jobs wait in a queue of their own, bounded, and the workers take them client by client in turn, so a
+// client with many requests queued delays another client's request by at most one job per worker. An idle worker
+// looks for work for a short while before it blocks: a request that follows its predecessor's reply closely (a
+// step session) then starts without a futex wake-up, which costs tens of microseconds on a busy machine.
 #pragma once
 
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
-#include <thread>
 #include <deque>
+#include <map>
 #include <mutex>
 #include <optional>
+#include <thread>
 
 namespace eyeplant::server {
 
-template <class Job>
-class JobQueue {
+template <class Key, class Job>
+class FairQueue {
  public:
-  explicit JobQueue(std::chrono::microseconds spin = std::chrono::microseconds(200)) : spin_(spin) {}
+  explicit FairQueue(std::size_t per_key, std::chrono::microseconds spin = std::chrono::microseconds(200)) : per_key_(per_key), spin_(spin) {}
 
-  void push(Job j) {
+  // False (and the job stays with the caller) when the key has per_key jobs waiting already, or the queue is closed.
+  bool push(const Key& key, Job& j) {
     {
       std::lock_guard lock(m_);
-      q_.push_back(std::move(j));
-      size_.store(q_.size(), std::memory_order_release);
+      if (closed_) return false;
+      std::deque<Job>& q = queues_[key];
+      if (q.size() >= per_key_) return false;
+      q.push_back(std::move(j));
+      size_.store(++count_, std::memory_order_release);
     }
     cv_.notify_one();
+    return true;
   }
-  // Blocks until a job or close(); empty once closed and drained.
+  // The next key's oldest job, keys in turn; blocks until a job or close(); empty once closed and drained.
   std::optional<Job> pop() {
     for (const auto until = std::chrono::steady_clock::now() + spin_;
          size_.load(std::memory_order_acquire) == 0 && std::chrono::steady_clock::now() < until;)
       std::this_thread::yield();
     std::unique_lock lock(m_);
-    cv_.wait(lock, [&] { return closed_ || !q_.empty(); });
-    if (q_.empty()) return std::nullopt;
-    Job j = std::move(q_.front());
-    q_.pop_front();
-    size_.store(q_.size(), std::memory_order_release);
+    cv_.wait(lock, [&] { return closed_ || count_ > 0; });
+    if (count_ == 0) return std::nullopt;
+    auto it = queues_.upper_bound(last_);  // the key after the one served last, round the ring
+    if (it == queues_.end()) it = queues_.begin();
+    last_ = it->first;
+    Job j = std::move(it->second.front());
+    it->second.pop_front();
+    if (it->second.empty()) queues_.erase(it);
+    size_.store(--count_, std::memory_order_release);
     return j;
   }
+  // Drops what a key still has waiting (its client has gone); returns how many.
+  std::size_t drop(const Key& key) {
+    std::lock_guard lock(m_);
+    const auto it = queues_.find(key);
+    if (it == queues_.end()) return 0;
+    const std::size_t n = it->second.size();
+    count_ -= n;
+    size_.store(count_, std::memory_order_release);
+    queues_.erase(it);
+    return n;
+  }
+  // From now on push() refuses; pop() hands out what is queued, then returns empty.
   void close() {
     {
       std::lock_guard lock(m_);
@@ -46,17 +70,21 @@ class JobQueue {
     }
     cv_.notify_all();
   }
-  std::size_t size() const {
+  std::size_t size() const { return size_.load(std::memory_order_acquire); }
+  bool closed() const {
     std::lock_guard lock(m_);
-    return q_.size();
+    return closed_;
   }
 
  private:
   mutable std::mutex m_;
   std::condition_variable cv_;
-  std::deque<Job> q_;
+  std::map<Key, std::deque<Job>> queues_;  // only keys with jobs waiting
+  Key last_{};
+  std::size_t count_ = 0;
   std::atomic<std::size_t> size_{0};
   bool closed_ = false;
+  std::size_t per_key_;
   std::chrono::microseconds spin_;
 };
 

@@ -34,6 +34,12 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--session-idle-s", o.session_idle_s, "step sessions idle this long expire")->capture_default_str()->check(CLI::Range(1, 86400));
   app.add_option("--lease-ms", o.lease_ms, "liveliness lease of the status")->capture_default_str()->check(CLI::Range(100, 60000));
+  app.add_option("--queued-per-client", o.queued_per_client, "requests one client may have waiting for a worker")
+      ->capture_default_str()->check(CLI::Range(1, 100000));
+  app.add_option("--replies-per-client", o.replies_per_client, "replies kept for a client whose reply reader has not matched yet")
+      ->capture_default_str()->check(CLI::Range(1, 100000));
+  app.add_option("--sessions-per-client", o.sessions_per_client, "step sessions one client may hold open")
+      ->capture_default_str()->check(CLI::Range(1, 100000));
   CLI11_PARSE(app, argc, argv);
   spdlog::set_default_logger(spdlog::stderr_color_mt("eyeplant-server"));
   spdlog::set_pattern("%^%l%$: %v");

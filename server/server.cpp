@@ -49,10 +49,12 @@ void run_server(const ServerOptions& o, const std::atomic<bool>& stop) {
                       [](const std::string& s) { spdlog::info("{}", s); });
   const std::string plant = plant_hash(planners.model().params());
   const std::string surrogate = surrogate_hash(planners.surrogate());  // loaded (or trained and cached) before announcing
-  Sessions sessions(planners, std::chrono::seconds(o.session_idle_s));
-  JobQueue<Job> queue;
-  Endpoint endpoint({o.domain, o.dds_config, o.lease_ms}, id, [&](PlanJob j) { queue.push(std::move(j)); },
-                    [&](StepJob j) { queue.push(std::move(j)); });
+  Sessions sessions(planners, std::chrono::seconds(o.session_idle_s), static_cast<std::size_t>(o.sessions_per_client));
+  Jobs queue(static_cast<std::size_t>(o.queued_per_client));
+  Endpoint* reply_to = nullptr;  // set below: a refusal is answered from the endpoint's own threads
+  Endpoint endpoint({o.domain, o.dds_config, o.lease_ms, static_cast<std::size_t>(o.replies_per_client)}, id,
+                    [&](PlanJob j) { submit(queue, *reply_to, std::move(j), id); }, [&](StepJob j) { submit(queue, *reply_to, std::move(j), id); });
+  reply_to = &endpoint;
   Dispatcher dispatcher(queue, planners, sessions, endpoint, id, o.workers);
   auto status = [&] { return status_of(id, endpoint, dispatcher, sessions, plant, surrogate, o.workers); };
 
@@ -64,14 +66,18 @@ void run_server(const ServerOptions& o, const std::atomic<bool>& stop) {
     endpoint.poll(std::chrono::milliseconds(200));
     if (std::chrono::steady_clock::now() - last_upkeep > std::chrono::seconds(1)) {
       sessions.expire_idle();
-      for (const ClientKey& gone : endpoint.forget_departed()) sessions.forget(gone);
+      for (const ClientKey& gone : endpoint.forget_departed()) {
+        sessions.forget(gone);
+        if (const std::size_t dropped = queue.drop(gone)) spdlog::info("server {}: dropped {} request(s) of a client that has gone", id, dropped);
+      }
       endpoint.publish(status());
       last_upkeep = std::chrono::steady_clock::now();
     }
   }
   spdlog::info("server {} stopping: {} queued request(s) get a shutting-down reply, work in flight finishes", id, dispatcher.queued());
-  endpoint.stop_listening();
   endpoint.withdraw_status();  // first, so that clients stop sending here while the rest is answered
+  dispatcher.stop_taking();    // what is queued and what still comes is answered with shutting_down
+  endpoint.stop_listening();
   dispatcher.stop();
   spdlog::info("server {} stopped after serving {} request(s)", id, dispatcher.served());
 }

@@ -21,6 +21,11 @@ struct ServerOptions {
   std::string surrogate;    // model file; default the plant's cached one (trained when absent)
   int session_idle_s = 300;
   int lease_ms = 1500;
+  // What one client (one DDS participant) may hold at this server at once: requests waiting for a worker,
+  // replies waiting for its reply reader, and open step sessions.
+  int queued_per_client = 256;
+  int replies_per_client = 256;
+  int sessions_per_client = 64;
 };
 
 // Runs until `stop` becomes true; then withdraws its status, answers what is queued with a shutting-down

@@ -6,7 +6,8 @@ namespace eyeplant::server {
 
 using wire::ReplyStatus;
 
-Sessions::Sessions(PlannerSet& planners, std::chrono::seconds idle) : planners_(planners), idle_(idle) {}
+Sessions::Sessions(PlannerSet& planners, std::chrono::seconds idle, std::size_t per_client)
+    : planners_(planners), idle_(idle), per_client_(per_client) {}
 
 std::size_t Sessions::size() const {
   std::lock_guard lock(m_);
@@ -34,6 +35,8 @@ std::shared_ptr<Sessions::Session> Sessions::open(const ClientKey& client, bool 
   if (surrogate) s->narx.emplace((Vec6() << initial, Vec3::Zero()).finished());
   else s->integrator = make_integrator(planners_.model());
   std::lock_guard lock(m_);
+  const auto held = std::count_if(sessions_.begin(), sessions_.end(), [&](const auto& kv) { return kv.first.first == client; });
+  if (static_cast<std::size_t>(held) >= per_client_) return nullptr;
   id = next_id_++;
   sessions_[{client, id}] = s;
   return s;
@@ -47,13 +50,13 @@ std::shared_ptr<Sessions::Session> Sessions::find(const ClientKey& client, std::
 
 StepOutcome Sessions::step(const ClientKey& client, std::uint64_t id, bool surrogate, const Vec3& initial, const std::vector<Vec6>& u) {
   StepOutcome out;
-  for (const Vec6& c : u)
-    if (!c.allFinite()) {
+  const RangeParams& ranges = planners_.model().params().ranges;
+  for (std::size_t k = 0; k < u.size(); ++k)
+    if (std::string why = command_range_violation(ranges, u[k]); !why.empty()) {
       out.status = ReplyStatus::InvalidRequest;
-      out.message = "a command is not finite";
+      out.message = "command " + std::to_string(k) + ": " + why + "; nothing was stepped";
       return out;
     }
-  const RangeParams& ranges = planners_.model().params().ranges;
   std::shared_ptr<Session> s;
   if (id == 0) {
     if (std::string why = orientation_range_violation(ranges, initial, "the initial"); !why.empty()) {
@@ -62,7 +65,12 @@ StepOutcome Sessions::step(const ClientKey& client, std::uint64_t id, bool surro
       return out;
     }
     if (surrogate) planners_.surrogate();  // loaded (or trained) before the session counts
-    s = open(client, surrogate, initial, id);
+    if (!(s = open(client, surrogate, initial, id))) {
+      out.status = ReplyStatus::OverLimit;
+      out.message = "this client holds " + std::to_string(per_client_) + " open sessions, the most a client may; reuse one or let one expire (" +
+                    std::to_string(idle_.count()) + " s idle)";
+      return out;
+    }
   } else if (!(s = find(client, id))) {
     out.status = ReplyStatus::UnknownSession;
     out.message = "no session " + std::to_string(id) + " for this client (never opened by it, or expired after " +
@@ -88,7 +96,7 @@ void Sessions::step_physics(Session& s, const std::vector<Vec6>& u, StepOutcome&
   s.t_ms += 1e3 * planners_.model().params().integrator.sample_time * static_cast<double>(t.samples.size() - 1);
   s.state = t.final_state;
   out.states = std::move(t.samples);
-  if (!t.ok()) {
+  if (!t.ok()) {  // the states up to there are kept; the session stays at the last state in range
     out.status = ReplyStatus::OutOfRange;
     out.message = t.message;
   }
@@ -103,9 +111,19 @@ void Sessions::step_surrogate(Session& s, const std::vector<Vec6>& u, StepOutcom
     x.omega = n.state().tail<3>();
     return x;
   };
+  const RangeParams& ranges = planners_.model().params().ranges;
   out.states.push_back(sample(*s.narx));
   for (const Vec6& c : u) {
+    const NarxStepper before = *s.narx;
     s.narx->step(net, c);
+    const Vec3 r = s.narx->state().head<3>();
+    if (!s.narx->state().allFinite() || !orientation_in_range(ranges, r)) {
+      *s.narx = before;  // the session stays where the surrogate was still in range
+      out.status = ReplyStatus::OutOfRange;
+      out.message = "the surrogate left the configured range at t = " + std::to_string(static_cast<int>(before.t_ms() + net.step_ms)) + " ms: " +
+                    (s.narx->state().allFinite() ? orientation_range_violation(ranges, r, "the orientation") : "its state is no longer finite");
+      return;
+    }
     out.states.push_back(sample(*s.narx));
   }
 }

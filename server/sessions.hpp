@@ -1,6 +1,8 @@
 // Step sessions: each keeps its own plant (or surrogate) state between step requests. A session belongs to the
 // participant that opened it, as DDS identifies that participant (its GUID), not to a number the client
-// writes; it expires when idle. No DDS in here.
+// writes; it expires when idle, and a participant holds a bounded number. Every command and initial state is
+// checked against the plant's ranges (plant/plant_ranges.hpp) before it is stepped, and a state that leaves the
+// range ends the request with out_of_range and the states up to there. No DDS in here.
 #pragma once
 
 #include <array>
@@ -33,7 +35,8 @@ struct StepOutcome {
 
 class Sessions {
  public:
-  Sessions(PlannerSet& planners, std::chrono::seconds idle);
+  // `per_client`: the sessions one participant may hold open at once.
+  Sessions(PlannerSet& planners, std::chrono::seconds idle, std::size_t per_client = 64);
   // session 0 opens a new one at rest at `initial` (physics: 1 ms steps; surrogate: its 3 ms steps).
   StepOutcome step(const ClientKey& client, std::uint64_t session, bool surrogate, const Vec3& initial, const std::vector<Vec6>& u);
   void expire_idle();
@@ -51,6 +54,7 @@ class Sessions {
     double t_ms = 0.0;
     std::chrono::steady_clock::time_point used;
   };
+  // Empty when the participant holds its limit of sessions.
   std::shared_ptr<Session> open(const ClientKey& client, bool surrogate, const Vec3& initial, std::uint64_t& id);
   std::shared_ptr<Session> find(const ClientKey& client, std::uint64_t id) const;
   void step_physics(Session& s, const std::vector<Vec6>& u, StepOutcome& out);
@@ -58,6 +62,7 @@ class Sessions {
 
   PlannerSet& planners_;
   std::chrono::seconds idle_;
+  std::size_t per_client_;
   mutable std::mutex m_;
   std::map<std::pair<ClientKey, std::uint64_t>, std::shared_ptr<Session>> sessions_;
   std::uint64_t next_id_ = 1;

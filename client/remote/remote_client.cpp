@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <deque>
+#include <limits>
 #include <stdexcept>
 #include <thread>
 
@@ -16,6 +17,7 @@ struct RemoteClient::Link {
   dds_instance_handle_t status_writer = 0;  // the server's incarnation: a restart under the same id changes it
   Entity publisher, subscriber, plan_writer, plan_reader, step_writer, step_reader, plan_cond, step_cond;
   std::set<std::int64_t> pending;  // request sequence numbers sent here and not answered
+  std::size_t cap = std::numeric_limits<std::size_t>::max();  // the most it takes at once from this client, once it has said so (over_limit)
 };
 
 namespace {
@@ -24,11 +26,6 @@ std::uint64_t random_id() {
   return (static_cast<std::uint64_t>(rd()) << 32) ^ rd() ^ static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
 }
 
-uint32_t matched_writers(dds_entity_t reader) {
-  dds_subscription_matched_status_t st;
-  check(dds_get_subscription_matched_status(reader, &st), "reading the subscription-matched status");
-  return st.current_count;
-}
 }  // namespace
 
 RemoteClient::RemoteClient(const RemoteOptions& o) : opt_(o), client_id_(random_id()) {
@@ -71,7 +68,9 @@ std::unique_ptr<RemoteClient::Link> RemoteClient::open_link(const std::string& i
   l->id = id;
   const std::string part = server_partition(id);
   l->publisher = make_publisher(participant_->get(), part);
-  l->subscriber = make_subscriber(participant_->get(), part);
+  dds_guid_t me;
+  check(dds_get_guid(participant_->get(), &me), "reading this participant's GUID");
+  l->subscriber = make_subscriber(participant_->get(), reply_partition(id, me));  // the server writes our replies there
   Qos rpc;
   set_rpc_qos(rpc.get());
   l->plan_writer = Entity(dds_create_writer(l->publisher.get(), topics_->plan_request.get(), rpc.get(), nullptr), "creating a plan request writer");
@@ -87,9 +86,10 @@ std::unique_ptr<RemoteClient::Link> RemoteClient::open_link(const std::string& i
   return l;
 }
 
+// A server takes our requests once its readers match our writers; its reply writers for us are made at our first
+// request, and it keeps our replies until they match our readers.
 bool RemoteClient::usable(const Link& l) const {
-  return l.alive && matched_readers(l.plan_writer.get()) > 0 && matched_writers(l.plan_reader.get()) > 0 &&
-         matched_readers(l.step_writer.get()) > 0 && matched_writers(l.step_reader.get()) > 0;
+  return l.alive && matched_readers(l.plan_writer.get()) > 0 && matched_readers(l.step_writer.get()) > 0;
 }
 
 std::vector<std::string> RemoteClient::live_servers() const {
@@ -114,7 +114,7 @@ void RemoteClient::wait_for_servers(std::size_t count) {
 RemoteClient::Link* RemoteClient::pick_server() {
   Link* best = nullptr;
   for (auto& [id, l] : links_)
-    if (usable(*l) && (!best || l->pending.size() < best->pending.size())) best = l.get();
+    if (usable(*l) && l->pending.size() < l->cap && (!best || l->pending.size() < best->pending.size())) best = l.get();
   return best;
 }
 
@@ -177,6 +177,12 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
           // the server is going away: send nothing more there, and ask another for all it still owes
           waiting.push_front(it->second);
           l->alive = false;
+          return;
+        }
+        if (m.status == eyeplant_srv_dds__STATUS_OVER_LIMIT) {
+          // this client has as much queued there as a client may: send it again later, and no more at once
+          waiting.push_front(it->second);
+          l->cap = std::max<std::size_t>(1, l->pending.size());
           return;
         }
         answered.insert(it->second);

@@ -1,5 +1,6 @@
 #include "experiments/stimulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -19,7 +20,11 @@ struct Response {
 };
 
 Response stimulate(const PretensionSolver& pre, const Vec3& r, int muscle, const StimulationOptions& o, std::ofstream& csv, const std::string& tag) {
-  const PlantModel& model = pre.model();
+  // the pulse stands for an electrical stimulation on top of the hold, not a motor's command: its runs accept
+  // commands up to the pulse's amplitude beyond the motor range
+  PlantParams params = pre.model().params();
+  params.ranges.command_margin = std::max(params.ranges.command_margin, o.amplitude_rad);
+  const PlantModel model(params);
   const Vec6 hold = pre.solve(r).u;
   const double sigma = o.fwhm_ms / 2.355;
   std::vector<Vec6> u(o.run_ms, hold);

@@ -15,7 +15,7 @@ Saccade join(Plan plan, Execution execution) {
   if (s.plan.predicted_at < run.samples.size())
     s.prediction_error_deg = rotation_between_deg(s.plan.predicted_end, run.samples[s.plan.predicted_at].r);
   if (!run.ok()) {
-    s.status = run.status == RunStatus::Runaway ? PlanStatus::OutOfRange : PlanStatus::SolverFailed;
+    s.status = run.status == RunStatus::Failed ? PlanStatus::SolverFailed : PlanStatus::OutOfRange;
     s.message = "the run of the plan stopped: " + run.message;
   }
   return s;

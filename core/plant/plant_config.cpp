@@ -81,7 +81,8 @@ json plant_params_to_json(const PlantParams& p) {
         {"runaway_angle_deg", canonical(p.ranges.runaway_angle_deg)},
         {"tension_floor_N", canonical(p.ranges.tension_floor)},
         {"motor_min_rad", canonical(p.ranges.motor_min)},
-        {"motor_max_rad", canonical(p.ranges.motor_max)}}},
+        {"motor_max_rad", canonical(p.ranges.motor_max)},
+        {"command_margin_rad", canonical(p.ranges.command_margin)}}},
       {"integrator",
        {{"method", integrator_name(p.integrator.kind)},
         {"sample_time_s", canonical(p.integrator.sample_time)},
@@ -137,7 +138,8 @@ PlantParams plant_params_from_json(const json& j, const PlantParams& base) {
                     {"runaway_angle_deg", [&](const json& x, const std::string& g) { p.ranges.runaway_angle_deg = number(x, g); }},
                     {"tension_floor_N", [&](const json& x, const std::string& g) { p.ranges.tension_floor = number(x, g); }},
                     {"motor_min_rad", [&](const json& x, const std::string& g) { p.ranges.motor_min = number(x, g); }},
-                    {"motor_max_rad", [&](const json& x, const std::string& g) { p.ranges.motor_max = number(x, g); }}});
+                    {"motor_max_rad", [&](const json& x, const std::string& g) { p.ranges.motor_max = number(x, g); }},
+                    {"command_margin_rad", [&](const json& x, const std::string& g) { p.ranges.command_margin = number(x, g); }}});
      }},
     {"integrator", [&](const json& v, const std::string& f) {
        apply(v, f, {{"method", [&](const json& x, const std::string& g) {

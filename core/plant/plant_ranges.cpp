@@ -17,6 +17,25 @@ bool state_in_range(const RangeParams& ranges, const PlantState& s) {
          s.head_omega_body.allFinite() && rotation_from_primary_deg(s.eye_in_head) <= ranges.runaway_angle_deg;
 }
 
+bool command_in_range(const RangeParams& ranges, const Vec6& u) {
+  return u.allFinite() && u.minCoeff() >= ranges.motor_min - ranges.command_margin && u.maxCoeff() <= ranges.motor_max + ranges.command_margin;
+}
+
+std::string command_range_violation(const RangeParams& ranges, const Vec6& u) {
+  if (command_in_range(ranges, u)) return {};
+  int m = 0;
+  for (int i = 0; i < kCables; ++i)
+    if (!std::isfinite(u(i)) || u(i) < ranges.motor_min - ranges.command_margin || u(i) > ranges.motor_max + ranges.command_margin) {
+      m = i;
+      break;
+    }
+  std::ostringstream why;
+  why << "the command u_" << kCableNames[m] << " = " << u(m) << " rad lies outside the accepted "
+      << ranges.motor_min - ranges.command_margin << " .. " << ranges.motor_max + ranges.command_margin
+      << " rad (ranges.motor_min_rad .. motor_max_rad, widened by ranges.command_margin_rad)";
+  return why.str();
+}
+
 std::string orientation_range_violation(const RangeParams& ranges, const Vec3& r, const std::string& what) {
   if (orientation_in_range(ranges, r)) return {};
   std::ostringstream why;

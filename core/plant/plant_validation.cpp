@@ -87,6 +87,8 @@ void validate_plant_params(const PlantParams& p) {
   if (!std::isfinite(g.motor_min)) refuse("ranges.motor_min_rad", "must be a finite number");
   if (!std::isfinite(g.motor_max) || g.motor_max <= g.motor_min)
     refuse("ranges.motor_max_rad", "must be a finite number above ranges.motor_min_rad");
+  non_negative("ranges.command_margin_rad", g.command_margin);
+  if (g.command_margin > 100.0) refuse("ranges.command_margin_rad", "must be at most 100 rad (got " + str(g.command_margin) + ")");
 
   const IntegratorParams& it = p.integrator;
   positive("integrator.sample_time_s", it.sample_time);

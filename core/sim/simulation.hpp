@@ -24,11 +24,13 @@ struct Sample {
   bool slack() const { return slack_mask != 0; }
 };
 
-enum class RunStatus { Completed, Runaway, Failed };
+// Runaway: the state left the range; CommandOutOfRange: a command outside the accepted range (plant_ranges.hpp)
+// came before the run ended; Failed: the integrator gave up.
+enum class RunStatus { Completed, Runaway, CommandOutOfRange, Failed };
 
 struct Trajectory {
   std::vector<Sample> samples;  // t = 0 .. N for N commands (fewer when the run stopped early)
-  PlantState final_state;
+  PlantState final_state;       // the last state within the range: the end of a completed run (the start, if it was not)
   RunStatus status = RunStatus::Completed;
   std::string message;  // why the run stopped early
   int slack_samples = 0;

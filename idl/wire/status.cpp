@@ -12,6 +12,7 @@ const char* to_string(ReplyStatus s) {
     case ReplyStatus::ShuttingDown: return "shutting_down";
     case ReplyStatus::InternalError: return "internal_error";
     case ReplyStatus::OutOfRange: return "out_of_range";
+    case ReplyStatus::OverLimit: return "over_limit";
   }
   return "internal_error";
 }
@@ -25,7 +26,8 @@ ReplyStatus reply_status_from(int32_t code) {
     case eyeplant_srv_dds__STATUS_UNKNOWN_SESSION:
     case eyeplant_srv_dds__STATUS_SHUTTING_DOWN:
     case eyeplant_srv_dds__STATUS_INTERNAL_ERROR:
-    case eyeplant_srv_dds__STATUS_OUT_OF_RANGE: return static_cast<ReplyStatus>(code);
+    case eyeplant_srv_dds__STATUS_OUT_OF_RANGE:
+    case eyeplant_srv_dds__STATUS_OVER_LIMIT: return static_cast<ReplyStatus>(code);
   }
   return ReplyStatus::InternalError;
 }

@@ -17,6 +17,7 @@ enum class ReplyStatus : int32_t {
   ShuttingDown = eyeplant_srv_dds__STATUS_SHUTTING_DOWN,
   InternalError = eyeplant_srv_dds__STATUS_INTERNAL_ERROR,
   OutOfRange = eyeplant_srv_dds__STATUS_OUT_OF_RANGE,
+  OverLimit = eyeplant_srv_dds__STATUS_OVER_LIMIT,
 };
 
 // "ok", "invalid_request", ... (the names plan JSON and saccades.csv use)

@@ -4,10 +4,22 @@ namespace eyeplant::wire {
 
 std::string server_partition(const std::string& server_id) { return "eyeplant." + server_id; }
 
+std::string reply_partition(const std::string& server_id, const dds_guid_t& client) {
+  static const char* hex = "0123456789abcdef";
+  std::string p = server_partition(server_id) + ".";
+  for (unsigned char b : client.v) p += hex[b >> 4], p += hex[b & 15];
+  return p;
+}
+
 void set_rpc_qos(dds_qos_t* q) {
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
   dds_qset_history(q, DDS_HISTORY_KEEP_ALL, 0);
   dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+}
+
+void set_reply_qos(dds_qos_t* q) {
+  set_rpc_qos(q);
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, 0);
 }
 
 void set_status_qos(dds_qos_t* q, int lease_ms) {

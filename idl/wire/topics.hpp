@@ -21,11 +21,17 @@ inline constexpr const char* kStepReplyTopic = "rr/eyeplant/stepReply";
 inline constexpr const char* kStatusTopic = "rt/eyeplant/server_status";
 inline constexpr dds_domainid_t kDefaultDomain = 42;
 
-// The partition in which a server takes its requests and writes its replies.
+// The partition in which a server takes its requests.
 std::string server_partition(const std::string& server_id);
+// The partition in which a server writes the replies to one client, named by the client's participant GUID: each
+// client has reply writers of its own, so that a client that stops reading holds back no other client's replies.
+std::string reply_partition(const std::string& server_id, const dds_guid_t& client);
 
 // Requests and replies: reliable, keep all (a burst into a shallow keep-last history would be lost silently).
 void set_rpc_qos(dds_qos_t* q);
+// A server's reply writers: as set_rpc_qos, but a write into a full history returns at once (DDS_RETCODE_TIMEOUT)
+// instead of blocking the worker: the reply waits aside and is written again later.
+void set_reply_qos(dds_qos_t* q);
 // Server status: reliable, transient-local, keep last 1 per server, with a liveliness lease.
 void set_status_qos(dds_qos_t* q, int lease_ms);
 

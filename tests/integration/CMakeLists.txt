@@ -7,7 +7,8 @@ function(eyeplant_process_tests target)
   eyeplant_process_program(${target} integration-tmp)
 endfunction()
 
-eyeplant_process_tests(eyeplant_integration_tests test_service.cpp test_security.cpp)
+eyeplant_process_tests(eyeplant_integration_tests service_env.cpp raw_participant.cpp request_fuzzer.cpp test_service.cpp test_security.cpp
+                       test_hostile.cpp)
 target_link_libraries(eyeplant_integration_tests PRIVATE eyeplant_remote eyeplant_core)
 
 # A small surrogate, trained once for all the tests that start servers.

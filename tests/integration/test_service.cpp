@@ -13,56 +13,15 @@
 #include <thread>
 
 #include "io/csv.hpp"
-#include "process.hpp"
-#include "remote/remote_client.hpp"
+#include "service_env.hpp"
 
 using namespace eyeplant;
 using eyeplant::test::Process;
 
 namespace {
+using Env = test::ServiceEnv;
+using test::goals_file;
 std::string s(int v) { return std::to_string(v); }
-
-struct Env {
-  std::string dir;
-  int domain;
-  Env(const std::string& name, int d) : dir(test::test_dir(name)), domain(d) {
-    setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 1);  // the servers' equilibrium map lands here
-  }
-  std::vector<std::string> dds() const { return {"--domain", s(domain), "--dds-config", EYEPLANT_DDS_CONFIG}; }
-  std::unique_ptr<Process> server(const std::string& id, int workers = 2, std::vector<std::string> extra = {}) const {
-    std::vector<std::string> argv = {EYEPLANT_SERVER_BIN, "--id", id, "--workers", s(workers), "--surrogate", EYEPLANT_TEST_SURROGATE};
-    argv.insert(argv.end(), extra.begin(), extra.end());
-    for (const auto& a : dds()) argv.push_back(a);
-    auto p = std::make_unique<Process>(argv, dir + "/" + id + "-" + s(++starts_) + ".log");
-    const bool ready = test::eventually([&] { return p->output().find("ready in domain") != std::string::npos || !p->running(); },
-                                        std::chrono::seconds(60));
-    EXPECT_TRUE(ready && p->running()) << p->output();
-    return p;
-  }
-  // options of an in-process client in this test's domain
-  client::RemoteOptions remote() const {
-    client::RemoteOptions o;
-    o.domain = domain;
-    o.dds_config = EYEPLANT_DDS_CONFIG;
-    return o;
-  }
-  std::vector<std::string> client(std::vector<std::string> args) const {
-    args.insert(args.begin(), EYEPLANT_BIN);
-    for (const auto& a : dds()) args.push_back(a);
-    return args;
-  }
-  mutable int starts_ = 0;
-};
-
-std::string goals_file(const std::string& dir, int n, unsigned seed) {
-  const std::string path = dir + "/goals.csv";
-  std::ofstream f(path);
-  f << "goal_az_deg,goal_el_deg\n";
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> az(-25.0, 25.0), el(-20.0, 20.0);
-  for (int i = 0; i < n; ++i) f << az(rng) << "," << el(rng) << "\n";
-  return path;
-}
 
 // index -> source of every row of a batch's saccades.csv; fails on a repeated index
 std::map<int, std::string> rows(const std::string& out) {

@@ -183,3 +183,25 @@ TEST(Cli, CostTableIsTheReadmesAndWeightsAreCheckedAgainstIt) {
   EXPECT_EQ(j["weights"]["accuracy"], 0.33);  // the linear default stays
   EXPECT_EQ(j["weights"]["window"], 3);
 }
+
+// 020: angles that would wrap are refused in degrees, and a step file beyond the wire's bound names the bound
+// before any server is sought.
+TEST(Cli, AnglesOutsideTheGoalRangeAndOversizeStepsAreRefusedInTheUsersUnits) {
+  for (const char* g : {"365,0", "-355,0", "999999725,0", "5,720", "50,0"}) {
+    const CliRun r = run(std::string("plan --planner linear --goal-deg ") + g);
+    EXPECT_EQ(r.status, 1) << g;
+    EXPECT_NE(r.output.find("lies outside the goal range of +-33.4 deg"), std::string::npos) << g << ": " << r.output;
+  }
+  const CliRun from = run("plan --planner linear --goal-deg 10,0 --from-deg 58,0");
+  EXPECT_EQ(from.status, 1);
+  EXPECT_NE(from.output.find("--from-deg: the azimuth 58 deg lies outside the goal range"), std::string::npos) << from.output;
+  const std::string path = temp("steps10001.csv");
+  {
+    std::ofstream f(path);
+    f << "t_ms,u_IR,u_MR,u_SR,u_LR,u_IO,u_SO\n";
+    for (int t = 0; t < 10001; ++t) f << t << ",2,2,2,2,2,2\n";
+  }
+  const CliRun step = run("step --commands " + path + " --out " + temp("o.csv") + " --domain 229 --discovery-timeout-s 0.2");
+  EXPECT_EQ(step.status, 1);
+  EXPECT_NE(step.output.find("at most 10000 commands per step request"), std::string::npos) << step.output;
+}

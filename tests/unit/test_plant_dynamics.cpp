@@ -6,6 +6,7 @@
 #include "integrate/rk4.hpp"
 #include "integrate/cvode.hpp"
 #include "plant/plant_ranges.hpp"
+#include "plant/plant_config.hpp"
 #include "plant_helpers.hpp"
 #include "sim/simulation.hpp"
 
@@ -159,5 +160,26 @@ TEST(PlantDynamics, RunawayIsDetectedAndStopsTheRun) {
   EXPECT_EQ(traj.status, RunStatus::Runaway);
   EXPECT_LT(traj.samples.size(), 3001u);
   EXPECT_NE(traj.message.find("runaway"), std::string::npos);
-  EXPECT_GT(rotation_angle(traj.final_state.eye_in_head) * kDegPerRad, p.ranges.runaway_angle_deg);
+  // the last sample shows where the eye went; the final state is the last one still in range
+  EXPECT_GT(rotation_from_primary_deg(traj.samples.back().r), p.ranges.runaway_angle_deg);
+  EXPECT_LE(rotation_angle(traj.final_state.eye_in_head) * kDegPerRad, p.ranges.runaway_angle_deg);
+}
+
+TEST(PlantDynamics, AbsurdCommandsEndTheRunWithASentenceAndNeverANumberThatIsNotFinite) {
+  // 020: commands of 1e9 rad used to drive the state to 7.6e18 rad/s and then NaN with a success status
+  const PlantModel& model = test::default_model();
+  Rk4Integrator rk4(model);
+  std::vector<Vec6> u(20, Vec6::Constant(2.0));
+  u[5](SO) = 1e9;
+  const Trajectory t = simulate(rk4, PlantState::at_rest(Vec3(0.0, -0.0139, 0.1732)), u);
+  EXPECT_EQ(t.status, RunStatus::CommandOutOfRange);
+  EXPECT_EQ(t.samples.size(), 6u);  // the samples before the refused command are kept
+  EXPECT_NE(t.message.find("u_SO = 1e+09 rad lies outside the accepted -5 .. 8 rad"), std::string::npos) << t.message;
+  // a state that is not finite ends the run too, and no sample holds a number that is not finite
+  PlantState broken = PlantState::at_rest(Vec3::Zero());
+  broken.eye_omega_body.x() = INFINITY;
+  const Trajectory w = simulate(rk4, broken, u);
+  EXPECT_EQ(w.status, RunStatus::Runaway);
+  EXPECT_TRUE(w.samples.empty());
+  EXPECT_NE(w.message.find("no longer finite"), std::string::npos) << w.message;
 }

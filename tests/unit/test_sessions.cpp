@@ -1,5 +1,6 @@
 // The service's pieces without DDS: step sessions belong to the participant that opened them and step as the
-// physics and the surrogate do; the job queue hands every job to exactly one worker, in order, and drains on close.
+// physics and the surrogate do; the job queue hands every job to exactly one worker, clients in turn, each client
+// bounded, and drains on close.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -15,7 +16,7 @@
 
 using namespace eyeplant;
 using eyeplant::server::ClientKey;
-using eyeplant::server::JobQueue;
+using eyeplant::server::FairQueue;
 using eyeplant::server::Sessions;
 using eyeplant::wire::ReplyStatus;
 
@@ -103,11 +104,11 @@ TEST(Sessions, BadInputIsRefusedAndIdleSessionsExpire) {
   EXPECT_EQ(sessions.size(), 0u);
 }
 
-TEST(JobQueue, HandsEachJobToOneWorkerInOrderAndDrainsOnClose) {
-  JobQueue<int> q(std::chrono::microseconds(0));
-  for (int i = 0; i < 3; ++i) q.push(i);
+TEST(FairQueue, HandsEachJobToOneWorkerInOrderAndDrainsOnClose) {
+  FairQueue<int, int> q(100000, std::chrono::microseconds(0));
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(q.push(1, i));
   EXPECT_EQ(q.size(), 3u);
-  EXPECT_EQ(*q.pop(), 0);  // first in, first out
+  EXPECT_EQ(*q.pop(), 0);  // first in, first out within a client
   std::atomic<int> sum{0}, count{0};
   std::vector<std::thread> workers;
   for (int w = 0; w < 3; ++w)
@@ -117,21 +118,41 @@ TEST(JobQueue, HandsEachJobToOneWorkerInOrderAndDrainsOnClose) {
         ++count;
       }
     });
-  for (int i = 3; i < 1000; ++i) q.push(i);
+  for (int i = 3; i < 1000; ++i) {
+    int job = i;
+    ASSERT_TRUE(q.push(i % 7, job));
+  }
   q.close();  // what was queued is still handed out, then pop() returns empty
   for (auto& t : workers) t.join();
   EXPECT_EQ(count.load(), 999);
   EXPECT_EQ(sum.load(), 999 * 1000 / 2);
   EXPECT_FALSE(q.pop().has_value());
+  int late = 5;
+  EXPECT_FALSE(q.push(1, late));  // closed
 }
 
-TEST(JobQueue, PopWaitsForAPush) {
-  JobQueue<int> q;
+TEST(FairQueue, ClientsTakeTurnsAndEachIsBounded) {
+  FairQueue<int, int> q(16, std::chrono::microseconds(0));
+  for (int i = 0; i < 16; ++i) ASSERT_TRUE(q.push(1, i));  // a client that queued 16
+  int one_more = 16;
+  EXPECT_FALSE(q.push(1, one_more));  // its bound
+  int other = 100;
+  ASSERT_TRUE(q.push(2, other));  // another client's one request
+  // the other client's request is among the first two served, not the 17th
+  const int first = *q.pop(), second = *q.pop();
+  ASSERT_TRUE(first == 100 || second == 100) << first << " " << second;
+  EXPECT_EQ(q.drop(1), 15u);  // what the first client still had waiting
+  EXPECT_EQ(q.size(), 0u);
+}
+
+TEST(FairQueue, PopWaitsForAPush) {
+  FairQueue<int, int> q(4);
   std::atomic<bool> got{false};
   std::thread t([&] { got = q.pop().value_or(-1) == 7; });
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
   EXPECT_FALSE(got.load());
-  q.push(7);
+  int seven = 7;
+  q.push(3, seven);
   t.join();
   EXPECT_TRUE(got.load());
 }

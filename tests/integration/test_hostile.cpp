@@ -1,0 +1,275 @@
+// What a hostile client finds (issue 20), tried for real: participants of their own that write the wire's types
+// with any numbers and any headers. No reply with status ok holds a number that is not finite or a state beyond
+// the range; a session answers only the participant that opened it; no client makes a worker wait or holds
+// another client's requests back; every client is bounded; a seeded fuzz of every field is answered throughout.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <set>
+#include <thread>
+
+#include "plant/plant_ranges.hpp"
+#include "raw_participant.hpp"
+#include "request_fuzzer.hpp"
+#include "service_env.hpp"
+
+using namespace eyeplant;
+using eyeplant::test::Process;
+using wire::ReplyStatus;
+
+namespace {
+using Env = test::ServiceEnv;
+
+double now_ms() { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+// Every number of a successful reply is finite and every state within the range.
+void expect_sound(const wire::StepAnswer& a, const std::string& what) {
+  if (a.status != ReplyStatus::Ok) return;
+  for (const Sample& x : a.states) {
+    ASSERT_TRUE(x.r.allFinite() && x.omega.allFinite() && x.tension.allFinite()) << what;
+    ASSERT_LE(rotation_from_primary_deg(x.r), default_plant_params().ranges.runaway_angle_deg) << what;
+  }
+}
+
+void expect_sound(const wire::PlanReplyMsg& m, const std::string& what) {
+  if (m.status != eyeplant_srv_dds__STATUS_OK) return;
+  for (uint32_t i = 0; i < m.commands._length; ++i)
+    for (double u : m.commands._buffer[i].u) ASSERT_TRUE(std::isfinite(u)) << what;
+  for (uint32_t i = 0; i < m.trajectory._length; ++i) {
+    const auto& s = m.trajectory._buffer[i];
+    const Vec3 r(s.r[0], s.r[1], s.r[2]);
+    ASSERT_TRUE(r.allFinite() && std::isfinite(s.w[0]) && std::isfinite(s.w[1]) && std::isfinite(s.w[2])) << what;
+    ASSERT_LE(rotation_from_primary_deg(r), default_plant_params().ranges.runaway_angle_deg) << what;
+  }
+  ASSERT_TRUE(std::isfinite(m.costs.total) && std::isfinite(m.final_error_deg)) << what;
+}
+
+// The round trip of one good linear plan from a well-behaved client, ms.
+double good_plan_ms(client::RemoteClient& c) {
+  PlanRequest r;
+  r.goal = rvec_from_az_el_deg(10.0, 5.0);
+  r.durations_ms = {70};
+  Saccade got;
+  const double t0 = now_ms();
+  c.plan_all({r}, "linear", 1, [&](const client::RemotePlan& p) { got = p.saccade; });
+  const double ms = now_ms() - t0;
+  EXPECT_TRUE(got.ok()) << got.message;
+  return ms;
+}
+
+wire::StepRequestMsg step_msg(std::uint64_t client, std::int64_t seq, std::uint64_t session, bool surrogate, const Vec3& initial,
+                              std::vector<wire::MotorMsg>& commands) {
+  wire::StepRequestMsg m{};
+  m.header = {client, seq};
+  m.session = session;
+  m.surrogate = surrogate;
+  m.initial_rvec = {initial.x(), initial.y(), initial.z()};
+  m.commands = {static_cast<uint32_t>(commands.size()), static_cast<uint32_t>(commands.size()), commands.data(), false};
+  return m;
+}
+
+std::size_t rss_kb(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
+  std::string key;
+  while (in >> key)
+    if (key == "VmRSS:") {
+      std::size_t kb = 0;
+      in >> kb;
+      return kb;
+    }
+  return 0;
+}
+}  // namespace
+
+TEST(Hostile, AbsurdNumbersAreRefusedAndNeverComeBackAsSuccess) {
+  const Env env("hostile_numbers", 141);
+  auto srv = env.server("s1");
+  client::RemoteClient c(env.remote());
+  c.wait_for_servers();
+  // 020's sequence: a command of 1e9 (and -6.9) from an off-centre start
+  const Vec3 start(0.0, -0.013926197555301612, 0.17319974391490844);
+  Vec6 absurd;
+  absurd << 2.0002, -6.8910, 2.0007, 1.9487, 1.9886, 1e9;
+  wire::StepAnswer a = c.step("s1", 0, false, start, {absurd});
+  EXPECT_EQ(a.status, ReplyStatus::InvalidRequest) << a.message;
+  EXPECT_NE(a.message.find("lies outside the accepted -5 .. 8 rad"), std::string::npos) << a.message;
+  Vec6 fine;
+  fine << 2.0, 2.0, 2.0, 2.0, 2.0, 2.0;
+  const wire::StepAnswer open = c.step("s1", 0, false, start, {fine});
+  ASSERT_EQ(open.status, ReplyStatus::Ok) << open.message;
+  Vec6 big, bigger;
+  big << 7.1092, 1.3340, 1.9940, 1.9092, 1.9590, 2.0198;
+  bigger << 2.0041, 1e9, 1.9755, 1.9174, 1.9856, 2.0150;
+  a = c.step("s1", open.session, false, Vec3::Zero(), {big, bigger});
+  EXPECT_EQ(a.status, ReplyStatus::InvalidRequest) << a.message;
+  const wire::StepAnswer after = c.step("s1", open.session, false, Vec3::Zero(), {fine});
+  ASSERT_EQ(after.status, ReplyStatus::Ok);
+  EXPECT_EQ(after.states.front().r, open.states.back().r);  // the refused request stepped nothing
+  // the surrogate's path checks the same range
+  a = c.step("s1", 0, true, Vec3::Zero(), std::vector<Vec6>(20, Vec6::Constant(10.0)));
+  EXPECT_EQ(a.status, ReplyStatus::InvalidRequest) << a.message;
+  a = c.step("s1", 0, true, Vec3::Zero(), std::vector<Vec6>(20, Vec6::Constant(-10.0)));
+  EXPECT_EQ(a.status, ReplyStatus::InvalidRequest) << a.message;
+  // within the accepted commands, whatever the surrogate and the physics make of them: never ok beyond the range
+  std::mt19937 rng(20);
+  std::uniform_real_distribution<double> u(-5.0, 8.0);
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<Vec6> cmds(300);
+    for (Vec6& x : cmds)
+      for (int m = 0; m < 6; ++m) x(m) = u(rng);
+    const wire::StepAnswer r = c.step("s1", 0, trial % 2 == 0, Vec3::Zero(), cmds);
+    expect_sound(r, "trial " + std::to_string(trial));
+    if (r.status == ReplyStatus::OutOfRange) {
+      EXPECT_NE(r.message.find("range"), std::string::npos) << r.message;
+    }
+  }
+  EXPECT_TRUE(srv->running());
+}
+
+TEST(Hostile, AForgedClientIdDoesNotReachAnotherParticipantsSession) {
+  const Env env("hostile_forgery", 142);
+  auto srv = env.server("s1");
+  client::RemoteClient owner(env.remote());
+  owner.wait_for_servers();
+  const wire::StepAnswer open = owner.step("s1", 0, false, Vec3::Zero(), std::vector<Vec6>(10, Vec6::Constant(2.0)));
+  ASSERT_EQ(open.status, ReplyStatus::Ok) << open.message;
+  test::RawParticipant intruder(env.domain, EYEPLANT_DDS_CONFIG, "s1");
+  intruder.wait_matched();
+  std::vector<wire::MotorMsg> push(50, wire::motor_msg((Vec6() << 2, 0.5, 2, 3.5, 2, 2).finished()));
+  // the owner's own client id and session, in a header the intruder writes
+  intruder.write(step_msg(owner.client_id(), 999999, open.session, false, Vec3::Zero(), push));
+  const std::optional<wire::StepAnswer> got = intruder.step_reply(owner.client_id(), 999999, std::chrono::seconds(10));
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(got->status, ReplyStatus::UnknownSession) << got->message;
+  EXPECT_TRUE(got->states.empty());
+  const wire::StepAnswer next = owner.step("s1", open.session, false, Vec3::Zero(), {Vec6::Constant(2.0)});
+  ASSERT_EQ(next.status, ReplyStatus::Ok);
+  EXPECT_EQ(next.states.front().r, open.states.back().r);  // untouched
+  EXPECT_EQ(next.states.front().t_ms, 10.0);
+}
+
+TEST(Hostile, NoClientHoldsAnotherBack) {
+  const Env env("hostile_stall", 143);
+  auto srv = env.server("s1");
+  client::RemoteClient good(env.remote());
+  good.wait_for_servers();
+  double base = 1e9;
+  for (int i = 0; i < 3; ++i) base = std::min(base, good_plan_ms(good));
+
+  // a participant with no reply reader: 4 invalid plans and 16 good ones whose replies can never be delivered
+  {
+    test::RawParticipant readerless(env.domain, EYEPLANT_DDS_CONFIG, "s1", false);
+    readerless.wait_matched();
+    for (int i = 0; i < 20; ++i) {
+      PlanRequest r;
+      r.goal = i < 4 ? Vec3(0.0, NAN, 0.0) : rvec_from_az_el_deg(-20.0 + 2.0 * i, 8.0);
+      readerless.write(wire::plan_request_msg({{77u, i + 1}, "narx", r, {}}).msg);
+    }
+    const double delayed = good_plan_ms(good);
+    std::printf("good plan: %.1f ms alone, %.1f ms beside a reader-less participant's 20 requests\n", base, delayed);
+    EXPECT_LT(delayed - base, 100.0);
+  }
+
+  // a client killed with 16 requests queued
+  const std::string goals = test::goals_file(env.dir, 400, 3), out = env.dir + "/out";
+  {
+    Process batch(env.client({"batch", "--goals", goals, "--out", out, "--planner", "narx", "--in-flight", "16"}), env.dir + "/batch.log");
+    ASSERT_TRUE(test::eventually([&] { return std::filesystem::exists(out + "/saccades.csv") && std::filesystem::file_size(out + "/saccades.csv") > 300; },
+                                 std::chrono::seconds(60)))
+        << batch.output();
+    batch.signal(SIGKILL);
+    batch.wait(std::chrono::seconds(5));
+  }
+  const double after_kill = good_plan_ms(good);
+  std::printf("good plan: %.1f ms right after a client was killed with 16 requests queued\n", after_kill);
+  EXPECT_LT(after_kill - base, 100.0);
+  EXPECT_TRUE(srv->running());
+}
+
+TEST(Hostile, EveryClientIsBoundedAndToldSo) {
+  const Env env("hostile_limits", 144);
+  auto srv = env.server("s1", 1, {"--sessions-per-client", "3", "--queued-per-client", "4"});
+  client::RemoteClient c(env.remote());
+  c.wait_for_servers();
+  for (int i = 0; i < 3; ++i) ASSERT_EQ(c.step("s1", 0, false, Vec3::Zero(), {Vec6::Constant(2.0)}).status, ReplyStatus::Ok);
+  const wire::StepAnswer fourth = c.step("s1", 0, false, Vec3::Zero(), {Vec6::Constant(2.0)});
+  EXPECT_EQ(fourth.status, ReplyStatus::OverLimit);
+  EXPECT_NE(fourth.message.find("holds 3 open sessions, the most a client may"), std::string::npos) << fourth.message;
+
+  test::RawParticipant flood(env.domain, EYEPLANT_DDS_CONFIG, "s1");
+  flood.wait_matched();
+  for (int i = 0; i < 40; ++i) {
+    PlanRequest r;
+    r.goal = rvec_from_az_el_deg(-20.0 + i, 5.0);
+    flood.write(wire::plan_request_msg({{88u, i + 1}, "narx", r, {}}).msg);
+  }
+  std::set<std::int64_t> answered;
+  int refused = 0;
+  flood.take_plan_replies(88u, [&](const wire::PlanReplyMsg& m) {
+    answered.insert(m.header.sequence_number);
+    if (m.status == eyeplant_srv_dds__STATUS_OVER_LIMIT) {
+      ++refused;
+      EXPECT_NE(wire::read_string(m.message).find("as many requests queued"), std::string::npos);
+    }
+    return answered.size() == 40;
+  }, std::chrono::seconds(60));
+  EXPECT_EQ(answered.size(), 40u);  // every request answered, refused or planned
+  EXPECT_GT(refused, 0);
+  // the well-behaved client with in-flight beyond the bound still gets everything done (it backs off)
+  std::vector<PlanRequest> many(12);
+  for (int i = 0; i < 12; ++i) many[i].goal = rvec_from_az_el_deg(2.0 * i - 10.0, 0.0), many[i].durations_ms = {70};
+  int ok = 0;
+  c.plan_all(many, "linear", 12, [&](const client::RemotePlan& p) { ok += p.saccade.ok(); });
+  EXPECT_EQ(ok, 12);
+}
+
+// A seeded fuzz of every field of both requests, bounded in time: every request is answered, none succeeds with
+// a number that is not finite or a state beyond the range, the server stays flat in memory and answers a good
+// plan promptly afterwards.
+TEST(Hostile, FuzzedRequestsAreAllAnsweredAndNoneSucceedsWithBadNumbers) {
+  const Env env("hostile_fuzz", 145);
+  auto srv = env.server("s1");
+  client::RemoteClient good(env.remote());
+  good.wait_for_servers();
+  test::RawParticipant fuzz(env.domain, EYEPLANT_DDS_CONFIG, "s1");
+  fuzz.wait_matched();
+  const std::uint64_t me = 4242;
+  test::RequestFuzzer fuzzer(2020, me);
+  const double rss0 = static_cast<double>(rss_kb(srv->pid()));
+  std::set<std::int64_t> plans_sent, steps_sent;
+  for (std::int64_t seq = 1; seq <= 600; ++seq) (fuzzer.write_one(fuzz, seq) ? plans_sent : steps_sent).insert(seq);
+  // beyond the wire's bounds a sample cannot even be written
+  {
+    wire::StepRequestMsg m{};
+    std::vector<wire::MotorMsg> u(10001);
+    m = step_msg(me, 100000, 0, false, Vec3::Zero(), u);
+    EXPECT_THROW(fuzz.write(m), wire::DdsError);
+  }
+  std::set<std::int64_t> answered;
+  fuzz.take_plan_replies(me, [&](const wire::PlanReplyMsg& m) {
+    EXPECT_TRUE(plans_sent.count(m.header.sequence_number)) << m.header.sequence_number;
+    EXPECT_TRUE(answered.insert(m.header.sequence_number).second) << "answered twice: " << m.header.sequence_number;
+    expect_sound(m, "plan " + std::to_string(m.header.sequence_number));
+    return answered.size() == plans_sent.size();
+  }, std::chrono::seconds(120));
+  EXPECT_EQ(answered.size(), plans_sent.size());
+  // every step request is answered to the participant that wrote it, whatever client id its header forged
+  std::size_t steps_answered = 0;
+  fuzz.take_step_replies([&](const wire::StepAnswer& a) {
+    EXPECT_TRUE(steps_sent.count(a.header.sequence_number)) << a.header.sequence_number;
+    expect_sound(a, "step " + std::to_string(a.header.sequence_number));
+    return ++steps_answered == steps_sent.size();
+  }, std::chrono::seconds(60));
+  EXPECT_EQ(steps_answered, steps_sent.size());
+  const double prompt = good_plan_ms(good);
+  const double rss1 = static_cast<double>(rss_kb(srv->pid()));
+  std::printf("fuzz: %zu plans and %zu steps; server RSS %.0f -> %.0f MB; a good plan afterwards in %.1f ms\n", plans_sent.size(),
+              steps_sent.size(), rss0 / 1024, rss1 / 1024, prompt);
+  EXPECT_LT(prompt, 100.0);
+  EXPECT_LT(rss1, rss0 + 64 * 1024);  // a bound on what 600 requests may leave behind
+  EXPECT_TRUE(srv->running());
+}
