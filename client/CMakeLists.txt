@@ -1,7 +1,7 @@
 # The `eyeplant` command-line tool: local science commands and the DDS clients (plan --remote, step, batch).
-add_library(eyeplant_remote STATIC remote/remote_client.cpp)
+add_library(eyeplant_remote STATIC remote/remote_client.cpp remote/remote_saccades.cpp)
 target_include_directories(eyeplant_remote PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(eyeplant_remote PUBLIC eyeplant_wire PRIVATE eyeplant_warnings spdlog::spdlog)
+target_link_libraries(eyeplant_remote PUBLIC eyeplant_wire eyeplant_experiments PRIVATE eyeplant_warnings spdlog::spdlog)
 
 # The robot bridge: serial framing, transports, the 1 kHz loop, and the controller's side of the streams.
 add_library(eyeplant_bridge STATIC

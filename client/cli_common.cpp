@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <sstream>
 
+#include "common/version.hpp"
+#include "io/plan_json.hpp"
+#include "planners/duration_search.hpp"
 #include "plant/plant_config.hpp"
 
 namespace eyeplant::cli {
@@ -114,15 +117,39 @@ void within_goal_range(double az, double el, const RangeParams& ranges, const st
 }
 }  // namespace
 
-PlanRequest plan_request_from(const std::string& goal_deg, const std::string& from_deg, int hold_ms, const RangeParams& ranges) {
-  PlanRequest req;
+void add_plan_options(CLI::App& cmd, PlanOptions& o) {
+  cmd.add_option("--durations", o.durations, "candidate durations in ms, e.g. 30,50,70 (default 30:20:210)");
+  cmd.add_option("--hold-ms", o.hold_ms, "fixation after the saccade in the executed commands (100-2000 ms)")->capture_default_str();
+  add_cost_options(cmd, o.costs);
+}
+
+PlanRequest plan_base(const PlanOptions& o) {
+  PlanRequest r;
+  if (!o.durations.empty()) r.durations_ms = parse_durations(o.durations);
+  r.hold_ms = o.hold_ms;
+  r.weights = cost_overrides(o.costs);
+  return r;
+}
+
+nlohmann::json provenance(const PlantParams& plant, const std::string& planner, const std::string& surrogate_hash, unsigned seed,
+                          const PlanRequest& base) {
+  nlohmann::json j = {{"version", kVersion}, {"plant_hash", plant_hash(plant)}, {"plant", plant_params_to_json(plant)}, {"seed", seed},
+                      {"hold_ms", base.hold_ms}};
+  if (!planner.empty()) j["planner"] = planner;
+  if (!surrogate_hash.empty()) j["surrogate_hash"] = surrogate_hash;
+  if (const std::optional<PlannerKind> k = planner_kind(planner)) j["weights"] = weights_to_json(base.weights.applied_to(default_weights(*k)));
+  j["durations_ms"] = base.durations_ms.empty() ? default_durations_ms() : base.durations_ms;
+  return j;
+}
+
+PlanRequest plan_request_from(const std::string& goal_deg, const std::string& from_deg, const PlanRequest& base, const RangeParams& ranges) {
+  PlanRequest req = base;
   const auto [az, el] = parse_az_el(goal_deg, "--goal-deg");
   const auto [az0, el0] = parse_az_el(from_deg, "--from-deg");
   within_goal_range(az, el, ranges, "--goal-deg");
   within_goal_range(az0, el0, ranges, "--from-deg");
   req.goal = rvec_from_az_el_deg(az, el);
   req.start = rvec_from_az_el_deg(az0, el0);
-  req.hold_ms = hold_ms;
   return req;
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
@@ -21,9 +22,9 @@ PlantParams plant_params_or_default(const std::string& path);
 void add_dds_options(CLI::App& cmd, client::RemoteOptions& o);
 // "AZ,EL" in degrees.
 std::pair<double, double> parse_az_el(const std::string& text, const std::string& option);
-// The request of --goal-deg AZ,EL and --from-deg AZ,EL (zero torsion, at rest) with the fixation after it. Both
+// The request of --goal-deg AZ,EL and --from-deg AZ,EL (zero torsion, at rest), with the rest of `base`. Both
 // must lie within the plant's goal range in each angle (refused in degrees, before any angle could wrap).
-PlanRequest plan_request_from(const std::string& goal_deg, const std::string& from_deg, int hold_ms, const RangeParams& ranges);
+PlanRequest plan_request_from(const std::string& goal_deg, const std::string& from_deg, const PlanRequest& base, const RangeParams& ranges);
 // "30,50,70": whole milliseconds.
 std::vector<int> parse_durations(const std::string& text);
 // Parses "a,b,c" into a vector of three finite numbers; throws CLI::ValidationError otherwise.
@@ -39,5 +40,20 @@ struct CostOptions {
 void add_cost_options(CLI::App& cmd, CostOptions& o);
 // Throws CLI::ValidationError naming the known terms for an unknown one.
 CostOverrides cost_overrides(const CostOptions& o);
+
+// What every saccade of a run shares: --durations, --hold-ms and the cost options.
+struct PlanOptions {
+  std::string durations;
+  int hold_ms = 150;
+  CostOptions costs;
+};
+void add_plan_options(CLI::App& cmd, PlanOptions& o);
+// A request with those settings (start and goal left at zero).
+PlanRequest plan_base(const PlanOptions& o);
+
+// What made a run, for every output that states it: the version, the planner and its weights (its defaults with
+// the request's changes), the plant's configuration and hash, the surrogate's hash, the seed, the durations.
+nlohmann::json provenance(const PlantParams& plant, const std::string& planner, const std::string& surrogate_hash, unsigned seed,
+                          const PlanRequest& base);
 
 }  // namespace eyeplant::cli

@@ -1,4 +1,6 @@
-// `eyeplant batch`: many plans through the servers at once, results written as they arrive, resumable.
+// `eyeplant batch`: an experiment of the seeds (any that `eyeplant experiment` runs) or a goals file, through the
+// servers: many plans at once, spread over every live server, results written as they arrive, resumable. The same
+// paradigm code, files and analysis as `eyeplant experiment` (core/experiments/experiment_run).
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -11,54 +13,38 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "experiments/experiment_run.hpp"
 #include "io/csv.hpp"
-#include "experiments/experiment.hpp"
-#include "io/saccade_table.hpp"
-#include "paradigms/targets.hpp"
+#include "remote/remote_saccades.hpp"
 
 namespace eyeplant::cli {
 
 namespace {
 struct BatchCmd {
-  std::string experiment, goals, out, planner = "narx", durations;
+  std::string experiment, goals, out, planner = "narx";
+  unsigned seed = 1;
   int in_flight = 8;
+  PlanOptions plan;
   client::RemoteOptions dds;
 };
 
-struct Item {
-  std::string name;
-  PlanRequest request;
-};
-
-std::vector<Item> load_items(const BatchCmd& o) {
-  std::vector<Item> items;
-  if (!o.experiment.empty()) {
-    if (o.experiment != "targets-24")
-      throw CLI::ValidationError("--experiment", "unknown experiment '" + o.experiment + "' for a batch (known: targets-24)");
-    for (const Target& t : targets_24()) {
-      PlanRequest r;
-      r.goal = t.goal;
-      items.push_back({t.name, r});
-    }
-  } else {
-    const CsvTable t = read_csv(o.goals);
-    const int gaz = t.column("goal_az_deg"), gel = t.column("goal_el_deg"), saz = t.column("start_az_deg"), sel = t.column("start_el_deg");
-    if (gaz < 0 || gel < 0) throw std::invalid_argument("'" + o.goals + "' needs the columns goal_az_deg,goal_el_deg (start_az_deg,start_el_deg optional)");
-    for (std::size_t i = 0; i < t.rows.size(); ++i) {
-      // beyond 90 deg an angle would wrap onto another gaze; the server checks its own goal range
-      for (int c : {gaz, gel, saz, sel})
-        if (c >= 0 && std::abs(t.rows[i][c]) >= 90.0)
-          throw std::invalid_argument("'" + o.goals + "' row " + std::to_string(i + 2) + ": " + t.header[c] + " = " +
-                                      std::to_string(t.rows[i][c]) + " deg is not a gaze angle (beyond +-90 deg)");
-      PlanRequest r;
-      r.goal = rvec_from_az_el_deg(t.rows[i][gaz], t.rows[i][gel]);
-      if (saz >= 0 && sel >= 0) r.start = rvec_from_az_el_deg(t.rows[i][saz], t.rows[i][sel]);
-      items.push_back({"g" + std::to_string(i), r});
-    }
+// A goals file as a paradigm of independent saccades (from rest at each row's start, or primary position).
+Paradigm goals_paradigm(const std::string& path) {
+  const CsvTable t = read_csv(path);
+  const int gaz = t.column("goal_az_deg"), gel = t.column("goal_el_deg"), saz = t.column("start_az_deg"), sel = t.column("start_el_deg");
+  if (gaz < 0 || gel < 0) throw std::invalid_argument("'" + path + "' needs the columns goal_az_deg,goal_el_deg (start_az_deg,start_el_deg optional)");
+  if (saz >= 0 || sel >= 0) throw std::invalid_argument("'" + path + "': a start per goal is not supported in a batch; the saccades start at primary position");
+  Paradigm p;
+  p.name = "goals";
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    // beyond 90 deg an angle would wrap onto another gaze; the server checks its own goal range
+    for (int c : {gaz, gel})
+      if (std::abs(t.rows[i][c]) >= 90.0)
+        throw std::invalid_argument("'" + path + "' row " + std::to_string(i + 2) + ": " + t.header[c] + " = " + std::to_string(t.rows[i][c]) +
+                                    " deg is not a gaze angle (beyond +-90 deg)");
+    p.goals.push_back({"g" + std::to_string(i), rvec_from_az_el_deg(t.rows[i][gaz], t.rows[i][gel])});
   }
-  if (!o.durations.empty())
-    for (Item& it : items) it.request.durations_ms = parse_durations(o.durations);
-  return items;
+  return p;
 }
 
 double percentile(std::vector<double> v, double p) {
@@ -67,30 +53,23 @@ double percentile(std::vector<double> v, double p) {
   return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1) + 0.5)];
 }
 
-void run(const BatchCmd& o) {
-  const std::vector<Item> items = load_items(o);
-  SaccadeTable table(o.out);
-  if (!table.done().empty()) spdlog::info("resuming: {} of {} saccades already in {}", table.done().size(), items.size(), o.out);
-  std::vector<PlanRequest> requests;
-  for (const Item& it : items) requests.push_back(it.request);
-  client::RemoteClient c(o.dds);
-  c.wait_for_servers();
-  spdlog::info("{} server(s) found; planning {} saccade(s) with '{}', {} in flight", c.live_servers().size(),
-               items.size() - table.done().size(), o.planner, o.in_flight);
-  const auto t0 = std::chrono::steady_clock::now();
+// Per-saccade lines as replies arrive, and the batch's own figures for summary.json.
+struct Tally {
+  std::size_t total = 0, done = 0, resumed = 0;
+  bool said_resumed = false;
   std::vector<double> errors, plan_ms, peak, duration;
   int slack = 0, settled = 0, failed = 0;
-  std::size_t done = table.done().size();
   std::map<std::string, int> per_server;
-  c.plan_all(requests, o.planner, o.in_flight, [&](const client::RemotePlan& p) {
-    const Saccade& r = p.saccade;
-    table.add(p.index, items[p.index].name, requests[p.index], r, p.server_id);
+
+  void add(const std::string& name, const Saccade& r, const std::string& server, const std::string& out) {
+    if (!said_resumed && resumed > 0) spdlog::info("resuming: {} of {} saccades already in {}", resumed, total, out);
+    said_resumed = true;
     ++done;
-    ++per_server[p.server_id];
+    ++per_server[server];
     const SaccadeMetrics& m = r.execution.metrics;
     if (!r.ok()) {
       ++failed;
-      std::printf("[%zu/%zu] %-6s %s: %s\n", done, items.size(), items[p.index].name.c_str(), to_string(r.status), r.message.c_str());
+      std::printf("[%zu/%zu] %-6s %s: %s\n", done, total, name.c_str(), to_string(r.status), r.message.c_str());
     } else {
       errors.push_back(m.final_error_deg);
       plan_ms.push_back(r.plan.plan_time_ms);
@@ -98,44 +77,96 @@ void run(const BatchCmd& o) {
       duration.push_back(r.plan.duration_ms);
       slack += m.slack;
       settled += m.settles;
-      std::printf("[%zu/%zu] %-6s D %3d ms  error %6.3f deg  peak %4.0f deg/s  slack %s  %s  (%s, %.1f ms)\n", done, items.size(),
-                  items[p.index].name.c_str(), r.plan.duration_ms, m.final_error_deg, m.peak_velocity_deg_s, m.slack ? "yes" : "no ",
-                  m.settles ? "settles" : "drifts ", p.server_id.c_str(), r.plan.plan_time_ms);
+      std::printf("[%zu/%zu] %-6s D %3d ms  error %6.3f deg  peak %4.0f deg/s  slack %s  %s  (%s, %.1f ms)\n", done, total, name.c_str(),
+                  r.plan.duration_ms, m.final_error_deg, m.peak_velocity_deg_s, m.slack ? "yes" : "no ", m.settles ? "settles" : "drifts ",
+                  server.c_str(), r.plan.plan_time_ms);
     }
     std::fflush(stdout);
-  }, table.done());
+  }
+  nlohmann::json json(double wall) const {
+    return {{"answered_now", errors.size() + static_cast<std::size_t>(failed)}, {"failed", failed},
+            {"final_error_deg", {{"p50", percentile(errors, 0.5)}, {"max", percentile(errors, 1.0)}}},
+            {"duration_ms", {{"min", percentile(duration, 0.0)}, {"max", percentile(duration, 1.0)}}},
+            {"peak_velocity_deg_s", {{"min", percentile(peak, 0.0)}, {"max", percentile(peak, 1.0)}}},
+            {"slack", slack}, {"settled", settled}, {"plan_time_ms_p50", percentile(plan_ms, 0.5)}, {"wall_s", wall}, {"servers", per_server}};
+  }
+};
+
+// Stimulation runs on the servers' physics: each run a step session of its own.
+PhysicsRun remote_physics(client::RemoteClient& c) {
+  return [&c](const Vec3& start, const std::vector<Vec6>& u) {
+    const std::vector<std::string> servers = c.live_servers();
+    if (servers.empty()) throw std::runtime_error("no server is live for a stimulation run");
+    const wire::StepAnswer a = c.step(servers.front(), 0, false, start, u);
+    Trajectory t;
+    t.samples = a.states;
+    if (a.status != wire::ReplyStatus::Ok) {
+      t.status = RunStatus::Runaway;
+      t.message = std::string(wire::to_string(a.status)) + ": " + a.message;
+    }
+    return t;
+  };
+}
+
+void run(const BatchCmd& o) {
+  if (!o.experiment.empty()) check_experiment_name(o.experiment);
+  const std::string name = o.experiment.empty() ? "goals" : o.experiment;
+  ExperimentSetup s;
+  s.name = name;
+  s.seed = o.seed;
+  s.out = o.out;
+  s.base = plan_base(o.plan);
+  s.plant = default_plant_params();
+  const Paradigm from_file = o.goals.empty() ? Paradigm{} : goals_paradigm(o.goals);  // a bad file is refused before any server is sought
+  client::RemoteClient c(o.dds);
+  c.wait_for_servers();
+  client::RemoteSaccades saccades(c, o.planner, o.in_flight);
+  s.provenance = provenance(s.plant, o.planner, "", o.seed, s.base);
+  s.provenance["servers"] = c.live_servers();
+  spdlog::info("{} server(s) found; {} with '{}', {} in flight", c.live_servers().size(), name, o.planner, o.in_flight);
+  Tally tally;
+  tally.total = !o.goals.empty() ? from_file.goals.size() : is_paradigm(name) ? make_paradigm(name, o.seed).goals.size() : 0;
+  const ExperimentProgress progress = [&](std::size_t, const std::string& saccade, const Saccade* r, const std::string& server) {
+    if (r) {
+      tally.add(saccade, *r, server, o.out);
+    } else {  // an earlier run's
+      ++tally.done;
+      ++tally.resumed;
+    }
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  nlohmann::json summary;
+  if (o.goals.empty()) {
+    summary = run_experiment(s, &saccades, remote_physics(c), progress);
+  } else {
+    const std::vector<SaccadeRecord> records = run_paradigm(saccades, from_file, s.out, progress, s.base);
+    summary = write_results(s.out, records, name, s.provenance);
+    summary["planned"] = from_file.goals.size();
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // the same analysis as `eyeplant experiment`, over everything in DIR (this run and any earlier one)
-  const nlohmann::json analysis = write_results(o.out, load_records(o.out), o.experiment.empty() ? "goals" : o.experiment);
-  nlohmann::json summary = {{"planner", o.planner}, {"saccades", items.size()}, {"answered_now", errors.size() + failed},
-                            {"failed", failed}, {"final_error_deg", {{"p50", percentile(errors, 0.5)}, {"max", percentile(errors, 1.0)}}},
-                            {"duration_ms", {{"min", percentile(duration, 0.0)}, {"max", percentile(duration, 1.0)}}},
-                            {"peak_velocity_deg_s", {{"min", percentile(peak, 0.0)}, {"max", percentile(peak, 1.0)}}},
-                            {"slack", slack}, {"settled", settled}, {"plan_time_ms_p50", percentile(plan_ms, 0.5)},
-                            {"wall_s", wall}, {"servers", per_server}};
-  nlohmann::json all = analysis;
-  all["batch"] = summary;
-  std::ofstream(std::filesystem::path(o.out) / "summary.json") << all.dump(2) << "\n";
-  std::printf("summary: %zu saccade(s) planned in %.2f s on %zu server(s): final error p50 %.3f deg, max %.3f deg; duration %.0f-%.0f ms; "
-              "peak velocity %.0f-%.0f deg/s; slack in %d, settled %d, failed %d; plan time p50 %.1f ms; results in %s\n",
-              errors.size() + failed, wall, per_server.size(), percentile(errors, 0.5), percentile(errors, 1.0), percentile(duration, 0.0),
-              percentile(duration, 1.0), percentile(peak, 0.0), percentile(peak, 1.0), slack, settled, failed, percentile(plan_ms, 0.5),
-              o.out.c_str());
-  if (!o.experiment.empty()) print_comparison(analysis);
-  if (failed > 0) throw std::runtime_error(std::to_string(failed) + " plan(s) failed; see saccades.csv");
+  summary["batch"] = tally.json(wall);
+  std::ofstream(std::filesystem::path(s.out) / "summary.json") << summary.dump(2) << "\n";
+  if (is_paradigm(name) || !o.goals.empty())
+    std::printf("summary: %zu saccade(s) planned in %.2f s on %zu server(s): final error p50 %.3f deg, max %.3f deg; settled %d, failed %d; "
+                "plan time p50 %.1f ms; results in %s\n",
+                tally.errors.size() + static_cast<std::size_t>(tally.failed), wall, tally.per_server.size(), percentile(tally.errors, 0.5),
+                percentile(tally.errors, 1.0), tally.settled, tally.failed, percentile(tally.plan_ms, 0.5), o.out.c_str());
+  if (!o.experiment.empty()) print_comparison(summary);
+  if (tally.failed > 0) throw std::runtime_error(std::to_string(tally.failed) + " plan(s) failed; see saccades.csv");
 }
 }  // namespace
 
 void add_batch_command(CLI::App& app) {
   auto o = std::make_shared<BatchCmd>();
-  auto* cmd = app.add_subcommand("batch", "Plan many saccades through the servers, writing results as they arrive (resumable)");
-  auto* ex = cmd->add_option("--experiment", o->experiment, "a paradigm: targets-24");
-  auto* goals = cmd->add_option("--goals", o->goals, "CSV with goal_az_deg,goal_el_deg (and start_az_deg,start_el_deg)")->check(CLI::ExistingFile);
+  auto* cmd = app.add_subcommand("batch", "Run an experiment or a goals file through the servers, writing results as they arrive (resumable)");
+  auto* ex = cmd->add_option("--experiment", o->experiment, "any experiment of `eyeplant experiment list`");
+  auto* goals = cmd->add_option("--goals", o->goals, "CSV with goal_az_deg,goal_el_deg")->check(CLI::ExistingFile);
   ex->excludes(goals);
-  cmd->add_option("--out", o->out, "output directory (saccades.csv, trajectories/, summary.json); an existing one is resumed")->required();
+  cmd->add_option("--out", o->out, "output directory (the files of `eyeplant experiment`); an existing one is resumed")->required();
+  cmd->add_option("--seed", o->seed, "seed of the paradigm's goals")->capture_default_str();
   cmd->add_option("--in-flight", o->in_flight, "requests outstanding at once")->capture_default_str()->check(CLI::Range(1, 1024));
   cmd->add_option("--planner", o->planner, "narx or linear")->capture_default_str();
-  cmd->add_option("--durations", o->durations, "candidate durations in ms (default: the planner's 30:20:210)");
+  add_plan_options(*cmd, o->plan);
   add_dds_options(*cmd, o->dds);
   cmd->callback([o, ex, goals] {
     if (ex->count() + goals->count() == 0) throw CLI::ValidationError("batch", "give --experiment NAME or --goals FILE.csv");

@@ -7,7 +7,7 @@
 #include "bridge/robot_run.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "experiments/experiment.hpp"
+#include "experiments/experiment_run.hpp"
 #include "io/csv.hpp"
 
 namespace eyeplant::cli {
@@ -15,7 +15,8 @@ namespace eyeplant::cli {
 namespace {
 struct ExecuteCmd {
   std::string goal_deg, from_deg = "0,0", planner = "narx", out, experiment, out_dir;
-  int hold_ms = 150, settle_ms = 500, bridge_timeout_ms = 10000;
+  int settle_ms = 500, bridge_timeout_ms = 10000;
+  PlanOptions plan;
   unsigned seed = 1;
   bool json = false;
   client::RemoteOptions dds;
@@ -88,27 +89,33 @@ void run(const ExecuteCmd& o) {
   };
 
   if (!o.experiment.empty()) {
-    const Paradigm p = make_paradigm(o.experiment, o.seed);
-    const std::string dir = o.out_dir.empty() ? "robot-" + o.experiment : o.out_dir;
-    Vec3 start = Vec3::Zero();  // each plan starts where the robot is
-    const auto records = run_paradigm(
-        [&](const PlanRequest& r) {
-          PlanRequest req = r;
-          req.hold_ms = o.hold_ms;
-          if (p.continuous) req.start = start;
-          const Saccade res = execute_one(req, nullptr);
-          if (res.ok() && p.continuous) start = res.execution.trajectory.samples.back().r;
-          return res;
-        },
-        "robot:" + st.robot, p, dir, [&](std::size_t i, const std::string& name, const Saccade* r) {
-          if (r) spdlog::info("[{}/{}] {}: {}, error {:.3f} deg on the robot", i + 1, p.goals.size(), name, to_string(r->status),
-                              r->execution.metrics.final_error_deg);
-        });
-    print_comparison(write_results(dir, records, o.experiment));
-    std::printf("\n%zu of %zu saccades executed on the robot; results in %s\n", records.size(), p.goals.size(), dir.c_str());
+    // the same paradigm code as `eyeplant experiment`, one saccade after another on the robot
+    struct OnRobot final : SaccadeService {
+      std::function<Saccade(const PlanRequest&)> one;
+      std::string source;
+      void run(const std::vector<PlanRequest>& requests, const Done& done) override {
+        for (std::size_t i = 0; i < requests.size(); ++i) done(i, one(requests[i]), source);
+      }
+    } service;
+    service.one = [&](const PlanRequest& r) { return execute_one(r, nullptr); };
+    service.source = "robot:" + st.robot;
+    if (!is_paradigm(o.experiment)) throw std::invalid_argument("execute runs the paradigms on a robot: " + o.experiment + " is none");
+    ExperimentSetup setup;
+    setup.name = o.experiment;
+    setup.seed = o.seed;
+    setup.out = o.out_dir.empty() ? "robot-" + o.experiment : o.out_dir;
+    setup.base = plan_base(o.plan);
+    setup.provenance = provenance(default_plant_params(), o.planner, "", o.seed, setup.base);
+    setup.provenance["robot"] = st.robot;
+    const nlohmann::json summary = run_experiment(setup, &service, {}, [&](std::size_t i, const std::string& name, const Saccade* r, const std::string&) {
+      if (r) spdlog::info("[{}] {}: {}, error {:.3f} deg on the robot", i + 1, name, to_string(r->status), r->execution.metrics.final_error_deg);
+    });
+    print_comparison(summary);
+    std::printf("\n%d of %d saccades executed on the robot; results in %s\n", summary["saccades"].get<int>(), summary["planned"].get<int>(),
+                setup.out.c_str());
     return;
   }
-  const PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, o.hold_ms, default_plant_params().ranges);
+  const PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, plan_base(o.plan), default_plant_params().ranges);
   nlohmann::json j;
   const Saccade res = execute_one(req, &j);
   if (!res.ok()) throw std::runtime_error(std::string(to_string(res.status)) + ": " + res.message);
@@ -127,7 +134,7 @@ void add_execute_command(CLI::App& app) {
   cmd->add_option("--out-dir", o->out_dir, "the paradigm's results (default robot-NAME; an existing one is resumed)");
   cmd->add_option("--seed", o->seed, "seed of the paradigm's goals")->capture_default_str();
   cmd->add_option("--planner", o->planner, "narx or linear")->capture_default_str();
-  cmd->add_option("--hold-ms", o->hold_ms, "fixation after the saccade (100-2000 ms)")->capture_default_str();
+  add_plan_options(*cmd, o->plan);
   cmd->add_option("--settle-ms", o->settle_ms, "time at the start's pretension before the plan")->capture_default_str()->check(CLI::Range(1, 10000));
   cmd->add_option("--bridge-timeout-ms", o->bridge_timeout_ms, "how long to wait for a bridge")->capture_default_str();
   cmd->add_option("--out", o->out, "write the measured trajectory (simulate format, with the applied motor angles)");

@@ -1,14 +1,13 @@
-// `eyeplant experiment NAME`: a paradigm run in process, analysed on the physics, as numbers and figures.
+// `eyeplant experiment NAME`: a paradigm or experiment of the seeds run in this process, analysed on the physics,
+// as numbers and figures (core/experiments/experiment_run: the same code as `eyeplant batch` and `eyeplant sweep`).
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <thread>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "experiments/experiment.hpp"
-#include "experiments/preferred_torsion.hpp"
-#include "experiments/stimulation.hpp"
-#include <fstream>
+#include "experiments/experiment_run.hpp"
 #include "planners/planner_set.hpp"
 
 namespace eyeplant::cli {
@@ -27,74 +26,59 @@ void print_comparison(const nlohmann::json& summary) {
 
 namespace {
 struct ExperimentCmd {
-  std::string name, planner = "narx", out, surrogate, config, durations;
+  std::string name, planner = "narx", out, surrogate, config;
   unsigned seed = 1;
-  CostOptions costs;
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  PlanOptions plan;
 };
 
 void run(const ExperimentCmd& o) {
   if (o.name == "list") {
-    for (const auto& n : paradigm_names()) std::printf("%s\n", n.c_str());
-    for (const char* n : {"stimulation-lr-mr", "stimulation-so", "half-angle", "preferred-torsion"}) std::printf("%s\n", n);
+    for (const auto& n : experiment_names()) std::printf("%s\n", n.c_str());
     return;
   }
-  if (o.name == "preferred-torsion") {
-    const std::string out = o.out.empty() ? "experiment-" + o.name : o.out;
-    const PlantModel model(plant_params_or_default(o.config));
-    const PretensionSolver pre(model);
-    nlohmann::json summary = preferred_torsion(pre, out);
-    summary["comparison"] = compare_preferred_torsion_with_seeds(summary);
-    std::ofstream(std::filesystem::path(out) / "summary.json") << summary.dump(2) << "\n";
-    print_comparison(summary);
-    std::printf("\nresults in %s (summary.json, preferred_torsion.csv, figures/)\n", out.c_str());
+  check_experiment_name(o.name);
+  ExperimentSetup s;
+  s.name = o.name;
+  s.seed = o.seed;
+  s.out = o.out.empty() ? "experiment-" + o.name : o.out;
+  s.base = plan_base(o.plan);
+  s.plant = plant_params_or_default(o.config);
+  if (!is_paradigm(o.name)) {  // no plans: the pretension and the physics of this process
+    const PlantModel model(s.plant);
+    s.provenance = provenance(s.plant, "", "", o.seed, s.base);
+    print_comparison(run_experiment(s, nullptr, local_physics(model)));
+    std::printf("\nresults in %s (summary.json, the runs' samples as CSV, figures/)\n", s.out.c_str());
     return;
   }
-  if (o.name == "stimulation-lr-mr" || o.name == "stimulation-so" || o.name == "half-angle") {
-    const std::string out = o.out.empty() ? "experiment-" + o.name : o.out;
-    const PlantModel model(plant_params_or_default(o.config));
-    const PretensionSolver pre(model);
-    const nlohmann::json r = o.name == "stimulation-lr-mr" ? stimulation_lr_mr(pre, out)
-                             : o.name == "stimulation-so" ? stimulation_so(pre, out)
-                                                          : half_angle(pre, out);
-    nlohmann::json summary = r;
-    summary["comparison"] = compare_stimulation_with_seeds(r, o.name);
-    std::ofstream(std::filesystem::path(out) / "summary.json") << summary.dump(2) << "\n";
-    print_comparison(summary);
-    std::printf("\nresults in %s (summary.json, the runs' samples as CSV, figures/)\n", out.c_str());
-    return;
-  }
-  const Paradigm p = make_paradigm(o.name, o.seed);
-  PlanRequest base;
-  base.weights = cost_overrides(o.costs);
-  if (!o.durations.empty()) base.durations_ms = parse_durations(o.durations);
-  const std::string out = o.out.empty() ? "experiment-" + o.name : o.out;
-  PlannerSet set(plant_params_or_default(o.config), o.surrogate, [](const std::string& s) { spdlog::info("{}", s); });
+  PlannerSet set(s.plant, o.surrogate, [](const std::string& m) { spdlog::info("{}", m); });
   const Planner& planner = set.planner(o.planner);
-  spdlog::info("{}: {} saccades with the {} planner into {}", o.name, p.goals.size(), o.planner, out);
-  const auto records = run_paradigm(planner, set.model(), p, out, [&](std::size_t i, const std::string& name, const Saccade* r) {
-    if (!r) return;
-    if (i % 10 == 0 || i + 1 == p.goals.size())
-      spdlog::info("[{}/{}] {}: D {} ms, error {:.3f} deg", i + 1, p.goals.size(), name, r->plan.duration_ms, r->execution.metrics.final_error_deg);
-  }, base);
-  const nlohmann::json summary = write_results(out, records, o.name);
+  s.provenance = provenance(s.plant, o.planner, o.planner == "narx" ? surrogate_hash(set.surrogate()) : "", o.seed, s.base);
+  LocalSaccades saccades(planner, set.model(), o.threads);
+  spdlog::info("{}: the {} planner into {} on {} thread(s)", o.name, o.planner, s.out.string(), o.threads);
+  std::size_t done = 0;
+  const nlohmann::json summary = run_experiment(s, &saccades, local_physics(set.model()), [&](std::size_t, const std::string& name, const Saccade* r, const std::string&) {
+    ++done;
+    if (r && done % 10 == 0) spdlog::info("[{}] {}: D {} ms, error {:.3f} deg", done, name, r->plan.duration_ms, r->execution.metrics.final_error_deg);
+  });
   print_comparison(summary);
-  std::printf("\n%zu of %zu saccades planned and analysed; results in %s (saccades.csv, trajectories/, summary.json, figures/)\n",
-              records.size(), p.goals.size(), out.c_str());
-  if (records.size() < p.goals.size())
-    throw std::runtime_error(std::to_string(p.goals.size() - records.size()) + " plan(s) failed; their status is in saccades.csv");
+  const std::size_t planned = summary["planned"], analysed = summary["saccades"];
+  std::printf("\n%zu of %zu saccades planned and analysed; results in %s (saccades.csv, trajectories/, summary.json, figures/)\n", analysed,
+              planned, s.out.c_str());
+  if (analysed < planned) throw std::runtime_error(std::to_string(planned - analysed) + " plan(s) failed; their status is in saccades.csv");
 }
 }  // namespace
 
 void add_experiment_command(CLI::App& app) {
   auto o = std::make_shared<ExperimentCmd>();
-  auto* cmd = app.add_subcommand("experiment", "Run a paradigm of the seeds in process and analyse it (`experiment list` names them)");
-  cmd->add_option("name", o->name, "paradigm, or 'list'")->required();
+  auto* cmd = app.add_subcommand("experiment", "Run a paradigm or experiment of the seeds in process and analyse it (`experiment list` names them)");
+  cmd->add_option("name", o->name, "experiment, or 'list'")->required();
   cmd->add_option("--planner", o->planner, "narx or linear")->capture_default_str();
   cmd->add_option("--out", o->out, "output directory (default experiment-NAME); an existing one is resumed");
   cmd->add_option("--seed", o->seed, "seed of the paradigm's goals")->capture_default_str();
   cmd->add_option("--surrogate", o->surrogate, "surrogate model file (default: the plant's cached one)");
-  cmd->add_option("--durations", o->durations, "candidate durations in ms, e.g. 30,50,70 (default 30:20:210)");
-  add_cost_options(*cmd, o->costs);
+  cmd->add_option("--threads", o->threads, "saccades planned at once (the results do not depend on it)")->capture_default_str()->check(CLI::Range(1, 64));
+  add_plan_options(*cmd, o->plan);
   add_config_option(*cmd, o->config);
   cmd->callback([o] { run(*o); });
 }

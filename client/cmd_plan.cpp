@@ -14,10 +14,9 @@ namespace eyeplant::cli {
 
 namespace {
 struct PlanCmd {
-  std::string planner = "narx", goal_deg, from_deg = "0,0", out, config, durations, surrogate;
+  std::string planner = "narx", goal_deg, from_deg = "0,0", out, config, surrogate;
   bool json = false, remote = false;
-  int hold_ms = 150;
-  CostOptions costs;
+  PlanOptions plan;
   client::RemoteOptions dds;
 };
 
@@ -31,9 +30,7 @@ Saccade plan_remote(const PlanCmd& o, const PlanRequest& req) {
 }
 
 void run(const PlanCmd& o) {
-  PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, o.hold_ms, plant_params_or_default(o.config).ranges);
-  if (!o.durations.empty()) req.durations_ms = parse_durations(o.durations);
-  req.weights = cost_overrides(o.costs);
+  const PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, plan_base(o.plan), plant_params_or_default(o.config).ranges);
   std::optional<PlannerSet> set;
   Saccade res;
   if (o.remote) {
@@ -70,9 +67,7 @@ void add_plan_command(CLI::App& app) {
   cmd->add_option("--surrogate", o->surrogate, "surrogate model file (default: the plant's cached one, trained on first use)");
   cmd->add_option("--goal-deg", o->goal_deg, "goal AZ,EL in deg (rightward and upward positive, zero torsion)")->required();
   cmd->add_option("--from-deg", o->from_deg, "start AZ,EL in deg, at rest")->capture_default_str();
-  cmd->add_option("--durations", o->durations, "candidate durations in ms, e.g. 30,50,70 (default 30:20:210)");
-  cmd->add_option("--hold-ms", o->hold_ms, "fixation after the saccade in the executed commands (100-2000 ms)")->capture_default_str();
-  add_cost_options(*cmd, o->costs);
+  add_plan_options(*cmd, o->plan);
   cmd->add_flag("--json", o->json, "print the plan as JSON (figures, weights, costs, commands)");
   cmd->add_option("--out", o->out, "write the physics trajectory (simulate format)");
   cmd->add_flag("--remote", o->remote, "ask a server over DDS instead of planning in this process");

@@ -74,7 +74,8 @@ eyeplant_layer(io DEPENDS planners analysis
 eyeplant_layer(report DEPENDS analysis SOURCES report/gnuplot.cpp report/paradigm_figures.cpp report/experiment_figures.cpp)
 
 eyeplant_layer(experiments DEPENDS io report paradigms
-  SOURCES experiments/experiment.cpp experiments/preferred_torsion.cpp experiments/stimulation.cpp)
+  SOURCES experiments/experiment.cpp experiments/saccade_service.cpp experiments/experiment_run.cpp experiments/preferred_torsion.cpp
+          experiments/stimulation.cpp)
 
 # The layers and what each may use, for the test that checks every #include against them (tests/layers.cmake).
 get_property(layers GLOBAL PROPERTY EYEPLANT_LAYERS)

@@ -60,43 +60,59 @@ std::vector<SaccadeRecord> load_records(const std::filesystem::path& dir) {
   return out;
 }
 
-std::vector<SaccadeRecord> run_paradigm(const Planner& planner, const PlantModel& model, const Paradigm& p, const std::filesystem::path& dir,
+std::vector<SaccadeRecord> run_paradigm(SaccadeService& service, const Paradigm& p, const std::filesystem::path& dir,
                                         const ExperimentProgress& progress, const PlanRequest& base) {
-  return run_paradigm([&](const PlanRequest& req) { return plan_and_execute(planner, model, req); }, planner.name(), p, dir, progress,
-                      base);
-}
-
-std::vector<SaccadeRecord> run_paradigm(const SaccadeRunner& run, const std::string& source, const Paradigm& p,
-                                        const std::filesystem::path& dir, const ExperimentProgress& progress, const PlanRequest& base) {
   SaccadeTable table(dir);
-  std::vector<SaccadeRecord> records;
-  Vec3 start = Vec3::Zero();
-  for (std::size_t i = 0; i < p.goals.size(); ++i) {
-    if (table.done().count(i)) {  // resumed: read back what the earlier run wrote (failed plans have no trajectory)
-      if (std::filesystem::exists(dir / "trajectories" / (std::to_string(i) + ".csv"))) {
-        records.push_back(read_record(dir, i, p.goals[i].name, p.goals[i].goal));
-        if (p.continuous) start = records.back().samples.back().r;
-      }
-      if (progress) progress(i, p.goals[i].name, nullptr);
-      continue;
-    }
+  std::map<std::size_t, SaccadeRecord> records;
+  auto request = [&](std::size_t i, const Vec3& start) {
     PlanRequest req = base;
-    req.start = p.continuous ? start : Vec3::Zero();
+    req.start = start;
     req.goal = p.goals[i].goal;
-    const Saccade r = run(req);
+    return req;
+  };
+  // what an earlier, interrupted run already did is read back (failed plans have no trajectory)
+  auto resumed = [&](std::size_t i) {
+    if (!table.done().count(i)) return false;
+    if (std::filesystem::exists(dir / "trajectories" / (std::to_string(i) + ".csv")))
+      records.emplace(i, read_record(dir, i, p.goals[i].name, p.goals[i].goal));
+    if (progress) progress(i, p.goals[i].name, nullptr, "");
+    return true;
+  };
+  auto record = [&](std::size_t i, const PlanRequest& req, const Saccade& r, const std::string& source) {
     table.add(i, p.goals[i].name, req, r, source);
-    if (progress) progress(i, p.goals[i].name, &r);
-    // a failed plan is recorded and left out of the analyses; in a chain the eye stays where it was
-    if (!r.ok()) continue;
-    records.push_back(record_from(p.goals[i].name, req, r));
-    if (p.continuous) start = r.execution.trajectory.samples.back().r;
+    if (progress) progress(i, p.goals[i].name, &r, source);
+    if (r.ok()) records.emplace(i, record_from(p.goals[i].name, req, r));  // a failed plan is left out of the analyses
+  };
+  if (p.continuous) {
+    Vec3 start = Vec3::Zero();
+    for (std::size_t i = 0; i < p.goals.size(); ++i) {
+      if (!resumed(i)) {
+        const std::vector<PlanRequest> one = {request(i, start)};
+        service.run(one, [&](std::size_t, Saccade r, const std::string& source) { record(i, one[0], r, source); });
+      }
+      // in a chain the next saccade starts where this one ended; after a failed plan the eye stays where it was
+      if (const auto it = records.find(i); it != records.end()) start = it->second.samples.back().r;
+    }
+  } else {
+    std::vector<std::size_t> todo;
+    std::vector<PlanRequest> requests;
+    for (std::size_t i = 0; i < p.goals.size(); ++i)
+      if (!resumed(i)) {
+        todo.push_back(i);
+        requests.push_back(request(i, Vec3::Zero()));
+      }
+    service.run(requests, [&](std::size_t k, Saccade r, const std::string& source) { record(todo[k], requests[k], r, source); });
   }
-  return records;
+  std::vector<SaccadeRecord> out;
+  for (auto& [i, r] : records) out.push_back(std::move(r));
+  return out;
 }
 
-nlohmann::json write_results(const std::filesystem::path& dir, const std::vector<SaccadeRecord>& recs, const std::string& paradigm) {
+nlohmann::json write_results(const std::filesystem::path& dir, const std::vector<SaccadeRecord>& recs, const std::string& paradigm,
+                             const nlohmann::json& provenance) {
   nlohmann::json summary = analyze_saccades(recs);
   summary["paradigm"] = paradigm;
+  summary["provenance"] = provenance;
   summary["comparison"] = compare_with_seeds(summary, paradigm);
   std::ofstream(dir / "summary.json") << summary.dump(2) << "\n";
   std::vector<std::vector<double>> table;

@@ -9,30 +9,28 @@
 
 #include "analysis/population.hpp"
 #include "io/saccade_table.hpp"
+#include "experiments/saccade_service.hpp"
 #include "paradigms/paradigms.hpp"
 
 namespace eyeplant {
 
-using ExperimentProgress = std::function<void(std::size_t index, const std::string& name, const Saccade* result)>;
+// Called once per saccade: with its result and who made it, or (a saccade an earlier run did) with none.
+using ExperimentProgress = std::function<void(std::size_t index, const std::string& name, const Saccade* result, const std::string& source)>;
 
-// A plan that fails is recorded in saccades.csv with its status and left out of the returned records. Every
-// request is `base` (durations, weights, hold) with the paradigm's start and goal.
-std::vector<SaccadeRecord> run_paradigm(const Planner& planner, const PlantModel& model, const Paradigm& paradigm,
-                                        const std::filesystem::path& dir, const ExperimentProgress& progress = {},
-                                        const PlanRequest& base = {});
-
-// The same with any way of planning and executing a saccade (e.g. through a server, or on a robot): `run` returns
-// the plan joined with the run to analyse; `source` names it in saccades.csv.
-using SaccadeRunner = std::function<Saccade(const PlanRequest&)>;
-std::vector<SaccadeRecord> run_paradigm(const SaccadeRunner& run, const std::string& source, const Paradigm& paradigm,
-                                        const std::filesystem::path& dir, const ExperimentProgress& progress = {},
-                                        const PlanRequest& base = {});
+// Plans and executes the paradigm's saccades through `service` into DIR: saccades.csv and trajectories/ as
+// results arrive. Every request is `base` (durations, weights, hold) with the paradigm's start and goal. An
+// independent paradigm hands the service every saccade still to do at once; a chained one (continuous) one at a
+// time, each starting where the last ended on the physics (or the robot). A plan that fails is recorded with its
+// status and left out of the records, which come back in index order, resumed ones (read back from DIR) included.
+std::vector<SaccadeRecord> run_paradigm(SaccadeService& service, const Paradigm& paradigm, const std::filesystem::path& dir,
+                                        const ExperimentProgress& progress = {}, const PlanRequest& base = {});
 
 // The records of the saccades in DIR (saccades.csv and trajectories/), in index order.
 std::vector<SaccadeRecord> load_records(const std::filesystem::path& dir);
 
-// DIR/summary.json (every figure, and each beside the seeds'), DIR/results.mat (the same for MATLAB, with the
-// per-saccade measures), DIR/figures/*.png (gnuplot); returns the summary.
-nlohmann::json write_results(const std::filesystem::path& dir, const std::vector<SaccadeRecord>& records, const std::string& paradigm);
+// DIR/summary.json (every figure, each beside the seeds', and `provenance`: what made the run), DIR/results.mat
+// (the same for MATLAB, with the per-saccade measures), DIR/figures/*.png (gnuplot); returns the summary.
+nlohmann::json write_results(const std::filesystem::path& dir, const std::vector<SaccadeRecord>& records, const std::string& paradigm,
+                             const nlohmann::json& provenance = nlohmann::json::object());
 
 }  // namespace eyeplant

@@ -1,8 +1,8 @@
 #include "experiments/stimulation.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <stdexcept>
 
 #include "analysis/regression.hpp"
 #include "integrate/integrator.hpp"
@@ -19,18 +19,15 @@ struct Response {
   double delta_az_deg = 0.0;
 };
 
-Response stimulate(const PretensionSolver& pre, const Vec3& r, int muscle, const StimulationOptions& o, std::ofstream& csv, const std::string& tag) {
-  // the pulse stands for an electrical stimulation on top of the hold, not a motor's command: its runs accept
-  // commands up to the pulse's amplitude beyond the motor range
-  PlantParams params = pre.model().params();
-  params.ranges.command_margin = std::max(params.ranges.command_margin, o.amplitude_rad);
-  const PlantModel model(params);
+Response stimulate(const PretensionSolver& pre, const PhysicsRun& run, const Vec3& r, int muscle, const StimulationOptions& o,
+                   std::ofstream& csv, const std::string& tag) {
   const Vec6 hold = pre.solve(r).u;
   const double sigma = o.fwhm_ms / 2.355;
   std::vector<Vec6> u(o.run_ms, hold);
   for (int t = 0; t < o.run_ms; ++t) u[t](muscle) += o.amplitude_rad * std::exp(-0.5 * std::pow((t - o.t0_ms) / sigma, 2));
-  auto integrator = make_integrator(model);
-  const Trajectory tr = simulate(*integrator, PlantState::at_rest(r), u);
+  const Trajectory tr = run(r, u);
+  if (!tr.ok()) throw std::runtime_error("the " + tag + " stimulation run from r = [" + std::to_string(r.y()) + ", " + std::to_string(r.z()) +
+                                         "] stopped: " + tr.message);
   const auto& s = tr.samples;
   const int on = std::max(0, static_cast<int>(std::lround(o.t0_ms - 3 * sigma)));
   std::size_t peak = on;
@@ -65,13 +62,20 @@ std::vector<Vec3> elevations() {
 }
 }  // namespace
 
-nlohmann::json stimulation_lr_mr(const PretensionSolver& pre, const std::filesystem::path& dir, const StimulationOptions& o) {
+PhysicsRun local_physics(const PlantModel& model) {
+  return [&model](const Vec3& start, const std::vector<Vec6>& u) {
+    auto integrator = make_integrator(model);
+    return simulate(*integrator, PlantState::at_rest(start), u);
+  };
+}
+
+nlohmann::json stimulation_lr_mr(const PretensionSolver& pre, const PhysicsRun& run, const std::filesystem::path& dir, const StimulationOptions& o) {
   std::ofstream csv = open_csv(dir, "stimulation.csv");
   nlohmann::json j;
   for (int muscle : {LR, MR}) {
     std::vector<double> ry, drx, horizontal;
     for (const Vec3& r : elevations()) {
-      const Response x = stimulate(pre, r, muscle, o, csv, std::string(kCableNames[muscle]));
+      const Response x = stimulate(pre, run, r, muscle, o, csv, std::string(kCableNames[muscle]));
       ry.push_back(r.y());
       drx.push_back(x.delta_rx);
       horizontal.push_back(x.delta_az_deg);
@@ -85,13 +89,13 @@ nlohmann::json stimulation_lr_mr(const PretensionSolver& pre, const std::filesys
   return j;
 }
 
-nlohmann::json stimulation_so(const PretensionSolver& pre, const std::filesystem::path& dir, const StimulationOptions& o) {
+nlohmann::json stimulation_so(const PretensionSolver& pre, const PhysicsRun& run, const std::filesystem::path& dir, const StimulationOptions& o) {
   std::ofstream csv = open_csv(dir, "stimulation.csv");
   std::vector<double> rz, drx;
   for (int i = 0; i < 10; ++i) {
     const Vec3 r = rvec_from_az_el_deg(-22.5 + 5.0 * i, 0.0);
     // the SO's own torsion needs no horizontal movement: take Delta r_x over the pulse and its return
-    const Response x = stimulate(pre, r, SO, o, csv, "SO");
+    const Response x = stimulate(pre, run, r, SO, o, csv, "SO");
     rz.push_back(r.z());
     drx.push_back(x.delta_rx);
   }
@@ -101,13 +105,13 @@ nlohmann::json stimulation_so(const PretensionSolver& pre, const std::filesystem
   return j;
 }
 
-nlohmann::json half_angle(const PretensionSolver& pre, const std::filesystem::path& dir, const StimulationOptions& o) {
+nlohmann::json half_angle(const PretensionSolver& pre, const PhysicsRun& run, const std::filesystem::path& dir, const StimulationOptions& o) {
   std::ofstream csv = open_csv(dir, "half_angle.csv");
   nlohmann::json j;
   for (int muscle : {LR, MR}) {
     std::vector<double> ry, wx;
     for (const Vec3& r : elevations()) {
-      const Response x = stimulate(pre, r, muscle, o, csv, std::string(kCableNames[muscle]));
+      const Response x = stimulate(pre, run, r, muscle, o, csv, std::string(kCableNames[muscle]));
       ry.push_back(r.y());
       wx.push_back(x.peak_torsional_w);
     }

@@ -51,6 +51,12 @@ const std::array<CostTermSpec, kCostTerms> kTerms = {{
 
 const std::array<CostTermSpec, kCostTerms>& cost_terms() { return kTerms; }
 
+std::optional<PlannerKind> planner_kind(std::string_view name) {
+  for (int p = 0; p < kPlannerKinds; ++p)
+    if (kPlannerKindNames[p] == name) return static_cast<PlannerKind>(p);
+  return std::nullopt;
+}
+
 const CostTermSpec& cost_term(CostTerm t) { return kTerms[static_cast<int>(t)]; }
 
 std::optional<CostTerm> cost_term_named(std::string_view name) {

@@ -19,6 +19,9 @@ enum class PlannerKind : int { Linear, Narx };
 inline constexpr int kPlannerKinds = 2;
 inline constexpr std::array<std::string_view, kPlannerKinds> kPlannerKindNames = {"linear", "narx"};
 
+// The kind of the planner of that name, or empty.
+std::optional<PlannerKind> planner_kind(std::string_view name);
+
 enum class CostTerm : int { Duration, Accuracy, Energy, Equilibrium, LastInput };
 inline constexpr int kCostTerms = 5;
 

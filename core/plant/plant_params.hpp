@@ -34,8 +34,9 @@ struct RangeParams {
   double motor_min = 0.0;           // rad: the motor range of the pseudo-random commands (002 S11, 000 VI-B)
   double motor_max = 3.0;           // rad
   // rad: a command (to the physics, the surrogate or a robot) may leave [motor_min, motor_max] by this much and
-  // no more. The planners' commands reach 6.8 rad (the pretension alone 5.6 rad at the corners of the goal range).
-  double command_margin = 5.0;
+  // no more: [-8, 11] rad. The planners' commands reach 6.8 rad (the pretension alone 5.6 rad at the corners of the
+  // goal range), the stimulation experiments' pulse 8 rad on top of a hold of about 2 (10.3 rad).
+  double command_margin = 8.0;
 };
 
 enum class IntegratorKind { Rk4, Cvode };

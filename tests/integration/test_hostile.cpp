@@ -96,7 +96,7 @@ TEST(Hostile, AbsurdNumbersAreRefusedAndNeverComeBackAsSuccess) {
   absurd << 2.0002, -6.8910, 2.0007, 1.9487, 1.9886, 1e9;
   wire::StepAnswer a = c.step("s1", 0, false, start, {absurd});
   EXPECT_EQ(a.status, ReplyStatus::InvalidRequest) << a.message;
-  EXPECT_NE(a.message.find("lies outside the accepted -5 .. 8 rad"), std::string::npos) << a.message;
+  EXPECT_NE(a.message.find("lies outside the accepted -8 .. 11 rad"), std::string::npos) << a.message;
   Vec6 fine;
   fine << 2.0, 2.0, 2.0, 2.0, 2.0, 2.0;
   const wire::StepAnswer open = c.step("s1", 0, false, start, {fine});
@@ -110,13 +110,18 @@ TEST(Hostile, AbsurdNumbersAreRefusedAndNeverComeBackAsSuccess) {
   ASSERT_EQ(after.status, ReplyStatus::Ok);
   EXPECT_EQ(after.states.front().r, open.states.back().r);  // the refused request stepped nothing
   // the surrogate's path checks the same range
-  a = c.step("s1", 0, true, Vec3::Zero(), std::vector<Vec6>(20, Vec6::Constant(10.0)));
+  a = c.step("s1", 0, true, Vec3::Zero(), std::vector<Vec6>(20, Vec6::Constant(12.0)));
   EXPECT_EQ(a.status, ReplyStatus::InvalidRequest) << a.message;
   a = c.step("s1", 0, true, Vec3::Zero(), std::vector<Vec6>(20, Vec6::Constant(-10.0)));
   EXPECT_EQ(a.status, ReplyStatus::InvalidRequest) << a.message;
-  // within the accepted commands, whatever the surrogate and the physics make of them: never ok beyond the range
+  // 020's +-10 rad on the surrogate, within the accepted commands: what it makes of them is never ok beyond the range
+  Vec6 pull = Vec6::Constant(2.0);
+  pull(MR) = 10.0;
+  pull(LR) = -7.0;
+  a = c.step("s1", 0, true, Vec3::Zero(), std::vector<Vec6>(200, pull));
+  expect_sound(a, "+-10 rad on the surrogate");
   std::mt19937 rng(20);
-  std::uniform_real_distribution<double> u(-5.0, 8.0);
+  std::uniform_real_distribution<double> u(-8.0, 11.0);
   for (int trial = 0; trial < 40; ++trial) {
     std::vector<Vec6> cmds(300);
     for (Vec6& x : cmds)

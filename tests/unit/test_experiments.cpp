@@ -39,11 +39,12 @@ TEST(Paradigms, HaveTheSeedsSizesAndRanges) {
 TEST(Experiment, ContinuousRunChainsAndResumesWithoutRedoing) {
   const PlantModel model(default_plant_params());
   const LinearPlanner planner(model);
+  LocalSaccades service(planner, model);
   Paradigm p = make_paradigm("continuous", 2);
   p.goals.resize(6);
   const std::string dir = ::testing::TempDir() + "/eyeplant_experiment";
   std::filesystem::remove_all(dir);
-  const auto first = run_paradigm(planner, model, p, dir);
+  const auto first = run_paradigm(service, p, dir);
   ASSERT_EQ(first.size(), 6u);
   for (std::size_t i = 1; i < first.size(); ++i) EXPECT_EQ(first[i].start, first[i - 1].samples.back().r);  // chained
   // interrupt: keep the header, three rows and half of the fourth
@@ -54,7 +55,7 @@ TEST(Experiment, ContinuousRunChainsAndResumesWithoutRedoing) {
   in.close();
   std::ofstream(dir + "/saccades.csv") << text << line.substr(0, line.size() / 2);
   int planned = 0;
-  const auto resumed = run_paradigm(planner, model, p, dir, [&](std::size_t, const std::string&, const Saccade* r) { planned += r != nullptr; });
+  const auto resumed = run_paradigm(service, p, dir, [&](std::size_t, const std::string&, const Saccade* r, const std::string&) { planned += r != nullptr; });
   EXPECT_EQ(planned, 3);  // only the unfinished ones
   ASSERT_EQ(resumed.size(), 6u);
   for (std::size_t i = 0; i < 6; ++i) EXPECT_LT((resumed[i].samples.back().r - first[i].samples.back().r).norm(), 1e-8) << i;
@@ -74,7 +75,7 @@ TEST(Stimulation, LateralAndMedialPulsesLeaveListingsPlaneLinearlyInElevation) {
   const PlantModel model(default_plant_params());
   const PretensionSolver pre(model);
   const std::string dir = ::testing::TempDir() + "/eyeplant_stimulation";
-  const nlohmann::json j = stimulation_lr_mr(pre, dir);
+  const nlohmann::json j = stimulation_lr_mr(pre, local_physics(model), dir);
   EXPECT_TRUE(std::filesystem::exists(dir + "/figures/stimulation_lr_mr.gp"));
   if (std::system("command -v gnuplot > /dev/null") == 0) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/figures/stimulation_lr_mr.png"));
@@ -88,7 +89,7 @@ TEST(Stimulation, LateralAndMedialPulsesLeaveListingsPlaneLinearlyInElevation) {
   EXPECT_GT(j["MR"]["delta_rx_vs_ry"]["r2"].get<double>(), 0.99);
   EXPECT_GT(j["LR"]["horizontal_movement_deg_at_primary"].get<double>(), 5.0);   // LR turns the eye right
   EXPECT_LT(j["MR"]["horizontal_movement_deg_at_primary"].get<double>(), -5.0);  // MR turns it left
-  const nlohmann::json so = stimulation_so(pre, ::testing::TempDir() + "/eyeplant_stimulation_so");
+  const nlohmann::json so = stimulation_so(pre, local_physics(model), ::testing::TempDir() + "/eyeplant_stimulation_so");
   EXPECT_GT(so["SO"]["delta_rx_vs_rz"]["r2"].get<double>(), 0.99);
 }
 

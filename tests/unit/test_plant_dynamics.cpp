@@ -174,7 +174,7 @@ TEST(PlantDynamics, AbsurdCommandsEndTheRunWithASentenceAndNeverANumberThatIsNot
   const Trajectory t = simulate(rk4, PlantState::at_rest(Vec3(0.0, -0.0139, 0.1732)), u);
   EXPECT_EQ(t.status, RunStatus::CommandOutOfRange);
   EXPECT_EQ(t.samples.size(), 6u);  // the samples before the refused command are kept
-  EXPECT_NE(t.message.find("u_SO = 1e+09 rad lies outside the accepted -5 .. 8 rad"), std::string::npos) << t.message;
+  EXPECT_NE(t.message.find("u_SO = 1e+09 rad lies outside the accepted -8 .. 11 rad"), std::string::npos) << t.message;
   // a state that is not finite ends the run too, and no sample holds a number that is not finite
   PlantState broken = PlantState::at_rest(Vec3::Zero());
   broken.eye_omega_body.x() = INFINITY;

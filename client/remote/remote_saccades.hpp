@@ -1,0 +1,23 @@
+// Paradigm runs through the servers: the SaccadeService of core/experiments over a RemoteClient, so that `eyeplant
+// batch` and `eyeplant sweep` run the same paradigm code as `eyeplant experiment`, with every saccade planned and
+// executed on a server's physics.
+#pragma once
+
+#include "experiments/saccade_service.hpp"
+#include "remote/remote_client.hpp"
+
+namespace eyeplant::client {
+
+class RemoteSaccades final : public SaccadeService {
+ public:
+  // `plant`: a plant configuration (JSON) every request carries, or empty for each server's own plant.
+  RemoteSaccades(RemoteClient& client, std::string planner, int in_flight, std::string plant = {});
+  void run(const std::vector<PlanRequest>& requests, const Done& done) override;
+
+ private:
+  RemoteClient& client_;
+  std::string planner_, plant_;
+  int in_flight_;
+};
+
+}  // namespace eyeplant::client

@@ -1,0 +1,37 @@
+// One named experiment, whoever does its work: the paradigms of 001 through a SaccadeService, the stimulation
+// experiments through a PhysicsRun, the plant's preferred torsion in this process. `eyeplant experiment`,
+// `eyeplant batch` and every cell of `eyeplant sweep` run it, so that they write the same files and the same analysis.
+#pragma once
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "experiments/experiment.hpp"
+#include "experiments/stimulation.hpp"
+
+namespace eyeplant {
+
+// Every experiment's name: the paradigms (paradigm_names()), then stimulation-lr-mr, stimulation-so, half-angle,
+// preferred-torsion.
+const std::vector<std::string>& experiment_names();
+bool is_paradigm(const std::string& name);
+// Throws std::invalid_argument listing every experiment for an unknown name.
+void check_experiment_name(const std::string& name);
+
+struct ExperimentSetup {
+  std::string name;
+  unsigned seed = 1;            // of a paradigm's goals
+  std::filesystem::path out;
+  PlanRequest base;             // durations, weights and hold of every saccade
+  PlantParams plant;            // the pretension of the static experiments (stimulation holds, preferred torsion)
+  nlohmann::json provenance = nlohmann::json::object();
+};
+
+// Writes the experiment's files into setup.out and returns its summary, with the comparison beside the seeds.
+// `saccades` may be null for the experiments that plan nothing (not paradigms).
+nlohmann::json run_experiment(const ExperimentSetup& setup, SaccadeService* saccades, const PhysicsRun& physics,
+                              const ExperimentProgress& progress = {});
+
+}  // namespace eyeplant
