@@ -13,13 +13,14 @@
 
 namespace eyeplant::cli {
 
-void add_config_option(CLI::App& cmd, std::string& path) {
-  cmd.add_option("--config", path, "plant configuration (JSON, see `eyeplant config --print`); default: the seeds' plant")
-      ->check(CLI::ExistingFile);
-}
+void add_config_option(CLI::App& cmd, std::string& path, const std::string& help) { cmd.add_option("--config", path, help)->check(CLI::ExistingFile); }
 
 PlantParams plant_params_or_default(const std::string& path) {
   return path.empty() ? default_plant_params() : load_plant_config(path);
+}
+
+std::string plant_for_request(const std::string& path) {
+  return path.empty() ? std::string() : plant_params_to_json(load_plant_config(path)).dump();
 }
 
 void add_dds_options(CLI::App& cmd, client::RemoteOptions& o) {

@@ -14,9 +14,13 @@
 namespace eyeplant::cli {
 
 // Adds --config FILE to a subcommand; the returned string stays empty when not given.
-void add_config_option(CLI::App& cmd, std::string& path);
+void add_config_option(CLI::App& cmd, std::string& path,
+                       const std::string& help = "plant configuration (JSON, see `eyeplant config --print`); default: the seeds' plant");
 // The seeds' plant, or the file's.
 PlantParams plant_params_or_default(const std::string& path);
+// What a request sends a server for the file's plant: its whole configuration as compact JSON (the file's fields
+// over the seeds' plant, checked here first); empty for no file (each server's own plant).
+std::string plant_for_request(const std::string& path);
 // Adds --domain N and --dds-config FILE (default: deploy/dds/loopback.xml of this source tree, or the
 // EYEPLANT_DDS_CONFIG environment variable).
 void add_dds_options(CLI::App& cmd, client::RemoteOptions& o);

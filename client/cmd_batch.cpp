@@ -21,7 +21,7 @@ namespace eyeplant::cli {
 
 namespace {
 struct BatchCmd {
-  std::string experiment, goals, out, planner = "narx";
+  std::string experiment, goals, out, planner = "narx", config;
   unsigned seed = 1;
   int in_flight = 8;
   PlanOptions plan;
@@ -93,11 +93,11 @@ struct Tally {
 };
 
 // Stimulation runs on the servers' physics: each run a step session of its own.
-PhysicsRun remote_physics(client::RemoteClient& c) {
-  return [&c](const Vec3& start, const std::vector<Vec6>& u) {
+PhysicsRun remote_physics(client::RemoteClient& c, const std::string& plant) {
+  return [&c, plant](const Vec3& start, const std::vector<Vec6>& u) {
     const std::vector<std::string> servers = c.live_servers();
     if (servers.empty()) throw std::runtime_error("no server is live for a stimulation run");
-    const wire::StepAnswer a = c.step(servers.front(), 0, false, start, u);
+    const wire::StepAnswer a = c.step(servers.front(), 0, false, start, u, plant);
     Trajectory t;
     t.samples = a.states;
     if (a.status != wire::ReplyStatus::Ok) {
@@ -116,11 +116,12 @@ void run(const BatchCmd& o) {
   s.seed = o.seed;
   s.out = o.out;
   s.base = plan_base(o.plan);
-  s.plant = default_plant_params();
+  s.plant = plant_params_or_default(o.config);
+  const std::string plant = plant_for_request(o.config);  // checked before any server is sought
   const Paradigm from_file = o.goals.empty() ? Paradigm{} : goals_paradigm(o.goals);  // a bad file is refused before any server is sought
   client::RemoteClient c(o.dds);
   c.wait_for_servers();
-  client::RemoteSaccades saccades(c, o.planner, o.in_flight);
+  client::RemoteSaccades saccades(c, o.planner, o.in_flight, plant);
   s.provenance = provenance(s.plant, o.planner, "", o.seed, s.base);
   s.provenance["servers"] = c.live_servers();
   spdlog::info("{} server(s) found; {} with '{}', {} in flight", c.live_servers().size(), name, o.planner, o.in_flight);
@@ -137,7 +138,7 @@ void run(const BatchCmd& o) {
   const auto t0 = std::chrono::steady_clock::now();
   nlohmann::json summary;
   if (o.goals.empty()) {
-    summary = run_experiment(s, &saccades, remote_physics(c), progress);
+    summary = run_experiment(s, &saccades, remote_physics(c, plant), progress);
   } else {
     const std::vector<SaccadeRecord> records = run_paradigm(saccades, from_file, s.out, progress, s.base);
     summary = write_results(s.out, records, name, s.provenance);
@@ -168,6 +169,7 @@ void add_batch_command(CLI::App& app) {
   cmd->add_option("--planner", o->planner, "narx or linear")->capture_default_str();
   add_plan_options(*cmd, o->plan);
   add_dds_options(*cmd, o->dds);
+  add_config_option(*cmd, o->config, "the plant every request names (sent to the servers, which train its surrogate if need be); default: each server's own");
   cmd->callback([o, ex, goals] {
     if (ex->count() + goals->count() == 0) throw CLI::ValidationError("batch", "give --experiment NAME or --goals FILE.csv");
     run(*o);

@@ -22,10 +22,11 @@ struct PlanCmd {
 
 // The plan from a server: the same request, answered over DDS.
 Saccade plan_remote(const PlanCmd& o, const PlanRequest& req) {
+  const std::string plant = plant_for_request(o.config);
   client::RemoteClient c(o.dds);
   c.wait_for_servers();
   Saccade out;
-  c.plan_all({req}, o.planner, 1, [&](const client::RemotePlan& p) { out = p.saccade; });
+  c.plan_all({req}, o.planner, 1, [&](const client::RemotePlan& p) { out = p.saccade; }, {}, plant);
   return out;
 }
 
@@ -72,7 +73,7 @@ void add_plan_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "write the physics trajectory (simulate format)");
   cmd->add_flag("--remote", o->remote, "ask a server over DDS instead of planning in this process");
   add_dds_options(*cmd, o->dds);
-  add_config_option(*cmd, o->config);
+  add_config_option(*cmd, o->config, "plant configuration (JSON, see `eyeplant config --print`); with --remote it is sent to the server");
   cmd->callback([o] { run(*o); });
 }
 

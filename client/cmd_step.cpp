@@ -9,7 +9,7 @@ namespace eyeplant::cli {
 
 namespace {
 struct StepCmd {
-  std::string commands, out, initial_rvec = "0,0,0";
+  std::string commands, out, initial_rvec = "0,0,0", config;
   bool surrogate = false;
   client::RemoteOptions dds;
 };
@@ -17,11 +17,12 @@ struct StepCmd {
 void run(const StepCmd& o) {
   const CommandSequence seq = read_commands_csv(o.commands, false, o.surrogate ? 3.0 : 1.0);
   const Vec3 initial = parse_vec3(o.initial_rvec, "--initial-rvec");
-  wire::step_request_msg({{}, 0, o.surrogate, initial, seq.u});  // the wire's bounds, checked before any server is sought
+  const std::string plant = plant_for_request(o.config);
+  wire::step_request_msg({{}, 0, o.surrogate, initial, seq.u, plant});  // the wire's bounds, checked before any server is sought
   client::RemoteClient c(o.dds);
   c.wait_for_servers();
   const std::string server = c.live_servers().front();
-  const wire::StepAnswer r = c.step(server, 0, o.surrogate, initial, seq.u);
+  const wire::StepAnswer r = c.step(server, 0, o.surrogate, initial, seq.u, plant);
   Trajectory states;
   states.samples = r.states;
   write_trajectory_csv(o.out, states, seq.t0_ms, false, {}, !o.surrogate);  // the surrogate predicts no tensions
@@ -41,6 +42,7 @@ void add_step_command(CLI::App& app) {
   cmd->add_option("--initial-rvec", o->initial_rvec, "start at rest here (half-radians)")->capture_default_str();
   cmd->add_flag("--surrogate", o->surrogate, "step the NARX surrogate instead of the physics");
   add_dds_options(*cmd, o->dds);
+  add_config_option(*cmd, o->config, "the session's plant (sent to the server); default: the server's own");
   cmd->callback([o] { run(*o); });
 }
 

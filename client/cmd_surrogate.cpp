@@ -81,14 +81,7 @@ void train_from_recording(const SurrogateCmd& o, const PlantModel& model, const 
 void train(const SurrogateCmd& o) {
   const PlantModel model(plant_params_or_default(o.config));
   SurrogateRecipe recipe = SurrogateRecipe::default_recipe();
-  if (o.quick) {  // small and fast, for tests and demos
-    recipe.data.samples_ms = 4.2e4;
-    recipe.training.hidden = 16;
-    recipe.training.one_step_evaluations = 200;
-    recipe.training.free_run_evaluations = 60;
-    recipe.training.windows = 1000;
-    recipe.test.samples_ms = 2.1e4;
-  }
+  if (o.quick) recipe = SurrogateRecipe::quick_recipe();
   if (o.samples_ms > 0) recipe.data.samples_ms = o.samples_ms;
   if (o.hidden > 0) recipe.training.hidden = o.hidden;
   if (o.seed > 0) recipe.data.seed = recipe.training.seed = o.seed;

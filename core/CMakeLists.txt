@@ -26,7 +26,7 @@ function(eyeplant_layer name)
   set_property(GLOBAL APPEND PROPERTY EYEPLANT_LAYERS "${name}:${uses}")
 endfunction()
 
-eyeplant_layer(common SOURCES common/rotation.cpp common/hash.cpp common/atomic_file.cpp)
+eyeplant_layer(common SOURCES common/rotation.cpp common/hash.cpp common/atomic_file.cpp common/file_lock.cpp)
 target_include_directories(eyeplant_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(eyeplant_common PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_features(eyeplant_common PUBLIC cxx_std_20)

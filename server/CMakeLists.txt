@@ -4,6 +4,7 @@ add_library(eyeplant_service STATIC
   endpoint.cpp
   dispatcher.cpp
   sessions.cpp
+  plants.cpp
   server.cpp
 )
 target_include_directories(eyeplant_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

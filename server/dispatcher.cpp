@@ -4,11 +4,11 @@ namespace eyeplant::server {
 
 using namespace eyeplant::wire;
 
-PlanReplyOut answer_plan(PlannerSet& planners, const PlanJob& j, const std::string& id) {
+PlanReplyOut answer_plan(PlannerSet& plant, const PlanJob& j, const std::string& id) {
   const PlanCall& c = j.call;
   if (!c.refusal.empty()) return plan_error_msg(c.header, ReplyStatus::InvalidRequest, c.refusal, id);
   try {
-    return plan_reply_msg(c.header, planners.plan_and_execute(c.planner, c.request), id);
+    return plan_reply_msg(c.header, plant.plan_and_execute(c.planner, c.request), id);
   } catch (const std::invalid_argument& e) {
     return plan_error_msg(c.header, ReplyStatus::InvalidRequest, e.what(), id);
   } catch (const std::exception& e) {
@@ -16,7 +16,7 @@ PlanReplyOut answer_plan(PlannerSet& planners, const PlanJob& j, const std::stri
   }
 }
 
-StepReplyOut answer_step(Sessions& sessions, const StepJob& j, const std::string& id) {
+StepReplyOut answer_step(Sessions& sessions, const std::shared_ptr<PlannerSet>& plant, const StepJob& j, const std::string& id) {
   StepAnswer a;
   a.header = j.call.header;
   a.server_id = id;
@@ -27,7 +27,7 @@ StepReplyOut answer_step(Sessions& sessions, const StepJob& j, const std::string
     return step_reply_msg(a);
   }
   try {
-    StepOutcome r = sessions.step(*j.requester, j.call.session, j.call.surrogate, j.call.initial, j.call.commands);
+    StepOutcome r = sessions.step(*j.requester, j.call.session, j.call.surrogate, j.call.initial, j.call.commands, plant);
     a.status = r.status;
     a.message = std::move(r.message);
     a.session = r.session;
@@ -39,41 +39,51 @@ StepReplyOut answer_step(Sessions& sessions, const StepJob& j, const std::string
   return step_reply_msg(a);
 }
 
-namespace {
-std::string refusal(ReplyStatus why) {
-  return why == ReplyStatus::ShuttingDown ? "the server is shutting down; send the request to another"
-                                          : "this client has as many requests queued at this server as one may; send more when some are answered";
+PlanReplyOut refuse_plan(const PlanJob& j, ReplyStatus why, const std::string& message, const std::string& id) {
+  return plan_error_msg(j.call.header, why, message, id);
 }
-}  // namespace
 
-PlanReplyOut refuse_plan(const PlanJob& j, ReplyStatus why, const std::string& id) { return plan_error_msg(j.call.header, why, refusal(why), id); }
-
-StepReplyOut refuse_step(const StepJob& j, ReplyStatus why, const std::string& id) {
+StepReplyOut refuse_step(const StepJob& j, ReplyStatus why, const std::string& message, const std::string& id) {
   StepAnswer a;
   a.header = j.call.header;
   a.server_id = id;
   a.surrogate = j.call.surrogate;
   a.status = why;
-  a.message = refusal(why);
+  a.message = message;
   return step_reply_msg(a);
 }
+
+namespace {
+const char* kShuttingDown = "the server is shutting down; send the request to another";
+
+template <class Fn>
+void with_job(const Job& job, Fn&& fn) {
+  std::visit(fn, job);
+}
+}  // namespace
 
 void submit(Jobs& jobs, Endpoint& endpoint, Job job, const std::string& id) {
   const std::optional<ClientKey> who = std::visit([](const auto& j) { return j.requester; }, job);
   if (jobs.push(who.value_or(ClientKey{}), job)) return;
-  const ReplyStatus why = jobs.closed() ? ReplyStatus::ShuttingDown : ReplyStatus::OverLimit;
-  std::visit(
-      [&](const auto& j) {
-        using T = std::decay_t<decltype(j)>;
-        if constexpr (std::is_same_v<T, PlanJob>) endpoint.send(refuse_plan(j, why, id), j.requester);
-        else endpoint.send(refuse_step(j, why, id), j.requester);
-      },
-      job);
+  const bool closed = jobs.closed();
+  const ReplyStatus why = closed ? ReplyStatus::ShuttingDown : ReplyStatus::OverLimit;
+  const std::string message =
+      closed ? kShuttingDown : "this client has as many requests queued at this server as one may; send more when some are answered";
+  with_job(job, [&](const auto& j) {
+    using T = std::decay_t<decltype(j)>;
+    if constexpr (std::is_same_v<T, PlanJob>) endpoint.send(refuse_plan(j, why, message, id), j.requester);
+    else endpoint.send(refuse_step(j, why, message, id), j.requester);
+  });
 }
 
-Dispatcher::Dispatcher(Jobs& queue, PlannerSet& planners, Sessions& sessions, Endpoint& endpoint, std::string server_id,
-                       int workers)
-    : planners_(planners), sessions_(sessions), endpoint_(endpoint), id_(std::move(server_id)), queue_(queue) {
+Dispatcher::Dispatcher(Jobs& queue, Plants& plants, Sessions& sessions, Endpoint& endpoint, std::string server_id, int workers)
+    : plants_(plants),
+      sessions_(sessions),
+      endpoint_(endpoint),
+      id_(std::move(server_id)),
+      queue_(queue),
+      hook_(std::make_shared<Hook>()) {
+  hook_->dispatcher = this;
   for (int i = 0; i < std::max(1, workers); ++i) workers_.emplace_back([this] { work(); });
 }
 
@@ -84,22 +94,116 @@ void Dispatcher::stop() {
   queue_.close();
   for (auto& t : workers_)
     if (t.joinable()) t.join();
+  {
+    std::lock_guard lock(hook_->m);  // a training that ends from now on finds no one to tell
+    hook_->dispatcher = nullptr;
+  }
+  std::map<PlannerSet*, Waiting> left;
+  {
+    std::lock_guard lock(waiting_mutex_);
+    left.swap(waiting_);
+  }
+  for (auto& [p, w] : left)
+    for (const Job& job : w.jobs) reply_refused(job, ReplyStatus::ShuttingDown, kShuttingDown);
+}
+
+std::size_t Dispatcher::waiting_for_surrogates() const {
+  std::lock_guard lock(waiting_mutex_);
+  std::size_t n = 0;
+  for (const auto& [p, w] : waiting_) n += w.jobs.size();
+  return n;
+}
+
+void Dispatcher::reply_refused(const Job& job, ReplyStatus why, const std::string& message) {
+  with_job(job, [&](const auto& j) {
+    using T = std::decay_t<decltype(j)>;
+    if constexpr (std::is_same_v<T, PlanJob>) endpoint_.send(refuse_plan(j, why, message, id_), j.requester);
+    else endpoint_.send(refuse_step(j, why, message, id_), j.requester);
+  });
 }
 
 void Dispatcher::work() {
   while (std::optional<Job> job = queue_.pop()) {
     ++in_flight_;
-    std::visit(
-        [this](const auto& j) {
-          using T = std::decay_t<decltype(j)>;
-          if constexpr (std::is_same_v<T, PlanJob>)
-            endpoint_.send(stopping_ ? refuse_plan(j, ReplyStatus::ShuttingDown, id_) : answer_plan(planners_, j, id_), j.requester);
-          else
-            endpoint_.send(stopping_ ? refuse_step(j, ReplyStatus::ShuttingDown, id_) : answer_step(sessions_, j, id_), j.requester);
-        },
-        *job);
+    if (stopping_) reply_refused(*job, ReplyStatus::ShuttingDown, kShuttingDown);
+    else std::visit([this](const auto& j) { handle(j); }, *job);
     --in_flight_;
     ++served_;
+  }
+}
+
+void Dispatcher::handle(const PlanJob& j) {
+  std::shared_ptr<PlannerSet> plant;
+  try {
+    plant = plants_.get(j.call.plant);
+  } catch (const std::exception& e) {
+    endpoint_.send(refuse_plan(j, ReplyStatus::InvalidRequest, e.what(), id_), j.requester);
+    return;
+  }
+  if (j.call.refusal.empty() && !plant->ready(j.call.planner)) {
+    if (const std::string why = plant->surrogate_failure(); !why.empty()) {
+      endpoint_.send(refuse_plan(j, ReplyStatus::SolverFailed, "this plant's surrogate could not be made: " + why, id_), j.requester);
+      return;
+    }
+    wait_for_surrogate(plant, j);
+    return;
+  }
+  endpoint_.send(answer_plan(*plant, j, id_), j.requester);
+}
+
+void Dispatcher::handle(const StepJob& j) {
+  std::shared_ptr<PlannerSet> plant;
+  try {
+    plant = plants_.get(j.call.plant);
+  } catch (const std::exception& e) {
+    endpoint_.send(refuse_step(j, ReplyStatus::InvalidRequest, e.what(), id_), j.requester);
+    return;
+  }
+  if (j.call.surrogate && !plant->ready("narx")) {
+    if (const std::string why = plant->surrogate_failure(); !why.empty()) {
+      endpoint_.send(refuse_step(j, ReplyStatus::SolverFailed, "this plant's surrogate could not be made: " + why, id_), j.requester);
+      return;
+    }
+    wait_for_surrogate(plant, j);
+    return;
+  }
+  endpoint_.send(answer_step(sessions_, plant, j, id_), j.requester);
+}
+
+void Dispatcher::wait_for_surrogate(const std::shared_ptr<PlannerSet>& plant, Job job) {
+  {
+    std::lock_guard lock(waiting_mutex_);
+    Waiting& w = waiting_[plant.get()];
+    w.plant = plant;
+    w.jobs.push_back(std::move(job));
+  }
+  plant->prepare_in_background([hook = hook_, raw = plant.get()] {
+    std::lock_guard lock(hook->m);
+    if (hook->dispatcher) hook->dispatcher->release(raw);
+  });
+  // the surrogate may have become ready (or failed) between the worker's look and the job's parking
+  if (plant->ready("narx") || !plant->surrogate_failure().empty()) release(plant.get());
+}
+
+void Dispatcher::release(PlannerSet* plant) {
+  Waiting w;
+  {
+    std::lock_guard lock(waiting_mutex_);
+    const auto it = waiting_.find(plant);
+    if (it == waiting_.end()) return;
+    w = std::move(it->second);
+    waiting_.erase(it);
+  }
+  const std::string failure = w.plant->surrogate_failure();
+  for (Job& job : w.jobs) {
+    if (!failure.empty()) {
+      reply_refused(job, ReplyStatus::SolverFailed, "this plant's surrogate could not be made: " + failure);
+      continue;
+    }
+    const std::optional<ClientKey> who = std::visit([](const auto& j) { return j.requester; }, job);
+    if (queue_.push(who.value_or(ClientKey{}), job)) continue;
+    if (queue_.closed()) reply_refused(job, ReplyStatus::ShuttingDown, kShuttingDown);
+    else reply_refused(job, ReplyStatus::OverLimit, "this client has as many requests queued at this server as one may");
   }
 }
 

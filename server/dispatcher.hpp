@@ -1,8 +1,14 @@
-// The worker pool between the endpoint and core: requests wait in one queue (filled by the endpoint), a fixed
-// pool of workers plans and steps, and each reply is handed to the endpoint as soon as its work is done, in any order.
+// The worker pool between the endpoint and core: requests wait in one queue, fair between clients (filled by the
+// endpoint), a fixed pool of workers plans and steps, and each reply is handed to the endpoint as soon as its work
+// is done, in any order. A request that needs a surrogate still being loaded or trained for its plant waits aside,
+// not on a worker, and goes back into the queue when the surrogate is ready; other plants' requests, and linear
+// plans and physics steps for that plant, are answered meanwhile.
 #pragma once
 
 #include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <variant>
@@ -10,7 +16,7 @@
 
 #include "endpoint.hpp"
 #include "job_queue.hpp"
-#include "planners/planner_set.hpp"
+#include "plants.hpp"
 #include "sessions.hpp"
 
 namespace eyeplant::server {
@@ -18,13 +24,12 @@ namespace eyeplant::server {
 using Job = std::variant<PlanJob, StepJob>;
 using Jobs = FairQueue<ClientKey, Job>;
 
-// What a job answers, without DDS: the handlers a worker runs.
-wire::PlanReplyOut answer_plan(PlannerSet& planners, const PlanJob& job, const std::string& server_id);
-wire::StepReplyOut answer_step(Sessions& sessions, const StepJob& job, const std::string& server_id);
-// The reply to a request that is not worked on: the server shuts down (the client sends it elsewhere) or the
-// client has as many requests queued as one may.
-wire::PlanReplyOut refuse_plan(const PlanJob& job, wire::ReplyStatus why, const std::string& server_id);
-wire::StepReplyOut refuse_step(const StepJob& job, wire::ReplyStatus why, const std::string& server_id);
+// What a job answers, without DDS: the handlers a worker runs, on the request's plant.
+wire::PlanReplyOut answer_plan(PlannerSet& plant, const PlanJob& job, const std::string& server_id);
+wire::StepReplyOut answer_step(Sessions& sessions, const std::shared_ptr<PlannerSet>& plant, const StepJob& job, const std::string& server_id);
+// The reply to a request that is not worked on, with why.
+wire::PlanReplyOut refuse_plan(const PlanJob& job, wire::ReplyStatus why, const std::string& message, const std::string& server_id);
+wire::StepReplyOut refuse_step(const StepJob& job, wire::ReplyStatus why, const std::string& message, const std::string& server_id);
 
 // Queues a job for the workers, or answers it at once (through the endpoint) when its client is over the limit
 // or the queue is closed.
@@ -33,24 +38,33 @@ void submit(Jobs& jobs, Endpoint& endpoint, Job job, const std::string& server_i
 // The workers: they take the jobs the endpoint put into `queue` and hand the replies back to it.
 class Dispatcher {
  public:
-  Dispatcher(Jobs& queue, PlannerSet& planners, Sessions& sessions, Endpoint& endpoint, std::string server_id, int workers);
+  Dispatcher(Jobs& queue, Plants& plants, Sessions& sessions, Endpoint& endpoint, std::string server_id, int workers);
   ~Dispatcher();
   Dispatcher(const Dispatcher&) = delete;
   Dispatcher& operator=(const Dispatcher&) = delete;
 
   // What is queued from now on is answered with shutting_down; the work in flight finishes.
   void stop_taking() { stopping_ = true; }
-  // stop_taking, then the queue closes (later requests are refused at once) and the workers join when it is empty.
+  // stop_taking, then the queue closes (later requests are refused at once), the workers join when it is empty,
+  // and what waited for a surrogate is answered with shutting_down.
   void stop();
 
   std::size_t queued() const { return queue_.size(); }
+  std::size_t waiting_for_surrogates() const;
   int in_flight() const { return in_flight_.load(); }
   std::uint64_t served() const { return served_.load(); }
 
  private:
   void work();
+  void handle(const PlanJob& j);
+  void handle(const StepJob& j);
+  // Keeps a job aside until its plant's surrogate is ready (started in the background if need be).
+  void wait_for_surrogate(const std::shared_ptr<PlannerSet>& plant, Job job);
+  // The surrogate of `plant` is ready, or failed: its jobs go back into the queue, or are answered with why.
+  void release(PlannerSet* plant);
+  void reply_refused(const Job& job, wire::ReplyStatus why, const std::string& message);
 
-  PlannerSet& planners_;
+  Plants& plants_;
   Sessions& sessions_;
   Endpoint& endpoint_;
   std::string id_;
@@ -58,6 +72,18 @@ class Dispatcher {
   std::atomic<int> in_flight_{0};
   std::atomic<std::uint64_t> served_{0};
   std::atomic<bool> stopping_{false};
+  struct Waiting {
+    std::shared_ptr<PlannerSet> plant;
+    std::vector<Job> jobs;
+  };
+  mutable std::mutex waiting_mutex_;
+  std::map<PlannerSet*, Waiting> waiting_;
+  // The trainings' way back to this dispatcher; null once it stops (a training may outlive it).
+  struct Hook {
+    std::mutex m;
+    Dispatcher* dispatcher;
+  };
+  std::shared_ptr<Hook> hook_;
   std::vector<std::thread> workers_;
 };
 

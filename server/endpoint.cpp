@@ -199,11 +199,11 @@ std::size_t Endpoint::clients() const {
 
 void Endpoint::publish(const ServerInfo& info) {
   status_ = status_msg(info);
-  check(dds_write(status_writer_.get(), &status_), "publishing the server status");
+  check(dds_write(status_writer_.get(), &status_.msg), "publishing the server status");
 }
 
 void Endpoint::withdraw_status() {
-  const dds_return_t rc = dds_unregister_instance(status_writer_.get(), &status_);
+  const dds_return_t rc = dds_unregister_instance(status_writer_.get(), &status_.msg);
   if (rc < 0) spdlog::warn("server {}: withdrawing the status failed: {}", id_, dds_strretcode(rc));
 }
 

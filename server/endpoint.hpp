@@ -90,7 +90,7 @@ class Endpoint {
   wire::Participant participant_;
   wire::Topics topics_;
   wire::Entity sub_, plan_reader_, step_reader_, status_writer_, waitset_, plan_cond_;
-  wire::StatusMsg status_{};
+  wire::StatusOut status_;
 
   mutable std::mutex writers_mutex_;
   std::unordered_map<dds_instance_handle_t, ClientKey> writers_;  // request writer -> its participant

@@ -32,6 +32,10 @@ int main(int argc, char** argv) {
   app.add_option("--id", o.id, "server id (default: host-pid); also names its request partition");
   app.add_option("--surrogate", o.surrogate, "surrogate model file (default: the plant's cached one, trained when absent)")
       ->check(CLI::ExistingFile);
+  app.add_option("--surrogate-recipe", o.surrogate_recipe, "recipe of the surrogates trained for plants that have none: default, or quick (tests)")
+      ->capture_default_str();
+  app.add_option("--max-plants", o.max_plants, "plants held at once besides its own (requests name them; the least recently used goes)")
+      ->capture_default_str()->check(CLI::Range(1, 64));
   app.add_option("--session-idle-s", o.session_idle_s, "step sessions idle this long expire")->capture_default_str()->check(CLI::Range(1, 86400));
   app.add_option("--lease-ms", o.lease_ms, "liveliness lease of the status")->capture_default_str()->check(CLI::Range(100, 60000));
   app.add_option("--queued-per-client", o.queued_per_client, "requests one client may have waiting for a worker")

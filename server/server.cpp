@@ -7,6 +7,7 @@
 
 #include "common/version.hpp"
 #include "dispatcher.hpp"
+#include "surrogate/narx.hpp"
 #include "plant/plant_config.hpp"
 
 namespace eyeplant::server {
@@ -19,7 +20,7 @@ std::string default_id() {
 }
 
 wire::ServerInfo status_of(const std::string& id, const Endpoint& endpoint, const Dispatcher& dispatcher, const Sessions& sessions,
-                           const std::string& plant, const std::string& surrogate, int workers) {
+                           const Plants& plants, const std::string& plant, const std::string& surrogate, int workers) {
   wire::ServerInfo s;
   s.id = id;
   s.version = kVersion;
@@ -28,11 +29,12 @@ wire::ServerInfo status_of(const std::string& id, const Endpoint& endpoint, cons
   s.surrogate_hash = surrogate;
   s.capabilities = server_capabilities();
   s.workers = workers;
-  s.queued = static_cast<int32_t>(dispatcher.queued());
+  s.queued = static_cast<int32_t>(dispatcher.queued() + dispatcher.waiting_for_surrogates());
   s.in_flight = dispatcher.in_flight();
   s.served = dispatcher.served();
   s.sessions = sessions.size();
   s.clients = static_cast<std::uint32_t>(endpoint.clients());
+  s.plants = plants.held();
   return s;
 }
 }  // namespace
@@ -45,18 +47,20 @@ std::string server_capabilities() {
 
 void run_server(const ServerOptions& o, const std::atomic<bool>& stop) {
   const std::string id = o.id.empty() ? default_id() : o.id;
-  PlannerSet planners(o.plant_config.empty() ? default_plant_params() : load_plant_config(o.plant_config), o.surrogate,
-                      [](const std::string& s) { spdlog::info("{}", s); });
-  const std::string plant = plant_hash(planners.model().params());
-  const std::string surrogate = surrogate_hash(planners.surrogate());  // loaded (or trained and cached) before announcing
-  Sessions sessions(planners, std::chrono::seconds(o.session_idle_s), static_cast<std::size_t>(o.sessions_per_client));
+  Plants plants(o.plant_config.empty() ? default_plant_params() : load_plant_config(o.plant_config), o.surrogate,
+                static_cast<std::size_t>(o.max_plants), SurrogateRecipe::named(o.surrogate_recipe),
+                [](const std::string& s) { spdlog::info("{}", s); });
+  const PlannerSet& own = *plants.own();
+  const std::string plant = plant_hash(own.model().params());
+  const std::string surrogate = surrogate_hash(plants.own()->surrogate());  // loaded (or trained and cached) before announcing
+  Sessions sessions(std::chrono::seconds(o.session_idle_s), static_cast<std::size_t>(o.sessions_per_client));
   Jobs queue(static_cast<std::size_t>(o.queued_per_client));
   Endpoint* reply_to = nullptr;  // set below: a refusal is answered from the endpoint's own threads
   Endpoint endpoint({o.domain, o.dds_config, o.lease_ms, static_cast<std::size_t>(o.replies_per_client)}, id,
                     [&](PlanJob j) { submit(queue, *reply_to, std::move(j), id); }, [&](StepJob j) { submit(queue, *reply_to, std::move(j), id); });
   reply_to = &endpoint;
-  Dispatcher dispatcher(queue, planners, sessions, endpoint, id, o.workers);
-  auto status = [&] { return status_of(id, endpoint, dispatcher, sessions, plant, surrogate, o.workers); };
+  Dispatcher dispatcher(queue, plants, sessions, endpoint, id, o.workers);
+  auto status = [&] { return status_of(id, endpoint, dispatcher, sessions, plants, plant, surrogate, o.workers); };
 
   endpoint.publish(status());
   spdlog::info("server {} ready in domain {} (partition {}), {} worker(s), plant {}, surrogate {}", id, o.domain, endpoint.partition(),

@@ -19,6 +19,8 @@ struct ServerOptions {
   int workers = 2;
   std::string plant_config; // plant JSON; default the seeds' plant
   std::string surrogate;    // model file; default the plant's cached one (trained when absent)
+  std::string surrogate_recipe = "default";  // of the surrogates it trains for plants without one (`quick` for tests)
+  int max_plants = 8;       // plants held at once besides its own (the least recently used goes)
   int session_idle_s = 300;
   int lease_ms = 1500;
   // What one client (one DDS participant) may hold at this server at once: requests waiting for a worker,

@@ -1,13 +1,13 @@
 #include "sessions.hpp"
 
+#include "plant/plant_config.hpp"
 #include "plant/plant_ranges.hpp"
 
 namespace eyeplant::server {
 
 using wire::ReplyStatus;
 
-Sessions::Sessions(PlannerSet& planners, std::chrono::seconds idle, std::size_t per_client)
-    : planners_(planners), idle_(idle), per_client_(per_client) {}
+Sessions::Sessions(std::chrono::seconds idle, std::size_t per_client) : idle_(idle), per_client_(per_client) {}
 
 std::size_t Sessions::size() const {
   std::lock_guard lock(m_);
@@ -28,12 +28,14 @@ void Sessions::forget(const ClientKey& client) {
   std::erase_if(sessions_, [&](const auto& kv) { return kv.first.first == client; });
 }
 
-std::shared_ptr<Sessions::Session> Sessions::open(const ClientKey& client, bool surrogate, const Vec3& initial, std::uint64_t& id) {
+std::shared_ptr<Sessions::Session> Sessions::open(const ClientKey& client, const std::shared_ptr<PlannerSet>& plant, bool surrogate,
+                                                  const Vec3& initial, std::uint64_t& id) {
   auto s = std::make_shared<Session>();
+  s->plant = plant;
   s->surrogate = surrogate;
   s->state = PlantState::at_rest(initial);
   if (surrogate) s->narx.emplace((Vec6() << initial, Vec3::Zero()).finished());
-  else s->integrator = make_integrator(planners_.model());
+  else s->integrator = make_integrator(plant->model());
   std::lock_guard lock(m_);
   const auto held = std::count_if(sessions_.begin(), sessions_.end(), [&](const auto& kv) { return kv.first.first == client; });
   if (static_cast<std::size_t>(held) >= per_client_) return nullptr;
@@ -48,9 +50,10 @@ std::shared_ptr<Sessions::Session> Sessions::find(const ClientKey& client, std::
   return it == sessions_.end() ? nullptr : it->second;
 }
 
-StepOutcome Sessions::step(const ClientKey& client, std::uint64_t id, bool surrogate, const Vec3& initial, const std::vector<Vec6>& u) {
+StepOutcome Sessions::step(const ClientKey& client, std::uint64_t id, bool surrogate, const Vec3& initial, const std::vector<Vec6>& u,
+                           const std::shared_ptr<PlannerSet>& plant) {
   StepOutcome out;
-  const RangeParams& ranges = planners_.model().params().ranges;
+  const RangeParams& ranges = plant->model().params().ranges;
   for (std::size_t k = 0; k < u.size(); ++k)
     if (std::string why = command_range_violation(ranges, u[k]); !why.empty()) {
       out.status = ReplyStatus::InvalidRequest;
@@ -64,8 +67,8 @@ StepOutcome Sessions::step(const ClientKey& client, std::uint64_t id, bool surro
       out.message = why;
       return out;
     }
-    if (surrogate) planners_.surrogate();  // loaded (or trained) before the session counts
-    if (!(s = open(client, surrogate, initial, id))) {
+    if (surrogate) plant->surrogate();  // loaded before the session counts (the dispatcher waits for a training)
+    if (!(s = open(client, plant, surrogate, initial, id))) {
       out.status = ReplyStatus::OverLimit;
       out.message = "this client holds " + std::to_string(per_client_) + " open sessions, the most a client may; reuse one or let one expire (" +
                     std::to_string(idle_.count()) + " s idle)";
@@ -85,6 +88,11 @@ StepOutcome Sessions::step(const ClientKey& client, std::uint64_t id, bool surro
     out.message = "session " + std::to_string(id) + " steps the " + (s->surrogate ? "surrogate" : "physics");
     return out;
   }
+  if (s->plant != plant && plant_config_hash(s->plant->model().params()) != plant_config_hash(plant->model().params())) {
+    out.status = ReplyStatus::InvalidRequest;
+    out.message = "session " + std::to_string(id) + " steps plant " + plant_hash(s->plant->model().params()) + "; a request for it names another";
+    return out;
+  }
   if (surrogate) step_surrogate(*s, u, out);
   else step_physics(*s, u, out);
   return out;
@@ -93,7 +101,7 @@ StepOutcome Sessions::step(const ClientKey& client, std::uint64_t id, bool surro
 void Sessions::step_physics(Session& s, const std::vector<Vec6>& u, StepOutcome& out) {
   Trajectory t = simulate(*s.integrator, s.state, u);
   for (Sample& x : t.samples) x.t_ms += s.t_ms;
-  s.t_ms += 1e3 * planners_.model().params().integrator.sample_time * static_cast<double>(t.samples.size() - 1);
+  s.t_ms += 1e3 * s.plant->model().params().integrator.sample_time * static_cast<double>(t.samples.size() - 1);
   s.state = t.final_state;
   out.states = std::move(t.samples);
   if (!t.ok()) {  // the states up to there are kept; the session stays at the last state in range
@@ -103,7 +111,7 @@ void Sessions::step_physics(Session& s, const std::vector<Vec6>& u, StepOutcome&
 }
 
 void Sessions::step_surrogate(Session& s, const std::vector<Vec6>& u, StepOutcome& out) {
-  const NarxModel& net = planners_.surrogate();
+  const NarxModel& net = s.plant->surrogate();
   auto sample = [](const NarxStepper& n) {
     Sample x;
     x.t_ms = n.t_ms();
@@ -111,7 +119,7 @@ void Sessions::step_surrogate(Session& s, const std::vector<Vec6>& u, StepOutcom
     x.omega = n.state().tail<3>();
     return x;
   };
-  const RangeParams& ranges = planners_.model().params().ranges;
+  const RangeParams& ranges = s.plant->model().params().ranges;
   out.states.push_back(sample(*s.narx));
   for (const Vec6& c : u) {
     const NarxStepper before = *s.narx;

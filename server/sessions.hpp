@@ -36,9 +36,11 @@ struct StepOutcome {
 class Sessions {
  public:
   // `per_client`: the sessions one participant may hold open at once.
-  Sessions(PlannerSet& planners, std::chrono::seconds idle, std::size_t per_client = 64);
-  // session 0 opens a new one at rest at `initial` (physics: 1 ms steps; surrogate: its 3 ms steps).
-  StepOutcome step(const ClientKey& client, std::uint64_t session, bool surrogate, const Vec3& initial, const std::vector<Vec6>& u);
+  Sessions(std::chrono::seconds idle, std::size_t per_client = 64);
+  // session 0 opens a new one on `plant` at rest at `initial` (physics: 1 ms steps; surrogate: its 3 ms steps, the
+  // surrogate loaded first); an open session steps on the plant it was opened on, which `plant` must be.
+  StepOutcome step(const ClientKey& client, std::uint64_t session, bool surrogate, const Vec3& initial, const std::vector<Vec6>& u,
+                   const std::shared_ptr<PlannerSet>& plant);
   void expire_idle();
   // Ends every session of a participant that has gone.
   void forget(const ClientKey& client);
@@ -47,6 +49,7 @@ class Sessions {
  private:
   struct Session {
     std::mutex m;
+    std::shared_ptr<PlannerSet> plant;
     bool surrogate = false;
     PlantState state;                        // physics
     std::unique_ptr<Integrator> integrator;  // the session's workspace over the shared model (physics sessions)
@@ -55,12 +58,12 @@ class Sessions {
     std::chrono::steady_clock::time_point used;
   };
   // Empty when the participant holds its limit of sessions.
-  std::shared_ptr<Session> open(const ClientKey& client, bool surrogate, const Vec3& initial, std::uint64_t& id);
+  std::shared_ptr<Session> open(const ClientKey& client, const std::shared_ptr<PlannerSet>& plant, bool surrogate, const Vec3& initial,
+                                std::uint64_t& id);
   std::shared_ptr<Session> find(const ClientKey& client, std::uint64_t id) const;
   void step_physics(Session& s, const std::vector<Vec6>& u, StepOutcome& out);
   void step_surrogate(Session& s, const std::vector<Vec6>& u, StepOutcome& out);
 
-  PlannerSet& planners_;
   std::chrono::seconds idle_;
   std::size_t per_client_;
   mutable std::mutex m_;

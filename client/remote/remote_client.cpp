@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "plant/plant_config.hpp"
+
 namespace eyeplant::client {
 
 using namespace eyeplant::wire;
@@ -16,6 +18,7 @@ struct RemoteClient::Link {
   bool alive = true;
   dds_instance_handle_t status_writer = 0;  // the server's incarnation: a restart under the same id changes it
   Entity publisher, subscriber, plan_writer, plan_reader, step_writer, step_reader, plan_cond, step_cond;
+  wire::ServerInfo info;           // what it last said of itself
   std::set<std::int64_t> pending;  // request sequence numbers sent here and not answered
   std::size_t cap = std::numeric_limits<std::size_t>::max();  // the most it takes at once from this client, once it has said so (over_limit)
 };
@@ -49,8 +52,12 @@ void RemoteClient::poll_status() {
     const dds_instance_handle_t writer = info.valid_data ? info.publication_handle : 0;
     auto it = links_.find(id);
     if (it == links_.end()) {
-      if (alive) links_.emplace(id, open_link(id, writer));
-    } else if (alive && writer != 0 && it->second->status_writer != 0 && writer != it->second->status_writer) {
+      if (alive) it = links_.emplace(id, open_link(id, writer)).first;
+      if (alive && info.valid_data) it->second->info = server_info_from(m);
+      return;
+    }
+    if (info.valid_data) it->second->info = server_info_from(m);
+    if (alive && writer != 0 && it->second->status_writer != 0 && writer != it->second->status_writer) {
       // restarted under the same id: what the old incarnation owed is lost with it
       spdlog::info("server {} restarted", id);
       it->second->status_writer = writer;
@@ -111,16 +118,35 @@ void RemoteClient::wait_for_servers(std::size_t count) {
   }
 }
 
-RemoteClient::Link* RemoteClient::pick_server() {
+RemoteClient::Link* RemoteClient::pick_server(const std::string& plant_hash) {
+  // 2: holds the plant's surrogate; 1: trains it; 0: neither (it would train it)
+  auto rank = [&](const Link& l) {
+    if (plant_hash.empty()) return 0;
+    for (const wire::PlantHeld& p : l.info.plants)
+      if (p.plant_hash == plant_hash) return p.surrogate >= 1.0 ? 2 : p.surrogate >= 0.0 ? 1 : 0;
+    return 0;
+  };
   Link* best = nullptr;
-  for (auto& [id, l] : links_)
-    if (usable(*l) && l->pending.size() < l->cap && (!best || l->pending.size() < best->pending.size())) best = l.get();
+  int best_rank = -1;
+  for (auto& [id, l] : links_) {
+    if (!usable(*l) || l->pending.size() >= l->cap) continue;
+    const int r = rank(*l);
+    if (!best || r > best_rank || (r == best_rank && l->pending.size() < best->pending.size())) best = l.get(), best_rank = r;
+  }
   return best;
 }
 
+std::optional<wire::ServerInfo> RemoteClient::server_info(const std::string& server_id) const {
+  const auto it = links_.find(server_id);
+  if (it == links_.end()) return std::nullopt;
+  return it->second->info;
+}
+
 void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std::string& planner, int in_flight,
-                            const std::function<void(const RemotePlan&)>& on_reply, const std::set<std::size_t>& skip_in) {
-  for (const PlanRequest& r : requests) plan_request_msg({{}, planner, r, {}});  // every bound checked before anything is sent
+                            const std::function<void(const RemotePlan&)>& on_reply, const std::set<std::size_t>& skip_in, const std::string& plant) {
+  for (const PlanRequest& r : requests) plan_request_msg({{}, planner, r, plant, {}});  // every bound checked before anything is sent
+  // only a surrogate's plans care where the plant's surrogate is
+  const std::string prefer = planner == "narx" && !plant.empty() ? plant_hash(plant_params_from_json(nlohmann::json::parse(plant))) : "";
   const std::set<std::size_t> skip = skip_in;  // a copy: the caller's set may grow as replies are recorded
   std::deque<std::size_t> waiting;
   for (std::size_t i = 0; i < requests.size(); ++i)
@@ -151,7 +177,7 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
         l->pending.clear();
       }
     while (!waiting.empty() && outstanding < static_cast<std::size_t>(std::max(1, in_flight))) {
-      Link* l = pick_server();
+      Link* l = pick_server(prefer);
       if (!l) break;
       const std::size_t i = waiting.front();
       waiting.pop_front();
@@ -159,7 +185,7 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
         seq[i] = next_sequence_++;
         seq_of_index_rev[seq[i]] = i;
       }
-      const PlanRequestOut out = plan_request_msg({{client_id_, seq[i]}, planner, requests[i], {}});
+      const PlanRequestOut out = plan_request_msg({{client_id_, seq[i]}, planner, requests[i], plant, {}});
       check(dds_write(l->plan_writer.get(), &out.msg), "sending a plan request");
       l->pending.insert(seq[i]);
       ++outstanding;
@@ -203,8 +229,8 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
 }
 
 StepAnswer RemoteClient::step(const std::string& server_id, std::uint64_t session, bool surrogate, const Vec3& initial,
-                              const std::vector<Vec6>& commands) {
-  const StepRequestOut out = step_request_msg({{client_id_, next_sequence_++}, session, surrogate, initial, commands});
+                              const std::vector<Vec6>& commands, const std::string& plant) {
+  const StepRequestOut out = step_request_msg({{client_id_, next_sequence_++}, session, surrogate, initial, commands, plant});
   poll_status();
   auto it = links_.find(server_id);
   if (it == links_.end() || !usable(*it->second)) throw std::runtime_error("server " + server_id + " is not reachable");

@@ -46,20 +46,28 @@ class RemoteClient {
   std::vector<std::string> live_servers() const;
 
   // Plans every request with at most `in_flight` outstanding; on_reply is called once per request as its
-  // reply arrives (any order). `skip` lists indices already answered (a resumed batch).
+  // reply arrives (any order). `skip` lists indices already answered (a resumed batch). `plant`: a whole plant
+  // configuration (JSON) every request carries, or empty for each server's own; its requests go first to the
+  // servers that hold its surrogate, then to those training it.
   void plan_all(const std::vector<PlanRequest>& requests, const std::string& planner, int in_flight,
-                const std::function<void(const RemotePlan&)>& on_reply, const std::set<std::size_t>& skip = {});
+                const std::function<void(const RemotePlan&)>& on_reply, const std::set<std::size_t>& skip = {},
+                const std::string& plant = {});
 
-  // One step request, answered by one server (session ids belong to the server that opened them).
+  // One step request, answered by one server (session ids belong to the server that opened them); `plant` names
+  // a new session's plant as in plan_all.
   wire::StepAnswer step(const std::string& server_id, std::uint64_t session, bool surrogate, const Vec3& initial,
-                        const std::vector<Vec6>& commands);
+                        const std::vector<Vec6>& commands, const std::string& plant = {});
+  // What a server last said of itself (its status), if it is known.
+  std::optional<wire::ServerInfo> server_info(const std::string& server_id) const;
 
  private:
   struct Link;
   void poll_status();
   std::unique_ptr<Link> open_link(const std::string& id, dds_instance_handle_t status_writer);
   bool usable(const Link& l) const;
-  Link* pick_server();
+  // The usable server with the fewest pending requests, among those that hold `plant_hash`'s surrogate (else are
+  // training it, else any); empty hash: any.
+  Link* pick_server(const std::string& plant_hash = {});
 
   RemoteOptions opt_;
   std::uint64_t client_id_;

@@ -4,14 +4,20 @@
 
 namespace eyeplant {
 
-PlannerSet::PlannerSet(const PlantParams& params, std::filesystem::path surrogate, SurrogateLog log, NarxPlannerOptions narx_options)
+PlannerSet::PlannerSet(const PlantParams& params, std::filesystem::path surrogate, SurrogateLog log, NarxPlannerOptions narx_options,
+                       SurrogateRecipe recipe)
     : model_(params),
       pretension_(model_),
       map_(EquilibriumMap::cached(pretension_)),
       linear_(model_, {}, &map_),
       surrogate_path_(std::move(surrogate)),
       log_(std::move(log)),
-      narx_options_(narx_options) {}
+      narx_options_(narx_options),
+      recipe_(std::move(recipe)) {}
+
+PlannerSet::~PlannerSet() {
+  if (background_.joinable()) background_.join();
+}
 
 const std::vector<std::string>& PlannerSet::planner_names() {
   static const std::vector<std::string> names(kPlannerKindNames.begin(), kPlannerKindNames.end());
@@ -25,10 +31,22 @@ std::string PlannerSet::planner_list() {
 }
 
 const NarxModel& PlannerSet::surrogate() {
-  std::call_once(narx_once_, [this] {
-    surrogate_ = std::make_unique<NarxModel>(load_or_train_surrogate(model_, surrogate_path_, log_));
-    narx_ = std::make_unique<NarxPlanner>(model_, *surrogate_, narx_options_, &map_);
-  });
+  std::lock_guard lock(narx_mutex_);
+  if (!narx_ready_) {
+    progress_ = 0.0;
+    try {
+      surrogate_ = std::make_unique<NarxModel>(
+          load_or_train_surrogate(model_, surrogate_path_, log_, recipe_, [this](double f) { progress_ = std::min(f, 0.999); }));
+      narx_ = std::make_unique<NarxPlanner>(model_, *surrogate_, narx_options_, &map_);
+    } catch (const std::exception& e) {
+      progress_ = -1.0;
+      std::lock_guard f(failure_mutex_);
+      failure_ = e.what();
+      throw;
+    }
+    progress_ = 1.0;
+    narx_ready_ = true;
+  }
   return *surrogate_;
 }
 
@@ -43,6 +61,26 @@ const Planner& PlannerSet::planner(const std::string& name) {
 
 Saccade PlannerSet::plan_and_execute(const std::string& planner_name, const PlanRequest& request) {
   return eyeplant::plan_and_execute(planner(planner_name), model_, request);
+}
+
+bool PlannerSet::ready(const std::string& planner_name) const { return planner_name != "narx" || narx_ready_; }
+
+void PlannerSet::prepare_in_background(std::function<void()> done) {
+  std::call_once(background_once_, [&] {
+    background_ = std::thread([this, done = std::move(done)] {
+      try {
+        surrogate();
+      } catch (const std::exception&) {
+        // kept in surrogate_failure() for the requests that waited
+      }
+      done();
+    });
+  });
+}
+
+std::string PlannerSet::surrogate_failure() const {
+  std::lock_guard lock(failure_mutex_);
+  return failure_;
 }
 
 }  // namespace eyeplant

@@ -3,10 +3,13 @@
 // registry. Shared, read-only, by every thread that plans; the planners keep their workspaces per call.
 #pragma once
 
+#include <atomic>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "planners/linear/linear_planner.hpp"
@@ -18,9 +21,12 @@ namespace eyeplant {
 
 class PlannerSet {
  public:
-  // surrogate: a model file, or empty for the plant's cached default (trained when absent).
+  // surrogate: a model file, or empty for the plant's cached one of `recipe` (trained when absent).
   explicit PlannerSet(const PlantParams& params, std::filesystem::path surrogate = {}, SurrogateLog log = {},
-                      NarxPlannerOptions narx_options = {});
+                      NarxPlannerOptions narx_options = {}, SurrogateRecipe recipe = SurrogateRecipe::default_recipe());
+  ~PlannerSet();  // waits for a training in the background
+  PlannerSet(const PlannerSet&) = delete;
+  PlannerSet& operator=(const PlannerSet&) = delete;
 
   // The registry: every planner's name, in the order the status and the help list them.
   static const std::vector<std::string>& planner_names();
@@ -28,12 +34,21 @@ class PlannerSet {
   static std::string planner_list();
 
   const PlantModel& model() const { return model_; }
-  // Throws std::invalid_argument naming the known planners for an unknown name; loading the surrogate
-  // may throw std::runtime_error (e.g. a file of another plant).
+  // Throws std::invalid_argument naming the known planners for an unknown name. For narx it loads (or trains,
+  // which takes a minute) the surrogate first, and may throw std::runtime_error (e.g. a file of another plant).
   const Planner& planner(const std::string& name);
   const NarxModel& surrogate();
   // The planner of that name plans the request, and the physics executes the plan.
   Saccade plan_and_execute(const std::string& planner_name, const PlanRequest& request);
+
+  // For a server, which must not block a worker for a minute: whether planner(name) would answer at once, and the
+  // surrogate loaded or trained on a thread of this set's own (once); `done` is called when it is ready or failed.
+  bool ready(const std::string& planner_name) const;
+  void prepare_in_background(std::function<void()> done);
+  // 1 when the surrogate is loaded, 0..1 while it trains, -1 before.
+  double surrogate_progress() const { return progress_.load(); }
+  // Why preparing the surrogate failed, or empty.
+  std::string surrogate_failure() const;
 
  private:
   PlantModel model_;
@@ -43,9 +58,16 @@ class PlannerSet {
   std::filesystem::path surrogate_path_;
   SurrogateLog log_;
   NarxPlannerOptions narx_options_;
-  std::once_flag narx_once_;
+  SurrogateRecipe recipe_;
+  std::mutex narx_mutex_;  // one load or training at a time; planner() waits on it
   std::unique_ptr<NarxModel> surrogate_;
   std::unique_ptr<NarxPlanner> narx_;
+  std::atomic<bool> narx_ready_{false};
+  std::atomic<double> progress_{-1.0};
+  mutable std::mutex failure_mutex_;
+  std::string failure_;
+  std::once_flag background_once_;
+  std::thread background_;
 };
 
 }  // namespace eyeplant

@@ -177,6 +177,8 @@ PlantParams load_plant_config(const std::string& path) {
   }
 }
 
+std::string plant_config_hash(const PlantParams& p) { return hash_hex(plant_params_to_json(p).dump()); }
+
 std::string plant_hash(const PlantParams& p) {
   json j = plant_params_to_json(p);
   j.erase("ranges");

@@ -22,5 +22,8 @@ PlantParams load_plant_config(const std::string& path);
 // Hash (FNV-1a 64, hex) of the canonical JSON of everything that shapes the dynamics (all but "ranges"),
 // so a surrogate or a cached table can tell which plant it belongs to.
 std::string plant_hash(const PlantParams& p);
+// Hash of the whole configuration, ranges included: two plants a server serves apart (their checks differ) even
+// when they share a surrogate.
+std::string plant_config_hash(const PlantParams& p);
 
 }  // namespace eyeplant

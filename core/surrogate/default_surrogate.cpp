@@ -1,7 +1,10 @@
 #include "surrogate/default_surrogate.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 
+#include "common/file_lock.hpp"
 #include "plant/cache.hpp"
 #include "plant/plant_config.hpp"
 #include "surrogate/narx_file.hpp"
@@ -20,8 +23,31 @@ SurrogateRecipe SurrogateRecipe::default_recipe() {
   return r;
 }
 
-// The recipe's version is part of the name, so a changed recipe never reuses an older cached model.
-std::filesystem::path default_surrogate_path(const PlantParams& params) { return plant_cache_dir(params) / "narx-default-r2.json"; }
+SurrogateRecipe SurrogateRecipe::quick_recipe() {
+  SurrogateRecipe r = default_recipe();
+  r.name = "quick";
+  r.version = "r1";
+  r.data.samples_ms = 4.2e4;
+  r.training.hidden = 16;
+  r.training.one_step_evaluations = 200;
+  r.training.free_run_evaluations = 60;
+  r.training.windows = 1000;
+  r.test.samples_ms = 2.1e4;
+  return r;
+}
+
+SurrogateRecipe SurrogateRecipe::named(const std::string& name) {
+  if (name == "default") return default_recipe();
+  if (name == "quick") return quick_recipe();
+  throw std::invalid_argument("unknown surrogate recipe '" + name + "' (known: default, quick)");
+}
+
+// The recipe's name and version are part of the file's, so a changed recipe never reuses an older cached model.
+std::filesystem::path cached_surrogate_path(const PlantParams& params, const SurrogateRecipe& recipe) {
+  return plant_cache_dir(params) / ("narx-" + recipe.name + "-" + recipe.version + ".json");
+}
+
+std::filesystem::path default_surrogate_path(const PlantParams& params) { return cached_surrogate_path(params); }
 
 nlohmann::json evaluation_to_json(const NarxEvaluation& e) {
   static const char* names[6] = {"r_x", "r_y", "r_z", "w_x", "w_y", "w_z"};
@@ -36,23 +62,29 @@ nlohmann::json evaluation_to_json(const NarxEvaluation& e) {
 }
 
 TrainedSurrogate train_surrogate(const PlantModel& model, const SurrogateRecipe& recipe, const std::filesystem::path& path,
-                                 const SurrogateLog& log) {
+                                 const SurrogateLog& log, const SurrogateFraction& fraction) {
   auto say = [&](const std::string& s) {
     if (log) log(s);
   };
+  auto done = [&](double f) {
+    if (fraction) fraction(f);
+  };
   TrainedSurrogate out;
   say("generating " + std::to_string(static_cast<long>(recipe.data.samples_ms)) + " ms of pseudo-random command data");
-  const TrainingData data = generate_training_data(model, recipe.data);
+  // the share of the time each stage takes, roughly: data 10 %, one-step fit 60 %, free-run fit 30 %
+  const TrainingData data = generate_training_data(model, recipe.data, [&](int d, int n) { done(0.1 * d / std::max(1, n)); });
   out.runaway_episodes = data.runaway_episodes;
   out.generation_seconds = data.seconds;
   if (data.runaway_episodes > 0)
     say(std::to_string(data.runaway_episodes) + " episode(s) left the configured range and were dropped (not trained on)");
   const TrainingData test = generate_training_data(model, recipe.test);
   char buf[160];
+  const double one = std::max(1, recipe.training.one_step_evaluations), free = std::max(1, recipe.training.free_run_evaluations);
   out.model = train_narx(data, recipe.training, plant_hash(model.params()),
                          [&](const std::string& stage, int evaluation, double loss) {
                            std::snprintf(buf, sizeof buf, "training (%s): evaluation %d, loss %.3e", stage.c_str(), evaluation, loss);
                            say(buf);
+                           done(stage == "one-step" ? 0.1 + 0.6 * std::min(1.0, evaluation / one) : 0.7 + 0.3 * std::min(1.0, evaluation / free));
                          },
                          &out.report);
   out.evaluation = evaluate_narx(out.model, test);
@@ -69,16 +101,23 @@ TrainedSurrogate train_surrogate(const PlantModel& model, const SurrogateRecipe&
       {"test", {{"samples_ms", recipe.test.samples_ms}, {"seed", recipe.test.seed}}},
       {"evaluation", evaluation_to_json(out.evaluation)}};
   if (!path.empty()) save_narx(path, out.model, info);
+  done(1.0);
   return out;
 }
 
-NarxModel load_or_train_surrogate(const PlantModel& model, const std::filesystem::path& path, const SurrogateLog& log) {
+NarxModel load_or_train_surrogate(const PlantModel& model, const std::filesystem::path& path, const SurrogateLog& log,
+                                  const SurrogateRecipe& recipe, const SurrogateFraction& fraction) {
   const std::string hash = plant_hash(model.params());
   if (!path.empty()) return load_narx(path, hash);
-  const std::filesystem::path def = default_surrogate_path(model.params());
-  if (std::filesystem::exists(def)) return load_narx(def, hash);
-  if (log) log("no surrogate for plant " + hash + " yet: training the default one (once; cached at " + def.string() + ")");
-  return train_surrogate(model, SurrogateRecipe::default_recipe(), def, log).model;
+  const std::filesystem::path cached = cached_surrogate_path(model.params(), recipe);
+  if (std::filesystem::exists(cached)) return load_narx(cached, hash);
+  // one training per machine: whoever holds the lock trains, the others wait and then load what it wrote
+  const FileLock lock(cached.string() + ".lock", [&] {
+    if (log) log("another process is training the surrogate of plant " + hash + "; waiting for it (" + cached.string() + ".lock)");
+  });
+  if (std::filesystem::exists(cached)) return load_narx(cached, hash);
+  if (log) log("no surrogate for plant " + hash + " yet: training the " + recipe.name + " one (once; cached at " + cached.string() + ")");
+  return train_surrogate(model, recipe, cached, log, fraction).model;
 }
 
 }  // namespace eyeplant

@@ -98,6 +98,9 @@ PlanRequestOut plan_request_msg(const PlanCall& c) {
   if (c.planner.size() >= sizeof(PlanRequestMsg::planner))
     throw std::invalid_argument("a planner name has at most " + std::to_string(sizeof(PlanRequestMsg::planner) - 1) +
                                 " characters on the wire ('" + c.planner + "' has " + std::to_string(c.planner.size()) + ")");
+  if (c.plant.size() > kMaxPlantConfig)
+    throw std::invalid_argument("a plant configuration has at most " + std::to_string(kMaxPlantConfig) + " characters on the wire (this one has " +
+                                std::to_string(c.plant.size()) + ")");
   PlanRequestOut out;
   out.durations.assign(r.durations_ms.begin(), r.durations_ms.end());
   for (const CostTermSpec& t : cost_terms())
@@ -114,6 +117,7 @@ PlanRequestOut plan_request_msg(const PlanCall& c) {
   m.beta = r.weights.beta.value_or(0.0);
   m.has_window = r.weights.window.has_value();
   m.window = r.weights.window.value_or(0);
+  copy_string(m.plant, c.plant);
   return out;
 }
 
@@ -133,6 +137,7 @@ PlanCall plan_call_from(const PlanRequestMsg& m) {
   });
   if (m.has_beta) r.weights.beta = m.beta;
   if (m.has_window) r.weights.window = m.window;
+  c.plant = read_string(m.plant);
   return c;
 }
 
@@ -226,6 +231,8 @@ PlanAnswer plan_answer_from(const PlanReplyMsg& m) {
 
 StepRequestOut step_request_msg(const StepCall& c) {
   bound(c.commands.size(), kMaxStepCommands, "commands per step request");
+  if (c.plant.size() > kMaxPlantConfig)
+    throw std::invalid_argument("a plant configuration has at most " + std::to_string(kMaxPlantConfig) + " characters on the wire");
   StepRequestOut out;
   for (const Vec6& u : c.commands) out.commands.push_back(motor_msg(u));
   StepRequestMsg& m = out.msg;
@@ -234,6 +241,7 @@ StepRequestOut step_request_msg(const StepCall& c) {
   m.surrogate = c.surrogate;
   m.initial_rvec = vec_msg(c.initial);
   point(m.commands, out.commands);
+  copy_string(m.plant, c.plant);
   return out;
 }
 
@@ -245,6 +253,7 @@ StepCall step_call_from(const StepRequestMsg& m) {
   c.initial = vec_from(m.initial_rvec);
   c.commands.reserve(m.commands._length);
   each(m.commands, [&](const MotorMsg& u) { c.commands.push_back(motor_from(u)); });
+  c.plant = read_string(m.plant);
   return c;
 }
 
@@ -274,8 +283,9 @@ StepAnswer step_answer_from(const StepReplyMsg& m) {
   return a;
 }
 
-StatusMsg status_msg(const ServerInfo& s) {
-  StatusMsg m{};
+StatusOut status_msg(const ServerInfo& s) {
+  StatusOut out;
+  StatusMsg& m = out.msg;
   copy_string(m.server_id, s.id);
   copy_string(m.version, s.version);
   copy_string(m.partition, s.partition);
@@ -288,12 +298,21 @@ StatusMsg status_msg(const ServerInfo& s) {
   m.served = s.served;
   m.sessions = s.sessions;
   m.clients = s.clients;
-  return m;
+  for (std::size_t i = 0; i < std::min(s.plants.size(), kMaxPlantsHeld); ++i) {
+    eyeplant_srv_dds__PlantHeld h{};
+    copy_string(h.plant_hash, s.plants[i].plant_hash);
+    h.surrogate = s.plants[i].surrogate;
+    out.plants.push_back(h);
+  }
+  point(m.plants, out.plants);
+  return out;
 }
 
 ServerInfo server_info_from(const StatusMsg& m) {
-  return {read_string(m.server_id), read_string(m.version), read_string(m.partition), read_string(m.plant_hash), read_string(m.surrogate_hash),
-          read_string(m.capabilities), m.workers, m.queued, m.in_flight, m.served, m.sessions, m.clients};
+  ServerInfo s{read_string(m.server_id), read_string(m.version), read_string(m.partition), read_string(m.plant_hash),
+               read_string(m.surrogate_hash), read_string(m.capabilities), m.workers, m.queued, m.in_flight, m.served, m.sessions, m.clients, {}};
+  each(m.plants, [&](const eyeplant_srv_dds__PlantHeld& h) { s.plants.push_back({read_string(h.plant_hash), h.surrogate}); });
+  return s;
 }
 
 }  // namespace eyeplant::wire

@@ -26,6 +26,8 @@ inline constexpr std::size_t kMaxWeights = 16;
 inline constexpr std::size_t kMaxStepCommands = 10000;
 inline constexpr std::size_t kMaxPlanCommands = 4096;
 inline constexpr std::size_t kMaxSweep = 64;
+inline constexpr std::size_t kMaxPlantConfig = sizeof(PlanRequestMsg::plant) - 1;  // characters of a plant configuration
+inline constexpr std::size_t kMaxPlantsHeld = 16;
 
 // Copies into a bounded IDL string, truncating; always NUL-terminated.
 template <std::size_t N>
@@ -47,6 +49,7 @@ struct PlanCall {
   Header header{};
   std::string planner;
   PlanRequest request;
+  std::string plant;    // a whole plant configuration (JSON); empty: the server's own
   std::string refusal;  // set when the message cannot be a request (an unknown cost term): answered invalid_request
 };
 struct PlanRequestOut {
@@ -91,6 +94,7 @@ struct StepCall {
   bool surrogate = false;
   Vec3 initial = Vec3::Zero();
   std::vector<Vec6> commands;
+  std::string plant;          // a new session's plant configuration (JSON); empty: the server's own
 };
 struct StepRequestOut {
   StepRequestMsg msg{};
@@ -123,13 +127,26 @@ StepReplyOut step_reply_msg(const StepAnswer& a);
 StepAnswer step_answer_from(const StepReplyMsg& m);
 
 // --- server status ---
+struct PlantHeld {
+  std::string plant_hash;
+  double surrogate = -1.0;  // 1 loaded, 0..1 training, -1 not loaded
+};
 struct ServerInfo {
   std::string id, version, partition, plant_hash, surrogate_hash, capabilities;
   int32_t workers = 0, queued = 0, in_flight = 0;
   std::uint64_t served = 0, sessions = 0;
   std::uint32_t clients = 0;
+  std::vector<PlantHeld> plants;
 };
-StatusMsg status_msg(const ServerInfo& s);
+struct StatusOut {
+  StatusMsg msg{};
+  std::vector<eyeplant_srv_dds__PlantHeld> plants;
+  StatusOut() = default;
+  StatusOut(StatusOut&&) = default;
+  StatusOut& operator=(StatusOut&&) = default;
+  StatusOut(const StatusOut&) = delete;
+};
+StatusOut status_msg(const ServerInfo& s);
 ServerInfo server_info_from(const StatusMsg& m);
 
 // --- the pieces ---

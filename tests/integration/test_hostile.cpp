@@ -172,7 +172,7 @@ TEST(Hostile, NoClientHoldsAnotherBack) {
     for (int i = 0; i < 20; ++i) {
       PlanRequest r;
       r.goal = i < 4 ? Vec3(0.0, NAN, 0.0) : rvec_from_az_el_deg(-20.0 + 2.0 * i, 8.0);
-      readerless.write(wire::plan_request_msg({{77u, i + 1}, "narx", r, {}}).msg);
+      readerless.write(wire::plan_request_msg({{77u, i + 1}, "narx", r, {}, {}}).msg);
     }
     const double delayed = good_plan_ms(good);
     std::printf("good plan: %.1f ms alone, %.1f ms beside a reader-less participant's 20 requests\n", base, delayed);
@@ -210,7 +210,7 @@ TEST(Hostile, EveryClientIsBoundedAndToldSo) {
   for (int i = 0; i < 40; ++i) {
     PlanRequest r;
     r.goal = rvec_from_az_el_deg(-20.0 + i, 5.0);
-    flood.write(wire::plan_request_msg({{88u, i + 1}, "narx", r, {}}).msg);
+    flood.write(wire::plan_request_msg({{88u, i + 1}, "narx", r, {}, {}}).msg);
   }
   std::set<std::int64_t> answered;
   int refused = 0;

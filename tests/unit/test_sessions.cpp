@@ -22,15 +22,16 @@ using eyeplant::wire::ReplyStatus;
 
 namespace {
 // One planner set for the file: the seeds' plant with the tests' small surrogate.
-PlannerSet& planners() {
-  static PlannerSet set = [] {
+const std::shared_ptr<PlannerSet>& plant() {
+  static const std::shared_ptr<PlannerSet> set = [] {
     const PlantModel model(default_plant_params());
     const std::filesystem::path path = std::filesystem::path(::testing::TempDir()) / "eyeplant_sessions_surrogate.json";
     save_narx(path, test::small_surrogate(model));
-    return PlannerSet(default_plant_params(), path);
+    return std::make_shared<PlannerSet>(default_plant_params(), path);
   }();
   return set;
 }
+PlannerSet& planners() { return *plant(); }
 
 ClientKey key(std::uint8_t b) {
   ClientKey k{};
@@ -46,12 +47,12 @@ std::vector<Vec6> commands(int n, double lr) {
 }  // namespace
 
 TEST(Sessions, StepsContinueThePhysicsAsOneRunWould) {
-  Sessions sessions(planners(), std::chrono::seconds(300));
+  Sessions sessions(std::chrono::seconds(300));
   const Vec3 start(0.0, 0.02, -0.03);
-  const auto a = sessions.step(key(1), 0, false, start, commands(30, 2.6));
+  const auto a = sessions.step(key(1), 0, false, start, commands(30, 2.6), plant());
   ASSERT_EQ(a.status, ReplyStatus::Ok) << a.message;
   ASSERT_EQ(a.states.size(), 31u);
-  const auto b = sessions.step(key(1), a.session, false, Vec3::Zero(), commands(20, 1.6));
+  const auto b = sessions.step(key(1), a.session, false, Vec3::Zero(), commands(20, 1.6), plant());
   ASSERT_EQ(b.status, ReplyStatus::Ok) << b.message;
   EXPECT_EQ(b.states.front().t_ms, 30.0);
   std::vector<Vec6> all = commands(30, 2.6), tail = commands(20, 1.6);
@@ -63,41 +64,41 @@ TEST(Sessions, StepsContinueThePhysicsAsOneRunWould) {
 }
 
 TEST(Sessions, BelongToTheParticipantThatOpenedThem) {
-  Sessions sessions(planners(), std::chrono::seconds(300));
-  const auto own = sessions.step(key(1), 0, false, Vec3::Zero(), commands(5, 2.5));
+  Sessions sessions(std::chrono::seconds(300));
+  const auto own = sessions.step(key(1), 0, false, Vec3::Zero(), commands(5, 2.5), plant());
   ASSERT_EQ(own.status, ReplyStatus::Ok);
   // another participant with the owner's session id (whatever it writes as its client id) does not reach it
-  const auto intruder = sessions.step(key(2), own.session, false, Vec3::Zero(), commands(5, 0.0));
+  const auto intruder = sessions.step(key(2), own.session, false, Vec3::Zero(), commands(5, 0.0), plant());
   EXPECT_EQ(intruder.status, ReplyStatus::UnknownSession);
   EXPECT_TRUE(intruder.states.empty());
-  const auto next = sessions.step(key(1), own.session, false, Vec3::Zero(), commands(1, 2.5));
+  const auto next = sessions.step(key(1), own.session, false, Vec3::Zero(), commands(1, 2.5), plant());
   EXPECT_EQ(next.states.front().r, own.states.back().r);  // untouched
   EXPECT_EQ(sessions.size(), 1u);
   sessions.forget(key(1));
   EXPECT_EQ(sessions.size(), 0u);
-  EXPECT_EQ(sessions.step(key(1), own.session, false, Vec3::Zero(), commands(1, 2.0)).status, ReplyStatus::UnknownSession);
+  EXPECT_EQ(sessions.step(key(1), own.session, false, Vec3::Zero(), commands(1, 2.0), plant()).status, ReplyStatus::UnknownSession);
 }
 
 TEST(Sessions, SurrogateSessionsFollowTheSurrogateAndKindsDoNotMix) {
-  Sessions sessions(planners(), std::chrono::seconds(300));
+  Sessions sessions(std::chrono::seconds(300));
   const std::vector<Vec6> u = commands(8, 2.4);
-  const auto s = sessions.step(key(3), 0, true, Vec3::Zero(), u);
+  const auto s = sessions.step(key(3), 0, true, Vec3::Zero(), u, plant());
   ASSERT_EQ(s.status, ReplyStatus::Ok) << s.message;
   NarxStepper stepper(Vec6::Zero());
   for (const Vec6& c : u) stepper.step(planners().surrogate(), c);
   EXPECT_EQ(s.states.back().r, stepper.state().head<3>());
   EXPECT_EQ(s.states.back().t_ms, 24.0);
-  EXPECT_EQ(sessions.step(key(3), s.session, false, Vec3::Zero(), u).status, ReplyStatus::InvalidRequest);
+  EXPECT_EQ(sessions.step(key(3), s.session, false, Vec3::Zero(), u, plant()).status, ReplyStatus::InvalidRequest);
 }
 
 TEST(Sessions, BadInputIsRefusedAndIdleSessionsExpire) {
-  Sessions sessions(planners(), std::chrono::seconds(0));
-  EXPECT_EQ(sessions.step(key(4), 0, false, Vec3::Zero(), {Vec6::Constant(NAN)}).status, ReplyStatus::InvalidRequest);
-  const auto far = sessions.step(key(4), 0, false, Vec3(0.0, 0.0, 2.0), commands(1, 2.0));
+  Sessions sessions(std::chrono::seconds(0));
+  EXPECT_EQ(sessions.step(key(4), 0, false, Vec3::Zero(), {Vec6::Constant(NAN)}, plant()).status, ReplyStatus::InvalidRequest);
+  const auto far = sessions.step(key(4), 0, false, Vec3(0.0, 0.0, 2.0), commands(1, 2.0), plant());
   EXPECT_EQ(far.status, ReplyStatus::InvalidRequest);
   EXPECT_NE(far.message.find("runaway_angle_deg"), std::string::npos) << far.message;
   EXPECT_EQ(sessions.size(), 0u);
-  const auto s = sessions.step(key(4), 0, false, Vec3::Zero(), commands(1, 2.0));
+  const auto s = sessions.step(key(4), 0, false, Vec3::Zero(), commands(1, 2.0), plant());
   ASSERT_EQ(s.status, ReplyStatus::Ok);
   std::this_thread::sleep_for(std::chrono::milliseconds(5));
   sessions.expire_idle();

@@ -62,6 +62,7 @@ TEST(Wire, PlanRequestRoundTripsEveryField) {
   for (const CostTermSpec& t : cost_terms()) c.request.weights.lambda[static_cast<int>(t.term)] = 1.0 + static_cast<int>(t.term);
   c.request.weights.beta = 0.03;
   c.request.weights.window = 9;
+  c.plant = R"({"spindle_radius_m": 0.011})";
   const PlanRequestOut out = plan_request_msg(c);
   const PlanCall back = plan_call_from(out.msg);
   EXPECT_EQ(back.header.client_id, c.header.client_id);
@@ -74,6 +75,7 @@ TEST(Wire, PlanRequestRoundTripsEveryField) {
   for (int i = 0; i < kCostTerms; ++i) EXPECT_EQ(back.request.weights.lambda[i], c.request.weights.lambda[i]) << i;
   EXPECT_EQ(back.request.weights.beta, 0.03);
   EXPECT_EQ(back.request.weights.window, 9);
+  EXPECT_EQ(back.plant, c.plant);
   EXPECT_TRUE(back.refusal.empty());
 
   // what a request leaves out stays out: the planner's defaults apply on the server
@@ -111,6 +113,10 @@ TEST(Wire, RequestsBeyondTheBoundsAreRefusedNamingTheBound) {
   c.request.durations_ms.assign(64, 90);
   EXPECT_NO_THROW(plan_request_msg(c));
   c.planner = std::string(17, 'x');
+  EXPECT_THROW(plan_request_msg(c), std::invalid_argument);
+  c.planner = "narx";
+  c.request.durations_ms.clear();
+  c.plant = std::string(8193, ' ');
   EXPECT_THROW(plan_request_msg(c), std::invalid_argument);
   StepCall s;
   s.commands.assign(10001, Vec6::Constant(2.0));
@@ -180,7 +186,9 @@ TEST(Wire, StepRequestAndReplyRoundTrip) {
   c.surrogate = true;
   c.initial = Vec3(0.0, 0.1, -0.1);
   c.commands = {Vec6::Constant(1.0), Vec6::Constant(2.0)};
+  c.plant = R"({"cable_wrapping": true})";
   const StepCall back = step_call_from(step_request_msg(c).msg);
+  EXPECT_EQ(back.plant, c.plant);
   EXPECT_EQ(back.header.sequence_number, 6);
   EXPECT_EQ(back.session, 77u);
   EXPECT_TRUE(back.surrogate);
@@ -207,8 +215,11 @@ TEST(Wire, StepRequestAndReplyRoundTrip) {
 }
 
 TEST(Wire, ServerStatusRoundTrips) {
-  const ServerInfo s{"id", "1.2.3", "eyeplant.id", "abc", "def", "plan:linear step:physics", 2, 3, 1, 99, 4, 5};
-  const ServerInfo b = server_info_from(status_msg(s));
+  const ServerInfo s{"id", "1.2.3", "eyeplant.id", "abc", "def", "plan:linear step:physics", 2, 3, 1, 99, 4, 5, {{"abc", 1.0}, {"0123", 0.25}}};
+  const ServerInfo b = server_info_from(status_msg(s).msg);
+  ASSERT_EQ(b.plants.size(), 2u);
+  EXPECT_EQ(b.plants[1].plant_hash, "0123");
+  EXPECT_EQ(b.plants[1].surrogate, 0.25);
   EXPECT_EQ(b.id, "id");
   EXPECT_EQ(b.version, "1.2.3");
   EXPECT_EQ(b.partition, "eyeplant.id");

@@ -1,0 +1,48 @@
+#include "plants.hpp"
+
+#include "plant/plant_config.hpp"
+
+namespace eyeplant::server {
+
+Plants::Plants(const PlantParams& own, std::filesystem::path own_surrogate, std::size_t max, SurrogateRecipe recipe, SurrogateLog log)
+    : own_(std::make_shared<PlannerSet>(own, std::move(own_surrogate), log, NarxPlannerOptions{}, recipe)),
+      own_key_(plant_config_hash(own)),
+      max_(max),
+      recipe_(std::move(recipe)),
+      log_(std::move(log)) {}
+
+std::shared_ptr<PlannerSet> Plants::get(const std::string& config_json) {
+  if (config_json.empty()) return own_;
+  nlohmann::json j = nlohmann::json::parse(config_json, nullptr, false);
+  if (j.is_discarded()) throw std::invalid_argument("the request's plant configuration is not valid JSON");
+  const PlantParams params = plant_params_from_json(j);  // the sentence of --config's checks
+  const std::string key = plant_config_hash(params);
+  if (key == own_key_) return own_;
+  std::lock_guard lock(m_);
+  const auto now = std::chrono::steady_clock::now();
+  if (auto it = others_.find(key); it != others_.end()) {
+    it->second.used = now;
+    return it->second.set;
+  }
+  while (others_.size() >= max_) {
+    auto oldest = others_.begin();
+    for (auto it = others_.begin(); it != others_.end(); ++it)
+      if (it->second.used < oldest->second.used) oldest = it;
+    if (log_) log_("dropping plant " + plant_hash(oldest->second.set->model().params()) + " (the least recently used of " + std::to_string(max_) + ")");
+    others_.erase(oldest);
+  }
+  if (log_) log_("serving plant " + plant_hash(params) + " (configuration " + key + ") for a request");
+  auto set = std::make_shared<PlannerSet>(params, std::filesystem::path{}, log_, NarxPlannerOptions{}, recipe_);
+  others_.emplace(key, Entry{set, now});
+  return set;
+}
+
+std::vector<wire::PlantHeld> Plants::held() const {
+  std::vector<wire::PlantHeld> out;
+  out.push_back({plant_hash(own_->model().params()), own_->surrogate_progress()});
+  std::lock_guard lock(m_);
+  for (const auto& [key, e] : others_) out.push_back({plant_hash(e.set->model().params()), e.set->surrogate_progress()});
+  return out;
+}
+
+}  // namespace eyeplant::server
