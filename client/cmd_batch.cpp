@@ -14,7 +14,6 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "experiments/experiment_run.hpp"
-#include "io/csv.hpp"
 #include "remote/remote_saccades.hpp"
 
 namespace eyeplant::cli {
@@ -27,25 +26,6 @@ struct BatchCmd {
   PlanOptions plan;
   client::RemoteOptions dds;
 };
-
-// A goals file as a paradigm of independent saccades (from rest at each row's start, or primary position).
-Paradigm goals_paradigm(const std::string& path) {
-  const CsvTable t = read_csv(path);
-  const int gaz = t.column("goal_az_deg"), gel = t.column("goal_el_deg"), saz = t.column("start_az_deg"), sel = t.column("start_el_deg");
-  if (gaz < 0 || gel < 0) throw std::invalid_argument("'" + path + "' needs the columns goal_az_deg,goal_el_deg (start_az_deg,start_el_deg optional)");
-  if (saz >= 0 || sel >= 0) throw std::invalid_argument("'" + path + "': a start per goal is not supported in a batch; the saccades start at primary position");
-  Paradigm p;
-  p.name = "goals";
-  for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    // beyond 90 deg an angle would wrap onto another gaze; the server checks its own goal range
-    for (int c : {gaz, gel})
-      if (std::abs(t.rows[i][c]) >= 90.0)
-        throw std::invalid_argument("'" + path + "' row " + std::to_string(i + 2) + ": " + t.header[c] + " = " + std::to_string(t.rows[i][c]) +
-                                    " deg is not a gaze angle (beyond +-90 deg)");
-    p.goals.push_back({"g" + std::to_string(i), rvec_from_az_el_deg(t.rows[i][gaz], t.rows[i][gel])});
-  }
-  return p;
-}
 
 double percentile(std::vector<double> v, double p) {
   if (v.empty()) return 0.0;
@@ -92,22 +72,6 @@ struct Tally {
   }
 };
 
-// Stimulation runs on the servers' physics: each run a step session of its own.
-PhysicsRun remote_physics(client::RemoteClient& c, const std::string& plant) {
-  return [&c, plant](const Vec3& start, const std::vector<Vec6>& u) {
-    const std::vector<std::string> servers = c.live_servers();
-    if (servers.empty()) throw std::runtime_error("no server is live for a stimulation run");
-    const wire::StepAnswer a = c.step(servers.front(), 0, false, start, u, plant);
-    Trajectory t;
-    t.samples = a.states;
-    if (a.status != wire::ReplyStatus::Ok) {
-      t.status = RunStatus::Runaway;
-      t.message = std::string(wire::to_string(a.status)) + ": " + a.message;
-    }
-    return t;
-  };
-}
-
 void run(const BatchCmd& o) {
   if (!o.experiment.empty()) check_experiment_name(o.experiment);
   const std::string name = o.experiment.empty() ? "goals" : o.experiment;
@@ -118,6 +82,7 @@ void run(const BatchCmd& o) {
   s.base = plan_base(o.plan);
   s.plant = plant_params_or_default(o.config);
   const std::string plant = plant_for_request(o.config);  // checked before any server is sought
+  s.goals_file = o.goals;
   const Paradigm from_file = o.goals.empty() ? Paradigm{} : goals_paradigm(o.goals);  // a bad file is refused before any server is sought
   client::RemoteClient c(o.dds);
   c.wait_for_servers();
@@ -137,13 +102,7 @@ void run(const BatchCmd& o) {
   };
   const auto t0 = std::chrono::steady_clock::now();
   nlohmann::json summary;
-  if (o.goals.empty()) {
-    summary = run_experiment(s, &saccades, remote_physics(c, plant), progress);
-  } else {
-    const std::vector<SaccadeRecord> records = run_paradigm(saccades, from_file, s.out, progress, s.base);
-    summary = write_results(s.out, records, name, s.provenance);
-    summary["planned"] = from_file.goals.size();
-  }
+  summary = run_experiment(s, &saccades, client::remote_physics(c, plant), progress);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   summary["batch"] = tally.json(wall);
   std::ofstream(std::filesystem::path(s.out) / "summary.json") << summary.dump(2) << "\n";

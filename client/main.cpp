@@ -64,6 +64,7 @@ int main(int argc, char** argv) {
   eyeplant::cli::add_execute_command(app);
   eyeplant::cli::add_status_command(app);
   eyeplant::cli::add_costs_command(app);
+  eyeplant::cli::add_sweep_command(app);
   spdlog::set_default_logger(spdlog::stderr_color_mt("eyeplant"));
   spdlog::set_pattern("%^%l%$: %v");
   try {

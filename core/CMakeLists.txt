@@ -71,11 +71,11 @@ eyeplant_layer(io DEPENDS planners analysis
   SOURCES io/csv.cpp io/plan_json.cpp io/saccade_table.cpp io/mat_file.cpp
   LIBRARIES PkgConfig::MATIO)
 
-eyeplant_layer(report DEPENDS analysis SOURCES report/gnuplot.cpp report/paradigm_figures.cpp report/experiment_figures.cpp)
+eyeplant_layer(report DEPENDS analysis SOURCES report/gnuplot.cpp report/paradigm_figures.cpp report/experiment_figures.cpp report/sweep_figures.cpp)
 
 eyeplant_layer(experiments DEPENDS io report paradigms
   SOURCES experiments/experiment.cpp experiments/saccade_service.cpp experiments/experiment_run.cpp experiments/preferred_torsion.cpp
-          experiments/stimulation.cpp)
+          experiments/stimulation.cpp experiments/sweep_spec.cpp experiments/sweep_claims.cpp experiments/sweep_results.cpp)
 
 # The layers and what each may use, for the test that checks every #include against them (tests/layers.cmake).
 get_property(layers GLOBAL PROPERTY EYEPLANT_LAYERS)

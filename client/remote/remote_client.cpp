@@ -136,7 +136,8 @@ RemoteClient::Link* RemoteClient::pick_server(const std::string& plant_hash) {
   return best;
 }
 
-std::optional<wire::ServerInfo> RemoteClient::server_info(const std::string& server_id) const {
+std::optional<wire::ServerInfo> RemoteClient::server_info(const std::string& server_id) {
+  poll_status();
   const auto it = links_.find(server_id);
   if (it == links_.end()) return std::nullopt;
   return it->second->info;
@@ -145,8 +146,9 @@ std::optional<wire::ServerInfo> RemoteClient::server_info(const std::string& ser
 void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std::string& planner, int in_flight,
                             const std::function<void(const RemotePlan&)>& on_reply, const std::set<std::size_t>& skip_in, const std::string& plant) {
   for (const PlanRequest& r : requests) plan_request_msg({{}, planner, r, plant, {}});  // every bound checked before anything is sent
-  // only a surrogate's plans care where the plant's surrogate is
-  const std::string prefer = planner == "narx" && !plant.empty() ? plant_hash(plant_params_from_json(nlohmann::json::parse(plant))) : "";
+  // the plant is checked before anything is sent; only a surrogate's plans care where its surrogate is
+  const std::string prefer = plant.empty() ? "" : plant_hash(plant_params_from_json(nlohmann::json::parse(plant)));
+  const std::string route = planner == "narx" ? prefer : "";
   const std::set<std::size_t> skip = skip_in;  // a copy: the caller's set may grow as replies are recorded
   std::deque<std::size_t> waiting;
   for (std::size_t i = 0; i < requests.size(); ++i)
@@ -177,7 +179,7 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
         l->pending.clear();
       }
     while (!waiting.empty() && outstanding < static_cast<std::size_t>(std::max(1, in_flight))) {
-      Link* l = pick_server(prefer);
+      Link* l = pick_server(route);
       if (!l) break;
       const std::size_t i = waiting.front();
       waiting.pop_front();

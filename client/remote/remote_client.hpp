@@ -58,7 +58,7 @@ class RemoteClient {
   wire::StepAnswer step(const std::string& server_id, std::uint64_t session, bool surrogate, const Vec3& initial,
                         const std::vector<Vec6>& commands, const std::string& plant = {});
   // What a server last said of itself (its status), if it is known.
-  std::optional<wire::ServerInfo> server_info(const std::string& server_id) const;
+  std::optional<wire::ServerInfo> server_info(const std::string& server_id);
 
  private:
   struct Link;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "experiments/saccade_service.hpp"
+#include "experiments/stimulation.hpp"
 #include "remote/remote_client.hpp"
 
 namespace eyeplant::client {
@@ -19,5 +20,9 @@ class RemoteSaccades final : public SaccadeService {
   std::string planner_, plant_;
   int in_flight_;
 };
+
+// A physics run (the stimulation experiments') on a server: a step session of its own on the plant (JSON; empty:
+// the server's own).
+PhysicsRun remote_physics(RemoteClient& client, std::string plant = {});
 
 }  // namespace eyeplant::client

@@ -90,16 +90,24 @@ nlohmann::json main_sequence(const std::vector<SaccadeMeasures>& m, MainSequence
           {"saturation_deg_s", df.b > 0 ? vf.b / (df.b * 1e-3) : 0.0}};
 }
 
-// time to peak velocity against amplitude, and its share of the duration
+// time to peak velocity against amplitude, and its share of the duration, overall and in 5 deg bins centred on
+// 5, 10, .., 30 deg (001 section 4: human time to peak stays near 20-25 ms while the share falls with amplitude)
 nlohmann::json skewness(const std::vector<SaccadeMeasures>& m) {
   std::vector<double> r, ttp, share;
+  nlohmann::json bins = nlohmann::json::array();
   for (const SaccadeMeasures& x : m)
     if (x.amplitude_deg > 1.0) {
       r.push_back(x.amplitude_deg);
       ttp.push_back(x.time_to_peak_ms);
       share.push_back(x.time_to_peak_ms / std::max(1.0, x.duration_ms));
     }
-  return {{"time_to_peak_ms", line(fit_line(r, ttp))}, {"time_to_peak_over_duration", mean(share)}};
+  for (int centre = 5; centre <= 30; centre += 5) {
+    std::vector<double> t, s;
+    for (std::size_t i = 0; i < r.size(); ++i)
+      if (std::abs(r[i] - centre) < 2.5) t.push_back(ttp[i]), s.push_back(share[i]);
+    bins.push_back({{"amplitude_deg", centre}, {"n", t.size()}, {"time_to_peak_ms", mean(t)}, {"time_to_peak_over_duration", mean(s)}});
+  }
+  return {{"time_to_peak_ms", line(fit_line(r, ttp))}, {"time_to_peak_over_duration", mean(share)}, {"by_amplitude", bins}};
 }
 
 // eq. 11 over every sample, and the torsion's SD and maximum by amplitude bin (000 Table III)

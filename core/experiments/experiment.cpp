@@ -41,20 +41,10 @@ SaccadeRecord read_record(const std::filesystem::path& dir, std::size_t index, c
 }  // namespace
 
 std::vector<SaccadeRecord> load_records(const std::filesystem::path& dir) {
-  std::ifstream in(dir / "saccades.csv");
-  if (!in) throw std::runtime_error("no saccades.csv in " + dir.string());
-  std::string line;
-  std::getline(in, line);
   std::map<std::size_t, SaccadeRecord> by_index;
-  while (std::getline(in, line)) {
-    std::vector<std::string> c;
-    std::string cell;
-    std::istringstream cells(line);
-    while (std::getline(cells, cell, ',')) c.push_back(cell);
-    if (c.size() != 19 || c[2] != "ok") continue;  // failed plans have no trajectory to analyse
-    const std::size_t i = std::stoul(c[0]);
-    by_index[i] = read_record(dir, i, c[1], rvec_from_az_el_deg(std::stod(c[5]), std::stod(c[6])));
-  }
+  for (const SaccadeRow& row : read_saccade_table(dir))
+    if (row.status == "ok")  // failed plans have no trajectory to analyse
+      by_index[row.index] = read_record(dir, row.index, row.name, rvec_from_az_el_deg(row.goal_az_deg, row.goal_el_deg));
   std::vector<SaccadeRecord> out;
   for (auto& [i, r] : by_index) out.push_back(std::move(r));
   return out;

@@ -1,10 +1,13 @@
 #include "experiments/experiment_run.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "experiments/preferred_torsion.hpp"
+#include "io/csv.hpp"
 
 namespace eyeplant {
 
@@ -30,12 +33,34 @@ void check_experiment_name(const std::string& name) {
   throw std::invalid_argument("unknown experiment '" + name + "' (known: " + known + ")");
 }
 
+Paradigm goals_paradigm(const std::string& path) {
+  const CsvTable t = read_csv(path);
+  const int gaz = t.column("goal_az_deg"), gel = t.column("goal_el_deg"), saz = t.column("start_az_deg"), sel = t.column("start_el_deg");
+  if (gaz < 0 || gel < 0) throw std::invalid_argument("'" + path + "' needs the columns goal_az_deg,goal_el_deg");
+  if (saz >= 0 || sel >= 0)
+    throw std::invalid_argument("'" + path + "': a start per goal is not supported; the saccades of a goals file start at primary position");
+  Paradigm p;
+  p.name = "goals";
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    for (int c : {gaz, gel})  // beyond 90 deg an angle would wrap onto another gaze; the planner checks the goal range
+      if (std::abs(t.rows[i][c]) >= 90.0) {
+        std::ostringstream why;
+        why << "'" << path << "' row " << i + 2 << ": " << t.header[c] << " = " << t.rows[i][c] << " deg is not a gaze angle (beyond +-90 deg)";
+        throw std::invalid_argument(why.str());
+      }
+    std::string name = "g";
+    name += std::to_string(i);
+    p.goals.push_back({name, rvec_from_az_el_deg(t.rows[i][gaz], t.rows[i][gel])});
+  }
+  return p;
+}
+
 nlohmann::json run_experiment(const ExperimentSetup& s, SaccadeService* saccades, const PhysicsRun& physics, const ExperimentProgress& progress) {
-  check_experiment_name(s.name);
+  if (s.name != "goals") check_experiment_name(s.name);
   std::filesystem::create_directories(s.out);
-  if (is_paradigm(s.name)) {
+  if (s.name == "goals" || is_paradigm(s.name)) {
     if (!saccades) throw std::invalid_argument("the paradigm " + s.name + " needs a planner to plan its saccades");
-    const Paradigm p = make_paradigm(s.name, s.seed);
+    const Paradigm p = s.name == "goals" ? goals_paradigm(s.goals_file) : make_paradigm(s.name, s.seed);
     const std::vector<SaccadeRecord> records = run_paradigm(*saccades, p, s.out, progress, s.base);
     nlohmann::json summary = write_results(s.out, records, s.name, s.provenance);
     summary["planned"] = p.goals.size();

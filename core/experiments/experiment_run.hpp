@@ -20,8 +20,13 @@ bool is_paradigm(const std::string& name);
 // Throws std::invalid_argument listing every experiment for an unknown name.
 void check_experiment_name(const std::string& name);
 
+// A goals file (columns goal_az_deg, goal_el_deg; one saccade per row from primary position) as a paradigm
+// named "goals". Throws std::invalid_argument with a sentence (which row) for a file it cannot be.
+Paradigm goals_paradigm(const std::string& path);
+
 struct ExperimentSetup {
-  std::string name;
+  std::string name;             // an experiment, or "goals" for goals_file's
+  std::string goals_file;
   unsigned seed = 1;            // of a paradigm's goals
   std::filesystem::path out;
   PlanRequest base;             // durations, weights and hold of every saccade

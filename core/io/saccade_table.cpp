@@ -17,6 +17,25 @@ constexpr const char* kHeader =
     "amplitude_deg,direction_deg,duration_ms,peak_velocity_deg_s,final_error_deg,slack,settles,plan_time_ms,source";
 }
 
+std::vector<SaccadeRow> read_saccade_table(const std::filesystem::path& dir) {
+  const std::filesystem::path path = dir / "saccades.csv";
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("no saccades.csv in " + dir.string());
+  std::string line;
+  std::getline(in, line);
+  if (line != kHeader) throw std::runtime_error("'" + path.string() + "' is not a saccades.csv of this version");
+  std::vector<SaccadeRow> rows;
+  while (std::getline(in, line)) {
+    std::vector<std::string> c;
+    std::string cell;
+    std::istringstream cells(line);
+    while (std::getline(cells, cell, ',')) c.push_back(cell);
+    if (c.size() != 19) continue;  // the partial row of an interrupted write
+    rows.push_back({std::stoul(c[0]), c[1], c[2], c[18], std::stod(c[5]), std::stod(c[6]), c[16] == "1", std::stod(c[17])});
+  }
+  return rows;
+}
+
 SaccadeTable::SaccadeTable(const std::filesystem::path& dir) : dir_(dir) {
   std::filesystem::create_directories(dir / "trajectories");
   const std::filesystem::path path = dir / "saccades.csv";

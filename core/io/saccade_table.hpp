@@ -7,10 +7,23 @@
 #include <filesystem>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "planners/saccade.hpp"
 
 namespace eyeplant {
+
+// One row of saccades.csv, as read back (what an analysis or a sweep needs of it).
+struct SaccadeRow {
+  std::size_t index = 0;
+  std::string name, status, source;
+  double goal_az_deg = 0.0, goal_el_deg = 0.0;
+  bool settles = false;
+  double plan_time_ms = 0.0;
+};
+// The complete rows of DIR/saccades.csv (an interrupted write's partial last row is left out); throws when the
+// file is missing or of another version.
+std::vector<SaccadeRow> read_saccade_table(const std::filesystem::path& dir);
 
 class SaccadeTable {
  public:

@@ -13,6 +13,8 @@
 #include <thread>
 
 #include "io/csv.hpp"
+#include "plant/plant_config.hpp"
+#include "raw_participant.hpp"
 #include "service_env.hpp"
 
 using namespace eyeplant;
@@ -316,4 +318,67 @@ TEST(Service, RemotePlanWithEveryWeightSetEqualsTheLocalPlan) {
   const auto [rc, out] = test::run(env.client({"plan", "--remote", "--goal-deg", "5,0", "--weights", "jerk=1"}), env.dir + "/bad.log");
   EXPECT_NE(rc, 0);
   EXPECT_NE(out.find("unknown cost term 'jerk' (the terms are duration, accuracy"), std::string::npos) << out;
+}
+
+// A plant no server knows, named by the requests: trained once on the machine (the second server waits for the
+// first's training and loads it), its plans answered after it, and meanwhile its linear plans and the servers' own
+// plant's plans at once; a configuration the checks refuse is refused with their sentence.
+TEST(Service, APlantVariantIsTrainedOnceAndServedWhileOthersAreAnswered) {
+  const Env env("variant", 120);
+  auto s1 = env.server("s1", 2, {"--surrogate-recipe", "quick"});
+  auto s2 = env.server("s2", 2, {"--surrogate-recipe", "quick"});
+  client::RemoteClient c(env.remote());
+  c.wait_for_servers(2);
+  PlantParams p = default_plant_params();
+  p.spindle_radius = 0.0105;
+  p.cable_stiffness = 22.0;
+  const std::string plant = plant_params_to_json(p).dump();
+  std::vector<PlanRequest> many(8);
+  for (int i = 0; i < 8; ++i) many[i].goal = rvec_from_az_el_deg(-14.0 + 4.0 * i, 3.0), many[i].durations_ms = {90};
+  std::map<std::size_t, Saccade> variant;
+  std::thread planning([&] { c.plan_all(many, "narx", 8, [&](const client::RemotePlan& r) { variant[r.index] = r.saccade; }, {}, plant); });
+  // while the variant's surrogate trains: a linear plan for it, and a surrogate plan for the servers' own plant
+  client::RemoteClient other(env.remote());
+  other.wait_for_servers(2);
+  const auto t0 = std::chrono::steady_clock::now();
+  Saccade lin, own;
+  other.plan_all({many[0]}, "linear", 1, [&](const client::RemotePlan& r) { lin = r.saccade; }, {}, plant);
+  other.plan_all({many[1]}, "narx", 1, [&](const client::RemotePlan& r) { own = r.saccade; });
+  const double meanwhile = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  planning.join();
+  EXPECT_TRUE(lin.ok()) << lin.message;
+  EXPECT_TRUE(own.ok()) << own.message;
+  ASSERT_EQ(variant.size(), 8u);
+  for (const auto& [i, r] : variant) EXPECT_TRUE(r.ok()) << i << ": " << r.message;
+  std::printf("variant: 8 surrogate plans after its training; a linear plan for it and a plan on the own plant meanwhile in %.2f s\n", meanwhile);
+  // trained once: one server trained, any other found the lock held and loaded what was trained
+  const std::string log1 = s1->output(), log2 = s2->output();
+  const int trainings = (log1.find("training the quick one") != std::string::npos) + (log2.find("training the quick one") != std::string::npos);
+  EXPECT_EQ(trainings, 1) << log1 << "\n----\n" << log2;
+  // the status lists the variant, its surrogate loaded, on the servers that serve it
+  EXPECT_TRUE(test::eventually([&] {
+    for (const char* id : {"s1", "s2"})
+      if (const auto info = c.server_info(id))
+        for (const wire::PlantHeld& h : info->plants)
+          if (h.plant_hash == plant_hash(p) && h.surrogate == 1.0) return true;
+    return false;
+  }, std::chrono::seconds(5)));
+  // a configuration the checks refuse: the sentence names the field
+  PlantParams bad = p;
+  nlohmann::json j = plant_params_to_json(bad);
+  j["spindle_radius_m"] = -1.0;
+  Saccade refused;
+  EXPECT_THROW(c.plan_all({many[0]}, "linear", 1, [&](const client::RemotePlan& r) { refused = r.saccade; }, {}, j.dump()), std::invalid_argument);
+  test::RawParticipant raw(env.domain, EYEPLANT_DDS_CONFIG, "s1");
+  raw.wait_matched();
+  wire::PlanRequestOut out = wire::plan_request_msg({{5u, 1}, "linear", many[0], {}, {}});
+  wire::copy_string(out.msg.plant, j.dump());
+  raw.write(out.msg);
+  std::string message;
+  raw.take_plan_replies(5u, [&](const wire::PlanReplyMsg& m) {
+    EXPECT_EQ(m.status, eyeplant_srv_dds__STATUS_INVALID_REQUEST);
+    message = wire::read_string(m.message);
+    return true;
+  }, std::chrono::seconds(10));
+  EXPECT_NE(message.find("'spindle_radius_m' must be a positive number"), std::string::npos) << message;
 }

@@ -100,10 +100,15 @@ Plan NarxPlanner::plan(const PlanRequest& req) const {
     } else {
       c.mu = initial_weights(previous, n, res.rest_start, res.rest_goal);
     }
+    c.mu = c.mu.cwiseMin(model_.params().ranges.motor_max + model_.params().ranges.command_margin);  // a start within the bounds
     nlopt_opt opt = nlopt_create(options_.algorithm == NarxAlgorithm::Slsqp ? NLOPT_LD_SLSQP : NLOPT_LD_LBFGS, kCables * n);
     nlopt_set_min_objective(opt, narx_saccade_objective, &p);
-    const std::vector<double> lower(kCables * n, 0.0);
-    nlopt_set_lower_bounds(opt, lower.data());  // u >= 0 through mu >= 0 (the basis is positive)
+    // u >= 0 through mu >= 0, and u within the commands the plant accepts through mu <= its upper end (the basis is
+    // positive and sums to one, so each u_k lies between its weights' least and largest)
+    const RangeParams& ranges = model_.params().ranges;
+    const std::vector<double> lower(kCables * n, 0.0), upper(kCables * n, ranges.motor_max + ranges.command_margin);
+    nlopt_set_lower_bounds(opt, lower.data());
+    nlopt_set_upper_bounds(opt, upper.data());
     nlopt_set_maxeval(opt, options_.max_evaluations);
     nlopt_set_ftol_rel(opt, options_.ftol_rel);
     nlopt_set_xtol_rel(opt, 1e-8);
@@ -115,7 +120,7 @@ Plan NarxPlanner::plan(const PlanRequest& req) const {
       failure = std::string("NLopt failed at D = ") + std::to_string(d) + " ms (" + nlopt_result_to_string(status) + ")";
       return std::nullopt;
     }
-    if (c.mu.minCoeff() < 0.0 || !c.mu.allFinite()) {  // the bounds are checked, not trusted
+    if (c.mu.minCoeff() < 0.0 || c.mu.maxCoeff() > ranges.motor_max + ranges.command_margin || !c.mu.allFinite()) {  // checked, not trusted
       failure = "the optimizer left the bounds at D = " + std::to_string(d) + " ms";
       return std::nullopt;
     }

@@ -1,0 +1,211 @@
+// `eyeplant sweep SPEC.json --out DIR`: one experiment in every cell of a spec (experiments/sweep_spec.hpp), each
+// cell the files of `eyeplant experiment` in DIR/cells/<id>/, through the servers (or in this process with
+// --local), then DIR/sweep.csv, sweep.json, sweep.mat and the figures. Several sweep processes on one DIR share the
+// cells (experiments/sweep_claims.hpp): each claims cells, a killed one's are taken over, a rerun resumes, and
+// every cell is done once.
+#include <spdlog/spdlog.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "cli_common.hpp"
+#include "commands.hpp"
+#include "common/atomic_file.hpp"
+#include "experiments/experiment_run.hpp"
+#include "experiments/sweep_claims.hpp"
+#include "experiments/sweep_results.hpp"
+#include "planners/planner_set.hpp"
+#include "remote/remote_saccades.hpp"
+#include "surrogate/narx.hpp"
+
+namespace eyeplant::cli {
+
+namespace {
+struct SweepCmd {
+  std::string spec, out;
+  int parallel = 2, in_flight = 8, claim_timeout_s = 60;
+  bool local = false;
+  client::RemoteOptions dds;
+};
+
+// The directory holds this sweep (or none yet): its spec.json says which.
+void own_directory(const std::filesystem::path& dir, const SweepSpec& spec) {
+  std::filesystem::create_directories(dir / "cells");
+  const std::filesystem::path file = dir / "spec.json";
+  if (std::filesystem::exists(file)) {
+    std::ifstream in(file);
+    const nlohmann::json held = nlohmann::json::parse(in, nullptr, false);
+    if (held != spec.source)
+      throw std::invalid_argument("'" + dir.string() + "' holds another sweep (its spec.json differs from this spec); use another --out");
+    return;
+  }
+  write_file_atomically(file, spec.source.dump(2) + "\n");
+}
+
+class Sweep {
+ public:
+  Sweep(const SweepCmd& o, SweepSpec spec)
+      : o_(o), spec_(std::move(spec)), dir_(o.out), claims_(dir_ / "cells", std::chrono::seconds(o.claim_timeout_s)) {}
+
+  void run() {
+    own_directory(dir_, spec_);
+    std::size_t done = 0;
+    for (const SweepCell& c : spec_.cells) done += claims_.done(c.id);
+    spdlog::info("sweep of {} cell(s) into {} ({} done already); this process ({}) runs {} at a time {}", spec_.cells.size(), dir_.string(),
+                 done, claims_.owner(), o_.parallel, o_.local ? "in process" : "through the servers");
+    started_ = std::chrono::steady_clock::now();
+    std::thread keeper([this] { keep(); });
+    std::vector<std::thread> workers;
+    for (int i = 0; i < o_.parallel; ++i) workers.emplace_back([this] { work(); });
+    for (auto& t : workers) t.join();
+    {
+      std::lock_guard lock(m_);
+      stopping_ = true;
+    }
+    cv_.notify_all();
+    keeper.join();
+    if (!errors_.empty()) throw std::runtime_error(std::to_string(errors_.size()) + " cell(s) failed here: " + errors_.front());
+    const nlohmann::json rows = write_sweep_results(dir_, spec_);
+    std::printf("sweep: %zu cell(s) done; %s (sweep.csv, sweep.json, sweep.mat, figures/, cells/)\n", rows.size(), dir_.c_str());
+  }
+
+ private:
+  // Until every cell is done: claim one and run it; when none is open, wait for the others' (or take theirs over).
+  void work() {
+    std::unique_ptr<client::RemoteClient> client;
+    if (!o_.local) {
+      client = std::make_unique<client::RemoteClient>(o_.dds);
+      client->wait_for_servers();
+    }
+    for (;;) {
+      bool all_done = true, claimed = false;
+      for (const SweepCell& c : spec_.cells) {
+        if (claims_.done(c.id)) continue;
+        all_done = false;
+        if (!claim(c.id)) continue;
+        claimed = true;
+        run_cell(c, client.get());
+        break;
+      }
+      if (all_done) return;
+      if (!claimed) {
+        std::unique_lock lock(m_);
+        if (cv_.wait_for(lock, std::chrono::seconds(1), [&] { return !errors_.empty(); })) return;
+      }
+    }
+  }
+
+  bool claim(const std::string& id) {
+    std::lock_guard lock(m_);
+    if (mine_.count(id) || !claims_.claim(id)) return false;
+    mine_.insert(id);
+    return true;
+  }
+
+  void run_cell(const SweepCell& c, client::RemoteClient* client) {
+    ExperimentSetup s;
+    s.name = c.experiment;
+    s.goals_file = c.goals_file;
+    s.seed = c.seed;
+    s.out = dir_ / "cells" / c.id;
+    s.base = c.base;
+    s.plant = c.plant;
+    s.provenance = provenance(c.plant, c.planner, "", c.seed, c.base);
+    s.provenance["sweep_cell"] = c.id;
+    s.provenance["sweep_params"] = c.params;
+    s.provenance["claimed_by"] = claims_.owner();
+    // a claim lost to a takeover stops the cell's work here: the other process does it
+    const ExperimentProgress progress = [&](std::size_t, const std::string&, const Saccade* r, const std::string&) {
+      if (r) ++plans_;
+      std::lock_guard lock(m_);
+      if (!mine_.count(c.id)) throw std::runtime_error("the claim of cell " + c.id + " was taken over");
+    };
+    try {
+      if (o_.local) {
+        PlannerSet set(c.plant);
+        LocalSaccades saccades(set.planner(c.planner), set.model());
+        run_experiment(s, &saccades, local_physics(set.model()), progress);
+      } else {
+        client::RemoteSaccades saccades(*client, c.planner, o_.in_flight, c.plant_json);
+        run_experiment(s, &saccades, client::remote_physics(*client, c.plant_json), progress);
+      }
+      std::lock_guard lock(m_);
+      if (mine_.erase(c.id) && !claims_.finish(c.id)) spdlog::error("cell {} was done twice", c.id);
+      ++cells_done_here_;
+    } catch (const std::exception& e) {
+      std::lock_guard lock(m_);
+      const bool lost = !mine_.count(c.id);
+      if (!lost) {
+        mine_.erase(c.id);
+        claims_.release(c.id);
+        errors_.push_back("cell " + c.id + ": " + e.what());
+      }
+      spdlog::warn("cell {} stopped here: {}", c.id, e.what());
+      cv_.notify_all();
+    }
+  }
+
+  // Keeps this process's claims fresh and says how far the sweep is, every few seconds.
+  void keep() {
+    const auto every = std::chrono::milliseconds(std::max(250, o_.claim_timeout_s * 1000 / 4));
+    auto last_print = std::chrono::steady_clock::now();
+    std::unique_lock lock(m_);
+    while (!cv_.wait_for(lock, std::min(every, std::chrono::milliseconds(2000)), [&] { return stopping_; })) {
+      for (auto it = mine_.begin(); it != mine_.end();)
+        if (claims_.touch(*it)) {
+          ++it;
+        } else {
+          spdlog::warn("the claim of cell {} was taken over by another process", *it);
+          it = mine_.erase(it);
+        }
+      if (std::chrono::steady_clock::now() - last_print < std::chrono::seconds(2)) continue;
+      last_print = std::chrono::steady_clock::now();
+      std::size_t done = 0;
+      for (const SweepCell& c : spec_.cells) done += claims_.done(c.id);
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+      const double rate = static_cast<double>(plans_.load()) / std::max(1e-9, s);
+      const double left = cells_done_here_ > 0 ? s / static_cast<double>(cells_done_here_) * static_cast<double>(spec_.cells.size() - done) / o_.parallel
+                                               : NAN;
+      std::printf("sweep: %zu of %zu cells done (%zu running here), %.0f plans/s here, %s\n", done, spec_.cells.size(), mine_.size(), rate,
+                  std::isfinite(left) ? ("about " + std::to_string(static_cast<int>(left)) + " s left").c_str() : "time left not known yet");
+      std::fflush(stdout);
+    }
+  }
+
+  const SweepCmd& o_;
+  SweepSpec spec_;
+  std::filesystem::path dir_;
+  SweepClaims claims_;
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::set<std::string> mine_;
+  std::vector<std::string> errors_;
+  bool stopping_ = false;
+  std::atomic<long> plans_{0};
+  std::size_t cells_done_here_ = 0;
+  std::chrono::steady_clock::time_point started_;
+};
+}  // namespace
+
+void add_sweep_command(CLI::App& app) {
+  auto o = std::make_shared<SweepCmd>();
+  auto* cmd = app.add_subcommand("sweep", "Run an experiment over a grid of planner options, weights, plants and seeds (SPEC.json), through the "
+                                          "servers; several sweep processes may share DIR");
+  cmd->add_option("spec", o->spec, "the sweep's spec (JSON; see the README's \"Sweeps\")")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out, "output directory (cells/<id>/ and sweep.csv, .json, .mat, figures/); an existing one is resumed")->required();
+  cmd->add_option("--parallel", o->parallel, "cells this process runs at once")->capture_default_str()->check(CLI::Range(1, 64));
+  cmd->add_option("--in-flight", o->in_flight, "requests outstanding at once per cell")->capture_default_str()->check(CLI::Range(1, 1024));
+  cmd->add_option("--claim-timeout-s", o->claim_timeout_s, "a cell claimed by a process that has not touched its claim this long is taken over")
+      ->capture_default_str()->check(CLI::Range(2, 86400));
+  cmd->add_flag("--local", o->local, "run the cells in this process instead of through the servers");
+  add_dds_options(*cmd, o->dds);
+  cmd->callback([o] { Sweep(*o, load_sweep_spec(o->spec)).run(); });
+}
+
+}  // namespace eyeplant::cli

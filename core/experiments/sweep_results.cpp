@@ -1,0 +1,149 @@
+#include "experiments/sweep_results.hpp"
+
+#include <algorithm>
+#include <fstream>
+
+#include "common/atomic_file.hpp"
+#include "io/mat_file.hpp"
+#include "io/saccade_table.hpp"
+#include "report/sweep_figures.hpp"
+
+namespace eyeplant {
+
+using nlohmann::json;
+
+namespace {
+double at(const json& j, std::initializer_list<const char*> path) {
+  const json* p = &j;
+  for (const char* k : path) {
+    if (!p->is_object() || !p->contains(k)) return NAN;
+    p = &(*p)[k];
+  }
+  return p->is_number() ? p->get<double>() : NAN;
+}
+
+std::string column_name(std::string s) {
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
+}
+
+double p50(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// A parameter's value as a number for the table and the figures (booleans as 0/1, lists by their first entry).
+double as_number(const json& v) {
+  if (v.is_number()) return v.get<double>();
+  if (v.is_boolean()) return v.get<bool>() ? 1.0 : 0.0;
+  if (v.is_array() && !v.empty()) return as_number(v[0]);
+  return NAN;
+}
+
+std::string as_text(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
+}  // namespace
+
+Headlines cell_headlines(const std::filesystem::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  const json s = json::parse(in, nullptr, false);
+  if (s.is_discarded()) throw std::runtime_error("the cell " + dir.string() + " has no readable summary.json");
+  Headlines h;
+  if (!s.contains("main_sequence")) {  // not a paradigm: its comparison's figures
+    for (const json& row : s.value("comparison", json::array()))
+      if (row["ours"].is_number()) h.emplace_back(column_name(row["property"]), row["ours"].get<double>());
+    return h;
+  }
+  h = {{"accuracy_slope_azimuth", at(s, {"accuracy", "azimuth", "b"})},
+       {"accuracy_r2_azimuth", at(s, {"accuracy", "azimuth", "r2"})},
+       {"accuracy_slope_elevation", at(s, {"accuracy", "elevation", "b"})},
+       {"accuracy_r2_elevation", at(s, {"accuracy", "elevation", "r2"})},
+       {"relative_error", at(s, {"accuracy", "relative_error"})},
+       {"duration_e_ms", at(s, {"main_sequence", "duration_ms", "e"})},
+       {"duration_f_ms_per_deg", at(s, {"main_sequence", "duration_ms", "f"})},
+       {"vpk_d_k_deg", at(s, {"main_sequence", "vpk_times_d_deg", "k"})},
+       {"vpk_d_m", at(s, {"main_sequence", "vpk_times_d_deg", "m"})},
+       {"saturation_deg_s", at(s, {"main_sequence", "saturation_deg_s"})},
+       {"listing_width_deg", at(s, {"listing_plane", "width_deg"})},
+       {"listing_tilt_xy_deg", at(s, {"listing_plane", "tilt_xy_deg"})},
+       {"straight_fraction", at(s, {"curvature", "straight_fraction"})},
+       {"curved_fraction", at(s, {"curvature", "curved_fraction"})}};
+  for (const json& b : s["skewness"].value("by_amplitude", json::array())) {
+    const std::string deg = std::to_string(b["amplitude_deg"].get<int>());
+    const bool any = b["n"].get<int>() > 0;
+    h.emplace_back("time_to_peak_ms_" + deg, any ? b["time_to_peak_ms"].get<double>() : NAN);
+    h.emplace_back("time_to_peak_share_" + deg, any ? b["time_to_peak_over_duration"].get<double>() : NAN);
+  }
+  h.emplace_back("saccades_with_slack", at(s, {"saccades_with_slack"}));
+  int settled = 0, failed = 0;
+  std::vector<double> plan_ms;
+  for (const SaccadeRow& r : read_saccade_table(dir)) {
+    settled += r.settles;
+    failed += r.status != "ok";
+    plan_ms.push_back(r.plan_time_ms);
+  }
+  h.emplace_back("settled", settled);
+  h.emplace_back("failed", failed);
+  h.emplace_back("plan_time_ms_p50", p50(plan_ms));
+  return h;
+}
+
+json write_sweep_results(const std::filesystem::path& dir, const SweepSpec& spec) {
+  json rows = json::array();
+  std::vector<std::string> headline_names;
+  for (const SweepCell& c : spec.cells) {
+    const Headlines h = cell_headlines(dir / "cells" / c.id);
+    if (headline_names.empty())
+      for (const auto& [name, v] : h) headline_names.push_back(name);
+    json row = {{"cell", c.id}, {"params", c.params}};
+    for (const auto& [name, v] : h) row["figures"][name] = v;
+    rows.push_back(row);
+  }
+  write_file_atomically(dir / "sweep.json", json({{"spec", spec.source}, {"swept", spec.swept}, {"cells", rows}}).dump(2) + "\n");
+  write_file_atomically(dir / "sweep.csv", [&](std::ostream& out) {
+    out << "cell";
+    for (const std::string& p : spec.swept) out << "," << p;
+    for (const std::string& n : headline_names) out << "," << n;
+    out << "\n";
+    out.precision(10);
+    for (const json& r : rows) {
+      out << r["cell"].get<std::string>();
+      for (const std::string& p : spec.swept) {
+        const json v = r["params"].value(p, json());
+        const std::string t = as_text(v);
+        out << "," << (t.find(',') != std::string::npos ? "\"" + t + "\"" : t);
+      }
+      for (const std::string& n : headline_names) {
+        const json& v = r["figures"][n];
+        out << ",";
+        if (v.is_number() && std::isfinite(v.get<double>())) out << v.get<double>();
+      }
+      out << "\n";
+    }
+  });
+  // sweep.mat: one row vector per column (the parameters as numbers), cell ids in `cells`
+  json columns = json::object();
+  for (const std::string& p : spec.swept) {
+    json col = json::array();
+    for (const json& r : rows) col.push_back(as_number(r["params"].value(p, json())));
+    columns[column_name(p)] = col;
+  }
+  for (const std::string& n : headline_names) {
+    json col = json::array();
+    for (const json& r : rows) col.push_back(r["figures"][n].is_number() ? r["figures"][n].get<double>() : NAN);
+    columns[n] = col;
+  }
+  write_mat((dir / "sweep.mat").string(), columns, {}, {});
+  std::vector<SweepFigureCell> figure_cells;
+  for (const json& r : rows) {
+    SweepFigureCell f;
+    for (const std::string& p : spec.swept) f.params.push_back(as_number(r["params"].value(p, json())));
+    for (const std::string& n : headline_names) f.figures.push_back(r["figures"][n].is_number() ? r["figures"][n].get<double>() : NAN);
+    figure_cells.push_back(f);
+  }
+  write_sweep_figures(dir / "figures", spec.swept, headline_names, figure_cells);
+  return rows;
+}
+
+}  // namespace eyeplant

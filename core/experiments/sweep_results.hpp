@@ -1,0 +1,26 @@
+// What a sweep found: one row per cell, its swept parameters and the headline figures of its experiment, read
+// back from the cell's folder (its summary.json and saccades.csv), as DIR/sweep.csv, sweep.json and sweep.mat,
+// and figures of every headline against every swept parameter (report/sweep_figures).
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "experiments/sweep_spec.hpp"
+
+namespace eyeplant {
+
+using Headlines = std::vector<std::pair<std::string, double>>;
+
+// A paradigm's headlines: accuracy slopes and r^2, relative error, the main sequence's e, f, k, m and saturation,
+// Listing's plane's width and tilt, straight and curved fractions, time to peak and its share of the duration by
+// amplitude, saccades with slack, settled and failed saccades, plan time p50. Another experiment's: its
+// comparison's figures.
+Headlines cell_headlines(const std::filesystem::path& cell_dir);
+
+// Every cell must be done. Returns the rows as JSON (what sweep.json holds).
+nlohmann::json write_sweep_results(const std::filesystem::path& dir, const SweepSpec& spec);
+
+}  // namespace eyeplant

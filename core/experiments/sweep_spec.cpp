@@ -1,0 +1,180 @@
+#include "experiments/sweep_spec.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <stdexcept>
+
+#include "common/hash.hpp"
+#include "experiments/experiment_run.hpp"
+#include "plant/plant_config.hpp"
+
+namespace eyeplant {
+
+using nlohmann::json;
+
+namespace {
+[[noreturn]] void refuse(const std::string& why) { throw std::invalid_argument("sweep spec: " + why); }
+
+// Sets `value` at the dotted path of `j` ("head.enabled"), making the objects on the way.
+void set_path(json& j, const std::string& path, const json& value) {
+  json* at = &j;
+  std::size_t from = 0;
+  for (std::size_t dot; (dot = path.find('.', from)) != std::string::npos; from = dot + 1) {
+    json& next = (*at)[path.substr(from, dot - from)];
+    if (!next.is_object()) next = json::object();
+    at = &next;
+  }
+  (*at)[path.substr(from)] = value;
+}
+
+double number(const json& v, const std::string& key) {
+  if (!v.is_number()) refuse("'" + key + "' must be a number (got " + v.dump() + ")");
+  return v.get<double>();
+}
+
+int whole(const json& v, const std::string& key) {
+  if (!v.is_number_integer()) refuse("'" + key + "' must be a whole number (got " + v.dump() + ")");
+  return v.get<int>();
+}
+
+// Applies one parameter to a cell (its plant fields collected in `plant`, applied once all are known).
+void apply(SweepCell& c, json& plant, const std::string& key, const json& v) {
+  if (key == "planner") {
+    if (!v.is_string() || !planner_kind(v.get<std::string>())) refuse("'planner' must name a planner (got " + v.dump() + ")");
+    c.planner = v.get<std::string>();
+  } else if (key == "seed") {
+    const int s = whole(v, key);
+    if (s < 0) refuse("'seed' must not be negative");
+    c.seed = static_cast<unsigned>(s);
+  } else if (key == "durations") {
+    if (!v.is_array() || v.empty()) refuse("'durations' must be a list of whole milliseconds (got " + v.dump() + ")");
+    c.base.durations_ms.clear();
+    for (const json& d : v) c.base.durations_ms.push_back(whole(d, key));
+  } else if (key == "hold_ms") {
+    c.base.hold_ms = whole(v, key);
+  } else if (key == "beta") {
+    c.base.weights.beta = number(v, key);
+  } else if (key == "window") {
+    c.base.weights.window = whole(v, key);
+  } else if (key.rfind("weights.", 0) == 0) {
+    const std::optional<CostTerm> t = cost_term_named(key.substr(8));
+    if (!t) refuse("unknown cost term in '" + key + "' (the terms are " + cost_term_names() + ")");
+    c.base.weights.lambda[static_cast<int>(*t)] = number(v, key);
+  } else if (key.rfind("plant.", 0) == 0 && key.size() > 6) {
+    set_path(plant, key.substr(6), v);
+  } else {
+    refuse("unknown parameter '" + key + "' (the parameters are " + sweep_parameter_names() + ")");
+  }
+}
+
+std::vector<json> cartesian(const json& grid, std::vector<std::string>& swept) {
+  std::vector<json> cells = {json::object()};
+  for (auto it = grid.begin(); it != grid.end(); ++it) {
+    if (!it.value().is_array() || it.value().empty()) refuse("the grid's '" + it.key() + "' must be a non-empty list of values");
+    swept.push_back(it.key());
+    std::vector<json> next;
+    for (const json& c : cells)
+      for (const json& v : it.value()) {
+        json d = c;
+        d[it.key()] = v;
+        next.push_back(d);
+      }
+    cells = std::move(next);
+  }
+  return cells;
+}
+}  // namespace
+
+std::string sweep_parameter_names() {
+  return "planner, seed, durations, hold_ms, beta, window, weights.<term> (" + cost_term_names() +
+         "), plant.<field> (a dotted path of the plant configuration, e.g. plant.spindle_radius_m)";
+}
+
+SweepSpec parse_sweep_spec(const json& j) {
+  if (!j.is_object()) refuse("must be a JSON object");
+  static const std::set<std::string> top = {"experiment", "goals", "planner", "seeds", "fixed", "grid", "cells"};
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (!top.count(it.key())) refuse("unknown key '" + it.key() + "' (the keys are experiment, goals, planner, seeds, fixed, grid, cells)");
+  if (j.contains("experiment") == j.contains("goals")) refuse("name either an \"experiment\" or a \"goals\" file");
+  SweepSpec spec;
+  spec.source = j;
+  std::string experiment = "goals", goals;
+  if (j.contains("experiment")) {
+    if (!j["experiment"].is_string()) refuse("'experiment' must be a name");
+    experiment = j["experiment"];
+    check_experiment_name(experiment);
+  } else {
+    if (!j["goals"].is_string()) refuse("'goals' must be a file name");
+    goals = j["goals"];
+    if (!std::ifstream(goals)) refuse("cannot read the goals file '" + goals + "'");
+  }
+  if (j.contains("grid") == j.contains("cells")) refuse("give either a \"grid\" of values or a list of \"cells\"");
+  std::vector<json> cells;
+  if (j.contains("grid")) {
+    if (!j["grid"].is_object()) refuse("'grid' must be an object of lists");
+    cells = cartesian(j["grid"], spec.swept);
+  } else {
+    if (!j["cells"].is_array() || j["cells"].empty()) refuse("'cells' must be a non-empty list of objects");
+    std::set<std::string> keys;
+    for (const json& c : j["cells"]) {
+      if (!c.is_object()) refuse("every cell must be an object of parameters");
+      for (auto it = c.begin(); it != c.end(); ++it)
+        if (keys.insert(it.key()).second) spec.swept.push_back(it.key());
+      cells.push_back(c);
+    }
+  }
+  if (j.contains("seeds")) {  // the seeds multiply the cells
+    if (!j["seeds"].is_array() || j["seeds"].empty()) refuse("'seeds' must be a non-empty list");
+    std::vector<json> seeded;
+    for (const json& c : cells)
+      for (const json& s : j["seeds"]) {
+        json d = c;
+        d["seed"] = s;
+        seeded.push_back(d);
+      }
+    cells = std::move(seeded);
+    if (std::find(spec.swept.begin(), spec.swept.end(), "seed") == spec.swept.end()) spec.swept.push_back("seed");
+  }
+  const json fixed = j.value("fixed", json::object());
+  if (!fixed.is_object()) refuse("'fixed' must be an object of parameters");
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    SweepCell c;
+    c.experiment = experiment;
+    c.goals_file = goals;
+    if (j.contains("planner")) {
+      if (!j["planner"].is_string() || !planner_kind(j["planner"].get<std::string>())) refuse("'planner' must name a planner");
+      c.planner = j["planner"];
+    }
+    json plant = json::object();
+    try {
+      for (auto it = fixed.begin(); it != fixed.end(); ++it) apply(c, plant, it.key(), it.value());
+      for (auto it = cells[i].begin(); it != cells[i].end(); ++it) apply(c, plant, it.key(), it.value());
+      c.plant = plant_params_from_json(plant);  // the checks of --config
+      if (const std::string why = validate_request(PlantModel(c.plant), c.base); !why.empty()) refuse(why);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("sweep spec, cell " + std::to_string(i) + " " + cells[i].dump() + ": " + e.what());
+    }
+    if (!plant.empty()) c.plant_json = plant_params_to_json(c.plant).dump();
+    c.params = cells[i];
+    char id[32];
+    std::snprintf(id, sizeof id, "%03zu-%.8s", i, hash_hex(cells[i].dump()).c_str());
+    c.id = id;
+    spec.cells.push_back(std::move(c));
+  }
+  return spec;
+}
+
+SweepSpec load_sweep_spec(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read the sweep spec '" + path + "'");
+  json j = json::parse(in, nullptr, false);
+  if (j.is_discarded()) throw std::invalid_argument("the sweep spec '" + path + "' is not valid JSON");
+  if (j.is_object() && j.contains("goals") && j["goals"].is_string()) {
+    const std::filesystem::path goals = j["goals"].get<std::string>();
+    if (goals.is_relative()) j["goals"] = (std::filesystem::absolute(path).parent_path() / goals).lexically_normal().string();
+  }
+  return parse_sweep_spec(j);
+}
+
+}  // namespace eyeplant
