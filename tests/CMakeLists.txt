@@ -4,6 +4,7 @@ include(GoogleTest)
 # the shared test surrogate, and `tmp`, the folder under the build tree where it writes.
 function(eyeplant_process_program target tmp)
   target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration/process.cpp)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)
   target_compile_definitions(${target} PRIVATE
     EYEPLANT_BIN="$<TARGET_FILE:eyeplant>"
     EYEPLANT_SERVER_BIN="$<TARGET_FILE:eyeplant-server>"

@@ -16,7 +16,7 @@ endfunction()
 eyeplant_process_bench(eyeplant_bench_service bench_service.cpp eyeplant_remote)
 eyeplant_process_bench(eyeplant_bench_bridge bench_bridge.cpp eyeplant_bridge)
 eyeplant_process_bench(eyeplant_bench_security bench_security.cpp eyeplant_remote)
+eyeplant_process_bench(eyeplant_bench_sweep bench_sweep.cpp)
 eyeplant_process_bench(eyeplant_bench_hostile bench_hostile.cpp eyeplant_remote)
 target_sources(eyeplant_bench_hostile PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration/raw_participant.cpp
                                               ${PROJECT_SOURCE_DIR}/tests/integration/request_fuzzer.cpp)
-target_include_directories(eyeplant_bench_hostile PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration)

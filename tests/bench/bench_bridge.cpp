@@ -11,7 +11,7 @@
 #include <string>
 #include <thread>
 
-#include "../integration/process.hpp"
+#include "process.hpp"
 #include "bridge/robot_run.hpp"
 
 using namespace eyeplant;

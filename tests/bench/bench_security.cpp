@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "../integration/process.hpp"
+#include "process.hpp"
 #include "remote/remote_client.hpp"
 
 using namespace eyeplant;

@@ -19,7 +19,7 @@
 #include <regex>
 #include <sstream>
 
-#include "../integration/process.hpp"
+#include "process.hpp"
 #include "common/rotation.hpp"
 #include "remote/remote_client.hpp"
 

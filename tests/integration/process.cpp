@@ -14,6 +14,7 @@
 namespace eyeplant::test {
 
 Process::Process(const std::vector<std::string>& argv, const std::string& log) : log_(log) {
+  if (const auto dir = std::filesystem::path(log).parent_path(); !dir.empty()) std::filesystem::create_directories(dir);
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
