@@ -7,6 +7,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "io/csv.hpp"
+#include "sim/motor_noise.hpp"
 #include "sim/simulation.hpp"
 
 namespace eyeplant::cli {
@@ -14,6 +15,7 @@ namespace eyeplant::cli {
 namespace {
 struct SimulateOptions {
   std::string commands, out, config, initial_rvec = "0,0,0";
+  std::uint64_t seed = 1;
 };
 
 void print_summary(const Trajectory& traj) {
@@ -37,10 +39,13 @@ void run(const SimulateOptions& o) {
   const CommandSequence seq = read_commands_csv(o.commands, model.has_head(), 1e3 * params.integrator.sample_time);
   auto integrator = make_integrator(model);
   const bool long_run = seq.u.size() >= 100000;
-  const Trajectory traj = simulate(*integrator, PlantState::at_rest(r0), seq.u, seq.tau_head, [&](std::size_t done, std::size_t total) {
+  // a plant with motor noise: the commands as its motors deliver them, around the first row's (the resting command)
+  const std::vector<Vec6> delivered =
+      seq.u.empty() ? seq.u : noisy_commands(seq.u, seq.u.front(), params.motor_noise, 1e3 * params.integrator.sample_time, o.seed);
+  const Trajectory traj = simulate(*integrator, PlantState::at_rest(r0), delivered, seq.tau_head, [&](std::size_t done, std::size_t total) {
     if (long_run) spdlog::info("simulated {} of {} samples ({:.0f} %)", done, total, 100.0 * static_cast<double>(done) / static_cast<double>(total));
   });
-  write_trajectory_csv(o.out, traj, seq.t0_ms, model.has_head());
+  write_trajectory_csv(o.out, traj, seq.t0_ms, model.has_head(), params.motor_noise.on() ? std::span<const Vec6>(delivered) : std::span<const Vec6>());
   if (!traj.ok())
     throw std::runtime_error(traj.message + "; the " + std::to_string(traj.samples.size()) + " samples up to there are in '" + o.out + "'");
   print_summary(traj);
@@ -55,6 +60,8 @@ void add_simulate_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "output CSV: t_ms,r_x..r_z (half-rad),w_x..w_z (rad/s, head frame),T_IR..T_SO (N),slack")->required();
   cmd->add_option("--initial-rvec", o->initial_rvec, "start at rest at this rotation vector rx,ry,rz (half-radians)")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "the draw of the plant's motor noise (when its configuration has any); the delivered commands are written too")
       ->capture_default_str();
   add_config_option(*cmd, o->config);
   cmd->callback([o] { run(*o); });

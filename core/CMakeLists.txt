@@ -40,7 +40,7 @@ eyeplant_layer(integrate DEPENDS plant
   SOURCES integrate/integrator.cpp integrate/rk4.cpp integrate/cvode.cpp
   LIBRARIES SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 
-eyeplant_layer(sim DEPENDS integrate SOURCES sim/simulation.cpp)
+eyeplant_layer(sim DEPENDS integrate SOURCES sim/simulation.cpp sim/motor_noise.cpp)
 
 eyeplant_layer(pretension DEPENDS plant SOURCES pretension/pretension.cpp pretension/equilibrium_map.cpp LIBRARIES NLopt::nlopt)
 
@@ -56,7 +56,7 @@ eyeplant_layer(surrogate DEPENDS pretension sim
   LIBRARIES NLopt::nlopt)
 
 eyeplant_layer(planners DEPENDS surrogate linearize qp
-  SOURCES planners/cost_table.cpp planners/cost_evaluation.cpp planners/planner.cpp planners/plan_steps.cpp planners/basis.cpp
+  SOURCES planners/cost_table.cpp planners/cost_evaluation.cpp planners/noise_sensitivity.cpp planners/planner.cpp planners/plan_steps.cpp planners/basis.cpp
           planners/execution.cpp planners/saccade.cpp planners/linear/linear_planner.cpp planners/linear/linear_qp.cpp
           planners/narx/narx_planner.cpp planners/narx/narx_objective.cpp planners/planner_set.cpp
   LIBRARIES NLopt::nlopt)

@@ -27,7 +27,7 @@ StepReplyOut answer_step(Sessions& sessions, const std::shared_ptr<PlannerSet>& 
     return step_reply_msg(a);
   }
   try {
-    StepOutcome r = sessions.step(*j.requester, j.call.session, j.call.surrogate, j.call.initial, j.call.commands, plant);
+    StepOutcome r = sessions.step(*j.requester, j.call.session, j.call.surrogate, j.call.initial, j.call.commands, plant, j.call.noise_seed);
     a.status = r.status;
     a.message = std::move(r.message);
     a.session = r.session;

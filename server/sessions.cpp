@@ -51,7 +51,7 @@ std::shared_ptr<Sessions::Session> Sessions::find(const ClientKey& client, std::
 }
 
 StepOutcome Sessions::step(const ClientKey& client, std::uint64_t id, bool surrogate, const Vec3& initial, const std::vector<Vec6>& u,
-                           const std::shared_ptr<PlannerSet>& plant) {
+                           const std::shared_ptr<PlannerSet>& plant, std::uint64_t noise_seed) {
   StepOutcome out;
   const RangeParams& ranges = plant->model().params().ranges;
   for (std::size_t k = 0; k < u.size(); ++k)
@@ -68,7 +68,8 @@ StepOutcome Sessions::step(const ClientKey& client, std::uint64_t id, bool surro
       return out;
     }
     if (surrogate) plant->surrogate();  // loaded before the session counts (the dispatcher waits for a training)
-    if (!(s = open(client, plant, surrogate, initial, id))) {
+    if ((s = open(client, plant, surrogate, initial, id))) s->noise_seed = noise_seed;
+    else {
       out.status = ReplyStatus::OverLimit;
       out.message = "this client holds " + std::to_string(per_client_) + " open sessions, the most a client may; reuse one or let one expire (" +
                     std::to_string(idle_.count()) + " s idle)";
@@ -93,8 +94,20 @@ StepOutcome Sessions::step(const ClientKey& client, std::uint64_t id, bool surro
     out.message = "session " + std::to_string(id) + " steps plant " + plant_hash(s->plant->model().params()) + "; a request for it names another";
     return out;
   }
-  if (surrogate) step_surrogate(*s, u, out);
-  else step_physics(*s, u, out);
+  const MotorNoiseParams& noise = s->plant->model().params().motor_noise;
+  if (!noise.on() || u.empty()) {
+    if (surrogate) step_surrogate(*s, u, out);
+    else step_physics(*s, u, out);
+    return out;
+  }
+  if (!s->noise) {
+    const double step_ms = surrogate ? s->plant->surrogate().step_ms : 1e3 * s->plant->model().params().integrator.sample_time;
+    s->noise.emplace(noise, u.front(), step_ms, s->noise_seed);
+  }
+  std::vector<Vec6> delivered(u.size());
+  for (std::size_t k = 0; k < u.size(); ++k) delivered[k] = s->noise->next(u[k]);
+  if (surrogate) step_surrogate(*s, delivered, out);
+  else step_physics(*s, delivered, out);
   return out;
 }
 

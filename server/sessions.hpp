@@ -17,6 +17,7 @@
 
 #include "integrate/integrator.hpp"
 #include "planners/planner_set.hpp"
+#include "sim/motor_noise.hpp"
 #include "sim/simulation.hpp"
 #include "surrogate/narx_stepper.hpp"
 #include "wire/status.hpp"
@@ -39,8 +40,10 @@ class Sessions {
   Sessions(std::chrono::seconds idle, std::size_t per_client = 64);
   // session 0 opens a new one on `plant` at rest at `initial` (physics: 1 ms steps; surrogate: its 3 ms steps, the
   // surrogate loaded first); an open session steps on the plant it was opened on, which `plant` must be.
+  // A plant with motor noise steps the commands as its noisy motors deliver them, around the session's first
+  // command, drawn from `noise_seed` (a new session's; the draw continues across the session's requests).
   StepOutcome step(const ClientKey& client, std::uint64_t session, bool surrogate, const Vec3& initial, const std::vector<Vec6>& u,
-                   const std::shared_ptr<PlannerSet>& plant);
+                   const std::shared_ptr<PlannerSet>& plant, std::uint64_t noise_seed = 1);
   void expire_idle();
   // Ends every session of a participant that has gone.
   void forget(const ClientKey& client);
@@ -54,6 +57,8 @@ class Sessions {
     PlantState state;                        // physics
     std::unique_ptr<Integrator> integrator;  // the session's workspace over the shared model (physics sessions)
     std::optional<NarxStepper> narx;         // surrogate sessions
+    std::uint64_t noise_seed = 1;
+    std::optional<MotorNoise> noise;         // made at the first command, the resting command it draws around
     double t_ms = 0.0;
     std::chrono::steady_clock::time_point used;
   };

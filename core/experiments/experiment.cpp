@@ -9,6 +9,7 @@
 #include "analysis/cross_coupling.hpp"
 #include "io/csv.hpp"
 #include "io/mat_file.hpp"
+#include "sim/motor_noise.hpp"
 #include "report/paradigm_figures.hpp"
 
 namespace eyeplant {
@@ -58,6 +59,7 @@ std::vector<SaccadeRecord> run_paradigm(SaccadeService& service, const Paradigm&
     PlanRequest req = base;
     req.start = start;
     req.goal = p.goals[i].goal;
+    req.noise_seed = derived_seed(base.noise_seed, i);  // each saccade its own draw of the motor noise
     return req;
   };
   // what an earlier, interrupted run already did is read back (failed plans have no trajectory)

@@ -38,6 +38,13 @@ class EvaluationSink final : public ResidualSink {
     g_->du[t] += (2.0 * weight_) * r;
     if (t > 0) g_->du[t - 1] -= (2.0 * weight_) * r;
   }
+  void channel_commands(int c, int j0, std::span<const Vec6> m, double ref, const Vec6& offset) override {
+    Vec6 r = offset;
+    for (std::size_t i = 0; i < m.size(); ++i) r += m[i] * (u_[j0 + static_cast<int>(i)](c) - ref);
+    value_ += r.squaredNorm();
+    if (!grad()) return;
+    for (std::size_t i = 0; i < m.size(); ++i) g_->du[j0 + static_cast<int>(i)](c) += 2.0 * weight_ * m[i].dot(r);
+  }
 
  private:
   bool grad() const { return g_ && weight_ != 0.0; }

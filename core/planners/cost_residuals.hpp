@@ -6,7 +6,11 @@
 // is exact because every residual here is affine in the states and the commands.
 #pragma once
 
+#include <memory>
+#include <span>
+
 #include "planners/cost_table.hpp"
+#include "planners/noise_sensitivity.hpp"
 
 namespace eyeplant {
 
@@ -19,6 +23,7 @@ struct CostSetup {
   Vec6 x_goal = Vec6::Zero();  // the goal state in the planner's coordinates
   Vec6 u_start = Vec6::Zero();  // the start's pretension, u_{-1}
   Vec6 u_goal = Vec6::Zero();   // the goal's pretension, held after u_K
+  std::shared_ptr<const NoiseSensitivity> noise;  // the motor noise's effect on the window's states; empty: no noise
   double duration_ms() const { return k * step_ms; }
 };
 
@@ -30,6 +35,8 @@ class ResidualSink {
   virtual void state_change(int t) = 0;                   // r = s (x_t - x_{t-1})
   virtual void command(int t, const Vec6& target) = 0;    // r = u_t - target, t <= K
   virtual void command_change(int t) = 0;                 // r = u_t - u_{t-1}, t <= K, u_{-1} = u_start
+  // r = sum_i m_i (u_{j0+i}(c) - ref) + offset: linear in one motor's commands j0.. (all <= K)
+  virtual void channel_commands(int c, int j0, std::span<const Vec6> m, double ref, const Vec6& offset) = 0;
 };
 
 }  // namespace eyeplant

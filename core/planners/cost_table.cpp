@@ -1,6 +1,8 @@
 #include "planners/cost_table.hpp"
 
+#include <algorithm>
 #include <charconv>
+#include <vector>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -29,6 +31,37 @@ void equilibrium_residuals(const CostSetup& s, ResidualSink& sink) { sink.state_
 // 003 eq. 5.13: |u_D - u_G|^2, the last command should be the goal's pretension.
 void last_input_residuals(const CostSetup& s, ResidualSink& sink) { sink.command(s.k, s.u_goal); }
 
+// 000 section VIII, 001 section 4 (Harris and Wolpert 1998): E|x_G - x_t|^2 under the motor noise over the window:
+// the accuracy of the mean, plus the variance the noise adds (planners/noise_sensitivity.hpp): for every state of
+// the window, every draw's block of commands and every motor, the residual sigma sum_j S_{t,j}[:, c] (u_j(c) - ref_c)
+// (the goal's hold after K a constant offset), and the additive noise's share, a constant.
+void expected_accuracy_residuals(const CostSetup& s, ResidualSink& sink) {
+  for (int t = s.k + 1; t <= s.k + s.window; ++t) sink.state(t, s.x_goal);
+  if (!s.noise) return;
+  const NoiseSensitivity& n = *s.noise;
+  const double scale = s.state_scale * n.sigma;
+  thread_local std::vector<Vec6> m;  // one block's coefficients, sized once per thread
+  if (m.size() < static_cast<std::size_t>(n.hold_steps)) m.resize(static_cast<std::size_t>(n.hold_steps));
+  double additive = 0.0;
+  for (int t = s.k + 1; t <= s.k + s.window; ++t)
+    for (int j0 = 0; j0 < t; j0 += n.hold_steps) {
+      const int j1 = std::min(j0 + n.hold_steps, t), free_end = std::min(j1, s.k + 1);
+      for (int c = 0; c < kCables; ++c) {
+        Vec6 offset = Vec6::Zero(), all = Vec6::Zero();
+        for (int j = j0; j < j1; ++j) {
+          const Vec6 col = n.at(t, j).col(c);
+          all += col;
+          if (j < free_end) m[j - j0] = scale * col;
+          else offset += scale * col * (s.u_goal(c) - n.reference(c));
+        }
+        additive += (s.state_scale * n.additive * all).squaredNorm();
+        if (free_end > j0) sink.channel_commands(c, j0, std::span<const Vec6>(m.data(), static_cast<std::size_t>(free_end - j0)), n.reference(c), offset);
+        else sink.constant(offset.squaredNorm());
+      }
+    }
+  sink.constant(additive);
+}
+
 const std::array<CostTermSpec, kCostTerms> kTerms = {{
     {CostTerm::Duration, "duration", "lambda_D", "000 eq. 20, 002 eq. S7", "1 - 1/(1 + beta D), D in ms (beta: --beta, 1/ms)",
      {1.0, 1.0}, "000 Table II and 002 for both planners", duration_residuals},
@@ -46,6 +79,12 @@ const std::array<CostTermSpec, kCostTerms> kTerms = {{
      {1.0, 1.0},
      "the least power of ten at which a 22 deg saccade settles (drift <= 0.1 deg over the last 50 ms; 0.1 drifts 0.29 deg)",
      last_input_residuals},
+    {CostTerm::ExpectedAccuracy, "expected_accuracy", "lambda_A (noise)", "000 section VIII, 001 section 4",
+     "accuracy of the mean plus the variance the motor noise adds over the window, in the units of accuracy (the plant linearized at the goal)",
+     {0.0, 0.0},
+     "off without motor noise; with it, each planner's accuracy weight moves here (the seeds' proposal: the quadratic control cost emerges "
+     "from the expected accuracy)",
+     expected_accuracy_residuals},
 }};
 }  // namespace
 
@@ -74,6 +113,15 @@ std::string cost_term_names() {
 CostWeights default_weights(PlannerKind planner) {
   CostWeights w;
   for (const CostTermSpec& s : kTerms) w[s.term] = s.default_weight[static_cast<int>(planner)];
+  return w;
+}
+
+CostWeights default_weights(PlannerKind planner, bool motor_noise) {
+  CostWeights w = default_weights(planner);
+  if (motor_noise) {
+    w[CostTerm::ExpectedAccuracy] = w[CostTerm::Accuracy];
+    w[CostTerm::Accuracy] = 0.0;
+  }
   return w;
 }
 

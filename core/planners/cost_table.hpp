@@ -22,8 +22,8 @@ inline constexpr std::array<std::string_view, kPlannerKinds> kPlannerKindNames =
 // The kind of the planner of that name, or empty.
 std::optional<PlannerKind> planner_kind(std::string_view name);
 
-enum class CostTerm : int { Duration, Accuracy, Energy, Equilibrium, LastInput };
-inline constexpr int kCostTerms = 5;
+enum class CostTerm : int { Duration, Accuracy, Energy, Equilibrium, LastInput, ExpectedAccuracy };
+inline constexpr int kCostTerms = 6;
 
 struct CostSetup;
 class ResidualSink;
@@ -60,6 +60,9 @@ struct CostWeights {
   double& operator[](CostTerm t) { return lambda[static_cast<int>(t)]; }
 };
 CostWeights default_weights(PlannerKind planner);
+// A planner's defaults on a plant with motor noise: the accuracy's weight moves to the expected accuracy, which
+// adds the noise's variance to the accuracy of the mean (the rest stays).
+CostWeights default_weights(PlannerKind planner, bool motor_noise);
 
 // What a request changes of a planner's defaults; the rest stay.
 struct CostOverrides {

@@ -1,5 +1,6 @@
 #include "planners/planner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -23,6 +24,15 @@ std::vector<int> default_durations_ms() {
   std::vector<int> d;
   for (int t = 30; t <= 210; t += 20) d.push_back(t);
   return d;
+}
+
+double parabola_vertex(double x0, double f0, double x1, double f1, double x2, double f2) {
+  // the minimum of the interpolating parabola: x1 - 1/2 ((x1-x0)^2 (f1-f2) - (x1-x2)^2 (f1-f0)) / ((x1-x0)(f1-f2) - (x1-x2)(f1-f0))
+  const double p = (x1 - x0) * (f1 - f2), q = (x1 - x2) * (f1 - f0);
+  const double den = p - q;
+  if (!(den < 0.0)) return x1;  // not convex (or flat): stay at the best
+  const double v = x1 - 0.5 * ((x1 - x0) * p - (x1 - x2) * q) / den;
+  return std::clamp(v, x0, x2);
 }
 
 std::string validate_request(const PlantModel& model, const PlanRequest& r) {

@@ -17,6 +17,7 @@ struct PlanRequest {
   std::vector<int> durations_ms;  // candidate durations D; empty: the planner's default sweep
   CostOverrides weights;          // what the request changes of the planner's default weights
   int hold_ms = 150;  // fixation after D in the executed commands (at least 100 ms)
+  std::uint64_t noise_seed = 1;   // the motor noise's draw when the plant has motor noise (sim/motor_noise.hpp)
 };
 
 enum class PlanStatus { Ok, InvalidRequest, Unreachable, SolverFailed, OutOfRange };

@@ -20,7 +20,8 @@ struct Saccade {
 
 // Joins a plan and its run (an empty run for a plan that failed).
 Saccade join(Plan plan, Execution execution);
-// Runs the plan's commands on the physics from rest at the request's start.
+// Runs the plan's commands on the physics from rest at the request's start, through the plant's motor noise (its
+// draw request.noise_seed) when it has any.
 Execution execute_plan(const PlantModel& model, const PlanRequest& request, const Plan& plan);
 // plan, then execute_plan when the plan is ok, joined.
 Saccade plan_and_execute(const Planner& planner, const PlantModel& model, const PlanRequest& request);

@@ -91,6 +91,11 @@ json plant_params_to_json(const PlantParams& p) {
         {"cvode_atol", canonical(p.integrator.cvode_atol)}}},
   };
   if (p.cable_wrapping) j["cable_wrapping"] = true;  // omitted when off: straight-cable plants keep their hash
+  if (p.motor_noise.on())  // omitted when off; never in the hash (the dynamics and their surrogate are the same)
+    j["motor_noise"] = {{"multiplicative_sd", canonical(p.motor_noise.multiplicative_sd)},
+                        {"additive_sd_rad", canonical(p.motor_noise.additive_sd)},
+                        {"hold_ms", p.motor_noise.hold_ms},
+                        {"scales", p.motor_noise.scales == NoiseScales::Absolute ? "absolute" : "change_from_rest"}};
   return j;
 }
 
@@ -123,6 +128,20 @@ PlantParams plant_params_from_json(const json& j, const PlantParams& base) {
          };
        }
        apply(v, f, per_cable);
+     }},
+    {"motor_noise", [&](const json& v, const std::string& f) {
+       apply(v, f, {{"multiplicative_sd", [&](const json& x, const std::string& g) { p.motor_noise.multiplicative_sd = number(x, g); }},
+                    {"additive_sd_rad", [&](const json& x, const std::string& g) { p.motor_noise.additive_sd = number(x, g); }},
+                    {"hold_ms", [&](const json& x, const std::string& g) {
+                      if (!x.is_number_integer()) refuse(g, "must be a whole number of milliseconds");
+                      p.motor_noise.hold_ms = x.get<int>();
+                    }},
+                    {"scales", [&](const json& x, const std::string& g) {
+                      const std::string s = x.is_string() ? x.get<std::string>() : "";
+                      if (s == "change_from_rest") p.motor_noise.scales = NoiseScales::ChangeFromRest;
+                      else if (s == "absolute") p.motor_noise.scales = NoiseScales::Absolute;
+                      else refuse(g, "must be \"change_from_rest\" or \"absolute\"");
+                    }}});
      }},
     {"head", [&](const json& v, const std::string& f) {
        apply(v, f, {{"enabled", [&](const json& x, const std::string& g) {
@@ -182,6 +201,7 @@ std::string plant_config_hash(const PlantParams& p) { return hash_hex(plant_para
 std::string plant_hash(const PlantParams& p) {
   json j = plant_params_to_json(p);
   j.erase("ranges");
+  j.erase("motor_noise");
   return hash_hex(j.dump());
 }
 

@@ -39,6 +39,19 @@ struct RangeParams {
   double command_margin = 8.0;
 };
 
+// Motor noise (001 section 4: u~ = (1 + eps) u, eps Gaussian with SD sigma; Harris and Wolpert 1998: noise whose SD
+// grows with the signal). Each motor draws its own eps, held for hold_ms; what eps multiplies is the command's change
+// from the resting command the run started from (README "Motor noise" says why), or the absolute angle. Off when
+// both SDs are zero. It acts on every run (simulate, plans' executions, step sessions, the emulated robot), seeded.
+enum class NoiseScales { ChangeFromRest, Absolute };
+struct MotorNoiseParams {
+  double multiplicative_sd = 0.0;  // sigma
+  double additive_sd = 0.0;        // rad, independent of the command
+  int hold_ms = 1;                 // each draw held this long (1: the physics' sample; 3: the surrogate's step)
+  NoiseScales scales = NoiseScales::ChangeFromRest;
+  bool on() const { return multiplicative_sd > 0.0 || additive_sd > 0.0; }
+};
+
 enum class IntegratorKind { Rk4, Cvode };
 
 struct IntegratorParams {
@@ -62,6 +75,7 @@ struct PlantParams {
   // Cables wrap around the globe where a straight one would cut through it (PHYSICS.md); off: straight, as in
   // the seeds and every figure of the README.
   bool cable_wrapping = false;
+  MotorNoiseParams motor_noise;
   HeadParams head;
   RangeParams ranges;
   IntegratorParams integrator;

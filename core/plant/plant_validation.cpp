@@ -76,6 +76,13 @@ void validate_plant_params(const PlantParams& p) {
     non_negative3("head.neck_damping_N_m_s", p.head.neck_damping);
   }
 
+  const MotorNoiseParams& n = p.motor_noise;
+  non_negative("motor_noise.multiplicative_sd", n.multiplicative_sd);
+  if (n.multiplicative_sd > 1.0) refuse("motor_noise.multiplicative_sd", "must be at most 1 (an SD of 100 % of the command)");
+  non_negative("motor_noise.additive_sd_rad", n.additive_sd);
+  if (n.additive_sd > 1.0) refuse("motor_noise.additive_sd_rad", "must be at most 1 rad");
+  if (n.hold_ms < 1 || n.hold_ms > 1000) refuse("motor_noise.hold_ms", "must be 1 to 1000 ms");
+
   const RangeParams& g = p.ranges;
   positive("ranges.goal_range_half_rad", g.goal_range);
   if (g.goal_range >= 1.0) refuse("ranges.goal_range_half_rad", "must be below 1 half-radian (90 deg)");

@@ -1,6 +1,6 @@
 // The emulated robot eye: the physics plant advanced one period per command, standing in for the
 // six-motor prototype. Commands reach the motors after a set latency (whole periods), the motors follow
-// them exactly (motor angles are the plant's absolute cable winding angles), and the measured orientation,
+// them exactly but for the plant's motor noise (motor angles are the plant's absolute cable winding angles), and the measured orientation,
 // angular velocity and motor angles carry Gaussian sensor noise of set SDs. Tensions are reported as the
 // plant computes them (the prototype has no tension sensors; an emulated one may as well say them).
 #pragma once
@@ -11,6 +11,7 @@
 #include <random>
 
 #include "integrate/integrator.hpp"
+#include "sim/motor_noise.hpp"
 
 namespace eyeplant {
 
@@ -63,6 +64,7 @@ class EmulatedRobot {
   std::uint64_t periods_ = 0;
   std::mt19937_64 rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
+  MotorNoise motor_noise_;  // the plant's, around the starting command (seeded by options.seed)
 };
 
 }  // namespace eyeplant

@@ -118,6 +118,7 @@ PlanRequestOut plan_request_msg(const PlanCall& c) {
   m.has_window = r.weights.window.has_value();
   m.window = r.weights.window.value_or(0);
   copy_string(m.plant, c.plant);
+  m.noise_seed = r.noise_seed;
   return out;
 }
 
@@ -138,6 +139,7 @@ PlanCall plan_call_from(const PlanRequestMsg& m) {
   if (m.has_beta) r.weights.beta = m.beta;
   if (m.has_window) r.weights.window = m.window;
   c.plant = read_string(m.plant);
+  r.noise_seed = m.noise_seed;
   return c;
 }
 
@@ -242,6 +244,7 @@ StepRequestOut step_request_msg(const StepCall& c) {
   m.initial_rvec = vec_msg(c.initial);
   point(m.commands, out.commands);
   copy_string(m.plant, c.plant);
+  m.noise_seed = c.noise_seed;
   return out;
 }
 
@@ -254,6 +257,7 @@ StepCall step_call_from(const StepRequestMsg& m) {
   c.commands.reserve(m.commands._length);
   each(m.commands, [&](const MotorMsg& u) { c.commands.push_back(motor_from(u)); });
   c.plant = read_string(m.plant);
+  c.noise_seed = m.noise_seed;
   return c;
 }
 

@@ -95,6 +95,7 @@ struct StepCall {
   Vec3 initial = Vec3::Zero();
   std::vector<Vec6> commands;
   std::string plant;          // a new session's plant configuration (JSON); empty: the server's own
+  std::uint64_t noise_seed = 1;  // a new session's draw of the motor noise
 };
 struct StepRequestOut {
   StepRequestMsg msg{};

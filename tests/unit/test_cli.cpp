@@ -174,7 +174,7 @@ TEST(Cli, CostTableIsTheReadmesAndWeightsAreCheckedAgainstIt) {
                                                           << table.output;
   const CliRun bad = run("plan --planner linear --goal-deg 10,0 --weights energy=1,jerk=2");
   EXPECT_EQ(bad.status, 1);
-  EXPECT_NE(bad.output.find("unknown cost term 'jerk' (the terms are duration, accuracy, energy, equilibrium, last_input)"), std::string::npos)
+  EXPECT_NE(bad.output.find("unknown cost term 'jerk' (the terms are duration, accuracy, energy, equilibrium, last_input, expected_accuracy)"), std::string::npos)
       << bad.output;
   const CliRun ok = run("plan --planner linear --goal-deg 10,0 --durations 70,90 --weights energy=0.1 --window 3 --json");
   ASSERT_EQ(ok.status, 0) << ok.output;

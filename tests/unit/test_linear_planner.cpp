@@ -7,6 +7,7 @@
 #include "integrate/rk4.hpp"
 #include "linearize/linearization.hpp"
 #include "planners/basis.hpp"
+#include "planners/duration_search.hpp"
 #include "planners/linear/linear_planner.hpp"
 #include "planners/linear/linear_qp.hpp"
 #include "planners/saccade.hpp"
@@ -82,7 +83,8 @@ TEST(LinearPlanner, PlansAHorizontalSaccadeThatWorksOnThePhysics) {
   EXPECT_LE(r.duration_ms, 210);
   // the chosen duration is the least total cost of the sweep (the outer loop)
   for (const DurationCost& d : r.sweep) EXPECT_GE(d.costs.total, r.costs.total - 1e-12);
-  ASSERT_EQ(r.sweep.size(), 10u);
+  ASSERT_GE(r.sweep.size(), 10u);  // the seeds' 10, then the refinements around the best (planners/duration_search.hpp)
+  ASSERT_LE(r.sweep.size(), 10u + kDurationRefinements);
   // commands: non-negative, D + 1 basis samples then the goal's pretension held
   ASSERT_EQ(r.commands.size(), static_cast<std::size_t>(r.duration_ms + 1 + req.hold_ms));
   for (const Vec6& u : r.commands) EXPECT_GE(u.minCoeff(), 0.0);

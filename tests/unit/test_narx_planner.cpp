@@ -3,6 +3,7 @@
 
 #include "common/rotation.hpp"
 #include "planners/basis.hpp"
+#include "planners/duration_search.hpp"
 #include "planners/narx/narx_objective.hpp"
 #include "planners/narx/narx_planner.hpp"
 #include "planners/saccade.hpp"
@@ -59,7 +60,8 @@ TEST(NarxPlanner, PlansASaccadeThatWorksOnThePhysics) {
   EXPECT_GT(m.peak_velocity_deg_s, 100.0);
   EXPECT_GT(azimuth_deg(s.execution.trajectory.samples.back().r), 13.0);
   EXPECT_EQ(r.duration_ms % 3, 0);
-  EXPECT_EQ(r.sweep.size(), 10u);
+  EXPECT_GE(r.sweep.size(), 10u);  // the seeds' 10, then the refinements on the 3 ms grid
+  EXPECT_LE(r.sweep.size(), 10u + kDurationRefinements);
   for (const DurationCost& d : r.sweep) EXPECT_GE(d.costs.total, r.costs.total);
   // held over each 3 ms surrogate step, non-negative, ending on the goal's pretension
   ASSERT_EQ(r.commands.size(), static_cast<std::size_t>(r.duration_ms + 3 + req.hold_ms));

@@ -59,6 +59,7 @@ TEST(Wire, PlanRequestRoundTripsEveryField) {
   c.request.goal = Vec3(0.0, 0.1, -0.2);
   c.request.durations_ms = {30, 51, 90};
   c.request.hold_ms = 250;
+  c.request.noise_seed = 987654321u;
   for (const CostTermSpec& t : cost_terms()) c.request.weights.lambda[static_cast<int>(t.term)] = 1.0 + static_cast<int>(t.term);
   c.request.weights.beta = 0.03;
   c.request.weights.window = 9;
@@ -72,6 +73,7 @@ TEST(Wire, PlanRequestRoundTripsEveryField) {
   EXPECT_EQ(back.request.goal, c.request.goal);
   EXPECT_EQ(back.request.durations_ms, c.request.durations_ms);
   EXPECT_EQ(back.request.hold_ms, 250);
+  EXPECT_EQ(back.request.noise_seed, 987654321u);
   for (int i = 0; i < kCostTerms; ++i) EXPECT_EQ(back.request.weights.lambda[i], c.request.weights.lambda[i]) << i;
   EXPECT_EQ(back.request.weights.beta, 0.03);
   EXPECT_EQ(back.request.weights.window, 9);
@@ -187,7 +189,9 @@ TEST(Wire, StepRequestAndReplyRoundTrip) {
   c.initial = Vec3(0.0, 0.1, -0.1);
   c.commands = {Vec6::Constant(1.0), Vec6::Constant(2.0)};
   c.plant = R"({"cable_wrapping": true})";
+  c.noise_seed = 42;
   const StepCall back = step_call_from(step_request_msg(c).msg);
+  EXPECT_EQ(back.noise_seed, 42u);
   EXPECT_EQ(back.plant, c.plant);
   EXPECT_EQ(back.header.sequence_number, 6);
   EXPECT_EQ(back.session, 77u);

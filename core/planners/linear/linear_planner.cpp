@@ -42,10 +42,11 @@ Plan LinearPlanner::plan(const PlanRequest& req) const {
   const LinearSaccade sac = linearized_saccade(model_, req.start, req.goal, res.rest_start, res.rest_goal);
 
   BoxQp qp(kCables * basis_size(1000));
-  const std::vector<int> durations = req.durations_ms.empty() ? default_durations_ms() : req.durations_ms;
+  // the seeds' sweep, refined to the ms (README "Continuous durations"), or exactly the durations asked for
+  const bool coarse = req.durations_ms.empty();
   std::optional<Candidate> best = search_duration<Candidate>(
-      durations, [&](int d) { return std::optional<Candidate>(solve_duration(sac, w, d, qp)); },
-      [&](int d, const Candidate& c) { res.sweep.push_back({d, c.costs}); });
+      coarse ? default_durations_ms() : req.durations_ms, [&](int d) { return std::optional<Candidate>(solve_duration(sac, w, d, qp)); },
+      [&](int d, const Candidate& c) { res.sweep.push_back({d, c.costs}); }, DurationSearch{1, coarse ? kDurationRefinements : 0});
   if (!best || best->kkt > 1e-6) {
     res.status = PlanStatus::SolverFailed;
     res.message = "the QP did not reach its optimum (KKT residual " + std::to_string(best ? best->kkt : -1.0) + ")";

@@ -19,15 +19,34 @@ class QpSink final : public ResidualSink {
  public:
   QpSink(const LinearSaccade& s, const CostSetup& setup, LinearQp& qp)
       : s_(s), setup_(setup), qp_(qp), nb_(qp.phi.rows()), shared_(Eigen::MatrixXd::Zero(nb_, nb_)) {}
-  void begin(double weight) { weight_ = weight; }
+  void begin(const CostTermSpec& term, double weight) {
+    weight_ = weight;
+    duration_term_ = term.term == CostTerm::Duration;
+  }
 
-  void constant(double) override {}  // the duration's cost is added by the outer loop, not the QP
+  // a term of D alone (the duration) is added by the outer loop, the rest (the noise's constant variance) here
+  void constant(double v) override {
+    if (!duration_term_) qp_.constant += weight_ * v;
+  }
   void state(int t, const Vec6& target) override { states_.push_back({t, false, target, weight_}); }
   void state_change(int t) override { states_.push_back({t, true, Vec6::Zero(), weight_}); }
   void command(int t, const Vec6& target) override { add_command(qp_.phi.col(t), target); }
   void command_change(int t) override {
     if (t == 0) add_command(qp_.phi.col(0), s_.u_start);
     else add_command(qp_.phi.col(t) - qp_.phi.col(t - 1), Vec6::Zero());
+  }
+  // weight |J mu_c + r0|^2 with J = sum_i m_i phi_{j0+i}' (6 x N) and r0 = offset - sum_i m_i ref
+  void channel_commands(int c, int j0, std::span<const Vec6> m, double ref, const Vec6& offset) override {
+    if (weight_ == 0.0) return;
+    jc_.setZero(6, nb_);
+    Vec6 r0 = offset;
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      jc_.noalias() += m[i] * qp_.phi.col(j0 + static_cast<Eigen::Index>(i)).transpose();
+      r0 -= m[i] * ref;
+    }
+    qp_.h.block(c * nb_, c * nb_, nb_, nb_).noalias() += 2.0 * weight_ * jc_.transpose() * jc_;
+    qp_.g.segment(c * nb_, nb_).noalias() += 2.0 * weight_ * jc_.transpose() * r0;
+    qp_.constant += weight_ * r0.squaredNorm();
   }
 
   void finish() {
@@ -86,8 +105,10 @@ class QpSink final : public ResidualSink {
   LinearQp& qp_;
   Eigen::Index nb_;
   Eigen::MatrixXd shared_;
+  Mat6X jc_;
   std::vector<StateResidual> states_;
   double weight_ = 0.0;
+  bool duration_term_ = false;
 };
 }  // namespace
 
@@ -99,8 +120,10 @@ LinearSaccade linearized_saccade(const PlantModel& model, const Vec3& start, con
   eye_only.head.enabled = false;
   const PlantModel eye_model(eye_only);
   const LinearPlant lp = discretize(linearize(eye_model, eq), model.params().integrator.sample_time);
-  LinearSaccade s{lp.A, lp.B, u_start, u_goal, Vec6::Zero()};
+  LinearSaccade s{lp.A, lp.B, u_start, u_goal, Vec6::Zero(), std::nullopt};
   s.xi_goal.head<3>() = log_map(eq.eye_in_head.conjugate() * quat_from_rvec(goal));
+  if (model.params().motor_noise.on())
+    s.noise = noise_propagation(model, goal, u_goal, u_start, 1e3 * model.params().integrator.sample_time, start_local_units(start, goal));
   return s;
 }
 
@@ -114,6 +137,7 @@ CostSetup linear_cost_setup(const LinearSaccade& s, const CostWeights& w, int du
   c.x_goal = s.xi_goal;
   c.u_start = s.u_start;
   c.u_goal = s.u_goal;
+  if (s.noise) c.noise = noise_sensitivity(*s.noise, duration_ms, w.window);
   return c;
 }
 
@@ -143,7 +167,7 @@ LinearQp assemble_linear_qp(const LinearSaccade& s, const CostWeights& w, int d)
   const CostSetup setup = linear_cost_setup(s, w, d);
   QpSink sink(s, setup, qp);
   for (const CostTermSpec& term : cost_terms()) {
-    sink.begin(w[term.term]);
+    sink.begin(term, w[term.term]);
     term.residuals(setup, sink);
   }
   sink.finish();

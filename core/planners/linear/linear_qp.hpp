@@ -4,9 +4,11 @@
 // in the weights mu.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "planners/cost_residuals.hpp"
+#include "planners/noise_sensitivity.hpp"
 #include "plant/plant_model.hpp"
 
 namespace eyeplant {
@@ -23,6 +25,7 @@ struct LinearSaccade {
   Mat6 ad, bd;
   Vec6 u_start, u_goal;
   Vec6 xi_goal;  // [eta_G (rad), 0]: the goal in the start's local coordinates
+  std::optional<NoisePropagation> noise;  // the motor noise's, when the plant has any
 };
 
 // The saccade from rest at `start` (held by u_start) to `goal` (held by u_goal) on the eye plant linearized at

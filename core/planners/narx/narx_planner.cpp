@@ -11,6 +11,7 @@
 #include "planners/duration_search.hpp"
 #include "planners/linear/linear_qp.hpp"
 #include "planners/narx/narx_objective.hpp"
+#include "planners/noise_sensitivity.hpp"
 #include "planners/plan_steps.hpp"
 #include "plant/plant_config.hpp"
 #include "qp/box_qp.hpp"
@@ -65,7 +66,8 @@ Plan NarxPlanner::plan(const PlanRequest& req) const {
   const CostWeights& w = res.weights;
 
   const int step = surrogate_.step_ms;
-  std::vector<int> durations = req.durations_ms.empty() ? default_durations_ms() : req.durations_ms;
+  const bool coarse = req.durations_ms.empty();  // the seeds' sweep, refined on the 3 ms grid; or exactly what was asked
+  std::vector<int> durations = coarse ? default_durations_ms() : req.durations_ms;
   std::sort(durations.begin(), durations.end());  // shortest first: each warm-starts the next
   NarxRollout rollout(surrogate_.hidden, 1, 1000 / step + w.window + 2);
   NarxSaccadeProblem p;
@@ -81,12 +83,19 @@ Plan NarxPlanner::plan(const PlanRequest& req) const {
   std::string failure;
   LinearSaccade linear{};
   BoxQp box_qp;
-  if (options_.linear_warm_start) linear = linearized_saccade(model_, req.start, req.goal, res.rest_start, res.rest_goal);
-  auto solve = [&](int d) -> std::optional<Candidate> {
+  if (options_.linear_warm_start) {
+    linear = linearized_saccade(model_, req.start, req.goal, res.rest_start, res.rest_goal);
+    linear.noise.reset();  // the warm start need not know the noise (the surrogate's optimization does), and is fast without it
+  }
+  std::optional<NoisePropagation> noise;  // the motor noise's effect in the surrogate's units (r, w) at the goal
+  if (model_.params().motor_noise.on())
+    noise = noise_propagation(model_, req.goal, res.rest_goal, res.rest_start, step, rvec_units_at(req.goal));
+  auto solve = [&](int d) -> std::optional<Candidate> {  // d: a whole number of surrogate steps, in ms
     Candidate c;
-    c.steps = std::max(3, static_cast<int>(std::lround(static_cast<double>(d) / step)));
+    c.steps = std::max(3, d / step);
     const int n = basis_size(c.steps * step);
     p.set_duration(c.steps, n);
+    if (noise) p.setup.noise = noise_sensitivity(*noise, c.steps, w.window);
     c.phi = p.phi;
     p.evaluations = 0;
     if (options_.linear_warm_start) {
@@ -130,9 +139,9 @@ Plan NarxPlanner::plan(const PlanRequest& req) const {
     previous = c;
     return c;
   };
-  std::optional<Candidate> best = search_duration<Candidate>(durations, solve, [&](int, const Candidate& c) {
-    res.sweep.push_back({c.steps * step, c.costs});
-  });
+  std::optional<Candidate> best = search_duration<Candidate>(
+      durations, solve, [&](int, const Candidate& c) { res.sweep.push_back({c.steps * step, c.costs}); },
+      DurationSearch{step, coarse ? kDurationRefinements : 0});
   if (!best) {
     res.status = PlanStatus::SolverFailed;
     res.message = failure.empty() ? "no candidate duration could be solved" : failure;
