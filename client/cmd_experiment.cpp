@@ -44,7 +44,7 @@ void run(const ExperimentCmd& o) {
   s.out = o.out.empty() ? "experiment-" + o.name : o.out;
   s.base = plan_base(o.plan);
   s.plant = plant_params_or_default(o.config);
-  if (!is_paradigm(o.name)) {  // no plans: the pretension and the physics of this process
+  if (!plans_saccades(o.name)) {  // no plans: the pretension and the physics of this process
     const PlantModel model(s.plant);
     s.provenance = provenance(s.plant, "", "", o.seed, s.base);
     print_comparison(run_experiment(s, nullptr, local_physics(model)));
@@ -62,6 +62,10 @@ void run(const ExperimentCmd& o) {
     if (r && done % 10 == 0) spdlog::info("[{}] {}: D {} ms, error {:.3f} deg", done, name, r->plan.duration_ms, r->execution.metrics.final_error_deg);
   });
   print_comparison(summary);
+  if (!is_paradigm(o.name)) {
+    std::printf("\nresults in %s (summary.json, its CSV, figures/)\n", s.out.c_str());
+    return;
+  }
   const std::size_t planned = summary["planned"], analysed = summary["saccades"];
   std::printf("\n%zu of %zu saccades planned and analysed; results in %s (saccades.csv, trajectories/, summary.json, figures/)\n", analysed,
               planned, s.out.c_str());

@@ -74,7 +74,7 @@ eyeplant_layer(io DEPENDS planners analysis
 eyeplant_layer(report DEPENDS analysis SOURCES report/gnuplot.cpp report/paradigm_figures.cpp report/experiment_figures.cpp report/sweep_figures.cpp)
 
 eyeplant_layer(experiments DEPENDS io report paradigms
-  SOURCES experiments/experiment.cpp experiments/saccade_service.cpp experiments/experiment_run.cpp experiments/preferred_torsion.cpp
+  SOURCES experiments/experiment.cpp experiments/saccade_service.cpp experiments/experiment_run.cpp experiments/preferred_torsion.cpp experiments/motor_noise.cpp
           experiments/stimulation.cpp experiments/sweep_spec.cpp experiments/sweep_claims.cpp experiments/sweep_results.cpp)
 
 # The layers and what each may use, for the test that checks every #include against them (tests/layers.cmake).

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "experiments/motor_noise.hpp"
 #include "experiments/preferred_torsion.hpp"
 #include "io/csv.hpp"
 
@@ -14,7 +15,7 @@ namespace eyeplant {
 const std::vector<std::string>& experiment_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n = paradigm_names();
-    for (const char* s : {"stimulation-lr-mr", "stimulation-so", "half-angle", "preferred-torsion"}) n.push_back(s);
+    for (const char* s : {"stimulation-lr-mr", "stimulation-so", "half-angle", "preferred-torsion", "motor-noise"}) n.push_back(s);
     return n;
   }();
   return names;
@@ -24,6 +25,8 @@ bool is_paradigm(const std::string& name) {
   const auto& p = paradigm_names();
   return std::find(p.begin(), p.end(), name) != p.end();
 }
+
+bool plans_saccades(const std::string& name) { return name == "goals" || name == "motor-noise" || is_paradigm(name); }
 
 void check_experiment_name(const std::string& name) {
   const auto& all = experiment_names();
@@ -58,17 +61,25 @@ Paradigm goals_paradigm(const std::string& path) {
 nlohmann::json run_experiment(const ExperimentSetup& s, SaccadeService* saccades, const PhysicsRun& physics, const ExperimentProgress& progress) {
   if (s.name != "goals") check_experiment_name(s.name);
   std::filesystem::create_directories(s.out);
+  if (plans_saccades(s.name) && !saccades) throw std::invalid_argument("the experiment " + s.name + " needs a planner to plan its saccades");
   if (s.name == "goals" || is_paradigm(s.name)) {
-    if (!saccades) throw std::invalid_argument("the paradigm " + s.name + " needs a planner to plan its saccades");
     const Paradigm p = s.name == "goals" ? goals_paradigm(s.goals_file) : make_paradigm(s.name, s.seed);
     const std::vector<SaccadeRecord> records = run_paradigm(*saccades, p, s.out, progress, s.base);
     nlohmann::json summary = write_results(s.out, records, s.name, s.provenance);
     summary["planned"] = p.goals.size();
     return summary;
   }
+  nlohmann::json summary;
+  if (s.name == "motor-noise") {
+    summary = motor_noise_experiment(*saccades, s.plant, s.out, s.base, s.seed, {}, progress);
+    summary["comparison"] = compare_motor_noise(summary);
+    summary["headlines"] = motor_noise_headlines(summary);
+    summary["provenance"] = s.provenance;
+    std::ofstream(s.out / "summary.json") << summary.dump(2) << "\n";
+    return summary;
+  }
   const PlantModel model(s.plant);
   const PretensionSolver pre(model);
-  nlohmann::json summary;
   if (s.name == "preferred-torsion") {
     summary = preferred_torsion(pre, s.out);
     summary["comparison"] = compare_preferred_torsion_with_seeds(summary);

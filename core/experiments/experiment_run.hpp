@@ -14,9 +14,11 @@
 namespace eyeplant {
 
 // Every experiment's name: the paradigms (paradigm_names()), then stimulation-lr-mr, stimulation-so, half-angle,
-// preferred-torsion.
+// preferred-torsion, motor-noise.
 const std::vector<std::string>& experiment_names();
 bool is_paradigm(const std::string& name);
+// Whether the experiment plans saccades (a paradigm, goals or motor-noise): run_experiment needs a SaccadeService.
+bool plans_saccades(const std::string& name);
 // Throws std::invalid_argument listing every experiment for an unknown name.
 void check_experiment_name(const std::string& name);
 
@@ -30,7 +32,8 @@ struct ExperimentSetup {
   unsigned seed = 1;            // of a paradigm's goals
   std::filesystem::path out;
   PlanRequest base;             // durations, weights and hold of every saccade
-  PlantParams plant;            // the pretension of the static experiments (stimulation holds, preferred torsion)
+  PlantParams plant;            // the pretension of the static experiments (stimulation holds, preferred torsion), the
+                                // motor noise of motor-noise (the plant its saccades are planned on)
   nlohmann::json provenance = nlohmann::json::object();
 };
 

@@ -50,7 +50,11 @@ Headlines cell_headlines(const std::filesystem::path& dir) {
   const json s = json::parse(in, nullptr, false);
   if (s.is_discarded()) throw std::runtime_error("the cell " + dir.string() + " has no readable summary.json");
   Headlines h;
-  if (!s.contains("main_sequence")) {  // not a paradigm: its comparison's figures
+  if (!s.contains("planned")) {  // not a paradigm: its own headlines, or its comparison's figures
+    if (s.contains("headlines")) {
+      for (const auto& [name, v] : s["headlines"].items()) h.emplace_back(name, v.is_number() ? v.get<double>() : NAN);
+      return h;
+    }
     for (const json& row : s.value("comparison", json::array()))
       if (row["ours"].is_number()) h.emplace_back(column_name(row["property"]), row["ours"].get<double>());
     return h;

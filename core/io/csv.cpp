@@ -29,14 +29,15 @@ std::vector<std::string_view> split(std::string_view line) {
   return cells;
 }
 
-// One row of a trajectory file, built in place and written with one call: std::to_chars with a precision
-// prints what printf's %.<precision>g prints, without printf's multi-precision arithmetic (a batch client
-// writes every trajectory it receives, and this used to be most of its time).
+// One row of a trajectory file, built in place and written with one call: std::to_chars prints the shortest
+// text that reads back as the same double, without printf's multi-precision arithmetic (a batch client writes
+// every trajectory it receives, and this used to be most of its time), so that a resumed run reads back exactly
+// what it computed.
 class RowWriter {
  public:
-  void number(double v, int precision) {
+  void number(double v) {
     if (p_ != buf_) *p_++ = ',';
-    p_ = std::to_chars(p_, end_, v, std::chars_format::general, precision).ptr;
+    p_ = std::to_chars(p_, end_, v).ptr;
   }
   void text(std::string_view t) {
     const std::size_t n = std::min<std::size_t>(t.size(), static_cast<std::size_t>(end_ - p_));
@@ -142,20 +143,20 @@ void write_trajectory_csv(const std::string& path, const Trajectory& traj, doubl
   RowWriter row;
   for (std::size_t k = 0; k < traj.samples.size(); ++k) {
     const Sample& s = traj.samples[k];
-    row.number(t0_ms + s.t_ms, 6);
-    for (int i = 0; i < 3; ++i) row.number(s.r(i), 10);
-    for (int i = 0; i < 3; ++i) row.number(s.omega(i), 10);
+    row.number(t0_ms + s.t_ms);
+    for (int i = 0; i < 3; ++i) row.number(s.r(i));
+    for (int i = 0; i < 3; ++i) row.number(s.omega(i));
     if (tensions) {
-      for (int m = 0; m < kCables; ++m) row.number(s.tension(m), 8);
+      for (int m = 0; m < kCables; ++m) row.number(s.tension(m));
       row.text(s.slack() ? ",1" : ",0");
     } else {
       row.text(",,,,,,,");
     }
     if (with_head)
-      for (int i = 0; i < 3; ++i) row.number(s.head_r(i), 10);
+      for (int i = 0; i < 3; ++i) row.number(s.head_r(i));
     if (!commands.empty()) {
       const Vec6& u = commands[k < commands.size() ? k : commands.size() - 1];
-      for (int m = 0; m < kCables; ++m) row.number(u(m), 10);
+      for (int m = 0; m < kCables; ++m) row.number(u(m));
     }
     row.end_line(f);
   }

@@ -22,7 +22,7 @@ std::vector<int> default_durations_ms();
 // points are not convex).
 double parabola_vertex(double x0, double f0, double x1, double f1, double x2, double f2);
 
-// Refinements of the default sweep: two parabolic steps add 20 % to a plan's time (README "Continuous durations").
+// Refinements of the default sweep: two parabolic steps add 5-17 % to a plan's time (README "Continuous durations").
 inline constexpr int kDurationRefinements = 2;
 
 struct DurationSearch {

@@ -45,6 +45,28 @@ std::shared_ptr<const NoiseSensitivity> noise_sensitivity(const NoisePropagation
   return n;
 }
 
+Mat6 predicted_covariance(const NoisePropagation& p, std::span<const Vec6> u, int t) {
+  const int hold = std::max(1, static_cast<int>(std::lround(p.noise.hold_ms / p.step_ms)));
+  std::vector<Mat6> s(static_cast<std::size_t>(t));
+  Mat6 power = p.to_units;
+  for (int j = t - 1; j >= 0; --j) {
+    s[static_cast<std::size_t>(j)] = power * p.bd;
+    power = power * p.ad;
+  }
+  Mat6 cov = Mat6::Zero();
+  for (int j0 = 0; j0 < t; j0 += hold)
+    for (int c = 0; c < kCables; ++c) {
+      Vec6 mult = Vec6::Zero(), add = Vec6::Zero();
+      for (int j = j0; j < std::min(j0 + hold, t); ++j) {
+        mult += s[static_cast<std::size_t>(j)].col(c) * (u[static_cast<std::size_t>(j)](c) - p.reference(c));
+        add += s[static_cast<std::size_t>(j)].col(c);
+      }
+      cov += p.noise.multiplicative_sd * p.noise.multiplicative_sd * mult * mult.transpose() +
+             p.noise.additive_sd * p.noise.additive_sd * add * add.transpose();
+    }
+  return cov;
+}
+
 Mat6 rvec_units_at(const Vec3& goal) {
   // r(eta) = rvec(q_G exp(eta)), by central differences; w = R_G dw (head frame from eye frame)
   const Quat q = quat_from_rvec(goal);

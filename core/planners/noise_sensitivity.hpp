@@ -8,6 +8,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "plant/plant_model.hpp"
@@ -38,6 +39,10 @@ struct NoisePropagation {
 NoisePropagation noise_propagation(const PlantModel& model, const Vec3& goal, const Vec6& u_goal, const Vec6& u_start, double step_ms,
                                    const Mat6& to_units);
 std::shared_ptr<const NoiseSensitivity> noise_sensitivity(const NoisePropagation& p, int k, int window);
+
+// The covariance the noise gives the state x_t of a run of the commands u_0..u_{t-1} (what the expected-accuracy
+// term adds up over its window), in the propagation's units.
+Mat6 predicted_covariance(const NoisePropagation& p, std::span<const Vec6> u, int t);
 
 // The narx planner's units (r in rad/2, w in rad/s head frame) from the goal's local state.
 Mat6 rvec_units_at(const Vec3& goal);

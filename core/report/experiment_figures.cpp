@@ -77,4 +77,37 @@ void plot_preferred_torsion(const std::filesystem::path& dir, const nlohmann::js
                   "-0.116*x w l dt 2 t \"seeds' saccade plane (001 Fig. 6)\", 0 w l dt 3 lc rgb 'gray' t 'zero torsion'\n");
 }
 
+namespace {
+// One gnuplot data set per horizontal profile: time from onset (ms), speed (deg/s).
+// Returns the sets' names, space-separated.
+std::string write_profiles(const std::filesystem::path& file, const nlohmann::json& profiles) {
+  std::ofstream dat(file);
+  std::string names;
+  for (const auto& p : profiles) {
+    if (!p["horizontal"].get<bool>() || !p.value("ok", false)) continue;
+    if (!names.empty()) dat << "\n\n";
+    if (!names.empty()) names += ' ';
+    names += p["name"].get<std::string>();
+    for (const auto& s : p["speed"]) dat << s[0].get<int>() << " " << s[1].get<double>() << "\n";
+  }
+  return names;
+}
+}  // namespace
+
+void plot_speed_profiles(const std::filesystem::path& dir, const nlohmann::json& aware, const nlohmann::json& unaware, bool noisy) {
+  std::filesystem::create_directories(dir);
+  const std::string names = write_profiles(dir / "profiles_aware.dat", aware);
+  write_profiles(dir / "profiles_unaware.dat", unaware);
+  const std::string each = "for [i=0:words(names)-1] ";
+  std::string script = "names = '";
+  script += names;
+  script += "'\nset multiplot layout 1,2 title 'Horizontal saccades 5-30 deg on the noise-free physics'\n"
+                       "set xlabel 'time from onset (ms)'\nset ylabel 'speed |{/Symbol w}| (deg/s)'\nset key top right\n";
+  script += std::string("set title '") + (noisy ? "planned knowing the motor noise" : "planned without motor noise") + "'\n";
+  script += "plot " + each + "'profiles_aware.dat' index i u 1:2 w l lw 2 lc i+1 t word(names, i+1)\n";
+  script += std::string("set title '") + (noisy ? "planned without the noise (as on a noise-free plant)" : "(the same plans: the plant has no noise)") + "'\n";
+  script += "plot " + each + "'profiles_unaware.dat' index i u 1:2 w l lw 2 lc i+1 t word(names, i+1)\nunset multiplot\n";
+  plot_figure(dir, "motor_noise_profiles", script, 1200, 500);
+}
+
 }  // namespace eyeplant

@@ -16,5 +16,8 @@ void plot_stimulation_so(const std::filesystem::path& dir, const nlohmann::json&
 void plot_half_angle(const std::filesystem::path& dir, const nlohmann::json& result);
 // DIR/preferred_torsion.png: the preferred r_x of every gaze of the grid against r_y, the plane's fit and the seeds'.
 void plot_preferred_torsion(const std::filesystem::path& dir, const nlohmann::json& result);
+// DIR/motor_noise_profiles.png: the speed profiles of the horizontal saccades on the noise-free physics, planned
+// knowing the motor noise (left) and not (right), one curve per amplitude, time from onset.
+void plot_speed_profiles(const std::filesystem::path& dir, const nlohmann::json& aware, const nlohmann::json& unaware, bool noisy);
 
 }  // namespace eyeplant

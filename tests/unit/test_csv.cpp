@@ -3,9 +3,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <random>
+#include <sstream>
 
 #include "io/csv.hpp"
 
@@ -80,8 +82,9 @@ TEST(Csv, TrajectoryHasOneRowPerSampleWithTheSimulateColumns) {
   EXPECT_EQ(back.rows[2][2], -0.2);
 }
 
-// The trajectory writer formats with std::to_chars; its text must be what printf's %.<p>g gives, cell by cell.
-TEST(Csv, TrajectoryCellsAreWhatPrintfWouldWrite) {
+// The trajectory writer prints every number so that it reads back as the same double (a resumed run analyses
+// exactly what it computed), and no longer than printf's %.17g, which always round-trips.
+TEST(Csv, TrajectoryCellsReadBackAsTheSameDoubles) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> mantissa(-10.0, 10.0);
   std::uniform_int_distribution<int> exponent(-12, 12);
@@ -104,22 +107,30 @@ TEST(Csv, TrajectoryCellsAreWhatPrintfWouldWrite) {
     for (int m = 0; m < kCables; ++m) c(m) = value(k + static_cast<std::size_t>(m));
     u.push_back(c);
   }
-  const std::string path = ::testing::TempDir() + "/eyeplant_csv_printf.csv";
+  const std::string path = ::testing::TempDir() + "/eyeplant_csv_roundtrip.csv";
   write_trajectory_csv(path, t, 1.5, true, u);
   std::ifstream in(path);
   std::string line;
   std::getline(in, line);
   for (std::size_t k = 0; k < t.samples.size(); ++k) {
     const Sample& s = t.samples[k];
-    char expected[1024];
-    int n = std::snprintf(expected, sizeof expected, "%.6g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g", 1.5 + s.t_ms, s.r.x(), s.r.y(),
-                          s.r.z(), s.omega.x(), s.omega.y(), s.omega.z());
-    for (int m = 0; m < kCables; ++m) n += std::snprintf(expected + n, sizeof expected - static_cast<std::size_t>(n), ",%.8g", s.tension(m));
-    n += std::snprintf(expected + n, sizeof expected - static_cast<std::size_t>(n), ",%d,%.10g,%.10g,%.10g", s.slack() ? 1 : 0,
-                       s.head_r.x(), s.head_r.y(), s.head_r.z());
-    for (int m = 0; m < kCables; ++m) n += std::snprintf(expected + n, sizeof expected - static_cast<std::size_t>(n), ",%.10g", u[k](m));
+    std::vector<double> expected = {1.5 + s.t_ms, s.r.x(), s.r.y(), s.r.z(), s.omega.x(), s.omega.y(), s.omega.z()};
+    for (int m = 0; m < kCables; ++m) expected.push_back(s.tension(m));
+    expected.push_back(s.slack() ? 1 : 0);
+    for (int i = 0; i < 3; ++i) expected.push_back(s.head_r(i));
+    for (int m = 0; m < kCables; ++m) expected.push_back(u[k](m));
     ASSERT_TRUE(std::getline(in, line));
-    EXPECT_EQ(line, expected) << "row " << k;
+    std::stringstream cells(line);
+    std::string cell;
+    for (std::size_t c = 0; c < expected.size(); ++c) {
+      ASSERT_TRUE(std::getline(cells, cell, ',')) << "row " << k << " has " << c << " cells";
+      const double back = std::strtod(cell.c_str(), nullptr);
+      EXPECT_EQ(std::memcmp(&back, &expected[c], sizeof back), 0) << "row " << k << " cell " << c << ": '" << cell << "'";
+      char printf17[40];
+      std::snprintf(printf17, sizeof printf17, "%.17g", expected[c]);
+      EXPECT_LE(cell.size(), std::strlen(printf17)) << cell << " against " << printf17;
+    }
+    EXPECT_FALSE(std::getline(cells, cell, ',')) << "row " << k << " has more cells";
   }
 }
 

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "experiments/experiment.hpp"
+#include "experiments/motor_noise.hpp"
 #include "linearize/linearization.hpp"
 #include "planners/cost_evaluation.hpp"
 #include "planners/duration_search.hpp"
@@ -208,4 +209,44 @@ TEST(MotorNoise, NoisyRunsAreTheSameForASeedOnAnyNumberOfThreads) {
     EXPECT_NE(one[i].samples.back().r, other[i].samples.back().r) << i;  // another seed, another draw
     EXPECT_NE(one[i].samples.back().r, one[(i + 1) % 6].samples.back().r);
   }
+}
+
+// The motor-noise experiment's Monte Carlo against the planner's own prediction of the end-point spread (the issue's
+// 20 %), with the files it names; and without noise, no Monte Carlo.
+TEST(MotorNoise, ExperimentsMonteCarloAgreesWithThePredictedSpread) {
+  PlantParams p = default_plant_params();
+  p.motor_noise = noise(0.1, 0.0, 3);
+  const PlantModel model(p);
+  const LinearPlanner planner(model);
+  LocalSaccades s(planner, model, 2);
+  PlanRequest base;
+  base.durations_ms = {50, 90, 130};
+  MotorNoiseOptions o;
+  o.executions = 150;
+  o.amplitudes_deg = {10, 20};
+  const std::filesystem::path dir = ::testing::TempDir() + "/eyeplant_noise_experiment";
+  std::filesystem::remove_all(dir);
+  const nlohmann::json r = motor_noise_experiment(s, p, dir, base, 5, o);
+  ASSERT_EQ(r["saccades"].size(), 4u);  // H10 H20 V10 V20
+  for (const auto& sac : r["saccades"]) {
+    const auto& mc = sac["monte_carlo"];
+    ASSERT_EQ(mc["runs"].get<int>(), 150) << sac["name"];
+    const double ratio = mc["end_sd_deg"].get<double>() / mc["predicted_end_sd_deg"].get<double>();
+    EXPECT_GT(ratio, 0.8) << sac["name"];
+    EXPECT_LT(ratio, 1.2) << sac["name"];
+    EXPECT_GT(mc["duration_sd_ms"].get<double>() + mc["peak_velocity_sd_deg_s"].get<double>(), 0.0) << "noise scatters the main sequence";
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "motor_noise.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "figures" / "motor_noise_profiles.gp"));
+  const nlohmann::json h = motor_noise_headlines(r);
+  EXPECT_NEAR(h["time_to_peak_ms_H20"].get<double>(), r["saccades"][1]["aware"]["time_to_peak_ms"].get<double>(), 0.0);
+
+  PlantParams quiet = default_plant_params();
+  const PlantModel quiet_model(quiet);
+  const LinearPlanner quiet_planner(quiet_model);
+  LocalSaccades qs(quiet_planner, quiet_model, 1);
+  std::filesystem::remove_all(dir);
+  const nlohmann::json q = motor_noise_experiment(qs, quiet, dir, base, 5, o);
+  EXPECT_EQ(q["executions"].get<int>(), 0);
+  for (const auto& sac : q["saccades"]) EXPECT_TRUE(sac["monte_carlo"].empty());
 }

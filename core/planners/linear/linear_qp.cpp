@@ -137,7 +137,7 @@ CostSetup linear_cost_setup(const LinearSaccade& s, const CostWeights& w, int du
   c.x_goal = s.xi_goal;
   c.u_start = s.u_start;
   c.u_goal = s.u_goal;
-  if (s.noise) c.noise = noise_sensitivity(*s.noise, duration_ms, w.window);
+  if (s.noise && w[CostTerm::ExpectedAccuracy] > 0.0) c.noise = noise_sensitivity(*s.noise, duration_ms, w.window);  // only that term reads it
   return c;
 }
 

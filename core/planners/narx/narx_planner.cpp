@@ -83,12 +83,15 @@ Plan NarxPlanner::plan(const PlanRequest& req) const {
   std::string failure;
   LinearSaccade linear{};
   BoxQp box_qp;
-  if (options_.linear_warm_start) {
-    linear = linearized_saccade(model_, req.start, req.goal, res.rest_start, res.rest_goal);
-    linear.noise.reset();  // the warm start need not know the noise (the surrogate's optimization does), and is fast without it
-  }
+  // The warm start is the linear route's optimum at its default weights; when the plan weighs the motor noise, of
+  // its expected accuracy over the same window in ms (15 evaluations from a noise-unaware start stay near that
+  // start's symmetric profile: README "Motor noise").
+  const bool noisy = model_.params().motor_noise.on() && w[CostTerm::ExpectedAccuracy] > 0.0;
+  CostWeights linear_weights = default_weights(PlannerKind::Linear, noisy);
+  if (noisy) linear_weights.window = w.window * step;
+  if (options_.linear_warm_start) linear = linearized_saccade(model_, req.start, req.goal, res.rest_start, res.rest_goal);
   std::optional<NoisePropagation> noise;  // the motor noise's effect in the surrogate's units (r, w) at the goal
-  if (model_.params().motor_noise.on())
+  if (noisy)
     noise = noise_propagation(model_, req.goal, res.rest_goal, res.rest_start, step, rvec_units_at(req.goal));
   auto solve = [&](int d) -> std::optional<Candidate> {  // d: a whole number of surrogate steps, in ms
     Candidate c;
@@ -100,7 +103,7 @@ Plan NarxPlanner::plan(const PlanRequest& req) const {
     p.evaluations = 0;
     if (options_.linear_warm_start) {
       // the linear route's optimum for this duration (a QP, ~0.2 ms), resampled onto this basis
-      const LinearQp qp = assemble_linear_qp(linear, default_weights(PlannerKind::Linear), c.steps * step);
+      const LinearQp qp = assemble_linear_qp(linear, linear_weights, c.steps * step);
       Candidate seed;
       seed.phi = qp.phi;
       seed.mu = Eigen::VectorXd::Zero(qp.g.size());
