@@ -7,6 +7,8 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+# the static libraries go into the Python module too (a shared object)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -34,6 +36,7 @@ eyeplant_require(CycloneDDS cyclonedds-dev)
 eyeplant_require(nlohmann_json nlohmann-json3-dev 3.10)
 eyeplant_require(CLI11 libcli11-dev)
 eyeplant_require(spdlog libspdlog-dev)
+eyeplant_require(GSL libgsl-dev)
 # libmatio ships a pkg-config file only
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
@@ -44,10 +47,53 @@ if(NOT MATIO_FOUND)
                       "(or run deploy/install-deps.sh, which installs every dependency).")
 endif()
 
+# The shipped data, laid out in the build tree as it is installed (<prefix>/share/eyeplant beside <prefix>/bin),
+# so that both find it from their executable (core/common/data_dir.hpp).
+foreach(f loopback.xml multihost.xml)
+  configure_file(deploy/dds/${f} ${CMAKE_BINARY_DIR}/share/eyeplant/dds/${f} COPYONLY)
+endforeach()
+
 add_subdirectory(core)
 add_subdirectory(idl)
 add_subdirectory(server)
 add_subdirectory(client)
+
+option(EYEPLANT_BUILD_PYTHON "Build the Python module (pybind11)" ON)
+if(EYEPLANT_BUILD_PYTHON)
+  # Debian's interpreter, whose numpy and pytest the packages install (not a pyenv one earlier on the PATH)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  eyeplant_require(pybind11 "pybind11-dev python3-dev" CONFIG)
+  add_subdirectory(python)
+endif()
+
+# Installed: the programs, the DDS configurations where the programs find them (core/common/data_dir.hpp), the
+# systemd unit, the CMake package (core/CMakeLists.txt) and the Python module (python/).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS eyeplant eyeplant-server RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+install(FILES deploy/dds/loopback.xml deploy/dds/multihost.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/eyeplant/dds COMPONENT runtime)
+install(FILES deploy/eyeplant-server.service DESTINATION lib/systemd/system COMPONENT runtime)
+install(EXPORT eyeplantTargets NAMESPACE eyeplant:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eyeplant COMPONENT dev)
+configure_package_config_file(cmake/eyeplantConfig.cmake.in ${CMAKE_BINARY_DIR}/eyeplantConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eyeplant)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/eyeplantConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/eyeplantConfig.cmake ${CMAKE_BINARY_DIR}/eyeplantConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eyeplant COMPONENT dev)
+
+# cpack -G DEB: one eyeplant_<version>_<arch>.deb for /usr, its dependencies found by dpkg-shlibdeps.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME eyeplant)
+set(CPACK_PACKAGE_CONTACT "eyeplant developers <eyeplant@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "simulation, planning and DDS service of a six-cable robotic eye")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-numpy, gnuplot-nox")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+include(CPack)
 
 if(EYEPLANT_BUILD_TESTS)
   enable_testing()

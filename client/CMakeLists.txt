@@ -34,5 +34,4 @@ add_executable(eyeplant
   cmd_costs.cpp
   cmd_sweep.cpp
 )
-target_compile_definitions(eyeplant PRIVATE EYEPLANT_DEFAULT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml")
 target_link_libraries(eyeplant PRIVATE eyeplant_core eyeplant_remote eyeplant_bridge eyeplant_warnings CLI11::CLI11 spdlog::spdlog)

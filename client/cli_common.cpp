@@ -4,12 +4,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "common/version.hpp"
 #include "io/plan_json.hpp"
 #include "planners/duration_search.hpp"
 #include "plant/plant_config.hpp"
+#include "wire/dds_config.hpp"
 
 namespace eyeplant::cli {
 
@@ -24,11 +26,7 @@ std::string plant_for_request(const std::string& path) {
 }
 
 void add_dds_options(CLI::App& cmd, client::RemoteOptions& o) {
-  if (const char* env = std::getenv("EYEPLANT_DDS_CONFIG"); env && *env) {
-    o.dds_config = env;
-  } else if (std::filesystem::exists(EYEPLANT_DEFAULT_DDS_CONFIG)) {
-    o.dds_config = EYEPLANT_DEFAULT_DDS_CONFIG;
-  }
+  o.dds_config = wire::default_dds_config();
   cmd.add_option("--domain", o.domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 230));
   cmd.add_option("--dds-config", o.dds_config, "Cyclone DDS configuration (XML), e.g. a role's of deploy/security/make-pki.sh")
       ->capture_default_str()
@@ -88,7 +86,7 @@ Vec3 parse_vec3(const std::string& text, const std::string& option) {
 void add_cost_options(CLI::App& cmd, CostOptions& o) {
   cmd.add_option("--weights", o.weights,
                  "cost weights to change, e.g. energy=0,accuracy=30 (terms: " + cost_term_names() + "; `eyeplant costs` lists them)");
-  cmd.add_option("--beta", o.beta, "the duration cost's discount beta, 1/ms (000 eq. 20; default 1/147)")->check(CLI::NonNegativeNumber);
+  cmd.add_option("--beta", o.beta, "the duration cost's discount beta, 1/ms (000 eq. 20; default 1/147)")->check(non_negative());
   cmd.add_option("--window", o.window, "the accuracy window W, samples of the planner's grid after D (000 eq. 21; default 5)")
       ->check(CLI::Range(1, 100));
 }
@@ -154,4 +152,48 @@ PlanRequest plan_request_from(const std::string& goal_deg, const std::string& fr
   return req;
 }
 
+namespace {
+CLI::Validator number_check(bool strict) {
+  return CLI::Validator(
+      [strict](std::string& text) -> std::string {
+        double v = 0.0;
+        std::size_t used = 0;
+        try {
+          v = std::stod(text, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != text.size() || !std::isfinite(v)) return "'" + text + "' is not a finite number";
+        if (strict ? v <= 0.0 : v < 0.0) return std::string("must be ") + (strict ? "greater than 0" : "0 or more") + " (got " + text + ")";
+        return "";
+      },
+      strict ? "POSITIVE" : "NONNEGATIVE", strict ? "positive" : "non-negative");
+}
+}  // namespace
+
+void write_provenance_beside(const std::string& path, const nlohmann::json& provenance) {
+  std::filesystem::path p(path);
+  p.replace_extension(".provenance.json");
+  std::ofstream f(p);
+  f << provenance.dump(2) << "\n";
+  if (!f) throw std::runtime_error("cannot write '" + p.string() + "'");
+}
+
+std::string counted(unsigned long long n, const std::string& noun) {
+  std::string s = std::to_string(n);
+  s += ' ';
+  s += noun;
+  if (n != 1) s += 's';
+  return s;
+}
+
+const CLI::Validator& non_negative() {
+  static const CLI::Validator v = number_check(false);
+  return v;
+}
+
+const CLI::Validator& positive() {
+  static const CLI::Validator v = number_check(true);
+  return v;
+}
 }  // namespace eyeplant::cli

@@ -21,9 +21,18 @@ PlantParams plant_params_or_default(const std::string& path);
 // What a request sends a server for the file's plant: its whole configuration as compact JSON (the file's fields
 // over the seeds' plant, checked here first); empty for no file (each server's own plant).
 std::string plant_for_request(const std::string& path);
-// Adds --domain N and --dds-config FILE (default: deploy/dds/loopback.xml of this source tree, or the
-// EYEPLANT_DDS_CONFIG environment variable).
+// Adds --domain N and --dds-config FILE (default: $EYEPLANT_DDS_CONFIG, else the shipped loopback configuration,
+// wire/dds_config.hpp).
 void add_dds_options(CLI::App& cmd, client::RemoteOptions& o);
+// Writes `provenance` beside an output file: out.csv -> out.provenance.json.
+void write_provenance_beside(const std::string& path, const nlohmann::json& provenance);
+// "1 worker", "2 workers".
+std::string counted(unsigned long long n, const std::string& noun);
+
+// Number checks that name the bound in a short sentence (CLI11's own print the largest double in 300 digits).
+const CLI::Validator& non_negative();
+const CLI::Validator& positive();
+
 // "AZ,EL" in degrees.
 std::pair<double, double> parse_az_el(const std::string& text, const std::string& option);
 // The request of --goal-deg AZ,EL and --from-deg AZ,EL (zero torsion, at rest), with the rest of `base`. Both

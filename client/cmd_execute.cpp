@@ -119,7 +119,10 @@ void run(const ExecuteCmd& o) {
   nlohmann::json j;
   const Saccade res = execute_one(req, &j);
   if (!res.ok()) throw std::runtime_error(std::string(to_string(res.status)) + ": " + res.message);
-  if (!o.out.empty()) write_trajectory_csv(o.out, res.execution.trajectory, 0.0, false, res.driving_commands());
+  if (!o.out.empty()) {
+    write_trajectory_csv(o.out, res.execution.trajectory, 0.0, false, res.driving_commands());
+    write_provenance_beside(o.out, provenance(default_plant_params(), o.planner, "", 0, req));
+  }
   if (o.json) std::printf("%s\n", j.dump().c_str());
   else print_report(j);
 }

@@ -7,20 +7,22 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "common/printed.hpp"
 #include "experiments/experiment_run.hpp"
 #include "planners/planner_set.hpp"
 
 namespace eyeplant::cli {
 
 void print_comparison(const nlohmann::json& summary) {
-  std::printf("\n%-60s %10s %10s %10s\n", "property (001 section 2.3)", "eyeplant", "seeds", "gap");
+  std::printf("\n%-60s %10s %10s %10s %-6s %s\n", "property", "eyeplant", "seeds", "gap", "unit", "seeds' source");
   for (const auto& r : summary["comparison"]) {
-    const std::string what = r["property"], unit = r["unit"];
+    const std::string what = r["property"], unit = r["unit"], source = r.value("source", "");
+    const double ours = printed(r["ours"].get<double>(), 6);
     if (r["seeds"].is_string())  // a property the seeds state in words
-      std::printf("%-60s %10.4g %10s %10s %s\n", what.c_str(), r["ours"].get<double>(), r["seeds"].get<std::string>().c_str(), "", unit.c_str());
+      std::printf("%-60s %10.4g %10s %10s %-6s %s\n", what.c_str(), ours, r["seeds"].get<std::string>().c_str(), "", unit.c_str(), source.c_str());
     else
-      std::printf("%-60s %10.4g %10.4g %10.4g %s\n", what.c_str(), r["ours"].get<double>(), r["seeds"].get<double>(), r["gap"].get<double>(),
-                  unit.c_str());
+      std::printf("%-60s %10.4g %10.4g %10.4g %-6s %s\n", what.c_str(), ours, r["seeds"].get<double>(), printed(r["gap"].get<double>(), 6),
+                  unit.c_str(), source.c_str());
   }
 }
 

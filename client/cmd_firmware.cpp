@@ -92,7 +92,7 @@ void add_firmware_command(CLI::App& app) {
   auto o = std::make_shared<FirmwareCmd>();
   auto* cmd = app.add_subcommand("robot-firmware", "Emulated robot firmware on a pseudo-terminal, speaking the bridge's serial framing");
   cmd->add_option("--link", o->link, "make this path a symlink to the pseudo-terminal the bridge opens (serial:PATH)")->required();
-  cmd->add_option("--seconds", o->seconds, "stop after this long (default: at SIGINT / SIGTERM)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seconds", o->seconds, "stop after this long (default: at SIGINT / SIGTERM)")->check(non_negative());
   add_emulated_robot_options(*cmd, o->emulated);
   add_config_option(*cmd, o->config);
   cmd->callback([o] { run(*o); });

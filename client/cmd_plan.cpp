@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "cli_common.hpp"
+#include "common/printed.hpp"
 #include "commands.hpp"
 #include "io/csv.hpp"
 #include "io/plan_json.hpp"
@@ -45,13 +46,22 @@ void run(const PlanCmd& o) {
   const bool head = !o.remote && set->model().has_head();
   if (res.status == PlanStatus::InvalidRequest || res.status == PlanStatus::Unreachable)
     throw std::runtime_error(std::string(to_string(res.status)) + ": " + res.message);
-  if (!o.out.empty()) write_trajectory_csv(o.out, res.execution.trajectory, 0.0, head);
+  // what made the plan (a remote plan's surrogate is the server's: its hash is in `eyeplant status`)
+  const std::string narx_hash = !o.remote && o.planner == "narx" ? surrogate_hash(set->surrogate()) : "";
+  const nlohmann::json made_by = provenance(plant_params_or_default(o.config), o.planner, narx_hash, 0, req);
+  if (!o.out.empty()) {
+    write_trajectory_csv(o.out, res.execution.trajectory, 0.0, head);
+    write_provenance_beside(o.out, made_by);
+  }
   if (o.json) {
-    std::printf("%s\n", saccade_to_json(req, res, o.planner).dump().c_str());
+    nlohmann::json j = saccade_to_json(req, res, o.planner);
+    j["provenance"] = made_by;
+    std::printf("%s\n", j.dump().c_str());
   } else {
     const SaccadeMetrics& m = res.execution.metrics;
     std::printf("%s plan from (%.2f, %.2f) to (%.2f, %.2f) deg: duration %d ms, planned in %.1f ms\n", o.planner.c_str(),
-                azimuth_deg(req.start), elevation_deg(req.start), azimuth_deg(req.goal), elevation_deg(req.goal), res.plan.duration_ms,
+                printed(azimuth_deg(req.start), 2), printed(elevation_deg(req.start), 2), printed(azimuth_deg(req.goal), 2),
+                printed(elevation_deg(req.goal), 2), res.plan.duration_ms,
                 res.plan.plan_time_ms);
     std::printf("physics: final error %.3f deg (3D %.3f deg), peak velocity %.0f deg/s, slack %s, %s (drift %.3f deg)\n",
                 m.final_error_deg, m.final_rotation_error_deg, m.peak_velocity_deg_s, m.slack ? "yes" : "no",

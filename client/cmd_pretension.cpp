@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
+#include "common/printed.hpp"
 #include "commands.hpp"
 #include "pretension/pretension.hpp"
 
@@ -32,10 +33,11 @@ void run(const PretensionCmd& o) {
     return;
   }
   std::printf("pretension at r = [%.5f, %.5f, %.5f] half-rad (azimuth %.2f, elevation %.2f deg), theta %.2f rad\n",
-              p.rvec.x(), p.rvec.y(), p.rvec.z(), azimuth_deg(p.rvec), elevation_deg(p.rvec), o.theta);
+              printed(p.rvec.x(), 5), printed(p.rvec.y(), 5), printed(p.rvec.z(), 5), printed(azimuth_deg(p.rvec), 2),
+              printed(elevation_deg(p.rvec), 2), o.theta);
   std::printf("cable      u (rad)   tension (N)\n");
   for (int m = 0; m < kCables; ++m)
-    std::printf("%-6s %10.4f %13.4f\n", std::string(kCableNames[m]).c_str(), p.u(m), p.tension(m));
+    std::printf("%-6s %10.4f %13.4f\n", std::string(kCableNames[m]).c_str(), printed(p.u(m), 4), printed(p.tension(m), 4));
   std::printf("residual torque |tau| = %.3g N m\n", p.residual_torque.norm());
 }
 }  // namespace
@@ -46,7 +48,7 @@ void add_pretension_command(CLI::App& app) {
   cmd->add_option("--rvec", o->rvec, "orientation rx,ry,rz (half-radians)")->capture_default_str();
   cmd->add_option("--theta", o->theta, "pair-sum bound: each antagonist pair sums to at least 2 theta (rad)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(non_negative());
   cmd->add_flag("--json", o->json, "print JSON");
   add_config_option(*cmd, o->config);
   cmd->callback([o] { run(*o); });

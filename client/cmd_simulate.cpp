@@ -5,6 +5,9 @@
 #include <stdexcept>
 
 #include "cli_common.hpp"
+#include "common/printed.hpp"
+#include "common/version.hpp"
+#include "plant/plant_config.hpp"
 #include "commands.hpp"
 #include "io/csv.hpp"
 #include "sim/motor_noise.hpp"
@@ -25,9 +28,10 @@ void print_summary(const Trajectory& traj) {
   for (const Sample& s : traj.samples) peak = std::max(peak, s.omega.norm() * kDegPerRad);
   auto torsion = [](const Vec3& r) { return 2.0 * std::atan(r.x()) * kDegPerRad; };
   std::printf("simulated %.0f ms: the eye went from azimuth %.2f, elevation %.2f, torsion %.2f deg\n", b.t_ms - a.t_ms,
-              azimuth_deg(a.r), elevation_deg(a.r), torsion(a.r));
+              printed(azimuth_deg(a.r), 2), printed(elevation_deg(a.r), 2), printed(torsion(a.r), 2));
   std::printf("                 to azimuth %.2f, elevation %.2f, torsion %.2f deg (r = [%.5f, %.5f, %.5f] half-rad)\n",
-              azimuth_deg(b.r), elevation_deg(b.r), torsion(b.r), b.r.x(), b.r.y(), b.r.z());
+              printed(azimuth_deg(b.r), 2), printed(elevation_deg(b.r), 2), printed(torsion(b.r), 2), printed(b.r.x(), 5),
+              printed(b.r.y(), 5), printed(b.r.z(), 5));
   std::printf("peak angular speed %.1f deg/s; final speed %.3f deg/s; a cable slack in %d of %zu samples\n", peak,
               b.omega.norm() * kDegPerRad, traj.slack_samples, traj.samples.size());
 }
@@ -46,6 +50,8 @@ void run(const SimulateOptions& o) {
     if (long_run) spdlog::info("simulated {} of {} samples ({:.0f} %)", done, total, 100.0 * static_cast<double>(done) / static_cast<double>(total));
   });
   write_trajectory_csv(o.out, traj, seq.t0_ms, model.has_head(), params.motor_noise.on() ? std::span<const Vec6>(delivered) : std::span<const Vec6>());
+  write_provenance_beside(o.out, {{"version", kVersion}, {"plant_hash", plant_hash(params)}, {"plant", plant_params_to_json(params)},
+                                  {"commands", o.commands}, {"initial_rvec", {r0.x(), r0.y(), r0.z()}}, {"seed", o.seed}});
   if (!traj.ok())
     throw std::runtime_error(traj.message + "; the " + std::to_string(traj.samples.size()) + " samples up to there are in '" + o.out + "'");
   print_summary(traj);

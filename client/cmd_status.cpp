@@ -56,18 +56,17 @@ void run(const StatusCmd& o) {
     return;
   }
   for (const auto& j : out["servers"])
-    std::printf("server %s (%s): %s, %d workers, %d queued, %d in flight, %llu served, %u clients, plant %s\n",
-                j["id"].get<std::string>().c_str(), j["version"].get<std::string>().c_str(), j["capabilities"].get<std::string>().c_str(),
-                j["workers"].get<int>(), j["queued"].get<int>(), j["in_flight"].get<int>(),
-                static_cast<unsigned long long>(j["served"].get<std::uint64_t>()), j["clients"].get<unsigned>(),
+    std::printf("server %s (%s): %s, %s, %d queued, %d in flight, %llu served, %s, plant %s\n", j["id"].get<std::string>().c_str(),
+                j["version"].get<std::string>().c_str(), j["capabilities"].get<std::string>().c_str(),
+                counted(j["workers"].get<int>(), "worker").c_str(), j["queued"].get<int>(), j["in_flight"].get<int>(),
+                static_cast<unsigned long long>(j["served"].get<std::uint64_t>()), counted(j["clients"].get<unsigned>(), "client").c_str(),
                 j["plant_hash"].get<std::string>().c_str());
   for (const auto& j : out["bridges"])
-    std::printf("bridge %s on %s: %s, %llu periods, %llu commands (%llu missed), %llu overruns\n", j["id"].get<std::string>().c_str(),
-                j["robot"].get<std::string>().c_str(), j["mode"].get<std::string>().c_str(),
-                static_cast<unsigned long long>(j["ticks"].get<std::uint64_t>()),
-                static_cast<unsigned long long>(j["commands_received"].get<std::uint64_t>()),
+    std::printf("bridge %s on %s: %s, %s, %s (%llu missed), %s\n", j["id"].get<std::string>().c_str(), j["robot"].get<std::string>().c_str(),
+                j["mode"].get<std::string>().c_str(), counted(j["ticks"].get<std::uint64_t>(), "period").c_str(),
+                counted(j["commands_received"].get<std::uint64_t>(), "command").c_str(),
                 static_cast<unsigned long long>(j["commands_missed"].get<std::uint64_t>()),
-                static_cast<unsigned long long>(j["overruns"].get<std::uint64_t>()));
+                counted(j["overruns"].get<std::uint64_t>(), "overrun").c_str());
   if (out["servers"].empty() && out["bridges"].empty()) {
     char msg[160];
     std::snprintf(msg, sizeof msg, "no server or bridge status in domain %u within %.1f s", static_cast<unsigned>(o.dds.domain), o.wait_s);

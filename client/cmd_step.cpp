@@ -3,6 +3,8 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "common/version.hpp"
+#include "plant/plant_config.hpp"
 #include "io/csv.hpp"
 
 namespace eyeplant::cli {
@@ -26,6 +28,9 @@ void run(const StepCmd& o) {
   Trajectory states;
   states.samples = r.states;
   write_trajectory_csv(o.out, states, seq.t0_ms, false, {}, !o.surrogate);  // the surrogate predicts no tensions
+  const PlantParams params = plant_params_or_default(o.config);
+  write_provenance_beside(o.out, {{"version", kVersion}, {"server", server}, {"plant_hash", plant_hash(params)}, {"plant", plant_params_to_json(params)},
+                                  {"commands", o.commands}, {"surrogate", o.surrogate}});
   if (r.status != wire::ReplyStatus::Ok) throw std::runtime_error("server " + server + ": " + r.message + " (the states up to there are in '" + o.out + "')");
   std::printf("stepped %zu %s step(s) on server %s (session %llu)\n", seq.u.size(), o.surrogate ? "surrogate (3 ms)" : "physics (1 ms)",
               server.c_str(), static_cast<unsigned long long>(r.session));

@@ -118,13 +118,13 @@ void add_surrogate_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   tr->add_flag("--quick", o->quick, "a small surrogate trained in seconds (42 s of data, 16 hidden units), for tests and demos");
   tr->add_option("--hidden", o->hidden, "hidden units (default 55)")->check(CLI::Range(1, 256));
-  tr->add_option("--seed", o->seed, "seed of the data and the initial weights (default 1)")->check(CLI::PositiveNumber);
+  tr->add_option("--seed", o->seed, "seed of the data and the initial weights (default 1)")->check(positive());
   add_config_option(*tr, o->config);
   tr->callback([o] { train(*o); });
   auto* ev = cmd->add_subcommand("eval", "Score a surrogate on held-out plant data (one-step and free-run RMSE, R^2)");
   ev->add_option("file", o->file, "model file")->required()->check(CLI::ExistingFile);
   ev->add_option("--test-ms", o->test_ms, "held-out data in ms (default 147000)")->check(CLI::Range(21000.0, 1e8));
-  ev->add_option("--seed", o->seed, "seed of the held-out data (default 1000)")->check(CLI::PositiveNumber);
+  ev->add_option("--seed", o->seed, "seed of the held-out data (default 1000)")->check(positive());
   add_config_option(*ev, o->config);
   ev->callback([o] { eval(*o); });
 }

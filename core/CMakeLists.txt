@@ -4,6 +4,7 @@
 # Each layer's link check (below) links that layer whole against the layers it names and nothing above, so a
 # call into a higher layer fails the build.
 find_package(Threads REQUIRED)
+include(GNUInstallDirs)
 
 # The version, from project(), for every program and output that states it.
 configure_file(common/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/common/version.hpp @ONLY)
@@ -17,7 +18,9 @@ function(eyeplant_layer name)
   foreach(d IN LISTS L_DEPENDS)
     list(APPEND deps eyeplant_${d})
   endforeach()
-  target_link_libraries(${target} PUBLIC ${deps} PRIVATE eyeplant_warnings ${L_LIBRARIES})
+  target_link_libraries(${target} PUBLIC ${deps} PRIVATE $<BUILD_INTERFACE:eyeplant_warnings> ${L_LIBRARIES})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  set_property(GLOBAL APPEND PROPERTY EYEPLANT_LAYER_TARGETS ${target})
   # the link check: every object of this layer, and only the layers it depends on
   add_executable(${target}_link_check ${PROJECT_SOURCE_DIR}/core/link_check.cpp)
   target_link_libraries(${target}_link_check PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${target}>")
@@ -26,8 +29,11 @@ function(eyeplant_layer name)
   set_property(GLOBAL APPEND PROPERTY EYEPLANT_LAYERS "${name}:${uses}")
 endfunction()
 
-eyeplant_layer(common SOURCES common/rotation.cpp common/hash.cpp common/atomic_file.cpp common/file_lock.cpp)
-target_include_directories(eyeplant_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+eyeplant_layer(common SOURCES common/rotation.cpp common/hash.cpp common/atomic_file.cpp common/file_lock.cpp common/csv_cells.cpp common/data_dir.cpp)
+set_property(SOURCE common/data_dir.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  EYEPLANT_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/eyeplant")
+target_include_directories(eyeplant_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/eyeplant>)
 target_link_libraries(eyeplant_common PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_features(eyeplant_common PUBLIC cxx_std_20)
 
@@ -66,6 +72,7 @@ eyeplant_layer(paradigms DEPENDS common SOURCES paradigms/targets.cpp paradigms/
 eyeplant_layer(analysis DEPENDS sim
   SOURCES analysis/regression.cpp analysis/saccade_measures.cpp analysis/population.cpp analysis/cross_coupling.cpp
           analysis/direction.cpp)
+target_link_libraries(eyeplant_analysis PRIVATE GSL::gsl)
 
 eyeplant_layer(io DEPENDS planners analysis
   SOURCES io/csv.cpp io/plan_json.cpp io/saccade_table.cpp io/mat_file.cpp
@@ -85,3 +92,11 @@ file(WRITE ${CMAKE_BINARY_DIR}/core-layers.txt "${layers}\n")
 # Everything above, for the programs.
 add_library(eyeplant_core INTERFACE)
 target_link_libraries(eyeplant_core INTERFACE eyeplant_experiments eyeplant_robot)
+set_target_properties(eyeplant_core PROPERTIES EXPORT_NAME core)
+
+# Installed as the CMake package eyeplant (find_package(eyeplant) gives eyeplant::core), headers under
+# include/eyeplant as they lie here.
+get_property(layer_targets GLOBAL PROPERTY EYEPLANT_LAYER_TARGETS)
+install(TARGETS ${layer_targets} eyeplant_core EXPORT eyeplantTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/eyeplant COMPONENT dev FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/common/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/eyeplant/common COMPONENT dev)

@@ -8,6 +8,7 @@ add_library(eyeplant_wire STATIC
   wire/convert.cpp
   wire/robot_topics.cpp
   wire/robot_convert.cpp
+  wire/dds_config.cpp
 )
 target_include_directories(eyeplant_wire PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_wire PUBLIC eyeplant_idl CycloneDDS::ddsc eyeplant_planners eyeplant_robot PRIVATE eyeplant_warnings)

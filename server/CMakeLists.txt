@@ -12,4 +12,3 @@ target_link_libraries(eyeplant_service PUBLIC eyeplant_wire eyeplant_planners PR
 
 add_executable(eyeplant-server main.cpp)
 target_link_libraries(eyeplant-server PRIVATE eyeplant_service eyeplant_warnings CLI11::CLI11 spdlog::spdlog)
-target_compile_definitions(eyeplant-server PRIVATE EYEPLANT_DEFAULT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml")

@@ -6,11 +6,11 @@
 #include <atomic>
 #include <csignal>
 #include <cstdlib>
-#include <filesystem>
 #include <iostream>
 
 #include "common/version.hpp"
 #include "server.hpp"
+#include "wire/dds_config.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};
@@ -23,10 +23,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("eyeplant-server ") + eyeplant::kVersion);
   app.add_option("--config", o.plant_config, "plant configuration (JSON); default: the seeds' plant")->check(CLI::ExistingFile);
   app.add_option("--domain", o.domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 230));
-  // the clients' default: the loopback configuration of deploy/ (or EYEPLANT_DDS_CONFIG)
-  const char* env = std::getenv("EYEPLANT_DDS_CONFIG");
-  if (env && *env) o.dds_config = env;
-  else if (std::filesystem::exists(EYEPLANT_DEFAULT_DDS_CONFIG)) o.dds_config = EYEPLANT_DEFAULT_DDS_CONFIG;
+  o.dds_config = eyeplant::wire::default_dds_config();  // the clients' default
   app.add_option("--dds-config", o.dds_config, "Cyclone DDS configuration (XML)")->capture_default_str()->check(CLI::ExistingFile);
   app.add_option("--workers", o.workers, "worker threads that plan")->capture_default_str()->check(CLI::Range(1, 64));
   app.add_option("--id", o.id, "server id (default: host-pid); also names its request partition");

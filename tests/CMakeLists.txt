@@ -20,7 +20,15 @@ add_subdirectory(unit)
 add_subdirectory(validation)
 add_subdirectory(integration)
 add_subdirectory(bench)
+if(EYEPLANT_BUILD_PYTHON)
+  add_subdirectory(bindings)
+endif()
 
 # Every #include of core/ follows the layers the build declares (core/CMakeLists.txt).
 add_test(NAME Layers.CoreIncludesFollowTheLayers
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DLAYERS=${CMAKE_BINARY_DIR}/core-layers.txt -P ${CMAKE_CURRENT_SOURCE_DIR}/layers.cmake)
+
+# The installed tree, an outside project built against it, and the Debian package (tests/package/installed_tree.sh).
+add_test(NAME Package.InstalledTreeOutsideProjectAndDeb
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/package/installed_tree.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/package-test)
+set_tests_properties(Package.InstalledTreeOutsideProjectAndDeb PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

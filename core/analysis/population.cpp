@@ -1,5 +1,7 @@
 #include "analysis/population.hpp"
 
+#include <gsl/gsl_cdf.h>
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -11,7 +13,11 @@
 namespace eyeplant {
 
 namespace {
-nlohmann::json line(const LineFit& f) { return {{"a", f.a}, {"b", f.b}, {"r2", f.r2}, {"n", f.n}}; }
+// A fit's coefficients under the names the seeds give them, each with its standard error and 95 % interval.
+nlohmann::json line(const LineFit& f, const std::string& a = "a", const std::string& b = "b") {
+  return {{a, f.a}, {b, f.b}, {"r2", f.r2}, {"n", f.n}, {"se_" + a, f.se_a}, {"se_" + b, f.se_b},
+          {"ci95_" + a, {f.ci95_a[0], f.ci95_a[1]}}, {"ci95_" + b, {f.ci95_b[0], f.ci95_b[1]}}};
+}
 
 double mean(const std::vector<double>& v) {
   double s = 0.0;
@@ -27,7 +33,7 @@ double sd(const std::vector<double>& v) {
 }
 }  // namespace
 
-ListingFit fit_listing_plane(const std::vector<Vec3>& orientations) {
+ListingFit fit_listing_plane(const std::vector<Vec3>& orientations, int independent) {
   Eigen::Matrix2d ata = Eigen::Matrix2d::Zero();
   Eigen::Vector2d atb = Eigen::Vector2d::Zero();
   ListingFit f;
@@ -44,6 +50,16 @@ ListingFit fit_listing_plane(const std::vector<Vec3>& orientations) {
   std::vector<double> res;
   for (const Vec3& r : orientations) res.push_back(r.x() - f.alpha * r.y() - f.beta * r.z());
   f.width_deg = sd(res) * 360.0 / kPi;
+  // cov(alpha, beta) = s^2 (A'A)^-1, s^2 on n - 2 degrees of freedom, inflated by n / independent
+  f.independent = independent > 0 ? std::min(independent, f.n) : f.n;
+  double sse = 0.0;
+  for (double e : res) sse += e * e;
+  const Eigen::Matrix2d cov = ata.inverse() * (sse / (f.n - 2)) * (static_cast<double>(f.n) / f.independent);
+  f.se_alpha = std::sqrt(cov(0, 0));
+  f.se_beta = std::sqrt(cov(1, 1));
+  const double t = f.independent > 2 ? gsl_cdf_tdist_Pinv(0.975, f.independent - 2) : 0.0;
+  f.ci95_alpha[0] = f.alpha - t * f.se_alpha, f.ci95_alpha[1] = f.alpha + t * f.se_alpha;
+  f.ci95_beta[0] = f.beta - t * f.se_beta, f.ci95_beta[1] = f.beta + t * f.se_beta;
   return f;
 }
 
@@ -51,7 +67,7 @@ ListingFit fit_listing_plane(const std::vector<SaccadeRecord>& saccades) {
   std::vector<Vec3> r;
   for (const SaccadeRecord& s : saccades)
     for (const Sample& x : s.samples) r.push_back(x.r);
-  return fit_listing_plane(r);
+  return fit_listing_plane(r, static_cast<int>(saccades.size()));
 }
 
 namespace {
@@ -85,8 +101,8 @@ nlohmann::json main_sequence(const std::vector<SaccadeMeasures>& m, MainSequence
     }
   const LineFit df = fit_line(r, d), vf = fit_line(r, vd);
   fit = {df.a * 1e-3, df.b * 1e-3, vf.a, vf.b};
-  return {{"duration_ms", {{"e", df.a}, {"f", df.b}, {"r2", df.r2}}},
-          {"vpk_times_d_deg", {{"k", vf.a}, {"m", vf.b}, {"r2", vf.r2}}},
+  return {{"duration_ms", line(df, "e", "f")},
+          {"vpk_times_d_deg", line(vf, "k", "m")},
           {"saturation_deg_s", df.b > 0 ? vf.b / (df.b * 1e-3) : 0.0}};
 }
 
@@ -128,7 +144,9 @@ nlohmann::json listing_plane(const std::vector<SaccadeRecord>& saccades, const s
     }
     bins.push_back({{"amplitude_deg", {edges[b], edges[b + 1]}}, {"sd_deg", sd(dev)}, {"max_deg", worst}, {"samples", dev.size()}});
   }
-  return {{"alpha", lp.alpha}, {"beta", lp.beta}, {"width_deg", lp.width_deg}, {"tilt_xy_deg", std::atan(lp.alpha) * kDegPerRad},
+  return {{"alpha", lp.alpha}, {"beta", lp.beta}, {"se_alpha", lp.se_alpha}, {"se_beta", lp.se_beta},
+          {"ci95_alpha", {lp.ci95_alpha[0], lp.ci95_alpha[1]}}, {"ci95_beta", {lp.ci95_beta[0], lp.ci95_beta[1]}},
+          {"independent_saccades", lp.independent}, {"width_deg", lp.width_deg}, {"tilt_xy_deg", std::atan(lp.alpha) * kDegPerRad},
           {"tilt_xz_deg", std::atan(lp.beta) * kDegPerRad}, {"by_amplitude", bins}};
 }
 
@@ -198,50 +216,58 @@ nlohmann::json analyze_saccades(const std::vector<SaccadeRecord>& saccades) {
 }
 
 nlohmann::json compare_with_seeds(const nlohmann::json& s, const std::string& paradigm) {
+  // The seeds report most figures for two paradigms (../shared/design/VALIDATION.md): from primary position
+  // (zero-initial; targets-24 starts there too) and chained (continuous; horizontal-continuous is chained too).
+  // Each row names the paper, its equation or table, and the paradigm its figure was measured in.
   const bool zero = paradigm == "zero-initial" || paradigm == "targets-24";
+  const std::string column = zero ? "zero-initial" : "continuous";
   nlohmann::json rows = nlohmann::json::array();
-  auto row = [&](const std::string& what, double ours, double seeds, const std::string& unit) {
-    rows.push_back({{"property", what}, {"ours", ours}, {"seeds", seeds}, {"gap", ours - seeds}, {"unit", unit}});
+  auto row = [&](const std::string& what, double ours, double seeds, const std::string& unit, const std::string& source) {
+    rows.push_back({{"property", what}, {"ours", ours}, {"seeds", seeds}, {"gap", ours - seeds}, {"unit", unit}, {"source", source}});
+  };
+  auto worded = [&](const std::string& what, double ours, const std::string& seeds, const std::string& source) {
+    rows.push_back({{"property", what}, {"ours", ours}, {"seeds", seeds}, {"unit", ""}, {"source", source}});
   };
   auto varies = [](const nlohmann::json& fit) { return fit["r2"].get<double>() != 0.0 || fit["b"].get<double>() != 0.0; };
   for (const char* axis : {"azimuth", "elevation"})  // a horizontal paradigm has no elevation to regress
     if (varies(s["accuracy"][axis])) {
-      row(std::string("accuracy slope, ") + axis + " (eq. 6)", s["accuracy"][axis]["b"], 1.0, "");
-      row(std::string("accuracy r^2, ") + axis, s["accuracy"][axis]["r2"], 0.99, "");
+      row(std::string("accuracy slope, ") + axis + " (eq. 6)", s["accuracy"][axis]["b"], 1.0, "", "001 eq. 6, continuous");
+      row(std::string("accuracy r^2, ") + axis, s["accuracy"][axis]["r2"], 0.99, "", "001 eq. 6, continuous (> 0.99)");
     }
-  row("relative error", s["accuracy"]["relative_error"], 0.12, "");
-  row("Vpk D slope m (eq. 7)", s["main_sequence"]["vpk_times_d_deg"]["m"], zero ? 1.448 : 1.583, "");
-  row("saturation m / f (eq. 8)", s["main_sequence"]["saturation_deg_s"], zero ? 413.0 : 494.0, "deg/s");
-  row("Listing's plane width (eq. 11)", s["listing_plane"]["width_deg"], zero ? 0.3 : 0.86, "deg");
-  row("Listing's plane tilt, xy", s["listing_plane"]["tilt_xy_deg"], -6.6, "deg");
-  row("straight saccades (|C| < 0.03)", s["curvature"]["straight_fraction"], 0.48, "");
-  row("curved saccades (|C| > 0.15)", s["curvature"]["curved_fraction"], zero ? 0.0 : 0.07, "");
+  row("relative error", s["accuracy"]["relative_error"], 0.12, "", "000 Table IV, nonlinear planner");
+  row("Vpk D slope m (eq. 7)", s["main_sequence"]["vpk_times_d_deg"]["m"], zero ? 1.448 : 1.583, "", "001 eq. 7, " + column);
+  row("saturation m / f (eq. 8)", s["main_sequence"]["saturation_deg_s"], zero ? 413.0 : 494.0, "deg/s", "001 eq. 8, " + column);
+  row("Listing's plane width (eq. 11)", s["listing_plane"]["width_deg"], zero ? 0.3 : 0.86, "deg", "001 eq. 11, " + column);
+  row("Listing's plane tilt, xy", s["listing_plane"]["tilt_xy_deg"], -6.6, "deg", "001 eq. 11 (a = -0.116), continuous");
+  if (!zero)  // 001 reports the straight fraction of the chained saccades only
+    row("straight saccades (|C| < 0.03)", s["curvature"]["straight_fraction"], 0.48, "", "001 eq. 10, continuous");
+  row("curved saccades (|C| > 0.15)", s["curvature"]["curved_fraction"], zero ? 0.0 : 0.07, "", "001 eq. 10, " + column);
   if (s["hv_velocity_correlation"]["oblique_saccades"].get<int>() > 0)
-    row("H-V velocity correlation, oblique", s["hv_velocity_correlation"]["mean"], 0.82, "");
+    row("H-V velocity correlation, oblique", s["hv_velocity_correlation"]["mean"], 0.82, "", "001, oblique saccades (N = 108), continuous");
   // 000 Table III, nonlinear column: SD of the deviation from Listing's plane by amplitude bin
   const double lp_sd[2][3] = {{0.12, 0.24, 0.18}, {0.32, 0.58, 0.67}};
   const char* bin_names[3] = {"< 10 deg", "10-20 deg", "20-35 deg"};
   for (int b = 0; b < 3; ++b)
     row(std::string("LP deviation SD, ") + bin_names[b] + " (000 Table III)", s["listing_plane"]["by_amplitude"][b]["sd_deg"],
-        lp_sd[zero ? 0 : 1][b], "deg");
-  row("synergy LR / MR", s["synergies"]["LR_MR"], -1.0, "");
-  row("synergy SR / IR", s["synergies"]["SR_IR"], -1.0, "");
+        lp_sd[zero ? 0 : 1][b], "deg", "000 Table III, nonlinear planner, " + column);
+  row("synergy LR / MR", s["synergies"]["LR_MR"], -1.0, "", "001, reciprocal pulse-steps (near -1)");
+  row("synergy SR / IR", s["synergies"]["SR_IR"], -1.0, "", "001, reciprocal pulse-steps (near -1)");
   // eq. 12: the common-source model's RMS error over the independent model's for the component peak velocities
   // of oblique saccades; the seeds' data follow the common source (no figure given): below 1 agrees
   for (const char* c : {"horizontal", "vertical"}) {
     const auto& x = s["cross_coupling"][c];
     if (x.value("n", 0) > 0)
-      rows.push_back({{"property", std::string("RMS common source / independent, ") + c + " (eq. 12)"},
-                      {"ours", x["rms_common_source_deg_s"].get<double>() / std::max(1e-9, x["rms_independent_deg_s"].get<double>())},
-                      {"seeds", "< 1"}, {"unit", ""}});
+      worded(std::string("RMS common source / independent, ") + c + " (eq. 12)",
+             x["rms_common_source_deg_s"].get<double>() / std::max(1e-9, x["rms_independent_deg_s"].get<double>()), "< 1",
+             "001 eq. 12 (no figure given)");
   }
-  if (!s["by_direction"]["vertical_over_horizontal_peak_velocity"].is_null())  // 001 Fig. 11
-    rows.push_back({{"property", "peak velocity vertical / horizontal, same amplitude (Fig. 11)"},
-                    {"ours", s["by_direction"]["vertical_over_horizontal_peak_velocity"]}, {"seeds", "> 1"}, {"unit", ""}});
+  if (!s["by_direction"]["vertical_over_horizontal_peak_velocity"].is_null())
+    worded("peak velocity vertical / horizontal, same amplitude (Fig. 11)", s["by_direction"]["vertical_over_horizontal_peak_velocity"], "> 1",
+           "001 Fig. 11");
   if (!s["initial_position"].is_null()) {  // eq. 16, horizontal saccades of >= 6 deg
-    row("initial position g_Hon (eq. 16)", s["initial_position"]["g_Hon"], 0.39, "");
-    row("r^2 amplitude only (eq. 16)", s["initial_position"]["r2_amplitude"], 0.59, "");
-    row("r^2 amplitude and position (eq. 16)", s["initial_position"]["r2_amplitude_and_position"], 0.74, "");
+    row("initial position g_Hon (eq. 16)", s["initial_position"]["g_Hon"], 0.39, "", "001 eq. 16, horizontal-continuous");
+    row("r^2 amplitude only (eq. 16)", s["initial_position"]["r2_amplitude"], 0.59, "", "001 eq. 16, horizontal-continuous");
+    row("r^2 amplitude and position (eq. 16)", s["initial_position"]["r2_amplitude_and_position"], 0.74, "", "001 eq. 16, horizontal-continuous");
   }
   return rows;
 }

@@ -25,18 +25,23 @@ struct SaccadeRecord {
 struct ListingFit {
   double alpha = 0.0, beta = 0.0;  // r_x = alpha r_y + beta r_z
   double width_deg = 0.0;          // SD of the r_x residual, x 360 / pi
-  int n = 0;
+  // standard errors and 95 % intervals of alpha and beta, counting `independent` observations (the samples of
+  // one saccade are far from independent: each saccade counts once)
+  double se_alpha = 0.0, se_beta = 0.0;
+  double ci95_alpha[2] = {0.0, 0.0}, ci95_beta[2] = {0.0, 0.0};
+  int n = 0, independent = 0;
 };
 
 // Least squares through the origin over every sample of every saccade.
 ListingFit fit_listing_plane(const std::vector<SaccadeRecord>& saccades);
-// The same through a set of orientations.
-ListingFit fit_listing_plane(const std::vector<Vec3>& orientations);
+// The same through a set of orientations, of which `independent` are (0: all of them).
+ListingFit fit_listing_plane(const std::vector<Vec3>& orientations, int independent = 0);
 
 nlohmann::json analyze_saccades(const std::vector<SaccadeRecord>& saccades);
 
 // Each figure of `summary` beside what the seeds report (../shared/design/VALIDATION.md), as rows of
-// {property, ours, seeds, gap}; `paradigm` selects the seeds' column (zero-initial, continuous, ...).
+// {property, ours, seeds, gap, unit, source}; `paradigm` selects the seeds' column (zero-initial, continuous, ...), and
+// `source` names the paper, equation or table, and the paradigm the seeds' figure was measured in.
 nlohmann::json compare_with_seeds(const nlohmann::json& summary, const std::string& paradigm);
 
 }  // namespace eyeplant

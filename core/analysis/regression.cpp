@@ -1,5 +1,8 @@
 #include "analysis/regression.hpp"
 
+#include <gsl/gsl_cdf.h>
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -31,6 +34,15 @@ LineFit fit_line(const std::vector<double>& x, const std::vector<double>& y) {
   f.b = m.sxy / m.sxx;
   f.a = m.my - f.b * m.mx;
   f.r2 = m.syy > 0.0 ? m.sxy * m.sxy / (m.sxx * m.syy) : 1.0;
+  f.ci95_a[0] = f.ci95_a[1] = f.a;
+  f.ci95_b[0] = f.ci95_b[1] = f.b;
+  if (m.n < 3) return f;
+  const double s2 = std::max(0.0, m.syy - f.b * m.sxy) / (m.n - 2);  // residual variance
+  f.se_b = std::sqrt(s2 / m.sxx);
+  f.se_a = std::sqrt(s2 * (1.0 / m.n + m.mx * m.mx / m.sxx));
+  const double t = gsl_cdf_tdist_Pinv(0.975, m.n - 2);
+  f.ci95_a[0] = f.a - t * f.se_a, f.ci95_a[1] = f.a + t * f.se_a;
+  f.ci95_b[0] = f.b - t * f.se_b, f.ci95_b[1] = f.b + t * f.se_b;
   return f;
 }
 

@@ -6,8 +6,12 @@
 
 namespace eyeplant {
 
+// With the standard errors of a and b and their 95 % confidence intervals (Student's t on n - 2 degrees of
+// freedom; zero widths below n = 3, where the residual variance has no degrees of freedom).
 struct LineFit {
   double a = 0.0, b = 0.0, r2 = 0.0;
+  double se_a = 0.0, se_b = 0.0;
+  double ci95_a[2] = {0.0, 0.0}, ci95_b[2] = {0.0, 0.0};
   int n = 0;
 };
 

@@ -107,18 +107,20 @@ nlohmann::json write_results(const std::filesystem::path& dir, const std::vector
   summary["provenance"] = provenance;
   summary["comparison"] = compare_with_seeds(summary, paradigm);
   std::ofstream(dir / "summary.json") << summary.dump(2) << "\n";
-  std::vector<std::vector<double>> table;
+  MatColumns table;
+  for (const char* n : {"start_az_deg", "start_el_deg", "goal_az_deg", "goal_el_deg", "end_az_deg", "end_el_deg", "end_torsion_deg",
+                        "amplitude_deg", "direction_deg", "duration_ms", "peak_velocity_deg_s", "time_to_peak_ms", "curvature",
+                        "hv_velocity_correlation"})
+    table.emplace_back(n, std::vector<double>());
   for (const SaccadeRecord& r : recs) {
     const SaccadeMeasures x = measure_saccade(r.samples);
     const Vec3 st = r.start, end = r.samples.back().r;
-    table.push_back({azimuth_deg(st), elevation_deg(st), azimuth_deg(r.goal), elevation_deg(r.goal), azimuth_deg(end), elevation_deg(end),
-                     2.0 * std::atan(end.x()) * kDegPerRad, x.amplitude_deg, x.direction_deg, x.duration_ms, x.peak_velocity_deg_s,
-                     x.time_to_peak_ms, x.curvature, x.hv_velocity_correlation});
+    const double row[] = {azimuth_deg(st), elevation_deg(st), azimuth_deg(r.goal), elevation_deg(r.goal), azimuth_deg(end),
+                          elevation_deg(end), 2.0 * std::atan(end.x()) * kDegPerRad, x.amplitude_deg, x.direction_deg, x.duration_ms,
+                          x.peak_velocity_deg_s, x.time_to_peak_ms, x.curvature, x.hv_velocity_correlation};
+    for (std::size_t c = 0; c < table.size(); ++c) table[c].second.push_back(row[c]);
   }
-  write_mat((dir / "results.mat").string(), summary,
-            {"start_az_deg", "start_el_deg", "goal_az_deg", "goal_el_deg", "end_az_deg", "end_el_deg", "end_torsion_deg", "amplitude_deg",
-             "direction_deg", "duration_ms", "peak_velocity_deg_s", "time_to_peak_ms", "curvature", "hv_velocity_correlation"},
-            table);
+  write_mat((dir / "results.mat").string(), summary, table);
 
   write_paradigm_figures(dir / "figures", recs, summary);
   return summary;

@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "common/atomic_file.hpp"
+#include "common/version.hpp"
 #include "io/mat_file.hpp"
 #include "io/saccade_table.hpp"
 #include "report/sweep_figures.hpp"
@@ -104,7 +105,7 @@ json write_sweep_results(const std::filesystem::path& dir, const SweepSpec& spec
     for (const auto& [name, v] : h) row["figures"][name] = v;
     rows.push_back(row);
   }
-  write_file_atomically(dir / "sweep.json", json({{"spec", spec.source}, {"swept", spec.swept}, {"cells", rows}}).dump(2) + "\n");
+  write_file_atomically(dir / "sweep.json", json({{"version", kVersion}, {"spec", spec.source}, {"swept", spec.swept}, {"cells", rows}}).dump(2) + "\n");
   write_file_atomically(dir / "sweep.csv", [&](std::ostream& out) {
     out << "cell";
     for (const std::string& p : spec.swept) out << "," << p;
@@ -138,7 +139,7 @@ json write_sweep_results(const std::filesystem::path& dir, const SweepSpec& spec
     for (const json& r : rows) col.push_back(r["figures"][n].is_number() ? r["figures"][n].get<double>() : NAN);
     columns[n] = col;
   }
-  write_mat((dir / "sweep.mat").string(), columns, {}, {});
+  write_mat((dir / "sweep.mat").string(), columns);
   std::vector<SweepFigureCell> figure_cells;
   for (const json& r : rows) {
     SweepFigureCell f;

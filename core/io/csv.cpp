@@ -1,34 +1,19 @@
 #include "io/csv.hpp"
 
+#include "common/csv_cells.hpp"
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 
 namespace eyeplant {
 
 namespace {
-std::string_view trim(std::string_view cell) {
-  const auto b = cell.find_first_not_of(" \t\r");
-  if (b == std::string_view::npos) return {};
-  return cell.substr(b, cell.find_last_not_of(" \t\r") - b + 1);
-}
-
-// The cells of one line, trimmed; they view `line`.
-std::vector<std::string_view> split(std::string_view line) {
-  std::vector<std::string_view> cells;
-  for (std::size_t from = 0;;) {
-    const std::size_t comma = line.find(',', from);
-    cells.push_back(trim(line.substr(from, comma == std::string_view::npos ? std::string_view::npos : comma - from)));
-    if (comma == std::string_view::npos) break;
-    from = comma + 1;
-  }
-  return cells;
-}
-
 // One row of a trajectory file, built in place and written with one call: std::to_chars prints the shortest
 // text that reads back as the same double, without printf's multi-precision arithmetic (a batch client writes
 // every trajectory it receives, and this used to be most of its time), so that a resumed run reads back exactly
@@ -70,21 +55,20 @@ CsvTable read_csv(const std::string& path) {
   CsvTable t;
   std::string line;
   if (!std::getline(in, line)) throw std::invalid_argument("'" + path + "' is empty: a header line is expected");
-  for (const std::string_view h : split(line)) t.header.emplace_back(h);
+  t.header = csv_header(line);
   for (std::size_t line_no = 2; std::getline(in, line); ++line_no) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    const auto cells = split(line);
+    const auto cells = split_csv_line(line);
     if (cells.size() != t.header.size())
       throw std::invalid_argument("'" + path + "' line " + std::to_string(line_no) + ": " + std::to_string(cells.size()) +
                                   " values, but the header names " + std::to_string(t.header.size()) + " columns");
     std::vector<double> row(cells.size());
     for (std::size_t c = 0; c < cells.size(); ++c) {
-      std::string_view cell = cells[c];
-      if (cell.size() > 1 && cell[0] == '+' && cell[1] != '-') cell.remove_prefix(1);  // strtod took "+1"; from_chars does not
-      const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), row[c]);
-      if (cell.empty() || ec != std::errc() || end != cell.data() + cell.size() || !std::isfinite(row[c]))
+      const auto v = csv_number(cells[c]);
+      if (!v)
         throw std::invalid_argument("'" + path + "' line " + std::to_string(line_no) + ", column '" + t.header[c] +
                                     "': '" + std::string(cells[c]) + "' is not a finite number");
+      row[c] = *v;
     }
     t.rows.push_back(std::move(row));
   }

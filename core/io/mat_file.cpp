@@ -2,62 +2,73 @@
 
 #include <matio.h>
 
+#include <algorithm>
+#include <cctype>
 #include <stdexcept>
 
 namespace eyeplant {
 
 namespace {
-void write_var(mat_t* mat, const std::string& name, std::vector<double> data, std::size_t rows, std::size_t cols) {
+matvar_t* number_var(const char* name, const std::vector<double>& data, std::size_t rows, std::size_t cols) {
   std::size_t dims[2] = {rows, cols};
-  matvar_t* v = Mat_VarCreate(name.substr(0, 63).c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, data.data(), 0);
-  if (!v || Mat_VarWrite(mat, v, MAT_COMPRESSION_NONE) != 0) {
-    if (v) Mat_VarFree(v);
-    throw std::runtime_error("cannot write the MATLAB variable " + name);
-  }
-  Mat_VarFree(v);
+  // matio copies the data (no MAT_F_DONT_COPY_DATA)
+  return Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, const_cast<double*>(data.data()), 0);
+}
+
+void write(mat_t* mat, matvar_t* v, const std::string& name) {
+  const bool ok = v && Mat_VarWrite(mat, v, MAT_COMPRESSION_NONE) == 0;
+  if (v) Mat_VarFree(v);
+  if (!ok) throw std::runtime_error("cannot write the MATLAB variable " + name);
+}
+
+std::string mat_name(std::string name) {
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return name.substr(0, 63);
 }
 
 void flatten(mat_t* mat, const std::string& name, const nlohmann::json& j) {
-  if (j.is_number()) {
-    write_var(mat, name, {j.get<double>()}, 1, 1);
-  } else if (j.is_boolean()) {
-    write_var(mat, name, {j.get<bool>() ? 1.0 : 0.0}, 1, 1);
+  if (j.is_number() || j.is_boolean()) {
+    write(mat, number_var(name.c_str(), {j.is_boolean() ? (j.get<bool>() ? 1.0 : 0.0) : j.get<double>()}, 1, 1), name);
+  } else if (j.is_string()) {
+    std::string text = j.get<std::string>();
+    std::size_t dims[2] = {1, text.size()};
+    write(mat, Mat_VarCreate(name.c_str(), MAT_C_CHAR, MAT_T_UINT8, 2, dims, text.data(), 0), name);
   } else if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it) {
-      std::string key = it.key();
-      for (char& c : key)
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-      flatten(mat, name.empty() ? key : name + "_" + key, it.value());
-    }
+    for (auto it = j.begin(); it != j.end(); ++it) flatten(mat, mat_name(name.empty() ? it.key() : name + "_" + it.key()), it.value());
   } else if (j.is_array() && !j.empty() && std::all_of(j.begin(), j.end(), [](const auto& x) { return x.is_number(); })) {
     std::vector<double> v;
     for (const auto& x : j) v.push_back(x.get<double>());
-    write_var(mat, name, v, 1, v.size());
-  }  // strings and arrays of objects (the comparison table) stay in summary.json
+    write(mat, number_var(name.c_str(), v, 1, v.size()), name);
+  }  // arrays of objects (the comparison table) stay in summary.json
+}
+
+void write_table(mat_t* mat, const std::string& name, const MatColumns& columns) {
+  std::vector<std::string> names;
+  for (const auto& [n, c] : columns) names.push_back(mat_name(n));
+  std::vector<const char*> fields;
+  for (const auto& n : names) fields.push_back(n.c_str());
+  std::size_t dims[2] = {1, 1};
+  matvar_t* table = Mat_VarCreateStruct(name.c_str(), 2, dims, fields.data(), static_cast<unsigned>(fields.size()));
+  if (!table) throw std::runtime_error("cannot create the MATLAB struct " + name);
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    const auto& col = columns[i].second;
+    if (col.size() != columns.front().second.size()) {
+      Mat_VarFree(table);
+      throw std::runtime_error("the columns of " + name + " differ in length");
+    }
+    Mat_VarSetStructFieldByName(table, fields[i], 0, number_var(nullptr, col, col.size(), 1));  // the struct owns it
+  }
+  write(mat, table, name);
 }
 }  // namespace
 
-void write_mat(const std::string& path, const nlohmann::json& summary, const std::vector<std::string>& columns,
-               const std::vector<std::vector<double>>& table) {
+void write_mat(const std::string& path, const nlohmann::json& summary, const MatColumns& columns, const std::string& table_name) {
   mat_t* mat = Mat_CreateVer(path.c_str(), "eyeplant results", MAT_FT_MAT5);
   if (!mat) throw std::runtime_error("cannot create '" + path + "'");
   try {
     flatten(mat, "", summary);
-    if (!table.empty()) {
-      const std::size_t rows = table.size(), cols = table.front().size();
-      std::vector<double> data(rows * cols);  // MATLAB is column-major
-      for (std::size_t r = 0; r < rows; ++r)
-        for (std::size_t c = 0; c < cols; ++c) data[c * rows + r] = table[r][c];
-      write_var(mat, "saccade_table", data, rows, cols);  // "saccades" is the count, from the summary
-    }
-    std::string names;
-    for (const auto& c : columns) names += (names.empty() ? "" : ",") + c;
-    std::size_t dims[2] = {1, names.size()};
-    matvar_t* v = Mat_VarCreate("saccade_columns", MAT_C_CHAR, MAT_T_UINT8, 2, dims, names.data(), 0);
-    if (v) {
-      Mat_VarWrite(mat, v, MAT_COMPRESSION_NONE);
-      Mat_VarFree(v);
-    }
+    if (!columns.empty()) write_table(mat, table_name, columns);
   } catch (...) {
     Mat_Close(mat);
     throw;

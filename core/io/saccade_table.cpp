@@ -1,4 +1,5 @@
 #include "io/saccade_table.hpp"
+#include "common/printed.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -85,9 +86,10 @@ void SaccadeTable::add(std::size_t index, const std::string& name, const PlanReq
   const Vec3 rot = rvec_rotation_between(req.start, end);
   const double h = azimuth_deg(rot), v = elevation_deg(rot);
   std::fprintf(f_, "%zu,%s,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%d,%.2f,%.4f,%d,%d,%.3f,%s\n", index, name.c_str(),
-               to_string(r.status), azimuth_deg(req.start), elevation_deg(req.start), azimuth_deg(req.goal), elevation_deg(req.goal),
-               azimuth_deg(end), elevation_deg(end), 2.0 * std::atan(end.x()) * kDegPerRad, std::hypot(h, v),
-               std::atan2(v, h) * kDegPerRad, r.plan.duration_ms, r.execution.metrics.peak_velocity_deg_s, r.execution.metrics.final_error_deg,
+               to_string(r.status), printed(azimuth_deg(req.start), 4), printed(elevation_deg(req.start), 4), printed(azimuth_deg(req.goal), 4),
+               printed(elevation_deg(req.goal), 4), printed(azimuth_deg(end), 4), printed(elevation_deg(end), 4),
+               printed(2.0 * std::atan(end.x()) * kDegPerRad, 4), printed(std::hypot(h, v), 4), printed(std::atan2(v, h) * kDegPerRad, 3),
+               r.plan.duration_ms, r.execution.metrics.peak_velocity_deg_s, r.execution.metrics.final_error_deg,
                r.execution.metrics.slack ? 1 : 0, r.execution.metrics.settles ? 1 : 0, r.plan.plan_time_ms, source.c_str());
   std::fflush(f_);
   done_.insert(index);

@@ -17,10 +17,18 @@ std::string quoted(const std::string& s) {
 
 void plot_figure(const std::filesystem::path& dir, const std::string& name, const std::string& script, int width, int height, int font_size) {
   std::filesystem::create_directories(dir);
-  std::ofstream(dir / (name + ".gp")) << "set terminal pngcairo size " << width << "," << height << " font '," << font_size << "'\nset output '"
-                                      << name << ".png'\n"
+  const int w = width, h = height;
+  std::ofstream(dir / (name + ".gp")) << "# " << name << ".png: gnuplot " << name << ".gp; " << name << ".pdf: gnuplot -e \"format='pdf'\" "
+                                      << name << ".gp\n"
+                                      << "if (!exists('format')) format = 'png'\n"
+                                      << "if (format eq 'pdf') {\n  set terminal pdfcairo size " << w / 150.0 << "in," << h / 150.0
+                                      << "in font '," << font_size - 2 << "'\n  set output '" << name << ".pdf'\n} else {\n"
+                                      << "  set terminal pngcairo size " << w << "," << h << " font '," << font_size << "'\n  set output '" << name
+                                      << ".png'\n}\n"
                                       << script;
-  const std::string cmd = "cd " + quoted(dir.string()) + " && gnuplot " + quoted(name + ".gp") + " > /dev/null 2>&1";
+  const std::string in_dir = "cd " + quoted(dir.string()) + " && gnuplot ";
+  const std::string cmd = in_dir + quoted(name + ".gp") + " > /dev/null 2>&1 && " + in_dir + "-e \"format='pdf'\" " + quoted(name + ".gp") +
+                          " > /dev/null 2>&1";
   if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "warning: gnuplot could not draw %s (is gnuplot installed?)\n", name.c_str());
 }
 

@@ -7,8 +7,8 @@
 
 namespace eyeplant {
 
-// Writes DIR/NAME.gp and draws DIR/NAME.png, running gnuplot in DIR: the script's data files are named relative
-// to DIR. A missing gnuplot is a warning on stderr, never an error: the numbers stand alone.
+// Writes DIR/NAME.gp and draws DIR/NAME.png and DIR/NAME.pdf (the script's `format` variable), running gnuplot in
+// DIR: the script's data files are named relative to DIR. A missing gnuplot is a warning on stderr, never an error: the numbers stand alone.
 void plot_figure(const std::filesystem::path& dir, const std::string& name, const std::string& script, int width = 900, int height = 700,
                  int font_size = 11);
 

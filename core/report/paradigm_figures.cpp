@@ -21,7 +21,8 @@ void write_data(const std::filesystem::path& fig, const std::vector<SaccadeRecor
       << x.dh_deg << " " << x.dv_deg << " " << x.peak_h_deg_s << " " << x.peak_v_deg_s << " " << x.start_h_deg << "\n";
     for (const Sample& p : r.samples) s << p.r.x() << " " << p.r.y() << " " << p.r.z() << "\n";
     for (int k = x.onset - 10; k <= x.offset + 20; ++k)
-      if (k >= 0 && k < static_cast<int>(r.samples.size())) v << k - x.onset << " " << r.samples[k].omega.norm() * kDegPerRad << "\n";
+      if (k >= 0 && k < static_cast<int>(r.samples.size()))
+        v << k - x.onset << " " << r.samples[k].omega.norm() * kDegPerRad << " " << x.amplitude_deg << "\n";
     v << "\n";
   }
   std::ofstream c(fig / "commands.dat");
@@ -43,16 +44,35 @@ void write_paradigm_figures(const std::filesystem::path& fig, const std::vector<
   write_data(fig, records);
   plot_figure(fig, "endpoints", "set title 'End points (o) and targets (+), deg'\nset xlabel 'azimuth (deg)'\nset ylabel 'elevation (deg)'\nset size ratio -1\n"
                          "plot 'measures.dat' u 1:2 w p pt 1 ps 1.5 t 'target', '' u 3:4 w p pt 6 t 'end point'\n");
-  plot_figure(fig, "main_sequence", "set multiplot layout 1,2 title 'Main sequence (velocity threshold 10 % of peak)'\nset xlabel 'amplitude (deg)'\n"
-                             "set ylabel 'duration (ms)'\nplot 'measures.dat' u 5:6 w p pt 7 notitle\nset ylabel 'peak velocity (deg/s)'\n"
-                             "plot 'measures.dat' u 5:7 w p pt 7 notitle\nunset multiplot\n");
-  plot_figure(fig, "listing_plane", "set multiplot layout 1,2 title \"Listing's plane: torsion against vertical and horizontal (rad/2)\"\n"
-                             "set xlabel 'r_y'\nset ylabel 'r_x'\nplot 'samples.dat' u 2:1 w d notitle\nset xlabel 'r_z'\n"
-                             "plot 'samples.dat' u 3:1 w d notitle\nunset multiplot\n");
+  {  // eqs. 7-8: the fitted lines, and the seeds' Vpk D = m R (k ~ 0; ../shared/design/VALIDATION.md)
+    const auto& ms = summary["main_sequence"];
+    const std::string paradigm = summary.value("paradigm", "");
+    const bool zero = paradigm == "zero-initial" || paradigm == "targets-24";
+    char fits[512];
+    std::snprintf(fits, sizeof fits, "e = %.6g\nf = %.6g\nk = %.6g\nm = %.6g\nm_seeds = %.6g\nD(x) = e + f * x\nV(x) = (k + m * x) / (e + f * x) * 1000\n",
+                  ms["duration_ms"]["e"].get<double>(), ms["duration_ms"]["f"].get<double>(), ms["vpk_times_d_deg"]["k"].get<double>(),
+                  ms["vpk_times_d_deg"]["m"].get<double>(), zero ? 1.448 : 1.583);
+    plot_figure(fig, "main_sequence",
+                std::string(fits) +
+                    "set multiplot layout 1,3 title 'Main sequence (velocity threshold 10 % of peak)'\nset xlabel 'amplitude R (deg)'\n"
+                    "set key top left\nset xrange [0:*]\nset samples 200\n"
+                    "set ylabel 'duration (ms)'\nplot 'measures.dat' u 5:6 w p pt 7 ps 0.6 t 'saccades', D(x) w l lw 2 t 'D = e + f R'\n"
+                    "set ylabel 'peak velocity (deg/s)'\nplot 'measures.dat' u 5:7 w p pt 7 ps 0.6 t 'saccades', V(x) w l lw 2 t 'fits (eq. 8)'\n"
+                    "set ylabel 'Vpk D (deg)'\nplot 'measures.dat' u 5:($7*$6/1000) w p pt 7 ps 0.6 t 'saccades', k + m * x w l lw 2 t 'k + m R', "
+                    "m_seeds * x w l dt 2 lw 2 t sprintf('seeds, m = %g (" +
+                    (zero ? std::string("zero-initial") : std::string("continuous")) + ")', m_seeds)\nunset multiplot\n",
+                1500, 550);
+  }
+  plot_figure(fig, "listing_plane", "set multiplot layout 1,2 title \"Listing's plane: torsion against vertical and horizontal, equal scales (deg)\"\n"
+                             "deg(x) = 360 / pi * atan(x)\nset size ratio -1\nset xrange [-40:40]\nset yrange [-10:10]\nset xtics 10\nset ytics 5\n"
+                             "set grid\nset ylabel 'torsion (deg)'\nset xlabel 'vertical, r_y (deg)'\nplot 'samples.dat' u (deg($2)):(deg($1)) w d notitle\n"
+                             "set xlabel 'horizontal, r_z (deg)'\nplot 'samples.dat' u (deg($3)):(deg($1)) w d notitle\nunset multiplot\n",
+              1200, 380);
   plot_figure(fig, "curvature", "set title 'Curvature C (eq. 10)'\nset xlabel 'C'\nset ylabel 'saccades'\nbin(x)=0.05*floor(x/0.05)+0.025\n"
                          "set boxwidth 0.045\nset style fill solid 0.6\nplot 'measures.dat' u (bin($8)):(1) smooth freq w boxes notitle\n");
-  plot_figure(fig, "velocity_profiles", "set title 'Speed profiles from onset'\nset xlabel 'time from onset (ms)'\nset ylabel '|omega| (deg/s)'\n"
-                                 "plot 'velocity.dat' u 1:2 w l lc rgb '#60306090' notitle\n");
+  plot_figure(fig, "velocity_profiles", "set title 'Speed profiles from onset, coloured by amplitude'\nset xlabel 'time from onset (ms)'\n"
+                                 "set ylabel '|omega| (deg/s)'\nset cblabel 'amplitude (deg)'\nset palette rgb 33,13,10\n"
+                                 "plot 'velocity.dat' u 1:2:3 w l lc palette notitle\n");
   {  // eq. 12: component peak velocity over the independent model's, against direction; the cos / sin law of the common source
     const auto& ms = summary["main_sequence"];
     char vpk[256];

@@ -1,8 +1,9 @@
 #include "surrogate/recorded_data.hpp"
 
+#include "common/csv_cells.hpp"
+
 #include <cmath>
 #include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace eyeplant {
@@ -18,13 +19,9 @@ struct Row {
 TrainingData training_data_from_recording(const std::string& path, int step_ms, int min_episode_ms, RecordedDataReport* report) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read the recording '" + path + "'");
-  std::string line, cell;
+  std::string line;
   std::getline(in, line);
-  std::vector<std::string> header;
-  {
-    std::istringstream h(line);
-    while (std::getline(h, cell, ',')) header.push_back(cell);
-  }
+  const std::vector<std::string> header = csv_header(line);
   auto col = [&](const std::string& name) {
     for (std::size_t i = 0; i < header.size(); ++i)
       if (header[i] == name) return static_cast<int>(i);
@@ -33,17 +30,15 @@ TrainingData training_data_from_recording(const std::string& path, int step_ms, 
   const int t = col("robot_t_ms"), rx = col("r_x"), wx = col("w_x"), m0 = col("motor_IR");
   RecordedDataReport rep;
   std::vector<Row> rows;
-  std::vector<std::string> cells;
   while (std::getline(in, line)) {
     ++rep.rows;
-    cells.clear();
-    std::istringstream c(line);
-    while (std::getline(c, cell, ',')) cells.push_back(cell);
+    const auto cells = split_csv_line(line);
     Row r;
     auto num = [&](int i, double& out) {
       if (i >= static_cast<int>(cells.size()) || cells[i].empty()) return false;
-      out = std::stod(cells[i]);
-      return std::isfinite(out);
+      const auto v = csv_number(cells[i]);
+      if (v) out = *v;
+      return v.has_value();
     };
     r.ok = num(t, r.t_ms);
     for (int k = 0; k < 3; ++k) r.ok = r.ok && num(rx + k, r.x(k)) && num(wx + k, r.x(3 + k));

@@ -273,6 +273,10 @@ TEST(Service, ForgetsClientsThatHaveGone) {
     return rc == 0 && !j.is_discarded() && j["servers"].size() == 1 ? j["servers"][0]["clients"].get<int>() : -1;
   };
   EXPECT_EQ(clients(), 0);
+  const auto [text_rc, text] = test::run(env.client({"status", "--wait-s", "1"}), env.dir + "/status_text.log");
+  EXPECT_EQ(text_rc, 0) << text;
+  EXPECT_NE(text.find(", 1 worker, "), std::string::npos) << text;  // 017: not "1 workers"
+  EXPECT_NE(text.find(", 0 clients, "), std::string::npos) << text;
   {
     client::RemoteClient a(env.remote()), b(env.remote());
     a.wait_for_servers();

@@ -242,3 +242,35 @@ TEST(Direction, VerticalSaccadesFasterThanHorizontalAreSeenPerAmplitudeBin) {
     EXPECT_EQ(bin["sectors"][6]["direction_deg"].get<double>(), -90.0);
   }
 }
+
+// The textbook case x = 1..5, y = 2 4 5 4 5 by hand: b = 0.6, a = 2.2, SSE = 2.4, s^2 = 0.8, Sxx = 10, so
+// se(b) = sqrt(0.08), se(a) = sqrt(0.8 (1/5 + 9/10)); t(0.975, 3) = 3.18245 (every t table).
+TEST(Regression, StandardErrorsAndIntervalsOfAKnownCase) {
+  const LineFit f = fit_line({1, 2, 3, 4, 5}, {2, 4, 5, 4, 5});
+  EXPECT_NEAR(f.b, 0.6, 1e-12);
+  EXPECT_NEAR(f.a, 2.2, 1e-12);
+  EXPECT_NEAR(f.se_b, std::sqrt(0.08), 1e-12);
+  EXPECT_NEAR(f.se_a, std::sqrt(0.88), 1e-12);
+  EXPECT_NEAR(f.ci95_b[0], 0.6 - 3.18245 * std::sqrt(0.08), 1e-5);
+  EXPECT_NEAR(f.ci95_b[1], 0.6 + 3.18245 * std::sqrt(0.08), 1e-5);
+  EXPECT_NEAR(f.ci95_a[1], 2.2 + 3.18245 * std::sqrt(0.88), 1e-5);
+  const LineFit exact = fit_line({1, 2, 3}, {1, 3, 5});  // on the line: no spread
+  EXPECT_NEAR(exact.se_b, 0.0, 1e-12);
+  EXPECT_NEAR(exact.ci95_b[0], 2.0, 1e-12);
+}
+
+// Listing's plane: a plane known exactly, with the noise of 40 independent orientations; the interval holds the
+// true tilt, and counting 10 independent observations widens it.
+TEST(Regression, ListingPlaneIntervalsHoldTheTruePlane) {
+  std::vector<Vec3> r;
+  for (int i = 0; i < 40; ++i) {
+    const double y = 0.01 * (i % 7 - 3), z = 0.013 * (i % 5 - 2), noise = 1e-4 * ((i * 37) % 11 - 5);
+    r.push_back(Vec3(-0.116 * y + 0.02 * z + noise, y, z));
+  }
+  const ListingFit all = fit_listing_plane(r), few = fit_listing_plane(r, 10);
+  EXPECT_LT(all.ci95_alpha[0], -0.116);
+  EXPECT_GT(all.ci95_alpha[1], -0.116);
+  EXPECT_GT(all.se_alpha, 0.0);
+  EXPECT_NEAR(few.se_alpha / all.se_alpha, 2.0, 1e-9);  // sqrt(40 / 10)
+  EXPECT_GT(few.ci95_beta[1] - few.ci95_beta[0], all.ci95_beta[1] - all.ci95_beta[0]);
+}

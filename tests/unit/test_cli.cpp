@@ -2,7 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sys/wait.h>
 
 #include "io/csv.hpp"
@@ -204,4 +206,97 @@ TEST(Cli, AnglesOutsideTheGoalRangeAndOversizeStepsAreRefusedInTheUsersUnits) {
   const CliRun step = run("step --commands " + path + " --out " + temp("o.csv") + " --domain 229 --discovery-timeout-s 0.2");
   EXPECT_EQ(step.status, 1);
   EXPECT_NE(step.output.find("at most 10000 commands per step request"), std::string::npos) << step.output;
+}
+
+// 017, as a new user met them: each bug of the issue, reproduced and fixed.
+TEST(Cli, MisspelledSubcommandsAndOptionsAreNamed) {
+  const CliRun typo = run("plna --goal-deg 5,0");
+  EXPECT_EQ(typo.status, 1);
+  EXPECT_NE(typo.output.find("unknown subcommand 'plna' (did you mean 'plan'?)"), std::string::npos) << typo.output;
+  const CliRun bogus = run("--bogus");
+  EXPECT_EQ(bogus.status, 1);
+  EXPECT_NE(bogus.output.find("unknown option '--bogus'"), std::string::npos) << bogus.output;
+  const CliRun experiment = run("experiment foo");
+  EXPECT_EQ(experiment.status, 1);
+  for (const char* e : {"targets-24", "zero-initial", "continuous", "horizontal-continuous", "stimulation-lr-mr", "stimulation-so", "half-angle",
+                        "preferred-torsion", "motor-noise"})
+    EXPECT_NE(experiment.output.find(e), std::string::npos) << e << ": " << experiment.output;
+}
+
+TEST(Cli, NumberBoundsAreShortSentences) {
+  const CliRun theta = run("pretension --theta -1");
+  EXPECT_EQ(theta.status, 1);
+  EXPECT_NE(theta.output.find("must be 0 or more (got -1)"), std::string::npos) << theta.output;
+  EXPECT_LT(theta.output.size(), 300u) << theta.output;  // no 300-digit bound
+  const CliRun word = run("pretension --theta abc");
+  EXPECT_NE(word.output.find("'abc' is not a finite number"), std::string::npos) << word.output;
+  const CliRun beta = run("plan --planner linear --goal-deg 5,0 --beta -2");
+  EXPECT_EQ(beta.status, 1);
+  EXPECT_NE(beta.output.find("must be 0 or more (got -2)"), std::string::npos) << beta.output;
+  EXPECT_NE(run("plan --planner linear --goal-deg 5,0 --beta inf").output.find("'inf' is not a finite number"), std::string::npos);
+}
+
+// "-0.00" or "-0.0000" as a whole number, not the start of -0.0009
+bool has_negative_zero(const std::string& text) { return std::regex_search(text, std::regex(R"(-0\.0+([^0-9]|$))")); }
+
+TEST(Cli, NoNegativeZeroIsPrinted) {
+  const CliRun rest = run("pretension");  // at primary position: r = 0, azimuth 0
+  ASSERT_EQ(rest.status, 0) << rest.output;
+  EXPECT_FALSE(has_negative_zero(rest.output)) << rest.output;
+  const std::string out = temp("rest_out.csv");
+  const CliRun sim = run("simulate --commands " + write_commands("rest_in.csv", 5, 1.7) + " --out " + out);
+  ASSERT_EQ(sim.status, 0) << sim.output;
+  EXPECT_FALSE(has_negative_zero(sim.output)) << sim.output;
+  EXPECT_TRUE(has_negative_zero("azimuth -0.00 deg") && !has_negative_zero("r = -0.00009"));
+  const CliRun plan = run("plan --planner linear --goal-deg 0,8");
+  ASSERT_EQ(plan.status, 0) << plan.output;
+  EXPECT_FALSE(has_negative_zero(plan.output)) << plan.output;
+}
+
+// Excel's UTF-8 byte-order mark and R's write.csv (quoted names, a quoted row-name column) read as plain CSV.
+TEST(Cli, SpreadsheetAndRCsvFilesAreRead) {
+  const std::string plain = write_commands("plain.csv", 60);
+  std::ifstream in(plain);
+  std::string header, line;
+  std::getline(in, header);
+  std::ofstream bom(temp("bom.csv")), r(temp("r.csv"));
+  bom << "\xEF\xBB\xBF" << header << "\r\n";
+  r << "\"\",\"t_ms\",\"u_IR\",\"u_MR\",\"u_SR\",\"u_LR\",\"u_IO\",\"u_SO\"\n";
+  for (int row = 1; std::getline(in, line); ++row) {
+    bom << line << "\r\n";
+    r << "\"" << row << "\"," << line << "\n";
+  }
+  bom.close();
+  r.close();
+  const CliRun a = run("simulate --commands " + plain + " --out " + temp("plain_out.csv"));
+  ASSERT_EQ(a.status, 0) << a.output;
+  for (const char* f : {"bom.csv", "r.csv"}) {
+    const CliRun b = run("simulate --commands " + temp(f) + " --out " + temp(std::string("out_") + f));
+    ASSERT_EQ(b.status, 0) << f << ": " << b.output;
+    EXPECT_EQ(read_csv(temp(std::string("out_") + f)).rows, read_csv(temp("plain_out.csv")).rows) << f;
+  }
+}
+
+// A figure's script names its data relative to itself: copied elsewhere, it draws there (PNG and PDF).
+TEST(Cli, FigureScriptsRunWhereverTheirFolderGoes) {
+  const std::string dir = temp("t24_figures");
+  std::filesystem::remove_all(dir);
+  const CliRun r = run("experiment targets-24 --planner linear --out " + dir);
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("001 eq. 7, zero-initial"), std::string::npos) << r.output;  // each reference names its source
+  const nlohmann::json summary = nlohmann::json::parse(std::ifstream(dir + "/summary.json"));
+  for (const auto& row : summary["comparison"]) {
+    EXPECT_FALSE(row.value("source", "").empty()) << row.dump();
+    EXPECT_NE(row["property"].get<std::string>().find("straight saccades"), 0u) << "0.48 is the continuous paradigm's";
+  }
+  EXPECT_TRUE(summary["main_sequence"]["duration_ms"].contains("ci95_f"));
+  const std::string moved = temp("moved_figures");
+  std::filesystem::remove_all(moved);
+  std::filesystem::copy(dir + "/figures", moved);
+  std::filesystem::remove(moved + "/main_sequence.png");
+  std::filesystem::remove(moved + "/main_sequence.pdf");
+  ASSERT_EQ(std::system(("cd / && cd " + moved + " && gnuplot main_sequence.gp && gnuplot -e \"format='pdf'\" main_sequence.gp").c_str()), 0);
+  EXPECT_GT(std::filesystem::file_size(moved + "/main_sequence.png"), 10000u);
+  EXPECT_GT(std::filesystem::file_size(moved + "/main_sequence.pdf"), 5000u);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/figures/listing_plane.pdf"));
 }

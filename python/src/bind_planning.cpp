@@ -1,0 +1,187 @@
+// Planning: the planner set of a plant (linear QP, 000 eqs. 20-27; NARX, 000 eqs. 17-19 and 002 eq. S11), the
+// surrogate (load, free run, evaluate, train) and the experiments of `eyeplant experiment`.
+#include <pybind11/functional.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <thread>
+
+#include "bindings.hpp"
+#include "common/version.hpp"
+#include "convert.hpp"
+#include "experiments/experiment_run.hpp"
+#include "io/plan_json.hpp"
+#include "planners/duration_search.hpp"
+#include "planners/planner_set.hpp"
+#include "plant/plant_config.hpp"
+#include "saccade.hpp"
+#include "surrogate/default_surrogate.hpp"
+#include "surrogate/evaluation.hpp"
+#include "surrogate/narx_file.hpp"
+#include "surrogate/training_data.hpp"
+
+namespace eyeplant::py {
+
+namespace {
+// A progress callback of Python, called with the GIL held; None: nothing.
+SurrogateFraction fraction_callback(const pyb::object& progress) {
+  if (progress.is_none()) return {};
+  return [progress](double f) {
+    pyb::gil_scoped_acquire hold;
+    progress(f);
+  };
+}
+
+pyb::dict plan_with(PlannerSet& set, const std::string& planner, const pyb::handle& goal_deg, const pyb::handle& from_deg,
+                    const pyb::handle& weights, const pyb::handle& beta, const pyb::handle& window, const pyb::handle& durations, int hold_ms) {
+  const PlanRequest req = plan_request(goal_deg, from_deg, weights, beta, window, durations, hold_ms, set.model().params().ranges);
+  if (const std::string why = validate_request(set.model(), req); !why.empty()) throw std::invalid_argument("invalid_request: " + why);
+  Saccade s;
+  {
+    pyb::gil_scoped_release free;
+    s = set.plan_and_execute(planner, req);
+  }
+  return saccade_to_python(req, s, planner);
+}
+
+#define EYEPLANT_PLAN_ARGS                                                                                                       \
+  pyb::arg("goal_deg"), pyb::arg("from_deg") = std::vector<double>{0, 0}, pyb::arg("planner") = "linear", pyb::arg("weights") = pyb::none(), \
+      pyb::arg("beta") = pyb::none(), pyb::arg("window") = pyb::none(), pyb::arg("durations") = pyb::none(), pyb::arg("hold_ms") = 150
+
+const char* kPlanDoc =
+    "Plan a saccade from from_deg to goal_deg ((azimuth, elevation), deg) and execute it on the physics.\n"
+    "planner: 'linear' or 'narx'; weights: {term: weight} of the cost table (`eyeplant costs`); beta (1/ms) and window\n"
+    "(samples) of 000 eqs. 20-21; durations: candidate D in ms. Returns the plan (status, duration_ms, costs, sweep,\n"
+    "final_error_deg, ...) with commands (N, 6) and trajectory (arrays).";
+}  // namespace
+
+void bind_planning(pyb::module_& m) {
+  pyb::class_<PlannerSet>(m, "Planners", "Every planner of one plant, kept for many plans (the linearizations are made once)")
+      .def(pyb::init([](const pyb::object& plant, const pyb::object& surrogate, const std::string& recipe) {
+             const PlantParams params = plant_from(plant);
+             const std::string path = surrogate.is_none() ? std::string() : surrogate.cast<std::string>();
+             const SurrogateRecipe r = SurrogateRecipe::named(recipe);
+             pyb::gil_scoped_release free;
+             return std::make_unique<PlannerSet>(params, path, SurrogateLog{}, NarxPlannerOptions{}, r);
+           }),
+           pyb::arg("plant") = pyb::none(), pyb::arg("surrogate") = pyb::none(), pyb::arg("recipe") = "default",
+           "surrogate: a model file for narx, or None for the plant's cached one of `recipe` (trained on first use)")
+      .def("plan", &plan_with, pyb::arg("planner") = "linear", pyb::arg("goal_deg"), pyb::arg("from_deg") = std::vector<double>{0, 0},
+           pyb::arg("weights") = pyb::none(), pyb::arg("beta") = pyb::none(), pyb::arg("window") = pyb::none(),
+           pyb::arg("durations") = pyb::none(), pyb::arg("hold_ms") = 150, kPlanDoc)
+      .def_property_readonly_static("names", [](const pyb::object&) { return PlannerSet::planner_names(); });
+
+  m.def(
+      "plan",
+      [](const pyb::handle& goal_deg, const pyb::handle& from_deg, const std::string& planner, const pyb::handle& weights, const pyb::handle& beta,
+         const pyb::handle& window, const pyb::handle& durations, int hold_ms, const pyb::object& plant, const pyb::object& surrogate) {
+        const PlantParams params = plant_from(plant);
+        const std::string path = surrogate.is_none() ? std::string() : surrogate.cast<std::string>();
+        PlannerSet set(params, path);
+        return plan_with(set, planner, goal_deg, from_deg, weights, beta, window, durations, hold_ms);
+      },
+      EYEPLANT_PLAN_ARGS, pyb::arg("plant") = pyb::none(), pyb::arg("surrogate") = pyb::none(), kPlanDoc);
+
+  pyb::class_<NarxModel>(m, "Surrogate", "The NARX surrogate (002 eq. S11): x = [r, omega], a step of 3 ms")
+      .def_static(
+          "load", [](const std::string& path, const pyb::object& plant) { return load_narx(path, plant_hash(plant_from(plant))); }, pyb::arg("path"),
+          pyb::arg("plant") = pyb::none(), "a model file, refused when it was trained on another plant")
+      .def_property_readonly("hash", [](const NarxModel& n) { return surrogate_hash(n); })
+      .def(
+          "predict",
+          [](const NarxModel& n, const pyb::handle& x0, const pyb::handle& x1, const pyb::handle& x2, const pyb::handle& u) {
+            const auto six = [](const pyb::handle& a, const char* what) {
+              const std::vector<Vec6> v = commands_from(pyb::module_::import("numpy").attr("reshape")(a, pyb::make_tuple(1, 6)), what);
+              return v.front();
+            };
+            return rows_to_numpy<6>({n.predict(six(x0, "x0"), six(x1, "x1"), six(x2, "x2"), six(u, "u"))}).attr("reshape")(6);
+          },
+          pyb::arg("x0"), pyb::arg("x1"), pyb::arg("x2"), pyb::arg("u"), "x_{k+1} from x_k, x_{k-1}, x_{k-2} and the command held over the step")
+      .def(
+          "free_run",
+          [](const NarxModel& n, const pyb::handle& x0, const pyb::handle& commands) {
+            const Vec6 start = commands_from(pyb::module_::import("numpy").attr("reshape")(x0, pyb::make_tuple(1, 6)), "x0").front();
+            const std::vector<Vec6> u = commands_from(commands);
+            std::vector<Vec6> x = {start, start, start};  // at rest before the first step
+            for (const Vec6& uk : u) x.push_back(n.predict(x[x.size() - 1], x[x.size() - 2], x[x.size() - 3], uk));
+            x.erase(x.begin(), x.begin() + 2);
+            return rows_to_numpy<6>(x);
+          },
+          pyb::arg("x0"), pyb::arg("commands"), "the states (N + 1, 6) from rest at x0, one command (6,) per 3 ms step, on its own predictions")
+      .def(
+          "evaluate",
+          [](const NarxModel& n, const pyb::object& plant, const std::string& recipe) {
+            const PlantModel model(plant_from(plant));
+            const SurrogateRecipe r = SurrogateRecipe::named(recipe);
+            NarxEvaluation e;
+            {
+              pyb::gil_scoped_release free;
+              e = evaluate_narx(n, generate_training_data(model, r.test));
+            }
+            return to_python(evaluation_to_json(e));
+          },
+          pyb::arg("plant") = pyb::none(), pyb::arg("recipe") = "quick", "one-step and free-run errors on held-out data of the recipe");
+
+  m.def(
+      "train_surrogate",
+      [](const std::string& path, const pyb::object& plant, const std::string& recipe, const pyb::object& progress) {
+        const PlantModel model(plant_from(plant));
+        const SurrogateRecipe r = SurrogateRecipe::named(recipe);
+        const SurrogateFraction fraction = fraction_callback(progress);
+        TrainedSurrogate t;
+        {
+          pyb::gil_scoped_release free;
+          t = train_surrogate(model, r, path, {}, fraction);
+        }
+        pyb::dict d;
+        d["path"] = path;
+        d["hash"] = surrogate_hash(t.model);
+        d["seconds"] = t.report.seconds;
+        d["samples"] = t.report.samples;
+        d["evaluation"] = to_python(evaluation_to_json(t.evaluation));
+        return d;
+      },
+      pyb::arg("path"), pyb::arg("plant") = pyb::none(), pyb::arg("recipe") = "quick", pyb::arg("progress") = pyb::none(),
+      "Generate data on the physics, train a surrogate of `recipe` ('quick': seconds; 'default': minutes) and write it to path;\n"
+      "progress(fraction) is called as it goes.");
+
+  m.def(
+      "experiment",
+      [](const std::string& name, const std::string& out, const std::string& planner, unsigned seed, const pyb::object& plant,
+         const pyb::object& surrogate, const pyb::handle& weights, const pyb::handle& beta, const pyb::handle& window, int threads) {
+        check_experiment_name(name);
+        ExperimentSetup s;
+        s.name = name;
+        s.seed = seed;
+        s.out = out;
+        s.plant = plant_from(plant);
+        s.base = plan_request(pyb::make_tuple(0, 0), pyb::make_tuple(0, 0), weights, beta, window, pyb::none(), 150, s.plant.ranges);
+        s.provenance = {{"version", kVersion}, {"plant_hash", plant_hash(s.plant)}, {"plant", plant_params_to_json(s.plant)}, {"seed", seed},
+                        {"planner", planner}, {"from", "python"}};
+        if (const std::optional<PlannerKind> k = planner_kind(planner)) s.provenance["weights"] = weights_to_json(s.base.weights.applied_to(default_weights(*k)));
+        s.provenance["durations_ms"] = default_durations_ms();
+        const std::string path = surrogate.is_none() ? std::string() : surrogate.cast<std::string>();
+        nlohmann::json summary;
+        {
+          pyb::gil_scoped_release free;
+          if (!plans_saccades(name)) {
+            const PlantModel model(s.plant);
+            summary = run_experiment(s, nullptr, local_physics(model));
+          } else {
+            PlannerSet set(s.plant, path);
+            const Planner& p = set.planner(planner);
+            if (planner == "narx") s.provenance["surrogate_hash"] = surrogate_hash(set.surrogate());
+            LocalSaccades saccades(p, set.model(), threads);
+            summary = run_experiment(s, &saccades, local_physics(set.model()));
+          }
+        }
+        return to_python(summary);
+      },
+      pyb::arg("name"), pyb::arg("out"), pyb::arg("planner") = "linear", pyb::arg("seed") = 1, pyb::arg("plant") = pyb::none(),
+      pyb::arg("surrogate") = pyb::none(), pyb::arg("weights") = pyb::none(), pyb::arg("beta") = pyb::none(), pyb::arg("window") = pyb::none(),
+      pyb::arg("threads") = static_cast<int>(std::max(1u, std::thread::hardware_concurrency())),
+      "Run an experiment of `eyeplant experiment` (experiment_names()) into out and return its summary (summary.json).");
+  m.def("experiment_names", [] { return experiment_names(); });
+}
+
+}  // namespace eyeplant::py

@@ -1,0 +1,119 @@
+#include "convert.hpp"
+
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "common/rotation.hpp"
+#include "planners/cost_table.hpp"
+#include "plant/plant_config.hpp"
+
+namespace eyeplant::py {
+
+pyb::object to_python(const nlohmann::json& j) { return pyb::module_::import("json").attr("loads")(j.dump()); }
+
+nlohmann::json to_json(const pyb::handle& o) {
+  const std::string text = pyb::str(pyb::module_::import("json").attr("dumps")(o));
+  return nlohmann::json::parse(text);
+}
+
+pyb::array_t<double> to_numpy(std::vector<double>&& data, std::vector<pyb::ssize_t> shape) {
+  auto* owned = new std::vector<double>(std::move(data));
+  pyb::capsule free_when_done(owned, [](void* p) { delete static_cast<std::vector<double>*>(p); });
+  std::vector<pyb::ssize_t> strides(shape.size(), static_cast<pyb::ssize_t>(sizeof(double)));
+  for (std::size_t i = shape.size(); i-- > 1;) strides[i - 1] = strides[i] * shape[i];
+  return pyb::array_t<double>(shape, strides, owned->data(), free_when_done);
+}
+
+std::vector<Vec6> commands_from(const pyb::handle& a, const char* what) {
+  const auto arr = pyb::array_t<double, pyb::array::c_style | pyb::array::forcecast>::ensure(a);
+  if (!arr || arr.ndim() != 2 || arr.shape(1) != 6)
+    throw std::invalid_argument(std::string(what) + " must be an (N, 6) array of motor angles (rad, order IR MR SR LR IO SO)");
+  std::vector<Vec6> u(static_cast<std::size_t>(arr.shape(0)));
+  const double* p = arr.data();
+  for (std::size_t k = 0; k < u.size(); ++k, p += 6) {
+    u[k] = Eigen::Map<const Vec6>(p);
+    if (!u[k].allFinite()) throw std::invalid_argument(std::string(what) + " row " + std::to_string(k) + " holds a number that is not finite");
+  }
+  return u;
+}
+
+Vec3 vec3_from(const pyb::handle& a, const char* what) {
+  const auto arr = pyb::array_t<double, pyb::array::c_style | pyb::array::forcecast>::ensure(a);
+  if (!arr || arr.size() != 3) throw std::invalid_argument(std::string(what) + " must be three numbers");
+  const Vec3 v(arr.data()[0], arr.data()[1], arr.data()[2]);
+  if (!v.allFinite()) throw std::invalid_argument(std::string(what) + " must be three finite numbers");
+  return v;
+}
+
+PlantParams plant_from(const pyb::handle& config) {
+  if (config.is_none()) return default_plant_params();
+  if (pyb::isinstance<pyb::str>(config)) return load_plant_config(config.cast<std::string>());
+  if (pyb::isinstance<pyb::dict>(config)) return plant_params_from_json(to_json(config));
+  throw std::invalid_argument("plant must be None (the seeds' plant), a dict of configuration fields or a JSON file's path");
+}
+
+pyb::dict trajectory_to_python(const Trajectory& t) {
+  const std::size_t n = t.samples.size();
+  std::vector<double> time(n), r(3 * n), w(3 * n), tension(6 * n), slack(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Sample& s = t.samples[k];
+    time[k] = s.t_ms;
+    for (int i = 0; i < 3; ++i) r[3 * k + i] = s.r(i), w[3 * k + i] = s.omega(i);
+    for (int i = 0; i < 6; ++i) tension[6 * k + i] = s.tension(i);
+    slack[k] = s.slack() ? 1.0 : 0.0;
+  }
+  const auto rows = static_cast<pyb::ssize_t>(n);
+  pyb::dict d;
+  d["t_ms"] = to_numpy(std::move(time), {rows});
+  d["r"] = to_numpy(std::move(r), {rows, 3});
+  d["omega"] = to_numpy(std::move(w), {rows, 3});
+  d["tension"] = to_numpy(std::move(tension), {rows, 6});
+  d["slack"] = to_numpy(std::move(slack), {rows}).attr("astype")("bool");
+  d["ok"] = t.ok();
+  d["message"] = t.message;
+  d["slack_samples"] = t.slack_samples;
+  return d;
+}
+
+namespace {
+std::pair<double, double> az_el(const pyb::handle& a, const char* what, const RangeParams& ranges) {
+  const auto arr = pyb::array_t<double, pyb::array::c_style | pyb::array::forcecast>::ensure(a);
+  if (!arr || arr.size() != 2 || !std::isfinite(arr.data()[0]) || !std::isfinite(arr.data()[1]))
+    throw std::invalid_argument(std::string(what) + " must be (azimuth, elevation) in degrees, two finite numbers");
+  const double range = 2.0 * std::atan(ranges.goal_range) * kDegPerRad;
+  for (int i = 0; i < 2; ++i)
+    if (std::abs(arr.data()[i]) > range)
+      throw std::invalid_argument(std::string(what) + ": the " + (i == 0 ? "azimuth " : "elevation ") + std::to_string(arr.data()[i]) +
+                                  " deg lies outside the goal range of +-" + std::to_string(range) + " deg");
+  return {arr.data()[0], arr.data()[1]};
+}
+}  // namespace
+
+PlanRequest plan_request(const pyb::handle& goal_deg, const pyb::handle& from_deg, const pyb::handle& weights, const pyb::handle& beta,
+                         const pyb::handle& window, const pyb::handle& durations, int hold_ms, const RangeParams& ranges) {
+  PlanRequest req;
+  const auto [az, el] = az_el(goal_deg, "goal_deg", ranges);
+  const auto [az0, el0] = az_el(from_deg, "from_deg", ranges);
+  req.goal = rvec_from_az_el_deg(az, el);
+  req.start = rvec_from_az_el_deg(az0, el0);
+  if (!weights.is_none()) {
+    for (const auto& [k, v] : weights.cast<pyb::dict>()) {
+      const std::string name = pyb::str(k);
+      const std::optional<CostTerm> term = cost_term_named(name);
+      if (!term) throw std::invalid_argument("unknown cost term '" + name + "' (the terms are " + cost_term_names() + ")");
+      const double w = v.cast<double>();
+      if (!std::isfinite(w) || w < 0.0) throw std::invalid_argument("the weight of '" + name + "' must be a non-negative number");
+      req.weights.lambda[static_cast<int>(*term)] = w;
+    }
+  }
+  if (!beta.is_none()) req.weights.beta = beta.cast<double>();
+  if (!window.is_none()) req.weights.window = window.cast<int>();
+  if (!durations.is_none()) req.durations_ms = durations.cast<std::vector<int>>();
+  req.hold_ms = hold_ms;
+  return req;
+}
+
+}  // namespace eyeplant::py

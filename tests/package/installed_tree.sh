@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# The installed tree, as a user gets it: `cmake --install` into a prefix, then a project outside the source tree
+# built against it with find_package(eyeplant), the installed programs finding their DDS configuration beside
+# them (no source-tree path), the installed Python module importing from the prefix, and `cpack` making a .deb
+# whose files lie in their Debian places. Usage: installed_tree.sh BUILD_DIR SOURCE_DIR WORK_DIR
+set -euo pipefail
+build=$1 source=$2 work=$3
+rm -rf "$work" && mkdir -p "$work"
+prefix=$work/prefix
+cmake --install "$build" --prefix "$prefix" > "$work/install.log"
+
+cmake -S "$source/tests/package/outside" -B "$work/outside" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release > "$work/outside.log"
+cmake --build "$work/outside" -j2 >> "$work/outside.log"
+"$work/outside/outside"
+
+# the default --dds-config of the installed programs is the installed loopback configuration
+unset EYEPLANT_DDS_CONFIG
+for p in eyeplant-server; do
+  "$prefix/bin/$p" --help | grep -q "$prefix/share/eyeplant/dds/loopback.xml" || { echo "$p does not default to the installed DDS configuration"; exit 1; }
+done
+"$prefix/bin/eyeplant" status --help | grep -q "$prefix/share/eyeplant/dds/loopback.xml" || { echo "eyeplant does not default to the installed DDS configuration"; exit 1; }
+if strings "$prefix/bin/eyeplant" "$prefix/bin/eyeplant-server" | grep -q "$source/deploy"; then echo "a source-tree path is compiled into the programs"; exit 1; fi
+
+PYTHONPATH=$prefix/lib/python3/dist-packages /usr/bin/python3 -c "import eyeplant, sys; s = eyeplant.plan(goal_deg=(5, 0)); sys.exit(s['status'] != 'ok')"
+
+(cd "$work" && cpack -G DEB --config "$build/CPackConfig.cmake" -B "$work/deb" > "$work/cpack.log")
+deb=$(ls "$work"/deb/eyeplant_*.deb)
+dpkg-deb -c "$deb" > "$work/deb-contents.txt"
+for f in ./usr/bin/eyeplant ./usr/bin/eyeplant-server ./usr/share/eyeplant/dds/loopback.xml ./usr/lib/systemd/system/eyeplant-server.service \
+         ./usr/lib/python3/dist-packages/eyeplant/__init__.py ./usr/lib/cmake/eyeplant/eyeplantConfig.cmake ./usr/include/eyeplant/sim/simulation.hpp; do
+  grep -q " $f\$" "$work/deb-contents.txt" || { echo "the package lacks $f"; exit 1; }
+done
+dpkg-deb -f "$deb" Depends | grep -q libddsc || { echo "the package does not depend on Cyclone DDS"; exit 1; }
+echo "installed tree, outside project, Python module and $(basename "$deb"): ok"
