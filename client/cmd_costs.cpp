@@ -1,6 +1,6 @@
 // `eyeplant costs`: the cost table (planners/cost_table.cpp) as every layer reads it: each term's name (the key of
 // --weights, JSON and the wire), its weight's symbol, its source in the seeds, what it measures, its default
-// weight per planner and why. `--markdown` prints the README's table, which a test holds to this output.
+// weight per planner and why. `--markdown` prints docs/model.md's table, which a test holds to this output.
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
@@ -69,7 +69,7 @@ void add_costs_command(CLI::App& app) {
   auto o = std::make_shared<CostsCmd>();
   auto* cmd = app.add_subcommand("costs", "List the cost terms, their default weights per planner and where the seeds define them");
   auto* json = cmd->add_flag("--json", o->json, "as JSON");
-  cmd->add_flag("--markdown", o->markdown, "as the README's table")->excludes(json);
+  cmd->add_flag("--markdown", o->markdown, "as docs/model.md's table")->excludes(json);
   cmd->callback([o] { run(*o); });
 }
 

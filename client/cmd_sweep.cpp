@@ -197,7 +197,7 @@ void add_sweep_command(CLI::App& app) {
   auto o = std::make_shared<SweepCmd>();
   auto* cmd = app.add_subcommand("sweep", "Run an experiment over a grid of planner options, weights, plants and seeds (SPEC.json), through the "
                                           "servers; several sweep processes may share DIR");
-  cmd->add_option("spec", o->spec, "the sweep's spec (JSON; see the README's \"Sweeps\")")->required()->check(CLI::ExistingFile);
+  cmd->add_option("spec", o->spec, "the sweep's spec (JSON; see docs/experiments.md, \"Sweeps\")")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out", o->out, "output directory (cells/<id>/ and sweep.csv, .json, .mat, figures/); an existing one is resumed")->required();
   cmd->add_option("--parallel", o->parallel, "cells this process runs at once")->capture_default_str()->check(CLI::Range(1, 64));
   cmd->add_option("--in-flight", o->in_flight, "requests outstanding at once per cell")->capture_default_str()->check(CLI::Range(1, 1024));

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Sets up a fresh machine and runs the whole test suite (unit, integration, validation).
+# Sets up a fresh machine and runs the whole test suite (unit, validation, integration, Python and Octave, the
+# installed package).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/install-deps.sh

@@ -115,7 +115,7 @@ json monte_carlo(const PlantModel& noisy, const Saccade& s, const Goal& g, int e
 
 // How much a command sample moves the orientation at the end of the window, by its lag before that end: the norm
 // of the orientation rows of the linearized plant's A^(lag-1) B at the goal (what weighs the noise of each sample
-// in the expected accuracy; README "Motor noise").
+// in the expected accuracy; docs/motor-noise.md).
 json sensitivity_by_lag(const PlantModel& model, const Saccade& s, const Goal& g, double dt_ms, int lags) {
   const NoisePropagation p = noise_propagation(model, g.goal, s.plan.rest_goal, s.plan.rest_start, dt_ms, Mat6::Identity());
   json out = json::array();

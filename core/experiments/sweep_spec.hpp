@@ -40,7 +40,7 @@ SweepSpec parse_sweep_spec(const nlohmann::json& spec);
 // A goals file the spec names is found relative to the spec's folder.
 SweepSpec load_sweep_spec(const std::string& path);
 
-// The parameter names a spec may use, for its sentences and the README.
+// The parameter names a spec may use, for its sentences and docs/experiments.md.
 std::string sweep_parameter_names();
 
 }  // namespace eyeplant

@@ -19,7 +19,7 @@ struct CostSetup {
   int window = kDefaultWindow;  // W: the states x_{K+1}..x_{K+W} after D
   double step_ms = 1.0;    // of the planner's grid
   double beta = kDefaultBeta;
-  double state_scale = 1.0;  // multiplies every state residual: the planner's units (README "Linear planner")
+  double state_scale = 1.0;  // multiplies every state residual: the planner's units (docs/model.md "Linear planner")
   Vec6 x_goal = Vec6::Zero();  // the goal state in the planner's coordinates
   Vec6 u_start = Vec6::Zero();  // the start's pretension, u_{-1}
   Vec6 u_goal = Vec6::Zero();   // the goal's pretension, held after u_K

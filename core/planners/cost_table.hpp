@@ -48,7 +48,7 @@ std::optional<CostTerm> cost_term_named(std::string_view name);
 std::string cost_term_names();
 
 // The options of the terms that are not weights: the hyperbolic discount of the duration (000 eq. 20) and
-// the accuracy window W (000 eq. 21), the same for every planner (README "Linear planner").
+// the accuracy window W (000 eq. 21), the same for every planner (docs/model.md "Linear planner").
 inline constexpr double kDefaultBeta = 1.0 / 147.0;  // 1/ms: beta = 1/D puts the largest marginal cost at 147 ms (000 Fig. 7b)
 inline constexpr int kDefaultWindow = 5;             // samples of the planner's grid after D
 

@@ -3,7 +3,7 @@
 // seeds' coarse sweep (30:20:210 ms), the best duration is refined on the planner's own grid (1 ms linear, 3 ms on
 // the surrogate): the vertex of the parabola through the best and its two tried neighbours is solved, and again
 // with the new neighbours, so that the chosen duration is a continuous function of the amplitude instead of a
-// step of the coarse grid. J(D) is near-unimodal (README "Continuous durations"); at the sweep's edge nothing is
+// step of the coarse grid. J(D) is near-unimodal (docs/model.md "Continuous durations"); at the sweep's edge nothing is
 // refined.
 #pragma once
 
@@ -22,7 +22,7 @@ std::vector<int> default_durations_ms();
 // points are not convex).
 double parabola_vertex(double x0, double f0, double x1, double f1, double x2, double f2);
 
-// Refinements of the default sweep: two parabolic steps add 5-17 % to a plan's time (README "Continuous durations").
+// Refinements of the default sweep: two parabolic steps add 5-17 % to a plan's time (docs/model.md "Continuous durations").
 inline constexpr int kDurationRefinements = 2;
 
 struct DurationSearch {

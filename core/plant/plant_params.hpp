@@ -41,7 +41,7 @@ struct RangeParams {
 
 // Motor noise (001 section 4: u~ = (1 + eps) u, eps Gaussian with SD sigma; Harris and Wolpert 1998: noise whose SD
 // grows with the signal). Each motor draws its own eps, held for hold_ms; what eps multiplies is the command's change
-// from the resting command the run started from (README "Motor noise" says why), or the absolute angle. Off when
+// from the resting command the run started from (docs/motor-noise.md says why), or the absolute angle. Off when
 // both SDs are zero. It acts on every run (simulate, plans' executions, step sessions, the emulated robot), seeded.
 enum class NoiseScales { ChangeFromRest, Absolute };
 struct MotorNoiseParams {

@@ -15,7 +15,7 @@
 
 namespace eyeplant {
 
-// A recipe of a surrogate (README "NARX surrogate"), named: its name and version are part of the cached file's.
+// A recipe of a surrogate (docs/model.md "NARX surrogate"), named: its name and version are part of the cached file's.
 struct SurrogateRecipe {
   std::string name = "default", version = "r2";
   TrainingDataOptions data;

@@ -165,14 +165,14 @@ TEST(Cli, PlanRefusesGoalsOutsideTheRange) {
   EXPECT_NE(run("plan --goal-deg 10,0 --planner quantum").status, 0);
 }
 
-// The README's cost table is what `eyeplant costs --markdown` prints from the cost table itself, and the weights
+// The cost table of docs/model.md is what `eyeplant costs --markdown` prints from the cost table itself, and the weights
 // a plan is given are refused by name or echoed back.
-TEST(Cli, CostTableIsTheReadmesAndWeightsAreCheckedAgainstIt) {
+TEST(Cli, CostTableIsTheDocsAndWeightsAreCheckedAgainstIt) {
   const CliRun table = run("costs --markdown");
   ASSERT_EQ(table.status, 0) << table.output;
-  std::ifstream in(EYEPLANT_SOURCE_DIR "/README.md");
-  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(readme.find(table.output), std::string::npos) << "README.md's cost table differs from `eyeplant costs --markdown`:\n"
+  std::ifstream in(EYEPLANT_SOURCE_DIR "/docs/model.md");
+  const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(doc.find(table.output), std::string::npos) << "docs/model.md's cost table differs from `eyeplant costs --markdown`:\n"
                                                           << table.output;
   const CliRun bad = run("plan --planner linear --goal-deg 10,0 --weights energy=1,jerk=2");
   EXPECT_EQ(bad.status, 1);

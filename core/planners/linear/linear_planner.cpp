@@ -42,7 +42,7 @@ Plan LinearPlanner::plan(const PlanRequest& req) const {
   const LinearSaccade sac = linearized_saccade(model_, req.start, req.goal, res.rest_start, res.rest_goal);
 
   BoxQp qp(kCables * basis_size(1000));
-  // the seeds' sweep, refined to the ms (README "Continuous durations"), or exactly the durations asked for
+  // the seeds' sweep, refined to the ms (docs/model.md "Continuous durations"), or exactly the durations asked for
   const bool coarse = req.durations_ms.empty();
   std::optional<Candidate> best = search_duration<Candidate>(
       coarse ? default_durations_ms() : req.durations_ms, [&](int d) { return std::optional<Candidate>(solve_duration(sac, w, d, qp)); },

@@ -85,7 +85,7 @@ Plan NarxPlanner::plan(const PlanRequest& req) const {
   BoxQp box_qp;
   // The warm start is the linear route's optimum at its default weights; when the plan weighs the motor noise, of
   // its expected accuracy over the same window in ms (15 evaluations from a noise-unaware start stay near that
-  // start's symmetric profile: README "Motor noise").
+  // start's symmetric profile: docs/motor-noise.md).
   const bool noisy = model_.params().motor_noise.on() && w[CostTerm::ExpectedAccuracy] > 0.0;
   CostWeights linear_weights = default_weights(PlannerKind::Linear, noisy);
   if (noisy) linear_weights.window = w.window * step;
