@@ -42,6 +42,13 @@ find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
   pkg_check_modules(MATIO QUIET IMPORTED_TARGET matio)
 endif()
+if(PkgConfig_FOUND)
+  pkg_check_modules(LIBSYSTEMD QUIET IMPORTED_TARGET libsystemd)
+endif()
+if(NOT LIBSYSTEMD_FOUND)
+  message(FATAL_ERROR "eyeplant needs libsystemd (sd_notify): install the Debian package 'libsystemd-dev' "
+                      "(or run deploy/install-deps.sh, which installs every dependency).")
+endif()
 if(NOT MATIO_FOUND)
   message(FATAL_ERROR "eyeplant needs libmatio: install the Debian packages 'libmatio-dev pkg-config' "
                       "(or run deploy/install-deps.sh, which installs every dependency).")

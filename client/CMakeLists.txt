@@ -1,7 +1,11 @@
 # The `eyeplant` command-line tool: local science commands and the DDS clients (plan --remote, step, batch).
 add_library(eyeplant_remote STATIC remote/remote_client.cpp remote/remote_saccades.cpp)
-target_include_directories(eyeplant_remote PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(eyeplant_remote PUBLIC eyeplant_wire eyeplant_experiments PRIVATE eyeplant_warnings spdlog::spdlog)
+target_include_directories(eyeplant_remote PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/eyeplant>)
+target_link_libraries(eyeplant_remote PUBLIC eyeplant_wire eyeplant_experiments PRIVATE $<BUILD_INTERFACE:eyeplant_warnings> spdlog::spdlog)
+# installed as eyeplant::client (find_package(eyeplant))
+set_target_properties(eyeplant_remote PROPERTIES EXPORT_NAME client)
+install(TARGETS eyeplant_remote EXPORT eyeplantTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+install(DIRECTORY remote DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/eyeplant COMPONENT dev FILES_MATCHING PATTERN "*.hpp")
 
 # The robot bridge: serial framing, transports, the 1 kHz loop, and the controller's side of the streams.
 add_library(eyeplant_bridge STATIC

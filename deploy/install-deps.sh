@@ -7,7 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev libnlopt-dev libnlopt-cxx-dev libsundials-dev
   cyclonedds-dev cyclonedds-tools
-  libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev libmatio-dev libgsl-dev
+  libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev libmatio-dev libgsl-dev libsystemd-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib octave fonts-freefont-otf ghostscript

@@ -76,12 +76,14 @@ void submit(Jobs& jobs, Endpoint& endpoint, Job job, const std::string& id) {
   });
 }
 
-Dispatcher::Dispatcher(Jobs& queue, Plants& plants, Sessions& sessions, Endpoint& endpoint, std::string server_id, int workers)
+Dispatcher::Dispatcher(Jobs& queue, Plants& plants, Sessions& sessions, Endpoint& endpoint, std::string server_id, int workers,
+                       std::chrono::seconds log_summary)
     : plants_(plants),
       sessions_(sessions),
       endpoint_(endpoint),
       id_(std::move(server_id)),
       queue_(queue),
+      log_(id_, log_summary),
       hook_(std::make_shared<Hook>()) {
   hook_->dispatcher = this;
   for (int i = 0; i < std::max(1, workers); ++i) workers_.emplace_back([this] { work(); });
@@ -117,57 +119,71 @@ std::size_t Dispatcher::waiting_for_surrogates() const {
 void Dispatcher::reply_refused(const Job& job, ReplyStatus why, const std::string& message) {
   with_job(job, [&](const auto& j) {
     using T = std::decay_t<decltype(j)>;
-    if constexpr (std::is_same_v<T, PlanJob>) endpoint_.send(refuse_plan(j, why, message, id_), j.requester);
-    else endpoint_.send(refuse_step(j, why, message, id_), j.requester);
+    if constexpr (std::is_same_v<T, PlanJob>) reply(j, refuse_plan(j, why, message, id_), Clock::now());
+    else reply(j, refuse_step(j, why, message, id_), Clock::now());
   });
+}
+
+void Dispatcher::reply(const PlanJob& j, wire::PlanReplyOut r, Clock::time_point t0) {
+  log_.record(j.call.header.client_id, j.call.header.sequence_number, "plan " + j.call.planner, static_cast<ReplyStatus>(r.msg.status),
+              std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  endpoint_.send(std::move(r), j.requester);
+}
+
+void Dispatcher::reply(const StepJob& j, wire::StepReplyOut r, Clock::time_point t0) {
+  const std::string what = std::string(j.call.surrogate ? "surrogate " : "physics ") + "step of " + std::to_string(j.call.commands.size()) +
+                           (j.call.session == 0 ? " in a new session" : " in session " + std::to_string(j.call.session));
+  log_.record(j.call.header.client_id, j.call.header.sequence_number, what, static_cast<ReplyStatus>(r.msg.status),
+              std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  endpoint_.send(std::move(r), j.requester);
 }
 
 void Dispatcher::work() {
   while (std::optional<Job> job = queue_.pop()) {
     ++in_flight_;
     if (stopping_) reply_refused(*job, ReplyStatus::ShuttingDown, kShuttingDown);
-    else std::visit([this](const auto& j) { handle(j); }, *job);
+    else std::visit([this, t0 = Clock::now()](const auto& j) { handle(j, t0); }, *job);
     --in_flight_;
     ++served_;
   }
 }
 
-void Dispatcher::handle(const PlanJob& j) {
+void Dispatcher::handle(const PlanJob& j, Clock::time_point t0) {
   std::shared_ptr<PlannerSet> plant;
   try {
     plant = plants_.get(j.call.plant);
   } catch (const std::exception& e) {
-    endpoint_.send(refuse_plan(j, ReplyStatus::InvalidRequest, e.what(), id_), j.requester);
+    reply(j, refuse_plan(j, ReplyStatus::InvalidRequest, e.what(), id_), t0);
     return;
   }
   if (j.call.refusal.empty() && !plant->ready(j.call.planner)) {
     if (const std::string why = plant->surrogate_failure(); !why.empty()) {
-      endpoint_.send(refuse_plan(j, ReplyStatus::SolverFailed, "this plant's surrogate could not be made: " + why, id_), j.requester);
+      reply(j, refuse_plan(j, ReplyStatus::SolverFailed, "this plant's surrogate could not be made: " + why, id_), t0);
       return;
     }
     wait_for_surrogate(plant, j);
     return;
   }
-  endpoint_.send(answer_plan(*plant, j, id_), j.requester);
+  reply(j, answer_plan(*plant, j, id_), t0);
 }
 
-void Dispatcher::handle(const StepJob& j) {
+void Dispatcher::handle(const StepJob& j, Clock::time_point t0) {
   std::shared_ptr<PlannerSet> plant;
   try {
     plant = plants_.get(j.call.plant);
   } catch (const std::exception& e) {
-    endpoint_.send(refuse_step(j, ReplyStatus::InvalidRequest, e.what(), id_), j.requester);
+    reply(j, refuse_step(j, ReplyStatus::InvalidRequest, e.what(), id_), t0);
     return;
   }
   if (j.call.surrogate && !plant->ready("narx")) {
     if (const std::string why = plant->surrogate_failure(); !why.empty()) {
-      endpoint_.send(refuse_step(j, ReplyStatus::SolverFailed, "this plant's surrogate could not be made: " + why, id_), j.requester);
+      reply(j, refuse_step(j, ReplyStatus::SolverFailed, "this plant's surrogate could not be made: " + why, id_), t0);
       return;
     }
     wait_for_surrogate(plant, j);
     return;
   }
-  endpoint_.send(answer_step(sessions_, plant, j, id_), j.requester);
+  reply(j, answer_step(sessions_, plant, j, id_), t0);
 }
 
 void Dispatcher::wait_for_surrogate(const std::shared_ptr<PlannerSet>& plant, Job job) {

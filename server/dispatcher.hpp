@@ -6,6 +6,7 @@
 #pragma once
 
 #include <atomic>
+#include <chrono>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -17,6 +18,7 @@
 #include "endpoint.hpp"
 #include "job_queue.hpp"
 #include "plants.hpp"
+#include "request_log.hpp"
 #include "sessions.hpp"
 
 namespace eyeplant::server {
@@ -38,7 +40,8 @@ void submit(Jobs& jobs, Endpoint& endpoint, Job job, const std::string& server_i
 // The workers: they take the jobs the endpoint put into `queue` and hand the replies back to it.
 class Dispatcher {
  public:
-  Dispatcher(Jobs& queue, Plants& plants, Sessions& sessions, Endpoint& endpoint, std::string server_id, int workers);
+  Dispatcher(Jobs& queue, Plants& plants, Sessions& sessions, Endpoint& endpoint, std::string server_id, int workers,
+             std::chrono::seconds log_summary = std::chrono::seconds(60));
   ~Dispatcher();
   Dispatcher(const Dispatcher&) = delete;
   Dispatcher& operator=(const Dispatcher&) = delete;
@@ -53,11 +56,17 @@ class Dispatcher {
   std::size_t waiting_for_surrogates() const;
   int in_flight() const { return in_flight_.load(); }
   std::uint64_t served() const { return served_.load(); }
+  RequestLog& log() { return log_; }
 
  private:
+  using Clock = std::chrono::steady_clock;
   void work();
-  void handle(const PlanJob& j);
-  void handle(const StepJob& j);
+  // t0: when a worker took the job
+  void handle(const PlanJob& j, Clock::time_point t0);
+  void handle(const StepJob& j, Clock::time_point t0);
+  // Every reply of a worker: logged, then handed to the endpoint.
+  void reply(const PlanJob& j, wire::PlanReplyOut r, Clock::time_point t0);
+  void reply(const StepJob& j, wire::StepReplyOut r, Clock::time_point t0);
   // Keeps a job aside until its plant's surrogate is ready (started in the background if need be).
   void wait_for_surrogate(const std::shared_ptr<PlannerSet>& plant, Job job);
   // The surrogate of `plant` is ready, or failed: its jobs go back into the queue, or are answered with why.
@@ -69,6 +78,7 @@ class Dispatcher {
   Endpoint& endpoint_;
   std::string id_;
   Jobs& queue_;
+  RequestLog log_;
   std::atomic<int> in_flight_{0};
   std::atomic<std::uint64_t> served_{0};
   std::atomic<bool> stopping_{false};

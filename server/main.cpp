@@ -1,5 +1,6 @@
 // eyeplant-server: owns the plant, the surrogate and the planners, and answers over DDS.
 #include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/cfg/env.h>
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
@@ -41,9 +42,16 @@ int main(int argc, char** argv) {
       ->capture_default_str()->check(CLI::Range(1, 100000));
   app.add_option("--sessions-per-client", o.sessions_per_client, "step sessions one client may hold open")
       ->capture_default_str()->check(CLI::Range(1, 100000));
+  app.add_option("--log-summary-s", o.log_summary_s, "seconds between the log's summary lines")->capture_default_str()->check(CLI::Range(1, 86400));
+  std::string log_level;
+  app.add_option("--log-level", log_level, "trace, debug (a line per request), info (a summary per minute), warn, error or off; "
+                                           "default info, or $SPDLOG_LEVEL")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
   CLI11_PARSE(app, argc, argv);
   spdlog::set_default_logger(spdlog::stderr_color_mt("eyeplant-server"));
-  spdlog::set_pattern("%^%l%$: %v");
+  spdlog::set_pattern("%Y-%m-%d %H:%M:%S.%e %^%l%$: %v");
+  spdlog::cfg::load_env_levels();  // SPDLOG_LEVEL=debug
+  if (!log_level.empty()) spdlog::set_level(spdlog::level::from_str(log_level));
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {

@@ -7,6 +7,7 @@
 
 #include "common/version.hpp"
 #include "dispatcher.hpp"
+#include "service_manager.hpp"
 #include "surrogate/narx.hpp"
 #include "plant/plant_config.hpp"
 
@@ -47,6 +48,8 @@ std::string server_capabilities() {
 
 void run_server(const ServerOptions& o, const std::atomic<bool>& stop) {
   const std::string id = o.id.empty() ? default_id() : o.id;
+  ServiceManager systemd;
+  systemd.status("loading (or training, about a minute) the surrogate of its plant");
   Plants plants(o.plant_config.empty() ? default_plant_params() : load_plant_config(o.plant_config), o.surrogate,
                 static_cast<std::size_t>(o.max_plants), SurrogateRecipe::named(o.surrogate_recipe),
                 [](const std::string& s) { spdlog::info("{}", s); });
@@ -59,16 +62,19 @@ void run_server(const ServerOptions& o, const std::atomic<bool>& stop) {
   Endpoint endpoint({o.domain, o.dds_config, o.lease_ms, static_cast<std::size_t>(o.replies_per_client)}, id,
                     [&](PlanJob j) { submit(queue, *reply_to, std::move(j), id); }, [&](StepJob j) { submit(queue, *reply_to, std::move(j), id); });
   reply_to = &endpoint;
-  Dispatcher dispatcher(queue, plants, sessions, endpoint, id, o.workers);
+  Dispatcher dispatcher(queue, plants, sessions, endpoint, id, o.workers, std::chrono::seconds(o.log_summary_s));
   auto status = [&] { return status_of(id, endpoint, dispatcher, sessions, plants, plant, surrogate, o.workers); };
 
   endpoint.publish(status());
   spdlog::info("server {} ready in domain {} (partition {}), {} worker(s), plant {}, surrogate {}", id, o.domain, endpoint.partition(),
                o.workers, plant, surrogate);
+  systemd.ready("serving in domain " + std::to_string(o.domain) + " as " + id + ", plant " + plant);
   auto last_upkeep = std::chrono::steady_clock::now();
   while (!stop) {
     endpoint.poll(std::chrono::milliseconds(200));
+    systemd.keep_alive();
     if (std::chrono::steady_clock::now() - last_upkeep > std::chrono::seconds(1)) {
+      dispatcher.log().summarize_if_due(dispatcher.queued());
       sessions.expire_idle();
       for (const ClientKey& gone : endpoint.forget_departed()) {
         sessions.forget(gone);
@@ -78,6 +84,7 @@ void run_server(const ServerOptions& o, const std::atomic<bool>& stop) {
       last_upkeep = std::chrono::steady_clock::now();
     }
   }
+  systemd.stopping();
   spdlog::info("server {} stopping: {} queued request(s) get a shutting-down reply, work in flight finishes", id, dispatcher.queued());
   endpoint.withdraw_status();  // first, so that clients stop sending here while the rest is answered
   dispatcher.stop_taking();    // what is queued and what still comes is answered with shutting_down

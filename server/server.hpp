@@ -28,6 +28,7 @@ struct ServerOptions {
   int queued_per_client = 256;
   int replies_per_client = 256;
   int sessions_per_client = 64;
+  int log_summary_s = 60;  // the period of the log's summary line (served, failed, p50 plan time, queue depth)
 };
 
 // Runs until `stop` becomes true; then withdraws its status, answers what is queued with a shutting-down

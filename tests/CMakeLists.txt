@@ -22,6 +22,7 @@ add_subdirectory(integration)
 add_subdirectory(bench)
 if(EYEPLANT_BUILD_PYTHON)
   add_subdirectory(bindings)
+  add_subdirectory(systemd)
 endif()
 
 # Every #include of core/ follows the layers the build declares (core/CMakeLists.txt).

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <cstdio>
 #include <deque>
 #include <limits>
 #include <stdexcept>
@@ -111,9 +112,12 @@ void RemoteClient::wait_for_servers(std::size_t count) {
   for (;;) {
     poll_status();
     if (live_servers().size() >= count) return;
-    if (std::chrono::steady_clock::now() > until)
-      throw std::runtime_error("no eyeplant server answered in domain " + std::to_string(opt_.domain) + " within " +
-                               std::to_string(opt_.discovery_timeout.count() / 1000) + " s (is eyeplant-server running with the same --domain and --dds-config?)");
+    if (std::chrono::steady_clock::now() > until) {
+      char waited[32];
+      std::snprintf(waited, sizeof waited, "%g s", static_cast<double>(opt_.discovery_timeout.count()) / 1000.0);
+      throw std::runtime_error("no eyeplant server answered in domain " + std::to_string(opt_.domain) + " within " + waited +
+                               " (is eyeplant-server running with the same --domain and --dds-config?)");
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
 }

@@ -112,25 +112,25 @@ def test_weights_by_name_change_the_plan_and_bad_ones_are_refused():
         planners.plan(planner="qp", goal_deg=(5, 0))
 
 
-def test_plans_release_the_interpreter():
-    planners = eyeplant.Planners()
+def test_long_calls_release_the_interpreter():
+    commands = rest_commands(30000)  # 30 s of physics: a long call
     ticks = []
     done = threading.Event()
     answers = []
 
-    def plan():
+    def simulate():
         try:
-            answers.append(planners.plan(goal_deg=(20, 10), durations=list(range(30, 200, 5))))
+            answers.append(eyeplant.simulate(commands))
         finally:
             done.set()
 
-    worker = threading.Thread(target=plan)
+    worker = threading.Thread(target=simulate)
     worker.start()
     while not done.wait(0.001):
         ticks.append(1)
     worker.join()
-    assert answers and answers[0]["status"] == "ok"
-    assert len(ticks) > 3  # this thread ran while the other planned
+    assert answers and answers[0]["ok"]
+    assert len(ticks) > 10  # this thread ran while the other simulated
 
 
 def test_surrogate_loads_runs_and_plans(test_surrogate):
@@ -143,6 +143,16 @@ def test_surrogate_loads_runs_and_plans(test_surrogate):
     assert s["status"] == "ok" and s["final_error_deg"] < 3.0
     with pytest.raises(RuntimeError, match="plant"):
         eyeplant.Surrogate.load(test_surrogate, plant={"spindle_radius_m": 0.012})
+
+
+def test_training_reports_its_progress_and_writes_a_loadable_surrogate(tmp_path):
+    fractions = []
+    t = eyeplant.train_surrogate(str(tmp_path / "narx.json"), recipe="quick", progress=fractions.append)
+    assert fractions and fractions == sorted(fractions) and 0 <= fractions[0] and fractions[-1] <= 1
+    assert eyeplant.Surrogate.load(t["path"]).hash == t["hash"]
+    assert t["evaluation"]
+    with pytest.raises(ValueError, match="quick"):
+        eyeplant.train_surrogate(str(tmp_path / "x.json"), recipe="fast")
 
 
 def test_fits_match_a_hand_computed_case():
@@ -168,7 +178,7 @@ def test_experiment_writes_the_command_line_tools_files(tmp_path):
         eyeplant.experiment("foo", str(tmp_path / "foo"))
 
 
-def test_remote_plan_and_step_on_a_server(server):
+def test_remote_plan_step_and_batch_on_a_server(server, tmp_path):
     domain, config = server
     c = eyeplant.remote.Client(domain=domain, dds_config=config, discovery_timeout_s=20)
     assert len(c.servers()) == 1
@@ -184,3 +194,7 @@ def test_remote_plan_and_step_on_a_server(server):
     np.testing.assert_allclose(more["states"]["r"][0], first["states"]["r"][-1], atol=1e-15)
     with pytest.raises(ValueError, match=r"\(N, 6\)"):
         c.step(np.zeros((3, 2)))
+    summary = c.batch("targets-24", str(tmp_path / "batch"), planner="linear")
+    local = eyeplant.experiment("targets-24", str(tmp_path / "local"), planner="linear")
+    assert summary["saccades"] == 24 and summary["provenance"]["servers"] == c.servers()
+    assert summary["main_sequence"]["duration_ms"]["f"] == pytest.approx(local["main_sequence"]["duration_ms"]["f"], abs=1e-9)

@@ -252,7 +252,6 @@ TEST(Hostile, FuzzedRequestsAreAllAnsweredAndNoneSucceedsWithBadNumbers) {
   test::RequestFuzzer fuzzer(2020, me);
   const double rss0 = static_cast<double>(rss_kb(srv->pid()));
   std::set<std::int64_t> plans_sent, steps_sent;
-  for (std::int64_t seq = 1; seq <= 600; ++seq) (fuzzer.write_one(fuzz, seq) ? plans_sent : steps_sent).insert(seq);
   // beyond the wire's bounds a sample cannot even be written
   {
     wire::StepRequestMsg m{};
@@ -260,22 +259,29 @@ TEST(Hostile, FuzzedRequestsAreAllAnsweredAndNoneSucceedsWithBadNumbers) {
     m = step_msg(me, 100000, 0, false, Vec3::Zero(), u);
     EXPECT_THROW(fuzz.write(m), wire::DdsError);
   }
+  // in bursts of 100, each read before the next as a client reads its replies: a client that leaves more than the
+  // server's bound of replies untaken (outbox_per_client, 256) loses the rest, by design (the Limits test)
   std::set<std::int64_t> answered;
-  fuzz.take_plan_replies(me, [&](const wire::PlanReplyMsg& m) {
-    EXPECT_TRUE(plans_sent.count(m.header.sequence_number)) << m.header.sequence_number;
-    EXPECT_TRUE(answered.insert(m.header.sequence_number).second) << "answered twice: " << m.header.sequence_number;
-    expect_sound(m, "plan " + std::to_string(m.header.sequence_number));
-    return answered.size() == plans_sent.size();
-  }, std::chrono::seconds(120));
-  EXPECT_EQ(answered.size(), plans_sent.size());
-  // every step request is answered to the participant that wrote it, whatever client id its header forged
   std::size_t steps_answered = 0;
-  fuzz.take_step_replies([&](const wire::StepAnswer& a) {
-    EXPECT_TRUE(steps_sent.count(a.header.sequence_number)) << a.header.sequence_number;
-    expect_sound(a, "step " + std::to_string(a.header.sequence_number));
-    return ++steps_answered == steps_sent.size();
-  }, std::chrono::seconds(60));
-  EXPECT_EQ(steps_answered, steps_sent.size());
+  for (std::int64_t burst = 0; burst < 6; ++burst) {
+    for (std::int64_t seq = burst * 100 + 1; seq <= burst * 100 + 100; ++seq) (fuzzer.write_one(fuzz, seq) ? plans_sent : steps_sent).insert(seq);
+    if (answered.size() < plans_sent.size())
+      fuzz.take_plan_replies(me, [&](const wire::PlanReplyMsg& m) {
+        EXPECT_TRUE(plans_sent.count(m.header.sequence_number)) << m.header.sequence_number;
+        EXPECT_TRUE(answered.insert(m.header.sequence_number).second) << "answered twice: " << m.header.sequence_number;
+        expect_sound(m, "plan " + std::to_string(m.header.sequence_number));
+        return answered.size() == plans_sent.size();
+      }, std::chrono::seconds(60));
+    ASSERT_EQ(answered.size(), plans_sent.size()) << "burst " << burst;
+    // every step request is answered to the participant that wrote it, whatever client id its header forged
+    if (steps_answered < steps_sent.size())
+      fuzz.take_step_replies([&](const wire::StepAnswer& a) {
+        EXPECT_TRUE(steps_sent.count(a.header.sequence_number)) << a.header.sequence_number;
+        expect_sound(a, "step " + std::to_string(a.header.sequence_number));
+        return ++steps_answered == steps_sent.size();
+      }, std::chrono::seconds(30));
+    ASSERT_EQ(steps_answered, steps_sent.size()) << "burst " << burst;
+  }
   const double prompt = good_plan_ms(good);
   const double rss1 = static_cast<double>(rss_kb(srv->pid()));
   std::printf("fuzz: %zu plans and %zu steps; server RSS %.0f -> %.0f MB; a good plan afterwards in %.1f ms\n", plans_sent.size(),

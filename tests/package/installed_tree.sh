@@ -12,6 +12,7 @@ cmake --install "$build" --prefix "$prefix" > "$work/install.log"
 cmake -S "$source/tests/package/outside" -B "$work/outside" -DCMAKE_PREFIX_PATH="$prefix" -DCMAKE_BUILD_TYPE=Release > "$work/outside.log"
 cmake --build "$work/outside" -j2 >> "$work/outside.log"
 "$work/outside/outside"
+EYEPLANT_DDS_CONFIG=$source/deploy/dds/loopback.xml "$work/outside/outside_client" 228
 
 # the default --dds-config of the installed programs is the installed loopback configuration
 unset EYEPLANT_DDS_CONFIG
@@ -27,7 +28,7 @@ PYTHONPATH=$prefix/lib/python3/dist-packages /usr/bin/python3 -c "import eyeplan
 deb=$(ls "$work"/deb/eyeplant_*.deb)
 dpkg-deb -c "$deb" > "$work/deb-contents.txt"
 for f in ./usr/bin/eyeplant ./usr/bin/eyeplant-server ./usr/share/eyeplant/dds/loopback.xml ./usr/lib/systemd/system/eyeplant-server.service \
-         ./usr/lib/python3/dist-packages/eyeplant/__init__.py ./usr/lib/cmake/eyeplant/eyeplantConfig.cmake ./usr/include/eyeplant/sim/simulation.hpp; do
+         ./usr/lib/python3/dist-packages/eyeplant/__init__.py ./usr/lib/cmake/eyeplant/eyeplantConfig.cmake ./usr/include/eyeplant/sim/simulation.hpp ./usr/include/eyeplant/remote/remote_client.hpp ./usr/include/eyeplant/eyeplant.h; do
   grep -q " $f\$" "$work/deb-contents.txt" || { echo "the package lacks $f"; exit 1; }
 done
 dpkg-deb -f "$deb" Depends | grep -q libddsc || { echo "the package does not depend on Cyclone DDS"; exit 1; }
