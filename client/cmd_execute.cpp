@@ -6,6 +6,7 @@
 
 #include "bridge/robot_run.hpp"
 #include "cli_common.hpp"
+#include "analysis/velocity_filter.hpp"
 #include "commands.hpp"
 #include "experiments/experiment_run.hpp"
 #include "io/csv.hpp"
@@ -16,6 +17,7 @@ namespace {
 struct ExecuteCmd {
   std::string goal_deg, from_deg = "0,0", planner = "narx", out, experiment, out_dir;
   int settle_ms = 500, bridge_timeout_ms = 10000;
+  int filter_window = 21, filter_order = 3;  // 21 ms, cubic: see docs/experiments.md, "Measured data"
   PlanOptions plan;
   unsigned seed = 1;
   bool json = false;
@@ -70,6 +72,7 @@ void print_report(const nlohmann::json& j) {
 
 void run(const ExecuteCmd& o) {
   if (o.goal_deg.empty() == o.experiment.empty()) throw std::runtime_error("give either --goal-deg or --experiment");
+  if (const std::string why = velocity_filter_violation({o.filter_window, o.filter_order}); !why.empty()) throw std::invalid_argument(why);
   client::RemoteClient server(o.dds);
   bridge::RobotStream robot(o.dds.domain, o.dds.dds_config);  // shares the client's DDS domain
   server.wait_for_servers();
@@ -107,6 +110,7 @@ void run(const ExecuteCmd& o) {
     setup.base = plan_base(o.plan);
     setup.provenance = provenance(default_plant_params(), o.planner, "", o.seed, setup.base);
     setup.provenance["robot"] = st.robot;
+    setup.measured_filter = {o.filter_window, o.filter_order};
     const nlohmann::json summary = run_experiment(setup, &service, {}, [&](std::size_t i, const std::string& name, const Saccade* r, const std::string&) {
       if (r) spdlog::info("[{}] {}: {}, error {:.3f} deg on the robot", i + 1, name, to_string(r->status), r->execution.metrics.final_error_deg);
     });
@@ -142,6 +146,10 @@ void add_execute_command(CLI::App& app) {
   cmd->add_option("--bridge-timeout-ms", o->bridge_timeout_ms, "how long to wait for a bridge")->capture_default_str();
   cmd->add_option("--out", o->out, "write the measured trajectory (simulate format, with the applied motor angles)");
   cmd->add_flag("--json", o->json, "print planned against measured as JSON");
+  cmd->add_option("--filter-window", o->filter_window,
+                  "--experiment: the Savitzky-Golay window (samples, odd; 0 = off) through which the analyses see the measured samples")
+      ->capture_default_str();
+  cmd->add_option("--filter-order", o->filter_order, "--experiment: the filter's polynomial order")->capture_default_str();
   add_dds_options(*cmd, o->dds);
   cmd->callback([o] { run(*o); });
 }

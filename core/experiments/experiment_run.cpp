@@ -64,8 +64,13 @@ nlohmann::json run_experiment(const ExperimentSetup& s, SaccadeService* saccades
   if (plans_saccades(s.name) && !saccades) throw std::invalid_argument("the experiment " + s.name + " needs a planner to plan its saccades");
   if (s.name == "goals" || is_paradigm(s.name)) {
     const Paradigm p = s.name == "goals" ? goals_paradigm(s.goals_file) : make_paradigm(s.name, s.seed);
-    const std::vector<SaccadeRecord> records = run_paradigm(*saccades, p, s.out, progress, s.base);
-    nlohmann::json summary = write_results(s.out, records, s.name, s.provenance);
+    std::vector<SaccadeRecord> records = run_paradigm(*saccades, p, s.out, progress, s.base);
+    nlohmann::json provenance = s.provenance;
+    if (s.measured_filter.on()) {
+      for (SaccadeRecord& r : records) r.samples = filtered_samples(r.samples, s.measured_filter);
+      provenance["velocity_filter"] = {{"kind", "savitzky-golay"}, {"window_samples", s.measured_filter.window}, {"order", s.measured_filter.order}};
+    }
+    nlohmann::json summary = write_results(s.out, records, s.name, provenance);
     summary["planned"] = p.goals.size();
     return summary;
   }

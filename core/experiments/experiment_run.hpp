@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/velocity_filter.hpp"
 #include "experiments/experiment.hpp"
 #include "experiments/stimulation.hpp"
 
@@ -35,6 +36,9 @@ struct ExperimentSetup {
   PlantParams plant;            // the pretension of the static experiments (stimulation holds, preferred torsion), the
                                 // motor noise of motor-noise (the plant its saccades are planned on)
   nlohmann::json provenance = nlohmann::json::object();
+  // Measured runs (a robot's): the analyses and figures see the samples through this filter (the trajectory files
+  // keep what was measured); physics runs leave it off.
+  VelocityFilter measured_filter;
 };
 
 // Writes the experiment's files into setup.out and returns its summary, with the comparison beside the seeds.

@@ -301,3 +301,37 @@ TEST(Robot, EmulatedFirmwareOverAPseudoTerminalFollowsTheStreamAndIsFoundAgainAf
   EXPECT_GT(r.take_states().size(), 20u);  // states flow again
   EXPECT_TRUE(br->running());
 }
+
+// 021: the analyses of the 24-target set executed on a robot whose orientation sensor is noisy (0.0005 half-rad,
+// 0.06 deg: less than a search coil's), and separately whose velocity sensor is, agree with the noise-free physics
+// once the measured samples go through the velocity filter (Savitzky-Golay, execute's default).
+TEST(Robot, AnalysesOfANoisyRobotAgreeWithThePhysicsThroughTheVelocityFilter) {
+  const std::string dir = test::test_dir("robot_noise");
+  const int domain = 126;
+  setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 1);
+  auto server = start({EYEPLANT_SERVER_BIN, "--id", "s1", "--workers", "1", "--surrogate", EYEPLANT_TEST_SURROGATE}, domain,
+                      dir + "/server.log", "ready in domain");
+  const auto physics_run = test::run({EYEPLANT_BIN, "experiment", "targets-24", "--planner", "linear", "--out", dir + "/physics"}, dir + "/physics.log");
+  ASSERT_EQ(physics_run.first, 0) << physics_run.second;
+  const nlohmann::json physics = nlohmann::json::parse(std::ifstream(dir + "/physics/summary.json"));
+  for (const auto& [name, noise] : {std::pair<std::string, std::vector<std::string>>{"noise_r", {"--noise-r", "0.0005"}},
+                                    {"noise_w", {"--noise-w", "0.05"}}}) {
+    auto br = start_bridge(dir, domain, noise);
+    std::vector<std::string> argv = {EYEPLANT_BIN, "execute", "--experiment", "targets-24", "--planner", "linear", "--out-dir", dir + "/" + name};
+    for (const auto& a : dds(domain)) argv.push_back(a);
+    const auto [rc, out] = test::run(argv, dir + "/" + name + ".log");
+    ASSERT_EQ(rc, 0) << out;
+    const nlohmann::json robot = nlohmann::json::parse(std::ifstream(dir + "/" + name + "/summary.json"));
+    EXPECT_EQ(robot["provenance"]["velocity_filter"]["window_samples"], 21) << name;
+    const double hv = robot["hv_velocity_correlation"]["mean"], hv0 = physics["hv_velocity_correlation"]["mean"];
+    const double m = robot["main_sequence"]["vpk_times_d_deg"]["m"], m0 = physics["main_sequence"]["vpk_times_d_deg"]["m"];
+    const double width = robot["listing_plane"]["width_deg"], width0 = physics["listing_plane"]["width_deg"];
+    std::printf("%s: H-V correlation %.3f (physics %.3f), Vpk D slope %.4f (%.4f), Listing's plane width %.3f deg (%.3f)\n", name.c_str(),
+                hv, hv0, m, m0, width, width0);
+    EXPECT_NEAR(hv, hv0, 0.05) << name;
+    EXPECT_NEAR(m, m0, 0.05 * m0) << name;
+    EXPECT_NEAR(width, width0, 0.1) << name;
+    br->signal(SIGTERM);
+    ASSERT_EQ(br->wait(std::chrono::seconds(10)), 0) << br->output();
+  }
+}

@@ -9,6 +9,7 @@
 #include "analysis/direction.hpp"
 #include "analysis/population.hpp"
 #include "analysis/regression.hpp"
+#include "analysis/velocity_filter.hpp"
 #include "common/rotation.hpp"
 
 using namespace eyeplant;
@@ -273,4 +274,39 @@ TEST(Regression, ListingPlaneIntervalsHoldTheTruePlane) {
   EXPECT_GT(all.se_alpha, 0.0);
   EXPECT_NEAR(few.se_alpha / all.se_alpha, 2.0, 1e-9);  // sqrt(40 / 10)
   EXPECT_GT(few.ci95_beta[1] - few.ci95_beta[0], all.ci95_beta[1] - all.ci95_beta[0]);
+}
+
+// Savitzky-Golay (core/analysis/velocity_filter): a polynomial of the filter's order comes back exactly, value and
+// derivative, at the ends too; on a noisy sine the derivative is the cosine within a small fraction of its
+// amplitude, where differencing the noisy samples is not.
+TEST(VelocityFilter, PolynomialsComeBackExactlyAndNoisySinesDifferentiate) {
+  const VelocityFilter f{11, 3};
+  std::vector<double> cubic, slope;
+  for (int k = 0; k < 40; ++k) {
+    const double t = k;
+    cubic.push_back(0.5 - 0.2 * t + 0.03 * t * t - 0.001 * t * t * t);
+    slope.push_back(-0.2 + 0.06 * t - 0.003 * t * t);
+  }
+  const auto smooth = savitzky_golay(cubic, f), d = savitzky_golay(cubic, f, 1);
+  for (std::size_t k = 0; k < cubic.size(); ++k) {
+    EXPECT_NEAR(smooth[k], cubic[k], 1e-9) << k;
+    EXPECT_NEAR(d[k], slope[k], 1e-9) << k;
+  }
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  std::vector<double> y;
+  const double w = 2.0 * kPi / 200.0;  // one period in 200 samples
+  for (int k = 0; k < 400; ++k) y.push_back(std::sin(w * k) + noise(rng));
+  const VelocityFilter g{21, 3};
+  const auto dy = savitzky_golay(y, g, 1);
+  double worst_filtered = 0.0, worst_differenced = 0.0;
+  for (int k = 20; k < 380; ++k) {
+    worst_filtered = std::max(worst_filtered, std::abs(dy[k] - w * std::cos(w * k)));
+    worst_differenced = std::max(worst_differenced, std::abs(y[k] - y[k - 1] - w * std::cos(w * k)));
+  }
+  EXPECT_LT(worst_filtered, 0.25 * w);
+  EXPECT_GT(worst_differenced, 0.5 * w);
+  EXPECT_FALSE(velocity_filter_violation({10, 3}).empty());  // even
+  EXPECT_FALSE(velocity_filter_violation({5, 5}).empty());   // order not below the window
+  EXPECT_TRUE(velocity_filter_violation({0, 3}).empty());    // off
 }
