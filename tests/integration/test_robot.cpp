@@ -14,6 +14,10 @@
 #include "bridge/robot_stream.hpp"
 #include "bridge/serial_frame.hpp"
 #include "bridge/serial_port.hpp"
+#include "analysis/population.hpp"
+#include "common/rotation.hpp"
+#include "io/csv.hpp"
+#include "io/saccade_table.hpp"
 #include "process.hpp"
 #include "sim/simulation.hpp"
 
@@ -302,6 +306,25 @@ TEST(Robot, EmulatedFirmwareOverAPseudoTerminalFollowsTheStreamAndIsFoundAgainAf
   EXPECT_TRUE(br->running());
 }
 
+// The noise-free physics of what a robot run's motors held: each saccade of DIR (targets-24: from rest at primary
+// position) replayed with the applied commands of its trajectory file, analysed as a physics run is.
+nlohmann::json replayed_summary(const std::string& dir) {
+  std::vector<SaccadeRecord> records;
+  const PlantModel model(default_plant_params());
+  auto integrator = make_integrator(model);
+  for (const SaccadeRow& row : read_saccade_table(dir)) {
+    const CsvTable t = read_csv(dir + "/trajectories/" + std::to_string(row.index) + ".csv");
+    SaccadeRecord r;
+    r.name = row.name;
+    r.goal = rvec_from_az_el_deg(row.goal_az_deg, row.goal_el_deg);
+    const auto u0 = static_cast<std::size_t>(t.column("u_IR"));
+    for (std::size_t k = 0; k + 1 < t.rows.size(); ++k) r.commands.push_back(Eigen::Map<const Vec6>(&t.rows[k][u0]));
+    r.samples = simulate(*integrator, PlantState::at_rest(r.start), r.commands).samples;
+    records.push_back(std::move(r));
+  }
+  return analyze_saccades(records);
+}
+
 // 021: the analyses of the 24-target set executed on a robot whose orientation sensor is noisy (0.0005 half-rad,
 // 0.06 deg: less than a search coil's), and separately whose velocity sensor is, agree with the noise-free physics
 // once the measured samples go through the velocity filter (Savitzky-Golay, execute's default).
@@ -311,9 +334,6 @@ TEST(Robot, AnalysesOfANoisyRobotAgreeWithThePhysicsThroughTheVelocityFilter) {
   setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 1);
   auto server = start({EYEPLANT_SERVER_BIN, "--id", "s1", "--workers", "1", "--surrogate", EYEPLANT_TEST_SURROGATE}, domain,
                       dir + "/server.log", "ready in domain");
-  const auto physics_run = test::run({EYEPLANT_BIN, "experiment", "targets-24", "--planner", "linear", "--out", dir + "/physics"}, dir + "/physics.log");
-  ASSERT_EQ(physics_run.first, 0) << physics_run.second;
-  const nlohmann::json physics = nlohmann::json::parse(std::ifstream(dir + "/physics/summary.json"));
   for (const auto& [name, noise] : {std::pair<std::string, std::vector<std::string>>{"noise_r", {"--noise-r", "0.0005"}},
                                     {"noise_w", {"--noise-w", "0.05"}}}) {
     auto br = start_bridge(dir, domain, noise);
@@ -322,6 +342,9 @@ TEST(Robot, AnalysesOfANoisyRobotAgreeWithThePhysicsThroughTheVelocityFilter) {
     const auto [rc, out] = test::run(argv, dir + "/" + name + ".log");
     ASSERT_EQ(rc, 0) << out;
     const nlohmann::json robot = nlohmann::json::parse(std::ifstream(dir + "/" + name + "/summary.json"));
+    // against the physics of the commands the robot's motors held (a command lost to the 1 kHz stream under load
+    // changes the movement, not the sensor: that is the stream's business, not the filter's)
+    const nlohmann::json physics = replayed_summary(dir + "/" + name);
     EXPECT_EQ(robot["provenance"]["velocity_filter"]["window_samples"], 21) << name;
     const double hv = robot["hv_velocity_correlation"]["mean"], hv0 = physics["hv_velocity_correlation"]["mean"];
     const double m = robot["main_sequence"]["vpk_times_d_deg"]["m"], m0 = physics["main_sequence"]["vpk_times_d_deg"]["m"];
