@@ -20,7 +20,7 @@ struct ExecuteCmd {
   int filter_window = 21, filter_order = 3;  // 21 ms, cubic: see docs/experiments.md, "Measured data"
   PlanOptions plan;
   unsigned seed = 1;
-  bool json = false;
+  bool json = false, stream = false;
   client::RemoteOptions dds;
 };
 
@@ -47,7 +47,7 @@ nlohmann::json report(const PlanRequest& req, const Saccade& planned_run, const 
                         {"saccade_duration_ms", measured.duration_ms}, {"slack_samples", mm.slack_samples}, {"settles", mm.settles},
                         {"start_error_deg", run.start_error_deg},
                         {"end_vs_plan_deg", rotation_between_deg(on_robot.samples.back().r, planned_run.execution.trajectory.samples.back().r)}}},
-          {"stream", {{"commands_sent", run.stream.commands_sent}, {"commands_missed", run.stream.commands_missed},
+          {"stream", {{"delivery", run.stream.delivery}, {"commands_sent", run.stream.commands_sent}, {"commands_missed", run.stream.commands_missed},
                       {"states_missed", run.stream.states_missed}, {"robot_latency_us", pct(run.stream.robot_latency_us)},
                       {"loop_latency_us", pct(run.stream.loop_latency_us)}, {"send_jitter_us", pct(run.stream.send_jitter_us)},
                       {"bridge_jitter_us", pct(run.stream.bridge_jitter_us)}}}};
@@ -64,6 +64,11 @@ void print_report(const nlohmann::json& j) {
   std::printf("%-22s %12d %12d\n", "slack samples", p["slack_samples"].get<int>(), m["slack_samples"].get<int>());
   std::printf("measured end against the planned end: %.4f deg; start off by %.4f deg\n", m["end_vs_plan_deg"].get<double>(),
               m["start_error_deg"].get<double>());
+  if (s["delivery"] == "trajectory") {
+    std::printf("trajectory: %zu points, every one applied on the bridge's clock; %zu states missed on the way back\n",
+                s["commands_sent"].get<std::size_t>(), s["states_missed"].get<std::size_t>());
+    return;
+  }
   std::printf("stream: %zu commands, %zu missed, %zu states missed; latency to the robot p50 %.0f us p99 %.0f us, round trip p50 %.0f us p99 %.0f us\n",
               s["commands_sent"].get<std::size_t>(), s["commands_missed"].get<std::size_t>(), s["states_missed"].get<std::size_t>(),
               s["robot_latency_us"]["p50"].get<double>(), s["robot_latency_us"]["p99"].get<double>(), s["loop_latency_us"]["p50"].get<double>(),
@@ -86,7 +91,7 @@ void run(const ExecuteCmd& o) {
   auto execute_one = [&](const PlanRequest& req, nlohmann::json* out) {
     const Saccade planned = plan_one(server, req, o.planner);
     if (!planned.ok()) return planned;
-    bridge::RobotRun run = bridge::run_on_robot(robot, req, planned.plan, o.settle_ms);
+    bridge::RobotRun run = bridge::run_on_robot(robot, req, planned.plan, o.settle_ms, o.stream ? bridge::Delivery::Stream : bridge::Delivery::Trajectory);
     if (out) *out = report(req, planned, run);
     return join(planned.plan, std::move(run.execution));
   };
@@ -146,6 +151,8 @@ void add_execute_command(CLI::App& app) {
   cmd->add_option("--bridge-timeout-ms", o->bridge_timeout_ms, "how long to wait for a bridge")->capture_default_str();
   cmd->add_option("--out", o->out, "write the measured trajectory (simulate format, with the applied motor angles)");
   cmd->add_flag("--json", o->json, "print planned against measured as JSON");
+  cmd->add_flag("--stream", o->stream,
+                "stream the commands at 1 kHz from this process's clock instead of sending each plan as one trajectory the bridge plays on its own");
   cmd->add_option("--filter-window", o->filter_window,
                   "--experiment: the Savitzky-Golay window (samples, odd; 0 = off) through which the analyses see the measured samples")
       ->capture_default_str();

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "bridge/clock.hpp"
@@ -97,6 +98,7 @@ class BridgeLoop {
     state_writer_ = Entity(dds_create_writer(p, topics_.state.get(), stream.get(), nullptr), "creating the eye-state writer");
     status_writer_ = Entity(dds_create_writer(p, topics_.status.get(), status_q.get(), nullptr), "creating the robot-status writer");
     control_reader_ = Entity(dds_create_reader(p, topics_.control.get(), control_q.get(), nullptr), "creating the robot-control reader");
+    traj_reader_ = Entity(dds_create_reader(p, topics_.trajectory.get(), control_q.get(), nullptr), "creating the trajectory reader");
     status_.bridge_id = o.id;
     status_.robot = robot_->name();
     status_.u_min = limits_.u_min;
@@ -146,8 +148,10 @@ class BridgeLoop {
     const double t_ms = static_cast<double>(next_ - start_) * 1e-6;
     ++c_.ticks;
     take_control();  // first: an emergency stop acts in this very period
-    const bool have_cmd = take_command();
+    take_trajectories(now);
+    const bool have_cmd = next_command(next_, now - next_ > period_ns());
     const Vec6& u = safety_.update(t_ms, have_cmd ? &fresh_u_ : nullptr);
+    if (safety_.mode() == RobotMode::Fault) abort_trajectory("the robot link failed");
     track_applied_command(have_cmd);
     exchange(u, now);
     publish_states();
@@ -163,11 +167,98 @@ class BridgeLoop {
     wire::take_each<wire::RobotControlMsg>(control_reader_.get(), [&](const wire::RobotControlMsg& m, const dds_sample_info_t& info) {
       if (!info.valid_data) return;
       switch (wire::robot_control_from(m.command).value_or(wire::RobotControl::EmergencyStop)) {  // unknown: the safe side
-        case wire::RobotControl::EmergencyStop: safety_.emergency_stop(); break;
+        case wire::RobotControl::EmergencyStop:
+          safety_.emergency_stop();
+          abort_trajectory("emergency stop");
+          break;
         case wire::RobotControl::Reset: safety_.reset(); break;
-        case wire::RobotControl::Hold: safety_.hold_now(); break;
+        case wire::RobotControl::Hold:
+          safety_.hold_now();
+          abort_trajectory("hold");
+          break;
       }
     });
+  }
+
+  // Why a trajectory cannot be played (it is checked whole before its first point), or empty.
+  std::string trajectory_violation(const wire::MotorTrajectory& t) const {
+    if (safety_.mode() == RobotMode::Estop) return "the robot is in emergency stop (reset it first)";
+    if (std::abs(t.period_ms - limits_.period_ms) > 1e-9)
+      return "its period is " + std::to_string(t.period_ms) + " ms, the bridge's " + std::to_string(limits_.period_ms) + " ms";
+    if (t.points.empty()) return "it has no points";
+    if (t.lead_ms < 0 || t.lead_ms >= limits_.hold_timeout_ms)
+      return "its lead must be 0 to " + std::to_string(limits_.hold_timeout_ms - 1) + " ms (below the hold timeout)";
+    const double step = limits_.max_slew * limits_.period_ms * 1e-3 * (1.0 + 1e-9);
+    for (std::size_t k = 0; k < t.points.size(); ++k) {
+      const Vec6& u = t.points[k];
+      if (!u.allFinite()) return "point " + std::to_string(k) + " is not finite";
+      if (u.minCoeff() < limits_.u_min || u.maxCoeff() > limits_.u_max)
+        return "point " + std::to_string(k) + " leaves the motor range [" + std::to_string(limits_.u_min) + ", " + std::to_string(limits_.u_max) + "] rad";
+      if (k > 0 && (u - t.points[k - 1]).cwiseAbs().maxCoeff() > step) return "point " + std::to_string(k) + " steps faster than the slew limit";
+    }
+    return {};
+  }
+
+  // A newer trajectory preempts the current one; one that fails the checks stops it too (the motors keep their
+  // last command until the hold timeout brings the hold), and the status says why.
+  void take_trajectories(std::int64_t now) {
+    wire::take_each<wire::MotorTrajectoryMsg>(traj_reader_.get(), [&](const wire::MotorTrajectoryMsg& m, const dds_sample_info_t& info) {
+      if (!info.valid_data) return;
+      wire::MotorTrajectory t = wire::motor_trajectory_from(m);
+      traj_id_ = t.id;
+      traj_point_ = 0;
+      if (const std::string why = trajectory_violation(t); !why.empty()) {
+        spdlog::warn("trajectory {} refused: {}", t.id, why);
+        traj_state_ = wire::TrajectoryState::Refused;
+        traj_msg_ = why;
+        control_ = wire::RobotControlSource::Stream;
+        traj_.reset();
+      } else {
+        traj_state_ = wire::TrajectoryState::Waiting;
+        traj_msg_.clear();
+        control_ = wire::RobotControlSource::Trajectory;
+        traj_start_ = now + static_cast<std::int64_t>(t.lead_ms) * 1000000LL;
+        traj_ = std::move(t);
+      }
+      publish_status();
+    });
+  }
+
+  void abort_trajectory(const std::string& why) {
+    if (traj_state_ != wire::TrajectoryState::Waiting && traj_state_ != wire::TrajectoryState::Playing) return;
+    traj_state_ = wire::TrajectoryState::Aborted;
+    traj_msg_ = why + " at point " + std::to_string(traj_point_);
+    control_ = wire::RobotControlSource::Stream;
+    traj_.reset();
+    publish_status();
+  }
+
+  // This period's command: the trajectory's point when one plays (a stream command meanwhile is ignored and
+  // counted), its last point once it is done (until a stream command takes over), else the stream's newest.
+  bool next_command(std::int64_t tick_ns, bool late) {
+    const bool streamed = take_command();
+    if (control_ != wire::RobotControlSource::Trajectory || !traj_) return streamed;
+    if (streamed && traj_state_ == wire::TrajectoryState::Done) {
+      control_ = wire::RobotControlSource::Stream;
+      traj_.reset();
+      return true;
+    }
+    if (streamed) ++ignored_;
+    if (traj_state_ == wire::TrajectoryState::Waiting && tick_ns >= traj_start_) traj_state_ = wire::TrajectoryState::Playing;
+    if (traj_state_ == wire::TrajectoryState::Waiting) return false;
+    const std::size_t k = traj_state_ == wire::TrajectoryState::Playing ? traj_point_ : traj_->points.size() - 1;
+    fresh_u_ = traj_->points[k];
+    for (int i = 0; i < 6; ++i) cmd_.u[i] = fresh_u_(i);
+    cmd_.sequence_number = traj_->first_sequence + k;
+    cmd_.stamp_ns = traj_->stamp_ns;
+    if (traj_state_ == wire::TrajectoryState::Playing) {
+      if (late) ++traj_late_;
+      if (++traj_point_ == traj_->points.size()) {
+        traj_state_ = wire::TrajectoryState::Done;
+        publish_status();
+      }
+    }
+    return true;
   }
 
   // The newest command (keep last 1): sequence gaps are missed commands.
@@ -177,8 +268,10 @@ class BridgeLoop {
       if (!info.valid_data) return;
       have = true;
       ++c_.received;
+      if (info.publication_handle != last_writer_) last_seq_ = 0;  // a new controller: its own sequence
+      last_writer_ = info.publication_handle;
       if (last_seq_ > 0 && m.sequence_number > last_seq_ + 1) c_.missed += m.sequence_number - last_seq_ - 1;
-      last_seq_ = m.sequence_number;  // a restarted writer begins again at 1
+      last_seq_ = m.sequence_number;
       if (wire::now_ns() - m.stamp_ns > 2 * period_ns()) ++c_.late;
       cmd_ = m;
       fresh_u_ = wire::motor_command_u(m);
@@ -257,6 +350,13 @@ class BridgeLoop {
     dds_requested_deadline_missed_status_t dl{};
     dds_get_requested_deadline_missed_status(cmd_reader_.get(), &dl);
     status_.deadline_missed = dl.total_count;
+    status_.control = control_;
+    status_.trajectory_id = traj_id_;
+    status_.trajectory_state = traj_state_;
+    status_.trajectory_point = traj_point_;
+    status_.trajectory_message = traj_msg_;
+    status_.trajectory_points_late = traj_late_;
+    status_.stream_commands_ignored = ignored_;
     const wire::RobotStatusMsg m = wire::robot_status_msg(status_);
     dds_write(status_writer_.get(), &m);
   }
@@ -283,7 +383,14 @@ class BridgeLoop {
   Recorder rec_;
   wire::Participant participant_;
   wire::RobotTopics topics_;
-  Entity cmd_reader_, state_writer_, status_writer_, control_reader_;
+  Entity cmd_reader_, state_writer_, status_writer_, control_reader_, traj_reader_;
+  std::optional<wire::MotorTrajectory> traj_;
+  wire::RobotControlSource control_ = wire::RobotControlSource::Stream;
+  wire::TrajectoryState traj_state_ = wire::TrajectoryState::None;
+  std::string traj_msg_;
+  std::size_t traj_point_ = 0;
+  std::int64_t traj_start_ = 0;
+  std::uint64_t traj_id_ = 0, traj_late_ = 0, ignored_ = 0;
   wire::RobotStatusInfo status_;
   Counters c_;
   std::string fault_;
@@ -292,6 +399,7 @@ class BridgeLoop {
   std::vector<RobotMeasurement> got_;
   std::int64_t start_ = 0, next_ = 0, last_state_ = 0, current_stamp_ = 0;
   std::uint64_t last_seq_ = 0, current_seq_ = 0, state_seq_ = 0;
+  dds_instance_handle_t last_writer_ = 0;
   RobotMode last_mode_ = RobotMode::Hold;
 };
 }  // namespace

@@ -61,12 +61,23 @@ StreamStats stream_stats(const std::vector<SentCommand>& sent, const std::vector
   return st;
 }
 
-RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const Plan& plan, int settle_ms) {
+RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const Plan& plan, int settle_ms, Delivery delivery) {
   if (!plan.ok() || plan.commands.empty()) throw std::invalid_argument("run_on_robot: the plan failed; there is nothing to execute");
   robot.take_states();  // what came before is not this run's
   const std::vector<Vec6> settle(static_cast<std::size_t>(std::max(1, settle_ms)), plan.rest_start);
-  robot.stream(settle);
-  const std::vector<SentCommand> sent = robot.stream(plan.commands);
+  std::vector<SentCommand> sent;
+  if (delivery == Delivery::Stream) {
+    robot.stream(settle);
+    sent = robot.stream(plan.commands);
+  } else {  // the settle and the plan as one trajectory; the plan's points are the commands measured against
+    std::vector<Vec6> points = settle;
+    points.insert(points.end(), plan.commands.begin(), plan.commands.end());
+    sent = robot.send_trajectory(points);
+    sent.erase(sent.begin(), sent.begin() + static_cast<std::ptrdiff_t>(settle.size()));
+    const wire::RobotStatusInfo st = robot.wait_for_trajectory(std::chrono::milliseconds(static_cast<long>(points.size()) + 5000));
+    if (st.trajectory_state != wire::TrajectoryState::Done)
+      throw std::runtime_error(std::string("the bridge ") + wire::trajectory_state_name(st.trajectory_state) + " the trajectory: " + st.trajectory_message);
+  }
   std::this_thread::sleep_for(std::chrono::milliseconds(30));  // the last states on their way
   const std::vector<MeasuredState> states = robot.take_states();
 
@@ -76,21 +87,41 @@ RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const Plan& pl
   const std::size_t none = states.size();
   std::size_t begin = none, end = none;
   for (std::size_t k = 0; k < states.size() && end == none; ++k) {
-    if (begin == none && states[k].command_sequence >= first) begin = k;
+    if (begin == none && states[k].command_sequence >= first && states[k].command_sequence <= last) begin = k;
     if (states[k].command_sequence == last) end = k + 1;
   }
   if (begin == none || end == none)
     throw std::runtime_error("of " + std::to_string(states.size()) + " robot states received, none shows the plan's commands " +
                              std::to_string(first) + ".." + std::to_string(last) + " applied (is the bridge in hold or emergency stop?)");
   const std::size_t from = begin > 0 ? begin - 1 : begin;
+  // one sample per robot period, by the states' sequence numbers: a state lost on the way here is filled in
+  // between its neighbours (and counted in states_missed), so that the samples stay 1 ms apart
+  auto& samples = run.execution.trajectory.samples;
   for (std::size_t k = from; k < end; ++k) {
-    run.execution.trajectory.samples.push_back(to_sample(states[k], static_cast<double>(k - from)));
+    if (k > from)
+      for (std::uint64_t gap = states[k - 1].sequence + 1; gap < states[k].sequence; ++gap) {
+        const double a = static_cast<double>(gap - states[k - 1].sequence) / static_cast<double>(states[k].sequence - states[k - 1].sequence);
+        MeasuredState mid = states[k - 1];
+        mid.r = (1.0 - a) * states[k - 1].r + a * states[k].r;
+        mid.w = (1.0 - a) * states[k - 1].w + a * states[k].w;
+        mid.motor = (1.0 - a) * states[k - 1].motor + a * states[k].motor;
+        mid.tension = (1.0 - a) * states[k - 1].tension + a * states[k].tension;
+        samples.push_back(to_sample(mid, static_cast<double>(samples.size())));
+        run.execution.applied.push_back(mid.motor);
+      }
+    samples.push_back(to_sample(states[k], static_cast<double>(samples.size())));
     if (k > from) run.execution.applied.push_back(states[k].motor);
   }
   run.start_error_deg = rotation_between_deg(states[from].r, req.start);
   run.execution.metrics = measure_run(run.execution.trajectory, req.goal, 1.0);
 
   run.stream = stream_stats(sent, states);
+  if (delivery == Delivery::Trajectory) {  // the bridge applied every point on its own clock (it said done)
+    run.stream = StreamStats{};
+    run.stream.delivery = "trajectory";
+    run.stream.commands_sent = sent.size();
+    run.stream.states_missed = stream_stats(sent, states).states_missed;
+  }
   return run;
 }
 

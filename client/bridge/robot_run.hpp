@@ -4,6 +4,8 @@
 #pragma once
 
 #include "bridge/robot_stream.hpp"
+
+#include <string>
 #include "planners/saccade.hpp"
 
 namespace eyeplant::bridge {
@@ -13,6 +15,7 @@ struct Percentiles {
   double p50 = 0.0, p99 = 0.0, max = 0.0;
 };
 struct StreamStats {
+  std::string delivery = "stream";  // or "trajectory": then the latencies are left at zero (the bridge times each point)
   std::size_t commands_sent = 0;
   std::size_t commands_missed = 0;  // commands no state shows the robot applied
   std::size_t states_missed = 0;    // gaps in the state sequence
@@ -31,7 +34,12 @@ struct RobotRun {
   StreamStats stream;              // of the plan's commands
 };
 
-// `plan` must be ok; `settle_ms` of the start pretension come first.
-RobotRun run_on_robot(RobotStream& robot, const PlanRequest& request, const Plan& plan, int settle_ms);
+// How the commands reach the robot: one trajectory the bridge plays on its own clock (the default), or the 1 kHz
+// stream of our own clock (live use; a period's command lost to scheduling is lost).
+enum class Delivery { Trajectory, Stream };
+
+// `plan` must be ok; `settle_ms` of the start pretension come first. Throws with the bridge's sentence when it
+// refuses or aborts the trajectory.
+RobotRun run_on_robot(RobotStream& robot, const PlanRequest& request, const Plan& plan, int settle_ms, Delivery delivery = Delivery::Trajectory);
 
 }  // namespace eyeplant::bridge

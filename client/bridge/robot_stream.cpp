@@ -1,5 +1,6 @@
 #include "bridge/robot_stream.hpp"
 
+#include <random>
 #include <stdexcept>
 
 #include "bridge/clock.hpp"
@@ -11,7 +12,13 @@ using wire::Entity;
 using wire::Qos;
 }  // namespace
 
-RobotStream::RobotStream(dds_domainid_t domain, const std::string& dds_config) : participant_(domain, dds_config), topics_(participant_.get()) {
+RobotStream::RobotStream(dds_domainid_t domain, const std::string& dds_config)
+    : participant_(domain, dds_config), topics_(participant_.get()) {
+  // sequence numbers and trajectory ids unique across the controllers a bridge sees: a state's command_sequence
+  // then names a command of this process only
+  std::random_device seed;
+  next_sequence_ = (static_cast<std::uint64_t>(seed()) << 24) + 1;
+  next_trajectory_ = (static_cast<std::uint64_t>(seed()) << 24) + 1;
   Qos stream, status_q, control_q;
   wire::set_stream_qos(stream.get());
   wire::set_robot_status_qos(status_q.get(), 2000);
@@ -21,6 +28,7 @@ RobotStream::RobotStream(dds_domainid_t domain, const std::string& dds_config) :
   state_reader_ = Entity(dds_create_reader(p, topics_.state.get(), stream.get(), nullptr), "creating the eye-state reader");
   status_reader_ = Entity(dds_create_reader(p, topics_.status.get(), status_q.get(), nullptr), "creating the robot-status reader");
   control_writer_ = Entity(dds_create_writer(p, topics_.control.get(), control_q.get(), nullptr), "creating the robot-control writer");
+  traj_writer_ = Entity(dds_create_writer(p, topics_.trajectory.get(), control_q.get(), nullptr), "creating the trajectory writer");
   waitset_ = Entity(dds_create_waitset(p), "creating a waitset");
   guard_ = Entity(dds_create_guardcondition(p), "creating a guard condition");
   read_cond_ = Entity(dds_create_readcondition(state_reader_.get(), DDS_ANY_STATE), "creating a read condition");
@@ -61,11 +69,44 @@ wire::RobotStatusInfo RobotStream::wait_for_bridge(std::chrono::milliseconds tim
   const auto until = std::chrono::steady_clock::now() + timeout;
   for (;;) {
     const auto st = status();
-    if (st && wire::matched_readers(cmd_writer_.get()) > 0 && wire::matched_readers(control_writer_.get()) > 0) return *st;
+    if (st && wire::matched_readers(cmd_writer_.get()) > 0 && wire::matched_readers(control_writer_.get()) > 0 &&
+        wire::matched_readers(traj_writer_.get()) > 0)
+      return *st;
     if (std::chrono::steady_clock::now() > until)
       throw std::runtime_error("no robot bridge answered within " + std::to_string(timeout.count()) +
                                " ms (is `eyeplant bridge` running in this DDS domain?)");
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+std::vector<SentCommand> RobotStream::send_trajectory(std::span<const Vec6> points, std::chrono::milliseconds lead, double period_ms) {
+  wire::MotorTrajectory t;
+  t.id = next_trajectory_++;
+  t.first_sequence = next_sequence_;
+  t.stamp_ns = wire::now_ns();
+  t.lead_ms = static_cast<int32_t>(lead.count());
+  t.period_ms = period_ms;
+  t.points.assign(points.begin(), points.end());
+  const wire::MotorTrajectoryOut out = wire::motor_trajectory_msg(t);
+  wire::check(dds_write(traj_writer_.get(), &out.msg), "sending a trajectory");
+  std::vector<SentCommand> sent(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k) sent[k] = {t.first_sequence + k, t.stamp_ns, 0, 0};
+  next_sequence_ += points.size();
+  last_trajectory_ = t.id;
+  return sent;
+}
+
+wire::RobotStatusInfo RobotStream::wait_for_trajectory(std::chrono::milliseconds timeout) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  for (;;) {
+    const auto st = status();
+    if (st && st->trajectory_id == last_trajectory_ && st->trajectory_state != wire::TrajectoryState::Waiting &&
+        st->trajectory_state != wire::TrajectoryState::Playing && st->trajectory_state != wire::TrajectoryState::None)
+      return *st;
+    if (std::chrono::steady_clock::now() > until)
+      throw std::runtime_error("the bridge did not finish trajectory " + std::to_string(last_trajectory_) + " within " +
+                               std::to_string(timeout.count()) + " ms");
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
 }
 

@@ -48,6 +48,13 @@ class RobotStream {
   std::vector<SentCommand> stream(std::span<const Vec6> u, std::chrono::microseconds period = std::chrono::microseconds(1000));
   void control(wire::RobotControl command);
 
+  // Sends `points` as one trajectory for the bridge to play on its own clock, its first point `lead` after the
+  // bridge receives it; returns its points as the commands they are reported under (sequence numbers continue the
+  // stream's). wait_for_trajectory: the status once the last one sent is done, aborted or refused.
+  std::vector<SentCommand> send_trajectory(std::span<const Vec6> points, std::chrono::milliseconds lead = std::chrono::milliseconds(20),
+                                           double period_ms = 1.0);
+  wire::RobotStatusInfo wait_for_trajectory(std::chrono::milliseconds timeout);
+
   // Every state received since the last call (in arrival order).
   std::vector<MeasuredState> take_states();
 
@@ -56,8 +63,8 @@ class RobotStream {
 
   wire::Participant participant_;
   wire::RobotTopics topics_;
-  wire::Entity cmd_writer_, state_reader_, read_cond_, status_reader_, control_writer_, waitset_, guard_;
-  std::uint64_t next_sequence_ = 1, control_sequence_ = 1;
+  wire::Entity cmd_writer_, state_reader_, read_cond_, status_reader_, control_writer_, traj_writer_, waitset_, guard_;
+  std::uint64_t next_sequence_ = 1, control_sequence_ = 1, next_trajectory_ = 1, last_trajectory_ = 0;
   std::mutex mu_;
   std::vector<MeasuredState> states_;
   std::array<std::int64_t, 32> recent_stamps_{};  // of the newest states, CLOCK_REALTIME

@@ -105,6 +105,20 @@ RobotStatusMsg robot_status_msg(const RobotStatusInfo& s) {
   m.frames_rejected = s.frames_rejected;
   m.overruns = s.overruns;
   m.deadline_missed = s.deadline_missed;
+  m.control = s.control == RobotControlSource::Trajectory ? eyeplant_msg_dds__CONTROL_TRAJECTORY : eyeplant_msg_dds__CONTROL_STREAM;
+  m.trajectory_id = s.trajectory_id;
+  m.trajectory_point = s.trajectory_point;
+  m.trajectory_points_late = s.trajectory_points_late;
+  m.stream_commands_ignored = s.stream_commands_ignored;
+  copy_string(m.trajectory_message, s.trajectory_message);
+  switch (s.trajectory_state) {
+    case TrajectoryState::None: m.trajectory_state = eyeplant_msg_dds__TRAJECTORY_NONE; break;
+    case TrajectoryState::Waiting: m.trajectory_state = eyeplant_msg_dds__TRAJECTORY_WAITING; break;
+    case TrajectoryState::Playing: m.trajectory_state = eyeplant_msg_dds__TRAJECTORY_PLAYING; break;
+    case TrajectoryState::Done: m.trajectory_state = eyeplant_msg_dds__TRAJECTORY_DONE; break;
+    case TrajectoryState::Aborted: m.trajectory_state = eyeplant_msg_dds__TRAJECTORY_ABORTED; break;
+    case TrajectoryState::Refused: m.trajectory_state = eyeplant_msg_dds__TRAJECTORY_REFUSED; break;
+  }
   return m;
 }
 
@@ -135,7 +149,64 @@ RobotStatusInfo robot_status_from(const RobotStatusMsg& m) {
   s.frames_rejected = m.frames_rejected;
   s.overruns = m.overruns;
   s.deadline_missed = m.deadline_missed;
+  s.control = m.control == eyeplant_msg_dds__CONTROL_TRAJECTORY ? RobotControlSource::Trajectory : RobotControlSource::Stream;
+  s.trajectory_id = m.trajectory_id;
+  s.trajectory_point = m.trajectory_point;
+  s.trajectory_points_late = m.trajectory_points_late;
+  s.stream_commands_ignored = m.stream_commands_ignored;
+  s.trajectory_message = read_string(m.trajectory_message);
+  switch (m.trajectory_state) {
+    case eyeplant_msg_dds__TRAJECTORY_NONE: s.trajectory_state = TrajectoryState::None; break;
+    case eyeplant_msg_dds__TRAJECTORY_WAITING: s.trajectory_state = TrajectoryState::Waiting; break;
+    case eyeplant_msg_dds__TRAJECTORY_PLAYING: s.trajectory_state = TrajectoryState::Playing; break;
+    case eyeplant_msg_dds__TRAJECTORY_DONE: s.trajectory_state = TrajectoryState::Done; break;
+    case eyeplant_msg_dds__TRAJECTORY_ABORTED: s.trajectory_state = TrajectoryState::Aborted; break;
+    case eyeplant_msg_dds__TRAJECTORY_REFUSED: s.trajectory_state = TrajectoryState::Refused; break;
+    default: throw std::invalid_argument("the bridge reports a trajectory state this client does not know (" + std::to_string(m.trajectory_state) + ")");
+  }
   return s;
+}
+
+const char* trajectory_state_name(TrajectoryState s) {
+  switch (s) {
+    case TrajectoryState::None: return "none";
+    case TrajectoryState::Waiting: return "waiting";
+    case TrajectoryState::Playing: return "playing";
+    case TrajectoryState::Done: return "done";
+    case TrajectoryState::Aborted: return "aborted";
+    case TrajectoryState::Refused: return "refused";
+  }
+  return "unknown";
+}
+
+MotorTrajectoryOut motor_trajectory_msg(const MotorTrajectory& t) {
+  if (t.points.size() > kMaxTrajectoryPoints)
+    throw std::invalid_argument("a trajectory holds at most " + std::to_string(kMaxTrajectoryPoints) + " points (" + std::to_string(t.points.size()) + " given)");
+  MotorTrajectoryOut out;
+  out.points.resize(t.points.size());
+  for (std::size_t k = 0; k < t.points.size(); ++k)
+    for (int i = 0; i < 6; ++i) out.points[k].u[i] = t.points[k](i);
+  out.msg.id = t.id;
+  out.msg.first_sequence = t.first_sequence;
+  out.msg.stamp_ns = t.stamp_ns;
+  out.msg.lead_ms = t.lead_ms;
+  out.msg.period_ms = t.period_ms;
+  out.msg.points._length = out.msg.points._maximum = static_cast<uint32_t>(out.points.size());
+  out.msg.points._buffer = out.points.empty() ? nullptr : out.points.data();
+  out.msg.points._release = false;
+  return out;
+}
+
+MotorTrajectory motor_trajectory_from(const MotorTrajectoryMsg& m) {
+  MotorTrajectory t;
+  t.id = m.id;
+  t.first_sequence = m.first_sequence;
+  t.stamp_ns = m.stamp_ns;
+  t.lead_ms = m.lead_ms;
+  t.period_ms = m.period_ms;
+  t.points.reserve(m.points._length);
+  for (uint32_t k = 0; k < m.points._length; ++k) t.points.push_back(Eigen::Map<const Vec6>(m.points._buffer[k].u));
+  return t;
 }
 
 RobotControlMsg robot_control_msg(RobotControl c, std::uint64_t sequence, std::int64_t stamp_ns) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "robot/emulated_robot.hpp"
 #include "robot/safety.hpp"
@@ -34,6 +35,11 @@ struct EyeState {
 EyeStateMsg eye_state_msg(std::uint64_t sequence, std::int64_t stamp_ns, const RobotMeasurement& m);
 EyeState eye_state_from(const EyeStateMsg& m);
 
+// What the motors follow, and where a trajectory is (the status's control and trajectory_state).
+enum class RobotControlSource { Stream, Trajectory };
+enum class TrajectoryState { None, Waiting, Playing, Done, Aborted, Refused };
+const char* trajectory_state_name(TrajectoryState s);
+
 struct RobotStatusInfo {
   std::string bridge_id, robot, fault;
   RobotMode mode = RobotMode::Hold;
@@ -42,11 +48,35 @@ struct RobotStatusInfo {
   Vec6 hold = Vec6::Zero();
   std::uint64_t ticks = 0, commands_received = 0, commands_missed = 0, commands_late = 0, commands_rejected = 0, range_clamps = 0,
                 slew_clamps = 0, holds = 0, states_published = 0, states_missed = 0, frames_rejected = 0, overruns = 0, deadline_missed = 0;
+  RobotControlSource control = RobotControlSource::Stream;
+  std::uint64_t trajectory_id = 0, trajectory_point = 0, trajectory_points_late = 0, stream_commands_ignored = 0;
+  TrajectoryState trajectory_state = TrajectoryState::None;
+  std::string trajectory_message;
 };
 RobotStatusMsg robot_status_msg(const RobotStatusInfo& s);
 // Throws std::invalid_argument for a mode this side does not know (a newer bridge's).
 RobotStatusInfo robot_status_from(const RobotStatusMsg& m);
 
 RobotControlMsg robot_control_msg(RobotControl c, std::uint64_t sequence, std::int64_t stamp_ns);
+
+// A trajectory: point k is applied in the k-th period from its start and reported as command first_sequence + k.
+struct MotorTrajectory {
+  std::uint64_t id = 0, first_sequence = 0;
+  std::int64_t stamp_ns = 0;
+  int32_t lead_ms = 0;
+  double period_ms = 1.0;
+  std::vector<Vec6> points;
+};
+inline constexpr std::size_t kMaxTrajectoryPoints = 20000;
+struct MotorTrajectoryOut {
+  MotorTrajectoryMsg msg{};
+  std::vector<eyeplant_srv_dds__MotorCommand> points;
+  MotorTrajectoryOut() = default;
+  MotorTrajectoryOut(MotorTrajectoryOut&&) = default;
+  MotorTrajectoryOut(const MotorTrajectoryOut&) = delete;
+};
+// Throws std::invalid_argument beyond kMaxTrajectoryPoints points.
+MotorTrajectoryOut motor_trajectory_msg(const MotorTrajectory& t);
+MotorTrajectory motor_trajectory_from(const MotorTrajectoryMsg& m);
 
 }  // namespace eyeplant::wire

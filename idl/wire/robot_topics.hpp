@@ -10,11 +10,13 @@ using MotorCommandMsg = eyeplant_msg_dds__MotorCommand_;
 using EyeStateMsg = eyeplant_msg_dds__EyeState_;
 using RobotStatusMsg = eyeplant_msg_dds__RobotStatus_;
 using RobotControlMsg = eyeplant_msg_dds__RobotControl_;
+using MotorTrajectoryMsg = eyeplant_msg_dds__MotorTrajectory_;
 
 inline constexpr const char* kMotorCommandTopic = "rt/eyeplant/robot/motor_command";
 inline constexpr const char* kEyeStateTopic = "rt/eyeplant/robot/eye_state";
 inline constexpr const char* kRobotStatusTopic = "rt/eyeplant/robot/status";
 inline constexpr const char* kRobotControlTopic = "rt/eyeplant/robot/control";
+inline constexpr const char* kMotorTrajectoryTopic = "rt/eyeplant/robot/trajectory";
 
 // A stalled stream is seen within this many milliseconds (five periods at 1 kHz).
 inline constexpr int kStreamDeadlineMs = 5;
@@ -23,10 +25,11 @@ inline constexpr int kStreamDeadlineMs = 5;
 void set_stream_qos(dds_qos_t* q);
 // Robot status: reliable, transient-local, keep last 1, with a liveliness lease. Control: reliable, keep all.
 void set_robot_status_qos(dds_qos_t* q, int lease_ms);
-void set_robot_control_qos(dds_qos_t* q);
+void set_robot_control_qos(dds_qos_t* q);  // also the trajectories'
+
 
 struct RobotTopics {
-  Entity command, state, status, control;
+  Entity command, state, status, control, trajectory;
   explicit RobotTopics(dds_entity_t participant);
 };
 

@@ -1,15 +1,19 @@
-// The robot loop for a minute at 1 kHz (printed figures, not pass/fail): `eyeplant bridge` with the emulated
-// robot as its own process, this process streaming motor commands on its own 1 kHz clock (phase-locked to the
-// bridge's) and taking every eye state. Reported: period jitter of both clocks, command-to-measured-state
-// latency (to the robot, and back to us), missed commands and states by sequence number, the bridge's counters.
-//   build/bin/eyeplant_bench_bridge [--seconds 60] [--realtime]
+// The robot loop at 1 kHz in both modes, one after the other (printed figures, not pass/fail): `eyeplant bridge`
+// with the emulated robot as its own process; first this process streams motor commands on its own 1 kHz clock
+// (phase-locked to the bridge's), then sends the same commands as trajectories the bridge plays on its clock.
+// Reported: period jitter, command-to-measured-state latency (stream), missed commands and states, the bridge's
+// counters. --load keeps two threads of this process busy throughout (a loaded 2-core machine).
+//   build/bin/eyeplant_bench_bridge [--seconds 60] [--realtime] [--load]
 #include <signal.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <atomic>
+#include <span>
 #include <thread>
+#include <vector>
 
 #include "process.hpp"
 #include "bridge/robot_run.hpp"
@@ -18,15 +22,23 @@ using namespace eyeplant;
 
 int main(int argc, char** argv) {
   double seconds = 60.0;
-  bool realtime = false;
+  bool realtime = false, load = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) seconds = std::stod(argv[++i]);
     else if (!std::strcmp(argv[i], "--realtime")) realtime = true;
+    else if (!std::strcmp(argv[i], "--load")) load = true;
     else {
-      std::fprintf(stderr, "usage: %s [--seconds S] [--realtime]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--seconds S] [--realtime] [--load]\n", argv[0]);
       return 2;
     }
   }
+  std::atomic<bool> busy{load};
+  std::vector<std::thread> loaders;
+  for (int k = 0; k < (load ? 2 : 0); ++k)
+    loaders.emplace_back([&busy] {
+      volatile double x = 1.0;
+      while (busy) x = x * 1.0000001 + 1e-9;
+    });
   const int domain = 141;
   const std::string dir = test::test_dir("bench_bridge");
   std::vector<std::string> args = {EYEPLANT_BIN, "bridge", "--domain", std::to_string(domain), "--dds-config", EYEPLANT_DDS_CONFIG,
@@ -65,6 +77,34 @@ int main(int argc, char** argv) {
                 static_cast<unsigned long long>(status->ticks), static_cast<unsigned long long>(status->overruns),
                 static_cast<unsigned long long>(status->commands_missed), static_cast<unsigned long long>(status->commands_late),
                 static_cast<unsigned long long>(status->deadline_missed));
+
+  // the same commands as trajectories of at most 20 000 points, each sent once the last is done
+  std::printf("\nthe same %zu commands as trajectories played on the bridge's clock%s ...\n", n, load ? " (loaded)" : "");
+  robot.take_states();
+  const auto before = robot.status();
+  std::size_t played = 0, refused = 0;
+  std::vector<bridge::SentCommand> all;
+  for (std::size_t from = 0; from < n; from += wire::kMaxTrajectoryPoints) {
+    const std::size_t to = std::min(n, from + wire::kMaxTrajectoryPoints);
+    const auto part = robot.send_trajectory(std::span<const Vec6>(u.data() + from, to - from));
+    all.insert(all.end(), part.begin(), part.end());
+    const auto done = robot.wait_for_trajectory(std::chrono::milliseconds(static_cast<long>(to - from) + 10000));
+    if (done.trajectory_state == wire::TrajectoryState::Done) played += done.trajectory_point;
+    else ++refused;
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const auto tstates = robot.take_states();
+  const bridge::StreamStats t = bridge::stream_stats(all, tstates);
+  const auto after = robot.status();
+  std::printf("  points applied by the bridge: %zu of %zu (%zu trajectories not done)\n", played, n, refused);
+  line("period jitter, bridge (|state interval - 1 ms|)", t.bridge_jitter_us);
+  std::printf("  points no state shows applied: %zu (states lost on the way back: %zu)\n", t.commands_missed, t.states_missed);
+  if (before && after)
+    std::printf("  bridge: %llu overruns, %llu points applied late (in a period that started late)\n",
+                static_cast<unsigned long long>(after->overruns - before->overruns),
+                static_cast<unsigned long long>(after->trajectory_points_late - before->trajectory_points_late));
+  busy = false;
+  for (auto& l : loaders) l.join();
   std::printf("goal: none missed and p99 latency (to the robot) under 1000 us on an idle 2-core machine\n");
   br.signal(SIGTERM);
   br.wait(std::chrono::seconds(10));

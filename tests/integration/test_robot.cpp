@@ -358,3 +358,102 @@ TEST(Robot, AnalysesOfANoisyRobotAgreeWithThePhysicsThroughTheVelocityFilter) {
     ASSERT_EQ(br->wait(std::chrono::seconds(10)), 0) << br->output();
   }
 }
+
+// 021: a trajectory is played on the bridge's own clock: an emergency stop mid-way acts within a period (as in
+// stream mode) and aborts it at the point reached; a trajectory that fails the checks is refused with why; a
+// stream command while one plays is ignored and counted.
+TEST(Robot, TrajectoryPlaysOnTheBridgeClockAndAnEmergencyStopAbortsItWithinAPeriod) {
+  const std::string dir = test::test_dir("robot_trajectory");
+  const int domain = 128;
+  auto br = start_bridge(dir, domain, {});
+  bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
+  const Vec6 hold = hold_of(r.wait_for_bridge(std::chrono::seconds(20)));
+  Vec6 u = hold;
+  u(MR) += 0.5;
+  Vec6 far = hold;
+  far(LR) += 3.0;  // one period: 3 rad, beyond the 1.5 rad slew of a period
+  r.send_trajectory(std::vector<Vec6>{hold, far});
+  const auto refused = r.wait_for_trajectory(std::chrono::seconds(5));
+  EXPECT_EQ(refused.trajectory_state, wire::TrajectoryState::Refused);
+  EXPECT_NE(refused.trajectory_message.find("point 1 steps faster than the slew limit"), std::string::npos) << refused.trajectory_message;
+
+  r.take_states();
+  r.send_trajectory(std::vector<Vec6>(2000, u));
+  std::this_thread::sleep_for(std::chrono::milliseconds(250));
+  r.stream(std::vector<Vec6>(5, hold));  // the stream cannot take over a trajectory by accident
+  const std::int64_t estop_ns = wire::now_ns();
+  r.control(wire::RobotControl::EmergencyStop);
+  const auto aborted = r.wait_for_trajectory(std::chrono::seconds(5));
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_EQ(aborted.trajectory_state, wire::TrajectoryState::Aborted);
+  EXPECT_NE(aborted.trajectory_message.find("emergency stop at point"), std::string::npos) << aborted.trajectory_message;
+  EXPECT_GT(aborted.trajectory_point, 100u);
+  EXPECT_LT(aborted.trajectory_point, 2000u);
+  EXPECT_GE(aborted.stream_commands_ignored, 1u);  // of 5: two in one period, the stream's keep-last-1 keeps the newest
+  EXPECT_LE(aborted.stream_commands_ignored, 5u);
+  std::int64_t at_hold_ns = 0;
+  bool followed_before = false, left_hold_after = false;
+  for (const auto& x : r.take_states()) {
+    const bool at_hold = (x.motor - hold).norm() < 1e-12;
+    if (x.stamp_ns < estop_ns) followed_before = followed_before || std::abs(x.motor(MR) - u(MR)) < 1e-12;
+    else if (at_hold && at_hold_ns == 0) at_hold_ns = x.stamp_ns;
+    else if (at_hold_ns && !at_hold) left_hold_after = true;
+  }
+  EXPECT_TRUE(followed_before);  // the trajectory drove the motors, through the stream commands sent meanwhile
+  ASSERT_GT(at_hold_ns, 0);
+  const double stop_ms = static_cast<double>(at_hold_ns - estop_ns) * 1e-6;
+  std::printf("emergency stop mid-trajectory to the motors at the hold: %.2f ms\n", stop_ms);
+  EXPECT_LT(stop_ms, 20.0);
+  EXPECT_FALSE(left_hold_after);
+  r.send_trajectory(std::vector<Vec6>(10, u));  // refused while the stop latches
+  EXPECT_EQ(r.wait_for_trajectory(std::chrono::seconds(5)).trajectory_state, wire::TrajectoryState::Refused);
+}
+
+// 021: execute sends each plan as one trajectory: with a 2-worker server planning a batch beside it on this
+// 2-core machine, the bridge applies every point of every trajectory (none missed; a point in a period that starts
+// late is applied late, counted), and the recorded run is the physics of what the robot received.
+TEST(Robot, TrajectoriesLoseNoCommandWhileTheServerPlansABatchBeside) {
+  const std::string dir = test::test_dir("robot_busy");
+  const int domain = 129;
+  setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 1);
+  auto server = start({EYEPLANT_SERVER_BIN, "--id", "s1", "--workers", "2", "--surrogate", EYEPLANT_TEST_SURROGATE}, domain,
+                      dir + "/server.log", "ready in domain");
+  auto br = start_bridge(dir, domain, {"--record", dir + "/record.csv"});
+  std::vector<std::string> batch = {EYEPLANT_BIN, "batch", "--experiment", "zero-initial", "--planner", "narx", "--out", dir + "/batch"};
+  for (const auto& a : dds(domain)) batch.push_back(a);
+  Process busy(batch, dir + "/batch.log");
+  bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
+  std::uint64_t points = 0;
+  for (const char* goal : {"15,10", "-12,5", "8,-14"}) {
+    std::vector<std::string> argv = {EYEPLANT_BIN, "execute", "--goal-deg", goal, "--planner", "linear", "--json"};
+    for (const auto& a : dds(domain)) argv.push_back(a);
+    const auto [rc, out] = test::run(argv, dir + "/execute.log");
+    ASSERT_EQ(rc, 0) << out;
+    const nlohmann::json j = nlohmann::json::parse(out.substr(out.find('{'), out.rfind('}') - out.find('{') + 1));
+    EXPECT_EQ(j["stream"]["delivery"], "trajectory");
+    const auto st = r.wait_for_bridge(std::chrono::seconds(5));
+    EXPECT_EQ(st.trajectory_state, wire::TrajectoryState::Done) << goal;
+    points += st.trajectory_point;
+  }
+  EXPECT_TRUE(busy.running()) << "the batch planned beside the robot throughout";
+  const auto st = r.wait_for_bridge(std::chrono::seconds(5));
+  std::printf("bridge beside a batch: %llu periods, %llu overruns, %llu trajectory points (%llu late), %llu stream commands missed\n",
+              static_cast<unsigned long long>(st.ticks), static_cast<unsigned long long>(st.overruns), static_cast<unsigned long long>(points),
+              static_cast<unsigned long long>(st.trajectory_points_late), static_cast<unsigned long long>(st.commands_missed));
+  EXPECT_EQ(st.commands_missed, 0u);
+  br->signal(SIGTERM);
+  ASSERT_EQ(br->wait(std::chrono::seconds(10)), 0) << br->output();
+  std::vector<std::string> h;
+  const auto rows = csv_rows(dir + "/record.csv", h);
+  const int m0 = column(h, "motor_IR"), rx = column(h, "r_x");
+  std::vector<Vec6> u;
+  for (const auto& row : rows) u.push_back(Eigen::Map<const Vec6>(&row[static_cast<std::size_t>(m0)]));
+  const PlantModel model(default_plant_params());
+  auto integrator = make_integrator(model);
+  const Trajectory replay = simulate(*integrator, PlantState::at_rest(Vec3::Zero()), u);
+  ASSERT_EQ(replay.samples.size(), rows.size() + 1);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    worst = std::max(worst, (Vec3(rows[k][rx], rows[k][rx + 1], rows[k][rx + 2]) - replay.samples[k + 1].r).norm());
+  EXPECT_LT(worst, 1e-7) << "half-radians between the measured and the replayed orientation";
+}
