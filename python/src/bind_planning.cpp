@@ -7,11 +7,8 @@
 #include <thread>
 
 #include "bindings.hpp"
-#include "common/version.hpp"
 #include "convert.hpp"
 #include "experiments/experiment_run.hpp"
-#include "io/plan_json.hpp"
-#include "planners/duration_search.hpp"
 #include "planners/planner_set.hpp"
 #include "plant/plant_config.hpp"
 #include "saccade.hpp"
@@ -149,17 +146,7 @@ void bind_planning(pyb::module_& m) {
       "experiment",
       [](const std::string& name, const std::string& out, const std::string& planner, unsigned seed, const pyb::object& plant,
          const pyb::object& surrogate, const pyb::handle& weights, const pyb::handle& beta, const pyb::handle& window, int threads) {
-        check_experiment_name(name);
-        ExperimentSetup s;
-        s.name = name;
-        s.seed = seed;
-        s.out = out;
-        s.plant = plant_from(plant);
-        s.base = plan_request(pyb::make_tuple(0, 0), pyb::make_tuple(0, 0), weights, beta, window, pyb::none(), 150, s.plant.ranges);
-        s.provenance = {{"version", kVersion}, {"plant_hash", plant_hash(s.plant)}, {"plant", plant_params_to_json(s.plant)}, {"seed", seed},
-                        {"planner", planner}, {"from", "python"}};
-        if (const std::optional<PlannerKind> k = planner_kind(planner)) s.provenance["weights"] = weights_to_json(s.base.weights.applied_to(default_weights(*k)));
-        s.provenance["durations_ms"] = default_durations_ms();
+        ExperimentSetup s = experiment_setup(name, out, planner, seed, plant, weights, beta, window);
         const std::string path = surrogate.is_none() ? std::string() : surrogate.cast<std::string>();
         nlohmann::json summary;
         {

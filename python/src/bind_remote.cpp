@@ -4,7 +4,6 @@
 #include <memory>
 
 #include "bindings.hpp"
-#include "common/version.hpp"
 #include "convert.hpp"
 #include "experiments/experiment_run.hpp"
 #include "plant/plant_config.hpp"
@@ -91,16 +90,9 @@ void bind_remote(pyb::module_& m) {
           "batch",
           [](RemoteClient& c, const std::string& name, const std::string& out, const std::string& planner, unsigned seed, int in_flight,
              const pyb::object& plant, const pyb::handle& weights, const pyb::handle& beta, const pyb::handle& window) {
-            check_experiment_name(name);
-            ExperimentSetup s;
-            s.name = name;
-            s.seed = seed;
-            s.out = out;
-            s.plant = plant_from(plant);
-            s.base = plan_request(pyb::make_tuple(0, 0), pyb::make_tuple(0, 0), weights, beta, window, pyb::none(), 150, s.plant.ranges);
+            ExperimentSetup s = experiment_setup(name, out, planner, seed, plant, weights, beta, window);
+            s.provenance["servers"] = c.live_servers();
             const std::string config = plant_json(plant);
-            s.provenance = {{"version", kVersion}, {"plant_hash", plant_hash(s.plant)}, {"seed", seed}, {"planner", planner},
-                            {"servers", c.live_servers()}, {"from", "python"}};
             nlohmann::json summary;
             {
               pyb::gil_scoped_release free;

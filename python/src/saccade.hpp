@@ -2,6 +2,7 @@
 #pragma once
 
 #include "convert.hpp"
+#include "experiments/experiment_run.hpp"
 #include "planners/saccade.hpp"
 
 namespace eyeplant::py {
@@ -9,5 +10,10 @@ namespace eyeplant::py {
 // The plan's JSON (io/plan_json.hpp: status, duration, metrics, weights, costs, duration sweep) with
 // `commands` (N, 6), the commands that drove the run, and `trajectory` (trajectory_to_python) as arrays.
 pyb::dict saccade_to_python(const PlanRequest& req, const Saccade& s, const std::string& planner);
+
+// An experiment of `name` into `out` as eyeplant.experiment and remote.Client.batch run it: the plant, the
+// weights by name, and the provenance (version, plant, seed, planner, its weights and durations).
+ExperimentSetup experiment_setup(const std::string& name, const std::string& out, const std::string& planner, unsigned seed,
+                                 const pyb::object& plant, const pyb::handle& weights, const pyb::handle& beta, const pyb::handle& window);
 
 }  // namespace eyeplant::py
