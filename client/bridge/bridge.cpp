@@ -218,6 +218,7 @@ class BridgeLoop {
         traj_msg_.clear();
         control_ = wire::RobotControlSource::Trajectory;
         traj_start_ = now + static_cast<std::int64_t>(t.lead_ms) * 1000000LL;
+        last_seq_ = t.first_sequence + t.points.size() - 1;  // its points use up sequence numbers: no stream gap
         traj_ = std::move(t);
       }
       publish_status();

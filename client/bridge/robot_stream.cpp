@@ -14,11 +14,11 @@ using wire::Qos;
 
 RobotStream::RobotStream(dds_domainid_t domain, const std::string& dds_config)
     : participant_(domain, dds_config), topics_(participant_.get()) {
-  // sequence numbers and trajectory ids unique across the controllers a bridge sees: a state's command_sequence
-  // then names a command of this process only
+  // sequence numbers and trajectory ids from a random start, so that a state's command_sequence names a command
+  // of this process only (not the previous controller's); within 30 bits, as the serial frame carries 32
   std::random_device seed;
-  next_sequence_ = (static_cast<std::uint64_t>(seed()) << 24) + 1;
-  next_trajectory_ = (static_cast<std::uint64_t>(seed()) << 24) + 1;
+  next_sequence_ = (seed() & 0x3fffffffu) + 1;
+  next_trajectory_ = (seed() & 0x3fffffffu) + 1;
   Qos stream, status_q, control_q;
   wire::set_stream_qos(stream.get());
   wire::set_robot_status_qos(status_q.get(), 2000);

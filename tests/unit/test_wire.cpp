@@ -319,3 +319,42 @@ TEST(Wire, RobotMessagesRoundTripAndModesMapByName) {
   }
   EXPECT_FALSE(robot_control_from(99).has_value());
 }
+
+// 021: a trajectory and the status's trajectory fields cross the wire intact; a state this side does not know is
+// refused with a sentence; more points than the wire's bound cannot be written.
+TEST(Wire, TrajectoriesAndTheirStatusRoundTrip) {
+  MotorTrajectory t;
+  t.id = 7;
+  t.first_sequence = 1000;
+  t.stamp_ns = 42;
+  t.lead_ms = 20;
+  t.period_ms = 1.0;
+  for (int k = 0; k < 5; ++k) t.points.push_back(Vec6::Constant(2.0 + 0.1 * k));
+  const MotorTrajectoryOut out = motor_trajectory_msg(t);
+  const MotorTrajectory back = motor_trajectory_from(out.msg);
+  EXPECT_EQ(back.id, 7u);
+  EXPECT_EQ(back.first_sequence, 1000u);
+  EXPECT_EQ(back.stamp_ns, 42);
+  EXPECT_EQ(back.lead_ms, 20);
+  EXPECT_EQ(back.period_ms, 1.0);
+  EXPECT_EQ(back.points, t.points);
+  t.points.resize(kMaxTrajectoryPoints + 1, Vec6::Zero());
+  EXPECT_THROW(motor_trajectory_msg(t), std::invalid_argument);
+
+  for (TrajectoryState state : {TrajectoryState::None, TrajectoryState::Waiting, TrajectoryState::Playing, TrajectoryState::Done,
+                                TrajectoryState::Aborted, TrajectoryState::Refused}) {
+    RobotStatusInfo s;
+    s.control = state == TrajectoryState::Playing ? RobotControlSource::Trajectory : RobotControlSource::Stream;
+    s.trajectory_state = state;
+    s.trajectory_id = 3, s.trajectory_point = 4, s.trajectory_points_late = 5, s.stream_commands_ignored = 6;
+    s.trajectory_message = "point 1 steps faster than the slew limit";
+    const RobotStatusInfo b = robot_status_from(robot_status_msg(s));
+    EXPECT_EQ(b.trajectory_state, state) << trajectory_state_name(state);
+    EXPECT_EQ(b.control, s.control);
+    EXPECT_EQ(b.trajectory_id + b.trajectory_point + b.trajectory_points_late + b.stream_commands_ignored, 18u);
+    EXPECT_EQ(b.trajectory_message, s.trajectory_message);
+  }
+  RobotStatusMsg unknown = robot_status_msg({});
+  unknown.trajectory_state = 9;
+  EXPECT_THROW(robot_status_from(unknown), std::invalid_argument);
+}
