@@ -71,7 +71,7 @@ void run_server(const ServerOptions& o, const std::atomic<bool>& stop) {
   systemd.ready("serving in domain " + std::to_string(o.domain) + " as " + id + ", plant " + plant);
   auto last_upkeep = std::chrono::steady_clock::now();
   while (!stop) {
-    endpoint.poll(std::chrono::milliseconds(200));
+    endpoint.poll(systemd.wait_at_most(std::chrono::milliseconds(200)));
     systemd.keep_alive();
     if (std::chrono::steady_clock::now() - last_upkeep > std::chrono::seconds(1)) {
       dispatcher.log().summarize_if_due(dispatcher.queued());

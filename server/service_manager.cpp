@@ -2,6 +2,7 @@
 
 #include <systemd/sd-daemon.h>
 
+#include <algorithm>
 #include <cstdint>
 
 namespace eyeplant::server {
@@ -21,6 +22,11 @@ void ServiceManager::keep_alive() {
   if (now - last_ping_ < watchdog_ / 2) return;
   sd_notify(0, "WATCHDOG=1");
   last_ping_ = now;
+}
+
+std::chrono::milliseconds ServiceManager::wait_at_most(std::chrono::milliseconds usual) const {
+  if (watchdog_.count() == 0) return usual;
+  return std::min(usual, std::max(std::chrono::milliseconds(1), std::chrono::duration_cast<std::chrono::milliseconds>(watchdog_ / 4)));
 }
 
 void ServiceManager::stopping() const { sd_notify(0, "STOPPING=1\nSTATUS=stopping"); }
