@@ -11,6 +11,7 @@
 #include "io/plan_json.hpp"
 #include "planners/duration_search.hpp"
 #include "plant/plant_config.hpp"
+#include "plant/plant_ranges.hpp"
 #include "wire/dds_config.hpp"
 
 namespace eyeplant::cli {
@@ -105,14 +106,7 @@ CostOverrides cost_overrides(const CostOptions& o) {
 
 namespace {
 void within_goal_range(double az, double el, const RangeParams& ranges, const std::string& option) {
-  const double range = 2.0 * std::atan(ranges.goal_range) * kDegPerRad;
-  for (const auto& [what, v] : {std::pair<const char*, double>{"azimuth", az}, {"elevation", el}})
-    if (std::abs(v) > range) {
-      char why[256];
-      std::snprintf(why, sizeof why, "the %s %g deg lies outside the goal range of +-%.1f deg (ranges.goal_range_half_rad = %g rad/2)", what, v,
-                    range, ranges.goal_range);
-      throw CLI::ValidationError(option, why);
-    }
+  if (const std::string why = goal_angle_violation(ranges, az, el); !why.empty()) throw CLI::ValidationError(option, why);
 }
 }  // namespace
 

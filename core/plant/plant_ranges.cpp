@@ -1,7 +1,9 @@
 #include "plant/plant_ranges.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
+#include <utility>
 
 namespace eyeplant {
 
@@ -59,6 +61,18 @@ std::string state_range_violation(const RangeParams& ranges, const PlantState& s
     why << "it turned " << rotation_from_primary_deg(s.eye_in_head) << " deg from primary position, beyond ranges.runaway_angle_deg = "
         << ranges.runaway_angle_deg << " deg (a runaway)";
   return why.str();
+}
+
+std::string goal_angle_violation(const RangeParams& ranges, double azimuth_deg, double elevation_deg) {
+  const double range = 2.0 * std::atan(ranges.goal_range) * kDegPerRad;
+  for (const auto& [what, v] : {std::pair<const char*, double>{"azimuth", azimuth_deg}, {"elevation", elevation_deg}})
+    if (!std::isfinite(v) || std::abs(v) > range) {
+      char why[256];
+      std::snprintf(why, sizeof why, "the %s %g deg lies outside the goal range of +-%.1f deg (ranges.goal_range_half_rad = %g rad/2)", what, v,
+                    range, ranges.goal_range);
+      return why;
+    }
+  return {};
 }
 
 }  // namespace eyeplant

@@ -26,6 +26,9 @@ std::string command_range_violation(const RangeParams& ranges, const Vec6& u);
 // Why `rvec` (named `what`, e.g. "the start") is out of range, as a sentence; empty when it is in range.
 std::string orientation_range_violation(const RangeParams& ranges, const Vec3& rvec, const std::string& what);
 // The same for a simulated state at time t_ms (a runaway, or numbers that stopped being finite).
+// Why an azimuth or elevation given in degrees (a user's goal or start) lies outside the goal range, in degrees,
+// before any angle could wrap; empty when both lie within it.
+std::string goal_angle_violation(const RangeParams& ranges, double azimuth_deg, double elevation_deg);
 std::string state_range_violation(const RangeParams& ranges, const PlantState& s, double t_ms);
 
 }  // namespace eyeplant

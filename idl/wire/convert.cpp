@@ -8,19 +8,6 @@ namespace {
 eyeplant_srv_dds__Vec3 vec_msg(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 Vec3 vec_from(const eyeplant_srv_dds__Vec3& v) { return Vec3(v.x, v.y, v.z); }
 
-// A sequence of an outgoing message pointing at `v`, which must outlive the message.
-template <class Seq, class T>
-void point(Seq& seq, std::vector<T>& v) {
-  seq._length = seq._maximum = static_cast<uint32_t>(v.size());
-  seq._buffer = v.empty() ? nullptr : v.data();
-  seq._release = false;
-}
-
-template <class Seq, class Fn>
-void each(const Seq& seq, Fn&& fn) {
-  for (uint32_t i = 0; i < seq._length; ++i) fn(seq._buffer[i]);
-}
-
 NamedMsg named(std::string_view name, double value) {
   NamedMsg n{};
   copy_string(n.name, std::string(name));

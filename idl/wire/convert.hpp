@@ -37,6 +37,20 @@ void copy_string(char (&dst)[N], const std::string& s) {
   dst[n] = '\0';
 }
 // Reads a bounded IDL string that a peer may have left unterminated.
+// A sequence of an outgoing message pointing at `v`, which must outlive the message.
+template <class Seq, class T>
+void point(Seq& seq, std::vector<T>& v) {
+  seq._length = seq._maximum = static_cast<uint32_t>(v.size());
+  seq._buffer = v.empty() ? nullptr : v.data();
+  seq._release = false;
+}
+
+// fn(element) for each element of an incoming message's sequence.
+template <class Seq, class Fn>
+void each(const Seq& seq, Fn&& fn) {
+  for (uint32_t i = 0; i < seq._length; ++i) fn(seq._buffer[i]);
+}
+
 template <std::size_t N>
 std::string read_string(const char (&src)[N]) {
   std::size_t n = 0;

@@ -183,17 +183,13 @@ MotorTrajectoryOut motor_trajectory_msg(const MotorTrajectory& t) {
   if (t.points.size() > kMaxTrajectoryPoints)
     throw std::invalid_argument("a trajectory holds at most " + std::to_string(kMaxTrajectoryPoints) + " points (" + std::to_string(t.points.size()) + " given)");
   MotorTrajectoryOut out;
-  out.points.resize(t.points.size());
-  for (std::size_t k = 0; k < t.points.size(); ++k)
-    for (int i = 0; i < 6; ++i) out.points[k].u[i] = t.points[k](i);
+  for (const Vec6& u : t.points) out.points.push_back(motor_msg(u));
   out.msg.id = t.id;
   out.msg.first_sequence = t.first_sequence;
   out.msg.stamp_ns = t.stamp_ns;
   out.msg.lead_ms = t.lead_ms;
   out.msg.period_ms = t.period_ms;
-  out.msg.points._length = out.msg.points._maximum = static_cast<uint32_t>(out.points.size());
-  out.msg.points._buffer = out.points.empty() ? nullptr : out.points.data();
-  out.msg.points._release = false;
+  point(out.msg.points, out.points);
   return out;
 }
 
@@ -205,7 +201,7 @@ MotorTrajectory motor_trajectory_from(const MotorTrajectoryMsg& m) {
   t.lead_ms = m.lead_ms;
   t.period_ms = m.period_ms;
   t.points.reserve(m.points._length);
-  for (uint32_t k = 0; k < m.points._length; ++k) t.points.push_back(Eigen::Map<const Vec6>(m.points._buffer[k].u));
+  each(m.points, [&](const MotorMsg& u) { t.points.push_back(motor_from(u)); });
   return t;
 }
 

@@ -8,6 +8,7 @@
 
 #include "common/rotation.hpp"
 #include "planners/cost_table.hpp"
+#include "plant/plant_ranges.hpp"
 #include "plant/plant_config.hpp"
 
 namespace eyeplant::py {
@@ -83,11 +84,8 @@ std::pair<double, double> az_el(const pyb::handle& a, const char* what, const Ra
   const auto arr = pyb::array_t<double, pyb::array::c_style | pyb::array::forcecast>::ensure(a);
   if (!arr || arr.size() != 2 || !std::isfinite(arr.data()[0]) || !std::isfinite(arr.data()[1]))
     throw std::invalid_argument(std::string(what) + " must be (azimuth, elevation) in degrees, two finite numbers");
-  const double range = 2.0 * std::atan(ranges.goal_range) * kDegPerRad;
-  for (int i = 0; i < 2; ++i)
-    if (std::abs(arr.data()[i]) > range)
-      throw std::invalid_argument(std::string(what) + ": the " + (i == 0 ? "azimuth " : "elevation ") + std::to_string(arr.data()[i]) +
-                                  " deg lies outside the goal range of +-" + std::to_string(range) + " deg");
+  if (const std::string why = goal_angle_violation(ranges, arr.data()[0], arr.data()[1]); !why.empty())
+    throw std::invalid_argument(std::string(what) + ": " + why);
   return {arr.data()[0], arr.data()[1]};
 }
 }  // namespace

@@ -80,6 +80,49 @@ wire::RobotStatusInfo wait_status(bridge::RobotStream& r, const std::function<bo
       timeout);
   return last;
 }
+
+// A bridge recording replayed on the physics from rest at primary position with the motor angles each period
+// reports: its rows, and the largest orientation gap to the replay and the largest excursion (half-radians).
+struct Replay {
+  std::size_t rows = 0;
+  double worst = 0.0, moved = 0.0;
+};
+Replay replay_recording(const std::string& path) {
+  std::vector<std::string> h;
+  const auto rows = csv_rows(path, h);
+  const int m0 = column(h, "motor_IR"), rx = column(h, "r_x");
+  Replay out;
+  if (m0 < 0 || rx < 0) return out;
+  std::vector<Vec6> u;
+  for (const auto& r : rows) u.push_back(Eigen::Map<const Vec6>(&r[static_cast<std::size_t>(m0)]));
+  const PlantModel model(default_plant_params());
+  auto integrator = make_integrator(model);
+  const Trajectory replay = simulate(*integrator, PlantState::at_rest(Vec3::Zero()), u);
+  if (replay.samples.size() != rows.size() + 1) return out;
+  out.rows = rows.size();
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const Vec3 r(rows[k][static_cast<std::size_t>(rx)], rows[k][static_cast<std::size_t>(rx) + 1], rows[k][static_cast<std::size_t>(rx) + 2]);
+    out.worst = std::max(out.worst, (r - replay.samples[k + 1].r).norm());
+    out.moved = std::max(out.moved, r.norm());
+  }
+  return out;
+}
+
+// After an emergency stop at stop_ns: when the states first show the motors at the hold, and whether they leave it.
+struct StopSeen {
+  std::int64_t at_hold_ns = 0;
+  bool left_hold_after = false;
+};
+StopSeen stop_seen(const std::vector<bridge::MeasuredState>& states, const Vec6& hold, std::int64_t stop_ns) {
+  StopSeen out;
+  for (const auto& x : states) {
+    if (x.stamp_ns < stop_ns) continue;
+    const bool at_hold = (x.motor - hold).norm() < 1e-12;
+    if (at_hold && out.at_hold_ns == 0) out.at_hold_ns = x.stamp_ns;
+    else if (out.at_hold_ns && !at_hold) out.left_hold_after = true;
+  }
+  return out;
+}
 }  // namespace
 
 TEST(Robot, ExecutedPlanMatchesThePlanAndAPhysicsReplayOfWhatTheRobotReceived) {
@@ -110,25 +153,10 @@ TEST(Robot, ExecutedPlanMatchesThePlanAndAPhysicsReplayOfWhatTheRobotReceived) {
   ASSERT_EQ(br->wait(std::chrono::seconds(10)), 0) << br->output();
   // replay: the emulated robot started at rest at primary position; each period's reported motor angles are
   // what it held over that period, with their timing (one row per period)
-  std::vector<std::string> h;
-  const auto rows = csv_rows(dir + "/record.csv", h);
-  ASSERT_GT(rows.size(), 700u);  // the settle, the plan, the hold timeout
-  const int m0 = column(h, "motor_IR"), rx = column(h, "r_x");
-  ASSERT_GE(m0, 0);
-  std::vector<Vec6> u;
-  for (const auto& r : rows) u.push_back(Eigen::Map<const Vec6>(&r[static_cast<std::size_t>(m0)]));
-  const PlantModel model(default_plant_params());
-  auto integrator = make_integrator(model);
-  const Trajectory replay = simulate(*integrator, PlantState::at_rest(Vec3::Zero()), u);
-  ASSERT_EQ(replay.samples.size(), rows.size() + 1);
-  double worst = 0.0, moved = 0.0;
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    const Vec3 r(rows[k][rx], rows[k][rx + 1], rows[k][rx + 2]);
-    worst = std::max(worst, (r - replay.samples[k + 1].r).norm());
-    moved = std::max(moved, r.norm());
-  }
-  EXPECT_GT(moved, 0.1);       // the saccade is in the recording
-  EXPECT_LT(worst, 1e-7) << "half-radians between the measured and the replayed orientation";
+  const Replay replay = replay_recording(dir + "/record.csv");
+  ASSERT_GT(replay.rows, 700u);  // the settle, the plan, the hold timeout
+  EXPECT_GT(replay.moved, 0.1);  // the saccade is in the recording
+  EXPECT_LT(replay.worst, 1e-7) << "half-radians between the measured and the replayed orientation";
 }
 
 TEST(Robot, StoppedCommandStreamBringsTheHoldWithinTheTimeout) {
@@ -181,14 +209,9 @@ TEST(Robot, EmergencyStopActsWithinAPeriodAndLatchesUntilReset) {
   streamer.join();
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
   const auto states = r.take_states();
-  std::int64_t at_hold_ns = 0;
-  bool commanded_before = false, left_hold_after = false;
-  for (const auto& x : states) {
-    const bool at_hold = (x.motor - hold).norm() < 1e-12;
-    if (x.stamp_ns < estop_ns) commanded_before = commanded_before || !at_hold;
-    else if (at_hold && at_hold_ns == 0) at_hold_ns = x.stamp_ns;
-    else if (at_hold_ns && !at_hold) left_hold_after = true;
-  }
+  bool commanded_before = false;
+  for (const auto& x : states) commanded_before = commanded_before || (x.stamp_ns < estop_ns && (x.motor - hold).norm() >= 1e-12);
+  const auto [at_hold_ns, left_hold_after] = stop_seen(states, hold, estop_ns);
   EXPECT_TRUE(commanded_before);
   ASSERT_GT(at_hold_ns, 0);
   // the stop's own delivery over reliable DDS, then one period (0.6-1.0 ms measured; the bound leaves room for a busy machine)
@@ -391,14 +414,10 @@ TEST(Robot, TrajectoryPlaysOnTheBridgeClockAndAnEmergencyStopAbortsItWithinAPeri
   EXPECT_LT(aborted.trajectory_point, 2000u);
   EXPECT_GE(aborted.stream_commands_ignored, 1u);  // of 5: two in one period, the stream's keep-last-1 keeps the newest
   EXPECT_LE(aborted.stream_commands_ignored, 5u);
-  std::int64_t at_hold_ns = 0;
-  bool followed_before = false, left_hold_after = false;
-  for (const auto& x : r.take_states()) {
-    const bool at_hold = (x.motor - hold).norm() < 1e-12;
-    if (x.stamp_ns < estop_ns) followed_before = followed_before || std::abs(x.motor(MR) - u(MR)) < 1e-12;
-    else if (at_hold && at_hold_ns == 0) at_hold_ns = x.stamp_ns;
-    else if (at_hold_ns && !at_hold) left_hold_after = true;
-  }
+  const auto states = r.take_states();
+  bool followed_before = false;
+  for (const auto& x : states) followed_before = followed_before || (x.stamp_ns < estop_ns && std::abs(x.motor(MR) - u(MR)) < 1e-12);
+  const auto [at_hold_ns, left_hold_after] = stop_seen(states, hold, estop_ns);
   EXPECT_TRUE(followed_before);  // the trajectory drove the motors, through the stream commands sent meanwhile
   ASSERT_GT(at_hold_ns, 0);
   const double stop_ms = static_cast<double>(at_hold_ns - estop_ns) * 1e-6;
@@ -445,17 +464,7 @@ TEST(Robot, TrajectoriesLoseNoCommandWhileTheServerPlansABatchBeside) {
   EXPECT_EQ(st.commands_missed, 0u);
   br->signal(SIGTERM);
   ASSERT_EQ(br->wait(std::chrono::seconds(10)), 0) << br->output();
-  std::vector<std::string> h;
-  const auto rows = csv_rows(dir + "/record.csv", h);
-  const int m0 = column(h, "motor_IR"), rx = column(h, "r_x");
-  std::vector<Vec6> u;
-  for (const auto& row : rows) u.push_back(Eigen::Map<const Vec6>(&row[static_cast<std::size_t>(m0)]));
-  const PlantModel model(default_plant_params());
-  auto integrator = make_integrator(model);
-  const Trajectory replay = simulate(*integrator, PlantState::at_rest(Vec3::Zero()), u);
-  ASSERT_EQ(replay.samples.size(), rows.size() + 1);
-  double worst = 0.0;
-  for (std::size_t k = 0; k < rows.size(); ++k)
-    worst = std::max(worst, (Vec3(rows[k][rx], rows[k][rx + 1], rows[k][rx + 2]) - replay.samples[k + 1].r).norm());
-  EXPECT_LT(worst, 1e-7) << "half-radians between the measured and the replayed orientation";
+  const Replay replay = replay_recording(dir + "/record.csv");
+  ASSERT_GT(replay.rows, 1000u);
+  EXPECT_LT(replay.worst, 1e-7) << "half-radians between the measured and the replayed orientation";
 }
