@@ -37,6 +37,8 @@ eyeplant_require(nlohmann_json nlohmann-json3-dev 3.10)
 eyeplant_require(CLI11 libcli11-dev)
 eyeplant_require(spdlog libspdlog-dev)
 eyeplant_require(GSL libgsl-dev)
+eyeplant_require(Boost libboost-dev 1.74 CONFIG)  # header-only Beast and Asio (eyeplant view)
+eyeplant_require(Threads libc6-dev)
 # libmatio ships a pkg-config file only
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)
@@ -60,6 +62,7 @@ foreach(f loopback.xml multihost.xml)
   configure_file(deploy/dds/${f} ${CMAKE_BINARY_DIR}/share/eyeplant/dds/${f} COPYONLY)
 endforeach()
 
+include(GNUInstallDirs)
 add_subdirectory(core)
 add_subdirectory(idl)
 add_subdirectory(server)
@@ -78,7 +81,6 @@ endif()
 
 # Installed: the programs, the DDS configurations where the programs find them (core/common/data_dir.hpp), the
 # systemd unit, the CMake package (core/CMakeLists.txt) and the Python module (python/).
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS eyeplant eyeplant-server RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 install(FILES deploy/dds/loopback.xml deploy/dds/multihost.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/eyeplant/dds COMPONENT runtime)
@@ -98,7 +100,7 @@ set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "simulation, planning and DDS service of a
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-numpy, gnuplot-nox")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-numpy, gnuplot-nox, libjs-three")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 include(CPack)
 

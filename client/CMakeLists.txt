@@ -20,6 +20,21 @@ add_library(eyeplant_bridge STATIC
 target_include_directories(eyeplant_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_bridge PUBLIC eyeplant_wire eyeplant_core PRIVATE eyeplant_warnings spdlog::spdlog)
 
+# The 3D view's server (Boost.Beast: HTTP and WebSocket on 127.0.0.1) and its live DDS feed; the page's files lie in
+# share/eyeplant/view beside the program (as installed), three.js is Debian's libjs-three.
+find_file(EYEPLANT_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH)
+if(NOT EYEPLANT_THREE_JS)
+  message(FATAL_ERROR "eyeplant view needs three.js: install the Debian package 'libjs-three' "
+                      "(or run deploy/install-deps.sh, which installs every dependency).")
+endif()
+add_library(eyeplant_view STATIC view/view_server.cpp view/live_feed.cpp)
+target_include_directories(eyeplant_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(eyeplant_view PUBLIC eyeplant_wire eyeplant_core Boost::headers PRIVATE eyeplant_warnings spdlog::spdlog Threads::Threads)
+foreach(f index.html view.js view.css)
+  configure_file(view/web/${f} ${CMAKE_BINARY_DIR}/share/eyeplant/view/${f} COPYONLY)
+  install(FILES view/web/${f} DESTINATION ${CMAKE_INSTALL_DATADIR}/eyeplant/view COMPONENT runtime)
+endforeach()
+
 add_executable(eyeplant
   main.cpp
   cli_common.cpp
@@ -37,5 +52,7 @@ add_executable(eyeplant
   cmd_status.cpp
   cmd_costs.cpp
   cmd_sweep.cpp
+  cmd_view.cpp
 )
-target_link_libraries(eyeplant PRIVATE eyeplant_core eyeplant_remote eyeplant_bridge eyeplant_warnings CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(eyeplant PRIVATE eyeplant_core eyeplant_remote eyeplant_bridge eyeplant_view eyeplant_warnings CLI11::CLI11 spdlog::spdlog)
+target_compile_definitions(eyeplant PRIVATE EYEPLANT_THREE_JS="${EYEPLANT_THREE_JS}")

@@ -26,11 +26,10 @@ void print_summary(const Trajectory& traj) {
   const Sample& b = traj.samples.back();
   double peak = 0.0;
   for (const Sample& s : traj.samples) peak = std::max(peak, s.omega.norm() * kDegPerRad);
-  auto torsion = [](const Vec3& r) { return 2.0 * std::atan(r.x()) * kDegPerRad; };
   std::printf("simulated %.0f ms: the eye went from azimuth %.2f, elevation %.2f, torsion %.2f deg\n", b.t_ms - a.t_ms,
-              printed(azimuth_deg(a.r), 2), printed(elevation_deg(a.r), 2), printed(torsion(a.r), 2));
+              printed(azimuth_deg(a.r), 2), printed(elevation_deg(a.r), 2), printed(torsion_deg(a.r), 2));
   std::printf("                 to azimuth %.2f, elevation %.2f, torsion %.2f deg (r = [%.5f, %.5f, %.5f] half-rad)\n",
-              printed(azimuth_deg(b.r), 2), printed(elevation_deg(b.r), 2), printed(torsion(b.r), 2), printed(b.r.x(), 5),
+              printed(azimuth_deg(b.r), 2), printed(elevation_deg(b.r), 2), printed(torsion_deg(b.r), 2), printed(b.r.x(), 5),
               printed(b.r.y(), 5), printed(b.r.z(), 5));
   std::printf("peak angular speed %.1f deg/s; final speed %.3f deg/s; a cable slack in %d of %zu samples\n", peak,
               b.omega.norm() * kDegPerRad, traj.slack_samples, traj.samples.size());

@@ -8,9 +8,11 @@ packages=(
   libeigen3-dev libnlopt-dev libnlopt-cxx-dev libsundials-dev
   cyclonedds-dev cyclonedds-tools
   libcli11-dev nlohmann-json3-dev libspdlog-dev libfmt-dev libmatio-dev libgsl-dev libsystemd-dev
+  libboost-dev libjs-three
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
-  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib octave fonts-freefont-otf ghostscript
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-pil octave fonts-freefont-otf ghostscript
+  chromium
   openssl libddsc0debian iproute2
 )
 

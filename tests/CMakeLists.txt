@@ -23,6 +23,7 @@ add_subdirectory(bench)
 if(EYEPLANT_BUILD_PYTHON)
   add_subdirectory(bindings)
   add_subdirectory(systemd)
+  add_subdirectory(view)
 endif()
 
 # Every #include of core/ follows the layers the build declares (core/CMakeLists.txt).

@@ -44,6 +44,7 @@ Vec3 rdot_from_omega(const Vec3& r, const Vec3& omega) {
 
 double azimuth_deg(const Vec3& r) { return -2.0 * std::atan(r.z()) * kDegPerRad; }
 double elevation_deg(const Vec3& r) { return -2.0 * std::atan(r.y()) * kDegPerRad; }
+double torsion_deg(const Vec3& r) { return 2.0 * std::atan(r.x()) * kDegPerRad; }
 
 Vec3 rvec_from_az_el_deg(double azimuth, double elevation) {
   return Vec3(0.0, -std::tan(0.5 * elevation / kDegPerRad), -std::tan(0.5 * azimuth / kDegPerRad));

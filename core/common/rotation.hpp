@@ -30,6 +30,8 @@ Vec3 rdot_from_omega(const Vec3& r, const Vec3& omega);
 // 001 eq. 6: azimuth -2 atan(r_z) (rightward positive) and elevation -2 atan(r_y) (upward positive), in deg.
 double azimuth_deg(const Vec3& r);
 double elevation_deg(const Vec3& r);
+// Torsion 2 atan(r_x) in deg (right-handed about the forward axis x).
+double torsion_deg(const Vec3& r);
 // The zero-torsion rotation vector of a gaze direction given as azimuth and elevation in deg (inverse of eq. 6).
 Vec3 rvec_from_az_el_deg(double azimuth, double elevation);
 

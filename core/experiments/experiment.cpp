@@ -23,18 +23,9 @@ SaccadeRecord read_record(const std::filesystem::path& dir, std::size_t index, c
   SaccadeRecord rec;
   rec.name = name;
   rec.goal = goal;
-  const CsvTable t = read_csv((dir / "trajectories" / (std::to_string(index) + ".csv")).string());
-  const int u0 = t.column("u_IR");
-  for (const auto& row : t.rows) {
-    Sample s;
-    s.t_ms = row[0];
-    s.r = Vec3(row[1], row[2], row[3]);
-    s.omega = Vec3(row[4], row[5], row[6]);
-    for (int m = 0; m < kCables; ++m) s.tension(m) = row[7 + m];
-    if (row[13] != 0.0) s.slack_mask = 1;
-    rec.samples.push_back(s);
-    if (u0 >= 0) rec.commands.push_back(Eigen::Map<const Vec6>(&row[u0]));
-  }
+  TrajectoryFile t = read_trajectory_csv((dir / "trajectories" / (std::to_string(index) + ".csv")).string());
+  rec.samples = std::move(t.samples);
+  rec.commands = std::move(t.commands);
   if (rec.samples.empty()) throw std::runtime_error("the trajectory of saccade " + std::to_string(index) + " in " + dir.string() + " is empty");
   rec.start = rec.samples.front().r;
   return rec;

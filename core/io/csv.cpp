@@ -113,6 +113,49 @@ CommandSequence read_commands_csv(const std::string& path, bool with_head, doubl
   return seq;
 }
 
+TrajectoryFile read_trajectory_csv(const std::string& path) {
+  const CsvTable t = read_csv(path);
+  auto columns = [&](const std::string& prefix, const auto& names, bool needed) {
+    std::vector<int> col;
+    for (auto n : names) col.push_back(t.column(prefix + std::string(n)));
+    const bool all = std::find(col.begin(), col.end(), -1) == col.end();
+    if (!all && needed)
+      throw std::invalid_argument("'" + path + "' is not a trajectory: it needs the columns t_ms,r_x,r_y,r_z,w_x,w_y,w_z (as `eyeplant simulate --out` writes)");
+    if (!all) col.clear();
+    return col;
+  };
+  static constexpr std::array<std::string_view, 3> xyz = {"x", "y", "z"};
+  const std::vector<int> time = columns("t_", std::array<std::string_view, 1>{"ms"}, true), r = columns("r_", xyz, true),
+                         w = columns("w_", xyz, true), tension = columns("T_", kCableNames, false), head = columns("h_", xyz, false),
+                         u = columns("u_", kCableNames, false);
+  const int slack = t.column("slack");
+  if (t.rows.empty()) throw std::invalid_argument("'" + path + "' holds no samples");
+  TrajectoryFile f;
+  f.has_tensions = !tension.empty();
+  for (const auto& row : t.rows) {
+    Sample s;
+    s.t_ms = row[time[0]];
+    for (int i = 0; i < 3; ++i) {
+      s.r(i) = row[r[i]];
+      s.omega(i) = row[w[i]];
+      if (!head.empty()) s.head_r(i) = row[head[i]];
+    }
+    for (int m = 0; m < kCables && f.has_tensions; ++m) {
+      s.tension(m) = row[tension[m]];
+      if (s.tension(m) <= 0.0) s.slack_mask = static_cast<std::uint8_t>(s.slack_mask | (1u << m));
+    }
+    if (slack >= 0 && row[slack] == 0.0) s.slack_mask = 0;  // the flag rules (a robot may report no tensions)
+    if (slack >= 0 && row[slack] != 0.0 && s.slack_mask == 0) s.slack_mask = 0x3f;  // slack, cable unknown
+    f.samples.push_back(s);
+    if (!u.empty()) {
+      Vec6 c;
+      for (int m = 0; m < kCables; ++m) c(m) = row[u[m]];
+      f.commands.push_back(c);
+    }
+  }
+  return f;
+}
+
 void write_trajectory_csv(const std::string& path, const Trajectory& traj, double t0_ms, bool with_head,
                           std::span<const Vec6> commands, bool tensions) {
   std::FILE* f = std::fopen(path.c_str(), "w");

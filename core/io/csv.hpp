@@ -28,6 +28,16 @@ struct CommandSequence {
 // sample: t must rise by exactly sample_ms from row to row.
 CommandSequence read_commands_csv(const std::string& path, bool with_head, double sample_ms);
 
+// A trajectory file as write_trajectory_csv writes it, read by column name: t_ms, r_x..r_z and w_x..w_z are needed;
+// T_IR..T_SO (a cable with zero tension is slack), slack (1: some cable is; 0: none, whatever the tensions say),
+// h_x..h_z and u_IR..u_SO are read when present.
+struct TrajectoryFile {
+  std::vector<Sample> samples;
+  std::vector<Vec6> commands;  // one per sample, or empty
+  bool has_tensions = false;
+};
+TrajectoryFile read_trajectory_csv(const std::string& path);
+
 // Header t_ms,r_x,r_y,r_z,w_x,w_y,w_z,T_IR..T_SO,slack (then h_x,h_y,h_z, the head's rotation vector,
 // when with_head; then u_IR..u_SO when commands are given, the command of each row, the last one repeated).
 // Without `tensions` (a surrogate predicts none) the tension and slack cells are left empty.

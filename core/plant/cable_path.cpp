@@ -31,4 +31,15 @@ CablePath cable_path(const Vec3& q, const Vec3& p, bool wrap) {
   return c;
 }
 
+std::vector<Vec3> cable_points(const Vec3& q, const Vec3& p, bool wrap, int arc_points) {
+  const CablePath c = cable_path(q, p, wrap);
+  std::vector<Vec3> points{q};
+  if (c.wrapped) {  // the great circle from q to the tangent point: both lie on the globe
+    const Quat from = Quat::Identity(), to = Quat::FromTwoVectors(q, c.leaves);
+    for (int i = 1; i <= arc_points; ++i) points.push_back(from.slerp(double(i) / arc_points, to) * q);
+  }
+  points.push_back(p);
+  return points;
+}
+
 }  // namespace eyeplant

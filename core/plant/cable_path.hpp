@@ -4,6 +4,8 @@
 // tension on unchanged, so the cable acts on the eye at T along P - T, and its length is a R + |P - T|.
 #pragma once
 
+#include <vector>
+
 #include "common/types.hpp"
 
 namespace eyeplant {
@@ -17,5 +19,9 @@ struct CablePath {
 
 // q: insertion on the globe (centre at the origin, radius |q|), p: head point (outside the globe).
 CablePath cable_path(const Vec3& q, const Vec3& p, bool wrap);
+
+// The cable drawn as a polyline from q to p: straight, or along the wrap's arc (arc_points points from q to the
+// tangent point) and then straight (for the 3D view; allocates).
+std::vector<Vec3> cable_points(const Vec3& q, const Vec3& p, bool wrap, int arc_points = 8);
 
 }  // namespace eyeplant

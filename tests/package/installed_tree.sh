@@ -22,14 +22,25 @@ done
 "$prefix/bin/eyeplant" status --help | grep -q "$prefix/share/eyeplant/dds/loopback.xml" || { echo "eyeplant does not default to the installed DDS configuration"; exit 1; }
 if strings "$prefix/bin/eyeplant" "$prefix/bin/eyeplant-server" | grep -q "$source/deploy"; then echo "a source-tree path is compiled into the programs"; exit 1; fi
 
+# the installed view serves its page (from share/eyeplant/view) and Debian's three.js
+"$prefix/bin/eyeplant" simulate --commands "$source/examples/pulse-step.csv" --out "$work/pulse-step-out.csv" > /dev/null
+"$prefix/bin/eyeplant" view --trajectory "$work/pulse-step-out.csv" --port 0 > "$work/view.log" 2>&1 &
+view=$!
+for _ in $(seq 100); do grep -q "http://127.0.0.1:" "$work/view.log" && break; sleep 0.1; done
+url=$(grep -o "http://127.0.0.1:[0-9]*/" "$work/view.log") || { cat "$work/view.log"; exit 1; }
+/usr/bin/python3 -c "import sys, urllib.request as u; [u.urlopen(sys.argv[1] + p).read() for p in ('', 'view.js', 'three.min.js')]" "$url" ||
+  { echo "the installed view does not serve its page"; exit 1; }
+kill -TERM $view && wait $view
+
 PYTHONPATH=$prefix/lib/python3/dist-packages /usr/bin/python3 -c "import eyeplant, sys; s = eyeplant.plan(goal_deg=(5, 0)); sys.exit(s['status'] != 'ok')"
 
 (cd "$work" && cpack -G DEB --config "$build/CPackConfig.cmake" -B "$work/deb" > "$work/cpack.log")
 deb=$(ls "$work"/deb/eyeplant_*.deb)
 dpkg-deb -c "$deb" > "$work/deb-contents.txt"
-for f in ./usr/bin/eyeplant ./usr/bin/eyeplant-server ./usr/share/eyeplant/dds/loopback.xml ./usr/lib/systemd/system/eyeplant-server.service \
+for f in ./usr/bin/eyeplant ./usr/bin/eyeplant-server ./usr/share/eyeplant/dds/loopback.xml ./usr/share/eyeplant/view/index.html ./usr/lib/systemd/system/eyeplant-server.service \
          ./usr/lib/python3/dist-packages/eyeplant/__init__.py ./usr/lib/cmake/eyeplant/eyeplantConfig.cmake ./usr/include/eyeplant/sim/simulation.hpp ./usr/include/eyeplant/remote/remote_client.hpp ./usr/include/eyeplant/eyeplant.h; do
   grep -q " $f\$" "$work/deb-contents.txt" || { echo "the package lacks $f"; exit 1; }
 done
 dpkg-deb -f "$deb" Depends | grep -q libddsc || { echo "the package does not depend on Cyclone DDS"; exit 1; }
+dpkg-deb -f "$deb" Depends | grep -q libjs-three || { echo "the package does not depend on libjs-three (the view's three.js)"; exit 1; }
 echo "installed tree, outside project, Python module and $(basename "$deb"): ok"

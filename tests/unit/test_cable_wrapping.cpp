@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cstdio>
 #include <random>
 
@@ -151,4 +152,35 @@ TEST(CableWrapping, LargerSpindleNoLongerRunsAway) {
     std::printf("wrapped cables, r_sp = 15 mm, 20 s of random levels: |azimuth| <= %.1f deg, |elevation| <= %.1f deg\n", worst, worst_el);
     EXPECT_LT(worst, 45.0);
   }
+}
+
+// The 3D view's polyline of a cable: from the insertion to the head point, on the globe along the wrap, as long as the
+// plant's path with its arc drawn as equal chords.
+TEST(CableWrapping, DrawnPathFollowsThePlantsPath) {
+  const PlantParams p = default_plant_params();
+  int wrapped = 0;
+  for (double az : {-30.0, 0.0, 25.0})
+    for (int m = 0; m < kCables; ++m) {
+      const Vec3 q = rot(rvec_from_az_el_deg(az, 5.0)) * p.cables[m].eye_insertion, pt = p.cables[m].head_insertion;
+      for (bool wrap : {false, true}) {
+        const CablePath path = cable_path(q, pt, wrap);
+        const std::vector<Vec3> drawn = cable_points(q, pt, wrap, 16);
+        ASSERT_EQ(drawn.size(), path.wrapped ? 18u : 2u);
+        EXPECT_EQ(drawn.front(), q);
+        EXPECT_EQ(drawn.back(), pt);
+        double length = 0.0;
+        for (std::size_t i = 0; i + 1 < drawn.size(); ++i) length += (drawn[i + 1] - drawn[i]).norm();
+        if (!path.wrapped) {
+          EXPECT_NEAR(length, path.length, 1e-15);
+          continue;
+        }
+        ++wrapped;
+        EXPECT_NEAR((drawn[16] - path.leaves).norm(), 0.0, 1e-12);  // the arc ends where the cable leaves the globe
+        for (std::size_t i = 1; i <= 16; ++i) EXPECT_NEAR(drawn[i].norm(), q.norm(), 1e-12);
+        // 16 equal chords of the arc from Q to T, then the straight part: the plant's length with the arc as chords
+        const double a = q.norm(), angle = std::acos(std::clamp(q.dot(path.leaves) / (a * a), -1.0, 1.0));
+        EXPECT_NEAR(length, path.length - a * angle + 16 * 2 * a * std::sin(angle / 32), 1e-12);
+      }
+    }
+  EXPECT_GT(wrapped, 3);
 }

@@ -145,3 +145,39 @@ TEST(Csv, NumbersMayCarrySpacesAndAPlusButNothingElse) {
   EXPECT_NE(error_of(kHeader + "0,1,1,2x,1,1,1\n").find("'2x' is not a finite number"), std::string::npos);
   EXPECT_NE(error_of(kHeader + "0,1,1,,1,1,1\n").find("column 'u_SR': '' is not a finite number"), std::string::npos);
 }
+
+// A trajectory file read back by column name: the states, the commands, and which cable is slack (zero tension).
+TEST(Csv, TrajectoryFileReadsBackWithItsCommandsAndSlackCables) {
+  Trajectory t;
+  std::vector<Vec6> u;
+  for (int k = 0; k < 5; ++k) {
+    Sample s;
+    s.t_ms = k;
+    s.r = Vec3(0.001 * k, -0.002 * k, 0.003 * k);
+    s.omega = Vec3(k, 2.0 * k, -k);
+    s.tension << 1, 2, 3, 4, 5, 6;
+    if (k == 3) s.tension(LR) = 0.0, s.slack_mask = 1u << LR;
+    t.samples.push_back(s);
+    u.push_back(Vec6::Constant(2.0 + k));
+  }
+  const std::string path = write_file("trajectory.csv", "");
+  write_trajectory_csv(path, t, 0.0, false, u);
+  const TrajectoryFile f = read_trajectory_csv(path);
+  ASSERT_EQ(f.samples.size(), 5u);
+  ASSERT_EQ(f.commands.size(), 5u);
+  EXPECT_TRUE(f.has_tensions);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(f.samples[k].r, t.samples[k].r);
+    EXPECT_EQ(f.samples[k].omega, t.samples[k].omega);
+    EXPECT_EQ(f.samples[k].slack_mask, t.samples[k].slack_mask) << k;
+    EXPECT_EQ(f.commands[k], u[k]);
+  }
+  // a command file is not a trajectory, and says so
+  try {
+    read_trajectory_csv(write_file("commands.csv", kHeader + "0,2,2,2,2,2,2\n"));
+    FAIL() << "a command file read as a trajectory";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("is not a trajectory"), std::string::npos) << e.what();
+  }
+}
+

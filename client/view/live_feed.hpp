@@ -1,0 +1,38 @@
+// The live source of `eyeplant view --live`: the robot bridge's eye_state stream and the replies of every step
+// session in the domain, read best-effort (a slow page never holds back a writer), the newest state kept as a frame.
+#pragma once
+
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+
+#include "plant/plant_model.hpp"
+#include "sim/simulation.hpp"
+#include "view/view_server.hpp"
+#include "wire/entity.hpp"
+
+namespace eyeplant::view {
+
+class LiveFeed : public StateFeed {
+ public:
+  LiveFeed(const PlantModel& model, dds_domainid_t domain, const std::string& dds_config);
+  ~LiveFeed() override;
+  bool newer(std::uint64_t& version, std::string& frame_json, std::chrono::milliseconds timeout) override;
+  std::uint64_t states() const;
+
+ private:
+  void loop();
+  void publish(const Sample& s, const Vec6* u, bool tensions_known, const char* source);
+
+  const PlantModel& model_;
+  wire::Participant participant_;
+  wire::Entity state_topic_, step_topic_, step_subscriber_, state_reader_, step_reader_, waitset_, guard_;
+  mutable std::mutex mutex_;
+  std::condition_variable changed_;
+  std::uint64_t version_ = 0;
+  std::string frame_;
+  std::int64_t first_stamp_ns_ = 0;
+  std::jthread thread_;
+};
+
+}  // namespace eyeplant::view
