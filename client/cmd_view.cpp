@@ -70,7 +70,9 @@ void run(ViewCmd o) {
            (s.ok() ? std::to_string(s.plan.duration_ms) + " ms" : std::string(to_string(s.status)) + ": " + s.message) + ")";
   } else {
     feed.emplace(model, o.dds.domain, o.dds.dds_config);
-    content = {typed(view_scene(model, 10.0, std::nullopt), "scene"), "", &*feed};
+    nlohmann::json scene = view_scene(model, 10.0, std::nullopt);
+    scene["live"] = true;
+    content = {typed(scene, "scene"), "", &*feed};
     what = "the live states of domain " + std::to_string(o.dds.domain) + " (robot eye_state, step sessions)";
   }
   view::ViewServer server(o.server, std::move(content));

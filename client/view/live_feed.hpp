@@ -1,5 +1,7 @@
 // The live source of `eyeplant view --live`: the robot bridge's eye_state stream and the replies of every step
 // session in the domain, read best-effort (a slow page never holds back a writer), the newest state kept as a frame.
+// Each client has reply writers of its own (wire/topics.hpp), which the view discovers when they appear: the very
+// first reply of a new client may come before that and is not seen; a session that goes on stepping is followed.
 #pragma once
 
 #include <condition_variable>

@@ -224,6 +224,7 @@ socket.onmessage = (ev) => {
   if (m.type === "scene") {
     state.scene = m;
     buildScene(m);
+    if (m.live) status.textContent = "live: waiting for states (the robot bridge's eye_state, step sessions)";
   } else if (m.type === "frames") {
     state.frames = m.frames;
     slider.max = Math.max(0, m.frames.length - 1);
