@@ -23,9 +23,9 @@ struct StatusCmd {
 void run(const StatusCmd& o) {
   wire::Participant participant(o.dds.domain, o.dds.dds_config);
   const dds_entity_t p = participant.get();
-  wire::Entity server_topic(dds_create_topic(p, &eyeplant_srv_dds__ServerStatus_desc, wire::kStatusTopic, nullptr, nullptr),
+  wire::Entity server_topic(dds_create_topic(p, &eyeplant_interfaces_srv_dds__ServerStatus_desc, wire::kStatusTopic, nullptr, nullptr),
                             std::string("creating topic ") + wire::kStatusTopic);
-  wire::Entity robot_topic(dds_create_topic(p, &eyeplant_msg_dds__RobotStatus__desc, wire::kRobotStatusTopic, nullptr, nullptr),
+  wire::Entity robot_topic(dds_create_topic(p, &eyeplant_interfaces_msg_dds__RobotStatus__desc, wire::kRobotStatusTopic, nullptr, nullptr),
                            std::string("creating topic ") + wire::kRobotStatusTopic);
   wire::Qos sq, rq;
   wire::set_status_qos(sq.get(), 1500);

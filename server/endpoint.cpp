@@ -21,6 +21,13 @@ dds_guid_t guid_of(const ClientKey& k) {
   return g;
 }
 
+std::string hex_of(const dds_guid_t& g) {
+  static const char* hex = "0123456789abcdef";
+  std::string s;
+  for (unsigned char b : g.v) s += hex[b >> 4], s += hex[b & 15];
+  return s;
+}
+
 }  // namespace
 
 Endpoint::Endpoint(const EndpointOptions& o, const std::string& server_id, std::function<void(PlanJob)> on_plan,
@@ -49,13 +56,47 @@ Endpoint::Endpoint(const EndpointOptions& o, const std::string& server_id, std::
   waitset_ = Entity(dds_create_waitset(participant_.get()), "creating a waitset");
   plan_cond_ = Entity(dds_create_readcondition(plan_reader_.get(), DDS_ANY_STATE), "creating a read condition");
   check(dds_waitset_attach(waitset_.get(), plan_cond_.get(), 0), "attaching the plan reader to the waitset");
+  if (o.ros2) open_ros2();
+}
+
+void Endpoint::open_ros2() {
+  const dds_entity_t p = participant_.get();
+  dds_guid_t guid;
+  check(dds_get_guid(p, &guid), "reading the participant's GUID");
+  Qos readers, writers;
+  set_ros_service_qos(readers.get(), hex_of(guid), false);
+  set_ros_service_qos(writers.get(), hex_of(guid), true);
+  ros_sub_ = make_subscriber(p, "");
+  ros_pub_ = make_publisher(p, "");
+  ros_plan_reader_ = Entity(dds_create_reader(ros_sub_.get(), topics_.plan_request.get(), readers.get(), nullptr), "creating the ROS 2 plan request reader");
+  dds_listener_t* listener = dds_create_listener(this);
+  dds_lset_data_available(listener, [](dds_entity_t, void* self) { static_cast<Endpoint*>(self)->take_steps(); });
+  const dds_entity_t step_reader = dds_create_reader(ros_sub_.get(), topics_.step_request.get(), readers.get(), listener);
+  dds_delete_listener(listener);
+  ros_step_reader_ = Entity(step_reader, "creating the ROS 2 step request reader");
+  ros_plan_writer_ = Entity(dds_create_writer(ros_pub_.get(), topics_.plan_reply.get(), writers.get(), nullptr), "creating the ROS 2 plan reply writer");
+  ros_step_writer_ = Entity(dds_create_writer(ros_pub_.get(), topics_.step_reply.get(), writers.get(), nullptr), "creating the ROS 2 step reply writer");
+  ros_plan_cond_ = Entity(dds_create_readcondition(ros_plan_reader_.get(), DDS_ANY_STATE), "creating a read condition");
+  check(dds_waitset_attach(waitset_.get(), ros_plan_cond_.get(), 0), "attaching the ROS 2 plan reader to the waitset");
+  for (const dds_entity_t w : {ros_plan_writer_.get(), ros_step_writer_.get()}) {
+    check(dds_set_status_mask(w, DDS_PUBLICATION_MATCHED_STATUS), "watching a reply writer's matches");
+    check(dds_waitset_attach(waitset_.get(), w, 1), "attaching a reply writer to the waitset");
+  }
+  ros_status_topic_ = Entity(dds_create_topic(p, &eyeplant_interfaces_msg_dds__ServerStatus__desc, kRosStatusTopic, nullptr, nullptr),
+                             std::string("creating topic ") + kRosStatusTopic);
+  Qos status;
+  set_status_qos(status.get(), opt_.lease_ms);
+  const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
+  dds_qset_data_representation(status.get(), 1, &xcdr1);
+  ros_status_writer_ = Entity(dds_create_writer(ros_pub_.get(), ros_status_topic_.get(), status.get(), nullptr), "creating the ROS 2 status writer");
 }
 
 Endpoint::~Endpoint() { stop_listening(); }
 
 void Endpoint::stop_listening() {
   if (!step_reader_) return;
-  dds_set_listener(step_reader_.get(), nullptr);  // before the members its callback uses go
+  for (const dds_entity_t r : {step_reader_.get(), ros_step_reader_.get()})
+    if (r > 0) dds_set_listener(r, nullptr);  // before the members its callback uses go
   take_steps();
 }
 
@@ -69,39 +110,67 @@ void Endpoint::poll(std::chrono::milliseconds timeout) {
   flush_outboxes();
 }
 
-std::optional<ClientKey> Endpoint::requester_of(dds_entity_t reader, dds_instance_handle_t publication) {
+std::optional<ClientKey> Endpoint::requester_of(dds_entity_t reader, dds_instance_handle_t publication, bool ros) {
   // looked up once per writer (the lookup copies the writer's QoS: too slow for every step request)
   std::lock_guard lock(writers_mutex_);
   if (const auto it = writers_.find(publication); it != writers_.end()) return it->second;
   const std::optional<dds_guid_t> g = writer_participant(reader, publication);
   if (!g) return std::nullopt;
+  if (ros) ros_clients_.insert(key_of(*g));
   return writers_.emplace(publication, key_of(*g)).first->second;
 }
 
 void Endpoint::take_plans() {
-  take_each<PlanRequestMsg>(plan_reader_.get(), [&](const PlanRequestMsg& m, const dds_sample_info_t& info) {
-    if (info.valid_data) on_plan_({plan_call_from(m), requester_of(plan_reader_.get(), info.publication_handle)});
-  });
+  for (const auto& [reader, ros] : {std::pair{plan_reader_.get(), false}, std::pair{ros_plan_reader_.get(), true}}) {
+    if (reader <= 0) continue;
+    take_each<PlanRequestMsg>(reader, [&](const PlanRequestMsg& m, const dds_sample_info_t& info) {
+      if (info.valid_data) on_plan_({plan_call_from(m), requester_of(reader, info.publication_handle, ros)});
+    });
+  }
 }
 
 void Endpoint::take_steps() {
-  take_each<StepRequestMsg>(step_reader_.get(), [&](const StepRequestMsg& m, const dds_sample_info_t& info) {
-    if (info.valid_data) on_step_({step_call_from(m), requester_of(step_reader_.get(), info.publication_handle)});
-  });
+  for (const auto& [reader, ros] : {std::pair{step_reader_.get(), false}, std::pair{ros_step_reader_.get(), true}}) {
+    if (reader <= 0) continue;
+    take_each<StepRequestMsg>(reader, [&](const StepRequestMsg& m, const dds_sample_info_t& info) {
+      if (info.valid_data) on_step_({step_call_from(m), requester_of(reader, info.publication_handle, ros)});
+    });
+  }
+}
+
+bool Endpoint::Channel::reading(dds_entity_t writer) const {
+  if (!shared) return matched_readers(writer) > 0;
+  const dds_guid_t me = guid_of(key);
+  for (const dds_guid_t& g : matched_reader_participants(writer))
+    if (std::memcmp(g.v, me.v, sizeof me.v) == 0) return true;
+  return false;
 }
 
 std::shared_ptr<Endpoint::Channel> Endpoint::channel(const ClientKey& key) {
+  const bool ros = [&] {
+    std::lock_guard lock(writers_mutex_);
+    return ros_clients_.count(key) > 0;
+  }();
   std::lock_guard lock(channels_mutex_);
   std::shared_ptr<Channel>& c = channels_[key];
   if (c) return c;
   c = std::make_shared<Channel>();
+  c->key = key;
+  if (ros) {  // the shared writers, watched from the start
+    c->shared = true;
+    c->plan_writer = ros_plan_writer_.get();
+    c->step_writer = ros_step_writer_.get();
+    return c;
+  }
   c->publisher = make_publisher(participant_.get(), reply_partition(id_, guid_of(key)));
   Qos reply;
   set_reply_qos(reply.get());
-  c->plan_writer = Entity(dds_create_writer(c->publisher.get(), topics_.plan_reply.get(), reply.get(), nullptr), "creating a plan reply writer");
-  c->step_writer = Entity(dds_create_writer(c->publisher.get(), topics_.step_reply.get(), reply.get(), nullptr), "creating a step reply writer");
+  c->own_plan_writer = Entity(dds_create_writer(c->publisher.get(), topics_.plan_reply.get(), reply.get(), nullptr), "creating a plan reply writer");
+  c->own_step_writer = Entity(dds_create_writer(c->publisher.get(), topics_.step_reply.get(), reply.get(), nullptr), "creating a step reply writer");
+  c->plan_writer = c->own_plan_writer.get();
+  c->step_writer = c->own_step_writer.get();
   // the loop wakes when the client's reader matches, to write what waited for it
-  for (const dds_entity_t w : {c->plan_writer.get(), c->step_writer.get()}) {
+  for (const dds_entity_t w : {c->plan_writer, c->step_writer}) {
     check(dds_set_status_mask(w, DDS_PUBLICATION_MATCHED_STATUS), "watching a reply writer's matches");
     check(dds_waitset_attach(waitset_.get(), w, 1), "attaching a reply writer to the waitset");
   }
@@ -111,8 +180,8 @@ std::shared_ptr<Endpoint::Channel> Endpoint::channel(const ClientKey& key) {
 void Endpoint::drain(Channel& c) {
   while (!c.outbox.empty()) {
     const Reply& r = c.outbox.front();
-    const dds_entity_t w = std::holds_alternative<PlanReplyOut>(r) ? c.plan_writer.get() : c.step_writer.get();
-    if (matched_readers(w) == 0) return;  // discovery is not symmetric in time: a reply written now would be lost
+    const dds_entity_t w = std::holds_alternative<PlanReplyOut>(r) ? c.plan_writer : c.step_writer;
+    if (!c.reading(w)) return;  // discovery is not symmetric in time: a reply written now would be lost
     const dds_return_t rc = std::visit([&](const auto& x) { return dds_write(w, &x.msg); }, r);
     if (rc == DDS_RETCODE_TIMEOUT) return;  // the client has not taken what it was sent: no room yet
     if (rc < 0) spdlog::error("server {}: a reply could not be written: {}", id_, dds_strretcode(rc));
@@ -146,7 +215,7 @@ void Endpoint::flush_outboxes() {
   }
   for (const auto& c : all) {
     std::lock_guard lock(c->m);
-    for (const dds_entity_t w : {c->plan_writer.get(), c->step_writer.get()}) {
+    for (const dds_entity_t w : {c->plan_writer, c->step_writer}) {
       dds_publication_matched_status_t st;
       dds_get_publication_matched_status(w, &st);  // resets the waitset's trigger
     }
@@ -166,8 +235,9 @@ std::size_t Endpoint::waiting_replies() const {
 
 std::vector<ClientKey> Endpoint::forget_departed() {
   std::set<dds_instance_handle_t> live;
-  for (const dds_entity_t r : {plan_reader_.get(), step_reader_.get()})
-    for (const dds_instance_handle_t h : matched_publications(r)) live.insert(h);
+  for (const dds_entity_t r : {plan_reader_.get(), step_reader_.get(), ros_plan_reader_.get(), ros_step_reader_.get()})
+    if (r > 0)
+      for (const dds_instance_handle_t h : matched_publications(r)) live.insert(h);
   std::set<ClientKey> still;
   {
     std::lock_guard lock(writers_mutex_);
@@ -178,15 +248,18 @@ std::vector<ClientKey> Endpoint::forget_departed() {
   std::lock_guard lock(channels_mutex_);
   for (auto it = channels_.begin(); it != channels_.end();) {
     // a client with no request writer left and no reply reader matched has gone; its channel goes with it
-    const bool reading = matched_readers(it->second->plan_writer.get()) + matched_readers(it->second->step_writer.get()) > 0;
-    if (still.count(it->first) || reading) {
+    const Channel& c = *it->second;
+    if (still.count(it->first) || c.reading(c.plan_writer) || c.reading(c.step_writer)) {
       ++it;
       continue;
     }
     gone.push_back(it->first);
-    for (const dds_entity_t w : {it->second->plan_writer.get(), it->second->step_writer.get()}) dds_waitset_detach(waitset_.get(), w);
+    if (!c.shared)
+      for (const dds_entity_t w : {c.plan_writer, c.step_writer}) dds_waitset_detach(waitset_.get(), w);
     it = channels_.erase(it);
   }
+  std::lock_guard forget(writers_mutex_);
+  for (const ClientKey& k : gone) ros_clients_.erase(k);
   return gone;
 }
 
@@ -200,11 +273,15 @@ std::size_t Endpoint::clients() const {
 void Endpoint::publish(const ServerInfo& info) {
   status_ = status_msg(info);
   check(dds_write(status_writer_.get(), &status_.msg), "publishing the server status");
+  if (!ros_status_writer_) return;
+  ros_status_ = ros_status_msg(info);
+  check(dds_write(ros_status_writer_.get(), &ros_status_.msg), "publishing the ROS 2 server status");
 }
 
 void Endpoint::withdraw_status() {
   const dds_return_t rc = dds_unregister_instance(status_writer_.get(), &status_.msg);
   if (rc < 0) spdlog::warn("server {}: withdrawing the status failed: {}", id_, dds_strretcode(rc));
+  if (ros_status_writer_) dds_unregister_instance(ros_status_writer_.get(), &ros_status_.msg);
 }
 
 }  // namespace eyeplant::server

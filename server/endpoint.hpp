@@ -6,6 +6,10 @@
 // reader is matched and its writer has room (writes never block: a full history returns at once); otherwise it
 // waits in a bounded outbox of that client, written when the reader matches or room comes, and dropped when the
 // client goes. No worker ever waits for a client.
+// With `ros2`, the same request and reply topics are also served in the default partition as rmw_cyclonedds uses
+// them, so that ROS 2 service clients are answered: their requests come through readers of their own, their replies
+// go out through one plan and one step reply writer that every ROS 2 client reads (taking its own by the header's
+// client id), and the status also goes out as ROS 2's unkeyed message (wire/topics.hpp: set_ros_service_qos).
 #pragma once
 
 #include <chrono>
@@ -37,6 +41,7 @@ struct EndpointOptions {
   std::string dds_config;
   int lease_ms = 1500;
   std::size_t outbox_per_client = 256;  // replies kept for a client whose reader has not matched, or has no room
+  bool ros2 = false;                     // also serve ROS 2's service clients in the default partition
 };
 
 class Endpoint {
@@ -68,16 +73,22 @@ class Endpoint {
 
  private:
   using Reply = std::variant<wire::PlanReplyOut, wire::StepReplyOut>;
-  // One client's reply writers, in its own partition, and what waits to be written to it.
+  // One client's reply writers, in its own partition (a ROS 2 client's are the shared ones), and what waits to be
+  // written to it.
   struct Channel {
     std::mutex m;
-    wire::Entity publisher, plan_writer, step_writer;
+    ClientKey key;
+    bool shared = false;
+    wire::Entity publisher, own_plan_writer, own_step_writer;
+    dds_entity_t plan_writer = 0, step_writer = 0;
     std::deque<Reply> outbox;
+    bool reading(dds_entity_t writer) const;  // the client's reply reader is matched
   };
-  std::optional<ClientKey> requester_of(dds_entity_t reader, dds_instance_handle_t publication);
+  std::optional<ClientKey> requester_of(dds_entity_t reader, dds_instance_handle_t publication, bool ros);
   void take_plans();
   void take_steps();
   std::shared_ptr<Channel> channel(const ClientKey& key);  // made at the client's first reply
+  void open_ros2();
   void deliver(Reply reply, const std::optional<ClientKey>& requester);
   // Writes the channel's waiting replies in order while its reader is matched and its writers have room (c.m held).
   void drain(Channel& c);
@@ -91,9 +102,14 @@ class Endpoint {
   wire::Topics topics_;
   wire::Entity sub_, plan_reader_, step_reader_, status_writer_, waitset_, plan_cond_;
   wire::StatusOut status_;
+  // --ros2: the default partition's readers, shared reply writers and the ROS 2 status
+  wire::Entity ros_sub_, ros_plan_reader_, ros_step_reader_, ros_pub_, ros_plan_writer_, ros_step_writer_, ros_status_topic_,
+      ros_status_writer_, ros_plan_cond_;
+  wire::RosStatusOut ros_status_;
 
   mutable std::mutex writers_mutex_;
   std::unordered_map<dds_instance_handle_t, ClientKey> writers_;  // request writer -> its participant
+  std::set<ClientKey> ros_clients_;                               // those that came through the ROS 2 readers
   mutable std::mutex channels_mutex_;  // the map; each channel has its own lock
   std::map<ClientKey, std::shared_ptr<Channel>> channels_;
 };

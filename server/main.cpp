@@ -43,6 +43,8 @@ int main(int argc, char** argv) {
   app.add_option("--sessions-per-client", o.sessions_per_client, "step sessions one client may hold open")
       ->capture_default_str()->check(CLI::Range(1, 100000));
   app.add_option("--log-summary-s", o.log_summary_s, "seconds between the log's summary lines")->capture_default_str()->check(CLI::Range(1, 86400));
+  app.add_flag("--ros2", o.ros2, "also answer ROS 2 service clients (rmw_cyclonedds): /eyeplant/plan and /eyeplant/step in the "
+                                "default partition, the status on /eyeplant/status (ros2/eyeplant_interfaces)");
   std::string log_level;
   app.add_option("--log-level", log_level, "trace, debug (a line per request), info (a summary per minute), warn, error or off; "
                                            "default info, or $SPDLOG_LEVEL")

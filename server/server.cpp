@@ -21,14 +21,14 @@ std::string default_id() {
 }
 
 wire::ServerInfo status_of(const std::string& id, const Endpoint& endpoint, const Dispatcher& dispatcher, const Sessions& sessions,
-                           const Plants& plants, const std::string& plant, const std::string& surrogate, int workers) {
+                           const Plants& plants, const std::string& plant, const std::string& surrogate, int workers, bool ros2) {
   wire::ServerInfo s;
   s.id = id;
   s.version = kVersion;
   s.partition = endpoint.partition();
   s.plant_hash = plant;
   s.surrogate_hash = surrogate;
-  s.capabilities = server_capabilities();
+  s.capabilities = server_capabilities(ros2);
   s.workers = workers;
   s.queued = static_cast<int32_t>(dispatcher.queued() + dispatcher.waiting_for_surrogates());
   s.in_flight = dispatcher.in_flight();
@@ -40,10 +40,10 @@ wire::ServerInfo status_of(const std::string& id, const Endpoint& endpoint, cons
 }
 }  // namespace
 
-std::string server_capabilities() {
+std::string server_capabilities(bool ros2) {
   std::string plan;
   for (const std::string& n : PlannerSet::planner_names()) plan += (plan.empty() ? "" : ",") + n;
-  return "plan:" + plan + " step:physics,surrogate";
+  return "plan:" + plan + " step:physics,surrogate" + (ros2 ? " ros2" : "");
 }
 
 void run_server(const ServerOptions& o, const std::atomic<bool>& stop) {
@@ -59,11 +59,11 @@ void run_server(const ServerOptions& o, const std::atomic<bool>& stop) {
   Sessions sessions(std::chrono::seconds(o.session_idle_s), static_cast<std::size_t>(o.sessions_per_client));
   Jobs queue(static_cast<std::size_t>(o.queued_per_client));
   Endpoint* reply_to = nullptr;  // set below: a refusal is answered from the endpoint's own threads
-  Endpoint endpoint({o.domain, o.dds_config, o.lease_ms, static_cast<std::size_t>(o.replies_per_client)}, id,
+  Endpoint endpoint({o.domain, o.dds_config, o.lease_ms, static_cast<std::size_t>(o.replies_per_client), o.ros2}, id,
                     [&](PlanJob j) { submit(queue, *reply_to, std::move(j), id); }, [&](StepJob j) { submit(queue, *reply_to, std::move(j), id); });
   reply_to = &endpoint;
   Dispatcher dispatcher(queue, plants, sessions, endpoint, id, o.workers, std::chrono::seconds(o.log_summary_s));
-  auto status = [&] { return status_of(id, endpoint, dispatcher, sessions, plants, plant, surrogate, o.workers); };
+  auto status = [&] { return status_of(id, endpoint, dispatcher, sessions, plants, plant, surrogate, o.workers, o.ros2); };
 
   endpoint.publish(status());
   spdlog::info("server {} ready in domain {} (partition {}), {} worker(s), plant {}, surrogate {}", id, o.domain, endpoint.partition(),

@@ -29,13 +29,14 @@ struct ServerOptions {
   int replies_per_client = 256;
   int sessions_per_client = 64;
   int log_summary_s = 60;  // the period of the log's summary line (served, failed, p50 plan time, queue depth)
+  bool ros2 = false;       // also answer ROS 2 service clients (server/endpoint.hpp)
 };
 
 // Runs until `stop` becomes true; then withdraws its status, answers what is queued with a shutting-down
 // status, finishes the work in flight, and returns.
 void run_server(const ServerOptions& options, const std::atomic<bool>& stop);
 
-// "plan:linear,narx step:physics,surrogate", from the planner registry.
-std::string server_capabilities();
+// "plan:linear,narx step:physics,surrogate", from the planner registry, then " ros2" when it serves ROS 2 too.
+std::string server_capabilities(bool ros2 = false);
 
 }  // namespace eyeplant::server

@@ -205,13 +205,13 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
         if (it == seq_of_index_rev.end() || answered.count(it->second)) return;  // a duplicate
         for (auto& [id2, l2] : links_)
           if (l2->pending.erase(m.header.sequence_number)) --outstanding;
-        if (m.status == eyeplant_srv_dds__STATUS_SHUTTING_DOWN) {
+        if (m.status == eyeplant_interfaces_srv_dds__STATUS_SHUTTING_DOWN) {
           // the server is going away: send nothing more there, and ask another for all it still owes
           waiting.push_front(it->second);
           l->alive = false;
           return;
         }
-        if (m.status == eyeplant_srv_dds__STATUS_OVER_LIMIT) {
+        if (m.status == eyeplant_interfaces_srv_dds__STATUS_OVER_LIMIT) {
           // this client has as much queued there as a client may: send it again later, and no more at once
           waiting.push_front(it->second);
           l->cap = std::max<std::size_t>(1, l->pending.size());

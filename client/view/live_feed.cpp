@@ -21,9 +21,9 @@ wire::Entity reader(dds_entity_t parent, dds_entity_t topic) {
 LiveFeed::LiveFeed(const PlantModel& model, dds_domainid_t domain, const std::string& dds_config)
     : model_(model), participant_(domain, dds_config) {
   const dds_entity_t p = participant_.get();
-  state_topic_ = wire::Entity(dds_create_topic(p, &eyeplant_msg_dds__EyeState__desc, wire::kEyeStateTopic, nullptr, nullptr),
+  state_topic_ = wire::Entity(dds_create_topic(p, &eyeplant_interfaces_msg_dds__EyeState__desc, wire::kEyeStateTopic, nullptr, nullptr),
                               std::string("creating topic ") + wire::kEyeStateTopic);
-  step_topic_ = wire::Entity(dds_create_topic(p, &eyeplant_srv_dds__Step_Response__desc, wire::kStepReplyTopic, nullptr, nullptr),
+  step_topic_ = wire::Entity(dds_create_topic(p, &eyeplant_interfaces_srv_dds__Step_Response__desc, wire::kStepReplyTopic, nullptr, nullptr),
                              std::string("creating topic ") + wire::kStepReplyTopic);
   step_subscriber_ = wire::make_subscriber(p, "eyeplant.*");  // every server's replies to every client
   state_reader_ = reader(p, state_topic_.get());

@@ -5,8 +5,8 @@
 namespace eyeplant::wire {
 
 namespace {
-eyeplant_srv_dds__Vec3 vec_msg(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-Vec3 vec_from(const eyeplant_srv_dds__Vec3& v) { return Vec3(v.x, v.y, v.z); }
+eyeplant_interfaces_srv_dds__Vec3 vec_msg(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+Vec3 vec_from(const eyeplant_interfaces_srv_dds__Vec3& v) { return Vec3(v.x, v.y, v.z); }
 
 NamedMsg named(std::string_view name, double value) {
   NamedMsg n{};
@@ -35,7 +35,7 @@ void read_named(const Seq& seq, Fn&& set) {
   });
 }
 
-Costs costs_from(const eyeplant_srv_dds__Costs& m) {
+Costs costs_from(const eyeplant_interfaces_srv_dds__Costs& m) {
   Costs c;
   read_named(m.terms, [&](CostTerm t, double v) { c[t] = v; });
   c.total = m.total;
@@ -274,9 +274,11 @@ StepAnswer step_answer_from(const StepReplyMsg& m) {
   return a;
 }
 
-StatusOut status_msg(const ServerInfo& s) {
-  StatusOut out;
-  StatusMsg& m = out.msg;
+namespace {
+template <class Msg>
+StatusOf<Msg> status_of(const ServerInfo& s) {
+  StatusOf<Msg> out;
+  Msg& m = out.msg;
   copy_string(m.server_id, s.id);
   copy_string(m.version, s.version);
   copy_string(m.partition, s.partition);
@@ -290,7 +292,7 @@ StatusOut status_msg(const ServerInfo& s) {
   m.sessions = s.sessions;
   m.clients = s.clients;
   for (std::size_t i = 0; i < std::min(s.plants.size(), kMaxPlantsHeld); ++i) {
-    eyeplant_srv_dds__PlantHeld h{};
+    eyeplant_interfaces_srv_dds__PlantHeld h{};
     copy_string(h.plant_hash, s.plants[i].plant_hash);
     h.surrogate = s.plants[i].surrogate;
     out.plants.push_back(h);
@@ -298,11 +300,15 @@ StatusOut status_msg(const ServerInfo& s) {
   point(m.plants, out.plants);
   return out;
 }
+}  // namespace
+
+StatusOut status_msg(const ServerInfo& s) { return status_of<StatusMsg>(s); }
+RosStatusOut ros_status_msg(const ServerInfo& s) { return status_of<RosStatusMsg>(s); }
 
 ServerInfo server_info_from(const StatusMsg& m) {
   ServerInfo s{read_string(m.server_id), read_string(m.version), read_string(m.partition), read_string(m.plant_hash),
                read_string(m.surrogate_hash), read_string(m.capabilities), m.workers, m.queued, m.in_flight, m.served, m.sessions, m.clients, {}};
-  each(m.plants, [&](const eyeplant_srv_dds__PlantHeld& h) { s.plants.push_back({read_string(h.plant_hash), h.surrogate}); });
+  each(m.plants, [&](const eyeplant_interfaces_srv_dds__PlantHeld& h) { s.plants.push_back({read_string(h.plant_hash), h.surrogate}); });
   return s;
 }
 

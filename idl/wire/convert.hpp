@@ -14,11 +14,11 @@
 
 namespace eyeplant::wire {
 
-using Header = eyeplant_srv_dds__RequestHeader;
-using MotorMsg = eyeplant_srv_dds__MotorCommand;
-using StateMsg = eyeplant_srv_dds__StateSample;
-using NamedMsg = eyeplant_srv_dds__NamedValue;
-using DurationCostMsg = eyeplant_srv_dds__DurationCost;
+using Header = eyeplant_interfaces_srv_dds__RequestHeader;
+using MotorMsg = eyeplant_interfaces_srv_dds__MotorAngles;
+using StateMsg = eyeplant_interfaces_srv_dds__StateSample;
+using NamedMsg = eyeplant_interfaces_srv_dds__NamedValue;
+using DurationCostMsg = eyeplant_interfaces_srv_dds__DurationCost;
 
 // The IDL's bounds (idl/eyeplant.idl), so that a peer hears which one a request breaks.
 inline constexpr std::size_t kMaxDurations = 64;
@@ -153,15 +153,20 @@ struct ServerInfo {
   std::uint32_t clients = 0;
   std::vector<PlantHeld> plants;
 };
-struct StatusOut {
-  StatusMsg msg{};
-  std::vector<eyeplant_srv_dds__PlantHeld> plants;
-  StatusOut() = default;
-  StatusOut(StatusOut&&) = default;
-  StatusOut& operator=(StatusOut&&) = default;
-  StatusOut(const StatusOut&) = delete;
+// The keyed status (srv::dds_::ServerStatus) or ROS 2's unkeyed one (msg::dds_::ServerStatus_): the same fields.
+template <class Msg>
+struct StatusOf {
+  Msg msg{};
+  std::vector<eyeplant_interfaces_srv_dds__PlantHeld> plants;
+  StatusOf() = default;
+  StatusOf(StatusOf&&) = default;
+  StatusOf& operator=(StatusOf&&) = default;
+  StatusOf(const StatusOf&) = delete;
 };
+using StatusOut = StatusOf<StatusMsg>;
+using RosStatusOut = StatusOf<RosStatusMsg>;
 StatusOut status_msg(const ServerInfo& s);
+RosStatusOut ros_status_msg(const ServerInfo& s);
 ServerInfo server_info_from(const StatusMsg& m);
 
 // --- the pieces ---

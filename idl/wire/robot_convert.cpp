@@ -8,38 +8,38 @@ namespace eyeplant::wire {
 
 int32_t robot_mode_code(RobotMode m) {
   switch (m) {
-    case RobotMode::Running: return eyeplant_msg_dds__ROBOT_MODE_RUNNING;
-    case RobotMode::Hold: return eyeplant_msg_dds__ROBOT_MODE_HOLD;
-    case RobotMode::Estop: return eyeplant_msg_dds__ROBOT_MODE_ESTOP;
-    case RobotMode::Fault: return eyeplant_msg_dds__ROBOT_MODE_FAULT;
+    case RobotMode::Running: return eyeplant_interfaces_msg_dds__ROBOT_MODE_RUNNING;
+    case RobotMode::Hold: return eyeplant_interfaces_msg_dds__ROBOT_MODE_HOLD;
+    case RobotMode::Estop: return eyeplant_interfaces_msg_dds__ROBOT_MODE_ESTOP;
+    case RobotMode::Fault: return eyeplant_interfaces_msg_dds__ROBOT_MODE_FAULT;
   }
-  return eyeplant_msg_dds__ROBOT_MODE_FAULT;
+  return eyeplant_interfaces_msg_dds__ROBOT_MODE_FAULT;
 }
 
 std::optional<RobotMode> robot_mode_from(int32_t code) {
   switch (code) {
-    case eyeplant_msg_dds__ROBOT_MODE_RUNNING: return RobotMode::Running;
-    case eyeplant_msg_dds__ROBOT_MODE_HOLD: return RobotMode::Hold;
-    case eyeplant_msg_dds__ROBOT_MODE_ESTOP: return RobotMode::Estop;
-    case eyeplant_msg_dds__ROBOT_MODE_FAULT: return RobotMode::Fault;
+    case eyeplant_interfaces_msg_dds__ROBOT_MODE_RUNNING: return RobotMode::Running;
+    case eyeplant_interfaces_msg_dds__ROBOT_MODE_HOLD: return RobotMode::Hold;
+    case eyeplant_interfaces_msg_dds__ROBOT_MODE_ESTOP: return RobotMode::Estop;
+    case eyeplant_interfaces_msg_dds__ROBOT_MODE_FAULT: return RobotMode::Fault;
   }
   return std::nullopt;
 }
 
 int32_t robot_control_code(RobotControl c) {
   switch (c) {
-    case RobotControl::EmergencyStop: return eyeplant_msg_dds__ROBOT_CONTROL_ESTOP;
-    case RobotControl::Reset: return eyeplant_msg_dds__ROBOT_CONTROL_RESET;
-    case RobotControl::Hold: return eyeplant_msg_dds__ROBOT_CONTROL_HOLD;
+    case RobotControl::EmergencyStop: return eyeplant_interfaces_msg_dds__ROBOT_CONTROL_ESTOP;
+    case RobotControl::Reset: return eyeplant_interfaces_msg_dds__ROBOT_CONTROL_RESET;
+    case RobotControl::Hold: return eyeplant_interfaces_msg_dds__ROBOT_CONTROL_HOLD;
   }
-  return eyeplant_msg_dds__ROBOT_CONTROL_ESTOP;
+  return eyeplant_interfaces_msg_dds__ROBOT_CONTROL_ESTOP;
 }
 
 std::optional<RobotControl> robot_control_from(int32_t code) {
   switch (code) {
-    case eyeplant_msg_dds__ROBOT_CONTROL_ESTOP: return RobotControl::EmergencyStop;
-    case eyeplant_msg_dds__ROBOT_CONTROL_RESET: return RobotControl::Reset;
-    case eyeplant_msg_dds__ROBOT_CONTROL_HOLD: return RobotControl::Hold;
+    case eyeplant_interfaces_msg_dds__ROBOT_CONTROL_ESTOP: return RobotControl::EmergencyStop;
+    case eyeplant_interfaces_msg_dds__ROBOT_CONTROL_RESET: return RobotControl::Reset;
+    case eyeplant_interfaces_msg_dds__ROBOT_CONTROL_HOLD: return RobotControl::Hold;
   }
   return std::nullopt;
 }
@@ -105,19 +105,19 @@ RobotStatusMsg robot_status_msg(const RobotStatusInfo& s) {
   m.frames_rejected = s.frames_rejected;
   m.overruns = s.overruns;
   m.deadline_missed = s.deadline_missed;
-  m.control = s.control == RobotControlSource::Trajectory ? eyeplant_msg_dds__CONTROL_TRAJECTORY : eyeplant_msg_dds__CONTROL_STREAM;
+  m.control = s.control == RobotControlSource::Trajectory ? eyeplant_interfaces_msg_dds__CONTROL_TRAJECTORY : eyeplant_interfaces_msg_dds__CONTROL_STREAM;
   m.trajectory_id = s.trajectory_id;
   m.trajectory_point = s.trajectory_point;
   m.trajectory_points_late = s.trajectory_points_late;
   m.stream_commands_ignored = s.stream_commands_ignored;
   copy_string(m.trajectory_message, s.trajectory_message);
   switch (s.trajectory_state) {
-    case TrajectoryState::None: m.trajectory_state = eyeplant_msg_dds__TRAJECTORY_NONE; break;
-    case TrajectoryState::Waiting: m.trajectory_state = eyeplant_msg_dds__TRAJECTORY_WAITING; break;
-    case TrajectoryState::Playing: m.trajectory_state = eyeplant_msg_dds__TRAJECTORY_PLAYING; break;
-    case TrajectoryState::Done: m.trajectory_state = eyeplant_msg_dds__TRAJECTORY_DONE; break;
-    case TrajectoryState::Aborted: m.trajectory_state = eyeplant_msg_dds__TRAJECTORY_ABORTED; break;
-    case TrajectoryState::Refused: m.trajectory_state = eyeplant_msg_dds__TRAJECTORY_REFUSED; break;
+    case TrajectoryState::None: m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_NONE; break;
+    case TrajectoryState::Waiting: m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_WAITING; break;
+    case TrajectoryState::Playing: m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_PLAYING; break;
+    case TrajectoryState::Done: m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_DONE; break;
+    case TrajectoryState::Aborted: m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_ABORTED; break;
+    case TrajectoryState::Refused: m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_REFUSED; break;
   }
   return m;
 }
@@ -149,19 +149,19 @@ RobotStatusInfo robot_status_from(const RobotStatusMsg& m) {
   s.frames_rejected = m.frames_rejected;
   s.overruns = m.overruns;
   s.deadline_missed = m.deadline_missed;
-  s.control = m.control == eyeplant_msg_dds__CONTROL_TRAJECTORY ? RobotControlSource::Trajectory : RobotControlSource::Stream;
+  s.control = m.control == eyeplant_interfaces_msg_dds__CONTROL_TRAJECTORY ? RobotControlSource::Trajectory : RobotControlSource::Stream;
   s.trajectory_id = m.trajectory_id;
   s.trajectory_point = m.trajectory_point;
   s.trajectory_points_late = m.trajectory_points_late;
   s.stream_commands_ignored = m.stream_commands_ignored;
   s.trajectory_message = read_string(m.trajectory_message);
   switch (m.trajectory_state) {
-    case eyeplant_msg_dds__TRAJECTORY_NONE: s.trajectory_state = TrajectoryState::None; break;
-    case eyeplant_msg_dds__TRAJECTORY_WAITING: s.trajectory_state = TrajectoryState::Waiting; break;
-    case eyeplant_msg_dds__TRAJECTORY_PLAYING: s.trajectory_state = TrajectoryState::Playing; break;
-    case eyeplant_msg_dds__TRAJECTORY_DONE: s.trajectory_state = TrajectoryState::Done; break;
-    case eyeplant_msg_dds__TRAJECTORY_ABORTED: s.trajectory_state = TrajectoryState::Aborted; break;
-    case eyeplant_msg_dds__TRAJECTORY_REFUSED: s.trajectory_state = TrajectoryState::Refused; break;
+    case eyeplant_interfaces_msg_dds__TRAJECTORY_NONE: s.trajectory_state = TrajectoryState::None; break;
+    case eyeplant_interfaces_msg_dds__TRAJECTORY_WAITING: s.trajectory_state = TrajectoryState::Waiting; break;
+    case eyeplant_interfaces_msg_dds__TRAJECTORY_PLAYING: s.trajectory_state = TrajectoryState::Playing; break;
+    case eyeplant_interfaces_msg_dds__TRAJECTORY_DONE: s.trajectory_state = TrajectoryState::Done; break;
+    case eyeplant_interfaces_msg_dds__TRAJECTORY_ABORTED: s.trajectory_state = TrajectoryState::Aborted; break;
+    case eyeplant_interfaces_msg_dds__TRAJECTORY_REFUSED: s.trajectory_state = TrajectoryState::Refused; break;
     default: throw std::invalid_argument("the bridge reports a trajectory state this client does not know (" + std::to_string(m.trajectory_state) + ")");
   }
   return s;

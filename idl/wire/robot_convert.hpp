@@ -70,7 +70,7 @@ struct MotorTrajectory {
 inline constexpr std::size_t kMaxTrajectoryPoints = 20000;
 struct MotorTrajectoryOut {
   MotorTrajectoryMsg msg{};
-  std::vector<eyeplant_srv_dds__MotorCommand> points;
+  std::vector<eyeplant_interfaces_srv_dds__MotorAngles> points;
   MotorTrajectoryOut() = default;
   MotorTrajectoryOut(MotorTrajectoryOut&&) = default;
   MotorTrajectoryOut(const MotorTrajectoryOut&) = delete;

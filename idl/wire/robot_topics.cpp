@@ -31,11 +31,11 @@ Entity topic(dds_entity_t participant, const dds_topic_descriptor_t* desc, const
 }  // namespace
 
 RobotTopics::RobotTopics(dds_entity_t participant)
-    : command(topic(participant, &eyeplant_msg_dds__MotorCommand__desc, kMotorCommandTopic)),
-      state(topic(participant, &eyeplant_msg_dds__EyeState__desc, kEyeStateTopic)),
-      status(topic(participant, &eyeplant_msg_dds__RobotStatus__desc, kRobotStatusTopic)),
-      control(topic(participant, &eyeplant_msg_dds__RobotControl__desc, kRobotControlTopic)),
-      trajectory(topic(participant, &eyeplant_msg_dds__MotorTrajectory__desc, kMotorTrajectoryTopic)) {}
+    : command(topic(participant, &eyeplant_interfaces_msg_dds__MotorCommand__desc, kMotorCommandTopic)),
+      state(topic(participant, &eyeplant_interfaces_msg_dds__EyeState__desc, kEyeStateTopic)),
+      status(topic(participant, &eyeplant_interfaces_msg_dds__RobotStatus__desc, kRobotStatusTopic)),
+      control(topic(participant, &eyeplant_interfaces_msg_dds__RobotControl__desc, kRobotControlTopic)),
+      trajectory(topic(participant, &eyeplant_interfaces_msg_dds__MotorTrajectory__desc, kMotorTrajectoryTopic)) {}
 
 std::int64_t now_ns() {
   timespec ts;

@@ -6,11 +6,11 @@
 
 namespace eyeplant::wire {
 
-using MotorCommandMsg = eyeplant_msg_dds__MotorCommand_;
-using EyeStateMsg = eyeplant_msg_dds__EyeState_;
-using RobotStatusMsg = eyeplant_msg_dds__RobotStatus_;
-using RobotControlMsg = eyeplant_msg_dds__RobotControl_;
-using MotorTrajectoryMsg = eyeplant_msg_dds__MotorTrajectory_;
+using MotorCommandMsg = eyeplant_interfaces_msg_dds__MotorCommand_;
+using EyeStateMsg = eyeplant_interfaces_msg_dds__EyeState_;
+using RobotStatusMsg = eyeplant_interfaces_msg_dds__RobotStatus_;
+using RobotControlMsg = eyeplant_interfaces_msg_dds__RobotControl_;
+using MotorTrajectoryMsg = eyeplant_interfaces_msg_dds__MotorTrajectory_;
 
 inline constexpr const char* kMotorCommandTopic = "rt/eyeplant/robot/motor_command";
 inline constexpr const char* kEyeStateTopic = "rt/eyeplant/robot/eye_state";

@@ -19,15 +19,15 @@ const char* to_string(ReplyStatus s) {
 
 ReplyStatus reply_status_from(int32_t code) {
   switch (code) {
-    case eyeplant_srv_dds__STATUS_OK:
-    case eyeplant_srv_dds__STATUS_INVALID_REQUEST:
-    case eyeplant_srv_dds__STATUS_UNREACHABLE:
-    case eyeplant_srv_dds__STATUS_SOLVER_FAILED:
-    case eyeplant_srv_dds__STATUS_UNKNOWN_SESSION:
-    case eyeplant_srv_dds__STATUS_SHUTTING_DOWN:
-    case eyeplant_srv_dds__STATUS_INTERNAL_ERROR:
-    case eyeplant_srv_dds__STATUS_OUT_OF_RANGE:
-    case eyeplant_srv_dds__STATUS_OVER_LIMIT: return static_cast<ReplyStatus>(code);
+    case eyeplant_interfaces_srv_dds__STATUS_OK:
+    case eyeplant_interfaces_srv_dds__STATUS_INVALID_REQUEST:
+    case eyeplant_interfaces_srv_dds__STATUS_UNREACHABLE:
+    case eyeplant_interfaces_srv_dds__STATUS_SOLVER_FAILED:
+    case eyeplant_interfaces_srv_dds__STATUS_UNKNOWN_SESSION:
+    case eyeplant_interfaces_srv_dds__STATUS_SHUTTING_DOWN:
+    case eyeplant_interfaces_srv_dds__STATUS_INTERNAL_ERROR:
+    case eyeplant_interfaces_srv_dds__STATUS_OUT_OF_RANGE:
+    case eyeplant_interfaces_srv_dds__STATUS_OVER_LIMIT: return static_cast<ReplyStatus>(code);
   }
   return ReplyStatus::InternalError;
 }

@@ -9,15 +9,15 @@
 namespace eyeplant::wire {
 
 enum class ReplyStatus : int32_t {
-  Ok = eyeplant_srv_dds__STATUS_OK,
-  InvalidRequest = eyeplant_srv_dds__STATUS_INVALID_REQUEST,
-  Unreachable = eyeplant_srv_dds__STATUS_UNREACHABLE,
-  SolverFailed = eyeplant_srv_dds__STATUS_SOLVER_FAILED,
-  UnknownSession = eyeplant_srv_dds__STATUS_UNKNOWN_SESSION,
-  ShuttingDown = eyeplant_srv_dds__STATUS_SHUTTING_DOWN,
-  InternalError = eyeplant_srv_dds__STATUS_INTERNAL_ERROR,
-  OutOfRange = eyeplant_srv_dds__STATUS_OUT_OF_RANGE,
-  OverLimit = eyeplant_srv_dds__STATUS_OVER_LIMIT,
+  Ok = eyeplant_interfaces_srv_dds__STATUS_OK,
+  InvalidRequest = eyeplant_interfaces_srv_dds__STATUS_INVALID_REQUEST,
+  Unreachable = eyeplant_interfaces_srv_dds__STATUS_UNREACHABLE,
+  SolverFailed = eyeplant_interfaces_srv_dds__STATUS_SOLVER_FAILED,
+  UnknownSession = eyeplant_interfaces_srv_dds__STATUS_UNKNOWN_SESSION,
+  ShuttingDown = eyeplant_interfaces_srv_dds__STATUS_SHUTTING_DOWN,
+  InternalError = eyeplant_interfaces_srv_dds__STATUS_INTERNAL_ERROR,
+  OutOfRange = eyeplant_interfaces_srv_dds__STATUS_OUT_OF_RANGE,
+  OverLimit = eyeplant_interfaces_srv_dds__STATUS_OVER_LIMIT,
 };
 
 // "ok", "invalid_request", ... (the names plan JSON and saccades.csv use)

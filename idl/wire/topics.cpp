@@ -29,6 +29,18 @@ void set_status_qos(dds_qos_t* q, int lease_ms) {
   dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC, DDS_MSECS(lease_ms));
 }
 
+void set_ros_service_qos(dds_qos_t* q, const std::string& service_id, bool reply_writer) {
+  set_rpc_qos(q);
+  if (reply_writer) {
+    dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, 0);
+    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, 16);
+  }
+  const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
+  dds_qset_data_representation(q, 1, &xcdr1);
+  const std::string user_data = "serviceid=" + service_id + ";";
+  dds_qset_userdata(q, user_data.data(), user_data.size());
+}
+
 namespace {
 Entity topic(dds_entity_t participant, const dds_topic_descriptor_t* desc, const char* name) {
   return Entity(dds_create_topic(participant, desc, name, nullptr, nullptr), std::string("creating topic ") + name);
@@ -43,11 +55,11 @@ Entity with_partition(dds_entity_t participant, const std::string& partition, bo
 }  // namespace
 
 Topics::Topics(dds_entity_t participant)
-    : plan_request(topic(participant, &eyeplant_srv_dds__Plan_Request__desc, kPlanRequestTopic)),
-      plan_reply(topic(participant, &eyeplant_srv_dds__Plan_Response__desc, kPlanReplyTopic)),
-      step_request(topic(participant, &eyeplant_srv_dds__Step_Request__desc, kStepRequestTopic)),
-      step_reply(topic(participant, &eyeplant_srv_dds__Step_Response__desc, kStepReplyTopic)),
-      status(topic(participant, &eyeplant_srv_dds__ServerStatus_desc, kStatusTopic)) {}
+    : plan_request(topic(participant, &eyeplant_interfaces_srv_dds__Plan_Request__desc, kPlanRequestTopic)),
+      plan_reply(topic(participant, &eyeplant_interfaces_srv_dds__Plan_Response__desc, kPlanReplyTopic)),
+      step_request(topic(participant, &eyeplant_interfaces_srv_dds__Step_Request__desc, kStepRequestTopic)),
+      step_reply(topic(participant, &eyeplant_interfaces_srv_dds__Step_Response__desc, kStepReplyTopic)),
+      status(topic(participant, &eyeplant_interfaces_srv_dds__ServerStatus_desc, kStatusTopic)) {}
 
 Entity make_publisher(dds_entity_t participant, const std::string& partition) { return with_partition(participant, partition, true); }
 Entity make_subscriber(dds_entity_t participant, const std::string& partition) { return with_partition(participant, partition, false); }

@@ -8,17 +8,19 @@
 
 namespace eyeplant::wire {
 
-using PlanRequestMsg = eyeplant_srv_dds__Plan_Request_;
-using PlanReplyMsg = eyeplant_srv_dds__Plan_Response_;
-using StepRequestMsg = eyeplant_srv_dds__Step_Request_;
-using StepReplyMsg = eyeplant_srv_dds__Step_Response_;
-using StatusMsg = eyeplant_srv_dds__ServerStatus;
+using PlanRequestMsg = eyeplant_interfaces_srv_dds__Plan_Request_;
+using PlanReplyMsg = eyeplant_interfaces_srv_dds__Plan_Response_;
+using StepRequestMsg = eyeplant_interfaces_srv_dds__Step_Request_;
+using StepReplyMsg = eyeplant_interfaces_srv_dds__Step_Response_;
+using StatusMsg = eyeplant_interfaces_srv_dds__ServerStatus;
+using RosStatusMsg = eyeplant_interfaces_msg_dds__ServerStatus_;
 
 inline constexpr const char* kPlanRequestTopic = "rq/eyeplant/planRequest";
 inline constexpr const char* kPlanReplyTopic = "rr/eyeplant/planReply";
 inline constexpr const char* kStepRequestTopic = "rq/eyeplant/stepRequest";
 inline constexpr const char* kStepReplyTopic = "rr/eyeplant/stepReply";
 inline constexpr const char* kStatusTopic = "rt/eyeplant/server_status";
+inline constexpr const char* kRosStatusTopic = "rt/eyeplant/status";  // `--ros2`: the status as ROS 2 reads it
 inline constexpr dds_domainid_t kDefaultDomain = 42;
 
 // The partition in which a server takes its requests.
@@ -34,6 +36,11 @@ void set_rpc_qos(dds_qos_t* q);
 void set_reply_qos(dds_qos_t* q);
 // Server status: reliable, transient-local, keep last 1 per server, with a liveliness lease.
 void set_status_qos(dds_qos_t* q, int lease_ms);
+// What faces ROS 2 (`--ros2`, rmw_cyclonedds' services): the default partition, XCDR1, and user data
+// "serviceid=ID;" on the request readers and reply writers, by which a ROS 2 client sees the service available.
+// Its reply writers keep the last 16 replies (as ROS 2's services profile keeps 10) and so never block: every ROS 2
+// client reads them and takes its own by the header's client id, and one that falls behind only loses its own.
+void set_ros_service_qos(dds_qos_t* q, const std::string& service_id, bool reply_writer);
 
 struct Topics {
   Entity plan_request, plan_reply, step_request, step_reply, status;

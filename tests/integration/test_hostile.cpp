@@ -36,7 +36,7 @@ void expect_sound(const wire::StepAnswer& a, const std::string& what) {
 }
 
 void expect_sound(const wire::PlanReplyMsg& m, const std::string& what) {
-  if (m.status != eyeplant_srv_dds__STATUS_OK) return;
+  if (m.status != eyeplant_interfaces_srv_dds__STATUS_OK) return;
   for (uint32_t i = 0; i < m.commands._length; ++i)
     for (double u : m.commands._buffer[i].u) ASSERT_TRUE(std::isfinite(u)) << what;
   for (uint32_t i = 0; i < m.trajectory._length; ++i) {
@@ -222,7 +222,7 @@ TEST(Hostile, EveryClientIsBoundedAndToldSo) {
   int refused = 0;
   flood.take_plan_replies(88u, [&](const wire::PlanReplyMsg& m) {
     answered.insert(m.header.sequence_number);
-    if (m.status == eyeplant_srv_dds__STATUS_OVER_LIMIT) {
+    if (m.status == eyeplant_interfaces_srv_dds__STATUS_OVER_LIMIT) {
       ++refused;
       EXPECT_NE(wire::read_string(m.message).find("as many requests queued"), std::string::npos);
     }

@@ -380,7 +380,7 @@ TEST(Service, APlantVariantIsTrainedOnceAndServedWhileOthersAreAnswered) {
   raw.write(out.msg);
   std::string message;
   raw.take_plan_replies(5u, [&](const wire::PlanReplyMsg& m) {
-    EXPECT_EQ(m.status, eyeplant_srv_dds__STATUS_INVALID_REQUEST);
+    EXPECT_EQ(m.status, eyeplant_interfaces_srv_dds__STATUS_INVALID_REQUEST);
     message = wire::read_string(m.message);
     return true;
   }, std::chrono::seconds(10));

@@ -252,7 +252,7 @@ TEST(Wire, StatusMapsAreTotal) {
     EXPECT_STREQ(to_string(reply_status(s)), to_string(s));  // the same names in JSON and saccades.csv
   }
   EXPECT_EQ(reply_status_from(1234), ReplyStatus::InternalError);
-  EXPECT_EQ(reply_status_from(eyeplant_srv_dds__STATUS_SHUTTING_DOWN), ReplyStatus::ShuttingDown);
+  EXPECT_EQ(reply_status_from(eyeplant_interfaces_srv_dds__STATUS_SHUTTING_DOWN), ReplyStatus::ShuttingDown);
 }
 
 TEST(Wire, RobotMessagesRoundTripAndModesMapByName) {

@@ -1,0 +1,2 @@
+int32 duration_ms
+Costs costs
