@@ -11,6 +11,7 @@ install(DIRECTORY remote DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/eyeplant COMPON
 add_library(eyeplant_bridge STATIC
   bridge/clock.cpp
   bridge/serial_frame.cpp
+  bridge/trajectory_player.cpp
   bridge/serial_port.cpp
   bridge/transport.cpp
   bridge/bridge.cpp

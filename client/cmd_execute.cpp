@@ -65,7 +65,7 @@ void print_report(const nlohmann::json& j) {
   std::printf("measured end against the planned end: %.4f deg; start off by %.4f deg\n", m["end_vs_plan_deg"].get<double>(),
               m["start_error_deg"].get<double>());
   if (s["delivery"] == "trajectory") {
-    std::printf("trajectory: %zu points, every one applied on the bridge's clock; %zu states missed on the way back\n",
+    std::printf("trajectory: %zu points, every one applied on the bridge's clock (a serial robot's own); %zu states missed on the way back\n",
                 s["commands_sent"].get<std::size_t>(), s["states_missed"].get<std::size_t>());
     return;
   }

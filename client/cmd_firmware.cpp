@@ -1,6 +1,7 @@
 // `eyeplant robot-firmware`: an emulated motor firmware on a pseudo-terminal that speaks the bridge's serial
-// framing: it takes motor-command frames, drives the emulated robot on its own 1 kHz clock and answers each
-// period with an eye-state frame. It stands in for the prototype's firmware in tests.
+// framing: it takes motor-command frames and trajectory chunks, drives the emulated robot on its own 1 kHz clock
+// (playing a buffered trajectory one point per period) and answers each period with an eye-state frame and, while it
+// has a trajectory, a trajectory report. It stands in for the prototype's firmware in tests.
 #include <spdlog/spdlog.h>
 
 #include <atomic>
@@ -11,6 +12,7 @@
 #include "bridge/clock.hpp"
 #include "bridge/serial_frame.hpp"
 #include "bridge/serial_port.hpp"
+#include "bridge/trajectory_player.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "pretension/pretension.hpp"
@@ -43,9 +45,14 @@ void run(const FirmwareCmd& o) {
   spdlog::info("robot firmware on {} ({}), ready", o.link, pty.slave_path);
 
   bridge::FrameParser parser;
+  bridge::TrajectoryPlayer player;
   RobotCommand latest{hold, 0, 0};
   std::uint32_t frames_out = 0, last_in = 0;
   std::uint64_t lost_in = 0, periods = 0;
+  const auto count_in = [&](std::uint32_t sequence) {  // the bridge numbers every frame it sends: gaps are lost frames
+    if (last_in > 0 && sequence > last_in + 1) lost_in += sequence - last_in - 1;
+    last_in = sequence;
+  };
   std::array<std::uint8_t, 1024> buf;
   std::int64_t next = bridge::mono_ns();
   bridge::tighten_timer_slack();
@@ -56,11 +63,17 @@ void run(const FirmwareCmd& o) {
     for (std::size_t n; (n = port.read_some(buf)) > 0;)
       parser.feed(std::span<const std::uint8_t>(buf.data(), n),
                   [&](const bridge::CommandFrame& f) {
-                    if (last_in > 0 && f.sequence > last_in + 1) lost_in += f.sequence - last_in - 1;
-                    last_in = f.sequence;
+                    count_in(f.sequence);
                     if (f.u.allFinite()) latest = {f.u, f.command_sequence, 0};
+                    player.command_came();
                   },
-                  [](const bridge::StateFrame&) {});
+                  [](const bridge::StateFrame&) {},
+                  [&](const bridge::ChunkFrame& c) {
+                    count_in(c.sequence);
+                    player.take(c);
+                  },
+                  [](const bridge::ReportFrame&) {});
+    if (const auto point = player.tick()) latest = *point;  // in an underrun the motors keep the last point
     ++periods;
     RobotMeasurement m;
     try {
@@ -79,12 +92,21 @@ void run(const FirmwareCmd& o) {
     bridge::FrameBytes bytes;
     const std::size_t len = bridge::encode(s, bytes);
     port.write_all(std::span<const std::uint8_t>(bytes.data(), len));  // nobody listening yet: dropped
+    if (player.report().id != 0) {
+      bridge::ReportFrame r = player.report();
+      r.sequence = ++frames_out;
+      port.write_all(std::span<const std::uint8_t>(bytes.data(), bridge::encode(r, bytes)));
+    }
   }
   std::filesystem::remove(o.link);
   const auto& c = parser.counters();
-  std::printf("firmware: %llu periods, %llu command frames, %llu rejected (%llu bad CRC, %llu bad length), %llu lost\n",
+  const auto& t = player.totals();
+  std::printf("firmware: %llu periods, %llu frames in, %llu rejected (%llu bad CRC, %llu bad length), %llu lost; "
+              "%llu trajectories (%llu aborted), %llu points played, %llu underruns, %llu chunks dropped\n",
               static_cast<unsigned long long>(periods), static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(c.rejected()),
-              static_cast<unsigned long long>(c.bad_crc), static_cast<unsigned long long>(c.bad_length), static_cast<unsigned long long>(lost_in));
+              static_cast<unsigned long long>(c.bad_crc), static_cast<unsigned long long>(c.bad_length), static_cast<unsigned long long>(lost_in),
+              static_cast<unsigned long long>(t.trajectories), static_cast<unsigned long long>(t.aborted), static_cast<unsigned long long>(t.points),
+              static_cast<unsigned long long>(t.underruns), static_cast<unsigned long long>(t.chunks_dropped));
 }
 }  // namespace
 

@@ -189,6 +189,9 @@ class BridgeLoop {
     if (t.lead_ms < 0 || t.lead_ms >= limits_.hold_timeout_ms)
       return "its lead must be 0 to " + std::to_string(limits_.hold_timeout_ms - 1) + " ms (below the hold timeout)";
     const double step = limits_.max_slew * limits_.period_ms * 1e-3 * (1.0 + 1e-9);
+    // a robot that plays it itself takes point 0 as it is: it must be one step from where the motors are
+    if (robot_->plays_trajectories() && t.points[0].allFinite() && (t.points[0] - safety_.output()).cwiseAbs().maxCoeff() > step)
+      return "point 0 is further from the motors' present angles than the slew limit allows in one period";
     for (std::size_t k = 0; k < t.points.size(); ++k) {
       const Vec6& u = t.points[k];
       if (!u.allFinite()) return "point " + std::to_string(k) + " is not finite";
@@ -213,12 +216,17 @@ class BridgeLoop {
         traj_msg_ = why;
         control_ = wire::RobotControlSource::Stream;
         traj_.reset();
+        robot_->stop_trajectory();
       } else {
         traj_state_ = wire::TrajectoryState::Waiting;
         traj_msg_.clear();
         control_ = wire::RobotControlSource::Trajectory;
         traj_start_ = now + static_cast<std::int64_t>(t.lead_ms) * 1000000LL;
         last_seq_ = t.first_sequence + t.points.size() - 1;  // its points use up sequence numbers: no stream gap
+        robot_underruns_before_ = robot_underruns_;
+        if (robot_->plays_trajectories())
+          robot_->start_trajectory({t.first_sequence, t.stamp_ns,
+                                    static_cast<std::uint16_t>(std::ceil(t.lead_ms / limits_.period_ms - 1e-9)), t.points});
         traj_ = std::move(t);
       }
       publish_status();
@@ -231,7 +239,38 @@ class BridgeLoop {
     traj_msg_ = why + " at point " + std::to_string(traj_point_);
     control_ = wire::RobotControlSource::Stream;
     traj_.reset();
+    robot_->stop_trajectory();  // the next motor command aborts it on a robot that plays it
     publish_status();
+  }
+
+  // A trajectory the robot plays itself is here, waiting or playing.
+  bool robot_playing() const {
+    return robot_->plays_trajectories() && traj_ &&
+           (traj_state_ == wire::TrajectoryState::Waiting || traj_state_ == wire::TrajectoryState::Playing);
+  }
+
+  // This period's command while the robot plays the trajectory: the point it reports applied (none before the first).
+  bool robot_played_command() {
+    const TrajectoryProgress p = robot_->progress();
+    if (!p.known) return false;
+    traj_point_ = p.played;
+    robot_underruns_ = robot_underruns_before_ + p.underruns;
+    if (p.state == ReportFrame::Aborted) {
+      abort_trajectory("the robot aborted it");
+      return false;
+    }
+    if (p.state == ReportFrame::Playing || p.state == ReportFrame::Done) traj_state_ = wire::TrajectoryState::Playing;
+    if (p.played == 0) return false;
+    const std::size_t k = std::min<std::size_t>(p.played, traj_->points.size()) - 1;
+    fresh_u_ = traj_->points[k];
+    for (int i = 0; i < 6; ++i) cmd_.u[i] = fresh_u_(i);
+    cmd_.sequence_number = traj_->first_sequence + k;
+    cmd_.stamp_ns = traj_->stamp_ns;
+    if (p.state == ReportFrame::Done) {
+      traj_state_ = wire::TrajectoryState::Done;
+      publish_status();
+    }
+    return true;
   }
 
   // This period's command: the trajectory's point when one plays (a stream command meanwhile is ignored and
@@ -245,6 +284,7 @@ class BridgeLoop {
       return true;
     }
     if (streamed) ++ignored_;
+    if (robot_playing()) return robot_played_command();
     if (traj_state_ == wire::TrajectoryState::Waiting && tick_ns >= traj_start_) traj_state_ = wire::TrajectoryState::Playing;
     if (traj_state_ == wire::TrajectoryState::Waiting) return false;
     const std::size_t k = traj_state_ == wire::TrajectoryState::Playing ? traj_point_ : traj_->points.size() - 1;
@@ -295,7 +335,8 @@ class BridgeLoop {
   void exchange(const Vec6& u, std::int64_t now) {
     got_.clear();
     try {
-      robot_->send({u, current_seq_, current_stamp_});
+      if (robot_playing()) robot_->pump();  // the robot plays it: no motor command, which would abort it
+      else robot_->send({u, current_seq_, current_stamp_});
       robot_->receive(got_);
     } catch (const std::exception& e) {
       if (fault_ != e.what()) spdlog::error("robot fault: {}", e.what());
@@ -358,6 +399,7 @@ class BridgeLoop {
     status_.trajectory_message = traj_msg_;
     status_.trajectory_points_late = traj_late_;
     status_.stream_commands_ignored = ignored_;
+    status_.trajectory_underruns = robot_underruns_;
     const wire::RobotStatusMsg m = wire::robot_status_msg(status_);
     dds_write(status_writer_.get(), &m);
   }
@@ -391,7 +433,7 @@ class BridgeLoop {
   std::string traj_msg_;
   std::size_t traj_point_ = 0;
   std::int64_t traj_start_ = 0;
-  std::uint64_t traj_id_ = 0, traj_late_ = 0, ignored_ = 0;
+  std::uint64_t traj_id_ = 0, traj_late_ = 0, ignored_ = 0, robot_underruns_ = 0, robot_underruns_before_ = 0;
   wire::RobotStatusInfo status_;
   Counters c_;
   std::string fault_;

@@ -17,6 +17,11 @@ namespace {
 void put_u32(std::uint8_t* p, std::uint32_t v) {
   for (int k = 0; k < 4; ++k) p[k] = static_cast<std::uint8_t>(v >> (8 * k));
 }
+void put_u16(std::uint8_t* p, std::uint16_t v) {
+  p[0] = static_cast<std::uint8_t>(v);
+  p[1] = static_cast<std::uint8_t>(v >> 8);
+}
+std::uint16_t get_u16(const std::uint8_t* p) { return static_cast<std::uint16_t>(p[0] | (p[1] << 8)); }
 std::uint32_t get_u32(const std::uint8_t* p) {
   std::uint32_t v = 0;
   for (int k = 0; k < 4; ++k) v |= static_cast<std::uint32_t>(p[k]) << (8 * k);
@@ -78,6 +83,29 @@ std::size_t encode(const StateFrame& f, FrameBytes& out) {
   return seal(out, kStateFrame, f.sequence, kStatePayload);
 }
 
+std::size_t encode(const ChunkFrame& f, FrameBytes& out) {
+  std::uint8_t* p = &out[8];
+  put_u32(p, f.id);
+  put_u32(p + 4, f.first_sequence);
+  put_u32(p + 8, f.total);
+  put_u16(p + 12, f.lead);
+  put_u32(p + 14, f.first_point);
+  p[18] = f.n;
+  p += kChunkHeader;
+  for (std::size_t k = 0; k < f.n; ++k) p = put_vec(p, f.u[k]);
+  return seal(out, kChunkFrame, f.sequence, kChunkHeader + 24 * std::size_t{f.n});
+}
+
+std::size_t encode(const ReportFrame& f, FrameBytes& out) {
+  std::uint8_t* p = &out[8];
+  put_u32(p, f.id);
+  put_u32(p + 4, f.received);
+  put_u32(p + 8, f.played);
+  put_u32(p + 12, f.underruns);
+  p[16] = f.state;
+  return seal(out, kReportFrame, f.sequence, kReportPayload);
+}
+
 void FrameParser::drop(std::size_t n) {
   std::memmove(buf_.data(), buf_.data() + n, len_ - n);
   len_ -= n;
@@ -92,7 +120,10 @@ int FrameParser::try_frame() {
   if (len_ < 4) return 0;
   const std::size_t length = buf_[2];
   const std::uint8_t type = buf_[3];
-  const bool fits = (type == kCommandFrame && length == 5 + kCommandPayload) || (type == kStateFrame && length == 5 + kStatePayload);
+  const bool chunk = type == kChunkFrame && length > 5 + kChunkHeader && (length - 5 - kChunkHeader) % 24 == 0 &&
+                     (length - 5 - kChunkHeader) / 24 <= kChunkPoints;
+  const bool fits = (type == kCommandFrame && length == 5 + kCommandPayload) || (type == kStateFrame && length == 5 + kStatePayload) ||
+                    (type == kReportFrame && length == 5 + kReportPayload) || chunk;
   if (!fits) {
     ++counters_.bad_length;
     drop(1);  // resume the scan right after this sync
@@ -112,7 +143,7 @@ int FrameParser::try_frame() {
     cmd_.sequence = sequence;
     cmd_.command_sequence = get_u32(p);
     get_vec(p + 4, cmd_.u);
-  } else {
+  } else if (type == kStateFrame) {
     state_.sequence = sequence;
     state_.command_sequence = get_u32(p);
     state_.time_us = get_u32(p + 4);
@@ -120,6 +151,28 @@ int FrameParser::try_frame() {
     p = get_vec(p, state_.w);
     p = get_vec(p, state_.motor);
     get_vec(p, state_.tension);
+  } else if (type == kChunkFrame) {
+    chunk_.sequence = sequence;
+    chunk_.id = get_u32(p);
+    chunk_.first_sequence = get_u32(p + 4);
+    chunk_.total = get_u32(p + 8);
+    chunk_.lead = get_u16(p + 12);
+    chunk_.first_point = get_u32(p + 14);
+    chunk_.n = static_cast<std::uint8_t>((length - 5 - kChunkHeader) / 24);  // what the length holds (the byte agrees)
+    if (p[18] != chunk_.n) {
+      ++counters_.bad_length;
+      drop(1);
+      return -1;
+    }
+    p += kChunkHeader;
+    for (std::size_t k = 0; k < chunk_.n; ++k) p = get_vec(p, chunk_.u[k]);
+  } else {
+    report_.sequence = sequence;
+    report_.id = get_u32(p);
+    report_.received = get_u32(p + 4);
+    report_.played = get_u32(p + 8);
+    report_.underruns = get_u32(p + 12);
+    report_.state = p[16] <= ReportFrame::Aborted ? static_cast<ReportFrame::State>(p[16]) : ReportFrame::None;
   }
   decoded_ = type;
   ++counters_.frames;

@@ -1,5 +1,6 @@
 #include "bridge/transport.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -32,6 +33,14 @@ SerialPort& SerialTransport::line() {
   return *port_;
 }
 
+void SerialTransport::write(const FrameBytes& bytes, std::size_t n) {
+  SerialPort& port = line();
+  if (!port.write_all(std::span<const std::uint8_t>(bytes.data(), n))) {
+    port_.reset();
+    throw std::runtime_error("the serial line " + device_ + " takes no more bytes");
+  }
+}
+
 void SerialTransport::send(const RobotCommand& c) {
   CommandFrame f;
   f.sequence = ++frame_sequence_;
@@ -40,12 +49,46 @@ void SerialTransport::send(const RobotCommand& c) {
   stamps_[c.sequence % stamps_.size()] = c.stamp_ns;
   if (c.sequence > last_command_sequence_) last_command_sequence_ = c.sequence;
   FrameBytes bytes;
-  const std::size_t n = encode(f, bytes);
-  SerialPort& port = line();
-  if (!port.write_all(std::span<const std::uint8_t>(bytes.data(), n))) {
-    port_.reset();
-    throw std::runtime_error("the serial line " + device_ + " takes no more bytes");
+  write(bytes, encode(f, bytes));
+}
+
+void SerialTransport::start_trajectory(RobotTrajectory t) {
+  for (std::size_t k = 0; k < t.points.size(); ++k) stamps_[(t.first_sequence + k) % stamps_.size()] = t.stamp_ns;
+  last_command_sequence_ = std::max(last_command_sequence_, t.first_sequence + t.points.size() - 1);
+  traj_ = std::move(t);
+  ++traj_id_;
+  next_point_ = stalls_ = received_at_last_pump_ = 0;
+  progress_ = {};
+}
+
+void SerialTransport::pump() {
+  if (!traj_) return;
+  // the robot has received nothing more for kStallPeriods periods while more was sent: lost on the line, from there again
+  const bool stalled = progress_.known && progress_.received == received_at_last_pump_ && progress_.received < next_point_;
+  stalls_ = stalled ? stalls_ + 1 : 0;
+  received_at_last_pump_ = progress_.received;
+  if (stalls_ >= kStallPeriods) next_point_ = progress_.received, stalls_ = 0;
+  const auto total = static_cast<std::uint32_t>(traj_->points.size());
+  const std::uint32_t room = std::min<std::uint32_t>(total, progress_.played + static_cast<std::uint32_t>(kTrajectoryBuffer));
+  for (std::size_t c = 0; c < kChunksPerPeriod && next_point_ < room; ++c) {
+    ChunkFrame f;
+    f.sequence = ++frame_sequence_;
+    f.id = traj_id_;
+    f.first_sequence = static_cast<std::uint32_t>(traj_->first_sequence);
+    f.total = total;
+    f.lead = traj_->lead_periods;
+    f.first_point = next_point_;
+    f.n = static_cast<std::uint8_t>(std::min<std::uint32_t>(kChunkPoints, room - next_point_));
+    for (std::size_t k = 0; k < f.n; ++k) f.u[k] = traj_->points[next_point_ + k];
+    FrameBytes bytes;
+    write(bytes, encode(f, bytes));
+    next_point_ += f.n;
   }
+}
+
+void SerialTransport::take_report(const ReportFrame& r) {
+  if (!traj_ || r.id != traj_id_) return;
+  progress_ = {true, r.received, r.played, r.underruns, r.state};
 }
 
 void SerialTransport::receive(std::vector<RobotMeasurement>& out) {
@@ -76,7 +119,8 @@ void SerialTransport::receive(std::vector<RobotMeasurement>& out) {
                    m.command_sequence = s.command_sequence == 0 ? 0 : seq;
                    m.command_stamp_ns = m.command_sequence ? stamps_[m.command_sequence % stamps_.size()] : 0;
                    out.push_back(m);
-                 });
+                 },
+                 [](const ChunkFrame&) {}, [&](const ReportFrame& r) { take_report(r); });
   }
 }
 

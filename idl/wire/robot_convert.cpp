@@ -110,6 +110,7 @@ RobotStatusMsg robot_status_msg(const RobotStatusInfo& s) {
   m.trajectory_point = s.trajectory_point;
   m.trajectory_points_late = s.trajectory_points_late;
   m.stream_commands_ignored = s.stream_commands_ignored;
+  m.trajectory_underruns = s.trajectory_underruns;
   copy_string(m.trajectory_message, s.trajectory_message);
   switch (s.trajectory_state) {
     case TrajectoryState::None: m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_NONE; break;
@@ -154,6 +155,7 @@ RobotStatusInfo robot_status_from(const RobotStatusMsg& m) {
   s.trajectory_point = m.trajectory_point;
   s.trajectory_points_late = m.trajectory_points_late;
   s.stream_commands_ignored = m.stream_commands_ignored;
+  s.trajectory_underruns = m.trajectory_underruns;
   s.trajectory_message = read_string(m.trajectory_message);
   switch (m.trajectory_state) {
     case eyeplant_interfaces_msg_dds__TRAJECTORY_NONE: s.trajectory_state = TrajectoryState::None; break;

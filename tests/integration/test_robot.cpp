@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <set>
 #include <thread>
 
 #include "bridge/robot_stream.hpp"
@@ -113,11 +114,12 @@ struct StopSeen {
   std::int64_t at_hold_ns = 0;
   bool left_hold_after = false;
 };
-StopSeen stop_seen(const std::vector<bridge::MeasuredState>& states, const Vec6& hold, std::int64_t stop_ns) {
+// tolerance: 1e-6 rad over the serial line (binary32).
+StopSeen stop_seen(const std::vector<bridge::MeasuredState>& states, const Vec6& hold, std::int64_t stop_ns, double tolerance = 1e-12) {
   StopSeen out;
   for (const auto& x : states) {
     if (x.stamp_ns < stop_ns) continue;
-    const bool at_hold = (x.motor - hold).norm() < 1e-12;
+    const bool at_hold = (x.motor - hold).cwiseAbs().maxCoeff() < tolerance;
     if (at_hold && out.at_hold_ns == 0) out.at_hold_ns = x.stamp_ns;
     else if (out.at_hold_ns && !at_hold) out.left_hold_after = true;
   }
@@ -329,6 +331,66 @@ TEST(Robot, EmulatedFirmwareOverAPseudoTerminalFollowsTheStreamAndIsFoundAgainAf
   EXPECT_TRUE(br->running());
 }
 
+// 021: over the serial line the firmware plays a trajectory on its own clock from the chunks it buffers: every point
+// applied once, in order (no underrun, no frame lost), the measured motors at the points, the bridge's status and the
+// firmware's own counters agree; an emergency stop mid-trajectory reaches the motors within a few periods.
+TEST(Robot, SerialFirmwarePlaysTrajectoriesFromItsBufferAndStopsOnAnEmergencyStop) {
+  const std::string dir = test::test_dir("robot_serial_trajectory");
+  const int domain = 132;
+  const std::string link = dir + "/robot.pty";
+  auto fw = std::make_unique<Process>(std::vector<std::string>{EYEPLANT_BIN, "robot-firmware", "--link", link}, dir + "/firmware.log");
+  ASSERT_TRUE(test::eventually([&] { return fw->output().find("ready") != std::string::npos; }, std::chrono::seconds(20))) << fw->output();
+  auto br = start_bridge(dir, domain, {"--robot", "serial:" + link});
+  bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
+  const Vec6 hold = hold_of(r.wait_for_bridge(std::chrono::seconds(20)));
+  std::vector<Vec6> u(1500, hold);  // longer than the firmware's buffer of 1024 points
+  for (std::size_t t = 0; t < u.size(); ++t) {
+    const double d = 0.4 * std::sin(0.01 * static_cast<double>(t));
+    u[t](LR) += d, u[t](MR) -= d;
+  }
+  r.take_states();
+  const auto sent = r.send_trajectory(u);
+  const auto done = r.wait_for_trajectory(std::chrono::seconds(10));
+  ASSERT_EQ(done.trajectory_state, wire::TrajectoryState::Done) << done.trajectory_message;
+  EXPECT_EQ(done.trajectory_point, u.size());
+  EXPECT_EQ(done.trajectory_underruns, 0u);
+  EXPECT_EQ(done.frames_rejected, 0u);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  std::set<std::uint64_t> applied;
+  std::size_t twice = 0;
+  for (const auto& x : r.take_states()) {
+    if (x.command_sequence < sent.front().sequence || x.command_sequence > sent.back().sequence) continue;
+    EXPECT_LT((x.motor - u[x.command_sequence - sent.front().sequence]).cwiseAbs().maxCoeff(), 1e-6);  // binary32 on the line
+    if (!applied.insert(x.command_sequence).second && x.command_sequence != sent.back().sequence) ++twice;
+  }
+  EXPECT_GT(applied.size(), 1400u);  // states lost on the way back excepted
+  EXPECT_EQ(twice, 0u);             // each point in a period of its own (the last is held after the end)
+
+  Vec6 away = hold;
+  away(LR) += 0.3, away(MR) -= 0.3;
+  r.send_trajectory(std::vector<Vec6>(3000, away));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  r.take_states();
+  const std::int64_t estop_ns = wire::now_ns();
+  r.control(wire::RobotControl::EmergencyStop);
+  const auto aborted = r.wait_for_trajectory(std::chrono::seconds(5));
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  EXPECT_EQ(aborted.trajectory_state, wire::TrajectoryState::Aborted);
+  const auto [at_hold_ns, left_hold_after] = stop_seen(r.take_states(), hold, estop_ns, 1e-6);
+  ASSERT_GT(at_hold_ns, 0);
+  const double stop_ms = static_cast<double>(at_hold_ns - estop_ns) * 1e-6;
+  std::printf("emergency stop mid-trajectory over the serial line, to the motors at the hold: %.2f ms\n", stop_ms);
+  EXPECT_LT(stop_ms, 20.0);
+  EXPECT_FALSE(left_hold_after);
+
+  fw->signal(SIGTERM);
+  ASSERT_EQ(fw->wait(std::chrono::seconds(10)), 0) << fw->output();
+  std::printf("%s", fw->output().substr(fw->output().find("firmware:")).c_str());
+  EXPECT_NE(fw->output().find("2 trajectories (1 aborted), "), std::string::npos) << fw->output();
+  EXPECT_NE(fw->output().find(" 0 underruns"), std::string::npos) << fw->output();
+  EXPECT_NE(fw->output().find(" 0 lost;"), std::string::npos) << fw->output();
+}
+
 // The noise-free physics of what a robot run's motors held: each saccade of DIR (targets-24: from rest at primary
 // position) replayed with the applied commands of its trajectory file, analysed as a physics run is.
 nlohmann::json replayed_summary(const std::string& dir) {
@@ -431,40 +493,76 @@ TEST(Robot, TrajectoryPlaysOnTheBridgeClockAndAnEmergencyStopAbortsItWithinAPeri
 // 021: execute sends each plan as one trajectory: with a 2-worker server planning a batch beside it on this
 // 2-core machine, the bridge applies every point of every trajectory (none missed; a point in a period that starts
 // late is applied late, counted), and the recorded run is the physics of what the robot received.
-TEST(Robot, TrajectoriesLoseNoCommandWhileTheServerPlansABatchBeside) {
-  const std::string dir = test::test_dir("robot_busy");
-  const int domain = 129;
+namespace {
+struct BusyRun {
+  wire::RobotStatusInfo status;
+  std::uint64_t points = 0;
+  bool overlapped = false;
+  std::unique_ptr<Process> server, bridge;  // still running
+};
+// Three executions (trajectories) on the bridge started with `bridge_args` while a 2-worker server plans zero-initial.
+BusyRun execute_beside_a_batch(const std::string& dir, int domain, const std::vector<std::string>& bridge_args) {
   setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 1);
-  auto server = start({EYEPLANT_SERVER_BIN, "--id", "s1", "--workers", "2", "--surrogate", EYEPLANT_TEST_SURROGATE}, domain,
-                      dir + "/server.log", "ready in domain");
-  auto br = start_bridge(dir, domain, {"--record", dir + "/record.csv"});
+  BusyRun run;
+  run.server = start({EYEPLANT_SERVER_BIN, "--id", "s1", "--workers", "2", "--surrogate", EYEPLANT_TEST_SURROGATE}, domain,
+                     dir + "/server.log", "ready in domain");
+  run.bridge = start_bridge(dir, domain, bridge_args);
   std::vector<std::string> batch = {EYEPLANT_BIN, "batch", "--experiment", "zero-initial", "--planner", "narx", "--out", dir + "/batch"};
   for (const auto& a : dds(domain)) batch.push_back(a);
   Process busy(batch, dir + "/batch.log");
-  ASSERT_TRUE(test::eventually([&] { return busy.output().find("server(s) found") != std::string::npos; }, std::chrono::seconds(30)))
+  EXPECT_TRUE(test::eventually([&] { return busy.output().find("server(s) found") != std::string::npos; }, std::chrono::seconds(30)))
       << busy.output();  // the batch is planning when the first trajectory goes out
   bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
-  std::uint64_t points = 0;
   for (const char* goal : {"15,10", "-12,5", "8,-14"}) {
     std::vector<std::string> argv = {EYEPLANT_BIN, "execute", "--goal-deg", goal, "--planner", "linear", "--json"};
     for (const auto& a : dds(domain)) argv.push_back(a);
     const auto [rc, out] = test::run(argv, dir + "/execute.log");
-    ASSERT_EQ(rc, 0) << out;
+    EXPECT_EQ(rc, 0) << out;
+    if (rc != 0) return run;
     const nlohmann::json j = nlohmann::json::parse(out.substr(out.find('{'), out.rfind('}') - out.find('{') + 1));
     EXPECT_EQ(j["stream"]["delivery"], "trajectory");
     const auto st = r.wait_for_bridge(std::chrono::seconds(5));
     EXPECT_EQ(st.trajectory_state, wire::TrajectoryState::Done) << goal;
-    points += st.trajectory_point;
+    run.points += st.trajectory_point;
   }
-  const bool overlapped = busy.running();  // 199 plans on 2 workers take about as long as the three executions
-  const auto st = r.wait_for_bridge(std::chrono::seconds(5));
-  std::printf("bridge beside a batch (%s at the end): %llu periods, %llu overruns, %llu trajectory points (%llu late), %llu stream commands missed\n",
-              overlapped ? "still planning" : "done", static_cast<unsigned long long>(st.ticks), static_cast<unsigned long long>(st.overruns), static_cast<unsigned long long>(points),
-              static_cast<unsigned long long>(st.trajectory_points_late), static_cast<unsigned long long>(st.commands_missed));
-  EXPECT_EQ(st.commands_missed, 0u);
-  br->signal(SIGTERM);
-  ASSERT_EQ(br->wait(std::chrono::seconds(10)), 0) << br->output();
+  run.overlapped = busy.running();  // 199 plans on 2 workers take about as long as the three executions
+  run.status = r.wait_for_bridge(std::chrono::seconds(5));
+  const auto& st = run.status;
+  std::printf("bridge beside a batch (%s at the end): %llu periods, %llu overruns, %llu trajectory points (%llu late, %llu underruns), "
+              "%llu stream commands missed\n",
+              run.overlapped ? "still planning" : "done", static_cast<unsigned long long>(st.ticks), static_cast<unsigned long long>(st.overruns),
+              static_cast<unsigned long long>(run.points), static_cast<unsigned long long>(st.trajectory_points_late),
+              static_cast<unsigned long long>(st.trajectory_underruns), static_cast<unsigned long long>(st.commands_missed));
+  return run;
+}
+}  // namespace
+
+TEST(Robot, TrajectoriesLoseNoCommandWhileTheServerPlansABatchBeside) {
+  const std::string dir = test::test_dir("robot_busy");
+  const BusyRun run = execute_beside_a_batch(dir, 129, {"--record", dir + "/record.csv"});
+  EXPECT_EQ(run.status.commands_missed, 0u);
+  run.bridge->signal(SIGTERM);
+  ASSERT_EQ(run.bridge->wait(std::chrono::seconds(10)), 0) << run.bridge->output();
   const Replay replay = replay_recording(dir + "/record.csv");
   ASSERT_GT(replay.rows, 1000u);
   EXPECT_LT(replay.worst, 1e-7) << "half-radians between the measured and the replayed orientation";
+}
+
+// The same over the serial line: the firmware plays each trajectory from its buffer on its own clock, and neither the
+// bridge nor the firmware misses a point (no underrun, no frame lost on the line).
+TEST(Robot, SerialFirmwareLosesNoPointWhileTheServerPlansABatchBeside) {
+  const std::string dir = test::test_dir("robot_busy_serial");
+  const std::string link = dir + "/robot.pty";
+  Process fw({EYEPLANT_BIN, "robot-firmware", "--link", link}, dir + "/firmware.log");
+  ASSERT_TRUE(test::eventually([&] { return fw.output().find("ready") != std::string::npos; }, std::chrono::seconds(20))) << fw.output();
+  const BusyRun run = execute_beside_a_batch(dir, 133, {"--robot", "serial:" + link});
+  EXPECT_EQ(run.status.commands_missed, 0u);
+  EXPECT_EQ(run.status.trajectory_underruns, 0u);
+  EXPECT_GT(run.points, 300u);
+  fw.signal(SIGTERM);  // before the bridge closes the line
+  ASSERT_EQ(fw.wait(std::chrono::seconds(10)), 0) << fw.output();
+  std::printf("%s", fw.output().substr(fw.output().find("firmware:")).c_str());
+  EXPECT_NE(fw.output().find("3 trajectories (0 aborted), "), std::string::npos) << fw.output();
+  EXPECT_NE(fw.output().find(" 0 underruns"), std::string::npos) << fw.output();
+  EXPECT_NE(fw.output().find(" 0 lost;"), std::string::npos) << fw.output();
 }

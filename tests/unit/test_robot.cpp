@@ -5,8 +5,12 @@
 #include <fstream>
 #include <iomanip>
 #include <random>
+#include <thread>
 
 #include "bridge/serial_frame.hpp"
+#include "bridge/serial_port.hpp"
+#include "bridge/trajectory_player.hpp"
+#include "bridge/transport.hpp"
 #include "plant_helpers.hpp"
 #include "pretension/pretension.hpp"
 #include "robot/emulated_robot.hpp"
@@ -169,6 +173,142 @@ TEST(SerialFrame, RoundTripsAndSurvivesGarbageBadCrcTruncationAndSplitting) {
     EXPECT_EQ(commands[0].command_sequence, 77u);
     EXPECT_LT((commands[0].u - c.u).norm(), 1e-6);
   }
+}
+
+namespace {
+ChunkFrame chunk(std::uint32_t id, std::uint32_t total, std::uint32_t first, std::uint8_t n, std::uint16_t lead = 2) {
+  ChunkFrame c;
+  c.id = id;
+  c.first_sequence = 1000;
+  c.total = total;
+  c.lead = lead;
+  c.first_point = first;
+  c.n = n;
+  for (std::size_t k = 0; k < n; ++k) c.u[k] = Vec6::Constant(static_cast<double>(first + k));
+  return c;
+}
+}  // namespace
+
+// 021: the trajectory frames round-trip through the parser in pieces of any size; a chunk whose count byte disagrees
+// with its length is rejected.
+TEST(SerialFrame, TrajectoryChunksAndReportsRoundTrip) {
+  const ChunkFrame c = chunk(5, 100, 16, 8);
+  ReportFrame r;
+  r.id = 5, r.received = 24, r.played = 3, r.underruns = 1, r.state = ReportFrame::Playing;
+  FrameBytes fc, fr;
+  const std::size_t nc = encode(c, fc), nr = encode(r, fr);
+  EXPECT_EQ(nc, 3 + 5 + kChunkHeader + 24 * 8 + 2);
+  EXPECT_EQ(nr, 3 + 5 + kReportPayload + 2);
+  std::vector<std::uint8_t> stream(fc.begin(), fc.begin() + static_cast<std::ptrdiff_t>(nc));
+  FrameBytes lying = fc;
+  lying[8 + 18] = 7;  // says 7 points, holds 8
+  const std::uint16_t crc = crc16_ccitt(std::span<const std::uint8_t>(&lying[2], nc - 4));
+  lying[nc - 2] = static_cast<std::uint8_t>(crc & 0xFF), lying[nc - 1] = static_cast<std::uint8_t>(crc >> 8);
+  stream.insert(stream.end(), lying.begin(), lying.begin() + static_cast<std::ptrdiff_t>(nc));
+  stream.insert(stream.end(), fr.begin(), fr.begin() + static_cast<std::ptrdiff_t>(nr));
+  for (std::size_t piece : {std::size_t{1}, std::size_t{13}, std::size_t{4096}}) {
+    FrameParser p;
+    std::vector<ChunkFrame> chunks;
+    std::vector<ReportFrame> reports;
+    for (std::size_t i = 0; i < stream.size(); i += piece)
+      p.feed(std::span<const std::uint8_t>(stream.data() + i, std::min(piece, stream.size() - i)), [](const CommandFrame&) {},
+             [](const StateFrame&) {}, [&](const ChunkFrame& f) { chunks.push_back(f); }, [&](const ReportFrame& f) { reports.push_back(f); });
+    ASSERT_EQ(chunks.size(), 1u) << piece;
+    ASSERT_EQ(reports.size(), 1u) << piece;
+    EXPECT_GE(p.counters().bad_length, 1u);
+    EXPECT_EQ(chunks[0].id, 5u);
+    EXPECT_EQ(chunks[0].total, 100u);
+    EXPECT_EQ(chunks[0].first_point, 16u);
+    EXPECT_EQ(chunks[0].lead, 2u);
+    ASSERT_EQ(chunks[0].n, 8u);
+    for (std::size_t k = 0; k < 8; ++k) EXPECT_EQ(chunks[0].u[k], c.u[k]);  // small integers: exact in binary32
+    EXPECT_EQ(reports[0].received, 24u);
+    EXPECT_EQ(reports[0].played, 3u);
+    EXPECT_EQ(reports[0].underruns, 1u);
+    EXPECT_EQ(reports[0].state, ReportFrame::Playing);
+  }
+}
+
+// 021: the robot's player waits its lead, plays one point per period in order, holds through an underrun (counted),
+// drops a chunk out of order, ends at the last point, and is aborted by a command or preempted by a new trajectory.
+TEST(TrajectoryPlayer, PlaysInOrderOnItsClockAndCountsUnderruns) {
+  TrajectoryPlayer p;
+  p.take(chunk(1, 20, 0, 8, 2));
+  p.take(chunk(1, 20, 16, 4));  // out of order: dropped
+  EXPECT_EQ(p.report().received, 8u);
+  EXPECT_FALSE(p.tick());       // lead: 1 of 2 periods
+  std::vector<double> played;
+  for (int k = 0; k < 8; ++k) {
+    const auto c = p.tick();
+    ASSERT_TRUE(c);
+    EXPECT_EQ(c->sequence, 1000u + static_cast<std::uint64_t>(k));
+    played.push_back(c->u(0));
+  }
+  EXPECT_FALSE(p.tick());  // point 8 has not come: an underrun, the motors keep point 7
+  EXPECT_EQ(p.report().underruns, 1u);
+  p.take(chunk(1, 20, 8, 8));
+  p.take(chunk(1, 20, 16, 4));
+  while (const auto c = p.tick()) played.push_back(c->u(0));
+  ASSERT_EQ(played.size(), 20u);
+  for (std::size_t k = 0; k < played.size(); ++k) EXPECT_EQ(played[k], static_cast<double>(k));
+  EXPECT_EQ(p.report().state, ReportFrame::Done);
+  EXPECT_EQ(p.report().played, 20u);
+  EXPECT_EQ(p.totals().chunks_dropped, 1u);
+
+  p.take(chunk(2, 2000, 0, 8, 0));
+  EXPECT_TRUE(p.tick());
+  p.command_came();
+  EXPECT_EQ(p.report().state, ReportFrame::Aborted);
+  EXPECT_FALSE(p.tick());
+  p.take(chunk(2, 2000, 8, 8));  // a late chunk of the aborted one: dropped
+  EXPECT_EQ(p.report().received, 8u);
+  p.take(chunk(3, 3000, 0, 8, 0));  // a new one starts
+  EXPECT_EQ(p.report().id, 3u);
+  EXPECT_TRUE(p.tick());
+  const std::uint64_t dropped = p.totals().chunks_dropped;
+  for (std::uint32_t first = 8; first < kTrajectoryBuffer + 8; first += 8) p.take(chunk(3, 3000, first, 8));
+  // 1 played, so room for 1025: the chunk of points 1024..1031 would overflow the buffer and is dropped
+  EXPECT_EQ(p.report().received, kTrajectoryBuffer);
+  EXPECT_EQ(p.totals().chunks_dropped, dropped + 1);
+  EXPECT_EQ(p.totals().aborted, 1u);
+}
+
+// 021: the serial transport sends a trajectory ahead in chunks over a line that loses one of them; from the robot's
+// reports it sends again from what the robot has, and every point is played once, in order.
+TEST(TrajectoryPlayer, SerialTransportResendsWhatTheLineLost) {
+  const PtyPair pty = open_pty();
+  SerialPort robot_side(pty.master);
+  SerialTransport transport(pty.slave_path);
+  std::vector<Vec6> points(300);
+  for (std::size_t k = 0; k < points.size(); ++k) points[k] = Vec6::Constant(0.01 * static_cast<double>(k));
+  transport.start_trajectory({5000, 0, 3, points});
+  TrajectoryPlayer player;
+  FrameParser parser;
+  std::vector<double> played;
+  int chunks_seen = 0;
+  std::array<std::uint8_t, 4096> buf;
+  std::vector<RobotMeasurement> ignored;
+  for (int period = 0; period < 400 && player.report().state != ReportFrame::Done; ++period) {
+    transport.pump();
+    for (std::size_t n; (n = robot_side.read_some(buf)) > 0;)
+      parser.feed(std::span<const std::uint8_t>(buf.data(), n), [](const CommandFrame&) {}, [](const StateFrame&) {},
+                  [&](const ChunkFrame& c) {
+                    if (++chunks_seen != 3) player.take(c);  // the third chunk is lost on the line
+                  },
+                  [](const ReportFrame&) {});
+    if (const auto c = player.tick()) played.push_back(c->u(0));
+    ReportFrame r = player.report();
+    FrameBytes bytes;
+    robot_side.write_all(std::span<const std::uint8_t>(bytes.data(), encode(r, bytes)));
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+    transport.receive(ignored);
+  }
+  ASSERT_EQ(player.report().state, ReportFrame::Done);
+  ASSERT_EQ(played.size(), points.size());
+  for (std::size_t k = 0; k < played.size(); ++k) EXPECT_NEAR(played[k], points[k](0), 1e-6) << k;
+  EXPECT_GT(player.totals().chunks_dropped, 0u);  // what came after the lost chunk, until the transport went back
+  EXPECT_EQ(transport.progress().state, ReportFrame::Done);
+  EXPECT_EQ(transport.progress().played, points.size());
 }
 
 namespace {

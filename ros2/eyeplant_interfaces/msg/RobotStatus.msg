@@ -41,3 +41,4 @@ uint64 trajectory_point
 string<=256 trajectory_message
 uint64 trajectory_points_late
 uint64 stream_commands_ignored
+uint64 trajectory_underruns
