@@ -38,7 +38,7 @@ target_link_libraries(eyeplant_common PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_features(eyeplant_common PUBLIC cxx_std_20)
 
 eyeplant_layer(plant DEPENDS common
-  SOURCES plant/plant_params.cpp plant/plant_validation.cpp plant/plant_config.cpp plant/plant_state.cpp plant/plant_ranges.cpp
+  SOURCES plant/pulley.cpp plant/plant_params.cpp plant/plant_validation.cpp plant/plant_config.cpp plant/plant_state.cpp plant/plant_ranges.cpp
           plant/cable_path.cpp plant/plant_model.cpp plant/cache.cpp)
 target_link_libraries(eyeplant_plant PUBLIC nlohmann_json::nlohmann_json)
 

@@ -42,6 +42,12 @@ Vec3 rdot_from_omega(const Vec3& r, const Vec3& omega) {
   return 0.5 * (omega + omega.cross(r) + omega.dot(r) * r);
 }
 
+Mat3 skew(const Vec3& v) {
+  Mat3 s;
+  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return s;
+}
+
 double azimuth_deg(const Vec3& r) { return -2.0 * std::atan(r.z()) * kDegPerRad; }
 double elevation_deg(const Vec3& r) { return -2.0 * std::atan(r.y()) * kDegPerRad; }
 double torsion_deg(const Vec3& r) { return 2.0 * std::atan(r.x()) * kDegPerRad; }

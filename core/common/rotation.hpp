@@ -15,6 +15,9 @@ double rotation_angle(const Quat& q);
 // Angle-axis vector (log map) of a unit quaternion, in rad.
 Vec3 log_map(const Quat& q);
 
+// The cross-product matrix: skew(a) b = a x b (000 eq. 8).
+Mat3 skew(const Vec3& v);
+
 // Rotation-vector product a o b: rotation b first, then a (Hepp 1990).
 Vec3 rvec_compose(const Vec3& a, const Vec3& b);
 Vec3 rvec_inverse(const Vec3& r);

@@ -16,6 +16,7 @@ struct Response {
   Vec3 start;
   double delta_rx = 0.0;       // over the elicited movement
   double peak_torsional_w = 0.0;  // rad/s, signed, at the peak horizontal speed
+  double axis_tilt = 0.0;         // w_x / w_z there: the tangent of the velocity axis's tilt out of the frontal plane
   double delta_az_deg = 0.0;
 };
 
@@ -39,6 +40,7 @@ Response stimulate(const PretensionSolver& pre, const PhysicsRun& run, const Vec
   out.start = r;
   out.delta_rx = s[end].r.x() - s[on].r.x();  // the integral of dr_x/dt over [on, end]
   out.peak_torsional_w = s[peak].omega.x();
+  out.axis_tilt = s[peak].omega.z() != 0.0 ? s[peak].omega.x() / s[peak].omega.z() : 0.0;
   out.delta_az_deg = azimuth_deg(s[end].r) - azimuth_deg(s[on].r);
   for (std::size_t k = 0; k < s.size(); ++k)
     csv << tag << "," << s[k].t_ms << "," << r.y() << "," << r.z() << "," << s[k].r.x() << "," << s[k].r.y() << "," << s[k].r.z() << ","
@@ -109,13 +111,17 @@ nlohmann::json half_angle(const PretensionSolver& pre, const PhysicsRun& run, co
   std::ofstream csv = open_csv(dir, "half_angle.csv");
   nlohmann::json j;
   for (int muscle : {LR, MR}) {
-    std::vector<double> ry, wx;
+    std::vector<double> ry, wx, tilt;
     for (const Vec3& r : elevations()) {
       const Response x = stimulate(pre, run, r, muscle, o, csv, std::string(kCableNames[muscle]));
       ry.push_back(r.y());
       wx.push_back(x.peak_torsional_w);
+      tilt.push_back(x.axis_tilt);
     }
-    j[std::string(kCableNames[muscle])] = {{"peak_wx_vs_ry", fit_json(fit_line(ry, wx))}, {"start_ry", ry}, {"peak_wx", wx}};
+    // the half-angle rule (Listing's law for a movement from an elevated position): tan(tilt) = w_x / w_z = r_y,
+    // the velocity axis tilted by half the elevation, slope 1; an axis fixed in the head: slope 0
+    j[std::string(kCableNames[muscle])] = {{"peak_wx_vs_ry", fit_json(fit_line(ry, wx))}, {"axis_tilt_vs_ry", fit_json(fit_line(ry, tilt))},
+                                           {"start_ry", ry}, {"peak_wx", wx}, {"axis_tilt", tilt}};
   }
   j["seeds"] = {{"rightward", {{"intercept", 0.099}, {"slope", -7.626}}}, {"leftward", {{"intercept", -0.095}, {"slope", 3.416}}}};
   plot_half_angle(dir / "figures", j);
@@ -139,6 +145,8 @@ nlohmann::json compare_stimulation_with_seeds(const nlohmann::json& j, const std
   } else if (name == "half-angle") {  // the MR pulse moves the eye the way the seeds' leftward saccades go
     row("MR pulse: slope of peak w_x on r_y (002 Fig. S10, leftward)", j["MR"]["peak_wx_vs_ry"]["slope"], 3.416);
     row("LR pulse: slope of peak w_x on r_y (rightward)", j["LR"]["peak_wx_vs_ry"]["slope"], -7.626);
+    row("MR pulse: slope of w_x/w_z on r_y (the rule, not the seeds: 1)", j["MR"]["axis_tilt_vs_ry"]["slope"], 1.0);
+    row("LR pulse: slope of w_x/w_z on r_y (the rule: 1)", j["LR"]["axis_tilt_vs_ry"]["slope"], 1.0);
   }
   return rows;
 }

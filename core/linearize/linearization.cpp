@@ -9,12 +9,6 @@
 
 namespace eyeplant {
 
-Mat3 skew(const Vec3& v) {
-  Mat3 s;
-  s << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return s;
-}
-
 Quat exp_map(const Vec3& eta) {
   const double a = eta.norm();
   if (a < 1e-12) return Quat(1.0, 0.5 * eta.x(), 0.5 * eta.y(), 0.5 * eta.z()).normalized();
@@ -35,7 +29,8 @@ Vec3 Equilibrium::head_torque(const PlantModel& model) const {
 namespace {
 // d tau_body / d eta and d tau_body / d u of the cables at the eye orientation R_bar (eye frame).
 // tau = sum_m Q_m x f_m with f_m = T_m(L_m) phi_m, d_m = R^T P_m - Q_m, and R^T P = (I - eta^) R_bar^T P.
-// Wrapped cables (plant/cable_path.hpp) by central differences of the plant's own torque, R = R_bar exp(eta^).
+// Wrapped cables (plant/cable_path.hpp) and pulleys (plant/pulley.hpp) by central differences of the plant's own
+// torque, R = R_bar exp(eta^).
 void cable_jacobians_numeric(const PlantModel& model, const Mat3& r_bar, const Vec6& u, Mat3& k_eta, Eigen::Matrix<double, 3, 6>& b_u) {
   PlantData d;
   auto torque = [&](const Mat3& r, const Vec6& uu) {
@@ -57,7 +52,7 @@ void cable_jacobians_numeric(const PlantModel& model, const Mat3& r_bar, const V
 
 void cable_jacobians(const PlantModel& model, const Mat3& r_bar, const Vec6& u, Mat3& k_eta, Eigen::Matrix<double, 3, 6>& b_u) {
   const PlantParams& p = model.params();
-  if (p.cable_wrapping) return cable_jacobians_numeric(model, r_bar, u, k_eta, b_u);
+  if (p.cable_wrapping || p.pulleys.enabled) return cable_jacobians_numeric(model, r_bar, u, k_eta, b_u);
   k_eta.setZero();
   b_u.setZero();
   for (int m = 0; m < kCables; ++m) {

@@ -36,7 +36,6 @@ LinearPlant discretize(const LinearPlant& c, double dt);
 
 // Inverse right Jacobian of SO(3): log(R exp(eta^)) = log(R) + J_r^-1(log R) eta + O(|eta|^2).
 Mat3 inverse_right_jacobian(const Vec3& phi);
-Mat3 skew(const Vec3& v);  // 000 eq. 8
 Quat exp_map(const Vec3& eta);
 
 }  // namespace eyeplant

@@ -91,6 +91,11 @@ json plant_params_to_json(const PlantParams& p) {
         {"cvode_atol", canonical(p.integrator.cvode_atol)}}},
   };
   if (p.cable_wrapping) j["cable_wrapping"] = true;  // omitted when off: straight-cable plants keep their hash
+  if (p.pulleys.enabled) {  // likewise
+    json at = json::object();
+    for (int m = 0; m < kRecti; ++m) at[std::string(kCableNames[m])] = vec(p.pulleys.position[m], 1e3);
+    j["pulleys"] = {{"fraction", canonical(p.pulleys.fraction)}, {"positions_mm", at}};
+  }
   if (p.motor_noise.on())  // omitted when off; never in the hash (the dynamics and their surrogate are the same)
     j["motor_noise"] = {{"multiplicative_sd", canonical(p.motor_noise.multiplicative_sd)},
                         {"additive_sd_rad", canonical(p.motor_noise.additive_sd)},
@@ -101,7 +106,26 @@ json plant_params_to_json(const PlantParams& p) {
 
 PlantParams plant_params_from_json(const json& j, const PlantParams& base) {
   PlantParams p = base;
+  std::array<bool, kRecti> pulley_given{};  // the others are placed once the geometry is known
+  pulley_given.fill(base.pulleys.enabled);
   apply(j, "", {
+    {"pulleys", [&](const json& v, const std::string& f) {
+       p.pulleys.enabled = true;
+       apply(v, f, {{"enabled", [&](const json& x, const std::string& g) {
+                      if (!x.is_boolean()) refuse(g, "must be true or false");
+                      p.pulleys.enabled = x.get<bool>();
+                    }},
+                    {"fraction", [&](const json& x, const std::string& g) { p.pulleys.fraction = number(x, g); }},
+                    {"positions_mm", [&](const json& x, const std::string& g) {
+                      std::map<std::string, std::function<void(const json&, const std::string&)>> per_rectus;
+                      for (int m = 0; m < kRecti; ++m)
+                        per_rectus[std::string(kCableNames[m])] = [&, m](const json& y, const std::string& h) {
+                          p.pulleys.position[m] = vec3(y, h, 1e-3);
+                          pulley_given[m] = true;
+                        };
+                      apply(x, g, per_rectus);
+                    }}});
+     }},
     {"format", [](const json& v, const std::string& f) {
        if (!v.is_string() || v.get<std::string>() != kPlantConfigFormat)
          refuse(f, std::string("must be \"") + kPlantConfigFormat + "\"");
@@ -176,6 +200,11 @@ PlantParams plant_params_from_json(const json& j, const PlantParams& base) {
                     {"cvode_atol", [&](const json& x, const std::string& g) { p.integrator.cvode_atol = number(x, g); }}});
      }},
   });
+  if (p.pulleys.enabled) {
+    const std::array<Vec3, kRecti> at = default_pulley_positions(p);
+    for (int m = 0; m < kRecti; ++m)
+      if (!pulley_given[m]) p.pulleys.position[m] = at[m];
+  }
   validate_plant_params(p);
   return p;
 }

@@ -1,5 +1,9 @@
 #include "plant/plant_params.hpp"
 
+#include <cmath>
+
+#include "plant/cable_path.hpp"
+
 namespace eyeplant {
 
 namespace {
@@ -26,6 +30,31 @@ PlantParams default_plant_params() {
     p.cables[m].rest_length = 1e-3 * row.l0;
   }
   return p;
+}
+
+std::array<Vec3, kRecti> default_pulley_positions(const PlantParams& p) {
+  constexpr double kBehind = 0.85, kOutside = 1.1;  // eye radii
+  std::array<Vec3, kRecti> out;
+  for (int m = 0; m < kRecti; ++m) {
+    // on the straight part of the primary-position path (from where it leaves the globe towards the head point), so
+    // that at primary position a wrapped cable runs as it would without the pulley: the first point both behind and
+    // outside enough (both grow along that part)
+    const Vec3 q = p.cables[m].eye_insertion, head = p.cables[m].head_insertion;
+    const Vec3 from = cable_path(q, head, true).leaves, along = (head - from).normalized();
+    const double span = (head - from).norm();
+    auto enough = [&](double s) {
+      const Vec3 w = from + s * along;
+      return w.x() <= -kBehind * p.eye_radius && w.norm() >= kOutside * p.eye_radius;
+    };
+    double lo = 0.0, hi = span;
+    if (!enough(hi)) {  // the head point itself is not behind and outside enough: the pulley there
+      out[m] = head;
+      continue;
+    }
+    for (int k = 0; k < 60; ++k) (enough(0.5 * (lo + hi)) ? hi : lo) = 0.5 * (lo + hi);
+    out[m] = from + hi * along;
+  }
+  return out;
 }
 
 }  // namespace eyeplant

@@ -52,6 +52,15 @@ struct MotorNoiseParams {
   bool on() const { return multiplicative_sd > 0.0 || additive_sd > 0.0; }
 };
 
+// Pulleys of the four recti (plant/pulley.hpp), off by default. Positions at primary position, head frame; when a
+// configuration turns them on without positions, default_pulley_positions places them (README "Pulleys").
+inline constexpr int kRecti = 4;  // IR MR SR LR: the cables 0..3
+struct PulleyParams {
+  bool enabled = false;
+  double fraction = 0.5;  // of the eye's rotation each pulley follows: 0 fixed in the head, 0.5 the active-pulley hypothesis
+  std::array<Vec3, kRecti> position{};  // m
+};
+
 enum class IntegratorKind { Rk4, Cvode };
 
 struct IntegratorParams {
@@ -75,6 +84,7 @@ struct PlantParams {
   // Cables wrap around the globe where a straight one would cut through it (PHYSICS.md); off: straight, as in
   // the seeds and every figure of the README.
   bool cable_wrapping = false;
+  PulleyParams pulleys;
   MotorNoiseParams motor_noise;
   HeadParams head;
   RangeParams ranges;
@@ -84,5 +94,9 @@ struct PlantParams {
 // The seeds' plant: Table S1 converted to the head-fixed frame with z up, i.e. the printed
 // (Q_x, Q_y, Q_z) become (Q_x, Q_y, -Q_z), likewise for P (PHYSICS.md: the printed vertical axis points down).
 PlantParams default_plant_params();
+
+// Each rectus's pulley on the straight part of its primary-position path (after the wrap where the straight one would
+// cut the globe), where that part is first 0.85 eye radii behind the centre and 1.1 radii from it (README "Pulleys").
+std::array<Vec3, kRecti> default_pulley_positions(const PlantParams& p);
 
 }  // namespace eyeplant

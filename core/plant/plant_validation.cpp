@@ -70,6 +70,16 @@ void validate_plant_params(const PlantParams& p) {
       refuse(name + ".head_insertion_mm", "must lie outside the globe (it is " + str(1e3 * c.head_insertion.norm()) + " mm from the centre)");
   }
 
+  if (p.pulleys.enabled) {
+    if (!(p.pulleys.fraction >= 0.0 && p.pulleys.fraction <= 1.0)) refuse("pulleys.fraction", "must be within 0 (fixed in the head) .. 1");
+    for (int m = 0; m < kRecti; ++m) {
+      const std::string name = "pulleys.positions_mm." + std::string(kCableNames[m]);
+      finite3(name, p.pulleys.position[m]);
+      if (p.pulleys.position[m].norm() <= p.eye_radius)
+        refuse(name, "must lie outside the globe (it is " + str(1e3 * p.pulleys.position[m].norm()) + " mm from the centre)");
+    }
+  }
+
   if (p.head.enabled) {
     inertia_tensor("head.inertia_kg_m2", p.head.inertia);
     non_negative3("head.neck_stiffness_N_m_per_rad", p.head.neck_stiffness);

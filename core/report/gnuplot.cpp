@@ -26,9 +26,9 @@ void plot_figure(const std::filesystem::path& dir, const std::string& name, cons
                                       << "  set terminal pngcairo size " << w << "," << h << " font '," << font_size << "'\n  set output '" << name
                                       << ".png'\n}\n"
                                       << script;
-  const std::string in_dir = "cd " + quoted(dir.string()) + " && gnuplot ";
-  const std::string cmd = in_dir + quoted(name + ".gp") + " > /dev/null 2>&1 && " + in_dir + "-e \"format='pdf'\" " + quoted(name + ".gp") +
-                          " > /dev/null 2>&1";
+  // one cd for both: a relative folder (--out DIR) is relative to where the program runs, not to itself
+  const std::string cmd = "cd " + quoted(dir.string()) + " && gnuplot " + quoted(name + ".gp") + " > /dev/null 2>&1 && gnuplot -e \"format='pdf'\" " +
+                          quoted(name + ".gp") + " > /dev/null 2>&1";
   if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "warning: gnuplot could not draw %s (is gnuplot installed?)\n", name.c_str());
 }
 

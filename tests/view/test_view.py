@@ -30,8 +30,8 @@ def chromium():
 
 def browse(url, tmp_path, *what, live=False):
     """Runs headless Chromium on `url` (WebGL in SwiftShader); `what`: --screenshot=F or --dump-dom. A replay is taken
-    after 4 s of page time; a live page, which never idles, after 4 s of real time."""
-    wait = "--timeout=4000" if live else "--virtual-time-budget=4000"
+    after 4 s of page time; a live page, which never idles, after 7 s of real time."""
+    wait = "--timeout=7000" if live else "--virtual-time-budget=4000"
     out = subprocess.run([chromium(), "--headless", "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
                           f"--window-size={WIDTH},{HEIGHT}", "--force-device-scale-factor=1", "--hide-scrollbars",
                           f"--user-data-dir={tmp_path / 'chromium'}", wait, *what, url],

@@ -242,6 +242,8 @@ socket.onmessage = (ev) => {
     status.dataset.states = ++state.states;
     status.textContent = `live (${m.source}): received ${state.states} states`;
     document.getElementById("controls").style.display = "none";
+    drawScreen(state.trace, m);  // the numbers and the screen at once, the 3D scene at the display's next frame
+    showNumbers(m);
     if (state.states % 10 === 0) socket.send(JSON.stringify({ states: state.states, source: m.source, t_ms: m.t_ms }));
     return;
   }
