@@ -4,6 +4,7 @@
 
 #include "common/rotation.hpp"
 #include "plant/cable_path.hpp"
+#include "plant/pulley.hpp"
 
 namespace eyeplant {
 
@@ -18,6 +19,7 @@ nlohmann::json view_scene(const PlantModel& model, double tension_scale_n, const
                           {"tension_scale_n", tension_scale_n}, {"cables", nlohmann::json::array()}};
   for (int m = 0; m < kCables; ++m)
     scene["cables"].push_back({{"name", kCableNames[m]}, {"head_point", xyz(p.cables[m].head_insertion)}});
+  scene["pulleys"] = p.pulleys.enabled ? nlohmann::json{{"fraction", p.pulleys.fraction}} : nlohmann::json(nullptr);
   if (plane) {
     // 001 eq. 11: r_x = alpha r_y + beta r_z; the plane's normal in rotation-vector space is the primary direction
     const Vec3 normal = Vec3(1.0, -plane->alpha, -plane->beta).normalized();
@@ -42,8 +44,13 @@ nlohmann::json view_frame(const PlantModel& model, const Sample& s, bool tension
   const bool known = tensions_known || u;
   nlohmann::json cables = nlohmann::json::array();
   for (int m = 0; m < kCables; ++m) {
+    // insertion -> (around the globe) -> the rectus's pulley, if any -> head point, as the plant runs it
+    const bool pulley = p.pulleys.enabled && m < kRecti;
+    const Vec3 end = pulley ? pulley_point(r_he, p.pulleys.position[m], p.pulleys.fraction) : p.cables[m].head_insertion;
+    std::vector<Vec3> points = cable_points(r_he * p.cables[m].eye_insertion, end, p.cable_wrapping);
+    if (pulley) points.push_back(p.cables[m].head_insertion);
     nlohmann::json path = nlohmann::json::array();
-    for (const Vec3& x : cable_points(r_he * p.cables[m].eye_insertion, p.cables[m].head_insertion, p.cable_wrapping)) path.push_back(xyz(x));
+    for (const Vec3& x : points) path.push_back(xyz(x));
     nlohmann::json c = {{"path", path}, {"tension", nullptr}, {"slack", nullptr}};
     if (known) {
       c["tension"] = tension(m);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "common/rotation.hpp"
+#include "io/view_scene.hpp"
 #include "linearize/linearization.hpp"
 #include "plant/cable_path.hpp"
 #include "plant/plant_config.hpp"
@@ -149,6 +150,28 @@ TEST(Pulleys, OffByDefaultOutOfTheHashAndCheckedInTheConfiguration) {
       ADD_FAILURE() << bad << " was accepted";
     } catch (const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find("pulleys"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// The 3D view draws each rectus through its pulley: the drawn path is as long as the plant's cable.
+TEST(Pulleys, TheViewDrawsTheCablesThroughThePulleys) {
+  const PlantModel model(with_pulleys(0.5));
+  const Vec6 u = Vec6::Constant(2.0);
+  PlantData d;
+  for (const Vec3& r : orientations()) {
+    Sample s;
+    s.r = r;
+    const nlohmann::json f = view_frame(model, s, false, &u);
+    model.eval_cables(rot(r), u, d);
+    for (int m = 0; m < kCables; ++m) {
+      const auto& path = f["cables"][m]["path"];
+      ASSERT_EQ(path.size(), m < kRecti ? 3u : 2u);  // insertion, pulley, head point
+      double length = 0.0;
+      for (std::size_t i = 0; i + 1 < path.size(); ++i)
+        length += (Vec3(path[i + 1][0], path[i + 1][1], path[i + 1][2]) - Vec3(path[i][0], path[i][1], path[i][2])).norm();
+      EXPECT_NEAR(length, d.length(m) - model.params().spindle_radius * u(m), 1e-12) << m;
+      EXPECT_DOUBLE_EQ(f["cables"][m]["tension"].get<double>(), d.tension(m));
     }
   }
 }
