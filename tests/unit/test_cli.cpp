@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <sstream>
 #include <sys/wait.h>
 
 #include "io/csv.hpp"
@@ -299,4 +300,18 @@ TEST(Cli, FigureScriptsRunWhereverTheirFolderGoes) {
   EXPECT_GT(std::filesystem::file_size(moved + "/main_sequence.png"), 10000u);
   EXPECT_GT(std::filesystem::file_size(moved + "/main_sequence.pdf"), 5000u);
   EXPECT_TRUE(std::filesystem::exists(dir + "/figures/listing_plane.pdf"));
+}
+
+// A relative --out is relative to where the program runs: the figures come as PNG and PDF there too.
+TEST(Cli, ARelativeOutputFolderGetsEveryFigureFormat) {
+  const std::string cwd = temp("relative_cwd");
+  std::filesystem::remove_all(cwd);
+  std::filesystem::create_directories(cwd);
+  const std::string log = cwd + "/run.log";
+  ASSERT_EQ(std::system(("cd " + cwd + " && " + EYEPLANT_BIN + " experiment half-angle --out rel > run.log 2>&1").c_str()), 0);
+  std::stringstream said;
+  said << std::ifstream(log).rdbuf();
+  EXPECT_EQ(said.str().find("warning"), std::string::npos) << said.str();
+  EXPECT_TRUE(std::filesystem::exists(cwd + "/rel/figures/half_angle.png"));
+  EXPECT_TRUE(std::filesystem::exists(cwd + "/rel/figures/half_angle.pdf"));
 }
