@@ -153,6 +153,12 @@ class ServiceClient {
   int64_t seq_ = 0;
 };
 
+// /eyeplant/plan's client.
+struct PlanClient : ServiceClient<PlanRequest, PlanResponse> {
+  explicit PlanClient(Node& node)
+      : ServiceClient(node, &eyeplant_interfaces_srv_dds__Plan_Request__desc, &eyeplant_interfaces_srv_dds__Plan_Response__desc, "eyeplant/plan") {}
+};
+
 template <std::size_t N>
 void set(char (&dst)[N], const char* s) {
   std::strncpy(dst, s, N - 1);
@@ -175,8 +181,7 @@ TEST(Ros2, AServiceClientIsAnsweredAndTheStatusPublished) {
   const int domain = 175;
   auto srv = server(domain, true, "ros2srv");
   Node node(domain);
-  ServiceClient<PlanRequest, PlanResponse> plan(node, &eyeplant_interfaces_srv_dds__Plan_Request__desc,
-                                                &eyeplant_interfaces_srv_dds__Plan_Response__desc, "eyeplant/plan");
+  PlanClient plan(node);
   ServiceClient<StepRequest, StepResponse> step(node, &eyeplant_interfaces_srv_dds__Step_Request__desc,
                                                 &eyeplant_interfaces_srv_dds__Step_Response__desc, "eyeplant/step");
   ASSERT_TRUE(plan.available(10s)) << "no request reader and reply writer with the same serviceid" << plan.matches();
@@ -252,8 +257,7 @@ TEST(Ros2, WithoutTheOptionNothingAnswersInTheDefaultPartition) {
   const int domain = 176;
   auto srv = server(domain, false, "plainsrv");
   Node node(domain);
-  ServiceClient<PlanRequest, PlanResponse> plan(node, &eyeplant_interfaces_srv_dds__Plan_Request__desc,
-                                                &eyeplant_interfaces_srv_dds__Plan_Response__desc, "eyeplant/plan");
+  PlanClient plan(node);
   EXPECT_FALSE(plan.available(3s));
 }
 
