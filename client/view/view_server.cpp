@@ -58,7 +58,7 @@ struct ViewServer::Impl {
   static void page_says(websocket::stream<tcp::socket&>& ws, beast::error_code& ec);
 };
 
-ViewServer::ViewServer(const ViewOptions& options, ViewContent content) : impl_(new Impl) {
+ViewServer::ViewServer(const ViewOptions& options, ViewContent content) : impl_(std::make_unique<Impl>()) {
   impl_->options = options;
   impl_->content = std::move(content);
   for (const char* f : {"index.html", "view.js", "view.css"}) {
@@ -76,7 +76,6 @@ ViewServer::ViewServer(const ViewOptions& options, ViewContent content) : impl_(
   if (!ec) impl_->acceptor.bind(at, ec);
   if (!ec) impl_->acceptor.listen(asio::socket_base::max_listen_connections, ec);
   if (ec) {
-    delete impl_;
     throw std::runtime_error("cannot listen on 127.0.0.1:" + std::to_string(options.port) + ": " + ec.message());
   }
 }
@@ -84,7 +83,6 @@ ViewServer::ViewServer(const ViewOptions& options, ViewContent content) : impl_(
 ViewServer::~ViewServer() {
   stop();
   for (auto& t : impl_->connections) t.join();
-  delete impl_;
 }
 
 int ViewServer::port() const { return impl_->acceptor.local_endpoint().port(); }

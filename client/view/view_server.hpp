@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 namespace eyeplant::view {
@@ -48,7 +49,7 @@ class ViewServer {
 
  private:
   struct Impl;
-  Impl* impl_;
+  std::unique_ptr<Impl> impl_;
   std::atomic<std::uint64_t> pages_{0};
 };
 
