@@ -88,9 +88,4 @@ bool LiveFeed::newer(std::uint64_t& version, std::string& frame_json, std::chron
   return true;
 }
 
-std::uint64_t LiveFeed::states() const {
-  std::lock_guard lock(mutex_);
-  return version_;
-}
-
 }  // namespace eyeplant::view

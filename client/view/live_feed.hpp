@@ -20,7 +20,6 @@ class LiveFeed : public StateFeed {
   LiveFeed(const PlantModel& model, dds_domainid_t domain, const std::string& dds_config);
   ~LiveFeed() override;
   bool newer(std::uint64_t& version, std::string& frame_json, std::chrono::milliseconds timeout) override;
-  std::uint64_t states() const;
 
  private:
   void loop();
@@ -29,7 +28,7 @@ class LiveFeed : public StateFeed {
   const PlantModel& model_;
   wire::Participant participant_;
   wire::Entity state_topic_, step_topic_, step_subscriber_, state_reader_, step_reader_, waitset_, guard_;
-  mutable std::mutex mutex_;
+  std::mutex mutex_;
   std::condition_variable changed_;
   std::uint64_t version_ = 0;
   std::string frame_;
