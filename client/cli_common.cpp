@@ -113,6 +113,11 @@ void within_goal_range(double az, double el, const RangeParams& ranges, const st
 void add_plan_options(CLI::App& cmd, PlanOptions& o) {
   cmd.add_option("--durations", o.durations, "candidate durations in ms, e.g. 30,50,70 (default 30:20:210)");
   cmd.add_option("--hold-ms", o.hold_ms, "fixation after the saccade in the executed commands (100-2000 ms)")->capture_default_str();
+  cmd.add_option("--goal", o.goal,
+                 "goal kind: 3d (the orientation, zero torsion) or 2d (the line of sight alone; the costs, the fixation cost among them, "
+                 "choose the end torsion)")
+      ->check(CLI::IsMember({std::string(kGoalKindNames[0]), std::string(kGoalKindNames[1])}))
+      ->capture_default_str();
   add_cost_options(cmd, o.costs);
 }
 
@@ -120,6 +125,7 @@ PlanRequest plan_base(const PlanOptions& o) {
   PlanRequest r;
   if (!o.durations.empty()) r.durations_ms = parse_durations(o.durations);
   r.hold_ms = o.hold_ms;
+  r.goal_kind = goal_kind_named(o.goal).value_or(GoalKind::Orientation);
   r.weights = cost_overrides(o.costs);
   return r;
 }
@@ -130,16 +136,19 @@ nlohmann::json provenance(const PlantParams& plant, const std::string& planner, 
                       {"hold_ms", base.hold_ms}};
   if (!planner.empty()) j["planner"] = planner;
   if (!surrogate_hash.empty()) j["surrogate_hash"] = surrogate_hash;
-  if (const std::optional<PlannerKind> k = planner_kind(planner)) j["weights"] = weights_to_json(base.weights.applied_to(default_weights(*k)));
+  j["goal"] = kGoalKindNames[static_cast<std::size_t>(base.goal_kind)];
+  if (const std::optional<PlannerKind> k = planner_kind(planner))
+    j["weights"] = weights_to_json(base.weights.applied_to(default_weights(*k, plant.motor_noise.on(), base.goal_kind)));
   j["durations_ms"] = base.durations_ms.empty() ? default_durations_ms() : base.durations_ms;
   return j;
 }
 
-PlanRequest plan_request_from(const std::string& goal_deg, const std::string& from_deg, const PlanRequest& base, const RangeParams& ranges) {
+PlanRequest plan_request_from(const std::string& goal_deg, const std::string& from_deg, const PlanRequest& base, const RangeParams& ranges,
+                              const std::string& goal_option) {
   PlanRequest req = base;
-  const auto [az, el] = parse_az_el(goal_deg, "--goal-deg");
+  const auto [az, el] = parse_az_el(goal_deg, goal_option);
   const auto [az0, el0] = parse_az_el(from_deg, "--from-deg");
-  within_goal_range(az, el, ranges, "--goal-deg");
+  within_goal_range(az, el, ranges, goal_option);
   within_goal_range(az0, el0, ranges, "--from-deg");
   req.goal = rvec_from_az_el_deg(az, el);
   req.start = rvec_from_az_el_deg(az0, el0);

@@ -37,7 +37,8 @@ const CLI::Validator& positive();
 std::pair<double, double> parse_az_el(const std::string& text, const std::string& option);
 // The request of --goal-deg AZ,EL and --from-deg AZ,EL (zero torsion, at rest), with the rest of `base`. Both
 // must lie within the plant's goal range in each angle (refused in degrees, before any angle could wrap).
-PlanRequest plan_request_from(const std::string& goal_deg, const std::string& from_deg, const PlanRequest& base, const RangeParams& ranges);
+PlanRequest plan_request_from(const std::string& goal_deg, const std::string& from_deg, const PlanRequest& base, const RangeParams& ranges,
+                              const std::string& goal_option = "--goal-deg");
 // "30,50,70": whole milliseconds.
 std::vector<int> parse_durations(const std::string& text);
 // Parses "a,b,c" into a vector of three finite numbers; throws CLI::ValidationError otherwise.
@@ -54,10 +55,11 @@ void add_cost_options(CLI::App& cmd, CostOptions& o);
 // Throws CLI::ValidationError naming the known terms for an unknown one.
 CostOverrides cost_overrides(const CostOptions& o);
 
-// What every saccade of a run shares: --durations, --hold-ms and the cost options.
+// What every saccade of a run shares: --durations, --hold-ms, --goal and the cost options.
 struct PlanOptions {
   std::string durations;
   int hold_ms = 150;
+  std::string goal = "3d";  // 3d: the whole orientation (zero torsion); 2d: the line of sight, torsion free
   CostOptions costs;
 };
 void add_plan_options(CLI::App& cmd, PlanOptions& o);

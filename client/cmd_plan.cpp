@@ -15,7 +15,7 @@ namespace eyeplant::cli {
 
 namespace {
 struct PlanCmd {
-  std::string planner = "narx", goal_deg, from_deg = "0,0", out, config, surrogate;
+  std::string planner = "narx", goal_deg, goal_2d, from_deg = "0,0", out, config, surrogate;
   bool json = false, remote = false;
   PlanOptions plan;
   client::RemoteOptions dds;
@@ -32,7 +32,12 @@ Saccade plan_remote(const PlanCmd& o, const PlanRequest& req) {
 }
 
 void run(const PlanCmd& o) {
-  const PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, plan_base(o.plan), plant_params_or_default(o.config).ranges);
+  if (o.goal_deg.empty() == o.goal_2d.empty()) throw CLI::ValidationError("plan", "give one of --goal-deg AZ,EL or --goal-2d AZ,EL");
+  PlanOptions plan = o.plan;
+  if (!o.goal_2d.empty()) plan.goal = kGoalKindNames[static_cast<std::size_t>(GoalKind::Gaze)];
+  const PlanRequest req =
+      plan_request_from(o.goal_2d.empty() ? o.goal_deg : o.goal_2d, o.from_deg, plan_base(plan), plant_params_or_default(o.config).ranges,
+                        o.goal_2d.empty() ? "--goal-deg" : "--goal-2d");
   std::optional<PlannerSet> set;
   Saccade res;
   if (o.remote) {
@@ -63,6 +68,9 @@ void run(const PlanCmd& o) {
                 printed(azimuth_deg(req.start), 2), printed(elevation_deg(req.start), 2), printed(azimuth_deg(req.goal), 2),
                 printed(elevation_deg(req.goal), 2), res.plan.duration_ms,
                 res.plan.plan_time_ms);
+    if (req.goal_kind == GoalKind::Gaze)
+      std::printf("2D goal: end torsion %.3f deg chosen from %zu torsions (fixation cost %.4f rad^2)\n", printed(torsion_deg(res.plan.goal), 3),
+                  res.plan.torsion_sweep.size(), res.plan.costs[CostTerm::Fixation]);
     std::printf("physics: final error %.3f deg (3D %.3f deg), peak velocity %.0f deg/s, slack %s, %s (drift %.3f deg)\n",
                 m.final_error_deg, m.final_rotation_error_deg, m.peak_velocity_deg_s, m.slack ? "yes" : "no",
                 m.settles ? "settles" : "does not settle", m.drift_deg);
@@ -76,7 +84,9 @@ void add_plan_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("plan", "Plan a saccade, execute it on the physics plant and report the physics");
   cmd->add_option("--planner", o->planner, "planner: narx (on the surrogate) or linear")->capture_default_str();
   cmd->add_option("--surrogate", o->surrogate, "surrogate model file (default: the plant's cached one, trained on first use)");
-  cmd->add_option("--goal-deg", o->goal_deg, "goal AZ,EL in deg (rightward and upward positive, zero torsion)")->required();
+  auto* goal = cmd->add_option("--goal-deg", o->goal_deg, "goal AZ,EL in deg (rightward and upward positive, zero torsion)");
+  auto* goal_2d = cmd->add_option("--goal-2d", o->goal_2d, "a 2D goal AZ,EL in deg: the line of sight alone (as --goal-deg with --goal 2d)");
+  goal->excludes(goal_2d);
   cmd->add_option("--from-deg", o->from_deg, "start AZ,EL in deg, at rest")->capture_default_str();
   add_plan_options(*cmd, o->plan);
   cmd->add_flag("--json", o->json, "print the plan as JSON (figures, weights, costs, commands)");

@@ -26,6 +26,20 @@ Vec3 log_map(const Quat& q) {
   return (2.0 * std::atan2(s, w) / s) * v;
 }
 
+// The rotation of r = tan(rho/2) n (001 section 2.3): R = I + 2 / (1 + r.r) (r^ + r^ r^), applied to e_x: a = r x e_x, b = r x a.
+Vec3 gaze_line(const Vec3& r) {
+  const Vec3 a = r.cross(Vec3::UnitX());
+  return Vec3::UnitX() + (2.0 / (1.0 + r.squaredNorm())) * (a + r.cross(a));
+}
+
+Mat3 gaze_line_jacobian(const Vec3& r) {
+  const double s = 1.0 + r.squaredNorm();
+  const Vec3 a = r.cross(Vec3::UnitX());
+  const Mat3 ex = skew(Vec3::UnitX());
+  // da/dr = -e_x^, d(r x a)/dr = -a^ + r^ da/dr, d(2/s)/dr = -4 r' / s^2
+  return (2.0 / s) * (-ex - skew(a) - skew(r) * ex) - (4.0 / (s * s)) * (a + r.cross(a)) * r.transpose();
+}
+
 Vec3 rvec_compose(const Vec3& a, const Vec3& b) { return (a + b + a.cross(b)) / (1.0 - a.dot(b)); }
 
 Vec3 rvec_inverse(const Vec3& r) { return -r; }

@@ -15,6 +15,11 @@ double rotation_angle(const Quat& q);
 // Angle-axis vector (log map) of a unit quaternion, in rad.
 Vec3 log_map(const Quat& q);
 
+// The line of sight of orientation r: R(r) e_x, head frame (001 eq. 6 measures its azimuth and elevation).
+Vec3 gaze_line(const Vec3& r);
+// d gaze_line / d r (3 x 3, rank 2: a rotation about the line of sight leaves it where it is).
+Mat3 gaze_line_jacobian(const Vec3& r);
+
 // The cross-product matrix: skew(a) b = a x b (000 eq. 8).
 Mat3 skew(const Vec3& v);
 

@@ -53,6 +53,10 @@ void apply(SweepCell& c, json& plant, const std::string& key, const json& v) {
     for (const json& d : v) c.base.durations_ms.push_back(whole(d, key));
   } else if (key == "hold_ms") {
     c.base.hold_ms = whole(v, key);
+  } else if (key == "goal") {
+    const std::optional<GoalKind> g = v.is_string() ? goal_kind_named(v.get<std::string>()) : std::nullopt;
+    if (!g) refuse("'goal' must be \"3d\" (the orientation) or \"2d\" (the line of sight; the costs choose the torsion) (got " + v.dump() + ")");
+    c.base.goal_kind = *g;
   } else if (key == "beta") {
     c.base.weights.beta = number(v, key);
   } else if (key == "window") {
@@ -87,7 +91,7 @@ std::vector<json> cartesian(const json& grid, std::vector<std::string>& swept) {
 }  // namespace
 
 std::string sweep_parameter_names() {
-  return "planner, seed, durations, hold_ms, beta, window, weights.<term> (" + cost_term_names() +
+  return "planner, seed, durations, hold_ms, goal (3d or 2d), beta, window, weights.<term> (" + cost_term_names() +
          "), plant.<field> (a dotted path of the plant configuration, e.g. plant.spindle_radius_m)";
 }
 

@@ -1,5 +1,7 @@
 #include "io/plan_json.hpp"
 
+#include <cmath>
+
 namespace eyeplant {
 
 namespace {
@@ -31,6 +33,7 @@ nlohmann::json saccade_to_json(const PlanRequest& req, const Saccade& s, const s
   j["goal_rvec"] = vec(req.goal);
   j["start_deg"] = {azimuth_deg(req.start), elevation_deg(req.start)};
   j["goal_deg"] = {azimuth_deg(req.goal), elevation_deg(req.goal)};
+  j["goal_kind"] = kGoalKindNames[static_cast<std::size_t>(req.goal_kind)];
   if (p.status == PlanStatus::InvalidRequest || p.status == PlanStatus::Unreachable) return j;
   const SaccadeMetrics& m = s.execution.metrics;
   j["duration_ms"] = p.duration_ms;
@@ -52,6 +55,13 @@ nlohmann::json saccade_to_json(const PlanRequest& req, const Saccade& s, const s
   j["costs"] = costs_to_json(p.costs);
   j["sweep"] = nlohmann::json::array();
   for (const DurationCost& d : p.sweep) j["sweep"].push_back({{"duration_ms", d.duration_ms}, {"costs", costs_to_json(d.costs)}});
+  j["planned_goal_rvec"] = vec(p.goal);  // the end held: the goal, or a 2D goal's at the torsion chosen
+  j["planned_goal_torsion_deg"] = torsion_deg(p.goal);
+  if (!p.torsion_sweep.empty()) {
+    j["torsion_sweep"] = nlohmann::json::array();
+    for (const TorsionCost& t : p.torsion_sweep)
+      j["torsion_sweep"].push_back({{"torsion_deg", t.torsion_deg}, {"total", std::isfinite(t.total) ? nlohmann::json(t.total) : nlohmann::json()}});
+  }
   j["rest_start_u"] = vec(p.rest_start);
   j["rest_goal_u"] = vec(p.rest_goal);
   j["commands"] = nlohmann::json::array();

@@ -27,9 +27,7 @@ Vec3 Equilibrium::head_torque(const PlantModel& model) const {
 }
 
 namespace {
-// d tau_body / d eta and d tau_body / d u of the cables at the eye orientation R_bar (eye frame).
-// tau = sum_m Q_m x f_m with f_m = T_m(L_m) phi_m, d_m = R^T P_m - Q_m, and R^T P = (I - eta^) R_bar^T P.
-// Wrapped cables (plant/cable_path.hpp) and pulleys (plant/pulley.hpp) by central differences of the plant's own
+// Wrapped cables (plant/cable_path.hpp) and pulleys (plant/pulley.hpp): central differences of the plant's own
 // torque, R = R_bar exp(eta^).
 void cable_jacobians_numeric(const PlantModel& model, const Mat3& r_bar, const Vec6& u, Mat3& k_eta, Eigen::Matrix<double, 3, 6>& b_u) {
   PlantData d;
@@ -49,7 +47,9 @@ void cable_jacobians_numeric(const PlantModel& model, const Mat3& r_bar, const V
     b_u.col(m) = (torque(r_bar, up) - torque(r_bar, um)) / 2e-6;
   }
 }
+}  // namespace
 
+// tau = sum_m Q_m x f_m with f_m = T_m(L_m) phi_m, d_m = R^T P_m - Q_m, and R^T P = (I - eta^) R_bar^T P.
 void cable_jacobians(const PlantModel& model, const Mat3& r_bar, const Vec6& u, Mat3& k_eta, Eigen::Matrix<double, 3, 6>& b_u) {
   const PlantParams& p = model.params();
   if (p.cable_wrapping || p.pulleys.enabled) return cable_jacobians_numeric(model, r_bar, u, k_eta, b_u);
@@ -69,7 +69,6 @@ void cable_jacobians(const PlantModel& model, const Mat3& r_bar, const Vec6& u, 
     b_u.col(m) = c.eye_insertion.cross(phi) * (kl * p.spindle_radius);
   }
 }
-}  // namespace
 
 LinearPlant linearize(const PlantModel& model, const Equilibrium& eq) {
   const PlantParams& p = model.params();

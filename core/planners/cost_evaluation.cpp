@@ -1,6 +1,22 @@
 #include "planners/cost_evaluation.hpp"
 
+#include <Eigen/LU>
+
+#include "common/rotation.hpp"
+#include "linearize/linearization.hpp"
+
 namespace eyeplant {
+
+// r: gaze_line(r); eta: R(base) exp(eta^) e_x, whose derivative is -R(base) exp(eta^) e_x^ J_r(eta).
+Vec3 GazeGoal::of(const Vec3& o, Mat3* jacobian) const {
+  if (!local) {
+    if (jacobian) *jacobian = gaze_line_jacobian(o);
+    return gaze_line(o);
+  }
+  const Mat3 r = (base * exp_map(o)).toRotationMatrix();
+  if (jacobian) *jacobian = -r * skew(Vec3::UnitX()) * inverse_right_jacobian(o).inverse();
+  return r.col(0);
+}
 
 namespace {
 // Squared residuals along a trajectory; with a gradient, adds weight * d|r|^2 / d(x, u).
@@ -25,6 +41,18 @@ class EvaluationSink final : public ResidualSink {
     if (!grad()) return;
     g_->dx[t] += (2.0 * weight_ * s_.state_scale) * r;
     g_->dx[t - 1] -= (2.0 * weight_ * s_.state_scale) * r;
+  }
+  void gaze(int t) override {
+    const GazeGoal& gz = *s_.gaze;
+    Mat3 j;
+    const Vec3 line = gz.of(x_[t].head<3>(), grad() ? &j : nullptr);
+    Vec6 r;
+    r << gz.unit * (line - gz.line), x_[t].tail<3>();
+    r *= s_.state_scale;
+    value_ += r.squaredNorm();
+    if (!grad()) return;
+    g_->dx[t].head<3>() += (2.0 * weight_ * s_.state_scale * gz.unit) * (j.transpose() * r.head<3>());
+    g_->dx[t].tail<3>() += (2.0 * weight_ * s_.state_scale) * r.tail<3>();
   }
   void command(int t, const Vec6& target) override {
     const Vec6 r = u_[t] - target;

@@ -22,8 +22,14 @@ inline constexpr std::array<std::string_view, kPlannerKinds> kPlannerKindNames =
 // The kind of the planner of that name, or empty.
 std::optional<PlannerKind> planner_kind(std::string_view name);
 
-enum class CostTerm : int { Duration, Accuracy, Energy, Equilibrium, LastInput, ExpectedAccuracy };
-inline constexpr int kCostTerms = 6;
+enum class CostTerm : int { Duration, Accuracy, Energy, Equilibrium, LastInput, ExpectedAccuracy, Fixation };
+inline constexpr int kCostTerms = 7;
+
+// What a goal fixes: the whole orientation (3D, the seeds' goals, zero torsion unless asked), or the line of sight
+// alone (2D: the accuracy measures the gaze direction, and the end torsion is whatever the costs choose).
+enum class GoalKind : int { Orientation, Gaze };
+inline constexpr std::array<std::string_view, 2> kGoalKindNames = {"3d", "2d"};
+std::optional<GoalKind> goal_kind_named(std::string_view name);
 
 struct CostSetup;
 class ResidualSink;
@@ -37,6 +43,7 @@ struct CostTermSpec {
   std::array<double, kPlannerKinds> default_weight;
   std::string_view why;       // why those defaults
   void (*residuals)(const CostSetup& setup, ResidualSink& sink);
+  bool gaze_goals_only;  // its default weight holds for 2D goals alone (for a 3D goal the term is a constant of the goal)
 };
 
 // Every term, in CostTerm order.
@@ -63,6 +70,8 @@ CostWeights default_weights(PlannerKind planner);
 // A planner's defaults on a plant with motor noise: the accuracy's weight moves to the expected accuracy, which
 // adds the noise's variance to the accuracy of the mean (the rest stays).
 CostWeights default_weights(PlannerKind planner, bool motor_noise);
+// ... and for a goal of that kind: the terms of 2D goals (gaze_goals_only) are off for a 3D goal.
+CostWeights default_weights(PlannerKind planner, bool motor_noise, GoalKind goal);
 
 // What a request changes of a planner's defaults; the rest stay.
 struct CostOverrides {

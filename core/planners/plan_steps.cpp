@@ -9,7 +9,7 @@ bool prepare_saccade(const PlantModel& model, const PretensionSolver& pretension
     plan.message = why;
     return false;
   }
-  plan.weights = req.weights.applied_to(default_weights(kind, model.params().motor_noise.on()));
+  plan.weights = req.weights.applied_to(default_weights(kind, model.params().motor_noise.on(), req.goal_kind));
   try {
     plan.rest_start = (map ? map->solve(pretension, req.start) : pretension.solve(req.start)).u;
     plan.rest_goal = (map ? map->solve(pretension, req.goal) : pretension.solve(req.goal)).u;
@@ -18,6 +18,7 @@ bool prepare_saccade(const PlantModel& model, const PretensionSolver& pretension
     plan.message = e.what();
     return false;
   }
+  plan.goal = req.goal;
   return true;
 }
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "planners/duration_search.hpp"
+#include "planners/goal_torsion.hpp"
 #include "plant/plant_ranges.hpp"
 
 namespace eyeplant {
@@ -18,6 +19,10 @@ const char* to_string(PlanStatus s) {
     case PlanStatus::OutOfRange: return "out_of_range";
   }
   return "unknown";
+}
+
+Plan Planner::plan(const PlanRequest& request) const {
+  return request.goal_kind == GoalKind::Gaze ? plan_gaze_goal(*this, request) : plan_at(request);
 }
 
 std::vector<int> default_durations_ms() {

@@ -13,7 +13,8 @@ namespace eyeplant {
 
 struct PlanRequest {
   Vec3 start = Vec3::Zero();  // r_on: the saccade starts at rest here (half-radians)
-  Vec3 goal = Vec3::Zero();   // r_G: absolute goal orientation (zero torsion for a 2D goal)
+  Vec3 goal = Vec3::Zero();   // r_G: absolute goal orientation; for a 2D goal its line of sight (the torsion is then searched)
+  GoalKind goal_kind = GoalKind::Orientation;
   std::vector<int> durations_ms;  // candidate durations D; empty: the planner's default sweep
   CostOverrides weights;          // what the request changes of the planner's default weights
   int hold_ms = 150;  // fixation after D in the executed commands (at least 100 ms)
@@ -29,6 +30,12 @@ struct DurationCost {
   Costs costs;
 };
 
+// A 2D goal's trial of one end torsion: the total cost of the plan that ends there.
+struct TorsionCost {
+  double torsion_deg = 0.0;  // about the goal's line of sight, from the request's goal
+  double total = 0.0;        // infinite when no plan ends there
+};
+
 struct Plan {
   PlanStatus status = PlanStatus::Ok;
   std::string message;
@@ -38,19 +45,31 @@ struct Plan {
   std::vector<DurationCost> sweep;
   std::vector<Vec6> commands;   // one row per ms from onset through the hold
   Vec6 rest_start = Vec6::Zero(), rest_goal = Vec6::Zero();  // pretension at r_on and at r_G
+  Vec3 goal = Vec3::Zero();     // the end orientation planned: the request's goal, or a 2D goal's at the torsion chosen
+  std::vector<TorsionCost> torsion_sweep;  // a 2D goal's torsions tried (empty for a 3D goal)
   Vec3 predicted_end = Vec3::Zero();  // the planner's model's orientation at sample predicted_at (D + W)
   std::size_t predicted_at = 0;
   double plan_time_ms = 0.0;    // the planner's own time (pretension, model, optimization)
   bool ok() const { return status == PlanStatus::Ok; }
 };
 
+class PretensionSolver;
+class EquilibriumMap;
+
 class Planner {
  public:
   virtual ~Planner() = default;
   virtual std::string name() const = 0;
   virtual PlannerKind kind() const = 0;
-  // Deterministic for the same request; safe to call from several threads at once.
-  virtual Plan plan(const PlanRequest& request) const = 0;
+  // Deterministic for the same request; safe to call from several threads at once. A 2D goal searches the end
+  // torsion over plans that end at fixed torsions (planners/goal_torsion.hpp).
+  Plan plan(const PlanRequest& request) const;
+  // The pretension the planner holds the ends with (000 eq. 28), and its warm start (may be null).
+  virtual const PretensionSolver& pretension() const = 0;
+  virtual const EquilibriumMap* equilibrium_map() const = 0;
+  // The plan that ends at request.goal as given, its torsion included (for a 2D goal the accuracy still measures
+  // the line of sight alone).
+  virtual Plan plan_at(const PlanRequest& request) const = 0;
 };
 
 // Checks a request against the plant's ranges and the cost table; an empty string when it is acceptable.

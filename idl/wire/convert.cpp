@@ -97,6 +97,7 @@ PlanRequestOut plan_request_msg(const PlanCall& c) {
   copy_string(m.planner, c.planner);
   m.start = vec_msg(r.start);
   m.goal = vec_msg(r.goal);
+  m.goal_kind = r.goal_kind == GoalKind::Gaze ? eyeplant_interfaces_srv_dds__GOAL_GAZE : eyeplant_interfaces_srv_dds__GOAL_ORIENTATION;
   point(m.durations_ms, out.durations);
   m.hold_ms = r.hold_ms;
   point(m.weights, out.weights);
@@ -116,6 +117,9 @@ PlanCall plan_call_from(const PlanRequestMsg& m) {
   PlanRequest& r = c.request;
   r.start = vec_from(m.start);
   r.goal = vec_from(m.goal);
+  if (m.goal_kind == eyeplant_interfaces_srv_dds__GOAL_GAZE) r.goal_kind = GoalKind::Gaze;
+  else if (m.goal_kind != eyeplant_interfaces_srv_dds__GOAL_ORIENTATION)
+    c.refusal = "unknown goal kind " + std::to_string(m.goal_kind) + " (GOAL_ORIENTATION = 0, a 3D goal; GOAL_GAZE = 1, a 2D goal)";
   each(m.durations_ms, [&](int32_t d) { r.durations_ms.push_back(d); });
   r.hold_ms = m.hold_ms;
   each(m.weights, [&](const NamedMsg& n) {
@@ -174,6 +178,7 @@ PlanReplyOut plan_reply_msg(const Header& h, const Saccade& s, const std::string
   point(m.sweep, out.sweep);
   m.rest_start = motor_msg(p.rest_start);
   m.rest_goal = motor_msg(p.rest_goal);
+  m.planned_goal = vec_msg(p.goal);
   for (const Vec6& u : p.commands) out.commands.push_back(motor_msg(u));
   for (const Sample& x2 : s.execution.trajectory.samples) out.trajectory.push_back(state_msg(x2));
   out.commands.resize(std::min(out.commands.size(), kMaxPlanCommands));  // validated plans stay far below (D + hold <= 3001 ms)
@@ -203,6 +208,7 @@ PlanAnswer plan_answer_from(const PlanReplyMsg& m) {
   each(m.sweep, [&](const DurationCostMsg& d) { p.sweep.push_back({d.duration_ms, costs_from(d.costs)}); });
   p.rest_start = motor_from(m.rest_start);
   p.rest_goal = motor_from(m.rest_goal);
+  p.goal = vec_from(m.planned_goal);
   each(m.commands, [&](const MotorMsg& u) { p.commands.push_back(motor_from(u)); });
   SaccadeMetrics& x = s.execution.metrics;
   x.final_error_deg = m.final_error_deg;

@@ -166,6 +166,37 @@ TEST(Cli, PlanRefusesGoalsOutsideTheRange) {
   EXPECT_NE(run("plan --goal-deg 10,0 --planner quantum").status, 0);
 }
 
+// 016: a 2D goal (--goal-2d, or --goal 2d) ends on its line of sight at a torsion the costs chose, and says which.
+TEST(Cli, A2DGoalReportsTheTorsionItChose) {
+  const CliRun r = run("plan --planner linear --goal-2d 0,15 --json");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["goal_kind"], "2d");
+  EXPECT_GT(j["weights"]["fixation"].get<double>(), 0.0);
+  EXPECT_GE(j["torsion_sweep"].size(), 3u);
+  EXPECT_LT(j["final_error_deg"].get<double>(), 0.3);
+  const double torsion = j["planned_goal_torsion_deg"].get<double>();
+  EXPECT_GT(std::abs(torsion), 0.5);  // 15 deg up is not held cheapest at zero torsion
+  // the eye ends at the torsion planned: its 3D error against the zero-torsion goal is that torsion
+  EXPECT_NEAR(j["final_rotation_error_deg"].get<double>(), std::abs(torsion), 0.3);
+  const CliRun same = run("plan --planner linear --goal-deg 0,15 --goal 2d --json");
+  ASSERT_EQ(same.status, 0) << same.output;
+  EXPECT_EQ(nlohmann::json::parse(same.output)["planned_goal_torsion_deg"], torsion);
+  const CliRun three = run("plan --planner linear --goal-deg 0,15 --json");
+  ASSERT_EQ(three.status, 0) << three.output;
+  EXPECT_EQ(nlohmann::json::parse(three.output)["weights"]["fixation"], 0.0);  // a 3D goal's hold is fixed
+  EXPECT_FALSE(nlohmann::json::parse(three.output).contains("torsion_sweep"));
+  // bad input: both goals, neither, a bad kind, a bad 2D goal
+  EXPECT_EQ(run("plan --goal-2d 10,0 --goal-deg 10,0").status, 1);
+  const CliRun none = run("plan --planner linear");
+  EXPECT_EQ(none.status, 1);
+  EXPECT_NE(none.output.find("--goal-deg AZ,EL or --goal-2d AZ,EL"), std::string::npos) << none.output;
+  EXPECT_EQ(run("plan --goal-deg 10,0 --goal 4d").status, 1);
+  const CliRun far = run("plan --goal-2d 60,0");
+  EXPECT_EQ(far.status, 1);
+  EXPECT_NE(far.output.find("--goal-2d"), std::string::npos) << far.output;
+}
+
 // The cost table of docs/model.md is what `eyeplant costs --markdown` prints from the cost table itself, and the weights
 // a plan is given are refused by name or echoed back.
 TEST(Cli, CostTableIsTheDocsAndWeightsAreCheckedAgainstIt) {
@@ -177,7 +208,7 @@ TEST(Cli, CostTableIsTheDocsAndWeightsAreCheckedAgainstIt) {
                                                           << table.output;
   const CliRun bad = run("plan --planner linear --goal-deg 10,0 --weights energy=1,jerk=2");
   EXPECT_EQ(bad.status, 1);
-  EXPECT_NE(bad.output.find("unknown cost term 'jerk' (the terms are duration, accuracy, energy, equilibrium, last_input, expected_accuracy)"), std::string::npos)
+  EXPECT_NE(bad.output.find("unknown cost term 'jerk' (the terms are duration, accuracy, energy, equilibrium, last_input, expected_accuracy, fixation)"), std::string::npos)
       << bad.output;
   const CliRun ok = run("plan --planner linear --goal-deg 10,0 --durations 70,90 --weights energy=0.1 --window 3 --json");
   ASSERT_EQ(ok.status, 0) << ok.output;

@@ -33,6 +33,7 @@ Saccade full_saccade() {
   p.costs.total = 99.0;
   p.sweep = {{30, p.costs}, {51, p.costs}};
   p.sweep[1].costs.total = 42.0;
+  p.goal = Vec3(0.03, -0.1, 0.12);
   p.rest_start = Vec6::Constant(2.0);
   p.rest_goal << 1, 2, 3, 4, 5, 6;
   p.commands = {Vec6::Constant(1.5), Vec6::Constant(2.5)};
@@ -59,6 +60,7 @@ TEST(Wire, PlanRequestRoundTripsEveryField) {
   c.request.goal = Vec3(0.0, 0.1, -0.2);
   c.request.durations_ms = {30, 51, 90};
   c.request.hold_ms = 250;
+  c.request.goal_kind = GoalKind::Gaze;
   c.request.noise_seed = 987654321u;
   for (const CostTermSpec& t : cost_terms()) c.request.weights.lambda[static_cast<int>(t.term)] = 1.0 + static_cast<int>(t.term);
   c.request.weights.beta = 0.03;
@@ -73,6 +75,7 @@ TEST(Wire, PlanRequestRoundTripsEveryField) {
   EXPECT_EQ(back.request.goal, c.request.goal);
   EXPECT_EQ(back.request.durations_ms, c.request.durations_ms);
   EXPECT_EQ(back.request.hold_ms, 250);
+  EXPECT_EQ(back.request.goal_kind, GoalKind::Gaze);
   EXPECT_EQ(back.request.noise_seed, 987654321u);
   for (int i = 0; i < kCostTerms; ++i) EXPECT_EQ(back.request.weights.lambda[i], c.request.weights.lambda[i]) << i;
   EXPECT_EQ(back.request.weights.beta, 0.03);
@@ -89,6 +92,15 @@ TEST(Wire, PlanRequestRoundTripsEveryField) {
   EXPECT_FALSE(p2.request.weights.lambda[static_cast<int>(CostTerm::Accuracy)].has_value());
   EXPECT_FALSE(p2.request.weights.beta.has_value());
   EXPECT_FALSE(p2.request.weights.window.has_value());
+  EXPECT_EQ(p2.request.goal_kind, GoalKind::Orientation);
+}
+
+TEST(Wire, UnknownGoalKindIsARefusalNamingTheKinds) {
+  PlanRequestOut out = plan_request_msg({});
+  out.msg.goal_kind = 7;
+  const PlanCall c = plan_call_from(out.msg);
+  EXPECT_NE(c.refusal.find("unknown goal kind 7"), std::string::npos) << c.refusal;
+  EXPECT_NE(c.refusal.find("GOAL_GAZE = 1"), std::string::npos) << c.refusal;
 }
 
 TEST(Wire, UnknownCostTermIsARefusalNamingTheKnownOnes) {
@@ -154,6 +166,7 @@ TEST(Wire, PlanReplyRoundTripsEveryField) {
   EXPECT_EQ(p.sweep[1].costs[CostTerm::Energy], s.plan.costs[CostTerm::Energy]);
   EXPECT_EQ(p.rest_start, s.plan.rest_start);
   EXPECT_EQ(p.rest_goal, s.plan.rest_goal);
+  EXPECT_EQ(p.goal, s.plan.goal);
   EXPECT_EQ(p.commands, s.plan.commands);
   const auto& x = a.saccade.execution.trajectory.samples;
   ASSERT_EQ(x.size(), 3u);

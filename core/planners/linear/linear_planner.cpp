@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "common/rotation.hpp"
 #include "planners/basis.hpp"
 #include "planners/duration_search.hpp"
 #include "planners/linear/linear_qp.hpp"
@@ -34,12 +35,13 @@ Candidate solve_duration(const LinearSaccade& s, const CostWeights& w, int d, Bo
 LinearPlanner::LinearPlanner(const PlantModel& model, LinearPlannerOptions options, const EquilibriumMap* map)
     : model_(model), options_(options), pretension_(model, options.pretension), map_(map) {}
 
-Plan LinearPlanner::plan(const PlanRequest& req) const {
+Plan LinearPlanner::plan_at(const PlanRequest& req) const {
   const auto t0 = std::chrono::steady_clock::now();
   Plan res;
   if (!prepare_saccade(model_, pretension_, map_, kind(), req, res)) return res;
   const CostWeights& w = res.weights;
-  const LinearSaccade sac = linearized_saccade(model_, req.start, req.goal, res.rest_start, res.rest_goal);
+  LinearSaccade sac = linearized_saccade(model_, req.start, req.goal, res.rest_start, res.rest_goal);
+  if (req.goal_kind == GoalKind::Gaze) sac.gaze = GazeGoal{gaze_line(req.goal), true, quat_from_rvec(req.start), 1.0};
 
   BoxQp qp(kCables * basis_size(1000));
   // the seeds' sweep, refined to the ms (docs/model.md "Continuous durations"), or exactly the durations asked for

@@ -21,7 +21,9 @@ class LinearPlanner final : public Planner {
   explicit LinearPlanner(const PlantModel& model, LinearPlannerOptions options = {}, const EquilibriumMap* map = nullptr);
   std::string name() const override { return "linear"; }
   PlannerKind kind() const override { return PlannerKind::Linear; }
-  Plan plan(const PlanRequest& request) const override;
+  Plan plan_at(const PlanRequest& request) const override;
+  const PretensionSolver& pretension() const override { return pretension_; }
+  const EquilibriumMap* equilibrium_map() const override { return map_; }
 
  private:
   const PlantModel& model_;

@@ -18,7 +18,13 @@ using Mat6X = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 class QpSink final : public ResidualSink {
  public:
   QpSink(const LinearSaccade& s, const CostSetup& setup, LinearQp& qp)
-      : s_(s), setup_(setup), qp_(qp), nb_(qp.phi.rows()), shared_(Eigen::MatrixXd::Zero(nb_, nb_)) {}
+      : s_(s), setup_(setup), qp_(qp), nb_(qp.phi.rows()), shared_(Eigen::MatrixXd::Zero(nb_, nb_)) {
+    if (!setup.gaze) return;
+    // a 2D goal's line of sight, linearized at the goal's rest (the QP stays exact on the linear model)
+    Mat3 j;
+    setup.gaze->of(setup.x_goal.head<3>(), &j);
+    gaze_projection_.topLeftCorner<3, 3>() = setup.gaze->unit * j;
+  }
   void begin(const CostTermSpec& term, double weight) {
     weight_ = weight;
     duration_term_ = term.term == CostTerm::Duration;
@@ -28,8 +34,9 @@ class QpSink final : public ResidualSink {
   void constant(double v) override {
     if (!duration_term_) qp_.constant += weight_ * v;
   }
-  void state(int t, const Vec6& target) override { states_.push_back({t, false, target, weight_}); }
-  void state_change(int t) override { states_.push_back({t, true, Vec6::Zero(), weight_}); }
+  void state(int t, const Vec6& target) override { states_.push_back({t, false, false, target, weight_}); }
+  void state_change(int t) override { states_.push_back({t, true, false, Vec6::Zero(), weight_}); }
+  void gaze(int t) override { states_.push_back({t, false, true, setup_.x_goal, weight_}); }
   void command(int t, const Vec6& target) override { add_command(qp_.phi.col(t), target); }
   void command_change(int t) override {
     if (t == 0) add_command(qp_.phi.col(0), s_.u_start);
@@ -73,6 +80,7 @@ class QpSink final : public ResidualSink {
       }
       for (; next != states_.end() && next->t == t; ++next) {
         if (next->change) add_residual(gt - g_prev, kt - k_prev, s2 * next->weight);
+        else if (next->gaze) add_residual(gaze_projection_ * gt, gaze_projection_ * (kt - next->target), s2 * next->weight);
         else add_residual(gt, kt - next->target, s2 * next->weight);
       }
     }
@@ -81,7 +89,7 @@ class QpSink final : public ResidualSink {
  private:
   struct StateResidual {
     int t;
-    bool change;
+    bool change, gaze;
     Vec6 target;
     double weight;
   };
@@ -106,6 +114,7 @@ class QpSink final : public ResidualSink {
   Eigen::Index nb_;
   Eigen::MatrixXd shared_;
   Mat6X jc_;
+  Mat6 gaze_projection_ = Mat6::Identity();
   std::vector<StateResidual> states_;
   double weight_ = 0.0;
   bool duration_term_ = false;
@@ -120,7 +129,7 @@ LinearSaccade linearized_saccade(const PlantModel& model, const Vec3& start, con
   eye_only.head.enabled = false;
   const PlantModel eye_model(eye_only);
   const LinearPlant lp = discretize(linearize(eye_model, eq), model.params().integrator.sample_time);
-  LinearSaccade s{lp.A, lp.B, u_start, u_goal, Vec6::Zero(), std::nullopt};
+  LinearSaccade s{lp.A, lp.B, u_start, u_goal, Vec6::Zero(), std::nullopt, std::nullopt};
   s.xi_goal.head<3>() = log_map(eq.eye_in_head.conjugate() * quat_from_rvec(goal));
   if (model.params().motor_noise.on())
     s.noise = noise_propagation(model, goal, u_goal, u_start, 1e3 * model.params().integrator.sample_time, start_local_units(start, goal));
@@ -137,6 +146,7 @@ CostSetup linear_cost_setup(const LinearSaccade& s, const CostWeights& w, int du
   c.x_goal = s.xi_goal;
   c.u_start = s.u_start;
   c.u_goal = s.u_goal;
+  c.gaze = s.gaze;
   if (s.noise && w[CostTerm::ExpectedAccuracy] > 0.0) c.noise = noise_sensitivity(*s.noise, duration_ms, w.window);  // only that term reads it
   return c;
 }

@@ -26,6 +26,7 @@ struct LinearSaccade {
   Vec6 u_start, u_goal;
   Vec6 xi_goal;  // [eta_G (rad), 0]: the goal in the start's local coordinates
   std::optional<NoisePropagation> noise;  // the motor noise's, when the plant has any
+  std::optional<GazeGoal> gaze;           // a 2D goal's line of sight (the accuracy measures it alone)
 };
 
 // The saccade from rest at `start` (held by u_start) to `goal` (held by u_goal) on the eye plant linearized at

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "common/rotation.hpp"
 #include "linearize/linearization.hpp"
 #include "planners/basis.hpp"
 #include "planners/duration_search.hpp"
@@ -59,7 +60,7 @@ NarxPlanner::NarxPlanner(const PlantModel& model, const NarxModel& surrogate, Na
                                 plant_hash(model.params()) + ")");
 }
 
-Plan NarxPlanner::plan(const PlanRequest& req) const {
+Plan NarxPlanner::plan_at(const PlanRequest& req) const {
   const auto t0 = std::chrono::steady_clock::now();
   Plan res;
   if (!prepare_saccade(model_, pretension_, map_, kind(), req, res)) return res;
@@ -78,6 +79,7 @@ Plan NarxPlanner::plan(const PlanRequest& req) const {
   p.setup.x_goal << req.goal, Vec3::Zero();
   p.setup.u_start = res.rest_start;
   p.setup.u_goal = res.rest_goal;
+  if (req.goal_kind == GoalKind::Gaze) p.setup.gaze = GazeGoal{gaze_line(req.goal), false, Quat::Identity(), 0.5};
   p.finite_differences = options_.finite_differences;
   std::optional<Candidate> previous;
   std::string failure;

@@ -30,7 +30,9 @@ class NarxPlanner final : public Planner {
   NarxPlanner(const PlantModel& model, const NarxModel& surrogate, NarxPlannerOptions options = {}, const EquilibriumMap* map = nullptr);
   std::string name() const override { return "narx"; }
   PlannerKind kind() const override { return PlannerKind::Narx; }
-  Plan plan(const PlanRequest& request) const override;
+  Plan plan_at(const PlanRequest& request) const override;
+  const PretensionSolver& pretension() const override { return pretension_; }
+  const EquilibriumMap* equilibrium_map() const override { return map_; }
   const NarxPlannerOptions& options() const { return options_; }
 
  private:
