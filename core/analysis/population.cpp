@@ -1,5 +1,7 @@
 #include "analysis/population.hpp"
 
+#include "common/rotation.hpp"
+
 #include <gsl/gsl_cdf.h>
 
 #include <Eigen/Dense>
@@ -61,6 +63,11 @@ ListingFit fit_listing_plane(const std::vector<Vec3>& orientations, int independ
   f.ci95_alpha[0] = f.alpha - t * f.se_alpha, f.ci95_alpha[1] = f.alpha + t * f.se_alpha;
   f.ci95_beta[0] = f.beta - t * f.se_beta, f.ci95_beta[1] = f.beta + t * f.se_beta;
   return f;
+}
+
+std::array<double, 2> primary_position_deg(double alpha, double beta) {
+  const Vec3 r_p(0.0, beta, -alpha);
+  return {azimuth_deg(r_p), elevation_deg(r_p)};
 }
 
 ListingFit fit_listing_plane(const std::vector<SaccadeRecord>& saccades) {
@@ -147,7 +154,8 @@ nlohmann::json listing_plane(const std::vector<SaccadeRecord>& saccades, const s
   return {{"alpha", lp.alpha}, {"beta", lp.beta}, {"se_alpha", lp.se_alpha}, {"se_beta", lp.se_beta},
           {"ci95_alpha", {lp.ci95_alpha[0], lp.ci95_alpha[1]}}, {"ci95_beta", {lp.ci95_beta[0], lp.ci95_beta[1]}},
           {"independent_saccades", lp.independent}, {"width_deg", lp.width_deg}, {"tilt_xy_deg", std::atan(lp.alpha) * kDegPerRad},
-          {"tilt_xz_deg", std::atan(lp.beta) * kDegPerRad}, {"by_amplitude", bins}};
+          {"tilt_xz_deg", std::atan(lp.beta) * kDegPerRad}, {"primary_position_deg", primary_position_deg(lp.alpha, lp.beta)},
+          {"by_amplitude", bins}};
 }
 
 // eqs. 9-10: straight |C| < 0.03, curved |C| > 0.15, histogram in 0.05 bins over [-0.5, 0.5]

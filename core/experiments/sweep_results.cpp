@@ -72,6 +72,7 @@ Headlines cell_headlines(const std::filesystem::path& dir) {
        {"saturation_deg_s", at(s, {"main_sequence", "saturation_deg_s"})},
        {"listing_width_deg", at(s, {"listing_plane", "width_deg"})},
        {"listing_tilt_xy_deg", at(s, {"listing_plane", "tilt_xy_deg"})},
+       {"listing_tilt_xz_deg", at(s, {"listing_plane", "tilt_xz_deg"})},
        {"straight_fraction", at(s, {"curvature", "straight_fraction"})},
        {"curved_fraction", at(s, {"curvature", "curved_fraction"})}};
   for (const json& b : s["skewness"].value("by_amplitude", json::array())) {

@@ -30,8 +30,9 @@ SurrogateFraction fraction_callback(const pyb::object& progress) {
 }
 
 pyb::dict plan_with(PlannerSet& set, const std::string& planner, const pyb::handle& goal_deg, const pyb::handle& from_deg,
-                    const pyb::handle& weights, const pyb::handle& beta, const pyb::handle& window, const pyb::handle& durations, int hold_ms) {
-  const PlanRequest req = plan_request(goal_deg, from_deg, weights, beta, window, durations, hold_ms, set.model().params().ranges);
+                    const pyb::handle& weights, const pyb::handle& beta, const pyb::handle& window, const pyb::handle& durations, int hold_ms,
+                    const std::string& goal) {
+  const PlanRequest req = plan_request(goal_deg, from_deg, weights, beta, window, durations, hold_ms, goal, set.model().params().ranges);
   if (const std::string why = validate_request(set.model(), req); !why.empty()) throw std::invalid_argument("invalid_request: " + why);
   Saccade s;
   {
@@ -43,12 +44,14 @@ pyb::dict plan_with(PlannerSet& set, const std::string& planner, const pyb::hand
 
 #define EYEPLANT_PLAN_ARGS                                                                                                       \
   pyb::arg("goal_deg"), pyb::arg("from_deg") = std::vector<double>{0, 0}, pyb::arg("planner") = "linear", pyb::arg("weights") = pyb::none(), \
-      pyb::arg("beta") = pyb::none(), pyb::arg("window") = pyb::none(), pyb::arg("durations") = pyb::none(), pyb::arg("hold_ms") = 150
+      pyb::arg("beta") = pyb::none(), pyb::arg("window") = pyb::none(), pyb::arg("durations") = pyb::none(), pyb::arg("hold_ms") = 150, \
+      pyb::arg("goal") = "3d"
 
 const char* kPlanDoc =
     "Plan a saccade from from_deg to goal_deg ((azimuth, elevation), deg) and execute it on the physics.\n"
     "planner: 'linear' or 'narx'; weights: {term: weight} of the cost table (`eyeplant costs`); beta (1/ms) and window\n"
-    "(samples) of 000 eqs. 20-21; durations: candidate D in ms. Returns the plan (status, duration_ms, costs, sweep,\n"
+    "(samples) of 000 eqs. 20-21; durations: candidate D in ms; goal: '3d' (the orientation, zero torsion) or '2d' (the line of\n"
+    "sight alone: the costs, the fixation cost among them, choose the end torsion). Returns the plan (status, duration_ms, costs, sweep,\n"
     "final_error_deg, ...) with commands (N, 6) and trajectory (arrays).";
 }  // namespace
 
@@ -65,17 +68,18 @@ void bind_planning(pyb::module_& m) {
            "surrogate: a model file for narx, or None for the plant's cached one of `recipe` (trained on first use)")
       .def("plan", &plan_with, pyb::arg("planner") = "linear", pyb::arg("goal_deg"), pyb::arg("from_deg") = std::vector<double>{0, 0},
            pyb::arg("weights") = pyb::none(), pyb::arg("beta") = pyb::none(), pyb::arg("window") = pyb::none(),
-           pyb::arg("durations") = pyb::none(), pyb::arg("hold_ms") = 150, kPlanDoc)
+           pyb::arg("durations") = pyb::none(), pyb::arg("hold_ms") = 150, pyb::arg("goal") = "3d", kPlanDoc)
       .def_property_readonly_static("names", [](const pyb::object&) { return PlannerSet::planner_names(); });
 
   m.def(
       "plan",
       [](const pyb::handle& goal_deg, const pyb::handle& from_deg, const std::string& planner, const pyb::handle& weights, const pyb::handle& beta,
-         const pyb::handle& window, const pyb::handle& durations, int hold_ms, const pyb::object& plant, const pyb::object& surrogate) {
+         const pyb::handle& window, const pyb::handle& durations, int hold_ms, const std::string& goal, const pyb::object& plant,
+         const pyb::object& surrogate) {
         const PlantParams params = plant_from(plant);
         const std::string path = surrogate.is_none() ? std::string() : surrogate.cast<std::string>();
         PlannerSet set(params, path);
-        return plan_with(set, planner, goal_deg, from_deg, weights, beta, window, durations, hold_ms);
+        return plan_with(set, planner, goal_deg, from_deg, weights, beta, window, durations, hold_ms, goal);
       },
       EYEPLANT_PLAN_ARGS, pyb::arg("plant") = pyb::none(), pyb::arg("surrogate") = pyb::none(), kPlanDoc);
 

@@ -42,9 +42,10 @@ void bind_remote(pyb::module_& m) {
       .def(
           "plan",
           [](RemoteClient& c, const pyb::handle& goal_deg, const pyb::handle& from_deg, const std::string& planner, const pyb::handle& weights,
-             const pyb::handle& beta, const pyb::handle& window, const pyb::handle& durations, int hold_ms, const pyb::object& plant) {
+             const pyb::handle& beta, const pyb::handle& window, const pyb::handle& durations, int hold_ms, const std::string& goal,
+             const pyb::object& plant) {
             const PlantParams params = plant_from(plant);
-            const PlanRequest req = plan_request(goal_deg, from_deg, weights, beta, window, durations, hold_ms, params.ranges);
+            const PlanRequest req = plan_request(goal_deg, from_deg, weights, beta, window, durations, hold_ms, goal, params.ranges);
             const std::string config = plant_json(plant);
             client::RemotePlan answer;
             {
@@ -57,7 +58,7 @@ void bind_remote(pyb::module_& m) {
           },
           pyb::arg("goal_deg"), pyb::arg("from_deg") = std::vector<double>{0, 0}, pyb::arg("planner") = "narx", pyb::arg("weights") = pyb::none(),
           pyb::arg("beta") = pyb::none(), pyb::arg("window") = pyb::none(), pyb::arg("durations") = pyb::none(), pyb::arg("hold_ms") = 150,
-          pyb::arg("plant") = pyb::none(), "eyeplant.plan, answered by a server (plant: a configuration the request carries)")
+          pyb::arg("goal") = "3d", pyb::arg("plant") = pyb::none(), "eyeplant.plan, answered by a server (plant: a configuration the request carries)")
       .def(
           "step",
           [](RemoteClient& c, const pyb::handle& commands, const pyb::handle& initial_rvec, bool surrogate, std::uint64_t session,

@@ -91,8 +91,11 @@ std::pair<double, double> az_el(const pyb::handle& a, const char* what, const Ra
 }  // namespace
 
 PlanRequest plan_request(const pyb::handle& goal_deg, const pyb::handle& from_deg, const pyb::handle& weights, const pyb::handle& beta,
-                         const pyb::handle& window, const pyb::handle& durations, int hold_ms, const RangeParams& ranges) {
+                         const pyb::handle& window, const pyb::handle& durations, int hold_ms, const std::string& goal, const RangeParams& ranges) {
   PlanRequest req;
+  const std::optional<GoalKind> kind = goal_kind_named(goal);
+  if (!kind) throw std::invalid_argument("goal must be '3d' (the orientation, zero torsion) or '2d' (the line of sight alone; got '" + goal + "')");
+  req.goal_kind = *kind;
   const auto [az, el] = az_el(goal_deg, "goal_deg", ranges);
   const auto [az0, el0] = az_el(from_deg, "from_deg", ranges);
   req.goal = rvec_from_az_el_deg(az, el);

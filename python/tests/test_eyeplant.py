@@ -112,6 +112,18 @@ def test_weights_by_name_change_the_plan_and_bad_ones_are_refused():
         planners.plan(planner="qp", goal_deg=(5, 0))
 
 
+def test_a_2d_goal_ends_on_its_line_of_sight_at_the_torsion_the_costs_chose():
+    planners = eyeplant.Planners()
+    s = planners.plan(goal_deg=(0, 15), goal="2d")
+    assert s["goal_kind"] == "2d" and s["weights"]["fixation"] > 0
+    assert s["final_error_deg"] < 0.3
+    assert abs(s["planned_goal_torsion_deg"]) > 0.5
+    assert s["final_rotation_error_deg"] == pytest.approx(abs(s["planned_goal_torsion_deg"]), abs=0.3)
+    assert planners.plan(goal_deg=(0, 15))["weights"]["fixation"] == 0
+    with pytest.raises(ValueError, match="goal must be '3d'"):
+        planners.plan(goal_deg=(0, 15), goal="4d")
+
+
 def test_long_calls_release_the_interpreter():
     commands = rest_commands(30000)  # 30 s of physics: a long call
     ticks = []

@@ -310,3 +310,22 @@ TEST(VelocityFilter, PolynomialsComeBackExactlyAndNoisySinesDifferentiate) {
   EXPECT_FALSE(velocity_filter_violation({5, 5}).empty());   // order not below the window
   EXPECT_TRUE(velocity_filter_violation({0, 3}).empty());    // off
 }
+
+// Orientations that obey Listing's law about a primary position away from the reference (each reached from the primary
+// position by a rotation about an axis perpendicular to its line of sight) fit a plane whose primary position is that one.
+TEST(ListingPlane, PrimaryPositionIsTheOneTheOrientationsObey) {
+  const Quat q_p = quat_from_rvec(rvec_from_az_el_deg(12.0, -7.0));
+  const Vec3 p = q_p.toRotationMatrix().col(0);
+  const Vec3 a1 = p.cross(Vec3::UnitZ()).normalized(), a2 = p.cross(a1);
+  std::vector<Vec3> r;
+  for (int i = 0; i < 24; ++i) {
+    const double phi = 0.26 * i, amp = (5.0 + i) / kDegPerRad;
+    const Vec3 axis = std::cos(phi) * a1 + std::sin(phi) * a2;
+    r.push_back(rvec_from_quat(Quat(Eigen::AngleAxisd(amp, axis)) * q_p));
+  }
+  const ListingFit fit = fit_listing_plane(r);
+  EXPECT_LT(fit.width_deg, 1e-6);  // exactly a plane in rotation vectors
+  const std::array<double, 2> pp = primary_position_deg(fit.alpha, fit.beta);
+  EXPECT_NEAR(pp[0], 12.0, 1e-6);
+  EXPECT_NEAR(pp[1], -7.0, 1e-6);
+}
