@@ -79,7 +79,7 @@ void add_experiment_command(CLI::App& app) {
   auto o = std::make_shared<ExperimentCmd>();
   auto* cmd = app.add_subcommand("experiment", "Run a paradigm or experiment of the seeds in process and analyse it (`experiment list` names them)");
   cmd->add_option("name", o->name, "experiment, or 'list'")->required();
-  cmd->add_option("--planner", o->planner, "narx or linear")->capture_default_str();
+  cmd->add_option("--planner", o->planner, "narx, linear or physics")->capture_default_str();
   cmd->add_option("--out", o->out, "output directory (default experiment-NAME); an existing one is resumed");
   cmd->add_option("--seed", o->seed, "seed of the paradigm's goals")->capture_default_str();
   cmd->add_option("--surrogate", o->surrogate, "surrogate model file (default: the plant's cached one)");

@@ -69,8 +69,9 @@ void run(const PlanCmd& o) {
                 printed(elevation_deg(req.goal), 2), res.plan.duration_ms,
                 res.plan.plan_time_ms);
     if (req.goal_kind == GoalKind::Gaze)
-      std::printf("2D goal: end torsion %.3f deg chosen from %zu torsions (fixation cost %.4f rad^2)\n", printed(torsion_deg(res.plan.goal), 3),
-                  res.plan.torsion_sweep.size(), res.plan.costs[CostTerm::Fixation]);
+      std::printf("2D goal: end torsion %.3f deg chosen by the costs (fixation cost %.4f rad^2%s)\n", printed(torsion_deg(res.plan.goal), 3),
+                  res.plan.costs[CostTerm::Fixation],
+                  res.plan.torsion_sweep.empty() ? "" : (", " + std::to_string(res.plan.torsion_sweep.size()) + " torsions tried").c_str());
     std::printf("physics: final error %.3f deg (3D %.3f deg), peak velocity %.0f deg/s, slack %s, %s (drift %.3f deg)\n",
                 m.final_error_deg, m.final_rotation_error_deg, m.peak_velocity_deg_s, m.slack ? "yes" : "no",
                 m.settles ? "settles" : "does not settle", m.drift_deg);
@@ -82,7 +83,7 @@ void run(const PlanCmd& o) {
 void add_plan_command(CLI::App& app) {
   auto o = std::make_shared<PlanCmd>();
   auto* cmd = app.add_subcommand("plan", "Plan a saccade, execute it on the physics plant and report the physics");
-  cmd->add_option("--planner", o->planner, "planner: narx (on the surrogate) or linear")->capture_default_str();
+  cmd->add_option("--planner", o->planner, "planner: narx (on the surrogate), linear (the linearized plant) or physics (the plant itself)")->capture_default_str();
   cmd->add_option("--surrogate", o->surrogate, "surrogate model file (default: the plant's cached one, trained on first use)");
   auto* goal = cmd->add_option("--goal-deg", o->goal_deg, "goal AZ,EL in deg (rightward and upward positive, zero torsion)");
   auto* goal_2d = cmd->add_option("--goal-2d", o->goal_2d, "a 2D goal AZ,EL in deg: the line of sight alone (as --goal-deg with --goal 2d)");

@@ -50,7 +50,7 @@ eyeplant_layer(sim DEPENDS integrate SOURCES sim/simulation.cpp sim/motor_noise.
 
 eyeplant_layer(pretension DEPENDS plant SOURCES pretension/pretension.cpp pretension/equilibrium_map.cpp LIBRARIES NLopt::nlopt)
 
-eyeplant_layer(linearize DEPENDS plant SOURCES linearize/linearization.cpp linearize/validity.cpp)
+eyeplant_layer(linearize DEPENDS plant SOURCES linearize/linearization.cpp linearize/validity.cpp linearize/rhs_jacobian.cpp)
 
 eyeplant_layer(robot DEPENDS sim SOURCES robot/safety.cpp robot/emulated_robot.cpp)
 
@@ -65,7 +65,7 @@ eyeplant_layer(planners DEPENDS surrogate linearize qp
   SOURCES planners/cost_table.cpp planners/cost_evaluation.cpp planners/noise_sensitivity.cpp planners/planner.cpp planners/plan_steps.cpp planners/basis.cpp
           planners/execution.cpp planners/saccade.cpp planners/linear/linear_planner.cpp planners/linear/linear_qp.cpp
           planners/narx/narx_planner.cpp planners/narx/narx_objective.cpp planners/planner_set.cpp planners/fixation.cpp
-          planners/goal_torsion.cpp
+          planners/goal_torsion.cpp planners/physics/physics_objective.cpp planners/physics/physics_planner.cpp
   LIBRARIES NLopt::nlopt)
 
 eyeplant_layer(paradigms DEPENDS common SOURCES paradigms/targets.cpp paradigms/paradigms.cpp)

@@ -36,7 +36,7 @@ struct ServerOptions {
 // status, finishes the work in flight, and returns.
 void run_server(const ServerOptions& options, const std::atomic<bool>& stop);
 
-// "plan:linear,narx step:physics,surrogate", from the planner registry, then " ros2" when it serves ROS 2 too.
+// "plan:linear,narx,physics step:physics,surrogate", from the planner registry, then " ros2" when it serves ROS 2 too.
 std::string server_capabilities(bool ros2 = false);
 
 }  // namespace eyeplant::server

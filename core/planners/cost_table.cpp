@@ -76,30 +76,31 @@ void fixation_residuals(const CostSetup& s, ResidualSink& sink) { sink.constant(
 
 const std::array<CostTermSpec, kCostTerms> kTerms = {{
     {CostTerm::Duration, "duration", "lambda_D", "000 eq. 20, 002 eq. S7", "1 - 1/(1 + beta D), D in ms (beta: --beta, 1/ms)",
-     {1.0, 1.0}, "000 Table II and 002 for both planners", duration_residuals, false},
+     {1.0, 1.0, 1.0}, "000 Table II and 002 for every planner", duration_residuals, false},
     {CostTerm::Accuracy, "accuracy", "lambda_A", "000 eq. 21, 002 eq. S8",
-     "sum of |x_G - x_t|^2 over the W samples after D (--window); linear: local state in deg and deg/s; narx: rad/2 and rad/s",
-     {0.33, 25.0},
-     "000 Table II (linear) and 002 (narx); the linear route measures in deg because with rad a missed 6 deg goal cost less "
+     "sum of |x_G - x_t|^2 over the W samples after D (--window); "
+     "linear: local state in deg and deg/s; narx and physics: rad/2 and rad/s",
+     {0.33, 25.0, 25.0},
+     "000 Table II (linear) and 002 (narx; physics: narx's, in the same units); the linear route measures in deg because with rad a missed 6 deg goal cost less "
      "than 40 ms of duration, and small saccades were given up",
      accuracy_residuals, false},
     {CostTerm::Energy, "energy", "lambda_E", "000 eq. 22, 002 eq. S9", "sum of |u_t - u_{t-1}|^2 over t = 0..D, from the resting command, rad^2",
-     {0.67, 0.05}, "000 Table II (linear) and 002 (narx)", energy_residuals, false},
-    {CostTerm::Equilibrium, "equilibrium", "lambda_eq", "003 eq. 5.12", "|x_{D+1} - x_D|^2, in the units of accuracy", {0.33, 0.0},
-     "linear: equal to lambda_A, being an accuracy term on the state's change after D; narx: off, as in 002", equilibrium_residuals, false},
+     {0.67, 0.05, 0.05}, "000 Table II (linear) and 002 (narx; physics: narx's)", energy_residuals, false},
+    {CostTerm::Equilibrium, "equilibrium", "lambda_eq", "003 eq. 5.12", "|x_{D+1} - x_D|^2, in the units of accuracy", {0.33, 0.0, 0.0},
+     "linear: equal to lambda_A, being an accuracy term on the state's change after D; narx and physics: off, as in 002", equilibrium_residuals, false},
     {CostTerm::LastInput, "last_input", "lambda_uacc", "003 eq. 5.13", "|u_D - u_G|^2, the last command against the goal's pretension, rad^2",
-     {1.0, 1.0},
+     {1.0, 1.0, 1.0},
      "the least power of ten at which a 22 deg saccade settles (drift <= 0.1 deg over the last 50 ms; 0.1 drifts 0.29 deg)",
      last_input_residuals, false},
     {CostTerm::ExpectedAccuracy, "expected_accuracy", "lambda_A (noise)", "000 section VIII, 001 section 4",
      "accuracy of the mean plus the variance the motor noise adds over the window, in the units of accuracy (the plant linearized at the goal)",
-     {0.0, 0.0},
+     {0.0, 0.0, 0.0},
      "off without motor noise; with it, each planner's accuracy weight moves here (the seeds' proposal: the quadratic control cost emerges "
      "from the expected accuracy)",
      expected_accuracy_residuals, false},
     {CostTerm::Fixation, "fixation", "lambda_F", "000 section VIII (ref. 17), 000 eq. 28",
      "|u_G|^2, the least-norm pretension that holds the end orientation (eq. 28's value there), rad^2; d/dr_G by the envelope theorem",
-     {1.0, 1.0},
+     {1.0, 1.0, 1.0},
      "2D goals only (a 3D goal fixes it); the weight of last_input, in the same units (rad^2): holding the end costs as much per rad^2 "
      "as missing its pretension at D",
      fixation_residuals, true},
@@ -137,6 +138,7 @@ std::optional<GoalKind> goal_kind_named(std::string_view name) {
 CostWeights default_weights(PlannerKind planner) {
   CostWeights w;
   for (const CostTermSpec& s : kTerms) w[s.term] = s.gaze_goals_only ? 0.0 : s.default_weight[static_cast<int>(planner)];
+  if (planner == PlannerKind::Physics) w.window = kPhysicsWindow;
   return w;
 }
 

@@ -15,9 +15,9 @@
 namespace eyeplant {
 
 // The planners that read default weights from the table (their registry names).
-enum class PlannerKind : int { Linear, Narx };
-inline constexpr int kPlannerKinds = 2;
-inline constexpr std::array<std::string_view, kPlannerKinds> kPlannerKindNames = {"linear", "narx"};
+enum class PlannerKind : int { Linear, Narx, Physics };
+inline constexpr int kPlannerKinds = 3;
+inline constexpr std::array<std::string_view, kPlannerKinds> kPlannerKindNames = {"linear", "narx", "physics"};
 
 // The kind of the planner of that name, or empty.
 std::optional<PlannerKind> planner_kind(std::string_view name);
@@ -58,6 +58,9 @@ std::string cost_term_names();
 // the accuracy window W (000 eq. 21), the same for every planner (docs/model.md "Linear planner").
 inline constexpr double kDefaultBeta = 1.0 / 147.0;  // 1/ms: beta = 1/D puts the largest marginal cost at 147 ms (000 Fig. 7b)
 inline constexpr int kDefaultWindow = 5;             // samples of the planner's grid after D
+// The physics planner's: narx's 15 ms (5 samples of 3 ms) on its 1 ms grid. With 5 samples (5 ms) the 24 targets end
+// within 0.68 deg and one does not settle; with 15, within 0.016 deg and all settle (docs/model.md "Physics planner").
+inline constexpr int kPhysicsWindow = 15;
 
 struct CostWeights {
   std::array<double, kCostTerms> lambda{};

@@ -17,9 +17,8 @@ constexpr double kBracketMargin = 1.0 / kDegPerRad;  // rad beyond 0 and tau_F
 constexpr double kTorsionTol = 0.02 / kDegPerRad;    // rad: a refinement closer than this to a tried torsion stops
 constexpr int kWidenings = 4, kRefinements = 3;
 
-Pretension held_at(const Planner& planner, const Vec3& r) {
-  const EquilibriumMap* map = planner.equilibrium_map();
-  return map ? map->solve(planner.pretension(), r) : planner.pretension().solve(r);
+Pretension held_at(const PretensionSolver& solver, const EquilibriumMap* map, const Vec3& r) {
+  return map ? map->solve(solver, r) : solver.solve(r);
 }
 }  // namespace
 
@@ -27,9 +26,9 @@ Vec3 turned_about_gaze(const Vec3& r, double tau) {
   return rvec_from_quat(Quat(Eigen::AngleAxisd(tau, gaze_line(r))) * quat_from_rvec(r));
 }
 
-std::optional<double> fixation_torsion(const Planner& planner, const Vec3& r) {
+std::optional<double> fixation_torsion(const PretensionSolver& solver, const EquilibriumMap* map, const Vec3& r) {
   // dF/dtau = dF/deta_x (a turn about the line of sight is a turn about the eye's own x axis); secant steps on it
-  auto slope = [&](double tau) { return fixation_cost(planner.pretension(), held_at(planner, turned_about_gaze(r, tau))).gradient_eta.x(); };
+  auto slope = [&](double tau) { return fixation_cost(solver, held_at(solver, map, turned_about_gaze(r, tau))).gradient_eta.x(); };
   try {
     double t0 = 0.0, t1 = 0.5 / kDegPerRad, s0 = slope(t0), s1 = slope(t1);
     for (int i = 0; i < 12 && std::abs(t1 - t0) > 1e-7; ++i) {
@@ -67,7 +66,7 @@ Plan plan_gaze_goal(const Planner& planner, const PlanRequest& request) {
       best_tau = tau;
     }
   };
-  const double tau_f = fixation_torsion(planner, request.goal).value_or(0.0);
+  const double tau_f = fixation_torsion(planner.pretension(), planner.equilibrium_map(), request.goal).value_or(0.0);
   const double lo = std::min(0.0, tau_f) - kBracketMargin, hi = std::max(0.0, tau_f) + kBracketMargin;
   for (double tau : {lo, 0.5 * (lo + hi), hi}) attempt(tau);
   if (!best) return *first_failure;  // every bracket torsion failed: the first one's reason (an invalid request's, say)

@@ -14,9 +14,9 @@ namespace eyeplant {
 // r turned by tau (rad) about its own line of sight.
 Vec3 turned_about_gaze(const Vec3& r, double tau);
 
-// tau_F: the torsion about r's line of sight (rad, from r) at which holding the eye costs least, |u*|^2 of eq. 28;
-// empty when the orientations near r cannot be held.
-std::optional<double> fixation_torsion(const Planner& planner, const Vec3& r);
+// tau_F: the torsion about r's line of sight (rad, from r) at which holding the eye costs least, |u*|^2 of eq. 28
+// (warm-started from `map` when given); empty when the orientations near r cannot be held.
+std::optional<double> fixation_torsion(const PretensionSolver& solver, const EquilibriumMap* map, const Vec3& r);
 
 // The plan of a 2D goal: the least J(tau) over the torsions tried (plan.torsion_sweep), ending at plan.goal.
 Plan plan_gaze_goal(const Planner& planner, const PlanRequest& request);

@@ -10,6 +10,7 @@ PlannerSet::PlannerSet(const PlantParams& params, std::filesystem::path surrogat
       pretension_(model_),
       map_(EquilibriumMap::cached(pretension_)),
       linear_(model_, {}, &map_),
+      physics_(model_, {}, &map_),
       surrogate_path_(std::move(surrogate)),
       log_(std::move(log)),
       narx_options_(narx_options),
@@ -52,6 +53,7 @@ const NarxModel& PlannerSet::surrogate() {
 
 const Planner& PlannerSet::planner(const std::string& name) {
   if (name == linear_.name()) return linear_;
+  if (name == physics_.name()) return physics_;
   if (name == "narx") {
     surrogate();
     return *narx_;

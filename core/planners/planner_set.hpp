@@ -14,6 +14,7 @@
 
 #include "planners/linear/linear_planner.hpp"
 #include "planners/narx/narx_planner.hpp"
+#include "planners/physics/physics_planner.hpp"
 #include "planners/saccade.hpp"
 #include "surrogate/default_surrogate.hpp"
 
@@ -30,7 +31,7 @@ class PlannerSet {
 
   // The registry: every planner's name, in the order the status and the help list them.
   static const std::vector<std::string>& planner_names();
-  // "linear, narx"
+  // "linear, narx, physics"
   static std::string planner_list();
 
   const PlantModel& model() const { return model_; }
@@ -55,6 +56,7 @@ class PlannerSet {
   PretensionSolver pretension_;
   EquilibriumMap map_;
   LinearPlanner linear_;
+  PhysicsPlanner physics_;
   std::filesystem::path surrogate_path_;
   SurrogateLog log_;
   NarxPlannerOptions narx_options_;

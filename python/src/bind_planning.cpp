@@ -49,7 +49,7 @@ pyb::dict plan_with(PlannerSet& set, const std::string& planner, const pyb::hand
 
 const char* kPlanDoc =
     "Plan a saccade from from_deg to goal_deg ((azimuth, elevation), deg) and execute it on the physics.\n"
-    "planner: 'linear' or 'narx'; weights: {term: weight} of the cost table (`eyeplant costs`); beta (1/ms) and window\n"
+    "planner: 'linear', 'narx' or 'physics'; weights: {term: weight} of the cost table (`eyeplant costs`); beta (1/ms) and window\n"
     "(samples) of 000 eqs. 20-21; durations: candidate D in ms; goal: '3d' (the orientation, zero torsion) or '2d' (the line of\n"
     "sight alone: the costs, the fixation cost among them, choose the end torsion). Returns the plan (status, duration_ms, costs, sweep,\n"
     "final_error_deg, ...) with commands (N, 6) and trajectory (arrays).";

@@ -1,7 +1,9 @@
-// The nonlinear planner's speed (issue 4): p50 / p95 per full plan (all durations) on one core over the
+// The nonlinear planners' speed (issues 4 and 19): p50 / p95 per full plan (all durations) on one core over the
 // 24-target set, beside the seeds' own recipe (forward-difference gradients, SLSQP, 15 iterations,
-// 10 durations) in the same run; and the default surrogate's training time and accuracy (with --full, also
-// the seeds' 2e6 ms data set). Prints figures; not a pass/fail test.
+// 10 durations) and the linear and physics planners in the same run; the profile of one evaluation of a 99 ms
+// candidate on the surrogate and on the physics (the rollout alone, and with its gradient); and the default
+// surrogate's training time and accuracy (with --full, also the seeds' 2e6 ms data set). Prints figures; not a
+// pass/fail test.
 //   build/bin/eyeplant_bench_narx_planner [--full]
 #include <algorithm>
 #include <cstdio>
@@ -9,8 +11,16 @@
 #include <filesystem>
 #include <vector>
 
+#include <chrono>
+
+#include "common/rotation.hpp"
 #include "paradigms/targets.hpp"
+#include "planners/basis.hpp"
+#include "planners/linear/linear_planner.hpp"
+#include "planners/narx/narx_objective.hpp"
 #include "planners/narx/narx_planner.hpp"
+#include "planners/physics/physics_objective.hpp"
+#include "planners/physics/physics_planner.hpp"
 #include "planners/saccade.hpp"
 #include "surrogate/default_surrogate.hpp"
 
@@ -27,8 +37,7 @@ struct Run {
   int settled = 0;
 };
 
-Run run(const PlantModel& model, const NarxModel& net, const NarxPlannerOptions& o, const EquilibriumMap& map) {
-  const NarxPlanner planner(model, net, o, &map);
+Run run(const PlantModel& model, const Planner& planner) {
   Run r;
   for (const Target& t : targets_24()) {
     PlanRequest req;
@@ -39,6 +48,57 @@ Run run(const PlantModel& model, const NarxModel& net, const NarxPlannerOptions&
     r.settled += p.execution.metrics.settles;
   }
   return r;
+}
+
+Run run(const PlantModel& model, const NarxModel& net, const NarxPlannerOptions& o, const EquilibriumMap& map) {
+  return run(model, NarxPlanner(model, net, o, &map));
+}
+
+// Mean ms of f over enough calls to last ~0.3 s.
+template <class F>
+double mean_ms(F&& f) {
+  int n = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  double elapsed = 0.0;
+  while (elapsed < 300.0) {
+    f();
+    ++n;
+    elapsed = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  }
+  return elapsed / n;
+}
+
+// One evaluation of a 99 ms candidate toward (15, 10) deg: the rollout, and the rollout with its gradient.
+void profile(const PlantModel& model, const NarxModel& net, const PretensionSolver& pre) {
+  const Vec3 goal = rvec_from_az_el_deg(15.0, 10.0);
+  const Vec6 u0 = pre.solve(Vec3::Zero()).u, ug = pre.solve(goal).u;
+  const CostWeights wn = default_weights(PlannerKind::Narx), wp = default_weights(PlannerKind::Physics);
+  NarxRollout rollout(net.hidden, 1, 60);
+  NarxSaccadeProblem n;
+  n.net = &net;
+  n.w = &wn;
+  n.rollout = &rollout;
+  n.set_duration(33, basis_size(99));
+  n.setup.x_goal << goal, Vec3::Zero();
+  n.setup.u_start = u0;
+  n.setup.u_goal = ug;
+  PhysicsSaccadeProblem p;
+  p.model = &model;
+  p.w = &wp;
+  p.set_duration(99, basis_size(99));
+  p.x_start = PlantState::at_rest(Vec3::Zero()).to_vector();
+  p.setup.x_goal = n.setup.x_goal;
+  p.setup.u_start = u0;
+  p.setup.u_goal = ug;
+  Eigen::VectorXd mun = Eigen::VectorXd::Constant(kCables * n.phi.rows(), 2.0), gn(mun.size());
+  Eigen::VectorXd mup = Eigen::VectorXd::Constant(kCables * p.phi.rows(), 2.0), gp(mup.size());
+  const double nr = mean_ms([&] { narx_saccade_costs(n, mun.data(), nullptr); }), ng = mean_ms([&] { narx_saccade_costs(n, mun.data(), gn.data()); });
+  const double pr = mean_ms([&] { physics_saccade_costs(p, mup.data(), nullptr); }), pg = mean_ms([&] { physics_saccade_costs(p, mup.data(), gp.data()); });
+  const int np = static_cast<int>(p.x.size()) - 1;
+  std::printf("one evaluation of a 99 ms candidate and its window, one core:\n");
+  std::printf("  surrogate: %zu steps of 3 ms, rollout %.4f ms, with BPTT gradient %.4f ms\n", n.x.size() - 1, nr, ng);
+  std::printf("  physics:   %d RK4 steps of 1 ms (%d rhs), rollout %.4f ms, with the discrete adjoint %.4f ms (%.1fx the rollout)\n", np,
+              4 * np * model.params().integrator.rk4_substeps, pr, pg, pg / pr);
 }
 
 void print_training(const char* label, const TrainedSurrogate& t) {
@@ -83,6 +143,11 @@ int main(int argc, char** argv) {
   line("L-BFGS, exact gradients, no linear start, 60 ev", cold);
   line("SLSQP, exact gradients", exact_slsqp);
   line("seeds' recipe: SLSQP, finite differences, 15 it", recipe);
-  std::printf("  speed-up of the default over the seeds' recipe: %.1fx (p50)\n", percentile(recipe.ms, 0.5) / percentile(ours.ms, 0.5));
+  const Run linear = run(model, LinearPlanner(model, {}, &map)), physics = run(model, PhysicsPlanner(model, {}, &map));
+  line("linear (QP on the linearized plant)", linear);
+  line("physics (L-BFGS, discrete adjoint of RK4)", physics);
+  std::printf("  p50 against the seeds' recipe: narx %.1fx, linear %.1fx, physics %.1fx faster\n", percentile(recipe.ms, 0.5) / percentile(ours.ms, 0.5),
+              percentile(recipe.ms, 0.5) / percentile(linear.ms, 0.5), percentile(recipe.ms, 0.5) / percentile(physics.ms, 0.5));
+  profile(model, def.model, pretension);
   return 0;
 }

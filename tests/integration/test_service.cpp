@@ -299,10 +299,11 @@ TEST(Service, RemotePlanWithEveryWeightSetEqualsTheLocalPlan) {
   auto srv = env.server("s1");
   const std::vector<std::string> settings = {"--weights", "duration=1.5,accuracy=2,energy=0.4,equilibrium=0.5,last_input=2", "--beta", "0.01",
                                              "--window", "4", "--durations", "51,90", "--goal-deg", "14,-6", "--json"};
-  for (const std::string planner : {"linear", "narx"}) {
-    std::vector<std::string> remote = {"plan", "--planner", planner, "--remote"};
+  // every planner, and a 2D goal (its torsion searched on the server as here)
+  for (const auto& [planner, goal] : std::vector<std::pair<std::string, std::string>>{{"linear", "3d"}, {"narx", "3d"}, {"physics", "3d"}, {"linear", "2d"}}) {
+    std::vector<std::string> remote = {"plan", "--planner", planner, "--goal", goal, "--remote"};
     remote.insert(remote.end(), settings.begin(), settings.end());
-    std::vector<std::string> local = {EYEPLANT_BIN, "plan", "--planner", planner, "--surrogate", EYEPLANT_TEST_SURROGATE};
+    std::vector<std::string> local = {EYEPLANT_BIN, "plan", "--planner", planner, "--goal", goal, "--surrogate", EYEPLANT_TEST_SURROGATE};
     local.insert(local.end(), settings.begin(), settings.end());
     const auto [rc, out] = test::run(env.client(remote), env.dir + "/remote-" + planner + ".log");
     ASSERT_EQ(rc, 0) << out;
@@ -317,6 +318,10 @@ TEST(Service, RemotePlanWithEveryWeightSetEqualsTheLocalPlan) {
     EXPECT_EQ(jr["costs"], jl["costs"]) << planner;
     EXPECT_EQ(jr["sweep"], jl["sweep"]) << planner;
     EXPECT_EQ(jr["commands"], jl["commands"]) << planner;
+    EXPECT_EQ(jr["planned_goal_torsion_deg"], jl["planned_goal_torsion_deg"]) << planner << " " << goal;
+    if (goal == "2d") {
+      EXPECT_GT(std::abs(jr["planned_goal_torsion_deg"].get<double>()), 0.1);
+    }
   }
   // an unknown term is refused before anything is sent, naming the terms
   const auto [rc, out] = test::run(env.client({"plan", "--remote", "--goal-deg", "5,0", "--weights", "jerk=1"}), env.dir + "/bad.log");

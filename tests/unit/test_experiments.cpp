@@ -8,6 +8,7 @@
 #include "experiments/experiment.hpp"
 #include "analysis/population.hpp"
 #include "experiments/preferred_torsion.hpp"
+#include "planners/goal_torsion.hpp"
 #include "experiments/stimulation.hpp"
 #include "planners/linear/linear_planner.hpp"
 
@@ -115,7 +116,14 @@ TEST(PreferredTorsion, EachGazeHoldsCheapestAtItsPreferredTorsion) {
     EXPECT_LE(at, effort(r - Vec3(2e-3, 0, 0)) + 1e-9) << r.transpose();
     EXPECT_LE(at, g["effort_at_zero_torsion"].get<double>() + 1e-9);
     optima.push_back(r);
+    // at a fixed line of sight: no turn about it 0.2 deg either side holds cheaper
+    const Vec3 gaze(0.0, g["r_y"].get<double>(), g["r_z"].get<double>());
+    const double tau = g["line_of_sight_torsion_deg"].get<double>() / kDegPerRad, h = 0.2 / kDegPerRad;
+    const double f = effort(turned_about_gaze(gaze, tau));
+    EXPECT_LE(f, effort(turned_about_gaze(gaze, tau + h)) + 1e-9) << gaze.transpose();
+    EXPECT_LE(f, effort(turned_about_gaze(gaze, tau - h)) + 1e-9) << gaze.transpose();
   }
+  EXPECT_LT(j["line_of_sight_plane"]["alpha"].get<double>(), 0.0);
   const ListingFit plane = fit_listing_plane(optima);
   EXPECT_NEAR(j["plane"]["alpha"].get<double>(), plane.alpha, 1e-12);
   EXPECT_LT(plane.alpha, 0.0);

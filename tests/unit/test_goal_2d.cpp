@@ -119,7 +119,7 @@ TEST(Fixation, GradientHoldsWhenThePairsAreFreeOrAFloorBinds) {
 TEST(Fixation, TorsionOfLeastFixationIsAStationaryPoint) {
   const LinearPlanner planner(model());
   const Vec3 goal = rvec_from_az_el_deg(15.0, 15.0);
-  const std::optional<double> tau = fixation_torsion(planner, goal);
+  const std::optional<double> tau = fixation_torsion(planner.pretension(), nullptr, goal);
   ASSERT_TRUE(tau);
   auto f = [&](double t) { return planner.pretension().solve(turned_about_gaze(goal, t)).u.squaredNorm(); };
   const double h = 0.3 / kDegPerRad;
@@ -203,7 +203,7 @@ TEST(LinearPlanner, A2DGoalParadigmLiesInAThinListingPlane) {
       const Quat turn = quat_from_rvec(s.plan.goal) * quat_from_rvec(req.goal).conjugate();
       const double chosen = 2.0 * std::atan2(turn.vec().dot(gaze_line(req.goal)), turn.w());
       // within a degree of the torsion cheapest to hold (the plan's own costs pull it by up to 0.6 deg)
-      EXPECT_NEAR(chosen * kDegPerRad, fixation_torsion(planner, req.goal).value() * kDegPerRad, 1.0) << az << ", " << el;
+      EXPECT_NEAR(chosen * kDegPerRad, fixation_torsion(planner.pretension(), nullptr, req.goal).value() * kDegPerRad, 1.0) << az << ", " << el;
       largest = std::max(largest, std::abs(chosen) * kDegPerRad);
     }
   const ListingFit fit = fit_listing_plane(ends);

@@ -1,0 +1,112 @@
+#include "planners/physics/physics_planner.hpp"
+
+#include <nlopt.h>
+
+#include <chrono>
+
+#include "common/rotation.hpp"
+#include "planners/basis.hpp"
+#include "planners/duration_search.hpp"
+#include "planners/linear/linear_qp.hpp"
+#include "planners/noise_sensitivity.hpp"
+#include "planners/physics/physics_objective.hpp"
+#include "planners/plan_steps.hpp"
+#include "qp/box_qp.hpp"
+
+namespace eyeplant {
+
+namespace {
+struct Candidate {
+  int steps = 0;
+  Eigen::MatrixXd phi;
+  Eigen::VectorXd mu;
+  Costs costs;
+  Vec6 predicted_end;
+};
+}  // namespace
+
+PhysicsPlanner::PhysicsPlanner(const PlantModel& model, PhysicsPlannerOptions options, const EquilibriumMap* map)
+    : model_(model), options_(options), pretension_(model, options.pretension), map_(map) {}
+
+Plan PhysicsPlanner::plan_at(const PlanRequest& req) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  Plan res;
+  if (!prepare_saccade(model_, pretension_, map_, kind(), req, res)) return res;
+  const CostWeights& w = res.weights;
+  const int step = static_cast<int>(std::lround(1e3 * model_.params().integrator.sample_time));
+  PhysicsSaccadeProblem p;
+  p.model = &model_;
+  p.w = &w;
+  p.x_start = PlantState::at_rest(req.start).to_vector();
+  p.setup.x_goal << req.goal, Vec3::Zero();
+  p.setup.u_start = res.rest_start;
+  p.setup.u_goal = res.rest_goal;
+  if (req.goal_kind == GoalKind::Gaze) p.setup.gaze = GazeGoal{gaze_line(req.goal), false, Quat::Identity(), 0.5};
+  const bool noisy = model_.params().motor_noise.on() && w[CostTerm::ExpectedAccuracy] > 0.0;
+  std::optional<NoisePropagation> noise;
+  if (noisy) noise = noise_propagation(model_, req.goal, res.rest_goal, res.rest_start, step, rvec_units_at(req.goal));
+  // each duration starts from the linear route's optimum for it (its QP on the same 1 ms basis), as narx does
+  CostWeights linear_weights = default_weights(PlannerKind::Linear, noisy);
+  const LinearSaccade linear = linearized_saccade(model_, req.start, req.goal, res.rest_start, res.rest_goal);
+  BoxQp box_qp;
+  const RangeParams& ranges = model_.params().ranges;
+  std::string failure;
+  auto solve = [&](int d) -> std::optional<Candidate> {
+    Candidate c;
+    c.steps = std::max(3, d / step);
+    const int n = basis_size(c.steps * step);
+    p.set_duration(c.steps, n);
+    if (noise) p.setup.noise = noise_sensitivity(*noise, c.steps, w.window);
+    c.phi = p.phi;
+    const LinearQp qp = assemble_linear_qp(linear, linear_weights, c.steps * step);
+    c.mu = Eigen::VectorXd::Zero(qp.g.size());
+    box_qp.solve(qp.h, qp.g, Eigen::VectorXd::Zero(qp.g.size()), c.mu);
+    c.mu = c.mu.cwiseMin(ranges.motor_max + ranges.command_margin);
+    nlopt_opt opt = nlopt_create(NLOPT_LD_LBFGS, static_cast<unsigned>(c.mu.size()));
+    nlopt_set_min_objective(opt, physics_saccade_objective, &p);
+    const std::vector<double> lower(static_cast<std::size_t>(c.mu.size()), 0.0),
+        upper(static_cast<std::size_t>(c.mu.size()), ranges.motor_max + ranges.command_margin);
+    nlopt_set_lower_bounds(opt, lower.data());
+    nlopt_set_upper_bounds(opt, upper.data());
+    nlopt_set_maxeval(opt, options_.max_evaluations);
+    nlopt_set_ftol_rel(opt, options_.ftol_rel);
+    nlopt_set_xtol_rel(opt, 1e-8);
+    double f = 0.0;
+    const nlopt_result status = nlopt_optimize(opt, c.mu.data(), &f);
+    nlopt_destroy(opt);
+    if (status < 0 && status != NLOPT_ROUNDOFF_LIMITED) {
+      failure = std::string("NLopt failed at D = ") + std::to_string(d) + " ms (" + nlopt_result_to_string(status) + ")";
+      return std::nullopt;
+    }
+    if (c.mu.minCoeff() < 0.0 || c.mu.maxCoeff() > ranges.motor_max + ranges.command_margin || !c.mu.allFinite()) {
+      failure = "the optimizer left the bounds at D = " + std::to_string(d) + " ms";
+      return std::nullopt;
+    }
+    c.costs = physics_saccade_costs(p, c.mu.data(), nullptr);
+    if (!std::isfinite(c.costs.total)) {
+      failure = "the physics left the range at D = " + std::to_string(d) + " ms";
+      return std::nullopt;
+    }
+    c.predicted_end = p.y.back();
+    return c;
+  };
+  const bool coarse = req.durations_ms.empty();
+  std::optional<Candidate> best = search_duration<Candidate>(
+      coarse ? default_durations_ms() : req.durations_ms, solve,
+      [&](int, const Candidate& c) { res.sweep.push_back({c.steps * step, c.costs}); }, DurationSearch{step, coarse ? kDurationRefinements : 0});
+  if (!best) {
+    res.status = PlanStatus::SolverFailed;
+    res.message = failure.empty() ? "no candidate duration could be solved" : failure;
+    return res;
+  }
+  res.duration_ms = best->steps * step;
+  res.costs = best->costs;
+  res.commands = basis_commands(best->phi, best->mu);
+  res.commands.insert(res.commands.end(), static_cast<std::size_t>(req.hold_ms), res.rest_goal);
+  res.predicted_end = best->predicted_end.head<3>();
+  res.predicted_at = static_cast<std::size_t>((best->steps + w.window) * step);
+  res.plan_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace eyeplant
