@@ -21,4 +21,14 @@ Eigen::MatrixXd gaussian_basis(int duration_ms, int n) {
   return phi;
 }
 
+void weights_gradient(const Eigen::MatrixXd& phi, std::span<const Vec6> du, double* grad) {
+  const Eigen::Index n = phi.rows();
+  for (int ch = 0; ch < kCables; ++ch)
+    for (Eigen::Index i = 0; i < n; ++i) {
+      double s = 0.0;
+      for (Eigen::Index t = 0; t < phi.cols(); ++t) s += du[static_cast<std::size_t>(t)](ch) * phi(i, t);
+      grad[ch * n + i] = s;
+    }
+}
+
 }  // namespace eyeplant

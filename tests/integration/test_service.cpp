@@ -25,13 +25,16 @@ using Env = test::ServiceEnv;
 using test::goals_file;
 std::string s(int v) { return std::to_string(v); }
 
-// index -> source of every row of a batch's saccades.csv; fails on a repeated index
+// index -> source of every complete row of a batch's saccades.csv (a batch killed while writing leaves a partial
+// line, which the resumed batch ignores too); fails on a repeated index
 std::map<int, std::string> rows(const std::string& out) {
   std::ifstream in(out + "/saccades.csv");
   std::string line;
   std::getline(in, line);
+  const auto columns = std::count(line.begin(), line.end(), ',');
   std::map<int, std::string> r;
   while (std::getline(in, line)) {
+    if (std::count(line.begin(), line.end(), ',') != columns) continue;
     const auto first = line.find(','), last = line.rfind(',');
     const int i = std::stoi(line.substr(0, first));
     EXPECT_EQ(r.count(i), 0u) << "index " << i << " answered twice";

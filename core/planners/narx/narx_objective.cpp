@@ -29,7 +29,7 @@ Vec6 narx_command(const NarxSaccadeProblem& p, const double* mu, int k) {
 }
 
 Costs narx_saccade_costs(NarxSaccadeProblem& p, const double* mu, double* grad) {
-  const int k = p.setup.k, steps = k + p.setup.window, n = static_cast<int>(p.phi.rows());
+  const int k = p.setup.k, steps = k + p.setup.window;
   NarxRollout& r = *p.rollout;
   for (int lag = 0; lag < kNarxLags; ++lag) r.history(lag).col(0) = p.x_start;  // resting history repeated
   for (int t = 0; t < steps; ++t) {
@@ -49,12 +49,7 @@ Costs narx_saccade_costs(NarxSaccadeProblem& p, const double* mu, double* grad) 
   for (int t = 1; t <= steps; ++t) r.state_gradient(t).col(0) = p.dx[t];
   r.backward(*p.net, steps, nullptr);
   for (int t = 0; t <= k; ++t) p.du[t] += r.command_gradient(t).col(0);  // through the surrogate
-  for (int ch = 0; ch < kCables; ++ch)
-    for (int i = 0; i < n; ++i) {
-      double s = 0.0;
-      for (int t = 0; t <= k; ++t) s += p.du[t](ch) * p.phi(i, t);
-      grad[ch * n + i] = s;
-    }
+  weights_gradient(p.phi, p.du, grad);
   return c;
 }
 

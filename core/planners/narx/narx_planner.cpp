@@ -1,7 +1,5 @@
 #include "planners/narx/narx_planner.hpp"
 
-#include <nlopt.h>
-
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -9,6 +7,7 @@
 #include "common/rotation.hpp"
 #include "linearize/linearization.hpp"
 #include "planners/basis.hpp"
+#include "planners/basis_solve.hpp"
 #include "planners/duration_search.hpp"
 #include "planners/linear/linear_qp.hpp"
 #include "planners/narx/narx_objective.hpp"
@@ -114,30 +113,9 @@ Plan NarxPlanner::plan_at(const PlanRequest& req) const {
     } else {
       c.mu = initial_weights(previous, n, res.rest_start, res.rest_goal);
     }
-    c.mu = c.mu.cwiseMin(model_.params().ranges.motor_max + model_.params().ranges.command_margin);  // a start within the bounds
-    nlopt_opt opt = nlopt_create(options_.algorithm == NarxAlgorithm::Slsqp ? NLOPT_LD_SLSQP : NLOPT_LD_LBFGS, kCables * n);
-    nlopt_set_min_objective(opt, narx_saccade_objective, &p);
-    // u >= 0 through mu >= 0, and u within the commands the plant accepts through mu <= its upper end (the basis is
-    // positive and sums to one, so each u_k lies between its weights' least and largest)
-    const RangeParams& ranges = model_.params().ranges;
-    const std::vector<double> lower(kCables * n, 0.0), upper(kCables * n, ranges.motor_max + ranges.command_margin);
-    nlopt_set_lower_bounds(opt, lower.data());
-    nlopt_set_upper_bounds(opt, upper.data());
-    nlopt_set_maxeval(opt, options_.max_evaluations);
-    nlopt_set_ftol_rel(opt, options_.ftol_rel);
-    nlopt_set_xtol_rel(opt, 1e-8);
-    double f = 0.0;
-    const nlopt_result status = nlopt_optimize(opt, c.mu.data(), &f);
-    nlopt_destroy(opt);
-    // ROUNDOFF_LIMITED / MAXEVAL_REACHED keep NLopt's best iterate, which is used as it is.
-    if (status < 0 && status != NLOPT_ROUNDOFF_LIMITED) {
-      failure = std::string("NLopt failed at D = ") + std::to_string(d) + " ms (" + nlopt_result_to_string(status) + ")";
-      return std::nullopt;
-    }
-    if (c.mu.minCoeff() < 0.0 || c.mu.maxCoeff() > ranges.motor_max + ranges.command_margin || !c.mu.allFinite()) {  // checked, not trusted
-      failure = "the optimizer left the bounds at D = " + std::to_string(d) + " ms";
-      return std::nullopt;
-    }
+    const BasisSolve how{options_.algorithm == NarxAlgorithm::Slsqp ? NLOPT_LD_SLSQP : NLOPT_LD_LBFGS, options_.max_evaluations, options_.ftol_rel};
+    failure = solve_basis_weights(narx_saccade_objective, &p, model_.params().ranges, how, d, c.mu);
+    if (!failure.empty()) return std::nullopt;
     c.costs = narx_saccade_costs(p, c.mu.data(), nullptr);
     c.predicted_end = rollout.state(c.steps + w.window).col(0);
     c.evaluations = p.evaluations;

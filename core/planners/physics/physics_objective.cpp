@@ -123,12 +123,7 @@ Costs physics_saccade_costs(PhysicsSaccadeProblem& p, const double* mu, double* 
     if (t <= k) p.du[t] += gu;  // after K the commands are the goal's pretension, no variable
     if (t > 0) lambda += cost_state_jacobian(p.x[t], head).transpose() * p.dy[t];
   }
-  for (int ch = 0; ch < kCables; ++ch)
-    for (int i = 0; i < n; ++i) {
-      double s = 0.0;
-      for (int t = 0; t <= k; ++t) s += p.du[t](ch) * p.phi(i, t);
-      grad[ch * n + i] = s;
-    }
+  weights_gradient(p.phi, p.du, grad);
   return c;
 }
 

@@ -1,11 +1,10 @@
 #include "planners/physics/physics_planner.hpp"
 
-#include <nlopt.h>
-
 #include <chrono>
 
 #include "common/rotation.hpp"
 #include "planners/basis.hpp"
+#include "planners/basis_solve.hpp"
 #include "planners/duration_search.hpp"
 #include "planners/linear/linear_qp.hpp"
 #include "planners/noise_sensitivity.hpp"
@@ -61,27 +60,8 @@ Plan PhysicsPlanner::plan_at(const PlanRequest& req) const {
     const LinearQp qp = assemble_linear_qp(linear, linear_weights, c.steps * step);
     c.mu = Eigen::VectorXd::Zero(qp.g.size());
     box_qp.solve(qp.h, qp.g, Eigen::VectorXd::Zero(qp.g.size()), c.mu);
-    c.mu = c.mu.cwiseMin(ranges.motor_max + ranges.command_margin);
-    nlopt_opt opt = nlopt_create(NLOPT_LD_LBFGS, static_cast<unsigned>(c.mu.size()));
-    nlopt_set_min_objective(opt, physics_saccade_objective, &p);
-    const std::vector<double> lower(static_cast<std::size_t>(c.mu.size()), 0.0),
-        upper(static_cast<std::size_t>(c.mu.size()), ranges.motor_max + ranges.command_margin);
-    nlopt_set_lower_bounds(opt, lower.data());
-    nlopt_set_upper_bounds(opt, upper.data());
-    nlopt_set_maxeval(opt, options_.max_evaluations);
-    nlopt_set_ftol_rel(opt, options_.ftol_rel);
-    nlopt_set_xtol_rel(opt, 1e-8);
-    double f = 0.0;
-    const nlopt_result status = nlopt_optimize(opt, c.mu.data(), &f);
-    nlopt_destroy(opt);
-    if (status < 0 && status != NLOPT_ROUNDOFF_LIMITED) {
-      failure = std::string("NLopt failed at D = ") + std::to_string(d) + " ms (" + nlopt_result_to_string(status) + ")";
-      return std::nullopt;
-    }
-    if (c.mu.minCoeff() < 0.0 || c.mu.maxCoeff() > ranges.motor_max + ranges.command_margin || !c.mu.allFinite()) {
-      failure = "the optimizer left the bounds at D = " + std::to_string(d) + " ms";
-      return std::nullopt;
-    }
+    failure = solve_basis_weights(physics_saccade_objective, &p, ranges, {NLOPT_LD_LBFGS, options_.max_evaluations, options_.ftol_rel}, d, c.mu);
+    if (!failure.empty()) return std::nullopt;
     c.costs = physics_saccade_costs(p, c.mu.data(), nullptr);
     if (!std::isfinite(c.costs.total)) {
       failure = "the physics left the range at D = " + std::to_string(d) + " ms";
