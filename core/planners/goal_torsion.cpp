@@ -47,6 +47,12 @@ std::optional<double> fixation_torsion(const PretensionSolver& solver, const Equ
 
 Plan plan_gaze_goal(const Planner& planner, const PlanRequest& request) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (std::string why = validate_request(planner.pretension().model(), request); !why.empty()) {
+    Plan refused;
+    refused.status = PlanStatus::InvalidRequest;
+    refused.message = std::move(why);
+    return refused;
+  }
   std::map<double, double> tried;  // tau -> J
   std::optional<Plan> best, first_failure;
   double best_tau = 0.0;
@@ -69,7 +75,7 @@ Plan plan_gaze_goal(const Planner& planner, const PlanRequest& request) {
   const double tau_f = fixation_torsion(planner.pretension(), planner.equilibrium_map(), request.goal).value_or(0.0);
   const double lo = std::min(0.0, tau_f) - kBracketMargin, hi = std::max(0.0, tau_f) + kBracketMargin;
   for (double tau : {lo, 0.5 * (lo + hi), hi}) attempt(tau);
-  if (!best) return *first_failure;  // every bracket torsion failed: the first one's reason (an invalid request's, say)
+  if (!best) return *first_failure;  // every bracket torsion failed: the first one's reason
   for (int i = 0; i < kWidenings && best; ++i) {  // the best at an edge: one spacing further out
     const double spacing = 0.5 * (hi - lo);
     if (best_tau == tried.begin()->first) attempt(best_tau - spacing);
