@@ -149,6 +149,7 @@ TEST(Sweep, AMalformedSpecIsRefusedBeforeAnyWork) {
       {R"({"experiment": "zero-initial", "grid": {"speed": [1]}})", "unknown parameter 'speed'"},
       {R"({"experiment": "zero-initial", "grid": {"beta": [0.01]}, "cells": [{}]})", "either a \"grid\""},
       {R"({"experiment": "zero-initial", "grid": {"window": [0]}})", "window W must be 1 to 100"},
+      {R"({"experiment": "zero-initial", "grid": {"goal": ["3d", "4d"]}})", "'goal' must be \"3d\" (the orientation) or \"2d\""},
       {R"({"experiment": "zero-initial", "grid": )", "not valid JSON"}};
   for (std::size_t i = 0; i < bad.size(); ++i) {
     const std::string spec = env.dir + "/bad" + std::to_string(i) + ".json", out = env.dir + "/out" + std::to_string(i);
