@@ -149,8 +149,9 @@ void bind_planning(pyb::module_& m) {
   m.def(
       "experiment",
       [](const std::string& name, const std::string& out, const std::string& planner, unsigned seed, const pyb::object& plant,
-         const pyb::object& surrogate, const pyb::handle& weights, const pyb::handle& beta, const pyb::handle& window, int threads) {
-        ExperimentSetup s = experiment_setup(name, out, planner, seed, plant, weights, beta, window);
+         const pyb::object& surrogate, const pyb::handle& weights, const pyb::handle& beta, const pyb::handle& window, int threads,
+         const std::string& goal) {
+        ExperimentSetup s = experiment_setup(name, out, planner, seed, plant, weights, beta, window, goal);
         const std::string path = surrogate.is_none() ? std::string() : surrogate.cast<std::string>();
         nlohmann::json summary;
         {
@@ -170,7 +171,7 @@ void bind_planning(pyb::module_& m) {
       },
       pyb::arg("name"), pyb::arg("out"), pyb::arg("planner") = "linear", pyb::arg("seed") = 1, pyb::arg("plant") = pyb::none(),
       pyb::arg("surrogate") = pyb::none(), pyb::arg("weights") = pyb::none(), pyb::arg("beta") = pyb::none(), pyb::arg("window") = pyb::none(),
-      pyb::arg("threads") = static_cast<int>(std::max(1u, std::thread::hardware_concurrency())),
+      pyb::arg("threads") = static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), pyb::arg("goal") = "3d",
       "Run an experiment of `eyeplant experiment` (experiment_names()) into out and return its summary (summary.json).");
   m.def("experiment_names", [] { return experiment_names(); });
 }

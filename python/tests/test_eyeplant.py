@@ -188,6 +188,12 @@ def test_experiment_writes_the_command_line_tools_files(tmp_path):
     assert (tmp_path / "t24" / "results.mat").exists() and (tmp_path / "t24" / "figures" / "main_sequence.pdf").exists()
     with pytest.raises(ValueError, match="zero-initial"):
         eyeplant.experiment("foo", str(tmp_path / "foo"))
+    # with 2D goals the costs choose the torsion: Listing's plane tilts as the plant prefers (docs/experiments.md)
+    two = eyeplant.experiment("targets-24", str(tmp_path / "t24-2d"), planner="linear", goal="2d")
+    assert two["provenance"]["goal"] == "2d" and two["provenance"]["weights"]["fixation"] > 0
+    assert two["listing_plane"]["tilt_xy_deg"] < summary["listing_plane"]["tilt_xy_deg"] - 5
+    with pytest.raises(ValueError, match="goal must be '3d'"):
+        eyeplant.experiment("targets-24", str(tmp_path / "bad"), goal="3D")
 
 
 def test_remote_plan_step_and_batch_on_a_server(server, tmp_path):
