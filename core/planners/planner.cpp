@@ -31,6 +31,13 @@ std::vector<int> default_durations_ms() {
   return d;
 }
 
+std::vector<int> candidate_durations_ms(const std::vector<int>& asked_ms) { return asked_ms.empty() ? default_durations_ms() : asked_ms; }
+
+DurationSearch duration_search_for(PlannerKind kind, const std::vector<int>& asked_ms, int grid_ms) {
+  if (!asked_ms.empty()) return {grid_ms, 0, DurationStrategy::Sweep};
+  return {grid_ms, kDurationRefinements, kind == PlannerKind::Linear ? DurationStrategy::Sweep : DurationStrategy::Bracket};
+}
+
 double parabola_vertex(double x0, double f0, double x1, double f1, double x2, double f2) {
   // the minimum of the interpolating parabola: x1 - 1/2 ((x1-x0)^2 (f1-f2) - (x1-x2)^2 (f1-f0)) / ((x1-x0)(f1-f2) - (x1-x2)(f1-f0))
   const double p = (x1 - x0) * (f1 - f2), q = (x1 - x2) * (f1 - f0);

@@ -1,9 +1,10 @@
 // Motor noise (sim/motor_noise.hpp) and the planners that know it: the generator's statistics and hold, the
 // expected-accuracy term's variance against a Monte Carlo of the linearized plant, its gradient against central
-// differences, the continuous duration search on a known cost, and runs that are the same for a seed whatever the
+// differences, the continuous duration search and its bracket on known costs, and runs that are the same for a seed whatever the
 // number of threads.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <random>
 
 #include "experiments/experiment.hpp"
@@ -180,6 +181,50 @@ TEST(DurationSearch, RefinementFindsTheMinimumOfAUnimodalCostOnTheGrid) {
   EXPECT_LE(std::abs(best->d - 117), 3) << best->d;
   for (int d : tried) EXPECT_EQ(d % 3, 0) << d;
   EXPECT_LE(tried.size(), 10u + 6u);
+}
+
+namespace {
+struct BracketCandidate {
+  struct {
+    double total;
+  } costs;
+};
+// The durations the bracket search tries for a cost (nullopt where it has no solution), and the one it keeps.
+std::pair<std::vector<int>, int> bracket(const std::function<std::optional<double>(int)>& cost) {
+  std::vector<int> tried;
+  const auto best = search_duration<BracketCandidate>(
+      default_durations_ms(),
+      [&](int d) { return cost(d) ? std::optional<BracketCandidate>(BracketCandidate{{*cost(d)}}) : std::nullopt; },
+      [&](int d, const BracketCandidate&) { tried.push_back(d); }, DurationSearch{3, kDurationRefinements, DurationStrategy::Bracket});
+  int at = -1;
+  for (int d : tried)
+    if (best && cost(d) == best->costs.total) at = d;
+  return {tried, at};
+}
+}  // namespace
+
+TEST(DurationSearch, BracketFindsTheMinimumWithFewerCandidatesThanTheSweep) {
+  for (int minimum : {45, 66, 117, 171}) {  // below, inside and above the start's two candidates (69 and 90 ms)
+    const auto [tried, at] = bracket([&](int d) { return std::optional<double>(std::abs(d - minimum) + 0.001 * (d - minimum) * (d - minimum)); });
+    EXPECT_LE(std::abs(at - minimum), 3) << minimum;
+    EXPECT_LT(tried.size(), 10u) << minimum;
+    for (int d : tried) EXPECT_TRUE(d % 3 == 0 && d >= 30 && d <= 210) << d;
+  }
+  // a minimum beyond the range ends on its edge
+  EXPECT_EQ(bracket([](int d) { return std::optional<double>(-d); }).second, 210);
+  EXPECT_EQ(bracket([](int d) { return std::optional<double>(d); }).second, 30);
+}
+
+TEST(DurationSearch, BracketWalksPastUnsolvedDurationsAndSweepsWhenItFindsNone) {
+  // nothing shorter than 120 ms is solved: the walk goes up from the start and finds the minimum at 150
+  const auto [tried, at] = bracket([](int d) { return d < 120 ? std::nullopt : std::optional<double>(std::abs(d - 150.0)); });
+  EXPECT_LE(std::abs(at - 150), 3);
+  // only 189 ms (190 on the 3 ms grid) is solved: the bracket finds nothing around its start, and the seeds' sweep
+  // finds it (with no refinement beside durations that have no solution)
+  const auto [swept, found] = bracket([](int d) { return d == 189 ? std::optional<double>(1.0) : std::nullopt; });
+  EXPECT_EQ(found, 189);
+  EXPECT_EQ(swept, std::vector<int>{189});
+  EXPECT_EQ(bracket([](int) { return std::optional<double>(); }).second, -1);
 }
 
 TEST(MotorNoise, NoisyRunsAreTheSameForASeedOnAnyNumberOfThreads) {

@@ -1,6 +1,8 @@
 // The nonlinear route: exact gradients through the surrogate, and plans that work on the physics.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "common/rotation.hpp"
 #include "planners/basis.hpp"
 #include "planners/duration_search.hpp"
@@ -60,9 +62,13 @@ TEST(NarxPlanner, PlansASaccadeThatWorksOnThePhysics) {
   EXPECT_GT(m.peak_velocity_deg_s, 100.0);
   EXPECT_GT(azimuth_deg(s.execution.trajectory.samples.back().r), 13.0);
   EXPECT_EQ(r.duration_ms % 3, 0);
-  EXPECT_GE(r.sweep.size(), 10u);  // the seeds' 10, then the refinements on the 3 ms grid
-  EXPECT_LE(r.sweep.size(), 10u + kDurationRefinements);
+  // a bracket of the minimum, fewer candidates than the seeds' 10, then the refinements on the 3 ms grid
+  EXPECT_GE(r.sweep.size(), 3u);
+  EXPECT_LT(r.sweep.size(), 10u);
   for (const DurationCost& d : r.sweep) EXPECT_GE(d.costs.total, r.costs.total);
+  const auto shorter = std::count_if(r.sweep.begin(), r.sweep.end(), [&](const DurationCost& d) { return d.duration_ms < r.duration_ms; });
+  EXPECT_GT(shorter, 0);
+  EXPECT_LT(shorter, static_cast<long>(r.sweep.size()) - 1);  // tried on both sides
   // held over each 3 ms surrogate step, non-negative, ending on the goal's pretension
   ASSERT_EQ(r.commands.size(), static_cast<std::size_t>(r.duration_ms + 3 + req.hold_ms));
   for (std::size_t t = 0; t < r.commands.size(); ++t) {

@@ -66,9 +66,9 @@ Plan NarxPlanner::plan_at(const PlanRequest& req) const {
   const CostWeights& w = res.weights;
 
   const int step = surrogate_.step_ms;
-  const bool coarse = req.durations_ms.empty();  // the seeds' sweep, refined on the 3 ms grid; or exactly what was asked
-  std::vector<int> durations = coarse ? default_durations_ms() : req.durations_ms;
-  std::sort(durations.begin(), durations.end());  // shortest first: each warm-starts the next
+  // a bracket of the best duration, refined on the 3 ms grid; or exactly what was asked
+  std::vector<int> durations = candidate_durations_ms(req.durations_ms);
+  std::sort(durations.begin(), durations.end());
   NarxRollout rollout(surrogate_.hidden, 1, 1000 / step + w.window + 2);
   NarxSaccadeProblem p;
   p.net = &surrogate_;
@@ -124,7 +124,7 @@ Plan NarxPlanner::plan_at(const PlanRequest& req) const {
   };
   std::optional<Candidate> best = search_duration<Candidate>(
       durations, solve, [&](int, const Candidate& c) { res.sweep.push_back({c.steps * step, c.costs}); },
-      DurationSearch{step, coarse ? kDurationRefinements : 0});
+      duration_search_for(kind(), req.durations_ms, step));
   if (!best) {
     res.status = PlanStatus::SolverFailed;
     res.message = failure.empty() ? "no candidate duration could be solved" : failure;

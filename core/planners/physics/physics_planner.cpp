@@ -70,10 +70,9 @@ Plan PhysicsPlanner::plan_at(const PlanRequest& req) const {
     c.predicted_end = p.y.back();
     return c;
   };
-  const bool coarse = req.durations_ms.empty();
   std::optional<Candidate> best = search_duration<Candidate>(
-      coarse ? default_durations_ms() : req.durations_ms, solve,
-      [&](int, const Candidate& c) { res.sweep.push_back({c.steps * step, c.costs}); }, DurationSearch{step, coarse ? kDurationRefinements : 0});
+      candidate_durations_ms(req.durations_ms), solve, [&](int, const Candidate& c) { res.sweep.push_back({c.steps * step, c.costs}); },
+      duration_search_for(kind(), req.durations_ms, step));
   if (!best) {
     res.status = PlanStatus::SolverFailed;
     res.message = failure.empty() ? "no candidate duration could be solved" : failure;
