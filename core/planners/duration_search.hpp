@@ -15,8 +15,6 @@
 #include <utility>
 #include <vector>
 
-#include "planners/cost_table.hpp"
-
 namespace eyeplant {
 
 // The seeds' candidates: 30:20:210 ms.
@@ -43,9 +41,9 @@ struct DurationSearch {
   DurationStrategy strategy = DurationStrategy::Sweep;  // Bracket: `durations` is the range, its first and last
 };
 
-// A planner's search for a request: exactly the durations it names, unrefined; else the planner's own (the linear
-// route sweeps, its QP costing 0.2 ms; the nonlinear routes bracket), refined.
-DurationSearch duration_search_for(PlannerKind kind, const std::vector<int>& asked_ms, int grid_ms);
+// A planner's search for a request: exactly the durations it names, unrefined; else the planner's own strategy
+// (the linear route sweeps, its QP costing 0.2 ms; the nonlinear routes bracket), refined.
+DurationSearch duration_search_for(DurationStrategy own, const std::vector<int>& asked_ms, int grid_ms);
 // The candidates of that search: the durations asked for, or the seeds' range.
 std::vector<int> candidate_durations_ms(const std::vector<int>& asked_ms);
 

@@ -33,9 +33,9 @@ std::vector<int> default_durations_ms() {
 
 std::vector<int> candidate_durations_ms(const std::vector<int>& asked_ms) { return asked_ms.empty() ? default_durations_ms() : asked_ms; }
 
-DurationSearch duration_search_for(PlannerKind kind, const std::vector<int>& asked_ms, int grid_ms) {
+DurationSearch duration_search_for(DurationStrategy own, const std::vector<int>& asked_ms, int grid_ms) {
   if (!asked_ms.empty()) return {grid_ms, 0, DurationStrategy::Sweep};
-  return {grid_ms, kDurationRefinements, kind == PlannerKind::Linear ? DurationStrategy::Sweep : DurationStrategy::Bracket};
+  return {grid_ms, kDurationRefinements, own};
 }
 
 double parabola_vertex(double x0, double f0, double x1, double f1, double x2, double f2) {

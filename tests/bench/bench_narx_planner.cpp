@@ -1,7 +1,8 @@
 // The nonlinear planners' speed (issues 4 and 19): p50 / p95 per full plan (all durations) on one core over the
 // 24-target set, beside the seeds' own recipe (forward-difference gradients, SLSQP, 15 iterations,
-// 10 durations) and the linear and physics planners in the same run; the profile of one evaluation of a 99 ms
-// candidate on the surrogate and on the physics (the rollout alone, and with its gradient); and the default
+// 10 durations), the narx planner before 019 (the sweep) and the linear and physics planners in the same run; the
+// profile of one evaluation of a 99 ms candidate on the surrogate and on the physics (the rollout alone, and with its
+// gradient, against the flops of the layers) and of the rest of a candidate (warm start, optimizer); and the default
 // surrogate's training time and accuracy (with --full, also the seeds' 2e6 ms data set). Prints figures; not a
 // pass/fail test.
 //   build/bin/eyeplant_bench_narx_planner [--full]
@@ -16,12 +17,15 @@
 #include "common/rotation.hpp"
 #include "paradigms/targets.hpp"
 #include "planners/basis.hpp"
+#include "planners/basis_solve.hpp"
+#include "planners/linear/linear_qp.hpp"
 #include "planners/linear/linear_planner.hpp"
 #include "planners/narx/narx_objective.hpp"
 #include "planners/narx/narx_planner.hpp"
 #include "planners/physics/physics_objective.hpp"
 #include "planners/physics/physics_planner.hpp"
 #include "planners/saccade.hpp"
+#include "qp/box_qp.hpp"
 #include "surrogate/default_surrogate.hpp"
 
 using namespace eyeplant;
@@ -94,9 +98,30 @@ void profile(const PlantModel& model, const NarxModel& net, const PretensionSolv
   Eigen::VectorXd mup = Eigen::VectorXd::Constant(kCables * p.phi.rows(), 2.0), gp(mup.size());
   const double nr = mean_ms([&] { narx_saccade_costs(n, mun.data(), nullptr); }), ng = mean_ms([&] { narx_saccade_costs(n, mun.data(), gn.data()); });
   const double pr = mean_ms([&] { physics_saccade_costs(p, mup.data(), nullptr); }), pg = mean_ms([&] { physics_saccade_costs(p, mup.data(), gp.data()); });
+  // the rest of one candidate: its warm start (the linear route's QP, solved) and the optimizer around 15 evaluations
+  const LinearSaccade lin = linearized_saccade(model, Vec3::Zero(), goal, u0, ug);
+  const CostWeights wl = default_weights(PlannerKind::Linear);
+  BoxQp box;
+  const double qp = mean_ms([&] {
+    const LinearQp q = assemble_linear_qp(lin, wl, 99);
+    Eigen::VectorXd mu = Eigen::VectorXd::Zero(q.g.size());
+    box.solve(q.h, q.g, Eigen::VectorXd::Zero(q.g.size()), mu);
+  });
+  const BasisSolve how{NLOPT_LD_LBFGS, 15, 1e-6};
+  const double solve = mean_ms([&] {
+    Eigen::VectorXd mu = Eigen::VectorXd::Constant(mun.size(), 2.0);
+    n.evaluations = 0;
+    solve_basis_weights(narx_saccade_objective, &n, model.params().ranges, how, 99, mu);
+  });
+  // the floor: multiply-adds of the two layers per step (hidden x 24 and 6 x hidden), twice over for the gradient
+  const int steps = static_cast<int>(n.x.size()) - 1, h = net.hidden;
+  const double flops = 2.0 * steps * (h * kNarxInputs + 6 * h);
   const int np = static_cast<int>(p.x.size()) - 1;
   std::printf("one evaluation of a 99 ms candidate and its window, one core:\n");
-  std::printf("  surrogate: %zu steps of 3 ms, rollout %.4f ms, with BPTT gradient %.4f ms\n", n.x.size() - 1, nr, ng);
+  std::printf("  surrogate: %d steps of 3 ms, rollout %.4f ms (%.2f Mflop of layers: %.1f Gflop/s), with BPTT gradient %.4f ms\n", steps, nr,
+              flops * 1e-6, flops / (nr * 1e6), ng);
+  std::printf("  one candidate: linear warm start (QP assembled and solved) %.4f ms; L-BFGS %d evaluations %.4f ms, of which the optimizer %.4f ms\n",
+              qp, n.evaluations, solve, solve - n.evaluations * ng);
   std::printf("  physics:   %d RK4 steps of 1 ms (%d rhs), rollout %.4f ms, with the discrete adjoint %.4f ms (%.1fx the rollout)\n", np,
               4 * np * model.params().integrator.rk4_substeps, pr, pg, pg / pr);
 }
@@ -127,27 +152,31 @@ int main(int argc, char** argv) {
   seeds.finite_differences = true;
   seeds.max_evaluations = 15;
   seeds.linear_warm_start = false;  // the seeds started from the pretensions, not from the linear route
+  seeds.duration_strategy = DurationStrategy::Sweep;
+  NarxPlannerOptions swept;  // this planner before 019: the seeds' 10 durations, then 2 refinements
+  swept.duration_strategy = DurationStrategy::Sweep;
   NarxPlannerOptions slsqp;
   slsqp.algorithm = NarxAlgorithm::Slsqp;
   NarxPlannerOptions no_warm;  // the previous duration's weights as the start, 60 evaluations
   no_warm.linear_warm_start = false;
   no_warm.max_evaluations = 60;
-  const Run ours = run(model, def.model, {}, map), cold = run(model, def.model, no_warm, map), exact_slsqp = run(model, def.model, slsqp, map),
-            recipe = run(model, def.model, seeds, map);
-  std::printf("nonlinear planner, 24-target set, 10 durations (30:20:210 ms), one core, per full plan:\n");
-  auto line = [](const char* name, const Run& r) {
-    std::printf("  %-44s p50 %7.1f ms  p95 %7.1f ms | final error p50 %.2f deg, max %.2f deg; settled %d of 24\n", name,
-                percentile(r.ms, 0.5), percentile(r.ms, 0.95), percentile(r.error, 0.5), percentile(r.error, 1.0), r.settled);
-  };
-  line("L-BFGS, exact gradients, linear warm start", ours);
-  line("L-BFGS, exact gradients, no linear start, 60 ev", cold);
-  line("SLSQP, exact gradients", exact_slsqp);
-  line("seeds' recipe: SLSQP, finite differences, 15 it", recipe);
+  const Run ours = run(model, def.model, {}, map), before = run(model, def.model, swept, map), cold = run(model, def.model, no_warm, map),
+            exact_slsqp = run(model, def.model, slsqp, map), recipe = run(model, def.model, seeds, map);
   const Run linear = run(model, LinearPlanner(model, {}, &map)), physics = run(model, PhysicsPlanner(model, {}, &map));
-  line("linear (QP on the linearized plant)", linear);
-  line("physics (L-BFGS, discrete adjoint of RK4)", physics);
-  std::printf("  p50 against the seeds' recipe: narx %.1fx, linear %.1fx, physics %.1fx faster\n", percentile(recipe.ms, 0.5) / percentile(ours.ms, 0.5),
-              percentile(recipe.ms, 0.5) / percentile(linear.ms, 0.5), percentile(recipe.ms, 0.5) / percentile(physics.ms, 0.5));
+  std::printf("planners, 24-target set, one core, per full plan (every duration tried), and p50 against the seeds' recipe:\n");
+  auto line = [&](const char* name, const Run& r) {
+    std::printf("  %-50s p50 %7.2f ms  p95 %7.2f ms | final error p50 %.2f deg, max %.2f deg; settled %2d of 24; %.0fx\n", name,
+                percentile(r.ms, 0.5), percentile(r.ms, 0.95), percentile(r.error, 0.5), percentile(r.error, 1.0), r.settled,
+                percentile(recipe.ms, 0.5) / percentile(r.ms, 0.5));
+  };
+  line("narx: L-BFGS, exact gradients, linear start, bracket", ours);
+  line("narx before 019: the same, sweep 30:20:210 + 2", before);
+  line("narx: L-BFGS, no linear start, 60 ev, bracket", cold);
+  line("narx: SLSQP, exact gradients, bracket", exact_slsqp);
+  line("seeds' recipe: SLSQP, finite differences, sweep", recipe);
+  line("linear (QP on the linearized plant, sweep + 2)", linear);
+  line("physics (L-BFGS, discrete adjoint of RK4, bracket)", physics);
+  std::printf("  narx p50 against itself before 019: %.2fx faster\n", percentile(before.ms, 0.5) / percentile(ours.ms, 0.5));
   profile(model, def.model, pretension);
   return 0;
 }

@@ -4,6 +4,7 @@
 // cost table's "narx" column.
 #pragma once
 
+#include "planners/duration_search.hpp"
 #include "planners/planner.hpp"
 #include "pretension/equilibrium_map.hpp"
 #include "surrogate/narx.hpp"
@@ -21,6 +22,9 @@ struct NarxPlannerOptions {
   bool linear_warm_start = true;
   int max_evaluations = 15;         // objective evaluations per duration
   double ftol_rel = 1e-6;
+  // The outer loop's candidates: a bracket of the best duration, or (the seeds' and this planner's before 019)
+  // the sweep 30:20:210 ms; refined on the 3 ms grid either way.
+  DurationStrategy duration_strategy = DurationStrategy::Bracket;
   PretensionOptions pretension;
 };
 
