@@ -137,9 +137,13 @@ nlohmann::json provenance(const PlantParams& plant, const std::string& planner, 
   if (!planner.empty()) j["planner"] = planner;
   if (!surrogate_hash.empty()) j["surrogate_hash"] = surrogate_hash;
   j["goal"] = kGoalKindNames[static_cast<std::size_t>(base.goal_kind)];
-  if (const std::optional<PlannerKind> k = planner_kind(planner))
+  // the durations named, or the range the planner's own search (sweep or bracket, then refined) covers
+  j["durations_ms"] = candidate_durations_ms(base.durations_ms);
+  if (const std::optional<PlannerKind> k = planner_kind(planner)) {
     j["weights"] = weights_to_json(base.weights.applied_to(default_weights(*k, plant.motor_noise.on(), base.goal_kind)));
-  j["durations_ms"] = base.durations_ms.empty() ? default_durations_ms() : base.durations_ms;
+    const DurationStrategy own = default_duration_strategy(*k);
+    j["duration_search"] = base.durations_ms.empty() ? kDurationStrategyNames[static_cast<std::size_t>(own)] : "named";
+  }
   return j;
 }
 

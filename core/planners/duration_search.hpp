@@ -9,11 +9,15 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <optional>
+#include <string_view>
 #include <utility>
 #include <vector>
+
+#include "planners/cost_table.hpp"
 
 namespace eyeplant {
 
@@ -34,6 +38,9 @@ inline constexpr int kBracketStartMs = 70, kBracketStepMs = 20;
 inline constexpr double kBracketGrowth = 1.5;
 
 enum class DurationStrategy { Sweep, Bracket };
+inline constexpr std::array<std::string_view, 2> kDurationStrategyNames = {"sweep", "bracket"};
+// Each planner's own: the linear route sweeps (its QP costs 0.1 ms, a plan 2 ms), the nonlinear ones bracket.
+DurationStrategy default_duration_strategy(PlannerKind kind);
 
 struct DurationSearch {
   int grid_ms = 1;       // the planner's grid: a duration is a whole number of its steps
@@ -41,8 +48,8 @@ struct DurationSearch {
   DurationStrategy strategy = DurationStrategy::Sweep;  // Bracket: `durations` is the range, its first and last
 };
 
-// A planner's search for a request: exactly the durations it names, unrefined; else the planner's own strategy
-// (the linear route sweeps, its QP costing 0.2 ms; the nonlinear routes bracket), refined.
+// A planner's search for a request: exactly the durations it names, unrefined; else the planner's own strategy,
+// refined.
 DurationSearch duration_search_for(DurationStrategy own, const std::vector<int>& asked_ms, int grid_ms);
 // The candidates of that search: the durations asked for, or the seeds' range.
 std::vector<int> candidate_durations_ms(const std::vector<int>& asked_ms);

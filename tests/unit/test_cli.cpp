@@ -322,6 +322,8 @@ TEST(Cli, FigureScriptsRunWhereverTheirFolderGoes) {
     EXPECT_NE(row["property"].get<std::string>().find("straight saccades"), 0u) << "0.48 is the continuous paradigm's";
   }
   EXPECT_TRUE(summary["main_sequence"]["duration_ms"].contains("ci95_f"));
+  EXPECT_EQ(summary["provenance"]["duration_search"], "sweep");  // the linear route's own (the nonlinear ones bracket)
+  EXPECT_EQ(summary["provenance"]["durations_ms"].size(), 10u);
   const std::string moved = temp("moved_figures");
   std::filesystem::remove_all(moved);
   std::filesystem::copy(dir + "/figures", moved);

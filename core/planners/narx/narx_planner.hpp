@@ -24,7 +24,7 @@ struct NarxPlannerOptions {
   double ftol_rel = 1e-6;
   // The outer loop's candidates: a bracket of the best duration, or (the seeds' and this planner's before 019)
   // the sweep 30:20:210 ms; refined on the 3 ms grid either way.
-  DurationStrategy duration_strategy = DurationStrategy::Bracket;
+  DurationStrategy duration_strategy = default_duration_strategy(PlannerKind::Narx);
   PretensionOptions pretension;
 };
 

@@ -72,7 +72,7 @@ Plan PhysicsPlanner::plan_at(const PlanRequest& req) const {
   };
   std::optional<Candidate> best = search_duration<Candidate>(
       candidate_durations_ms(req.durations_ms), solve, [&](int, const Candidate& c) { res.sweep.push_back({c.steps * step, c.costs}); },
-      duration_search_for(DurationStrategy::Bracket, req.durations_ms, step));
+      duration_search_for(default_duration_strategy(kind()), req.durations_ms, step));
   if (!best) {
     res.status = PlanStatus::SolverFailed;
     res.message = failure.empty() ? "no candidate duration could be solved" : failure;
