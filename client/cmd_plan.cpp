@@ -17,6 +17,7 @@ namespace {
 struct PlanCmd {
   std::string planner = "narx", goal_deg, goal_2d, from_deg = "0,0", out, config, surrogate;
   bool json = false, remote = false;
+  int threads = 2;
   PlanOptions plan;
   client::RemoteOptions dds;
 };
@@ -38,14 +39,21 @@ void run(const PlanCmd& o) {
   const PlanRequest req =
       plan_request_from(o.goal_2d.empty() ? o.goal_deg : o.goal_2d, o.from_deg, plan_base(plan), plant_params_or_default(o.config).ranges,
                         o.goal_2d.empty() ? "--goal-deg" : "--goal-2d");
+  std::optional<SpareThreads> spare;  // before the planners that borrow from it
+  std::optional<SpareThreads::Busy> busy;
   std::optional<PlannerSet> set;
   Saccade res;
   if (o.remote) {
     res = plan_remote(o, req);
   } else {
-    set.emplace(plant_params_or_default(o.config), o.surrogate, [](const std::string& s) { spdlog::info("{}", s); });
+    // a second thread solves the duration the search will probably ask for next (the plan does not depend on it)
+    spare.emplace(o.threads, o.threads - 1);
+    NarxPlannerOptions narx;
+    narx.spare_threads = &*spare;
+    set.emplace(plant_params_or_default(o.config), o.surrogate, [](const std::string& s) { spdlog::info("{}", s); }, narx);
     // refuse a bad request before the surrogate is loaded (or trained)
     if (const std::string why = validate_request(set->model(), req); !why.empty()) throw std::runtime_error("invalid_request: " + why);
+    busy.emplace(*spare);  // this thread plans
     res = set->plan_and_execute(o.planner, req);
   }
   const bool head = !o.remote && set->model().has_head();
@@ -90,6 +98,9 @@ void add_plan_command(CLI::App& app) {
   goal->excludes(goal_2d);
   cmd->add_option("--from-deg", o->from_deg, "start AZ,EL in deg, at rest")->capture_default_str();
   add_plan_options(*cmd, o->plan);
+  cmd->add_option("--threads", o->threads, "threads of a local plan: 2 solves the next candidate duration ahead (the plan does not depend on it)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 2));
   cmd->add_flag("--json", o->json, "print the plan as JSON (figures, weights, costs, commands)");
   cmd->add_option("--out", o->out, "write the physics trajectory (simulate format)");
   cmd->add_flag("--remote", o->remote, "ask a server over DDS instead of planning in this process");

@@ -29,7 +29,8 @@ function(eyeplant_layer name)
   set_property(GLOBAL APPEND PROPERTY EYEPLANT_LAYERS "${name}:${uses}")
 endfunction()
 
-eyeplant_layer(common SOURCES common/rotation.cpp common/hash.cpp common/atomic_file.cpp common/file_lock.cpp common/csv_cells.cpp common/data_dir.cpp)
+eyeplant_layer(common SOURCES common/rotation.cpp common/hash.cpp common/atomic_file.cpp common/file_lock.cpp common/csv_cells.cpp common/data_dir.cpp
+  common/spare_threads.cpp)
 set_property(SOURCE common/data_dir.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   EYEPLANT_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/eyeplant")
 target_include_directories(eyeplant_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>

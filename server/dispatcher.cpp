@@ -140,6 +140,7 @@ void Dispatcher::reply(const StepJob& j, wire::StepReplyOut r, Clock::time_point
 
 void Dispatcher::work() {
   while (std::optional<Job> job = queue_.pop()) {
+    const SpareThreads::Busy busy = plants_.spare().busy();  // while this worker works, its core is not lent
     ++in_flight_;
     if (stopping_) reply_refused(*job, ReplyStatus::ShuttingDown, kShuttingDown);
     else std::visit([this, t0 = Clock::now()](const auto& j) { handle(j, t0); }, *job);

@@ -1,11 +1,23 @@
 #include "plants.hpp"
 
+#include <algorithm>
+
 #include "plant/plant_config.hpp"
 
 namespace eyeplant::server {
 
-Plants::Plants(const PlantParams& own, std::filesystem::path own_surrogate, std::size_t max, SurrogateRecipe recipe, SurrogateLog log)
-    : own_(std::make_shared<PlannerSet>(own, std::move(own_surrogate), log, NarxPlannerOptions{}, recipe)),
+namespace {
+NarxPlannerOptions lending(SpareThreads& spare) {
+  NarxPlannerOptions o;
+  o.spare_threads = &spare;
+  return o;
+}
+}  // namespace
+
+Plants::Plants(const PlantParams& own, std::filesystem::path own_surrogate, std::size_t max, SurrogateRecipe recipe, SurrogateLog log, int workers)
+    : spare_(std::max(1, workers), 1),
+      narx_(lending(spare_)),
+      own_(std::make_shared<PlannerSet>(own, std::move(own_surrogate), log, narx_, recipe)),
       own_key_(plant_config_hash(own)),
       max_(max),
       recipe_(std::move(recipe)),
@@ -32,7 +44,7 @@ std::shared_ptr<PlannerSet> Plants::get(const std::string& config_json) {
     others_.erase(oldest);
   }
   if (log_) log_("serving plant " + plant_hash(params) + " (configuration " + key + ") for a request");
-  auto set = std::make_shared<PlannerSet>(params, std::filesystem::path{}, log_, NarxPlannerOptions{}, recipe_);
+  auto set = std::make_shared<PlannerSet>(params, std::filesystem::path{}, log_, narx_, recipe_);
   others_.emplace(key, Entry{set, now});
   return set;
 }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/spare_threads.hpp"
 #include "planners/planner_set.hpp"
 #include "wire/convert.hpp"
 
@@ -18,7 +19,8 @@ namespace eyeplant::server {
 
 class Plants {
  public:
-  Plants(const PlantParams& own, std::filesystem::path own_surrogate, std::size_t max, SurrogateRecipe recipe, SurrogateLog log);
+  // workers: the server's; a plan borrows one of them to solve durations ahead while it is idle (019).
+  Plants(const PlantParams& own, std::filesystem::path own_surrogate, std::size_t max, SurrogateRecipe recipe, SurrogateLog log, int workers);
 
   std::shared_ptr<PlannerSet> own() const { return own_; }
   // The set of a request's plant configuration (empty: the server's own), made at its first request. Throws
@@ -26,12 +28,16 @@ class Plants {
   std::shared_ptr<PlannerSet> get(const std::string& config_json);
   // Every plant held, with its surrogate's state, for the status.
   std::vector<wire::PlantHeld> held() const;
+  // The workers' cores: each worker counts itself busy while it works, and plans borrow the idle ones.
+  SpareThreads& spare() { return spare_; }
 
  private:
   struct Entry {
     std::shared_ptr<PlannerSet> set;
     std::chrono::steady_clock::time_point used;
   };
+  SpareThreads spare_;  // before the planners, which lend from it
+  NarxPlannerOptions narx_;
   std::shared_ptr<PlannerSet> own_;
   std::string own_key_;
   std::size_t max_;

@@ -52,7 +52,7 @@ void run_server(const ServerOptions& o, const std::atomic<bool>& stop) {
   systemd.status("loading (or training, about a minute) the surrogate of its plant");
   Plants plants(o.plant_config.empty() ? default_plant_params() : load_plant_config(o.plant_config), o.surrogate,
                 static_cast<std::size_t>(o.max_plants), SurrogateRecipe::named(o.surrogate_recipe),
-                [](const std::string& s) { spdlog::info("{}", s); });
+                [](const std::string& s) { spdlog::info("{}", s); }, o.workers);
   const PlannerSet& own = *plants.own();
   const std::string plant = plant_hash(own.model().params());
   const std::string surrogate = surrogate_hash(plants.own()->surrogate());  // loaded (or trained and cached) before announcing

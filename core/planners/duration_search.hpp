@@ -55,14 +55,17 @@ DurationSearch duration_search_for(DurationStrategy own, const std::vector<int>&
 std::vector<int> candidate_durations_ms(const std::vector<int>& asked_ms);
 
 // solve(D) returns std::optional<Candidate> (empty when D has no solution); Candidate has `costs.total`; D is a
-// multiple of the grid. Every candidate is reported by on_candidate(D, candidate), coarse and refined.
-template <class Candidate, class Solve, class OnCandidate>
+// multiple of the grid. Every candidate is reported by on_candidate(D, candidate), coarse and refined. ahead(D) is
+// told, before a candidate is solved, the duration the bracket will ask for next if the walk goes on (to solve it
+// meanwhile on a spare core: planners/candidates_ahead.hpp); what is tried does not depend on it.
+template <class Candidate, class Solve, class OnCandidate, class Ahead>
 std::optional<Candidate> search_duration(const std::vector<int>& durations, Solve&& solve, OnCandidate&& on_candidate,
-                                         const DurationSearch& how = {}) {
+                                         const DurationSearch& how, Ahead&& ahead) {
   std::optional<Candidate> best;
   std::map<int, double> tried;  // duration on the grid -> total cost
+  auto on_grid = [&](double d) { return std::max(how.grid_ms, how.grid_ms * static_cast<int>(std::lround(d / how.grid_ms))); };
   auto attempt = [&](int d) -> std::pair<int, double> {  // the duration on the grid, and its cost (infinite: no solution)
-    d = std::max(how.grid_ms, how.grid_ms * static_cast<int>(std::lround(static_cast<double>(d) / how.grid_ms)));
+    d = on_grid(d);
     if (auto t = tried.find(d); t != tried.end()) return *t;
     std::optional<Candidate> c = solve(d);
     tried[d] = c ? c->costs.total : INFINITY;
@@ -75,15 +78,21 @@ std::optional<Candidate> search_duration(const std::vector<int>& durations, Solv
   if (how.strategy == DurationStrategy::Bracket && !durations.empty()) {
     // downhill from the start in steps growing 1.5x until the cost rises or the range ends (a discrete mnbrak)
     const auto [lo, hi] = std::minmax_element(durations.begin(), durations.end());
-    auto within = [&](double d) { return std::clamp(static_cast<int>(std::lround(d)), *lo, *hi); };
-    std::pair<int, double> x = attempt(within(kBracketStartMs));
+    auto within = [&](double d) { return on_grid(std::clamp(static_cast<int>(std::lround(d)), *lo, *hi)); };
+    const int x0 = within(kBracketStartMs);
     double step = kBracketStepMs;
-    std::pair<int, double> y = attempt(within(x.first + step));
+    ahead(within(x0 + step));
+    std::pair<int, double> x = attempt(x0);
+    std::pair<int, double> y = attempt(within(x0 + step));
     const double dir = y.second < x.second ? 1.0 : -1.0;
-    if (dir < 0.0) y = attempt(within(x.first - step));
+    if (dir < 0.0) {
+      ahead(within(x0 - step - step * kBracketGrowth));
+      y = attempt(within(x0 - step));
+    }
     while (y.second < x.second) {
       x = y;
       step *= kBracketGrowth;
+      ahead(within(x.first + dir * step * (1.0 + kBracketGrowth)));
       y = attempt(within(x.first + dir * step));
     }
     if (!best) for (int d : durations) attempt(d);  // nothing solved on the way: every candidate of the range
@@ -101,6 +110,12 @@ std::optional<Candidate> search_duration(const std::vector<int>& durations, Solv
     attempt(d);
   }
   return best;
+}
+
+template <class Candidate, class Solve, class OnCandidate>
+std::optional<Candidate> search_duration(const std::vector<int>& durations, Solve&& solve, OnCandidate&& on_candidate,
+                                         const DurationSearch& how = {}) {
+  return search_duration<Candidate>(durations, std::forward<Solve>(solve), std::forward<OnCandidate>(on_candidate), how, [](int) {});
 }
 
 }  // namespace eyeplant

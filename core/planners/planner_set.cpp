@@ -4,13 +4,22 @@
 
 namespace eyeplant {
 
+namespace {
+PhysicsPlannerOptions lending(SpareThreads* spare) {
+  PhysicsPlannerOptions o;
+  o.spare_threads = spare;
+  return o;
+}
+}  // namespace
+
+// narx_options' spare threads are lent to the physics planner too.
 PlannerSet::PlannerSet(const PlantParams& params, std::filesystem::path surrogate, SurrogateLog log, NarxPlannerOptions narx_options,
                        SurrogateRecipe recipe)
     : model_(params),
       pretension_(model_),
       map_(EquilibriumMap::cached(pretension_)),
       linear_(model_, {}, &map_),
-      physics_(model_, {}, &map_),
+      physics_(model_, lending(narx_options.spare_threads), &map_),
       surrogate_path_(std::move(surrogate)),
       log_(std::move(log)),
       narx_options_(narx_options),

@@ -15,6 +15,7 @@
 #include <chrono>
 
 #include "common/rotation.hpp"
+#include "common/spare_threads.hpp"
 #include "paradigms/targets.hpp"
 #include "planners/basis.hpp"
 #include "planners/basis_solve.hpp"
@@ -163,6 +164,14 @@ int main(int argc, char** argv) {
   const Run ours = run(model, def.model, {}, map), before = run(model, def.model, swept, map), cold = run(model, def.model, no_warm, map),
             exact_slsqp = run(model, def.model, slsqp, map), recipe = run(model, def.model, seeds, map);
   const Run linear = run(model, LinearPlanner(model, {}, &map)), physics = run(model, PhysicsPlanner(model, {}, &map));
+  // the same on two threads: a second core lent to solve the duration the search asks for next
+  SpareThreads spare(2, 1);
+  const SpareThreads::Busy busy = spare.busy();
+  NarxPlannerOptions lent;
+  lent.spare_threads = &spare;
+  PhysicsPlannerOptions physics_lent;
+  physics_lent.spare_threads = &spare;
+  const Run ours2 = run(model, def.model, lent, map), physics2 = run(model, PhysicsPlanner(model, physics_lent, &map));
   std::printf("planners, 24-target set, one core, per full plan (every duration tried), and p50 against the seeds' recipe:\n");
   auto line = [&](const char* name, const Run& r) {
     std::printf("  %-50s p50 %7.2f ms  p95 %7.2f ms | final error p50 %.2f deg, max %.2f deg; settled %2d of 24; %.0fx\n", name,
@@ -170,13 +179,17 @@ int main(int argc, char** argv) {
                 percentile(recipe.ms, 0.5) / percentile(r.ms, 0.5));
   };
   line("narx: L-BFGS, exact gradients, linear start, bracket", ours);
+  line("narx, the same on 2 threads (durations ahead)", ours2);
   line("narx before 019: the same, sweep 30:20:210 + 2", before);
   line("narx: L-BFGS, no linear start, 60 ev, bracket", cold);
   line("narx: SLSQP, exact gradients, bracket", exact_slsqp);
   line("seeds' recipe: SLSQP, finite differences, sweep", recipe);
   line("linear (QP on the linearized plant, sweep + 2)", linear);
   line("physics (L-BFGS, discrete adjoint of RK4, bracket)", physics);
-  std::printf("  narx p50 against itself before 019: %.2fx faster\n", percentile(before.ms, 0.5) / percentile(ours.ms, 0.5));
+  line("physics on 2 threads (durations ahead)", physics2);
+  std::printf("  narx p50 against itself before 019: %.2fx faster on one thread, %.2fx on two; physics against narx: %.1fx slower\n",
+              percentile(before.ms, 0.5) / percentile(ours.ms, 0.5), percentile(before.ms, 0.5) / percentile(ours2.ms, 0.5),
+              percentile(physics.ms, 0.5) / percentile(ours.ms, 0.5));
   profile(model, def.model, pretension);
   return 0;
 }

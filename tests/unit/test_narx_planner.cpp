@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <thread>
 
 #include "common/rotation.hpp"
+#include "common/spare_threads.hpp"
 #include "planners/basis.hpp"
 #include "planners/duration_search.hpp"
 #include "planners/narx/narx_objective.hpp"
@@ -79,6 +81,40 @@ TEST(NarxPlanner, PlansASaccadeThatWorksOnThePhysics) {
   }
   EXPECT_EQ(r.commands.back(), r.rest_goal);
   EXPECT_LT(s.prediction_error_deg, 3.0);
+}
+
+// Candidates solved ahead on a spare core: the same plan, duration for duration, as on one core; and a core is lent
+// only while one is idle.
+TEST(NarxPlanner, DurationsSolvedAheadOnASpareCoreGiveTheSamePlan) {
+  SpareThreads spare(2, 1);
+  NarxPlannerOptions two;
+  two.spare_threads = &spare;
+  const NarxPlanner one_core(model(), test::small_surrogate(model())), two_cores(model(), test::small_surrogate(model()), two);
+  for (const auto& [az, el] : {std::pair{15.0, 10.0}, std::pair{-4.0, 2.0}, std::pair{-25.0, -20.0}}) {
+    PlanRequest req;
+    req.goal = rvec_from_az_el_deg(az, el);
+    const Plan a = one_core.plan(req);
+    const SpareThreads::Busy busy = spare.busy();  // this thread plans: one core of two is left to lend
+    const Plan b = two_cores.plan(req);
+    ASSERT_TRUE(a.ok() && b.ok()) << a.message << b.message;
+    EXPECT_EQ(a.duration_ms, b.duration_ms) << az << ", " << el;
+    EXPECT_EQ(a.commands, b.commands) << az << ", " << el;
+    ASSERT_EQ(a.sweep.size(), b.sweep.size());
+    for (std::size_t i = 0; i < a.sweep.size(); ++i) {
+      EXPECT_EQ(a.sweep[i].duration_ms, b.sweep[i].duration_ms);
+      EXPECT_EQ(a.sweep[i].costs.total, b.sweep[i].costs.total);
+    }
+  }
+  EXPECT_GE(spare.lent(), 3);  // at least the first pair's second candidate of every plan
+  // both cores busy: nothing is lent
+  const int lent = spare.lent();
+  const SpareThreads::Busy me = spare.busy();
+  std::thread other([&] {
+    const SpareThreads::Busy busy = spare.busy();
+    EXPECT_FALSE(spare.try_run([] {}));
+  });
+  other.join();
+  EXPECT_EQ(spare.lent(), lent);
 }
 
 TEST(NarxPlanner, RefusesASurrogateOfAnotherPlant) {

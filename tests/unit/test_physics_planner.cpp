@@ -132,4 +132,14 @@ TEST(PhysicsPlanner, PlansASaccadeThePhysicsRunsAsPredicted) {
   EXPECT_TRUE(s.execution.metrics.settles);
   EXPECT_LT(s.prediction_error_deg, 1e-6);  // the plan's model is the plant
   EXPECT_EQ(s.plan.weights[CostTerm::Accuracy], default_weights(PlannerKind::Physics)[CostTerm::Accuracy]);
+  // with a spare core solving durations ahead: the same plan, duration for duration
+  SpareThreads spare(2, 1);
+  PhysicsPlannerOptions two;
+  two.spare_threads = &spare;
+  const SpareThreads::Busy busy = spare.busy();
+  const Plan b = PhysicsPlanner(test::default_model(), two).plan(req);
+  EXPECT_EQ(b.commands, s.plan.commands);
+  ASSERT_EQ(b.sweep.size(), s.plan.sweep.size());
+  for (std::size_t i = 0; i < b.sweep.size(); ++i) EXPECT_EQ(b.sweep[i].costs.total, s.plan.sweep[i].costs.total);
+  EXPECT_GE(spare.lent(), 1);
 }

@@ -1,6 +1,8 @@
 #include "planners/narx/narx_planner.hpp"
 
+#include <array>
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <stdexcept>
 
@@ -8,6 +10,7 @@
 #include "linearize/linearization.hpp"
 #include "planners/basis.hpp"
 #include "planners/basis_solve.hpp"
+#include "planners/candidates_ahead.hpp"
 #include "planners/duration_search.hpp"
 #include "planners/linear/linear_qp.hpp"
 #include "planners/narx/narx_objective.hpp"
@@ -69,32 +72,45 @@ Plan NarxPlanner::plan_at(const PlanRequest& req) const {
   // a bracket of the best duration, refined on the 3 ms grid; or exactly what was asked
   std::vector<int> durations = candidate_durations_ms(req.durations_ms);
   std::sort(durations.begin(), durations.end());
-  NarxRollout rollout(surrogate_.hidden, 1, 1000 / step + w.window + 2);
-  NarxSaccadeProblem p;
-  p.net = &surrogate_;
-  p.w = &w;
-  p.rollout = &rollout;
-  p.x_start << req.start, Vec3::Zero();
-  p.setup.x_goal << req.goal, Vec3::Zero();
-  p.setup.u_start = res.rest_start;
-  p.setup.u_goal = res.rest_goal;
-  if (req.goal_kind == GoalKind::Gaze) p.setup.gaze = GazeGoal{gaze_line(req.goal), false, Quat::Identity(), 0.5};
-  p.finite_differences = options_.finite_differences;
-  std::optional<Candidate> previous;
-  std::string failure;
-  LinearSaccade linear{};
-  BoxQp box_qp;
   // The warm start is the linear route's optimum at its default weights; when the plan weighs the motor noise, of
   // its expected accuracy over the same window in ms (15 evaluations from a noise-unaware start stay near that
   // start's symmetric profile: docs/motor-noise.md).
   const bool noisy = model_.params().motor_noise.on() && w[CostTerm::ExpectedAccuracy] > 0.0;
   CostWeights linear_weights = default_weights(PlannerKind::Linear, noisy);
   if (noisy) linear_weights.window = w.window * step;
+  LinearSaccade linear{};
   if (options_.linear_warm_start) linear = linearized_saccade(model_, req.start, req.goal, res.rest_start, res.rest_goal);
   std::optional<NoisePropagation> noise;  // the motor noise's effect in the surrogate's units (r, w) at the goal
   if (noisy)
     noise = noise_propagation(model_, req.goal, res.rest_goal, res.rest_start, step, rvec_units_at(req.goal));
-  auto solve = [&](int d) -> std::optional<Candidate> {  // d: a whole number of surrogate steps, in ms
+  // One workspace here and one for a candidate solved ahead on a spare core, made when first used.
+  struct Workspace {
+    Workspace(int hidden, int max_steps) : rollout(hidden, 1, max_steps) {}
+    NarxRollout rollout;
+    NarxSaccadeProblem p;
+    BoxQp box_qp;
+  };
+  std::array<std::unique_ptr<Workspace>, 2> spaces;
+  auto workspace = [&](int slot) -> Workspace& {
+    if (!spaces[slot]) {
+      spaces[slot] = std::make_unique<Workspace>(surrogate_.hidden, 1000 / step + w.window + 2);
+      NarxSaccadeProblem& p = spaces[slot]->p;
+      p.net = &surrogate_;
+      p.w = &w;
+      p.rollout = &spaces[slot]->rollout;
+      p.x_start << req.start, Vec3::Zero();
+      p.setup.x_goal << req.goal, Vec3::Zero();
+      p.setup.u_start = res.rest_start;
+      p.setup.u_goal = res.rest_goal;
+      if (req.goal_kind == GoalKind::Gaze) p.setup.gaze = GazeGoal{gaze_line(req.goal), false, Quat::Identity(), 0.5};
+      p.finite_differences = options_.finite_differences;
+    }
+    return *spaces[slot];
+  };
+  std::optional<Candidate> previous;  // the start of the next candidate without the linear warm start
+  auto solve_in = [&](int d, int slot) -> Solved<Candidate> {  // d: a whole number of surrogate steps, in ms
+    Workspace& ws = workspace(slot);
+    NarxSaccadeProblem& p = ws.p;
     Candidate c;
     c.steps = std::max(3, d / step);
     const int n = basis_size(c.steps * step);
@@ -103,28 +119,37 @@ Plan NarxPlanner::plan_at(const PlanRequest& req) const {
     c.phi = p.phi;
     p.evaluations = 0;
     if (options_.linear_warm_start) {
-      // the linear route's optimum for this duration (a QP, ~0.2 ms), resampled onto this basis
+      // the linear route's optimum for this duration (a QP, ~0.1 ms), resampled onto this basis
       const LinearQp qp = assemble_linear_qp(linear, linear_weights, c.steps * step);
       Candidate seed;
       seed.phi = qp.phi;
       seed.mu = Eigen::VectorXd::Zero(qp.g.size());
-      box_qp.solve(qp.h, qp.g, Eigen::VectorXd::Zero(qp.g.size()), seed.mu);
+      ws.box_qp.solve(qp.h, qp.g, Eigen::VectorXd::Zero(qp.g.size()), seed.mu);
       c.mu = initial_weights(seed, n, res.rest_start, res.rest_goal);
     } else {
       c.mu = initial_weights(previous, n, res.rest_start, res.rest_goal);
     }
     const BasisSolve how{options_.algorithm == NarxAlgorithm::Slsqp ? NLOPT_LD_SLSQP : NLOPT_LD_LBFGS, options_.max_evaluations, options_.ftol_rel};
-    failure = solve_basis_weights(narx_saccade_objective, &p, model_.params().ranges, how, d, c.mu);
-    if (!failure.empty()) return std::nullopt;
+    if (std::string failure = solve_basis_weights(narx_saccade_objective, &p, model_.params().ranges, how, d, c.mu); !failure.empty())
+      return {std::nullopt, failure};
     c.costs = narx_saccade_costs(p, c.mu.data(), nullptr);
-    c.predicted_end = rollout.state(c.steps + w.window).col(0);
+    c.predicted_end = ws.rollout.state(c.steps + w.window).col(0);
     c.evaluations = p.evaluations;
-    previous = c;
-    return c;
+    if (!options_.linear_warm_start) previous = c;
+    return {c, {}};
   };
+  // Solving ahead needs candidates that do not depend on the order they are solved in: the linear warm start.
+  CandidatesAhead<Candidate, decltype(solve_in)> ahead(options_.linear_warm_start ? options_.spare_threads : nullptr, solve_in);
+  std::string failure;
   std::optional<Candidate> best = search_duration<Candidate>(
-      durations, solve, [&](int, const Candidate& c) { res.sweep.push_back({c.steps * step, c.costs}); },
-      duration_search_for(options_.duration_strategy, req.durations_ms, step));
+      durations,
+      [&](int d) {
+        Solved<Candidate> s = ahead.solve(d);
+        if (!s.candidate) failure = s.failure;
+        return s.candidate;
+      },
+      [&](int, const Candidate& c) { res.sweep.push_back({c.steps * step, c.costs}); },
+      duration_search_for(options_.duration_strategy, req.durations_ms, step), [&](int d) { ahead.ahead(d); });
   if (!best) {
     res.status = PlanStatus::SolverFailed;
     res.message = failure.empty() ? "no candidate duration could be solved" : failure;
@@ -133,6 +158,7 @@ Plan NarxPlanner::plan_at(const PlanRequest& req) const {
   res.duration_ms = best->steps * step;
   res.costs = best->costs;
   // The physics gets each surrogate command held over its 3 ms step, then the goal's pretension.
+  NarxSaccadeProblem& p = workspace(0).p;
   p.phi = best->phi;
   for (int k = 0; k <= best->steps; ++k) res.commands.insert(res.commands.end(), step, narx_command(p, best->mu.data(), k));
   res.commands.insert(res.commands.end(), req.hold_ms, res.rest_goal);

@@ -4,6 +4,7 @@
 // cost table's "narx" column.
 #pragma once
 
+#include "common/spare_threads.hpp"
 #include "planners/duration_search.hpp"
 #include "planners/planner.hpp"
 #include "pretension/equilibrium_map.hpp"
@@ -25,6 +26,8 @@ struct NarxPlannerOptions {
   // The outer loop's candidates: a bracket of the best duration, or (the seeds' and this planner's before 019)
   // the sweep 30:20:210 ms; refined on the 3 ms grid either way.
   DurationStrategy duration_strategy = default_duration_strategy(PlannerKind::Narx);
+  // Cores the plan may borrow to solve the duration the search will probably ask for next (none: one core).
+  SpareThreads* spare_threads = nullptr;
   PretensionOptions pretension;
 };
 

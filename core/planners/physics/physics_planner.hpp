@@ -5,6 +5,7 @@
 // the cost table's "physics" column (narx's: the same state units).
 #pragma once
 
+#include "common/spare_threads.hpp"
 #include "planners/planner.hpp"
 #include "pretension/equilibrium_map.hpp"
 
@@ -13,6 +14,8 @@ namespace eyeplant {
 struct PhysicsPlannerOptions {
   int max_evaluations = 15;  // objective evaluations per duration, from the linear route's optimum (as narx)
   double ftol_rel = 1e-6;
+  // Cores the plan may borrow to solve the duration the search will probably ask for next (none: one core).
+  SpareThreads* spare_threads = nullptr;
   PretensionOptions pretension;
 };
 
