@@ -56,8 +56,8 @@ std::vector<int> candidate_durations_ms(const std::vector<int>& asked_ms);
 
 // solve(D) returns std::optional<Candidate> (empty when D has no solution); Candidate has `costs.total`; D is a
 // multiple of the grid. Every candidate is reported by on_candidate(D, candidate), coarse and refined. ahead(D) is
-// told, before a candidate is solved, the duration the bracket will ask for next if the walk goes on (to solve it
-// meanwhile on a spare core: planners/candidates_ahead.hpp); what is tried does not depend on it.
+// told, before a candidate is solved, the duration asked for next (the sweep's next; the bracket's next if the walk
+// goes on), to solve it meanwhile on a spare core (planners/candidates_ahead.hpp); what is tried does not depend on it.
 template <class Candidate, class Solve, class OnCandidate, class Ahead>
 std::optional<Candidate> search_duration(const std::vector<int>& durations, Solve&& solve, OnCandidate&& on_candidate,
                                          const DurationSearch& how, Ahead&& ahead) {
@@ -97,7 +97,10 @@ std::optional<Candidate> search_duration(const std::vector<int>& durations, Solv
     }
     if (!best) for (int d : durations) attempt(d);  // nothing solved on the way: every candidate of the range
   } else {
-    for (int d : durations) attempt(d);
+    for (std::size_t i = 0; i < durations.size(); ++i) {
+      if (i + 1 < durations.size()) ahead(on_grid(durations[i + 1]));
+      attempt(durations[i]);
+    }
   }
   for (int r = 0; r < how.refinements; ++r) {
     auto b = std::min_element(tried.begin(), tried.end(), [](const auto& x, const auto& y) { return x.second < y.second; });

@@ -90,9 +90,10 @@ TEST(NarxPlanner, DurationsSolvedAheadOnASpareCoreGiveTheSamePlan) {
   NarxPlannerOptions two;
   two.spare_threads = &spare;
   const NarxPlanner one_core(model(), test::small_surrogate(model())), two_cores(model(), test::small_surrogate(model()), two);
-  for (const auto& [az, el] : {std::pair{15.0, 10.0}, std::pair{-4.0, 2.0}, std::pair{-25.0, -20.0}}) {
+  for (const auto& [az, el] : {std::pair{15.0, 10.0}, std::pair{-4.0, 2.0}, std::pair{-25.0, -20.0}, std::pair{8.0, 0.0}}) {
     PlanRequest req;
     req.goal = rvec_from_az_el_deg(az, el);
+    if (az == 8.0) req.durations_ms = {51, 90, 129};  // a named list: its next duration is solved ahead
     const Plan a = one_core.plan(req);
     const SpareThreads::Busy busy = spare.busy();  // this thread plans: one core of two is left to lend
     const Plan b = two_cores.plan(req);
@@ -105,7 +106,7 @@ TEST(NarxPlanner, DurationsSolvedAheadOnASpareCoreGiveTheSamePlan) {
       EXPECT_EQ(a.sweep[i].costs.total, b.sweep[i].costs.total);
     }
   }
-  EXPECT_GE(spare.lent(), 3);  // at least the first pair's second candidate of every plan
+  EXPECT_GE(spare.lent(), 4);  // at least the second candidate of every plan
   // both cores busy: nothing is lent
   const int lent = spare.lent();
   const SpareThreads::Busy me = spare.busy();
