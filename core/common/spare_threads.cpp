@@ -1,5 +1,8 @@
 #include "common/spare_threads.hpp"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 namespace eyeplant {
 
 SpareThreads::SpareThreads(int cores, int helpers) : cores_(cores), idle_helpers_(helpers) {
@@ -43,6 +46,9 @@ int SpareThreads::lent() const {
 }
 
 void SpareThreads::help() {
+  // A lent task may still run when its owner's work arrives (a task is not preempted): at nice 10 it then takes a
+  // tenth of a core from the owner's threads instead of half (Linux's per-thread priority; refused, it stays at 0).
+  setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);
   std::unique_lock lock(m_);
   for (;;) {
     wake_.wait(lock, [this] { return stop_ || !tasks_.empty(); });

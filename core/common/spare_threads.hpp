@@ -1,7 +1,7 @@
 // Cores a computation may borrow while they are idle (019: a plan solves candidate durations ahead on one). The
 // owner of the cores (the server's worker pool, a command's process) counts the threads it keeps busy with busy();
 // try_run hands a task to a helper thread only while fewer threads than cores are busy, so under load nothing is
-// lent and the owner's own work is never slowed by a borrower.
+// lent; a task lent just before the owner's work arrives runs on at a lower priority (nice 10) until it ends.
 #pragma once
 
 #include <condition_variable>
