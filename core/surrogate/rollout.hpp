@@ -28,7 +28,7 @@ class NarxRollout {
   // dL/dx_t for t = 1..steps, to be filled by the caller (zeroed by zero_state_gradients()).
   Eigen::MatrixXd& state_gradient(int t) { return gx_[t + 2]; }
   void zero_state_gradients(int steps);
-  // After forward with the same model: propagates the state gradients back through the steps; adds dL/dweights to weight_grad when given
+  // Propagates the state gradients back through the steps; adds dL/dweights to weight_grad when given
   // (layout of NarxModel::weights()) and leaves dL/du_t in command_gradient(t).
   void backward(const NarxModel& m, int steps, Eigen::VectorXd* weight_grad);
   const Eigen::MatrixXd& command_gradient(int t) const { return gu_[t]; }
@@ -36,11 +36,8 @@ class NarxRollout {
  private:
   int hidden_, batch_, max_steps_;
   std::vector<Eigen::MatrixXd> states_, gx_;  // t + 2 indexed, 6 x batch
-  std::vector<Eigen::MatrixXd> u_, gu_, z_, h_;  // per step: z_t the raw inputs, h_t the hidden layer
-  Eigen::MatrixXd dy_, da_, dz_, zn_;
-  Eigen::MatrixXd w1n_, w2n_;  // the model's layers with its normalization folded in (set by forward)
-  Eigen::VectorXd b1n_;
-  Vec6 b2n_ = Vec6::Zero();
+  std::vector<Eigen::MatrixXd> u_, gu_, zn_, h_;  // per step
+  Eigen::MatrixXd dy_, da_, dz_;
 };
 
 }  // namespace eyeplant
