@@ -1,6 +1,7 @@
 #include "planners/linear/linear_qp.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "common/rotation.hpp"
 #include "linearize/linearization.hpp"
@@ -61,29 +62,36 @@ class QpSink final : public ResidualSink {
     if (states_.empty()) return;
     std::sort(states_.begin(), states_.end(), [](const StateResidual& a, const StateResidual& b) { return a.t < b.t; });
     const Eigen::Index n = qp_.g.size();
+    rows_.resize(static_cast<Eigen::Index>(6 * states_.size()), n);
+    offsets_.resize(rows_.rows());
     const int d = setup_.k;
     const double s2 = setup_.state_scale * setup_.state_scale;
-    Mat6X gt = Mat6X::Zero(6, n), g_prev(6, n);
+    // G_t before the first residual at once (below), then stepped: xi_t from xi_{t-1} and u_{t-1}
+    const int t0 = std::max(0, states_.front().t - 1);
+    Mat6X gt = responses(t0), g_prev(6, n);
     Vec6 kt = Vec6::Zero(), k_prev;
     auto next = states_.begin();
-    for (int t = 1; next != states_.end(); ++t) {  // xi_t from xi_{t-1} and u_{t-1}
-      g_prev = gt;
+    for (int t = 1; next != states_.end(); ++t) {
       k_prev = kt;
-      gt = s_.ad * g_prev;
       kt = s_.ad * k_prev;
-      if (t - 1 <= d) {
+      kt += t - 1 <= d ? Vec6(-s_.bd * s_.u_start) : Vec6(s_.bd * (s_.u_goal - s_.u_start));
+      if (t <= t0) continue;
+      g_prev = gt;
+      gt = s_.ad * g_prev;
+      if (t - 1 <= d)
         for (int ch = 0; ch < kCables; ++ch)
           for (Eigen::Index i = 0; i < nb_; ++i) gt.col(ch * nb_ + i).noalias() += s_.bd.col(ch) * qp_.phi(i, t - 1);
-        kt -= s_.bd * s_.u_start;
-      } else {
-        kt += s_.bd * (s_.u_goal - s_.u_start);
-      }
       for (; next != states_.end() && next->t == t; ++next) {
         if (next->change) add_residual(gt - g_prev, kt - k_prev, s2 * next->weight);
         else if (next->gaze) add_residual(gaze_projection_ * gt, gaze_projection_ * (kt - next->target), s2 * next->weight);
         else add_residual(gt, kt - next->target, s2 * next->weight);
       }
     }
+    // every state residual at once: H += 2 R'R and g += 2 R'r over the stacked rows (one product, not one per row block)
+    const auto rows = static_cast<Eigen::Index>(6 * stacked_);
+    qp_.h.selfadjointView<Eigen::Lower>().rankUpdate(rows_.topRows(rows).transpose(), 2.0);
+    qp_.h.triangularView<Eigen::StrictlyUpper>() = qp_.h.transpose().eval();
+    qp_.g.noalias() += 2.0 * rows_.topRows(rows).transpose() * offsets_.head(rows);
   }
 
  private:
@@ -93,6 +101,24 @@ class QpSink final : public ResidualSink {
     Vec6 target;
     double weight;
   };
+  // G_t of xi_t = G_t mu + k_t: column c N + i is sum over s < t, s <= D of Ad^(t-1-s) Bd(:, c) phi_i(s), each
+  // channel's block one product of the impulse responses with the basis (instead of t steps of Ad times all columns)
+  Mat6X responses(int t) const {
+    const Eigen::Index n = qp_.g.size();
+    Mat6X g = Mat6X::Zero(6, n);
+    const int inputs = std::min(t, setup_.k + 1);  // the samples s = 0 .. inputs - 1 that drive it
+    if (inputs <= 0) return g;
+    Mat6 p = s_.bd;  // Ad^(t - inputs) Bd, the response of the last of them
+    for (int j = 0; j < t - inputs; ++j) p = s_.ad * p;
+    Eigen::MatrixXd pc(6, static_cast<Eigen::Index>(kCables) * inputs);  // channel c's responses in columns c inputs + s
+    for (int s = inputs - 1; s >= 0; --s) {
+      for (int ch = 0; ch < kCables; ++ch) pc.col(ch * inputs + s) = p.col(ch);
+      p = s_.ad * p;
+    }
+    for (int ch = 0; ch < kCables; ++ch)
+      g.middleCols(ch * nb_, nb_).noalias() = pc.middleCols(ch * inputs, inputs) * qp_.phi.leftCols(inputs).transpose();
+    return g;
+  }
   // weight |v' mu_c - target_c|^2 on every channel c
   void add_command(const Eigen::VectorXd& v, const Vec6& target) {
     if (weight_ == 0.0) return;
@@ -100,11 +126,13 @@ class QpSink final : public ResidualSink {
     for (int ch = 0; ch < kCables; ++ch) qp_.g.segment(ch * nb_, nb_) -= 2.0 * weight_ * target(ch) * v;
     qp_.constant += weight_ * target.squaredNorm();
   }
-  // weight |gm mu + r|^2
+  // weight |gm mu + r|^2, stacked as the rows sqrt(weight) [gm r] and added in finish()
   void add_residual(const Mat6X& gm, const Vec6& r, double weight) {
     if (weight == 0.0) return;
-    qp_.h.noalias() += 2.0 * weight * gm.transpose() * gm;
-    qp_.g.noalias() += 2.0 * weight * gm.transpose() * r;
+    const double w = std::sqrt(weight);
+    rows_.middleRows(6 * stacked_, 6) = w * gm;
+    offsets_.segment<6>(6 * stacked_) = w * r;
+    ++stacked_;
     qp_.constant += weight * r.squaredNorm();
   }
 
@@ -116,6 +144,9 @@ class QpSink final : public ResidualSink {
   Mat6X jc_;
   Mat6 gaze_projection_ = Mat6::Identity();
   std::vector<StateResidual> states_;
+  Eigen::MatrixXd rows_;      // the state residuals' rows, stacked (sized in finish())
+  Eigen::VectorXd offsets_;
+  Eigen::Index stacked_ = 0;
   double weight_ = 0.0;
   bool duration_term_ = false;
 };
