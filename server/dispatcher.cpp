@@ -86,6 +86,7 @@ Dispatcher::Dispatcher(Jobs& queue, Plants& plants, Sessions& sessions, Endpoint
       log_(id_, log_summary),
       hook_(std::make_shared<Hook>()) {
   hook_->dispatcher = this;
+  plants_.spare().lend_only_while([this] { return queue_.size() == 0; });  // a waiting request has the idle core first
   for (int i = 0; i < std::max(1, workers); ++i) workers_.emplace_back([this] { work(); });
 }
 
@@ -96,6 +97,7 @@ void Dispatcher::stop() {
   queue_.close();
   for (auto& t : workers_)
     if (t.joinable()) t.join();
+  plants_.spare().lend_only_while({});
   {
     std::lock_guard lock(hook_->m);  // a training that ends from now on finds no one to tell
     hook_->dispatcher = nullptr;

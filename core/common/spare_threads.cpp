@@ -31,13 +31,19 @@ SpareThreads::Busy::~Busy() {
 bool SpareThreads::try_run(std::function<void()> task) {
   {
     std::lock_guard lock(m_);
-    if (stop_ || idle_helpers_ == static_cast<int>(tasks_.size()) || busy_ + running_ + static_cast<int>(tasks_.size()) >= cores_)
+    if (stop_ || idle_helpers_ == static_cast<int>(tasks_.size()) || busy_ + running_ + static_cast<int>(tasks_.size()) >= cores_ ||
+        (owner_idle_ && !owner_idle_()))
       return false;
     tasks_.push_back(std::move(task));
     ++lent_;
   }
   wake_.notify_one();
   return true;
+}
+
+void SpareThreads::lend_only_while(std::function<bool()> idle) {
+  std::lock_guard lock(m_);
+  owner_idle_ = std::move(idle);
 }
 
 int SpareThreads::lent() const {

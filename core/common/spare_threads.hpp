@@ -36,6 +36,8 @@ class SpareThreads {
 
   // Starts task on an idle helper and returns true when a core is idle; else returns false and runs nothing.
   bool try_run(std::function<void()> task);
+  // Lends only while `idle` also says so (the server: while no request waits for a worker); empty: always.
+  void lend_only_while(std::function<bool()> idle);
   int lent() const;  // tasks handed out so far
 
  private:
@@ -44,6 +46,7 @@ class SpareThreads {
   mutable std::mutex m_;
   std::condition_variable wake_;
   std::deque<std::function<void()>> tasks_;
+  std::function<bool()> owner_idle_;
   int busy_ = 0, running_ = 0, lent_ = 0;
   int idle_helpers_;  // helpers not running a task (a task queued for one counts it idle until it is taken)
   bool stop_ = false;

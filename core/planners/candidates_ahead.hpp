@@ -5,6 +5,9 @@
 // and the plan, are the same whether or not anything was solved ahead.
 #pragma once
 
+#include <atomic>
+#include <chrono>
+#include <exception>
 #include <future>
 #include <map>
 #include <memory>
@@ -23,34 +26,45 @@ struct Solved {
 };
 
 // solve_in(d, slot) solves duration d in workspace `slot` (0 here, 1 ahead); at most one candidate is solved ahead at
-// a time. The destructor waits for it: nothing outlives the plan's workspaces.
+// a time. One asked for before a helper took it is solved here instead. The destructor waits for one under way:
+// nothing outlives the plan's workspaces.
 template <class Candidate, class SolveIn>
 class CandidatesAhead {
  public:
   CandidatesAhead(SpareThreads* spare, SolveIn solve_in) : spare_(spare), solve_in_(std::move(solve_in)) {}
   ~CandidatesAhead() {
-    if (pending_.valid()) pending_.wait();
+    if (pending_ && pending_->taken.exchange(true)) pending_->result.wait();  // under way: wait; else it never starts
   }
   CandidatesAhead(const CandidatesAhead&) = delete;
   CandidatesAhead& operator=(const CandidatesAhead&) = delete;
 
   void ahead(int d) {
     if (!spare_ || done_.count(d)) return;
-    if (pending_.valid()) {
-      if (pending_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;  // the core is still at it
-      done_[pending_d_] = pending_.get();
+    if (pending_) {
+      if (pending_->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;  // the core is still at it
+      done_[pending_->d] = pending_->result.get();
+      pending_.reset();
     }
-    if (done_.count(d)) return;
-    auto task = std::make_shared<std::packaged_task<Solved<Candidate>()>>([this, d] { return solve_in_(d, 1); });
-    std::future<Solved<Candidate>> f = task->get_future();
-    if (spare_->try_run([task] { (*task)(); })) {
-      pending_ = std::move(f);
-      pending_d_ = d;
-    }
+    auto a = std::make_shared<Ahead>();
+    a->d = d;
+    a->result = a->promise.get_future();
+    if (spare_->try_run([this, a] {
+          if (a->taken.exchange(true)) return;  // solved here meanwhile, or the plan is over
+          try {
+            a->promise.set_value(solve_in_(a->d, 1));
+          } catch (...) {
+            a->promise.set_exception(std::current_exception());
+          }
+        }))
+      pending_ = std::move(a);
   }
 
   Solved<Candidate> solve(int d) {
-    if (pending_.valid() && pending_d_ == d) return pending_.get();
+    if (pending_ && pending_->d == d) {
+      std::shared_ptr<Ahead> a = std::move(pending_);
+      if (!a->taken.exchange(true)) return solve_in_(d, 0);  // no helper took it yet: here, at once
+      return a->result.get();
+    }
     if (auto it = done_.find(d); it != done_.end()) {
       Solved<Candidate> s = std::move(it->second);
       done_.erase(it);
@@ -60,10 +74,15 @@ class CandidatesAhead {
   }
 
  private:
+  struct Ahead {
+    int d = 0;
+    std::atomic<bool> taken{false};  // by the helper that solves it, or by the plan that no longer waits for it
+    std::promise<Solved<Candidate>> promise;
+    std::future<Solved<Candidate>> result;
+  };
   SpareThreads* spare_;
   SolveIn solve_in_;
-  std::future<Solved<Candidate>> pending_;
-  int pending_d_ = 0;
+  std::shared_ptr<Ahead> pending_;
   std::map<int, Solved<Candidate>> done_;  // solved ahead and not yet asked for
 };
 

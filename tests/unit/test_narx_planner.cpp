@@ -116,6 +116,12 @@ TEST(NarxPlanner, DurationsSolvedAheadOnASpareCoreGiveTheSamePlan) {
   });
   other.join();
   EXPECT_EQ(spare.lent(), lent);
+  // a core idle but the owner's work waiting (the server's queue not empty): nothing is lent either
+  spare.lend_only_while([] { return false; });
+  PlanRequest req;
+  req.goal = rvec_from_az_el_deg(10.0, 5.0);
+  EXPECT_TRUE(two_cores.plan(req).ok());
+  EXPECT_EQ(spare.lent(), lent);
 }
 
 TEST(NarxPlanner, RefusesASurrogateOfAnotherPlant) {
