@@ -13,8 +13,11 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "common/spare_threads.hpp"
+#include "planners/duration_search.hpp"
 
 namespace eyeplant {
 
@@ -85,5 +88,19 @@ class CandidatesAhead {
   std::shared_ptr<Ahead> pending_;
   std::map<int, Solved<Candidate>> done_;  // solved ahead and not yet asked for
 };
+
+// The duration search over candidates solved here or ahead; `failure` keeps why the last unsolved one had no solution.
+template <class Candidate, class SolveIn, class OnCandidate>
+std::optional<Candidate> search_duration_ahead(const std::vector<int>& durations, CandidatesAhead<Candidate, SolveIn>& ahead,
+                                               OnCandidate&& on_candidate, const DurationSearch& how, std::string& failure) {
+  return search_duration<Candidate>(
+      durations,
+      [&](int d) {
+        Solved<Candidate> s = ahead.solve(d);
+        if (!s.candidate) failure = s.failure;
+        return s.candidate;
+      },
+      std::forward<OnCandidate>(on_candidate), how, [&](int d) { ahead.ahead(d); });
+}
 
 }  // namespace eyeplant

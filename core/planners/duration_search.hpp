@@ -45,7 +45,7 @@ DurationStrategy default_duration_strategy(PlannerKind kind);
 struct DurationSearch {
   int grid_ms = 1;       // the planner's grid: a duration is a whole number of its steps
   int refinements = 0;   // parabolic refinements after the coarse candidates
-  DurationStrategy strategy = DurationStrategy::Sweep;  // Bracket: `durations` is the range, its first and last
+  DurationStrategy strategy = DurationStrategy::Sweep;  // Bracket: `durations` gives the range, its least and greatest
 };
 
 // A planner's search for a request: exactly the durations it names, unrefined; else the planner's own strategy,

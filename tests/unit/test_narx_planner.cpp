@@ -106,7 +106,9 @@ TEST(NarxPlanner, DurationsSolvedAheadOnASpareCoreGiveTheSamePlan) {
       EXPECT_EQ(a.sweep[i].costs.total, b.sweep[i].costs.total);
     }
   }
-  EXPECT_GE(spare.lent(), 4);  // at least the second candidate of every plan
+  // at least the first plan's second candidate: the helper is idle then; later ones may find it still finishing the
+  // last plan's guess (at nice 10, slow on a loaded machine) and are solved here
+  EXPECT_GE(spare.lent(), 1);
   // both cores busy: nothing is lent
   const int lent = spare.lent();
   const SpareThreads::Busy me = spare.busy();

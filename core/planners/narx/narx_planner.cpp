@@ -141,15 +141,9 @@ Plan NarxPlanner::plan_at(const PlanRequest& req) const {
   // Solving ahead needs candidates that do not depend on the order they are solved in: the linear warm start.
   CandidatesAhead<Candidate, decltype(solve_in)> ahead(options_.linear_warm_start ? options_.spare_threads : nullptr, solve_in);
   std::string failure;
-  std::optional<Candidate> best = search_duration<Candidate>(
-      durations,
-      [&](int d) {
-        Solved<Candidate> s = ahead.solve(d);
-        if (!s.candidate) failure = s.failure;
-        return s.candidate;
-      },
-      [&](int, const Candidate& c) { res.sweep.push_back({c.steps * step, c.costs}); },
-      duration_search_for(options_.duration_strategy, req.durations_ms, step), [&](int d) { ahead.ahead(d); });
+  std::optional<Candidate> best = search_duration_ahead(
+      durations, ahead, [&](int, const Candidate& c) { res.sweep.push_back({c.steps * step, c.costs}); },
+      duration_search_for(options_.duration_strategy, req.durations_ms, step), failure);
   if (!best) {
     res.status = PlanStatus::SolverFailed;
     res.message = failure.empty() ? "no candidate duration could be solved" : failure;

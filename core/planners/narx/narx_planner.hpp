@@ -17,7 +17,7 @@ enum class NarxAlgorithm { Lbfgs, Slsqp };
 struct NarxPlannerOptions {
   NarxAlgorithm algorithm = NarxAlgorithm::Lbfgs;
   bool finite_differences = false;  // forward-difference gradients, as the seeds' fmincon did (benchmark only)
-  // Each duration starts from the linear route's optimum for it (a QP of ~0.2 ms, resampled onto the 3 ms
+  // Each duration starts from the linear route's optimum for it (a QP of ~0.1 ms, resampled onto the 3 ms
   // basis); from there 15 evaluations reach errors at most 0.21 deg on the 24 targets, where a warm start
   // from the previous duration needed 60 (docs/model.md "Nonlinear planner").
   bool linear_warm_start = true;

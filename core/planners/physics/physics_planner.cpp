@@ -81,15 +81,9 @@ Plan PhysicsPlanner::plan_at(const PlanRequest& req) const {
   };
   CandidatesAhead<Candidate, decltype(solve_in)> ahead(options_.spare_threads, solve_in);
   std::string failure;
-  std::optional<Candidate> best = search_duration<Candidate>(
-      candidate_durations_ms(req.durations_ms),
-      [&](int d) {
-        Solved<Candidate> s = ahead.solve(d);
-        if (!s.candidate) failure = s.failure;
-        return s.candidate;
-      },
-      [&](int, const Candidate& c) { res.sweep.push_back({c.steps * step, c.costs}); },
-      duration_search_for(default_duration_strategy(kind()), req.durations_ms, step), [&](int d) { ahead.ahead(d); });
+  std::optional<Candidate> best = search_duration_ahead(
+      candidate_durations_ms(req.durations_ms), ahead, [&](int, const Candidate& c) { res.sweep.push_back({c.steps * step, c.costs}); },
+      duration_search_for(default_duration_strategy(kind()), req.durations_ms, step), failure);
   if (!best) {
     res.status = PlanStatus::SolverFailed;
     res.message = failure.empty() ? "no candidate duration could be solved" : failure;
