@@ -99,8 +99,12 @@ CostOverrides cost_overrides(const CostOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw CLI::ValidationError("--weights", e.what());
   }
-  c.beta = o.beta;
-  c.window = o.window;
+  try {
+    if (o.beta) c.set("beta", *o.beta);
+    if (o.window) c.set("window", *o.window);
+  } catch (const std::invalid_argument& e) {
+    throw CLI::ValidationError(o.beta ? "--beta" : "--window", e.what());
+  }
   return c;
 }
 
@@ -141,7 +145,7 @@ nlohmann::json provenance(const PlantParams& plant, const std::string& planner, 
   j["durations_ms"] = candidate_durations_ms(base.durations_ms);
   if (const std::optional<PlannerKind> k = planner_kind(planner)) {
     j["weights"] = weights_to_json(base.weights.applied_to(default_weights(*k, plant.motor_noise.on(), base.goal_kind)));
-    const DurationStrategy own = default_duration_strategy(*k);
+    const DurationStrategy own = planner_traits(*k).duration_strategy;
     j["duration_search"] = base.durations_ms.empty() ? kDurationStrategyNames[static_cast<std::size_t>(own)] : "named";
   }
   return j;

@@ -20,7 +20,7 @@ namespace eyeplant::cli {
 
 namespace {
 struct BatchCmd {
-  std::string experiment, goals, out, planner = "narx", config;
+  std::string experiment, goals, out, planner = default_planner_name(), config;
   unsigned seed = 1;
   int in_flight = 8;
   PlanOptions plan;
@@ -125,7 +125,7 @@ void add_batch_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "output directory (the files of `eyeplant experiment`); an existing one is resumed")->required();
   cmd->add_option("--seed", o->seed, "seed of the paradigm's goals")->capture_default_str();
   cmd->add_option("--in-flight", o->in_flight, "requests outstanding at once")->capture_default_str()->check(CLI::Range(1, 1024));
-  cmd->add_option("--planner", o->planner, "narx, linear or physics")->capture_default_str();
+  cmd->add_option("--planner", o->planner, planner_help())->capture_default_str();
   add_plan_options(*cmd, o->plan);
   add_dds_options(*cmd, o->dds);
   add_config_option(*cmd, o->config, "the plant every request names (sent to the servers, which train its surrogate if need be); default: each server's own");

@@ -32,7 +32,7 @@ void run(const CostsCmd& o) {
     nlohmann::json j = nlohmann::json::array();
     for (const CostTermSpec& t : cost_terms()) {
       nlohmann::json defaults;
-      for (int p = 0; p < kPlannerKinds; ++p) defaults[std::string(kPlannerKindNames[p])] = t.default_weight[p];
+      for (int p = 0; p < kPlannerKinds; ++p) defaults[std::string(kPlanners[p].name)] = t.default_weight[p];
       j.push_back({{"name", t.name}, {"symbol", t.symbol}, {"source", t.source}, {"measures", t.measures}, {"default_weight", defaults},
                    {"why", t.why}});
     }
@@ -41,7 +41,7 @@ void run(const CostsCmd& o) {
   }
   if (o.markdown) {
     std::printf("| term | weight | source | measures |");
-    for (const auto& p : kPlannerKindNames) std::printf(" %s |", std::string(p).c_str());
+    for (const PlannerTraits& p : kPlanners) std::printf(" %s |", std::string(p.name).c_str());
     std::printf(" why these defaults |\n| --- | --- | --- | --- |");
     for (int p = 0; p < kPlannerKinds; ++p) std::printf(" --- |");
     std::printf(" --- |\n");
@@ -54,7 +54,7 @@ void run(const CostsCmd& o) {
     return;
   }
   std::printf("%-12s %-12s %-24s", "term", "weight", "source");
-  for (const auto& p : kPlannerKindNames) std::printf(" %8s", std::string(p).c_str());
+  for (const PlannerTraits& p : kPlanners) std::printf(" %8s", std::string(p.name).c_str());
   std::printf("\n");
   for (const CostTermSpec& t : cost_terms()) {
     std::printf("%-12s %-12s %-24s", std::string(t.name).c_str(), std::string(t.symbol).c_str(), std::string(t.source).c_str());

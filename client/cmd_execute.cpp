@@ -15,7 +15,7 @@ namespace eyeplant::cli {
 
 namespace {
 struct ExecuteCmd {
-  std::string goal_deg, from_deg = "0,0", planner = "narx", out, experiment, out_dir;
+  std::string goal_deg, from_deg = "0,0", planner = default_planner_name(), out, experiment, out_dir;
   int settle_ms = 500, bridge_timeout_ms = 10000;
   int filter_window = 21, filter_order = 3;  // 21 ms, cubic: see docs/experiments.md, "Measured data"
   PlanOptions plan;
@@ -145,7 +145,7 @@ void add_execute_command(CLI::App& app) {
   cmd->add_option("--experiment", o->experiment, "a paradigm on the robot instead (see `eyeplant experiment list`)");
   cmd->add_option("--out-dir", o->out_dir, "the paradigm's results (default robot-NAME; an existing one is resumed)");
   cmd->add_option("--seed", o->seed, "seed of the paradigm's goals")->capture_default_str();
-  cmd->add_option("--planner", o->planner, "narx, linear or physics")->capture_default_str();
+  cmd->add_option("--planner", o->planner, planner_help())->capture_default_str();
   add_plan_options(*cmd, o->plan);
   cmd->add_option("--settle-ms", o->settle_ms, "time at the start's pretension before the plan")->capture_default_str()->check(CLI::Range(1, 10000));
   cmd->add_option("--bridge-timeout-ms", o->bridge_timeout_ms, "how long to wait for a bridge")->capture_default_str();

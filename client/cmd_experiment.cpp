@@ -28,7 +28,7 @@ void print_comparison(const nlohmann::json& summary) {
 
 namespace {
 struct ExperimentCmd {
-  std::string name, planner = "narx", out, surrogate, config;
+  std::string name, planner = default_planner_name(), out, surrogate, config;
   unsigned seed = 1;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   PlanOptions plan;
@@ -55,7 +55,7 @@ void run(const ExperimentCmd& o) {
   }
   PlannerSet set(s.plant, o.surrogate, [](const std::string& m) { spdlog::info("{}", m); });
   const Planner& planner = set.planner(o.planner);
-  s.provenance = provenance(s.plant, o.planner, o.planner == "narx" ? surrogate_hash(set.surrogate()) : "", o.seed, s.base);
+  s.provenance = provenance(s.plant, o.planner, needs_surrogate(o.planner) ? surrogate_hash(set.surrogate()) : "", o.seed, s.base);
   LocalSaccades saccades(planner, set.model(), o.threads);
   spdlog::info("{}: the {} planner into {} on {} thread(s)", o.name, o.planner, s.out.string(), o.threads);
   std::size_t done = 0;
@@ -79,7 +79,7 @@ void add_experiment_command(CLI::App& app) {
   auto o = std::make_shared<ExperimentCmd>();
   auto* cmd = app.add_subcommand("experiment", "Run a paradigm or experiment of the seeds in process and analyse it (`experiment list` names them)");
   cmd->add_option("name", o->name, "experiment, or 'list'")->required();
-  cmd->add_option("--planner", o->planner, "narx, linear or physics")->capture_default_str();
+  cmd->add_option("--planner", o->planner, planner_help())->capture_default_str();
   cmd->add_option("--out", o->out, "output directory (default experiment-NAME); an existing one is resumed");
   cmd->add_option("--seed", o->seed, "seed of the paradigm's goals")->capture_default_str();
   cmd->add_option("--surrogate", o->surrogate, "surrogate model file (default: the plant's cached one)");

@@ -15,7 +15,7 @@ namespace eyeplant::cli {
 
 namespace {
 struct PlanCmd {
-  std::string planner = "narx", goal_deg, goal_2d, from_deg = "0,0", out, config, surrogate;
+  std::string planner = default_planner_name(), goal_deg, goal_2d, from_deg = "0,0", out, config, surrogate;
   bool json = false, remote = false;
   int threads = 2;
   PlanOptions plan;
@@ -48,9 +48,9 @@ void run(const PlanCmd& o) {
   } else {
     // a second thread solves the duration the search will probably ask for next (the plan does not depend on it)
     spare.emplace(o.threads, o.threads - 1);
-    NarxPlannerOptions narx;
-    narx.spare_threads = &*spare;
-    set.emplace(plant_params_or_default(o.config), o.surrogate, [](const std::string& s) { spdlog::info("{}", s); }, narx);
+    ShootingOptions shooting;
+    shooting.spare_threads = &*spare;
+    set.emplace(plant_params_or_default(o.config), o.surrogate, [](const std::string& s) { spdlog::info("{}", s); }, shooting);
     // refuse a bad request before the surrogate is loaded (or trained)
     if (const std::string why = validate_request(set->model(), req); !why.empty()) throw std::runtime_error("invalid_request: " + why);
     busy.emplace(*spare);  // this thread plans
@@ -60,7 +60,7 @@ void run(const PlanCmd& o) {
   if (res.status == PlanStatus::InvalidRequest || res.status == PlanStatus::Unreachable)
     throw std::runtime_error(std::string(to_string(res.status)) + ": " + res.message);
   // what made the plan (a remote plan's surrogate is the server's: its hash is in `eyeplant status`)
-  const std::string narx_hash = !o.remote && o.planner == "narx" ? surrogate_hash(set->surrogate()) : "";
+  const std::string narx_hash = !o.remote && needs_surrogate(o.planner) ? surrogate_hash(set->surrogate()) : "";
   const nlohmann::json made_by = provenance(plant_params_or_default(o.config), o.planner, narx_hash, 0, req);
   if (!o.out.empty()) {
     write_trajectory_csv(o.out, res.execution.trajectory, 0.0, head);
@@ -91,7 +91,7 @@ void run(const PlanCmd& o) {
 void add_plan_command(CLI::App& app) {
   auto o = std::make_shared<PlanCmd>();
   auto* cmd = app.add_subcommand("plan", "Plan a saccade, execute it on the physics plant and report the physics");
-  cmd->add_option("--planner", o->planner, "planner: narx (on the surrogate), linear (the linearized plant) or physics (the plant itself)")->capture_default_str();
+  cmd->add_option("--planner", o->planner, planner_help())->capture_default_str();
   cmd->add_option("--surrogate", o->surrogate, "surrogate model file (default: the plant's cached one, trained on first use)");
   auto* goal = cmd->add_option("--goal-deg", o->goal_deg, "goal AZ,EL in deg (rightward and upward positive, zero torsion)");
   auto* goal_2d = cmd->add_option("--goal-2d", o->goal_2d, "a 2D goal AZ,EL in deg: the line of sight alone (as --goal-deg with --goal 2d)");

@@ -159,7 +159,7 @@ void Dispatcher::handle(const PlanJob& j, Clock::time_point t0) {
     reply(j, refuse_plan(j, ReplyStatus::InvalidRequest, e.what(), id_), t0);
     return;
   }
-  if (j.call.refusal.empty() && !plant->ready(j.call.planner)) {
+  if (j.call.refusal.empty() && needs_surrogate(j.call.planner) && !plant->surrogate_ready()) {
     if (const std::string why = plant->surrogate_failure(); !why.empty()) {
       reply(j, refuse_plan(j, ReplyStatus::SolverFailed, "this plant's surrogate could not be made: " + why, id_), t0);
       return;
@@ -178,7 +178,7 @@ void Dispatcher::handle(const StepJob& j, Clock::time_point t0) {
     reply(j, refuse_step(j, ReplyStatus::InvalidRequest, e.what(), id_), t0);
     return;
   }
-  if (j.call.surrogate && !plant->ready("narx")) {
+  if (j.call.surrogate && !plant->surrogate_ready()) {
     if (const std::string why = plant->surrogate_failure(); !why.empty()) {
       reply(j, refuse_step(j, ReplyStatus::SolverFailed, "this plant's surrogate could not be made: " + why, id_), t0);
       return;
@@ -201,7 +201,7 @@ void Dispatcher::wait_for_surrogate(const std::shared_ptr<PlannerSet>& plant, Jo
     if (hook->dispatcher) hook->dispatcher->release(raw);
   });
   // the surrogate may have become ready (or failed) between the worker's look and the job's parking
-  if (plant->ready("narx") || !plant->surrogate_failure().empty()) release(plant.get());
+  if (plant->surrogate_ready() || !plant->surrogate_failure().empty()) release(plant.get());
 }
 
 void Dispatcher::release(PlannerSet* plant) {

@@ -7,8 +7,8 @@
 namespace eyeplant::server {
 
 namespace {
-NarxPlannerOptions lending(SpareThreads& spare) {
-  NarxPlannerOptions o;
+ShootingOptions lending(SpareThreads& spare) {
+  ShootingOptions o;
   o.spare_threads = &spare;
   return o;
 }
@@ -16,8 +16,8 @@ NarxPlannerOptions lending(SpareThreads& spare) {
 
 Plants::Plants(const PlantParams& own, std::filesystem::path own_surrogate, std::size_t max, SurrogateRecipe recipe, SurrogateLog log, int workers)
     : spare_(std::max(1, workers), 1),
-      narx_(lending(spare_)),
-      own_(std::make_shared<PlannerSet>(own, std::move(own_surrogate), log, narx_, recipe)),
+      shooting_(lending(spare_)),
+      own_(std::make_shared<PlannerSet>(own, std::move(own_surrogate), log, shooting_, recipe)),
       own_key_(plant_config_hash(own)),
       max_(max),
       recipe_(std::move(recipe)),
@@ -44,7 +44,7 @@ std::shared_ptr<PlannerSet> Plants::get(const std::string& config_json) {
     others_.erase(oldest);
   }
   if (log_) log_("serving plant " + plant_hash(params) + " (configuration " + key + ") for a request");
-  auto set = std::make_shared<PlannerSet>(params, std::filesystem::path{}, log_, narx_, recipe_);
+  auto set = std::make_shared<PlannerSet>(params, std::filesystem::path{}, log_, shooting_, recipe_);
   others_.emplace(key, Entry{set, now});
   return set;
 }

@@ -37,7 +37,7 @@ class Plants {
     std::chrono::steady_clock::time_point used;
   };
   SpareThreads spare_;  // before the planners, which lend from it
-  NarxPlannerOptions narx_;
+  ShootingOptions shooting_;
   std::shared_ptr<PlannerSet> own_;
   std::string own_key_;
   std::size_t max_;

@@ -42,7 +42,7 @@ wire::ServerInfo status_of(const std::string& id, const Endpoint& endpoint, cons
 
 std::string server_capabilities(bool ros2) {
   std::string plan;
-  for (const std::string& n : PlannerSet::planner_names()) plan += (plan.empty() ? "" : ",") + n;
+  for (const PlannerTraits& p : kPlanners) plan += (plan.empty() ? "" : ",") + std::string(p.name);
   return "plan:" + plan + " step:physics,surrogate" + (ros2 ? " ros2" : "");
 }
 

@@ -152,7 +152,7 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
   for (const PlanRequest& r : requests) plan_request_msg({{}, planner, r, plant, {}});  // every bound checked before anything is sent
   // the plant is checked before anything is sent; only a surrogate's plans care where its surrogate is
   const std::string prefer = plant.empty() ? "" : plant_hash(plant_params_from_json(nlohmann::json::parse(plant)));
-  const std::string route = planner == "narx" ? prefer : "";
+  const std::string route = needs_surrogate(planner) ? prefer : "";
   const std::set<std::size_t> skip = skip_in;  // a copy: the caller's set may grow as replies are recorded
   std::deque<std::size_t> waiting;
   for (std::size_t i = 0; i < requests.size(); ++i)

@@ -22,7 +22,7 @@ struct SweepCell {
   nlohmann::json params;    // the swept parameters' values in this cell (the grid's, or the list's)
   std::string experiment;   // or "goals"
   std::string goals_file;   // for "goals"
-  std::string planner = "narx";
+  std::string planner = default_planner_name();
   unsigned seed = 1;
   PlanRequest base;         // durations, hold and weights of every saccade
   PlantParams plant;

@@ -109,12 +109,6 @@ const std::array<CostTermSpec, kCostTerms> kTerms = {{
 
 const std::array<CostTermSpec, kCostTerms>& cost_terms() { return kTerms; }
 
-std::optional<PlannerKind> planner_kind(std::string_view name) {
-  for (int p = 0; p < kPlannerKinds; ++p)
-    if (kPlannerKindNames[p] == name) return static_cast<PlannerKind>(p);
-  return std::nullopt;
-}
-
 const CostTermSpec& cost_term(CostTerm t) { return kTerms[static_cast<int>(t)]; }
 
 std::optional<CostTerm> cost_term_named(std::string_view name) {
@@ -173,6 +167,24 @@ CostWeights CostOverrides::applied_to(CostWeights base) const {
   return base;
 }
 
+void CostOverrides::set(std::string_view name, double value) {
+  CostWeights check;  // the value alone, against the rules every plan's weights are held to
+  const std::optional<CostTerm> term = cost_term_named(name);
+  if (term) check[*term] = value;
+  else if (name == "beta") check.beta = value;
+  else if (name == "window") {
+    if (!(std::abs(value) <= kMaxWindow && value == std::round(value)))  // NaN too
+      throw std::invalid_argument("the accuracy window W must be a whole number of samples, 1 to " + std::to_string(kMaxWindow));
+    check.window = static_cast<int>(value);
+  } else {
+    throw std::invalid_argument("unknown cost term '" + std::string(name) + "' (the terms are " + cost_term_names() + ", and beta and window)");
+  }
+  if (const std::string why = cost_weights_violation(check); !why.empty()) throw std::invalid_argument(why);
+  if (term) lambda[static_cast<int>(*term)] = value;
+  else if (name == "beta") beta = value;
+  else window = check.window;
+}
+
 CostOverrides parse_cost_overrides(std::string_view text) {
   CostOverrides o;
   std::size_t from = 0;
@@ -183,15 +195,14 @@ CostOverrides parse_cost_overrides(std::string_view text) {
     if (item.empty()) continue;
     const std::size_t eq = item.find('=');
     const std::string_view name = item.substr(0, eq);
-    const std::optional<CostTerm> term = cost_term_named(name);
-    if (!term)
+    if (!cost_term_named(name))
       throw std::invalid_argument("unknown cost term '" + std::string(name) + "' (the terms are " + cost_term_names() + ")");
     double v = 0.0;
     const std::string_view number = eq == std::string_view::npos ? std::string_view() : item.substr(eq + 1);
     const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), v);
     if (number.empty() || ec != std::errc() || end != number.data() + number.size() || !std::isfinite(v) || v < 0.0)
       throw std::invalid_argument("the weight of '" + std::string(name) + "' must be a non-negative number (got '" + std::string(item) + "')");
-    o.lambda[static_cast<int>(*term)] = v;
+    o.set(name, v);
   }
   return o;
 }
@@ -204,7 +215,8 @@ std::string cost_weights_violation(const CostWeights& w) {
       return why.str();
     }
   if (!std::isfinite(w.beta) || w.beta < 0.0) why << "beta must be a finite non-negative number per ms (got " << w.beta << ")";
-  else if (w.window < 1 || w.window > 100) why << "the accuracy window W must be 1 to 100 samples (got " << w.window << ")";
+  else if (w.window < 1 || w.window > kMaxWindow)
+    why << "the accuracy window W must be 1 to " << kMaxWindow << " samples (got " << w.window << ")";
   return why.str();
 }
 

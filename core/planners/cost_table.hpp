@@ -11,16 +11,9 @@
 #include <string_view>
 
 #include "common/types.hpp"
+#include "planners/planner_kind.hpp"
 
 namespace eyeplant {
-
-// The planners that read default weights from the table (their registry names).
-enum class PlannerKind : int { Linear, Narx, Physics };
-inline constexpr int kPlannerKinds = 3;
-inline constexpr std::array<std::string_view, kPlannerKinds> kPlannerKindNames = {"linear", "narx", "physics"};
-
-// The kind of the planner of that name, or empty.
-std::optional<PlannerKind> planner_kind(std::string_view name);
 
 enum class CostTerm : int { Duration, Accuracy, Energy, Equilibrium, LastInput, ExpectedAccuracy, Fixation };
 inline constexpr int kCostTerms = 7;
@@ -61,6 +54,7 @@ inline constexpr int kDefaultWindow = 5;             // samples of the planner's
 // The physics planner's: narx's 15 ms (5 samples of 3 ms) on its 1 ms grid. With 5 samples (5 ms) the 24 targets end
 // within 0.68 deg and one does not settle; with 15, within 0.016 deg and all settle (docs/model.md "Physics planner").
 inline constexpr int kPhysicsWindow = 15;
+inline constexpr int kMaxWindow = 100;  // the widest window a request may ask for (samples)
 
 struct CostWeights {
   std::array<double, kCostTerms> lambda{};
@@ -83,6 +77,11 @@ struct CostOverrides {
   std::optional<int> window;
   bool empty() const;
   CostWeights applied_to(CostWeights base) const;
+  // Sets the weight of the term of that name, or "beta" (1/ms) or "window" (samples, a whole number): the one place a
+  // weight given from outside is read (the CLI's --weights, the wire's named weights, Python's dict). Throws
+  // std::invalid_argument naming the known names for an unknown one, or with cost_weights_violation's sentence for a
+  // value the planners refuse.
+  void set(std::string_view name, double value);
 };
 // "duration=1,accuracy=25,energy=0.05": throws std::invalid_argument naming the known terms for an unknown one.
 CostOverrides parse_cost_overrides(std::string_view text);

@@ -37,10 +37,6 @@ inline constexpr int kDurationRefinements = 2;
 inline constexpr int kBracketStartMs = 70, kBracketStepMs = 20;
 inline constexpr double kBracketGrowth = 1.5;
 
-enum class DurationStrategy { Sweep, Bracket };
-inline constexpr std::array<std::string_view, 2> kDurationStrategyNames = {"sweep", "bracket"};
-// Each planner's own: the linear route sweeps (its QP costs 0.1 ms, a plan 2 ms), the nonlinear ones bracket.
-DurationStrategy default_duration_strategy(PlannerKind kind);
 
 struct DurationSearch {
   int grid_ms = 1;       // the planner's grid: a duration is a whole number of its steps

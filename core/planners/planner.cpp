@@ -33,10 +33,6 @@ std::vector<int> default_durations_ms() {
 
 std::vector<int> candidate_durations_ms(const std::vector<int>& asked_ms) { return asked_ms.empty() ? default_durations_ms() : asked_ms; }
 
-DurationStrategy default_duration_strategy(PlannerKind kind) {
-  return kind == PlannerKind::Linear ? DurationStrategy::Sweep : DurationStrategy::Bracket;
-}
-
 DurationSearch duration_search_for(DurationStrategy own, const std::vector<int>& asked_ms, int grid_ms) {
   if (!asked_ms.empty()) return {grid_ms, 0, DurationStrategy::Sweep};
   return {grid_ms, kDurationRefinements, own};

@@ -59,8 +59,8 @@ class EquilibriumMap;
 class Planner {
  public:
   virtual ~Planner() = default;
-  virtual std::string name() const = 0;
   virtual PlannerKind kind() const = 0;
+  std::string name() const { return std::string(planner_name(kind())); }
   // Deterministic for the same request; safe to call from several threads at once. A 2D goal searches the end
   // torsion over plans that end at fixed torsions (planners/goal_torsion.hpp).
   Plan plan(const PlanRequest& request) const;

@@ -4,40 +4,20 @@
 
 namespace eyeplant {
 
-namespace {
-PhysicsPlannerOptions lending(SpareThreads* spare) {
-  PhysicsPlannerOptions o;
-  o.spare_threads = spare;
-  return o;
-}
-}  // namespace
-
-// narx_options' spare threads are lent to the physics planner too.
-PlannerSet::PlannerSet(const PlantParams& params, std::filesystem::path surrogate, SurrogateLog log, NarxPlannerOptions narx_options,
+PlannerSet::PlannerSet(const PlantParams& params, std::filesystem::path surrogate, SurrogateLog log, ShootingOptions shooting,
                        SurrogateRecipe recipe)
     : model_(params),
       pretension_(model_),
       map_(EquilibriumMap::cached(pretension_)),
       linear_(model_, {}, &map_),
-      physics_(model_, lending(narx_options.spare_threads), &map_),
+      physics_(model_, shooting, &map_),
       surrogate_path_(std::move(surrogate)),
       log_(std::move(log)),
-      narx_options_(narx_options),
+      shooting_(shooting),
       recipe_(std::move(recipe)) {}
 
 PlannerSet::~PlannerSet() {
   if (background_.joinable()) background_.join();
-}
-
-const std::vector<std::string>& PlannerSet::planner_names() {
-  static const std::vector<std::string> names(kPlannerKindNames.begin(), kPlannerKindNames.end());
-  return names;
-}
-
-std::string PlannerSet::planner_list() {
-  std::string s;
-  for (const std::string& n : planner_names()) s += (s.empty() ? "" : ", ") + n;
-  return s;
 }
 
 const NarxModel& PlannerSet::surrogate() {
@@ -47,7 +27,7 @@ const NarxModel& PlannerSet::surrogate() {
     try {
       surrogate_ = std::make_unique<NarxModel>(
           load_or_train_surrogate(model_, surrogate_path_, log_, recipe_, [this](double f) { progress_ = std::min(f, 0.999); }));
-      narx_ = std::make_unique<NarxPlanner>(model_, *surrogate_, narx_options_, &map_);
+      narx_ = std::make_unique<NarxPlanner>(model_, *surrogate_, shooting_, &map_);
     } catch (const std::exception& e) {
       progress_ = -1.0;
       std::lock_guard f(failure_mutex_);
@@ -60,21 +40,20 @@ const NarxModel& PlannerSet::surrogate() {
   return *surrogate_;
 }
 
-const Planner& PlannerSet::planner(const std::string& name) {
-  if (name == linear_.name()) return linear_;
-  if (name == physics_.name()) return physics_;
-  if (name == "narx") {
-    surrogate();
-    return *narx_;
+const Planner& PlannerSet::planner(const std::string& name) { return planner(planner_kind_or_throw(name)); }
+
+const Planner& PlannerSet::planner(PlannerKind kind) {
+  switch (kind) {
+    case PlannerKind::Linear: return linear_;
+    case PlannerKind::Physics: return physics_;
+    case PlannerKind::Narx: surrogate(); return *narx_;
   }
-  throw std::invalid_argument("unknown planner '" + name + "' (known: " + planner_list() + ")");
+  throw std::invalid_argument("unknown planner kind");
 }
 
 Saccade PlannerSet::plan_and_execute(const std::string& planner_name, const PlanRequest& request) {
   return eyeplant::plan_and_execute(planner(planner_name), model_, request);
 }
-
-bool PlannerSet::ready(const std::string& planner_name) const { return planner_name != "narx" || narx_ready_; }
 
 void PlannerSet::prepare_in_background(std::function<void()> done) {
   std::call_once(background_once_, [&] {

@@ -1,6 +1,7 @@
 // Everything needed to plan on one plant, owned in one place: the plant model, the equilibrium map and
 // (loaded or trained on first use) the surrogate, with one planner of each kind over them: the planner
-// registry. Shared, read-only, by every thread that plans; the planners keep their workspaces per call.
+// registry (planner_kind.hpp). Shared, read-only, by every thread that plans; the planners keep their workspaces in
+// pools of their own.
 #pragma once
 
 #include <atomic>
@@ -22,29 +23,29 @@ namespace eyeplant {
 
 class PlannerSet {
  public:
-  // surrogate: a model file, or empty for the plant's cached one of `recipe` (trained when absent).
+  // surrogate: a model file, or empty for the plant's cached one of `recipe` (trained when absent); `shooting`: the
+  // options of narx and physics (their spare threads included).
   explicit PlannerSet(const PlantParams& params, std::filesystem::path surrogate = {}, SurrogateLog log = {},
-                      NarxPlannerOptions narx_options = {}, SurrogateRecipe recipe = SurrogateRecipe::default_recipe());
+                      ShootingOptions shooting = {}, SurrogateRecipe recipe = SurrogateRecipe::default_recipe());
   ~PlannerSet();  // waits for a training in the background
   PlannerSet(const PlannerSet&) = delete;
   PlannerSet& operator=(const PlannerSet&) = delete;
 
-  // The registry: every planner's name, in the order the status and the help list them.
-  static const std::vector<std::string>& planner_names();
-  // "linear, narx, physics"
-  static std::string planner_list();
-
   const PlantModel& model() const { return model_; }
-  // Throws std::invalid_argument naming the known planners for an unknown name. For narx it loads (or trains,
-  // which takes a minute) the surrogate first, and may throw std::runtime_error (e.g. a file of another plant).
+  // Throws std::invalid_argument naming the known planners for an unknown name. For a planner that needs the
+  // surrogate it loads (or trains, which takes a minute) the surrogate first, and may throw std::runtime_error (e.g.
+  // a file of another plant).
   const Planner& planner(const std::string& name);
+  const Planner& planner(PlannerKind kind);
   const NarxModel& surrogate();
   // The planner of that name plans the request, and the physics executes the plan.
   Saccade plan_and_execute(const std::string& planner_name, const PlanRequest& request);
 
-  // For a server, which must not block a worker for a minute: whether planner(name) would answer at once, and the
-  // surrogate loaded or trained on a thread of this set's own (once); `done` is called when it is ready or failed.
-  bool ready(const std::string& planner_name) const;
+  // For a server, which must not block a worker for a minute: whether the surrogate is loaded (planner(kind) of a
+  // kind that needs it answers at once), and the surrogate loaded or trained on a thread of this set's own (once);
+  // `done` is called when it is ready or failed.
+  bool surrogate_ready() const { return narx_ready_; }
+  bool ready(PlannerKind kind) const { return !planner_traits(kind).needs_surrogate || surrogate_ready(); }
   void prepare_in_background(std::function<void()> done);
   // 1 when the surrogate is loaded, 0..1 while it trains, -1 before.
   double surrogate_progress() const { return progress_.load(); }
@@ -59,7 +60,7 @@ class PlannerSet {
   PhysicsPlanner physics_;
   std::filesystem::path surrogate_path_;
   SurrogateLog log_;
-  NarxPlannerOptions narx_options_;
+  ShootingOptions shooting_;
   SurrogateRecipe recipe_;
   std::mutex narx_mutex_;  // one load or training at a time; planner() waits on it
   std::unique_ptr<NarxModel> surrogate_;

@@ -122,13 +122,20 @@ PlanCall plan_call_from(const PlanRequestMsg& m) {
     c.refusal = "unknown goal kind " + std::to_string(m.goal_kind) + " (GOAL_ORIENTATION = 0, a 3D goal; GOAL_GAZE = 1, a 2D goal)";
   each(m.durations_ms, [&](int32_t d) { r.durations_ms.push_back(d); });
   r.hold_ms = m.hold_ms;
+  auto set = [&](const std::string& name, double value) {
+    try {
+      r.weights.set(name, value);
+    } catch (const std::invalid_argument& e) {
+      if (c.refusal.empty()) c.refusal = e.what();
+    }
+  };
   each(m.weights, [&](const NamedMsg& n) {
     const std::string name = read_string(n.name);
-    if (const std::optional<CostTerm> t = cost_term_named(name)) r.weights.lambda[static_cast<int>(*t)] = n.value;
+    if (cost_term_named(name)) set(name, n.value);
     else if (c.refusal.empty()) c.refusal = "unknown cost term '" + name + "' (the terms are " + cost_term_names() + ")";
   });
-  if (m.has_beta) r.weights.beta = m.beta;
-  if (m.has_window) r.weights.window = m.window;
+  if (m.has_beta) set("beta", m.beta);
+  if (m.has_window) set("window", m.window);
   c.plant = read_string(m.plant);
   r.noise_seed = m.noise_seed;
   return c;

@@ -43,13 +43,13 @@ pyb::dict plan_with(PlannerSet& set, const std::string& planner, const pyb::hand
 }
 
 #define EYEPLANT_PLAN_ARGS                                                                                                       \
-  pyb::arg("goal_deg"), pyb::arg("from_deg") = std::vector<double>{0, 0}, pyb::arg("planner") = "linear", pyb::arg("weights") = pyb::none(), \
+  pyb::arg("goal_deg"), pyb::arg("from_deg") = std::vector<double>{0, 0}, pyb::arg("planner") = default_planner_name(), pyb::arg("weights") = pyb::none(), \
       pyb::arg("beta") = pyb::none(), pyb::arg("window") = pyb::none(), pyb::arg("durations") = pyb::none(), pyb::arg("hold_ms") = 150, \
       pyb::arg("goal") = "3d"
 
 const char* kPlanDoc =
     "Plan a saccade from from_deg to goal_deg ((azimuth, elevation), deg) and execute it on the physics.\n"
-    "planner: 'linear', 'narx' or 'physics'; weights: {term: weight} of the cost table (`eyeplant costs`); beta (1/ms) and window\n"
+    "planner: 'linear', 'narx' or 'physics' (default 'narx', as on the command line); weights: {term: weight} of the cost table (`eyeplant costs`); beta (1/ms) and window\n"
     "(samples) of 000 eqs. 20-21; durations: candidate D in ms; goal: '3d' (the orientation, zero torsion) or '2d' (the line of\n"
     "sight alone: the costs, the fixation cost among them, choose the end torsion). Returns the plan (status, duration_ms, costs, sweep,\n"
     "final_error_deg, ...) with commands (N, 6) and trajectory (arrays).";
@@ -62,14 +62,16 @@ void bind_planning(pyb::module_& m) {
              const std::string path = surrogate.is_none() ? std::string() : surrogate.cast<std::string>();
              const SurrogateRecipe r = SurrogateRecipe::named(recipe);
              pyb::gil_scoped_release free;
-             return std::make_unique<PlannerSet>(params, path, SurrogateLog{}, NarxPlannerOptions{}, r);
+             return std::make_unique<PlannerSet>(params, path, SurrogateLog{}, ShootingOptions{}, r);
            }),
            pyb::arg("plant") = pyb::none(), pyb::arg("surrogate") = pyb::none(), pyb::arg("recipe") = "default",
            "surrogate: a model file for narx, or None for the plant's cached one of `recipe` (trained on first use)")
-      .def("plan", &plan_with, pyb::arg("planner") = "linear", pyb::arg("goal_deg"), pyb::arg("from_deg") = std::vector<double>{0, 0},
+      .def("plan", &plan_with, pyb::arg("planner") = default_planner_name(), pyb::arg("goal_deg"), pyb::arg("from_deg") = std::vector<double>{0, 0},
            pyb::arg("weights") = pyb::none(), pyb::arg("beta") = pyb::none(), pyb::arg("window") = pyb::none(),
            pyb::arg("durations") = pyb::none(), pyb::arg("hold_ms") = 150, pyb::arg("goal") = "3d", kPlanDoc)
-      .def_property_readonly_static("names", [](const pyb::object&) { return PlannerSet::planner_names(); });
+      .def_property_readonly_static("names", [](const pyb::object&) { std::vector<std::string> names;
+        for (const PlannerTraits& p : kPlanners) names.emplace_back(p.name);
+        return names; });
 
   m.def(
       "plan",
@@ -162,14 +164,14 @@ void bind_planning(pyb::module_& m) {
           } else {
             PlannerSet set(s.plant, path);
             const Planner& p = set.planner(planner);
-            if (planner == "narx") s.provenance["surrogate_hash"] = surrogate_hash(set.surrogate());
+            if (needs_surrogate(planner)) s.provenance["surrogate_hash"] = surrogate_hash(set.surrogate());
             LocalSaccades saccades(p, set.model(), threads);
             summary = run_experiment(s, &saccades, local_physics(set.model()));
           }
         }
         return to_python(summary);
       },
-      pyb::arg("name"), pyb::arg("out"), pyb::arg("planner") = "linear", pyb::arg("seed") = 1, pyb::arg("plant") = pyb::none(),
+      pyb::arg("name"), pyb::arg("out"), pyb::arg("planner") = default_planner_name(), pyb::arg("seed") = 1, pyb::arg("plant") = pyb::none(),
       pyb::arg("surrogate") = pyb::none(), pyb::arg("weights") = pyb::none(), pyb::arg("beta") = pyb::none(), pyb::arg("window") = pyb::none(),
       pyb::arg("threads") = static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), pyb::arg("goal") = "3d",
       "Run an experiment of `eyeplant experiment` (experiment_names()) into out and return its summary (summary.json).");

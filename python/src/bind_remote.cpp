@@ -56,7 +56,7 @@ void bind_remote(pyb::module_& m) {
             d["server"] = answer.server_id;
             return d;
           },
-          pyb::arg("goal_deg"), pyb::arg("from_deg") = std::vector<double>{0, 0}, pyb::arg("planner") = "narx", pyb::arg("weights") = pyb::none(),
+          pyb::arg("goal_deg"), pyb::arg("from_deg") = std::vector<double>{0, 0}, pyb::arg("planner") = default_planner_name(), pyb::arg("weights") = pyb::none(),
           pyb::arg("beta") = pyb::none(), pyb::arg("window") = pyb::none(), pyb::arg("durations") = pyb::none(), pyb::arg("hold_ms") = 150,
           pyb::arg("goal") = "3d", pyb::arg("plant") = pyb::none(), "eyeplant.plan, answered by a server (plant: a configuration the request carries)")
       .def(
@@ -102,7 +102,7 @@ void bind_remote(pyb::module_& m) {
             }
             return to_python(summary);
           },
-          pyb::arg("experiment"), pyb::arg("out"), pyb::arg("planner") = "narx", pyb::arg("seed") = 1, pyb::arg("in_flight") = 16,
+          pyb::arg("experiment"), pyb::arg("out"), pyb::arg("planner") = default_planner_name(), pyb::arg("seed") = 1, pyb::arg("in_flight") = 16,
           pyb::arg("plant") = pyb::none(), pyb::arg("weights") = pyb::none(), pyb::arg("beta") = pyb::none(), pyb::arg("window") = pyb::none(),
           pyb::arg("goal") = "3d", "eyeplant.experiment through the servers (`eyeplant batch --experiment`), resumable in out");
 }

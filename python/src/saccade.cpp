@@ -28,7 +28,7 @@ ExperimentSetup experiment_setup(const std::string& name, const std::string& out
                   {"planner", planner}, {"from", "python"}, {"durations_ms", default_durations_ms()}, {"goal", goal}};
   if (const std::optional<PlannerKind> k = planner_kind(planner)) {
     s.provenance["weights"] = weights_to_json(s.base.weights.applied_to(default_weights(*k, s.plant.motor_noise.on(), s.base.goal_kind)));
-    s.provenance["duration_search"] = kDurationStrategyNames[static_cast<std::size_t>(default_duration_strategy(*k))];
+    s.provenance["duration_search"] = kDurationStrategyNames[static_cast<std::size_t>(planner_traits(*k).duration_strategy)];
   }
   return s;
 }

@@ -25,9 +25,7 @@
 #include "planners/basis_solve.hpp"
 #include "planners/linear/linear_qp.hpp"
 #include "planners/linear/linear_planner.hpp"
-#include "planners/narx/narx_objective.hpp"
 #include "planners/narx/narx_planner.hpp"
-#include "planners/physics/physics_objective.hpp"
 #include "planners/physics/physics_planner.hpp"
 #include "planners/saccade.hpp"
 #include "qp/box_qp.hpp"
@@ -60,7 +58,7 @@ Run run(const PlantModel& model, const Planner& planner) {
   return r;
 }
 
-Run run(const PlantModel& model, const NarxModel& net, const NarxPlannerOptions& o, const EquilibriumMap& map) {
+Run run(const PlantModel& model, const NarxModel& net, const ShootingOptions& o, const EquilibriumMap& map) {
   return run(model, NarxPlanner(model, net, o, &map));
 }
 
@@ -83,27 +81,29 @@ void profile(const PlantModel& model, const NarxModel& net, const PretensionSolv
   const Vec3 goal = rvec_from_az_el_deg(15.0, 10.0);
   const Vec6 u0 = pre.solve(Vec3::Zero()).u, ug = pre.solve(goal).u;
   const CostWeights wn = default_weights(PlannerKind::Narx), wp = default_weights(PlannerKind::Physics);
-  NarxRollout rollout(net.hidden, 1, 60);
-  NarxSaccadeProblem n;
-  n.net = &net;
+  const NarxDynamics narx(model, net);
+  const PhysicsDynamics physics(model);
+  const std::unique_ptr<RolloutData> nd = narx.create_data(60), pd = physics.create_data(200);
+  ShootingProblem n;
+  n.dynamics = &narx;
+  n.data = nd.get();
   n.w = &wn;
-  n.rollout = &rollout;
   n.set_duration(33, basis_size(99));
   n.setup.x_goal = stacked(goal, Vec3::Zero());
   n.setup.u_start = u0;
   n.setup.u_goal = ug;
-  PhysicsSaccadeProblem p;
-  p.model = &model;
+  ShootingProblem p;
+  p.dynamics = &physics;
+  p.data = pd.get();
   p.w = &wp;
   p.set_duration(99, basis_size(99));
-  p.x_start = PlantState::at_rest(Vec3::Zero()).to_vector();
   p.setup.x_goal = n.setup.x_goal;
   p.setup.u_start = u0;
   p.setup.u_goal = ug;
   Eigen::VectorXd mun = Eigen::VectorXd::Constant(kCables * n.phi.rows(), 2.0), gn(mun.size());
   Eigen::VectorXd mup = Eigen::VectorXd::Constant(kCables * p.phi.rows(), 2.0), gp(mup.size());
-  const double nr = mean_ms([&] { narx_saccade_costs(n, mun.data(), nullptr); }), ng = mean_ms([&] { narx_saccade_costs(n, mun.data(), gn.data()); });
-  const double pr = mean_ms([&] { physics_saccade_costs(p, mup.data(), nullptr); }), pg = mean_ms([&] { physics_saccade_costs(p, mup.data(), gp.data()); });
+  const double nr = mean_ms([&] { shooting_costs(n, mun.data(), nullptr); }), ng = mean_ms([&] { shooting_costs(n, mun.data(), gn.data()); });
+  const double pr = mean_ms([&] { shooting_costs(p, mup.data(), nullptr); }), pg = mean_ms([&] { shooting_costs(p, mup.data(), gp.data()); });
   // the rest of one candidate: its warm start (the linear route's QP, solved) and the optimizer around 15 evaluations
   const LinearSaccade lin = linearized_saccade(model, Vec3::Zero(), goal, u0, ug);
   const CostWeights wl = default_weights(PlannerKind::Linear);
@@ -117,12 +117,12 @@ void profile(const PlantModel& model, const NarxModel& net, const PretensionSolv
   const double solve = mean_ms([&] {
     Eigen::VectorXd mu = Eigen::VectorXd::Constant(mun.size(), 2.0);
     n.evaluations = 0;
-    solve_basis_weights(narx_saccade_objective, &n, model.params().ranges, how, 99, mu);
+    solve_basis_weights(shooting_objective, &n, model.params().ranges, how, 99, mu);
   });
   // the floor: multiply-adds of the two layers per step (hidden x 24 and 6 x hidden), twice over for the gradient
-  const int steps = static_cast<int>(n.x.size()) - 1, h = net.hidden;
+  const int steps = static_cast<int>(n.u.size()), h = net.hidden;
   const double flops = 2.0 * steps * (h * kNarxInputs + 6 * h);
-  const int np = static_cast<int>(p.x.size()) - 1;
+  const int np = static_cast<int>(p.u.size());
   std::printf("one evaluation of a 99 ms candidate and its window, one core:\n");
   std::printf("  surrogate: %d steps of 3 ms, rollout %.4f ms (%.2f Mflop of layers: %.1f Gflop/s), with BPTT gradient %.4f ms\n", steps, nr,
               flops * 1e-6, flops / (nr * 1e6), ng);
@@ -177,17 +177,17 @@ int main(int argc, char** argv) {
   }
   const PretensionSolver pretension(model);
   const EquilibriumMap map = EquilibriumMap::build(pretension);
-  NarxPlannerOptions seeds;
-  seeds.algorithm = NarxAlgorithm::Slsqp;
+  ShootingOptions seeds;
+  seeds.algorithm = BasisAlgorithm::Slsqp;
   seeds.finite_differences = true;
   seeds.max_evaluations = 15;
   seeds.linear_warm_start = false;  // the seeds started from the pretensions, not from the linear route
   seeds.duration_strategy = DurationStrategy::Sweep;
-  NarxPlannerOptions swept;  // this planner before 019: the seeds' 10 durations, then 2 refinements
+  ShootingOptions swept;  // this planner before 019: the seeds' 10 durations, then 2 refinements
   swept.duration_strategy = DurationStrategy::Sweep;
-  NarxPlannerOptions slsqp;
-  slsqp.algorithm = NarxAlgorithm::Slsqp;
-  NarxPlannerOptions no_warm;  // the previous duration's weights as the start, 60 evaluations
+  ShootingOptions slsqp;
+  slsqp.algorithm = BasisAlgorithm::Slsqp;
+  ShootingOptions no_warm;  // the previous duration's weights as the start, 60 evaluations
   no_warm.linear_warm_start = false;
   no_warm.max_evaluations = 60;
   const Run ours = run(model, net, {}, map), before = run(model, net, swept, map), cold = run(model, net, no_warm, map),
@@ -196,9 +196,9 @@ int main(int argc, char** argv) {
   // the same on two threads: a second core lent to solve the duration the search asks for next
   SpareThreads spare(2, 1);
   const SpareThreads::Busy busy = spare.busy();
-  NarxPlannerOptions lent;
+  ShootingOptions lent;
   lent.spare_threads = &spare;
-  PhysicsPlannerOptions physics_lent;
+  ShootingOptions physics_lent;
   physics_lent.spare_threads = &spare;
   const Run ours2 = run(model, net, lent, map), physics2 = run(model, PhysicsPlanner(model, physics_lent, &map));
   std::printf("planners, 24-target set, one core, per full plan (every duration tried), and p50 against the seeds' recipe:\n");

@@ -2,6 +2,8 @@
 // and an exact gradient (against central differences); overrides parse by name and refuse unknown terms.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <random>
 #include <set>
 
@@ -122,4 +124,32 @@ TEST(CostTable, OverridesParseByNameAndRefuseUnknownTerms) {
   CostWeights bad;
   bad.window = 0;
   EXPECT_NE(cost_weights_violation(bad).find("window"), std::string::npos);
+}
+
+// One setter for every weight given from outside: the validation's own sentence for a refused value, nothing set.
+TEST(CostTable, OverridesSetByNameWithTheValidationsRules) {
+  CostOverrides o;
+  o.set("energy", 0.5);
+  o.set("beta", 0.01);
+  o.set("window", 7);
+  EXPECT_EQ(o.lambda[static_cast<int>(CostTerm::Energy)], 0.5);
+  EXPECT_EQ(o.beta, 0.01);
+  EXPECT_EQ(o.window, 7);
+  CostWeights bad;
+  bad[CostTerm::Energy] = -1.0;
+  try {
+    o.set("energy", -1.0);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), cost_weights_violation(bad));
+  }
+  EXPECT_EQ(o.lambda[static_cast<int>(CostTerm::Energy)], 0.5);  // kept
+  EXPECT_THROW(o.set("beta", -0.1), std::invalid_argument);
+  EXPECT_THROW(o.set("beta", std::nan("")), std::invalid_argument);
+  EXPECT_THROW(o.set("window", 2.5), std::invalid_argument);
+  EXPECT_THROW(o.set("window", 0), std::invalid_argument);
+  EXPECT_THROW(o.set("window", kMaxWindow + 1), std::invalid_argument);
+  EXPECT_THROW(o.set("window", std::nan("")), std::invalid_argument);
+  EXPECT_THROW(o.set("jerk", 1.0), std::invalid_argument);
+  EXPECT_EQ(o.window, 7);
 }

@@ -9,8 +9,9 @@
 #include "planners/fixation.hpp"
 #include "planners/goal_torsion.hpp"
 #include "planners/linear/linear_planner.hpp"
-#include "planners/narx/narx_objective.hpp"
+#include "planners/narx/narx_dynamics.hpp"
 #include "planners/saccade.hpp"
+#include "planners/shooting/shooting_problem.hpp"
 #include "plant_helpers.hpp"
 #include "surrogate_helpers.hpp"
 
@@ -133,11 +134,12 @@ TEST(NarxObjective, GradientIsExactForA2DGoal) {
   const CostWeights w = default_weights(PlannerKind::Narx, false, GoalKind::Gaze);
   const PretensionSolver pre(model());
   const Vec3 goal = turned_about_gaze(rvec_from_az_el_deg(12.0, -6.0), 0.05);
-  NarxRollout rollout(net.hidden, 1, 60);
-  NarxSaccadeProblem p;
-  p.net = &net;
+  const NarxDynamics narx(model(), net);
+  const std::unique_ptr<RolloutData> data = narx.create_data(60);
+  ShootingProblem p;
+  p.dynamics = &narx;
+  p.data = data.get();
   p.w = &w;
-  p.rollout = &rollout;
   p.set_duration(30, basis_size(90));
   p.setup.x_goal = stacked(goal, Vec3::Zero());
   p.setup.u_start = pre.solve(Vec3::Zero()).u;
@@ -146,14 +148,14 @@ TEST(NarxObjective, GradientIsExactForA2DGoal) {
   const int n = static_cast<int>(kCables * p.phi.rows());
   Eigen::VectorXd mu(n), grad(n);
   for (int i = 0; i < n; ++i) mu(i) = 1.5 + 0.05 * (i % 7);
-  const Costs c = narx_saccade_costs(p, mu.data(), grad.data());
+  const Costs c = shooting_costs(p, mu.data(), grad.data());
   EXPECT_NEAR(c[CostTerm::Fixation], p.setup.u_goal.squaredNorm(), 1e-12);
   for (int i = 0; i < n; i += 5) {
     const double h = 1e-6;
     Eigen::VectorXd a = mu, b = mu;
     a(i) += h;
     b(i) -= h;
-    const double fd = (narx_saccade_costs(p, a.data(), nullptr).total - narx_saccade_costs(p, b.data(), nullptr).total) / (2 * h);
+    const double fd = (shooting_costs(p, a.data(), nullptr).total - shooting_costs(p, b.data(), nullptr).total) / (2 * h);
     EXPECT_NEAR(grad(i), fd, 1e-6 * (1.0 + std::abs(fd))) << "weight " << i;
   }
 }

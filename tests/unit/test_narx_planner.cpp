@@ -8,7 +8,6 @@
 #include "common/spare_threads.hpp"
 #include "planners/basis.hpp"
 #include "planners/duration_search.hpp"
-#include "planners/narx/narx_objective.hpp"
 #include "planners/narx/narx_planner.hpp"
 #include "planners/saccade.hpp"
 #include "pretension/pretension.hpp"
@@ -27,26 +26,26 @@ TEST(NarxObjective, GradientIsExact) {
   const CostWeights w = default_weights(PlannerKind::Narx);
   const PretensionSolver pre(model());
   const Vec3 goal = rvec_from_az_el_deg(12.0, -6.0);
-  NarxRollout rollout(net.hidden, 1, 60);
-  NarxSaccadeProblem p;
-  p.net = &net;
+  const NarxDynamics narx(model(), net);
+  const std::unique_ptr<RolloutData> data = narx.create_data(60);
+  ShootingProblem p;
+  p.dynamics = &narx;
+  p.data = data.get();
   p.w = &w;
-  p.rollout = &rollout;
   p.set_duration(30, basis_size(90));
-  p.x_start.setZero();
   p.setup.x_goal = stacked(goal, Vec3::Zero());
   p.setup.u_start = pre.solve(Vec3::Zero()).u;
   p.setup.u_goal = pre.solve(goal).u;
   const int n = static_cast<int>(kCables * p.phi.rows());
   Eigen::VectorXd mu(n), grad(n);
   for (int i = 0; i < n; ++i) mu(i) = 1.5 + 0.05 * (i % 7);
-  narx_saccade_costs(p, mu.data(), grad.data());
+  shooting_costs(p, mu.data(), grad.data());
   for (int i = 0; i < n; i += 5) {
     const double h = 1e-6;
     Eigen::VectorXd a = mu, b = mu;
     a(i) += h;
     b(i) -= h;
-    const double fd = (narx_saccade_costs(p, a.data(), nullptr).total - narx_saccade_costs(p, b.data(), nullptr).total) / (2 * h);
+    const double fd = (shooting_costs(p, a.data(), nullptr).total - shooting_costs(p, b.data(), nullptr).total) / (2 * h);
     EXPECT_NEAR(grad(i), fd, 1e-6 * (1.0 + std::abs(fd))) << "weight " << i;
   }
 }
@@ -87,7 +86,7 @@ TEST(NarxPlanner, PlansASaccadeThatWorksOnThePhysics) {
 // only while one is idle.
 TEST(NarxPlanner, DurationsSolvedAheadOnASpareCoreGiveTheSamePlan) {
   SpareThreads spare(2, 1);
-  NarxPlannerOptions two;
+  ShootingOptions two;
   two.spare_threads = &spare;
   const NarxPlanner one_core(model(), test::small_surrogate(model())), two_cores(model(), test::small_surrogate(model()), two);
   for (const auto& [az, el] : {std::pair{15.0, 10.0}, std::pair{-4.0, 2.0}, std::pair{-25.0, -20.0}, std::pair{8.0, 0.0}}) {

@@ -5,7 +5,6 @@
 #include "common/rotation.hpp"
 #include "linearize/rhs_jacobian.hpp"
 #include "planners/basis.hpp"
-#include "planners/physics/physics_objective.hpp"
 #include "planners/physics/physics_planner.hpp"
 #include "planners/saccade.hpp"
 #include "plant_helpers.hpp"
@@ -52,12 +51,14 @@ StateVec moving_state(const Vec3& r, const Vec3& w) {
 struct Problem {
   CostWeights w = default_weights(PlannerKind::Physics);
   PretensionSolver pre;
-  PhysicsSaccadeProblem p;
-  explicit Problem(const PlantModel& model, const Vec3& goal) : pre(model) {
-    p.model = &model;
+  PhysicsDynamics physics;
+  std::unique_ptr<RolloutData> data;
+  ShootingProblem p;
+  explicit Problem(const PlantModel& model, const Vec3& goal) : pre(model), physics(model), data(physics.create_data(60)) {
+    p.dynamics = &physics;
+    p.data = data.get();
     p.w = &w;
     p.set_duration(40, basis_size(40));
-    p.x_start = PlantState::at_rest(Vec3::Zero()).to_vector();
     p.setup.x_goal = stacked(goal, Vec3::Zero());
     p.setup.u_start = pre.solve(Vec3::Zero()).u;
     p.setup.u_goal = pre.solve(goal).u;
@@ -65,15 +66,15 @@ struct Problem {
 };
 
 // dJ/dmu by the adjoint against central differences of J, every third weight
-void expect_adjoint_gradient(PhysicsSaccadeProblem& p, const Eigen::VectorXd& mu, double tol) {
+void expect_adjoint_gradient(ShootingProblem& p, const Eigen::VectorXd& mu, double tol) {
   Eigen::VectorXd grad(mu.size());
-  physics_saccade_costs(p, mu.data(), grad.data());
+  shooting_costs(p, mu.data(), grad.data());
   for (Eigen::Index i = 0; i < mu.size(); i += 3) {
     const double h = 1e-6;
     Eigen::VectorXd a = mu, b = mu;
     a(i) += h;
     b(i) -= h;
-    const double fd = (physics_saccade_costs(p, a.data(), nullptr).total - physics_saccade_costs(p, b.data(), nullptr).total) / (2 * h);
+    const double fd = (shooting_costs(p, a.data(), nullptr).total - shooting_costs(p, b.data(), nullptr).total) / (2 * h);
     EXPECT_NEAR(grad(i), fd, tol * (std::abs(fd) + 1e-3 * grad.cwiseAbs().maxCoeff())) << "weight " << i;
   }
 }
@@ -111,11 +112,11 @@ TEST(PhysicsObjective, AdjointGradientHoldsThroughSlack) {
   mu.segment(LR * nb, nb).setConstant(5.0);  // LR pulls hard
   mu.segment(MR * nb, nb).setConstant(0.0);  // MR goes slack
   Eigen::VectorXd grad(n);
-  physics_saccade_costs(pr.p, mu.data(), grad.data());
+  shooting_costs(pr.p, mu.data(), grad.data());
   int slack = 0;
   PlantData d;
-  for (const StateVec& x : pr.p.x) {
-    pr.p.model->eval_cables(PlantState::from_vector(x).eye_in_head.toRotationMatrix(), mu.segment<6>(0), d);
+  for (const StateVec& x : PhysicsDynamics::states(*pr.data)) {
+    test::default_model().eval_cables(PlantState::from_vector(x).eye_in_head.toRotationMatrix(), mu.segment<6>(0), d);
     slack += d.slack_mask != 0;
   }
   EXPECT_GT(slack, 0);  // the plan does go slack
@@ -134,7 +135,7 @@ TEST(PhysicsPlanner, PlansASaccadeThePhysicsRunsAsPredicted) {
   EXPECT_EQ(s.plan.weights[CostTerm::Accuracy], default_weights(PlannerKind::Physics)[CostTerm::Accuracy]);
   // with a spare core solving durations ahead: the same plan, duration for duration
   SpareThreads spare(2, 1);
-  PhysicsPlannerOptions two;
+  ShootingOptions two;
   two.spare_threads = &spare;
   const SpareThreads::Busy busy = spare.busy();
   const Plan b = PhysicsPlanner(test::default_model(), two).plan(req);
@@ -142,4 +143,21 @@ TEST(PhysicsPlanner, PlansASaccadeThePhysicsRunsAsPredicted) {
   ASSERT_EQ(b.sweep.size(), s.plan.sweep.size());
   for (std::size_t i = 0; i < b.sweep.size(); ++i) EXPECT_EQ(b.sweep[i].costs.total, s.plan.sweep[i].costs.total);
   EXPECT_GE(spare.lent(), 1);
+}
+
+// The planner keeps its workspaces for the next plan (planners/shooting/shooting_planner.hpp): a workspace that held a
+// 2D goal's plan (its gaze residuals) and a longer candidate plans a 3D goal exactly as a fresh planner does.
+TEST(ShootingPlanner, AReusedWorkspacePlansAsAFreshOne) {
+  const PhysicsPlanner used(test::default_model());
+  PlanRequest two_d;
+  two_d.goal = rvec_from_az_el_deg(0.0, 14.0);
+  two_d.goal_kind = GoalKind::Gaze;
+  ASSERT_TRUE(used.plan(two_d).ok());
+  PlanRequest three_d;
+  three_d.goal = rvec_from_az_el_deg(6.0, -4.0);
+  const Plan a = used.plan(three_d), b = PhysicsPlanner(test::default_model()).plan(three_d);
+  ASSERT_TRUE(a.ok()) << a.message;
+  EXPECT_EQ(a.duration_ms, b.duration_ms);
+  EXPECT_EQ(a.costs.total, b.costs.total);
+  EXPECT_EQ(a.commands, b.commands);
 }

@@ -1,0 +1,26 @@
+// The NARX surrogate as the shooting planner's dynamics (002 S11, 000 eqs. 17-19): a rollout of 3 ms steps from the
+// resting history, and backpropagation through time for dJ/du (surrogate/rollout.hpp).
+#pragma once
+
+#include "planners/shooting/dynamics.hpp"
+#include "plant/plant_model.hpp"
+#include "surrogate/narx.hpp"
+
+namespace eyeplant {
+
+class NarxDynamics final : public ShootingDynamics {
+ public:
+  // The surrogate must belong to this plant (its plant hash): std::invalid_argument otherwise.
+  NarxDynamics(const PlantModel& model, const NarxModel& surrogate);
+  std::string_view name() const override { return "the surrogate"; }
+  int step_ms() const override { return net_.step_ms; }
+  std::unique_ptr<RolloutData> create_data(int max_steps) const override;
+  void forward(RolloutData& data, const Vec3& start, std::span<const Vec6> u, std::span<Vec6> y, bool keep) const override;
+  void backward(RolloutData& data, std::span<const Vec6> dy, std::span<Vec6> du) const override;
+  const NarxModel& surrogate() const { return net_; }
+
+ private:
+  const NarxModel& net_;
+};
+
+}  // namespace eyeplant

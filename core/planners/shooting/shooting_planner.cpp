@@ -1,0 +1,165 @@
+#include "planners/shooting/shooting_planner.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "common/rotation.hpp"
+#include "planners/basis.hpp"
+#include "planners/basis_solve.hpp"
+#include "planners/candidates_ahead.hpp"
+#include "planners/duration_search.hpp"
+#include "planners/linear/linear_qp.hpp"
+#include "planners/noise_sensitivity.hpp"
+#include "planners/plan_steps.hpp"
+
+namespace eyeplant {
+
+namespace {
+struct Candidate {
+  int steps = 0;
+  Eigen::MatrixXd phi;
+  Eigen::VectorXd mu;
+  Costs costs;
+  Vec6 predicted_end;  // the dynamics' y_{K+W}
+};
+
+// Weights for a basis of n functions, resampled from `from` (m functions per motor: the linear route's optimum, or a
+// neighbouring duration's solution), or without one a step from the start's to the goal's pretension: the same
+// relative position in the saccade keeps the same weight.
+Eigen::VectorXd initial_weights(const Eigen::VectorXd* from, int n, const Vec6& u_start, const Vec6& u_goal) {
+  const int m = from ? static_cast<int>(from->size()) / kCables : 0;
+  if (from && m == n) return from->cwiseMax(0.0);
+  Eigen::VectorXd mu(kCables * n);
+  for (int i = 0; i < n; ++i) {
+    const double s = n > 1 ? static_cast<double>(i) / (n - 1) : 1.0;
+    for (int c = 0; c < kCables; ++c) {
+      double v = s < 0.5 ? u_start(c) : u_goal(c);
+      if (from) {
+        const double pos = s * (m - 1);
+        const int a = std::min(static_cast<int>(pos), std::max(m - 2, 0));
+        const double f = m > 1 ? pos - a : 0.0;
+        v = (1.0 - f) * (*from)(c * m + a) + f * (*from)(c * m + std::min(a + 1, m - 1));
+      }
+      mu(c * n + i) = std::max(0.0, v);
+    }
+  }
+  return mu;
+}
+
+// The problem's saccade for this plan: everything but the duration (set per candidate).
+void begin_saccade(ShootingProblem& p, const ShootingDynamics& dynamics, RolloutData& data, const CostWeights& w, const PlanRequest& req,
+                   const Plan& res, bool finite_differences) {
+  p.dynamics = &dynamics;
+  p.data = &data;
+  p.w = &w;
+  p.start = req.start;
+  p.setup = CostSetup{};
+  p.setup.x_goal = stacked(req.goal, Vec3::Zero());
+  p.setup.u_start = res.rest_start;
+  p.setup.u_goal = res.rest_goal;
+  if (req.goal_kind == GoalKind::Gaze) p.setup.gaze = GazeGoal{gaze_line(req.goal), false, Quat::Identity(), 0.5};
+  p.finite_differences = finite_differences;
+}
+}  // namespace
+
+ShootingPlanner::ShootingPlanner(PlannerKind kind, const PlantModel& model, std::unique_ptr<const ShootingDynamics> dynamics,
+                                 ShootingOptions options, const EquilibriumMap* map)
+    : kind_(kind),
+      model_(model),
+      dynamics_(std::move(dynamics)),
+      options_(options),
+      pretension_(model, options.pretension),
+      map_(map),
+      workspaces_([this] {
+        auto ws = std::make_unique<Workspace>();
+        // the longest candidate the requests allow (1000 ms) and the widest window the cost table accepts
+        ws->data = dynamics_->create_data(1000 / dynamics_->step_ms() + kMaxWindow + 2);
+        return ws;
+      }) {}
+
+Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  Plan res;
+  if (!prepare_saccade(model_, pretension_, map_, kind_, req, res)) return res;
+  const CostWeights& w = res.weights;
+  const int step = dynamics_->step_ms();
+  std::vector<int> durations = candidate_durations_ms(req.durations_ms);
+  std::sort(durations.begin(), durations.end());
+  // The warm start is the linear route's optimum at its default weights; when the plan weighs the motor noise, of
+  // its expected accuracy over the same window in ms (15 evaluations from a noise-unaware start stay near that
+  // start's symmetric profile: docs/motor-noise.md).
+  const bool noisy = model_.params().motor_noise.on() && w[CostTerm::ExpectedAccuracy] > 0.0;
+  CostWeights linear_weights = default_weights(PlannerKind::Linear, noisy);
+  if (noisy) linear_weights.window = w.window * step;
+  LinearSaccade linear{};
+  if (options_.linear_warm_start) linear = linearized_saccade(model_, req.start, req.goal, res.rest_start, res.rest_goal);
+  std::optional<NoisePropagation> noise;  // the motor noise's effect in the dynamics' units (r, w) at the goal
+  if (noisy) noise = noise_propagation(model_, req.goal, res.rest_goal, res.rest_start, step, rvec_units_at(req.goal));
+  // One workspace here and one for a candidate solved ahead on a spare core, borrowed when first used.
+  std::array<WorkspacePool<Workspace>::Lease, 2> leases;
+  auto workspace = [&](int slot) -> Workspace& {
+    if (!leases[slot]) {
+      leases[slot] = workspaces_.acquire();
+      begin_saccade(leases[slot]->problem, *dynamics_, *leases[slot]->data, w, req, res, options_.finite_differences);
+    }
+    return *leases[slot];
+  };
+  std::optional<Eigen::VectorXd> previous;  // the start of the next candidate without the linear warm start
+  const BasisSolve how{options_.algorithm == BasisAlgorithm::Slsqp ? NLOPT_LD_SLSQP : NLOPT_LD_LBFGS, options_.max_evaluations,
+                       options_.ftol_rel};
+  auto solve_in = [&](int d, int slot) -> Solved<Candidate> {  // d: a whole number of the dynamics' steps, in ms
+    Workspace& ws = workspace(slot);
+    ShootingProblem& p = ws.problem;
+    Candidate c;
+    c.steps = std::max(3, d / step);
+    const int n = basis_size(c.steps * step);
+    p.set_duration(c.steps, n);
+    if (noise) p.setup.noise = noise_sensitivity(*noise, c.steps, w.window);
+    c.phi = p.phi;
+    p.evaluations = 0;
+    if (options_.linear_warm_start) {
+      // the linear route's optimum for this duration (a QP, ~0.1 ms), resampled onto this basis
+      const LinearQp qp = assemble_linear_qp(linear, linear_weights, c.steps * step);
+      Eigen::VectorXd seed = Eigen::VectorXd::Zero(qp.g.size());
+      ws.box_qp.solve(qp.h, qp.g, Eigen::VectorXd::Zero(qp.g.size()), seed);
+      c.mu = initial_weights(&seed, n, res.rest_start, res.rest_goal);
+    } else {
+      c.mu = initial_weights(previous ? &*previous : nullptr, n, res.rest_start, res.rest_goal);
+    }
+    if (std::string failure = solve_basis_weights(shooting_objective, &p, model_.params().ranges, how, d, c.mu); !failure.empty())
+      return {std::nullopt, failure};
+    c.costs = shooting_costs(p, c.mu.data(), nullptr);
+    if (!std::isfinite(c.costs.total))
+      return {std::nullopt, std::string(dynamics_->name()) + " left the range at D = " + std::to_string(d) + " ms"};
+    c.predicted_end = p.y.back();
+    if (!options_.linear_warm_start) previous = c.mu;
+    return {c, {}};
+  };
+  // Solving ahead needs candidates that do not depend on the order they are solved in: the linear warm start.
+  CandidatesAhead<Candidate, decltype(solve_in)> ahead(options_.linear_warm_start ? options_.spare_threads : nullptr, solve_in);
+  std::string failure;
+  const DurationStrategy strategy = options_.duration_strategy.value_or(planner_traits(kind_).duration_strategy);
+  std::optional<Candidate> best = search_duration_ahead(
+      durations, ahead, [&](int, const Candidate& c) { res.sweep.push_back({c.steps * step, c.costs}); },
+      duration_search_for(strategy, req.durations_ms, step), failure);
+  if (!best) {
+    res.status = PlanStatus::SolverFailed;
+    res.message = failure.empty() ? "no candidate duration could be solved" : failure;
+    return res;
+  }
+  res.duration_ms = best->steps * step;
+  res.costs = best->costs;
+  // The physics gets each command held over its step, then the goal's pretension.
+  for (int k = 0; k <= best->steps; ++k)
+    res.commands.insert(res.commands.end(), static_cast<std::size_t>(step), basis_command(best->phi, best->mu.data(), k));
+  res.commands.insert(res.commands.end(), static_cast<std::size_t>(req.hold_ms), res.rest_goal);
+  res.predicted_end = best->predicted_end.head<3>();
+  res.predicted_at = static_cast<std::size_t>((best->steps + w.window) * step);
+  res.plan_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace eyeplant

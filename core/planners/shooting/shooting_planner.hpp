@@ -1,0 +1,67 @@
+// The nonlinear route (000 sections VI-B and VII-B, Alg. 1-2; 002 eqs. S6-S10), written once over its dynamics:
+// the commands on the normalized Gaussian basis (000 eqs. 24-27), the cost table's terms with their exact gradient
+// through the dynamics' backward pass (shooting_problem.hpp), an NLopt algorithm per candidate duration from the
+// linear route's optimum, and the outer loop over D (duration_search.hpp). narx is this planner over the surrogate
+// (planners/narx/), physics over the plant itself (planners/physics/). Its default weights are the cost table's
+// column of its kind.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "common/spare_threads.hpp"
+#include "common/workspace_pool.hpp"
+#include "planners/planner.hpp"
+#include "planners/shooting/shooting_problem.hpp"
+#include "pretension/equilibrium_map.hpp"
+#include "qp/box_qp.hpp"
+
+namespace eyeplant {
+
+enum class BasisAlgorithm { Lbfgs, Slsqp };
+
+struct ShootingOptions {
+  BasisAlgorithm algorithm = BasisAlgorithm::Lbfgs;
+  bool finite_differences = false;  // forward-difference gradients, as the seeds' fmincon did (benchmark only)
+  // Each duration starts from the linear route's optimum for it (a QP of ~0.1 ms, resampled onto the basis); from
+  // there 15 evaluations reach errors at most 0.21 deg on the 24 targets with narx, where a warm start from the
+  // previous duration needed 60 (docs/model.md "Nonlinear planner").
+  bool linear_warm_start = true;
+  int max_evaluations = 15;  // objective evaluations per duration
+  double ftol_rel = 1e-6;
+  // The outer loop's candidates; empty: the planner's own (planner_kind.hpp). Refined on the dynamics' grid either way.
+  std::optional<DurationStrategy> duration_strategy;
+  // Cores the plan may borrow to solve the duration the search will probably ask for next (none: one core).
+  SpareThreads* spare_threads = nullptr;
+  PretensionOptions pretension;
+};
+
+class ShootingPlanner : public Planner {
+ public:
+  // `map` (optional, not owned) warm-starts the pretension solves.
+  ShootingPlanner(PlannerKind kind, const PlantModel& model, std::unique_ptr<const ShootingDynamics> dynamics,
+                  ShootingOptions options = {}, const EquilibriumMap* map = nullptr);
+  PlannerKind kind() const override { return kind_; }
+  Plan plan_at(const PlanRequest& request) const override;
+  const PretensionSolver& pretension() const override { return pretension_; }
+  const EquilibriumMap* equilibrium_map() const override { return map_; }
+  const ShootingOptions& options() const { return options_; }
+  const ShootingDynamics& dynamics() const { return *dynamics_; }
+
+ private:
+  // One candidate's workspace: the rollout's data, the problem and the warm start's QP solver.
+  struct Workspace {
+    std::unique_ptr<RolloutData> data;
+    ShootingProblem problem;
+    BoxQp box_qp;
+  };
+  PlannerKind kind_;
+  const PlantModel& model_;
+  std::unique_ptr<const ShootingDynamics> dynamics_;
+  ShootingOptions options_;
+  PretensionSolver pretension_;
+  const EquilibriumMap* map_;
+  mutable WorkspacePool<Workspace> workspaces_;  // one per plan under way (and per candidate solved ahead)
+};
+
+}  // namespace eyeplant
