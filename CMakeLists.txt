@@ -64,6 +64,23 @@ foreach(f loopback.xml multihost.xml)
   configure_file(deploy/dds/${f} ${CMAKE_BINARY_DIR}/share/eyeplant/dds/${f} COPYONLY)
 endforeach()
 
+# eyeplant_folder_uses(TARGET FOLDER USES...): the folders above core/ link their target to what they may include (core
+# layers by name, and the libraries wire, remote, bridge and view) and declare it, for Layers.IncludesFollowTheLayers.
+function(eyeplant_folder_uses target folder)
+  set(libs)
+  foreach(u IN LISTS ARGN)
+    list(APPEND libs eyeplant_${u})
+  endforeach()
+  get_target_property(type ${target} TYPE)
+  if(type STREQUAL "STATIC_LIBRARY")
+    target_link_libraries(${target} PUBLIC ${libs})
+  else()
+    target_link_libraries(${target} PRIVATE ${libs})
+  endif()
+  string(JOIN "," uses ${ARGN})
+  set_property(GLOBAL APPEND PROPERTY EYEPLANT_FOLDERS "${folder}:${target}:${uses}")
+endfunction()
+
 include(GNUInstallDirs)
 add_subdirectory(core)
 add_subdirectory(idl)

@@ -1,7 +1,8 @@
 # The `eyeplant` command-line tool: local science commands and the DDS clients (plan --remote, step, batch).
 add_library(eyeplant_remote STATIC remote/remote_client.cpp remote/remote_saccades.cpp)
 target_include_directories(eyeplant_remote PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/eyeplant>)
-target_link_libraries(eyeplant_remote PUBLIC eyeplant_wire eyeplant_experiments PRIVATE $<BUILD_INTERFACE:eyeplant_warnings> spdlog::spdlog)
+target_link_libraries(eyeplant_remote PRIVATE $<BUILD_INTERFACE:eyeplant_warnings> spdlog::spdlog)
+eyeplant_folder_uses(eyeplant_remote client/remote wire experiments)
 # installed as eyeplant::client (find_package(eyeplant))
 set_target_properties(eyeplant_remote PROPERTIES EXPORT_NAME client)
 install(TARGETS eyeplant_remote EXPORT eyeplantTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
@@ -19,7 +20,8 @@ add_library(eyeplant_bridge STATIC
   bridge/robot_run.cpp
 )
 target_include_directories(eyeplant_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(eyeplant_bridge PUBLIC eyeplant_wire eyeplant_core PRIVATE eyeplant_warnings spdlog::spdlog)
+target_link_libraries(eyeplant_bridge PRIVATE eyeplant_warnings spdlog::spdlog)
+eyeplant_folder_uses(eyeplant_bridge client/bridge wire robot planners)
 
 # The 3D view's server (Boost.Beast: HTTP and WebSocket on 127.0.0.1) and its live DDS feed; the page's files lie in
 # share/eyeplant/view beside the program (as installed), three.js is Debian's libjs-three.
@@ -30,7 +32,8 @@ if(NOT EYEPLANT_THREE_JS)
 endif()
 add_library(eyeplant_view STATIC view/view_server.cpp view/live_feed.cpp)
 target_include_directories(eyeplant_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(eyeplant_view PUBLIC eyeplant_wire eyeplant_io Boost::headers PRIVATE eyeplant_warnings spdlog::spdlog Threads::Threads)
+target_link_libraries(eyeplant_view PUBLIC Boost::headers PRIVATE eyeplant_warnings spdlog::spdlog Threads::Threads)
+eyeplant_folder_uses(eyeplant_view client/view wire io)
 foreach(f index.html view.js view.css)
   configure_file(view/web/${f} ${CMAKE_BINARY_DIR}/share/eyeplant/view/${f} COPYONLY)
   install(FILES view/web/${f} DESTINATION ${CMAKE_INSTALL_DATADIR}/eyeplant/view COMPONENT runtime)
@@ -55,5 +58,6 @@ add_executable(eyeplant
   cmd_sweep.cpp
   cmd_view.cpp
 )
-target_link_libraries(eyeplant PRIVATE eyeplant_core eyeplant_remote eyeplant_bridge eyeplant_view eyeplant_warnings CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(eyeplant PRIVATE eyeplant_warnings CLI11::CLI11 spdlog::spdlog)
+eyeplant_folder_uses(eyeplant client wire remote bridge view experiments robot)
 target_compile_definitions(eyeplant PRIVATE EYEPLANT_THREE_JS="${EYEPLANT_THREE_JS}")

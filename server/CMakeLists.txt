@@ -10,7 +10,8 @@ add_library(eyeplant_service STATIC
   service_manager.cpp
 )
 target_include_directories(eyeplant_service PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(eyeplant_service PUBLIC eyeplant_wire eyeplant_planners PRIVATE eyeplant_warnings spdlog::spdlog PkgConfig::LIBSYSTEMD)
+target_link_libraries(eyeplant_service PRIVATE eyeplant_warnings spdlog::spdlog PkgConfig::LIBSYSTEMD)
+eyeplant_folder_uses(eyeplant_service server wire planners)
 
 add_executable(eyeplant-server main.cpp)
 target_link_libraries(eyeplant-server PRIVATE eyeplant_service eyeplant_warnings CLI11::CLI11 spdlog::spdlog)
