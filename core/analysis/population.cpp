@@ -10,6 +10,7 @@
 
 #include "analysis/cross_coupling.hpp"
 #include "analysis/direction.hpp"
+#include "analysis/main_sequence.hpp"
 #include "analysis/regression.hpp"
 
 namespace eyeplant {
@@ -96,21 +97,18 @@ nlohmann::json accuracy(const std::vector<SaccadeRecord>& saccades) {
           {"error_sd_deg", {{"azimuth", sd(err_h)}, {"elevation", sd(err_v)}}}, {"relative_error", mean(rel)}};
 }
 
-// eq. 7 on the velocity-threshold durations (Vpk D with D in s) and the saturation m / f (eq. 8); the fit itself
-// for the cross-coupling models
+// eq. 7 on the velocity-threshold durations and the saturation m / f (eq. 8); the fit itself for the cross-coupling
+// models. No saturation where the duration does not grow with the amplitude: null in JSON (NaN in MAT, an empty CSV
+// cell), never a 0 that reads as a measured speed.
 nlohmann::json main_sequence(const std::vector<SaccadeMeasures>& m, MainSequence& fit) {
-  std::vector<double> r, d, vd;
-  for (const SaccadeMeasures& x : m)
-    if (x.amplitude_deg > 1.0) {
-      r.push_back(x.amplitude_deg);
-      d.push_back(x.duration_ms);
-      vd.push_back(x.peak_velocity_deg_s * x.duration_ms * 1e-3);
-    }
-  const LineFit df = fit_line(r, d), vf = fit_line(r, vd);
+  std::vector<MainSequencePoint> points;
+  for (const SaccadeMeasures& x : m) points.push_back({x.amplitude_deg, x.duration_ms, x.peak_velocity_deg_s});
+  const MainSequenceFit f = fit_main_sequence(points);
+  const LineFit &df = f.duration_ms, &vf = f.vpk_times_d_deg;
   fit = {df.a * 1e-3, df.b * 1e-3, vf.a, vf.b};
   return {{"duration_ms", line(df, "e", "f")},
           {"vpk_times_d_deg", line(vf, "k", "m")},
-          {"saturation_deg_s", df.b > 0 ? vf.b / (df.b * 1e-3) : 0.0}};
+          {"saturation_deg_s", f.saturation_deg_s ? nlohmann::json(*f.saturation_deg_s) : nlohmann::json()}};
 }
 
 // time to peak velocity against amplitude, and its share of the duration, overall and in 5 deg bins centred on
@@ -244,7 +242,8 @@ nlohmann::json compare_with_seeds(const nlohmann::json& s, const std::string& pa
     }
   row("relative error", s["accuracy"]["relative_error"], 0.12, "", "000 Table IV, nonlinear planner");
   row("Vpk D slope m (eq. 7)", s["main_sequence"]["vpk_times_d_deg"]["m"], zero ? 1.448 : 1.583, "", "001 eq. 7, " + column);
-  row("saturation m / f (eq. 8)", s["main_sequence"]["saturation_deg_s"], zero ? 413.0 : 494.0, "deg/s", "001 eq. 8, " + column);
+  if (s["main_sequence"]["saturation_deg_s"].is_number())
+    row("saturation m / f (eq. 8)", s["main_sequence"]["saturation_deg_s"], zero ? 413.0 : 494.0, "deg/s", "001 eq. 8, " + column);
   row("Listing's plane width (eq. 11)", s["listing_plane"]["width_deg"], zero ? 0.3 : 0.86, "deg", "001 eq. 11, " + column);
   row("Listing's plane tilt, xy", s["listing_plane"]["tilt_xy_deg"], -6.6, "deg", "001 eq. 11 (a = -0.116), continuous");
   if (!zero)  // 001 reports the straight fraction of the chained saccades only

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "analysis/regression.hpp"
+#include "analysis/main_sequence.hpp"
 #include "analysis/saccade_measures.hpp"
 #include "integrate/integrator.hpp"
 #include "planners/noise_sensitivity.hpp"
@@ -127,17 +127,14 @@ json sensitivity_by_lag(const PlantModel& model, const Saccade& s, const Goal& g
   return out;
 }
 
-// Vpk D = k + m R and D = e + f R over a set of profiles (001 eq. 7).
+// Vpk D = k + m R and D = e + f R over a set of profiles (001 eq. 7, analysis/main_sequence.hpp).
 json main_sequence(const json& profiles) {
-  std::vector<double> r, d, vd;
-  for (const json& p : profiles) {
-    if (!p["ok"].get<bool>()) continue;
-    r.push_back(p["amplitude_deg"]);
-    d.push_back(p["duration_ms"]);
-    vd.push_back(p["peak_velocity_deg_s"].get<double>() * p["duration_ms"].get<double>() * 1e-3);
-  }
-  const LineFit df = fit_line(r, d), vf = fit_line(r, vd);
-  return {{"duration_e_ms", df.a}, {"duration_f_ms_per_deg", df.b}, {"vpk_d_k", vf.a}, {"vpk_d_m", vf.b}, {"vpk_d_r2", vf.r2}};
+  std::vector<MainSequencePoint> points;
+  for (const json& p : profiles)
+    if (p["ok"].get<bool>()) points.push_back({p["amplitude_deg"], p["duration_ms"], p["peak_velocity_deg_s"]});
+  const MainSequenceFit f = fit_main_sequence(points);
+  return {{"duration_e_ms", f.duration_ms.a}, {"duration_f_ms_per_deg", f.duration_ms.b}, {"vpk_d_k", f.vpk_times_d_deg.a},
+          {"vpk_d_m", f.vpk_times_d_deg.b}, {"vpk_d_r2", f.vpk_times_d_deg.r2}};
 }
 }  // namespace
 

@@ -7,6 +7,7 @@
 
 #include "analysis/cross_coupling.hpp"
 #include "analysis/direction.hpp"
+#include "analysis/main_sequence.hpp"
 #include "analysis/population.hpp"
 #include "analysis/regression.hpp"
 #include "analysis/velocity_filter.hpp"
@@ -328,4 +329,26 @@ TEST(ListingPlane, PrimaryPositionIsTheOneTheOrientationsObey) {
   const std::array<double, 2> pp = primary_position_deg(fit.alpha, fit.beta);
   EXPECT_NEAR(pp[0], 12.0, 1e-6);
   EXPECT_NEAR(pp[1], -7.0, 1e-6);
+}
+
+// 001 eq. 7 written once: saccades on an exact main sequence give it back, those of 1 deg or less are left out, and a
+// duration that does not grow with the amplitude has no saturation (eq. 8), not a zero.
+TEST(MainSequence, FitRecoversTheLinesAndHasNoSaturationWithoutAGrowingDuration) {
+  const double e = 21.0, f = 2.2, k = 0.3, m = 1.45;  // D = e + f R ms, Vpk D = k + m R deg
+  std::vector<MainSequencePoint> p;
+  for (double r = 2.0; r <= 30.0; r += 4.0) {
+    const double d = e + f * r;
+    p.push_back({r, d, (k + m * r) / (d * 1e-3)});
+  }
+  p.push_back({0.5, 90.0, 5.0});  // a microsaccade off the line: left out
+  const MainSequenceFit fit = fit_main_sequence(p);
+  EXPECT_NEAR(fit.duration_ms.a, e, 1e-9);
+  EXPECT_NEAR(fit.duration_ms.b, f, 1e-9);
+  EXPECT_NEAR(fit.vpk_times_d_deg.a, k, 1e-9);
+  EXPECT_NEAR(fit.vpk_times_d_deg.b, m, 1e-9);
+  EXPECT_EQ(fit.duration_ms.n, 8);
+  ASSERT_TRUE(fit.saturation_deg_s);
+  EXPECT_NEAR(*fit.saturation_deg_s, m / (f * 1e-3), 1e-6);
+  for (MainSequencePoint& x : p) x.duration_ms = 60.0;  // the same duration at every amplitude
+  EXPECT_FALSE(fit_main_sequence(p).saturation_deg_s);
 }
