@@ -27,7 +27,7 @@ function(eyeplant_require pkg debian)
   find_package(${pkg} ${ARGN} QUIET)
   if(NOT ${pkg}_FOUND)
     message(FATAL_ERROR "eyeplant needs ${pkg}: install the Debian package '${debian}' "
-                        "(or run deploy/install-deps.sh, which installs every dependency).")
+                        "(or run deploy/install-deps.sh, which installs every build and run dependency).")
   endif()
 endfunction()
 
@@ -51,11 +51,11 @@ if(PkgConfig_FOUND)
 endif()
 if(NOT LIBSYSTEMD_FOUND)
   message(FATAL_ERROR "eyeplant needs libsystemd (sd_notify): install the Debian package 'libsystemd-dev' "
-                      "(or run deploy/install-deps.sh, which installs every dependency).")
+                      "(or run deploy/install-deps.sh, which installs every build and run dependency).")
 endif()
 if(NOT MATIO_FOUND)
   message(FATAL_ERROR "eyeplant needs libmatio: install the Debian packages 'libmatio-dev pkg-config' "
-                      "(or run deploy/install-deps.sh, which installs every dependency).")
+                      "(or run deploy/install-deps.sh, which installs every build and run dependency).")
 endif()
 
 # The shipped data, laid out in the build tree as it is installed (<prefix>/share/eyeplant beside <prefix>/bin),
@@ -104,6 +104,10 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3, python3-numpy, gnuplot-nox, libjs-three")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
+# The package is this build tree's objects, of its one instruction-set level: cpack says so when that level is above
+# the baseline (auto on a v3 host), as configuring does, instead of shipping a v3 .deb silently.
+configure_file(cmake/cpack_isa_notice.cmake.in ${CMAKE_BINARY_DIR}/cpack_isa_notice.cmake @ONLY)
+set(CPACK_PRE_BUILD_SCRIPTS ${CMAKE_BINARY_DIR}/cpack_isa_notice.cmake)
 include(CPack)
 
 if(EYEPLANT_BUILD_TESTS)

@@ -1,6 +1,9 @@
 #include "cli_common.hpp"
 
+#include <pthread.h>
+
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -8,6 +11,8 @@
 #include <sstream>
 
 #include "common/version.hpp"
+#include "io/saccade_table.hpp"
+#include "report/gnuplot.hpp"
 #include "io/plan_json.hpp"
 #include "planners/duration_search.hpp"
 #include "plant/plant_config.hpp"
@@ -111,7 +116,10 @@ void within_goal_range(double az, double el, const RangeParams& ranges, const st
 }  // namespace
 
 void add_plan_options(CLI::App& cmd, PlanOptions& o) {
-  cmd.add_option("--durations", o.durations, "candidate durations in ms, e.g. 30,50,70 (default 30:20:210)");
+  cmd.add_option("--durations", o.durations,
+                 "exactly these candidate durations in ms, e.g. 30,50,70, unrefined (default: each planner's own search over 30-210 ms, "
+                 "refined on its grid: linear sweeps 30:20:210, narx and physics bracket the minimum from " +
+                     std::to_string(kBracketStartMs) + " and " + std::to_string(kBracketStartMs + kBracketStepMs) + " ms)");
   cmd.add_option("--hold-ms", o.hold_ms, "fixation after the saccade in the executed commands (100-2000 ms)")->capture_default_str();
   cmd.add_option("--goal", o.goal,
                  "goal kind: 3d (the orientation, zero torsion) or 2d (the line of sight alone; the costs, the fixation cost among them, "
@@ -203,4 +211,80 @@ const CLI::Validator& positive() {
   static const CLI::Validator v = number_check(true);
   return v;
 }
+namespace {
+sigset_t interrupt_signals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  return set;
+}
+}  // namespace
+
+InterruptReport::InterruptReport(std::function<std::string()> kept) : kept_(std::move(kept)) {
+  const sigset_t set = interrupt_signals();
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+  waiter_ = std::thread([this, set] {
+    int sig = 0;
+    // the destructor wakes this thread alone with a SIGTERM of its own, after the run is over
+    if (sigwait(&set, &sig) != 0 || over_) return;
+    stop_drawing();  // a figure half drawn is removed, not left broken
+    std::fflush(stdout);
+    std::fprintf(stderr, "\ninterrupted (%s): %s\n", sig == SIGINT ? "SIGINT" : "SIGTERM", kept_().c_str());
+    std::fflush(stderr);
+    std::_Exit(130);
+  });
+}
+
+InterruptReport::~InterruptReport() {
+  over_ = true;  // the run is over: a signal from here on only wakes the waiter
+  pthread_kill(waiter_.native_handle(), SIGTERM);
+  waiter_.join();
+  const sigset_t set = interrupt_signals();
+  pthread_sigmask(SIG_UNBLOCK, &set, nullptr);
+}
+
+std::string kept_in(const std::filesystem::path& dir, std::size_t total, const std::string& command) {
+  std::size_t done = 0;
+  try {
+    if (std::filesystem::exists(dir / "saccades.csv")) done = read_saccade_table(dir).size();
+  } catch (const std::exception&) {
+  }
+  return std::to_string(done) + " of " + std::to_string(total) + " saccades are kept in " + dir.string() +
+         " (saccades.csv, trajectories/); run `" + command + "` again to resume (--restart starts over)";
+}
+
+std::string ProgressClock::counter(std::size_t done) const {
+  return "[" + std::to_string(done) + (total_ > 0 ? "/" + std::to_string(total_) : std::string()) + "]";
+}
+
+std::string ProgressClock::left(std::size_t done, std::size_t new_done) const {
+  if (total_ == 0) return "count of plans not known ahead";
+  if (done >= total_) return "done";
+  if (new_done == 0) return "time left not known yet";
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double left = s / static_cast<double>(new_done) * static_cast<double>(total_ - done);
+  char text[48];
+  if (left < 90.0)
+    std::snprintf(text, sizeof text, "about %.0f s left", std::ceil(left));
+  else
+    std::snprintf(text, sizeof text, "about %.0f min left", std::ceil(left / 60.0));
+  return text;
+}
+
+void say_resumed(std::size_t done, std::size_t total, const std::string& dir) {
+  if (done == 0) return;
+  if (done >= total)
+    std::printf("%s is finished: all %zu saccades were done by an earlier run (--restart does them again); analysing them\n", dir.c_str(), total);
+  else
+    std::printf("resuming: %zu of %zu already done in %s\n", done, total, dir.c_str());
+  std::fflush(stdout);
+}
+
+void add_restart_flag(CLI::App& cmd, bool& restart) {
+  cmd.add_flag("--restart", restart,
+               "start over: remove the results a run left in the output directory (saccades.csv, trajectories/, summary.json, "
+               "results.mat, figures/) instead of resuming it; needed when the folder was made with other options");
+}
+
 }  // namespace eyeplant::cli

@@ -2,9 +2,14 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include "common/types.hpp"
 #include "planners/planner.hpp"
@@ -70,5 +75,42 @@ PlanRequest plan_base(const PlanOptions& o);
 // the request's changes), the plant's configuration and hash, the surrogate's hash, the seed, the durations.
 nlohmann::json provenance(const PlantParams& plant, const std::string& planner, const std::string& surrogate_hash, unsigned seed,
                           const PlanRequest& base);
+
+// An interrupt (SIGINT, SIGTERM) of a long run: from construction on, the signals wait for a thread of their own
+// (threads started later inherit the blocked mask), which prints kept() -- what the run's folder keeps and how to
+// resume -- and ends the process with status 130. Everything a run writes is complete when written (rows, then
+// renamed trajectories and figures), so stopping at any point keeps what was done. Construct it before any thread.
+class InterruptReport {
+ public:
+  explicit InterruptReport(std::function<std::string()> kept);
+  ~InterruptReport();
+  InterruptReport(const InterruptReport&) = delete;
+  InterruptReport& operator=(const InterruptReport&) = delete;
+
+ private:
+  std::function<std::string()> kept_;
+  std::atomic<bool> over_{false};
+  std::thread waiter_;
+};
+// The sentence of an interrupted saccade run in DIR: how many of `total` saccades saccades.csv keeps, and to resume.
+std::string kept_in(const std::filesystem::path& dir, std::size_t total, const std::string& command);
+
+// "[n/N]" and the time left, from the rate of the saccades done since start() (earlier runs' ones not counted).
+class ProgressClock {
+ public:
+  explicit ProgressClock(std::size_t total) : total_(total), start_(std::chrono::steady_clock::now()) {}
+  // The n-th done (resumed ones included), new_ of them in this run: "[n/N] ... about 12 s left" parts.
+  std::string counter(std::size_t done) const;
+  std::string left(std::size_t done, std::size_t new_done) const;
+
+ private:
+  std::size_t total_;
+  std::chrono::steady_clock::time_point start_;
+};
+// "resuming: N of M already done in DIR" (nothing when N is 0); "DIR is finished" when N is M.
+void say_resumed(std::size_t done, std::size_t total, const std::string& dir);
+
+// --restart: start a folder's run over instead of resuming it.
+void add_restart_flag(CLI::App& cmd, bool& restart);
 
 }  // namespace eyeplant::cli

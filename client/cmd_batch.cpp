@@ -23,6 +23,7 @@ struct BatchCmd {
   std::string experiment, goals, out, planner = "narx", config;
   unsigned seed = 1;
   int in_flight = 8;
+  bool restart = false;
   PlanOptions plan;
   client::RemoteOptions dds;
 };
@@ -36,20 +37,19 @@ double percentile(std::vector<double> v, double p) {
 // Per-saccade lines as replies arrive, and the batch's own figures for summary.json.
 struct Tally {
   std::size_t total = 0, done = 0, resumed = 0;
-  bool said_resumed = false;
+  ProgressClock clock{0};
   std::vector<double> errors, plan_ms, peak, duration;
   int slack = 0, settled = 0, failed = 0;
   std::map<std::string, int> per_server;
 
-  void add(const std::string& name, const Saccade& r, const std::string& server, const std::string& out) {
-    if (!said_resumed && resumed > 0) spdlog::info("resuming: {} of {} saccades already in {}", resumed, total, out);
-    said_resumed = true;
+  void add(const std::string& name, const Saccade& r, const std::string& server) {
     ++done;
     ++per_server[server];
     const SaccadeMetrics& m = r.execution.metrics;
     if (!r.ok()) {
       ++failed;
-      std::printf("[%zu/%zu] %-6s %s: %s\n", done, total, name.c_str(), to_string(r.status), r.message.c_str());
+      std::printf("%s %-6s %s: %s; %s\n", clock.counter(done).c_str(), name.c_str(), to_string(r.status), r.message.c_str(),
+                  clock.left(done, done - resumed).c_str());
     } else {
       errors.push_back(m.final_error_deg);
       plan_ms.push_back(r.plan.plan_time_ms);
@@ -57,9 +57,9 @@ struct Tally {
       duration.push_back(r.plan.duration_ms);
       slack += m.slack;
       settled += m.settles;
-      std::printf("[%zu/%zu] %-6s D %3d ms  error %6.3f deg  peak %4.0f deg/s  slack %s  %s  (%s, %.1f ms)\n", done, total, name.c_str(),
-                  r.plan.duration_ms, m.final_error_deg, m.peak_velocity_deg_s, m.slack ? "yes" : "no ", m.settles ? "settles" : "drifts ",
-                  server.c_str(), r.plan.plan_time_ms);
+      std::printf("%s %-6s D %3d ms  error %6.3f deg  peak %4.0f deg/s  slack %s  %s  (%s, %.1f ms); %s\n", clock.counter(done).c_str(),
+                  name.c_str(), r.plan.duration_ms, m.final_error_deg, m.peak_velocity_deg_s, m.slack ? "yes" : "no ",
+                  m.settles ? "settles" : "drifts ", server.c_str(), r.plan.plan_time_ms, clock.left(done, done - resumed).c_str());
     }
     std::fflush(stdout);
   }
@@ -84,21 +84,23 @@ void run(const BatchCmd& o) {
   const std::string plant = plant_for_request(o.config);  // checked before any server is sought
   s.goals_file = o.goals;
   const Paradigm from_file = o.goals.empty() ? Paradigm{} : goals_paradigm(o.goals);  // a bad file is refused before any server is sought
+  s.restart = o.restart;
+  const std::size_t total = saccades_planned(s);
+  const InterruptReport interrupts([&] { return kept_in(s.out, total, "eyeplant batch ... --out " + s.out.string()); });
+  s.provenance = provenance(s.plant, o.planner, "", o.seed, s.base);
+  Tally tally;
+  tally.total = total;
+  tally.resumed = tally.done = own_run_directory(s);  // refuses a folder of other options before any server is sought
+  s.restart = false;
   client::RemoteClient c(o.dds);
   c.wait_for_servers();
   client::RemoteSaccades saccades(c, o.planner, o.in_flight, plant);
-  s.provenance = provenance(s.plant, o.planner, "", o.seed, s.base);
   s.provenance["servers"] = c.live_servers();
+  tally.clock = ProgressClock(total);
+  say_resumed(tally.resumed, total, o.out);
   spdlog::info("{} server(s) found; {} with '{}', {} in flight", c.live_servers().size(), name, o.planner, o.in_flight);
-  Tally tally;
-  tally.total = !o.goals.empty() ? from_file.goals.size() : is_paradigm(name) ? make_paradigm(name, o.seed).goals.size() : 0;
   const ExperimentProgress progress = [&](std::size_t, const std::string& saccade, const Saccade* r, const std::string& server) {
-    if (r) {
-      tally.add(saccade, *r, server, o.out);
-    } else {  // an earlier run's
-      ++tally.done;
-      ++tally.resumed;
-    }
+    if (r) tally.add(saccade, *r, server);  // an earlier run's are counted in tally.resumed
   };
   const auto t0 = std::chrono::steady_clock::now();
   nlohmann::json summary;
@@ -106,7 +108,9 @@ void run(const BatchCmd& o) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   summary["batch"] = tally.json(wall);
   std::ofstream(std::filesystem::path(s.out) / "summary.json") << summary.dump(2) << "\n";
-  if (is_paradigm(name) || !o.goals.empty())
+  if (total > 0 && tally.resumed >= total)
+    std::printf("%s was finished already: nothing planned now (--restart plans it again); its %zu saccades analysed again\n", o.out.c_str(), total);
+  else if (total > 0)
     std::printf("summary: %zu saccade(s) planned in %.2f s on %zu server(s): final error p50 %.3f deg, max %.3f deg; settled %d, failed %d; "
                 "plan time p50 %.1f ms; results in %s\n",
                 tally.errors.size() + static_cast<std::size_t>(tally.failed), wall, tally.per_server.size(), percentile(tally.errors, 0.5),
@@ -127,6 +131,7 @@ void add_batch_command(CLI::App& app) {
   cmd->add_option("--in-flight", o->in_flight, "requests outstanding at once")->capture_default_str()->check(CLI::Range(1, 1024));
   cmd->add_option("--planner", o->planner, "narx, linear or physics")->capture_default_str();
   add_plan_options(*cmd, o->plan);
+  add_restart_flag(*cmd, o->restart);
   add_dds_options(*cmd, o->dds);
   add_config_option(*cmd, o->config, "the plant every request names (sent to the servers, which train its surrogate if need be); default: each server's own");
   cmd->callback([o, ex, goals] {

@@ -2,6 +2,8 @@
 // as numbers and figures (core/experiments/experiment_run: the same code as `eyeplant batch` and `eyeplant sweep`).
 #include <spdlog/spdlog.h>
 
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <thread>
 
@@ -17,7 +19,7 @@ void print_comparison(const nlohmann::json& summary) {
   std::printf("\n%-60s %10s %10s %10s %-6s %s\n", "property", "eyeplant", "seeds", "gap", "unit", "seeds' source");
   for (const auto& r : summary["comparison"]) {
     const std::string what = r["property"], unit = r["unit"], source = r.value("source", "");
-    const double ours = printed(r["ours"].get<double>(), 6);
+    const double ours = r["ours"].is_number() ? printed(r["ours"].get<double>(), 6) : NAN;  // null: no value (JSON has no NaN)
     if (r["seeds"].is_string())  // a property the seeds state in words
       std::printf("%-60s %10.4g %10s %10s %-6s %s\n", what.c_str(), ours, r["seeds"].get<std::string>().c_str(), "", unit.c_str(), source.c_str());
     else
@@ -27,16 +29,82 @@ void print_comparison(const nlohmann::json& summary) {
 }
 
 namespace {
+// What `experiment list` says of each: what it is, how many saccades or runs, and roughly how long it takes here
+// (2 cores, the default narx planner with a cached surrogate; measured 2026-12-21, docs/experiments.md).
+struct ExperimentInfo {
+  const char* name;
+  const char* what;
+  const char* size;
+  const char* time;
+};
+constexpr ExperimentInfo kExperimentInfo[] = {
+    {"targets-24", "8 directions x 3 sizes from primary position (001)", "24 saccades", "2 s"},
+    {"zero-initial", "random goals in the goal range from primary position (001 Fig. 5)", "199 saccades", "6 s"},
+    {"continuous", "random goals, each saccade from where the last ended (001)", "298 saccades", "10 s"},
+    {"horizontal-continuous", "horizontal goals, chained (001 Fig. 12)", "202 saccades", "7 s"},
+    {"stimulation-lr-mr", "LR and MR pulses from 13 elevations: torsion against r_y (001 Fig. 15)", "26 physics runs", "STIM_LRMR"},
+    {"stimulation-so", "SO pulses from 10 azimuths: torsion against r_z (002 Fig. S8)", "10 physics runs", "STIM_SO"},
+    {"half-angle", "LR and MR pulses from 13 elevations: the half-angle rule (002 Figs. S9-S10)", "26 physics runs", "HALF"},
+    {"preferred-torsion", "the plant's cheapest torsion per gaze (pretension only)", "a grid of holds", "PREF"},
+    {"motor-noise", "motor noise: 12 goals, each planned aware and unaware of it, Monte Carlo executions (docs/motor-noise.md)",
+     "24 plans x 200 executions", "NOISE"},
+};
+
+void print_experiment_list() {
+  for (const std::string& n : experiment_names()) {
+    const ExperimentInfo* info = nullptr;
+    for (const ExperimentInfo& i : kExperimentInfo)
+      if (n == i.name) info = &i;
+    if (info)
+      std::printf("%-22s %-24s ~%-7s %s\n", info->name, info->size, info->time, info->what);
+    else
+      std::printf("%s\n", n.c_str());
+  }
+}
+
 struct ExperimentCmd {
   std::string name, planner = "narx", out, surrogate, config;
   unsigned seed = 1;
+  bool restart = false;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   PlanOptions plan;
 };
 
+// The command that resumes this run, for the sentence of an interrupt.
+std::string again(const ExperimentCmd& o, const std::filesystem::path& out) { return "eyeplant experiment " + o.name + " ... --out " + out.string(); }
+
+// Plans the paradigm's saccades in process with [n/N] lines (at most one a second, and every failure) and the time left.
+nlohmann::json run_saccades(const ExperimentCmd& o, ExperimentSetup& s) {
+  PlannerSet set(s.plant, o.surrogate, [](const std::string& m) { spdlog::info("{}", m); });
+  const Planner& planner = set.planner(o.planner);
+  s.provenance = provenance(s.plant, o.planner, o.planner == "narx" ? surrogate_hash(set.surrogate()) : "", o.seed, s.base);
+  const std::size_t total = saccades_planned(s);
+  const std::size_t resumed = own_run_directory(s);  // refuses a folder of other options before anything is planned
+  s.restart = false;
+  say_resumed(resumed, total, s.out.string());
+  LocalSaccades saccades(planner, set.model(), o.threads);
+  spdlog::info("{}: the {} planner into {} on {} thread(s)", o.name, o.planner, s.out.string(), o.threads);
+  const ProgressClock clock(total);
+  std::size_t done = resumed, fresh = 0;
+  auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  return run_experiment(s, &saccades, local_physics(set.model()), [&](std::size_t, const std::string& name, const Saccade* r, const std::string&) {
+    if (!r) return;  // an earlier run's, counted in `resumed`
+    ++done, ++fresh;
+    const auto now = std::chrono::steady_clock::now();
+    if (r->ok() && done < total && now - last < std::chrono::seconds(1)) return;
+    last = now;
+    if (r->ok())
+      std::printf("%s %s: D %d ms, error %.3f deg; %s\n", clock.counter(done).c_str(), name.c_str(), r->plan.duration_ms,
+                  r->execution.metrics.final_error_deg, clock.left(done, fresh).c_str());
+    else
+      std::printf("%s %s: %s: %s; %s\n", clock.counter(done).c_str(), name.c_str(), to_string(r->status), r->message.c_str(), clock.left(done, fresh).c_str());
+    std::fflush(stdout);
+  });
+}
+
 void run(const ExperimentCmd& o) {
   if (o.name == "list") {
-    for (const auto& n : experiment_names()) std::printf("%s\n", n.c_str());
+    print_experiment_list();
     return;
   }
   check_experiment_name(o.name);
@@ -46,23 +114,17 @@ void run(const ExperimentCmd& o) {
   s.out = o.out.empty() ? "experiment-" + o.name : o.out;
   s.base = plan_base(o.plan);
   s.plant = plant_params_or_default(o.config);
+  s.restart = o.restart;
   if (!plans_saccades(o.name)) {  // no plans: the pretension and the physics of this process
+    const InterruptReport interrupts([&] { return "nothing of " + o.name + " is kept (its runs are written at the end); run it again"; });
     const PlantModel model(s.plant);
     s.provenance = provenance(s.plant, "", "", o.seed, s.base);
     print_comparison(run_experiment(s, nullptr, local_physics(model)));
     std::printf("\nresults in %s (summary.json, the runs' samples as CSV, figures/)\n", s.out.c_str());
     return;
   }
-  PlannerSet set(s.plant, o.surrogate, [](const std::string& m) { spdlog::info("{}", m); });
-  const Planner& planner = set.planner(o.planner);
-  s.provenance = provenance(s.plant, o.planner, o.planner == "narx" ? surrogate_hash(set.surrogate()) : "", o.seed, s.base);
-  LocalSaccades saccades(planner, set.model(), o.threads);
-  spdlog::info("{}: the {} planner into {} on {} thread(s)", o.name, o.planner, s.out.string(), o.threads);
-  std::size_t done = 0;
-  const nlohmann::json summary = run_experiment(s, &saccades, local_physics(set.model()), [&](std::size_t, const std::string& name, const Saccade* r, const std::string&) {
-    ++done;
-    if (r && done % 10 == 0) spdlog::info("[{}] {}: D {} ms, error {:.3f} deg", done, name, r->plan.duration_ms, r->execution.metrics.final_error_deg);
-  });
+  const InterruptReport interrupts([&] { return kept_in(s.out, saccades_planned(s), again(o, s.out)); });
+  const nlohmann::json summary = run_saccades(o, s);
   print_comparison(summary);
   if (!is_paradigm(o.name)) {
     std::printf("\nresults in %s (summary.json, its CSV, figures/)\n", s.out.c_str());
@@ -86,6 +148,7 @@ void add_experiment_command(CLI::App& app) {
   cmd->add_option("--threads", o->threads, "saccades planned at once (the results do not depend on it)")->capture_default_str()->check(CLI::Range(1, 64));
   add_plan_options(*cmd, o->plan);
   add_config_option(*cmd, o->config);
+  add_restart_flag(*cmd, o->restart);
   cmd->callback([o] { run(*o); });
 }
 

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cctype>
 #include <exception>
 #include <string>
 #include <vector>
@@ -45,6 +46,30 @@ std::string unknown_subcommand(const CLI::App& app, int argc, char** argv) {
   return (word.rfind('-', 0) == 0 ? "unknown option '" + word + "' before the subcommand" : "unknown subcommand '" + word + "'") +
          (best.empty() ? "" : " (did you mean '" + best + "'?)") + "; the subcommands are " + names;
 }
+// An option word the selected subcommand does not know, named with the nearest it knows (CLI11 says only "The
+// following arguments were not expected"). Words that are numbers (a value such as -10,5) are not options.
+std::string unknown_option(const CLI::App& app, int argc, char** argv) {
+  const CLI::App* sub = &app;
+  while (!sub->get_subcommands().empty()) sub = sub->get_subcommands().front();
+  if (sub == &app) return {};
+  std::string path = sub->get_name();
+  for (const CLI::App* p = sub->get_parent(); p && p != &app; p = p->get_parent()) path = p->get_name() + " " + path;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--") break;
+    if (arg.size() < 2 || arg[0] != '-' || std::isdigit(static_cast<unsigned char>(arg[1])) || arg[1] == '.') continue;
+    const std::string word = arg.substr(0, arg.find('='));
+    if (sub->get_option_no_throw(word) != nullptr || word == "-h" || word == "--help") continue;
+    std::string best;
+    std::size_t best_d = 4;  // suggest only near misses
+    for (const CLI::Option* o : sub->get_options())
+      for (const std::string& n : o->get_lnames())
+        if (const std::size_t d = distance(word, "--" + n); d < best_d) best_d = d, best = "--" + n;
+    return "unknown option '" + word + "'" + (best.empty() ? "" : " (did you mean '" + best + "'?)") + "; `eyeplant " + path +
+           " --help` lists its options";
+  }
+  return {};
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -72,7 +97,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
-    const std::string unknown = unknown_subcommand(app, argc, argv);
+    std::string unknown = unknown_subcommand(app, argc, argv);
+    if (unknown.empty() && dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) unknown = unknown_option(app, argc, argv);
     std::cerr << "eyeplant" << (app.get_subcommands().empty() ? "" : " " + app.get_subcommands().front()->get_name()) << ": "
               << (unknown.empty() ? e.what() : unknown) << "\n"
               << (unknown.empty() ? "Run with --help for the options.\n" : "");

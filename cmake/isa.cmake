@@ -44,3 +44,8 @@ if(EYEPLANT_COMPILER_MARKS_ISA_NEEDED)
   list(APPEND EYEPLANT_ISA_FLAGS -mneeded)
 endif()
 message(STATUS "eyeplant compiles for ${EYEPLANT_ISA_LEVEL} (EYEPLANT_ISA=${EYEPLANT_ISA})")
+if(EYEPLANT_ISA STREQUAL "auto" AND NOT EYEPLANT_ISA_LEVEL STREQUAL "x86-64")
+  # said once, where the level is chosen: what this tree builds, its install and its cpack .deb need this host's level
+  message(STATUS "eyeplant: EYEPLANT_ISA=auto chose ${EYEPLANT_ISA_LEVEL}, this host's level: the programs, an install and a cpack .deb "
+                 "of this build run only on machines that have it; configure with -DEYEPLANT_ISA=x86-64 for a package for any x86-64")
+endif()

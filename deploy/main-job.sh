@@ -4,10 +4,13 @@
 # about two minutes on two cores), a batch of the 24-target set planned through it with the nonlinear
 # planner and executed on the physics, per-saccade results and a summary; then the server is stopped.
 set -euo pipefail
+# Only what the job needs is installed (deploy/install-deps.sh without --tests) and built (the two programs); the
+# tests stay off unless an earlier deploy/test.sh turned them on in build/.
 cd "$(dirname "$0")/.."
 bash deploy/install-deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$(nproc)"
+. deploy/cmake-configure.sh
+if grep -qs "^EYEPLANT_BUILD_TESTS:BOOL=ON" build/CMakeCache.txt; then eyeplant_configure; else eyeplant_configure -DEYEPLANT_BUILD_TESTS=OFF; fi
+cmake --build build -j"$(nproc)" --target eyeplant eyeplant-server
 
 domain=${EYEPLANT_DOMAIN:-42}
 out=${EYEPLANT_OUT:-build/main-job}

@@ -3,7 +3,8 @@
 # installed package).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash deploy/install-deps.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+bash deploy/install-deps.sh --tests
+. deploy/cmake-configure.sh
+eyeplant_configure -DEYEPLANT_BUILD_TESTS=ON
 cmake --build build -j"$(nproc)"
 ctest --test-dir build --output-on-failure -j"$(nproc)" --timeout 900

@@ -6,5 +6,11 @@ set_target_properties(_eyeplant PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINA
 configure_file(eyeplant/__init__.py ${CMAKE_BINARY_DIR}/python/eyeplant/__init__.py COPYONLY)
 
 set(EYEPLANT_PYTHON_DIR lib/python3/dist-packages/eyeplant CACHE STRING "where the Python package is installed, below the prefix")
+# The module finds the shipped DDS configuration from its own folder (src/bind_remote.cpp): the build tree's data
+# two folders up, the installed data by the relative path from the package's folder to <prefix>/share/eyeplant, so
+# that a --prefix install, the .deb's /usr and a moved prefix all work without an absolute path compiled in.
+file(RELATIVE_PATH py_to_installed_data /${EYEPLANT_PYTHON_DIR} /${CMAKE_INSTALL_DATADIR}/eyeplant)
+target_compile_definitions(_eyeplant PRIVATE EYEPLANT_PY_TO_BUILD_DATA="../../share/eyeplant"
+                                             EYEPLANT_PY_TO_INSTALLED_DATA="${py_to_installed_data}")
 install(TARGETS _eyeplant LIBRARY DESTINATION ${EYEPLANT_PYTHON_DIR} COMPONENT python)
 install(FILES eyeplant/__init__.py DESTINATION ${EYEPLANT_PYTHON_DIR} COMPONENT python)

@@ -41,6 +41,7 @@ class RemoteClient {
   RemoteClient& operator=(const RemoteClient&) = delete;
 
   std::uint64_t client_id() const { return client_id_; }
+  const RemoteOptions& options() const { return opt_; }
   // Waits until at least `count` servers are live and reachable; throws with a sentence on timeout.
   void wait_for_servers(std::size_t count = 1);
   std::vector<std::string> live_servers() const;

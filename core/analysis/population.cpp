@@ -110,7 +110,9 @@ nlohmann::json main_sequence(const std::vector<SaccadeMeasures>& m, MainSequence
   fit = {df.a * 1e-3, df.b * 1e-3, vf.a, vf.b};
   return {{"duration_ms", line(df, "e", "f")},
           {"vpk_times_d_deg", line(vf, "k", "m")},
-          {"saturation_deg_s", df.b > 0 ? vf.b / (df.b * 1e-3) : 0.0}};
+          // no saturation where the duration does not grow with amplitude (f <= 0, or too few saccades to fit): null in
+          // JSON, NaN in MAT, an empty cell in CSV; never a 0 that reads as a measured speed
+          {"saturation_deg_s", df.b > 0 ? nlohmann::json(vf.b / (df.b * 1e-3)) : nlohmann::json()}};
 }
 
 // time to peak velocity against amplitude, and its share of the duration, overall and in 5 deg bins centred on
@@ -244,7 +246,8 @@ nlohmann::json compare_with_seeds(const nlohmann::json& s, const std::string& pa
     }
   row("relative error", s["accuracy"]["relative_error"], 0.12, "", "000 Table IV, nonlinear planner");
   row("Vpk D slope m (eq. 7)", s["main_sequence"]["vpk_times_d_deg"]["m"], zero ? 1.448 : 1.583, "", "001 eq. 7, " + column);
-  row("saturation m / f (eq. 8)", s["main_sequence"]["saturation_deg_s"], zero ? 413.0 : 494.0, "deg/s", "001 eq. 8, " + column);
+  if (s["main_sequence"]["saturation_deg_s"].is_number())
+    row("saturation m / f (eq. 8)", s["main_sequence"]["saturation_deg_s"], zero ? 413.0 : 494.0, "deg/s", "001 eq. 8, " + column);
   row("Listing's plane width (eq. 11)", s["listing_plane"]["width_deg"], zero ? 0.3 : 0.86, "deg", "001 eq. 11, " + column);
   row("Listing's plane tilt, xy", s["listing_plane"]["tilt_xy_deg"], -6.6, "deg", "001 eq. 11 (a = -0.116), continuous");
   if (!zero)  // 001 reports the straight fraction of the chained saccades only

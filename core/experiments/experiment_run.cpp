@@ -6,9 +6,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "common/atomic_file.hpp"
+#include "common/hash.hpp"
 #include "experiments/motor_noise.hpp"
 #include "experiments/preferred_torsion.hpp"
 #include "io/csv.hpp"
+#include "io/saccade_table.hpp"
 
 namespace eyeplant {
 
@@ -58,9 +61,81 @@ Paradigm goals_paradigm(const std::string& path) {
   return p;
 }
 
+std::size_t saccades_planned(const ExperimentSetup& s) {
+  if (s.name == "goals") return goals_paradigm(s.goals_file).goals.size();
+  return is_paradigm(s.name) ? make_paradigm(s.name, s.seed).goals.size() : 0;
+}
+
+nlohmann::json run_options(const ExperimentSetup& s) {
+  nlohmann::json o = {{"experiment", s.name}};
+  // what made the run and decides its plans; not the version, instruction set, servers or sweep claim, which may
+  // differ between the processes that do one run's saccades
+  for (const char* key : {"planner", "plant_hash", "surrogate_hash", "seed", "goal", "hold_ms", "durations_ms", "duration_search", "weights", "robot"})
+    if (s.provenance.contains(key)) o[key] = s.provenance[key];
+  if (!s.goals_file.empty()) {
+    std::ifstream in(s.goals_file, std::ios::binary);
+    o["goals_hash"] = hash_hex(std::string(std::istreambuf_iterator<char>(in), {}));
+  }
+  if (s.measured_filter.on()) o["velocity_filter"] = {s.measured_filter.window, s.measured_filter.order};
+  return o;
+}
+
+namespace {
+void add_differences(const nlohmann::json& held, const nlohmann::json& now, const std::string& prefix, std::string& out) {
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : held.items()) keys.push_back(k);
+  for (const auto& [k, v] : now.items())
+    if (!held.contains(k)) keys.push_back(k);
+  for (const std::string& k : keys) {
+    const nlohmann::json a = held.value(k, nlohmann::json()), b = now.value(k, nlohmann::json());
+    if (a == b) continue;
+    if (a.is_object() && b.is_object()) {
+      add_differences(a, b, prefix + k + ".", out);
+      continue;
+    }
+    auto text = [](const nlohmann::json& v) { return v.is_null() ? std::string("none") : v.is_string() ? v.get<std::string>() : v.dump(); };
+    out += (out.empty() ? "" : "; ") + prefix + k + " " + text(a) + " (now " + text(b) + ")";
+  }
+}
+
+// The files a run writes into its folder, removed by --restart (nothing else in the folder is touched).
+void remove_results(const std::filesystem::path& dir) {
+  for (const char* f : {"saccades.csv", "trajectories", "summary.json", "results.mat", "figures", "run.json"}) std::filesystem::remove_all(dir / f);
+}
+}  // namespace
+
+std::string options_differences(const nlohmann::json& held, const nlohmann::json& now) {
+  std::string out;
+  add_differences(held, now, "", out);
+  return out;
+}
+
+std::size_t own_run_directory(const ExperimentSetup& s) {
+  if (s.restart) remove_results(s.out);
+  std::filesystem::create_directories(s.out);
+  const nlohmann::json now = run_options(s);
+  const std::filesystem::path file = s.out / "run.json";
+  const std::size_t done = std::filesystem::exists(s.out / "saccades.csv") ? read_saccade_table(s.out).size() : 0;
+  const std::string again = "; run with --restart to start it over (its results are removed), or give another --out";
+  if (std::filesystem::exists(file)) {
+    std::ifstream in(file);
+    const nlohmann::json held = nlohmann::json::parse(in, nullptr, false);
+    if (held.is_discarded()) throw std::invalid_argument("'" + file.string() + "' is not JSON" + again);
+    if (const std::string diff = options_differences(held, now); !diff.empty())
+      throw std::invalid_argument("'" + s.out.string() + "' holds a run made with other options: " + diff + again);
+    return done;
+  }
+  if (done > 0)
+    throw std::invalid_argument("'" + s.out.string() + "' holds " + std::to_string(done) +
+                                " saccade(s) of a run whose options were not recorded (an older eyeplant's), which cannot be checked" + again);
+  write_file_atomically(file, now.dump(2) + "\n");
+  return 0;
+}
+
 nlohmann::json run_experiment(const ExperimentSetup& s, SaccadeService* saccades, const PhysicsRun& physics, const ExperimentProgress& progress) {
   if (s.name != "goals") check_experiment_name(s.name);
   std::filesystem::create_directories(s.out);
+  if (plans_saccades(s.name)) own_run_directory(s);
   if (plans_saccades(s.name) && !saccades) throw std::invalid_argument("the experiment " + s.name + " needs a planner to plan its saccades");
   if (s.name == "goals" || is_paradigm(s.name)) {
     const Paradigm p = s.name == "goals" ? goals_paradigm(s.goals_file) : make_paradigm(s.name, s.seed);

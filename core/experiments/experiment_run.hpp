@@ -39,7 +39,25 @@ struct ExperimentSetup {
   // Measured runs (a robot's): the analyses and figures see the samples through this filter (the trajectory files
   // keep what was measured); physics runs leave it off.
   VelocityFilter measured_filter;
+  // A folder that holds saccades of a run with other options is refused (one table would mix two runs); with restart
+  // its results are removed first and the run starts over.
+  bool restart = false;
 };
+
+// How many saccades the run plans (a paradigm's or a goals file's goals); 0 for the experiments whose count is not
+// one table's (motor-noise) or that plan none.
+std::size_t saccades_planned(const ExperimentSetup& setup);
+
+// What decides an experiment's saccades (the experiment, its goals, the planner, plant, surrogate, seed, weights,
+// durations, hold, goal kind, filter): the part of the provenance that a resumed run must share, kept in DIR/run.json.
+nlohmann::json run_options(const ExperimentSetup& setup);
+// The differences between the options a folder was made with and `now`, as "planner narx (now linear)", joined by
+// "; "; empty when there are none.
+std::string options_differences(const nlohmann::json& held, const nlohmann::json& now);
+// Makes setup.out this run's: writes DIR/run.json for a new folder, removes the results first with restart, and
+// throws std::invalid_argument naming the differences (or the missing record of an older folder) when it holds
+// saccades of a run with other options. Returns how many saccades an earlier run already did there.
+std::size_t own_run_directory(const ExperimentSetup& setup);
 
 // Writes the experiment's files into setup.out and returns its summary, with the comparison beside the seeds.
 // `saccades` may be null for the experiments that plan nothing (not paradigms).

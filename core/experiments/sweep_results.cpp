@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 
 #include "common/atomic_file.hpp"
 #include "common/version.hpp"
@@ -23,10 +24,30 @@ double at(const json& j, std::initializer_list<const char*> path) {
   return p->is_number() ? p->get<double>() : NAN;
 }
 
-std::string column_name(std::string s) {
-  for (char& c : s)
-    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-  return s;
+// A property as a column (CSV, MAT variable): each run of other characters one '_', none at the ends, so that
+// "accuracy slope (azimuth, eq. 6)" is accuracy_slope_azimuth_eq_6.
+std::string column_name(const std::string& s) {
+  std::string c;
+  for (const char ch : s)
+    if (std::isalnum(static_cast<unsigned char>(ch)))
+      c += ch;
+    else if (!c.empty() && c.back() != '_')
+      c += '_';
+  while (!c.empty() && c.back() == '_') c.pop_back();
+  return c;
+}
+
+// The figures' titles: a comparison row's property as written (punctuation and all), else the headline's name.
+std::vector<std::string> headline_titles(const std::filesystem::path& cell, const std::vector<std::string>& names) {
+  std::ifstream in(cell / "summary.json");
+  const json s = json::parse(in, nullptr, false);
+  std::map<std::string, std::string> property;
+  if (!s.is_discarded() && !s.contains("planned") && !s.contains("headlines"))
+    for (const json& row : s.value("comparison", json::array()))
+      if (row.contains("property") && row["property"].is_string()) property[column_name(row["property"])] = row["property"];
+  std::vector<std::string> titles;
+  for (const std::string& n : names) titles.push_back(property.count(n) ? property[n] : n);
+  return titles;
 }
 
 double p50(std::vector<double> v) {
@@ -148,7 +169,8 @@ json write_sweep_results(const std::filesystem::path& dir, const SweepSpec& spec
     for (const std::string& n : headline_names) f.figures.push_back(r["figures"][n].is_number() ? r["figures"][n].get<double>() : NAN);
     figure_cells.push_back(f);
   }
-  write_sweep_figures(dir / "figures", spec.swept, headline_names, figure_cells);
+  if (!spec.cells.empty())
+    write_sweep_figures(dir / "figures", spec.swept, headline_titles(dir / "cells" / spec.cells.front().id, headline_names), figure_cells);
   return rows;
 }
 

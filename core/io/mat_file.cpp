@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <limits>
 #include <stdexcept>
 
 namespace eyeplant {
@@ -30,6 +31,8 @@ std::string mat_name(std::string name) {
 void flatten(mat_t* mat, const std::string& name, const nlohmann::json& j) {
   if (j.is_number() || j.is_boolean()) {
     write(mat, number_var(name.c_str(), {j.is_boolean() ? (j.get<bool>() ? 1.0 : 0.0) : j.get<double>()}, 1, 1), name);
+  } else if (j.is_null()) {  // a figure with no value (a fit with no saturation): NaN, as sweep.mat's missing figures
+    write(mat, number_var(name.c_str(), {std::numeric_limits<double>::quiet_NaN()}, 1, 1), name);
   } else if (j.is_string()) {
     std::string text = j.get<std::string>();
     std::size_t dims[2] = {1, text.size()};

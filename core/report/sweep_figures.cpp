@@ -17,10 +17,12 @@ std::string file_name(std::string s) {
   return s;
 }
 
-std::string title(std::string s) {
-  for (char& c : s)
-    if (c == '_') c = ' ';
-  return s;
+// A name as a gnuplot single-quoted string, shown as written: the plot sets noenhanced text, so that _N is no
+// subscript, and a quote is doubled.
+std::string title(const std::string& s) {
+  std::string q = "'";
+  for (const char c : s) q += c == '\'' ? std::string("''") : std::string(1, c);
+  return q + "'";
 }
 }  // namespace
 
@@ -61,12 +63,13 @@ void write_sweep_figures(const std::filesystem::path& dir, const std::vector<std
     const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(headlines.size()))));
     const int rows = static_cast<int>((headlines.size() + cols - 1) / cols);
     std::ostringstream gp;
-    gp << "set multiplot layout " << rows << "," << cols << " title 'against " << title(swept[p]) << "'\nset key font ',7' top left\n"
-       << "set xlabel '" << title(swept[p]) << "'\n";
+    gp << "set termoption noenhanced\nset multiplot layout " << rows << "," << cols << " title " << title("against " + swept[p])
+       << "\nset key font ',7' top left\n"
+       << "set xlabel " << title(swept[p]) << "\n";
     for (std::size_t h = 0; h < headlines.size(); ++h) {
-      gp << "set title '" << title(headlines[h]) << "'\nplot ";
+      gp << "set title " << title(headlines[h]) << "\nplot ";
       for (std::size_t g = 0; g < labels.size(); ++g)
-        gp << (g ? ", " : "") << "'" << name << ".dat' index " << g << " u 1:" << h + 2 << " w lp pt 7 t '" << (h == 0 ? labels[g] : "") << "'";
+        gp << (g ? ", " : "") << "'" << name << ".dat' index " << g << " u 1:" << h + 2 << " w lp pt 7 t " << title(h == 0 ? labels[g] : "");
       gp << "\n";
     }
     gp << "unset multiplot\n";

@@ -21,7 +21,8 @@ print(f"{s['status']}: D = {s['duration_ms']} ms, final error {s['final_error_de
 t = s["trajectory"]
 deg = np.degrees(2 * np.arctan(t["r"]))  # half-radians to degrees, per component
 fig, ax = plt.subplots(1, 3, figsize=(13, 4))
-ax[0].plot(-deg[:, 2], deg[:, 1])  # azimuth is -r_z (rightward positive), elevation r_y
+azimuth, elevation = -deg[:, 2], -deg[:, 1]  # rightward and upward positive: -r_z and -r_y (core/common/rotation.hpp)
+ax[0].plot(azimuth, elevation)
 ax[0].plot(*s["goal_deg"], "k+", ms=12)
 ax[0].set(xlabel="azimuth (deg)", ylabel="elevation (deg)", title="path", aspect="equal")
 ax[1].plot(t["t_ms"], np.degrees(np.linalg.norm(t["omega"], axis=1)))
@@ -34,3 +35,4 @@ fig.tight_layout()
 path = os.path.join(out, "plan_saccade.png")
 fig.savefig(path, dpi=100)
 print("figure:", path)
+print(f"end: azimuth {azimuth[-1]:.2f} deg, elevation {elevation[-1]:.2f} deg; goal ({s['goal_deg'][0]:.2f}, {s['goal_deg'][1]:.2f}) deg")

@@ -49,8 +49,8 @@ void bind_physics(pyb::module_& m) {
       "simulate",
       [](const pyb::handle& commands, const pyb::object& plant, const pyb::handle& initial_rvec, std::uint64_t seed) {
         const PlantParams params = plant_from(plant);
-        const std::vector<Vec6> u = commands_from(commands);
-        const Vec3 r0 = vec3_from(initial_rvec, "initial_rvec");
+        const std::vector<Vec6> u = commands_in_range(commands, params.ranges);
+        const Vec3 r0 = rvec_in_range(initial_rvec, params.ranges, "initial_rvec");
         Trajectory t;
         {
           pyb::gil_scoped_release free;

@@ -102,7 +102,7 @@ void bind_planning(pyb::module_& m) {
           "free_run",
           [](const NarxModel& n, const pyb::handle& x0, const pyb::handle& commands) {
             const Vec6 start = commands_from(pyb::module_::import("numpy").attr("reshape")(x0, pyb::make_tuple(1, 6)), "x0").front();
-            const std::vector<Vec6> u = commands_from(commands);
+            const std::vector<Vec6> u = commands_in_range(commands, default_plant_params().ranges);
             std::vector<Vec6> x = {start, start, start};  // at rest before the first step
             for (const Vec6& uk : u) x.push_back(n.predict(x[x.size() - 1], x[x.size() - 2], x[x.size() - 3], uk));
             x.erase(x.begin(), x.begin() + 2);

@@ -1,6 +1,9 @@
 // eyeplant.remote: the DDS client (client/remote) for plans, step sessions and batches on running servers.
+#include <dlfcn.h>
 #include <pybind11/stl.h>
 
+#include <cstdlib>
+#include <filesystem>
 #include <memory>
 
 #include "bindings.hpp"
@@ -10,12 +13,38 @@
 #include "remote/remote_client.hpp"
 #include "remote/remote_saccades.hpp"
 #include "saccade.hpp"
-#include "wire/dds_config.hpp"
 #include "wire/status.hpp"
 
 namespace eyeplant::py {
 
 namespace {
+// The shipped loopback configuration, found from where this module's shared object lies (a Python process's
+// executable is the interpreter, so data_dir.hpp's search beside it finds nothing): build/python/eyeplant ->
+// build/share/eyeplant, <prefix>/lib/python3/dist-packages/eyeplant -> <prefix>/share/eyeplant (the .deb's /usr too).
+std::vector<std::filesystem::path> shipped_dds_configs() {
+  static const char anchor = 0;  // any address inside this shared object
+  Dl_info info{};
+  if (dladdr(&anchor, &info) == 0 || info.dli_fname == nullptr) return {};
+  std::error_code ec;
+  const std::filesystem::path here = std::filesystem::weakly_canonical(info.dli_fname, ec).parent_path();
+  return {(here / EYEPLANT_PY_TO_BUILD_DATA / "dds" / "loopback.xml").lexically_normal(),
+          (here / EYEPLANT_PY_TO_INSTALLED_DATA / "dds" / "loopback.xml").lexically_normal()};
+}
+
+// $EYEPLANT_DDS_CONFIG, else the first shipped configuration that exists; never Cyclone's defaults, which find no
+// server on a loopback without multicast: a sentence naming where it looked instead.
+std::string default_dds_config() {
+  if (const char* env = std::getenv("EYEPLANT_DDS_CONFIG"); env && *env) return env;
+  std::string looked;
+  for (const std::filesystem::path& p : shipped_dds_configs()) {
+    std::error_code ec;
+    if (std::filesystem::exists(p, ec)) return p.string();
+    looked += (looked.empty() ? "" : ", ") + p.string();
+  }
+  throw std::runtime_error("no DDS configuration: $EYEPLANT_DDS_CONFIG is not set and none lies beside the module (looked for " + looked +
+                           "); pass dds_config=FILE (the server's --dds-config)");
+}
+
 // The configuration a request carries: empty (each server's own plant) for None.
 std::string plant_json(const pyb::object& plant) { return plant.is_none() ? std::string() : plant_params_to_json(plant_from(plant)).dump(); }
 
@@ -24,8 +53,11 @@ std::unique_ptr<client::RemoteClient> connect(int domain, const pyb::object& dds
   if (!(discovery_timeout_s > 0.0)) throw std::invalid_argument("discovery_timeout_s must be positive");
   client::RemoteOptions o;
   o.domain = static_cast<dds_domainid_t>(domain);
-  o.dds_config = dds_config.is_none() ? wire::default_dds_config() : dds_config.cast<std::string>();
+  o.dds_config = dds_config.is_none() ? default_dds_config() : dds_config.cast<std::string>();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(o.dds_config, ec)) throw std::invalid_argument("dds_config '" + o.dds_config + "' is not a file");
   o.discovery_timeout = std::chrono::milliseconds(static_cast<long>(discovery_timeout_s * 1000));
+  pyb::module_::import("logging").attr("getLogger")("eyeplant").attr("info")("eyeplant.remote: domain " + std::to_string(domain) + ", DDS configuration " + o.dds_config);
   pyb::gil_scoped_release free;
   auto c = std::make_unique<client::RemoteClient>(o);
   c->wait_for_servers(servers);
@@ -35,9 +67,18 @@ std::unique_ptr<client::RemoteClient> connect(int domain, const pyb::object& dds
 
 void bind_remote(pyb::module_& m) {
   using client::RemoteClient;
-  pyb::class_<RemoteClient>(m, "Client", "A client of the eyeplant servers of one DDS domain (it waits for `servers` of them)")
-      .def(pyb::init(&connect), pyb::arg("domain") = 0, pyb::arg("dds_config") = pyb::none(), pyb::arg("discovery_timeout_s") = 30.0,
-           pyb::arg("servers") = 1)
+  m.attr("DEFAULT_DOMAIN") = static_cast<int>(wire::kDefaultDomain);  // the server's and the CLI's --domain default
+  m.def(
+      "default_dds_config", [] { return default_dds_config(); },
+      "The DDS configuration a Client uses when none is given: $EYEPLANT_DDS_CONFIG, else the loopback.xml shipped beside this\n"
+      "module (build/share/eyeplant/dds, or <prefix>/share/eyeplant/dds when installed); raises RuntimeError when there is none.");
+  pyb::class_<RemoteClient>(m, "Client",
+                            "A client of the eyeplant servers of one DDS domain (it waits for `servers` of them); domain and dds_config\n"
+                            "default to the server's (DEFAULT_DOMAIN, default_dds_config()), and the attributes say which it uses.")
+      .def(pyb::init(&connect), pyb::arg("domain") = static_cast<int>(wire::kDefaultDomain), pyb::arg("dds_config") = pyb::none(),
+           pyb::arg("discovery_timeout_s") = 30.0, pyb::arg("servers") = 1)
+      .def_property_readonly("domain", [](const RemoteClient& c) { return static_cast<int>(c.options().domain); })
+      .def_property_readonly("dds_config", [](const RemoteClient& c) { return c.options().dds_config; })
       .def("servers", &RemoteClient::live_servers, "the servers answering now")
       .def(
           "plan",
@@ -63,8 +104,9 @@ void bind_remote(pyb::module_& m) {
           "step",
           [](RemoteClient& c, const pyb::handle& commands, const pyb::handle& initial_rvec, bool surrogate, std::uint64_t session,
              const pyb::object& server, const pyb::object& plant) {
-            const std::vector<Vec6> u = commands_from(commands);
-            const Vec3 r0 = vec3_from(initial_rvec, "initial_rvec");
+            const RangeParams ranges = plant_from(plant).ranges;  // the server checks them too, against its own plant
+            const std::vector<Vec6> u = commands_in_range(commands, ranges);
+            const Vec3 r0 = rvec_in_range(initial_rvec, ranges, "initial_rvec");
             const std::string config = plant_json(plant);
             std::string id = server.is_none() ? std::string() : server.cast<std::string>();
             wire::StepAnswer a;
@@ -73,6 +115,9 @@ void bind_remote(pyb::module_& m) {
               if (id.empty()) id = c.live_servers().at(0);
               a = c.step(id, session, surrogate, r0, u, config);
             }
+            // a request the server refuses is bad input, as everywhere in the module; a run that leaves the range
+            // (out_of_range) is an answer, with the samples before it
+            if (a.status == wire::ReplyStatus::InvalidRequest) throw std::invalid_argument(a.message);
             Trajectory t;
             t.samples = a.states;
             pyb::dict d;

@@ -41,6 +41,20 @@ std::vector<Vec6> commands_from(const pyb::handle& a, const char* what) {
   return u;
 }
 
+std::vector<Vec6> commands_in_range(const pyb::handle& a, const RangeParams& ranges, const char* what) {
+  std::vector<Vec6> u = commands_from(a, what);
+  for (std::size_t k = 0; k < u.size(); ++k)
+    if (const std::string why = command_range_violation(ranges, u[k]); !why.empty())
+      throw std::invalid_argument(std::string(what) + " row " + std::to_string(k) + ": " + why);
+  return u;
+}
+
+Vec3 rvec_in_range(const pyb::handle& a, const RangeParams& ranges, const char* what) {
+  const Vec3 r = vec3_from(a, what);
+  if (const std::string why = orientation_range_violation(ranges, r, what); !why.empty()) throw std::invalid_argument(why);
+  return r;
+}
+
 Vec3 vec3_from(const pyb::handle& a, const char* what) {
   const auto arr = pyb::array_t<double, pyb::array::c_style | pyb::array::forcecast>::ensure(a);
   if (!arr || arr.size() != 3) throw std::invalid_argument(std::string(what) + " must be three numbers");
@@ -80,6 +94,22 @@ pyb::dict trajectory_to_python(const Trajectory& t) {
 }
 
 namespace {
+std::string type_name(const pyb::handle& o) { return pyb::str(pyb::type::of(o).attr("__name__")); }
+
+// A Python number (int, float, numpy scalar) as a double; anything else a sentence naming `what` and the type given,
+// not pybind's "Unable to cast Python instance".
+double number_from(const pyb::handle& o, const std::string& what) {
+  if (pyb::isinstance<pyb::bool_>(o) || pyb::isinstance<pyb::str>(o) || !pyb::hasattr(o, "__float__"))
+    throw std::invalid_argument(what + " must be a number (got " + type_name(o) + " " + std::string(pyb::repr(o)) + ")");
+  return o.attr("__float__")().cast<double>();
+}
+
+int whole_from(const pyb::handle& o, const std::string& what) {
+  const double v = number_from(o, what);
+  if (!(std::abs(v) < 1e9) || v != std::floor(v)) throw std::invalid_argument(what + " must be a whole number (got " + std::string(pyb::repr(o)) + ")");
+  return static_cast<int>(v);
+}
+
 std::pair<double, double> az_el(const pyb::handle& a, const char* what, const RangeParams& ranges) {
   const auto arr = pyb::array_t<double, pyb::array::c_style | pyb::array::forcecast>::ensure(a);
   if (!arr || arr.size() != 2 || !std::isfinite(arr.data()[0]) || !std::isfinite(arr.data()[1]))
@@ -101,18 +131,25 @@ PlanRequest plan_request(const pyb::handle& goal_deg, const pyb::handle& from_de
   req.goal = rvec_from_az_el_deg(az, el);
   req.start = rvec_from_az_el_deg(az0, el0);
   if (!weights.is_none()) {
+    if (!pyb::isinstance<pyb::dict>(weights))
+      throw std::invalid_argument("weights must be a dict of cost terms to numbers, e.g. {'energy': 0.1} (got " + type_name(weights) + ")");
     for (const auto& [k, v] : weights.cast<pyb::dict>()) {
       const std::string name = pyb::str(k);
       const std::optional<CostTerm> term = cost_term_named(name);
       if (!term) throw std::invalid_argument("unknown cost term '" + name + "' (the terms are " + cost_term_names() + ")");
-      const double w = v.cast<double>();
+      const double w = number_from(v, "the weight of '" + name + "'");
       if (!std::isfinite(w) || w < 0.0) throw std::invalid_argument("the weight of '" + name + "' must be a non-negative number");
       req.weights.lambda[static_cast<int>(*term)] = w;
     }
   }
-  if (!beta.is_none()) req.weights.beta = beta.cast<double>();
-  if (!window.is_none()) req.weights.window = window.cast<int>();
-  if (!durations.is_none()) req.durations_ms = durations.cast<std::vector<int>>();
+  if (!beta.is_none()) req.weights.beta = number_from(beta, "beta");
+  if (!window.is_none()) req.weights.window = whole_from(window, "window");
+  if (!durations.is_none()) {
+    const std::string what = "durations (whole milliseconds, e.g. [50, 70, 90])";
+    if (pyb::isinstance<pyb::str>(durations) || !pyb::isinstance<pyb::iterable>(durations))
+      throw std::invalid_argument(what + " must be a list of numbers (got " + type_name(durations) + ")");
+    for (const pyb::handle d : durations) req.durations_ms.push_back(whole_from(d, "each of " + what));
+  }
   req.hold_ms = hold_ms;
   return req;
 }

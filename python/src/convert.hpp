@@ -32,6 +32,11 @@ pyb::array_t<double> rows_to_numpy(const std::vector<Eigen::Matrix<double, n, 1>
 
 // An (N, 6) array of motor angles; a sentence naming `what` otherwise.
 std::vector<Vec6> commands_from(const pyb::handle& a, const char* what = "commands");
+// The same, each row within the plant's command range (plant_ranges.hpp): a command outside it is bad input, refused
+// with the range's sentence before anything is run, as the command-line tool and the server refuse it.
+std::vector<Vec6> commands_in_range(const pyb::handle& a, const RangeParams& ranges, const char* what = "commands");
+// A rotation vector within the plant's range (a start orientation).
+Vec3 rvec_in_range(const pyb::handle& a, const RangeParams& ranges, const char* what);
 Vec3 vec3_from(const pyb::handle& a, const char* what);
 // The seeds' plant (None), a dict of fields over it, or a JSON file's path; checked as --config is.
 PlantParams plant_from(const pyb::handle& config);

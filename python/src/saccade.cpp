@@ -25,7 +25,7 @@ ExperimentSetup experiment_setup(const std::string& name, const std::string& out
   s.plant = plant_from(plant);
   s.base = plan_request(pyb::make_tuple(0, 0), pyb::make_tuple(0, 0), weights, beta, window, pyb::none(), 150, goal, s.plant.ranges);
   s.provenance = {{"version", kVersion}, {"isa", kIsa}, {"plant_hash", plant_hash(s.plant)}, {"plant", plant_params_to_json(s.plant)}, {"seed", seed},
-                  {"planner", planner}, {"from", "python"}, {"durations_ms", default_durations_ms()}, {"goal", goal}};
+                  {"planner", planner}, {"from", "python"}, {"durations_ms", default_durations_ms()}, {"goal", goal}, {"hold_ms", s.base.hold_ms}};
   if (const std::optional<PlannerKind> k = planner_kind(planner)) {
     s.provenance["weights"] = weights_to_json(s.base.weights.applied_to(default_weights(*k, s.plant.motor_noise.on(), s.base.goal_kind)));
     s.provenance["duration_search"] = kDurationStrategyNames[static_cast<std::size_t>(default_duration_strategy(*k))];

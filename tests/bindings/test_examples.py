@@ -2,6 +2,7 @@
 cannot rot: each must exit 0, print its figures and write its picture."""
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -26,6 +27,12 @@ def example(name):
 def test_plan_saccade_plots_the_plan(tmp_path):
     out = run([sys.executable, example("python/plan_saccade.py"), str(tmp_path)])
     assert out.startswith("ok: D = ")
+    # the path the figure draws ends at the goal it marks: (15, 10) deg, rightward and upward
+    end = re.search(r"end: azimuth (\S+) deg, elevation (\S+) deg; goal \((\S+), (\S+)\) deg", out)
+    assert end, out
+    az, el, goal_az, goal_el = map(float, end.groups())
+    assert (goal_az, goal_el) == (15.0, 10.0)
+    assert abs(az - goal_az) < 0.5 and abs(el - goal_el) < 0.5, out
     assert (tmp_path / "plan_saccade.png").stat().st_size > 10000
 
 

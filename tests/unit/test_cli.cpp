@@ -6,7 +6,15 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <thread>
 
 #include "io/csv.hpp"
 #include "plant/plant_config.hpp"
@@ -248,6 +256,14 @@ TEST(Cli, MisspelledSubcommandsAndOptionsAreNamed) {
   const CliRun bogus = run("--bogus");
   EXPECT_EQ(bogus.status, 1);
   EXPECT_NE(bogus.output.find("unknown option '--bogus'"), std::string::npos) << bogus.output;
+  // a mistyped option of a subcommand is named with the nearest it has, as a mistyped subcommand is
+  const CliRun option = run("experiment targets-24 --planer linear");
+  EXPECT_EQ(option.status, 1);
+  EXPECT_NE(option.output.find("unknown option '--planer' (did you mean '--planner'?)"), std::string::npos) << option.output;
+  const CliRun nested = run("surrogate train --sampels-ms 10");
+  EXPECT_NE(nested.output.find("unknown option '--sampels-ms' (did you mean '--samples-ms'?); `eyeplant surrogate train --help`"),
+            std::string::npos)
+      << nested.output;
   const CliRun experiment = run("experiment foo");
   EXPECT_EQ(experiment.status, 1);
   for (const char* e : {"targets-24", "zero-initial", "continuous", "horizontal-continuous", "stimulation-lr-mr", "stimulation-so", "half-angle",
@@ -351,4 +367,165 @@ TEST(Cli, ARelativeOutputFolderGetsEveryFigureFormat) {
   EXPECT_EQ(said.str().find("warning"), std::string::npos) << said.str();
   EXPECT_TRUE(std::filesystem::exists(cwd + "/rel/figures/half_angle.png"));
   EXPECT_TRUE(std::filesystem::exists(cwd + "/rel/figures/half_angle.pdf"));
+}
+
+namespace {
+std::size_t complete_rows(const std::string& dir) {
+  std::ifstream in(dir + "/saccades.csv");
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) n += std::count(line.begin(), line.end(), ',') == 18;
+  return n > 0 ? n - 1 : 0;  // less the header
+}
+
+std::string text_of(const std::string& path) {
+  std::stringstream s;
+  s << std::ifstream(path).rdbuf();
+  return s.str();
+}
+
+// `eyeplant ARGS > LOG 2>&1` as a child of its own, to be signalled.
+pid_t start(const std::string& args, const std::string& log) {
+  const std::string cmd = "exec " + std::string(EYEPLANT_BIN) + " " + args + " > " + log + " 2>&1";
+  const char* argv[] = {"sh", "-c", cmd.c_str(), nullptr};
+  pid_t pid = 0;
+  EXPECT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ), 0);
+  return pid;
+}
+
+int wait_exit(pid_t pid) {
+  int st = 0;
+  waitpid(pid, &st, 0);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -WTERMSIG(st);
+}
+
+bool until(const std::function<bool()>& f, std::chrono::seconds limit = std::chrono::seconds(120)) {
+  const auto end = std::chrono::steady_clock::now() + limit;
+  while (!f()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+// A whole PNG: its signature, and the IEND chunk last.
+bool whole_png(const std::filesystem::path& p) {
+  const std::string b = text_of(p.string());
+  return b.size() > 20 && b.compare(1, 3, "PNG") == 0 && b.compare(b.size() - 8, 4, "IEND") == 0;
+}
+}  // namespace
+
+// The newcomer's case: a folder of one run resumed with other options would mix two runs in one table. It is refused
+// with the difference named; the same options resume it ("resuming: N of M"); a finished one says so; --restart
+// starts over.
+TEST(Cli, AResumedExperimentMustHaveTheSameOptions) {
+  const std::string dir = temp("resume_options");
+  std::filesystem::remove_all(dir);
+  const std::string same = "experiment targets-24 --planner linear --out " + dir;
+  const CliRun first = run(same);
+  ASSERT_EQ(first.status, 0) << first.output;
+  EXPECT_NE(first.output.find("[24/24] "), std::string::npos) << first.output;  // progress as batch prints it
+  const CliRun other = run(same + " --seed 2 --weights energy=0.2");
+  EXPECT_EQ(other.status, 1) << other.output;
+  EXPECT_NE(other.output.find("holds a run made with other options: seed 1 (now 2); weights.energy"), std::string::npos) << other.output;
+  EXPECT_NE(other.output.find("--restart"), std::string::npos) << other.output;
+  EXPECT_EQ(complete_rows(dir), 24u);  // nothing of the first run is lost
+  const CliRun batch = run("batch --experiment targets-24 --planner physics --out " + dir + " --discovery-timeout-s 1");
+  EXPECT_EQ(batch.status, 1) << batch.output;
+  EXPECT_NE(batch.output.find("planner linear (now physics)"), std::string::npos) << batch.output;  // before any server is sought
+
+  // an interrupted run: the first 10 rows kept
+  std::vector<std::string> lines;
+  {
+    std::ifstream in(dir + "/saccades.csv");
+    for (std::string l; std::getline(in, l) && lines.size() < 11;) lines.push_back(l);
+  }
+  {
+    std::ofstream out(dir + "/saccades.csv");
+    for (const std::string& l : lines) out << l << "\n";
+  }
+  const CliRun resumed = run(same);
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("resuming: 10 of 24 already done in " + dir), std::string::npos) << resumed.output;
+  EXPECT_NE(resumed.output.find(" left"), std::string::npos) << resumed.output;  // [n/N] with the time left
+  EXPECT_EQ(complete_rows(dir), 24u);
+  const CliRun finished = run(same);
+  ASSERT_EQ(finished.status, 0) << finished.output;
+  EXPECT_NE(finished.output.find(dir + " is finished: all 24 saccades were done"), std::string::npos) << finished.output;
+
+  const CliRun restarted = run(same + " --seed 2 --restart");
+  ASSERT_EQ(restarted.status, 0) << restarted.output;
+  EXPECT_EQ(complete_rows(dir), 24u);
+  EXPECT_EQ(nlohmann::json::parse(text_of(dir + "/run.json"))["seed"], 2);
+  EXPECT_EQ(nlohmann::json::parse(text_of(dir + "/summary.json"))["provenance"]["seed"], 2);
+}
+
+// A folder of an older eyeplant (no run.json) holds saccades whose options cannot be checked: refused, not mixed.
+TEST(Cli, AFolderWithoutItsOptionsIsNotResumedBlindly) {
+  const std::string dir = temp("resume_unrecorded");
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(run("experiment targets-24 --planner linear --out " + dir).status, 0);
+  std::filesystem::remove(dir + "/run.json");
+  const CliRun r = run("experiment targets-24 --planner linear --out " + dir);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("holds 24 saccade(s) of a run whose options were not recorded"), std::string::npos) << r.output;
+}
+
+// Ctrl-C while planning: the run ends at once, says what is kept and how to resume, and the rerun resumes there.
+TEST(Cli, AnInterruptSaysWhatIsKeptAndHowToResume) {
+  const std::string dir = temp("interrupt_planning"), log = temp("interrupt_planning.log");
+  std::filesystem::remove_all(dir);
+  const std::string args = "experiment zero-initial --planner linear --threads 1 --out " + dir;
+  const pid_t pid = start(args, log);
+  ASSERT_TRUE(until([&] { return complete_rows(dir) >= 5; })) << text_of(log);
+  kill(pid, SIGINT);
+  EXPECT_EQ(wait_exit(pid), 130) << text_of(log);
+  const std::string said = text_of(log);
+  const std::size_t kept = complete_rows(dir);
+  ASSERT_LT(kept, 199u) << said;
+  EXPECT_NE(said.find("interrupted (SIGINT): " + std::to_string(kept) + " of 199 saccades are kept in " + dir), std::string::npos) << said;
+  EXPECT_NE(said.find("again to resume"), std::string::npos) << said;
+  const CliRun again = run(args);
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_NE(again.output.find("resuming: " + std::to_string(kept) + " of 199"), std::string::npos) << again.output;
+}
+
+// SIGTERM while the figures are drawn: no gnuplot is blamed, and no figure is left half drawn.
+TEST(Cli, AnInterruptWhileDrawingLeavesNoBrokenFigure) {
+  const std::string dir = temp("interrupt_drawing"), log = temp("interrupt_drawing.log");
+  std::filesystem::remove_all(dir);
+  const pid_t pid = start("experiment targets-24 --planner linear --out " + dir, log);
+  ASSERT_TRUE(until([&] { return std::filesystem::exists(dir + "/figures/endpoints.gp") || std::filesystem::exists(dir + "/figures"); }))
+      << text_of(log);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  kill(pid, SIGTERM);
+  const int status = wait_exit(pid);
+  const std::string said = text_of(log);
+  EXPECT_TRUE(status == 130 || status == 0) << status << said;  // 0: it had finished drawing first
+  EXPECT_EQ(said.find("gnuplot could not draw"), std::string::npos) << said;
+  EXPECT_EQ(said.find("is gnuplot installed"), std::string::npos) << said;
+  if (status == 130) EXPECT_NE(said.find("interrupted (SIGTERM): 24 of 24 saccades are kept"), std::string::npos) << said;
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a gnuplot still running would show its file by now
+  for (const auto& f : std::filesystem::directory_iterator(dir + "/figures")) {
+    EXPECT_NE(f.path().extension(), ".part") << f.path();
+    if (f.path().extension() == ".png") EXPECT_TRUE(whole_png(f.path())) << f.path();
+  }
+}
+
+TEST(Cli, ExperimentListSaysWhatEachIsHowBigAndHowLong) {
+  const CliRun r = run("experiment list");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::istringstream lines(r.output);
+  int n = 0;
+  for (std::string line; std::getline(lines, line); ++n) {
+    EXPECT_NE(line.find(" ~"), std::string::npos) << line;  // the rough time
+    EXPECT_GT(line.size(), 60u) << line;                   // a description beside the name
+  }
+  EXPECT_EQ(n, 9);
+  EXPECT_NE(r.output.find("199 saccades"), std::string::npos) << r.output;
+}
+
+TEST(Cli, DurationsHelpNamesEachPlannersOwnSearch) {
+  const std::string help = run("plan --help").output;
+  EXPECT_EQ(help.find("default 30:20:210)"), std::string::npos) << help;
+  EXPECT_NE(help.find("narx and physics bracket"), std::string::npos) << help;
 }

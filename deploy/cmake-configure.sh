@@ -1,0 +1,7 @@
+# Sourced by main-job.sh and test.sh: configures build/ with ccache as the compiler launcher when it is installed
+# (a rebuild of an unchanged tree then takes seconds instead of minutes), and with "$@" as further options.
+eyeplant_configure() {
+  local launcher=()
+  if command -v ccache > /dev/null; then launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache); fi
+  cmake -S . -B build -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" "$@"
+}
