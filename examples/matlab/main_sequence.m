@@ -2,7 +2,7 @@ function main_sequence(dir)
 % MAIN_SEQUENCE  The main sequence of an experiment's results.mat (eyeplant experiment, batch or sweep cell):
 % duration and peak velocity against amplitude, the fit D = e + f R made here beside summary.json's (001 eq. 7)
 % with its 95 % interval, and DIR/main_sequence_matlab.png. In GNU Octave or MATLAB:
-%   octave-cli --eval "addpath('examples/matlab'); main_sequence('experiment-zero-initial')"
+%   octave-cli --no-history --eval "addpath('examples/matlab'); main_sequence('experiment-zero-initial')"
   s = load(fullfile(dir, 'results.mat'));
   t = s.saccade_table;  % a struct of columns, one row per analysed saccade
   use = t.amplitude_deg > 1;  % the analysis's own selection (core/analysis/population.cpp)

@@ -57,8 +57,17 @@ def test_octave_reads_results_mat_and_fits_what_summary_json_holds(tmp_path):
     octave = shutil.which("octave-cli")
     assert octave, "octave-cli is not installed (deploy/install-deps.sh installs Debian's octave)"
     run([env("EYEPLANT_BIN"), "experiment", "targets-24", "--planner", "linear", "--out", str(tmp_path / "t24")])
-    out = run([octave, "--no-gui", "--quiet", "--eval",
-               f"addpath('{os.path.dirname(example('matlab/main_sequence.m'))}'); main_sequence('{tmp_path / 't24'}')"])
+    # --no-history: octave-cli saves the session's history at exit into ~/.local/share/octave/history, and where that
+    # folder does not exist (a fresh machine) it ends a successful run with "error: ignoring const
+    # execution_exception& while preparing to exit"; a script has no history worth keeping (README, Python and MATLAB)
+    home = tmp_path / "home"  # a fresh user's, without ~/.local/share/octave
+    home.mkdir()
+    done = subprocess.run([octave, "--no-gui", "--quiet", "--no-history", "--eval",
+                           f"addpath('{os.path.dirname(example('matlab/main_sequence.m'))}'); main_sequence('{tmp_path / 't24'}')"],
+                          capture_output=True, text=True, timeout=900, env={**os.environ, "HOME": str(home)})
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "error:" not in done.stderr, done.stderr
+    out = done.stdout
     lines = dict(line.split(":", 1) for line in out.splitlines() if ":" in line)
     here, summary = lines["fit here"].split(), lines["summary.json"].split()
     assert abs(float(here[2]) - float(summary[2])) < 1e-4 and abs(float(here[4]) - float(summary[4])) < 1e-5, out

@@ -265,6 +265,28 @@ TEST(Service, InterruptedBatchResumesWithoutRedoing) {
   EXPECT_EQ(rows(out).size(), 300u);  // every goal exactly once across both runs
 }
 
+// A batch run again on its finished folder says so, instead of "0 saccade(s) planned ... final error p50 0.000 deg";
+// with other options it is refused, naming them, and nothing of it is lost.
+TEST(Service, AFinishedBatchSaysItIsFinishedAndOtherOptionsAreRefused) {
+  const Env env("finished", 190);
+  auto srv = env.server("s1");
+  const std::string goals = goals_file(env.dir, 12, 5), out = env.dir + "/out";
+  const auto args = env.client({"batch", "--goals", goals, "--out", out, "--planner", "linear"});
+  const auto [rc1, first] = test::run(args, env.dir + "/first.log");
+  ASSERT_EQ(rc1, 0) << first;
+  EXPECT_NE(first.find("[12/12] "), std::string::npos) << first;
+  const auto [rc2, again] = test::run(args, env.dir + "/again.log");
+  ASSERT_EQ(rc2, 0) << again;
+  EXPECT_NE(again.find(out + " was finished already: nothing planned now"), std::string::npos) << again;
+  EXPECT_EQ(again.find("summary: 0 saccade(s)"), std::string::npos) << again;
+  auto other = args;
+  other.insert(other.end(), {"--weights", "energy=0.5"});
+  const auto [rc3, refused] = test::run(other, env.dir + "/other.log");
+  EXPECT_EQ(rc3, 1) << refused;
+  EXPECT_NE(refused.find("holds a run made with other options: weights.energy"), std::string::npos) << refused;
+  EXPECT_EQ(rows(out).size(), 12u);
+}
+
 // A long-running server keeps state per client (the request writers it has seen, the reply readers it has
 // matched); the status counts the clients, and the count falls back once they have gone.
 TEST(Service, ForgetsClientsThatHaveGone) {

@@ -329,3 +329,21 @@ TEST(ListingPlane, PrimaryPositionIsTheOneTheOrientationsObey) {
   EXPECT_NEAR(pp[0], 12.0, 1e-6);
   EXPECT_NEAR(pp[1], -7.0, 1e-6);
 }
+
+// Saccades whose duration does not grow with amplitude have no saturation (m / f, eq. 8): the summary says none
+// (null; NaN in MAT, an empty cell in CSV) and the comparison leaves the row out, instead of a 0 deg/s that reads as measured.
+TEST(Population, NoSaturationWhereTheDurationDoesNotGrow) {
+  std::vector<SaccadeRecord> set;
+  for (int i = 0; i < 8; ++i) {
+    const double amp = 5.0 + 3.0 * i;
+    SaccadeRecord r;
+    r.goal = rvec_from_az_el_deg(amp, 0.0);
+    r.samples = synthetic(0, 0, amp, 0.0, 120.0 - 1.0 * amp);  // shorter as they grow: f < 0
+    r.commands = {Vec6::Constant(2.0), Vec6::Constant(2.0)};
+    set.push_back(r);
+  }
+  const nlohmann::json s = analyze_saccades(set);
+  ASSERT_LT(s["main_sequence"]["duration_ms"]["f"].get<double>(), 0.0);
+  EXPECT_TRUE(s["main_sequence"]["saturation_deg_s"].is_null()) << s["main_sequence"].dump();
+  for (const auto& row : compare_with_seeds(s, "zero-initial")) EXPECT_EQ(row["property"].get<std::string>().find("saturation"), std::string::npos);
+}

@@ -529,3 +529,22 @@ TEST(Cli, DurationsHelpNamesEachPlannersOwnSearch) {
   EXPECT_EQ(help.find("default 30:20:210)"), std::string::npos) << help;
   EXPECT_NE(help.find("narx and physics bracket"), std::string::npos) << help;
 }
+
+// A sweep of a non-paradigm experiment tabulates its comparison rows: one '_' per run of punctuation in the columns
+// (not accuracy_slope__azimuth__eq__6_), and the figures' titles are the properties as written, drawn without
+// gnuplot's enhanced text (where _N is a subscript).
+TEST(Cli, SweepColumnsAndTitlesKeepThePropertiesReadable) {
+  const std::string dir = temp("sweep_columns"), spec = temp("sweep_columns.json");
+  std::filesystem::remove_all(dir);
+  std::ofstream(spec) << R"({"experiment": "stimulation-so", "planner": "linear", "grid": {"seed": [1, 2]}})";
+  const CliRun r = run("sweep " + spec + " --out " + dir + " --local");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::string header;
+  std::getline(std::ifstream(dir + "/sweep.csv") >> std::ws, header);
+  EXPECT_NE(header.find(",SO_intercept_of_delta_r_x_on_r_z_002_Fig_S8,"), std::string::npos) << header;
+  EXPECT_EQ(header.find("__"), std::string::npos) << header;
+  const std::string gp = text_of(dir + "/figures/seed.gp");
+  EXPECT_NE(gp.find("set termoption noenhanced"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("set title 'SO: intercept of delta r_x on r_z (002 Fig. S8)'"), std::string::npos) << gp;
+  EXPECT_TRUE(whole_png(dir + "/figures/seed.png"));
+}
