@@ -29,8 +29,10 @@ void print_comparison(const nlohmann::json& summary) {
 }
 
 namespace {
-// What `experiment list` says of each: what it is, how many saccades or runs, and roughly how long it takes here
-// (2 cores, the default narx planner with a cached surrogate; measured 2026-12-21, docs/experiments.md).
+// What `experiment list` says of each: what it is, how many saccades or runs, and roughly how long it takes on 2 cores
+// with the default narx planner and a cached surrogate (the paradigms: docs/experiments.md's figures, horizontal-
+// continuous scaled from continuous per saccade; the others measured 2026-12-21, motor-noise with the linear planner).
+// The first narx run of a plant trains its surrogate first, about a minute.
 struct ExperimentInfo {
   const char* name;
   const char* what;
@@ -40,23 +42,24 @@ struct ExperimentInfo {
 constexpr ExperimentInfo kExperimentInfo[] = {
     {"targets-24", "8 directions x 3 sizes from primary position (001)", "24 saccades", "2 s"},
     {"zero-initial", "random goals in the goal range from primary position (001 Fig. 5)", "199 saccades", "6 s"},
-    {"continuous", "random goals, each saccade from where the last ended (001)", "298 saccades", "10 s"},
-    {"horizontal-continuous", "horizontal goals, chained (001 Fig. 12)", "202 saccades", "7 s"},
-    {"stimulation-lr-mr", "LR and MR pulses from 13 elevations: torsion against r_y (001 Fig. 15)", "26 physics runs", "STIM_LRMR"},
-    {"stimulation-so", "SO pulses from 10 azimuths: torsion against r_z (002 Fig. S8)", "10 physics runs", "STIM_SO"},
-    {"half-angle", "LR and MR pulses from 13 elevations: the half-angle rule (002 Figs. S9-S10)", "26 physics runs", "HALF"},
-    {"preferred-torsion", "the plant's cheapest torsion per gaze (pretension only)", "a grid of holds", "PREF"},
+    {"continuous", "random goals, each saccade from where the last ended (001)", "298 saccades", "9 s"},
+    {"horizontal-continuous", "horizontal goals, chained (001 Fig. 12)", "202 saccades", "6 s"},
+    {"stimulation-lr-mr", "LR and MR pulses from 13 elevations: torsion against r_y (001 Fig. 15)", "26 physics runs", "2 s"},
+    {"stimulation-so", "SO pulses from 10 azimuths: torsion against r_z (002 Fig. S8)", "10 physics runs", "1 s"},
+    {"half-angle", "LR and MR pulses from 13 elevations: the half-angle rule (002 Figs. S9-S10)", "26 physics runs", "1 s"},
+    {"preferred-torsion", "the plant's cheapest torsion per gaze (pretension only)", "a grid of holds", "1 s"},
     {"motor-noise", "motor noise: 12 goals, each planned aware and unaware of it, Monte Carlo executions (docs/motor-noise.md)",
-     "24 plans x 200 executions", "NOISE"},
+     "24 plans x 200 executions", "1 s linear"},
 };
 
 void print_experiment_list() {
+  std::printf("%-22s %-26s %-12s %s\n", "experiment", "size", "time", "what (times: 2 cores, narx, surrogate cached)");
   for (const std::string& n : experiment_names()) {
     const ExperimentInfo* info = nullptr;
     for (const ExperimentInfo& i : kExperimentInfo)
       if (n == i.name) info = &i;
     if (info)
-      std::printf("%-22s %-24s ~%-7s %s\n", info->name, info->size, info->time, info->what);
+      std::printf("%-22s %-26s ~%-11s %s\n", info->name, info->size, info->time, info->what);
     else
       std::printf("%s\n", n.c_str());
   }

@@ -39,10 +39,14 @@ std::string default_dds_config() {
   for (const std::filesystem::path& p : shipped_dds_configs()) {
     std::error_code ec;
     if (std::filesystem::exists(p, ec)) return p.string();
-    looked += (looked.empty() ? "" : ", ") + p.string();
+    // appended piecewise: GCC 12's LTO warns (-Wstringop-overflow, a false positive) on "literal" + std::string here
+    if (!looked.empty()) looked += ", ";
+    looked += p.string();
   }
-  throw std::runtime_error("no DDS configuration: $EYEPLANT_DDS_CONFIG is not set and none lies beside the module (looked for " + looked +
-                           "); pass dds_config=FILE (the server's --dds-config)");
+  std::string why = "no DDS configuration: $EYEPLANT_DDS_CONFIG is not set and none lies beside the module (looked for ";
+  why += looked;
+  why += "); pass dds_config=FILE (the server's --dds-config)";
+  throw std::runtime_error(why);
 }
 
 // The configuration a request carries: empty (each server's own plant) for None.

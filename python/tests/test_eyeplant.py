@@ -217,3 +217,33 @@ def test_remote_plan_step_and_batch_on_a_server(server, tmp_path):
     local = eyeplant.experiment("targets-24", str(tmp_path / "local"), planner="linear")
     assert summary["saccades"] == 24 and summary["provenance"]["servers"] == c.servers()
     assert summary["main_sequence"]["duration_ms"]["f"] == pytest.approx(local["main_sequence"]["duration_ms"]["f"], abs=1e-9)
+
+
+def test_bad_input_is_a_value_error_with_its_sentence_everywhere(server):
+    """One error behaviour: a command outside the plant's range is refused before anything runs, by simulate, the
+    surrogate and a remote step alike (not ok=False with one sample, nor a status dict), and a weight of the wrong type
+    is named (not pybind's "Unable to cast Python instance to C++ type")."""
+    domain, config = server
+    bad = rest_commands(5)
+    bad[2, 3] = 50.0  # rad, beyond the command margin
+    with pytest.raises(ValueError, match=r"commands row 2: .*50"):
+        eyeplant.simulate(bad)
+    c = eyeplant.remote.Client(domain=domain, dds_config=config, discovery_timeout_s=20)
+    with pytest.raises(ValueError, match=r"commands row 2: .*50"):
+        c.step(bad)
+    nan = rest_commands(3)
+    nan[1, 0] = float("nan")
+    for call in (eyeplant.simulate, c.step):
+        with pytest.raises(ValueError, match="row 1 holds a number that is not finite"):
+            call(nan)
+    with pytest.raises(ValueError, match=r"initial_rvec"):
+        eyeplant.simulate(rest_commands(3), initial_rvec=(0, 0, 5.0))
+    with pytest.raises(ValueError, match=r"the weight of 'energy' must be a number \(got str 'a lot'\)"):
+        eyeplant.plan(goal_deg=(5, 0), planner="linear", weights={"energy": "a lot"})
+    with pytest.raises(ValueError, match="weights must be a dict"):
+        eyeplant.plan(goal_deg=(5, 0), planner="linear", weights=[("energy", 0.1)])
+    with pytest.raises(ValueError, match="durations .* must be a list of numbers"):
+        eyeplant.plan(goal_deg=(5, 0), planner="linear", durations="50,70")
+    with pytest.raises(ValueError, match="beta must be a number"):
+        c.plan(goal_deg=(5, 0), planner="linear", beta="fast")
+    assert eyeplant.plan(goal_deg=(5, 0), planner="linear", weights={"energy": np.float32(0.1)}, durations=np.array([70, 90]))["status"] == "ok"

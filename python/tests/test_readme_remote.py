@@ -75,7 +75,7 @@ def test_one_default_domain_and_no_silent_fallback(eyeplant_bin, tmp_path):
     server_help = subprocess.run([os.environ["EYEPLANT_SERVER_BIN"], "--help"], capture_output=True, text=True).stdout
     cli_help = subprocess.run([eyeplant_bin, "status", "--help"], capture_output=True, text=True).stdout
     for text in (server_help, cli_help):
-        assert re.search(r"--domain\D+42\b", text), text
+        assert re.search(r"--domain [^\n]*=42\b", text), text
     assert eyeplant.remote.DEFAULT_DOMAIN == 42
     assert "domain: int = 42" in eyeplant.remote.Client.__init__.__doc__
     env = without_dds_config()

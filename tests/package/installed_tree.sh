@@ -35,6 +35,9 @@ url=$(grep -o "http://127.0.0.1:[0-9]*/" "$work/view.log") || { cat "$work/view.
 kill -TERM $view && wait $view
 
 PYTHONPATH=$prefix/lib/python3/dist-packages /usr/bin/python3 -c "import eyeplant, sys; s = eyeplant.plan(goal_deg=(5, 0)); sys.exit(s['status'] != 'ok')"
+# the installed module finds the installed DDS configuration from where it lies, as the programs do (the .deb's /usr alike)
+found=$(cd / && PYTHONPATH=$prefix/lib/python3/dist-packages /usr/bin/python3 -c "import eyeplant; print(eyeplant.remote.default_dds_config())")
+[ "$found" = "$(realpath "$prefix")/share/eyeplant/dds/loopback.xml" ] || { echo "the installed Python module uses '$found', not the installed loopback configuration"; exit 1; }
 
 # the level --version states is the one the programs, the outside project and the Python module are marked with
 level=$("$prefix/bin/eyeplant" --version | sed -n 's/^eyeplant [0-9.]* (\(.*\))$/\1/p')

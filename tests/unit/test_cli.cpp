@@ -503,11 +503,15 @@ TEST(Cli, AnInterruptWhileDrawingLeavesNoBrokenFigure) {
   EXPECT_TRUE(status == 130 || status == 0) << status << said;  // 0: it had finished drawing first
   EXPECT_EQ(said.find("gnuplot could not draw"), std::string::npos) << said;
   EXPECT_EQ(said.find("is gnuplot installed"), std::string::npos) << said;
-  if (status == 130) EXPECT_NE(said.find("interrupted (SIGTERM): 24 of 24 saccades are kept"), std::string::npos) << said;
+  if (status == 130) {
+    EXPECT_NE(said.find("interrupted (SIGTERM): 24 of 24 saccades are kept"), std::string::npos) << said;
+  }
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a gnuplot still running would show its file by now
   for (const auto& f : std::filesystem::directory_iterator(dir + "/figures")) {
     EXPECT_NE(f.path().extension(), ".part") << f.path();
-    if (f.path().extension() == ".png") EXPECT_TRUE(whole_png(f.path())) << f.path();
+    if (f.path().extension() == ".png") {
+      EXPECT_TRUE(whole_png(f.path())) << f.path();
+    }
   }
 }
 
@@ -515,6 +519,9 @@ TEST(Cli, ExperimentListSaysWhatEachIsHowBigAndHowLong) {
   const CliRun r = run("experiment list");
   ASSERT_EQ(r.status, 0) << r.output;
   std::istringstream lines(r.output);
+  std::string header;
+  std::getline(lines, header);
+  EXPECT_EQ(header.rfind("experiment ", 0), 0u) << header;
   int n = 0;
   for (std::string line; std::getline(lines, line); ++n) {
     EXPECT_NE(line.find(" ~"), std::string::npos) << line;  // the rough time
