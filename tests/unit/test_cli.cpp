@@ -383,12 +383,18 @@ std::string text_of(const std::string& path) {
   return s.str();
 }
 
-// `eyeplant ARGS > LOG 2>&1` as a child of its own, to be signalled.
+// `eyeplant ARGS > LOG 2>&1` as a child of its own, to be signalled; in a process group of its own, as a shell runs a
+// job, so that kill(-pid, SIGINT) reaches it and its children (gnuplot) as a terminal's Ctrl-C does.
 pid_t start(const std::string& args, const std::string& log) {
   const std::string cmd = "exec " + std::string(EYEPLANT_BIN) + " " + args + " > " + log + " 2>&1";
   const char* argv[] = {"sh", "-c", cmd.c_str(), nullptr};
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
   pid_t pid = 0;
-  EXPECT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ), 0);
+  EXPECT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, &attr, const_cast<char**>(argv), environ), 0);
+  posix_spawnattr_destroy(&attr);
   return pid;
 }
 
@@ -470,42 +476,47 @@ TEST(Cli, AFolderWithoutItsOptionsIsNotResumedBlindly) {
   EXPECT_NE(r.output.find("holds 24 saccade(s) of a run whose options were not recorded"), std::string::npos) << r.output;
 }
 
-// Ctrl-C while planning: the run ends at once, says what is kept and how to resume, and the rerun resumes there.
+// SIGTERM while planning: the run ends at once, says what is kept and how to resume, and the rerun resumes there.
 TEST(Cli, AnInterruptSaysWhatIsKeptAndHowToResume) {
   const std::string dir = temp("interrupt_planning"), log = temp("interrupt_planning.log");
   std::filesystem::remove_all(dir);
   const std::string args = "experiment zero-initial --planner linear --threads 1 --out " + dir;
   const pid_t pid = start(args, log);
   ASSERT_TRUE(until([&] { return complete_rows(dir) >= 5; })) << text_of(log);
-  kill(pid, SIGINT);
+  kill(pid, SIGTERM);
   EXPECT_EQ(wait_exit(pid), 130) << text_of(log);
   const std::string said = text_of(log);
   const std::size_t kept = complete_rows(dir);
   ASSERT_LT(kept, 199u) << said;
-  EXPECT_NE(said.find("interrupted (SIGINT): " + std::to_string(kept) + " of 199 saccades are kept in " + dir), std::string::npos) << said;
+  EXPECT_NE(said.find("interrupted (SIGTERM): " + std::to_string(kept) + " of 199 saccades are kept in " + dir), std::string::npos) << said;
   EXPECT_NE(said.find("again to resume"), std::string::npos) << said;
   const CliRun again = run(args);
   ASSERT_EQ(again.status, 0) << again.output;
   EXPECT_NE(again.output.find("resuming: " + std::to_string(kept) + " of 199"), std::string::npos) << again.output;
 }
 
-// SIGTERM while the figures are drawn: no gnuplot is blamed, and no figure is left half drawn.
+// Ctrl-C (SIGINT) while the figures are drawn: no gnuplot is blamed (the old run ignored SIGINT while gnuplot ran,
+// and said "gnuplot could not draw .. (is gnuplot installed?)" for the one the signal killed), and no figure is left
+// half drawn.
 TEST(Cli, AnInterruptWhileDrawingLeavesNoBrokenFigure) {
   const std::string dir = temp("interrupt_drawing"), log = temp("interrupt_drawing.log");
   std::filesystem::remove_all(dir);
   const pid_t pid = start("experiment targets-24 --planner linear --out " + dir, log);
-  ASSERT_TRUE(until([&] { return std::filesystem::exists(dir + "/figures/endpoints.gp") || std::filesystem::exists(dir + "/figures"); }))
-      << text_of(log);
-  std::this_thread::sleep_for(std::chrono::milliseconds(30));
-  kill(pid, SIGTERM);
+  const auto drawing = [&] {  // a script written: its gnuplot is starting
+    std::error_code ec;
+    for (const auto& f : std::filesystem::directory_iterator(dir + "/figures", ec))
+      if (f.path().extension() == ".gp") return true;
+    return false;
+  };
+  ASSERT_TRUE(until(drawing)) << text_of(log);
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  kill(-pid, SIGINT);  // Ctrl-C: the whole job, gnuplot included
   const int status = wait_exit(pid);
   const std::string said = text_of(log);
-  EXPECT_TRUE(status == 130 || status == 0) << status << said;  // 0: it had finished drawing first
+  EXPECT_EQ(status, 130) << said;
   EXPECT_EQ(said.find("gnuplot could not draw"), std::string::npos) << said;
   EXPECT_EQ(said.find("is gnuplot installed"), std::string::npos) << said;
-  if (status == 130) {
-    EXPECT_NE(said.find("interrupted (SIGTERM): 24 of 24 saccades are kept"), std::string::npos) << said;
-  }
+  EXPECT_NE(said.find("interrupted (SIGINT): 24 of 24 saccades are kept"), std::string::npos) << said;
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a gnuplot still running would show its file by now
   for (const auto& f : std::filesystem::directory_iterator(dir + "/figures")) {
     EXPECT_NE(f.path().extension(), ".part") << f.path();
