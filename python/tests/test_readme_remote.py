@@ -16,7 +16,7 @@ DOMAIN = 190  # the README's default (42) is moved to this test's own domain, th
 def readme_remote_example(source_dir):
     """The `>>>` lines of the README's block that starts `eyeplant-server`."""
     readme = open(os.path.join(source_dir, "README.md")).read()
-    block = re.search(r"\n    \$ build/bin/eyeplant-server &\n((?:    .*\n)+)", readme)
+    block = re.search(r"\n    \$ build/bin/eyeplant-server &[^\n]*\n((?:    .*\n)+)", readme)
     assert block, "the README has no remote example starting build/bin/eyeplant-server"
     return [line[8:] for line in block.group(1).splitlines() if line.startswith("    >>> ")]
 
