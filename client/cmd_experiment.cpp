@@ -78,6 +78,8 @@ std::string again(const ExperimentCmd& o, const std::filesystem::path& out) { re
 
 // Plans the paradigm's saccades in process with [n/N] lines (at most one a second, and every failure) and the time left.
 nlohmann::json run_saccades(const ExperimentCmd& o, ExperimentSetup& s) {
+  s.provenance = provenance(s.plant, o.planner, "", o.seed, s.base);
+  check_run_directory(s, {"surrogate_hash"});  // a folder of other options is refused before a surrogate is trained for it
   PlannerSet set(s.plant, o.surrogate, [](const std::string& m) { spdlog::info("{}", m); });
   const Planner& planner = set.planner(o.planner);
   s.provenance = provenance(s.plant, o.planner, o.planner == "narx" ? surrogate_hash(set.surrogate()) : "", o.seed, s.base);

@@ -110,26 +110,42 @@ std::string options_differences(const nlohmann::json& held, const nlohmann::json
   return out;
 }
 
+namespace {
+const char* const kStartOver = "; run with --restart to start it over (its results are removed), or give another --out";
+
+// Throws the sentence of a folder that holds a run of other options (`unknown`: options not known yet, left out).
+void refuse_other_options(const ExperimentSetup& s, std::size_t done, const std::vector<std::string>& unknown) {
+  const std::filesystem::path file = s.out / "run.json";
+  if (!std::filesystem::exists(file)) {
+    if (done > 0)
+      throw std::invalid_argument("'" + s.out.string() + "' holds " + std::to_string(done) +
+                                  " saccade(s) of a run whose options were not recorded (an older eyeplant's), which cannot be checked" + kStartOver);
+    return;
+  }
+  std::ifstream in(file);
+  nlohmann::json held = nlohmann::json::parse(in, nullptr, false), now = run_options(s);
+  if (held.is_discarded()) throw std::invalid_argument("'" + file.string() + "' is not JSON" + kStartOver);
+  for (const std::string& k : unknown) held.erase(k), now.erase(k);
+  if (const std::string diff = options_differences(held, now); !diff.empty())
+    throw std::invalid_argument("'" + s.out.string() + "' holds a run made with other options: " + diff + kStartOver);
+}
+
+std::size_t rows_done(const std::filesystem::path& dir) {
+  return std::filesystem::exists(dir / "saccades.csv") ? read_saccade_table(dir).size() : 0;
+}
+}  // namespace
+
+void check_run_directory(const ExperimentSetup& s, const std::vector<std::string>& unknown) {
+  if (!s.restart && std::filesystem::exists(s.out)) refuse_other_options(s, rows_done(s.out), unknown);
+}
+
 std::size_t own_run_directory(const ExperimentSetup& s) {
   if (s.restart) remove_results(s.out);
   std::filesystem::create_directories(s.out);
-  const nlohmann::json now = run_options(s);
-  const std::filesystem::path file = s.out / "run.json";
-  const std::size_t done = std::filesystem::exists(s.out / "saccades.csv") ? read_saccade_table(s.out).size() : 0;
-  const std::string again = "; run with --restart to start it over (its results are removed), or give another --out";
-  if (std::filesystem::exists(file)) {
-    std::ifstream in(file);
-    const nlohmann::json held = nlohmann::json::parse(in, nullptr, false);
-    if (held.is_discarded()) throw std::invalid_argument("'" + file.string() + "' is not JSON" + again);
-    if (const std::string diff = options_differences(held, now); !diff.empty())
-      throw std::invalid_argument("'" + s.out.string() + "' holds a run made with other options: " + diff + again);
-    return done;
-  }
-  if (done > 0)
-    throw std::invalid_argument("'" + s.out.string() + "' holds " + std::to_string(done) +
-                                " saccade(s) of a run whose options were not recorded (an older eyeplant's), which cannot be checked" + again);
-  write_file_atomically(file, now.dump(2) + "\n");
-  return 0;
+  const std::size_t done = rows_done(s.out);
+  refuse_other_options(s, done, {});
+  if (!std::filesystem::exists(s.out / "run.json")) write_file_atomically(s.out / "run.json", run_options(s).dump(2) + "\n");
+  return done;
 }
 
 nlohmann::json run_experiment(const ExperimentSetup& s, SaccadeService* saccades, const PhysicsRun& physics, const ExperimentProgress& progress) {

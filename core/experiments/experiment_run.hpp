@@ -58,6 +58,9 @@ std::string options_differences(const nlohmann::json& held, const nlohmann::json
 // throws std::invalid_argument naming the differences (or the missing record of an older folder) when it holds
 // saccades of a run with other options. Returns how many saccades an earlier run already did there.
 std::size_t own_run_directory(const ExperimentSetup& setup);
+// The same refusal, without writing anything, before what is slow to make (a surrogate, servers): `unknown` names
+// the options not known yet (surrogate_hash), left out of the comparison. Nothing to check with restart.
+void check_run_directory(const ExperimentSetup& setup, const std::vector<std::string>& unknown = {});
 
 // Writes the experiment's files into setup.out and returns its summary, with the comparison beside the seeds.
 // `saccades` may be null for the experiments that plan nothing (not paradigms).

@@ -435,6 +435,11 @@ TEST(Cli, AResumedExperimentMustHaveTheSameOptions) {
   EXPECT_NE(other.output.find("holds a run made with other options: seed 1 (now 2); weights.energy"), std::string::npos) << other.output;
   EXPECT_NE(other.output.find("--restart"), std::string::npos) << other.output;
   EXPECT_EQ(complete_rows(dir), 24u);  // nothing of the first run is lost
+  // refused before the narx planner's surrogate is loaded, or trained for a minute where none is cached
+  const CliRun narx = run(same.substr(0, same.find(" --planner")) + " --planner narx --out " + dir);
+  EXPECT_EQ(narx.status, 1) << narx.output;
+  EXPECT_NE(narx.output.find("planner linear (now narx)"), std::string::npos) << narx.output;
+  EXPECT_EQ(narx.output.find("surrogate"), std::string::npos) << narx.output;
   const CliRun batch = run("batch --experiment targets-24 --planner physics --out " + dir + " --discovery-timeout-s 1");
   EXPECT_EQ(batch.status, 1) << batch.output;
   EXPECT_NE(batch.output.find("planner linear (now physics)"), std::string::npos) << batch.output;  // before any server is sought
