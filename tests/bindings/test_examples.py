@@ -2,6 +2,7 @@
 cannot rot: each must exit 0, print its figures and write its picture."""
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -26,6 +27,12 @@ def example(name):
 def test_plan_saccade_plots_the_plan(tmp_path):
     out = run([sys.executable, example("python/plan_saccade.py"), str(tmp_path)])
     assert out.startswith("ok: D = ")
+    # the path the figure draws ends at the goal it marks: (15, 10) deg, rightward and upward
+    end = re.search(r"end: azimuth (\S+) deg, elevation (\S+) deg; goal \((\S+), (\S+)\) deg", out)
+    assert end, out
+    az, el, goal_az, goal_el = map(float, end.groups())
+    assert (goal_az, goal_el) == (15.0, 10.0)
+    assert abs(az - goal_az) < 0.5 and abs(el - goal_el) < 0.5, out
     assert (tmp_path / "plan_saccade.png").stat().st_size > 10000
 
 
@@ -50,8 +57,17 @@ def test_octave_reads_results_mat_and_fits_what_summary_json_holds(tmp_path):
     octave = shutil.which("octave-cli")
     assert octave, "octave-cli is not installed (deploy/install-deps.sh installs Debian's octave)"
     run([env("EYEPLANT_BIN"), "experiment", "targets-24", "--planner", "linear", "--out", str(tmp_path / "t24")])
-    out = run([octave, "--no-gui", "--quiet", "--eval",
-               f"addpath('{os.path.dirname(example('matlab/main_sequence.m'))}'); main_sequence('{tmp_path / 't24'}')"])
+    # --no-history: octave-cli saves the session's history at exit into ~/.local/share/octave/history, and where that
+    # folder does not exist (a fresh machine) it ends a successful run with "error: ignoring const
+    # execution_exception& while preparing to exit"; a script has no history worth keeping (README, Python and MATLAB)
+    home = tmp_path / "home"  # a fresh user's, without ~/.local/share/octave
+    home.mkdir()
+    done = subprocess.run([octave, "--no-gui", "--quiet", "--no-history", "--eval",
+                           f"addpath('{os.path.dirname(example('matlab/main_sequence.m'))}'); main_sequence('{tmp_path / 't24'}')"],
+                          capture_output=True, text=True, timeout=900, env={**os.environ, "HOME": str(home)})
+    assert done.returncode == 0, done.stdout + done.stderr
+    assert "error:" not in done.stderr, done.stderr
+    out = done.stdout
     lines = dict(line.split(":", 1) for line in out.splitlines() if ":" in line)
     here, summary = lines["fit here"].split(), lines["summary.json"].split()
     assert abs(float(here[2]) - float(summary[2])) < 1e-4 and abs(float(here[4]) - float(summary[4])) < 1e-5, out

@@ -6,7 +6,15 @@
 #include <fstream>
 #include <regex>
 #include <sstream>
+#include <signal.h>
+#include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <functional>
+#include <thread>
 
 #include "io/csv.hpp"
 #include "plant/plant_config.hpp"
@@ -248,6 +256,14 @@ TEST(Cli, MisspelledSubcommandsAndOptionsAreNamed) {
   const CliRun bogus = run("--bogus");
   EXPECT_EQ(bogus.status, 1);
   EXPECT_NE(bogus.output.find("unknown option '--bogus'"), std::string::npos) << bogus.output;
+  // a mistyped option of a subcommand is named with the nearest it has, as a mistyped subcommand is
+  const CliRun option = run("experiment targets-24 --planer linear");
+  EXPECT_EQ(option.status, 1);
+  EXPECT_NE(option.output.find("unknown option '--planer' (did you mean '--planner'?)"), std::string::npos) << option.output;
+  const CliRun nested = run("surrogate train --sampels-ms 10");
+  EXPECT_NE(nested.output.find("unknown option '--sampels-ms' (did you mean '--samples-ms'?); `eyeplant surrogate train --help`"),
+            std::string::npos)
+      << nested.output;
   const CliRun experiment = run("experiment foo");
   EXPECT_EQ(experiment.status, 1);
   for (const char* e : {"targets-24", "zero-initial", "continuous", "horizontal-continuous", "stimulation-lr-mr", "stimulation-so", "half-angle",
@@ -351,4 +367,207 @@ TEST(Cli, ARelativeOutputFolderGetsEveryFigureFormat) {
   EXPECT_EQ(said.str().find("warning"), std::string::npos) << said.str();
   EXPECT_TRUE(std::filesystem::exists(cwd + "/rel/figures/half_angle.png"));
   EXPECT_TRUE(std::filesystem::exists(cwd + "/rel/figures/half_angle.pdf"));
+}
+
+namespace {
+std::size_t complete_rows(const std::string& dir) {
+  std::ifstream in(dir + "/saccades.csv");
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) n += std::count(line.begin(), line.end(), ',') == 18;
+  return n > 0 ? n - 1 : 0;  // less the header
+}
+
+std::string text_of(const std::string& path) {
+  std::stringstream s;
+  s << std::ifstream(path).rdbuf();
+  return s.str();
+}
+
+// `eyeplant ARGS > LOG 2>&1` as a child of its own, to be signalled; in a process group of its own, as a shell runs a
+// job, so that kill(-pid, SIGINT) reaches it and its children (gnuplot) as a terminal's Ctrl-C does.
+pid_t start(const std::string& args, const std::string& log) {
+  const std::string cmd = "exec " + std::string(EYEPLANT_BIN) + " " + args + " > " + log + " 2>&1";
+  const char* argv[] = {"sh", "-c", cmd.c_str(), nullptr};
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
+  pid_t pid = 0;
+  EXPECT_EQ(posix_spawn(&pid, "/bin/sh", nullptr, &attr, const_cast<char**>(argv), environ), 0);
+  posix_spawnattr_destroy(&attr);
+  return pid;
+}
+
+int wait_exit(pid_t pid) {
+  int st = 0;
+  waitpid(pid, &st, 0);
+  return WIFEXITED(st) ? WEXITSTATUS(st) : -WTERMSIG(st);
+}
+
+bool until(const std::function<bool()>& f, std::chrono::seconds limit = std::chrono::seconds(120)) {
+  const auto end = std::chrono::steady_clock::now() + limit;
+  while (!f()) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+// A whole PNG: its signature, and the IEND chunk last.
+bool whole_png(const std::filesystem::path& p) {
+  const std::string b = text_of(p.string());
+  return b.size() > 20 && b.compare(1, 3, "PNG") == 0 && b.compare(b.size() - 8, 4, "IEND") == 0;
+}
+}  // namespace
+
+// The newcomer's case: a folder of one run resumed with other options would mix two runs in one table. It is refused
+// with the difference named; the same options resume it ("resuming: N of M"); a finished one says so; --restart
+// starts over.
+TEST(Cli, AResumedExperimentMustHaveTheSameOptions) {
+  const std::string dir = temp("resume_options");
+  std::filesystem::remove_all(dir);
+  const std::string same = "experiment targets-24 --planner linear --out " + dir;
+  const CliRun first = run(same);
+  ASSERT_EQ(first.status, 0) << first.output;
+  EXPECT_NE(first.output.find("[24/24] "), std::string::npos) << first.output;  // progress as batch prints it
+  const CliRun other = run(same + " --seed 2 --weights energy=0.2");
+  EXPECT_EQ(other.status, 1) << other.output;
+  EXPECT_NE(other.output.find("holds a run made with other options: seed 1 (now 2); weights.energy"), std::string::npos) << other.output;
+  EXPECT_NE(other.output.find("--restart"), std::string::npos) << other.output;
+  EXPECT_EQ(complete_rows(dir), 24u);  // nothing of the first run is lost
+  // refused before the narx planner's surrogate is loaded, or trained for a minute where none is cached
+  const CliRun narx = run(same.substr(0, same.find(" --planner")) + " --planner narx --out " + dir);
+  EXPECT_EQ(narx.status, 1) << narx.output;
+  EXPECT_NE(narx.output.find("planner linear (now narx)"), std::string::npos) << narx.output;
+  EXPECT_EQ(narx.output.find("surrogate"), std::string::npos) << narx.output;
+  const CliRun batch = run("batch --experiment targets-24 --planner physics --out " + dir + " --discovery-timeout-s 1");
+  EXPECT_EQ(batch.status, 1) << batch.output;
+  EXPECT_NE(batch.output.find("planner linear (now physics)"), std::string::npos) << batch.output;  // before any server is sought
+
+  // an interrupted run: the first 10 rows kept
+  std::vector<std::string> lines;
+  {
+    std::ifstream in(dir + "/saccades.csv");
+    for (std::string l; std::getline(in, l) && lines.size() < 11;) lines.push_back(l);
+  }
+  {
+    std::ofstream out(dir + "/saccades.csv");
+    for (const std::string& l : lines) out << l << "\n";
+  }
+  const CliRun resumed = run(same);
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("resuming: 10 of 24 already done in " + dir), std::string::npos) << resumed.output;
+  EXPECT_NE(resumed.output.find(" left"), std::string::npos) << resumed.output;  // [n/N] with the time left
+  EXPECT_EQ(complete_rows(dir), 24u);
+  const CliRun finished = run(same);
+  ASSERT_EQ(finished.status, 0) << finished.output;
+  EXPECT_NE(finished.output.find(dir + " is finished: all 24 saccades were done"), std::string::npos) << finished.output;
+
+  const CliRun restarted = run(same + " --seed 2 --restart");
+  ASSERT_EQ(restarted.status, 0) << restarted.output;
+  EXPECT_EQ(complete_rows(dir), 24u);
+  EXPECT_EQ(nlohmann::json::parse(text_of(dir + "/run.json"))["seed"], 2);
+  EXPECT_EQ(nlohmann::json::parse(text_of(dir + "/summary.json"))["provenance"]["seed"], 2);
+}
+
+// A folder of an older eyeplant (no run.json) holds saccades whose options cannot be checked: refused, not mixed.
+TEST(Cli, AFolderWithoutItsOptionsIsNotResumedBlindly) {
+  const std::string dir = temp("resume_unrecorded");
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(run("experiment targets-24 --planner linear --out " + dir).status, 0);
+  std::filesystem::remove(dir + "/run.json");
+  const CliRun r = run("experiment targets-24 --planner linear --out " + dir);
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("holds 24 saccade(s) of a run whose options were not recorded"), std::string::npos) << r.output;
+}
+
+// SIGTERM while planning: the run ends at once, says what is kept and how to resume, and the rerun resumes there.
+TEST(Cli, AnInterruptSaysWhatIsKeptAndHowToResume) {
+  const std::string dir = temp("interrupt_planning"), log = temp("interrupt_planning.log");
+  std::filesystem::remove_all(dir);
+  const std::string args = "experiment zero-initial --planner linear --threads 1 --out " + dir;
+  const pid_t pid = start(args, log);
+  ASSERT_TRUE(until([&] { return complete_rows(dir) >= 5; })) << text_of(log);
+  kill(pid, SIGTERM);
+  EXPECT_EQ(wait_exit(pid), 130) << text_of(log);
+  const std::string said = text_of(log);
+  const std::size_t kept = complete_rows(dir);
+  ASSERT_LT(kept, 199u) << said;
+  EXPECT_NE(said.find("interrupted (SIGTERM): " + std::to_string(kept) + " of 199 saccades are kept in " + dir), std::string::npos) << said;
+  EXPECT_NE(said.find("again to resume"), std::string::npos) << said;
+  const CliRun again = run(args);
+  ASSERT_EQ(again.status, 0) << again.output;
+  EXPECT_NE(again.output.find("resuming: " + std::to_string(kept) + " of 199"), std::string::npos) << again.output;
+}
+
+// Ctrl-C (SIGINT) while the figures are drawn: no gnuplot is blamed (the old run ignored SIGINT while gnuplot ran,
+// and said "gnuplot could not draw .. (is gnuplot installed?)" for the one the signal killed), and no figure is left
+// half drawn.
+TEST(Cli, AnInterruptWhileDrawingLeavesNoBrokenFigure) {
+  const std::string dir = temp("interrupt_drawing"), log = temp("interrupt_drawing.log");
+  std::filesystem::remove_all(dir);
+  const pid_t pid = start("experiment targets-24 --planner linear --out " + dir, log);
+  const auto drawing = [&] {  // a script written: its gnuplot is starting
+    std::error_code ec;
+    for (const auto& f : std::filesystem::directory_iterator(dir + "/figures", ec))
+      if (f.path().extension() == ".gp") return true;
+    return false;
+  };
+  ASSERT_TRUE(until(drawing)) << text_of(log);
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  kill(-pid, SIGINT);  // Ctrl-C: the whole job, gnuplot included
+  const int status = wait_exit(pid);
+  const std::string said = text_of(log);
+  EXPECT_EQ(status, 130) << said;
+  EXPECT_EQ(said.find("gnuplot could not draw"), std::string::npos) << said;
+  EXPECT_EQ(said.find("is gnuplot installed"), std::string::npos) << said;
+  EXPECT_NE(said.find("interrupted (SIGINT): 24 of 24 saccades are kept"), std::string::npos) << said;
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a gnuplot still running would show its file by now
+  for (const auto& f : std::filesystem::directory_iterator(dir + "/figures")) {
+    EXPECT_NE(f.path().extension(), ".part") << f.path();
+    if (f.path().extension() == ".png") {
+      EXPECT_TRUE(whole_png(f.path())) << f.path();
+    }
+  }
+}
+
+TEST(Cli, ExperimentListSaysWhatEachIsHowBigAndHowLong) {
+  const CliRun r = run("experiment list");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::istringstream lines(r.output);
+  std::string header;
+  std::getline(lines, header);
+  EXPECT_EQ(header.rfind("experiment ", 0), 0u) << header;
+  int n = 0;
+  for (std::string line; std::getline(lines, line); ++n) {
+    EXPECT_NE(line.find(" ~"), std::string::npos) << line;  // the rough time
+    EXPECT_GT(line.size(), 60u) << line;                   // a description beside the name
+  }
+  EXPECT_EQ(n, 9);
+  EXPECT_NE(r.output.find("199 saccades"), std::string::npos) << r.output;
+}
+
+TEST(Cli, DurationsHelpNamesEachPlannersOwnSearch) {
+  const std::string help = run("plan --help").output;
+  EXPECT_EQ(help.find("default 30:20:210)"), std::string::npos) << help;
+  EXPECT_NE(help.find("narx and physics bracket"), std::string::npos) << help;
+}
+
+// A sweep of a non-paradigm experiment tabulates its comparison rows: one '_' per run of punctuation in the columns
+// (not accuracy_slope__azimuth__eq__6_), and the figures' titles are the properties as written, drawn without
+// gnuplot's enhanced text (where _N is a subscript).
+TEST(Cli, SweepColumnsAndTitlesKeepThePropertiesReadable) {
+  const std::string dir = temp("sweep_columns"), spec = temp("sweep_columns.json");
+  std::filesystem::remove_all(dir);
+  std::ofstream(spec) << R"({"experiment": "stimulation-so", "planner": "linear", "grid": {"seed": [1, 2]}})";
+  const CliRun r = run("sweep " + spec + " --out " + dir + " --local");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::string header;
+  std::getline(std::ifstream(dir + "/sweep.csv") >> std::ws, header);
+  EXPECT_NE(header.find(",SO_intercept_of_delta_r_x_on_r_z_002_Fig_S8,"), std::string::npos) << header;
+  EXPECT_EQ(header.find("__"), std::string::npos) << header;
+  const std::string gp = text_of(dir + "/figures/seed.gp");
+  EXPECT_NE(gp.find("set termoption noenhanced"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("set title 'SO: intercept of delta r_x on r_z (002 Fig. S8)'"), std::string::npos) << gp;
+  EXPECT_TRUE(whole_png(dir + "/figures/seed.png"));
 }
