@@ -5,6 +5,7 @@ add_library(eyeplant_service STATIC
   dispatcher.cpp
   sessions.cpp
   plants.cpp
+  trainings.cpp
   server.cpp
   request_log.cpp
   service_manager.cpp

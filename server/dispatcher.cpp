@@ -1,5 +1,7 @@
 #include "dispatcher.hpp"
 
+#include <spdlog/spdlog.h>
+
 namespace eyeplant::server {
 
 using namespace eyeplant::wire;
@@ -56,6 +58,10 @@ StepReplyOut refuse_step(const StepJob& j, ReplyStatus why, const std::string& m
 namespace {
 const char* kShuttingDown = "the server is shutting down; send the request to another";
 
+ClientKey requester(const Job& job) {
+  return std::visit([](const auto& j) { return j.requester; }, job).value_or(ClientKey{});
+}
+
 template <class Fn>
 void with_job(const Job& job, Fn&& fn) {
   std::visit(fn, job);
@@ -63,8 +69,7 @@ void with_job(const Job& job, Fn&& fn) {
 }  // namespace
 
 void submit(Jobs& jobs, Endpoint& endpoint, Job job, const std::string& id) {
-  const std::optional<ClientKey> who = std::visit([](const auto& j) { return j.requester; }, job);
-  if (jobs.push(who.value_or(ClientKey{}), job)) return;
+  if (jobs.push(requester(job), job)) return;
   const bool closed = jobs.closed();
   const ReplyStatus why = closed ? ReplyStatus::ShuttingDown : ReplyStatus::OverLimit;
   const std::string message =
@@ -77,15 +82,15 @@ void submit(Jobs& jobs, Endpoint& endpoint, Job job, const std::string& id) {
 }
 
 Dispatcher::Dispatcher(Jobs& queue, Plants& plants, Sessions& sessions, Endpoint& endpoint, std::string server_id, int workers,
-                       std::chrono::seconds log_summary)
+                       std::chrono::seconds log_summary, TrainingLimits trainings)
     : plants_(plants),
       sessions_(sessions),
       endpoint_(endpoint),
       id_(std::move(server_id)),
       queue_(queue),
       log_(id_, log_summary),
-      hook_(std::make_shared<Hook>()) {
-  hook_->dispatcher = this;
+      trainings_(trainings, [this](PlannerSet* plant, bool cancelled) { release(plant, cancelled); },
+                 [this](const std::string& line) { spdlog::info("server {}: {}", id_, line); }) {
   plants_.spare().lend_only_while([this] { return queue_.size() == 0; });  // a waiting request has the idle core first
   for (int i = 0; i < std::max(1, workers); ++i) workers_.emplace_back([this] { work(); });
 }
@@ -98,17 +103,17 @@ void Dispatcher::stop() {
   for (auto& t : workers_)
     if (t.joinable()) t.join();
   plants_.spare().lend_only_while({});
-  {
-    std::lock_guard lock(hook_->m);  // a training that ends from now on finds no one to tell
-    hook_->dispatcher = nullptr;
-  }
+  trainings_.stop();  // the running ones give up (cancelled by the stop flag); their requests are refused in release
   std::map<PlannerSet*, Waiting> left;
   {
     std::lock_guard lock(waiting_mutex_);
     left.swap(waiting_);
   }
   for (auto& [p, w] : left)
-    for (const Job& job : w.jobs) reply_refused(job, ReplyStatus::ShuttingDown, kShuttingDown);
+    for (const Job& job : w.jobs) {
+      queue_.unpark(requester(job));
+      reply_refused(job, ReplyStatus::ShuttingDown, kShuttingDown);
+    }
 }
 
 std::size_t Dispatcher::waiting_for_surrogates() const {
@@ -190,21 +195,31 @@ void Dispatcher::handle(const StepJob& j, Clock::time_point t0) {
 }
 
 void Dispatcher::wait_for_surrogate(const std::shared_ptr<PlannerSet>& plant, Job job) {
+  bool refused = false;
   {
     std::lock_guard lock(waiting_mutex_);
-    Waiting& w = waiting_[plant.get()];
-    w.plant = plant;
-    w.jobs.push_back(std::move(job));
+    // a plant already waiting has its training queued or running; another one joins the trainings' queue
+    if (!waiting_.count(plant.get()) && !trainings_.enqueue(plant)) refused = true;
+    else {
+      Waiting& w = waiting_[plant.get()];
+      w.plant = plant;
+      queue_.park(requester(job));
+      w.jobs.push_back(std::move(job));
+    }
   }
-  plant->prepare_in_background([hook = hook_, raw = plant.get()] {
-    std::lock_guard lock(hook->m);
-    if (hook->dispatcher) hook->dispatcher->release(raw);
-  });
+  if (refused) {
+    const TrainingLimits& l = trainings_.limits();
+    reply_refused(job, ReplyStatus::OverLimit,
+                  "this plant has no surrogate yet and " + std::to_string(l.waiting) + " plant(s) already wait for a training at this server (" +
+                      std::to_string(l.at_once) + " at a time), the most it queues; send its surrogate requests later, or plan it with " +
+                      "linear or physics meanwhile");
+    return;
+  }
   // the surrogate may have become ready (or failed) between the worker's look and the job's parking
   if (plant->ready("narx") || !plant->surrogate_failure().empty()) release(plant.get());
 }
 
-void Dispatcher::release(PlannerSet* plant) {
+void Dispatcher::release(PlannerSet* plant, bool cancelled) {
   Waiting w;
   {
     std::lock_guard lock(waiting_mutex_);
@@ -215,14 +230,16 @@ void Dispatcher::release(PlannerSet* plant) {
   }
   const std::string failure = w.plant->surrogate_failure();
   for (Job& job : w.jobs) {
-    if (!failure.empty()) {
+    const ClientKey who = requester(job);
+    if (cancelled || stopping_) {  // the client sends it to another server
+      queue_.unpark(who);
+      reply_refused(job, ReplyStatus::ShuttingDown, kShuttingDown);
+    } else if (!failure.empty()) {
+      queue_.unpark(who);
       reply_refused(job, ReplyStatus::SolverFailed, "this plant's surrogate could not be made: " + failure);
-      continue;
+    } else if (!queue_.requeue(who, job)) {
+      reply_refused(job, ReplyStatus::ShuttingDown, kShuttingDown);
     }
-    const std::optional<ClientKey> who = std::visit([](const auto& j) { return j.requester; }, job);
-    if (queue_.push(who.value_or(ClientKey{}), job)) continue;
-    if (queue_.closed()) reply_refused(job, ReplyStatus::ShuttingDown, kShuttingDown);
-    else reply_refused(job, ReplyStatus::OverLimit, "this client has as many requests queued at this server as one may");
   }
 }
 

@@ -2,7 +2,9 @@
 // endpoint), a fixed pool of workers plans and steps, and each reply is handed to the endpoint as soon as its work
 // is done, in any order. A request that needs a surrogate still being loaded or trained for its plant waits aside,
 // not on a worker, and goes back into the queue when the surrogate is ready; other plants' requests, and linear
-// plans and physics steps for that plant, are answered meanwhile.
+// plans and physics steps for that plant, are answered meanwhile. Trainings are bounded (trainings.hpp): a plant
+// that finds the trainings' queue full is refused, and a request waiting aside counts against its client's bound
+// of queued requests.
 #pragma once
 
 #include <atomic>
@@ -20,6 +22,7 @@
 #include "plants.hpp"
 #include "request_log.hpp"
 #include "sessions.hpp"
+#include "trainings.hpp"
 
 namespace eyeplant::server {
 
@@ -41,7 +44,7 @@ void submit(Jobs& jobs, Endpoint& endpoint, Job job, const std::string& server_i
 class Dispatcher {
  public:
   Dispatcher(Jobs& queue, Plants& plants, Sessions& sessions, Endpoint& endpoint, std::string server_id, int workers,
-             std::chrono::seconds log_summary = std::chrono::seconds(60));
+             std::chrono::seconds log_summary = std::chrono::seconds(60), TrainingLimits trainings = {});
   ~Dispatcher();
   Dispatcher(const Dispatcher&) = delete;
   Dispatcher& operator=(const Dispatcher&) = delete;
@@ -49,7 +52,8 @@ class Dispatcher {
   // What is queued from now on is answered with shutting_down; the work in flight finishes.
   void stop_taking() { stopping_ = true; }
   // stop_taking, then the queue closes (later requests are refused at once), the workers join when it is empty,
-  // and what waited for a surrogate is answered with shutting_down.
+  // the trainings running finish (those queued do not start), and what waited for a surrogate is answered with
+  // shutting_down.
   void stop();
 
   std::size_t queued() const { return queue_.size(); }
@@ -57,6 +61,7 @@ class Dispatcher {
   int in_flight() const { return in_flight_.load(); }
   std::uint64_t served() const { return served_.load(); }
   RequestLog& log() { return log_; }
+  const Trainings& trainings() const { return trainings_; }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -67,10 +72,12 @@ class Dispatcher {
   // Every reply of a worker: logged, then handed to the endpoint.
   void reply(const PlanJob& j, wire::PlanReplyOut r, Clock::time_point t0);
   void reply(const StepJob& j, wire::StepReplyOut r, Clock::time_point t0);
-  // Keeps a job aside until its plant's surrogate is ready (started in the background if need be).
+  // Keeps a job aside until its plant's surrogate is ready (its training queued if need be), or refuses it when
+  // the trainings' queue is full.
   void wait_for_surrogate(const std::shared_ptr<PlannerSet>& plant, Job job);
-  // The surrogate of `plant` is ready, or failed: its jobs go back into the queue, or are answered with why.
-  void release(PlannerSet* plant);
+  // The surrogate of `plant` is ready, or failed: its jobs go back into the queue, or are answered with why
+  // (shutting_down when its training was cancelled by the stop).
+  void release(PlannerSet* plant, bool cancelled = false);
   void reply_refused(const Job& job, wire::ReplyStatus why, const std::string& message);
 
   Plants& plants_;
@@ -88,12 +95,7 @@ class Dispatcher {
   };
   mutable std::mutex waiting_mutex_;
   std::map<PlannerSet*, Waiting> waiting_;
-  // The trainings' way back to this dispatcher; null once it stops (a training may outlive it).
-  struct Hook {
-    std::mutex m;
-    Dispatcher* dispatcher;
-  };
-  std::shared_ptr<Hook> hook_;
+  Trainings trainings_;  // after waiting_: its threads release into it until stop() joins them
   std::vector<std::thread> workers_;
 };
 

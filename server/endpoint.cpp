@@ -197,11 +197,21 @@ void Endpoint::deliver(Reply reply, const std::optional<ClientKey>& requester) {
   const std::shared_ptr<Channel> c = channel(*requester);
   std::lock_guard lock(c->m);
   if (c->outbox.size() >= opt_.outbox_per_client) {
-    spdlog::warn("server {}: a client that does not take its replies has {} waiting; dropping this one", id_, c->outbox.size());
+    count_dropped(*c);
     return;
   }
   c->outbox.push_back(std::move(reply));
   drain(*c);
+}
+
+void Endpoint::count_dropped(Channel& c) {
+  ++c.dropped;
+  const auto now = std::chrono::steady_clock::now();
+  if (now - c.warned < std::chrono::seconds(1)) return;
+  spdlog::warn("server {}: client {} does not take its replies ({} waiting): dropped {} repl{} since the last warning", id_,
+               hex_of(guid_of(c.key)), c.outbox.size(), c.dropped, c.dropped == 1 ? "y" : "ies");
+  c.dropped = 0;
+  c.warned = now;
 }
 
 void Endpoint::send(PlanReplyOut reply, const std::optional<ClientKey>& requester) { deliver(std::move(reply), requester); }
@@ -254,6 +264,8 @@ std::vector<ClientKey> Endpoint::forget_departed() {
       continue;
     }
     gone.push_back(it->first);
+    if (std::lock_guard busy(it->second->m); c.dropped > 0)
+      spdlog::warn("server {}: client {} has gone; {} more of its replies were dropped", id_, hex_of(guid_of(c.key)), c.dropped);
     if (!c.shared)
       for (const dds_entity_t w : {c.plan_writer, c.step_writer}) dds_waitset_detach(waitset_.get(), w);
     it = channels_.erase(it);

@@ -82,6 +82,9 @@ class Endpoint {
     wire::Entity publisher, own_plan_writer, own_step_writer;
     dds_entity_t plan_writer = 0, step_writer = 0;
     std::deque<Reply> outbox;
+    // replies dropped since the last warning: one line per client per second at most, with the count (issue 35)
+    std::size_t dropped = 0;
+    std::chrono::steady_clock::time_point warned{};
     bool reading(dds_entity_t writer) const;  // the client's reply reader is matched
   };
   std::optional<ClientKey> requester_of(dds_entity_t reader, dds_instance_handle_t publication, bool ros);
@@ -93,6 +96,8 @@ class Endpoint {
   // Writes the channel's waiting replies in order while its reader is matched and its writers have room (c.m held).
   void drain(Channel& c);
   void flush_outboxes();
+  // Counts a dropped reply of the channel (c.m held), and warns if its last warning is a second old.
+  void count_dropped(Channel& c);
 
   EndpointOptions opt_;
   std::string id_, partition_;

@@ -3,6 +3,8 @@
 // client with many requests queued delays another client's request by at most one job per worker. An idle worker
 // looks for work for a short while before it blocks: a request that follows its predecessor's reply closely (a
 // step session) then starts without a futex wake-up, which costs tens of microseconds on a busy machine.
+// A job a worker took and set aside (it waits for its plant's surrogate) still counts against its key's bound
+// until it is queued again or answered (park, requeue, unpark): a client cannot park more than it may queue.
 #pragma once
 
 #include <atomic>
@@ -21,18 +23,50 @@ class FairQueue {
  public:
   explicit FairQueue(std::size_t per_key, std::chrono::microseconds spin = std::chrono::microseconds(200)) : per_key_(per_key), spin_(spin) {}
 
-  // False (and the job stays with the caller) when the key has per_key jobs waiting already, or the queue is closed.
+  // False (and the job stays with the caller) when the key has per_key jobs waiting or parked already, or the
+  // queue is closed.
   bool push(const Key& key, Job& j) {
     {
       std::lock_guard lock(m_);
       if (closed_) return false;
+      const auto parked = parked_.find(key);
+      const std::size_t aside = parked == parked_.end() ? 0 : parked->second;
+      if (aside >= per_key_) return false;  // before queues_[key]: pop() must never find an empty queue
       std::deque<Job>& q = queues_[key];
-      if (q.size() >= per_key_) return false;
+      if (q.size() + aside >= per_key_) return false;
       q.push_back(std::move(j));
       size_.store(++count_, std::memory_order_release);
     }
     cv_.notify_one();
     return true;
+  }
+  // A job of `key` that pop() handed out waits aside; it keeps counting against the key's bound.
+  void park(const Key& key) {
+    std::lock_guard lock(m_);
+    ++parked_[key];
+  }
+  // A parked job comes back into the queue, within the bound it was counted in; false (and the job stays with the
+  // caller, no longer counted) once the queue is closed.
+  bool requeue(const Key& key, Job& j) {
+    {
+      std::lock_guard lock(m_);
+      unpark_locked(key);
+      if (closed_) return false;
+      queues_[key].push_back(std::move(j));
+      size_.store(++count_, std::memory_order_release);
+    }
+    cv_.notify_one();
+    return true;
+  }
+  // A parked job was answered where it waited.
+  void unpark(const Key& key) {
+    std::lock_guard lock(m_);
+    unpark_locked(key);
+  }
+  std::size_t parked(const Key& key) const {
+    std::lock_guard lock(m_);
+    const auto it = parked_.find(key);
+    return it == parked_.end() ? 0 : it->second;
   }
   // The next key's oldest job, keys in turn; blocks until a job or close(); empty once closed and drained.
   std::optional<Job> pop() {
@@ -79,7 +113,12 @@ class FairQueue {
  private:
   mutable std::mutex m_;
   std::condition_variable cv_;
+  void unpark_locked(const Key& key) {
+    const auto it = parked_.find(key);
+    if (it != parked_.end() && --it->second == 0) parked_.erase(it);
+  }
   std::map<Key, std::deque<Job>> queues_;  // only keys with jobs waiting
+  std::map<Key, std::size_t> parked_;      // only keys with jobs parked
   Key last_{};
   std::size_t count_ = 0;
   std::atomic<std::size_t> size_{0};

@@ -34,6 +34,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--max-plants", o.max_plants, "plants held at once besides its own (requests name them; the least recently used goes)")
       ->capture_default_str()->check(CLI::Range(1, 64));
+  app.add_option("--trainings", o.trainings, "surrogate trainings at once for plants that requests name (each takes a minute and ~30 MB)")
+      ->capture_default_str()->check(CLI::Range(1, 16));
+  app.add_option("--trainings-waiting", o.trainings_waiting,
+                 "plants that may wait for a training; a surrogate request for one more new plant is refused (over_limit)")
+      ->capture_default_str()->check(CLI::Range(0, 1000));
   app.add_option("--session-idle-s", o.session_idle_s, "step sessions idle this long expire")->capture_default_str()->check(CLI::Range(1, 86400));
   app.add_option("--lease-ms", o.lease_ms, "liveliness lease of the status")->capture_default_str()->check(CLI::Range(100, 60000));
   app.add_option("--queued-per-client", o.queued_per_client, "requests one client may have waiting for a worker")

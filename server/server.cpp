@@ -4,10 +4,15 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <future>
+#include <stdexcept>
+#include <thread>
 
 #include "common/version.hpp"
 #include "dispatcher.hpp"
 #include "service_manager.hpp"
+#include "wire/entity.hpp"
+#include "wire/topics.hpp"
 #include "surrogate/narx.hpp"
 #include "plant/plant_config.hpp"
 
@@ -38,6 +43,32 @@ wire::ServerInfo status_of(const std::string& id, const Endpoint& endpoint, cons
   s.plants = plants.held();
   return s;
 }
+// Another live server under this id, as its status on the status topic says: two of them would both answer every
+// request of their partition. Looked for during `look` (on a participant of its own, while the plant loads); the
+// sentence of the refusal, or empty.
+std::string live_server_with(const ServerOptions& o, const std::string& id, std::chrono::milliseconds look) {
+  wire::Participant participant(o.domain, o.dds_config);
+  wire::Topics topics(participant.get());
+  wire::Qos q;
+  wire::set_status_qos(q.get(), o.lease_ms);
+  const wire::Entity reader(dds_create_reader(participant.get(), topics.status.get(), q.get(), nullptr), "creating a status reader");
+  bool live = false;
+  for (const auto until = std::chrono::steady_clock::now() + look; !live && std::chrono::steady_clock::now() < until;) {
+    wire::take_each<wire::StatusMsg>(reader.get(), [&](const wire::StatusMsg& m, const dds_sample_info_t& info) {
+      live = live || (info.valid_data && info.instance_state == DDS_IST_ALIVE && wire::read_string(m.server_id) == id);
+    });
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (!live) return {};
+  return "another server with id '" + id + "' is live in domain " + std::to_string(o.domain) +
+         " (its status is on the status topic); give this one another --id, or stop that one first";
+}
+
+// Every training of the server gives up when it stops (SIGTERM) instead of running on for a minute (issue 35).
+SurrogateRecipe cancelled_by(SurrogateRecipe r, const std::atomic<bool>& stop) {
+  r.data.cancel = r.test.cancel = r.training.cancel = &stop;
+  return r;
+}
 }  // namespace
 
 std::string server_capabilities(bool ros2) {
@@ -48,21 +79,25 @@ std::string server_capabilities(bool ros2) {
 
 void run_server(const ServerOptions& o, const std::atomic<bool>& stop) {
   const std::string id = o.id.empty() ? default_id() : o.id;
+  // discovery on loopback takes tens of ms; the look overlaps the plant's loading
+  auto duplicate = std::async(std::launch::async, [&] { return live_server_with(o, id, std::chrono::milliseconds(1000)); });
   ServiceManager systemd;
   systemd.status("loading (or training, about a minute) the surrogate of its plant");
   Plants plants(o.plant_config.empty() ? default_plant_params() : load_plant_config(o.plant_config), o.surrogate,
-                static_cast<std::size_t>(o.max_plants), SurrogateRecipe::named(o.surrogate_recipe),
+                static_cast<std::size_t>(o.max_plants), cancelled_by(SurrogateRecipe::named(o.surrogate_recipe), stop),
                 [](const std::string& s) { spdlog::info("{}", s); }, o.workers);
   const PlannerSet& own = *plants.own();
   const std::string plant = plant_hash(own.model().params());
   const std::string surrogate = surrogate_hash(plants.own()->surrogate());  // loaded (or trained and cached) before announcing
+  if (const std::string why = duplicate.get(); !why.empty()) throw std::runtime_error(why);
   Sessions sessions(std::chrono::seconds(o.session_idle_s), static_cast<std::size_t>(o.sessions_per_client));
   Jobs queue(static_cast<std::size_t>(o.queued_per_client));
   Endpoint* reply_to = nullptr;  // set below: a refusal is answered from the endpoint's own threads
   Endpoint endpoint({o.domain, o.dds_config, o.lease_ms, static_cast<std::size_t>(o.replies_per_client), o.ros2}, id,
                     [&](PlanJob j) { submit(queue, *reply_to, std::move(j), id); }, [&](StepJob j) { submit(queue, *reply_to, std::move(j), id); });
   reply_to = &endpoint;
-  Dispatcher dispatcher(queue, plants, sessions, endpoint, id, o.workers, std::chrono::seconds(o.log_summary_s));
+  Dispatcher dispatcher(queue, plants, sessions, endpoint, id, o.workers, std::chrono::seconds(o.log_summary_s),
+                        {o.trainings, static_cast<std::size_t>(o.trainings_waiting)});
   auto status = [&] { return status_of(id, endpoint, dispatcher, sessions, plants, plant, surrogate, o.workers, o.ros2); };
 
   endpoint.publish(status());

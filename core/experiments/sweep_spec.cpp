@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -35,6 +36,10 @@ double number(const json& v, const std::string& key) {
 
 int whole(const json& v, const std::string& key) {
   if (!v.is_number_integer()) refuse("'" + key + "' must be a whole number (got " + v.dump() + ")");
+  // checked before narrowing: 4294967301 would wrap to 5
+  if (v.is_number_unsigned() ? v.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+                             : v.get<std::int64_t>() < std::numeric_limits<int>::min() || v.get<std::int64_t>() > std::numeric_limits<int>::max())
+    refuse("'" + key + "' is " + v.dump() + ", beyond any whole number it may hold");
   return v.get<int>();
 }
 

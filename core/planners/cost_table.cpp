@@ -199,11 +199,11 @@ CostOverrides parse_cost_overrides(std::string_view text) {
 std::string cost_weights_violation(const CostWeights& w) {
   std::ostringstream why;
   for (const CostTermSpec& s : kTerms)
-    if (!std::isfinite(w[s.term]) || w[s.term] < 0.0) {
-      why << "the weight of '" << s.name << "' must be a finite non-negative number (got " << w[s.term] << ")";
+    if (!(w[s.term] >= 0.0 && w[s.term] <= kMaxCostWeight)) {  // NaN fails too
+      why << "the weight of '" << s.name << "' is " << w[s.term] << ", outside the accepted 0 .. " << kMaxCostWeight;
       return why.str();
     }
-  if (!std::isfinite(w.beta) || w.beta < 0.0) why << "beta must be a finite non-negative number per ms (got " << w.beta << ")";
+  if (!(w.beta >= 0.0 && w.beta <= kMaxBeta)) why << "beta is " << w.beta << " per ms, outside the accepted 0 .. " << kMaxBeta;
   else if (w.window < 1 || w.window > 100) why << "the accuracy window W must be 1 to 100 samples (got " << w.window << ")";
   return why.str();
 }

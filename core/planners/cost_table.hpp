@@ -62,6 +62,12 @@ inline constexpr int kDefaultWindow = 5;             // samples of the planner's
 // within 0.68 deg and one does not settle; with 15, within 0.016 deg and all settle (docs/model.md "Physics planner").
 inline constexpr int kPhysicsWindow = 15;
 
+// The accepted weights: each term's from 0 to kMaxCostWeight (the defaults reach 25; beyond 1e6 a term only
+// drowns the others and its products leave double's range), beta from 0 to kMaxBeta per ms (a discount whose
+// largest marginal cost lies at 1 ms or later; the default is 1/147).
+inline constexpr double kMaxCostWeight = 1e6;
+inline constexpr double kMaxBeta = 1.0;
+
 struct CostWeights {
   std::array<double, kCostTerms> lambda{};
   double beta = kDefaultBeta;  // 1/ms
@@ -86,7 +92,8 @@ struct CostOverrides {
 };
 // "duration=1,accuracy=25,energy=0.05": throws std::invalid_argument naming the known terms for an unknown one.
 CostOverrides parse_cost_overrides(std::string_view text);
-// Why the weights cannot be used (negative, not finite, a window outside 1..100), or empty.
+// Why the weights cannot be used (a weight outside 0..kMaxCostWeight, beta outside 0..kMaxBeta, a window outside
+// 1..100), or empty.
 std::string cost_weights_violation(const CostWeights& w);
 
 // The value of each term (unweighted) and the weighted sum.

@@ -25,10 +25,6 @@ PlannerSet::PlannerSet(const PlantParams& params, std::filesystem::path surrogat
       narx_options_(narx_options),
       recipe_(std::move(recipe)) {}
 
-PlannerSet::~PlannerSet() {
-  if (background_.joinable()) background_.join();
-}
-
 const std::vector<std::string>& PlannerSet::planner_names() {
   static const std::vector<std::string> names(kPlannerKindNames.begin(), kPlannerKindNames.end());
   return names;
@@ -75,19 +71,6 @@ Saccade PlannerSet::plan_and_execute(const std::string& planner_name, const Plan
 }
 
 bool PlannerSet::ready(const std::string& planner_name) const { return planner_name != "narx" || narx_ready_; }
-
-void PlannerSet::prepare_in_background(std::function<void()> done) {
-  std::call_once(background_once_, [&] {
-    background_ = std::thread([this, done = std::move(done)] {
-      try {
-        surrogate();
-      } catch (const std::exception&) {
-        // kept in surrogate_failure() for the requests that waited
-      }
-      done();
-    });
-  });
-}
 
 std::string PlannerSet::surrogate_failure() const {
   std::lock_guard lock(failure_mutex_);

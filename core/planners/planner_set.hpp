@@ -9,7 +9,6 @@
 #include <memory>
 #include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "planners/linear/linear_planner.hpp"
@@ -25,7 +24,6 @@ class PlannerSet {
   // surrogate: a model file, or empty for the plant's cached one of `recipe` (trained when absent).
   explicit PlannerSet(const PlantParams& params, std::filesystem::path surrogate = {}, SurrogateLog log = {},
                       NarxPlannerOptions narx_options = {}, SurrogateRecipe recipe = SurrogateRecipe::default_recipe());
-  ~PlannerSet();  // waits for a training in the background
   PlannerSet(const PlannerSet&) = delete;
   PlannerSet& operator=(const PlannerSet&) = delete;
 
@@ -42,10 +40,10 @@ class PlannerSet {
   // The planner of that name plans the request, and the physics executes the plan.
   Saccade plan_and_execute(const std::string& planner_name, const PlanRequest& request);
 
-  // For a server, which must not block a worker for a minute: whether planner(name) would answer at once, and the
-  // surrogate loaded or trained on a thread of this set's own (once); `done` is called when it is ready or failed.
+  // For a server, which must not block a worker for a minute: whether planner(name) would answer at once. The
+  // server trains on threads of its own (server/trainings.hpp): a set owns no thread, so whichever thread lets go
+  // of it last may destroy it.
   bool ready(const std::string& planner_name) const;
-  void prepare_in_background(std::function<void()> done);
   // 1 when the surrogate is loaded, 0..1 while it trains, -1 before.
   double surrogate_progress() const { return progress_.load(); }
   // Why preparing the surrogate failed, or empty.
@@ -68,8 +66,6 @@ class PlannerSet {
   std::atomic<double> progress_{-1.0};
   mutable std::mutex failure_mutex_;
   std::string failure_;
-  std::once_flag background_once_;
-  std::thread background_;
 };
 
 }  // namespace eyeplant

@@ -36,6 +36,15 @@ double number(const json& j, const std::string& field) {
   return j.get<double>();
 }
 
+// A whole number within its field's range, checked before it is narrowed to an int (4294967297 would wrap to 1).
+int whole(const json& j, const std::string& field, const char* unit) {
+  if (!j.is_number_integer()) refuse(field, std::string("must be a whole number") + (*unit ? " of " : "") + unit);
+  const PlantFieldRange& r = plant_field_range(field);
+  const double v = j.is_number_unsigned() ? static_cast<double>(j.get<std::uint64_t>()) : static_cast<double>(j.get<std::int64_t>());
+  if (std::string why = plant_range_violation(r, field, v); !why.empty()) throw std::invalid_argument(why);
+  return static_cast<int>(j.get<std::int64_t>());
+}
+
 Vec3 vec3(const json& j, const std::string& field, double scale = 1.0) {
   if (!j.is_array() || j.size() != 3) refuse(field, "must be an array of three numbers");
   Vec3 v;
@@ -156,10 +165,7 @@ PlantParams plant_params_from_json(const json& j, const PlantParams& base) {
     {"motor_noise", [&](const json& v, const std::string& f) {
        apply(v, f, {{"multiplicative_sd", [&](const json& x, const std::string& g) { p.motor_noise.multiplicative_sd = number(x, g); }},
                     {"additive_sd_rad", [&](const json& x, const std::string& g) { p.motor_noise.additive_sd = number(x, g); }},
-                    {"hold_ms", [&](const json& x, const std::string& g) {
-                      if (!x.is_number_integer()) refuse(g, "must be a whole number of milliseconds");
-                      p.motor_noise.hold_ms = x.get<int>();
-                    }},
+                    {"hold_ms", [&](const json& x, const std::string& g) { p.motor_noise.hold_ms = whole(x, g, "milliseconds"); }},
                     {"scales", [&](const json& x, const std::string& g) {
                       const std::string s = x.is_string() ? x.get<std::string>() : "";
                       if (s == "change_from_rest") p.motor_noise.scales = NoiseScales::ChangeFromRest;
@@ -192,10 +198,7 @@ PlantParams plant_params_from_json(const json& j, const PlantParams& base) {
                       else refuse(g, "must be \"rk4\" or \"cvode\"");
                     }},
                     {"sample_time_s", [&](const json& x, const std::string& g) { p.integrator.sample_time = number(x, g); }},
-                    {"rk4_substeps", [&](const json& x, const std::string& g) {
-                      if (!x.is_number_integer()) refuse(g, "must be a whole number");
-                      p.integrator.rk4_substeps = x.get<int>();
-                    }},
+                    {"rk4_substeps", [&](const json& x, const std::string& g) { p.integrator.rk4_substeps = whole(x, g, ""); }},
                     {"cvode_rtol", [&](const json& x, const std::string& g) { p.integrator.cvode_rtol = number(x, g); }},
                     {"cvode_atol", [&](const json& x, const std::string& g) { p.integrator.cvode_atol = number(x, g); }}});
      }},

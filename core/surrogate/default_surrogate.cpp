@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
+#include <optional>
 #include <stdexcept>
 
 #include "common/file_lock.hpp"
@@ -100,22 +102,49 @@ TrainedSurrogate train_surrogate(const PlantModel& model, const SurrogateRecipe&
                     {"free_run_loss", out.report.free_run_loss}}},
       {"test", {{"samples_ms", recipe.test.samples_ms}, {"seed", recipe.test.seed}}},
       {"evaluation", evaluation_to_json(out.evaluation)}};
-  if (!path.empty()) save_narx(path, out.model, info);
+  if (!path.empty()) save_narx(path, out.model, info, recipe.name + "-" + recipe.version);
   done(1.0);
   return out;
 }
 
+namespace {
+// The cached file when it is sound (its checksum, plant and recipe), else empty. `aside`: a file that fails is moved
+// aside with a warning, to be trained again (only under the training lock: a file another process is writing is
+// renamed into place whole, never seen half-written, but must not be moved while it is checked).
+std::optional<NarxModel> load_cached(const std::filesystem::path& cached, const std::string& hash, const SurrogateRecipe& recipe,
+                                     const SurrogateLog& log, bool aside) {
+  if (!std::filesystem::exists(cached)) return std::nullopt;
+  try {
+    return load_narx(cached, hash, nullptr, recipe.name + "-" + recipe.version);
+  } catch (const std::exception& e) {
+    if (!aside) return std::nullopt;
+    std::filesystem::path moved;
+    for (int i = 0; moved.empty() || std::filesystem::exists(moved); ++i) {  // never over an earlier one
+      std::string name = cached.string() + ".bad-" + std::to_string(std::time(nullptr));
+      if (i > 0) name.append("-").append(std::to_string(i));
+      moved = name;
+    }
+    std::error_code ec;
+    std::filesystem::rename(cached, moved, ec);
+    if (log) log("warning: " + std::string(e.what()) + "; moved aside to " + moved.string() + (ec ? " (failed: " + ec.message() + ")" : "") +
+                 ", and trained again");
+    if (ec) throw std::runtime_error("the cached surrogate '" + cached.string() + "' is unusable and could not be moved aside: " + ec.message());
+    return std::nullopt;
+  }
+}
+}  // namespace
+
 NarxModel load_or_train_surrogate(const PlantModel& model, const std::filesystem::path& path, const SurrogateLog& log,
                                   const SurrogateRecipe& recipe, const SurrogateFraction& fraction) {
   const std::string hash = plant_hash(model.params());
-  if (!path.empty()) return load_narx(path, hash);
+  if (!path.empty()) return load_narx(path, hash);  // the user's file: a bad one is refused with the sentence
   const std::filesystem::path cached = cached_surrogate_path(model.params(), recipe);
-  if (std::filesystem::exists(cached)) return load_narx(cached, hash);
+  if (std::optional<NarxModel> m = load_cached(cached, hash, recipe, log, false)) return std::move(*m);
   // one training per machine: whoever holds the lock trains, the others wait and then load what it wrote
   const FileLock lock(cached.string() + ".lock", [&] {
     if (log) log("another process is training the surrogate of plant " + hash + "; waiting for it (" + cached.string() + ".lock)");
   });
-  if (std::filesystem::exists(cached)) return load_narx(cached, hash);
+  if (std::optional<NarxModel> m = load_cached(cached, hash, recipe, log, true)) return std::move(*m);
   if (log) log("no surrogate for plant " + hash + " yet: training the " + recipe.name + " one (once; cached at " + cached.string() + ")");
   return train_surrogate(model, recipe, cached, log, fraction).model;
 }

@@ -48,7 +48,9 @@ using SurrogateFraction = std::function<void(double)>;
 TrainedSurrogate train_surrogate(const PlantModel& model, const SurrogateRecipe& recipe, const std::filesystem::path& path,
                                  const SurrogateLog& log = {}, const SurrogateFraction& fraction = {});
 
-// The file at `path`, or (empty path) the recipe's cached one, trained and cached when absent.
+// The file at `path` (refused with a sentence when unusable), or (empty path) the recipe's cached one, trained and
+// cached when absent; a cached file that fails its checksum, plant or recipe, or is truncated or not JSON, is moved
+// aside (<file>.bad-<time>, with a warning in the log) and trained again, never loaded.
 NarxModel load_or_train_surrogate(const PlantModel& model, const std::filesystem::path& path = {}, const SurrogateLog& log = {},
                                   const SurrogateRecipe& recipe = SurrogateRecipe::default_recipe(), const SurrogateFraction& fraction = {});
 

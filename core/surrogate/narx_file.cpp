@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "common/atomic_file.hpp"
+#include "common/hash.hpp"
 
 namespace eyeplant {
 
@@ -19,9 +20,28 @@ void fill(V& v, const nlohmann::json& j, const char* field) {
   if (static_cast<Eigen::Index>(x.size()) != v.size()) throw std::runtime_error(std::string("field '") + field + "' has the wrong size");
   for (Eigen::Index i = 0; i < v.size(); ++i) v(i) = x[i];
 }
+
+// Over the canonical dump of everything but the checksum (nlohmann's objects keep their keys sorted and its
+// doubles round-trip, so a file read back dumps as it was written).
+std::string checksum_of(nlohmann::json j) {
+  j.erase("checksum");
+  return hash_hex(j.dump());
+}
+
+// The checksum and the recipe a file must carry (throws what is wrong, for the "corrupt" sentence).
+void check_integrity(const nlohmann::json& j, const std::string& expected_recipe) {
+  if (!j.contains("checksum")) {
+    if (expected_recipe.empty()) return;  // a file written before checksums, named by the user
+    throw std::runtime_error("it carries no checksum");
+  }
+  if (!j.at("checksum").is_string() || j.at("checksum").get<std::string>() != checksum_of(j))
+    throw std::runtime_error("its checksum does not match its content (altered after it was written)");
+  if (!expected_recipe.empty() && j.value("recipe", std::string()) != expected_recipe)
+    throw std::runtime_error("it was trained by recipe '" + j.value("recipe", std::string()) + "', not '" + expected_recipe + "'");
+}
 }  // namespace
 
-void save_narx(const std::filesystem::path& path, const NarxModel& m, const nlohmann::json& info) {
+void save_narx(const std::filesystem::path& path, const NarxModel& m, const nlohmann::json& info, const std::string& recipe) {
   nlohmann::json j = {{"format", kNarxFormat},
                       {"plant_hash", m.plant_hash},
                       {"step_ms", m.step_ms},
@@ -33,17 +53,21 @@ void save_narx(const std::filesystem::path& path, const NarxModel& m, const nloh
                       {"state_scale", list(m.state_scale)},
                       {"weights", list(m.weights())},
                       {"info", info}};
+  if (!recipe.empty()) j["recipe"] = recipe;
+  j["checksum"] = checksum_of(j);
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   write_file_atomically(path, j.dump());  // readers never see a half-written file; two writers never collide
 }
 
-NarxModel load_narx(const std::filesystem::path& path, const std::string& expected_hash, nlohmann::json* info) {
+NarxModel load_narx(const std::filesystem::path& path, const std::string& expected_hash, nlohmann::json* info,
+                    const std::string& expected_recipe) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read the surrogate file '" + path.string() + "'");
   NarxModel m;
   try {
     const nlohmann::json j = nlohmann::json::parse(in);
     if (j.at("format") != kNarxFormat) throw std::runtime_error("unknown format " + j.at("format").dump());
+    check_integrity(j, expected_recipe);
     if (j.at("lags").get<int>() != kNarxLags) throw std::runtime_error("it has another number of lags");
     m.plant_hash = j.at("plant_hash").get<std::string>();
     m.step_ms = j.at("step_ms").get<int>();

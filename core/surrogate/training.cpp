@@ -32,6 +32,9 @@ struct Objective {
   double count;
   std::string stage;
   const TrainingProgress* progress;
+  const std::atomic<bool>* cancel = nullptr;
+  nlopt_opt opt = nullptr;
+  bool cancelled = false;
   int evaluations = 0;
   double last = 0.0;
 };
@@ -68,6 +71,11 @@ void evaluate_chunk(Chunk& c, const Objective& o) {
 
 double nlopt_objective(unsigned n, const double* theta, double* grad, void* data) {
   Objective& o = *static_cast<Objective*>(data);
+  if (o.cancel && o.cancel->load()) {  // checked once per evaluation (tens of ms): fit() throws once NLopt stops
+    o.cancelled = true;
+    nlopt_force_stop(o.opt);
+    return o.last;
+  }
   o.model->set_weights(Eigen::Map<const Eigen::VectorXd>(theta, n));
   std::vector<std::thread> pool;
   for (std::size_t i = 1; i < o.chunks->size(); ++i) pool.emplace_back([&o, i] { evaluate_chunk((*o.chunks)[i], o); });
@@ -87,7 +95,7 @@ double nlopt_objective(unsigned n, const double* theta, double* grad, void* data
 }
 
 double fit(NarxModel& model, const TrainingData& data, std::vector<std::pair<int, int>> starts, int steps, const Vec6& scale,
-           int evaluations, int threads, const std::string& stage, const TrainingProgress& progress) {
+           int evaluations, int threads, const std::string& stage, const TrainingProgress& progress, const std::atomic<bool>* cancel) {
   std::vector<Chunk> chunks;
   const std::size_t per = (starts.size() + threads - 1) / threads;
   for (std::size_t i = 0; i < starts.size(); i += per)
@@ -97,6 +105,8 @@ double fit(NarxModel& model, const TrainingData& data, std::vector<std::pair<int
   Objective o{&data, &model, &chunks, steps, scale, 6.0 * static_cast<double>(starts.size()) * steps, stage, &progress};
   Eigen::VectorXd theta = model.weights();
   nlopt_opt opt = nlopt_create(NLOPT_LD_LBFGS, static_cast<unsigned>(theta.size()));
+  o.cancel = cancel;
+  o.opt = opt;
   nlopt_set_min_objective(opt, nlopt_objective, &o);
   nlopt_set_maxeval(opt, evaluations);
   nlopt_set_ftol_rel(opt, 1e-10);
@@ -104,6 +114,7 @@ double fit(NarxModel& model, const TrainingData& data, std::vector<std::pair<int
   double f = 0.0;
   const nlopt_result status = nlopt_optimize(opt, theta.data(), &f);
   nlopt_destroy(opt);
+  if (o.cancelled) throw TrainingCancelled();  // L-BFGS may call the stop a FAILURE when it comes in a line search
   // ROUNDOFF_LIMITED and MAXEVAL_REACHED keep the best point found: it is the result.
   if (status < 0 && status != NLOPT_ROUNDOFF_LIMITED)
     throw std::runtime_error("NARX training (" + stage + "): NLopt failed (" + nlopt_result_to_string(status) + ")");
@@ -151,7 +162,7 @@ NarxModel train_narx(const TrainingData& data, const NarxTrainingOptions& o, con
     for (int k = 2; k < data.episodes[e].steps(); ++k) all.emplace_back(e, k);
   NarxTrainingReport rep;
   rep.samples = static_cast<int>(all.size());
-  rep.one_step_loss = fit(m, data, all, 1, m.out_scale, o.one_step_evaluations, o.threads, "one-step", progress);
+  rep.one_step_loss = fit(m, data, all, 1, m.out_scale, o.one_step_evaluations, o.threads, "one-step", progress, o.cancel);
   // Stage 2: windows of window_steps on the network's own predictions, errors in units of the state's spread.
   if (o.free_run_evaluations > 0) {
     std::mt19937 rng(o.seed + 17u);
@@ -164,7 +175,8 @@ NarxModel train_narx(const TrainingData& data, const NarxTrainingOptions& o, con
       windows.emplace_back(e, std::uniform_int_distribution<int>(2, last)(rng));
     }
     if (!windows.empty())
-      rep.free_run_loss = fit(m, data, windows, o.window_steps, m.state_scale, o.free_run_evaluations, o.threads, "free-run", progress);
+      rep.free_run_loss = fit(m, data, windows, o.window_steps, m.state_scale, o.free_run_evaluations, o.threads, "free-run", progress,
+                             o.cancel);
   }
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (report) *report = rep;

@@ -4,6 +4,7 @@
 // Levenberg-Marquardt; its Jacobian (6 rows per sample x 1711 weights) does not fit the data sizes here.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <string>
 
@@ -20,6 +21,8 @@ struct NarxTrainingOptions {
   int windows = 4000;              // drawn uniformly over the episodes (seeded)
   int threads = 2;
   unsigned seed = 1;
+  // Set (by another thread): the fit stops at its next evaluation and train_narx throws TrainingCancelled.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct NarxTrainingReport {

@@ -65,6 +65,7 @@ TrainingData generate_training_data(const PlantModel& model, const TrainingDataO
     Rk4Integrator rk4(model);
     const PretensionSolver pretension(model);
     for (int e = next++; e < episodes; e = next++) {
+      if (o.cancel && o.cancel->load()) return;
       std::mt19937_64 rng(o.seed * 1000003u + static_cast<unsigned>(e));
       // goal-directed episodes are spread evenly: episode e is one when floor((e + 1) f) > floor(e f)
       const bool directed = std::floor((e + 1) * o.goal_directed) > std::floor(e * o.goal_directed);
@@ -88,6 +89,7 @@ TrainingData generate_training_data(const PlantModel& model, const TrainingDataO
   std::vector<std::thread> pool;
   for (int i = 0; i < std::max(1, o.threads); ++i) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  if (o.cancel && o.cancel->load()) throw TrainingCancelled();
   TrainingData data;
   for (auto& s : out) {
     if (!s) {

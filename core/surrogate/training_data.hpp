@@ -11,7 +11,9 @@
 // motor, with the same hold times.
 #pragma once
 
+#include <atomic>
 #include <functional>
+#include <stdexcept>
 #include <vector>
 
 #include "plant/plant_model.hpp"
@@ -27,6 +29,14 @@ struct TrainingDataOptions {
   int threads = 2;
   double goal_directed = 0.5;  // fraction of the episodes (every other one at 0.5)
   double goal_noise = 0.6;     // rad
+  // Set (by another thread): the generation stops after the episodes under way and throws TrainingCancelled.
+  // Null: never cancelled. Must outlive the generation.
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+// A training or its data generation given up because its cancel flag was set (a server stopping).
+struct TrainingCancelled : std::runtime_error {
+  TrainingCancelled() : std::runtime_error("the surrogate training was cancelled (the process is stopping)") {}
 };
 
 // One episode at the surrogate step: x[k] = [r, w] at t = k step_ms, u[k] held over [k, k + 1).

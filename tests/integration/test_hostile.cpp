@@ -8,7 +8,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
+#include <regex>
 #include <set>
 #include <thread>
 
@@ -76,17 +78,58 @@ wire::StepRequestMsg step_msg(std::uint64_t client, std::int64_t seq, std::uint6
   return m;
 }
 
-std::size_t rss_kb(pid_t pid) {
+// A number of /proc/PID/status ("VmRSS:" in kB, "Threads:").
+std::size_t proc_status(pid_t pid, const std::string& field) {
   std::ifstream in("/proc/" + std::to_string(pid) + "/status");
   std::string key;
   while (in >> key)
-    if (key == "VmRSS:") {
-      std::size_t kb = 0;
-      in >> kb;
-      return kb;
+    if (key == field) {
+      std::size_t n = 0;
+      in >> n;
+      return n;
     }
   return 0;
 }
+
+std::size_t rss_kb(pid_t pid) { return proc_status(pid, "VmRSS:"); }
+
+// Issue 35's nine plant variants, {"cable_stiffness_N": 30.11} .. 30.99: nine surrogates to train.
+std::string variant(int i) { return "{\"cable_stiffness_N\": 30." + std::to_string(11 * i) + "}"; }
+
+// One narx plan on each of the nine variants from one participant, every reply's status by sequence number.
+std::map<std::int64_t, std::pair<int, std::string>> nine_plant_plans(test::RawParticipant& raw, std::uint64_t client) {
+  for (int i = 1; i <= 9; ++i) {
+    PlanRequest r;
+    r.goal = rvec_from_az_el_deg(-16.0 + 4.0 * i, 4.0);
+    r.durations_ms = {90};
+    wire::PlanRequestOut out = wire::plan_request_msg({{client, i}, "narx", r, {}, {}});
+    wire::copy_string(out.msg.plant, variant(i));
+    raw.write(out.msg);
+  }
+  std::map<std::int64_t, std::pair<int, std::string>> got;
+  raw.take_plan_replies(client, [&](const wire::PlanReplyMsg& m) {
+    got[m.header.sequence_number] = {m.status, wire::read_string(m.message)};
+    return got.size() == 9;
+  }, std::chrono::seconds(240));
+  return got;
+}
+
+// The server's threads, sampled every 10 ms while it lives.
+struct ThreadWatch {
+  explicit ThreadWatch(pid_t pid) : t([this, pid] {
+    while (!done) {
+      most = std::max(most.load(), proc_status(pid, "Threads:"));
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }) {}
+  ~ThreadWatch() {
+    done = true;
+    t.join();
+  }
+  std::atomic<bool> done{false};
+  std::atomic<std::size_t> most{0};
+  std::thread t;
+};
 }  // namespace
 
 TEST(Hostile, AbsurdNumbersAreRefusedAndNeverComeBackAsSuccess) {
@@ -289,4 +332,150 @@ TEST(Hostile, FuzzedRequestsAreAllAnsweredAndNoneSucceedsWithBadNumbers) {
   EXPECT_LT(prompt, kHeldBackMs);
   EXPECT_LT(rss1, rss0 + 64 * 1024);  // a bound on what 600 requests may leave behind
   EXPECT_TRUE(srv->running());
+}
+
+// Issue 35: nine narx plans, each on another plant, at a server that holds four. A plant evicted while its surrogate
+// trained was destroyed on its own training thread, which then joined itself: the server aborted ("Resource deadlock
+// avoided") about 17 s later. Every request is answered with a status (planned, or refused with a sentence), the
+// server stays up and plans on.
+TEST(Hostile, PlantsEvictedWhileTheirSurrogatesTrainLeaveTheServerUpAndEveryRequestAnswered) {
+  const Env env("hostile_evicted", 180);
+  auto srv = env.server("s1", 2, {"--surrogate-recipe", "quick", "--max-plants", "4"});
+  test::RawParticipant raw(env.domain, EYEPLANT_DDS_CONFIG, "s1");
+  raw.wait_matched();
+  const auto got = nine_plant_plans(raw, 35u);
+  EXPECT_EQ(got.size(), 9u) << srv->output();
+  for (const auto& [seq, reply] : got) {
+    const auto& [status, message] = reply;
+    EXPECT_TRUE(status == eyeplant_interfaces_srv_dds__STATUS_OK || status == eyeplant_interfaces_srv_dds__STATUS_OVER_LIMIT)
+        << seq << ": " << status << " " << message;
+    if (status != eyeplant_interfaces_srv_dds__STATUS_OK) {
+      EXPECT_FALSE(message.empty()) << seq;
+    }
+  }
+  ASSERT_TRUE(srv->running()) << srv->output();
+  client::RemoteClient good(env.remote());
+  good.wait_for_servers();
+  good_plan_ms(good);
+  EXPECT_EQ(srv->output().find("terminate called"), std::string::npos) << srv->output();
+  EXPECT_NE(srv->output().find("dropping plant"), std::string::npos) << srv->output();  // plants were evicted
+  EXPECT_TRUE(srv->running());
+}
+
+// Issue 35: every new plant started its own training at once (nine plants: 33 threads, RSS 14 -> 280 MB). At most
+// --trainings run at once, at most --trainings-waiting plants wait for one, and a request beyond is refused with a
+// sentence; requests waiting for a training count against their client's --queued-per-client.
+TEST(Hostile, TrainingsAreBoundedAndABusyServerRefusesMoreWithASentence) {
+  const Env env("hostile_trainings", 181);
+  auto srv = env.server("s1", 2, {"--surrogate-recipe", "quick", "--max-plants", "9", "--trainings", "1", "--trainings-waiting", "1"});
+  const std::size_t threads0 = proc_status(srv->pid(), "Threads:");
+  const double rss0 = static_cast<double>(rss_kb(srv->pid()));
+  std::map<std::int64_t, std::pair<int, std::string>> got;
+  std::size_t threads1 = 0;
+  {
+    ThreadWatch watch(srv->pid());
+    test::RawParticipant raw(env.domain, EYEPLANT_DDS_CONFIG, "s1");
+    raw.wait_matched();
+    got = nine_plant_plans(raw, 36u);
+    threads1 = watch.most;
+  }
+  const double rss1 = static_cast<double>(rss_kb(srv->pid()));
+  ASSERT_EQ(got.size(), 9u) << srv->output();
+  int ok = 0, refused = 0;
+  for (const auto& [seq, reply] : got) {
+    const auto& [status, message] = reply;
+    if (status == eyeplant_interfaces_srv_dds__STATUS_OK) ++ok;
+    else {
+      ++refused;
+      EXPECT_EQ(status, eyeplant_interfaces_srv_dds__STATUS_OVER_LIMIT) << seq << ": " << message;
+      EXPECT_NE(message.find("1 plant(s) already wait for a training at this server (1 at a time)"), std::string::npos) << message;
+    }
+  }
+  std::printf("nine plants, one training at a time, one waiting: %d planned, %d refused; threads %zu -> at most %zu; RSS %.0f -> %.0f MB\n",
+              ok, refused, threads0, threads1, rss0 / 1024, rss1 / 1024);
+  EXPECT_GE(ok, 2);
+  EXPECT_GE(refused, 1);
+  // the server's own lines: never more than one training running
+  const std::string log = srv->output();
+  const std::regex running("(\\d+) training\\(s\\) running of at most 1");
+  int trainings = 0;
+  for (auto it = std::sregex_iterator(log.begin(), log.end(), running); it != std::sregex_iterator(); ++it, ++trainings)
+    EXPECT_EQ((*it)[1].str(), "1") << log;
+  EXPECT_EQ(trainings, ok) << log;
+  // one training's threads (its pool thread exists from the start; data generation and the fit add two each) besides
+  // the workers' lending: nine trainings at once held nine threads of their own and more
+  EXPECT_LE(threads1, threads0 + 4) << threads0 << " -> " << threads1;
+
+  // a client's requests waiting for a training count against its bound of queued requests (4 here)
+  auto bounded = env.server("s2", 1, {"--surrogate-recipe", "quick", "--queued-per-client", "4"});
+  test::RawParticipant one(env.domain, EYEPLANT_DDS_CONFIG, "s2");
+  one.wait_matched();
+  for (int i = 1; i <= 10; ++i) {
+    PlanRequest r;
+    r.goal = rvec_from_az_el_deg(-10.0 + 2.0 * i, 0.0);
+    r.durations_ms = {90};
+    wire::PlanRequestOut out = wire::plan_request_msg({{37u, i}, "narx", r, {}, {}});
+    wire::copy_string(out.msg.plant, variant(5));
+    one.write(out.msg);
+  }
+  int planned = 0, over = 0;
+  std::set<std::int64_t> answered;
+  one.take_plan_replies(37u, [&](const wire::PlanReplyMsg& m) {
+    answered.insert(m.header.sequence_number);
+    if (m.status == eyeplant_interfaces_srv_dds__STATUS_OK) ++planned;
+    else if (m.status == eyeplant_interfaces_srv_dds__STATUS_OVER_LIMIT) {
+      ++over;
+      EXPECT_NE(wire::read_string(m.message).find("as many requests queued"), std::string::npos) << wire::read_string(m.message);
+    }
+    return answered.size() == 10;
+  }, std::chrono::seconds(120));
+  EXPECT_EQ(answered.size(), 10u);
+  EXPECT_EQ(planned + over, 10);
+  EXPECT_LE(planned, 4 + 1) << "parked requests did not count against the client's bound";  // +1: one popped before the first parked
+  EXPECT_TRUE(srv->running() && bounded->running());
+}
+
+// Issue 35: SIGTERM during a plant's training exited only when the training ended (79 s). The training gives up at
+// once (its cancel flag), the request that waited for it is answered shutting_down, and the server exits promptly.
+TEST(Hostile, SigtermDuringATrainingExitsPromptlyAndAnswersTheRequestThatWaited) {
+  const Env env("hostile_sigterm", 182);
+  auto srv = env.server("s1");  // the default recipe: a training of a minute or more
+  test::RawParticipant raw(env.domain, EYEPLANT_DDS_CONFIG, "s1");
+  raw.wait_matched();
+  PlanRequest r;
+  r.goal = rvec_from_az_el_deg(10.0, 0.0);
+  wire::PlanRequestOut out = wire::plan_request_msg({{38u, 1}, "narx", r, {}, {}});
+  wire::copy_string(out.msg.plant, variant(3));
+  raw.write(out.msg);
+  ASSERT_TRUE(test::eventually([&] { return srv->output().find("training(s) running") != std::string::npos; }, std::chrono::seconds(60)))
+      << srv->output();
+  std::this_thread::sleep_for(std::chrono::seconds(2));  // well into the data generation
+  const auto t0 = std::chrono::steady_clock::now();
+  srv->signal(SIGTERM);
+  int status = -1;
+  raw.take_plan_replies(38u, [&](const wire::PlanReplyMsg& m) {
+    status = m.status;
+    return true;
+  }, std::chrono::seconds(20));
+  const int rc = srv->wait(std::chrono::seconds(20));
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("SIGTERM during a training: exited in %.1f s\n", s);
+  EXPECT_EQ(rc, 0) << srv->output();
+  EXPECT_LT(s, 10.0) << srv->output();
+  EXPECT_EQ(status, eyeplant_interfaces_srv_dds__STATUS_SHUTTING_DOWN) << srv->output();
+}
+
+// Issue 35: two servers started under one id both answered every request. The second finds the first's status
+// live and is refused at its start with a sentence; under another id it starts.
+TEST(Hostile, ASecondServerUnderALiveIdIsRefusedAtItsStart) {
+  const Env env("hostile_same_id", 183);
+  auto first = env.server("s1");
+  std::vector<std::string> argv = {EYEPLANT_SERVER_BIN, "--id", "s1", "--surrogate", EYEPLANT_TEST_SURROGATE};
+  for (const auto& a : env.dds()) argv.push_back(a);
+  const auto [rc, out] = test::run(argv, env.dir + "/second.log", std::chrono::seconds(60));
+  EXPECT_EQ(rc, 1) << out;
+  EXPECT_NE(out.find("another server with id 's1' is live in domain 183"), std::string::npos) << out;
+  EXPECT_TRUE(first->running());
+  auto other = env.server("s2");
+  EXPECT_TRUE(other->running());
 }

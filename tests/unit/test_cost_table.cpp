@@ -2,6 +2,7 @@
 // and an exact gradient (against central differences); overrides parse by name and refuse unknown terms.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 #include <set>
 
@@ -122,4 +123,22 @@ TEST(CostTable, OverridesParseByNameAndRefuseUnknownTerms) {
   CostWeights bad;
   bad.window = 0;
   EXPECT_NE(cost_weights_violation(bad).find("window"), std::string::npos);
+}
+
+// Issue 35: a weight of 1e308 passed; every weight lies within 0 .. kMaxCostWeight, beta within 0 .. kMaxBeta.
+TEST(CostTable, WeightsBeyondTheirFiniteRangeAreRefusedNamingTheRange) {
+  CostWeights w = default_weights(PlannerKind::Narx);
+  EXPECT_EQ(cost_weights_violation(w), "");
+  w[CostTerm::Energy] = kMaxCostWeight;
+  EXPECT_EQ(cost_weights_violation(w), "");
+  w[CostTerm::Energy] = 1e308;
+  EXPECT_EQ(cost_weights_violation(w), "the weight of 'energy' is 1e+308, outside the accepted 0 .. 1e+06");
+  w[CostTerm::Energy] = std::nan("");
+  EXPECT_NE(cost_weights_violation(w).find("'energy' is nan"), std::string::npos) << cost_weights_violation(w);
+  w = default_weights(PlannerKind::Linear);
+  w.beta = 1e300;
+  EXPECT_EQ(cost_weights_violation(w), "beta is 1e+300 per ms, outside the accepted 0 .. 1");
+  // a request's override reaches the same check (planner.cpp validates the overrides applied)
+  const CostWeights over = parse_cost_overrides("accuracy=1e308").applied_to(CostWeights{});
+  EXPECT_NE(cost_weights_violation(over).find("'accuracy' is 1e+308"), std::string::npos);
 }

@@ -1,8 +1,12 @@
 // The plant configuration file: defaults round-trip, partial files override, bad ones are refused by field.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "plant/plant_config.hpp"
 #include "plant/plant_model.hpp"
+#include "plant/plant_validation.hpp"
 
 using namespace eyeplant;
 using nlohmann::json;
@@ -79,4 +83,57 @@ TEST(PlantConfig, CableWrappingIsAnOptionThatLeavesStraightPlantsTheirHash) {
   EXPECT_TRUE(plant_params_from_json(plant_params_to_json(wrapped)).cable_wrapping);  // round trip
   EXPECT_NE(plant_hash(wrapped), plant_hash(straight));
   EXPECT_THROW(plant_params_from_json(json{{"cable_wrapping", 1}}), std::invalid_argument);
+}
+
+// Issue 35: values with no physical meaning that passed the checks (a 1 us sample, motor limits of 1e300, integers
+// past 2^32 that wrapped into range) are refused with a sentence naming the field, the value and the range.
+TEST(PlantConfig, ValuesOutsideTheirPhysicalRangeAreRefusedNamingFieldValueAndRange) {
+  const std::string sample = refusal({{"integrator", {{"sample_time_s", 1e-6}}}});
+  EXPECT_NE(sample.find("'integrator.sample_time_s' is 1e-06, outside the accepted 0.001 .. 0.01 s"), std::string::npos) << sample;
+  EXPECT_NE(refusal({{"integrator", {{"sample_time_s", 0.0015}}}}).find("not a whole number of milliseconds"), std::string::npos);
+  EXPECT_EQ(refusal({{"integrator", {{"sample_time_s", 0.002}}}}), "");
+  const std::string low = refusal({{"ranges", {{"motor_min_rad", -1e300}}}});
+  EXPECT_NE(low.find("'ranges.motor_min_rad' is -1e+300, outside the accepted -50 .. 50 rad"), std::string::npos) << low;
+  const std::string high = refusal({{"ranges", {{"motor_max_rad", 1e300}}}});
+  EXPECT_NE(high.find("'ranges.motor_max_rad' is 1e+300, outside the accepted -50 .. 50 rad"), std::string::npos) << high;
+  // integers are checked before they are narrowed: 2^32 + 1 used to become 1
+  const std::string wrapped = refusal({{"integrator", {{"rk4_substeps", 4294967297LL}}}});
+  EXPECT_NE(wrapped.find("'integrator.rk4_substeps' is 4.29497e+09, outside the accepted 1 .. 1000"), std::string::npos) << wrapped;
+  EXPECT_NE(refusal({{"integrator", {{"rk4_substeps", -4294967295LL}}}}).find("outside the accepted 1 .. 1000"), std::string::npos);
+  EXPECT_NE(refusal({{"integrator", {{"rk4_substeps", 18446744073709551615ULL}}}}).find("outside the accepted 1 .. 1000"), std::string::npos);
+  const std::string hold = refusal({{"motor_noise", {{"hold_ms", 4294967299LL}}}});
+  EXPECT_NE(hold.find("'motor_noise.hold_ms' is 4.29497e+09, outside the accepted 1 .. 1000 ms"), std::string::npos) << hold;
+  EXPECT_EQ(plant_params_from_json({{"integrator", {{"rk4_substeps", 4}}}}).integrator.rk4_substeps, 4);
+  // the physics' constants, each with its range
+  EXPECT_NE(refusal({{"cable_stiffness_N", 1e308}}).find("'cable_stiffness_N' is 1e+308, outside the accepted 0.1 .. 1000 N"), std::string::npos);
+  EXPECT_NE(refusal({{"eye", {{"damping_N_m_s", {0.04, 1e9, 0.04}}}}}).find("'eye.damping_N_m_s[1]' is 1e+09, outside the accepted 0 .. 10 N m s"),
+            std::string::npos);
+  EXPECT_NE(refusal({{"eye", {{"inertia_kg_m2", {50.0, 50.0, 50.0}}}}}).find("'eye.inertia_kg_m2[0]' is 50, outside"), std::string::npos);
+  EXPECT_NE(refusal({{"cables", {{"SO", {{"rest_length_mm", 1e6}}}}}}).find("'cables.SO.rest_length_mm' is 1e+06, outside the accepted 1 .. 1000 mm"),
+            std::string::npos);
+  EXPECT_NE(refusal({{"cables", {{"LR", {{"head_insertion_mm", {1e7, 0.0, 0.0}}}}}}}).find("'cables.LR.head_insertion_mm[0]' is 1e+07"),
+            std::string::npos);
+  EXPECT_NE(refusal({{"head", {{"enabled", true}, {"neck_stiffness_N_m_per_rad", {1e12, 1, 1}}}}}).find("'head.neck_stiffness_N_m_per_rad[0]'"),
+            std::string::npos);
+  EXPECT_NE(refusal({{"ranges", {{"tension_floor_N", 1e200}}}}).find("'ranges.tension_floor_N' is 1e+200"), std::string::npos);
+  EXPECT_NE(refusal({{"integrator", {{"cvode_rtol", 0.5}}}}).find("'integrator.cvode_rtol' is 0.5, outside the accepted 1e-14 .. 0.01"),
+            std::string::npos);
+  // every default lies inside its range
+  EXPECT_EQ(refusal(plant_params_to_json(default_plant_params())), "");
+}
+
+// README "Plant configuration" states every range the checks hold, as the table in plant_validation.cpp has it.
+TEST(PlantConfig, TheReadmeStatesEveryRange) {
+  std::ifstream in(std::string(EYEPLANT_SOURCE_DIR) + "/README.md");
+  std::stringstream readme;
+  readme << in.rdbuf();
+  auto str = [](double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  };
+  for (const PlantFieldRange& r : plant_field_ranges()) {
+    const std::string row = "| `" + std::string(r.field) + "` | " + str(r.min) + " .. " + str(r.max) + " |";
+    EXPECT_NE(readme.str().find(row), std::string::npos) << "README lacks the row " << row;
+  }
 }

@@ -157,3 +157,34 @@ TEST(FairQueue, PopWaitsForAPush) {
   t.join();
   EXPECT_TRUE(got.load());
 }
+
+// Issue 35: a job a worker set aside (waiting for its plant's surrogate) still counts against its client's bound,
+// until it is queued again (within that bound) or answered.
+TEST(FairQueue, ParkedJobsCountAgainstTheirClientsBound) {
+  FairQueue<int, int> q(2, std::chrono::microseconds(0));
+  int a = 1, b = 2, c = 3, d = 4;
+  ASSERT_TRUE(q.push(1, a));
+  ASSERT_TRUE(q.push(1, b));
+  q.park(1);  // a worker took job 1 and set it aside, and job 2
+  q.park(1);
+  ASSERT_EQ(*q.pop(), 1);
+  ASSERT_EQ(*q.pop(), 2);
+  EXPECT_EQ(q.parked(1), 2u);
+  EXPECT_FALSE(q.push(1, c));  // two aside: the client is at its bound, its queue empty
+  EXPECT_EQ(q.size(), 0u);
+  ASSERT_TRUE(q.push(2, d));  // another client is not
+  ASSERT_EQ(*q.pop(), 4);
+  int back = 1;
+  ASSERT_TRUE(q.requeue(1, back));  // one comes back, within the bound it was counted in
+  EXPECT_EQ(q.parked(1), 1u);
+  EXPECT_FALSE(q.push(1, c));
+  q.unpark(1);  // the other was answered where it waited
+  EXPECT_EQ(q.parked(1), 0u);
+  EXPECT_EQ(*q.pop(), 1);
+  EXPECT_TRUE(q.push(1, c));
+  q.close();
+  int late = 9;
+  q.park(1);
+  EXPECT_FALSE(q.requeue(1, late));  // closed: stays with the caller, no longer counted
+  EXPECT_EQ(q.parked(1), 0u);
+}

@@ -1,10 +1,14 @@
 // The NARX surrogate: exact gradients through time, training that learns the plant, the model file.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <filesystem>
 #include <fstream>
 #include <random>
+#include <thread>
 
 #include "plant/plant_config.hpp"
+#include "surrogate/default_surrogate.hpp"
 #include "surrogate/evaluation.hpp"
 #include "surrogate/narx_file.hpp"
 #include "surrogate/rollout.hpp"
@@ -183,4 +187,112 @@ TEST(NarxFile, RoundTripsAndRefusesOtherPlantsAndCorruptFiles) {
     EXPECT_NE(std::string(e.what()).find("corrupt"), std::string::npos) << e.what();
   }
   EXPECT_THROW(load_narx(::testing::TempDir() + "/missing.json", ""), std::runtime_error);
+}
+
+namespace {
+// A recipe that trains in about a second: one episode, four hidden units, a few evaluations.
+SurrogateRecipe tiny_recipe(const std::string& name) {
+  SurrogateRecipe r = SurrogateRecipe::quick_recipe();
+  r.name = name;
+  r.data.samples_ms = 21000;
+  r.test.samples_ms = 21000;
+  r.training.hidden = 4;
+  r.training.one_step_evaluations = 5;
+  r.training.free_run_evaluations = 0;
+  return r;
+}
+
+std::string trained_and_logged(const SurrogateRecipe& recipe, NarxModel* out = nullptr) {
+  std::string log;
+  NarxModel m = load_or_train_surrogate(model(), {}, [&](const std::string& s) { log += s + "\n"; }, recipe);
+  if (out) *out = std::move(m);
+  return log;
+}
+
+std::size_t files_beside(const std::filesystem::path& cached, const std::string& infix) {
+  std::size_t n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(cached.parent_path()))
+    n += e.path().filename().string().rfind(cached.filename().string() + infix, 0) == 0;
+  return n;
+}
+}  // namespace
+
+// Issue 35: a cached surrogate altered into other valid JSON loaded without a word. Each cached file carries a
+// checksum (of format, plant hash, recipe, weights and info): one that fails it, or is truncated, is moved aside
+// with a warning and trained again; a file the user names is refused with the sentence.
+TEST(NarxFile, ACorruptedCachedSurrogateIsMovedAsideAndRetrainedNeverLoaded) {
+  const SurrogateRecipe recipe = tiny_recipe("checksum-test");
+  const std::filesystem::path cached = cached_surrogate_path(model().params(), recipe);
+  std::filesystem::remove_all(cached.parent_path());  // this plant's cache of earlier runs
+  NarxModel trained;
+  ASSERT_NE(trained_and_logged(recipe, &trained).find("training the checksum-test one"), std::string::npos);
+  NarxModel loaded;
+  EXPECT_EQ(trained_and_logged(recipe, &loaded), "");  // sound: loaded, not trained
+  EXPECT_EQ(loaded.weights(), trained.weights());
+
+  // other valid JSON: one weight changed
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(cached));
+  EXPECT_EQ(j.at("recipe"), "checksum-test-r1");
+  j["weights"][0] = j["weights"][0].get<double>() + 0.5;
+  std::ofstream(cached) << j.dump();
+  NarxModel again;
+  std::string log = trained_and_logged(recipe, &again);
+  EXPECT_NE(log.find("warning: the surrogate file '" + cached.string() + "' is corrupt: its checksum does not match"), std::string::npos) << log;
+  EXPECT_NE(log.find("moved aside to " + cached.string() + ".bad-"), std::string::npos) << log;
+  EXPECT_NE(log.find("training the checksum-test one"), std::string::npos) << log;
+  EXPECT_EQ(again.weights(), trained.weights());  // retrained (the same seed), never the altered weights
+  EXPECT_EQ(files_beside(cached, ".bad-"), 1u);
+
+  // the user's own file, altered the same way: refused with the sentence
+  const std::string named = ::testing::TempDir() + "/eyeplant_altered_narx.json";
+  std::ofstream(named) << j.dump();
+  try {
+    load_or_train_surrogate(model(), named, {}, recipe);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("its checksum does not match its content"), std::string::npos) << e.what();
+  }
+
+  // truncated, then garbage: trained again instead of stopping
+  for (const std::string& bad : {j.dump().substr(0, 100), std::string("\x01\x02 not json")}) {
+    std::ofstream(cached) << bad;
+    log = trained_and_logged(recipe);
+    EXPECT_NE(log.find("is corrupt"), std::string::npos) << log;
+    EXPECT_NE(log.find("training the checksum-test one"), std::string::npos) << log;
+  }
+  EXPECT_EQ(files_beside(cached, ".bad-"), 3u);
+  EXPECT_EQ(trained_and_logged(recipe), "");
+}
+
+// Issue 35: SIGTERM during a training waited for its end (79 s). The cancel flag stops the data generation and the
+// fit within an evaluation, with TrainingCancelled, and nothing is cached.
+TEST(NarxTraining, ACancelFlagStopsATrainingPromptly) {
+  std::atomic<bool> cancel{false};
+  SurrogateRecipe recipe = SurrogateRecipe::default_recipe();
+  recipe.name = "cancel-test";
+  recipe.data.cancel = recipe.test.cancel = recipe.training.cancel = &cancel;
+  const std::filesystem::path cached = cached_surrogate_path(model().params(), recipe);
+  std::filesystem::remove(cached);
+  std::thread stop([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    cancel = true;
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_THROW(load_or_train_surrogate(model(), {}, {}, recipe), TrainingCancelled);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  stop.join();
+  EXPECT_LT(s, 5.0);  // the default recipe trains for a minute or more
+  EXPECT_FALSE(std::filesystem::exists(cached));
+  // and in the fit: data of one episode, the flag set during the one-step fit
+  TrainingData data = generate_training_data(model(), tiny_recipe("x").data);
+  NarxTrainingOptions o;
+  o.one_step_evaluations = 100000;
+  o.cancel = &cancel;
+  cancel = false;
+  std::thread later([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    cancel = true;
+  });
+  EXPECT_THROW(train_narx(data, o, "h"), TrainingCancelled);
+  later.join();
 }
