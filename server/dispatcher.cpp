@@ -157,9 +157,9 @@ void Dispatcher::work() {
 }
 
 void Dispatcher::handle(const PlanJob& j, Clock::time_point t0) {
-  std::shared_ptr<PlannerSet> plant;
+  std::shared_ptr<PlannerSet> plant = j.waited_for;
   try {
-    plant = plants_.get(j.call.plant);
+    if (!plant) plant = plants_.get(j.call.plant);
   } catch (const std::exception& e) {
     reply(j, refuse_plan(j, ReplyStatus::InvalidRequest, e.what(), id_), t0);
     return;
@@ -176,9 +176,9 @@ void Dispatcher::handle(const PlanJob& j, Clock::time_point t0) {
 }
 
 void Dispatcher::handle(const StepJob& j, Clock::time_point t0) {
-  std::shared_ptr<PlannerSet> plant;
+  std::shared_ptr<PlannerSet> plant = j.waited_for;
   try {
-    plant = plants_.get(j.call.plant);
+    if (!plant) plant = plants_.get(j.call.plant);
   } catch (const std::exception& e) {
     reply(j, refuse_step(j, ReplyStatus::InvalidRequest, e.what(), id_), t0);
     return;
@@ -203,6 +203,7 @@ void Dispatcher::wait_for_surrogate(const std::shared_ptr<PlannerSet>& plant, Jo
     else {
       Waiting& w = waiting_[plant.get()];
       w.plant = plant;
+      std::visit([&](auto& j) { j.waited_for = plant; }, job);
       queue_.park(requester(job));
       w.jobs.push_back(std::move(job));
     }

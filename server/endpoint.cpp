@@ -124,7 +124,7 @@ void Endpoint::take_plans() {
   for (const auto& [reader, ros] : {std::pair{plan_reader_.get(), false}, std::pair{ros_plan_reader_.get(), true}}) {
     if (reader <= 0) continue;
     take_each<PlanRequestMsg>(reader, [&](const PlanRequestMsg& m, const dds_sample_info_t& info) {
-      if (info.valid_data) on_plan_({plan_call_from(m), requester_of(reader, info.publication_handle, ros)});
+      if (info.valid_data) on_plan_({plan_call_from(m), requester_of(reader, info.publication_handle, ros), nullptr});
     });
   }
 }
@@ -133,7 +133,7 @@ void Endpoint::take_steps() {
   for (const auto& [reader, ros] : {std::pair{step_reader_.get(), false}, std::pair{ros_step_reader_.get(), true}}) {
     if (reader <= 0) continue;
     take_each<StepRequestMsg>(reader, [&](const StepRequestMsg& m, const dds_sample_info_t& info) {
-      if (info.valid_data) on_step_({step_call_from(m), requester_of(reader, info.publication_handle, ros)});
+      if (info.valid_data) on_step_({step_call_from(m), requester_of(reader, info.publication_handle, ros), nullptr});
     });
   }
 }

@@ -30,10 +30,14 @@ namespace eyeplant::server {
 struct PlanJob {
   wire::PlanCall call;
   std::optional<ClientKey> requester;  // the participant that wrote it (empty: unknown to DDS any more)
+  // The plant it waited aside for (its surrogate): answered on that one when it comes back, even if the plant
+  // cache let it go meanwhile (looking it up again would make a new one to wait for, round the cache for ever).
+  std::shared_ptr<PlannerSet> waited_for;
 };
 struct StepJob {
   wire::StepCall call;
   std::optional<ClientKey> requester;
+  std::shared_ptr<PlannerSet> waited_for;
 };
 
 struct EndpointOptions {

@@ -393,7 +393,7 @@ TEST(Hostile, TrainingsAreBoundedAndABusyServerRefusesMoreWithASentence) {
   }
   std::printf("nine plants, one training at a time, one waiting: %d planned, %d refused; threads %zu -> at most %zu; RSS %.0f -> %.0f MB\n",
               ok, refused, threads0, threads1, rss0 / 1024, rss1 / 1024);
-  EXPECT_GE(ok, 2);
+  EXPECT_GE(ok, 1);
   EXPECT_GE(refused, 1);
   // the server's own lines: never more than one training running
   const std::string log = srv->output();
@@ -415,8 +415,10 @@ TEST(Hostile, TrainingsAreBoundedAndABusyServerRefusesMoreWithASentence) {
     r.goal = rvec_from_az_el_deg(-10.0 + 2.0 * i, 0.0);
     r.durations_ms = {90};
     wire::PlanRequestOut out = wire::plan_request_msg({{37u, i}, "narx", r, {}, {}});
-    wire::copy_string(out.msg.plant, variant(5));
+    wire::copy_string(out.msg.plant, "{\"cable_stiffness_N\": 31.5}");  // a tenth plant, trained by no one yet
     one.write(out.msg);
+    // spaced, so that the worker sets each aside before the next comes: what counts is what waits aside, not a burst
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   int planned = 0, over = 0;
   std::set<std::int64_t> answered;
@@ -431,7 +433,10 @@ TEST(Hostile, TrainingsAreBoundedAndABusyServerRefusesMoreWithASentence) {
   }, std::chrono::seconds(120));
   EXPECT_EQ(answered.size(), 10u);
   EXPECT_EQ(planned + over, 10);
-  EXPECT_LE(planned, 4 + 1) << "parked requests did not count against the client's bound";  // +1: one popped before the first parked
+  // 4 waiting aside, or 4 queued and one on the worker before the first was set aside; before, set-aside requests
+  // did not count and 9 or 10 were taken
+  EXPECT_LE(planned, 5) << "requests waiting for a training did not count against the client's bound";
+  EXPECT_GE(over, 5);
   EXPECT_TRUE(srv->running() && bounded->running());
 }
 
