@@ -452,7 +452,7 @@ TEST(Hostile, SigtermDuringATrainingExitsPromptlyAndAnswersTheRequestThatWaited)
   wire::PlanRequestOut out = wire::plan_request_msg({{38u, 1}, "narx", r, {}, {}});
   wire::copy_string(out.msg.plant, variant(3));
   raw.write(out.msg);
-  ASSERT_TRUE(test::eventually([&] { return srv->output().find("training(s) running") != std::string::npos; }, std::chrono::seconds(60)))
+  ASSERT_TRUE(test::eventually([&] { return srv->output().find("training the default one") != std::string::npos; }, std::chrono::seconds(60)))
       << srv->output();
   std::this_thread::sleep_for(std::chrono::seconds(2));  // well into the data generation
   const auto t0 = std::chrono::steady_clock::now();
