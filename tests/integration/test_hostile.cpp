@@ -484,3 +484,29 @@ TEST(Hostile, ASecondServerUnderALiveIdIsRefusedAtItsStart) {
   auto other = env.server("s2");
   EXPECT_TRUE(other->running());
 }
+
+// Issue 35: a flood of replies a client never reads wrote one warning per dropped reply. At most one line per
+// client per second, with the count.
+TEST(Hostile, DroppedRepliesAreWarnedOnceASecondWithACount) {
+  const Env env("hostile_dropped", 184);
+  auto srv = env.server("s1", 2, {"--replies-per-client", "2"});
+  {
+    test::RawParticipant readerless(env.domain, EYEPLANT_DDS_CONFIG, "s1", false);
+    readerless.wait_matched();
+    for (int i = 0; i < 60; ++i) {
+      PlanRequest r;
+      r.goal = Vec3(0.0, NAN, 0.0);  // refused at once: 60 replies in well under a second
+      readerless.write(wire::plan_request_msg({{89u, i + 1}, "linear", r, {}, {}}).msg);
+    }
+    ASSERT_TRUE(test::eventually([&] { return srv->output().find("does not take its replies") != std::string::npos; }, std::chrono::seconds(20)))
+        << srv->output();
+    std::this_thread::sleep_for(std::chrono::seconds(1));
+  }
+  const std::string log = srv->output();
+  std::size_t lines = 0;
+  for (std::size_t at = log.find("does not take its replies"); at != std::string::npos; at = log.find("does not take its replies", at + 1)) ++lines;
+  EXPECT_GE(lines, 1u) << log;
+  EXPECT_LE(lines, 3u) << log;  // 58 dropped replies; one line per second
+  EXPECT_NE(log.find("dropped 1 reply since the last warning"), std::string::npos) << log;  // the first, at once
+  EXPECT_TRUE(srv->running());
+}
