@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
   app.add_option("--trainings", o.trainings, "surrogate trainings at once for plants that requests name (each takes a minute and ~30 MB)")
       ->capture_default_str()->check(CLI::Range(1, 16));
   app.add_option("--trainings-waiting", o.trainings_waiting,
-                 "plants that may wait for a training; a surrogate request for one more new plant is refused (over_limit)")
+                 "plants that may wait for a training besides those training; a surrogate request for one more new plant is refused (over_limit)")
       ->capture_default_str()->check(CLI::Range(0, 1000));
   app.add_option("--session-idle-s", o.session_idle_s, "step sessions idle this long expire")->capture_default_str()->check(CLI::Range(1, 86400));
   app.add_option("--lease-ms", o.lease_ms, "liveliness lease of the status")->capture_default_str()->check(CLI::Range(100, 60000));

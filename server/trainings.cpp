@@ -18,7 +18,9 @@ Trainings::~Trainings() { stop(); }
 bool Trainings::enqueue(std::shared_ptr<PlannerSet> plant) {
   {
     std::lock_guard lock(m_);
-    if (stopped_ || queue_.size() >= limits_.waiting) return false;
+    // a pool thread that is free takes the plant at once: it does not wait, whatever the bound of those that do
+    const std::size_t free = static_cast<std::size_t>(limits_.at_once - busy_);
+    if (stopped_ || queue_.size() >= limits_.waiting + free) return false;
     queue_.push_back(std::move(plant));
   }
   cv_.notify_one();
@@ -53,6 +55,7 @@ void Trainings::work() {
       plant = std::move(queue_.front());
       queue_.pop_front();
       left = queue_.size();
+      ++busy_;
     }
     const int now = ++running_;
     for (int most = most_.load(); now > most && !most_.compare_exchange_weak(most, now);) {
@@ -71,6 +74,8 @@ void Trainings::work() {
     --running_;
     done_(plant.get(), cancelled);
     plant.reset();  // perhaps the last holder: destroyed here, on a thread no plant joins
+    std::lock_guard lock(m_);
+    --busy_;
   }
 }
 

@@ -36,7 +36,8 @@ class Trainings {
   Trainings(const Trainings&) = delete;
   Trainings& operator=(const Trainings&) = delete;
 
-  // Queues the training of the plant's surrogate; false when `waiting` plants wait already, or after stop().
+  // Queues the training of the plant's surrogate (taken at once by a free pool thread); false when every thread is
+  // busy and `waiting` plants wait already, or after stop().
   bool enqueue(std::shared_ptr<PlannerSet> plant);
   // The plants still queued are dropped (their done is never called), the trainings running finish, the threads
   // join. Idempotent.
@@ -57,6 +58,7 @@ class Trainings {
   std::condition_variable cv_;
   std::deque<std::shared_ptr<PlannerSet>> queue_;
   bool stopped_ = false;
+  int busy_ = 0;  // pool threads that hold a plant (guarded by m_)
   std::atomic<int> running_{0}, most_{0};
   std::vector<std::thread> threads_;
 };
