@@ -16,10 +16,6 @@ PlannerSet::PlannerSet(const PlantParams& params, std::filesystem::path surrogat
       shooting_(shooting),
       recipe_(std::move(recipe)) {}
 
-PlannerSet::~PlannerSet() {
-  if (background_.joinable()) background_.join();
-}
-
 const NarxModel& PlannerSet::surrogate() {
   std::lock_guard lock(narx_mutex_);
   if (!narx_ready_) {
@@ -53,19 +49,6 @@ const Planner& PlannerSet::planner(PlannerKind kind) {
 
 Saccade PlannerSet::plan_and_execute(const std::string& planner_name, const PlanRequest& request) {
   return eyeplant::plan_and_execute(planner(planner_name), model_, request);
-}
-
-void PlannerSet::prepare_in_background(std::function<void()> done) {
-  std::call_once(background_once_, [&] {
-    background_ = std::thread([this, done = std::move(done)] {
-      try {
-        surrogate();
-      } catch (const std::exception&) {
-        // kept in surrogate_failure() for the requests that waited
-      }
-      done();
-    });
-  });
 }
 
 std::string PlannerSet::surrogate_failure() const {

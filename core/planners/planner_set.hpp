@@ -10,7 +10,6 @@
 #include <memory>
 #include <mutex>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "planners/linear/linear_planner.hpp"
@@ -27,7 +26,6 @@ class PlannerSet {
   // options of narx and physics (their spare threads included).
   explicit PlannerSet(const PlantParams& params, std::filesystem::path surrogate = {}, SurrogateLog log = {},
                       ShootingOptions shooting = {}, SurrogateRecipe recipe = SurrogateRecipe::default_recipe());
-  ~PlannerSet();  // waits for a training in the background
   PlannerSet(const PlannerSet&) = delete;
   PlannerSet& operator=(const PlannerSet&) = delete;
 
@@ -42,11 +40,10 @@ class PlannerSet {
   Saccade plan_and_execute(const std::string& planner_name, const PlanRequest& request);
 
   // For a server, which must not block a worker for a minute: whether the surrogate is loaded (planner(kind) of a
-  // kind that needs it answers at once), and the surrogate loaded or trained on a thread of this set's own (once);
-  // `done` is called when it is ready or failed.
+  // kind that needs it answers at once). The server trains on threads of its own (server/trainings.hpp): a set owns
+  // no thread, so whichever thread lets go of it last may destroy it.
   bool surrogate_ready() const { return narx_ready_; }
   bool ready(PlannerKind kind) const { return !planner_traits(kind).needs_surrogate || surrogate_ready(); }
-  void prepare_in_background(std::function<void()> done);
   // 1 when the surrogate is loaded, 0..1 while it trains, -1 before.
   double surrogate_progress() const { return progress_.load(); }
   // Why preparing the surrogate failed, or empty.
@@ -69,8 +66,6 @@ class PlannerSet {
   std::atomic<double> progress_{-1.0};
   mutable std::mutex failure_mutex_;
   std::string failure_;
-  std::once_flag background_once_;
-  std::thread background_;
 };
 
 }  // namespace eyeplant

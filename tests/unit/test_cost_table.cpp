@@ -153,3 +153,25 @@ TEST(CostTable, OverridesSetByNameWithTheValidationsRules) {
   EXPECT_THROW(o.set("jerk", 1.0), std::invalid_argument);
   EXPECT_EQ(o.window, 7);
 }
+
+// Issue 35: a weight of 1e308 passed; every weight lies within 0 .. kMaxCostWeight, beta within 0 .. kMaxBeta.
+TEST(CostTable, WeightsBeyondTheirFiniteRangeAreRefusedNamingTheRange) {
+  CostWeights w = default_weights(PlannerKind::Narx);
+  EXPECT_EQ(cost_weights_violation(w), "");
+  w[CostTerm::Energy] = kMaxCostWeight;
+  EXPECT_EQ(cost_weights_violation(w), "");
+  w[CostTerm::Energy] = 1e308;
+  EXPECT_EQ(cost_weights_violation(w), "the weight of 'energy' is 1e+308, outside the accepted 0 .. 1e+06");
+  w[CostTerm::Energy] = std::nan("");
+  EXPECT_NE(cost_weights_violation(w).find("'energy' is nan"), std::string::npos) << cost_weights_violation(w);
+  w = default_weights(PlannerKind::Linear);
+  w.beta = 1e300;
+  EXPECT_EQ(cost_weights_violation(w), "beta is 1e+300 per ms, outside the accepted 0 .. 1");
+  // a request's override is held to the same check where it is read (CostOverrides::set)
+  try {
+    parse_cost_overrides("accuracy=1e308");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'accuracy' is 1e+308"), std::string::npos) << e.what();
+  }
+}
