@@ -4,7 +4,9 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <sstream>
 
+#include "common/printed.hpp"
 #include "common/rotation.hpp"
 #include "planners/duration_search.hpp"
 #include "planners/fixation.hpp"
@@ -19,6 +21,20 @@ constexpr int kWidenings = 4, kRefinements = 3;
 
 Pretension held_at(const PretensionSolver& solver, const EquilibriumMap* map, const Vec3& r) {
   return map ? map->solve(solver, r) : solver.solve(r);
+}
+
+// The first failure's reason, said of the goal the request named: a refusal of a torsion the search tried names that
+// torsion's orientation, which the client never sent (a line of sight near the corner of the goal range, turned about
+// itself, leaves the range).
+Plan said_of_the_goal_asked(Plan failure, const PlanRequest& request, double lo, double hi) {
+  if (failure.status != PlanStatus::InvalidRequest) return failure;
+  std::ostringstream why;
+  why.precision(4);
+  why << "no end torsion of the 2D goal (azimuth " << printed(azimuth_deg(request.goal), 4) << " deg, elevation "
+      << printed(elevation_deg(request.goal), 4) << " deg) that its search tries, " << lo * kDegPerRad << " to " << hi * kDegPerRad
+      << " deg about its line of sight, can be planned: at " << lo * kDegPerRad << " deg, " << failure.message;
+  failure.message = why.str();
+  return failure;
 }
 }  // namespace
 
@@ -75,7 +91,7 @@ Plan plan_gaze_goal(const Planner& planner, const PlanRequest& request) {
   const double tau_f = fixation_torsion(planner.pretension(), planner.equilibrium_map(), request.goal).value_or(0.0);
   const double lo = std::min(0.0, tau_f) - kBracketMargin, hi = std::max(0.0, tau_f) + kBracketMargin;
   for (double tau : {lo, 0.5 * (lo + hi), hi}) attempt(tau);
-  if (!best) return *first_failure;  // every bracket torsion failed: the first one's reason
+  if (!best) return said_of_the_goal_asked(std::move(*first_failure), request, lo, hi);  // every bracket torsion failed
   for (int i = 0; i < kWidenings && best; ++i) {  // the best at an edge: one spacing further out
     const double spacing = 0.5 * (hi - lo);
     if (best_tau == tried.begin()->first) attempt(best_tau - spacing);

@@ -213,3 +213,16 @@ TEST(LinearPlanner, A2DGoalParadigmLiesInAThinListingPlane) {
   EXPECT_GT(largest, 3.0);  // the torsion is the costs' choice, not zero
   EXPECT_LT(fit.alpha, -0.2);  // r_x falls with r_y (rises with elevation), as the static preferred torsion does
 }
+
+// A line of sight at the corner of the goal range is within it, but turned about itself to the torsions the search
+// tries it leaves the range: the refusal names the goal the request sent, not a turned one (issue 35).
+TEST(LinearPlanner, A2DGoalAtTheCornerIsRefusedNamingTheGoalItWasSent) {
+  const LinearPlanner planner(model());
+  PlanRequest req;
+  req.goal = rvec_from_az_el_deg(33.3, -33.3);
+  req.goal_kind = GoalKind::Gaze;
+  ASSERT_EQ(validate_request(model(), req), "");  // the goal as sent is in range
+  const Plan p = planner.plan(req);
+  EXPECT_EQ(p.status, PlanStatus::InvalidRequest);
+  EXPECT_NE(p.message.find("the 2D goal (azimuth 33.3 deg, elevation -33.3 deg)"), std::string::npos) << p.message;
+}
