@@ -4,8 +4,9 @@
 #   access control on, no unauthenticated participants, protected discovery and liveliness, signed and
 #   encrypted data and metadata) and a permissions document per role, both signed with `openssl smime`;
 #   and one Cyclone DDS configuration per role, DIR/<role>.xml, for `--dds-config`.
-# Roles: server (plans and steps), batch (plan and step requests, never the robot streams), executor
-# (plans plus the robot command stream), bridge (the robot streams), monitor (reads status only).
+# Roles: server (plans and steps; it reads the status too, to refuse to start under a live server's id), batch (plan
+# and step requests, never the robot streams), executor (plans plus the robot command stream), bridge (the robot
+# streams), monitor (reads status only).
 #   deploy/security/make-pki.sh DIR [--peers "10.0.0.1 10.0.0.2"] [--test-identities]
 # --peers: unicast discovery peers (default: loopback only, as deploy/dds/loopback.xml).
 # --test-identities: also rogue (signed by another CA), expired (validity in the past) and nobody
@@ -172,7 +173,7 @@ plan_rr="rr/eyeplant/planReply rr/eyeplant/stepReply"
 server_status="rt/eyeplant/server_status"
 robot_out="rt/eyeplant/robot/motor_command rt/eyeplant/robot/control"
 robot_in="rt/eyeplant/robot/eye_state rt/eyeplant/robot/status"
-permissions server "$plan_rr $server_status" "$plan_rq"
+permissions server "$plan_rr $server_status" "$plan_rq $server_status"  # it reads the status to refuse a second server under its id
 permissions batch "$plan_rq" "$plan_rr $server_status"
 permissions executor "$plan_rq $robot_out" "$plan_rr $server_status $robot_in"
 permissions bridge "$robot_in" "$robot_out"
