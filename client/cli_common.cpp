@@ -11,17 +11,19 @@
 #include <sstream>
 
 #include "common/version.hpp"
-#include "io/saccade_table.hpp"
-#include "report/gnuplot.hpp"
 #include "io/plan_json.hpp"
+#include "io/saccade_table.hpp"
 #include "planners/duration_search.hpp"
 #include "plant/plant_config.hpp"
 #include "plant/plant_ranges.hpp"
+#include "report/gnuplot.hpp"
 #include "wire/dds_config.hpp"
 
 namespace eyeplant::cli {
 
-void add_config_option(CLI::App& cmd, std::string& path, const std::string& help) { cmd.add_option("--config", path, help)->check(CLI::ExistingFile); }
+void add_config_option(CLI::App& cmd, std::string& path, const std::string& help) {
+  cmd.add_option("--config", path, help)->check(CLI::ExistingFile);
+}
 
 PlantParams plant_params_or_default(const std::string& path) {
   return path.empty() ? default_plant_params() : load_plant_config(path);
@@ -34,11 +36,13 @@ std::string plant_for_request(const std::string& path) {
 void add_dds_options(CLI::App& cmd, client::RemoteOptions& o) {
   o.dds_config = wire::default_dds_config();
   cmd.add_option("--domain", o.domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 230));
-  cmd.add_option("--dds-config", o.dds_config, "Cyclone DDS configuration (XML), e.g. a role's of deploy/security/make-pki.sh")
+  cmd.add_option("--dds-config", o.dds_config,
+                 "Cyclone DDS configuration (XML), e.g. a role's of deploy/security/make-pki.sh")
       ->capture_default_str()
       ->check(CLI::ExistingFile);
   cmd.add_option_function<double>(
-         "--discovery-timeout-s", [&o](double s) { o.discovery_timeout = std::chrono::milliseconds(static_cast<long>(s * 1000)); },
+         "--discovery-timeout-s",
+         [&o](double s) { o.discovery_timeout = std::chrono::milliseconds(static_cast<long>(s * 1000)); },
          "how long to wait for a server (default 30)")
       ->check(CLI::Range(0.1, 3600.0));
 }
@@ -91,9 +95,12 @@ Vec3 parse_vec3(const std::string& text, const std::string& option) {
 
 void add_cost_options(CLI::App& cmd, CostOptions& o) {
   cmd.add_option("--weights", o.weights,
-                 "cost weights to change, e.g. energy=0,accuracy=30 (terms: " + cost_term_names() + "; `eyeplant costs` lists them)");
-  cmd.add_option("--beta", o.beta, "the duration cost's discount beta, 1/ms (000 eq. 20; default 1/147)")->check(non_negative());
-  cmd.add_option("--window", o.window, "the accuracy window W, samples of the planner's grid after D (000 eq. 21; default 5)")
+                 "cost weights to change, e.g. energy=0,accuracy=30 (terms: " + cost_term_names() +
+                     "; `eyeplant costs` lists them)");
+  cmd.add_option("--beta", o.beta, "the duration cost's discount beta, 1/ms (000 eq. 20; default 1/147)")
+      ->check(non_negative());
+  cmd.add_option("--window", o.window,
+                 "the accuracy window W, samples of the planner's grid after D (000 eq. 21; default 5)")
       ->check(CLI::Range(1, 100));
 }
 
@@ -115,18 +122,23 @@ CostOverrides cost_overrides(const CostOptions& o) {
 
 namespace {
 void within_goal_range(double az, double el, const RangeParams& ranges, const std::string& option) {
-  if (const std::string why = goal_angle_violation(ranges, az, el); !why.empty()) throw CLI::ValidationError(option, why);
+  if (const std::string why = goal_angle_violation(ranges, az, el); !why.empty())
+    throw CLI::ValidationError(option, why);
 }
 }  // namespace
 
 void add_plan_options(CLI::App& cmd, PlanOptions& o) {
   cmd.add_option("--durations", o.durations,
-                 "exactly these candidate durations in ms, e.g. 30,50,70, unrefined (default: each planner's own search over 30-210 ms, "
+                 "exactly these candidate durations in ms, e.g. 30,50,70, unrefined (default: each planner's own "
+                 "search over 30-210 ms, "
                  "refined on its grid: linear sweeps 30:20:210, narx and physics bracket the minimum from " +
-                     std::to_string(kBracketStartMs) + " and " + std::to_string(kBracketStartMs + kBracketStepMs) + " ms)");
-  cmd.add_option("--hold-ms", o.hold_ms, "fixation after the saccade in the executed commands (100-2000 ms)")->capture_default_str();
+                     std::to_string(kBracketStartMs) + " and " + std::to_string(kBracketStartMs + kBracketStepMs) +
+                     " ms)");
+  cmd.add_option("--hold-ms", o.hold_ms, "fixation after the saccade in the executed commands (100-2000 ms)")
+      ->capture_default_str();
   cmd.add_option("--goal", o.goal,
-                 "goal kind: 3d (the orientation, zero torsion) or 2d (the line of sight alone; the costs, the fixation cost among them, "
+                 "goal kind: 3d (the orientation, zero torsion) or 2d (the line of sight alone; the costs, the "
+                 "fixation cost among them, "
                  "choose the end torsion)")
       ->check(CLI::IsMember({std::string(kGoalKindNames[0]), std::string(kGoalKindNames[1])}))
       ->capture_default_str();
@@ -142,9 +154,13 @@ PlanRequest plan_base(const PlanOptions& o) {
   return r;
 }
 
-nlohmann::json provenance(const PlantParams& plant, const std::string& planner, const std::string& surrogate_hash, unsigned seed,
-                          const PlanRequest& base) {
-  nlohmann::json j = {{"version", kVersion}, {"isa", kIsa}, {"plant_hash", plant_hash(plant)}, {"plant", plant_params_to_json(plant)}, {"seed", seed},
+nlohmann::json provenance(const PlantParams& plant, const std::string& planner, const std::string& surrogate_hash,
+                          unsigned seed, const PlanRequest& base) {
+  nlohmann::json j = {{"version", kVersion},
+                      {"isa", kIsa},
+                      {"plant_hash", plant_hash(plant)},
+                      {"plant", plant_params_to_json(plant)},
+                      {"seed", seed},
                       {"hold_ms", base.hold_ms}};
   if (!planner.empty()) j["planner"] = planner;
   if (!surrogate_hash.empty()) j["surrogate_hash"] = surrogate_hash;
@@ -152,15 +168,16 @@ nlohmann::json provenance(const PlantParams& plant, const std::string& planner, 
   // the durations named, or the range the planner's own search (sweep or bracket, then refined) covers
   j["durations_ms"] = candidate_durations_ms(base.durations_ms);
   if (const std::optional<PlannerKind> k = planner_kind(planner)) {
-    j["weights"] = weights_to_json(base.weights.applied_to(default_weights(*k, plant.motor_noise.on(), base.goal_kind)));
+    j["weights"] =
+        weights_to_json(base.weights.applied_to(default_weights(*k, plant.motor_noise.on(), base.goal_kind)));
     const DurationStrategy own = planner_traits(*k).duration_strategy;
     j["duration_search"] = base.durations_ms.empty() ? kDurationStrategyNames[static_cast<std::size_t>(own)] : "named";
   }
   return j;
 }
 
-PlanRequest plan_request_from(const std::string& goal_deg, const std::string& from_deg, const PlanRequest& base, const RangeParams& ranges,
-                              const std::string& goal_option) {
+PlanRequest plan_request_from(const std::string& goal_deg, const std::string& from_deg, const PlanRequest& base,
+                              const RangeParams& ranges, const std::string& goal_option) {
   PlanRequest req = base;
   const auto [az, el] = parse_az_el(goal_deg, goal_option);
   const auto [az0, el0] = parse_az_el(from_deg, "--from-deg");
@@ -183,7 +200,8 @@ CLI::Validator number_check(bool strict) {
           used = 0;
         }
         if (used != text.size() || !std::isfinite(v)) return "'" + text + "' is not a finite number";
-        if (strict ? v <= 0.0 : v < 0.0) return std::string("must be ") + (strict ? "greater than 0" : "0 or more") + " (got " + text + ")";
+        if (strict ? v <= 0.0 : v < 0.0)
+          return std::string("must be ") + (strict ? "greater than 0" : "0 or more") + " (got " + text + ")";
         return "";
       },
       strict ? "POSITIVE" : "NONNEGATIVE", strict ? "positive" : "non-negative");
@@ -279,16 +297,19 @@ std::string ProgressClock::left(std::size_t done, std::size_t new_done) const {
 void say_resumed(std::size_t done, std::size_t total, const std::string& dir) {
   if (done == 0) return;
   if (done >= total)
-    std::printf("%s is finished: all %zu saccades were done by an earlier run (--restart does them again); analysing them\n", dir.c_str(), total);
+    std::printf(
+        "%s is finished: all %zu saccades were done by an earlier run (--restart does them again); analysing them\n",
+        dir.c_str(), total);
   else
     std::printf("resuming: %zu of %zu already done in %s\n", done, total, dir.c_str());
   std::fflush(stdout);
 }
 
 void add_restart_flag(CLI::App& cmd, bool& restart) {
-  cmd.add_flag("--restart", restart,
-               "start over: remove the results a run left in the output directory (saccades.csv, trajectories/, summary.json, "
-               "results.mat, figures/) instead of resuming it; needed when the folder was made with other options");
+  cmd.add_flag(
+      "--restart", restart,
+      "start over: remove the results a run left in the output directory (saccades.csv, trajectories/, summary.json, "
+      "results.mat, figures/) instead of resuming it; needed when the folder was made with other options");
 }
 
 }  // namespace eyeplant::cli

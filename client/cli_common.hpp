@@ -19,8 +19,9 @@
 namespace eyeplant::cli {
 
 // Adds --config FILE to a subcommand; the returned string stays empty when not given.
-void add_config_option(CLI::App& cmd, std::string& path,
-                       const std::string& help = "plant configuration (JSON, see `eyeplant config --print`); default: the seeds' plant");
+void add_config_option(
+    CLI::App& cmd, std::string& path,
+    const std::string& help = "plant configuration (JSON, see `eyeplant config --print`); default: the seeds' plant");
 // The seeds' plant, or the file's.
 PlantParams plant_params_or_default(const std::string& path);
 // What a request sends a server for the file's plant: its whole configuration as compact JSON (the file's fields
@@ -42,8 +43,8 @@ const CLI::Validator& positive();
 std::pair<double, double> parse_az_el(const std::string& text, const std::string& option);
 // The request of --goal-deg AZ,EL and --from-deg AZ,EL (zero torsion, at rest), with the rest of `base`. Both
 // must lie within the plant's goal range in each angle (refused in degrees, before any angle could wrap).
-PlanRequest plan_request_from(const std::string& goal_deg, const std::string& from_deg, const PlanRequest& base, const RangeParams& ranges,
-                              const std::string& goal_option = "--goal-deg");
+PlanRequest plan_request_from(const std::string& goal_deg, const std::string& from_deg, const PlanRequest& base,
+                              const RangeParams& ranges, const std::string& goal_option = "--goal-deg");
 // "30,50,70": whole milliseconds.
 std::vector<int> parse_durations(const std::string& text);
 // Parses "a,b,c" into a vector of three finite numbers; throws CLI::ValidationError otherwise.
@@ -73,8 +74,8 @@ PlanRequest plan_base(const PlanOptions& o);
 
 // What made a run, for every output that states it: the version, the planner and its weights (its defaults with
 // the request's changes), the plant's configuration and hash, the surrogate's hash, the seed, the durations.
-nlohmann::json provenance(const PlantParams& plant, const std::string& planner, const std::string& surrogate_hash, unsigned seed,
-                          const PlanRequest& base);
+nlohmann::json provenance(const PlantParams& plant, const std::string& planner, const std::string& surrogate_hash,
+                          unsigned seed, const PlanRequest& base);
 
 // An interrupt (SIGINT, SIGTERM) of a long run: from construction on, the signals wait for a thread of their own
 // (threads started later inherit the blocked mask), which prints kept() -- what the run's folder keeps and how to

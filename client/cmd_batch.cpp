@@ -48,8 +48,8 @@ struct Tally {
     const SaccadeMetrics& m = r.execution.metrics;
     if (!r.ok()) {
       ++failed;
-      std::printf("%s %-6s %s: %s; %s\n", clock.counter(done).c_str(), name.c_str(), to_string(r.status), r.message.c_str(),
-                  clock.left(done, done - resumed).c_str());
+      std::printf("%s %-6s %s: %s; %s\n", clock.counter(done).c_str(), name.c_str(), to_string(r.status),
+                  r.message.c_str(), clock.left(done, done - resumed).c_str());
     } else {
       errors.push_back(m.final_error_deg);
       plan_ms.push_back(r.plan.plan_time_ms);
@@ -57,18 +57,24 @@ struct Tally {
       duration.push_back(r.plan.duration_ms);
       slack += m.slack;
       settled += m.settles;
-      std::printf("%s %-6s D %3d ms  error %6.3f deg  peak %4.0f deg/s  slack %s  %s  (%s, %.1f ms); %s\n", clock.counter(done).c_str(),
-                  name.c_str(), r.plan.duration_ms, m.final_error_deg, m.peak_velocity_deg_s, m.slack ? "yes" : "no ",
-                  m.settles ? "settles" : "drifts ", server.c_str(), r.plan.plan_time_ms, clock.left(done, done - resumed).c_str());
+      std::printf("%s %-6s D %3d ms  error %6.3f deg  peak %4.0f deg/s  slack %s  %s  (%s, %.1f ms); %s\n",
+                  clock.counter(done).c_str(), name.c_str(), r.plan.duration_ms, m.final_error_deg,
+                  m.peak_velocity_deg_s, m.slack ? "yes" : "no ", m.settles ? "settles" : "drifts ", server.c_str(),
+                  r.plan.plan_time_ms, clock.left(done, done - resumed).c_str());
     }
     std::fflush(stdout);
   }
   nlohmann::json json(double wall) const {
-    return {{"answered_now", errors.size() + static_cast<std::size_t>(failed)}, {"failed", failed},
+    return {{"answered_now", errors.size() + static_cast<std::size_t>(failed)},
+            {"failed", failed},
             {"final_error_deg", {{"p50", percentile(errors, 0.5)}, {"max", percentile(errors, 1.0)}}},
             {"duration_ms", {{"min", percentile(duration, 0.0)}, {"max", percentile(duration, 1.0)}}},
             {"peak_velocity_deg_s", {{"min", percentile(peak, 0.0)}, {"max", percentile(peak, 1.0)}}},
-            {"slack", slack}, {"settled", settled}, {"plan_time_ms_p50", percentile(plan_ms, 0.5)}, {"wall_s", wall}, {"servers", per_server}};
+            {"slack", slack},
+            {"settled", settled},
+            {"plan_time_ms_p50", percentile(plan_ms, 0.5)},
+            {"wall_s", wall},
+            {"servers", per_server}};
   }
 };
 
@@ -83,7 +89,8 @@ void run(const BatchCmd& o) {
   s.plant = plant_params_or_default(o.config);
   const std::string plant = plant_for_request(o.config);  // checked before any server is sought
   s.goals_file = o.goals;
-  const Paradigm from_file = o.goals.empty() ? Paradigm{} : goals_paradigm(o.goals);  // a bad file is refused before any server is sought
+  const Paradigm from_file =
+      o.goals.empty() ? Paradigm{} : goals_paradigm(o.goals);  // a bad file is refused before any server is sought
   s.restart = o.restart;
   const std::size_t total = saccades_planned(s);
   const InterruptReport interrupts([&] { return kept_in(s.out, total, "eyeplant batch ... --out " + s.out.string()); });
@@ -99,7 +106,8 @@ void run(const BatchCmd& o) {
   tally.clock = ProgressClock(total);
   say_resumed(tally.resumed, total, o.out);
   spdlog::info("{} server(s) found; {} with '{}', {} in flight", c.live_servers().size(), name, o.planner, o.in_flight);
-  const ExperimentProgress progress = [&](std::size_t, const std::string& saccade, const Saccade* r, const std::string& server) {
+  const ExperimentProgress progress = [&](std::size_t, const std::string& saccade, const Saccade* r,
+                                          const std::string& server) {
     if (r) tally.add(saccade, *r, server);  // an earlier run's are counted in tally.resumed
   };
   const auto t0 = std::chrono::steady_clock::now();
@@ -109,12 +117,17 @@ void run(const BatchCmd& o) {
   summary["batch"] = tally.json(wall);
   std::ofstream(std::filesystem::path(s.out) / "summary.json") << summary.dump(2) << "\n";
   if (total > 0 && tally.resumed >= total)
-    std::printf("%s was finished already: nothing planned now (--restart plans it again); its %zu saccades analysed again\n", o.out.c_str(), total);
+    std::printf(
+        "%s was finished already: nothing planned now (--restart plans it again); its %zu saccades analysed again\n",
+        o.out.c_str(), total);
   else if (total > 0)
-    std::printf("summary: %zu saccade(s) planned in %.2f s on %zu server(s): final error p50 %.3f deg, max %.3f deg; settled %d, failed %d; "
-                "plan time p50 %.1f ms; results in %s\n",
-                tally.errors.size() + static_cast<std::size_t>(tally.failed), wall, tally.per_server.size(), percentile(tally.errors, 0.5),
-                percentile(tally.errors, 1.0), tally.settled, tally.failed, percentile(tally.plan_ms, 0.5), o.out.c_str());
+    std::printf(
+        "summary: %zu saccade(s) planned in %.2f s on %zu server(s): final error p50 %.3f deg, max %.3f deg; settled "
+        "%d, failed %d; "
+        "plan time p50 %.1f ms; results in %s\n",
+        tally.errors.size() + static_cast<std::size_t>(tally.failed), wall, tally.per_server.size(),
+        percentile(tally.errors, 0.5), percentile(tally.errors, 1.0), tally.settled, tally.failed,
+        percentile(tally.plan_ms, 0.5), o.out.c_str());
   if (!o.experiment.empty()) print_comparison(summary);
   if (tally.failed > 0) throw std::runtime_error(std::to_string(tally.failed) + " plan(s) failed; see saccades.csv");
 }
@@ -122,20 +135,27 @@ void run(const BatchCmd& o) {
 
 void add_batch_command(CLI::App& app) {
   auto o = std::make_shared<BatchCmd>();
-  auto* cmd = app.add_subcommand("batch", "Run an experiment or a goals file through the servers, writing results as they arrive (resumable)");
+  auto* cmd = app.add_subcommand(
+      "batch", "Run an experiment or a goals file through the servers, writing results as they arrive (resumable)");
   auto* ex = cmd->add_option("--experiment", o->experiment, "any experiment of `eyeplant experiment list`");
   auto* goals = cmd->add_option("--goals", o->goals, "CSV with goal_az_deg,goal_el_deg")->check(CLI::ExistingFile);
   ex->excludes(goals);
-  cmd->add_option("--out", o->out, "output directory (the files of `eyeplant experiment`); an existing one is resumed")->required();
+  cmd->add_option("--out", o->out, "output directory (the files of `eyeplant experiment`); an existing one is resumed")
+      ->required();
   cmd->add_option("--seed", o->seed, "seed of the paradigm's goals")->capture_default_str();
-  cmd->add_option("--in-flight", o->in_flight, "requests outstanding at once")->capture_default_str()->check(CLI::Range(1, 1024));
+  cmd->add_option("--in-flight", o->in_flight, "requests outstanding at once")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1024));
   cmd->add_option("--planner", o->planner, planner_help())->capture_default_str();
   add_plan_options(*cmd, o->plan);
   add_restart_flag(*cmd, o->restart);
   add_dds_options(*cmd, o->dds);
-  add_config_option(*cmd, o->config, "the plant every request names (sent to the servers, which train its surrogate if need be); default: each server's own");
+  add_config_option(*cmd, o->config,
+                    "the plant every request names (sent to the servers, which train its surrogate if need be); "
+                    "default: each server's own");
   cmd->callback([o, ex, goals] {
-    if (ex->count() + goals->count() == 0) throw CLI::ValidationError("batch", "give --experiment NAME or --goals FILE.csv");
+    if (ex->count() + goals->count() == 0)
+      throw CLI::ValidationError("batch", "give --experiment NAME or --goals FILE.csv");
     run(*o);
   });
 }

@@ -32,27 +32,41 @@ void add_emulated_robot_options(CLI::App& cmd, EmulatedRobotOptions& e) {
   cmd.add_option("--latency-ms", e.latency_periods, "emulated robot: periods before a command reaches the motors")
       ->capture_default_str()
       ->check(CLI::Range(0, EmulatedRobotOptions::kMaxLatency));
-  cmd.add_option("--noise-r", e.noise_r, "emulated robot: SD of the measured orientation (half-radians)")->capture_default_str()->check(non_negative());
-  cmd.add_option("--noise-w", e.noise_w, "emulated robot: SD of the measured angular velocity (rad/s)")->capture_default_str()->check(non_negative());
-  cmd.add_option("--noise-motor", e.noise_motor, "emulated robot: SD of the measured motor angles (rad)")->capture_default_str()->check(non_negative());
+  cmd.add_option("--noise-r", e.noise_r, "emulated robot: SD of the measured orientation (half-radians)")
+      ->capture_default_str()
+      ->check(non_negative());
+  cmd.add_option("--noise-w", e.noise_w, "emulated robot: SD of the measured angular velocity (rad/s)")
+      ->capture_default_str()
+      ->check(non_negative());
+  cmd.add_option("--noise-motor", e.noise_motor, "emulated robot: SD of the measured motor angles (rad)")
+      ->capture_default_str()
+      ->check(non_negative());
   cmd.add_option("--noise-seed", e.seed, "emulated robot: seed of the noise")->capture_default_str();
 }
 
 void add_bridge_command(CLI::App& app) {
   auto o = std::make_shared<BridgeCmd>();
-  auto* cmd = app.add_subcommand("bridge", "Bridge the DDS robot streams to a robot eye at 1 kHz, with safety clamps, hold and emergency stop");
-  cmd->add_option("--robot", o->b.robot, "emulated, or serial:DEVICE (the framing of client/bridge/serial_frame.hpp)")->capture_default_str();
+  auto* cmd = app.add_subcommand(
+      "bridge", "Bridge the DDS robot streams to a robot eye at 1 kHz, with safety clamps, hold and emergency stop");
+  cmd->add_option("--robot", o->b.robot, "emulated, or serial:DEVICE (the framing of client/bridge/serial_frame.hpp)")
+      ->capture_default_str();
   cmd->add_option("--rate", o->b.rate_hz, "loop rate in Hz")->capture_default_str();
   cmd->add_option("--id", o->b.id, "bridge id in its status")->capture_default_str();
   cmd->add_option("--u-min", o->b.limits.u_min, "lowest motor angle (rad)")->capture_default_str();
   cmd->add_option("--u-max", o->b.limits.u_max, "highest motor angle (rad)")->capture_default_str();
-  cmd->add_option("--max-slew", o->b.limits.max_slew, "fastest motor change (rad/s)")->capture_default_str()->check(positive());
+  cmd->add_option("--max-slew", o->b.limits.max_slew, "fastest motor change (rad/s)")
+      ->capture_default_str()
+      ->check(positive());
   cmd->add_option("--hold-timeout-ms", o->b.limits.hold_timeout_ms, "no command this long: to the pretension hold")
       ->capture_default_str()
       ->check(CLI::Range(1, 60000));
-  cmd->add_option("--link-timeout-ms", o->b.link_timeout_ms, "no robot state this long: a fault")->capture_default_str()->check(CLI::Range(1, 60000));
-  cmd->add_option("--record", o->b.record, "record every period (CSV: commands in, motor angles out, measured state, mode)");
-  cmd->add_option("--seconds", o->b.seconds, "stop after this long (default: at SIGINT / SIGTERM)")->check(non_negative());
+  cmd->add_option("--link-timeout-ms", o->b.link_timeout_ms, "no robot state this long: a fault")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 60000));
+  cmd->add_option("--record", o->b.record,
+                  "record every period (CSV: commands in, motor angles out, measured state, mode)");
+  cmd->add_option("--seconds", o->b.seconds, "stop after this long (default: at SIGINT / SIGTERM)")
+      ->check(non_negative());
   cmd->add_flag("--realtime", o->b.realtime, "ask for SCHED_FIFO and locked memory");
   add_emulated_robot_options(*cmd, o->b.emulated);
   add_dds_options(*cmd, o->dds);

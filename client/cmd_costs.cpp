@@ -33,10 +33,16 @@ void run(const CostsCmd& o) {
     for (const CostTermSpec& t : cost_terms()) {
       nlohmann::json defaults;
       for (int p = 0; p < kPlannerKinds; ++p) defaults[std::string(kPlanners[p].name)] = t.default_weight[p];
-      j.push_back({{"name", t.name}, {"symbol", t.symbol}, {"source", t.source}, {"measures", t.measures}, {"default_weight", defaults},
+      j.push_back({{"name", t.name},
+                   {"symbol", t.symbol},
+                   {"source", t.source},
+                   {"measures", t.measures},
+                   {"default_weight", defaults},
                    {"why", t.why}});
     }
-    std::printf("%s\n", nlohmann::json({{"terms", j}, {"beta_per_ms", kDefaultBeta}, {"window", kDefaultWindow}}).dump(2).c_str());
+    std::printf(
+        "%s\n",
+        nlohmann::json({{"terms", j}, {"beta_per_ms", kDefaultBeta}, {"window", kDefaultWindow}}).dump(2).c_str());
     return;
   }
   if (o.markdown) {
@@ -46,8 +52,8 @@ void run(const CostsCmd& o) {
     for (int p = 0; p < kPlannerKinds; ++p) std::printf(" --- |");
     std::printf(" --- |\n");
     for (const CostTermSpec& t : cost_terms()) {
-      std::printf("| `%s` | %s | %s | %s |", std::string(t.name).c_str(), std::string(t.symbol).c_str(), std::string(t.source).c_str(),
-                  cell(t.measures).c_str());
+      std::printf("| `%s` | %s | %s | %s |", std::string(t.name).c_str(), std::string(t.symbol).c_str(),
+                  std::string(t.source).c_str(), cell(t.measures).c_str());
       for (double w : t.default_weight) std::printf(" %s |", weight(w).c_str());
       std::printf(" %s |\n", cell(t.why).c_str());
     }
@@ -57,17 +63,20 @@ void run(const CostsCmd& o) {
   for (const PlannerTraits& p : kPlanners) std::printf(" %8s", std::string(p.name).c_str());
   std::printf("\n");
   for (const CostTermSpec& t : cost_terms()) {
-    std::printf("%-12s %-12s %-24s", std::string(t.name).c_str(), std::string(t.symbol).c_str(), std::string(t.source).c_str());
+    std::printf("%-12s %-12s %-24s", std::string(t.name).c_str(), std::string(t.symbol).c_str(),
+                std::string(t.source).c_str());
     for (double w : t.default_weight) std::printf(" %8s", weight(w).c_str());
     std::printf("\n    %s\n", std::string(t.measures).c_str());
   }
-  std::printf("beta %.6g per ms (--beta), window W %d samples (--window), for every planner\n", kDefaultBeta, kDefaultWindow);
+  std::printf("beta %.6g per ms (--beta), window W %d samples (--window), for every planner\n", kDefaultBeta,
+              kDefaultWindow);
 }
 }  // namespace
 
 void add_costs_command(CLI::App& app) {
   auto o = std::make_shared<CostsCmd>();
-  auto* cmd = app.add_subcommand("costs", "List the cost terms, their default weights per planner and where the seeds define them");
+  auto* cmd = app.add_subcommand(
+      "costs", "List the cost terms, their default weights per planner and where the seeds define them");
   auto* json = cmd->add_flag("--json", o->json, "as JSON");
   cmd->add_flag("--markdown", o->markdown, "as docs/model.md's table")->excludes(json);
   cmd->callback([o] { run(*o); });

@@ -4,9 +4,9 @@
 
 #include <cstdio>
 
+#include "analysis/velocity_filter.hpp"
 #include "bridge/robot_run.hpp"
 #include "cli_common.hpp"
-#include "analysis/velocity_filter.hpp"
 #include "commands.hpp"
 #include "experiments/experiment_run.hpp"
 #include "io/csv.hpp"
@@ -36,21 +36,36 @@ nlohmann::json pct(const bridge::Percentiles& p) { return {{"p50", p.p50}, {"p99
 nlohmann::json report(const PlanRequest& req, const Saccade& planned_run, const bridge::RobotRun& run) {
   const Plan& plan = planned_run.plan;
   const Trajectory& on_robot = run.execution.trajectory;
-  const SaccadeMeasures planned = measure_saccade(planned_run.execution.trajectory.samples), measured = measure_saccade(on_robot.samples);
+  const SaccadeMeasures planned = measure_saccade(planned_run.execution.trajectory.samples),
+                        measured = measure_saccade(on_robot.samples);
   const SaccadeMetrics& pm = planned_run.execution.metrics;
   const SaccadeMetrics& mm = run.execution.metrics;
   return {{"goal_deg", {azimuth_deg(req.goal), elevation_deg(req.goal)}},
           {"from_deg", {azimuth_deg(req.start), elevation_deg(req.start)}},
-          {"planned", {{"duration_ms", plan.duration_ms}, {"final_error_deg", pm.final_error_deg}, {"peak_velocity_deg_s", pm.peak_velocity_deg_s},
-                       {"saccade_duration_ms", planned.duration_ms}, {"slack_samples", pm.slack_samples}}},
-          {"measured", {{"final_error_deg", mm.final_error_deg}, {"peak_velocity_deg_s", mm.peak_velocity_deg_s},
-                        {"saccade_duration_ms", measured.duration_ms}, {"slack_samples", mm.slack_samples}, {"settles", mm.settles},
-                        {"start_error_deg", run.start_error_deg},
-                        {"end_vs_plan_deg", rotation_between_deg(on_robot.samples.back().r, planned_run.execution.trajectory.samples.back().r)}}},
-          {"stream", {{"delivery", run.stream.delivery}, {"commands_sent", run.stream.commands_sent}, {"commands_missed", run.stream.commands_missed},
-                      {"states_missed", run.stream.states_missed}, {"robot_latency_us", pct(run.stream.robot_latency_us)},
-                      {"loop_latency_us", pct(run.stream.loop_latency_us)}, {"send_jitter_us", pct(run.stream.send_jitter_us)},
-                      {"bridge_jitter_us", pct(run.stream.bridge_jitter_us)}}}};
+          {"planned",
+           {{"duration_ms", plan.duration_ms},
+            {"final_error_deg", pm.final_error_deg},
+            {"peak_velocity_deg_s", pm.peak_velocity_deg_s},
+            {"saccade_duration_ms", planned.duration_ms},
+            {"slack_samples", pm.slack_samples}}},
+          {"measured",
+           {{"final_error_deg", mm.final_error_deg},
+            {"peak_velocity_deg_s", mm.peak_velocity_deg_s},
+            {"saccade_duration_ms", measured.duration_ms},
+            {"slack_samples", mm.slack_samples},
+            {"settles", mm.settles},
+            {"start_error_deg", run.start_error_deg},
+            {"end_vs_plan_deg",
+             rotation_between_deg(on_robot.samples.back().r, planned_run.execution.trajectory.samples.back().r)}}},
+          {"stream",
+           {{"delivery", run.stream.delivery},
+            {"commands_sent", run.stream.commands_sent},
+            {"commands_missed", run.stream.commands_missed},
+            {"states_missed", run.stream.states_missed},
+            {"robot_latency_us", pct(run.stream.robot_latency_us)},
+            {"loop_latency_us", pct(run.stream.loop_latency_us)},
+            {"send_jitter_us", pct(run.stream.send_jitter_us)},
+            {"bridge_jitter_us", pct(run.stream.bridge_jitter_us)}}}};
 }
 
 void print_report(const nlohmann::json& j) {
@@ -58,40 +73,50 @@ void print_report(const nlohmann::json& j) {
   const auto& m = j["measured"];
   const auto& s = j["stream"];
   std::printf("%-22s %12s %12s\n", "", "planned", "measured");
-  std::printf("%-22s %12.3f %12.3f\n", "end-point error (deg)", p["final_error_deg"].get<double>(), m["final_error_deg"].get<double>());
-  std::printf("%-22s %12.0f %12.0f\n", "peak velocity (deg/s)", p["peak_velocity_deg_s"].get<double>(), m["peak_velocity_deg_s"].get<double>());
-  std::printf("%-22s %12.0f %12.0f\n", "duration (ms, 10 %)", p["saccade_duration_ms"].get<double>(), m["saccade_duration_ms"].get<double>());
+  std::printf("%-22s %12.3f %12.3f\n", "end-point error (deg)", p["final_error_deg"].get<double>(),
+              m["final_error_deg"].get<double>());
+  std::printf("%-22s %12.0f %12.0f\n", "peak velocity (deg/s)", p["peak_velocity_deg_s"].get<double>(),
+              m["peak_velocity_deg_s"].get<double>());
+  std::printf("%-22s %12.0f %12.0f\n", "duration (ms, 10 %)", p["saccade_duration_ms"].get<double>(),
+              m["saccade_duration_ms"].get<double>());
   std::printf("%-22s %12d %12d\n", "slack samples", p["slack_samples"].get<int>(), m["slack_samples"].get<int>());
-  std::printf("measured end against the planned end: %.4f deg; start off by %.4f deg\n", m["end_vs_plan_deg"].get<double>(),
-              m["start_error_deg"].get<double>());
+  std::printf("measured end against the planned end: %.4f deg; start off by %.4f deg\n",
+              m["end_vs_plan_deg"].get<double>(), m["start_error_deg"].get<double>());
   if (s["delivery"] == "trajectory") {
-    std::printf("trajectory: %zu points, every one applied on the bridge's clock (a serial robot's own); %zu states missed on the way back\n",
-                s["commands_sent"].get<std::size_t>(), s["states_missed"].get<std::size_t>());
+    std::printf(
+        "trajectory: %zu points, every one applied on the bridge's clock (a serial robot's own); %zu states missed on "
+        "the way back\n",
+        s["commands_sent"].get<std::size_t>(), s["states_missed"].get<std::size_t>());
     return;
   }
-  std::printf("stream: %zu commands, %zu missed, %zu states missed; latency to the robot p50 %.0f us p99 %.0f us, round trip p50 %.0f us p99 %.0f us\n",
-              s["commands_sent"].get<std::size_t>(), s["commands_missed"].get<std::size_t>(), s["states_missed"].get<std::size_t>(),
-              s["robot_latency_us"]["p50"].get<double>(), s["robot_latency_us"]["p99"].get<double>(), s["loop_latency_us"]["p50"].get<double>(),
-              s["loop_latency_us"]["p99"].get<double>());
+  std::printf(
+      "stream: %zu commands, %zu missed, %zu states missed; latency to the robot p50 %.0f us p99 %.0f us, round trip "
+      "p50 %.0f us p99 %.0f us\n",
+      s["commands_sent"].get<std::size_t>(), s["commands_missed"].get<std::size_t>(),
+      s["states_missed"].get<std::size_t>(), s["robot_latency_us"]["p50"].get<double>(),
+      s["robot_latency_us"]["p99"].get<double>(), s["loop_latency_us"]["p50"].get<double>(),
+      s["loop_latency_us"]["p99"].get<double>());
 }
 
 void run(const ExecuteCmd& o) {
   if (o.goal_deg.empty() == o.experiment.empty()) throw std::runtime_error("give either --goal-deg or --experiment");
-  if (const std::string why = velocity_filter_violation({o.filter_window, o.filter_order}); !why.empty()) throw std::invalid_argument(why);
+  if (const std::string why = velocity_filter_violation({o.filter_window, o.filter_order}); !why.empty())
+    throw std::invalid_argument(why);
   client::RemoteClient server(o.dds);
   bridge::RobotStream robot(o.dds.domain, o.dds.dds_config);  // shares the client's DDS domain
   server.wait_for_servers();
   const wire::RobotStatusInfo st = robot.wait_for_bridge(std::chrono::milliseconds(o.bridge_timeout_ms));
   if (st.mode == RobotMode::Estop || st.mode == RobotMode::Fault)
-    throw std::runtime_error("the bridge " + st.bridge_id + " is in " + robot_mode_name(st.mode) + (st.fault.empty() ? "" : ": " + st.fault) +
-                             "; reset it first");
+    throw std::runtime_error("the bridge " + st.bridge_id + " is in " + robot_mode_name(st.mode) +
+                             (st.fault.empty() ? "" : ": " + st.fault) + "; reset it first");
   spdlog::info("bridge {} on robot {} at {} Hz", st.bridge_id, st.robot, st.rate_hz);
 
   // the server's plan, joined with the robot's run of it (what is analysed from here on)
   auto execute_one = [&](const PlanRequest& req, nlohmann::json* out) {
     const Saccade planned = plan_one(server, req, o.planner);
     if (!planned.ok()) return planned;
-    bridge::RobotRun run = bridge::run_on_robot(robot, req, planned.plan, o.settle_ms, o.stream ? bridge::Delivery::Stream : bridge::Delivery::Trajectory);
+    bridge::RobotRun run = bridge::run_on_robot(robot, req, planned.plan, o.settle_ms,
+                                                o.stream ? bridge::Delivery::Stream : bridge::Delivery::Trajectory);
     if (out) *out = report(req, planned, run);
     return join(planned.plan, std::move(run.execution));
   };
@@ -107,7 +132,8 @@ void run(const ExecuteCmd& o) {
     } service;
     service.one = [&](const PlanRequest& r) { return execute_one(r, nullptr); };
     service.source = "robot:" + st.robot;
-    if (!is_paradigm(o.experiment)) throw std::invalid_argument("execute runs the paradigms on a robot: " + o.experiment + " is none");
+    if (!is_paradigm(o.experiment))
+      throw std::invalid_argument("execute runs the paradigms on a robot: " + o.experiment + " is none");
     ExperimentSetup setup;
     setup.name = o.experiment;
     setup.seed = o.seed;
@@ -116,12 +142,15 @@ void run(const ExecuteCmd& o) {
     setup.provenance = provenance(default_plant_params(), o.planner, "", o.seed, setup.base);
     setup.provenance["robot"] = st.robot;
     setup.measured_filter = {o.filter_window, o.filter_order};
-    const nlohmann::json summary = run_experiment(setup, &service, {}, [&](std::size_t i, const std::string& name, const Saccade* r, const std::string&) {
-      if (r) spdlog::info("[{}] {}: {}, error {:.3f} deg on the robot", i + 1, name, to_string(r->status), r->execution.metrics.final_error_deg);
-    });
+    const nlohmann::json summary = run_experiment(
+        setup, &service, {}, [&](std::size_t i, const std::string& name, const Saccade* r, const std::string&) {
+          if (r)
+            spdlog::info("[{}] {}: {}, error {:.3f} deg on the robot", i + 1, name, to_string(r->status),
+                         r->execution.metrics.final_error_deg);
+        });
     print_comparison(summary);
-    std::printf("\n%d of %d saccades executed on the robot; results in %s\n", summary["saccades"].get<int>(), summary["planned"].get<int>(),
-                setup.out.c_str());
+    std::printf("\n%d of %d saccades executed on the robot; results in %s\n", summary["saccades"].get<int>(),
+                summary["planned"].get<int>(), setup.out.c_str());
     return;
   }
   const PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, plan_base(o.plan), default_plant_params().ranges);
@@ -132,31 +161,40 @@ void run(const ExecuteCmd& o) {
     write_trajectory_csv(o.out, res.execution.trajectory, 0.0, false, res.driving_commands());
     write_provenance_beside(o.out, provenance(default_plant_params(), o.planner, "", 0, req));
   }
-  if (o.json) std::printf("%s\n", j.dump().c_str());
-  else print_report(j);
+  if (o.json)
+    std::printf("%s\n", j.dump().c_str());
+  else
+    print_report(j);
 }
 }  // namespace
 
 void add_execute_command(CLI::App& app) {
   auto o = std::make_shared<ExecuteCmd>();
-  auto* cmd = app.add_subcommand("execute", "Plan on a server and execute on the robot through the bridge; planned against measured");
+  auto* cmd = app.add_subcommand(
+      "execute", "Plan on a server and execute on the robot through the bridge; planned against measured");
   cmd->add_option("--goal-deg", o->goal_deg, "goal AZ,EL in deg (rightward and upward positive)");
-  cmd->add_option("--from-deg", o->from_deg, "start AZ,EL in deg: the robot is brought to rest there first")->capture_default_str();
+  cmd->add_option("--from-deg", o->from_deg, "start AZ,EL in deg: the robot is brought to rest there first")
+      ->capture_default_str();
   cmd->add_option("--experiment", o->experiment, "a paradigm on the robot instead (see `eyeplant experiment list`)");
   cmd->add_option("--out-dir", o->out_dir, "the paradigm's results (default robot-NAME; an existing one is resumed)");
   cmd->add_option("--seed", o->seed, "seed of the paradigm's goals")->capture_default_str();
   cmd->add_option("--planner", o->planner, planner_help())->capture_default_str();
   add_plan_options(*cmd, o->plan);
-  cmd->add_option("--settle-ms", o->settle_ms, "time at the start's pretension before the plan")->capture_default_str()->check(CLI::Range(1, 10000));
+  cmd->add_option("--settle-ms", o->settle_ms, "time at the start's pretension before the plan")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
   cmd->add_option("--bridge-timeout-ms", o->bridge_timeout_ms, "how long to wait for a bridge")->capture_default_str();
   cmd->add_option("--out", o->out, "write the measured trajectory (simulate format, with the applied motor angles)");
   cmd->add_flag("--json", o->json, "print planned against measured as JSON");
   cmd->add_flag("--stream", o->stream,
-                "stream the commands at 1 kHz from this process's clock instead of sending each plan as one trajectory the bridge plays on its own");
+                "stream the commands at 1 kHz from this process's clock instead of sending each plan as one trajectory "
+                "the bridge plays on its own");
   cmd->add_option("--filter-window", o->filter_window,
-                  "--experiment: the Savitzky-Golay window (samples, odd; 0 = off) through which the analyses see the measured samples")
+                  "--experiment: the Savitzky-Golay window (samples, odd; 0 = off) through which the analyses see the "
+                  "measured samples")
       ->capture_default_str();
-  cmd->add_option("--filter-order", o->filter_order, "--experiment: the filter's polynomial order")->capture_default_str();
+  cmd->add_option("--filter-order", o->filter_order, "--experiment: the filter's polynomial order")
+      ->capture_default_str();
   add_dds_options(*cmd, o->dds);
   cmd->callback([o] { run(*o); });
 }

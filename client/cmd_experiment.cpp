@@ -19,12 +19,14 @@ void print_comparison(const nlohmann::json& summary) {
   std::printf("\n%-60s %10s %10s %10s %-6s %s\n", "property", "eyeplant", "seeds", "gap", "unit", "seeds' source");
   for (const auto& r : summary["comparison"]) {
     const std::string what = r["property"], unit = r["unit"], source = r.value("source", "");
-    const double ours = r["ours"].is_number() ? printed(r["ours"].get<double>(), 6) : NAN;  // null: no value (JSON has no NaN)
-    if (r["seeds"].is_string())  // a property the seeds state in words
-      std::printf("%-60s %10.4g %10s %10s %-6s %s\n", what.c_str(), ours, r["seeds"].get<std::string>().c_str(), "", unit.c_str(), source.c_str());
-    else
-      std::printf("%-60s %10.4g %10.4g %10.4g %-6s %s\n", what.c_str(), ours, r["seeds"].get<double>(), printed(r["gap"].get<double>(), 6),
+    const double ours =
+        r["ours"].is_number() ? printed(r["ours"].get<double>(), 6) : NAN;  // null: no value (JSON has no NaN)
+    if (r["seeds"].is_string())                                             // a property the seeds state in words
+      std::printf("%-60s %10.4g %10s %10s %-6s %s\n", what.c_str(), ours, r["seeds"].get<std::string>().c_str(), "",
                   unit.c_str(), source.c_str());
+    else
+      std::printf("%-60s %10.4g %10.4g %10.4g %-6s %s\n", what.c_str(), ours, r["seeds"].get<double>(),
+                  printed(r["gap"].get<double>(), 6), unit.c_str(), source.c_str());
   }
 }
 
@@ -44,11 +46,14 @@ constexpr ExperimentInfo kExperimentInfo[] = {
     {"zero-initial", "random goals in the goal range from primary position (001 Fig. 5)", "199 saccades", "6 s"},
     {"continuous", "random goals, each saccade from where the last ended (001)", "298 saccades", "9 s"},
     {"horizontal-continuous", "horizontal goals, chained (001 Fig. 12)", "202 saccades", "6 s"},
-    {"stimulation-lr-mr", "LR and MR pulses from 13 elevations: torsion against r_y (001 Fig. 15)", "26 physics runs", "2 s"},
+    {"stimulation-lr-mr", "LR and MR pulses from 13 elevations: torsion against r_y (001 Fig. 15)", "26 physics runs",
+     "2 s"},
     {"stimulation-so", "SO pulses from 10 azimuths: torsion against r_z (002 Fig. S8)", "10 physics runs", "1 s"},
-    {"half-angle", "LR and MR pulses from 13 elevations: the half-angle rule (002 Figs. S9-S10)", "26 physics runs", "1 s"},
+    {"half-angle", "LR and MR pulses from 13 elevations: the half-angle rule (002 Figs. S9-S10)", "26 physics runs",
+     "1 s"},
     {"preferred-torsion", "the plant's cheapest torsion per gaze (pretension only)", "a grid of holds", "1 s"},
-    {"motor-noise", "motor noise: 12 goals, each planned aware and unaware of it, Monte Carlo executions (docs/motor-noise.md)",
+    {"motor-noise",
+     "motor noise: 12 goals, each planned aware and unaware of it, Monte Carlo executions (docs/motor-noise.md)",
      "24 plans x 200 executions", "1 s linear"},
 };
 
@@ -74,15 +79,20 @@ struct ExperimentCmd {
 };
 
 // The command that resumes this run, for the sentence of an interrupt.
-std::string again(const ExperimentCmd& o, const std::filesystem::path& out) { return "eyeplant experiment " + o.name + " ... --out " + out.string(); }
+std::string again(const ExperimentCmd& o, const std::filesystem::path& out) {
+  return "eyeplant experiment " + o.name + " ... --out " + out.string();
+}
 
-// Plans the paradigm's saccades in process with [n/N] lines (at most one a second, and every failure) and the time left.
+// Plans the paradigm's saccades in process with [n/N] lines (at most one a second, and every failure) and the time
+// left.
 nlohmann::json run_saccades(const ExperimentCmd& o, ExperimentSetup& s) {
   s.provenance = provenance(s.plant, o.planner, "", o.seed, s.base);
-  check_run_directory(s, {"surrogate_hash"});  // a folder of other options is refused before a surrogate is trained for it
+  check_run_directory(s,
+                      {"surrogate_hash"});  // a folder of other options is refused before a surrogate is trained for it
   PlannerSet set(s.plant, o.surrogate, [](const std::string& m) { spdlog::info("{}", m); });
   const Planner& planner = set.planner(o.planner);
-  s.provenance = provenance(s.plant, o.planner, needs_surrogate(o.planner) ? surrogate_hash(set.surrogate()) : "", o.seed, s.base);
+  s.provenance =
+      provenance(s.plant, o.planner, needs_surrogate(o.planner) ? surrogate_hash(set.surrogate()) : "", o.seed, s.base);
   const std::size_t total = saccades_planned(s);
   const std::size_t resumed = own_run_directory(s);  // refuses a folder of other options before anything is planned
   s.restart = false;
@@ -92,19 +102,22 @@ nlohmann::json run_saccades(const ExperimentCmd& o, ExperimentSetup& s) {
   const ProgressClock clock(total);
   std::size_t done = resumed, fresh = 0;
   auto last = std::chrono::steady_clock::now() - std::chrono::seconds(1);
-  return run_experiment(s, &saccades, local_physics(set.model()), [&](std::size_t, const std::string& name, const Saccade* r, const std::string&) {
-    if (!r) return;  // an earlier run's, counted in `resumed`
-    ++done, ++fresh;
-    const auto now = std::chrono::steady_clock::now();
-    if (r->ok() && done < total && now - last < std::chrono::seconds(1)) return;
-    last = now;
-    if (r->ok())
-      std::printf("%s %s: D %d ms, error %.3f deg; %s\n", clock.counter(done).c_str(), name.c_str(), r->plan.duration_ms,
-                  r->execution.metrics.final_error_deg, clock.left(done, fresh).c_str());
-    else
-      std::printf("%s %s: %s: %s; %s\n", clock.counter(done).c_str(), name.c_str(), to_string(r->status), r->message.c_str(), clock.left(done, fresh).c_str());
-    std::fflush(stdout);
-  });
+  return run_experiment(s, &saccades, local_physics(set.model()),
+                        [&](std::size_t, const std::string& name, const Saccade* r, const std::string&) {
+                          if (!r) return;  // an earlier run's, counted in `resumed`
+                          ++done, ++fresh;
+                          const auto now = std::chrono::steady_clock::now();
+                          if (r->ok() && done < total && now - last < std::chrono::seconds(1)) return;
+                          last = now;
+                          if (r->ok())
+                            std::printf("%s %s: D %d ms, error %.3f deg; %s\n", clock.counter(done).c_str(),
+                                        name.c_str(), r->plan.duration_ms, r->execution.metrics.final_error_deg,
+                                        clock.left(done, fresh).c_str());
+                          else
+                            std::printf("%s %s: %s: %s; %s\n", clock.counter(done).c_str(), name.c_str(),
+                                        to_string(r->status), r->message.c_str(), clock.left(done, fresh).c_str());
+                          std::fflush(stdout);
+                        });
 }
 
 void run(const ExperimentCmd& o) {
@@ -121,7 +134,8 @@ void run(const ExperimentCmd& o) {
   s.plant = plant_params_or_default(o.config);
   s.restart = o.restart;
   if (!plans_saccades(o.name)) {  // no plans: the pretension and the physics of this process
-    const InterruptReport interrupts([&] { return "nothing of " + o.name + " is kept (its runs are written at the end); run it again"; });
+    const InterruptReport interrupts(
+        [&] { return "nothing of " + o.name + " is kept (its runs are written at the end); run it again"; });
     const PlantModel model(s.plant);
     s.provenance = provenance(s.plant, "", "", o.seed, s.base);
     print_comparison(run_experiment(s, nullptr, local_physics(model)));
@@ -136,21 +150,28 @@ void run(const ExperimentCmd& o) {
     return;
   }
   const std::size_t planned = summary["planned"], analysed = summary["saccades"];
-  std::printf("\n%zu of %zu saccades planned and analysed; results in %s (saccades.csv, trajectories/, summary.json, figures/)\n", analysed,
-              planned, s.out.c_str());
-  if (analysed < planned) throw std::runtime_error(std::to_string(planned - analysed) + " plan(s) failed; their status is in saccades.csv");
+  std::printf(
+      "\n%zu of %zu saccades planned and analysed; results in %s (saccades.csv, trajectories/, summary.json, "
+      "figures/)\n",
+      analysed, planned, s.out.c_str());
+  if (analysed < planned)
+    throw std::runtime_error(std::to_string(planned - analysed) + " plan(s) failed; their status is in saccades.csv");
 }
 }  // namespace
 
 void add_experiment_command(CLI::App& app) {
   auto o = std::make_shared<ExperimentCmd>();
-  auto* cmd = app.add_subcommand("experiment", "Run a paradigm or experiment of the seeds in process and analyse it (`experiment list` names them)");
+  auto* cmd = app.add_subcommand(
+      "experiment",
+      "Run a paradigm or experiment of the seeds in process and analyse it (`experiment list` names them)");
   cmd->add_option("name", o->name, "experiment, or 'list'")->required();
   cmd->add_option("--planner", o->planner, planner_help())->capture_default_str();
   cmd->add_option("--out", o->out, "output directory (default experiment-NAME); an existing one is resumed");
   cmd->add_option("--seed", o->seed, "seed of the paradigm's goals")->capture_default_str();
   cmd->add_option("--surrogate", o->surrogate, "surrogate model file (default: the plant's cached one)");
-  cmd->add_option("--threads", o->threads, "saccades planned at once (the results do not depend on it)")->capture_default_str()->check(CLI::Range(1, 64));
+  cmd->add_option("--threads", o->threads, "saccades planned at once (the results do not depend on it)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
   add_plan_options(*cmd, o->plan);
   add_config_option(*cmd, o->config);
   add_restart_flag(*cmd, o->restart);

@@ -61,18 +61,19 @@ void run(const FirmwareCmd& o) {
     next += 1000000;
     bridge::sleep_until_mono_ns(next);
     for (std::size_t n; (n = port.read_some(buf)) > 0;)
-      parser.feed(std::span<const std::uint8_t>(buf.data(), n),
-                  [&](const bridge::CommandFrame& f) {
-                    count_in(f.sequence);
-                    if (f.u.allFinite()) latest = {f.u, f.command_sequence, 0};
-                    player.command_came();
-                  },
-                  [](const bridge::StateFrame&) {},
-                  [&](const bridge::ChunkFrame& c) {
-                    count_in(c.sequence);
-                    player.take(c);
-                  },
-                  [](const bridge::ReportFrame&) {});
+      parser.feed(
+          std::span<const std::uint8_t>(buf.data(), n),
+          [&](const bridge::CommandFrame& f) {
+            count_in(f.sequence);
+            if (f.u.allFinite()) latest = {f.u, f.command_sequence, 0};
+            player.command_came();
+          },
+          [](const bridge::StateFrame&) {},
+          [&](const bridge::ChunkFrame& c) {
+            count_in(c.sequence);
+            player.take(c);
+          },
+          [](const bridge::ReportFrame&) {});
     if (const auto point = player.tick()) latest = *point;  // in an underrun the motors keep the last point
     ++periods;
     RobotMeasurement m;
@@ -101,20 +102,26 @@ void run(const FirmwareCmd& o) {
   std::filesystem::remove(o.link);
   const auto& c = parser.counters();
   const auto& t = player.totals();
-  std::printf("firmware: %llu periods, %llu frames in, %llu rejected (%llu bad CRC, %llu bad length), %llu lost; "
-              "%llu trajectories (%llu aborted), %llu points played, %llu underruns, %llu chunks dropped\n",
-              static_cast<unsigned long long>(periods), static_cast<unsigned long long>(c.frames), static_cast<unsigned long long>(c.rejected()),
-              static_cast<unsigned long long>(c.bad_crc), static_cast<unsigned long long>(c.bad_length), static_cast<unsigned long long>(lost_in),
-              static_cast<unsigned long long>(t.trajectories), static_cast<unsigned long long>(t.aborted), static_cast<unsigned long long>(t.points),
-              static_cast<unsigned long long>(t.underruns), static_cast<unsigned long long>(t.chunks_dropped));
+  std::printf(
+      "firmware: %llu periods, %llu frames in, %llu rejected (%llu bad CRC, %llu bad length), %llu lost; "
+      "%llu trajectories (%llu aborted), %llu points played, %llu underruns, %llu chunks dropped\n",
+      static_cast<unsigned long long>(periods), static_cast<unsigned long long>(c.frames),
+      static_cast<unsigned long long>(c.rejected()), static_cast<unsigned long long>(c.bad_crc),
+      static_cast<unsigned long long>(c.bad_length), static_cast<unsigned long long>(lost_in),
+      static_cast<unsigned long long>(t.trajectories), static_cast<unsigned long long>(t.aborted),
+      static_cast<unsigned long long>(t.points), static_cast<unsigned long long>(t.underruns),
+      static_cast<unsigned long long>(t.chunks_dropped));
 }
 }  // namespace
 
 void add_firmware_command(CLI::App& app) {
   auto o = std::make_shared<FirmwareCmd>();
-  auto* cmd = app.add_subcommand("robot-firmware", "Emulated robot firmware on a pseudo-terminal, speaking the bridge's serial framing");
-  cmd->add_option("--link", o->link, "make this path a symlink to the pseudo-terminal the bridge opens (serial:PATH)")->required();
-  cmd->add_option("--seconds", o->seconds, "stop after this long (default: at SIGINT / SIGTERM)")->check(non_negative());
+  auto* cmd = app.add_subcommand("robot-firmware",
+                                 "Emulated robot firmware on a pseudo-terminal, speaking the bridge's serial framing");
+  cmd->add_option("--link", o->link, "make this path a symlink to the pseudo-terminal the bridge opens (serial:PATH)")
+      ->required();
+  cmd->add_option("--seconds", o->seconds, "stop after this long (default: at SIGINT / SIGTERM)")
+      ->check(non_negative());
   add_emulated_robot_options(*cmd, o->emulated);
   add_config_option(*cmd, o->config);
   cmd->callback([o] { run(*o); });

@@ -1,15 +1,16 @@
 // `eyeplant plan`: plan one saccade, execute it on the physics and report what the physics did.
+#include <spdlog/spdlog.h>
+
 #include <cstdio>
 #include <optional>
 #include <sstream>
 
 #include "cli_common.hpp"
-#include "common/printed.hpp"
 #include "commands.hpp"
+#include "common/printed.hpp"
 #include "io/csv.hpp"
 #include "io/plan_json.hpp"
 #include "planners/planner_set.hpp"
-#include <spdlog/spdlog.h>
 
 namespace eyeplant::cli {
 
@@ -28,17 +29,19 @@ Saccade plan_remote(const PlanCmd& o, const PlanRequest& req) {
   client::RemoteClient c(o.dds);
   c.wait_for_servers();
   Saccade out;
-  c.plan_all({req}, o.planner, 1, [&](const client::RemotePlan& p) { out = p.saccade; }, {}, plant);
+  c.plan_all(
+      {req}, o.planner, 1, [&](const client::RemotePlan& p) { out = p.saccade; }, {}, plant);
   return out;
 }
 
 void run(const PlanCmd& o) {
-  if (o.goal_deg.empty() == o.goal_2d.empty()) throw CLI::ValidationError("plan", "give one of --goal-deg AZ,EL or --goal-2d AZ,EL");
+  if (o.goal_deg.empty() == o.goal_2d.empty())
+    throw CLI::ValidationError("plan", "give one of --goal-deg AZ,EL or --goal-2d AZ,EL");
   PlanOptions plan = o.plan;
   if (!o.goal_2d.empty()) plan.goal = kGoalKindNames[static_cast<std::size_t>(GoalKind::Gaze)];
   const PlanRequest req =
-      plan_request_from(o.goal_2d.empty() ? o.goal_deg : o.goal_2d, o.from_deg, plan_base(plan), plant_params_or_default(o.config).ranges,
-                        o.goal_2d.empty() ? "--goal-deg" : "--goal-2d");
+      plan_request_from(o.goal_2d.empty() ? o.goal_deg : o.goal_2d, o.from_deg, plan_base(plan),
+                        plant_params_or_default(o.config).ranges, o.goal_2d.empty() ? "--goal-deg" : "--goal-2d");
   std::optional<SpareThreads> spare;  // before the planners that borrow from it
   std::optional<SpareThreads::Busy> busy;
   std::optional<PlannerSet> set;
@@ -50,9 +53,11 @@ void run(const PlanCmd& o) {
     spare.emplace(o.threads, o.threads - 1);
     ShootingOptions shooting;
     shooting.spare_threads = &*spare;
-    set.emplace(plant_params_or_default(o.config), o.surrogate, [](const std::string& s) { spdlog::info("{}", s); }, shooting);
+    set.emplace(
+        plant_params_or_default(o.config), o.surrogate, [](const std::string& s) { spdlog::info("{}", s); }, shooting);
     // refuse a bad request before the surrogate is loaded (or trained)
-    if (const std::string why = validate_request(set->model(), req); !why.empty()) throw std::runtime_error("invalid_request: " + why);
+    if (const std::string why = validate_request(set->model(), req); !why.empty())
+      throw std::runtime_error("invalid_request: " + why);
     busy.emplace(*spare);  // this thread plans
     res = set->plan_and_execute(o.planner, req);
   }
@@ -72,17 +77,20 @@ void run(const PlanCmd& o) {
     std::printf("%s\n", j.dump().c_str());
   } else {
     const SaccadeMetrics& m = res.execution.metrics;
-    std::printf("%s plan from (%.2f, %.2f) to (%.2f, %.2f) deg: duration %d ms, planned in %.1f ms\n", o.planner.c_str(),
-                printed(azimuth_deg(req.start), 2), printed(elevation_deg(req.start), 2), printed(azimuth_deg(req.goal), 2),
-                printed(elevation_deg(req.goal), 2), res.plan.duration_ms,
+    std::printf("%s plan from (%.2f, %.2f) to (%.2f, %.2f) deg: duration %d ms, planned in %.1f ms\n",
+                o.planner.c_str(), printed(azimuth_deg(req.start), 2), printed(elevation_deg(req.start), 2),
+                printed(azimuth_deg(req.goal), 2), printed(elevation_deg(req.goal), 2), res.plan.duration_ms,
                 res.plan.plan_time_ms);
     if (req.goal_kind == GoalKind::Gaze)
-      std::printf("2D goal: end torsion %.3f deg chosen by the costs (fixation cost %.4f rad^2%s)\n", printed(torsion_deg(res.plan.goal), 3),
-                  res.plan.costs[CostTerm::Fixation],
-                  res.plan.torsion_sweep.empty() ? "" : (", " + std::to_string(res.plan.torsion_sweep.size()) + " torsions tried").c_str());
-    std::printf("physics: final error %.3f deg (3D %.3f deg), peak velocity %.0f deg/s, slack %s, %s (drift %.3f deg)\n",
-                m.final_error_deg, m.final_rotation_error_deg, m.peak_velocity_deg_s, m.slack ? "yes" : "no",
-                m.settles ? "settles" : "does not settle", m.drift_deg);
+      std::printf("2D goal: end torsion %.3f deg chosen by the costs (fixation cost %.4f rad^2%s)\n",
+                  printed(torsion_deg(res.plan.goal), 3), res.plan.costs[CostTerm::Fixation],
+                  res.plan.torsion_sweep.empty()
+                      ? ""
+                      : (", " + std::to_string(res.plan.torsion_sweep.size()) + " torsions tried").c_str());
+    std::printf(
+        "physics: final error %.3f deg (3D %.3f deg), peak velocity %.0f deg/s, slack %s, %s (drift %.3f deg)\n",
+        m.final_error_deg, m.final_rotation_error_deg, m.peak_velocity_deg_s, m.slack ? "yes" : "no",
+        m.settles ? "settles" : "does not settle", m.drift_deg);
   }
   if (!res.ok()) throw std::runtime_error(res.message);
 }
@@ -92,20 +100,27 @@ void add_plan_command(CLI::App& app) {
   auto o = std::make_shared<PlanCmd>();
   auto* cmd = app.add_subcommand("plan", "Plan a saccade, execute it on the physics plant and report the physics");
   cmd->add_option("--planner", o->planner, planner_help())->capture_default_str();
-  cmd->add_option("--surrogate", o->surrogate, "surrogate model file (default: the plant's cached one, trained on first use)");
-  auto* goal = cmd->add_option("--goal-deg", o->goal_deg, "goal AZ,EL in deg (rightward and upward positive, zero torsion)");
-  auto* goal_2d = cmd->add_option("--goal-2d", o->goal_2d, "a 2D goal AZ,EL in deg: the line of sight alone (as --goal-deg with --goal 2d)");
+  cmd->add_option("--surrogate", o->surrogate,
+                  "surrogate model file (default: the plant's cached one, trained on first use)");
+  auto* goal =
+      cmd->add_option("--goal-deg", o->goal_deg, "goal AZ,EL in deg (rightward and upward positive, zero torsion)");
+  auto* goal_2d = cmd->add_option("--goal-2d", o->goal_2d,
+                                  "a 2D goal AZ,EL in deg: the line of sight alone (as --goal-deg with --goal 2d)");
   goal->excludes(goal_2d);
   cmd->add_option("--from-deg", o->from_deg, "start AZ,EL in deg, at rest")->capture_default_str();
   add_plan_options(*cmd, o->plan);
-  cmd->add_option("--threads", o->threads, "threads of a local plan: 2 solves the next candidate duration ahead (the plan does not depend on it)")
+  cmd->add_option(
+         "--threads", o->threads,
+         "threads of a local plan: 2 solves the next candidate duration ahead (the plan does not depend on it)")
       ->capture_default_str()
       ->check(CLI::Range(1, 2));
   cmd->add_flag("--json", o->json, "print the plan as JSON (figures, weights, costs, commands)");
   cmd->add_option("--out", o->out, "write the physics trajectory (simulate format)");
   cmd->add_flag("--remote", o->remote, "ask a server over DDS instead of planning in this process");
   add_dds_options(*cmd, o->dds);
-  add_config_option(*cmd, o->config, "plant configuration (JSON, see `eyeplant config --print`); with --remote it is sent to the server");
+  add_config_option(
+      *cmd, o->config,
+      "plant configuration (JSON, see `eyeplant config --print`); with --remote it is sent to the server");
   cmd->callback([o] { run(*o); });
 }
 

@@ -3,8 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cli_common.hpp"
-#include "common/printed.hpp"
 #include "commands.hpp"
+#include "common/printed.hpp"
 #include "pretension/pretension.hpp"
 
 namespace eyeplant::cli {
@@ -37,7 +37,8 @@ void run(const PretensionCmd& o) {
               printed(elevation_deg(p.rvec), 2), o.theta);
   std::printf("cable      u (rad)   tension (N)\n");
   for (int m = 0; m < kCables; ++m)
-    std::printf("%-6s %10.4f %13.4f\n", std::string(kCableNames[m]).c_str(), printed(p.u(m), 4), printed(p.tension(m), 4));
+    std::printf("%-6s %10.4f %13.4f\n", std::string(kCableNames[m]).c_str(), printed(p.u(m), 4),
+                printed(p.tension(m), 4));
   std::printf("residual torque |tau| = %.3g N m\n", p.residual_torque.norm());
 }
 }  // namespace

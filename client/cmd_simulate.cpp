@@ -5,11 +5,11 @@
 #include <stdexcept>
 
 #include "cli_common.hpp"
+#include "commands.hpp"
 #include "common/printed.hpp"
 #include "common/version.hpp"
-#include "plant/plant_config.hpp"
-#include "commands.hpp"
 #include "io/csv.hpp"
+#include "plant/plant_config.hpp"
 #include "sim/motor_noise.hpp"
 #include "sim/simulation.hpp"
 
@@ -29,8 +29,8 @@ void print_summary(const Trajectory& traj) {
   std::printf("simulated %.0f ms: the eye went from azimuth %.2f, elevation %.2f, torsion %.2f deg\n", b.t_ms - a.t_ms,
               printed(azimuth_deg(a.r), 2), printed(elevation_deg(a.r), 2), printed(torsion_deg(a.r), 2));
   std::printf("                 to azimuth %.2f, elevation %.2f, torsion %.2f deg (r = [%.5f, %.5f, %.5f] half-rad)\n",
-              printed(azimuth_deg(b.r), 2), printed(elevation_deg(b.r), 2), printed(torsion_deg(b.r), 2), printed(b.r.x(), 5),
-              printed(b.r.y(), 5), printed(b.r.z(), 5));
+              printed(azimuth_deg(b.r), 2), printed(elevation_deg(b.r), 2), printed(torsion_deg(b.r), 2),
+              printed(b.r.x(), 5), printed(b.r.y(), 5), printed(b.r.z(), 5));
   std::printf("peak angular speed %.1f deg/s; final speed %.3f deg/s; a cable slack in %d of %zu samples\n", peak,
               b.omega.norm() * kDegPerRad, traj.slack_samples, traj.samples.size());
 }
@@ -43,30 +43,47 @@ void run(const SimulateOptions& o) {
   auto integrator = make_integrator(model);
   const bool long_run = seq.u.size() >= 100000;
   // a plant with motor noise: the commands as its motors deliver them, around the first row's (the resting command)
-  const std::vector<Vec6> delivered =
-      seq.u.empty() ? seq.u : noisy_commands(seq.u, seq.u.front(), params.motor_noise, 1e3 * params.integrator.sample_time, o.seed);
-  const Trajectory traj = simulate(*integrator, PlantState::at_rest(r0), delivered, seq.tau_head, [&](std::size_t done, std::size_t total) {
-    if (long_run) spdlog::info("simulated {} of {} samples ({:.0f} %)", done, total, 100.0 * static_cast<double>(done) / static_cast<double>(total));
-  });
-  write_trajectory_csv(o.out, traj, seq.t0_ms, model.has_head(), params.motor_noise.on() ? std::span<const Vec6>(delivered) : std::span<const Vec6>());
-  write_provenance_beside(o.out, {{"version", kVersion}, {"isa", kIsa}, {"plant_hash", plant_hash(params)}, {"plant", plant_params_to_json(params)},
-                                  {"commands", o.commands}, {"initial_rvec", {r0.x(), r0.y(), r0.z()}}, {"seed", o.seed}});
+  const std::vector<Vec6> delivered = seq.u.empty() ? seq.u
+                                                    : noisy_commands(seq.u, seq.u.front(), params.motor_noise,
+                                                                     1e3 * params.integrator.sample_time, o.seed);
+  const Trajectory traj =
+      simulate(*integrator, PlantState::at_rest(r0), delivered, seq.tau_head, [&](std::size_t done, std::size_t total) {
+        if (long_run)
+          spdlog::info("simulated {} of {} samples ({:.0f} %)", done, total,
+                       100.0 * static_cast<double>(done) / static_cast<double>(total));
+      });
+  write_trajectory_csv(o.out, traj, seq.t0_ms, model.has_head(),
+                       params.motor_noise.on() ? std::span<const Vec6>(delivered) : std::span<const Vec6>());
+  write_provenance_beside(o.out, {{"version", kVersion},
+                                  {"isa", kIsa},
+                                  {"plant_hash", plant_hash(params)},
+                                  {"plant", plant_params_to_json(params)},
+                                  {"commands", o.commands},
+                                  {"initial_rvec", {r0.x(), r0.y(), r0.z()}},
+                                  {"seed", o.seed}});
   if (!traj.ok())
-    throw std::runtime_error(traj.message + "; the " + std::to_string(traj.samples.size()) + " samples up to there are in '" + o.out + "'");
+    throw std::runtime_error(traj.message + "; the " + std::to_string(traj.samples.size()) +
+                             " samples up to there are in '" + o.out + "'");
   print_summary(traj);
 }
 }  // namespace
 
 void add_simulate_command(CLI::App& app) {
   auto o = std::make_shared<SimulateOptions>();
-  auto* cmd = app.add_subcommand("simulate", "Drive the physics plant with a command file (one row per ms) and write the trajectory");
-  cmd->add_option("--commands", o->commands, "input CSV: t_ms,u_IR,u_MR,u_SR,u_LR,u_IO,u_SO (+ tau_hx,tau_hy,tau_hz with the head), rad and N m")
+  auto* cmd = app.add_subcommand(
+      "simulate", "Drive the physics plant with a command file (one row per ms) and write the trajectory");
+  cmd->add_option("--commands", o->commands,
+                  "input CSV: t_ms,u_IR,u_MR,u_SR,u_LR,u_IO,u_SO (+ tau_hx,tau_hy,tau_hz with the head), rad and N m")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--out", o->out, "output CSV: t_ms,r_x..r_z (half-rad),w_x..w_z (rad/s, head frame),T_IR..T_SO (N),slack")->required();
+  cmd->add_option("--out", o->out,
+                  "output CSV: t_ms,r_x..r_z (half-rad),w_x..w_z (rad/s, head frame),T_IR..T_SO (N),slack")
+      ->required();
   cmd->add_option("--initial-rvec", o->initial_rvec, "start at rest at this rotation vector rx,ry,rz (half-radians)")
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "the draw of the plant's motor noise (when its configuration has any); the delivered commands are written too")
+  cmd->add_option(
+         "--seed", o->seed,
+         "the draw of the plant's motor noise (when its configuration has any); the delivered commands are written too")
       ->capture_default_str();
   add_config_option(*cmd, o->config);
   cmd->callback([o] { run(*o); });

@@ -4,8 +4,8 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "common/version.hpp"
-#include "plant/plant_config.hpp"
 #include "io/csv.hpp"
+#include "plant/plant_config.hpp"
 
 namespace eyeplant::cli {
 
@@ -20,7 +20,8 @@ void run(const StepCmd& o) {
   const CommandSequence seq = read_commands_csv(o.commands, false, o.surrogate ? 3.0 : 1.0);
   const Vec3 initial = parse_vec3(o.initial_rvec, "--initial-rvec");
   const std::string plant = plant_for_request(o.config);
-  wire::step_request_msg({{}, 0, o.surrogate, initial, seq.u, plant});  // the wire's bounds, checked before any server is sought
+  wire::step_request_msg(
+      {{}, 0, o.surrogate, initial, seq.u, plant});  // the wire's bounds, checked before any server is sought
   client::RemoteClient c(o.dds);
   c.wait_for_servers();
   const std::string server = c.live_servers().front();
@@ -29,11 +30,18 @@ void run(const StepCmd& o) {
   states.samples = r.states;
   write_trajectory_csv(o.out, states, seq.t0_ms, false, {}, !o.surrogate);  // the surrogate predicts no tensions
   const PlantParams params = plant_params_or_default(o.config);
-  write_provenance_beside(o.out, {{"version", kVersion}, {"server", server}, {"plant_hash", plant_hash(params)}, {"plant", plant_params_to_json(params)},
-                                  {"commands", o.commands}, {"surrogate", o.surrogate}});
-  if (r.status != wire::ReplyStatus::Ok) throw std::runtime_error("server " + server + ": " + r.message + " (the states up to there are in '" + o.out + "')");
-  std::printf("stepped %zu %s step(s) on server %s (session %llu)\n", seq.u.size(), o.surrogate ? "surrogate (3 ms)" : "physics (1 ms)",
-              server.c_str(), static_cast<unsigned long long>(r.session));
+  write_provenance_beside(o.out, {{"version", kVersion},
+                                  {"server", server},
+                                  {"plant_hash", plant_hash(params)},
+                                  {"plant", plant_params_to_json(params)},
+                                  {"commands", o.commands},
+                                  {"surrogate", o.surrogate}});
+  if (r.status != wire::ReplyStatus::Ok)
+    throw std::runtime_error("server " + server + ": " + r.message + " (the states up to there are in '" + o.out +
+                             "')");
+  std::printf("stepped %zu %s step(s) on server %s (session %llu)\n", seq.u.size(),
+              o.surrogate ? "surrogate (3 ms)" : "physics (1 ms)", server.c_str(),
+              static_cast<unsigned long long>(r.session));
 }
 }  // namespace
 
@@ -43,7 +51,8 @@ void add_step_command(CLI::App& app) {
   cmd->add_option("--commands", o->commands, "input CSV as for simulate (rows 1 ms apart; 3 ms apart with --surrogate)")
       ->required()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--out", o->out, "output CSV in simulate's format (tension and slack empty with --surrogate)")->required();
+  cmd->add_option("--out", o->out, "output CSV in simulate's format (tension and slack empty with --surrogate)")
+      ->required();
   cmd->add_option("--initial-rvec", o->initial_rvec, "start at rest here (half-radians)")->capture_default_str();
   cmd->add_flag("--surrogate", o->surrogate, "step the NARX surrogate instead of the physics");
   add_dds_options(*cmd, o->dds);

@@ -22,14 +22,15 @@ struct SurrogateCmd {
 };
 
 void print_evaluation(const NarxEvaluation& e) {
-  static const char* names[6] = {"r_x (rad/2)", "r_y (rad/2)", "r_z (rad/2)", "w_x (rad/s)", "w_y (rad/s)", "w_z (rad/s)"};
+  static const char* names[6] = {"r_x (rad/2)", "r_y (rad/2)", "r_z (rad/2)",
+                                 "w_x (rad/s)", "w_y (rad/s)", "w_z (rad/s)"};
   std::printf("held-out data, %d steps of 3 ms:\n", e.steps);
   std::printf("component      one-step RMSE   R^2       free-run RMSE   R^2\n");
   for (int i = 0; i < 6; ++i)
     std::printf("%-12s %14.3g %9.5f %15.4g %9.5f\n", names[i], e.one_step[i].rmse, e.one_step[i].r2, e.free_run[i].rmse,
                 e.free_run[i].r2);
-  std::printf("worst region of the range: %s (free-run orientation RMSE %.2f deg over %d steps)\n", e.worst_region.c_str(),
-              e.worst_region_rmse_deg, e.worst_region_samples);
+  std::printf("worst region of the range: %s (free-run orientation RMSE %.2f deg over %d steps)\n",
+              e.worst_region.c_str(), e.worst_region_rmse_deg, e.worst_region_samples);
 }
 
 // Held out for the scores: the last fifth of the recorded time (the last episodes, or the end of a single one).
@@ -61,20 +62,26 @@ std::pair<TrainingData, TrainingData> split_recorded(TrainingData all) {
 
 void train_from_recording(const SurrogateCmd& o, const PlantModel& model, const SurrogateRecipe& recipe) {
   RecordedDataReport rep;
-  auto [train, test] = split_recorded(training_data_from_recording(o.recording, SurrogateRecipe::default_recipe().data.step_ms, 300, &rep));
-  spdlog::info("recording {}: {} rows, {} states, {} episode(s) ({} gap(s)), {:.1f} s to learn from", o.recording, rep.rows, rep.states,
-               rep.episodes, rep.gaps, rep.kept_ms * 1e-3);
-  if (train.episodes.empty() || test.episodes.empty()) throw std::runtime_error("the recording is too short to train and score a surrogate");
+  auto [train, test] = split_recorded(
+      training_data_from_recording(o.recording, SurrogateRecipe::default_recipe().data.step_ms, 300, &rep));
+  spdlog::info("recording {}: {} rows, {} states, {} episode(s) ({} gap(s)), {:.1f} s to learn from", o.recording,
+               rep.rows, rep.states, rep.episodes, rep.gaps, rep.kept_ms * 1e-3);
+  if (train.episodes.empty() || test.episodes.empty())
+    throw std::runtime_error("the recording is too short to train and score a surrogate");
   NarxTrainingReport report;
-  const NarxModel net = train_narx(train, recipe.training, plant_hash(model.params()),
-                                   [](const std::string& stage, int ev, double loss) {
-                                     if (ev % 50 == 0) spdlog::info("{}: evaluation {}, loss {:.4g}", stage, ev, loss);
-                                   },
-                                   &report);
+  const NarxModel net = train_narx(
+      train, recipe.training, plant_hash(model.params()),
+      [](const std::string& stage, int ev, double loss) {
+        if (ev % 50 == 0) spdlog::info("{}: evaluation {}, loss {:.4g}", stage, ev, loss);
+      },
+      &report);
   const NarxEvaluation e = evaluate_narx(net, test);
-  const std::filesystem::path path = o.out.empty() ? default_surrogate_path(model.params()) : std::filesystem::path(o.out);
-  save_narx(path, net, {{"trained_on", "recording"}, {"recording", o.recording}, {"evaluation", evaluation_to_json(e)}});
-  std::printf("trained on the recording in %.1f s (%d one-step samples); written to %s\n", report.seconds, report.samples, path.c_str());
+  const std::filesystem::path path =
+      o.out.empty() ? default_surrogate_path(model.params()) : std::filesystem::path(o.out);
+  save_narx(path, net,
+            {{"trained_on", "recording"}, {"recording", o.recording}, {"evaluation", evaluation_to_json(e)}});
+  std::printf("trained on the recording in %.1f s (%d one-step samples); written to %s\n", report.seconds,
+              report.samples, path.c_str());
   print_evaluation(e);
 }
 
@@ -86,10 +93,13 @@ void train(const SurrogateCmd& o) {
   if (o.hidden > 0) recipe.training.hidden = o.hidden;
   if (o.seed > 0) recipe.data.seed = recipe.training.seed = o.seed;
   if (!o.recording.empty()) {
-    if (o.out.empty()) throw std::runtime_error("--from-recording needs --out: a robot's surrogate does not replace the plant's cached one");
+    if (o.out.empty())
+      throw std::runtime_error(
+          "--from-recording needs --out: a robot's surrogate does not replace the plant's cached one");
     return train_from_recording(o, model, recipe);
   }
-  const std::filesystem::path path = o.out.empty() ? default_surrogate_path(model.params()) : std::filesystem::path(o.out);
+  const std::filesystem::path path =
+      o.out.empty() ? default_surrogate_path(model.params()) : std::filesystem::path(o.out);
   const TrainedSurrogate t = train_surrogate(model, recipe, path, [](const std::string& s) { spdlog::info("{}", s); });
   std::printf("trained in %.1f s (data %.1f s, %d one-step samples; %d runaway episode(s) dropped); written to %s\n",
               t.report.seconds, t.generation_seconds, t.report.samples, t.runaway_episodes, path.c_str());
@@ -114,9 +124,11 @@ void add_surrogate_command(CLI::App& app) {
   tr->add_option("--out", o->out, "model file (default: the plant's cached default, where every command finds it)");
   tr->add_option("--samples-ms", o->samples_ms, "simulated training data in ms (default 420000; the seeds used 2e6)")
       ->check(CLI::Range(21000.0, 1e8));
-  tr->add_option("--from-recording", o->recording, "learn the robot instead: a bridge recording (`eyeplant bridge --record`)")
+  tr->add_option("--from-recording", o->recording,
+                 "learn the robot instead: a bridge recording (`eyeplant bridge --record`)")
       ->check(CLI::ExistingFile);
-  tr->add_flag("--quick", o->quick, "a small surrogate trained in seconds (42 s of data, 16 hidden units), for tests and demos");
+  tr->add_flag("--quick", o->quick,
+               "a small surrogate trained in seconds (42 s of data, 16 hidden units), for tests and demos");
   tr->add_option("--hidden", o->hidden, "hidden units (default 55)")->check(CLI::Range(1, 256));
   tr->add_option("--seed", o->seed, "seed of the data and the initial weights (default 1)")->check(positive());
   add_config_option(*tr, o->config);

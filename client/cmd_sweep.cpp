@@ -42,7 +42,8 @@ void own_directory(const std::filesystem::path& dir, const SweepSpec& spec) {
     std::ifstream in(file);
     const nlohmann::json held = nlohmann::json::parse(in, nullptr, false);
     if (held != spec.source)
-      throw std::invalid_argument("'" + dir.string() + "' holds another sweep (its spec.json differs from this spec); use another --out");
+      throw std::invalid_argument("'" + dir.string() +
+                                  "' holds another sweep (its spec.json differs from this spec); use another --out");
     return;
   }
   write_file_atomically(file, spec.source.dump(2) + "\n");
@@ -57,8 +58,9 @@ class Sweep {
     own_directory(dir_, spec_);
     std::size_t done = 0;
     for (const SweepCell& c : spec_.cells) done += claims_.done(c.id);
-    spdlog::info("sweep of {} cell(s) into {} ({} done already); this process ({}) runs {} at a time {}", spec_.cells.size(), dir_.string(),
-                 done, claims_.owner(), o_.parallel, o_.local ? "in process" : "through the servers");
+    spdlog::info("sweep of {} cell(s) into {} ({} done already); this process ({}) runs {} at a time {}",
+                 spec_.cells.size(), dir_.string(), done, claims_.owner(), o_.parallel,
+                 o_.local ? "in process" : "through the servers");
     started_ = std::chrono::steady_clock::now();
     std::thread keeper([this] { keep(); });
     std::vector<std::thread> workers;
@@ -70,9 +72,11 @@ class Sweep {
     }
     cv_.notify_all();
     keeper.join();
-    if (!errors_.empty()) throw std::runtime_error(std::to_string(errors_.size()) + " cell(s) failed here: " + errors_.front());
+    if (!errors_.empty())
+      throw std::runtime_error(std::to_string(errors_.size()) + " cell(s) failed here: " + errors_.front());
     const nlohmann::json rows = write_sweep_results(dir_, spec_);
-    std::printf("sweep: %zu cell(s) done; %s (sweep.csv, sweep.json, sweep.mat, figures/, cells/)\n", rows.size(), dir_.c_str());
+    std::printf("sweep: %zu cell(s) done; %s (sweep.csv, sweep.json, sweep.mat, figures/, cells/)\n", rows.size(),
+                dir_.c_str());
   }
 
  private:
@@ -170,10 +174,13 @@ class Sweep {
       for (const SweepCell& c : spec_.cells) done += claims_.done(c.id);
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
       const double rate = static_cast<double>(plans_.load()) / std::max(1e-9, s);
-      const double left = cells_done_here_ > 0 ? s / static_cast<double>(cells_done_here_) * static_cast<double>(spec_.cells.size() - done) / o_.parallel
+      const double left = cells_done_here_ > 0 ? s / static_cast<double>(cells_done_here_) *
+                                                     static_cast<double>(spec_.cells.size() - done) / o_.parallel
                                                : NAN;
-      std::printf("sweep: %zu of %zu cells done (%zu running here), %.0f plans/s here, %s\n", done, spec_.cells.size(), mine_.size(), rate,
-                  std::isfinite(left) ? ("about " + std::to_string(static_cast<int>(left)) + " s left").c_str() : "time left not known yet");
+      std::printf("sweep: %zu of %zu cells done (%zu running here), %.0f plans/s here, %s\n", done, spec_.cells.size(),
+                  mine_.size(), rate,
+                  std::isfinite(left) ? ("about " + std::to_string(static_cast<int>(left)) + " s left").c_str()
+                                      : "time left not known yet");
       std::fflush(stdout);
     }
   }
@@ -195,14 +202,26 @@ class Sweep {
 
 void add_sweep_command(CLI::App& app) {
   auto o = std::make_shared<SweepCmd>();
-  auto* cmd = app.add_subcommand("sweep", "Run an experiment over a grid of planner options, weights, plants and seeds (SPEC.json), through the "
-                                          "servers; several sweep processes may share DIR");
-  cmd->add_option("spec", o->spec, "the sweep's spec (JSON; see docs/experiments.md, \"Sweeps\")")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--out", o->out, "output directory (cells/<id>/ and sweep.csv, .json, .mat, figures/); an existing one is resumed")->required();
-  cmd->add_option("--parallel", o->parallel, "cells this process runs at once")->capture_default_str()->check(CLI::Range(1, 64));
-  cmd->add_option("--in-flight", o->in_flight, "requests outstanding at once per cell")->capture_default_str()->check(CLI::Range(1, 1024));
-  cmd->add_option("--claim-timeout-s", o->claim_timeout_s, "a cell claimed by a process that has not touched its claim this long is taken over")
-      ->capture_default_str()->check(CLI::Range(2, 86400));
+  auto* cmd = app.add_subcommand(
+      "sweep",
+      "Run an experiment over a grid of planner options, weights, plants and seeds (SPEC.json), through the "
+      "servers; several sweep processes may share DIR");
+  cmd->add_option("spec", o->spec, "the sweep's spec (JSON; see docs/experiments.md, \"Sweeps\")")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", o->out,
+                  "output directory (cells/<id>/ and sweep.csv, .json, .mat, figures/); an existing one is resumed")
+      ->required();
+  cmd->add_option("--parallel", o->parallel, "cells this process runs at once")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  cmd->add_option("--in-flight", o->in_flight, "requests outstanding at once per cell")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--claim-timeout-s", o->claim_timeout_s,
+                  "a cell claimed by a process that has not touched its claim this long is taken over")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 86400));
   cmd->add_flag("--local", o->local, "run the cells in this process instead of through the servers");
   add_dds_options(*cmd, o->dds);
   cmd->callback([o] { Sweep(*o, load_sweep_spec(o->spec)).run(); });

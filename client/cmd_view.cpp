@@ -1,5 +1,7 @@
-// `eyeplant view`: the live 3D view of the eye and its cables in a browser (003 section 5.2's RViz viewer, without ROS):
-// a replay of a trajectory file or of a plan, or the live states of the robot bridge and the step sessions.
+// `eyeplant view`: the live 3D view of the eye and its cables in a browser (003 section 5.2's RViz viewer, without
+// ROS): a replay of a trajectory file or of a plan, or the live states of the robot bridge and the step sessions.
+#include <spdlog/spdlog.h>
+
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
@@ -12,7 +14,6 @@
 #include "planners/planner_set.hpp"
 #include "view/live_feed.hpp"
 #include "view/view_server.hpp"
-#include <spdlog/spdlog.h>
 
 namespace eyeplant::cli {
 
@@ -30,7 +31,8 @@ std::string typed(nlohmann::json j, const char* type) {
   return j.dump();
 }
 
-view::ViewContent replay(const PlantModel& model, const std::vector<Sample>& samples, const std::vector<Vec6>& commands, bool tensions) {
+view::ViewContent replay(const PlantModel& model, const std::vector<Sample>& samples, const std::vector<Vec6>& commands,
+                         bool tensions) {
   const ViewReplay r = view_replay(model, samples, commands, tensions);
   return {typed(r.scene, "scene"), typed({{"frames", r.frames}}, "frames"), nullptr};
 }
@@ -43,7 +45,8 @@ void locate_files(view::ViewOptions& o) {
   if (shared_data_dir().empty() || !std::filesystem::exists(o.web_dir / "index.html"))
     throw std::runtime_error("the view's page is not installed beside this program (share/eyeplant/view/index.html)");
   if (!std::filesystem::exists(o.three_js))
-    throw std::runtime_error("three.js is not at " + o.three_js.string() + ": install the Debian package libjs-three (or set EYEPLANT_THREE_JS)");
+    throw std::runtime_error("three.js is not at " + o.three_js.string() +
+                             ": install the Debian package libjs-three (or set EYEPLANT_THREE_JS)");
 }
 
 void run(ViewCmd o) {
@@ -62,12 +65,15 @@ void run(ViewCmd o) {
   } else if (!o.goal_deg.empty()) {
     const PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, plan_base(o.plan), params.ranges);
     PlannerSet set(params, o.surrogate, [](const std::string& s) { spdlog::info("{}", s); });
-    if (const std::string why = validate_request(set.model(), req); !why.empty()) throw std::runtime_error("invalid_request: " + why);
+    if (const std::string why = validate_request(set.model(), req); !why.empty())
+      throw std::runtime_error("invalid_request: " + why);
     const Saccade s = set.plan_and_execute(o.planner, req);
-    if (s.execution.trajectory.samples.empty()) throw std::runtime_error(std::string(to_string(s.status)) + ": " + s.message);
+    if (s.execution.trajectory.samples.empty())
+      throw std::runtime_error(std::string(to_string(s.status)) + ": " + s.message);
     content = replay(model, s.execution.trajectory.samples, s.driving_commands(), true);
     what = "a replay of the " + o.planner + " plan to " + o.goal_deg + " deg (" +
-           (s.ok() ? std::to_string(s.plan.duration_ms) + " ms" : std::string(to_string(s.status)) + ": " + s.message) + ")";
+           (s.ok() ? std::to_string(s.plan.duration_ms) + " ms" : std::string(to_string(s.status)) + ": " + s.message) +
+           ")";
   } else {
     feed.emplace(model, o.dds.domain, o.dds.dds_config);
     nlohmann::json scene = view_scene(model, 10.0, std::nullopt);
@@ -85,8 +91,10 @@ void run(ViewCmd o) {
 
 void add_view_command(CLI::App& app) {
   auto o = std::make_shared<ViewCmd>();
-  auto* cmd = app.add_subcommand("view", "Show the eye and its cables in 3D in a browser: a trajectory, a plan, or live states");
-  cmd->add_option("--trajectory", o->trajectory, "replay a trajectory file (as simulate, plan, execute or an experiment write it)")
+  auto* cmd = app.add_subcommand(
+      "view", "Show the eye and its cables in 3D in a browser: a trajectory, a plan, or live states");
+  cmd->add_option("--trajectory", o->trajectory,
+                  "replay a trajectory file (as simulate, plan, execute or an experiment write it)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--goal-deg", o->goal_deg, "plan a saccade to AZ,EL deg, execute it on the physics and replay it");
   cmd->add_option("--from-deg", o->from_deg, "the plan's start AZ,EL in deg")->capture_default_str();
@@ -95,8 +103,12 @@ void add_view_command(CLI::App& app) {
   add_plan_options(*cmd, o->plan);
   cmd->add_flag("--live", o->live, "follow the robot bridge's eye_state and every step session in the DDS domain");
   add_dds_options(*cmd, o->dds);
-  cmd->add_option("--port", o->server.port, "HTTP port on 127.0.0.1 (0: any free one)")->capture_default_str()->check(CLI::Range(0, 65535));
-  cmd->add_option("--rate", o->server.rate_hz, "live states sent to a page per second, at most")->capture_default_str()->check(positive());
+  cmd->add_option("--port", o->server.port, "HTTP port on 127.0.0.1 (0: any free one)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 65535));
+  cmd->add_option("--rate", o->server.rate_hz, "live states sent to a page per second, at most")
+      ->capture_default_str()
+      ->check(positive());
   add_config_option(*cmd, o->config);
   cmd->callback([o] { run(*o); });
 }

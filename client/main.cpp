@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <cctype>
 #include <exception>
+#include <iostream>
 #include <string>
 #include <vector>
-#include <iostream>
 
 #include "commands.hpp"
 #include "common/version.hpp"
@@ -43,7 +43,8 @@ std::string unknown_subcommand(const CLI::App& app, int argc, char** argv) {
     names += (names.empty() ? "" : ", ") + sub->get_name();
     if (const std::size_t d = distance(word, sub->get_name()); d < best_d) best_d = d, best = sub->get_name();
   }
-  return (word.rfind('-', 0) == 0 ? "unknown option '" + word + "' before the subcommand" : "unknown subcommand '" + word + "'") +
+  return (word.rfind('-', 0) == 0 ? "unknown option '" + word + "' before the subcommand"
+                                  : "unknown subcommand '" + word + "'") +
          (best.empty() ? "" : " (did you mean '" + best + "'?)") + "; the subcommands are " + names;
 }
 // An option word the selected subcommand does not know, named with the nearest it knows (CLI11 says only "The
@@ -65,8 +66,8 @@ std::string unknown_option(const CLI::App& app, int argc, char** argv) {
     for (const CLI::Option* o : sub->get_options())
       for (const std::string& n : o->get_lnames())
         if (const std::size_t d = distance(word, "--" + n); d < best_d) best_d = d, best = "--" + n;
-    return "unknown option '" + word + "'" + (best.empty() ? "" : " (did you mean '" + best + "'?)") + "; `eyeplant " + path +
-           " --help` lists its options";
+    return "unknown option '" + word + "'" + (best.empty() ? "" : " (did you mean '" + best + "'?)") + "; `eyeplant " +
+           path + " --help` lists its options";
   }
   return {};
 }
@@ -98,9 +99,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
     std::string unknown = unknown_subcommand(app, argc, argv);
-    if (unknown.empty() && dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr) unknown = unknown_option(app, argc, argv);
-    std::cerr << "eyeplant" << (app.get_subcommands().empty() ? "" : " " + app.get_subcommands().front()->get_name()) << ": "
-              << (unknown.empty() ? e.what() : unknown) << "\n"
+    if (unknown.empty() && dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr)
+      unknown = unknown_option(app, argc, argv);
+    std::cerr << "eyeplant" << (app.get_subcommands().empty() ? "" : " " + app.get_subcommands().front()->get_name())
+              << ": " << (unknown.empty() ? e.what() : unknown) << "\n"
               << (unknown.empty() ? "Run with --help for the options.\n" : "");
     return 1;
   } catch (const std::exception& e) {

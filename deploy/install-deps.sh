@@ -2,7 +2,8 @@
 # Installs eyeplant's dependencies from Debian packages: those to build and run it (the main job's), and with
 # --tests also those only the test suite uses (GoogleTest and benchmark, pytest and matplotlib, Octave, headless
 # Chromium, ghostscript and fonts for the figures' checks, openssl for the DDS Security keys, iproute2 for the
-# multi-host namespaces). ccache is installed with either, and used by deploy/main-job.sh and deploy/test.sh.
+# multi-host namespaces, clang-format for the formatting check). ccache is installed with either, and used by
+# deploy/main-job.sh and deploy/test.sh.
 # Idempotent: packages already present are left as they are.
 # Usage: install-deps.sh [--tests]
 set -euo pipefail
@@ -21,6 +22,7 @@ tests_only=(
   python3-pytest python3-matplotlib python3-pil octave fonts-freefont-otf ghostscript
   chromium
   openssl iproute2
+  clang-format
 )
 
 packages=("${build_and_run[@]}")

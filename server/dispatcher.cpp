@@ -18,7 +18,8 @@ PlanReplyOut answer_plan(PlannerSet& plant, const PlanJob& j, const std::string&
   }
 }
 
-StepReplyOut answer_step(Sessions& sessions, const std::shared_ptr<PlannerSet>& plant, const StepJob& j, const std::string& id) {
+StepReplyOut answer_step(Sessions& sessions, const std::shared_ptr<PlannerSet>& plant, const StepJob& j,
+                         const std::string& id) {
   StepAnswer a;
   a.header = j.call.header;
   a.server_id = id;
@@ -29,7 +30,8 @@ StepReplyOut answer_step(Sessions& sessions, const std::shared_ptr<PlannerSet>& 
     return step_reply_msg(a);
   }
   try {
-    StepOutcome r = sessions.step(*j.requester, j.call.session, j.call.surrogate, j.call.initial, j.call.commands, plant, j.call.noise_seed);
+    StepOutcome r = sessions.step(*j.requester, j.call.session, j.call.surrogate, j.call.initial, j.call.commands,
+                                  plant, j.call.noise_seed);
     a.status = r.status;
     a.message = std::move(r.message);
     a.session = r.session;
@@ -73,24 +75,28 @@ void submit(Jobs& jobs, Endpoint& endpoint, Job job, const std::string& id) {
   const bool closed = jobs.closed();
   const ReplyStatus why = closed ? ReplyStatus::ShuttingDown : ReplyStatus::OverLimit;
   const std::string message =
-      closed ? kShuttingDown : "this client has as many requests queued at this server as one may; send more when some are answered";
+      closed ? kShuttingDown
+             : "this client has as many requests queued at this server as one may; send more when some are answered";
   with_job(job, [&](const auto& j) {
     using T = std::decay_t<decltype(j)>;
-    if constexpr (std::is_same_v<T, PlanJob>) endpoint.send(refuse_plan(j, why, message, id), j.requester);
-    else endpoint.send(refuse_step(j, why, message, id), j.requester);
+    if constexpr (std::is_same_v<T, PlanJob>)
+      endpoint.send(refuse_plan(j, why, message, id), j.requester);
+    else
+      endpoint.send(refuse_step(j, why, message, id), j.requester);
   });
 }
 
-Dispatcher::Dispatcher(Jobs& queue, Plants& plants, Sessions& sessions, Endpoint& endpoint, std::string server_id, int workers,
-                       std::chrono::seconds log_summary, TrainingLimits trainings)
+Dispatcher::Dispatcher(Jobs& queue, Plants& plants, Sessions& sessions, Endpoint& endpoint, std::string server_id,
+                       int workers, std::chrono::seconds log_summary, TrainingLimits trainings)
     : plants_(plants),
       sessions_(sessions),
       endpoint_(endpoint),
       id_(std::move(server_id)),
       queue_(queue),
       log_(id_, log_summary),
-      trainings_(trainings, [this](PlannerSet* plant, bool cancelled) { release(plant, cancelled); },
-                 [this](const std::string& line) { spdlog::info("server {}: {}", id_, line); }) {
+      trainings_(
+          trainings, [this](PlannerSet* plant, bool cancelled) { release(plant, cancelled); },
+          [this](const std::string& line) { spdlog::info("server {}: {}", id_, line); }) {
   plants_.spare().lend_only_while([this] { return queue_.size() == 0; });  // a waiting request has the idle core first
   for (int i = 0; i < std::max(1, workers); ++i) workers_.emplace_back([this] { work(); });
 }
@@ -126,20 +132,24 @@ std::size_t Dispatcher::waiting_for_surrogates() const {
 void Dispatcher::reply_refused(const Job& job, ReplyStatus why, const std::string& message) {
   with_job(job, [&](const auto& j) {
     using T = std::decay_t<decltype(j)>;
-    if constexpr (std::is_same_v<T, PlanJob>) reply(j, refuse_plan(j, why, message, id_), Clock::now());
-    else reply(j, refuse_step(j, why, message, id_), Clock::now());
+    if constexpr (std::is_same_v<T, PlanJob>)
+      reply(j, refuse_plan(j, why, message, id_), Clock::now());
+    else
+      reply(j, refuse_step(j, why, message, id_), Clock::now());
   });
 }
 
 void Dispatcher::reply(const PlanJob& j, wire::PlanReplyOut r, Clock::time_point t0) {
-  log_.record(j.call.header.client_id, j.call.header.sequence_number, "plan " + j.call.planner, static_cast<ReplyStatus>(r.msg.status),
+  log_.record(j.call.header.client_id, j.call.header.sequence_number, "plan " + j.call.planner,
+              static_cast<ReplyStatus>(r.msg.status),
               std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   endpoint_.send(std::move(r), j.requester);
 }
 
 void Dispatcher::reply(const StepJob& j, wire::StepReplyOut r, Clock::time_point t0) {
-  const std::string what = std::string(j.call.surrogate ? "surrogate " : "physics ") + "step of " + std::to_string(j.call.commands.size()) +
-                           (j.call.session == 0 ? " in a new session" : " in session " + std::to_string(j.call.session));
+  const std::string what =
+      std::string(j.call.surrogate ? "surrogate " : "physics ") + "step of " + std::to_string(j.call.commands.size()) +
+      (j.call.session == 0 ? " in a new session" : " in session " + std::to_string(j.call.session));
   log_.record(j.call.header.client_id, j.call.header.sequence_number, what, static_cast<ReplyStatus>(r.msg.status),
               std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   endpoint_.send(std::move(r), j.requester);
@@ -149,8 +159,10 @@ void Dispatcher::work() {
   while (std::optional<Job> job = queue_.pop()) {
     const SpareThreads::Busy busy = plants_.spare().busy();  // while this worker works, its core is not lent
     ++in_flight_;
-    if (stopping_) reply_refused(*job, ReplyStatus::ShuttingDown, kShuttingDown);
-    else std::visit([this, t0 = Clock::now()](const auto& j) { handle(j, t0); }, *job);
+    if (stopping_)
+      reply_refused(*job, ReplyStatus::ShuttingDown, kShuttingDown);
+    else
+      std::visit([this, t0 = Clock::now()](const auto& j) { handle(j, t0); }, *job);
     --in_flight_;
     ++served_;
   }
@@ -199,7 +211,8 @@ void Dispatcher::wait_for_surrogate(const std::shared_ptr<PlannerSet>& plant, Jo
   {
     std::lock_guard lock(waiting_mutex_);
     // a plant already waiting has its training queued or running; another one joins the trainings' queue
-    if (!waiting_.count(plant.get()) && !trainings_.enqueue(plant)) refused = true;
+    if (!waiting_.count(plant.get()) && !trainings_.enqueue(plant))
+      refused = true;
     else {
       Waiting& w = waiting_[plant.get()];
       w.plant = plant;
@@ -211,8 +224,9 @@ void Dispatcher::wait_for_surrogate(const std::shared_ptr<PlannerSet>& plant, Jo
   if (refused) {
     const TrainingLimits& l = trainings_.limits();
     reply_refused(job, ReplyStatus::OverLimit,
-                  "this plant has no surrogate yet and " + std::to_string(l.waiting) + " plant(s) already wait for a training at this server (" +
-                      std::to_string(l.at_once) + " at a time), the most it queues; send its surrogate requests later, or plan it with " +
+                  "this plant has no surrogate yet and " + std::to_string(l.waiting) +
+                      " plant(s) already wait for a training at this server (" + std::to_string(l.at_once) +
+                      " at a time), the most it queues; send its surrogate requests later, or plan it with " +
                       "linear or physics meanwhile");
     return;
   }

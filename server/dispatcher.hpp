@@ -31,10 +31,13 @@ using Jobs = FairQueue<ClientKey, Job>;
 
 // What a job answers, without DDS: the handlers a worker runs, on the request's plant.
 wire::PlanReplyOut answer_plan(PlannerSet& plant, const PlanJob& job, const std::string& server_id);
-wire::StepReplyOut answer_step(Sessions& sessions, const std::shared_ptr<PlannerSet>& plant, const StepJob& job, const std::string& server_id);
+wire::StepReplyOut answer_step(Sessions& sessions, const std::shared_ptr<PlannerSet>& plant, const StepJob& job,
+                               const std::string& server_id);
 // The reply to a request that is not worked on, with why.
-wire::PlanReplyOut refuse_plan(const PlanJob& job, wire::ReplyStatus why, const std::string& message, const std::string& server_id);
-wire::StepReplyOut refuse_step(const StepJob& job, wire::ReplyStatus why, const std::string& message, const std::string& server_id);
+wire::PlanReplyOut refuse_plan(const PlanJob& job, wire::ReplyStatus why, const std::string& message,
+                               const std::string& server_id);
+wire::StepReplyOut refuse_step(const StepJob& job, wire::ReplyStatus why, const std::string& message,
+                               const std::string& server_id);
 
 // Queues a job for the workers, or answers it at once (through the endpoint) when its client is over the limit
 // or the queue is closed.

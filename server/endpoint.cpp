@@ -42,7 +42,8 @@ Endpoint::Endpoint(const EndpointOptions& o, const std::string& server_id, std::
       sub_(make_subscriber(participant_.get(), partition_)) {
   Qos rpc;
   set_rpc_qos(rpc.get());
-  plan_reader_ = Entity(dds_create_reader(sub_.get(), topics_.plan_request.get(), rpc.get(), nullptr), "creating the plan request reader");
+  plan_reader_ = Entity(dds_create_reader(sub_.get(), topics_.plan_request.get(), rpc.get(), nullptr),
+                        "creating the plan request reader");
   // step requests are decoded and handed on by a listener on Cyclone's receive thread: no hand-over to a reader
   // thread of our own on the way (plans take the waitset; they are long anyway)
   dds_listener_t* listener = dds_create_listener(this);
@@ -52,7 +53,8 @@ Endpoint::Endpoint(const EndpointOptions& o, const std::string& server_id, std::
   step_reader_ = Entity(step_reader, "creating the step request reader");
   Qos status;
   set_status_qos(status.get(), o.lease_ms);
-  status_writer_ = Entity(dds_create_writer(participant_.get(), topics_.status.get(), status.get(), nullptr), "creating the status writer");
+  status_writer_ = Entity(dds_create_writer(participant_.get(), topics_.status.get(), status.get(), nullptr),
+                          "creating the status writer");
   waitset_ = Entity(dds_create_waitset(participant_.get()), "creating a waitset");
   plan_cond_ = Entity(dds_create_readcondition(plan_reader_.get(), DDS_ANY_STATE), "creating a read condition");
   check(dds_waitset_attach(waitset_.get(), plan_cond_.get(), 0), "attaching the plan reader to the waitset");
@@ -68,27 +70,33 @@ void Endpoint::open_ros2() {
   set_ros_service_qos(writers.get(), hex_of(guid), true);
   ros_sub_ = make_subscriber(p, "");
   ros_pub_ = make_publisher(p, "");
-  ros_plan_reader_ = Entity(dds_create_reader(ros_sub_.get(), topics_.plan_request.get(), readers.get(), nullptr), "creating the ROS 2 plan request reader");
+  ros_plan_reader_ = Entity(dds_create_reader(ros_sub_.get(), topics_.plan_request.get(), readers.get(), nullptr),
+                            "creating the ROS 2 plan request reader");
   dds_listener_t* listener = dds_create_listener(this);
   dds_lset_data_available(listener, [](dds_entity_t, void* self) { static_cast<Endpoint*>(self)->take_steps(); });
-  const dds_entity_t step_reader = dds_create_reader(ros_sub_.get(), topics_.step_request.get(), readers.get(), listener);
+  const dds_entity_t step_reader =
+      dds_create_reader(ros_sub_.get(), topics_.step_request.get(), readers.get(), listener);
   dds_delete_listener(listener);
   ros_step_reader_ = Entity(step_reader, "creating the ROS 2 step request reader");
-  ros_plan_writer_ = Entity(dds_create_writer(ros_pub_.get(), topics_.plan_reply.get(), writers.get(), nullptr), "creating the ROS 2 plan reply writer");
-  ros_step_writer_ = Entity(dds_create_writer(ros_pub_.get(), topics_.step_reply.get(), writers.get(), nullptr), "creating the ROS 2 step reply writer");
+  ros_plan_writer_ = Entity(dds_create_writer(ros_pub_.get(), topics_.plan_reply.get(), writers.get(), nullptr),
+                            "creating the ROS 2 plan reply writer");
+  ros_step_writer_ = Entity(dds_create_writer(ros_pub_.get(), topics_.step_reply.get(), writers.get(), nullptr),
+                            "creating the ROS 2 step reply writer");
   ros_plan_cond_ = Entity(dds_create_readcondition(ros_plan_reader_.get(), DDS_ANY_STATE), "creating a read condition");
   check(dds_waitset_attach(waitset_.get(), ros_plan_cond_.get(), 0), "attaching the ROS 2 plan reader to the waitset");
   for (const dds_entity_t w : {ros_plan_writer_.get(), ros_step_writer_.get()}) {
     check(dds_set_status_mask(w, DDS_PUBLICATION_MATCHED_STATUS), "watching a reply writer's matches");
     check(dds_waitset_attach(waitset_.get(), w, 1), "attaching a reply writer to the waitset");
   }
-  ros_status_topic_ = Entity(dds_create_topic(p, &eyeplant_interfaces_msg_dds__ServerStatus__desc, kRosStatusTopic, nullptr, nullptr),
-                             std::string("creating topic ") + kRosStatusTopic);
+  ros_status_topic_ =
+      Entity(dds_create_topic(p, &eyeplant_interfaces_msg_dds__ServerStatus__desc, kRosStatusTopic, nullptr, nullptr),
+             std::string("creating topic ") + kRosStatusTopic);
   Qos status;
   set_status_qos(status.get(), opt_.lease_ms);
   const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
   dds_qset_data_representation(status.get(), 1, &xcdr1);
-  ros_status_writer_ = Entity(dds_create_writer(ros_pub_.get(), ros_status_topic_.get(), status.get(), nullptr), "creating the ROS 2 status writer");
+  ros_status_writer_ = Entity(dds_create_writer(ros_pub_.get(), ros_status_topic_.get(), status.get(), nullptr),
+                              "creating the ROS 2 status writer");
 }
 
 Endpoint::~Endpoint() { stop_listening(); }
@@ -103,7 +111,8 @@ void Endpoint::stop_listening() {
 void Endpoint::poll(std::chrono::milliseconds timeout) {
   const bool waiting = waiting_replies() > 0;
   dds_attach_t triggered[8];
-  check(dds_waitset_wait(waitset_.get(), triggered, 8, DDS_MSECS(waiting ? std::min<long>(5, timeout.count()) : timeout.count())),
+  check(dds_waitset_wait(waitset_.get(), triggered, 8,
+                         DDS_MSECS(waiting ? std::min<long>(5, timeout.count()) : timeout.count())),
         "waiting for requests");
   take_plans();
   take_steps();  // the listener takes them as they come; this only sweeps up
@@ -165,8 +174,10 @@ std::shared_ptr<Endpoint::Channel> Endpoint::channel(const ClientKey& key) {
   c->publisher = make_publisher(participant_.get(), reply_partition(id_, guid_of(key)));
   Qos reply;
   set_reply_qos(reply.get());
-  c->own_plan_writer = Entity(dds_create_writer(c->publisher.get(), topics_.plan_reply.get(), reply.get(), nullptr), "creating a plan reply writer");
-  c->own_step_writer = Entity(dds_create_writer(c->publisher.get(), topics_.step_reply.get(), reply.get(), nullptr), "creating a step reply writer");
+  c->own_plan_writer = Entity(dds_create_writer(c->publisher.get(), topics_.plan_reply.get(), reply.get(), nullptr),
+                              "creating a plan reply writer");
+  c->own_step_writer = Entity(dds_create_writer(c->publisher.get(), topics_.step_reply.get(), reply.get(), nullptr),
+                              "creating a step reply writer");
   c->plan_writer = c->own_plan_writer.get();
   c->step_writer = c->own_step_writer.get();
   // the loop wakes when the client's reader matches, to write what waited for it
@@ -208,14 +219,18 @@ void Endpoint::count_dropped(Channel& c) {
   ++c.dropped;
   const auto now = std::chrono::steady_clock::now();
   if (now - c.warned < std::chrono::seconds(1)) return;
-  spdlog::warn("server {}: client {} does not take its replies ({} waiting): dropped {} repl{} since the last warning", id_,
-               hex_of(guid_of(c.key)), c.outbox.size(), c.dropped, c.dropped == 1 ? "y" : "ies");
+  spdlog::warn("server {}: client {} does not take its replies ({} waiting): dropped {} repl{} since the last warning",
+               id_, hex_of(guid_of(c.key)), c.outbox.size(), c.dropped, c.dropped == 1 ? "y" : "ies");
   c.dropped = 0;
   c.warned = now;
 }
 
-void Endpoint::send(PlanReplyOut reply, const std::optional<ClientKey>& requester) { deliver(std::move(reply), requester); }
-void Endpoint::send(StepReplyOut reply, const std::optional<ClientKey>& requester) { deliver(std::move(reply), requester); }
+void Endpoint::send(PlanReplyOut reply, const std::optional<ClientKey>& requester) {
+  deliver(std::move(reply), requester);
+}
+void Endpoint::send(StepReplyOut reply, const std::optional<ClientKey>& requester) {
+  deliver(std::move(reply), requester);
+}
 
 void Endpoint::flush_outboxes() {
   std::vector<std::shared_ptr<Channel>> all;
@@ -265,7 +280,8 @@ std::vector<ClientKey> Endpoint::forget_departed() {
     }
     gone.push_back(it->first);
     if (std::lock_guard busy(it->second->m); c.dropped > 0)
-      spdlog::warn("server {}: client {} has gone; {} more of its replies were dropped", id_, hex_of(guid_of(c.key)), c.dropped);
+      spdlog::warn("server {}: client {} has gone; {} more of its replies were dropped", id_, hex_of(guid_of(c.key)),
+                   c.dropped);
     if (!c.shared)
       for (const dds_entity_t w : {c.plan_writer, c.step_writer}) dds_waitset_detach(waitset_.get(), w);
     it = channels_.erase(it);

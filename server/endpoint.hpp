@@ -45,7 +45,7 @@ struct EndpointOptions {
   std::string dds_config;
   int lease_ms = 1500;
   std::size_t outbox_per_client = 256;  // replies kept for a client whose reader has not matched, or has no room
-  bool ros2 = false;                     // also serve ROS 2's service clients in the default partition
+  bool ros2 = false;                    // also serve ROS 2's service clients in the default partition
 };
 
 class Endpoint {
@@ -112,14 +112,14 @@ class Endpoint {
   wire::Entity sub_, plan_reader_, step_reader_, status_writer_, waitset_, plan_cond_;
   wire::StatusOut status_;
   // --ros2: the default partition's readers, shared reply writers and the ROS 2 status
-  wire::Entity ros_sub_, ros_plan_reader_, ros_step_reader_, ros_pub_, ros_plan_writer_, ros_step_writer_, ros_status_topic_,
-      ros_status_writer_, ros_plan_cond_;
+  wire::Entity ros_sub_, ros_plan_reader_, ros_step_reader_, ros_pub_, ros_plan_writer_, ros_step_writer_,
+      ros_status_topic_, ros_status_writer_, ros_plan_cond_;
   wire::RosStatusOut ros_status_;
 
   mutable std::mutex writers_mutex_;
   std::unordered_map<dds_instance_handle_t, ClientKey> writers_;  // request writer -> its participant
   std::set<ClientKey> ros_clients_;                               // those that came through the ROS 2 readers
-  mutable std::mutex channels_mutex_;  // the map; each channel has its own lock
+  mutable std::mutex channels_mutex_;                             // the map; each channel has its own lock
   std::map<ClientKey, std::shared_ptr<Channel>> channels_;
 };
 

@@ -21,7 +21,8 @@ namespace eyeplant::server {
 template <class Key, class Job>
 class FairQueue {
  public:
-  explicit FairQueue(std::size_t per_key, std::chrono::microseconds spin = std::chrono::microseconds(200)) : per_key_(per_key), spin_(spin) {}
+  explicit FairQueue(std::size_t per_key, std::chrono::microseconds spin = std::chrono::microseconds(200))
+      : per_key_(per_key), spin_(spin) {}
 
   // False (and the job stays with the caller) when the key has per_key jobs waiting or parked already, or the
   // queue is closed.

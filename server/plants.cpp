@@ -14,7 +14,8 @@ ShootingOptions lending(SpareThreads& spare) {
 }
 }  // namespace
 
-Plants::Plants(const PlantParams& own, std::filesystem::path own_surrogate, std::size_t max, SurrogateRecipe recipe, SurrogateLog log, int workers)
+Plants::Plants(const PlantParams& own, std::filesystem::path own_surrogate, std::size_t max, SurrogateRecipe recipe,
+               SurrogateLog log, int workers)
     : spare_(std::max(1, workers), 1),
       shooting_(lending(spare_)),
       own_(std::make_shared<PlannerSet>(own, std::move(own_surrogate), log, shooting_, recipe)),
@@ -40,7 +41,9 @@ std::shared_ptr<PlannerSet> Plants::get(const std::string& config_json) {
     auto oldest = others_.begin();
     for (auto it = others_.begin(); it != others_.end(); ++it)
       if (it->second.used < oldest->second.used) oldest = it;
-    if (log_) log_("dropping plant " + plant_hash(oldest->second.set->model().params()) + " (the least recently used of " + std::to_string(max_) + ")");
+    if (log_)
+      log_("dropping plant " + plant_hash(oldest->second.set->model().params()) + " (the least recently used of " +
+           std::to_string(max_) + ")");
     others_.erase(oldest);
   }
   if (log_) log_("serving plant " + plant_hash(params) + " (configuration " + key + ") for a request");
@@ -53,7 +56,8 @@ std::vector<wire::PlantHeld> Plants::held() const {
   std::vector<wire::PlantHeld> out;
   out.push_back({plant_hash(own_->model().params()), own_->surrogate_progress()});
   std::lock_guard lock(m_);
-  for (const auto& [key, e] : others_) out.push_back({plant_hash(e.set->model().params()), e.set->surrogate_progress()});
+  for (const auto& [key, e] : others_)
+    out.push_back({plant_hash(e.set->model().params()), e.set->surrogate_progress()});
   return out;
 }
 

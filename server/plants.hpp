@@ -20,7 +20,8 @@ namespace eyeplant::server {
 class Plants {
  public:
   // workers: the server's; a plan borrows one of them to solve durations ahead while it is idle (019).
-  Plants(const PlantParams& own, std::filesystem::path own_surrogate, std::size_t max, SurrogateRecipe recipe, SurrogateLog log, int workers);
+  Plants(const PlantParams& own, std::filesystem::path own_surrogate, std::size_t max, SurrogateRecipe recipe,
+         SurrogateLog log, int workers);
 
   std::shared_ptr<PlannerSet> own() const { return own_; }
   // The set of a request's plant configuration (empty: the server's own), made at its first request. Throws

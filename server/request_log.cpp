@@ -6,10 +6,13 @@
 
 namespace eyeplant::server {
 
-RequestLog::RequestLog(std::string server_id, std::chrono::seconds period) : id_(std::move(server_id)), period_(period) {}
+RequestLog::RequestLog(std::string server_id, std::chrono::seconds period)
+    : id_(std::move(server_id)), period_(period) {}
 
-void RequestLog::record(std::uint64_t client, std::int64_t sequence, const std::string& what, wire::ReplyStatus status, double ms) {
-  spdlog::debug("server {}: client {:016x} request {}: {} -> {} in {:.1f} ms", id_, client, sequence, what, wire::to_string(status), ms);
+void RequestLog::record(std::uint64_t client, std::int64_t sequence, const std::string& what, wire::ReplyStatus status,
+                        double ms) {
+  spdlog::debug("server {}: client {:016x} request {}: {} -> {} in {:.1f} ms", id_, client, sequence, what,
+                wire::to_string(status), ms);
   std::lock_guard lock(m_);
   ++served_;
   if (status != wire::ReplyStatus::Ok) ++failed_;
@@ -26,8 +29,9 @@ void RequestLog::summarize_if_due(std::size_t queued) {
     std::nth_element(plan_ms_.begin(), mid, plan_ms_.end());
     p50 = *mid;
   }
-  spdlog::info("server {}: in the last {} s served {}, failed {}, plan time p50 {:.1f} ms over {} plan(s), {} queued", id_,
-               std::chrono::duration_cast<std::chrono::seconds>(now - since_).count(), served_, failed_, p50, plan_ms_.size(), queued);
+  spdlog::info("server {}: in the last {} s served {}, failed {}, plan time p50 {:.1f} ms over {} plan(s), {} queued",
+               id_, std::chrono::duration_cast<std::chrono::seconds>(now - since_).count(), served_, failed_, p50,
+               plan_ms_.size(), queued);
   since_ = now;
   served_ = failed_ = 0;
   plan_ms_.clear();

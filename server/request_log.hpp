@@ -17,7 +17,8 @@ class RequestLog {
  public:
   explicit RequestLog(std::string server_id, std::chrono::seconds period = std::chrono::seconds(60));
   // `what`: "plan narx" or "step session 7"; `ms`: the worker's time on it.
-  void record(std::uint64_t client, std::int64_t sequence, const std::string& what, wire::ReplyStatus status, double ms);
+  void record(std::uint64_t client, std::int64_t sequence, const std::string& what, wire::ReplyStatus status,
+              double ms);
   // The summary line of the period, once it has passed (its counts then start again).
   void summarize_if_due(std::size_t queued);
 

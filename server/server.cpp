@@ -10,11 +10,11 @@
 
 #include "common/version.hpp"
 #include "dispatcher.hpp"
+#include "plant/plant_config.hpp"
 #include "service_manager.hpp"
+#include "surrogate/narx.hpp"
 #include "wire/entity.hpp"
 #include "wire/topics.hpp"
-#include "surrogate/narx.hpp"
-#include "plant/plant_config.hpp"
 
 namespace eyeplant::server {
 
@@ -25,8 +25,9 @@ std::string default_id() {
   return std::string(host) + "-" + std::to_string(getpid());
 }
 
-wire::ServerInfo status_of(const std::string& id, const Endpoint& endpoint, const Dispatcher& dispatcher, const Sessions& sessions,
-                           const Plants& plants, const std::string& plant, const std::string& surrogate, int workers, bool ros2) {
+wire::ServerInfo status_of(const std::string& id, const Endpoint& endpoint, const Dispatcher& dispatcher,
+                           const Sessions& sessions, const Plants& plants, const std::string& plant,
+                           const std::string& surrogate, int workers, bool ros2) {
   wire::ServerInfo s;
   s.id = id;
   s.version = kVersion;
@@ -51,7 +52,8 @@ std::string live_server_with(const ServerOptions& o, const std::string& id, std:
   wire::Topics topics(participant.get());
   wire::Qos q;
   wire::set_status_qos(q.get(), o.lease_ms);
-  const wire::Entity reader(dds_create_reader(participant.get(), topics.status.get(), q.get(), nullptr), "creating a status reader");
+  const wire::Entity reader(dds_create_reader(participant.get(), topics.status.get(), q.get(), nullptr),
+                            "creating a status reader");
   bool live = false;
   for (const auto until = std::chrono::steady_clock::now() + look; !live && std::chrono::steady_clock::now() < until;) {
     wire::take_each<wire::StatusMsg>(reader.get(), [&](const wire::StatusMsg& m, const dds_sample_info_t& info) {
@@ -80,29 +82,36 @@ std::string server_capabilities(bool ros2) {
 void run_server(const ServerOptions& o, const std::atomic<bool>& stop) {
   const std::string id = o.id.empty() ? default_id() : o.id;
   // discovery on loopback takes tens of ms; the look overlaps the plant's loading
-  auto duplicate = std::async(std::launch::async, [&] { return live_server_with(o, id, std::chrono::milliseconds(1000)); });
+  auto duplicate =
+      std::async(std::launch::async, [&] { return live_server_with(o, id, std::chrono::milliseconds(1000)); });
   ServiceManager systemd;
   systemd.status("loading (or training, about a minute) the surrogate of its plant");
-  Plants plants(o.plant_config.empty() ? default_plant_params() : load_plant_config(o.plant_config), o.surrogate,
-                static_cast<std::size_t>(o.max_plants), cancelled_by(SurrogateRecipe::named(o.surrogate_recipe), stop),
-                [](const std::string& s) { spdlog::info("{}", s); }, o.workers);
+  Plants plants(
+      o.plant_config.empty() ? default_plant_params() : load_plant_config(o.plant_config), o.surrogate,
+      static_cast<std::size_t>(o.max_plants), cancelled_by(SurrogateRecipe::named(o.surrogate_recipe), stop),
+      [](const std::string& s) { spdlog::info("{}", s); }, o.workers);
   const PlannerSet& own = *plants.own();
   const std::string plant = plant_hash(own.model().params());
-  const std::string surrogate = surrogate_hash(plants.own()->surrogate());  // loaded (or trained and cached) before announcing
+  const std::string surrogate =
+      surrogate_hash(plants.own()->surrogate());  // loaded (or trained and cached) before announcing
   if (const std::string why = duplicate.get(); !why.empty()) throw std::runtime_error(why);
   Sessions sessions(std::chrono::seconds(o.session_idle_s), static_cast<std::size_t>(o.sessions_per_client));
   Jobs queue(static_cast<std::size_t>(o.queued_per_client));
   Endpoint* reply_to = nullptr;  // set below: a refusal is answered from the endpoint's own threads
-  Endpoint endpoint({o.domain, o.dds_config, o.lease_ms, static_cast<std::size_t>(o.replies_per_client), o.ros2}, id,
-                    [&](PlanJob j) { submit(queue, *reply_to, std::move(j), id); }, [&](StepJob j) { submit(queue, *reply_to, std::move(j), id); });
+  Endpoint endpoint(
+      {o.domain, o.dds_config, o.lease_ms, static_cast<std::size_t>(o.replies_per_client), o.ros2}, id,
+      [&](PlanJob j) { submit(queue, *reply_to, std::move(j), id); },
+      [&](StepJob j) { submit(queue, *reply_to, std::move(j), id); });
   reply_to = &endpoint;
   Dispatcher dispatcher(queue, plants, sessions, endpoint, id, o.workers, std::chrono::seconds(o.log_summary_s),
                         {o.trainings, static_cast<std::size_t>(o.trainings_waiting)});
-  auto status = [&] { return status_of(id, endpoint, dispatcher, sessions, plants, plant, surrogate, o.workers, o.ros2); };
+  auto status = [&] {
+    return status_of(id, endpoint, dispatcher, sessions, plants, plant, surrogate, o.workers, o.ros2);
+  };
 
   endpoint.publish(status());
-  spdlog::info("server {} ready in domain {} (partition {}), {} worker(s), plant {}, surrogate {}", id, o.domain, endpoint.partition(),
-               o.workers, plant, surrogate);
+  spdlog::info("server {} ready in domain {} (partition {}), {} worker(s), plant {}, surrogate {}", id, o.domain,
+               endpoint.partition(), o.workers, plant, surrogate);
   systemd.ready("serving in domain " + std::to_string(o.domain) + " as " + id + ", plant " + plant);
   auto last_upkeep = std::chrono::steady_clock::now();
   while (!stop) {
@@ -113,14 +122,16 @@ void run_server(const ServerOptions& o, const std::atomic<bool>& stop) {
       sessions.expire_idle();
       for (const ClientKey& gone : endpoint.forget_departed()) {
         sessions.forget(gone);
-        if (const std::size_t dropped = queue.drop(gone)) spdlog::info("server {}: dropped {} request(s) of a client that has gone", id, dropped);
+        if (const std::size_t dropped = queue.drop(gone))
+          spdlog::info("server {}: dropped {} request(s) of a client that has gone", id, dropped);
       }
       endpoint.publish(status());
       last_upkeep = std::chrono::steady_clock::now();
     }
   }
   systemd.stopping();
-  spdlog::info("server {} stopping: {} queued request(s) get a shutting-down reply, work in flight finishes", id, dispatcher.queued());
+  spdlog::info("server {} stopping: {} queued request(s) get a shutting-down reply, work in flight finishes", id,
+               dispatcher.queued());
   endpoint.withdraw_status();  // first, so that clients stop sending here while the rest is answered
   dispatcher.stop_taking();    // what is queued and what still comes is answered with shutting_down
   endpoint.stop_listening();

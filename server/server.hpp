@@ -5,24 +5,24 @@
 // it and see it go.
 #pragma once
 
+#include <dds/dds.h>
+
 #include <atomic>
 #include <string>
-
-#include <dds/dds.h>
 
 namespace eyeplant::server {
 
 struct ServerOptions {
-  std::string id;           // default: host-pid
+  std::string id;  // default: host-pid
   dds_domainid_t domain = 42;
-  std::string dds_config;   // Cyclone DDS XML
+  std::string dds_config;  // Cyclone DDS XML
   int workers = 2;
-  std::string plant_config; // plant JSON; default the seeds' plant
-  std::string surrogate;    // model file; default the plant's cached one (trained when absent)
+  std::string plant_config;                  // plant JSON; default the seeds' plant
+  std::string surrogate;                     // model file; default the plant's cached one (trained when absent)
   std::string surrogate_recipe = "default";  // of the surrogates it trains for plants without one (`quick` for tests)
-  int max_plants = 8;       // plants held at once besides its own (the least recently used goes)
-  int trainings = 1;           // surrogate trainings at once for the plants requests name
-  int trainings_waiting = 8;   // plants that may wait for one; a surrogate request for one more is refused
+  int max_plants = 8;                        // plants held at once besides its own (the least recently used goes)
+  int trainings = 1;                         // surrogate trainings at once for the plants requests name
+  int trainings_waiting = 8;  // plants that may wait for one; a surrogate request for one more is refused
   int session_idle_s = 300;
   int lease_ms = 1500;
   // What one client (one DDS participant) may hold at this server at once: requests waiting for a worker,

@@ -26,7 +26,8 @@ void ServiceManager::keep_alive() {
 
 std::chrono::milliseconds ServiceManager::wait_at_most(std::chrono::milliseconds usual) const {
   if (watchdog_.count() == 0) return usual;
-  return std::min(usual, std::max(std::chrono::milliseconds(1), std::chrono::duration_cast<std::chrono::milliseconds>(watchdog_ / 4)));
+  return std::min(usual, std::max(std::chrono::milliseconds(1),
+                                  std::chrono::duration_cast<std::chrono::milliseconds>(watchdog_ / 4)));
 }
 
 void ServiceManager::stopping() const { sd_notify(0, "STOPPING=1\nSTATUS=stopping"); }

@@ -15,7 +15,8 @@ class ServiceManager {
   void status(const std::string& status) const;
   // Pings the watchdog when half its interval has passed since the last ping.
   void keep_alive();
-  // How long the caller's loop may wait between keep_alive() calls (a quarter of the watchdog's interval), at most `usual`.
+  // How long the caller's loop may wait between keep_alive() calls (a quarter of the watchdog's interval), at most
+  // `usual`.
   std::chrono::milliseconds wait_at_most(std::chrono::milliseconds usual) const;
   void stopping() const;
 

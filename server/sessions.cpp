@@ -28,16 +28,19 @@ void Sessions::forget(const ClientKey& client) {
   std::erase_if(sessions_, [&](const auto& kv) { return kv.first.first == client; });
 }
 
-std::shared_ptr<Sessions::Session> Sessions::open(const ClientKey& client, const std::shared_ptr<PlannerSet>& plant, bool surrogate,
-                                                  const Vec3& initial, std::uint64_t& id) {
+std::shared_ptr<Sessions::Session> Sessions::open(const ClientKey& client, const std::shared_ptr<PlannerSet>& plant,
+                                                  bool surrogate, const Vec3& initial, std::uint64_t& id) {
   auto s = std::make_shared<Session>();
   s->plant = plant;
   s->surrogate = surrogate;
   s->state = PlantState::at_rest(initial);
-  if (surrogate) s->narx.emplace((Vec6() << initial, Vec3::Zero()).finished());
-  else s->integrator = make_integrator(plant->model());
+  if (surrogate)
+    s->narx.emplace((Vec6() << initial, Vec3::Zero()).finished());
+  else
+    s->integrator = make_integrator(plant->model());
   std::lock_guard lock(m_);
-  const auto held = std::count_if(sessions_.begin(), sessions_.end(), [&](const auto& kv) { return kv.first.first == client; });
+  const auto held =
+      std::count_if(sessions_.begin(), sessions_.end(), [&](const auto& kv) { return kv.first.first == client; });
   if (static_cast<std::size_t>(held) >= per_client_) return nullptr;
   id = next_id_++;
   sessions_[{client, id}] = s;
@@ -50,8 +53,9 @@ std::shared_ptr<Sessions::Session> Sessions::find(const ClientKey& client, std::
   return it == sessions_.end() ? nullptr : it->second;
 }
 
-StepOutcome Sessions::step(const ClientKey& client, std::uint64_t id, bool surrogate, const Vec3& initial, const std::vector<Vec6>& u,
-                           const std::shared_ptr<PlannerSet>& plant, std::uint64_t noise_seed) {
+StepOutcome Sessions::step(const ClientKey& client, std::uint64_t id, bool surrogate, const Vec3& initial,
+                           const std::vector<Vec6>& u, const std::shared_ptr<PlannerSet>& plant,
+                           std::uint64_t noise_seed) {
   StepOutcome out;
   const RangeParams& ranges = plant->model().params().ranges;
   for (std::size_t k = 0; k < u.size(); ++k)
@@ -68,10 +72,12 @@ StepOutcome Sessions::step(const ClientKey& client, std::uint64_t id, bool surro
       return out;
     }
     if (surrogate) plant->surrogate();  // loaded before the session counts (the dispatcher waits for a training)
-    if ((s = open(client, plant, surrogate, initial, id))) s->noise_seed = noise_seed;
+    if ((s = open(client, plant, surrogate, initial, id)))
+      s->noise_seed = noise_seed;
     else {
       out.status = ReplyStatus::OverLimit;
-      out.message = "this client holds " + std::to_string(per_client_) + " open sessions, the most a client may; reuse one or let one expire (" +
+      out.message = "this client holds " + std::to_string(per_client_) +
+                    " open sessions, the most a client may; reuse one or let one expire (" +
                     std::to_string(idle_.count()) + " s idle)";
       return out;
     }
@@ -89,25 +95,32 @@ StepOutcome Sessions::step(const ClientKey& client, std::uint64_t id, bool surro
     out.message = "session " + std::to_string(id) + " steps the " + (s->surrogate ? "surrogate" : "physics");
     return out;
   }
-  if (s->plant != plant && plant_config_hash(s->plant->model().params()) != plant_config_hash(plant->model().params())) {
+  if (s->plant != plant &&
+      plant_config_hash(s->plant->model().params()) != plant_config_hash(plant->model().params())) {
     out.status = ReplyStatus::InvalidRequest;
-    out.message = "session " + std::to_string(id) + " steps plant " + plant_hash(s->plant->model().params()) + "; a request for it names another";
+    out.message = "session " + std::to_string(id) + " steps plant " + plant_hash(s->plant->model().params()) +
+                  "; a request for it names another";
     return out;
   }
   const MotorNoiseParams& noise = s->plant->model().params().motor_noise;
   if (!noise.on() || u.empty()) {
-    if (surrogate) step_surrogate(*s, u, out);
-    else step_physics(*s, u, out);
+    if (surrogate)
+      step_surrogate(*s, u, out);
+    else
+      step_physics(*s, u, out);
     return out;
   }
   if (!s->noise) {
-    const double step_ms = surrogate ? s->plant->surrogate().step_ms : 1e3 * s->plant->model().params().integrator.sample_time;
+    const double step_ms =
+        surrogate ? s->plant->surrogate().step_ms : 1e3 * s->plant->model().params().integrator.sample_time;
     s->noise.emplace(noise, u.front(), step_ms, s->noise_seed);
   }
   std::vector<Vec6> delivered(u.size());
   for (std::size_t k = 0; k < u.size(); ++k) delivered[k] = s->noise->next(u[k]);
-  if (surrogate) step_surrogate(*s, delivered, out);
-  else step_physics(*s, delivered, out);
+  if (surrogate)
+    step_surrogate(*s, delivered, out);
+  else
+    step_physics(*s, delivered, out);
   return out;
 }
 
@@ -141,8 +154,10 @@ void Sessions::step_surrogate(Session& s, const std::vector<Vec6>& u, StepOutcom
     if (!s.narx->state().allFinite() || !orientation_in_range(ranges, r)) {
       *s.narx = before;  // the session stays where the surrogate was still in range
       out.status = ReplyStatus::OutOfRange;
-      out.message = "the surrogate left the configured range at t = " + std::to_string(static_cast<int>(before.t_ms() + net.step_ms)) + " ms: " +
-                    (s.narx->state().allFinite() ? orientation_range_violation(ranges, r, "the orientation") : "its state is no longer finite");
+      out.message = "the surrogate left the configured range at t = " +
+                    std::to_string(static_cast<int>(before.t_ms() + net.step_ms)) + " ms: " +
+                    (s.narx->state().allFinite() ? orientation_range_violation(ranges, r, "the orientation")
+                                                 : "its state is no longer finite");
       return;
     }
     out.states.push_back(sample(*s.narx));

@@ -42,8 +42,8 @@ class Sessions {
   // surrogate loaded first); an open session steps on the plant it was opened on, which `plant` must be.
   // A plant with motor noise steps the commands as its noisy motors deliver them, around the session's first
   // command, drawn from `noise_seed` (a new session's; the draw continues across the session's requests).
-  StepOutcome step(const ClientKey& client, std::uint64_t session, bool surrogate, const Vec3& initial, const std::vector<Vec6>& u,
-                   const std::shared_ptr<PlannerSet>& plant, std::uint64_t noise_seed = 1);
+  StepOutcome step(const ClientKey& client, std::uint64_t session, bool surrogate, const Vec3& initial,
+                   const std::vector<Vec6>& u, const std::shared_ptr<PlannerSet>& plant, std::uint64_t noise_seed = 1);
   void expire_idle();
   // Ends every session of a participant that has gone.
   void forget(const ClientKey& client);
@@ -58,13 +58,13 @@ class Sessions {
     std::unique_ptr<Integrator> integrator;  // the session's workspace over the shared model (physics sessions)
     std::optional<NarxStepper> narx;         // surrogate sessions
     std::uint64_t noise_seed = 1;
-    std::optional<MotorNoise> noise;         // made at the first command, the resting command it draws around
+    std::optional<MotorNoise> noise;  // made at the first command, the resting command it draws around
     double t_ms = 0.0;
     std::chrono::steady_clock::time_point used;
   };
   // Empty when the participant holds its limit of sessions.
-  std::shared_ptr<Session> open(const ClientKey& client, const std::shared_ptr<PlannerSet>& plant, bool surrogate, const Vec3& initial,
-                                std::uint64_t& id);
+  std::shared_ptr<Session> open(const ClientKey& client, const std::shared_ptr<PlannerSet>& plant, bool surrogate,
+                                const Vec3& initial, std::uint64_t& id);
   std::shared_ptr<Session> find(const ClientKey& client, std::uint64_t id) const;
   void step_physics(Session& s, const std::vector<Vec6>& u, StepOutcome& out);
   void step_surrogate(Session& s, const std::vector<Vec6>& u, StepOutcome& out);

@@ -61,8 +61,9 @@ void Trainings::work() {
     for (int most = most_.load(); now > most && !most_.compare_exchange_weak(most, now);) {
     }
     if (log_)
-      log_("surrogate of plant " + plant_hash(plant->model().params()) + ": " + std::to_string(now) + " training(s) running of at most " +
-           std::to_string(limits_.at_once) + ", " + std::to_string(left) + " plant(s) waiting");
+      log_("surrogate of plant " + plant_hash(plant->model().params()) + ": " + std::to_string(now) +
+           " training(s) running of at most " + std::to_string(limits_.at_once) + ", " + std::to_string(left) +
+           " plant(s) waiting");
     bool cancelled = false;
     try {
       plant->surrogate();

@@ -21,8 +21,8 @@
 namespace eyeplant::server {
 
 struct TrainingLimits {
-  int at_once = 1;           // trainings that run together (each uses the training's own threads too)
-  std::size_t waiting = 8;   // plants queued for a training; more are refused
+  int at_once = 1;          // trainings that run together (each uses the training's own threads too)
+  std::size_t waiting = 8;  // plants queued for a training; more are refused
 };
 
 class Trainings {

@@ -36,6 +36,11 @@ add_test(NAME Layers.IncludesFollowTheLayers
   COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DLAYERS=${CMAKE_BINARY_DIR}/core-layers.txt
           -DFOLDERS=${CMAKE_BINARY_DIR}/folder-uses.txt -P ${CMAKE_CURRENT_SOURCE_DIR}/layers.cmake)
 
+# Every C++ source is as .clang-format lays it out (tests/format.cmake).
+find_program(EYEPLANT_CLANG_FORMAT clang-format)
+add_test(NAME Format.SourcesAreAsClangFormatLaysThemOut
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${EYEPLANT_CLANG_FORMAT} -P ${CMAKE_CURRENT_SOURCE_DIR}/format.cmake)
+
 # The installed tree, an outside project built against it, and the Debian package (tests/package/installed_tree.sh).
 add_test(NAME Package.InstalledTreeOutsideProjectAndDeb
   COMMAND ${PROJECT_SOURCE_DIR}/tests/package/installed_tree.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/package-test)

@@ -19,8 +19,10 @@
 namespace eyeplant::bridge {
 
 const char* const kRecordHeader =
-    "tick,t_ms,mode,cmd_seq,cmd_u_IR,cmd_u_MR,cmd_u_SR,cmd_u_LR,cmd_u_IO,cmd_u_SO,out_u_IR,out_u_MR,out_u_SR,out_u_LR,out_u_IO,out_u_SO,"
-    "state_seq,robot_t_ms,r_x,r_y,r_z,w_x,w_y,w_z,motor_IR,motor_MR,motor_SR,motor_LR,motor_IO,motor_SO,T_IR,T_MR,T_SR,T_LR,T_IO,T_SO,"
+    "tick,t_ms,mode,cmd_seq,cmd_u_IR,cmd_u_MR,cmd_u_SR,cmd_u_LR,cmd_u_IO,cmd_u_SO,out_u_IR,out_u_MR,out_u_SR,out_u_LR,"
+    "out_u_IO,out_u_SO,"
+    "state_seq,robot_t_ms,r_x,r_y,r_z,w_x,w_y,w_z,motor_IR,motor_MR,motor_SR,motor_LR,motor_IO,motor_SO,T_IR,T_MR,T_SR,"
+    "T_LR,T_IO,T_SO,"
     "applied_seq";
 
 namespace {
@@ -31,7 +33,8 @@ void try_realtime() {
   sched_param p{};
   p.sched_priority = 50;
   if (sched_setscheduler(0, SCHED_FIFO, &p) != 0 || mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
-    spdlog::warn("--realtime: SCHED_FIFO or mlockall refused (needs CAP_SYS_NICE / CAP_IPC_LOCK); running at normal priority");
+    spdlog::warn(
+        "--realtime: SCHED_FIFO or mlockall refused (needs CAP_SYS_NICE / CAP_IPC_LOCK); running at normal priority");
 }
 
 class Recorder {
@@ -47,8 +50,8 @@ class Recorder {
     if (f_) std::fclose(f_);
   }
   explicit operator bool() const { return f_ != nullptr; }
-  void row(std::uint64_t tick, double t_ms, RobotMode mode, const wire::MotorCommandMsg* cmd, const Vec6& out, std::uint64_t state_seq,
-           const RobotMeasurement* m) {
+  void row(std::uint64_t tick, double t_ms, RobotMode mode, const wire::MotorCommandMsg* cmd, const Vec6& out,
+           std::uint64_t state_seq, const RobotMeasurement* m) {
     std::fprintf(f_, "%llu,%.3f,%d,", static_cast<unsigned long long>(tick), t_ms, static_cast<int>(mode));
     if (cmd) {
       std::fprintf(f_, "%llu", static_cast<unsigned long long>(cmd->sequence_number));
@@ -94,11 +97,16 @@ class BridgeLoop {
     wire::set_robot_status_qos(status_q.get(), 2000);
     wire::set_robot_control_qos(control_q.get());
     const dds_entity_t p = participant_.get();
-    cmd_reader_ = Entity(dds_create_reader(p, topics_.command.get(), stream.get(), nullptr), "creating the motor-command reader");
-    state_writer_ = Entity(dds_create_writer(p, topics_.state.get(), stream.get(), nullptr), "creating the eye-state writer");
-    status_writer_ = Entity(dds_create_writer(p, topics_.status.get(), status_q.get(), nullptr), "creating the robot-status writer");
-    control_reader_ = Entity(dds_create_reader(p, topics_.control.get(), control_q.get(), nullptr), "creating the robot-control reader");
-    traj_reader_ = Entity(dds_create_reader(p, topics_.trajectory.get(), control_q.get(), nullptr), "creating the trajectory reader");
+    cmd_reader_ =
+        Entity(dds_create_reader(p, topics_.command.get(), stream.get(), nullptr), "creating the motor-command reader");
+    state_writer_ =
+        Entity(dds_create_writer(p, topics_.state.get(), stream.get(), nullptr), "creating the eye-state writer");
+    status_writer_ =
+        Entity(dds_create_writer(p, topics_.status.get(), status_q.get(), nullptr), "creating the robot-status writer");
+    control_reader_ = Entity(dds_create_reader(p, topics_.control.get(), control_q.get(), nullptr),
+                             "creating the robot-control reader");
+    traj_reader_ = Entity(dds_create_reader(p, topics_.trajectory.get(), control_q.get(), nullptr),
+                          "creating the trajectory reader");
     status_.bridge_id = o.id;
     status_.robot = robot_->name();
     status_.u_min = limits_.u_min;
@@ -114,17 +122,18 @@ class BridgeLoop {
     publish_status();
     if (o_.realtime) try_realtime();
     tighten_timer_slack();
-    spdlog::info("bridge {} to the {} robot at {} Hz in domain {}: hold at the pretension of primary position", o_.id, robot_->name(),
-                 o_.rate_hz, o_.domain);
-    const std::uint64_t max_ticks = o_.seconds > 0 ? static_cast<std::uint64_t>(std::llround(o_.seconds * o_.rate_hz)) : 0;
+    spdlog::info("bridge {} to the {} robot at {} Hz in domain {}: hold at the pretension of primary position", o_.id,
+                 robot_->name(), o_.rate_hz, o_.domain);
+    const std::uint64_t max_ticks =
+        o_.seconds > 0 ? static_cast<std::uint64_t>(std::llround(o_.seconds * o_.rate_hz)) : 0;
     start_ = next_ = mono_ns();
     last_state_ = start_;
     last_mode_ = safety_.mode();
     while (!stop && (max_ticks == 0 || c_.ticks < max_ticks)) step();
     park();
     publish_status();
-    spdlog::info("bridge stopped after {} periods: {} commands ({} missed, {} late), {} states, {} overruns", c_.ticks, c_.received, c_.missed,
-                 c_.late, c_.states, c_.overruns);
+    spdlog::info("bridge stopped after {} periods: {} commands ({} missed, {} late), {} states, {} overruns", c_.ticks,
+                 c_.received, c_.missed, c_.late, c_.states, c_.overruns);
   }
 
  private:
@@ -164,40 +173,48 @@ class BridgeLoop {
   }
 
   void take_control() {
-    wire::take_each<wire::RobotControlMsg>(control_reader_.get(), [&](const wire::RobotControlMsg& m, const dds_sample_info_t& info) {
-      if (!info.valid_data) return;
-      switch (wire::robot_control_from(m.command).value_or(wire::RobotControl::EmergencyStop)) {  // unknown: the safe side
-        case wire::RobotControl::EmergencyStop:
-          safety_.emergency_stop();
-          abort_trajectory("emergency stop");
-          break;
-        case wire::RobotControl::Reset: safety_.reset(); break;
-        case wire::RobotControl::Hold:
-          safety_.hold_now();
-          abort_trajectory("hold");
-          break;
-      }
-    });
+    wire::take_each<wire::RobotControlMsg>(control_reader_.get(),
+                                           [&](const wire::RobotControlMsg& m, const dds_sample_info_t& info) {
+                                             if (!info.valid_data) return;
+                                             switch (wire::robot_control_from(m.command).value_or(
+                                                 wire::RobotControl::EmergencyStop)) {  // unknown: the safe side
+                                               case wire::RobotControl::EmergencyStop:
+                                                 safety_.emergency_stop();
+                                                 abort_trajectory("emergency stop");
+                                                 break;
+                                               case wire::RobotControl::Reset:
+                                                 safety_.reset();
+                                                 break;
+                                               case wire::RobotControl::Hold:
+                                                 safety_.hold_now();
+                                                 abort_trajectory("hold");
+                                                 break;
+                                             }
+                                           });
   }
 
   // Why a trajectory cannot be played (it is checked whole before its first point), or empty.
   std::string trajectory_violation(const wire::MotorTrajectory& t) const {
     if (safety_.mode() == RobotMode::Estop) return "the robot is in emergency stop (reset it first)";
     if (std::abs(t.period_ms - limits_.period_ms) > 1e-9)
-      return "its period is " + std::to_string(t.period_ms) + " ms, the bridge's " + std::to_string(limits_.period_ms) + " ms";
+      return "its period is " + std::to_string(t.period_ms) + " ms, the bridge's " + std::to_string(limits_.period_ms) +
+             " ms";
     if (t.points.empty()) return "it has no points";
     if (t.lead_ms < 0 || t.lead_ms >= limits_.hold_timeout_ms)
       return "its lead must be 0 to " + std::to_string(limits_.hold_timeout_ms - 1) + " ms (below the hold timeout)";
     const double step = limits_.max_slew * limits_.period_ms * 1e-3 * (1.0 + 1e-9);
     // a robot that plays it itself takes point 0 as it is: it must be one step from where the motors are
-    if (robot_->plays_trajectories() && t.points[0].allFinite() && (t.points[0] - safety_.output()).cwiseAbs().maxCoeff() > step)
+    if (robot_->plays_trajectories() && t.points[0].allFinite() &&
+        (t.points[0] - safety_.output()).cwiseAbs().maxCoeff() > step)
       return "point 0 is further from the motors' present angles than the slew limit allows in one period";
     for (std::size_t k = 0; k < t.points.size(); ++k) {
       const Vec6& u = t.points[k];
       if (!u.allFinite()) return "point " + std::to_string(k) + " is not finite";
       if (u.minCoeff() < limits_.u_min || u.maxCoeff() > limits_.u_max)
-        return "point " + std::to_string(k) + " leaves the motor range [" + std::to_string(limits_.u_min) + ", " + std::to_string(limits_.u_max) + "] rad";
-      if (k > 0 && (u - t.points[k - 1]).cwiseAbs().maxCoeff() > step) return "point " + std::to_string(k) + " steps faster than the slew limit";
+        return "point " + std::to_string(k) + " leaves the motor range [" + std::to_string(limits_.u_min) + ", " +
+               std::to_string(limits_.u_max) + "] rad";
+      if (k > 0 && (u - t.points[k - 1]).cwiseAbs().maxCoeff() > step)
+        return "point " + std::to_string(k) + " steps faster than the slew limit";
     }
     return {};
   }
@@ -205,32 +222,34 @@ class BridgeLoop {
   // A newer trajectory preempts the current one; one that fails the checks stops it too (the motors keep their
   // last command until the hold timeout brings the hold), and the status says why.
   void take_trajectories(std::int64_t now) {
-    wire::take_each<wire::MotorTrajectoryMsg>(traj_reader_.get(), [&](const wire::MotorTrajectoryMsg& m, const dds_sample_info_t& info) {
-      if (!info.valid_data) return;
-      wire::MotorTrajectory t = wire::motor_trajectory_from(m);
-      traj_id_ = t.id;
-      traj_point_ = 0;
-      if (const std::string why = trajectory_violation(t); !why.empty()) {
-        spdlog::warn("trajectory {} refused: {}", t.id, why);
-        traj_state_ = wire::TrajectoryState::Refused;
-        traj_msg_ = why;
-        control_ = wire::RobotControlSource::Stream;
-        traj_.reset();
-        robot_->stop_trajectory();
-      } else {
-        traj_state_ = wire::TrajectoryState::Waiting;
-        traj_msg_.clear();
-        control_ = wire::RobotControlSource::Trajectory;
-        traj_start_ = now + static_cast<std::int64_t>(t.lead_ms) * 1000000LL;
-        last_seq_ = t.first_sequence + t.points.size() - 1;  // its points use up sequence numbers: no stream gap
-        robot_underruns_before_ = robot_underruns_;
-        if (robot_->plays_trajectories())
-          robot_->start_trajectory({t.first_sequence, t.stamp_ns,
-                                    static_cast<std::uint16_t>(std::ceil(t.lead_ms / limits_.period_ms - 1e-9)), t.points});
-        traj_ = std::move(t);
-      }
-      publish_status();
-    });
+    wire::take_each<wire::MotorTrajectoryMsg>(
+        traj_reader_.get(), [&](const wire::MotorTrajectoryMsg& m, const dds_sample_info_t& info) {
+          if (!info.valid_data) return;
+          wire::MotorTrajectory t = wire::motor_trajectory_from(m);
+          traj_id_ = t.id;
+          traj_point_ = 0;
+          if (const std::string why = trajectory_violation(t); !why.empty()) {
+            spdlog::warn("trajectory {} refused: {}", t.id, why);
+            traj_state_ = wire::TrajectoryState::Refused;
+            traj_msg_ = why;
+            control_ = wire::RobotControlSource::Stream;
+            traj_.reset();
+            robot_->stop_trajectory();
+          } else {
+            traj_state_ = wire::TrajectoryState::Waiting;
+            traj_msg_.clear();
+            control_ = wire::RobotControlSource::Trajectory;
+            traj_start_ = now + static_cast<std::int64_t>(t.lead_ms) * 1000000LL;
+            last_seq_ = t.first_sequence + t.points.size() - 1;  // its points use up sequence numbers: no stream gap
+            robot_underruns_before_ = robot_underruns_;
+            if (robot_->plays_trajectories())
+              robot_->start_trajectory({t.first_sequence, t.stamp_ns,
+                                        static_cast<std::uint16_t>(std::ceil(t.lead_ms / limits_.period_ms - 1e-9)),
+                                        t.points});
+            traj_ = std::move(t);
+          }
+          publish_status();
+        });
   }
 
   void abort_trajectory(const std::string& why) {
@@ -285,7 +304,8 @@ class BridgeLoop {
     }
     if (streamed) ++ignored_;
     if (robot_playing()) return robot_played_command();
-    if (traj_state_ == wire::TrajectoryState::Waiting && tick_ns >= traj_start_) traj_state_ = wire::TrajectoryState::Playing;
+    if (traj_state_ == wire::TrajectoryState::Waiting && tick_ns >= traj_start_)
+      traj_state_ = wire::TrajectoryState::Playing;
     if (traj_state_ == wire::TrajectoryState::Waiting) return false;
     const std::size_t k = traj_state_ == wire::TrajectoryState::Playing ? traj_point_ : traj_->points.size() - 1;
     fresh_u_ = traj_->points[k];
@@ -305,18 +325,21 @@ class BridgeLoop {
   // The newest command (keep last 1): sequence gaps are missed commands.
   bool take_command() {
     bool have = false;
-    wire::take_each<wire::MotorCommandMsg>(cmd_reader_.get(), [&](const wire::MotorCommandMsg& m, const dds_sample_info_t& info) {
-      if (!info.valid_data) return;
-      have = true;
-      ++c_.received;
-      if (info.publication_handle != last_writer_) last_seq_ = 0;  // a new controller: its own sequence
-      last_writer_ = info.publication_handle;
-      if (last_seq_ > 0 && m.sequence_number > last_seq_ + 1) c_.missed += m.sequence_number - last_seq_ - 1;
-      last_seq_ = m.sequence_number;
-      if (wire::now_ns() - m.stamp_ns > 2 * period_ns()) ++c_.late;
-      cmd_ = m;
-      fresh_u_ = wire::motor_command_u(m);
-    });
+    wire::take_each<wire::MotorCommandMsg>(cmd_reader_.get(),
+                                           [&](const wire::MotorCommandMsg& m, const dds_sample_info_t& info) {
+                                             if (!info.valid_data) return;
+                                             have = true;
+                                             ++c_.received;
+                                             if (info.publication_handle != last_writer_)
+                                               last_seq_ = 0;  // a new controller: its own sequence
+                                             last_writer_ = info.publication_handle;
+                                             if (last_seq_ > 0 && m.sequence_number > last_seq_ + 1)
+                                               c_.missed += m.sequence_number - last_seq_ - 1;
+                                             last_seq_ = m.sequence_number;
+                                             if (wire::now_ns() - m.stamp_ns > 2 * period_ns()) ++c_.late;
+                                             cmd_ = m;
+                                             fresh_u_ = wire::motor_command_u(m);
+                                           });
     return have;
   }
 
@@ -335,8 +358,10 @@ class BridgeLoop {
   void exchange(const Vec6& u, std::int64_t now) {
     got_.clear();
     try {
-      if (robot_playing()) robot_->pump();  // the robot plays it: no motor command, which would abort it
-      else robot_->send({u, current_seq_, current_stamp_});
+      if (robot_playing())
+        robot_->pump();  // the robot plays it: no motor command, which would abort it
+      else
+        robot_->send({u, current_seq_, current_stamp_});
       robot_->receive(got_);
     } catch (const std::exception& e) {
       if (fault_ != e.what()) spdlog::error("robot fault: {}", e.what());
@@ -368,7 +393,8 @@ class BridgeLoop {
   void record(double t_ms, bool have_cmd, const Vec6& u) {
     if (got_.empty()) rec_.row(c_.ticks, t_ms, safety_.mode(), have_cmd ? &cmd_ : nullptr, u, 0, nullptr);
     for (std::size_t k = 0; k < got_.size(); ++k)
-      rec_.row(c_.ticks, t_ms, safety_.mode(), k == 0 && have_cmd ? &cmd_ : nullptr, u, state_seq_ - got_.size() + k + 1, &got_[k]);
+      rec_.row(c_.ticks, t_ms, safety_.mode(), k == 0 && have_cmd ? &cmd_ : nullptr, u,
+               state_seq_ - got_.size() + k + 1, &got_[k]);
   }
 
   std::uint64_t status_every() const { return static_cast<std::uint64_t>(std::max(1.0, o_.rate_hz / 10.0)); }
@@ -447,6 +473,8 @@ class BridgeLoop {
 };
 }  // namespace
 
-void run_bridge(const PlantModel& model, const BridgeOptions& o, const std::atomic<bool>& stop) { BridgeLoop(model, o).run(stop); }
+void run_bridge(const PlantModel& model, const BridgeOptions& o, const std::atomic<bool>& stop) {
+  BridgeLoop(model, o).run(stop);
+}
 
 }  // namespace eyeplant::bridge

@@ -17,12 +17,12 @@ struct BridgeOptions {
   std::string id = "bridge";
   std::string robot = "emulated";  // or serial:DEVICE
   double rate_hz = 1000.0;
-  SafetyLimits limits;             // period_ms follows rate_hz
+  SafetyLimits limits;  // period_ms follows rate_hz
   EmulatedRobotOptions emulated;
-  int link_timeout_ms = 100;       // a robot that sends nothing this long is a fault
-  std::string record;              // CSV of every period (empty: none)
-  double seconds = 0.0;            // run this long; 0: until stopped
-  bool realtime = false;           // ask for SCHED_FIFO and locked memory (a warning when refused)
+  int link_timeout_ms = 100;  // a robot that sends nothing this long is a fault
+  std::string record;         // CSV of every period (empty: none)
+  double seconds = 0.0;       // run this long; 0: until stopped
+  bool realtime = false;      // ask for SCHED_FIFO and locked memory (a warning when refused)
   dds_domainid_t domain = 42;
   std::string dds_config;
 };

@@ -13,7 +13,9 @@ Percentiles percentiles(std::vector<double> v) {
   Percentiles p;
   if (v.empty()) return p;
   std::sort(v.begin(), v.end());
-  auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size()))))]; };
+  auto at = [&](double q) {
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(std::floor(q * static_cast<double>(v.size()))))];
+  };
   p.p50 = at(0.5);
   p.p99 = at(0.99);
   p.max = v.back();
@@ -33,7 +35,8 @@ Sample to_sample(const MeasuredState& s, double t_ms) {
 }
 }  // namespace
 
-StreamStats stream_stats(const std::vector<SentCommand>& sent, const std::vector<MeasuredState>& states, double period_us) {
+StreamStats stream_stats(const std::vector<SentCommand>& sent, const std::vector<MeasuredState>& states,
+                         double period_us) {
   StreamStats st;
   st.commands_sent = sent.size();
   if (sent.empty()) return st;
@@ -62,7 +65,8 @@ StreamStats stream_stats(const std::vector<SentCommand>& sent, const std::vector
 }
 
 RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const Plan& plan, int settle_ms, Delivery delivery) {
-  if (!plan.ok() || plan.commands.empty()) throw std::invalid_argument("run_on_robot: the plan failed; there is nothing to execute");
+  if (!plan.ok() || plan.commands.empty())
+    throw std::invalid_argument("run_on_robot: the plan failed; there is nothing to execute");
   robot.take_states();  // what came before is not this run's
   const std::vector<Vec6> settle(static_cast<std::size_t>(std::max(1, settle_ms)), plan.rest_start);
   std::vector<SentCommand> sent;
@@ -74,9 +78,11 @@ RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const Plan& pl
     points.insert(points.end(), plan.commands.begin(), plan.commands.end());
     sent = robot.send_trajectory(points);
     sent.erase(sent.begin(), sent.begin() + static_cast<std::ptrdiff_t>(settle.size()));
-    const wire::RobotStatusInfo st = robot.wait_for_trajectory(std::chrono::milliseconds(static_cast<long>(points.size()) + 5000));
+    const wire::RobotStatusInfo st =
+        robot.wait_for_trajectory(std::chrono::milliseconds(static_cast<long>(points.size()) + 5000));
     if (st.trajectory_state != wire::TrajectoryState::Done)
-      throw std::runtime_error(std::string("the bridge ") + wire::trajectory_state_name(st.trajectory_state) + " the trajectory: " + st.trajectory_message);
+      throw std::runtime_error(std::string("the bridge ") + wire::trajectory_state_name(st.trajectory_state) +
+                               " the trajectory: " + st.trajectory_message);
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(30));  // the last states on their way
   const std::vector<MeasuredState> states = robot.take_states();
@@ -91,8 +97,9 @@ RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const Plan& pl
     if (states[k].command_sequence == last) end = k + 1;
   }
   if (begin == none || end == none)
-    throw std::runtime_error("of " + std::to_string(states.size()) + " robot states received, none shows the plan's commands " +
-                             std::to_string(first) + ".." + std::to_string(last) + " applied (is the bridge in hold or emergency stop?)");
+    throw std::runtime_error("of " + std::to_string(states.size()) +
+                             " robot states received, none shows the plan's commands " + std::to_string(first) + ".." +
+                             std::to_string(last) + " applied (is the bridge in hold or emergency stop?)");
   const std::size_t from = begin > 0 ? begin - 1 : begin;
   // one sample per robot period, by the states' sequence numbers: a state lost on the way here is filled in
   // between its neighbours (and counted in states_missed), so that the samples stay 1 ms apart
@@ -100,7 +107,8 @@ RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const Plan& pl
   for (std::size_t k = from; k < end; ++k) {
     if (k > from)
       for (std::uint64_t gap = states[k - 1].sequence + 1; gap < states[k].sequence; ++gap) {
-        const double a = static_cast<double>(gap - states[k - 1].sequence) / static_cast<double>(states[k].sequence - states[k - 1].sequence);
+        const double a = static_cast<double>(gap - states[k - 1].sequence) /
+                         static_cast<double>(states[k].sequence - states[k - 1].sequence);
         MeasuredState mid = states[k - 1];
         mid.r = (1.0 - a) * states[k - 1].r + a * states[k].r;
         mid.w = (1.0 - a) * states[k - 1].w + a * states[k].w;

@@ -3,9 +3,9 @@
 // physics run is (planners/execution.hpp), beside what went missing and how long commands took.
 #pragma once
 
-#include "bridge/robot_stream.hpp"
-
 #include <string>
+
+#include "bridge/robot_stream.hpp"
 #include "planners/saccade.hpp"
 
 namespace eyeplant::bridge {
@@ -15,7 +15,8 @@ struct Percentiles {
   double p50 = 0.0, p99 = 0.0, max = 0.0;
 };
 struct StreamStats {
-  std::string delivery = "stream";  // or "trajectory": then the latencies are left at zero (the bridge times each point)
+  std::string delivery =
+      "stream";  // or "trajectory": then the latencies are left at zero (the bridge times each point)
   std::size_t commands_sent = 0;
   std::size_t commands_missed = 0;  // commands no state shows the robot applied
   std::size_t states_missed = 0;    // gaps in the state sequence
@@ -24,14 +25,15 @@ struct StreamStats {
   Percentiles send_jitter_us;       // our command clock: sent - scheduled
   Percentiles bridge_jitter_us;     // the bridge's clock: |interval between consecutive states - period|
 };
-StreamStats stream_stats(const std::vector<SentCommand>& sent, const std::vector<MeasuredState>& states, double period_us = 1000.0);
+StreamStats stream_stats(const std::vector<SentCommand>& sent, const std::vector<MeasuredState>& states,
+                         double period_us = 1000.0);
 
 struct RobotRun {
   // The measured run: one sample per robot period from the first plan command on, t = 0 at its onset, measured as
   // the physics run is (planners/execution.hpp), with the motor angles the robot reported over each period.
   Execution execution;
-  double start_error_deg = 0.0;    // where the robot was when the plan began, against the plan's start
-  StreamStats stream;              // of the plan's commands
+  double start_error_deg = 0.0;  // where the robot was when the plan began, against the plan's start
+  StreamStats stream;            // of the plan's commands
 };
 
 // How the commands reach the robot: one trajectory the bridge plays on its own clock (the default), or the 1 kHz
@@ -40,6 +42,7 @@ enum class Delivery { Trajectory, Stream };
 
 // `plan` must be ok; `settle_ms` of the start pretension come first. Throws with the bridge's sentence when it
 // refuses or aborts the trajectory.
-RobotRun run_on_robot(RobotStream& robot, const PlanRequest& request, const Plan& plan, int settle_ms, Delivery delivery = Delivery::Trajectory);
+RobotRun run_on_robot(RobotStream& robot, const PlanRequest& request, const Plan& plan, int settle_ms,
+                      Delivery delivery = Delivery::Trajectory);
 
 }  // namespace eyeplant::bridge

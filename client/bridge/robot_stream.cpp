@@ -24,11 +24,16 @@ RobotStream::RobotStream(dds_domainid_t domain, const std::string& dds_config)
   wire::set_robot_status_qos(status_q.get(), 2000);
   wire::set_robot_control_qos(control_q.get());
   const dds_entity_t p = participant_.get();
-  cmd_writer_ = Entity(dds_create_writer(p, topics_.command.get(), stream.get(), nullptr), "creating the motor-command writer");
-  state_reader_ = Entity(dds_create_reader(p, topics_.state.get(), stream.get(), nullptr), "creating the eye-state reader");
-  status_reader_ = Entity(dds_create_reader(p, topics_.status.get(), status_q.get(), nullptr), "creating the robot-status reader");
-  control_writer_ = Entity(dds_create_writer(p, topics_.control.get(), control_q.get(), nullptr), "creating the robot-control writer");
-  traj_writer_ = Entity(dds_create_writer(p, topics_.trajectory.get(), control_q.get(), nullptr), "creating the trajectory writer");
+  cmd_writer_ =
+      Entity(dds_create_writer(p, topics_.command.get(), stream.get(), nullptr), "creating the motor-command writer");
+  state_reader_ =
+      Entity(dds_create_reader(p, topics_.state.get(), stream.get(), nullptr), "creating the eye-state reader");
+  status_reader_ =
+      Entity(dds_create_reader(p, topics_.status.get(), status_q.get(), nullptr), "creating the robot-status reader");
+  control_writer_ = Entity(dds_create_writer(p, topics_.control.get(), control_q.get(), nullptr),
+                           "creating the robot-control writer");
+  traj_writer_ = Entity(dds_create_writer(p, topics_.trajectory.get(), control_q.get(), nullptr),
+                        "creating the trajectory writer");
   waitset_ = Entity(dds_create_waitset(p), "creating a waitset");
   guard_ = Entity(dds_create_guardcondition(p), "creating a guard condition");
   read_cond_ = Entity(dds_create_readcondition(state_reader_.get(), DDS_ANY_STATE), "creating a read condition");
@@ -46,15 +51,16 @@ RobotStream::~RobotStream() {
 void RobotStream::receive_loop() {
   while (!stop_) {
     dds_waitset_wait(waitset_.get(), nullptr, 0, DDS_MSECS(100));
-    wire::take_each<wire::EyeStateMsg>(state_reader_.get(), [&](const wire::EyeStateMsg& m, const dds_sample_info_t& info) {
-      if (!info.valid_data) return;
-      MeasuredState s;
-      static_cast<wire::EyeState&>(s) = wire::eye_state_from(m);
-      s.received_ns = wire::now_ns();
-      std::lock_guard lock(mu_);
-      states_.push_back(s);
-      recent_stamps_[recent_count_++ % recent_stamps_.size()] = s.stamp_ns;
-    });
+    wire::take_each<wire::EyeStateMsg>(state_reader_.get(),
+                                       [&](const wire::EyeStateMsg& m, const dds_sample_info_t& info) {
+                                         if (!info.valid_data) return;
+                                         MeasuredState s;
+                                         static_cast<wire::EyeState&>(s) = wire::eye_state_from(m);
+                                         s.received_ns = wire::now_ns();
+                                         std::lock_guard lock(mu_);
+                                         states_.push_back(s);
+                                         recent_stamps_[recent_count_++ % recent_stamps_.size()] = s.stamp_ns;
+                                       });
   }
 }
 
@@ -79,7 +85,8 @@ wire::RobotStatusInfo RobotStream::wait_for_bridge(std::chrono::milliseconds tim
   }
 }
 
-std::vector<SentCommand> RobotStream::send_trajectory(std::span<const Vec6> points, std::chrono::milliseconds lead, double period_ms) {
+std::vector<SentCommand> RobotStream::send_trajectory(std::span<const Vec6> points, std::chrono::milliseconds lead,
+                                                      double period_ms) {
   wire::MotorTrajectory t;
   t.id = next_trajectory_++;
   t.first_sequence = next_sequence_;

@@ -45,13 +45,15 @@ class RobotStream {
   // states are arriving, the clock is phase-locked to its periods: each command goes out half a period after
   // the bridge's tick, as far as can be from the instant the bridge takes the newest command, so that clock
   // jitter on either side does not put two commands (one lost) or none into one period.
-  std::vector<SentCommand> stream(std::span<const Vec6> u, std::chrono::microseconds period = std::chrono::microseconds(1000));
+  std::vector<SentCommand> stream(std::span<const Vec6> u,
+                                  std::chrono::microseconds period = std::chrono::microseconds(1000));
   void control(wire::RobotControl command);
 
   // Sends `points` as one trajectory for the bridge to play on its own clock, its first point `lead` after the
   // bridge receives it; returns its points as the commands they are reported under (sequence numbers continue the
   // stream's). wait_for_trajectory: the status once the last one sent is done, aborted or refused.
-  std::vector<SentCommand> send_trajectory(std::span<const Vec6> points, std::chrono::milliseconds lead = std::chrono::milliseconds(20),
+  std::vector<SentCommand> send_trajectory(std::span<const Vec6> points,
+                                           std::chrono::milliseconds lead = std::chrono::milliseconds(20),
                                            double period_ms = 1.0);
   wire::RobotStatusInfo wait_for_trajectory(std::chrono::milliseconds timeout);
 

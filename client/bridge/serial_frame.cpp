@@ -122,7 +122,8 @@ int FrameParser::try_frame() {
   const std::uint8_t type = buf_[3];
   const bool chunk = type == kChunkFrame && length > 5 + kChunkHeader && (length - 5 - kChunkHeader) % 24 == 0 &&
                      (length - 5 - kChunkHeader) / 24 <= kChunkPoints;
-  const bool fits = (type == kCommandFrame && length == 5 + kCommandPayload) || (type == kStateFrame && length == 5 + kStatePayload) ||
+  const bool fits = (type == kCommandFrame && length == 5 + kCommandPayload) ||
+                    (type == kStateFrame && length == 5 + kStatePayload) ||
                     (type == kReportFrame && length == 5 + kReportPayload) || chunk;
   if (!fits) {
     ++counters_.bad_length;

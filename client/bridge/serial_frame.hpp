@@ -89,9 +89,9 @@ std::size_t encode(const ChunkFrame& f, FrameBytes& out);  // n must be 1..kChun
 std::size_t encode(const ReportFrame& f, FrameBytes& out);
 
 struct ParserCounters {
-  std::uint64_t frames = 0;        // accepted
+  std::uint64_t frames = 0;  // accepted
   std::uint64_t bad_crc = 0;
-  std::uint64_t bad_length = 0;    // a length that does not fit the type, or an unknown type
+  std::uint64_t bad_length = 0;     // a length that does not fit the type, or an unknown type
   std::uint64_t skipped_bytes = 0;  // bytes outside any frame
   std::uint64_t rejected() const { return bad_crc + bad_length; }
 };
@@ -101,10 +101,12 @@ class FrameParser {
  public:
   // Feeds bytes; calls on_command, on_state, on_chunk or on_report for each whole, valid frame of its type.
   template <class OnCommand, class OnState, class OnChunk, class OnReport>
-  void feed(std::span<const std::uint8_t> bytes, OnCommand&& on_command, OnState&& on_state, OnChunk&& on_chunk, OnReport&& on_report);
+  void feed(std::span<const std::uint8_t> bytes, OnCommand&& on_command, OnState&& on_state, OnChunk&& on_chunk,
+            OnReport&& on_report);
   template <class OnCommand, class OnState>
   void feed(std::span<const std::uint8_t> bytes, OnCommand&& on_command, OnState&& on_state) {
-    feed(bytes, on_command, on_state, [](const ChunkFrame&) {}, [](const ReportFrame&) {});
+    feed(
+        bytes, on_command, on_state, [](const ChunkFrame&) {}, [](const ReportFrame&) {});
   }
   const ParserCounters& counters() const { return counters_; }
 
@@ -125,8 +127,8 @@ class FrameParser {
 };
 
 template <class OnCommand, class OnState, class OnChunk, class OnReport>
-void FrameParser::feed(std::span<const std::uint8_t> bytes, OnCommand&& on_command, OnState&& on_state, OnChunk&& on_chunk,
-                       OnReport&& on_report) {
+void FrameParser::feed(std::span<const std::uint8_t> bytes, OnCommand&& on_command, OnState&& on_state,
+                       OnChunk&& on_chunk, OnReport&& on_report) {
   // the buffer holds more than the longest frame, so a full buffer always decides its first frame
   for (std::size_t i = 0;;) {
     const std::size_t n = std::min(bytes.size() - i, buf_.size() - len_);
@@ -135,10 +137,14 @@ void FrameParser::feed(std::span<const std::uint8_t> bytes, OnCommand&& on_comma
     i += n;
     for (int r; len_ > 0 && (r = try_frame()) != 0;) {
       if (r < 0) continue;
-      if (decoded_ == kCommandFrame) on_command(static_cast<const CommandFrame&>(cmd_));
-      else if (decoded_ == kStateFrame) on_state(static_cast<const StateFrame&>(state_));
-      else if (decoded_ == kChunkFrame) on_chunk(static_cast<const ChunkFrame&>(chunk_));
-      else on_report(static_cast<const ReportFrame&>(report_));
+      if (decoded_ == kCommandFrame)
+        on_command(static_cast<const CommandFrame&>(cmd_));
+      else if (decoded_ == kStateFrame)
+        on_state(static_cast<const StateFrame&>(state_));
+      else if (decoded_ == kChunkFrame)
+        on_chunk(static_cast<const ChunkFrame&>(chunk_));
+      else
+        on_report(static_cast<const ReportFrame&>(report_));
     }
     if (i == bytes.size()) break;
   }

@@ -25,7 +25,8 @@ void make_raw(int fd, int baud, const std::string& what) {
   cfsetospeed(&t, speed);
   if (tcsetattr(fd, TCSANOW, &t) != 0) throw std::runtime_error("cannot set " + what + " raw: " + std::strerror(errno));
   const int flags = fcntl(fd, F_GETFL);
-  if (flags < 0 || fcntl(fd, F_SETFL, flags | O_NONBLOCK) != 0) throw std::runtime_error("cannot make " + what + " non-blocking");
+  if (flags < 0 || fcntl(fd, F_SETFL, flags | O_NONBLOCK) != 0)
+    throw std::runtime_error("cannot make " + what + " non-blocking");
 }
 }  // namespace
 
@@ -71,13 +72,15 @@ bool SerialPort::write_all(std::span<const std::uint8_t> bytes) {
 std::size_t SerialPort::read_some(std::span<std::uint8_t> out) {
   const ssize_t n = ::read(fd_, out.data(), out.size());
   if (n > 0) return static_cast<std::size_t>(n);
-  if (n < 0 && errno != EAGAIN && errno != EINTR) throw std::runtime_error(std::string("the serial line failed: ") + std::strerror(errno));
+  if (n < 0 && errno != EAGAIN && errno != EINTR)
+    throw std::runtime_error(std::string("the serial line failed: ") + std::strerror(errno));
   return 0;
 }
 
 PtyPair open_pty() {
   const int m = posix_openpt(O_RDWR | O_NOCTTY | O_CLOEXEC);
-  if (m < 0 || grantpt(m) != 0 || unlockpt(m) != 0) throw std::runtime_error(std::string("cannot open a pseudo-terminal: ") + std::strerror(errno));
+  if (m < 0 || grantpt(m) != 0 || unlockpt(m) != 0)
+    throw std::runtime_error(std::string("cannot open a pseudo-terminal: ") + std::strerror(errno));
   char name[128];
   if (ptsname_r(m, name, sizeof name) != 0) throw std::runtime_error("cannot name the pseudo-terminal's slave");
   return {m, name};

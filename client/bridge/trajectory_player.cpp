@@ -15,7 +15,8 @@ void TrajectoryPlayer::take(const ChunkFrame& c) {
     ++totals_.trajectories;
   }
   // in order, of the trajectory waiting or playing, within its length and the buffer's room; else dropped
-  if (c.id != id_ || !active() || c.first_point != received_ || received_ + c.n > total_ || received_ + c.n > played_ + ring_.size()) {
+  if (c.id != id_ || !active() || c.first_point != received_ || received_ + c.n > total_ ||
+      received_ + c.n > played_ + ring_.size()) {
     ++totals_.chunks_dropped;
     return;
   }

@@ -19,12 +19,14 @@ void EmulatedTransport::receive(std::vector<RobotMeasurement>& out) {
   has_pending_ = false;
 }
 
-SerialTransport::SerialTransport(const std::string& device) : device_(device), port_(std::make_unique<SerialPort>(device)) {}
+SerialTransport::SerialTransport(const std::string& device)
+    : device_(device), port_(std::make_unique<SerialPort>(device)) {}
 
 SerialPort& SerialTransport::line() {
   if (!port_) {
     const auto now = std::chrono::steady_clock::now();
-    if (now < next_attempt_) throw std::runtime_error("the serial line " + device_ + " is down (reopening it every 0.5 s)");
+    if (now < next_attempt_)
+      throw std::runtime_error("the serial line " + device_ + " is down (reopening it every 0.5 s)");
     next_attempt_ = now + std::chrono::milliseconds(500);
     port_ = std::make_unique<SerialPort>(device_);  // throws while the device is not there
     rejected_before_ += parser_.counters().rejected();
@@ -63,13 +65,16 @@ void SerialTransport::start_trajectory(RobotTrajectory t) {
 
 void SerialTransport::pump() {
   if (!traj_) return;
-  // the robot has received nothing more for kStallPeriods periods while more was sent: lost on the line, from there again
-  const bool stalled = progress_.known && progress_.received == received_at_last_pump_ && progress_.received < next_point_;
+  // the robot has received nothing more for kStallPeriods periods while more was sent: lost on the line, from there
+  // again
+  const bool stalled =
+      progress_.known && progress_.received == received_at_last_pump_ && progress_.received < next_point_;
   stalls_ = stalled ? stalls_ + 1 : 0;
   received_at_last_pump_ = progress_.received;
   if (stalls_ >= kStallPeriods) next_point_ = progress_.received, stalls_ = 0;
   const auto total = static_cast<std::uint32_t>(traj_->points.size());
-  const std::uint32_t room = std::min<std::uint32_t>(total, progress_.played + static_cast<std::uint32_t>(kTrajectoryBuffer));
+  const std::uint32_t room =
+      std::min<std::uint32_t>(total, progress_.played + static_cast<std::uint32_t>(kTrajectoryBuffer));
   for (std::size_t c = 0; c < kChunksPerPeriod && next_point_ < room; ++c) {
     ChunkFrame f;
     f.sequence = ++frame_sequence_;
@@ -103,29 +108,30 @@ void SerialTransport::receive(std::vector<RobotMeasurement>& out) {
       throw;
     }
     if (n == 0) break;
-    parser_.feed(std::span<const std::uint8_t>(buf.data(), n), [](const CommandFrame&) {},
-                 [&](const StateFrame& s) {
-                   RobotMeasurement m;
-                   m.t_ms = s.time_us * 1e-3;
-                   m.r = s.r;
-                   m.w = s.w;
-                   m.motor = s.motor;
-                   m.tension = s.tension;
-                   m.has_tension = s.tension.allFinite();
-                   // widen the 32-bit sequence next to the newest one sent
-                   const std::uint64_t high = last_command_sequence_ & ~0xFFFFFFFFull;
-                   std::uint64_t seq = high | s.command_sequence;
-                   if (seq > last_command_sequence_ && high > 0) seq -= 0x100000000ull;
-                   m.command_sequence = s.command_sequence == 0 ? 0 : seq;
-                   m.command_stamp_ns = m.command_sequence ? stamps_[m.command_sequence % stamps_.size()] : 0;
-                   out.push_back(m);
-                 },
-                 [](const ChunkFrame&) {}, [&](const ReportFrame& r) { take_report(r); });
+    parser_.feed(
+        std::span<const std::uint8_t>(buf.data(), n), [](const CommandFrame&) {},
+        [&](const StateFrame& s) {
+          RobotMeasurement m;
+          m.t_ms = s.time_us * 1e-3;
+          m.r = s.r;
+          m.w = s.w;
+          m.motor = s.motor;
+          m.tension = s.tension;
+          m.has_tension = s.tension.allFinite();
+          // widen the 32-bit sequence next to the newest one sent
+          const std::uint64_t high = last_command_sequence_ & ~0xFFFFFFFFull;
+          std::uint64_t seq = high | s.command_sequence;
+          if (seq > last_command_sequence_ && high > 0) seq -= 0x100000000ull;
+          m.command_sequence = s.command_sequence == 0 ? 0 : seq;
+          m.command_stamp_ns = m.command_sequence ? stamps_[m.command_sequence % stamps_.size()] : 0;
+          out.push_back(m);
+        },
+        [](const ChunkFrame&) {}, [&](const ReportFrame& r) { take_report(r); });
   }
 }
 
-std::unique_ptr<RobotTransport> make_transport(const std::string& robot, const PlantModel& model, const EmulatedRobotOptions& o,
-                                               const Vec6& hold) {
+std::unique_ptr<RobotTransport> make_transport(const std::string& robot, const PlantModel& model,
+                                               const EmulatedRobotOptions& o, const Vec6& hold) {
   if (robot == "emulated") return std::make_unique<EmulatedTransport>(model, o, hold);
   if (robot.rfind("serial:", 0) == 0 && robot.size() > 7) return std::make_unique<SerialTransport>(robot.substr(7));
   throw std::invalid_argument("--robot must be 'emulated' or 'serial:DEVICE', not '" + robot + "'");

@@ -74,8 +74,8 @@ class SerialTransport : public RobotTransport {
   bool plays_trajectories() const override { return true; }
   void start_trajectory(RobotTrajectory t) override;
   // Sends the next chunks, at most kChunksPerPeriod, as far as the robot's buffer has room by its last report; when the
-  // robot has received nothing more for kStallPeriods periods while more was sent (a chunk lost on the line), from there
-  // again (the robot drops what does not follow what it has).
+  // robot has received nothing more for kStallPeriods periods while more was sent (a chunk lost on the line), from
+  // there again (the robot drops what does not follow what it has).
   void pump() override;
   void stop_trajectory() override { traj_.reset(); }
   TrajectoryProgress progress() const override { return progress_; }
@@ -101,7 +101,7 @@ class SerialTransport : public RobotTransport {
 };
 
 // "emulated" or "serial:DEVICE".
-std::unique_ptr<RobotTransport> make_transport(const std::string& robot, const PlantModel& model, const EmulatedRobotOptions& o,
-                                               const Vec6& hold);
+std::unique_ptr<RobotTransport> make_transport(const std::string& robot, const PlantModel& model,
+                                               const EmulatedRobotOptions& o, const Vec6& hold);
 
 }  // namespace eyeplant::bridge

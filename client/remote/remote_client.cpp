@@ -19,15 +19,17 @@ struct RemoteClient::Link {
   bool alive = true;
   dds_instance_handle_t status_writer = 0;  // the server's incarnation: a restart under the same id changes it
   Entity publisher, subscriber, plan_writer, plan_reader, step_writer, step_reader, plan_cond, step_cond;
-  wire::ServerInfo info;           // what it last said of itself
-  std::set<std::int64_t> pending;  // request sequence numbers sent here and not answered
-  std::size_t cap = std::numeric_limits<std::size_t>::max();  // the most it takes at once from this client, once it has said so (over_limit)
+  wire::ServerInfo info;                                      // what it last said of itself
+  std::set<std::int64_t> pending;                             // request sequence numbers sent here and not answered
+  std::size_t cap = std::numeric_limits<std::size_t>::max();  // the most it takes at once from this client, once it has
+                                                              // said so (over_limit)
 };
 
 namespace {
 std::uint64_t random_id() {
   std::random_device rd;
-  return (static_cast<std::uint64_t>(rd()) << 32) ^ rd() ^ static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
+  return (static_cast<std::uint64_t>(rd()) << 32) ^ rd() ^
+         static_cast<std::uint64_t>(std::chrono::steady_clock::now().time_since_epoch().count());
 }
 
 }  // namespace
@@ -37,7 +39,8 @@ RemoteClient::RemoteClient(const RemoteOptions& o) : opt_(o), client_id_(random_
   topics_ = std::make_unique<Topics>(participant_->get());
   Qos q;
   set_status_qos(q.get(), 1500);
-  status_reader_ = Entity(dds_create_reader(participant_->get(), topics_->status.get(), q.get(), nullptr), "creating the status reader");
+  status_reader_ = Entity(dds_create_reader(participant_->get(), topics_->status.get(), q.get(), nullptr),
+                          "creating the status reader");
   waitset_ = Entity(dds_create_waitset(participant_->get()), "creating a waitset");
   step_waitset_ = Entity(dds_create_waitset(participant_->get()), "creating a waitset");
 }
@@ -71,7 +74,8 @@ void RemoteClient::poll_status() {
   });
 }
 
-std::unique_ptr<RemoteClient::Link> RemoteClient::open_link(const std::string& id, dds_instance_handle_t status_writer) {
+std::unique_ptr<RemoteClient::Link> RemoteClient::open_link(const std::string& id,
+                                                            dds_instance_handle_t status_writer) {
   auto l = std::make_unique<Link>();
   l->id = id;
   const std::string part = server_partition(id);
@@ -81,10 +85,14 @@ std::unique_ptr<RemoteClient::Link> RemoteClient::open_link(const std::string& i
   l->subscriber = make_subscriber(participant_->get(), reply_partition(id, me));  // the server writes our replies there
   Qos rpc;
   set_rpc_qos(rpc.get());
-  l->plan_writer = Entity(dds_create_writer(l->publisher.get(), topics_->plan_request.get(), rpc.get(), nullptr), "creating a plan request writer");
-  l->plan_reader = Entity(dds_create_reader(l->subscriber.get(), topics_->plan_reply.get(), rpc.get(), nullptr), "creating a plan reply reader");
-  l->step_writer = Entity(dds_create_writer(l->publisher.get(), topics_->step_request.get(), rpc.get(), nullptr), "creating a step request writer");
-  l->step_reader = Entity(dds_create_reader(l->subscriber.get(), topics_->step_reply.get(), rpc.get(), nullptr), "creating a step reply reader");
+  l->plan_writer = Entity(dds_create_writer(l->publisher.get(), topics_->plan_request.get(), rpc.get(), nullptr),
+                          "creating a plan request writer");
+  l->plan_reader = Entity(dds_create_reader(l->subscriber.get(), topics_->plan_reply.get(), rpc.get(), nullptr),
+                          "creating a plan reply reader");
+  l->step_writer = Entity(dds_create_writer(l->publisher.get(), topics_->step_request.get(), rpc.get(), nullptr),
+                          "creating a step request writer");
+  l->step_reader = Entity(dds_create_reader(l->subscriber.get(), topics_->step_reply.get(), rpc.get(), nullptr),
+                          "creating a step reply reader");
   l->plan_cond = Entity(dds_create_readcondition(l->plan_reader.get(), DDS_ANY_STATE), "creating a read condition");
   check(dds_waitset_attach(waitset_.get(), l->plan_cond.get(), 0), "attaching to the waitset");
   l->step_cond = Entity(dds_create_readcondition(l->step_reader.get(), DDS_ANY_STATE), "creating a read condition");
@@ -115,8 +123,8 @@ void RemoteClient::wait_for_servers(std::size_t count) {
     if (std::chrono::steady_clock::now() > until) {
       char waited[32];
       std::snprintf(waited, sizeof waited, "%g s", static_cast<double>(opt_.discovery_timeout.count()) / 1000.0);
-      throw std::runtime_error("no eyeplant server answered in domain " + std::to_string(opt_.domain) + " within " + waited +
-                               " (is eyeplant-server running with the same --domain and --dds-config?)");
+      throw std::runtime_error("no eyeplant server answered in domain " + std::to_string(opt_.domain) + " within " +
+                               waited + " (is eyeplant-server running with the same --domain and --dds-config?)");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
@@ -135,7 +143,8 @@ RemoteClient::Link* RemoteClient::pick_server(const std::string& plant_hash) {
   for (auto& [id, l] : links_) {
     if (!usable(*l) || l->pending.size() >= l->cap) continue;
     const int r = rank(*l);
-    if (!best || r > best_rank || (r == best_rank && l->pending.size() < best->pending.size())) best = l.get(), best_rank = r;
+    if (!best || r > best_rank || (r == best_rank && l->pending.size() < best->pending.size()))
+      best = l.get(), best_rank = r;
   }
   return best;
 }
@@ -148,8 +157,10 @@ std::optional<wire::ServerInfo> RemoteClient::server_info(const std::string& ser
 }
 
 void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std::string& planner, int in_flight,
-                            const std::function<void(const RemotePlan&)>& on_reply, const std::set<std::size_t>& skip_in, const std::string& plant) {
-  for (const PlanRequest& r : requests) plan_request_msg({{}, planner, r, plant, {}});  // every bound checked before anything is sent
+                            const std::function<void(const RemotePlan&)>& on_reply,
+                            const std::set<std::size_t>& skip_in, const std::string& plant) {
+  for (const PlanRequest& r : requests)
+    plan_request_msg({{}, planner, r, plant, {}});  // every bound checked before anything is sent
   // the plant is checked before anything is sent; only a surrogate's plans care where its surrogate is
   const std::string prefer = plant.empty() ? "" : plant_hash(plant_params_from_json(nlohmann::json::parse(plant)));
   const std::string route = needs_surrogate(planner) ? prefer : "";
@@ -169,7 +180,8 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
     for (const std::string& id : restarted_) {
       Link& l = *links_[id];
       for (std::int64_t s : l.pending) waiting.push_front(seq_of_index_rev[s]);
-      if (!l.pending.empty()) spdlog::warn("re-sending {} request(s) pending on restarted server {}", l.pending.size(), id);
+      if (!l.pending.empty())
+        spdlog::warn("re-sending {} request(s) pending on restarted server {}", l.pending.size(), id);
       outstanding -= l.pending.size();
       l.pending.clear();
       l.alive = true;
@@ -225,7 +237,8 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
     }
     if (std::chrono::steady_clock::now() - last_progress > opt_.request_timeout)
       throw std::runtime_error("no reply for " + std::to_string(opt_.request_timeout.count() / 1000) + " s; " +
-                               std::to_string(requests.size() - answered.size() - skip.size()) + " request(s) unanswered");
+                               std::to_string(requests.size() - answered.size() - skip.size()) +
+                               " request(s) unanswered");
     if (outstanding == 0 && !waiting.empty() && !pick_server()) {
       // every server is gone: wait for one to come (back)
       wait_for_servers(1);
@@ -236,7 +249,8 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
 
 StepAnswer RemoteClient::step(const std::string& server_id, std::uint64_t session, bool surrogate, const Vec3& initial,
                               const std::vector<Vec6>& commands, const std::string& plant) {
-  const StepRequestOut out = step_request_msg({{client_id_, next_sequence_++}, session, surrogate, initial, commands, plant});
+  const StepRequestOut out =
+      step_request_msg({{client_id_, next_sequence_++}, session, surrogate, initial, commands, plant});
   poll_status();
   auto it = links_.find(server_id);
   if (it == links_.end() || !usable(*it->second)) throw std::runtime_error("server " + server_id + " is not reachable");
@@ -246,9 +260,11 @@ StepAnswer RemoteClient::step(const std::string& server_id, std::uint64_t sessio
   const auto sent = std::chrono::steady_clock::now(), until = sent + opt_.request_timeout;
   while (std::chrono::steady_clock::now() < until) {
     std::optional<StepAnswer> answer;
-    const std::size_t n = take_each<StepReplyMsg>(l.step_reader.get(), [&](const StepReplyMsg& r, const dds_sample_info_t& info) {
-      if (info.valid_data && r.header.client_id == client_id_ && r.header.sequence_number == sequence) answer = step_answer_from(r);
-    });
+    const std::size_t n =
+        take_each<StepReplyMsg>(l.step_reader.get(), [&](const StepReplyMsg& r, const dds_sample_info_t& info) {
+          if (info.valid_data && r.header.client_id == client_id_ && r.header.sequence_number == sequence)
+            answer = step_answer_from(r);
+        });
     if (answer) return std::move(*answer);
     if (n > 0) continue;
     // a step's reply usually comes within a few hundred microseconds: look for it before sleeping on the waitset,

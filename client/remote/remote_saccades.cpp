@@ -8,7 +8,8 @@ RemoteSaccades::RemoteSaccades(RemoteClient& client, std::string planner, int in
     : client_(client), planner_(std::move(planner)), plant_(std::move(plant)), in_flight_(in_flight) {}
 
 void RemoteSaccades::run(const std::vector<PlanRequest>& requests, const Done& done) {
-  client_.plan_all(requests, planner_, in_flight_, [&](const RemotePlan& p) { done(p.index, p.saccade, p.server_id); }, {}, plant_);
+  client_.plan_all(
+      requests, planner_, in_flight_, [&](const RemotePlan& p) { done(p.index, p.saccade, p.server_id); }, {}, plant_);
 }
 
 PhysicsRun remote_physics(RemoteClient& c, std::string plant) {

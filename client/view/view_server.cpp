@@ -1,8 +1,7 @@
 #include "view/view_server.hpp"
 
+#include <spdlog/spdlog.h>
 #include <sys/socket.h>
-
-#include <utility>  // before Asio: Boost 1.74's awaitable.hpp uses std::exchange without it (C++20)
 
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
@@ -15,8 +14,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <thread>
-
-#include <spdlog/spdlog.h>
+#include <utility>  // before Asio: Boost 1.74's awaitable.hpp uses std::exchange without it (C++20)
 
 namespace eyeplant::view {
 
@@ -53,7 +51,8 @@ struct ViewServer::Impl {
   std::list<std::thread> connections;
 
   void serve(tcp::socket socket, std::atomic<std::uint64_t>& pages);
-  void websocket_session(tcp::socket& socket, const http::request<http::string_body>& req, std::atomic<std::uint64_t>& pages);
+  void websocket_session(tcp::socket& socket, const http::request<http::string_body>& req,
+                         std::atomic<std::uint64_t>& pages);
   void accept_next(std::atomic<std::uint64_t>& pages);
   static void page_says(websocket::stream<tcp::socket&>& ws, beast::error_code& ec);
 };
@@ -63,12 +62,15 @@ ViewServer::ViewServer(const ViewOptions& options, ViewContent content) : impl_(
   impl_->content = std::move(content);
   for (const char* f : {"index.html", "view.js", "view.css"}) {
     const std::string name(f);
-    const std::string type = name.ends_with(".html") ? "text/html" : name.ends_with(".js") ? "text/javascript" : "text/css";
+    const std::string type = name.ends_with(".html") ? "text/html"
+                             : name.ends_with(".js") ? "text/javascript"
+                                                     : "text/css";
     impl_->files["/" + name] = {read_file(options.web_dir / name), type};
   }
   impl_->files["/"] = impl_->files["/index.html"];
   impl_->files["/three.min.js"] = {read_file(options.three_js), "text/javascript"};
-  impl_->files["/OrbitControls.js"] = {read_file(options.three_js.parent_path() / "examples/js/controls/OrbitControls.js"), "text/javascript"};
+  impl_->files["/OrbitControls.js"] = {
+      read_file(options.three_js.parent_path() / "examples/js/controls/OrbitControls.js"), "text/javascript"};
   beast::error_code ec;
   const tcp::endpoint at(asio::ip::make_address("127.0.0.1"), static_cast<unsigned short>(options.port));
   impl_->acceptor.open(at.protocol(), ec);
@@ -168,7 +170,8 @@ void ViewServer::Impl::websocket_session(tcp::socket& socket, const http::reques
   ++pages;
   spdlog::info("view: a page connected ({} so far)", pages.load());
   if (content.live) {
-    const auto period = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::duration<double>(1.0 / options.rate_hz));
+    const auto period =
+        std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::duration<double>(1.0 / options.rate_hz));
     std::uint64_t version = 0;
     std::string frame;
     while (!ec && !stopping) {

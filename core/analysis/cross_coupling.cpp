@@ -23,12 +23,17 @@ nlohmann::json component_json(const ModelErrors& e) {
   if (e.n == 0) return {{"n", 0}};
   const double cs = std::sqrt(e.cs / e.n), pr = std::sqrt(e.printed / e.n), ind = std::sqrt(e.independent / e.n);
   const char* best = cs <= pr && cs <= ind ? "common source" : pr <= ind ? "common source (as printed)" : "independent";
-  return {{"n", e.n}, {"rms_common_source_deg_s", cs}, {"rms_printed_eq12_deg_s", pr}, {"rms_independent_deg_s", ind},
-          {"r_common_source", correlation(e.observed, e.predicted)}, {"best", best}};
+  return {{"n", e.n},
+          {"rms_common_source_deg_s", cs},
+          {"rms_printed_eq12_deg_s", pr},
+          {"rms_independent_deg_s", ind},
+          {"r_common_source", correlation(e.observed, e.predicted)},
+          {"best", best}};
 }
 }  // namespace
 
-nlohmann::json cross_coupling(const std::vector<SaccadeMeasures>& meas, const MainSequence& ms, double min_component_deg) {
+nlohmann::json cross_coupling(const std::vector<SaccadeMeasures>& meas, const MainSequence& ms,
+                              double min_component_deg) {
   ModelErrors h, v;
   const double off_axis = std::sin(10.0 * kPi / 180.0);
   for (const SaccadeMeasures& x : meas) {
@@ -53,7 +58,8 @@ nlohmann::json cross_coupling(const std::vector<SaccadeMeasures>& meas, const Ma
   return {{"horizontal", component_json(h)}, {"vertical", component_json(v)}};
 }
 
-nlohmann::json initial_position_effect(const std::vector<SaccadeMeasures>& meas, double min_amplitude_deg, double min_position_sd_deg) {
+nlohmann::json initial_position_effect(const std::vector<SaccadeMeasures>& meas, double min_amplitude_deg,
+                                       double min_position_sd_deg) {
   std::vector<double> amp, pos, vpk;
   const double off_axis = std::sin(10.0 * kPi / 180.0);
   for (const SaccadeMeasures& x : meas) {
@@ -71,7 +77,8 @@ nlohmann::json initial_position_effect(const std::vector<SaccadeMeasures>& meas,
   if (both.n < 4 || both.r2 == 0.0) return nullptr;
   const double g1 = correlation(amp, vpk);  // the one-predictor regression on z-scores: its slope is r
   const double f_added = (both.r2 - g1 * g1) / std::max(1e-12, (1.0 - both.r2) / (both.n - 3));
-  return {{"n", both.n}, {"g_R1", g1}, {"r2_amplitude", g1 * g1}, {"g_R2", both.g1}, {"g_Hon", both.g2}, {"r2_amplitude_and_position", both.r2},
+  return {{"n", both.n},          {"g_R1", g1},       {"r2_amplitude", g1 * g1},
+          {"g_R2", both.g1},      {"g_Hon", both.g2}, {"r2_amplitude_and_position", both.r2},
           {"F_position", f_added}};
 }
 

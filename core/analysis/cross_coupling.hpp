@@ -21,7 +21,8 @@ struct MainSequence {
 // puts into the denominator), and the independent-control model (V_H = Vpk(dH), whatever the direction).
 // Per component: the RMS error of each model and which fits best, over oblique saccades (more than 10 deg from
 // both axes: near an axis the models agree); components smaller than min_component_deg (noise) are left out.
-nlohmann::json cross_coupling(const std::vector<SaccadeMeasures>& m, const MainSequence& ms, double min_component_deg = 2.0);
+nlohmann::json cross_coupling(const std::vector<SaccadeMeasures>& m, const MainSequence& ms,
+                              double min_component_deg = 2.0);
 
 // Eq. 16 on the horizontal saccades (direction within 10 deg of the horizontal axis) of at least min_amplitude_deg:
 // z-scored peak velocity regressed on the z-scored amplitude alone (g_R1) and on amplitude and initial position
@@ -29,6 +30,7 @@ nlohmann::json cross_coupling(const std::vector<SaccadeMeasures>& m, const MainS
 // positive when the eye starts on the side opposite to the movement (001 Fig. 12: leftward saccades are faster
 // from the right), so that one sign serves both directions. Null when the start positions vary by less than
 // min_position_sd_deg (SD), as in a zero-initial paradigm, where the fit would be of noise.
-nlohmann::json initial_position_effect(const std::vector<SaccadeMeasures>& m, double min_amplitude_deg = 6.0, double min_position_sd_deg = 1.0);
+nlohmann::json initial_position_effect(const std::vector<SaccadeMeasures>& m, double min_amplitude_deg = 6.0,
+                                       double min_position_sd_deg = 1.0);
 
 }  // namespace eyeplant

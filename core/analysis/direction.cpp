@@ -15,7 +15,8 @@ nlohmann::json direction_dependence(const std::vector<SaccadeMeasures>& meas) {
   for (const SaccadeMeasures& x : meas) {
     if (x.amplitude_deg <= 1.0) continue;
     const int b = std::min(kBins - 1, static_cast<int>(x.amplitude_deg / 10.0));
-    const int s = static_cast<int>(std::floor((x.direction_deg + 22.5) / 45.0) + kSectors) % kSectors;  // sector 0 is centred on 0 deg
+    const int s = static_cast<int>(std::floor((x.direction_deg + 22.5) / 45.0) + kSectors) %
+                  kSectors;  // sector 0 is centred on 0 deg
     Cell& c = cells[b][s];
     ++c.n;
     c.duration += x.duration_ms;
@@ -30,7 +31,9 @@ nlohmann::json direction_dependence(const std::vector<SaccadeMeasures>& meas) {
     for (int s = 0; s < kSectors; ++s) {
       const Cell& c = cells[b][s];
       const double centre = s <= 4 ? 45.0 * s : 45.0 * s - 360.0;
-      sectors.push_back({{"direction_deg", centre}, {"n", c.n}, {"duration_ms", c.n ? c.duration / c.n : 0.0},
+      sectors.push_back({{"direction_deg", centre},
+                         {"n", c.n},
+                         {"duration_ms", c.n ? c.duration / c.n : 0.0},
                          {"peak_velocity_deg_s", c.n ? c.vpk / c.n : 0.0}});
       Cell* pool = (s == 2 || s == 6) ? &vertical : (s == 0 || s == 4) ? &horizontal : nullptr;
       if (pool) pool->n += c.n, pool->vpk += c.vpk;

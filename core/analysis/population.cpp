@@ -1,7 +1,5 @@
 #include "analysis/population.hpp"
 
-#include "common/rotation.hpp"
-
 #include <gsl/gsl_cdf.h>
 
 #include <Eigen/Dense>
@@ -12,14 +10,21 @@
 #include "analysis/direction.hpp"
 #include "analysis/main_sequence.hpp"
 #include "analysis/regression.hpp"
+#include "common/rotation.hpp"
 
 namespace eyeplant {
 
 namespace {
 // A fit's coefficients under the names the seeds give them, each with its standard error and 95 % interval.
 nlohmann::json line(const LineFit& f, const std::string& a = "a", const std::string& b = "b") {
-  return {{a, f.a}, {b, f.b}, {"r2", f.r2}, {"n", f.n}, {"se_" + a, f.se_a}, {"se_" + b, f.se_b},
-          {"ci95_" + a, {f.ci95_a[0], f.ci95_a[1]}}, {"ci95_" + b, {f.ci95_b[0], f.ci95_b[1]}}};
+  return {{a, f.a},
+          {b, f.b},
+          {"r2", f.r2},
+          {"n", f.n},
+          {"se_" + a, f.se_a},
+          {"se_" + b, f.se_b},
+          {"ci95_" + a, {f.ci95_a[0], f.ci95_a[1]}},
+          {"ci95_" + b, {f.ci95_b[0], f.ci95_b[1]}}};
 }
 
 double mean(const std::vector<double>& v) {
@@ -93,8 +98,10 @@ nlohmann::json accuracy(const std::vector<SaccadeRecord>& saccades) {
     const double amp = std::hypot(azimuth_deg(g) - azimuth_deg(st), elevation_deg(g) - elevation_deg(st));
     if (amp > 1.0) rel.push_back(std::hypot(err_h.back(), err_v.back()) / amp);
   }
-  return {{"azimuth", line(fit_line(ta, th))}, {"elevation", line(fit_line(pt, pv))},
-          {"error_sd_deg", {{"azimuth", sd(err_h)}, {"elevation", sd(err_v)}}}, {"relative_error", mean(rel)}};
+  return {{"azimuth", line(fit_line(ta, th))},
+          {"elevation", line(fit_line(pt, pv))},
+          {"error_sd_deg", {{"azimuth", sd(err_h)}, {"elevation", sd(err_v)}}},
+          {"relative_error", mean(rel)}};
 }
 
 // eq. 7 on the velocity-threshold durations and the saturation m / f (eq. 8); the fit itself for the cross-coupling
@@ -126,9 +133,13 @@ nlohmann::json skewness(const std::vector<SaccadeMeasures>& m) {
     std::vector<double> t, s;
     for (std::size_t i = 0; i < r.size(); ++i)
       if (std::abs(r[i] - centre) < 2.5) t.push_back(ttp[i]), s.push_back(share[i]);
-    bins.push_back({{"amplitude_deg", centre}, {"n", t.size()}, {"time_to_peak_ms", mean(t)}, {"time_to_peak_over_duration", mean(s)}});
+    bins.push_back({{"amplitude_deg", centre},
+                    {"n", t.size()},
+                    {"time_to_peak_ms", mean(t)},
+                    {"time_to_peak_over_duration", mean(s)}});
   }
-  return {{"time_to_peak_ms", line(fit_line(r, ttp))}, {"time_to_peak_over_duration", mean(share)}, {"by_amplitude", bins}};
+  return {
+      {"time_to_peak_ms", line(fit_line(r, ttp))}, {"time_to_peak_over_duration", mean(share)}, {"by_amplitude", bins}};
 }
 
 // eq. 11 over every sample, and the torsion's SD and maximum by amplitude bin (000 Table III)
@@ -147,12 +158,22 @@ nlohmann::json listing_plane(const std::vector<SaccadeRecord>& saccades, const s
         worst = std::max(worst, std::abs(e));
       }
     }
-    bins.push_back({{"amplitude_deg", {edges[b], edges[b + 1]}}, {"sd_deg", sd(dev)}, {"max_deg", worst}, {"samples", dev.size()}});
+    bins.push_back({{"amplitude_deg", {edges[b], edges[b + 1]}},
+                    {"sd_deg", sd(dev)},
+                    {"max_deg", worst},
+                    {"samples", dev.size()}});
   }
-  return {{"alpha", lp.alpha}, {"beta", lp.beta}, {"se_alpha", lp.se_alpha}, {"se_beta", lp.se_beta},
-          {"ci95_alpha", {lp.ci95_alpha[0], lp.ci95_alpha[1]}}, {"ci95_beta", {lp.ci95_beta[0], lp.ci95_beta[1]}},
-          {"independent_saccades", lp.independent}, {"width_deg", lp.width_deg}, {"tilt_xy_deg", std::atan(lp.alpha) * kDegPerRad},
-          {"tilt_xz_deg", std::atan(lp.beta) * kDegPerRad}, {"primary_position_deg", primary_position_deg(lp.alpha, lp.beta)},
+  return {{"alpha", lp.alpha},
+          {"beta", lp.beta},
+          {"se_alpha", lp.se_alpha},
+          {"se_beta", lp.se_beta},
+          {"ci95_alpha", {lp.ci95_alpha[0], lp.ci95_alpha[1]}},
+          {"ci95_beta", {lp.ci95_beta[0], lp.ci95_beta[1]}},
+          {"independent_saccades", lp.independent},
+          {"width_deg", lp.width_deg},
+          {"tilt_xy_deg", std::atan(lp.alpha) * kDegPerRad},
+          {"tilt_xz_deg", std::atan(lp.beta) * kDegPerRad},
+          {"primary_position_deg", primary_position_deg(lp.alpha, lp.beta)},
           {"by_amplitude", bins}};
 }
 
@@ -168,7 +189,8 @@ nlohmann::json curvature_summary(const std::vector<SaccadeMeasures>& m) {
     ++hist[std::clamp(static_cast<int>(std::floor((x.curvature + 0.5) / 0.05)), 0, 19)];
   }
   return {{"straight_fraction", counted ? static_cast<double>(straight) / counted : 0.0},
-          {"curved_fraction", counted ? static_cast<double>(curved) / counted : 0.0}, {"histogram_from_-0.5_by_0.05", hist}};
+          {"curved_fraction", counted ? static_cast<double>(curved) / counted : 0.0},
+          {"histogram_from_-0.5_by_0.05", hist}};
 }
 
 // the correlation of horizontal and vertical velocity of oblique saccades (more than 20 deg from both axes)
@@ -189,8 +211,10 @@ nlohmann::json synergies(const std::vector<SaccadeRecord>& saccades) {
       if (!s.commands.empty()) v.push_back(s.commands.back()(c) - s.commands.front()(c));
     return v;
   };
-  return {{"LR_MR", correlation(change(LR), change(MR))}, {"SR_IR", correlation(change(SR), change(IR))},
-          {"SO_IO", correlation(change(SO), change(IO))}, {"SR_IO", correlation(change(SR), change(IO))},
+  return {{"LR_MR", correlation(change(LR), change(MR))},
+          {"SR_IR", correlation(change(SR), change(IR))},
+          {"SO_IO", correlation(change(SO), change(IO))},
+          {"SR_IO", correlation(change(SR), change(IO))},
           {"SO_IR", correlation(change(SO), change(IR))}};
 }
 
@@ -228,35 +252,51 @@ nlohmann::json compare_with_seeds(const nlohmann::json& s, const std::string& pa
   const bool zero = paradigm == "zero-initial" || paradigm == "targets-24";
   const std::string column = zero ? "zero-initial" : "continuous";
   nlohmann::json rows = nlohmann::json::array();
-  auto row = [&](const std::string& what, double ours, double seeds, const std::string& unit, const std::string& source) {
-    rows.push_back({{"property", what}, {"ours", ours}, {"seeds", seeds}, {"gap", ours - seeds}, {"unit", unit}, {"source", source}});
+  auto row = [&](const std::string& what, double ours, double seeds, const std::string& unit,
+                 const std::string& source) {
+    rows.push_back({{"property", what},
+                    {"ours", ours},
+                    {"seeds", seeds},
+                    {"gap", ours - seeds},
+                    {"unit", unit},
+                    {"source", source}});
   };
   auto worded = [&](const std::string& what, double ours, const std::string& seeds, const std::string& source) {
     rows.push_back({{"property", what}, {"ours", ours}, {"seeds", seeds}, {"unit", ""}, {"source", source}});
   };
-  auto varies = [](const nlohmann::json& fit) { return fit["r2"].get<double>() != 0.0 || fit["b"].get<double>() != 0.0; };
+  auto varies = [](const nlohmann::json& fit) {
+    return fit["r2"].get<double>() != 0.0 || fit["b"].get<double>() != 0.0;
+  };
   for (const char* axis : {"azimuth", "elevation"})  // a horizontal paradigm has no elevation to regress
     if (varies(s["accuracy"][axis])) {
-      row(std::string("accuracy slope, ") + axis + " (eq. 6)", s["accuracy"][axis]["b"], 1.0, "", "001 eq. 6, continuous");
+      row(std::string("accuracy slope, ") + axis + " (eq. 6)", s["accuracy"][axis]["b"], 1.0, "",
+          "001 eq. 6, continuous");
       row(std::string("accuracy r^2, ") + axis, s["accuracy"][axis]["r2"], 0.99, "", "001 eq. 6, continuous (> 0.99)");
     }
   row("relative error", s["accuracy"]["relative_error"], 0.12, "", "000 Table IV, nonlinear planner");
-  row("Vpk D slope m (eq. 7)", s["main_sequence"]["vpk_times_d_deg"]["m"], zero ? 1.448 : 1.583, "", "001 eq. 7, " + column);
+  row("Vpk D slope m (eq. 7)", s["main_sequence"]["vpk_times_d_deg"]["m"], zero ? 1.448 : 1.583, "",
+      "001 eq. 7, " + column);
   if (s["main_sequence"]["saturation_deg_s"].is_number())
-    row("saturation m / f (eq. 8)", s["main_sequence"]["saturation_deg_s"], zero ? 413.0 : 494.0, "deg/s", "001 eq. 8, " + column);
-  row("Listing's plane width (eq. 11)", s["listing_plane"]["width_deg"], zero ? 0.3 : 0.86, "deg", "001 eq. 11, " + column);
-  row("Listing's plane tilt, xy", s["listing_plane"]["tilt_xy_deg"], -6.6, "deg", "001 eq. 11 (a = -0.116), continuous");
+    row("saturation m / f (eq. 8)", s["main_sequence"]["saturation_deg_s"], zero ? 413.0 : 494.0, "deg/s",
+        "001 eq. 8, " + column);
+  row("Listing's plane width (eq. 11)", s["listing_plane"]["width_deg"], zero ? 0.3 : 0.86, "deg",
+      "001 eq. 11, " + column);
+  row("Listing's plane tilt, xy", s["listing_plane"]["tilt_xy_deg"], -6.6, "deg",
+      "001 eq. 11 (a = -0.116), continuous");
   if (!zero)  // 001 reports the straight fraction of the chained saccades only
     row("straight saccades (|C| < 0.03)", s["curvature"]["straight_fraction"], 0.48, "", "001 eq. 10, continuous");
-  row("curved saccades (|C| > 0.15)", s["curvature"]["curved_fraction"], zero ? 0.0 : 0.07, "", "001 eq. 10, " + column);
+  row("curved saccades (|C| > 0.15)", s["curvature"]["curved_fraction"], zero ? 0.0 : 0.07, "",
+      "001 eq. 10, " + column);
   if (s["hv_velocity_correlation"]["oblique_saccades"].get<int>() > 0)
-    row("H-V velocity correlation, oblique", s["hv_velocity_correlation"]["mean"], 0.82, "", "001, oblique saccades (N = 108), continuous");
+    row("H-V velocity correlation, oblique", s["hv_velocity_correlation"]["mean"], 0.82, "",
+        "001, oblique saccades (N = 108), continuous");
   // 000 Table III, nonlinear column: SD of the deviation from Listing's plane by amplitude bin
   const double lp_sd[2][3] = {{0.12, 0.24, 0.18}, {0.32, 0.58, 0.67}};
   const char* bin_names[3] = {"< 10 deg", "10-20 deg", "20-35 deg"};
   for (int b = 0; b < 3; ++b)
-    row(std::string("LP deviation SD, ") + bin_names[b] + " (000 Table III)", s["listing_plane"]["by_amplitude"][b]["sd_deg"],
-        lp_sd[zero ? 0 : 1][b], "deg", "000 Table III, nonlinear planner, " + column);
+    row(std::string("LP deviation SD, ") + bin_names[b] + " (000 Table III)",
+        s["listing_plane"]["by_amplitude"][b]["sd_deg"], lp_sd[zero ? 0 : 1][b], "deg",
+        "000 Table III, nonlinear planner, " + column);
   row("synergy LR / MR", s["synergies"]["LR_MR"], -1.0, "", "001, reciprocal pulse-steps (near -1)");
   row("synergy SR / IR", s["synergies"]["SR_IR"], -1.0, "", "001, reciprocal pulse-steps (near -1)");
   // eq. 12: the common-source model's RMS error over the independent model's for the component peak velocities
@@ -265,16 +305,19 @@ nlohmann::json compare_with_seeds(const nlohmann::json& s, const std::string& pa
     const auto& x = s["cross_coupling"][c];
     if (x.value("n", 0) > 0)
       worded(std::string("RMS common source / independent, ") + c + " (eq. 12)",
-             x["rms_common_source_deg_s"].get<double>() / std::max(1e-9, x["rms_independent_deg_s"].get<double>()), "< 1",
-             "001 eq. 12 (no figure given)");
+             x["rms_common_source_deg_s"].get<double>() / std::max(1e-9, x["rms_independent_deg_s"].get<double>()),
+             "< 1", "001 eq. 12 (no figure given)");
   }
   if (!s["by_direction"]["vertical_over_horizontal_peak_velocity"].is_null())
-    worded("peak velocity vertical / horizontal, same amplitude (Fig. 11)", s["by_direction"]["vertical_over_horizontal_peak_velocity"], "> 1",
-           "001 Fig. 11");
+    worded("peak velocity vertical / horizontal, same amplitude (Fig. 11)",
+           s["by_direction"]["vertical_over_horizontal_peak_velocity"], "> 1", "001 Fig. 11");
   if (!s["initial_position"].is_null()) {  // eq. 16, horizontal saccades of >= 6 deg
-    row("initial position g_Hon (eq. 16)", s["initial_position"]["g_Hon"], 0.39, "", "001 eq. 16, horizontal-continuous");
-    row("r^2 amplitude only (eq. 16)", s["initial_position"]["r2_amplitude"], 0.59, "", "001 eq. 16, horizontal-continuous");
-    row("r^2 amplitude and position (eq. 16)", s["initial_position"]["r2_amplitude_and_position"], 0.74, "", "001 eq. 16, horizontal-continuous");
+    row("initial position g_Hon (eq. 16)", s["initial_position"]["g_Hon"], 0.39, "",
+        "001 eq. 16, horizontal-continuous");
+    row("r^2 amplitude only (eq. 16)", s["initial_position"]["r2_amplitude"], 0.59, "",
+        "001 eq. 16, horizontal-continuous");
+    row("r^2 amplitude and position (eq. 16)", s["initial_position"]["r2_amplitude_and_position"], 0.74, "",
+        "001 eq. 16, horizontal-continuous");
   }
   return rows;
 }

@@ -8,7 +8,6 @@
 #pragma once
 
 #include <array>
-
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -39,10 +38,10 @@ ListingFit fit_listing_plane(const std::vector<SaccadeRecord>& saccades);
 // The same through a set of orientations, of which `independent` are (0: all of them).
 ListingFit fit_listing_plane(const std::vector<Vec3>& orientations, int independent = 0);
 
-// The primary position (azimuth, elevation in deg of 001 eq. 6) of the plane r_x = alpha r_y + beta r_z. Measured from a
-// reference other than the primary position, a displacement plane's normal n = (1, -alpha, -beta) lies halfway between
-// the reference's line of sight and the primary one (the half-angle rule of displacement planes, Tweed and Vilis 1990):
-// the primary position is the turn of e_x by twice the angle to n about e_x x n, the rotation vector
+// The primary position (azimuth, elevation in deg of 001 eq. 6) of the plane r_x = alpha r_y + beta r_z. Measured from
+// a reference other than the primary position, a displacement plane's normal n = (1, -alpha, -beta) lies halfway
+// between the reference's line of sight and the primary one (the half-angle rule of displacement planes, Tweed and
+// Vilis 1990): the primary position is the turn of e_x by twice the angle to n about e_x x n, the rotation vector
 // tan(angle) (e_x x n) / |e_x x n| = (0, beta, -alpha): azimuth 2 atan(alpha), elevation -2 atan(beta).
 std::array<double, 2> primary_position_deg(double alpha, double beta);
 

@@ -10,16 +10,16 @@
 namespace eyeplant {
 
 struct SaccadeMeasures {
-  int onset = 0, offset = 0;        // sample indices
-  double duration_ms = 0.0;         // offset - onset
+  int onset = 0, offset = 0;  // sample indices
+  double duration_ms = 0.0;   // offset - onset
   double peak_velocity_deg_s = 0.0;
-  double time_to_peak_ms = 0.0;     // from onset
+  double time_to_peak_ms = 0.0;       // from onset
   double dh_deg = 0.0, dv_deg = 0.0;  // horizontal / vertical components of the movement (azimuth, elevation)
-  double amplitude_deg = 0.0;       // R = sqrt(dH^2 + dV^2)
+  double amplitude_deg = 0.0;         // R = sqrt(dH^2 + dV^2)
   double peak_h_deg_s = 0.0, peak_v_deg_s = 0.0;  // peak speed of each component along its own movement
-  double start_h_deg = 0.0;         // azimuth of the first sample, where the eye starts (H_ON of eq. 16)
-  double direction_deg = 0.0;       // Phi = atan2(dV, dH)
-  double curvature = 0.0;           // C of eq. 10, signed as 001 says (see below)
+  double start_h_deg = 0.0;                       // azimuth of the first sample, where the eye starts (H_ON of eq. 16)
+  double direction_deg = 0.0;                     // Phi = atan2(dV, dH)
+  double curvature = 0.0;                         // C of eq. 10, signed as 001 says (see below)
   double hv_velocity_correlation = 0.0;
 };
 

@@ -6,7 +6,8 @@ namespace eyeplant {
 
 std::string velocity_filter_violation(const VelocityFilter& f) {
   if (!f.on()) return {};
-  if (f.window < 3 || f.window % 2 == 0 || f.window > 1001) return "the velocity filter's window must be an odd number of samples, 3 to 1001";
+  if (f.window < 3 || f.window % 2 == 0 || f.window > 1001)
+    return "the velocity filter's window must be an odd number of samples, 3 to 1001";
   if (f.order < 1 || f.order >= f.window) return "the velocity filter's order must be at least 1 and below its window";
   return {};
 }
@@ -21,7 +22,8 @@ Eigen::MatrixXd sg_weights(int window, int order, int derivative) {
   const Eigen::MatrixXd fit = (v.transpose() * v).ldlt().solve(v.transpose());  // coefficients from the samples
   Eigen::MatrixXd w(window, window);
   for (int j = 0; j < window; ++j) {
-    Eigen::RowVectorXd basis = Eigen::RowVectorXd::Zero(order + 1);  // d^derivative/dt^derivative of t^p at t = j - half
+    Eigen::RowVectorXd basis =
+        Eigen::RowVectorXd::Zero(order + 1);  // d^derivative/dt^derivative of t^p at t = j - half
     const double t = static_cast<double>(j - half);
     for (int p = derivative; p <= order; ++p) {
       double c = 1.0;

@@ -37,7 +37,8 @@ std::vector<std::string> csv_header(std::string_view line) {
 
 std::optional<double> csv_number(std::string_view cell) {
   cell = trim(cell);
-  if (cell.size() > 1 && cell[0] == '+' && cell[1] != '-') cell.remove_prefix(1);  // strtod took "+1"; from_chars does not
+  if (cell.size() > 1 && cell[0] == '+' && cell[1] != '-')
+    cell.remove_prefix(1);  // strtod took "+1"; from_chars does not
   double v = 0.0;
   const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
   if (cell.empty() || ec != std::errc() || end != cell.data() + cell.size() || !std::isfinite(v)) return std::nullopt;

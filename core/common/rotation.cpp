@@ -26,7 +26,8 @@ Vec3 log_map(const Quat& q) {
   return (2.0 * std::atan2(s, w) / s) * v;
 }
 
-// The rotation of r = tan(rho/2) n (001 section 2.3): R = I + 2 / (1 + r.r) (r^ + r^ r^), applied to e_x: a = r x e_x, b = r x a.
+// The rotation of r = tan(rho/2) n (001 section 2.3): R = I + 2 / (1 + r.r) (r^ + r^ r^), applied to e_x: a = r x e_x,
+// b = r x a.
 Vec3 gaze_line(const Vec3& r) {
   const Vec3 a = r.cross(Vec3::UnitX());
   return Vec3::UnitX() + (2.0 / (1.0 + r.squaredNorm())) * (a + r.cross(a));
@@ -44,17 +45,11 @@ Vec3 rvec_compose(const Vec3& a, const Vec3& b) { return (a + b + a.cross(b)) / 
 
 Vec3 rvec_inverse(const Vec3& r) { return -r; }
 
-Vec3 rvec_rotation_between(const Vec3& r_on, const Vec3& r_goal) {
-  return rvec_compose(r_goal, rvec_inverse(r_on));
-}
+Vec3 rvec_rotation_between(const Vec3& r_on, const Vec3& r_goal) { return rvec_compose(r_goal, rvec_inverse(r_on)); }
 
-Vec3 omega_from_rdot(const Vec3& r, const Vec3& rdot) {
-  return 2.0 * (rdot + r.cross(rdot)) / (1.0 + r.squaredNorm());
-}
+Vec3 omega_from_rdot(const Vec3& r, const Vec3& rdot) { return 2.0 * (rdot + r.cross(rdot)) / (1.0 + r.squaredNorm()); }
 
-Vec3 rdot_from_omega(const Vec3& r, const Vec3& omega) {
-  return 0.5 * (omega + omega.cross(r) + omega.dot(r) * r);
-}
+Vec3 rdot_from_omega(const Vec3& r, const Vec3& omega) { return 0.5 * (omega + omega.cross(r) + omega.dot(r) * r); }
 
 Mat3 skew(const Vec3& v) {
   Mat3 s;

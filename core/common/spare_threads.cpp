@@ -31,8 +31,8 @@ SpareThreads::Busy::~Busy() {
 bool SpareThreads::try_run(std::function<void()> task) {
   {
     std::lock_guard lock(m_);
-    if (stop_ || idle_helpers_ == static_cast<int>(tasks_.size()) || busy_ + running_ + static_cast<int>(tasks_.size()) >= cores_ ||
-        (owner_idle_ && !owner_idle_()))
+    if (stop_ || idle_helpers_ == static_cast<int>(tasks_.size()) ||
+        busy_ + running_ + static_cast<int>(tasks_.size()) >= cores_ || (owner_idle_ && !owner_idle_()))
       return false;
     tasks_.push_back(std::move(task));
     ++lent_;

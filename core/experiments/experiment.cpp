@@ -9,8 +9,8 @@
 #include "analysis/cross_coupling.hpp"
 #include "io/csv.hpp"
 #include "io/mat_file.hpp"
-#include "sim/motor_noise.hpp"
 #include "report/paradigm_figures.hpp"
+#include "sim/motor_noise.hpp"
 
 namespace eyeplant {
 
@@ -19,14 +19,17 @@ SaccadeRecord record_from(const std::string& name, const PlanRequest& req, const
   return {name, req.start, req.goal, r.execution.trajectory.samples, r.driving_commands()};
 }
 
-SaccadeRecord read_record(const std::filesystem::path& dir, std::size_t index, const std::string& name, const Vec3& goal) {
+SaccadeRecord read_record(const std::filesystem::path& dir, std::size_t index, const std::string& name,
+                          const Vec3& goal) {
   SaccadeRecord rec;
   rec.name = name;
   rec.goal = goal;
   TrajectoryFile t = read_trajectory_csv((dir / "trajectories" / (std::to_string(index) + ".csv")).string());
   rec.samples = std::move(t.samples);
   rec.commands = std::move(t.commands);
-  if (rec.samples.empty()) throw std::runtime_error("the trajectory of saccade " + std::to_string(index) + " in " + dir.string() + " is empty");
+  if (rec.samples.empty())
+    throw std::runtime_error("the trajectory of saccade " + std::to_string(index) + " in " + dir.string() +
+                             " is empty");
   rec.start = rec.samples.front().r;
   return rec;
 }
@@ -36,7 +39,8 @@ std::vector<SaccadeRecord> load_records(const std::filesystem::path& dir) {
   std::map<std::size_t, SaccadeRecord> by_index;
   for (const SaccadeRow& row : read_saccade_table(dir))
     if (row.status == "ok")  // failed plans have no trajectory to analyse
-      by_index[row.index] = read_record(dir, row.index, row.name, rvec_from_az_el_deg(row.goal_az_deg, row.goal_el_deg));
+      by_index[row.index] =
+          read_record(dir, row.index, row.name, rvec_from_az_el_deg(row.goal_az_deg, row.goal_el_deg));
   std::vector<SaccadeRecord> out;
   for (auto& [i, r] : by_index) out.push_back(std::move(r));
   return out;
@@ -84,31 +88,43 @@ std::vector<SaccadeRecord> run_paradigm(SaccadeService& service, const Paradigm&
         todo.push_back(i);
         requests.push_back(request(i, Vec3::Zero()));
       }
-    service.run(requests, [&](std::size_t k, Saccade r, const std::string& source) { record(todo[k], requests[k], r, source); });
+    service.run(requests,
+                [&](std::size_t k, Saccade r, const std::string& source) { record(todo[k], requests[k], r, source); });
   }
   std::vector<SaccadeRecord> out;
   for (auto& [i, r] : records) out.push_back(std::move(r));
   return out;
 }
 
-nlohmann::json write_results(const std::filesystem::path& dir, const std::vector<SaccadeRecord>& recs, const std::string& paradigm,
-                             const nlohmann::json& provenance) {
+nlohmann::json write_results(const std::filesystem::path& dir, const std::vector<SaccadeRecord>& recs,
+                             const std::string& paradigm, const nlohmann::json& provenance) {
   nlohmann::json summary = analyze_saccades(recs);
   summary["paradigm"] = paradigm;
   summary["provenance"] = provenance;
   summary["comparison"] = compare_with_seeds(summary, paradigm);
   std::ofstream(dir / "summary.json") << summary.dump(2) << "\n";
   MatColumns table;
-  for (const char* n : {"start_az_deg", "start_el_deg", "goal_az_deg", "goal_el_deg", "end_az_deg", "end_el_deg", "end_torsion_deg",
-                        "amplitude_deg", "direction_deg", "duration_ms", "peak_velocity_deg_s", "time_to_peak_ms", "curvature",
-                        "hv_velocity_correlation"})
+  for (const char* n : {"start_az_deg", "start_el_deg", "goal_az_deg", "goal_el_deg", "end_az_deg", "end_el_deg",
+                        "end_torsion_deg", "amplitude_deg", "direction_deg", "duration_ms", "peak_velocity_deg_s",
+                        "time_to_peak_ms", "curvature", "hv_velocity_correlation"})
     table.emplace_back(n, std::vector<double>());
   for (const SaccadeRecord& r : recs) {
     const SaccadeMeasures x = measure_saccade(r.samples);
     const Vec3 st = r.start, end = r.samples.back().r;
-    const double row[] = {azimuth_deg(st), elevation_deg(st), azimuth_deg(r.goal), elevation_deg(r.goal), azimuth_deg(end),
-                          elevation_deg(end), 2.0 * std::atan(end.x()) * kDegPerRad, x.amplitude_deg, x.direction_deg, x.duration_ms,
-                          x.peak_velocity_deg_s, x.time_to_peak_ms, x.curvature, x.hv_velocity_correlation};
+    const double row[] = {azimuth_deg(st),
+                          elevation_deg(st),
+                          azimuth_deg(r.goal),
+                          elevation_deg(r.goal),
+                          azimuth_deg(end),
+                          elevation_deg(end),
+                          2.0 * std::atan(end.x()) * kDegPerRad,
+                          x.amplitude_deg,
+                          x.direction_deg,
+                          x.duration_ms,
+                          x.peak_velocity_deg_s,
+                          x.time_to_peak_ms,
+                          x.curvature,
+                          x.hv_velocity_correlation};
     for (std::size_t c = 0; c < table.size(); ++c) table[c].second.push_back(row[c]);
   }
   write_mat((dir / "results.mat").string(), summary, table);

@@ -8,29 +8,31 @@
 #include <vector>
 
 #include "analysis/population.hpp"
-#include "io/saccade_table.hpp"
 #include "experiments/saccade_service.hpp"
+#include "io/saccade_table.hpp"
 #include "paradigms/paradigms.hpp"
 
 namespace eyeplant {
 
 // Called once per saccade: with its result and who made it, or (a saccade an earlier run did) with none.
-using ExperimentProgress = std::function<void(std::size_t index, const std::string& name, const Saccade* result, const std::string& source)>;
+using ExperimentProgress =
+    std::function<void(std::size_t index, const std::string& name, const Saccade* result, const std::string& source)>;
 
 // Plans and executes the paradigm's saccades through `service` into DIR: saccades.csv and trajectories/ as
 // results arrive. Every request is `base` (durations, weights, hold) with the paradigm's start and goal. An
 // independent paradigm hands the service every saccade still to do at once; a chained one (continuous) one at a
 // time, each starting where the last ended on the physics (or the robot). A plan that fails is recorded with its
 // status and left out of the records, which come back in index order, resumed ones (read back from DIR) included.
-std::vector<SaccadeRecord> run_paradigm(SaccadeService& service, const Paradigm& paradigm, const std::filesystem::path& dir,
-                                        const ExperimentProgress& progress = {}, const PlanRequest& base = {});
+std::vector<SaccadeRecord> run_paradigm(SaccadeService& service, const Paradigm& paradigm,
+                                        const std::filesystem::path& dir, const ExperimentProgress& progress = {},
+                                        const PlanRequest& base = {});
 
 // The records of the saccades in DIR (saccades.csv and trajectories/), in index order.
 std::vector<SaccadeRecord> load_records(const std::filesystem::path& dir);
 
 // DIR/summary.json (every figure, each beside the seeds', and `provenance`: what made the run), DIR/results.mat
 // (the same for MATLAB, with the per-saccade measures), DIR/figures/*.png (gnuplot); returns the summary.
-nlohmann::json write_results(const std::filesystem::path& dir, const std::vector<SaccadeRecord>& records, const std::string& paradigm,
-                             const nlohmann::json& provenance = nlohmann::json::object());
+nlohmann::json write_results(const std::filesystem::path& dir, const std::vector<SaccadeRecord>& records,
+                             const std::string& paradigm, const nlohmann::json& provenance = nlohmann::json::object());
 
 }  // namespace eyeplant

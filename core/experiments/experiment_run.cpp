@@ -18,7 +18,8 @@ namespace eyeplant {
 const std::vector<std::string>& experiment_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n = paradigm_names();
-    for (const char* s : {"stimulation-lr-mr", "stimulation-so", "half-angle", "preferred-torsion", "motor-noise"}) n.push_back(s);
+    for (const char* s : {"stimulation-lr-mr", "stimulation-so", "half-angle", "preferred-torsion", "motor-noise"})
+      n.push_back(s);
     return n;
   }();
   return names;
@@ -41,17 +42,20 @@ void check_experiment_name(const std::string& name) {
 
 Paradigm goals_paradigm(const std::string& path) {
   const CsvTable t = read_csv(path);
-  const int gaz = t.column("goal_az_deg"), gel = t.column("goal_el_deg"), saz = t.column("start_az_deg"), sel = t.column("start_el_deg");
+  const int gaz = t.column("goal_az_deg"), gel = t.column("goal_el_deg"), saz = t.column("start_az_deg"),
+            sel = t.column("start_el_deg");
   if (gaz < 0 || gel < 0) throw std::invalid_argument("'" + path + "' needs the columns goal_az_deg,goal_el_deg");
   if (saz >= 0 || sel >= 0)
-    throw std::invalid_argument("'" + path + "': a start per goal is not supported; the saccades of a goals file start at primary position");
+    throw std::invalid_argument(
+        "'" + path + "': a start per goal is not supported; the saccades of a goals file start at primary position");
   Paradigm p;
   p.name = "goals";
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
     for (int c : {gaz, gel})  // beyond 90 deg an angle would wrap onto another gaze; the planner checks the goal range
       if (std::abs(t.rows[i][c]) >= 90.0) {
         std::ostringstream why;
-        why << "'" << path << "' row " << i + 2 << ": " << t.header[c] << " = " << t.rows[i][c] << " deg is not a gaze angle (beyond +-90 deg)";
+        why << "'" << path << "' row " << i + 2 << ": " << t.header[c] << " = " << t.rows[i][c]
+            << " deg is not a gaze angle (beyond +-90 deg)";
         throw std::invalid_argument(why.str());
       }
     std::string name = "g";
@@ -70,7 +74,8 @@ nlohmann::json run_options(const ExperimentSetup& s) {
   nlohmann::json o = {{"experiment", s.name}};
   // what made the run and decides its plans; not the version, instruction set, servers or sweep claim, which may
   // differ between the processes that do one run's saccades
-  for (const char* key : {"planner", "plant_hash", "surrogate_hash", "seed", "goal", "hold_ms", "durations_ms", "duration_search", "weights", "robot"})
+  for (const char* key : {"planner", "plant_hash", "surrogate_hash", "seed", "goal", "hold_ms", "durations_ms",
+                          "duration_search", "weights", "robot"})
     if (s.provenance.contains(key)) o[key] = s.provenance[key];
   if (!s.goals_file.empty()) {
     std::ifstream in(s.goals_file, std::ios::binary);
@@ -81,7 +86,8 @@ nlohmann::json run_options(const ExperimentSetup& s) {
 }
 
 namespace {
-void add_differences(const nlohmann::json& held, const nlohmann::json& now, const std::string& prefix, std::string& out) {
+void add_differences(const nlohmann::json& held, const nlohmann::json& now, const std::string& prefix,
+                     std::string& out) {
   std::vector<std::string> keys;
   for (const auto& [k, v] : held.items()) keys.push_back(k);
   for (const auto& [k, v] : now.items())
@@ -93,14 +99,17 @@ void add_differences(const nlohmann::json& held, const nlohmann::json& now, cons
       add_differences(a, b, prefix + k + ".", out);
       continue;
     }
-    auto text = [](const nlohmann::json& v) { return v.is_null() ? std::string("none") : v.is_string() ? v.get<std::string>() : v.dump(); };
+    auto text = [](const nlohmann::json& v) {
+      return v.is_null() ? std::string("none") : v.is_string() ? v.get<std::string>() : v.dump();
+    };
     out += (out.empty() ? "" : "; ") + prefix + k + " " + text(a) + " (now " + text(b) + ")";
   }
 }
 
 // The files a run writes into its folder, removed by --restart (nothing else in the folder is touched).
 void remove_results(const std::filesystem::path& dir) {
-  for (const char* f : {"saccades.csv", "trajectories", "summary.json", "results.mat", "figures", "run.json"}) std::filesystem::remove_all(dir / f);
+  for (const char* f : {"saccades.csv", "trajectories", "summary.json", "results.mat", "figures", "run.json"})
+    std::filesystem::remove_all(dir / f);
 }
 }  // namespace
 
@@ -118,8 +127,10 @@ void refuse_other_options(const ExperimentSetup& s, std::size_t done, const std:
   const std::filesystem::path file = s.out / "run.json";
   if (!std::filesystem::exists(file)) {
     if (done > 0)
-      throw std::invalid_argument("'" + s.out.string() + "' holds " + std::to_string(done) +
-                                  " saccade(s) of a run whose options were not recorded (an older eyeplant's), which cannot be checked" + kStartOver);
+      throw std::invalid_argument(
+          "'" + s.out.string() + "' holds " + std::to_string(done) +
+          " saccade(s) of a run whose options were not recorded (an older eyeplant's), which cannot be checked" +
+          kStartOver);
     return;
   }
   std::ifstream in(file);
@@ -144,22 +155,26 @@ std::size_t own_run_directory(const ExperimentSetup& s) {
   std::filesystem::create_directories(s.out);
   const std::size_t done = rows_done(s.out);
   refuse_other_options(s, done, {});
-  if (!std::filesystem::exists(s.out / "run.json")) write_file_atomically(s.out / "run.json", run_options(s).dump(2) + "\n");
+  if (!std::filesystem::exists(s.out / "run.json"))
+    write_file_atomically(s.out / "run.json", run_options(s).dump(2) + "\n");
   return done;
 }
 
-nlohmann::json run_experiment(const ExperimentSetup& s, SaccadeService* saccades, const PhysicsRun& physics, const ExperimentProgress& progress) {
+nlohmann::json run_experiment(const ExperimentSetup& s, SaccadeService* saccades, const PhysicsRun& physics,
+                              const ExperimentProgress& progress) {
   if (s.name != "goals") check_experiment_name(s.name);
   std::filesystem::create_directories(s.out);
   if (plans_saccades(s.name)) own_run_directory(s);
-  if (plans_saccades(s.name) && !saccades) throw std::invalid_argument("the experiment " + s.name + " needs a planner to plan its saccades");
+  if (plans_saccades(s.name) && !saccades)
+    throw std::invalid_argument("the experiment " + s.name + " needs a planner to plan its saccades");
   if (s.name == "goals" || is_paradigm(s.name)) {
     const Paradigm p = s.name == "goals" ? goals_paradigm(s.goals_file) : make_paradigm(s.name, s.seed);
     std::vector<SaccadeRecord> records = run_paradigm(*saccades, p, s.out, progress, s.base);
     nlohmann::json provenance = s.provenance;
     if (s.measured_filter.on()) {
       for (SaccadeRecord& r : records) r.samples = filtered_samples(r.samples, s.measured_filter);
-      provenance["velocity_filter"] = {{"kind", "savitzky-golay"}, {"window_samples", s.measured_filter.window}, {"order", s.measured_filter.order}};
+      provenance["velocity_filter"] = {
+          {"kind", "savitzky-golay"}, {"window_samples", s.measured_filter.window}, {"order", s.measured_filter.order}};
     }
     nlohmann::json summary = write_results(s.out, records, s.name, provenance);
     summary["planned"] = p.goals.size();

@@ -28,13 +28,13 @@ void check_experiment_name(const std::string& name);
 Paradigm goals_paradigm(const std::string& path);
 
 struct ExperimentSetup {
-  std::string name;             // an experiment, or "goals" for goals_file's
+  std::string name;  // an experiment, or "goals" for goals_file's
   std::string goals_file;
-  unsigned seed = 1;            // of a paradigm's goals
+  unsigned seed = 1;  // of a paradigm's goals
   std::filesystem::path out;
-  PlanRequest base;             // durations, weights and hold of every saccade
-  PlantParams plant;            // the pretension of the static experiments (stimulation holds, preferred torsion), the
-                                // motor noise of motor-noise (the plant its saccades are planned on)
+  PlanRequest base;   // durations, weights and hold of every saccade
+  PlantParams plant;  // the pretension of the static experiments (stimulation holds, preferred torsion), the
+                      // motor noise of motor-noise (the plant its saccades are planned on)
   nlohmann::json provenance = nlohmann::json::object();
   // Measured runs (a robot's): the analyses and figures see the samples through this filter (the trajectory files
   // keep what was measured); physics runs leave it off.

@@ -15,7 +15,7 @@
 namespace eyeplant {
 
 struct PreferredTorsionOptions {
-  double range_deg = 20.0;     // azimuth and elevation from -range to +range
+  double range_deg = 20.0;  // azimuth and elevation from -range to +range
   double step_deg = 10.0;
   double torsion_span = 0.08;  // r_x searched in [-span, span] (half-radians)
   double tolerance = 1e-5;     // on r_x

@@ -14,21 +14,23 @@ namespace eyeplant {
 namespace {
 struct Response {
   Vec3 start;
-  double delta_rx = 0.0;       // over the elicited movement
+  double delta_rx = 0.0;          // over the elicited movement
   double peak_torsional_w = 0.0;  // rad/s, signed, at the peak horizontal speed
   double axis_tilt = 0.0;         // w_x / w_z there: the tangent of the velocity axis's tilt out of the frontal plane
   double delta_az_deg = 0.0;
 };
 
-Response stimulate(const PretensionSolver& pre, const PhysicsRun& run, const Vec3& r, int muscle, const StimulationOptions& o,
-                   std::ofstream& csv, const std::string& tag) {
+Response stimulate(const PretensionSolver& pre, const PhysicsRun& run, const Vec3& r, int muscle,
+                   const StimulationOptions& o, std::ofstream& csv, const std::string& tag) {
   const Vec6 hold = pre.solve(r).u;
   const double sigma = o.fwhm_ms / 2.355;
   std::vector<Vec6> u(o.run_ms, hold);
-  for (int t = 0; t < o.run_ms; ++t) u[t](muscle) += o.amplitude_rad * std::exp(-0.5 * std::pow((t - o.t0_ms) / sigma, 2));
+  for (int t = 0; t < o.run_ms; ++t)
+    u[t](muscle) += o.amplitude_rad * std::exp(-0.5 * std::pow((t - o.t0_ms) / sigma, 2));
   const Trajectory tr = run(r, u);
-  if (!tr.ok()) throw std::runtime_error("the " + tag + " stimulation run from r = [" + std::to_string(r.y()) + ", " + std::to_string(r.z()) +
-                                         "] stopped: " + tr.message);
+  if (!tr.ok())
+    throw std::runtime_error("the " + tag + " stimulation run from r = [" + std::to_string(r.y()) + ", " +
+                             std::to_string(r.z()) + "] stopped: " + tr.message);
   const auto& s = tr.samples;
   const int on = std::max(0, static_cast<int>(std::lround(o.t0_ms - 3 * sigma)));
   std::size_t peak = on;
@@ -43,8 +45,8 @@ Response stimulate(const PretensionSolver& pre, const PhysicsRun& run, const Vec
   out.axis_tilt = s[peak].omega.z() != 0.0 ? s[peak].omega.x() / s[peak].omega.z() : 0.0;
   out.delta_az_deg = azimuth_deg(s[end].r) - azimuth_deg(s[on].r);
   for (std::size_t k = 0; k < s.size(); ++k)
-    csv << tag << "," << s[k].t_ms << "," << r.y() << "," << r.z() << "," << s[k].r.x() << "," << s[k].r.y() << "," << s[k].r.z() << ","
-        << s[k].omega.x() << "," << s[k].omega.y() << "," << s[k].omega.z() << "\n";
+    csv << tag << "," << s[k].t_ms << "," << r.y() << "," << r.z() << "," << s[k].r.x() << "," << s[k].r.y() << ","
+        << s[k].r.z() << "," << s[k].omega.x() << "," << s[k].omega.y() << "," << s[k].omega.z() << "\n";
   return out;
 }
 
@@ -71,7 +73,8 @@ PhysicsRun local_physics(const PlantModel& model) {
   };
 }
 
-nlohmann::json stimulation_lr_mr(const PretensionSolver& pre, const PhysicsRun& run, const std::filesystem::path& dir, const StimulationOptions& o) {
+nlohmann::json stimulation_lr_mr(const PretensionSolver& pre, const PhysicsRun& run, const std::filesystem::path& dir,
+                                 const StimulationOptions& o) {
   std::ofstream csv = open_csv(dir, "stimulation.csv");
   nlohmann::json j;
   for (int muscle : {LR, MR}) {
@@ -82,7 +85,9 @@ nlohmann::json stimulation_lr_mr(const PretensionSolver& pre, const PhysicsRun& 
       drx.push_back(x.delta_rx);
       horizontal.push_back(x.delta_az_deg);
     }
-    j[std::string(kCableNames[muscle])] = {{"delta_rx_vs_ry", fit_json(fit_line(ry, drx))}, {"start_ry", ry}, {"delta_rx", drx},
+    j[std::string(kCableNames[muscle])] = {{"delta_rx_vs_ry", fit_json(fit_line(ry, drx))},
+                                           {"start_ry", ry},
+                                           {"delta_rx", drx},
                                            {"horizontal_movement_deg_at_primary", horizontal[ry.size() / 2]}};
   }
   j["seeds"] = {{"LR_slope", 0.16}, {"MR_slope", -0.23}, {"r2", 0.995}};
@@ -91,7 +96,8 @@ nlohmann::json stimulation_lr_mr(const PretensionSolver& pre, const PhysicsRun& 
   return j;
 }
 
-nlohmann::json stimulation_so(const PretensionSolver& pre, const PhysicsRun& run, const std::filesystem::path& dir, const StimulationOptions& o) {
+nlohmann::json stimulation_so(const PretensionSolver& pre, const PhysicsRun& run, const std::filesystem::path& dir,
+                              const StimulationOptions& o) {
   std::ofstream csv = open_csv(dir, "stimulation.csv");
   std::vector<double> rz, drx;
   for (int i = 0; i < 10; ++i) {
@@ -101,13 +107,15 @@ nlohmann::json stimulation_so(const PretensionSolver& pre, const PhysicsRun& run
     rz.push_back(r.z());
     drx.push_back(x.delta_rx);
   }
-  const nlohmann::json j = {{"SO", {{"delta_rx_vs_rz", fit_json(fit_line(rz, drx))}, {"start_rz", rz}, {"delta_rx", drx}}},
-                           {"seeds", {{"intercept", -0.04}, {"slope", 0.15}, {"r2", 0.992}}}};
+  const nlohmann::json j = {
+      {"SO", {{"delta_rx_vs_rz", fit_json(fit_line(rz, drx))}, {"start_rz", rz}, {"delta_rx", drx}}},
+      {"seeds", {{"intercept", -0.04}, {"slope", 0.15}, {"r2", 0.992}}}};
   plot_stimulation_so(dir / "figures", j);
   return j;
 }
 
-nlohmann::json half_angle(const PretensionSolver& pre, const PhysicsRun& run, const std::filesystem::path& dir, const StimulationOptions& o) {
+nlohmann::json half_angle(const PretensionSolver& pre, const PhysicsRun& run, const std::filesystem::path& dir,
+                          const StimulationOptions& o) {
   std::ofstream csv = open_csv(dir, "half_angle.csv");
   nlohmann::json j;
   for (int muscle : {LR, MR}) {
@@ -120,10 +128,14 @@ nlohmann::json half_angle(const PretensionSolver& pre, const PhysicsRun& run, co
     }
     // the half-angle rule (Listing's law for a movement from an elevated position): tan(tilt) = w_x / w_z = r_y,
     // the velocity axis tilted by half the elevation, slope 1; an axis fixed in the head: slope 0
-    j[std::string(kCableNames[muscle])] = {{"peak_wx_vs_ry", fit_json(fit_line(ry, wx))}, {"axis_tilt_vs_ry", fit_json(fit_line(ry, tilt))},
-                                           {"start_ry", ry}, {"peak_wx", wx}, {"axis_tilt", tilt}};
+    j[std::string(kCableNames[muscle])] = {{"peak_wx_vs_ry", fit_json(fit_line(ry, wx))},
+                                           {"axis_tilt_vs_ry", fit_json(fit_line(ry, tilt))},
+                                           {"start_ry", ry},
+                                           {"peak_wx", wx},
+                                           {"axis_tilt", tilt}};
   }
-  j["seeds"] = {{"rightward", {{"intercept", 0.099}, {"slope", -7.626}}}, {"leftward", {{"intercept", -0.095}, {"slope", 3.416}}}};
+  j["seeds"] = {{"rightward", {{"intercept", 0.099}, {"slope", -7.626}}},
+                {"leftward", {{"intercept", -0.095}, {"slope", 3.416}}}};
   plot_half_angle(dir / "figures", j);
   return j;
 }
@@ -131,7 +143,11 @@ nlohmann::json half_angle(const PretensionSolver& pre, const PhysicsRun& run, co
 nlohmann::json compare_stimulation_with_seeds(const nlohmann::json& j, const std::string& name) {
   nlohmann::json rows = nlohmann::json::array();
   auto row = [&](const std::string& what, const nlohmann::json& ours, double seeds) {
-    rows.push_back({{"property", what}, {"ours", ours.get<double>()}, {"seeds", seeds}, {"gap", ours.get<double>() - seeds}, {"unit", ""}});
+    rows.push_back({{"property", what},
+                    {"ours", ours.get<double>()},
+                    {"seeds", seeds},
+                    {"gap", ours.get<double>() - seeds},
+                    {"unit", ""}});
   };
   if (name == "stimulation-lr-mr") {
     row("LR: slope of delta r_x on r_y (001 Fig. 15)", j["LR"]["delta_rx_vs_ry"]["slope"], 0.16);

@@ -8,8 +8,8 @@
 
 #include <filesystem>
 #include <functional>
-#include <vector>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "pretension/pretension.hpp"
 #include "sim/simulation.hpp"
@@ -31,12 +31,12 @@ PhysicsRun local_physics(const PlantModel& model);
 
 // LR and MR stimulation from 13 elevations (-30:5:30 deg, straight ahead horizontally): Delta r_x against
 // the initial r_y for each muscle (001: 0.16 r_y for LR, -0.23 r_y for MR, r^2 > 0.995).
-nlohmann::json stimulation_lr_mr(const PretensionSolver& pretension, const PhysicsRun& run, const std::filesystem::path& dir,
-                                 const StimulationOptions& o = {});
+nlohmann::json stimulation_lr_mr(const PretensionSolver& pretension, const PhysicsRun& run,
+                                 const std::filesystem::path& dir, const StimulationOptions& o = {});
 // SO stimulation from 10 horizontal positions (-22.5:5:22.5 deg azimuth): Delta r_x against r_z
 // (002 Fig. S8: -0.04 + 0.15 r_z, r^2 = 0.992).
-nlohmann::json stimulation_so(const PretensionSolver& pretension, const PhysicsRun& run, const std::filesystem::path& dir,
-                              const StimulationOptions& o = {});
+nlohmann::json stimulation_so(const PretensionSolver& pretension, const PhysicsRun& run,
+                              const std::filesystem::path& dir, const StimulationOptions& o = {});
 // Half-angle rule (002 Figs. S9-S10): LR and MR pulses from 13 elevations; the peak torsional angular
 // velocity of the elicited horizontal movement against the initial r_y.
 nlohmann::json half_angle(const PretensionSolver& pretension, const PhysicsRun& run, const std::filesystem::path& dir,

@@ -44,7 +44,8 @@ std::vector<std::string> headline_titles(const std::filesystem::path& cell, cons
   std::map<std::string, std::string> property;
   if (!s.is_discarded() && !s.contains("planned") && !s.contains("headlines"))
     for (const json& row : s.value("comparison", json::array()))
-      if (row.contains("property") && row["property"].is_string()) property[column_name(row["property"])] = row["property"];
+      if (row.contains("property") && row["property"].is_string())
+        property[column_name(row["property"])] = row["property"];
   std::vector<std::string> titles;
   for (const std::string& n : names) titles.push_back(property.count(n) ? property[n] : n);
   return titles;
@@ -127,7 +128,11 @@ json write_sweep_results(const std::filesystem::path& dir, const SweepSpec& spec
     for (const auto& [name, v] : h) row["figures"][name] = v;
     rows.push_back(row);
   }
-  write_file_atomically(dir / "sweep.json", json({{"version", kVersion}, {"isa", kIsa}, {"spec", spec.source}, {"swept", spec.swept}, {"cells", rows}}).dump(2) + "\n");
+  write_file_atomically(
+      dir / "sweep.json",
+      json({{"version", kVersion}, {"isa", kIsa}, {"spec", spec.source}, {"swept", spec.swept}, {"cells", rows}})
+              .dump(2) +
+          "\n");
   write_file_atomically(dir / "sweep.csv", [&](std::ostream& out) {
     out << "cell";
     for (const std::string& p : spec.swept) out << "," << p;
@@ -166,11 +171,13 @@ json write_sweep_results(const std::filesystem::path& dir, const SweepSpec& spec
   for (const json& r : rows) {
     SweepFigureCell f;
     for (const std::string& p : spec.swept) f.params.push_back(as_number(r["params"].value(p, json())));
-    for (const std::string& n : headline_names) f.figures.push_back(r["figures"][n].is_number() ? r["figures"][n].get<double>() : NAN);
+    for (const std::string& n : headline_names)
+      f.figures.push_back(r["figures"][n].is_number() ? r["figures"][n].get<double>() : NAN);
     figure_cells.push_back(f);
   }
   if (!spec.cells.empty())
-    write_sweep_figures(dir / "figures", spec.swept, headline_titles(dir / "cells" / spec.cells.front().id, headline_names), figure_cells);
+    write_sweep_figures(dir / "figures", spec.swept,
+                        headline_titles(dir / "cells" / spec.cells.front().id, headline_names), figure_cells);
   return rows;
 }
 

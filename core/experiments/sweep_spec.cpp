@@ -38,7 +38,8 @@ int whole(const json& v, const std::string& key) {
   if (!v.is_number_integer()) refuse("'" + key + "' must be a whole number (got " + v.dump() + ")");
   // checked before narrowing: 4294967301 would wrap to 5
   if (v.is_number_unsigned() ? v.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<int>::max())
-                             : v.get<std::int64_t>() < std::numeric_limits<int>::min() || v.get<std::int64_t>() > std::numeric_limits<int>::max())
+                             : v.get<std::int64_t>() < std::numeric_limits<int>::min() ||
+                                   v.get<std::int64_t>() > std::numeric_limits<int>::max())
     refuse("'" + key + "' is " + v.dump() + ", beyond any whole number it may hold");
   return v.get<int>();
 }
@@ -46,7 +47,8 @@ int whole(const json& v, const std::string& key) {
 // Applies one parameter to a cell (its plant fields collected in `plant`, applied once all are known).
 void apply(SweepCell& c, json& plant, const std::string& key, const json& v) {
   if (key == "planner") {
-    if (!v.is_string() || !planner_kind(v.get<std::string>())) refuse("'planner' must name a planner (got " + v.dump() + ")");
+    if (!v.is_string() || !planner_kind(v.get<std::string>()))
+      refuse("'planner' must name a planner (got " + v.dump() + ")");
     c.planner = v.get<std::string>();
   } else if (key == "seed") {
     const int s = whole(v, key);
@@ -60,7 +62,10 @@ void apply(SweepCell& c, json& plant, const std::string& key, const json& v) {
     c.base.hold_ms = whole(v, key);
   } else if (key == "goal") {
     const std::optional<GoalKind> g = v.is_string() ? goal_kind_named(v.get<std::string>()) : std::nullopt;
-    if (!g) refuse("'goal' must be \"3d\" (the orientation) or \"2d\" (the line of sight; the costs choose the torsion) (got " + v.dump() + ")");
+    if (!g)
+      refuse(
+          "'goal' must be \"3d\" (the orientation) or \"2d\" (the line of sight; the costs choose the torsion) (got " +
+          v.dump() + ")");
     c.base.goal_kind = *g;
   } else if (key == "beta") {
     c.base.weights.beta = number(v, key);
@@ -80,7 +85,8 @@ void apply(SweepCell& c, json& plant, const std::string& key, const json& v) {
 std::vector<json> cartesian(const json& grid, std::vector<std::string>& swept) {
   std::vector<json> cells = {json::object()};
   for (auto it = grid.begin(); it != grid.end(); ++it) {
-    if (!it.value().is_array() || it.value().empty()) refuse("the grid's '" + it.key() + "' must be a non-empty list of values");
+    if (!it.value().is_array() || it.value().empty())
+      refuse("the grid's '" + it.key() + "' must be a non-empty list of values");
     swept.push_back(it.key());
     std::vector<json> next;
     for (const json& c : cells)
@@ -104,7 +110,8 @@ SweepSpec parse_sweep_spec(const json& j) {
   if (!j.is_object()) refuse("must be a JSON object");
   static const std::set<std::string> top = {"experiment", "goals", "planner", "seeds", "fixed", "grid", "cells"};
   for (auto it = j.begin(); it != j.end(); ++it)
-    if (!top.count(it.key())) refuse("unknown key '" + it.key() + "' (the keys are experiment, goals, planner, seeds, fixed, grid, cells)");
+    if (!top.count(it.key()))
+      refuse("unknown key '" + it.key() + "' (the keys are experiment, goals, planner, seeds, fixed, grid, cells)");
   if (j.contains("experiment") == j.contains("goals")) refuse("name either an \"experiment\" or a \"goals\" file");
   SweepSpec spec;
   spec.source = j;
@@ -152,7 +159,8 @@ SweepSpec parse_sweep_spec(const json& j) {
     c.experiment = experiment;
     c.goals_file = goals;
     if (j.contains("planner")) {
-      if (!j["planner"].is_string() || !planner_kind(j["planner"].get<std::string>())) refuse("'planner' must name a planner");
+      if (!j["planner"].is_string() || !planner_kind(j["planner"].get<std::string>()))
+        refuse("'planner' must name a planner");
       c.planner = j["planner"];
     }
     json plant = json::object();
@@ -181,7 +189,8 @@ SweepSpec load_sweep_spec(const std::string& path) {
   if (j.is_discarded()) throw std::invalid_argument("the sweep spec '" + path + "' is not valid JSON");
   if (j.is_object() && j.contains("goals") && j["goals"].is_string()) {
     const std::filesystem::path goals = j["goals"].get<std::string>();
-    if (goals.is_relative()) j["goals"] = (std::filesystem::absolute(path).parent_path() / goals).lexically_normal().string();
+    if (goals.is_relative())
+      j["goals"] = (std::filesystem::absolute(path).parent_path() / goals).lexically_normal().string();
   }
   return parse_sweep_spec(j);
 }

@@ -18,19 +18,19 @@
 namespace eyeplant {
 
 struct SweepCell {
-  std::string id;           // "007-3fa2c1d9": its index and a hash of its parameters
-  nlohmann::json params;    // the swept parameters' values in this cell (the grid's, or the list's)
-  std::string experiment;   // or "goals"
-  std::string goals_file;   // for "goals"
+  std::string id;          // "007-3fa2c1d9": its index and a hash of its parameters
+  nlohmann::json params;   // the swept parameters' values in this cell (the grid's, or the list's)
+  std::string experiment;  // or "goals"
+  std::string goals_file;  // for "goals"
   std::string planner = default_planner_name();
   unsigned seed = 1;
-  PlanRequest base;         // durations, hold and weights of every saccade
+  PlanRequest base;  // durations, hold and weights of every saccade
   PlantParams plant;
-  std::string plant_json;   // what requests send for the plant; empty when the cell leaves the plant at the seeds'
+  std::string plant_json;  // what requests send for the plant; empty when the cell leaves the plant at the seeds'
 };
 
 struct SweepSpec {
-  nlohmann::json source;          // the spec as given (its canonical form decides whether a directory holds this sweep)
+  nlohmann::json source;  // the spec as given (its canonical form decides whether a directory holds this sweep)
   std::vector<std::string> swept;  // the parameters that vary, in the spec's order
   std::vector<SweepCell> cells;
 };

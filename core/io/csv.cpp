@@ -1,7 +1,5 @@
 #include "io/csv.hpp"
 
-#include "common/csv_cells.hpp"
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -10,6 +8,8 @@
 #include <optional>
 #include <stdexcept>
 #include <string_view>
+
+#include "common/csv_cells.hpp"
 
 namespace eyeplant {
 
@@ -60,8 +60,9 @@ CsvTable read_csv(const std::string& path) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const auto cells = split_csv_line(line);
     if (cells.size() != t.header.size())
-      throw std::invalid_argument("'" + path + "' line " + std::to_string(line_no) + ": " + std::to_string(cells.size()) +
-                                  " values, but the header names " + std::to_string(t.header.size()) + " columns");
+      throw std::invalid_argument("'" + path + "' line " + std::to_string(line_no) + ": " +
+                                  std::to_string(cells.size()) + " values, but the header names " +
+                                  std::to_string(t.header.size()) + " columns");
     std::vector<double> row(cells.size());
     for (std::size_t c = 0; c < cells.size(); ++c) {
       const auto v = csv_number(cells[c]);
@@ -83,15 +84,17 @@ CommandSequence read_commands_csv(const std::string& path, bool with_head, doubl
   std::vector<int> col;
   for (const auto& n : need) {
     const int c = t.column(n);
-    if (c < 0) throw std::invalid_argument("'" + path + "' has no column '" + n + "' (the header must hold " + [&] {
-      std::string all;
-      for (const auto& x : need) all += (all.empty() ? "" : ",") + x;
-      return all;
-    }() + ")");
+    if (c < 0)
+      throw std::invalid_argument("'" + path + "' has no column '" + n + "' (the header must hold " + [&] {
+        std::string all;
+        for (const auto& x : need) all += (all.empty() ? "" : ",") + x;
+        return all;
+      }() + ")");
     col.push_back(c);
   }
   if (!with_head && t.column("tau_hx") >= 0)
-    throw std::invalid_argument("'" + path + "' gives head torques, but the plant has no head (set head.enabled in the configuration)");
+    throw std::invalid_argument(
+        "'" + path + "' gives head torques, but the plant has no head (set head.enabled in the configuration)");
   if (t.rows.empty()) throw std::invalid_argument("'" + path + "' holds no commands");
 
   CommandSequence seq;
@@ -103,7 +106,8 @@ CommandSequence read_commands_csv(const std::string& path, bool with_head, doubl
       if (std::abs(step - sample_ms) > 1e-6 * sample_ms)
         throw std::invalid_argument("'" + path + "' line " + std::to_string(k + 2) + ": t_ms goes from " +
                                     std::to_string(t.rows[k - 1][col[0]]) + " to " + std::to_string(row[col[0]]) +
-                                    "; each row must follow the last by one sample (" + std::to_string(sample_ms) + " ms)");
+                                    "; each row must follow the last by one sample (" + std::to_string(sample_ms) +
+                                    " ms)");
     }
     Vec6 u;
     for (int m = 0; m < kCables; ++m) u(m) = row[col[1 + m]];
@@ -120,13 +124,16 @@ TrajectoryFile read_trajectory_csv(const std::string& path) {
     for (auto n : names) col.push_back(t.column(prefix + std::string(n)));
     const bool all = std::find(col.begin(), col.end(), -1) == col.end();
     if (!all && needed)
-      throw std::invalid_argument("'" + path + "' is not a trajectory: it needs the columns t_ms,r_x,r_y,r_z,w_x,w_y,w_z (as `eyeplant simulate --out` writes)");
+      throw std::invalid_argument("'" + path +
+                                  "' is not a trajectory: it needs the columns t_ms,r_x,r_y,r_z,w_x,w_y,w_z (as "
+                                  "`eyeplant simulate --out` writes)");
     if (!all) col.clear();
     return col;
   };
   static constexpr std::array<std::string_view, 3> xyz = {"x", "y", "z"};
-  const std::vector<int> time = columns("t_", std::array<std::string_view, 1>{"ms"}, true), r = columns("r_", xyz, true),
-                         w = columns("w_", xyz, true), tension = columns("T_", kCableNames, false), head = columns("h_", xyz, false),
+  const std::vector<int> time = columns("t_", std::array<std::string_view, 1>{"ms"}, true),
+                         r = columns("r_", xyz, true), w = columns("w_", xyz, true),
+                         tension = columns("T_", kCableNames, false), head = columns("h_", xyz, false),
                          u = columns("u_", kCableNames, false);
   const int slack = t.column("slack");
   if (t.rows.empty()) throw std::invalid_argument("'" + path + "' holds no samples");

@@ -38,8 +38,10 @@ void flatten(mat_t* mat, const std::string& name, const nlohmann::json& j) {
     std::size_t dims[2] = {1, text.size()};
     write(mat, Mat_VarCreate(name.c_str(), MAT_C_CHAR, MAT_T_UINT8, 2, dims, text.data(), 0), name);
   } else if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it) flatten(mat, mat_name(name.empty() ? it.key() : name + "_" + it.key()), it.value());
-  } else if (j.is_array() && !j.empty() && std::all_of(j.begin(), j.end(), [](const auto& x) { return x.is_number(); })) {
+    for (auto it = j.begin(); it != j.end(); ++it)
+      flatten(mat, mat_name(name.empty() ? it.key() : name + "_" + it.key()), it.value());
+  } else if (j.is_array() && !j.empty() &&
+             std::all_of(j.begin(), j.end(), [](const auto& x) { return x.is_number(); })) {
     std::vector<double> v;
     for (const auto& x : j) v.push_back(x.get<double>());
     write(mat, number_var(name.c_str(), v, 1, v.size()), name);
@@ -66,7 +68,8 @@ void write_table(mat_t* mat, const std::string& name, const MatColumns& columns)
 }
 }  // namespace
 
-void write_mat(const std::string& path, const nlohmann::json& summary, const MatColumns& columns, const std::string& table_name) {
+void write_mat(const std::string& path, const nlohmann::json& summary, const MatColumns& columns,
+               const std::string& table_name) {
   mat_t* mat = Mat_CreateVer(path.c_str(), "eyeplant results", MAT_FT_MAT5);
   if (!mat) throw std::runtime_error("cannot create '" + path + "'");
   try {

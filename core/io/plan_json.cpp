@@ -54,13 +54,15 @@ nlohmann::json saccade_to_json(const PlanRequest& req, const Saccade& s, const s
   j["weights"] = weights_to_json(p.weights);
   j["costs"] = costs_to_json(p.costs);
   j["sweep"] = nlohmann::json::array();
-  for (const DurationCost& d : p.sweep) j["sweep"].push_back({{"duration_ms", d.duration_ms}, {"costs", costs_to_json(d.costs)}});
+  for (const DurationCost& d : p.sweep)
+    j["sweep"].push_back({{"duration_ms", d.duration_ms}, {"costs", costs_to_json(d.costs)}});
   j["planned_goal_rvec"] = vec(p.goal);  // the end held: the goal, or a 2D goal's at the torsion chosen
   j["planned_goal_torsion_deg"] = torsion_deg(p.goal);
   if (!p.torsion_sweep.empty()) {
     j["torsion_sweep"] = nlohmann::json::array();
     for (const TorsionCost& t : p.torsion_sweep)
-      j["torsion_sweep"].push_back({{"torsion_deg", t.torsion_deg}, {"total", std::isfinite(t.total) ? nlohmann::json(t.total) : nlohmann::json()}});
+      j["torsion_sweep"].push_back({{"torsion_deg", t.torsion_deg},
+                                    {"total", std::isfinite(t.total) ? nlohmann::json(t.total) : nlohmann::json()}});
   }
   j["rest_start_u"] = vec(p.rest_start);
   j["rest_goal_u"] = vec(p.rest_goal);

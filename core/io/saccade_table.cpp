@@ -1,5 +1,4 @@
 #include "io/saccade_table.hpp"
-#include "common/printed.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +7,7 @@
 #include <stdexcept>
 
 #include "common/atomic_file.hpp"
+#include "common/printed.hpp"
 #include "io/csv.hpp"
 
 namespace eyeplant {
@@ -32,7 +32,8 @@ std::vector<SaccadeRow> read_saccade_table(const std::filesystem::path& dir) {
     std::istringstream cells(line);
     while (std::getline(cells, cell, ',')) c.push_back(cell);
     if (c.size() != 19) continue;  // the partial row of an interrupted write
-    rows.push_back({std::stoul(c[0]), c[1], c[2], c[18], std::stod(c[5]), std::stod(c[6]), c[16] == "1", std::stod(c[17])});
+    rows.push_back(
+        {std::stoul(c[0]), c[1], c[2], c[18], std::stod(c[5]), std::stod(c[6]), c[16] == "1", std::stod(c[17])});
   }
   return rows;
 }
@@ -45,7 +46,8 @@ SaccadeTable::SaccadeTable(const std::filesystem::path& dir) : dir_(dir) {
     std::ifstream in(path);
     std::string line;
     std::getline(in, line);
-    if (line != kHeader) throw std::runtime_error("'" + path.string() + "' is not a saccades.csv of this version; use another --out");
+    if (line != kHeader)
+      throw std::runtime_error("'" + path.string() + "' is not a saccades.csv of this version; use another --out");
     while (std::getline(in, line)) {
       std::istringstream cells(line);
       std::string first;
@@ -85,12 +87,14 @@ void SaccadeTable::add(std::size_t index, const std::string& name, const PlanReq
   // the saccade's rotation (001 eq. 5) from start to end, as horizontal and vertical components
   const Vec3 rot = rvec_rotation_between(req.start, end);
   const double h = azimuth_deg(rot), v = elevation_deg(rot);
-  std::fprintf(f_, "%zu,%s,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%d,%.2f,%.4f,%d,%d,%.3f,%s\n", index, name.c_str(),
-               to_string(r.status), printed(azimuth_deg(req.start), 4), printed(elevation_deg(req.start), 4), printed(azimuth_deg(req.goal), 4),
+  std::fprintf(f_, "%zu,%s,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%d,%.2f,%.4f,%d,%d,%.3f,%s\n", index,
+               name.c_str(), to_string(r.status), printed(azimuth_deg(req.start), 4),
+               printed(elevation_deg(req.start), 4), printed(azimuth_deg(req.goal), 4),
                printed(elevation_deg(req.goal), 4), printed(azimuth_deg(end), 4), printed(elevation_deg(end), 4),
-               printed(2.0 * std::atan(end.x()) * kDegPerRad, 4), printed(std::hypot(h, v), 4), printed(std::atan2(v, h) * kDegPerRad, 3),
-               r.plan.duration_ms, r.execution.metrics.peak_velocity_deg_s, r.execution.metrics.final_error_deg,
-               r.execution.metrics.slack ? 1 : 0, r.execution.metrics.settles ? 1 : 0, r.plan.plan_time_ms, source.c_str());
+               printed(2.0 * std::atan(end.x()) * kDegPerRad, 4), printed(std::hypot(h, v), 4),
+               printed(std::atan2(v, h) * kDegPerRad, 3), r.plan.duration_ms, r.execution.metrics.peak_velocity_deg_s,
+               r.execution.metrics.final_error_deg, r.execution.metrics.slack ? 1 : 0,
+               r.execution.metrics.settles ? 1 : 0, r.plan.plan_time_ms, source.c_str());
   std::fflush(f_);
   done_.insert(index);
 }

@@ -15,15 +15,19 @@ nlohmann::json six(const Vec6& v) { return {v(0), v(1), v(2), v(3), v(4), v(5)};
 
 nlohmann::json view_scene(const PlantModel& model, double tension_scale_n, const std::optional<ListingFit>& plane) {
   const PlantParams& p = model.params();
-  nlohmann::json scene = {{"eye_radius_m", p.eye_radius}, {"cable_wrapping", p.cable_wrapping}, {"head", p.head.enabled},
-                          {"tension_scale_n", tension_scale_n}, {"cables", nlohmann::json::array()}};
+  nlohmann::json scene = {{"eye_radius_m", p.eye_radius},
+                          {"cable_wrapping", p.cable_wrapping},
+                          {"head", p.head.enabled},
+                          {"tension_scale_n", tension_scale_n},
+                          {"cables", nlohmann::json::array()}};
   for (int m = 0; m < kCables; ++m)
     scene["cables"].push_back({{"name", kCableNames[m]}, {"head_point", xyz(p.cables[m].head_insertion)}});
   scene["pulleys"] = p.pulleys.enabled ? nlohmann::json{{"fraction", p.pulleys.fraction}} : nlohmann::json(nullptr);
   if (plane) {
     // 001 eq. 11: r_x = alpha r_y + beta r_z; the plane's normal in rotation-vector space is the primary direction
     const Vec3 normal = Vec3(1.0, -plane->alpha, -plane->beta).normalized();
-    scene["listing"] = {{"alpha", plane->alpha}, {"beta", plane->beta}, {"width_deg", plane->width_deg}, {"normal", xyz(normal)}};
+    scene["listing"] = {
+        {"alpha", plane->alpha}, {"beta", plane->beta}, {"width_deg", plane->width_deg}, {"normal", xyz(normal)}};
   } else {
     scene["listing"] = nullptr;
   }
@@ -46,7 +50,8 @@ nlohmann::json view_frame(const PlantModel& model, const Sample& s, bool tension
   for (int m = 0; m < kCables; ++m) {
     // insertion -> (around the globe) -> the rectus's pulley, if any -> head point, as the plant runs it
     const bool pulley = p.pulleys.enabled && m < kRecti;
-    const Vec3 end = pulley ? pulley_point(r_he, p.pulleys.position[m], p.pulleys.fraction) : p.cables[m].head_insertion;
+    const Vec3 end =
+        pulley ? pulley_point(r_he, p.pulleys.position[m], p.pulleys.fraction) : p.cables[m].head_insertion;
     std::vector<Vec3> points = cable_points(r_he * p.cables[m].eye_insertion, end, p.cable_wrapping);
     if (pulley) points.push_back(p.cables[m].head_insertion);
     nlohmann::json path = nlohmann::json::array();

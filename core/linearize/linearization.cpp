@@ -1,7 +1,6 @@
 #include "linearize/linearization.hpp"
 
 #include <Eigen/Geometry>
-
 #include <cmath>
 #include <unsupported/Eigen/MatrixFunctions>
 
@@ -29,7 +28,8 @@ Vec3 Equilibrium::head_torque(const PlantModel& model) const {
 namespace {
 // Wrapped cables (plant/cable_path.hpp) and pulleys (plant/pulley.hpp): central differences of the plant's own
 // torque, R = R_bar exp(eta^).
-void cable_jacobians_numeric(const PlantModel& model, const Mat3& r_bar, const Vec6& u, Mat3& k_eta, Eigen::Matrix<double, 3, 6>& b_u) {
+void cable_jacobians_numeric(const PlantModel& model, const Mat3& r_bar, const Vec6& u, Mat3& k_eta,
+                             Eigen::Matrix<double, 3, 6>& b_u) {
   PlantData d;
   auto torque = [&](const Mat3& r, const Vec6& uu) {
     model.eval_cables(r, uu, d);
@@ -50,7 +50,8 @@ void cable_jacobians_numeric(const PlantModel& model, const Mat3& r_bar, const V
 }  // namespace
 
 // tau = sum_m Q_m x f_m with f_m = T_m(L_m) phi_m, d_m = R^T P_m - Q_m, and R^T P = (I - eta^) R_bar^T P.
-void cable_jacobians(const PlantModel& model, const Mat3& r_bar, const Vec6& u, Mat3& k_eta, Eigen::Matrix<double, 3, 6>& b_u) {
+void cable_jacobians(const PlantModel& model, const Mat3& r_bar, const Vec6& u, Mat3& k_eta,
+                     Eigen::Matrix<double, 3, 6>& b_u) {
   const PlantParams& p = model.params();
   if (p.cable_wrapping || p.pulleys.enabled) return cable_jacobians_numeric(model, r_bar, u, k_eta, b_u);
   k_eta.setZero();

@@ -26,7 +26,8 @@ struct LinearPlant {
 // d tau_body / d eta (k_eta) and d tau_body / d u (b_u) of the cables' elastic torque in the eye frame at the eye
 // orientation R_bar and motor angles u, R = R_bar exp(eta^): analytic for straight cables, by central differences of
 // the plant's torque for wrapped cables and pulleys.
-void cable_jacobians(const PlantModel& model, const Mat3& r_bar, const Vec6& u, Mat3& k_eta, Eigen::Matrix<double, 3, 6>& b_u);
+void cable_jacobians(const PlantModel& model, const Mat3& r_bar, const Vec6& u, Mat3& k_eta,
+                     Eigen::Matrix<double, 3, 6>& b_u);
 
 // Analytic Jacobians at the equilibrium (eye only, or eye and head when the model has the head).
 LinearPlant linearize(const PlantModel& model, const Equilibrium& eq);

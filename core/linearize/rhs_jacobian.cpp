@@ -5,7 +5,8 @@
 namespace eyeplant {
 
 namespace {
-void rhs_jacobians_numeric(const PlantModel& model, const StateVec& x, const Vec6& u, RhsJacobianX& a, RhsJacobianU& b) {
+void rhs_jacobians_numeric(const PlantModel& model, const StateVec& x, const Vec6& u, RhsJacobianX& a,
+                           RhsJacobianU& b) {
   PlantData d;
   StateVec fp, fm, xp, xm;
   const int n = model.state_dim();
@@ -55,18 +56,14 @@ void rhs_jacobians(const PlantModel& model, const StateVec& x, const Vec6& u, Rh
   const Eigen::Matrix<double, 3, 3> i_inv = p.inertia.cwiseInverse().asDiagonal();
   // 002 eq. S1: I dw/dt = R' tau(R, u) - D w - w x I w
   a.block<3, 4>(4, 0) = i_inv * k_eta * local_rotation_of_quaternion(q);
-  a.block<3, 3>(4, 4) = i_inv * (-Mat3(p.damping.asDiagonal()) - skew(w) * p.inertia.asDiagonal() + skew(p.inertia.cwiseProduct(w)));
+  a.block<3, 3>(4, 4) =
+      i_inv * (-Mat3(p.damping.asDiagonal()) - skew(w) * p.inertia.asDiagonal() + skew(p.inertia.cwiseProduct(w)));
   b.block<3, 6>(4, 0) = i_inv * b_u;
   // 003 eq. 3.20: dq/dt = 1/2 q (x) (0, w), linear in q and in w
-  a.block<4, 4>(0, 0) << 0, -w.x(), -w.y(), -w.z(),
-                          w.x(), 0, w.z(), -w.y(),
-                          w.y(), -w.z(), 0, w.x(),
-                          w.z(), w.y(), -w.x(), 0;
+  a.block<4, 4>(0, 0) << 0, -w.x(), -w.y(), -w.z(), w.x(), 0, w.z(), -w.y(), w.y(), -w.z(), 0, w.x(), w.z(), w.y(),
+      -w.x(), 0;
   a.block<4, 4>(0, 0) *= 0.5;
-  a.block<4, 3>(0, 4) << -q[1], -q[2], -q[3],
-                          q[0], -q[3], q[2],
-                          q[3], q[0], -q[1],
-                          -q[2], q[1], q[0];
+  a.block<4, 3>(0, 4) << -q[1], -q[2], -q[3], q[0], -q[3], q[2], q[3], q[0], -q[1], -q[2], q[1], q[0];
   a.block<4, 3>(0, 4) *= 0.5;
 }
 

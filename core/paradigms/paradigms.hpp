@@ -12,7 +12,7 @@ namespace eyeplant {
 
 struct Paradigm {
   std::string name;
-  bool continuous = false;     // each start is the previous end
+  bool continuous = false;  // each start is the previous end
   std::vector<Target> goals;
 };
 

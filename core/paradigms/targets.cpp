@@ -8,7 +8,8 @@ std::vector<Target> targets_24() {
     int h, v;
     const char* name;
   };
-  const Dir dirs[] = {{1, 0, "R"}, {1, 1, "UR"}, {0, 1, "U"}, {-1, 1, "UL"}, {-1, 0, "L"}, {-1, -1, "DL"}, {0, -1, "D"}, {1, -1, "DR"}};
+  const Dir dirs[] = {{1, 0, "R"},  {1, 1, "UR"},   {0, 1, "U"},  {-1, 1, "UL"},
+                      {-1, 0, "L"}, {-1, -1, "DL"}, {0, -1, "D"}, {1, -1, "DR"}};
   const struct {
     double r;
     const char* deg;

@@ -4,8 +4,8 @@
 
 namespace eyeplant {
 
-std::string solve_basis_weights(nlopt_func objective, void* problem, const RangeParams& ranges, const BasisSolve& how, int duration_ms,
-                                Eigen::VectorXd& mu) {
+std::string solve_basis_weights(nlopt_func objective, void* problem, const RangeParams& ranges, const BasisSolve& how,
+                                int duration_ms, Eigen::VectorXd& mu) {
   const double upper_bound = ranges.motor_max + ranges.command_margin;
   mu = mu.cwiseMax(0.0).cwiseMin(upper_bound);
   const unsigned n = static_cast<unsigned>(mu.size());
@@ -21,8 +21,10 @@ std::string solve_basis_weights(nlopt_func objective, void* problem, const Range
   const nlopt_result status = nlopt_optimize(opt, mu.data(), &f);
   nlopt_destroy(opt);
   const std::string at = " at D = " + std::to_string(duration_ms) + " ms";
-  if (status < 0 && status != NLOPT_ROUNDOFF_LIMITED) return "NLopt failed" + at + " (" + nlopt_result_to_string(status) + ")";
-  if (!mu.allFinite() || mu.minCoeff() < 0.0 || mu.maxCoeff() > upper_bound) return "the optimizer left the bounds" + at;
+  if (status < 0 && status != NLOPT_ROUNDOFF_LIMITED)
+    return "NLopt failed" + at + " (" + nlopt_result_to_string(status) + ")";
+  if (!mu.allFinite() || mu.minCoeff() < 0.0 || mu.maxCoeff() > upper_bound)
+    return "the optimizer left the bounds" + at;
   return {};
 }
 

@@ -5,9 +5,8 @@
 
 #include <nlopt.h>
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 #include "plant/plant_params.hpp"
 
@@ -22,7 +21,7 @@ struct BasisSolve {
 // Optimizes mu in place from its start (clamped into the bounds first). NLopt's ROUNDOFF_LIMITED and MAXEVAL_REACHED
 // keep its best iterate, which is used as it is; the bounds are checked after, not trusted. Returns why the solve
 // failed at D = duration_ms, or empty.
-std::string solve_basis_weights(nlopt_func objective, void* problem, const RangeParams& ranges, const BasisSolve& how, int duration_ms,
-                                Eigen::VectorXd& mu);
+std::string solve_basis_weights(nlopt_func objective, void* problem, const RangeParams& ranges, const BasisSolve& how,
+                                int duration_ms, Eigen::VectorXd& mu);
 
 }  // namespace eyeplant

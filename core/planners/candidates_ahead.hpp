@@ -44,7 +44,8 @@ class CandidatesAhead {
   void ahead(int d) {
     if (!spare_ || done_.count(d)) return;
     if (pending_) {
-      if (pending_->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;  // the core is still at it
+      if (pending_->result.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+        return;  // the core is still at it
       done_[pending_->d] = pending_->result.get();
       pending_.reset();
     }
@@ -91,8 +92,9 @@ class CandidatesAhead {
 
 // The duration search over candidates solved here or ahead; `failure` keeps why the last unsolved one had no solution.
 template <class Candidate, class SolveIn, class OnCandidate>
-std::optional<Candidate> search_duration_ahead(const std::vector<int>& durations, CandidatesAhead<Candidate, SolveIn>& ahead,
-                                               OnCandidate&& on_candidate, const DurationSearch& how, std::string& failure) {
+std::optional<Candidate> search_duration_ahead(const std::vector<int>& durations,
+                                               CandidatesAhead<Candidate, SolveIn>& ahead, OnCandidate&& on_candidate,
+                                               const DurationSearch& how, std::string& failure) {
   return search_duration<Candidate>(
       durations,
       [&](int d) {

@@ -22,7 +22,8 @@ namespace {
 // Squared residuals along a trajectory; with a gradient, adds weight * d|r|^2 / d(x, u).
 class EvaluationSink final : public ResidualSink {
  public:
-  EvaluationSink(const CostSetup& s, std::span<const Vec6> x, std::span<const Vec6> u, CostGradient* g) : s_(s), x_(x), u_(u), g_(g) {}
+  EvaluationSink(const CostSetup& s, std::span<const Vec6> x, std::span<const Vec6> u, CostGradient* g)
+      : s_(s), x_(x), u_(u), g_(g) {}
   void begin(double weight) {
     weight_ = weight;
     value_ = 0.0;
@@ -81,7 +82,8 @@ class EvaluationSink final : public ResidualSink {
 };
 }  // namespace
 
-Costs evaluate_costs(const CostWeights& w, const CostSetup& setup, std::span<const Vec6> x, std::span<const Vec6> u, CostGradient* gradient) {
+Costs evaluate_costs(const CostWeights& w, const CostSetup& setup, std::span<const Vec6> x, std::span<const Vec6> u,
+                     CostGradient* gradient) {
   EvaluationSink sink(setup, x, u, gradient);
   Costs c;
   for (const CostTermSpec& term : cost_terms()) {

@@ -29,29 +29,30 @@ struct GazeGoal {
 };
 
 struct CostSetup {
-  int k = 0;               // the last planned command is u_K; D = K step_ms
+  int k = 0;                    // the last planned command is u_K; D = K step_ms
   int window = kDefaultWindow;  // W: the states x_{K+1}..x_{K+W} after D
-  double step_ms = 1.0;    // of the planner's grid
+  double step_ms = 1.0;         // of the planner's grid
   double beta = kDefaultBeta;
-  double state_scale = 1.0;  // multiplies every state residual: the planner's units (docs/model.md "Linear planner")
-  Vec6 x_goal = Vec6::Zero();  // the goal state in the planner's coordinates
+  double state_scale = 1.0;     // multiplies every state residual: the planner's units (docs/model.md "Linear planner")
+  Vec6 x_goal = Vec6::Zero();   // the goal state in the planner's coordinates
   Vec6 u_start = Vec6::Zero();  // the start's pretension, u_{-1}
   Vec6 u_goal = Vec6::Zero();   // the goal's pretension, held after u_K
   std::shared_ptr<const NoiseSensitivity> noise;  // the motor noise's effect on the window's states; empty: no noise
-  std::optional<GazeGoal> gaze;  // a 2D goal: the accuracy measures the line of sight (x_goal still names the end's rest)
+  std::optional<GazeGoal>
+      gaze;  // a 2D goal: the accuracy measures the line of sight (x_goal still names the end's rest)
   double duration_ms() const { return k * step_ms; }
 };
 
 class ResidualSink {
  public:
   virtual ~ResidualSink() = default;
-  virtual void constant(double value) = 0;                // a term of D alone, added as it is
-  virtual void state(int t, const Vec6& target) = 0;      // r = s (x_t - target)
-  virtual void state_change(int t) = 0;                   // r = s (x_t - x_{t-1})
+  virtual void constant(double value) = 0;            // a term of D alone, added as it is
+  virtual void state(int t, const Vec6& target) = 0;  // r = s (x_t - target)
+  virtual void state_change(int t) = 0;               // r = s (x_t - x_{t-1})
   // r = s [unit (gaze(x_t) - gaze_G); velocity of x_t]: a 2D goal's state residual (setup.gaze)
   virtual void gaze(int t) = 0;
-  virtual void command(int t, const Vec6& target) = 0;    // r = u_t - target, t <= K
-  virtual void command_change(int t) = 0;                 // r = u_t - u_{t-1}, t <= K, u_{-1} = u_start
+  virtual void command(int t, const Vec6& target) = 0;  // r = u_t - target, t <= K
+  virtual void command_change(int t) = 0;               // r = u_t - u_{t-1}, t <= K, u_{-1} = u_start
   // r = sum_i m_i (u_{j0+i}(c) - ref) + offset: linear in one motor's commands j0.. (all <= K)
   virtual void channel_commands(int c, int j0, std::span<const Vec6> m, double ref, const Vec6& offset) = 0;
 };

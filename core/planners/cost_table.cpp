@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <charconv>
-#include <vector>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 #include "planners/cost_residuals.hpp"
 
@@ -13,13 +13,17 @@ namespace eyeplant {
 
 namespace {
 // 000 eq. 20 (002 eq. S7): J_D = 1 - 1 / (1 + beta D), D in ms.
-void duration_residuals(const CostSetup& s, ResidualSink& sink) { sink.constant(1.0 - 1.0 / (1.0 + s.beta * s.duration_ms())); }
+void duration_residuals(const CostSetup& s, ResidualSink& sink) {
+  sink.constant(1.0 - 1.0 / (1.0 + s.beta * s.duration_ms()));
+}
 
 // 000 eq. 21 (002 eq. S8): sum over the W samples after D of |x_G - x_{D+t}|^2; for a 2D goal the orientation's
 // part measures the line of sight alone (ResidualSink::gaze).
 void window_accuracy(const CostSetup& s, ResidualSink& sink, int t) {
-  if (s.gaze) sink.gaze(t);
-  else sink.state(t, s.x_goal);
+  if (s.gaze)
+    sink.gaze(t);
+  else
+    sink.state(t, s.x_goal);
 }
 
 void accuracy_residuals(const CostSetup& s, ResidualSink& sink) {
@@ -57,12 +61,17 @@ void expected_accuracy_residuals(const CostSetup& s, ResidualSink& sink) {
         for (int j = j0; j < j1; ++j) {
           const Vec6 col = n.at(t, j).col(c);
           all += col;
-          if (j < free_end) m[j - j0] = scale * col;
-          else offset += scale * col * (s.u_goal(c) - n.reference(c));
+          if (j < free_end)
+            m[j - j0] = scale * col;
+          else
+            offset += scale * col * (s.u_goal(c) - n.reference(c));
         }
         additive += (s.state_scale * n.additive * all).squaredNorm();
-        if (free_end > j0) sink.channel_commands(c, j0, std::span<const Vec6>(m.data(), static_cast<std::size_t>(free_end - j0)), n.reference(c), offset);
-        else sink.constant(offset.squaredNorm());
+        if (free_end > j0)
+          sink.channel_commands(c, j0, std::span<const Vec6>(m.data(), static_cast<std::size_t>(free_end - j0)),
+                                n.reference(c), offset);
+        else
+          sink.constant(offset.squaredNorm());
       }
     }
   sink.constant(additive);
@@ -75,35 +84,80 @@ void expected_accuracy_residuals(const CostSetup& s, ResidualSink& sink) {
 void fixation_residuals(const CostSetup& s, ResidualSink& sink) { sink.constant(s.u_goal.squaredNorm()); }
 
 const std::array<CostTermSpec, kCostTerms> kTerms = {{
-    {CostTerm::Duration, "duration", "lambda_D", "000 eq. 20, 002 eq. S7", "1 - 1/(1 + beta D), D in ms (beta: --beta, 1/ms)",
-     {1.0, 1.0, 1.0}, "000 Table II and 002 for every planner", duration_residuals, false},
-    {CostTerm::Accuracy, "accuracy", "lambda_A", "000 eq. 21, 002 eq. S8",
+    {CostTerm::Duration,
+     "duration",
+     "lambda_D",
+     "000 eq. 20, 002 eq. S7",
+     "1 - 1/(1 + beta D), D in ms (beta: --beta, 1/ms)",
+     {1.0, 1.0, 1.0},
+     "000 Table II and 002 for every planner",
+     duration_residuals,
+     false},
+    {CostTerm::Accuracy,
+     "accuracy",
+     "lambda_A",
+     "000 eq. 21, 002 eq. S8",
      "sum of |x_G - x_t|^2 over the W samples after D (--window); "
      "linear: local state in deg and deg/s; narx and physics: rad/2 and rad/s",
      {0.33, 25.0, 25.0},
-     "000 Table II (linear) and 002 (narx; physics: narx's, in the same units); the linear route measures in deg because with rad a missed 6 deg goal cost less "
+     "000 Table II (linear) and 002 (narx; physics: narx's, in the same units); the linear route measures in deg "
+     "because with rad a missed 6 deg goal cost less "
      "than 40 ms of duration, and small saccades were given up",
-     accuracy_residuals, false},
-    {CostTerm::Energy, "energy", "lambda_E", "000 eq. 22, 002 eq. S9", "sum of |u_t - u_{t-1}|^2 over t = 0..D, from the resting command, rad^2",
-     {0.67, 0.05, 0.05}, "000 Table II (linear) and 002 (narx; physics: narx's)", energy_residuals, false},
-    {CostTerm::Equilibrium, "equilibrium", "lambda_eq", "003 eq. 5.12", "|x_{D+1} - x_D|^2, in the units of accuracy", {0.33, 0.0, 0.0},
-     "linear: equal to lambda_A, being an accuracy term on the state's change after D; narx and physics: off, as in 002", equilibrium_residuals, false},
-    {CostTerm::LastInput, "last_input", "lambda_uacc", "003 eq. 5.13", "|u_D - u_G|^2, the last command against the goal's pretension, rad^2",
+     accuracy_residuals,
+     false},
+    {CostTerm::Energy,
+     "energy",
+     "lambda_E",
+     "000 eq. 22, 002 eq. S9",
+     "sum of |u_t - u_{t-1}|^2 over t = 0..D, from the resting command, rad^2",
+     {0.67, 0.05, 0.05},
+     "000 Table II (linear) and 002 (narx; physics: narx's)",
+     energy_residuals,
+     false},
+    {CostTerm::Equilibrium,
+     "equilibrium",
+     "lambda_eq",
+     "003 eq. 5.12",
+     "|x_{D+1} - x_D|^2, in the units of accuracy",
+     {0.33, 0.0, 0.0},
+     "linear: equal to lambda_A, being an accuracy term on the state's change after D; narx and physics: off, as in "
+     "002",
+     equilibrium_residuals,
+     false},
+    {CostTerm::LastInput,
+     "last_input",
+     "lambda_uacc",
+     "003 eq. 5.13",
+     "|u_D - u_G|^2, the last command against the goal's pretension, rad^2",
      {1.0, 1.0, 1.0},
-     "the least power of ten at which a 22 deg saccade settles (drift <= 0.1 deg over the last 50 ms; 0.1 drifts 0.29 deg)",
-     last_input_residuals, false},
-    {CostTerm::ExpectedAccuracy, "expected_accuracy", "lambda_A (noise)", "000 section VIII, 001 section 4",
-     "accuracy of the mean plus the variance the motor noise adds over the window, in the units of accuracy (the plant linearized at the goal)",
+     "the least power of ten at which a 22 deg saccade settles (drift <= 0.1 deg over the last 50 ms; 0.1 drifts 0.29 "
+     "deg)",
+     last_input_residuals,
+     false},
+    {CostTerm::ExpectedAccuracy,
+     "expected_accuracy",
+     "lambda_A (noise)",
+     "000 section VIII, 001 section 4",
+     "accuracy of the mean plus the variance the motor noise adds over the window, in the units of accuracy (the plant "
+     "linearized at the goal)",
      {0.0, 0.0, 0.0},
-     "off without motor noise; with it, each planner's accuracy weight moves here (the seeds' proposal: the quadratic control cost emerges "
+     "off without motor noise; with it, each planner's accuracy weight moves here (the seeds' proposal: the quadratic "
+     "control cost emerges "
      "from the expected accuracy)",
-     expected_accuracy_residuals, false},
-    {CostTerm::Fixation, "fixation", "lambda_F", "000 section VIII (ref. 17), 000 eq. 28",
-     "|u_G|^2, the least-norm pretension that holds the end orientation (eq. 28's value there), rad^2; d/dr_G by the envelope theorem",
+     expected_accuracy_residuals,
+     false},
+    {CostTerm::Fixation,
+     "fixation",
+     "lambda_F",
+     "000 section VIII (ref. 17), 000 eq. 28",
+     "|u_G|^2, the least-norm pretension that holds the end orientation (eq. 28's value there), rad^2; d/dr_G by the "
+     "envelope theorem",
      {1.0, 1.0, 1.0},
-     "2D goals only (a 3D goal fixes it); the weight of last_input, in the same units (rad^2): holding the end costs as much per rad^2 "
+     "2D goals only (a 3D goal fixes it); the weight of last_input, in the same units (rad^2): holding the end costs "
+     "as much per rad^2 "
      "as missing its pretension at D",
-     fixation_residuals, true},
+     fixation_residuals,
+     true},
 }};
 }  // namespace
 
@@ -131,7 +185,8 @@ std::optional<GoalKind> goal_kind_named(std::string_view name) {
 
 CostWeights default_weights(PlannerKind planner) {
   CostWeights w;
-  for (const CostTermSpec& s : kTerms) w[s.term] = s.gaze_goals_only ? 0.0 : s.default_weight[static_cast<int>(planner)];
+  for (const CostTermSpec& s : kTerms)
+    w[s.term] = s.gaze_goals_only ? 0.0 : s.default_weight[static_cast<int>(planner)];
   if (planner == PlannerKind::Physics) w.window = kPhysicsWindow;
   return w;
 }
@@ -170,19 +225,26 @@ CostWeights CostOverrides::applied_to(CostWeights base) const {
 void CostOverrides::set(std::string_view name, double value) {
   CostWeights check;  // the value alone, against the rules every plan's weights are held to
   const std::optional<CostTerm> term = cost_term_named(name);
-  if (term) check[*term] = value;
-  else if (name == "beta") check.beta = value;
+  if (term)
+    check[*term] = value;
+  else if (name == "beta")
+    check.beta = value;
   else if (name == "window") {
     if (!(std::abs(value) <= kMaxWindow && value == std::round(value)))  // NaN too
-      throw std::invalid_argument("the accuracy window W must be a whole number of samples, 1 to " + std::to_string(kMaxWindow));
+      throw std::invalid_argument("the accuracy window W must be a whole number of samples, 1 to " +
+                                  std::to_string(kMaxWindow));
     check.window = static_cast<int>(value);
   } else {
-    throw std::invalid_argument("unknown cost term '" + std::string(name) + "' (the terms are " + cost_term_names() + ", and beta and window)");
+    throw std::invalid_argument("unknown cost term '" + std::string(name) + "' (the terms are " + cost_term_names() +
+                                ", and beta and window)");
   }
   if (const std::string why = cost_weights_violation(check); !why.empty()) throw std::invalid_argument(why);
-  if (term) lambda[static_cast<int>(*term)] = value;
-  else if (name == "beta") beta = value;
-  else window = check.window;
+  if (term)
+    lambda[static_cast<int>(*term)] = value;
+  else if (name == "beta")
+    beta = value;
+  else
+    window = check.window;
 }
 
 CostOverrides parse_cost_overrides(std::string_view text) {
@@ -196,12 +258,14 @@ CostOverrides parse_cost_overrides(std::string_view text) {
     const std::size_t eq = item.find('=');
     const std::string_view name = item.substr(0, eq);
     if (!cost_term_named(name))
-      throw std::invalid_argument("unknown cost term '" + std::string(name) + "' (the terms are " + cost_term_names() + ")");
+      throw std::invalid_argument("unknown cost term '" + std::string(name) + "' (the terms are " + cost_term_names() +
+                                  ")");
     double v = 0.0;
     const std::string_view number = eq == std::string_view::npos ? std::string_view() : item.substr(eq + 1);
     const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), v);
     if (number.empty() || ec != std::errc() || end != number.data() + number.size() || !std::isfinite(v) || v < 0.0)
-      throw std::invalid_argument("the weight of '" + std::string(name) + "' must be a non-negative number (got '" + std::string(item) + "')");
+      throw std::invalid_argument("the weight of '" + std::string(name) + "' must be a non-negative number (got '" +
+                                  std::string(item) + "')");
     o.set(name, v);
   }
   return o;
@@ -214,7 +278,8 @@ std::string cost_weights_violation(const CostWeights& w) {
       why << "the weight of '" << s.name << "' is " << w[s.term] << ", outside the accepted 0 .. " << kMaxCostWeight;
       return why.str();
     }
-  if (!(w.beta >= 0.0 && w.beta <= kMaxBeta)) why << "beta is " << w.beta << " per ms, outside the accepted 0 .. " << kMaxBeta;
+  if (!(w.beta >= 0.0 && w.beta <= kMaxBeta))
+    why << "beta is " << w.beta << " per ms, outside the accepted 0 .. " << kMaxBeta;
   else if (w.window < 1 || w.window > kMaxWindow)
     why << "the accuracy window W must be 1 to " << kMaxWindow << " samples (got " << w.window << ")";
   return why.str();

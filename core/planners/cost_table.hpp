@@ -34,9 +34,10 @@ struct CostTermSpec {
   std::string_view source;    // "000 eq. 21, 002 eq. S8"
   std::string_view measures;  // what the term is, in which units
   std::array<double, kPlannerKinds> default_weight;
-  std::string_view why;       // why those defaults
+  std::string_view why;  // why those defaults
   void (*residuals)(const CostSetup& setup, ResidualSink& sink);
-  bool gaze_goals_only;  // its default weight holds for 2D goals alone (for a 3D goal the term is a constant of the goal)
+  bool gaze_goals_only;  // its default weight holds for 2D goals alone (for a 3D goal the term is a constant of the
+                         // goal)
 };
 
 // Every term, in CostTerm order.
@@ -49,8 +50,9 @@ std::string cost_term_names();
 
 // The options of the terms that are not weights: the hyperbolic discount of the duration (000 eq. 20) and
 // the accuracy window W (000 eq. 21), the same for every planner (docs/model.md "Linear planner").
-inline constexpr double kDefaultBeta = 1.0 / 147.0;  // 1/ms: beta = 1/D puts the largest marginal cost at 147 ms (000 Fig. 7b)
-inline constexpr int kDefaultWindow = 5;             // samples of the planner's grid after D
+inline constexpr double kDefaultBeta =
+    1.0 / 147.0;                          // 1/ms: beta = 1/D puts the largest marginal cost at 147 ms (000 Fig. 7b)
+inline constexpr int kDefaultWindow = 5;  // samples of the planner's grid after D
 // The physics planner's: narx's 15 ms (5 samples of 3 ms) on its 1 ms grid. With 5 samples (5 ms) the 24 targets end
 // within 0.68 deg and one does not settle; with 15, within 0.016 deg and all settle (docs/model.md "Physics planner").
 inline constexpr int kPhysicsWindow = 15;

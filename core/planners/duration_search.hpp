@@ -28,7 +28,8 @@ std::vector<int> default_durations_ms();
 // points are not convex).
 double parabola_vertex(double x0, double f0, double x1, double f1, double x2, double f2);
 
-// Refinements of the default sweep: two parabolic steps add 5-17 % to a plan's time (docs/model.md "Continuous durations").
+// Refinements of the default sweep: two parabolic steps add 5-17 % to a plan's time (docs/model.md "Continuous
+// durations").
 inline constexpr int kDurationRefinements = 2;
 
 // The bracket: the first two candidates, and the step downhill from the better, growing by kBracketGrowth.
@@ -37,10 +38,9 @@ inline constexpr int kDurationRefinements = 2;
 inline constexpr int kBracketStartMs = 70, kBracketStepMs = 20;
 inline constexpr double kBracketGrowth = 1.5;
 
-
 struct DurationSearch {
-  int grid_ms = 1;       // the planner's grid: a duration is a whole number of its steps
-  int refinements = 0;   // parabolic refinements after the coarse candidates
+  int grid_ms = 1;                                      // the planner's grid: a duration is a whole number of its steps
+  int refinements = 0;                                  // parabolic refinements after the coarse candidates
   DurationStrategy strategy = DurationStrategy::Sweep;  // Bracket: `durations` gives the range, its least and greatest
 };
 
@@ -59,8 +59,11 @@ std::optional<Candidate> search_duration(const std::vector<int>& durations, Solv
                                          const DurationSearch& how, Ahead&& ahead) {
   std::optional<Candidate> best;
   std::map<int, double> tried;  // duration on the grid -> total cost
-  auto on_grid = [&](double d) { return std::max(how.grid_ms, how.grid_ms * static_cast<int>(std::lround(d / how.grid_ms))); };
-  auto attempt = [&](int d) -> std::pair<int, double> {  // the duration on the grid, and its cost (infinite: no solution)
+  auto on_grid = [&](double d) {
+    return std::max(how.grid_ms, how.grid_ms * static_cast<int>(std::lround(d / how.grid_ms)));
+  };
+  auto attempt =
+      [&](int d) -> std::pair<int, double> {  // the duration on the grid, and its cost (infinite: no solution)
     d = on_grid(d);
     if (auto t = tried.find(d); t != tried.end()) return *t;
     std::optional<Candidate> c = solve(d);
@@ -91,7 +94,8 @@ std::optional<Candidate> search_duration(const std::vector<int>& durations, Solv
       ahead(within(x.first + dir * step * (1.0 + kBracketGrowth)));
       y = attempt(within(x.first + dir * step));
     }
-    if (!best) for (int d : durations) attempt(d);  // nothing solved on the way: every candidate of the range
+    if (!best)
+      for (int d : durations) attempt(d);  // nothing solved on the way: every candidate of the range
   } else {
     for (std::size_t i = 0; i < durations.size(); ++i) {
       if (i + 1 < durations.size()) ahead(on_grid(durations[i + 1]));
@@ -99,7 +103,8 @@ std::optional<Candidate> search_duration(const std::vector<int>& durations, Solv
     }
   }
   for (int r = 0; r < how.refinements; ++r) {
-    auto b = std::min_element(tried.begin(), tried.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
+    auto b =
+        std::min_element(tried.begin(), tried.end(), [](const auto& x, const auto& y) { return x.second < y.second; });
     if (b == tried.begin() || std::next(b) == tried.end() || !std::isfinite(b->second)) break;
     const auto l = std::prev(b), h = std::next(b);
     if (!std::isfinite(l->second) || !std::isfinite(h->second)) break;  // a neighbour without a solution: no parabola
@@ -114,7 +119,8 @@ std::optional<Candidate> search_duration(const std::vector<int>& durations, Solv
 template <class Candidate, class Solve, class OnCandidate>
 std::optional<Candidate> search_duration(const std::vector<int>& durations, Solve&& solve, OnCandidate&& on_candidate,
                                          const DurationSearch& how = {}) {
-  return search_duration<Candidate>(durations, std::forward<Solve>(solve), std::forward<OnCandidate>(on_candidate), how, [](int) {});
+  return search_duration<Candidate>(durations, std::forward<Solve>(solve), std::forward<OnCandidate>(on_candidate), how,
+                                    [](int) {});
 }
 
 }  // namespace eyeplant

@@ -19,7 +19,7 @@ struct SaccadeMetrics {
   double peak_velocity_deg_s = 0.0;       // max |omega|
   bool slack = false;                     // a cable went slack in some sample
   int slack_samples = 0;
-  double drift_deg = 0.0;                 // rotation over the settle window
+  double drift_deg = 0.0;  // rotation over the settle window
   bool settles = false;
 };
 

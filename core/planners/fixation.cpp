@@ -44,7 +44,8 @@ Fixation fixation_cost(const PretensionSolver& solver, const Pretension& p) {
     // dlower_m/deta = (Q_m x phi_m)_eye / rho; at u_m = 0 the bound does not move
     const std::size_t i = static_cast<std::size_t>(f.active_floors + f.active_zeros);
     bound_of[i] = cols;
-    dlower[i] = lower > 0.0 ? Vec3(rot.transpose() * d.insertion[m].cross(d.direction[m]) / pp.spindle_radius) : Vec3::Zero();
+    dlower[i] =
+        lower > 0.0 ? Vec3(rot.transpose() * d.insertion[m].cross(d.direction[m]) / pp.spindle_radius) : Vec3::Zero();
     a(m, cols++) = -1.0;
     ++(lower > 0.0 ? f.active_floors : f.active_zeros);
   }
@@ -52,7 +53,8 @@ Fixation fixation_cost(const PretensionSolver& solver, const Pretension& p) {
   f.gradient_eta = k_eta.transpose() * y.head<3>();
   for (int i = 0; i < f.active_floors + f.active_zeros; ++i)
     f.gradient_eta += y(bound_of[static_cast<std::size_t>(i)]) * dlower[static_cast<std::size_t>(i)];
-  for (int i = 0; i < 3; ++i) f.gradient_rvec(i) = f.gradient_eta.dot(rot.transpose() * omega_from_rdot(p.rvec, Vec3::Unit(i)));
+  for (int i = 0; i < 3; ++i)
+    f.gradient_rvec(i) = f.gradient_eta.dot(rot.transpose() * omega_from_rdot(p.rvec, Vec3::Unit(i)));
   return f;
 }
 

@@ -31,8 +31,9 @@ Plan said_of_the_goal_asked(Plan failure, const PlanRequest& request, double lo,
   std::ostringstream why;
   why.precision(4);
   why << "no end torsion of the 2D goal (azimuth " << printed(azimuth_deg(request.goal), 4) << " deg, elevation "
-      << printed(elevation_deg(request.goal), 4) << " deg) that its search tries, " << lo * kDegPerRad << " to " << hi * kDegPerRad
-      << " deg about its line of sight, can be planned: at " << lo * kDegPerRad << " deg, " << failure.message;
+      << printed(elevation_deg(request.goal), 4) << " deg) that its search tries, " << lo * kDegPerRad << " to "
+      << hi * kDegPerRad << " deg about its line of sight, can be planned: at " << lo * kDegPerRad << " deg, "
+      << failure.message;
   failure.message = why.str();
   return failure;
 }
@@ -44,7 +45,9 @@ Vec3 turned_about_gaze(const Vec3& r, double tau) {
 
 std::optional<double> fixation_torsion(const PretensionSolver& solver, const EquilibriumMap* map, const Vec3& r) {
   // dF/dtau = dF/deta_x (a turn about the line of sight is a turn about the eye's own x axis); secant steps on it
-  auto slope = [&](double tau) { return fixation_cost(solver, held_at(solver, map, turned_about_gaze(r, tau))).gradient_eta.x(); };
+  auto slope = [&](double tau) {
+    return fixation_cost(solver, held_at(solver, map, turned_about_gaze(r, tau))).gradient_eta.x();
+  };
   try {
     double t0 = 0.0, t1 = 0.5 / kDegPerRad, s0 = slope(t0), s1 = slope(t1);
     for (int i = 0; i < 12 && std::abs(t1 - t0) > 1e-7; ++i) {
@@ -94,9 +97,12 @@ Plan plan_gaze_goal(const Planner& planner, const PlanRequest& request) {
   if (!best) return said_of_the_goal_asked(std::move(*first_failure), request, lo, hi);  // every bracket torsion failed
   for (int i = 0; i < kWidenings && best; ++i) {  // the best at an edge: one spacing further out
     const double spacing = 0.5 * (hi - lo);
-    if (best_tau == tried.begin()->first) attempt(best_tau - spacing);
-    else if (best_tau == std::prev(tried.end())->first) attempt(best_tau + spacing);
-    else break;
+    if (best_tau == tried.begin()->first)
+      attempt(best_tau - spacing);
+    else if (best_tau == std::prev(tried.end())->first)
+      attempt(best_tau + spacing);
+    else
+      break;
   }
   for (int r = 0; r < kRefinements && best; ++r) {
     const auto b = tried.find(best_tau);

@@ -7,8 +7,8 @@
 
 namespace eyeplant {
 
-NoisePropagation noise_propagation(const PlantModel& model, const Vec3& goal, const Vec6& u_goal, const Vec6& u_start, double step_ms,
-                                   const Mat6& to_units) {
+NoisePropagation noise_propagation(const PlantModel& model, const Vec3& goal, const Vec6& u_goal, const Vec6& u_start,
+                                   double step_ms, const Mat6& to_units) {
   PlantParams eye_only = model.params();
   eye_only.head.enabled = false;
   const PlantModel eye(eye_only);
@@ -73,7 +73,8 @@ Mat6 rvec_units_at(const Vec3& goal) {
   Mat6 p = Mat6::Zero();
   const double h = 1e-6;
   for (int i = 0; i < 3; ++i)
-    p.block<3, 1>(0, i) = (rvec_from_quat(q * exp_map(h * Vec3::Unit(i))) - rvec_from_quat(q * exp_map(-h * Vec3::Unit(i)))) / (2.0 * h);
+    p.block<3, 1>(0, i) =
+        (rvec_from_quat(q * exp_map(h * Vec3::Unit(i))) - rvec_from_quat(q * exp_map(-h * Vec3::Unit(i)))) / (2.0 * h);
   p.block<3, 3>(3, 3) = q.toRotationMatrix();
   return p;
 }

@@ -2,8 +2,8 @@
 
 namespace eyeplant {
 
-bool prepare_saccade(const PlantModel& model, const PretensionSolver& pretension, const EquilibriumMap* map, PlannerKind kind,
-                     const PlanRequest& req, Plan& plan) {
+bool prepare_saccade(const PlantModel& model, const PretensionSolver& pretension, const EquilibriumMap* map,
+                     PlannerKind kind, const PlanRequest& req, Plan& plan) {
   if (std::string why = validate_request(model, req); !why.empty()) {
     plan.status = PlanStatus::InvalidRequest;
     plan.message = why;

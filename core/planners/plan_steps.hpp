@@ -9,7 +9,7 @@ namespace eyeplant {
 
 // False (with plan.status and plan.message set) when the request is invalid or an end cannot be held;
 // otherwise plan.weights, plan.rest_start and plan.rest_goal are set.
-bool prepare_saccade(const PlantModel& model, const PretensionSolver& pretension, const EquilibriumMap* map, PlannerKind kind,
-                     const PlanRequest& req, Plan& plan);
+bool prepare_saccade(const PlantModel& model, const PretensionSolver& pretension, const EquilibriumMap* map,
+                     PlannerKind kind, const PlanRequest& req, Plan& plan);
 
 }  // namespace eyeplant

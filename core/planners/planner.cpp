@@ -12,11 +12,16 @@ namespace eyeplant {
 
 const char* to_string(PlanStatus s) {
   switch (s) {
-    case PlanStatus::Ok: return "ok";
-    case PlanStatus::InvalidRequest: return "invalid_request";
-    case PlanStatus::Unreachable: return "unreachable";
-    case PlanStatus::SolverFailed: return "solver_failed";
-    case PlanStatus::OutOfRange: return "out_of_range";
+    case PlanStatus::Ok:
+      return "ok";
+    case PlanStatus::InvalidRequest:
+      return "invalid_request";
+    case PlanStatus::Unreachable:
+      return "unreachable";
+    case PlanStatus::SolverFailed:
+      return "solver_failed";
+    case PlanStatus::OutOfRange:
+      return "out_of_range";
   }
   return "unknown";
 }
@@ -31,7 +36,9 @@ std::vector<int> default_durations_ms() {
   return d;
 }
 
-std::vector<int> candidate_durations_ms(const std::vector<int>& asked_ms) { return asked_ms.empty() ? default_durations_ms() : asked_ms; }
+std::vector<int> candidate_durations_ms(const std::vector<int>& asked_ms) {
+  return asked_ms.empty() ? default_durations_ms() : asked_ms;
+}
 
 DurationSearch duration_search_for(DurationStrategy own, const std::vector<int>& asked_ms, int grid_ms) {
   if (!asked_ms.empty()) return {grid_ms, 0, DurationStrategy::Sweep};
@@ -39,7 +46,8 @@ DurationSearch duration_search_for(DurationStrategy own, const std::vector<int>&
 }
 
 double parabola_vertex(double x0, double f0, double x1, double f1, double x2, double f2) {
-  // the minimum of the interpolating parabola: x1 - 1/2 ((x1-x0)^2 (f1-f2) - (x1-x2)^2 (f1-f0)) / ((x1-x0)(f1-f2) - (x1-x2)(f1-f0))
+  // the minimum of the interpolating parabola: x1 - 1/2 ((x1-x0)^2 (f1-f2) - (x1-x2)^2 (f1-f0)) / ((x1-x0)(f1-f2) -
+  // (x1-x2)(f1-f0))
   const double p = (x1 - x0) * (f1 - f2), q = (x1 - x2) * (f1 - f0);
   const double den = p - q;
   if (!(den < 0.0)) return x1;  // not convex (or flat): stay at the best
@@ -52,14 +60,18 @@ std::string validate_request(const PlantModel& model, const PlanRequest& r) {
   const double range = ranges.goal_range, range_deg = 2.0 * std::atan(range) * kDegPerRad;
   std::ostringstream why;
   why.precision(4);
-  if (std::string s = orientation_range_violation(ranges, r.start, "the start"); !s.empty()) why << s;
-  else if (!r.goal.allFinite()) why << "the goal orientation is not finite";
+  if (std::string s = orientation_range_violation(ranges, r.start, "the start"); !s.empty())
+    why << s;
+  else if (!r.goal.allFinite())
+    why << "the goal orientation is not finite";
   else if (std::abs(r.goal.y()) > range || std::abs(r.goal.z()) > range)
     why << "the goal (azimuth " << azimuth_deg(r.goal) << " deg, elevation " << elevation_deg(r.goal)
-        << " deg) lies outside the goal range of +-" << range_deg << " deg in each (ranges.goal_range_half_rad = " << range << " rad/2)";
+        << " deg) lies outside the goal range of +-" << range_deg
+        << " deg in each (ranges.goal_range_half_rad = " << range << " rad/2)";
   else if (std::abs(r.goal.x()) > range || std::abs(r.start.x()) > range)
     why << "the torsion of the start or goal exceeds +-" << range_deg << " deg";
-  else if (r.hold_ms < 100 || r.hold_ms > 2000) why << "the hold after the saccade must be 100 to 2000 ms (got " << r.hold_ms << ")";
+  else if (r.hold_ms < 100 || r.hold_ms > 2000)
+    why << "the hold after the saccade must be 100 to 2000 ms (got " << r.hold_ms << ")";
   else
     for (int d : r.durations_ms)
       if (d < 10 || d > 1000) {

@@ -13,11 +13,12 @@ namespace eyeplant {
 
 struct PlanRequest {
   Vec3 start = Vec3::Zero();  // r_on: the saccade starts at rest here (half-radians)
-  Vec3 goal = Vec3::Zero();   // r_G: absolute goal orientation; for a 2D goal its line of sight (the torsion is then searched)
+  Vec3 goal =
+      Vec3::Zero();  // r_G: absolute goal orientation; for a 2D goal its line of sight (the torsion is then searched)
   GoalKind goal_kind = GoalKind::Orientation;
   std::vector<int> durations_ms;  // candidate durations D; empty: the planner's default sweep
   CostOverrides weights;          // what the request changes of the planner's default weights
-  int hold_ms = 150;  // fixation after D in the executed commands (at least 100 ms)
+  int hold_ms = 150;              // fixation after D in the executed commands (at least 100 ms)
   std::uint64_t noise_seed = 1;   // the motor noise's draw when the plant has motor noise (sim/motor_noise.hpp)
 };
 
@@ -39,17 +40,17 @@ struct TorsionCost {
 struct Plan {
   PlanStatus status = PlanStatus::Ok;
   std::string message;
-  int duration_ms = 0;          // the chosen D
-  CostWeights weights;          // the weights it was planned with (the planner's defaults and the request's changes)
-  Costs costs;                  // at the chosen D
+  int duration_ms = 0;  // the chosen D
+  CostWeights weights;  // the weights it was planned with (the planner's defaults and the request's changes)
+  Costs costs;          // at the chosen D
   std::vector<DurationCost> sweep;
-  std::vector<Vec6> commands;   // one row per ms from onset through the hold
+  std::vector<Vec6> commands;                                // one row per ms from onset through the hold
   Vec6 rest_start = Vec6::Zero(), rest_goal = Vec6::Zero();  // pretension at r_on and at r_G
-  Vec3 goal = Vec3::Zero();     // the end orientation planned: the request's goal, or a 2D goal's at the torsion chosen
+  Vec3 goal = Vec3::Zero();  // the end orientation planned: the request's goal, or a 2D goal's at the torsion chosen
   std::vector<TorsionCost> torsion_sweep;  // a 2D goal's torsions tried (empty for a 3D goal)
-  Vec3 predicted_end = Vec3::Zero();  // the planner's model's orientation at sample predicted_at (D + W)
+  Vec3 predicted_end = Vec3::Zero();       // the planner's model's orientation at sample predicted_at (D + W)
   std::size_t predicted_at = 0;
-  double plan_time_ms = 0.0;    // the planner's own time (pretension, model, optimization)
+  double plan_time_ms = 0.0;  // the planner's own time (pretension, model, optimization)
   bool ok() const { return status == PlanStatus::Ok; }
 };
 

@@ -23,7 +23,8 @@ std::string planner_list() {
 
 std::string planner_help() {
   std::string s;
-  for (const PlannerTraits& p : kPlanners) s += (s.empty() ? "" : ", ") + std::string(p.name) + " (" + std::string(p.summary) + ")";
+  for (const PlannerTraits& p : kPlanners)
+    s += (s.empty() ? "" : ", ") + std::string(p.name) + " (" + std::string(p.summary) + ")";
   return s + "; default " + default_planner_name();
 }
 

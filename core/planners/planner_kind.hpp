@@ -28,9 +28,12 @@ struct PlannerTraits {
 };
 
 inline constexpr std::array<PlannerTraits, kPlannerKinds> kPlanners = {{
-    {PlannerKind::Linear, "linear", "a QP on the plant linearized at the start (000 eq. 23)", false, DurationStrategy::Sweep},
-    {PlannerKind::Narx, "narx", "the Gaussian basis on the NARX surrogate (000 Alg. 1-2)", true, DurationStrategy::Bracket},
-    {PlannerKind::Physics, "physics", "the Gaussian basis on the physics itself (RK4 and its adjoint)", false, DurationStrategy::Bracket},
+    {PlannerKind::Linear, "linear", "a QP on the plant linearized at the start (000 eq. 23)", false,
+     DurationStrategy::Sweep},
+    {PlannerKind::Narx, "narx", "the Gaussian basis on the NARX surrogate (000 Alg. 1-2)", true,
+     DurationStrategy::Bracket},
+    {PlannerKind::Physics, "physics", "the Gaussian basis on the physics itself (RK4 and its adjoint)", false,
+     DurationStrategy::Bracket},
 }};
 
 // The planner of every command, every Python call and every service request that names none: the seeds' own route.

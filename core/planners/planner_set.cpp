@@ -4,8 +4,8 @@
 
 namespace eyeplant {
 
-PlannerSet::PlannerSet(const PlantParams& params, std::filesystem::path surrogate, SurrogateLog log, ShootingOptions shooting,
-                       SurrogateRecipe recipe)
+PlannerSet::PlannerSet(const PlantParams& params, std::filesystem::path surrogate, SurrogateLog log,
+                       ShootingOptions shooting, SurrogateRecipe recipe)
     : model_(params),
       pretension_(model_),
       map_(EquilibriumMap::cached(pretension_)),
@@ -21,8 +21,8 @@ const NarxModel& PlannerSet::surrogate() {
   if (!narx_ready_) {
     progress_ = 0.0;
     try {
-      surrogate_ = std::make_unique<NarxModel>(
-          load_or_train_surrogate(model_, surrogate_path_, log_, recipe_, [this](double f) { progress_ = std::min(f, 0.999); }));
+      surrogate_ = std::make_unique<NarxModel>(load_or_train_surrogate(
+          model_, surrogate_path_, log_, recipe_, [this](double f) { progress_ = std::min(f, 0.999); }));
       narx_ = std::make_unique<NarxPlanner>(model_, *surrogate_, shooting_, &map_);
     } catch (const std::exception& e) {
       progress_ = -1.0;
@@ -40,9 +40,13 @@ const Planner& PlannerSet::planner(const std::string& name) { return planner(pla
 
 const Planner& PlannerSet::planner(PlannerKind kind) {
   switch (kind) {
-    case PlannerKind::Linear: return linear_;
-    case PlannerKind::Physics: return physics_;
-    case PlannerKind::Narx: surrogate(); return *narx_;
+    case PlannerKind::Linear:
+      return linear_;
+    case PlannerKind::Physics:
+      return physics_;
+    case PlannerKind::Narx:
+      surrogate();
+      return *narx_;
   }
   throw std::invalid_argument("unknown planner kind");
 }

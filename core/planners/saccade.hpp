@@ -12,10 +12,12 @@ struct Saccade {
   Execution execution;
   PlanStatus status = PlanStatus::Ok;  // the plan's, or out_of_range / solver_failed when its run stopped early
   std::string message;
-  double prediction_error_deg = 0.0;   // the planner's model against the run at sample plan.predicted_at
+  double prediction_error_deg = 0.0;  // the planner's model against the run at sample plan.predicted_at
   bool ok() const { return status == PlanStatus::Ok; }
   // The commands that drove the run: what the robot applied, or the plan's on the physics.
-  const std::vector<Vec6>& driving_commands() const { return execution.applied.empty() ? plan.commands : execution.applied; }
+  const std::vector<Vec6>& driving_commands() const {
+    return execution.applied.empty() ? plan.commands : execution.applied;
+  }
 };
 
 // Joins a plan and its run (an empty run for a plan that failed).

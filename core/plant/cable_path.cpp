@@ -17,7 +17,7 @@ CablePath cable_path(const Vec3& q, const Vec3& p, bool wrap) {
   const Vec3 e1 = q / a;
   Vec3 e2 = p - p.dot(e1) * e1;  // in the plane of the centre, Q and P, towards P
   const double e2n = e2.norm();
-  if (e2n < 1e-12) return c;     // P straight behind Q: no plane to wrap in
+  if (e2n < 1e-12) return c;  // P straight behind Q: no plane to wrap in
   e2 /= e2n;
   const double angle_p = std::atan2(p.dot(e2), p.dot(e1));
   const double angle_t = angle_p - std::acos(a / pn);  // the tangent point on Q's side

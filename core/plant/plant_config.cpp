@@ -40,7 +40,8 @@ double number(const json& j, const std::string& field) {
 int whole(const json& j, const std::string& field, const char* unit) {
   if (!j.is_number_integer()) refuse(field, std::string("must be a whole number") + (*unit ? " of " : "") + unit);
   const PlantFieldRange& r = plant_field_range(field);
-  const double v = j.is_number_unsigned() ? static_cast<double>(j.get<std::uint64_t>()) : static_cast<double>(j.get<std::int64_t>());
+  const double v =
+      j.is_number_unsigned() ? static_cast<double>(j.get<std::uint64_t>()) : static_cast<double>(j.get<std::int64_t>());
   if (std::string why = plant_range_violation(r, field, v); !why.empty()) throw std::invalid_argument(why);
   return static_cast<int>(j.get<std::int64_t>());
 }
@@ -53,7 +54,8 @@ Vec3 vec3(const json& j, const std::string& field, double scale = 1.0) {
 }
 
 // Applies each present key of object j through its handler; any other key is refused.
-void apply(const json& j, const std::string& where, const std::map<std::string, std::function<void(const json&, const std::string&)>>& handlers) {
+void apply(const json& j, const std::string& where,
+           const std::map<std::string, std::function<void(const json&, const std::string&)>>& handlers) {
   if (!j.is_object()) refuse(where.empty() ? "(top level)" : where, "must be a JSON object");
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string field = where.empty() ? it.key() : where + "." + it.key();
@@ -76,7 +78,8 @@ json plant_params_to_json(const PlantParams& p) {
   }
   json j = {
       {"format", kPlantConfigFormat},
-      {"eye", {{"inertia_kg_m2", vec(p.inertia)}, {"damping_N_m_s", vec(p.damping)}, {"radius_m", canonical(p.eye_radius)}}},
+      {"eye",
+       {{"inertia_kg_m2", vec(p.inertia)}, {"damping_N_m_s", vec(p.damping)}, {"radius_m", canonical(p.eye_radius)}}},
       {"cable_stiffness_N", canonical(p.cable_stiffness)},
       {"spindle_radius_m", canonical(p.spindle_radius)},
       {"cables", cables},
@@ -100,7 +103,7 @@ json plant_params_to_json(const PlantParams& p) {
         {"cvode_atol", canonical(p.integrator.cvode_atol)}}},
   };
   if (p.cable_wrapping) j["cable_wrapping"] = true;  // omitted when off: straight-cable plants keep their hash
-  if (p.pulleys.enabled) {  // likewise
+  if (p.pulleys.enabled) {                           // likewise
     json at = json::object();
     for (int m = 0; m < kRecti; ++m) at[std::string(kCableNames[m])] = vec(p.pulleys.position[m], 1e3);
     j["pulleys"] = {{"fraction", canonical(p.pulleys.fraction)}, {"positions_mm", at}};
@@ -117,92 +120,135 @@ PlantParams plant_params_from_json(const json& j, const PlantParams& base) {
   PlantParams p = base;
   std::array<bool, kRecti> pulley_given{};  // the others are placed once the geometry is known
   pulley_given.fill(base.pulleys.enabled);
-  apply(j, "", {
-    {"pulleys", [&](const json& v, const std::string& f) {
-       p.pulleys.enabled = true;
-       apply(v, f, {{"enabled", [&](const json& x, const std::string& g) {
-                      if (!x.is_boolean()) refuse(g, "must be true or false");
-                      p.pulleys.enabled = x.get<bool>();
-                    }},
+  apply(
+      j, "",
+      {
+          {"pulleys",
+           [&](const json& v, const std::string& f) {
+             p.pulleys.enabled = true;
+             apply(v, f,
+                   {{"enabled",
+                     [&](const json& x, const std::string& g) {
+                       if (!x.is_boolean()) refuse(g, "must be true or false");
+                       p.pulleys.enabled = x.get<bool>();
+                     }},
                     {"fraction", [&](const json& x, const std::string& g) { p.pulleys.fraction = number(x, g); }},
                     {"positions_mm", [&](const json& x, const std::string& g) {
-                      std::map<std::string, std::function<void(const json&, const std::string&)>> per_rectus;
-                      for (int m = 0; m < kRecti; ++m)
-                        per_rectus[std::string(kCableNames[m])] = [&, m](const json& y, const std::string& h) {
-                          p.pulleys.position[m] = vec3(y, h, 1e-3);
-                          pulley_given[m] = true;
-                        };
-                      apply(x, g, per_rectus);
-                    }}});
-     }},
-    {"format", [](const json& v, const std::string& f) {
-       if (!v.is_string() || v.get<std::string>() != kPlantConfigFormat)
-         refuse(f, std::string("must be \"") + kPlantConfigFormat + "\"");
-     }},
-    {"eye", [&](const json& v, const std::string& f) {
-       apply(v, f, {{"inertia_kg_m2", [&](const json& x, const std::string& g) { p.inertia = vec3(x, g); }},
+                       std::map<std::string, std::function<void(const json&, const std::string&)>> per_rectus;
+                       for (int m = 0; m < kRecti; ++m)
+                         per_rectus[std::string(kCableNames[m])] = [&, m](const json& y, const std::string& h) {
+                           p.pulleys.position[m] = vec3(y, h, 1e-3);
+                           pulley_given[m] = true;
+                         };
+                       apply(x, g, per_rectus);
+                     }}});
+           }},
+          {"format",
+           [](const json& v, const std::string& f) {
+             if (!v.is_string() || v.get<std::string>() != kPlantConfigFormat)
+               refuse(f, std::string("must be \"") + kPlantConfigFormat + "\"");
+           }},
+          {"eye",
+           [&](const json& v, const std::string& f) {
+             apply(v, f,
+                   {{"inertia_kg_m2", [&](const json& x, const std::string& g) { p.inertia = vec3(x, g); }},
                     {"damping_N_m_s", [&](const json& x, const std::string& g) { p.damping = vec3(x, g); }},
                     {"radius_m", [&](const json& x, const std::string& g) { p.eye_radius = number(x, g); }}});
-     }},
-    {"cable_stiffness_N", [&](const json& v, const std::string& f) { p.cable_stiffness = number(v, f); }},
-    {"spindle_radius_m", [&](const json& v, const std::string& f) { p.spindle_radius = number(v, f); }},
-    {"cable_wrapping", [&](const json& v, const std::string& f) {
-       if (!v.is_boolean()) refuse(f, "must be true or false");
-       p.cable_wrapping = v.get<bool>();
-     }},
-    {"cables", [&](const json& v, const std::string& f) {
-       std::map<std::string, std::function<void(const json&, const std::string&)>> per_cable;
-       for (int m = 0; m < kCables; ++m) {
-         CableParams& c = p.cables[m];
-         per_cable[std::string(kCableNames[m])] = [&c](const json& x, const std::string& g) {
-           apply(x, g, {{"eye_insertion_mm", [&](const json& y, const std::string& h) { c.eye_insertion = vec3(y, h, 1e-3); }},
-                        {"head_insertion_mm", [&](const json& y, const std::string& h) { c.head_insertion = vec3(y, h, 1e-3); }},
-                        {"rest_length_mm", [&](const json& y, const std::string& h) { c.rest_length = 1e-3 * number(y, h); }}});
-         };
-       }
-       apply(v, f, per_cable);
-     }},
-    {"motor_noise", [&](const json& v, const std::string& f) {
-       apply(v, f, {{"multiplicative_sd", [&](const json& x, const std::string& g) { p.motor_noise.multiplicative_sd = number(x, g); }},
-                    {"additive_sd_rad", [&](const json& x, const std::string& g) { p.motor_noise.additive_sd = number(x, g); }},
-                    {"hold_ms", [&](const json& x, const std::string& g) { p.motor_noise.hold_ms = whole(x, g, "milliseconds"); }},
+           }},
+          {"cable_stiffness_N", [&](const json& v, const std::string& f) { p.cable_stiffness = number(v, f); }},
+          {"spindle_radius_m", [&](const json& v, const std::string& f) { p.spindle_radius = number(v, f); }},
+          {"cable_wrapping",
+           [&](const json& v, const std::string& f) {
+             if (!v.is_boolean()) refuse(f, "must be true or false");
+             p.cable_wrapping = v.get<bool>();
+           }},
+          {"cables",
+           [&](const json& v, const std::string& f) {
+             std::map<std::string, std::function<void(const json&, const std::string&)>> per_cable;
+             for (int m = 0; m < kCables; ++m) {
+               CableParams& c = p.cables[m];
+               per_cable[std::string(kCableNames[m])] = [&c](const json& x, const std::string& g) {
+                 apply(x, g,
+                       {{"eye_insertion_mm",
+                         [&](const json& y, const std::string& h) { c.eye_insertion = vec3(y, h, 1e-3); }},
+                        {"head_insertion_mm",
+                         [&](const json& y, const std::string& h) { c.head_insertion = vec3(y, h, 1e-3); }},
+                        {"rest_length_mm",
+                         [&](const json& y, const std::string& h) { c.rest_length = 1e-3 * number(y, h); }}});
+               };
+             }
+             apply(v, f, per_cable);
+           }},
+          {"motor_noise",
+           [&](const json& v, const std::string& f) {
+             apply(v, f,
+                   {{"multiplicative_sd",
+                     [&](const json& x, const std::string& g) { p.motor_noise.multiplicative_sd = number(x, g); }},
+                    {"additive_sd_rad",
+                     [&](const json& x, const std::string& g) { p.motor_noise.additive_sd = number(x, g); }},
+                    {"hold_ms",
+                     [&](const json& x, const std::string& g) { p.motor_noise.hold_ms = whole(x, g, "milliseconds"); }},
                     {"scales", [&](const json& x, const std::string& g) {
-                      const std::string s = x.is_string() ? x.get<std::string>() : "";
-                      if (s == "change_from_rest") p.motor_noise.scales = NoiseScales::ChangeFromRest;
-                      else if (s == "absolute") p.motor_noise.scales = NoiseScales::Absolute;
-                      else refuse(g, "must be \"change_from_rest\" or \"absolute\"");
-                    }}});
-     }},
-    {"head", [&](const json& v, const std::string& f) {
-       apply(v, f, {{"enabled", [&](const json& x, const std::string& g) {
-                      if (!x.is_boolean()) refuse(g, "must be true or false");
-                      p.head.enabled = x.get<bool>();
-                    }},
+                       const std::string s = x.is_string() ? x.get<std::string>() : "";
+                       if (s == "change_from_rest")
+                         p.motor_noise.scales = NoiseScales::ChangeFromRest;
+                       else if (s == "absolute")
+                         p.motor_noise.scales = NoiseScales::Absolute;
+                       else
+                         refuse(g, "must be \"change_from_rest\" or \"absolute\"");
+                     }}});
+           }},
+          {"head",
+           [&](const json& v, const std::string& f) {
+             apply(v, f,
+                   {{"enabled",
+                     [&](const json& x, const std::string& g) {
+                       if (!x.is_boolean()) refuse(g, "must be true or false");
+                       p.head.enabled = x.get<bool>();
+                     }},
                     {"inertia_kg_m2", [&](const json& x, const std::string& g) { p.head.inertia = vec3(x, g); }},
-                    {"neck_stiffness_N_m_per_rad", [&](const json& x, const std::string& g) { p.head.neck_stiffness = vec3(x, g); }},
-                    {"neck_damping_N_m_s", [&](const json& x, const std::string& g) { p.head.neck_damping = vec3(x, g); }}});
-     }},
-    {"ranges", [&](const json& v, const std::string& f) {
-       apply(v, f, {{"goal_range_half_rad", [&](const json& x, const std::string& g) { p.ranges.goal_range = number(x, g); }},
-                    {"runaway_angle_deg", [&](const json& x, const std::string& g) { p.ranges.runaway_angle_deg = number(x, g); }},
-                    {"tension_floor_N", [&](const json& x, const std::string& g) { p.ranges.tension_floor = number(x, g); }},
+                    {"neck_stiffness_N_m_per_rad",
+                     [&](const json& x, const std::string& g) { p.head.neck_stiffness = vec3(x, g); }},
+                    {"neck_damping_N_m_s",
+                     [&](const json& x, const std::string& g) { p.head.neck_damping = vec3(x, g); }}});
+           }},
+          {"ranges",
+           [&](const json& v, const std::string& f) {
+             apply(v, f,
+                   {{"goal_range_half_rad",
+                     [&](const json& x, const std::string& g) { p.ranges.goal_range = number(x, g); }},
+                    {"runaway_angle_deg",
+                     [&](const json& x, const std::string& g) { p.ranges.runaway_angle_deg = number(x, g); }},
+                    {"tension_floor_N",
+                     [&](const json& x, const std::string& g) { p.ranges.tension_floor = number(x, g); }},
                     {"motor_min_rad", [&](const json& x, const std::string& g) { p.ranges.motor_min = number(x, g); }},
                     {"motor_max_rad", [&](const json& x, const std::string& g) { p.ranges.motor_max = number(x, g); }},
-                    {"command_margin_rad", [&](const json& x, const std::string& g) { p.ranges.command_margin = number(x, g); }}});
-     }},
-    {"integrator", [&](const json& v, const std::string& f) {
-       apply(v, f, {{"method", [&](const json& x, const std::string& g) {
-                      const std::string s = x.is_string() ? x.get<std::string>() : "";
-                      if (s == "rk4") p.integrator.kind = IntegratorKind::Rk4;
-                      else if (s == "cvode") p.integrator.kind = IntegratorKind::Cvode;
-                      else refuse(g, "must be \"rk4\" or \"cvode\"");
-                    }},
-                    {"sample_time_s", [&](const json& x, const std::string& g) { p.integrator.sample_time = number(x, g); }},
-                    {"rk4_substeps", [&](const json& x, const std::string& g) { p.integrator.rk4_substeps = whole(x, g, ""); }},
-                    {"cvode_rtol", [&](const json& x, const std::string& g) { p.integrator.cvode_rtol = number(x, g); }},
-                    {"cvode_atol", [&](const json& x, const std::string& g) { p.integrator.cvode_atol = number(x, g); }}});
-     }},
-  });
+                    {"command_margin_rad",
+                     [&](const json& x, const std::string& g) { p.ranges.command_margin = number(x, g); }}});
+           }},
+          {"integrator",
+           [&](const json& v, const std::string& f) {
+             apply(
+                 v, f,
+                 {{"method",
+                   [&](const json& x, const std::string& g) {
+                     const std::string s = x.is_string() ? x.get<std::string>() : "";
+                     if (s == "rk4")
+                       p.integrator.kind = IntegratorKind::Rk4;
+                     else if (s == "cvode")
+                       p.integrator.kind = IntegratorKind::Cvode;
+                     else
+                       refuse(g, "must be \"rk4\" or \"cvode\"");
+                   }},
+                  {"sample_time_s",
+                   [&](const json& x, const std::string& g) { p.integrator.sample_time = number(x, g); }},
+                  {"rk4_substeps",
+                   [&](const json& x, const std::string& g) { p.integrator.rk4_substeps = whole(x, g, ""); }},
+                  {"cvode_rtol", [&](const json& x, const std::string& g) { p.integrator.cvode_rtol = number(x, g); }},
+                  {"cvode_atol",
+                   [&](const json& x, const std::string& g) { p.integrator.cvode_atol = number(x, g); }}});
+           }},
+      });
   if (p.pulleys.enabled) {
     const std::array<Vec3, kRecti> at = default_pulley_positions(p);
     for (int m = 0; m < kRecti; ++m)

@@ -19,8 +19,8 @@ PlantParams plant_params_from_json(const nlohmann::json& j, const PlantParams& b
 // Reads a file; errors name the file and the field.
 PlantParams load_plant_config(const std::string& path);
 
-// Hash (FNV-1a 64, hex) of the canonical JSON of everything that shapes the dynamics (all but "ranges" and "motor_noise"),
-// so a surrogate or a cached table can tell which plant it belongs to.
+// Hash (FNV-1a 64, hex) of the canonical JSON of everything that shapes the dynamics (all but "ranges" and
+// "motor_noise"), so a surrogate or a cached table can tell which plant it belongs to.
 std::string plant_hash(const PlantParams& p);
 // Hash of the whole configuration, ranges included: two plants a server serves apart (their checks differ) even
 // when they share a surrogate.

@@ -3,8 +3,8 @@
 #include <algorithm>
 
 #include "plant/cable_path.hpp"
-#include "plant/pulley.hpp"
 #include "plant/plant_validation.hpp"
+#include "plant/pulley.hpp"
 
 namespace eyeplant {
 
@@ -22,9 +22,8 @@ inline Mat3 rotation(const double* q) {
   const double w = q[0], x = q[1], y = q[2], z = q[3];
   const double s = 2.0 / (w * w + x * x + y * y + z * z);
   Mat3 r;
-  r << 1 - s * (y * y + z * z), s * (x * y - w * z), s * (x * z + w * y),
-       s * (x * y + w * z), 1 - s * (x * x + z * z), s * (y * z - w * x),
-       s * (x * z - w * y), s * (y * z + w * x), 1 - s * (x * x + y * y);
+  r << 1 - s * (y * y + z * z), s * (x * y - w * z), s * (x * z + w * y), s * (x * y + w * z), 1 - s * (x * x + z * z),
+      s * (y * z - w * x), s * (x * z - w * y), s * (y * z + w * x), 1 - s * (x * x + y * y);
   return r;
 }
 }  // namespace
@@ -44,7 +43,8 @@ void PlantModel::eval_cables(const Mat3& r_he, const Vec6& u, PlantData& d) cons
     // 003 eq. 3.1; straight (002 eq. S4) or wrapped around the globe (plant/cable_path.hpp), to the head point or
     // to the rectus's pulley (plant/pulley.hpp) and on from there
     const bool pulley = params_.pulleys.enabled && m < kRecti;
-    const Vec3 end = pulley ? pulley_point(r_he, params_.pulleys.position[m], params_.pulleys.fraction) : c.head_insertion;
+    const Vec3 end =
+        pulley ? pulley_point(r_he, params_.pulleys.position[m], params_.pulleys.fraction) : c.head_insertion;
     const CablePath path = cable_path(r_he * c.eye_insertion, end, params_.cable_wrapping);
     d.insertion[m] = path.leaves;
     d.direction[m] = path.direction;
@@ -52,12 +52,13 @@ void PlantModel::eval_cables(const Mat3& r_he, const Vec6& u, PlantData& d) cons
     // 002 eq. S4 with absolute motor angles: the pretension r_sp u_0 of eq. S5 is part of u.
     d.length(m) = path.length + beyond + params_.spindle_radius * u(m);
     double t = stiffness_per_length_[m] * (d.length(m) - c.rest_length);  // 002 eq. S5
-    if (t < 0.0) {  // a cable cannot push: it goes slack
+    if (t < 0.0) {                                                        // a cable cannot push: it goes slack
       t = 0.0;
       d.slack_mask = static_cast<std::uint8_t>(d.slack_mask | (1u << m));
     }
     d.tension(m) = t;
-    d.elastic_torque += path.leaves.cross(t * d.direction[m]);  // 002 eq. S3 (at T where a cable wraps; towards a pulley)
+    d.elastic_torque +=
+        path.leaves.cross(t * d.direction[m]);  // 002 eq. S3 (at T where a cable wraps; towards a pulley)
   }
 }
 
@@ -88,7 +89,7 @@ void PlantModel::rhs(const StateVec& x, const Vec6& u, const Vec3& tau_head, Sta
                   params_.head.neck_stiffness.cwiseProduct(log_map(q_wh)) + tau_head;
   const Vec3 ihw = params_.head.inertia.cwiseProduct(w_h);
   xdot.segment<3>(11) = inv_head_inertia_.cwiseProduct(d.head_torque - w_h.cross(ihw));  // 003 eq. 3.23
-  quat_rate(qh, w_h, xdot.data() + 7);                                                    // 003 eq. 3.21
+  quat_rate(qh, w_h, xdot.data() + 7);                                                   // 003 eq. 3.21
 }
 
 double PlantModel::energy(const PlantState& s, const Vec6& u, PlantData& d) const {

@@ -57,7 +57,8 @@ struct MotorNoiseParams {
 inline constexpr int kRecti = 4;  // IR MR SR LR: the cables 0..3
 struct PulleyParams {
   bool enabled = false;
-  double fraction = 0.5;  // of the eye's rotation each pulley follows: 0 fixed in the head, 0.5 the active-pulley hypothesis
+  double fraction =
+      0.5;  // of the eye's rotation each pulley follows: 0 fixed in the head, 0.5 the active-pulley hypothesis
   std::array<Vec3, kRecti> position{};  // m
 };
 

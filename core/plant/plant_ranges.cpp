@@ -20,14 +20,16 @@ bool state_in_range(const RangeParams& ranges, const PlantState& s) {
 }
 
 bool command_in_range(const RangeParams& ranges, const Vec6& u) {
-  return u.allFinite() && u.minCoeff() >= ranges.motor_min - ranges.command_margin && u.maxCoeff() <= ranges.motor_max + ranges.command_margin;
+  return u.allFinite() && u.minCoeff() >= ranges.motor_min - ranges.command_margin &&
+         u.maxCoeff() <= ranges.motor_max + ranges.command_margin;
 }
 
 std::string command_range_violation(const RangeParams& ranges, const Vec6& u) {
   if (command_in_range(ranges, u)) return {};
   int m = 0;
   for (int i = 0; i < kCables; ++i)
-    if (!std::isfinite(u(i)) || u(i) < ranges.motor_min - ranges.command_margin || u(i) > ranges.motor_max + ranges.command_margin) {
+    if (!std::isfinite(u(i)) || u(i) < ranges.motor_min - ranges.command_margin ||
+        u(i) > ranges.motor_max + ranges.command_margin) {
       m = i;
       break;
     }
@@ -58,8 +60,9 @@ std::string state_range_violation(const RangeParams& ranges, const PlantState& s
       !s.head_omega_body.allFinite())
     why << "its state is no longer finite (the commands drive it beyond what the model can integrate)";
   else
-    why << "it turned " << rotation_from_primary_deg(s.eye_in_head) << " deg from primary position, beyond ranges.runaway_angle_deg = "
-        << ranges.runaway_angle_deg << " deg (a runaway)";
+    why << "it turned " << rotation_from_primary_deg(s.eye_in_head)
+        << " deg from primary position, beyond ranges.runaway_angle_deg = " << ranges.runaway_angle_deg
+        << " deg (a runaway)";
   return why.str();
 }
 
@@ -68,8 +71,9 @@ std::string goal_angle_violation(const RangeParams& ranges, double azimuth_deg, 
   for (const auto& [what, v] : {std::pair<const char*, double>{"azimuth", azimuth_deg}, {"elevation", elevation_deg}})
     if (!std::isfinite(v) || std::abs(v) > range) {
       char why[256];
-      std::snprintf(why, sizeof why, "the %s %g deg lies outside the goal range of +-%.1f deg (ranges.goal_range_half_rad = %g rad/2)", what, v,
-                    range, ranges.goal_range);
+      std::snprintf(why, sizeof why,
+                    "the %s %g deg lies outside the goal range of +-%.1f deg (ranges.goal_range_half_rad = %g rad/2)",
+                    what, v, range, ranges.goal_range);
       return why;
     }
   return {};

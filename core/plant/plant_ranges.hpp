@@ -18,7 +18,8 @@ bool orientation_in_range(const RangeParams& ranges, const Vec3& rvec);
 // A state whose every number is finite and whose eye is within the runaway angle.
 bool state_in_range(const RangeParams& ranges, const PlantState& s);
 
-// The commands the plant accepts: every angle finite and within [motor_min - command_margin, motor_max + command_margin].
+// The commands the plant accepts: every angle finite and within [motor_min - command_margin, motor_max +
+// command_margin].
 bool command_in_range(const RangeParams& ranges, const Vec6& u);
 // Why a command is refused (which motor, its value and the range), or empty.
 std::string command_range_violation(const RangeParams& ranges, const Vec6& u);

@@ -16,8 +16,7 @@ Vec3 PlantState::eye_omega_head() const {
 
 StateVec PlantState::to_vector() const {
   StateVec x;
-  x << eye_in_head.w(), eye_in_head.vec(), eye_omega_body, head_in_world.w(), head_in_world.vec(),
-      head_omega_body;
+  x << eye_in_head.w(), eye_in_head.vec(), eye_omega_body, head_in_world.w(), head_in_world.vec(), head_omega_body;
   return x;
 }
 

@@ -14,10 +14,10 @@ inline constexpr int kStateDim = 14;
 using StateVec = Eigen::Matrix<double, kStateDim, 1>;
 
 struct PlantState {
-  Quat eye_in_head = Quat::Identity();   // q_he
-  Vec3 eye_omega_body = Vec3::Zero();    // absolute angular velocity of the eye, eye frame (rad/s)
-  Quat head_in_world = Quat::Identity(); // q_wh
-  Vec3 head_omega_body = Vec3::Zero();   // angular velocity of the head, head frame (rad/s)
+  Quat eye_in_head = Quat::Identity();    // q_he
+  Vec3 eye_omega_body = Vec3::Zero();     // absolute angular velocity of the eye, eye frame (rad/s)
+  Quat head_in_world = Quat::Identity();  // q_wh
+  Vec3 head_omega_body = Vec3::Zero();    // angular velocity of the head, head frame (rad/s)
 
   // At rest at the rotation vector r (half-radians), head at primary position.
   static PlantState at_rest(const Vec3& r);

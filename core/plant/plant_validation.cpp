@@ -28,7 +28,8 @@ void non_negative(const std::string& field, double v) {
 
 // The range's refusal, when the value lies outside it.
 void within(const std::string& name, double v, std::string_view field) {
-  if (std::string why = plant_range_violation(plant_field_range(field), name, v); !why.empty()) throw std::invalid_argument(why);
+  if (std::string why = plant_range_violation(plant_field_range(field), name, v); !why.empty())
+    throw std::invalid_argument(why);
 }
 
 void within3(const std::string& name, const Vec3& v, std::string_view field, double scale = 1.0) {
@@ -110,7 +111,8 @@ void validate_plant_params(const PlantParams& p) {
   within("cable_stiffness_N", p.cable_stiffness, "cable_stiffness_N");
   positive("spindle_radius_m", p.spindle_radius);
   within("spindle_radius_m", p.spindle_radius, "spindle_radius_m");
-  if (p.spindle_radius > p.eye_radius) refuse("spindle_radius_m", "is larger than the eye (radius " + str(p.eye_radius) + " m)");
+  if (p.spindle_radius > p.eye_radius)
+    refuse("spindle_radius_m", "is larger than the eye (radius " + str(p.eye_radius) + " m)");
 
   for (int m = 0; m < kCables; ++m) {
     const std::string name = "cables." + std::string(kCableNames[m]);
@@ -122,20 +124,24 @@ void validate_plant_params(const PlantParams& p) {
     within3(name + ".head_insertion_mm", c.head_insertion, "cables.<cable>.head_insertion_mm", 1e3);
     const double r = c.eye_insertion.norm();
     if (std::abs(r - p.eye_radius) > 0.05 * p.eye_radius)
-      refuse(name + ".eye_insertion_mm", "must lie on the globe: it is " + str(1e3 * r) + " mm from the centre, the eye radius is " +
-                                             str(1e3 * p.eye_radius) + " mm");
+      refuse(name + ".eye_insertion_mm", "must lie on the globe: it is " + str(1e3 * r) +
+                                             " mm from the centre, the eye radius is " + str(1e3 * p.eye_radius) +
+                                             " mm");
     if (c.head_insertion.norm() <= p.eye_radius)
-      refuse(name + ".head_insertion_mm", "must lie outside the globe (it is " + str(1e3 * c.head_insertion.norm()) + " mm from the centre)");
+      refuse(name + ".head_insertion_mm",
+             "must lie outside the globe (it is " + str(1e3 * c.head_insertion.norm()) + " mm from the centre)");
   }
 
   if (p.pulleys.enabled) {
-    if (!(p.pulleys.fraction >= 0.0 && p.pulleys.fraction <= 1.0)) refuse("pulleys.fraction", "must be within 0 (fixed in the head) .. 1");
+    if (!(p.pulleys.fraction >= 0.0 && p.pulleys.fraction <= 1.0))
+      refuse("pulleys.fraction", "must be within 0 (fixed in the head) .. 1");
     for (int m = 0; m < kRecti; ++m) {
       const std::string name = "pulleys.positions_mm." + std::string(kCableNames[m]);
       finite3(name, p.pulleys.position[m]);
       within3(name, p.pulleys.position[m], "pulleys.positions_mm.<cable>", 1e3);
       if (p.pulleys.position[m].norm() <= p.eye_radius)
-        refuse(name, "must lie outside the globe (it is " + str(1e3 * p.pulleys.position[m].norm()) + " mm from the centre)");
+        refuse(name,
+               "must lie outside the globe (it is " + str(1e3 * p.pulleys.position[m].norm()) + " mm from the centre)");
     }
   }
 
@@ -150,7 +156,8 @@ void validate_plant_params(const PlantParams& p) {
 
   const MotorNoiseParams& n = p.motor_noise;
   non_negative("motor_noise.multiplicative_sd", n.multiplicative_sd);
-  if (n.multiplicative_sd > 1.0) refuse("motor_noise.multiplicative_sd", "must be at most 1 (an SD of 100 % of the command)");
+  if (n.multiplicative_sd > 1.0)
+    refuse("motor_noise.multiplicative_sd", "must be at most 1 (an SD of 100 % of the command)");
   non_negative("motor_noise.additive_sd_rad", n.additive_sd);
   if (n.additive_sd > 1.0) refuse("motor_noise.additive_sd_rad", "must be at most 1 rad");
   within("motor_noise.hold_ms", n.hold_ms, "motor_noise.hold_ms");
@@ -161,7 +168,8 @@ void validate_plant_params(const PlantParams& p) {
   positive("ranges.runaway_angle_deg", g.runaway_angle_deg);
   if (g.runaway_angle_deg >= 180.0) refuse("ranges.runaway_angle_deg", "must be below 180 deg");
   if (2.0 * std::atan(g.goal_range) * kDegPerRad >= g.runaway_angle_deg)
-    refuse("ranges.runaway_angle_deg", "must exceed the goal range (" + str(2.0 * std::atan(g.goal_range) * kDegPerRad) + " deg)");
+    refuse("ranges.runaway_angle_deg",
+           "must exceed the goal range (" + str(2.0 * std::atan(g.goal_range) * kDegPerRad) + " deg)");
   non_negative("ranges.tension_floor_N", g.tension_floor);
   within("ranges.tension_floor_N", g.tension_floor, "ranges.tension_floor_N");
   if (!std::isfinite(g.motor_min)) refuse("ranges.motor_min_rad", "must be a finite number");
@@ -174,7 +182,8 @@ void validate_plant_params(const PlantParams& p) {
   const IntegratorParams& it = p.integrator;
   within("integrator.sample_time_s", it.sample_time, "integrator.sample_time_s");
   if (const double ms = 1e3 * it.sample_time; std::abs(ms - std::round(ms)) > 1e-9)
-    refuse("integrator.sample_time_s", "is " + str(it.sample_time) + " s, not a whole number of milliseconds (the planners' grid)");
+    refuse("integrator.sample_time_s",
+           "is " + str(it.sample_time) + " s, not a whole number of milliseconds (the planners' grid)");
   within("integrator.rk4_substeps", it.rk4_substeps, "integrator.rk4_substeps");
   within("integrator.cvode_rtol", it.cvode_rtol, "integrator.cvode_rtol");
   within("integrator.cvode_atol", it.cvode_atol, "integrator.cvode_atol");

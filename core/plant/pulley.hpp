@@ -2,7 +2,8 @@
 // W(R) = R^f W0 that follows the eye's rotation R by the fraction f about the same axis (f = 0: fixed in the head,
 // f = 0.5: the active-pulley hypothesis); the cable runs insertion -> W -> head point and pulls the eye towards W.
 // What moves the pulley (the muscle's orbital layer, in the hypothesis) takes the cable's reaction on it, not the
-// globe: the torque is minus the gradient of the elastic energy with the pulleys held where they are (README "Pulleys").
+// globe: the torque is minus the gradient of the elastic energy with the pulleys held where they are (README
+// "Pulleys").
 #pragma once
 
 #include "common/types.hpp"

@@ -65,12 +65,18 @@ const Vec6* EquilibriumMap::nearest(const Vec3& r) const {
   return best;
 }
 
-Pretension EquilibriumMap::solve(const PretensionSolver& solver, const Vec3& r) const { return solver.solve(r, nearest(r)); }
+Pretension EquilibriumMap::solve(const PretensionSolver& solver, const Vec3& r) const {
+  return solver.solve(r, nearest(r));
+}
 
 void EquilibriumMap::save(const std::filesystem::path& path, const PretensionSolver& solver) const {
   const PlantParams& p = solver.model().params();
-  nlohmann::json j = {{"format", kFormat}, {"plant_hash", plant_hash(p)}, {"theta_rad", solver.options().theta},
-                      {"tension_floor_N", p.ranges.tension_floor}, {"range_half_rad", range_}, {"n", n_}};
+  nlohmann::json j = {{"format", kFormat},
+                      {"plant_hash", plant_hash(p)},
+                      {"theta_rad", solver.options().theta},
+                      {"tension_floor_N", p.ranges.tension_floor},
+                      {"range_half_rad", range_},
+                      {"n", n_}};
   j["u_rad"] = nlohmann::json::array();
   for (const auto& u : u_)
     j["u_rad"].push_back(u ? nlohmann::json(std::vector<double>(u->data(), u->data() + kCables)) : nlohmann::json());
@@ -88,15 +94,18 @@ EquilibriumMap EquilibriumMap::load(const std::filesystem::path& path, const Pre
   } catch (const std::exception& e) {
     throw std::runtime_error("equilibrium map '" + path.string() + "' is corrupt: " + e.what());
   }
-  if (j.at("plant_hash") != plant_hash(p)) throw std::runtime_error("equilibrium map '" + path.string() + "' belongs to another plant");
-  if (j.at("theta_rad").get<double>() != solver.options().theta || j.at("tension_floor_N").get<double>() != p.ranges.tension_floor)
+  if (j.at("plant_hash") != plant_hash(p))
+    throw std::runtime_error("equilibrium map '" + path.string() + "' belongs to another plant");
+  if (j.at("theta_rad").get<double>() != solver.options().theta ||
+      j.at("tension_floor_N").get<double>() != p.ranges.tension_floor)
     throw std::runtime_error("equilibrium map '" + path.string() + "' was built for another theta or tension floor");
   EquilibriumMap map;
   try {
     map.n_ = j.at("n").get<int>();
     map.range_ = j.at("range_half_rad").get<double>();
     const auto& arr = j.at("u_rad");
-    if (map.n_ < 1 || arr.size() != static_cast<std::size_t>(map.n_) * map.n_) throw std::runtime_error("grid size mismatch");
+    if (map.n_ < 1 || arr.size() != static_cast<std::size_t>(map.n_) * map.n_)
+      throw std::runtime_error("grid size mismatch");
     for (const auto& u : arr) {
       if (u.is_null()) {
         map.u_.emplace_back();

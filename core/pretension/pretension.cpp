@@ -62,8 +62,10 @@ std::string describe(const Vec3& r) {
 }
 }  // namespace
 
-PretensionSolver::PretensionSolver(const PlantModel& model, PretensionOptions options) : model_(model), options_(options) {
-  if (!(options_.theta >= 0.0)) throw std::invalid_argument("pretension: theta must be a non-negative number of radians");
+PretensionSolver::PretensionSolver(const PlantModel& model, PretensionOptions options)
+    : model_(model), options_(options) {
+  if (!(options_.theta >= 0.0))
+    throw std::invalid_argument("pretension: theta must be a non-negative number of radians");
 }
 
 Pretension PretensionSolver::solve(const Vec3& r, const Vec6* warm) const {
@@ -124,7 +126,8 @@ Pretension PretensionSolver::solve(const Vec3& r, const Vec6* warm) const {
       if (out.u(ag) + out.u(ant) < 2.0 * options_.theta - 1e-9)
         why << "the " << kCableNames[ag] << "-" << kCableNames[ant] << " pair sums to " << out.u(ag) + out.u(ant)
             << " rad, below 2 theta = " << 2.0 * options_.theta << " rad";
-  if (!why.str().empty()) throw PretensionError("the orientation " + describe(r) + " cannot be held at rest: " + why.str());
+  if (!why.str().empty())
+    throw PretensionError("the orientation " + describe(r) + " cannot be held at rest: " + why.str());
   return out;
 }
 

@@ -16,8 +16,8 @@ void BoxQp::reserve(Eigen::Index n) {
   active_.resize(n);
 }
 
-BoxQpResult BoxQp::solve(const Eigen::MatrixXd& h, const Eigen::VectorXd& c, const Eigen::VectorXd& lb, Eigen::VectorXd& x,
-                         int max_iterations) {
+BoxQpResult BoxQp::solve(const Eigen::MatrixXd& h, const Eigen::VectorXd& c, const Eigen::VectorXd& lb,
+                         Eigen::VectorXd& x, int max_iterations) {
   const Eigen::Index n = c.size();
   reserve(n);
   const double scale = 1.0 + c.cwiseAbs().maxCoeff();
@@ -93,7 +93,8 @@ BoxQpResult BoxQp::solve(const Eigen::MatrixXd& h, const Eigen::VectorXd& c, con
   return res;
 }
 
-double kkt_residual(const Eigen::MatrixXd& h, const Eigen::VectorXd& c, const Eigen::VectorXd& lb, const Eigen::VectorXd& x) {
+double kkt_residual(const Eigen::MatrixXd& h, const Eigen::VectorXd& c, const Eigen::VectorXd& lb,
+                    const Eigen::VectorXd& x) {
   const Eigen::VectorXd g = h * x + c;
   double worst = 0.0;
   for (Eigen::Index i = 0; i < x.size(); ++i) {

@@ -30,6 +30,7 @@ class BoxQp {
 
 // Largest violation of the KKT conditions at x: bounds (lb - x)+, stationarity |g_i| on free variables,
 // dual feasibility (-g_i)+ on variables at their bound, where g = Hx + c; scaled by 1 + |c|_inf.
-double kkt_residual(const Eigen::MatrixXd& h, const Eigen::VectorXd& c, const Eigen::VectorXd& lb, const Eigen::VectorXd& x);
+double kkt_residual(const Eigen::MatrixXd& h, const Eigen::VectorXd& c, const Eigen::VectorXd& lb,
+                    const Eigen::VectorXd& x);
 
 }  // namespace eyeplant

@@ -10,28 +10,37 @@ namespace eyeplant {
 
 namespace {
 // Two series of responses against the start positions, one row per position.
-void write_series(const std::filesystem::path& file, const nlohmann::json& x, const nlohmann::json& a, const nlohmann::json& b) {
+void write_series(const std::filesystem::path& file, const nlohmann::json& x, const nlohmann::json& a,
+                  const nlohmann::json& b) {
   std::ofstream f(file);
-  for (std::size_t i = 0; i < x.size(); ++i) f << x[i].get<double>() << " " << a[i].get<double>() << " " << (b.is_null() ? 0.0 : b[i].get<double>()) << "\n";
+  for (std::size_t i = 0; i < x.size(); ++i)
+    f << x[i].get<double>() << " " << a[i].get<double>() << " " << (b.is_null() ? 0.0 : b[i].get<double>()) << "\n";
 }
 
 std::string fit_fn(const std::string& name, const nlohmann::json& fit) {
-  return name + "(x) = " + std::to_string(fit["intercept"].get<double>()) + " + " + std::to_string(fit["slope"].get<double>()) + " * x\n";
+  return name + "(x) = " + std::to_string(fit["intercept"].get<double>()) + " + " +
+         std::to_string(fit["slope"].get<double>()) + " * x\n";
 }
 }  // namespace
 
 void plot_stimulation_lr_mr(const std::filesystem::path& dir, const nlohmann::json& j, const std::string& traces_csv) {
   std::filesystem::create_directories(dir);
   write_series(dir / "delta_rx.dat", j["LR"]["start_ry"], j["LR"]["delta_rx"], j["MR"]["delta_rx"]);
-  plot_figure(dir, "stimulation_lr_mr",
-              fit_fn("lr", j["LR"]["delta_rx_vs_ry"]) + fit_fn("mr", j["MR"]["delta_rx_vs_ry"]) +
-                  "set multiplot layout 1,2 title 'LR / MR stimulation from 13 elevations (001 Fig. 15)'\nset key top left\n"
-                  "set xlabel 'initial r_y (rad/2)'\nset ylabel 'torsion change {/Symbol D}r_x (rad/2)'\n"
-                  "plot 'delta_rx.dat' u 1:2 w p pt 7 lc 1 t 'LR', lr(x) w l lc 1 t 'LR fit', 0.16*x w l dt 2 lc 1 t 'LR, seeds', "
-                  "'' u 1:3 w p pt 5 lc 2 t 'MR', mr(x) w l lc 2 t 'MR fit', -0.23*x w l dt 2 lc 2 t 'MR, seeds'\n"
-                  "set datafile separator ','\nset xlabel 'time (ms)'\nset ylabel 'r_x (rad/2), one trace per elevation'\nset key top right\n"
-                  "plot '" + traces_csv + "' every ::1 u 2:(strcol(1) eq 'LR' ? $5 : 1/0) w d lc 1 t 'LR', '' every ::1 u 2:(strcol(1) eq 'MR' ? $5 : 1/0) w d lc 2 t 'MR'\n"
-                  "unset multiplot\n");
+  plot_figure(
+      dir, "stimulation_lr_mr",
+      fit_fn("lr", j["LR"]["delta_rx_vs_ry"]) + fit_fn("mr", j["MR"]["delta_rx_vs_ry"]) +
+          "set multiplot layout 1,2 title 'LR / MR stimulation from 13 elevations (001 Fig. 15)'\nset key top left\n"
+          "set xlabel 'initial r_y (rad/2)'\nset ylabel 'torsion change {/Symbol D}r_x (rad/2)'\n"
+          "plot 'delta_rx.dat' u 1:2 w p pt 7 lc 1 t 'LR', lr(x) w l lc 1 t 'LR fit', 0.16*x w l dt 2 lc 1 t 'LR, "
+          "seeds', "
+          "'' u 1:3 w p pt 5 lc 2 t 'MR', mr(x) w l lc 2 t 'MR fit', -0.23*x w l dt 2 lc 2 t 'MR, seeds'\n"
+          "set datafile separator ','\nset xlabel 'time (ms)'\nset ylabel 'r_x (rad/2), one trace per elevation'\nset "
+          "key top right\n"
+          "plot '" +
+          traces_csv +
+          "' every ::1 u 2:(strcol(1) eq 'LR' ? $5 : 1/0) w d lc 1 t 'LR', '' every ::1 u 2:(strcol(1) eq 'MR' ? $5 : "
+          "1/0) w d lc 2 t 'MR'\n"
+          "unset multiplot\n");
 }
 
 void plot_stimulation_so(const std::filesystem::path& dir, const nlohmann::json& j) {
@@ -47,13 +56,15 @@ void plot_stimulation_so(const std::filesystem::path& dir, const nlohmann::json&
 void plot_half_angle(const std::filesystem::path& dir, const nlohmann::json& j) {
   std::filesystem::create_directories(dir);
   write_series(dir / "peak_wx.dat", j["LR"]["start_ry"], j["LR"]["peak_wx"], j["MR"]["peak_wx"]);
-  plot_figure(dir, "half_angle",
-              fit_fn("lr", j["LR"]["peak_wx_vs_ry"]) + fit_fn("mr", j["MR"]["peak_wx_vs_ry"]) +
-                  "set title 'Half-angle: peak torsional velocity of the elicited movement (002 Figs. S9-S10)'\nset key top right\n"
-                  "set xlabel 'initial r_y (rad/2)'\nset ylabel 'peak {/Symbol w}_x (rad/s)'\n"
-                  "plot 'peak_wx.dat' u 1:2 w p pt 7 lc 1 t 'LR pulse', lr(x) w l lc 1 t 'LR fit', "
-                  "'' u 1:3 w p pt 5 lc 2 t 'MR pulse', mr(x) w l lc 2 t 'MR fit', "
-                  "0.099 - 7.626*x w l dt 2 lc 3 t 'seeds, rightward', -0.095 + 3.416*x w l dt 2 lc 4 t 'seeds, leftward'\n");
+  plot_figure(
+      dir, "half_angle",
+      fit_fn("lr", j["LR"]["peak_wx_vs_ry"]) + fit_fn("mr", j["MR"]["peak_wx_vs_ry"]) +
+          "set title 'Half-angle: peak torsional velocity of the elicited movement (002 Figs. S9-S10)'\nset key top "
+          "right\n"
+          "set xlabel 'initial r_y (rad/2)'\nset ylabel 'peak {/Symbol w}_x (rad/s)'\n"
+          "plot 'peak_wx.dat' u 1:2 w p pt 7 lc 1 t 'LR pulse', lr(x) w l lc 1 t 'LR fit', "
+          "'' u 1:3 w p pt 5 lc 2 t 'MR pulse', mr(x) w l lc 2 t 'MR fit', "
+          "0.099 - 7.626*x w l dt 2 lc 3 t 'seeds, rightward', -0.095 + 3.416*x w l dt 2 lc 4 t 'seeds, leftward'\n");
 }
 
 void plot_preferred_torsion(const std::filesystem::path& dir, const nlohmann::json& j) {
@@ -64,17 +75,21 @@ void plot_preferred_torsion(const std::filesystem::path& dir, const nlohmann::js
     for (const auto& g : j["grid"]) {
       if (g["elevation_deg"].get<double>() != row) dat << "\n\n";
       row = g["elevation_deg"];
-      dat << g["r_y"].get<double>() << " " << g["preferred_r_x"].get<double>() << " " << g["azimuth_deg"].get<double>() << "\n";
+      dat << g["r_y"].get<double>() << " " << g["preferred_r_x"].get<double>() << " " << g["azimuth_deg"].get<double>()
+          << "\n";
     }
   }
   char fit[160];
   std::snprintf(fit, sizeof fit, "fit(x) = %.6g*x\n", j["plane"]["alpha"].get<double>());
-  plot_figure(dir, "preferred_torsion",
-              std::string(fit) +
-                  "set title \"The torsion of least pretension effort at each gaze (min ||u||^2, 000 eq. 28)\"\nset key top right\n"
-                  "set xlabel 'r_y (rad/2), downward positive'\nset ylabel 'preferred r_x (rad/2)'\n"
-                  "plot 'preferred_torsion.dat' u 1:2 w p pt 7 t 'grid (rows: azimuth -20..20 deg)', fit(x) w l lw 2 t 'plane fit', "
-                  "-0.116*x w l dt 2 t \"seeds' saccade plane (001 Fig. 6)\", 0 w l dt 3 lc rgb 'gray' t 'zero torsion'\n");
+  plot_figure(
+      dir, "preferred_torsion",
+      std::string(fit) +
+          "set title \"The torsion of least pretension effort at each gaze (min ||u||^2, 000 eq. 28)\"\nset key top "
+          "right\n"
+          "set xlabel 'r_y (rad/2), downward positive'\nset ylabel 'preferred r_x (rad/2)'\n"
+          "plot 'preferred_torsion.dat' u 1:2 w p pt 7 t 'grid (rows: azimuth -20..20 deg)', fit(x) w l lw 2 t 'plane "
+          "fit', "
+          "-0.116*x w l dt 2 t \"seeds' saccade plane (001 Fig. 6)\", 0 w l dt 3 lc rgb 'gray' t 'zero torsion'\n");
 }
 
 namespace {
@@ -94,19 +109,26 @@ std::string write_profiles(const std::filesystem::path& file, const nlohmann::js
 }
 }  // namespace
 
-void plot_speed_profiles(const std::filesystem::path& dir, const nlohmann::json& aware, const nlohmann::json& unaware, bool noisy) {
+void plot_speed_profiles(const std::filesystem::path& dir, const nlohmann::json& aware, const nlohmann::json& unaware,
+                         bool noisy) {
   std::filesystem::create_directories(dir);
   const std::string names = write_profiles(dir / "profiles_aware.dat", aware);
   write_profiles(dir / "profiles_unaware.dat", unaware);
   const std::string each = "for [i=0:words(names)-1] ";
   std::string script = "names = '";
   script += names;
-  script += "'\nset multiplot layout 1,2 title 'Horizontal saccades 5-30 deg on the noise-free physics'\n"
-                       "set xlabel 'time from onset (ms)'\nset ylabel 'speed |{/Symbol w}| (deg/s)'\nset key top right\n";
-  script += std::string("set title '") + (noisy ? "planned knowing the motor noise" : "planned without motor noise") + "'\n";
+  script +=
+      "'\nset multiplot layout 1,2 title 'Horizontal saccades 5-30 deg on the noise-free physics'\n"
+      "set xlabel 'time from onset (ms)'\nset ylabel 'speed |{/Symbol w}| (deg/s)'\nset key top right\n";
+  script +=
+      std::string("set title '") + (noisy ? "planned knowing the motor noise" : "planned without motor noise") + "'\n";
   script += "plot " + each + "'profiles_aware.dat' index i u 1:2 w l lw 2 lc i+1 t word(names, i+1)\n";
-  script += std::string("set title '") + (noisy ? "planned without the noise (as on a noise-free plant)" : "(the same plans: the plant has no noise)") + "'\n";
-  script += "plot " + each + "'profiles_unaware.dat' index i u 1:2 w l lw 2 lc i+1 t word(names, i+1)\nunset multiplot\n";
+  script +=
+      std::string("set title '") +
+      (noisy ? "planned without the noise (as on a noise-free plant)" : "(the same plans: the plant has no noise)") +
+      "'\n";
+  script +=
+      "plot " + each + "'profiles_unaware.dat' index i u 1:2 w l lw 2 lc i+1 t word(names, i+1)\nunset multiplot\n";
   plot_figure(dir, "motor_noise_profiles", script, 1200, 500);
 }
 

@@ -9,7 +9,8 @@ namespace eyeplant {
 
 // DIR/stimulation_lr_mr.png: Delta r_x against r_y with the fits and the seeds' lines, and the r_x traces of
 // `traces_csv` (the runs' samples, relative to DIR).
-void plot_stimulation_lr_mr(const std::filesystem::path& dir, const nlohmann::json& result, const std::string& traces_csv);
+void plot_stimulation_lr_mr(const std::filesystem::path& dir, const nlohmann::json& result,
+                            const std::string& traces_csv);
 // DIR/stimulation_so.png
 void plot_stimulation_so(const std::filesystem::path& dir, const nlohmann::json& result);
 // DIR/half_angle.png
@@ -18,6 +19,7 @@ void plot_half_angle(const std::filesystem::path& dir, const nlohmann::json& res
 void plot_preferred_torsion(const std::filesystem::path& dir, const nlohmann::json& result);
 // DIR/motor_noise_profiles.png: the speed profiles of the horizontal saccades on the noise-free physics, planned
 // knowing the motor noise (left) and not (right), one curve per amplitude, time from onset.
-void plot_speed_profiles(const std::filesystem::path& dir, const nlohmann::json& aware, const nlohmann::json& unaware, bool noisy);
+void plot_speed_profiles(const std::filesystem::path& dir, const nlohmann::json& aware, const nlohmann::json& unaware,
+                         bool noisy);
 
 }  // namespace eyeplant

@@ -12,13 +12,15 @@ namespace {
 // Per-saccade measures, every sample, the speed profiles from onset, and the commands of the largest saccade.
 void write_data(const std::filesystem::path& fig, const std::vector<SaccadeRecord>& records) {
   std::ofstream m(fig / "measures.dat"), s(fig / "samples.dat"), v(fig / "velocity.dat");
-  m << "# target_az target_el end_az end_el amplitude duration_ms peak_deg_s curvature direction_deg dh dv peak_h peak_v start_h\n";
+  m << "# target_az target_el end_az end_el amplitude duration_ms peak_deg_s curvature direction_deg dh dv peak_h "
+       "peak_v start_h\n";
   for (const SaccadeRecord& r : records) {
     const SaccadeMeasures x = measure_saccade(r.samples);
     const Vec3 end = r.samples.back().r;
-    m << azimuth_deg(r.goal) << " " << elevation_deg(r.goal) << " " << azimuth_deg(end) << " " << elevation_deg(end) << " "
-      << x.amplitude_deg << " " << x.duration_ms << " " << x.peak_velocity_deg_s << " " << x.curvature << " " << x.direction_deg << " "
-      << x.dh_deg << " " << x.dv_deg << " " << x.peak_h_deg_s << " " << x.peak_v_deg_s << " " << x.start_h_deg << "\n";
+    m << azimuth_deg(r.goal) << " " << elevation_deg(r.goal) << " " << azimuth_deg(end) << " " << elevation_deg(end)
+      << " " << x.amplitude_deg << " " << x.duration_ms << " " << x.peak_velocity_deg_s << " " << x.curvature << " "
+      << x.direction_deg << " " << x.dh_deg << " " << x.dv_deg << " " << x.peak_h_deg_s << " " << x.peak_v_deg_s << " "
+      << x.start_h_deg << "\n";
     for (const Sample& p : r.samples) s << p.r.x() << " " << p.r.y() << " " << p.r.z() << "\n";
     for (int k = x.onset - 10; k <= x.offset + 20; ++k)
       if (k >= 0 && k < static_cast<int>(r.samples.size()))
@@ -39,64 +41,98 @@ void write_data(const std::filesystem::path& fig, const std::vector<SaccadeRecor
 }
 }  // namespace
 
-void write_paradigm_figures(const std::filesystem::path& fig, const std::vector<SaccadeRecord>& records, const nlohmann::json& summary) {
+void write_paradigm_figures(const std::filesystem::path& fig, const std::vector<SaccadeRecord>& records,
+                            const nlohmann::json& summary) {
   std::filesystem::create_directories(fig);
   write_data(fig, records);
-  plot_figure(fig, "endpoints", "set title 'End points (o) and targets (+), deg'\nset xlabel 'azimuth (deg)'\nset ylabel 'elevation (deg)'\nset size ratio -1\n"
-                         "plot 'measures.dat' u 1:2 w p pt 1 ps 1.5 t 'target', '' u 3:4 w p pt 6 t 'end point'\n");
+  plot_figure(fig, "endpoints",
+              "set title 'End points (o) and targets (+), deg'\nset xlabel 'azimuth (deg)'\nset ylabel 'elevation "
+              "(deg)'\nset size ratio -1\n"
+              "plot 'measures.dat' u 1:2 w p pt 1 ps 1.5 t 'target', '' u 3:4 w p pt 6 t 'end point'\n");
   {  // eqs. 7-8: the fitted lines, and the seeds' Vpk D = m R (k ~ 0; ../shared/design/VALIDATION.md)
     const auto& ms = summary["main_sequence"];
     const std::string paradigm = summary.value("paradigm", "");
     const bool zero = paradigm == "zero-initial" || paradigm == "targets-24";
     char fits[512];
-    std::snprintf(fits, sizeof fits, "e = %.6g\nf = %.6g\nk = %.6g\nm = %.6g\nm_seeds = %.6g\nD(x) = e + f * x\nV(x) = (k + m * x) / (e + f * x) * 1000\n",
-                  ms["duration_ms"]["e"].get<double>(), ms["duration_ms"]["f"].get<double>(), ms["vpk_times_d_deg"]["k"].get<double>(),
-                  ms["vpk_times_d_deg"]["m"].get<double>(), zero ? 1.448 : 1.583);
+    std::snprintf(fits, sizeof fits,
+                  "e = %.6g\nf = %.6g\nk = %.6g\nm = %.6g\nm_seeds = %.6g\nD(x) = e + f * x\nV(x) = (k + m * x) / (e + "
+                  "f * x) * 1000\n",
+                  ms["duration_ms"]["e"].get<double>(), ms["duration_ms"]["f"].get<double>(),
+                  ms["vpk_times_d_deg"]["k"].get<double>(), ms["vpk_times_d_deg"]["m"].get<double>(),
+                  zero ? 1.448 : 1.583);
     plot_figure(fig, "main_sequence",
                 std::string(fits) +
-                    "set multiplot layout 1,3 title 'Main sequence (velocity threshold 10 % of peak)'\nset xlabel 'amplitude R (deg)'\n"
+                    "set multiplot layout 1,3 title 'Main sequence (velocity threshold 10 % of peak)'\nset xlabel "
+                    "'amplitude R (deg)'\n"
                     "set key top left\nset xrange [0:*]\nset samples 200\n"
-                    "set ylabel 'duration (ms)'\nplot 'measures.dat' u 5:6 w p pt 7 ps 0.6 t 'saccades', D(x) w l lw 2 t 'D = e + f R'\n"
-                    "set ylabel 'peak velocity (deg/s)'\nplot 'measures.dat' u 5:7 w p pt 7 ps 0.6 t 'saccades', V(x) w l lw 2 t 'fits (eq. 8)'\n"
-                    "set ylabel 'Vpk D (deg)'\nplot 'measures.dat' u 5:($7*$6/1000) w p pt 7 ps 0.6 t 'saccades', k + m * x w l lw 2 t 'k + m R', "
+                    "set ylabel 'duration (ms)'\nplot 'measures.dat' u 5:6 w p pt 7 ps 0.6 t 'saccades', D(x) w l lw 2 "
+                    "t 'D = e + f R'\n"
+                    "set ylabel 'peak velocity (deg/s)'\nplot 'measures.dat' u 5:7 w p pt 7 ps 0.6 t 'saccades', V(x) "
+                    "w l lw 2 t 'fits (eq. 8)'\n"
+                    "set ylabel 'Vpk D (deg)'\nplot 'measures.dat' u 5:($7*$6/1000) w p pt 7 ps 0.6 t 'saccades', k + "
+                    "m * x w l lw 2 t 'k + m R', "
                     "m_seeds * x w l dt 2 lw 2 t sprintf('seeds, m = %g (" +
-                    (zero ? std::string("zero-initial") : std::string("continuous")) + ")', m_seeds)\nunset multiplot\n",
+                    (zero ? std::string("zero-initial") : std::string("continuous")) +
+                    ")', m_seeds)\nunset multiplot\n",
                 1500, 550);
   }
-  plot_figure(fig, "listing_plane", "set multiplot layout 1,2 title \"Listing's plane: torsion against vertical and horizontal, equal scales (deg)\"\n"
-                             "deg(x) = 360 / pi * atan(x)\nset size ratio -1\nset xrange [-40:40]\nset yrange [-10:10]\nset xtics 10\nset ytics 5\n"
-                             "set grid\nset ylabel 'torsion (deg)'\nset xlabel 'vertical, r_y (deg)'\nplot 'samples.dat' u (deg($2)):(deg($1)) w d notitle\n"
-                             "set xlabel 'horizontal, r_z (deg)'\nplot 'samples.dat' u (deg($3)):(deg($1)) w d notitle\nunset multiplot\n",
-              1200, 380);
-  plot_figure(fig, "curvature", "set title 'Curvature C (eq. 10)'\nset xlabel 'C'\nset ylabel 'saccades'\nbin(x)=0.05*floor(x/0.05)+0.025\n"
-                         "set boxwidth 0.045\nset style fill solid 0.6\nplot 'measures.dat' u (bin($8)):(1) smooth freq w boxes notitle\n");
-  plot_figure(fig, "velocity_profiles", "set title 'Speed profiles from onset, coloured by amplitude'\nset xlabel 'time from onset (ms)'\n"
-                                 "set ylabel '|omega| (deg/s)'\nset cblabel 'amplitude (deg)'\nset palette rgb 33,13,10\n"
-                                 "plot 'velocity.dat' u 1:2:3 w l lc palette notitle\n");
-  {  // eq. 12: component peak velocity over the independent model's, against direction; the cos / sin law of the common source
+  plot_figure(
+      fig, "listing_plane",
+      "set multiplot layout 1,2 title \"Listing's plane: torsion against vertical and horizontal, equal scales "
+      "(deg)\"\n"
+      "deg(x) = 360 / pi * atan(x)\nset size ratio -1\nset xrange [-40:40]\nset yrange [-10:10]\nset xtics 10\nset "
+      "ytics 5\n"
+      "set grid\nset ylabel 'torsion (deg)'\nset xlabel 'vertical, r_y (deg)'\nplot 'samples.dat' u "
+      "(deg($2)):(deg($1)) w d notitle\n"
+      "set xlabel 'horizontal, r_z (deg)'\nplot 'samples.dat' u (deg($3)):(deg($1)) w d notitle\nunset multiplot\n",
+      1200, 380);
+  plot_figure(
+      fig, "curvature",
+      "set title 'Curvature C (eq. 10)'\nset xlabel 'C'\nset ylabel 'saccades'\nbin(x)=0.05*floor(x/0.05)+0.025\n"
+      "set boxwidth 0.045\nset style fill solid 0.6\nplot 'measures.dat' u (bin($8)):(1) smooth freq w boxes "
+      "notitle\n");
+  plot_figure(fig, "velocity_profiles",
+              "set title 'Speed profiles from onset, coloured by amplitude'\nset xlabel 'time from onset (ms)'\n"
+              "set ylabel '|omega| (deg/s)'\nset cblabel 'amplitude (deg)'\nset palette rgb 33,13,10\n"
+              "plot 'velocity.dat' u 1:2:3 w l lc palette notitle\n");
+  {  // eq. 12: component peak velocity over the independent model's, against direction; the cos / sin law of the common
+     // source
     const auto& ms = summary["main_sequence"];
     char vpk[256];
-    std::snprintf(vpk, sizeof vpk, "V(r) = (%.6g + %.6g * r) / (%.6g + %.6g * r)\n", ms["vpk_times_d_deg"]["k"].get<double>(),
-                  ms["vpk_times_d_deg"]["m"].get<double>(), ms["duration_ms"]["e"].get<double>() * 1e-3, ms["duration_ms"]["f"].get<double>() * 1e-3);
-    plot_figure(fig, "cross_coupling",
-                std::string(vpk) +
-                    "set multiplot layout 1,2 title 'Cross-coupling (eq. 12): component peak velocity / Vpk(component)'\nset xlabel 'direction (deg)'\n"
-                    "set xrange [-180:180]\nset xtics 90\nset yrange [0:1.4]\nset samples 400\nset key bottom center\n"
-                    "set ylabel 'horizontal'\nplot 'measures.dat' u 9:(abs($10) >= 2 && abs(cos($9*pi/180)) > 0.17 ? $12 / V(abs($10)) : 1/0) w p pt 7 ps 0.6 t 'saccades', "
-                    "abs(cos(x*pi/180)) w l lw 2 t 'common source, eq. 12 as printed', 1 w l dt 2 lw 2 t 'independent'\n"
-                    "set ylabel 'vertical'\nplot 'measures.dat' u 9:(abs($11) >= 2 && abs(sin($9*pi/180)) > 0.17 ? $13 / V(abs($11)) : 1/0) w p pt 7 ps 0.6 t 'saccades', "
-                    "abs(sin(x*pi/180)) w l lw 2 t 'common source, eq. 12 as printed', 1 w l dt 2 lw 2 t 'independent'\nunset multiplot\n");
+    std::snprintf(vpk, sizeof vpk, "V(r) = (%.6g + %.6g * r) / (%.6g + %.6g * r)\n",
+                  ms["vpk_times_d_deg"]["k"].get<double>(), ms["vpk_times_d_deg"]["m"].get<double>(),
+                  ms["duration_ms"]["e"].get<double>() * 1e-3, ms["duration_ms"]["f"].get<double>() * 1e-3);
+    plot_figure(
+        fig, "cross_coupling",
+        std::string(vpk) +
+            "set multiplot layout 1,2 title 'Cross-coupling (eq. 12): component peak velocity / Vpk(component)'\nset "
+            "xlabel 'direction (deg)'\n"
+            "set xrange [-180:180]\nset xtics 90\nset yrange [0:1.4]\nset samples 400\nset key bottom center\n"
+            "set ylabel 'horizontal'\nplot 'measures.dat' u 9:(abs($10) >= 2 && abs(cos($9*pi/180)) > 0.17 ? $12 / "
+            "V(abs($10)) : 1/0) w p pt 7 ps 0.6 t 'saccades', "
+            "abs(cos(x*pi/180)) w l lw 2 t 'common source, eq. 12 as printed', 1 w l dt 2 lw 2 t 'independent'\n"
+            "set ylabel 'vertical'\nplot 'measures.dat' u 9:(abs($11) >= 2 && abs(sin($9*pi/180)) > 0.17 ? $13 / "
+            "V(abs($11)) : 1/0) w p pt 7 ps 0.6 t 'saccades', "
+            "abs(sin(x*pi/180)) w l lw 2 t 'common source, eq. 12 as printed', 1 w l dt 2 lw 2 t 'independent'\nunset "
+            "multiplot\n");
   }
-  plot_figure(fig, "by_direction", "set title 'Peak velocity by direction (001 Fig. 11), colour = amplitude (deg)'\nset xlabel 'direction (deg)'\n"
-                                   "set ylabel 'peak velocity (deg/s)'\nset xrange [-180:180]\nset xtics 45\nset palette rgb 33,13,10\n"
-                                   "plot 'measures.dat' u 9:7:5 w p pt 7 palette notitle\n");
-  if (!summary["initial_position"].is_null())  // eq. 16: horizontal saccades of >= 6 deg, start signed against the movement
+  plot_figure(
+      fig, "by_direction",
+      "set title 'Peak velocity by direction (001 Fig. 11), colour = amplitude (deg)'\nset xlabel 'direction (deg)'\n"
+      "set ylabel 'peak velocity (deg/s)'\nset xrange [-180:180]\nset xtics 45\nset palette rgb 33,13,10\n"
+      "plot 'measures.dat' u 9:7:5 w p pt 7 palette notitle\n");
+  if (!summary["initial_position"]
+           .is_null())  // eq. 16: horizontal saccades of >= 6 deg, start signed against the movement
     plot_figure(fig, "initial_position",
                 "set title 'Initial position (eq. 16): horizontal saccades >= 6 deg, colour = amplitude (deg)'\n"
-                "set xlabel 'start position, positive away from the movement (deg)'\nset ylabel 'peak velocity (deg/s)'\nset palette rgb 33,13,10\n"
-                "plot 'measures.dat' u ($10 >= 0 ? -$14 : $14):(abs(sin($9*pi/180)) < 0.17 && $5 >= 6 ? $7 : 1/0):5 w p pt 7 palette notitle\n");
-  plot_figure(fig, "commands", "set title 'Motor commands of the largest saccade, change from rest (rad)'\nset xlabel 'time (ms)'\nset ylabel 'u - u_0 (rad)'\n"
-                        "plot for [c=2:7] 'commands.dat' u 1:c w l t word('IR MR SR LR IO SO', c-1)\n");
+                "set xlabel 'start position, positive away from the movement (deg)'\nset ylabel 'peak velocity "
+                "(deg/s)'\nset palette rgb 33,13,10\n"
+                "plot 'measures.dat' u ($10 >= 0 ? -$14 : $14):(abs(sin($9*pi/180)) < 0.17 && $5 >= 6 ? $7 : 1/0):5 w "
+                "p pt 7 palette notitle\n");
+  plot_figure(fig, "commands",
+              "set title 'Motor commands of the largest saccade, change from rest (rad)'\nset xlabel 'time (ms)'\nset "
+              "ylabel 'u - u_0 (rad)'\n"
+              "plot for [c=2:7] 'commands.dat' u 1:c w l t word('IR MR SR LR IO SO', c-1)\n");
 }
 
 }  // namespace eyeplant

@@ -14,6 +14,7 @@ namespace eyeplant {
 
 // Into DIR (created): measures.dat, samples.dat, velocity.dat, commands.dat and one NAME.gp / NAME.png per figure;
 // `summary` is analyze_saccades of the same records (the fitted main sequence draws the common-source model).
-void write_paradigm_figures(const std::filesystem::path& dir, const std::vector<SaccadeRecord>& records, const nlohmann::json& summary);
+void write_paradigm_figures(const std::filesystem::path& dir, const std::vector<SaccadeRecord>& records,
+                            const nlohmann::json& summary);
 
 }  // namespace eyeplant

@@ -26,8 +26,8 @@ std::string title(const std::string& s) {
 }
 }  // namespace
 
-void write_sweep_figures(const std::filesystem::path& dir, const std::vector<std::string>& swept, const std::vector<std::string>& headlines,
-                         const std::vector<SweepFigureCell>& cells) {
+void write_sweep_figures(const std::filesystem::path& dir, const std::vector<std::string>& swept,
+                         const std::vector<std::string>& headlines, const std::vector<SweepFigureCell>& cells) {
   if (swept.empty() || headlines.empty() || cells.empty()) return;
   std::filesystem::create_directories(dir);
   for (std::size_t p = 0; p < swept.size(); ++p) {
@@ -44,7 +44,8 @@ void write_sweep_figures(const std::filesystem::path& dir, const std::vector<std
     {
       std::ofstream dat(dir / (name + ".dat"));
       for (auto& [others, members] : lines) {
-        std::sort(members.begin(), members.end(), [&](const auto* a, const auto* b) { return a->params[p] < b->params[p]; });
+        std::sort(members.begin(), members.end(),
+                  [&](const auto* a, const auto* b) { return a->params[p] < b->params[p]; });
         std::ostringstream label;
         for (std::size_t q = 0, k = 0; q < swept.size(); ++q)
           if (q != p) {
@@ -63,13 +64,14 @@ void write_sweep_figures(const std::filesystem::path& dir, const std::vector<std
     const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(headlines.size()))));
     const int rows = static_cast<int>((headlines.size() + cols - 1) / cols);
     std::ostringstream gp;
-    gp << "set termoption noenhanced\nset multiplot layout " << rows << "," << cols << " title " << title("against " + swept[p])
-       << "\nset key font ',7' top left\n"
+    gp << "set termoption noenhanced\nset multiplot layout " << rows << "," << cols << " title "
+       << title("against " + swept[p]) << "\nset key font ',7' top left\n"
        << "set xlabel " << title(swept[p]) << "\n";
     for (std::size_t h = 0; h < headlines.size(); ++h) {
       gp << "set title " << title(headlines[h]) << "\nplot ";
       for (std::size_t g = 0; g < labels.size(); ++g)
-        gp << (g ? ", " : "") << "'" << name << ".dat' index " << g << " u 1:" << h + 2 << " w lp pt 7 t " << title(h == 0 ? labels[g] : "");
+        gp << (g ? ", " : "") << "'" << name << ".dat' index " << g << " u 1:" << h + 2 << " w lp pt 7 t "
+           << title(h == 0 ? labels[g] : "");
       gp << "\n";
     }
     gp << "unset multiplot\n";

@@ -14,7 +14,7 @@ struct SweepFigureCell {
 };
 
 // DIR/<parameter>.png (and .gp and .dat) per swept parameter.
-void write_sweep_figures(const std::filesystem::path& dir, const std::vector<std::string>& swept, const std::vector<std::string>& headlines,
-                         const std::vector<SweepFigureCell>& cells);
+void write_sweep_figures(const std::filesystem::path& dir, const std::vector<std::string>& swept,
+                         const std::vector<std::string>& headlines, const std::vector<SweepFigureCell>& cells);
 
 }  // namespace eyeplant

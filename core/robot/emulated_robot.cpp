@@ -8,14 +8,17 @@
 
 namespace eyeplant {
 
-EmulatedRobot::EmulatedRobot(const PlantModel& model, const EmulatedRobotOptions& o, const Vec3& start, const Vec6& u_start)
+EmulatedRobot::EmulatedRobot(const PlantModel& model, const EmulatedRobotOptions& o, const Vec3& start,
+                             const Vec6& u_start)
     : opt_(o),
       integrator_(make_integrator(model)),
       state_(PlantState::at_rest(start)),
       rng_(o.seed),
-      motor_noise_(model.params().motor_noise, u_start, 1e3 * model.params().integrator.sample_time, derived_seed(o.seed, 1)) {
+      motor_noise_(model.params().motor_noise, u_start, 1e3 * model.params().integrator.sample_time,
+                   derived_seed(o.seed, 1)) {
   if (o.latency_periods < 0 || o.latency_periods > EmulatedRobotOptions::kMaxLatency)
-    throw std::invalid_argument("emulated robot: latency must be 0.." + std::to_string(EmulatedRobotOptions::kMaxLatency) + " periods");
+    throw std::invalid_argument("emulated robot: latency must be 0.." +
+                                std::to_string(EmulatedRobotOptions::kMaxLatency) + " periods");
   if (!(o.noise_r >= 0.0 && o.noise_w >= 0.0 && o.noise_motor >= 0.0))
     throw std::invalid_argument("emulated robot: noise SDs must be >= 0");
   applied_.u = u_start;
@@ -32,7 +35,9 @@ RobotMeasurement EmulatedRobot::step(const RobotCommand& c) {
   applied_.u = motor_noise_.next(applied_.u);  // what the motors deliver (and their encoders report)
   integrator_->advance(state_, applied_.u, Vec3::Zero());
   ++periods_;
-  if (const std::string why = state_range_violation(model().params().ranges, state_, static_cast<double>(periods_) * 1e3 * model().params().integrator.sample_time);
+  if (const std::string why =
+          state_range_violation(model().params().ranges, state_,
+                                static_cast<double>(periods_) * 1e3 * model().params().integrator.sample_time);
       !why.empty())
     throw std::runtime_error("the emulated robot: " + why);
   model().eval_cables(state_.eye_in_head.toRotationMatrix(), applied_.u, data_);

@@ -1,8 +1,8 @@
 // The emulated robot eye: the physics plant advanced one period per command, standing in for the
 // six-motor prototype. Commands reach the motors after a set latency (whole periods), the motors follow
-// them exactly but for the plant's motor noise (motor angles are the plant's absolute cable winding angles), and the measured orientation,
-// angular velocity and motor angles carry Gaussian sensor noise of set SDs. Tensions are reported as the
-// plant computes them (the prototype has no tension sensors; an emulated one may as well say them).
+// them exactly but for the plant's motor noise (motor angles are the plant's absolute cable winding angles), and the
+// measured orientation, angular velocity and motor angles carry Gaussian sensor noise of set SDs. Tensions are reported
+// as the plant computes them (the prototype has no tension sensors; an emulated one may as well say them).
 #pragma once
 
 #include <array>
@@ -16,10 +16,10 @@
 namespace eyeplant {
 
 struct EmulatedRobotOptions {
-  int latency_periods = 0;     // 0..kMaxLatency
-  double noise_r = 0.0;        // SD of each measured rotation-vector component, half-radians
-  double noise_w = 0.0;        // rad/s
-  double noise_motor = 0.0;    // rad
+  int latency_periods = 0;   // 0..kMaxLatency
+  double noise_r = 0.0;      // SD of each measured rotation-vector component, half-radians
+  double noise_w = 0.0;      // rad/s
+  double noise_motor = 0.0;  // rad
   unsigned seed = 1;
   static constexpr int kMaxLatency = 63;
 };
@@ -32,7 +32,7 @@ struct RobotCommand {
 };
 
 struct RobotMeasurement {
-  double t_ms = 0.0;                 // robot time: periods since start x period
+  double t_ms = 0.0;  // robot time: periods since start x period
   Vec3 r = Vec3::Zero(), w = Vec3::Zero();
   Vec6 motor = Vec6::Zero(), tension = Vec6::Zero();
   bool has_tension = true;

@@ -7,16 +7,22 @@ namespace eyeplant {
 
 const char* robot_mode_name(RobotMode m) {
   switch (m) {
-    case RobotMode::Running: return "running";
-    case RobotMode::Hold: return "hold";
-    case RobotMode::Estop: return "emergency stop";
-    case RobotMode::Fault: return "fault";
+    case RobotMode::Running:
+      return "running";
+    case RobotMode::Hold:
+      return "hold";
+    case RobotMode::Estop:
+      return "emergency stop";
+    case RobotMode::Fault:
+      return "fault";
   }
   return "unknown";
 }
 
-SafetyFilter::SafetyFilter(const SafetyLimits& limits, const Vec6& hold) : limits_(limits), hold_(hold), target_(hold), out_(hold) {
-  if (!(limits.u_min < limits.u_max) || !(limits.max_slew > 0.0) || limits.hold_timeout_ms <= 0 || !(limits.period_ms > 0.0))
+SafetyFilter::SafetyFilter(const SafetyLimits& limits, const Vec6& hold)
+    : limits_(limits), hold_(hold), target_(hold), out_(hold) {
+  if (!(limits.u_min < limits.u_max) || !(limits.max_slew > 0.0) || limits.hold_timeout_ms <= 0 ||
+      !(limits.period_ms > 0.0))
     throw std::invalid_argument("safety limits: need u_min < u_max, a positive slew rate, hold timeout and period");
   if (!hold.allFinite() || (hold.array() < limits.u_min).any() || (hold.array() > limits.u_max).any())
     throw std::invalid_argument("safety limits: the hold lies outside the motor range");

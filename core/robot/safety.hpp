@@ -37,9 +37,9 @@ class SafetyFilter {
   // Returns the motor angles to send.
   const Vec6& update(double now_ms, const Vec6* command);
 
-  void emergency_stop();  // acts in the next update
-  void reset();           // leaves an emergency stop for the hold
-  void hold_now();        // to the hold until the next command
+  void emergency_stop();       // acts in the next update
+  void reset();                // leaves an emergency stop for the hold
+  void hold_now();             // to the hold until the next command
   void set_fault(bool fault);  // the robot link failed: to the hold, commands ignored, until cleared
 
   RobotMode mode() const { return mode_; }

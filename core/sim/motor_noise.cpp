@@ -19,7 +19,8 @@ Vec6 MotorNoise::next(const Vec6& u) {
   return u + eps_.cwiseProduct(scaled) + add_;
 }
 
-std::vector<Vec6> noisy_commands(std::span<const Vec6> u, const Vec6& rest, const MotorNoiseParams& params, double sample_ms, std::uint64_t seed) {
+std::vector<Vec6> noisy_commands(std::span<const Vec6> u, const Vec6& rest, const MotorNoiseParams& params,
+                                 double sample_ms, std::uint64_t seed) {
   std::vector<Vec6> out(u.begin(), u.end());
   if (!params.on()) return out;
   MotorNoise n(params, rest, sample_ms, seed);

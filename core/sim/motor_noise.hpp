@@ -32,7 +32,8 @@ class MotorNoise {
 };
 
 // Every command of a run through one MotorNoise (the commands unchanged when the noise is off).
-std::vector<Vec6> noisy_commands(std::span<const Vec6> u, const Vec6& rest, const MotorNoiseParams& params, double sample_ms, std::uint64_t seed);
+std::vector<Vec6> noisy_commands(std::span<const Vec6> u, const Vec6& rest, const MotorNoiseParams& params,
+                                 double sample_ms, std::uint64_t seed);
 
 // A seed of its own for item `index` of a run seeded `seed` (each saccade of a paradigm its own draw).
 std::uint64_t derived_seed(std::uint64_t seed, std::uint64_t index);

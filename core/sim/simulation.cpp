@@ -43,9 +43,11 @@ Trajectory simulate(Integrator& integrator, const PlantState& start, std::span<c
 
   for (std::size_t k = 0;; ++k) {
     const Vec6& uk = n == 0 ? Vec6::Zero().eval() : u[k < n ? k : n - 1];
-    if (std::string why = state_range_violation(model.params().ranges, s, static_cast<double>(k) * dt_ms); !why.empty()) {
+    if (std::string why = state_range_violation(model.params().ranges, s, static_cast<double>(k) * dt_ms);
+        !why.empty()) {
       // a finite state beyond the range is kept, to show where the eye went; a non-finite one is not
-      if (s.to_vector().allFinite()) traj.samples.push_back(observe(model, s, uk, static_cast<double>(k) * dt_ms, data));
+      if (s.to_vector().allFinite())
+        traj.samples.push_back(observe(model, s, uk, static_cast<double>(k) * dt_ms, data));
       traj.status = RunStatus::Runaway;
       traj.message = std::move(why);
       break;

@@ -16,8 +16,8 @@ namespace eyeplant {
 
 struct Sample {
   double t_ms = 0.0;
-  Vec3 r = Vec3::Zero();      // eye in head, half-radians
-  Vec3 omega = Vec3::Zero();  // eye relative to head, head frame, rad/s
+  Vec3 r = Vec3::Zero();        // eye in head, half-radians
+  Vec3 omega = Vec3::Zero();    // eye relative to head, head frame, rad/s
   Vec6 tension = Vec6::Zero();  // N, at this state under this sample's command
   std::uint8_t slack_mask = 0;  // bit m: cable m slack
   Vec3 head_r = Vec3::Zero();   // head in world, half-radians (zero without the head)
@@ -30,7 +30,7 @@ enum class RunStatus { Completed, Runaway, CommandOutOfRange, Failed };
 
 struct Trajectory {
   std::vector<Sample> samples;  // t = 0 .. N for N commands (fewer when the run stopped early)
-  PlantState final_state;       // the last state within the range: the end of a completed run (the start, if it was not)
+  PlantState final_state;  // the last state within the range: the end of a completed run (the start, if it was not)
   RunStatus status = RunStatus::Completed;
   std::string message;  // why the run stopped early
   int slack_samples = 0;

@@ -59,12 +59,14 @@ nlohmann::json evaluation_to_json(const NarxEvaluation& e) {
     j["free_run"][names[i]] = {{"rmse", e.free_run[i].rmse}, {"r2", e.free_run[i].r2}};
   }
   j["steps"] = e.steps;
-  j["worst_region"] = {{"region", e.worst_region}, {"rmse_deg", e.worst_region_rmse_deg}, {"samples", e.worst_region_samples}};
+  j["worst_region"] = {
+      {"region", e.worst_region}, {"rmse_deg", e.worst_region_rmse_deg}, {"samples", e.worst_region_samples}};
   return j;
 }
 
-TrainedSurrogate train_surrogate(const PlantModel& model, const SurrogateRecipe& recipe, const std::filesystem::path& path,
-                                 const SurrogateLog& log, const SurrogateFraction& fraction) {
+TrainedSurrogate train_surrogate(const PlantModel& model, const SurrogateRecipe& recipe,
+                                 const std::filesystem::path& path, const SurrogateLog& log,
+                                 const SurrogateFraction& fraction) {
   auto say = [&](const std::string& s) {
     if (log) log(s);
   };
@@ -74,34 +76,45 @@ TrainedSurrogate train_surrogate(const PlantModel& model, const SurrogateRecipe&
   TrainedSurrogate out;
   say("generating " + std::to_string(static_cast<long>(recipe.data.samples_ms)) + " ms of pseudo-random command data");
   // the share of the time each stage takes, roughly: data 10 %, one-step fit 60 %, free-run fit 30 %
-  const TrainingData data = generate_training_data(model, recipe.data, [&](int d, int n) { done(0.1 * d / std::max(1, n)); });
+  const TrainingData data =
+      generate_training_data(model, recipe.data, [&](int d, int n) { done(0.1 * d / std::max(1, n)); });
   out.runaway_episodes = data.runaway_episodes;
   out.generation_seconds = data.seconds;
   if (data.runaway_episodes > 0)
-    say(std::to_string(data.runaway_episodes) + " episode(s) left the configured range and were dropped (not trained on)");
+    say(std::to_string(data.runaway_episodes) +
+        " episode(s) left the configured range and were dropped (not trained on)");
   const TrainingData test = generate_training_data(model, recipe.test);
   char buf[160];
-  const double one = std::max(1, recipe.training.one_step_evaluations), free = std::max(1, recipe.training.free_run_evaluations);
-  out.model = train_narx(data, recipe.training, plant_hash(model.params()),
-                         [&](const std::string& stage, int evaluation, double loss) {
-                           std::snprintf(buf, sizeof buf, "training (%s): evaluation %d, loss %.3e", stage.c_str(), evaluation, loss);
-                           say(buf);
-                           done(stage == "one-step" ? 0.1 + 0.6 * std::min(1.0, evaluation / one) : 0.7 + 0.3 * std::min(1.0, evaluation / free));
-                         },
-                         &out.report);
+  const double one = std::max(1, recipe.training.one_step_evaluations),
+               free = std::max(1, recipe.training.free_run_evaluations);
+  out.model = train_narx(
+      data, recipe.training, plant_hash(model.params()),
+      [&](const std::string& stage, int evaluation, double loss) {
+        std::snprintf(buf, sizeof buf, "training (%s): evaluation %d, loss %.3e", stage.c_str(), evaluation, loss);
+        say(buf);
+        done(stage == "one-step" ? 0.1 + 0.6 * std::min(1.0, evaluation / one)
+                                 : 0.7 + 0.3 * std::min(1.0, evaluation / free));
+      },
+      &out.report);
   out.evaluation = evaluate_narx(out.model, test);
-  const nlohmann::json info = {
-      {"data", {{"samples_ms", recipe.data.samples_ms}, {"kept_ms", data.kept_ms}, {"seed", recipe.data.seed},
-                {"runaway_episodes", data.runaway_episodes}, {"episode_ms", recipe.data.episode_ms},
-                {"levels_rad", {model.params().ranges.motor_min, model.params().ranges.motor_max}},
-                {"hold_ms", {recipe.data.hold_min_ms, recipe.data.hold_max_ms}}}},
-      {"training", {{"one_step_evaluations", recipe.training.one_step_evaluations},
-                    {"free_run_evaluations", recipe.training.free_run_evaluations},
-                    {"window_steps", recipe.training.window_steps}, {"windows", recipe.training.windows},
-                    {"seconds", out.report.seconds}, {"one_step_loss", out.report.one_step_loss},
-                    {"free_run_loss", out.report.free_run_loss}}},
-      {"test", {{"samples_ms", recipe.test.samples_ms}, {"seed", recipe.test.seed}}},
-      {"evaluation", evaluation_to_json(out.evaluation)}};
+  const nlohmann::json info = {{"data",
+                                {{"samples_ms", recipe.data.samples_ms},
+                                 {"kept_ms", data.kept_ms},
+                                 {"seed", recipe.data.seed},
+                                 {"runaway_episodes", data.runaway_episodes},
+                                 {"episode_ms", recipe.data.episode_ms},
+                                 {"levels_rad", {model.params().ranges.motor_min, model.params().ranges.motor_max}},
+                                 {"hold_ms", {recipe.data.hold_min_ms, recipe.data.hold_max_ms}}}},
+                               {"training",
+                                {{"one_step_evaluations", recipe.training.one_step_evaluations},
+                                 {"free_run_evaluations", recipe.training.free_run_evaluations},
+                                 {"window_steps", recipe.training.window_steps},
+                                 {"windows", recipe.training.windows},
+                                 {"seconds", out.report.seconds},
+                                 {"one_step_loss", out.report.one_step_loss},
+                                 {"free_run_loss", out.report.free_run_loss}}},
+                               {"test", {{"samples_ms", recipe.test.samples_ms}, {"seed", recipe.test.seed}}},
+                               {"evaluation", evaluation_to_json(out.evaluation)}};
   if (!path.empty()) save_narx(path, out.model, info, recipe.name + "-" + recipe.version);
   done(1.0);
   return out;
@@ -111,8 +124,8 @@ namespace {
 // The cached file when it is sound (its checksum, plant and recipe), else empty. `aside`: a file that fails is moved
 // aside with a warning, to be trained again (only under the training lock: a file another process is writing is
 // renamed into place whole, never seen half-written, but must not be moved while it is checked).
-std::optional<NarxModel> load_cached(const std::filesystem::path& cached, const std::string& hash, const SurrogateRecipe& recipe,
-                                     const SurrogateLog& log, bool aside) {
+std::optional<NarxModel> load_cached(const std::filesystem::path& cached, const std::string& hash,
+                                     const SurrogateRecipe& recipe, const SurrogateLog& log, bool aside) {
   if (!std::filesystem::exists(cached)) return std::nullopt;
   try {
     return load_narx(cached, hash, nullptr, recipe.name + "-" + recipe.version);
@@ -126,9 +139,12 @@ std::optional<NarxModel> load_cached(const std::filesystem::path& cached, const 
     }
     std::error_code ec;
     std::filesystem::rename(cached, moved, ec);
-    if (log) log("warning: " + std::string(e.what()) + "; moved aside to " + moved.string() + (ec ? " (failed: " + ec.message() + ")" : "") +
-                 ", and trained again");
-    if (ec) throw std::runtime_error("the cached surrogate '" + cached.string() + "' is unusable and could not be moved aside: " + ec.message());
+    if (log)
+      log("warning: " + std::string(e.what()) + "; moved aside to " + moved.string() +
+          (ec ? " (failed: " + ec.message() + ")" : "") + ", and trained again");
+    if (ec)
+      throw std::runtime_error("the cached surrogate '" + cached.string() +
+                               "' is unusable and could not be moved aside: " + ec.message());
     return std::nullopt;
   }
 }
@@ -142,10 +158,14 @@ NarxModel load_or_train_surrogate(const PlantModel& model, const std::filesystem
   if (std::optional<NarxModel> m = load_cached(cached, hash, recipe, log, false)) return std::move(*m);
   // one training per machine: whoever holds the lock trains, the others wait and then load what it wrote
   const FileLock lock(cached.string() + ".lock", [&] {
-    if (log) log("another process is training the surrogate of plant " + hash + "; waiting for it (" + cached.string() + ".lock)");
+    if (log)
+      log("another process is training the surrogate of plant " + hash + "; waiting for it (" + cached.string() +
+          ".lock)");
   });
   if (std::optional<NarxModel> m = load_cached(cached, hash, recipe, log, true)) return std::move(*m);
-  if (log) log("no surrogate for plant " + hash + " yet: training the " + recipe.name + " one (once; cached at " + cached.string() + ")");
+  if (log)
+    log("no surrogate for plant " + hash + " yet: training the " + recipe.name + " one (once; cached at " +
+        cached.string() + ")");
   return train_surrogate(model, recipe, cached, log, fraction).model;
 }
 

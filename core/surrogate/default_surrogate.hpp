@@ -1,6 +1,7 @@
-// The cached surrogate of a plant: kept under the plant's hash ($XDG_CACHE_HOME/eyeplant/<hash>/narx-<recipe>-<version>.json,
-// else ~/.cache/...) where every command and server of the machine finds it, trained on first use when absent,
-// once per machine: a process that finds another training it waits for that one (a lock file beside it).
+// The cached surrogate of a plant: kept under the plant's hash
+// ($XDG_CACHE_HOME/eyeplant/<hash>/narx-<recipe>-<version>.json, else ~/.cache/...) where every command and server of
+// the machine finds it, trained on first use when absent, once per machine: a process that finds another training it
+// waits for that one (a lock file beside it).
 #pragma once
 
 #include <filesystem>
@@ -29,7 +30,8 @@ struct SurrogateRecipe {
 };
 
 // Where the recipe's surrogate of the plant is cached.
-std::filesystem::path cached_surrogate_path(const PlantParams& params, const SurrogateRecipe& recipe = SurrogateRecipe::default_recipe());
+std::filesystem::path cached_surrogate_path(const PlantParams& params,
+                                            const SurrogateRecipe& recipe = SurrogateRecipe::default_recipe());
 std::filesystem::path default_surrogate_path(const PlantParams& params);
 
 struct TrainedSurrogate {
@@ -45,14 +47,17 @@ using SurrogateLog = std::function<void(const std::string&)>;
 using SurrogateFraction = std::function<void(double)>;
 
 // Generates the data, trains, evaluates on held-out data, writes `path` (with the scores in its info).
-TrainedSurrogate train_surrogate(const PlantModel& model, const SurrogateRecipe& recipe, const std::filesystem::path& path,
-                                 const SurrogateLog& log = {}, const SurrogateFraction& fraction = {});
+TrainedSurrogate train_surrogate(const PlantModel& model, const SurrogateRecipe& recipe,
+                                 const std::filesystem::path& path, const SurrogateLog& log = {},
+                                 const SurrogateFraction& fraction = {});
 
 // The file at `path` (refused with a sentence when unusable), or (empty path) the recipe's cached one, trained and
 // cached when absent; a cached file that fails its checksum, plant or recipe, or is truncated or not JSON, is moved
 // aside (<file>.bad-<time>, with a warning in the log) and trained again, never loaded.
-NarxModel load_or_train_surrogate(const PlantModel& model, const std::filesystem::path& path = {}, const SurrogateLog& log = {},
-                                  const SurrogateRecipe& recipe = SurrogateRecipe::default_recipe(), const SurrogateFraction& fraction = {});
+NarxModel load_or_train_surrogate(const PlantModel& model, const std::filesystem::path& path = {},
+                                  const SurrogateLog& log = {},
+                                  const SurrogateRecipe& recipe = SurrogateRecipe::default_recipe(),
+                                  const SurrogateFraction& fraction = {});
 
 nlohmann::json evaluation_to_json(const NarxEvaluation& e);
 

@@ -34,7 +34,8 @@ int region(const Vec3& r) {
   return 3 * v + h;
 }
 
-const char* kRegionNames[9] = {"down-left", "down", "down-right", "left", "centre", "right", "up-left", "up", "up-right"};
+const char* kRegionNames[9] = {"down-left", "down",    "down-right", "left",    "centre",
+                               "right",     "up-left", "up",         "up-right"};
 }  // namespace
 
 NarxEvaluation evaluate_narx(const NarxModel& m, const TrainingData& test) {

@@ -59,7 +59,8 @@ Vec6 NarxModel::predict(const Vec6& x0, const Vec6& x1, const Vec6& x2, const Ve
 
 std::string surrogate_hash(const NarxModel& model) {
   const Eigen::VectorXd w = model.weights();
-  return hash_hex(std::string_view(reinterpret_cast<const char*>(w.data()), static_cast<std::size_t>(w.size()) * sizeof(double)));
+  return hash_hex(
+      std::string_view(reinterpret_cast<const char*>(w.data()), static_cast<std::size_t>(w.size()) * sizeof(double)));
 }
 
 }  // namespace eyeplant

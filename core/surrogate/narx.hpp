@@ -36,7 +36,7 @@ struct NarxModel {
   Eigen::MatrixXd w2;      // 6 x hidden
   Vec6 b2 = Vec6::Zero();
   Eigen::Matrix<double, kNarxInputs, 1> in_mean, in_scale;
-  Vec6 out_scale = Vec6::Ones();  // per-component scale of x_{k+1} - x_k
+  Vec6 out_scale = Vec6::Ones();    // per-component scale of x_{k+1} - x_k
   Vec6 state_scale = Vec6::Ones();  // per-component spread of x (the free-run loss's units)
 
   int weight_count() const { return static_cast<int>(w1.size() + b1.size() + w2.size() + b2.size()); }

@@ -17,7 +17,8 @@ std::vector<double> list(const V& v) {
 template <class V>
 void fill(V& v, const nlohmann::json& j, const char* field) {
   const auto x = j.at(field).get<std::vector<double>>();
-  if (static_cast<Eigen::Index>(x.size()) != v.size()) throw std::runtime_error(std::string("field '") + field + "' has the wrong size");
+  if (static_cast<Eigen::Index>(x.size()) != v.size())
+    throw std::runtime_error(std::string("field '") + field + "' has the wrong size");
   for (Eigen::Index i = 0; i < v.size(); ++i) v(i) = x[i];
 }
 
@@ -37,11 +38,13 @@ void check_integrity(const nlohmann::json& j, const std::string& expected_recipe
   if (!j.at("checksum").is_string() || j.at("checksum").get<std::string>() != checksum_of(j))
     throw std::runtime_error("its checksum does not match its content (altered after it was written)");
   if (!expected_recipe.empty() && j.value("recipe", std::string()) != expected_recipe)
-    throw std::runtime_error("it was trained by recipe '" + j.value("recipe", std::string()) + "', not '" + expected_recipe + "'");
+    throw std::runtime_error("it was trained by recipe '" + j.value("recipe", std::string()) + "', not '" +
+                             expected_recipe + "'");
 }
 }  // namespace
 
-void save_narx(const std::filesystem::path& path, const NarxModel& m, const nlohmann::json& info, const std::string& recipe) {
+void save_narx(const std::filesystem::path& path, const NarxModel& m, const nlohmann::json& info,
+               const std::string& recipe) {
   nlohmann::json j = {{"format", kNarxFormat},
                       {"plant_hash", m.plant_hash},
                       {"step_ms", m.step_ms},
@@ -80,15 +83,16 @@ NarxModel load_narx(const std::filesystem::path& path, const std::string& expect
     fill(m.state_scale, j, "state_scale");
     Eigen::VectorXd w(m.weight_count());
     fill(w, j, "weights");
-    if (!w.allFinite() || !m.in_scale.allFinite() || (m.in_scale.array() <= 0).any()) throw std::runtime_error("it holds non-finite numbers");
+    if (!w.allFinite() || !m.in_scale.allFinite() || (m.in_scale.array() <= 0).any())
+      throw std::runtime_error("it holds non-finite numbers");
     m.set_weights(w);
     if (info) *info = j.value("info", nlohmann::json::object());
   } catch (const std::exception& e) {
     throw std::runtime_error("the surrogate file '" + path.string() + "' is corrupt: " + e.what());
   }
   if (!expected_hash.empty() && m.plant_hash != expected_hash)
-    throw std::runtime_error("the surrogate file '" + path.string() + "' was trained on another plant (plant hash " + m.plant_hash +
-                             "; this plant's is " + expected_hash + ")");
+    throw std::runtime_error("the surrogate file '" + path.string() + "' was trained on another plant (plant hash " +
+                             m.plant_hash + "; this plant's is " + expected_hash + ")");
   return m;
 }
 

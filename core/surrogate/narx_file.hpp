@@ -15,13 +15,14 @@ inline constexpr const char* kNarxFormat = "eyeplant-narx/1";
 
 // `info` (training data, options, scores) is stored beside the weights; `recipe` ("default-r2") names the recipe
 // it was trained by (empty: none).
-void save_narx(const std::filesystem::path& path, const NarxModel& model, const nlohmann::json& info = {}, const std::string& recipe = {});
+void save_narx(const std::filesystem::path& path, const NarxModel& model, const nlohmann::json& info = {},
+               const std::string& recipe = {});
 
 // Throws std::runtime_error that says which: unreadable, corrupt (not JSON, wrong format, sizes, a checksum
 // that does not match), or trained on another plant (its hash against `expected_plant_hash`; empty skips the
 // check). A file without a checksum (written before them) loads, unless `expected_recipe` is given: then the
 // file must carry a checksum and that recipe (a cached file).
-NarxModel load_narx(const std::filesystem::path& path, const std::string& expected_plant_hash, nlohmann::json* info = nullptr,
-                    const std::string& expected_recipe = {});
+NarxModel load_narx(const std::filesystem::path& path, const std::string& expected_plant_hash,
+                    nlohmann::json* info = nullptr, const std::string& expected_recipe = {});
 
 }  // namespace eyeplant

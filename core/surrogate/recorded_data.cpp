@@ -1,10 +1,10 @@
 #include "surrogate/recorded_data.hpp"
 
-#include "common/csv_cells.hpp"
-
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
+
+#include "common/csv_cells.hpp"
 
 namespace eyeplant {
 
@@ -16,7 +16,8 @@ struct Row {
 };
 }  // namespace
 
-TrainingData training_data_from_recording(const std::string& path, int step_ms, int min_episode_ms, RecordedDataReport* report) {
+TrainingData training_data_from_recording(const std::string& path, int step_ms, int min_episode_ms,
+                                          RecordedDataReport* report) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read the recording '" + path + "'");
   std::string line;
@@ -25,7 +26,8 @@ TrainingData training_data_from_recording(const std::string& path, int step_ms, 
   auto col = [&](const std::string& name) {
     for (std::size_t i = 0; i < header.size(); ++i)
       if (header[i] == name) return static_cast<int>(i);
-    throw std::runtime_error("the recording '" + path + "' has no column " + name + " (is it the CSV of `eyeplant bridge --record`?)");
+    throw std::runtime_error("the recording '" + path + "' has no column " + name +
+                             " (is it the CSV of `eyeplant bridge --record`?)");
   };
   const int t = col("robot_t_ms"), rx = col("r_x"), wx = col("w_x"), m0 = col("motor_IR");
   RecordedDataReport rep;
@@ -77,8 +79,9 @@ TrainingData training_data_from_recording(const std::string& path, int step_ms, 
   data.kept_ms = rep.kept_ms;
   if (report) *report = rep;
   if (data.episodes.empty())
-    throw std::runtime_error("the recording '" + path + "' holds no run of states of " + std::to_string(min_episode_ms) +
-                             " ms or more to train on (" + std::to_string(rep.states) + " states in " + std::to_string(rep.rows) + " rows)");
+    throw std::runtime_error("the recording '" + path + "' holds no run of states of " +
+                             std::to_string(min_episode_ms) + " ms or more to train on (" + std::to_string(rep.states) +
+                             " states in " + std::to_string(rep.rows) + " rows)");
   return data;
 }
 

@@ -35,7 +35,7 @@ class NarxRollout {
 
  private:
   int hidden_, batch_, max_steps_;
-  std::vector<Eigen::MatrixXd> states_, gx_;  // t + 2 indexed, 6 x batch
+  std::vector<Eigen::MatrixXd> states_, gx_;      // t + 2 indexed, 6 x batch
   std::vector<Eigen::MatrixXd> u_, gu_, zn_, h_;  // per step
   Eigen::MatrixXd dy_, da_, dz_;
 };

@@ -94,13 +94,15 @@ double nlopt_objective(unsigned n, const double* theta, double* grad, void* data
   return loss;
 }
 
-double fit(NarxModel& model, const TrainingData& data, std::vector<std::pair<int, int>> starts, int steps, const Vec6& scale,
-           int evaluations, int threads, const std::string& stage, const TrainingProgress& progress, const std::atomic<bool>* cancel) {
+double fit(NarxModel& model, const TrainingData& data, std::vector<std::pair<int, int>> starts, int steps,
+           const Vec6& scale, int evaluations, int threads, const std::string& stage, const TrainingProgress& progress,
+           const std::atomic<bool>* cancel) {
   std::vector<Chunk> chunks;
   const std::size_t per = (starts.size() + threads - 1) / threads;
   for (std::size_t i = 0; i < starts.size(); i += per)
-    chunks.emplace_back(std::vector<std::pair<int, int>>(starts.begin() + i, starts.begin() + std::min(starts.size(), i + per)),
-                        model.hidden, steps);
+    chunks.emplace_back(
+        std::vector<std::pair<int, int>>(starts.begin() + i, starts.begin() + std::min(starts.size(), i + per)),
+        model.hidden, steps);
   for (Chunk& c : chunks) load_chunk(c, data, steps);
   Objective o{&data, &model, &chunks, steps, scale, 6.0 * static_cast<double>(starts.size()) * steps, stage, &progress};
   Eigen::VectorXd theta = model.weights();
@@ -141,7 +143,9 @@ void set_normalization(NarxModel& m, const TrainingData& data) {
       n += 1.0;
     }
   if (n < 2.0) throw std::invalid_argument("NARX training: too little data");
-  auto spread = [n](const auto& a, const auto& b) { return ((b / n - (a / n).cwiseAbs2()).cwiseMax(1e-24)).cwiseSqrt().eval(); };
+  auto spread = [n](const auto& a, const auto& b) {
+    return ((b / n - (a / n).cwiseAbs2()).cwiseMax(1e-24)).cwiseSqrt().eval();
+  };
   m.in_mean = s1 / n;
   m.in_scale = spread(s1, s2);
   m.out_scale = spread(d1, d2);
@@ -162,7 +166,8 @@ NarxModel train_narx(const TrainingData& data, const NarxTrainingOptions& o, con
     for (int k = 2; k < data.episodes[e].steps(); ++k) all.emplace_back(e, k);
   NarxTrainingReport rep;
   rep.samples = static_cast<int>(all.size());
-  rep.one_step_loss = fit(m, data, all, 1, m.out_scale, o.one_step_evaluations, o.threads, "one-step", progress, o.cancel);
+  rep.one_step_loss =
+      fit(m, data, all, 1, m.out_scale, o.one_step_evaluations, o.threads, "one-step", progress, o.cancel);
   // Stage 2: windows of window_steps on the network's own predictions, errors in units of the state's spread.
   if (o.free_run_evaluations > 0) {
     std::mt19937 rng(o.seed + 17u);
@@ -175,8 +180,8 @@ NarxModel train_narx(const TrainingData& data, const NarxTrainingOptions& o, con
       windows.emplace_back(e, std::uniform_int_distribution<int>(2, last)(rng));
     }
     if (!windows.empty())
-      rep.free_run_loss = fit(m, data, windows, o.window_steps, m.state_scale, o.free_run_evaluations, o.threads, "free-run", progress,
-                             o.cancel);
+      rep.free_run_loss = fit(m, data, windows, o.window_steps, m.state_scale, o.free_run_evaluations, o.threads,
+                              "free-run", progress, o.cancel);
   }
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (report) *report = rep;

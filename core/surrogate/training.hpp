@@ -26,7 +26,7 @@ struct NarxTrainingOptions {
 };
 
 struct NarxTrainingReport {
-  int samples = 0;            // one-step samples
+  int samples = 0;                                  // one-step samples
   double one_step_loss = 0.0, free_run_loss = 0.0;  // normalized mean squares at the end of each stage
   double seconds = 0.0;
 };

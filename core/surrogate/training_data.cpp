@@ -30,7 +30,8 @@ std::vector<Vec6> uniform_levels(const PlantParams& p, const TrainingDataOptions
 }
 
 // Pretension of random orientations over the goal range, with noise, held for the same random times.
-std::vector<Vec6> goal_directed_levels(const PretensionSolver& pre, const TrainingDataOptions& o, std::mt19937_64& rng) {
+std::vector<Vec6> goal_directed_levels(const PretensionSolver& pre, const TrainingDataOptions& o,
+                                       std::mt19937_64& rng) {
   const double range = pre.model().params().ranges.goal_range;
   std::uniform_real_distribution<double> goal(-range, range), noise(-o.goal_noise, o.goal_noise);
   std::uniform_int_distribution<int> hold(o.hold_min_ms / o.step_ms, o.hold_max_ms / o.step_ms);
@@ -55,7 +56,8 @@ TrainingData generate_training_data(const PlantModel& model, const TrainingDataO
     throw std::invalid_argument("training data: episode_ms must be a multiple of step_ms and at least 10 steps");
   if (o.hold_min_ms < o.step_ms || o.hold_max_ms < o.hold_min_ms)
     throw std::invalid_argument("training data: hold times must satisfy step_ms <= hold_min_ms <= hold_max_ms");
-  if (!(o.samples_ms >= o.episode_ms)) throw std::invalid_argument("training data: samples_ms must cover at least one episode");
+  if (!(o.samples_ms >= o.episode_ms))
+    throw std::invalid_argument("training data: samples_ms must cover at least one episode");
   const auto t0 = std::chrono::steady_clock::now();
   const int episodes = static_cast<int>(std::ceil(o.samples_ms / o.episode_ms));
   std::vector<std::optional<Sequence>> out(episodes);
@@ -69,7 +71,8 @@ TrainingData generate_training_data(const PlantModel& model, const TrainingDataO
       std::mt19937_64 rng(o.seed * 1000003u + static_cast<unsigned>(e));
       // goal-directed episodes are spread evenly: episode e is one when floor((e + 1) f) > floor(e f)
       const bool directed = std::floor((e + 1) * o.goal_directed) > std::floor(e * o.goal_directed);
-      const std::vector<Vec6> u = directed ? goal_directed_levels(pretension, o, rng) : uniform_levels(model.params(), o, rng);
+      const std::vector<Vec6> u =
+          directed ? goal_directed_levels(pretension, o, rng) : uniform_levels(model.params(), o, rng);
       const Trajectory traj = simulate(rk4, PlantState::at_rest(Vec3::Zero()), u);
       if (traj.ok()) {
         Sequence s;

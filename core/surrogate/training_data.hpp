@@ -22,7 +22,7 @@ namespace eyeplant {
 
 struct TrainingDataOptions {
   double samples_ms = 4.0e5;  // total simulated time asked for
-  int episode_ms = 21000;  // 7000 steps of 3 ms
+  int episode_ms = 21000;     // 7000 steps of 3 ms
   int hold_min_ms = 30, hold_max_ms = 300;
   int step_ms = 3;
   unsigned seed = 1;
@@ -48,9 +48,9 @@ struct Sequence {
 
 struct TrainingData {
   std::vector<Sequence> episodes;
-  int runaway_episodes = 0;   // dropped
+  int runaway_episodes = 0;  // dropped
   double kept_ms = 0.0;
-  double seconds = 0.0;       // wall time of the generation
+  double seconds = 0.0;  // wall time of the generation
 };
 
 TrainingData generate_training_data(const PlantModel& model, const TrainingDataOptions& options,

@@ -44,8 +44,8 @@ Costs costs_from(const eyeplant_interfaces_srv_dds__Costs& m) {
 
 void bound(std::size_t n, std::size_t max, const std::string& what) {
   if (n > max)
-    throw std::invalid_argument("a request holds at most " + std::to_string(max) + " " + what + " (the wire's bound); this one has " +
-                                std::to_string(n));
+    throw std::invalid_argument("a request holds at most " + std::to_string(max) + " " + what +
+                                " (the wire's bound); this one has " + std::to_string(n));
 }
 }  // namespace
 
@@ -84,10 +84,11 @@ PlanRequestOut plan_request_msg(const PlanCall& c) {
   bound(r.durations_ms.size(), kMaxDurations, "candidate durations");
   if (c.planner.size() >= sizeof(PlanRequestMsg::planner))
     throw std::invalid_argument("a planner name has at most " + std::to_string(sizeof(PlanRequestMsg::planner) - 1) +
-                                " characters on the wire ('" + c.planner + "' has " + std::to_string(c.planner.size()) + ")");
+                                " characters on the wire ('" + c.planner + "' has " + std::to_string(c.planner.size()) +
+                                ")");
   if (c.plant.size() > kMaxPlantConfig)
-    throw std::invalid_argument("a plant configuration has at most " + std::to_string(kMaxPlantConfig) + " characters on the wire (this one has " +
-                                std::to_string(c.plant.size()) + ")");
+    throw std::invalid_argument("a plant configuration has at most " + std::to_string(kMaxPlantConfig) +
+                                " characters on the wire (this one has " + std::to_string(c.plant.size()) + ")");
   PlanRequestOut out;
   out.durations.assign(r.durations_ms.begin(), r.durations_ms.end());
   for (const CostTermSpec& t : cost_terms())
@@ -97,7 +98,8 @@ PlanRequestOut plan_request_msg(const PlanCall& c) {
   copy_string(m.planner, c.planner);
   m.start = vec_msg(r.start);
   m.goal = vec_msg(r.goal);
-  m.goal_kind = r.goal_kind == GoalKind::Gaze ? eyeplant_interfaces_srv_dds__GOAL_GAZE : eyeplant_interfaces_srv_dds__GOAL_ORIENTATION;
+  m.goal_kind = r.goal_kind == GoalKind::Gaze ? eyeplant_interfaces_srv_dds__GOAL_GAZE
+                                              : eyeplant_interfaces_srv_dds__GOAL_ORIENTATION;
   point(m.durations_ms, out.durations);
   m.hold_ms = r.hold_ms;
   point(m.weights, out.weights);
@@ -117,9 +119,11 @@ PlanCall plan_call_from(const PlanRequestMsg& m) {
   PlanRequest& r = c.request;
   r.start = vec_from(m.start);
   r.goal = vec_from(m.goal);
-  if (m.goal_kind == eyeplant_interfaces_srv_dds__GOAL_GAZE) r.goal_kind = GoalKind::Gaze;
+  if (m.goal_kind == eyeplant_interfaces_srv_dds__GOAL_GAZE)
+    r.goal_kind = GoalKind::Gaze;
   else if (m.goal_kind != eyeplant_interfaces_srv_dds__GOAL_ORIENTATION)
-    c.refusal = "unknown goal kind " + std::to_string(m.goal_kind) + " (GOAL_ORIENTATION = 0, a 3D goal; GOAL_GAZE = 1, a 2D goal)";
+    c.refusal = "unknown goal kind " + std::to_string(m.goal_kind) +
+                " (GOAL_ORIENTATION = 0, a 3D goal; GOAL_GAZE = 1, a 2D goal)";
   each(m.durations_ms, [&](int32_t d) { r.durations_ms.push_back(d); });
   r.hold_ms = m.hold_ms;
   auto set = [&](const std::string& name, double value) {
@@ -131,8 +135,10 @@ PlanCall plan_call_from(const PlanRequestMsg& m) {
   };
   each(m.weights, [&](const NamedMsg& n) {
     const std::string name = read_string(n.name);
-    if (cost_term_named(name)) set(name, n.value);
-    else if (c.refusal.empty()) c.refusal = "unknown cost term '" + name + "' (the terms are " + cost_term_names() + ")";
+    if (cost_term_named(name))
+      set(name, n.value);
+    else if (c.refusal.empty())
+      c.refusal = "unknown cost term '" + name + "' (the terms are " + cost_term_names() + ")";
   });
   if (m.has_beta) set("beta", m.beta);
   if (m.has_window) set("window", m.window);
@@ -141,7 +147,8 @@ PlanCall plan_call_from(const PlanRequestMsg& m) {
   return c;
 }
 
-PlanReplyOut plan_error_msg(const Header& h, ReplyStatus status, const std::string& message, const std::string& server_id) {
+PlanReplyOut plan_error_msg(const Header& h, ReplyStatus status, const std::string& message,
+                            const std::string& server_id) {
   PlanReplyOut out;
   out.msg.header = h;
   out.msg.status = static_cast<int32_t>(status);
@@ -188,7 +195,8 @@ PlanReplyOut plan_reply_msg(const Header& h, const Saccade& s, const std::string
   m.planned_goal = vec_msg(p.goal);
   for (const Vec6& u : p.commands) out.commands.push_back(motor_msg(u));
   for (const Sample& x2 : s.execution.trajectory.samples) out.trajectory.push_back(state_msg(x2));
-  out.commands.resize(std::min(out.commands.size(), kMaxPlanCommands));  // validated plans stay far below (D + hold <= 3001 ms)
+  out.commands.resize(
+      std::min(out.commands.size(), kMaxPlanCommands));  // validated plans stay far below (D + hold <= 3001 ms)
   out.trajectory.resize(std::min(out.trajectory.size(), kMaxPlanCommands + 1));
   point(m.commands, out.commands);
   point(m.trajectory, out.trajectory);
@@ -234,7 +242,8 @@ PlanAnswer plan_answer_from(const PlanReplyMsg& m) {
 StepRequestOut step_request_msg(const StepCall& c) {
   bound(c.commands.size(), kMaxStepCommands, "commands per step request");
   if (c.plant.size() > kMaxPlantConfig)
-    throw std::invalid_argument("a plant configuration has at most " + std::to_string(kMaxPlantConfig) + " characters on the wire");
+    throw std::invalid_argument("a plant configuration has at most " + std::to_string(kMaxPlantConfig) +
+                                " characters on the wire");
   StepRequestOut out;
   for (const Vec6& u : c.commands) out.commands.push_back(motor_msg(u));
   StepRequestMsg& m = out.msg;
@@ -319,9 +328,22 @@ StatusOut status_msg(const ServerInfo& s) { return status_of<StatusMsg>(s); }
 RosStatusOut ros_status_msg(const ServerInfo& s) { return status_of<RosStatusMsg>(s); }
 
 ServerInfo server_info_from(const StatusMsg& m) {
-  ServerInfo s{read_string(m.server_id), read_string(m.version), read_string(m.partition), read_string(m.plant_hash),
-               read_string(m.surrogate_hash), read_string(m.capabilities), m.workers, m.queued, m.in_flight, m.served, m.sessions, m.clients, {}};
-  each(m.plants, [&](const eyeplant_interfaces_srv_dds__PlantHeld& h) { s.plants.push_back({read_string(h.plant_hash), h.surrogate}); });
+  ServerInfo s{read_string(m.server_id),
+               read_string(m.version),
+               read_string(m.partition),
+               read_string(m.plant_hash),
+               read_string(m.surrogate_hash),
+               read_string(m.capabilities),
+               m.workers,
+               m.queued,
+               m.in_flight,
+               m.served,
+               m.sessions,
+               m.clients,
+               {}};
+  each(m.plants, [&](const eyeplant_interfaces_srv_dds__PlantHeld& h) {
+    s.plants.push_back({read_string(h.plant_hash), h.surrogate});
+  });
   return s;
 }
 

@@ -26,7 +26,8 @@ inline constexpr std::size_t kMaxWeights = 16;
 inline constexpr std::size_t kMaxStepCommands = 10000;
 inline constexpr std::size_t kMaxPlanCommands = 4096;
 inline constexpr std::size_t kMaxSweep = 64;
-inline constexpr std::size_t kMaxPlantConfig = sizeof(PlanRequestMsg::plant) - 1;  // characters of a plant configuration
+inline constexpr std::size_t kMaxPlantConfig =
+    sizeof(PlanRequestMsg::plant) - 1;  // characters of a plant configuration
 inline constexpr std::size_t kMaxPlantsHeld = 16;
 
 // Copies into a bounded IDL string, truncating; always NUL-terminated.
@@ -98,7 +99,8 @@ struct PlanReplyOut {
   PlanReplyOut(const PlanReplyOut&) = delete;
 };
 PlanReplyOut plan_reply_msg(const Header& h, const Saccade& s, const std::string& server_id);
-PlanReplyOut plan_error_msg(const Header& h, ReplyStatus status, const std::string& message, const std::string& server_id);
+PlanReplyOut plan_error_msg(const Header& h, ReplyStatus status, const std::string& message,
+                            const std::string& server_id);
 PlanAnswer plan_answer_from(const PlanReplyMsg& m);
 
 // --- step ---
@@ -108,7 +110,7 @@ struct StepCall {
   bool surrogate = false;
   Vec3 initial = Vec3::Zero();
   std::vector<Vec6> commands;
-  std::string plant;          // a new session's plant configuration (JSON); empty: the server's own
+  std::string plant;             // a new session's plant configuration (JSON); empty: the server's own
   std::uint64_t noise_seed = 1;  // a new session's draw of the motor noise
 };
 struct StepRequestOut {

@@ -11,7 +11,8 @@ namespace eyeplant::wire {
 namespace {
 std::string explain(dds_return_t rc) {
   std::string s = dds_strretcode(rc);
-  if (rc == DDS_RETCODE_NOT_ALLOWED_BY_SECURITY) s += " (the DDS Security permissions of this participant do not allow it)";
+  if (rc == DDS_RETCODE_NOT_ALLOWED_BY_SECURITY)
+    s += " (the DDS Security permissions of this participant do not allow it)";
   return s;
 }
 }  // namespace
@@ -58,10 +59,11 @@ Participant::Participant(dds_domainid_t domain, const std::string& config_path) 
   }
   const dds_entity_t p = dds_create_participant(domain, nullptr, nullptr);
   if (p < 0 && secure_)
-    throw DdsError("creating a DDS participant in domain " + std::to_string(domain) + " with the DDS Security of '" + config_path +
-                       "' (an identity certificate that is expired, not yet valid or not signed by the configured CA, or a "
-                       "permissions document that does not name it, is refused; Cyclone's log line above says which)",
-                   p);
+    throw DdsError(
+        "creating a DDS participant in domain " + std::to_string(domain) + " with the DDS Security of '" + config_path +
+            "' (an identity certificate that is expired, not yet valid or not signed by the configured CA, or a "
+            "permissions document that does not name it, is refused; Cyclone's log line above says which)",
+        p);
   participant_ = Entity(p, "creating a DDS participant in domain " + std::to_string(domain));
 }
 
@@ -76,8 +78,8 @@ std::optional<dds_guid_t> writer_participant(dds_entity_t reader, dds_instance_h
 namespace {
 // Every handle dds_get_matched_publications or dds_get_matched_subscriptions lists, however many there are
 // (the count may grow between the calls).
-std::vector<dds_instance_handle_t> all_matched(dds_return_t (*list)(dds_entity_t, dds_instance_handle_t*, size_t), dds_entity_t e,
-                                               const char* what) {
+std::vector<dds_instance_handle_t> all_matched(dds_return_t (*list)(dds_entity_t, dds_instance_handle_t*, size_t),
+                                               dds_entity_t e, const char* what) {
   std::vector<dds_instance_handle_t> h(16);
   for (;;) {
     const dds_return_t n = list(e, h.data(), h.size());
@@ -94,7 +96,8 @@ std::vector<dds_instance_handle_t> matched_publications(dds_entity_t reader) {
 
 std::vector<dds_guid_t> matched_reader_participants(dds_entity_t writer) {
   std::vector<dds_guid_t> out;
-  for (const dds_instance_handle_t h : all_matched(dds_get_matched_subscriptions, writer, "listing the readers a writer matches"))
+  for (const dds_instance_handle_t h :
+       all_matched(dds_get_matched_subscriptions, writer, "listing the readers a writer matches"))
     if (dds_builtintopic_endpoint_t* ep = dds_get_matched_subscription_data(writer, h)) {
       out.push_back(ep->participant_key);
       dds_builtintopic_free_endpoint(ep);

@@ -8,38 +8,52 @@ namespace eyeplant::wire {
 
 int32_t robot_mode_code(RobotMode m) {
   switch (m) {
-    case RobotMode::Running: return eyeplant_interfaces_msg_dds__ROBOT_MODE_RUNNING;
-    case RobotMode::Hold: return eyeplant_interfaces_msg_dds__ROBOT_MODE_HOLD;
-    case RobotMode::Estop: return eyeplant_interfaces_msg_dds__ROBOT_MODE_ESTOP;
-    case RobotMode::Fault: return eyeplant_interfaces_msg_dds__ROBOT_MODE_FAULT;
+    case RobotMode::Running:
+      return eyeplant_interfaces_msg_dds__ROBOT_MODE_RUNNING;
+    case RobotMode::Hold:
+      return eyeplant_interfaces_msg_dds__ROBOT_MODE_HOLD;
+    case RobotMode::Estop:
+      return eyeplant_interfaces_msg_dds__ROBOT_MODE_ESTOP;
+    case RobotMode::Fault:
+      return eyeplant_interfaces_msg_dds__ROBOT_MODE_FAULT;
   }
   return eyeplant_interfaces_msg_dds__ROBOT_MODE_FAULT;
 }
 
 std::optional<RobotMode> robot_mode_from(int32_t code) {
   switch (code) {
-    case eyeplant_interfaces_msg_dds__ROBOT_MODE_RUNNING: return RobotMode::Running;
-    case eyeplant_interfaces_msg_dds__ROBOT_MODE_HOLD: return RobotMode::Hold;
-    case eyeplant_interfaces_msg_dds__ROBOT_MODE_ESTOP: return RobotMode::Estop;
-    case eyeplant_interfaces_msg_dds__ROBOT_MODE_FAULT: return RobotMode::Fault;
+    case eyeplant_interfaces_msg_dds__ROBOT_MODE_RUNNING:
+      return RobotMode::Running;
+    case eyeplant_interfaces_msg_dds__ROBOT_MODE_HOLD:
+      return RobotMode::Hold;
+    case eyeplant_interfaces_msg_dds__ROBOT_MODE_ESTOP:
+      return RobotMode::Estop;
+    case eyeplant_interfaces_msg_dds__ROBOT_MODE_FAULT:
+      return RobotMode::Fault;
   }
   return std::nullopt;
 }
 
 int32_t robot_control_code(RobotControl c) {
   switch (c) {
-    case RobotControl::EmergencyStop: return eyeplant_interfaces_msg_dds__ROBOT_CONTROL_ESTOP;
-    case RobotControl::Reset: return eyeplant_interfaces_msg_dds__ROBOT_CONTROL_RESET;
-    case RobotControl::Hold: return eyeplant_interfaces_msg_dds__ROBOT_CONTROL_HOLD;
+    case RobotControl::EmergencyStop:
+      return eyeplant_interfaces_msg_dds__ROBOT_CONTROL_ESTOP;
+    case RobotControl::Reset:
+      return eyeplant_interfaces_msg_dds__ROBOT_CONTROL_RESET;
+    case RobotControl::Hold:
+      return eyeplant_interfaces_msg_dds__ROBOT_CONTROL_HOLD;
   }
   return eyeplant_interfaces_msg_dds__ROBOT_CONTROL_ESTOP;
 }
 
 std::optional<RobotControl> robot_control_from(int32_t code) {
   switch (code) {
-    case eyeplant_interfaces_msg_dds__ROBOT_CONTROL_ESTOP: return RobotControl::EmergencyStop;
-    case eyeplant_interfaces_msg_dds__ROBOT_CONTROL_RESET: return RobotControl::Reset;
-    case eyeplant_interfaces_msg_dds__ROBOT_CONTROL_HOLD: return RobotControl::Hold;
+    case eyeplant_interfaces_msg_dds__ROBOT_CONTROL_ESTOP:
+      return RobotControl::EmergencyStop;
+    case eyeplant_interfaces_msg_dds__ROBOT_CONTROL_RESET:
+      return RobotControl::Reset;
+    case eyeplant_interfaces_msg_dds__ROBOT_CONTROL_HOLD:
+      return RobotControl::Hold;
   }
   return std::nullopt;
 }
@@ -105,7 +119,8 @@ RobotStatusMsg robot_status_msg(const RobotStatusInfo& s) {
   m.frames_rejected = s.frames_rejected;
   m.overruns = s.overruns;
   m.deadline_missed = s.deadline_missed;
-  m.control = s.control == RobotControlSource::Trajectory ? eyeplant_interfaces_msg_dds__CONTROL_TRAJECTORY : eyeplant_interfaces_msg_dds__CONTROL_STREAM;
+  m.control = s.control == RobotControlSource::Trajectory ? eyeplant_interfaces_msg_dds__CONTROL_TRAJECTORY
+                                                          : eyeplant_interfaces_msg_dds__CONTROL_STREAM;
   m.trajectory_id = s.trajectory_id;
   m.trajectory_point = s.trajectory_point;
   m.trajectory_points_late = s.trajectory_points_late;
@@ -113,12 +128,24 @@ RobotStatusMsg robot_status_msg(const RobotStatusInfo& s) {
   m.trajectory_underruns = s.trajectory_underruns;
   copy_string(m.trajectory_message, s.trajectory_message);
   switch (s.trajectory_state) {
-    case TrajectoryState::None: m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_NONE; break;
-    case TrajectoryState::Waiting: m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_WAITING; break;
-    case TrajectoryState::Playing: m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_PLAYING; break;
-    case TrajectoryState::Done: m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_DONE; break;
-    case TrajectoryState::Aborted: m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_ABORTED; break;
-    case TrajectoryState::Refused: m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_REFUSED; break;
+    case TrajectoryState::None:
+      m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_NONE;
+      break;
+    case TrajectoryState::Waiting:
+      m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_WAITING;
+      break;
+    case TrajectoryState::Playing:
+      m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_PLAYING;
+      break;
+    case TrajectoryState::Done:
+      m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_DONE;
+      break;
+    case TrajectoryState::Aborted:
+      m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_ABORTED;
+      break;
+    case TrajectoryState::Refused:
+      m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_REFUSED;
+      break;
   }
   return m;
 }
@@ -126,7 +153,9 @@ RobotStatusMsg robot_status_msg(const RobotStatusInfo& s) {
 RobotStatusInfo robot_status_from(const RobotStatusMsg& m) {
   RobotStatusInfo s;
   const std::optional<RobotMode> mode = robot_mode_from(m.mode);
-  if (!mode) throw std::invalid_argument("the bridge reports a robot mode this client does not know (" + std::to_string(m.mode) + ")");
+  if (!mode)
+    throw std::invalid_argument("the bridge reports a robot mode this client does not know (" + std::to_string(m.mode) +
+                                ")");
   s.mode = *mode;
   s.bridge_id = read_string(m.bridge_id);
   s.robot = read_string(m.robot);
@@ -150,7 +179,8 @@ RobotStatusInfo robot_status_from(const RobotStatusMsg& m) {
   s.frames_rejected = m.frames_rejected;
   s.overruns = m.overruns;
   s.deadline_missed = m.deadline_missed;
-  s.control = m.control == eyeplant_interfaces_msg_dds__CONTROL_TRAJECTORY ? RobotControlSource::Trajectory : RobotControlSource::Stream;
+  s.control = m.control == eyeplant_interfaces_msg_dds__CONTROL_TRAJECTORY ? RobotControlSource::Trajectory
+                                                                           : RobotControlSource::Stream;
   s.trajectory_id = m.trajectory_id;
   s.trajectory_point = m.trajectory_point;
   s.trajectory_points_late = m.trajectory_points_late;
@@ -158,32 +188,53 @@ RobotStatusInfo robot_status_from(const RobotStatusMsg& m) {
   s.trajectory_underruns = m.trajectory_underruns;
   s.trajectory_message = read_string(m.trajectory_message);
   switch (m.trajectory_state) {
-    case eyeplant_interfaces_msg_dds__TRAJECTORY_NONE: s.trajectory_state = TrajectoryState::None; break;
-    case eyeplant_interfaces_msg_dds__TRAJECTORY_WAITING: s.trajectory_state = TrajectoryState::Waiting; break;
-    case eyeplant_interfaces_msg_dds__TRAJECTORY_PLAYING: s.trajectory_state = TrajectoryState::Playing; break;
-    case eyeplant_interfaces_msg_dds__TRAJECTORY_DONE: s.trajectory_state = TrajectoryState::Done; break;
-    case eyeplant_interfaces_msg_dds__TRAJECTORY_ABORTED: s.trajectory_state = TrajectoryState::Aborted; break;
-    case eyeplant_interfaces_msg_dds__TRAJECTORY_REFUSED: s.trajectory_state = TrajectoryState::Refused; break;
-    default: throw std::invalid_argument("the bridge reports a trajectory state this client does not know (" + std::to_string(m.trajectory_state) + ")");
+    case eyeplant_interfaces_msg_dds__TRAJECTORY_NONE:
+      s.trajectory_state = TrajectoryState::None;
+      break;
+    case eyeplant_interfaces_msg_dds__TRAJECTORY_WAITING:
+      s.trajectory_state = TrajectoryState::Waiting;
+      break;
+    case eyeplant_interfaces_msg_dds__TRAJECTORY_PLAYING:
+      s.trajectory_state = TrajectoryState::Playing;
+      break;
+    case eyeplant_interfaces_msg_dds__TRAJECTORY_DONE:
+      s.trajectory_state = TrajectoryState::Done;
+      break;
+    case eyeplant_interfaces_msg_dds__TRAJECTORY_ABORTED:
+      s.trajectory_state = TrajectoryState::Aborted;
+      break;
+    case eyeplant_interfaces_msg_dds__TRAJECTORY_REFUSED:
+      s.trajectory_state = TrajectoryState::Refused;
+      break;
+    default:
+      throw std::invalid_argument("the bridge reports a trajectory state this client does not know (" +
+                                  std::to_string(m.trajectory_state) + ")");
   }
   return s;
 }
 
 const char* trajectory_state_name(TrajectoryState s) {
   switch (s) {
-    case TrajectoryState::None: return "none";
-    case TrajectoryState::Waiting: return "waiting";
-    case TrajectoryState::Playing: return "playing";
-    case TrajectoryState::Done: return "done";
-    case TrajectoryState::Aborted: return "aborted";
-    case TrajectoryState::Refused: return "refused";
+    case TrajectoryState::None:
+      return "none";
+    case TrajectoryState::Waiting:
+      return "waiting";
+    case TrajectoryState::Playing:
+      return "playing";
+    case TrajectoryState::Done:
+      return "done";
+    case TrajectoryState::Aborted:
+      return "aborted";
+    case TrajectoryState::Refused:
+      return "refused";
   }
   return "unknown";
 }
 
 MotorTrajectoryOut motor_trajectory_msg(const MotorTrajectory& t) {
   if (t.points.size() > kMaxTrajectoryPoints)
-    throw std::invalid_argument("a trajectory holds at most " + std::to_string(kMaxTrajectoryPoints) + " points (" + std::to_string(t.points.size()) + " given)");
+    throw std::invalid_argument("a trajectory holds at most " + std::to_string(kMaxTrajectoryPoints) + " points (" +
+                                std::to_string(t.points.size()) + " given)");
   MotorTrajectoryOut out;
   for (const Vec6& u : t.points) out.points.push_back(motor_msg(u));
   out.msg.id = t.id;

@@ -46,10 +46,12 @@ struct RobotStatusInfo {
   double u_min = 0.0, u_max = 0.0, max_slew = 0.0, rate_hz = 0.0;
   int32_t hold_timeout_ms = 0;
   Vec6 hold = Vec6::Zero();
-  std::uint64_t ticks = 0, commands_received = 0, commands_missed = 0, commands_late = 0, commands_rejected = 0, range_clamps = 0,
-                slew_clamps = 0, holds = 0, states_published = 0, states_missed = 0, frames_rejected = 0, overruns = 0, deadline_missed = 0;
+  std::uint64_t ticks = 0, commands_received = 0, commands_missed = 0, commands_late = 0, commands_rejected = 0,
+                range_clamps = 0, slew_clamps = 0, holds = 0, states_published = 0, states_missed = 0,
+                frames_rejected = 0, overruns = 0, deadline_missed = 0;
   RobotControlSource control = RobotControlSource::Stream;
-  std::uint64_t trajectory_id = 0, trajectory_point = 0, trajectory_points_late = 0, stream_commands_ignored = 0, trajectory_underruns = 0;
+  std::uint64_t trajectory_id = 0, trajectory_point = 0, trajectory_points_late = 0, stream_commands_ignored = 0,
+                trajectory_underruns = 0;
   TrajectoryState trajectory_state = TrajectoryState::None;
   std::string trajectory_message;
 };

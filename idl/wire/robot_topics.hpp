@@ -27,7 +27,6 @@ void set_stream_qos(dds_qos_t* q);
 void set_robot_status_qos(dds_qos_t* q, int lease_ms);
 void set_robot_control_qos(dds_qos_t* q);  // also the trajectories'
 
-
 struct RobotTopics {
   Entity command, state, status, control, trajectory;
   explicit RobotTopics(dds_entity_t participant);

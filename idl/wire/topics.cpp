@@ -49,8 +49,9 @@ Entity topic(dds_entity_t participant, const dds_topic_descriptor_t* desc, const
 Entity with_partition(dds_entity_t participant, const std::string& partition, bool publisher) {
   Qos q;
   dds_qset_partition1(q.get(), partition.c_str());
-  return publisher ? Entity(dds_create_publisher(participant, q.get(), nullptr), "creating a publisher in " + partition)
-                   : Entity(dds_create_subscriber(participant, q.get(), nullptr), "creating a subscriber in " + partition);
+  return publisher
+             ? Entity(dds_create_publisher(participant, q.get(), nullptr), "creating a publisher in " + partition)
+             : Entity(dds_create_subscriber(participant, q.get(), nullptr), "creating a subscriber in " + partition);
 }
 }  // namespace
 
@@ -61,7 +62,11 @@ Topics::Topics(dds_entity_t participant)
       step_reply(topic(participant, &eyeplant_interfaces_srv_dds__Step_Response__desc, kStepReplyTopic)),
       status(topic(participant, &eyeplant_interfaces_srv_dds__ServerStatus_desc, kStatusTopic)) {}
 
-Entity make_publisher(dds_entity_t participant, const std::string& partition) { return with_partition(participant, partition, true); }
-Entity make_subscriber(dds_entity_t participant, const std::string& partition) { return with_partition(participant, partition, false); }
+Entity make_publisher(dds_entity_t participant, const std::string& partition) {
+  return with_partition(participant, partition, true);
+}
+Entity make_subscriber(dds_entity_t participant, const std::string& partition) {
+  return with_partition(participant, partition, false);
+}
 
 }  // namespace eyeplant::wire

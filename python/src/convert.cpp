@@ -8,8 +8,8 @@
 
 #include "common/rotation.hpp"
 #include "planners/cost_table.hpp"
-#include "plant/plant_ranges.hpp"
 #include "plant/plant_config.hpp"
+#include "plant/plant_ranges.hpp"
 
 namespace eyeplant::py {
 
@@ -31,12 +31,15 @@ pyb::array_t<double> to_numpy(std::vector<double>&& data, std::vector<pyb::ssize
 std::vector<Vec6> commands_from(const pyb::handle& a, const char* what) {
   const auto arr = pyb::array_t<double, pyb::array::c_style | pyb::array::forcecast>::ensure(a);
   if (!arr || arr.ndim() != 2 || arr.shape(1) != 6)
-    throw std::invalid_argument(std::string(what) + " must be an (N, 6) array of motor angles (rad, order IR MR SR LR IO SO)");
+    throw std::invalid_argument(std::string(what) +
+                                " must be an (N, 6) array of motor angles (rad, order IR MR SR LR IO SO)");
   std::vector<Vec6> u(static_cast<std::size_t>(arr.shape(0)));
   const double* p = arr.data();
   for (std::size_t k = 0; k < u.size(); ++k, p += 6) {
     u[k] = Eigen::Map<const Vec6>(p);
-    if (!u[k].allFinite()) throw std::invalid_argument(std::string(what) + " row " + std::to_string(k) + " holds a number that is not finite");
+    if (!u[k].allFinite())
+      throw std::invalid_argument(std::string(what) + " row " + std::to_string(k) +
+                                  " holds a number that is not finite");
   }
   return u;
 }
@@ -51,7 +54,8 @@ std::vector<Vec6> commands_in_range(const pyb::handle& a, const RangeParams& ran
 
 Vec3 rvec_in_range(const pyb::handle& a, const RangeParams& ranges, const char* what) {
   const Vec3 r = vec3_from(a, what);
-  if (const std::string why = orientation_range_violation(ranges, r, what); !why.empty()) throw std::invalid_argument(why);
+  if (const std::string why = orientation_range_violation(ranges, r, what); !why.empty())
+    throw std::invalid_argument(why);
   return r;
 }
 
@@ -67,7 +71,8 @@ PlantParams plant_from(const pyb::handle& config) {
   if (config.is_none()) return default_plant_params();
   if (pyb::isinstance<pyb::str>(config)) return load_plant_config(config.cast<std::string>());
   if (pyb::isinstance<pyb::dict>(config)) return plant_params_from_json(to_json(config));
-  throw std::invalid_argument("plant must be None (the seeds' plant), a dict of configuration fields or a JSON file's path");
+  throw std::invalid_argument(
+      "plant must be None (the seeds' plant), a dict of configuration fields or a JSON file's path");
 }
 
 pyb::dict trajectory_to_python(const Trajectory& t) {
@@ -100,13 +105,15 @@ std::string type_name(const pyb::handle& o) { return pyb::str(pyb::type::of(o).a
 // not pybind's "Unable to cast Python instance".
 double number_from(const pyb::handle& o, const std::string& what) {
   if (pyb::isinstance<pyb::bool_>(o) || pyb::isinstance<pyb::str>(o) || !pyb::hasattr(o, "__float__"))
-    throw std::invalid_argument(what + " must be a number (got " + type_name(o) + " " + std::string(pyb::repr(o)) + ")");
+    throw std::invalid_argument(what + " must be a number (got " + type_name(o) + " " + std::string(pyb::repr(o)) +
+                                ")");
   return o.attr("__float__")().cast<double>();
 }
 
 int whole_from(const pyb::handle& o, const std::string& what) {
   const double v = number_from(o, what);
-  if (!(std::abs(v) < 1e9) || v != std::floor(v)) throw std::invalid_argument(what + " must be a whole number (got " + std::string(pyb::repr(o)) + ")");
+  if (!(std::abs(v) < 1e9) || v != std::floor(v))
+    throw std::invalid_argument(what + " must be a whole number (got " + std::string(pyb::repr(o)) + ")");
   return static_cast<int>(v);
 }
 
@@ -120,11 +127,14 @@ std::pair<double, double> az_el(const pyb::handle& a, const char* what, const Ra
 }
 }  // namespace
 
-PlanRequest plan_request(const pyb::handle& goal_deg, const pyb::handle& from_deg, const pyb::handle& weights, const pyb::handle& beta,
-                         const pyb::handle& window, const pyb::handle& durations, int hold_ms, const std::string& goal, const RangeParams& ranges) {
+PlanRequest plan_request(const pyb::handle& goal_deg, const pyb::handle& from_deg, const pyb::handle& weights,
+                         const pyb::handle& beta, const pyb::handle& window, const pyb::handle& durations, int hold_ms,
+                         const std::string& goal, const RangeParams& ranges) {
   PlanRequest req;
   const std::optional<GoalKind> kind = goal_kind_named(goal);
-  if (!kind) throw std::invalid_argument("goal must be '3d' (the orientation, zero torsion) or '2d' (the line of sight alone; got '" + goal + "')");
+  if (!kind)
+    throw std::invalid_argument(
+        "goal must be '3d' (the orientation, zero torsion) or '2d' (the line of sight alone; got '" + goal + "')");
   req.goal_kind = *kind;
   const auto [az, el] = az_el(goal_deg, "goal_deg", ranges);
   const auto [az0, el0] = az_el(from_deg, "from_deg", ranges);
@@ -132,13 +142,16 @@ PlanRequest plan_request(const pyb::handle& goal_deg, const pyb::handle& from_de
   req.start = rvec_from_az_el_deg(az0, el0);
   if (!weights.is_none()) {
     if (!pyb::isinstance<pyb::dict>(weights))
-      throw std::invalid_argument("weights must be a dict of cost terms to numbers, e.g. {'energy': 0.1} (got " + type_name(weights) + ")");
+      throw std::invalid_argument("weights must be a dict of cost terms to numbers, e.g. {'energy': 0.1} (got " +
+                                  type_name(weights) + ")");
     for (const auto& [k, v] : weights.cast<pyb::dict>()) {
       const std::string name = pyb::str(k);
       const std::optional<CostTerm> term = cost_term_named(name);
-      if (!term) throw std::invalid_argument("unknown cost term '" + name + "' (the terms are " + cost_term_names() + ")");
+      if (!term)
+        throw std::invalid_argument("unknown cost term '" + name + "' (the terms are " + cost_term_names() + ")");
       const double w = number_from(v, "the weight of '" + name + "'");
-      if (!std::isfinite(w) || w < 0.0) throw std::invalid_argument("the weight of '" + name + "' must be a non-negative number");
+      if (!std::isfinite(w) || w < 0.0)
+        throw std::invalid_argument("the weight of '" + name + "' must be a non-negative number");
       req.weights.lambda[static_cast<int>(*term)] = w;
     }
   }

@@ -43,7 +43,8 @@ PlantParams plant_from(const pyb::handle& config);
 // The trajectory as a dict of arrays: t_ms (N), r and omega (N, 3), tension (N, 6), slack (N), with status and message.
 pyb::dict trajectory_to_python(const Trajectory& t);
 // goal and start in degrees (azimuth, elevation), within the plant's goal range; weights by the cost table's names.
-PlanRequest plan_request(const pyb::handle& goal_deg, const pyb::handle& from_deg, const pyb::handle& weights, const pyb::handle& beta,
-                         const pyb::handle& window, const pyb::handle& durations, int hold_ms, const std::string& goal, const RangeParams& ranges);
+PlanRequest plan_request(const pyb::handle& goal_deg, const pyb::handle& from_deg, const pyb::handle& weights,
+                         const pyb::handle& beta, const pyb::handle& window, const pyb::handle& durations, int hold_ms,
+                         const std::string& goal, const RangeParams& ranges);
 
 }  // namespace eyeplant::py

@@ -12,9 +12,10 @@ namespace eyeplant::py {
 pyb::dict saccade_to_python(const PlanRequest& req, const Saccade& s, const std::string& planner);
 
 // An experiment of `name` into `out` as eyeplant.experiment and remote.Client.batch run it: the plant, the
-// weights by name, the goal kind ('3d' or '2d'), and the provenance (version, plant, seed, planner, its weights and durations).
-ExperimentSetup experiment_setup(const std::string& name, const std::string& out, const std::string& planner, unsigned seed,
-                                 const pyb::object& plant, const pyb::handle& weights, const pyb::handle& beta, const pyb::handle& window,
-                                 const std::string& goal);
+// weights by name, the goal kind ('3d' or '2d'), and the provenance (version, plant, seed, planner, its weights and
+// durations).
+ExperimentSetup experiment_setup(const std::string& name, const std::string& out, const std::string& planner,
+                                 unsigned seed, const pyb::object& plant, const pyb::handle& weights,
+                                 const pyb::handle& beta, const pyb::handle& window, const std::string& goal);
 
 }  // namespace eyeplant::py

@@ -6,17 +6,17 @@
 //   build/bin/eyeplant_bench_bridge [--seconds 60] [--realtime] [--load]
 #include <signal.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <string>
-#include <atomic>
 #include <span>
+#include <string>
 #include <thread>
 #include <vector>
 
-#include "process.hpp"
 #include "bridge/robot_run.hpp"
+#include "process.hpp"
 
 using namespace eyeplant;
 
@@ -24,9 +24,12 @@ int main(int argc, char** argv) {
   double seconds = 60.0;
   bool realtime = false, load = false;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc) seconds = std::stod(argv[++i]);
-    else if (!std::strcmp(argv[i], "--realtime")) realtime = true;
-    else if (!std::strcmp(argv[i], "--load")) load = true;
+    if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc)
+      seconds = std::stod(argv[++i]);
+    else if (!std::strcmp(argv[i], "--realtime"))
+      realtime = true;
+    else if (!std::strcmp(argv[i], "--load"))
+      load = true;
     else {
       std::fprintf(stderr, "usage: %s [--seconds S] [--realtime] [--load]\n", argv[0]);
       return 2;
@@ -41,8 +44,9 @@ int main(int argc, char** argv) {
     });
   const int domain = 141;
   const std::string dir = test::test_dir("bench_bridge");
-  std::vector<std::string> args = {EYEPLANT_BIN, "bridge", "--domain", std::to_string(domain), "--dds-config", EYEPLANT_DDS_CONFIG,
-                                   "--hold-timeout-ms", "1000"};
+  std::vector<std::string> args = {EYEPLANT_BIN,           "bridge",       "--domain",
+                                   std::to_string(domain), "--dds-config", EYEPLANT_DDS_CONFIG,
+                                   "--hold-timeout-ms",    "1000"};
   if (realtime) args.push_back("--realtime");
   test::Process br(args, dir + "/bridge.log");
   bridge::RobotStream robot(domain, EYEPLANT_DDS_CONFIG);
@@ -55,7 +59,8 @@ int main(int argc, char** argv) {
     const double a = 0.4 * std::sin(2.0 * kPi * 0.5 * static_cast<double>(t) * 1e-3);
     u[t](LR) += a, u[t](MR) -= a;
   }
-  std::printf("streaming %zu commands at 1 kHz to the emulated robot%s ...\n", n, realtime ? " (bridge asks for SCHED_FIFO)" : "");
+  std::printf("streaming %zu commands at 1 kHz to the emulated robot%s ...\n", n,
+              realtime ? " (bridge asks for SCHED_FIFO)" : "");
   robot.take_states();
   const auto sent = robot.stream(u);
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -70,16 +75,22 @@ int main(int argc, char** argv) {
   line("period jitter, our command clock (late by)", s.send_jitter_us);
   line("latency, command sent -> robot measured it", s.robot_latency_us);
   line("latency, command sent -> its state back here", s.loop_latency_us);
-  std::printf("  commands missed (never applied): %zu (%.3f %%); states missed (sequence gaps): %zu\n", s.commands_missed,
-              100.0 * static_cast<double>(s.commands_missed) / static_cast<double>(std::max<std::size_t>(1, s.commands_sent)), s.states_missed);
+  std::printf(
+      "  commands missed (never applied): %zu (%.3f %%); states missed (sequence gaps): %zu\n", s.commands_missed,
+      100.0 * static_cast<double>(s.commands_missed) / static_cast<double>(std::max<std::size_t>(1, s.commands_sent)),
+      s.states_missed);
   if (status)
-    std::printf("  bridge: %llu periods, %llu overruns (woke > 1 period late), %llu commands missed, %llu late, %llu deadline misses\n",
-                static_cast<unsigned long long>(status->ticks), static_cast<unsigned long long>(status->overruns),
-                static_cast<unsigned long long>(status->commands_missed), static_cast<unsigned long long>(status->commands_late),
-                static_cast<unsigned long long>(status->deadline_missed));
+    std::printf(
+        "  bridge: %llu periods, %llu overruns (woke > 1 period late), %llu commands missed, %llu late, %llu deadline "
+        "misses\n",
+        static_cast<unsigned long long>(status->ticks), static_cast<unsigned long long>(status->overruns),
+        static_cast<unsigned long long>(status->commands_missed),
+        static_cast<unsigned long long>(status->commands_late),
+        static_cast<unsigned long long>(status->deadline_missed));
 
   // the same commands as trajectories of at most 20 000 points, each sent once the last is done
-  std::printf("\nthe same %zu commands as trajectories played on the bridge's clock%s ...\n", n, load ? " (loaded)" : "");
+  std::printf("\nthe same %zu commands as trajectories played on the bridge's clock%s ...\n", n,
+              load ? " (loaded)" : "");
   robot.take_states();
   const auto before = robot.status();
   std::size_t played = 0, refused = 0;
@@ -89,8 +100,10 @@ int main(int argc, char** argv) {
     const auto part = robot.send_trajectory(std::span<const Vec6>(u.data() + from, to - from));
     all.insert(all.end(), part.begin(), part.end());
     const auto done = robot.wait_for_trajectory(std::chrono::milliseconds(static_cast<long>(to - from) + 10000));
-    if (done.trajectory_state == wire::TrajectoryState::Done) played += done.trajectory_point;
-    else ++refused;
+    if (done.trajectory_state == wire::TrajectoryState::Done)
+      played += done.trajectory_point;
+    else
+      ++refused;
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   const auto tstates = robot.take_states();
@@ -98,7 +111,8 @@ int main(int argc, char** argv) {
   const auto after = robot.status();
   std::printf("  points applied by the bridge: %zu of %zu (%zu trajectories not done)\n", played, n, refused);
   line("period jitter, bridge (|state interval - 1 ms|)", t.bridge_jitter_us);
-  std::printf("  points no state shows applied: %zu (states lost on the way back: %zu)\n", t.commands_missed, t.states_missed);
+  std::printf("  points no state shows applied: %zu (states lost on the way back: %zu)\n", t.commands_missed,
+              t.states_missed);
   if (before && after)
     std::printf("  bridge: %llu overruns, %llu points applied late (in a period that started late)\n",
                 static_cast<unsigned long long>(after->overruns - before->overruns),

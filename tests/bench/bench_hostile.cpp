@@ -37,10 +37,11 @@ int main(int argc, char** argv) {
   const std::string dir = test::test_dir("bench_hostile");
   setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 1);
   const int domain = 150;
-  test::Process server({EYEPLANT_SERVER_BIN, "--id", "soak", "--surrogate", EYEPLANT_TEST_SURROGATE, "--domain", std::to_string(domain),
-                        "--dds-config", EYEPLANT_DDS_CONFIG},
+  test::Process server({EYEPLANT_SERVER_BIN, "--id", "soak", "--surrogate", EYEPLANT_TEST_SURROGATE, "--domain",
+                        std::to_string(domain), "--dds-config", EYEPLANT_DDS_CONFIG},
                        dir + "/server.log");
-  if (!test::eventually([&] { return server.output().find("ready in domain") != std::string::npos; }, std::chrono::seconds(120))) {
+  if (!test::eventually([&] { return server.output().find("ready in domain") != std::string::npos; },
+                        std::chrono::seconds(120))) {
     std::fprintf(stderr, "the server did not start: %s\n", server.output().c_str());
     return 1;
   }
@@ -48,7 +49,10 @@ int main(int argc, char** argv) {
   fuzz.wait_matched();
   const std::uint64_t me = 7;
   test::RequestFuzzer fuzzer(1, me);
-  std::printf("hostile soak: %ld randomized requests in rounds of 1000 (2 workers)\n  requests   server RSS (MB)   answered   wall (s)\n", total);
+  std::printf(
+      "hostile soak: %ld randomized requests in rounds of 1000 (2 workers)\n  requests   server RSS (MB)   answered   "
+      "wall (s)\n",
+      total);
   const auto t0 = std::chrono::steady_clock::now();
   std::printf("  %8d   %15.1f   %8d   %8.1f\n", 0, static_cast<double>(rss_kb(server.pid())) / 1024, 0, 0.0);
   long answered = 0;
@@ -58,11 +62,14 @@ int main(int argc, char** argv) {
     const long round = std::min<long>(1000, total - done);
     for (long i = 0; i < round; ++i) {
       const std::int64_t seq = done + i + 1;
-      if (fuzzer.write_one(fuzz, seq)) plans.insert(seq);
-      else ++steps;
+      if (fuzzer.write_one(fuzz, seq))
+        plans.insert(seq);
+      else
+        ++steps;
     }
     std::size_t got_plans = 0, got_steps = 0;
-    fuzz.take_plan_replies(me, [&](const wire::PlanReplyMsg&) { return ++got_plans == plans.size(); }, std::chrono::seconds(120));
+    fuzz.take_plan_replies(
+        me, [&](const wire::PlanReplyMsg&) { return ++got_plans == plans.size(); }, std::chrono::seconds(120));
     fuzz.take_step_replies([&](const wire::StepAnswer&) { return ++got_steps == steps; }, std::chrono::seconds(60));
     answered += static_cast<long>(got_plans + got_steps);
     done += round;

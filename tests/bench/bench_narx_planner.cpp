@@ -8,26 +8,25 @@
 // pass/fail test.
 //   build/bin/eyeplant_bench_narx_planner [--full] [--surrogate FILE]
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <filesystem>
 #include <vector>
 
-#include <chrono>
-
 #include "common/rotation.hpp"
 #include "common/spare_threads.hpp"
 #include "common/version.hpp"
 #include "paradigms/targets.hpp"
-#include "plant/plant_config.hpp"
 #include "planners/basis.hpp"
 #include "planners/basis_solve.hpp"
-#include "planners/linear/linear_qp.hpp"
 #include "planners/linear/linear_planner.hpp"
+#include "planners/linear/linear_qp.hpp"
 #include "planners/narx/narx_planner.hpp"
 #include "planners/physics/physics_planner.hpp"
 #include "planners/saccade.hpp"
+#include "plant/plant_config.hpp"
 #include "qp/box_qp.hpp"
 #include "surrogate/default_surrogate.hpp"
 #include "surrogate/narx_file.hpp"
@@ -102,8 +101,10 @@ void profile(const PlantModel& model, const NarxModel& net, const PretensionSolv
   p.setup.u_goal = ug;
   Eigen::VectorXd mun = Eigen::VectorXd::Constant(kCables * n.phi.rows(), 2.0), gn(mun.size());
   Eigen::VectorXd mup = Eigen::VectorXd::Constant(kCables * p.phi.rows(), 2.0), gp(mup.size());
-  const double nr = mean_ms([&] { shooting_costs(n, mun.data(), nullptr); }), ng = mean_ms([&] { shooting_costs(n, mun.data(), gn.data()); });
-  const double pr = mean_ms([&] { shooting_costs(p, mup.data(), nullptr); }), pg = mean_ms([&] { shooting_costs(p, mup.data(), gp.data()); });
+  const double nr = mean_ms([&] { shooting_costs(n, mun.data(), nullptr); }),
+               ng = mean_ms([&] { shooting_costs(n, mun.data(), gn.data()); });
+  const double pr = mean_ms([&] { shooting_costs(p, mup.data(), nullptr); }),
+               pg = mean_ms([&] { shooting_costs(p, mup.data(), gp.data()); });
   // the rest of one candidate: its warm start (the linear route's QP, solved) and the optimizer around 15 evaluations
   const LinearSaccade lin = linearized_saccade(model, Vec3::Zero(), goal, u0, ug);
   const CostWeights wl = default_weights(PlannerKind::Linear);
@@ -124,18 +125,25 @@ void profile(const PlantModel& model, const NarxModel& net, const PretensionSolv
   const double flops = 2.0 * steps * (h * kNarxInputs + 6 * h);
   const int np = static_cast<int>(p.u.size());
   std::printf("one evaluation of a 99 ms candidate and its window, one core:\n");
-  std::printf("  surrogate: %d steps of 3 ms, rollout %.4f ms (%.2f Mflop of layers: %.1f Gflop/s), with BPTT gradient %.4f ms\n", steps, nr,
-              flops * 1e-6, flops / (nr * 1e6), ng);
-  std::printf("  one candidate: linear warm start (QP assembled and solved) %.4f ms; L-BFGS %d evaluations %.4f ms, of which the optimizer %.4f ms\n",
-              qp, n.evaluations, solve, solve - n.evaluations * ng);
-  std::printf("  physics:   %d RK4 steps of 1 ms (%d rhs), rollout %.4f ms, with the discrete adjoint %.4f ms (%.1fx the rollout)\n", np,
-              4 * np * model.params().integrator.rk4_substeps, pr, pg, pg / pr);
+  std::printf(
+      "  surrogate: %d steps of 3 ms, rollout %.4f ms (%.2f Mflop of layers: %.1f Gflop/s), with BPTT gradient %.4f "
+      "ms\n",
+      steps, nr, flops * 1e-6, flops / (nr * 1e6), ng);
+  std::printf(
+      "  one candidate: linear warm start (QP assembled and solved) %.4f ms; L-BFGS %d evaluations %.4f ms, of which "
+      "the optimizer %.4f ms\n",
+      qp, n.evaluations, solve, solve - n.evaluations * ng);
+  std::printf(
+      "  physics:   %d RK4 steps of 1 ms (%d rhs), rollout %.4f ms, with the discrete adjoint %.4f ms (%.1fx the "
+      "rollout)\n",
+      np, 4 * np * model.params().integrator.rk4_substeps, pr, pg, pg / pr);
 }
 
 void print_training(const char* label, const TrainedSurrogate& t) {
-  std::printf("  %s: data %.1f s + training %.1f s; free-run R^2 r_y %.4f, r_z %.4f; RMSE r_y %.4f rad/2; worst %s %.2f deg\n",
-              label, t.generation_seconds, t.report.seconds, t.evaluation.free_run[1].r2, t.evaluation.free_run[2].r2,
-              t.evaluation.free_run[1].rmse, t.evaluation.worst_region.c_str(), t.evaluation.worst_region_rmse_deg);
+  std::printf(
+      "  %s: data %.1f s + training %.1f s; free-run R^2 r_y %.4f, r_z %.4f; RMSE r_y %.4f rad/2; worst %s %.2f deg\n",
+      label, t.generation_seconds, t.report.seconds, t.evaluation.free_run[1].r2, t.evaluation.free_run[2].r2,
+      t.evaluation.free_run[1].rmse, t.evaluation.worst_region.c_str(), t.evaluation.worst_region_rmse_deg);
 }
 }  // namespace
 
@@ -201,11 +209,13 @@ int main(int argc, char** argv) {
   ShootingOptions physics_lent;
   physics_lent.spare_threads = &spare;
   const Run ours2 = run(model, net, lent, map), physics2 = run(model, PhysicsPlanner(model, physics_lent, &map));
-  std::printf("planners, 24-target set, one core, per full plan (every duration tried), and p50 against the seeds' recipe:\n");
+  std::printf(
+      "planners, 24-target set, one core, per full plan (every duration tried), and p50 against the seeds' recipe:\n");
   auto line = [&](const char* name, const Run& r) {
-    std::printf("  %-50s p50 %7.2f ms  p95 %7.2f ms | final error p50 %.2f deg, max %.2f deg; settled %2d of 24; %.0fx\n", name,
-                percentile(r.ms, 0.5), percentile(r.ms, 0.95), percentile(r.error, 0.5), percentile(r.error, 1.0), r.settled,
-                percentile(recipe.ms, 0.5) / percentile(r.ms, 0.5));
+    std::printf(
+        "  %-50s p50 %7.2f ms  p95 %7.2f ms | final error p50 %.2f deg, max %.2f deg; settled %2d of 24; %.0fx\n", name,
+        percentile(r.ms, 0.5), percentile(r.ms, 0.95), percentile(r.error, 0.5), percentile(r.error, 1.0), r.settled,
+        percentile(recipe.ms, 0.5) / percentile(r.ms, 0.5));
   };
   line("narx: L-BFGS, exact gradients, linear start, bracket", ours);
   line("narx, the same on 2 threads (durations ahead)", ours2);
@@ -216,9 +226,11 @@ int main(int argc, char** argv) {
   line("linear (QP on the linearized plant, sweep + 2)", linear);
   line("physics (L-BFGS, discrete adjoint of RK4, bracket)", physics);
   line("physics on 2 threads (durations ahead)", physics2);
-  std::printf("  narx p50 against itself before 019: %.2fx faster on one thread, %.2fx on two; physics against narx: %.1fx slower\n",
-              percentile(before.ms, 0.5) / percentile(ours.ms, 0.5), percentile(before.ms, 0.5) / percentile(ours2.ms, 0.5),
-              percentile(physics.ms, 0.5) / percentile(ours.ms, 0.5));
+  std::printf(
+      "  narx p50 against itself before 019: %.2fx faster on one thread, %.2fx on two; physics against narx: %.1fx "
+      "slower\n",
+      percentile(before.ms, 0.5) / percentile(ours.ms, 0.5), percentile(before.ms, 0.5) / percentile(ours2.ms, 0.5),
+      percentile(physics.ms, 0.5) / percentile(ours.ms, 0.5));
   profile(model, net, pretension);
   return 0;
 }

@@ -19,12 +19,13 @@ using Clock = std::chrono::steady_clock;
 namespace {
 double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
 
-void measure(const std::string& name, const std::string& dir, int domain, const std::string& server_cfg, const std::string& client_cfg,
-             int plans) {
-  test::Process server({EYEPLANT_SERVER_BIN, "--id", name, "--workers", "1", "--surrogate", EYEPLANT_TEST_SURROGATE, "--domain",
-                        std::to_string(domain), "--dds-config", server_cfg},
+void measure(const std::string& name, const std::string& dir, int domain, const std::string& server_cfg,
+             const std::string& client_cfg, int plans) {
+  test::Process server({EYEPLANT_SERVER_BIN, "--id", name, "--workers", "1", "--surrogate", EYEPLANT_TEST_SURROGATE,
+                        "--domain", std::to_string(domain), "--dds-config", server_cfg},
                        dir + "/" + name + "-server.log");
-  test::eventually([&] { return server.output().find("ready in domain") != std::string::npos; }, std::chrono::seconds(120));
+  test::eventually([&] { return server.output().find("ready in domain") != std::string::npos; },
+                   std::chrono::seconds(120));
   client::RemoteOptions o;
   o.domain = static_cast<dds_domainid_t>(domain);
   o.dds_config = client_cfg;
@@ -41,8 +42,8 @@ void measure(const std::string& name, const std::string& dir, int domain, const 
     rtt.push_back(ms(Clock::now() - t));
   }
   std::sort(rtt.begin(), rtt.end());
-  std::printf("%-7s discovery %7.1f ms   linear plan round trip p50 %6.2f ms  p99 %6.2f ms  (%d plans)\n", name.c_str(), discovery,
-              rtt[rtt.size() / 2], rtt[std::min(rtt.size() - 1, rtt.size() * 99 / 100)], plans);
+  std::printf("%-7s discovery %7.1f ms   linear plan round trip p50 %6.2f ms  p99 %6.2f ms  (%d plans)\n", name.c_str(),
+              discovery, rtt[rtt.size() / 2], rtt[std::min(rtt.size() - 1, rtt.size() * 99 / 100)], plans);
   server.signal(SIGTERM);
   server.wait(std::chrono::seconds(20));
 }
@@ -55,7 +56,8 @@ int main(int argc, char** argv) {
   const std::string dir = test::test_dir("bench_security");
   setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 1);
   const std::string pki = dir + "/pki";
-  if (std::system((std::string(EYEPLANT_SOURCE_DIR) + "/deploy/security/make-pki.sh " + pki + " > /dev/null").c_str()) != 0) {
+  if (std::system(
+          (std::string(EYEPLANT_SOURCE_DIR) + "/deploy/security/make-pki.sh " + pki + " > /dev/null").c_str()) != 0) {
     std::fprintf(stderr, "make-pki.sh failed\n");
     return 1;
   }

@@ -14,13 +14,13 @@
 #include <fstream>
 #include <iterator>
 #include <map>
-#include <thread>
 #include <optional>
 #include <regex>
 #include <sstream>
+#include <thread>
 
-#include "process.hpp"
 #include "common/rotation.hpp"
+#include "process.hpp"
 #include "remote/remote_client.hpp"
 
 using namespace eyeplant;
@@ -53,21 +53,30 @@ struct RoundTrip {
 std::optional<RoundTrip> ddsperf(const std::string& dir, const std::string& mode, int seconds, int size = 12) {
   setenv("CYCLONEDDS_URI", "file://" EYEPLANT_DDS_CONFIG, 1);
   Process pong({"/usr/bin/ddsperf", "-i", "201", "-D", std::to_string(seconds + 3), "pong"}, dir + "/pong.log");
-  const auto [rc, out] = test::run({"/usr/bin/ddsperf", "-i", "201", "-D", std::to_string(seconds), "ping", "size", std::to_string(size), mode},
-                                  dir + "/ping.log");
+  const auto [rc, out] = test::run(
+      {"/usr/bin/ddsperf", "-i", "201", "-D", std::to_string(seconds), "ping", "size", std::to_string(size), mode},
+      dir + "/ping.log");
   unsetenv("CYCLONEDDS_URI");
   std::string last;
   std::istringstream lines(out);
   for (std::string l; std::getline(lines, l);)
     if (l.find(" 50% ") != std::string::npos) last = l;
   std::smatch m;
-  if (rc != 0 || !std::regex_search(last, m, std::regex("50% ([0-9.]+)us 90% [0-9.]+us 99% ([0-9.]+)us"))) return std::nullopt;
+  if (rc != 0 || !std::regex_search(last, m, std::regex("50% ([0-9.]+)us 90% [0-9.]+us 99% ([0-9.]+)us")))
+    return std::nullopt;
   return RoundTrip{std::stod(m[1].str()), std::stod(m[2].str())};
 }
 
 std::unique_ptr<Process> server(const std::string& dir, int domain, int workers, const std::string& surrogate) {
-  std::vector<std::string> argv = {EYEPLANT_SERVER_BIN, "--domain", std::to_string(domain), "--dds-config", EYEPLANT_DDS_CONFIG, "--workers",
-                                   std::to_string(workers), "--id", "bench" + std::to_string(workers)};
+  std::vector<std::string> argv = {EYEPLANT_SERVER_BIN,
+                                   "--domain",
+                                   std::to_string(domain),
+                                   "--dds-config",
+                                   EYEPLANT_DDS_CONFIG,
+                                   "--workers",
+                                   std::to_string(workers),
+                                   "--id",
+                                   "bench" + std::to_string(workers)};
   if (!surrogate.empty()) argv.insert(argv.end(), {"--surrogate", surrogate});
   auto p = std::make_unique<Process>(argv, dir + "/server" + std::to_string(workers) + ".log");
   test::eventually([&] { return p->output().find("ready in domain") != std::string::npos; }, std::chrono::seconds(600));
@@ -85,14 +94,18 @@ int main(int argc, char** argv) {
   {
     const std::optional<RoundTrip> waitset = ddsperf(dir, "waitset", 3);
     if (waitset)
-      std::printf("reference: ddsperf ping-pong with one hand-over on the ping side (waitset mode): p50 %.1f us, p99 %.1f us\n",
-                  waitset->p50, waitset->p99);
+      std::printf(
+          "reference: ddsperf ping-pong with one hand-over on the ping side (waitset mode): p50 %.1f us, p99 %.1f us\n",
+          waitset->p50, waitset->p99);
     // a step request travels in a 204-byte UDP packet and its reply in 368 (strace), ddsperf's 12-byte samples in
     // 104: 200-byte samples carry as many bytes per round trip as a step
     const std::optional<RoundTrip> sized = ddsperf(dir, "listener", 3, 200);
     if (sized)
-      std::printf("reference: ddsperf ping-pong with 200-byte samples (a step's bytes per round trip), listener mode: p50 %.1f us, "
-                  "p99 %.1f us\n", sized->p50, sized->p99);
+      std::printf(
+          "reference: ddsperf ping-pong with 200-byte samples (a step's bytes per round trip), listener mode: p50 %.1f "
+          "us, "
+          "p99 %.1f us\n",
+          sized->p50, sized->p99);
     auto srv = server(dir, domain, 1, surrogate);
     client::RemoteOptions o;
     o.domain = domain;
@@ -115,9 +128,10 @@ int main(int argc, char** argv) {
       const double p50 = percentile(us, 0.5);
       if (transport) {
         ratios.push_back(p50 / transport->p50);
-        std::printf("round %d: ddsperf ping-pong (12-byte samples, listener mode) p50 %.1f us, p99 %.1f us; step round trip "
-                    "(one 1 ms physics step) p50 %.1f us, p99 %.1f us; ratio %.2f\n",
-                    round, transport->p50, transport->p99, p50, percentile(us, 0.99), ratios.back());
+        std::printf(
+            "round %d: ddsperf ping-pong (12-byte samples, listener mode) p50 %.1f us, p99 %.1f us; step round trip "
+            "(one 1 ms physics step) p50 %.1f us, p99 %.1f us; ratio %.2f\n",
+            round, transport->p50, transport->p99, p50, percentile(us, 0.99), ratios.back());
       } else {
         std::printf("round %d: ddsperf gave no latency line; step round trip p50 %.1f us, p99 %.1f us\n", round, p50,
                     percentile(us, 0.99));
@@ -126,9 +140,11 @@ int main(int argc, char** argv) {
     std::printf("step round trip through eyeplant-server over all rounds: p50 %.1f us, p99 %.1f us (n = %zu)\n",
                 percentile(all, 0.5), percentile(all, 0.99), all.size());
     if (!ratios.empty())
-      std::printf("step round trip / ddsperf round trip: median %.2f, best %.2f, worst %.2f over %zu rounds (goal: at most 2)\n",
-                  percentile(ratios, 0.5), *std::min_element(ratios.begin(), ratios.end()),
-                  *std::max_element(ratios.begin(), ratios.end()), ratios.size());
+      std::printf(
+          "step round trip / ddsperf round trip: median %.2f, best %.2f, worst %.2f over %zu rounds (goal: at most "
+          "2)\n",
+          percentile(ratios, 0.5), *std::min_element(ratios.begin(), ratios.end()),
+          *std::max_element(ratios.begin(), ratios.end()), ratios.size());
   }
   // Throughput with 1 and 2 workers: three rounds that alternate the two servers, each round with 3 light
   // clients (threads of this process that only count the replies) and then 3 `eyeplant batch` processes (which
@@ -140,7 +156,8 @@ int main(int argc, char** argv) {
     std::ofstream goals(dir + "/goals.csv");
     goals << "goal_az_deg,goal_el_deg\n";
     for (int i = 0; i < kGoals; ++i) {
-      const double az = -25.0 + 50.0 * ((i * 37) % kGoals) / (kGoals - 1.0), el = -20.0 + 40.0 * ((i * 17) % kGoals) / (kGoals - 1.0);
+      const double az = -25.0 + 50.0 * ((i * 37) % kGoals) / (kGoals - 1.0),
+                   el = -20.0 + 40.0 * ((i * 17) % kGoals) / (kGoals - 1.0);
       goals << az << "," << el << "\n";
       PlanRequest r;
       r.goal = rvec_from_az_el_deg(az, el);
@@ -174,7 +191,8 @@ int main(int argc, char** argv) {
           for (int c = 0; c < 3; ++c)
             threads.emplace_back([&, c] {
               std::vector<int> seen(requests.size());
-              light[workers][static_cast<std::size_t>(c)]->plan_all(requests, "narx", 8, [&](const client::RemotePlan& p) { ++seen[p.index]; });
+              light[workers][static_cast<std::size_t>(c)]->plan_all(
+                  requests, "narx", 8, [&](const client::RemotePlan& p) { ++seen[p.index]; });
               answers[static_cast<std::size_t>(c)] = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), 1));
             });
           for (auto& t : threads) t.join();
@@ -186,15 +204,17 @@ int main(int argc, char** argv) {
             const std::string out = dir + "/out" + std::to_string(workers) + "_" + std::to_string(c);
             std::filesystem::remove_all(out);
             clients.push_back(std::make_unique<Process>(
-                std::vector<std::string>{EYEPLANT_BIN, "batch", "--goals", dir + "/goals.csv", "--out", out, "--durations", "51,90,129",
-                                         "--domain", std::to_string(domain + workers), "--dds-config", EYEPLANT_DDS_CONFIG, "--in-flight", "8"},
+                std::vector<std::string>{EYEPLANT_BIN, "batch", "--goals", dir + "/goals.csv", "--out", out,
+                                         "--durations", "51,90,129", "--domain", std::to_string(domain + workers),
+                                         "--dds-config", EYEPLANT_DDS_CONFIG, "--in-flight", "8"},
                 out + ".log"));
           }
           for (auto& c : clients) {
             failed += c->wait(std::chrono::seconds(600)) != 0;
             std::smatch m;
             const std::string out = c->output();
-            if (std::regex_search(out, m, std::regex("planned in ([0-9.]+) s"))) planning = std::max(planning, std::stod(m[1].str()));
+            if (std::regex_search(out, m, std::regex("planned in ([0-9.]+) s")))
+              planning = std::max(planning, std::stod(m[1].str()));
           }
         }
         const double plans = 3.0 * kGoals;
@@ -203,11 +223,13 @@ int main(int argc, char** argv) {
       }
   for (const bool batch : {false, true})
     for (int workers : {1, 2})
-      std::printf("%d worker(s), 3 %s x %d nonlinear plans (3 durations each): %.0f plans/s median of 3 rounds (%.0f-%.0f), "
-                  "server CPU %.2f ms per plan\n",
-                  workers, batch ? "batch client processes" : "light clients", kGoals, percentile(rate[{workers, batch}], 0.5),
-                  *std::min_element(rate[{workers, batch}].begin(), rate[{workers, batch}].end()),
-                  *std::max_element(rate[{workers, batch}].begin(), rate[{workers, batch}].end()), percentile(cpu_ms[{workers, batch}], 0.5));
+      std::printf(
+          "%d worker(s), 3 %s x %d nonlinear plans (3 durations each): %.0f plans/s median of 3 rounds (%.0f-%.0f), "
+          "server CPU %.2f ms per plan\n",
+          workers, batch ? "batch client processes" : "light clients", kGoals, percentile(rate[{workers, batch}], 0.5),
+          *std::min_element(rate[{workers, batch}].begin(), rate[{workers, batch}].end()),
+          *std::max_element(rate[{workers, batch}].begin(), rate[{workers, batch}].end()),
+          percentile(cpu_ms[{workers, batch}], 0.5));
   std::printf("plans not answered exactly once: %d; batch clients failed: %d\n", lost, failed);
   return 0;
 }

@@ -24,27 +24,36 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 }
 
 // The sweep through `servers` (id, workers) in its own domain; wall seconds.
-double through_servers(const std::string& dir, int domain, const std::vector<std::pair<std::string, int>>& servers, int parallel,
-                       const std::string& surrogate) {
+double through_servers(const std::string& dir, int domain, const std::vector<std::pair<std::string, int>>& servers,
+                       int parallel, const std::string& surrogate) {
   std::filesystem::create_directories(dir);
   std::vector<std::unique_ptr<test::Process>> running;
   for (const auto& [id, workers] : servers) {
-    std::vector<std::string> argv = {EYEPLANT_SERVER_BIN, "--id", id, "--workers", std::to_string(workers), "--domain", std::to_string(domain),
-                                     "--dds-config", EYEPLANT_DDS_CONFIG};
+    std::vector<std::string> argv = {EYEPLANT_SERVER_BIN,
+                                     "--id",
+                                     id,
+                                     "--workers",
+                                     std::to_string(workers),
+                                     "--domain",
+                                     std::to_string(domain),
+                                     "--dds-config",
+                                     EYEPLANT_DDS_CONFIG};
     if (!surrogate.empty()) argv.insert(argv.end(), {"--surrogate", surrogate});
     running.push_back(std::make_unique<test::Process>(argv, dir + "/" + id + ".log"));
   }
   for (auto& s : running)
-    if (!test::eventually([&] { return s->output().find("ready in domain") != std::string::npos; }, std::chrono::seconds(300))) {
+    if (!test::eventually([&] { return s->output().find("ready in domain") != std::string::npos; },
+                          std::chrono::seconds(300))) {
       std::fprintf(stderr, "a server did not start: %s\n", s->output().c_str());
       std::exit(1);
     }
   const std::string spec = dir + "/spec.json", out = dir + "/out";
   std::ofstream(spec) << kSpec;
   const auto t0 = std::chrono::steady_clock::now();
-  const auto [rc, log] = test::run({EYEPLANT_BIN, "sweep", spec, "--out", out, "--parallel", std::to_string(parallel), "--in-flight", "8",
-                                    "--domain", std::to_string(domain), "--dds-config", EYEPLANT_DDS_CONFIG, "--discovery-timeout-s", "60"},
-                                   dir + "/sweep.log", std::chrono::seconds(1800));
+  const auto [rc, log] = test::run(
+      {EYEPLANT_BIN, "sweep", spec, "--out", out, "--parallel", std::to_string(parallel), "--in-flight", "8",
+       "--domain", std::to_string(domain), "--dds-config", EYEPLANT_DDS_CONFIG, "--discovery-timeout-s", "60"},
+      dir + "/sweep.log", std::chrono::seconds(1800));
   const double s = seconds_since(t0);
   if (rc != 0) {
     std::fprintf(stderr, "the sweep failed: %s\n", log.c_str());
@@ -59,7 +68,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; ++i)
     if (std::strcmp(argv[i], "--surrogate") == 0) surrogate = argv[i + 1];
   const std::string dir = test::test_dir("bench_sweep");
-  setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 0);  // the caller's cache when it has one (the trained default surrogate)
+  setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(),
+         0);  // the caller's cache when it has one (the trained default surrogate)
   const double plans = 9 * 199;
 
   // (a) in this process, one cell after another, one thread
@@ -86,10 +96,11 @@ int main(int argc, char** argv) {
   const double two_servers = through_servers(dir + "/two-servers", 162, {{"a", 1}, {"b", 1}}, 2, surrogate);
   std::printf("sweep of 3 x 3 cells of zero-initial (%.0f narx plans), 2 cores:\n", plans);
   std::printf("  %-48s %7.1f s  %6.0f plans/s\n", "in process, one cell after another, 1 thread", local, plans / local);
-  std::printf("  %-48s %7.1f s  %6.0f plans/s  %.2fx the in-process time\n", "1 server, 1 worker, 1 cell at a time", one, plans / one, one / local);
-  std::printf("  %-48s %7.1f s  %6.0f plans/s  %.2fx faster than in process\n", "1 server, 2 workers, 2 cells at a time", two_workers,
-              plans / two_workers, local / two_workers);
-  std::printf("  %-48s %7.1f s  %6.0f plans/s  %.2fx faster than in process\n", "2 servers, 1 worker each, 2 cells at a time", two_servers,
-              plans / two_servers, local / two_servers);
+  std::printf("  %-48s %7.1f s  %6.0f plans/s  %.2fx the in-process time\n", "1 server, 1 worker, 1 cell at a time",
+              one, plans / one, one / local);
+  std::printf("  %-48s %7.1f s  %6.0f plans/s  %.2fx faster than in process\n",
+              "1 server, 2 workers, 2 cells at a time", two_workers, plans / two_workers, local / two_workers);
+  std::printf("  %-48s %7.1f s  %6.0f plans/s  %.2fx faster than in process\n",
+              "2 servers, 1 worker each, 2 cells at a time", two_servers, plans / two_servers, local / two_servers);
   return 0;
 }

@@ -63,7 +63,8 @@ std::string Process::output() const {
   return s.str();
 }
 
-std::pair<int, std::string> run(const std::vector<std::string>& argv, const std::string& log, std::chrono::milliseconds timeout) {
+std::pair<int, std::string> run(const std::vector<std::string>& argv, const std::string& log,
+                                std::chrono::milliseconds timeout) {
   Process p(argv, log);
   const int st = p.wait(timeout);
   return {st, p.output()};

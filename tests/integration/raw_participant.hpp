@@ -27,7 +27,8 @@ class RawParticipant {
   // Replies that carry this client id, taken as they come, until `done` or the timeout.
   void take_plan_replies(std::uint64_t client_id, const std::function<bool(const wire::PlanReplyMsg&)>& each,
                          std::chrono::milliseconds timeout);
-  std::optional<wire::StepAnswer> step_reply(std::uint64_t client_id, std::int64_t sequence, std::chrono::milliseconds timeout);
+  std::optional<wire::StepAnswer> step_reply(std::uint64_t client_id, std::int64_t sequence,
+                                             std::chrono::milliseconds timeout);
   // Every step reply that comes here, whatever its header, until `each` says done or the timeout.
   void take_step_replies(const std::function<bool(const wire::StepAnswer&)>& each, std::chrono::milliseconds timeout);
 

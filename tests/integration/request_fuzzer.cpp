@@ -29,14 +29,16 @@ bool RequestFuzzer::write_one(RawParticipant& p, std::int64_t seq) {
     m.goal = {number(-0.05, 0.05), number(-0.35, 0.35), number(-0.35, 0.35)};
     std::vector<int32_t> d(rng_() % 4 == 0 ? rng_() % (wire::kMaxDurations + 1) : rng_() % 4);
     for (int32_t& x : d) x = static_cast<int32_t>(rng_() % 8 == 0 ? rng_() : 10 + rng_() % 200);
-    m.durations_ms = {static_cast<uint32_t>(d.size()), static_cast<uint32_t>(d.size()), d.empty() ? nullptr : d.data(), false};
+    m.durations_ms = {static_cast<uint32_t>(d.size()), static_cast<uint32_t>(d.size()), d.empty() ? nullptr : d.data(),
+                      false};
     m.hold_ms = static_cast<int32_t>(rng_() % 5 == 0 ? rng_() : 100 + rng_() % 300);
     std::vector<wire::NamedMsg> w(rng_() % (wire::kMaxWeights + 1));
     for (auto& x : w) {
       wire::copy_string(x.name, rng_() % 3 == 0 ? text(30) : std::string(cost_terms()[rng_() % kCostTerms].name));
       x.value = number(0.0, 30.0);
     }
-    m.weights = {static_cast<uint32_t>(w.size()), static_cast<uint32_t>(w.size()), w.empty() ? nullptr : w.data(), false};
+    m.weights = {static_cast<uint32_t>(w.size()), static_cast<uint32_t>(w.size()), w.empty() ? nullptr : w.data(),
+                 false};
     m.has_beta = rng_() % 2;
     m.beta = number(0.0, 0.05);
     m.has_window = rng_() % 2;
@@ -52,7 +54,8 @@ bool RequestFuzzer::write_one(RawParticipant& p, std::int64_t seq) {
   m.session = rng_() % 3 == 0 ? 0 : rng_() % 5 == 0 ? rng_() : 1 + rng_() % 8;
   m.surrogate = rng_() % 2;
   m.initial_rvec = {number(-0.1, 0.1), number(-0.35, 0.35), number(-0.35, 0.35)};
-  m.commands = {static_cast<uint32_t>(u.size()), static_cast<uint32_t>(u.size()), u.empty() ? nullptr : u.data(), false};
+  m.commands = {static_cast<uint32_t>(u.size()), static_cast<uint32_t>(u.size()), u.empty() ? nullptr : u.data(),
+                false};
   p.write(m);
   return false;
 }

@@ -12,15 +12,19 @@ ServiceEnv::ServiceEnv(const std::string& name, int d) : dir(test_dir(name)), do
   setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 1);  // the servers' equilibrium map lands here
 }
 
-std::vector<std::string> ServiceEnv::dds() const { return {"--domain", std::to_string(domain), "--dds-config", EYEPLANT_DDS_CONFIG}; }
+std::vector<std::string> ServiceEnv::dds() const {
+  return {"--domain", std::to_string(domain), "--dds-config", EYEPLANT_DDS_CONFIG};
+}
 
 std::unique_ptr<Process> ServiceEnv::server(const std::string& id, int workers, std::vector<std::string> extra) const {
-  std::vector<std::string> argv = {EYEPLANT_SERVER_BIN, "--id", id, "--workers", std::to_string(workers), "--surrogate", EYEPLANT_TEST_SURROGATE};
+  std::vector<std::string> argv = {
+      EYEPLANT_SERVER_BIN, "--id", id, "--workers", std::to_string(workers), "--surrogate", EYEPLANT_TEST_SURROGATE};
   argv.insert(argv.end(), extra.begin(), extra.end());
   for (const auto& a : dds()) argv.push_back(a);
   auto p = std::make_unique<Process>(argv, dir + "/" + id + "-" + std::to_string(++starts_) + ".log");
-  const bool ready = eventually([&] { return p->output().find("ready in domain") != std::string::npos || !p->running(); },
-                                std::chrono::seconds(60));
+  const bool ready =
+      eventually([&] { return p->output().find("ready in domain") != std::string::npos || !p->running(); },
+                 std::chrono::seconds(60));
   EXPECT_TRUE(ready && p->running()) << p->output();
   return p;
 }

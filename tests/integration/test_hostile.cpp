@@ -26,7 +26,9 @@ using wire::ReplyStatus;
 namespace {
 using Env = test::ServiceEnv;
 
-double now_ms() { return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+double now_ms() {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
 
 // Every number of a successful reply is finite and every state within the range.
 void expect_sound(const wire::StepAnswer& a, const std::string& what) {
@@ -67,8 +69,8 @@ double good_plan_ms(client::RemoteClient& c) {
   return ms;
 }
 
-wire::StepRequestMsg step_msg(std::uint64_t client, std::int64_t seq, std::uint64_t session, bool surrogate, const Vec3& initial,
-                              std::vector<wire::MotorMsg>& commands) {
+wire::StepRequestMsg step_msg(std::uint64_t client, std::int64_t seq, std::uint64_t session, bool surrogate,
+                              const Vec3& initial, std::vector<wire::MotorMsg>& commands) {
   wire::StepRequestMsg m{};
   m.header = {client, seq};
   m.session = session;
@@ -107,21 +109,25 @@ std::map<std::int64_t, std::pair<int, std::string>> nine_plant_plans(test::RawPa
     raw.write(out.msg);
   }
   std::map<std::int64_t, std::pair<int, std::string>> got;
-  raw.take_plan_replies(client, [&](const wire::PlanReplyMsg& m) {
-    got[m.header.sequence_number] = {m.status, wire::read_string(m.message)};
-    return got.size() == 9;
-  }, std::chrono::seconds(240));
+  raw.take_plan_replies(
+      client,
+      [&](const wire::PlanReplyMsg& m) {
+        got[m.header.sequence_number] = {m.status, wire::read_string(m.message)};
+        return got.size() == 9;
+      },
+      std::chrono::seconds(240));
   return got;
 }
 
 // The server's threads, sampled every 10 ms while it lives.
 struct ThreadWatch {
-  explicit ThreadWatch(pid_t pid) : t([this, pid] {
-    while (!done) {
-      most = std::max(most.load(), proc_status(pid, "Threads:"));
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
-  }) {}
+  explicit ThreadWatch(pid_t pid)
+      : t([this, pid] {
+          while (!done) {
+            most = std::max(most.load(), proc_status(pid, "Threads:"));
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
+          }
+        }) {}
   ~ThreadWatch() {
     done = true;
     t.join();
@@ -231,9 +237,14 @@ TEST(Hostile, NoClientHoldsAnotherBack) {
   // a client killed with 16 requests queued
   const std::string goals = test::goals_file(env.dir, 400, 3), out = env.dir + "/out";
   {
-    Process batch(env.client({"batch", "--goals", goals, "--out", out, "--planner", "narx", "--in-flight", "16"}), env.dir + "/batch.log");
-    ASSERT_TRUE(test::eventually([&] { return std::filesystem::exists(out + "/saccades.csv") && std::filesystem::file_size(out + "/saccades.csv") > 300; },
-                                 std::chrono::seconds(60)))
+    Process batch(env.client({"batch", "--goals", goals, "--out", out, "--planner", "narx", "--in-flight", "16"}),
+                  env.dir + "/batch.log");
+    ASSERT_TRUE(test::eventually(
+        [&] {
+          return std::filesystem::exists(out + "/saccades.csv") &&
+                 std::filesystem::file_size(out + "/saccades.csv") > 300;
+        },
+        std::chrono::seconds(60)))
         << batch.output();
     batch.signal(SIGKILL);
     batch.wait(std::chrono::seconds(5));
@@ -249,7 +260,8 @@ TEST(Hostile, EveryClientIsBoundedAndToldSo) {
   auto srv = env.server("s1", 1, {"--sessions-per-client", "3", "--queued-per-client", "4"});
   client::RemoteClient c(env.remote());
   c.wait_for_servers();
-  for (int i = 0; i < 3; ++i) ASSERT_EQ(c.step("s1", 0, false, Vec3::Zero(), {Vec6::Constant(2.0)}).status, ReplyStatus::Ok);
+  for (int i = 0; i < 3; ++i)
+    ASSERT_EQ(c.step("s1", 0, false, Vec3::Zero(), {Vec6::Constant(2.0)}).status, ReplyStatus::Ok);
   const wire::StepAnswer fourth = c.step("s1", 0, false, Vec3::Zero(), {Vec6::Constant(2.0)});
   EXPECT_EQ(fourth.status, ReplyStatus::OverLimit);
   EXPECT_NE(fourth.message.find("holds 3 open sessions, the most a client may"), std::string::npos) << fourth.message;
@@ -263,14 +275,17 @@ TEST(Hostile, EveryClientIsBoundedAndToldSo) {
   }
   std::set<std::int64_t> answered;
   int refused = 0;
-  flood.take_plan_replies(88u, [&](const wire::PlanReplyMsg& m) {
-    answered.insert(m.header.sequence_number);
-    if (m.status == eyeplant_interfaces_srv_dds__STATUS_OVER_LIMIT) {
-      ++refused;
-      EXPECT_NE(wire::read_string(m.message).find("as many requests queued"), std::string::npos);
-    }
-    return answered.size() == 40;
-  }, std::chrono::seconds(60));
+  flood.take_plan_replies(
+      88u,
+      [&](const wire::PlanReplyMsg& m) {
+        answered.insert(m.header.sequence_number);
+        if (m.status == eyeplant_interfaces_srv_dds__STATUS_OVER_LIMIT) {
+          ++refused;
+          EXPECT_NE(wire::read_string(m.message).find("as many requests queued"), std::string::npos);
+        }
+        return answered.size() == 40;
+      },
+      std::chrono::seconds(60));
   EXPECT_EQ(answered.size(), 40u);  // every request answered, refused or planned
   EXPECT_GT(refused, 0);
   // the well-behaved client with in-flight beyond the bound still gets everything done (it backs off)
@@ -307,28 +322,35 @@ TEST(Hostile, FuzzedRequestsAreAllAnsweredAndNoneSucceedsWithBadNumbers) {
   std::set<std::int64_t> answered;
   std::size_t steps_answered = 0;
   for (std::int64_t burst = 0; burst < 6; ++burst) {
-    for (std::int64_t seq = burst * 100 + 1; seq <= burst * 100 + 100; ++seq) (fuzzer.write_one(fuzz, seq) ? plans_sent : steps_sent).insert(seq);
+    for (std::int64_t seq = burst * 100 + 1; seq <= burst * 100 + 100; ++seq)
+      (fuzzer.write_one(fuzz, seq) ? plans_sent : steps_sent).insert(seq);
     if (answered.size() < plans_sent.size())
-      fuzz.take_plan_replies(me, [&](const wire::PlanReplyMsg& m) {
-        EXPECT_TRUE(plans_sent.count(m.header.sequence_number)) << m.header.sequence_number;
-        EXPECT_TRUE(answered.insert(m.header.sequence_number).second) << "answered twice: " << m.header.sequence_number;
-        expect_sound(m, "plan " + std::to_string(m.header.sequence_number));
-        return answered.size() == plans_sent.size();
-      }, std::chrono::seconds(60));
+      fuzz.take_plan_replies(
+          me,
+          [&](const wire::PlanReplyMsg& m) {
+            EXPECT_TRUE(plans_sent.count(m.header.sequence_number)) << m.header.sequence_number;
+            EXPECT_TRUE(answered.insert(m.header.sequence_number).second)
+                << "answered twice: " << m.header.sequence_number;
+            expect_sound(m, "plan " + std::to_string(m.header.sequence_number));
+            return answered.size() == plans_sent.size();
+          },
+          std::chrono::seconds(60));
     ASSERT_EQ(answered.size(), plans_sent.size()) << "burst " << burst;
     // every step request is answered to the participant that wrote it, whatever client id its header forged
     if (steps_answered < steps_sent.size())
-      fuzz.take_step_replies([&](const wire::StepAnswer& a) {
-        EXPECT_TRUE(steps_sent.count(a.header.sequence_number)) << a.header.sequence_number;
-        expect_sound(a, "step " + std::to_string(a.header.sequence_number));
-        return ++steps_answered == steps_sent.size();
-      }, std::chrono::seconds(30));
+      fuzz.take_step_replies(
+          [&](const wire::StepAnswer& a) {
+            EXPECT_TRUE(steps_sent.count(a.header.sequence_number)) << a.header.sequence_number;
+            expect_sound(a, "step " + std::to_string(a.header.sequence_number));
+            return ++steps_answered == steps_sent.size();
+          },
+          std::chrono::seconds(30));
     ASSERT_EQ(steps_answered, steps_sent.size()) << "burst " << burst;
   }
   const double prompt = good_plan_ms(good);
   const double rss1 = static_cast<double>(rss_kb(srv->pid()));
-  std::printf("fuzz: %zu plans and %zu steps; server RSS %.0f -> %.0f MB; a good plan afterwards in %.1f ms\n", plans_sent.size(),
-              steps_sent.size(), rss0 / 1024, rss1 / 1024, prompt);
+  std::printf("fuzz: %zu plans and %zu steps; server RSS %.0f -> %.0f MB; a good plan afterwards in %.1f ms\n",
+              plans_sent.size(), steps_sent.size(), rss0 / 1024, rss1 / 1024, prompt);
   EXPECT_LT(prompt, kHeldBackMs);
   EXPECT_LT(rss1, rss0 + 64 * 1024);  // a bound on what 600 requests may leave behind
   EXPECT_TRUE(srv->running());
@@ -347,7 +369,8 @@ TEST(Hostile, PlantsEvictedWhileTheirSurrogatesTrainLeaveTheServerUpAndEveryRequ
   EXPECT_EQ(got.size(), 9u) << srv->output();
   for (const auto& [seq, reply] : got) {
     const auto& [status, message] = reply;
-    EXPECT_TRUE(status == eyeplant_interfaces_srv_dds__STATUS_OK || status == eyeplant_interfaces_srv_dds__STATUS_OVER_LIMIT)
+    EXPECT_TRUE(status == eyeplant_interfaces_srv_dds__STATUS_OK ||
+                status == eyeplant_interfaces_srv_dds__STATUS_OVER_LIMIT)
         << seq << ": " << status << " " << message;
     if (status != eyeplant_interfaces_srv_dds__STATUS_OK) {
       EXPECT_FALSE(message.empty()) << seq;
@@ -367,7 +390,8 @@ TEST(Hostile, PlantsEvictedWhileTheirSurrogatesTrainLeaveTheServerUpAndEveryRequ
 // sentence; requests waiting for a training count against their client's --queued-per-client.
 TEST(Hostile, TrainingsAreBoundedAndABusyServerRefusesMoreWithASentence) {
   const Env env("hostile_trainings", 181);
-  auto srv = env.server("s1", 2, {"--surrogate-recipe", "quick", "--max-plants", "9", "--trainings", "1", "--trainings-waiting", "1"});
+  auto srv = env.server(
+      "s1", 2, {"--surrogate-recipe", "quick", "--max-plants", "9", "--trainings", "1", "--trainings-waiting", "1"});
   const std::size_t threads0 = proc_status(srv->pid(), "Threads:");
   const double rss0 = static_cast<double>(rss_kb(srv->pid()));
   std::map<std::int64_t, std::pair<int, std::string>> got;
@@ -384,15 +408,19 @@ TEST(Hostile, TrainingsAreBoundedAndABusyServerRefusesMoreWithASentence) {
   int ok = 0, refused = 0;
   for (const auto& [seq, reply] : got) {
     const auto& [status, message] = reply;
-    if (status == eyeplant_interfaces_srv_dds__STATUS_OK) ++ok;
+    if (status == eyeplant_interfaces_srv_dds__STATUS_OK)
+      ++ok;
     else {
       ++refused;
       EXPECT_EQ(status, eyeplant_interfaces_srv_dds__STATUS_OVER_LIMIT) << seq << ": " << message;
-      EXPECT_NE(message.find("1 plant(s) already wait for a training at this server (1 at a time)"), std::string::npos) << message;
+      EXPECT_NE(message.find("1 plant(s) already wait for a training at this server (1 at a time)"), std::string::npos)
+          << message;
     }
   }
-  std::printf("nine plants, one training at a time, one waiting: %d planned, %d refused; threads %zu -> at most %zu; RSS %.0f -> %.0f MB\n",
-              ok, refused, threads0, threads1, rss0 / 1024, rss1 / 1024);
+  std::printf(
+      "nine plants, one training at a time, one waiting: %d planned, %d refused; threads %zu -> at most %zu; RSS %.0f "
+      "-> %.0f MB\n",
+      ok, refused, threads0, threads1, rss0 / 1024, rss1 / 1024);
   EXPECT_GE(ok, 1);
   EXPECT_GE(refused, 1);
   // the server's own lines: never more than one training running
@@ -422,15 +450,20 @@ TEST(Hostile, TrainingsAreBoundedAndABusyServerRefusesMoreWithASentence) {
   }
   int planned = 0, over = 0;
   std::set<std::int64_t> answered;
-  one.take_plan_replies(37u, [&](const wire::PlanReplyMsg& m) {
-    answered.insert(m.header.sequence_number);
-    if (m.status == eyeplant_interfaces_srv_dds__STATUS_OK) ++planned;
-    else if (m.status == eyeplant_interfaces_srv_dds__STATUS_OVER_LIMIT) {
-      ++over;
-      EXPECT_NE(wire::read_string(m.message).find("as many requests queued"), std::string::npos) << wire::read_string(m.message);
-    }
-    return answered.size() == 10;
-  }, std::chrono::seconds(120));
+  one.take_plan_replies(
+      37u,
+      [&](const wire::PlanReplyMsg& m) {
+        answered.insert(m.header.sequence_number);
+        if (m.status == eyeplant_interfaces_srv_dds__STATUS_OK)
+          ++planned;
+        else if (m.status == eyeplant_interfaces_srv_dds__STATUS_OVER_LIMIT) {
+          ++over;
+          EXPECT_NE(wire::read_string(m.message).find("as many requests queued"), std::string::npos)
+              << wire::read_string(m.message);
+        }
+        return answered.size() == 10;
+      },
+      std::chrono::seconds(120));
   EXPECT_EQ(answered.size(), 10u);
   EXPECT_EQ(planned + over, 10);
   // 4 waiting aside, or 4 queued and one on the worker before the first was set aside; before, set-aside requests
@@ -452,16 +485,20 @@ TEST(Hostile, SigtermDuringATrainingExitsPromptlyAndAnswersTheRequestThatWaited)
   wire::PlanRequestOut out = wire::plan_request_msg({{38u, 1}, "narx", r, {}, {}});
   wire::copy_string(out.msg.plant, variant(3));
   raw.write(out.msg);
-  ASSERT_TRUE(test::eventually([&] { return srv->output().find("training the default one") != std::string::npos; }, std::chrono::seconds(60)))
+  ASSERT_TRUE(test::eventually([&] { return srv->output().find("training the default one") != std::string::npos; },
+                               std::chrono::seconds(60)))
       << srv->output();
   std::this_thread::sleep_for(std::chrono::seconds(2));  // well into the data generation
   const auto t0 = std::chrono::steady_clock::now();
   srv->signal(SIGTERM);
   int status = -1;
-  raw.take_plan_replies(38u, [&](const wire::PlanReplyMsg& m) {
-    status = m.status;
-    return true;
-  }, std::chrono::seconds(20));
+  raw.take_plan_replies(
+      38u,
+      [&](const wire::PlanReplyMsg& m) {
+        status = m.status;
+        return true;
+      },
+      std::chrono::seconds(20));
   const int rc = srv->wait(std::chrono::seconds(20));
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("SIGTERM during a training: exited in %.1f s\n", s);
@@ -498,13 +535,16 @@ TEST(Hostile, DroppedRepliesAreWarnedOnceASecondWithACount) {
       r.goal = Vec3(0.0, NAN, 0.0);  // refused at once: 60 replies in well under a second
       readerless.write(wire::plan_request_msg({{89u, i + 1}, "linear", r, {}, {}}).msg);
     }
-    ASSERT_TRUE(test::eventually([&] { return srv->output().find("does not take its replies") != std::string::npos; }, std::chrono::seconds(20)))
+    ASSERT_TRUE(test::eventually([&] { return srv->output().find("does not take its replies") != std::string::npos; },
+                                 std::chrono::seconds(20)))
         << srv->output();
     std::this_thread::sleep_for(std::chrono::seconds(1));
   }
   const std::string log = srv->output();
   std::size_t lines = 0;
-  for (std::size_t at = log.find("does not take its replies"); at != std::string::npos; at = log.find("does not take its replies", at + 1)) ++lines;
+  for (std::size_t at = log.find("does not take its replies"); at != std::string::npos;
+       at = log.find("does not take its replies", at + 1))
+    ++lines;
   EXPECT_GE(lines, 1u) << log;
   EXPECT_LE(lines, 3u) << log;  // 58 dropped replies; one line per second
   EXPECT_NE(log.find("dropped 1 reply since the last warning"), std::string::npos) << log;  // the first, at once

@@ -32,13 +32,15 @@ struct Hosts {
   }
   Hosts() {
     if (geteuid() != 0 || sh("ip netns add " + ns(0)) != 0) return;
-    bool good = sh("ip -n " + ns(0) + " link add br0 type bridge") == 0 && sh("ip -n " + ns(0) + " link set br0 up") == 0;
+    bool good =
+        sh("ip -n " + ns(0) + " link add br0 type bridge") == 0 && sh("ip -n " + ns(0) + " link set br0 up") == 0;
     for (int i = 1; i <= 3 && good; ++i) {
       const std::string h = ns(i), p = std::string("p").append(std::to_string(i));
       good = sh("ip netns add " + h) == 0 &&
              sh("ip link add eth0 netns " + h + " type veth peer name " + p + " netns " + ns(0)) == 0 &&
-             sh("ip -n " + h + " addr add 10.77.0." + std::to_string(i) + "/24 dev eth0") == 0 && sh("ip -n " + h + " link set eth0 up") == 0 &&
-             sh("ip -n " + h + " link set lo up") == 0 && sh("ip -n " + ns(0) + " link set " + p + " master br0") == 0 &&
+             sh("ip -n " + h + " addr add 10.77.0." + std::to_string(i) + "/24 dev eth0") == 0 &&
+             sh("ip -n " + h + " link set eth0 up") == 0 && sh("ip -n " + h + " link set lo up") == 0 &&
+             sh("ip -n " + ns(0) + " link set " + p + " master br0") == 0 &&
              sh("ip -n " + ns(0) + " link set " + p + " up") == 0;
     }
     ok = good;
@@ -59,13 +61,15 @@ struct Hosts {
 
 std::size_t row_count(const std::string& out) {
   std::ifstream in(out + "/saccades.csv");
-  return static_cast<std::size_t>(std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
+  return static_cast<std::size_t>(
+      std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
 }
 }  // namespace
 
 TEST(MultiHost, CutLinkLosesNoPlanAndTheServerIsUsedAgainWhenItComesBack) {
   const Hosts hosts;
-  if (!hosts.ok) GTEST_SKIP() << "needs root and network namespaces (ip netns, veth, bridge) to stand for several hosts";
+  if (!hosts.ok)
+    GTEST_SKIP() << "needs root and network namespaces (ip netns, veth, bridge) to stand for several hosts";
   const std::string dir = eyeplant::test::test_dir("multihost");
   setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 1);
   // deploy/dds/multihost.xml with this test's three addresses as the peers
@@ -77,11 +81,13 @@ TEST(MultiHost, CutLinkLosesNoPlanAndTheServerIsUsedAgainWhenItComesBack) {
   std::ofstream(cfg) << cfg_text;
   const std::string domain = "7";  // each host is a network of its own: no clash with the loopback tests
   auto server = [&](int host, const std::string& id) {
-    auto p = std::make_unique<Process>(hosts.in(host, {EYEPLANT_SERVER_BIN, "--id", id, "--workers", "1", "--surrogate", EYEPLANT_TEST_SURROGATE,
-                                                       "--domain", domain, "--dds-config", cfg}),
-                                       dir + "/" + id + ".log");
-    EXPECT_TRUE(eyeplant::test::eventually([&] { return p->output().find("ready in domain") != std::string::npos || !p->running(); },
-                                           std::chrono::seconds(60)))
+    auto p =
+        std::make_unique<Process>(hosts.in(host, {EYEPLANT_SERVER_BIN, "--id", id, "--workers", "1", "--surrogate",
+                                                  EYEPLANT_TEST_SURROGATE, "--domain", domain, "--dds-config", cfg}),
+                                  dir + "/" + id + ".log");
+    EXPECT_TRUE(eyeplant::test::eventually(
+        [&] { return p->output().find("ready in domain") != std::string::npos || !p->running(); },
+        std::chrono::seconds(60)))
         << p->output();
     return p;
   };
@@ -96,10 +102,12 @@ TEST(MultiHost, CutLinkLosesNoPlanAndTheServerIsUsedAgainWhenItComesBack) {
     std::uniform_real_distribution<double> az(-25, 25), el(-20, 20);
     for (int i = 0; i < kGoals; ++i) f << az(rng) << "," << el(rng) << "\n";
   }
-  Process batch(hosts.in(3, {EYEPLANT_BIN, "batch", "--goals", goals, "--out", out, "--planner", "narx", "--durations", "30,51,72,90,111,129,150,171",
-                             "--in-flight", "16", "--domain", domain, "--dds-config", cfg}),
-                dir + "/batch.log");
-  ASSERT_TRUE(eyeplant::test::eventually([&] { return row_count(out) > 60; }, std::chrono::seconds(120))) << batch.output();
+  Process batch(
+      hosts.in(3, {EYEPLANT_BIN, "batch", "--goals", goals, "--out", out, "--planner", "narx", "--durations",
+                   "30,51,72,90,111,129,150,171", "--in-flight", "16", "--domain", domain, "--dds-config", cfg}),
+      dir + "/batch.log");
+  ASSERT_TRUE(eyeplant::test::eventually([&] { return row_count(out) > 60; }, std::chrono::seconds(120)))
+      << batch.output();
   hosts.link(1, false);  // host A's cable out, for twice the 2 s lease
   const std::size_t at_cut = row_count(out);
   std::this_thread::sleep_for(std::chrono::seconds(4));

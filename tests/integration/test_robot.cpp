@@ -8,14 +8,14 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <set>
+#include <sstream>
 #include <thread>
 
+#include "analysis/population.hpp"
 #include "bridge/robot_stream.hpp"
 #include "bridge/serial_frame.hpp"
 #include "bridge/serial_port.hpp"
-#include "analysis/population.hpp"
 #include "common/rotation.hpp"
 #include "io/csv.hpp"
 #include "io/saccade_table.hpp"
@@ -30,10 +30,12 @@ std::string s(int v) { return std::to_string(v); }
 
 std::vector<std::string> dds(int domain) { return {"--domain", s(domain), "--dds-config", EYEPLANT_DDS_CONFIG}; }
 
-std::unique_ptr<Process> start(std::vector<std::string> argv, int domain, const std::string& log, const std::string& ready) {
+std::unique_ptr<Process> start(std::vector<std::string> argv, int domain, const std::string& log,
+                               const std::string& ready) {
   for (const auto& a : dds(domain)) argv.push_back(a);
   auto p = std::make_unique<Process>(argv, log);
-  const bool ok = test::eventually([&] { return p->output().find(ready) != std::string::npos || !p->running(); }, std::chrono::seconds(60));
+  const bool ok = test::eventually([&] { return p->output().find(ready) != std::string::npos || !p->running(); },
+                                   std::chrono::seconds(60));
   EXPECT_TRUE(ok && p->running()) << p->output();
   return p;
 }
@@ -47,7 +49,9 @@ std::unique_ptr<Process> start_bridge(const std::string& dir, int domain, std::v
 // The emulated firmware on a pseudo-terminal linked at `link`, once it says it is ready.
 std::unique_ptr<Process> start_firmware(const std::string& link, const std::string& log) {
   auto fw = std::make_unique<Process>(std::vector<std::string>{EYEPLANT_BIN, "robot-firmware", "--link", link}, log);
-  EXPECT_TRUE(test::eventually([&] { return fw->output().find("ready") != std::string::npos; }, std::chrono::seconds(20))) << fw->output();
+  EXPECT_TRUE(
+      test::eventually([&] { return fw->output().find("ready") != std::string::npos; }, std::chrono::seconds(20)))
+      << fw->output();
   return fw;
 }
 
@@ -78,7 +82,7 @@ int column(const std::vector<std::string>& header, const std::string& name) {
 Vec6 hold_of(const wire::RobotStatusInfo& st) { return st.hold; }
 
 wire::RobotStatusInfo wait_status(bridge::RobotStream& r, const std::function<bool(const wire::RobotStatusInfo&)>& pred,
-                                 std::chrono::milliseconds timeout) {
+                                  std::chrono::milliseconds timeout) {
   wire::RobotStatusInfo last;
   test::eventually(
       [&] {
@@ -109,7 +113,8 @@ Replay replay_recording(const std::string& path) {
   if (replay.samples.size() != rows.size() + 1) return out;
   out.rows = rows.size();
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    const Vec3 r(rows[k][static_cast<std::size_t>(rx)], rows[k][static_cast<std::size_t>(rx) + 1], rows[k][static_cast<std::size_t>(rx) + 2]);
+    const Vec3 r(rows[k][static_cast<std::size_t>(rx)], rows[k][static_cast<std::size_t>(rx) + 1],
+                 rows[k][static_cast<std::size_t>(rx) + 2]);
     out.worst = std::max(out.worst, (r - replay.samples[k + 1].r).norm());
     out.moved = std::max(out.moved, r.norm());
   }
@@ -122,13 +127,16 @@ struct StopSeen {
   bool left_hold_after = false;
 };
 // tolerance: 1e-6 rad over the serial line (binary32).
-StopSeen stop_seen(const std::vector<bridge::MeasuredState>& states, const Vec6& hold, std::int64_t stop_ns, double tolerance = 1e-12) {
+StopSeen stop_seen(const std::vector<bridge::MeasuredState>& states, const Vec6& hold, std::int64_t stop_ns,
+                   double tolerance = 1e-12) {
   StopSeen out;
   for (const auto& x : states) {
     if (x.stamp_ns < stop_ns) continue;
     const bool at_hold = (x.motor - hold).cwiseAbs().maxCoeff() < tolerance;
-    if (at_hold && out.at_hold_ns == 0) out.at_hold_ns = x.stamp_ns;
-    else if (out.at_hold_ns && !at_hold) out.left_hold_after = true;
+    if (at_hold && out.at_hold_ns == 0)
+      out.at_hold_ns = x.stamp_ns;
+    else if (out.at_hold_ns && !at_hold)
+      out.left_hold_after = true;
   }
   return out;
 }
@@ -138,10 +146,11 @@ TEST(Robot, ExecutedPlanMatchesThePlanAndAPhysicsReplayOfWhatTheRobotReceived) {
   const std::string dir = test::test_dir("robot_execute");
   const int domain = 121;
   setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 1);
-  auto server = start({EYEPLANT_SERVER_BIN, "--id", "s1", "--workers", "1", "--surrogate", EYEPLANT_TEST_SURROGATE}, domain,
-                      dir + "/server.log", "ready in domain");
+  auto server = start({EYEPLANT_SERVER_BIN, "--id", "s1", "--workers", "1", "--surrogate", EYEPLANT_TEST_SURROGATE},
+                      domain, dir + "/server.log", "ready in domain");
   auto br = start_bridge(dir, domain, {"--record", dir + "/record.csv"});
-  std::vector<std::string> argv = {EYEPLANT_BIN, "execute", "--goal-deg", "12,-8", "--json", "--out", dir + "/measured.csv"};
+  std::vector<std::string> argv = {EYEPLANT_BIN, "execute", "--goal-deg",         "12,-8",
+                                   "--json",     "--out",   dir + "/measured.csv"};
   for (const auto& a : dds(domain)) argv.push_back(a);
   const auto [rc, out] = test::run(argv, dir + "/execute.log");
   ASSERT_EQ(rc, 0) << out;
@@ -182,7 +191,8 @@ TEST(Robot, StoppedCommandStreamBringsTheHoldWithinTheTimeout) {
   for (int k = 100; k < 105; ++k) cmds[k](IO) = std::nan("");  // broken commands among good ones: ignored and counted
   r.stream(cmds);
   const auto stopped = std::chrono::steady_clock::now();
-  const wire::RobotStatusInfo held = wait_status(r, [](const auto& x) { return x.mode == RobotMode::Hold; }, std::chrono::seconds(2));
+  const wire::RobotStatusInfo held = wait_status(
+      r, [](const auto& x) { return x.mode == RobotMode::Hold; }, std::chrono::seconds(2));
   const double after_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - stopped).count();
   ASSERT_EQ(held.mode, RobotMode::Hold);
   EXPECT_LT(after_ms, 50.0 + 100.0) << "the hold came " << after_ms << " ms after the last command";
@@ -219,19 +229,25 @@ TEST(Robot, EmergencyStopActsWithinAPeriodAndLatchesUntilReset) {
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
   const auto states = r.take_states();
   bool commanded_before = false;
-  for (const auto& x : states) commanded_before = commanded_before || (x.stamp_ns < estop_ns && (x.motor - hold).norm() >= 1e-12);
+  for (const auto& x : states)
+    commanded_before = commanded_before || (x.stamp_ns < estop_ns && (x.motor - hold).norm() >= 1e-12);
   const auto [at_hold_ns, left_hold_after] = stop_seen(states, hold, estop_ns);
   EXPECT_TRUE(commanded_before);
   ASSERT_GT(at_hold_ns, 0);
-  // the stop's own delivery over reliable DDS, then one period (0.6-1.0 ms measured; the bound leaves room for a busy machine)
+  // the stop's own delivery over reliable DDS, then one period (0.6-1.0 ms measured; the bound leaves room for a busy
+  // machine)
   const double stop_ms = static_cast<double>(at_hold_ns - estop_ns) * 1e-6;
   std::printf("emergency stop to the motors at the hold: %.2f ms\n", stop_ms);
   EXPECT_LT(stop_ms, 20.0) << "ms from the stop to the hold";
   EXPECT_FALSE(left_hold_after);  // the commands that kept coming were ignored
-  EXPECT_EQ(wait_status(r, [](const auto& x) { return x.mode == RobotMode::Estop; }, std::chrono::seconds(2)).mode,
+  EXPECT_EQ(wait_status(
+                r, [](const auto& x) { return x.mode == RobotMode::Estop; }, std::chrono::seconds(2))
+                .mode,
             RobotMode::Estop);
   r.control(wire::RobotControl::Reset);
-  EXPECT_EQ(wait_status(r, [](const auto& x) { return x.mode == RobotMode::Hold; }, std::chrono::seconds(2)).mode,
+  EXPECT_EQ(wait_status(
+                r, [](const auto& x) { return x.mode == RobotMode::Hold; }, std::chrono::seconds(2))
+                .mode,
             RobotMode::Hold);
   r.take_states();
   r.stream(std::vector<Vec6>(100, u));
@@ -263,14 +279,14 @@ TEST(Robot, SerialFramingSurvivesGarbageBadCrcAndTruncatedFramesAndCountsThem) {
   for (std::size_t i = 0; i < garbage.size(); ++i) garbage[i] = static_cast<std::uint8_t>((i * 37) % 251);
   line.write_all(garbage);
   for (int k = 0; k < 5; ++k) ++f.sequence, send(1000, true);  // bad CRC
-  for (int k = 0; k < 3; ++k) ++f.sequence, send(30, false);    // truncated, each followed by the next frame
+  for (int k = 0; k < 3; ++k) ++f.sequence, send(30, false);   // truncated, each followed by the next frame
   for (int k = 0; k < 60; ++k) {
     ++f.sequence;
     send(1000, false);
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
-  const wire::RobotStatusInfo st =
-      wait_status(r, [](const auto& x) { return x.states_published >= 60 && x.frames_rejected >= 8; }, std::chrono::seconds(3));
+  const wire::RobotStatusInfo st = wait_status(
+      r, [](const auto& x) { return x.states_published >= 60 && x.frames_rejected >= 8; }, std::chrono::seconds(3));
   EXPECT_GE(st.frames_rejected, 8u);
   EXPECT_GE(st.states_published, 60u);
   EXPECT_TRUE(br->running());
@@ -280,12 +296,13 @@ TEST(Robot, SerialFramingSurvivesGarbageBadCrcAndTruncatedFramesAndCountsThem) {
   std::size_t commands = 0;
   std::array<std::uint8_t, 4096> buf;
   for (std::size_t n; (n = line.read_some(buf)) > 0;)
-    p.feed(std::span<const std::uint8_t>(buf.data(), n),
-           [&](const bridge::CommandFrame& c) {
-             ++commands;
-             EXPECT_LT((c.u - hold).norm(), 1e-5);
-           },
-           [](const bridge::StateFrame&) {});
+    p.feed(
+        std::span<const std::uint8_t>(buf.data(), n),
+        [&](const bridge::CommandFrame& c) {
+          ++commands;
+          EXPECT_LT((c.u - hold).norm(), 1e-5);
+        },
+        [](const bridge::StateFrame&) {});
   EXPECT_GT(commands, 20u);
   EXPECT_EQ(p.counters().rejected(), 0u);
   br->signal(SIGTERM);
@@ -301,7 +318,9 @@ TEST(Robot, EmulatedFirmwareOverAPseudoTerminalFollowsTheStreamAndIsFoundAgainAf
   bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
   const Vec6 hold = hold_of(r.wait_for_bridge(std::chrono::seconds(20)));
   std::vector<Vec6> u(400, hold);
-  for (std::size_t t = 0; t < u.size(); ++t) u[t](LR) += 0.3 * std::sin(0.02 * static_cast<double>(t)), u[t](MR) -= 0.3 * std::sin(0.02 * static_cast<double>(t));
+  for (std::size_t t = 0; t < u.size(); ++t)
+    u[t](LR) += 0.3 * std::sin(0.02 * static_cast<double>(t)),
+        u[t](MR) -= 0.3 * std::sin(0.02 * static_cast<double>(t));
   r.take_states();
   const auto sent = r.stream(u);
   std::this_thread::sleep_for(std::chrono::milliseconds(30));
@@ -325,11 +344,14 @@ TEST(Robot, EmulatedFirmwareOverAPseudoTerminalFollowsTheStreamAndIsFoundAgainAf
   // the firmware goes away: a fault, with the reason; it comes back on the same link: found again
   fw->signal(SIGTERM);
   ASSERT_EQ(fw->wait(std::chrono::seconds(10)), 0) << fw->output();
-  const auto down = wait_status(r, [](const auto& x) { return x.mode == RobotMode::Fault; }, std::chrono::seconds(3));
+  const auto down = wait_status(
+      r, [](const auto& x) { return x.mode == RobotMode::Fault; }, std::chrono::seconds(3));
   ASSERT_EQ(down.mode, RobotMode::Fault);
   EXPECT_FALSE(down.fault.empty());
-  fw = std::make_unique<Process>(std::vector<std::string>{EYEPLANT_BIN, "robot-firmware", "--link", link}, dir + "/firmware2.log");
-  const auto up = wait_status(r, [](const auto& x) { return x.mode == RobotMode::Hold; }, std::chrono::seconds(5));
+  fw = std::make_unique<Process>(std::vector<std::string>{EYEPLANT_BIN, "robot-firmware", "--link", link},
+                                 dir + "/firmware2.log");
+  const auto up = wait_status(
+      r, [](const auto& x) { return x.mode == RobotMode::Hold; }, std::chrono::seconds(5));
   ASSERT_EQ(up.mode, RobotMode::Hold) << up.fault;
   r.take_states();
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -365,11 +387,12 @@ TEST(Robot, SerialFirmwarePlaysTrajectoriesFromItsBufferAndStopsOnAnEmergencySto
   std::size_t twice = 0;
   for (const auto& x : r.take_states()) {
     if (x.command_sequence < sent.front().sequence || x.command_sequence > sent.back().sequence) continue;
-    EXPECT_LT((x.motor - u[x.command_sequence - sent.front().sequence]).cwiseAbs().maxCoeff(), 1e-6);  // binary32 on the line
+    EXPECT_LT((x.motor - u[x.command_sequence - sent.front().sequence]).cwiseAbs().maxCoeff(),
+              1e-6);  // binary32 on the line
     if (!applied.insert(x.command_sequence).second && x.command_sequence != sent.back().sequence) ++twice;
   }
   EXPECT_GT(applied.size(), 1000u);  // states lost on the way back excepted (best effort: a loaded machine loses some)
-  EXPECT_EQ(twice, 0u);             // each point in a period of its own (the last is held after the end)
+  EXPECT_EQ(twice, 0u);              // each point in a period of its own (the last is held after the end)
 
   Vec6 away = hold;
   away(LR) += 0.3, away(MR) -= 0.3;
@@ -422,12 +445,14 @@ TEST(Robot, AnalysesOfANoisyRobotAgreeWithThePhysicsThroughTheVelocityFilter) {
   const std::string dir = test::test_dir("robot_noise");
   const int domain = 126;
   setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 1);
-  auto server = start({EYEPLANT_SERVER_BIN, "--id", "s1", "--workers", "1", "--surrogate", EYEPLANT_TEST_SURROGATE}, domain,
-                      dir + "/server.log", "ready in domain");
-  for (const auto& [name, noise] : {std::pair<std::string, std::vector<std::string>>{"noise_r", {"--noise-r", "0.0005"}},
-                                    {"noise_w", {"--noise-w", "0.05"}}}) {
+  auto server = start({EYEPLANT_SERVER_BIN, "--id", "s1", "--workers", "1", "--surrogate", EYEPLANT_TEST_SURROGATE},
+                      domain, dir + "/server.log", "ready in domain");
+  for (const auto& [name, noise] :
+       {std::pair<std::string, std::vector<std::string>>{"noise_r", {"--noise-r", "0.0005"}},
+        {"noise_w", {"--noise-w", "0.05"}}}) {
     auto br = start_bridge(dir, domain, noise);
-    std::vector<std::string> argv = {EYEPLANT_BIN, "execute", "--experiment", "targets-24", "--planner", "linear", "--out-dir", dir + "/" + name};
+    std::vector<std::string> argv = {EYEPLANT_BIN, "execute", "--experiment", "targets-24",
+                                     "--planner",  "linear",  "--out-dir",    dir + "/" + name};
     for (const auto& a : dds(domain)) argv.push_back(a);
     const auto [rc, out] = test::run(argv, dir + "/" + name + ".log");
     ASSERT_EQ(rc, 0) << out;
@@ -437,10 +462,12 @@ TEST(Robot, AnalysesOfANoisyRobotAgreeWithThePhysicsThroughTheVelocityFilter) {
     const nlohmann::json physics = replayed_summary(dir + "/" + name);
     EXPECT_EQ(robot["provenance"]["velocity_filter"]["window_samples"], 21) << name;
     const double hv = robot["hv_velocity_correlation"]["mean"], hv0 = physics["hv_velocity_correlation"]["mean"];
-    const double m = robot["main_sequence"]["vpk_times_d_deg"]["m"], m0 = physics["main_sequence"]["vpk_times_d_deg"]["m"];
+    const double m = robot["main_sequence"]["vpk_times_d_deg"]["m"],
+                 m0 = physics["main_sequence"]["vpk_times_d_deg"]["m"];
     const double width = robot["listing_plane"]["width_deg"], width0 = physics["listing_plane"]["width_deg"];
-    std::printf("%s: H-V correlation %.3f (physics %.3f), Vpk D slope %.4f (%.4f), Listing's plane width %.3f deg (%.3f)\n", name.c_str(),
-                hv, hv0, m, m0, width, width0);
+    std::printf(
+        "%s: H-V correlation %.3f (physics %.3f), Vpk D slope %.4f (%.4f), Listing's plane width %.3f deg (%.3f)\n",
+        name.c_str(), hv, hv0, m, m0, width, width0);
     EXPECT_NEAR(hv, hv0, 0.05) << name;
     EXPECT_NEAR(m, m0, 0.05 * m0) << name;
     EXPECT_NEAR(width, width0, 0.1) << name;
@@ -465,7 +492,8 @@ TEST(Robot, TrajectoryPlaysOnTheBridgeClockAndAnEmergencyStopAbortsItWithinAPeri
   r.send_trajectory(std::vector<Vec6>{hold, far});
   const auto refused = r.wait_for_trajectory(std::chrono::seconds(5));
   EXPECT_EQ(refused.trajectory_state, wire::TrajectoryState::Refused);
-  EXPECT_NE(refused.trajectory_message.find("point 1 steps faster than the slew limit"), std::string::npos) << refused.trajectory_message;
+  EXPECT_NE(refused.trajectory_message.find("point 1 steps faster than the slew limit"), std::string::npos)
+      << refused.trajectory_message;
 
   r.take_states();
   r.send_trajectory(std::vector<Vec6>(2000, u));
@@ -476,14 +504,16 @@ TEST(Robot, TrajectoryPlaysOnTheBridgeClockAndAnEmergencyStopAbortsItWithinAPeri
   const auto aborted = r.wait_for_trajectory(std::chrono::seconds(5));
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
   EXPECT_EQ(aborted.trajectory_state, wire::TrajectoryState::Aborted);
-  EXPECT_NE(aborted.trajectory_message.find("emergency stop at point"), std::string::npos) << aborted.trajectory_message;
+  EXPECT_NE(aborted.trajectory_message.find("emergency stop at point"), std::string::npos)
+      << aborted.trajectory_message;
   EXPECT_GT(aborted.trajectory_point, 100u);
   EXPECT_LT(aborted.trajectory_point, 2000u);
   EXPECT_GE(aborted.stream_commands_ignored, 1u);  // of 5: two in one period, the stream's keep-last-1 keeps the newest
   EXPECT_LE(aborted.stream_commands_ignored, 5u);
   const auto states = r.take_states();
   bool followed_before = false;
-  for (const auto& x : states) followed_before = followed_before || (x.stamp_ns < estop_ns && std::abs(x.motor(MR) - u(MR)) < 1e-12);
+  for (const auto& x : states)
+    followed_before = followed_before || (x.stamp_ns < estop_ns && std::abs(x.motor(MR) - u(MR)) < 1e-12);
   const auto [at_hold_ns, left_hold_after] = stop_seen(states, hold, estop_ns);
   EXPECT_TRUE(followed_before);  // the trajectory drove the motors, through the stream commands sent meanwhile
   ASSERT_GT(at_hold_ns, 0);
@@ -509,13 +539,15 @@ struct BusyRun {
 BusyRun execute_beside_a_batch(const std::string& dir, int domain, const std::vector<std::string>& bridge_args) {
   setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 1);
   BusyRun run;
-  run.server = start({EYEPLANT_SERVER_BIN, "--id", "s1", "--workers", "2", "--surrogate", EYEPLANT_TEST_SURROGATE}, domain,
-                     dir + "/server.log", "ready in domain");
+  run.server = start({EYEPLANT_SERVER_BIN, "--id", "s1", "--workers", "2", "--surrogate", EYEPLANT_TEST_SURROGATE},
+                     domain, dir + "/server.log", "ready in domain");
   run.bridge = start_bridge(dir, domain, bridge_args);
-  std::vector<std::string> batch = {EYEPLANT_BIN, "batch", "--experiment", "zero-initial", "--planner", "narx", "--out", dir + "/batch"};
+  std::vector<std::string> batch = {EYEPLANT_BIN, "batch", "--experiment", "zero-initial",
+                                    "--planner",  "narx",  "--out",        dir + "/batch"};
   for (const auto& a : dds(domain)) batch.push_back(a);
   Process busy(batch, dir + "/batch.log");
-  EXPECT_TRUE(test::eventually([&] { return busy.output().find("server(s) found") != std::string::npos; }, std::chrono::seconds(30)))
+  EXPECT_TRUE(test::eventually([&] { return busy.output().find("server(s) found") != std::string::npos; },
+                               std::chrono::seconds(30)))
       << busy.output();  // the batch is planning when the first trajectory goes out
   bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
   for (const char* goal : {"15,10", "-12,5", "8,-14"}) {
@@ -533,11 +565,14 @@ BusyRun execute_beside_a_batch(const std::string& dir, int domain, const std::ve
   run.overlapped = busy.running();  // 199 plans on 2 workers take about as long as the three executions
   run.status = r.wait_for_bridge(std::chrono::seconds(5));
   const auto& st = run.status;
-  std::printf("bridge beside a batch (%s at the end): %llu periods, %llu overruns, %llu trajectory points (%llu late, %llu underruns), "
-              "%llu stream commands missed\n",
-              run.overlapped ? "still planning" : "done", static_cast<unsigned long long>(st.ticks), static_cast<unsigned long long>(st.overruns),
-              static_cast<unsigned long long>(run.points), static_cast<unsigned long long>(st.trajectory_points_late),
-              static_cast<unsigned long long>(st.trajectory_underruns), static_cast<unsigned long long>(st.commands_missed));
+  std::printf(
+      "bridge beside a batch (%s at the end): %llu periods, %llu overruns, %llu trajectory points (%llu late, %llu "
+      "underruns), "
+      "%llu stream commands missed\n",
+      run.overlapped ? "still planning" : "done", static_cast<unsigned long long>(st.ticks),
+      static_cast<unsigned long long>(st.overruns), static_cast<unsigned long long>(run.points),
+      static_cast<unsigned long long>(st.trajectory_points_late),
+      static_cast<unsigned long long>(st.trajectory_underruns), static_cast<unsigned long long>(st.commands_missed));
   return run;
 }
 }  // namespace

@@ -14,20 +14,24 @@ namespace {
 struct Pki {
   std::string dir;
   explicit Pki(const std::string& d) : dir(d + "/pki") {
-    const std::string cmd = std::string(EYEPLANT_SOURCE_DIR) + "/deploy/security/make-pki.sh " + dir + " --test-identities > " + d + "/pki.log 2>&1";
+    const std::string cmd = std::string(EYEPLANT_SOURCE_DIR) + "/deploy/security/make-pki.sh " + dir +
+                            " --test-identities > " + d + "/pki.log 2>&1";
     if (std::system(cmd.c_str()) != 0) throw std::runtime_error("make-pki.sh failed; see " + d + "/pki.log");
   }
   std::string config(const std::string& role) const { return dir + "/" + role + ".xml"; }
 };
 
-std::pair<int, std::string> client(const std::string& dir, int domain, const std::string& config, std::vector<std::string> args,
-                                   const std::string& log) {
+std::pair<int, std::string> client(const std::string& dir, int domain, const std::string& config,
+                                   std::vector<std::string> args, const std::string& log) {
   args.insert(args.begin(), EYEPLANT_BIN);
-  for (const std::string& a : {std::string("--domain"), std::to_string(domain), std::string("--dds-config"), config}) args.push_back(a);
+  for (const std::string& a : {std::string("--domain"), std::to_string(domain), std::string("--dds-config"), config})
+    args.push_back(a);
   return eyeplant::test::run(args, dir + "/" + log + ".log", std::chrono::seconds(60));
 }
 
-std::vector<std::string> plan_args() { return {"plan", "--remote", "--planner", "linear", "--goal-deg", "10,5", "--discovery-timeout-s", "4"}; }
+std::vector<std::string> plan_args() {
+  return {"plan", "--remote", "--planner", "linear", "--goal-deg", "10,5", "--discovery-timeout-s", "4"};
+}
 }  // namespace
 
 TEST(Security, OnlyAuthorizedParticipantsPlanAndTheServerCarriesOn) {
@@ -35,11 +39,12 @@ TEST(Security, OnlyAuthorizedParticipantsPlanAndTheServerCarriesOn) {
   const int domain = 131;
   setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 1);
   const Pki pki(dir);
-  Process server({EYEPLANT_SERVER_BIN, "--id", "secure1", "--workers", "1", "--surrogate", EYEPLANT_TEST_SURROGATE, "--domain",
-                  std::to_string(domain), "--dds-config", pki.config("server")},
+  Process server({EYEPLANT_SERVER_BIN, "--id", "secure1", "--workers", "1", "--surrogate", EYEPLANT_TEST_SURROGATE,
+                  "--domain", std::to_string(domain), "--dds-config", pki.config("server")},
                  dir + "/server.log");
-  ASSERT_TRUE(eyeplant::test::eventually([&] { return server.output().find("ready in domain") != std::string::npos || !server.running(); },
-                                         std::chrono::seconds(60)))
+  ASSERT_TRUE(eyeplant::test::eventually(
+      [&] { return server.output().find("ready in domain") != std::string::npos || !server.running(); },
+      std::chrono::seconds(60)))
       << server.output();
 
   auto [ok, out] = client(dir, domain, pki.config("batch"), plan_args(), "batch1");
@@ -63,7 +68,8 @@ TEST(Security, OnlyAuthorizedParticipantsPlanAndTheServerCarriesOn) {
   EXPECT_NE(monitor, 0);
   EXPECT_NE(monitor_out.find("Not Allowed By Security"), std::string::npos) << monitor_out;
   EXPECT_NE(monitor_out.find("rq/eyeplant/planRequest"), std::string::npos) << monitor_out;
-  auto [robot, robot_out] = client(dir, domain, pki.config("batch"), {"execute", "--goal-deg", "5,5", "--discovery-timeout-s", "4"}, "batch_robot");
+  auto [robot, robot_out] = client(dir, domain, pki.config("batch"),
+                                   {"execute", "--goal-deg", "5,5", "--discovery-timeout-s", "4"}, "batch_robot");
   EXPECT_NE(robot, 0);
   EXPECT_NE(robot_out.find("rt/eyeplant/robot/"), std::string::npos) << robot_out;
   EXPECT_NE(robot_out.find("Not Allowed By Security"), std::string::npos) << robot_out;

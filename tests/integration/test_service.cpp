@@ -46,7 +46,8 @@ std::map<int, std::string> rows(const std::string& out) {
 
 std::size_t row_count(const std::string& out) {
   std::ifstream in(out + "/saccades.csv");
-  return static_cast<std::size_t>(std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
+  return static_cast<std::size_t>(
+      std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
 }
 }  // namespace
 
@@ -54,16 +55,18 @@ TEST(Service, PlanAndStepRoundTrips) {
   const Env env("roundtrip", 111);
   auto srv = env.server("s1");
   // a remote plan equals the local plan with the same surrogate (plans are deterministic)
-  const std::vector<std::string> plan = {"plan", "--planner", "narx", "--goal-deg", "12,-4", "--durations", "51,90", "--json"};
+  const std::vector<std::string> plan = {"plan",  "--planner",   "narx",  "--goal-deg",
+                                         "12,-4", "--durations", "51,90", "--json"};
   auto args = env.client(plan);
   args.push_back("--remote");
   const auto [rc, out] = test::run(args, env.dir + "/remote.log");
   ASSERT_EQ(rc, 0) << out;
-  std::vector<std::string> local = {EYEPLANT_BIN, "plan", "--planner", "narx", "--goal-deg", "12,-4", "--durations", "51,90", "--json",
-                                    "--surrogate", EYEPLANT_TEST_SURROGATE};
+  std::vector<std::string> local = {EYEPLANT_BIN,  "plan",  "--planner", "narx",        "--goal-deg",           "12,-4",
+                                    "--durations", "51,90", "--json",    "--surrogate", EYEPLANT_TEST_SURROGATE};
   const auto [rc2, out2] = test::run(local, env.dir + "/local.log");
   ASSERT_EQ(rc2, 0) << out2;
-  const auto jr = nlohmann::json::parse(out.substr(out.find('{'))), jl = nlohmann::json::parse(out2.substr(out2.find('{')));
+  const auto jr = nlohmann::json::parse(out.substr(out.find('{'))),
+             jl = nlohmann::json::parse(out2.substr(out2.find('{')));
   EXPECT_EQ(jr["status"], "ok");
   EXPECT_EQ(jr["duration_ms"], jl["duration_ms"]);
   EXPECT_DOUBLE_EQ(jr["final_error_deg"].get<double>(), jl["final_error_deg"].get<double>());
@@ -76,9 +79,11 @@ TEST(Service, PlanAndStepRoundTrips) {
     f << "t_ms,u_IR,u_MR,u_SR,u_LR,u_IO,u_SO\n";
     for (int t = 0; t < 120; ++t) f << t << ",2," << (t < 30 ? 1.2 : 1.8) << ",2," << (t < 30 ? 2.8 : 2.2) << ",2,2\n";
   }
-  const auto [rs, os] = test::run(env.client({"step", "--commands", cmds, "--out", env.dir + "/stepped.csv"}), env.dir + "/step.log");
+  const auto [rs, os] =
+      test::run(env.client({"step", "--commands", cmds, "--out", env.dir + "/stepped.csv"}), env.dir + "/step.log");
   ASSERT_EQ(rs, 0) << os;
-  const auto [rl, ol] = test::run({EYEPLANT_BIN, "simulate", "--commands", cmds, "--out", env.dir + "/simulated.csv"}, env.dir + "/sim.log");
+  const auto [rl, ol] = test::run({EYEPLANT_BIN, "simulate", "--commands", cmds, "--out", env.dir + "/simulated.csv"},
+                                  env.dir + "/sim.log");
   ASSERT_EQ(rl, 0) << ol;
   const CsvTable a = read_csv(env.dir + "/stepped.csv"), b = read_csv(env.dir + "/simulated.csv");
   ASSERT_EQ(a.rows.size(), 121u);
@@ -93,7 +98,8 @@ TEST(Service, PlanAndStepRoundTrips) {
     f << "t_ms,u_IR,u_MR,u_SR,u_LR,u_IO,u_SO\n";
     for (int k = 0; k < 40; ++k) f << 3 * k << ",2,1.6,2,2.4,2,2\n";
   }
-  const auto [rn, on] = test::run(env.client({"step", "--surrogate", "--commands", cmds3, "--out", env.dir + "/narx.csv"}), env.dir + "/stepn.log");
+  const auto [rn, on] = test::run(
+      env.client({"step", "--surrogate", "--commands", cmds3, "--out", env.dir + "/narx.csv"}), env.dir + "/stepn.log");
   ASSERT_EQ(rn, 0) << on;
   std::ifstream narx(env.dir + "/narx.csv");
   std::string header, second, line;
@@ -112,10 +118,10 @@ TEST(Service, FourBatchClientsAtOnceGetEveryAnswerOnce) {
   const std::string goals = goals_file(env.dir, 200, 3);
   std::vector<std::unique_ptr<Process>> clients;
   for (int c = 0; c < 4; ++c)
-    clients.push_back(std::make_unique<Process>(
-        env.client({"batch", "--goals", goals, "--out", env.dir + "/out" + s(c), "--planner", "linear", "--durations", "70,130",
-                    "--in-flight", "16"}),
-        env.dir + "/client" + s(c) + ".log"));
+    clients.push_back(
+        std::make_unique<Process>(env.client({"batch", "--goals", goals, "--out", env.dir + "/out" + s(c), "--planner",
+                                              "linear", "--durations", "70,130", "--in-flight", "16"}),
+                                  env.dir + "/client" + s(c) + ".log"));
   for (int c = 0; c < 4; ++c) {
     ASSERT_EQ(clients[c]->wait(std::chrono::seconds(240)), 0) << clients[c]->output();
     const auto r = rows(env.dir + "/out" + s(c));
@@ -130,7 +136,8 @@ TEST(Service, KilledServerLosesNoPlanAndARestartedOneIsUsedAgain) {
   auto s1 = env.server("s1");
   auto s2 = env.server("s2");
   const std::string goals = goals_file(env.dir, 400, 5), out = env.dir + "/out";
-  Process batch(env.client({"batch", "--goals", goals, "--out", out, "--planner", "narx", "--durations", "51,90,129", "--in-flight", "16"}),
+  Process batch(env.client({"batch", "--goals", goals, "--out", out, "--planner", "narx", "--durations", "51,90,129",
+                            "--in-flight", "16"}),
                 env.dir + "/batch.log");
   ASSERT_TRUE(test::eventually([&] { return row_count(out) > 40; }, std::chrono::seconds(120))) << batch.output();
   s1->signal(SIGKILL);  // no goodbye: the client must notice through the lease
@@ -167,12 +174,24 @@ TEST(Service, BadRequestsGetReasonsAndTheServerCarriesOn) {
     PlanRequest r;
     r.goal = Vec3(0.0, 0.05, 0.1);
     switch (i % 6) {
-      case 0: r.goal.y() = NAN; break;
-      case 1: r.goal.z() = INFINITY; break;
-      case 2: r.goal.z() = 0.9; break;          // outside the goal range
-      case 3: r.durations_ms = {5, 100000}; break;
-      case 4: r.hold_ms = -3; break;
-      case 5: r.weights.beta = -1.0; break;
+      case 0:
+        r.goal.y() = NAN;
+        break;
+      case 1:
+        r.goal.z() = INFINITY;
+        break;
+      case 2:
+        r.goal.z() = 0.9;
+        break;  // outside the goal range
+      case 3:
+        r.durations_ms = {5, 100000};
+        break;
+      case 4:
+        r.hold_ms = -3;
+        break;
+      case 5:
+        r.weights.beta = -1.0;
+        break;
     }
     bad.push_back(r);
   }
@@ -218,7 +237,8 @@ TEST(Service, StopsCleanlyWithWorkInFlight) {
   auto s1 = env.server("s1", 1);
   auto s2 = env.server("s2", 1);
   const std::string goals = goals_file(env.dir, 120, 9), out = env.dir + "/out";
-  Process batch(env.client({"batch", "--goals", goals, "--out", out, "--planner", "narx", "--durations", "51,90", "--in-flight", "32"}),
+  Process batch(env.client({"batch", "--goals", goals, "--out", out, "--planner", "narx", "--durations", "51,90",
+                            "--in-flight", "32"}),
                 env.dir + "/batch.log");
   ASSERT_TRUE(test::eventually([&] { return row_count(out) > 10; }, std::chrono::seconds(120))) << batch.output();
   s1->signal(SIGTERM);
@@ -237,7 +257,8 @@ TEST(Service, IdleSessionsExpireAndSessionsAreNotShared) {
   const wire::StepAnswer open = a.step("s1", 0, false, Vec3::Zero(), {Vec6::Constant(2.0)});
   ASSERT_EQ(open.status, wire::ReplyStatus::Ok) << open.message;
   // another client cannot use it
-  EXPECT_EQ(b.step("s1", open.session, false, Vec3::Zero(), {Vec6::Constant(2.0)}).status, wire::ReplyStatus::UnknownSession);
+  EXPECT_EQ(b.step("s1", open.session, false, Vec3::Zero(), {Vec6::Constant(2.0)}).status,
+            wire::ReplyStatus::UnknownSession);
   EXPECT_EQ(a.step("s1", open.session, false, Vec3::Zero(), {Vec6::Constant(2.0)}).status, wire::ReplyStatus::Ok);
   std::this_thread::sleep_for(std::chrono::milliseconds(2600));  // idle beyond 1 s, and the server's 1 s sweep
   const wire::StepAnswer late = a.step("s1", open.session, false, Vec3::Zero(), {Vec6::Constant(2.0)});
@@ -249,7 +270,8 @@ TEST(Service, InterruptedBatchResumesWithoutRedoing) {
   const Env env("resume", 117);
   auto srv = env.server("s1");
   const std::string goals = goals_file(env.dir, 300, 11), out = env.dir + "/out";
-  const auto args = env.client({"batch", "--goals", goals, "--out", out, "--planner", "narx", "--durations", "51,90", "--in-flight", "4"});
+  const auto args = env.client(
+      {"batch", "--goals", goals, "--out", out, "--planner", "narx", "--durations", "51,90", "--in-flight", "4"});
   {
     Process first(args, env.dir + "/first.log");
     ASSERT_TRUE(test::eventually([&] { return row_count(out) > 30; }, std::chrono::seconds(120))) << first.output();
@@ -312,7 +334,8 @@ TEST(Service, ForgetsClientsThatHaveGone) {
     EXPECT_TRUE(test::eventually([&] { return clients() == 2; }, std::chrono::seconds(10)));
   }
   EXPECT_TRUE(test::eventually([&] { return clients() == 0; }, std::chrono::seconds(20)));
-  const auto [rc, out] = test::run(env.client({"plan", "--remote", "--goal-deg", "10,5", "--planner", "linear"}), env.dir + "/plan.log");
+  const auto [rc, out] =
+      test::run(env.client({"plan", "--remote", "--goal-deg", "10,5", "--planner", "linear"}), env.dir + "/plan.log");
   EXPECT_EQ(rc, 0) << out;
   EXPECT_TRUE(test::eventually([&] { return clients() == 0; }, std::chrono::seconds(20)));
 }
@@ -322,19 +345,27 @@ TEST(Service, ForgetsClientsThatHaveGone) {
 TEST(Service, RemotePlanWithEveryWeightSetEqualsTheLocalPlan) {
   const Env env("weights", 119);
   auto srv = env.server("s1");
-  const std::vector<std::string> settings = {"--weights", "duration=1.5,accuracy=2,energy=0.4,equilibrium=0.5,last_input=2", "--beta", "0.01",
-                                             "--window", "4", "--durations", "51,90", "--goal-deg", "14,-6", "--json"};
+  const std::vector<std::string> settings = {
+      "--weights",   "duration=1.5,accuracy=2,energy=0.4,equilibrium=0.5,last_input=2",
+      "--beta",      "0.01",
+      "--window",    "4",
+      "--durations", "51,90",
+      "--goal-deg",  "14,-6",
+      "--json"};
   // every planner, and a 2D goal (its torsion searched on the server as here)
-  for (const auto& [planner, goal] : std::vector<std::pair<std::string, std::string>>{{"linear", "3d"}, {"narx", "3d"}, {"physics", "3d"}, {"linear", "2d"}}) {
+  for (const auto& [planner, goal] : std::vector<std::pair<std::string, std::string>>{
+           {"linear", "3d"}, {"narx", "3d"}, {"physics", "3d"}, {"linear", "2d"}}) {
     std::vector<std::string> remote = {"plan", "--planner", planner, "--goal", goal, "--remote"};
     remote.insert(remote.end(), settings.begin(), settings.end());
-    std::vector<std::string> local = {EYEPLANT_BIN, "plan", "--planner", planner, "--goal", goal, "--surrogate", EYEPLANT_TEST_SURROGATE};
+    std::vector<std::string> local = {EYEPLANT_BIN, "plan", "--planner",   planner,
+                                      "--goal",     goal,   "--surrogate", EYEPLANT_TEST_SURROGATE};
     local.insert(local.end(), settings.begin(), settings.end());
     const auto [rc, out] = test::run(env.client(remote), env.dir + "/remote-" + planner + ".log");
     ASSERT_EQ(rc, 0) << out;
     const auto [rc2, out2] = test::run(local, env.dir + "/local-" + planner + ".log");
     ASSERT_EQ(rc2, 0) << out2;
-    const auto jr = nlohmann::json::parse(out.substr(out.find('{'))), jl = nlohmann::json::parse(out2.substr(out2.find('{')));
+    const auto jr = nlohmann::json::parse(out.substr(out.find('{'))),
+               jl = nlohmann::json::parse(out2.substr(out2.find('{')));
     EXPECT_EQ(jr["weights"], jl["weights"]) << planner;
     EXPECT_EQ(jr["weights"]["accuracy"], 2.0);
     EXPECT_EQ(jr["weights"]["window"], 4);
@@ -349,7 +380,8 @@ TEST(Service, RemotePlanWithEveryWeightSetEqualsTheLocalPlan) {
     }
   }
   // an unknown term is refused before anything is sent, naming the terms
-  const auto [rc, out] = test::run(env.client({"plan", "--remote", "--goal-deg", "5,0", "--weights", "jerk=1"}), env.dir + "/bad.log");
+  const auto [rc, out] =
+      test::run(env.client({"plan", "--remote", "--goal-deg", "5,0", "--weights", "jerk=1"}), env.dir + "/bad.log");
   EXPECT_NE(rc, 0);
   EXPECT_NE(out.find("unknown cost term 'jerk' (the terms are duration, accuracy"), std::string::npos) << out;
 }
@@ -370,13 +402,17 @@ TEST(Service, APlantVariantIsTrainedOnceAndServedWhileOthersAreAnswered) {
   std::vector<PlanRequest> many(8);
   for (int i = 0; i < 8; ++i) many[i].goal = rvec_from_az_el_deg(-14.0 + 4.0 * i, 3.0), many[i].durations_ms = {90};
   std::map<std::size_t, Saccade> variant;
-  std::thread planning([&] { c.plan_all(many, "narx", 8, [&](const client::RemotePlan& r) { variant[r.index] = r.saccade; }, {}, plant); });
+  std::thread planning([&] {
+    c.plan_all(
+        many, "narx", 8, [&](const client::RemotePlan& r) { variant[r.index] = r.saccade; }, {}, plant);
+  });
   // while the variant's surrogate trains: a linear plan for it, and a surrogate plan for the servers' own plant
   client::RemoteClient other(env.remote());
   other.wait_for_servers(2);
   const auto t0 = std::chrono::steady_clock::now();
   Saccade lin, own;
-  other.plan_all({many[0]}, "linear", 1, [&](const client::RemotePlan& r) { lin = r.saccade; }, {}, plant);
+  other.plan_all(
+      {many[0]}, "linear", 1, [&](const client::RemotePlan& r) { lin = r.saccade; }, {}, plant);
   other.plan_all({many[1]}, "narx", 1, [&](const client::RemotePlan& r) { own = r.saccade; });
   const double meanwhile = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   planning.join();
@@ -384,35 +420,46 @@ TEST(Service, APlantVariantIsTrainedOnceAndServedWhileOthersAreAnswered) {
   EXPECT_TRUE(own.ok()) << own.message;
   ASSERT_EQ(variant.size(), 8u);
   for (const auto& [i, r] : variant) EXPECT_TRUE(r.ok()) << i << ": " << r.message;
-  std::printf("variant: 8 surrogate plans after its training; a linear plan for it and a plan on the own plant meanwhile in %.2f s\n", meanwhile);
+  std::printf(
+      "variant: 8 surrogate plans after its training; a linear plan for it and a plan on the own plant meanwhile in "
+      "%.2f s\n",
+      meanwhile);
   // trained once: one server trained, any other found the lock held and loaded what was trained
   const std::string log1 = s1->output(), log2 = s2->output();
-  const int trainings = (log1.find("training the quick one") != std::string::npos) + (log2.find("training the quick one") != std::string::npos);
+  const int trainings = (log1.find("training the quick one") != std::string::npos) +
+                        (log2.find("training the quick one") != std::string::npos);
   EXPECT_EQ(trainings, 1) << log1 << "\n----\n" << log2;
   // the status lists the variant, its surrogate loaded, on the servers that serve it
-  EXPECT_TRUE(test::eventually([&] {
-    for (const char* id : {"s1", "s2"})
-      if (const auto info = c.server_info(id))
-        for (const wire::PlantHeld& h : info->plants)
-          if (h.plant_hash == plant_hash(p) && h.surrogate == 1.0) return true;
-    return false;
-  }, std::chrono::seconds(5)));
+  EXPECT_TRUE(test::eventually(
+      [&] {
+        for (const char* id : {"s1", "s2"})
+          if (const auto info = c.server_info(id))
+            for (const wire::PlantHeld& h : info->plants)
+              if (h.plant_hash == plant_hash(p) && h.surrogate == 1.0) return true;
+        return false;
+      },
+      std::chrono::seconds(5)));
   // a configuration the checks refuse: the sentence names the field
   PlantParams bad = p;
   nlohmann::json j = plant_params_to_json(bad);
   j["spindle_radius_m"] = -1.0;
   Saccade refused;
-  EXPECT_THROW(c.plan_all({many[0]}, "linear", 1, [&](const client::RemotePlan& r) { refused = r.saccade; }, {}, j.dump()), std::invalid_argument);
+  EXPECT_THROW(c.plan_all(
+                   {many[0]}, "linear", 1, [&](const client::RemotePlan& r) { refused = r.saccade; }, {}, j.dump()),
+               std::invalid_argument);
   test::RawParticipant raw(env.domain, EYEPLANT_DDS_CONFIG, "s1");
   raw.wait_matched();
   wire::PlanRequestOut out = wire::plan_request_msg({{5u, 1}, "linear", many[0], {}, {}});
   wire::copy_string(out.msg.plant, j.dump());
   raw.write(out.msg);
   std::string message;
-  raw.take_plan_replies(5u, [&](const wire::PlanReplyMsg& m) {
-    EXPECT_EQ(m.status, eyeplant_interfaces_srv_dds__STATUS_INVALID_REQUEST);
-    message = wire::read_string(m.message);
-    return true;
-  }, std::chrono::seconds(10));
+  raw.take_plan_replies(
+      5u,
+      [&](const wire::PlanReplyMsg& m) {
+        EXPECT_EQ(m.status, eyeplant_interfaces_srv_dds__STATUS_INVALID_REQUEST);
+        message = wire::read_string(m.message);
+        return true;
+      },
+      std::chrono::seconds(10));
   EXPECT_NE(message.find("'spindle_radius_m' must be a positive number"), std::string::npos) << message;
 }

@@ -35,12 +35,15 @@ std::vector<std::string> table_without_timing(const std::string& dir) {
     for (const auto& x : c) kept += x + ",";
     rows.push_back(kept);
   }
-  std::sort(rows.begin(), rows.end(), [](const std::string& a, const std::string& b) { return std::stoi(a) < std::stoi(b); });
+  std::sort(rows.begin(), rows.end(),
+            [](const std::string& a, const std::string& b) { return std::stoi(a) < std::stoi(b); });
   return rows;
 }
 
-std::vector<std::string> local_experiment(const std::string& name, const std::string& out, std::vector<std::string> extra) {
-  std::vector<std::string> argv = {EYEPLANT_BIN, "experiment", name, "--planner", "narx", "--surrogate", EYEPLANT_TEST_SURROGATE, "--out", out};
+std::vector<std::string> local_experiment(const std::string& name, const std::string& out,
+                                          std::vector<std::string> extra) {
+  std::vector<std::string> argv = {
+      EYEPLANT_BIN, "experiment", name, "--planner", "narx", "--surrogate", EYEPLANT_TEST_SURROGATE, "--out", out};
   argv.insert(argv.end(), extra.begin(), extra.end());
   const auto [rc, log] = test::run(argv, out + ".log");
   EXPECT_EQ(rc, 0) << log;
@@ -54,11 +57,12 @@ TEST(Sweep, PlantIndependentAndChainedParadigmsThroughTwoServersEqualTheExperime
   auto s2 = env.server("s2");
   for (const std::string name : {"zero-initial", "continuous"}) {
     const std::string out = env.dir + "/" + name + "-batch";
-    const auto [rc, log] = test::run(env.client({"batch", "--experiment", name, "--planner", "narx", "--durations", "51,90", "--out", out,
-                                                 "--in-flight", "16"}),
+    const auto [rc, log] = test::run(env.client({"batch", "--experiment", name, "--planner", "narx", "--durations",
+                                                 "51,90", "--out", out, "--in-flight", "16"}),
                                      out + ".log", std::chrono::seconds(300));
     ASSERT_EQ(rc, 0) << log;
-    const std::vector<std::string> local = local_experiment(name, env.dir + "/" + name + "-local", {"--durations", "51,90"});
+    const std::vector<std::string> local =
+        local_experiment(name, env.dir + "/" + name + "-local", {"--durations", "51,90"});
     const std::vector<std::string> remote = table_without_timing(out);
     ASSERT_EQ(remote.size(), name == "zero-initial" ? 199u : 298u);
     EXPECT_EQ(remote, local) << name;
@@ -78,15 +82,17 @@ TEST(Sweep, TwoSweepProcessesShareTheCellsThroughALostServerAndAKilledSweep) {
   std::ofstream(spec) << R"({"experiment": "targets-24", "planner": "narx", "fixed": {"durations": [51, 90]},
                              "grid": {"beta": [0.0068, 0.012], "weights.energy": [0.05, 0.2]}})";
   const auto sweep = [&](const std::string& tag) {
-    return std::make_unique<Process>(env.client({"sweep", spec, "--out", out, "--parallel", "1", "--claim-timeout-s", "3"}),
-                                     env.dir + "/" + tag + ".log");
+    return std::make_unique<Process>(
+        env.client({"sweep", spec, "--out", out, "--parallel", "1", "--claim-timeout-s", "3"}),
+        env.dir + "/" + tag + ".log");
   };
   auto a = sweep("a");
   auto b = sweep("b");
   const auto cells_done = [&] {
     int n = 0;
     if (std::filesystem::exists(out + "/cells"))
-      for (const auto& d : std::filesystem::directory_iterator(out + "/cells")) n += std::filesystem::exists(d.path() / "done");
+      for (const auto& d : std::filesystem::directory_iterator(out + "/cells"))
+        n += std::filesystem::exists(d.path() / "done");
     return n;
   };
   // the cell process a holds (its claim file names it), once one cell is done
@@ -102,7 +108,8 @@ TEST(Sweep, TwoSweepProcessesShareTheCellsThroughALostServerAndAKilledSweep) {
     return cell;
   };
   std::string orphan;
-  ASSERT_TRUE(test::eventually([&] { return cells_done() >= 1 && !(orphan = held_by_a()).empty(); }, std::chrono::seconds(120)))
+  ASSERT_TRUE(
+      test::eventually([&] { return cells_done() >= 1 && !(orphan = held_by_a()).empty(); }, std::chrono::seconds(120)))
       << a->output() << b->output();
   s1->signal(SIGKILL);  // a server lost mid-sweep: its pending plans go to the other
   a->signal(SIGKILL);   // a sweep process killed with a cell claimed: taken over after the timeout
@@ -122,17 +129,20 @@ TEST(Sweep, TwoSweepProcessesShareTheCellsThroughALostServerAndAKilledSweep) {
     const std::string dir = out + "/cells/" + cell["cell"].get<std::string>();
     // every saccade once, and the cell's figures those of the same experiment in one process
     std::set<int> index;
-    for (const SaccadeRow& r : read_saccade_table(dir)) EXPECT_TRUE(index.insert(static_cast<int>(r.index)).second) << dir << " row " << r.index;
+    for (const SaccadeRow& r : read_saccade_table(dir))
+      EXPECT_TRUE(index.insert(static_cast<int>(r.index)).second) << dir << " row " << r.index;
     EXPECT_EQ(index.size(), 24u) << dir;
     const double beta = cell["params"]["beta"], energy = cell["params"]["weights.energy"];
     const std::string local = env.dir + "/local-" + cell["cell"].get<std::string>();
-    local_experiment("targets-24", local,
-                     {"--durations", "51,90", "--beta", std::to_string(beta), "--weights", "energy=" + std::to_string(energy)});
+    local_experiment(
+        "targets-24", local,
+        {"--durations", "51,90", "--beta", std::to_string(beta), "--weights", "energy=" + std::to_string(energy)});
     const Headlines remote = cell_headlines(dir), here = cell_headlines(local);
     ASSERT_EQ(remote.size(), here.size());
     for (std::size_t k = 0; k < remote.size(); ++k)
       if (remote[k].first != "plan_time_ms_p50" && std::isfinite(here[k].second)) {
-        EXPECT_NEAR(remote[k].second, here[k].second, 1e-9 * (1.0 + std::abs(here[k].second))) << dir << " " << remote[k].first;
+        EXPECT_NEAR(remote[k].second, here[k].second, 1e-9 * (1.0 + std::abs(here[k].second)))
+            << dir << " " << remote[k].first;
       }
   }
   EXPECT_TRUE(std::filesystem::exists(out + "/sweep.csv"));
@@ -144,17 +154,20 @@ TEST(Sweep, AMalformedSpecIsRefusedBeforeAnyWork) {
   const Env env("sweep_refused", 124);
   const std::vector<std::pair<std::string, std::string>> bad = {
       {R"({"experiment": "zero-initial", "grid": {"weights.jerk": [1]}})", "unknown cost term in 'weights.jerk'"},
-      {R"({"experiment": "zero-initial", "grid": {"plant.spindle_radius_m": [0.01, -1]}})", "'spindle_radius_m' must be a positive number"},
+      {R"({"experiment": "zero-initial", "grid": {"plant.spindle_radius_m": [0.01, -1]}})",
+       "'spindle_radius_m' must be a positive number"},
       {R"({"experiment": "zero-inital", "grid": {"beta": [0.01]}})", "unknown experiment 'zero-inital'"},
       {R"({"experiment": "zero-initial", "grid": {"speed": [1]}})", "unknown parameter 'speed'"},
       {R"({"experiment": "zero-initial", "grid": {"beta": [0.01]}, "cells": [{}]})", "either a \"grid\""},
       {R"({"experiment": "zero-initial", "grid": {"window": [0]}})", "window W must be 1 to 100"},
-      {R"({"experiment": "zero-initial", "grid": {"goal": ["3d", "4d"]}})", "'goal' must be \"3d\" (the orientation) or \"2d\""},
+      {R"({"experiment": "zero-initial", "grid": {"goal": ["3d", "4d"]}})",
+       "'goal' must be \"3d\" (the orientation) or \"2d\""},
       {R"({"experiment": "zero-initial", "grid": )", "not valid JSON"}};
   for (std::size_t i = 0; i < bad.size(); ++i) {
     const std::string spec = env.dir + "/bad" + std::to_string(i) + ".json", out = env.dir + "/out" + std::to_string(i);
     std::ofstream(spec) << bad[i].first;
-    const auto [rc, log] = test::run(env.client({"sweep", spec, "--out", out, "--discovery-timeout-s", "0.5"}), out + ".log");
+    const auto [rc, log] =
+        test::run(env.client({"sweep", spec, "--out", out, "--discovery-timeout-s", "0.5"}), out + ".log");
     EXPECT_EQ(rc, 1) << log;
     EXPECT_NE(log.find(bad[i].second), std::string::npos) << log;
     EXPECT_FALSE(std::filesystem::exists(out)) << "work started for " << bad[i].first;

@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <deque>
 #include <cstring>
+#include <deque>
 #include <fstream>
 #include <memory>
 #include <set>
@@ -44,9 +44,19 @@ class Node {
   // rmw_cyclonedds' own serializer gives Cyclone no XTypes type information (ROS 2's type hash goes in the user
   // data), so that its endpoints match by topic and type name alone: the generated type, without that information.
   dds_entity_t topic(const dds_topic_descriptor_t* d, const char* name) {
-    const dds_topic_descriptor_t& plain = types_.emplace_back(dds_topic_descriptor_t{
-        d->m_size, d->m_align, d->m_flagset & ~DDS_TOPIC_XTYPES_METADATA, d->m_nkeys, d->m_typename, d->m_keys, d->m_nops, d->m_ops,
-        d->m_meta, {nullptr, 0}, {nullptr, 0}, d->restrict_data_representation});
+    const dds_topic_descriptor_t& plain =
+        types_.emplace_back(dds_topic_descriptor_t{d->m_size,
+                                                   d->m_align,
+                                                   d->m_flagset & ~DDS_TOPIC_XTYPES_METADATA,
+                                                   d->m_nkeys,
+                                                   d->m_typename,
+                                                   d->m_keys,
+                                                   d->m_nops,
+                                                   d->m_ops,
+                                                   d->m_meta,
+                                                   {nullptr, 0},
+                                                   {nullptr, 0},
+                                                   d->restrict_data_representation});
     const dds_entity_t t = dds_create_topic(participant_, &plain, name, nullptr, nullptr);
     EXPECT_GT(t, 0) << name << ": " << dds_strretcode(t);
     return t;
@@ -107,10 +117,13 @@ bool service_available(dds_entity_t request_writer, dds_entity_t reply_reader) {
 template <class Request, class Response>
 class ServiceClient {
  public:
-  ServiceClient(Node& node, const dds_topic_descriptor_t* req_type, const dds_topic_descriptor_t* rep_type, const char* name) {
+  ServiceClient(Node& node, const dds_topic_descriptor_t* req_type, const dds_topic_descriptor_t* rep_type,
+                const char* name) {
     dds_qos_t* q = service_qos();
-    writer_ = dds_create_writer(node.get(), node.topic(req_type, (std::string("rq/") + name + "Request").c_str()), q, nullptr);
-    reader_ = dds_create_reader(node.get(), node.topic(rep_type, (std::string("rr/") + name + "Reply").c_str()), q, nullptr);
+    writer_ = dds_create_writer(node.get(), node.topic(req_type, (std::string("rq/") + name + "Request").c_str()), q,
+                                nullptr);
+    reader_ =
+        dds_create_reader(node.get(), node.topic(rep_type, (std::string("rr/") + name + "Reply").c_str()), q, nullptr);
     dds_delete_qos(q);
     EXPECT_GT(writer_, 0);
     EXPECT_GT(reader_, 0);
@@ -131,19 +144,21 @@ class ServiceClient {
     r.seq = ++seq_;
     EXPECT_EQ(dds_write(writer_, &r), DDS_RETCODE_OK);
     bool got = false;
-    eventually([&] {
-      void* samples[1] = {nullptr};
-      dds_sample_info_t info;
-      while (!got && dds_take(reader_, samples, &info, 1, 1) == 1) {
-        const auto* m = static_cast<const Response*>(samples[0]);
-        if (info.valid_data && m->guid == guid_ && m->seq == seq_) {  // rmw_take_response's filter
-          check(*m);
-          got = true;
-        }
-        dds_return_loan(reader_, samples, 1);
-      }
-      return got;
-    }, timeout);
+    eventually(
+        [&] {
+          void* samples[1] = {nullptr};
+          dds_sample_info_t info;
+          while (!got && dds_take(reader_, samples, &info, 1, 1) == 1) {
+            const auto* m = static_cast<const Response*>(samples[0]);
+            if (info.valid_data && m->guid == guid_ && m->seq == seq_) {  // rmw_take_response's filter
+              check(*m);
+              got = true;
+            }
+            dds_return_loan(reader_, samples, 1);
+          }
+          return got;
+        },
+        timeout);
     return got;
   }
 
@@ -156,7 +171,8 @@ class ServiceClient {
 // /eyeplant/plan's client.
 struct PlanClient : ServiceClient<PlanRequest, PlanResponse> {
   explicit PlanClient(Node& node)
-      : ServiceClient(node, &eyeplant_interfaces_srv_dds__Plan_Request__desc, &eyeplant_interfaces_srv_dds__Plan_Response__desc, "eyeplant/plan") {}
+      : ServiceClient(node, &eyeplant_interfaces_srv_dds__Plan_Request__desc,
+                      &eyeplant_interfaces_srv_dds__Plan_Response__desc, "eyeplant/plan") {}
 };
 
 template <std::size_t N>
@@ -168,8 +184,17 @@ void set(char (&dst)[N], const char* s) {
 // The server, started with the test surrogate; returns when it says it is ready.
 std::unique_ptr<Process> server(int domain, bool ros2, const std::string& name) {
   const std::string dir = eyeplant::test::test_dir(name);
-  std::vector<std::string> argv = {EYEPLANT_SERVER_BIN, "--domain", std::to_string(domain), "--dds-config", EYEPLANT_DDS_CONFIG,
-                                   "--surrogate", EYEPLANT_TEST_SURROGATE, "--id", name, "--workers", "1"};
+  std::vector<std::string> argv = {EYEPLANT_SERVER_BIN,
+                                   "--domain",
+                                   std::to_string(domain),
+                                   "--dds-config",
+                                   EYEPLANT_DDS_CONFIG,
+                                   "--surrogate",
+                                   EYEPLANT_TEST_SURROGATE,
+                                   "--id",
+                                   name,
+                                   "--workers",
+                                   "1"};
   if (ros2) argv.push_back("--ros2");
   auto p = std::make_unique<Process>(argv, dir + "/server.log");
   EXPECT_TRUE(eventually([&] { return p->output().find("ready in domain") != std::string::npos; }, 60s)) << p->output();
@@ -237,18 +262,22 @@ TEST(Ros2, AServiceClientIsAnsweredAndTheStatusPublished) {
   dds_qos_t* q = dds_create_qos();
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
-  const dds_entity_t status = dds_create_reader(node.get(), node.topic(&eyeplant_interfaces_msg_dds__ServerStatus__desc, "rt/eyeplant/status"), q, nullptr);
+  const dds_entity_t status = dds_create_reader(
+      node.get(), node.topic(&eyeplant_interfaces_msg_dds__ServerStatus__desc, "rt/eyeplant/status"), q, nullptr);
   dds_delete_qos(q);
   std::string capabilities;
-  EXPECT_TRUE(eventually([&] {
-    void* samples[1] = {nullptr};
-    dds_sample_info_t info;
-    if (dds_take(status, samples, &info, 1, 1) == 1) {
-      if (info.valid_data) capabilities = static_cast<const eyeplant_interfaces_msg_dds__ServerStatus_*>(samples[0])->capabilities;
-      dds_return_loan(status, samples, 1);
-    }
-    return !capabilities.empty();
-  }, 10s));
+  EXPECT_TRUE(eventually(
+      [&] {
+        void* samples[1] = {nullptr};
+        dds_sample_info_t info;
+        if (dds_take(status, samples, &info, 1, 1) == 1) {
+          if (info.valid_data)
+            capabilities = static_cast<const eyeplant_interfaces_msg_dds__ServerStatus_*>(samples[0])->capabilities;
+          dds_return_loan(status, samples, 1);
+        }
+        return !capabilities.empty();
+      },
+      10s));
   EXPECT_NE(capabilities.find("ros2"), std::string::npos) << capabilities;
   EXPECT_NE(capabilities.find("plan:"), std::string::npos) << capabilities;
 }
@@ -264,32 +293,39 @@ TEST(Ros2, WithoutTheOptionNothingAnswersInTheDefaultPartition) {
 TEST(Ros2, TheRobotStreamsReadAsRosTopics) {
   const int domain = 177;
   const std::string dir = eyeplant::test::test_dir("ros2robot");
-  Process bridge({EYEPLANT_BIN, "bridge", "--robot", "emulated", "--domain", std::to_string(domain), "--dds-config", EYEPLANT_DDS_CONFIG},
+  Process bridge({EYEPLANT_BIN, "bridge", "--robot", "emulated", "--domain", std::to_string(domain), "--dds-config",
+                  EYEPLANT_DDS_CONFIG},
                  dir + "/bridge.log");
   Node node(domain);
   dds_qos_t* q = dds_create_qos();
   dds_qset_reliability(q, DDS_RELIABILITY_BEST_EFFORT, 0);  // `ros2 topic echo` matches the publisher's QoS
-  const dds_entity_t state = dds_create_reader(node.get(), node.topic(&eyeplant_interfaces_msg_dds__EyeState__desc, "rt/eyeplant/robot/eye_state"), q, nullptr);
+  const dds_entity_t state = dds_create_reader(
+      node.get(), node.topic(&eyeplant_interfaces_msg_dds__EyeState__desc, "rt/eyeplant/robot/eye_state"), q, nullptr);
   dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_durability(q, DDS_DURABILITY_TRANSIENT_LOCAL);
-  const dds_entity_t status = dds_create_reader(node.get(), node.topic(&eyeplant_interfaces_msg_dds__RobotStatus__desc, "rt/eyeplant/robot/status"), q, nullptr);
+  const dds_entity_t status = dds_create_reader(
+      node.get(), node.topic(&eyeplant_interfaces_msg_dds__RobotStatus__desc, "rt/eyeplant/robot/status"), q, nullptr);
   dds_delete_qos(q);
   std::vector<uint64_t> sequences;
   std::string robot;
-  EXPECT_TRUE(eventually([&] {
-    void* samples[1] = {nullptr};
-    dds_sample_info_t info;
-    while (dds_take(state, samples, &info, 1, 1) == 1) {
-      const auto* m = static_cast<const eyeplant_interfaces_msg_dds__EyeState_*>(samples[0]);
-      if (info.valid_data && std::isfinite(m->r[0]) && std::isfinite(m->motor[0])) sequences.push_back(m->sequence_number);
-      dds_return_loan(state, samples, 1);
-    }
-    if (dds_take(status, samples, &info, 1, 1) == 1) {
-      if (info.valid_data) robot = static_cast<const eyeplant_interfaces_msg_dds__RobotStatus_*>(samples[0])->robot;
-      dds_return_loan(status, samples, 1);
-    }
-    return sequences.size() >= 20 && !robot.empty();
-  }, 15s)) << bridge.output();
+  EXPECT_TRUE(eventually(
+      [&] {
+        void* samples[1] = {nullptr};
+        dds_sample_info_t info;
+        while (dds_take(state, samples, &info, 1, 1) == 1) {
+          const auto* m = static_cast<const eyeplant_interfaces_msg_dds__EyeState_*>(samples[0]);
+          if (info.valid_data && std::isfinite(m->r[0]) && std::isfinite(m->motor[0]))
+            sequences.push_back(m->sequence_number);
+          dds_return_loan(state, samples, 1);
+        }
+        if (dds_take(status, samples, &info, 1, 1) == 1) {
+          if (info.valid_data) robot = static_cast<const eyeplant_interfaces_msg_dds__RobotStatus_*>(samples[0])->robot;
+          dds_return_loan(status, samples, 1);
+        }
+        return sequences.size() >= 20 && !robot.empty();
+      },
+      15s))
+      << bridge.output();
   EXPECT_EQ(robot, "emulated");
   for (std::size_t i = 1; i < sequences.size(); ++i) EXPECT_GT(sequences[i], sequences[i - 1]);
 }

@@ -1,9 +1,8 @@
 // The analyses of 001 section 2.3 on synthetic trajectories with known answers.
 #include <gtest/gtest.h>
 
-#include <random>
-
 #include <Eigen/Dense>
+#include <random>
 
 #include "analysis/cross_coupling.hpp"
 #include "analysis/direction.hpp"
@@ -77,7 +76,7 @@ TEST(SaccadeMeasures, MinimumJerkProfileHasKnownDurationAndPeak) {
   // 10 % of the minimum-jerk peak speed is crossed at s(1 - s) = 0.079: 0.829 D between the crossings
   EXPECT_NEAR(m.duration_ms, 82.9, 2.0);
   EXPECT_NEAR(m.peak_velocity_deg_s, 1.875 * 20.0 / 0.1, 15.0);  // 15/8 R / D
-  EXPECT_NEAR(m.time_to_peak_ms, m.duration_ms / 2, 2.0);         // symmetric
+  EXPECT_NEAR(m.time_to_peak_ms, m.duration_ms / 2, 2.0);        // symmetric
   EXPECT_NEAR(m.curvature, 0.0, 1e-3);
   const SaccadeMeasures ob = measure_saccade(synthetic(0, 0, 10, 10, 90.0));
   EXPECT_NEAR(ob.direction_deg, 45.0, 1.0);
@@ -135,7 +134,10 @@ namespace {
 // Components moving each on its own minimum-jerk profile of its own duration (independent control).
 std::vector<Sample> independent_components(double dh, double dv, double dh_ms, double dv_ms) {
   std::vector<Sample> x;
-  auto mj = [](double s) { s = std::clamp(s, 0.0, 1.0); return s * s * s * (10 - 15 * s + 6 * s * s); };
+  auto mj = [](double s) {
+    s = std::clamp(s, 0.0, 1.0);
+    return s * s * s * (10 - 15 * s + 6 * s * s);
+  };
   const double d = std::max(dh_ms, dv_ms);
   for (int t = -20; t <= static_cast<int>(d) + 40; ++t) {
     Sample smp;
@@ -156,16 +158,19 @@ TEST(CrossCoupling, CommonSourceAndIndependentSetsAreToldApart) {
     for (double amp : {8.0, 15.0, 25.0}) {
       const double phi = (11.25 + 22.5 * i) * kPi / 180.0, dh = amp * std::cos(phi), dv = amp * std::sin(phi);
       common.push_back(measure_saccade(synthetic(0, 0, dh, dv, 30.0 + 2.0 * amp)));
-      independent.push_back(measure_saccade(independent_components(dh, dv, 30.0 + 2.0 * std::abs(dh), 30.0 + 2.0 * std::abs(dv))));
+      independent.push_back(
+          measure_saccade(independent_components(dh, dv, 30.0 + 2.0 * std::abs(dh), 30.0 + 2.0 * std::abs(dv))));
     }
   const nlohmann::json c = cross_coupling(common, ms), n = cross_coupling(independent, ms);
   for (const char* comp : {"horizontal", "vertical"}) {
     EXPECT_GT(c[comp]["n"].get<int>(), 30) << comp;
     EXPECT_EQ(c[comp]["best"], "common source") << comp;
-    EXPECT_LT(c[comp]["rms_common_source_deg_s"].get<double>(), 0.1 * c[comp]["rms_independent_deg_s"].get<double>()) << comp;
+    EXPECT_LT(c[comp]["rms_common_source_deg_s"].get<double>(), 0.1 * c[comp]["rms_independent_deg_s"].get<double>())
+        << comp;
     EXPECT_GT(c[comp]["r_common_source"].get<double>(), 0.999) << comp;
     EXPECT_EQ(n[comp]["best"], "independent") << comp;
-    EXPECT_LT(n[comp]["rms_independent_deg_s"].get<double>(), 0.1 * n[comp]["rms_common_source_deg_s"].get<double>()) << comp;
+    EXPECT_LT(n[comp]["rms_independent_deg_s"].get<double>(), 0.1 * n[comp]["rms_common_source_deg_s"].get<double>())
+        << comp;
   }
 }
 
@@ -233,7 +238,8 @@ TEST(Direction, VerticalSaccadesFasterThanHorizontalAreSeenPerAmplitudeBin) {
     std::vector<SaccadeMeasures> m;
     for (int i = 0; i < 8; ++i)
       for (double amp : {8.0, 15.0, 25.0}) {
-        const double phi = 45.0 * i * kPi / 180.0, d = (30.0 + 2.0 * amp) / (std::abs(std::sin(phi)) > 0.9 ? vertical_speedup : 1.0);
+        const double phi = 45.0 * i * kPi / 180.0,
+                     d = (30.0 + 2.0 * amp) / (std::abs(std::sin(phi)) > 0.9 ? vertical_speedup : 1.0);
         m.push_back(measure_saccade(synthetic(0, 0, amp * std::cos(phi), amp * std::sin(phi), d)));
       }
     const nlohmann::json j = direction_dependence(m);
@@ -313,7 +319,8 @@ TEST(VelocityFilter, PolynomialsComeBackExactlyAndNoisySinesDifferentiate) {
 }
 
 // Orientations that obey Listing's law about a primary position away from the reference (each reached from the primary
-// position by a rotation about an axis perpendicular to its line of sight) fit a plane whose primary position is that one.
+// position by a rotation about an axis perpendicular to its line of sight) fit a plane whose primary position is that
+// one.
 TEST(ListingPlane, PrimaryPositionIsTheOneTheOrientationsObey) {
   const Quat q_p = quat_from_rvec(rvec_from_az_el_deg(12.0, -7.0));
   const Vec3 p = q_p.toRotationMatrix().col(0);
@@ -354,7 +361,8 @@ TEST(MainSequence, FitRecoversTheLinesAndHasNoSaturationWithoutAGrowingDuration)
 }
 
 // Saccades whose duration does not grow with amplitude have no saturation (m / f, eq. 8): the summary says none
-// (null; NaN in MAT, an empty cell in CSV) and the comparison leaves the row out, instead of a 0 deg/s that reads as measured.
+// (null; NaN in MAT, an empty cell in CSV) and the comparison leaves the row out, instead of a 0 deg/s that reads as
+// measured.
 TEST(Population, NoSaturationWhereTheDurationDoesNotGrow) {
   std::vector<SaccadeRecord> set;
   for (int i = 0; i < 8; ++i) {
@@ -368,5 +376,6 @@ TEST(Population, NoSaturationWhereTheDurationDoesNotGrow) {
   const nlohmann::json s = analyze_saccades(set);
   ASSERT_LT(s["main_sequence"]["duration_ms"]["f"].get<double>(), 0.0);
   EXPECT_TRUE(s["main_sequence"]["saturation_deg_s"].is_null()) << s["main_sequence"].dump();
-  for (const auto& row : compare_with_seeds(s, "zero-initial")) EXPECT_EQ(row["property"].get<std::string>().find("saturation"), std::string::npos);
+  for (const auto& row : compare_with_seeds(s, "zero-initial"))
+    EXPECT_EQ(row["property"].get<std::string>().find("saturation"), std::string::npos);
 }

@@ -42,8 +42,8 @@ TEST(CableWrapping, PathIsTangentOnTheGlobeAndNeverShorterThanStraight) {
           continue;
         }
         ++wrapped;
-        EXPECT_NEAR(w.leaves.norm(), q.norm(), 1e-12);                  // on the globe
-        EXPECT_NEAR(w.direction.dot(w.leaves), 0.0, 1e-12);             // leaving it tangentially
+        EXPECT_NEAR(w.leaves.norm(), q.norm(), 1e-12);                    // on the globe
+        EXPECT_NEAR(w.direction.dot(w.leaves), 0.0, 1e-12);               // leaving it tangentially
         EXPECT_NEAR(q.cross(pt).normalized().dot(w.leaves), 0.0, 1e-12);  // on the great circle through Q and P
         EXPECT_NEAR(w.direction.norm(), 1.0, 1e-12);
       }
@@ -64,7 +64,8 @@ TEST(CableWrapping, LengthIsContinuousAndSmoothWhereTheWrapBegins) {
     const CablePath w = cable_path(Eigen::AngleAxisd(angle, Vec3::UnitZ()) * mr.eye_insertion, mr.head_insertion, true);
     if (k > 0) {
       const double slope = (w.length - prev) / step;
-      EXPECT_LT(std::abs(w.length - prev), 1.01 * mr.eye_insertion.norm() * step) << angle;  // no jump: |dL/dangle| <= |Q|
+      EXPECT_LT(std::abs(w.length - prev), 1.01 * mr.eye_insertion.norm() * step)
+          << angle;  // no jump: |dL/dangle| <= |Q|
       if (k > 1) worst_kink = std::max(worst_kink, std::abs(slope - prev_slope));
       prev_slope = slope;
     }
@@ -80,12 +81,14 @@ TEST(CableWrapping, TorqueIsMinusTheGradientOfTheElasticEnergy) {
   const PlantModel model(wrapping_params());
   PlantData d;
   const Vec6 u = Vec6::Constant(2.0);
-  for (const Vec3& r : {Vec3::Zero().eval(), rvec_from_az_el_deg(25.0, 0.0), rvec_from_az_el_deg(-30.0, 10.0), rvec_from_az_el_deg(10.0, -20.0)}) {
+  for (const Vec3& r : {Vec3::Zero().eval(), rvec_from_az_el_deg(25.0, 0.0), rvec_from_az_el_deg(-30.0, 10.0),
+                        rvec_from_az_el_deg(10.0, -20.0)}) {
     const Mat3 r0 = rot(r);
     auto energy = [&](const Mat3& rr) {
       model.eval_cables(rr, u, d);
       double e = 0.0;
-      for (int m = 0; m < kCables; ++m) e += 0.5 * d.tension(m) * d.tension(m) * model.params().cables[m].rest_length / model.params().cable_stiffness;
+      for (int m = 0; m < kCables; ++m)
+        e += 0.5 * d.tension(m) * d.tension(m) * model.params().cables[m].rest_length / model.params().cable_stiffness;
       return e;
     };
     model.eval_cables(r0, u, d);
@@ -148,8 +151,10 @@ TEST(CableWrapping, LargerSpindleNoLongerRunsAway) {
     }
     ASSERT_TRUE(t.ok()) << t.message;
     double worst = 0.0, worst_el = 0.0;
-    for (const Sample& x : t.samples) worst = std::max(worst, std::abs(azimuth_deg(x.r))), worst_el = std::max(worst_el, std::abs(elevation_deg(x.r)));
-    std::printf("wrapped cables, r_sp = 15 mm, 20 s of random levels: |azimuth| <= %.1f deg, |elevation| <= %.1f deg\n", worst, worst_el);
+    for (const Sample& x : t.samples)
+      worst = std::max(worst, std::abs(azimuth_deg(x.r))), worst_el = std::max(worst_el, std::abs(elevation_deg(x.r)));
+    std::printf("wrapped cables, r_sp = 15 mm, 20 s of random levels: |azimuth| <= %.1f deg, |elevation| <= %.1f deg\n",
+                worst, worst_el);
     EXPECT_LT(worst, 45.0);
   }
 }

@@ -1,11 +1,5 @@
 // The `eyeplant` tool as a user runs it: a separate process, its exit status and its sentences.
 #include <gtest/gtest.h>
-
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <regex>
-#include <sstream>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -13,12 +7,17 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <functional>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
 #include <thread>
 
 #include "io/csv.hpp"
 #include "plant/plant_config.hpp"
-#include <nlohmann/json.hpp>
 
 using namespace eyeplant;
 
@@ -54,8 +53,8 @@ std::string write_commands(const std::string& name, int n, double mr_pulse = 0.8
 }  // namespace
 
 TEST(Cli, EverySubcommandHasHelp) {
-  for (const char* sub : {"", "simulate ", "config ", "pretension ", "plan ", "surrogate train ", "surrogate eval ", "step ", "batch ",
-                          "experiment ", "bridge ", "robot-firmware ", "execute ", "status "}) {
+  for (const char* sub : {"", "simulate ", "config ", "pretension ", "plan ", "surrogate train ", "surrogate eval ",
+                          "step ", "batch ", "experiment ", "bridge ", "robot-firmware ", "execute ", "status "}) {
     const CliRun r = run(std::string(sub) + "--help");
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.output.find("--help"), std::string::npos) << sub;
@@ -78,7 +77,8 @@ TEST(Cli, SimulateWritesOneMoreRowThanCommandsAndSaysWhereTheEyeWent) {
 
 TEST(Cli, SimulateStartsAtTheInitialRotationVector) {
   const std::string out = temp("init.csv");
-  const CliRun r = run("simulate --commands " + write_commands("init_in.csv", 5) + " --out " + out + " --initial-rvec 0,-0.1,0.05");
+  const CliRun r =
+      run("simulate --commands " + write_commands("init_in.csv", 5) + " --out " + out + " --initial-rvec 0,-0.1,0.05");
   ASSERT_EQ(r.status, 0) << r.output;
   const CsvTable t = read_csv(out);
   EXPECT_EQ(t.rows.front()[t.column("r_y")], -0.1);
@@ -205,20 +205,24 @@ TEST(Cli, A2DGoalReportsTheTorsionItChose) {
   EXPECT_NE(far.output.find("--goal-2d"), std::string::npos) << far.output;
 }
 
-// The cost table of docs/model.md is what `eyeplant costs --markdown` prints from the cost table itself, and the weights
-// a plan is given are refused by name or echoed back.
+// The cost table of docs/model.md is what `eyeplant costs --markdown` prints from the cost table itself, and the
+// weights a plan is given are refused by name or echoed back.
 TEST(Cli, CostTableIsTheDocsAndWeightsAreCheckedAgainstIt) {
   const CliRun table = run("costs --markdown");
   ASSERT_EQ(table.status, 0) << table.output;
   std::ifstream in(EYEPLANT_SOURCE_DIR "/docs/model.md");
   const std::string doc((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(doc.find(table.output), std::string::npos) << "docs/model.md's cost table differs from `eyeplant costs --markdown`:\n"
-                                                          << table.output;
+  EXPECT_NE(doc.find(table.output), std::string::npos)
+      << "docs/model.md's cost table differs from `eyeplant costs --markdown`:\n"
+      << table.output;
   const CliRun bad = run("plan --planner linear --goal-deg 10,0 --weights energy=1,jerk=2");
   EXPECT_EQ(bad.status, 1);
-  EXPECT_NE(bad.output.find("unknown cost term 'jerk' (the terms are duration, accuracy, energy, equilibrium, last_input, expected_accuracy, fixation)"), std::string::npos)
+  EXPECT_NE(bad.output.find("unknown cost term 'jerk' (the terms are duration, accuracy, energy, equilibrium, "
+                            "last_input, expected_accuracy, fixation)"),
+            std::string::npos)
       << bad.output;
-  const CliRun ok = run("plan --planner linear --goal-deg 10,0 --durations 70,90 --weights energy=0.1 --window 3 --json");
+  const CliRun ok =
+      run("plan --planner linear --goal-deg 10,0 --durations 70,90 --weights energy=0.1 --window 3 --json");
   ASSERT_EQ(ok.status, 0) << ok.output;
   const auto j = nlohmann::json::parse(ok.output.substr(ok.output.find('{')));
   EXPECT_EQ(j["weights"]["energy"], 0.1);
@@ -236,14 +240,16 @@ TEST(Cli, AnglesOutsideTheGoalRangeAndOversizeStepsAreRefusedInTheUsersUnits) {
   }
   const CliRun from = run("plan --planner linear --goal-deg 10,0 --from-deg 58,0");
   EXPECT_EQ(from.status, 1);
-  EXPECT_NE(from.output.find("--from-deg: the azimuth 58 deg lies outside the goal range"), std::string::npos) << from.output;
+  EXPECT_NE(from.output.find("--from-deg: the azimuth 58 deg lies outside the goal range"), std::string::npos)
+      << from.output;
   const std::string path = temp("steps10001.csv");
   {
     std::ofstream f(path);
     f << "t_ms,u_IR,u_MR,u_SR,u_LR,u_IO,u_SO\n";
     for (int t = 0; t < 10001; ++t) f << t << ",2,2,2,2,2,2\n";
   }
-  const CliRun step = run("step --commands " + path + " --out " + temp("o.csv") + " --domain 229 --discovery-timeout-s 0.2");
+  const CliRun step =
+      run("step --commands " + path + " --out " + temp("o.csv") + " --domain 229 --discovery-timeout-s 0.2");
   EXPECT_EQ(step.status, 1);
   EXPECT_NE(step.output.find("at most 10000 commands per step request"), std::string::npos) << step.output;
 }
@@ -259,15 +265,17 @@ TEST(Cli, MisspelledSubcommandsAndOptionsAreNamed) {
   // a mistyped option of a subcommand is named with the nearest it has, as a mistyped subcommand is
   const CliRun option = run("experiment targets-24 --planer linear");
   EXPECT_EQ(option.status, 1);
-  EXPECT_NE(option.output.find("unknown option '--planer' (did you mean '--planner'?)"), std::string::npos) << option.output;
+  EXPECT_NE(option.output.find("unknown option '--planer' (did you mean '--planner'?)"), std::string::npos)
+      << option.output;
   const CliRun nested = run("surrogate train --sampels-ms 10");
-  EXPECT_NE(nested.output.find("unknown option '--sampels-ms' (did you mean '--samples-ms'?); `eyeplant surrogate train --help`"),
+  EXPECT_NE(nested.output.find(
+                "unknown option '--sampels-ms' (did you mean '--samples-ms'?); `eyeplant surrogate train --help`"),
             std::string::npos)
       << nested.output;
   const CliRun experiment = run("experiment foo");
   EXPECT_EQ(experiment.status, 1);
-  for (const char* e : {"targets-24", "zero-initial", "continuous", "horizontal-continuous", "stimulation-lr-mr", "stimulation-so", "half-angle",
-                        "preferred-torsion", "motor-noise"})
+  for (const char* e : {"targets-24", "zero-initial", "continuous", "horizontal-continuous", "stimulation-lr-mr",
+                        "stimulation-so", "half-angle", "preferred-torsion", "motor-noise"})
     EXPECT_NE(experiment.output.find(e), std::string::npos) << e << ": " << experiment.output;
 }
 
@@ -281,7 +289,8 @@ TEST(Cli, NumberBoundsAreShortSentences) {
   const CliRun beta = run("plan --planner linear --goal-deg 5,0 --beta -2");
   EXPECT_EQ(beta.status, 1);
   EXPECT_NE(beta.output.find("must be 0 or more (got -2)"), std::string::npos) << beta.output;
-  EXPECT_NE(run("plan --planner linear --goal-deg 5,0 --beta inf").output.find("'inf' is not a finite number"), std::string::npos);
+  EXPECT_NE(run("plan --planner linear --goal-deg 5,0 --beta inf").output.find("'inf' is not a finite number"),
+            std::string::npos);
 }
 
 // "-0.00" or "-0.0000" as a whole number, not the start of -0.0009
@@ -331,7 +340,8 @@ TEST(Cli, FigureScriptsRunWhereverTheirFolderGoes) {
   std::filesystem::remove_all(dir);
   const CliRun r = run("experiment targets-24 --planner linear --out " + dir);
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("001 eq. 7, zero-initial"), std::string::npos) << r.output;  // each reference names its source
+  EXPECT_NE(r.output.find("001 eq. 7, zero-initial"), std::string::npos)
+      << r.output;  // each reference names its source
   const nlohmann::json summary = nlohmann::json::parse(std::ifstream(dir + "/summary.json"));
   for (const auto& row : summary["comparison"]) {
     EXPECT_FALSE(row.value("source", "").empty()) << row.dump();
@@ -349,7 +359,10 @@ TEST(Cli, FigureScriptsRunWhereverTheirFolderGoes) {
   std::filesystem::copy(dir + "/figures", moved);
   std::filesystem::remove(moved + "/main_sequence.png");
   std::filesystem::remove(moved + "/main_sequence.pdf");
-  ASSERT_EQ(std::system(("cd / && cd " + moved + " && gnuplot main_sequence.gp && gnuplot -e \"format='pdf'\" main_sequence.gp").c_str()), 0);
+  ASSERT_EQ(std::system(
+                ("cd / && cd " + moved + " && gnuplot main_sequence.gp && gnuplot -e \"format='pdf'\" main_sequence.gp")
+                    .c_str()),
+            0);
   EXPECT_GT(std::filesystem::file_size(moved + "/main_sequence.png"), 10000u);
   EXPECT_GT(std::filesystem::file_size(moved + "/main_sequence.pdf"), 5000u);
   EXPECT_TRUE(std::filesystem::exists(dir + "/figures/listing_plane.pdf"));
@@ -361,7 +374,9 @@ TEST(Cli, ARelativeOutputFolderGetsEveryFigureFormat) {
   std::filesystem::remove_all(cwd);
   std::filesystem::create_directories(cwd);
   const std::string log = cwd + "/run.log";
-  ASSERT_EQ(std::system(("cd " + cwd + " && " + EYEPLANT_BIN + " experiment half-angle --out rel > run.log 2>&1").c_str()), 0);
+  ASSERT_EQ(
+      std::system(("cd " + cwd + " && " + EYEPLANT_BIN + " experiment half-angle --out rel > run.log 2>&1").c_str()),
+      0);
   std::stringstream said;
   said << std::ifstream(log).rdbuf();
   EXPECT_EQ(said.str().find("warning"), std::string::npos) << said.str();
@@ -432,7 +447,8 @@ TEST(Cli, AResumedExperimentMustHaveTheSameOptions) {
   EXPECT_NE(first.output.find("[24/24] "), std::string::npos) << first.output;  // progress as batch prints it
   const CliRun other = run(same + " --seed 2 --weights energy=0.2");
   EXPECT_EQ(other.status, 1) << other.output;
-  EXPECT_NE(other.output.find("holds a run made with other options: seed 1 (now 2); weights.energy"), std::string::npos) << other.output;
+  EXPECT_NE(other.output.find("holds a run made with other options: seed 1 (now 2); weights.energy"), std::string::npos)
+      << other.output;
   EXPECT_NE(other.output.find("--restart"), std::string::npos) << other.output;
   EXPECT_EQ(complete_rows(dir), 24u);  // nothing of the first run is lost
   // refused before the narx planner's surrogate is loaded, or trained for a minute where none is cached
@@ -442,7 +458,8 @@ TEST(Cli, AResumedExperimentMustHaveTheSameOptions) {
   EXPECT_EQ(narx.output.find("surrogate"), std::string::npos) << narx.output;
   const CliRun batch = run("batch --experiment targets-24 --planner physics --out " + dir + " --discovery-timeout-s 1");
   EXPECT_EQ(batch.status, 1) << batch.output;
-  EXPECT_NE(batch.output.find("planner linear (now physics)"), std::string::npos) << batch.output;  // before any server is sought
+  EXPECT_NE(batch.output.find("planner linear (now physics)"), std::string::npos)
+      << batch.output;  // before any server is sought
 
   // an interrupted run: the first 10 rows kept
   std::vector<std::string> lines;
@@ -461,7 +478,8 @@ TEST(Cli, AResumedExperimentMustHaveTheSameOptions) {
   EXPECT_EQ(complete_rows(dir), 24u);
   const CliRun finished = run(same);
   ASSERT_EQ(finished.status, 0) << finished.output;
-  EXPECT_NE(finished.output.find(dir + " is finished: all 24 saccades were done"), std::string::npos) << finished.output;
+  EXPECT_NE(finished.output.find(dir + " is finished: all 24 saccades were done"), std::string::npos)
+      << finished.output;
 
   const CliRun restarted = run(same + " --seed 2 --restart");
   ASSERT_EQ(restarted.status, 0) << restarted.output;
@@ -478,7 +496,8 @@ TEST(Cli, AFolderWithoutItsOptionsIsNotResumedBlindly) {
   std::filesystem::remove(dir + "/run.json");
   const CliRun r = run("experiment targets-24 --planner linear --out " + dir);
   EXPECT_EQ(r.status, 1) << r.output;
-  EXPECT_NE(r.output.find("holds 24 saccade(s) of a run whose options were not recorded"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("holds 24 saccade(s) of a run whose options were not recorded"), std::string::npos)
+      << r.output;
 }
 
 // SIGTERM while planning: the run ends at once, says what is kept and how to resume, and the rerun resumes there.
@@ -493,7 +512,9 @@ TEST(Cli, AnInterruptSaysWhatIsKeptAndHowToResume) {
   const std::string said = text_of(log);
   const std::size_t kept = complete_rows(dir);
   ASSERT_LT(kept, 199u) << said;
-  EXPECT_NE(said.find("interrupted (SIGTERM): " + std::to_string(kept) + " of 199 saccades are kept in " + dir), std::string::npos) << said;
+  EXPECT_NE(said.find("interrupted (SIGTERM): " + std::to_string(kept) + " of 199 saccades are kept in " + dir),
+            std::string::npos)
+      << said;
   EXPECT_NE(said.find("again to resume"), std::string::npos) << said;
   const CliRun again = run(args);
   ASSERT_EQ(again.status, 0) << again.output;
@@ -541,7 +562,7 @@ TEST(Cli, ExperimentListSaysWhatEachIsHowBigAndHowLong) {
   int n = 0;
   for (std::string line; std::getline(lines, line); ++n) {
     EXPECT_NE(line.find(" ~"), std::string::npos) << line;  // the rough time
-    EXPECT_GT(line.size(), 60u) << line;                   // a description beside the name
+    EXPECT_GT(line.size(), 60u) << line;                    // a description beside the name
   }
   EXPECT_EQ(n, 9);
   EXPECT_NE(r.output.find("199 saccades"), std::string::npos) << r.output;

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-
 #include <random>
 #include <set>
 
@@ -26,7 +25,8 @@ Trajectory6 random_trajectory(unsigned seed) {
   t.setup.step_ms = 3.0;
   t.setup.beta = 0.01;
   t.setup.state_scale = 2.5;
-  for (int i = 0; i < 6; ++i) t.setup.x_goal(i) = v(rng), t.setup.u_start(i) = 2.0 + v(rng), t.setup.u_goal(i) = 2.0 + v(rng);
+  for (int i = 0; i < 6; ++i)
+    t.setup.x_goal(i) = v(rng), t.setup.u_start(i) = 2.0 + v(rng), t.setup.u_goal(i) = 2.0 + v(rng);
   t.x.resize(t.setup.k + t.setup.window + 1);
   t.u.resize(t.setup.k + 1);
   for (Vec6& x : t.x)
@@ -114,7 +114,9 @@ TEST(CostTable, OverridesParseByNameAndRefuseUnknownTerms) {
     parse_cost_overrides("accuracy=1,jerk=2");
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown cost term 'jerk' (the terms are " + cost_term_names() + ")"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("unknown cost term 'jerk' (the terms are " + cost_term_names() + ")"),
+              std::string::npos)
+        << e.what();
   }
   EXPECT_THROW(parse_cost_overrides("energy=-1"), std::invalid_argument);
   EXPECT_THROW(parse_cost_overrides("energy=abc"), std::invalid_argument);

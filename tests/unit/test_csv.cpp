@@ -35,7 +35,8 @@ const std::string kHeader = "t_ms,u_IR,u_MR,u_SR,u_LR,u_IO,u_SO\n";
 }  // namespace
 
 TEST(Csv, ReadsCommandsInAnyColumnOrder) {
-  const auto seq = read_commands_csv(write_file("ok.csv", "u_SO,t_ms,u_IR,u_MR,u_SR,u_LR,u_IO\n6,0,1,2,3,4,5\n6,1,1,2,3,4.5,5\n"), false, 1.0);
+  const auto seq = read_commands_csv(
+      write_file("ok.csv", "u_SO,t_ms,u_IR,u_MR,u_SR,u_LR,u_IO\n6,0,1,2,3,4,5\n6,1,1,2,3,4.5,5\n"), false, 1.0);
   ASSERT_EQ(seq.u.size(), 2u);
   EXPECT_EQ(seq.u[0](IR), 1.0);
   EXPECT_EQ(seq.u[0](SO), 6.0);
@@ -45,17 +46,20 @@ TEST(Csv, ReadsCommandsInAnyColumnOrder) {
 
 TEST(Csv, ReadsHeadTorques) {
   const auto seq = read_commands_csv(
-      write_file("head.csv", "t_ms,u_IR,u_MR,u_SR,u_LR,u_IO,u_SO,tau_hx,tau_hy,tau_hz\n0,2,2,2,2,2,2,0.1,0.2,0.3\n"), true, 1.0);
+      write_file("head.csv", "t_ms,u_IR,u_MR,u_SR,u_LR,u_IO,u_SO,tau_hx,tau_hy,tau_hz\n0,2,2,2,2,2,2,0.1,0.2,0.3\n"),
+      true, 1.0);
   ASSERT_EQ(seq.tau_head.size(), 1u);
   EXPECT_EQ(seq.tau_head[0], Vec3(0.1, 0.2, 0.3));
 }
 
 TEST(Csv, RefusesBadCommandFiles) {
   EXPECT_NE(error_of("t_ms,u_IR,u_MR,u_SR,u_LR,u_IO\n0,1,1,1,1,1\n").find("no column 'u_SO'"), std::string::npos);
-  EXPECT_NE(error_of(kHeader + "0,1,1,nan,1,1,1\n").find("column 'u_SR': 'nan' is not a finite number"), std::string::npos);
+  EXPECT_NE(error_of(kHeader + "0,1,1,nan,1,1,1\n").find("column 'u_SR': 'nan' is not a finite number"),
+            std::string::npos);
   EXPECT_NE(error_of(kHeader + "0,1,1,1,1,1,inf\n").find("not a finite number"), std::string::npos);
   EXPECT_NE(error_of(kHeader + "0,1,1,1,1,1,1\n1,1,1,1,1,1\n").find("line 3: 6 values"), std::string::npos);
-  EXPECT_NE(error_of(kHeader + "0,1,1,1,1,1,1\n2,1,1,1,1,1,1\n1,1,1,1,1,1,1\n").find("line 3: t_ms goes from"), std::string::npos);
+  EXPECT_NE(error_of(kHeader + "0,1,1,1,1,1,1\n2,1,1,1,1,1,1\n1,1,1,1,1,1,1\n").find("line 3: t_ms goes from"),
+            std::string::npos);
   EXPECT_NE(error_of(kHeader + "0,1,1,1,1,1,1\n0,1,1,1,1,1,1\n").find("one sample"), std::string::npos);
   EXPECT_NE(error_of(kHeader).find("holds no commands"), std::string::npos);
   EXPECT_NE(error_of("").find("empty"), std::string::npos);
@@ -74,8 +78,8 @@ TEST(Csv, TrajectoryHasOneRowPerSampleWithTheSimulateColumns) {
   const std::string path = ::testing::TempDir() + "/eyeplant_csv_traj.csv";
   write_trajectory_csv(path, t, 0.0, false);
   const CsvTable back = read_csv(path);
-  const std::vector<std::string> expected = {"t_ms", "r_x", "r_y", "r_z", "w_x", "w_y", "w_z", "T_IR",
-                                             "T_MR", "T_SR", "T_LR", "T_IO", "T_SO", "slack"};
+  const std::vector<std::string> expected = {"t_ms", "r_x",  "r_y",  "r_z",  "w_x",  "w_y",  "w_z",
+                                             "T_IR", "T_MR", "T_SR", "T_LR", "T_IO", "T_SO", "slack"};
   EXPECT_EQ(back.header, expected);
   ASSERT_EQ(back.rows.size(), 3u);
   EXPECT_EQ(back.rows[1][13], 1.0);
@@ -125,7 +129,8 @@ TEST(Csv, TrajectoryCellsReadBackAsTheSameDoubles) {
     for (std::size_t c = 0; c < expected.size(); ++c) {
       ASSERT_TRUE(std::getline(cells, cell, ',')) << "row " << k << " has " << c << " cells";
       const double back = std::strtod(cell.c_str(), nullptr);
-      EXPECT_EQ(std::memcmp(&back, &expected[c], sizeof back), 0) << "row " << k << " cell " << c << ": '" << cell << "'";
+      EXPECT_EQ(std::memcmp(&back, &expected[c], sizeof back), 0)
+          << "row " << k << " cell " << c << ": '" << cell << "'";
       char printf17[40];
       std::snprintf(printf17, sizeof printf17, "%.17g", expected[c]);
       EXPECT_LE(cell.size(), std::strlen(printf17)) << cell << " against " << printf17;
@@ -180,4 +185,3 @@ TEST(Csv, TrajectoryFileReadsBackWithItsCommandsAndSlackCables) {
     EXPECT_NE(std::string(e.what()).find("is not a trajectory"), std::string::npos) << e.what();
   }
 }
-

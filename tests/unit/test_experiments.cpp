@@ -5,18 +5,19 @@
 #include <cstdlib>
 #include <fstream>
 
-#include "experiments/experiment.hpp"
 #include "analysis/population.hpp"
+#include "experiments/experiment.hpp"
 #include "experiments/preferred_torsion.hpp"
-#include "planners/goal_torsion.hpp"
 #include "experiments/stimulation.hpp"
+#include "planners/goal_torsion.hpp"
 #include "planners/linear/linear_planner.hpp"
 
 using namespace eyeplant;
 
 TEST(Paradigms, HaveTheSeedsSizesAndRanges) {
   EXPECT_EQ(make_paradigm("targets-24").goals.size(), 24u);
-  const Paradigm z = make_paradigm("zero-initial", 3), c = make_paradigm("continuous", 3), h = make_paradigm("horizontal-continuous", 3);
+  const Paradigm z = make_paradigm("zero-initial", 3), c = make_paradigm("continuous", 3),
+                 h = make_paradigm("horizontal-continuous", 3);
   EXPECT_EQ(z.goals.size(), 199u);
   EXPECT_EQ(c.goals.size(), 298u);
   EXPECT_EQ(h.goals.size(), 202u);
@@ -56,10 +57,13 @@ TEST(Experiment, ContinuousRunChainsAndResumesWithoutRedoing) {
   in.close();
   std::ofstream(dir + "/saccades.csv") << text << line.substr(0, line.size() / 2);
   int planned = 0;
-  const auto resumed = run_paradigm(service, p, dir, [&](std::size_t, const std::string&, const Saccade* r, const std::string&) { planned += r != nullptr; });
+  const auto resumed = run_paradigm(
+      service, p, dir,
+      [&](std::size_t, const std::string&, const Saccade* r, const std::string&) { planned += r != nullptr; });
   EXPECT_EQ(planned, 3);  // only the unfinished ones
   ASSERT_EQ(resumed.size(), 6u);
-  for (std::size_t i = 0; i < 6; ++i) EXPECT_LT((resumed[i].samples.back().r - first[i].samples.back().r).norm(), 1e-8) << i;
+  for (std::size_t i = 0; i < 6; ++i)
+    EXPECT_LT((resumed[i].samples.back().r - first[i].samples.back().r).norm(), 1e-8) << i;
   const auto loaded = load_records(dir);
   EXPECT_EQ(loaded.size(), 6u);
   const nlohmann::json s = write_results(dir, loaded, "continuous");
@@ -90,7 +94,8 @@ TEST(Stimulation, LateralAndMedialPulsesLeaveListingsPlaneLinearlyInElevation) {
   EXPECT_GT(j["MR"]["delta_rx_vs_ry"]["r2"].get<double>(), 0.99);
   EXPECT_GT(j["LR"]["horizontal_movement_deg_at_primary"].get<double>(), 5.0);   // LR turns the eye right
   EXPECT_LT(j["MR"]["horizontal_movement_deg_at_primary"].get<double>(), -5.0);  // MR turns it left
-  const nlohmann::json so = stimulation_so(pre, local_physics(model), ::testing::TempDir() + "/eyeplant_stimulation_so");
+  const nlohmann::json so =
+      stimulation_so(pre, local_physics(model), ::testing::TempDir() + "/eyeplant_stimulation_so");
   EXPECT_GT(so["SO"]["delta_rx_vs_rz"]["r2"].get<double>(), 0.99);
 }
 

@@ -35,7 +35,8 @@ void expect_fixation_gradient(const PretensionSolver& solver, const Vec3& r) {
   const Fixation f = fixation_cost(solver, solver.solve(r));
   const Vec3 fd = fixation_by_differences(solver, r);
   EXPECT_NEAR(f.value, solver.solve(r).u.squaredNorm(), 1e-12);
-  for (int i = 0; i < 3; ++i) EXPECT_NEAR(f.gradient_rvec(i), fd(i), 1e-5 * (1.0 + fd.norm())) << "component " << i << " at " << r.transpose();
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(f.gradient_rvec(i), fd(i), 1e-5 * (1.0 + fd.norm())) << "component " << i << " at " << r.transpose();
 }
 }  // namespace
 
@@ -155,7 +156,8 @@ TEST(NarxObjective, GradientIsExactForA2DGoal) {
     Eigen::VectorXd a = mu, b = mu;
     a(i) += h;
     b(i) -= h;
-    const double fd = (shooting_costs(p, a.data(), nullptr).total - shooting_costs(p, b.data(), nullptr).total) / (2 * h);
+    const double fd =
+        (shooting_costs(p, a.data(), nullptr).total - shooting_costs(p, b.data(), nullptr).total) / (2 * h);
     EXPECT_NEAR(grad(i), fd, 1e-6 * (1.0 + std::abs(fd))) << "weight " << i;
   }
 }
@@ -205,12 +207,14 @@ TEST(LinearPlanner, A2DGoalParadigmLiesInAThinListingPlane) {
       const Quat turn = quat_from_rvec(s.plan.goal) * quat_from_rvec(req.goal).conjugate();
       const double chosen = 2.0 * std::atan2(turn.vec().dot(gaze_line(req.goal)), turn.w());
       // within a degree of the torsion cheapest to hold (the plan's own costs pull it by up to 0.6 deg)
-      EXPECT_NEAR(chosen * kDegPerRad, fixation_torsion(planner.pretension(), nullptr, req.goal).value() * kDegPerRad, 1.0) << az << ", " << el;
+      EXPECT_NEAR(chosen * kDegPerRad, fixation_torsion(planner.pretension(), nullptr, req.goal).value() * kDegPerRad,
+                  1.0)
+          << az << ", " << el;
       largest = std::max(largest, std::abs(chosen) * kDegPerRad);
     }
   const ListingFit fit = fit_listing_plane(ends);
   EXPECT_LT(fit.width_deg, 1.0);
-  EXPECT_GT(largest, 3.0);  // the torsion is the costs' choice, not zero
+  EXPECT_GT(largest, 3.0);     // the torsion is the costs' choice, not zero
   EXPECT_LT(fit.alpha, -0.2);  // r_x falls with r_y (rises with elevation), as the static preferred torsion does
 }
 

@@ -45,7 +45,7 @@ TEST(Head, FreeHeadAndEyeConserveTotalAngularMomentum) {
     peak_eye = std::max(peak_eye, eye_momentum);
     ASSERT_LT(l.norm(), 1e-8 * std::max(peak_eye, 1e-6));
   }
-  EXPECT_GT(peak_eye, 1e-3);  // the eye made a real movement
+  EXPECT_GT(peak_eye, 1e-3);                         // the eye made a real movement
   EXPECT_GT(rotation_angle(s.head_in_world), 1e-6);  // and the head turned the other way
 }
 

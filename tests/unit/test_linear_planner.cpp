@@ -11,9 +11,8 @@
 #include "planners/linear/linear_planner.hpp"
 #include "planners/linear/linear_qp.hpp"
 #include "planners/saccade.hpp"
-#include "qp/box_qp.hpp"
-
 #include "plant_helpers.hpp"
+#include "qp/box_qp.hpp"
 
 using namespace eyeplant;
 
@@ -48,7 +47,8 @@ TEST(LinearQp, ObjectiveEqualsTheCostsOfTheLinearModel) {
       for (Eigen::Index i = 0; i < mu.size(); ++i) mu(i) = level(rng);
       const double objective = 0.5 * mu.dot(qp.h * mu) + qp.g.dot(mu) + qp.constant;
       const Costs c = evaluate_linear(s, basis_commands(qp.phi, mu), w, d);
-      EXPECT_NEAR(objective, c.total - w[CostTerm::Duration] * c[CostTerm::Duration], 1e-9 * (1.0 + c.total)) << "D " << d;
+      EXPECT_NEAR(objective, c.total - w[CostTerm::Duration] * c[CostTerm::Duration], 1e-9 * (1.0 + c.total))
+          << "D " << d;
     }
   }
 }

@@ -8,7 +8,8 @@ using namespace eyeplant;
 
 TEST(MatFile, SummaryTextAndTableOfColumnsReadBack) {
   const std::string path = ::testing::TempDir() + "/eyeplant_results.mat";
-  const nlohmann::json summary = {{"main_sequence", {{"duration_ms", {{"f", 2.5}}}}}, {"hist", {1, 2, 3}}, {"paradigm", "x-y"}, {"saccades", 3}};
+  const nlohmann::json summary = {
+      {"main_sequence", {{"duration_ms", {{"f", 2.5}}}}}, {"hist", {1, 2, 3}}, {"paradigm", "x-y"}, {"saccades", 3}};
   write_mat(path, summary, {{"a", {1.0, 3.0, 5.0}}, {"b.c", {2.0, 4.0, 6.0}}});
   mat_t* mat = Mat_Open(path.c_str(), MAT_ACC_RDONLY);
   ASSERT_NE(mat, nullptr);

@@ -1,7 +1,7 @@
 // Motor noise (sim/motor_noise.hpp) and the planners that know it: the generator's statistics and hold, the
 // expected-accuracy term's variance against a Monte Carlo of the linearized plant, its gradient against central
-// differences, the continuous duration search and its bracket on known costs, and runs that are the same for a seed whatever the
-// number of threads.
+// differences, the continuous duration search and its bracket on known costs, and runs that are the same for a seed
+// whatever the number of threads.
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -59,8 +59,10 @@ TEST(MotorNoise, DrawsHaveTheirSdAreHeldAndAreReproducible) {
   EXPECT_NEAR(mean, 0.0, 4.0 * want / std::sqrt(static_cast<double>(d.size())));
   EXPECT_NEAR(sd(d), want, 0.02 * want);
   // the seed decides the draw; off, nothing changes; at rest, only the additive part remains
-  EXPECT_EQ(noisy_commands(std::vector<Vec6>(10, u), rest, noise(0.1, 0.0, 1), 1.0, 3), noisy_commands(std::vector<Vec6>(10, u), rest, noise(0.1, 0.0, 1), 1.0, 3));
-  EXPECT_NE(noisy_commands(std::vector<Vec6>(10, u), rest, noise(0.1, 0.0, 1), 1.0, 3), noisy_commands(std::vector<Vec6>(10, u), rest, noise(0.1, 0.0, 1), 1.0, 4));
+  EXPECT_EQ(noisy_commands(std::vector<Vec6>(10, u), rest, noise(0.1, 0.0, 1), 1.0, 3),
+            noisy_commands(std::vector<Vec6>(10, u), rest, noise(0.1, 0.0, 1), 1.0, 3));
+  EXPECT_NE(noisy_commands(std::vector<Vec6>(10, u), rest, noise(0.1, 0.0, 1), 1.0, 3),
+            noisy_commands(std::vector<Vec6>(10, u), rest, noise(0.1, 0.0, 1), 1.0, 4));
   EXPECT_EQ(noisy_commands(std::vector<Vec6>(10, u), rest, MotorNoiseParams{}, 1.0, 3), std::vector<Vec6>(10, u));
   EXPECT_EQ(noisy_commands(std::vector<Vec6>(5, rest), rest, noise(0.3, 0.0, 1), 1.0, 3), std::vector<Vec6>(5, rest));
   // absolute: the SD scales with the whole angle
@@ -91,7 +93,8 @@ TEST(MotorNoise, ExpectedAccuracyAddsTheVarianceOfAMonteCarloOfTheLinearizedPlan
   s.u_goal = u_goal;
   s.noise = noise_sensitivity(prop, k, window);
   std::vector<Vec6> u(k + 1);
-  for (int t = 0; t <= k; ++t) u[t] = u_start + (u_goal - u_start) * (t / static_cast<double>(k)) + Vec6::Constant(0.3 * std::sin(0.4 * t));
+  for (int t = 0; t <= k; ++t)
+    u[t] = u_start + (u_goal - u_start) * (t / static_cast<double>(k)) + Vec6::Constant(0.3 * std::sin(0.4 * t));
   std::vector<Vec6> x(k + window + 1, Vec6::Zero());  // the mean trajectory at the goal itself: the mean part is zero
   CostWeights w;
   w[CostTerm::ExpectedAccuracy] = 1.0;
@@ -156,13 +159,14 @@ TEST(MotorNoise, ExpectedAccuracyGradientMatchesCentralDifferences) {
       auto a = x, b = x;
       a[k](i) += h;
       b[k](i) -= h;
-      EXPECT_NEAR(dx[k](i), (evaluate_costs(w, s, a, u).total - evaluate_costs(w, s, b, u).total) / (2 * h), 1e-6) << "x_" << k;
+      EXPECT_NEAR(dx[k](i), (evaluate_costs(w, s, a, u).total - evaluate_costs(w, s, b, u).total) / (2 * h), 1e-6)
+          << "x_" << k;
     }
 }
 
 TEST(DurationSearch, RefinementFindsTheMinimumOfAUnimodalCostOnTheGrid) {
   EXPECT_NEAR(parabola_vertex(30, 49 + 5, 50, 169 + 5, 70, 1089 + 5), 37.0, 1e-12);  // (x - 37)^2 + 5
-  EXPECT_DOUBLE_EQ(parabola_vertex(30, 3600, 50, 1600, 70, 400), 70.0);             // (x - 90)^2: clamped to the points
+  EXPECT_DOUBLE_EQ(parabola_vertex(30, 3600, 50, 1600, 70, 400), 70.0);  // (x - 90)^2: clamped to the points
   EXPECT_NEAR(parabola_vertex(30, 0.5 * 23 * 23, 50, 0.5 * 3 * 3, 70, 0.5 * 17 * 17), 53.0, 1e-12);  // (x - 53)^2 / 2
   EXPECT_DOUBLE_EQ(parabola_vertex(0, 1, 1, 2, 2, 1), 1.0);  // concave: no vertex
   struct C {
@@ -175,8 +179,11 @@ TEST(DurationSearch, RefinementFindsTheMinimumOfAUnimodalCostOnTheGrid) {
   auto cost = [](int d) { return std::abs(d - 117.0) + 0.001 * (d - 117.0) * (d - 117.0); };
   std::vector<int> tried;
   const auto best = search_duration<C>(
-      default_durations_ms(), [&](int d) { return std::optional<C>(C{{cost(d)}, d}); }, [&](int d, const C&) { tried.push_back(d); },
-      DurationSearch{3, 6});
+      default_durations_ms(),
+      [&](int d) {
+        return std::optional<C>(C{{cost(d)}, d});
+      },
+      [&](int d, const C&) { tried.push_back(d); }, DurationSearch{3, 6});
   ASSERT_TRUE(best);
   EXPECT_LE(std::abs(best->d - 117), 3) << best->d;
   for (int d : tried) EXPECT_EQ(d % 3, 0) << d;
@@ -195,7 +202,8 @@ std::pair<std::vector<int>, int> bracket(const std::function<std::optional<doubl
   const auto best = search_duration<BracketCandidate>(
       default_durations_ms(),
       [&](int d) { return cost(d) ? std::optional<BracketCandidate>(BracketCandidate{{*cost(d)}}) : std::nullopt; },
-      [&](int d, const BracketCandidate&) { tried.push_back(d); }, DurationSearch{3, kDurationRefinements, DurationStrategy::Bracket});
+      [&](int d, const BracketCandidate&) { tried.push_back(d); },
+      DurationSearch{3, kDurationRefinements, DurationStrategy::Bracket});
   int at = -1;
   for (int d : tried)
     if (best && cost(d) == best->costs.total) at = d;
@@ -205,7 +213,8 @@ std::pair<std::vector<int>, int> bracket(const std::function<std::optional<doubl
 
 TEST(DurationSearch, BracketFindsTheMinimumWithFewerCandidatesThanTheSweep) {
   for (int minimum : {45, 66, 117, 171}) {  // below, inside and above the start's two candidates (69 and 90 ms)
-    const auto [tried, at] = bracket([&](int d) { return std::optional<double>(std::abs(d - minimum) + 0.001 * (d - minimum) * (d - minimum)); });
+    const auto [tried, at] = bracket(
+        [&](int d) { return std::optional<double>(std::abs(d - minimum) + 0.001 * (d - minimum) * (d - minimum)); });
     EXPECT_LE(std::abs(at - minimum), 3) << minimum;
     EXPECT_LT(tried.size(), 10u) << minimum;
     for (int d : tried) EXPECT_TRUE(d % 3 == 0 && d >= 30 && d <= 210) << d;
@@ -217,7 +226,8 @@ TEST(DurationSearch, BracketFindsTheMinimumWithFewerCandidatesThanTheSweep) {
 
 TEST(DurationSearch, BracketWalksPastUnsolvedDurationsAndSweepsWhenItFindsNone) {
   // nothing shorter than 120 ms is solved: the walk goes up from the start and finds the minimum at 150
-  const auto [tried, at] = bracket([](int d) { return d < 120 ? std::nullopt : std::optional<double>(std::abs(d - 150.0)); });
+  const auto [tried, at] =
+      bracket([](int d) { return d < 120 ? std::nullopt : std::optional<double>(std::abs(d - 150.0)); });
   EXPECT_LE(std::abs(at - 150), 3);
   // only 189 ms (190 on the 3 ms grid) is solved: the bracket finds nothing around its start, and the seeds' sweep
   // finds it (with no refinement beside durations that have no solution)
@@ -232,14 +242,16 @@ TEST(MotorNoise, NoisyRunsAreTheSameForASeedOnAnyNumberOfThreads) {
   p.motor_noise = noise(0.1, 0.0, 3);
   const PlantModel model(p);
   const LinearPlanner planner(model);
-  EXPECT_EQ(planner.plan(PlanRequest{}).weights[CostTerm::ExpectedAccuracy], default_weights(PlannerKind::Linear)[CostTerm::Accuracy]);
+  EXPECT_EQ(planner.plan(PlanRequest{}).weights[CostTerm::ExpectedAccuracy],
+            default_weights(PlannerKind::Linear)[CostTerm::Accuracy]);
   Paradigm par = make_paradigm("zero-initial", 3);
   par.goals.resize(6);
   PlanRequest base;
   base.durations_ms = {70, 110};
   base.noise_seed = 21;
   auto run = [&](int threads, unsigned seed) {
-    const std::string dir = ::testing::TempDir() + "/eyeplant_noise_" + std::to_string(threads) + "_" + std::to_string(seed);
+    const std::string dir =
+        ::testing::TempDir() + "/eyeplant_noise_" + std::to_string(threads) + "_" + std::to_string(seed);
     std::filesystem::remove_all(dir);
     LocalSaccades s(planner, model, threads);
     PlanRequest b = base;
@@ -279,7 +291,8 @@ TEST(MotorNoise, ExperimentsMonteCarloAgreesWithThePredictedSpread) {
     const double ratio = mc["end_sd_deg"].get<double>() / mc["predicted_end_sd_deg"].get<double>();
     EXPECT_GT(ratio, 0.8) << sac["name"];
     EXPECT_LT(ratio, 1.2) << sac["name"];
-    EXPECT_GT(mc["duration_sd_ms"].get<double>() + mc["peak_velocity_sd_deg_s"].get<double>(), 0.0) << "noise scatters the main sequence";
+    EXPECT_GT(mc["duration_sd_ms"].get<double>() + mc["peak_velocity_sd_deg_s"].get<double>(), 0.0)
+        << "noise scatters the main sequence";
   }
   EXPECT_TRUE(std::filesystem::exists(dir / "motor_noise.csv"));
   EXPECT_TRUE(std::filesystem::exists(dir / "figures" / "motor_noise_profiles.gp"));

@@ -10,10 +10,9 @@
 #include "planners/duration_search.hpp"
 #include "planners/narx/narx_planner.hpp"
 #include "planners/saccade.hpp"
+#include "plant_helpers.hpp"
 #include "pretension/pretension.hpp"
 #include "surrogate_helpers.hpp"
-
-#include "plant_helpers.hpp"
 
 using namespace eyeplant;
 
@@ -45,7 +44,8 @@ TEST(NarxObjective, GradientIsExact) {
     Eigen::VectorXd a = mu, b = mu;
     a(i) += h;
     b(i) -= h;
-    const double fd = (shooting_costs(p, a.data(), nullptr).total - shooting_costs(p, b.data(), nullptr).total) / (2 * h);
+    const double fd =
+        (shooting_costs(p, a.data(), nullptr).total - shooting_costs(p, b.data(), nullptr).total) / (2 * h);
     EXPECT_NEAR(grad(i), fd, 1e-6 * (1.0 + std::abs(fd))) << "weight " << i;
   }
 }
@@ -67,7 +67,8 @@ TEST(NarxPlanner, PlansASaccadeThatWorksOnThePhysics) {
   EXPECT_GE(r.sweep.size(), 3u);
   EXPECT_LT(r.sweep.size(), 10u);
   for (const DurationCost& d : r.sweep) EXPECT_GE(d.costs.total, r.costs.total);
-  const auto shorter = std::count_if(r.sweep.begin(), r.sweep.end(), [&](const DurationCost& d) { return d.duration_ms < r.duration_ms; });
+  const auto shorter = std::count_if(r.sweep.begin(), r.sweep.end(),
+                                     [&](const DurationCost& d) { return d.duration_ms < r.duration_ms; });
   EXPECT_GT(shorter, 0);
   EXPECT_LT(shorter, static_cast<long>(r.sweep.size()) - 1);  // tried on both sides
   // held over each 3 ms surrogate step, non-negative, ending on the goal's pretension
@@ -88,8 +89,10 @@ TEST(NarxPlanner, DurationsSolvedAheadOnASpareCoreGiveTheSamePlan) {
   SpareThreads spare(2, 1);
   ShootingOptions two;
   two.spare_threads = &spare;
-  const NarxPlanner one_core(model(), test::small_surrogate(model())), two_cores(model(), test::small_surrogate(model()), two);
-  for (const auto& [az, el] : {std::pair{15.0, 10.0}, std::pair{-4.0, 2.0}, std::pair{-25.0, -20.0}, std::pair{8.0, 0.0}}) {
+  const NarxPlanner one_core(model(), test::small_surrogate(model())),
+      two_cores(model(), test::small_surrogate(model()), two);
+  for (const auto& [az, el] :
+       {std::pair{15.0, 10.0}, std::pair{-4.0, 2.0}, std::pair{-25.0, -20.0}, std::pair{8.0, 0.0}}) {
     PlanRequest req;
     req.goal = rvec_from_az_el_deg(az, el);
     if (az == 8.0) req.durations_ms = {51, 90, 129};  // a named list: its next duration is solved ahead

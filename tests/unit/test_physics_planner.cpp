@@ -54,7 +54,8 @@ struct Problem {
   PhysicsDynamics physics;
   std::unique_ptr<RolloutData> data;
   ShootingProblem p;
-  explicit Problem(const PlantModel& model, const Vec3& goal) : pre(model), physics(model), data(physics.create_data(60)) {
+  explicit Problem(const PlantModel& model, const Vec3& goal)
+      : pre(model), physics(model), data(physics.create_data(60)) {
     p.dynamics = &physics;
     p.data = data.get();
     p.w = &w;
@@ -74,7 +75,8 @@ void expect_adjoint_gradient(ShootingProblem& p, const Eigen::VectorXd& mu, doub
     Eigen::VectorXd a = mu, b = mu;
     a(i) += h;
     b(i) -= h;
-    const double fd = (shooting_costs(p, a.data(), nullptr).total - shooting_costs(p, b.data(), nullptr).total) / (2 * h);
+    const double fd =
+        (shooting_costs(p, a.data(), nullptr).total - shooting_costs(p, b.data(), nullptr).total) / (2 * h);
     EXPECT_NEAR(grad(i), fd, tol * (std::abs(fd) + 1e-3 * grad.cwiseAbs().maxCoeff())) << "weight " << i;
   }
 }

@@ -3,10 +3,10 @@
 
 #include <random>
 
-#include "integrate/rk4.hpp"
 #include "integrate/cvode.hpp"
-#include "plant/plant_ranges.hpp"
+#include "integrate/rk4.hpp"
 #include "plant/plant_config.hpp"
+#include "plant/plant_ranges.hpp"
 #include "plant_helpers.hpp"
 #include "sim/simulation.hpp"
 

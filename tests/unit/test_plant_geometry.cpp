@@ -48,7 +48,8 @@ TEST(PlantGeometry, RestLengthsEqualStraightDistancesAtPrimaryPosition) {
 
 TEST(PlantGeometry, InsertionsLieOnTheGlobe) {
   const PlantParams p = default_plant_params();
-  for (int m = 0; m < kCables; ++m) EXPECT_NEAR(p.cables[m].eye_insertion.norm(), p.eye_radius, 0.5e-3) << kCableNames[m];
+  for (int m = 0; m < kCables; ++m)
+    EXPECT_NEAR(p.cables[m].eye_insertion.norm(), p.eye_radius, 0.5e-3) << kCableNames[m];
 }
 
 TEST(PlantGeometry, TensionAtPrimaryComesFromTheSpindleTerm) {

@@ -5,11 +5,10 @@
 #include <random>
 
 #include "common/rotation.hpp"
+#include "integrate/cvode.hpp"
+#include "plant_helpers.hpp"
 #include "pretension/equilibrium_map.hpp"
 #include "sim/simulation.hpp"
-#include "integrate/cvode.hpp"
-
-#include "plant_helpers.hpp"
 
 using namespace eyeplant;
 
@@ -77,7 +76,8 @@ TEST(Pretension, UnholdableOrientationIsAnErrorThatSaysWhy) {
     return "";
   };
   // 53 deg of pure torsion: no combination of taut cables balances it
-  EXPECT_NE(refusal(Vec3(0.5, 0.0, 0.0)).find("cannot be held at rest: the elastic torque cannot be balanced"), std::string::npos);
+  EXPECT_NE(refusal(Vec3(0.5, 0.0, 0.0)).find("cannot be held at rest: the elastic torque cannot be balanced"),
+            std::string::npos);
   // beyond the configured range
   EXPECT_NE(refusal(Vec3(0.0, 0.0, 1.2)).find("beyond ranges.runaway_angle_deg"), std::string::npos);
   EXPECT_NE(refusal(Vec3(0.0, NAN, 0.0)).find("not finite"), std::string::npos);

@@ -86,7 +86,8 @@ TEST(Pulleys, TorqueIsMinusTheGradientOfTheElasticEnergyAtFixedPulleys) {
         auto energy = [&](const Mat3& rr) {
           fixed.eval_cables(rr, u, d);
           double e = 0.0;
-          for (int m = 0; m < kCables; ++m) e += 0.5 * d.tension(m) * d.tension(m) * params.cables[m].rest_length / params.cable_stiffness;
+          for (int m = 0; m < kCables; ++m)
+            e += 0.5 * d.tension(m) * d.tension(m) * params.cables[m].rest_length / params.cable_stiffness;
           return e;
         };
         model.eval_cables(r0, u, d);
@@ -96,7 +97,8 @@ TEST(Pulleys, TorqueIsMinusTheGradientOfTheElasticEnergyAtFixedPulleys) {
           const Mat3 plus = Eigen::AngleAxisd(1e-6, Vec3::Unit(i)).toRotationMatrix();
           grad(i) = (energy(plus * r0) - energy(plus.transpose() * r0)) / 2e-6;
         }
-        EXPECT_LT((torque + grad).norm(), 1e-6 * std::max(1.0, torque.norm())) << "fraction " << f << " wrap " << wrap << " at " << r.transpose();
+        EXPECT_LT((torque + grad).norm(), 1e-6 * std::max(1.0, torque.norm()))
+            << "fraction " << f << " wrap " << wrap << " at " << r.transpose();
       }
     }
 }
@@ -131,7 +133,7 @@ TEST(Pulleys, OffByDefaultOutOfTheHashAndCheckedInTheConfiguration) {
   EXPECT_NE(plant_hash(on), plant_hash(seeds));
   for (int m = 0; m < kRecti; ++m) {
     const Vec3& w = on.pulleys.position[m];
-    EXPECT_LE(w.x(), -0.85 * seeds.eye_radius + 1e-9) << m;  // behind the centre
+    EXPECT_LE(w.x(), -0.85 * seeds.eye_radius + 1e-9) << m;   // behind the centre
     EXPECT_GE(w.norm(), 1.1 * seeds.eye_radius - 1e-9) << m;  // outside the globe
     // on the primary-position path: a wrapped cable's length at primary position is the same with the pulley
     const CablePath path = cable_path(seeds.cables[m].eye_insertion, seeds.cables[m].head_insertion, true);
@@ -143,8 +145,9 @@ TEST(Pulleys, OffByDefaultOutOfTheHashAndCheckedInTheConfiguration) {
   EXPECT_EQ(plant_hash(back), plant_hash(on));
   const PlantParams off = plant_params_from_json(nlohmann::json::parse(R"({"pulleys": {"enabled": false}})"));
   EXPECT_EQ(plant_hash(off), plant_hash(seeds));
-  for (const char* bad : {R"({"pulleys": {"fraction": 1.5}})", R"({"pulleys": {"positions_mm": {"LR": [0, -10, 0]}}})",
-                          R"({"pulleys": {"positions_mm": {"IO": [0, -50, 0]}}})", R"({"pulleys": {"fractoin": 0.5}})"}) {
+  for (const char* bad :
+       {R"({"pulleys": {"fraction": 1.5}})", R"({"pulleys": {"positions_mm": {"LR": [0, -10, 0]}}})",
+        R"({"pulleys": {"positions_mm": {"IO": [0, -50, 0]}}})", R"({"pulleys": {"fractoin": 0.5}})"}) {
     try {
       plant_params_from_json(nlohmann::json::parse(bad));
       ADD_FAILURE() << bad << " was accepted";
@@ -169,7 +172,8 @@ TEST(Pulleys, TheViewDrawsTheCablesThroughThePulleys) {
       ASSERT_EQ(path.size(), m < kRecti ? 3u : 2u);  // insertion, pulley, head point
       double length = 0.0;
       for (std::size_t i = 0; i + 1 < path.size(); ++i)
-        length += (Vec3(path[i + 1][0], path[i + 1][1], path[i + 1][2]) - Vec3(path[i][0], path[i][1], path[i][2])).norm();
+        length +=
+            (Vec3(path[i + 1][0], path[i + 1][1], path[i + 1][2]) - Vec3(path[i][0], path[i][1], path[i][2])).norm();
       EXPECT_NEAR(length, d.length(m) - model.params().spindle_radius * u(m), 1e-12) << m;
       EXPECT_DOUBLE_EQ(f["cables"][m]["tension"].get<double>(), d.tension(m));
     }

@@ -11,11 +11,11 @@
 #include "bridge/serial_port.hpp"
 #include "bridge/trajectory_player.hpp"
 #include "bridge/transport.hpp"
+#include "plant/plant_config.hpp"
 #include "plant_helpers.hpp"
 #include "pretension/pretension.hpp"
 #include "robot/emulated_robot.hpp"
 #include "robot/safety.hpp"
-#include "plant/plant_config.hpp"
 #include "sim/simulation.hpp"
 #include "surrogate/evaluation.hpp"
 #include "surrogate/narx_file.hpp"
@@ -92,7 +92,8 @@ TEST(EmulatedRobot, NoiseFreeRunIsThePhysicsOfTheAppliedCommandsShiftedByTheLate
   const PlantModel model(default_plant_params());
   const Vec6 hold = PretensionSolver(model).solve(Vec3::Zero()).u;
   std::vector<Vec6> u(300, hold);
-  for (int t = 20; t < 300; ++t) u[t](LR) = hold(LR) + 0.4 * std::sin(0.03 * t), u[t](MR) = hold(MR) - 0.4 * std::sin(0.03 * t);
+  for (int t = 20; t < 300; ++t)
+    u[t](LR) = hold(LR) + 0.4 * std::sin(0.03 * t), u[t](MR) = hold(MR) - 0.4 * std::sin(0.03 * t);
   for (int latency : {0, 7}) {
     EmulatedRobotOptions o;
     o.latency_periods = latency;
@@ -120,7 +121,9 @@ TEST(EmulatedRobot, NoiseFreeRunIsThePhysicsOfTheAppliedCommandsShiftedByTheLate
 
 TEST(SerialFrame, CrcMatchesTheStandardCheckValue) {
   const std::string check = "123456789";
-  EXPECT_EQ(crc16_ccitt(std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(check.data()), check.size())), 0x29B1);
+  EXPECT_EQ(
+      crc16_ccitt(std::span<const std::uint8_t>(reinterpret_cast<const std::uint8_t*>(check.data()), check.size())),
+      0x29B1);
 }
 
 TEST(SerialFrame, RoundTripsAndSurvivesGarbageBadCrcTruncationAndSplitting) {
@@ -144,13 +147,14 @@ TEST(SerialFrame, RoundTripsAndSurvivesGarbageBadCrcTruncationAndSplitting) {
   std::vector<std::uint8_t> stream;
   std::mt19937 rng(1);
   for (int i = 0; i < 200; ++i) stream.push_back(static_cast<std::uint8_t>(rng() & 0x7F));  // garbage (no 0xA5)
-  stream.insert(stream.end(), fs.begin(), fs.begin() + static_cast<std::ptrdiff_t>(ns));  // 1 good state
+  stream.insert(stream.end(), fs.begin(), fs.begin() + static_cast<std::ptrdiff_t>(ns));    // 1 good state
   FrameBytes bad = fs;
   bad[20] ^= 0x10;
   stream.insert(stream.end(), bad.begin(), bad.begin() + static_cast<std::ptrdiff_t>(ns));  // bad CRC
   stream.insert(stream.end(), fs.begin(), fs.begin() + 40);                                 // truncated
-  stream.insert(stream.end(), fc.begin(), fc.begin() + static_cast<std::ptrdiff_t>(nc));  // 1 good command
-  stream.push_back(kSync0), stream.push_back(kSync1), stream.push_back(200), stream.push_back(kStateFrame);  // a length that does not fit
+  stream.insert(stream.end(), fc.begin(), fc.begin() + static_cast<std::ptrdiff_t>(nc));    // 1 good command
+  stream.push_back(kSync0), stream.push_back(kSync1), stream.push_back(200),
+      stream.push_back(kStateFrame);                                                      // a length that does not fit
   stream.insert(stream.end(), fs.begin(), fs.begin() + static_cast<std::ptrdiff_t>(ns));  // 1 good state
 
   for (std::size_t piece : {std::size_t{1}, std::size_t{7}, std::size_t{4096}}) {
@@ -158,8 +162,9 @@ TEST(SerialFrame, RoundTripsAndSurvivesGarbageBadCrcTruncationAndSplitting) {
     std::vector<StateFrame> states;
     std::vector<CommandFrame> commands;
     for (std::size_t i = 0; i < stream.size(); i += piece)
-      p.feed(std::span<const std::uint8_t>(stream.data() + i, std::min(piece, stream.size() - i)),
-             [&](const CommandFrame& f) { commands.push_back(f); }, [&](const StateFrame& f) { states.push_back(f); });
+      p.feed(
+          std::span<const std::uint8_t>(stream.data() + i, std::min(piece, stream.size() - i)),
+          [&](const CommandFrame& f) { commands.push_back(f); }, [&](const StateFrame& f) { states.push_back(f); });
     ASSERT_EQ(states.size(), 2u) << piece;
     ASSERT_EQ(commands.size(), 1u) << piece;
     EXPECT_EQ(p.counters().frames, 3u);
@@ -211,8 +216,10 @@ TEST(SerialFrame, TrajectoryChunksAndReportsRoundTrip) {
     std::vector<ChunkFrame> chunks;
     std::vector<ReportFrame> reports;
     for (std::size_t i = 0; i < stream.size(); i += piece)
-      p.feed(std::span<const std::uint8_t>(stream.data() + i, std::min(piece, stream.size() - i)), [](const CommandFrame&) {},
-             [](const StateFrame&) {}, [&](const ChunkFrame& f) { chunks.push_back(f); }, [&](const ReportFrame& f) { reports.push_back(f); });
+      p.feed(
+          std::span<const std::uint8_t>(stream.data() + i, std::min(piece, stream.size() - i)),
+          [](const CommandFrame&) {}, [](const StateFrame&) {}, [&](const ChunkFrame& f) { chunks.push_back(f); },
+          [&](const ReportFrame& f) { reports.push_back(f); });
     ASSERT_EQ(chunks.size(), 1u) << piece;
     ASSERT_EQ(reports.size(), 1u) << piece;
     EXPECT_GE(p.counters().bad_length, 1u);
@@ -236,7 +243,7 @@ TEST(TrajectoryPlayer, PlaysInOrderOnItsClockAndCountsUnderruns) {
   p.take(chunk(1, 20, 0, 8, 2));
   p.take(chunk(1, 20, 16, 4));  // out of order: dropped
   EXPECT_EQ(p.report().received, 8u);
-  EXPECT_FALSE(p.tick());       // lead: 1 of 2 periods
+  EXPECT_FALSE(p.tick());  // lead: 1 of 2 periods
   std::vector<double> played;
   for (int k = 0; k < 8; ++k) {
     const auto c = p.tick();
@@ -291,11 +298,12 @@ TEST(TrajectoryPlayer, SerialTransportResendsWhatTheLineLost) {
   for (int period = 0; period < 400 && player.report().state != ReportFrame::Done; ++period) {
     transport.pump();
     for (std::size_t n; (n = robot_side.read_some(buf)) > 0;)
-      parser.feed(std::span<const std::uint8_t>(buf.data(), n), [](const CommandFrame&) {}, [](const StateFrame&) {},
-                  [&](const ChunkFrame& c) {
-                    if (++chunks_seen != 3) player.take(c);  // the third chunk is lost on the line
-                  },
-                  [](const ReportFrame&) {});
+      parser.feed(
+          std::span<const std::uint8_t>(buf.data(), n), [](const CommandFrame&) {}, [](const StateFrame&) {},
+          [&](const ChunkFrame& c) {
+            if (++chunks_seen != 3) player.take(c);  // the third chunk is lost on the line
+          },
+          [](const ReportFrame&) {});
     if (const auto c = player.tick()) played.push_back(c->u(0));
     ReportFrame r = player.report();
     FrameBytes bytes;
@@ -323,7 +331,8 @@ std::vector<RobotMeasurement> write_recording(const std::string& path, int perio
   std::uniform_int_distribution<int> hold_ms(30, 300);
   Vec6 u = hold;
   std::ofstream f(path);
-  f << "tick,t_ms,mode,state_seq,robot_t_ms,r_x,r_y,r_z,w_x,w_y,w_z,motor_IR,motor_MR,motor_SR,motor_LR,motor_IO,motor_SO,applied_seq\n";
+  f << "tick,t_ms,mode,state_seq,robot_t_ms,r_x,r_y,r_z,w_x,w_y,w_z,motor_IR,motor_MR,motor_SR,motor_LR,motor_IO,motor_"
+       "SO,applied_seq\n";
   std::vector<RobotMeasurement> all;
   for (int t = 0, next = 0; t < periods; ++t) {
     if (t == next) {
@@ -370,13 +379,15 @@ TEST(RecordedData, SurrogateTrainedFromARecordingPredictsTheRobot) {
   const std::string dir = ::testing::TempDir();
   const std::string rec = dir + "/eyeplant_recording_long.csv", out = dir + "/eyeplant_robot_narx.json";
   write_recording(rec, 60000, 30000);
-  const std::string cmd = std::string(EYEPLANT_BIN) + " surrogate train --quick --from-recording " + rec + " --out " + out + " > " + dir +
-                          "/eyeplant_recording_train.log 2>&1";
+  const std::string cmd = std::string(EYEPLANT_BIN) + " surrogate train --quick --from-recording " + rec + " --out " +
+                          out + " > " + dir + "/eyeplant_recording_train.log 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0);
   const PlantModel model(default_plant_params());
   const NarxModel net = load_narx(out, plant_hash(model.params()));
   const NarxEvaluation e = evaluate_narx(net, training_data_from_recording(rec));
   EXPECT_GT(e.free_run[2].r2, 0.9);  // r_z, the horizontal component
   EXPECT_GT(e.free_run[1].r2, 0.9);
-  EXPECT_NE(std::system((std::string(EYEPLANT_BIN) + " surrogate train --from-recording " + rec + " > /dev/null 2>&1").c_str()), 0);  // needs --out
+  EXPECT_NE(std::system(
+                (std::string(EYEPLANT_BIN) + " surrogate train --from-recording " + rec + " > /dev/null 2>&1").c_str()),
+            0);  // needs --out
 }

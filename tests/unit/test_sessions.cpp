@@ -8,9 +8,9 @@
 #include <set>
 #include <thread>
 
+#include "integrate/rk4.hpp"
 #include "job_queue.hpp"
 #include "sessions.hpp"
-#include "integrate/rk4.hpp"
 #include "surrogate/narx_file.hpp"
 #include "surrogate_helpers.hpp"
 
@@ -76,7 +76,8 @@ TEST(Sessions, BelongToTheParticipantThatOpenedThem) {
   EXPECT_EQ(sessions.size(), 1u);
   sessions.forget(key(1));
   EXPECT_EQ(sessions.size(), 0u);
-  EXPECT_EQ(sessions.step(key(1), own.session, false, Vec3::Zero(), commands(1, 2.0), plant()).status, ReplyStatus::UnknownSession);
+  EXPECT_EQ(sessions.step(key(1), own.session, false, Vec3::Zero(), commands(1, 2.0), plant()).status,
+            ReplyStatus::UnknownSession);
 }
 
 TEST(Sessions, SurrogateSessionsFollowTheSurrogateAndKindsDoNotMix) {
@@ -93,7 +94,8 @@ TEST(Sessions, SurrogateSessionsFollowTheSurrogateAndKindsDoNotMix) {
 
 TEST(Sessions, BadInputIsRefusedAndIdleSessionsExpire) {
   Sessions sessions(std::chrono::seconds(0));
-  EXPECT_EQ(sessions.step(key(4), 0, false, Vec3::Zero(), {Vec6::Constant(NAN)}, plant()).status, ReplyStatus::InvalidRequest);
+  EXPECT_EQ(sessions.step(key(4), 0, false, Vec3::Zero(), {Vec6::Constant(NAN)}, plant()).status,
+            ReplyStatus::InvalidRequest);
   const auto far = sessions.step(key(4), 0, false, Vec3(0.0, 0.0, 2.0), commands(1, 2.0), plant());
   EXPECT_EQ(far.status, ReplyStatus::InvalidRequest);
   EXPECT_NE(far.message.find("runaway_angle_deg"), std::string::npos) << far.message;

@@ -8,14 +8,13 @@
 #include <thread>
 
 #include "plant/plant_config.hpp"
+#include "plant_helpers.hpp"
 #include "surrogate/default_surrogate.hpp"
 #include "surrogate/evaluation.hpp"
 #include "surrogate/narx_file.hpp"
 #include "surrogate/rollout.hpp"
 #include "surrogate/training.hpp"
 #include "surrogate_helpers.hpp"
-
-#include "plant_helpers.hpp"
 
 using namespace eyeplant;
 
@@ -115,8 +114,10 @@ TEST(TrainingData, IsReproducibleAndOnTheThreeMillisecondGrid) {
   for (std::size_t k = 1; k < u.size(); ++k) {
     EXPECT_GE(u[k].minCoeff(), 0.0);
     EXPECT_LE(u[k].maxCoeff(), 3.0);
-    if (u[k](MR) == u[k - 1](MR)) ++run;
-    else shortest = std::min(shortest, run), run = 1;
+    if (u[k](MR) == u[k - 1](MR))
+      ++run;
+    else
+      shortest = std::min(shortest, run), run = 1;
   }
   EXPECT_GE(shortest, 10);
 }
@@ -151,7 +152,8 @@ TEST(NarxTraining, LearnsThePlantBetterThanPersistence) {
   const Sequence& s = test.episodes[0];
   for (int k = 2; k < s.steps(); ++k) {
     persistence += (s.x[k + 1] - s.x[k]).cwiseQuotient(net.out_scale).squaredNorm();
-    narx += (s.x[k + 1] - net.predict(s.x[k], s.x[k - 1], s.x[k - 2], s.u[k])).cwiseQuotient(net.out_scale).squaredNorm();
+    narx +=
+        (s.x[k + 1] - net.predict(s.x[k], s.x[k - 1], s.x[k - 2], s.u[k])).cwiseQuotient(net.out_scale).squaredNorm();
   }
   EXPECT_LT(narx, 0.05 * persistence);
   EXPECT_EQ(net.weight_count(), 24 * 20 + 20 + 20 * 6 + 6);
@@ -204,7 +206,8 @@ SurrogateRecipe tiny_recipe(const std::string& name) {
 
 std::string trained_and_logged(const SurrogateRecipe& recipe, NarxModel* out = nullptr) {
   std::string log;
-  NarxModel m = load_or_train_surrogate(model(), {}, [&](const std::string& s) { log += s + "\n"; }, recipe);
+  NarxModel m = load_or_train_surrogate(
+      model(), {}, [&](const std::string& s) { log += s + "\n"; }, recipe);
   if (out) *out = std::move(m);
   return log;
 }
@@ -237,7 +240,9 @@ TEST(NarxFile, ACorruptedCachedSurrogateIsMovedAsideAndRetrainedNeverLoaded) {
   std::ofstream(cached) << j.dump();
   NarxModel again;
   std::string log = trained_and_logged(recipe, &again);
-  EXPECT_NE(log.find("warning: the surrogate file '" + cached.string() + "' is corrupt: its checksum does not match"), std::string::npos) << log;
+  EXPECT_NE(log.find("warning: the surrogate file '" + cached.string() + "' is corrupt: its checksum does not match"),
+            std::string::npos)
+      << log;
   EXPECT_NE(log.find("moved aside to " + cached.string() + ".bad-"), std::string::npos) << log;
   EXPECT_NE(log.find("training the checksum-test one"), std::string::npos) << log;
   EXPECT_EQ(again.weights(), trained.weights());  // retrained (the same seed), never the altered weights

@@ -62,7 +62,8 @@ TEST(Wire, PlanRequestRoundTripsEveryField) {
   c.request.hold_ms = 250;
   c.request.goal_kind = GoalKind::Gaze;
   c.request.noise_seed = 987654321u;
-  for (const CostTermSpec& t : cost_terms()) c.request.weights.lambda[static_cast<int>(t.term)] = 1.0 + static_cast<int>(t.term);
+  for (const CostTermSpec& t : cost_terms())
+    c.request.weights.lambda[static_cast<int>(t.term)] = 1.0 + static_cast<int>(t.term);
   c.request.weights.beta = 0.03;
   c.request.weights.window = 9;
   c.plant = R"({"spindle_radius_m": 0.011})";
@@ -232,7 +233,19 @@ TEST(Wire, StepRequestAndReplyRoundTrip) {
 }
 
 TEST(Wire, ServerStatusRoundTrips) {
-  const ServerInfo s{"id", "1.2.3", "eyeplant.id", "abc", "def", "plan:linear step:physics", 2, 3, 1, 99, 4, 5, {{"abc", 1.0}, {"0123", 0.25}}};
+  const ServerInfo s{"id",
+                     "1.2.3",
+                     "eyeplant.id",
+                     "abc",
+                     "def",
+                     "plan:linear step:physics",
+                     2,
+                     3,
+                     1,
+                     99,
+                     4,
+                     5,
+                     {{"abc", 1.0}, {"0123", 0.25}}};
   const ServerInfo b = server_info_from(status_msg(s).msg);
   ASSERT_EQ(b.plants.size(), 2u);
   EXPECT_EQ(b.plants[1].plant_hash, "0123");
@@ -260,7 +273,8 @@ TEST(Wire, StringsAreBoundedAndReadEvenWhenUnterminated) {
 }
 
 TEST(Wire, StatusMapsAreTotal) {
-  for (PlanStatus s : {PlanStatus::Ok, PlanStatus::InvalidRequest, PlanStatus::Unreachable, PlanStatus::SolverFailed, PlanStatus::OutOfRange}) {
+  for (PlanStatus s : {PlanStatus::Ok, PlanStatus::InvalidRequest, PlanStatus::Unreachable, PlanStatus::SolverFailed,
+                       PlanStatus::OutOfRange}) {
     EXPECT_EQ(plan_status(reply_status(s)), s);
     EXPECT_STREQ(to_string(reply_status(s)), to_string(s));  // the same names in JSON and saccades.csv
   }
@@ -305,8 +319,10 @@ TEST(Wire, RobotMessagesRoundTripAndModesMapByName) {
     s.rate_hz = 1000.0;
     s.hold_timeout_ms = 100;
     s.hold = Vec6::Constant(2.0);
-    s.ticks = 1, s.commands_received = 2, s.commands_missed = 3, s.commands_late = 4, s.commands_rejected = 5, s.range_clamps = 6;
-    s.slew_clamps = 7, s.holds = 8, s.states_published = 9, s.states_missed = 10, s.frames_rejected = 11, s.overruns = 12;
+    s.ticks = 1, s.commands_received = 2, s.commands_missed = 3, s.commands_late = 4, s.commands_rejected = 5,
+    s.range_clamps = 6;
+    s.slew_clamps = 7, s.holds = 8, s.states_published = 9, s.states_missed = 10, s.frames_rejected = 11,
+    s.overruns = 12;
     s.deadline_missed = 13;
     const RobotStatusInfo b = robot_status_from(robot_status_msg(s));
     EXPECT_EQ(b.mode, mode);
@@ -315,8 +331,9 @@ TEST(Wire, RobotMessagesRoundTripAndModesMapByName) {
     EXPECT_EQ(b.u_max, 8.0);
     EXPECT_EQ(b.max_slew, 1500.0);
     EXPECT_EQ(b.hold_timeout_ms, 100);
-    EXPECT_EQ(b.ticks + b.commands_received + b.commands_missed + b.commands_late + b.commands_rejected + b.range_clamps + b.slew_clamps +
-                  b.holds + b.states_published + b.states_missed + b.frames_rejected + b.overruns + b.deadline_missed,
+    EXPECT_EQ(b.ticks + b.commands_received + b.commands_missed + b.commands_late + b.commands_rejected +
+                  b.range_clamps + b.slew_clamps + b.holds + b.states_published + b.states_missed + b.frames_rejected +
+                  b.overruns + b.deadline_missed,
               91u);
     EXPECT_EQ(robot_mode_from(robot_mode_code(mode)), mode);
   }
@@ -354,8 +371,8 @@ TEST(Wire, TrajectoriesAndTheirStatusRoundTrip) {
   t.points.resize(kMaxTrajectoryPoints + 1, Vec6::Zero());
   EXPECT_THROW(motor_trajectory_msg(t), std::invalid_argument);
 
-  for (TrajectoryState state : {TrajectoryState::None, TrajectoryState::Waiting, TrajectoryState::Playing, TrajectoryState::Done,
-                                TrajectoryState::Aborted, TrajectoryState::Refused}) {
+  for (TrajectoryState state : {TrajectoryState::None, TrajectoryState::Waiting, TrajectoryState::Playing,
+                                TrajectoryState::Done, TrajectoryState::Aborted, TrajectoryState::Refused}) {
     RobotStatusInfo s;
     s.control = state == TrajectoryState::Playing ? RobotControlSource::Trajectory : RobotControlSource::Stream;
     s.trajectory_state = state;

@@ -46,8 +46,12 @@ Plan LinearPlanner::plan_at(const PlanRequest& req) const {
   BoxQp qp(kCables * basis_size(1000));
   // the seeds' sweep, refined to the ms (docs/model.md "Continuous durations"), or exactly the durations asked for
   std::optional<Candidate> best = search_duration<Candidate>(
-      candidate_durations_ms(req.durations_ms), [&](int d) { return std::optional<Candidate>(solve_duration(sac, w, d, qp)); },
-      [&](int d, const Candidate& c) { res.sweep.push_back({d, c.costs}); }, duration_search_for(planner_traits(kind()).duration_strategy, req.durations_ms, 1));
+      candidate_durations_ms(req.durations_ms),
+      [&](int d) { return std::optional<Candidate>(solve_duration(sac, w, d, qp)); },
+      [&](int d, const Candidate& c) {
+        res.sweep.push_back({d, c.costs});
+      },
+      duration_search_for(planner_traits(kind()).duration_strategy, req.durations_ms, 1));
   if (!best || best->kkt > 1e-6) {
     res.status = PlanStatus::SolverFailed;
     res.message = "the QP did not reach its optimum (KKT residual " + std::to_string(best ? best->kkt : -1.0) + ")";

@@ -18,7 +18,8 @@ struct LinearPlannerOptions {
 class LinearPlanner final : public Planner {
  public:
   // `map` (optional, not owned) warm-starts the pretension solves.
-  explicit LinearPlanner(const PlantModel& model, LinearPlannerOptions options = {}, const EquilibriumMap* map = nullptr);
+  explicit LinearPlanner(const PlantModel& model, LinearPlannerOptions options = {},
+                         const EquilibriumMap* map = nullptr);
   PlannerKind kind() const override { return PlannerKind::Linear; }
   Plan plan_at(const PlanRequest& request) const override;
   const PretensionSolver& pretension() const override { return pretension_; }

@@ -40,8 +40,10 @@ class QpSink final : public ResidualSink {
   void gaze(int t) override { states_.push_back({t, false, true, setup_.x_goal, weight_}); }
   void command(int t, const Vec6& target) override { add_command(qp_.phi.col(t), target); }
   void command_change(int t) override {
-    if (t == 0) add_command(qp_.phi.col(0), s_.u_start);
-    else add_command(qp_.phi.col(t) - qp_.phi.col(t - 1), Vec6::Zero());
+    if (t == 0)
+      add_command(qp_.phi.col(0), s_.u_start);
+    else
+      add_command(qp_.phi.col(t) - qp_.phi.col(t - 1), Vec6::Zero());
   }
   // weight |J mu_c + r0|^2 with J = sum_i m_i phi_{j0+i}' (6 x N) and r0 = offset - sum_i m_i ref
   void channel_commands(int c, int j0, std::span<const Vec6> m, double ref, const Vec6& offset) override {
@@ -82,12 +84,16 @@ class QpSink final : public ResidualSink {
         for (int ch = 0; ch < kCables; ++ch)
           for (Eigen::Index i = 0; i < nb_; ++i) gt.col(ch * nb_ + i).noalias() += s_.bd.col(ch) * qp_.phi(i, t - 1);
       for (; next != states_.end() && next->t == t; ++next) {
-        if (next->change) add_residual(gt - g_prev, kt - k_prev, s2 * next->weight);
-        else if (next->gaze) add_residual(gaze_projection_ * gt, gaze_projection_ * (kt - next->target), s2 * next->weight);
-        else add_residual(gt, kt - next->target, s2 * next->weight);
+        if (next->change)
+          add_residual(gt - g_prev, kt - k_prev, s2 * next->weight);
+        else if (next->gaze)
+          add_residual(gaze_projection_ * gt, gaze_projection_ * (kt - next->target), s2 * next->weight);
+        else
+          add_residual(gt, kt - next->target, s2 * next->weight);
       }
     }
-    // every state residual at once: H += 2 R'R and g += 2 R'r over the stacked rows (one product, not one per row block)
+    // every state residual at once: H += 2 R'R and g += 2 R'r over the stacked rows (one product, not one per row
+    // block)
     const auto rows = static_cast<Eigen::Index>(6 * stacked_);
     qp_.h.selfadjointView<Eigen::Lower>().rankUpdate(rows_.topRows(rows).transpose(), 2.0);
     qp_.h.triangularView<Eigen::StrictlyUpper>() = qp_.h.transpose().eval();
@@ -110,7 +116,8 @@ class QpSink final : public ResidualSink {
     if (inputs <= 0) return g;
     Mat6 p = s_.bd;  // Ad^(t - inputs) Bd, the response of the last of them
     for (int j = 0; j < t - inputs; ++j) p = s_.ad * p;
-    Eigen::MatrixXd pc(6, static_cast<Eigen::Index>(kCables) * inputs);  // channel c's responses in columns c inputs + s
+    Eigen::MatrixXd pc(6,
+                       static_cast<Eigen::Index>(kCables) * inputs);  // channel c's responses in columns c inputs + s
     for (int s = inputs - 1; s >= 0; --s) {
       for (int ch = 0; ch < kCables; ++ch) pc.col(ch * inputs + s) = p.col(ch);
       p = s_.ad * p;
@@ -144,7 +151,7 @@ class QpSink final : public ResidualSink {
   Mat6X jc_;
   Mat6 gaze_projection_ = Mat6::Identity();
   std::vector<StateResidual> states_;
-  Eigen::MatrixXd rows_;      // the state residuals' rows, stacked (sized in finish())
+  Eigen::MatrixXd rows_;  // the state residuals' rows, stacked (sized in finish())
   Eigen::VectorXd offsets_;
   Eigen::Index stacked_ = 0;
   double weight_ = 0.0;
@@ -152,7 +159,8 @@ class QpSink final : public ResidualSink {
 };
 }  // namespace
 
-LinearSaccade linearized_saccade(const PlantModel& model, const Vec3& start, const Vec3& goal, const Vec6& u_start, const Vec6& u_goal) {
+LinearSaccade linearized_saccade(const PlantModel& model, const Vec3& start, const Vec3& goal, const Vec6& u_start,
+                                 const Vec6& u_goal) {
   Equilibrium eq;
   eq.eye_in_head = quat_from_rvec(start);
   eq.u = u_start;
@@ -163,7 +171,8 @@ LinearSaccade linearized_saccade(const PlantModel& model, const Vec3& start, con
   LinearSaccade s{lp.A, lp.B, u_start, u_goal, Vec6::Zero(), std::nullopt, std::nullopt};
   s.xi_goal.head<3>() = log_map(eq.eye_in_head.conjugate() * quat_from_rvec(goal));
   if (model.params().motor_noise.on())
-    s.noise = noise_propagation(model, goal, u_goal, u_start, 1e3 * model.params().integrator.sample_time, start_local_units(start, goal));
+    s.noise = noise_propagation(model, goal, u_goal, u_start, 1e3 * model.params().integrator.sample_time,
+                                start_local_units(start, goal));
   return s;
 }
 
@@ -178,7 +187,8 @@ CostSetup linear_cost_setup(const LinearSaccade& s, const CostWeights& w, int du
   c.u_start = s.u_start;
   c.u_goal = s.u_goal;
   c.gaze = s.gaze;
-  if (s.noise && w[CostTerm::ExpectedAccuracy] > 0.0) c.noise = noise_sensitivity(*s.noise, duration_ms, w.window);  // only that term reads it
+  if (s.noise && w[CostTerm::ExpectedAccuracy] > 0.0)
+    c.noise = noise_sensitivity(*s.noise, duration_ms, w.window);  // only that term reads it
   return c;
 }
 
@@ -195,7 +205,8 @@ Costs evaluate_linear(const LinearSaccade& s, const std::vector<Vec6>& u, const 
   for (int t = 0; t < d + w.window; ++t)  // xi_{t+1} = Ad xi_t + Bd (u_t - u_start), u_t = u_goal after D
     xi[t + 1] = s.ad * xi[t] + s.bd * ((t <= d ? u[t] : s.u_goal) - s.u_start);
   if (xi_end) *xi_end = xi.back();
-  return evaluate_costs(w, linear_cost_setup(s, w, d), xi, std::span<const Vec6>(u).first(static_cast<std::size_t>(d + 1)));
+  return evaluate_costs(w, linear_cost_setup(s, w, d), xi,
+                        std::span<const Vec6>(u).first(static_cast<std::size_t>(d + 1)));
 }
 
 LinearQp assemble_linear_qp(const LinearSaccade& s, const CostWeights& w, int d) {

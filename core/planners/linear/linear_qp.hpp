@@ -24,7 +24,7 @@ inline constexpr double kLinearStateScale = kDegPerRad;
 struct LinearSaccade {
   Mat6 ad, bd;
   Vec6 u_start, u_goal;
-  Vec6 xi_goal;  // [eta_G (rad), 0]: the goal in the start's local coordinates
+  Vec6 xi_goal;                           // [eta_G (rad), 0]: the goal in the start's local coordinates
   std::optional<NoisePropagation> noise;  // the motor noise's, when the plant has any
   std::optional<GazeGoal> gaze;           // a 2D goal's line of sight (the accuracy measures it alone)
 };
@@ -32,7 +32,8 @@ struct LinearSaccade {
 // The saccade from rest at `start` (held by u_start) to `goal` (held by u_goal) on the eye plant linearized at
 // the start (000 VI-A) and discretized with the exact zero-order hold at the sample time; the head is held
 // fixed, as the seeds control the eye (003 ch. 5).
-LinearSaccade linearized_saccade(const PlantModel& model, const Vec3& start, const Vec3& goal, const Vec6& u_start, const Vec6& u_goal);
+LinearSaccade linearized_saccade(const PlantModel& model, const Vec3& start, const Vec3& goal, const Vec6& u_start,
+                                 const Vec6& u_goal);
 
 // The cost table's view of a candidate of D ms on this saccade.
 CostSetup linear_cost_setup(const LinearSaccade& s, const CostWeights& w, int duration_ms);
@@ -52,6 +53,7 @@ std::vector<Vec6> basis_commands(const Eigen::MatrixXd& phi, const Eigen::Vector
 
 // Every cost term by running the linear model over the commands (independent of the assembly);
 // xi_end receives the local state at D + W.
-Costs evaluate_linear(const LinearSaccade& s, const std::vector<Vec6>& u, const CostWeights& w, int duration_ms, Vec6* xi_end = nullptr);
+Costs evaluate_linear(const LinearSaccade& s, const std::vector<Vec6>& u, const CostWeights& w, int duration_ms,
+                      Vec6* xi_end = nullptr);
 
 }  // namespace eyeplant

@@ -18,13 +18,16 @@ struct NarxData final : RolloutData {
 
 NarxDynamics::NarxDynamics(const PlantModel& model, const NarxModel& surrogate) : net_(surrogate) {
   if (surrogate.plant_hash != plant_hash(model.params()))
-    throw std::invalid_argument("the surrogate was trained on another plant (hash " + surrogate.plant_hash + ", this plant's is " +
-                                plant_hash(model.params()) + ")");
+    throw std::invalid_argument("the surrogate was trained on another plant (hash " + surrogate.plant_hash +
+                                ", this plant's is " + plant_hash(model.params()) + ")");
 }
 
-std::unique_ptr<RolloutData> NarxDynamics::create_data(int max_steps) const { return std::make_unique<NarxData>(net_.hidden, max_steps); }
+std::unique_ptr<RolloutData> NarxDynamics::create_data(int max_steps) const {
+  return std::make_unique<NarxData>(net_.hidden, max_steps);
+}
 
-void NarxDynamics::forward(RolloutData& data, const Vec3& start, std::span<const Vec6> u, std::span<Vec6> y, bool) const {
+void NarxDynamics::forward(RolloutData& data, const Vec3& start, std::span<const Vec6> u, std::span<Vec6> y,
+                           bool) const {
   NarxData& d = static_cast<NarxData&>(data);
   const int steps = static_cast<int>(u.size());
   if (steps > d.rollout.max_steps()) throw std::logic_error("a surrogate rollout longer than its workspace");

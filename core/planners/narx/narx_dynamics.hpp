@@ -15,7 +15,8 @@ class NarxDynamics final : public ShootingDynamics {
   std::string_view name() const override { return "the surrogate"; }
   int step_ms() const override { return net_.step_ms; }
   std::unique_ptr<RolloutData> create_data(int max_steps) const override;
-  void forward(RolloutData& data, const Vec3& start, std::span<const Vec6> u, std::span<Vec6> y, bool keep) const override;
+  void forward(RolloutData& data, const Vec3& start, std::span<const Vec6> u, std::span<Vec6> y,
+               bool keep) const override;
   void backward(RolloutData& data, std::span<const Vec6> dy, std::span<Vec6> du) const override;
   const NarxModel& surrogate() const { return net_; }
 

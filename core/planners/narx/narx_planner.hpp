@@ -11,7 +11,8 @@ namespace eyeplant {
 class NarxPlanner final : public ShootingPlanner {
  public:
   // The surrogate must belong to this plant (its plant hash): std::invalid_argument otherwise.
-  NarxPlanner(const PlantModel& model, const NarxModel& surrogate, ShootingOptions options = {}, const EquilibriumMap* map = nullptr)
+  NarxPlanner(const PlantModel& model, const NarxModel& surrogate, ShootingOptions options = {},
+              const EquilibriumMap* map = nullptr)
       : ShootingPlanner(PlannerKind::Narx, model, std::make_unique<NarxDynamics>(model, surrogate), options, map) {}
 };
 

@@ -62,7 +62,9 @@ Vec6 physics_cost_state(const StateVec& x) {
   return stacked(s.eye_rvec(), s.eye_omega_head());
 }
 
-int PhysicsDynamics::step_ms() const { return static_cast<int>(std::lround(1e3 * model_.params().integrator.sample_time)); }
+int PhysicsDynamics::step_ms() const {
+  return static_cast<int>(std::lround(1e3 * model_.params().integrator.sample_time));
+}
 
 std::unique_ptr<RolloutData> PhysicsDynamics::create_data(int max_steps) const {
   auto d = std::make_unique<PhysicsData>();
@@ -76,7 +78,8 @@ std::span<const StateVec> PhysicsDynamics::states(const RolloutData& data) {
   return {d.x.data(), static_cast<std::size_t>(d.steps + 1)};
 }
 
-void PhysicsDynamics::forward(RolloutData& data, const Vec3& start, std::span<const Vec6> u, std::span<Vec6> y, bool keep) const {
+void PhysicsDynamics::forward(RolloutData& data, const Vec3& start, std::span<const Vec6> u, std::span<Vec6> y,
+                              bool keep) const {
   PhysicsData& d = static_cast<PhysicsData&>(data);
   const int steps = static_cast<int>(u.size()), sub = model_.params().integrator.rk4_substeps;
   const double h = model_.params().integrator.sample_time / sub;
@@ -127,10 +130,12 @@ void PhysicsDynamics::backward(RolloutData& data, std::span<const Vec6> dy, std:
       const StateVec gk3 = (h / 3.0) * lambda + h * ga4, ga3 = st[2].a.transpose() * gk3;
       const StateVec gk2 = (h / 3.0) * lambda + 0.5 * h * ga3, ga2 = st[1].a.transpose() * gk2;
       const StateVec gk1 = (h / 6.0) * lambda + 0.5 * h * ga2, ga1 = st[0].a.transpose() * gk1;
-      gu += st[3].b.transpose() * gk4 + st[2].b.transpose() * gk3 + st[1].b.transpose() * gk2 + st[0].b.transpose() * gk1;
+      gu +=
+          st[3].b.transpose() * gk4 + st[2].b.transpose() * gk3 + st[1].b.transpose() * gk2 + st[0].b.transpose() * gk1;
       lambda += ga1 + ga2 + ga3 + ga4;
     }
-    if (static_cast<std::size_t>(t) < du.size()) du[t] += gu;  // after K the commands are the goal's pretension, no variable
+    if (static_cast<std::size_t>(t) < du.size())
+      du[t] += gu;  // after K the commands are the goal's pretension, no variable
     if (t > 0) lambda += cost_state_jacobian(d.x[t], head).transpose() * dy[t];
   }
 }

@@ -15,7 +15,8 @@ class PhysicsDynamics final : public ShootingDynamics {
   std::string_view name() const override { return "the physics"; }
   int step_ms() const override;
   std::unique_ptr<RolloutData> create_data(int max_steps) const override;
-  void forward(RolloutData& data, const Vec3& start, std::span<const Vec6> u, std::span<Vec6> y, bool keep) const override;
+  void forward(RolloutData& data, const Vec3& start, std::span<const Vec6> u, std::span<Vec6> y,
+               bool keep) const override;
   void backward(RolloutData& data, std::span<const Vec6> dy, std::span<Vec6> du) const override;
   // The flat states x_0..x_N of the last forward (for tests).
   static std::span<const StateVec> states(const RolloutData& data);

@@ -32,7 +32,8 @@ class ShootingDynamics {
   virtual std::unique_ptr<RolloutData> create_data(int max_steps) const = 0;
   // y_0..y_N, N = u.size(): from rest at `start` (r_on, half-radians), u_t held over step t. With `keep`, records
   // what backward needs.
-  virtual void forward(RolloutData& data, const Vec3& start, std::span<const Vec6> u, std::span<Vec6> y, bool keep) const = 0;
+  virtual void forward(RolloutData& data, const Vec3& start, std::span<const Vec6> u, std::span<Vec6> y,
+                       bool keep) const = 0;
   // After a forward with keep: given dJ/dy_t for t = 0..N (y_0 is fixed), adds dJ/du_t to du[t] for t < du.size().
   virtual void backward(RolloutData& data, std::span<const Vec6> dy, std::span<Vec6> du) const = 0;
 };

@@ -50,8 +50,8 @@ Eigen::VectorXd initial_weights(const Eigen::VectorXd* from, int n, const Vec6& 
 }
 
 // The problem's saccade for this plan: everything but the duration (set per candidate).
-void begin_saccade(ShootingProblem& p, const ShootingDynamics& dynamics, RolloutData& data, const CostWeights& w, const PlanRequest& req,
-                   const Plan& res, bool finite_differences) {
+void begin_saccade(ShootingProblem& p, const ShootingDynamics& dynamics, RolloutData& data, const CostWeights& w,
+                   const PlanRequest& req, const Plan& res, bool finite_differences) {
   p.dynamics = &dynamics;
   p.data = &data;
   p.w = &w;
@@ -65,8 +65,9 @@ void begin_saccade(ShootingProblem& p, const ShootingDynamics& dynamics, Rollout
 }
 }  // namespace
 
-ShootingPlanner::ShootingPlanner(PlannerKind kind, const PlantModel& model, std::unique_ptr<const ShootingDynamics> dynamics,
-                                 ShootingOptions options, const EquilibriumMap* map)
+ShootingPlanner::ShootingPlanner(PlannerKind kind, const PlantModel& model,
+                                 std::unique_ptr<const ShootingDynamics> dynamics, ShootingOptions options,
+                                 const EquilibriumMap* map)
     : kind_(kind),
       model_(model),
       dynamics_(std::move(dynamics)),
@@ -95,7 +96,8 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
   CostWeights linear_weights = default_weights(PlannerKind::Linear, noisy);
   if (noisy) linear_weights.window = w.window * step;
   LinearSaccade linear{};
-  if (options_.linear_warm_start) linear = linearized_saccade(model_, req.start, req.goal, res.rest_start, res.rest_goal);
+  if (options_.linear_warm_start)
+    linear = linearized_saccade(model_, req.start, req.goal, res.rest_start, res.rest_goal);
   std::optional<NoisePropagation> noise;  // the motor noise's effect in the dynamics' units (r, w) at the goal
   if (noisy) noise = noise_propagation(model_, req.goal, res.rest_goal, res.rest_start, step, rvec_units_at(req.goal));
   // One workspace here and one for a candidate solved ahead on a spare core, borrowed when first used.
@@ -108,8 +110,8 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
     return *leases[slot];
   };
   std::optional<Eigen::VectorXd> previous;  // the start of the next candidate without the linear warm start
-  const BasisSolve how{options_.algorithm == BasisAlgorithm::Slsqp ? NLOPT_LD_SLSQP : NLOPT_LD_LBFGS, options_.max_evaluations,
-                       options_.ftol_rel};
+  const BasisSolve how{options_.algorithm == BasisAlgorithm::Slsqp ? NLOPT_LD_SLSQP : NLOPT_LD_LBFGS,
+                       options_.max_evaluations, options_.ftol_rel};
   auto solve_in = [&](int d, int slot) -> Solved<Candidate> {  // d: a whole number of the dynamics' steps, in ms
     Workspace& ws = workspace(slot);
     ShootingProblem& p = ws.problem;
@@ -129,7 +131,8 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
     } else {
       c.mu = initial_weights(previous ? &*previous : nullptr, n, res.rest_start, res.rest_goal);
     }
-    if (std::string failure = solve_basis_weights(shooting_objective, &p, model_.params().ranges, how, d, c.mu); !failure.empty())
+    if (std::string failure = solve_basis_weights(shooting_objective, &p, model_.params().ranges, how, d, c.mu);
+        !failure.empty())
       return {std::nullopt, failure};
     c.costs = shooting_costs(p, c.mu.data(), nullptr);
     if (!std::isfinite(c.costs.total))
@@ -139,11 +142,15 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
     return {c, {}};
   };
   // Solving ahead needs candidates that do not depend on the order they are solved in: the linear warm start.
-  CandidatesAhead<Candidate, decltype(solve_in)> ahead(options_.linear_warm_start ? options_.spare_threads : nullptr, solve_in);
+  CandidatesAhead<Candidate, decltype(solve_in)> ahead(options_.linear_warm_start ? options_.spare_threads : nullptr,
+                                                       solve_in);
   std::string failure;
   const DurationStrategy strategy = options_.duration_strategy.value_or(planner_traits(kind_).duration_strategy);
   std::optional<Candidate> best = search_duration_ahead(
-      durations, ahead, [&](int, const Candidate& c) { res.sweep.push_back({c.steps * step, c.costs}); },
+      durations, ahead,
+      [&](int, const Candidate& c) {
+        res.sweep.push_back({c.steps * step, c.costs});
+      },
       duration_search_for(strategy, req.durations_ms, step), failure);
   if (!best) {
     res.status = PlanStatus::SolverFailed;
@@ -154,7 +161,8 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
   res.costs = best->costs;
   // The physics gets each command held over its step, then the goal's pretension.
   for (int k = 0; k <= best->steps; ++k)
-    res.commands.insert(res.commands.end(), static_cast<std::size_t>(step), basis_command(best->phi, best->mu.data(), k));
+    res.commands.insert(res.commands.end(), static_cast<std::size_t>(step),
+                        basis_command(best->phi, best->mu.data(), k));
   res.commands.insert(res.commands.end(), static_cast<std::size_t>(req.hold_ms), res.rest_goal);
   res.predicted_end = best->predicted_end.head<3>();
   res.predicted_at = static_cast<std::size_t>((best->steps + w.window) * step);

@@ -4,9 +4,8 @@
 // basis weights: the table's dJ/dy_t through the dynamics' backward pass, plus its dJ/du_t, onto the basis.
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 #include "planners/cost_residuals.hpp"
 #include "planners/shooting/dynamics.hpp"
@@ -17,8 +16,8 @@ struct ShootingProblem {
   const ShootingDynamics* dynamics = nullptr;
   RolloutData* data = nullptr;
   const CostWeights* w = nullptr;
-  Eigen::MatrixXd phi;  // N x (K + 1)
-  CostSetup setup;      // k = K and the grid set by set_duration; the goal and the pretensions by the caller
+  Eigen::MatrixXd phi;        // N x (K + 1)
+  CostSetup setup;            // k = K and the grid set by set_duration; the goal and the pretensions by the caller
   Vec3 start = Vec3::Zero();  // r_on, at rest
   bool finite_differences = false;  // forward-difference gradients, as the seeds' fmincon did (benchmark only)
   int evaluations = 0;
