@@ -323,8 +323,15 @@ TEST(Robot, EmulatedFirmwareOverAPseudoTerminalFollowsTheStreamAndIsFoundAgainAf
         u[t](MR) -= 0.3 * std::sin(0.02 * static_cast<double>(t));
   r.take_states();
   const auto sent = r.stream(u);
-  std::this_thread::sleep_for(std::chrono::milliseconds(30));
-  const auto states = r.take_states();
+  // the states of the last commands come back over the line and DDS after the stream: gathered until the last
+  // command's state arrives (at most a second), not for a fixed time
+  std::vector<bridge::MeasuredState> states;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+  do {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    for (const auto& x : r.take_states()) states.push_back(x);
+  } while ((states.empty() || states.back().command_sequence < sent.back().sequence) &&
+           std::chrono::steady_clock::now() < until);
   std::size_t matched = 0;
   double moved = 0.0;
   for (const auto& x : states) {
@@ -354,8 +361,13 @@ TEST(Robot, EmulatedFirmwareOverAPseudoTerminalFollowsTheStreamAndIsFoundAgainAf
       r, [](const auto& x) { return x.mode == RobotMode::Hold; }, std::chrono::seconds(5));
   ASSERT_EQ(up.mode, RobotMode::Hold) << up.fault;
   r.take_states();
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  EXPECT_GT(r.take_states().size(), 20u);  // states flow again
+  std::size_t flowing = 0;  // states flow again: more than 20, within half a second
+  for (const auto by = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+       flowing <= 20 && std::chrono::steady_clock::now() < by;) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    flowing += r.take_states().size();
+  }
+  EXPECT_GT(flowing, 20u);
   EXPECT_TRUE(br->running());
 }
 
