@@ -7,9 +7,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
+#include "common/atomic_file.hpp"
 #include "common/version.hpp"
 #include "io/plan_json.hpp"
 #include "io/saccade_table.hpp"
@@ -211,9 +211,7 @@ CLI::Validator number_check(bool strict) {
 void write_provenance_beside(const std::string& path, const nlohmann::json& provenance) {
   std::filesystem::path p(path);
   p.replace_extension(".provenance.json");
-  std::ofstream f(p);
-  f << provenance.dump(2) << "\n";
-  if (!f) throw std::runtime_error("cannot write '" + p.string() + "'");
+  write_file_atomically(p, provenance.dump(2) + "\n");
 }
 
 std::string counted(unsigned long long n, const std::string& noun) {

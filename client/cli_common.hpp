@@ -11,6 +11,7 @@
 #include <string>
 #include <thread>
 
+#include "common/atomic_file.hpp"
 #include "common/types.hpp"
 #include "planners/planner.hpp"
 #include "plant/plant_params.hpp"
@@ -87,6 +88,15 @@ class InterruptReport {
   ~InterruptReport();
   InterruptReport(const InterruptReport&) = delete;
   InterruptReport& operator=(const InterruptReport&) = delete;
+  // Runs `work`; a file it cannot write (a full disk: WriteError) ends the command with that sentence and kept().
+  template <class Work>
+  auto keeping(Work&& work) const {
+    try {
+      return work();
+    } catch (const WriteError& e) {
+      throw std::runtime_error(std::string(e.what()) + "; " + kept_());
+    }
+  }
 
  private:
   std::function<std::string()> kept_;

@@ -7,7 +7,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -111,11 +110,13 @@ void run(const BatchCmd& o) {
     if (r) tally.add(saccade, *r, server);  // an earlier run's are counted in tally.resumed
   };
   const auto t0 = std::chrono::steady_clock::now();
-  nlohmann::json summary;
-  summary = run_experiment(s, &saccades, client::remote_physics(c, plant), progress);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  summary["batch"] = tally.json(wall);
-  std::ofstream(std::filesystem::path(s.out) / "summary.json") << summary.dump(2) << "\n";
+  const nlohmann::json summary = interrupts.keeping([&] {
+    nlohmann::json j = run_experiment(s, &saccades, client::remote_physics(c, plant), progress);
+    j["batch"] = tally.json(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    write_file_atomically(s.out / "summary.json", j.dump(2) + "\n");
+    return j;
+  });
+  const double wall = summary["batch"]["wall_s"];
   if (total > 0 && tally.resumed >= total)
     std::printf(
         "%s was finished already: nothing planned now (--restart plans it again); its %zu saccades analysed again\n",

@@ -138,12 +138,12 @@ void run(const ExperimentCmd& o) {
         [&] { return "nothing of " + o.name + " is kept (its runs are written at the end); run it again"; });
     const PlantModel model(s.plant);
     s.provenance = provenance(s.plant, "", "", o.seed, s.base);
-    print_comparison(run_experiment(s, nullptr, local_physics(model)));
+    print_comparison(interrupts.keeping([&] { return run_experiment(s, nullptr, local_physics(model)); }));
     std::printf("\nresults in %s (summary.json, the runs' samples as CSV, figures/)\n", s.out.c_str());
     return;
   }
   const InterruptReport interrupts([&] { return kept_in(s.out, saccades_planned(s), again(o, s.out)); });
-  const nlohmann::json summary = run_saccades(o, s);
+  const nlohmann::json summary = interrupts.keeping([&] { return run_saccades(o, s); });
   print_comparison(summary);
   if (!is_paradigm(o.name)) {
     std::printf("\nresults in %s (summary.json, its CSV, figures/)\n", s.out.c_str());

@@ -73,14 +73,17 @@ class Sweep {
     cv_.notify_all();
     keeper.join();
     if (!errors_.empty())
-      throw std::runtime_error(std::to_string(errors_.size()) + " cell(s) failed here: " + errors_.front());
+      throw std::runtime_error(std::to_string(errors_.size()) + " cell(s) failed here: " + errors_.front() +
+                               (halted_ ? "; the sweep stopped; run it again to resume" : "; run it again to retry"));
     const nlohmann::json rows = write_sweep_results(dir_, spec_);
     std::printf("sweep: %zu cell(s) done; %s (sweep.csv, sweep.json, sweep.mat, figures/, cells/)\n", rows.size(),
                 dir_.c_str());
   }
 
  private:
-  // Until every cell is done: claim one and run it; when none is open, wait for the others' (or take theirs over).
+  // Until every cell is done or failed here: claim one and run it; when none is open, wait for the others' (or take
+  // theirs over). A cell that failed here is not tried again by this process (a rerun does); an error that is not a
+  // cell's own (a full disk) stops every worker.
   void work() {
     std::unique_ptr<client::RemoteClient> client;
     if (!o_.local) {
@@ -90,19 +93,28 @@ class Sweep {
     for (;;) {
       bool all_done = true, claimed = false;
       for (const SweepCell& c : spec_.cells) {
-        if (claims_.done(c.id)) continue;
+        if (halted() || claims_.done(c.id) || failed_here(c.id)) continue;
         all_done = false;
         if (!claim(c.id)) continue;
         claimed = true;
         run_cell(c, client.get());
         break;
       }
-      if (all_done) return;
+      if (all_done || halted()) return;
       if (!claimed) {
         std::unique_lock lock(m_);
-        if (cv_.wait_for(lock, std::chrono::seconds(1), [&] { return !errors_.empty(); })) return;
+        if (cv_.wait_for(lock, std::chrono::seconds(1), [&] { return halted_; })) return;
       }
     }
+  }
+
+  bool halted() {
+    std::lock_guard lock(m_);
+    return halted_;
+  }
+  bool failed_here(const std::string& id) {
+    std::lock_guard lock(m_);
+    return failed_.count(id) > 0;
   }
 
   bool claim(const std::string& id) {
@@ -143,14 +155,19 @@ class Sweep {
       if (mine_.erase(c.id) && !claims_.finish(c.id)) spdlog::error("cell {} was done twice", c.id);
       ++cells_done_here_;
     } catch (const std::exception& e) {
+      // a file that could not be written (a full disk) is not the cell's fault: every cell would fail the same way
+      const bool not_the_cells = dynamic_cast<const WriteError*>(&e) != nullptr ||
+                                 dynamic_cast<const std::filesystem::filesystem_error*>(&e) != nullptr;
       std::lock_guard lock(m_);
       const bool lost = !mine_.count(c.id);
       if (!lost) {
         mine_.erase(c.id);
         claims_.release(c.id);
+        failed_.insert(c.id);
         errors_.push_back("cell " + c.id + ": " + e.what());
       }
-      spdlog::warn("cell {} stopped here: {}", c.id, e.what());
+      halted_ = halted_ || not_the_cells;
+      spdlog::warn("cell {} stopped here: {}{}", c.id, e.what(), not_the_cells ? "; the sweep stops" : "");
       cv_.notify_all();
     }
   }
@@ -193,6 +210,8 @@ class Sweep {
   std::condition_variable cv_;
   std::set<std::string> mine_;
   std::vector<std::string> errors_;
+  std::set<std::string> failed_;  // cells that failed in this process: not tried again here
+  bool halted_ = false;           // an error that is not a cell's own: no more cells here
   bool stopping_ = false;
   std::atomic<long> plans_{0};
   std::size_t cells_done_here_ = 0;

@@ -63,6 +63,7 @@ eyeplant_layer(qp DEPENDS common SOURCES qp/box_qp.cpp)
 eyeplant_layer(surrogate DEPENDS pretension sim
   SOURCES surrogate/narx.cpp surrogate/rollout.cpp surrogate/training_data.cpp surrogate/training.cpp surrogate/evaluation.cpp
           surrogate/narx_file.cpp surrogate/default_surrogate.cpp surrogate/recorded_data.cpp surrogate/narx_stepper.cpp
+          surrogate/physics_check.cpp
   LIBRARIES NLopt::nlopt)
 
 eyeplant_layer(planners DEPENDS surrogate linearize qp

@@ -3,6 +3,7 @@
 add_library(eyeplant_service STATIC
   endpoint.cpp
   dispatcher.cpp
+  plan_cost.cpp
   sessions.cpp
   plants.cpp
   trainings.cpp

@@ -165,6 +165,7 @@ void Dispatcher::work() {
       std::visit([this, t0 = Clock::now()](const auto& j) { handle(j, t0); }, *job);
     --in_flight_;
     ++served_;
+    queue_.done(*job);
   }
 }
 

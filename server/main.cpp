@@ -41,6 +41,11 @@ int main(int argc, char** argv) {
                  "plants held at once besides its own (requests name them; the least recently used goes)")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
+  app.add_option("--cache-mb", o.cache_mb,
+                 "the plant cache on disk (surrogates, equilibrium maps) is kept under this; the least recently used "
+                 "plants' folders go first, never one in use")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1 << 20));
   app.add_option("--trainings", o.trainings,
                  "surrogate trainings at once for plants that requests name (each takes a minute and ~30 MB)")
       ->capture_default_str()
@@ -59,6 +64,11 @@ int main(int argc, char** argv) {
   app.add_option("--queued-per-client", o.queued_per_client, "requests one client may have waiting for a worker")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
+  app.add_option("--heavy-plan-ms", o.heavy_plan_ms,
+                 "a plan estimated to take longer is heavy: heavy plans hold at most workers - 1 workers at once, so "
+                 "that other clients' light plans never wait for them")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1e6));
   app.add_option("--replies-per-client", o.replies_per_client,
                  "replies kept for a client whose reply reader has not matched yet")
       ->capture_default_str()

@@ -1,7 +1,9 @@
 #include "plants.hpp"
 
 #include <algorithm>
+#include <set>
 
+#include "plant/cache.hpp"
 #include "plant/plant_config.hpp"
 
 namespace eyeplant::server {
@@ -15,12 +17,13 @@ ShootingOptions lending(SpareThreads& spare) {
 }  // namespace
 
 Plants::Plants(const PlantParams& own, std::filesystem::path own_surrogate, std::size_t max, SurrogateRecipe recipe,
-               SurrogateLog log, int workers)
+               SurrogateLog log, int workers, std::uintmax_t cache_bytes)
     : spare_(std::max(1, workers), 1),
       shooting_(lending(spare_)),
       own_(std::make_shared<PlannerSet>(own, std::move(own_surrogate), log, shooting_, recipe)),
       own_key_(plant_config_hash(own)),
       max_(max),
+      cache_bytes_(cache_bytes),
       recipe_(std::move(recipe)),
       log_(std::move(log)) {}
 
@@ -49,6 +52,10 @@ std::shared_ptr<PlannerSet> Plants::get(const std::string& config_json) {
   if (log_) log_("serving plant " + plant_hash(params) + " (configuration " + key + ") for a request");
   auto set = std::make_shared<PlannerSet>(params, std::filesystem::path{}, log_, shooting_, recipe_);
   others_.emplace(key, Entry{set, now});
+  std::set<std::string> held = {plant_hash(own_->model().params())};
+  for (const auto& [k, e] : others_) held.insert(plant_hash(e.set->model().params()));
+  for (const std::string& gone : prune_cache(cache_bytes_, held))
+    if (log_) log_("removed plant " + gone + " from the cache on disk (the least recently used; over its bound)");
   return set;
 }
 

@@ -1,7 +1,9 @@
 // The plants a server serves: its own (from --config) and any a request names (a whole plant configuration as
 // JSON, checked exactly as --config is), each a PlannerSet keyed by the hash of its whole configuration, at most
 // `max` at once besides its own (the least recently used goes; whoever still uses it keeps it until done). A
-// plant's surrogate comes from the machine's cache, or is trained there in the background, once per machine.
+// plant's surrogate comes from the machine's cache, or is trained there in the background, once per machine; the
+// cache on disk is kept under `cache_bytes` (plant/cache.hpp: the least recently used plants' folders go, never one
+// held here or being trained).
 #pragma once
 
 #include <chrono>
@@ -21,7 +23,7 @@ class Plants {
  public:
   // workers: the server's; a plan borrows one of them to solve durations ahead while it is idle (019).
   Plants(const PlantParams& own, std::filesystem::path own_surrogate, std::size_t max, SurrogateRecipe recipe,
-         SurrogateLog log, int workers);
+         SurrogateLog log, int workers, std::uintmax_t cache_bytes = std::uintmax_t(512) << 20);
 
   std::shared_ptr<PlannerSet> own() const { return own_; }
   // The set of a request's plant configuration (empty: the server's own), made at its first request. Throws
@@ -42,6 +44,7 @@ class Plants {
   std::shared_ptr<PlannerSet> own_;
   std::string own_key_;
   std::size_t max_;
+  std::uintmax_t cache_bytes_;
   SurrogateRecipe recipe_;
   SurrogateLog log_;
   mutable std::mutex m_;

@@ -10,6 +10,7 @@
 
 #include "common/version.hpp"
 #include "dispatcher.hpp"
+#include "plan_cost.hpp"
 #include "plant/plant_config.hpp"
 #include "service_manager.hpp"
 #include "surrogate/narx.hpp"
@@ -89,14 +90,19 @@ void run_server(const ServerOptions& o, const std::atomic<bool>& stop) {
   Plants plants(
       o.plant_config.empty() ? default_plant_params() : load_plant_config(o.plant_config), o.surrogate,
       static_cast<std::size_t>(o.max_plants), cancelled_by(SurrogateRecipe::named(o.surrogate_recipe), stop),
-      [](const std::string& s) { spdlog::info("{}", s); }, o.workers);
+      [](const std::string& s) { spdlog::info("{}", s); }, o.workers, static_cast<std::uintmax_t>(o.cache_mb) << 20);
   const PlannerSet& own = *plants.own();
   const std::string plant = plant_hash(own.model().params());
   const std::string surrogate =
       surrogate_hash(plants.own()->surrogate());  // loaded (or trained and cached) before announcing
   if (const std::string why = duplicate.get(); !why.empty()) throw std::runtime_error(why);
   Sessions sessions(std::chrono::seconds(o.session_idle_s), static_cast<std::size_t>(o.sessions_per_client));
-  Jobs queue(static_cast<std::size_t>(o.queued_per_client));
+  const auto heavy = [limit = o.heavy_plan_ms](const Job& j) {
+    const auto* plan = std::get_if<PlanJob>(&j);
+    return plan && estimated_plan_ms(plan->call) > limit;
+  };
+  Jobs queue(static_cast<std::size_t>(o.queued_per_client), std::chrono::microseconds(200), heavy,
+             static_cast<std::size_t>(std::max(1, o.workers - 1)));
   Endpoint* reply_to = nullptr;  // set below: a refusal is answered from the endpoint's own threads
   Endpoint endpoint(
       {o.domain, o.dds_config, o.lease_ms, static_cast<std::size_t>(o.replies_per_client), o.ros2}, id,

@@ -21,6 +21,7 @@ struct ServerOptions {
   std::string surrogate;                     // model file; default the plant's cached one (trained when absent)
   std::string surrogate_recipe = "default";  // of the surrogates it trains for plants without one (`quick` for tests)
   int max_plants = 8;                        // plants held at once besides its own (the least recently used goes)
+  int cache_mb = 512;                        // the plant cache on disk (surrogates, maps) kept under this
   int trainings = 1;                         // surrogate trainings at once for the plants requests name
   int trainings_waiting = 8;  // plants that may wait for one; a surrogate request for one more is refused
   int session_idle_s = 300;
@@ -30,6 +31,9 @@ struct ServerOptions {
   int queued_per_client = 256;
   int replies_per_client = 256;
   int sessions_per_client = 64;
+  // A plan estimated to take longer (plan_cost.hpp) is heavy: heavy plans hold at most workers - 1 workers at once,
+  // so that another client's light plan waits for light work only (issue 35: 0.5 s at most on two workers).
+  double heavy_plan_ms = 250.0;
   int log_summary_s = 60;  // the period of the log's summary line (served, failed, p50 plan time, queue depth)
   bool ros2 = false;       // also answer ROS 2 service clients (server/endpoint.hpp)
 };

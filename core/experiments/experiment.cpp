@@ -2,11 +2,11 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "analysis/cross_coupling.hpp"
+#include "common/atomic_file.hpp"
 #include "io/csv.hpp"
 #include "io/mat_file.hpp"
 #include "report/paradigm_figures.hpp"
@@ -102,7 +102,7 @@ nlohmann::json write_results(const std::filesystem::path& dir, const std::vector
   summary["paradigm"] = paradigm;
   summary["provenance"] = provenance;
   summary["comparison"] = compare_with_seeds(summary, paradigm);
-  std::ofstream(dir / "summary.json") << summary.dump(2) << "\n";
+  write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
   MatColumns table;
   for (const char* n : {"start_az_deg", "start_el_deg", "goal_az_deg", "goal_el_deg", "end_az_deg", "end_el_deg",
                         "end_torsion_deg", "amplitude_deg", "direction_deg", "duration_ms", "peak_velocity_deg_s",

@@ -186,7 +186,7 @@ nlohmann::json run_experiment(const ExperimentSetup& s, SaccadeService* saccades
     summary["comparison"] = compare_motor_noise(summary);
     summary["headlines"] = motor_noise_headlines(summary);
     summary["provenance"] = s.provenance;
-    std::ofstream(s.out / "summary.json") << summary.dump(2) << "\n";
+    write_file_atomically(s.out / "summary.json", summary.dump(2) + "\n");
     return summary;
   }
   const PlantModel model(s.plant);
@@ -201,7 +201,7 @@ nlohmann::json run_experiment(const ExperimentSetup& s, SaccadeService* saccades
     summary["comparison"] = compare_stimulation_with_seeds(summary, s.name);
   }
   summary["provenance"] = s.provenance;
-  std::ofstream(s.out / "summary.json") << summary.dump(2) << "\n";
+  write_file_atomically(s.out / "summary.json", summary.dump(2) + "\n");
   return summary;
 }
 

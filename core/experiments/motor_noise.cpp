@@ -1,10 +1,11 @@
 #include "experiments/motor_noise.hpp"
 
 #include <cmath>
-#include <fstream>
+#include <sstream>
 
 #include "analysis/main_sequence.hpp"
 #include "analysis/saccade_measures.hpp"
+#include "common/atomic_file.hpp"
 #include "integrate/integrator.hpp"
 #include "planners/noise_sensitivity.hpp"
 #include "report/experiment_figures.hpp"
@@ -183,7 +184,7 @@ json motor_noise_experiment(SaccadeService& saccades, const PlantParams& plant, 
   quiet_params.motor_noise = MotorNoiseParams{};
   const PlantModel quiet(quiet_params), noisy_model(plant);
   json rows = json::array(), aware_profiles = json::array(), unaware_profiles = json::array();
-  std::ofstream csv(dir / "motor_noise.csv");
+  std::ostringstream csv;
   const char* columns[] = {"amplitude_deg", "duration_ms", "time_to_peak_ms", "time_to_peak_share",
                            "peak_velocity_deg_s"};
   const char* mc_columns[] = {
@@ -214,7 +215,7 @@ json motor_noise_experiment(SaccadeService& saccades, const PlantParams& plant, 
     for (const char* c : mc_columns) csv << "," << num(mc, c);
     csv << "\n";
   }
-  csv.close();
+  write_file_atomically(dir / "motor_noise.csv", csv.view());
   std::size_t mid = 0;  // the horizontal saccade nearest 15 deg: the one whose sensitivity is reported
   for (std::size_t i = 0; i < g.size(); ++i)
     if (g[i].horizontal && std::abs(g[i].amplitude_deg - 15) < std::abs(g[mid].amplitude_deg - 15)) mid = i;

@@ -1,10 +1,11 @@
 #include "experiments/preferred_torsion.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "analysis/population.hpp"
+#include "common/atomic_file.hpp"
 #include "planners/goal_torsion.hpp"
 #include "report/experiment_figures.hpp"
 
@@ -51,7 +52,7 @@ double least_effort_torsion(const PretensionSolver& pre, double ry, double rz, c
 nlohmann::json preferred_torsion(const PretensionSolver& pre, const std::filesystem::path& dir,
                                  const PreferredTorsionOptions& o) {
   std::filesystem::create_directories(dir);
-  std::ofstream csv(dir / "preferred_torsion.csv");
+  std::ostringstream csv;
   csv << "azimuth_deg,elevation_deg,r_y,r_z,preferred_r_x,effort_at_preferred,effort_at_zero_torsion,line_of_sight_"
          "torsion_deg\n";
   nlohmann::json grid = nlohmann::json::array();
@@ -81,6 +82,7 @@ nlohmann::json preferred_torsion(const PretensionSolver& pre, const std::filesys
           << "," << tau * kDegPerRad << "\n";
     }
   }
+  write_file_atomically(dir / "preferred_torsion.csv", csv.view());
   auto fit = [](const std::vector<Vec3>& r) {
     const ListingFit plane = fit_listing_plane(r);
     return nlohmann::json{{"alpha", plane.alpha},

@@ -1,10 +1,11 @@
 #include "experiments/stimulation.hpp"
 
 #include <cmath>
-#include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 #include "analysis/regression.hpp"
+#include "common/atomic_file.hpp"
 #include "integrate/integrator.hpp"
 #include "report/experiment_figures.hpp"
 #include "sim/simulation.hpp"
@@ -21,7 +22,7 @@ struct Response {
 };
 
 Response stimulate(const PretensionSolver& pre, const PhysicsRun& run, const Vec3& r, int muscle,
-                   const StimulationOptions& o, std::ofstream& csv, const std::string& tag) {
+                   const StimulationOptions& o, std::ostream& csv, const std::string& tag) {
   const Vec6 hold = pre.solve(r).u;
   const double sigma = o.fwhm_ms / 2.355;
   std::vector<Vec6> u(o.run_ms, hold);
@@ -52,11 +53,16 @@ Response stimulate(const PretensionSolver& pre, const PhysicsRun& run, const Vec
 
 nlohmann::json fit_json(const LineFit& f) { return {{"intercept", f.a}, {"slope", f.b}, {"r2", f.r2}, {"n", f.n}}; }
 
-std::ofstream open_csv(const std::filesystem::path& dir, const std::string& name) {
-  std::filesystem::create_directories(dir);
-  std::ofstream f(dir / name);
+// The runs' samples, written whole at the end (common/atomic_file.hpp).
+std::ostringstream csv_with_header() {
+  std::ostringstream f;
   f << "muscle,t_ms,start_r_y,start_r_z,r_x,r_y,r_z,w_x,w_y,w_z\n";
   return f;
+}
+
+void write_csv(const std::filesystem::path& dir, const std::string& name, const std::ostringstream& csv) {
+  std::filesystem::create_directories(dir);
+  write_file_atomically(dir / name, csv.view());
 }
 
 std::vector<Vec3> elevations() {
@@ -75,7 +81,7 @@ PhysicsRun local_physics(const PlantModel& model) {
 
 nlohmann::json stimulation_lr_mr(const PretensionSolver& pre, const PhysicsRun& run, const std::filesystem::path& dir,
                                  const StimulationOptions& o) {
-  std::ofstream csv = open_csv(dir, "stimulation.csv");
+  std::ostringstream csv = csv_with_header();
   nlohmann::json j;
   for (int muscle : {LR, MR}) {
     std::vector<double> ry, drx, horizontal;
@@ -91,14 +97,14 @@ nlohmann::json stimulation_lr_mr(const PretensionSolver& pre, const PhysicsRun& 
                                            {"horizontal_movement_deg_at_primary", horizontal[ry.size() / 2]}};
   }
   j["seeds"] = {{"LR_slope", 0.16}, {"MR_slope", -0.23}, {"r2", 0.995}};
-  csv.close();
+  write_csv(dir, "stimulation.csv", csv);
   plot_stimulation_lr_mr(dir / "figures", j, "../stimulation.csv");
   return j;
 }
 
 nlohmann::json stimulation_so(const PretensionSolver& pre, const PhysicsRun& run, const std::filesystem::path& dir,
                               const StimulationOptions& o) {
-  std::ofstream csv = open_csv(dir, "stimulation.csv");
+  std::ostringstream csv = csv_with_header();
   std::vector<double> rz, drx;
   for (int i = 0; i < 10; ++i) {
     const Vec3 r = rvec_from_az_el_deg(-22.5 + 5.0 * i, 0.0);
@@ -110,13 +116,14 @@ nlohmann::json stimulation_so(const PretensionSolver& pre, const PhysicsRun& run
   const nlohmann::json j = {
       {"SO", {{"delta_rx_vs_rz", fit_json(fit_line(rz, drx))}, {"start_rz", rz}, {"delta_rx", drx}}},
       {"seeds", {{"intercept", -0.04}, {"slope", 0.15}, {"r2", 0.992}}}};
+  write_csv(dir, "stimulation.csv", csv);
   plot_stimulation_so(dir / "figures", j);
   return j;
 }
 
 nlohmann::json half_angle(const PretensionSolver& pre, const PhysicsRun& run, const std::filesystem::path& dir,
                           const StimulationOptions& o) {
-  std::ofstream csv = open_csv(dir, "half_angle.csv");
+  std::ostringstream csv = csv_with_header();
   nlohmann::json j;
   for (int muscle : {LR, MR}) {
     std::vector<double> ry, wx, tilt;
@@ -136,6 +143,7 @@ nlohmann::json half_angle(const PretensionSolver& pre, const PhysicsRun& run, co
   }
   j["seeds"] = {{"rightward", {{"intercept", 0.099}, {"slope", -7.626}}},
                 {"leftward", {{"intercept", -0.095}, {"slope", 3.416}}}};
+  write_csv(dir, "half_angle.csv", csv);
   plot_half_angle(dir / "figures", j);
   return j;
 }

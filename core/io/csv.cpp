@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "common/atomic_file.hpp"
 #include "common/csv_cells.hpp"
 
 namespace eyeplant {
@@ -28,9 +29,9 @@ class RowWriter {
     const std::size_t n = std::min<std::size_t>(t.size(), static_cast<std::size_t>(end_ - p_));
     p_ = std::copy_n(t.data(), n, p_);
   }
-  void end_line(std::FILE* f) {
+  void end_line(std::string& out) {
     *p_++ = '\n';
-    std::fwrite(buf_, 1, static_cast<std::size_t>(p_ - buf_), f);
+    out.append(buf_, static_cast<std::size_t>(p_ - buf_));
     p_ = buf_;
   }
 
@@ -165,15 +166,14 @@ TrajectoryFile read_trajectory_csv(const std::string& path) {
 
 void write_trajectory_csv(const std::string& path, const Trajectory& traj, double t0_ms, bool with_head,
                           std::span<const Vec6> commands, bool tensions) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write '" + path + "'");
-  std::fputs("t_ms,r_x,r_y,r_z,w_x,w_y,w_z", f);
-  for (auto n : kCableNames) std::fprintf(f, ",T_%s", std::string(n).c_str());
-  std::fputs(",slack", f);
-  if (with_head) std::fputs(",h_x,h_y,h_z", f);
+  std::string out = "t_ms,r_x,r_y,r_z,w_x,w_y,w_z";
+  for (auto n : kCableNames) out += ",T_" + std::string(n);
+  out += ",slack";
+  if (with_head) out += ",h_x,h_y,h_z";
   if (!commands.empty())
-    for (auto n : kCableNames) std::fprintf(f, ",u_%s", std::string(n).c_str());
-  std::fputc('\n', f);
+    for (auto n : kCableNames) out += ",u_" + std::string(n);
+  out += '\n';
+  out.reserve(out.size() + traj.samples.size() * 200);
   RowWriter row;
   for (std::size_t k = 0; k < traj.samples.size(); ++k) {
     const Sample& s = traj.samples[k];
@@ -192,9 +192,9 @@ void write_trajectory_csv(const std::string& path, const Trajectory& traj, doubl
       const Vec6& u = commands[k < commands.size() ? k : commands.size() - 1];
       for (int m = 0; m < kCables; ++m) row.number(u(m));
     }
-    row.end_line(f);
+    row.end_line(out);
   }
-  if (std::fclose(f) != 0) throw std::runtime_error("error while writing '" + path + "'");
+  write_file_atomically(path, out);
 }
 
 }  // namespace eyeplant

@@ -40,7 +40,8 @@ TrajectoryFile read_trajectory_csv(const std::string& path);
 
 // Header t_ms,r_x,r_y,r_z,w_x,w_y,w_z,T_IR..T_SO,slack (then h_x,h_y,h_z, the head's rotation vector,
 // when with_head; then u_IR..u_SO when commands are given, the command of each row, the last one repeated).
-// Without `tensions` (a surrogate predicts none) the tension and slack cells are left empty.
+// Without `tensions` (a surrogate predicts none) the tension and slack cells are left empty. Written whole or not at
+// all (common/atomic_file.hpp: WriteError on a full disk).
 void write_trajectory_csv(const std::string& path, const Trajectory& traj, double t0_ms, bool with_head,
                           std::span<const Vec6> commands = {}, bool tensions = true);
 

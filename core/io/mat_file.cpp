@@ -4,8 +4,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <limits>
 #include <stdexcept>
+
+#include "common/atomic_file.hpp"
 
 namespace eyeplant {
 
@@ -16,10 +19,27 @@ matvar_t* number_var(const char* name, const std::vector<double>& data, std::siz
   return Mat_VarCreate(name, MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims, const_cast<double*>(data.data()), 0);
 }
 
+// The variables written so far; matio reports success for a variable cut short by a full disk, so the file is read
+// back and counted before it is renamed into place (whole_mat).
+thread_local std::size_t g_written = 0;
+
 void write(mat_t* mat, matvar_t* v, const std::string& name) {
   const bool ok = v && Mat_VarWrite(mat, v, MAT_COMPRESSION_NONE) == 0;
   if (v) Mat_VarFree(v);
   if (!ok) throw std::runtime_error("cannot write the MATLAB variable " + name);
+  ++g_written;
+}
+
+bool whole_mat(const std::filesystem::path& path, std::size_t variables) {
+  mat_t* mat = Mat_Open(path.c_str(), MAT_ACC_RDONLY);
+  if (!mat) return false;
+  std::size_t read = 0;
+  while (matvar_t* v = Mat_VarReadNext(mat)) {
+    ++read;
+    Mat_VarFree(v);
+  }
+  Mat_Close(mat);
+  return read == variables;
 }
 
 std::string mat_name(std::string name) {
@@ -70,16 +90,20 @@ void write_table(mat_t* mat, const std::string& name, const MatColumns& columns)
 
 void write_mat(const std::string& path, const nlohmann::json& summary, const MatColumns& columns,
                const std::string& table_name) {
-  mat_t* mat = Mat_CreateVer(path.c_str(), "eyeplant results", MAT_FT_MAT5);
-  if (!mat) throw std::runtime_error("cannot create '" + path + "'");
-  try {
-    flatten(mat, "", summary);
-    if (!columns.empty()) write_table(mat, table_name, columns);
-  } catch (...) {
+  write_file_atomically_by(path, [&](const std::filesystem::path& tmp) {
+    mat_t* mat = Mat_CreateVer(tmp.c_str(), "eyeplant results", MAT_FT_MAT5);
+    if (!mat) throw WriteError(path, errno);
+    g_written = 0;
+    try {
+      flatten(mat, "", summary);
+      if (!columns.empty()) write_table(mat, table_name, columns);
+    } catch (...) {
+      Mat_Close(mat);
+      throw;
+    }
     Mat_Close(mat);
-    throw;
-  }
-  Mat_Close(mat);
+    return whole_mat(tmp, g_written);
+  });
 }
 
 }  // namespace eyeplant

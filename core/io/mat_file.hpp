@@ -13,8 +13,8 @@ namespace eyeplant {
 // Named columns of equal length.
 using MatColumns = std::vector<std::pair<std::string, std::vector<double>>>;
 
-// Writes `summary` flattened and, when `columns` is not empty, the struct `table_name` of them; throws
-// std::runtime_error on a write error.
+// Writes `summary` flattened and, when `columns` is not empty, the struct `table_name` of them, whole or not at all
+// (read back before it is renamed into place); throws WriteError (common/atomic_file.hpp) when it cannot.
 void write_mat(const std::string& path, const nlohmann::json& summary, const MatColumns& columns = {},
                const std::string& table_name = "saccade_table");
 

@@ -1,6 +1,7 @@
 #include "io/saccade_table.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -66,7 +67,7 @@ SaccadeTable::SaccadeTable(const std::filesystem::path& dir) : dir_(dir) {
   if (!f_) throw std::runtime_error("cannot write '" + path.string() + "'");
   if (!existed) std::fprintf(f_, "%s\n", kHeader);
   if (partial_last_line) std::fputc('\n', f_);  // close the interrupted row; it stays incomplete and is ignored
-  std::fflush(f_);
+  if (std::fflush(f_) != 0) throw WriteError(path, errno);
 }
 
 SaccadeTable::~SaccadeTable() {
@@ -78,10 +79,8 @@ void SaccadeTable::add(std::size_t index, const std::string& name, const PlanReq
   const auto& samples = r.execution.trajectory.samples;
   // the trajectory first, complete (written aside, then renamed), so that a row always has its trajectory
   if (!samples.empty()) {
-    const std::filesystem::path final_path = dir_ / "trajectories" / (std::to_string(index) + ".csv");
-    const std::filesystem::path tmp = temporary_beside(final_path);
-    write_trajectory_csv(tmp.string(), r.execution.trajectory, 0.0, false, r.driving_commands());
-    std::filesystem::rename(tmp, final_path);
+    const std::filesystem::path path = dir_ / "trajectories" / (std::to_string(index) + ".csv");
+    write_trajectory_csv(path.string(), r.execution.trajectory, 0.0, false, r.driving_commands());
   }
   const Vec3 end = samples.empty() ? req.start : samples.back().r;
   // the saccade's rotation (001 eq. 5) from start to end, as horizontal and vertical components
@@ -95,7 +94,8 @@ void SaccadeTable::add(std::size_t index, const std::string& name, const PlanReq
                printed(std::atan2(v, h) * kDegPerRad, 3), r.plan.duration_ms, r.execution.metrics.peak_velocity_deg_s,
                r.execution.metrics.final_error_deg, r.execution.metrics.slack ? 1 : 0,
                r.execution.metrics.settles ? 1 : 0, r.plan.plan_time_ms, source.c_str());
-  std::fflush(f_);
+  // a row cut short by a full disk stays incomplete and is ignored on resumption (see the constructor)
+  if (std::fflush(f_) != 0 || std::ferror(f_)) throw WriteError(dir_ / "saccades.csv", errno);
   done_.insert(index);
 }
 

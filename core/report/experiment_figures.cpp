@@ -1,9 +1,10 @@
 #include "report/experiment_figures.hpp"
 
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <vector>
 
+#include "common/atomic_file.hpp"
 #include "report/gnuplot.hpp"
 
 namespace eyeplant {
@@ -12,9 +13,10 @@ namespace {
 // Two series of responses against the start positions, one row per position.
 void write_series(const std::filesystem::path& file, const nlohmann::json& x, const nlohmann::json& a,
                   const nlohmann::json& b) {
-  std::ofstream f(file);
+  std::ostringstream f;
   for (std::size_t i = 0; i < x.size(); ++i)
     f << x[i].get<double>() << " " << a[i].get<double>() << " " << (b.is_null() ? 0.0 : b[i].get<double>()) << "\n";
+  write_file_atomically(file, f.view());
 }
 
 std::string fit_fn(const std::string& name, const nlohmann::json& fit) {
@@ -70,7 +72,7 @@ void plot_half_angle(const std::filesystem::path& dir, const nlohmann::json& j) 
 void plot_preferred_torsion(const std::filesystem::path& dir, const nlohmann::json& j) {
   std::filesystem::create_directories(dir);
   {  // one gnuplot data set per elevation row
-    std::ofstream dat(dir / "preferred_torsion.dat");
+    std::ostringstream dat;
     double row = j["grid"].empty() ? 0.0 : j["grid"][0]["elevation_deg"].get<double>();
     for (const auto& g : j["grid"]) {
       if (g["elevation_deg"].get<double>() != row) dat << "\n\n";
@@ -78,6 +80,7 @@ void plot_preferred_torsion(const std::filesystem::path& dir, const nlohmann::js
       dat << g["r_y"].get<double>() << " " << g["preferred_r_x"].get<double>() << " " << g["azimuth_deg"].get<double>()
           << "\n";
     }
+    write_file_atomically(dir / "preferred_torsion.dat", dat.view());
   }
   char fit[160];
   std::snprintf(fit, sizeof fit, "fit(x) = %.6g*x\n", j["plane"]["alpha"].get<double>());
@@ -96,7 +99,7 @@ namespace {
 // One gnuplot data set per horizontal profile: time from onset (ms), speed (deg/s).
 // Returns the sets' names, space-separated.
 std::string write_profiles(const std::filesystem::path& file, const nlohmann::json& profiles) {
-  std::ofstream dat(file);
+  std::ostringstream dat;
   std::string names;
   for (const auto& p : profiles) {
     if (!p["horizontal"].get<bool>() || !p.value("ok", false)) continue;
@@ -105,6 +108,7 @@ std::string write_profiles(const std::filesystem::path& file, const nlohmann::js
     names += p["name"].get<std::string>();
     for (const auto& s : p["speed"]) dat << s[0].get<int>() << " " << s[1].get<double>() << "\n";
   }
+  write_file_atomically(file, dat.view());
   return names;
 }
 }  // namespace

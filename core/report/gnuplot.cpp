@@ -3,74 +3,103 @@
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <mutex>
+#include <sstream>
 #include <vector>
+
+#include "common/atomic_file.hpp"
 
 extern char** environ;
 
 namespace eyeplant {
 
 namespace {
-// The gnuplot drawing now and the file it writes, for stop_drawing() from another thread.
+// The gnuplot drawing now, for stop_drawing() from another thread.
 std::mutex g_drawing_mutex;
 pid_t g_drawing_pid = 0;
-std::filesystem::path g_drawing_part;
 bool g_stopping = false;  // after stop_drawing(): the program is ending, nothing more is drawn or said
 
-// How one gnuplot run ended: 0 drawn, else a sentence (already said once for a missing gnuplot).
-std::string run_gnuplot(const std::filesystem::path& dir, const std::vector<std::string>& args,
-                        const std::filesystem::path& part) {
+struct Drawn {
+  std::string figure;  // the figure's bytes, as gnuplot wrote them on its standard output
+  std::string why;     // empty when gnuplot ended well, else a sentence ("not installed" is said once)
+};
+
+std::string read_all(int fd) {
+  std::string out;
+  char buf[1 << 16];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n > 0) out.append(buf, static_cast<std::size_t>(n));
+    if (n == 0 || (n < 0 && errno != EINTR)) return out;
+  }
+}
+
+// Runs gnuplot in `dir` with `args`, the figure on a pipe: its bytes are written by this process, which sees the
+// errors (a full disk) that gnuplot does not report (it exits 0 with a truncated file).
+Drawn run_gnuplot(const std::filesystem::path& dir, const std::vector<std::string>& args) {
+  int out[2];
+  if (::pipe2(out, O_CLOEXEC) != 0) return {{}, std::string("could not be started: ") + std::strerror(errno)};
   posix_spawn_file_actions_t files;
   posix_spawn_file_actions_init(&files);
   posix_spawn_file_actions_addchdir_np(&files, dir.c_str());  // the script names its data relative to its folder
-  posix_spawn_file_actions_addopen(&files, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_adddup2(&files, out[1], 1);
   posix_spawn_file_actions_addopen(&files, 2, "/dev/null", O_WRONLY, 0);
   std::vector<char*> argv;
   for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
   pid_t pid = 0;
   std::unique_lock lock(g_drawing_mutex);
-  if (g_stopping) return "was not started (the program is ending)";
-  const int spawned = posix_spawnp(&pid, "gnuplot", &files, nullptr, argv.data(), environ);
+  const int spawned = g_stopping ? ECANCELED : posix_spawnp(&pid, "gnuplot", &files, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&files);
-  if (spawned != 0)
-    return spawned == ENOENT ? "not installed" : std::string("could not be started: ") + std::strerror(spawned);
+  ::close(out[1]);
+  if (spawned != 0) {
+    ::close(out[0]);
+    return {{},
+            spawned == ECANCELED ? "was not started (the program is ending)"
+            : spawned == ENOENT  ? "not installed"
+                                 : std::string("could not be started: ") + std::strerror(spawned)};
+  }
   g_drawing_pid = pid;
-  g_drawing_part = dir / part;
   lock.unlock();
+  Drawn d{read_all(out[0]), {}};
+  ::close(out[0]);
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   lock.lock();
   g_drawing_pid = 0;
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return {};
-  return WIFSIGNALED(status) ? "was stopped by signal " + std::to_string(WTERMSIG(status))
-                             : "failed (exit status " + std::to_string(WEXITSTATUS(status)) + ")";
+  if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0))
+    d.why = WIFSIGNALED(status) ? "was stopped by signal " + std::to_string(WTERMSIG(status))
+                                : "failed (exit status " + std::to_string(WEXITSTATUS(status)) + ")";
+  return d;
 }
 
-// Draws one format into NAME.FORMAT.part and renames it into place: a figure is whole or absent, never half drawn.
+// A PNG ends with its IEND chunk, a PDF with %%EOF: what gnuplot drew is whole.
+bool whole(const std::string& figure, const std::string& format) {
+  if (format == "png") return figure.size() > 12 && figure.compare(figure.size() - 8, 8, "IEND\xae\x42\x60\x82") == 0;
+  return figure.size() > 5 && figure.find("%%EOF", figure.size() > 32 ? figure.size() - 32 : 0) != std::string::npos;
+}
+
+// Draws one format and writes it whole (common/atomic_file.hpp); false with a warning when gnuplot drew nothing whole.
 bool draw(const std::filesystem::path& dir, const std::string& name, const std::string& format) {
-  const std::string part = name + "." + format + ".part";
-  const std::string why =
-      run_gnuplot(dir, {"gnuplot", "-e", "format='" + format + "'; outfile='" + part + "'", name + ".gp"}, part);
-  std::error_code ec;
-  if (why.empty()) {
-    std::filesystem::rename(dir / part, dir / (name + "." + format), ec);
-    if (!ec) return true;
+  Drawn d = run_gnuplot(dir, {"gnuplot", "-e", "format='" + format + "'; outfile='-'", name + ".gp"});
+  if (d.why.empty() && !whole(d.figure, format)) d.why = "drew no whole figure";
+  if (d.why.empty()) {
+    write_file_atomically(dir / (name + "." + format), d.figure);  // a full disk is the command's error, not a warning
+    return true;
   }
-  std::filesystem::remove(dir / part, ec);
   {
     std::lock_guard lock(g_drawing_mutex);
     if (g_stopping) return false;
   }
   static std::once_flag said_missing;
-  if (why == "not installed")
+  if (d.why == "not installed")
     std::call_once(said_missing, [&] {
       std::fprintf(
           stderr,
@@ -78,9 +107,8 @@ bool draw(const std::filesystem::path& dir, const std::string& name, const std::
           dir.c_str());
     });
   else
-    std::fprintf(stderr, "warning: gnuplot %s while drawing %s.%s; its script is %s\n",
-                 why.empty() ? "could not rename its output" : why.c_str(), name.c_str(), format.c_str(),
-                 (dir / (name + ".gp")).c_str());
+    std::fprintf(stderr, "warning: gnuplot %s while drawing %s.%s; its script is %s\n", d.why.c_str(), name.c_str(),
+                 format.c_str(), (dir / (name + ".gp")).c_str());
   return false;
 }
 }  // namespace
@@ -89,26 +117,24 @@ void plot_figure(const std::filesystem::path& dir, const std::string& name, cons
                  int height, int font_size) {
   std::filesystem::create_directories(dir);
   const int w = width, h = height;
-  std::ofstream(dir / (name + ".gp")) << "# " << name << ".png: gnuplot " << name << ".gp; " << name
-                                      << ".pdf: gnuplot -e \"format='pdf'\" " << name << ".gp\n"
-                                      << "if (!exists('format')) format = 'png'\n"
-                                      << "if (!exists('outfile')) outfile = '" << name << ".' . format\n"
-                                      << "if (format eq 'pdf') {\n  set terminal pdfcairo size " << w / 150.0 << "in,"
-                                      << h / 150.0 << "in font '," << font_size - 2 << "'\n} else {\n"
-                                      << "  set terminal pngcairo size " << w << "," << h << " font '," << font_size
-                                      << "'\n}\n"
-                                      << "set output outfile\n"
-                                      << script;
+  std::ostringstream gp;
+  gp << "# " << name << ".png: gnuplot " << name << ".gp; " << name << ".pdf: gnuplot -e \"format='pdf'\" " << name
+     << ".gp\n"
+     << "if (!exists('format')) format = 'png'\n"
+     << "if (!exists('outfile')) outfile = '" << name << ".' . format\n"
+     << "if (format eq 'pdf') {\n  set terminal pdfcairo size " << w / 150.0 << "in," << h / 150.0 << "in font ',"
+     << font_size - 2 << "'\n} else {\n"
+     << "  set terminal pngcairo size " << w << "," << h << " font '," << font_size << "'\n}\n"
+     << "if (outfile eq '-') { set output } else { set output outfile }\n"
+     << script;
+  write_file_atomically(dir / (name + ".gp"), gp.view());
   if (draw(dir, name, "png")) draw(dir, name, "pdf");
 }
 
 void stop_drawing() {
   std::lock_guard lock(g_drawing_mutex);
   g_stopping = true;
-  if (g_drawing_pid <= 0) return;
-  kill(g_drawing_pid, SIGKILL);
-  std::error_code ec;
-  std::filesystem::remove(g_drawing_part, ec);
+  if (g_drawing_pid > 0) kill(g_drawing_pid, SIGKILL);
 }
 
 }  // namespace eyeplant

@@ -8,12 +8,13 @@
 namespace eyeplant {
 
 // Writes DIR/NAME.gp and draws DIR/NAME.png and DIR/NAME.pdf (the script's `format` variable), running gnuplot in
-// DIR: the script's data files are named relative to DIR. Each figure is drawn aside (NAME.png.part) and renamed
-// when whole. A missing or failing gnuplot is a warning on stderr, never an error: the numbers stand alone.
+// DIR: the script's data files are named relative to DIR. gnuplot draws on a pipe and the figure is written whole or
+// not at all (common/atomic_file.hpp). A missing or failing gnuplot is a warning on stderr, never an error: the
+// numbers stand alone; a figure or script that cannot be written (a full disk) throws WriteError.
 void plot_figure(const std::filesystem::path& dir, const std::string& name, const std::string& script, int width = 900,
                  int height = 700, int font_size = 11);
-// Ends the gnuplot drawing now (another thread's plot_figure), if any, and removes its half-drawn file: what an
-// interrupted program calls before it exits, so that no broken figure is left.
+// Ends the gnuplot drawing now (another thread's plot_figure), if any, and draws nothing more: what an interrupted
+// program calls before it exits (nothing half drawn is ever on disk).
 void stop_drawing();
 
 }  // namespace eyeplant

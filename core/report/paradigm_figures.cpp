@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 
+#include "common/atomic_file.hpp"
 #include "report/gnuplot.hpp"
 
 namespace eyeplant {
@@ -11,7 +12,7 @@ namespace eyeplant {
 namespace {
 // Per-saccade measures, every sample, the speed profiles from onset, and the commands of the largest saccade.
 void write_data(const std::filesystem::path& fig, const std::vector<SaccadeRecord>& records) {
-  std::ofstream m(fig / "measures.dat"), s(fig / "samples.dat"), v(fig / "velocity.dat");
+  std::ostringstream m, s, v;
   m << "# target_az target_el end_az end_el amplitude duration_ms peak_deg_s curvature direction_deg dh dv peak_h "
        "peak_v start_h\n";
   for (const SaccadeRecord& r : records) {
@@ -27,7 +28,10 @@ void write_data(const std::filesystem::path& fig, const std::vector<SaccadeRecor
         v << k - x.onset << " " << r.samples[k].omega.norm() * kDegPerRad << " " << x.amplitude_deg << "\n";
     v << "\n";
   }
-  std::ofstream c(fig / "commands.dat");
+  write_file_atomically(fig / "measures.dat", m.view());
+  write_file_atomically(fig / "samples.dat", s.view());
+  write_file_atomically(fig / "velocity.dat", v.view());
+  std::ostringstream c;
   if (!records.empty()) {
     const SaccadeRecord& big = *std::max_element(records.begin(), records.end(), [](const auto& a, const auto& b) {
       return measure_saccade(a.samples).amplitude_deg < measure_saccade(b.samples).amplitude_deg;
@@ -38,6 +42,7 @@ void write_data(const std::filesystem::path& fig, const std::vector<SaccadeRecor
       c << "\n";
     }
   }
+  write_file_atomically(fig / "commands.dat", c.view());
 }
 }  // namespace
 

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <sstream>
 
+#include "common/atomic_file.hpp"
 #include "report/gnuplot.hpp"
 
 namespace eyeplant {
@@ -42,7 +42,7 @@ void write_sweep_figures(const std::filesystem::path& dir, const std::vector<std
     const std::string name = file_name(swept[p]);
     std::vector<std::string> labels;
     {
-      std::ofstream dat(dir / (name + ".dat"));
+      std::ostringstream dat;
       for (auto& [others, members] : lines) {
         std::sort(members.begin(), members.end(),
                   [&](const auto* a, const auto* b) { return a->params[p] < b->params[p]; });
@@ -60,6 +60,7 @@ void write_sweep_figures(const std::filesystem::path& dir, const std::vector<std
         }
         dat << "\n\n";
       }
+      write_file_atomically(dir / (name + ".dat"), dat.view());
     }
     const int cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(headlines.size()))));
     const int rows = static_cast<int>((headlines.size() + cols - 1) / cols);

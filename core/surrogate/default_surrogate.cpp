@@ -1,6 +1,7 @@
 #include "surrogate/default_surrogate.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <optional>
@@ -10,6 +11,7 @@
 #include "plant/cache.hpp"
 #include "plant/plant_config.hpp"
 #include "surrogate/narx_file.hpp"
+#include "surrogate/physics_check.hpp"
 
 namespace eyeplant {
 
@@ -121,14 +123,44 @@ TrainedSurrogate train_surrogate(const PlantModel& model, const SurrogateRecipe&
 }
 
 namespace {
-// The cached file when it is sound (its checksum, plant and recipe), else empty. `aside`: a file that fails is moved
-// aside with a warning, to be trained again (only under the training lock: a file another process is writing is
-// renamed into place whole, never seen half-written, but must not be moved while it is checked).
-std::optional<NarxModel> load_cached(const std::filesystem::path& cached, const std::string& hash,
-                                     const SurrogateRecipe& recipe, const SurrogateLog& log, bool aside) {
+// The free-run orientation error (deg, RMS) a file's info claims on its test data, from its r components.
+std::optional<double> claimed_free_run_deg(const nlohmann::json& info) {
+  const nlohmann::json* f = info.contains("evaluation") ? &info["evaluation"] : nullptr;
+  if (!f || !f->contains("free_run")) return std::nullopt;
+  double se = 0.0;
+  for (const char* c : {"r_x", "r_y", "r_z"}) {
+    const nlohmann::json& x = (*f)["free_run"].value(c, nlohmann::json::object());
+    if (!x.contains("rmse") || !x["rmse"].is_number()) return std::nullopt;
+    se += x["rmse"].get<double>() * x["rmse"].get<double>();
+  }
+  return 2.0 * std::sqrt(se) * kDegPerRad;  // as evaluate_narx's free_run_rms_deg: 2 |delta r| in degrees
+}
+
+// Throws what is wrong when `m` does not model the plant as its file claims (surrogate/physics_check.hpp).
+void check_models(const PlantModel& model, const NarxModel& m, const nlohmann::json& info, const std::string& what) {
+  const PhysicsCheck c = check_against_physics(model, m, claimed_free_run_deg(info));
+  if (c.passed()) return;
+  char said[240];
+  std::snprintf(said, sizeof said,
+                "its free run is %.2f deg RMS off %.0f s of the physics, more than the %.2f deg "
+                "its own evaluation allows",
+                c.free_run_rms_deg, c.simulated_ms / 1000.0, c.bound_deg);
+  throw std::runtime_error(what + " does not model this plant: " + said);
+}
+
+// The cached file when it is sound (its checksum, plant and recipe, and a free run against the physics), else empty.
+// `aside`: a file that fails is moved aside with a warning, to be trained again (only under the training lock: a file
+// another process is writing is renamed into place whole, never seen half-written, but must not be moved while it is
+// checked).
+std::optional<NarxModel> load_cached(const PlantModel& model, const std::filesystem::path& cached,
+                                     const std::string& hash, const SurrogateRecipe& recipe, const SurrogateLog& log,
+                                     bool aside) {
   if (!std::filesystem::exists(cached)) return std::nullopt;
   try {
-    return load_narx(cached, hash, nullptr, recipe.name + "-" + recipe.version);
+    nlohmann::json info;
+    NarxModel m = load_narx(cached, hash, &info, recipe.name + "-" + recipe.version);
+    check_models(model, m, info, "the cached surrogate '" + cached.string() + "'");
+    return m;
   } catch (const std::exception& e) {
     if (!aside) return std::nullopt;
     std::filesystem::path moved;
@@ -153,16 +185,25 @@ std::optional<NarxModel> load_cached(const std::filesystem::path& cached, const 
 NarxModel load_or_train_surrogate(const PlantModel& model, const std::filesystem::path& path, const SurrogateLog& log,
                                   const SurrogateRecipe& recipe, const SurrogateFraction& fraction) {
   const std::string hash = plant_hash(model.params());
-  if (!path.empty()) return load_narx(path, hash);  // the user's file: a bad one is refused with the sentence
+  if (!path.empty()) {  // the user's file: a bad one is refused with the sentence
+    nlohmann::json info;
+    NarxModel m = load_narx(path, hash, &info);
+    if (info.value("trained_on", "") == "recording") {  // a robot's: it models the robot, not this physics
+      if (log) log("the surrogate " + path.string() + " was learnt from a recording: not checked against the physics");
+    } else {
+      check_models(model, m, info, "the surrogate '" + path.string() + "'");
+    }
+    return m;
+  }
   const std::filesystem::path cached = cached_surrogate_path(model.params(), recipe);
-  if (std::optional<NarxModel> m = load_cached(cached, hash, recipe, log, false)) return std::move(*m);
+  if (std::optional<NarxModel> m = load_cached(model, cached, hash, recipe, log, false)) return std::move(*m);
   // one training per machine: whoever holds the lock trains, the others wait and then load what it wrote
   const FileLock lock(cached.string() + ".lock", [&] {
     if (log)
       log("another process is training the surrogate of plant " + hash + "; waiting for it (" + cached.string() +
           ".lock)");
   });
-  if (std::optional<NarxModel> m = load_cached(cached, hash, recipe, log, true)) return std::move(*m);
+  if (std::optional<NarxModel> m = load_cached(model, cached, hash, recipe, log, true)) return std::move(*m);
   if (log)
     log("no surrogate for plant " + hash + " yet: training the " + recipe.name + " one (once; cached at " +
         cached.string() + ")");

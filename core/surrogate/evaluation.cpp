@@ -42,6 +42,7 @@ NarxEvaluation evaluate_narx(const NarxModel& m, const TrainingData& test) {
   Accumulator one, free;
   std::array<double, 9> region_se{};
   std::array<int, 9> region_n{};
+  double all_se = 0.0;
   for (const Sequence& s : test.episodes) {
     Vec6 p2 = s.x[0], p1 = s.x[1], p0 = s.x[2];  // free-run history x_{k-2}, x_{k-1}, x_k
     for (int k = 2; k < s.steps(); ++k) {
@@ -54,6 +55,7 @@ NarxEvaluation evaluate_narx(const NarxModel& m, const TrainingData& test) {
       const int g = region(s.x[k + 1].head<3>());
       const double err_deg = 2.0 * (next.head<3>() - s.x[k + 1].head<3>()).norm() * kDegPerRad;
       region_se[g] += err_deg * err_deg;
+      all_se += err_deg * err_deg;
       ++region_n[g];
     }
   }
@@ -61,6 +63,7 @@ NarxEvaluation evaluate_narx(const NarxModel& m, const TrainingData& test) {
   ev.steps = static_cast<int>(one.n);
   ev.one_step = one.result();
   ev.free_run = free.result();
+  ev.free_run_rms_deg = one.n > 0 ? std::sqrt(all_se / one.n) : 0.0;
   for (int g = 0; g < 9; ++g) {
     if (region_n[g] < 100) continue;
     const double rmse = std::sqrt(region_se[g] / region_n[g]);

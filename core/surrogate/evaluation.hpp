@@ -18,6 +18,7 @@ struct ComponentFit {
 struct NarxEvaluation {
   std::array<ComponentFit, 6> one_step, free_run;  // r_x, r_y, r_z, w_x, w_y, w_z
   int steps = 0;
+  double free_run_rms_deg = 0.0;  // the free run's orientation error over every step, RMS (deg)
   // Free-run orientation error (deg, RMS) in the worst of nine regions of the range (left / centre / right
   // by azimuth beyond +-10 deg, times down / centre / up by elevation beyond +-10 deg).
   std::string worst_region;

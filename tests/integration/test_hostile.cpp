@@ -550,3 +550,52 @@ TEST(Hostile, DroppedRepliesAreWarnedOnceASecondWithACount) {
   EXPECT_NE(log.find("dropped 1 reply since the last warning"), std::string::npos) << log;  // the first, at once
   EXPECT_TRUE(srv->running());
 }
+
+// Issue 35: one client's heaviest valid plans (2D goals, 64 candidate durations up to 1000 ms) beside a
+// well-behaved client's narx plans, on two workers. The fair queue bounded how many plans waited ahead, not what
+// they cost: the good client's plans waited p50 1.9-2.2 s, max 3.0 s behind them. Heavy plans now hold at most one
+// of the two workers (plan_cost.hpp), so a light plan waits for light work only.
+TEST(Hostile, AHeavyClientsPlansDoNotHoldAnothersPastHalfASecond) {
+  const Env env("hostile_heavy", 152);
+  auto srv = env.server("s1", 2);
+  test::RawParticipant heavy(env.domain, EYEPLANT_DDS_CONFIG, "s1");
+  heavy.wait_matched();
+  client::RemoteClient good(env.remote());
+  good.wait_for_servers();
+  const auto good_plan = [&] {
+    PlanRequest r;
+    r.goal = rvec_from_az_el_deg(12.0, -6.0);
+    Saccade got;
+    const double t0 = now_ms();
+    good.plan_all({r}, "narx", 1, [&](const client::RemotePlan& p) { got = p.saccade; });
+    EXPECT_TRUE(got.ok()) << got.message;
+    return now_ms() - t0;
+  };
+  const double alone = good_plan();
+  constexpr int kHeavy = 20;
+  for (int i = 1; i <= kHeavy; ++i) {
+    PlanRequest r;
+    r.goal = rvec_from_az_el_deg(-20.0 + 2.0 * i, 10.0);
+    r.goal_kind = GoalKind::Gaze;
+    for (int d = 0; d < 64; ++d) r.durations_ms.push_back(30 + d * 15);  // 30 .. 975 ms
+    heavy.write(wire::plan_request_msg({{88u, i}, "narx", r, {}, {}}).msg);
+  }
+  std::atomic<int> heavy_answered{0};
+  std::thread replies([&] {
+    heavy.take_plan_replies(
+        88u, [&](const wire::PlanReplyMsg&) { return ++heavy_answered == kHeavy; }, std::chrono::seconds(400));
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // both workers had the chance to take heavy plans
+  std::vector<double> waits;
+  for (int i = 0; i < 12; ++i) waits.push_back(good_plan());
+  const int heavy_done_meanwhile = heavy_answered.load();
+  replies.join();
+  std::sort(waits.begin(), waits.end());
+  std::printf(
+      "good narx plan: %.1f ms alone; beside %d heavy plans p50 %.1f ms, max %.1f ms (%d heavy answered "
+      "meanwhile); all %d heavy plans answered\n",
+      alone, kHeavy, waits[waits.size() / 2], waits.back(), heavy_done_meanwhile, heavy_answered.load());
+  EXPECT_LT(waits.back(), 500.0);
+  EXPECT_LT(heavy_done_meanwhile, kHeavy) << "the heavy plans were not heavy enough to hold a worker meanwhile";
+  EXPECT_EQ(heavy_answered.load(), kHeavy);  // heavy plans are slower, not refused
+}

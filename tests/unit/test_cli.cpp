@@ -546,6 +546,7 @@ TEST(Cli, AnInterruptWhileDrawingLeavesNoBrokenFigure) {
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a gnuplot still running would show its file by now
   for (const auto& f : std::filesystem::directory_iterator(dir + "/figures")) {
     EXPECT_NE(f.path().extension(), ".part") << f.path();
+    EXPECT_EQ(f.path().filename().string().find(".tmp."), std::string::npos) << f.path();
     if (f.path().extension() == ".png") {
       EXPECT_TRUE(whole_png(f.path())) << f.path();
     }

@@ -1,9 +1,14 @@
 // The plant configuration file: defaults round-trip, partial files override, bad ones are refused by field.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "common/file_lock.hpp"
+#include "plant/cache.hpp"
 #include "plant/plant_config.hpp"
 #include "plant/plant_model.hpp"
 #include "plant/plant_validation.hpp"
@@ -159,4 +164,40 @@ TEST(PlantConfig, TheReadmeStatesEveryRange) {
     const std::string row = "| `" + std::string(r.field) + "` | " + str(r.min) + " .. " + str(r.max) + " |";
     EXPECT_NE(readme.str().find(row), std::string::npos) << "README lacks the row " << row;
   }
+}
+
+// Issue 35: the plant cache on disk was never pruned. prune_cache removes the least recently used plants' folders
+// until the cache is under its bound, never a folder in use (`keep`) or one whose lock a training holds.
+TEST(PlantCache, TheLeastRecentlyUsedFoldersGoFirstAndNoneInUse) {
+  const std::filesystem::path root = ::testing::TempDir() + "/eyeplant_prune_cache";
+  std::filesystem::remove_all(root);
+  const char* before = std::getenv("XDG_CACHE_HOME");
+  const std::string saved = before ? before : "";
+  setenv("XDG_CACHE_HOME", root.c_str(), 1);
+  const auto now = std::filesystem::file_time_type::clock::now();
+  const auto folder = [&](const std::string& hash, int minutes_ago) {
+    const std::filesystem::path d = cache_root() / hash;
+    std::filesystem::create_directories(d);
+    std::ofstream(d / "narx.json") << std::string(1000, 'x');
+    std::filesystem::last_write_time(d, now - std::chrono::minutes(minutes_ago));
+  };
+  folder("oldest", 50);
+  folder("old-training", 40);
+  folder("old-in-use", 30);
+  folder("recent", 20);
+  folder("newest", 10);
+  const FileLock training(cache_root() / "old-training" / "narx.json.lock");
+  // 5000 bytes: "oldest" goes (4000), the training's and the one in use are passed over, "recent" goes (3000)
+  const std::vector<std::string> removed = prune_cache(3500, {"old-in-use"});
+  EXPECT_EQ(removed, (std::vector<std::string>{"oldest", "recent"}));
+  for (const char* kept : {"old-training", "old-in-use", "newest"})
+    EXPECT_TRUE(std::filesystem::exists(cache_root() / kept));
+  EXPECT_TRUE(prune_cache(3500).empty());  // under its bound: nothing more goes
+  // a plant named again is the most recently used
+  const std::filesystem::path used = plant_cache_dir(default_plant_params());
+  EXPECT_GT(std::filesystem::last_write_time(used), now - std::chrono::seconds(5));
+  if (before)
+    setenv("XDG_CACHE_HOME", saved.c_str(), 1);
+  else
+    unsetenv("XDG_CACHE_HOME");
 }

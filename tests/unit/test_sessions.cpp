@@ -3,6 +3,7 @@
 // bounded, and drains on close.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <set>
@@ -158,6 +159,40 @@ TEST(FairQueue, PopWaitsForAPush) {
   q.push(3, seven);
   t.join();
   EXPECT_TRUE(got.load());
+}
+
+// Issue 35: heavy jobs hold at most heavy_slots workers; a light job behind them is taken while they run, and a
+// heavy job waits until done() frees a slot. A client's own jobs keep their order.
+TEST(FairQueue, HeavyJobsHoldAtMostTheirSlotsAndLightOnesPassThem) {
+  FairQueue<int, int> q(
+      16, std::chrono::microseconds(0), [](int j) { return j >= 100; }, 1);
+  int h1 = 100, h2 = 101, light = 1, mine_after_heavy = 2;
+  ASSERT_TRUE(q.push(1, h1));
+  ASSERT_TRUE(q.push(1, h2));
+  ASSERT_TRUE(q.push(2, light));
+  ASSERT_TRUE(q.push(3, mine_after_heavy));
+  const int first = *q.pop();
+  EXPECT_TRUE(first == 100 || first == 1 || first == 2) << first;
+  std::vector<int> taken = {first};
+  for (int i = 0; i < 2; ++i) taken.push_back(*q.pop());  // the heavy slot is held: light ones only, then none
+  std::sort(taken.begin(), taken.end());
+  EXPECT_EQ(taken, (std::vector<int>{1, 2, 100}));
+  EXPECT_EQ(q.size(), 1u);  // 101 waits for the slot
+  std::atomic<int> got{-1};
+  std::thread worker([&] { got = q.pop().value_or(-2); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(got.load(), -1) << "a second heavy job started while the first held the only heavy slot";
+  q.done(100);
+  worker.join();
+  EXPECT_EQ(got.load(), 101);
+  q.done(1);  // a light job's done() frees nothing
+  int h3 = 102;
+  ASSERT_TRUE(q.push(4, h3));
+  q.close();
+  EXPECT_FALSE(q.size() == 0);
+  q.done(101);
+  EXPECT_EQ(*q.pop(), 102);
+  EXPECT_FALSE(q.pop().has_value());
 }
 
 // Issue 35: a job a worker set aside (waiting for its plant's surrogate) still counts against its client's bound,

@@ -12,6 +12,7 @@
 #include "surrogate/default_surrogate.hpp"
 #include "surrogate/evaluation.hpp"
 #include "surrogate/narx_file.hpp"
+#include "surrogate/physics_check.hpp"
 #include "surrogate/rollout.hpp"
 #include "surrogate/training.hpp"
 #include "surrogate_helpers.hpp"
@@ -300,4 +301,61 @@ TEST(NarxTraining, ACancelFlagStopsATrainingPromptly) {
   });
   EXPECT_THROW(train_narx(data, o, "h"), TrainingCancelled);
   later.join();
+}
+
+// Issue 35: a surrogate file altered into other valid JSON (weights x3, 40 signs flipped, an output scale of 0)
+// planned with errors of 0.6-7.6 deg under status ok. A checksum catches a cached file altered after it was
+// written; a file that is whole and wrong (here written with a checksum of its own, and its original scores) is
+// caught by its free run against the physics, held to the error the file claims: the user's file is refused with
+// the sentence, a cached one moved aside and trained again. The sound file passes.
+TEST(SurrogateCheck, AWholeButWrongSurrogateIsRefusedAndASoundOnePasses) {
+  SurrogateRecipe recipe = SurrogateRecipe::quick_recipe();
+  recipe.name = "physics-check-test";
+  const std::filesystem::path cached = cached_surrogate_path(model().params(), recipe);
+  std::filesystem::remove_all(cached.parent_path());
+  const std::string sound = ::testing::TempDir() + "/eyeplant_sound_narx.json";
+  const TrainedSurrogate trained = train_surrogate(model(), recipe, sound);
+  nlohmann::json info;
+  const NarxModel loaded = load_narx(sound, "", &info);
+  const PhysicsCheck ok = check_against_physics(model(), loaded, trained.evaluation.free_run_rms_deg);
+  std::printf(
+      "sound quick surrogate: free run %.3f deg RMS on the check's 21 s (bound %.3f), %.3f deg on its own test\n",
+      ok.free_run_rms_deg, ok.bound_deg, trained.evaluation.free_run_rms_deg);
+  EXPECT_TRUE(ok.passed());
+  EXPECT_NEAR(ok.simulated_ms, 21000.0, 3.0);
+  EXPECT_NO_THROW(load_or_train_surrogate(model(), sound));
+
+  const auto altered = [&](const std::function<void(NarxModel&)>& change) {
+    NarxModel m = loaded;
+    change(m);
+    return m;
+  };
+  const std::vector<std::pair<std::string, NarxModel>> wrong = {
+      {"weights x3", altered([](NarxModel& m) { m.set_weights(3.0 * m.weights()); })},
+      {"40 signs flipped", altered([](NarxModel& m) {
+         Eigen::VectorXd w = m.weights();
+         for (int i = 0; i < 40; ++i) w(i * (w.size() / 40)) = -w(i * (w.size() / 40));
+         m.set_weights(w);
+       })},
+      {"output scale 0", altered([](NarxModel& m) { m.out_scale.setZero(); })},
+  };
+  for (const auto& [what, m] : wrong) {
+    const std::string named = ::testing::TempDir() + "/eyeplant_wrong_narx.json";
+    save_narx(named, m, info);  // whole, with a checksum of its own and the sound file's scores
+    try {
+      load_or_train_surrogate(model(), named);
+      ADD_FAILURE() << what << ": planned with";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find("does not model this plant: its free run is"), std::string::npos)
+          << what << ": " << e.what();
+    }
+    std::filesystem::create_directories(cached.parent_path());
+    save_narx(cached, m, info, recipe.name + "-" + recipe.version);  // as a cached file of the recipe
+    std::string log;
+    const NarxModel again = load_or_train_surrogate(
+        model(), {}, [&](const std::string& s) { log += s + "\n"; }, recipe);
+    EXPECT_NE(log.find("does not model this plant"), std::string::npos) << what << ": " << log;
+    EXPECT_NE(log.find("training the physics-check-test one"), std::string::npos) << what << ": " << log;
+    EXPECT_FALSE(again.weights() == m.weights() && again.out_scale == m.out_scale) << what << ": the wrong file served";
+  }
 }
