@@ -69,6 +69,11 @@ int main(int argc, char** argv) {
                  "that other clients' light plans never wait for them")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 1e6));
+  app.add_option(
+         "--max-plan-ms", o.max_plan_ms,
+         "a plan estimated to take longer than this of a worker is refused (invalid_request, with the estimate)")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1e7));
   app.add_option("--replies-per-client", o.replies_per_client,
                  "replies kept for a client whose reply reader has not matched yet")
       ->capture_default_str()

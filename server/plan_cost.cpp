@@ -37,4 +37,10 @@ double estimated_plan_ms(const wire::PlanCall& call) {
   return candidates * torsions * ms_per_candidate_ms(*kind);
 }
 
+std::string over_budget(double estimated_ms, double budget_ms) {
+  return "this plan would take about " + std::to_string(static_cast<long>(estimated_ms)) +
+         " ms of a worker, over this server's budget of " + std::to_string(static_cast<long>(budget_ms)) +
+         " ms a plan (--max-plan-ms): send fewer or shorter candidate durations";
+}
+
 }  // namespace eyeplant::server

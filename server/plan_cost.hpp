@@ -4,11 +4,15 @@
 // estimated above the server's `heavy_plan_ms` is heavy: such plans hold at most workers - 1 workers at once.
 #pragma once
 
+#include <string>
+
 #include "wire/convert.hpp"
 
 namespace eyeplant::server {
 
 // The estimated worker time of a plan (ms on the 2-core machine of docs/benchmarks.md; a step: 0).
 double estimated_plan_ms(const wire::PlanCall& call);
+// The sentence of a plan refused because its estimate is over the server's budget (--max-plan-ms).
+std::string over_budget(double estimated_ms, double budget_ms);
 
 }  // namespace eyeplant::server

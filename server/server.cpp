@@ -106,7 +106,13 @@ void run_server(const ServerOptions& o, const std::atomic<bool>& stop) {
   Endpoint* reply_to = nullptr;  // set below: a refusal is answered from the endpoint's own threads
   Endpoint endpoint(
       {o.domain, o.dds_config, o.lease_ms, static_cast<std::size_t>(o.replies_per_client), o.ros2}, id,
-      [&](PlanJob j) { submit(queue, *reply_to, std::move(j), id); },
+      [&](PlanJob j) {
+        if (const double ms = estimated_plan_ms(j.call); ms > o.max_plan_ms)
+          reply_to->send(refuse_plan(j, wire::ReplyStatus::InvalidRequest, over_budget(ms, o.max_plan_ms), id),
+                         j.requester);
+        else
+          submit(queue, *reply_to, std::move(j), id);
+      },
       [&](StepJob j) { submit(queue, *reply_to, std::move(j), id); });
   reply_to = &endpoint;
   Dispatcher dispatcher(queue, plants, sessions, endpoint, id, o.workers, std::chrono::seconds(o.log_summary_s),

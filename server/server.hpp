@@ -34,6 +34,10 @@ struct ServerOptions {
   // A plan estimated to take longer (plan_cost.hpp) is heavy: heavy plans hold at most workers - 1 workers at once,
   // so that another client's light plan waits for light work only (issue 35: 0.5 s at most on two workers).
   double heavy_plan_ms = 250.0;
+  // A plan estimated to take longer is refused (invalid_request, with the estimate; over_limit would be retried by
+  // clients, and the same request is over the budget again): the heaviest valid plan, a 2D goal on
+  // the physics with 64 candidates up to 1000 ms, is estimated at about 22 s.
+  double max_plan_ms = 30000.0;
   int log_summary_s = 60;  // the period of the log's summary line (served, failed, p50 plan time, queue depth)
   bool ros2 = false;       // also answer ROS 2 service clients (server/endpoint.hpp)
 };

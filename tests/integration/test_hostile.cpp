@@ -599,3 +599,22 @@ TEST(Hostile, AHeavyClientsPlansDoNotHoldAnothersPastHalfASecond) {
   EXPECT_LT(heavy_done_meanwhile, kHeavy) << "the heavy plans were not heavy enough to hold a worker meanwhile";
   EXPECT_EQ(heavy_answered.load(), kHeavy);  // heavy plans are slower, not refused
 }
+
+// A plan estimated over the server's budget (--max-plan-ms) is refused at once with the estimate, not queued; a plan
+// within it is answered.
+TEST(Hostile, APlanOverTheServersBudgetIsRefusedWithItsEstimate) {
+  const Env env("hostile_budget", 153);
+  auto srv = env.server("s1", 1, {"--max-plan-ms", "100"});
+  client::RemoteClient c(env.remote());
+  c.wait_for_servers();
+  PlanRequest heavy, light;
+  heavy.goal = light.goal = rvec_from_az_el_deg(10.0, 5.0);
+  heavy.goal_kind = GoalKind::Gaze;
+  for (int d = 0; d < 64; ++d) heavy.durations_ms.push_back(30 + d * 15);
+  std::vector<Saccade> got(2);
+  c.plan_all({heavy, light}, "narx", 2, [&](const client::RemotePlan& p) { got[p.index] = p.saccade; });
+  EXPECT_EQ(got[0].status, PlanStatus::InvalidRequest) << got[0].message;
+  EXPECT_NE(got[0].message.find("over this server's budget of 100 ms a plan (--max-plan-ms)"), std::string::npos)
+      << got[0].message;
+  EXPECT_TRUE(got[1].ok()) << got[1].message;
+}
