@@ -56,6 +56,7 @@ add_executable(eyeplant
   cmd_status.cpp
   cmd_costs.cpp
   cmd_sweep.cpp
+  cmd_fit.cpp
   cmd_view.cpp
 )
 target_link_libraries(eyeplant PRIVATE eyeplant_warnings CLI11::CLI11 spdlog::spdlog)

@@ -9,14 +9,12 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
-#include <fstream>
 #include <mutex>
 #include <set>
 #include <thread>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "common/atomic_file.hpp"
 #include "experiments/experiment_run.hpp"
 #include "experiments/sweep_claims.hpp"
 #include "experiments/sweep_results.hpp"
@@ -34,28 +32,14 @@ struct SweepCmd {
   client::RemoteOptions dds;
 };
 
-// The directory holds this sweep (or none yet): its spec.json says which.
-void own_directory(const std::filesystem::path& dir, const SweepSpec& spec) {
-  std::filesystem::create_directories(dir / "cells");
-  const std::filesystem::path file = dir / "spec.json";
-  if (std::filesystem::exists(file)) {
-    std::ifstream in(file);
-    const nlohmann::json held = nlohmann::json::parse(in, nullptr, false);
-    if (held != spec.source)
-      throw std::invalid_argument("'" + dir.string() +
-                                  "' holds another sweep (its spec.json differs from this spec); use another --out");
-    return;
-  }
-  write_file_atomically(file, spec.source.dump(2) + "\n");
-}
-
 class Sweep {
  public:
   Sweep(const SweepCmd& o, SweepSpec spec)
       : o_(o), spec_(std::move(spec)), dir_(o.out), claims_(dir_ / "cells", std::chrono::seconds(o.claim_timeout_s)) {}
 
   void run() {
-    own_directory(dir_, spec_);
+    hold_spec_in(dir_, spec_.source, "sweep");
+    std::filesystem::create_directories(dir_ / "cells");
     std::size_t done = 0;
     for (const SweepCell& c : spec_.cells) done += claims_.done(c.id);
     spdlog::info("sweep of {} cell(s) into {} ({} done already); this process ({}) runs {} at a time {}",

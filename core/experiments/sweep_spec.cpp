@@ -6,6 +6,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "common/atomic_file.hpp"
 #include "common/hash.hpp"
 #include "experiments/experiment_run.hpp"
 #include "plant/plant_config.hpp"
@@ -106,6 +107,33 @@ std::string sweep_parameter_names() {
          "), plant.<field> (a dotted path of the plant configuration, e.g. plant.spindle_radius_m)";
 }
 
+SweepCell sweep_cell(const std::string& planner, const json& fixed, const json& params) {
+  SweepCell c;
+  c.planner = planner;
+  json plant = json::object();
+  for (auto it = fixed.begin(); it != fixed.end(); ++it) apply(c, plant, it.key(), it.value());
+  for (auto it = params.begin(); it != params.end(); ++it) apply(c, plant, it.key(), it.value());
+  c.plant = plant_params_from_json(plant);  // the checks of --config
+  if (const std::string why = validate_request(PlantModel(c.plant), c.base); !why.empty()) refuse(why);
+  if (!plant.empty()) c.plant_json = plant_params_to_json(c.plant).dump();
+  c.params = params;
+  return c;
+}
+
+void hold_spec_in(const std::filesystem::path& dir, const json& source, const std::string& what) {
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / "spec.json";
+  if (std::filesystem::exists(file)) {
+    std::ifstream in(file);
+    const json held = json::parse(in, nullptr, false);
+    if (held != source)
+      throw std::invalid_argument("'" + dir.string() + "' holds another " + what +
+                                  " (its spec.json differs from this spec); use another --out");
+    return;
+  }
+  write_file_atomically(file, source.dump(2) + "\n");
+}
+
 SweepSpec parse_sweep_spec(const json& j) {
   if (!j.is_object()) refuse("must be a JSON object");
   static const std::set<std::string> top = {"experiment", "goals", "planner", "seeds", "fixed", "grid", "cells"};
@@ -155,25 +183,16 @@ SweepSpec parse_sweep_spec(const json& j) {
   const json fixed = j.value("fixed", json::object());
   if (!fixed.is_object()) refuse("'fixed' must be an object of parameters");
   for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (j.contains("planner") && (!j["planner"].is_string() || !planner_kind(j["planner"].get<std::string>())))
+      refuse("'planner' must name a planner");
     SweepCell c;
-    c.experiment = experiment;
-    c.goals_file = goals;
-    if (j.contains("planner")) {
-      if (!j["planner"].is_string() || !planner_kind(j["planner"].get<std::string>()))
-        refuse("'planner' must name a planner");
-      c.planner = j["planner"];
-    }
-    json plant = json::object();
     try {
-      for (auto it = fixed.begin(); it != fixed.end(); ++it) apply(c, plant, it.key(), it.value());
-      for (auto it = cells[i].begin(); it != cells[i].end(); ++it) apply(c, plant, it.key(), it.value());
-      c.plant = plant_params_from_json(plant);  // the checks of --config
-      if (const std::string why = validate_request(PlantModel(c.plant), c.base); !why.empty()) refuse(why);
+      c = sweep_cell(j.value("planner", default_planner_name()), fixed, cells[i]);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument("sweep spec, cell " + std::to_string(i) + " " + cells[i].dump() + ": " + e.what());
     }
-    if (!plant.empty()) c.plant_json = plant_params_to_json(c.plant).dump();
-    c.params = cells[i];
+    c.experiment = experiment;
+    c.goals_file = goals;
     char id[32];
     std::snprintf(id, sizeof id, "%03zu-%.8s", i, hash_hex(cells[i].dump()).c_str());
     c.id = id;

@@ -9,6 +9,7 @@
 // whole, every cell's plant configuration included, before any work starts.
 #pragma once
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -39,6 +40,15 @@ struct SweepSpec {
 SweepSpec parse_sweep_spec(const nlohmann::json& spec);
 // A goals file the spec names is found relative to the spec's folder.
 SweepSpec load_sweep_spec(const std::string& path);
+
+// One cell's settings: `fixed`, then `params` over it (the parameters above, by the same names), on `planner`; its
+// plant configuration and weights checked as --config and a request are. Throws std::invalid_argument with a sentence
+// (which key, which value) for what it cannot use. `eyeplant fit` makes each evaluation's settings with it.
+SweepCell sweep_cell(const std::string& planner, const nlohmann::json& fixed, const nlohmann::json& params);
+
+// Makes DIR the folder of this spec (its spec.json), or throws std::invalid_argument when DIR holds another `what`
+// ("sweep", "fit").
+void hold_spec_in(const std::filesystem::path& dir, const nlohmann::json& source, const std::string& what);
 
 // The parameter names a spec may use, for its sentences and docs/experiments.md.
 std::string sweep_parameter_names();

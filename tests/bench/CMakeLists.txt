@@ -17,6 +17,7 @@ eyeplant_process_bench(eyeplant_bench_service bench_service.cpp eyeplant_remote)
 eyeplant_process_bench(eyeplant_bench_bridge bench_bridge.cpp eyeplant_bridge)
 eyeplant_process_bench(eyeplant_bench_security bench_security.cpp eyeplant_remote)
 eyeplant_process_bench(eyeplant_bench_sweep bench_sweep.cpp)
+eyeplant_process_bench(eyeplant_bench_fit bench_fit.cpp)
 eyeplant_process_bench(eyeplant_bench_hostile bench_hostile.cpp eyeplant_remote)
 target_sources(eyeplant_bench_hostile PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration/raw_participant.cpp
                                               ${PROJECT_SOURCE_DIR}/tests/integration/request_fuzzer.cpp)

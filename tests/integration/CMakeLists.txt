@@ -8,7 +8,7 @@ function(eyeplant_process_tests target)
 endfunction()
 
 eyeplant_process_tests(eyeplant_integration_tests service_env.cpp raw_participant.cpp request_fuzzer.cpp test_service.cpp test_security.cpp
-                       test_hostile.cpp test_sweep.cpp)
+                       test_hostile.cpp test_sweep.cpp test_fit.cpp)
 target_link_libraries(eyeplant_integration_tests PRIVATE eyeplant_remote eyeplant_core)
 
 # A small surrogate, trained once for all the tests that start servers.
