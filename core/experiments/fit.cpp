@@ -392,7 +392,7 @@ FitResult run_fit(const FitSpec& s, FitEvaluations& e) {
   r.objective_start = e.objective(r.start);
   Search search(s, e);
   r.optimum = r.start;
-  r.objective_optimum = search.fit(r.optimum);
+  r.objective_optimum = s.max_evaluations > 1 ? search.fit(r.optimum) : r.objective_start;  // 1: the start's alone
   // a point the search passed by (or a later profile finds) that is better: the search goes on from there
   auto better_seen = [&] {
     bool found = false;

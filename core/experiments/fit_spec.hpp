@@ -43,9 +43,10 @@ struct FitSpec {
   std::string planner;
   nlohmann::json fixed = nlohmann::json::object();
   std::vector<FitParameter> free;  // in the spec's order
-  int max_evaluations = 300;       // of the optimizer (the intervals' profiles come on top)
-  bool intervals = true;           // the 95 % profile intervals
-  double xtol = 1e-4;              // relative to each parameter's range
+  int max_evaluations =
+      300;                // of the optimizer (the intervals' profiles come on top); 1: the start's predictions alone
+  bool intervals = true;  // the 95 % profile intervals
+  double xtol = 1e-4;     // relative to each parameter's range
 };
 
 // Throws std::invalid_argument with a sentence for anything that would fail later.

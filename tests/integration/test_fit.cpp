@@ -58,8 +58,10 @@ TEST(Fit, KilledThroughTwoServersResumesReusingItsEvaluationsAndEqualsTheFitInPr
   // the two servers shared the evaluations' saccades
   std::set<std::string> sources;
   std::ifstream in(out + "/evaluations.jsonl");
-  for (std::string l; std::getline(in, l);)
-    for (const auto& s : nlohmann::json::parse(l)["sources"]) sources.insert(s.get<std::string>());
+  for (std::string l; std::getline(in, l);) {
+    const nlohmann::json line = nlohmann::json::parse(l);
+    for (const auto& s : line["sources"]) sources.insert(s.get<std::string>());
+  }
   EXPECT_TRUE(sources.count("s1") && sources.count("s2")) << nlohmann::json(sources).dump();
   // the same fit in one process
   const auto [lrc, llog] = test::run(env.client({"fit", spec, "--out", local, "--local"}), env.dir + "/local.log",
