@@ -100,6 +100,7 @@ FitEvaluations::FitEvaluations(std::filesystem::path file, const FitSpec& spec, 
       rows.push_back(p);
     }
     held_[j["key"].get<std::string>()] = std::move(rows);
+    loaded_.insert(j["key"].get<std::string>());
   }
   held_at_start_ = held_.size();
   if (held_at_start_ > 0)
@@ -126,7 +127,7 @@ std::string FitEvaluations::key(std::span<const double> x) const {
 const std::vector<FitPrediction>& FitEvaluations::at(std::span<const double> x) {
   const std::string k = key(x);
   if (auto it = held_.find(k); it != held_.end()) {
-    ++reused_;
+    reused_ += loaded_.erase(k);  // an earlier run's, counted once
     return it->second;
   }
   const auto t0 = std::chrono::steady_clock::now();

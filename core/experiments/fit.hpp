@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -50,7 +51,7 @@ class FitEvaluations {
   const std::vector<FitPrediction>& at(std::span<const double> values);
   double objective(std::span<const double> values);
   std::size_t calls() const { return calls_; }
-  std::size_t reused() const { return reused_; }
+  std::size_t reused() const { return reused_; }  // evaluations of an earlier run (the file's) used
   std::size_t computed() const { return computed_; }
   double seconds_computing() const { return seconds_; }
   // Every call's values and objective, in order.
@@ -65,6 +66,7 @@ class FitEvaluations {
   FitService service_;
   Say say_;
   std::map<std::string, std::vector<FitPrediction>> held_;
+  std::set<std::string> loaded_;  // the keys read from the file not yet asked for
   std::vector<std::pair<std::vector<double>, double>> history_;
   std::size_t calls_ = 0, reused_ = 0, computed_ = 0, expected_ = 0, held_at_start_ = 0;
   double seconds_ = 0.0, best_ = 0.0;

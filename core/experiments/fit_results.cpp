@@ -134,7 +134,7 @@ void write_fit_figures(const std::filesystem::path& dir, const FitSpec& s, const
   }
   std::string script =
       "set multiplot layout 1,3 title 'Data (o) and the fitted model (+) against amplitude'\nset xlabel 'amplitude "
-      "(deg)'\nset key top left\nset xrange [0:*]\nset yrange [0:*]\n";
+      "(deg)'\nset key top left\nset xrange [0:*]\nset yrange [0:*]\nset offsets 0, graph 0.05, graph 0.1, 0\n";
   const char* labels[] = {"duration (ms)", "peak velocity (deg/s)", "time to peak (ms)"};
   for (int c = 0; c < kFitColumnCount; ++c) {
     const bool fitted = std::find(s.fitted.begin(), s.fitted.end(), c) != s.fitted.end();
