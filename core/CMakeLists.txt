@@ -88,7 +88,7 @@ eyeplant_layer(report DEPENDS analysis SOURCES report/gnuplot.cpp report/paradig
 eyeplant_layer(experiments DEPENDS io report paradigms
   SOURCES experiments/experiment.cpp experiments/saccade_service.cpp experiments/experiment_run.cpp experiments/preferred_torsion.cpp experiments/motor_noise.cpp
           experiments/stimulation.cpp experiments/sweep_spec.cpp experiments/sweep_claims.cpp experiments/sweep_results.cpp
-          experiments/fit_spec.cpp experiments/fit.cpp experiments/fit_results.cpp
+          experiments/fit_spec.cpp experiments/fit.cpp experiments/fit_search.cpp experiments/fit_results.cpp
   LIBRARIES NLopt::nlopt GSL::gsl)
 
 # The layers and what each may use, for the test that checks every #include against them (tests/layers.cmake).
