@@ -106,6 +106,19 @@ TEST(Fit, SpecsThatCannotBeFittedAreRefusedWithASentence) {
   const std::string r = with("data", far);
   EXPECT_NE(r.find("data row 2"), std::string::npos) << r;
   EXPECT_NE(r.find("outside the goal range"), std::string::npos) << r;
+  // a recording's saccades.csv: text columns beside the measures, its failed rows left out
+  const std::string rec = (dir / "saccades.csv").string();
+  std::ofstream(rec)
+      << "index,name,status,start_az_deg,start_el_deg,amplitude_deg,direction_deg,duration_ms,source\n"
+         "0,g0,ok,1,-2,10,45,52,robot:a\n1,g1,out_of_range,0,0,12,0,60,robot:a\n2,g2,ok,0,0,8,180,47,x\n";
+  json from_recording = ok;
+  from_recording["data"] = rec;
+  const FitSpec r2 = parse_fit_spec(from_recording);
+  ASSERT_EQ(r2.rows.size(), 2u);
+  EXPECT_EQ(r2.rows[0].start_az_deg, 1.0);
+  EXPECT_EQ(r2.rows[0].start_el_deg, -2.0);
+  EXPECT_EQ(r2.rows[1].direction_deg, 180.0);
+  EXPECT_EQ(r2.rows[1].measured[0], 47.0);
   const std::string bad = (dir / "bad.csv").string();
   std::ofstream(bad) << "amplitude_deg,direction_deg,duration_ms\n10,0,forty\n";
   EXPECT_NE(with("data", bad).find("line 2, duration_ms: 'forty' is not a number"), std::string::npos);
