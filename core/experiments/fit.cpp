@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -13,6 +14,7 @@
 #include <sstream>
 
 #include "analysis/saccade_measures.hpp"
+#include "common/atomic_file.hpp"
 #include "common/hash.hpp"
 #include "common/rotation.hpp"
 
@@ -158,10 +160,13 @@ const std::vector<FitPrediction>& FitEvaluations::at(std::span<const double> x) 
   }
   const std::string text = line.dump() + "\n";
   // one write of the whole line, appended: a kill leaves the file's earlier lines whole
+  // (a line cut short by a full disk is skipped when the file is read again)
   const int fd = ::open(file_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (fd < 0 || ::write(fd, text.data(), text.size()) != static_cast<ssize_t>(text.size()))
-    throw std::runtime_error("cannot append to " + file_.string());
+  if (fd < 0) throw WriteError(file_, errno);
+  const ssize_t wrote = ::write(fd, text.data(), text.size());
+  const int error = wrote < 0 ? errno : ENOSPC;  // a short write: the disk filled
   ::close(fd);
+  if (wrote != static_cast<ssize_t>(text.size())) throw WriteError(file_, error);
   ++computed_;
   seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return held_[k] = std::move(rows);

@@ -122,8 +122,7 @@ void write_fit_figures(const std::filesystem::path& dir, const FitSpec& s, const
                        const std::vector<PlanRequest>& requests, const std::vector<Saccade>& saccades) {
   const std::filesystem::path fig = dir / "figures";
   std::filesystem::create_directories(fig);
-  {
-    std::ofstream d(fig / "fit.dat");
+  write_file_atomically(fig / "fit.dat", [&](std::ostream& d) {
     d << "# amplitude measured(duration peak_velocity time_to_peak) predicted(same) model_amplitude\n";
     for (std::size_t i = 0; i < s.rows.size(); ++i) {
       d << s.rows[i].amplitude_deg;
@@ -131,7 +130,7 @@ void write_fit_figures(const std::filesystem::path& dir, const FitSpec& s, const
       for (double v : r.predictions[i].predicted) d << " " << (std::isfinite(v) ? v : NAN);
       d << " " << r.predictions[i].amplitude_deg << "\n";
     }
-  }
+  });
   std::string script =
       "set multiplot layout 1,3 title 'Data (o) and the fitted model (+) against amplitude'\nset xlabel 'amplitude "
       "(deg)'\nset key top left\nset xrange [0:*]\nset yrange [0:*]\nset offsets 0, graph 0.05, graph 0.1, 0\n";

@@ -175,8 +175,9 @@ void bind_planning(pyb::module_& m) {
       "experiment",
       [](const std::string& name, const std::string& out, const std::string& planner, unsigned seed,
          const pyb::object& plant, const pyb::object& surrogate, const pyb::handle& weights, const pyb::handle& beta,
-         const pyb::handle& window, int threads, const std::string& goal) {
+         const pyb::handle& window, int threads, const std::string& goal, bool restart) {
         ExperimentSetup s = experiment_setup(name, out, planner, seed, plant, weights, beta, window, goal);
+        s.restart = restart;
         const std::string path = surrogate.is_none() ? std::string() : surrogate.cast<std::string>();
         nlohmann::json summary;
         {
@@ -198,9 +199,10 @@ void bind_planning(pyb::module_& m) {
       pyb::arg("plant") = pyb::none(), pyb::arg("surrogate") = pyb::none(), pyb::arg("weights") = pyb::none(),
       pyb::arg("beta") = pyb::none(), pyb::arg("window") = pyb::none(),
       pyb::arg("threads") = static_cast<int>(std::max(1u, std::thread::hardware_concurrency())),
-      pyb::arg("goal") = "3d",
+      pyb::arg("goal") = "3d", pyb::arg("restart") = false,
       "Run an experiment of `eyeplant experiment` (experiment_names()) into out and return its summary "
-      "(summary.json).");
+      "(summary.json). A folder of the same options resumes; one made with other options raises ValueError naming "
+      "them, unless restart=True, which removes its results first.");
   m.def("experiment_names", [] { return experiment_names(); });
 }
 

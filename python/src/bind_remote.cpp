@@ -155,8 +155,9 @@ void bind_remote(pyb::module_& m) {
           "batch",
           [](RemoteClient& c, const std::string& name, const std::string& out, const std::string& planner,
              unsigned seed, int in_flight, const pyb::object& plant, const pyb::handle& weights,
-             const pyb::handle& beta, const pyb::handle& window, const std::string& goal) {
+             const pyb::handle& beta, const pyb::handle& window, const std::string& goal, bool restart) {
             ExperimentSetup s = experiment_setup(name, out, planner, seed, plant, weights, beta, window, goal);
+            s.restart = restart;
             s.provenance["servers"] = c.live_servers();
             const std::string config = plant_json(plant);
             nlohmann::json summary;
@@ -170,7 +171,9 @@ void bind_remote(pyb::module_& m) {
           pyb::arg("experiment"), pyb::arg("out"), pyb::arg("planner") = default_planner_name(), pyb::arg("seed") = 1,
           pyb::arg("in_flight") = 16, pyb::arg("plant") = pyb::none(), pyb::arg("weights") = pyb::none(),
           pyb::arg("beta") = pyb::none(), pyb::arg("window") = pyb::none(), pyb::arg("goal") = "3d",
-          "eyeplant.experiment through the servers (`eyeplant batch --experiment`), resumable in out");
+          pyb::arg("restart") = false,
+          "eyeplant.experiment through the servers (`eyeplant batch --experiment`), resumable in out (restart=True "
+          "starts over; a folder of other options raises ValueError otherwise)");
 }
 
 }  // namespace eyeplant::py

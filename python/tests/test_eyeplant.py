@@ -195,6 +195,12 @@ def test_experiment_writes_the_command_line_tools_files(tmp_path):
     assert two["listing_plane"]["tilt_xy_deg"] < summary["listing_plane"]["tilt_xy_deg"] - 5
     with pytest.raises(ValueError, match="goal must be '3d'"):
         eyeplant.experiment("targets-24", str(tmp_path / "bad"), goal="3D")
+    # the folder holds a linear run: another planner is refused naming the difference, restart=True starts over
+    with pytest.raises(ValueError, match=r"other options: .*planner linear \(now physics\)"):
+        eyeplant.experiment("targets-24", str(tmp_path / "t24"), planner="physics")
+    again = eyeplant.experiment("targets-24", str(tmp_path / "t24"), planner="physics", restart=True)
+    assert again["saccades"] == 24 and again["provenance"]["planner"] == "physics"
+    assert set(eyeplant.read_saccades(str(tmp_path / "t24"))["source"]) == {"physics"}
 
 
 def test_remote_plan_step_and_batch_on_a_server(server, tmp_path):
