@@ -125,11 +125,13 @@ TrainedSurrogate train_surrogate(const PlantModel& model, const SurrogateRecipe&
 namespace {
 // The free-run orientation error (deg, RMS) a file's info claims on its test data, from its r components.
 std::optional<double> claimed_free_run_deg(const nlohmann::json& info) {
-  const nlohmann::json* f = info.contains("evaluation") ? &info["evaluation"] : nullptr;
-  if (!f || !f->contains("free_run")) return std::nullopt;
+  if (!info.is_object() || !info.contains("evaluation") || !info["evaluation"].is_object()) return std::nullopt;
+  const nlohmann::json& f = info["evaluation"];
+  if (!f.contains("free_run") || !f["free_run"].is_object()) return std::nullopt;
   double se = 0.0;
   for (const char* c : {"r_x", "r_y", "r_z"}) {
-    const nlohmann::json& x = (*f)["free_run"].value(c, nlohmann::json::object());
+    if (!f["free_run"].contains(c) || !f["free_run"][c].is_object()) return std::nullopt;
+    const nlohmann::json& x = f["free_run"][c];
     if (!x.contains("rmse") || !x["rmse"].is_number()) return std::nullopt;
     se += x["rmse"].get<double>() * x["rmse"].get<double>();
   }
@@ -188,7 +190,8 @@ NarxModel load_or_train_surrogate(const PlantModel& model, const std::filesystem
   if (!path.empty()) {  // the user's file: a bad one is refused with the sentence
     nlohmann::json info;
     NarxModel m = load_narx(path, hash, &info);
-    if (info.value("trained_on", "") == "recording") {  // a robot's: it models the robot, not this physics
+    if (info.is_object() &&
+        info.value("trained_on", "") == "recording") {  // a robot's: it models the robot, not this physics
       if (log) log("the surrogate " + path.string() + " was learnt from a recording: not checked against the physics");
     } else {
       check_models(model, m, info, "the surrogate '" + path.string() + "'");
