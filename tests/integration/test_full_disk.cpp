@@ -114,7 +114,7 @@ void fill_during_final_outputs(const std::vector<std::string>& with_room, const 
 }  // namespace
 
 TEST(FullDisk, AnExperimentsAndABatchsFinalFilesAreWholeOrAbsentAndResume) {
-  const test::ServiceEnv env("full_disk", 150);
+  const test::ServiceEnv env("full_disk", 156);
   SmallDisk disk(env.dir + "/disk");
   if (!disk.ok()) GTEST_SKIP() << "needs root to mount a small tmpfs in a mount namespace of its own";
   const std::string whole = env.dir + "/whole";
@@ -139,7 +139,7 @@ TEST(FullDisk, AnExperimentsAndABatchsFinalFilesAreWholeOrAbsentAndResume) {
 // A sweep on a full disk stops (the old one retried a cell 23 543 times in 300 s, leaving a temporary per try) and
 // marks no cell done whose files are not whole; with room, the rerun finishes every cell.
 TEST(FullDisk, ASweepStopsOnAFullDiskAndAResumeFinishesIt) {
-  const test::ServiceEnv env("full_disk_sweep", 151);
+  const test::ServiceEnv env("full_disk_sweep", 157);
   SmallDisk disk(env.dir + "/disk");
   if (!disk.ok()) GTEST_SKIP() << "needs root to mount a small tmpfs in a mount namespace of its own";
   auto server = env.server("s1");
