@@ -58,6 +58,7 @@ add_executable(eyeplant
   cmd_sweep.cpp
   cmd_fit.cpp
   cmd_view.cpp
+  cmd_atlas.cpp
 )
 target_link_libraries(eyeplant PRIVATE eyeplant_warnings CLI11::CLI11 spdlog::spdlog)
 eyeplant_folder_uses(eyeplant client wire remote bridge view experiments robot)

@@ -93,6 +93,7 @@ int main(int argc, char** argv) {
   eyeplant::cli::add_sweep_command(app);
   eyeplant::cli::add_fit_command(app);
   eyeplant::cli::add_view_command(app);
+  eyeplant::cli::add_atlas_command(app);
   spdlog::set_default_logger(spdlog::stderr_color_mt("eyeplant"));
   spdlog::set_pattern("%^%l%$: %v");
   try {

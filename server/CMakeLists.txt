@@ -7,6 +7,7 @@ add_library(eyeplant_service STATIC
   sessions.cpp
   plants.cpp
   trainings.cpp
+  atlases.cpp
   server.cpp
   request_log.cpp
   service_manager.cpp

@@ -84,6 +84,10 @@ int main(int argc, char** argv) {
   app.add_option("--log-summary-s", o.log_summary_s, "seconds between the log's summary lines")
       ->capture_default_str()
       ->check(CLI::Range(1, 86400));
+  app.add_option("--atlas", o.atlas,
+                 "plan atlases of its own plant's narx and physics planners, START,GOAL nodes per axis over the goal "
+                 "range, built in the background after the surrogate and cached beside it, or off")
+      ->capture_default_str();
   app.add_flag("--ros2", o.ros2,
                "also answer ROS 2 service clients (rmw_cyclonedds): /eyeplant/plan and /eyeplant/step in the "
                "default partition, the status on /eyeplant/status (ros2/eyeplant_interfaces)");

@@ -5,9 +5,11 @@
 
 #include <chrono>
 #include <future>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
+#include "atlases.hpp"
 #include "common/version.hpp"
 #include "dispatcher.hpp"
 #include "plan_cost.hpp"
@@ -82,6 +84,7 @@ std::string server_capabilities(bool ros2) {
 
 void run_server(const ServerOptions& o, const std::atomic<bool>& stop) {
   const std::string id = o.id.empty() ? default_id() : o.id;
+  const std::optional<AtlasGrid> atlas = atlas_grid(o.atlas);  // a bad --atlas is refused before the plant loads
   // discovery on loopback takes tens of ms; the look overlaps the plant's loading
   auto duplicate =
       std::async(std::launch::async, [&] { return live_server_with(o, id, std::chrono::milliseconds(1000)); });
@@ -96,6 +99,8 @@ void run_server(const ServerOptions& o, const std::atomic<bool>& stop) {
   const std::string surrogate =
       surrogate_hash(plants.own()->surrogate());  // loaded (or trained and cached) before announcing
   if (const std::string why = duplicate.get(); !why.empty()) throw std::runtime_error(why);
+  std::optional<AtlasBuilds> atlases;  // after the surrogate, in the background; cancelled and joined last
+  if (atlas) atlases.emplace(plants.own(), *atlas, [](const std::string& s) { spdlog::info("{}", s); });
   Sessions sessions(std::chrono::seconds(o.session_idle_s), static_cast<std::size_t>(o.sessions_per_client));
   const auto heavy = [limit = o.heavy_plan_ms](const Job& j) {
     const auto* plan = std::get_if<PlanJob>(&j);

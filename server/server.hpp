@@ -40,6 +40,8 @@ struct ServerOptions {
   double max_plan_ms = 30000.0;
   int log_summary_s = 60;  // the period of the log's summary line (served, failed, p50 plan time, queue depth)
   bool ros2 = false;       // also answer ROS 2 service clients (server/endpoint.hpp)
+  // The plan atlases of its own plant, START,GOAL nodes per axis (server/atlases.hpp), or "off".
+  std::string atlas = "5,9";
 };
 
 // Runs until `stop` becomes true; then withdraws its status, answers what is queued with a shutting-down

@@ -1,5 +1,6 @@
 #include "planners/basis.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace eyeplant {
@@ -19,6 +20,20 @@ Eigen::MatrixXd gaussian_basis(int duration_ms, int n) {
     phi.col(t) /= sum;  // eq. 25: normalized
   }
   return phi;
+}
+
+Eigen::VectorXd resampled_weights(const Eigen::VectorXd& mu, int n) {
+  const int m = static_cast<int>(mu.size()) / kCables;
+  if (m == n) return mu;
+  Eigen::VectorXd out(kCables * n);
+  for (int i = 0; i < n; ++i) {
+    const double pos = (n > 1 ? static_cast<double>(i) / (n - 1) : 1.0) * (m - 1);
+    const int a = std::min(static_cast<int>(pos), std::max(m - 2, 0));
+    const double f = m > 1 ? pos - a : 0.0;
+    for (int c = 0; c < kCables; ++c)
+      out(c * n + i) = (1.0 - f) * mu(c * m + a) + f * mu(c * m + std::min(a + 1, m - 1));
+  }
+  return out;
 }
 
 void weights_gradient(const Eigen::MatrixXd& phi, std::span<const Vec6> du, double* grad) {

@@ -16,6 +16,11 @@ int basis_size(int duration_ms);
 // N x (D + 1): row i is phi_i(t) for t = 0..D (eq. 25).
 Eigen::MatrixXd gaussian_basis(int duration_ms, int n);
 
+// Weights for a basis of n functions from those of another basis over the same saccade (mu: kCables x m,
+// channel-major): each function's weight interpolated linearly at its relative position in the saccade, the place its
+// centre i / (n - 1) keeps whatever the duration and n.
+Eigen::VectorXd resampled_weights(const Eigen::VectorXd& mu, int n);
+
 // The commands' gradient dJ/du_t (t = 0..K, the columns of phi) onto the weights: grad[c N + i] = sum_t dJ/du_t(c)
 // phi_i(t).
 void weights_gradient(const Eigen::MatrixXd& phi, std::span<const Vec6> du, double* grad);

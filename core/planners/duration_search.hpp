@@ -42,6 +42,8 @@ struct DurationSearch {
   int grid_ms = 1;                                      // the planner's grid: a duration is a whole number of its steps
   int refinements = 0;                                  // parabolic refinements after the coarse candidates
   DurationStrategy strategy = DurationStrategy::Sweep;  // Bracket: `durations` gives the range, its least and greatest
+  // The bracket's first candidate and first step (a warm start brackets around its own duration, in smaller steps).
+  int start_ms = kBracketStartMs, step_ms = kBracketStepMs;
 };
 
 // A planner's search for a request: exactly the durations it names, unrefined; else the planner's own strategy,
@@ -78,8 +80,8 @@ std::optional<Candidate> search_duration(const std::vector<int>& durations, Solv
     // downhill from the start in steps growing 1.5x until the cost rises or the range ends (a discrete mnbrak)
     const auto [lo, hi] = std::minmax_element(durations.begin(), durations.end());
     auto within = [&](double d) { return on_grid(std::clamp(static_cast<int>(std::lround(d)), *lo, *hi)); };
-    const int x0 = within(kBracketStartMs);
-    double step = kBracketStepMs;
+    const int x0 = within(how.start_ms);
+    double step = std::max(how.step_ms, how.grid_ms);
     ahead(within(x0 + step));
     std::pair<int, double> x = attempt(x0);
     std::pair<int, double> y = attempt(within(x0 + step));

@@ -51,6 +51,10 @@ struct Plan {
   Vec3 predicted_end = Vec3::Zero();       // the planner's model's orientation at sample predicted_at (D + W)
   std::size_t predicted_at = 0;
   double plan_time_ms = 0.0;  // the planner's own time (pretension, model, optimization)
+  // The nonlinear planners' basis weights at the chosen D (kCables x basis_size(D), channel-major; empty for linear),
+  // and whether the plan started from a warm start (planners/shooting/warm_start.hpp) rather than its cold path.
+  Eigen::VectorXd basis_weights;
+  bool warm_started = false;
   bool ok() const { return status == PlanStatus::Ok; }
 };
 

@@ -4,6 +4,7 @@
 // pools of their own.
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <filesystem>
 #include <functional>
@@ -12,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "planners/atlas/atlas_file.hpp"
 #include "planners/linear/linear_planner.hpp"
 #include "planners/narx/narx_planner.hpp"
 #include "planners/physics/physics_planner.hpp"
@@ -49,6 +51,16 @@ class PlannerSet {
   // Why preparing the surrogate failed, or empty.
   std::string surrogate_failure() const;
 
+  // The plan atlas of a nonlinear planner (planners/atlas/): until it is ready that planner plans cold. The first
+  // planner(kind) takes the cached one when there is one; prepare_atlas loads or builds it (minutes on the physics:
+  // a server does it on a thread of its own, after the surrogate) and from then on its plans start from it; an atlas
+  // once in use stays (prepare_atlas returns it, whatever the grid asked). Throws
+  // std::invalid_argument for the linear planner, and what the build throws (cancelled: std::runtime_error).
+  const PlanAtlas& prepare_atlas(PlannerKind kind, const AtlasGrid& grid = {}, int threads = 1,
+                                 const std::atomic<bool>* cancel = nullptr);
+  // 1 when that planner's atlas is in use, 0..1 while it is built, -1 before.
+  double atlas_progress(PlannerKind kind) const;
+
  private:
   PlantModel model_;
   PretensionSolver pretension_;
@@ -66,6 +78,15 @@ class PlannerSet {
   std::atomic<double> progress_{-1.0};
   mutable std::mutex failure_mutex_;
   std::string failure_;
+  struct Atlas {
+    std::mutex mutex;  // one load or build at a time
+    std::unique_ptr<PlanAtlas> atlas;
+    std::atomic<bool> looked{false};  // the cache was looked at
+    std::atomic<double> progress{-1.0};
+  };
+  std::array<Atlas, kPlannerKinds> atlases_;
+  ShootingPlanner& shooting_planner(PlannerKind kind);
+  void use_cached_atlas(PlannerKind kind);
 };
 
 }  // namespace eyeplant

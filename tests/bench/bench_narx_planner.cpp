@@ -6,9 +6,14 @@
 // surrogate's training time and accuracy (with --full, also the seeds' 2e6 ms data set). --surrogate FILE plans on
 // that model instead of training one, so that two builds compare on one surrogate. Prints figures; not a
 // pass/fail test.
-//   build/bin/eyeplant_bench_narx_planner [--full] [--surrogate FILE]
+// Then the plan atlases (issue 33): build time and size, and narx and physics with and without their atlas on the 24
+// targets and the 199 zero-initial goals (p50, p95, against the recipe, accuracy, the atlas' plans against the cold);
+// --warm sets the warm path's options (ShootingOptions::warm_*), --atlas-only skips all but the recipe and the atlases.
+//   build/bin/eyeplant_bench_narx_planner [--full] [--surrogate FILE] [--atlas START_NODES,GOAL_NODES]
+//       [--warm EVALUATIONS,REFINEMENTS,STEP_MS,LINEAR_TOO] [--atlas-only]
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -18,7 +23,9 @@
 #include "common/rotation.hpp"
 #include "common/spare_threads.hpp"
 #include "common/version.hpp"
+#include "paradigms/paradigms.hpp"
 #include "paradigms/targets.hpp"
+#include "planners/atlas/atlas_file.hpp"
 #include "planners/basis.hpp"
 #include "planners/basis_solve.hpp"
 #include "planners/linear/linear_planner.hpp"
@@ -40,19 +47,22 @@ double percentile(std::vector<double> v, double p) {
 }
 
 struct Run {
-  std::vector<double> ms, error;
-  int settled = 0;
+  std::vector<double> ms, error, duration, cost;
+  int settled = 0, warm = 0;
 };
 
-Run run(const PlantModel& model, const Planner& planner) {
+Run run(const PlantModel& model, const Planner& planner, const std::vector<Target>& targets = targets_24()) {
   Run r;
-  for (const Target& t : targets_24()) {
+  for (const Target& t : targets) {
     PlanRequest req;
     req.goal = t.goal;
     const Saccade p = plan_and_execute(planner, model, req);
     r.ms.push_back(p.plan.plan_time_ms);
     r.error.push_back(p.execution.metrics.final_error_deg);
     r.settled += p.execution.metrics.settles;
+    r.warm += p.plan.warm_started;
+    r.duration.push_back(p.plan.duration_ms);
+    r.cost.push_back(p.plan.costs.total);
   }
   return r;
 }
@@ -76,7 +86,7 @@ double mean_ms(F&& f) {
 }
 
 // One evaluation of a 99 ms candidate toward (15, 10) deg: the rollout, and the rollout with its gradient.
-void profile(const PlantModel& model, const NarxModel& net, const PretensionSolver& pre) {
+void profile(const PlantModel& model, const NarxModel& net, const PretensionSolver& pre, const EquilibriumMap& map) {
   const Vec3 goal = rvec_from_az_el_deg(15.0, 10.0);
   const Vec6 u0 = pre.solve(Vec3::Zero()).u, ug = pre.solve(goal).u;
   const CostWeights wn = default_weights(PlannerKind::Narx), wp = default_weights(PlannerKind::Physics);
@@ -114,6 +124,10 @@ void profile(const PlantModel& model, const NarxModel& net, const PretensionSolv
     Eigen::VectorXd mu = Eigen::VectorXd::Zero(q.g.size());
     box.solve(q.h, q.g, Eigen::VectorXd::Zero(q.g.size()), mu);
   });
+  // the fixed costs of a plan, before any candidate: the pretensions at its ends (warm-started from the map) and the
+  // linearization at its start (the cold path's warm start)
+  const double pretension = mean_ms([&] { map.solve(pre, goal); });
+  const double linearization = mean_ms([&] { linearized_saccade(model, Vec3::Zero(), goal, u0, ug); });
   const BasisSolve how{NLOPT_LD_LBFGS, 15, 1e-6};
   const double solve = mean_ms([&] {
     Eigen::VectorXd mu = Eigen::VectorXd::Constant(mun.size(), 2.0);
@@ -134,9 +148,62 @@ void profile(const PlantModel& model, const NarxModel& net, const PretensionSolv
       "the optimizer %.4f ms\n",
       qp, n.evaluations, solve, solve - n.evaluations * ng);
   std::printf(
+      "  per plan, once: a pretension solve (from the map) %.4f ms, twice; the linearization at the start %.4f ms\n",
+      pretension, linearization);
+  std::printf(
       "  physics:   %d RK4 steps of 1 ms (%d rhs), rollout %.4f ms, with the discrete adjoint %.4f ms (%.1fx the "
       "rollout)\n",
       np, 4 * np * model.params().integrator.rk4_substeps, pr, pg, pg / pr);
+}
+
+// The plan atlases (issue 33): each nonlinear planner's built on the grid on one core, timed, written, and the planner
+// with and without it over the 24 targets and the zero-initial set (199 goals from primary, none on the atlas' nodes),
+// beside the seeds' recipe's p50 on the 24 targets.
+void atlases(const PlantModel& model, const NarxModel& net, const EquilibriumMap& map, const AtlasGrid& grid,
+             const ShootingOptions& options, double recipe_p50) {
+  const std::vector<Target> t24 = targets_24(), zi = make_paradigm("zero-initial").goals;
+  std::printf("plan atlases, %d^2 starts x %d^2 goals over +-%.2f rad/2, built on one core:\n", grid.start_nodes,
+              grid.goal_nodes, model.params().ranges.goal_range);
+  auto one = [&](ShootingPlanner& planner) {
+    PlanAtlas atlas = PlanAtlas::build(planner, grid, 1);
+    const std::filesystem::path file =
+        std::filesystem::temp_directory_path() / ("eyeplant-bench-atlas-" + planner.name() + ".json");
+    save_atlas(file, atlas);
+    std::printf("  %-7s built in %.1f s: %d of %zu plans solved, file %.2f MB\n", planner.name().c_str(),
+                atlas.build_seconds(), atlas.solved(), atlas.nodes().size(),
+                static_cast<double>(std::filesystem::file_size(file)) / 1e6);
+    std::filesystem::remove(file);
+    for (const auto& [set, targets] :
+         {std::pair<const char*, const std::vector<Target>*>{"24 targets", &t24}, {"zero-initial 199", &zi}}) {
+      planner.use_warm_starts(nullptr);
+      const Run cold = run(model, planner, *targets);
+      planner.use_warm_starts(&atlas);
+      const Run warm = run(model, planner, *targets);
+      std::vector<double> dd, dj;
+      for (std::size_t i = 0; i < cold.duration.size(); ++i) {
+        dd.push_back(std::abs(warm.duration[i] - cold.duration[i]));
+        dj.push_back((warm.cost[i] - cold.cost[i]) / cold.cost[i]);
+      }
+      for (const auto& [label, r] : {std::pair<const char*, const Run*>{"cold", &cold}, {"atlas", &warm}})
+        std::printf(
+            "    %-16s %-5s p50 %6.2f ms  p95 %6.2f ms (%4.0fx the recipe) | final error p50 %.3f, max %.3f deg; "
+            "settled %3d of %zu; %d warm\n",
+            set, label, percentile(r->ms, 0.5), percentile(r->ms, 0.95), recipe_p50 / percentile(r->ms, 0.5),
+            percentile(r->error, 0.5), percentile(r->error, 1.0), r->settled, r->ms.size(), r->warm);
+      std::printf(
+          "    %-16s atlas against cold: |D| difference p50 %.0f, max %.0f ms; J relative difference p50 %+.4f, "
+          "range %+.4f .. %+.4f\n",
+          set, percentile(dd, 0.5), percentile(dd, 1.0), percentile(dj, 0.5), percentile(dj, 0.0), percentile(dj, 1.0));
+    }
+    planner.use_warm_starts(nullptr);
+  };
+  std::printf(
+      "  from the atlas: %d evaluations per candidate, %d refinements, bracket step %d ms, linear start too %d\n",
+      options.warm_evaluations, options.warm_refinements, options.warm_step_ms, options.warm_linear_too);
+  NarxPlanner narx(model, net, options, &map);
+  one(narx);
+  PhysicsPlanner physics(model, options, &map);
+  one(physics);
 }
 
 void print_training(const char* label, const TrainedSurrogate& t) {
@@ -150,13 +217,31 @@ void print_training(const char* label, const TrainedSurrogate& t) {
 int main(int argc, char** argv) {
   bool full = false;
   const char* surrogate = nullptr;
+  AtlasGrid atlas_grid;
+  ShootingOptions warm;  // the warm path's options of both planners (--warm EVALUATIONS,REFINEMENTS,STEP_MS,LINEAR_TOO)
+  bool atlas_only = false;
+  int linear_too = 1;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--full") == 0) {
       full = true;
+    } else if (std::strcmp(argv[i], "--warm") == 0 && i + 1 < argc &&
+               std::sscanf(argv[i + 1], "%d,%d,%d,%d", &warm.warm_evaluations, &warm.warm_refinements,
+                           &warm.warm_step_ms, &linear_too) == 4) {
+      warm.warm_linear_too = linear_too != 0;
+      ++i;
+    } else if (std::strcmp(argv[i], "--atlas-only") == 0) {
+      atlas_only = true;
+    } else if (std::strcmp(argv[i], "--atlas") == 0 && i + 1 < argc &&
+               std::sscanf(argv[i + 1], "%d,%d", &atlas_grid.start_nodes, &atlas_grid.goal_nodes) == 2) {
+      ++i;
     } else if (std::strcmp(argv[i], "--surrogate") == 0 && i + 1 < argc) {
       surrogate = argv[++i];
     } else {
-      std::fprintf(stderr, "usage: %s [--full] [--surrogate FILE]\n", argv[0]);
+      std::fprintf(stderr,
+                   "usage: %s [--full] [--surrogate FILE] [--atlas START_NODES,GOAL_NODES] [--warm "
+                   "EVALUATIONS,REFINEMENTS,STEP_MS,LINEAR_TOO,FTOL] "
+                   "[--atlas-only]\n",
+                   argv[0]);
       return 2;
     }
   }
@@ -191,6 +276,10 @@ int main(int argc, char** argv) {
   seeds.max_evaluations = 15;
   seeds.linear_warm_start = false;  // the seeds started from the pretensions, not from the linear route
   seeds.duration_strategy = DurationStrategy::Sweep;
+  if (atlas_only) {  // the seeds' recipe for the ratios, and the atlases
+    atlases(model, net, map, atlas_grid, warm, percentile(run(model, net, seeds, map).ms, 0.5));
+    return 0;
+  }
   ShootingOptions swept;  // this planner before 019: the seeds' 10 durations, then 2 refinements
   swept.duration_strategy = DurationStrategy::Sweep;
   ShootingOptions slsqp;
@@ -231,6 +320,7 @@ int main(int argc, char** argv) {
       "slower\n",
       percentile(before.ms, 0.5) / percentile(ours.ms, 0.5), percentile(before.ms, 0.5) / percentile(ours2.ms, 0.5),
       percentile(physics.ms, 0.5) / percentile(ours.ms, 0.5));
-  profile(model, net, pretension);
+  profile(model, net, pretension, map);
+  atlases(model, net, map, atlas_grid, warm, percentile(recipe.ms, 0.5));
   return 0;
 }

@@ -22,6 +22,10 @@ NarxDynamics::NarxDynamics(const PlantModel& model, const NarxModel& surrogate) 
                                 ", this plant's is " + plant_hash(model.params()) + ")");
 }
 
+std::string NarxDynamics::identity() const {
+  return "surrogate " + surrogate_hash(net_) + " of plant " + net_.plant_hash;
+}
+
 std::unique_ptr<RolloutData> NarxDynamics::create_data(int max_steps) const {
   return std::make_unique<NarxData>(net_.hidden, max_steps);
 }

@@ -13,6 +13,7 @@ class NarxDynamics final : public ShootingDynamics {
   // The surrogate must belong to this plant (its plant hash): std::invalid_argument otherwise.
   NarxDynamics(const PlantModel& model, const NarxModel& surrogate);
   std::string_view name() const override { return "the surrogate"; }
+  std::string identity() const override;
   int step_ms() const override { return net_.step_ms; }
   std::unique_ptr<RolloutData> create_data(int max_steps) const override;
   void forward(RolloutData& data, const Vec3& start, std::span<const Vec6> u, std::span<Vec6> y,

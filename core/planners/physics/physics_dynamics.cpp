@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "linearize/rhs_jacobian.hpp"
+#include "plant/plant_config.hpp"
 
 namespace eyeplant {
 
@@ -61,6 +62,8 @@ Vec6 physics_cost_state(const StateVec& x) {
   const PlantState s = PlantState::from_vector(x);
   return stacked(s.eye_rvec(), s.eye_omega_head());
 }
+
+std::string PhysicsDynamics::identity() const { return "physics of plant " + plant_hash(model_.params()); }
 
 int PhysicsDynamics::step_ms() const {
   return static_cast<int>(std::lround(1e3 * model_.params().integrator.sample_time));

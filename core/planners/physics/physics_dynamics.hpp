@@ -13,6 +13,7 @@ class PhysicsDynamics final : public ShootingDynamics {
  public:
   explicit PhysicsDynamics(const PlantModel& model) : model_(model) {}
   std::string_view name() const override { return "the physics"; }
+  std::string identity() const override;
   int step_ms() const override;
   std::unique_ptr<RolloutData> create_data(int max_steps) const override;
   void forward(RolloutData& data, const Vec3& start, std::span<const Vec6> u, std::span<Vec6> y,

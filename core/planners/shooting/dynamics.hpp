@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "common/types.hpp"
@@ -25,6 +26,8 @@ class ShootingDynamics {
   virtual ~ShootingDynamics() = default;
   // What the rollout runs on, for messages ("the surrogate", "the physics").
   virtual std::string_view name() const = 0;
+  // What its rollouts depend on, for the keys of what is cached of its plans (the plant's hash, the surrogate's).
+  virtual std::string identity() const = 0;
   // One command is held over each step of this many ms.
   virtual int step_ms() const = 0;
   // A workspace for rollouts of at most max_steps steps; forward and backward do not allocate within it (a longer

@@ -26,26 +26,13 @@ struct Candidate {
   Vec6 predicted_end;  // the dynamics' y_{K+W}
 };
 
-// Weights for a basis of n functions, resampled from `from` (m functions per motor: the linear route's optimum, or a
-// neighbouring duration's solution), or without one a step from the start's to the goal's pretension: the same
-// relative position in the saccade keeps the same weight.
+// Weights for a basis of n functions, resampled from `from` (the linear route's optimum, a warm start, or a
+// neighbouring duration's solution), or without one a step from the start's to the goal's pretension.
 Eigen::VectorXd initial_weights(const Eigen::VectorXd* from, int n, const Vec6& u_start, const Vec6& u_goal) {
-  const int m = from ? static_cast<int>(from->size()) / kCables : 0;
-  if (from && m == n) return from->cwiseMax(0.0);
+  if (from) return resampled_weights(*from, n).cwiseMax(0.0);
   Eigen::VectorXd mu(kCables * n);
-  for (int i = 0; i < n; ++i) {
-    const double s = n > 1 ? static_cast<double>(i) / (n - 1) : 1.0;
-    for (int c = 0; c < kCables; ++c) {
-      double v = s < 0.5 ? u_start(c) : u_goal(c);
-      if (from) {
-        const double pos = s * (m - 1);
-        const int a = std::min(static_cast<int>(pos), std::max(m - 2, 0));
-        const double f = m > 1 ? pos - a : 0.0;
-        v = (1.0 - f) * (*from)(c * m + a) + f * (*from)(c * m + std::min(a + 1, m - 1));
-      }
-      mu(c * n + i) = std::max(0.0, v);
-    }
-  }
+  for (int i = 0; i < n; ++i)
+    for (int c = 0; c < kCables; ++c) mu(c * n + i) = std::max(0.0, 2 * i < n - 1 ? u_start(c) : u_goal(c));
   return mu;
 }
 
@@ -95,9 +82,15 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
   const bool noisy = model_.params().motor_noise.on() && w[CostTerm::ExpectedAccuracy] > 0.0;
   CostWeights linear_weights = default_weights(PlannerKind::Linear, noisy);
   if (noisy) linear_weights.window = w.window * step;
+  // A warm start, when the provider has one for this request (its default weights and durations), replaces the cold
+  // path's starts: the linear route's optimum per candidate and the bracket from 70 ms.
+  std::optional<WarmStart> warm;
+  if (const WarmStartProvider* provider = warm_.load(); provider && req.durations_ms.empty() && req.weights.empty())
+    warm = provider->warm_start(req.start, req.goal, req.goal_kind);
+  res.warm_started = warm.has_value();
+  const bool linear_start = options_.linear_warm_start && (!warm || options_.warm_linear_too);
   LinearSaccade linear{};
-  if (options_.linear_warm_start)
-    linear = linearized_saccade(model_, req.start, req.goal, res.rest_start, res.rest_goal);
+  if (linear_start) linear = linearized_saccade(model_, req.start, req.goal, res.rest_start, res.rest_goal);
   std::optional<NoisePropagation> noise;  // the motor noise's effect in the dynamics' units (r, w) at the goal
   if (noisy) noise = noise_propagation(model_, req.goal, res.rest_goal, res.rest_start, step, rvec_units_at(req.goal));
   // One workspace here and one for a candidate solved ahead on a spare core, borrowed when first used.
@@ -111,7 +104,7 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
   };
   std::optional<Eigen::VectorXd> previous;  // the start of the next candidate without the linear warm start
   const BasisSolve how{options_.algorithm == BasisAlgorithm::Slsqp ? NLOPT_LD_SLSQP : NLOPT_LD_LBFGS,
-                       options_.max_evaluations, options_.ftol_rel};
+                       warm ? options_.warm_evaluations : options_.max_evaluations, options_.ftol_rel};
   auto solve_in = [&](int d, int slot) -> Solved<Candidate> {  // d: a whole number of the dynamics' steps, in ms
     Workspace& ws = workspace(slot);
     ShootingProblem& p = ws.problem;
@@ -122,13 +115,18 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
     if (noise) p.setup.noise = noise_sensitivity(*noise, c.steps, w.window);
     c.phi = p.phi;
     p.evaluations = 0;
-    if (options_.linear_warm_start) {
+    if (linear_start) {
       // the linear route's optimum for this duration (a QP, ~0.1 ms), resampled onto this basis
       const LinearQp qp = assemble_linear_qp(linear, linear_weights, c.steps * step);
       Eigen::VectorXd seed = Eigen::VectorXd::Zero(qp.g.size());
       ws.box_qp.solve(qp.h, qp.g, Eigen::VectorXd::Zero(qp.g.size()), seed);
       c.mu = initial_weights(&seed, n, res.rest_start, res.rest_goal);
-    } else {
+    }
+    if (warm) {  // the atlas' weights, or the cheaper of those and the linear route's
+      Eigen::VectorXd mu = initial_weights(&warm->weights, n, res.rest_start, res.rest_goal);
+      if (!linear_start || shooting_costs(p, mu.data(), nullptr).total < shooting_costs(p, c.mu.data(), nullptr).total)
+        c.mu = std::move(mu);
+    } else if (!linear_start) {
       c.mu = initial_weights(previous ? &*previous : nullptr, n, res.rest_start, res.rest_goal);
     }
     if (std::string failure = solve_basis_weights(shooting_objective, &p, model_.params().ranges, how, d, c.mu);
@@ -138,20 +136,27 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
     if (!std::isfinite(c.costs.total))
       return {std::nullopt, std::string(dynamics_->name()) + " left the range at D = " + std::to_string(d) + " ms"};
     c.predicted_end = p.y.back();
-    if (!options_.linear_warm_start) previous = c.mu;
+    if (!linear_start && !warm) previous = c.mu;
     return {c, {}};
   };
-  // Solving ahead needs candidates that do not depend on the order they are solved in: the linear warm start.
-  CandidatesAhead<Candidate, decltype(solve_in)> ahead(options_.linear_warm_start ? options_.spare_threads : nullptr,
+  // Solving ahead needs candidates that do not depend on the order they are solved in: a warm start of their own.
+  CandidatesAhead<Candidate, decltype(solve_in)> ahead(linear_start || warm ? options_.spare_threads : nullptr,
                                                        solve_in);
   std::string failure;
   const DurationStrategy strategy = options_.duration_strategy.value_or(planner_traits(kind_).duration_strategy);
+  DurationSearch search = duration_search_for(strategy, req.durations_ms, step);
+  if (warm) {  // the bracket around the warm start's duration
+    search.strategy = DurationStrategy::Bracket;
+    search.start_ms = warm->duration_ms;
+    search.step_ms = options_.warm_step_ms;
+    search.refinements = std::min(search.refinements, options_.warm_refinements);
+  }
   std::optional<Candidate> best = search_duration_ahead(
       durations, ahead,
       [&](int, const Candidate& c) {
         res.sweep.push_back({c.steps * step, c.costs});
       },
-      duration_search_for(strategy, req.durations_ms, step), failure);
+      search, failure);
   if (!best) {
     res.status = PlanStatus::SolverFailed;
     res.message = failure.empty() ? "no candidate duration could be solved" : failure;
@@ -164,6 +169,7 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
     res.commands.insert(res.commands.end(), static_cast<std::size_t>(step),
                         basis_command(best->phi, best->mu.data(), k));
   res.commands.insert(res.commands.end(), static_cast<std::size_t>(req.hold_ms), res.rest_goal);
+  res.basis_weights = best->mu;
   res.predicted_end = best->predicted_end.head<3>();
   res.predicted_at = static_cast<std::size_t>((best->steps + w.window) * step);
   res.plan_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -6,13 +6,16 @@
 // column of its kind.
 #pragma once
 
+#include <atomic>
 #include <memory>
 #include <optional>
 
 #include "common/spare_threads.hpp"
 #include "common/workspace_pool.hpp"
+#include "planners/duration_search.hpp"
 #include "planners/planner.hpp"
 #include "planners/shooting/shooting_problem.hpp"
+#include "planners/shooting/warm_start.hpp"
 #include "pretension/equilibrium_map.hpp"
 #include "qp/box_qp.hpp"
 
@@ -31,6 +34,14 @@ struct ShootingOptions {
   double ftol_rel = 1e-6;
   // The outer loop's candidates; empty: the planner's own (planner_kind.hpp). Refined on the dynamics' grid either way.
   std::optional<DurationStrategy> duration_strategy;
+  // From a warm start (ShootingPlanner::use_warm_starts): the bracket's first step around its duration, the
+  // evaluations per candidate from its weights, and the parabolic refinements after the bracket.
+  int warm_step_ms = 6;
+  int warm_evaluations = 15;
+  int warm_refinements = kDurationRefinements;
+  // ... and whether each candidate then also tries the linear route's optimum, starting from the cheaper of the two
+  // (docs/model.md "Plan atlas": what these cost and save, measured).
+  bool warm_linear_too = true;
   // Cores the plan may borrow to solve the duration the search will probably ask for next (none: one core).
   SpareThreads* spare_threads = nullptr;
   PretensionOptions pretension;
@@ -47,6 +58,11 @@ class ShootingPlanner : public Planner {
   const EquilibriumMap* equilibrium_map() const override { return map_; }
   const ShootingOptions& options() const { return options_; }
   const ShootingDynamics& dynamics() const { return *dynamics_; }
+  // Plans that the provider (not owned; it must outlive the planner or be replaced first) has a warm start for start
+  // from it: requests at the default weights and durations; the others, and every plan while there is none, plan
+  // cold. Set at any time, by any thread.
+  void use_warm_starts(const WarmStartProvider* provider) { warm_.store(provider); }
+  const WarmStartProvider* warm_starts() const { return warm_.load(); }
 
  private:
   // One candidate's workspace: the rollout's data, the problem and the warm start's QP solver.
@@ -61,6 +77,7 @@ class ShootingPlanner : public Planner {
   ShootingOptions options_;
   PretensionSolver pretension_;
   const EquilibriumMap* map_;
+  std::atomic<const WarmStartProvider*> warm_{nullptr};
   mutable WorkspacePool<Workspace> workspaces_;  // one per plan under way (and per candidate solved ahead)
 };
 
