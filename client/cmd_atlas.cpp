@@ -36,7 +36,10 @@ void add_atlas_command(CLI::App& app) {
                                  "Build (or find) the plan atlas of a nonlinear planner in this machine's cache: "
                                  "solved plans its plans start from");
   cmd->add_option("--planner", o->planner, "narx or physics")->capture_default_str();
-  cmd->add_option("--grid", o->grid, "START,GOAL nodes per axis over the goal range")->capture_default_str();
+  cmd->add_option(
+         "--grid", o->grid,
+         "START,GOAL nodes per axis over the goal range (the first plan of a command or of Python takes 5,9's)")
+      ->capture_default_str();
   cmd->add_option("--threads", o->threads, "threads that plan the nodes")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));

@@ -463,3 +463,38 @@ TEST(Service, APlantVariantIsTrainedOnceAndServedWhileOthersAreAnswered) {
       std::chrono::seconds(10));
   EXPECT_NE(message.find("'spindle_radius_m' must be a positive number"), std::string::npos) << message;
 }
+
+// The server's own plan atlases (issue 33): built in the background after the surrogate, with their progress in the
+// log, while plans are answered (from the cold path); cached, so that a restarted server loads them instead of
+// building; a grid it cannot build is refused with a sentence before anything starts.
+TEST(Service, BuildsItsPlanAtlasesInTheBackgroundAndLoadsThemWhenRestarted) {
+  const Env env("atlas", 220);
+  {
+    auto srv = env.server("s1", 1, {"--atlas", "1,3"});
+    // answered at once, whether or not an atlas is ready
+    const auto [rc, out] = test::run(env.client({"plan", "--remote", "--planner", "physics", "--goal-deg", "10,5"}),
+                                     env.dir + "/plan.log");
+    EXPECT_EQ(rc, 0) << out;
+    EXPECT_NE(out.find("final error"), std::string::npos) << out;
+    ASSERT_TRUE(
+        test::eventually([&] { return srv->output().find("plan atlas of physics in use") != std::string::npos; },
+                         std::chrono::seconds(120)))
+        << srv->output();
+    const std::string log = srv->output();
+    EXPECT_NE(log.find("no plan atlas of narx yet: building it"), std::string::npos) << log;
+    EXPECT_NE(log.find("plan atlas of physics: 50 % built"), std::string::npos) << log;
+    EXPECT_NE(log.find("plan atlas of narx in use: 9 of 9 plans"), std::string::npos) << log;
+    const auto [rc2, out2] = test::run(env.client({"plan", "--remote", "--planner", "physics", "--goal-deg", "10,5"}),
+                                       env.dir + "/plan-warm.log");
+    EXPECT_EQ(rc2, 0) << out2;
+  }
+  auto again = env.server("s2", 1, {"--atlas", "1,3"});
+  ASSERT_TRUE(
+      test::eventually([&] { return again->output().find("plan atlas of physics in use") != std::string::npos; },
+                       std::chrono::seconds(30)))
+      << again->output();
+  EXPECT_EQ(again->output().find("building it"), std::string::npos) << again->output();
+  const auto [rc, out] = test::run({EYEPLANT_SERVER_BIN, "--atlas", "1"}, env.dir + "/bad-atlas.log");
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(out.find("an atlas grid is START,GOAL nodes per axis"), std::string::npos) << out;
+}

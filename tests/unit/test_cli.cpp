@@ -53,8 +53,9 @@ std::string write_commands(const std::string& name, int n, double mr_pulse = 0.8
 }  // namespace
 
 TEST(Cli, EverySubcommandHasHelp) {
-  for (const char* sub : {"", "simulate ", "config ", "pretension ", "plan ", "surrogate train ", "surrogate eval ",
-                          "step ", "batch ", "experiment ", "bridge ", "robot-firmware ", "execute ", "status "}) {
+  for (const char* sub :
+       {"", "simulate ", "config ", "pretension ", "plan ", "surrogate train ", "surrogate eval ", "step ", "batch ",
+        "experiment ", "bridge ", "robot-firmware ", "execute ", "status ", "atlas "}) {
     const CliRun r = run(std::string(sub) + "--help");
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.output.find("--help"), std::string::npos) << sub;
@@ -592,4 +593,23 @@ TEST(Cli, SweepColumnsAndTitlesKeepThePropertiesReadable) {
   EXPECT_NE(gp.find("set termoption noenhanced"), std::string::npos) << gp;
   EXPECT_NE(gp.find("set title 'SO: intercept of delta r_x on r_z (002 Fig. S8)'"), std::string::npos) << gp;
   EXPECT_TRUE(whole_png(dir + "/figures/seed.png"));
+}
+
+TEST(Cli, AtlasIsBuiltOnceIntoTheCacheAndWhatCannotBeBuiltIsRefused) {
+  CliRun r = run("atlas --planner physics --grid 1,2 --threads 1");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("plan atlas of physics: 4 of 4 plans (1^2 starts x 2^2 goals"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("cached at "), std::string::npos) << r.output;
+  r = run("atlas --planner physics --grid 1,2");  // found in the cache, not built again
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("building it"), std::string::npos) << r.output;
+  r = run("atlas --grid 3");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("an atlas grid is START,GOAL nodes per axis (1..64 and 2..64), or off; got '3'"),
+            std::string::npos)
+      << r.output;
+  r = run("atlas --planner linear --grid 1,2");
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.output.find("the linear planner has no plan atlas"), std::string::npos) << r.output;
 }
