@@ -16,7 +16,8 @@ struct ServiceEnv {
   int domain;
   ServiceEnv(const std::string& name, int domain);
   std::vector<std::string> dds() const;
-  // A server with the tests' surrogate, waited for until it is ready.
+  // A server with the tests' surrogate (and no plan atlases unless `extra` names --atlas), waited for until it is
+  // ready.
   std::unique_ptr<Process> server(const std::string& id, int workers = 2, std::vector<std::string> extra = {}) const;
   // Options of an in-process client in this test's domain.
   client::RemoteOptions remote() const;
