@@ -82,8 +82,9 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
   const bool noisy = model_.params().motor_noise.on() && w[CostTerm::ExpectedAccuracy] > 0.0;
   CostWeights linear_weights = default_weights(PlannerKind::Linear, noisy);
   if (noisy) linear_weights.window = w.window * step;
-  // A warm start, when the provider has one for this request (its default weights and durations), replaces the cold
-  // path's starts: the linear route's optimum per candidate and the bracket from 70 ms.
+  // A warm start, when the provider has one for this request (its default weights and durations): the bracket starts
+  // at its duration instead of 70 ms, and each candidate from its weights (or the linear route's optimum, the cold
+  // path's start, when that is cheaper and warm_linear_too).
   std::optional<WarmStart> warm;
   if (const WarmStartProvider* provider = warm_.load(); provider && req.durations_ms.empty() && req.weights.empty())
     warm = provider->warm_start(req.start, req.goal, req.goal_kind);
