@@ -43,7 +43,7 @@ target_compile_options(eyeplant_common INTERFACE "$<INSTALL_INTERFACE:${EYEPLANT
 
 eyeplant_layer(plant DEPENDS common
   SOURCES plant/pulley.cpp plant/plant_params.cpp plant/plant_validation.cpp plant/plant_config.cpp plant/plant_state.cpp plant/plant_ranges.cpp
-          plant/cable_path.cpp plant/plant_model.cpp plant/cache.cpp)
+          plant/cable_path.cpp plant/plant_model.cpp plant/cache.cpp plant/plant_perturbation.cpp)
 target_link_libraries(eyeplant_plant PUBLIC nlohmann_json::nlohmann_json)
 
 eyeplant_layer(integrate DEPENDS plant
@@ -54,7 +54,7 @@ eyeplant_layer(sim DEPENDS integrate SOURCES sim/simulation.cpp sim/motor_noise.
 
 eyeplant_layer(pretension DEPENDS plant SOURCES pretension/pretension.cpp pretension/equilibrium_map.cpp LIBRARIES NLopt::nlopt)
 
-eyeplant_layer(linearize DEPENDS plant SOURCES linearize/linearization.cpp linearize/validity.cpp linearize/rhs_jacobian.cpp)
+eyeplant_layer(linearize DEPENDS plant SOURCES linearize/linearization.cpp linearize/validity.cpp linearize/rhs_jacobian.cpp linearize/tracking_lqr.cpp)
 
 eyeplant_layer(robot DEPENDS sim SOURCES robot/safety.cpp robot/emulated_robot.cpp)
 

@@ -11,7 +11,8 @@ namespace eyeplant {
 EmulatedRobot::EmulatedRobot(const PlantModel& model, const EmulatedRobotOptions& o, const Vec3& start,
                              const Vec6& u_start)
     : opt_(o),
-      integrator_(make_integrator(model)),
+      perturbed_(o.plant ? std::make_unique<PlantModel>(perturbed_plant(model.params(), *o.plant)) : nullptr),
+      integrator_(make_integrator(perturbed_ ? *perturbed_ : model)),
       state_(PlantState::at_rest(start)),
       rng_(o.seed),
       motor_noise_(model.params().motor_noise, u_start, 1e3 * model.params().integrator.sample_time,

@@ -8,9 +8,11 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <random>
 
 #include "integrate/integrator.hpp"
+#include "plant/plant_perturbation.hpp"
 #include "sim/motor_noise.hpp"
 
 namespace eyeplant {
@@ -21,6 +23,9 @@ struct EmulatedRobotOptions {
   double noise_w = 0.0;      // rad/s
   double noise_motor = 0.0;  // rad
   unsigned seed = 1;
+  // The robot's plant drawn about the model's from a seed (plant_perturbation.hpp): a robot that differs from the
+  // model its plans were made on. None: the model's own plant.
+  std::optional<PlantPerturbation> plant;
   static constexpr int kMaxLatency = 63;
 };
 
@@ -42,7 +47,8 @@ struct RobotMeasurement {
 
 class EmulatedRobot {
  public:
-  // At rest at `start` with the motors at `u_start` (its pretension, for a robot that is to stay put).
+  // At rest at `start` with the motors at `u_start` (its pretension, for a robot that is to stay put). Throws
+  // std::invalid_argument with a sentence for bad options.
   EmulatedRobot(const PlantModel& model, const EmulatedRobotOptions& options, const Vec3& start, const Vec6& u_start);
 
   // One period: `c` enters the latency line, the motors take the command that leaves it and the plant advances
@@ -55,6 +61,7 @@ class EmulatedRobot {
 
  private:
   EmulatedRobotOptions opt_;
+  std::unique_ptr<PlantModel> perturbed_;  // the robot's own plant when options.plant is set
   std::unique_ptr<Integrator> integrator_;
   PlantState state_;
   PlantData data_;

@@ -29,6 +29,7 @@ add_executable(eyeplant_unit_tests
   test_goal_2d.cpp
   test_physics_planner.cpp
   test_fit.cpp
+  test_tracking_lqr.cpp
 )
 target_link_libraries(eyeplant_unit_tests PRIVATE eyeplant_core eyeplant_bridge eyeplant_service eyeplant_warnings GTest::gtest_main
                       PkgConfig::MATIO)
