@@ -13,6 +13,7 @@ add_library(eyeplant_bridge STATIC
   bridge/clock.cpp
   bridge/serial_frame.cpp
   bridge/trajectory_player.cpp
+  bridge/feedback.cpp
   bridge/serial_port.cpp
   bridge/transport.cpp
   bridge/bridge.cpp

@@ -42,6 +42,33 @@ void add_emulated_robot_options(CLI::App& cmd, EmulatedRobotOptions& e) {
       ->capture_default_str()
       ->check(non_negative());
   cmd.add_option("--noise-seed", e.seed, "emulated robot: seed of the noise")->capture_default_str();
+  // the robot's own plant drawn about the configuration's (core/plant/plant_perturbation.hpp)
+  auto* seed = cmd.add_option_function<std::uint64_t>(
+      "--robot-plant-seed",
+      [&e](std::uint64_t s) {
+        if (!e.plant) e.plant = PlantPerturbation{};
+        e.plant->seed = s;
+      },
+      "emulated robot: its plant differs from the configuration's, drawn from this seed (stiffness, spindle, damping "
+      "and inertia scaled by up to --robot-plant-spread, two rest lengths off by up to --robot-plant-rest-mm)");
+  cmd.add_option_function<double>(
+         "--robot-plant-spread",
+         [&e](double pct) {
+           if (!e.plant) e.plant = PlantPerturbation{};
+           e.plant->relative = pct / 100.0;
+         },
+         "emulated robot: the perturbed plant's relative spread (percent; default 3)")
+      ->needs(seed)
+      ->check(CLI::Range(0.0, 50.0));
+  cmd.add_option_function<double>(
+         "--robot-plant-rest-mm",
+         [&e](double mm) {
+           if (!e.plant) e.plant = PlantPerturbation{};
+           e.plant->rest_length_m = mm * 1e-3;
+         },
+         "emulated robot: the perturbed plant's rest-length change (mm; default 1)")
+      ->needs(seed)
+      ->check(CLI::Range(0.0, 5.0));
 }
 
 void add_bridge_command(CLI::App& app) {
@@ -68,6 +95,18 @@ void add_bridge_command(CLI::App& app) {
   cmd->add_option("--seconds", o->b.seconds, "stop after this long (default: at SIGINT / SIGTERM)")
       ->check(non_negative());
   cmd->add_flag("--realtime", o->b.realtime, "ask for SCHED_FIFO and locked memory");
+  cmd->add_option("--feedback-max-correction", o->b.feedback.max_correction,
+                  "feedback: the largest correction of a motor (rad); larger ones are clipped and counted")
+      ->capture_default_str()
+      ->check(positive());
+  cmd->add_option("--feedback-region-deg", o->b.feedback.region_deg,
+                  "feedback: an orientation this far off the plan turns it off for the rest of the trajectory")
+      ->capture_default_str()
+      ->check(positive());
+  cmd->add_option("--feedback-region-deg-s", o->b.feedback.region_deg_s,
+                  "feedback: an angular velocity this far off the plan (deg/s) turns it off likewise")
+      ->capture_default_str()
+      ->check(positive());
   add_emulated_robot_options(*cmd, o->b.emulated);
   add_dds_options(*cmd, o->dds);
   add_config_option(*cmd, o->config);

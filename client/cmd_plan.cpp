@@ -17,7 +17,7 @@ namespace eyeplant::cli {
 namespace {
 struct PlanCmd {
   std::string planner = default_planner_name(), goal_deg, goal_2d, from_deg = "0,0", out, config, surrogate;
-  bool json = false, remote = false;
+  bool json = false, remote = false, feedback_gains = false;
   int threads = 2;
   PlanOptions plan;
   client::RemoteOptions dds;
@@ -39,9 +39,10 @@ void run(const PlanCmd& o) {
     throw CLI::ValidationError("plan", "give one of --goal-deg AZ,EL or --goal-2d AZ,EL");
   PlanOptions plan = o.plan;
   if (!o.goal_2d.empty()) plan.goal = kGoalKindNames[static_cast<std::size_t>(GoalKind::Gaze)];
-  const PlanRequest req =
+  PlanRequest req =
       plan_request_from(o.goal_2d.empty() ? o.goal_deg : o.goal_2d, o.from_deg, plan_base(plan),
                         plant_params_or_default(o.config).ranges, o.goal_2d.empty() ? "--goal-deg" : "--goal-2d");
+  req.feedback_gains = o.feedback_gains;
   std::optional<SpareThreads> spare;  // before the planners that borrow from it
   std::optional<SpareThreads::Busy> busy;
   std::optional<PlannerSet> set;
@@ -115,6 +116,8 @@ void add_plan_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 2));
   cmd->add_flag("--json", o->json, "print the plan as JSON (figures, weights, costs, commands)");
+  cmd->add_flag("--feedback-gains", o->feedback_gains,
+                "also the LQR feedback gains along the planned run (--json: feedback_gains, one 6 x 6 per command)");
   cmd->add_option("--out", o->out, "write the physics trajectory (simulate format)");
   cmd->add_flag("--remote", o->remote, "ask a server over DDS instead of planning in this process");
   add_dds_options(*cmd, o->dds);

@@ -5,6 +5,7 @@
 #include <sys/mman.h>
 #include <time.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -88,6 +89,7 @@ class BridgeLoop {
         limits_(limits_for(model, o)),
         hold_(PretensionSolver(model).solve(Vec3::Zero()).u),  // the pretension hold at primary position
         safety_(limits_, hold_),
+        feedback_(feedback_limits(o.feedback, limits_)),
         robot_(make_transport(o.robot, model, o.emulated, hold_)),
         rec_(o.record),
         participant_(o.domain, o.dds_config),
@@ -116,6 +118,7 @@ class BridgeLoop {
     status_.rate_hz = o.rate_hz;
     status_.hold = hold_;
     got_.reserve(64);
+    state_to_command_ns_.reserve(1 << 20);  // 17 minutes of feedback at 1 kHz; the loop never allocates
   }
 
   void run(const std::atomic<bool>& stop) {
@@ -134,6 +137,17 @@ class BridgeLoop {
     publish_status();
     spdlog::info("bridge stopped after {} periods: {} commands ({} missed, {} late), {} states, {} overruns", c_.ticks,
                  c_.received, c_.missed, c_.late, c_.states, c_.overruns);
+    if (!state_to_command_ns_.empty()) {
+      std::sort(state_to_command_ns_.begin(), state_to_command_ns_.end());
+      const auto at = [&](double q) {
+        return 1e-3 * static_cast<double>(state_to_command_ns_[static_cast<std::size_t>(
+                          q * static_cast<double>(state_to_command_ns_.size() - 1))]);
+      };
+      spdlog::info(
+          "feedback: {} points corrected, {} clipped, {} trajectories dropped to open loop; measured state to "
+          "corrected command p50 {:.1f} us p99 {:.1f} us",
+          feedback_.points(), feedback_.clips(), feedback_.dropped(), at(0.5), at(0.99));
+    }
   }
 
  private:
@@ -145,6 +159,14 @@ class BridgeLoop {
       throw std::invalid_argument("the emulated robot advances one plant sample per period: --rate must be " +
                                   std::to_string(1.0 / model.params().integrator.sample_time) + " Hz for this plant");
     return l;
+  }
+  static FeedbackLimits feedback_limits(FeedbackLimits f, const SafetyLimits& l) {
+    if (!(f.max_correction > 0.0 && f.region_deg > 0.0 && f.region_deg_s > 0.0))
+      throw std::invalid_argument("the feedback limits must be positive");
+    f.u_min = l.u_min;
+    f.u_max = l.u_max;
+    f.period_s = l.period_ms * 1e-3;
+    return f;
   }
   std::int64_t period_ns() const { return static_cast<std::int64_t>(std::llround(1e6 * limits_.period_ms)); }
 
@@ -200,6 +222,10 @@ class BridgeLoop {
       return "its period is " + std::to_string(t.period_ms) + " ms, the bridge's " + std::to_string(limits_.period_ms) +
              " ms";
     if (t.points.empty()) return "it has no points";
+    if (!t.feedback.empty() && t.feedback.size() != t.points.size()) return "its feedback is not one per point";
+    for (std::size_t k = 0; k < t.feedback.size(); ++k)
+      if (!t.feedback[k].planned.r.allFinite() || !t.feedback[k].planned.w.allFinite() || !t.feedback[k].k.allFinite())
+        return "its feedback at point " + std::to_string(k) + " is not finite";
     if (t.lead_ms < 0 || t.lead_ms >= limits_.hold_timeout_ms)
       return "its lead must be 0 to " + std::to_string(limits_.hold_timeout_ms - 1) + " ms (below the hold timeout)";
     const double step = limits_.max_slew * limits_.period_ms * 1e-3 * (1.0 + 1e-9);
@@ -234,8 +260,13 @@ class BridgeLoop {
             traj_msg_ = why;
             control_ = wire::RobotControlSource::Stream;
             traj_.reset();
+            feedback_.stop();
             robot_->stop_trajectory();
           } else {
+            feedback_.start(std::move(t.feedback), t.first_sequence,
+                            robot_->plays_trajectories()
+                                ? "the robot plays trajectories from its own buffer: the bridge cannot correct them"
+                                : "");
             traj_state_ = wire::TrajectoryState::Waiting;
             traj_msg_.clear();
             control_ = wire::RobotControlSource::Trajectory;
@@ -258,6 +289,7 @@ class BridgeLoop {
     traj_msg_ = why + " at point " + std::to_string(traj_point_);
     control_ = wire::RobotControlSource::Stream;
     traj_.reset();
+    feedback_.stop();
     robot_->stop_trajectory();  // the next motor command aborts it on a robot that plays it
     publish_status();
   }
@@ -308,7 +340,19 @@ class BridgeLoop {
       traj_state_ = wire::TrajectoryState::Playing;
     if (traj_state_ == wire::TrajectoryState::Waiting) return false;
     const std::size_t k = traj_state_ == wire::TrajectoryState::Playing ? traj_point_ : traj_->points.size() - 1;
-    fresh_u_ = traj_->points[k];
+    if (traj_state_ == wire::TrajectoryState::Playing) {
+      const wire::FeedbackState before = feedback_.state();
+      const std::uint64_t corrected = feedback_.points();
+      fresh_u_ = feedback_.apply(k, traj_->points[k], got_.empty() ? nullptr : &got_.back());
+      if (feedback_.points() > corrected && state_to_command_ns_.size() < state_to_command_ns_.capacity())
+        state_to_command_ns_.push_back(mono_ns() - state_received_ns_);
+      if (feedback_.state() != before) {
+        spdlog::warn("trajectory {}: {}", traj_->id, feedback_.message());
+        publish_status();
+      }
+    } else {
+      fresh_u_ = traj_->points[k];
+    }
     for (int i = 0; i < 6; ++i) cmd_.u[i] = fresh_u_(i);
     cmd_.sequence_number = traj_->first_sequence + k;
     cmd_.stamp_ns = traj_->stamp_ns;
@@ -377,6 +421,7 @@ class BridgeLoop {
       return;
     }
     last_state_ = now;
+    state_received_ns_ = mono_ns();
     if (!fault_.empty()) spdlog::info("the robot answers again (after: {})", fault_);
     fault_.clear();
     safety_.set_fault(false);
@@ -426,6 +471,11 @@ class BridgeLoop {
     status_.trajectory_points_late = traj_late_;
     status_.stream_commands_ignored = ignored_;
     status_.trajectory_underruns = robot_underruns_;
+    status_.feedback_state = feedback_.state();
+    status_.feedback_points = feedback_.points();
+    status_.feedback_clips = feedback_.clips();
+    status_.feedback_dropped = feedback_.dropped();
+    status_.feedback_message = feedback_.message();
     const wire::RobotStatusMsg m = wire::robot_status_msg(status_);
     dds_write(status_writer_.get(), &m);
   }
@@ -448,6 +498,7 @@ class BridgeLoop {
   SafetyLimits limits_;
   Vec6 hold_;
   SafetyFilter safety_;
+  TrajectoryFeedback feedback_;
   std::unique_ptr<RobotTransport> robot_;
   Recorder rec_;
   wire::Participant participant_;
@@ -466,6 +517,8 @@ class BridgeLoop {
   wire::MotorCommandMsg cmd_{};
   Vec6 fresh_u_ = Vec6::Zero();
   std::vector<RobotMeasurement> got_;
+  std::vector<std::int64_t> state_to_command_ns_;  // of each corrected point: newest state received -> its command
+  std::int64_t state_received_ns_ = 0;
   std::int64_t start_ = 0, next_ = 0, last_state_ = 0, current_stamp_ = 0;
   std::uint64_t last_seq_ = 0, current_seq_ = 0, state_seq_ = 0;
   dds_instance_handle_t last_writer_ = 0;

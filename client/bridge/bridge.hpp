@@ -7,6 +7,7 @@
 #include <atomic>
 #include <string>
 
+#include "bridge/feedback.hpp"
 #include "robot/emulated_robot.hpp"
 #include "robot/safety.hpp"
 #include "wire/robot_topics.hpp"
@@ -17,7 +18,8 @@ struct BridgeOptions {
   std::string id = "bridge";
   std::string robot = "emulated";  // or serial:DEVICE
   double rate_hz = 1000.0;
-  SafetyLimits limits;  // period_ms follows rate_hz
+  SafetyLimits limits;      // period_ms follows rate_hz
+  FeedbackLimits feedback;  // of trajectories that carry gains (u_min, u_max, period_s follow limits)
   EmulatedRobotOptions emulated;
   int link_timeout_ms = 100;  // a robot that sends nothing this long is a fault
   std::string record;         // CSV of every period (empty: none)

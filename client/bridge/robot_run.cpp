@@ -64,25 +64,46 @@ StreamStats stream_stats(const std::vector<SentCommand>& sent, const std::vector
   return st;
 }
 
-RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const Plan& plan, int settle_ms, Delivery delivery) {
+std::vector<wire::MotorTrajectory::Feedback> plan_feedback(const Saccade& planned) {
+  const auto& samples = planned.execution.trajectory.samples;
+  const std::size_t n = planned.plan.commands.size();
+  if (planned.gains.size() != n || samples.size() < n)
+    throw std::invalid_argument("the plan carries " + std::to_string(planned.gains.size()) + " feedback gains for " +
+                                std::to_string(n) + " commands (ask with feedback_gains)");
+  std::vector<wire::MotorTrajectory::Feedback> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = {{samples[i].r, samples[i].omega}, planned.gains[i]};
+  return out;
+}
+
+RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const Plan& plan, int settle_ms, Delivery delivery,
+                      std::span<const wire::MotorTrajectory::Feedback> feedback) {
   if (!plan.ok() || plan.commands.empty())
     throw std::invalid_argument("run_on_robot: the plan failed; there is nothing to execute");
+  if (!feedback.empty() && (feedback.size() != plan.commands.size() || delivery != Delivery::Trajectory))
+    throw std::invalid_argument("run_on_robot: feedback is one per plan command, and played as a trajectory");
   robot.take_states();  // what came before is not this run's
   const std::vector<Vec6> settle(static_cast<std::size_t>(std::max(1, settle_ms)), plan.rest_start);
   std::vector<SentCommand> sent;
+  wire::RobotStatusInfo done;
   if (delivery == Delivery::Stream) {
     robot.stream(settle);
     sent = robot.stream(plan.commands);
   } else {  // the settle and the plan as one trajectory; the plan's points are the commands measured against
     std::vector<Vec6> points = settle;
     points.insert(points.end(), plan.commands.begin(), plan.commands.end());
-    sent = robot.send_trajectory(points);
+    std::vector<wire::MotorTrajectory::Feedback> fb;
+    if (!feedback.empty()) {
+      fb.assign(settle.size(), {{req.start, Vec3::Zero()}, TrackingGain::Zero()});  // the settle: open loop
+      fb.insert(fb.end(), feedback.begin(), feedback.end());
+    }
+    sent = robot.send_trajectory(points, fb);
     sent.erase(sent.begin(), sent.begin() + static_cast<std::ptrdiff_t>(settle.size()));
     const wire::RobotStatusInfo st =
         robot.wait_for_trajectory(std::chrono::milliseconds(static_cast<long>(points.size()) + 5000));
     if (st.trajectory_state != wire::TrajectoryState::Done)
       throw std::runtime_error(std::string("the bridge ") + wire::trajectory_state_name(st.trajectory_state) +
                                " the trajectory: " + st.trajectory_message);
+    done = st;
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(30));  // the last states on their way
   const std::vector<MeasuredState> states = robot.take_states();
@@ -129,6 +150,7 @@ RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const Plan& pl
     run.stream.delivery = "trajectory";
     run.stream.commands_sent = sent.size();
     run.stream.states_missed = stream_stats(sent, states).states_missed;
+    run.status = done;
   }
   return run;
 }

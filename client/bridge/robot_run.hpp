@@ -34,15 +34,22 @@ struct RobotRun {
   Execution execution;
   double start_error_deg = 0.0;  // where the robot was when the plan began, against the plan's start
   StreamStats stream;            // of the plan's commands
+  wire::RobotStatusInfo status;  // the bridge's once the trajectory was done (trajectory delivery)
 };
 
 // How the commands reach the robot: one trajectory the bridge plays on its own clock (the default), or the 1 kHz
 // stream of our own clock (live use; a period's command lost to scheduling is lost).
 enum class Delivery { Trajectory, Stream };
 
-// `plan` must be ok; `settle_ms` of the start pretension come first. Throws with the bridge's sentence when it
-// refuses or aborts the trajectory.
+// The feedback for a plan's commands: its gains (planners/saccade.hpp, asked with request.feedback_gains) at the
+// planned run's samples, one per command. Throws std::invalid_argument when the saccade carries no gains for them.
+std::vector<wire::MotorTrajectory::Feedback> plan_feedback(const Saccade& planned);
+
+// `plan` must be ok; `settle_ms` of the start pretension come first. `feedback` (trajectory delivery only), empty
+// or one per plan command, has the bridge correct the plan by it; the settle is played open loop (gain zero). Throws
+// with the bridge's sentence when it refuses or aborts the trajectory.
 RobotRun run_on_robot(RobotStream& robot, const PlanRequest& request, const Plan& plan, int settle_ms,
-                      Delivery delivery = Delivery::Trajectory);
+                      Delivery delivery = Delivery::Trajectory,
+                      std::span<const wire::MotorTrajectory::Feedback> feedback = {});
 
 }  // namespace eyeplant::bridge

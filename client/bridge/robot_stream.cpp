@@ -85,8 +85,9 @@ wire::RobotStatusInfo RobotStream::wait_for_bridge(std::chrono::milliseconds tim
   }
 }
 
-std::vector<SentCommand> RobotStream::send_trajectory(std::span<const Vec6> points, std::chrono::milliseconds lead,
-                                                      double period_ms) {
+std::vector<SentCommand> RobotStream::send_trajectory(std::span<const Vec6> points,
+                                                      std::span<const wire::MotorTrajectory::Feedback> feedback,
+                                                      std::chrono::milliseconds lead, double period_ms) {
   wire::MotorTrajectory t;
   t.id = next_trajectory_++;
   t.first_sequence = next_sequence_;
@@ -94,6 +95,7 @@ std::vector<SentCommand> RobotStream::send_trajectory(std::span<const Vec6> poin
   t.lead_ms = static_cast<int32_t>(lead.count());
   t.period_ms = period_ms;
   t.points.assign(points.begin(), points.end());
+  t.feedback.assign(feedback.begin(), feedback.end());
   const wire::MotorTrajectoryOut out = wire::motor_trajectory_msg(t);
   wire::check(dds_write(traj_writer_.get(), &out.msg), "sending a trajectory");
   std::vector<SentCommand> sent(points.size());

@@ -51,8 +51,10 @@ class RobotStream {
 
   // Sends `points` as one trajectory for the bridge to play on its own clock, its first point `lead` after the
   // bridge receives it; returns its points as the commands they are reported under (sequence numbers continue the
-  // stream's). wait_for_trajectory: the status once the last one sent is done, aborted or refused.
+  // stream's). `feedback`, empty or one per point, has the bridge correct each point by it (closed loop).
+  // wait_for_trajectory: the status once the last one sent is done, aborted or refused.
   std::vector<SentCommand> send_trajectory(std::span<const Vec6> points,
+                                           std::span<const wire::MotorTrajectory::Feedback> feedback = {},
                                            std::chrono::milliseconds lead = std::chrono::milliseconds(20),
                                            double period_ms = 1.0);
   wire::RobotStatusInfo wait_for_trajectory(std::chrono::milliseconds timeout);

@@ -68,6 +68,13 @@ nlohmann::json saccade_to_json(const PlanRequest& req, const Saccade& s, const s
   j["rest_goal_u"] = vec(p.rest_goal);
   j["commands"] = nlohmann::json::array();
   for (const Vec6& u : p.commands) j["commands"].push_back(vec(u));
+  if (!s.gains.empty()) {  // K_k row-major, one per command (linearize/tracking_lqr.hpp)
+    j["feedback_gains"] = nlohmann::json::array();
+    for (const TrackingGain& k : s.gains) {
+      const Eigen::Matrix<double, 6, 6, Eigen::RowMajor> rows = k;
+      j["feedback_gains"].push_back(std::vector<double>(rows.data(), rows.data() + 36));
+    }
+  }
   return j;
 }
 

@@ -20,6 +20,7 @@ struct PlanRequest {
   CostOverrides weights;          // what the request changes of the planner's default weights
   int hold_ms = 150;              // fixation after D in the executed commands (at least 100 ms)
   std::uint64_t noise_seed = 1;   // the motor noise's draw when the plant has motor noise (sim/motor_noise.hpp)
+  bool feedback_gains = false;    // also the LQR gains along the planned run (linearize/tracking_lqr.hpp)
 };
 
 enum class PlanStatus { Ok, InvalidRequest, Unreachable, SolverFailed, OutOfRange };

@@ -34,11 +34,20 @@ Execution execute_plan(const PlantModel& model, const PlanRequest& req, const Pl
   return e;
 }
 
+std::vector<TrackingGain> feedback_gains(const PlantModel& model, const Saccade& s) {
+  std::vector<TrackedState> states;
+  states.reserve(s.execution.trajectory.samples.size());
+  for (const Sample& x : s.execution.trajectory.samples) states.push_back({x.r, x.omega});
+  return tracking_gains(model, states, s.plan.commands);
+}
+
 Saccade plan_and_execute(const Planner& planner, const PlantModel& model, const PlanRequest& req) {
   Plan plan = planner.plan(req);
   if (!plan.ok()) return join(std::move(plan), {});
   Execution run = execute_plan(model, req, plan);
-  return join(std::move(plan), std::move(run));
+  Saccade s = join(std::move(plan), std::move(run));
+  if (req.feedback_gains && s.ok()) s.gains = feedback_gains(model, s);
+  return s;
 }
 
 }  // namespace eyeplant

@@ -2,6 +2,7 @@
 // bridge's robot_run). The plan stays what the planner returned; the run is measured on its own.
 #pragma once
 
+#include "linearize/tracking_lqr.hpp"
 #include "planners/execution.hpp"
 #include "planners/planner.hpp"
 
@@ -13,6 +14,9 @@ struct Saccade {
   PlanStatus status = PlanStatus::Ok;  // the plan's, or out_of_range / solver_failed when its run stopped early
   std::string message;
   double prediction_error_deg = 0.0;  // the planner's model against the run at sample plan.predicted_at
+  // When the request asked for them: the feedback gains along the run, one per command (linearize/tracking_lqr.hpp),
+  // u_k = command_k - K_k dx_k with dx_k the state's error against sample k.
+  std::vector<TrackingGain> gains;
   bool ok() const { return status == PlanStatus::Ok; }
   // The commands that drove the run: what the robot applied, or the plan's on the physics.
   const std::vector<Vec6>& driving_commands() const {
@@ -25,7 +29,9 @@ Saccade join(Plan plan, Execution execution);
 // Runs the plan's commands on the physics from rest at the request's start, through the plant's motor noise (its
 // draw request.noise_seed) when it has any.
 Execution execute_plan(const PlantModel& model, const PlanRequest& request, const Plan& plan);
-// plan, then execute_plan when the plan is ok, joined.
+// The gains of `model` linearized along the saccade's run of its commands (tracking_lqr.hpp, default weights).
+std::vector<TrackingGain> feedback_gains(const PlantModel& model, const Saccade& s);
+// plan, then execute_plan when the plan is ok, joined, with the feedback gains when the request asks for them.
 Saccade plan_and_execute(const Planner& planner, const PlantModel& model, const PlanRequest& request);
 
 }  // namespace eyeplant

@@ -49,6 +49,24 @@ void bound(std::size_t n, std::size_t max, const std::string& what) {
 }
 }  // namespace
 
+FeedbackMsg feedback_msg(const TrackedState& planned, const TrackingGain& k) {
+  FeedbackMsg m{};
+  for (int i = 0; i < 3; ++i) {
+    m.r[i] = planned.r(i);
+    m.w[i] = planned.w(i);
+  }
+  Eigen::Map<Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(m.k) = k;
+  return m;
+}
+
+TrackedState feedback_state_from(const FeedbackMsg& m) {
+  return {Vec3(m.r[0], m.r[1], m.r[2]), Vec3(m.w[0], m.w[1], m.w[2])};
+}
+
+TrackingGain feedback_gain_from(const FeedbackMsg& m) {
+  return Eigen::Map<const Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(m.k);
+}
+
 MotorMsg motor_msg(const Vec6& u) {
   MotorMsg m;
   for (int i = 0; i < 6; ++i) m.u[i] = u(i);
@@ -109,6 +127,7 @@ PlanRequestOut plan_request_msg(const PlanCall& c) {
   m.window = r.weights.window.value_or(0);
   copy_string(m.plant, c.plant);
   m.noise_seed = r.noise_seed;
+  m.feedback_gains = r.feedback_gains;
   return out;
 }
 
@@ -144,6 +163,7 @@ PlanCall plan_call_from(const PlanRequestMsg& m) {
   if (m.has_window) set("window", m.window);
   c.plant = read_string(m.plant);
   r.noise_seed = m.noise_seed;
+  r.feedback_gains = m.feedback_gains;
   return c;
 }
 
@@ -200,6 +220,10 @@ PlanReplyOut plan_reply_msg(const Header& h, const Saccade& s, const std::string
   out.trajectory.resize(std::min(out.trajectory.size(), kMaxPlanCommands + 1));
   point(m.commands, out.commands);
   point(m.trajectory, out.trajectory);
+  const auto& samples = s.execution.trajectory.samples;
+  for (std::size_t k = 0; k < std::min(s.gains.size(), out.commands.size()) && k < samples.size(); ++k)
+    out.gains.push_back(feedback_msg({samples[k].r, samples[k].omega}, s.gains[k]));
+  point(m.gains, out.gains);
   return out;
 }
 
@@ -225,6 +249,7 @@ PlanAnswer plan_answer_from(const PlanReplyMsg& m) {
   p.rest_goal = motor_from(m.rest_goal);
   p.goal = vec_from(m.planned_goal);
   each(m.commands, [&](const MotorMsg& u) { p.commands.push_back(motor_from(u)); });
+  each(m.gains, [&](const FeedbackMsg& g) { s.gains.push_back(feedback_gain_from(g)); });
   SaccadeMetrics& x = s.execution.metrics;
   x.final_error_deg = m.final_error_deg;
   x.final_rotation_error_deg = m.final_rotation_error_deg;

@@ -17,6 +17,7 @@ namespace eyeplant::wire {
 using Header = eyeplant_interfaces_srv_dds__RequestHeader;
 using MotorMsg = eyeplant_interfaces_srv_dds__MotorAngles;
 using StateMsg = eyeplant_interfaces_srv_dds__StateSample;
+using FeedbackMsg = eyeplant_interfaces_srv_dds__FeedbackPoint;
 using NamedMsg = eyeplant_interfaces_srv_dds__NamedValue;
 using DurationCostMsg = eyeplant_interfaces_srv_dds__DurationCost;
 
@@ -93,6 +94,7 @@ struct PlanReplyOut {
   std::vector<DurationCostMsg> sweep;
   std::vector<MotorMsg> commands;
   std::vector<StateMsg> trajectory;
+  std::vector<FeedbackMsg> gains;
   PlanReplyOut() = default;
   PlanReplyOut(PlanReplyOut&&) = default;
   PlanReplyOut& operator=(PlanReplyOut&&) = default;
@@ -176,5 +178,8 @@ StateMsg state_msg(const Sample& s);
 Sample sample_from(const StateMsg& m);
 Vec6 motor_from(const MotorMsg& m);
 MotorMsg motor_msg(const Vec6& u);
+FeedbackMsg feedback_msg(const TrackedState& planned, const TrackingGain& k);
+TrackedState feedback_state_from(const FeedbackMsg& m);
+TrackingGain feedback_gain_from(const FeedbackMsg& m);
 
 }  // namespace eyeplant::wire

@@ -127,6 +127,13 @@ RobotStatusMsg robot_status_msg(const RobotStatusInfo& s) {
   m.stream_commands_ignored = s.stream_commands_ignored;
   m.trajectory_underruns = s.trajectory_underruns;
   copy_string(m.trajectory_message, s.trajectory_message);
+  m.feedback_state = s.feedback_state == FeedbackState::On         ? eyeplant_interfaces_msg_dds__FEEDBACK_ON
+                     : s.feedback_state == FeedbackState::OpenLoop ? eyeplant_interfaces_msg_dds__FEEDBACK_OPEN_LOOP
+                                                                   : eyeplant_interfaces_msg_dds__FEEDBACK_NONE;
+  m.feedback_points = s.feedback_points;
+  m.feedback_clips = s.feedback_clips;
+  m.feedback_dropped = s.feedback_dropped;
+  copy_string(m.feedback_message, s.feedback_message);
   switch (s.trajectory_state) {
     case TrajectoryState::None:
       m.trajectory_state = eyeplant_interfaces_msg_dds__TRAJECTORY_NONE;
@@ -187,6 +194,24 @@ RobotStatusInfo robot_status_from(const RobotStatusMsg& m) {
   s.stream_commands_ignored = m.stream_commands_ignored;
   s.trajectory_underruns = m.trajectory_underruns;
   s.trajectory_message = read_string(m.trajectory_message);
+  switch (m.feedback_state) {
+    case eyeplant_interfaces_msg_dds__FEEDBACK_NONE:
+      s.feedback_state = FeedbackState::None;
+      break;
+    case eyeplant_interfaces_msg_dds__FEEDBACK_ON:
+      s.feedback_state = FeedbackState::On;
+      break;
+    case eyeplant_interfaces_msg_dds__FEEDBACK_OPEN_LOOP:
+      s.feedback_state = FeedbackState::OpenLoop;
+      break;
+    default:
+      throw std::invalid_argument("the bridge reports a feedback state this client does not know (" +
+                                  std::to_string(m.feedback_state) + ")");
+  }
+  s.feedback_points = m.feedback_points;
+  s.feedback_clips = m.feedback_clips;
+  s.feedback_dropped = m.feedback_dropped;
+  s.feedback_message = read_string(m.feedback_message);
   switch (m.trajectory_state) {
     case eyeplant_interfaces_msg_dds__TRAJECTORY_NONE:
       s.trajectory_state = TrajectoryState::None;
@@ -235,14 +260,19 @@ MotorTrajectoryOut motor_trajectory_msg(const MotorTrajectory& t) {
   if (t.points.size() > kMaxTrajectoryPoints)
     throw std::invalid_argument("a trajectory holds at most " + std::to_string(kMaxTrajectoryPoints) + " points (" +
                                 std::to_string(t.points.size()) + " given)");
+  if (!t.feedback.empty() && t.feedback.size() != t.points.size())
+    throw std::invalid_argument("a trajectory's feedback must be one per point (" + std::to_string(t.feedback.size()) +
+                                " for " + std::to_string(t.points.size()) + " points)");
   MotorTrajectoryOut out;
   for (const Vec6& u : t.points) out.points.push_back(motor_msg(u));
+  for (const MotorTrajectory::Feedback& f : t.feedback) out.feedback.push_back(feedback_msg(f.planned, f.k));
   out.msg.id = t.id;
   out.msg.first_sequence = t.first_sequence;
   out.msg.stamp_ns = t.stamp_ns;
   out.msg.lead_ms = t.lead_ms;
   out.msg.period_ms = t.period_ms;
   point(out.msg.points, out.points);
+  point(out.msg.feedback, out.feedback);
   return out;
 }
 
@@ -255,6 +285,10 @@ MotorTrajectory motor_trajectory_from(const MotorTrajectoryMsg& m) {
   t.period_ms = m.period_ms;
   t.points.reserve(m.points._length);
   each(m.points, [&](const MotorMsg& u) { t.points.push_back(motor_from(u)); });
+  t.feedback.reserve(m.feedback._length);
+  each(m.feedback, [&](const FeedbackMsg& p) {
+    t.feedback.push_back({feedback_state_from(p), feedback_gain_from(p)});
+  });
   return t;
 }
 

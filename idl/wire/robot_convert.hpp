@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "linearize/tracking_lqr.hpp"
 #include "robot/emulated_robot.hpp"
 #include "robot/safety.hpp"
 #include "wire/robot_topics.hpp"
@@ -39,6 +40,8 @@ EyeState eye_state_from(const EyeStateMsg& m);
 enum class RobotControlSource { Stream, Trajectory };
 enum class TrajectoryState { None, Waiting, Playing, Done, Aborted, Refused };
 const char* trajectory_state_name(TrajectoryState s);
+// Whether the trajectory playing is corrected by feedback (the status's feedback_state).
+enum class FeedbackState { None, On, OpenLoop };
 
 struct RobotStatusInfo {
   std::string bridge_id, robot, fault;
@@ -54,6 +57,9 @@ struct RobotStatusInfo {
                 trajectory_underruns = 0;
   TrajectoryState trajectory_state = TrajectoryState::None;
   std::string trajectory_message;
+  FeedbackState feedback_state = FeedbackState::None;
+  std::uint64_t feedback_points = 0, feedback_clips = 0, feedback_dropped = 0;
+  std::string feedback_message;
 };
 RobotStatusMsg robot_status_msg(const RobotStatusInfo& s);
 // Throws std::invalid_argument for a mode this side does not know (a newer bridge's).
@@ -68,16 +74,24 @@ struct MotorTrajectory {
   int32_t lead_ms = 0;
   double period_ms = 1.0;
   std::vector<Vec6> points;
+  // empty: open loop; else one per point, the state planned at it and the gain (linearize/tracking_lqr.hpp)
+  struct Feedback {
+    TrackedState planned;
+    TrackingGain k = TrackingGain::Zero();
+  };
+  std::vector<Feedback> feedback;
 };
 inline constexpr std::size_t kMaxTrajectoryPoints = 20000;
 struct MotorTrajectoryOut {
   MotorTrajectoryMsg msg{};
   std::vector<eyeplant_interfaces_srv_dds__MotorAngles> points;
+  std::vector<eyeplant_interfaces_srv_dds__FeedbackPoint> feedback;
   MotorTrajectoryOut() = default;
   MotorTrajectoryOut(MotorTrajectoryOut&&) = default;
   MotorTrajectoryOut(const MotorTrajectoryOut&) = delete;
 };
-// Throws std::invalid_argument beyond kMaxTrajectoryPoints points.
+// Throws std::invalid_argument beyond kMaxTrajectoryPoints points, or for feedback that is neither empty nor one per
+// point.
 MotorTrajectoryOut motor_trajectory_msg(const MotorTrajectory& t);
 MotorTrajectory motor_trajectory_from(const MotorTrajectoryMsg& m);
 

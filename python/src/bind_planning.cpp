@@ -31,9 +31,11 @@ SurrogateFraction fraction_callback(const pyb::object& progress) {
 
 pyb::dict plan_with(PlannerSet& set, const std::string& planner, const pyb::handle& goal_deg,
                     const pyb::handle& from_deg, const pyb::handle& weights, const pyb::handle& beta,
-                    const pyb::handle& window, const pyb::handle& durations, int hold_ms, const std::string& goal) {
-  const PlanRequest req =
+                    const pyb::handle& window, const pyb::handle& durations, int hold_ms, const std::string& goal,
+                    bool feedback_gains) {
+  PlanRequest req =
       plan_request(goal_deg, from_deg, weights, beta, window, durations, hold_ms, goal, set.model().params().ranges);
+  req.feedback_gains = feedback_gains;
   if (const std::string why = validate_request(set.model(), req); !why.empty())
     throw std::invalid_argument("invalid_request: " + why);
   Saccade s;
@@ -44,11 +46,12 @@ pyb::dict plan_with(PlannerSet& set, const std::string& planner, const pyb::hand
   return saccade_to_python(req, s, planner);
 }
 
-#define EYEPLANT_PLAN_ARGS                                                                               \
-  pyb::arg("goal_deg"), pyb::arg("from_deg") = std::vector<double>{0, 0},                                \
-                        pyb::arg("planner") = default_planner_name(), pyb::arg("weights") = pyb::none(), \
-                        pyb::arg("beta") = pyb::none(), pyb::arg("window") = pyb::none(),                \
-                        pyb::arg("durations") = pyb::none(), pyb::arg("hold_ms") = 150, pyb::arg("goal") = "3d"
+#define EYEPLANT_PLAN_ARGS                                                                                       \
+  pyb::arg("goal_deg"), pyb::arg("from_deg") = std::vector<double>{0, 0},                                        \
+                        pyb::arg("planner") = default_planner_name(), pyb::arg("weights") = pyb::none(),         \
+                        pyb::arg("beta") = pyb::none(), pyb::arg("window") = pyb::none(),                        \
+                        pyb::arg("durations") = pyb::none(), pyb::arg("hold_ms") = 150, pyb::arg("goal") = "3d", \
+                        pyb::arg("feedback_gains") = false
 
 const char* kPlanDoc =
     "Plan a saccade from from_deg to goal_deg ((azimuth, elevation), deg) and execute it on the physics.\n"
@@ -56,7 +59,8 @@ const char* kPlanDoc =
     "cost table (`eyeplant costs`); beta (1/ms) and window\n"
     "(samples) of 000 eqs. 20-21; durations: candidate D in ms; goal: '3d' (the orientation, zero torsion) or '2d' "
     "(the line of\n"
-    "sight alone: the costs, the fixation cost among them, choose the end torsion). Returns the plan (status, "
+    "sight alone: the costs, the fixation cost among them, choose the end torsion); feedback_gains: also the LQR gains "
+    "along the\nplanned run (feedback_gains: N lists of the 36 entries of K, row-major). Returns the plan (status, "
     "duration_ms, costs, sweep,\n"
     "final_error_deg, ...) with commands (N, 6) and trajectory (arrays).";
 }  // namespace
@@ -76,7 +80,7 @@ void bind_planning(pyb::module_& m) {
       .def("plan", &plan_with, pyb::arg("planner") = default_planner_name(), pyb::arg("goal_deg"),
            pyb::arg("from_deg") = std::vector<double>{0, 0}, pyb::arg("weights") = pyb::none(),
            pyb::arg("beta") = pyb::none(), pyb::arg("window") = pyb::none(), pyb::arg("durations") = pyb::none(),
-           pyb::arg("hold_ms") = 150, pyb::arg("goal") = "3d", kPlanDoc)
+           pyb::arg("hold_ms") = 150, pyb::arg("goal") = "3d", pyb::arg("feedback_gains") = false, kPlanDoc)
       .def_property_readonly_static("names", [](const pyb::object&) {
         std::vector<std::string> names;
         for (const PlannerTraits& p : kPlanners) names.emplace_back(p.name);
@@ -87,11 +91,13 @@ void bind_planning(pyb::module_& m) {
       "plan",
       [](const pyb::handle& goal_deg, const pyb::handle& from_deg, const std::string& planner,
          const pyb::handle& weights, const pyb::handle& beta, const pyb::handle& window, const pyb::handle& durations,
-         int hold_ms, const std::string& goal, const pyb::object& plant, const pyb::object& surrogate) {
+         int hold_ms, const std::string& goal, bool feedback_gains, const pyb::object& plant,
+         const pyb::object& surrogate) {
         const PlantParams params = plant_from(plant);
         const std::string path = surrogate.is_none() ? std::string() : surrogate.cast<std::string>();
         PlannerSet set(params, path);
-        return plan_with(set, planner, goal_deg, from_deg, weights, beta, window, durations, hold_ms, goal);
+        return plan_with(set, planner, goal_deg, from_deg, weights, beta, window, durations, hold_ms, goal,
+                         feedback_gains);
       },
       EYEPLANT_PLAN_ARGS, pyb::arg("plant") = pyb::none(), pyb::arg("surrogate") = pyb::none(), kPlanDoc);
 

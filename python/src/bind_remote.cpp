@@ -98,10 +98,12 @@ void bind_remote(pyb::module_& m) {
           "plan",
           [](RemoteClient& c, const pyb::handle& goal_deg, const pyb::handle& from_deg, const std::string& planner,
              const pyb::handle& weights, const pyb::handle& beta, const pyb::handle& window,
-             const pyb::handle& durations, int hold_ms, const std::string& goal, const pyb::object& plant) {
+             const pyb::handle& durations, int hold_ms, const std::string& goal, const pyb::object& plant,
+             bool feedback_gains) {
             const PlantParams params = plant_from(plant);
-            const PlanRequest req =
+            PlanRequest req =
                 plan_request(goal_deg, from_deg, weights, beta, window, durations, hold_ms, goal, params.ranges);
+            req.feedback_gains = feedback_gains;
             const std::string config = plant_json(plant);
             client::RemotePlan answer;
             {
@@ -117,6 +119,7 @@ void bind_remote(pyb::module_& m) {
           pyb::arg("planner") = default_planner_name(), pyb::arg("weights") = pyb::none(),
           pyb::arg("beta") = pyb::none(), pyb::arg("window") = pyb::none(), pyb::arg("durations") = pyb::none(),
           pyb::arg("hold_ms") = 150, pyb::arg("goal") = "3d", pyb::arg("plant") = pyb::none(),
+          pyb::arg("feedback_gains") = false,
           "eyeplant.plan, answered by a server (plant: a configuration the request carries)")
       .def(
           "step",

@@ -205,6 +205,11 @@ def test_remote_plan_step_and_batch_on_a_server(server, tmp_path):
     local = eyeplant.plan(goal_deg=(10, 5), planner="linear")
     assert remote["status"] == "ok" and remote["server"] == c.servers()[0]
     np.testing.assert_allclose(remote["commands"], local["commands"], rtol=0, atol=1e-12)
+    assert "feedback_gains" not in remote
+    gains = c.plan(goal_deg=(10, 5), planner="linear", feedback_gains=True)["feedback_gains"]
+    local_gains = eyeplant.plan(goal_deg=(10, 5), planner="linear", feedback_gains=True)["feedback_gains"]
+    assert np.shape(gains) == (len(remote["commands"]), 36)
+    np.testing.assert_allclose(gains, local_gains, rtol=0, atol=1e-9)
     rest = eyeplant.pretension()["u"]
     first = c.step(np.tile(rest, (10, 1)))
     assert first["status"] == "ok" and first["states"]["r"].shape == (11, 3)

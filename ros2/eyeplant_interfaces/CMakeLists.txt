@@ -8,6 +8,7 @@ find_package(rosidl_default_generators REQUIRED)
 rosidl_generate_interfaces(${PROJECT_NAME}
   msg/Vec3.msg
   msg/MotorAngles.msg
+  msg/FeedbackPoint.msg
   msg/StateSample.msg
   msg/NamedValue.msg
   msg/Costs.msg

@@ -2,8 +2,10 @@
 // with the emulated robot as its own process; first this process streams motor commands on its own 1 kHz clock
 // (phase-locked to the bridge's), then sends the same commands as trajectories the bridge plays on its clock.
 // Reported: period jitter, command-to-measured-state latency (stream), missed commands and states, the bridge's
-// counters. --load keeps two threads of this process busy throughout (a loaded 2-core machine).
-//   build/bin/eyeplant_bench_bridge [--seconds 60] [--realtime] [--load]
+// counters. --load keeps two threads of this process busy throughout (a loaded 2-core machine). --closed-loop: the
+// trajectories carry the LQR gains along the nominal plant's run of the commands, and the bridge corrects each point
+// (linearize/tracking_lqr.hpp); the bridge's log gives the time from the measured state to the corrected command.
+//   build/bin/eyeplant_bench_bridge [--seconds 60] [--realtime] [--load] [--closed-loop]
 #include <signal.h>
 
 #include <atomic>
@@ -17,12 +19,13 @@
 
 #include "bridge/robot_run.hpp"
 #include "process.hpp"
+#include "sim/simulation.hpp"
 
 using namespace eyeplant;
 
 int main(int argc, char** argv) {
   double seconds = 60.0;
-  bool realtime = false, load = false;
+  bool realtime = false, load = false, closed_loop = false;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--seconds") && i + 1 < argc)
       seconds = std::stod(argv[++i]);
@@ -30,8 +33,10 @@ int main(int argc, char** argv) {
       realtime = true;
     else if (!std::strcmp(argv[i], "--load"))
       load = true;
+    else if (!std::strcmp(argv[i], "--closed-loop"))
+      closed_loop = true;
     else {
-      std::fprintf(stderr, "usage: %s [--seconds S] [--realtime] [--load]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--seconds S] [--realtime] [--load] [--closed-loop]\n", argv[0]);
       return 2;
     }
   }
@@ -89,15 +94,28 @@ int main(int argc, char** argv) {
         static_cast<unsigned long long>(status->deadline_missed));
 
   // the same commands as trajectories of at most 20 000 points, each sent once the last is done
-  std::printf("\nthe same %zu commands as trajectories played on the bridge's clock%s ...\n", n,
-              load ? " (loaded)" : "");
+  std::vector<wire::MotorTrajectory::Feedback> feedback;
+  if (closed_loop) {  // the gains along the nominal plant's run of the commands, from rest at primary position
+    const PlantModel model(default_plant_params());
+    auto integrator = make_integrator(model);
+    std::vector<TrackedState> planned;
+    for (const Sample& x : simulate(*integrator, PlantState::at_rest(Vec3::Zero()), u).samples)
+      planned.push_back({x.r, x.omega});
+    const std::vector<TrackingGain> k = tracking_gains(model, planned, u);
+    for (std::size_t t = 0; t < n; ++t) feedback.push_back({planned[t], k[t]});
+  }
+  std::printf("\nthe same %zu commands as trajectories played on the bridge's clock%s%s ...\n", n,
+              closed_loop ? ", corrected by feedback" : "", load ? " (loaded)" : "");
   robot.take_states();
   const auto before = robot.status();
   std::size_t played = 0, refused = 0;
   std::vector<bridge::SentCommand> all;
   for (std::size_t from = 0; from < n; from += wire::kMaxTrajectoryPoints) {
     const std::size_t to = std::min(n, from + wire::kMaxTrajectoryPoints);
-    const auto part = robot.send_trajectory(std::span<const Vec6>(u.data() + from, to - from));
+    const auto part = robot.send_trajectory(
+        std::span<const Vec6>(u.data() + from, to - from),
+        closed_loop ? std::span<const wire::MotorTrajectory::Feedback>(feedback.data() + from, to - from)
+                    : std::span<const wire::MotorTrajectory::Feedback>{});
     all.insert(all.end(), part.begin(), part.end());
     const auto done = robot.wait_for_trajectory(std::chrono::milliseconds(static_cast<long>(to - from) + 10000));
     if (done.trajectory_state == wire::TrajectoryState::Done)
@@ -120,7 +138,17 @@ int main(int argc, char** argv) {
   busy = false;
   for (auto& l : loaders) l.join();
   std::printf("goal: none missed and p99 latency (to the robot) under 1000 us on an idle 2-core machine\n");
+  if (after && closed_loop)
+    std::printf("  feedback: %llu points corrected, %llu clipped, %llu trajectories dropped to open loop\n",
+                static_cast<unsigned long long>(after->feedback_points),
+                static_cast<unsigned long long>(after->feedback_clips),
+                static_cast<unsigned long long>(after->feedback_dropped));
   br.signal(SIGTERM);
   br.wait(std::chrono::seconds(10));
+  if (closed_loop) {  // the bridge's own figure, from its last log line
+    const std::string log = br.output();
+    const auto at = log.find("measured state to corrected command");
+    if (at != std::string::npos) std::printf("  bridge: %s\n", log.substr(at, log.find('\n', at) - at).c_str());
+  }
   return 0;
 }

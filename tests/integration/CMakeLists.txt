@@ -29,3 +29,9 @@ gtest_discover_tests(eyeplant_robot_tests DISCOVERY_TIMEOUT 60
 # Several hosts as network namespaces (root only; skipped with a message otherwise).
 eyeplant_process_tests(eyeplant_multihost_tests test_multihost.cpp)
 gtest_discover_tests(eyeplant_multihost_tests DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED test_surrogate TIMEOUT 400)
+
+# Closing the loop on the robot (issue 31): real time as the robot tests, alone.
+eyeplant_process_tests(eyeplant_closed_loop_tests test_closed_loop.cpp)
+target_link_libraries(eyeplant_closed_loop_tests PRIVATE eyeplant_bridge eyeplant_core)
+gtest_discover_tests(eyeplant_closed_loop_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES FIXTURES_REQUIRED test_surrogate TIMEOUT 900 RUN_SERIAL TRUE)

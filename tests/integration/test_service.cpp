@@ -340,18 +340,19 @@ TEST(Service, ForgetsClientsThatHaveGone) {
   EXPECT_TRUE(test::eventually([&] { return clients() == 0; }, std::chrono::seconds(20)));
 }
 
-// Every weight of the cost table, beta and the window cross the wire: a remote plan that sets them all is the
-// local plan with the same settings (before the cost table, the linear route's accuracy scale stayed behind).
+// Every weight of the cost table, beta, the window and the feedback gains cross the wire: a remote plan that sets them
+// all is the local plan with the same settings (before the cost table, the linear route's accuracy scale stayed
+// behind).
 TEST(Service, RemotePlanWithEveryWeightSetEqualsTheLocalPlan) {
   const Env env("weights", 119);
   auto srv = env.server("s1");
   const std::vector<std::string> settings = {
-      "--weights",   "duration=1.5,accuracy=2,energy=0.4,equilibrium=0.5,last_input=2",
-      "--beta",      "0.01",
-      "--window",    "4",
-      "--durations", "51,90",
-      "--goal-deg",  "14,-6",
-      "--json"};
+      "--weights",        "duration=1.5,accuracy=2,energy=0.4,equilibrium=0.5,last_input=2",
+      "--beta",           "0.01",
+      "--window",         "4",
+      "--durations",      "51,90",
+      "--goal-deg",       "14,-6",
+      "--feedback-gains", "--json"};
   // every planner, and a 2D goal (its torsion searched on the server as here)
   for (const auto& [planner, goal] : std::vector<std::pair<std::string, std::string>>{
            {"linear", "3d"}, {"narx", "3d"}, {"physics", "3d"}, {"linear", "2d"}}) {
@@ -374,6 +375,8 @@ TEST(Service, RemotePlanWithEveryWeightSetEqualsTheLocalPlan) {
     EXPECT_EQ(jr["costs"], jl["costs"]) << planner;
     EXPECT_EQ(jr["sweep"], jl["sweep"]) << planner;
     EXPECT_EQ(jr["commands"], jl["commands"]) << planner;
+    EXPECT_EQ(jr["feedback_gains"], jl["feedback_gains"]) << planner;
+    EXPECT_EQ(jr["feedback_gains"].size(), jr["commands"].size()) << planner;
     EXPECT_EQ(jr["planned_goal_torsion_deg"], jl["planned_goal_torsion_deg"]) << planner << " " << goal;
     if (goal == "2d") {
       EXPECT_GT(std::abs(jr["planned_goal_torsion_deg"].get<double>()), 0.1);

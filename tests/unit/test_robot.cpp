@@ -7,6 +7,7 @@
 #include <random>
 #include <thread>
 
+#include "bridge/feedback.hpp"
 #include "bridge/serial_frame.hpp"
 #include "bridge/serial_port.hpp"
 #include "bridge/trajectory_player.hpp"
@@ -390,4 +391,63 @@ TEST(RecordedData, SurrogateTrainedFromARecordingPredictsTheRobot) {
   EXPECT_NE(std::system(
                 (std::string(EYEPLANT_BIN) + " surrogate train --from-recording " + rec + " > /dev/null 2>&1").c_str()),
             0);  // needs --out
+}
+
+// The bridge's feedback (bridge/feedback.hpp): a measured state is the one planned after the point its command
+// sequence names, predicted forward to the point played at its velocity error, and u = point - K dx; a state beyond
+// the region turns feedback off for the rest of the trajectory; a measurement of another trajectory is not used.
+TEST(TrajectoryFeedback, CorrectsByTheStateOfThePointAppliedPredictedForwardAndGuardsItsRegion) {
+  FeedbackLimits l;
+  l.period_s = 1e-3;
+  TrajectoryFeedback f(l);
+  std::vector<wire::MotorTrajectory::Feedback> fb(10);
+  for (std::size_t k = 0; k < fb.size(); ++k) {
+    fb[k].planned.r = Vec3(0.0, 0.0, 1e-3 * static_cast<double>(k));  // the plan turns about z
+    fb[k].k(0, 2) = 2.0;                                              // motor 0 on eta_z
+  }
+  f.start(fb, 100);
+  EXPECT_EQ(f.state(), wire::FeedbackState::On);
+  const Vec6 point = Vec6::Constant(3.0);
+  RobotMeasurement m;
+  m.command_sequence = 99;  // of the stream before the trajectory: not used
+  m.r = Vec3(0.0, 0.0, 0.5);
+  EXPECT_EQ(f.apply(0, point, &m), point);
+  EXPECT_EQ(f.points(), 0u);
+  // a point without a gain: the state measured before it is neither used nor judged (5 deg off stays on)
+  fb[2].k.setZero();
+  f.start(fb, 100);
+  m.command_sequence = 101;
+  EXPECT_EQ(f.apply(3, point, &m), point);
+  EXPECT_EQ(f.state(), wire::FeedbackState::On);
+  // point 3 applied: the state planned before point 4, here 0.5 deg further about z and turning at 10 deg/s more
+  m.command_sequence = 103;
+  const double eta = 0.5 / kDegPerRad, dw = 10.0 / kDegPerRad;
+  const Quat q = quat_from_rvec(fb[4].planned.r) * Quat(Eigen::AngleAxisd(eta, Vec3::UnitZ()));
+  m.r = rvec_from_quat(q);
+  m.w = Vec3(0.0, 0.0, dw);
+  const Vec6 u = f.apply(6, point, &m);  // two periods later: eta + 2 ms dw
+  EXPECT_NEAR(u(0), point(0) - 2.0 * (eta + 2e-3 * dw), 1e-9);
+  EXPECT_EQ((u.tail<5>() - point.tail<5>()).norm(), 0.0);
+  EXPECT_EQ(f.points(), 1u);
+  EXPECT_EQ(f.clips(), 0u);
+  // a correction beyond max_correction is clipped and counted
+  fb[7].k(0, 2) = 1e4;
+  f.start(fb, 200);
+  m.command_sequence = 205;
+  m.w = Vec3::Zero();
+  m.r = rvec_from_quat(quat_from_rvec(fb[6].planned.r) * Quat(Eigen::AngleAxisd(-eta, Vec3::UnitZ())));
+  EXPECT_NEAR(f.apply(7, point, &m)(0), point(0) + l.max_correction, 1e-12);
+  EXPECT_EQ(f.clips(), 1u);
+  // beyond the region: open loop from here on, with the reason
+  m.r = Vec3(0.0, 0.0, std::tan(0.5 * (l.region_deg + 1.0) / kDegPerRad));
+  EXPECT_EQ(f.apply(8, point, &m), point);
+  EXPECT_EQ(f.state(), wire::FeedbackState::OpenLoop);
+  EXPECT_EQ(f.dropped(), 1u);
+  EXPECT_NE(f.message().find("left the gains' region at point 6"), std::string::npos) << f.message();
+  m.r = fb[6].planned.r;
+  EXPECT_EQ(f.apply(9, point, &m), point);
+  // gains the bridge cannot apply: open loop, said so
+  f.start(fb, 300, "the robot plays trajectories from its own buffer");
+  EXPECT_EQ(f.state(), wire::FeedbackState::OpenLoop);
+  EXPECT_EQ(f.apply(1, point, &m), point);
 }

@@ -62,6 +62,7 @@ TEST(Wire, PlanRequestRoundTripsEveryField) {
   c.request.hold_ms = 250;
   c.request.goal_kind = GoalKind::Gaze;
   c.request.noise_seed = 987654321u;
+  c.request.feedback_gains = true;
   for (const CostTermSpec& t : cost_terms())
     c.request.weights.lambda[static_cast<int>(t.term)] = 1.0 + static_cast<int>(t.term);
   c.request.weights.beta = 0.03;
@@ -78,6 +79,7 @@ TEST(Wire, PlanRequestRoundTripsEveryField) {
   EXPECT_EQ(back.request.hold_ms, 250);
   EXPECT_EQ(back.request.goal_kind, GoalKind::Gaze);
   EXPECT_EQ(back.request.noise_seed, 987654321u);
+  EXPECT_TRUE(back.request.feedback_gains);
   for (int i = 0; i < kCostTerms; ++i) EXPECT_EQ(back.request.weights.lambda[i], c.request.weights.lambda[i]) << i;
   EXPECT_EQ(back.request.weights.beta, 0.03);
   EXPECT_EQ(back.request.weights.window, 9);
@@ -144,7 +146,10 @@ TEST(Wire, RequestsBeyondTheBoundsAreRefusedNamingTheBound) {
 }
 
 TEST(Wire, PlanReplyRoundTripsEveryField) {
-  const Saccade s = full_saccade();
+  Saccade s = full_saccade();
+  for (std::size_t k = 0; k < s.plan.commands.size(); ++k)  // every entry its own value: the layout is checked
+    s.gains.push_back(TrackingGain::NullaryExpr(
+        [k](Eigen::Index i, Eigen::Index j) { return static_cast<double>(100 * k + 10 * i + j) + 0.5; }));
   const PlanReplyOut out = plan_reply_msg({7u, 8}, s, "server-a");
   const PlanAnswer a = plan_answer_from(out.msg);
   EXPECT_EQ(a.header.client_id, 7u);
@@ -169,6 +174,11 @@ TEST(Wire, PlanReplyRoundTripsEveryField) {
   EXPECT_EQ(p.rest_goal, s.plan.rest_goal);
   EXPECT_EQ(p.goal, s.plan.goal);
   EXPECT_EQ(p.commands, s.plan.commands);
+  ASSERT_EQ(a.saccade.gains.size(), s.gains.size());
+  for (std::size_t k = 0; k < s.gains.size(); ++k) EXPECT_EQ(a.saccade.gains[k], s.gains[k]) << k;
+  ASSERT_EQ(out.gains.size(), s.gains.size());
+  EXPECT_EQ(out.gains[1].r[2], s.execution.trajectory.samples[1].r(2));  // each gain at its sample's state
+  EXPECT_EQ(out.gains[1].k[1], s.gains[1](0, 1));                        // row-major
   const auto& x = a.saccade.execution.trajectory.samples;
   ASSERT_EQ(x.size(), 3u);
   for (std::size_t k = 0; k < x.size(); ++k) {
@@ -368,6 +378,25 @@ TEST(Wire, TrajectoriesAndTheirStatusRoundTrip) {
   EXPECT_EQ(back.lead_ms, 20);
   EXPECT_EQ(back.period_ms, 1.0);
   EXPECT_EQ(back.points, t.points);
+  EXPECT_TRUE(back.feedback.empty());
+  for (int k = 0; k < 5; ++k) {
+    MotorTrajectory::Feedback f;
+    f.planned = {Vec3(0.01 * k, -0.02, 0.03), Vec3(0.5, -0.5 * k, 1.0)};
+    f.k = TrackingGain::NullaryExpr([k](Eigen::Index i, Eigen::Index j) {
+      return 1.0 * k + 0.1 * static_cast<double>(i) - 0.01 * static_cast<double>(j);
+    });
+    t.feedback.push_back(f);
+  }
+  const MotorTrajectory fb = motor_trajectory_from(motor_trajectory_msg(t).msg);
+  ASSERT_EQ(fb.feedback.size(), 5u);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(fb.feedback[k].planned.r, t.feedback[k].planned.r);
+    EXPECT_EQ(fb.feedback[k].planned.w, t.feedback[k].planned.w);
+    EXPECT_EQ(fb.feedback[k].k, t.feedback[k].k);
+  }
+  t.feedback.pop_back();  // not one per point
+  EXPECT_THROW(motor_trajectory_msg(t), std::invalid_argument);
+  t.feedback.clear();
   t.points.resize(kMaxTrajectoryPoints + 1, Vec6::Zero());
   EXPECT_THROW(motor_trajectory_msg(t), std::invalid_argument);
 
@@ -378,7 +407,13 @@ TEST(Wire, TrajectoriesAndTheirStatusRoundTrip) {
     s.trajectory_state = state;
     s.trajectory_id = 3, s.trajectory_point = 4, s.trajectory_points_late = 5, s.stream_commands_ignored = 6;
     s.trajectory_message = "point 1 steps faster than the slew limit";
+    s.feedback_state = state == TrajectoryState::Done ? FeedbackState::OpenLoop : FeedbackState::On;
+    s.feedback_points = 11, s.feedback_clips = 12, s.feedback_dropped = 13;
+    s.feedback_message = "the state left the gains' region";
     const RobotStatusInfo b = robot_status_from(robot_status_msg(s));
+    EXPECT_EQ(b.feedback_state, s.feedback_state);
+    EXPECT_EQ(b.feedback_points + b.feedback_clips + b.feedback_dropped, 36u);
+    EXPECT_EQ(b.feedback_message, s.feedback_message);
     EXPECT_EQ(b.trajectory_state, state) << trajectory_state_name(state);
     EXPECT_EQ(b.control, s.control);
     EXPECT_EQ(b.trajectory_id + b.trajectory_point + b.trajectory_points_late + b.stream_commands_ignored, 18u);
@@ -386,5 +421,8 @@ TEST(Wire, TrajectoriesAndTheirStatusRoundTrip) {
   }
   RobotStatusMsg unknown = robot_status_msg({});
   unknown.trajectory_state = 9;
+  EXPECT_THROW(robot_status_from(unknown), std::invalid_argument);
+  unknown = robot_status_msg({});
+  unknown.feedback_state = 5;
   EXPECT_THROW(robot_status_from(unknown), std::invalid_argument);
 }

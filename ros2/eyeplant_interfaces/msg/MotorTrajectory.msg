@@ -5,3 +5,4 @@ int64 stamp_ns
 int32 lead_ms
 float64 period_ms
 MotorAngles[<=20000] points
+FeedbackPoint[<=20000] feedback

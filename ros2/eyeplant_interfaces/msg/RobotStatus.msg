@@ -11,6 +11,9 @@ int32 TRAJECTORY_PLAYING=2
 int32 TRAJECTORY_DONE=3
 int32 TRAJECTORY_ABORTED=4
 int32 TRAJECTORY_REFUSED=5
+int32 FEEDBACK_NONE=0
+int32 FEEDBACK_ON=1
+int32 FEEDBACK_OPEN_LOOP=2
 string<=64 bridge_id
 string<=64 robot
 int32 mode
@@ -42,3 +45,8 @@ string<=256 trajectory_message
 uint64 trajectory_points_late
 uint64 stream_commands_ignored
 uint64 trajectory_underruns
+int32 feedback_state
+uint64 feedback_points
+uint64 feedback_clips
+uint64 feedback_dropped
+string<=256 feedback_message

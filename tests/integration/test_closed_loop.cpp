@@ -1,0 +1,178 @@
+// Closing the loop on the robot (issue 31) as a user runs it: eyeplant-server, `eyeplant bridge` and `eyeplant
+// execute` as separate processes over loopback DDS (domains 200-209). The bridge corrects each trajectory point by
+// the LQR gains along the plan (linearize/tracking_lqr.hpp, bridge/feedback.hpp); execute adds corrective saccades
+// aimed by the robot's error. On a robot whose plant is drawn at random from a seed (3 %, two rest lengths by up to
+// 1 mm, 4 ms latency, a coil-like orientation sensor) targets-24 is run open loop, with feedback alone, with
+// corrections alone and with both.
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "bridge/robot_stream.hpp"
+#include "process.hpp"
+
+using namespace eyeplant;
+using eyeplant::test::Process;
+
+namespace {
+std::vector<std::string> dds(int domain) {
+  return {"--domain", std::to_string(domain), "--dds-config", EYEPLANT_DDS_CONFIG};
+}
+
+std::unique_ptr<Process> start(std::vector<std::string> argv, int domain, const std::string& log,
+                               const std::string& ready) {
+  for (const auto& a : dds(domain)) argv.push_back(a);
+  auto p = std::make_unique<Process>(argv, log);
+  const bool ok = test::eventually([&] { return p->output().find(ready) != std::string::npos || !p->running(); },
+                                   std::chrono::seconds(60));
+  EXPECT_TRUE(ok && p->running()) << p->output();
+  return p;
+}
+
+std::unique_ptr<Process> start_server(const std::string& dir, int domain) {
+  setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 1);
+  return start({EYEPLANT_SERVER_BIN, "--id", "s1", "--workers", "1", "--surrogate", EYEPLANT_TEST_SURROGATE}, domain,
+               dir + "/server.log", "ready in domain");
+}
+
+std::unique_ptr<Process> start_bridge(const std::string& dir, int domain, const std::vector<std::string>& extra) {
+  std::vector<std::string> argv = {EYEPLANT_BIN, "bridge"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return start(argv, domain, dir + "/bridge.log", "hold at the pretension");
+}
+
+nlohmann::json execute_json(const std::string& dir, int domain, std::vector<std::string> extra) {
+  std::vector<std::string> argv = {EYEPLANT_BIN, "execute", "--goal-deg", "12,-8", "--planner", "linear", "--json"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  for (const auto& a : dds(domain)) argv.push_back(a);
+  const auto [rc, out] = test::run(argv, dir + "/execute.log");
+  EXPECT_EQ(rc, 0) << out;
+  if (rc != 0 || out.find('{') == std::string::npos) return {};
+  return nlohmann::json::parse(out.substr(out.find('{'), out.rfind('}') - out.find('{') + 1));
+}
+
+const std::vector<std::string> kPerturbedRobot = {"--robot-plant-seed", "5",     "--latency-ms", "4",
+                                                  "--noise-r",          "0.0005"};
+}  // namespace
+
+// On the nominal robot (the model itself, no latency, no noise) the measured state is the planned one: the feedback
+// term is zero to the numbers' precision and the run is the open-loop run; with a coil-like sensor's noise the
+// feedback only feeds that noise back, and the end moves by less than the noise's SD (0.057 deg).
+TEST(ClosedLoop, FeedbackOnTheNominalRobotChangesNothing) {
+  const std::string dir = test::test_dir("closed_loop_nominal");
+  const int domain = 200;
+  auto server = start_server(dir, domain);
+  for (const bool noisy : {false, true}) {
+    auto br =
+        start_bridge(dir, domain, noisy ? std::vector<std::string>{"--noise-r", "0.0005"} : std::vector<std::string>{});
+    const nlohmann::json open = execute_json(dir, domain, {}), closed = execute_json(dir, domain, {"--feedback"});
+    ASSERT_FALSE(open.is_null() || closed.is_null());
+    const double e0 = open["measured"]["final_error_deg"], e1 = closed["measured"]["final_error_deg"];
+    std::printf("nominal robot%s: end-point error open loop %.4f deg, with feedback %.4f deg\n",
+                noisy ? " (sensor noise 0.0005 half-rad)" : "", e0, e1);
+    EXPECT_TRUE(closed["closed_loop"]["primary_feedback"].get<bool>());
+    EXPECT_FALSE(open["closed_loop"]["primary_feedback"].get<bool>());
+    EXPECT_LT(std::abs(e1 - e0), noisy ? 0.057 : 1e-4);
+    br->signal(SIGTERM);
+    ASSERT_EQ(br->wait(std::chrono::seconds(10)), 0) << br->output();
+  }
+}
+
+// Trajectories with gains the bridge cannot use are refused with why; a state that leaves the gains' region turns
+// feedback off for the rest of the trajectory (which plays on, open loop) and the status says so; corrections beyond
+// the largest one are clipped and counted.
+TEST(ClosedLoop, TheBridgeGuardsFeedbackAndCountsWhatItClips) {
+  const std::string dir = test::test_dir("closed_loop_guard");
+  const int domain = 201;
+  auto br = start_bridge(dir, domain, {"--feedback-max-correction", "0.01"});
+  bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
+  const Vec6 hold = r.wait_for_bridge(std::chrono::seconds(20)).hold;
+  const std::vector<Vec6> points(300, hold);
+  std::vector<wire::MotorTrajectory::Feedback> fb(points.size());  // planned: at rest at primary position
+  fb[7].k(0, 0) = std::nan("");
+  r.send_trajectory(points, fb);
+  const auto refused = r.wait_for_trajectory(std::chrono::seconds(5));
+  EXPECT_EQ(refused.trajectory_state, wire::TrajectoryState::Refused);
+  EXPECT_NE(refused.trajectory_message.find("feedback at point 7 is not finite"), std::string::npos)
+      << refused.trajectory_message;
+
+  // planned 5 deg away from where the eye is: beyond the 3 deg region from the first state on
+  for (auto& f : fb)
+    f = {{Vec3(0.0, 0.0, std::tan(2.5 / 57.29577951308232)), Vec3::Zero()}, 1e-6 * TrackingGain::Identity()};
+  r.send_trajectory(points, fb);
+  const auto dropped = r.wait_for_trajectory(std::chrono::seconds(5));
+  EXPECT_EQ(dropped.trajectory_state, wire::TrajectoryState::Done);
+  EXPECT_EQ(dropped.feedback_state, wire::FeedbackState::OpenLoop);
+  EXPECT_EQ(dropped.feedback_dropped, 1u);
+  EXPECT_NE(dropped.feedback_message.find("left the gains' region"), std::string::npos) << dropped.feedback_message;
+
+  // planned 0.5 deg away with a gain of 1000 rad/rad: 8.7 rad asked of motor 0, 0.01 rad given
+  for (auto& f : fb) {
+    f = {{Vec3(0.0, 0.0, std::tan(0.25 / 57.29577951308232)), Vec3::Zero()}, TrackingGain::Zero()};
+    f.k(0, 2) = 1000.0;
+  }
+  r.take_states();
+  r.send_trajectory(points, fb);
+  const auto clipped = r.wait_for_trajectory(std::chrono::seconds(5));
+  EXPECT_EQ(clipped.trajectory_state, wire::TrajectoryState::Done);
+  EXPECT_EQ(clipped.feedback_state, wire::FeedbackState::On);
+  EXPECT_GT(clipped.feedback_points, 250u);
+  EXPECT_GT(clipped.feedback_clips, 250u);
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  double largest = 0.0;
+  for (const auto& x : r.take_states()) largest = std::max(largest, std::abs(x.motor(0) - hold(0)));
+  EXPECT_NEAR(largest, 0.01, 1e-9) << "the correction is clipped to 0.01 rad";
+  br->signal(SIGTERM);
+  ASSERT_EQ(br->wait(std::chrono::seconds(10)), 0) << br->output();
+  EXPECT_NE(br->output().find("measured state to corrected command"), std::string::npos);
+}
+
+// The issue's test: targets-24 on the nominal model, executed on a robot drawn from seed 5.
+TEST(ClosedLoop, PerturbedRobotEndsOnTheGoalsWithFeedbackAndCorrectiveSaccades) {
+  const std::string dir = test::test_dir("closed_loop_perturbed");
+  const int domain = 202;
+  auto server = start_server(dir, domain);
+  auto br = start_bridge(dir, domain, kPerturbedRobot);
+  std::map<std::string, nlohmann::json> got;
+  for (const auto& [name, flags] :
+       std::vector<std::pair<std::string, std::vector<std::string>>>{{"open_loop", {}},
+                                                                     {"feedback", {"--feedback"}},
+                                                                     {"corrections", {"--corrections", "3"}},
+                                                                     {"closed_loop", {"--closed-loop"}}}) {
+    std::vector<std::string> argv = {EYEPLANT_BIN, "execute", "--experiment", "targets-24",
+                                     "--planner",  "linear",  "--out-dir",    dir + "/" + name};
+    argv.insert(argv.end(), flags.begin(), flags.end());
+    for (const auto& a : dds(domain)) argv.push_back(a);
+    const auto [rc, out] = test::run(argv, dir + "/" + name + ".log");
+    ASSERT_EQ(rc, 0) << out;
+    got[name] = nlohmann::json::parse(std::ifstream(dir + "/" + name + "/closed_loop.json"));
+    const nlohmann::json& j = got[name];
+    std::printf(
+        "%-12s %2d primary + %2d corrective saccades (%2d with feedback): end off the goal p50 %.3f max %.3f "
+        "deg (primaries p50 %.3f max %.3f)\n",
+        name.c_str(), j["primary_saccades"].get<int>(), j["corrective_saccades"].get<int>(),
+        j["saccades_with_feedback"].get<int>(), j["final_miss_deg"]["p50"].get<double>(),
+        j["final_miss_deg"]["max"].get<double>(), j["primary_miss_deg"]["p50"].get<double>(),
+        j["primary_miss_deg"]["max"].get<double>());
+    EXPECT_EQ(j["primary_saccades"], 24) << name;
+  }
+  const auto status = bridge::RobotStream(domain, EYEPLANT_DDS_CONFIG).wait_for_bridge(std::chrono::seconds(10));
+  EXPECT_EQ(status.commands_missed, 0u);
+  EXPECT_EQ(status.trajectory_underruns, 0u);
+  const nlohmann::json& open = got["open_loop"];
+  const nlohmann::json& closed = got["closed_loop"];
+  EXPECT_EQ(open["saccades_with_feedback"], 0);
+  EXPECT_EQ(closed["saccades_with_feedback"].get<int>(),
+            closed["primary_saccades"].get<int>() + closed["corrective_saccades"].get<int>());
+  EXPECT_GT(open["final_miss_deg"]["p50"].get<double>(), 0.3) << "the perturbed robot misses open loop";
+  EXPECT_LE(closed["final_miss_deg"]["p50"].get<double>(), 0.2);
+  EXPECT_LE(closed["final_miss_deg"]["max"].get<double>(), 0.5);
+  EXPECT_GT(closed["corrective_saccades"].get<int>(), 0);
+  EXPECT_EQ(got["corrections"]["saccades_with_feedback"], 0);
+  br->signal(SIGTERM);
+  ASSERT_EQ(br->wait(std::chrono::seconds(10)), 0) << br->output();
+}
