@@ -61,7 +61,7 @@ const std::vector<std::string> kPerturbedRobot = {"--robot-plant-seed", "5",    
 
 // On the nominal robot (the model itself, no latency, no noise) the measured state is the planned one: the feedback
 // term is zero to the numbers' precision and the run is the open-loop run; with a coil-like sensor's noise the
-// feedback only feeds that noise back, and the end moves by less than the noise's SD (0.057 deg).
+// feedback only feeds that noise back, and the end moves by less than the noise's SD of one sample (0.057 deg).
 TEST(ClosedLoop, FeedbackOnTheNominalRobotChangesNothing) {
   const std::string dir = test::test_dir("closed_loop_nominal");
   const int domain = 200;
@@ -71,8 +71,9 @@ TEST(ClosedLoop, FeedbackOnTheNominalRobotChangesNothing) {
         start_bridge(dir, domain, noisy ? std::vector<std::string>{"--noise-r", "0.0005"} : std::vector<std::string>{});
     const nlohmann::json open = execute_json(dir, domain, {}), closed = execute_json(dir, domain, {"--feedback"});
     ASSERT_FALSE(open.is_null() || closed.is_null());
-    const double e0 = open["measured"]["final_error_deg"], e1 = closed["measured"]["final_error_deg"];
-    std::printf("nominal robot%s: end-point error open loop %.4f deg, with feedback %.4f deg\n",
+    // the end where the eye came to rest (the mean of the last 20 samples: one noisy sample is 0.057 deg off)
+    const double e0 = open["closed_loop"]["primary_miss_deg"], e1 = closed["closed_loop"]["primary_miss_deg"];
+    std::printf("nominal robot%s: end off the goal open loop %.4f deg, with feedback %.4f deg\n",
                 noisy ? " (sensor noise 0.0005 half-rad)" : "", e0, e1);
     EXPECT_TRUE(closed["closed_loop"]["primary_feedback"].get<bool>());
     EXPECT_FALSE(open["closed_loop"]["primary_feedback"].get<bool>());
