@@ -4,13 +4,13 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 #include <map>
 
 #include "analysis/velocity_filter.hpp"
 #include "bridge/robot_run.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "common/atomic_file.hpp"
 #include "common/rotation.hpp"
 #include "experiments/experiment_run.hpp"
 #include "io/csv.hpp"
@@ -27,6 +27,7 @@ struct ExecuteCmd {
   bool json = false, stream = false;
   bool feedback = false, closed_loop = false;  // --closed-loop: --feedback and --corrections 3
   int corrections = 0;
+  bool corrections_given = false;  // --corrections named (then --closed-loop keeps its number, 0 included)
   double correction_threshold_deg = 0.2;
   client::RemoteOptions dds;
 };
@@ -160,11 +161,9 @@ void print_closed_loop(const ClosedLoopRun& c) {
 // DIR/closed_loop.json: how many primaries and corrections, and the end-point misses before and after them.
 void write_closed_loop(const std::string& dir, const std::map<std::size_t, ClosedLoopRun>& closed,
                        const ExecuteCmd& o) {
-  std::FILE* f = std::fopen((dir + "/corrections.csv").c_str(), "w");
-  if (!f) throw std::runtime_error("cannot write " + dir + "/corrections.csv");
-  std::fprintf(f,
-               "primary,n,aim_az_deg,aim_el_deg,miss_before_deg,miss_after_deg,amplitude_deg,duration_ms,"
-               "peak_velocity_deg_s,feedback\n");
+  std::string csv =
+      "primary,n,aim_az_deg,aim_el_deg,miss_before_deg,miss_after_deg,amplitude_deg,duration_ms,"
+      "peak_velocity_deg_s,feedback\n";
   std::vector<double> primary, final;
   std::size_t corrective = 0, with_feedback = 0;
   for (const auto& [i, c] : closed) {
@@ -172,14 +171,16 @@ void write_closed_loop(const std::string& dir, const std::map<std::size_t, Close
     final.push_back(c.final_miss_deg);
     with_feedback += c.primary_feedback;
     for (const Correction& x : c.corrections) {
-      std::fprintf(f, "%zu,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%.1f,%d\n", i, x.n, azimuth_deg(x.aim), elevation_deg(x.aim),
-                   x.miss_before_deg, x.miss_after_deg, x.amplitude_deg, x.duration_ms, x.peak_velocity_deg_s,
-                   x.feedback ? 1 : 0);
+      char row[256];
+      std::snprintf(row, sizeof row, "%zu,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%.1f,%d\n", i, x.n, azimuth_deg(x.aim),
+                    elevation_deg(x.aim), x.miss_before_deg, x.miss_after_deg, x.amplitude_deg, x.duration_ms,
+                    x.peak_velocity_deg_s, x.feedback ? 1 : 0);
+      csv += row;
       ++corrective;
       with_feedback += x.feedback;
     }
   }
-  std::fclose(f);
+  write_file_atomically(dir + "/corrections.csv", csv);
   auto p50_max = [](std::vector<double> v) {
     if (v.empty()) return nlohmann::json{{"p50", nullptr}, {"max", nullptr}};
     std::sort(v.begin(), v.end());
@@ -193,7 +194,7 @@ void write_closed_loop(const std::string& dir, const std::map<std::size_t, Close
                             {"saccades_with_feedback", with_feedback},
                             {"primary_miss_deg", p50_max(primary)},
                             {"final_miss_deg", p50_max(final)}};
-  std::ofstream(dir + "/closed_loop.json") << j.dump(2) << "\n";
+  write_file_atomically(dir + "/closed_loop.json", j.dump(2) + "\n");
   std::printf(
       "%zu primary and %zu corrective saccades (%zu with feedback); end off the goal: primaries p50 %.3f max "
       "%.3f deg, after the corrections p50 %.3f max %.3f deg\n",
@@ -205,7 +206,7 @@ void write_closed_loop(const std::string& dir, const std::map<std::size_t, Close
 void run(ExecuteCmd o) {
   if (o.closed_loop) {
     o.feedback = true;
-    o.corrections = std::max(o.corrections, 3);
+    if (!o.corrections_given) o.corrections = 3;
   }
   if (o.feedback && o.stream)
     throw std::invalid_argument("--feedback plays each plan as a trajectory: not with --stream");
@@ -357,7 +358,8 @@ void add_execute_command(CLI::App& app) {
   cmd->add_option("--corrections", o->corrections,
                   "up to N corrective saccades after the hold while the end misses by more than the threshold")
       ->capture_default_str()
-      ->check(CLI::Range(0, 10));
+      ->check(CLI::Range(0, 10))
+      ->each([o](const std::string&) { o->corrections_given = true; });
   cmd->add_option("--correction-threshold-deg", o->correction_threshold_deg,
                   "a miss larger than this brings a corrective saccade")
       ->capture_default_str()

@@ -86,7 +86,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 86400));
   app.add_option("--atlas", o.atlas,
                  "plan atlases of its own plant's narx and physics planners, START,GOAL nodes per axis over the goal "
-                 "range, built in the background after the surrogate and cached beside it, or off")
+                 "range (e.g. 5,9), built in the background after the surrogate and cached beside it; off (the default) "
+                 "builds none, and one already cached (`eyeplant atlas`) is used either way")
       ->capture_default_str();
   app.add_flag("--ros2", o.ros2,
                "also answer ROS 2 service clients (rmw_cyclonedds): /eyeplant/plan and /eyeplant/step in the "

@@ -41,7 +41,9 @@ struct ServerOptions {
   int log_summary_s = 60;  // the period of the log's summary line (served, failed, p50 plan time, queue depth)
   bool ros2 = false;       // also answer ROS 2 service clients (server/endpoint.hpp)
   // The plan atlases of its own plant, START,GOAL nodes per axis (server/atlases.hpp), or "off".
-  std::string atlas = "5,9";
+  // Off by default: on this 2-core machine they bought narx 1.2-1.4x and physics ~1x (docs/model.md "Plan atlas")
+  // for about 80 s of a core at a plant's first start; an atlas already cached (eyeplant atlas) is used either way.
+  std::string atlas = "off";
 };
 
 // Runs until `stop` becomes true; then withdraws its status, answers what is queued with a shutting-down

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <random>
@@ -21,9 +20,6 @@ std::unique_ptr<Process> ServiceEnv::server(const std::string& id, int workers, 
   std::vector<std::string> argv = {
       EYEPLANT_SERVER_BIN, "--id", id, "--workers", std::to_string(workers), "--surrogate", EYEPLANT_TEST_SURROGATE};
   argv.insert(argv.end(), extra.begin(), extra.end());
-  // no plan atlases in the background unless the test asks for them: their build would share the cores with what a
-  // test times (a restarted server's share of a batch)
-  if (std::find(extra.begin(), extra.end(), "--atlas") == extra.end()) argv.insert(argv.end(), {"--atlas", "off"});
   for (const auto& a : dds()) argv.push_back(a);
   auto p = std::make_unique<Process>(argv, dir + "/" + id + "-" + std::to_string(++starts_) + ".log");
   const bool ready =
