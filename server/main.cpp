@@ -84,10 +84,11 @@ int main(int argc, char** argv) {
   app.add_option("--log-summary-s", o.log_summary_s, "seconds between the log's summary lines")
       ->capture_default_str()
       ->check(CLI::Range(1, 86400));
-  app.add_option("--atlas", o.atlas,
-                 "plan atlases of its own plant's narx and physics planners, START,GOAL nodes per axis over the goal "
-                 "range (e.g. 5,9), built in the background after the surrogate and cached beside it; off (the default) "
-                 "builds none, and one already cached (`eyeplant atlas`) is used either way")
+  app.add_option(
+         "--atlas", o.atlas,
+         "plan atlases of its own plant's narx and physics planners, START,GOAL nodes per axis over the goal "
+         "range (e.g. 5,9), built in the background after the surrogate and cached beside it; off (the default) "
+         "builds none, and one already cached (`eyeplant atlas`) is used either way")
       ->capture_default_str();
   app.add_flag("--ros2", o.ros2,
                "also answer ROS 2 service clients (rmw_cyclonedds): /eyeplant/plan and /eyeplant/step in the "
