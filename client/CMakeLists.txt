@@ -60,7 +60,8 @@ add_executable(eyeplant
   cmd_fit.cpp
   cmd_view.cpp
   cmd_atlas.cpp
+  cmd_identify.cpp
 )
 target_link_libraries(eyeplant PRIVATE eyeplant_warnings CLI11::CLI11 spdlog::spdlog)
-eyeplant_folder_uses(eyeplant client wire remote bridge view experiments robot)
+eyeplant_folder_uses(eyeplant client wire remote bridge view experiments robot identify)
 target_compile_definitions(eyeplant PRIVATE EYEPLANT_THREE_JS="${EYEPLANT_THREE_JS}")

@@ -23,6 +23,7 @@ void add_sweep_command(CLI::App& app);
 void add_fit_command(CLI::App& app);
 void add_view_command(CLI::App& app);
 void add_atlas_command(CLI::App& app);
+void add_identify_command(CLI::App& app);
 
 // The analysis summary beside the seeds' figures, as a table on standard output.
 void print_comparison(const nlohmann::json& summary);

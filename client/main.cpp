@@ -94,6 +94,7 @@ int main(int argc, char** argv) {
   eyeplant::cli::add_fit_command(app);
   eyeplant::cli::add_view_command(app);
   eyeplant::cli::add_atlas_command(app);
+  eyeplant::cli::add_identify_command(app);
   spdlog::set_default_logger(spdlog::stderr_color_mt("eyeplant"));
   spdlog::set_pattern("%^%l%$: %v");
   try {

@@ -1,6 +1,6 @@
 # core: the science, with no DDS. One static library per folder, linked as the layers of the README's layout:
 #   common <- plant <- {integrate <- sim, pretension, linearize} <- surrogate <- planners (and qp)
-#          <- {paradigms, analysis} <- io <- report <- experiments
+#          <- {paradigms, analysis} <- io <- report <- experiments; sim <- robot; {pretension, sim} <- identify
 # Each layer's link check (below) links that layer whole against the layers it names and nothing above, so a
 # call into a higher layer fails the build.
 find_package(Threads REQUIRED)
@@ -58,6 +58,8 @@ eyeplant_layer(linearize DEPENDS plant SOURCES linearize/linearization.cpp linea
 
 eyeplant_layer(robot DEPENDS sim SOURCES robot/safety.cpp robot/emulated_robot.cpp)
 
+eyeplant_layer(identify DEPENDS pretension sim SOURCES identify/identification_data.cpp identify/plant_fit.cpp identify/excitation.cpp)
+
 eyeplant_layer(qp DEPENDS common SOURCES qp/box_qp.cpp)
 
 eyeplant_layer(surrogate DEPENDS pretension sim
@@ -99,7 +101,7 @@ file(WRITE ${CMAKE_BINARY_DIR}/core-layers.txt "${layers}\n")
 
 # Everything above, for the programs.
 add_library(eyeplant_core INTERFACE)
-target_link_libraries(eyeplant_core INTERFACE eyeplant_experiments eyeplant_robot)
+target_link_libraries(eyeplant_core INTERFACE eyeplant_experiments eyeplant_robot eyeplant_identify)
 set_target_properties(eyeplant_core PROPERTIES EXPORT_NAME core)
 
 # Installed as the CMake package eyeplant (find_package(eyeplant) gives eyeplant::core), headers under

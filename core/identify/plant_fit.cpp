@@ -1,0 +1,317 @@
+#include "identify/plant_fit.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <unsupported/Eigen/LevenbergMarquardt>
+
+#include "common/rotation.hpp"
+#include "integrate/integrator.hpp"
+#include "plant/plant_ranges.hpp"
+
+namespace eyeplant {
+
+namespace {
+const char* const kNames[kFitParameters] = {"cable_stiffness", "damping_x",      "damping_y",      "damping_z",
+                                            "spindle_radius",  "rest_length_IR", "rest_length_MR", "rest_length_SR",
+                                            "rest_length_LR",  "rest_length_IO", "rest_length_SO"};
+constexpr int kFirstRestLength = 5;
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+// The fit's unit of a parameter: 1 % of a scale (k, D, r_sp), 0.1 mm of a length (l0).
+double fit_unit(const PlantParams& nominal, int p) {
+  return p >= kFirstRestLength ? 1e-4 : 0.01 * fit_parameter(nominal, p);
+}
+
+// RMS over the periods of the orientation error the residuals stand for: 2 |dr| rad (r in half-radians), in deg.
+double rms_deg(const Eigen::VectorXd& res) {
+  return res.size() == 0 ? 0.0 : 2.0 * kRadToDeg * res.norm() / std::sqrt(static_cast<double>(res.size() / 3));
+}
+
+// The least-squares problem over the free parameters, in fit units about the nominal plant.
+struct Problem : Eigen::DenseFunctor<double> {
+  Problem(const PlantParams& nominal_plant, const IdentificationData& d, int latency_periods, std::vector<int> params,
+          int m)
+      : Eigen::DenseFunctor<double>(static_cast<int>(params.size()), m),
+        nominal(nominal_plant),
+        data(d),
+        latency(latency_periods),
+        free(std::move(params)) {}
+
+  PlantParams at(const Eigen::VectorXd& x) const {
+    PlantParams p = nominal;
+    for (std::size_t j = 0; j < free.size(); ++j)
+      set_fit_parameter(p, free[j],
+                        fit_parameter(nominal, free[j]) + x(static_cast<Eigen::Index>(j)) * fit_unit(nominal, free[j]));
+    return p;
+  }
+  int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& f) {
+    trajectory_residuals(at(x), data, latency, f);
+    ++evaluations;
+    return 0;
+  }
+  // central differences of the simulation, a step of 1e-3 fit units
+  int df(const Eigen::VectorXd& x, Eigen::MatrixXd& jac) {
+    constexpr double h = 1e-3;
+    Eigen::VectorXd xp = x;
+    for (Eigen::Index j = 0; j < x.size(); ++j) {
+      xp(j) = x(j) + h;
+      (*this)(xp, fp);
+      xp(j) = x(j) - h;
+      (*this)(xp, fm);
+      xp(j) = x(j);
+      jac.col(j) = (fp - fm) / (2.0 * h);
+    }
+    return 0;
+  }
+
+  const PlantParams& nominal;
+  const IdentificationData& data;
+  int latency;
+  std::vector<int> free;
+  Eigen::VectorXd fp, fm;
+  int evaluations = 0;
+};
+
+int residual_count(const IdentificationData& d) { return static_cast<int>(3 * d.periods()); }
+
+// Which parameters the data determine at the nominal plant: those whose unit moves the orientation measurably and
+// whose scaled column is not the others' combination (variance inflation of the normalized J^T J, Brun et al. 2001's
+// collinearity analysis). Sets held_because of the others.
+std::vector<int> identifiable(const PlantParams& nominal, const IdentificationData& data, int latency,
+                              const IdentifyOptions& o, std::vector<FittedParameter>& params) {
+  std::vector<int> all;
+  for (int p = 0; p < kFitParameters; ++p)
+    if (o.hold[static_cast<std::size_t>(p)])
+      params[static_cast<std::size_t>(p)].held_because = "held at nominal by the caller";
+    else
+      all.push_back(p);
+  Problem pr(nominal, data, latency, all, residual_count(data));
+  Eigen::MatrixXd jac(pr.values(), pr.inputs());
+  pr.df(Eigen::VectorXd::Zero(pr.inputs()), jac);
+  const double periods = static_cast<double>(data.periods());
+  std::vector<int> keep;
+  std::vector<Eigen::Index> cols;
+  char buf[200];
+  for (std::size_t j = 0; j < all.size(); ++j) {
+    const double s = jac.col(static_cast<Eigen::Index>(j)).norm() / std::sqrt(periods);
+    if (s < o.min_sensitivity) {
+      std::snprintf(buf, sizeof buf,
+                    "the data do not determine it: a change of %s moves the orientation by %.2g deg RMS",
+                    all[j] >= kFirstRestLength ? "0.1 mm" : "1 %", 2.0 * kRadToDeg * s);
+      params[static_cast<std::size_t>(all[j])].held_because = buf;
+    } else {
+      keep.push_back(all[j]);
+      cols.push_back(static_cast<Eigen::Index>(j));
+    }
+  }
+  for (;;) {
+    if (keep.empty()) return keep;
+    Eigen::MatrixXd jn(jac.rows(), static_cast<Eigen::Index>(keep.size()));
+    for (std::size_t j = 0; j < keep.size(); ++j) jn.col(static_cast<Eigen::Index>(j)) = jac.col(cols[j]).normalized();
+    const Eigen::MatrixXd inv = (jn.transpose() * jn).completeOrthogonalDecomposition().pseudoInverse();
+    Eigen::Index worst = 0;
+    const double vif = inv.diagonal().maxCoeff(&worst);
+    if (vif <= o.max_variance_inflation) return keep;
+    std::snprintf(buf, sizeof buf,
+                  "the data do not determine it apart from the others: its effect is theirs combined but for a "
+                  "fraction %.2g (variance inflation %.3g)",
+                  1.0 / std::sqrt(vif), vif);
+    params[static_cast<std::size_t>(keep[static_cast<std::size_t>(worst)])].held_because = buf;
+    keep.erase(keep.begin() + worst);
+    cols.erase(cols.begin() + worst);
+  }
+}
+
+struct FitOutcome {
+  Eigen::VectorXd x;
+  double rms_deg = 0.0;
+  int iterations = 0;
+  Eigen::ComputationInfo info = Eigen::Success;
+  Eigen::LevenbergMarquardtSpace::Status status = Eigen::LevenbergMarquardtSpace::NotStarted;
+};
+
+FitOutcome fit_at(Problem& pr, const IdentifyOptions& o) {
+  FitOutcome out;
+  out.x = Eigen::VectorXd::Zero(pr.inputs());
+  Eigen::LevenbergMarquardt<Problem> lm(pr);
+  lm.setXtol(1e-10);
+  lm.setFtol(1e-14);
+  out.status = lm.minimizeInit(out.x);
+  while (out.status == Eigen::LevenbergMarquardtSpace::NotStarted ||
+         out.status == Eigen::LevenbergMarquardtSpace::Running) {
+    if (pr.evaluations >= o.max_evaluations) {
+      out.status = Eigen::LevenbergMarquardtSpace::TooManyFunctionEvaluation;
+      break;
+    }
+    out.status = lm.minimizeOneStep(out.x);
+  }
+  out.iterations = static_cast<int>(lm.iterations());
+  Eigen::VectorXd f;
+  pr(out.x, f);
+  out.rms_deg = rms_deg(f);
+  return out;
+}
+
+std::string stop_sentence(Eigen::LevenbergMarquardtSpace::Status s) {
+  using namespace Eigen::LevenbergMarquardtSpace;
+  switch (s) {
+    case RelativeReductionTooSmall:
+    case RelativeErrorTooSmall:
+    case RelativeErrorAndReductionTooSmall:
+    case XtolTooSmall:
+    case FtolTooSmall:
+    case CosinusTooSmall:
+    case GtolTooSmall:
+      return "converged";
+    case TooManyFunctionEvaluation:
+      return "did not converge within the evaluation budget";
+    default:
+      return "stopped without converging (Levenberg-Marquardt status " + std::to_string(static_cast<int>(s)) + ")";
+  }
+}
+
+Vec3 per_axis(double k, const Vec3& inertia) { return Vec3::Constant(k).cwiseQuotient(inertia); }
+}  // namespace
+
+const char* fit_parameter_name(int p) { return kNames[p]; }
+
+double fit_parameter(const PlantParams& plant, int p) {
+  if (p == 0) return plant.cable_stiffness;
+  if (p <= 3) return plant.damping(p - 1);
+  if (p == 4) return plant.spindle_radius;
+  return plant.cables[static_cast<std::size_t>(p - kFirstRestLength)].rest_length;
+}
+
+void set_fit_parameter(PlantParams& plant, int p, double value) {
+  if (p == 0)
+    plant.cable_stiffness = value;
+  else if (p <= 3)
+    plant.damping(p - 1) = value;
+  else if (p == 4)
+    plant.spindle_radius = value;
+  else
+    plant.cables[static_cast<std::size_t>(p - kFirstRestLength)].rest_length = value;
+}
+
+void trajectory_residuals(const PlantParams& plant, const IdentificationData& data, int latency, Eigen::VectorXd& out) {
+  out.resize(residual_count(data));
+  const PlantModel model(plant);
+  const std::unique_ptr<Integrator> integrator = make_integrator(model);
+  Eigen::Index k = 0;
+  for (const IdentificationEpisode& e : data.episodes) {
+    PlantState s;
+    s.eye_in_head = quat_from_rvec(e.r[0]);
+    s.eye_omega_body = s.eye_in_head.toRotationMatrix().transpose() * e.omega[0];
+    bool in_range = true;
+    for (std::size_t i = 1; i < e.r.size(); ++i, k += 3) {
+      if (in_range) {
+        const std::size_t held = i > static_cast<std::size_t>(latency) ? i - static_cast<std::size_t>(latency) : 0;
+        try {
+          integrator->advance(s, e.command[held], Vec3::Zero());
+          in_range = state_range_violation(plant.ranges, s, 0.0).empty();
+        } catch (const std::runtime_error&) {
+          in_range = false;
+        }
+      }
+      out.segment<3>(k) = in_range ? (s.eye_rvec() - e.r[i]).eval() : Vec3::Ones();
+    }
+  }
+}
+
+PlantIdentification identify_plant(const PlantParams& nominal_in, const IdentificationData& data,
+                                   const IdentifyOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (const std::string why = identification_data_violation(data, o.range, o.min_ms); !why.empty())
+    throw std::invalid_argument(why);
+  if (o.max_latency_periods < 0) throw std::invalid_argument("the latency searched must be 0 or more periods");
+  PlantParams nominal = nominal_in;
+  if (o.inertia) nominal.inertia = *o.inertia;
+  if (!(nominal.inertia.minCoeff() > 0.0)) throw std::invalid_argument("the inertia held must be positive");
+
+  PlantIdentification r;
+  r.inertia_held = nominal.inertia;
+  r.parameters.resize(kFitParameters);
+  for (int p = 0; p < kFitParameters; ++p) {
+    FittedParameter& fp = r.parameters[static_cast<std::size_t>(p)];
+    fp.name = kNames[p];
+    fp.nominal = fp.fitted = fit_parameter(nominal, p);
+  }
+
+  // the latency: the best at the nominal plant, then its neighbours at the fitted one until none is better
+  const int n_lat = o.max_latency_periods + 1;
+  r.latency_rms_deg.assign(static_cast<std::size_t>(n_lat), std::numeric_limits<double>::quiet_NaN());
+  Eigen::VectorXd f;
+  int latency = 0;
+  for (int l = 0; l < n_lat; ++l) {
+    trajectory_residuals(nominal, data, l, f);
+    r.latency_rms_deg[static_cast<std::size_t>(l)] = rms_deg(f);
+    if (r.latency_rms_deg[static_cast<std::size_t>(l)] < r.latency_rms_deg[static_cast<std::size_t>(latency)])
+      latency = l;
+  }
+  r.rms_nominal_deg = r.latency_rms_deg[static_cast<std::size_t>(latency)];
+  r.fitted = identifiable(nominal, data, latency, o, r.parameters);
+  if (r.fitted.empty()) throw std::invalid_argument("the data determine none of the plant's parameters");
+  r.evaluations = 2 * kFitParameters + n_lat;
+
+  FitOutcome best;
+  for (int round = 0; round < 4; ++round) {
+    Problem pr(nominal, data, latency, r.fitted, residual_count(data));
+    FitOutcome fit = fit_at(pr, o);
+    r.evaluations += pr.evaluations;
+    r.iterations += fit.iterations;
+    best = fit;
+    const PlantParams p = pr.at(fit.x);
+    int better = latency;
+    double rms = fit.rms_deg;
+    for (int l = std::max(0, latency - 2); l <= std::min(o.max_latency_periods, latency + 2); ++l) {
+      if (l == latency) continue;
+      trajectory_residuals(p, data, l, f);
+      ++r.evaluations;
+      if (rms_deg(f) < rms) rms = rms_deg(f), better = l;
+    }
+    if (better == latency) break;
+    latency = better;
+  }
+
+  Problem pr(nominal, data, latency, r.fitted, residual_count(data));
+  r.plant = pr.at(best.x);
+  r.latency_periods = latency;
+  r.rms_deg = best.rms_deg;
+  r.converged = stop_sentence(best.status) == "converged";
+  r.message = stop_sentence(best.status);
+  for (int l = 0; l < n_lat; ++l) {
+    trajectory_residuals(r.plant, data, l, f);
+    r.latency_rms_deg[static_cast<std::size_t>(l)] = rms_deg(f);
+  }
+
+  // standard errors and correlations from J^T J at the optimum
+  if (!r.fitted.empty()) {
+    Eigen::MatrixXd jac(pr.values(), pr.inputs());
+    pr.df(best.x, jac);
+    r.evaluations += pr.evaluations;
+    pr(best.x, f);
+    const double dof = std::max(1.0, static_cast<double>(f.size()) - static_cast<double>(r.fitted.size()));
+    const Eigen::MatrixXd inv = (jac.transpose() * jac).completeOrthogonalDecomposition().pseudoInverse();
+    const Eigen::VectorXd sd = inv.diagonal().cwiseSqrt();
+    r.correlation = inv.cwiseQuotient(sd * sd.transpose());
+    const double sigma = std::sqrt(f.squaredNorm() / dof);
+    for (std::size_t j = 0; j < r.fitted.size(); ++j) {
+      FittedParameter& fp = r.parameters[static_cast<std::size_t>(r.fitted[j])];
+      fp.identified = true;
+      fp.fitted = fit_parameter(r.plant, r.fitted[j]);
+      fp.standard_error = sigma * sd(static_cast<Eigen::Index>(j)) * fit_unit(nominal, r.fitted[j]);
+    }
+  }
+  r.stiffness_to_inertia_nominal = per_axis(nominal_in.cable_stiffness, nominal_in.inertia);
+  r.damping_to_inertia_nominal = nominal_in.damping.cwiseQuotient(nominal_in.inertia);
+  r.stiffness_to_inertia = per_axis(r.plant.cable_stiffness, r.plant.inertia);
+  r.damping_to_inertia = r.plant.damping.cwiseQuotient(r.plant.inertia);
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace eyeplant

@@ -1,0 +1,79 @@
+// Identification of the plant from its own motion: the physical parameters of the model fitted by least squares over
+// simulated trajectories (Levenberg-Marquardt, Eigen's unsupported module, on a Jacobian by central differences of
+// the simulation) to the orientations a robot measured under the commands it was sent.
+//
+// Motion alone cannot fix the stiffness k, the inertia I and the damping D together: scaling all three by one factor
+// leaves I w' + D w = tau(k) (002 eqs. S1-S2 with the tensions of eq. S5 linear in k) and so every motion unchanged.
+// The inertia is therefore held (the nominal plant's, or the build's value given as an option) and k and D fitted:
+// what is identified is the ratios k / I and D / I.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "identify/identification_data.hpp"
+#include "plant/plant_params.hpp"
+
+namespace eyeplant {
+
+// The parameters fitted: k, D per axis and r_sp (002 eqs. S2, S4, S5), and each cable's rest length l0.
+inline constexpr int kFitParameters = 5 + kCables;
+const char* fit_parameter_name(int p);  // cable_stiffness, damping_x .. damping_z, spindle_radius, rest_length_IR ..
+// A parameter's value in the plant, in SI units.
+double fit_parameter(const PlantParams& plant, int p);
+void set_fit_parameter(PlantParams& plant, int p, double value);
+
+struct IdentifyOptions {
+  std::optional<Vec3> inertia;  // kg m^2: the inertia held (the build's); none: the nominal plant's
+  int max_latency_periods = 10;
+  MotorRange range;       // a command at its bounds is a saturated motor
+  double min_ms = 500.0;  // the least data accepted
+  // A parameter is held at nominal, not fitted, when a change of its unit (1 % of k, D, r_sp; 0.1 mm of l0) moves
+  // the orientation by less than this RMS (half-radians; 1e-7 is 1.1e-5 deg), or when its column of the scaled
+  // Jacobian is the others' combination but for a fraction below 1 / sqrt(max_variance_inflation).
+  double min_sensitivity = 1e-7;
+  double max_variance_inflation = 1e8;
+  int max_evaluations = 400;                // simulations of the whole data per fit, Jacobian columns counted
+  std::array<bool, kFitParameters> hold{};  // held at nominal by the caller's choice
+};
+
+struct FittedParameter {
+  std::string name;
+  double nominal = 0.0, fitted = 0.0;
+  double standard_error = 0.0;  // SI units, from sigma^2 (J^T J)^-1 at the optimum; 0 when held
+  bool identified = false;      // false: held at nominal (held_because says why)
+  std::string held_because;
+};
+
+struct PlantIdentification {
+  PlantParams plant;                        // the nominal plant with the fitted parameters and the inertia held
+  std::vector<FittedParameter> parameters;  // kFitParameters, in fit_parameter_name's order
+  std::vector<int> fitted;                  // the indices of the identified ones
+  Eigen::MatrixXd correlation;              // among `fitted`, in that order
+  Vec3 inertia_held = Vec3::Zero();
+  Vec3 stiffness_to_inertia_nominal = Vec3::Zero(), stiffness_to_inertia = Vec3::Zero();  // k / I per axis, N/(kg m^2)
+  Vec3 damping_to_inertia_nominal = Vec3::Zero(), damping_to_inertia = Vec3::Zero();      // D / I per axis, 1/s
+  // Whole periods from a command sent to the motors holding it: the one whose fit leaves the least residual among
+  // those tried about the best at the nominal plant (latency_costs: the residual RMS at each, deg; NaN: not tried).
+  int latency_periods = 0;
+  std::vector<double> latency_rms_deg;
+  double rms_nominal_deg = 0.0, rms_deg = 0.0;  // orientation residual RMS (angle of r_sim - r_meas), deg
+  int evaluations = 0, iterations = 0;
+  bool converged = false;
+  std::string message;  // the optimizer's stop, in a sentence
+  double seconds = 0.0;
+};
+
+// The residuals of a plant on the data: per period (i >= 1) of every run, r_sim - r_meas (half-radians), the
+// simulation starting from the run's measured first state with the motors holding the commands `latency` periods
+// late. A run that leaves the range fills its remaining residuals with 1.
+void trajectory_residuals(const PlantParams& plant, const IdentificationData& data, int latency, Eigen::VectorXd& out);
+
+// The fit. Throws std::invalid_argument with identification_data_violation's sentence for data that cannot identify a
+// plant.
+PlantIdentification identify_plant(const PlantParams& nominal, const IdentificationData& data,
+                                   const IdentifyOptions& options = {});
+
+}  // namespace eyeplant

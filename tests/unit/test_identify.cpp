@@ -1,0 +1,237 @@
+// Identification of the plant from its own motion (core/identify): a robot whose plant differs from the model, driven
+// by an excitation through the emulated robot (latency on), and the fit that finds its parameters back.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "bridge/bridge.hpp"
+#include "common/rotation.hpp"
+#include "identify/excitation.hpp"
+#include "identify/plant_fit.hpp"
+#include "integrate/integrator.hpp"
+#include "plant/plant_perturbation.hpp"
+#include "pretension/pretension.hpp"
+#include "robot/emulated_robot.hpp"
+
+using namespace eyeplant;
+
+namespace {
+
+// A short excitation of core/identify's design (holds at equilibria over the range, PRBS of the motors about each).
+ExcitationDesign short_design(int holds = 3) {
+  ExcitationDesign d;
+  d.holds = holds, d.rest_ms = 100, d.motion_ms = 600;
+  return d;
+}
+
+// What the bridge records of the robot: the commands sent and the states measured, one run from rest at primary.
+IdentificationData record(const PlantParams& robot, const Vec6& u0, const std::vector<Vec6>& commands, int latency) {
+  const PlantModel model(robot);
+  EmulatedRobotOptions o;
+  o.latency_periods = latency;
+  EmulatedRobot eye(model, o, Vec3::Zero(), u0);
+  IdentificationData d;
+  IdentificationEpisode e;
+  e.command.push_back(u0);
+  e.r.push_back(Vec3::Zero());
+  e.omega.push_back(Vec3::Zero());
+  for (const Vec6& c : commands) {
+    RobotCommand rc;
+    rc.u = c;
+    const RobotMeasurement m = eye.step(rc);
+    e.command.push_back(c);
+    e.r.push_back(m.r);
+    e.omega.push_back(m.w);
+  }
+  d.episodes.push_back(std::move(e));
+  return d;
+}
+
+// The robot recorded under the excitation the nominal model designs.
+IdentificationData excited(const PlantParams& nominal, const PlantParams& robot, const ExcitationDesign& d,
+                           int latency) {
+  Vec6 u0;
+  const std::vector<Vec6> u = identification_excitation(PlantModel(nominal), d, &u0);
+  return record(robot, u0, u, latency);
+}
+
+}  // namespace
+
+// Every parameter perturbed (5 %, each rest length by up to 1 mm), the inertia scaled by 1.1 on every axis, 2 periods
+// of latency, no noise: the fit holds the inertia at nominal, so it must find k / 1.1 and D / 1.1 (the same ratios to
+// the inertia as the robot's), r_sp and every l0 as they are, and the latency.
+TEST(Identify, NoiseFreeFitRecoversThePerturbedPlant) {
+  const PlantParams nominal = default_plant_params();
+  PlantPerturbation pert;
+  pert.seed = 5, pert.relative = 0.05, pert.rest_length_m = 1e-3, pert.rest_length_cables = kCables;
+  PlantParams robot = perturbed_plant(nominal, pert);
+  robot.inertia = 1.1 * nominal.inertia;
+  const IdentificationData data = excited(nominal, robot, short_design(), 2);
+
+  IdentifyOptions o;
+  o.max_latency_periods = 5;
+  const PlantIdentification id = identify_plant(nominal, data, o);
+  EXPECT_TRUE(id.converged) << id.message;
+  EXPECT_EQ(id.latency_periods, 2);
+  EXPECT_EQ(id.fitted.size(), static_cast<std::size_t>(kFitParameters));
+  PlantParams expected = robot;
+  expected.cable_stiffness /= 1.1;
+  expected.damping /= 1.1;
+  for (int p = 0; p < kFitParameters; ++p) {
+    const FittedParameter& fp = id.parameters[static_cast<std::size_t>(p)];
+    EXPECT_TRUE(fp.identified) << fp.name << ": " << fp.held_because;
+    EXPECT_NEAR(fp.fitted / fit_parameter(expected, p), 1.0, 1e-6) << fp.name;
+    EXPECT_EQ(fp.nominal, fit_parameter(nominal, p));
+  }
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(id.stiffness_to_inertia(a) / (robot.cable_stiffness / robot.inertia(a)), 1.0, 1e-6);
+    EXPECT_NEAR(id.damping_to_inertia(a) / (robot.damping(a) / robot.inertia(a)), 1.0, 1e-6);
+  }
+  EXPECT_LT(id.rms_deg, 1e-6);
+  EXPECT_GT(id.rms_nominal_deg, 0.1);
+  // a latency one period off leaves a residual the right one does not
+  EXPECT_GT(id.latency_rms_deg[1], 1e3 * id.rms_deg);
+  EXPECT_GT(id.latency_rms_deg[3], 1e3 * id.rms_deg);
+  // the correlations are those of a covariance: unit diagonal, symmetric, within [-1, 1]
+  ASSERT_EQ(id.correlation.rows(), kFitParameters);
+  for (int i = 0; i < kFitParameters; ++i) {
+    EXPECT_NEAR(id.correlation(i, i), 1.0, 1e-9);
+    for (int j = 0; j < kFitParameters; ++j) {
+      EXPECT_NEAR(id.correlation(i, j), id.correlation(j, i), 1e-9);
+      EXPECT_LE(std::abs(id.correlation(i, j)), 1.0 + 1e-9);
+    }
+  }
+}
+
+namespace {
+// The data as `eyeplant bridge --record` writes them (its header, a row per period; a period without a state leaves
+// the state's cells empty, as the bridge's recorder does).
+void write_recording(const std::string& path, const IdentificationData& d, std::size_t gap_at) {
+  std::ofstream f(path);
+  f << bridge::kRecordHeader << "\n";
+  const IdentificationEpisode& e = d.episodes.at(0);
+  for (std::size_t i = 0; i < e.r.size(); ++i) {
+    f << i << "," << i << ",0," << i;
+    for (int m = 0; m < kCables; ++m) f << "," << e.command[i](m);
+    for (int m = 0; m < kCables; ++m) f << "," << e.command[i](m);
+    if (i == gap_at) {
+      f << ",,,,,,,,,,,,,,,,,,,,,\n";
+      continue;
+    }
+    f << "," << i << "," << i;
+    char buf[64];
+    for (int k = 0; k < 3; ++k) std::snprintf(buf, sizeof buf, ",%.17g", e.r[i](k)), f << buf;
+    for (int k = 0; k < 3; ++k) std::snprintf(buf, sizeof buf, ",%.17g", e.omega[i](k)), f << buf;
+    for (int m = 0; m < kCables; ++m) f << "," << e.command[i](m);
+    for (int m = 0; m < kCables; ++m) f << ",0";
+    f << "," << i << "\n";
+  }
+}
+}  // namespace
+
+// A recording in the bridge's format is read back as the runs between periods without a state.
+TEST(Identify, RecordingIsCutIntoRunsAtMissingStates) {
+  const PlantParams nominal = default_plant_params();
+  const IdentificationData data = excited(nominal, nominal, short_design(1), 0);
+  const std::string path = testing::TempDir() + "identify_recording.csv";
+  write_recording(path, data, 600);
+  const IdentificationData back = identification_data_from_recording(path, 200.0);
+  ASSERT_EQ(back.episodes.size(), 2u);
+  EXPECT_EQ(back.episodes[0].periods(), 599u);                              // rows 0..599
+  EXPECT_EQ(back.episodes[1].periods(), data.episodes[0].periods() - 601);  // rows 601..
+  const IdentificationEpisode& e = data.episodes[0];
+  for (std::size_t i = 0; i < back.episodes[1].r.size(); ++i) {
+    EXPECT_EQ(back.episodes[1].r[i], e.r[601 + i]);
+    EXPECT_EQ(back.episodes[1].command[i], e.command[601 + i]);
+  }
+  // the runs shorter than the least length asked are left out
+  EXPECT_EQ(identification_data_from_recording(path, 500.0).episodes.size(), 1u);
+  std::filesystem::remove(path);
+  EXPECT_THROW(identification_data_from_recording(path), std::runtime_error);
+}
+
+// Too little data, or a motor that sat at its bound, are refused with a sentence before any fit.
+TEST(Identify, RefusesTooShortAndSaturated) {
+  const PlantParams nominal = default_plant_params();
+  ExcitationDesign d = short_design(1);
+  d.rest_ms = 50, d.motion_ms = 150;
+  const IdentificationData brief = excited(nominal, nominal, d, 0);
+  try {
+    identify_plant(nominal, brief);
+    ADD_FAILURE() << "a 300 ms recording was fitted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("too short"), std::string::npos) << e.what();
+  }
+  IdentifyOptions o;
+  Vec6 u0;
+  std::vector<Vec6> u = identification_excitation(PlantModel(nominal), short_design(1), &u0);
+  o.range.u_max = u0.maxCoeff() + 0.5;  // above every command of the excitation (+-0.4 rad about the hold)
+  for (std::size_t i = 100; i < 400; ++i) u[i](LR) = o.range.u_max;  // clamped there by the bridge's safety layer
+  const IdentificationData saturated = record(nominal, u0, u, 0);
+  try {
+    identify_plant(nominal, saturated, o);
+    ADD_FAILURE() << "a recording with a saturated motor was fitted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("motor LR is saturated"), std::string::npos) << e.what();
+  }
+}
+
+// The design's commands stay inside the motor range and under the slew limit, from its first hold on, and drive the
+// nominal plant over the range without a runaway: the holds' spread and every motor's motion are in them.
+TEST(Identify, ExcitationStaysInRangeAndMovesEveryMotor) {
+  const PlantModel model(default_plant_params());
+  ExcitationDesign d;
+  d.range.u_min = 0.5, d.range.u_max = 6.0;
+  Vec6 u0;
+  const std::vector<Vec6> u = identification_excitation(model, d, &u0);
+  const double period_ms = 1e3 * model.params().integrator.sample_time;
+  EXPECT_NEAR(static_cast<double>(u.size()) * period_ms,
+              d.holds * (2 * d.rest_ms + d.motion_ms) + (d.holds - 1) * d.ramp_ms + d.holds * d.ramp_ms / 4, 50.0);
+  Vec6 prev = u0, lo = u0, hi = u0;
+  for (const Vec6& c : u) {
+    EXPECT_GE(c.minCoeff(), d.range.u_min + d.margin - 1e-12);
+    EXPECT_LE(c.maxCoeff(), d.range.u_max - d.margin + 1e-12);
+    EXPECT_LE((c - prev).cwiseAbs().maxCoeff(), d.max_slew * 1e-3 * period_ms + 1e-12);
+    lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+    prev = c;
+  }
+  EXPECT_GT((hi - lo).minCoeff(), d.amplitude);  // every motor moved
+  PlantState s = PlantState::at_rest(Vec3::Zero());
+  const std::unique_ptr<Integrator> integ = make_integrator(model);
+  double max_deg = 0.0;
+  for (const Vec6& c : u) {
+    integ->advance(s, c, Vec3::Zero());
+    max_deg = std::max(max_deg, rotation_angle(s.eye_in_head) * 180.0 / M_PI);
+  }
+  EXPECT_GT(max_deg, 0.8 * d.range_deg);
+  EXPECT_LT(max_deg, 2.0 * d.range_deg);
+  d.holds = 0;
+  EXPECT_THROW(identification_excitation(model, d), std::invalid_argument);
+}
+
+TEST(Identify, ZZExplore) {
+  const PlantParams nominal = default_plant_params();
+  for (int variant = 0; variant < 2; ++variant) {
+    ExcitationDesign d = short_design(1);
+    d.excited = {false, true, false, true, false, false};
+    if (variant == 1) d.range.u_min = -8.0;
+    Vec6 u0;
+    std::vector<Vec6> u = identification_excitation(PlantModel(nominal), d, &u0);
+    if (variant == 1) {
+      for (auto& c : u) c(SO) = -3.0;
+    }
+    const IdentificationData data = record(nominal, u0, u, 0);
+    IdentifyOptions o;
+    o.range = d.range;
+    o.max_latency_periods = 2;
+    const PlantIdentification id = identify_plant(nominal, data, o);
+    for (const auto& p : id.parameters)
+      std::printf("%d %s %g -> %g +- %g %s\n", variant, p.name.c_str(), p.nominal, p.fitted, p.standard_error,
+                  p.held_because.c_str());
+    std::printf("rms %g -> %g, %d evals, %.1f s, %s\n", id.rms_nominal_deg, id.rms_deg, id.evaluations, id.seconds,
+                id.message.c_str());
+  }
+}
