@@ -241,40 +241,26 @@ PlantIdentification identify_plant(const PlantParams& nominal_in, const Identifi
     fp.nominal = fp.fitted = fit_parameter(nominal, p);
   }
 
-  // the latency: the best at the nominal plant, then its neighbours at the fitted one until none is better
+  // the latency: the plant fitted at each whole number of periods, and the one that leaves the least residual
   const int n_lat = o.max_latency_periods + 1;
   r.latency_rms_deg.assign(static_cast<std::size_t>(n_lat), std::numeric_limits<double>::quiet_NaN());
   Eigen::VectorXd f;
   int latency = 0;
   for (int l = 0; l < n_lat; ++l) {
     trajectory_residuals(nominal, data, l, f);
-    r.latency_rms_deg[static_cast<std::size_t>(l)] = rms_deg(f);
-    if (r.latency_rms_deg[static_cast<std::size_t>(l)] < r.latency_rms_deg[static_cast<std::size_t>(latency)])
-      latency = l;
+    r.rms_nominal_deg = l == 0 ? rms_deg(f) : std::min(r.rms_nominal_deg, rms_deg(f));
   }
-  r.rms_nominal_deg = r.latency_rms_deg[static_cast<std::size_t>(latency)];
-  r.fitted = identifiable(nominal, data, latency, o, r.parameters);
+  r.fitted = identifiable(nominal, data, 0, o, r.parameters);
   if (r.fitted.empty()) throw std::invalid_argument("the data determine none of the plant's parameters");
   r.evaluations = 2 * kFitParameters + n_lat;
-
   FitOutcome best;
-  for (int round = 0; round < 4; ++round) {
-    Problem pr(nominal, data, latency, r.fitted, residual_count(data));
+  for (int l = 0; l < n_lat; ++l) {
+    Problem pr(nominal, data, l, r.fitted, residual_count(data));
     FitOutcome fit = fit_at(pr, o);
     r.evaluations += pr.evaluations;
     r.iterations += fit.iterations;
-    best = fit;
-    const PlantParams p = pr.at(fit.x);
-    int better = latency;
-    double rms = fit.rms_deg;
-    for (int l = std::max(0, latency - 2); l <= std::min(o.max_latency_periods, latency + 2); ++l) {
-      if (l == latency) continue;
-      trajectory_residuals(p, data, l, f);
-      ++r.evaluations;
-      if (rms_deg(f) < rms) rms = rms_deg(f), better = l;
-    }
-    if (better == latency) break;
-    latency = better;
+    r.latency_rms_deg[static_cast<std::size_t>(l)] = fit.rms_deg;
+    if (l == 0 || fit.rms_deg < best.rms_deg) best = fit, latency = l;
   }
 
   Problem pr(nominal, data, latency, r.fitted, residual_count(data));
@@ -283,10 +269,6 @@ PlantIdentification identify_plant(const PlantParams& nominal_in, const Identifi
   r.rms_deg = best.rms_deg;
   r.converged = stop_sentence(best.status) == "converged";
   r.message = stop_sentence(best.status);
-  for (int l = 0; l < n_lat; ++l) {
-    trajectory_residuals(r.plant, data, l, f);
-    r.latency_rms_deg[static_cast<std::size_t>(l)] = rms_deg(f);
-  }
 
   // standard errors and correlations from J^T J at the optimum
   if (!r.fitted.empty()) {

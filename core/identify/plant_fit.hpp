@@ -55,11 +55,12 @@ struct PlantIdentification {
   Vec3 inertia_held = Vec3::Zero();
   Vec3 stiffness_to_inertia_nominal = Vec3::Zero(), stiffness_to_inertia = Vec3::Zero();  // k / I per axis, N/(kg m^2)
   Vec3 damping_to_inertia_nominal = Vec3::Zero(), damping_to_inertia = Vec3::Zero();      // D / I per axis, 1/s
-  // Whole periods from a command sent to the motors holding it: the one whose fit leaves the least residual among
-  // those tried about the best at the nominal plant (latency_costs: the residual RMS at each, deg; NaN: not tried).
+  // Whole periods from a command sent to the motors holding it: the plant is fitted at each of 0..max_latency and
+  // the latency whose fit leaves the least residual taken (latency_rms_deg: the fitted residual RMS at each).
   int latency_periods = 0;
   std::vector<double> latency_rms_deg;
-  double rms_nominal_deg = 0.0, rms_deg = 0.0;  // orientation residual RMS (angle of r_sim - r_meas), deg
+  // orientation residual RMS (2 |r_sim - r_meas|), deg: the nominal plant's at its best latency, and the identified's
+  double rms_nominal_deg = 0.0, rms_deg = 0.0;
   int evaluations = 0, iterations = 0;
   bool converged = false;
   std::string message;  // the optimizer's stop, in a sentence

@@ -107,24 +107,24 @@ TEST(Identify, NoiseFreeFitRecoversThePerturbedPlant) {
 }
 
 namespace {
-// The data as `eyeplant bridge --record` writes them (its header, a row per period; a period without a state leaves
-// the state's cells empty, as the bridge's recorder does).
+// The data as `eyeplant bridge --record` writes them (its header, a row per period, its precision; a period without a
+// state leaves the state's cells empty, as the bridge's recorder does).
 void write_recording(const std::string& path, const IdentificationData& d, std::size_t gap_at) {
   std::ofstream f(path);
   f << bridge::kRecordHeader << "\n";
   const IdentificationEpisode& e = d.episodes.at(0);
   for (std::size_t i = 0; i < e.r.size(); ++i) {
+    char buf[64];
     f << i << "," << i << ",0," << i;
-    for (int m = 0; m < kCables; ++m) f << "," << e.command[i](m);
-    for (int m = 0; m < kCables; ++m) f << "," << e.command[i](m);
+    for (int m = 0; m < kCables; ++m) std::snprintf(buf, sizeof buf, ",%.10g", e.command[i](m)), f << buf;
+    for (int m = 0; m < kCables; ++m) std::snprintf(buf, sizeof buf, ",%.10g", e.command[i](m)), f << buf;
     if (i == gap_at) {
       f << ",,,,,,,,,,,,,,,,,,,,,\n";
       continue;
     }
     f << "," << i << "," << i;
-    char buf[64];
-    for (int k = 0; k < 3; ++k) std::snprintf(buf, sizeof buf, ",%.17g", e.r[i](k)), f << buf;
-    for (int k = 0; k < 3; ++k) std::snprintf(buf, sizeof buf, ",%.17g", e.omega[i](k)), f << buf;
+    for (int k = 0; k < 3; ++k) std::snprintf(buf, sizeof buf, ",%.12g", e.r[i](k)), f << buf;
+    for (int k = 0; k < 3; ++k) std::snprintf(buf, sizeof buf, ",%.12g", e.omega[i](k)), f << buf;
     for (int m = 0; m < kCables; ++m) f << "," << e.command[i](m);
     for (int m = 0; m < kCables; ++m) f << ",0";
     f << "," << i << "\n";
@@ -144,8 +144,8 @@ TEST(Identify, RecordingIsCutIntoRunsAtMissingStates) {
   EXPECT_EQ(back.episodes[1].periods(), data.episodes[0].periods() - 601);  // rows 601..
   const IdentificationEpisode& e = data.episodes[0];
   for (std::size_t i = 0; i < back.episodes[1].r.size(); ++i) {
-    EXPECT_EQ(back.episodes[1].r[i], e.r[601 + i]);
-    EXPECT_EQ(back.episodes[1].command[i], e.command[601 + i]);
+    EXPECT_LT((back.episodes[1].r[i] - e.r[601 + i]).norm(), 1e-12);
+    EXPECT_LT((back.episodes[1].command[i] - e.command[601 + i]).norm(), 1e-8);
   }
   // the runs shorter than the least length asked are left out
   EXPECT_EQ(identification_data_from_recording(path, 500.0).episodes.size(), 1u);
