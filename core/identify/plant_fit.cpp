@@ -248,9 +248,10 @@ PlantIdentification identify_plant(const PlantParams& nominal_in, const Identifi
   int latency = 0;
   for (int l = 0; l < n_lat; ++l) {
     trajectory_residuals(nominal, data, l, f);
-    r.rms_nominal_deg = l == 0 ? rms_deg(f) : std::min(r.rms_nominal_deg, rms_deg(f));
+    if (l == 0 || rms_deg(f) < r.rms_nominal_deg) r.rms_nominal_deg = rms_deg(f), latency = l;
   }
-  r.fitted = identifiable(nominal, data, 0, o, r.parameters);
+  // what the data determine, at the nominal plant and its best latency
+  r.fitted = identifiable(nominal, data, latency, o, r.parameters);
   if (r.fitted.empty()) throw std::invalid_argument("the data determine none of the plant's parameters");
   r.evaluations = 2 * kFitParameters + n_lat;
   FitOutcome best;

@@ -31,6 +31,7 @@ add_executable(eyeplant_unit_tests
   test_fit.cpp
   test_plan_atlas.cpp
   test_tracking_lqr.cpp
+  identify_helpers.cpp
   test_identify.cpp
 )
 target_link_libraries(eyeplant_unit_tests PRIVATE eyeplant_core eyeplant_bridge eyeplant_service eyeplant_warnings GTest::gtest_main

@@ -11,6 +11,7 @@
 #include "common/rotation.hpp"
 #include "identify/excitation.hpp"
 #include "identify/plant_fit.hpp"
+#include "identify_helpers.hpp"
 #include "integrate/integrator.hpp"
 #include "plant/plant_perturbation.hpp"
 #include "pretension/pretension.hpp"
@@ -25,37 +26,6 @@ ExcitationDesign short_design(int holds = 3) {
   ExcitationDesign d;
   d.holds = holds, d.rest_ms = 100, d.motion_ms = 600;
   return d;
-}
-
-// What the bridge records of the robot: the commands sent and the states measured, one run from rest at primary.
-IdentificationData record(const PlantParams& robot, const Vec6& u0, const std::vector<Vec6>& commands, int latency) {
-  const PlantModel model(robot);
-  EmulatedRobotOptions o;
-  o.latency_periods = latency;
-  EmulatedRobot eye(model, o, Vec3::Zero(), u0);
-  IdentificationData d;
-  IdentificationEpisode e;
-  e.command.push_back(u0);
-  e.r.push_back(Vec3::Zero());
-  e.omega.push_back(Vec3::Zero());
-  for (const Vec6& c : commands) {
-    RobotCommand rc;
-    rc.u = c;
-    const RobotMeasurement m = eye.step(rc);
-    e.command.push_back(c);
-    e.r.push_back(m.r);
-    e.omega.push_back(m.w);
-  }
-  d.episodes.push_back(std::move(e));
-  return d;
-}
-
-// The robot recorded under the excitation the nominal model designs.
-IdentificationData excited(const PlantParams& nominal, const PlantParams& robot, const ExcitationDesign& d,
-                           int latency) {
-  Vec6 u0;
-  const std::vector<Vec6> u = identification_excitation(PlantModel(nominal), d, &u0);
-  return record(robot, u0, u, latency);
 }
 
 }  // namespace
@@ -105,32 +75,6 @@ TEST(Identify, NoiseFreeFitRecoversThePerturbedPlant) {
     }
   }
 }
-
-namespace {
-// The data as `eyeplant bridge --record` writes them (its header, a row per period, its precision; a period without a
-// state leaves the state's cells empty, as the bridge's recorder does).
-void write_recording(const std::string& path, const IdentificationData& d, std::size_t gap_at) {
-  std::ofstream f(path);
-  f << bridge::kRecordHeader << "\n";
-  const IdentificationEpisode& e = d.episodes.at(0);
-  for (std::size_t i = 0; i < e.r.size(); ++i) {
-    char buf[64];
-    f << i << "," << i << ",0," << i;
-    for (int m = 0; m < kCables; ++m) std::snprintf(buf, sizeof buf, ",%.10g", e.command[i](m)), f << buf;
-    for (int m = 0; m < kCables; ++m) std::snprintf(buf, sizeof buf, ",%.10g", e.command[i](m)), f << buf;
-    if (i == gap_at) {
-      f << ",,,,,,,,,,,,,,,,,,,,,\n";
-      continue;
-    }
-    f << "," << i << "," << i;
-    for (int k = 0; k < 3; ++k) std::snprintf(buf, sizeof buf, ",%.12g", e.r[i](k)), f << buf;
-    for (int k = 0; k < 3; ++k) std::snprintf(buf, sizeof buf, ",%.12g", e.omega[i](k)), f << buf;
-    for (int m = 0; m < kCables; ++m) f << "," << e.command[i](m);
-    for (int m = 0; m < kCables; ++m) f << ",0";
-    f << "," << i << "\n";
-  }
-}
-}  // namespace
 
 // A recording in the bridge's format is read back as the runs between periods without a state.
 TEST(Identify, RecordingIsCutIntoRunsAtMissingStates) {
@@ -212,26 +156,61 @@ TEST(Identify, ExcitationStaysInRangeAndMovesEveryMotor) {
   EXPECT_THROW(identification_excitation(model, d), std::invalid_argument);
 }
 
-TEST(Identify, ZZExplore) {
+// A cable paid out so far that it is slack throughout (its motor never excited) has no effect on the motion: its rest
+// length is held at nominal and named, not fitted, though the robot's differs; the others are found as they are.
+TEST(Identify, SlackCableIsHeldAndNamed) {
   const PlantParams nominal = default_plant_params();
-  for (int variant = 0; variant < 2; ++variant) {
-    ExcitationDesign d = short_design(1);
-    d.excited = {false, true, false, true, false, false};
-    if (variant == 1) d.range.u_min = -8.0;
-    Vec6 u0;
-    std::vector<Vec6> u = identification_excitation(PlantModel(nominal), d, &u0);
-    if (variant == 1) {
-      for (auto& c : u) c(SO) = -3.0;
+  PlantPerturbation pert;
+  pert.seed = 8, pert.relative = 0.05, pert.rest_length_m = 1e-3, pert.rest_length_cables = kCables;
+  PlantParams robot = perturbed_plant(nominal, pert);
+  robot.inertia = nominal.inertia;  // the inertia held is the robot's: k and D themselves are found
+  ExcitationDesign d = short_design();
+  d.excited = {true, true, true, true, true, false};
+  d.range.u_min = -8.0;
+  Vec6 u0;
+  std::vector<Vec6> u = identification_excitation(PlantModel(nominal), d, &u0);
+  u0(SO) = -3.0;  // 3 cm of cable paid out, from the start
+  for (Vec6& c : u) c(SO) = u0(SO);
+  const IdentificationData data = record(robot, u0, u, 1);
+  IdentifyOptions o;
+  o.range = d.range, o.max_latency_periods = 2;
+  const PlantIdentification id = identify_plant(nominal, data, o);
+  const FittedParameter& so = id.parameters[kFitParameters - 1];
+  ASSERT_EQ(so.name, "rest_length_SO");
+  EXPECT_FALSE(so.identified);
+  EXPECT_NE(so.held_because.find("do not determine"), std::string::npos) << so.held_because;
+  EXPECT_EQ(so.fitted, so.nominal);
+  EXPECT_EQ(id.plant.cables[SO].rest_length, nominal.cables[SO].rest_length);
+  EXPECT_EQ(id.fitted.size(), static_cast<std::size_t>(kFitParameters - 1));
+  EXPECT_EQ(id.latency_periods, 1);
+  EXPECT_TRUE(id.converged) << id.message;
+  EXPECT_LT(id.rms_deg, 1e-6) << id.evaluations << " evaluations, " << id.iterations << " iterations";
+  for (int p : id.fitted)
+    EXPECT_NEAR(id.parameters[static_cast<std::size_t>(p)].fitted / fit_parameter(robot, p), 1.0, 1e-6)
+        << fit_parameter_name(p);
+}
+
+// With only the horizontal pair moving, the rest lengths are not determined apart from one another: the fit holds
+// what the collinearity analysis names (at the nominal plant, noise-free) and fits the rest; what it fits is then
+// determined (every variance inflation at or below the bound).
+TEST(Identify, OnlyTheHorizontalPairExcitedHoldsACollinearParameter) {
+  const PlantParams nominal = default_plant_params();
+  ExcitationDesign d = short_design(1);
+  d.excited = {false, true, false, true, false, false};
+  const IdentificationData data = excited(nominal, nominal, d, 0);
+  IdentifyOptions o;
+  o.max_latency_periods = 1;
+  const PlantIdentification id = identify_plant(nominal, data, o);
+  int collinear = 0;
+  for (const FittedParameter& p : id.parameters)
+    if (!p.identified) {
+      EXPECT_NE(p.held_because.find("apart from the others"), std::string::npos) << p.name << ": " << p.held_because;
+      EXPECT_EQ(p.fitted, p.nominal);
+      ++collinear;
     }
-    const IdentificationData data = record(nominal, u0, u, 0);
-    IdentifyOptions o;
-    o.range = d.range;
-    o.max_latency_periods = 2;
-    const PlantIdentification id = identify_plant(nominal, data, o);
-    for (const auto& p : id.parameters)
-      std::printf("%d %s %g -> %g +- %g %s\n", variant, p.name.c_str(), p.nominal, p.fitted, p.standard_error,
-                  p.held_because.c_str());
-    std::printf("rms %g -> %g, %d evals, %.1f s, %s\n", id.rms_nominal_deg, id.rms_deg, id.evaluations, id.seconds,
-                id.message.c_str());
-  }
+  EXPECT_GE(collinear, 1);
+  EXPECT_EQ(id.fitted.size() + static_cast<std::size_t>(collinear), static_cast<std::size_t>(kFitParameters));
+  // the same data with every motor moving leave nothing to hold
+  const PlantIdentification all = identify_plant(nominal, excited(nominal, nominal, short_design(1), 0), o);
+  EXPECT_EQ(all.fitted.size(), static_cast<std::size_t>(kFitParameters));
 }
