@@ -16,8 +16,11 @@
 #include <sstream>
 #include <thread>
 
+#include "identify/plant_fit.hpp"
+#include "identify_helpers.hpp"
 #include "io/csv.hpp"
 #include "plant/plant_config.hpp"
+#include "plant/plant_perturbation.hpp"
 
 using namespace eyeplant;
 
@@ -612,4 +615,40 @@ TEST(Cli, AtlasIsBuiltOnceIntoTheCacheAndWhatCannotBeBuiltIsRefused) {
   r = run("atlas --planner linear --grid 1,2");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("the linear planner has no plan atlas"), std::string::npos) << r.output;
+}
+
+// `eyeplant identify --from-recording`: a recording of a robot whose plant differs (noise-free, 2 periods late) gives
+// back a configuration that `--config` takes, with the robot's parameters, and the report names each; a recording too
+// short is refused with the sentence and no file.
+TEST(Cli, IdentifyFromRecordingWritesThePlantItFound) {
+  const PlantParams nominal = default_plant_params();
+  PlantPerturbation pert;
+  pert.seed = 21, pert.relative = 0.05, pert.rest_length_cables = kCables;
+  PlantParams robot = perturbed_plant(nominal, pert);
+  robot.inertia = nominal.inertia;  // held by the fit: k and D themselves are found
+  ExcitationDesign d;
+  d.holds = 3, d.rest_ms = 100, d.motion_ms = 600;
+  const std::string rec = temp("identify.csv"), out = temp("identified.json");
+  std::filesystem::remove(out);
+  write_recording(rec, excited(nominal, robot, d, 2), static_cast<std::size_t>(-1));
+  const CliRun r = run("identify --from-recording " + rec + " --out " + out + " --max-latency 3");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("latency: 2 periods"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("inertia held at"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("rest_length_SO"), std::string::npos) << r.output;
+  const PlantParams back = load_plant_config(out);
+  // the recording's 12 significant digits limit what is found
+  for (int p = 0; p < kFitParameters; ++p)
+    EXPECT_NEAR(fit_parameter(back, p) / fit_parameter(robot, p), 1.0, 1e-5) << fit_parameter_name(p);
+  EXPECT_EQ(back.inertia, nominal.inertia);
+
+  ExcitationDesign brief = d;
+  brief.holds = 1, brief.rest_ms = 20, brief.motion_ms = 100;
+  write_recording(rec, excited(nominal, robot, brief, 0), static_cast<std::size_t>(-1));
+  std::filesystem::remove(out);
+  const CliRun bad = run("identify --from-recording " + rec + " --out " + out);
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.output.find("too short to identify the plant"), std::string::npos) << bad.output;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::filesystem::remove(rec);
 }

@@ -214,3 +214,42 @@ TEST(Identify, OnlyTheHorizontalPairExcitedHoldsACollinearParameter) {
   const PlantIdentification all = identify_plant(nominal, excited(nominal, nominal, short_design(1), 0), o);
   EXPECT_EQ(all.fitted.size(), static_cast<std::size_t>(kFitParameters));
 }
+
+// With the sensor noise of a real robot's tracker (0.0005 half-radians on r, the issue's figure; 0.05 rad/s on w) and
+// the data of the default design (5 holds over 15 deg), the ratios to the inertia and the spindle radius are found
+// within 3 % and the rest lengths within 0.3 mm; the standard errors cover the errors (within 4 SE).
+TEST(Identify, NoisyFitIsWithinTheIssuesTolerances) {
+  const PlantParams nominal = default_plant_params();
+  PlantPerturbation pert;
+  pert.seed = 13, pert.relative = 0.05, pert.rest_length_m = 1e-3, pert.rest_length_cables = kCables;
+  PlantParams robot = perturbed_plant(nominal, pert);
+  robot.inertia = 1.08 * nominal.inertia;
+  ExcitationDesign d;
+  d.motion_ms = 1000;
+  const IdentificationData data = excited(nominal, robot, d, 3, 5e-4, 0.05);
+  IdentifyOptions o;
+  o.max_latency_periods = 5;
+  const PlantIdentification id = identify_plant(nominal, data, o);
+  EXPECT_TRUE(id.converged) << id.message;
+  EXPECT_EQ(id.latency_periods, 3);
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(id.stiffness_to_inertia(a) / (robot.cable_stiffness / robot.inertia(a)), 1.0, 0.03);
+    EXPECT_NEAR(id.damping_to_inertia(a) / (robot.damping(a) / robot.inertia(a)), 1.0, 0.03);
+  }
+  EXPECT_NEAR(id.plant.spindle_radius / robot.spindle_radius, 1.0, 0.03);
+  for (int m = 0; m < kCables; ++m)
+    EXPECT_NEAR(id.plant.cables[static_cast<std::size_t>(m)].rest_length,
+                robot.cables[static_cast<std::size_t>(m)].rest_length, 3e-4);
+  PlantParams expected = robot;
+  expected.cable_stiffness /= 1.08;
+  expected.damping /= 1.08;
+  for (int p : id.fitted) {
+    const FittedParameter& fp = id.parameters[static_cast<std::size_t>(p)];
+    EXPECT_GT(fp.standard_error, 0.0) << fp.name;
+    EXPECT_LT(std::abs(fp.fitted - fit_parameter(expected, p)), 4.0 * fp.standard_error) << fp.name;
+    std::printf("%-16s %12.6g -> %12.6g +- %.3g (robot %.6g)\n", fp.name.c_str(), fp.nominal, fp.fitted,
+                fp.standard_error, fit_parameter(expected, p));
+  }
+  std::printf("latency %d, RMS nominal %.4f deg, identified %.4f deg, %d simulations in %.1f s\n", id.latency_periods,
+              id.rms_nominal_deg, id.rms_deg, id.evaluations, id.seconds);
+}
