@@ -49,8 +49,12 @@ void print_report(const PlantIdentification& id, const IdentificationData& data)
       if (std::abs(id.correlation(i, j)) > 0.9)
         ++strong, std::printf(" %s~%s %.3f", fit_parameter_name(id.fitted[static_cast<std::size_t>(i)]),
                               fit_parameter_name(id.fitted[static_cast<std::size_t>(j)]), id.correlation(i, j));
-  std::printf("%s\norientation RMS on the data: nominal plant %.4g deg, identified %.4g deg\n", strong ? "" : " none",
-              id.rms_nominal_deg, id.rms_deg);
+  std::printf("%s\norientation RMS on the data fitted: nominal plant %.4g deg, identified %.4g deg\n",
+              strong ? "" : " none", id.rms_nominal_deg, id.rms_deg);
+  std::printf(
+      "orientation RMS on the held-out end of each run (%.0f ms, not fitted): nominal plant %.4g deg, "
+      "identified %.4g deg\n",
+      id.held_out_ms, id.held_out_rms_nominal_deg, id.held_out_rms_deg);
 }
 }  // namespace
 
@@ -67,6 +71,8 @@ void add_identify_command(CLI::App& app) {
       ->check(non_negative());
   cmd->add_option("--u-min", o->fit.range.u_min, "rad: the motor range's lower bound (a command there is saturated)");
   cmd->add_option("--u-max", o->fit.range.u_max, "rad: its upper bound");
+  cmd->add_option("--held-out", o->fit.held_out, "the fraction of each run's end checked, not fitted")
+      ->check(CLI::Range(0.0, 0.9));
   cmd->add_option("--min-ms", o->fit.min_ms, "the least data accepted, ms")->check(positive());
   cmd->add_option("--min-run-ms", o->min_episode_ms, "runs of states shorter than this are left out, ms")
       ->check(positive());

@@ -85,6 +85,28 @@ IdentificationData identification_data_from_recording(const std::string& path, d
   return data;
 }
 
+HeldOutSplit split_held_out(const IdentificationData& d, double held_out) {
+  if (!(held_out >= 0.0 && held_out <= 0.9)) throw std::invalid_argument("the held-out fraction must be 0..0.9");
+  HeldOutSplit s;
+  s.fit.sample_time = s.check.sample_time = d.sample_time;
+  for (const IdentificationEpisode& e : d.episodes) {
+    const std::size_t n = e.periods();
+    const auto cut = n - static_cast<std::size_t>(std::lround(held_out * static_cast<double>(n)));
+    auto part = [&](std::size_t a, std::size_t b) {  // samples a..b
+      IdentificationEpisode p;
+      p.command.assign(e.command.begin() + static_cast<std::ptrdiff_t>(a),
+                       e.command.begin() + static_cast<std::ptrdiff_t>(b + 1));
+      p.r.assign(e.r.begin() + static_cast<std::ptrdiff_t>(a), e.r.begin() + static_cast<std::ptrdiff_t>(b + 1));
+      p.omega.assign(e.omega.begin() + static_cast<std::ptrdiff_t>(a),
+                     e.omega.begin() + static_cast<std::ptrdiff_t>(b + 1));
+      return p;
+    };
+    if (cut > 0) s.fit.episodes.push_back(part(0, cut));
+    if (cut < n) s.check.episodes.push_back(part(cut, n));
+  }
+  return s;
+}
+
 std::string identification_data_violation(const IdentificationData& d, const MotorRange& range, double min_ms) {
   char buf[256];
   const double ms = static_cast<double>(d.periods()) * 1e3 * d.sample_time;

@@ -36,6 +36,14 @@ struct MotorRange {
 // or lacks the columns (robot_t_ms, out_u_IR..out_u_SO, r_x..r_z, w_x..w_z).
 IdentificationData identification_data_from_recording(const std::string& path, double min_episode_ms = 200.0);
 
+// The runs cut at (1 - held_out) of their periods: `fit` holds their first parts, `check` the rest, each from its
+// measured state at the cut (with the motors holding, over the first latency periods, the command sent at the cut:
+// exact where the cut falls in a hold). held_out in [0, 0.9]; 0 leaves check empty.
+struct HeldOutSplit {
+  IdentificationData fit, check;
+};
+HeldOutSplit split_held_out(const IdentificationData& d, double held_out);
+
 // Why the data cannot identify a plant, or empty: no run, less than min_ms of data in all, a non-finite value, or a
 // motor saturated (its command at a bound of `range` in more than 1 % of the periods: the plant then did not get
 // what the fit would assume).

@@ -222,6 +222,35 @@ void trajectory_residuals(const PlantParams& plant, const IdentificationData& da
   }
 }
 
+namespace {
+// Standard errors and correlations of the fitted parameters from sigma^2 (J^T J)^-1 at the optimum x.
+void standard_errors(Problem& pr, const Eigen::VectorXd& x, PlantIdentification& r) {
+  Eigen::MatrixXd jac(pr.values(), pr.inputs());
+  pr.df(x, jac);
+  Eigen::VectorXd f;
+  pr(x, f);
+  const double dof = std::max(1.0, static_cast<double>(f.size()) - static_cast<double>(r.fitted.size()));
+  const Eigen::MatrixXd inv = (jac.transpose() * jac).completeOrthogonalDecomposition().pseudoInverse();
+  const Eigen::VectorXd sd = inv.diagonal().cwiseSqrt();
+  r.correlation = inv.cwiseQuotient(sd * sd.transpose());
+  const double sigma = std::sqrt(f.squaredNorm() / dof);
+  for (std::size_t j = 0; j < r.fitted.size(); ++j) {
+    FittedParameter& fp = r.parameters[static_cast<std::size_t>(r.fitted[j])];
+    fp.identified = true;
+    fp.fitted = fit_parameter(r.plant, r.fitted[j]);
+    fp.standard_error = sigma * sd(static_cast<Eigen::Index>(j)) * fit_unit(pr.nominal, r.fitted[j]);
+  }
+}
+
+// The residual RMS of a plant on data (NaN for none).
+double plant_rms_deg(const PlantParams& p, const IdentificationData& d, int latency) {
+  if (d.periods() == 0) return std::numeric_limits<double>::quiet_NaN();
+  Eigen::VectorXd f;
+  trajectory_residuals(p, d, latency, f);
+  return rms_deg(f);
+}
+}  // namespace
+
 PlantIdentification identify_plant(const PlantParams& nominal_in, const IdentificationData& data,
                                    const IdentifyOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -241,22 +270,23 @@ PlantIdentification identify_plant(const PlantParams& nominal_in, const Identifi
     fp.nominal = fp.fitted = fit_parameter(nominal, p);
   }
 
+  const HeldOutSplit split = split_held_out(data, o.held_out);
+  const IdentificationData& fit_data = split.fit;
   // the latency: the plant fitted at each whole number of periods, and the one that leaves the least residual
   const int n_lat = o.max_latency_periods + 1;
   r.latency_rms_deg.assign(static_cast<std::size_t>(n_lat), std::numeric_limits<double>::quiet_NaN());
-  Eigen::VectorXd f;
-  int latency = 0;
+  int latency = 0, nominal_latency = 0;
   for (int l = 0; l < n_lat; ++l) {
-    trajectory_residuals(nominal, data, l, f);
-    if (l == 0 || rms_deg(f) < r.rms_nominal_deg) r.rms_nominal_deg = rms_deg(f), latency = l;
+    const double rms = plant_rms_deg(nominal, fit_data, l);
+    if (l == 0 || rms < r.rms_nominal_deg) r.rms_nominal_deg = rms, nominal_latency = l;
   }
   // what the data determine, at the nominal plant and its best latency
-  r.fitted = identifiable(nominal, data, latency, o, r.parameters);
+  r.fitted = identifiable(nominal, fit_data, nominal_latency, o, r.parameters);
   if (r.fitted.empty()) throw std::invalid_argument("the data determine none of the plant's parameters");
   r.evaluations = 2 * kFitParameters + n_lat;
   FitOutcome best;
   for (int l = 0; l < n_lat; ++l) {
-    Problem pr(nominal, data, l, r.fitted, residual_count(data));
+    Problem pr(nominal, fit_data, l, r.fitted, residual_count(fit_data));
     FitOutcome fit = fit_at(pr, o);
     r.evaluations += pr.evaluations;
     r.iterations += fit.iterations;
@@ -264,31 +294,17 @@ PlantIdentification identify_plant(const PlantParams& nominal_in, const Identifi
     if (l == 0 || fit.rms_deg < best.rms_deg) best = fit, latency = l;
   }
 
-  Problem pr(nominal, data, latency, r.fitted, residual_count(data));
+  Problem pr(nominal, fit_data, latency, r.fitted, residual_count(fit_data));
   r.plant = pr.at(best.x);
   r.latency_periods = latency;
   r.rms_deg = best.rms_deg;
   r.converged = stop_sentence(best.status) == "converged";
   r.message = stop_sentence(best.status);
-
-  // standard errors and correlations from J^T J at the optimum
-  if (!r.fitted.empty()) {
-    Eigen::MatrixXd jac(pr.values(), pr.inputs());
-    pr.df(best.x, jac);
-    r.evaluations += pr.evaluations;
-    pr(best.x, f);
-    const double dof = std::max(1.0, static_cast<double>(f.size()) - static_cast<double>(r.fitted.size()));
-    const Eigen::MatrixXd inv = (jac.transpose() * jac).completeOrthogonalDecomposition().pseudoInverse();
-    const Eigen::VectorXd sd = inv.diagonal().cwiseSqrt();
-    r.correlation = inv.cwiseQuotient(sd * sd.transpose());
-    const double sigma = std::sqrt(f.squaredNorm() / dof);
-    for (std::size_t j = 0; j < r.fitted.size(); ++j) {
-      FittedParameter& fp = r.parameters[static_cast<std::size_t>(r.fitted[j])];
-      fp.identified = true;
-      fp.fitted = fit_parameter(r.plant, r.fitted[j]);
-      fp.standard_error = sigma * sd(static_cast<Eigen::Index>(j)) * fit_unit(nominal, r.fitted[j]);
-    }
-  }
+  standard_errors(pr, best.x, r);
+  r.evaluations += pr.evaluations;
+  r.held_out_ms = static_cast<double>(split.check.periods()) * 1e3 * data.sample_time;
+  r.held_out_rms_nominal_deg = plant_rms_deg(nominal, split.check, nominal_latency);
+  r.held_out_rms_deg = plant_rms_deg(r.plant, split.check, latency);
   r.stiffness_to_inertia_nominal = per_axis(nominal_in.cable_stiffness, nominal_in.inertia);
   r.damping_to_inertia_nominal = nominal_in.damping.cwiseQuotient(nominal_in.inertia);
   r.stiffness_to_inertia = per_axis(r.plant.cable_stiffness, r.plant.inertia);

@@ -30,6 +30,7 @@ struct IdentifyOptions {
   int max_latency_periods = 10;
   MotorRange range;       // a command at its bounds is a saturated motor
   double min_ms = 500.0;  // the least data accepted
+  double held_out = 0.2;  // the end of each run, not fitted, on which the fit is checked (split_held_out)
   // A parameter is held at nominal, not fitted, when a change of its unit (1 % of k, D, r_sp; 0.1 mm of l0) moves
   // the orientation by less than this RMS (half-radians; 1e-7 is 1.1e-5 deg), or when its column of the scaled
   // Jacobian is the others' combination but for a fraction below 1 / sqrt(max_variance_inflation).
@@ -61,6 +62,9 @@ struct PlantIdentification {
   std::vector<double> latency_rms_deg;
   // orientation residual RMS (2 |r_sim - r_meas|), deg: the nominal plant's at its best latency, and the identified's
   double rms_nominal_deg = 0.0, rms_deg = 0.0;
+  // the same on the held-out part (NaN without one), each plant at its latency
+  double held_out_rms_nominal_deg = 0.0, held_out_rms_deg = 0.0;
+  double held_out_ms = 0.0;
   int evaluations = 0, iterations = 0;
   bool converged = false;
   std::string message;  // the optimizer's stop, in a sentence

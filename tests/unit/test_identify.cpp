@@ -62,6 +62,10 @@ TEST(Identify, NoiseFreeFitRecoversThePerturbedPlant) {
   }
   EXPECT_LT(id.rms_deg, 1e-6);
   EXPECT_GT(id.rms_nominal_deg, 0.1);
+  // the end of the run, not fitted, is predicted as well
+  EXPECT_NEAR(id.held_out_ms, 0.2 * static_cast<double>(data.periods()), 1.0);
+  EXPECT_LT(id.held_out_rms_deg, 1e-6);
+  EXPECT_GT(id.held_out_rms_nominal_deg, 0.1);
   // a latency one period off leaves a residual the right one does not
   EXPECT_GT(id.latency_rms_deg[1], 1e3 * id.rms_deg);
   EXPECT_GT(id.latency_rms_deg[3], 1e3 * id.rms_deg);
@@ -232,6 +236,10 @@ TEST(Identify, NoisyFitIsWithinTheIssuesTolerances) {
   const PlantIdentification id = identify_plant(nominal, data, o);
   EXPECT_TRUE(id.converged) << id.message;
   EXPECT_EQ(id.latency_periods, 3);
+  // on the held-out end the identified plant's error is the sensor noise's (2 |dr| of 3 components of SD 5e-4:
+  // 0.099 deg), the nominal plant's 20 times that
+  EXPECT_LT(id.held_out_rms_deg, 0.11);
+  EXPECT_GT(id.held_out_rms_nominal_deg, 20.0 * id.held_out_rms_deg);
   for (int a = 0; a < 3; ++a) {
     EXPECT_NEAR(id.stiffness_to_inertia(a) / (robot.cable_stiffness / robot.inertia(a)), 1.0, 0.03);
     EXPECT_NEAR(id.damping_to_inertia(a) / (robot.damping(a) / robot.inertia(a)), 1.0, 0.03);
@@ -250,6 +258,9 @@ TEST(Identify, NoisyFitIsWithinTheIssuesTolerances) {
     std::printf("%-16s %12.6g -> %12.6g +- %.3g (robot %.6g)\n", fp.name.c_str(), fp.nominal, fp.fitted,
                 fp.standard_error, fit_parameter(expected, p));
   }
-  std::printf("latency %d, RMS nominal %.4f deg, identified %.4f deg, %d simulations in %.1f s\n", id.latency_periods,
-              id.rms_nominal_deg, id.rms_deg, id.evaluations, id.seconds);
+  std::printf(
+      "latency %d, RMS nominal %.4f deg, identified %.4f deg; held out (%.0f ms): %.4f, %.4f deg; %d "
+      "simulations in %.1f s\n",
+      id.latency_periods, id.rms_nominal_deg, id.rms_deg, id.held_out_ms, id.held_out_rms_nominal_deg,
+      id.held_out_rms_deg, id.evaluations, id.seconds);
 }
