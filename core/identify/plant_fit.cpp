@@ -130,7 +130,6 @@ struct FitOutcome {
   Eigen::VectorXd x;
   double rms_deg = 0.0;
   int iterations = 0;
-  Eigen::ComputationInfo info = Eigen::Success;
   Eigen::LevenbergMarquardtSpace::Status status = Eigen::LevenbergMarquardtSpace::NotStarted;
 };
 
