@@ -18,6 +18,7 @@ struct IdentifyCli {
   std::string config, recording, out, inertia;
   IdentifyOptions fit;
   double min_episode_ms = 200.0;
+  bool hold_shape = false;
 };
 
 void print_report(const PlantIdentification& id, const IdentificationData& data) {
@@ -25,9 +26,9 @@ void print_report(const PlantIdentification& id, const IdentificationData& data)
               static_cast<double>(data.periods()) * data.sample_time, id.seconds, id.evaluations, id.iterations,
               id.message.c_str());
   std::printf(
-      "inertia held at (%.4g, %.4g, %.4g) kg m^2: motion fixes only k / I and D / I (002 eq. S5 with the\n"
-      "Newton-Euler equation: scaling k, I and D together leaves every motion unchanged)\n",
-      id.inertia_held(0), id.inertia_held(1), id.inertia_held(2));
+      "the inertia's scale held: I_x = %.4g kg m^2 (motion fixes only k / I and D / I: 002 eq. S5 with the\n"
+      "Newton-Euler equation, scaling k, I and D together leaves every motion unchanged)\n",
+      id.inertia_held(0));
   std::printf("latency: %d periods (orientation RMS at each latency tried, deg:", id.latency_periods);
   for (double v : id.latency_rms_deg) std::printf(" %.3g", v);
   std::printf(")\n%-16s %14s %14s %12s\n", "parameter", "nominal", "fitted", "std. error");
@@ -67,6 +68,7 @@ void add_identify_command(CLI::App& app) {
       ->required();
   cmd->add_option("--inertia", o->inertia,
                   "IX,IY,IZ kg m^2: the globe's inertia as built, held in the fit (default: the configuration's)");
+  cmd->add_flag("--hold-inertia-shape", o->hold_shape, "hold the inertia whole (default: I_y and I_z are fitted)");
   cmd->add_option("--max-latency", o->fit.max_latency_periods, "latencies searched, whole periods")
       ->check(non_negative());
   cmd->add_option("--u-min", o->fit.range.u_min, "rad: the motor range's lower bound (a command there is saturated)");
@@ -79,6 +81,7 @@ void add_identify_command(CLI::App& app) {
   cmd->callback([o] {
     const PlantParams nominal = plant_params_or_default(o->config);
     if (!o->inertia.empty()) o->fit.inertia = parse_vec3(o->inertia, "--inertia");
+    for (int p : kInertiaShape) o->fit.hold[static_cast<std::size_t>(p)] = o->hold_shape;
     const IdentificationData data = identification_data_from_recording(o->recording, o->min_episode_ms);
     const PlantIdentification id = identify_plant(nominal, data, o->fit);
     print_report(id, data);

@@ -16,9 +16,10 @@ namespace eyeplant {
 
 namespace {
 const char* const kNames[kFitParameters] = {"cable_stiffness", "damping_x",      "damping_y",      "damping_z",
-                                            "spindle_radius",  "rest_length_IR", "rest_length_MR", "rest_length_SR",
-                                            "rest_length_LR",  "rest_length_IO", "rest_length_SO"};
-constexpr int kFirstRestLength = 5;
+                                            "spindle_radius",  "inertia_y",      "inertia_z",      "rest_length_IR",
+                                            "rest_length_MR",  "rest_length_SR", "rest_length_LR", "rest_length_IO",
+                                            "rest_length_SO"};
+constexpr int kFirstRestLength = 7;
 constexpr double kRadToDeg = 180.0 / M_PI;
 
 // The fit's unit of a parameter: 1 % of a scale (k, D, r_sp), 0.1 mm of a length (l0).
@@ -182,6 +183,7 @@ double fit_parameter(const PlantParams& plant, int p) {
   if (p == 0) return plant.cable_stiffness;
   if (p <= 3) return plant.damping(p - 1);
   if (p == 4) return plant.spindle_radius;
+  if (p <= 6) return plant.inertia(p - 4);
   return plant.cables[static_cast<std::size_t>(p - kFirstRestLength)].rest_length;
 }
 
@@ -192,6 +194,8 @@ void set_fit_parameter(PlantParams& plant, int p, double value) {
     plant.damping(p - 1) = value;
   else if (p == 4)
     plant.spindle_radius = value;
+  else if (p <= 6)
+    plant.inertia(p - 4) = value;
   else
     plant.cables[static_cast<std::size_t>(p - kFirstRestLength)].rest_length = value;
 }

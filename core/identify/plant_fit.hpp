@@ -4,8 +4,8 @@
 //
 // Motion alone cannot fix the stiffness k, the inertia I and the damping D together: scaling all three by one factor
 // leaves I w' + D w = tau(k) (002 eqs. S1-S2 with the tensions of eq. S5 linear in k) and so every motion unchanged.
-// The inertia is therefore held (the nominal plant's, or the build's value given as an option) and k and D fitted:
-// what is identified is the ratios k / I and D / I.
+// The inertia's scale is therefore held: I_x at the nominal plant's value or the build's (an option), with I_y and I_z
+// fitted (or held too), and k and D fitted: what is identified is the ratios k / I and D / I.
 #pragma once
 
 #include <array>
@@ -18,20 +18,23 @@
 
 namespace eyeplant {
 
-// The parameters fitted: k, D per axis and r_sp (002 eqs. S2, S4, S5), and each cable's rest length l0.
-inline constexpr int kFitParameters = 5 + kCables;
-const char* fit_parameter_name(int p);  // cable_stiffness, damping_x .. damping_z, spindle_radius, rest_length_IR ..
+// The parameters fitted: k, D per axis, r_sp (002 eqs. S2, S4, S5), I_y and I_z (eq. S1; I_x holds the scale), and
+// each cable's rest length l0.
+inline constexpr int kFitParameters = 7 + kCables;
+inline constexpr int kInertiaShape[2] = {5, 6};  // inertia_y, inertia_z: hold both to hold the inertia whole
+// cable_stiffness, damping_x .. damping_z, spindle_radius, inertia_y, inertia_z, rest_length_IR .. rest_length_SO
+const char* fit_parameter_name(int p);
 // A parameter's value in the plant, in SI units.
 double fit_parameter(const PlantParams& plant, int p);
 void set_fit_parameter(PlantParams& plant, int p, double value);
 
 struct IdentifyOptions {
-  std::optional<Vec3> inertia;  // kg m^2: the inertia held (the build's); none: the nominal plant's
+  std::optional<Vec3> inertia;  // kg m^2: the build's (I_x held, I_y and I_z the start); none: the nominal plant's
   int max_latency_periods = 10;
   MotorRange range;       // a command at its bounds is a saturated motor
   double min_ms = 500.0;  // the least data accepted
   double held_out = 0.2;  // the end of each run, not fitted, on which the fit is checked (split_held_out)
-  // A parameter is held at nominal, not fitted, when a change of its unit (1 % of k, D, r_sp; 0.1 mm of l0) moves
+  // A parameter is held at nominal, not fitted, when a change of its unit (1 % of k, D, r_sp, I; 0.1 mm of l0) moves
   // the orientation by less than this RMS (half-radians; 1e-7 is 1.1e-5 deg), or when its column of the scaled
   // Jacobian is the others' combination but for a fraction below 1 / sqrt(max_variance_inflation).
   double min_sensitivity = 1e-7;
@@ -53,7 +56,7 @@ struct PlantIdentification {
   std::vector<FittedParameter> parameters;  // kFitParameters, in fit_parameter_name's order
   std::vector<int> fitted;                  // the indices of the identified ones
   Eigen::MatrixXd correlation;              // among `fitted`, in that order
-  Vec3 inertia_held = Vec3::Zero();
+  Vec3 inertia_held = Vec3::Zero();         // the inertia the fit started from: its x is held
   Vec3 stiffness_to_inertia_nominal = Vec3::Zero(), stiffness_to_inertia = Vec3::Zero();  // k / I per axis, N/(kg m^2)
   Vec3 damping_to_inertia_nominal = Vec3::Zero(), damping_to_inertia = Vec3::Zero();      // D / I per axis, 1/s
   // Whole periods from a command sent to the motors holding it: the plant is fitted at each of 0..max_latency and

@@ -625,7 +625,7 @@ TEST(Cli, IdentifyFromRecordingWritesThePlantItFound) {
   PlantPerturbation pert;
   pert.seed = 21, pert.relative = 0.05, pert.rest_length_cables = kCables;
   PlantParams robot = perturbed_plant(nominal, pert);
-  robot.inertia = nominal.inertia;  // held by the fit: k and D themselves are found
+  robot.inertia(0) = nominal.inertia(0);  // I_x held by the fit: k, D, I_y and I_z themselves are found
   ExcitationDesign d;
   d.holds = 3, d.rest_ms = 100, d.motion_ms = 600;
   const std::string rec = temp("identify.csv"), out = temp("identified.json");
@@ -634,13 +634,17 @@ TEST(Cli, IdentifyFromRecordingWritesThePlantItFound) {
   const CliRun r = run("identify --from-recording " + rec + " --out " + out + " --max-latency 3");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("latency: 2 periods"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("inertia held at"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the inertia's scale held: I_x = "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("rest_length_SO"), std::string::npos) << r.output;
   const PlantParams back = load_plant_config(out);
   // the recording's 12 significant digits limit what is found
   for (int p = 0; p < kFitParameters; ++p)
     EXPECT_NEAR(fit_parameter(back, p) / fit_parameter(robot, p), 1.0, 1e-5) << fit_parameter_name(p);
-  EXPECT_EQ(back.inertia, nominal.inertia);
+  EXPECT_EQ(back.inertia(0), nominal.inertia(0));  // held
+  // held whole when asked
+  ASSERT_EQ(run("identify --from-recording " + rec + " --out " + out + " --max-latency 3 --hold-inertia-shape").status,
+            0);
+  EXPECT_EQ(load_plant_config(out).inertia, nominal.inertia);
 
   ExcitationDesign brief = d;
   brief.holds = 1, brief.rest_ms = 20, brief.motion_ms = 100;

@@ -28,17 +28,25 @@ ExcitationDesign short_design(int holds = 3) {
   return d;
 }
 
+// The robot as the fit can see it: k, D and I scaled together (which leaves its motion unchanged) so that I_x is the
+// nominal plant's, the one the fit holds.
+PlantParams with_held_inertia(const PlantParams& robot, const PlantParams& nominal) {
+  const double s = nominal.inertia(0) / robot.inertia(0);
+  PlantParams p = robot;
+  p.cable_stiffness *= s, p.damping *= s, p.inertia *= s;
+  return p;
+}
 }  // namespace
 
-// Every parameter perturbed (5 %, each rest length by up to 1 mm), the inertia scaled by 1.1 on every axis, 2 periods
-// of latency, no noise: the fit holds the inertia at nominal, so it must find k / 1.1 and D / 1.1 (the same ratios to
+// Every parameter perturbed (5 %, each rest length by up to 1 mm, each axis's inertia), 2 periods of latency, no
+// noise: the fit holds I_x at nominal, so it must find the robot's k, D and I scaled by I_x,nominal / I_x,robot (the
+// same ratios to
 // the inertia as the robot's), r_sp and every l0 as they are, and the latency.
 TEST(Identify, NoiseFreeFitRecoversThePerturbedPlant) {
   const PlantParams nominal = default_plant_params();
   PlantPerturbation pert;
   pert.seed = 5, pert.relative = 0.05, pert.rest_length_m = 1e-3, pert.rest_length_cables = kCables;
   PlantParams robot = perturbed_plant(nominal, pert);
-  robot.inertia = 1.1 * nominal.inertia;
   const IdentificationData data = excited(nominal, robot, short_design(), 2);
 
   IdentifyOptions o;
@@ -47,9 +55,7 @@ TEST(Identify, NoiseFreeFitRecoversThePerturbedPlant) {
   EXPECT_TRUE(id.converged) << id.message;
   EXPECT_EQ(id.latency_periods, 2);
   EXPECT_EQ(id.fitted.size(), static_cast<std::size_t>(kFitParameters));
-  PlantParams expected = robot;
-  expected.cable_stiffness /= 1.1;
-  expected.damping /= 1.1;
+  const PlantParams expected = with_held_inertia(robot, nominal);
   for (int p = 0; p < kFitParameters; ++p) {
     const FittedParameter& fp = id.parameters[static_cast<std::size_t>(p)];
     EXPECT_TRUE(fp.identified) << fp.name << ": " << fp.held_because;
@@ -167,7 +173,7 @@ TEST(Identify, SlackCableIsHeldAndNamed) {
   PlantPerturbation pert;
   pert.seed = 8, pert.relative = 0.05, pert.rest_length_m = 1e-3, pert.rest_length_cables = kCables;
   PlantParams robot = perturbed_plant(nominal, pert);
-  robot.inertia = nominal.inertia;  // the inertia held is the robot's: k and D themselves are found
+  robot.inertia(0) = nominal.inertia(0);  // the I_x held is the robot's: k, D and I_y, I_z themselves are found
   ExcitationDesign d = short_design();
   d.excited = {true, true, true, true, true, false};
   d.range.u_min = -8.0;
@@ -227,7 +233,6 @@ TEST(Identify, NoisyFitIsWithinTheIssuesTolerances) {
   PlantPerturbation pert;
   pert.seed = 13, pert.relative = 0.05, pert.rest_length_m = 1e-3, pert.rest_length_cables = kCables;
   PlantParams robot = perturbed_plant(nominal, pert);
-  robot.inertia = 1.08 * nominal.inertia;
   ExcitationDesign d;
   d.motion_ms = 1000;
   const IdentificationData data = excited(nominal, robot, d, 3, 5e-4, 0.05);
@@ -248,9 +253,7 @@ TEST(Identify, NoisyFitIsWithinTheIssuesTolerances) {
   for (int m = 0; m < kCables; ++m)
     EXPECT_NEAR(id.plant.cables[static_cast<std::size_t>(m)].rest_length,
                 robot.cables[static_cast<std::size_t>(m)].rest_length, 3e-4);
-  PlantParams expected = robot;
-  expected.cable_stiffness /= 1.08;
-  expected.damping /= 1.08;
+  const PlantParams expected = with_held_inertia(robot, nominal);
   for (int p : id.fitted) {
     const FittedParameter& fp = id.parameters[static_cast<std::size_t>(p)];
     EXPECT_GT(fp.standard_error, 0.0) << fp.name;
