@@ -1,5 +1,6 @@
 #include "identify/plant_fit.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -113,9 +114,13 @@ std::vector<int> identifiable(const PlantParams& nominal, const IdentificationDa
     if (keep.empty()) return keep;
     Eigen::MatrixXd jn(jac.rows(), static_cast<Eigen::Index>(keep.size()));
     for (std::size_t j = 0; j < keep.size(); ++j) jn.col(static_cast<Eigen::Index>(j)) = jac.col(cols[j]).normalized();
-    const Eigen::MatrixXd inv = (jn.transpose() * jn).completeOrthogonalDecomposition().pseudoInverse();
+    // VIF_i = sum_k v_ik^2 / lambda_k over the eigenpairs of Jn^T Jn: a zero eigenvalue (an exact combination) makes
+    // it infinite rather than dropping out as in a pseudo-inverse
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(jn.transpose() * jn);
+    const Eigen::VectorXd inv_lambda = eig.eigenvalues().cwiseMax(1e-300).cwiseInverse();
+    const Eigen::VectorXd vifs = eig.eigenvectors().cwiseAbs2() * inv_lambda;
     Eigen::Index worst = 0;
-    const double vif = inv.diagonal().maxCoeff(&worst);
+    const double vif = vifs.maxCoeff(&worst);
     if (vif <= o.max_variance_inflation) return keep;
     std::snprintf(buf, sizeof buf,
                   "the data do not determine it apart from the others: its effect is theirs combined but for a "
