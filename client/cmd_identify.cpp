@@ -67,16 +67,17 @@ void add_identify_command(CLI::App& app) {
   cmd->add_option("--out", o->out, "the identified plant configuration (JSON, as `eyeplant config --print`)")
       ->required();
   cmd->add_option("--inertia", o->inertia,
-                  "IX,IY,IZ kg m^2: the globe's inertia as built, held in the fit (default: the configuration's)");
+                  "IX,IY,IZ kg m^2: the globe's inertia as built; I_x is held (default: the configuration's)");
   cmd->add_flag("--hold-inertia-shape", o->hold_shape, "hold the inertia whole (default: I_y and I_z are fitted)");
-  cmd->add_option("--max-latency", o->fit.max_latency_periods, "latencies searched, whole periods")
+  cmd->add_option("--max-latency", o->fit.max_latency_periods, "latencies searched, whole periods (default 10)")
       ->check(non_negative());
-  cmd->add_option("--u-min", o->fit.range.u_min, "rad: the motor range's lower bound (a command there is saturated)");
-  cmd->add_option("--u-max", o->fit.range.u_max, "rad: its upper bound");
-  cmd->add_option("--held-out", o->fit.held_out, "the fraction of each run's end checked, not fitted")
+  cmd->add_option("--u-min", o->fit.range.u_min,
+                  "rad: the motor range's lower bound (a command there is saturated; default 0)");
+  cmd->add_option("--u-max", o->fit.range.u_max, "rad: its upper bound (default 8, the bridge's)");
+  cmd->add_option("--held-out", o->fit.held_out, "the fraction of each run's end checked, not fitted (default 0.2)")
       ->check(CLI::Range(0.0, 0.9));
-  cmd->add_option("--min-ms", o->fit.min_ms, "the least data accepted, ms")->check(positive());
-  cmd->add_option("--min-run-ms", o->min_episode_ms, "runs of states shorter than this are left out, ms")
+  cmd->add_option("--min-ms", o->fit.min_ms, "the least data accepted, ms (default 500)")->check(positive());
+  cmd->add_option("--min-run-ms", o->min_episode_ms, "runs of states shorter than this are left out, ms (default 200)")
       ->check(positive());
   cmd->callback([o] {
     const PlantParams nominal = plant_params_or_default(o->config);

@@ -58,7 +58,7 @@ std::string write_commands(const std::string& name, int n, double mr_pulse = 0.8
 TEST(Cli, EverySubcommandHasHelp) {
   for (const char* sub :
        {"", "simulate ", "config ", "pretension ", "plan ", "surrogate train ", "surrogate eval ", "step ", "batch ",
-        "experiment ", "bridge ", "robot-firmware ", "execute ", "status ", "atlas "}) {
+        "experiment ", "bridge ", "robot-firmware ", "execute ", "status ", "atlas ", "identify "}) {
     const CliRun r = run(std::string(sub) + "--help");
     EXPECT_EQ(r.status, 0) << sub;
     EXPECT_NE(r.output.find("--help"), std::string::npos) << sub;
