@@ -21,3 +21,6 @@ eyeplant_process_bench(eyeplant_bench_fit bench_fit.cpp)
 eyeplant_process_bench(eyeplant_bench_hostile bench_hostile.cpp eyeplant_remote)
 target_sources(eyeplant_bench_hostile PRIVATE ${PROJECT_SOURCE_DIR}/tests/integration/raw_participant.cpp
                                               ${PROJECT_SOURCE_DIR}/tests/integration/request_fuzzer.cpp)
+add_executable(eyeplant_bench_identify bench_identify.cpp ${PROJECT_SOURCE_DIR}/tests/unit/identify_helpers.cpp)
+target_include_directories(eyeplant_bench_identify PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
+target_link_libraries(eyeplant_bench_identify PRIVATE eyeplant_core eyeplant_bridge eyeplant_warnings)

@@ -1,0 +1,43 @@
+// Identification of the plant (core/identify) on the emulated robot: for robots drawn from seeds (every parameter
+// perturbed by up to 5 %, every rest length by up to 1 mm, 3 periods late, sensor noise 0.0005 half-radians on r and
+// 0.05 rad/s on w), recorded under the default excitation design, prints the excitation's length, the fit's time,
+// the latency found, the held-out orientation RMS with the nominal and the identified plant, and the largest errors
+// of the ratios k / I, D / I, of r_sp and of the rest lengths. Run: build/bin/eyeplant_bench_identify [robots]
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "identify/plant_fit.hpp"
+#include "identify_helpers.hpp"
+#include "plant/plant_perturbation.hpp"
+
+using namespace eyeplant;
+
+int main(int argc, char** argv) {
+  const int robots = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
+  const PlantParams nominal = default_plant_params();
+  const ExcitationDesign design;
+  std::printf("%5s %8s %7s %7s %15s %15s %9s %9s %8s %9s\n", "robot", "excite_s", "fit_s", "latency", "heldout_nom_deg",
+              "heldout_id_deg", "k/I_err%", "D/I_err%", "rsp_err%", "l0_err_mm");
+  for (int seed = 1; seed <= robots; ++seed) {
+    PlantPerturbation pert;
+    pert.seed = static_cast<std::uint64_t>(seed), pert.relative = 0.05, pert.rest_length_cables = kCables;
+    const PlantParams robot = perturbed_plant(nominal, pert);
+    const IdentificationData data = excited(nominal, robot, design, 3, 5e-4, 0.05);
+    const PlantIdentification id = identify_plant(nominal, data);
+    double k_err = 0.0, d_err = 0.0, l_err = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      k_err = std::max(k_err, std::abs(id.stiffness_to_inertia(a) * robot.inertia(a) / robot.cable_stiffness - 1.0));
+      d_err = std::max(d_err, std::abs(id.damping_to_inertia(a) * robot.inertia(a) / robot.damping(a) - 1.0));
+    }
+    for (int m = 0; m < kCables; ++m)
+      l_err = std::max(l_err, std::abs(id.plant.cables[static_cast<std::size_t>(m)].rest_length -
+                                       robot.cables[static_cast<std::size_t>(m)].rest_length));
+    std::printf("%5d %8.2f %7.2f %7d %15.4f %15.4f %9.3f %9.3f %8.3f %9.3f%s\n", seed,
+                static_cast<double>(data.periods()) * data.sample_time, id.seconds, id.latency_periods,
+                id.held_out_rms_nominal_deg, id.held_out_rms_deg, 100.0 * k_err, 100.0 * d_err,
+                100.0 * std::abs(id.plant.spindle_radius / robot.spindle_radius - 1.0), 1e3 * l_err,
+                id.converged ? "" : "  (did not converge)");
+  }
+}
