@@ -267,3 +267,18 @@ TEST(Identify, NoisyFitIsWithinTheIssuesTolerances) {
       id.latency_periods, id.rms_nominal_deg, id.rms_deg, id.held_out_ms, id.held_out_rms_nominal_deg,
       id.held_out_rms_deg, id.evaluations, id.seconds);
 }
+
+// A fit stopped by its budget says so rather than passing for converged (`eyeplant identify` then writes no file).
+TEST(Identify, AFitOutOfBudgetIsNotConverged) {
+  const PlantParams nominal = default_plant_params();
+  PlantPerturbation pert;
+  pert.seed = 4, pert.relative = 0.05, pert.rest_length_cables = kCables;
+  const IdentificationData data = excited(nominal, perturbed_plant(nominal, pert), short_design(1), 0);
+  IdentifyOptions o;
+  o.max_latency_periods = 0;
+  o.max_evaluations = 40;  // one Jacobian and a step or two
+  const PlantIdentification id = identify_plant(nominal, data, o);
+  EXPECT_FALSE(id.converged);
+  EXPECT_EQ(id.message, "did not converge within the evaluation budget");
+  EXPECT_GT(id.rms_deg, 1e-6);
+}
