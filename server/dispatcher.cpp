@@ -157,6 +157,11 @@ void Dispatcher::reply(const StepJob& j, wire::StepReplyOut r, Clock::time_point
 
 void Dispatcher::work() {
   while (std::optional<Job> job = queue_.pop()) {
+    struct Done {  // a heavy job's slot is freed however its handling ends
+      Jobs& queue;
+      const Job& job;
+      ~Done() { queue.done(job); }
+    } done{queue_, *job};
     const SpareThreads::Busy busy = plants_.spare().busy();  // while this worker works, its core is not lent
     ++in_flight_;
     if (stopping_)
@@ -165,7 +170,6 @@ void Dispatcher::work() {
       std::visit([this, t0 = Clock::now()](const auto& j) { handle(j, t0); }, *job);
     --in_flight_;
     ++served_;
-    queue_.done(*job);
   }
 }
 
