@@ -77,6 +77,13 @@ std::string test_dir(const std::string& name) {
   return d.string();
 }
 
+std::unique_ptr<Process> start_until(const std::vector<std::string>& argv, const std::string& log,
+                                     const std::string& ready, std::chrono::milliseconds timeout) {
+  auto p = std::make_unique<Process>(argv, log);
+  eventually([&] { return p->output().find(ready) != std::string::npos || !p->running(); }, timeout);
+  return p;
+}
+
 bool eventually(const std::function<bool()>& pred, std::chrono::milliseconds timeout) {
   const auto until = std::chrono::steady_clock::now() + timeout;
   while (!pred()) {

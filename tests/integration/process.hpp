@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,11 @@ class Process {
 // Runs to completion (or timeout) and returns {exit status, output}.
 std::pair<int, std::string> run(const std::vector<std::string>& argv, const std::string& log,
                                 std::chrono::milliseconds timeout = std::chrono::milliseconds(120000));
+
+// Starts argv and waits until its output says `ready` or it exits; the process either way (running() tells).
+std::unique_ptr<Process> start_until(const std::vector<std::string>& argv, const std::string& log,
+                                     const std::string& ready,
+                                     std::chrono::milliseconds timeout = std::chrono::seconds(60));
 
 // A fresh directory for one test.
 std::string test_dir(const std::string& name);

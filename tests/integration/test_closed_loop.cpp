@@ -26,10 +26,8 @@ std::vector<std::string> dds(int domain) {
 std::unique_ptr<Process> start(std::vector<std::string> argv, int domain, const std::string& log,
                                const std::string& ready) {
   for (const auto& a : dds(domain)) argv.push_back(a);
-  auto p = std::make_unique<Process>(argv, log);
-  const bool ok = test::eventually([&] { return p->output().find(ready) != std::string::npos || !p->running(); },
-                                   std::chrono::seconds(60));
-  EXPECT_TRUE(ok && p->running()) << p->output();
+  auto p = test::start_until(argv, log, ready);
+  EXPECT_TRUE(p->running() && p->output().find(ready) != std::string::npos) << p->output();
   return p;
 }
 
