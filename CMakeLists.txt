@@ -41,6 +41,7 @@ eyeplant_require(spdlog libspdlog-dev)
 eyeplant_require(GSL libgsl-dev)
 eyeplant_require(Boost libboost-dev 1.74 CONFIG)  # header-only Beast and Asio (eyeplant view)
 eyeplant_require(Threads libc6-dev)
+include(cmake/build_cost.cmake)
 # libmatio ships a pkg-config file only
 find_package(PkgConfig QUIET)
 if(PkgConfig_FOUND)

@@ -2,6 +2,7 @@
 add_library(eyeplant_remote STATIC remote/remote_client.cpp remote/remote_saccades.cpp)
 target_include_directories(eyeplant_remote PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/eyeplant>)
 target_link_libraries(eyeplant_remote PRIVATE $<BUILD_INTERFACE:eyeplant_warnings> spdlog::spdlog)
+eyeplant_build_cheaply(eyeplant_remote)
 eyeplant_folder_uses(eyeplant_remote client/remote wire experiments)
 # installed as eyeplant::client (find_package(eyeplant))
 set_target_properties(eyeplant_remote PROPERTIES EXPORT_NAME client)
@@ -22,6 +23,7 @@ add_library(eyeplant_bridge STATIC
 )
 target_include_directories(eyeplant_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_bridge PRIVATE eyeplant_warnings spdlog::spdlog)
+eyeplant_build_cheaply(eyeplant_bridge)
 eyeplant_folder_uses(eyeplant_bridge client/bridge wire robot planners)
 
 # The 3D view's server (Boost.Beast: HTTP and WebSocket on 127.0.0.1) and its live DDS feed; the page's files lie in
@@ -34,6 +36,7 @@ endif()
 add_library(eyeplant_view STATIC view/view_server.cpp view/live_feed.cpp)
 target_include_directories(eyeplant_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_view PUBLIC Boost::headers PRIVATE eyeplant_warnings spdlog::spdlog Threads::Threads)
+eyeplant_build_cheaply(eyeplant_view)
 eyeplant_folder_uses(eyeplant_view client/view wire io)
 foreach(f index.html view.js view.css)
   configure_file(view/web/${f} ${CMAKE_BINARY_DIR}/share/eyeplant/view/${f} COPYONLY)
@@ -63,5 +66,6 @@ add_executable(eyeplant
   cmd_identify.cpp
 )
 target_link_libraries(eyeplant PRIVATE eyeplant_warnings CLI11::CLI11 spdlog::spdlog)
+eyeplant_build_cheaply(eyeplant <CLI/CLI.hpp>)
 eyeplant_folder_uses(eyeplant client wire remote bridge view experiments robot identify)
 target_compile_definitions(eyeplant PRIVATE EYEPLANT_THREE_JS="${EYEPLANT_THREE_JS}")

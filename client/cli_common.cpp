@@ -231,6 +231,18 @@ const CLI::Validator& positive() {
   static const CLI::Validator v = number_check(true);
   return v;
 }
+
+namespace {
+std::atomic<bool> g_stop_requested{false};
+void request_stop(int) { g_stop_requested = true; }
+}  // namespace
+
+const std::atomic<bool>& stop_flag_on_signals() {
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  return g_stop_requested;
+}
+
 namespace {
 sigset_t interrupt_signals() {
   sigset_t set;

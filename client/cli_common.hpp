@@ -78,6 +78,10 @@ PlanRequest plan_base(const PlanOptions& o);
 nlohmann::json provenance(const PlantParams& plant, const std::string& planner, const std::string& surrogate_hash,
                           unsigned seed, const PlanRequest& base);
 
+// A loop that runs until SIGINT or SIGTERM (the bridge, the emulated firmware): the flag the signals set, from the
+// first call on.
+const std::atomic<bool>& stop_flag_on_signals();
+
 // An interrupt (SIGINT, SIGTERM) of a long run: from construction on, the signals wait for a thread of their own
 // (threads started later inherit the blocked mask), which prints kept() -- what the run's folder keeps and how to
 // resume -- and ends the process with status 130. Everything a run writes is complete when written (rows, then

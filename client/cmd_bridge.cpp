@@ -1,6 +1,5 @@
 // `eyeplant bridge`: the live loop between the DDS robot streams and a robot eye (emulated, or on a serial line).
 #include <atomic>
-#include <csignal>
 
 #include "bridge/bridge.hpp"
 #include "cli_common.hpp"
@@ -9,8 +8,6 @@
 namespace eyeplant::cli {
 
 namespace {
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop = true; }
 
 struct BridgeCmd {
   bridge::BridgeOptions b;
@@ -22,9 +19,8 @@ void run(BridgeCmd& o) {
   o.b.domain = o.dds.domain;
   o.b.dds_config = o.dds.dds_config;
   const PlantModel model(plant_params_or_default(o.config));
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  bridge::run_bridge(model, o.b, g_stop);
+  const std::atomic<bool>& stop = stop_flag_on_signals();
+  bridge::run_bridge(model, o.b, stop);
 }
 }  // namespace
 

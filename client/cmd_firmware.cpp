@@ -5,7 +5,6 @@
 #include <spdlog/spdlog.h>
 
 #include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 
@@ -23,8 +22,6 @@ namespace eyeplant::cli {
 void add_emulated_robot_options(CLI::App& cmd, EmulatedRobotOptions& e);
 
 namespace {
-std::atomic<bool> g_stop{false};
-void on_signal(int) { g_stop = true; }
 
 struct FirmwareCmd {
   std::string link, config;
@@ -40,8 +37,7 @@ void run(const FirmwareCmd& o) {
   bridge::SerialPort port(pty.master);
   std::filesystem::remove(o.link);
   std::filesystem::create_symlink(pty.slave_path, o.link);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  const std::atomic<bool>& stop = stop_flag_on_signals();
   spdlog::info("robot firmware on {} ({}), ready", o.link, pty.slave_path);
 
   bridge::FrameParser parser;
@@ -57,7 +53,7 @@ void run(const FirmwareCmd& o) {
   std::int64_t next = bridge::mono_ns();
   bridge::tighten_timer_slack();
   const std::uint64_t max_periods = o.seconds > 0 ? static_cast<std::uint64_t>(o.seconds * 1000) : 0;
-  while (!g_stop && (max_periods == 0 || periods < max_periods)) {
+  while (!stop && (max_periods == 0 || periods < max_periods)) {
     next += 1000000;
     bridge::sleep_until_mono_ns(next);
     for (std::size_t n; (n = port.read_some(buf)) > 0;)

@@ -32,13 +32,12 @@ std::string read_file(const std::filesystem::path& p) {
   s << in.rdbuf();
   return s.str();
 }
-
-struct File {
-  std::string body, type;
-};
 }  // namespace
 
 struct ViewServer::Impl {
+  struct File {
+    std::string body, type;
+  };
   ViewOptions options;
   ViewContent content;
   std::map<std::string, File> files;  // by request path

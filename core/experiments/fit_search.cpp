@@ -15,7 +15,6 @@
 namespace eyeplant {
 
 namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // Minimizes f over the box [0, 1]^n (each parameter scaled to its bounds) from u, at most max_calls calls: BOBYQA
 // (Powell's bounded quadratic model; NLopt's needs two dimensions or more), COBYLA for one.
@@ -197,7 +196,7 @@ class Search {
         if (inside == bound) (side < 0 ? out.at_low_bound : out.at_high_bound) = true;
       } else {
         const double range = p.high - p.low;
-        double step = 0.02 * range, outside = kNaN;
+        double step = 0.02 * range, outside = std::numeric_limits<double>::quiet_NaN();
         for (;;) {  // outward, the step doubling, until the profile passes the threshold or the bound is reached
           const double v = std::clamp(inside + side * step, p.low, p.high);
           if (profile(opt, k, v) > threshold) {

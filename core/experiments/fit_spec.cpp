@@ -17,7 +17,7 @@ namespace eyeplant {
 using nlohmann::json;
 
 namespace {
-[[noreturn]] void refuse(const std::string& why) { throw std::invalid_argument("fit spec: " + why); }
+[[noreturn]] void refuse_fit_spec(const std::string& why) { throw std::invalid_argument("fit spec: " + why); }
 
 std::string column_names() {
   std::string s;
@@ -36,7 +36,7 @@ int column_index(const std::string& name) {
 // rows whose status is ok.
 std::vector<FitRow> read_data(const std::string& path, std::vector<std::string>& header) {
   std::ifstream in(path);
-  if (!in) refuse("cannot read the data file '" + path + "'");
+  if (!in) refuse_fit_spec("cannot read the data file '" + path + "'");
   std::string line;
   int line_no = 0;
   while (std::getline(in, line)) {
@@ -52,7 +52,7 @@ std::vector<FitRow> read_data(const std::string& path, std::vector<std::string>&
   };
   const int amp = find("amplitude_deg"), dir = find("direction_deg"), saz = find("start_az_deg"),
             sel = find("start_el_deg"), status = find("status");
-  if (amp < 0 || dir < 0) refuse("the data file '" + path + "' needs the columns amplitude_deg and direction_deg");
+  if (amp < 0 || dir < 0) refuse_fit_spec("the data file '" + path + "' needs the columns amplitude_deg and direction_deg");
   std::array<int, kFitColumnCount> measured{};
   for (int c = 0; c < kFitColumnCount; ++c) measured[c] = find(kFitColumns[c]);
   std::vector<FitRow> rows;
@@ -65,7 +65,7 @@ std::vector<FitRow> read_data(const std::string& path, std::vector<std::string>&
     auto where = [&](int c) { return "'" + path + "' line " + std::to_string(line_no) + ", " + header[c]; };
     auto needed = [&](int c) {
       const std::optional<double> v = csv_number(cell(c));
-      if (!v) refuse(where(c) + ": '" + std::string(cell(c)) + "' is not a number");
+      if (!v) refuse_fit_spec(where(c) + ": '" + std::string(cell(c)) + "' is not a number");
       return *v;
     };
     if (status >= 0 && cell(status) != "ok") continue;
@@ -74,16 +74,16 @@ std::vector<FitRow> read_data(const std::string& path, std::vector<std::string>&
     r.direction_deg = needed(dir);
     if (saz >= 0) r.start_az_deg = needed(saz);
     if (sel >= 0) r.start_el_deg = needed(sel);
-    if (!(r.amplitude_deg > 0.0)) refuse(where(amp) + ": an amplitude must be above 0 deg");
+    if (!(r.amplitude_deg > 0.0)) refuse_fit_spec(where(amp) + ": an amplitude must be above 0 deg");
     for (int c = 0; c < kFitColumnCount; ++c) {
       r.measured[c] = std::numeric_limits<double>::quiet_NaN();
       if (measured[c] < 0 || cell(measured[c]).empty()) continue;
       r.measured[c] = needed(measured[c]);
-      if (!(r.measured[c] > 0.0)) refuse(where(measured[c]) + ": a measure must be above 0");
+      if (!(r.measured[c] > 0.0)) refuse_fit_spec(where(measured[c]) + ": a measure must be above 0");
     }
     rows.push_back(r);
   }
-  if (rows.empty()) refuse("the data file '" + path + "' holds no saccade");
+  if (rows.empty()) refuse_fit_spec("the data file '" + path + "' holds no saccade");
   return rows;
 }
 
@@ -103,7 +103,7 @@ bool plant_field_is_whole(const std::string& path) {
     at = &(*at)[key];
     if (dot == std::string::npos) break;
   }
-  if (!at->is_number()) refuse("'plant." + path + "' is not a number and cannot be fitted");
+  if (!at->is_number()) refuse_fit_spec("'plant." + path + "' is not a number and cannot be fitted");
   return at->is_number_integer();
 }
 
@@ -111,25 +111,25 @@ FitParameter free_parameter(const std::string& name, const json& bounds, const j
   FitParameter p;
   p.name = name;
   if (!bounds.is_array() || bounds.size() != 2 || !bounds[0].is_number() || !bounds[1].is_number())
-    refuse("the free parameter '" + name + "' needs bounds [low, high] (got " + bounds.dump() + ")");
+    refuse_fit_spec("the free parameter '" + name + "' needs bounds [low, high] (got " + bounds.dump() + ")");
   p.low = bounds[0].get<double>();
   p.high = bounds[1].get<double>();
   if (!(p.low < p.high) || !std::isfinite(p.low) || !std::isfinite(p.high))
-    refuse("the bounds of '" + name + "' must be finite with low < high (got " + bounds.dump() + ")");
+    refuse_fit_spec("the bounds of '" + name + "' must be finite with low < high (got " + bounds.dump() + ")");
   if (name == "window") {
     p.whole = true;
   } else if (name.rfind("plant.", 0) == 0) {
     p.whole = plant_field_is_whole(name.substr(6));
   } else if (name != "beta" && name.rfind("weights.", 0) != 0) {
-    refuse("'" + name +
+    refuse_fit_spec("'" + name +
            "' cannot be fitted (free parameters are beta, window, weights.<term> and numeric plant.<field>)");
   }
   if (p.whole && (p.low != std::round(p.low) || p.high != std::round(p.high)))
-    refuse("'" + name + "' is a whole number: its bounds must be whole (got " + bounds.dump() + ")");
+    refuse_fit_spec("'" + name + "' is a whole number: its bounds must be whole (got " + bounds.dump() + ")");
   p.start = p.whole ? std::round(0.5 * (p.low + p.high)) : 0.5 * (p.low + p.high);
   if (!start.is_null()) {
     if (!start.is_number() || !(start.get<double>() >= p.low && start.get<double>() <= p.high))
-      refuse("the start of '" + name + "' must be a number within its bounds (got " + start.dump() + ")");
+      refuse_fit_spec("the start of '" + name + "' must be a number within its bounds (got " + start.dump() + ")");
     p.start = p.whole ? std::round(start.get<double>()) : start.get<double>();
   }
   return p;
@@ -137,28 +137,28 @@ FitParameter free_parameter(const std::string& name, const json& bounds, const j
 
 void read_free(FitSpec& s, const json& j) {
   if (!j.contains("free") || !j["free"].is_object() || j["free"].empty())
-    refuse("'free' must name at least one parameter with its bounds, e.g. {\"beta\": [0.002, 0.02]}");
+    refuse_fit_spec("'free' must name at least one parameter with its bounds, e.g. {\"beta\": [0.002, 0.02]}");
   const json start = j.value("start", json::object());
-  if (!start.is_object()) refuse("'start' must be an object of parameter values");
+  if (!start.is_object()) refuse_fit_spec("'start' must be an object of parameter values");
   for (auto it = start.begin(); it != start.end(); ++it)
-    if (!j["free"].contains(it.key())) refuse("'start' names '" + it.key() + "', which is not free");
+    if (!j["free"].contains(it.key())) refuse_fit_spec("'start' names '" + it.key() + "', which is not free");
   for (auto it = j["free"].begin(); it != j["free"].end(); ++it) {
-    if (s.fixed.contains(it.key())) refuse("'" + it.key() + "' is both free and fixed");
+    if (s.fixed.contains(it.key())) refuse_fit_spec("'" + it.key() + "' is both free and fixed");
     s.free.push_back(free_parameter(it.key(), it.value(), start.value(it.key(), json())));
   }
 }
 
 void read_columns(FitSpec& s, const json& j, const std::vector<std::string>& header) {
   if (!j.contains("fit") || !j["fit"].is_array() || j["fit"].empty())
-    refuse("'fit' must list the columns the fit uses (of " + column_names() + ")");
+    refuse_fit_spec("'fit' must list the columns the fit uses (of " + column_names() + ")");
   for (const json& c : j["fit"]) {
     const int i = c.is_string() ? column_index(c.get<std::string>()) : -1;
-    if (i < 0) refuse("'fit' names " + c.dump() + ", not a column a fit compares (" + column_names() + ")");
+    if (i < 0) refuse_fit_spec("'fit' names " + c.dump() + ", not a column a fit compares (" + column_names() + ")");
     if (std::find(header.begin(), header.end(), kFitColumns[i]) == header.end())
-      refuse("the data file '" + s.data_file + "' has no column " + kFitColumns[i] + ", which 'fit' names");
+      refuse_fit_spec("the data file '" + s.data_file + "' has no column " + kFitColumns[i] + ", which 'fit' names");
     std::size_t n = 0;
     for (const FitRow& r : s.rows) n += std::isfinite(r.measured[i]);
-    if (n == 0) refuse("the data file's column " + std::string(kFitColumns[i]) + " holds no value");
+    if (n == 0) refuse_fit_spec("the data file's column " + std::string(kFitColumns[i]) + " holds no value");
     s.fitted.push_back(i);
   }
 }
@@ -176,33 +176,33 @@ void check_cells(const FitSpec& s) {
       try {
         c = fit_cell(s, at);
       } catch (const std::invalid_argument& e) {
-        if (k == s.free.size()) refuse(std::string("at the start: ") + e.what());
+        if (k == s.free.size()) refuse_fit_spec(std::string("at the start: ") + e.what());
         std::ostringstream b;
         b << s.free[k].name << " at its " << (side == 0 ? "low" : "high") << " bound " << at[k];
-        refuse(b.str() + ": " + e.what());
+        refuse_fit_spec(b.str() + ": " + e.what());
       }
       if (k < s.free.size()) continue;
       const PlantModel model(c.plant);
       const std::vector<PlanRequest> requests = fit_requests(s, c);
       for (std::size_t i = 0; i < requests.size(); ++i)
         if (const std::string why = validate_request(model, requests[i]); !why.empty())
-          refuse("data row " + std::to_string(i + 1) + " (amplitude " + std::to_string(s.rows[i].amplitude_deg) +
+          refuse_fit_spec("data row " + std::to_string(i + 1) + " (amplitude " + std::to_string(s.rows[i].amplitude_deg) +
                  " deg, direction " + std::to_string(s.rows[i].direction_deg) + " deg): " + why);
     }
 }
 }  // namespace
 
 FitSpec parse_fit_spec(const json& j, const std::filesystem::path& base_dir) {
-  if (!j.is_object()) refuse("must be a JSON object");
+  if (!j.is_object()) refuse_fit_spec("must be a JSON object");
   static const std::set<std::string> top = {"data",  "fit",   "planner",         "free",
                                             "fixed", "start", "max_evaluations", "intervals"};
   for (auto it = j.begin(); it != j.end(); ++it)
     if (!top.count(it.key()))
-      refuse("unknown key '" + it.key() +
+      refuse_fit_spec("unknown key '" + it.key() +
              "' (the keys are data, fit, planner, free, fixed, start, max_evaluations, intervals)");
   FitSpec s;
   s.source = j;
-  if (!j.contains("data") || !j["data"].is_string()) refuse("'data' must name a CSV file of measured saccades");
+  if (!j.contains("data") || !j["data"].is_string()) refuse_fit_spec("'data' must name a CSV file of measured saccades");
   std::filesystem::path data = j["data"].get<std::string>();
   if (data.is_relative() && !base_dir.empty()) data = (base_dir / data).lexically_normal();
   s.data_file = data.string();
@@ -215,19 +215,19 @@ FitSpec parse_fit_spec(const json& j, const std::filesystem::path& base_dir) {
   }
   s.planner = j.value("planner", default_planner_name());
   if (!j.value("planner", json("")).is_string() || !planner_kind(s.planner))
-    refuse("'planner' must name a planner (got " + j["planner"].dump() + ")");
+    refuse_fit_spec("'planner' must name a planner (got " + j["planner"].dump() + ")");
   s.fixed = j.value("fixed", json::object());
-  if (!s.fixed.is_object()) refuse("'fixed' must be an object of parameters");
+  if (!s.fixed.is_object()) refuse_fit_spec("'fixed' must be an object of parameters");
   read_free(s, j);
   read_columns(s, j, header);
   if (j.contains("max_evaluations")) {
     if (!j["max_evaluations"].is_number_integer() || j["max_evaluations"].get<long long>() < 1 ||
         j["max_evaluations"].get<long long>() > 100000)
-      refuse("'max_evaluations' must be a whole number from 1 to 100000");
+      refuse_fit_spec("'max_evaluations' must be a whole number from 1 to 100000");
     s.max_evaluations = j["max_evaluations"].get<int>();
   }
   if (j.contains("intervals")) {
-    if (!j["intervals"].is_boolean()) refuse("'intervals' must be true or false");
+    if (!j["intervals"].is_boolean()) refuse_fit_spec("'intervals' must be true or false");
     s.intervals = j["intervals"].get<bool>();
   }
   check_cells(s);

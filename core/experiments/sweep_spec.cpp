@@ -16,7 +16,7 @@ namespace eyeplant {
 using nlohmann::json;
 
 namespace {
-[[noreturn]] void refuse(const std::string& why) { throw std::invalid_argument("sweep spec: " + why); }
+[[noreturn]] void refuse_sweep_spec(const std::string& why) { throw std::invalid_argument("sweep spec: " + why); }
 
 // Sets `value` at the dotted path of `j` ("head.enabled"), making the objects on the way.
 void set_path(json& j, const std::string& path, const json& value) {
@@ -31,17 +31,17 @@ void set_path(json& j, const std::string& path, const json& value) {
 }
 
 double number(const json& v, const std::string& key) {
-  if (!v.is_number()) refuse("'" + key + "' must be a number (got " + v.dump() + ")");
+  if (!v.is_number()) refuse_sweep_spec("'" + key + "' must be a number (got " + v.dump() + ")");
   return v.get<double>();
 }
 
 int whole(const json& v, const std::string& key) {
-  if (!v.is_number_integer()) refuse("'" + key + "' must be a whole number (got " + v.dump() + ")");
+  if (!v.is_number_integer()) refuse_sweep_spec("'" + key + "' must be a whole number (got " + v.dump() + ")");
   // checked before narrowing: 4294967301 would wrap to 5
   if (v.is_number_unsigned() ? v.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<int>::max())
                              : v.get<std::int64_t>() < std::numeric_limits<int>::min() ||
                                    v.get<std::int64_t>() > std::numeric_limits<int>::max())
-    refuse("'" + key + "' is " + v.dump() + ", beyond any whole number it may hold");
+    refuse_sweep_spec("'" + key + "' is " + v.dump() + ", beyond any whole number it may hold");
   return v.get<int>();
 }
 
@@ -49,14 +49,14 @@ int whole(const json& v, const std::string& key) {
 void apply(SweepCell& c, json& plant, const std::string& key, const json& v) {
   if (key == "planner") {
     if (!v.is_string() || !planner_kind(v.get<std::string>()))
-      refuse("'planner' must name a planner (got " + v.dump() + ")");
+      refuse_sweep_spec("'planner' must name a planner (got " + v.dump() + ")");
     c.planner = v.get<std::string>();
   } else if (key == "seed") {
     const int s = whole(v, key);
-    if (s < 0) refuse("'seed' must not be negative");
+    if (s < 0) refuse_sweep_spec("'seed' must not be negative");
     c.seed = static_cast<unsigned>(s);
   } else if (key == "durations") {
-    if (!v.is_array() || v.empty()) refuse("'durations' must be a list of whole milliseconds (got " + v.dump() + ")");
+    if (!v.is_array() || v.empty()) refuse_sweep_spec("'durations' must be a list of whole milliseconds (got " + v.dump() + ")");
     c.base.durations_ms.clear();
     for (const json& d : v) c.base.durations_ms.push_back(whole(d, key));
   } else if (key == "hold_ms") {
@@ -64,7 +64,7 @@ void apply(SweepCell& c, json& plant, const std::string& key, const json& v) {
   } else if (key == "goal") {
     const std::optional<GoalKind> g = v.is_string() ? goal_kind_named(v.get<std::string>()) : std::nullopt;
     if (!g)
-      refuse(
+      refuse_sweep_spec(
           "'goal' must be \"3d\" (the orientation) or \"2d\" (the line of sight; the costs choose the torsion) (got " +
           v.dump() + ")");
     c.base.goal_kind = *g;
@@ -74,12 +74,12 @@ void apply(SweepCell& c, json& plant, const std::string& key, const json& v) {
     c.base.weights.window = whole(v, key);
   } else if (key.rfind("weights.", 0) == 0) {
     const std::optional<CostTerm> t = cost_term_named(key.substr(8));
-    if (!t) refuse("unknown cost term in '" + key + "' (the terms are " + cost_term_names() + ")");
+    if (!t) refuse_sweep_spec("unknown cost term in '" + key + "' (the terms are " + cost_term_names() + ")");
     c.base.weights.lambda[static_cast<int>(*t)] = number(v, key);
   } else if (key.rfind("plant.", 0) == 0 && key.size() > 6) {
     set_path(plant, key.substr(6), v);
   } else {
-    refuse("unknown parameter '" + key + "' (the parameters are " + sweep_parameter_names() + ")");
+    refuse_sweep_spec("unknown parameter '" + key + "' (the parameters are " + sweep_parameter_names() + ")");
   }
 }
 
@@ -87,7 +87,7 @@ std::vector<json> cartesian(const json& grid, std::vector<std::string>& swept) {
   std::vector<json> cells = {json::object()};
   for (auto it = grid.begin(); it != grid.end(); ++it) {
     if (!it.value().is_array() || it.value().empty())
-      refuse("the grid's '" + it.key() + "' must be a non-empty list of values");
+      refuse_sweep_spec("the grid's '" + it.key() + "' must be a non-empty list of values");
     swept.push_back(it.key());
     std::vector<json> next;
     for (const json& c : cells)
@@ -114,7 +114,7 @@ SweepCell sweep_cell(const std::string& planner, const json& fixed, const json& 
   for (auto it = fixed.begin(); it != fixed.end(); ++it) apply(c, plant, it.key(), it.value());
   for (auto it = params.begin(); it != params.end(); ++it) apply(c, plant, it.key(), it.value());
   c.plant = plant_params_from_json(plant);  // the checks of --config
-  if (const std::string why = validate_request(PlantModel(c.plant), c.base); !why.empty()) refuse(why);
+  if (const std::string why = validate_request(PlantModel(c.plant), c.base); !why.empty()) refuse_sweep_spec(why);
   if (!plant.empty()) c.plant_json = plant_params_to_json(c.plant).dump();
   c.params = params;
   return c;
@@ -135,41 +135,41 @@ void hold_spec_in(const std::filesystem::path& dir, const json& source, const st
 }
 
 SweepSpec parse_sweep_spec(const json& j) {
-  if (!j.is_object()) refuse("must be a JSON object");
+  if (!j.is_object()) refuse_sweep_spec("must be a JSON object");
   static const std::set<std::string> top = {"experiment", "goals", "planner", "seeds", "fixed", "grid", "cells"};
   for (auto it = j.begin(); it != j.end(); ++it)
     if (!top.count(it.key()))
-      refuse("unknown key '" + it.key() + "' (the keys are experiment, goals, planner, seeds, fixed, grid, cells)");
-  if (j.contains("experiment") == j.contains("goals")) refuse("name either an \"experiment\" or a \"goals\" file");
+      refuse_sweep_spec("unknown key '" + it.key() + "' (the keys are experiment, goals, planner, seeds, fixed, grid, cells)");
+  if (j.contains("experiment") == j.contains("goals")) refuse_sweep_spec("name either an \"experiment\" or a \"goals\" file");
   SweepSpec spec;
   spec.source = j;
   std::string experiment = "goals", goals;
   if (j.contains("experiment")) {
-    if (!j["experiment"].is_string()) refuse("'experiment' must be a name");
+    if (!j["experiment"].is_string()) refuse_sweep_spec("'experiment' must be a name");
     experiment = j["experiment"];
     check_experiment_name(experiment);
   } else {
-    if (!j["goals"].is_string()) refuse("'goals' must be a file name");
+    if (!j["goals"].is_string()) refuse_sweep_spec("'goals' must be a file name");
     goals = j["goals"];
-    if (!std::ifstream(goals)) refuse("cannot read the goals file '" + goals + "'");
+    if (!std::ifstream(goals)) refuse_sweep_spec("cannot read the goals file '" + goals + "'");
   }
-  if (j.contains("grid") == j.contains("cells")) refuse("give either a \"grid\" of values or a list of \"cells\"");
+  if (j.contains("grid") == j.contains("cells")) refuse_sweep_spec("give either a \"grid\" of values or a list of \"cells\"");
   std::vector<json> cells;
   if (j.contains("grid")) {
-    if (!j["grid"].is_object()) refuse("'grid' must be an object of lists");
+    if (!j["grid"].is_object()) refuse_sweep_spec("'grid' must be an object of lists");
     cells = cartesian(j["grid"], spec.swept);
   } else {
-    if (!j["cells"].is_array() || j["cells"].empty()) refuse("'cells' must be a non-empty list of objects");
+    if (!j["cells"].is_array() || j["cells"].empty()) refuse_sweep_spec("'cells' must be a non-empty list of objects");
     std::set<std::string> keys;
     for (const json& c : j["cells"]) {
-      if (!c.is_object()) refuse("every cell must be an object of parameters");
+      if (!c.is_object()) refuse_sweep_spec("every cell must be an object of parameters");
       for (auto it = c.begin(); it != c.end(); ++it)
         if (keys.insert(it.key()).second) spec.swept.push_back(it.key());
       cells.push_back(c);
     }
   }
   if (j.contains("seeds")) {  // the seeds multiply the cells
-    if (!j["seeds"].is_array() || j["seeds"].empty()) refuse("'seeds' must be a non-empty list");
+    if (!j["seeds"].is_array() || j["seeds"].empty()) refuse_sweep_spec("'seeds' must be a non-empty list");
     std::vector<json> seeded;
     for (const json& c : cells)
       for (const json& s : j["seeds"]) {
@@ -181,10 +181,10 @@ SweepSpec parse_sweep_spec(const json& j) {
     if (std::find(spec.swept.begin(), spec.swept.end(), "seed") == spec.swept.end()) spec.swept.push_back("seed");
   }
   const json fixed = j.value("fixed", json::object());
-  if (!fixed.is_object()) refuse("'fixed' must be an object of parameters");
+  if (!fixed.is_object()) refuse_sweep_spec("'fixed' must be an object of parameters");
   for (std::size_t i = 0; i < cells.size(); ++i) {
     if (j.contains("planner") && (!j["planner"].is_string() || !planner_kind(j["planner"].get<std::string>())))
-      refuse("'planner' must name a planner");
+      refuse_sweep_spec("'planner' must name a planner");
     SweepCell c;
     try {
       c = sweep_cell(j.value("planner", default_planner_name()), fixed, cells[i]);

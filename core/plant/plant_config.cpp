@@ -15,10 +15,6 @@ namespace eyeplant {
 using nlohmann::json;
 
 namespace {
-[[noreturn]] void refuse(const std::string& field, const std::string& why) {
-  throw std::invalid_argument("plant configuration: '" + field + "' " + why);
-}
-
 // 12 significant digits: unit conversions then round-trip exactly, so a printed file hashes as the plant did.
 double canonical(double v) {
   if (v == 0.0) return 0.0;  // no "-0.0" from the flipped vertical axis
@@ -32,13 +28,13 @@ json vec(const Vec3& v, double scale = 1.0) {
 }
 
 double number(const json& j, const std::string& field) {
-  if (!j.is_number()) refuse(field, "must be a number");
+  if (!j.is_number()) refuse_plant_field(field, "must be a number");
   return j.get<double>();
 }
 
 // A whole number within its field's range, checked before it is narrowed to an int (4294967297 would wrap to 1).
 int whole(const json& j, const std::string& field, const char* unit) {
-  if (!j.is_number_integer()) refuse(field, std::string("must be a whole number") + (*unit ? " of " : "") + unit);
+  if (!j.is_number_integer()) refuse_plant_field(field, std::string("must be a whole number") + (*unit ? " of " : "") + unit);
   const PlantFieldRange& r = plant_field_range(field);
   const double v =
       j.is_number_unsigned() ? static_cast<double>(j.get<std::uint64_t>()) : static_cast<double>(j.get<std::int64_t>());
@@ -47,7 +43,7 @@ int whole(const json& j, const std::string& field, const char* unit) {
 }
 
 Vec3 vec3(const json& j, const std::string& field, double scale = 1.0) {
-  if (!j.is_array() || j.size() != 3) refuse(field, "must be an array of three numbers");
+  if (!j.is_array() || j.size() != 3) refuse_plant_field(field, "must be an array of three numbers");
   Vec3 v;
   for (int i = 0; i < 3; ++i) v(i) = scale * number(j[i], field + "[" + std::to_string(i) + "]");
   return v;
@@ -56,11 +52,11 @@ Vec3 vec3(const json& j, const std::string& field, double scale = 1.0) {
 // Applies each present key of object j through its handler; any other key is refused.
 void apply(const json& j, const std::string& where,
            const std::map<std::string, std::function<void(const json&, const std::string&)>>& handlers) {
-  if (!j.is_object()) refuse(where.empty() ? "(top level)" : where, "must be a JSON object");
+  if (!j.is_object()) refuse_plant_field(where.empty() ? "(top level)" : where, "must be a JSON object");
   for (auto it = j.begin(); it != j.end(); ++it) {
     const std::string field = where.empty() ? it.key() : where + "." + it.key();
     const auto h = handlers.find(it.key());
-    if (h == handlers.end()) refuse(field, "is not a known field");
+    if (h == handlers.end()) refuse_plant_field(field, "is not a known field");
     h->second(it.value(), field);
   }
 }
@@ -129,7 +125,7 @@ PlantParams plant_params_from_json(const json& j, const PlantParams& base) {
              apply(v, f,
                    {{"enabled",
                      [&](const json& x, const std::string& g) {
-                       if (!x.is_boolean()) refuse(g, "must be true or false");
+                       if (!x.is_boolean()) refuse_plant_field(g, "must be true or false");
                        p.pulleys.enabled = x.get<bool>();
                      }},
                     {"fraction", [&](const json& x, const std::string& g) { p.pulleys.fraction = number(x, g); }},
@@ -146,7 +142,7 @@ PlantParams plant_params_from_json(const json& j, const PlantParams& base) {
           {"format",
            [](const json& v, const std::string& f) {
              if (!v.is_string() || v.get<std::string>() != kPlantConfigFormat)
-               refuse(f, std::string("must be \"") + kPlantConfigFormat + "\"");
+               refuse_plant_field(f, std::string("must be \"") + kPlantConfigFormat + "\"");
            }},
           {"eye",
            [&](const json& v, const std::string& f) {
@@ -159,7 +155,7 @@ PlantParams plant_params_from_json(const json& j, const PlantParams& base) {
           {"spindle_radius_m", [&](const json& v, const std::string& f) { p.spindle_radius = number(v, f); }},
           {"cable_wrapping",
            [&](const json& v, const std::string& f) {
-             if (!v.is_boolean()) refuse(f, "must be true or false");
+             if (!v.is_boolean()) refuse_plant_field(f, "must be true or false");
              p.cable_wrapping = v.get<bool>();
            }},
           {"cables",
@@ -195,7 +191,7 @@ PlantParams plant_params_from_json(const json& j, const PlantParams& base) {
                        else if (s == "absolute")
                          p.motor_noise.scales = NoiseScales::Absolute;
                        else
-                         refuse(g, "must be \"change_from_rest\" or \"absolute\"");
+                         refuse_plant_field(g, "must be \"change_from_rest\" or \"absolute\"");
                      }}});
            }},
           {"head",
@@ -203,7 +199,7 @@ PlantParams plant_params_from_json(const json& j, const PlantParams& base) {
              apply(v, f,
                    {{"enabled",
                      [&](const json& x, const std::string& g) {
-                       if (!x.is_boolean()) refuse(g, "must be true or false");
+                       if (!x.is_boolean()) refuse_plant_field(g, "must be true or false");
                        p.head.enabled = x.get<bool>();
                      }},
                     {"inertia_kg_m2", [&](const json& x, const std::string& g) { p.head.inertia = vec3(x, g); }},
@@ -238,7 +234,7 @@ PlantParams plant_params_from_json(const json& j, const PlantParams& base) {
                      else if (s == "cvode")
                        p.integrator.kind = IntegratorKind::Cvode;
                      else
-                       refuse(g, "must be \"rk4\" or \"cvode\"");
+                       refuse_plant_field(g, "must be \"rk4\" or \"cvode\"");
                    }},
                   {"sample_time_s",
                    [&](const json& x, const std::string& g) { p.integrator.sample_time = number(x, g); }},

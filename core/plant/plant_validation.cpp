@@ -7,11 +7,11 @@
 
 namespace eyeplant {
 
-namespace {
-[[noreturn]] void refuse(const std::string& field, const std::string& why) {
+void refuse_plant_field(const std::string& field, const std::string& why) {
   throw std::invalid_argument("plant configuration: '" + field + "' " + why);
 }
 
+namespace {
 std::string str(double v) {
   std::ostringstream s;
   s << v;
@@ -19,11 +19,11 @@ std::string str(double v) {
 }
 
 void positive(const std::string& field, double v) {
-  if (!std::isfinite(v) || v <= 0.0) refuse(field, "must be a positive number (got " + str(v) + ")");
+  if (!std::isfinite(v) || v <= 0.0) refuse_plant_field(field, "must be a positive number (got " + str(v) + ")");
 }
 
 void non_negative(const std::string& field, double v) {
-  if (!std::isfinite(v) || v < 0.0) refuse(field, "must be a non-negative number (got " + str(v) + ")");
+  if (!std::isfinite(v) || v < 0.0) refuse_plant_field(field, "must be a non-negative number (got " + str(v) + ")");
 }
 
 // The range's refusal, when the value lies outside it.
@@ -45,7 +45,7 @@ void non_negative3(const std::string& field, const Vec3& v) {
 }
 
 void finite3(const std::string& field, const Vec3& v) {
-  if (!v.allFinite()) refuse(field, "must hold three finite numbers");
+  if (!v.allFinite()) refuse_plant_field(field, "must hold three finite numbers");
 }
 
 // Principal moments of a rigid body obey the triangle inequality (I_a <= I_b + I_c).
@@ -53,7 +53,7 @@ void inertia_tensor(const std::string& field, const Vec3& i) {
   positive3(field, i);
   for (int a = 0; a < 3; ++a) {
     if (i(a) > i((a + 1) % 3) + i((a + 2) % 3))
-      refuse(field, "is no rigid body's inertia: each principal moment must not exceed the sum of the other two");
+      refuse_plant_field(field, "is no rigid body's inertia: each principal moment must not exceed the sum of the other two");
   }
 }
 // Beyond the bounds a 1 ms RK4 step stays stable, a double stays finite through the cable forces, and the
@@ -112,7 +112,7 @@ void validate_plant_params(const PlantParams& p) {
   positive("spindle_radius_m", p.spindle_radius);
   within("spindle_radius_m", p.spindle_radius, "spindle_radius_m");
   if (p.spindle_radius > p.eye_radius)
-    refuse("spindle_radius_m", "is larger than the eye (radius " + str(p.eye_radius) + " m)");
+    refuse_plant_field("spindle_radius_m", "is larger than the eye (radius " + str(p.eye_radius) + " m)");
 
   for (int m = 0; m < kCables; ++m) {
     const std::string name = "cables." + std::string(kCableNames[m]);
@@ -124,23 +124,23 @@ void validate_plant_params(const PlantParams& p) {
     within3(name + ".head_insertion_mm", c.head_insertion, "cables.<cable>.head_insertion_mm", 1e3);
     const double r = c.eye_insertion.norm();
     if (std::abs(r - p.eye_radius) > 0.05 * p.eye_radius)
-      refuse(name + ".eye_insertion_mm", "must lie on the globe: it is " + str(1e3 * r) +
+      refuse_plant_field(name + ".eye_insertion_mm", "must lie on the globe: it is " + str(1e3 * r) +
                                              " mm from the centre, the eye radius is " + str(1e3 * p.eye_radius) +
                                              " mm");
     if (c.head_insertion.norm() <= p.eye_radius)
-      refuse(name + ".head_insertion_mm",
+      refuse_plant_field(name + ".head_insertion_mm",
              "must lie outside the globe (it is " + str(1e3 * c.head_insertion.norm()) + " mm from the centre)");
   }
 
   if (p.pulleys.enabled) {
     if (!(p.pulleys.fraction >= 0.0 && p.pulleys.fraction <= 1.0))
-      refuse("pulleys.fraction", "must be within 0 (fixed in the head) .. 1");
+      refuse_plant_field("pulleys.fraction", "must be within 0 (fixed in the head) .. 1");
     for (int m = 0; m < kRecti; ++m) {
       const std::string name = "pulleys.positions_mm." + std::string(kCableNames[m]);
       finite3(name, p.pulleys.position[m]);
       within3(name, p.pulleys.position[m], "pulleys.positions_mm.<cable>", 1e3);
       if (p.pulleys.position[m].norm() <= p.eye_radius)
-        refuse(name,
+        refuse_plant_field(name,
                "must lie outside the globe (it is " + str(1e3 * p.pulleys.position[m].norm()) + " mm from the centre)");
     }
   }
@@ -157,32 +157,32 @@ void validate_plant_params(const PlantParams& p) {
   const MotorNoiseParams& n = p.motor_noise;
   non_negative("motor_noise.multiplicative_sd", n.multiplicative_sd);
   if (n.multiplicative_sd > 1.0)
-    refuse("motor_noise.multiplicative_sd", "must be at most 1 (an SD of 100 % of the command)");
+    refuse_plant_field("motor_noise.multiplicative_sd", "must be at most 1 (an SD of 100 % of the command)");
   non_negative("motor_noise.additive_sd_rad", n.additive_sd);
-  if (n.additive_sd > 1.0) refuse("motor_noise.additive_sd_rad", "must be at most 1 rad");
+  if (n.additive_sd > 1.0) refuse_plant_field("motor_noise.additive_sd_rad", "must be at most 1 rad");
   within("motor_noise.hold_ms", n.hold_ms, "motor_noise.hold_ms");
 
   const RangeParams& g = p.ranges;
   positive("ranges.goal_range_half_rad", g.goal_range);
-  if (g.goal_range >= 1.0) refuse("ranges.goal_range_half_rad", "must be below 1 half-radian (90 deg)");
+  if (g.goal_range >= 1.0) refuse_plant_field("ranges.goal_range_half_rad", "must be below 1 half-radian (90 deg)");
   positive("ranges.runaway_angle_deg", g.runaway_angle_deg);
-  if (g.runaway_angle_deg >= 180.0) refuse("ranges.runaway_angle_deg", "must be below 180 deg");
+  if (g.runaway_angle_deg >= 180.0) refuse_plant_field("ranges.runaway_angle_deg", "must be below 180 deg");
   if (2.0 * std::atan(g.goal_range) * kDegPerRad >= g.runaway_angle_deg)
-    refuse("ranges.runaway_angle_deg",
+    refuse_plant_field("ranges.runaway_angle_deg",
            "must exceed the goal range (" + str(2.0 * std::atan(g.goal_range) * kDegPerRad) + " deg)");
   non_negative("ranges.tension_floor_N", g.tension_floor);
   within("ranges.tension_floor_N", g.tension_floor, "ranges.tension_floor_N");
-  if (!std::isfinite(g.motor_min)) refuse("ranges.motor_min_rad", "must be a finite number");
+  if (!std::isfinite(g.motor_min)) refuse_plant_field("ranges.motor_min_rad", "must be a finite number");
   within("ranges.motor_min_rad", g.motor_min, "ranges.motor_min_rad");
   if (!std::isfinite(g.motor_max) || g.motor_max <= g.motor_min)
-    refuse("ranges.motor_max_rad", "must be a finite number above ranges.motor_min_rad");
+    refuse_plant_field("ranges.motor_max_rad", "must be a finite number above ranges.motor_min_rad");
   within("ranges.motor_max_rad", g.motor_max, "ranges.motor_max_rad");
   within("ranges.command_margin_rad", g.command_margin, "ranges.command_margin_rad");
 
   const IntegratorParams& it = p.integrator;
   within("integrator.sample_time_s", it.sample_time, "integrator.sample_time_s");
   if (const double ms = 1e3 * it.sample_time; std::abs(ms - std::round(ms)) > 1e-9)
-    refuse("integrator.sample_time_s",
+    refuse_plant_field("integrator.sample_time_s",
            "is " + str(it.sample_time) + " s, not a whole number of milliseconds (the planners' grid)");
   within("integrator.rk4_substeps", it.rk4_substeps, "integrator.rk4_substeps");
   within("integrator.cvode_rtol", it.cvode_rtol, "integrator.cvode_rtol");

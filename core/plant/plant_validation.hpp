@@ -9,6 +9,9 @@
 
 namespace eyeplant {
 
+// Throws std::invalid_argument("plant configuration: '<field>' <why>"): the one sentence of a bad field.
+[[noreturn]] void refuse_plant_field(const std::string& field, const std::string& why);
+
 // Throws std::invalid_argument("plant configuration: <field> ...") on the first bad value.
 void validate_plant_params(const PlantParams& p);
 

@@ -45,6 +45,10 @@ void Entity::reset() {
   h_ = 0;
 }
 
+Entity create_topic(dds_entity_t participant, const dds_topic_descriptor_t* desc, const char* name) {
+  return Entity(dds_create_topic(participant, desc, name, nullptr, nullptr), std::string("creating topic ") + name);
+}
+
 Participant::Participant(dds_domainid_t domain, const std::string& config_path) : domain_id_(domain) {
   if (!config_path.empty()) {
     std::ifstream in(config_path);

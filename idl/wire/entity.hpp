@@ -41,6 +41,9 @@ class Entity {
   dds_entity_t h_ = 0;
 };
 
+// A topic of `desc` named `name` in `participant`.
+Entity create_topic(dds_entity_t participant, const dds_topic_descriptor_t* desc, const char* name);
+
 class Qos {
  public:
   Qos() : q_(dds_create_qos()) {}

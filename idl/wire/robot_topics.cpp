@@ -24,18 +24,12 @@ void set_robot_control_qos(dds_qos_t* q) {
   dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
 }
 
-namespace {
-Entity topic(dds_entity_t participant, const dds_topic_descriptor_t* desc, const char* name) {
-  return Entity(dds_create_topic(participant, desc, name, nullptr, nullptr), std::string("creating topic ") + name);
-}
-}  // namespace
-
 RobotTopics::RobotTopics(dds_entity_t participant)
-    : command(topic(participant, &eyeplant_interfaces_msg_dds__MotorCommand__desc, kMotorCommandTopic)),
-      state(topic(participant, &eyeplant_interfaces_msg_dds__EyeState__desc, kEyeStateTopic)),
-      status(topic(participant, &eyeplant_interfaces_msg_dds__RobotStatus__desc, kRobotStatusTopic)),
-      control(topic(participant, &eyeplant_interfaces_msg_dds__RobotControl__desc, kRobotControlTopic)),
-      trajectory(topic(participant, &eyeplant_interfaces_msg_dds__MotorTrajectory__desc, kMotorTrajectoryTopic)) {}
+    : command(create_topic(participant, &eyeplant_interfaces_msg_dds__MotorCommand__desc, kMotorCommandTopic)),
+      state(create_topic(participant, &eyeplant_interfaces_msg_dds__EyeState__desc, kEyeStateTopic)),
+      status(create_topic(participant, &eyeplant_interfaces_msg_dds__RobotStatus__desc, kRobotStatusTopic)),
+      control(create_topic(participant, &eyeplant_interfaces_msg_dds__RobotControl__desc, kRobotControlTopic)),
+      trajectory(create_topic(participant, &eyeplant_interfaces_msg_dds__MotorTrajectory__desc, kMotorTrajectoryTopic)) {}
 
 std::int64_t now_ns() {
   timespec ts;

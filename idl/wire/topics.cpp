@@ -42,9 +42,6 @@ void set_ros_service_qos(dds_qos_t* q, const std::string& service_id, bool reply
 }
 
 namespace {
-Entity topic(dds_entity_t participant, const dds_topic_descriptor_t* desc, const char* name) {
-  return Entity(dds_create_topic(participant, desc, name, nullptr, nullptr), std::string("creating topic ") + name);
-}
 
 Entity with_partition(dds_entity_t participant, const std::string& partition, bool publisher) {
   Qos q;
@@ -56,11 +53,11 @@ Entity with_partition(dds_entity_t participant, const std::string& partition, bo
 }  // namespace
 
 Topics::Topics(dds_entity_t participant)
-    : plan_request(topic(participant, &eyeplant_interfaces_srv_dds__Plan_Request__desc, kPlanRequestTopic)),
-      plan_reply(topic(participant, &eyeplant_interfaces_srv_dds__Plan_Response__desc, kPlanReplyTopic)),
-      step_request(topic(participant, &eyeplant_interfaces_srv_dds__Step_Request__desc, kStepRequestTopic)),
-      step_reply(topic(participant, &eyeplant_interfaces_srv_dds__Step_Response__desc, kStepReplyTopic)),
-      status(topic(participant, &eyeplant_interfaces_srv_dds__ServerStatus_desc, kStatusTopic)) {}
+    : plan_request(create_topic(participant, &eyeplant_interfaces_srv_dds__Plan_Request__desc, kPlanRequestTopic)),
+      plan_reply(create_topic(participant, &eyeplant_interfaces_srv_dds__Plan_Response__desc, kPlanReplyTopic)),
+      step_request(create_topic(participant, &eyeplant_interfaces_srv_dds__Step_Request__desc, kStepRequestTopic)),
+      step_reply(create_topic(participant, &eyeplant_interfaces_srv_dds__Step_Response__desc, kStepReplyTopic)),
+      status(create_topic(participant, &eyeplant_interfaces_srv_dds__ServerStatus_desc, kStatusTopic)) {}
 
 Entity make_publisher(dds_entity_t participant, const std::string& partition) {
   return with_partition(participant, partition, true);

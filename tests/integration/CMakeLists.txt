@@ -10,6 +10,7 @@ endfunction()
 eyeplant_process_tests(eyeplant_integration_tests service_env.cpp raw_participant.cpp request_fuzzer.cpp test_service.cpp test_security.cpp
                        test_hostile.cpp test_sweep.cpp test_full_disk.cpp test_fit.cpp)
 target_link_libraries(eyeplant_integration_tests PRIVATE eyeplant_remote eyeplant_core)
+eyeplant_build_cheaply(eyeplant_integration_tests <gtest/gtest.h>)
 
 # A small surrogate, trained once for all the tests that start servers.
 add_test(NAME train_test_surrogate

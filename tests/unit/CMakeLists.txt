@@ -38,5 +38,6 @@ target_link_libraries(eyeplant_unit_tests PRIVATE eyeplant_core eyeplant_bridge 
                       PkgConfig::MATIO)
 target_compile_definitions(eyeplant_unit_tests PRIVATE EYEPLANT_BIN="$<TARGET_FILE:eyeplant>" EYEPLANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(eyeplant_unit_tests eyeplant)
+eyeplant_build_cheaply(eyeplant_unit_tests <gtest/gtest.h>)
 # caches (equilibrium maps, surrogates) of the tests stay in the build tree
 gtest_discover_tests(eyeplant_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache")
