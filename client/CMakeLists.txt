@@ -19,6 +19,7 @@ add_library(eyeplant_bridge STATIC
   bridge/bridge.cpp
   bridge/robot_stream.cpp
   bridge/robot_run.cpp
+  bridge/excitation_run.cpp
 )
 target_include_directories(eyeplant_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_bridge PRIVATE eyeplant_warnings spdlog::spdlog)

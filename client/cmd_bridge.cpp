@@ -50,7 +50,8 @@ void add_emulated_robot_options(CLI::App& cmd, EmulatedRobotOptions& e) {
         e.plant->seed = s;
       },
       "emulated robot: its plant differs from the configuration's, drawn from this seed (stiffness, spindle, damping "
-      "and inertia scaled by up to --robot-plant-spread, two rest lengths off by up to --robot-plant-rest-mm)");
+      "and inertia scaled by up to --robot-plant-spread, --robot-plant-rest-cables rest lengths off by up to "
+      "--robot-plant-rest-mm)");
   cmd.add_option_function<double>(
          "--robot-plant-spread",
          [&e](double pct) {
@@ -69,6 +70,15 @@ void add_emulated_robot_options(CLI::App& cmd, EmulatedRobotOptions& e) {
          "emulated robot: the perturbed plant's rest-length change (mm; default 1)")
       ->needs(seed)
       ->check(CLI::Range(0.0, 5.0));
+  cmd.add_option_function<int>(
+         "--robot-plant-rest-cables",
+         [&e](int n) {
+           if (!e.plant) e.plant = PlantPerturbation{};
+           e.plant->rest_length_cables = n;
+         },
+         "emulated robot: how many cables' rest lengths the perturbed plant changes (default 2)")
+      ->needs(seed)
+      ->check(CLI::Range(0, kCables));
 }
 
 void add_bridge_command(CLI::App& app) {

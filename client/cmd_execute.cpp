@@ -19,7 +19,7 @@ namespace eyeplant::cli {
 
 namespace {
 struct ExecuteCmd {
-  std::string goal_deg, from_deg = "0,0", planner = default_planner_name(), out, experiment, out_dir;
+  std::string goal_deg, from_deg = "0,0", planner = default_planner_name(), out, experiment, out_dir, config;
   int settle_ms = 500, bridge_timeout_ms = 10000;
   int filter_window = 21, filter_order = 3;  // 21 ms, cubic: see docs/experiments.md, "Measured data"
   PlanOptions plan;
@@ -213,6 +213,8 @@ void run(ExecuteCmd o) {
   if (o.goal_deg.empty() == o.experiment.empty()) throw std::runtime_error("give either --goal-deg or --experiment");
   if (const std::string why = velocity_filter_violation({o.filter_window, o.filter_order}); !why.empty())
     throw std::invalid_argument(why);
+  const PlantParams plant = plant_params_or_default(o.config);  // the model planned on (the robot's, once identified)
+  const std::string plant_json = plant_for_request(o.config);   // empty: the server's own plant
   client::RemoteClient server(o.dds);
   bridge::RobotStream robot(o.dds.domain, o.dds.dds_config);  // shares the client's DDS domain
   server.wait_for_servers();
@@ -226,7 +228,8 @@ void run(ExecuteCmd o) {
   auto plan_one = [&](PlanRequest req) {
     req.feedback_gains = o.feedback;
     Saccade out;
-    server.plan_all({req}, o.planner, 1, [&](const client::RemotePlan& p) { out = p.saccade; });
+    server.plan_all(
+        {req}, o.planner, 1, [&](const client::RemotePlan& p) { out = p.saccade; }, {}, plant_json);
     return out;
   };
   auto play = [&](const PlanRequest& req, const Saccade& planned, int settle_ms) {
@@ -302,7 +305,8 @@ void run(ExecuteCmd o) {
     setup.seed = o.seed;
     setup.out = o.out_dir.empty() ? "robot-" + o.experiment : o.out_dir;
     setup.base = plan_base(o.plan);
-    setup.provenance = provenance(default_plant_params(), o.planner, "", o.seed, setup.base);
+    setup.plant = plant;
+    setup.provenance = provenance(plant, o.planner, "", o.seed, setup.base);
     setup.provenance["robot"] = st.robot;
     setup.measured_filter = {o.filter_window, o.filter_order};
     const nlohmann::json summary = run_experiment(
@@ -317,7 +321,7 @@ void run(ExecuteCmd o) {
                 summary["planned"].get<int>(), setup.out.c_str());
     return;
   }
-  const PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, plan_base(o.plan), default_plant_params().ranges);
+  const PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, plan_base(o.plan), plant.ranges);
   nlohmann::json j;
   const ClosedLoopRun c = execute_one(req, &j);
   const Saccade& res = c.primary;
@@ -325,7 +329,7 @@ void run(ExecuteCmd o) {
   j["closed_loop"] = closed_loop_json(c);
   if (!o.out.empty()) {
     write_trajectory_csv(o.out, res.execution.trajectory, 0.0, false, res.driving_commands());
-    write_provenance_beside(o.out, provenance(default_plant_params(), o.planner, "", 0, req));
+    write_provenance_beside(o.out, provenance(plant, o.planner, "", 0, req));
   }
   if (o.json)
     std::printf("%s\n", j.dump().c_str());
@@ -374,6 +378,9 @@ void add_execute_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--filter-order", o->filter_order, "--experiment: the filter's polynomial order")
       ->capture_default_str();
+  add_config_option(*cmd, o->config,
+                    "the plant planned on (JSON, as `eyeplant config --print`; e.g. `eyeplant identify`'s): sent to "
+                    "the server, which trains its surrogate for it on demand");
   add_dds_options(*cmd, o->dds);
   cmd->callback([o] { run(*o); });
 }

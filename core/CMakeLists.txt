@@ -86,7 +86,7 @@ eyeplant_layer(io DEPENDS planners analysis
   SOURCES io/csv.cpp io/plan_json.cpp io/saccade_table.cpp io/mat_file.cpp io/view_scene.cpp
   LIBRARIES PkgConfig::MATIO)
 
-eyeplant_layer(report DEPENDS analysis SOURCES report/gnuplot.cpp report/paradigm_figures.cpp report/experiment_figures.cpp report/sweep_figures.cpp)
+eyeplant_layer(report DEPENDS analysis SOURCES report/gnuplot.cpp report/paradigm_figures.cpp report/experiment_figures.cpp report/sweep_figures.cpp report/held_out_figure.cpp)
 
 eyeplant_layer(experiments DEPENDS io report paradigms
   SOURCES experiments/experiment.cpp experiments/saccade_service.cpp experiments/experiment_run.cpp experiments/preferred_torsion.cpp experiments/motor_noise.cpp

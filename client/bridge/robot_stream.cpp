@@ -19,15 +19,19 @@ RobotStream::RobotStream(dds_domainid_t domain, const std::string& dds_config)
   std::random_device seed;
   next_sequence_ = (seed() & 0x3fffffffu) + 1;
   next_trajectory_ = (seed() & 0x3fffffffu) + 1;
-  Qos stream, status_q, control_q;
+  Qos stream, states_q, status_q, control_q;
   wire::set_stream_qos(stream.get());
+  // the states' reader keeps what arrives between two takes of the receiving thread (a thread kept from running a
+  // few periods on a loaded machine would otherwise lose all but the newest)
+  wire::set_stream_qos(states_q.get());
+  dds_qset_history(states_q.get(), DDS_HISTORY_KEEP_LAST, 256);
   wire::set_robot_status_qos(status_q.get(), 2000);
   wire::set_robot_control_qos(control_q.get());
   const dds_entity_t p = participant_.get();
   cmd_writer_ =
       Entity(dds_create_writer(p, topics_.command.get(), stream.get(), nullptr), "creating the motor-command writer");
   state_reader_ =
-      Entity(dds_create_reader(p, topics_.state.get(), stream.get(), nullptr), "creating the eye-state reader");
+      Entity(dds_create_reader(p, topics_.state.get(), states_q.get(), nullptr), "creating the eye-state reader");
   status_reader_ =
       Entity(dds_create_reader(p, topics_.status.get(), status_q.get(), nullptr), "creating the robot-status reader");
   control_writer_ = Entity(dds_create_writer(p, topics_.control.get(), control_q.get(), nullptr),

@@ -58,6 +58,7 @@ class RobotStream {
                                            std::chrono::milliseconds lead = std::chrono::milliseconds(20),
                                            double period_ms = 1.0);
   wire::RobotStatusInfo wait_for_trajectory(std::chrono::milliseconds timeout);
+  std::uint64_t last_trajectory_id() const { return last_trajectory_; }  // as the bridge's status names it
 
   // Every state received since the last call (in arrival order).
   std::vector<MeasuredState> take_states();

@@ -300,11 +300,14 @@ PlantIdentification identify_plant(const PlantParams& nominal_in, const Identifi
     r.iterations += fit.iterations;
     r.latency_rms_deg[static_cast<std::size_t>(l)] = fit.rms_deg;
     if (l == 0 || fit.rms_deg < best.rms_deg) best = fit, latency = l;
+    if (o.on_latency) o.on_latency(l, fit.rms_deg);
   }
 
   Problem pr(nominal, fit_data, latency, r.fitted, residual_count(fit_data));
   r.plant = pr.at(best.x);
   r.latency_periods = latency;
+  r.nominal_latency_periods = nominal_latency;
+  r.nominal = nominal;
   r.rms_deg = best.rms_deg;
   r.converged = stop_sentence(best.status) == "converged";
   r.message = stop_sentence(best.status);

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,6 +42,8 @@ struct IdentifyOptions {
   double max_variance_inflation = 1e8;
   int max_evaluations = 400;                // simulations of the whole data per fit, Jacobian columns counted
   std::array<bool, kFitParameters> hold{};  // held at nominal by the caller's choice
+  // Called after the fit at each latency tried (periods, the residual RMS it left in deg): the fit's progress.
+  std::function<void(int, double)> on_latency;
 };
 
 struct FittedParameter {
@@ -52,6 +55,7 @@ struct FittedParameter {
 };
 
 struct PlantIdentification {
+  PlantParams nominal;                      // the plant the fit started from
   PlantParams plant;                        // the nominal plant with the fitted parameters and the inertia held
   std::vector<FittedParameter> parameters;  // kFitParameters, in fit_parameter_name's order
   std::vector<int> fitted;                  // the indices of the identified ones
@@ -61,11 +65,12 @@ struct PlantIdentification {
   Vec3 damping_to_inertia_nominal = Vec3::Zero(), damping_to_inertia = Vec3::Zero();      // D / I per axis, 1/s
   // Whole periods from a command sent to the motors holding it: the plant is fitted at each of 0..max_latency and
   // the latency whose fit leaves the least residual taken (latency_rms_deg: the fitted residual RMS at each).
-  int latency_periods = 0;
+  int latency_periods = 0, nominal_latency_periods = 0;  // the latter: the nominal plant's best, as it is checked
   std::vector<double> latency_rms_deg;
   // orientation residual RMS (2 |r_sim - r_meas|), deg: the nominal plant's at its best latency, and the identified's
   double rms_nominal_deg = 0.0, rms_deg = 0.0;
-  // the same on the held-out part (NaN without one), each plant at its latency
+  // the same on the held-out part (NaN without one), each plant at its latency; `nominal` the plant checked (the
+  // configuration's, with the inertia held when one was given)
   double held_out_rms_nominal_deg = 0.0, held_out_rms_deg = 0.0;
   double held_out_ms = 0.0;
   int evaluations = 0, iterations = 0;
