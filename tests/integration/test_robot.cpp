@@ -6,7 +6,9 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -17,8 +19,11 @@
 #include "bridge/serial_frame.hpp"
 #include "bridge/serial_port.hpp"
 #include "common/rotation.hpp"
+#include "identify/identification_data.hpp"
 #include "io/csv.hpp"
 #include "io/saccade_table.hpp"
+#include "plant/plant_config.hpp"
+#include "plant/plant_perturbation.hpp"
 #include "process.hpp"
 #include "sim/simulation.hpp"
 
@@ -614,4 +619,107 @@ TEST(Robot, SerialFirmwareLosesNoPointWhileTheServerPlansABatchBeside) {
   EXPECT_NE(fw->output().find("3 trajectories (0 aborted), "), std::string::npos) << fw->output();
   EXPECT_NE(fw->output().find(" 0 underruns"), std::string::npos) << fw->output();
   EXPECT_NE(fw->output().find(" 0 lost;"), std::string::npos) << fw->output();
+}
+
+// Issue 30: a robot whose plant is drawn from a seed (stiffness, spindle, each axis's damping and inertia 5 %, every
+// rest length 1 mm; 3 periods late, noisy sensors), identified through the bridge by `eyeplant identify` (an 8 s
+// excitation), then targets-24 executed on it planned on the nominal and on the identified plant.
+namespace {
+// The primaries' end off the goal, p50 and max (deg), of an `execute --experiment` directory.
+std::pair<double, double> primary_miss(const std::string& dir) {
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(dir + "/closed_loop.json"));
+  return {j["primary_miss_deg"]["p50"].get<double>(), j["primary_miss_deg"]["max"].get<double>()};
+}
+}  // namespace
+
+TEST(Robot, IdentifyThroughTheBridgeRecoversARobotDrawnFromASeedAndItsSaccadesLandOnTheIdentifiedPlant) {
+  const std::string dir = test::test_dir("robot_identify");
+  const int domain = 221;
+  setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 1);
+  auto server = start({EYEPLANT_SERVER_BIN, "--id", "s1", "--workers", "1", "--surrogate", EYEPLANT_TEST_SURROGATE},
+                      domain, dir + "/server.log", "ready in domain");
+  auto br = start_bridge(dir, domain,
+                         {"--latency-ms", "3", "--noise-r", "0.0005", "--noise-w", "0.05", "--robot-plant-seed", "7",
+                          "--robot-plant-spread", "5", "--robot-plant-rest-cables", "6"});
+  std::vector<std::string> id = {EYEPLANT_BIN, "identify", "--out",         dir + "/robot.json",
+                                 "--seconds",  "8",        "--max-latency", "5"};
+  for (const auto& a : dds(domain)) id.push_back(a);
+  const auto [rc, out] = test::run(id, dir + "/identify.log");
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("latency: 3 periods"), std::string::npos) << out;
+  EXPECT_NE(out.find("exciting: "), std::string::npos) << out;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/robot-figures/held_out.dat"));
+  EXPECT_GT(identification_data_from_recording(dir + "/robot-recording.csv").periods(), 7000u);
+
+  const PlantParams robot = perturbed_plant(default_plant_params(), {7, 0.05, 1e-3, kCables});
+  const PlantParams fitted = load_plant_config(dir + "/robot.json"), nominal = default_plant_params();
+  auto rel = [](double a, double b) { return std::abs(a / b - 1.0); };
+  for (int a = 0; a < 3; ++a) {
+    const double k_i = robot.cable_stiffness / robot.inertia(a), d_i = robot.damping(a) / robot.inertia(a);
+    std::printf("axis %d: k/I %.5g (robot %.5g, nominal %.5g), D/I %.5g (robot %.5g, nominal %.5g)\n", a,
+                fitted.cable_stiffness / fitted.inertia(a), k_i, nominal.cable_stiffness / nominal.inertia(a),
+                fitted.damping(a) / fitted.inertia(a), d_i, nominal.damping(a) / nominal.inertia(a));
+    EXPECT_LT(rel(fitted.cable_stiffness / fitted.inertia(a), k_i), 0.03) << a;
+    EXPECT_LT(rel(fitted.damping(a) / fitted.inertia(a), d_i), 0.03) << a;
+  }
+  std::printf("r_sp %.6g (robot %.6g, nominal %.6g)\n", fitted.spindle_radius, robot.spindle_radius,
+              nominal.spindle_radius);
+  EXPECT_LT(rel(fitted.spindle_radius, robot.spindle_radius), 0.03);
+  for (int m = 0; m < kCables; ++m) {
+    const auto c = static_cast<std::size_t>(m);
+    std::printf("l0[%d] off the robot's by %.3f mm (nominal's by %.3f mm)\n", m,
+                1e3 * (fitted.cables[c].rest_length - robot.cables[c].rest_length),
+                1e3 * (nominal.cables[c].rest_length - robot.cables[c].rest_length));
+    EXPECT_LT(std::abs(fitted.cables[c].rest_length - robot.cables[c].rest_length), 0.3e-3) << m;
+  }
+
+  std::map<std::string, std::pair<double, double>> miss;
+  for (const std::string name : {"nominal", "identified"}) {
+    std::vector<std::string> ex = {EYEPLANT_BIN, "execute", "--experiment", "targets-24",
+                                   "--planner",  "linear",  "--out-dir",    dir + "/" + name};
+    if (name == "identified") ex.insert(ex.end(), {"--config", dir + "/robot.json"});
+    for (const auto& a : dds(domain)) ex.push_back(a);
+    const auto [erc, eout] = test::run(ex, dir + "/" + name + ".log");
+    ASSERT_EQ(erc, 0) << eout;
+    miss[name] = primary_miss(dir + "/" + name);
+    std::printf("targets-24 planned on the %s plant: end off the goal p50 %.3f deg, max %.3f deg\n", name.c_str(),
+                miss[name].first, miss[name].second);
+  }
+  EXPECT_LE(miss["identified"].first, 0.1);
+  EXPECT_LT(miss["identified"].first, 0.2 * miss["nominal"].first);
+  EXPECT_LT(miss["identified"].second, miss["nominal"].second);
+  br->signal(SIGTERM);
+  ASSERT_EQ(br->wait(std::chrono::seconds(10)), 0) << br->output();
+}
+
+// No bridge: a sentence and a non-zero exit. A bridge stopped mid-excitation: the recording so far is kept, its path
+// said, and `--from-recording` fits it.
+TEST(Robot, IdentifyWithoutABridgeSaysSoAndABridgeStoppedMidExcitationLeavesAFittableRecording) {
+  const std::string dir = test::test_dir("robot_identify_stop");
+  const int domain = 222;
+  std::vector<std::string> id = {EYEPLANT_BIN, "identify",      "--out", dir + "/robot.json",   "--seconds",
+                                 "8",          "--max-latency", "2",     "--bridge-timeout-ms", "1000"};
+  for (const auto& a : dds(domain)) id.push_back(a);
+  const auto [rc0, out0] = test::run(id, dir + "/none.log");
+  EXPECT_NE(rc0, 0);
+  EXPECT_NE(out0.find("no robot bridge answered"), std::string::npos) << out0;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/robot.json"));
+
+  auto br = start_bridge(dir, domain, {"--noise-r", "0.0005"});
+  test::Process ident(id, dir + "/stopped.log");
+  std::this_thread::sleep_for(std::chrono::seconds(4));
+  br->signal(SIGTERM);
+  ASSERT_EQ(br->wait(std::chrono::seconds(10)), 0) << br->output();
+  EXPECT_NE(ident.wait(std::chrono::seconds(30)), 0);
+  const std::string rec = dir + "/robot-recording.csv";
+  EXPECT_NE(ident.output().find("is kept in " + rec), std::string::npos) << ident.output();
+  EXPECT_FALSE(std::filesystem::exists(dir + "/robot.json"));
+  const std::size_t periods = identification_data_from_recording(rec).periods();
+  std::printf("recorded before the bridge stopped: %zu periods\n", periods);
+  EXPECT_GT(periods, 1000u);
+  const auto [rc, out] =
+      test::run({EYEPLANT_BIN, "identify", "--from-recording", rec, "--out", dir + "/robot.json", "--max-latency", "2"},
+                dir + "/refit.log");
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/robot.json"));
 }
