@@ -116,6 +116,7 @@ class BridgeLoop {
     status_.max_slew = limits_.max_slew;
     status_.hold_timeout_ms = limits_.hold_timeout_ms;
     status_.rate_hz = o.rate_hz;
+    status_.robot_plays_trajectories = robot_->plays_trajectories();
     status_.hold = hold_;
     got_.reserve(64);
     state_to_command_ns_.reserve(1 << 20);  // 17 minutes of feedback at 1 kHz; the loop never allocates

@@ -86,35 +86,70 @@ std::string play_piece(RobotStream& robot, std::span<const Vec6> u, Piece& p, st
   }
 }
 
-// The rows: each state with the command the bridge sent in its period, from the period before the first point
-// through the last point played; between two pieces the motors keep the last point. Sets out.stopped when a state
-// shows a point applied before it was sent (the states then do not line up with the commands past it).
-void write_rows(std::span<const Vec6> u, const std::vector<Piece>& pieces, std::vector<MeasuredState> states,
-                double period_ms, PlayedRecording& out) {
-  std::sort(states.begin(), states.end(), [](const auto& a, const auto& b) { return a.sequence < b.sequence; });
-  states.erase(
-      std::unique(states.begin(), states.end(), [](const auto& a, const auto& b) { return a.sequence == b.sequence; }),
-      states.end());
-  out.csv = std::string(kRecordHeader) + "\n";
+// Which command each state's period had: its index in the commands and the sequence it was sent under.
+struct Lined {
+  std::size_t index = 0;
+  std::uint64_t sent = 0;  // 0: before the play (the motors on the first command, the bridge's hold)
+};
+
+// By the bridge's clock (it plays the points): from the period before the first point through the last point played;
+// between two pieces the motors keep the last point. Stops, saying why in `stopped`, at a state that shows a point
+// applied before it was sent (the states then do not line up with the commands past it).
+std::vector<std::pair<const MeasuredState*, Lined>> by_bridge_clock(const std::vector<Piece>& pieces,
+                                                                    const std::vector<MeasuredState>& states,
+                                                                    std::string& stopped) {
+  std::vector<std::pair<const MeasuredState*, Lined>> out;
   std::size_t pi = 0;
   for (const MeasuredState& s : states) {
     while (pi + 1 < pieces.size() && static_cast<std::int64_t>(s.sequence) >= point0_state(pieces[pi + 1], s.sequence))
       ++pi;
     const Piece& p = pieces[pi];
     const std::int64_t k = static_cast<std::int64_t>(s.sequence) - point0_state(p, s.sequence);
-    if (k < -1 || (k < 0 && pi > 0)) continue;  // before the play, or a state the next piece's alignment claims
+    if (k < -1) continue;                                        // before the play
     const bool held = k >= static_cast<std::int64_t>(p.played);  // after the piece: its last point kept
     if (held && (p.played < p.n || pi + 1 == pieces.size())) break;
     const std::size_t i = k < 0 ? p.begin : p.begin + (held ? p.n - 1 : static_cast<std::size_t>(k));
     const std::uint64_t sent = k < 0 ? 0 : p.first_sequence + (i - p.begin);
     if (k >= 0 && s.command_sequence > sent) {
-      out.stopped = "state " + std::to_string(s.sequence) + " shows command " + std::to_string(s.command_sequence) +
-                    " applied before it was sent: the states cannot be lined up with the commands beyond it";
+      stopped = "state " + std::to_string(s.sequence) + " shows command " + std::to_string(s.command_sequence) +
+                " applied before it was sent: the states cannot be lined up with the commands beyond it";
       break;
     }
-    append_row(out.csv, s, period_ms, sent, u[i]);
-    ++out.rows;
+    out.push_back({&s, {i, sent}});
   }
+  return out;
+}
+
+// By the robot's own account (it plays the points on its own clock: the bridge only relays them): each state with
+// the point it reports its motors held, and the state before the first such one on the first command.
+std::vector<std::pair<const MeasuredState*, Lined>> by_robot_report(const std::vector<Piece>& pieces,
+                                                                    const std::vector<MeasuredState>& states) {
+  std::vector<std::pair<const MeasuredState*, Lined>> out;
+  const MeasuredState* before = nullptr;
+  for (const MeasuredState& s : states) {
+    const Piece* p = nullptr;
+    for (const Piece& q : pieces)
+      if (s.command_sequence >= q.first_sequence && s.command_sequence < q.first_sequence + q.n) p = &q;
+    if (!p) {
+      if (out.empty()) before = &s;
+      continue;
+    }
+    if (out.empty() && before) out.push_back({before, {0, 0}});
+    out.push_back({&s, {p->begin + (s.command_sequence - p->first_sequence), s.command_sequence}});
+  }
+  return out;
+}
+
+void write_rows(std::span<const Vec6> u, const std::vector<Piece>& pieces, std::vector<MeasuredState> states,
+                bool robot_plays, double period_ms, PlayedRecording& out) {
+  std::sort(states.begin(), states.end(), [](const auto& a, const auto& b) { return a.sequence < b.sequence; });
+  states.erase(
+      std::unique(states.begin(), states.end(), [](const auto& a, const auto& b) { return a.sequence == b.sequence; }),
+      states.end());
+  const auto rows = robot_plays ? by_robot_report(pieces, states) : by_bridge_clock(pieces, states, out.stopped);
+  out.csv = std::string(kRecordHeader) + "\n";
+  for (const auto& [s, l] : rows) append_row(out.csv, *s, period_ms, l.sent, u[l.index]);
+  out.rows = rows.size();
 }
 }  // namespace
 
@@ -139,7 +174,7 @@ PlayedRecording play_and_record(RobotStream& robot, const wire::RobotStatusInfo&
     p.begin = b;
     p.n = std::min(size, u.size() - b);
     out.stopped = play_piece(robot, u, p, states, last_state, silence, tick);
-    if (p.marks.empty()) {
+    if (p.marks.empty() && !status.robot_plays_trajectories) {
       if (out.stopped.empty())
         out.stopped =
             "the bridge's status never showed a trajectory playing: its states cannot be lined up with the "
@@ -156,7 +191,7 @@ PlayedRecording play_and_record(RobotStream& robot, const wire::RobotStatusInfo&
     out.csv = std::string(kRecordHeader) + "\n";
     return out;
   }
-  write_rows(u, pieces, std::move(states), period_ms, out);
+  write_rows(u, pieces, std::move(states), status.robot_plays_trajectories, period_ms, out);
   return out;
 }
 

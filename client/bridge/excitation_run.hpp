@@ -19,11 +19,12 @@ struct PlayedRecording {
 };
 
 // Plays `u` (one command per period of the bridge's `status`, its first where the motors are) in trajectories of at
-// most `chunk` points, each sent once the one before is done. Each state is lined up with the command the bridge sent
-// in its period by the bridge's status while a trajectory plays (states published, points played); between two
-// trajectories the motors keep the last point. `progress(played_s, total_s)` is called about once a second. A bridge
-// that aborts or refuses a trajectory, or sends no state for `silence`, ends the play: what was recorded is kept and
-// `stopped` says why.
+// most `chunk` points, each sent once the one before is done. Each state is lined up with the command of its period:
+// when the bridge plays the points, the one it sent, by its status while a trajectory plays (states published, points
+// played; between two trajectories the motors keep the last point); when the robot plays them on its own clock
+// (serial firmware, the status's robot_plays_trajectories), the one it reports its motors held. `progress(played_s,
+// total_s)` is called about once a second. A bridge that aborts or refuses a trajectory, or sends no state for
+// `silence`, ends the play: what was recorded is kept and `stopped` says why.
 PlayedRecording play_and_record(RobotStream& robot, const wire::RobotStatusInfo& status, std::span<const Vec6> u,
                                 const std::function<void(double, double)>& progress,
                                 std::chrono::milliseconds silence = std::chrono::milliseconds(1000),

@@ -126,6 +126,7 @@ RobotStatusMsg robot_status_msg(const RobotStatusInfo& s) {
   m.trajectory_points_late = s.trajectory_points_late;
   m.stream_commands_ignored = s.stream_commands_ignored;
   m.trajectory_underruns = s.trajectory_underruns;
+  m.robot_plays_trajectories = s.robot_plays_trajectories;
   copy_string(m.trajectory_message, s.trajectory_message);
   m.feedback_state = s.feedback_state == FeedbackState::On         ? eyeplant_interfaces_msg_dds__FEEDBACK_ON
                      : s.feedback_state == FeedbackState::OpenLoop ? eyeplant_interfaces_msg_dds__FEEDBACK_OPEN_LOOP
@@ -193,6 +194,7 @@ RobotStatusInfo robot_status_from(const RobotStatusMsg& m) {
   s.trajectory_points_late = m.trajectory_points_late;
   s.stream_commands_ignored = m.stream_commands_ignored;
   s.trajectory_underruns = m.trajectory_underruns;
+  s.robot_plays_trajectories = m.robot_plays_trajectories;
   s.trajectory_message = read_string(m.trajectory_message);
   switch (m.feedback_state) {
     case eyeplant_interfaces_msg_dds__FEEDBACK_NONE:

@@ -55,6 +55,7 @@ struct RobotStatusInfo {
   RobotControlSource control = RobotControlSource::Stream;
   std::uint64_t trajectory_id = 0, trajectory_point = 0, trajectory_points_late = 0, stream_commands_ignored = 0,
                 trajectory_underruns = 0;
+  bool robot_plays_trajectories = false;  // on its own clock (serial firmware): the bridge does not time the points
   TrajectoryState trajectory_state = TrajectoryState::None;
   std::string trajectory_message;
   FeedbackState feedback_state = FeedbackState::None;

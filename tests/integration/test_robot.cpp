@@ -723,3 +723,44 @@ TEST(Robot, IdentifyWithoutABridgeSaysSoAndABridgeStoppedMidExcitationLeavesAFit
   EXPECT_EQ(rc, 0) << out;
   EXPECT_TRUE(std::filesystem::exists(dir + "/robot.json"));
 }
+
+// A robot that plays the points on its own clock (the emulated firmware over a pseudo-terminal, its plant drawn from
+// seed 11, 3 periods late behind its report): the recording lines each state up with the point the robot reports its
+// motors held, so the latency found is 0, and the fit recovers the robot's plant within the tolerances.
+TEST(Robot, IdentifyThroughASerialRobotThatPlaysItsOwnPointsRecoversItsPlant) {
+  const std::string dir = test::test_dir("robot_identify_serial");
+  const int domain = 223;
+  const std::string link = dir + "/robot.pty";
+  auto fw =
+      std::make_unique<Process>(std::vector<std::string>{EYEPLANT_BIN, "robot-firmware", "--link", link, "--latency-ms",
+                                                         "3", "--noise-r", "0.0005", "--robot-plant-seed", "11",
+                                                         "--robot-plant-spread", "5", "--robot-plant-rest-cables", "6"},
+                                dir + "/firmware.log");
+  ASSERT_TRUE(
+      test::eventually([&] { return fw->output().find("ready") != std::string::npos; }, std::chrono::seconds(20)))
+      << fw->output();
+  auto br = start_bridge(dir, domain, {"--robot", "serial:" + link});
+  std::vector<std::string> id = {EYEPLANT_BIN, "identify", "--out",         dir + "/robot.json",
+                                 "--seconds",  "6",        "--max-latency", "3"};
+  for (const auto& a : dds(domain)) id.push_back(a);
+  const auto [rc, out] = test::run(id, dir + "/identify.log");
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("latency: 0 periods"), std::string::npos) << out;
+  const PlantParams robot = perturbed_plant(default_plant_params(), {11, 0.05, 1e-3, kCables});
+  const PlantParams fitted = load_plant_config(dir + "/robot.json");
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(fitted.cable_stiffness / fitted.inertia(a), robot.cable_stiffness / robot.inertia(a),
+                0.03 * robot.cable_stiffness / robot.inertia(a))
+        << a;
+    EXPECT_NEAR(fitted.damping(a) / fitted.inertia(a), robot.damping(a) / robot.inertia(a),
+                0.03 * robot.damping(a) / robot.inertia(a))
+        << a;
+  }
+  EXPECT_NEAR(fitted.spindle_radius, robot.spindle_radius, 0.03 * robot.spindle_radius);
+  for (std::size_t c = 0; c < kCables; ++c)
+    EXPECT_NEAR(fitted.cables[c].rest_length, robot.cables[c].rest_length, 0.3e-3) << c;
+  fw->signal(SIGTERM);  // before the bridge closes the line
+  ASSERT_EQ(fw->wait(std::chrono::seconds(10)), 0) << fw->output();
+  br->signal(SIGTERM);
+  ASSERT_EQ(br->wait(std::chrono::seconds(10)), 0) << br->output();
+}

@@ -45,6 +45,7 @@ string<=256 trajectory_message
 uint64 trajectory_points_late
 uint64 stream_commands_ignored
 uint64 trajectory_underruns
+bool robot_plays_trajectories
 int32 feedback_state
 uint64 feedback_points
 uint64 feedback_clips
