@@ -16,14 +16,18 @@
 namespace eyeplant {
 
 namespace {
-const char* const kNames[kFitParameters] = {"cable_stiffness", "damping_x",      "damping_y",      "damping_z",
-                                            "spindle_radius",  "inertia_y",      "inertia_z",      "rest_length_IR",
-                                            "rest_length_MR",  "rest_length_SR", "rest_length_LR", "rest_length_IO",
-                                            "rest_length_SO"};
+const char* const kNames[kAllFitParameters] = {
+    "cable_stiffness",     "damping_x",           "damping_y",           "damping_z",           "spindle_radius",
+    "inertia_y",           "inertia_z",           "rest_length_IR",      "rest_length_MR",      "rest_length_SR",
+    "rest_length_LR",      "rest_length_IO",      "rest_length_SO",      "head_insertion_IR_x", "head_insertion_IR_y",
+    "head_insertion_IR_z", "head_insertion_MR_x", "head_insertion_MR_y", "head_insertion_MR_z", "head_insertion_SR_x",
+    "head_insertion_SR_y", "head_insertion_SR_z", "head_insertion_LR_x", "head_insertion_LR_y", "head_insertion_LR_z",
+    "head_insertion_IO_x", "head_insertion_IO_y", "head_insertion_IO_z", "head_insertion_SO_x", "head_insertion_SO_y",
+    "head_insertion_SO_z"};
 constexpr int kFirstRestLength = 7;
 constexpr double kRadToDeg = 180.0 / M_PI;
 
-// The fit's unit of a parameter: 1 % of a scale (k, D, r_sp), 0.1 mm of a length (l0).
+// The fit's unit of a parameter: 1 % of a scale (k, D, r_sp, I), 0.1 mm of a length (l0, an insertion coordinate).
 double fit_unit(const PlantParams& nominal, int p) {
   return p >= kFirstRestLength ? 1e-4 : 0.01 * fit_parameter(nominal, p);
 }
@@ -80,14 +84,18 @@ struct Problem : Eigen::DenseFunctor<double> {
 
 int residual_count(const IdentificationData& d) { return static_cast<int>(3 * d.periods()); }
 
+int parameter_count(const IdentifyOptions& o) { return o.insertions ? kAllFitParameters : kFitParameters; }
+
+std::size_t cable_of_insertion(int p) { return static_cast<std::size_t>((p - kFitParameters) / 3); }
+
 // Which parameters the data determine at the nominal plant: those whose unit moves the orientation measurably and
 // whose scaled column is not the others' combination (variance inflation of the normalized J^T J, Brun et al. 2001's
 // collinearity analysis). Sets held_because of the others.
 std::vector<int> identifiable(const PlantParams& nominal, const IdentificationData& data, int latency,
                               const IdentifyOptions& o, std::vector<FittedParameter>& params) {
   std::vector<int> all;
-  for (int p = 0; p < kFitParameters; ++p)
-    if (o.hold[static_cast<std::size_t>(p)])
+  for (int p = 0; p < parameter_count(o); ++p)
+    if (p < kFitParameters && o.hold[static_cast<std::size_t>(p)])
       params[static_cast<std::size_t>(p)].held_because = "held at nominal by the caller";
     else
       all.push_back(p);
@@ -189,7 +197,8 @@ double fit_parameter(const PlantParams& plant, int p) {
   if (p <= 3) return plant.damping(p - 1);
   if (p == 4) return plant.spindle_radius;
   if (p <= 6) return plant.inertia(p - 4);
-  return plant.cables[static_cast<std::size_t>(p - kFirstRestLength)].rest_length;
+  if (p < kFitParameters) return plant.cables[static_cast<std::size_t>(p - kFirstRestLength)].rest_length;
+  return plant.cables[cable_of_insertion(p)].head_insertion((p - kFitParameters) % 3);
 }
 
 void set_fit_parameter(PlantParams& plant, int p, double value) {
@@ -201,8 +210,10 @@ void set_fit_parameter(PlantParams& plant, int p, double value) {
     plant.spindle_radius = value;
   else if (p <= 6)
     plant.inertia(p - 4) = value;
-  else
+  else if (p < kFitParameters)
     plant.cables[static_cast<std::size_t>(p - kFirstRestLength)].rest_length = value;
+  else
+    plant.cables[cable_of_insertion(p)].head_insertion((p - kFitParameters) % 3) = value;
 }
 
 void trajectory_residuals(const PlantParams& plant, const IdentificationData& data, int latency, Eigen::VectorXd& out) {
@@ -250,6 +261,39 @@ void standard_errors(Problem& pr, const Eigen::VectorXd& x, PlantIdentification&
   }
 }
 
+// The fit at x taken as the result: the plant, its residual, the optimizer's stop, the standard errors.
+void take_fit(Problem& pr, const FitOutcome& fit, PlantIdentification& r) {
+  r.plant = pr.at(fit.x);
+  r.rms_deg = fit.rms_deg;
+  r.message = stop_sentence(fit.status);
+  r.converged = r.message == "converged";
+  standard_errors(pr, fit.x, r);
+  r.evaluations += pr.evaluations;
+}
+
+// Holds and names the insertion coordinates the fit determined only to more than their fit unit (0.1 mm standard
+// error): fitted, they would follow the noise. Whether it held any.
+bool hold_undetermined_insertions(PlantIdentification& r) {
+  std::vector<int> keep;
+  char buf[160];
+  for (int p : r.fitted) {
+    FittedParameter& fp = r.parameters[static_cast<std::size_t>(p)];
+    if (p < kFitParameters || fp.standard_error <= 1e-4) {
+      keep.push_back(p);
+      continue;
+    }
+    std::snprintf(buf, sizeof buf, "the data determine it only to %.2g mm (standard error), more than 0.1 mm",
+                  1e3 * fp.standard_error);
+    fp.held_because = buf;
+    fp.identified = false;
+    fp.fitted = fp.nominal;
+    fp.standard_error = 0.0;
+  }
+  const bool held = keep.size() < r.fitted.size();
+  r.fitted = std::move(keep);
+  return held;
+}
+
 // The residual RMS of a plant on data (NaN for none).
 double plant_rms_deg(const PlantParams& p, const IdentificationData& d, int latency) {
   if (d.periods() == 0) return std::numeric_limits<double>::quiet_NaN();
@@ -271,8 +315,8 @@ PlantIdentification identify_plant(const PlantParams& nominal_in, const Identifi
 
   PlantIdentification r;
   r.inertia_held = nominal.inertia;
-  r.parameters.resize(kFitParameters);
-  for (int p = 0; p < kFitParameters; ++p) {
+  r.parameters.resize(static_cast<std::size_t>(parameter_count(o)));
+  for (int p = 0; p < parameter_count(o); ++p) {
     FittedParameter& fp = r.parameters[static_cast<std::size_t>(p)];
     fp.name = kNames[p];
     fp.nominal = fp.fitted = fit_parameter(nominal, p);
@@ -291,7 +335,7 @@ PlantIdentification identify_plant(const PlantParams& nominal_in, const Identifi
   // what the data determine, at the nominal plant and its best latency
   r.fitted = identifiable(nominal, fit_data, nominal_latency, o, r.parameters);
   if (r.fitted.empty()) throw std::invalid_argument("the data determine none of the plant's parameters");
-  r.evaluations = 2 * kFitParameters + n_lat;
+  r.evaluations = 2 * parameter_count(o) + n_lat;
   FitOutcome best;
   for (int l = 0; l < n_lat; ++l) {
     Problem pr(nominal, fit_data, l, r.fitted, residual_count(fit_data));
@@ -304,15 +348,16 @@ PlantIdentification identify_plant(const PlantParams& nominal_in, const Identifi
   }
 
   Problem pr(nominal, fit_data, latency, r.fitted, residual_count(fit_data));
-  r.plant = pr.at(best.x);
+  take_fit(pr, best, r);
+  if (o.insertions && hold_undetermined_insertions(r)) {  // fitted again at that latency without them
+    Problem again(nominal, fit_data, latency, r.fitted, residual_count(fit_data));
+    const FitOutcome refit = fit_at(again, o);
+    r.iterations += refit.iterations;
+    take_fit(again, refit, r);
+  }
   r.latency_periods = latency;
   r.nominal_latency_periods = nominal_latency;
   r.nominal = nominal;
-  r.rms_deg = best.rms_deg;
-  r.converged = stop_sentence(best.status) == "converged";
-  r.message = stop_sentence(best.status);
-  standard_errors(pr, best.x, r);
-  r.evaluations += pr.evaluations;
   r.held_out_ms = static_cast<double>(split.check.periods()) * 1e3 * data.sample_time;
   r.held_out_rms_nominal_deg = plant_rms_deg(nominal, split.check, nominal_latency);
   r.held_out_rms_deg = plant_rms_deg(r.plant, split.check, latency);

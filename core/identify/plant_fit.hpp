@@ -20,10 +20,13 @@
 namespace eyeplant {
 
 // The parameters fitted: k, D per axis, r_sp (002 eqs. S2, S4, S5), I_y and I_z (eq. S1; I_x holds the scale), and
-// each cable's rest length l0.
+// each cable's rest length l0; with IdentifyOptions::insertions also each cable's head insertion (x, y, z, after
+// them: kAllFitParameters in all).
 inline constexpr int kFitParameters = 7 + kCables;
+inline constexpr int kAllFitParameters = kFitParameters + 3 * kCables;
 inline constexpr int kInertiaShape[2] = {5, 6};  // inertia_y, inertia_z: hold both to hold the inertia whole
-// cable_stiffness, damping_x .. damping_z, spindle_radius, inertia_y, inertia_z, rest_length_IR .. rest_length_SO
+// cable_stiffness, damping_x .. damping_z, spindle_radius, inertia_y, inertia_z, rest_length_IR .. rest_length_SO,
+// head_insertion_IR_x .. head_insertion_SO_z
 const char* fit_parameter_name(int p);
 // A parameter's value in the plant, in SI units.
 double fit_parameter(const PlantParams& plant, int p);
@@ -32,6 +35,10 @@ void set_fit_parameter(PlantParams& plant, int p, double value);
 struct IdentifyOptions {
   std::optional<Vec3> inertia;  // kg m^2: the build's (I_x held, I_y and I_z the start); none: the nominal plant's
   int max_latency_periods = 10;
+  // Each cable's head insertion too (3 coordinates each), where the data identify it apart from the rest: a move
+  // along the cable is its rest length's, so it is held and named unless the orientations the cable takes tell them
+  // apart. Off: they are the configuration's, and not listed.
+  bool insertions = false;
   MotorRange range;       // a command at its bounds is a saturated motor
   double min_ms = 500.0;  // the least data accepted
   double held_out = 0.2;  // the end of each run, not fitted, on which the fit is checked (split_held_out)
@@ -57,7 +64,7 @@ struct FittedParameter {
 struct PlantIdentification {
   PlantParams nominal;                      // the plant the fit started from
   PlantParams plant;                        // the nominal plant with the fitted parameters and the inertia held
-  std::vector<FittedParameter> parameters;  // kFitParameters, in fit_parameter_name's order
+  std::vector<FittedParameter> parameters;  // kFitParameters (kAllFitParameters with insertions), in that order
   std::vector<int> fitted;                  // the indices of the identified ones
   Eigen::MatrixXd correlation;              // among `fitted`, in that order
   Vec3 inertia_held = Vec3::Zero();         // the inertia the fit started from: its x is held

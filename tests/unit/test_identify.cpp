@@ -282,3 +282,52 @@ TEST(Identify, AFitOutOfBudgetIsNotConverged) {
   EXPECT_EQ(id.message, "did not converge within the evaluation budget");
   EXPECT_GT(id.rms_deg, 1e-6);
 }
+
+// Insertion points where the data identify them (--fit-insertions): noise-free, a robot whose MR and LR head
+// insertions sit 0.5 mm higher and whose SO's sits 0.5 mm further forward (besides a rest length off) is found back,
+// every coordinate identified and each to 1e-6 m; with the sensor noise of a coil (the default 7.5 s design), the
+// coordinates the data determine only to more than 0.1 mm are held and named, and those fitted lie within 4
+// standard errors of the robot's.
+TEST(Identify, HeadInsertionsAreFittedWhereTheDataIdentifyThemAndHeldWhereNot) {
+  const PlantParams nominal = default_plant_params();
+  PlantParams robot = nominal;
+  robot.cables[1].head_insertion.z() += 0.5e-3;
+  robot.cables[3].head_insertion.z() += 0.5e-3;
+  robot.cables[5].head_insertion.x() += 0.5e-3;
+  robot.cables[0].rest_length += 0.5e-3;
+  IdentifyOptions o;
+  o.max_latency_periods = 0;
+  o.insertions = true;
+  o.max_evaluations = 4000;
+  {
+    const PlantIdentification id = identify_plant(nominal, excited(nominal, robot, short_design(), 0), o);
+    EXPECT_TRUE(id.converged) << id.message;
+    ASSERT_EQ(id.parameters.size(), static_cast<std::size_t>(kAllFitParameters));
+    for (int p = kFitParameters; p < kAllFitParameters; ++p) {
+      const FittedParameter& fp = id.parameters[static_cast<std::size_t>(p)];
+      EXPECT_TRUE(fp.identified) << fp.name << ": " << fp.held_because;
+      EXPECT_NEAR(fp.fitted, fit_parameter(robot, p), 1e-6) << fp.name;
+    }
+    EXPECT_LT(id.rms_deg, 1e-5);
+  }
+  const PlantIdentification id = identify_plant(nominal, excited(nominal, robot, ExcitationDesign{}, 0, 5e-4, 0.05), o);
+  EXPECT_TRUE(id.converged) << id.message;
+  int held = 0;
+  for (int p = kFitParameters; p < kAllFitParameters; ++p) {
+    const FittedParameter& fp = id.parameters[static_cast<std::size_t>(p)];
+    if (!fp.identified) {
+      ++held;
+      EXPECT_NE(fp.held_because.find("determine it only to"), std::string::npos) << fp.name << ": " << fp.held_because;
+      continue;
+    }
+    std::printf("%s: %.4f mm off the robot's (SE %.4f mm)\n", fp.name.c_str(),
+                1e3 * (fp.fitted - fit_parameter(robot, p)), 1e3 * fp.standard_error);
+    EXPECT_LT(std::abs(fp.fitted - fit_parameter(robot, p)), 4.0 * fp.standard_error) << fp.name;
+  }
+  std::printf("%d of %d head-insertion coordinates held\n", held, 3 * kCables);
+  EXPECT_GT(held, 0);
+  // what a held insertion's offset does to the rest lengths fitted in its place (reported, not asserted)
+  for (std::size_t c = 0; c < kCables; ++c)
+    std::printf("l0[%zu] %.3f mm off the robot's\n", c,
+                1e3 * (id.plant.cables[c].rest_length - robot.cables[c].rest_length));
+}
