@@ -410,7 +410,9 @@ TEST(Wire, TrajectoriesAndTheirStatusRoundTrip) {
     s.feedback_state = state == TrajectoryState::Done ? FeedbackState::OpenLoop : FeedbackState::On;
     s.feedback_points = 11, s.feedback_clips = 12, s.feedback_dropped = 13;
     s.feedback_message = "the state left the gains' region";
+    s.robot_plays_trajectories = state == TrajectoryState::Waiting;
     const RobotStatusInfo b = robot_status_from(robot_status_msg(s));
+    EXPECT_EQ(b.robot_plays_trajectories, s.robot_plays_trajectories);
     EXPECT_EQ(b.feedback_state, s.feedback_state);
     EXPECT_EQ(b.feedback_points + b.feedback_clips + b.feedback_dropped, 36u);
     EXPECT_EQ(b.feedback_message, s.feedback_message);
