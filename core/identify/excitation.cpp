@@ -24,7 +24,8 @@ std::string excitation_violation(const ExcitationDesign& d) {
 
 namespace {
 // Appends the moves from `from` to `to` that keep every motor under the slew limit, over at least ramp periods.
-void ramp(std::vector<Vec6>& u, const Vec6& from, const Vec6& to, int periods, double max_step) {
+// `from` by value: it is often u.back(), which the appending moves.
+void ramp(std::vector<Vec6>& u, const Vec6 from, const Vec6& to, int periods, double max_step) {
   const int n = std::max(periods, static_cast<int>(std::ceil((to - from).cwiseAbs().maxCoeff() / max_step)));
   for (int k = 1; k <= n; ++k) u.push_back(from + (to - from) * (static_cast<double>(k) / n));
 }

@@ -139,29 +139,33 @@ TEST(Identify, ExcitationStaysInRangeAndMovesEveryMotor) {
   const PlantModel model(default_plant_params());
   ExcitationDesign d;
   d.range.u_min = 0.5, d.range.u_max = 6.0;
-  Vec6 u0;
-  const std::vector<Vec6> u = identification_excitation(model, d, &u0);
-  const double period_ms = 1e3 * model.params().integrator.sample_time;
-  EXPECT_NEAR(static_cast<double>(u.size()) * period_ms,
-              d.holds * (2 * d.rest_ms + d.motion_ms) + (d.holds - 1) * d.ramp_ms + d.holds * d.ramp_ms / 4, 50.0);
-  Vec6 prev = u0, lo = u0, hi = u0;
-  for (const Vec6& c : u) {
-    EXPECT_GE(c.minCoeff(), d.range.u_min + d.margin - 1e-12);
-    EXPECT_LE(c.maxCoeff(), d.range.u_max - d.margin + 1e-12);
-    EXPECT_LE((c - prev).cwiseAbs().maxCoeff(), d.max_slew * 1e-3 * period_ms + 1e-12);
-    lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
-    prev = c;
+  // the default motion, and the longer one of `eyeplant identify --seconds 25`
+  for (const int motion_ms : {1500, 4575}) {
+    d.motion_ms = motion_ms;
+    Vec6 u0;
+    const std::vector<Vec6> u = identification_excitation(model, d, &u0);
+    const double period_ms = 1e3 * model.params().integrator.sample_time;
+    EXPECT_NEAR(static_cast<double>(u.size()) * period_ms,
+                d.holds * (2 * d.rest_ms + d.motion_ms) + (d.holds - 1) * d.ramp_ms + d.holds * d.ramp_ms / 4, 50.0);
+    Vec6 prev = u0, lo = u0, hi = u0;
+    for (const Vec6& c : u) {
+      EXPECT_GE(c.minCoeff(), d.range.u_min + d.margin - 1e-12);
+      EXPECT_LE(c.maxCoeff(), d.range.u_max - d.margin + 1e-12);
+      EXPECT_LE((c - prev).cwiseAbs().maxCoeff(), d.max_slew * 1e-3 * period_ms + 1e-12);
+      lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+      prev = c;
+    }
+    EXPECT_GT((hi - lo).minCoeff(), d.amplitude);  // every motor moved
+    PlantState s = PlantState::at_rest(Vec3::Zero());
+    const std::unique_ptr<Integrator> integ = make_integrator(model);
+    double max_deg = 0.0;
+    for (const Vec6& c : u) {
+      integ->advance(s, c, Vec3::Zero());
+      max_deg = std::max(max_deg, rotation_angle(s.eye_in_head) * 180.0 / M_PI);
+    }
+    EXPECT_GT(max_deg, 0.8 * d.range_deg);
+    EXPECT_LT(max_deg, 2.0 * d.range_deg);
   }
-  EXPECT_GT((hi - lo).minCoeff(), d.amplitude);  // every motor moved
-  PlantState s = PlantState::at_rest(Vec3::Zero());
-  const std::unique_ptr<Integrator> integ = make_integrator(model);
-  double max_deg = 0.0;
-  for (const Vec6& c : u) {
-    integ->advance(s, c, Vec3::Zero());
-    max_deg = std::max(max_deg, rotation_angle(s.eye_in_head) * 180.0 / M_PI);
-  }
-  EXPECT_GT(max_deg, 0.8 * d.range_deg);
-  EXPECT_LT(max_deg, 2.0 * d.range_deg);
   d.holds = 0;
   EXPECT_THROW(identification_excitation(model, d), std::invalid_argument);
 }
