@@ -170,6 +170,10 @@ void run(IdentifyCli& o) {
   };
   const PlantIdentification id = identify_plant(nominal, data, o.fit);
   print_report(id, data);
+  if (id.converged) {  // before the figure, which cannot lose it
+    write_file_atomically(o.out, plant_params_to_json(id.plant).dump(2) + "\n");
+    std::printf("wrote the identified plant to %s (use it as --config %s)\n", o.out.c_str(), o.out.c_str());
+  }
   const auto t_fig = Clock::now();
   const std::string figures = o.figures.empty() ? beside(o.out, "-figures") : o.figures;
   if (id.held_out_ms > 0.0)
@@ -178,13 +182,14 @@ void run(IdentifyCli& o) {
   std::printf("time per stage: excitation %.1f s, fit %.1f s, figure %.1f s (%s/held_out.png)\n", excite_s, id.seconds,
               since(t_fig), figures.c_str());
   if (!id.converged) throw std::runtime_error("the fit " + id.message + "; no configuration written");
-  write_file_atomically(o.out, plant_params_to_json(id.plant).dump(2) + "\n");
-  std::printf("wrote the identified plant to %s (use it as --config %s)\n", o.out.c_str(), o.out.c_str());
 }
 }  // namespace
 
 void add_identify_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("identify", "Fit the plant's physical parameters to a robot's recorded motion");
+  auto* cmd =
+      app.add_subcommand("identify",
+                         "Excite the robot through the bridge, record it and fit the plant's physical parameters "
+                         "to its motion (or fit a recording)");
   auto o = std::make_shared<IdentifyCli>();
   add_config_option(*cmd, o->config);
   cmd->add_option("--from-recording", o->recording,
