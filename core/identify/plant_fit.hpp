@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,10 +20,13 @@
 namespace eyeplant {
 
 // The parameters fitted: k, D per axis, r_sp (002 eqs. S2, S4, S5), I_y and I_z (eq. S1; I_x holds the scale), and
-// each cable's rest length l0.
+// each cable's rest length l0; with IdentifyOptions::insertions also each cable's head insertion (x, y, z, after
+// them: kAllFitParameters in all).
 inline constexpr int kFitParameters = 7 + kCables;
+inline constexpr int kAllFitParameters = kFitParameters + 3 * kCables;
 inline constexpr int kInertiaShape[2] = {5, 6};  // inertia_y, inertia_z: hold both to hold the inertia whole
-// cable_stiffness, damping_x .. damping_z, spindle_radius, inertia_y, inertia_z, rest_length_IR .. rest_length_SO
+// cable_stiffness, damping_x .. damping_z, spindle_radius, inertia_y, inertia_z, rest_length_IR .. rest_length_SO,
+// head_insertion_IR_x .. head_insertion_SO_z
 const char* fit_parameter_name(int p);
 // A parameter's value in the plant, in SI units.
 double fit_parameter(const PlantParams& plant, int p);
@@ -31,6 +35,10 @@ void set_fit_parameter(PlantParams& plant, int p, double value);
 struct IdentifyOptions {
   std::optional<Vec3> inertia;  // kg m^2: the build's (I_x held, I_y and I_z the start); none: the nominal plant's
   int max_latency_periods = 10;
+  // Each cable's head insertion too (3 coordinates each), where the data identify it apart from the rest: a move
+  // along the cable is its rest length's, so it is held and named unless the orientations the cable takes tell them
+  // apart. Off: they are the configuration's, and not listed.
+  bool insertions = false;
   MotorRange range;       // a command at its bounds is a saturated motor
   double min_ms = 500.0;  // the least data accepted
   double held_out = 0.2;  // the end of each run, not fitted, on which the fit is checked (split_held_out)
@@ -41,6 +49,8 @@ struct IdentifyOptions {
   double max_variance_inflation = 1e8;
   int max_evaluations = 400;                // simulations of the whole data per fit, Jacobian columns counted
   std::array<bool, kFitParameters> hold{};  // held at nominal by the caller's choice
+  // Called after the fit at each latency tried (periods, the residual RMS it left in deg): the fit's progress.
+  std::function<void(int, double)> on_latency;
 };
 
 struct FittedParameter {
@@ -52,8 +62,9 @@ struct FittedParameter {
 };
 
 struct PlantIdentification {
+  PlantParams nominal;                      // the plant the fit started from
   PlantParams plant;                        // the nominal plant with the fitted parameters and the inertia held
-  std::vector<FittedParameter> parameters;  // kFitParameters, in fit_parameter_name's order
+  std::vector<FittedParameter> parameters;  // kFitParameters (kAllFitParameters with insertions), in that order
   std::vector<int> fitted;                  // the indices of the identified ones
   Eigen::MatrixXd correlation;              // among `fitted`, in that order
   Vec3 inertia_held = Vec3::Zero();         // the inertia the fit started from: its x is held
@@ -61,11 +72,12 @@ struct PlantIdentification {
   Vec3 damping_to_inertia_nominal = Vec3::Zero(), damping_to_inertia = Vec3::Zero();      // D / I per axis, 1/s
   // Whole periods from a command sent to the motors holding it: the plant is fitted at each of 0..max_latency and
   // the latency whose fit leaves the least residual taken (latency_rms_deg: the fitted residual RMS at each).
-  int latency_periods = 0;
+  int latency_periods = 0, nominal_latency_periods = 0;  // the latter: the nominal plant's best, as it is checked
   std::vector<double> latency_rms_deg;
   // orientation residual RMS (2 |r_sim - r_meas|), deg: the nominal plant's at its best latency, and the identified's
   double rms_nominal_deg = 0.0, rms_deg = 0.0;
-  // the same on the held-out part (NaN without one), each plant at its latency
+  // the same on the held-out part (NaN without one), each plant at its latency; `nominal` the plant checked (the
+  // configuration's, with the inertia held when one was given)
   double held_out_rms_nominal_deg = 0.0, held_out_rms_deg = 0.0;
   double held_out_ms = 0.0;
   int evaluations = 0, iterations = 0;

@@ -139,29 +139,33 @@ TEST(Identify, ExcitationStaysInRangeAndMovesEveryMotor) {
   const PlantModel model(default_plant_params());
   ExcitationDesign d;
   d.range.u_min = 0.5, d.range.u_max = 6.0;
-  Vec6 u0;
-  const std::vector<Vec6> u = identification_excitation(model, d, &u0);
-  const double period_ms = 1e3 * model.params().integrator.sample_time;
-  EXPECT_NEAR(static_cast<double>(u.size()) * period_ms,
-              d.holds * (2 * d.rest_ms + d.motion_ms) + (d.holds - 1) * d.ramp_ms + d.holds * d.ramp_ms / 4, 50.0);
-  Vec6 prev = u0, lo = u0, hi = u0;
-  for (const Vec6& c : u) {
-    EXPECT_GE(c.minCoeff(), d.range.u_min + d.margin - 1e-12);
-    EXPECT_LE(c.maxCoeff(), d.range.u_max - d.margin + 1e-12);
-    EXPECT_LE((c - prev).cwiseAbs().maxCoeff(), d.max_slew * 1e-3 * period_ms + 1e-12);
-    lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
-    prev = c;
+  // the default motion, and the longer one of `eyeplant identify --seconds 25`
+  for (const int motion_ms : {1500, 4575}) {
+    d.motion_ms = motion_ms;
+    Vec6 u0;
+    const std::vector<Vec6> u = identification_excitation(model, d, &u0);
+    const double period_ms = 1e3 * model.params().integrator.sample_time;
+    EXPECT_NEAR(static_cast<double>(u.size()) * period_ms,
+                d.holds * (2 * d.rest_ms + d.motion_ms) + (d.holds - 1) * d.ramp_ms + d.holds * d.ramp_ms / 4, 50.0);
+    Vec6 prev = u0, lo = u0, hi = u0;
+    for (const Vec6& c : u) {
+      EXPECT_GE(c.minCoeff(), d.range.u_min + d.margin - 1e-12);
+      EXPECT_LE(c.maxCoeff(), d.range.u_max - d.margin + 1e-12);
+      EXPECT_LE((c - prev).cwiseAbs().maxCoeff(), d.max_slew * 1e-3 * period_ms + 1e-12);
+      lo = lo.cwiseMin(c), hi = hi.cwiseMax(c);
+      prev = c;
+    }
+    EXPECT_GT((hi - lo).minCoeff(), d.amplitude);  // every motor moved
+    PlantState s = PlantState::at_rest(Vec3::Zero());
+    const std::unique_ptr<Integrator> integ = make_integrator(model);
+    double max_deg = 0.0;
+    for (const Vec6& c : u) {
+      integ->advance(s, c, Vec3::Zero());
+      max_deg = std::max(max_deg, rotation_angle(s.eye_in_head) * 180.0 / M_PI);
+    }
+    EXPECT_GT(max_deg, 0.8 * d.range_deg);
+    EXPECT_LT(max_deg, 2.0 * d.range_deg);
   }
-  EXPECT_GT((hi - lo).minCoeff(), d.amplitude);  // every motor moved
-  PlantState s = PlantState::at_rest(Vec3::Zero());
-  const std::unique_ptr<Integrator> integ = make_integrator(model);
-  double max_deg = 0.0;
-  for (const Vec6& c : u) {
-    integ->advance(s, c, Vec3::Zero());
-    max_deg = std::max(max_deg, rotation_angle(s.eye_in_head) * 180.0 / M_PI);
-  }
-  EXPECT_GT(max_deg, 0.8 * d.range_deg);
-  EXPECT_LT(max_deg, 2.0 * d.range_deg);
   d.holds = 0;
   EXPECT_THROW(identification_excitation(model, d), std::invalid_argument);
 }
@@ -281,4 +285,53 @@ TEST(Identify, AFitOutOfBudgetIsNotConverged) {
   EXPECT_FALSE(id.converged);
   EXPECT_EQ(id.message, "did not converge within the evaluation budget");
   EXPECT_GT(id.rms_deg, 1e-6);
+}
+
+// Insertion points where the data identify them (--fit-insertions): noise-free, a robot whose MR and LR head
+// insertions sit 0.5 mm higher and whose SO's sits 0.5 mm further forward (besides a rest length off) is found back,
+// every coordinate identified and each to 1e-6 m; with the sensor noise of a coil (the default 7.5 s design), the
+// coordinates the data determine only to more than 0.1 mm are held and named, and those fitted lie within 4
+// standard errors of the robot's.
+TEST(Identify, HeadInsertionsAreFittedWhereTheDataIdentifyThemAndHeldWhereNot) {
+  const PlantParams nominal = default_plant_params();
+  PlantParams robot = nominal;
+  robot.cables[1].head_insertion.z() += 0.5e-3;
+  robot.cables[3].head_insertion.z() += 0.5e-3;
+  robot.cables[5].head_insertion.x() += 0.5e-3;
+  robot.cables[0].rest_length += 0.5e-3;
+  IdentifyOptions o;
+  o.max_latency_periods = 0;
+  o.insertions = true;
+  o.max_evaluations = 4000;
+  {
+    const PlantIdentification id = identify_plant(nominal, excited(nominal, robot, short_design(), 0), o);
+    EXPECT_TRUE(id.converged) << id.message;
+    ASSERT_EQ(id.parameters.size(), static_cast<std::size_t>(kAllFitParameters));
+    for (int p = kFitParameters; p < kAllFitParameters; ++p) {
+      const FittedParameter& fp = id.parameters[static_cast<std::size_t>(p)];
+      EXPECT_TRUE(fp.identified) << fp.name << ": " << fp.held_because;
+      EXPECT_NEAR(fp.fitted, fit_parameter(robot, p), 1e-6) << fp.name;
+    }
+    EXPECT_LT(id.rms_deg, 1e-5);
+  }
+  const PlantIdentification id = identify_plant(nominal, excited(nominal, robot, ExcitationDesign{}, 0, 5e-4, 0.05), o);
+  EXPECT_TRUE(id.converged) << id.message;
+  int held = 0;
+  for (int p = kFitParameters; p < kAllFitParameters; ++p) {
+    const FittedParameter& fp = id.parameters[static_cast<std::size_t>(p)];
+    if (!fp.identified) {
+      ++held;
+      EXPECT_NE(fp.held_because.find("determine it only to"), std::string::npos) << fp.name << ": " << fp.held_because;
+      continue;
+    }
+    std::printf("%s: %.4f mm off the robot's (SE %.4f mm)\n", fp.name.c_str(),
+                1e3 * (fp.fitted - fit_parameter(robot, p)), 1e3 * fp.standard_error);
+    EXPECT_LT(std::abs(fp.fitted - fit_parameter(robot, p)), 4.0 * fp.standard_error) << fp.name;
+  }
+  std::printf("%d of %d head-insertion coordinates held\n", held, 3 * kCables);
+  EXPECT_GT(held, 0);
+  // what a held insertion's offset does to the rest lengths fitted in its place (reported, not asserted)
+  for (std::size_t c = 0; c < kCables; ++c)
+    std::printf("l0[%zu] %.3f mm off the robot's\n", c,
+                1e3 * (id.plant.cables[c].rest_length - robot.cables[c].rest_length));
 }
