@@ -267,7 +267,7 @@ InterruptReport::~InterruptReport() {
 std::string kept_in(const std::filesystem::path& dir, std::size_t total, const std::string& command) {
   std::size_t done = 0;
   try {
-    if (std::filesystem::exists(dir / "saccades.csv")) done = read_saccade_table(dir).size();
+    if (std::filesystem::exists(dir / "saccades.csv")) done = primary_rows(read_saccade_table(dir));
   } catch (const std::exception&) {
   }
   return std::to_string(done) + " of " + std::to_string(total) + " saccades are kept in " + dir.string() +

@@ -3,14 +3,15 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
-#include <map>
+#include <utility>
 
+#include "analysis/saccade_measures.hpp"
 #include "analysis/velocity_filter.hpp"
 #include "bridge/robot_run.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "common/atomic_file.hpp"
 #include "common/rotation.hpp"
 #include "experiments/experiment_run.hpp"
 #include "io/csv.hpp"
@@ -31,32 +32,6 @@ struct ExecuteCmd {
   double correction_threshold_deg = 0.2;
   client::RemoteOptions dds;
 };
-
-// A saccade on the robot with what closed the loop on it: the primary, then each corrective saccade.
-struct Correction {
-  int n = 0;                                           // 1, 2, ...
-  Vec3 start, aim;                                     // the model's: where it holds the eye, where the correction aims
-  double miss_before_deg = 0.0, miss_after_deg = 0.0;  // the measured end against the goal
-  double amplitude_deg = 0.0, peak_velocity_deg_s = 0.0;
-  int duration_ms = 0;
-  bool feedback = false;  // the bridge corrected its points
-};
-struct ClosedLoopRun {
-  Saccade primary;
-  bool primary_feedback = false;
-  double primary_miss_deg = 0.0, final_miss_deg = 0.0;
-  std::vector<Correction> corrections;
-};
-
-// Where the eye came to rest: the mean of the run's last 20 samples (at the end of the hold; a single noisy sample
-// of a coil-like sensor would decide a correction on its noise).
-Vec3 landed_at(const Execution& e) {
-  const auto& s = e.trajectory.samples;
-  const std::size_t n = std::min<std::size_t>(20, s.size());
-  Vec3 sum = Vec3::Zero();
-  for (std::size_t k = s.size() - n; k < s.size(); ++k) sum += s[k].r;
-  return sum / static_cast<double>(n);
-}
 
 // Each corrective saccade aims the model where the robot's error lands it on the goal (saccadic adaptation corrects
 // its aim so): the robot took the model's `end` to `landed`, so the aim that lands on `goal` is end o landed^-1 o goal.
@@ -132,75 +107,52 @@ void print_report(const nlohmann::json& j) {
       s["loop_latency_us"]["p99"].get<double>());
 }
 
-nlohmann::json closed_loop_json(const ClosedLoopRun& c) {
+// What closed the loop on one saccade: whether it ran with feedback, and each corrective saccade's aim, amplitude
+// and the misses before and after it: where the eye came to rest (resting_orientation) against the goal as the
+// primary chose it (a 2D goal's torsion included), the measure execute decides the corrections by.
+nlohmann::json closed_loop_json(const Saccade& s) {
+  const Vec3 goal = s.plan.goal;
+  double miss = rotation_between_deg(resting_orientation(s.execution.trajectory.samples), goal);
+  const double primary_miss = miss;
   nlohmann::json k = nlohmann::json::array();
-  for (const Correction& x : c.corrections)
-    k.push_back({{"n", x.n},
-                 {"aim_deg", {azimuth_deg(x.aim), elevation_deg(x.aim)}},
-                 {"miss_before_deg", x.miss_before_deg},
-                 {"miss_after_deg", x.miss_after_deg},
-                 {"amplitude_deg", x.amplitude_deg},
-                 {"peak_velocity_deg_s", x.peak_velocity_deg_s},
-                 {"duration_ms", x.duration_ms},
-                 {"feedback", x.feedback}});
-  return {{"primary_feedback", c.primary_feedback},
-          {"primary_miss_deg", c.primary_miss_deg},
-          {"final_miss_deg", c.final_miss_deg},
+  for (std::size_t n = 0; n < s.corrections.size(); ++n) {
+    const CorrectiveSaccade& c = s.corrections[n];
+    const Vec3 landed = resting_orientation(c.saccade.execution.trajectory.samples);
+    const double before = std::exchange(miss, rotation_between_deg(landed, goal));
+    k.push_back({{"n", n + 1},
+                 {"aim_deg", {azimuth_deg(c.request.goal), elevation_deg(c.request.goal)}},
+                 {"miss_before_deg", before},
+                 {"miss_after_deg", miss},
+                 {"amplitude_deg", rotation_between_deg(c.request.start, landed)},
+                 {"peak_velocity_deg_s", c.saccade.execution.metrics.peak_velocity_deg_s},
+                 {"duration_ms", c.saccade.plan.duration_ms},
+                 {"feedback", c.saccade.execution.feedback}});
+  }
+  return {{"primary_feedback", s.execution.feedback},
+          {"primary_miss_deg", primary_miss},
+          {"final_miss_deg", miss},
           {"corrections", k}};
 }
 
-void print_closed_loop(const ClosedLoopRun& c) {
-  std::printf("primary saccade%s: %.3f deg off the goal\n", c.primary_feedback ? " (with feedback)" : "",
-              c.primary_miss_deg);
-  for (const Correction& x : c.corrections)
-    std::printf("corrective saccade %d%s: %.3f deg, %d ms, then %.3f deg off\n", x.n,
-                x.feedback ? " (with feedback)" : "", x.amplitude_deg, x.duration_ms, x.miss_after_deg);
+void print_closed_loop(const nlohmann::json& c) {
+  std::printf("primary saccade%s: %.3f deg off the goal\n", c["primary_feedback"].get<bool>() ? " (with feedback)" : "",
+              c["primary_miss_deg"].get<double>());
+  for (const auto& x : c["corrections"])
+    std::printf("corrective saccade %d%s: %.3f deg, %d ms, then %.3f deg off\n", x["n"].get<int>(),
+                x["feedback"].get<bool>() ? " (with feedback)" : "", x["amplitude_deg"].get<double>(),
+                x["duration_ms"].get<int>(), x["miss_after_deg"].get<double>());
 }
 
-// DIR/corrections.csv (one row per corrective saccade, linked to its primary's index in saccades.csv) and
-// DIR/closed_loop.json: how many primaries and corrections, and the end-point misses before and after them.
-void write_closed_loop(const std::string& dir, const std::map<std::size_t, ClosedLoopRun>& closed,
-                       const ExecuteCmd& o) {
-  std::string csv =
-      "primary,n,aim_az_deg,aim_el_deg,miss_before_deg,miss_after_deg,amplitude_deg,duration_ms,"
-      "peak_velocity_deg_s,feedback\n";
-  std::vector<double> primary, final;
-  std::size_t corrective = 0, with_feedback = 0;
-  for (const auto& [i, c] : closed) {
-    primary.push_back(c.primary_miss_deg);
-    final.push_back(c.final_miss_deg);
-    with_feedback += c.primary_feedback;
-    for (const Correction& x : c.corrections) {
-      char row[256];
-      std::snprintf(row, sizeof row, "%zu,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%d,%.1f,%d\n", i, x.n, azimuth_deg(x.aim),
-                    elevation_deg(x.aim), x.miss_before_deg, x.miss_after_deg, x.amplitude_deg, x.duration_ms,
-                    x.peak_velocity_deg_s, x.feedback ? 1 : 0);
-      csv += row;
-      ++corrective;
-      with_feedback += x.feedback;
-    }
-  }
-  write_file_atomically(dir + "/corrections.csv", csv);
-  auto p50_max = [](std::vector<double> v) {
-    if (v.empty()) return nlohmann::json{{"p50", nullptr}, {"max", nullptr}};
-    std::sort(v.begin(), v.end());
-    return nlohmann::json{{"p50", v[v.size() / 2]}, {"max", v.back()}};
-  };
-  const nlohmann::json j = {{"feedback", o.feedback},
-                            {"corrections_allowed", o.corrections},
-                            {"correction_threshold_deg", o.correction_threshold_deg},
-                            {"primary_saccades", closed.size()},
-                            {"corrective_saccades", corrective},
-                            {"saccades_with_feedback", with_feedback},
-                            {"primary_miss_deg", p50_max(primary)},
-                            {"final_miss_deg", p50_max(final)}};
-  write_file_atomically(dir + "/closed_loop.json", j.dump(2) + "\n");
+// The paradigm's corrective saccades as its analysis counts them (summary.json, "corrective_saccades").
+void print_corrective(const nlohmann::json& summary) {
+  const nlohmann::json& c = summary["corrective_saccades"];
+  auto deg = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : std::nan(""); };
   std::printf(
-      "%zu primary and %zu corrective saccades (%zu with feedback); end off the goal: primaries p50 %.3f max "
-      "%.3f deg, after the corrections p50 %.3f max %.3f deg\n",
-      closed.size(), corrective, with_feedback, j["primary_miss_deg"]["p50"].get<double>(),
-      j["primary_miss_deg"]["max"].get<double>(), j["final_miss_deg"]["p50"].get<double>(),
-      j["final_miss_deg"]["max"].get<double>());
+      "%d primary and %d corrective saccades (%.2f per primary, at most %d; %d with feedback); at rest off the goal "
+      "(azimuth, elevation): primaries p50 %.3f max %.3f deg, after the corrections p50 %.3f max %.3f deg\n",
+      c["primary_saccades"].get<int>(), c["corrective_saccades"].get<int>(), c["per_primary"]["mean"].get<double>(),
+      c["per_primary"]["max"].get<int>(), c["saccades_with_feedback"].get<int>(), deg(c["primary_error_deg"]["p50"]),
+      deg(c["primary_error_deg"]["max"]), deg(c["final_error_deg"]["p50"]), deg(c["final_error_deg"]["max"]));
 }
 
 void run(ExecuteCmd o) {
@@ -236,28 +188,17 @@ void run(ExecuteCmd o) {
   };
   // the server's plan, joined with the robot's run of it (what is analysed from here on), then the corrections
   auto execute_one = [&](const PlanRequest& req, nlohmann::json* out) {
-    ClosedLoopRun c;
     const Saccade planned = plan_one(req);
-    if (!planned.ok()) {
-      c.primary = planned;
-      return c;
-    }
+    if (!planned.ok()) return planned;
     bridge::RobotRun run = play(req, planned, o.settle_ms);
     if (out) *out = report(req, planned, run);
-    c.primary_feedback = run.status.feedback_state == wire::FeedbackState::On;
-    c.primary = join(planned.plan, std::move(run.execution));
-    const Vec3 goal = c.primary.plan.goal;  // a 2D goal's at the torsion the primary chose
-    Vec3 end = goal, landed = landed_at(c.primary.execution);
-    c.primary_miss_deg = c.final_miss_deg = rotation_between_deg(landed, goal);
-    for (int n = 1; n <= o.corrections && c.final_miss_deg > o.correction_threshold_deg; ++n) {
-      Correction k;
-      k.n = n;
-      k.start = end;
-      k.aim = corrected_aim(end, landed, goal);
-      k.miss_before_deg = c.final_miss_deg;
+    Saccade primary = join(planned.plan, std::move(run.execution));
+    const Vec3 goal = primary.plan.goal;  // a 2D goal's at the torsion the primary chose
+    Vec3 end = goal, landed = resting_orientation(primary.execution.trajectory.samples);
+    for (int n = 1; n <= o.corrections && rotation_between_deg(landed, goal) > o.correction_threshold_deg; ++n) {
       PlanRequest r = req;
-      r.start = k.start;
-      r.goal = k.aim;
+      r.start = end;  // where the motors hold the model's eye
+      r.goal = corrected_aim(end, landed, goal);
       r.goal_kind = GoalKind::Orientation;
       const Saccade p = plan_one(r);
       if (!p.ok()) {
@@ -265,17 +206,12 @@ void run(ExecuteCmd o) {
         break;
       }
       bridge::RobotRun kr = play(r, p, 50);  // the eye is at rest where the last one left it
-      const Vec3 before = landed;
-      landed = landed_at(kr.execution);
+      r.start = landed;                      // saccades.csv: from where the eye was
+      landed = resting_orientation(kr.execution.trajectory.samples);
       end = p.plan.goal;
-      k.feedback = kr.status.feedback_state == wire::FeedbackState::On;
-      k.miss_after_deg = c.final_miss_deg = rotation_between_deg(landed, goal);
-      k.amplitude_deg = rotation_between_deg(before, landed);
-      k.peak_velocity_deg_s = kr.execution.metrics.peak_velocity_deg_s;
-      k.duration_ms = p.plan.duration_ms;
-      c.corrections.push_back(k);
+      primary.corrections.push_back({r, join(p.plan, std::move(kr.execution))});
     }
-    return c;
+    return primary;
   };
 
   if (!o.experiment.empty()) {
@@ -287,13 +223,7 @@ void run(ExecuteCmd o) {
         for (std::size_t i = 0; i < requests.size(); ++i) done(i, one(i, requests[i]), source);
       }
     } service;
-    std::map<std::size_t, ClosedLoopRun> closed;  // what closed the loop on each primary (its Saccade aside)
-    service.one = [&](std::size_t i, const PlanRequest& r) {
-      ClosedLoopRun c = execute_one(r, nullptr);
-      Saccade primary = std::move(c.primary);
-      if (primary.ok()) closed[i] = std::move(c);
-      return primary;
-    };
+    service.one = [&](std::size_t, const PlanRequest& r) { return execute_one(r, nullptr); };
     service.source = "robot:" + st.robot;
     if (!is_paradigm(o.experiment))
       throw std::invalid_argument("execute runs the paradigms on a robot: " + o.experiment + " is none");
@@ -312,17 +242,16 @@ void run(ExecuteCmd o) {
                          r->execution.metrics.final_error_deg);
         });
     print_comparison(summary);
-    write_closed_loop(setup.out, closed, o);
+    print_corrective(summary);
     std::printf("\n%d of %d saccades executed on the robot; results in %s\n", summary["saccades"].get<int>(),
                 summary["planned"].get<int>(), setup.out.c_str());
     return;
   }
   const PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, plan_base(o.plan), default_plant_params().ranges);
   nlohmann::json j;
-  const ClosedLoopRun c = execute_one(req, &j);
-  const Saccade& res = c.primary;
+  const Saccade res = execute_one(req, &j);
   if (!res.ok()) throw std::runtime_error(std::string(to_string(res.status)) + ": " + res.message);
-  j["closed_loop"] = closed_loop_json(c);
+  j["closed_loop"] = closed_loop_json(res);
   if (!o.out.empty()) {
     write_trajectory_csv(o.out, res.execution.trajectory, 0.0, false, res.driving_commands());
     write_provenance_beside(o.out, provenance(default_plant_params(), o.planner, "", 0, req));
@@ -331,7 +260,7 @@ void run(ExecuteCmd o) {
     std::printf("%s\n", j.dump().c_str());
   else
     print_report(j);
-  if (!o.json && (o.feedback || o.corrections > 0)) print_closed_loop(c);
+  if (!o.json && (o.feedback || o.corrections > 0)) print_closed_loop(j["closed_loop"]);
 }
 }  // namespace
 

@@ -79,7 +79,7 @@ eyeplant_layer(paradigms DEPENDS common SOURCES paradigms/targets.cpp paradigms/
 
 eyeplant_layer(analysis DEPENDS sim
   SOURCES analysis/regression.cpp analysis/saccade_measures.cpp analysis/population.cpp analysis/cross_coupling.cpp
-          analysis/direction.cpp analysis/velocity_filter.cpp analysis/main_sequence.cpp)
+          analysis/direction.cpp analysis/velocity_filter.cpp analysis/main_sequence.cpp analysis/corrective_saccades.cpp)
 target_link_libraries(eyeplant_analysis PRIVATE GSL::gsl)
 
 eyeplant_layer(io DEPENDS planners analysis

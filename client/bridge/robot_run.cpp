@@ -151,6 +151,7 @@ RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const Plan& pl
     run.stream.commands_sent = sent.size();
     run.stream.states_missed = stream_stats(sent, states).states_missed;
     run.status = done;
+    run.execution.feedback = done.feedback_state == wire::FeedbackState::On;
   }
   return run;
 }

@@ -242,6 +242,7 @@ nlohmann::json analyze_saccades(const std::vector<SaccadeRecord>& saccades) {
   j["hv_velocity_correlation"] = hv_correlation(m);
   j["synergies"] = synergies(saccades);
   j["saccades_with_slack"] = saccades_with_slack(saccades);
+  j["corrective_saccades"] = corrective_saccades(saccades);
   return j;
 }
 

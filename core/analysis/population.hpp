@@ -21,6 +21,10 @@ struct SaccadeRecord {
   Vec3 start = Vec3::Zero(), goal = Vec3::Zero();
   std::vector<Sample> samples;  // the physics run, 1 ms
   std::vector<Vec6> commands;   // what drove it, one per sample
+  bool feedback = false;        // a robot's run, corrected by the plan's gains
+  // A primary saccade's corrective saccades, in order (goal: the aim each was planned to). The analyses are the
+  // primaries'; corrective_saccades() counts these apart.
+  std::vector<SaccadeRecord> corrections;
 };
 
 struct ListingFit {
@@ -45,7 +49,15 @@ ListingFit fit_listing_plane(const std::vector<Vec3>& orientations, int independ
 // tan(angle) (e_x x n) / |e_x x n| = (0, beta, -alpha): azimuth 2 atan(alpha), elevation -2 atan(beta).
 std::array<double, 2> primary_position_deg(double alpha, double beta);
 
+// Every analysis over the primary saccades, and their corrective saccades counted apart (corrective_saccades()).
 nlohmann::json analyze_saccades(const std::vector<SaccadeRecord>& saccades);
+
+// Corrective saccades as the oculomotor literature counts them (Becker 1989; Chen-Harris et al. 2008): apart from the
+// primaries, whose figures the main sequence and the accuracy are. How many primaries were corrected and how many
+// corrective saccades followed each (mean, max, a histogram by count), how many saccades ran with feedback, and
+// where the eye came to rest (resting_orientation) against the primary's target, in azimuth and elevation (001 eq. 6,
+// as the accuracy): after the primary and after its last correction, p50 and max in deg.
+nlohmann::json corrective_saccades(const std::vector<SaccadeRecord>& primaries);
 
 // Each figure of `summary` beside what the seeds report (../shared/design/VALIDATION.md), as rows of
 // {property, ours, seeds, gap, unit, source}; `paradigm` selects the seeds' column (zero-initial, continuous, ...), and

@@ -58,4 +58,11 @@ SaccadeMeasures measure_saccade(const std::vector<Sample>& x, double threshold) 
   return m;
 }
 
+Vec3 resting_orientation(const std::vector<Sample>& s, std::size_t n) {
+  n = std::min(n, s.size());
+  Vec3 sum = Vec3::Zero();
+  for (std::size_t k = s.size() - n; k < s.size(); ++k) sum += s[k].r;
+  return n > 0 ? Vec3(sum / static_cast<double>(n)) : Vec3::Zero();
+}
+
 }  // namespace eyeplant

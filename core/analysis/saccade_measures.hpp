@@ -29,5 +29,8 @@ struct SaccadeMeasures {
 double curvature(const std::vector<double>& h, const std::vector<double>& v);
 
 SaccadeMeasures measure_saccade(const std::vector<Sample>& samples, double threshold = 0.1);
+// Where the eye came to rest: the mean orientation of the run's last `n` samples (a measured run's end, which one
+// noisy sample of a coil-like sensor would misstate). Zero for no samples.
+Vec3 resting_orientation(const std::vector<Sample>& samples, std::size_t n = 20);
 
 }  // namespace eyeplant

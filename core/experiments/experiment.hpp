@@ -23,11 +23,17 @@ using ExperimentProgress =
 // independent paradigm hands the service every saccade still to do at once; a chained one (continuous) one at a
 // time, each starting where the last ended on the physics (or the robot). A plan that fails is recorded with its
 // status and left out of the records, which come back in index order, resumed ones (read back from DIR) included.
+// A saccade's corrective saccades (Saccade::corrections, a robot's closed loop) are rows after it, indexed past the
+// paradigm's goals.
 std::vector<SaccadeRecord> run_paradigm(SaccadeService& service, const Paradigm& paradigm,
                                         const std::filesystem::path& dir, const ExperimentProgress& progress = {},
                                         const PlanRequest& base = {});
 
-// The records of the saccades in DIR (saccades.csv and trajectories/), in index order.
+// The name of a primary saccade's n-th corrective saccade (1, 2, ...) in saccades.csv: "t07-c1".
+std::string corrective_name(const std::string& primary, std::size_t n);
+
+// The records of the primary saccades in DIR (saccades.csv and trajectories/), in index order, each with its
+// corrective saccades.
 std::vector<SaccadeRecord> load_records(const std::filesystem::path& dir);
 
 // DIR/summary.json (every figure, each beside the seeds', and `provenance`: what made the run), DIR/results.mat

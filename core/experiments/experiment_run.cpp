@@ -142,7 +142,7 @@ void refuse_other_options(const ExperimentSetup& s, std::size_t done, const std:
 }
 
 std::size_t rows_done(const std::filesystem::path& dir) {
-  return std::filesystem::exists(dir / "saccades.csv") ? read_saccade_table(dir).size() : 0;
+  return std::filesystem::exists(dir / "saccades.csv") ? primary_rows(read_saccade_table(dir)) : 0;
 }
 }  // namespace
 
@@ -172,7 +172,10 @@ nlohmann::json run_experiment(const ExperimentSetup& s, SaccadeService* saccades
     std::vector<SaccadeRecord> records = run_paradigm(*saccades, p, s.out, progress, s.base);
     nlohmann::json provenance = s.provenance;
     if (s.measured_filter.on()) {
-      for (SaccadeRecord& r : records) r.samples = filtered_samples(r.samples, s.measured_filter);
+      for (SaccadeRecord& r : records) {
+        r.samples = filtered_samples(r.samples, s.measured_filter);
+        for (SaccadeRecord& c : r.corrections) c.samples = filtered_samples(c.samples, s.measured_filter);
+      }
       provenance["velocity_filter"] = {
           {"kind", "savitzky-golay"}, {"window_samples", s.measured_filter.window}, {"order", s.measured_filter.order}};
     }

@@ -146,8 +146,13 @@ void write_fit_figures(const std::filesystem::path& dir, const FitSpec& s, const
   std::vector<SaccadeRecord> records;
   for (std::size_t i = 0; i < saccades.size(); ++i)
     if (saccades[i].ok())
-      records.push_back({"row" + std::to_string(i), requests[i].start, requests[i].goal,
-                         saccades[i].execution.trajectory.samples, saccades[i].driving_commands()});
+      records.push_back({"row" + std::to_string(i),
+                         requests[i].start,
+                         requests[i].goal,
+                         saccades[i].execution.trajectory.samples,
+                         saccades[i].driving_commands(),
+                         false,
+                         {}});
   if (records.size() < 3) return;  // too few for the main sequence's fits
   try {
     write_paradigm_figures(fig, records, analyze_saccades(records));

@@ -33,7 +33,7 @@ int column_index(const std::string& name) {
 
 // A data file: comment lines (#) first, then a header and one row per saccade. amplitude_deg and direction_deg are
 // needed; a measured column's empty cell is a saccade without that measure. A saccades.csv of a recording keeps its
-// rows whose status is ok.
+// rows whose status is ok, and of those the primary saccades (kind; the main sequence is the primaries').
 std::vector<FitRow> read_data(const std::string& path, std::vector<std::string>& header) {
   std::ifstream in(path);
   if (!in) refuse("cannot read the data file '" + path + "'");
@@ -51,7 +51,7 @@ std::vector<FitRow> read_data(const std::string& path, std::vector<std::string>&
     return -1;
   };
   const int amp = find("amplitude_deg"), dir = find("direction_deg"), saz = find("start_az_deg"),
-            sel = find("start_el_deg"), status = find("status");
+            sel = find("start_el_deg"), status = find("status"), kind = find("kind");
   if (amp < 0 || dir < 0) refuse("the data file '" + path + "' needs the columns amplitude_deg and direction_deg");
   std::array<int, kFitColumnCount> measured{};
   for (int c = 0; c < kFitColumnCount; ++c) measured[c] = find(kFitColumns[c]);
@@ -68,7 +68,7 @@ std::vector<FitRow> read_data(const std::string& path, std::vector<std::string>&
       if (!v) refuse(where(c) + ": '" + std::string(cell(c)) + "' is not a number");
       return *v;
     };
-    if (status >= 0 && cell(status) != "ok") continue;
+    if ((status >= 0 && cell(status) != "ok") || (kind >= 0 && cell(kind) == "corrective")) continue;
     FitRow r;
     r.amplitude_deg = needed(amp);
     r.direction_deg = needed(dir);

@@ -1,10 +1,12 @@
 // saccades.csv: one row per planned saccade, written as results arrive (so an interrupted batch keeps
 // what it has and resumes from it), and trajectories/<index>.csv: the simulate columns of its physics
-// run followed by the commands that drove it.
+// run followed by the commands that drove it. A primary saccade's corrective saccades (a robot's closed loop) are rows
+// of their own after it, kind `corrective`, linked by `primary` to its index.
 #pragma once
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -20,29 +22,40 @@ struct SaccadeRow {
   double goal_az_deg = 0.0, goal_el_deg = 0.0;
   bool settles = false;
   double plan_time_ms = 0.0;
+  bool corrective = false;  // kind: primary, or a corrective saccade of the primary saccade `primary`
+  std::size_t primary = 0;  // a primary's own index
+  bool feedback = false;    // a robot's run, corrected by the plan's gains
 };
 // The complete rows of DIR/saccades.csv (an interrupted write's partial last row is left out); throws when the
-// file is missing or of another version.
+// file is missing or of another version. A table of the version before corrective saccades (no kind, primary,
+// feedback) reads as primaries without feedback.
 std::vector<SaccadeRow> read_saccade_table(const std::filesystem::path& dir);
+// How many of the rows are primary saccades (the paradigm's goals done).
+std::size_t primary_rows(const std::vector<SaccadeRow>& rows);
 
 class SaccadeTable {
  public:
-  // Opens DIR/saccades.csv for appending (writing the header when new) and creates DIR/trajectories/.
+  // Opens DIR/saccades.csv for appending (writing the header when new; a table of the version before corrective
+  // saccades is rewritten in this one first) and creates DIR/trajectories/.
   explicit SaccadeTable(const std::filesystem::path& dir);
   ~SaccadeTable();
   SaccadeTable(const SaccadeTable&) = delete;
   SaccadeTable& operator=(const SaccadeTable&) = delete;
 
-  // Indices already in the table (from an earlier, interrupted run).
+  // Indices of the primary saccades already in the table (from an earlier, interrupted run).
   const std::set<std::size_t>& done() const { return done_; }
-  // Appends one row and writes the trajectory file; flushed at once.
+  // How many corrective saccades the table holds.
+  std::size_t corrective_rows() const { return corrective_; }
+  // Appends one row and writes the trajectory file; flushed at once. `corrects`: the primary's index when the saccade
+  // is a corrective one (its own index is then one no primary has).
   void add(std::size_t index, const std::string& name, const PlanRequest& request, const Saccade& saccade,
-           const std::string& source);
+           const std::string& source, std::optional<std::size_t> corrects = std::nullopt);
 
  private:
   std::filesystem::path dir_;
   std::FILE* f_ = nullptr;
   std::set<std::size_t> done_;
+  std::size_t corrective_ = 0;
 };
 
 }  // namespace eyeplant

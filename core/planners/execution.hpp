@@ -28,6 +28,7 @@ struct Execution {
   SaccadeMetrics metrics;
   // What drove the run, one per sample, where it was not the plan's commands (a robot reports what its motors held).
   std::vector<Vec6> applied;
+  bool feedback = false;  // a robot's bridge corrected the commands by the plan's gains (the closed loop)
 };
 
 // Angle between the lines of sight (eye x axis) of two orientations, deg.

@@ -8,6 +8,8 @@
 
 namespace eyeplant {
 
+struct CorrectiveSaccade;
+
 struct Saccade {
   Plan plan;
   Execution execution;
@@ -17,11 +19,21 @@ struct Saccade {
   // When the request asked for them: the feedback gains along the run, one per command (linearize/tracking_lqr.hpp),
   // u_k = command_k - K_k dx_k with dx_k the state's error against sample k.
   std::vector<TrackingGain> gains;
+  // The corrective saccades that followed it to the same target, in order (a robot's closed loop: `eyeplant execute
+  // --corrections N`); a primary saccade's only.
+  std::vector<CorrectiveSaccade> corrections;
   bool ok() const { return status == PlanStatus::Ok; }
   // The commands that drove the run: what the robot applied, or the plan's on the physics.
   const std::vector<Vec6>& driving_commands() const {
     return execution.applied.empty() ? plan.commands : execution.applied;
   }
+};
+
+// A corrective saccade after a primary one: its request (`start` where the last saccade left the eye, as measured;
+// `goal` the corrected aim it was planned to) and the saccade.
+struct CorrectiveSaccade {
+  PlanRequest request;
+  Saccade saccade;
 };
 
 // Joins a plan and its run (an empty run for a plan that failed).

@@ -33,7 +33,8 @@ CABLES = ("IR", "MR", "SR", "LR", "IO", "SO")
 
 def read_saccades(directory):
     """The saccades.csv of an experiment, batch or sweep cell directory as a dict of numpy columns
-    (text columns as arrays of str)."""
+    (text columns as arrays of str). A robot's corrective saccades are rows of kind "corrective" (column
+    primary: their primary's index); the main sequence and accuracy are the primaries'."""
     import csv
     import os
 

@@ -77,6 +77,14 @@ std::string test_dir(const std::string& name) {
   return d.string();
 }
 
+std::string csv_cell(const std::string& line, std::size_t column) {
+  std::istringstream cells(line);
+  std::string c;
+  for (std::size_t k = 0; k <= column; ++k)
+    if (!std::getline(cells, c, ',')) return {};
+  return c;
+}
+
 std::unique_ptr<Process> start_until(const std::vector<std::string>& argv, const std::string& log,
                                      const std::string& ready, std::chrono::milliseconds timeout) {
   auto p = std::make_unique<Process>(argv, log);

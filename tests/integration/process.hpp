@@ -45,6 +45,9 @@ std::unique_ptr<Process> start_until(const std::vector<std::string>& argv, const
 
 // A fresh directory for one test.
 std::string test_dir(const std::string& name);
+// Cell `column` (from 0) of a CSV line, or empty (saccades.csv's source is column kSourceColumn).
+std::string csv_cell(const std::string& line, std::size_t column);
+inline constexpr std::size_t kSourceColumn = 18;
 // Polls `pred` every 20 ms until true or timeout.
 bool eventually(const std::function<bool()>& pred, std::chrono::milliseconds timeout);
 

@@ -1,6 +1,6 @@
 // Closing the loop on the robot (issue 31) as a user runs it: eyeplant-server, `eyeplant bridge` and `eyeplant
-// execute` as separate processes over loopback DDS (domains 200-209). The bridge corrects each trajectory point by
-// the LQR gains along the plan (linearize/tracking_lqr.hpp, bridge/feedback.hpp); execute adds corrective saccades
+// execute` as separate processes over loopback DDS (domains 200-209 and 158). The bridge corrects each trajectory point
+// by the LQR gains along the plan (linearize/tracking_lqr.hpp, bridge/feedback.hpp); execute adds corrective saccades
 // aimed by the robot's error. On a robot whose plant is drawn at random from a seed (3 %, two rest lengths by up to
 // 1 mm, 4 ms latency, a coil-like orientation sensor) targets-24 is run open loop, with feedback alone, with
 // corrections alone and with both.
@@ -10,7 +10,10 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
 
 #include "bridge/robot_stream.hpp"
 #include "process.hpp"
@@ -43,14 +46,34 @@ std::unique_ptr<Process> start_bridge(const std::string& dir, int domain, const 
   return start(argv, domain, dir + "/bridge.log", "hold at the pretension");
 }
 
-nlohmann::json execute_json(const std::string& dir, int domain, std::vector<std::string> extra) {
-  std::vector<std::string> argv = {EYEPLANT_BIN, "execute", "--goal-deg", "12,-8", "--planner", "linear", "--json"};
+nlohmann::json execute_json(const std::string& dir, int domain, std::vector<std::string> extra,
+                            const std::string& goal_deg = "12,-8") {
+  std::vector<std::string> argv = {EYEPLANT_BIN, "execute", "--goal-deg", goal_deg, "--planner", "linear", "--json"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   for (const auto& a : dds(domain)) argv.push_back(a);
   const auto [rc, out] = test::run(argv, dir + "/execute.log");
   EXPECT_EQ(rc, 0) << out;
   if (rc != 0 || out.find('{') == std::string::npos) return {};
   return nlohmann::json::parse(out.substr(out.find('{'), out.rfind('}') - out.find('{') + 1));
+}
+
+// The rows of a CSV file, each cell by its column's name.
+std::vector<std::map<std::string, std::string>> csv_rows(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> header;
+  std::vector<std::map<std::string, std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream split(line);
+    for (std::string c; std::getline(split, c, ',');) cells.push_back(c);
+    if (header.empty()) {
+      header = cells;
+      continue;
+    }
+    rows.emplace_back();
+    for (std::size_t c = 0; c < cells.size() && c < header.size(); ++c) rows.back()[header[c]] = cells[c];
+  }
+  return rows;
 }
 
 const std::vector<std::string> kPerturbedRobot = {"--robot-plant-seed", "5",     "--latency-ms", "4",
@@ -130,6 +153,31 @@ TEST(ClosedLoop, TheBridgeGuardsFeedbackAndCountsWhatItClips) {
   EXPECT_NE(br->output().find("measured state to corrected command"), std::string::npos);
 }
 
+// The bridge measures the latency (by the command sequence a state names), nobody tells it: on the perturbed robot
+// with 12 ms of latency (three times the other tests', the margin docs/service.md states), feedback still ends the
+// saccades closer to their goals than open loop does.
+TEST(ClosedLoop, FeedbackToleratesALatencyNobodyToldItOfWithinTheMargin) {
+  const std::string dir = test::test_dir("closed_loop_latency");
+  const int domain = 158;
+  auto server = start_server(dir, domain);
+  auto br = start_bridge(dir, domain, {"--robot-plant-seed", "5", "--latency-ms", "12", "--noise-r", "0.0005"});
+  double open_sum = 0.0, closed_sum = 0.0;
+  for (const char* goal : {"12,-8", "-10,6", "4,14"}) {
+    const nlohmann::json open = execute_json(dir, domain, {}, goal),
+                         closed = execute_json(dir, domain, {"--feedback"}, goal);
+    ASSERT_FALSE(open.is_null() || closed.is_null());
+    const double e0 = open["closed_loop"]["primary_miss_deg"], e1 = closed["closed_loop"]["primary_miss_deg"];
+    std::printf("12 ms latency, goal %s deg: end off the goal open loop %.3f deg, with feedback %.3f deg\n", goal, e0,
+                e1);
+    EXPECT_TRUE(closed["closed_loop"]["primary_feedback"].get<bool>()) << "the guard did not drop it";
+    open_sum += e0;
+    closed_sum += e1;
+  }
+  EXPECT_LT(closed_sum, open_sum);
+  br->signal(SIGTERM);
+  ASSERT_EQ(br->wait(std::chrono::seconds(10)), 0) << br->output();
+}
+
 // The issue's test: targets-24 on the nominal model, executed on a robot drawn from seed 5.
 TEST(ClosedLoop, PerturbedRobotEndsOnTheGoalsWithFeedbackAndCorrectiveSaccades) {
   const std::string dir = test::test_dir("closed_loop_perturbed");
@@ -148,16 +196,34 @@ TEST(ClosedLoop, PerturbedRobotEndsOnTheGoalsWithFeedbackAndCorrectiveSaccades) 
     for (const auto& a : dds(domain)) argv.push_back(a);
     const auto [rc, out] = test::run(argv, dir + "/" + name + ".log");
     ASSERT_EQ(rc, 0) << out;
-    got[name] = nlohmann::json::parse(std::ifstream(dir + "/" + name + "/closed_loop.json"));
+    const nlohmann::json summary = nlohmann::json::parse(std::ifstream(dir + "/" + name + "/summary.json"));
+    got[name] = summary["corrective_saccades"];
     const nlohmann::json& j = got[name];
     std::printf(
         "%-12s %2d primary + %2d corrective saccades (%2d with feedback): end off the goal p50 %.3f max %.3f "
         "deg (primaries p50 %.3f max %.3f)\n",
         name.c_str(), j["primary_saccades"].get<int>(), j["corrective_saccades"].get<int>(),
-        j["saccades_with_feedback"].get<int>(), j["final_miss_deg"]["p50"].get<double>(),
-        j["final_miss_deg"]["max"].get<double>(), j["primary_miss_deg"]["p50"].get<double>(),
-        j["primary_miss_deg"]["max"].get<double>());
+        j["saccades_with_feedback"].get<int>(), j["final_error_deg"]["p50"].get<double>(),
+        j["final_error_deg"]["max"].get<double>(), j["primary_error_deg"]["p50"].get<double>(),
+        j["primary_error_deg"]["max"].get<double>());
     EXPECT_EQ(j["primary_saccades"], 24) << name;
+    EXPECT_EQ(summary["saccades"], 24) << "the analyses are the primaries'";
+    // saccades.csv: a row per saccade, each corrective one linked to a primary row before it
+    std::set<std::string> primaries;
+    int corrective = 0, with_feedback = 0;
+    for (const auto& row : csv_rows(dir + "/" + name + "/saccades.csv")) {
+      with_feedback += row.at("feedback") == "1";
+      if (row.at("kind") == "primary") {
+        primaries.insert(row.at("index"));
+        continue;
+      }
+      ++corrective;
+      EXPECT_EQ(row.at("kind"), "corrective");
+      EXPECT_TRUE(primaries.count(row.at("primary"))) << row.at("index");
+    }
+    EXPECT_EQ(primaries.size(), 24u) << name;
+    EXPECT_EQ(corrective, j["corrective_saccades"].get<int>()) << name;
+    EXPECT_EQ(with_feedback, j["saccades_with_feedback"].get<int>()) << name;
   }
   const auto status = bridge::RobotStream(domain, EYEPLANT_DDS_CONFIG).wait_for_bridge(std::chrono::seconds(10));
   EXPECT_EQ(status.commands_missed, 0u);
@@ -167,9 +233,9 @@ TEST(ClosedLoop, PerturbedRobotEndsOnTheGoalsWithFeedbackAndCorrectiveSaccades) 
   EXPECT_EQ(open["saccades_with_feedback"], 0);
   EXPECT_EQ(closed["saccades_with_feedback"].get<int>(),
             closed["primary_saccades"].get<int>() + closed["corrective_saccades"].get<int>());
-  EXPECT_GT(open["final_miss_deg"]["p50"].get<double>(), 0.3) << "the perturbed robot misses open loop";
-  EXPECT_LE(closed["final_miss_deg"]["p50"].get<double>(), 0.2);
-  EXPECT_LE(closed["final_miss_deg"]["max"].get<double>(), 0.5);
+  EXPECT_GT(open["final_error_deg"]["p50"].get<double>(), 0.3) << "the perturbed robot misses open loop";
+  EXPECT_LE(closed["final_error_deg"]["p50"].get<double>(), 0.2);
+  EXPECT_LE(closed["final_error_deg"]["max"].get<double>(), 0.5);
   EXPECT_GT(closed["corrective_saccades"].get<int>(), 0);
   EXPECT_EQ(got["corrections"]["saccades_with_feedback"], 0);
   br->signal(SIGTERM);

@@ -127,7 +127,7 @@ TEST(MultiHost, CutLinkLosesNoPlanAndTheServerIsUsedAgainWhenItComesBack) {
     const int i = std::stoi(line.substr(0, line.find(',')));
     ++seen[i];
     EXPECT_NE(line.find(",ok,"), std::string::npos) << line;
-    const std::string src = line.substr(line.rfind(',') + 1);
+    const std::string src = eyeplant::test::csv_cell(line, eyeplant::test::kSourceColumn);
     if (k > at_cut + 16 && k <= at_restore) {
       from_b_during += src == "hostB";
       EXPECT_NE(src, "hostA") << "row " << k << ": host A answered while cut off";

@@ -35,11 +35,10 @@ std::map<int, std::string> rows(const std::string& out) {
   std::map<int, std::string> r;
   while (std::getline(in, line)) {
     if (std::count(line.begin(), line.end(), ',') != columns) continue;
-    const auto first = line.find(','), last = line.rfind(',');
-    const int i = std::stoi(line.substr(0, first));
+    const int i = std::stoi(line.substr(0, line.find(',')));
     EXPECT_EQ(r.count(i), 0u) << "index " << i << " answered twice";
     EXPECT_NE(line.find(",ok,"), std::string::npos) << line;
-    r[i] = line.substr(last + 1);
+    r[i] = test::csv_cell(line, test::kSourceColumn);
   }
   return r;
 }
@@ -154,7 +153,7 @@ TEST(Service, KilledServerLosesNoPlanAndARestartedOneIsUsedAgain) {
   std::string line;
   std::getline(in, line);
   while (std::getline(in, line)) {
-    const std::string src = line.substr(line.rfind(',') + 1);
+    const std::string src = test::csv_cell(line, test::kSourceColumn);
     if (++k > at_kill + 16 && src == "s1") ++from_s1_after;
     from_s2 += src == "s2";
   }

@@ -392,7 +392,7 @@ namespace {
 std::size_t complete_rows(const std::string& dir) {
   std::ifstream in(dir + "/saccades.csv");
   std::size_t n = 0;
-  for (std::string line; std::getline(in, line);) n += std::count(line.begin(), line.end(), ',') == 18;
+  for (std::string line; std::getline(in, line);) n += std::count(line.begin(), line.end(), ',') == 21;
   return n > 0 ? n - 1 : 0;  // less the header
 }
 

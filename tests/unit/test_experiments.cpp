@@ -1,9 +1,12 @@
 // Paradigms (001 section 2.2) and the experiment runner: counts, ranges, chaining, resuming.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 
 #include "analysis/population.hpp"
 #include "experiments/experiment.hpp"
@@ -11,6 +14,7 @@
 #include "experiments/stimulation.hpp"
 #include "planners/goal_torsion.hpp"
 #include "planners/linear/linear_planner.hpp"
+#include "plant/plant_perturbation.hpp"
 
 using namespace eyeplant;
 
@@ -72,6 +76,170 @@ TEST(Experiment, ContinuousRunChainsAndResumesWithoutRedoing) {
   EXPECT_TRUE(s.contains("cross_coupling"));
   for (const char* f : {"endpoints", "main_sequence", "listing_plane", "cross_coupling", "commands"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/figures/" + f + ".gp")) << f;
+}
+
+namespace {
+// A robot that is not the model, on the physics: each plan of the nominal model runs on a plant drawn 3 % about it,
+// then up to two corrective saccades, each aimed where the model's end o landed^-1 o goal lands on the goal
+// (saccadic adaptation's corrected aim, as `eyeplant execute --corrections` aims them).
+struct PerturbedRobot final : SaccadeService {
+  const PlantModel& model;
+  const Planner& planner;
+  const PlantModel robot;
+  PerturbedRobot(const PlantModel& m, const Planner& p)
+      : model(m), planner(p), robot(perturbed_plant(m.params(), PlantPerturbation{7})) {}
+  Saccade one(const PlanRequest& req) const {
+    const Plan plan = planner.plan(req);
+    Saccade s = join(plan, execute_plan(robot, req, plan));
+    Vec3 end = plan.goal, landed = resting_orientation(s.execution.trajectory.samples);
+    for (int n = 0; n < 2 && gaze_angle_deg(landed, plan.goal) > 0.05; ++n) {
+      PlanRequest r = req;
+      r.start = end;
+      r.goal = rvec_compose(end, rvec_compose(rvec_inverse(landed), plan.goal));
+      r.goal_kind = GoalKind::Orientation;
+      const Plan k = planner.plan(r);
+      if (!k.ok()) break;
+      s.corrections.push_back({r, join(k, execute_plan(robot, r, k))});
+      s.corrections.back().request.start = landed;
+      landed = resting_orientation(s.corrections.back().saccade.execution.trajectory.samples);
+      end = k.goal;
+    }
+    return s;
+  }
+  void run(const std::vector<PlanRequest>& requests, const Done& done) override {
+    for (std::size_t i = 0; i < requests.size(); ++i) done(i, one(requests[i]), "robot:perturbed");
+  }
+};
+
+std::vector<std::vector<std::string>> csv_rows(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    rows.emplace_back();
+    std::istringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) rows.back().push_back(c);
+  }
+  return rows;
+}
+}  // namespace
+
+// Corrective saccades are rows of saccades.csv of their own, after their primary and linked to it; the analyses are
+// the primaries' and count the corrective saccades apart; a resumed run and a table of the version before keep them.
+TEST(Experiment, CorrectiveSaccadesAreRowsLinkedToTheirPrimaryAndCountedApart) {
+  const PlantModel model(default_plant_params());
+  const LinearPlanner planner(model);
+  PerturbedRobot robot(model, planner);
+  Paradigm p = make_paradigm("targets-24");
+  p.goals.resize(3);
+  const std::string dir = ::testing::TempDir() + "/eyeplant_corrective";
+  std::filesystem::remove_all(dir);
+  const auto records = run_paradigm(robot, p, dir);
+  ASSERT_EQ(records.size(), 3u);
+
+  const auto rows = csv_rows(dir + "/saccades.csv");
+  ASSERT_GE(rows.size(), 5u);
+  const std::vector<std::string>& header = rows[0];
+  ASSERT_EQ(header.size(), 22u);
+  EXPECT_EQ(header[18], "source");  // the columns before corrective saccades keep their places
+  EXPECT_EQ(header[19], "kind");
+  EXPECT_EQ(header[20], "primary");
+  std::size_t corrective = 0, n = 0, last_primary = 0;
+  for (std::size_t k = 1; k < rows.size(); ++k) {
+    ASSERT_EQ(rows[k].size(), 22u);
+    if (rows[k][19] == "primary") {
+      last_primary = std::stoul(rows[k][0]);
+      n = 0;
+      EXPECT_EQ(rows[k][20], rows[k][0]);
+      continue;
+    }
+    ++corrective, ++n;
+    EXPECT_EQ(rows[k][19], "corrective");
+    EXPECT_EQ(std::stoul(rows[k][20]), last_primary) << "right after its primary";
+    EXPECT_EQ(std::stoul(rows[k][0]), p.goals.size() + corrective - 1) << "indexed past the goals";
+    EXPECT_EQ(rows[k][1], p.goals[last_primary].name + "-c" + std::to_string(n));
+    EXPECT_TRUE(std::filesystem::exists(dir + "/trajectories/" + rows[k][0] + ".csv"));
+  }
+  EXPECT_GT(corrective, 0u);
+
+  // the misses where the eye came to rest, computed here from the in-process runs
+  std::vector<double> primary_miss, final_miss;
+  std::size_t total = 0;
+  for (const SaccadeRecord& r : records) {
+    total += r.corrections.size();
+    const auto& last = r.corrections.empty() ? r.samples : r.corrections.back().samples;
+    Vec3 sum = Vec3::Zero(), sum_primary = Vec3::Zero();
+    for (std::size_t k = last.size() - 20; k < last.size(); ++k) sum += last[k].r;
+    for (std::size_t k = r.samples.size() - 20; k < r.samples.size(); ++k) sum_primary += r.samples[k].r;
+    auto miss = [&](const Vec3& end) {
+      return std::hypot(azimuth_deg(end) - azimuth_deg(r.goal), elevation_deg(end) - elevation_deg(r.goal));
+    };
+    primary_miss.push_back(miss(sum_primary / 20.0));
+    final_miss.push_back(miss(sum / 20.0));
+  }
+  EXPECT_EQ(total + 4, rows.size()) << "a row per primary and per corrective saccade";
+  std::sort(primary_miss.begin(), primary_miss.end());
+  std::sort(final_miss.begin(), final_miss.end());
+  std::printf(
+      "%zu corrective saccades after 3 primaries; at rest off the goal: primaries p50 %.3f max %.3f deg, "
+      "after the corrections p50 %.3f max %.3f deg\n",
+      total, primary_miss[1], primary_miss[2], final_miss[1], final_miss[2]);
+  EXPECT_GT(primary_miss[1], 0.1) << "the robot is not the model";
+  EXPECT_LT(final_miss[2], primary_miss[1]) << "the corrections bring the eye closer";
+
+  const auto loaded = load_records(dir);
+  ASSERT_EQ(loaded.size(), 3u);
+  const nlohmann::json s = write_results(dir, loaded, "targets-24");
+  EXPECT_EQ(s["saccades"], 3);                               // the primaries
+  EXPECT_EQ(s["main_sequence"]["vpk_times_d_deg"]["n"], 3);  // the main sequence is theirs
+  const nlohmann::json& c = s["corrective_saccades"];
+  EXPECT_EQ(c["primary_saccades"], 3);
+  EXPECT_EQ(c["corrective_saccades"].get<std::size_t>(), total);
+  EXPECT_NEAR(c["per_primary"]["mean"].get<double>(), static_cast<double>(total) / 3.0, 1e-12);
+  EXPECT_NEAR(c["primary_error_deg"]["p50"].get<double>(), primary_miss[1], 1e-3);  // the trajectory files' precision
+  EXPECT_NEAR(c["final_error_deg"]["p50"].get<double>(), final_miss[1], 1e-3);
+  EXPECT_NEAR(c["final_error_deg"]["max"].get<double>(), final_miss[2], 1e-3);
+  EXPECT_EQ(c["saccades_with_feedback"], 0);
+
+  // resumed: the last primary and its corrections cut off, only that primary is run again
+  std::vector<std::string> kept;
+  {
+    std::ifstream in(dir + "/saccades.csv");
+    for (std::string line; std::getline(in, line);) kept.push_back(line);
+  }
+  std::size_t cut = kept.size();
+  while (cut > 1 && kept[cut - 1].find(",primary,") == std::string::npos) --cut;
+  {
+    std::ofstream out(dir + "/saccades.csv");
+    for (std::size_t k = 0; k + 1 < cut; ++k) out << kept[k] << "\n";
+  }
+  int planned = 0;
+  const auto resumed = run_paradigm(
+      robot, p, dir,
+      [&](std::size_t, const std::string&, const Saccade* r, const std::string&) { planned += r != nullptr; });
+  EXPECT_EQ(planned, 1);
+  ASSERT_EQ(resumed.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) EXPECT_EQ(resumed[i].corrections.size(), records[i].corrections.size()) << i;
+  EXPECT_EQ(csv_rows(dir + "/saccades.csv").size(), rows.size());
+
+  // a table of the version before (no kind, primary, feedback) is read as primaries and rewritten on resumption
+  {
+    std::ofstream out(dir + "/saccades.csv");
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      if (k == 0 || rows[k][19] == "primary") {
+        std::string line;
+        for (std::size_t j = 0; j < 19; ++j) line += (j ? "," : "") + rows[k][j];
+        out << line << "\n";
+      }
+  }
+  EXPECT_EQ(load_records(dir).size(), 3u);
+  EXPECT_TRUE(load_records(dir)[0].corrections.empty());
+  planned = 0;
+  run_paradigm(robot, p, dir,
+               [&](std::size_t, const std::string&, const Saccade* r, const std::string&) { planned += r != nullptr; });
+  EXPECT_EQ(planned, 0);
+  const auto upgraded = csv_rows(dir + "/saccades.csv");
+  EXPECT_EQ(upgraded[0], header);
+  EXPECT_EQ(upgraded.size(), 4u);
 }
 
 TEST(Stimulation, LateralAndMedialPulsesLeaveListingsPlaneLinearlyInElevation) {
