@@ -182,7 +182,7 @@ void run(ExecuteCmd o) {
     return out;
   };
   auto play = [&](const PlanRequest& req, const Saccade& planned, int settle_ms) {
-    const auto fb = o.feedback ? bridge::plan_feedback(planned) : std::vector<wire::MotorTrajectory::Feedback>{};
+    const auto fb = o.feedback ? tracking_points(planned) : std::vector<TrackingPoint>{};
     return bridge::run_on_robot(robot, req, planned.plan, settle_ms,
                                 o.stream ? bridge::Delivery::Stream : bridge::Delivery::Trajectory, fb);
   };

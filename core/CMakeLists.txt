@@ -54,7 +54,7 @@ eyeplant_layer(sim DEPENDS integrate SOURCES sim/simulation.cpp sim/motor_noise.
 
 eyeplant_layer(pretension DEPENDS plant SOURCES pretension/pretension.cpp pretension/equilibrium_map.cpp LIBRARIES NLopt::nlopt)
 
-eyeplant_layer(linearize DEPENDS plant SOURCES linearize/linearization.cpp linearize/validity.cpp linearize/rhs_jacobian.cpp linearize/tracking_lqr.cpp)
+eyeplant_layer(linearize DEPENDS plant SOURCES linearize/linearization.cpp linearize/validity.cpp linearize/rhs_jacobian.cpp linearize/tracking_lqr.cpp linearize/tracking_feedback.cpp)
 
 eyeplant_layer(robot DEPENDS sim SOURCES robot/safety.cpp robot/emulated_robot.cpp)
 

@@ -31,11 +31,13 @@ StepReplyOut answer_step(Sessions& sessions, const std::shared_ptr<PlannerSet>& 
   }
   try {
     StepOutcome r = sessions.step(*j.requester, j.call.session, j.call.surrogate, j.call.initial, j.call.commands,
-                                  plant, j.call.noise_seed);
+                                  plant, j.call.noise_seed, j.call.feedback);
     a.status = r.status;
     a.message = std::move(r.message);
     a.session = r.session;
     a.states = std::move(r.states);
+    a.feedback_steps = static_cast<std::uint32_t>(r.feedback_steps);
+    a.feedback_clips = static_cast<std::uint32_t>(r.feedback_clips);
   } catch (const std::exception& e) {
     a.status = ReplyStatus::InternalError;
     a.message = e.what();

@@ -55,8 +55,16 @@ std::shared_ptr<Sessions::Session> Sessions::find(const ClientKey& client, std::
 
 StepOutcome Sessions::step(const ClientKey& client, std::uint64_t id, bool surrogate, const Vec3& initial,
                            const std::vector<Vec6>& u, const std::shared_ptr<PlannerSet>& plant,
-                           std::uint64_t noise_seed) {
+                           std::uint64_t noise_seed, const std::vector<TrackingPoint>& feedback) {
   StepOutcome out;
+  if (std::string why = !feedback.empty() && surrogate ? "feedback steps the physics only (a surrogate session's "
+                                                         "3 ms steps are not the gains' 1 ms samples)"
+                                                       : tracking_points_violation(feedback, u.size());
+      !why.empty()) {
+    out.status = ReplyStatus::InvalidRequest;
+    out.message = why + "; nothing was stepped";
+    return out;
+  }
   const RangeParams& ranges = plant->model().params().ranges;
   for (std::size_t k = 0; k < u.size(); ++k)
     if (std::string why = command_range_violation(ranges, u[k]); !why.empty()) {
@@ -103,29 +111,47 @@ StepOutcome Sessions::step(const ClientKey& client, std::uint64_t id, bool surro
     return out;
   }
   const MotorNoiseParams& noise = s->plant->model().params().motor_noise;
-  if (!noise.on() || u.empty()) {
-    if (surrogate)
-      step_surrogate(*s, u, out);
-    else
-      step_physics(*s, u, out);
-    return out;
-  }
-  if (!s->noise) {
+  if (noise.on() && !u.empty() && !s->noise) {
     const double step_ms =
         surrogate ? s->plant->surrogate().step_ms : 1e3 * s->plant->model().params().integrator.sample_time;
     s->noise.emplace(noise, u.front(), step_ms, s->noise_seed);
   }
+  if (!surrogate) {
+    step_physics(*s, u, feedback, out);
+    return out;
+  }
+  if (!s->noise) {
+    step_surrogate(*s, u, out);
+    return out;
+  }
   std::vector<Vec6> delivered(u.size());
   for (std::size_t k = 0; k < u.size(); ++k) delivered[k] = s->noise->next(u[k]);
-  if (surrogate)
-    step_surrogate(*s, delivered, out);
-  else
-    step_physics(*s, delivered, out);
+  step_surrogate(*s, delivered, out);
   return out;
 }
 
-void Sessions::step_physics(Session& s, const std::vector<Vec6>& u, StepOutcome& out) {
-  Trajectory t = simulate(*s.integrator, s.state, u);
+void Sessions::step_physics(Session& s, const std::vector<Vec6>& u, const std::vector<TrackingPoint>& feedback,
+                            StepOutcome& out) {
+  const PlantParams& p = s.plant->model().params();
+  TrackingFeedbackLimits limits;
+  limits.u_min = p.ranges.motor_min - p.ranges.command_margin;  // the commands the plant accepts
+  limits.u_max = p.ranges.motor_max + p.ranges.command_margin;
+  limits.period_s = p.integrator.sample_time;
+  TrackingFeedback law(limits);
+  law.start(feedback);
+  // each command corrected on the state before it (nothing between the state and the command: no latency), then
+  // delivered by the noisy motors
+  CommandLaw applied;
+  if (!feedback.empty() || s.noise)
+    applied = [&](std::size_t k, const PlantState& x, const Vec6& c) {
+      const MeasuredAt at{k, {x.eye_rvec(), x.eye_omega_head()}};
+      const Vec6 corrected = feedback.empty() ? c : law.apply(k, c, &at);
+      return s.noise ? s.noise->next(corrected) : corrected;
+    };
+  Trajectory t = simulate(*s.integrator, s.state, u, {}, {}, applied);
+  out.feedback_steps = law.points();
+  out.feedback_clips = law.clips();
+  if (law.mode() == FeedbackMode::OpenLoop) out.message = law.message();
   for (Sample& x : t.samples) x.t_ms += s.t_ms;
   s.t_ms += 1e3 * s.plant->model().params().integrator.sample_time * static_cast<double>(t.samples.size() - 1);
   s.state = t.final_state;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "integrate/integrator.hpp"
+#include "linearize/tracking_feedback.hpp"
 #include "planners/planner_set.hpp"
 #include "sim/motor_noise.hpp"
 #include "sim/simulation.hpp"
@@ -31,7 +32,8 @@ struct StepOutcome {
   wire::ReplyStatus status = wire::ReplyStatus::Ok;
   std::string message;
   std::uint64_t session = 0;
-  std::vector<Sample> states;  // the state before the first command, then one per command
+  std::vector<Sample> states;                            // the state before the first command, then one per command
+  std::uint64_t feedback_steps = 0, feedback_clips = 0;  // commands the feedback corrected, and of those clipped
 };
 
 class Sessions {
@@ -42,8 +44,13 @@ class Sessions {
   // surrogate loaded first); an open session steps on the plant it was opened on, which `plant` must be.
   // A plant with motor noise steps the commands as its noisy motors deliver them, around the session's first
   // command, drawn from `noise_seed` (a new session's; the draw continues across the session's requests).
+  // `feedback` (physics sessions; empty or one per command, a plan reply's gains) corrects each command on the
+  // session's own state before it, u = command - K dx (linearize/tracking_feedback.hpp, clipped to the plant's command
+  // range), ahead of the motor noise; a state that leaves the gains' region steps the rest open loop and the message
+  // says so.
   StepOutcome step(const ClientKey& client, std::uint64_t session, bool surrogate, const Vec3& initial,
-                   const std::vector<Vec6>& u, const std::shared_ptr<PlannerSet>& plant, std::uint64_t noise_seed = 1);
+                   const std::vector<Vec6>& u, const std::shared_ptr<PlannerSet>& plant, std::uint64_t noise_seed = 1,
+                   const std::vector<TrackingPoint>& feedback = {});
   void expire_idle();
   // Ends every session of a participant that has gone.
   void forget(const ClientKey& client);
@@ -66,7 +73,8 @@ class Sessions {
   std::shared_ptr<Session> open(const ClientKey& client, const std::shared_ptr<PlannerSet>& plant, bool surrogate,
                                 const Vec3& initial, std::uint64_t& id);
   std::shared_ptr<Session> find(const ClientKey& client, std::uint64_t id) const;
-  void step_physics(Session& s, const std::vector<Vec6>& u, StepOutcome& out);
+  void step_physics(Session& s, const std::vector<Vec6>& u, const std::vector<TrackingPoint>& feedback,
+                    StepOutcome& out);
   void step_surrogate(Session& s, const std::vector<Vec6>& u, StepOutcome& out);
 
   std::chrono::seconds idle_;

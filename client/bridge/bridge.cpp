@@ -222,10 +222,7 @@ class BridgeLoop {
       return "its period is " + std::to_string(t.period_ms) + " ms, the bridge's " + std::to_string(limits_.period_ms) +
              " ms";
     if (t.points.empty()) return "it has no points";
-    if (!t.feedback.empty() && t.feedback.size() != t.points.size()) return "its feedback is not one per point";
-    for (std::size_t k = 0; k < t.feedback.size(); ++k)
-      if (!t.feedback[k].planned.r.allFinite() || !t.feedback[k].planned.w.allFinite() || !t.feedback[k].k.allFinite())
-        return "its feedback at point " + std::to_string(k) + " is not finite";
+    if (std::string why = tracking_points_violation(t.feedback, t.points.size()); !why.empty()) return why;
     if (t.lead_ms < 0 || t.lead_ms >= limits_.hold_timeout_ms)
       return "its lead must be 0 to " + std::to_string(limits_.hold_timeout_ms - 1) + " ms (below the hold timeout)";
     const double step = limits_.max_slew * limits_.period_ms * 1e-3 * (1.0 + 1e-9);

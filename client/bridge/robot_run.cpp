@@ -64,17 +64,6 @@ StreamStats stream_stats(const std::vector<SentCommand>& sent, const std::vector
   return st;
 }
 
-std::vector<wire::MotorTrajectory::Feedback> plan_feedback(const Saccade& planned) {
-  const auto& samples = planned.execution.trajectory.samples;
-  const std::size_t n = planned.plan.commands.size();
-  if (planned.gains.size() != n || samples.size() < n)
-    throw std::invalid_argument("the plan carries " + std::to_string(planned.gains.size()) + " feedback gains for " +
-                                std::to_string(n) + " commands (ask with feedback_gains)");
-  std::vector<wire::MotorTrajectory::Feedback> out(n);
-  for (std::size_t i = 0; i < n; ++i) out[i] = {{samples[i].r, samples[i].omega}, planned.gains[i]};
-  return out;
-}
-
 RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const Plan& plan, int settle_ms, Delivery delivery,
                       std::span<const wire::MotorTrajectory::Feedback> feedback) {
   if (!plan.ok() || plan.commands.empty())

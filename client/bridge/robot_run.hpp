@@ -41,13 +41,9 @@ struct RobotRun {
 // stream of our own clock (live use; a period's command lost to scheduling is lost).
 enum class Delivery { Trajectory, Stream };
 
-// The feedback for a plan's commands: its gains (planners/saccade.hpp, asked with request.feedback_gains) at the
-// planned run's samples, one per command. Throws std::invalid_argument when the saccade carries no gains for them.
-std::vector<wire::MotorTrajectory::Feedback> plan_feedback(const Saccade& planned);
-
 // `plan` must be ok; `settle_ms` of the start pretension come first. `feedback` (trajectory delivery only), empty
-// or one per plan command, has the bridge correct the plan by it; the settle is played open loop (gain zero). Throws
-// with the bridge's sentence when it refuses or aborts the trajectory.
+// or one per plan command (tracking_points of planners/saccade.hpp), has the bridge correct the plan by it; the settle
+// is played open loop (gain zero). Throws with the bridge's sentence when it refuses or aborts the trajectory.
 RobotRun run_on_robot(RobotStream& robot, const PlanRequest& request, const Plan& plan, int settle_ms,
                       Delivery delivery = Delivery::Trajectory,
                       std::span<const wire::MotorTrajectory::Feedback> feedback = {});

@@ -248,9 +248,17 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
 }
 
 StepAnswer RemoteClient::step(const std::string& server_id, std::uint64_t session, bool surrogate, const Vec3& initial,
-                              const std::vector<Vec6>& commands, const std::string& plant) {
-  const StepRequestOut out =
-      step_request_msg({{client_id_, next_sequence_++}, session, surrogate, initial, commands, plant});
+                              const std::vector<Vec6>& commands, const std::string& plant,
+                              const std::vector<TrackingPoint>& feedback) {
+  StepCall call;
+  call.header = {client_id_, next_sequence_++};
+  call.session = session;
+  call.surrogate = surrogate;
+  call.initial = initial;
+  call.commands = commands;
+  call.plant = plant;
+  call.feedback = feedback;
+  const StepRequestOut out = step_request_msg(call);
   poll_status();
   auto it = links_.find(server_id);
   if (it == links_.end() || !usable(*it->second)) throw std::runtime_error("server " + server_id + " is not reachable");

@@ -55,9 +55,11 @@ class RemoteClient {
                 const std::string& plant = {});
 
   // One step request, answered by one server (session ids belong to the server that opened them); `plant` names
-  // a new session's plant as in plan_all.
+  // a new session's plant as in plan_all; `feedback` (empty, or one per command: a plan reply's gains, see
+  // feedback_points) has the server correct each command on the session's state.
   wire::StepAnswer step(const std::string& server_id, std::uint64_t session, bool surrogate, const Vec3& initial,
-                        const std::vector<Vec6>& commands, const std::string& plant = {});
+                        const std::vector<Vec6>& commands, const std::string& plant = {},
+                        const std::vector<TrackingPoint>& feedback = {});
   // What a server last said of itself (its status), if it is known.
   std::optional<wire::ServerInfo> server_info(const std::string& server_id);
 

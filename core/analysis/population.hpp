@@ -52,7 +52,7 @@ std::array<double, 2> primary_position_deg(double alpha, double beta);
 // Every analysis over the primary saccades, and their corrective saccades counted apart (corrective_saccades()).
 nlohmann::json analyze_saccades(const std::vector<SaccadeRecord>& saccades);
 
-// Corrective saccades as the oculomotor literature counts them (Becker 1989; Chen-Harris et al. 2008): apart from the
+// Corrective saccades as the oculomotor literature counts them (issue 31; Chen-Harris et al. 2008): apart from the
 // primaries, whose figures the main sequence and the accuracy are. How many primaries were corrected and how many
 // corrective saccades followed each (mean, max, a histogram by count), how many saccades ran with feedback, and
 // where the eye came to rest (resting_orientation) against the primary's target, in azimuth and elevation (001 eq. 6,

@@ -1,5 +1,8 @@
 #include "planners/saccade.hpp"
 
+#include <stdexcept>
+#include <string>
+
 #include "integrate/integrator.hpp"
 #include "sim/motor_noise.hpp"
 
@@ -48,6 +51,17 @@ Saccade plan_and_execute(const Planner& planner, const PlantModel& model, const 
   Saccade s = join(std::move(plan), std::move(run));
   if (req.feedback_gains && s.ok()) s.gains = feedback_gains(model, s);
   return s;
+}
+
+std::vector<TrackingPoint> tracking_points(const Saccade& s) {
+  const auto& samples = s.execution.trajectory.samples;
+  const std::size_t n = s.plan.commands.size();
+  if (s.gains.size() != n || samples.size() < n)
+    throw std::invalid_argument("the plan carries " + std::to_string(s.gains.size()) + " feedback gains for " +
+                                std::to_string(n) + " commands (ask with feedback_gains)");
+  std::vector<TrackingPoint> out(n);
+  for (std::size_t i = 0; i < n; ++i) out[i] = {{samples[i].r, samples[i].omega}, s.gains[i]};
+  return out;
 }
 
 }  // namespace eyeplant

@@ -2,7 +2,7 @@
 // bridge's robot_run). The plan stays what the planner returned; the run is measured on its own.
 #pragma once
 
-#include "linearize/tracking_lqr.hpp"
+#include "linearize/tracking_feedback.hpp"
 #include "planners/execution.hpp"
 #include "planners/planner.hpp"
 
@@ -43,6 +43,9 @@ Saccade join(Plan plan, Execution execution);
 Execution execute_plan(const PlantModel& model, const PlanRequest& request, const Plan& plan);
 // The gains of `model` linearized along the saccade's run of its commands (tracking_lqr.hpp, default weights).
 std::vector<TrackingGain> feedback_gains(const PlantModel& model, const Saccade& s);
+// The saccade's gains as the points a closed loop plays (linearize/tracking_feedback.hpp): at each command, the state
+// of the run's sample before it and its gain. Throws std::invalid_argument when it carries no gain per command.
+std::vector<TrackingPoint> tracking_points(const Saccade& s);
 // plan, then execute_plan when the plan is ok, joined, with the feedback gains when the request asks for them.
 Saccade plan_and_execute(const Planner& planner, const PlantModel& model, const PlanRequest& request);
 

@@ -28,7 +28,7 @@ Sample observe(const PlantModel& model, const PlantState& s, const Vec6& u, doub
 }  // namespace
 
 Trajectory simulate(Integrator& integrator, const PlantState& start, std::span<const Vec6> u,
-                    std::span<const Vec3> tau_head, const Progress& progress) {
+                    std::span<const Vec3> tau_head, const Progress& progress, const CommandLaw& law) {
   const PlantModel& model = integrator.model();
   if (!tau_head.empty() && tau_head.size() != u.size())
     throw std::invalid_argument("simulate: head torques must be given for every command or for none");
@@ -42,7 +42,7 @@ Trajectory simulate(Integrator& integrator, const PlantState& start, std::span<c
   const std::size_t report_every = n / 20 + 1;
 
   for (std::size_t k = 0;; ++k) {
-    const Vec6& uk = n == 0 ? Vec6::Zero().eval() : u[k < n ? k : n - 1];
+    Vec6 uk = n == 0 ? Vec6::Zero().eval() : u[k < n ? k : n - 1];
     if (std::string why = state_range_violation(model.params().ranges, s, static_cast<double>(k) * dt_ms);
         !why.empty()) {
       // a finite state beyond the range is kept, to show where the eye went; a non-finite one is not
@@ -53,16 +53,17 @@ Trajectory simulate(Integrator& integrator, const PlantState& start, std::span<c
       break;
     }
     last_in_range = s;
+    if (law && k < n) uk = law(k, s, u[k]);
     traj.samples.push_back(observe(model, s, uk, static_cast<double>(k) * dt_ms, data));
     if (traj.samples.back().slack()) ++traj.slack_samples;
     if (k == n) break;
-    if (std::string why = command_range_violation(model.params().ranges, u[k]); !why.empty()) {
+    if (std::string why = command_range_violation(model.params().ranges, uk); !why.empty()) {
       traj.status = RunStatus::CommandOutOfRange;
       traj.message = "at t = " + ms(static_cast<double>(k) * dt_ms) + " ms " + why;
       break;
     }
     try {
-      integrator.advance(s, u[k], tau_head.empty() ? no_torque : tau_head[k]);
+      integrator.advance(s, uk, tau_head.empty() ? no_torque : tau_head[k]);
     } catch (const std::runtime_error& e) {
       traj.status = RunStatus::Failed;
       traj.message = "the integration failed after t = " + ms(static_cast<double>(k) * dt_ms) + " ms: " + e.what();

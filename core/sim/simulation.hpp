@@ -38,9 +38,12 @@ struct Trajectory {
 };
 
 using Progress = std::function<void(std::size_t done, std::size_t total)>;
+// The command applied at sample k, from the command given and the state there (a closed loop, e.g.
+// linearize/tracking_feedback.hpp's); the run's samples are of the commands applied.
+using CommandLaw = std::function<Vec6(std::size_t k, const PlantState& state, const Vec6& u)>;
 
-// tau_head is empty (no head torque) or has one entry per command.
+// tau_head is empty (no head torque) or has one entry per command; `law` empty: each command as given.
 Trajectory simulate(Integrator& integrator, const PlantState& start, std::span<const Vec6> u,
-                    std::span<const Vec3> tau_head = {}, const Progress& progress = {});
+                    std::span<const Vec3> tau_head = {}, const Progress& progress = {}, const CommandLaw& law = {});
 
 }  // namespace eyeplant

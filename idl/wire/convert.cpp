@@ -266,6 +266,7 @@ PlanAnswer plan_answer_from(const PlanReplyMsg& m) {
 
 StepRequestOut step_request_msg(const StepCall& c) {
   bound(c.commands.size(), kMaxStepCommands, "commands per step request");
+  bound(c.feedback.size(), kMaxStepCommands, "feedback points per step request");
   if (c.plant.size() > kMaxPlantConfig)
     throw std::invalid_argument("a plant configuration has at most " + std::to_string(kMaxPlantConfig) +
                                 " characters on the wire");
@@ -279,6 +280,8 @@ StepRequestOut step_request_msg(const StepCall& c) {
   point(m.commands, out.commands);
   copy_string(m.plant, c.plant);
   m.noise_seed = c.noise_seed;
+  for (const TrackingPoint& f : c.feedback) out.feedback.push_back(feedback_msg(f.planned, f.k));
+  point(m.feedback, out.feedback);
   return out;
 }
 
@@ -292,6 +295,9 @@ StepCall step_call_from(const StepRequestMsg& m) {
   each(m.commands, [&](const MotorMsg& u) { c.commands.push_back(motor_from(u)); });
   c.plant = read_string(m.plant);
   c.noise_seed = m.noise_seed;
+  each(m.feedback, [&](const FeedbackMsg& f) {
+    c.feedback.push_back({feedback_state_from(f), feedback_gain_from(f)});
+  });
   return c;
 }
 
@@ -306,6 +312,8 @@ StepReplyOut step_reply_msg(const StepAnswer& a) {
   m.surrogate = a.surrogate;
   for (const Sample& s : a.states) out.states.push_back(state_msg(s));
   point(m.states, out.states);
+  m.feedback_steps = a.feedback_steps;
+  m.feedback_clips = a.feedback_clips;
   return out;
 }
 
@@ -318,6 +326,8 @@ StepAnswer step_answer_from(const StepReplyMsg& m) {
   a.session = m.session;
   a.surrogate = m.surrogate;
   each(m.states, [&](const StateMsg& s) { a.states.push_back(sample_from(s)); });
+  a.feedback_steps = m.feedback_steps;
+  a.feedback_clips = m.feedback_clips;
   return a;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "linearize/tracking_feedback.hpp"
 #include "planners/saccade.hpp"
 #include "wire/status.hpp"
 #include "wire/topics.hpp"
@@ -112,17 +113,19 @@ struct StepCall {
   bool surrogate = false;
   Vec3 initial = Vec3::Zero();
   std::vector<Vec6> commands;
-  std::string plant;             // a new session's plant configuration (JSON); empty: the server's own
-  std::uint64_t noise_seed = 1;  // a new session's draw of the motor noise
+  std::string plant;                         // a new session's plant configuration (JSON); empty: the server's own
+  std::uint64_t noise_seed = 1;              // a new session's draw of the motor noise
+  std::vector<TrackingPoint> feedback = {};  // empty: open loop; else one per command (tracking_feedback.hpp)
 };
 struct StepRequestOut {
   StepRequestMsg msg{};
   std::vector<MotorMsg> commands;
+  std::vector<FeedbackMsg> feedback;
   StepRequestOut() = default;
   StepRequestOut(StepRequestOut&&) = default;
   StepRequestOut(const StepRequestOut&) = delete;
 };
-// Throws std::invalid_argument beyond kMaxStepCommands commands.
+// Throws std::invalid_argument beyond kMaxStepCommands commands (or feedback points).
 StepRequestOut step_request_msg(const StepCall& call);
 StepCall step_call_from(const StepRequestMsg& m);
 
@@ -133,6 +136,7 @@ struct StepAnswer {
   std::uint64_t session = 0;
   bool surrogate = false;
   std::vector<Sample> states;  // the session's state before the first command, then after each
+  std::uint32_t feedback_steps = 0, feedback_clips = 0;  // commands corrected by the feedback, and of those clipped
 };
 struct StepReplyOut {
   StepReplyMsg msg{};

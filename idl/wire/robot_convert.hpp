@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "linearize/tracking_lqr.hpp"
+#include "linearize/tracking_feedback.hpp"
 #include "robot/emulated_robot.hpp"
 #include "robot/safety.hpp"
 #include "wire/robot_topics.hpp"
@@ -74,11 +74,8 @@ struct MotorTrajectory {
   int32_t lead_ms = 0;
   double period_ms = 1.0;
   std::vector<Vec6> points;
-  // empty: open loop; else one per point, the state planned at it and the gain (linearize/tracking_lqr.hpp)
-  struct Feedback {
-    TrackedState planned;
-    TrackingGain k = TrackingGain::Zero();
-  };
+  // empty: open loop; else one per point, the state planned at it and the gain (linearize/tracking_feedback.hpp)
+  using Feedback = TrackingPoint;
   std::vector<Feedback> feedback;
 };
 inline constexpr std::size_t kMaxTrajectoryPoints = 20000;

@@ -124,9 +124,11 @@ void bind_remote(pyb::module_& m) {
       .def(
           "step",
           [](RemoteClient& c, const pyb::handle& commands, const pyb::handle& initial_rvec, bool surrogate,
-             std::uint64_t session, const pyb::object& server, const pyb::object& plant) {
+             std::uint64_t session, const pyb::object& server, const pyb::object& plant, const pyb::object& feedback) {
             const RangeParams ranges = plant_from(plant).ranges;  // the server checks them too, against its own plant
             const std::vector<Vec6> u = commands_in_range(commands, ranges);
+            const std::vector<TrackingPoint> fb =
+                feedback.is_none() ? std::vector<TrackingPoint>{} : tracking_points_from(feedback);
             const Vec3 r0 = rvec_in_range(initial_rvec, ranges, "initial_rvec");
             const std::string config = plant_json(plant);
             std::string id = server.is_none() ? std::string() : server.cast<std::string>();
@@ -134,7 +136,7 @@ void bind_remote(pyb::module_& m) {
             {
               pyb::gil_scoped_release free;
               if (id.empty()) id = c.live_servers().at(0);
-              a = c.step(id, session, surrogate, r0, u, config);
+              a = c.step(id, session, surrogate, r0, u, config, fb);
             }
             // a request the server refuses is bad input, as everywhere in the module; a run that leaves the range
             // (out_of_range) is an answer, with the samples before it
@@ -147,13 +149,18 @@ void bind_remote(pyb::module_& m) {
             d["server"] = id;
             d["session"] = a.session;
             d["states"] = trajectory_to_python(t);
+            d["feedback_steps"] = a.feedback_steps;
+            d["feedback_clips"] = a.feedback_clips;
             return d;
           },
           pyb::arg("commands"), pyb::arg("initial_rvec") = std::vector<double>{0, 0, 0}, pyb::arg("surrogate") = false,
           pyb::arg("session") = 0, pyb::arg("server") = pyb::none(), pyb::arg("plant") = pyb::none(),
+          pyb::arg("feedback") = pyb::none(),
           "Step a session (0: a new one, from rest at initial_rvec) by one command per sample (1 ms; 3 ms on the "
           "surrogate);\n"
-          "returns its status, session id and states (the state before the first command, then after each).")
+          "returns its status, session id and states (the state before the first command, then after each).\n"
+          "feedback: a plan answered with feedback_gains=True whose commands these are; the server corrects each on "
+          "the\nsession's state, u = command - K dx (physics only; feedback_steps and feedback_clips say how many).")
       .def(
           "batch",
           [](RemoteClient& c, const std::string& name, const std::string& out, const std::string& planner,

@@ -52,6 +52,27 @@ std::vector<Vec6> commands_in_range(const pyb::handle& a, const RangeParams& ran
   return u;
 }
 
+std::vector<TrackingPoint> tracking_points_from(const pyb::handle& plan) {
+  using Array = pyb::array_t<double, pyb::array::c_style | pyb::array::forcecast>;
+  const char* what = "feedback must be a plan answered with feedback_gains=True";
+  if (!pyb::isinstance<pyb::dict>(plan)) throw std::invalid_argument(what);
+  const pyb::dict d = plan.cast<pyb::dict>();
+  if (!d.contains("feedback_gains") || !d.contains("trajectory") || !pyb::isinstance<pyb::dict>(d["trajectory"]))
+    throw std::invalid_argument(what);
+  const pyb::dict t = d["trajectory"].cast<pyb::dict>();
+  const auto k = Array::ensure(d["feedback_gains"]);
+  const auto r = t.contains("r") ? Array::ensure(t["r"]) : Array(),
+             w = t.contains("omega") ? Array::ensure(t["omega"]) : Array();
+  if (!k || !r || !w || k.ndim() != 2 || k.shape(1) != 36 || r.ndim() != 2 || r.shape(1) != 3 || w.ndim() != 2 ||
+      w.shape(1) != 3 || r.shape(0) < k.shape(0) || w.shape(0) < k.shape(0))
+    throw std::invalid_argument(std::string(what) + ": (N, 36) gains at N trajectory samples");
+  std::vector<TrackingPoint> out(static_cast<std::size_t>(k.shape(0)));
+  for (std::size_t i = 0; i < out.size(); ++i)
+    out[i] = {{Eigen::Map<const Vec3>(r.data() + 3 * i), Eigen::Map<const Vec3>(w.data() + 3 * i)},
+              Eigen::Map<const Eigen::Matrix<double, 6, 6, Eigen::RowMajor>>(k.data() + 36 * i)};
+  return out;
+}
+
 Vec3 rvec_in_range(const pyb::handle& a, const RangeParams& ranges, const char* what) {
   const Vec3 r = vec3_from(a, what);
   if (const std::string why = orientation_range_violation(ranges, r, what); !why.empty())

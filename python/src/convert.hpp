@@ -38,6 +38,9 @@ std::vector<Vec6> commands_in_range(const pyb::handle& a, const RangeParams& ran
 // A rotation vector within the plant's range (a start orientation).
 Vec3 rvec_in_range(const pyb::handle& a, const RangeParams& ranges, const char* what);
 Vec3 vec3_from(const pyb::handle& a, const char* what);
+// A plan answered with feedback_gains=True (its dict) as the points a closed loop plays: its gains at its trajectory's
+// samples. Throws std::invalid_argument for anything else.
+std::vector<TrackingPoint> tracking_points_from(const pyb::handle& plan);
 // The seeds' plant (None), a dict of fields over it, or a JSON file's path; checked as --config is.
 PlantParams plant_from(const pyb::handle& config);
 // The trajectory as a dict of arrays: t_ms (N), r and omega (N, 3), tension (N, 6), slack (N), with status and message.

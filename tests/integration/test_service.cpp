@@ -4,6 +4,7 @@
 #include <signal.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -14,6 +15,7 @@
 
 #include "io/csv.hpp"
 #include "plant/plant_config.hpp"
+#include "plant/plant_perturbation.hpp"
 #include "raw_participant.hpp"
 #include "service_env.hpp"
 
@@ -49,6 +51,57 @@ std::size_t row_count(const std::string& out) {
       std::count(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>(), '\n'));
 }
 }  // namespace
+
+// Step clients close the loop through the wire (issue 31): a plan of the nominal plant with its gains, stepped in a
+// session of the server's on a plant drawn 3 % about it (the request's plant), ends closer to the planned run with
+// the gains than without; on the nominal plant the gains change nothing (the state is the planned one); the reply
+// counts the corrected steps; gains of another count, not finite, or for a surrogate session are refused.
+TEST(Service, AStepSessionWithAPlansGainsTracksItOnAnotherPlant) {
+  const Env env("step_feedback", 159);
+  auto srv = env.server("s1");
+  client::RemoteClient c(env.remote());
+  c.wait_for_servers();
+  PlanRequest req;
+  req.goal = rvec_from_az_el_deg(12.0, -8.0);
+  req.durations_ms = {70};
+  req.feedback_gains = true;
+  Saccade plan;
+  c.plan_all({req}, "linear", 1, [&](const client::RemotePlan& p) { plan = p.saccade; });
+  ASSERT_TRUE(plan.ok()) << plan.message;
+  const std::vector<Vec6>& u = plan.plan.commands;
+  const std::vector<TrackingPoint> gains = tracking_points(plan);
+  const Vec3 planned_end = plan.execution.trajectory.samples.back().r;
+  const std::string robot = plant_params_to_json(perturbed_plant(default_plant_params(), PlantPerturbation{5})).dump();
+  auto end_off_plan_deg = [&](const std::string& plant, const std::vector<TrackingPoint>& fb) {
+    const wire::StepAnswer a = c.step("s1", 0, false, req.start, u, plant, fb);
+    EXPECT_EQ(a.status, wire::ReplyStatus::Ok) << a.message;
+    EXPECT_EQ(a.feedback_steps, fb.empty() ? 0u : u.size());
+    EXPECT_EQ(a.feedback_clips, 0u);
+    return a.states.empty() ? 180.0 : rotation_between_deg(a.states.back().r, planned_end);
+  };
+  const double nominal = end_off_plan_deg({}, gains), open = end_off_plan_deg(robot, {}),
+               closed = end_off_plan_deg(robot, gains);
+  std::printf(
+      "a step session's end off the planned end: nominal plant with the gains %.2e deg; plant 3 %% off (seed "
+      "5) open loop %.3f deg, with the gains %.3f deg\n",
+      nominal, open, closed);
+  EXPECT_LT(nominal, 1e-6);
+  EXPECT_GT(open, 0.1) << "the drawn plant is not the model";
+  EXPECT_LT(closed, 0.5 * open);
+
+  std::vector<TrackingPoint> short_by_one(gains.begin(), gains.end() - 1);
+  wire::StepAnswer a = c.step("s1", 0, false, req.start, u, {}, short_by_one);
+  EXPECT_EQ(a.status, wire::ReplyStatus::InvalidRequest);
+  EXPECT_NE(a.message.find("not one per point"), std::string::npos) << a.message;
+  std::vector<TrackingPoint> bad = gains;
+  bad[3].k(1, 1) = std::nan("");
+  a = c.step("s1", 0, false, req.start, u, {}, bad);
+  EXPECT_EQ(a.status, wire::ReplyStatus::InvalidRequest);
+  EXPECT_NE(a.message.find("feedback at point 3 is not finite"), std::string::npos) << a.message;
+  a = c.step("s1", 0, true, req.start, u, {}, gains);
+  EXPECT_EQ(a.status, wire::ReplyStatus::InvalidRequest);
+  EXPECT_NE(a.message.find("physics only"), std::string::npos) << a.message;
+}
 
 TEST(Service, PlanAndStepRoundTrips) {
   const Env env("roundtrip", 111);

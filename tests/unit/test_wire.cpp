@@ -214,8 +214,16 @@ TEST(Wire, StepRequestAndReplyRoundTrip) {
   c.commands = {Vec6::Constant(1.0), Vec6::Constant(2.0)};
   c.plant = R"({"cable_wrapping": true})";
   c.noise_seed = 42;
+  c.feedback.resize(2);
+  c.feedback[1].planned = {Vec3(0.0, 0.01, 0.02), Vec3(0.3, -0.2, 0.1)};
+  for (int i = 0; i < 36; ++i) c.feedback[1].k(i / 6, i % 6) = 0.5 * i - 3.0;  // row-major on the wire
   const StepCall back = step_call_from(step_request_msg(c).msg);
   EXPECT_EQ(back.noise_seed, 42u);
+  ASSERT_EQ(back.feedback.size(), 2u);
+  EXPECT_EQ(back.feedback[1].planned.r, c.feedback[1].planned.r);
+  EXPECT_EQ(back.feedback[1].planned.w, c.feedback[1].planned.w);
+  EXPECT_EQ(back.feedback[1].k, c.feedback[1].k);
+  EXPECT_TRUE(back.feedback[0].k.isZero());
   EXPECT_EQ(back.plant, c.plant);
   EXPECT_EQ(back.header.sequence_number, 6);
   EXPECT_EQ(back.session, 77u);
@@ -231,7 +239,11 @@ TEST(Wire, StepRequestAndReplyRoundTrip) {
   a.session = 77;
   a.surrogate = true;
   a.states = {sample(0, 1), sample(3, 2)};
+  a.feedback_steps = 9;
+  a.feedback_clips = 4;
   const StepAnswer b = step_answer_from(step_reply_msg(a).msg);
+  EXPECT_EQ(b.feedback_steps, 9u);
+  EXPECT_EQ(b.feedback_clips, 4u);
   EXPECT_EQ(b.status, ReplyStatus::UnknownSession);
   EXPECT_EQ(b.message, a.message);
   EXPECT_EQ(b.server_id, "s");
