@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "linearize/tracking_feedback.hpp"
 #include "planners/planner.hpp"
 #include "plant/plant_params.hpp"
 #include "sim/simulation.hpp"

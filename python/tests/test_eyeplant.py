@@ -224,6 +224,16 @@ def test_remote_plan_step_and_batch_on_a_server(server, tmp_path):
     np.testing.assert_allclose(more["states"]["r"][0], first["states"]["r"][-1], atol=1e-15)
     with pytest.raises(ValueError, match=r"\(N, 6\)"):
         c.step(np.zeros((3, 2)))
+    # the plan's gains, applied by the server on a session of a plant 3 % off the model it was planned on
+    planned = c.plan(goal_deg=(10, 5), planner="linear", feedback_gains=True)
+    robot = {"spindle_radius_m": 0.0103}
+    end = planned["trajectory"]["r"][-1]
+    open_loop = c.step(planned["commands"], plant=robot)
+    closed = c.step(planned["commands"], plant=robot, feedback=planned)
+    assert open_loop["feedback_steps"] == 0 and closed["feedback_steps"] == len(planned["commands"])
+    assert np.linalg.norm(closed["states"]["r"][-1] - end) < 0.5 * np.linalg.norm(open_loop["states"]["r"][-1] - end)
+    with pytest.raises(ValueError, match="feedback_gains=True"):
+        c.step(planned["commands"], feedback=remote)
     summary = c.batch("targets-24", str(tmp_path / "batch"), planner="linear")
     local = eyeplant.experiment("targets-24", str(tmp_path / "local"), planner="linear")
     assert summary["saccades"] == 24 and summary["provenance"]["servers"] == c.servers()
