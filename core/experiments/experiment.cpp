@@ -116,8 +116,10 @@ std::vector<SaccadeRecord> run_paradigm(SaccadeService& service, const Paradigm&
         const std::vector<PlanRequest> one = {request(i, start)};
         service.run(one, [&](std::size_t, Saccade r, const std::string& source) { record(i, one[0], r, source); });
       }
-      // in a chain the next saccade starts where this one ended; after a failed plan the eye stays where it was
-      if (const auto it = records.find(i); it != records.end()) start = it->second.samples.back().r;
+      // in a chain the next saccade starts where this one (or its last corrective saccade) ended; after a failed plan
+      // the eye stays where it was
+      if (const auto it = records.find(i); it != records.end())
+        start = (it->second.corrections.empty() ? it->second : it->second.corrections.back()).samples.back().r;
     }
   } else {
     std::vector<std::size_t> todo;

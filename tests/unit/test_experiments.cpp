@@ -240,6 +240,19 @@ TEST(Experiment, CorrectiveSaccadesAreRowsLinkedToTheirPrimaryAndCountedApart) {
   const auto upgraded = csv_rows(dir + "/saccades.csv");
   EXPECT_EQ(upgraded[0], header);
   EXPECT_EQ(upgraded.size(), 4u);
+
+  // in a chain, the next saccade starts where the last corrective saccade left the eye
+  Paradigm chain = make_paradigm("continuous", 2);
+  chain.goals.resize(3);
+  std::filesystem::remove_all(dir);
+  const auto chained = run_paradigm(robot, chain, dir);
+  ASSERT_EQ(chained.size(), 3u);
+  EXPECT_FALSE(chained[0].corrections.empty() && chained[1].corrections.empty()) << "a chain through a correction";
+  for (std::size_t i = 1; i < chained.size(); ++i) {
+    const SaccadeRecord& before =
+        chained[i - 1].corrections.empty() ? chained[i - 1] : chained[i - 1].corrections.back();
+    EXPECT_EQ(chained[i].start, before.samples.back().r) << i;
+  }
 }
 
 TEST(Stimulation, LateralAndMedialPulsesLeaveListingsPlaneLinearlyInElevation) {
