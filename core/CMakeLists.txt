@@ -55,7 +55,7 @@ eyeplant_layer(sim DEPENDS integrate SOURCES sim/simulation.cpp sim/motor_noise.
 
 eyeplant_layer(pretension DEPENDS plant SOURCES pretension/pretension.cpp pretension/equilibrium_map.cpp LIBRARIES NLopt::nlopt)
 
-eyeplant_layer(linearize DEPENDS plant SOURCES linearize/linearization.cpp linearize/validity.cpp linearize/rhs_jacobian.cpp linearize/tracking_lqr.cpp)
+eyeplant_layer(linearize DEPENDS plant SOURCES linearize/linearization.cpp linearize/validity.cpp linearize/rhs_jacobian.cpp linearize/tracking_lqr.cpp linearize/tracking_feedback.cpp)
 
 eyeplant_layer(robot DEPENDS sim SOURCES robot/safety.cpp robot/emulated_robot.cpp)
 
@@ -80,7 +80,7 @@ eyeplant_layer(paradigms DEPENDS common SOURCES paradigms/targets.cpp paradigms/
 
 eyeplant_layer(analysis DEPENDS sim
   SOURCES analysis/regression.cpp analysis/saccade_measures.cpp analysis/population.cpp analysis/cross_coupling.cpp
-          analysis/direction.cpp analysis/velocity_filter.cpp analysis/main_sequence.cpp)
+          analysis/direction.cpp analysis/velocity_filter.cpp analysis/main_sequence.cpp analysis/corrective_saccades.cpp)
 target_link_libraries(eyeplant_analysis PRIVATE GSL::gsl)
 
 eyeplant_layer(io DEPENDS planners analysis

@@ -33,7 +33,7 @@ int column_index(const std::string& name) {
 
 // A data file: comment lines (#) first, then a header and one row per saccade. amplitude_deg and direction_deg are
 // needed; a measured column's empty cell is a saccade without that measure. A saccades.csv of a recording keeps its
-// rows whose status is ok.
+// rows whose status is ok, and of those the primary saccades (kind; the main sequence is the primaries').
 std::vector<FitRow> read_data(const std::string& path, std::vector<std::string>& header) {
   std::ifstream in(path);
   if (!in) refuse_fit_spec("cannot read the data file '" + path + "'");
@@ -51,8 +51,9 @@ std::vector<FitRow> read_data(const std::string& path, std::vector<std::string>&
     return -1;
   };
   const int amp = find("amplitude_deg"), dir = find("direction_deg"), saz = find("start_az_deg"),
-            sel = find("start_el_deg"), status = find("status");
-  if (amp < 0 || dir < 0) refuse_fit_spec("the data file '" + path + "' needs the columns amplitude_deg and direction_deg");
+            sel = find("start_el_deg"), status = find("status"), kind = find("kind");
+  if (amp < 0 || dir < 0)
+    refuse_fit_spec("the data file '" + path + "' needs the columns amplitude_deg and direction_deg");
   std::array<int, kFitColumnCount> measured{};
   for (int c = 0; c < kFitColumnCount; ++c) measured[c] = find(kFitColumns[c]);
   std::vector<FitRow> rows;
@@ -68,7 +69,7 @@ std::vector<FitRow> read_data(const std::string& path, std::vector<std::string>&
       if (!v) refuse_fit_spec(where(c) + ": '" + std::string(cell(c)) + "' is not a number");
       return *v;
     };
-    if (status >= 0 && cell(status) != "ok") continue;
+    if ((status >= 0 && cell(status) != "ok") || (kind >= 0 && cell(kind) == "corrective")) continue;
     FitRow r;
     r.amplitude_deg = needed(amp);
     r.direction_deg = needed(dir);
@@ -122,7 +123,7 @@ FitParameter free_parameter(const std::string& name, const json& bounds, const j
     p.whole = plant_field_is_whole(name.substr(6));
   } else if (name != "beta" && name.rfind("weights.", 0) != 0) {
     refuse_fit_spec("'" + name +
-           "' cannot be fitted (free parameters are beta, window, weights.<term> and numeric plant.<field>)");
+                    "' cannot be fitted (free parameters are beta, window, weights.<term> and numeric plant.<field>)");
   }
   if (p.whole && (p.low != std::round(p.low) || p.high != std::round(p.high)))
     refuse_fit_spec("'" + name + "' is a whole number: its bounds must be whole (got " + bounds.dump() + ")");
@@ -186,8 +187,9 @@ void check_cells(const FitSpec& s) {
       const std::vector<PlanRequest> requests = fit_requests(s, c);
       for (std::size_t i = 0; i < requests.size(); ++i)
         if (const std::string why = validate_request(model, requests[i]); !why.empty())
-          refuse_fit_spec("data row " + std::to_string(i + 1) + " (amplitude " + std::to_string(s.rows[i].amplitude_deg) +
-                 " deg, direction " + std::to_string(s.rows[i].direction_deg) + " deg): " + why);
+          refuse_fit_spec("data row " + std::to_string(i + 1) + " (amplitude " +
+                          std::to_string(s.rows[i].amplitude_deg) + " deg, direction " +
+                          std::to_string(s.rows[i].direction_deg) + " deg): " + why);
     }
 }
 }  // namespace
@@ -199,10 +201,11 @@ FitSpec parse_fit_spec(const json& j, const std::filesystem::path& base_dir) {
   for (auto it = j.begin(); it != j.end(); ++it)
     if (!top.count(it.key()))
       refuse_fit_spec("unknown key '" + it.key() +
-             "' (the keys are data, fit, planner, free, fixed, start, max_evaluations, intervals)");
+                      "' (the keys are data, fit, planner, free, fixed, start, max_evaluations, intervals)");
   FitSpec s;
   s.source = j;
-  if (!j.contains("data") || !j["data"].is_string()) refuse_fit_spec("'data' must name a CSV file of measured saccades");
+  if (!j.contains("data") || !j["data"].is_string())
+    refuse_fit_spec("'data' must name a CSV file of measured saccades");
   std::filesystem::path data = j["data"].get<std::string>();
   if (data.is_relative() && !base_dir.empty()) data = (base_dir / data).lexically_normal();
   s.data_file = data.string();
