@@ -26,6 +26,38 @@ const char* const kRecordHeader =
     "T_LR,T_IO,T_SO,"
     "applied_seq";
 
+void append_recording_row(std::string& row, std::uint64_t tick, double t_ms, std::optional<RobotMode> mode,
+                          const RecordedCommand* cmd, const Vec6& out, std::uint64_t state_seq,
+                          const RobotMeasurement* m) {
+  char buf[64];
+  auto put = [&](const char* fmt, auto v) {
+    std::snprintf(buf, sizeof buf, fmt, v);
+    row += buf;
+  };
+  put("%llu", static_cast<unsigned long long>(tick));
+  put(",%.3f,", t_ms);
+  if (mode) put("%d", static_cast<int>(*mode));
+  row += ',';
+  if (cmd) {
+    put("%llu", static_cast<unsigned long long>(cmd->sequence));
+    for (int i = 0; i < kCables; ++i) put(",%.10g", cmd->u(i));
+  } else {
+    row += ",,,,,,";
+  }
+  for (int i = 0; i < kCables; ++i) put(",%.10g", out(i));
+  if (!m) {
+    row += ",,,,,,,,,,,,,,,,,,,,,\n";
+    return;
+  }
+  put(",%llu", static_cast<unsigned long long>(state_seq));
+  put(",%.3f", m->t_ms);
+  for (int i = 0; i < 3; ++i) put(",%.12g", m->r(i));
+  for (int i = 0; i < 3; ++i) put(",%.12g", m->w(i));
+  for (int i = 0; i < kCables; ++i) put(",%.10g", m->motor(i));
+  for (int i = 0; i < kCables; ++i) put(",%.10g", m->tension(i));
+  put(",%llu\n", static_cast<unsigned long long>(m->command_sequence));
+}
+
 namespace {
 using wire::Entity;
 using wire::Qos;
@@ -53,28 +85,16 @@ class Recorder {
   explicit operator bool() const { return f_ != nullptr; }
   void row(std::uint64_t tick, double t_ms, RobotMode mode, const wire::MotorCommandMsg* cmd, const Vec6& out,
            std::uint64_t state_seq, const RobotMeasurement* m) {
-    std::fprintf(f_, "%llu,%.3f,%d,", static_cast<unsigned long long>(tick), t_ms, static_cast<int>(mode));
-    if (cmd) {
-      std::fprintf(f_, "%llu", static_cast<unsigned long long>(cmd->sequence_number));
-      for (double u : cmd->u) std::fprintf(f_, ",%.10g", u);
-    } else {
-      std::fputs(",,,,,,", f_);
-    }
-    for (int i = 0; i < 6; ++i) std::fprintf(f_, ",%.10g", out(i));
-    if (m) {
-      std::fprintf(f_, ",%llu,%.3f", static_cast<unsigned long long>(state_seq), m->t_ms);
-      for (int i = 0; i < 3; ++i) std::fprintf(f_, ",%.12g", m->r(i));
-      for (int i = 0; i < 3; ++i) std::fprintf(f_, ",%.12g", m->w(i));
-      for (int i = 0; i < 6; ++i) std::fprintf(f_, ",%.10g", m->motor(i));
-      for (int i = 0; i < 6; ++i) std::fprintf(f_, ",%.10g", m->tension(i));
-      std::fprintf(f_, ",%llu\n", static_cast<unsigned long long>(m->command_sequence));
-    } else {
-      std::fputs(",,,,,,,,,,,,,,,,,,,,,\n", f_);
-    }
+    line_.clear();
+    if (cmd) cmd_.sequence = cmd->sequence_number, cmd_.u = Eigen::Map<const Vec6>(cmd->u);
+    append_recording_row(line_, tick, t_ms, mode, cmd ? &cmd_ : nullptr, out, state_seq, m);
+    std::fwrite(line_.data(), 1, line_.size(), f_);
   }
 
  private:
   std::FILE* f_ = nullptr;
+  std::string line_;  // reused: no allocation per period once it has grown
+  RecordedCommand cmd_;
 };
 
 struct Counters {

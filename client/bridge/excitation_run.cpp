@@ -31,24 +31,14 @@ std::int64_t point0_state(const Piece& p, std::uint64_t seq) {
   return s0;
 }
 
-// A row as the bridge's recorder writes it (bridge.cpp), the bridge's mode left empty; the robot's time is the
-// state's period.
+// A row as the bridge's recorder writes it, the bridge's mode left empty; the robot's time is the state's period.
 void append_row(std::string& csv, const MeasuredState& s, double period_ms, std::uint64_t sent_seq, const Vec6& u) {
-  char buf[96];
-  const double t_ms = static_cast<double>(s.sequence) * period_ms;
-  const auto seq = static_cast<unsigned long long>(s.sequence);
-  std::snprintf(buf, sizeof buf, "%llu,%.3f,,%llu", seq, t_ms, static_cast<unsigned long long>(sent_seq));
-  csv += buf;
-  for (int pass = 0; pass < 2; ++pass)  // the command in, and the same out: a checked trajectory is not clamped
-    for (int i = 0; i < kCables; ++i) std::snprintf(buf, sizeof buf, ",%.10g", u(i)), csv += buf;
-  std::snprintf(buf, sizeof buf, ",%llu,%.3f", seq, t_ms);
-  csv += buf;
-  for (int i = 0; i < 3; ++i) std::snprintf(buf, sizeof buf, ",%.12g", s.r(i)), csv += buf;
-  for (int i = 0; i < 3; ++i) std::snprintf(buf, sizeof buf, ",%.12g", s.w(i)), csv += buf;
-  for (int i = 0; i < kCables; ++i) std::snprintf(buf, sizeof buf, ",%.10g", s.motor(i)), csv += buf;
-  for (int i = 0; i < kCables; ++i) std::snprintf(buf, sizeof buf, ",%.10g", s.tension(i)), csv += buf;
-  std::snprintf(buf, sizeof buf, ",%llu\n", static_cast<unsigned long long>(s.command_sequence));
-  csv += buf;
+  RobotMeasurement m;
+  m.t_ms = static_cast<double>(s.sequence) * period_ms;
+  m.r = s.r, m.w = s.w, m.motor = s.motor, m.tension = s.tension;
+  m.command_sequence = s.command_sequence;
+  const RecordedCommand cmd{sent_seq, u};  // the command in, and the same out: a checked trajectory is not clamped
+  append_recording_row(csv, s.sequence, m.t_ms, std::nullopt, &cmd, u, s.sequence, &m);
 }
 
 // Plays one piece and waits for it: its statuses noted, the states appended; why it stopped the play, or empty.

@@ -56,7 +56,8 @@ void apply(SweepCell& c, json& plant, const std::string& key, const json& v) {
     if (s < 0) refuse_sweep_spec("'seed' must not be negative");
     c.seed = static_cast<unsigned>(s);
   } else if (key == "durations") {
-    if (!v.is_array() || v.empty()) refuse_sweep_spec("'durations' must be a list of whole milliseconds (got " + v.dump() + ")");
+    if (!v.is_array() || v.empty())
+      refuse_sweep_spec("'durations' must be a list of whole milliseconds (got " + v.dump() + ")");
     c.base.durations_ms.clear();
     for (const json& d : v) c.base.durations_ms.push_back(whole(d, key));
   } else if (key == "hold_ms") {
@@ -139,8 +140,10 @@ SweepSpec parse_sweep_spec(const json& j) {
   static const std::set<std::string> top = {"experiment", "goals", "planner", "seeds", "fixed", "grid", "cells"};
   for (auto it = j.begin(); it != j.end(); ++it)
     if (!top.count(it.key()))
-      refuse_sweep_spec("unknown key '" + it.key() + "' (the keys are experiment, goals, planner, seeds, fixed, grid, cells)");
-  if (j.contains("experiment") == j.contains("goals")) refuse_sweep_spec("name either an \"experiment\" or a \"goals\" file");
+      refuse_sweep_spec("unknown key '" + it.key() +
+                        "' (the keys are experiment, goals, planner, seeds, fixed, grid, cells)");
+  if (j.contains("experiment") == j.contains("goals"))
+    refuse_sweep_spec("name either an \"experiment\" or a \"goals\" file");
   SweepSpec spec;
   spec.source = j;
   std::string experiment = "goals", goals;
@@ -153,7 +156,8 @@ SweepSpec parse_sweep_spec(const json& j) {
     goals = j["goals"];
     if (!std::ifstream(goals)) refuse_sweep_spec("cannot read the goals file '" + goals + "'");
   }
-  if (j.contains("grid") == j.contains("cells")) refuse_sweep_spec("give either a \"grid\" of values or a list of \"cells\"");
+  if (j.contains("grid") == j.contains("cells"))
+    refuse_sweep_spec("give either a \"grid\" of values or a list of \"cells\"");
   std::vector<json> cells;
   if (j.contains("grid")) {
     if (!j["grid"].is_object()) refuse_sweep_spec("'grid' must be an object of lists");

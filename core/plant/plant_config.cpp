@@ -34,7 +34,8 @@ double number(const json& j, const std::string& field) {
 
 // A whole number within its field's range, checked before it is narrowed to an int (4294967297 would wrap to 1).
 int whole(const json& j, const std::string& field, const char* unit) {
-  if (!j.is_number_integer()) refuse_plant_field(field, std::string("must be a whole number") + (*unit ? " of " : "") + unit);
+  if (!j.is_number_integer())
+    refuse_plant_field(field, std::string("must be a whole number") + (*unit ? " of " : "") + unit);
   const PlantFieldRange& r = plant_field_range(field);
   const double v =
       j.is_number_unsigned() ? static_cast<double>(j.get<std::uint64_t>()) : static_cast<double>(j.get<std::int64_t>());

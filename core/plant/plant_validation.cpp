@@ -53,7 +53,8 @@ void inertia_tensor(const std::string& field, const Vec3& i) {
   positive3(field, i);
   for (int a = 0; a < 3; ++a) {
     if (i(a) > i((a + 1) % 3) + i((a + 2) % 3))
-      refuse_plant_field(field, "is no rigid body's inertia: each principal moment must not exceed the sum of the other two");
+      refuse_plant_field(field,
+                         "is no rigid body's inertia: each principal moment must not exceed the sum of the other two");
   }
 }
 // Beyond the bounds a 1 ms RK4 step stays stable, a double stays finite through the cable forces, and the
@@ -125,11 +126,11 @@ void validate_plant_params(const PlantParams& p) {
     const double r = c.eye_insertion.norm();
     if (std::abs(r - p.eye_radius) > 0.05 * p.eye_radius)
       refuse_plant_field(name + ".eye_insertion_mm", "must lie on the globe: it is " + str(1e3 * r) +
-                                             " mm from the centre, the eye radius is " + str(1e3 * p.eye_radius) +
-                                             " mm");
+                                                         " mm from the centre, the eye radius is " +
+                                                         str(1e3 * p.eye_radius) + " mm");
     if (c.head_insertion.norm() <= p.eye_radius)
-      refuse_plant_field(name + ".head_insertion_mm",
-             "must lie outside the globe (it is " + str(1e3 * c.head_insertion.norm()) + " mm from the centre)");
+      refuse_plant_field(name + ".head_insertion_mm", "must lie outside the globe (it is " +
+                                                          str(1e3 * c.head_insertion.norm()) + " mm from the centre)");
   }
 
   if (p.pulleys.enabled) {
@@ -140,8 +141,8 @@ void validate_plant_params(const PlantParams& p) {
       finite3(name, p.pulleys.position[m]);
       within3(name, p.pulleys.position[m], "pulleys.positions_mm.<cable>", 1e3);
       if (p.pulleys.position[m].norm() <= p.eye_radius)
-        refuse_plant_field(name,
-               "must lie outside the globe (it is " + str(1e3 * p.pulleys.position[m].norm()) + " mm from the centre)");
+        refuse_plant_field(name, "must lie outside the globe (it is " + str(1e3 * p.pulleys.position[m].norm()) +
+                                     " mm from the centre)");
     }
   }
 
@@ -169,7 +170,7 @@ void validate_plant_params(const PlantParams& p) {
   if (g.runaway_angle_deg >= 180.0) refuse_plant_field("ranges.runaway_angle_deg", "must be below 180 deg");
   if (2.0 * std::atan(g.goal_range) * kDegPerRad >= g.runaway_angle_deg)
     refuse_plant_field("ranges.runaway_angle_deg",
-           "must exceed the goal range (" + str(2.0 * std::atan(g.goal_range) * kDegPerRad) + " deg)");
+                       "must exceed the goal range (" + str(2.0 * std::atan(g.goal_range) * kDegPerRad) + " deg)");
   non_negative("ranges.tension_floor_N", g.tension_floor);
   within("ranges.tension_floor_N", g.tension_floor, "ranges.tension_floor_N");
   if (!std::isfinite(g.motor_min)) refuse_plant_field("ranges.motor_min_rad", "must be a finite number");
@@ -183,7 +184,7 @@ void validate_plant_params(const PlantParams& p) {
   within("integrator.sample_time_s", it.sample_time, "integrator.sample_time_s");
   if (const double ms = 1e3 * it.sample_time; std::abs(ms - std::round(ms)) > 1e-9)
     refuse_plant_field("integrator.sample_time_s",
-           "is " + str(it.sample_time) + " s, not a whole number of milliseconds (the planners' grid)");
+                       "is " + str(it.sample_time) + " s, not a whole number of milliseconds (the planners' grid)");
   within("integrator.rk4_substeps", it.rk4_substeps, "integrator.rk4_substeps");
   within("integrator.cvode_rtol", it.cvode_rtol, "integrator.cvode_rtol");
   within("integrator.cvode_atol", it.cvode_atol, "integrator.cvode_atol");

@@ -29,7 +29,8 @@ RobotTopics::RobotTopics(dds_entity_t participant)
       state(create_topic(participant, &eyeplant_interfaces_msg_dds__EyeState__desc, kEyeStateTopic)),
       status(create_topic(participant, &eyeplant_interfaces_msg_dds__RobotStatus__desc, kRobotStatusTopic)),
       control(create_topic(participant, &eyeplant_interfaces_msg_dds__RobotControl__desc, kRobotControlTopic)),
-      trajectory(create_topic(participant, &eyeplant_interfaces_msg_dds__MotorTrajectory__desc, kMotorTrajectoryTopic)) {}
+      trajectory(
+          create_topic(participant, &eyeplant_interfaces_msg_dds__MotorTrajectory__desc, kMotorTrajectoryTopic)) {}
 
 std::int64_t now_ns() {
   timespec ts;

@@ -625,10 +625,11 @@ TEST(Robot, SerialFirmwareLosesNoPointWhileTheServerPlansABatchBeside) {
 // rest length 1 mm; 3 periods late, noisy sensors), identified through the bridge by `eyeplant identify` (an 8 s
 // excitation), then targets-24 executed on it planned on the nominal and on the identified plant.
 namespace {
-// The primaries' end off the goal, p50 and max (deg), of an `execute --experiment` directory.
+// The primaries' end off the goal, p50 and max (deg), of an `execute --experiment` directory (its summary).
 std::pair<double, double> primary_miss(const std::string& dir) {
-  const nlohmann::json j = nlohmann::json::parse(std::ifstream(dir + "/closed_loop.json"));
-  return {j["primary_miss_deg"]["p50"].get<double>(), j["primary_miss_deg"]["max"].get<double>()};
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(dir + "/summary.json"));
+  const nlohmann::json& e = j.at("corrective_saccades").at("primary_error_deg");
+  return {e.at("p50").get<double>(), e.at("max").get<double>()};
 }
 }  // namespace
 

@@ -21,8 +21,8 @@ struct Pki {
   std::string config(const std::string& role) const { return dir + "/" + role + ".xml"; }
 };
 
-std::pair<int, std::string> client(const std::string& dir, int domain, const std::string& config,
-                                   std::vector<std::string> args, const std::string& log) {
+std::pair<int, std::string> run_client(const std::string& dir, int domain, const std::string& config,
+                                       std::vector<std::string> args, const std::string& log) {
   args.insert(args.begin(), EYEPLANT_BIN);
   for (const std::string& a : {std::string("--domain"), std::to_string(domain), std::string("--dds-config"), config})
     args.push_back(a);
@@ -47,39 +47,40 @@ TEST(Security, OnlyAuthorizedParticipantsPlanAndTheServerCarriesOn) {
       std::chrono::seconds(60)))
       << server.output();
 
-  auto [ok, out] = client(dir, domain, pki.config("batch"), plan_args(), "batch1");
+  auto [ok, out] = run_client(dir, domain, pki.config("batch"), plan_args(), "batch1");
   ASSERT_EQ(ok, 0) << out;
   EXPECT_NE(out.find("linear plan from"), std::string::npos) << out;
 
   // no security at all: the server is not even discovered
-  auto [plain, plain_out] = client(dir, domain, EYEPLANT_DDS_CONFIG, plan_args(), "plain");
+  auto [plain, plain_out] = run_client(dir, domain, EYEPLANT_DDS_CONFIG, plan_args(), "plain");
   EXPECT_NE(plain, 0);
   EXPECT_NE(plain_out.find("no eyeplant server answered"), std::string::npos) << plain_out;
   // a certificate from another CA: the handshake fails both ways
-  auto [rogue, rogue_out] = client(dir, domain, pki.config("rogue"), plan_args(), "rogue");
+  auto [rogue, rogue_out] = run_client(dir, domain, pki.config("rogue"), plan_args(), "rogue");
   EXPECT_NE(rogue, 0);
   EXPECT_NE(rogue_out.find("no eyeplant server answered"), std::string::npos) << rogue_out;
   // an expired certificate: refused before it can speak
-  auto [expired, expired_out] = client(dir, domain, pki.config("expired"), plan_args(), "expired");
+  auto [expired, expired_out] = run_client(dir, domain, pki.config("expired"), plan_args(), "expired");
   EXPECT_NE(expired, 0);
   EXPECT_NE(expired_out.find("certificate that is expired"), std::string::npos) << expired_out;
   // authenticated, but the monitor may not write plan requests, nor a batch client the robot streams
-  auto [monitor, monitor_out] = client(dir, domain, pki.config("monitor"), plan_args(), "monitor");
+  auto [monitor, monitor_out] = run_client(dir, domain, pki.config("monitor"), plan_args(), "monitor");
   EXPECT_NE(monitor, 0);
   EXPECT_NE(monitor_out.find("Not Allowed By Security"), std::string::npos) << monitor_out;
   EXPECT_NE(monitor_out.find("rq/eyeplant/planRequest"), std::string::npos) << monitor_out;
-  auto [robot, robot_out] = client(dir, domain, pki.config("batch"),
-                                   {"execute", "--goal-deg", "5,5", "--discovery-timeout-s", "4"}, "batch_robot");
+  auto [robot, robot_out] = run_client(dir, domain, pki.config("batch"),
+                                       {"execute", "--goal-deg", "5,5", "--discovery-timeout-s", "4"}, "batch_robot");
   EXPECT_NE(robot, 0);
   EXPECT_NE(robot_out.find("rt/eyeplant/robot/"), std::string::npos) << robot_out;
   EXPECT_NE(robot_out.find("Not Allowed By Security"), std::string::npos) << robot_out;
   // ... but the monitor reads the status
-  auto [status, status_out] = client(dir, domain, pki.config("monitor"), {"status", "--wait-s", "2"}, "monitor_status");
+  auto [status, status_out] =
+      run_client(dir, domain, pki.config("monitor"), {"status", "--wait-s", "2"}, "monitor_status");
   EXPECT_EQ(status, 0) << status_out;
   EXPECT_NE(status_out.find("server secure1"), std::string::npos) << status_out;
 
   // the authorized ones carry on, the server never fell over
-  auto [again, again_out] = client(dir, domain, pki.config("executor"), plan_args(), "executor");
+  auto [again, again_out] = run_client(dir, domain, pki.config("executor"), plan_args(), "executor");
   EXPECT_EQ(again, 0) << again_out;
   EXPECT_TRUE(server.running()) << server.output();
   server.signal(SIGTERM);

@@ -21,7 +21,7 @@ using namespace eyeplant;
 using nlohmann::json;
 
 namespace {
-std::filesystem::path temp(const std::string& name) {
+std::filesystem::path fit_temp(const std::string& name) {
   const std::filesystem::path p = std::filesystem::path(::testing::TempDir()) / ("eyeplant_fit_" + name);
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
@@ -57,7 +57,7 @@ std::string write_linear_data(const std::filesystem::path& dir, const json& para
   return path;
 }
 
-std::string refusal(const json& spec) {
+std::string fit_refusal(const json& spec) {
   try {
     parse_fit_spec(spec);
   } catch (const std::invalid_argument& e) {
@@ -74,19 +74,19 @@ FitService local_service(PlannerSet& set) {
 }  // namespace
 
 TEST(Fit, SpecsThatCannotBeFittedAreRefusedWithASentence) {
-  const std::filesystem::path dir = temp("refusals");
+  const std::filesystem::path dir = fit_temp("refusals");
   const std::string data = (dir / "d.csv").string();
   std::ofstream(data) << "# a comment\namplitude_deg,direction_deg,duration_ms\n10,0,40\n20,0,\n";
   const json ok = {
       {"data", data}, {"fit", {"duration_ms"}}, {"planner", "linear"}, {"free", {{"beta", {0.002, 0.02}}}}};
-  EXPECT_EQ(refusal(ok), "");
+  EXPECT_EQ(fit_refusal(ok), "");
   const FitSpec s = parse_fit_spec(ok);
   ASSERT_EQ(s.rows.size(), 2u);
   EXPECT_TRUE(std::isnan(s.rows[1].measured[0]));  // an empty cell: not measured
   auto with = [&](const char* key, const json& v) {
     json j = ok;
     j[key] = v;
-    return refusal(j);
+    return fit_refusal(j);
   };
   EXPECT_NE(with("free", {{"weights.nonsense", {0, 1}}}).find("unknown cost term"), std::string::npos);
   EXPECT_NE(with("free", {{"speed", {0, 1}}}).find("cannot be fitted"), std::string::npos);
@@ -125,7 +125,7 @@ TEST(Fit, SpecsThatCannotBeFittedAreRefusedWithASentence) {
 }
 
 TEST(Fit, TheCommandRefusesBeforeAnyWork) {
-  const std::filesystem::path dir = temp("cli_refusal");
+  const std::filesystem::path dir = fit_temp("cli_refusal");
   std::ofstream(dir / "d.csv") << "amplitude_deg,direction_deg,duration_ms\n10,0,40\n";
   std::ofstream(dir / "spec.json") << R"({"data": "d.csv", "fit": ["duration_ms"], "planner": "linear",
                                           "free": {"weights.energy": [0, 2e6]}})";
@@ -145,7 +145,7 @@ TEST(Fit, TheCommandRefusesBeforeAnyWork) {
 // another start, give both back within 2 %; time to peak is held out, predicted and never read: the same fit over a
 // data file whose time-to-peak column is tripled makes the same calls with the same objectives.
 TEST(Fit, RecoversBetaAndTheEnergyWeightAndNeverReadsTheHeldOutColumn) {
-  const std::filesystem::path dir = temp("recovery");
+  const std::filesystem::path dir = fit_temp("recovery");
   const json truth = {{"beta", 0.0085}, {"weights.energy", 0.4}};
   const std::string data = write_linear_data(dir, truth);
   const json j = {{"data", data},
@@ -166,7 +166,7 @@ TEST(Fit, RecoversBetaAndTheEnergyWeightAndNeverReadsTheHeldOutColumn) {
   for (std::size_t i = 0; i < spec.rows.size(); ++i)
     EXPECT_NEAR(r.predictions[i].predicted[2], spec.rows[i].measured[2], 2.0) << i;
 
-  const std::filesystem::path other = temp("recovery_held_out");
+  const std::filesystem::path other = fit_temp("recovery_held_out");
   json j2 = j;
   j2["data"] = write_linear_data(other, truth, 3.0);
   const FitSpec spec2 = parse_fit_spec(j2);
@@ -184,7 +184,7 @@ TEST(Fit, RecoversBetaAndTheEnergyWeightAndNeverReadsTheHeldOutColumn) {
 // A one-parameter fit with its profile interval: the interval holds the optimum, and the profile's edges lie where
 // the objective crosses the threshold (checked by evaluating just inside and just outside them).
 TEST(Fit, TheProfileIntervalHoldsTheOptimumAndEndsAtTheThreshold) {
-  const std::filesystem::path dir = temp("profile");
+  const std::filesystem::path dir = fit_temp("profile");
   const std::string data = dir / "d.csv";
   // Carpenter's human durations: the linear planner cannot meet them exactly, so the optimum has residuals
   std::ofstream(data) << "amplitude_deg,direction_deg,duration_ms\n5,0,32\n10,0,43\n15,0,54\n20,0,65\n25,0,76\n";

@@ -18,7 +18,6 @@
 using namespace eyeplant;
 
 namespace {
-const PlantModel& model() { return test::default_model(); }
 
 // central differences of |u*(r)|^2 of eq. 28
 Vec3 fixation_by_differences(const PretensionSolver& solver, const Vec3& r) {
@@ -94,7 +93,7 @@ TEST(GoalAccuracy2D, InvariantToTorsionAboutTheGoalLineOfSight) {
 }
 
 TEST(Fixation, GradientMatchesDifferencesOfEq28) {
-  const PretensionSolver solver(model());
+  const PretensionSolver solver(test::default_model());
   for (const Vec3& r : {Vec3(0.0, 0.0, 0.0), Vec3(0.0, 0.13, -0.13), Vec3(0.03, -0.1, 0.17), Vec3(-0.04, 0.2, 0.05)}) {
     expect_fixation_gradient(solver, r);
     EXPECT_EQ(fixation_cost(solver, solver.solve(r)).active_pairs, 3);  // the seeds' theta pins every pair
@@ -103,7 +102,7 @@ TEST(Fixation, GradientMatchesDifferencesOfEq28) {
 
 TEST(Fixation, GradientHoldsWhenThePairsAreFreeOrAFloorBinds) {
   // theta = 0 leaves the pair sums free: the least norm decides (eq. 28's objective, not its constraints)
-  const PretensionSolver free_pairs(model(), PretensionOptions{0.0});
+  const PretensionSolver free_pairs(test::default_model(), PretensionOptions{0.0});
   const Vec3 r(0.01, 0.1, -0.12);
   EXPECT_EQ(fixation_cost(free_pairs, free_pairs.solve(r)).active_pairs, 0);
   EXPECT_GE(fixation_cost(free_pairs, free_pairs.solve(r)).active_zeros, 1);
@@ -119,7 +118,7 @@ TEST(Fixation, GradientHoldsWhenThePairsAreFreeOrAFloorBinds) {
 }
 
 TEST(Fixation, TorsionOfLeastFixationIsAStationaryPoint) {
-  const LinearPlanner planner(model());
+  const LinearPlanner planner(test::default_model());
   const Vec3 goal = rvec_from_az_el_deg(15.0, 15.0);
   const std::optional<double> tau = fixation_torsion(planner.pretension(), nullptr, goal);
   ASSERT_TRUE(tau);
@@ -131,11 +130,11 @@ TEST(Fixation, TorsionOfLeastFixationIsAStationaryPoint) {
 }
 
 TEST(NarxObjective, GradientIsExactForA2DGoal) {
-  const NarxModel& net = test::small_surrogate(model());
+  const NarxModel& net = test::small_surrogate(test::default_model());
   const CostWeights w = default_weights(PlannerKind::Narx, false, GoalKind::Gaze);
-  const PretensionSolver pre(model());
+  const PretensionSolver pre(test::default_model());
   const Vec3 goal = turned_about_gaze(rvec_from_az_el_deg(12.0, -6.0), 0.05);
-  const NarxDynamics narx(model(), net);
+  const NarxDynamics narx(test::default_model(), net);
   const std::unique_ptr<RolloutData> data = narx.create_data(60);
   ShootingProblem p;
   p.dynamics = &narx;
@@ -163,11 +162,11 @@ TEST(NarxObjective, GradientIsExactForA2DGoal) {
 }
 
 TEST(LinearPlanner, A2DGoalEndsOnItsLineOfSightAtATorsionNoNeighbourBeats) {
-  const LinearPlanner planner(model());
+  const LinearPlanner planner(test::default_model());
   PlanRequest req;
   req.goal = rvec_from_az_el_deg(16.0, 12.0);
   req.goal_kind = GoalKind::Gaze;
-  const Saccade s = plan_and_execute(planner, model(), req);
+  const Saccade s = plan_and_execute(planner, test::default_model(), req);
   ASSERT_TRUE(s.ok()) << s.message;
   EXPECT_LT(s.execution.metrics.final_error_deg, 0.3);
   EXPECT_GT(s.plan.weights[CostTerm::Fixation], 0.0);
@@ -191,7 +190,7 @@ TEST(LinearPlanner, A2DGoalEndsOnItsLineOfSightAtATorsionNoNeighbourBeats) {
 // up to 3 deg and the plane is 1.5 deg wide: docs/experiments.md), the ends follow the torsion cheapest to hold, and
 // those lie in a plane: Listing's law from the cost.
 TEST(LinearPlanner, A2DGoalParadigmLiesInAThinListingPlane) {
-  const LinearPlanner planner(model());
+  const LinearPlanner planner(test::default_model());
   std::vector<Vec3> ends;
   double largest = 0.0;
   for (double az : {-15.0, 0.0, 15.0})
@@ -201,7 +200,7 @@ TEST(LinearPlanner, A2DGoalParadigmLiesInAThinListingPlane) {
       req.goal = rvec_from_az_el_deg(az, el);
       req.goal_kind = GoalKind::Gaze;
       req.weights.lambda[static_cast<int>(CostTerm::Fixation)] = 10.0;
-      const Saccade s = plan_and_execute(planner, model(), req);
+      const Saccade s = plan_and_execute(planner, test::default_model(), req);
       ASSERT_TRUE(s.ok()) << s.message;
       ends.push_back(s.execution.trajectory.samples.back().r);
       const Quat turn = quat_from_rvec(s.plan.goal) * quat_from_rvec(req.goal).conjugate();
@@ -221,11 +220,11 @@ TEST(LinearPlanner, A2DGoalParadigmLiesInAThinListingPlane) {
 // A line of sight at the corner of the goal range is within it, but turned about itself to the torsions the search
 // tries it leaves the range: the refusal names the goal the request sent, not a turned one (issue 35).
 TEST(LinearPlanner, A2DGoalAtTheCornerIsRefusedNamingTheGoalItWasSent) {
-  const LinearPlanner planner(model());
+  const LinearPlanner planner(test::default_model());
   PlanRequest req;
   req.goal = rvec_from_az_el_deg(33.3, -33.3);
   req.goal_kind = GoalKind::Gaze;
-  ASSERT_EQ(validate_request(model(), req), "");  // the goal as sent is in range
+  ASSERT_EQ(validate_request(test::default_model(), req), "");  // the goal as sent is in range
   const Plan p = planner.plan(req);
   EXPECT_EQ(p.status, PlanStatus::InvalidRequest);
   EXPECT_NE(p.message.find("the 2D goal (azimuth 33.3 deg, elevation -33.3 deg)"), std::string::npos) << p.message;

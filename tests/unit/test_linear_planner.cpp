@@ -17,11 +17,10 @@
 using namespace eyeplant;
 
 namespace {
-const PlantModel& model() { return test::default_model(); }
 
 LinearSaccade saccade(const Vec3& from, const Vec3& to) {
-  const PretensionSolver solver(model());
-  return linearized_saccade(model(), from, to, solver.solve(from).u, solver.solve(to).u);
+  const PretensionSolver solver(test::default_model());
+  return linearized_saccade(test::default_model(), from, to, solver.solve(from).u, solver.solve(to).u);
 }
 }  // namespace
 
@@ -68,10 +67,10 @@ TEST(LinearQp, SolverReachesTheOptimum) {
 }
 
 TEST(LinearPlanner, PlansAHorizontalSaccadeThatWorksOnThePhysics) {
-  const LinearPlanner planner(model());
+  const LinearPlanner planner(test::default_model());
   PlanRequest req;
   req.goal = rvec_from_az_el_deg(22.0, 0.0);
-  const Saccade s = plan_and_execute(planner, model(), req);
+  const Saccade s = plan_and_execute(planner, test::default_model(), req);
   ASSERT_TRUE(s.ok()) << s.message;
   const Plan& r = s.plan;
   const SaccadeMetrics& m = s.execution.metrics;
@@ -96,14 +95,14 @@ TEST(LinearPlanner, PlansAHorizontalSaccadeThatWorksOnThePhysics) {
 }
 
 TEST(LinearPlanner, ReportedTrajectoryIsWhatTheCommandsDo) {
-  const LinearPlanner planner(model());
+  const LinearPlanner planner(test::default_model());
   PlanRequest req;
   req.start = rvec_from_az_el_deg(-10.0, 5.0);
   req.goal = rvec_from_az_el_deg(10.0, 10.0);
   req.durations_ms = {70, 110, 150};
-  const Saccade r = plan_and_execute(planner, model(), req);
+  const Saccade r = plan_and_execute(planner, test::default_model(), req);
   ASSERT_TRUE(r.ok()) << r.message;
-  Rk4Integrator rk4(model());
+  Rk4Integrator rk4(test::default_model());
   const Trajectory replay = simulate(rk4, PlantState::at_rest(req.start), r.plan.commands);
   ASSERT_EQ(replay.samples.size(), r.execution.trajectory.samples.size());
   EXPECT_EQ(replay.samples.back().r, r.execution.trajectory.samples.back().r);
@@ -112,7 +111,7 @@ TEST(LinearPlanner, ReportedTrajectoryIsWhatTheCommandsDo) {
 }
 
 TEST(LinearPlanner, BadRequestsAreRefusedWithAReason) {
-  const LinearPlanner planner(model());
+  const LinearPlanner planner(test::default_model());
   PlanRequest req;
   req.goal = Vec3(0.0, NAN, 0.1);
   Plan r = planner.plan(req);

@@ -16,16 +16,12 @@
 
 using namespace eyeplant;
 
-namespace {
-const PlantModel& model() { return test::default_model(); }
-}  // namespace
-
 TEST(NarxObjective, GradientIsExact) {
-  const NarxModel& net = test::small_surrogate(model());
+  const NarxModel& net = test::small_surrogate(test::default_model());
   const CostWeights w = default_weights(PlannerKind::Narx);
-  const PretensionSolver pre(model());
+  const PretensionSolver pre(test::default_model());
   const Vec3 goal = rvec_from_az_el_deg(12.0, -6.0);
-  const NarxDynamics narx(model(), net);
+  const NarxDynamics narx(test::default_model(), net);
   const std::unique_ptr<RolloutData> data = narx.create_data(60);
   ShootingProblem p;
   p.dynamics = &narx;
@@ -51,10 +47,10 @@ TEST(NarxObjective, GradientIsExact) {
 }
 
 TEST(NarxPlanner, PlansASaccadeThatWorksOnThePhysics) {
-  const NarxPlanner planner(model(), test::small_surrogate(model()));
+  const NarxPlanner planner(test::default_model(), test::small_surrogate(test::default_model()));
   PlanRequest req;
   req.goal = rvec_from_az_el_deg(15.0, 0.0);
-  const Saccade s = plan_and_execute(planner, model(), req);
+  const Saccade s = plan_and_execute(planner, test::default_model(), req);
   ASSERT_TRUE(s.ok()) << s.message;
   const Plan& r = s.plan;
   const SaccadeMetrics& m = s.execution.metrics;
@@ -89,8 +85,8 @@ TEST(NarxPlanner, DurationsSolvedAheadOnASpareCoreGiveTheSamePlan) {
   SpareThreads spare(2, 1);
   ShootingOptions two;
   two.spare_threads = &spare;
-  const NarxPlanner one_core(model(), test::small_surrogate(model())),
-      two_cores(model(), test::small_surrogate(model()), two);
+  const NarxPlanner one_core(test::default_model(), test::small_surrogate(test::default_model())),
+      two_cores(test::default_model(), test::small_surrogate(test::default_model()), two);
   for (const auto& [az, el] :
        {std::pair{15.0, 10.0}, std::pair{-4.0, 2.0}, std::pair{-25.0, -20.0}, std::pair{8.0, 0.0}}) {
     PlanRequest req;
@@ -132,5 +128,5 @@ TEST(NarxPlanner, RefusesASurrogateOfAnotherPlant) {
   PlantParams other = default_plant_params();
   other.damping(0) = 0.05;
   const PlantModel other_model(other);
-  EXPECT_THROW(NarxPlanner(other_model, test::small_surrogate(model())), std::invalid_argument);
+  EXPECT_THROW(NarxPlanner(other_model, test::small_surrogate(test::default_model())), std::invalid_argument);
 }

@@ -17,7 +17,7 @@ using namespace eyeplant;
 using nlohmann::json;
 
 namespace {
-std::string refusal(const json& j) {
+std::string config_refusal(const json& j) {
   try {
     plant_params_from_json(j);
   } catch (const std::invalid_argument& e) {
@@ -55,28 +55,33 @@ TEST(PlantConfig, HashIgnoresRangesButNotPhysics) {
 }
 
 TEST(PlantConfig, MeaninglessValuesAreRefusedByField) {
-  EXPECT_NE(refusal({{"spindle_radius_m", -0.01}}).find("'spindle_radius_m'"), std::string::npos);
-  EXPECT_NE(refusal({{"eye", {{"inertia_kg_m2", {1e-4, 1e-4, 5e-4}}}}}).find("'eye.inertia_kg_m2'"), std::string::npos);
-  EXPECT_NE(refusal({{"cables", {{"SO", {{"rest_length_mm", 0}}}}}}).find("'cables.SO.rest_length_mm'"),
+  EXPECT_NE(config_refusal({{"spindle_radius_m", -0.01}}).find("'spindle_radius_m'"), std::string::npos);
+  EXPECT_NE(config_refusal({{"eye", {{"inertia_kg_m2", {1e-4, 1e-4, 5e-4}}}}}).find("'eye.inertia_kg_m2'"),
             std::string::npos);
-  EXPECT_NE(refusal({{"cables", {{"MR", {{"eye_insertion_mm", {7.7, 20.0, 0.0}}}}}}}).find("must lie on the globe"),
+  EXPECT_NE(config_refusal({{"cables", {{"SO", {{"rest_length_mm", 0}}}}}}).find("'cables.SO.rest_length_mm'"),
             std::string::npos);
-  EXPECT_NE(refusal({{"ranges", {{"motor_max_rad", -1}}}}).find("'ranges.motor_max_rad'"), std::string::npos);
-  EXPECT_NE(refusal({{"integrator", {{"rk4_substeps", 0}}}}).find("'integrator.rk4_substeps'"), std::string::npos);
   EXPECT_NE(
-      refusal({{"head", {{"enabled", true}, {"neck_damping_N_m_s", {1, -1, 1}}}}}).find("'head.neck_damping_N_m_s[1]'"),
+      config_refusal({{"cables", {{"MR", {{"eye_insertion_mm", {7.7, 20.0, 0.0}}}}}}}).find("must lie on the globe"),
       std::string::npos);
+  EXPECT_NE(config_refusal({{"ranges", {{"motor_max_rad", -1}}}}).find("'ranges.motor_max_rad'"), std::string::npos);
+  EXPECT_NE(config_refusal({{"integrator", {{"rk4_substeps", 0}}}}).find("'integrator.rk4_substeps'"),
+            std::string::npos);
+  EXPECT_NE(config_refusal({{"head", {{"enabled", true}, {"neck_damping_N_m_s", {1, -1, 1}}}}})
+                .find("'head.neck_damping_N_m_s[1]'"),
+            std::string::npos);
 }
 
 TEST(PlantConfig, MalformedFieldsAreRefusedByField) {
-  EXPECT_NE(refusal({{"spindle_radius", 0.01}}).find("'spindle_radius' is not a known field"), std::string::npos);
-  EXPECT_NE(refusal({{"cables", {{"XX", json::object()}}}}).find("'cables.XX' is not a known field"),
+  EXPECT_NE(config_refusal({{"spindle_radius", 0.01}}).find("'spindle_radius' is not a known field"),
             std::string::npos);
-  EXPECT_NE(refusal({{"eye", {{"damping_N_m_s", {0.04, 0.04}}}}}).find("three numbers"), std::string::npos);
-  EXPECT_NE(refusal({{"cable_stiffness_N", "twenty"}}).find("'cable_stiffness_N' must be a number"), std::string::npos);
-  EXPECT_NE(refusal({{"integrator", {{"method", "euler"}}}}).find("'integrator.method'"), std::string::npos);
-  EXPECT_NE(refusal({{"format", "other/2"}}).find("'format'"), std::string::npos);
-  EXPECT_NE(refusal(json::array()).find("must be a JSON object"), std::string::npos);
+  EXPECT_NE(config_refusal({{"cables", {{"XX", json::object()}}}}).find("'cables.XX' is not a known field"),
+            std::string::npos);
+  EXPECT_NE(config_refusal({{"eye", {{"damping_N_m_s", {0.04, 0.04}}}}}).find("three numbers"), std::string::npos);
+  EXPECT_NE(config_refusal({{"cable_stiffness_N", "twenty"}}).find("'cable_stiffness_N' must be a number"),
+            std::string::npos);
+  EXPECT_NE(config_refusal({{"integrator", {{"method", "euler"}}}}).find("'integrator.method'"), std::string::npos);
+  EXPECT_NE(config_refusal({{"format", "other/2"}}).find("'format'"), std::string::npos);
+  EXPECT_NE(config_refusal(json::array()).find("must be a JSON object"), std::string::npos);
 }
 
 TEST(PlantConfig, ModelRefusesInvalidParamsToo) {
@@ -98,56 +103,57 @@ TEST(PlantConfig, CableWrappingIsAnOptionThatLeavesStraightPlantsTheirHash) {
 // Issue 35: values with no physical meaning that passed the checks (a 1 us sample, motor limits of 1e300, integers
 // past 2^32 that wrapped into range) are refused with a sentence naming the field, the value and the range.
 TEST(PlantConfig, ValuesOutsideTheirPhysicalRangeAreRefusedNamingFieldValueAndRange) {
-  const std::string sample = refusal({{"integrator", {{"sample_time_s", 1e-6}}}});
+  const std::string sample = config_refusal({{"integrator", {{"sample_time_s", 1e-6}}}});
   EXPECT_NE(sample.find("'integrator.sample_time_s' is 1e-06, outside the accepted 0.001 .. 0.01 s"), std::string::npos)
       << sample;
-  EXPECT_NE(refusal({{"integrator", {{"sample_time_s", 0.0015}}}}).find("not a whole number of milliseconds"),
+  EXPECT_NE(config_refusal({{"integrator", {{"sample_time_s", 0.0015}}}}).find("not a whole number of milliseconds"),
             std::string::npos);
-  EXPECT_EQ(refusal({{"integrator", {{"sample_time_s", 0.002}}}}), "");
-  const std::string low = refusal({{"ranges", {{"motor_min_rad", -1e300}}}});
+  EXPECT_EQ(config_refusal({{"integrator", {{"sample_time_s", 0.002}}}}), "");
+  const std::string low = config_refusal({{"ranges", {{"motor_min_rad", -1e300}}}});
   EXPECT_NE(low.find("'ranges.motor_min_rad' is -1e+300, outside the accepted -50 .. 50 rad"), std::string::npos)
       << low;
-  const std::string high = refusal({{"ranges", {{"motor_max_rad", 1e300}}}});
+  const std::string high = config_refusal({{"ranges", {{"motor_max_rad", 1e300}}}});
   EXPECT_NE(high.find("'ranges.motor_max_rad' is 1e+300, outside the accepted -50 .. 50 rad"), std::string::npos)
       << high;
   // integers are checked before they are narrowed: 2^32 + 1 used to become 1
-  const std::string wrapped = refusal({{"integrator", {{"rk4_substeps", 4294967297LL}}}});
+  const std::string wrapped = config_refusal({{"integrator", {{"rk4_substeps", 4294967297LL}}}});
   EXPECT_NE(wrapped.find("'integrator.rk4_substeps' is 4.29497e+09, outside the accepted 1 .. 1000"), std::string::npos)
       << wrapped;
-  EXPECT_NE(refusal({{"integrator", {{"rk4_substeps", -4294967295LL}}}}).find("outside the accepted 1 .. 1000"),
+  EXPECT_NE(config_refusal({{"integrator", {{"rk4_substeps", -4294967295LL}}}}).find("outside the accepted 1 .. 1000"),
             std::string::npos);
-  EXPECT_NE(
-      refusal({{"integrator", {{"rk4_substeps", 18446744073709551615ULL}}}}).find("outside the accepted 1 .. 1000"),
-      std::string::npos);
-  const std::string hold = refusal({{"motor_noise", {{"hold_ms", 4294967299LL}}}});
+  EXPECT_NE(config_refusal({{"integrator", {{"rk4_substeps", 18446744073709551615ULL}}}})
+                .find("outside the accepted 1 .. 1000"),
+            std::string::npos);
+  const std::string hold = config_refusal({{"motor_noise", {{"hold_ms", 4294967299LL}}}});
   EXPECT_NE(hold.find("'motor_noise.hold_ms' is 4.29497e+09, outside the accepted 1 .. 1000 ms"), std::string::npos)
       << hold;
   EXPECT_EQ(plant_params_from_json({{"integrator", {{"rk4_substeps", 4}}}}).integrator.rk4_substeps, 4);
   // the physics' constants, each with its range
-  EXPECT_NE(
-      refusal({{"cable_stiffness_N", 1e308}}).find("'cable_stiffness_N' is 1e+308, outside the accepted 0.1 .. 1000 N"),
-      std::string::npos);
-  EXPECT_NE(refusal({{"eye", {{"damping_N_m_s", {0.04, 1e9, 0.04}}}}})
+  EXPECT_NE(config_refusal({{"cable_stiffness_N", 1e308}})
+                .find("'cable_stiffness_N' is 1e+308, outside the accepted 0.1 .. 1000 N"),
+            std::string::npos);
+  EXPECT_NE(config_refusal({{"eye", {{"damping_N_m_s", {0.04, 1e9, 0.04}}}}})
                 .find("'eye.damping_N_m_s[1]' is 1e+09, outside the accepted 0 .. 10 N m s"),
             std::string::npos);
-  EXPECT_NE(refusal({{"eye", {{"inertia_kg_m2", {50.0, 50.0, 50.0}}}}}).find("'eye.inertia_kg_m2[0]' is 50, outside"),
-            std::string::npos);
-  EXPECT_NE(refusal({{"cables", {{"SO", {{"rest_length_mm", 1e6}}}}}})
+  EXPECT_NE(
+      config_refusal({{"eye", {{"inertia_kg_m2", {50.0, 50.0, 50.0}}}}}).find("'eye.inertia_kg_m2[0]' is 50, outside"),
+      std::string::npos);
+  EXPECT_NE(config_refusal({{"cables", {{"SO", {{"rest_length_mm", 1e6}}}}}})
                 .find("'cables.SO.rest_length_mm' is 1e+06, outside the accepted 1 .. 1000 mm"),
             std::string::npos);
-  EXPECT_NE(refusal({{"cables", {{"LR", {{"head_insertion_mm", {1e7, 0.0, 0.0}}}}}}})
+  EXPECT_NE(config_refusal({{"cables", {{"LR", {{"head_insertion_mm", {1e7, 0.0, 0.0}}}}}}})
                 .find("'cables.LR.head_insertion_mm[0]' is 1e+07"),
             std::string::npos);
-  EXPECT_NE(refusal({{"head", {{"enabled", true}, {"neck_stiffness_N_m_per_rad", {1e12, 1, 1}}}}})
+  EXPECT_NE(config_refusal({{"head", {{"enabled", true}, {"neck_stiffness_N_m_per_rad", {1e12, 1, 1}}}}})
                 .find("'head.neck_stiffness_N_m_per_rad[0]'"),
             std::string::npos);
-  EXPECT_NE(refusal({{"ranges", {{"tension_floor_N", 1e200}}}}).find("'ranges.tension_floor_N' is 1e+200"),
+  EXPECT_NE(config_refusal({{"ranges", {{"tension_floor_N", 1e200}}}}).find("'ranges.tension_floor_N' is 1e+200"),
             std::string::npos);
-  EXPECT_NE(refusal({{"integrator", {{"cvode_rtol", 0.5}}}})
+  EXPECT_NE(config_refusal({{"integrator", {{"cvode_rtol", 0.5}}}})
                 .find("'integrator.cvode_rtol' is 0.5, outside the accepted 1e-14 .. 0.01"),
             std::string::npos);
   // every default lies inside its range
-  EXPECT_EQ(refusal(plant_params_to_json(default_plant_params())), "");
+  EXPECT_EQ(config_refusal(plant_params_to_json(default_plant_params())), "");
 }
 
 // README "Plant configuration" states every range the checks hold, as the table in plant_validation.cpp has it.

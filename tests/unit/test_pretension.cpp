@@ -12,12 +12,8 @@
 
 using namespace eyeplant;
 
-namespace {
-const PlantModel& model() { return test::default_model(); }
-}  // namespace
-
 TEST(Pretension, PrimaryPositionMatchesTheSeedsVerticalAndObliqueMotors) {
-  const PretensionSolver solver(model());
+  const PretensionSolver solver(test::default_model());
   const Pretension p = solver.solve(Vec3::Zero());
   // 000 Fig. 14: IR 2.01, SR 1.98, IO 1.97, SO 2.02 rad at rest
   EXPECT_NEAR(p.u(IR), 2.01, 0.02);
@@ -32,14 +28,14 @@ TEST(Pretension, PrimaryPositionMatchesTheSeedsVerticalAndObliqueMotors) {
 }
 
 TEST(Pretension, SolutionIsFeasibleAndMinimal) {
-  const PretensionSolver solver(model());
+  const PretensionSolver solver(test::default_model());
   std::mt19937 rng(21);
   std::uniform_real_distribution<double> d(-0.3, 0.3), t(-0.05, 0.05);
   for (int i = 0; i < 30; ++i) {
     const Vec3 r(i % 3 == 0 ? t(rng) : 0.0, d(rng), d(rng));
     const Pretension p = solver.solve(r);
     EXPECT_LT(p.residual_torque.norm(), 1e-9);
-    EXPECT_GE(p.tension.minCoeff(), model().params().ranges.tension_floor - 1e-9);
+    EXPECT_GE(p.tension.minCoeff(), test::default_model().params().ranges.tension_floor - 1e-9);
     for (const auto& [a, b] : kAntagonistPairs) EXPECT_GE(p.u(a) + p.u(b), 4.0 - 1e-9);
     EXPECT_GE(p.u.minCoeff(), 0.0);
     // Minimal: a feasible move along the torque-free, sum-preserving directions cannot lower |u|.
@@ -66,7 +62,7 @@ TEST(Pretension, HeldOrientationStaysPutInThePhysics) {
 }
 
 TEST(Pretension, UnholdableOrientationIsAnErrorThatSaysWhy) {
-  const PretensionSolver solver(model());
+  const PretensionSolver solver(test::default_model());
   auto refusal = [&](const Vec3& r) -> std::string {
     try {
       solver.solve(r);
@@ -84,14 +80,14 @@ TEST(Pretension, UnholdableOrientationIsAnErrorThatSaysWhy) {
 }
 
 TEST(Pretension, ThetaRaisesThePairSums) {
-  const PretensionSolver low(model(), {.theta = 2.0}), high(model(), {.theta = 2.5});
+  const PretensionSolver low(test::default_model(), {.theta = 2.0}), high(test::default_model(), {.theta = 2.5});
   const Pretension a = low.solve(Vec3::Zero()), b = high.solve(Vec3::Zero());
   for (const auto& [x, y] : kAntagonistPairs) EXPECT_NEAR(b.u(x) + b.u(y), 5.0, 1e-6);
   EXPECT_GT(b.tension.minCoeff(), a.tension.minCoeff());
 }
 
 TEST(EquilibriumMap, CoversTheGoalRangeAndWarmStarts) {
-  const PretensionSolver solver(model());
+  const PretensionSolver solver(test::default_model());
   const EquilibriumMap map = EquilibriumMap::build(solver, 7);
   EXPECT_EQ(map.held(), 49);  // every node of the +-0.3 rad/2 square can be held
   const Vec3 r(0.0, -0.13, 0.21);
@@ -104,7 +100,7 @@ TEST(EquilibriumMap, CacheRoundTripsAndRefusesAnotherPlant) {
   const std::string dir = ::testing::TempDir() + "/eyeplant_eqmap";
   std::filesystem::create_directories(dir);
   setenv("XDG_CACHE_HOME", dir.c_str(), 1);
-  const PretensionSolver solver(model());
+  const PretensionSolver solver(test::default_model());
   const EquilibriumMap built = EquilibriumMap::cached(solver, 3);
   const EquilibriumMap again = EquilibriumMap::cached(solver, 3);  // from the file
   EXPECT_EQ(again.held(), built.held());

@@ -14,7 +14,7 @@
 using namespace eyeplant;
 
 namespace {
-Mat3 rot(const Vec3& r) { return quat_from_rvec(r).toRotationMatrix(); }
+Mat3 rotation_of(const Vec3& r) { return quat_from_rvec(r).toRotationMatrix(); }
 
 PlantParams with_pulleys(double fraction, bool wrap = false) {
   PlantParams p = default_plant_params();
@@ -58,8 +58,8 @@ TEST(Pulleys, AHeadFixedPulleyAtEachHeadPointIsThePulleyFreePlant) {
     PlantData da, db;
     for (const Vec3& r : orientations())
       for (const Vec6& u : {Vec6::Constant(2.0).eval(), (Vec6() << 0.5, 3.0, 1.0, 0.2, 2.5, 2.0).finished()}) {
-        a.eval_cables(rot(r), u, da);
-        b.eval_cables(rot(r), u, db);
+        a.eval_cables(rotation_of(r), u, da);
+        b.eval_cables(rotation_of(r), u, db);
         EXPECT_EQ(da.tension, db.tension);
         EXPECT_EQ(da.slack_mask, db.slack_mask);
         EXPECT_EQ(da.elastic_torque, db.elastic_torque) << r.transpose();
@@ -77,7 +77,7 @@ TEST(Pulleys, TorqueIsMinusTheGradientOfTheElasticEnergyAtFixedPulleys) {
       PlantData d;
       const Vec6 u = Vec6::Constant(2.0);
       for (const Vec3& r : orientations()) {
-        const Mat3 r0 = rot(r);
+        const Mat3 r0 = rotation_of(r);
         // the same plant with each pulley fixed in the head where r0 puts it
         PlantParams held = params;
         held.pulleys.fraction = 0.0;
@@ -166,7 +166,7 @@ TEST(Pulleys, TheViewDrawsTheCablesThroughThePulleys) {
     Sample s;
     s.r = r;
     const nlohmann::json f = view_frame(model, s, false, &u);
-    model.eval_cables(rot(r), u, d);
+    model.eval_cables(rotation_of(r), u, d);
     for (int m = 0; m < kCables; ++m) {
       const auto& path = f["cables"][m]["path"];
       ASSERT_EQ(path.size(), m < kRecti ? 3u : 2u);  // insertion, pulley, head point

@@ -20,7 +20,6 @@
 using namespace eyeplant;
 
 namespace {
-const PlantModel& model() { return test::default_model(); }
 
 NarxModel random_network(int hidden, unsigned seed) {
   NarxModel m;
@@ -103,7 +102,8 @@ TEST(TrainingData, IsReproducibleAndOnTheThreeMillisecondGrid) {
   TrainingDataOptions o;
   o.samples_ms = 4.2e4;
   o.episode_ms = 21000;
-  const TrainingData a = generate_training_data(model(), o), b = generate_training_data(model(), o);
+  const TrainingData a = generate_training_data(test::default_model(), o),
+                     b = generate_training_data(test::default_model(), o);
   ASSERT_EQ(a.episodes.size(), 2u);
   EXPECT_EQ(a.runaway_episodes, 0);
   EXPECT_EQ(a.episodes[1].x.back(), b.episodes[1].x.back());
@@ -138,11 +138,11 @@ TEST(TrainingData, RunawayEpisodesAreDroppedAndCounted) {
 }
 
 TEST(NarxTraining, LearnsThePlantBetterThanPersistence) {
-  const NarxModel& net = test::small_surrogate(model());
+  const NarxModel& net = test::small_surrogate(test::default_model());
   TrainingDataOptions t;
   t.samples_ms = 2.1e4;
   t.seed = 77;  // held out
-  const TrainingData test = generate_training_data(model(), t);
+  const TrainingData test = generate_training_data(test::default_model(), t);
   const NarxEvaluation ev = evaluate_narx(net, test);
   // free-run fit of the orientation on unseen data
   EXPECT_GT(ev.free_run[1].r2, 0.9);
@@ -167,11 +167,11 @@ TEST(NarxModel, DefaultSizeHasTheSeedsWeightCount) {
 }
 
 TEST(NarxFile, RoundTripsAndRefusesOtherPlantsAndCorruptFiles) {
-  const NarxModel& net = test::small_surrogate(model());
+  const NarxModel& net = test::small_surrogate(test::default_model());
   const std::string path = ::testing::TempDir() + "/eyeplant_narx.json";
   save_narx(path, net, {{"note", "test"}});
   nlohmann::json info;
-  const NarxModel back = load_narx(path, plant_hash(model().params()), &info);
+  const NarxModel back = load_narx(path, plant_hash(test::default_model().params()), &info);
   EXPECT_EQ(back.weights(), net.weights());
   EXPECT_EQ(info["note"], "test");
   const Vec6 x = Vec6::Constant(0.01), u = Vec6::Constant(2.0);
@@ -184,7 +184,7 @@ TEST(NarxFile, RoundTripsAndRefusesOtherPlantsAndCorruptFiles) {
   }
   std::ofstream(path) << "{\"format\": \"eyeplant-narx/1\", \"weights\": [1, 2";
   try {
-    load_narx(path, plant_hash(model().params()));
+    load_narx(path, plant_hash(test::default_model().params()));
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("corrupt"), std::string::npos) << e.what();
@@ -208,7 +208,7 @@ SurrogateRecipe tiny_recipe(const std::string& name) {
 std::string trained_and_logged(const SurrogateRecipe& recipe, NarxModel* out = nullptr) {
   std::string log;
   NarxModel m = load_or_train_surrogate(
-      model(), {}, [&](const std::string& s) { log += s + "\n"; }, recipe);
+      test::default_model(), {}, [&](const std::string& s) { log += s + "\n"; }, recipe);
   if (out) *out = std::move(m);
   return log;
 }
@@ -226,7 +226,7 @@ std::size_t files_beside(const std::filesystem::path& cached, const std::string&
 // with a warning and trained again; a file the user names is refused with the sentence.
 TEST(NarxFile, ACorruptedCachedSurrogateIsMovedAsideAndRetrainedNeverLoaded) {
   const SurrogateRecipe recipe = tiny_recipe("checksum-test");
-  const std::filesystem::path cached = cached_surrogate_path(model().params(), recipe);
+  const std::filesystem::path cached = cached_surrogate_path(test::default_model().params(), recipe);
   std::filesystem::remove_all(cached.parent_path());  // this plant's cache of earlier runs
   NarxModel trained;
   ASSERT_NE(trained_and_logged(recipe, &trained).find("training the checksum-test one"), std::string::npos);
@@ -253,7 +253,7 @@ TEST(NarxFile, ACorruptedCachedSurrogateIsMovedAsideAndRetrainedNeverLoaded) {
   const std::string named = ::testing::TempDir() + "/eyeplant_altered_narx.json";
   std::ofstream(named) << j.dump();
   try {
-    load_or_train_surrogate(model(), named, {}, recipe);
+    load_or_train_surrogate(test::default_model(), named, {}, recipe);
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("its checksum does not match its content"), std::string::npos) << e.what();
@@ -277,20 +277,20 @@ TEST(NarxTraining, ACancelFlagStopsATrainingPromptly) {
   SurrogateRecipe recipe = SurrogateRecipe::default_recipe();
   recipe.name = "cancel-test";
   recipe.data.cancel = recipe.test.cancel = recipe.training.cancel = &cancel;
-  const std::filesystem::path cached = cached_surrogate_path(model().params(), recipe);
+  const std::filesystem::path cached = cached_surrogate_path(test::default_model().params(), recipe);
   std::filesystem::remove(cached);
   std::thread stop([&] {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     cancel = true;
   });
   const auto t0 = std::chrono::steady_clock::now();
-  EXPECT_THROW(load_or_train_surrogate(model(), {}, {}, recipe), TrainingCancelled);
+  EXPECT_THROW(load_or_train_surrogate(test::default_model(), {}, {}, recipe), TrainingCancelled);
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   stop.join();
   EXPECT_LT(s, 5.0);  // the default recipe trains for a minute or more
   EXPECT_FALSE(std::filesystem::exists(cached));
   // and in the fit: data of one episode, the flag set during the one-step fit
-  TrainingData data = generate_training_data(model(), tiny_recipe("x").data);
+  TrainingData data = generate_training_data(test::default_model(), tiny_recipe("x").data);
   NarxTrainingOptions o;
   o.one_step_evaluations = 100000;
   o.cancel = &cancel;
@@ -311,19 +311,19 @@ TEST(NarxTraining, ACancelFlagStopsATrainingPromptly) {
 TEST(SurrogateCheck, AWholeButWrongSurrogateIsRefusedAndASoundOnePasses) {
   SurrogateRecipe recipe = SurrogateRecipe::quick_recipe();
   recipe.name = "physics-check-test";
-  const std::filesystem::path cached = cached_surrogate_path(model().params(), recipe);
+  const std::filesystem::path cached = cached_surrogate_path(test::default_model().params(), recipe);
   std::filesystem::remove_all(cached.parent_path());
   const std::string sound = ::testing::TempDir() + "/eyeplant_sound_narx.json";
-  const TrainedSurrogate trained = train_surrogate(model(), recipe, sound);
+  const TrainedSurrogate trained = train_surrogate(test::default_model(), recipe, sound);
   nlohmann::json info;
   const NarxModel loaded = load_narx(sound, "", &info);
-  const PhysicsCheck ok = check_against_physics(model(), loaded, trained.evaluation.free_run_rms_deg);
+  const PhysicsCheck ok = check_against_physics(test::default_model(), loaded, trained.evaluation.free_run_rms_deg);
   std::printf(
       "sound quick surrogate: free run %.3f deg RMS on the check's 21 s (bound %.3f), %.3f deg on its own test\n",
       ok.free_run_rms_deg, ok.bound_deg, trained.evaluation.free_run_rms_deg);
   EXPECT_TRUE(ok.passed());
   EXPECT_NEAR(ok.simulated_ms, 21000.0, 3.0);
-  EXPECT_NO_THROW(load_or_train_surrogate(model(), sound));
+  EXPECT_NO_THROW(load_or_train_surrogate(test::default_model(), sound));
 
   const auto altered = [&](const std::function<void(NarxModel&)>& change) {
     NarxModel m = loaded;
@@ -343,7 +343,7 @@ TEST(SurrogateCheck, AWholeButWrongSurrogateIsRefusedAndASoundOnePasses) {
     const std::string named = ::testing::TempDir() + "/eyeplant_wrong_narx.json";
     save_narx(named, m, info);  // whole, with a checksum of its own and the sound file's scores
     try {
-      load_or_train_surrogate(model(), named);
+      load_or_train_surrogate(test::default_model(), named);
       ADD_FAILURE() << what << ": planned with";
     } catch (const std::runtime_error& e) {
       EXPECT_NE(std::string(e.what()).find("does not model this plant: its free run is"), std::string::npos)
@@ -353,7 +353,7 @@ TEST(SurrogateCheck, AWholeButWrongSurrogateIsRefusedAndASoundOnePasses) {
     save_narx(cached, m, info, recipe.name + "-" + recipe.version);  // as a cached file of the recipe
     std::string log;
     const NarxModel again = load_or_train_surrogate(
-        model(), {}, [&](const std::string& s) { log += s + "\n"; }, recipe);
+        test::default_model(), {}, [&](const std::string& s) { log += s + "\n"; }, recipe);
     EXPECT_NE(log.find("does not model this plant"), std::string::npos) << what << ": " << log;
     EXPECT_NE(log.find("training the physics-check-test one"), std::string::npos) << what << ": " << log;
     EXPECT_FALSE(again.weights() == m.weights() && again.out_scale == m.out_scale) << what << ": the wrong file served";
