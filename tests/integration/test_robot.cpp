@@ -623,7 +623,7 @@ TEST(Robot, SerialFirmwareLosesNoPointWhileTheServerPlansABatchBeside) {
 
 // Issue 30: a robot whose plant is drawn from a seed (stiffness, spindle, each axis's damping and inertia 5 %, every
 // rest length 1 mm; 3 periods late, noisy sensors), identified through the bridge by `eyeplant identify` (an 8 s
-// excitation), then targets-24 executed on it planned on the nominal and on the identified plant.
+// excitation), then targets-24 executed on it planned on the nominal and on the identified plant (physics planner).
 namespace {
 // The primaries' end off the goal, p50 and max (deg), of an `execute --experiment` directory (its summary).
 std::pair<double, double> primary_miss(const std::string& dir) {
@@ -677,7 +677,7 @@ TEST(Robot, IdentifyThroughTheBridgeRecoversARobotDrawnFromASeedAndItsSaccadesLa
   std::map<std::string, std::pair<double, double>> miss;
   for (const std::string name : {"nominal", "identified"}) {
     std::vector<std::string> ex = {EYEPLANT_BIN, "execute", "--experiment", "targets-24",
-                                   "--planner",  "linear",  "--out-dir",    dir + "/" + name};
+                                   "--planner",  "physics", "--out-dir",    dir + "/" + name};
     if (name == "identified") ex.insert(ex.end(), {"--config", dir + "/robot.json"});
     for (const auto& a : dds(domain)) ex.push_back(a);
     const auto [erc, eout] = test::run(ex, dir + "/" + name + ".log");
@@ -686,9 +686,10 @@ TEST(Robot, IdentifyThroughTheBridgeRecoversARobotDrawnFromASeedAndItsSaccadesLa
     std::printf("targets-24 planned on the %s plant: end off the goal p50 %.3f deg, max %.3f deg\n", name.c_str(),
                 miss[name].first, miss[name].second);
   }
+  // the issue's targets, on the planner that plans on the plant itself (narx's own error is up to ~0.2 deg)
   EXPECT_LE(miss["identified"].first, 0.1);
+  EXPECT_LE(miss["identified"].second, 0.3);
   EXPECT_LT(miss["identified"].first, 0.2 * miss["nominal"].first);
-  EXPECT_LT(miss["identified"].second, miss["nominal"].second);
   br->signal(SIGTERM);
   ASSERT_EQ(br->wait(std::chrono::seconds(10)), 0) << br->output();
 }
