@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "robot/safety.hpp"
 #include "wire/convert.hpp"
+#include "wire/reader_writer.hpp"
 #include "wire/robot_convert.hpp"
 
 namespace eyeplant::cli {
@@ -23,24 +24,21 @@ struct StatusCmd {
 void run(const StatusCmd& o) {
   wire::Participant participant(o.dds.domain, o.dds.dds_config);
   const dds_entity_t p = participant.get();
-  wire::Entity server_topic(
-      dds_create_topic(p, &eyeplant_interfaces_srv_dds__ServerStatus_desc, wire::kStatusTopic, nullptr, nullptr),
-      std::string("creating topic ") + wire::kStatusTopic);
-  wire::Entity robot_topic(
-      dds_create_topic(p, &eyeplant_interfaces_msg_dds__RobotStatus__desc, wire::kRobotStatusTopic, nullptr, nullptr),
-      std::string("creating topic ") + wire::kRobotStatusTopic);
+  const wire::Entity server_topic =
+      wire::create_topic(p, &eyeplant_interfaces_srv_dds__ServerStatus_desc, wire::kStatusTopic);
+  const wire::Entity robot_topic =
+      wire::create_topic(p, &eyeplant_interfaces_msg_dds__RobotStatus__desc, wire::kRobotStatusTopic);
   wire::Qos sq, rq;
   wire::set_status_qos(sq.get(), 1500);
   wire::set_robot_status_qos(rq.get(), 2000);
-  wire::Entity servers(dds_create_reader(p, server_topic.get(), sq.get(), nullptr),
-                       "creating the server-status reader");
-  wire::Entity robots(dds_create_reader(p, robot_topic.get(), rq.get(), nullptr), "creating the robot-status reader");
+  const wire::Reader<wire::StatusMsg> servers(p, server_topic.get(), sq, "creating the server-status reader");
+  const wire::Reader<wire::RobotStatusMsg> robots(p, robot_topic.get(), rq, "creating the robot-status reader");
   std::this_thread::sleep_for(
       std::chrono::milliseconds(static_cast<long>(o.wait_s * 1000)));  // discovery, and the transient-local samples
 
   nlohmann::json out = {{"servers", nlohmann::json::array()}, {"bridges", nlohmann::json::array()}};
   std::map<std::string, nlohmann::json> by_id;
-  wire::take_each<wire::StatusMsg>(servers.get(), [&](const wire::StatusMsg& m, const dds_sample_info_t& info) {
+  servers.take_each([&](const wire::StatusMsg& m, const dds_sample_info_t& info) {
     if (!info.valid_data || info.instance_state != DDS_IST_ALIVE) return;
     const wire::ServerInfo s = wire::server_info_from(m);
     by_id[s.id] = {{"id", s.id},
@@ -57,21 +55,20 @@ void run(const StatusCmd& o) {
                    {"clients", s.clients}};
   });
   for (auto& [id, j] : by_id) out["servers"].push_back(j);
-  wire::take_each<wire::RobotStatusMsg>(robots.get(),
-                                        [&](const wire::RobotStatusMsg& m, const dds_sample_info_t& info) {
-                                          if (!info.valid_data || info.instance_state != DDS_IST_ALIVE) return;
-                                          const wire::RobotStatusInfo r = wire::robot_status_from(m);
-                                          out["bridges"].push_back({{"id", r.bridge_id},
-                                                                    {"robot", r.robot},
-                                                                    {"mode", robot_mode_name(r.mode)},
-                                                                    {"fault", r.fault},
-                                                                    {"ticks", r.ticks},
-                                                                    {"commands_received", r.commands_received},
-                                                                    {"commands_missed", r.commands_missed},
-                                                                    {"commands_rejected", r.commands_rejected},
-                                                                    {"overruns", r.overruns},
-                                                                    {"frames_rejected", r.frames_rejected}});
-                                        });
+  robots.take_each([&](const wire::RobotStatusMsg& m, const dds_sample_info_t& info) {
+    if (!info.valid_data || info.instance_state != DDS_IST_ALIVE) return;
+    const wire::RobotStatusInfo r = wire::robot_status_from(m);
+    out["bridges"].push_back({{"id", r.bridge_id},
+                              {"robot", r.robot},
+                              {"mode", robot_mode_name(r.mode)},
+                              {"fault", r.fault},
+                              {"ticks", r.ticks},
+                              {"commands_received", r.commands_received},
+                              {"commands_missed", r.commands_missed},
+                              {"commands_rejected", r.commands_rejected},
+                              {"overruns", r.overruns},
+                              {"frames_rejected", r.frames_rejected}});
+  });
   if (o.json) {
     std::printf("%s\n", out.dump(2).c_str());
     return;

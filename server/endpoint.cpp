@@ -42,19 +42,16 @@ Endpoint::Endpoint(const EndpointOptions& o, const std::string& server_id, std::
       sub_(make_subscriber(participant_.get(), partition_)) {
   Qos rpc;
   set_rpc_qos(rpc.get());
-  plan_reader_ = Entity(dds_create_reader(sub_.get(), topics_.plan_request.get(), rpc.get(), nullptr),
-                        "creating the plan request reader");
+  plan_reader_ = {sub_.get(), topics_.plan_request.get(), rpc, "creating the plan request reader"};
   // step requests are decoded and handed on by a listener on Cyclone's receive thread: no hand-over to a reader
   // thread of our own on the way (plans take the waitset; they are long anyway)
   dds_listener_t* listener = dds_create_listener(this);
   dds_lset_data_available(listener, [](dds_entity_t, void* self) { static_cast<Endpoint*>(self)->take_steps(); });
-  const dds_entity_t step_reader = dds_create_reader(sub_.get(), topics_.step_request.get(), rpc.get(), listener);
+  step_reader_ = {sub_.get(), topics_.step_request.get(), rpc, "creating the step request reader", listener};
   dds_delete_listener(listener);  // the reader keeps its own copy
-  step_reader_ = Entity(step_reader, "creating the step request reader");
   Qos status;
   set_status_qos(status.get(), o.lease_ms);
-  status_writer_ = Entity(dds_create_writer(participant_.get(), topics_.status.get(), status.get(), nullptr),
-                          "creating the status writer");
+  status_writer_ = {participant_.get(), topics_.status.get(), status, "creating the status writer"};
   waitset_ = Entity(dds_create_waitset(participant_.get()), "creating a waitset");
   plan_cond_ = Entity(dds_create_readcondition(plan_reader_.get(), DDS_ANY_STATE), "creating a read condition");
   check(dds_waitset_attach(waitset_.get(), plan_cond_.get(), 0), "attaching the plan reader to the waitset");
@@ -70,33 +67,26 @@ void Endpoint::open_ros2() {
   set_ros_service_qos(writers.get(), hex_of(guid), true);
   ros_sub_ = make_subscriber(p, "");
   ros_pub_ = make_publisher(p, "");
-  ros_plan_reader_ = Entity(dds_create_reader(ros_sub_.get(), topics_.plan_request.get(), readers.get(), nullptr),
-                            "creating the ROS 2 plan request reader");
+  ros_plan_reader_ = {ros_sub_.get(), topics_.plan_request.get(), readers, "creating the ROS 2 plan request reader"};
   dds_listener_t* listener = dds_create_listener(this);
   dds_lset_data_available(listener, [](dds_entity_t, void* self) { static_cast<Endpoint*>(self)->take_steps(); });
-  const dds_entity_t step_reader =
-      dds_create_reader(ros_sub_.get(), topics_.step_request.get(), readers.get(), listener);
+  ros_step_reader_ = {ros_sub_.get(), topics_.step_request.get(), readers, "creating the ROS 2 step request reader",
+                      listener};
   dds_delete_listener(listener);
-  ros_step_reader_ = Entity(step_reader, "creating the ROS 2 step request reader");
-  ros_plan_writer_ = Entity(dds_create_writer(ros_pub_.get(), topics_.plan_reply.get(), writers.get(), nullptr),
-                            "creating the ROS 2 plan reply writer");
-  ros_step_writer_ = Entity(dds_create_writer(ros_pub_.get(), topics_.step_reply.get(), writers.get(), nullptr),
-                            "creating the ROS 2 step reply writer");
+  ros_plan_writer_ = {ros_pub_.get(), topics_.plan_reply.get(), writers, "creating the ROS 2 plan reply writer"};
+  ros_step_writer_ = {ros_pub_.get(), topics_.step_reply.get(), writers, "creating the ROS 2 step reply writer"};
   ros_plan_cond_ = Entity(dds_create_readcondition(ros_plan_reader_.get(), DDS_ANY_STATE), "creating a read condition");
   check(dds_waitset_attach(waitset_.get(), ros_plan_cond_.get(), 0), "attaching the ROS 2 plan reader to the waitset");
   for (const dds_entity_t w : {ros_plan_writer_.get(), ros_step_writer_.get()}) {
     check(dds_set_status_mask(w, DDS_PUBLICATION_MATCHED_STATUS), "watching a reply writer's matches");
     check(dds_waitset_attach(waitset_.get(), w, 1), "attaching a reply writer to the waitset");
   }
-  ros_status_topic_ =
-      Entity(dds_create_topic(p, &eyeplant_interfaces_msg_dds__ServerStatus__desc, kRosStatusTopic, nullptr, nullptr),
-             std::string("creating topic ") + kRosStatusTopic);
+  ros_status_topic_ = create_topic(p, &eyeplant_interfaces_msg_dds__ServerStatus__desc, kRosStatusTopic);
   Qos status;
   set_status_qos(status.get(), opt_.lease_ms);
   const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
   dds_qset_data_representation(status.get(), 1, &xcdr1);
-  ros_status_writer_ = Entity(dds_create_writer(ros_pub_.get(), ros_status_topic_.get(), status.get(), nullptr),
-                              "creating the ROS 2 status writer");
+  ros_status_writer_ = {ros_pub_.get(), ros_status_topic_.get(), status, "creating the ROS 2 status writer"};
 }
 
 Endpoint::~Endpoint() { stop_listening(); }
@@ -130,19 +120,21 @@ std::optional<ClientKey> Endpoint::requester_of(dds_entity_t reader, dds_instanc
 }
 
 void Endpoint::take_plans() {
-  for (const auto& [reader, ros] : {std::pair{plan_reader_.get(), false}, std::pair{ros_plan_reader_.get(), true}}) {
-    if (reader <= 0) continue;
-    take_each<PlanRequestMsg>(reader, [&](const PlanRequestMsg& m, const dds_sample_info_t& info) {
-      if (info.valid_data) on_plan_({plan_call_from(m), requester_of(reader, info.publication_handle, ros), nullptr});
+  for (const auto& [reader, ros] : {std::pair{&plan_reader_, false}, std::pair{&ros_plan_reader_, true}}) {
+    if (!*reader) continue;
+    reader->take_each([&](const PlanRequestMsg& m, const dds_sample_info_t& info) {
+      if (info.valid_data)
+        on_plan_({plan_call_from(m), requester_of(reader->get(), info.publication_handle, ros), nullptr});
     });
   }
 }
 
 void Endpoint::take_steps() {
-  for (const auto& [reader, ros] : {std::pair{step_reader_.get(), false}, std::pair{ros_step_reader_.get(), true}}) {
-    if (reader <= 0) continue;
-    take_each<StepRequestMsg>(reader, [&](const StepRequestMsg& m, const dds_sample_info_t& info) {
-      if (info.valid_data) on_step_({step_call_from(m), requester_of(reader, info.publication_handle, ros), nullptr});
+  for (const auto& [reader, ros] : {std::pair{&step_reader_, false}, std::pair{&ros_step_reader_, true}}) {
+    if (!*reader) continue;
+    reader->take_each([&](const StepRequestMsg& m, const dds_sample_info_t& info) {
+      if (info.valid_data)
+        on_step_({step_call_from(m), requester_of(reader->get(), info.publication_handle, ros), nullptr});
     });
   }
 }
@@ -167,21 +159,19 @@ std::shared_ptr<Endpoint::Channel> Endpoint::channel(const ClientKey& key) {
   c->key = key;
   if (ros) {  // the shared writers, watched from the start
     c->shared = true;
-    c->plan_writer = ros_plan_writer_.get();
-    c->step_writer = ros_step_writer_.get();
+    c->plan_writer = &ros_plan_writer_;
+    c->step_writer = &ros_step_writer_;
     return c;
   }
   c->publisher = make_publisher(participant_.get(), reply_partition(id_, guid_of(key)));
   Qos reply;
   set_reply_qos(reply.get());
-  c->own_plan_writer = Entity(dds_create_writer(c->publisher.get(), topics_.plan_reply.get(), reply.get(), nullptr),
-                              "creating a plan reply writer");
-  c->own_step_writer = Entity(dds_create_writer(c->publisher.get(), topics_.step_reply.get(), reply.get(), nullptr),
-                              "creating a step reply writer");
-  c->plan_writer = c->own_plan_writer.get();
-  c->step_writer = c->own_step_writer.get();
+  c->own_plan_writer = {c->publisher.get(), topics_.plan_reply.get(), reply, "creating a plan reply writer"};
+  c->own_step_writer = {c->publisher.get(), topics_.step_reply.get(), reply, "creating a step reply writer"};
+  c->plan_writer = &c->own_plan_writer;
+  c->step_writer = &c->own_step_writer;
   // the loop wakes when the client's reader matches, to write what waited for it
-  for (const dds_entity_t w : {c->plan_writer, c->step_writer}) {
+  for (const dds_entity_t w : {c->plan_writer->get(), c->step_writer->get()}) {
     check(dds_set_status_mask(w, DDS_PUBLICATION_MATCHED_STATUS), "watching a reply writer's matches");
     check(dds_waitset_attach(waitset_.get(), w, 1), "attaching a reply writer to the waitset");
   }
@@ -191,9 +181,9 @@ std::shared_ptr<Endpoint::Channel> Endpoint::channel(const ClientKey& key) {
 void Endpoint::drain(Channel& c) {
   while (!c.outbox.empty()) {
     const Reply& r = c.outbox.front();
-    const dds_entity_t w = std::holds_alternative<PlanReplyOut>(r) ? c.plan_writer : c.step_writer;
+    const dds_entity_t w = std::holds_alternative<PlanReplyOut>(r) ? c.plan_writer->get() : c.step_writer->get();
     if (!c.reading(w)) return;  // discovery is not symmetric in time: a reply written now would be lost
-    const dds_return_t rc = std::visit([&](const auto& x) { return dds_write(w, &x.msg); }, r);
+    const dds_return_t rc = std::visit([&](const auto& x) { return c.write(x); }, r);
     if (rc == DDS_RETCODE_TIMEOUT) return;  // the client has not taken what it was sent: no room yet
     if (rc < 0) spdlog::error("server {}: a reply could not be written: {}", id_, dds_strretcode(rc));
     c.outbox.pop_front();
@@ -240,7 +230,7 @@ void Endpoint::flush_outboxes() {
   }
   for (const auto& c : all) {
     std::lock_guard lock(c->m);
-    for (const dds_entity_t w : {c->plan_writer, c->step_writer}) {
+    for (const dds_entity_t w : {c->plan_writer->get(), c->step_writer->get()}) {
       dds_publication_matched_status_t st;
       dds_get_publication_matched_status(w, &st);  // resets the waitset's trigger
     }
@@ -274,7 +264,7 @@ std::vector<ClientKey> Endpoint::forget_departed() {
   for (auto it = channels_.begin(); it != channels_.end();) {
     // a client with no request writer left and no reply reader matched has gone; its channel goes with it
     const Channel& c = *it->second;
-    if (still.count(it->first) || c.reading(c.plan_writer) || c.reading(c.step_writer)) {
+    if (still.count(it->first) || c.reading(c.plan_writer->get()) || c.reading(c.step_writer->get())) {
       ++it;
       continue;
     }
@@ -283,7 +273,7 @@ std::vector<ClientKey> Endpoint::forget_departed() {
       spdlog::warn("server {}: client {} has gone; {} more of its replies were dropped", id_, hex_of(guid_of(c.key)),
                    c.dropped);
     if (!c.shared)
-      for (const dds_entity_t w : {c.plan_writer, c.step_writer}) dds_waitset_detach(waitset_.get(), w);
+      for (const dds_entity_t w : {c.plan_writer->get(), c.step_writer->get()}) dds_waitset_detach(waitset_.get(), w);
     it = channels_.erase(it);
   }
   std::lock_guard forget(writers_mutex_);
@@ -300,10 +290,10 @@ std::size_t Endpoint::clients() const {
 
 void Endpoint::publish(const ServerInfo& info) {
   status_ = status_msg(info);
-  check(dds_write(status_writer_.get(), &status_.msg), "publishing the server status");
+  check(status_writer_.write(status_.msg), "publishing the server status");
   if (!ros_status_writer_) return;
   ros_status_ = ros_status_msg(info);
-  check(dds_write(ros_status_writer_.get(), &ros_status_.msg), "publishing the ROS 2 server status");
+  check(ros_status_writer_.write(ros_status_.msg), "publishing the ROS 2 server status");
 }
 
 void Endpoint::withdraw_status() {

@@ -24,6 +24,7 @@
 
 #include "sessions.hpp"
 #include "wire/convert.hpp"
+#include "wire/reader_writer.hpp"
 
 namespace eyeplant::server {
 
@@ -83,13 +84,18 @@ class Endpoint {
     std::mutex m;
     ClientKey key;
     bool shared = false;
-    wire::Entity publisher, own_plan_writer, own_step_writer;
-    dds_entity_t plan_writer = 0, step_writer = 0;
+    wire::Entity publisher;
+    wire::Writer<wire::PlanReplyMsg> own_plan_writer;
+    wire::Writer<wire::StepReplyMsg> own_step_writer;
+    const wire::Writer<wire::PlanReplyMsg>* plan_writer = nullptr;  // own_*, or the shared ROS 2 ones
+    const wire::Writer<wire::StepReplyMsg>* step_writer = nullptr;
     std::deque<Reply> outbox;
     // replies dropped since the last warning: one line per client per second at most, with the count (issue 35)
     std::size_t dropped = 0;
     std::chrono::steady_clock::time_point warned{};
     bool reading(dds_entity_t writer) const;  // the client's reply reader is matched
+    dds_return_t write(const wire::PlanReplyOut& r) const { return plan_writer->write(r.msg); }
+    dds_return_t write(const wire::StepReplyOut& r) const { return step_writer->write(r.msg); }
   };
   std::optional<ClientKey> requester_of(dds_entity_t reader, dds_instance_handle_t publication, bool ros);
   void take_plans();
@@ -109,11 +115,20 @@ class Endpoint {
   std::function<void(StepJob)> on_step_;
   wire::Participant participant_;
   wire::Topics topics_;
-  wire::Entity sub_, plan_reader_, step_reader_, status_writer_, waitset_, plan_cond_;
+  wire::Entity sub_;
+  wire::Reader<wire::PlanRequestMsg> plan_reader_;
+  wire::Reader<wire::StepRequestMsg> step_reader_;
+  wire::Writer<wire::StatusMsg> status_writer_;
+  wire::Entity waitset_, plan_cond_;
   wire::StatusOut status_;
   // --ros2: the default partition's readers, shared reply writers and the ROS 2 status
-  wire::Entity ros_sub_, ros_plan_reader_, ros_step_reader_, ros_pub_, ros_plan_writer_, ros_step_writer_,
-      ros_status_topic_, ros_status_writer_, ros_plan_cond_;
+  wire::Entity ros_sub_, ros_pub_, ros_status_topic_;
+  wire::Reader<wire::PlanRequestMsg> ros_plan_reader_;
+  wire::Reader<wire::StepRequestMsg> ros_step_reader_;
+  wire::Writer<wire::PlanReplyMsg> ros_plan_writer_;
+  wire::Writer<wire::StepReplyMsg> ros_step_writer_;
+  wire::Writer<wire::RosStatusMsg> ros_status_writer_;
+  wire::Entity ros_plan_cond_;
   wire::RosStatusOut ros_status_;
 
   mutable std::mutex writers_mutex_;

@@ -17,6 +17,7 @@
 #include "service_manager.hpp"
 #include "surrogate/narx.hpp"
 #include "wire/entity.hpp"
+#include "wire/reader_writer.hpp"
 #include "wire/topics.hpp"
 
 namespace eyeplant::server {
@@ -55,11 +56,10 @@ std::string live_server_with(const ServerOptions& o, const std::string& id, std:
   wire::Topics topics(participant.get());
   wire::Qos q;
   wire::set_status_qos(q.get(), o.lease_ms);
-  const wire::Entity reader(dds_create_reader(participant.get(), topics.status.get(), q.get(), nullptr),
-                            "creating a status reader");
+  const wire::Reader<wire::StatusMsg> reader(participant.get(), topics.status.get(), q, "creating a status reader");
   bool live = false;
   for (const auto until = std::chrono::steady_clock::now() + look; !live && std::chrono::steady_clock::now() < until;) {
-    wire::take_each<wire::StatusMsg>(reader.get(), [&](const wire::StatusMsg& m, const dds_sample_info_t& info) {
+    reader.take_each([&](const wire::StatusMsg& m, const dds_sample_info_t& info) {
       live = live || (info.valid_data && info.instance_state == DDS_IST_ALIVE && wire::read_string(m.server_id) == id);
     });
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

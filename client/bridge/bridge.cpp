@@ -15,6 +15,7 @@
 #include "bridge/clock.hpp"
 #include "bridge/transport.hpp"
 #include "pretension/pretension.hpp"
+#include "wire/reader_writer.hpp"
 #include "wire/robot_convert.hpp"
 
 namespace eyeplant::bridge {
@@ -119,16 +120,11 @@ class BridgeLoop {
     wire::set_robot_status_qos(status_q.get(), 2000);
     wire::set_robot_control_qos(control_q.get());
     const dds_entity_t p = participant_.get();
-    cmd_reader_ =
-        Entity(dds_create_reader(p, topics_.command.get(), stream.get(), nullptr), "creating the motor-command reader");
-    state_writer_ =
-        Entity(dds_create_writer(p, topics_.state.get(), stream.get(), nullptr), "creating the eye-state writer");
-    status_writer_ =
-        Entity(dds_create_writer(p, topics_.status.get(), status_q.get(), nullptr), "creating the robot-status writer");
-    control_reader_ = Entity(dds_create_reader(p, topics_.control.get(), control_q.get(), nullptr),
-                             "creating the robot-control reader");
-    traj_reader_ = Entity(dds_create_reader(p, topics_.trajectory.get(), control_q.get(), nullptr),
-                          "creating the trajectory reader");
+    cmd_reader_ = {p, topics_.command.get(), stream, "creating the motor-command reader"};
+    state_writer_ = {p, topics_.state.get(), stream, "creating the eye-state writer"};
+    status_writer_ = {p, topics_.status.get(), status_q, "creating the robot-status writer"};
+    control_reader_ = {p, topics_.control.get(), control_q, "creating the robot-control reader"};
+    traj_reader_ = {p, topics_.trajectory.get(), control_q, "creating the trajectory reader"};
     status_.bridge_id = o.id;
     status_.robot = robot_->name();
     status_.u_min = limits_.u_min;
@@ -216,24 +212,23 @@ class BridgeLoop {
   }
 
   void take_control() {
-    wire::take_each<wire::RobotControlMsg>(control_reader_.get(),
-                                           [&](const wire::RobotControlMsg& m, const dds_sample_info_t& info) {
-                                             if (!info.valid_data) return;
-                                             switch (wire::robot_control_from(m.command).value_or(
-                                                 wire::RobotControl::EmergencyStop)) {  // unknown: the safe side
-                                               case wire::RobotControl::EmergencyStop:
-                                                 safety_.emergency_stop();
-                                                 abort_trajectory("emergency stop");
-                                                 break;
-                                               case wire::RobotControl::Reset:
-                                                 safety_.reset();
-                                                 break;
-                                               case wire::RobotControl::Hold:
-                                                 safety_.hold_now();
-                                                 abort_trajectory("hold");
-                                                 break;
-                                             }
-                                           });
+    control_reader_.take_each([&](const wire::RobotControlMsg& m, const dds_sample_info_t& info) {
+      if (!info.valid_data) return;
+      switch (
+          wire::robot_control_from(m.command).value_or(wire::RobotControl::EmergencyStop)) {  // unknown: the safe side
+        case wire::RobotControl::EmergencyStop:
+          safety_.emergency_stop();
+          abort_trajectory("emergency stop");
+          break;
+        case wire::RobotControl::Reset:
+          safety_.reset();
+          break;
+        case wire::RobotControl::Hold:
+          safety_.hold_now();
+          abort_trajectory("hold");
+          break;
+      }
+    });
   }
 
   // Why a trajectory cannot be played (it is checked whole before its first point), or empty.
@@ -266,39 +261,38 @@ class BridgeLoop {
   // A newer trajectory preempts the current one; one that fails the checks stops it too (the motors keep their
   // last command until the hold timeout brings the hold), and the status says why.
   void take_trajectories(std::int64_t now) {
-    wire::take_each<wire::MotorTrajectoryMsg>(
-        traj_reader_.get(), [&](const wire::MotorTrajectoryMsg& m, const dds_sample_info_t& info) {
-          if (!info.valid_data) return;
-          wire::MotorTrajectory t = wire::motor_trajectory_from(m);
-          traj_id_ = t.id;
-          traj_point_ = 0;
-          if (const std::string why = trajectory_violation(t); !why.empty()) {
-            spdlog::warn("trajectory {} refused: {}", t.id, why);
-            traj_state_ = wire::TrajectoryState::Refused;
-            traj_msg_ = why;
-            control_ = wire::RobotControlSource::Stream;
-            traj_.reset();
-            feedback_.stop();
-            robot_->stop_trajectory();
-          } else {
-            feedback_.start(std::move(t.feedback), t.first_sequence,
-                            robot_->plays_trajectories()
-                                ? "the robot plays trajectories from its own buffer: the bridge cannot correct them"
-                                : "");
-            traj_state_ = wire::TrajectoryState::Waiting;
-            traj_msg_.clear();
-            control_ = wire::RobotControlSource::Trajectory;
-            traj_start_ = now + static_cast<std::int64_t>(t.lead_ms) * 1000000LL;
-            last_seq_ = t.first_sequence + t.points.size() - 1;  // its points use up sequence numbers: no stream gap
-            robot_underruns_before_ = robot_underruns_;
-            if (robot_->plays_trajectories())
-              robot_->start_trajectory({t.first_sequence, t.stamp_ns,
-                                        static_cast<std::uint16_t>(std::ceil(t.lead_ms / limits_.period_ms - 1e-9)),
-                                        t.points});
-            traj_ = std::move(t);
-          }
-          publish_status();
-        });
+    traj_reader_.take_each([&](const wire::MotorTrajectoryMsg& m, const dds_sample_info_t& info) {
+      if (!info.valid_data) return;
+      wire::MotorTrajectory t = wire::motor_trajectory_from(m);
+      traj_id_ = t.id;
+      traj_point_ = 0;
+      if (const std::string why = trajectory_violation(t); !why.empty()) {
+        spdlog::warn("trajectory {} refused: {}", t.id, why);
+        traj_state_ = wire::TrajectoryState::Refused;
+        traj_msg_ = why;
+        control_ = wire::RobotControlSource::Stream;
+        traj_.reset();
+        feedback_.stop();
+        robot_->stop_trajectory();
+      } else {
+        feedback_.start(std::move(t.feedback), t.first_sequence,
+                        robot_->plays_trajectories()
+                            ? "the robot plays trajectories from its own buffer: the bridge cannot correct them"
+                            : "");
+        traj_state_ = wire::TrajectoryState::Waiting;
+        traj_msg_.clear();
+        control_ = wire::RobotControlSource::Trajectory;
+        traj_start_ = now + static_cast<std::int64_t>(t.lead_ms) * 1000000LL;
+        last_seq_ = t.first_sequence + t.points.size() - 1;  // its points use up sequence numbers: no stream gap
+        robot_underruns_before_ = robot_underruns_;
+        if (robot_->plays_trajectories())
+          robot_->start_trajectory({t.first_sequence, t.stamp_ns,
+                                    static_cast<std::uint16_t>(std::ceil(t.lead_ms / limits_.period_ms - 1e-9)),
+                                    t.points});
+        traj_ = std::move(t);
+      }
+      publish_status();
+    });
   }
 
   void abort_trajectory(const std::string& why) {
@@ -387,21 +381,18 @@ class BridgeLoop {
   // The newest command (keep last 1): sequence gaps are missed commands.
   bool take_command() {
     bool have = false;
-    wire::take_each<wire::MotorCommandMsg>(cmd_reader_.get(),
-                                           [&](const wire::MotorCommandMsg& m, const dds_sample_info_t& info) {
-                                             if (!info.valid_data) return;
-                                             have = true;
-                                             ++c_.received;
-                                             if (info.publication_handle != last_writer_)
-                                               last_seq_ = 0;  // a new controller: its own sequence
-                                             last_writer_ = info.publication_handle;
-                                             if (last_seq_ > 0 && m.sequence_number > last_seq_ + 1)
-                                               c_.missed += m.sequence_number - last_seq_ - 1;
-                                             last_seq_ = m.sequence_number;
-                                             if (wire::now_ns() - m.stamp_ns > 2 * period_ns()) ++c_.late;
-                                             cmd_ = m;
-                                             fresh_u_ = wire::motor_command_u(m);
-                                           });
+    cmd_reader_.take_each([&](const wire::MotorCommandMsg& m, const dds_sample_info_t& info) {
+      if (!info.valid_data) return;
+      have = true;
+      ++c_.received;
+      if (info.publication_handle != last_writer_) last_seq_ = 0;  // a new controller: its own sequence
+      last_writer_ = info.publication_handle;
+      if (last_seq_ > 0 && m.sequence_number > last_seq_ + 1) c_.missed += m.sequence_number - last_seq_ - 1;
+      last_seq_ = m.sequence_number;
+      if (wire::now_ns() - m.stamp_ns > 2 * period_ns()) ++c_.late;
+      cmd_ = m;
+      fresh_u_ = wire::motor_command_u(m);
+    });
     return have;
   }
 
@@ -448,7 +439,7 @@ class BridgeLoop {
   void publish_states() {
     for (const RobotMeasurement& m : got_) {
       const wire::EyeStateMsg out = wire::eye_state_msg(++state_seq_, wire::now_ns(), m);
-      dds_write(state_writer_.get(), &out);
+      state_writer_.write(out);
       ++c_.states;
     }
   }
@@ -495,7 +486,7 @@ class BridgeLoop {
     status_.feedback_dropped = feedback_.dropped();
     status_.feedback_message = feedback_.message();
     const wire::RobotStatusMsg m = wire::robot_status_msg(status_);
-    dds_write(status_writer_.get(), &m);
+    status_writer_.write(m);
   }
 
   // Leaves the robot at the hold, at the slew limit, one period at a time.
@@ -521,7 +512,11 @@ class BridgeLoop {
   Recorder rec_;
   wire::Participant participant_;
   wire::RobotTopics topics_;
-  Entity cmd_reader_, state_writer_, status_writer_, control_reader_, traj_reader_;
+  wire::Reader<wire::MotorCommandMsg> cmd_reader_;
+  wire::Writer<wire::EyeStateMsg> state_writer_;
+  wire::Writer<wire::RobotStatusMsg> status_writer_;
+  wire::Reader<wire::RobotControlMsg> control_reader_;
+  wire::Reader<wire::MotorTrajectoryMsg> traj_reader_;
   std::optional<wire::MotorTrajectory> traj_;
   wire::RobotControlSource control_ = wire::RobotControlSource::Stream;
   wire::TrajectoryState traj_state_ = wire::TrajectoryState::None;

@@ -28,16 +28,11 @@ RobotStream::RobotStream(dds_domainid_t domain, const std::string& dds_config)
   wire::set_robot_status_qos(status_q.get(), 2000);
   wire::set_robot_control_qos(control_q.get());
   const dds_entity_t p = participant_.get();
-  cmd_writer_ =
-      Entity(dds_create_writer(p, topics_.command.get(), stream.get(), nullptr), "creating the motor-command writer");
-  state_reader_ =
-      Entity(dds_create_reader(p, topics_.state.get(), states_q.get(), nullptr), "creating the eye-state reader");
-  status_reader_ =
-      Entity(dds_create_reader(p, topics_.status.get(), status_q.get(), nullptr), "creating the robot-status reader");
-  control_writer_ = Entity(dds_create_writer(p, topics_.control.get(), control_q.get(), nullptr),
-                           "creating the robot-control writer");
-  traj_writer_ = Entity(dds_create_writer(p, topics_.trajectory.get(), control_q.get(), nullptr),
-                        "creating the trajectory writer");
+  cmd_writer_ = {p, topics_.command.get(), stream, "creating the motor-command writer"};
+  state_reader_ = {p, topics_.state.get(), states_q, "creating the eye-state reader"};
+  status_reader_ = {p, topics_.status.get(), status_q, "creating the robot-status reader"};
+  control_writer_ = {p, topics_.control.get(), control_q, "creating the robot-control writer"};
+  traj_writer_ = {p, topics_.trajectory.get(), control_q, "creating the trajectory writer"};
   waitset_ = Entity(dds_create_waitset(p), "creating a waitset");
   guard_ = Entity(dds_create_guardcondition(p), "creating a guard condition");
   read_cond_ = Entity(dds_create_readcondition(state_reader_.get(), DDS_ANY_STATE), "creating a read condition");
@@ -55,22 +50,21 @@ RobotStream::~RobotStream() {
 void RobotStream::receive_loop() {
   while (!stop_) {
     dds_waitset_wait(waitset_.get(), nullptr, 0, DDS_MSECS(100));
-    wire::take_each<wire::EyeStateMsg>(state_reader_.get(),
-                                       [&](const wire::EyeStateMsg& m, const dds_sample_info_t& info) {
-                                         if (!info.valid_data) return;
-                                         MeasuredState s;
-                                         static_cast<wire::EyeState&>(s) = wire::eye_state_from(m);
-                                         s.received_ns = wire::now_ns();
-                                         std::lock_guard lock(mu_);
-                                         states_.push_back(s);
-                                         recent_stamps_[recent_count_++ % recent_stamps_.size()] = s.stamp_ns;
-                                       });
+    state_reader_.take_each([&](const wire::EyeStateMsg& m, const dds_sample_info_t& info) {
+      if (!info.valid_data) return;
+      MeasuredState s;
+      static_cast<wire::EyeState&>(s) = wire::eye_state_from(m);
+      s.received_ns = wire::now_ns();
+      std::lock_guard lock(mu_);
+      states_.push_back(s);
+      recent_stamps_[recent_count_++ % recent_stamps_.size()] = s.stamp_ns;
+    });
   }
 }
 
 std::optional<wire::RobotStatusInfo> RobotStream::status() {
   // keep last 1, transient local: read (not take) the newest
-  const std::optional<wire::RobotStatusMsg> m = wire::read_newest<wire::RobotStatusMsg>(status_reader_.get());
+  const std::optional<wire::RobotStatusMsg> m = status_reader_.read_newest();
   if (!m) return std::nullopt;
   return wire::robot_status_from(*m);
 }
@@ -101,7 +95,7 @@ std::vector<SentCommand> RobotStream::send_trajectory(std::span<const Vec6> poin
   t.points.assign(points.begin(), points.end());
   t.feedback.assign(feedback.begin(), feedback.end());
   const wire::MotorTrajectoryOut out = wire::motor_trajectory_msg(t);
-  wire::check(dds_write(traj_writer_.get(), &out.msg), "sending a trajectory");
+  wire::check(traj_writer_.write(out.msg), "sending a trajectory");
   std::vector<SentCommand> sent(points.size());
   for (std::size_t k = 0; k < points.size(); ++k) sent[k] = {t.first_sequence + k, t.stamp_ns, 0, 0};
   next_sequence_ += points.size();
@@ -148,7 +142,7 @@ std::vector<SentCommand> RobotStream::stream(std::span<const Vec6> u, std::chron
     s.sequence = next_sequence_++;
     s.stamp_ns = wire::now_ns();
     const wire::MotorCommandMsg msg = wire::motor_command_msg(s.sequence, s.stamp_ns, x);
-    wire::check(dds_write(cmd_writer_.get(), &msg), "writing a motor command");
+    wire::check(cmd_writer_.write(msg), "writing a motor command");
     sent.push_back(s);
     next += p;
   }
@@ -157,7 +151,7 @@ std::vector<SentCommand> RobotStream::stream(std::span<const Vec6> u, std::chron
 
 void RobotStream::control(wire::RobotControl command) {
   const wire::RobotControlMsg msg = wire::robot_control_msg(command, control_sequence_++, wire::now_ns());
-  wire::check(dds_write(control_writer_.get(), &msg), "writing a robot control command");
+  wire::check(control_writer_.write(msg), "writing a robot control command");
 }
 
 std::vector<MeasuredState> RobotStream::take_states() {

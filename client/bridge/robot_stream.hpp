@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "common/types.hpp"
+#include "wire/reader_writer.hpp"
 #include "wire/robot_convert.hpp"
 
 namespace eyeplant::bridge {
@@ -68,7 +69,13 @@ class RobotStream {
 
   wire::Participant participant_;
   wire::RobotTopics topics_;
-  wire::Entity cmd_writer_, state_reader_, read_cond_, status_reader_, control_writer_, traj_writer_, waitset_, guard_;
+  wire::Writer<wire::MotorCommandMsg> cmd_writer_;
+  wire::Reader<wire::EyeStateMsg> state_reader_;
+  wire::Entity read_cond_;
+  wire::Reader<wire::RobotStatusMsg> status_reader_;
+  wire::Writer<wire::RobotControlMsg> control_writer_;
+  wire::Writer<wire::MotorTrajectoryMsg> traj_writer_;
+  wire::Entity waitset_, guard_;
   std::uint64_t next_sequence_ = 1, control_sequence_ = 1, next_trajectory_ = 1, last_trajectory_ = 0;
   std::mutex mu_;
   std::vector<MeasuredState> states_;

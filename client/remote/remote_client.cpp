@@ -18,7 +18,12 @@ struct RemoteClient::Link {
   std::string id;
   bool alive = true;
   dds_instance_handle_t status_writer = 0;  // the server's incarnation: a restart under the same id changes it
-  Entity publisher, subscriber, plan_writer, plan_reader, step_writer, step_reader, plan_cond, step_cond;
+  Entity publisher, subscriber;
+  Writer<PlanRequestMsg> plan_writer;
+  Reader<PlanReplyMsg> plan_reader;
+  Writer<StepRequestMsg> step_writer;
+  Reader<StepReplyMsg> step_reader;
+  Entity plan_cond, step_cond;
   wire::ServerInfo info;                                      // what it last said of itself
   std::set<std::int64_t> pending;                             // request sequence numbers sent here and not answered
   std::size_t cap = std::numeric_limits<std::size_t>::max();  // the most it takes at once from this client, once it has
@@ -39,8 +44,7 @@ RemoteClient::RemoteClient(const RemoteOptions& o) : opt_(o), client_id_(random_
   topics_ = std::make_unique<Topics>(participant_->get());
   Qos q;
   set_status_qos(q.get(), 1500);
-  status_reader_ = Entity(dds_create_reader(participant_->get(), topics_->status.get(), q.get(), nullptr),
-                          "creating the status reader");
+  status_reader_ = {participant_->get(), topics_->status.get(), q, "creating the status reader"};
   waitset_ = Entity(dds_create_waitset(participant_->get()), "creating a waitset");
   step_waitset_ = Entity(dds_create_waitset(participant_->get()), "creating a waitset");
 }
@@ -48,7 +52,7 @@ RemoteClient::RemoteClient(const RemoteOptions& o) : opt_(o), client_id_(random_
 RemoteClient::~RemoteClient() = default;
 
 void RemoteClient::poll_status() {
-  take_each<StatusMsg>(status_reader_.get(), [&](const StatusMsg& m, const dds_sample_info_t& info) {
+  status_reader_.take_each([&](const StatusMsg& m, const dds_sample_info_t& info) {
     // an invalid sample (an instance that went not-alive) still carries its key, the server id
     const std::string id = read_string(m.server_id);
     if (id.empty()) return;
@@ -85,14 +89,10 @@ std::unique_ptr<RemoteClient::Link> RemoteClient::open_link(const std::string& i
   l->subscriber = make_subscriber(participant_->get(), reply_partition(id, me));  // the server writes our replies there
   Qos rpc;
   set_rpc_qos(rpc.get());
-  l->plan_writer = Entity(dds_create_writer(l->publisher.get(), topics_->plan_request.get(), rpc.get(), nullptr),
-                          "creating a plan request writer");
-  l->plan_reader = Entity(dds_create_reader(l->subscriber.get(), topics_->plan_reply.get(), rpc.get(), nullptr),
-                          "creating a plan reply reader");
-  l->step_writer = Entity(dds_create_writer(l->publisher.get(), topics_->step_request.get(), rpc.get(), nullptr),
-                          "creating a step request writer");
-  l->step_reader = Entity(dds_create_reader(l->subscriber.get(), topics_->step_reply.get(), rpc.get(), nullptr),
-                          "creating a step reply reader");
+  l->plan_writer = {l->publisher.get(), topics_->plan_request.get(), rpc, "creating a plan request writer"};
+  l->plan_reader = {l->subscriber.get(), topics_->plan_reply.get(), rpc, "creating a plan reply reader"};
+  l->step_writer = {l->publisher.get(), topics_->step_request.get(), rpc, "creating a step request writer"};
+  l->step_reader = {l->subscriber.get(), topics_->step_reply.get(), rpc, "creating a step reply reader"};
   l->plan_cond = Entity(dds_create_readcondition(l->plan_reader.get(), DDS_ANY_STATE), "creating a read condition");
   check(dds_waitset_attach(waitset_.get(), l->plan_cond.get(), 0), "attaching to the waitset");
   l->step_cond = Entity(dds_create_readcondition(l->step_reader.get(), DDS_ANY_STATE), "creating a read condition");
@@ -204,14 +204,14 @@ void RemoteClient::plan_all(const std::vector<PlanRequest>& requests, const std:
         seq_of_index_rev[seq[i]] = i;
       }
       const PlanRequestOut out = plan_request_msg({{client_id_, seq[i]}, planner, requests[i], plant, {}});
-      check(dds_write(l->plan_writer.get(), &out.msg), "sending a plan request");
+      check(l->plan_writer.write(out.msg), "sending a plan request");
       l->pending.insert(seq[i]);
       ++outstanding;
     }
     dds_attach_t triggered[8];
     check(dds_waitset_wait(waitset_.get(), triggered, 8, DDS_MSECS(100)), "waiting for replies");
     for (auto& [id, l] : links_) {
-      take_each<PlanReplyMsg>(l->plan_reader.get(), [&](const PlanReplyMsg& m, const dds_sample_info_t& info) {
+      l->plan_reader.take_each([&](const PlanReplyMsg& m, const dds_sample_info_t& info) {
         if (!info.valid_data || m.header.client_id != client_id_) return;  // another client's reply in this partition
         const auto it = seq_of_index_rev.find(m.header.sequence_number);
         if (it == seq_of_index_rev.end() || answered.count(it->second)) return;  // a duplicate
@@ -264,15 +264,14 @@ StepAnswer RemoteClient::step(const std::string& server_id, std::uint64_t sessio
   if (it == links_.end() || !usable(*it->second)) throw std::runtime_error("server " + server_id + " is not reachable");
   Link& l = *it->second;
   const std::int64_t sequence = out.msg.header.sequence_number;
-  check(dds_write(l.step_writer.get(), &out.msg), "sending a step request");
+  check(l.step_writer.write(out.msg), "sending a step request");
   const auto sent = std::chrono::steady_clock::now(), until = sent + opt_.request_timeout;
   while (std::chrono::steady_clock::now() < until) {
     std::optional<StepAnswer> answer;
-    const std::size_t n =
-        take_each<StepReplyMsg>(l.step_reader.get(), [&](const StepReplyMsg& r, const dds_sample_info_t& info) {
-          if (info.valid_data && r.header.client_id == client_id_ && r.header.sequence_number == sequence)
-            answer = step_answer_from(r);
-        });
+    const std::size_t n = l.step_reader.take_each([&](const StepReplyMsg& r, const dds_sample_info_t& info) {
+      if (info.valid_data && r.header.client_id == client_id_ && r.header.sequence_number == sequence)
+        answer = step_answer_from(r);
+    });
     if (answer) return std::move(*answer);
     if (n > 0) continue;
     // a step's reply usually comes within a few hundred microseconds: look for it before sleeping on the waitset,

@@ -17,6 +17,7 @@
 
 #include "planners/saccade.hpp"
 #include "wire/convert.hpp"
+#include "wire/reader_writer.hpp"
 
 namespace eyeplant::client {
 
@@ -77,7 +78,8 @@ class RemoteClient {
   std::int64_t next_sequence_ = 1;
   std::unique_ptr<wire::Participant> participant_;
   std::unique_ptr<wire::Topics> topics_;
-  wire::Entity status_reader_, waitset_, step_waitset_;
+  wire::Reader<wire::StatusMsg> status_reader_;
+  wire::Entity waitset_, step_waitset_;
   std::map<std::string, std::unique_ptr<Link>> links_;
   std::vector<std::string> restarted_;  // servers seen restarting since the last look
 };

@@ -10,26 +10,22 @@ namespace eyeplant::view {
 
 namespace {
 // best effort, keep last 1: the view takes the newest state and never holds back a writer
-wire::Entity reader(dds_entity_t parent, dds_entity_t topic) {
-  wire::Qos q;
+void set_view_qos(const wire::Qos& q) {
   dds_qset_reliability(q.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
   dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 1);
-  return wire::Entity(dds_create_reader(parent, topic, q.get(), nullptr), "creating a reader of the live view");
 }
 }  // namespace
 
 LiveFeed::LiveFeed(const PlantModel& model, dds_domainid_t domain, const std::string& dds_config)
     : model_(model), participant_(domain, dds_config) {
   const dds_entity_t p = participant_.get();
-  state_topic_ = wire::Entity(
-      dds_create_topic(p, &eyeplant_interfaces_msg_dds__EyeState__desc, wire::kEyeStateTopic, nullptr, nullptr),
-      std::string("creating topic ") + wire::kEyeStateTopic);
-  step_topic_ = wire::Entity(
-      dds_create_topic(p, &eyeplant_interfaces_srv_dds__Step_Response__desc, wire::kStepReplyTopic, nullptr, nullptr),
-      std::string("creating topic ") + wire::kStepReplyTopic);
+  state_topic_ = wire::create_topic(p, &eyeplant_interfaces_msg_dds__EyeState__desc, wire::kEyeStateTopic);
+  step_topic_ = wire::create_topic(p, &eyeplant_interfaces_srv_dds__Step_Response__desc, wire::kStepReplyTopic);
   step_subscriber_ = wire::make_subscriber(p, "eyeplant.*");  // every server's replies to every client
-  state_reader_ = reader(p, state_topic_.get());
-  step_reader_ = reader(step_subscriber_.get(), step_topic_.get());
+  wire::Qos q;
+  set_view_qos(q);
+  state_reader_ = {p, state_topic_.get(), q, "creating the eye-state reader of the live view"};
+  step_reader_ = {step_subscriber_.get(), step_topic_.get(), q, "creating the step-reply reader of the live view"};
   waitset_ = wire::Entity(dds_create_waitset(p), "creating a waitset");
   guard_ = wire::Entity(dds_create_guardcondition(p), "creating a guard condition");
   wire::check(dds_set_status_mask(state_reader_.get(), DDS_DATA_AVAILABLE_STATUS), "watching the eye state");
@@ -49,26 +45,23 @@ LiveFeed::~LiveFeed() {
 void LiveFeed::loop() {
   while (!thread_.get_stop_token().stop_requested()) {
     dds_waitset_wait(waitset_.get(), nullptr, 0, DDS_MSECS(200));
-    wire::take_each<wire::EyeStateMsg>(state_reader_.get(),
-                                       [&](const wire::EyeStateMsg& m, const dds_sample_info_t& info) {
-                                         if (!info.valid_data) return;
-                                         const wire::EyeState e = wire::eye_state_from(m);
-                                         if (first_stamp_ns_ == 0) first_stamp_ns_ = e.stamp_ns;
-                                         Sample s;
-                                         s.t_ms = 1e-6 * static_cast<double>(e.stamp_ns - first_stamp_ns_);
-                                         s.r = e.r;
-                                         s.omega = e.w;
-                                         s.tension = e.tension;
-                                         for (int c = 0; c < kCables && e.has_tension; ++c)
-                                           if (e.tension(c) <= 0.0)
-                                             s.slack_mask = static_cast<std::uint8_t>(s.slack_mask | (1u << c));
-                                         publish(s, &e.motor, e.has_tension, "robot");
-                                       });
-    wire::take_each<wire::StepReplyMsg>(
-        step_reader_.get(), [&](const wire::StepReplyMsg& m, const dds_sample_info_t& info) {
-          if (!info.valid_data || m.states._length == 0) return;
-          publish(wire::sample_from(m.states._buffer[m.states._length - 1]), nullptr, true, "step");
-        });
+    state_reader_.take_each([&](const wire::EyeStateMsg& m, const dds_sample_info_t& info) {
+      if (!info.valid_data) return;
+      const wire::EyeState e = wire::eye_state_from(m);
+      if (first_stamp_ns_ == 0) first_stamp_ns_ = e.stamp_ns;
+      Sample s;
+      s.t_ms = 1e-6 * static_cast<double>(e.stamp_ns - first_stamp_ns_);
+      s.r = e.r;
+      s.omega = e.w;
+      s.tension = e.tension;
+      for (int c = 0; c < kCables && e.has_tension; ++c)
+        if (e.tension(c) <= 0.0) s.slack_mask = static_cast<std::uint8_t>(s.slack_mask | (1u << c));
+      publish(s, &e.motor, e.has_tension, "robot");
+    });
+    step_reader_.take_each([&](const wire::StepReplyMsg& m, const dds_sample_info_t& info) {
+      if (!info.valid_data || m.states._length == 0) return;
+      publish(wire::sample_from(m.states._buffer[m.states._length - 1]), nullptr, true, "step");
+    });
   }
 }
 

@@ -11,7 +11,9 @@
 #include "plant/plant_model.hpp"
 #include "sim/simulation.hpp"
 #include "view/view_server.hpp"
-#include "wire/entity.hpp"
+#include "wire/reader_writer.hpp"
+#include "wire/robot_topics.hpp"
+#include "wire/topics.hpp"
 
 namespace eyeplant::view {
 
@@ -27,7 +29,10 @@ class LiveFeed : public StateFeed {
 
   const PlantModel& model_;
   wire::Participant participant_;
-  wire::Entity state_topic_, step_topic_, step_subscriber_, state_reader_, step_reader_, waitset_, guard_;
+  wire::Entity state_topic_, step_topic_, step_subscriber_;
+  wire::Reader<wire::EyeStateMsg> state_reader_;
+  wire::Reader<wire::StepReplyMsg> step_reader_;
+  wire::Entity waitset_, guard_;
   std::mutex mutex_;
   std::condition_variable changed_;
   std::uint64_t version_ = 0;

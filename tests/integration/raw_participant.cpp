@@ -17,15 +17,11 @@ RawParticipant::RawParticipant(int domain, const std::string& dds_config, const 
   sub_ = make_subscriber(participant_.get(), reply_partition(server_id, me));
   Qos rpc;
   set_rpc_qos(rpc.get());
-  plan_writer_ = Entity(dds_create_writer(pub_.get(), topics_.plan_request.get(), rpc.get(), nullptr),
-                        "creating a raw plan writer");
-  step_writer_ = Entity(dds_create_writer(pub_.get(), topics_.step_request.get(), rpc.get(), nullptr),
-                        "creating a raw step writer");
+  plan_writer_ = {pub_.get(), topics_.plan_request.get(), rpc, "creating a raw plan writer"};
+  step_writer_ = {pub_.get(), topics_.step_request.get(), rpc, "creating a raw step writer"};
   if (!with_readers) return;
-  plan_reader_ =
-      Entity(dds_create_reader(sub_.get(), topics_.plan_reply.get(), rpc.get(), nullptr), "creating a raw plan reader");
-  step_reader_ =
-      Entity(dds_create_reader(sub_.get(), topics_.step_reply.get(), rpc.get(), nullptr), "creating a raw step reader");
+  plan_reader_ = {sub_.get(), topics_.plan_reply.get(), rpc, "creating a raw plan reader"};
+  step_reader_ = {sub_.get(), topics_.step_reply.get(), rpc, "creating a raw step reader"};
 }
 
 void RawParticipant::wait_matched(std::chrono::milliseconds timeout) {
@@ -37,19 +33,15 @@ void RawParticipant::wait_matched(std::chrono::milliseconds timeout) {
   }
 }
 
-void RawParticipant::write(const PlanRequestMsg& m) {
-  check(dds_write(plan_writer_.get(), &m), "writing a raw plan request");
-}
-void RawParticipant::write(const StepRequestMsg& m) {
-  check(dds_write(step_writer_.get(), &m), "writing a raw step request");
-}
+void RawParticipant::write(const PlanRequestMsg& m) { check(plan_writer_.write(m), "writing a raw plan request"); }
+void RawParticipant::write(const StepRequestMsg& m) { check(step_writer_.write(m), "writing a raw step request"); }
 
 void RawParticipant::take_plan_replies(std::uint64_t client_id, const std::function<bool(const PlanReplyMsg&)>& each,
                                        std::chrono::milliseconds timeout) {
   const auto until = std::chrono::steady_clock::now() + timeout;
   bool done = false;
   while (!done && std::chrono::steady_clock::now() < until) {
-    take_each<PlanReplyMsg>(plan_reader_.get(), [&](const PlanReplyMsg& m, const dds_sample_info_t& info) {
+    plan_reader_.take_each([&](const PlanReplyMsg& m, const dds_sample_info_t& info) {
       if (!done && info.valid_data && m.header.client_id == client_id) done = each(m);
     });
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -61,7 +53,7 @@ std::optional<StepAnswer> RawParticipant::step_reply(std::uint64_t client_id, st
   const auto until = std::chrono::steady_clock::now() + timeout;
   std::optional<StepAnswer> got;
   while (!got && std::chrono::steady_clock::now() < until) {
-    take_each<StepReplyMsg>(step_reader_.get(), [&](const StepReplyMsg& m, const dds_sample_info_t& info) {
+    step_reader_.take_each([&](const StepReplyMsg& m, const dds_sample_info_t& info) {
       if (info.valid_data && m.header.client_id == client_id && m.header.sequence_number == sequence)
         got = step_answer_from(m);
     });
@@ -75,7 +67,7 @@ void RawParticipant::take_step_replies(const std::function<bool(const StepAnswer
   const auto until = std::chrono::steady_clock::now() + timeout;
   bool done = false;
   while (!done && std::chrono::steady_clock::now() < until) {
-    take_each<StepReplyMsg>(step_reader_.get(), [&](const StepReplyMsg& m, const dds_sample_info_t& info) {
+    step_reader_.take_each([&](const StepReplyMsg& m, const dds_sample_info_t& info) {
       if (!done && info.valid_data) done = each(step_answer_from(m));
     });
     std::this_thread::sleep_for(std::chrono::milliseconds(1));

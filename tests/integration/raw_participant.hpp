@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "wire/convert.hpp"
+#include "wire/reader_writer.hpp"
 
 namespace eyeplant::test {
 
@@ -35,7 +36,11 @@ class RawParticipant {
  private:
   wire::Participant participant_;
   wire::Topics topics_;
-  wire::Entity pub_, sub_, plan_writer_, step_writer_, plan_reader_, step_reader_;
+  wire::Entity pub_, sub_;
+  wire::Writer<wire::PlanRequestMsg> plan_writer_;
+  wire::Writer<wire::StepRequestMsg> step_writer_;
+  wire::Reader<wire::PlanReplyMsg> plan_reader_;
+  wire::Reader<wire::StepReplyMsg> step_reader_;
 };
 
 }  // namespace eyeplant::test
