@@ -16,34 +16,19 @@
 #include <sstream>
 
 #include "bridge/robot_stream.hpp"
-#include "process.hpp"
+#include "robot_env.hpp"
 
 using namespace eyeplant;
+using eyeplant::test::dds;
 using eyeplant::test::Process;
+using eyeplant::test::start;
+using eyeplant::test::start_bridge;
 
 namespace {
-std::vector<std::string> dds(int domain) {
-  return {"--domain", std::to_string(domain), "--dds-config", EYEPLANT_DDS_CONFIG};
-}
-
-std::unique_ptr<Process> start(std::vector<std::string> argv, int domain, const std::string& log,
-                               const std::string& ready) {
-  for (const auto& a : dds(domain)) argv.push_back(a);
-  auto p = test::start_until(argv, log, ready);
-  EXPECT_TRUE(p->running() && p->output().find(ready) != std::string::npos) << p->output();
-  return p;
-}
-
 std::unique_ptr<Process> start_server(const std::string& dir, int domain) {
   setenv("XDG_CACHE_HOME", (dir + "/cache").c_str(), 1);
   return start({EYEPLANT_SERVER_BIN, "--id", "s1", "--workers", "1", "--surrogate", EYEPLANT_TEST_SURROGATE}, domain,
                dir + "/server.log", "ready in domain");
-}
-
-std::unique_ptr<Process> start_bridge(const std::string& dir, int domain, const std::vector<std::string>& extra) {
-  std::vector<std::string> argv = {EYEPLANT_BIN, "bridge"};
-  argv.insert(argv.end(), extra.begin(), extra.end());
-  return start(argv, domain, dir + "/bridge.log", "hold at the pretension");
 }
 
 nlohmann::json execute_json(const std::string& dir, int domain, std::vector<std::string> extra,

@@ -24,31 +24,16 @@
 #include "io/saccade_table.hpp"
 #include "plant/plant_config.hpp"
 #include "plant/plant_perturbation.hpp"
-#include "process.hpp"
+#include "robot_env.hpp"
 #include "sim/simulation.hpp"
 
 using namespace eyeplant;
+using eyeplant::test::dds;
 using eyeplant::test::Process;
+using eyeplant::test::start;
+using eyeplant::test::start_bridge;
 
 namespace {
-std::string s(int v) { return std::to_string(v); }
-
-std::vector<std::string> dds(int domain) { return {"--domain", s(domain), "--dds-config", EYEPLANT_DDS_CONFIG}; }
-
-std::unique_ptr<Process> start(std::vector<std::string> argv, int domain, const std::string& log,
-                               const std::string& ready) {
-  for (const auto& a : dds(domain)) argv.push_back(a);
-  auto p = test::start_until(argv, log, ready);
-  EXPECT_TRUE(p->running() && p->output().find(ready) != std::string::npos) << p->output();
-  return p;
-}
-
-std::unique_ptr<Process> start_bridge(const std::string& dir, int domain, std::vector<std::string> extra) {
-  std::vector<std::string> argv = {EYEPLANT_BIN, "bridge"};
-  argv.insert(argv.end(), extra.begin(), extra.end());
-  return start(argv, domain, dir + "/bridge.log", "hold at the pretension");
-}
-
 // The emulated firmware on a pseudo-terminal linked at `link`, once it says it is ready.
 std::unique_ptr<Process> start_firmware(const std::string& link, const std::string& log) {
   auto fw = std::make_unique<Process>(std::vector<std::string>{EYEPLANT_BIN, "robot-firmware", "--link", link}, log);
