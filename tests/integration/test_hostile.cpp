@@ -434,8 +434,12 @@ TEST(Hostile, TrainingsAreBoundedAndABusyServerRefusesMoreWithASentence) {
   // the workers' lending: nine trainings at once held nine threads of their own and more
   EXPECT_LE(threads1, threads0 + 4) << threads0 << " -> " << threads1;
 
-  // a client's requests waiting for a training count against its bound of queued requests (4 here)
-  auto bounded = env.server("s2", 1, {"--surrogate-recipe", "quick", "--queued-per-client", "4"});
+  // a client's requests waiting for a training count against its bound of queued requests (4 here). The default
+  // recipe's training takes a minute or more, so no request is planned while they come (with the quick recipe a
+  // training could end among them on a quiet machine and let later ones through); SIGTERM then answers those waiting.
+  EXPECT_TRUE(srv->running());
+  srv.reset();
+  auto bounded = env.server("s2", 1, {"--queued-per-client", "4"});
   test::RawParticipant one(env.domain, EYEPLANT_DDS_CONFIG, "s2");
   one.wait_matched();
   for (int i = 1; i <= 10; ++i) {
@@ -448,29 +452,30 @@ TEST(Hostile, TrainingsAreBoundedAndABusyServerRefusesMoreWithASentence) {
     // spaced, so that the worker sets each aside before the next comes: what counts is what waits aside, not a burst
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
-  int planned = 0, over = 0;
+  std::map<int, int> statuses;
   std::set<std::int64_t> answered;
-  one.take_plan_replies(
-      37u,
-      [&](const wire::PlanReplyMsg& m) {
-        answered.insert(m.header.sequence_number);
-        if (m.status == eyeplant_interfaces_srv_dds__STATUS_OK)
-          ++planned;
-        else if (m.status == eyeplant_interfaces_srv_dds__STATUS_OVER_LIMIT) {
-          ++over;
-          EXPECT_NE(wire::read_string(m.message).find("as many requests queued"), std::string::npos)
-              << wire::read_string(m.message);
-        }
-        return answered.size() == 10;
-      },
-      std::chrono::seconds(120));
-  EXPECT_EQ(answered.size(), 10u);
-  EXPECT_EQ(planned + over, 10);
+  auto take = [&](const wire::PlanReplyMsg& m) {
+    if (!answered.insert(m.header.sequence_number).second) return false;
+    ++statuses[m.status];
+    if (m.status == eyeplant_interfaces_srv_dds__STATUS_OVER_LIMIT) {
+      EXPECT_NE(wire::read_string(m.message).find("as many requests queued"), std::string::npos)
+          << wire::read_string(m.message);
+    }
+    return answered.size() == 10;
+  };
+  one.take_plan_replies(37u, take, std::chrono::seconds(2));  // the refusals, at once
+  const int over = statuses[eyeplant_interfaces_srv_dds__STATUS_OVER_LIMIT];
+  ASSERT_TRUE(bounded->running()) << bounded->output();
+  bounded->signal(SIGTERM);
+  one.take_plan_replies(37u, take, std::chrono::seconds(20));
+  const int waited = statuses[eyeplant_interfaces_srv_dds__STATUS_SHUTTING_DOWN];
+  std::printf("ten requests for an untrained plant, 4 queued per client: %d refused, %d waited\n", over, waited);
+  EXPECT_EQ(answered.size(), 10u) << bounded->output();
+  EXPECT_EQ(over + waited, 10) << bounded->output();
   // 4 waiting aside, or 4 queued and one on the worker before the first was set aside; before, set-aside requests
   // did not count and 9 or 10 were taken
-  EXPECT_LE(planned, 5) << "requests waiting for a training did not count against the client's bound";
-  EXPECT_GE(over, 5);
-  EXPECT_TRUE(srv->running() && bounded->running());
+  EXPECT_LE(waited, 5) << "requests waiting for a training did not count against the client's bound";
+  EXPECT_EQ(bounded->wait(std::chrono::seconds(20)), 0) << bounded->output();
 }
 
 // Issue 35: SIGTERM during a plant's training exited only when the training ended (79 s). The training gives up at
