@@ -102,7 +102,7 @@ endif()
 # Installed: the programs, the DDS configurations where the programs find them (core/common/data_dir.hpp), the
 # systemd unit, the CMake package (core/CMakeLists.txt) and the Python module (python/).
 include(CMakePackageConfigHelpers)
-install(TARGETS eyeplant eyeplant-server RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+install(TARGETS eyeplant eyeplant-server eyeplant-bridge RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 install(FILES deploy/dds/loopback.xml deploy/dds/multihost.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/eyeplant/dds COMPONENT runtime)
 install(FILES deploy/eyeplant-server.service DESTINATION lib/systemd/system COMPONENT runtime)
 install(EXPORT eyeplantTargets NAMESPACE eyeplant:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/eyeplant COMPONENT dev)

@@ -9,23 +9,41 @@ set_target_properties(eyeplant_remote PROPERTIES EXPORT_NAME client)
 install(TARGETS eyeplant_remote EXPORT eyeplantTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
 install(DIRECTORY remote DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/eyeplant COMPONENT dev FILES_MATCHING PATTERN "*.hpp")
 
-# The robot bridge: serial framing, transports, the 1 kHz loop, and the controller's side of the streams.
+# The command-line pieces both programs share (number checks, --config, --domain/--dds-config, the stop flag).
+add_library(eyeplant_options STATIC options/cli_options.cpp)
+target_include_directories(eyeplant_options PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(eyeplant_options PUBLIC CLI11::CLI11 PRIVATE eyeplant_warnings)
+eyeplant_build_cheaply(eyeplant_options)
+eyeplant_folder_uses(eyeplant_options client/options wire plant)
+
+# The robot bridge, the robot's side of the streams: the 1 kHz loop (its DDS streams, the trajectory it plays with
+# its feedback, its recording), serial framing and robot transports, and its program eyeplant-bridge.
 add_library(eyeplant_bridge STATIC
-  bridge/clock.cpp
   bridge/serial_frame.cpp
   bridge/trajectory_player.cpp
   bridge/feedback.cpp
   bridge/serial_port.cpp
   bridge/transport.cpp
+  bridge/bridge_streams.cpp
+  bridge/trajectory_run.cpp
+  bridge/recorder.cpp
   bridge/bridge.cpp
-  bridge/robot_stream.cpp
-  bridge/robot_run.cpp
-  bridge/excitation_run.cpp
+  bridge/bridge_command.cpp
 )
 target_include_directories(eyeplant_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_bridge PRIVATE eyeplant_warnings spdlog::spdlog)
 eyeplant_build_cheaply(eyeplant_bridge)
-eyeplant_folder_uses(eyeplant_bridge client/bridge wire robot planners)
+eyeplant_folder_uses(eyeplant_bridge client/bridge wire robot pretension linearize options)
+add_executable(eyeplant-bridge bridge/main.cpp)
+target_link_libraries(eyeplant-bridge PRIVATE eyeplant_bridge eyeplant_warnings spdlog::spdlog)
+
+# The controller's side of the robot streams: a bridge found and streamed to, a plan run on the robot, an excitation
+# played and recorded (identify).
+add_library(eyeplant_controller STATIC controller/robot_stream.cpp controller/robot_run.cpp controller/excitation_run.cpp)
+target_include_directories(eyeplant_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(eyeplant_controller PRIVATE eyeplant_warnings spdlog::spdlog)
+eyeplant_build_cheaply(eyeplant_controller)
+eyeplant_folder_uses(eyeplant_controller client/controller wire planners robot)
 
 # The 3D view's server (Boost.Beast: HTTP and WebSocket on 127.0.0.1) and its live DDS feed; the page's files lie in
 # share/eyeplant/view beside the program (as installed), three.js is Debian's libjs-three.
@@ -68,5 +86,5 @@ add_executable(eyeplant
 )
 target_link_libraries(eyeplant PRIVATE eyeplant_warnings CLI11::CLI11 spdlog::spdlog)
 eyeplant_build_cheaply(eyeplant <CLI/CLI.hpp>)
-eyeplant_folder_uses(eyeplant client wire remote bridge view experiments robot identify)
+eyeplant_folder_uses(eyeplant client wire remote options bridge controller view experiments robot identify)
 target_compile_definitions(eyeplant PRIVATE EYEPLANT_THREE_JS="${EYEPLANT_THREE_JS}")

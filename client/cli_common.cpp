@@ -17,29 +17,15 @@
 #include "plant/plant_config.hpp"
 #include "plant/plant_ranges.hpp"
 #include "report/gnuplot.hpp"
-#include "wire/dds_config.hpp"
 
 namespace eyeplant::cli {
-
-void add_config_option(CLI::App& cmd, std::string& path, const std::string& help) {
-  cmd.add_option("--config", path, help)->check(CLI::ExistingFile);
-}
-
-PlantParams plant_params_or_default(const std::string& path) {
-  return path.empty() ? default_plant_params() : load_plant_config(path);
-}
 
 std::string plant_for_request(const std::string& path) {
   return path.empty() ? std::string() : plant_params_to_json(load_plant_config(path)).dump();
 }
 
 void add_dds_options(CLI::App& cmd, client::RemoteOptions& o) {
-  o.dds_config = wire::default_dds_config();
-  cmd.add_option("--domain", o.domain, "DDS domain id")->capture_default_str()->check(CLI::Range(0, 230));
-  cmd.add_option("--dds-config", o.dds_config,
-                 "Cyclone DDS configuration (XML), e.g. a role's of deploy/security/make-pki.sh")
-      ->capture_default_str()
-      ->check(CLI::ExistingFile);
+  add_dds_options(cmd, o.domain, o.dds_config);
   cmd.add_option_function<double>(
          "--discovery-timeout-s",
          [&o](double s) { o.discovery_timeout = std::chrono::milliseconds(static_cast<long>(s * 1000)); },
@@ -188,26 +174,6 @@ PlanRequest plan_request_from(const std::string& goal_deg, const std::string& fr
   return req;
 }
 
-namespace {
-CLI::Validator number_check(bool strict) {
-  return CLI::Validator(
-      [strict](std::string& text) -> std::string {
-        double v = 0.0;
-        std::size_t used = 0;
-        try {
-          v = std::stod(text, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != text.size() || !std::isfinite(v)) return "'" + text + "' is not a finite number";
-        if (strict ? v <= 0.0 : v < 0.0)
-          return std::string("must be ") + (strict ? "greater than 0" : "0 or more") + " (got " + text + ")";
-        return "";
-      },
-      strict ? "POSITIVE" : "NONNEGATIVE", strict ? "positive" : "non-negative");
-}
-}  // namespace
-
 void write_provenance_beside(const std::string& path, const nlohmann::json& provenance) {
   std::filesystem::path p(path);
   p.replace_extension(".provenance.json");
@@ -220,27 +186,6 @@ std::string counted(unsigned long long n, const std::string& noun) {
   s += noun;
   if (n != 1) s += 's';
   return s;
-}
-
-const CLI::Validator& non_negative() {
-  static const CLI::Validator v = number_check(false);
-  return v;
-}
-
-const CLI::Validator& positive() {
-  static const CLI::Validator v = number_check(true);
-  return v;
-}
-
-namespace {
-std::atomic<bool> g_stop_requested{false};
-void request_stop(int) { g_stop_requested = true; }
-}  // namespace
-
-const std::atomic<bool>& stop_flag_on_signals() {
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
-  return g_stop_requested;
 }
 
 namespace {

@@ -13,32 +13,22 @@
 
 #include "common/atomic_file.hpp"
 #include "common/types.hpp"
+#include "options/cli_options.hpp"
 #include "planners/planner.hpp"
 #include "plant/plant_params.hpp"
 #include "remote/remote_client.hpp"
 
 namespace eyeplant::cli {
 
-// Adds --config FILE to a subcommand; the returned string stays empty when not given.
-void add_config_option(
-    CLI::App& cmd, std::string& path,
-    const std::string& help = "plant configuration (JSON, see `eyeplant config --print`); default: the seeds' plant");
-// The seeds' plant, or the file's.
-PlantParams plant_params_or_default(const std::string& path);
 // What a request sends a server for the file's plant: its whole configuration as compact JSON (the file's fields
 // over the seeds' plant, checked here first); empty for no file (each server's own plant).
 std::string plant_for_request(const std::string& path);
-// Adds --domain N and --dds-config FILE (default: $EYEPLANT_DDS_CONFIG, else the shipped loopback configuration,
-// wire/dds_config.hpp).
+// Adds --domain N, --dds-config FILE (options/cli_options.hpp) and --discovery-timeout-s.
 void add_dds_options(CLI::App& cmd, client::RemoteOptions& o);
 // Writes `provenance` beside an output file: out.csv -> out.provenance.json.
 void write_provenance_beside(const std::string& path, const nlohmann::json& provenance);
 // "1 worker", "2 workers".
 std::string counted(unsigned long long n, const std::string& noun);
-
-// Number checks that name the bound in a short sentence (CLI11's own print the largest double in 300 digits).
-const CLI::Validator& non_negative();
-const CLI::Validator& positive();
 
 // "AZ,EL" in degrees.
 std::pair<double, double> parse_az_el(const std::string& text, const std::string& option);
@@ -77,10 +67,6 @@ PlanRequest plan_base(const PlanOptions& o);
 // the request's changes), the plant's configuration and hash, the surrogate's hash, the seed, the durations.
 nlohmann::json provenance(const PlantParams& plant, const std::string& planner, const std::string& surrogate_hash,
                           unsigned seed, const PlanRequest& base);
-
-// A loop that runs until SIGINT or SIGTERM (the bridge, the emulated firmware): the flag the signals set, from the
-// first call on.
-const std::atomic<bool>& stop_flag_on_signals();
 
 // An interrupt (SIGINT, SIGTERM) of a long run: from construction on, the signals wait for a thread of their own
 // (threads started later inherit the blocked mask), which prints kept() -- what the run's folder keeps and how to

@@ -9,10 +9,10 @@
 
 #include "analysis/saccade_measures.hpp"
 #include "analysis/velocity_filter.hpp"
-#include "bridge/robot_run.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "common/rotation.hpp"
+#include "controller/robot_run.hpp"
 #include "experiments/experiment_run.hpp"
 #include "io/csv.hpp"
 
@@ -39,10 +39,10 @@ Vec3 corrected_aim(const Vec3& end, const Vec3& landed, const Vec3& goal) {
   return rvec_compose(end, rvec_compose(rvec_inverse(landed), goal));
 }
 
-nlohmann::json pct(const bridge::Percentiles& p) { return {{"p50", p.p50}, {"p99", p.p99}, {"max", p.max}}; }
+nlohmann::json pct(const controller::Percentiles& p) { return {{"p50", p.p50}, {"p99", p.p99}, {"max", p.max}}; }
 
 // The physics run the server made of the plan, against the robot's run of it.
-nlohmann::json report(const PlanRequest& req, const Saccade& planned_run, const bridge::RobotRun& run) {
+nlohmann::json report(const PlanRequest& req, const Saccade& planned_run, const controller::RobotRun& run) {
   const Plan& plan = planned_run.plan;
   const Trajectory& on_robot = run.execution.trajectory;
   const SaccadeMeasures planned = measure_saccade(planned_run.execution.trajectory.samples),
@@ -168,7 +168,7 @@ void run(ExecuteCmd o) {
   const PlantParams plant = plant_params_or_default(o.config);  // the model planned on (the robot's, once identified)
   const std::string plant_json = plant_for_request(o.config);   // empty: the server's own plant
   client::RemoteClient server(o.dds);
-  bridge::RobotStream robot(o.dds.domain, o.dds.dds_config);  // shares the client's DDS domain
+  controller::RobotStream robot(o.dds.domain, o.dds.dds_config);  // shares the client's DDS domain
   server.wait_for_servers();
   const wire::RobotStatusInfo st = robot.wait_for_bridge(std::chrono::milliseconds(o.bridge_timeout_ms));
   if (st.mode == RobotMode::Estop || st.mode == RobotMode::Fault)
@@ -186,14 +186,14 @@ void run(ExecuteCmd o) {
   };
   auto play = [&](const PlanRequest& req, const Saccade& planned, int settle_ms) {
     const auto fb = o.feedback ? tracking_points(planned) : std::vector<TrackingPoint>{};
-    return bridge::run_on_robot(robot, req, planned.plan, settle_ms,
-                                o.stream ? bridge::Delivery::Stream : bridge::Delivery::Trajectory, fb);
+    return controller::run_on_robot(robot, req, planned.plan, settle_ms,
+                                    o.stream ? controller::Delivery::Stream : controller::Delivery::Trajectory, fb);
   };
   // the server's plan, joined with the robot's run of it (what is analysed from here on), then the corrections
   auto execute_one = [&](const PlanRequest& req, nlohmann::json* out) {
     const Saccade planned = plan_one(req);
     if (!planned.ok()) return planned;
-    bridge::RobotRun run = play(req, planned, o.settle_ms);
+    controller::RobotRun run = play(req, planned, o.settle_ms);
     if (out) *out = report(req, planned, run);
     Saccade primary = join(planned.plan, std::move(run.execution));
     const Vec3 goal = primary.plan.goal;  // a 2D goal's at the torsion the primary chose
@@ -208,8 +208,8 @@ void run(ExecuteCmd o) {
         spdlog::warn("corrective saccade {} not planned: {}", n, p.message);
         break;
       }
-      bridge::RobotRun kr = play(r, p, 50);  // the eye is at rest where the last one left it
-      r.start = landed;                      // saccades.csv: from where the eye was
+      controller::RobotRun kr = play(r, p, 50);  // the eye is at rest where the last one left it
+      r.start = landed;                          // saccades.csv: from where the eye was
       landed = resting_orientation(kr.execution.trajectory.samples);
       end = p.plan.goal;
       primary.corrections.push_back({r, join(p.plan, std::move(kr.execution))});

@@ -8,18 +8,17 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "bridge/clock.hpp"
+#include "bridge/bridge_command.hpp"
 #include "bridge/serial_frame.hpp"
 #include "bridge/serial_port.hpp"
 #include "bridge/trajectory_player.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "common/clock.hpp"
 #include "pretension/pretension.hpp"
 #include "robot/emulated_robot.hpp"
 
 namespace eyeplant::cli {
-
-void add_emulated_robot_options(CLI::App& cmd, EmulatedRobotOptions& e);
 
 namespace {
 
@@ -50,12 +49,12 @@ void run(const FirmwareCmd& o) {
     last_in = sequence;
   };
   std::array<std::uint8_t, 1024> buf;
-  std::int64_t next = bridge::mono_ns();
-  bridge::tighten_timer_slack();
+  std::int64_t next = mono_ns();
+  tighten_timer_slack();
   const std::uint64_t max_periods = o.seconds > 0 ? static_cast<std::uint64_t>(o.seconds * 1000) : 0;
   while (!stop && (max_periods == 0 || periods < max_periods)) {
     next += 1000000;
-    bridge::sleep_until_mono_ns(next);
+    sleep_until_mono_ns(next);
     for (std::size_t n; (n = port.read_some(buf)) > 0;)
       parser.feed(
           std::span<const std::uint8_t>(buf.data(), n),
@@ -118,7 +117,7 @@ void add_firmware_command(CLI::App& app) {
       ->required();
   cmd->add_option("--seconds", o->seconds, "stop after this long (default: at SIGINT / SIGTERM)")
       ->check(non_negative());
-  add_emulated_robot_options(*cmd, o->emulated);
+  bridge::add_emulated_robot_options(*cmd, o->emulated);
   add_config_option(*cmd, o->config);
   cmd->callback([o] { run(*o); });
 }

@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <iostream>
 
-#include "bridge/excitation_run.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "common/atomic_file.hpp"
+#include "controller/excitation_run.hpp"
 #include "identify/excitation.hpp"
 #include "identify/plant_fit.hpp"
 #include "plant/plant_config.hpp"
@@ -67,7 +67,7 @@ std::vector<Vec6> excitation_for(const PlantModel& model, const wire::RobotStatu
 // The excitation played through the bridge and its recording written to `path`. Throws with a sentence when no bridge
 // answers, or when the play stopped early (the recording so far then kept at `path`).
 void record_through_bridge(const IdentifyCli& o, const PlantModel& model, const std::string& path) {
-  bridge::RobotStream robot(o.dds.domain, o.dds.dds_config);
+  controller::RobotStream robot(o.dds.domain, o.dds.dds_config);
   const wire::RobotStatusInfo st = robot.wait_for_bridge(std::chrono::milliseconds(o.bridge_timeout_ms));
   if (st.mode == RobotMode::Estop || st.mode == RobotMode::Fault)
     throw std::runtime_error("the bridge " + st.bridge_id + " is in " + robot_mode_name(st.mode) +
@@ -79,7 +79,7 @@ void record_through_bridge(const IdentifyCli& o, const PlantModel& model, const 
   std::printf("exciting the robot %s through bridge %s: %.1f s of motion in [%.3g, %.3g] rad, under %.0f rad/s\n",
               st.robot.c_str(), st.bridge_id.c_str(), static_cast<double>(u.size()) / st.rate_hz, st.u_min, st.u_max,
               std::min(o.design.max_slew, 0.9 * st.max_slew));
-  const bridge::PlayedRecording rec = bridge::play_and_record(robot, st, u, [](double played, double total) {
+  const controller::PlayedRecording rec = controller::play_and_record(robot, st, u, [](double played, double total) {
     std::printf("  exciting: %.0f of %.0f s\n", played, total);
     std::fflush(stdout);
   });

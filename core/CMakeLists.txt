@@ -30,7 +30,7 @@ function(eyeplant_layer name)
   set_property(GLOBAL APPEND PROPERTY EYEPLANT_LAYERS "${name}:${uses}")
 endfunction()
 
-eyeplant_layer(common SOURCES common/rotation.cpp common/hash.cpp common/atomic_file.cpp common/file_lock.cpp common/csv_cells.cpp common/data_dir.cpp
+eyeplant_layer(common SOURCES common/rotation.cpp common/clock.cpp common/hash.cpp common/atomic_file.cpp common/file_lock.cpp common/csv_cells.cpp common/data_dir.cpp
   common/spare_threads.cpp)
 set_property(SOURCE common/data_dir.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   EYEPLANT_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/eyeplant")
@@ -57,7 +57,7 @@ eyeplant_layer(pretension DEPENDS plant SOURCES pretension/pretension.cpp preten
 
 eyeplant_layer(linearize DEPENDS plant SOURCES linearize/linearization.cpp linearize/validity.cpp linearize/rhs_jacobian.cpp linearize/tracking_lqr.cpp linearize/tracking_feedback.cpp)
 
-eyeplant_layer(robot DEPENDS sim SOURCES robot/safety.cpp robot/emulated_robot.cpp)
+eyeplant_layer(robot DEPENDS sim SOURCES robot/safety.cpp robot/emulated_robot.cpp robot/recording.cpp)
 
 eyeplant_layer(identify DEPENDS pretension sim SOURCES identify/identification_data.cpp identify/plant_fit.cpp identify/excitation.cpp)
 

@@ -8,12 +8,13 @@ function(eyeplant_process_program target tmp)
   target_compile_definitions(${target} PRIVATE
     EYEPLANT_BIN="$<TARGET_FILE:eyeplant>"
     EYEPLANT_SERVER_BIN="$<TARGET_FILE:eyeplant-server>"
+    EYEPLANT_BRIDGE_BIN="$<TARGET_FILE:eyeplant-bridge>"
     EYEPLANT_DDS_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/loopback.xml"
     EYEPLANT_MULTIHOST_CONFIG="${PROJECT_SOURCE_DIR}/deploy/dds/multihost.xml"
     EYEPLANT_TEST_SURROGATE="${CMAKE_BINARY_DIR}/test-surrogate.json"
     EYEPLANT_TEST_TMP="${CMAKE_BINARY_DIR}/${tmp}"
     EYEPLANT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(${target} eyeplant eyeplant-server)
+  add_dependencies(${target} eyeplant eyeplant-server eyeplant-bridge)
 endfunction()
 
 add_subdirectory(unit)

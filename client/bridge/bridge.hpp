@@ -31,21 +31,6 @@ struct BridgeOptions {
   std::string dds_config;
 };
 
-// The columns of a bridge recording, one row per period (and per extra measurement in a period).
-extern const char* const kRecordHeader;
-// A command as a recording's row states it: its sequence number and the motor angles it asked for.
-struct RecordedCommand {
-  std::uint64_t sequence = 0;
-  Vec6 u = Vec6::Zero();
-};
-// Appends one row of a recording to `row`: the period (tick, t_ms), the bridge's mode (none: the writer cannot know
-// it, an empty cell), the command taken (none: empty cells), the command sent to the motors, and the state measured
-// (its sequence number; none: empty cells). The bridge's recorder and a recording made through the bridge
-// (excitation_run.hpp) both write it, so that core/identify reads them alike.
-void append_recording_row(std::string& row, std::uint64_t tick, double t_ms, std::optional<RobotMode> mode,
-                          const RecordedCommand* cmd, const Vec6& out, std::uint64_t state_seq,
-                          const RobotMeasurement* m);
-
 // Runs until `stop` or options.seconds; throws with a sentence when it cannot start.
 void run_bridge(const PlantModel& model, const BridgeOptions& options, const std::atomic<bool>& stop);
 

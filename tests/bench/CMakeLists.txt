@@ -14,7 +14,7 @@ function(eyeplant_process_bench target source)
 endfunction()
 
 eyeplant_process_bench(eyeplant_bench_service bench_service.cpp eyeplant_remote)
-eyeplant_process_bench(eyeplant_bench_bridge bench_bridge.cpp eyeplant_bridge)
+eyeplant_process_bench(eyeplant_bench_bridge bench_bridge.cpp eyeplant_controller)
 eyeplant_process_bench(eyeplant_bench_security bench_security.cpp eyeplant_remote)
 eyeplant_process_bench(eyeplant_bench_sweep bench_sweep.cpp)
 eyeplant_process_bench(eyeplant_bench_fit bench_fit.cpp)

@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-#include "bridge/robot_run.hpp"
+#include "controller/robot_run.hpp"
 #include "process.hpp"
 #include "sim/simulation.hpp"
 
@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
                                    "--hold-timeout-ms",    "1000"};
   if (realtime) args.push_back("--realtime");
   test::Process br(args, dir + "/bridge.log");
-  bridge::RobotStream robot(domain, EYEPLANT_DDS_CONFIG);
+  controller::RobotStream robot(domain, EYEPLANT_DDS_CONFIG);
   const wire::RobotStatusInfo st = robot.wait_for_bridge(std::chrono::seconds(30));
   const Vec6 hold = st.hold;
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // states to phase-lock on
@@ -70,9 +70,9 @@ int main(int argc, char** argv) {
   const auto sent = robot.stream(u);
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   const auto states = robot.take_states();
-  const bridge::StreamStats s = bridge::stream_stats(sent, states);
+  const controller::StreamStats s = controller::stream_stats(sent, states);
   const auto status = robot.status();
-  auto line = [](const char* what, const bridge::Percentiles& p) {
+  auto line = [](const char* what, const controller::Percentiles& p) {
     std::printf("  %-44s p50 %8.1f  p99 %8.1f  max %8.1f us\n", what, p.p50, p.p99, p.max);
   };
   std::printf("\n%zu commands sent, %zu states received over %.0f s\n", s.commands_sent, states.size(), seconds);
@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
   robot.take_states();
   const auto before = robot.status();
   std::size_t played = 0, refused = 0;
-  std::vector<bridge::SentCommand> all;
+  std::vector<controller::SentCommand> all;
   for (std::size_t from = 0; from < n; from += wire::kMaxTrajectoryPoints) {
     const std::size_t to = std::min(n, from + wire::kMaxTrajectoryPoints);
     const auto part = robot.send_trajectory(
@@ -125,7 +125,7 @@ int main(int argc, char** argv) {
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   const auto tstates = robot.take_states();
-  const bridge::StreamStats t = bridge::stream_stats(all, tstates);
+  const controller::StreamStats t = controller::stream_stats(all, tstates);
   const auto after = robot.status();
   std::printf("  points applied by the bridge: %zu of %zu (%zu trajectories not done)\n", played, n, refused);
   line("period jitter, bridge (|state interval - 1 ms|)", t.bridge_jitter_us);

@@ -23,7 +23,7 @@ gtest_discover_tests(eyeplant_integration_tests DISCOVERY_TIMEOUT 60
 # The 1 kHz robot loop as separate processes: real time on a 2-core machine, so these run alone (RUN_SERIAL);
 # with other tests beside them a quarter of the commands can miss their period.
 eyeplant_process_tests(eyeplant_robot_tests robot_env.cpp test_robot.cpp)
-target_link_libraries(eyeplant_robot_tests PRIVATE eyeplant_bridge eyeplant_core)
+target_link_libraries(eyeplant_robot_tests PRIVATE eyeplant_controller eyeplant_bridge eyeplant_core)
 gtest_discover_tests(eyeplant_robot_tests DISCOVERY_TIMEOUT 60
   PROPERTIES FIXTURES_REQUIRED test_surrogate TIMEOUT 120 RUN_SERIAL TRUE)
 
@@ -33,6 +33,6 @@ gtest_discover_tests(eyeplant_multihost_tests DISCOVERY_TIMEOUT 60 PROPERTIES FI
 
 # Closing the loop on the robot (issue 31): real time as the robot tests, alone.
 eyeplant_process_tests(eyeplant_closed_loop_tests robot_env.cpp test_closed_loop.cpp)
-target_link_libraries(eyeplant_closed_loop_tests PRIVATE eyeplant_bridge eyeplant_core)
+target_link_libraries(eyeplant_closed_loop_tests PRIVATE eyeplant_controller eyeplant_bridge eyeplant_core)
 gtest_discover_tests(eyeplant_closed_loop_tests DISCOVERY_TIMEOUT 60
   PROPERTIES FIXTURES_REQUIRED test_surrogate TIMEOUT 900 RUN_SERIAL TRUE)

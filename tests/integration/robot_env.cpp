@@ -17,7 +17,7 @@ std::unique_ptr<Process> start(std::vector<std::string> argv, int domain, const 
 }
 
 std::unique_ptr<Process> start_bridge(const std::string& dir, int domain, const std::vector<std::string>& extra) {
-  std::vector<std::string> argv = {EYEPLANT_BIN, "bridge"};
+  std::vector<std::string> argv = {EYEPLANT_BRIDGE_BIN};
   argv.insert(argv.end(), extra.begin(), extra.end());
   return start(argv, domain, dir + "/bridge.log", "hold at the pretension");
 }

@@ -15,7 +15,7 @@
 #include <set>
 #include <sstream>
 
-#include "bridge/robot_stream.hpp"
+#include "controller/robot_stream.hpp"
 #include "robot_env.hpp"
 
 using namespace eyeplant;
@@ -96,7 +96,7 @@ TEST(ClosedLoop, TheBridgeGuardsFeedbackAndCountsWhatItClips) {
   const std::string dir = test::test_dir("closed_loop_guard");
   const int domain = 201;
   auto br = start_bridge(dir, domain, {"--feedback-max-correction", "0.01"});
-  bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
+  controller::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
   const Vec6 hold = r.wait_for_bridge(std::chrono::seconds(20)).hold;
   const std::vector<Vec6> points(300, hold);
   std::vector<wire::MotorTrajectory::Feedback> fb(points.size());  // planned: at rest at primary position
@@ -210,7 +210,7 @@ TEST(ClosedLoop, PerturbedRobotEndsOnTheGoalsWithFeedbackAndCorrectiveSaccades) 
     EXPECT_EQ(corrective, j["corrective_saccades"].get<int>()) << name;
     EXPECT_EQ(with_feedback, j["saccades_with_feedback"].get<int>()) << name;
   }
-  const auto status = bridge::RobotStream(domain, EYEPLANT_DDS_CONFIG).wait_for_bridge(std::chrono::seconds(10));
+  const auto status = controller::RobotStream(domain, EYEPLANT_DDS_CONFIG).wait_for_bridge(std::chrono::seconds(10));
   EXPECT_EQ(status.commands_missed, 0u);
   EXPECT_EQ(status.trajectory_underruns, 0u);
   const nlohmann::json& open = got["open_loop"];

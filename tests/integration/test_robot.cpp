@@ -15,10 +15,10 @@
 #include <thread>
 
 #include "analysis/population.hpp"
-#include "bridge/robot_stream.hpp"
 #include "bridge/serial_frame.hpp"
 #include "bridge/serial_port.hpp"
 #include "common/rotation.hpp"
+#include "controller/robot_stream.hpp"
 #include "identify/identification_data.hpp"
 #include "io/csv.hpp"
 #include "io/saccade_table.hpp"
@@ -69,7 +69,8 @@ int column(const std::vector<std::string>& header, const std::string& name) {
 
 Vec6 hold_of(const wire::RobotStatusInfo& st) { return st.hold; }
 
-wire::RobotStatusInfo wait_status(bridge::RobotStream& r, const std::function<bool(const wire::RobotStatusInfo&)>& pred,
+wire::RobotStatusInfo wait_status(controller::RobotStream& r,
+                                  const std::function<bool(const wire::RobotStatusInfo&)>& pred,
                                   std::chrono::milliseconds timeout) {
   wire::RobotStatusInfo last;
   test::eventually(
@@ -115,7 +116,7 @@ struct StopSeen {
   bool left_hold_after = false;
 };
 // tolerance: 1e-6 rad over the serial line (binary32).
-StopSeen stop_seen(const std::vector<bridge::MeasuredState>& states, const Vec6& hold, std::int64_t stop_ns,
+StopSeen stop_seen(const std::vector<controller::MeasuredState>& states, const Vec6& hold, std::int64_t stop_ns,
                    double tolerance = 1e-12) {
   StopSeen out;
   for (const auto& x : states) {
@@ -165,11 +166,31 @@ TEST(Robot, ExecutedPlanMatchesThePlanAndAPhysicsReplayOfWhatTheRobotReceived) {
   EXPECT_LT(replay.worst, 1e-7) << "half-radians between the measured and the replayed orientation";
 }
 
+// The bridge's own program (issue 29): bad options, a rate the emulated robot cannot run at and a missing plant file
+// end with status 1 and a sentence naming the program, before any DDS participant exists.
+TEST(Robot, TheBridgeProgramRefusesBadOptionsWithASentence) {
+  const std::string dir = test::test_dir("robot_bridge_options");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--rat", "1000"}, "eyeplant-bridge: The following arguments were not expected: 1000 --rat"},
+      {{"--rate", "500"}, "eyeplant-bridge: the emulated robot advances one plant sample per period"},
+      {{"--rate", "5"}, "eyeplant-bridge: --rate must be within 10..10000 Hz"},
+      {{"--config", dir + "/none.json"}, "eyeplant-bridge: --config: File does not exist"},
+      {{"--robot", "serial:" + dir + "/no-such-tty"}, "eyeplant-bridge: cannot open the serial line"}};
+  int k = 0;
+  for (const auto& [args, said] : cases) {
+    std::vector<std::string> argv = {EYEPLANT_BRIDGE_BIN, "--seconds", "1"};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const auto [rc, out] = test::run(argv, dir + "/case" + std::to_string(k++) + ".log");
+    EXPECT_EQ(rc, 1) << out;
+    EXPECT_NE(out.find(said), std::string::npos) << out;
+  }
+}
+
 TEST(Robot, StoppedCommandStreamBringsTheHoldWithinTheTimeout) {
   const std::string dir = test::test_dir("robot_hold");
   const int domain = 122;
   auto br = start_bridge(dir, domain, {"--hold-timeout-ms", "50"});
-  bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
+  controller::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
   const wire::RobotStatusInfo st = r.wait_for_bridge(std::chrono::seconds(20));
   EXPECT_EQ(st.mode, RobotMode::Hold);  // nothing commanded yet
   const Vec6 hold = hold_of(st);
@@ -204,7 +225,7 @@ TEST(Robot, EmergencyStopActsWithinAPeriodAndLatchesUntilReset) {
   const std::string dir = test::test_dir("robot_estop");
   const int domain = 123;
   auto br = start_bridge(dir, domain, {});
-  bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
+  controller::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
   const Vec6 hold = hold_of(r.wait_for_bridge(std::chrono::seconds(20)));
   Vec6 u = hold;
   u(MR) += 0.5;
@@ -251,7 +272,7 @@ TEST(Robot, SerialFramingSurvivesGarbageBadCrcAndTruncatedFramesAndCountsThem) {
   const bridge::PtyPair pty = bridge::open_pty();
   bridge::SerialPort line(pty.master);  // this test is the robot's end
   auto br = start_bridge(dir, domain, {"--robot", "serial:" + pty.slave_path, "--link-timeout-ms", "5000"});
-  bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
+  controller::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
   const Vec6 hold = hold_of(r.wait_for_bridge(std::chrono::seconds(20)));
 
   bridge::StateFrame f;
@@ -303,7 +324,7 @@ TEST(Robot, EmulatedFirmwareOverAPseudoTerminalFollowsTheStreamAndIsFoundAgainAf
   const std::string link = dir + "/robot.pty";
   auto fw = start_firmware(link, dir + "/firmware.log");
   auto br = start_bridge(dir, domain, {"--robot", "serial:" + link});
-  bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
+  controller::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
   const Vec6 hold = hold_of(r.wait_for_bridge(std::chrono::seconds(20)));
   std::vector<Vec6> u(400, hold);
   for (std::size_t t = 0; t < u.size(); ++t)
@@ -313,7 +334,7 @@ TEST(Robot, EmulatedFirmwareOverAPseudoTerminalFollowsTheStreamAndIsFoundAgainAf
   const auto sent = r.stream(u);
   // the states of the last commands come back over the line and DDS after the stream: gathered until the last
   // command's state arrives (at most a second), not for a fixed time
-  std::vector<bridge::MeasuredState> states;
+  std::vector<controller::MeasuredState> states;
   const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(1);
   do {
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -368,7 +389,7 @@ TEST(Robot, SerialFirmwarePlaysTrajectoriesFromItsBufferAndStopsOnAnEmergencySto
   const std::string link = dir + "/robot.pty";
   auto fw = start_firmware(link, dir + "/firmware.log");
   auto br = start_bridge(dir, domain, {"--robot", "serial:" + link});
-  bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
+  controller::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
   const Vec6 hold = hold_of(r.wait_for_bridge(std::chrono::seconds(20)));
   std::vector<Vec6> u(1500, hold);  // longer than the firmware's buffer of 1024 points
   for (std::size_t t = 0; t < u.size(); ++t) {
@@ -483,7 +504,7 @@ TEST(Robot, TrajectoryPlaysOnTheBridgeClockAndAnEmergencyStopAbortsItWithinAPeri
   const std::string dir = test::test_dir("robot_trajectory");
   const int domain = 128;
   auto br = start_bridge(dir, domain, {});
-  bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
+  controller::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
   const Vec6 hold = hold_of(r.wait_for_bridge(std::chrono::seconds(20)));
   Vec6 u = hold;
   u(MR) += 0.5;
@@ -549,7 +570,7 @@ BusyRun execute_beside_a_batch(const std::string& dir, int domain, const std::ve
   EXPECT_TRUE(test::eventually([&] { return busy.output().find("server(s) found") != std::string::npos; },
                                std::chrono::seconds(30)))
       << busy.output();  // the batch is planning when the first trajectory goes out
-  bridge::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
+  controller::RobotStream r(domain, EYEPLANT_DDS_CONFIG);
   for (const char* goal : {"15,10", "-12,5", "8,-14"}) {
     std::vector<std::string> argv = {EYEPLANT_BIN, "execute", "--goal-deg", goal, "--planner", "linear", "--json"};
     for (const auto& a : dds(domain)) argv.push_back(a);

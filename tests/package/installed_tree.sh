@@ -18,11 +18,11 @@ EYEPLANT_DDS_CONFIG=$source/deploy/dds/loopback.xml "$work/outside/outside_clien
 
 # the default --dds-config of the installed programs is the installed loopback configuration
 unset EYEPLANT_DDS_CONFIG
-for p in eyeplant-server; do
+for p in eyeplant-server eyeplant-bridge; do
   "$prefix/bin/$p" --help | grep -q "$prefix/share/eyeplant/dds/loopback.xml" || { echo "$p does not default to the installed DDS configuration"; exit 1; }
 done
 "$prefix/bin/eyeplant" status --help | grep -q "$prefix/share/eyeplant/dds/loopback.xml" || { echo "eyeplant does not default to the installed DDS configuration"; exit 1; }
-if strings "$prefix/bin/eyeplant" "$prefix/bin/eyeplant-server" | grep -q "$source/deploy"; then echo "a source-tree path is compiled into the programs"; exit 1; fi
+if strings "$prefix/bin/eyeplant" "$prefix/bin/eyeplant-server" "$prefix/bin/eyeplant-bridge" | grep -q "$source/deploy"; then echo "a source-tree path is compiled into the programs"; exit 1; fi
 
 # the installed view serves its page (from share/eyeplant/view) and Debian's three.js
 "$prefix/bin/eyeplant" simulate --commands "$source/examples/pulse-step.csv" --out "$work/pulse-step-out.csv" > /dev/null
@@ -42,11 +42,13 @@ found=$(cd / && PYTHONPATH=$prefix/lib/python3/dist-packages /usr/bin/python3 -c
 # the level --version states is the one the programs, the outside project and the Python module are marked with
 level=$("$prefix/bin/eyeplant" --version | sed -n 's/^eyeplant [0-9.]* (\(.*\))$/\1/p')
 [ -n "$level" ] || { echo "eyeplant --version does not state the instruction set: $("$prefix/bin/eyeplant" --version)"; exit 1; }
-"$prefix/bin/eyeplant-server" --version | grep -qx "eyeplant-server [0-9.]* ($level)" || { echo "eyeplant-server --version does not state $level"; exit 1; }
+for p in eyeplant-server eyeplant-bridge; do
+  "$prefix/bin/$p" --version | grep -qx "$p [0-9.]* ($level)" || { echo "$p --version does not state $level"; exit 1; }
+done
 PYTHONPATH=$prefix/lib/python3/dist-packages /usr/bin/python3 -c "import eyeplant, sys; sys.exit(eyeplant.__isa__ != sys.argv[1])" "$level" ||
   { echo "eyeplant.__isa__ is not $level"; exit 1; }
 if [ "$(uname -m)" = x86_64 ]; then
-  for f in "$prefix/bin/eyeplant" "$prefix/bin/eyeplant-server" "$work/outside/outside" "$prefix"/lib/python3/dist-packages/eyeplant/_eyeplant*.so; do
+  for f in "$prefix/bin/eyeplant" "$prefix/bin/eyeplant-server" "$prefix/bin/eyeplant-bridge" "$work/outside/outside" "$prefix"/lib/python3/dist-packages/eyeplant/_eyeplant*.so; do
     needed=$(readelf -n "$f" | sed -n 's/.*x86 ISA needed: //p' | tr -d ' ' | tr , '\n' | tail -1 | sed 's/x86-64-baseline/x86-64/')
     [ "$needed" = "$level" ] || { echo "$f is marked as needing '${needed:-nothing}', and the build is for $level"; exit 1; }
   done
@@ -55,7 +57,7 @@ fi
 (cd "$work" && cpack -G DEB --config "$build/CPackConfig.cmake" -B "$work/deb" > "$work/cpack.log")
 deb=$(ls "$work"/deb/eyeplant_*.deb)
 dpkg-deb -c "$deb" > "$work/deb-contents.txt"
-for f in ./usr/bin/eyeplant ./usr/bin/eyeplant-server ./usr/share/eyeplant/dds/loopback.xml ./usr/share/eyeplant/view/index.html ./usr/lib/systemd/system/eyeplant-server.service \
+for f in ./usr/bin/eyeplant ./usr/bin/eyeplant-server ./usr/bin/eyeplant-bridge ./usr/share/eyeplant/dds/loopback.xml ./usr/share/eyeplant/view/index.html ./usr/lib/systemd/system/eyeplant-server.service \
          ./usr/lib/python3/dist-packages/eyeplant/__init__.py ./usr/lib/cmake/eyeplant/eyeplantConfig.cmake ./usr/include/eyeplant/sim/simulation.hpp ./usr/include/eyeplant/remote/remote_client.hpp ./usr/include/eyeplant/eyeplant.h; do
   grep -q " $f\$" "$work/deb-contents.txt" || { echo "the package lacks $f"; exit 1; }
 done

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <fstream>
 
-#include "bridge/bridge.hpp"
 #include "robot/emulated_robot.hpp"
+#include "robot/recording.hpp"
 
 namespace eyeplant {
 
@@ -41,7 +41,7 @@ IdentificationData excited(const PlantParams& nominal, const PlantParams& robot,
 
 void write_recording(const std::string& path, const IdentificationData& d, std::size_t gap_at) {
   std::ofstream f(path);
-  f << bridge::kRecordHeader << "\n";
+  f << kRecordHeader << "\n";
   const IdentificationEpisode& e = d.episodes.at(0);
   for (std::size_t i = 0; i < e.r.size(); ++i) {
     char buf[64];

@@ -7,9 +7,9 @@
 #include <span>
 #include <string>
 
-#include "bridge/robot_stream.hpp"
+#include "controller/robot_stream.hpp"
 
-namespace eyeplant::bridge {
+namespace eyeplant::controller {
 
 struct PlayedRecording {
   std::string csv;        // kRecordHeader's columns; what the controller's side cannot know (mode) left empty
@@ -30,4 +30,4 @@ PlayedRecording play_and_record(RobotStream& robot, const wire::RobotStatusInfo&
                                 std::chrono::milliseconds silence = std::chrono::milliseconds(1000),
                                 std::size_t chunk = 10000);
 
-}  // namespace eyeplant::bridge
+}  // namespace eyeplant::controller

@@ -5,10 +5,10 @@
 
 #include <string>
 
-#include "bridge/robot_stream.hpp"
+#include "controller/robot_stream.hpp"
 #include "planners/saccade.hpp"
 
-namespace eyeplant::bridge {
+namespace eyeplant::controller {
 
 // How a command stream fared: what went missing, how long commands took to act, how regular both clocks were.
 struct Percentiles {
@@ -48,4 +48,4 @@ RobotRun run_on_robot(RobotStream& robot, const PlanRequest& request, const Plan
                       Delivery delivery = Delivery::Trajectory,
                       std::span<const wire::MotorTrajectory::Feedback> feedback = {});
 
-}  // namespace eyeplant::bridge
+}  // namespace eyeplant::controller

@@ -1,11 +1,11 @@
-#include "bridge/clock.hpp"
+#include "common/clock.hpp"
 
 #include <sys/prctl.h>
 #include <time.h>
 
 #include <cerrno>
 
-namespace eyeplant::bridge {
+namespace eyeplant {
 
 std::int64_t mono_ns() {
   timespec ts;
@@ -21,4 +21,4 @@ void sleep_until_mono_ns(std::int64_t t_ns) {
 
 void tighten_timer_slack() { prctl(PR_SET_TIMERSLACK, 1UL, 0UL, 0UL, 0UL); }
 
-}  // namespace eyeplant::bridge
+}  // namespace eyeplant

@@ -16,7 +16,7 @@
 #include "wire/reader_writer.hpp"
 #include "wire/robot_convert.hpp"
 
-namespace eyeplant::bridge {
+namespace eyeplant::controller {
 
 // A state from the bridge, and when it arrived here.
 struct MeasuredState : wire::EyeState {
@@ -85,4 +85,4 @@ class RobotStream {
   std::thread receiver_;
 };
 
-}  // namespace eyeplant::bridge
+}  // namespace eyeplant::controller

@@ -1,4 +1,4 @@
-#include "bridge/robot_run.hpp"
+#include "controller/robot_run.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "planners/execution.hpp"
 
-namespace eyeplant::bridge {
+namespace eyeplant::controller {
 
 namespace {
 Percentiles percentiles(std::vector<double> v) {
@@ -145,4 +145,4 @@ RobotRun run_on_robot(RobotStream& robot, const PlanRequest& req, const Plan& pl
   return run;
 }
 
-}  // namespace eyeplant::bridge
+}  // namespace eyeplant::controller

@@ -1,11 +1,11 @@
-#include "bridge/robot_stream.hpp"
+#include "controller/robot_stream.hpp"
 
 #include <random>
 #include <stdexcept>
 
-#include "bridge/clock.hpp"
+#include "common/clock.hpp"
 
-namespace eyeplant::bridge {
+namespace eyeplant::controller {
 
 namespace {
 using wire::Entity;
@@ -161,4 +161,4 @@ std::vector<MeasuredState> RobotStream::take_states() {
   return out;
 }
 
-}  // namespace eyeplant::bridge
+}  // namespace eyeplant::controller

@@ -1,12 +1,12 @@
-#include "bridge/excitation_run.hpp"
+#include "controller/excitation_run.hpp"
 
 #include <algorithm>
 #include <cstdio>
 #include <thread>
 
-#include "bridge/bridge.hpp"
+#include "robot/recording.hpp"
 
-namespace eyeplant::bridge {
+namespace eyeplant::controller {
 
 namespace {
 using Clock = std::chrono::steady_clock;
@@ -185,4 +185,4 @@ PlayedRecording play_and_record(RobotStream& robot, const wire::RobotStatusInfo&
   return out;
 }
 
-}  // namespace eyeplant::bridge
+}  // namespace eyeplant::controller

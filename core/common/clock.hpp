@@ -4,10 +4,10 @@
 
 #include <cstdint>
 
-namespace eyeplant::bridge {
+namespace eyeplant {
 
 std::int64_t mono_ns();
 void sleep_until_mono_ns(std::int64_t t_ns);
 void tighten_timer_slack();  // for the calling thread
 
-}  // namespace eyeplant::bridge
+}  // namespace eyeplant
