@@ -13,14 +13,14 @@ double miss_deg(const Vec3& end, const Vec3& goal) {
   return std::hypot(azimuth_deg(end) - azimuth_deg(goal), elevation_deg(end) - elevation_deg(goal));
 }
 
-nlohmann::json p50_max(std::vector<double> v) {
-  if (v.empty()) return {{"p50", nullptr}, {"max", nullptr}};
+P50Max p50_max(std::vector<double> v) {
+  if (v.empty()) return {};
   std::sort(v.begin(), v.end());
-  return {{"p50", v[v.size() / 2]}, {"max", v.back()}};
+  return {v[v.size() / 2], v.back()};
 }
 }  // namespace
 
-nlohmann::json corrective_saccades(const std::vector<SaccadeRecord>& primaries) {
+CorrectiveSaccades corrective_saccades(const std::vector<SaccadeRecord>& primaries) {
   std::vector<double> primary_error, final_error;
   std::vector<int> histogram;  // primaries by their number of corrective saccades
   std::size_t corrective = 0, corrected = 0, with_feedback = 0;
@@ -38,14 +38,15 @@ nlohmann::json corrective_saccades(const std::vector<SaccadeRecord>& primaries) 
     final_error.push_back(miss_deg(resting_orientation(last), p.goal));
   }
   const double per = primaries.empty() ? 0.0 : static_cast<double>(corrective) / static_cast<double>(primaries.size());
-  return {
-      {"primary_saccades", primaries.size()},
-      {"corrected_primaries", corrected},
-      {"corrective_saccades", corrective},
-      {"per_primary", {{"mean", per}, {"max", histogram.empty() ? 0 : histogram.size() - 1}, {"histogram", histogram}}},
-      {"saccades_with_feedback", with_feedback},
-      {"primary_error_deg", p50_max(primary_error)},
-      {"final_error_deg", p50_max(final_error)}};
+  return {primaries.size(),
+          corrected,
+          corrective,
+          per,
+          histogram.empty() ? 0 : histogram.size() - 1,
+          histogram,
+          with_feedback,
+          p50_max(primary_error),
+          p50_max(final_error)};
 }
 
 }  // namespace eyeplant

@@ -19,21 +19,16 @@ struct ModelErrors {
   std::vector<double> observed, predicted;
 };
 
-nlohmann::json component_json(const ModelErrors& e) {
-  if (e.n == 0) return {{"n", 0}};
+ComponentCoupling component(const ModelErrors& e) {
+  if (e.n == 0) return {};
   const double cs = std::sqrt(e.cs / e.n), pr = std::sqrt(e.printed / e.n), ind = std::sqrt(e.independent / e.n);
   const char* best = cs <= pr && cs <= ind ? "common source" : pr <= ind ? "common source (as printed)" : "independent";
-  return {{"n", e.n},
-          {"rms_common_source_deg_s", cs},
-          {"rms_printed_eq12_deg_s", pr},
-          {"rms_independent_deg_s", ind},
-          {"r_common_source", correlation(e.observed, e.predicted)},
-          {"best", best}};
+  return {e.n, cs, pr, ind, correlation(e.observed, e.predicted), best};
 }
 }  // namespace
 
-nlohmann::json cross_coupling(const std::vector<SaccadeMeasures>& meas, const MainSequence& ms,
-                              double min_component_deg) {
+CrossCoupling cross_coupling(const std::vector<SaccadeMeasures>& meas, const MainSequence& ms,
+                             double min_component_deg) {
   ModelErrors h, v;
   const double off_axis = std::sin(10.0 * kPi / 180.0);
   for (const SaccadeMeasures& x : meas) {
@@ -55,11 +50,11 @@ nlohmann::json cross_coupling(const std::vector<SaccadeMeasures>& meas, const Ma
     add(h, std::abs(x.dh_deg), c, x.peak_h_deg_s);
     add(v, std::abs(x.dv_deg), s, x.peak_v_deg_s);
   }
-  return {{"horizontal", component_json(h)}, {"vertical", component_json(v)}};
+  return {component(h), component(v)};
 }
 
-nlohmann::json initial_position_effect(const std::vector<SaccadeMeasures>& meas, double min_amplitude_deg,
-                                       double min_position_sd_deg) {
+std::optional<InitialPositionEffect> initial_position_effect(const std::vector<SaccadeMeasures>& meas,
+                                                             double min_amplitude_deg, double min_position_sd_deg) {
   std::vector<double> amp, pos, vpk;
   const double off_axis = std::sin(10.0 * kPi / 180.0);
   for (const SaccadeMeasures& x : meas) {
@@ -72,14 +67,12 @@ nlohmann::json initial_position_effect(const std::vector<SaccadeMeasures>& meas,
   double mean = 0.0, var = 0.0;
   for (double p : pos) mean += p / static_cast<double>(pos.size());
   for (double p : pos) var += (p - mean) * (p - mean) / static_cast<double>(std::max<std::size_t>(1, pos.size() - 1));
-  if (pos.size() < 4 || std::sqrt(var) < min_position_sd_deg) return nullptr;
+  if (pos.size() < 4 || std::sqrt(var) < min_position_sd_deg) return std::nullopt;
   const ZScoreFit both = fit_z_scores(amp, pos, vpk);
-  if (both.n < 4 || both.r2 == 0.0) return nullptr;
+  if (both.n < 4 || both.r2 == 0.0) return std::nullopt;
   const double g1 = correlation(amp, vpk);  // the one-predictor regression on z-scores: its slope is r
   const double f_added = (both.r2 - g1 * g1) / std::max(1e-12, (1.0 - both.r2) / (both.n - 3));
-  return {{"n", both.n},          {"g_R1", g1},       {"r2_amplitude", g1 * g1},
-          {"g_R2", both.g1},      {"g_Hon", both.g2}, {"r2_amplitude_and_position", both.r2},
-          {"F_position", f_added}};
+  return InitialPositionEffect{both.n, g1, g1 * g1, both.g1, both.g2, both.r2, f_added};
 }
 
 }  // namespace eyeplant

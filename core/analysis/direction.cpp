@@ -5,7 +5,7 @@
 
 namespace eyeplant {
 
-nlohmann::json direction_dependence(const std::vector<SaccadeMeasures>& meas) {
+DirectionDependence direction_dependence(const std::vector<SaccadeMeasures>& meas) {
   constexpr int kBins = 5, kSectors = 8;
   struct Cell {
     int n = 0;
@@ -22,34 +22,30 @@ nlohmann::json direction_dependence(const std::vector<SaccadeMeasures>& meas) {
     c.duration += x.duration_ms;
     c.vpk += x.peak_velocity_deg_s;
   }
-  nlohmann::json bins = nlohmann::json::array();
+  DirectionDependence out;
   double ratio_sum = 0.0;
   int ratio_bins = 0;
   for (int b = 0; b < kBins; ++b) {
-    nlohmann::json sectors = nlohmann::json::array();
+    DirectionBin& bin = out.bins[static_cast<std::size_t>(b)];
+    bin.from_deg = 10.0 * b;
+    bin.to_deg = b + 1 < kBins ? 10.0 * (b + 1) : 90.0;
     Cell vertical, horizontal;
     for (int s = 0; s < kSectors; ++s) {
       const Cell& c = cells[b][s];
-      const double centre = s <= 4 ? 45.0 * s : 45.0 * s - 360.0;
-      sectors.push_back({{"direction_deg", centre},
-                         {"n", c.n},
-                         {"duration_ms", c.n ? c.duration / c.n : 0.0},
-                         {"peak_velocity_deg_s", c.n ? c.vpk / c.n : 0.0}});
+      bin.sectors[static_cast<std::size_t>(s)] = {s <= 4 ? 45.0 * s : 45.0 * s - 360.0, c.n,
+                                                  c.n ? c.duration / c.n : 0.0, c.n ? c.vpk / c.n : 0.0};
       Cell* pool = (s == 2 || s == 6) ? &vertical : (s == 0 || s == 4) ? &horizontal : nullptr;
       if (pool) pool->n += c.n, pool->vpk += c.vpk;
     }
-    nlohmann::json bin = {{"amplitude_deg", {10.0 * b, b + 1 < kBins ? 10.0 * (b + 1) : 90.0}}, {"sectors", sectors}};
     if (vertical.n > 0 && horizontal.n > 0) {
       const double r = (vertical.vpk / vertical.n) / (horizontal.vpk / horizontal.n);
-      bin["vertical_over_horizontal_peak_velocity"] = r;
+      bin.vertical_over_horizontal_peak_velocity = r;
       ratio_sum += r;
       ++ratio_bins;
     }
-    bins.push_back(bin);
   }
-  nlohmann::json j = {{"bins", bins}};
-  j["vertical_over_horizontal_peak_velocity"] = ratio_bins ? nlohmann::json(ratio_sum / ratio_bins) : nlohmann::json();
-  return j;
+  if (ratio_bins) out.vertical_over_horizontal_peak_velocity = ratio_sum / ratio_bins;
+  return out;
 }
 
 }  // namespace eyeplant

@@ -2,7 +2,8 @@
 // are faster vertically than horizontally).
 #pragma once
 
-#include <nlohmann/json.hpp>
+#include <array>
+#include <optional>
 #include <vector>
 
 #include "analysis/saccade_measures.hpp"
@@ -13,6 +14,20 @@ namespace eyeplant {
 // 0, 45, ..., 180, ..., -45 deg: count, mean duration and mean peak velocity per cell; and, per amplitude bin
 // and pooled over the bins that have both, the mean peak velocity of near-vertical saccades (sectors at
 // +-90 deg) over that of near-horizontal ones (0 and 180 deg).
-nlohmann::json direction_dependence(const std::vector<SaccadeMeasures>& m);
+struct DirectionSector {
+  double direction_deg = 0.0;  // the sector's centre
+  int n = 0;
+  double duration_ms = 0.0, peak_velocity_deg_s = 0.0;  // means; 0 in an empty sector
+};
+struct DirectionBin {
+  double from_deg = 0.0, to_deg = 0.0;  // the amplitude bin (the last to 90 deg)
+  std::array<DirectionSector, 8> sectors;
+  std::optional<double> vertical_over_horizontal_peak_velocity;  // none without both kinds of saccade
+};
+struct DirectionDependence {
+  std::array<DirectionBin, 5> bins;
+  std::optional<double> vertical_over_horizontal_peak_velocity;  // pooled over the bins that have it
+};
+DirectionDependence direction_dependence(const std::vector<SaccadeMeasures>& m);
 
 }  // namespace eyeplant

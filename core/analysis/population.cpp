@@ -6,27 +6,12 @@
 #include <algorithm>
 #include <cmath>
 
-#include "analysis/cross_coupling.hpp"
-#include "analysis/direction.hpp"
-#include "analysis/main_sequence.hpp"
 #include "analysis/regression.hpp"
 #include "common/rotation.hpp"
 
 namespace eyeplant {
 
 namespace {
-// A fit's coefficients under the names the seeds give them, each with its standard error and 95 % interval.
-nlohmann::json line(const LineFit& f, const std::string& a = "a", const std::string& b = "b") {
-  return {{a, f.a},
-          {b, f.b},
-          {"r2", f.r2},
-          {"n", f.n},
-          {"se_" + a, f.se_a},
-          {"se_" + b, f.se_b},
-          {"ci95_" + a, {f.ci95_a[0], f.ci95_a[1]}},
-          {"ci95_" + b, {f.ci95_b[0], f.ci95_b[1]}}};
-}
-
 double mean(const std::vector<double>& v) {
   double s = 0.0;
   for (double x : v) s += x;
@@ -85,7 +70,7 @@ ListingFit fit_listing_plane(const std::vector<SaccadeRecord>& saccades) {
 
 namespace {
 // eq. 6: final azimuth and elevation against the target's, and the relative error
-nlohmann::json accuracy(const std::vector<SaccadeRecord>& saccades) {
+Accuracy accuracy(const std::vector<SaccadeRecord>& saccades) {
   std::vector<double> th, ta, pv, pt, err_h, err_v, rel;
   for (const SaccadeRecord& s : saccades) {
     const Vec3 end = s.samples.back().r, g = s.goal, st = s.start;
@@ -98,31 +83,25 @@ nlohmann::json accuracy(const std::vector<SaccadeRecord>& saccades) {
     const double amp = std::hypot(azimuth_deg(g) - azimuth_deg(st), elevation_deg(g) - elevation_deg(st));
     if (amp > 1.0) rel.push_back(std::hypot(err_h.back(), err_v.back()) / amp);
   }
-  return {{"azimuth", line(fit_line(ta, th))},
-          {"elevation", line(fit_line(pt, pv))},
-          {"error_sd_deg", {{"azimuth", sd(err_h)}, {"elevation", sd(err_v)}}},
-          {"relative_error", mean(rel)}};
+  return {fit_line(ta, th), fit_line(pt, pv), sd(err_h), sd(err_v), mean(rel)};
 }
 
-// eq. 7 on the velocity-threshold durations and the saturation m / f (eq. 8); the fit itself for the cross-coupling
-// models. No saturation where the duration does not grow with the amplitude: null in JSON (NaN in MAT, an empty CSV
+// eq. 7 on the velocity-threshold durations and the saturation m / f (eq. 8); `fit` the same for the cross-coupling
+// models. No saturation where the duration does not grow with the amplitude (null in JSON, NaN in MAT, an empty CSV
 // cell), never a 0 that reads as a measured speed.
-nlohmann::json main_sequence(const std::vector<SaccadeMeasures>& m, MainSequence& fit) {
+MainSequenceFit main_sequence(const std::vector<SaccadeMeasures>& m, MainSequence& fit) {
   std::vector<MainSequencePoint> points;
   for (const SaccadeMeasures& x : m) points.push_back({x.amplitude_deg, x.duration_ms, x.peak_velocity_deg_s});
   const MainSequenceFit f = fit_main_sequence(points);
-  const LineFit &df = f.duration_ms, &vf = f.vpk_times_d_deg;
-  fit = {df.a * 1e-3, df.b * 1e-3, vf.a, vf.b};
-  return {{"duration_ms", line(df, "e", "f")},
-          {"vpk_times_d_deg", line(vf, "k", "m")},
-          {"saturation_deg_s", f.saturation_deg_s ? nlohmann::json(*f.saturation_deg_s) : nlohmann::json()}};
+  fit = {f.duration_ms.a * 1e-3, f.duration_ms.b * 1e-3, f.vpk_times_d_deg.a, f.vpk_times_d_deg.b};
+  return f;
 }
 
 // time to peak velocity against amplitude, and its share of the duration, overall and in 5 deg bins centred on
 // 5, 10, .., 30 deg (001 section 4: human time to peak stays near 20-25 ms while the share falls with amplitude)
-nlohmann::json skewness(const std::vector<SaccadeMeasures>& m) {
+Skewness skewness(const std::vector<SaccadeMeasures>& m) {
   std::vector<double> r, ttp, share;
-  nlohmann::json bins = nlohmann::json::array();
+  Skewness out;
   for (const SaccadeMeasures& x : m)
     if (x.amplitude_deg > 1.0) {
       r.push_back(x.amplitude_deg);
@@ -133,19 +112,17 @@ nlohmann::json skewness(const std::vector<SaccadeMeasures>& m) {
     std::vector<double> t, s;
     for (std::size_t i = 0; i < r.size(); ++i)
       if (std::abs(r[i] - centre) < 2.5) t.push_back(ttp[i]), s.push_back(share[i]);
-    bins.push_back({{"amplitude_deg", centre},
-                    {"n", t.size()},
-                    {"time_to_peak_ms", mean(t)},
-                    {"time_to_peak_over_duration", mean(s)}});
+    out.by_amplitude.push_back({centre, t.size(), mean(t), mean(s)});
   }
-  return {
-      {"time_to_peak_ms", line(fit_line(r, ttp))}, {"time_to_peak_over_duration", mean(share)}, {"by_amplitude", bins}};
+  out.time_to_peak_ms = fit_line(r, ttp);
+  out.time_to_peak_over_duration = mean(share);
+  return out;
 }
 
 // eq. 11 over every sample, and the torsion's SD and maximum by amplitude bin (000 Table III)
-nlohmann::json listing_plane(const std::vector<SaccadeRecord>& saccades, const std::vector<SaccadeMeasures>& m) {
-  const ListingFit lp = fit_listing_plane(saccades);
-  nlohmann::json bins = nlohmann::json::array();
+ListingPlane listing_plane(const std::vector<SaccadeRecord>& saccades, const std::vector<SaccadeMeasures>& m) {
+  ListingPlane out;
+  const ListingFit& lp = out.fit = fit_listing_plane(saccades);
   const double edges[4] = {0.0, 10.0, 20.0, 35.0};
   for (int b = 0; b < 3; ++b) {
     std::vector<double> dev;
@@ -158,28 +135,18 @@ nlohmann::json listing_plane(const std::vector<SaccadeRecord>& saccades, const s
         worst = std::max(worst, std::abs(e));
       }
     }
-    bins.push_back({{"amplitude_deg", {edges[b], edges[b + 1]}},
-                    {"sd_deg", sd(dev)},
-                    {"max_deg", worst},
-                    {"samples", dev.size()}});
+    out.by_amplitude.push_back({edges[b], edges[b + 1], sd(dev), worst, dev.size()});
   }
-  return {{"alpha", lp.alpha},
-          {"beta", lp.beta},
-          {"se_alpha", lp.se_alpha},
-          {"se_beta", lp.se_beta},
-          {"ci95_alpha", {lp.ci95_alpha[0], lp.ci95_alpha[1]}},
-          {"ci95_beta", {lp.ci95_beta[0], lp.ci95_beta[1]}},
-          {"independent_saccades", lp.independent},
-          {"width_deg", lp.width_deg},
-          {"tilt_xy_deg", std::atan(lp.alpha) * kDegPerRad},
-          {"tilt_xz_deg", std::atan(lp.beta) * kDegPerRad},
-          {"primary_position_deg", primary_position_deg(lp.alpha, lp.beta)},
-          {"by_amplitude", bins}};
+  out.tilt_xy_deg = std::atan(lp.alpha) * kDegPerRad;
+  out.tilt_xz_deg = std::atan(lp.beta) * kDegPerRad;
+  out.primary_position_deg = primary_position_deg(lp.alpha, lp.beta);
+  return out;
 }
 
 // eqs. 9-10: straight |C| < 0.03, curved |C| > 0.15, histogram in 0.05 bins over [-0.5, 0.5]
-nlohmann::json curvature_summary(const std::vector<SaccadeMeasures>& m) {
-  std::vector<int> hist(20, 0);
+Curvature curvature_summary(const std::vector<SaccadeMeasures>& m) {
+  Curvature out;
+  std::array<int, 20>& hist = out.histogram;
   int straight = 0, curved = 0, counted = 0;
   for (const SaccadeMeasures& x : m) {
     if (x.amplitude_deg <= 1.0) continue;
@@ -188,34 +155,31 @@ nlohmann::json curvature_summary(const std::vector<SaccadeMeasures>& m) {
     curved += std::abs(x.curvature) > 0.15;
     ++hist[std::clamp(static_cast<int>(std::floor((x.curvature + 0.5) / 0.05)), 0, 19)];
   }
-  return {{"straight_fraction", counted ? static_cast<double>(straight) / counted : 0.0},
-          {"curved_fraction", counted ? static_cast<double>(curved) / counted : 0.0},
-          {"histogram_from_-0.5_by_0.05", hist}};
+  out.straight_fraction = counted ? static_cast<double>(straight) / counted : 0.0;
+  out.curved_fraction = counted ? static_cast<double>(curved) / counted : 0.0;
+  return out;
 }
 
 // the correlation of horizontal and vertical velocity of oblique saccades (more than 20 deg from both axes)
-nlohmann::json hv_correlation(const std::vector<SaccadeMeasures>& m) {
+HvVelocityCorrelation hv_correlation(const std::vector<SaccadeMeasures>& m) {
   std::vector<double> hv;
   for (const SaccadeMeasures& x : m) {
     const double a = std::fmod(std::abs(x.direction_deg), 90.0);
     if (x.amplitude_deg > 1.0 && a > 20.0 && a < 70.0) hv.push_back(x.hv_velocity_correlation);
   }
-  return {{"oblique_saccades", hv.size()}, {"mean", mean(hv)}, {"sd", sd(hv)}};
+  return {hv.size(), mean(hv), sd(hv)};
 }
 
 // muscle synergies: correlations over saccades of the command change from start to end, per pair
-nlohmann::json synergies(const std::vector<SaccadeRecord>& saccades) {
+Synergies synergies(const std::vector<SaccadeRecord>& saccades) {
   auto change = [&](int c) {
     std::vector<double> v;
     for (const SaccadeRecord& s : saccades)
       if (!s.commands.empty()) v.push_back(s.commands.back()(c) - s.commands.front()(c));
     return v;
   };
-  return {{"LR_MR", correlation(change(LR), change(MR))},
-          {"SR_IR", correlation(change(SR), change(IR))},
-          {"SO_IO", correlation(change(SO), change(IO))},
-          {"SR_IO", correlation(change(SR), change(IO))},
-          {"SO_IR", correlation(change(SO), change(IR))}};
+  return {correlation(change(LR), change(MR)), correlation(change(SR), change(IR)), correlation(change(SO), change(IO)),
+          correlation(change(SR), change(IO)), correlation(change(SO), change(IR))};
 }
 
 int saccades_with_slack(const std::vector<SaccadeRecord>& saccades) {
@@ -225,99 +189,86 @@ int saccades_with_slack(const std::vector<SaccadeRecord>& saccades) {
 }
 }  // namespace
 
-nlohmann::json analyze_saccades(const std::vector<SaccadeRecord>& saccades) {
+SaccadeAnalysis analyze_saccades(const std::vector<SaccadeRecord>& saccades) {
   std::vector<SaccadeMeasures> m;
   for (const SaccadeRecord& s : saccades) m.push_back(measure_saccade(s.samples));
   MainSequence fit;
-  nlohmann::json j;
-  j["saccades"] = saccades.size();
-  j["accuracy"] = accuracy(saccades);
-  j["main_sequence"] = main_sequence(m, fit);
-  j["cross_coupling"] = cross_coupling(m, fit);
-  j["initial_position"] = initial_position_effect(m);
-  j["by_direction"] = direction_dependence(m);
-  j["skewness"] = skewness(m);
-  j["listing_plane"] = listing_plane(saccades, m);
-  j["curvature"] = curvature_summary(m);
-  j["hv_velocity_correlation"] = hv_correlation(m);
-  j["synergies"] = synergies(saccades);
-  j["saccades_with_slack"] = saccades_with_slack(saccades);
-  j["corrective_saccades"] = corrective_saccades(saccades);
-  return j;
+  SaccadeAnalysis a;
+  a.saccades = saccades.size();
+  a.accuracy = accuracy(saccades);
+  a.main_sequence = main_sequence(m, fit);
+  a.cross_coupling = cross_coupling(m, fit);
+  a.initial_position = initial_position_effect(m);
+  a.by_direction = direction_dependence(m);
+  a.skewness = skewness(m);
+  a.listing_plane = listing_plane(saccades, m);
+  a.curvature = curvature_summary(m);
+  a.hv_velocity_correlation = hv_correlation(m);
+  a.synergies = synergies(saccades);
+  a.saccades_with_slack = saccades_with_slack(saccades);
+  a.corrective_saccades = corrective_saccades(saccades);
+  return a;
 }
 
-nlohmann::json compare_with_seeds(const nlohmann::json& s, const std::string& paradigm) {
+std::vector<SeedComparison> compare_with_seeds(const SaccadeAnalysis& s, const std::string& paradigm) {
   // The seeds report most figures for two paradigms (../shared/design/VALIDATION.md): from primary position
   // (zero-initial; targets-24 starts there too) and chained (continuous; horizontal-continuous is chained too).
   // Each row names the paper, its equation or table, and the paradigm its figure was measured in.
   const bool zero = paradigm == "zero-initial" || paradigm == "targets-24";
   const std::string column = zero ? "zero-initial" : "continuous";
-  nlohmann::json rows = nlohmann::json::array();
+  std::vector<SeedComparison> rows;
   auto row = [&](const std::string& what, double ours, double seeds, const std::string& unit,
                  const std::string& source) {
-    rows.push_back({{"property", what},
-                    {"ours", ours},
-                    {"seeds", seeds},
-                    {"gap", ours - seeds},
-                    {"unit", unit},
-                    {"source", source}});
+    rows.push_back({what, ours, seeds, "", unit, source});
   };
   auto worded = [&](const std::string& what, double ours, const std::string& seeds, const std::string& source) {
-    rows.push_back({{"property", what}, {"ours", ours}, {"seeds", seeds}, {"unit", ""}, {"source", source}});
+    rows.push_back({what, ours, std::nullopt, seeds, "", source});
   };
-  auto varies = [](const nlohmann::json& fit) {
-    return fit["r2"].get<double>() != 0.0 || fit["b"].get<double>() != 0.0;
-  };
-  for (const char* axis : {"azimuth", "elevation"})  // a horizontal paradigm has no elevation to regress
-    if (varies(s["accuracy"][axis])) {
-      row(std::string("accuracy slope, ") + axis + " (eq. 6)", s["accuracy"][axis]["b"], 1.0, "",
-          "001 eq. 6, continuous");
-      row(std::string("accuracy r^2, ") + axis, s["accuracy"][axis]["r2"], 0.99, "", "001 eq. 6, continuous (> 0.99)");
+  auto varies = [](const LineFit& fit) { return fit.r2 != 0.0 || fit.b != 0.0; };
+  for (const auto& [axis, fit] : {std::pair<const char*, const LineFit&>{"azimuth", s.accuracy.azimuth},
+                                  std::pair<const char*, const LineFit&>{"elevation", s.accuracy.elevation}})
+    if (varies(fit)) {  // a horizontal paradigm has no elevation to regress
+      row(std::string("accuracy slope, ") + axis + " (eq. 6)", fit.b, 1.0, "", "001 eq. 6, continuous");
+      row(std::string("accuracy r^2, ") + axis, fit.r2, 0.99, "", "001 eq. 6, continuous (> 0.99)");
     }
-  row("relative error", s["accuracy"]["relative_error"], 0.12, "", "000 Table IV, nonlinear planner");
-  row("Vpk D slope m (eq. 7)", s["main_sequence"]["vpk_times_d_deg"]["m"], zero ? 1.448 : 1.583, "",
-      "001 eq. 7, " + column);
-  if (s["main_sequence"]["saturation_deg_s"].is_number())
-    row("saturation m / f (eq. 8)", s["main_sequence"]["saturation_deg_s"], zero ? 413.0 : 494.0, "deg/s",
+  row("relative error", s.accuracy.relative_error, 0.12, "", "000 Table IV, nonlinear planner");
+  row("Vpk D slope m (eq. 7)", s.main_sequence.vpk_times_d_deg.b, zero ? 1.448 : 1.583, "", "001 eq. 7, " + column);
+  if (s.main_sequence.saturation_deg_s)
+    row("saturation m / f (eq. 8)", *s.main_sequence.saturation_deg_s, zero ? 413.0 : 494.0, "deg/s",
         "001 eq. 8, " + column);
-  row("Listing's plane width (eq. 11)", s["listing_plane"]["width_deg"], zero ? 0.3 : 0.86, "deg",
+  row("Listing's plane width (eq. 11)", s.listing_plane.fit.width_deg, zero ? 0.3 : 0.86, "deg",
       "001 eq. 11, " + column);
-  row("Listing's plane tilt, xy", s["listing_plane"]["tilt_xy_deg"], -6.6, "deg",
-      "001 eq. 11 (a = -0.116), continuous");
+  row("Listing's plane tilt, xy", s.listing_plane.tilt_xy_deg, -6.6, "deg", "001 eq. 11 (a = -0.116), continuous");
   if (!zero)  // 001 reports the straight fraction of the chained saccades only
-    row("straight saccades (|C| < 0.03)", s["curvature"]["straight_fraction"], 0.48, "", "001 eq. 10, continuous");
-  row("curved saccades (|C| > 0.15)", s["curvature"]["curved_fraction"], zero ? 0.0 : 0.07, "",
-      "001 eq. 10, " + column);
-  if (s["hv_velocity_correlation"]["oblique_saccades"].get<int>() > 0)
-    row("H-V velocity correlation, oblique", s["hv_velocity_correlation"]["mean"], 0.82, "",
+    row("straight saccades (|C| < 0.03)", s.curvature.straight_fraction, 0.48, "", "001 eq. 10, continuous");
+  row("curved saccades (|C| > 0.15)", s.curvature.curved_fraction, zero ? 0.0 : 0.07, "", "001 eq. 10, " + column);
+  if (s.hv_velocity_correlation.oblique_saccades > 0)
+    row("H-V velocity correlation, oblique", s.hv_velocity_correlation.mean, 0.82, "",
         "001, oblique saccades (N = 108), continuous");
   // 000 Table III, nonlinear column: SD of the deviation from Listing's plane by amplitude bin
   const double lp_sd[2][3] = {{0.12, 0.24, 0.18}, {0.32, 0.58, 0.67}};
   const char* bin_names[3] = {"< 10 deg", "10-20 deg", "20-35 deg"};
-  for (int b = 0; b < 3; ++b)
-    row(std::string("LP deviation SD, ") + bin_names[b] + " (000 Table III)",
-        s["listing_plane"]["by_amplitude"][b]["sd_deg"], lp_sd[zero ? 0 : 1][b], "deg",
-        "000 Table III, nonlinear planner, " + column);
-  row("synergy LR / MR", s["synergies"]["LR_MR"], -1.0, "", "001, reciprocal pulse-steps (near -1)");
-  row("synergy SR / IR", s["synergies"]["SR_IR"], -1.0, "", "001, reciprocal pulse-steps (near -1)");
+  for (std::size_t b = 0; b < 3 && b < s.listing_plane.by_amplitude.size(); ++b)
+    row(std::string("LP deviation SD, ") + bin_names[b] + " (000 Table III)", s.listing_plane.by_amplitude[b].sd_deg,
+        lp_sd[zero ? 0 : 1][b], "deg", "000 Table III, nonlinear planner, " + column);
+  row("synergy LR / MR", s.synergies.lr_mr, -1.0, "", "001, reciprocal pulse-steps (near -1)");
+  row("synergy SR / IR", s.synergies.sr_ir, -1.0, "", "001, reciprocal pulse-steps (near -1)");
   // eq. 12: the common-source model's RMS error over the independent model's for the component peak velocities
   // of oblique saccades; the seeds' data follow the common source (no figure given): below 1 agrees
-  for (const char* c : {"horizontal", "vertical"}) {
-    const auto& x = s["cross_coupling"][c];
-    if (x.value("n", 0) > 0)
+  for (const auto& [c, x] :
+       {std::pair<const char*, const ComponentCoupling&>{"horizontal", s.cross_coupling.horizontal},
+        std::pair<const char*, const ComponentCoupling&>{"vertical", s.cross_coupling.vertical}})
+    if (x.n > 0)
       worded(std::string("RMS common source / independent, ") + c + " (eq. 12)",
-             x["rms_common_source_deg_s"].get<double>() / std::max(1e-9, x["rms_independent_deg_s"].get<double>()),
-             "< 1", "001 eq. 12 (no figure given)");
-  }
-  if (!s["by_direction"]["vertical_over_horizontal_peak_velocity"].is_null())
+             x.rms_common_source_deg_s / std::max(1e-9, x.rms_independent_deg_s), "< 1",
+             "001 eq. 12 (no figure given)");
+  if (s.by_direction.vertical_over_horizontal_peak_velocity)
     worded("peak velocity vertical / horizontal, same amplitude (Fig. 11)",
-           s["by_direction"]["vertical_over_horizontal_peak_velocity"], "> 1", "001 Fig. 11");
-  if (!s["initial_position"].is_null()) {  // eq. 16, horizontal saccades of >= 6 deg
-    row("initial position g_Hon (eq. 16)", s["initial_position"]["g_Hon"], 0.39, "",
-        "001 eq. 16, horizontal-continuous");
-    row("r^2 amplitude only (eq. 16)", s["initial_position"]["r2_amplitude"], 0.59, "",
-        "001 eq. 16, horizontal-continuous");
-    row("r^2 amplitude and position (eq. 16)", s["initial_position"]["r2_amplitude_and_position"], 0.74, "",
+           *s.by_direction.vertical_over_horizontal_peak_velocity, "> 1", "001 Fig. 11");
+  if (const auto& ip = s.initial_position) {  // eq. 16, horizontal saccades of >= 6 deg
+    row("initial position g_Hon (eq. 16)", ip->g_Hon, 0.39, "", "001 eq. 16, horizontal-continuous");
+    row("r^2 amplitude only (eq. 16)", ip->r2_amplitude, 0.59, "", "001 eq. 16, horizontal-continuous");
+    row("r^2 amplitude and position (eq. 16)", ip->r2_amplitude_and_position, 0.74, "",
         "001 eq. 16, horizontal-continuous");
   }
   return rows;

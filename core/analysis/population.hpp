@@ -8,10 +8,13 @@
 #pragma once
 
 #include <array>
-#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "analysis/cross_coupling.hpp"
+#include "analysis/direction.hpp"
+#include "analysis/main_sequence.hpp"
 #include "analysis/saccade_measures.hpp"
 
 namespace eyeplant {
@@ -49,19 +52,96 @@ ListingFit fit_listing_plane(const std::vector<Vec3>& orientations, int independ
 // tan(angle) (e_x x n) / |e_x x n| = (0, beta, -alpha): azimuth 2 atan(alpha), elevation -2 atan(beta).
 std::array<double, 2> primary_position_deg(double alpha, double beta);
 
-// Every analysis over the primary saccades, and their corrective saccades counted apart (corrective_saccades()).
-nlohmann::json analyze_saccades(const std::vector<SaccadeRecord>& saccades);
-
 // Corrective saccades as the oculomotor literature counts them (issue 31; Chen-Harris et al. 2008): apart from the
 // primaries, whose figures the main sequence and the accuracy are. How many primaries were corrected and how many
 // corrective saccades followed each (mean, max, a histogram by count), how many saccades ran with feedback, and
 // where the eye came to rest (resting_orientation) against the primary's target, in azimuth and elevation (001 eq. 6,
-// as the accuracy): after the primary and after its last correction, p50 and max in deg.
-nlohmann::json corrective_saccades(const std::vector<SaccadeRecord>& primaries);
+// as the accuracy): after the primary and after its last correction, p50 and max in deg (none without saccades).
+struct P50Max {
+  std::optional<double> p50, max;
+};
+struct CorrectiveSaccades {
+  std::size_t primary_saccades = 0, corrected_primaries = 0, corrective_saccades = 0;
+  double per_primary_mean = 0.0;
+  std::size_t per_primary_max = 0;
+  std::vector<int> per_primary_histogram;  // primaries by their number of corrective saccades
+  std::size_t saccades_with_feedback = 0;
+  P50Max primary_error_deg, final_error_deg;
+};
+CorrectiveSaccades corrective_saccades(const std::vector<SaccadeRecord>& primaries);
 
-// Each figure of `summary` beside what the seeds report (../shared/design/VALIDATION.md), as rows of
-// {property, ours, seeds, gap, unit, source}; `paradigm` selects the seeds' column (zero-initial, continuous, ...), and
-// `source` names the paper, equation or table, and the paradigm the seeds' figure was measured in.
-nlohmann::json compare_with_seeds(const nlohmann::json& summary, const std::string& paradigm);
+// eq. 6: the final azimuth and elevation against the target's, the SD of their errors and the relative error.
+struct Accuracy {
+  LineFit azimuth, elevation;
+  double error_sd_azimuth_deg = 0.0, error_sd_elevation_deg = 0.0, relative_error = 0.0;
+};
+// Time to peak velocity against amplitude, its share of the duration, and both in 5 deg bins around 5, .., 30 deg.
+struct SkewnessBin {
+  int amplitude_deg = 0;  // the bin's centre
+  std::size_t n = 0;
+  double time_to_peak_ms = 0.0, time_to_peak_over_duration = 0.0;
+};
+struct Skewness {
+  LineFit time_to_peak_ms;
+  double time_to_peak_over_duration = 0.0;
+  std::vector<SkewnessBin> by_amplitude;
+};
+// eq. 11 and the deviation from the plane by amplitude bin (000 Table III).
+struct ListingDeviation {
+  double from_deg = 0.0, to_deg = 0.0, sd_deg = 0.0, max_deg = 0.0;
+  std::size_t samples = 0;
+};
+struct ListingPlane {
+  ListingFit fit;
+  double tilt_xy_deg = 0.0, tilt_xz_deg = 0.0;
+  std::array<double, 2> primary_position_deg{};
+  std::vector<ListingDeviation> by_amplitude;
+};
+// eqs. 9-10: straight |C| < 0.03, curved |C| > 0.15, a histogram in 0.05 bins over [-0.5, 0.5].
+struct Curvature {
+  double straight_fraction = 0.0, curved_fraction = 0.0;
+  std::array<int, 20> histogram{};
+};
+// The correlation of horizontal and vertical velocity of oblique saccades (more than 20 deg from both axes).
+struct HvVelocityCorrelation {
+  std::size_t oblique_saccades = 0;
+  double mean = 0.0, sd = 0.0;
+};
+// Correlations over saccades of the command change from start to end, per muscle pair.
+struct Synergies {
+  double lr_mr = 0.0, sr_ir = 0.0, so_io = 0.0, sr_io = 0.0, so_ir = 0.0;
+};
+
+// Every analysis over the primary saccades, and their corrective saccades counted apart. core/io/analysis_json
+// writes it (summary.json, results.mat).
+struct SaccadeAnalysis {
+  std::size_t saccades = 0;
+  Accuracy accuracy;
+  MainSequenceFit main_sequence;  // on the velocity-threshold durations (eq. 7) and the saturation (eq. 8)
+  CrossCoupling cross_coupling;
+  std::optional<InitialPositionEffect> initial_position;
+  DirectionDependence by_direction;
+  Skewness skewness;
+  ListingPlane listing_plane;
+  Curvature curvature;
+  HvVelocityCorrelation hv_velocity_correlation;
+  Synergies synergies;
+  int saccades_with_slack = 0;
+  CorrectiveSaccades corrective_saccades;
+};
+SaccadeAnalysis analyze_saccades(const std::vector<SaccadeRecord>& saccades);
+
+// A figure of an analysis beside what the seeds report (../shared/design/VALIDATION.md): a number (gap = ours -
+// seeds) or a worded bound ("< 1"); `source` names the paper, equation or table, and the paradigm the seeds' figure
+// was measured in.
+struct SeedComparison {
+  std::string property;
+  double ours = 0.0;
+  std::optional<double> seeds;
+  std::string seeds_worded;  // when there is no number
+  std::string unit, source;
+};
+// `paradigm` selects the seeds' column (zero-initial, continuous, ...).
+std::vector<SeedComparison> compare_with_seeds(const SaccadeAnalysis& a, const std::string& paradigm);
 
 }  // namespace eyeplant

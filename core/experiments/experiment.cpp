@@ -8,6 +8,7 @@
 
 #include "analysis/cross_coupling.hpp"
 #include "common/atomic_file.hpp"
+#include "io/analysis_json.hpp"
 #include "io/csv.hpp"
 #include "io/mat_file.hpp"
 #include "report/paradigm_figures.hpp"
@@ -139,10 +140,11 @@ std::vector<SaccadeRecord> run_paradigm(SaccadeService& service, const Paradigm&
 
 nlohmann::json write_results(const std::filesystem::path& dir, const std::vector<SaccadeRecord>& recs,
                              const std::string& paradigm, const nlohmann::json& provenance) {
-  nlohmann::json summary = analyze_saccades(recs);
+  const SaccadeAnalysis analysis = analyze_saccades(recs);
+  nlohmann::json summary = analysis_json(analysis);
   summary["paradigm"] = paradigm;
   summary["provenance"] = provenance;
-  summary["comparison"] = compare_with_seeds(summary, paradigm);
+  summary["comparison"] = comparison_json(compare_with_seeds(analysis, paradigm));
   write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
   MatColumns table;
   for (const char* n : {"start_az_deg", "start_el_deg", "goal_az_deg", "goal_el_deg", "end_az_deg", "end_el_deg",
@@ -170,7 +172,7 @@ nlohmann::json write_results(const std::filesystem::path& dir, const std::vector
   }
   write_mat((dir / "results.mat").string(), summary, table);
 
-  write_paradigm_figures(dir / "figures", recs, summary);
+  write_paradigm_figures(dir / "figures", recs, analysis, paradigm);
   return summary;
 }
 

@@ -155,7 +155,7 @@ void write_fit_figures(const std::filesystem::path& dir, const FitSpec& s, const
                          {}});
   if (records.size() < 3) return;  // too few for the main sequence's fits
   try {
-    write_paradigm_figures(fig, records, analyze_saccades(records));
+    write_paradigm_figures(fig, records, analyze_saccades(records), "");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "warning: the fitted model's paradigm figures were not drawn: %s\n", e.what());
   }

@@ -47,7 +47,8 @@ void write_data(const std::filesystem::path& fig, const std::vector<SaccadeRecor
 }  // namespace
 
 void write_paradigm_figures(const std::filesystem::path& fig, const std::vector<SaccadeRecord>& records,
-                            const nlohmann::json& summary) {
+                            const SaccadeAnalysis& analysis, const std::string& paradigm) {
+  const LineFit &duration = analysis.main_sequence.duration_ms, &vpk_d = analysis.main_sequence.vpk_times_d_deg;
   std::filesystem::create_directories(fig);
   write_data(fig, records);
   plot_figure(fig, "endpoints",
@@ -55,16 +56,12 @@ void write_paradigm_figures(const std::filesystem::path& fig, const std::vector<
               "(deg)'\nset size ratio -1\n"
               "plot 'measures.dat' u 1:2 w p pt 1 ps 1.5 t 'target', '' u 3:4 w p pt 6 t 'end point'\n");
   {  // eqs. 7-8: the fitted lines, and the seeds' Vpk D = m R (k ~ 0; ../shared/design/VALIDATION.md)
-    const auto& ms = summary["main_sequence"];
-    const std::string paradigm = summary.value("paradigm", "");
     const bool zero = paradigm == "zero-initial" || paradigm == "targets-24";
     char fits[512];
     std::snprintf(fits, sizeof fits,
                   "e = %.6g\nf = %.6g\nk = %.6g\nm = %.6g\nm_seeds = %.6g\nD(x) = e + f * x\nV(x) = (k + m * x) / (e + "
                   "f * x) * 1000\n",
-                  ms["duration_ms"]["e"].get<double>(), ms["duration_ms"]["f"].get<double>(),
-                  ms["vpk_times_d_deg"]["k"].get<double>(), ms["vpk_times_d_deg"]["m"].get<double>(),
-                  zero ? 1.448 : 1.583);
+                  duration.a, duration.b, vpk_d.a, vpk_d.b, zero ? 1.448 : 1.583);
     plot_figure(fig, "main_sequence",
                 std::string(fits) +
                     "set multiplot layout 1,3 title 'Main sequence (velocity threshold 10 % of peak)'\nset xlabel "
@@ -102,11 +99,9 @@ void write_paradigm_figures(const std::filesystem::path& fig, const std::vector<
               "plot 'velocity.dat' u 1:2:3 w l lc palette notitle\n");
   {  // eq. 12: component peak velocity over the independent model's, against direction; the cos / sin law of the common
      // source
-    const auto& ms = summary["main_sequence"];
     char vpk[256];
-    std::snprintf(vpk, sizeof vpk, "V(r) = (%.6g + %.6g * r) / (%.6g + %.6g * r)\n",
-                  ms["vpk_times_d_deg"]["k"].get<double>(), ms["vpk_times_d_deg"]["m"].get<double>(),
-                  ms["duration_ms"]["e"].get<double>() * 1e-3, ms["duration_ms"]["f"].get<double>() * 1e-3);
+    std::snprintf(vpk, sizeof vpk, "V(r) = (%.6g + %.6g * r) / (%.6g + %.6g * r)\n", vpk_d.a, vpk_d.b,
+                  duration.a * 1e-3, duration.b * 1e-3);
     plot_figure(
         fig, "cross_coupling",
         std::string(vpk) +
@@ -126,8 +121,7 @@ void write_paradigm_figures(const std::filesystem::path& fig, const std::vector<
       "set title 'Peak velocity by direction (001 Fig. 11), colour = amplitude (deg)'\nset xlabel 'direction (deg)'\n"
       "set ylabel 'peak velocity (deg/s)'\nset xrange [-180:180]\nset xtics 45\nset palette rgb 33,13,10\n"
       "plot 'measures.dat' u 9:7:5 w p pt 7 palette notitle\n");
-  if (!summary["initial_position"]
-           .is_null())  // eq. 16: horizontal saccades of >= 6 deg, start signed against the movement
+  if (analysis.initial_position)  // eq. 16: horizontal saccades of >= 6 deg, start signed against the movement
     plot_figure(fig, "initial_position",
                 "set title 'Initial position (eq. 16): horizontal saccades >= 6 deg, colour = amplitude (deg)'\n"
                 "set xlabel 'start position, positive away from the movement (deg)'\nset ylabel 'peak velocity "

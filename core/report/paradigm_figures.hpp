@@ -5,7 +5,7 @@
 #pragma once
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "analysis/population.hpp"
@@ -13,8 +13,9 @@
 namespace eyeplant {
 
 // Into DIR (created): measures.dat, samples.dat, velocity.dat, commands.dat and one NAME.gp / NAME.png per figure;
-// `summary` is analyze_saccades of the same records (the fitted main sequence draws the common-source model).
+// `analysis` is analyze_saccades of the same records (the fitted main sequence draws the common-source model);
+// `paradigm` picks the seeds' main sequence drawn beside it (zero-initial or continuous; empty: continuous).
 void write_paradigm_figures(const std::filesystem::path& dir, const std::vector<SaccadeRecord>& records,
-                            const nlohmann::json& summary);
+                            const SaccadeAnalysis& analysis, const std::string& paradigm);
 
 }  // namespace eyeplant

@@ -20,6 +20,7 @@
 #include "common/rotation.hpp"
 #include "controller/robot_stream.hpp"
 #include "identify/identification_data.hpp"
+#include "io/analysis_json.hpp"
 #include "io/csv.hpp"
 #include "io/saccade_table.hpp"
 #include "plant/plant_config.hpp"
@@ -456,7 +457,7 @@ nlohmann::json replayed_summary(const std::string& dir) {
     r.samples = simulate(*integrator, PlantState::at_rest(r.start), r.commands).samples;
     records.push_back(std::move(r));
   }
-  return analyze_saccades(records);
+  return analysis_json(analyze_saccades(records));  // as summary.json carries it
 }
 
 // 021: the analyses of the 24-target set executed on a robot whose orientation sensor is noisy (0.0005 half-rad,

@@ -11,6 +11,7 @@
 #include "analysis/regression.hpp"
 #include "analysis/velocity_filter.hpp"
 #include "common/rotation.hpp"
+#include "io/analysis_json.hpp"
 
 using namespace eyeplant;
 
@@ -116,18 +117,26 @@ TEST(Population, MainSequenceAccuracyAndSynergiesOfASyntheticSet) {
     r.commands.back()(IR) -= 0.3 * pulse * std::sin(dir);
     set.push_back(r);
   }
-  const nlohmann::json s = analyze_saccades(set);
-  EXPECT_NEAR(s["accuracy"]["azimuth"]["b"].get<double>(), 1.0, 1e-3);
-  EXPECT_NEAR(s["accuracy"]["relative_error"].get<double>(), 0.0, 1e-3);
+  const SaccadeAnalysis s = analyze_saccades(set);
+  EXPECT_NEAR(s.accuracy.azimuth.b, 1.0, 1e-3);
+  EXPECT_NEAR(s.accuracy.relative_error, 0.0, 1e-3);
   // threshold durations are 0.829 of the profile's: f = 2 x 0.829
-  EXPECT_NEAR(s["main_sequence"]["duration_ms"]["f"].get<double>(), 2.0 * 0.829, 0.08);
-  EXPECT_GT(s["main_sequence"]["duration_ms"]["r2"].get<double>(), 0.99);
-  EXPECT_NEAR(s["synergies"]["LR_MR"].get<double>(), -1.0, 1e-9);
-  EXPECT_NEAR(s["synergies"]["SR_IR"].get<double>(), -1.0, 1e-9);
-  EXPECT_NEAR(s["listing_plane"]["width_deg"].get<double>(), 0.0, 1e-9);
-  EXPECT_NEAR(s["curvature"]["straight_fraction"].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(s.main_sequence.duration_ms.b, 2.0 * 0.829, 0.08);
+  EXPECT_GT(s.main_sequence.duration_ms.r2, 0.99);
+  EXPECT_NEAR(s.synergies.lr_mr, -1.0, 1e-9);
+  EXPECT_NEAR(s.synergies.sr_ir, -1.0, 1e-9);
+  EXPECT_NEAR(s.listing_plane.fit.width_deg, 0.0, 1e-9);
+  EXPECT_NEAR(s.curvature.straight_fraction, 1.0, 1e-12);
   EXPECT_FALSE(compare_with_seeds(s, "zero-initial").empty());
-  EXPECT_TRUE(s["initial_position"].is_null());  // every saccade starts straight ahead
+  EXPECT_FALSE(s.initial_position);  // every saccade starts straight ahead
+  // summary.json carries the same figures under the seeds' names (e, f of D = e + f R; 001 eq. 7)
+  const nlohmann::json j = analysis_json(s);
+  EXPECT_EQ(j["main_sequence"]["duration_ms"]["f"].get<double>(), s.main_sequence.duration_ms.b);
+  EXPECT_EQ(j["main_sequence"]["vpk_times_d_deg"]["m"].get<double>(), s.main_sequence.vpk_times_d_deg.b);
+  EXPECT_EQ(j["synergies"]["LR_MR"].get<double>(), s.synergies.lr_mr);
+  EXPECT_EQ(j["listing_plane"]["by_amplitude"].size(), s.listing_plane.by_amplitude.size());
+  EXPECT_TRUE(j["initial_position"].is_null());
+  EXPECT_EQ(j["saccades"].get<std::size_t>(), set.size());
 }
 
 namespace {
@@ -161,16 +170,15 @@ TEST(CrossCoupling, CommonSourceAndIndependentSetsAreToldApart) {
       independent.push_back(
           measure_saccade(independent_components(dh, dv, 30.0 + 2.0 * std::abs(dh), 30.0 + 2.0 * std::abs(dv))));
     }
-  const nlohmann::json c = cross_coupling(common, ms), n = cross_coupling(independent, ms);
-  for (const char* comp : {"horizontal", "vertical"}) {
-    EXPECT_GT(c[comp]["n"].get<int>(), 30) << comp;
-    EXPECT_EQ(c[comp]["best"], "common source") << comp;
-    EXPECT_LT(c[comp]["rms_common_source_deg_s"].get<double>(), 0.1 * c[comp]["rms_independent_deg_s"].get<double>())
-        << comp;
-    EXPECT_GT(c[comp]["r_common_source"].get<double>(), 0.999) << comp;
-    EXPECT_EQ(n[comp]["best"], "independent") << comp;
-    EXPECT_LT(n[comp]["rms_independent_deg_s"].get<double>(), 0.1 * n[comp]["rms_common_source_deg_s"].get<double>())
-        << comp;
+  const CrossCoupling c = cross_coupling(common, ms), n = cross_coupling(independent, ms);
+  for (const auto& [comp, cc, nc] :
+       {std::tuple{"horizontal", c.horizontal, n.horizontal}, std::tuple{"vertical", c.vertical, n.vertical}}) {
+    EXPECT_GT(cc.n, 30) << comp;
+    EXPECT_EQ(cc.best, "common source") << comp;
+    EXPECT_LT(cc.rms_common_source_deg_s, 0.1 * cc.rms_independent_deg_s) << comp;
+    EXPECT_GT(cc.r_common_source, 0.999) << comp;
+    EXPECT_EQ(nc.best, "independent") << comp;
+    EXPECT_LT(nc.rms_independent_deg_s, 0.1 * nc.rms_common_source_deg_s) << comp;
   }
 }
 
@@ -212,16 +220,16 @@ TEST(InitialPosition, RecoversAContralateralSpeedUpAndNoneWhenAbsent) {
       const double vpk = 150.0 + 10.0 * a + gain * contra + noise(rng);
       m.push_back(measure_saccade(synthetic(h0, 0.0, h0 + dh, 0.0, 1.875 * a / vpk * 1e3)));
     }
-    const nlohmann::json j = initial_position_effect(m);
-    ASSERT_FALSE(j.is_null());
-    EXPECT_GE(j["n"].get<int>(), 115);  // measured amplitudes sit just inside the threshold window
+    const std::optional<InitialPositionEffect> j = initial_position_effect(m);
+    ASSERT_TRUE(j);
+    EXPECT_GE(j->n, 115);  // measured amplitudes sit just inside the threshold window
     if (gain > 0) {
-      EXPECT_GT(j["g_Hon"].get<double>(), 0.3);
-      EXPECT_GT(j["r2_amplitude_and_position"].get<double>(), j["r2_amplitude"].get<double>() + 0.1);
-      EXPECT_GT(j["F_position"].get<double>(), 20.0);
+      EXPECT_GT(j->g_Hon, 0.3);
+      EXPECT_GT(j->r2_amplitude_and_position, j->r2_amplitude + 0.1);
+      EXPECT_GT(j->F_position, 20.0);
     } else {
-      EXPECT_LT(std::abs(j["g_Hon"].get<double>()), 0.1);
-      EXPECT_NEAR(j["g_R1"].get<double>(), j["g_R2"].get<double>(), 0.05);
+      EXPECT_LT(std::abs(j->g_Hon), 0.1);
+      EXPECT_NEAR(j->g_R1, j->g_R2, 0.05);
     }
   }
   // starts that differ only by measurement noise: no regression on noise
@@ -230,7 +238,7 @@ TEST(InitialPosition, RecoversAContralateralSpeedUpAndNoneWhenAbsent) {
     const double a = amp(rng), h0 = 1e-3 * noise(rng);
     m.push_back(measure_saccade(synthetic(h0, 0.0, h0 + (i % 2 ? a : -a), 0.0, 1.875 * a / (150.0 + 10.0 * a) * 1e3)));
   }
-  EXPECT_TRUE(initial_position_effect(m).is_null());
+  EXPECT_FALSE(initial_position_effect(m));
 }
 
 TEST(Direction, VerticalSaccadesFasterThanHorizontalAreSeenPerAmplitudeBin) {
@@ -242,12 +250,13 @@ TEST(Direction, VerticalSaccadesFasterThanHorizontalAreSeenPerAmplitudeBin) {
                      d = (30.0 + 2.0 * amp) / (std::abs(std::sin(phi)) > 0.9 ? vertical_speedup : 1.0);
         m.push_back(measure_saccade(synthetic(0, 0, amp * std::cos(phi), amp * std::sin(phi), d)));
       }
-    const nlohmann::json j = direction_dependence(m);
-    EXPECT_NEAR(j["vertical_over_horizontal_peak_velocity"].get<double>(), vertical_speedup, 0.02) << vertical_speedup;
-    const auto& bin = j["bins"][1];  // 10-20 deg: the 15 deg saccades, one per sector
-    for (const auto& sector : bin["sectors"]) EXPECT_EQ(sector["n"].get<int>(), 1) << sector.dump();
-    EXPECT_EQ(bin["sectors"][2]["direction_deg"].get<double>(), 90.0);
-    EXPECT_EQ(bin["sectors"][6]["direction_deg"].get<double>(), -90.0);
+    const DirectionDependence j = direction_dependence(m);
+    ASSERT_TRUE(j.vertical_over_horizontal_peak_velocity);
+    EXPECT_NEAR(*j.vertical_over_horizontal_peak_velocity, vertical_speedup, 0.02) << vertical_speedup;
+    const DirectionBin& bin = j.bins[1];  // 10-20 deg: the 15 deg saccades, one per sector
+    for (const DirectionSector& sector : bin.sectors) EXPECT_EQ(sector.n, 1) << sector.direction_deg;
+    EXPECT_EQ(bin.sectors[2].direction_deg, 90.0);
+    EXPECT_EQ(bin.sectors[6].direction_deg, -90.0);
   }
 }
 
@@ -373,9 +382,13 @@ TEST(Population, NoSaturationWhereTheDurationDoesNotGrow) {
     r.commands = {Vec6::Constant(2.0), Vec6::Constant(2.0)};
     set.push_back(r);
   }
-  const nlohmann::json s = analyze_saccades(set);
-  ASSERT_LT(s["main_sequence"]["duration_ms"]["f"].get<double>(), 0.0);
-  EXPECT_TRUE(s["main_sequence"]["saturation_deg_s"].is_null()) << s["main_sequence"].dump();
-  for (const auto& row : compare_with_seeds(s, "zero-initial"))
-    EXPECT_EQ(row["property"].get<std::string>().find("saturation"), std::string::npos);
+  const SaccadeAnalysis s = analyze_saccades(set);
+  ASSERT_LT(s.main_sequence.duration_ms.b, 0.0);
+  EXPECT_FALSE(s.main_sequence.saturation_deg_s);
+  EXPECT_TRUE(analysis_json(s)["main_sequence"]["saturation_deg_s"].is_null());  // null, never a 0 read as a speed
+  for (const SeedComparison& row : compare_with_seeds(s, "zero-initial"))
+    EXPECT_EQ(row.property.find("saturation"), std::string::npos);
+  // a numeric row has its gap, a worded one its words and no gap
+  for (const auto& row : comparison_json(compare_with_seeds(s, "zero-initial")))
+    EXPECT_EQ(row.contains("gap"), row["seeds"].is_number()) << row.dump();
 }

@@ -1,0 +1,18 @@
+// An analysis of executed saccades (analysis/population.hpp) as summary.json and results.mat carry it: each fit's
+// coefficients under the names the seeds give them (e, f of D = e + f R; k, m of Vpk D = k + m R; a, b otherwise),
+// with their standard errors and 95 % intervals; an absent figure (no saturation, no initial-position effect) as null.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "analysis/population.hpp"
+
+namespace eyeplant {
+
+nlohmann::json analysis_json(const SaccadeAnalysis& a);
+nlohmann::json corrective_saccades_json(const CorrectiveSaccades& c);
+// Rows of {property, ours, seeds, gap, unit, source}; a worded bound has its words as `seeds` and no gap.
+nlohmann::json comparison_json(const std::vector<SeedComparison>& rows);
+
+}  // namespace eyeplant
