@@ -13,6 +13,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/types.hpp"
+#include "io/provenance.hpp"
 #include "options/cli_options.hpp"
 #include "planners/planner.hpp"
 #include "plant/plant_params.hpp"
@@ -62,11 +63,6 @@ struct PlanOptions {
 void add_plan_options(CLI::App& cmd, PlanOptions& o);
 // A request with those settings (start and goal left at zero).
 PlanRequest plan_base(const PlanOptions& o);
-
-// What made a run, for every output that states it: the version, the planner and its weights (its defaults with
-// the request's changes), the plant's configuration and hash, the surrogate's hash, the seed, the durations.
-nlohmann::json provenance(const PlantParams& plant, const std::string& planner, const std::string& surrogate_hash,
-                          unsigned seed, const PlanRequest& base);
 
 // An interrupt (SIGINT, SIGTERM) of a long run: from construction on, the signals wait for a thread of their own
 // (threads started later inherit the blocked mask), which prints kept() -- what the run's folder keeps and how to

@@ -54,13 +54,10 @@ void run(const SimulateOptions& o) {
       });
   write_trajectory_csv(o.out, traj, seq.t0_ms, model.has_head(),
                        params.motor_noise.on() ? std::span<const Vec6>(delivered) : std::span<const Vec6>());
-  write_provenance_beside(o.out, {{"version", kVersion},
-                                  {"isa", kIsa},
-                                  {"plant_hash", plant_hash(params)},
-                                  {"plant", plant_params_to_json(params)},
-                                  {"commands", o.commands},
-                                  {"initial_rvec", {r0.x(), r0.y(), r0.z()}},
-                                  {"seed", o.seed}});
+  nlohmann::json made_by = provenance(params, o.seed);
+  made_by["commands"] = o.commands;
+  made_by["initial_rvec"] = {r0.x(), r0.y(), r0.z()};
+  write_provenance_beside(o.out, made_by);
   if (!traj.ok())
     throw std::runtime_error(traj.message + "; the " + std::to_string(traj.samples.size()) +
                              " samples up to there are in '" + o.out + "'");

@@ -30,12 +30,11 @@ void run(const StepCmd& o) {
   states.samples = r.states;
   write_trajectory_csv(o.out, states, seq.t0_ms, false, {}, !o.surrogate);  // the surrogate predicts no tensions
   const PlantParams params = plant_params_or_default(o.config);
-  write_provenance_beside(o.out, {{"version", kVersion},
-                                  {"server", server},
-                                  {"plant_hash", plant_hash(params)},
-                                  {"plant", plant_params_to_json(params)},
-                                  {"commands", o.commands},
-                                  {"surrogate", o.surrogate}});
+  nlohmann::json made_by = provenance(params);
+  made_by["server"] = server;
+  made_by["commands"] = o.commands;
+  made_by["surrogate"] = o.surrogate;
+  write_provenance_beside(o.out, made_by);
   if (r.status != wire::ReplyStatus::Ok)
     throw std::runtime_error("server " + server + ": " + r.message + " (the states up to there are in '" + o.out +
                              "')");

@@ -1,9 +1,7 @@
 #include "saccade.hpp"
 
-#include "common/version.hpp"
 #include "io/plan_json.hpp"
-#include "planners/duration_search.hpp"
-#include "plant/plant_config.hpp"
+#include "io/provenance.hpp"
 
 namespace eyeplant::py {
 
@@ -25,22 +23,8 @@ ExperimentSetup experiment_setup(const std::string& name, const std::string& out
   s.plant = plant_from(plant);
   s.base = plan_request(pyb::make_tuple(0, 0), pyb::make_tuple(0, 0), weights, beta, window, pyb::none(), 150, goal,
                         s.plant.ranges);
-  s.provenance = {{"version", kVersion},
-                  {"isa", kIsa},
-                  {"plant_hash", plant_hash(s.plant)},
-                  {"plant", plant_params_to_json(s.plant)},
-                  {"seed", seed},
-                  {"planner", planner},
-                  {"from", "python"},
-                  {"durations_ms", default_durations_ms()},
-                  {"goal", goal},
-                  {"hold_ms", s.base.hold_ms}};
-  if (const std::optional<PlannerKind> k = planner_kind(planner)) {
-    s.provenance["weights"] =
-        weights_to_json(s.base.weights.applied_to(default_weights(*k, s.plant.motor_noise.on(), s.base.goal_kind)));
-    s.provenance["duration_search"] =
-        kDurationStrategyNames[static_cast<std::size_t>(planner_traits(*k).duration_strategy)];
-  }
+  s.provenance = provenance(s.plant, planner, "", seed, s.base);
+  s.provenance["from"] = "python";
   return s;
 }
 

@@ -40,4 +40,7 @@ target_compile_definitions(eyeplant_unit_tests PRIVATE EYEPLANT_BIN="$<TARGET_FI
 add_dependencies(eyeplant_unit_tests eyeplant)
 eyeplant_build_cheaply(eyeplant_unit_tests <gtest/gtest.h>)
 # caches (equilibrium maps, surrogates) of the tests stay in the build tree
-gtest_discover_tests(eyeplant_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache")
+# ::testing::TempDir() in the build tree: two trees testing at once never share a file
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-tmp)
+gtest_discover_tests(eyeplant_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache"
+  ENVIRONMENT_MODIFICATION "TEST_TMPDIR=set:${CMAKE_BINARY_DIR}/test-tmp")

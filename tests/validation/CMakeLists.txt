@@ -4,4 +4,7 @@ add_executable(eyeplant_validation_tests
   test_linear_validity.cpp
 )
 target_link_libraries(eyeplant_validation_tests PRIVATE eyeplant_core eyeplant_warnings GTest::gtest_main)
-gtest_discover_tests(eyeplant_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache")
+# ::testing::TempDir() in the build tree: two trees testing at once never share a file
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-tmp)
+gtest_discover_tests(eyeplant_validation_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "XDG_CACHE_HOME=${CMAKE_BINARY_DIR}/test-cache"
+  ENVIRONMENT_MODIFICATION "TEST_TMPDIR=set:${CMAKE_BINARY_DIR}/test-tmp")
