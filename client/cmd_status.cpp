@@ -24,15 +24,13 @@ struct StatusCmd {
 void run(const StatusCmd& o) {
   wire::Participant participant(o.dds.domain, o.dds.dds_config);
   const dds_entity_t p = participant.get();
-  const wire::Entity server_topic =
-      wire::create_topic(p, &eyeplant_interfaces_srv_dds__ServerStatus_desc, wire::kStatusTopic);
-  const wire::Entity robot_topic =
-      wire::create_topic(p, &eyeplant_interfaces_msg_dds__RobotStatus__desc, wire::kRobotStatusTopic);
+  const wire::Topic<wire::StatusMsg> server_topic(p, wire::kStatusTopic);
+  const wire::Topic<wire::RobotStatusMsg> robot_topic(p, wire::kRobotStatusTopic);
   wire::Qos sq, rq;
   wire::set_status_qos(sq.get(), 1500);
   wire::set_robot_status_qos(rq.get(), 2000);
-  const wire::Reader<wire::StatusMsg> servers(p, server_topic.get(), sq, "creating the server-status reader");
-  const wire::Reader<wire::RobotStatusMsg> robots(p, robot_topic.get(), rq, "creating the robot-status reader");
+  const wire::Reader<wire::StatusMsg> servers(p, server_topic, sq, "creating the server-status reader");
+  const wire::Reader<wire::RobotStatusMsg> robots(p, robot_topic, rq, "creating the robot-status reader");
   std::this_thread::sleep_for(
       std::chrono::milliseconds(static_cast<long>(o.wait_s * 1000)));  // discovery, and the transient-local samples
 

@@ -42,16 +42,16 @@ Endpoint::Endpoint(const EndpointOptions& o, const std::string& server_id, std::
       sub_(make_subscriber(participant_.get(), partition_)) {
   Qos rpc;
   set_rpc_qos(rpc.get());
-  plan_reader_ = {sub_.get(), topics_.plan_request.get(), rpc, "creating the plan request reader"};
+  plan_reader_ = {sub_.get(), topics_.plan_request, rpc, "creating the plan request reader"};
   // step requests are decoded and handed on by a listener on Cyclone's receive thread: no hand-over to a reader
   // thread of our own on the way (plans take the waitset; they are long anyway)
   dds_listener_t* listener = dds_create_listener(this);
   dds_lset_data_available(listener, [](dds_entity_t, void* self) { static_cast<Endpoint*>(self)->take_steps(); });
-  step_reader_ = {sub_.get(), topics_.step_request.get(), rpc, "creating the step request reader", listener};
+  step_reader_ = {sub_.get(), topics_.step_request, rpc, "creating the step request reader", listener};
   dds_delete_listener(listener);  // the reader keeps its own copy
   Qos status;
   set_status_qos(status.get(), o.lease_ms);
-  status_writer_ = {participant_.get(), topics_.status.get(), status, "creating the status writer"};
+  status_writer_ = {participant_.get(), topics_.status, status, "creating the status writer"};
   waitset_ = Entity(dds_create_waitset(participant_.get()), "creating a waitset");
   plan_cond_ = Entity(dds_create_readcondition(plan_reader_.get(), DDS_ANY_STATE), "creating a read condition");
   check(dds_waitset_attach(waitset_.get(), plan_cond_.get(), 0), "attaching the plan reader to the waitset");
@@ -67,26 +67,26 @@ void Endpoint::open_ros2() {
   set_ros_service_qos(writers.get(), hex_of(guid), true);
   ros_sub_ = make_subscriber(p, "");
   ros_pub_ = make_publisher(p, "");
-  ros_plan_reader_ = {ros_sub_.get(), topics_.plan_request.get(), readers, "creating the ROS 2 plan request reader"};
+  ros_plan_reader_ = {ros_sub_.get(), topics_.plan_request, readers, "creating the ROS 2 plan request reader"};
   dds_listener_t* listener = dds_create_listener(this);
   dds_lset_data_available(listener, [](dds_entity_t, void* self) { static_cast<Endpoint*>(self)->take_steps(); });
-  ros_step_reader_ = {ros_sub_.get(), topics_.step_request.get(), readers, "creating the ROS 2 step request reader",
+  ros_step_reader_ = {ros_sub_.get(), topics_.step_request, readers, "creating the ROS 2 step request reader",
                       listener};
   dds_delete_listener(listener);
-  ros_plan_writer_ = {ros_pub_.get(), topics_.plan_reply.get(), writers, "creating the ROS 2 plan reply writer"};
-  ros_step_writer_ = {ros_pub_.get(), topics_.step_reply.get(), writers, "creating the ROS 2 step reply writer"};
+  ros_plan_writer_ = {ros_pub_.get(), topics_.plan_reply, writers, "creating the ROS 2 plan reply writer"};
+  ros_step_writer_ = {ros_pub_.get(), topics_.step_reply, writers, "creating the ROS 2 step reply writer"};
   ros_plan_cond_ = Entity(dds_create_readcondition(ros_plan_reader_.get(), DDS_ANY_STATE), "creating a read condition");
   check(dds_waitset_attach(waitset_.get(), ros_plan_cond_.get(), 0), "attaching the ROS 2 plan reader to the waitset");
   for (const dds_entity_t w : {ros_plan_writer_.get(), ros_step_writer_.get()}) {
     check(dds_set_status_mask(w, DDS_PUBLICATION_MATCHED_STATUS), "watching a reply writer's matches");
     check(dds_waitset_attach(waitset_.get(), w, 1), "attaching a reply writer to the waitset");
   }
-  ros_status_topic_ = create_topic(p, &eyeplant_interfaces_msg_dds__ServerStatus__desc, kRosStatusTopic);
+  ros_status_topic_ = {p, kRosStatusTopic};
   Qos status;
   set_status_qos(status.get(), opt_.lease_ms);
   const dds_data_representation_id_t xcdr1 = DDS_DATA_REPRESENTATION_XCDR1;
   dds_qset_data_representation(status.get(), 1, &xcdr1);
-  ros_status_writer_ = {ros_pub_.get(), ros_status_topic_.get(), status, "creating the ROS 2 status writer"};
+  ros_status_writer_ = {ros_pub_.get(), ros_status_topic_, status, "creating the ROS 2 status writer"};
 }
 
 Endpoint::~Endpoint() { stop_listening(); }
@@ -166,8 +166,8 @@ std::shared_ptr<Endpoint::Channel> Endpoint::channel(const ClientKey& key) {
   c->publisher = make_publisher(participant_.get(), reply_partition(id_, guid_of(key)));
   Qos reply;
   set_reply_qos(reply.get());
-  c->own_plan_writer = {c->publisher.get(), topics_.plan_reply.get(), reply, "creating a plan reply writer"};
-  c->own_step_writer = {c->publisher.get(), topics_.step_reply.get(), reply, "creating a step reply writer"};
+  c->own_plan_writer = {c->publisher.get(), topics_.plan_reply, reply, "creating a plan reply writer"};
+  c->own_step_writer = {c->publisher.get(), topics_.step_reply, reply, "creating a step reply writer"};
   c->plan_writer = &c->own_plan_writer;
   c->step_writer = &c->own_step_writer;
   // the loop wakes when the client's reader matches, to write what waited for it

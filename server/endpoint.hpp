@@ -122,7 +122,8 @@ class Endpoint {
   wire::Entity waitset_, plan_cond_;
   wire::StatusOut status_;
   // --ros2: the default partition's readers, shared reply writers and the ROS 2 status
-  wire::Entity ros_sub_, ros_pub_, ros_status_topic_;
+  wire::Entity ros_sub_, ros_pub_;
+  wire::Topic<wire::RosStatusMsg> ros_status_topic_;
   wire::Reader<wire::PlanRequestMsg> ros_plan_reader_;
   wire::Reader<wire::StepRequestMsg> ros_step_reader_;
   wire::Writer<wire::PlanReplyMsg> ros_plan_writer_;

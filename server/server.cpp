@@ -56,7 +56,7 @@ std::string live_server_with(const ServerOptions& o, const std::string& id, std:
   wire::Topics topics(participant.get());
   wire::Qos q;
   wire::set_status_qos(q.get(), o.lease_ms);
-  const wire::Reader<wire::StatusMsg> reader(participant.get(), topics.status.get(), q, "creating a status reader");
+  const wire::Reader<wire::StatusMsg> reader(participant.get(), topics.status, q, "creating a status reader");
   bool live = false;
   for (const auto until = std::chrono::steady_clock::now() + look; !live && std::chrono::steady_clock::now() < until;) {
     reader.take_each([&](const wire::StatusMsg& m, const dds_sample_info_t& info) {

@@ -9,11 +9,11 @@ BridgeStreams::BridgeStreams(dds_domainid_t domain, const std::string& dds_confi
   wire::set_robot_status_qos(status_q.get(), 2000);
   wire::set_robot_control_qos(control_q.get());
   const dds_entity_t p = participant_.get();
-  cmd_reader_ = {p, topics_.command.get(), stream, "creating the motor-command reader"};
-  state_writer_ = {p, topics_.state.get(), stream, "creating the eye-state writer"};
-  status_writer_ = {p, topics_.status.get(), status_q, "creating the robot-status writer"};
-  control_reader_ = {p, topics_.control.get(), control_q, "creating the robot-control reader"};
-  traj_reader_ = {p, topics_.trajectory.get(), control_q, "creating the trajectory reader"};
+  cmd_reader_ = {p, topics_.command, stream, "creating the motor-command reader"};
+  state_writer_ = {p, topics_.state, stream, "creating the eye-state writer"};
+  status_writer_ = {p, topics_.status, status_q, "creating the robot-status writer"};
+  control_reader_ = {p, topics_.control, control_q, "creating the robot-control reader"};
+  traj_reader_ = {p, topics_.trajectory, control_q, "creating the trajectory reader"};
 }
 
 bool BridgeStreams::take_command(wire::MotorCommandMsg& cmd, std::int64_t late_ns) {

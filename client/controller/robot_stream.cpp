@@ -28,11 +28,11 @@ RobotStream::RobotStream(dds_domainid_t domain, const std::string& dds_config)
   wire::set_robot_status_qos(status_q.get(), 2000);
   wire::set_robot_control_qos(control_q.get());
   const dds_entity_t p = participant_.get();
-  cmd_writer_ = {p, topics_.command.get(), stream, "creating the motor-command writer"};
-  state_reader_ = {p, topics_.state.get(), states_q, "creating the eye-state reader"};
-  status_reader_ = {p, topics_.status.get(), status_q, "creating the robot-status reader"};
-  control_writer_ = {p, topics_.control.get(), control_q, "creating the robot-control writer"};
-  traj_writer_ = {p, topics_.trajectory.get(), control_q, "creating the trajectory writer"};
+  cmd_writer_ = {p, topics_.command, stream, "creating the motor-command writer"};
+  state_reader_ = {p, topics_.state, states_q, "creating the eye-state reader"};
+  status_reader_ = {p, topics_.status, status_q, "creating the robot-status reader"};
+  control_writer_ = {p, topics_.control, control_q, "creating the robot-control writer"};
+  traj_writer_ = {p, topics_.trajectory, control_q, "creating the trajectory writer"};
   waitset_ = Entity(dds_create_waitset(p), "creating a waitset");
   guard_ = Entity(dds_create_guardcondition(p), "creating a guard condition");
   read_cond_ = Entity(dds_create_readcondition(state_reader_.get(), DDS_ANY_STATE), "creating a read condition");

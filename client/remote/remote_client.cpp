@@ -44,7 +44,7 @@ RemoteClient::RemoteClient(const RemoteOptions& o) : opt_(o), client_id_(random_
   topics_ = std::make_unique<Topics>(participant_->get());
   Qos q;
   set_status_qos(q.get(), 1500);
-  status_reader_ = {participant_->get(), topics_->status.get(), q, "creating the status reader"};
+  status_reader_ = {participant_->get(), topics_->status, q, "creating the status reader"};
   waitset_ = Entity(dds_create_waitset(participant_->get()), "creating a waitset");
   step_waitset_ = Entity(dds_create_waitset(participant_->get()), "creating a waitset");
 }
@@ -89,10 +89,10 @@ std::unique_ptr<RemoteClient::Link> RemoteClient::open_link(const std::string& i
   l->subscriber = make_subscriber(participant_->get(), reply_partition(id, me));  // the server writes our replies there
   Qos rpc;
   set_rpc_qos(rpc.get());
-  l->plan_writer = {l->publisher.get(), topics_->plan_request.get(), rpc, "creating a plan request writer"};
-  l->plan_reader = {l->subscriber.get(), topics_->plan_reply.get(), rpc, "creating a plan reply reader"};
-  l->step_writer = {l->publisher.get(), topics_->step_request.get(), rpc, "creating a step request writer"};
-  l->step_reader = {l->subscriber.get(), topics_->step_reply.get(), rpc, "creating a step reply reader"};
+  l->plan_writer = {l->publisher.get(), topics_->plan_request, rpc, "creating a plan request writer"};
+  l->plan_reader = {l->subscriber.get(), topics_->plan_reply, rpc, "creating a plan reply reader"};
+  l->step_writer = {l->publisher.get(), topics_->step_request, rpc, "creating a step request writer"};
+  l->step_reader = {l->subscriber.get(), topics_->step_reply, rpc, "creating a step reply reader"};
   l->plan_cond = Entity(dds_create_readcondition(l->plan_reader.get(), DDS_ANY_STATE), "creating a read condition");
   check(dds_waitset_attach(waitset_.get(), l->plan_cond.get(), 0), "attaching to the waitset");
   l->step_cond = Entity(dds_create_readcondition(l->step_reader.get(), DDS_ANY_STATE), "creating a read condition");

@@ -19,13 +19,13 @@ void set_view_qos(const wire::Qos& q) {
 LiveFeed::LiveFeed(const PlantModel& model, dds_domainid_t domain, const std::string& dds_config)
     : model_(model), participant_(domain, dds_config) {
   const dds_entity_t p = participant_.get();
-  state_topic_ = wire::create_topic(p, &eyeplant_interfaces_msg_dds__EyeState__desc, wire::kEyeStateTopic);
-  step_topic_ = wire::create_topic(p, &eyeplant_interfaces_srv_dds__Step_Response__desc, wire::kStepReplyTopic);
+  state_topic_ = {p, wire::kEyeStateTopic};
+  step_topic_ = {p, wire::kStepReplyTopic};
   step_subscriber_ = wire::make_subscriber(p, "eyeplant.*");  // every server's replies to every client
   wire::Qos q;
   set_view_qos(q);
-  state_reader_ = {p, state_topic_.get(), q, "creating the eye-state reader of the live view"};
-  step_reader_ = {step_subscriber_.get(), step_topic_.get(), q, "creating the step-reply reader of the live view"};
+  state_reader_ = {p, state_topic_, q, "creating the eye-state reader of the live view"};
+  step_reader_ = {step_subscriber_.get(), step_topic_, q, "creating the step-reply reader of the live view"};
   waitset_ = wire::Entity(dds_create_waitset(p), "creating a waitset");
   guard_ = wire::Entity(dds_create_guardcondition(p), "creating a guard condition");
   wire::check(dds_set_status_mask(state_reader_.get(), DDS_DATA_AVAILABLE_STATUS), "watching the eye state");

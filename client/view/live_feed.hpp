@@ -29,7 +29,9 @@ class LiveFeed : public StateFeed {
 
   const PlantModel& model_;
   wire::Participant participant_;
-  wire::Entity state_topic_, step_topic_, step_subscriber_;
+  wire::Topic<wire::EyeStateMsg> state_topic_;
+  wire::Topic<wire::StepReplyMsg> step_topic_;
+  wire::Entity step_subscriber_;
   wire::Reader<wire::EyeStateMsg> state_reader_;
   wire::Reader<wire::StepReplyMsg> step_reader_;
   wire::Entity waitset_, guard_;

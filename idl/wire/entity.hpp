@@ -44,6 +44,23 @@ class Entity {
 // A topic of `desc` named `name` in `participant`.
 Entity create_topic(dds_entity_t participant, const dds_topic_descriptor_t* desc, const char* name);
 
+// The descriptor of the message type Msg (specialized beside each type's alias: topics.hpp, robot_topics.hpp).
+template <class Msg>
+struct TopicDescriptor;
+
+// A topic of samples of type Msg, so that a reader or writer of another type does not compile (reader_writer.hpp).
+template <class Msg>
+class Topic {
+ public:
+  Topic() = default;
+  Topic(dds_entity_t participant, const char* name)
+      : e_(create_topic(participant, TopicDescriptor<Msg>::value, name)) {}
+  dds_entity_t get() const { return e_.get(); }
+
+ private:
+  Entity e_;
+};
+
 class Qos {
  public:
   Qos() : q_(dds_create_qos()) {}

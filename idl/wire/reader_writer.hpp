@@ -11,15 +11,15 @@
 
 namespace eyeplant::wire {
 
-// A reader of `topic` (whose type is Msg) in `parent` (a participant or subscriber) with QoS `qos`; `listener`
-// (optional) is copied by the reader. `what` names it in the error when DDS refuses it.
+// A reader of `topic` (of type Msg: another does not compile) in `parent` (a participant or subscriber) with QoS `qos`;
+// `listener` (optional) is copied by the reader. `what` names it in the error when DDS refuses it.
 template <class Msg>
 class Reader {
  public:
   Reader() = default;
-  Reader(dds_entity_t parent, dds_entity_t topic, const Qos& qos, const std::string& what,
+  Reader(dds_entity_t parent, const Topic<Msg>& topic, const Qos& qos, const std::string& what,
          const dds_listener_t* listener = nullptr)
-      : e_(dds_create_reader(parent, topic, qos.get(), listener), what) {}
+      : e_(dds_create_reader(parent, topic.get(), qos.get(), listener), what) {}
   dds_entity_t get() const { return e_.get(); }
   explicit operator bool() const { return static_cast<bool>(e_); }
 
@@ -35,13 +35,13 @@ class Reader {
   Entity e_;
 };
 
-// A writer of `topic` (whose type is Msg) in `parent` (a participant or publisher) with QoS `qos`.
+// A writer of `topic` (of type Msg) in `parent` (a participant or publisher) with QoS `qos`.
 template <class Msg>
 class Writer {
  public:
   Writer() = default;
-  Writer(dds_entity_t parent, dds_entity_t topic, const Qos& qos, const std::string& what)
-      : e_(dds_create_writer(parent, topic, qos.get(), nullptr), what) {}
+  Writer(dds_entity_t parent, const Topic<Msg>& topic, const Qos& qos, const std::string& what)
+      : e_(dds_create_writer(parent, topic.get(), qos.get(), nullptr), what) {}
   dds_entity_t get() const { return e_.get(); }
   explicit operator bool() const { return static_cast<bool>(e_); }
 

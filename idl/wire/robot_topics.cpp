@@ -25,12 +25,11 @@ void set_robot_control_qos(dds_qos_t* q) {
 }
 
 RobotTopics::RobotTopics(dds_entity_t participant)
-    : command(create_topic(participant, &eyeplant_interfaces_msg_dds__MotorCommand__desc, kMotorCommandTopic)),
-      state(create_topic(participant, &eyeplant_interfaces_msg_dds__EyeState__desc, kEyeStateTopic)),
-      status(create_topic(participant, &eyeplant_interfaces_msg_dds__RobotStatus__desc, kRobotStatusTopic)),
-      control(create_topic(participant, &eyeplant_interfaces_msg_dds__RobotControl__desc, kRobotControlTopic)),
-      trajectory(
-          create_topic(participant, &eyeplant_interfaces_msg_dds__MotorTrajectory__desc, kMotorTrajectoryTopic)) {}
+    : command(participant, kMotorCommandTopic),
+      state(participant, kEyeStateTopic),
+      status(participant, kRobotStatusTopic),
+      control(participant, kRobotControlTopic),
+      trajectory(participant, kMotorTrajectoryTopic) {}
 
 std::int64_t now_ns() {
   timespec ts;

@@ -11,6 +11,26 @@ using EyeStateMsg = eyeplant_interfaces_msg_dds__EyeState_;
 using RobotStatusMsg = eyeplant_interfaces_msg_dds__RobotStatus_;
 using RobotControlMsg = eyeplant_interfaces_msg_dds__RobotControl_;
 using MotorTrajectoryMsg = eyeplant_interfaces_msg_dds__MotorTrajectory_;
+template <>
+struct TopicDescriptor<MotorCommandMsg> {
+  static constexpr const dds_topic_descriptor_t* value = &eyeplant_interfaces_msg_dds__MotorCommand__desc;
+};
+template <>
+struct TopicDescriptor<EyeStateMsg> {
+  static constexpr const dds_topic_descriptor_t* value = &eyeplant_interfaces_msg_dds__EyeState__desc;
+};
+template <>
+struct TopicDescriptor<RobotStatusMsg> {
+  static constexpr const dds_topic_descriptor_t* value = &eyeplant_interfaces_msg_dds__RobotStatus__desc;
+};
+template <>
+struct TopicDescriptor<RobotControlMsg> {
+  static constexpr const dds_topic_descriptor_t* value = &eyeplant_interfaces_msg_dds__RobotControl__desc;
+};
+template <>
+struct TopicDescriptor<MotorTrajectoryMsg> {
+  static constexpr const dds_topic_descriptor_t* value = &eyeplant_interfaces_msg_dds__MotorTrajectory__desc;
+};
 
 inline constexpr const char* kMotorCommandTopic = "rt/eyeplant/robot/motor_command";
 inline constexpr const char* kEyeStateTopic = "rt/eyeplant/robot/eye_state";
@@ -28,7 +48,11 @@ void set_robot_status_qos(dds_qos_t* q, int lease_ms);
 void set_robot_control_qos(dds_qos_t* q);  // also the trajectories'
 
 struct RobotTopics {
-  Entity command, state, status, control, trajectory;
+  Topic<MotorCommandMsg> command;
+  Topic<EyeStateMsg> state;
+  Topic<RobotStatusMsg> status;
+  Topic<RobotControlMsg> control;
+  Topic<MotorTrajectoryMsg> trajectory;
   explicit RobotTopics(dds_entity_t participant);
 };
 

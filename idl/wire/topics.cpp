@@ -53,11 +53,11 @@ Entity with_partition(dds_entity_t participant, const std::string& partition, bo
 }  // namespace
 
 Topics::Topics(dds_entity_t participant)
-    : plan_request(create_topic(participant, &eyeplant_interfaces_srv_dds__Plan_Request__desc, kPlanRequestTopic)),
-      plan_reply(create_topic(participant, &eyeplant_interfaces_srv_dds__Plan_Response__desc, kPlanReplyTopic)),
-      step_request(create_topic(participant, &eyeplant_interfaces_srv_dds__Step_Request__desc, kStepRequestTopic)),
-      step_reply(create_topic(participant, &eyeplant_interfaces_srv_dds__Step_Response__desc, kStepReplyTopic)),
-      status(create_topic(participant, &eyeplant_interfaces_srv_dds__ServerStatus_desc, kStatusTopic)) {}
+    : plan_request(participant, kPlanRequestTopic),
+      plan_reply(participant, kPlanReplyTopic),
+      step_request(participant, kStepRequestTopic),
+      step_reply(participant, kStepReplyTopic),
+      status(participant, kStatusTopic) {}
 
 Entity make_publisher(dds_entity_t participant, const std::string& partition) {
   return with_partition(participant, partition, true);

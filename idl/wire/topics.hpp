@@ -14,6 +14,30 @@ using StepRequestMsg = eyeplant_interfaces_srv_dds__Step_Request_;
 using StepReplyMsg = eyeplant_interfaces_srv_dds__Step_Response_;
 using StatusMsg = eyeplant_interfaces_srv_dds__ServerStatus;
 using RosStatusMsg = eyeplant_interfaces_msg_dds__ServerStatus_;
+template <>
+struct TopicDescriptor<PlanRequestMsg> {
+  static constexpr const dds_topic_descriptor_t* value = &eyeplant_interfaces_srv_dds__Plan_Request__desc;
+};
+template <>
+struct TopicDescriptor<PlanReplyMsg> {
+  static constexpr const dds_topic_descriptor_t* value = &eyeplant_interfaces_srv_dds__Plan_Response__desc;
+};
+template <>
+struct TopicDescriptor<StepRequestMsg> {
+  static constexpr const dds_topic_descriptor_t* value = &eyeplant_interfaces_srv_dds__Step_Request__desc;
+};
+template <>
+struct TopicDescriptor<StepReplyMsg> {
+  static constexpr const dds_topic_descriptor_t* value = &eyeplant_interfaces_srv_dds__Step_Response__desc;
+};
+template <>
+struct TopicDescriptor<StatusMsg> {
+  static constexpr const dds_topic_descriptor_t* value = &eyeplant_interfaces_srv_dds__ServerStatus_desc;
+};
+template <>
+struct TopicDescriptor<RosStatusMsg> {
+  static constexpr const dds_topic_descriptor_t* value = &eyeplant_interfaces_msg_dds__ServerStatus__desc;
+};
 
 inline constexpr const char* kPlanRequestTopic = "rq/eyeplant/planRequest";
 inline constexpr const char* kPlanReplyTopic = "rr/eyeplant/planReply";
@@ -43,7 +67,11 @@ void set_status_qos(dds_qos_t* q, int lease_ms);
 void set_ros_service_qos(dds_qos_t* q, const std::string& service_id, bool reply_writer);
 
 struct Topics {
-  Entity plan_request, plan_reply, step_request, step_reply, status;
+  Topic<PlanRequestMsg> plan_request;
+  Topic<PlanReplyMsg> plan_reply;
+  Topic<StepRequestMsg> step_request;
+  Topic<StepReplyMsg> step_reply;
+  Topic<StatusMsg> status;
   explicit Topics(dds_entity_t participant);
 };
 

@@ -17,11 +17,11 @@ RawParticipant::RawParticipant(int domain, const std::string& dds_config, const 
   sub_ = make_subscriber(participant_.get(), reply_partition(server_id, me));
   Qos rpc;
   set_rpc_qos(rpc.get());
-  plan_writer_ = {pub_.get(), topics_.plan_request.get(), rpc, "creating a raw plan writer"};
-  step_writer_ = {pub_.get(), topics_.step_request.get(), rpc, "creating a raw step writer"};
+  plan_writer_ = {pub_.get(), topics_.plan_request, rpc, "creating a raw plan writer"};
+  step_writer_ = {pub_.get(), topics_.step_request, rpc, "creating a raw step writer"};
   if (!with_readers) return;
-  plan_reader_ = {sub_.get(), topics_.plan_reply.get(), rpc, "creating a raw plan reader"};
-  step_reader_ = {sub_.get(), topics_.step_reply.get(), rpc, "creating a raw step reader"};
+  plan_reader_ = {sub_.get(), topics_.plan_reply, rpc, "creating a raw plan reader"};
+  step_reader_ = {sub_.get(), topics_.step_reply, rpc, "creating a raw step reader"};
 }
 
 void RawParticipant::wait_matched(std::chrono::milliseconds timeout) {
