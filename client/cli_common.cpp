@@ -134,7 +134,7 @@ void add_plan_options(CLI::App& cmd, PlanOptions& o) {
 PlanRequest plan_base(const PlanOptions& o) {
   PlanRequest r;
   if (!o.durations.empty()) r.durations_ms = parse_durations(o.durations);
-  r.hold_ms = o.hold_ms;
+  r.execution.hold_ms = o.hold_ms;
   r.goal_kind = goal_kind_named(o.goal).value_or(GoalKind::Orientation);
   r.weights = cost_overrides(o.costs);
   return r;

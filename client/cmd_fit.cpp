@@ -84,7 +84,7 @@ void run(const FitCmd& o) {
   // the optimum's saccades once more, whole, for the figures
   const SweepCell best = fit_cell(spec, result.optimum);
   std::vector<PlanRequest> requests = fit_requests(spec, best);
-  for (std::size_t i = 0; i < requests.size(); ++i) requests[i].noise_seed = i + 1;
+  for (std::size_t i = 0; i < requests.size(); ++i) requests[i].execution.noise_seed = i + 1;
   std::vector<Saccade> saccades(requests.size());
   std::set<std::string> servers;
   service(best, requests, [&](std::size_t i, Saccade s, const std::string& source) {

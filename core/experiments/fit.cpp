@@ -140,7 +140,7 @@ const std::vector<FitPrediction>& FitEvaluations::at(std::span<const double> x) 
   const auto t0 = std::chrono::steady_clock::now();
   const SweepCell cell = fit_cell(spec_, x);
   std::vector<PlanRequest> requests = fit_requests(spec_, cell);
-  for (std::size_t i = 0; i < requests.size(); ++i) requests[i].noise_seed = i + 1;  // each row its own draw
+  for (std::size_t i = 0; i < requests.size(); ++i) requests[i].execution.noise_seed = i + 1;  // each row its own draw
   std::vector<FitPrediction> rows(requests.size());
   std::set<std::string> sources;
   std::size_t answered = 0;

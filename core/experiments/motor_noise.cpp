@@ -41,7 +41,7 @@ std::vector<Saccade> plan_all(SaccadeService& saccades, const std::vector<Goal>&
   for (std::size_t i = 0; i < g.size(); ++i) {
     PlanRequest r = base;
     r.goal = g[i].goal;
-    r.noise_seed = derived_seed(seed, i);
+    r.execution.noise_seed = derived_seed(seed, i);
     requests.push_back(r);
   }
   std::vector<Saccade> out(g.size());

@@ -61,7 +61,7 @@ void apply(SweepCell& c, json& plant, const std::string& key, const json& v) {
     c.base.durations_ms.clear();
     for (const json& d : v) c.base.durations_ms.push_back(whole(d, key));
   } else if (key == "hold_ms") {
-    c.base.hold_ms = whole(v, key);
+    c.base.execution.hold_ms = whole(v, key);
   } else if (key == "goal") {
     const std::optional<GoalKind> g = v.is_string() ? goal_kind_named(v.get<std::string>()) : std::nullopt;
     if (!g)

@@ -17,7 +17,7 @@ nlohmann::json provenance(const PlantParams& plant, std::optional<unsigned> seed
 nlohmann::json provenance(const PlantParams& plant, const std::string& planner, const std::string& surrogate_hash,
                           unsigned seed, const PlanRequest& base) {
   nlohmann::json j = provenance(plant, seed);
-  j["hold_ms"] = base.hold_ms;
+  j["hold_ms"] = base.execution.hold_ms;
   if (!planner.empty()) j["planner"] = planner;
   if (!surrogate_hash.empty()) j["surrogate_hash"] = surrogate_hash;
   j["goal"] = kGoalKindNames[static_cast<std::size_t>(base.goal_kind)];

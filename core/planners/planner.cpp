@@ -70,8 +70,8 @@ std::string validate_request(const PlantModel& model, const PlanRequest& r) {
         << " deg in each (ranges.goal_range_half_rad = " << range << " rad/2)";
   else if (std::abs(r.goal.x()) > range || std::abs(r.start.x()) > range)
     why << "the torsion of the start or goal exceeds +-" << range_deg << " deg";
-  else if (r.hold_ms < 100 || r.hold_ms > 2000)
-    why << "the hold after the saccade must be 100 to 2000 ms (got " << r.hold_ms << ")";
+  else if (r.execution.hold_ms < 100 || r.execution.hold_ms > 2000)
+    why << "the hold after the saccade must be 100 to 2000 ms (got " << r.execution.hold_ms << ")";
   else
     for (int d : r.durations_ms)
       if (d < 10 || d > 1000) {

@@ -11,6 +11,13 @@
 
 namespace eyeplant {
 
+// How a plan is executed, apart from the problem it solves (as acados keeps its solver and execution options apart
+// from the optimal control problem): the fixation its commands end with and the motor noise's draw.
+struct ExecutionOptions {
+  int hold_ms = 150;             // fixation after D in the executed commands (100 to 2000 ms)
+  std::uint64_t noise_seed = 1;  // the motor noise's draw when the plant has motor noise (sim/motor_noise.hpp)
+};
+
 struct PlanRequest {
   Vec3 start = Vec3::Zero();  // r_on: the saccade starts at rest here (half-radians)
   Vec3 goal =
@@ -18,8 +25,7 @@ struct PlanRequest {
   GoalKind goal_kind = GoalKind::Orientation;
   std::vector<int> durations_ms;  // candidate durations D; empty: the planner's default sweep
   CostOverrides weights;          // what the request changes of the planner's default weights
-  int hold_ms = 150;              // fixation after D in the executed commands (at least 100 ms)
-  std::uint64_t noise_seed = 1;   // the motor noise's draw when the plant has motor noise (sim/motor_noise.hpp)
+  ExecutionOptions execution;     // how the plan's commands are played on the physics
   bool feedback_gains = false;    // also the LQR gains along the planned run (linearize/tracking_lqr.hpp)
 };
 

@@ -31,7 +31,7 @@ Execution execute_plan(const PlantModel& model, const PlanRequest& req, const Pl
   if (!noise.on()) return execute(*integrator, req.start, req.goal, plan.commands);
   // the noisy motors deliver the plan's commands around the start's pretension (each request its own draw)
   std::vector<Vec6> delivered = noisy_commands(plan.commands, plan.rest_start, noise,
-                                               1e3 * model.params().integrator.sample_time, req.noise_seed);
+                                               1e3 * model.params().integrator.sample_time, req.execution.noise_seed);
   Execution e = execute(*integrator, req.start, req.goal, delivered);
   e.applied = std::move(delivered);
   return e;

@@ -119,14 +119,14 @@ PlanRequestOut plan_request_msg(const PlanCall& c) {
   m.goal_kind = r.goal_kind == GoalKind::Gaze ? eyeplant_interfaces_srv_dds__GOAL_GAZE
                                               : eyeplant_interfaces_srv_dds__GOAL_ORIENTATION;
   point(m.durations_ms, out.durations);
-  m.hold_ms = r.hold_ms;
+  m.hold_ms = r.execution.hold_ms;
   point(m.weights, out.weights);
   m.has_beta = r.weights.beta.has_value();
   m.beta = r.weights.beta.value_or(0.0);
   m.has_window = r.weights.window.has_value();
   m.window = r.weights.window.value_or(0);
   copy_string(m.plant, c.plant);
-  m.noise_seed = r.noise_seed;
+  m.noise_seed = r.execution.noise_seed;
   m.feedback_gains = r.feedback_gains;
   return out;
 }
@@ -144,7 +144,7 @@ PlanCall plan_call_from(const PlanRequestMsg& m) {
     c.refusal = "unknown goal kind " + std::to_string(m.goal_kind) +
                 " (GOAL_ORIENTATION = 0, a 3D goal; GOAL_GAZE = 1, a 2D goal)";
   each(m.durations_ms, [&](int32_t d) { r.durations_ms.push_back(d); });
-  r.hold_ms = m.hold_ms;
+  r.execution.hold_ms = m.hold_ms;
   auto set = [&](const std::string& name, double value) {
     try {
       r.weights.set(name, value);
@@ -162,7 +162,7 @@ PlanCall plan_call_from(const PlanRequestMsg& m) {
   if (m.has_beta) set("beta", m.beta);
   if (m.has_window) set("window", m.window);
   c.plant = read_string(m.plant);
-  r.noise_seed = m.noise_seed;
+  r.execution.noise_seed = m.noise_seed;
   r.feedback_gains = m.feedback_gains;
   return c;
 }

@@ -184,7 +184,7 @@ PlanRequest plan_request(const pyb::handle& goal_deg, const pyb::handle& from_de
       throw std::invalid_argument(what + " must be a list of numbers (got " + type_name(durations) + ")");
     for (const pyb::handle d : durations) req.durations_ms.push_back(whole_from(d, "each of " + what));
   }
-  req.hold_ms = hold_ms;
+  req.execution.hold_ms = hold_ms;
   return req;
 }
 

@@ -239,7 +239,7 @@ TEST(Service, BadRequestsGetReasonsAndTheServerCarriesOn) {
         r.durations_ms = {5, 100000};
         break;
       case 4:
-        r.hold_ms = -3;
+        r.execution.hold_ms = -3;
         break;
       case 5:
         r.weights.beta = -1.0;

@@ -47,7 +47,7 @@ std::string write_linear_data(const std::filesystem::path& dir, const json& para
     const double a = 3.0 + 23.0 * i / (kRows - 1), dir_deg = 90.0 * (i % 4);
     PlanRequest q = cell.base;
     q.goal = rvec_from_az_el_deg(a * std::cos(dir_deg / kDegPerRad), a * std::sin(dir_deg / kDegPerRad));
-    q.noise_seed = static_cast<std::uint64_t>(i + 1);
+    q.execution.noise_seed = static_cast<std::uint64_t>(i + 1);
     const Saccade s = plan_and_execute(set.planner("linear"), set.model(), q);
     EXPECT_TRUE(s.ok()) << a;
     const SaccadeMeasures m = measure_saccade(s.execution.trajectory.samples);

@@ -85,7 +85,7 @@ TEST(LinearPlanner, PlansAHorizontalSaccadeThatWorksOnThePhysics) {
   ASSERT_GE(r.sweep.size(), 10u);  // the seeds' 10, then the refinements around the best (planners/duration_search.hpp)
   ASSERT_LE(r.sweep.size(), 10u + kDurationRefinements);
   // commands: non-negative, D + 1 basis samples then the goal's pretension held
-  ASSERT_EQ(r.commands.size(), static_cast<std::size_t>(r.duration_ms + 1 + req.hold_ms));
+  ASSERT_EQ(r.commands.size(), static_cast<std::size_t>(r.duration_ms + 1 + req.execution.hold_ms));
   for (const Vec6& u : r.commands) EXPECT_GE(u.minCoeff(), 0.0);
   EXPECT_EQ(r.commands.back(), r.rest_goal);
   // a rightward saccade: LR pulls, MR relaxes (000 Fig. 14)

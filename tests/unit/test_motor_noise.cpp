@@ -248,14 +248,14 @@ TEST(MotorNoise, NoisyRunsAreTheSameForASeedOnAnyNumberOfThreads) {
   par.goals.resize(6);
   PlanRequest base;
   base.durations_ms = {70, 110};
-  base.noise_seed = 21;
+  base.execution.noise_seed = 21;
   auto run = [&](int threads, unsigned seed) {
     const std::string dir =
         ::testing::TempDir() + "/eyeplant_noise_" + std::to_string(threads) + "_" + std::to_string(seed);
     std::filesystem::remove_all(dir);
     LocalSaccades s(planner, model, threads);
     PlanRequest b = base;
-    b.noise_seed = seed;
+    b.execution.noise_seed = seed;
     return run_paradigm(s, par, dir, {}, b);
   };
   const auto one = run(1, 21), two = run(2, 21), other = run(1, 22);

@@ -68,7 +68,7 @@ TEST(NarxPlanner, PlansASaccadeThatWorksOnThePhysics) {
   EXPECT_GT(shorter, 0);
   EXPECT_LT(shorter, static_cast<long>(r.sweep.size()) - 1);  // tried on both sides
   // held over each 3 ms surrogate step, non-negative, ending on the goal's pretension
-  ASSERT_EQ(r.commands.size(), static_cast<std::size_t>(r.duration_ms + 3 + req.hold_ms));
+  ASSERT_EQ(r.commands.size(), static_cast<std::size_t>(r.duration_ms + 3 + req.execution.hold_ms));
   for (std::size_t t = 0; t < r.commands.size(); ++t) {
     EXPECT_GE(r.commands[t].minCoeff(), 0.0);
     if (t % 3 != 0 && t < static_cast<std::size_t>(r.duration_ms + 3)) {

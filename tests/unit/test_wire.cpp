@@ -59,9 +59,9 @@ TEST(Wire, PlanRequestRoundTripsEveryField) {
   c.request.start = Vec3(0.01, -0.02, 0.05);
   c.request.goal = Vec3(0.0, 0.1, -0.2);
   c.request.durations_ms = {30, 51, 90};
-  c.request.hold_ms = 250;
+  c.request.execution.hold_ms = 250;
   c.request.goal_kind = GoalKind::Gaze;
-  c.request.noise_seed = 987654321u;
+  c.request.execution.noise_seed = 987654321u;
   c.request.feedback_gains = true;
   for (const CostTermSpec& t : cost_terms())
     c.request.weights.lambda[static_cast<int>(t.term)] = 1.0 + static_cast<int>(t.term);
@@ -76,9 +76,9 @@ TEST(Wire, PlanRequestRoundTripsEveryField) {
   EXPECT_EQ(back.request.start, c.request.start);
   EXPECT_EQ(back.request.goal, c.request.goal);
   EXPECT_EQ(back.request.durations_ms, c.request.durations_ms);
-  EXPECT_EQ(back.request.hold_ms, 250);
+  EXPECT_EQ(back.request.execution.hold_ms, 250);
   EXPECT_EQ(back.request.goal_kind, GoalKind::Gaze);
-  EXPECT_EQ(back.request.noise_seed, 987654321u);
+  EXPECT_EQ(back.request.execution.noise_seed, 987654321u);
   EXPECT_TRUE(back.request.feedback_gains);
   for (int i = 0; i < kCostTerms; ++i) EXPECT_EQ(back.request.weights.lambda[i], c.request.weights.lambda[i]) << i;
   EXPECT_EQ(back.request.weights.beta, 0.03);

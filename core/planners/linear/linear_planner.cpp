@@ -60,7 +60,7 @@ Plan LinearPlanner::plan_at(const PlanRequest& req) const {
   res.duration_ms = best->qp.duration_ms;
   res.costs = best->costs;
   res.commands = basis_commands(best->qp.phi, best->mu);
-  res.commands.insert(res.commands.end(), req.hold_ms, res.rest_goal);
+  res.commands.insert(res.commands.end(), req.execution.hold_ms, res.rest_goal);
   res.predicted_end = rvec_from_quat(quat_from_rvec(req.start) * exp_map(best->predicted_end.head<3>()));
   res.predicted_at = static_cast<std::size_t>(best->qp.duration_ms + w.window);
   res.plan_time_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

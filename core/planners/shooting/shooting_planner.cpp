@@ -169,7 +169,7 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
   for (int k = 0; k <= best->steps; ++k)
     res.commands.insert(res.commands.end(), static_cast<std::size_t>(step),
                         basis_command(best->phi, best->mu.data(), k));
-  res.commands.insert(res.commands.end(), static_cast<std::size_t>(req.hold_ms), res.rest_goal);
+  res.commands.insert(res.commands.end(), static_cast<std::size_t>(req.execution.hold_ms), res.rest_goal);
   res.basis_weights = best->mu;
   res.predicted_end = best->predicted_end.head<3>();
   res.predicted_at = static_cast<std::size_t>((best->steps + w.window) * step);
