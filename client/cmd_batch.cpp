@@ -37,6 +37,7 @@ double percentile(std::vector<double> v, double p) {
 struct Tally {
   std::size_t total = 0, done = 0, resumed = 0;
   ProgressClock clock{0};
+  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now(), last_reply = start;
   std::vector<double> errors, plan_ms, peak, duration;
   int slack = 0, settled = 0, failed = 0;
   std::map<std::string, int> per_server;
@@ -44,6 +45,7 @@ struct Tally {
   void add(const std::string& name, const Saccade& r, const std::string& server) {
     ++done;
     ++per_server[server];
+    last_reply = std::chrono::steady_clock::now();
     const SaccadeMetrics& m = r.execution.metrics;
     if (!r.ok()) {
       ++failed;
@@ -63,6 +65,8 @@ struct Tally {
     }
     std::fflush(stdout);
   }
+  // From the start to the last reply: the batch's rate through the servers (its analysis and figures come after).
+  double planning_s() const { return std::chrono::duration<double>(last_reply - start).count(); }
   nlohmann::json json(double wall) const {
     return {{"answered_now", errors.size() + static_cast<std::size_t>(failed)},
             {"failed", failed},
@@ -72,6 +76,7 @@ struct Tally {
             {"slack", slack},
             {"settled", settled},
             {"plan_time_ms_p50", percentile(plan_ms, 0.5)},
+            {"planning_s", planning_s()},
             {"wall_s", wall},
             {"servers", per_server}};
   }
@@ -109,25 +114,25 @@ void run(const BatchCmd& o) {
                                           const std::string& server) {
     if (r) tally.add(saccade, *r, server);  // an earlier run's are counted in tally.resumed
   };
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = tally.start = tally.last_reply = std::chrono::steady_clock::now();
   const nlohmann::json summary = interrupts.keeping([&] {
     nlohmann::json j = run_experiment(s, &saccades, client::remote_physics(c, plant), progress);
     j["batch"] = tally.json(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     write_file_atomically(s.out / "summary.json", j.dump(2) + "\n");
     return j;
   });
-  const double wall = summary["batch"]["wall_s"];
+  const double wall = summary["batch"]["wall_s"], planning = summary["batch"]["planning_s"];
   if (total > 0 && tally.resumed >= total)
     std::printf(
         "%s was finished already: nothing planned now (--restart plans it again); its %zu saccades analysed again\n",
         o.out.c_str(), total);
   else if (total > 0)
     std::printf(
-        "summary: %zu saccade(s) planned in %.2f s on %zu server(s): final error p50 %.3f deg, max %.3f deg; settled "
-        "%d, failed %d; "
-        "plan time p50 %.1f ms; results in %s\n",
-        tally.errors.size() + static_cast<std::size_t>(tally.failed), wall, tally.per_server.size(),
-        percentile(tally.errors, 0.5), percentile(tally.errors, 1.0), tally.settled, tally.failed,
+        "summary: %zu saccade(s) planned in %.2f s on %zu server(s) (analysed, written and drawn in %.2f s more): "
+        "final "
+        "error p50 %.3f deg, max %.3f deg; settled %d, failed %d; plan time p50 %.1f ms; results in %s\n",
+        tally.errors.size() + static_cast<std::size_t>(tally.failed), planning, tally.per_server.size(),
+        wall - planning, percentile(tally.errors, 0.5), percentile(tally.errors, 1.0), tally.settled, tally.failed,
         percentile(tally.plan_ms, 0.5), o.out.c_str());
   if (!o.experiment.empty()) print_comparison(summary);
   if (tally.failed > 0) throw std::runtime_error(std::to_string(tally.failed) + " plan(s) failed; see saccades.csv");

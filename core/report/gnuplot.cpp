@@ -11,6 +11,7 @@
 #include <cstring>
 #include <mutex>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include "common/atomic_file.hpp"
@@ -80,26 +81,36 @@ Drawn run_gnuplot(const std::filesystem::path& dir, const std::vector<std::strin
   return d;
 }
 
-// A PNG ends with its IEND chunk, a PDF with %%EOF: what gnuplot drew is whole.
-bool whole(const std::string& figure, const std::string& format) {
-  if (format == "png") return figure.size() > 12 && figure.compare(figure.size() - 8, 8, "IEND\xae\x42\x60\x82") == 0;
+// The length of the whole PNG at the start of `bytes` (its signature, then chunks of length, type, data and CRC up
+// to IEND), or 0 when there is none.
+std::size_t png_length(std::string_view bytes) {
+  static constexpr std::string_view kSignature("\x89PNG\r\n\x1a\n", 8);
+  if (!bytes.starts_with(kSignature)) return 0;
+  for (std::size_t at = kSignature.size(); at + 12 <= bytes.size();) {
+    std::size_t length = 0;
+    for (int i = 0; i < 4; ++i) length = length << 8 | static_cast<unsigned char>(bytes[at + i]);
+    const std::size_t end = at + 12 + length;
+    if (end > bytes.size()) return 0;
+    if (bytes.substr(at + 4, 4) == "IEND") return end;
+    at = end;
+  }
+  return 0;
+}
+
+// A PDF ends with %%EOF.
+bool whole_pdf(std::string_view figure) {
   return figure.size() > 5 && figure.find("%%EOF", figure.size() > 32 ? figure.size() - 32 : 0) != std::string::npos;
 }
 
-// Draws one format and writes it whole (common/atomic_file.hpp); false with a warning when gnuplot drew nothing whole.
-bool draw(const std::filesystem::path& dir, const std::string& name, const std::string& format) {
-  Drawn d = run_gnuplot(dir, {"gnuplot", "-e", "format='" + format + "'; outfile='-'", name + ".gp"});
-  if (d.why.empty() && !whole(d.figure, format)) d.why = "drew no whole figure";
-  if (d.why.empty()) {
-    write_file_atomically(dir / (name + "." + format), d.figure);  // a full disk is the command's error, not a warning
-    return true;
-  }
+// Says why a figure was not drawn (on stderr, as a warning), unless the program is ending.
+void warn(const std::filesystem::path& dir, const std::string& name, const std::string& format,
+          const std::string& why) {
   {
     std::lock_guard lock(g_drawing_mutex);
-    if (g_stopping) return false;
+    if (g_stopping) return;
   }
   static std::once_flag said_missing;
-  if (d.why == "not installed")
+  if (why == "not installed")
     std::call_once(said_missing, [&] {
       std::fprintf(
           stderr,
@@ -107,9 +118,25 @@ bool draw(const std::filesystem::path& dir, const std::string& name, const std::
           dir.c_str());
     });
   else
-    std::fprintf(stderr, "warning: gnuplot %s while drawing %s.%s; its script is %s\n", d.why.c_str(), name.c_str(),
+    std::fprintf(stderr, "warning: gnuplot %s while drawing %s.%s; its script is %s\n", why.c_str(), name.c_str(),
                  format.c_str(), (dir / (name + ".gp")).c_str());
-  return false;
+}
+
+// Draws the PNG, then (after a reset, as a fresh gnuplot would) the PDF, in one gnuplot run (each run costs its
+// start-up, a good part of a small figure's time), one after the other on its standard output: the PNG's own chunks
+// say where it ends. Each is written whole (common/atomic_file.hpp), or not with a warning; the PDF only after a
+// whole PNG.
+void draw(const std::filesystem::path& dir, const std::string& name) {
+  const std::string script = name + ".gp";
+  const Drawn d =
+      run_gnuplot(dir, {"gnuplot", "-e", "format='png'; outfile='-'", script, "-e", "reset; format='pdf'", script});
+  const std::string_view bytes = d.figure;
+  const std::size_t png = png_length(bytes);
+  if (png == 0) return warn(dir, name, "png", d.why.empty() ? "drew no whole figure" : d.why);
+  write_file_atomically(dir / (name + ".png"), bytes.substr(0, png));  // a full disk is the command's error
+  if (!d.why.empty() || !whole_pdf(bytes.substr(png)))
+    return warn(dir, name, "pdf", d.why.empty() ? "drew no whole figure" : d.why);
+  write_file_atomically(dir / (name + ".pdf"), bytes.substr(png));
 }
 }  // namespace
 
@@ -128,7 +155,7 @@ void plot_figure(const std::filesystem::path& dir, const std::string& name, cons
      << "if (outfile eq '-') { set output } else { set output outfile }\n"
      << script;
   write_file_atomically(dir / (name + ".gp"), gp.view());
-  if (draw(dir, name, "png")) draw(dir, name, "pdf");
+  draw(dir, name);
 }
 
 void stop_drawing() {

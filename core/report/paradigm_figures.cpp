@@ -1,8 +1,11 @@
 #include "report/paradigm_figures.hpp"
 
 #include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
-#include <sstream>
+#include <string>
+#include <string_view>
 
 #include "common/atomic_file.hpp"
 #include "report/gnuplot.hpp"
@@ -10,11 +13,34 @@
 namespace eyeplant {
 
 namespace {
-// Per-saccade measures, every sample, the speed profiles from onset, and the commands of the largest saccade.
+// Numbers as `std::ostream << double` prints them (printf's %g, 6 significant digits), through std::to_chars, which
+// gives the same text without the stream's and printf's costs: the data files hold every sample of a run.
+class DataWriter {
+ public:
+  DataWriter& operator<<(double v) {
+    char buf[32];
+    text_.append(buf, static_cast<std::size_t>(
+                          std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 6).ptr - buf));
+    return *this;
+  }
+  DataWriter& operator<<(std::string_view t) {
+    text_ += t;
+    return *this;
+  }
+  std::string_view view() const { return text_; }
+
+ private:
+  std::string text_;
+};
+
+// Per-saccade measures, every sample (torsion, vertical and horizontal in degrees, 2 atan(r_i): Listing's plane is
+// drawn from plain columns, as gnuplot evaluates an expression per point slowly), the speed profiles from onset, and
+// the commands of the largest saccade.
 void write_data(const std::filesystem::path& fig, const std::vector<SaccadeRecord>& records) {
-  std::ostringstream m, s, v;
+  DataWriter m, s, v;
   m << "# target_az target_el end_az end_el amplitude duration_ms peak_deg_s curvature direction_deg dh dv peak_h "
        "peak_v start_h\n";
+  s << "# torsion vertical horizontal (deg)\n";
   for (const SaccadeRecord& r : records) {
     const SaccadeMeasures x = measure_saccade(r.samples);
     const Vec3 end = r.samples.back().r;
@@ -22,22 +48,25 @@ void write_data(const std::filesystem::path& fig, const std::vector<SaccadeRecor
       << " " << x.amplitude_deg << " " << x.duration_ms << " " << x.peak_velocity_deg_s << " " << x.curvature << " "
       << x.direction_deg << " " << x.dh_deg << " " << x.dv_deg << " " << x.peak_h_deg_s << " " << x.peak_v_deg_s << " "
       << x.start_h_deg << "\n";
-    for (const Sample& p : r.samples) s << p.r.x() << " " << p.r.y() << " " << p.r.z() << "\n";
+    for (const Sample& p : r.samples)
+      s << 2.0 * std::atan(p.r.x()) * kDegPerRad << " " << 2.0 * std::atan(p.r.y()) * kDegPerRad << " "
+        << 2.0 * std::atan(p.r.z()) * kDegPerRad << "\n";
     for (int k = x.onset - 10; k <= x.offset + 20; ++k)
       if (k >= 0 && k < static_cast<int>(r.samples.size()))
-        v << k - x.onset << " " << r.samples[k].omega.norm() * kDegPerRad << " " << x.amplitude_deg << "\n";
+        v << static_cast<double>(k - x.onset) << " " << r.samples[k].omega.norm() * kDegPerRad << " " << x.amplitude_deg
+          << "\n";
     v << "\n";
   }
   write_file_atomically(fig / "measures.dat", m.view());
   write_file_atomically(fig / "samples.dat", s.view());
   write_file_atomically(fig / "velocity.dat", v.view());
-  std::ostringstream c;
+  DataWriter c;
   if (!records.empty()) {
     const SaccadeRecord& big = *std::max_element(records.begin(), records.end(), [](const auto& a, const auto& b) {
       return measure_saccade(a.samples).amplitude_deg < measure_saccade(b.samples).amplitude_deg;
     });
     for (std::size_t k = 0; k < big.commands.size(); ++k) {
-      c << k;
+      c << static_cast<double>(k);
       for (int ch = 0; ch < kCables; ++ch) c << " " << big.commands[k](ch) - big.commands.front()(ch);
       c << "\n";
     }
@@ -82,11 +111,10 @@ void write_paradigm_figures(const std::filesystem::path& fig, const std::vector<
       fig, "listing_plane",
       "set multiplot layout 1,2 title \"Listing's plane: torsion against vertical and horizontal, equal scales "
       "(deg)\"\n"
-      "deg(x) = 360 / pi * atan(x)\nset size ratio -1\nset xrange [-40:40]\nset yrange [-10:10]\nset xtics 10\nset "
+      "set size ratio -1\nset xrange [-40:40]\nset yrange [-10:10]\nset xtics 10\nset "
       "ytics 5\n"
-      "set grid\nset ylabel 'torsion (deg)'\nset xlabel 'vertical, r_y (deg)'\nplot 'samples.dat' u "
-      "(deg($2)):(deg($1)) w d notitle\n"
-      "set xlabel 'horizontal, r_z (deg)'\nplot 'samples.dat' u (deg($3)):(deg($1)) w d notitle\nunset multiplot\n",
+      "set grid\nset ylabel 'torsion (deg)'\nset xlabel 'vertical, r_y (deg)'\nplot 'samples.dat' u 2:1 w d notitle\n"
+      "set xlabel 'horizontal, r_z (deg)'\nplot 'samples.dat' u 3:1 w d notitle\nunset multiplot\n",
       1200, 380);
   plot_figure(
       fig, "curvature",

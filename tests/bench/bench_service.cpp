@@ -1,8 +1,13 @@
 // The DDS service's figures (issue 6), printed, not pass/fail:
 //  - step round trip through a server (one 1 ms physics step per request), p50 and p99, in five rounds that
 //    alternate with Cyclone's own ddsperf ping-pong on the same configuration, and their ratio;
-//  - plans per second with 1 and 2 workers, with 3 light clients and with 3 batch client processes at once.
-// Run: build/bin/eyeplant_bench_service [--surrogate FILE]   (default: the plant's cached surrogate)
+//  - plans per second with 1 and 2 workers, with 3 light clients and with 3 batch client processes at once (a batch's
+//    rate until its last reply, and its whole run with the analysis, files and figures that follow);
+//  - the same with 2 workers at the planner's own durations (its duration search, where a plan atlas applies), cold
+//    and with the narx plan atlas, each server on a plant cache of its own (a copy of the plant's, with and without
+//    the atlas, built there first by `eyeplant atlas`).
+// Run: build/bin/eyeplant_bench_service [--surrogate FILE] [--domain D]   (default: the plant's cached surrogate;
+// DDS domains D to D+4, default 201)
 #include <signal.h>
 #include <unistd.h>
 
@@ -20,6 +25,7 @@
 #include <thread>
 
 #include "common/rotation.hpp"
+#include "plant/cache.hpp"
 #include "process.hpp"
 #include "remote/remote_client.hpp"
 
@@ -50,11 +56,13 @@ struct RoundTrip {
 
 // ddsperf ping-pong on the same DDS configuration (another domain), `mode` "listener" or "waitset" on the ping
 // side, samples of `size` bytes (ddsperf's default is 12).
-std::optional<RoundTrip> ddsperf(const std::string& dir, const std::string& mode, int seconds, int size = 12) {
+std::optional<RoundTrip> ddsperf(const std::string& dir, int domain, const std::string& mode, int seconds,
+                                 int size = 12) {
   setenv("CYCLONEDDS_URI", "file://" EYEPLANT_DDS_CONFIG, 1);
-  Process pong({"/usr/bin/ddsperf", "-i", "201", "-D", std::to_string(seconds + 3), "pong"}, dir + "/pong.log");
+  const std::string id = std::to_string(domain);
+  Process pong({"/usr/bin/ddsperf", "-i", id, "-D", std::to_string(seconds + 3), "pong"}, dir + "/pong.log");
   const auto [rc, out] = test::run(
-      {"/usr/bin/ddsperf", "-i", "201", "-D", std::to_string(seconds), "ping", "size", std::to_string(size), mode},
+      {"/usr/bin/ddsperf", "-i", id, "-D", std::to_string(seconds), "ping", "size", std::to_string(size), mode},
       dir + "/ping.log");
   unsetenv("CYCLONEDDS_URI");
   std::string last;
@@ -67,7 +75,8 @@ std::optional<RoundTrip> ddsperf(const std::string& dir, const std::string& mode
   return RoundTrip{std::stod(m[1].str()), std::stod(m[2].str())};
 }
 
-std::unique_ptr<Process> server(const std::string& dir, int domain, int workers, const std::string& surrogate) {
+std::unique_ptr<Process> server(const std::string& dir, int domain, int workers, const std::string& surrogate,
+                                const std::string& id = "") {
   std::vector<std::string> argv = {EYEPLANT_SERVER_BIN,
                                    "--domain",
                                    std::to_string(domain),
@@ -76,39 +85,117 @@ std::unique_ptr<Process> server(const std::string& dir, int domain, int workers,
                                    "--workers",
                                    std::to_string(workers),
                                    "--id",
-                                   "bench" + std::to_string(workers)};
+                                   id.empty() ? "bench" + std::to_string(workers) : id};
+  const std::string log = dir + "/server-" + argv.back() + ".log";
   if (!surrogate.empty()) argv.insert(argv.end(), {"--surrogate", surrogate});
-  auto p = std::make_unique<Process>(argv, dir + "/server" + std::to_string(workers) + ".log");
+  auto p = std::make_unique<Process>(argv, log);
   test::eventually([&] { return p->output().find("ready in domain") != std::string::npos; }, std::chrono::seconds(600));
   return p;
+}
+
+// One round of plans from 3 light clients (threads of this process that only count the replies): plans per second.
+double light_round(std::vector<std::unique_ptr<client::RemoteClient>>& clients,
+                   const std::vector<PlanRequest>& requests, int& lost) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::thread> threads;
+  std::vector<std::size_t> answers(clients.size());
+  for (std::size_t c = 0; c < clients.size(); ++c)
+    threads.emplace_back([&, c] {
+      std::vector<int> seen(requests.size());
+      clients[c]->plan_all(requests, "narx", 8, [&](const client::RemotePlan& p) { ++seen[p.index]; });
+      answers[c] = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), 1));
+    });
+  for (auto& t : threads) t.join();
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const std::size_t n : answers) lost += static_cast<int>(requests.size() - n);
+  return static_cast<double>(clients.size() * requests.size()) / s;
+}
+
+struct BatchRates {
+  double planning, whole;  // plans per second: until the last reply of the slowest; until the last process ended
+};
+
+// One round of 3 `eyeplant batch` processes at once on the goals file (which also write every trajectory, then
+// analyse and draw the run).
+BatchRates batch_round(const std::string& dir, const std::string& tag, int domain, const std::string& goals,
+                       std::size_t n_goals, const std::vector<std::string>& options, int& failed) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::unique_ptr<Process>> clients;
+  for (int c = 0; c < 3; ++c) {
+    const std::string out = dir + "/out" + tag + "_" + std::to_string(c);
+    std::filesystem::remove_all(out);
+    std::vector<std::string> argv = {
+        EYEPLANT_BIN,           "batch",        "--goals",           goals,         "--out", out, "--domain",
+        std::to_string(domain), "--dds-config", EYEPLANT_DDS_CONFIG, "--in-flight", "8"};
+    argv.insert(argv.end(), options.begin(), options.end());
+    clients.push_back(std::make_unique<Process>(argv, out + ".log"));
+  }
+  double planning = 0.0;
+  for (auto& c : clients) {
+    failed += c->wait(std::chrono::seconds(600)) != 0;
+    std::smatch m;
+    const std::string out = c->output();
+    if (std::regex_search(out, m, std::regex("planned in ([0-9.]+) s")))
+      planning = std::max(planning, std::stod(m[1].str()));
+  }
+  const double whole = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+               plans = 3.0 * static_cast<double>(n_goals);
+  return {plans / planning, plans / whole};
+}
+
+std::string rates(const std::vector<double>& v) {
+  char s[96];
+  std::snprintf(s, sizeof s, "%.0f plans/s median of %zu rounds (%.0f-%.0f)", percentile(v, 0.5), v.size(),
+                *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()));
+  return s;
+}
+
+// A plant cache of its own under `root` (XDG_CACHE_HOME's layout): a copy of this machine's, without its plan
+// atlases, so that a server started on it plans cold until an atlas is built there.
+void copy_cache_without_atlases(const std::filesystem::path& root) {
+  namespace fs = std::filesystem;
+  const fs::path from = cache_root(), to = root / "eyeplant";
+  fs::remove_all(root);
+  for (const auto& e : fs::recursive_directory_iterator(from)) {
+    const fs::path rel = fs::relative(e.path(), from);
+    if (e.is_directory())
+      fs::create_directories(to / rel);
+    else if (e.path().filename().string().rfind("atlas-", 0) != 0)
+      fs::copy_file(e.path(), to / rel);
+  }
 }
 }  // namespace
 
 int main(int argc, char** argv) {
-  const std::string surrogate = argc > 2 && std::strcmp(argv[1], "--surrogate") == 0 ? argv[2] : "";
+  std::string surrogate;
+  int domain = 201;  // ddsperf; the servers D+1 to D+4
+  for (int a = 1; a + 1 < argc; a += 2)
+    if (std::strcmp(argv[a], "--surrogate") == 0)
+      surrogate = argv[a + 1];
+    else if (std::strcmp(argv[a], "--domain") == 0)
+      domain = std::stoi(argv[a + 1]);
   const std::string dir = test::test_dir("bench_service");
   // The step round trip against ddsperf ping-pong, in rounds that alternate the two: the round trip on this
   // 2-vCPU guest moves between two levels with where the kernel places the four threads, so one ratio from one
   // pair of measurements says little. Each round prints its own ratio; the summary gives the median.
-  const int domain = 202;
   {
-    const std::optional<RoundTrip> waitset = ddsperf(dir, "waitset", 3);
+    const std::optional<RoundTrip> waitset = ddsperf(dir, domain, "waitset", 3);
     if (waitset)
       std::printf(
           "reference: ddsperf ping-pong with one hand-over on the ping side (waitset mode): p50 %.1f us, p99 %.1f us\n",
           waitset->p50, waitset->p99);
     // a step request travels in a 204-byte UDP packet and its reply in 368 (strace), ddsperf's 12-byte samples in
     // 104: 200-byte samples carry as many bytes per round trip as a step
-    const std::optional<RoundTrip> sized = ddsperf(dir, "listener", 3, 200);
+    const std::optional<RoundTrip> sized = ddsperf(dir, domain, "listener", 3, 200);
     if (sized)
       std::printf(
           "reference: ddsperf ping-pong with 200-byte samples (a step's bytes per round trip), listener mode: p50 %.1f "
           "us, "
           "p99 %.1f us\n",
           sized->p50, sized->p99);
-    auto srv = server(dir, domain, 1, surrogate);
+    auto srv = server(dir, domain + 1, 1, surrogate, "bench-step");
     client::RemoteOptions o;
-    o.domain = domain;
+    o.domain = domain + 1;
     o.dds_config = EYEPLANT_DDS_CONFIG;
     client::RemoteClient c(o);
     c.wait_for_servers();
@@ -116,7 +203,7 @@ int main(int argc, char** argv) {
     const wire::StepAnswer first = c.step(id, 0, false, Vec3::Zero(), {Vec6::Constant(2.0)});
     std::vector<double> all, ratios;
     for (int round = 1; round <= 5; ++round) {
-      const std::optional<RoundTrip> transport = ddsperf(dir, "listener", 2);
+      const std::optional<RoundTrip> transport = ddsperf(dir, domain, "listener", 2);
       std::vector<double> us;
       for (int i = 0; i < 2000; ++i) {
         const auto t0 = std::chrono::steady_clock::now();
@@ -147,89 +234,125 @@ int main(int argc, char** argv) {
           *std::max_element(ratios.begin(), ratios.end()), ratios.size());
   }
   // Throughput with 1 and 2 workers: three rounds that alternate the two servers, each round with 3 light
-  // clients (threads of this process that only count the replies) and then 3 `eyeplant batch` processes (which
-  // also write every trajectory). kGoals nonlinear plans per client, 3 durations each. The server's CPU time per
-  // plan tells whether the server or the rest of the machine (2 cores shared with the clients) is the limit.
+  // clients and then 3 `eyeplant batch` processes. kGoals nonlinear plans per client, 3 durations each. The
+  // server's CPU time per plan tells whether the server or the rest of the machine (2 cores shared with the clients)
+  // is the limit.
   constexpr int kGoals = 240;
-  std::vector<PlanRequest> requests;
+  const std::string goals = dir + "/goals.csv";
+  std::vector<PlanRequest> requests, searched;  // at 3 named durations; at the planner's own (the atlas' case)
   {
-    std::ofstream goals(dir + "/goals.csv");
-    goals << "goal_az_deg,goal_el_deg\n";
+    std::ofstream out(goals);
+    out << "goal_az_deg,goal_el_deg\n";
     for (int i = 0; i < kGoals; ++i) {
       const double az = -25.0 + 50.0 * ((i * 37) % kGoals) / (kGoals - 1.0),
                    el = -20.0 + 40.0 * ((i * 17) % kGoals) / (kGoals - 1.0);
-      goals << az << "," << el << "\n";
+      out << az << "," << el << "\n";
       PlanRequest r;
       r.goal = rvec_from_az_el_deg(az, el);
+      searched.push_back(r);
       r.durations_ms = {51, 90, 129};
       requests.push_back(r);
     }
   }
-  std::map<int, std::unique_ptr<Process>> servers;
-  std::map<int, std::vector<std::unique_ptr<client::RemoteClient>>> light;
-  for (int workers : {1, 2}) {
-    servers[workers] = server(dir, domain + workers, workers, surrogate);
+  const std::vector<std::string> named = {"--durations", "51,90,129"};
+  auto light_clients = [](int d) {
+    std::vector<std::unique_ptr<client::RemoteClient>> clients;
     client::RemoteOptions o;
-    o.domain = domain + workers;
+    o.domain = d;
     o.dds_config = EYEPLANT_DDS_CONFIG;
     for (int c = 0; c < 3; ++c) {
-      light[workers].push_back(std::make_unique<client::RemoteClient>(o));
-      light[workers].back()->wait_for_servers();
+      clients.push_back(std::make_unique<client::RemoteClient>(o));
+      clients.back()->wait_for_servers();
     }
-  }
-  std::map<std::pair<int, bool>, std::vector<double>> rate, cpu_ms;  // (workers, batch clients) -> per round
+    return clients;
+  };
   int lost = 0, failed = 0;
-  for (int round = 1; round <= 3; ++round)
-    for (int workers : {1, 2})
-      for (const bool batch : {false, true}) {
-        const double cpu0 = cpu_seconds(servers[workers]->pid());
-        const auto t0 = std::chrono::steady_clock::now();
-        double planning = 0.0;  // until the last reply (a batch client's analysis and figures come after)
-        if (!batch) {
-          std::vector<std::thread> threads;
-          std::vector<std::size_t> answers(3);
-          for (int c = 0; c < 3; ++c)
-            threads.emplace_back([&, c] {
-              std::vector<int> seen(requests.size());
-              light[workers][static_cast<std::size_t>(c)]->plan_all(
-                  requests, "narx", 8, [&](const client::RemotePlan& p) { ++seen[p.index]; });
-              answers[static_cast<std::size_t>(c)] = static_cast<std::size_t>(std::count(seen.begin(), seen.end(), 1));
-            });
-          for (auto& t : threads) t.join();
-          planning = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-          for (const std::size_t n : answers) lost += static_cast<int>(requests.size() - n);
-        } else {
-          std::vector<std::unique_ptr<Process>> clients;
-          for (int c = 0; c < 3; ++c) {
-            const std::string out = dir + "/out" + std::to_string(workers) + "_" + std::to_string(c);
-            std::filesystem::remove_all(out);
-            clients.push_back(std::make_unique<Process>(
-                std::vector<std::string>{EYEPLANT_BIN, "batch", "--goals", dir + "/goals.csv", "--out", out,
-                                         "--durations", "51,90,129", "--domain", std::to_string(domain + workers),
-                                         "--dds-config", EYEPLANT_DDS_CONFIG, "--in-flight", "8"},
-                out + ".log"));
+  {
+    std::map<int, std::unique_ptr<Process>> servers;
+    std::map<int, std::vector<std::unique_ptr<client::RemoteClient>>> light;
+    for (int workers : {1, 2}) {
+      servers[workers] = server(dir, domain + 1 + workers, workers, surrogate);
+      light[workers] = light_clients(domain + 1 + workers);
+    }
+    std::map<std::pair<int, bool>, std::vector<double>> rate, cpu_ms;  // (workers, batch clients) -> per round
+    std::map<int, std::vector<double>> whole;                          // workers -> batches' whole runs
+    for (int round = 1; round <= 3; ++round)
+      for (int workers : {1, 2})
+        for (const bool batch : {false, true}) {
+          const double cpu0 = cpu_seconds(servers[workers]->pid());
+          if (batch) {
+            const BatchRates r =
+                batch_round(dir, std::to_string(workers), domain + 1 + workers, goals, requests.size(), named, failed);
+            rate[{workers, true}].push_back(r.planning);
+            whole[workers].push_back(r.whole);
+          } else {
+            rate[{workers, false}].push_back(light_round(light[workers], requests, lost));
           }
-          for (auto& c : clients) {
-            failed += c->wait(std::chrono::seconds(600)) != 0;
-            std::smatch m;
-            const std::string out = c->output();
-            if (std::regex_search(out, m, std::regex("planned in ([0-9.]+) s")))
-              planning = std::max(planning, std::stod(m[1].str()));
-          }
+          cpu_ms[{workers, batch}].push_back(1e3 * (cpu_seconds(servers[workers]->pid()) - cpu0) /
+                                             (3.0 * static_cast<double>(requests.size())));
         }
-        const double plans = 3.0 * kGoals;
-        rate[{workers, batch}].push_back(plans / planning);
-        cpu_ms[{workers, batch}].push_back(1e3 * (cpu_seconds(servers[workers]->pid()) - cpu0) / plans);
-      }
-  for (const bool batch : {false, true})
+    for (const bool batch : {false, true})
+      for (int workers : {1, 2})
+        std::printf("%d worker(s), 3 %s x %d nonlinear plans (3 durations each): %s%s, server CPU %.2f ms per plan\n",
+                    workers, batch ? "batch client processes" : "light clients", kGoals,
+                    rates(rate[{workers, batch}]).c_str(), batch ? " until the last reply" : "",
+                    percentile(cpu_ms[{workers, batch}], 0.5));
     for (int workers : {1, 2})
-      std::printf(
-          "%d worker(s), 3 %s x %d nonlinear plans (3 durations each): %.0f plans/s median of 3 rounds (%.0f-%.0f), "
-          "server CPU %.2f ms per plan\n",
-          workers, batch ? "batch client processes" : "light clients", kGoals, percentile(rate[{workers, batch}], 0.5),
-          *std::min_element(rate[{workers, batch}].begin(), rate[{workers, batch}].end()),
-          *std::max_element(rate[{workers, batch}].begin(), rate[{workers, batch}].end()),
-          percentile(cpu_ms[{workers, batch}], 0.5));
+      std::printf("%d worker(s), 3 batch client processes, whole runs (analysis, files and figures included): %s\n",
+                  workers, rates(whole[workers]).c_str());
+    std::printf("2 workers: batch clients until the last reply / light clients: %.2f (goal: at least 0.5)\n",
+                percentile(rate[{2, true}], 0.5) / percentile(rate[{2, false}], 0.5));
+  }
+  // The plan atlas (issue 33): 2 workers at the planner's own durations, cold and with the narx atlas, in
+  // alternating rounds. Each server has a plant cache of its own; the atlas is built in the second first.
+  {
+    const std::filesystem::path cold = dir + "/cache-cold", warm = dir + "/cache-atlas";
+    copy_cache_without_atlases(cold);
+    copy_cache_without_atlases(warm);
+    setenv("XDG_CACHE_HOME", warm.c_str(), 1);
+    std::vector<std::string> build = {EYEPLANT_BIN, "atlas", "--planner", "narx"};
+    if (!surrogate.empty()) build.insert(build.end(), {"--surrogate", surrogate});
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto [rc, said] = test::run(build, dir + "/atlas.log", std::chrono::seconds(900));
+    if (rc != 0) std::printf("eyeplant atlas failed: %s\n", said.c_str());
+    std::printf("narx plan atlas built by `eyeplant atlas --planner narx` in %.0f s\n",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    std::map<bool, std::unique_ptr<Process>> servers;
+    std::map<bool, std::vector<std::unique_ptr<client::RemoteClient>>> light;
+    for (const bool atlas : {false, true}) {
+      setenv("XDG_CACHE_HOME", (atlas ? warm : cold).c_str(), 1);
+      servers[atlas] = server(dir, domain + 3 + atlas, 2, surrogate, atlas ? "bench-atlas" : "bench-cold");
+      light[atlas] = light_clients(domain + 3 + atlas);
+    }
+    unsetenv("XDG_CACHE_HOME");
+    std::map<std::pair<bool, bool>, std::vector<double>> rate, whole;  // (atlas, batch clients) -> per round
+    for (int round = 1; round <= 3; ++round)
+      for (const bool atlas : {false, true}) {
+        rate[{atlas, false}].push_back(light_round(light[atlas], searched, lost));
+        const BatchRates r =
+            batch_round(dir, atlas ? "atlas" : "cold", domain + 3 + atlas, goals, searched.size(), {}, failed);
+        rate[{atlas, true}].push_back(r.planning);
+        whole[{atlas, true}].push_back(r.whole);
+      }
+    for (const bool batch : {false, true})
+      for (const bool atlas : {false, true})
+        std::printf("2 workers %s, 3 %s x %d narx plans (its duration search): %s%s\n",
+                    atlas ? "with the narx atlas" : "cold (no atlas)",
+                    batch ? "batch client processes" : "light clients", kGoals, rates(rate[{atlas, batch}]).c_str(),
+                    batch ? " until the last reply" : "");
+    for (const bool atlas : {false, true})
+      std::printf("2 workers %s, 3 batch client processes, whole runs: %s\n",
+                  atlas ? "with the narx atlas" : "cold (no atlas)", rates(whole[{atlas, true}]).c_str());
+    std::printf("with the atlas / cold: light clients %.2f, batch clients until the last reply %.2f, whole runs %.2f\n",
+                percentile(rate[{true, false}], 0.5) / percentile(rate[{false, false}], 0.5),
+                percentile(rate[{true, true}], 0.5) / percentile(rate[{false, true}], 0.5),
+                percentile(whole[{true, true}], 0.5) / percentile(whole[{false, true}], 0.5));
+    for (const auto& root : {cold, warm})  // what each server found: an atlas file in its cache or none
+      for (const auto& e : std::filesystem::recursive_directory_iterator(root))
+        if (e.path().filename().string().rfind("atlas-", 0) == 0 && e.path().extension() == ".json")
+          std::printf("atlas in %s: %s, %.1f MB\n", root.filename().c_str(), e.path().filename().c_str(),
+                      static_cast<double>(e.file_size()) / 1e6);
+  }
   std::printf("plans not answered exactly once: %d; batch clients failed: %d\n", lost, failed);
   return 0;
 }
