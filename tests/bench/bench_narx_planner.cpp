@@ -7,7 +7,8 @@
 // that model instead of training one, so that two builds compare on one surrogate. Prints figures; not a
 // pass/fail test.
 // Then the plan atlases (issue 33): build time and size, and narx and physics with and without their atlas on the 24
-// targets and the 199 zero-initial goals (p50, p95, against the recipe, accuracy, the atlas' plans against the cold);
+// targets and the 199 zero-initial goals (p50, p95, against the recipe on the same set, accuracy, the atlas' plans
+// against the cold);
 // --warm sets the warm path's options (ShootingOptions::warm_*), --atlas-only skips all but the recipe and the atlases.
 //   build/bin/eyeplant_bench_narx_planner [--full] [--surrogate FILE] [--atlas START_NODES,GOAL_NODES]
 //       [--warm EVALUATIONS,REFINEMENTS,STEP_MS,LINEAR_TOO] [--atlas-only]
@@ -158,10 +159,13 @@ void profile(const PlantModel& model, const NarxModel& net, const PretensionSolv
 
 // The plan atlases (issue 33): each nonlinear planner's built on the grid on one core, timed, written, and the planner
 // with and without it over the 24 targets and the zero-initial set (199 goals from primary, none on the atlas' nodes),
-// beside the seeds' recipe's p50 on the 24 targets.
+// each against the seeds' recipe's p50 on the same set (`recipe_24`, and planned here on zero-initial).
 void atlases(const PlantModel& model, const NarxModel& net, const EquilibriumMap& map, const AtlasGrid& grid,
-             const ShootingOptions& options, double recipe_p50) {
+             const ShootingOptions& options, const ShootingOptions& seeds, double recipe_24) {
   const std::vector<Target> t24 = targets_24(), zi = make_paradigm("zero-initial").goals;
+  const Run recipe_zi = run(model, NarxPlanner(model, net, seeds, &map), zi);
+  std::printf("seeds' recipe on zero-initial 199: p50 %.2f ms, p95 %.2f ms (24 targets: p50 %.2f ms)\n",
+              percentile(recipe_zi.ms, 0.5), percentile(recipe_zi.ms, 0.95), recipe_24);
   std::printf("plan atlases, %d^2 starts x %d^2 goals over +-%.2f rad/2, built on one core:\n", grid.start_nodes,
               grid.goal_nodes, model.params().ranges.goal_range);
   auto one = [&](ShootingPlanner& planner) {
@@ -175,6 +179,7 @@ void atlases(const PlantModel& model, const NarxModel& net, const EquilibriumMap
     std::filesystem::remove(file);
     for (const auto& [set, targets] :
          {std::pair<const char*, const std::vector<Target>*>{"24 targets", &t24}, {"zero-initial 199", &zi}}) {
+      const double recipe_p50 = targets == &t24 ? recipe_24 : percentile(recipe_zi.ms, 0.5);
       planner.use_warm_starts(nullptr);
       const Run cold = run(model, planner, *targets);
       planner.use_warm_starts(&atlas);
@@ -277,7 +282,7 @@ int main(int argc, char** argv) {
   seeds.linear_warm_start = false;  // the seeds started from the pretensions, not from the linear route
   seeds.duration_strategy = DurationStrategy::Sweep;
   if (atlas_only) {  // the seeds' recipe for the ratios, and the atlases
-    atlases(model, net, map, atlas_grid, warm, percentile(run(model, net, seeds, map).ms, 0.5));
+    atlases(model, net, map, atlas_grid, warm, seeds, percentile(run(model, net, seeds, map).ms, 0.5));
     return 0;
   }
   ShootingOptions swept;  // this planner before 019: the seeds' 10 durations, then 2 refinements
@@ -321,6 +326,6 @@ int main(int argc, char** argv) {
       percentile(before.ms, 0.5) / percentile(ours.ms, 0.5), percentile(before.ms, 0.5) / percentile(ours2.ms, 0.5),
       percentile(physics.ms, 0.5) / percentile(ours.ms, 0.5));
   profile(model, net, pretension, map);
-  atlases(model, net, map, atlas_grid, warm, percentile(recipe.ms, 0.5));
+  atlases(model, net, map, atlas_grid, warm, seeds, percentile(recipe.ms, 0.5));
   return 0;
 }

@@ -370,6 +370,18 @@ TEST(Cli, FigureScriptsRunWhereverTheirFolderGoes) {
   EXPECT_GT(std::filesystem::file_size(moved + "/main_sequence.png"), 10000u);
   EXPECT_GT(std::filesystem::file_size(moved + "/main_sequence.pdf"), 5000u);
   EXPECT_TRUE(std::filesystem::exists(dir + "/figures/listing_plane.pdf"));
+  // the run drew each figure's PNG and PDF in one gnuplot, one after the other: the PNG is what its script draws alone,
+  // and the PDF is a PDF alone
+  const auto bytes = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(bytes(dir + "/figures/main_sequence.png"), bytes(moved + "/main_sequence.png"));
+  for (const char* f : {"main_sequence", "listing_plane"}) {
+    const std::string pdf = bytes(dir + "/figures/" + std::string(f) + ".pdf");
+    EXPECT_EQ(pdf.rfind("%PDF-", 0), 0u) << f;
+    EXPECT_NE(pdf.find("%%EOF", pdf.size() - 8), std::string::npos) << f;
+  }
 }
 
 // A relative --out is relative to where the program runs: the figures come as PNG and PDF there too.
