@@ -1,8 +1,9 @@
 // The plan atlas (issue 33): an atlas' node gives back the plan solved there, a plan started from the atlas ends where
-// the cold path's does (as near as 15 evaluations per candidate tell: duration, cost, final error), what has no
-// atlas plans cold, and a file that is not the atlas written is refused with a sentence.
+// the cold path's does (as near as 15 evaluations per candidate tell: duration, cost, final error), a 2D goal's too
+// (and its torsion), what has no atlas plans cold, and a file that is not the atlas written is refused with a sentence.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -78,7 +79,7 @@ TEST(PlanAtlas, EveryNodeIsSolvedAndGivesBackItsOwnPlan) {
   EXPECT_EQ(a.solved(), 25);
   for (std::size_t i = 0; i < a.nodes().size(); ++i) {
     // at a node the interpolation is that node alone: its duration and weights, and the plan planned cold there
-    const std::optional<WarmStart> w = a.warm_start(a.start_of(i), a.goal_of(i), GoalKind::Orientation);
+    const std::optional<WarmStart> w = a.warm_start(a.start_of(i), a.goal_of(i));
     ASSERT_TRUE(w);
     EXPECT_EQ(w->duration_ms, a.nodes()[i].duration_ms);
     EXPECT_LT((w->weights - a.nodes()[i].weights).norm(), 1e-12);
@@ -114,6 +115,33 @@ TEST(PlanAtlas, PlansFromTheAtlasEndWhereTheColdPathDoes) {
   }
 }
 
+// A 2D goal: each torsion its search tries is planned from the atlas at that end orientation, and the search ends at
+// the torsion, duration and cost of its cold search (J(tau) is flat near its minimum; the torsions came 0.08 deg apart
+// at most over seven goals here).
+TEST(PlanAtlas, A2DGoalsSearchFromTheAtlasEndsWhereItsColdSearchDoes) {
+  for (const auto& [az, el] : std::vector<std::pair<double, double>>{{10, 5}, {-18, -12}}) {
+    PlanRequest req;
+    req.goal = rvec_from_az_el_deg(az, el);
+    req.goal_kind = GoalKind::Gaze;
+    const auto [warm, cold] = warm_and_cold(req);
+    ASSERT_TRUE(warm.ok()) << warm.message;
+    ASSERT_TRUE(cold.ok()) << cold.message;
+    EXPECT_TRUE(warm.plan.warm_started);
+    EXPECT_FALSE(cold.plan.warm_started);
+    const double tau_warm = 2.0 * std::atan(warm.plan.goal.x()) * kDegPerRad,
+                 tau_cold = 2.0 * std::atan(cold.plan.goal.x()) * kDegPerRad;
+    SCOPED_TRACE(std::to_string(az) + ", " + std::to_string(el) + " deg: torsion " + std::to_string(tau_warm) + " / " +
+                 std::to_string(tau_cold) + " deg, D " + std::to_string(warm.plan.duration_ms) + " / " +
+                 std::to_string(cold.plan.duration_ms) + " ms, J " + std::to_string(warm.plan.costs.total) + " / " +
+                 std::to_string(cold.plan.costs.total));
+    EXPECT_NEAR(tau_warm, tau_cold, 0.25);
+    EXPECT_NEAR(warm.plan.duration_ms, cold.plan.duration_ms, 10);
+    EXPECT_LT(warm.plan.costs.total, 1.02 * cold.plan.costs.total);
+    EXPECT_LT(warm.execution.metrics.final_error_deg, 0.05);  // the line of sight's error
+    EXPECT_NEAR(warm.execution.metrics.final_error_deg, cold.execution.metrics.final_error_deg, 0.02);
+  }
+}
+
 TEST(PlanAtlas, WhatTheAtlasDoesNotCoverPlansCold) {
   Fixture& f = fixture();
   f.planner.use_warm_starts(&small_atlas());
@@ -126,11 +154,6 @@ TEST(PlanAtlas, WhatTheAtlasDoesNotCoverPlansCold) {
   PlanRequest durations = req;  // durations asked for: exactly those
   durations.durations_ms = {90, 110};
   EXPECT_FALSE(f.planner.plan(durations).warm_started);
-  PlanRequest gaze = req;  // a 2D goal's torsion search
-  gaze.goal_kind = GoalKind::Gaze;
-  const Plan g = f.planner.plan(gaze);
-  ASSERT_TRUE(g.ok()) << g.message;
-  EXPECT_FALSE(g.warm_started);
   f.planner.use_warm_starts(nullptr);
   // another plant: its planner has another key, so the cache holds no atlas for it and it plans cold
   PlantParams other = default_plant_params();
@@ -149,10 +172,7 @@ TEST(PlanAtlas, AFileThatIsNotTheAtlasWrittenIsRefusedWithASentence) {
   const PlanAtlas back = load_atlas(path, a.key());
   EXPECT_EQ(back.solved(), a.solved());
   const Vec3 goal = rvec_from_az_el_deg(10, 5);
-  EXPECT_LT((back.warm_start(Vec3::Zero(), goal, GoalKind::Orientation)->weights -
-             a.warm_start(Vec3::Zero(), goal, GoalKind::Orientation)->weights)
-                .norm(),
-            1e-12);
+  EXPECT_LT((back.warm_start(Vec3::Zero(), goal)->weights - a.warm_start(Vec3::Zero(), goal)->weights).norm(), 1e-12);
   const std::string text = read(path);
   EXPECT_NE(load_error(path, "0123456789abcdef").find("was built for another plant, planner or grid"),
             std::string::npos);

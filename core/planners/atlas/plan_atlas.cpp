@@ -123,8 +123,7 @@ PlanAtlas PlanAtlas::build(const ShootingPlanner& planner, const AtlasGrid& grid
   return atlas;
 }
 
-std::optional<WarmStart> PlanAtlas::warm_start(const Vec3& start, const Vec3& goal, GoalKind kind) const {
-  if (kind != GoalKind::Orientation) return std::nullopt;
+std::optional<WarmStart> PlanAtlas::warm_start(const Vec3& start, const Vec3& goal) const {
   const int ns = grid_.start_nodes, ng = grid_.goal_nodes;
   // the 2 x 2 start cells and goal cells around the query, each corner's weight the product of its fractions
   const std::array<std::pair<int, double>, 4> c = {cell(start.y(), ns, range_), cell(start.z(), ns, range_),

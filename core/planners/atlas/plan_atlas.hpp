@@ -5,7 +5,8 @@
 // optimum; the planner then brackets the duration around the atlas' and refines every candidate as it does cold.
 // Nodes lie at zero torsion, (r_y, r_z) on an n x n grid over [-goal_range, goal_range]^2 for the goal and an m x m
 // one for the start; a query is interpolated multilinearly over the 16 nodes around its (start, goal), from those
-// that were solved. 3D goals only: a 2D goal's torsion search plans cold.
+// that were solved. A 2D goal's torsion search starts the plan of each torsion it tries from the atlas at that end
+// orientation; the torsion it ends at is still the search's (the nodes hold no 2D goal's optimum).
 #pragma once
 
 #include <atomic>
@@ -53,7 +54,7 @@ class PlanAtlas final : public WarmStartProvider {
   static PlanAtlas build(const ShootingPlanner& planner, const AtlasGrid& grid = {}, int threads = 1,
                          const AtlasFraction& fraction = {}, const std::atomic<bool>* cancel = nullptr);
 
-  std::optional<WarmStart> warm_start(const Vec3& start, const Vec3& goal, GoalKind kind) const override;
+  std::optional<WarmStart> warm_start(const Vec3& start, const Vec3& goal) const override;
 
   const std::string& key() const { return key_; }
   const AtlasGrid& grid() const { return grid_; }

@@ -87,7 +87,7 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
   // path's start, when that is cheaper and warm_linear_too).
   std::optional<WarmStart> warm;
   if (const WarmStartProvider* provider = warm_.load(); provider && req.durations_ms.empty() && req.weights.empty())
-    warm = provider->warm_start(req.start, req.goal, req.goal_kind);
+    warm = provider->warm_start(req.start, req.goal);
   res.warm_started = warm.has_value();
   const bool linear_start = options_.linear_warm_start && (!warm || options_.warm_linear_too);
   LinearSaccade linear{};

@@ -19,9 +19,9 @@ struct WarmStart {
 class WarmStartProvider {
  public:
   virtual ~WarmStartProvider() = default;
-  // For a saccade from rest at `start` to `goal` (r, half-radians) planned at the planner's default weights over its
-  // own durations; empty: plan cold.
-  virtual std::optional<WarmStart> warm_start(const Vec3& start, const Vec3& goal, GoalKind kind) const = 0;
+  // For a saccade from rest at `start` to the end orientation `goal` (r, half-radians; a 2D goal's at a torsion its
+  // search tries) planned at the planner's default weights over its own durations; empty: plan cold.
+  virtual std::optional<WarmStart> warm_start(const Vec3& start, const Vec3& goal) const = 0;
 };
 
 }  // namespace eyeplant
