@@ -9,6 +9,7 @@
 // Run: build/bin/eyeplant_bench_service [--surrogate FILE] [--domain D]   (default: the plant's cached surrogate;
 // DDS domains D to D+4, default 201)
 #include <signal.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -113,13 +114,23 @@ double light_round(std::vector<std::unique_ptr<client::RemoteClient>>& clients,
 
 struct BatchRates {
   double planning, whole;  // plans per second: until the last reply of the slowest; until the last process ended
+  double cpu_ms;           // the batch processes' CPU time per plan, their gnuplot included (not the load's)
 };
+
+// CPU seconds of this process's children that have ended and been waited for (theirs included).
+double children_cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_CHILDREN, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
 
 // One round of 3 `eyeplant batch` processes at once on the goals file (which also write every trajectory, then
 // analyse and draw the run).
 BatchRates batch_round(const std::string& dir, const std::string& tag, int domain, const std::string& goals,
                        std::size_t n_goals, const std::vector<std::string>& options, int& failed) {
   const auto t0 = std::chrono::steady_clock::now();
+  const double cpu0 = children_cpu_seconds();
   std::vector<std::unique_ptr<Process>> clients;
   for (int c = 0; c < 3; ++c) {
     const std::string out = dir + "/out" + tag + "_" + std::to_string(c);
@@ -140,7 +151,7 @@ BatchRates batch_round(const std::string& dir, const std::string& tag, int domai
   }
   const double whole = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
                plans = 3.0 * static_cast<double>(n_goals);
-  return {plans / planning, plans / whole};
+  return {plans / planning, plans / whole, 1e3 * (children_cpu_seconds() - cpu0) / plans};
 }
 
 std::string rates(const std::vector<double>& v) {
@@ -275,7 +286,7 @@ int main(int argc, char** argv) {
       light[workers] = light_clients(domain + 1 + workers);
     }
     std::map<std::pair<int, bool>, std::vector<double>> rate, cpu_ms;  // (workers, batch clients) -> per round
-    std::map<int, std::vector<double>> whole;                          // workers -> batches' whole runs
+    std::map<int, std::vector<double>> whole, client_ms;  // workers -> batches' whole runs, their CPU per plan
     for (int round = 1; round <= 3; ++round)
       for (int workers : {1, 2})
         for (const bool batch : {false, true}) {
@@ -285,6 +296,7 @@ int main(int argc, char** argv) {
                 batch_round(dir, std::to_string(workers), domain + 1 + workers, goals, requests.size(), named, failed);
             rate[{workers, true}].push_back(r.planning);
             whole[workers].push_back(r.whole);
+            client_ms[workers].push_back(r.cpu_ms);
           } else {
             rate[{workers, false}].push_back(light_round(light[workers], requests, lost));
           }
@@ -298,8 +310,10 @@ int main(int argc, char** argv) {
                     rates(rate[{workers, batch}]).c_str(), batch ? " until the last reply" : "",
                     percentile(cpu_ms[{workers, batch}], 0.5));
     for (int workers : {1, 2})
-      std::printf("%d worker(s), 3 batch client processes, whole runs (analysis, files and figures included): %s\n",
-                  workers, rates(whole[workers]).c_str());
+      std::printf(
+          "%d worker(s), 3 batch client processes, whole runs (analysis, files and figures included): %s; the batch "
+          "processes' CPU %.2f ms per plan (their gnuplot included)\n",
+          workers, rates(whole[workers]).c_str(), percentile(client_ms[workers], 0.5));
     std::printf("2 workers: batch clients until the last reply / light clients: %.2f (goal: at least 0.5)\n",
                 percentile(rate[{2, true}], 0.5) / percentile(rate[{2, false}], 0.5));
   }
