@@ -27,6 +27,7 @@
 
 #include "common/rotation.hpp"
 #include "plant/cache.hpp"
+#include "plant/plant_params.hpp"
 #include "process.hpp"
 #include "remote/remote_client.hpp"
 
@@ -161,19 +162,16 @@ std::string rates(const std::vector<double>& v) {
   return s;
 }
 
-// A plant cache of its own under `root` (XDG_CACHE_HOME's layout): a copy of this machine's, without its plan
-// atlases, so that a server started on it plans cold until an atlas is built there.
+// A plant cache of its own under `root` (XDG_CACHE_HOME's layout): a copy of this machine's folder of the seeds' plant,
+// without its plan atlases, so that a server started on it plans cold until an atlas is built there.
 void copy_cache_without_atlases(const std::filesystem::path& root) {
   namespace fs = std::filesystem;
-  const fs::path from = cache_root(), to = root / "eyeplant";
+  const fs::path from = plant_cache_dir(default_plant_params()), to = root / "eyeplant" / from.filename();
   fs::remove_all(root);
-  for (const auto& e : fs::recursive_directory_iterator(from)) {
-    const fs::path rel = fs::relative(e.path(), from);
-    if (e.is_directory())
-      fs::create_directories(to / rel);
-    else if (e.path().filename().string().rfind("atlas-", 0) != 0)
-      fs::copy_file(e.path(), to / rel);
-  }
+  fs::create_directories(to);
+  for (const auto& e : fs::directory_iterator(from))
+    if (e.is_regular_file() && e.path().filename().string().rfind("atlas-", 0) != 0)
+      fs::copy_file(e.path(), to / e.path().filename());
 }
 }  // namespace
 
