@@ -85,7 +85,8 @@ std::vector<SaccadeRecord> run_paradigm(SaccadeService& service, const Paradigm&
     PlanRequest req = base;
     req.start = start;
     req.goal = p.goals[i].goal;
-    req.execution.noise_seed = derived_seed(base.execution.noise_seed, i);  // each saccade its own draw of the motor noise
+    req.execution.noise_seed =
+        derived_seed(base.execution.noise_seed, i);  // each saccade its own draw of the motor noise
     return req;
   };
   // what an earlier, interrupted run already did is read back (failed plans have no trajectory)
