@@ -183,7 +183,8 @@ InterruptReport::InterruptReport(std::function<std::string()> kept) : kept_(std:
     int sig = 0;
     // the destructor wakes this thread alone with a SIGTERM of its own, after the run is over
     if (sigwait(&set, &sig) != 0 || over_) return;
-    stop_drawing();  // a figure half drawn is removed, not left broken
+    stop_drawing();                                 // a figure half drawn is removed, not left broken
+    const auto no_more_rows = hold_saccade_rows();  // until the exit: what is said kept is what is kept
     std::fflush(stdout);
     std::fprintf(stderr, "\ninterrupted (%s): %s\n", sig == SIGINT ? "SIGINT" : "SIGTERM", kept_().c_str());
     std::fflush(stderr);

@@ -105,6 +105,15 @@ SaccadeTable::SaccadeTable(const std::filesystem::path& dir) : dir_(dir) {
   if (std::fflush(f_) != 0) throw WriteError(path, errno);
 }
 
+namespace {
+std::mutex& rows_mutex() {
+  static std::mutex m;
+  return m;
+}
+}  // namespace
+
+std::unique_lock<std::mutex> hold_saccade_rows() { return std::unique_lock(rows_mutex()); }
+
 SaccadeTable::~SaccadeTable() {
   if (f_) std::fclose(f_);
 }
@@ -121,6 +130,7 @@ void SaccadeTable::add(std::size_t index, const std::string& name, const PlanReq
   // the saccade's rotation (001 eq. 5) from start to end, as horizontal and vertical components
   const Vec3 rot = rvec_rotation_between(req.start, end);
   const double h = azimuth_deg(rot), v = elevation_deg(rot);
+  const std::lock_guard row_lock(rows_mutex());
   std::fprintf(f_, "%zu,%s,%s,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%d,%.2f,%.4f,%d,%d,%.3f,%s,%s,%zu,%d\n",
                index, name.c_str(), to_string(r.status), printed(azimuth_deg(req.start), 4),
                printed(elevation_deg(req.start), 4), printed(azimuth_deg(req.goal), 4),

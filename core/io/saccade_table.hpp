@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
@@ -32,6 +33,11 @@ struct SaccadeRow {
 std::vector<SaccadeRow> read_saccade_table(const std::filesystem::path& dir);
 // How many of the rows are primary saccades (the paradigm's goals done).
 std::size_t primary_rows(const std::vector<SaccadeRow>& rows);
+
+// Rows of every saccade table are appended under one process-wide lock: whoever must count what is written while
+// rows may still come (an interrupt's report of what is kept, just before the process ends) holds it, so that no row
+// is added between the count and the exit.
+std::unique_lock<std::mutex> hold_saccade_rows();
 
 class SaccadeTable {
  public:
