@@ -1,6 +1,6 @@
 # core: the science, with no DDS. One static library per folder, linked as the layers of the README's layout:
 #   common <- plant <- {integrate <- sim, pretension, linearize} <- surrogate <- planners (and qp)
-#          <- {paradigms, analysis} <- io <- report <- experiments; sim <- robot; {pretension, sim} <- identify
+#          <- {paradigms, analysis} <- io <- report <- experiments; sim <- robot; {pretension, sim, linearize} <- identify
 # Each layer's link check (below) links that layer whole against the layers it names and nothing above, so a
 # call into a higher layer fails the build.
 find_package(Threads REQUIRED)
@@ -55,11 +55,11 @@ eyeplant_layer(sim DEPENDS integrate SOURCES sim/simulation.cpp sim/motor_noise.
 
 eyeplant_layer(pretension DEPENDS plant SOURCES pretension/pretension.cpp pretension/equilibrium_map.cpp LIBRARIES NLopt::nlopt)
 
-eyeplant_layer(linearize DEPENDS plant SOURCES linearize/linearization.cpp linearize/validity.cpp linearize/rhs_jacobian.cpp linearize/tracking_lqr.cpp linearize/tracking_feedback.cpp)
+eyeplant_layer(linearize DEPENDS plant SOURCES linearize/linearization.cpp linearize/validity.cpp linearize/rhs_jacobian.cpp linearize/rk4_linearization.cpp linearize/tracking_lqr.cpp linearize/tracking_feedback.cpp)
 
 eyeplant_layer(robot DEPENDS sim SOURCES robot/safety.cpp robot/emulated_robot.cpp robot/recording.cpp)
 
-eyeplant_layer(identify DEPENDS pretension sim SOURCES identify/identification_data.cpp identify/plant_fit.cpp identify/excitation.cpp)
+eyeplant_layer(identify DEPENDS pretension sim linearize SOURCES identify/identification_data.cpp identify/fit_parameters.cpp identify/trajectory_residuals.cpp identify/plant_fit.cpp identify/excitation.cpp)
 
 eyeplant_layer(qp DEPENDS common SOURCES qp/box_qp.cpp)
 

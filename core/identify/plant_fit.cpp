@@ -5,26 +5,12 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <memory>
 #include <stdexcept>
 #include <unsupported/Eigen/LevenbergMarquardt>
-
-#include "common/rotation.hpp"
-#include "integrate/integrator.hpp"
-#include "plant/plant_ranges.hpp"
 
 namespace eyeplant {
 
 namespace {
-const char* const kNames[kAllFitParameters] = {
-    "cable_stiffness",     "damping_x",           "damping_y",           "damping_z",           "spindle_radius",
-    "inertia_y",           "inertia_z",           "rest_length_IR",      "rest_length_MR",      "rest_length_SR",
-    "rest_length_LR",      "rest_length_IO",      "rest_length_SO",      "head_insertion_IR_x", "head_insertion_IR_y",
-    "head_insertion_IR_z", "head_insertion_MR_x", "head_insertion_MR_y", "head_insertion_MR_z", "head_insertion_SR_x",
-    "head_insertion_SR_y", "head_insertion_SR_z", "head_insertion_LR_x", "head_insertion_LR_y", "head_insertion_LR_z",
-    "head_insertion_IO_x", "head_insertion_IO_y", "head_insertion_IO_z", "head_insertion_SO_x", "head_insertion_SO_y",
-    "head_insertion_SO_z"};
-constexpr int kFirstRestLength = 7;
 constexpr double kRadToDeg = 180.0 / M_PI;
 
 // The fit's unit of a parameter: 1 % of a scale (k, D, r_sp, I), 0.1 mm of a length (l0, an insertion coordinate).
@@ -40,12 +26,13 @@ double rms_deg(const Eigen::VectorXd& res) {
 // The least-squares problem over the free parameters, in fit units about the nominal plant.
 struct Problem : Eigen::DenseFunctor<double> {
   Problem(const PlantParams& nominal_plant, const IdentificationData& d, int latency_periods, std::vector<int> params,
-          int m)
-      : Eigen::DenseFunctor<double>(static_cast<int>(params.size()), m),
+          const IdentifyOptions& o)
+      : Eigen::DenseFunctor<double>(static_cast<int>(params.size()), static_cast<int>(3 * d.periods())),
         nominal(nominal_plant),
         data(d),
         latency(latency_periods),
-        free(std::move(params)) {}
+        free(std::move(params)),
+        central_differences(o.jacobian == IdentifyOptions::Jacobian::CentralDifferences) {}
 
   PlantParams at(const Eigen::VectorXd& x) const {
     PlantParams p = nominal;
@@ -59,8 +46,16 @@ struct Problem : Eigen::DenseFunctor<double> {
     ++evaluations;
     return 0;
   }
-  // central differences of the simulation, a step of 1e-3 fit units
+  // the residuals' exact sensitivities (one simulation, counted as one evaluation), scaled to fit units
   int df(const Eigen::VectorXd& x, Eigen::MatrixXd& jac) {
+    if (central_differences) return df_central(x, jac);
+    trajectory_sensitivities(at(x), data, latency, free, fp, jac);
+    for (std::size_t j = 0; j < free.size(); ++j) jac.col(static_cast<Eigen::Index>(j)) *= fit_unit(nominal, free[j]);
+    ++evaluations;
+    return 0;
+  }
+  // central differences of the simulation, a step of 1e-3 fit units (2 simulations per parameter)
+  int df_central(const Eigen::VectorXd& x, Eigen::MatrixXd& jac) {
     constexpr double h = 1e-3;
     Eigen::VectorXd xp = x;
     for (Eigen::Index j = 0; j < x.size(); ++j) {
@@ -78,30 +73,28 @@ struct Problem : Eigen::DenseFunctor<double> {
   const IdentificationData& data;
   int latency;
   std::vector<int> free;
+  bool central_differences;
   Eigen::VectorXd fp, fm;
   int evaluations = 0;
 };
 
-int residual_count(const IdentificationData& d) { return static_cast<int>(3 * d.periods()); }
-
 int parameter_count(const IdentifyOptions& o) { return o.insertions ? kAllFitParameters : kFitParameters; }
-
-std::size_t cable_of_insertion(int p) { return static_cast<std::size_t>((p - kFitParameters) / 3); }
 
 // Which parameters the data determine at the nominal plant: those whose unit moves the orientation measurably and
 // whose scaled column is not the others' combination (variance inflation of the normalized J^T J, Brun et al. 2001's
 // collinearity analysis). Sets held_because of the others.
 std::vector<int> identifiable(const PlantParams& nominal, const IdentificationData& data, int latency,
-                              const IdentifyOptions& o, std::vector<FittedParameter>& params) {
+                              const IdentifyOptions& o, std::vector<FittedParameter>& params, int& evaluations) {
   std::vector<int> all;
   for (int p = 0; p < parameter_count(o); ++p)
     if (p < kFitParameters && o.hold[static_cast<std::size_t>(p)])
       params[static_cast<std::size_t>(p)].held_because = "held at nominal by the caller";
     else
       all.push_back(p);
-  Problem pr(nominal, data, latency, all, residual_count(data));
+  Problem pr(nominal, data, latency, all, o);
   Eigen::MatrixXd jac(pr.values(), pr.inputs());
   pr.df(Eigen::VectorXd::Zero(pr.inputs()), jac);
+  evaluations = pr.evaluations;
   const double periods = static_cast<double>(data.periods());
   std::vector<int> keep;
   std::vector<Eigen::Index> cols;
@@ -190,57 +183,6 @@ std::string stop_sentence(Eigen::LevenbergMarquardtSpace::Status s) {
 Vec3 per_axis(double k, const Vec3& inertia) { return Vec3::Constant(k).cwiseQuotient(inertia); }
 }  // namespace
 
-const char* fit_parameter_name(int p) { return kNames[p]; }
-
-double fit_parameter(const PlantParams& plant, int p) {
-  if (p == 0) return plant.cable_stiffness;
-  if (p <= 3) return plant.damping(p - 1);
-  if (p == 4) return plant.spindle_radius;
-  if (p <= 6) return plant.inertia(p - 4);
-  if (p < kFitParameters) return plant.cables[static_cast<std::size_t>(p - kFirstRestLength)].rest_length;
-  return plant.cables[cable_of_insertion(p)].head_insertion((p - kFitParameters) % 3);
-}
-
-void set_fit_parameter(PlantParams& plant, int p, double value) {
-  if (p == 0)
-    plant.cable_stiffness = value;
-  else if (p <= 3)
-    plant.damping(p - 1) = value;
-  else if (p == 4)
-    plant.spindle_radius = value;
-  else if (p <= 6)
-    plant.inertia(p - 4) = value;
-  else if (p < kFitParameters)
-    plant.cables[static_cast<std::size_t>(p - kFirstRestLength)].rest_length = value;
-  else
-    plant.cables[cable_of_insertion(p)].head_insertion((p - kFitParameters) % 3) = value;
-}
-
-void trajectory_residuals(const PlantParams& plant, const IdentificationData& data, int latency, Eigen::VectorXd& out) {
-  out.resize(residual_count(data));
-  const PlantModel model(plant);
-  const std::unique_ptr<Integrator> integrator = make_integrator(model);
-  Eigen::Index k = 0;
-  for (const IdentificationEpisode& e : data.episodes) {
-    PlantState s;
-    s.eye_in_head = quat_from_rvec(e.r[0]);
-    s.eye_omega_body = s.eye_in_head.toRotationMatrix().transpose() * e.omega[0];
-    bool in_range = true;
-    for (std::size_t i = 1; i < e.r.size(); ++i, k += 3) {
-      if (in_range) {
-        const std::size_t held = i > static_cast<std::size_t>(latency) ? i - static_cast<std::size_t>(latency) : 0;
-        try {
-          integrator->advance(s, e.command[held], Vec3::Zero());
-          in_range = state_range_violation(plant.ranges, s, 0.0).empty();
-        } catch (const std::runtime_error&) {
-          in_range = false;
-        }
-      }
-      out.segment<3>(k) = in_range ? (s.eye_rvec() - e.r[i]).eval() : Vec3::Ones();
-    }
-  }
-}
-
 namespace {
 // Standard errors and correlations of the fitted parameters from sigma^2 (J^T J)^-1 at the optimum x.
 void standard_errors(Problem& pr, const Eigen::VectorXd& x, PlantIdentification& r) {
@@ -318,7 +260,7 @@ PlantIdentification identify_plant(const PlantParams& nominal_in, const Identifi
   r.parameters.resize(static_cast<std::size_t>(parameter_count(o)));
   for (int p = 0; p < parameter_count(o); ++p) {
     FittedParameter& fp = r.parameters[static_cast<std::size_t>(p)];
-    fp.name = kNames[p];
+    fp.name = fit_parameter_name(p);
     fp.nominal = fp.fitted = fit_parameter(nominal, p);
   }
 
@@ -333,12 +275,13 @@ PlantIdentification identify_plant(const PlantParams& nominal_in, const Identifi
     if (l == 0 || rms < r.rms_nominal_deg) r.rms_nominal_deg = rms, nominal_latency = l;
   }
   // what the data determine, at the nominal plant and its best latency
-  r.fitted = identifiable(nominal, fit_data, nominal_latency, o, r.parameters);
+  int jacobian_evaluations = 0;
+  r.fitted = identifiable(nominal, fit_data, nominal_latency, o, r.parameters, jacobian_evaluations);
   if (r.fitted.empty()) throw std::invalid_argument("the data determine none of the plant's parameters");
-  r.evaluations = 2 * parameter_count(o) + n_lat;
+  r.evaluations = jacobian_evaluations + n_lat;
   FitOutcome best;
   for (int l = 0; l < n_lat; ++l) {
-    Problem pr(nominal, fit_data, l, r.fitted, residual_count(fit_data));
+    Problem pr(nominal, fit_data, l, r.fitted, o);
     FitOutcome fit = fit_at(pr, o);
     r.evaluations += pr.evaluations;
     r.iterations += fit.iterations;
@@ -347,10 +290,10 @@ PlantIdentification identify_plant(const PlantParams& nominal_in, const Identifi
     if (o.on_latency) o.on_latency(l, fit.rms_deg);
   }
 
-  Problem pr(nominal, fit_data, latency, r.fitted, residual_count(fit_data));
+  Problem pr(nominal, fit_data, latency, r.fitted, o);
   take_fit(pr, best, r);
   if (o.insertions && hold_undetermined_insertions(r)) {  // fitted again at that latency without them
-    Problem again(nominal, fit_data, latency, r.fitted, residual_count(fit_data));
+    Problem again(nominal, fit_data, latency, r.fitted, o);
     const FitOutcome refit = fit_at(again, o);
     r.iterations += refit.iterations;
     take_fit(again, refit, r);

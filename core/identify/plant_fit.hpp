@@ -1,6 +1,6 @@
 // Identification of the plant from its own motion: the physical parameters of the model fitted by least squares over
-// simulated trajectories (Levenberg-Marquardt, Eigen's unsupported module, on a Jacobian by central differences of
-// the simulation) to the orientations a robot measured under the commands it was sent.
+// simulated trajectories (Levenberg-Marquardt, Eigen's unsupported module, on the residuals' exact forward
+// sensitivities of trajectory_residuals.hpp) to the orientations a robot measured under the commands it was sent.
 //
 // Motion alone cannot fix the stiffness k, the inertia I and the damping D together: scaling all three by one factor
 // leaves I w' + D w = tau(k) (002 eqs. S1-S2 with the tensions of eq. S5 linear in k) and so every motion unchanged.
@@ -14,23 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "identify/identification_data.hpp"
-#include "plant/plant_params.hpp"
+#include "identify/trajectory_residuals.hpp"
 
 namespace eyeplant {
-
-// The parameters fitted: k, D per axis, r_sp (002 eqs. S2, S4, S5), I_y and I_z (eq. S1; I_x holds the scale), and
-// each cable's rest length l0; with IdentifyOptions::insertions also each cable's head insertion (x, y, z, after
-// them: kAllFitParameters in all).
-inline constexpr int kFitParameters = 7 + kCables;
-inline constexpr int kAllFitParameters = kFitParameters + 3 * kCables;
-inline constexpr int kInertiaShape[2] = {5, 6};  // inertia_y, inertia_z: hold both to hold the inertia whole
-// cable_stiffness, damping_x .. damping_z, spindle_radius, inertia_y, inertia_z, rest_length_IR .. rest_length_SO,
-// head_insertion_IR_x .. head_insertion_SO_z
-const char* fit_parameter_name(int p);
-// A parameter's value in the plant, in SI units.
-double fit_parameter(const PlantParams& plant, int p);
-void set_fit_parameter(PlantParams& plant, int p, double value);
 
 struct IdentifyOptions {
   std::optional<Vec3> inertia;  // kg m^2: the build's (I_x held, I_y and I_z the start); none: the nominal plant's
@@ -47,8 +33,13 @@ struct IdentifyOptions {
   // Jacobian is the others' combination but for a fraction below 1 / sqrt(max_variance_inflation).
   double min_sensitivity = 1e-7;
   double max_variance_inflation = 1e8;
-  int max_evaluations = 400;                // simulations of the whole data per fit, Jacobian columns counted
+  // simulations of the whole data per fit: a Jacobian counts one (sensitivities) or 2 per parameter (differences)
+  int max_evaluations = 400;
   std::array<bool, kFitParameters> hold{};  // held at nominal by the caller's choice
+  // The Jacobian of the fit, the collinearity analysis and the standard errors: the exact sensitivities, or central
+  // differences of the simulation (a step of 1e-3 fit units; what the fit used before, kept to compare with).
+  enum class Jacobian { Sensitivities, CentralDifferences };
+  Jacobian jacobian = Jacobian::Sensitivities;
   // Called after the fit at each latency tried (periods, the residual RMS it left in deg): the fit's progress.
   std::function<void(int, double)> on_latency;
 };
@@ -85,11 +76,6 @@ struct PlantIdentification {
   std::string message;  // the optimizer's stop, in a sentence
   double seconds = 0.0;
 };
-
-// The residuals of a plant on the data: per period (i >= 1) of every run, r_sim - r_meas (half-radians), the
-// simulation starting from the run's measured first state with the motors holding the commands `latency` periods
-// late. A run that leaves the range fills its remaining residuals with 1.
-void trajectory_residuals(const PlantParams& plant, const IdentificationData& data, int latency, Eigen::VectorXd& out);
 
 // The fit. Throws std::invalid_argument with identification_data_violation's sentence for data that cannot identify a
 // plant.

@@ -35,30 +35,40 @@ PlantModel::PlantModel(const PlantParams& params) : params_(params) {
   inv_head_inertia_ = params_.head.inertia.cwiseInverse();
 }
 
+CableEval PlantModel::eval_cable(int m, const Mat3& r_he, double u_m, const Vec3& eye_insertion,
+                                 const Vec3& head_insertion) const {
+  // 003 eq. 3.1; straight (002 eq. S4) or wrapped around the globe (plant/cable_path.hpp), to the head point or
+  // to the rectus's pulley (plant/pulley.hpp) and on from there
+  const bool pulley = params_.pulleys.enabled && m < kRecti;
+  const Vec3 end = pulley ? pulley_point(r_he, params_.pulleys.position[m], params_.pulleys.fraction) : head_insertion;
+  const CablePath path = cable_path(r_he * eye_insertion, end, params_.cable_wrapping);
+  const double beyond = pulley ? (head_insertion - end).norm() : 0.0;  // pulley -> head point
+  CableEval c;
+  c.leaves = path.leaves;
+  c.direction = path.direction;
+  // 002 eq. S4 with absolute motor angles: the pretension r_sp u_0 of eq. S5 is part of u.
+  c.length = path.length + beyond + params_.spindle_radius * u_m;
+  c.tension = stiffness_per_length_[m] * (c.length - params_.cables[m].rest_length);  // 002 eq. S5
+  if (c.tension < 0.0) {  // a cable cannot push: it goes slack
+    c.tension = 0.0;
+    c.slack = true;
+  }
+  return c;
+}
+
 void PlantModel::eval_cables(const Mat3& r_he, const Vec6& u, PlantData& d) const {
   d.elastic_torque.setZero();
   d.slack_mask = 0;
   for (int m = 0; m < kCables; ++m) {
-    const CableParams& c = params_.cables[m];
-    // 003 eq. 3.1; straight (002 eq. S4) or wrapped around the globe (plant/cable_path.hpp), to the head point or
-    // to the rectus's pulley (plant/pulley.hpp) and on from there
-    const bool pulley = params_.pulleys.enabled && m < kRecti;
-    const Vec3 end =
-        pulley ? pulley_point(r_he, params_.pulleys.position[m], params_.pulleys.fraction) : c.head_insertion;
-    const CablePath path = cable_path(r_he * c.eye_insertion, end, params_.cable_wrapping);
-    d.insertion[m] = path.leaves;
-    d.direction[m] = path.direction;
-    const double beyond = pulley ? (c.head_insertion - end).norm() : 0.0;  // pulley -> head point
-    // 002 eq. S4 with absolute motor angles: the pretension r_sp u_0 of eq. S5 is part of u.
-    d.length(m) = path.length + beyond + params_.spindle_radius * u(m);
-    double t = stiffness_per_length_[m] * (d.length(m) - c.rest_length);  // 002 eq. S5
-    if (t < 0.0) {                                                        // a cable cannot push: it goes slack
-      t = 0.0;
-      d.slack_mask = static_cast<std::uint8_t>(d.slack_mask | (1u << m));
-    }
-    d.tension(m) = t;
+    const CableParams& p = params_.cables[m];
+    const CableEval c = eval_cable(m, r_he, u(m), p.eye_insertion, p.head_insertion);
+    d.insertion[m] = c.leaves;
+    d.direction[m] = c.direction;
+    d.length(m) = c.length;
+    d.tension(m) = c.tension;
+    if (c.slack) d.slack_mask = static_cast<std::uint8_t>(d.slack_mask | (1u << m));
     d.elastic_torque +=
-        path.leaves.cross(t * d.direction[m]);  // 002 eq. S3 (at T where a cable wraps; towards a pulley)
+        c.leaves.cross(c.tension * c.direction);  // 002 eq. S3 (at T where a cable wraps; towards a pulley)
   }
 }
 

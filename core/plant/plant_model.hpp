@@ -21,6 +21,13 @@ struct PlantData {
   Vec3 head_torque = Vec3::Zero();      // total torque on the head, head frame (003 eq. 3.14)
 };
 
+// One cable's share of eval_cables: where it leaves the globe, its direction from there, its length and tension.
+struct CableEval {
+  Vec3 leaves = Vec3::Zero(), direction = Vec3::Zero();  // head frame
+  double length = 0.0, tension = 0.0;                    // m, N (never negative)
+  bool slack = false;                                    // it would push: its tension is clamped to zero
+};
+
 class PlantModel {
  public:
   // Throws std::invalid_argument with a sentence naming the field when params are meaningless.
@@ -34,6 +41,10 @@ class PlantModel {
   // 002 eqs. S3-S5 at the eye orientation r_he (rotation matrix of the eye in the head) and motor
   // angles u (absolute, rad). Fills insertion, direction, length, tension, slack_mask, elastic_torque.
   void eval_cables(const Mat3& r_he, const Vec6& u, PlantData& data) const;
+  // Cable m of eval_cables under its motor angle u_m, with the insertions given (eval_cables gives the params'; the
+  // identification's sensitivities moved ones); its stiffness and rest length are the params'.
+  CableEval eval_cable(int m, const Mat3& r_he, double u_m, const Vec3& eye_insertion,
+                       const Vec3& head_insertion) const;
 
   // Time derivative of the flat state (002 eq. S1, 003 eqs. 3.20-3.23) under motor angles u and
   // the external head torque tau_head (003 eq. 3.15, N m, head frame; ignored without the head).

@@ -18,14 +18,24 @@ int main(int argc, char** argv) {
   const int robots = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
   const PlantParams nominal = default_plant_params();
   const ExcitationDesign design;
-  std::printf("%5s %8s %7s %7s %15s %15s %9s %9s %8s %9s\n", "robot", "excite_s", "fit_s", "latency", "heldout_nom_deg",
-              "heldout_id_deg", "k/I_err%", "D/I_err%", "rsp_err%", "l0_err_mm");
+  std::printf("%5s %8s %7s %8s %6s %7s %15s %15s %9s %9s %8s %9s %9s\n", "robot", "excite_s", "fit_s", "fit_cd_s",
+              "cd/ex", "latency", "heldout_nom_deg", "heldout_id_deg", "k/I_err%", "D/I_err%", "rsp_err%", "l0_err_mm",
+              "apart_se");
   for (int seed = 1; seed <= robots; ++seed) {
     PlantPerturbation pert;
     pert.seed = static_cast<std::uint64_t>(seed), pert.relative = 0.05, pert.rest_length_cables = kCables;
     const PlantParams robot = perturbed_plant(nominal, pert);
     const IdentificationData data = excited(nominal, robot, design, 3, 5e-4, 0.05);
     const PlantIdentification id = identify_plant(nominal, data);
+    IdentifyOptions cd;
+    cd.jacobian = IdentifyOptions::Jacobian::CentralDifferences;
+    const PlantIdentification by_cd = identify_plant(nominal, data, cd);
+    double apart = 0.0;  // the two fits' largest difference, in standard errors
+    for (int p : id.fitted) {
+      const FittedParameter& a = id.parameters[static_cast<std::size_t>(p)];
+      apart =
+          std::max(apart, std::abs(a.fitted - by_cd.parameters[static_cast<std::size_t>(p)].fitted) / a.standard_error);
+    }
     double k_err = 0.0, d_err = 0.0, l_err = 0.0;
     for (int a = 0; a < 3; ++a) {
       k_err = std::max(k_err, std::abs(id.stiffness_to_inertia(a) * robot.inertia(a) / robot.cable_stiffness - 1.0));
@@ -34,10 +44,11 @@ int main(int argc, char** argv) {
     for (int m = 0; m < kCables; ++m)
       l_err = std::max(l_err, std::abs(id.plant.cables[static_cast<std::size_t>(m)].rest_length -
                                        robot.cables[static_cast<std::size_t>(m)].rest_length));
-    std::printf("%5d %8.2f %7.2f %7d %15.4f %15.4f %9.3f %9.3f %8.3f %9.3f%s\n", seed,
-                static_cast<double>(data.periods()) * data.sample_time, id.seconds, id.latency_periods,
-                id.held_out_rms_nominal_deg, id.held_out_rms_deg, 100.0 * k_err, 100.0 * d_err,
-                100.0 * std::abs(id.plant.spindle_radius / robot.spindle_radius - 1.0), 1e3 * l_err,
-                id.converged ? "" : "  (did not converge)");
+    std::printf("%5d %8.2f %7.2f %8.2f %6.1f %7d %15.4f %15.4f %9.3f %9.3f %8.3f %9.3f %9.2g%s%s\n", seed,
+                static_cast<double>(data.periods()) * data.sample_time, id.seconds, by_cd.seconds,
+                by_cd.seconds / id.seconds, id.latency_periods, id.held_out_rms_nominal_deg, id.held_out_rms_deg,
+                100.0 * k_err, 100.0 * d_err, 100.0 * std::abs(id.plant.spindle_radius / robot.spindle_radius - 1.0),
+                1e3 * l_err, apart, id.converged ? "" : "  (did not converge)",
+                by_cd.converged ? "" : "  (differences: did not converge)");
   }
 }

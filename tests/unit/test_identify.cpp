@@ -86,6 +86,53 @@ TEST(Identify, NoiseFreeFitRecoversThePerturbedPlant) {
   }
 }
 
+// The residuals' exact sensitivities (one simulation) against central differences of trajectory_residuals, for every
+// parameter kind (k, D, r_sp, I, l0, head insertions; with them free and without), on a short recording of a robot
+// 5 % off evaluated at the nominal plant 1 period late: straight cables (analytic throughout), wrapped cables (the
+// insertions by differences inside the rhs) and the eye on the head (the reaction on the head). The differences'
+// step, 1e-5 of a scale or 1e-7 m, leaves a truncation error ~1e-10 of a column and rounding ~1e-16 |r| / step, some
+// 1e-8 of the smallest column: columns agree to 1e-7 of their norm (measured 1.1e-9, printed).
+TEST(Identify, SensitivitiesMatchCentralDifferencesOfTheResiduals) {
+  PlantPerturbation pert;
+  pert.seed = 3, pert.relative = 0.05, pert.rest_length_m = 1e-3, pert.rest_length_cables = kCables;
+  ExcitationDesign d = short_design(2);
+  d.rest_ms = 20, d.motion_ms = 150;
+  for (const char* variant : {"straight", "wrapped", "head"}) {
+    PlantParams nominal = default_plant_params();
+    nominal.cable_wrapping = std::string(variant) == "wrapped";
+    nominal.head.enabled = std::string(variant) == "head";
+    const IdentificationData data = excited(nominal, perturbed_plant(nominal, pert), d, 1);
+    std::vector<int> all(kAllFitParameters);
+    for (int p = 0; p < kAllFitParameters; ++p) all[static_cast<std::size_t>(p)] = p;
+    Eigen::VectorXd res, base, plus, minus;
+    Eigen::MatrixXd jac, jac_fewer;
+    trajectory_sensitivities(nominal, data, 1, all, res, jac);
+    trajectory_residuals(nominal, data, 1, base);
+    ASSERT_EQ(jac.rows(), base.size());
+    EXPECT_EQ((res - base).cwiseAbs().maxCoeff(), 0.0) << "the same simulation";
+    double worst = 0.0;
+    for (int p = 0; p < kAllFitParameters; ++p) {
+      const double h = p >= kFirstRestLength ? 1e-7 : 1e-5 * fit_parameter(nominal, p);
+      PlantParams q = nominal;
+      set_fit_parameter(q, p, fit_parameter(nominal, p) + h);
+      trajectory_residuals(q, data, 1, plus);
+      set_fit_parameter(q, p, fit_parameter(nominal, p) - h);
+      trajectory_residuals(q, data, 1, minus);
+      const Eigen::VectorXd cd = (plus - minus) / (2.0 * h);
+      ASSERT_GT(cd.norm(), 0.0) << fit_parameter_name(p);
+      const double rel = (jac.col(p) - cd).norm() / cd.norm();
+      EXPECT_LT(rel, 1e-7) << variant << " " << fit_parameter_name(p);
+      worst = std::max(worst, rel);
+    }
+    std::printf("%s: the sensitivities within %.2g of the central differences (worst column)\n", variant, worst);
+    // without the insertions free, the same columns
+    const std::vector<int> fewer(all.begin(), all.begin() + kFitParameters);
+    trajectory_sensitivities(nominal, data, 1, fewer, res, jac_fewer);
+    EXPECT_LE((jac_fewer - jac.leftCols(kFitParameters)).norm(), 1e-12 * jac.leftCols(kFitParameters).norm())
+        << variant;
+  }
+}
+
 // A recording in the bridge's format is read back as the runs between periods without a state.
 TEST(Identify, RecordingIsCutIntoRunsAtMissingStates) {
   const PlantParams nominal = default_plant_params();
@@ -280,7 +327,7 @@ TEST(Identify, AFitOutOfBudgetIsNotConverged) {
   const IdentificationData data = excited(nominal, perturbed_plant(nominal, pert), short_design(1), 0);
   IdentifyOptions o;
   o.max_latency_periods = 0;
-  o.max_evaluations = 40;  // one Jacobian and a step or two
+  o.max_evaluations = 3;  // the first residual, one Jacobian and a step
   const PlantIdentification id = identify_plant(nominal, data, o);
   EXPECT_FALSE(id.converged);
   EXPECT_EQ(id.message, "did not converge within the evaluation budget");

@@ -3,21 +3,16 @@
 #include <cmath>
 #include <vector>
 
-#include "linearize/rhs_jacobian.hpp"
+#include "linearize/rk4_linearization.hpp"
 #include "plant/plant_config.hpp"
 
 namespace eyeplant {
 
 namespace {
-struct Stage {
-  RhsJacobianX a;
-  RhsJacobianU b;
-};
-
 // The flat states, each substep's stage Jacobians, and the states after the substeps before renormalizing.
 struct PhysicsData final : RolloutData {
   std::vector<StateVec> x, pre_norm;  // x_{t+1} = N(pre_norm_t)
-  std::vector<Stage> stages;          // 4 per substep
+  std::vector<Rk4Stage> stages;       // 4 per substep
   int steps = 0;
 };
 
@@ -33,23 +28,6 @@ Eigen::Matrix<double, 6, kStateDim> cost_state_jacobian(const StateVec& x, bool 
   h.block<3, 3>(3, 4) = r;
   if (head) h.block<3, 3>(3, 11) = -Mat3::Identity();
   return h;
-}
-
-// Renormalizes the quaternions as the integrator does after every sample.
-StateVec normalized(StateVec x) {
-  x.segment<4>(0).normalize();
-  x.segment<4>(7).normalize();
-  return x;
-}
-
-// lambda' dN/dx: each quaternion block through (I - q_hat q_hat') / |q|
-StateVec normalization_adjoint(const StateVec& pre, StateVec lambda) {
-  for (int at : {0, 7}) {
-    const double norm = pre.segment<4>(at).norm();
-    const Eigen::Vector4d q = pre.segment<4>(at) / norm;
-    lambda.segment<4>(at) = (lambda.segment<4>(at) - q * q.dot(lambda.segment<4>(at))) / norm;
-  }
-  return lambda;
 }
 
 template <class T>
@@ -85,34 +63,19 @@ void PhysicsDynamics::forward(RolloutData& data, const Vec3& start, std::span<co
                               bool keep) const {
   PhysicsData& d = static_cast<PhysicsData&>(data);
   const int steps = static_cast<int>(u.size()), sub = model_.params().integrator.rk4_substeps;
-  const double h = model_.params().integrator.sample_time / sub;
   grow(d.x, static_cast<std::size_t>(steps) + 1);
   grow(d.pre_norm, static_cast<std::size_t>(steps));
   if (keep) grow(d.stages, static_cast<std::size_t>(steps * sub * 4));
   d.steps = steps;
   PlantData pd;
-  StateVec k1, k2, k3, k4, a;
   d.x[0] = PlantState::at_rest(start).to_vector();
-  for (int t = 0; t < steps; ++t) {  // the plant's RK4 (integrate/rk4.cpp), recording each stage's Jacobians
-    const Vec6& ut = u[t];
-    StateVec xs = d.x[t];
-    for (int j = 0; j < sub; ++j) {
-      Stage* st = keep ? &d.stages[static_cast<std::size_t>((t * sub + j) * 4)] : nullptr;
-      auto f = [&](const StateVec& at, StateVec& out, int i) {
-        model_.rhs(at, ut, Vec3::Zero(), out, pd);
-        if (st) rhs_jacobians(model_, at, ut, st[i].a, st[i].b);
-      };
-      f(xs, k1, 0);
-      a = xs + 0.5 * h * k1;
-      f(a, k2, 1);
-      a = xs + 0.5 * h * k2;
-      f(a, k3, 2);
-      a = xs + h * k3;
-      f(a, k4, 3);
-      xs += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-    }
-    d.pre_norm[t] = xs;
-    d.x[t + 1] = normalized(xs);
+  for (int t = 0; t < steps; ++t) {  // the plant's RK4, each stage's Jacobians kept for the adjoint
+    const std::span<Rk4Stage> stages =
+        keep ? std::span<Rk4Stage>(d.stages).subspan(static_cast<std::size_t>(t * sub * 4),
+                                                     static_cast<std::size_t>(sub * 4))
+             : std::span<Rk4Stage>();
+    d.x[t + 1] = d.x[t];
+    rk4_sample(model_, u[t], d.x[t + 1], d.pre_norm[t], stages, pd);
   }
   for (int t = 0; t <= steps; ++t) y[t] = physics_cost_state(d.x[t]);
 }
@@ -128,7 +91,7 @@ void PhysicsDynamics::backward(RolloutData& data, std::span<const Vec6> dy, std:
     lambda = normalization_adjoint(d.pre_norm[t], lambda);
     Vec6 gu = Vec6::Zero();
     for (int j = sub - 1; j >= 0; --j) {
-      const Stage* st = &d.stages[static_cast<std::size_t>((t * sub + j) * 4)];
+      const Rk4Stage* st = &d.stages[static_cast<std::size_t>((t * sub + j) * 4)];
       const StateVec gk4 = (h / 6.0) * lambda, ga4 = st[3].a.transpose() * gk4;
       const StateVec gk3 = (h / 3.0) * lambda + h * ga4, ga3 = st[2].a.transpose() * gk3;
       const StateVec gk2 = (h / 3.0) * lambda + 0.5 * h * ga3, ga2 = st[1].a.transpose() * gk2;

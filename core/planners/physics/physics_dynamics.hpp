@@ -1,7 +1,8 @@
 // The physics itself as the shooting planner's dynamics: the plant's RK4 at its sample time (the command held per
 // sample, as `simulate` runs it), and dJ/du by the discrete adjoint of that scheme: the exact transpose of each RK4
-// step's linearization (its four stages and the quaternions' renormalization after the sample), with the rhs
-// Jacobians of linearize/rhs_jacobian.hpp. Any plant the configuration allows (wrapping, pulleys, the head).
+// step's linearization (its four stages and the quaternions' renormalization after the sample), the sample and its
+// linearization being linearize/rk4_linearization.hpp's (identification's sensitivities run them forwards). Any plant
+// the configuration allows (wrapping, pulleys, the head).
 #pragma once
 
 #include "planners/shooting/dynamics.hpp"
