@@ -212,6 +212,9 @@ void add_identify_command(CLI::App& app) {
   cmd->add_flag("--hold-inertia-shape", o->hold_shape, "hold the inertia whole (default: I_y and I_z are fitted)");
   cmd->add_flag("--fit-insertions", o->fit.insertions,
                 "fit each cable's head insertion too, where the data identify it (default: the configuration's)");
+  cmd->add_flag("--fit-eye-insertions", o->fit.eye_insertions,
+                "fit each cable's eye insertion too (on the globe; with the head insertions), where the data identify "
+                "it");
   cmd->add_option("--max-latency", o->fit.max_latency_periods, "latencies searched, whole periods (default 10)")
       ->check(non_negative());
   cmd->add_option("--u-min", o->fit.range.u_min,

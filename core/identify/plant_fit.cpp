@@ -13,8 +13,13 @@ namespace eyeplant {
 namespace {
 constexpr double kRadToDeg = 180.0 / M_PI;
 
-// The fit's unit of a parameter: 1 % of a scale (k, D, r_sp, I), 0.1 mm of a length (l0, an insertion coordinate).
+// The fit's unit of a parameter: 1 % of a scale (k, D, r_sp, I), 0.1 mm of a length (l0, a head insertion
+// coordinate) or on the globe (an eye insertion's angle).
 double fit_unit(const PlantParams& nominal, int p) {
+  if (eye_insertion(p))
+    return 1e-4 / eye_insertion_tangent(nominal.cables[static_cast<std::size_t>(insertion_cable(p))].eye_insertion,
+                                        insertion_coordinate(p))
+                      .norm();
   return p >= kFirstRestLength ? 1e-4 : 0.01 * fit_parameter(nominal, p);
 }
 
@@ -42,8 +47,12 @@ struct Problem : Eigen::DenseFunctor<double> {
     return p;
   }
   int operator()(const Eigen::VectorXd& x, Eigen::VectorXd& f) {
-    trajectory_residuals(at(x), data, latency, f);
     ++evaluations;
+    try {
+      trajectory_residuals(at(x), data, latency, f);
+    } catch (const std::invalid_argument&) {  // a step to a plant the model refuses (an insertion off the globe)
+      f.setOnes(values());                    // as a runaway: the step is rejected
+    }
     return 0;
   }
   // the residuals' exact sensitivities (one simulation, counted as one evaluation), scaled to fit units
@@ -78,7 +87,9 @@ struct Problem : Eigen::DenseFunctor<double> {
   int evaluations = 0;
 };
 
-int parameter_count(const IdentifyOptions& o) { return o.insertions ? kAllFitParameters : kFitParameters; }
+int parameter_count(const IdentifyOptions& o) {
+  return o.eye_insertions ? kAllFitParameters : o.insertions ? kFirstEyeInsertion : kFitParameters;
+}
 
 // Which parameters the data determine at the nominal plant: those whose unit moves the orientation measurably and
 // whose scaled column is not the others' combination (variance inflation of the normalized J^T J, Brun et al. 2001's
@@ -215,17 +226,18 @@ void take_fit(Problem& pr, const FitOutcome& fit, PlantIdentification& r) {
 
 // Holds and names the insertion coordinates the fit determined only to more than their fit unit (0.1 mm standard
 // error): fitted, they would follow the noise. Whether it held any.
-bool hold_undetermined_insertions(PlantIdentification& r) {
+bool hold_undetermined_insertions(const PlantParams& nominal, PlantIdentification& r) {
   std::vector<int> keep;
   char buf[160];
   for (int p : r.fitted) {
     FittedParameter& fp = r.parameters[static_cast<std::size_t>(p)];
-    if (p < kFitParameters || fp.standard_error <= 1e-4) {
+    const double se_m = fp.standard_error / fit_unit(nominal, p) * 1e-4;  // on the globe for an eye insertion
+    if (p < kFitParameters || se_m <= 1e-4) {
       keep.push_back(p);
       continue;
     }
     std::snprintf(buf, sizeof buf, "the data determine it only to %.2g mm (standard error), more than 0.1 mm",
-                  1e3 * fp.standard_error);
+                  1e3 * se_m);
     fp.held_because = buf;
     fp.identified = false;
     fp.fitted = fp.nominal;
@@ -292,7 +304,8 @@ PlantIdentification identify_plant(const PlantParams& nominal_in, const Identifi
 
   Problem pr(nominal, fit_data, latency, r.fitted, o);
   take_fit(pr, best, r);
-  if (o.insertions && hold_undetermined_insertions(r)) {  // fitted again at that latency without them
+  if ((o.insertions || o.eye_insertions) &&
+      hold_undetermined_insertions(nominal, r)) {  // fitted again at that latency without them
     Problem again(nominal, fit_data, latency, r.fitted, o);
     const FitOutcome refit = fit_at(again, o);
     r.iterations += refit.iterations;

@@ -25,6 +25,9 @@ struct IdentifyOptions {
   // along the cable is its rest length's, so it is held and named unless the orientations the cable takes tell them
   // apart. Off: they are the configuration's, and not listed.
   bool insertions = false;
+  // Each cable's eye insertion too (on the globe, eye frame; with the head insertions): likewise fitted where the data
+  // identify it, held and named where not.
+  bool eye_insertions = false;
   MotorRange range;       // a command at its bounds is a saturated motor
   double min_ms = 500.0;  // the least data accepted
   double held_out = 0.2;  // the end of each run, not fitted, on which the fit is checked (split_held_out)
@@ -53,12 +56,13 @@ struct FittedParameter {
 };
 
 struct PlantIdentification {
-  PlantParams nominal;                      // the plant the fit started from
-  PlantParams plant;                        // the nominal plant with the fitted parameters and the inertia held
-  std::vector<FittedParameter> parameters;  // kFitParameters (kAllFitParameters with insertions), in that order
-  std::vector<int> fitted;                  // the indices of the identified ones
-  Eigen::MatrixXd correlation;              // among `fitted`, in that order
-  Vec3 inertia_held = Vec3::Zero();         // the inertia the fit started from: its x is held
+  PlantParams nominal;  // the plant the fit started from
+  PlantParams plant;    // the nominal plant with the fitted parameters and the inertia held
+  // kFitParameters, kFirstEyeInsertion with insertions, kAllFitParameters with eye insertions, in that order
+  std::vector<FittedParameter> parameters;
+  std::vector<int> fitted;           // the indices of the identified ones
+  Eigen::MatrixXd correlation;       // among `fitted`, in that order
+  Vec3 inertia_held = Vec3::Zero();  // the inertia the fit started from: its x is held
   Vec3 stiffness_to_inertia_nominal = Vec3::Zero(), stiffness_to_inertia = Vec3::Zero();  // k / I per axis, N/(kg m^2)
   Vec3 damping_to_inertia_nominal = Vec3::Zero(), damping_to_inertia = Vec3::Zero();      // D / I per axis, 1/s
   // Whole periods from a command sent to the motors holding it: the plant is fitted at each of 0..max_latency and

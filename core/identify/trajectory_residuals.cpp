@@ -14,27 +14,29 @@ namespace eyeplant {
 namespace {
 bool straight(const PlantParams& p, int m) { return !p.cable_wrapping && !(p.pulleys.enabled && m < kRecti); }
 
-// d tau_body / d P_m (head frame) of cable m: tau = Q x T(l) phi with d = P - Q (002 eqs. S3-S5), in the eye frame.
-Mat3 head_insertion_torque_jacobian(const PlantModel& model, const PlantData& pd, const Mat3& r, const Vec6& u, int m) {
+// d tau_body / d P_m (head frame) or d tau_body / d Q_m (eye frame) of cable m, in the eye frame: tau = Q x T(l) phi
+// with d = P - R Q (002 eqs. S3-S5).
+Mat3 insertion_torque_jacobian(const PlantModel& model, const PlantData& pd, const Mat3& r, const Vec6& u, int m,
+                               bool eye) {
   const PlantParams& p = model.params();
+  const CableParams& c = p.cables[m];
   if (straight(p, m)) {
-    const Vec3& q = pd.insertion[m];
-    const Vec3 d = p.cables[m].head_insertion - q, phi = d / d.norm();
-    const double kl = p.cable_stiffness / p.cables[m].rest_length, t = pd.tension(m);
+    const Vec3& q = pd.insertion[m];  // R Q_m
+    const Vec3 d = c.head_insertion - q, phi = d / d.norm();
+    const double kl = p.cable_stiffness / c.rest_length, t = pd.tension(m);
     const Mat3 df_dd = kl * phi * phi.transpose() + (t / d.norm()) * (Mat3::Identity() - phi * phi.transpose());
-    return r.transpose() * skew(q) * df_dd;
+    if (!eye) return r.transpose() * skew(q) * df_dd;
+    return r.transpose() * (-skew(t * phi) - skew(q) * df_dd) * r;  // d(q x f) with dq = R dQ, dd = -dq
   }
   constexpr double h = 1e-7;  // m, of insertions ~3 cm: truncation and rounding both ~1e-10 relative
-  const CableParams& c = p.cables[m];
+  auto torque = [&](const Vec3& step) {
+    const CableEval e = model.eval_cable(m, r, u(m), c.eye_insertion + (eye ? step : Vec3::Zero()),
+                                         c.head_insertion + (eye ? Vec3::Zero() : step));
+    return Vec3(e.leaves.cross(e.tension * e.direction));
+  };
   Mat3 j;
-  for (int i = 0; i < 3; ++i) {
-    const CableEval plus = model.eval_cable(m, r, u(m), c.eye_insertion, c.head_insertion + h * Vec3::Unit(i));
-    const CableEval minus = model.eval_cable(m, r, u(m), c.eye_insertion, c.head_insertion - h * Vec3::Unit(i));
-    j.col(i) =
-        r.transpose() *
-        (plus.leaves.cross(plus.tension * plus.direction) - minus.leaves.cross(minus.tension * minus.direction)) /
-        (2.0 * h);
-  }
+  for (int i = 0; i < 3; ++i)
+    j.col(i) = r.transpose() * (torque(h * Vec3::Unit(i)) - torque(-h * Vec3::Unit(i))) / (2.0 * h);
   return j;
 }
 
@@ -148,8 +150,11 @@ void rhs_parameter_jacobian(const PlantModel& model, const StateVec& x, const Ve
       dtau = g[m] * (-p.cable_stiffness * pd.length(m) / (l0 * l0));
     } else if (q >= kFitParameters) {
       const int m = insertion_cable(q);
-      if (!((pd.slack_mask >> m) & 1u))
-        dtau = head_insertion_torque_jacobian(model, pd, r, u, m).col(insertion_coordinate(q));
+      if (!((pd.slack_mask >> m) & 1u)) {
+        const Mat3 dq = insertion_torque_jacobian(model, pd, r, u, m, eye_insertion(q));
+        dtau = eye_insertion(q) ? Vec3(dq * eye_insertion_tangent(p.cables[m].eye_insertion, insertion_coordinate(q)))
+                                : Vec3(dq.col(insertion_coordinate(q)));
+      }
     }
     const Eigen::Index c = static_cast<Eigen::Index>(j);
     f.col(c).segment<3>(4) = inv_i.cwiseProduct(dtau);

@@ -24,8 +24,8 @@ using ParameterJacobian =
 
 // d f / d p at x under u (no head torque) for the parameters ps (at most kMaxSensitivities): through the eye's
 // torque R' tau - D w_rel (002 eqs. S2-S5) into I w' = tau_e - w x I w (eq. S1) and the head's reaction (003 eqs.
-// 3.14, 3.23). Analytic for k, D, r_sp, I and l0 on any plant, and for the head insertions of straight cables; a head
-// insertion of a wrapped cable or a rectus with its pulley by central differences of that cable's torque
+// 3.14, 3.23). Analytic for k, D, r_sp, I and l0 on any plant, and for the head and eye insertions of straight cables;
+// an insertion of a wrapped cable or a rectus with its pulley by central differences of that cable's torque
 // (PlantModel::eval_cable). A slack cable contributes nothing (the kink's one-sided derivative on the slack side).
 void rhs_parameter_jacobian(const PlantModel& model, const StateVec& x, const Vec6& u, std::span<const int> ps,
                             ParameterJacobian& f, PlantData& pd);

@@ -4,15 +4,47 @@
 // the latency found, the held-out orientation RMS with the nominal and the identified plant, and the largest errors
 // of the ratios k / I, D / I, of r_sp and of the rest lengths. Run: build/bin/eyeplant_bench_identify [robots]
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <vector>
 
 #include "identify/plant_fit.hpp"
 #include "identify_helpers.hpp"
 #include "plant/plant_perturbation.hpp"
 
 using namespace eyeplant;
+
+namespace {
+// seconds per call of f, the least of a few
+template <class F>
+double seconds(F&& f) {
+  double best = 1e30;
+  for (int i = 0; i < 3; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return best;
+}
+
+void jacobian_cost(const PlantParams& nominal, const IdentificationData& data) {
+  Eigen::VectorXd res;
+  Eigen::MatrixXd jac;
+  const double sim = seconds([&] { trajectory_residuals(nominal, data, 3, res); });
+  std::printf("one simulation of the %.1f s: %.1f ms\n", static_cast<double>(data.periods()) * data.sample_time,
+              1e3 * sim);
+  for (const int n : {kFitParameters, kFirstEyeInsertion, kAllFitParameters}) {
+    std::vector<int> ps(static_cast<std::size_t>(n));
+    for (int p = 0; p < n; ++p) ps[static_cast<std::size_t>(p)] = p;
+    const double sens = seconds([&] { trajectory_sensitivities(nominal, data, 3, ps, res, jac); });
+    std::printf(
+        "Jacobian of %2d parameters: sensitivities %.1f ms (%.1f simulations), central differences %d simulations\n", n,
+        1e3 * sens, sens / sim, 2 * n);
+  }
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   const int robots = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
@@ -51,4 +83,7 @@ int main(int argc, char** argv) {
                 1e3 * l_err, apart, id.converged ? "" : "  (did not converge)",
                 by_cd.converged ? "" : "  (differences: did not converge)");
   }
+  PlantPerturbation pert;
+  pert.seed = 1, pert.relative = 0.05, pert.rest_length_cables = kCables;
+  jacobian_cost(nominal, excited(nominal, perturbed_plant(nominal, pert), design, 3, 5e-4, 0.05));
 }

@@ -87,12 +87,17 @@ TEST(Identify, NoiseFreeFitRecoversThePerturbedPlant) {
 }
 
 // The residuals' exact sensitivities (one simulation) against central differences of trajectory_residuals, for every
-// parameter kind (k, D, r_sp, I, l0, head insertions; with them free and without), on a short recording of a robot
-// 5 % off evaluated at the nominal plant 1 period late: straight cables (analytic throughout), wrapped cables (the
-// insertions by differences inside the rhs) and the eye on the head (the reaction on the head). The differences'
-// step, 1e-5 of a scale or 1e-7 m, leaves a truncation error ~1e-10 of a column and rounding ~1e-16 |r| / step, some
-// 1e-8 of the smallest column: columns agree to 1e-7 of their norm (measured 1.1e-9, printed).
+// parameter kind (k, D, r_sp, I, l0, head insertions, eye insertions' angles; with the insertions free and without), on
+// a short recording of a robot 5 % off evaluated at the nominal plant 1 period late: straight cables (analytic
+// throughout), wrapped cables (the insertions by differences inside the rhs) and the eye on the head (the reaction on
+// the head). The differences' step, 1e-5 of a scale, 1e-7 m or 1e-7 m on the globe, leaves a truncation error ~1e-10
+// of a column and rounding ~1e-16 |r| / step, some 1e-8 of the smallest column: columns agree to 1e-7 of their norm.
 TEST(Identify, SensitivitiesMatchCentralDifferencesOfTheResiduals) {
+  auto step = [](const PlantParams& nominal, int p) {
+    if (!eye_insertion(p)) return p >= kFirstRestLength ? 1e-7 : 1e-5 * fit_parameter(nominal, p);
+    const Vec3& q = nominal.cables[static_cast<std::size_t>(insertion_cable(p))].eye_insertion;
+    return 1e-7 / eye_insertion_tangent(q, insertion_coordinate(p)).norm();  // 1e-7 m on the globe
+  };
   PlantPerturbation pert;
   pert.seed = 3, pert.relative = 0.05, pert.rest_length_m = 1e-3, pert.rest_length_cables = kCables;
   ExcitationDesign d = short_design(2);
@@ -112,7 +117,7 @@ TEST(Identify, SensitivitiesMatchCentralDifferencesOfTheResiduals) {
     EXPECT_EQ((res - base).cwiseAbs().maxCoeff(), 0.0) << "the same simulation";
     double worst = 0.0;
     for (int p = 0; p < kAllFitParameters; ++p) {
-      const double h = p >= kFirstRestLength ? 1e-7 : 1e-5 * fit_parameter(nominal, p);
+      const double h = step(nominal, p);
       PlantParams q = nominal;
       set_fit_parameter(q, p, fit_parameter(nominal, p) + h);
       trajectory_residuals(q, data, 1, plus);
@@ -353,8 +358,8 @@ TEST(Identify, HeadInsertionsAreFittedWhereTheDataIdentifyThemAndHeldWhereNot) {
   {
     const PlantIdentification id = identify_plant(nominal, excited(nominal, robot, short_design(), 0), o);
     EXPECT_TRUE(id.converged) << id.message;
-    ASSERT_EQ(id.parameters.size(), static_cast<std::size_t>(kAllFitParameters));
-    for (int p = kFitParameters; p < kAllFitParameters; ++p) {
+    ASSERT_EQ(id.parameters.size(), static_cast<std::size_t>(kFirstEyeInsertion));
+    for (int p = kFitParameters; p < kFirstEyeInsertion; ++p) {
       const FittedParameter& fp = id.parameters[static_cast<std::size_t>(p)];
       EXPECT_TRUE(fp.identified) << fp.name << ": " << fp.held_because;
       EXPECT_NEAR(fp.fitted, fit_parameter(robot, p), 1e-6) << fp.name;
@@ -364,7 +369,7 @@ TEST(Identify, HeadInsertionsAreFittedWhereTheDataIdentifyThemAndHeldWhereNot) {
   const PlantIdentification id = identify_plant(nominal, excited(nominal, robot, ExcitationDesign{}, 0, 5e-4, 0.05), o);
   EXPECT_TRUE(id.converged) << id.message;
   int held = 0;
-  for (int p = kFitParameters; p < kAllFitParameters; ++p) {
+  for (int p = kFitParameters; p < kFirstEyeInsertion; ++p) {
     const FittedParameter& fp = id.parameters[static_cast<std::size_t>(p)];
     if (!fp.identified) {
       ++held;
@@ -381,4 +386,64 @@ TEST(Identify, HeadInsertionsAreFittedWhereTheDataIdentifyThemAndHeldWhereNot) {
   for (std::size_t c = 0; c < kCables; ++c)
     std::printf("l0[%zu] %.3f mm off the robot's\n", c,
                 1e3 * (id.plant.cables[c].rest_length - robot.cables[c].rest_length));
+}
+
+// Eye insertions too (--fit-eye-insertions), as the robot has them: a robot whose SO insertion sits 0.5 mm
+// further round the globe (its azimuth) and whose MR rest length is 1 mm longer, under the default 7.5 s design.
+// Noise-free, every parameter (k, D, r_sp, I, l0, head insertions, eye insertions' azimuth and elevation) is
+// identified and found back (1e-6 of a scale, 1e-6 m, or 1e-6 m on the globe). With a coil's noise the moved
+// coordinate is fitted to better than 0.1 mm, and every coordinate fitted lies within 4 standard errors of the robot's.
+TEST(Identify, EyeInsertionsAreFittedWhereTheDataIdentifyThem) {
+  const PlantParams nominal = default_plant_params();
+  const int moved = kFirstEyeInsertion + 2 * SO;
+  ASSERT_STREQ(fit_parameter_name(moved), "eye_insertion_SO_azimuth");
+  // metres on the globe per radian of each eye-insertion angle
+  auto on_globe = [&](int p) {
+    return eye_insertion_tangent(nominal.cables[static_cast<std::size_t>(insertion_cable(p))].eye_insertion,
+                                 insertion_coordinate(p))
+        .norm();
+  };
+  PlantParams robot = nominal;
+  set_fit_parameter(robot, moved, fit_parameter(nominal, moved) + 0.5e-3 / on_globe(moved));
+  EXPECT_NEAR((robot.cables[SO].eye_insertion - nominal.cables[SO].eye_insertion).norm(), 0.5e-3, 1e-5);
+  EXPECT_NEAR(robot.cables[SO].eye_insertion.norm(), nominal.cables[SO].eye_insertion.norm(), 1e-15);
+  robot.cables[MR].rest_length += 1e-3;
+  IdentifyOptions o;
+  o.max_latency_periods = 0;
+  o.eye_insertions = true;
+  o.max_evaluations = 4000;
+  auto error = [&](const PlantIdentification& id, int p) {  // SI, or metres on the globe
+    const double e = id.parameters[static_cast<std::size_t>(p)].fitted - fit_parameter(robot, p);
+    return eye_insertion(p) ? e * on_globe(p) : e;
+  };
+  {
+    const PlantIdentification id = identify_plant(nominal, excited(nominal, robot, ExcitationDesign{}, 0), o);
+    EXPECT_TRUE(id.converged) << id.message;
+    ASSERT_EQ(id.parameters.size(), static_cast<std::size_t>(kAllFitParameters));
+    for (int p = 0; p < kAllFitParameters; ++p) {
+      const FittedParameter& fp = id.parameters[static_cast<std::size_t>(p)];
+      EXPECT_TRUE(fp.identified) << fp.name << ": " << fp.held_because;
+      EXPECT_LT(std::abs(error(id, p)), p < kFirstRestLength ? 1e-6 * fp.nominal : 1e-6) << fp.name;
+    }
+    EXPECT_LT(id.rms_deg, 1e-6);
+  }
+  const PlantIdentification id = identify_plant(nominal, excited(nominal, robot, ExcitationDesign{}, 0, 5e-4, 0.05), o);
+  EXPECT_TRUE(id.converged) << id.message;
+  const FittedParameter& so = id.parameters[static_cast<std::size_t>(moved)];
+  ASSERT_TRUE(so.identified) << so.held_because;
+  EXPECT_LT(std::abs(error(id, moved)), 1e-4);
+  int held = 0;
+  for (int p = kFitParameters; p < kAllFitParameters; ++p) {
+    const FittedParameter& fp = id.parameters[static_cast<std::size_t>(p)];
+    if (!fp.identified) {
+      ++held;
+      EXPECT_NE(fp.held_because.find("determine it only to"), std::string::npos) << fp.name << ": " << fp.held_because;
+      continue;
+    }
+    EXPECT_LT(std::abs(fp.fitted - fit_parameter(robot, p)), 4.0 * fp.standard_error) << fp.name;
+  }
+  std::printf(
+      "eye_insertion_SO_azimuth: %.4f mm on the globe off the robot's (SE %.4f mm); %d of %d insertion "
+      "coordinates held\n",
+      1e3 * error(id, moved), 1e3 * so.standard_error * on_globe(moved), held, kAllFitParameters - kFitParameters);
 }
