@@ -110,8 +110,7 @@ void residuals(const PlantParams& plant, const IdentificationData& data, int lat
         in_range = state_in_range(plant.ranges, PlantState::from_vector(x));
       }
       if (!in_range) {
-        out.segment<3>(k) = Vec3::Ones();  // constant: no sensitivity
-        if (jac) jac->middleRows<3>(k).setZero();
+        out.segment<3>(k) = Vec3::Ones();  // constant: its rows of jac stay zero
         continue;
       }
       out.segment<3>(k) = PlantState::from_vector(x).eye_rvec() - e.r[i];
@@ -134,6 +133,8 @@ void rhs_parameter_jacobian(const PlantModel& model, const StateVec& x, const Ve
   std::array<Vec3, kCables> g;
   for (int m = 0; m < kCables; ++m)
     g[m] = (pd.slack_mask >> m) & 1u ? Vec3::Zero() : Vec3(r.transpose() * pd.insertion[m].cross(pd.direction[m]));
+  std::array<Mat3, 2 * kCables> per_insertion;  // head insertions', then eye insertions' (made as needed)
+  unsigned made = 0;
   f.setZero(kStateDim, static_cast<Eigen::Index>(ps.size()));
   for (std::size_t j = 0; j < ps.size(); ++j) {
     const int q = ps[j];
@@ -149,11 +150,17 @@ void rhs_parameter_jacobian(const PlantModel& model, const StateVec& x, const Ve
       const double l0 = p.cables[m].rest_length;
       dtau = g[m] * (-p.cable_stiffness * pd.length(m) / (l0 * l0));
     } else if (q >= kFitParameters) {
-      const int m = insertion_cable(q);
+      const int m = insertion_cable(q), at = m + (eye_insertion(q) ? kCables : 0);
       if (!((pd.slack_mask >> m) & 1u)) {
-        const Mat3 dq = insertion_torque_jacobian(model, pd, r, u, m, eye_insertion(q));
-        dtau = eye_insertion(q) ? Vec3(dq * eye_insertion_tangent(p.cables[m].eye_insertion, insertion_coordinate(q)))
-                                : Vec3(dq.col(insertion_coordinate(q)));
+        if (!((made >> at) & 1u)) {  // each insertion's 3 x 3 once: d tau / d coordinates, or d tau / d angles
+          const Mat3 dq = insertion_torque_jacobian(model, pd, r, u, m, eye_insertion(q));
+          per_insertion[at] = dq;
+          if (eye_insertion(q))
+            for (int c = 0; c < 2; ++c)
+              per_insertion[at].col(c) = dq * eye_insertion_tangent(p.cables[m].eye_insertion, c);
+          made |= 1u << at;
+        }
+        dtau = per_insertion[at].col(insertion_coordinate(q));
       }
     }
     const Eigen::Index c = static_cast<Eigen::Index>(j);
