@@ -630,8 +630,9 @@ TEST(Cli, AtlasIsBuiltOnceIntoTheCacheAndWhatCannotBeBuiltIsRefused) {
 }
 
 // `eyeplant identify --from-recording`: a recording of a robot whose plant differs (noise-free, 2 periods late) gives
-// back a configuration that `--config` takes, with the robot's parameters, and the report names each; a recording too
-// short is refused with the sentence and no file.
+// back a configuration that `--config` takes, with the robot's parameters, and the report names each (with
+// --fit-eye-insertions the eye insertions' angles too, the insertions written on the globe); a recording too short is
+// refused with the sentence and no file.
 TEST(Cli, IdentifyFromRecordingWritesThePlantItFound) {
   const PlantParams nominal = default_plant_params();
   PlantPerturbation pert;
@@ -657,6 +658,14 @@ TEST(Cli, IdentifyFromRecordingWritesThePlantItFound) {
   ASSERT_EQ(run("identify --from-recording " + rec + " --out " + out + " --max-latency 3 --hold-inertia-shape").status,
             0);
   EXPECT_EQ(load_plant_config(out).inertia, nominal.inertia);
+  // the eye insertions too: reported by their angles, and written on the globe where they were
+  const CliRun eye =
+      run("identify --from-recording " + rec + " --out " + out + " --max-latency 3 --fit-eye-insertions");
+  ASSERT_EQ(eye.status, 0) << eye.output;
+  EXPECT_NE(eye.output.find("eye_insertion_SO_azimuth"), std::string::npos) << eye.output;
+  const PlantParams with_eye = load_plant_config(out);
+  for (std::size_t m = 0; m < kCables; ++m)
+    EXPECT_NEAR(with_eye.cables[m].eye_insertion.norm(), nominal.cables[m].eye_insertion.norm(), 1e-9) << m;
 
   ExcitationDesign brief = d;
   brief.holds = 1, brief.rest_ms = 20, brief.motion_ms = 100;
