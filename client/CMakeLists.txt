@@ -43,7 +43,7 @@ add_library(eyeplant_controller STATIC controller/robot_stream.cpp controller/ro
 target_include_directories(eyeplant_controller PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(eyeplant_controller PRIVATE eyeplant_warnings spdlog::spdlog)
 eyeplant_build_cheaply(eyeplant_controller)
-eyeplant_folder_uses(eyeplant_controller client/controller wire planners robot)
+eyeplant_folder_uses(eyeplant_controller client/controller wire execution robot)
 
 # The 3D view's server (Boost.Beast: HTTP and WebSocket on 127.0.0.1) and its live DDS feed; the page's files lie in
 # share/eyeplant/view beside the program (as installed), three.js is Debian's libjs-three.

@@ -60,7 +60,7 @@ void run(const PlanCmd& o) {
     if (const std::string why = validate_request(set->model(), req); !why.empty())
       throw std::runtime_error("invalid_request: " + why);
     busy.emplace(*spare);  // this thread plans
-    res = set->plan_and_execute(o.planner, req);
+    res = plan_and_execute(*set, o.planner, req);
   }
   const bool head = !o.remote && set->model().has_head();
   if (res.status == PlanStatus::InvalidRequest || res.status == PlanStatus::Unreachable)

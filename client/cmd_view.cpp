@@ -67,7 +67,7 @@ void run(ViewCmd o) {
     PlannerSet set(params, o.surrogate, [](const std::string& s) { spdlog::info("{}", s); });
     if (const std::string why = validate_request(set.model(), req); !why.empty())
       throw std::runtime_error("invalid_request: " + why);
-    const Saccade s = set.plan_and_execute(o.planner, req);
+    const Saccade s = plan_and_execute(set, o.planner, req);
     if (s.execution.trajectory.samples.empty())
       throw std::runtime_error(std::string(to_string(s.status)) + ": " + s.message);
     content = replay(model, s.execution.trajectory.samples, s.driving_commands(), true);

@@ -71,10 +71,12 @@ eyeplant_layer(surrogate DEPENDS pretension sim
 
 eyeplant_layer(planners DEPENDS surrogate linearize qp
   SOURCES planners/cost_table.cpp planners/cost_evaluation.cpp planners/noise_sensitivity.cpp planners/planner.cpp planners/plan_steps.cpp planners/basis.cpp planners/basis_solve.cpp
-          planners/execution.cpp planners/saccade.cpp planners/linear/linear_planner.cpp planners/linear/linear_qp.cpp
+          planners/linear/linear_planner.cpp planners/linear/linear_qp.cpp
           planners/planner_kind.cpp planners/shooting/shooting_problem.cpp planners/shooting/shooting_planner.cpp planners/narx/narx_dynamics.cpp planners/planner_set.cpp planners/fixation.cpp
           planners/goal_torsion.cpp planners/physics/physics_dynamics.cpp planners/atlas/plan_atlas.cpp planners/atlas/atlas_file.cpp
   LIBRARIES NLopt::nlopt)
+
+eyeplant_layer(execution DEPENDS planners SOURCES execution/execution.cpp execution/saccade.cpp)
 
 eyeplant_layer(paradigms DEPENDS common SOURCES paradigms/targets.cpp paradigms/paradigms.cpp)
 
@@ -83,7 +85,7 @@ eyeplant_layer(analysis DEPENDS sim
           analysis/direction.cpp analysis/velocity_filter.cpp analysis/main_sequence.cpp analysis/corrective_saccades.cpp)
 target_link_libraries(eyeplant_analysis PRIVATE GSL::gsl)
 
-eyeplant_layer(io DEPENDS planners analysis
+eyeplant_layer(io DEPENDS execution analysis
   SOURCES io/csv.cpp io/plan_json.cpp io/saccade_table.cpp io/mat_file.cpp io/view_scene.cpp io/analysis_json.cpp io/provenance.cpp
   LIBRARIES PkgConfig::MATIO)
 

@@ -17,7 +17,7 @@ add_library(eyeplant_wire STATIC
 target_include_directories(eyeplant_wire PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/eyeplant>)
 target_link_libraries(eyeplant_wire PUBLIC eyeplant_idl CycloneDDS::ddsc PRIVATE $<BUILD_INTERFACE:eyeplant_warnings>)
 eyeplant_build_cheaply(eyeplant_wire)
-eyeplant_folder_uses(eyeplant_wire idl/wire planners robot)
+eyeplant_folder_uses(eyeplant_wire idl/wire execution robot)
 set_target_properties(eyeplant_idl PROPERTIES EXPORT_NAME idl)
 set_target_properties(eyeplant_wire PROPERTIES EXPORT_NAME wire)
 install(TARGETS eyeplant_idl eyeplant_wire EXPORT eyeplantTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)

@@ -10,7 +10,7 @@ PlanReplyOut answer_plan(PlannerSet& plant, const PlanJob& j, const std::string&
   const PlanCall& c = j.call;
   if (!c.refusal.empty()) return plan_error_msg(c.header, ReplyStatus::InvalidRequest, c.refusal, id);
   try {
-    return plan_reply_msg(c.header, plant.plan_and_execute(c.planner, c.request), id);
+    return plan_reply_msg(c.header, plan_and_execute(plant, c.planner, c.request), id);
   } catch (const std::invalid_argument& e) {
     return plan_error_msg(c.header, ReplyStatus::InvalidRequest, e.what(), id);
   } catch (const std::exception& e) {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <thread>
 
-#include "planners/execution.hpp"
+#include "execution/execution.hpp"
 
 namespace eyeplant::controller {
 

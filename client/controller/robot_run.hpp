@@ -1,12 +1,12 @@
 // One plan executed on a robot through the bridge: the robot brought to rest at the plan's start, the plan's
 // commands streamed on its 1 ms clock, the measured states lined up with them, and the run measured as the
-// physics run is (planners/execution.hpp), beside what went missing and how long commands took.
+// physics run is (execution/execution.hpp), beside what went missing and how long commands took.
 #pragma once
 
 #include <string>
 
 #include "controller/robot_stream.hpp"
-#include "planners/saccade.hpp"
+#include "execution/saccade.hpp"
 
 namespace eyeplant::controller {
 
@@ -30,7 +30,7 @@ StreamStats stream_stats(const std::vector<SentCommand>& sent, const std::vector
 
 struct RobotRun {
   // The measured run: one sample per robot period from the first plan command on, t = 0 at its onset, measured as
-  // the physics run is (planners/execution.hpp), with the motor angles the robot reported over each period.
+  // the physics run is (execution/execution.hpp), with the motor angles the robot reported over each period.
   Execution execution;
   double start_error_deg = 0.0;  // where the robot was when the plan began, against the plan's start
   StreamStats stream;            // of the plan's commands
@@ -42,7 +42,7 @@ struct RobotRun {
 enum class Delivery { Trajectory, Stream };
 
 // `plan` must be ok; `settle_ms` of the start pretension come first. `feedback` (trajectory delivery only), empty
-// or one per plan command (tracking_points of planners/saccade.hpp), has the bridge correct the plan by it; the settle
+// or one per plan command (tracking_points of execution/saccade.hpp), has the bridge correct the plan by it; the settle
 // is played open loop (gain zero). Throws with the bridge's sentence when it refuses or aborts the trajectory.
 RobotRun run_on_robot(RobotStream& robot, const PlanRequest& request, const Plan& plan, int settle_ms,
                       Delivery delivery = Delivery::Trajectory,

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "planners/saccade.hpp"
+#include "execution/saccade.hpp"
 #include "wire/convert.hpp"
 #include "wire/reader_writer.hpp"
 

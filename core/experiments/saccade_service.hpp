@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "planners/saccade.hpp"
+#include "execution/saccade.hpp"
 
 namespace eyeplant {
 

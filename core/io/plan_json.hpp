@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "planners/saccade.hpp"
+#include "execution/saccade.hpp"
 
 namespace eyeplant {
 

@@ -1,5 +1,5 @@
 // The narrow interface every saccade planner implements (one folder per planner), what it is asked and what a
-// plan is. A plan is not its execution: planners/saccade.hpp runs a plan on the physics (a robot runs it on
+// plan is. A plan is not its execution: execution/saccade.hpp runs a plan on the physics (a robot runs it on
 // itself) and joins the two.
 #pragma once
 

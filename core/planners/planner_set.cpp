@@ -107,10 +107,6 @@ double PlannerSet::atlas_progress(PlannerKind kind) const {
   return atlases_[static_cast<std::size_t>(kind)].progress.load();
 }
 
-Saccade PlannerSet::plan_and_execute(const std::string& planner_name, const PlanRequest& request) {
-  return eyeplant::plan_and_execute(planner(planner_name), model_, request);
-}
-
 std::string PlannerSet::surrogate_failure() const {
   std::lock_guard lock(failure_mutex_);
   return failure_;

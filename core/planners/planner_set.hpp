@@ -17,7 +17,6 @@
 #include "planners/linear/linear_planner.hpp"
 #include "planners/narx/narx_planner.hpp"
 #include "planners/physics/physics_planner.hpp"
-#include "planners/saccade.hpp"
 #include "surrogate/default_surrogate.hpp"
 
 namespace eyeplant {
@@ -38,8 +37,6 @@ class PlannerSet {
   const Planner& planner(const std::string& name);
   const Planner& planner(PlannerKind kind);
   const NarxModel& surrogate();
-  // The planner of that name plans the request, and the physics executes the plan.
-  Saccade plan_and_execute(const std::string& planner_name, const PlanRequest& request);
 
   // For a server, which must not block a worker for a minute: whether the surrogate is loaded (planner(kind) of a
   // kind that needs it answers at once). The server trains on threads of its own (server/trainings.hpp): a set owns

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "execution/saccade.hpp"
 #include "linearize/tracking_feedback.hpp"
-#include "planners/saccade.hpp"
 #include "wire/status.hpp"
 #include "wire/topics.hpp"
 

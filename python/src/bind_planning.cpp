@@ -41,7 +41,7 @@ pyb::dict plan_with(PlannerSet& set, const std::string& planner, const pyb::hand
   Saccade s;
   {
     pyb::gil_scoped_release free;
-    s = set.plan_and_execute(planner, req);
+    s = plan_and_execute(set, planner, req);
   }
   return saccade_to_python(req, s, planner);
 }

@@ -2,8 +2,8 @@
 #pragma once
 
 #include "convert.hpp"
+#include "execution/saccade.hpp"
 #include "experiments/experiment_run.hpp"
-#include "planners/saccade.hpp"
 
 namespace eyeplant::py {
 

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <vector>
 
+#include "execution/saccade.hpp"
 #include "paradigms/targets.hpp"
 #include "planners/linear/linear_planner.hpp"
-#include "planners/saccade.hpp"
 
 using namespace eyeplant;
 

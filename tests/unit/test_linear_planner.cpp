@@ -4,13 +4,13 @@
 #include <random>
 
 #include "common/rotation.hpp"
+#include "execution/saccade.hpp"
 #include "integrate/rk4.hpp"
 #include "linearize/linearization.hpp"
 #include "planners/basis.hpp"
 #include "planners/duration_search.hpp"
 #include "planners/linear/linear_planner.hpp"
 #include "planners/linear/linear_qp.hpp"
-#include "planners/saccade.hpp"
 #include "plant_helpers.hpp"
 #include "qp/box_qp.hpp"
 

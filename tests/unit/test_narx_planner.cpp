@@ -6,10 +6,10 @@
 
 #include "common/rotation.hpp"
 #include "common/spare_threads.hpp"
+#include "execution/saccade.hpp"
 #include "planners/basis.hpp"
 #include "planners/duration_search.hpp"
 #include "planners/narx/narx_planner.hpp"
-#include "planners/saccade.hpp"
 #include "plant_helpers.hpp"
 #include "pretension/pretension.hpp"
 #include "surrogate_helpers.hpp"

@@ -3,10 +3,10 @@
 #include <gtest/gtest.h>
 
 #include "common/rotation.hpp"
+#include "execution/saccade.hpp"
 #include "linearize/rhs_jacobian.hpp"
 #include "planners/basis.hpp"
 #include "planners/physics/physics_planner.hpp"
-#include "planners/saccade.hpp"
 #include "plant_helpers.hpp"
 #include "pretension/pretension.hpp"
 

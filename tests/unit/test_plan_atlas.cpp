@@ -9,10 +9,10 @@
 #include <sstream>
 
 #include "common/rotation.hpp"
+#include "execution/saccade.hpp"
 #include "planners/atlas/atlas_file.hpp"
 #include "planners/physics/physics_planner.hpp"
 #include "planners/planner_set.hpp"
-#include "planners/saccade.hpp"
 #include "plant/plant_config.hpp"
 
 using namespace eyeplant;

@@ -12,7 +12,7 @@
 namespace eyeplant {
 
 namespace {
-struct Candidate {
+struct LinearCandidate {
   LinearQp qp;
   Eigen::VectorXd mu;
   Costs costs;
@@ -20,8 +20,8 @@ struct Candidate {
   double kkt = 0.0;
 };
 
-Candidate solve_duration(const LinearSaccade& s, const CostWeights& w, int d, BoxQp& solver) {
-  Candidate c;
+LinearCandidate solve_duration(const LinearSaccade& s, const CostWeights& w, int d, BoxQp& solver) {
+  LinearCandidate c;
   c.qp = assemble_linear_qp(s, w, d);
   const Eigen::Index nb = c.qp.phi.rows();
   // u >= 0 through mu >= 0 (the basis is positive)
@@ -45,10 +45,10 @@ Plan LinearPlanner::plan_at(const PlanRequest& req) const {
 
   BoxQp qp(kCables * basis_size(1000));
   // the seeds' sweep, refined to the ms (docs/model.md "Continuous durations"), or exactly the durations asked for
-  std::optional<Candidate> best = search_duration<Candidate>(
+  std::optional<LinearCandidate> best = search_duration<LinearCandidate>(
       candidate_durations_ms(req.durations_ms),
-      [&](int d) { return std::optional<Candidate>(solve_duration(sac, w, d, qp)); },
-      [&](int d, const Candidate& c) {
+      [&](int d) { return std::optional<LinearCandidate>(solve_duration(sac, w, d, qp)); },
+      [&](int d, const LinearCandidate& c) {
         res.sweep.push_back({d, c.costs});
       },
       duration_search_for(planner_traits(kind()).duration_strategy, req.durations_ms, 1));

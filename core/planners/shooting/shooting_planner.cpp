@@ -18,7 +18,7 @@
 namespace eyeplant {
 
 namespace {
-struct Candidate {
+struct ShootingCandidate {
   int steps = 0;
   Eigen::MatrixXd phi;
   Eigen::VectorXd mu;
@@ -106,10 +106,11 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
   std::optional<Eigen::VectorXd> previous;  // the start of the next candidate without the linear warm start
   const BasisSolve how{options_.algorithm == BasisAlgorithm::Slsqp ? NLOPT_LD_SLSQP : NLOPT_LD_LBFGS,
                        warm ? options_.warm_evaluations : options_.max_evaluations, options_.ftol_rel};
-  auto solve_in = [&](int d, int slot) -> Solved<Candidate> {  // d: a whole number of the dynamics' steps, in ms
+  // d: a whole number of the dynamics' steps, in ms
+  auto solve_in = [&](int d, int slot) -> Solved<ShootingCandidate> {
     Workspace& ws = workspace(slot);
     ShootingProblem& p = ws.problem;
-    Candidate c;
+    ShootingCandidate c;
     c.steps = std::max(3, d / step);
     const int n = basis_size(c.steps * step);
     p.set_duration(c.steps, n);
@@ -141,8 +142,8 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
     return {c, {}};
   };
   // Solving ahead needs candidates that do not depend on the order they are solved in: a warm start of their own.
-  CandidatesAhead<Candidate, decltype(solve_in)> ahead(linear_start || warm ? options_.spare_threads : nullptr,
-                                                       solve_in);
+  CandidatesAhead<ShootingCandidate, decltype(solve_in)> ahead(linear_start || warm ? options_.spare_threads : nullptr,
+                                                               solve_in);
   std::string failure;
   const DurationStrategy strategy = options_.duration_strategy.value_or(planner_traits(kind_).duration_strategy);
   DurationSearch search = duration_search_for(strategy, req.durations_ms, step);
@@ -152,9 +153,9 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
     search.step_ms = options_.warm_step_ms;
     search.refinements = std::min(search.refinements, options_.warm_refinements);
   }
-  std::optional<Candidate> best = search_duration_ahead(
+  std::optional<ShootingCandidate> best = search_duration_ahead(
       durations, ahead,
-      [&](int, const Candidate& c) {
+      [&](int, const ShootingCandidate& c) {
         res.sweep.push_back({c.steps * step, c.costs});
       },
       search, failure);

@@ -2,9 +2,10 @@
 // bridge's robot_run). The plan stays what the planner returned; the run is measured on its own.
 #pragma once
 
+#include "execution/execution.hpp"
 #include "linearize/tracking_feedback.hpp"
-#include "planners/execution.hpp"
 #include "planners/planner.hpp"
+#include "planners/planner_set.hpp"
 
 namespace eyeplant {
 
@@ -48,5 +49,7 @@ std::vector<TrackingGain> feedback_gains(const PlantModel& model, const Saccade&
 std::vector<TrackingPoint> tracking_points(const Saccade& s);
 // plan, then execute_plan when the plan is ok, joined, with the feedback gains when the request asks for them.
 Saccade plan_and_execute(const Planner& planner, const PlantModel& model, const PlanRequest& request);
+// The same with the set's planner of that name (it may load or train the surrogate first: PlannerSet::planner).
+Saccade plan_and_execute(PlannerSet& set, const std::string& planner_name, const PlanRequest& request);
 
 }  // namespace eyeplant

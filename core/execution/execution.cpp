@@ -1,4 +1,4 @@
-#include "planners/execution.hpp"
+#include "execution/execution.hpp"
 
 #include <algorithm>
 #include <cmath>

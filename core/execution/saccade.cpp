@@ -1,4 +1,4 @@
-#include "planners/saccade.hpp"
+#include "execution/saccade.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -42,6 +42,10 @@ std::vector<TrackingGain> feedback_gains(const PlantModel& model, const Saccade&
   states.reserve(s.execution.trajectory.samples.size());
   for (const Sample& x : s.execution.trajectory.samples) states.push_back({x.r, x.omega});
   return tracking_gains(model, states, s.plan.commands);
+}
+
+Saccade plan_and_execute(PlannerSet& set, const std::string& planner_name, const PlanRequest& request) {
+  return plan_and_execute(set.planner(planner_name), set.model(), request);
 }
 
 Saccade plan_and_execute(const Planner& planner, const PlantModel& model, const PlanRequest& req) {
