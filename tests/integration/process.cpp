@@ -15,13 +15,16 @@ namespace eyeplant::test {
 
 Process::Process(const std::vector<std::string>& argv, const std::string& log) : log_(log) {
   if (const auto dir = std::filesystem::path(log).parent_path(); !dir.empty()) std::filesystem::create_directories(dir);
+  // emptied here, before the child runs: a log of an earlier process of the same name must not be read as this one's
+  // (the child truncating it after fork let start_until find the earlier process's `ready` line)
+  std::ofstream(log, std::ios::trunc);
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
   pid_ = fork();
   if (pid_ < 0) throw std::runtime_error("fork failed");
   if (pid_ == 0) {
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     dup2(fd, 1);
     dup2(fd, 2);
     execv(args[0], args.data());
