@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <string_view>
 
@@ -33,24 +34,36 @@ class DataWriter {
   std::string text_;
 };
 
-// Per-saccade measures, every sample (torsion, vertical and horizontal in degrees, 2 atan(r_i): Listing's plane is
-// drawn from plain columns, as gnuplot evaluates an expression per point slowly), the speed profiles from onset, and
-// the commands of the largest saccade.
+// Listing's plane's dots leave out a sample within this of the last one drawn in each of its three angles (deg): a
+// sixth of the PNG's pixel, a thousandth of an inch in the PDF, so the figure is the same; a saccade's fixation,
+// the same point drawn again and again, was half of them and most of the PDF's drawing (a dot is a path there).
+constexpr double kDotSpacingDeg = 0.01;
+
+// Per-saccade measures, the samples of Listing's plane (torsion, vertical and horizontal in degrees, 2 atan(r_i):
+// plain columns, as gnuplot evaluates an expression per point slowly), the speed profiles from onset, and the
+// commands of the largest saccade.
 void write_data(const std::filesystem::path& fig, const std::vector<SaccadeRecord>& records) {
   DataWriter m, s, v;
   m << "# target_az target_el end_az end_el amplitude duration_ms peak_deg_s curvature direction_deg dh dv peak_h "
        "peak_v start_h\n";
-  s << "# torsion vertical horizontal (deg)\n";
+  s << "# torsion vertical horizontal (deg) of every saccade's samples but those within 0.01 deg of the last one "
+       "kept (trajectories/ holds them all)\n";
+  std::vector<double> amplitudes;
   for (const SaccadeRecord& r : records) {
     const SaccadeMeasures x = measure_saccade(r.samples);
+    amplitudes.push_back(x.amplitude_deg);
     const Vec3 end = r.samples.back().r;
     m << azimuth_deg(r.goal) << " " << elevation_deg(r.goal) << " " << azimuth_deg(end) << " " << elevation_deg(end)
       << " " << x.amplitude_deg << " " << x.duration_ms << " " << x.peak_velocity_deg_s << " " << x.curvature << " "
       << x.direction_deg << " " << x.dh_deg << " " << x.dv_deg << " " << x.peak_h_deg_s << " " << x.peak_v_deg_s << " "
       << x.start_h_deg << "\n";
-    for (const Sample& p : r.samples)
-      s << 2.0 * std::atan(p.r.x()) * kDegPerRad << " " << 2.0 * std::atan(p.r.y()) * kDegPerRad << " "
-        << 2.0 * std::atan(p.r.z()) * kDegPerRad << "\n";
+    Vec3 drawn = Vec3::Constant(std::numeric_limits<double>::infinity());
+    for (const Sample& p : r.samples) {
+      const Vec3 deg = 2.0 * kDegPerRad * p.r.array().atan().matrix();
+      if ((deg - drawn).cwiseAbs().maxCoeff() < kDotSpacingDeg) continue;
+      drawn = deg;
+      s << deg.x() << " " << deg.y() << " " << deg.z() << "\n";
+    }
     for (int k = x.onset - 10; k <= x.offset + 20; ++k)
       if (k >= 0 && k < static_cast<int>(r.samples.size()))
         v << static_cast<double>(k - x.onset) << " " << r.samples[k].omega.norm() * kDegPerRad << " " << x.amplitude_deg
@@ -62,9 +75,7 @@ void write_data(const std::filesystem::path& fig, const std::vector<SaccadeRecor
   write_file_atomically(fig / "velocity.dat", v.view());
   DataWriter c;
   if (!records.empty()) {
-    const SaccadeRecord& big = *std::max_element(records.begin(), records.end(), [](const auto& a, const auto& b) {
-      return measure_saccade(a.samples).amplitude_deg < measure_saccade(b.samples).amplitude_deg;
-    });
+    const SaccadeRecord& big = records[std::max_element(amplitudes.begin(), amplitudes.end()) - amplitudes.begin()];
     for (std::size_t k = 0; k < big.commands.size(); ++k) {
       c << static_cast<double>(k);
       for (int ch = 0; ch < kCables; ++ch) c << " " << big.commands[k](ch) - big.commands.front()(ch);
