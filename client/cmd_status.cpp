@@ -8,9 +8,9 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "robot/safety.hpp"
-#include "wire/convert.hpp"
 #include "wire/reader_writer.hpp"
 #include "wire/robot_convert.hpp"
+#include "wire/service/convert.hpp"
 
 namespace eyeplant::cli {
 

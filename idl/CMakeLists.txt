@@ -5,21 +5,28 @@ idlc_generate(TARGET eyeplant_idl_generated FILES eyeplant.idl DEFAULT_EXTENSIBI
 add_library(eyeplant_idl STATIC)
 target_link_libraries(eyeplant_idl PRIVATE $<BUILD_INTERFACE:eyeplant_idl_generated> PUBLIC CycloneDDS::ddsc)
 target_include_directories(eyeplant_idl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/eyeplant>)
+# wire: what every peer shares (entities, typed readers and writers, topics and QoS, the DDS configuration) and the
+# robot streams' messages, which the bridge needs alone; wire/service: the service's messages (plan, step, status)
+# to and from the planners' and the execution's types, for the server and its clients.
 add_library(eyeplant_wire STATIC
   wire/entity.cpp
   wire/topics.cpp
-  wire/status.cpp
-  wire/convert.cpp
   wire/robot_topics.cpp
+  wire/fields.cpp
   wire/robot_convert.cpp
   wire/dds_config.cpp
 )
 target_include_directories(eyeplant_wire PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/eyeplant>)
 target_link_libraries(eyeplant_wire PUBLIC eyeplant_idl CycloneDDS::ddsc PRIVATE $<BUILD_INTERFACE:eyeplant_warnings>)
 eyeplant_build_cheaply(eyeplant_wire)
-eyeplant_folder_uses(eyeplant_wire idl/wire execution robot)
+eyeplant_folder_uses(eyeplant_wire idl/wire robot linearize)
+add_library(eyeplant_wire_service STATIC wire/service/status.cpp wire/service/convert.cpp)
+target_link_libraries(eyeplant_wire_service PRIVATE $<BUILD_INTERFACE:eyeplant_warnings>)
+eyeplant_build_cheaply(eyeplant_wire_service)
+eyeplant_folder_uses(eyeplant_wire_service idl/wire/service wire execution)
 set_target_properties(eyeplant_idl PROPERTIES EXPORT_NAME idl)
 set_target_properties(eyeplant_wire PROPERTIES EXPORT_NAME wire)
-install(TARGETS eyeplant_idl eyeplant_wire EXPORT eyeplantTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
+set_target_properties(eyeplant_wire_service PROPERTIES EXPORT_NAME wire_service)
+install(TARGETS eyeplant_idl eyeplant_wire eyeplant_wire_service EXPORT eyeplantTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/eyeplant.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/eyeplant COMPONENT dev)
 install(DIRECTORY wire DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/eyeplant COMPONENT dev FILES_MATCHING PATTERN "*.hpp")

@@ -23,8 +23,8 @@
 #include <variant>
 
 #include "sessions.hpp"
-#include "wire/convert.hpp"
 #include "wire/reader_writer.hpp"
+#include "wire/service/convert.hpp"
 
 namespace eyeplant::server {
 

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "wire/convert.hpp"
+#include "wire/service/convert.hpp"
 
 namespace eyeplant::server {
 

@@ -15,7 +15,7 @@
 
 #include "common/spare_threads.hpp"
 #include "planners/planner_set.hpp"
-#include "wire/convert.hpp"
+#include "wire/service/convert.hpp"
 
 namespace eyeplant::server {
 

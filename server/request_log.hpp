@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "wire/status.hpp"
+#include "wire/service/status.hpp"
 
 namespace eyeplant::server {
 

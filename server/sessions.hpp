@@ -21,7 +21,7 @@
 #include "sim/motor_noise.hpp"
 #include "sim/simulation.hpp"
 #include "surrogate/narx_stepper.hpp"
-#include "wire/status.hpp"
+#include "wire/service/status.hpp"
 
 namespace eyeplant::server {
 

@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "execution/saccade.hpp"
-#include "wire/convert.hpp"
 #include "wire/reader_writer.hpp"
+#include "wire/service/convert.hpp"
 
 namespace eyeplant::client {
 

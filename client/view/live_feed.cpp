@@ -1,9 +1,9 @@
 #include "view/live_feed.hpp"
 
 #include "io/view_scene.hpp"
-#include "wire/convert.hpp"
 #include "wire/robot_convert.hpp"
 #include "wire/robot_topics.hpp"
+#include "wire/service/convert.hpp"
 #include "wire/topics.hpp"
 
 namespace eyeplant::view {

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "wire/convert.hpp"
+#include "wire/fields.hpp"
 
 namespace eyeplant::wire {
 

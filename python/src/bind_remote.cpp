@@ -13,7 +13,7 @@
 #include "remote/remote_client.hpp"
 #include "remote/remote_saccades.hpp"
 #include "saccade.hpp"
-#include "wire/status.hpp"
+#include "wire/service/status.hpp"
 
 namespace eyeplant::py {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "wire/convert.hpp"
 #include "wire/reader_writer.hpp"
+#include "wire/service/convert.hpp"
 
 namespace eyeplant::test {
 

@@ -1,4 +1,4 @@
-#include "wire/status.hpp"
+#include "wire/service/status.hpp"
 
 namespace eyeplant::wire {
 
