@@ -115,13 +115,19 @@ void run(const BatchCmd& o) {
     if (r) tally.add(saccade, *r, server);  // an earlier run's are counted in tally.resumed
   };
   const auto t0 = tally.start = tally.last_reply = std::chrono::steady_clock::now();
-  const nlohmann::json summary = interrupts.keeping([&] {
-    nlohmann::json j = run_experiment(s, &saccades, client::remote_physics(c, plant), progress);
-    j["batch"] = tally.json(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    write_file_atomically(s.out / "summary.json", j.dump(2) + "\n");
-    return j;
+  ReportOptions with_tally;
+  const ExperimentResult result = interrupts.keeping([&] {
+    ExperimentResult r = run_experiment(s, &saccades, client::remote_physics(c, plant), progress);
+    write_experiment_report(s.out, r);
+    // summary.json again, with the tally of what was planned, analysed, written and drawn
+    with_tally = {
+        false,
+        false,
+        {{"batch", tally.json(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count())}}};
+    write_experiment_report(s.out, r, with_tally);
+    return r;
   });
-  const double wall = summary["batch"]["wall_s"], planning = summary["batch"]["planning_s"];
+  const double wall = with_tally.extra["batch"]["wall_s"], planning = with_tally.extra["batch"]["planning_s"];
   if (total > 0 && tally.resumed >= total)
     std::printf(
         "%s was finished already: nothing planned now (--restart plans it again); its %zu saccades analysed again\n",
@@ -134,7 +140,7 @@ void run(const BatchCmd& o) {
         tally.errors.size() + static_cast<std::size_t>(tally.failed), planning, tally.per_server.size(),
         wall - planning, percentile(tally.errors, 0.5), percentile(tally.errors, 1.0), tally.settled, tally.failed,
         percentile(tally.plan_ms, 0.5), o.out.c_str());
-  if (!o.experiment.empty()) print_comparison(summary);
+  if (!o.experiment.empty()) print_comparison(result.comparison);
   if (tally.failed > 0) throw std::runtime_error(std::to_string(tally.failed) + " plan(s) failed; see saccades.csv");
 }
 }  // namespace

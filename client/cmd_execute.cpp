@@ -239,16 +239,18 @@ void run(ExecuteCmd o) {
     setup.provenance = provenance(plant, o.planner, "", o.seed, setup.base);
     setup.provenance["robot"] = st.robot;
     setup.measured_filter = {o.filter_window, o.filter_order};
-    const nlohmann::json summary = run_experiment(
+    const ExperimentResult result = run_experiment(
         setup, &service, {}, [&](std::size_t i, const std::string& name, const Saccade* r, const std::string&) {
           if (r)
             spdlog::info("[{}] {}: {}, error {:.3f} deg on the robot", i + 1, name, to_string(r->status),
                          r->execution.metrics.final_error_deg);
         });
-    print_comparison(summary);
+    write_experiment_report(setup.out, result);
+    const nlohmann::json summary = summary_json(result);
+    print_comparison(result.comparison);
     print_corrective(summary);
-    std::printf("\n%d of %d saccades executed on the robot; results in %s\n", summary["saccades"].get<int>(),
-                summary["planned"].get<int>(), setup.out.c_str());
+    std::printf("\n%zu of %zu saccades executed on the robot; results in %s\n",
+                std::get<SaccadeAnalysis>(result.data).saccades, result.planned, setup.out.c_str());
     return;
   }
   const PlanRequest req = plan_request_from(o.goal_deg, o.from_deg, plan_base(o.plan), plant.ranges);

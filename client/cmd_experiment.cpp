@@ -15,18 +15,16 @@
 
 namespace eyeplant::cli {
 
-void print_comparison(const nlohmann::json& summary) {
+void print_comparison(const std::vector<SeedComparison>& rows) {
   std::printf("\n%-60s %10s %10s %10s %-6s %s\n", "property", "eyeplant", "seeds", "gap", "unit", "seeds' source");
-  for (const auto& r : summary["comparison"]) {
-    const std::string what = r["property"], unit = r["unit"], source = r.value("source", "");
-    const double ours =
-        r["ours"].is_number() ? printed(r["ours"].get<double>(), 6) : NAN;  // null: no value (JSON has no NaN)
-    if (r["seeds"].is_string())                                             // a property the seeds state in words
-      std::printf("%-60s %10.4g %10s %10s %-6s %s\n", what.c_str(), ours, r["seeds"].get<std::string>().c_str(), "",
-                  unit.c_str(), source.c_str());
+  for (const SeedComparison& r : rows) {
+    const double ours = printed(r.ours, 6);
+    if (!r.seeds)  // a property the seeds state in words
+      std::printf("%-60s %10.4g %10s %10s %-6s %s\n", r.property.c_str(), ours, r.seeds_worded.c_str(), "",
+                  r.unit.c_str(), r.source.c_str());
     else
-      std::printf("%-60s %10.4g %10.4g %10.4g %-6s %s\n", what.c_str(), ours, r["seeds"].get<double>(),
-                  printed(r["gap"].get<double>(), 6), unit.c_str(), source.c_str());
+      std::printf("%-60s %10.4g %10.4g %10.4g %-6s %s\n", r.property.c_str(), ours, *r.seeds,
+                  printed(r.ours - *r.seeds, 6), r.unit.c_str(), r.source.c_str());
   }
 }
 
@@ -85,7 +83,7 @@ std::string again(const ExperimentCmd& o, const std::filesystem::path& out) {
 
 // Plans the paradigm's saccades in process with [n/N] lines (at most one a second, and every failure) and the time
 // left.
-nlohmann::json run_saccades(const ExperimentCmd& o, ExperimentSetup& s) {
+ExperimentResult run_saccades(const ExperimentCmd& o, ExperimentSetup& s) {
   s.provenance = provenance(s.plant, o.planner, "", o.seed, s.base);
   check_run_directory(s,
                       {"surrogate_hash"});  // a folder of other options is refused before a surrogate is trained for it
@@ -138,18 +136,24 @@ void run(const ExperimentCmd& o) {
         [&] { return "nothing of " + o.name + " is kept (its runs are written at the end); run it again"; });
     const PlantModel model(s.plant);
     s.provenance = provenance(s.plant, "", "", o.seed, s.base);
-    print_comparison(interrupts.keeping([&] { return run_experiment(s, nullptr, local_physics(model)); }));
+    const ExperimentResult r = interrupts.keeping([&] { return run_experiment(s, nullptr, local_physics(model)); });
+    write_experiment_report(s.out, r);
+    print_comparison(r.comparison);
     std::printf("\nresults in %s (summary.json, the runs' samples as CSV, figures/)\n", s.out.c_str());
     return;
   }
   const InterruptReport interrupts([&] { return kept_in(s.out, saccades_planned(s), again(o, s.out)); });
-  const nlohmann::json summary = interrupts.keeping([&] { return run_saccades(o, s); });
-  print_comparison(summary);
+  const ExperimentResult r = interrupts.keeping([&] {
+    ExperimentResult run = run_saccades(o, s);
+    write_experiment_report(s.out, run);
+    return run;
+  });
+  print_comparison(r.comparison);
   if (!is_paradigm(o.name)) {
     std::printf("\nresults in %s (summary.json, its CSV, figures/)\n", s.out.c_str());
     return;
   }
-  const std::size_t planned = summary["planned"], analysed = summary["saccades"];
+  const std::size_t planned = r.planned, analysed = std::get<SaccadeAnalysis>(r.data).saccades;
   std::printf(
       "\n%zu of %zu saccades planned and analysed; results in %s (saccades.csv, trajectories/, summary.json, "
       "figures/)\n",

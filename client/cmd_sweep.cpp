@@ -131,10 +131,11 @@ class Sweep {
       if (o_.local) {
         PlannerSet set(c.plant);
         LocalSaccades saccades(set.planner(c.planner), set.model());
-        run_experiment(s, &saccades, local_physics(set.model()), progress);
+        write_experiment_report(s.out, run_experiment(s, &saccades, local_physics(set.model()), progress));
       } else {
         client::RemoteSaccades saccades(*client, c.planner, o_.in_flight, c.plant_json);
-        run_experiment(s, &saccades, client::remote_physics(*client, c.plant_json), progress);
+        write_experiment_report(s.out,
+                                run_experiment(s, &saccades, client::remote_physics(*client, c.plant_json), progress));
       }
       std::lock_guard lock(m_);
       if (mine_.erase(c.id) && !claims_.finish(c.id)) spdlog::error("cell {} was done twice", c.id);

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "analysis/population.hpp"
 
 namespace eyeplant::cli {
 
@@ -26,6 +28,6 @@ void add_atlas_command(CLI::App& app);
 void add_identify_command(CLI::App& app);
 
 // The analysis summary beside the seeds' figures, as a table on standard output.
-void print_comparison(const nlohmann::json& summary);
+void print_comparison(const std::vector<SeedComparison>& rows);
 
 }  // namespace eyeplant::cli

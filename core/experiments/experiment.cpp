@@ -6,12 +6,7 @@
 #include <map>
 #include <sstream>
 
-#include "analysis/cross_coupling.hpp"
-#include "common/atomic_file.hpp"
-#include "io/analysis_json.hpp"
 #include "io/csv.hpp"
-#include "io/mat_file.hpp"
-#include "report/paradigm_figures.hpp"
 #include "sim/motor_noise.hpp"
 
 namespace eyeplant {
@@ -137,44 +132,6 @@ std::vector<SaccadeRecord> run_paradigm(SaccadeService& service, const Paradigm&
   std::vector<SaccadeRecord> out;
   for (auto& [i, r] : records) out.push_back(std::move(r));
   return out;
-}
-
-nlohmann::json write_results(const std::filesystem::path& dir, const std::vector<SaccadeRecord>& recs,
-                             const std::string& paradigm, const nlohmann::json& provenance) {
-  const SaccadeAnalysis analysis = analyze_saccades(recs);
-  nlohmann::json summary = analysis_json(analysis);
-  summary["paradigm"] = paradigm;
-  summary["provenance"] = provenance;
-  summary["comparison"] = comparison_json(compare_with_seeds(analysis, paradigm));
-  write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
-  MatColumns table;
-  for (const char* n : {"start_az_deg", "start_el_deg", "goal_az_deg", "goal_el_deg", "end_az_deg", "end_el_deg",
-                        "end_torsion_deg", "amplitude_deg", "direction_deg", "duration_ms", "peak_velocity_deg_s",
-                        "time_to_peak_ms", "curvature", "hv_velocity_correlation"})
-    table.emplace_back(n, std::vector<double>());
-  for (const SaccadeRecord& r : recs) {
-    const SaccadeMeasures x = measure_saccade(r.samples);
-    const Vec3 st = r.start, end = r.samples.back().r;
-    const double row[] = {azimuth_deg(st),
-                          elevation_deg(st),
-                          azimuth_deg(r.goal),
-                          elevation_deg(r.goal),
-                          azimuth_deg(end),
-                          elevation_deg(end),
-                          2.0 * std::atan(end.x()) * kDegPerRad,
-                          x.amplitude_deg,
-                          x.direction_deg,
-                          x.duration_ms,
-                          x.peak_velocity_deg_s,
-                          x.time_to_peak_ms,
-                          x.curvature,
-                          x.hv_velocity_correlation};
-    for (std::size_t c = 0; c < table.size(); ++c) table[c].second.push_back(row[c]);
-  }
-  write_mat((dir / "results.mat").string(), summary, table);
-
-  write_paradigm_figures(dir / "figures", recs, analysis, paradigm);
-  return summary;
 }
 
 }  // namespace eyeplant

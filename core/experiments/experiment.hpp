@@ -1,6 +1,6 @@
 // Runs a paradigm with a planner in process, every plan executed on the physics; what an interrupted run
 // already wrote into the output directory is read back, not redone. The same directory layout and the
-// same analysis serve `eyeplant batch`.
+// same analysis serve `eyeplant batch`; the report step (experiments/experiment_report.hpp) renders what it returns.
 #pragma once
 
 #include <filesystem>
@@ -35,10 +35,5 @@ std::string corrective_name(const std::string& primary, std::size_t n);
 // The records of the primary saccades in DIR (saccades.csv and trajectories/), in index order, each with its
 // corrective saccades.
 std::vector<SaccadeRecord> load_records(const std::filesystem::path& dir);
-
-// DIR/summary.json (every figure, each beside the seeds', and `provenance`: what made the run), DIR/results.mat
-// (the same for MATLAB, with the per-saccade measures), DIR/figures/*.png (gnuplot); returns the summary.
-nlohmann::json write_results(const std::filesystem::path& dir, const std::vector<SaccadeRecord>& records,
-                             const std::string& paradigm, const nlohmann::json& provenance = nlohmann::json::object());
 
 }  // namespace eyeplant

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "common/atomic_file.hpp"
 #include "common/hash.hpp"
@@ -160,8 +161,8 @@ std::size_t own_run_directory(const ExperimentSetup& s) {
   return done;
 }
 
-nlohmann::json run_experiment(const ExperimentSetup& s, SaccadeService* saccades, const PhysicsRun& physics,
-                              const ExperimentProgress& progress) {
+ExperimentResult run_experiment(const ExperimentSetup& s, SaccadeService* saccades, const PhysicsRun& physics,
+                                const ExperimentProgress& progress) {
   if (s.name != "goals") check_experiment_name(s.name);
   std::filesystem::create_directories(s.out);
   if (plans_saccades(s.name)) own_run_directory(s);
@@ -179,33 +180,38 @@ nlohmann::json run_experiment(const ExperimentSetup& s, SaccadeService* saccades
       provenance["velocity_filter"] = {
           {"kind", "savitzky-golay"}, {"window_samples", s.measured_filter.window}, {"order", s.measured_filter.order}};
     }
-    nlohmann::json summary = write_results(s.out, records, s.name, provenance);
-    summary["planned"] = p.goals.size();
-    return summary;
+    ExperimentResult r = paradigm_result(s.name, std::move(records), provenance);
+    r.planned = p.goals.size();
+    return r;
   }
-  nlohmann::json summary;
+  ExperimentResult r;
+  r.experiment = s.name;
+  r.provenance = s.provenance;
   if (s.name == "motor-noise") {
-    summary = motor_noise_experiment(*saccades, s.plant, s.out, s.base, s.seed, {}, progress);
-    summary["comparison"] = compare_motor_noise(summary);
-    summary["headlines"] = motor_noise_headlines(summary);
-    summary["provenance"] = s.provenance;
-    write_file_atomically(s.out / "summary.json", summary.dump(2) + "\n");
-    return summary;
+    const MotorNoiseResult m = motor_noise_experiment(*saccades, s.plant, s.out, s.base, s.seed, {}, progress);
+    r.comparison = compare_motor_noise(m);
+    r.headlines = motor_noise_headlines(m);
+    r.data = m;
+    return r;
   }
   const PlantModel model(s.plant);
   const PretensionSolver pre(model);
-  if (s.name == "preferred-torsion") {
-    summary = preferred_torsion(pre, s.out);
-    summary["comparison"] = compare_preferred_torsion_with_seeds(summary);
-  } else {
-    summary = s.name == "stimulation-lr-mr" ? stimulation_lr_mr(pre, physics, s.out)
-              : s.name == "stimulation-so"  ? stimulation_so(pre, physics, s.out)
-                                            : half_angle(pre, physics, s.out);
-    summary["comparison"] = compare_stimulation_with_seeds(summary, s.name);
-  }
-  summary["provenance"] = s.provenance;
-  write_file_atomically(s.out / "summary.json", summary.dump(2) + "\n");
-  return summary;
+  auto take = [&r](auto result) {
+    if constexpr (std::is_same_v<decltype(result), PreferredTorsionResult>)
+      r.comparison = compare_preferred_torsion_with_seeds(result);
+    else
+      r.comparison = compare_stimulation_with_seeds(result);
+    r.data = std::move(result);
+  };
+  if (s.name == "preferred-torsion")
+    take(preferred_torsion(pre, s.out));
+  else if (s.name == "stimulation-lr-mr")
+    take(stimulation_lr_mr(pre, physics, s.out));
+  else if (s.name == "stimulation-so")
+    take(stimulation_so(pre, physics, s.out));
+  else
+    take(half_angle(pre, physics, s.out));
+  return r;
 }
 
 }  // namespace eyeplant

@@ -10,6 +10,7 @@
 
 #include "analysis/velocity_filter.hpp"
 #include "experiments/experiment.hpp"
+#include "experiments/experiment_report.hpp"
 #include "experiments/stimulation.hpp"
 
 namespace eyeplant {
@@ -62,9 +63,10 @@ std::size_t own_run_directory(const ExperimentSetup& setup);
 // the options not known yet (surrogate_hash), left out of the comparison. Nothing to check with restart.
 void check_run_directory(const ExperimentSetup& setup, const std::vector<std::string>& unknown = {});
 
-// Writes the experiment's files into setup.out and returns its summary, with the comparison beside the seeds.
-// `saccades` may be null for the experiments that plan nothing (not paradigms).
-nlohmann::json run_experiment(const ExperimentSetup& setup, SaccadeService* saccades, const PhysicsRun& physics,
-                              const ExperimentProgress& progress = {});
+// Runs the experiment and returns its result, with the comparison beside the seeds: into setup.out go only what the
+// run keeps as it goes (a paradigm's saccades.csv, trajectories/ and run.json; another experiment's CSV of its runs);
+// write_experiment_report renders the rest. `saccades` may be null for the experiments that plan nothing.
+ExperimentResult run_experiment(const ExperimentSetup& setup, SaccadeService* saccades, const PhysicsRun& physics,
+                                const ExperimentProgress& progress = {});
 
 }  // namespace eyeplant

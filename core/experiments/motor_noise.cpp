@@ -1,5 +1,6 @@
 #include "experiments/motor_noise.hpp"
 
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -8,12 +9,9 @@
 #include "common/atomic_file.hpp"
 #include "integrate/integrator.hpp"
 #include "planners/noise_sensitivity.hpp"
-#include "report/experiment_figures.hpp"
 #include "sim/motor_noise.hpp"
 
 namespace eyeplant {
-
-using nlohmann::json;
 
 namespace {
 struct Goal {
@@ -71,33 +69,32 @@ Trajectory noise_free_run(const PlantModel& quiet, const Saccade& s) {
   return simulate(*integrator, PlantState::at_rest(Vec3::Zero()), s.plan.commands);
 }
 
-json profile(const Goal& g, const Trajectory& t) {
-  if (!t.ok())
-    return {{"name", g.name},
-            {"horizontal", g.horizontal},
-            {"goal_amplitude_deg", g.amplitude_deg},
-            {"ok", false},
-            {"message", t.message}};
+SpeedProfile profile(const Goal& g, const Trajectory& t) {
+  SpeedProfile p;
+  p.name = g.name;
+  p.horizontal = g.horizontal;
+  p.goal_amplitude_deg = g.amplitude_deg;
+  p.ok = t.ok();
+  if (!p.ok) {
+    p.message = t.message;
+    return p;
+  }
   const SaccadeMeasures m = measure_saccade(t.samples);
-  json speed = json::array();
   for (int k = m.onset - 5; k <= m.offset + 10; ++k)
     if (k >= 0 && k < static_cast<int>(t.samples.size()))
-      speed.push_back({k - m.onset, t.samples[k].omega.norm() * kDegPerRad});
-  return {{"name", g.name},
-          {"horizontal", g.horizontal},
-          {"goal_amplitude_deg", g.amplitude_deg},
-          {"ok", true},
-          {"amplitude_deg", m.amplitude_deg},
-          {"duration_ms", m.duration_ms},
-          {"time_to_peak_ms", m.time_to_peak_ms},
-          {"time_to_peak_share", m.time_to_peak_ms / std::max(1.0, m.duration_ms)},
-          {"peak_velocity_deg_s", m.peak_velocity_deg_s},
-          {"speed", speed}};
+      p.speed.emplace_back(k - m.onset, t.samples[k].omega.norm() * kDegPerRad);
+  p.amplitude_deg = m.amplitude_deg;
+  p.duration_ms = m.duration_ms;
+  p.time_to_peak_ms = m.time_to_peak_ms;
+  p.time_to_peak_share = m.time_to_peak_ms / std::max(1.0, m.duration_ms);
+  p.peak_velocity_deg_s = m.peak_velocity_deg_s;
+  return p;
 }
 
 // `executions` noisy runs of the plan: the orientation at the end of the window (D + W) against the mean, and each
 // run's measures.
-json monte_carlo(const PlantModel& noisy, const Saccade& s, const Goal& g, int executions, std::uint64_t seed) {
+MonteCarloSpread monte_carlo(const PlantModel& noisy, const Saccade& s, const Goal& g, int executions,
+                             std::uint64_t seed) {
   const std::size_t at = std::min(s.plan.predicted_at, s.plan.commands.size());
   std::vector<Vec3> ends;
   std::vector<double> errors, durations, peaks;
@@ -123,48 +120,76 @@ json monte_carlo(const PlantModel& noisy, const Saccade& s, const Goal& g, int e
   const NoisePropagation prop =
       noise_propagation(noisy, g.goal, s.plan.rest_goal, s.plan.rest_start, dt, Mat6::Identity());
   const Mat6 cov = predicted_covariance(prop, s.plan.commands, static_cast<int>(at));
-  return {{"runs", ends.size()},
-          {"end_sd_deg", ends.size() > 1 ? std::sqrt(ss / static_cast<double>(ends.size() - 1)) : NAN},
-          {"predicted_end_sd_deg", std::sqrt(cov.block<3, 3>(0, 0).trace()) * kDegPerRad},
-          {"final_error_mean_deg", mean(errors)},
-          {"duration_sd_ms", sd(durations)},
-          {"peak_velocity_sd_deg_s", sd(peaks)},
-          {"duration_mean_ms", mean(durations)},
-          {"peak_velocity_mean_deg_s", mean(peaks)}};
+  MonteCarloSpread out;
+  out.runs = ends.size();
+  out.end_sd_deg = ends.size() > 1 ? std::sqrt(ss / static_cast<double>(ends.size() - 1)) : NAN;
+  out.predicted_end_sd_deg = std::sqrt(cov.block<3, 3>(0, 0).trace()) * kDegPerRad;
+  out.final_error_mean_deg = mean(errors);
+  out.duration_sd_ms = sd(durations);
+  out.peak_velocity_sd_deg_s = sd(peaks);
+  out.duration_mean_ms = mean(durations);
+  out.peak_velocity_mean_deg_s = mean(peaks);
+  return out;
 }
 
 // How much a command sample moves the orientation at the end of the window, by its lag before that end: the norm
 // of the orientation rows of the linearized plant's A^(lag-1) B at the goal (what weighs the noise of each sample
 // in the expected accuracy; docs/motor-noise.md).
-json sensitivity_by_lag(const PlantModel& model, const Saccade& s, const Goal& g, double dt_ms, int lags) {
+std::vector<std::pair<double, double>> sensitivity_by_lag(const PlantModel& model, const Saccade& s, const Goal& g,
+                                                          double dt_ms, int lags) {
   const NoisePropagation p =
       noise_propagation(model, g.goal, s.plan.rest_goal, s.plan.rest_start, dt_ms, Mat6::Identity());
-  json out = json::array();
+  std::vector<std::pair<double, double>> out;
   Mat6 power = Mat6::Identity();
   for (int lag = 1; lag <= lags; ++lag) {
-    out.push_back({lag * dt_ms, (power * p.bd).topRows<3>().norm() * kDegPerRad});
+    out.emplace_back(lag * dt_ms, (power * p.bd).topRows<3>().norm() * kDegPerRad);
     power = p.ad * power;
   }
   return out;
 }
 
-// Vpk D = k + m R and D = e + f R over a set of profiles (001 eq. 7, analysis/main_sequence.hpp).
-json main_sequence(const json& profiles) {
+// Vpk D = k + m R and D = e + f R over the profiles that ran (001 eq. 7, analysis/main_sequence.hpp).
+MainSequenceFit main_sequence(const std::vector<MotorNoiseResult::Saccade>& saccades, bool aware) {
   std::vector<MainSequencePoint> points;
-  for (const json& p : profiles)
-    if (p["ok"].get<bool>()) points.push_back({p["amplitude_deg"], p["duration_ms"], p["peak_velocity_deg_s"]});
-  const MainSequenceFit f = fit_main_sequence(points);
-  return {{"duration_e_ms", f.duration_ms.a},
-          {"duration_f_ms_per_deg", f.duration_ms.b},
-          {"vpk_d_k", f.vpk_times_d_deg.a},
-          {"vpk_d_m", f.vpk_times_d_deg.b},
-          {"vpk_d_r2", f.vpk_times_d_deg.r2}};
+  for (const MotorNoiseResult::Saccade& s : saccades) {
+    const SpeedProfile& p = aware ? s.aware : s.unaware;
+    if (p.ok) points.push_back({p.amplitude_deg, p.duration_ms, p.peak_velocity_deg_s});
+  }
+  return fit_main_sequence(points);
+}
+
+// A profile's columns of motor_noise.csv (NaN for a run that stopped).
+std::array<double, 5> profile_columns(const SpeedProfile& p) {
+  if (!p.ok) return {NAN, NAN, NAN, NAN, NAN};
+  return {p.amplitude_deg, p.duration_ms, p.time_to_peak_ms, p.time_to_peak_share, p.peak_velocity_deg_s};
+}
+
+// DIR/motor_noise.csv: a row per saccade, its noise-aware profile, the unaware one's time to peak, the Monte Carlo.
+void write_motor_noise_csv(const std::filesystem::path& file, const MotorNoiseResult& r) {
+  std::ostringstream csv;
+  csv << "name,planned_duration_ms,amplitude_deg,duration_ms,time_to_peak_ms,time_to_peak_share,peak_velocity_deg_s,"
+         "unaware_time_to_peak_ms,unaware_time_to_peak_share,runs,end_sd_deg,predicted_end_sd_deg,final_error_mean_"
+         "deg,duration_sd_ms,peak_velocity_sd_deg_s\n";
+  for (const MotorNoiseResult::Saccade& s : r.saccades) {
+    csv << s.name << "," << s.planned_duration_ms;
+    for (double v : profile_columns(s.aware)) csv << "," << v;
+    const std::array<double, 5> un = profile_columns(s.unaware);
+    csv << "," << un[2] << "," << un[3];
+    const std::optional<MonteCarloSpread>& mc = s.monte_carlo;
+    const std::array<double, 6> spread =
+        mc ? std::array<double, 6>{static_cast<double>(mc->runs), mc->end_sd_deg,     mc->predicted_end_sd_deg,
+                                   mc->final_error_mean_deg,      mc->duration_sd_ms, mc->peak_velocity_sd_deg_s}
+           : std::array<double, 6>{NAN, NAN, NAN, NAN, NAN, NAN};
+    for (double v : spread) csv << "," << v;
+    csv << "\n";
+  }
+  write_file_atomically(file, csv.view());
 }
 }  // namespace
 
-json motor_noise_experiment(SaccadeService& saccades, const PlantParams& plant, const std::filesystem::path& dir,
-                            const PlanRequest& base, std::uint64_t seed, const MotorNoiseOptions& o,
-                            const ExperimentProgress& progress) {
+MotorNoiseResult motor_noise_experiment(SaccadeService& saccades, const PlantParams& plant,
+                                        const std::filesystem::path& dir, const PlanRequest& base, std::uint64_t seed,
+                                        const MotorNoiseOptions& o, const ExperimentProgress& progress) {
   std::filesystem::create_directories(dir);
   const std::vector<Goal> g = goals(o);
   const std::vector<Saccade> aware = plan_all(saccades, g, base, seed, progress);
@@ -183,107 +208,73 @@ json motor_noise_experiment(SaccadeService& saccades, const PlantParams& plant, 
   PlantParams quiet_params = plant;
   quiet_params.motor_noise = MotorNoiseParams{};
   const PlantModel quiet(quiet_params), noisy_model(plant);
-  json rows = json::array(), aware_profiles = json::array(), unaware_profiles = json::array();
-  std::ostringstream csv;
-  const char* columns[] = {"amplitude_deg", "duration_ms", "time_to_peak_ms", "time_to_peak_share",
-                           "peak_velocity_deg_s"};
-  const char* mc_columns[] = {
-      "runs", "end_sd_deg", "predicted_end_sd_deg", "final_error_mean_deg", "duration_sd_ms", "peak_velocity_sd_deg_s"};
-  csv << "name,planned_duration_ms";
-  for (const char* c : columns) csv << "," << c;
-  csv << ",unaware_time_to_peak_ms,unaware_time_to_peak_share";
-  for (const char* c : mc_columns) csv << "," << c;
-  csv << "\n";
-  auto num = [](const json& j, const char* key) {
-    return j.contains(key) && j[key].is_number() ? j[key].get<double>() : NAN;
-  };
+  MotorNoiseResult r;
+  if (noisy) r.noise = plant.motor_noise;
+  r.executions = noisy ? o.executions : 0;
   for (std::size_t i = 0; i < g.size(); ++i) {
-    const json a = profile(g[i], noise_free_run(quiet, aware[i])),
-               un = profile(g[i], noise_free_run(quiet, unaware[i]));
-    const json mc =
-        noisy ? monte_carlo(noisy_model, aware[i], g[i], o.executions, derived_seed(seed, i)) : json::object();
-    aware_profiles.push_back(a);
-    unaware_profiles.push_back(un);
-    rows.push_back({{"name", g[i].name},
-                    {"planned_duration_ms", aware[i].plan.duration_ms},
-                    {"aware", a},
-                    {"unaware", un},
-                    {"monte_carlo", mc}});
-    csv << g[i].name << "," << aware[i].plan.duration_ms;
-    for (const char* c : columns) csv << "," << num(a, c);
-    csv << "," << num(un, "time_to_peak_ms") << "," << num(un, "time_to_peak_share");
-    for (const char* c : mc_columns) csv << "," << num(mc, c);
-    csv << "\n";
+    MotorNoiseResult::Saccade s;
+    s.name = g[i].name;
+    s.planned_duration_ms = aware[i].plan.duration_ms;
+    s.aware = profile(g[i], noise_free_run(quiet, aware[i]));
+    s.unaware = profile(g[i], noise_free_run(quiet, unaware[i]));
+    if (noisy) s.monte_carlo = monte_carlo(noisy_model, aware[i], g[i], o.executions, derived_seed(seed, i));
+    r.saccades.push_back(std::move(s));
   }
-  write_file_atomically(dir / "motor_noise.csv", csv.view());
+  write_motor_noise_csv(dir / "motor_noise.csv", r);
   std::size_t mid = 0;  // the horizontal saccade nearest 15 deg: the one whose sensitivity is reported
   for (std::size_t i = 0; i < g.size(); ++i)
     if (g[i].horizontal && std::abs(g[i].amplitude_deg - 15) < std::abs(g[mid].amplitude_deg - 15)) mid = i;
-  const json result = {
-      {"noise",
-       noisy ? json({{"multiplicative_sd", plant.motor_noise.multiplicative_sd},
-                     {"additive_sd_rad", plant.motor_noise.additive_sd},
-                     {"hold_ms", plant.motor_noise.hold_ms},
-                     {"scales", plant.motor_noise.scales == NoiseScales::Absolute ? "absolute" : "change_from_rest"}})
-             : json()},
-      {"executions", noisy ? o.executions : 0},
-      {"saccades", rows},
-      {"main_sequence", {{"aware", main_sequence(aware_profiles)}, {"unaware", main_sequence(unaware_profiles)}}},
-      {"sensitivity_by_lag", sensitivity_by_lag(quiet, aware[mid], g[mid], 1e3 * plant.integrator.sample_time, 60)},
-      {"sensitivity_of", g[mid].name}};
-  plot_speed_profiles(dir / "figures", aware_profiles, unaware_profiles, noisy);
-  return result;
+  r.aware_main_sequence = main_sequence(r.saccades, true);
+  r.unaware_main_sequence = main_sequence(r.saccades, false);
+  r.sensitivity_by_lag = sensitivity_by_lag(quiet, aware[mid], g[mid], 1e3 * plant.integrator.sample_time, 60);
+  r.sensitivity_of = g[mid].name;
+  return r;
 }
 
-json motor_noise_headlines(const json& r) {
-  json h = json::object();
+Headlines motor_noise_headlines(const MotorNoiseResult& r) {
+  Headlines h;
   std::vector<double> shares;
-  for (const json& s : r["saccades"]) {
-    const json &a = s["aware"], &mc = s["monte_carlo"];
-    if (a["ok"].get<bool>() && a["horizontal"].get<bool>() && a["goal_amplitude_deg"].get<int>() >= 10)
-      shares.push_back(a["time_to_peak_share"]);
-    const std::string n = s["name"];
+  for (const MotorNoiseResult::Saccade& s : r.saccades) {
+    const SpeedProfile& a = s.aware;
+    if (a.ok && a.horizontal && a.goal_amplitude_deg >= 10) shares.push_back(a.time_to_peak_share);
+    const std::string& n = s.name;
     if (n != "H10" && n != "H20" && n != "H30" && n != "V20") continue;
-    auto num = [](const json& j, const char* key) {
-      return j.contains(key) && j[key].is_number() ? j[key].get<double>() : NAN;
-    };
-    h["time_to_peak_ms_" + n] = num(a, "time_to_peak_ms");
-    h["time_to_peak_share_" + n] = num(a, "time_to_peak_share");
-    h["duration_ms_" + n] = num(a, "duration_ms");
-    h["peak_velocity_deg_s_" + n] = num(a, "peak_velocity_deg_s");
-    h["end_sd_deg_" + n] = num(mc, "end_sd_deg");
+    const std::array<double, 5> m = profile_columns(a);
+    h.emplace_back("time_to_peak_ms_" + n, m[2]);
+    h.emplace_back("time_to_peak_share_" + n, m[3]);
+    h.emplace_back("duration_ms_" + n, m[1]);
+    h.emplace_back("peak_velocity_deg_s_" + n, m[4]);
+    h.emplace_back("end_sd_deg_" + n, s.monte_carlo ? s.monte_carlo->end_sd_deg : NAN);
   }
-  h["time_to_peak_share_mean_H10_H30"] = mean(shares);
-  h["vpk_d_m"] = r["main_sequence"]["aware"]["vpk_d_m"];
-  h["duration_f_ms_per_deg"] = r["main_sequence"]["aware"]["duration_f_ms_per_deg"];
+  h.emplace_back("time_to_peak_share_mean_H10_H30", mean(shares));
+  h.emplace_back("vpk_d_m", r.aware_main_sequence.vpk_times_d_deg.b);
+  h.emplace_back("duration_f_ms_per_deg", r.aware_main_sequence.duration_ms.b);
   return h;
 }
 
-json compare_motor_noise(const json& r) {
-  json rows = json::array();
-  auto add = [&](const std::string& what, double ours, const json& human, const std::string& unit) {
-    rows.push_back({{"property", what}, {"ours", ours}, {"seeds", human}, {"unit", unit}});
+std::vector<SeedComparison> compare_motor_noise(const MotorNoiseResult& r) {
+  std::vector<SeedComparison> rows;
+  auto add = [&](const std::string& what, double ours, const std::string& human, const std::string& unit) {
+    rows.push_back({what, ours, std::nullopt, human, unit, ""});
   };
   std::vector<double> sd_ratio;
   int failed = 0;
-  for (const json& s : r["saccades"]) {
-    const json& a = s["aware"];
-    if (!a["ok"].get<bool>()) {
+  for (const MotorNoiseResult::Saccade& s : r.saccades) {
+    const SpeedProfile& a = s.aware;
+    if (!a.ok) {
       ++failed;
       continue;
     }
-    const int amp = a["goal_amplitude_deg"];
-    if (a["horizontal"].get<bool>() && amp >= 10) {
-      const std::string name = s["name"];
-      add("time to peak, " + name, a["time_to_peak_ms"], "15-35", "ms");
-      if (amp >= 20) add("time to peak / duration, " + name, a["time_to_peak_share"], "<= 0.4", "");
+    if (a.horizontal && a.goal_amplitude_deg >= 10) {
+      add("time to peak, " + s.name, a.time_to_peak_ms, "15-35", "ms");
+      if (a.goal_amplitude_deg >= 20) add("time to peak / duration, " + s.name, a.time_to_peak_share, "<= 0.4", "");
     }
-    const json& mc = s["monte_carlo"];
-    if (mc.contains("end_sd_deg") && mc["runs"].get<int>() > 1 && mc["predicted_end_sd_deg"].get<double>() > 0)
-      sd_ratio.push_back(mc["end_sd_deg"].get<double>() / mc["predicted_end_sd_deg"].get<double>());
+    const std::optional<MonteCarloSpread>& mc = s.monte_carlo;
+    if (mc && mc->runs > 1 && mc->predicted_end_sd_deg > 0)
+      sd_ratio.push_back(mc->end_sd_deg / mc->predicted_end_sd_deg);
   }
-  add("Vpk D slope m, noise-aware plans (eq. 7)", r["main_sequence"]["aware"]["vpk_d_m"], "1.4-1.7", "");
-  add("duration slope f, noise-aware plans", r["main_sequence"]["aware"]["duration_f_ms_per_deg"], "> 0", "ms/deg");
+  add("Vpk D slope m, noise-aware plans (eq. 7)", r.aware_main_sequence.vpk_times_d_deg.b, "1.4-1.7", "");
+  add("duration slope f, noise-aware plans", r.aware_main_sequence.duration_ms.b, "> 0", "ms/deg");
   if (!sd_ratio.empty()) {
     double m = 0.0;
     for (double x : sd_ratio) m += x;

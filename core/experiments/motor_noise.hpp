@@ -8,9 +8,9 @@
 
 #include <cstdint>
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <vector>
 
+#include "analysis/experiment_results.hpp"
 #include "experiments/experiment.hpp"
 
 namespace eyeplant {
@@ -21,16 +21,16 @@ struct MotorNoiseOptions {
 };
 
 // `plant`: the plant the service plans on (its motor noise is the one measured); `seed` draws the noise; `progress`
-// hears of every plan.
-nlohmann::json motor_noise_experiment(SaccadeService& saccades, const PlantParams& plant,
-                                      const std::filesystem::path& dir, const PlanRequest& base, std::uint64_t seed,
-                                      const MotorNoiseOptions& o = {}, const ExperimentProgress& progress = {});
+// hears of every plan. Writes DIR/motor_noise.csv (a row per saccade); the report step draws its figure.
+MotorNoiseResult motor_noise_experiment(SaccadeService& saccades, const PlantParams& plant,
+                                        const std::filesystem::path& dir, const PlanRequest& base, std::uint64_t seed,
+                                        const MotorNoiseOptions& o = {}, const ExperimentProgress& progress = {});
 // Its figures beside the human ones the issue names (time to peak 15-35 ms across 10-30 deg, its share <= 0.4 at
-// 20-30 deg, Vpk D slope 1.4-1.7) and its own prediction, as rows of {property, ours, seeds, gap, unit}.
-nlohmann::json compare_motor_noise(const nlohmann::json& result);
+// 20-30 deg, Vpk D slope 1.4-1.7) and its own prediction, as worded rows of compare_with_seeds without a source.
+std::vector<SeedComparison> compare_motor_noise(const MotorNoiseResult& result);
 // What a sweep tabulates of it (motor_noise.csv has every saccade): for H10, H20, H30 and V20 the time to peak, its
 // share, duration, peak velocity and the Monte Carlo's end-point SD; the mean share over H10-H30; the main sequence's
 // slopes.
-nlohmann::json motor_noise_headlines(const nlohmann::json& result);
+Headlines motor_noise_headlines(const MotorNoiseResult& result);
 
 }  // namespace eyeplant

@@ -8,8 +8,9 @@
 #pragma once
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
+#include <vector>
 
+#include "analysis/experiment_results.hpp"
 #include "pretension/pretension.hpp"
 
 namespace eyeplant {
@@ -22,11 +23,12 @@ struct PreferredTorsionOptions {
 };
 
 // Per gaze: the preferred r_x and how much cheaper it holds than r_x = 0; the plane r_x = alpha r_y + beta
-// r_z through the origin (as the saccades' Listing's plane is fitted); CSV and a figure into `dir`.
-nlohmann::json preferred_torsion(const PretensionSolver& pretension, const std::filesystem::path& dir,
-                                 const PreferredTorsionOptions& o = {});
+// r_z through the origin (as the saccades' Listing's plane is fitted); the grid as CSV into `dir`
+// (preferred_torsion.csv).
+PreferredTorsionResult preferred_torsion(const PretensionSolver& pretension, const std::filesystem::path& dir,
+                                         const PreferredTorsionOptions& o = {});
 
-// The plane's fit beside the seeds' saccade plane, as rows of {property, ours, seeds, gap, unit}.
-nlohmann::json compare_preferred_torsion_with_seeds(const nlohmann::json& result);
+// The plane's fit beside the seeds' saccade plane (the rows of compare_with_seeds, without a source).
+std::vector<SeedComparison> compare_preferred_torsion_with_seeds(const PreferredTorsionResult& result);
 
 }  // namespace eyeplant

@@ -7,7 +7,6 @@
 #include "analysis/regression.hpp"
 #include "common/atomic_file.hpp"
 #include "integrate/integrator.hpp"
-#include "report/experiment_figures.hpp"
 #include "sim/simulation.hpp"
 
 namespace eyeplant {
@@ -51,8 +50,6 @@ Response stimulate(const PretensionSolver& pre, const PhysicsRun& run, const Vec
   return out;
 }
 
-nlohmann::json fit_json(const LineFit& f) { return {{"intercept", f.a}, {"slope", f.b}, {"r2", f.r2}, {"n", f.n}}; }
-
 // The runs' samples, written whole at the end (common/atomic_file.hpp).
 std::ostringstream csv_with_header() {
   std::ostringstream f;
@@ -79,100 +76,86 @@ PhysicsRun local_physics(const PlantModel& model) {
   };
 }
 
-nlohmann::json stimulation_lr_mr(const PretensionSolver& pre, const PhysicsRun& run, const std::filesystem::path& dir,
-                                 const StimulationOptions& o) {
+StimulationLrMrResult stimulation_lr_mr(const PretensionSolver& pre, const PhysicsRun& run,
+                                        const std::filesystem::path& dir, const StimulationOptions& o) {
   std::ostringstream csv = csv_with_header();
-  nlohmann::json j;
+  StimulationLrMrResult out;
   for (int muscle : {LR, MR}) {
-    std::vector<double> ry, drx, horizontal;
+    StimulationLrMrResult::Muscle& m = muscle == LR ? out.lr : out.mr;
+    std::vector<double> horizontal;
     for (const Vec3& r : elevations()) {
       const Response x = stimulate(pre, run, r, muscle, o, csv, std::string(kCableNames[muscle]));
-      ry.push_back(r.y());
-      drx.push_back(x.delta_rx);
+      m.start_ry.push_back(r.y());
+      m.delta_rx.push_back(x.delta_rx);
       horizontal.push_back(x.delta_az_deg);
     }
-    j[std::string(kCableNames[muscle])] = {{"delta_rx_vs_ry", fit_json(fit_line(ry, drx))},
-                                           {"start_ry", ry},
-                                           {"delta_rx", drx},
-                                           {"horizontal_movement_deg_at_primary", horizontal[ry.size() / 2]}};
+    m.delta_rx_vs_ry = fit_line(m.start_ry, m.delta_rx);
+    m.horizontal_movement_deg_at_primary = horizontal[m.start_ry.size() / 2];
   }
-  j["seeds"] = {{"LR_slope", 0.16}, {"MR_slope", -0.23}, {"r2", 0.995}};
   write_csv(dir, "stimulation.csv", csv);
-  plot_stimulation_lr_mr(dir / "figures", j, "../stimulation.csv");
-  return j;
+  return out;
 }
 
-nlohmann::json stimulation_so(const PretensionSolver& pre, const PhysicsRun& run, const std::filesystem::path& dir,
-                              const StimulationOptions& o) {
+StimulationSoResult stimulation_so(const PretensionSolver& pre, const PhysicsRun& run, const std::filesystem::path& dir,
+                                   const StimulationOptions& o) {
   std::ostringstream csv = csv_with_header();
-  std::vector<double> rz, drx;
+  StimulationSoResult out;
   for (int i = 0; i < 10; ++i) {
     const Vec3 r = rvec_from_az_el_deg(-22.5 + 5.0 * i, 0.0);
     // the SO's own torsion needs no horizontal movement: take Delta r_x over the pulse and its return
     const Response x = stimulate(pre, run, r, SO, o, csv, "SO");
-    rz.push_back(r.z());
-    drx.push_back(x.delta_rx);
+    out.start_rz.push_back(r.z());
+    out.delta_rx.push_back(x.delta_rx);
   }
-  const nlohmann::json j = {
-      {"SO", {{"delta_rx_vs_rz", fit_json(fit_line(rz, drx))}, {"start_rz", rz}, {"delta_rx", drx}}},
-      {"seeds", {{"intercept", -0.04}, {"slope", 0.15}, {"r2", 0.992}}}};
+  out.delta_rx_vs_rz = fit_line(out.start_rz, out.delta_rx);
   write_csv(dir, "stimulation.csv", csv);
-  plot_stimulation_so(dir / "figures", j);
-  return j;
+  return out;
 }
 
-nlohmann::json half_angle(const PretensionSolver& pre, const PhysicsRun& run, const std::filesystem::path& dir,
-                          const StimulationOptions& o) {
+HalfAngleResult half_angle(const PretensionSolver& pre, const PhysicsRun& run, const std::filesystem::path& dir,
+                           const StimulationOptions& o) {
   std::ostringstream csv = csv_with_header();
-  nlohmann::json j;
+  HalfAngleResult out;
   for (int muscle : {LR, MR}) {
-    std::vector<double> ry, wx, tilt;
+    HalfAngleResult::Muscle& m = muscle == LR ? out.lr : out.mr;
     for (const Vec3& r : elevations()) {
       const Response x = stimulate(pre, run, r, muscle, o, csv, std::string(kCableNames[muscle]));
-      ry.push_back(r.y());
-      wx.push_back(x.peak_torsional_w);
-      tilt.push_back(x.axis_tilt);
+      m.start_ry.push_back(r.y());
+      m.peak_wx.push_back(x.peak_torsional_w);
+      m.axis_tilt.push_back(x.axis_tilt);
     }
     // the half-angle rule (Listing's law for a movement from an elevated position): tan(tilt) = w_x / w_z = r_y,
     // the velocity axis tilted by half the elevation, slope 1; an axis fixed in the head: slope 0
-    j[std::string(kCableNames[muscle])] = {{"peak_wx_vs_ry", fit_json(fit_line(ry, wx))},
-                                           {"axis_tilt_vs_ry", fit_json(fit_line(ry, tilt))},
-                                           {"start_ry", ry},
-                                           {"peak_wx", wx},
-                                           {"axis_tilt", tilt}};
+    m.peak_wx_vs_ry = fit_line(m.start_ry, m.peak_wx);
+    m.axis_tilt_vs_ry = fit_line(m.start_ry, m.axis_tilt);
   }
-  j["seeds"] = {{"rightward", {{"intercept", 0.099}, {"slope", -7.626}}},
-                {"leftward", {{"intercept", -0.095}, {"slope", 3.416}}}};
   write_csv(dir, "half_angle.csv", csv);
-  plot_half_angle(dir / "figures", j);
-  return j;
+  return out;
 }
 
-nlohmann::json compare_stimulation_with_seeds(const nlohmann::json& j, const std::string& name) {
-  nlohmann::json rows = nlohmann::json::array();
-  auto row = [&](const std::string& what, const nlohmann::json& ours, double seeds) {
-    rows.push_back({{"property", what},
-                    {"ours", ours.get<double>()},
-                    {"seeds", seeds},
-                    {"gap", ours.get<double>() - seeds},
-                    {"unit", ""}});
-  };
-  if (name == "stimulation-lr-mr") {
-    row("LR: slope of delta r_x on r_y (001 Fig. 15)", j["LR"]["delta_rx_vs_ry"]["slope"], 0.16);
-    row("LR: r^2", j["LR"]["delta_rx_vs_ry"]["r2"], 0.995);
-    row("MR: slope of delta r_x on r_y", j["MR"]["delta_rx_vs_ry"]["slope"], -0.23);
-    row("MR: r^2", j["MR"]["delta_rx_vs_ry"]["r2"], 0.995);
-  } else if (name == "stimulation-so") {
-    row("SO: intercept of delta r_x on r_z (002 Fig. S8)", j["SO"]["delta_rx_vs_rz"]["intercept"], -0.04);
-    row("SO: slope", j["SO"]["delta_rx_vs_rz"]["slope"], 0.15);
-    row("SO: r^2", j["SO"]["delta_rx_vs_rz"]["r2"], 0.992);
-  } else if (name == "half-angle") {  // the MR pulse moves the eye the way the seeds' leftward saccades go
-    row("MR pulse: slope of peak w_x on r_y (002 Fig. S10, leftward)", j["MR"]["peak_wx_vs_ry"]["slope"], 3.416);
-    row("LR pulse: slope of peak w_x on r_y (rightward)", j["LR"]["peak_wx_vs_ry"]["slope"], -7.626);
-    row("MR pulse: slope of w_x/w_z on r_y (the rule, not the seeds: 1)", j["MR"]["axis_tilt_vs_ry"]["slope"], 1.0);
-    row("LR pulse: slope of w_x/w_z on r_y (the rule: 1)", j["LR"]["axis_tilt_vs_ry"]["slope"], 1.0);
-  }
-  return rows;
+namespace {
+// A row of a fit beside the seeds' figure.
+SeedComparison row(const std::string& what, double ours, double seeds) { return {what, ours, seeds, "", "", ""}; }
+}  // namespace
+
+std::vector<SeedComparison> compare_stimulation_with_seeds(const StimulationLrMrResult& j) {
+  return {row("LR: slope of delta r_x on r_y (001 Fig. 15)", j.lr.delta_rx_vs_ry.b, 0.16),
+          row("LR: r^2", j.lr.delta_rx_vs_ry.r2, 0.995),
+          row("MR: slope of delta r_x on r_y", j.mr.delta_rx_vs_ry.b, -0.23),
+          row("MR: r^2", j.mr.delta_rx_vs_ry.r2, 0.995)};
+}
+
+std::vector<SeedComparison> compare_stimulation_with_seeds(const StimulationSoResult& j) {
+  return {row("SO: intercept of delta r_x on r_z (002 Fig. S8)", j.delta_rx_vs_rz.a, -0.04),
+          row("SO: slope", j.delta_rx_vs_rz.b, 0.15), row("SO: r^2", j.delta_rx_vs_rz.r2, 0.992)};
+}
+
+std::vector<SeedComparison> compare_stimulation_with_seeds(const HalfAngleResult& j) {
+  // the MR pulse moves the eye the way the seeds' leftward saccades go
+  return {row("MR pulse: slope of peak w_x on r_y (002 Fig. S10, leftward)", j.mr.peak_wx_vs_ry.b, 3.416),
+          row("LR pulse: slope of peak w_x on r_y (rightward)", j.lr.peak_wx_vs_ry.b, -7.626),
+          row("MR pulse: slope of w_x/w_z on r_y (the rule, not the seeds: 1)", j.mr.axis_tilt_vs_ry.b, 1.0),
+          row("LR pulse: slope of w_x/w_z on r_y (the rule: 1)", j.lr.axis_tilt_vs_ry.b, 1.0)};
 }
 
 }  // namespace eyeplant

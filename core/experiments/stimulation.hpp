@@ -8,9 +8,10 @@
 
 #include <filesystem>
 #include <functional>
-#include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
+#include "analysis/experiment_results.hpp"
 #include "pretension/pretension.hpp"
 #include "sim/simulation.hpp"
 
@@ -29,21 +30,25 @@ using PhysicsRun = std::function<Trajectory(const Vec3& start, const std::vector
 // simulate() on the solver's plant, in this process.
 PhysicsRun local_physics(const PlantModel& model);
 
+// Each writes the runs' samples into DIR (stimulation.csv, half_angle.csv) and returns what it found; the report step
+// (experiments/experiment_report.hpp) draws its figures.
+
 // LR and MR stimulation from 13 elevations (-30:5:30 deg, straight ahead horizontally): Delta r_x against
 // the initial r_y for each muscle (001: 0.16 r_y for LR, -0.23 r_y for MR, r^2 > 0.995).
-nlohmann::json stimulation_lr_mr(const PretensionSolver& pretension, const PhysicsRun& run,
-                                 const std::filesystem::path& dir, const StimulationOptions& o = {});
+StimulationLrMrResult stimulation_lr_mr(const PretensionSolver& pretension, const PhysicsRun& run,
+                                        const std::filesystem::path& dir, const StimulationOptions& o = {});
 // SO stimulation from 10 horizontal positions (-22.5:5:22.5 deg azimuth): Delta r_x against r_z
 // (002 Fig. S8: -0.04 + 0.15 r_z, r^2 = 0.992).
-nlohmann::json stimulation_so(const PretensionSolver& pretension, const PhysicsRun& run,
-                              const std::filesystem::path& dir, const StimulationOptions& o = {});
+StimulationSoResult stimulation_so(const PretensionSolver& pretension, const PhysicsRun& run,
+                                   const std::filesystem::path& dir, const StimulationOptions& o = {});
 // Half-angle rule (002 Figs. S9-S10): LR and MR pulses from 13 elevations; the peak torsional angular
 // velocity of the elicited horizontal movement against the initial r_y.
-nlohmann::json half_angle(const PretensionSolver& pretension, const PhysicsRun& run, const std::filesystem::path& dir,
-                          const StimulationOptions& o = {});
+HalfAngleResult half_angle(const PretensionSolver& pretension, const PhysicsRun& run, const std::filesystem::path& dir,
+                           const StimulationOptions& o = {});
 
-// The fits of one of the three results above beside the seeds', as rows of {property, ours, seeds, gap, unit}
-// (the form of compare_with_seeds); `name` is the experiment's (stimulation-lr-mr, stimulation-so, half-angle).
-nlohmann::json compare_stimulation_with_seeds(const nlohmann::json& result, const std::string& name);
+// The fits of one of the three results above beside the seeds' (the rows of compare_with_seeds, without a source).
+std::vector<SeedComparison> compare_stimulation_with_seeds(const StimulationLrMrResult& result);
+std::vector<SeedComparison> compare_stimulation_with_seeds(const StimulationSoResult& result);
+std::vector<SeedComparison> compare_stimulation_with_seeds(const HalfAngleResult& result);
 
 }  // namespace eyeplant

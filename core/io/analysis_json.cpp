@@ -148,19 +148,15 @@ nlohmann::json analysis_json(const SaccadeAnalysis& a) {
 nlohmann::json comparison_json(const std::vector<SeedComparison>& rows) {
   nlohmann::json out = nlohmann::json::array();
   for (const SeedComparison& r : rows) {
-    if (r.seeds)
-      out.push_back({{"property", r.property},
-                     {"ours", r.ours},
-                     {"seeds", *r.seeds},
-                     {"gap", r.ours - *r.seeds},
-                     {"unit", r.unit},
-                     {"source", r.source}});
-    else
-      out.push_back({{"property", r.property},
-                     {"ours", r.ours},
-                     {"seeds", r.seeds_worded},
-                     {"unit", r.unit},
-                     {"source", r.source}});
+    nlohmann::json row = {{"property", r.property}, {"ours", r.ours}, {"unit", r.unit}};
+    if (r.seeds) {
+      row["seeds"] = *r.seeds;
+      row["gap"] = r.ours - *r.seeds;
+    } else {
+      row["seeds"] = r.seeds_worded;
+    }
+    if (!r.source.empty()) row["source"] = r.source;
+    out.push_back(row);
   }
   return out;
 }

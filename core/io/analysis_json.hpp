@@ -12,7 +12,8 @@ namespace eyeplant {
 
 nlohmann::json analysis_json(const SaccadeAnalysis& a);
 nlohmann::json corrective_saccades_json(const CorrectiveSaccades& c);
-// Rows of {property, ours, seeds, gap, unit, source}; a worded bound has its words as `seeds` and no gap.
+// Rows of {property, ours, seeds, gap, unit, source}; a worded bound has its words as `seeds` and no gap, a row
+// without a source no `source`.
 nlohmann::json comparison_json(const std::vector<SeedComparison>& rows);
 
 }  // namespace eyeplant

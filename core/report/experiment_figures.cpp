@@ -11,26 +11,26 @@ namespace eyeplant {
 
 namespace {
 // Two series of responses against the start positions, one row per position.
-void write_series(const std::filesystem::path& file, const nlohmann::json& x, const nlohmann::json& a,
-                  const nlohmann::json& b) {
+// `b` may be empty (then 0 in its column).
+void write_series(const std::filesystem::path& file, const std::vector<double>& x, const std::vector<double>& a,
+                  const std::vector<double>& b) {
   std::ostringstream f;
-  for (std::size_t i = 0; i < x.size(); ++i)
-    f << x[i].get<double>() << " " << a[i].get<double>() << " " << (b.is_null() ? 0.0 : b[i].get<double>()) << "\n";
+  for (std::size_t i = 0; i < x.size(); ++i) f << x[i] << " " << a[i] << " " << (b.empty() ? 0.0 : b[i]) << "\n";
   write_file_atomically(file, f.view());
 }
 
-std::string fit_fn(const std::string& name, const nlohmann::json& fit) {
-  return name + "(x) = " + std::to_string(fit["intercept"].get<double>()) + " + " +
-         std::to_string(fit["slope"].get<double>()) + " * x\n";
+std::string fit_fn(const std::string& name, const LineFit& fit) {
+  return name + "(x) = " + std::to_string(fit.a) + " + " + std::to_string(fit.b) + " * x\n";
 }
 }  // namespace
 
-void plot_stimulation_lr_mr(const std::filesystem::path& dir, const nlohmann::json& j, const std::string& traces_csv) {
+void plot_stimulation_lr_mr(const std::filesystem::path& dir, const StimulationLrMrResult& j,
+                            const std::string& traces_csv) {
   std::filesystem::create_directories(dir);
-  write_series(dir / "delta_rx.dat", j["LR"]["start_ry"], j["LR"]["delta_rx"], j["MR"]["delta_rx"]);
+  write_series(dir / "delta_rx.dat", j.lr.start_ry, j.lr.delta_rx, j.mr.delta_rx);
   plot_figure(
       dir, "stimulation_lr_mr",
-      fit_fn("lr", j["LR"]["delta_rx_vs_ry"]) + fit_fn("mr", j["MR"]["delta_rx_vs_ry"]) +
+      fit_fn("lr", j.lr.delta_rx_vs_ry) + fit_fn("mr", j.mr.delta_rx_vs_ry) +
           "set multiplot layout 1,2 title 'LR / MR stimulation from 13 elevations (001 Fig. 15)'\nset key top left\n"
           "set xlabel 'initial r_y (rad/2)'\nset ylabel 'torsion change {/Symbol D}r_x (rad/2)'\n"
           "plot 'delta_rx.dat' u 1:2 w p pt 7 lc 1 t 'LR', lr(x) w l lc 1 t 'LR fit', 0.16*x w l dt 2 lc 1 t 'LR, "
@@ -45,22 +45,22 @@ void plot_stimulation_lr_mr(const std::filesystem::path& dir, const nlohmann::js
           "unset multiplot\n");
 }
 
-void plot_stimulation_so(const std::filesystem::path& dir, const nlohmann::json& j) {
+void plot_stimulation_so(const std::filesystem::path& dir, const StimulationSoResult& j) {
   std::filesystem::create_directories(dir);
-  write_series(dir / "delta_rx.dat", j["SO"]["start_rz"], j["SO"]["delta_rx"], nullptr);
+  write_series(dir / "delta_rx.dat", j.start_rz, j.delta_rx, {});
   plot_figure(dir, "stimulation_so",
-              fit_fn("so", j["SO"]["delta_rx_vs_rz"]) +
+              fit_fn("so", j.delta_rx_vs_rz) +
                   "set title 'SO stimulation from 10 horizontal positions (002 Fig. S8)'\nset key top left\n"
                   "set xlabel 'initial r_z (rad/2)'\nset ylabel 'torsion change {/Symbol D}r_x (rad/2)'\n"
                   "plot 'delta_rx.dat' u 1:2 w p pt 7 t 'SO', so(x) w l t 'fit', -0.04 + 0.15*x w l dt 2 t 'seeds'\n");
 }
 
-void plot_half_angle(const std::filesystem::path& dir, const nlohmann::json& j) {
+void plot_half_angle(const std::filesystem::path& dir, const HalfAngleResult& j) {
   std::filesystem::create_directories(dir);
-  write_series(dir / "peak_wx.dat", j["LR"]["start_ry"], j["LR"]["peak_wx"], j["MR"]["peak_wx"]);
+  write_series(dir / "peak_wx.dat", j.lr.start_ry, j.lr.peak_wx, j.mr.peak_wx);
   plot_figure(
       dir, "half_angle",
-      fit_fn("lr", j["LR"]["peak_wx_vs_ry"]) + fit_fn("mr", j["MR"]["peak_wx_vs_ry"]) +
+      fit_fn("lr", j.lr.peak_wx_vs_ry) + fit_fn("mr", j.mr.peak_wx_vs_ry) +
           "set title 'Half-angle: peak torsional velocity of the elicited movement (002 Figs. S9-S10)'\nset key top "
           "right\n"
           "set xlabel 'initial r_y (rad/2)'\nset ylabel 'peak {/Symbol w}_x (rad/s)'\n"
@@ -69,21 +69,20 @@ void plot_half_angle(const std::filesystem::path& dir, const nlohmann::json& j) 
           "0.099 - 7.626*x w l dt 2 lc 3 t 'seeds, rightward', -0.095 + 3.416*x w l dt 2 lc 4 t 'seeds, leftward'\n");
 }
 
-void plot_preferred_torsion(const std::filesystem::path& dir, const nlohmann::json& j) {
+void plot_preferred_torsion(const std::filesystem::path& dir, const PreferredTorsionResult& j) {
   std::filesystem::create_directories(dir);
   {  // one gnuplot data set per elevation row
     std::ostringstream dat;
-    double row = j["grid"].empty() ? 0.0 : j["grid"][0]["elevation_deg"].get<double>();
-    for (const auto& g : j["grid"]) {
-      if (g["elevation_deg"].get<double>() != row) dat << "\n\n";
-      row = g["elevation_deg"];
-      dat << g["r_y"].get<double>() << " " << g["preferred_r_x"].get<double>() << " " << g["azimuth_deg"].get<double>()
-          << "\n";
+    double row = j.grid.empty() ? 0.0 : j.grid[0].elevation_deg;
+    for (const PreferredTorsionResult::Gaze& g : j.grid) {
+      if (g.elevation_deg != row) dat << "\n\n";
+      row = g.elevation_deg;
+      dat << g.r_y << " " << g.preferred_r_x << " " << g.azimuth_deg << "\n";
     }
     write_file_atomically(dir / "preferred_torsion.dat", dat.view());
   }
   char fit[160];
-  std::snprintf(fit, sizeof fit, "fit(x) = %.6g*x\n", j["plane"]["alpha"].get<double>());
+  std::snprintf(fit, sizeof fit, "fit(x) = %.6g*x\n", j.plane.alpha);
   plot_figure(
       dir, "preferred_torsion",
       std::string(fit) +
@@ -98,26 +97,27 @@ void plot_preferred_torsion(const std::filesystem::path& dir, const nlohmann::js
 namespace {
 // One gnuplot data set per horizontal profile: time from onset (ms), speed (deg/s).
 // Returns the sets' names, space-separated.
-std::string write_profiles(const std::filesystem::path& file, const nlohmann::json& profiles) {
+std::string write_profiles(const std::filesystem::path& file, const MotorNoiseResult& r, bool aware) {
   std::ostringstream dat;
   std::string names;
-  for (const auto& p : profiles) {
-    if (!p["horizontal"].get<bool>() || !p.value("ok", false)) continue;
+  for (const MotorNoiseResult::Saccade& s : r.saccades) {
+    const SpeedProfile& p = aware ? s.aware : s.unaware;
+    if (!p.horizontal || !p.ok) continue;
     if (!names.empty()) dat << "\n\n";
     if (!names.empty()) names += ' ';
-    names += p["name"].get<std::string>();
-    for (const auto& s : p["speed"]) dat << s[0].get<int>() << " " << s[1].get<double>() << "\n";
+    names += p.name;
+    for (const auto& [t, v] : p.speed) dat << t << " " << v << "\n";
   }
   write_file_atomically(file, dat.view());
   return names;
 }
 }  // namespace
 
-void plot_speed_profiles(const std::filesystem::path& dir, const nlohmann::json& aware, const nlohmann::json& unaware,
-                         bool noisy) {
+void plot_speed_profiles(const std::filesystem::path& dir, const MotorNoiseResult& r) {
   std::filesystem::create_directories(dir);
-  const std::string names = write_profiles(dir / "profiles_aware.dat", aware);
-  write_profiles(dir / "profiles_unaware.dat", unaware);
+  const bool noisy = r.noise.has_value();
+  const std::string names = write_profiles(dir / "profiles_aware.dat", r, true);
+  write_profiles(dir / "profiles_unaware.dat", r, false);
   const std::string each = "for [i=0:words(names)-1] ";
   std::string script = "names = '";
   script += names;

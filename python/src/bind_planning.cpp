@@ -190,13 +190,13 @@ void bind_planning(pyb::module_& m) {
           pyb::gil_scoped_release free;
           if (!plans_saccades(name)) {
             const PlantModel model(s.plant);
-            summary = run_experiment(s, nullptr, local_physics(model));
+            summary = reported(s, run_experiment(s, nullptr, local_physics(model)));
           } else {
             PlannerSet set(s.plant, path);
             const Planner& p = set.planner(planner);
             if (needs_surrogate(planner)) s.provenance["surrogate_hash"] = surrogate_hash(set.surrogate());
             LocalSaccades saccades(p, set.model(), threads);
-            summary = run_experiment(s, &saccades, local_physics(set.model()));
+            summary = reported(s, run_experiment(s, &saccades, local_physics(set.model())));
           }
         }
         return to_python(summary);

@@ -174,7 +174,7 @@ void bind_remote(pyb::module_& m) {
             {
               pyb::gil_scoped_release free;
               client::RemoteSaccades saccades(c, planner, in_flight, config);
-              summary = run_experiment(s, &saccades, client::remote_physics(c, config));
+              summary = reported(s, run_experiment(s, &saccades, client::remote_physics(c, config)));
             }
             return to_python(summary);
           },

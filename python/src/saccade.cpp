@@ -28,4 +28,11 @@ ExperimentSetup experiment_setup(const std::string& name, const std::string& out
   return s;
 }
 
+nlohmann::json reported(const ExperimentSetup& setup, const ExperimentResult& result) {
+  write_experiment_report(setup.out, result);
+  nlohmann::json summary = summary_json(result);
+  if (std::holds_alternative<SaccadeAnalysis>(result.data)) summary["planned"] = result.planned;
+  return summary;
+}
+
 }  // namespace eyeplant::py

@@ -17,5 +17,8 @@ pyb::dict saccade_to_python(const PlanRequest& req, const Saccade& s, const std:
 ExperimentSetup experiment_setup(const std::string& name, const std::string& out, const std::string& planner,
                                  unsigned seed, const pyb::object& plant, const pyb::handle& weights,
                                  const pyb::handle& beta, const pyb::handle& window, const std::string& goal);
+// Writes the result's report into its folder (summary.json, results.mat, figures/) and returns what Python gets: the
+// summary, with a paradigm's `planned`.
+nlohmann::json reported(const ExperimentSetup& setup, const ExperimentResult& result);
 
 }  // namespace eyeplant::py

@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
       s.base.weights.lambda[static_cast<int>(CostTerm::Energy)] = energy;
       s.plant = default_plant_params();
       LocalSaccades one(narx, set.model(), 1);
-      run_experiment(s, &one, local_physics(set.model()));
+      write_experiment_report(s.out, run_experiment(s, &one, local_physics(set.model())));
     }
   const double local = seconds_since(t0);
   std::printf("in process: %.1f s\n", local);

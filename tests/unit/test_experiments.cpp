@@ -10,13 +10,26 @@
 
 #include "analysis/population.hpp"
 #include "experiments/experiment.hpp"
+#include "experiments/experiment_report.hpp"
 #include "experiments/preferred_torsion.hpp"
 #include "experiments/stimulation.hpp"
+#include "io/analysis_json.hpp"
+#include "io/experiment_json.hpp"
 #include "planners/goal_torsion.hpp"
 #include "planners/linear/linear_planner.hpp"
 #include "plant/plant_perturbation.hpp"
 
 using namespace eyeplant;
+
+namespace {
+// The report step of a result alone (no comparison), as run_experiment's callers write it.
+void report(const std::filesystem::path& dir, const std::string& name, ExperimentData data) {
+  ExperimentResult r;
+  r.experiment = name;
+  r.data = std::move(data);
+  write_experiment_report(dir, r);
+}
+}  // namespace
 
 TEST(Paradigms, HaveTheSeedsSizesAndRanges) {
   EXPECT_EQ(make_paradigm("targets-24").goals.size(), 24u);
@@ -70,7 +83,8 @@ TEST(Experiment, ContinuousRunChainsAndResumesWithoutRedoing) {
     EXPECT_LT((resumed[i].samples.back().r - first[i].samples.back().r).norm(), 1e-8) << i;
   const auto loaded = load_records(dir);
   EXPECT_EQ(loaded.size(), 6u);
-  const nlohmann::json s = write_results(dir, loaded, "continuous");
+  write_experiment_report(dir, paradigm_result("continuous", loaded));
+  const nlohmann::json s = nlohmann::json::parse(std::ifstream(dir + "/summary.json"));
   EXPECT_EQ(s["saccades"], 6);
   EXPECT_TRUE(std::filesystem::exists(dir + "/summary.json"));
   EXPECT_TRUE(s.contains("cross_coupling"));
@@ -188,7 +202,8 @@ TEST(Experiment, CorrectiveSaccadesAreRowsLinkedToTheirPrimaryAndCountedApart) {
 
   const auto loaded = load_records(dir);
   ASSERT_EQ(loaded.size(), 3u);
-  const nlohmann::json s = write_results(dir, loaded, "targets-24");
+  write_experiment_report(dir, paradigm_result("targets-24", loaded));
+  const nlohmann::json s = nlohmann::json::parse(std::ifstream(dir + "/summary.json"));
   EXPECT_EQ(s["saccades"], 3);                               // the primaries
   EXPECT_EQ(s["main_sequence"]["vpk_times_d_deg"]["n"], 3);  // the main sequence is theirs
   const nlohmann::json& c = s["corrective_saccades"];
@@ -261,12 +276,14 @@ TEST(Stimulation, LateralAndMedialPulsesLeaveListingsPlaneLinearlyInElevation) {
   const PlantModel model(default_plant_params());
   const PretensionSolver pre(model);
   const std::string dir = ::testing::TempDir() + "/eyeplant_stimulation";
-  const nlohmann::json j = stimulation_lr_mr(pre, local_physics(model), dir);
+  const StimulationLrMrResult result = stimulation_lr_mr(pre, local_physics(model), dir);
+  report(dir, "stimulation-lr-mr", result);
+  const nlohmann::json j = result_json(result);
   EXPECT_TRUE(std::filesystem::exists(dir + "/figures/stimulation_lr_mr.gp"));
   if (std::system("command -v gnuplot > /dev/null") == 0) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/figures/stimulation_lr_mr.png"));
   }
-  const nlohmann::json rows = compare_stimulation_with_seeds(j, "stimulation-lr-mr");
+  const nlohmann::json rows = comparison_json(compare_stimulation_with_seeds(result));
   ASSERT_EQ(rows.size(), 4u);
   EXPECT_NEAR(rows[0]["ours"].get<double>(), j["LR"]["delta_rx_vs_ry"]["slope"].get<double>(), 1e-15);
   EXPECT_GT(j["LR"]["delta_rx_vs_ry"]["slope"].get<double>(), 0.0);
@@ -276,8 +293,49 @@ TEST(Stimulation, LateralAndMedialPulsesLeaveListingsPlaneLinearlyInElevation) {
   EXPECT_GT(j["LR"]["horizontal_movement_deg_at_primary"].get<double>(), 5.0);   // LR turns the eye right
   EXPECT_LT(j["MR"]["horizontal_movement_deg_at_primary"].get<double>(), -5.0);  // MR turns it left
   const nlohmann::json so =
-      stimulation_so(pre, local_physics(model), ::testing::TempDir() + "/eyeplant_stimulation_so");
+      result_json(stimulation_so(pre, local_physics(model), ::testing::TempDir() + "/eyeplant_stimulation_so"));
   EXPECT_GT(so["SO"]["delta_rx_vs_rz"]["r2"].get<double>(), 0.99);
+}
+
+// The report step writes what the run returned: summary.json's fit and comparison are the result's, the provenance
+// is as given, the options choose the figures and the MAT file (a paradigm's only), and nothing is written by the run
+// itself but its samples.
+TEST(Stimulation, TheReportStepWritesWhatTheRunReturned) {
+  const PlantModel model(default_plant_params());
+  const PretensionSolver pre(model);
+  const std::filesystem::path dir = ::testing::TempDir() + "/eyeplant_stimulation_report";
+  std::filesystem::remove_all(dir);
+  ExperimentResult r;
+  r.experiment = "stimulation-so";
+  r.data = stimulation_so(pre, local_physics(model), dir);
+  EXPECT_TRUE(std::filesystem::exists(dir / "stimulation.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "summary.json")) << "the run renders nothing";
+  const StimulationSoResult& so = std::get<StimulationSoResult>(r.data);
+  r.comparison = compare_stimulation_with_seeds(so);
+  r.provenance = {{"seed", 7}};
+  write_experiment_report(dir, r, {true, false, {{"note", "extra"}}});
+  EXPECT_FALSE(std::filesystem::exists(dir / "figures"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "results.mat")) << "a paradigm's only";
+  const nlohmann::json s = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
+  ASSERT_EQ(s["SO"]["start_rz"].size(), so.start_rz.size());
+  for (std::size_t i = 0; i < so.start_rz.size(); ++i) {
+    EXPECT_EQ(s["SO"]["start_rz"][i].get<double>(), so.start_rz[i]);
+    EXPECT_EQ(s["SO"]["delta_rx"][i].get<double>(), so.delta_rx[i]);
+  }
+  // the fit in the file is the line through the file's own points
+  const LineFit again =
+      fit_line(s["SO"]["start_rz"].get<std::vector<double>>(), s["SO"]["delta_rx"].get<std::vector<double>>());
+  EXPECT_NEAR(s["SO"]["delta_rx_vs_rz"]["slope"].get<double>(), again.b, 1e-12);
+  EXPECT_NEAR(s["SO"]["delta_rx_vs_rz"]["r2"].get<double>(), again.r2, 1e-12);
+  ASSERT_EQ(s["comparison"].size(), r.comparison.size());
+  EXPECT_EQ(s["comparison"][1]["ours"].get<double>(), so.delta_rx_vs_rz.b);
+  EXPECT_NEAR(s["comparison"][1]["gap"].get<double>(), so.delta_rx_vs_rz.b - 0.15, 1e-15);
+  EXPECT_FALSE(s["comparison"][1].contains("source"));
+  EXPECT_EQ(s["provenance"]["seed"], 7);
+  EXPECT_EQ(s["note"], "extra");
+  EXPECT_FALSE(s.contains("headlines"));
+  write_experiment_report(dir, r);
+  EXPECT_TRUE(std::filesystem::exists(dir / "figures" / "stimulation_so.gp"));
 }
 
 TEST(PreferredTorsion, EachGazeHoldsCheapestAtItsPreferredTorsion) {
@@ -289,7 +347,9 @@ TEST(PreferredTorsion, EachGazeHoldsCheapestAtItsPreferredTorsion) {
   const std::string dir = ::testing::TempDir() + "/eyeplant_preferred_torsion";
   PreferredTorsionOptions o;
   o.step_deg = 20.0;  // a 3 x 3 grid
-  const nlohmann::json j = preferred_torsion(pre, dir, o);
+  const PreferredTorsionResult result = preferred_torsion(pre, dir, o);
+  report(dir, "preferred-torsion", result);
+  const nlohmann::json j = result_json(result);
   ASSERT_EQ(j["grid"].size(), 9u);
   EXPECT_TRUE(std::filesystem::exists(dir + "/figures/preferred_torsion.gp"));
   const auto effort = [&](const Vec3& r) { return pre.solve(r).u.squaredNorm(); };
@@ -314,6 +374,6 @@ TEST(PreferredTorsion, EachGazeHoldsCheapestAtItsPreferredTorsion) {
   EXPECT_NEAR(j["plane"]["alpha"].get<double>(), plane.alpha, 1e-12);
   EXPECT_LT(plane.alpha, 0.0);
   EXPECT_LT(plane.width_deg, 1.0);
-  const nlohmann::json rows = compare_preferred_torsion_with_seeds(j);
+  const nlohmann::json rows = comparison_json(compare_preferred_torsion_with_seeds(result));
   EXPECT_NEAR(rows[1]["ours"].get<double>(), std::atan(plane.alpha) * 180.0 / kPi, 1e-9);
 }

@@ -8,7 +8,9 @@
 #include <random>
 
 #include "experiments/experiment.hpp"
+#include "experiments/experiment_report.hpp"
 #include "experiments/motor_noise.hpp"
+#include "io/experiment_json.hpp"
 #include "linearize/linearization.hpp"
 #include "planners/cost_evaluation.hpp"
 #include "planners/duration_search.hpp"
@@ -18,6 +20,16 @@
 #include "sim/motor_noise.hpp"
 
 using namespace eyeplant;
+
+namespace {
+// The report step of a result alone (no comparison), as run_experiment's callers write it.
+void report(const std::filesystem::path& dir, const std::string& name, ExperimentData data) {
+  ExperimentResult r;
+  r.experiment = name;
+  r.data = std::move(data);
+  write_experiment_report(dir, r);
+}
+}  // namespace
 
 namespace {
 MotorNoiseParams noise(double sigma, double additive, int hold_ms, NoiseScales scales = NoiseScales::ChangeFromRest) {
@@ -283,7 +295,9 @@ TEST(MotorNoise, ExperimentsMonteCarloAgreesWithThePredictedSpread) {
   o.amplitudes_deg = {10, 20};
   const std::filesystem::path dir = ::testing::TempDir() + "/eyeplant_noise_experiment";
   std::filesystem::remove_all(dir);
-  const nlohmann::json r = motor_noise_experiment(s, p, dir, base, 5, o);
+  const MotorNoiseResult result = motor_noise_experiment(s, p, dir, base, 5, o);
+  report(dir, "motor-noise", result);
+  const nlohmann::json r = result_json(result);
   ASSERT_EQ(r["saccades"].size(), 4u);  // H10 H20 V10 V20
   for (const auto& sac : r["saccades"]) {
     const auto& mc = sac["monte_carlo"];
@@ -296,7 +310,7 @@ TEST(MotorNoise, ExperimentsMonteCarloAgreesWithThePredictedSpread) {
   }
   EXPECT_TRUE(std::filesystem::exists(dir / "motor_noise.csv"));
   EXPECT_TRUE(std::filesystem::exists(dir / "figures" / "motor_noise_profiles.gp"));
-  const nlohmann::json h = motor_noise_headlines(r);
+  const nlohmann::json h = headlines_json(motor_noise_headlines(result));
   EXPECT_NEAR(h["time_to_peak_ms_H20"].get<double>(), r["saccades"][1]["aware"]["time_to_peak_ms"].get<double>(), 0.0);
 
   PlantParams quiet = default_plant_params();
@@ -304,7 +318,7 @@ TEST(MotorNoise, ExperimentsMonteCarloAgreesWithThePredictedSpread) {
   const LinearPlanner quiet_planner(quiet_model);
   LocalSaccades qs(quiet_planner, quiet_model, 1);
   std::filesystem::remove_all(dir);
-  const nlohmann::json q = motor_noise_experiment(qs, quiet, dir, base, 5, o);
+  const nlohmann::json q = result_json(motor_noise_experiment(qs, quiet, dir, base, 5, o));
   EXPECT_EQ(q["executions"].get<int>(), 0);
   for (const auto& sac : q["saccades"]) EXPECT_TRUE(sac["monte_carlo"].empty());
 }

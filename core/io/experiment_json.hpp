@@ -1,0 +1,29 @@
+// The experiments' results (analysis/experiment_results.hpp) as summary.json carries them: a fit as {intercept,
+// slope, r2, n}, a plane as {alpha, beta, tilt_xy_deg, tilt_xz_deg, width_deg, primary_position_deg, n}, a value
+// that could not be measured (NaN) as null.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "analysis/experiment_results.hpp"
+
+namespace eyeplant {
+
+nlohmann::json result_json(const StimulationLrMrResult& r);
+nlohmann::json result_json(const StimulationSoResult& r);
+nlohmann::json result_json(const HalfAngleResult& r);
+nlohmann::json result_json(const PreferredTorsionResult& r);
+nlohmann::json result_json(const MotorNoiseResult& r);
+nlohmann::json result_json(const SpeedProfile& p);
+// An object, a headline's name to its value.
+nlohmann::json headlines_json(const Headlines& h);
+
+// summary.json of an experiment named `name`: its result (a paradigm's analysis with `paradigm`), `comparison`, the
+// headlines when there are any, and `provenance` as given.
+nlohmann::json experiment_summary_json(const std::string& name, const ExperimentData& data,
+                                       const std::vector<SeedComparison>& comparison, const Headlines& headlines,
+                                       const nlohmann::json& provenance);
+
+}  // namespace eyeplant
