@@ -1,13 +1,14 @@
 #include "experiments/sweep_results.hpp"
 
 #include <algorithm>
-#include <fstream>
+#include <cmath>
 #include <map>
 
 #include "common/atomic_file.hpp"
 #include "common/version.hpp"
 #include "io/mat_file.hpp"
 #include "io/saccade_table.hpp"
+#include "io/summary_file.hpp"
 #include "report/sweep_figures.hpp"
 
 namespace eyeplant {
@@ -15,15 +16,6 @@ namespace eyeplant {
 using nlohmann::json;
 
 namespace {
-double at(const json& j, std::initializer_list<const char*> path) {
-  const json* p = &j;
-  for (const char* k : path) {
-    if (!p->is_object() || !p->contains(k)) return NAN;
-    p = &(*p)[k];
-  }
-  return p->is_number() ? p->get<double>() : NAN;
-}
-
 // A property as a column (CSV, MAT variable): each run of other characters one '_', none at the ends, so that
 // "accuracy slope (azimuth, eq. 6)" is accuracy_slope_azimuth_eq_6.
 std::string column_name(const std::string& s) {
@@ -37,15 +29,21 @@ std::string column_name(const std::string& s) {
   return c;
 }
 
+// What a cell's summary.json holds, or the sentence of a cell without one.
+SummaryFile read_cell(const std::filesystem::path& dir) {
+  try {
+    return read_summary_file(dir / "summary.json");
+  } catch (const std::runtime_error&) {
+    throw std::runtime_error("the cell " + dir.string() + " has no readable summary.json");
+  }
+}
+
 // The figures' titles: a comparison row's property as written (punctuation and all), else the headline's name.
 std::vector<std::string> headline_titles(const std::filesystem::path& cell, const std::vector<std::string>& names) {
-  std::ifstream in(cell / "summary.json");
-  const json s = json::parse(in, nullptr, false);
   std::map<std::string, std::string> property;
-  if (!s.is_discarded() && !s.contains("planned") && !s.contains("headlines"))
-    for (const json& row : s.value("comparison", json::array()))
-      if (row.contains("property") && row["property"].is_string())
-        property[column_name(row["property"])] = row["property"];
+  const SummaryFile s = read_cell(cell);
+  if (!s.planned && !s.headlines)
+    for (const SeedComparison& row : s.comparison) property[column_name(row.property)] = row.property;
   std::vector<std::string> titles;
   for (const std::string& n : names) titles.push_back(property.count(n) ? property[n] : n);
   return titles;
@@ -69,41 +67,15 @@ std::string as_text(const json& v) { return v.is_string() ? v.get<std::string>()
 }  // namespace
 
 Headlines cell_headlines(const std::filesystem::path& dir) {
-  std::ifstream in(dir / "summary.json");
-  const json s = json::parse(in, nullptr, false);
-  if (s.is_discarded()) throw std::runtime_error("the cell " + dir.string() + " has no readable summary.json");
-  Headlines h;
-  if (!s.contains("planned")) {  // not a paradigm: its own headlines, or its comparison's figures
-    if (s.contains("headlines")) {
-      for (const auto& [name, v] : s["headlines"].items()) h.emplace_back(name, v.is_number() ? v.get<double>() : NAN);
-      return h;
-    }
-    for (const json& row : s.value("comparison", json::array()))
-      if (row["ours"].is_number()) h.emplace_back(column_name(row["property"]), row["ours"].get<double>());
+  const SummaryFile s = read_cell(dir);
+  if (!s.planned) {  // not a paradigm: its own headlines, or its comparison's figures
+    if (s.headlines) return *s.headlines;
+    Headlines h;
+    for (const SeedComparison& row : s.comparison)
+      if (!std::isnan(row.ours)) h.emplace_back(column_name(row.property), row.ours);
     return h;
   }
-  h = {{"accuracy_slope_azimuth", at(s, {"accuracy", "azimuth", "b"})},
-       {"accuracy_r2_azimuth", at(s, {"accuracy", "azimuth", "r2"})},
-       {"accuracy_slope_elevation", at(s, {"accuracy", "elevation", "b"})},
-       {"accuracy_r2_elevation", at(s, {"accuracy", "elevation", "r2"})},
-       {"relative_error", at(s, {"accuracy", "relative_error"})},
-       {"duration_e_ms", at(s, {"main_sequence", "duration_ms", "e"})},
-       {"duration_f_ms_per_deg", at(s, {"main_sequence", "duration_ms", "f"})},
-       {"vpk_d_k_deg", at(s, {"main_sequence", "vpk_times_d_deg", "k"})},
-       {"vpk_d_m", at(s, {"main_sequence", "vpk_times_d_deg", "m"})},
-       {"saturation_deg_s", at(s, {"main_sequence", "saturation_deg_s"})},
-       {"listing_width_deg", at(s, {"listing_plane", "width_deg"})},
-       {"listing_tilt_xy_deg", at(s, {"listing_plane", "tilt_xy_deg"})},
-       {"listing_tilt_xz_deg", at(s, {"listing_plane", "tilt_xz_deg"})},
-       {"straight_fraction", at(s, {"curvature", "straight_fraction"})},
-       {"curved_fraction", at(s, {"curvature", "curved_fraction"})}};
-  for (const json& b : s["skewness"].value("by_amplitude", json::array())) {
-    const std::string deg = std::to_string(b["amplitude_deg"].get<int>());
-    const bool any = b["n"].get<int>() > 0;
-    h.emplace_back("time_to_peak_ms_" + deg, any ? b["time_to_peak_ms"].get<double>() : NAN);
-    h.emplace_back("time_to_peak_share_" + deg, any ? b["time_to_peak_over_duration"].get<double>() : NAN);
-  }
-  h.emplace_back("saccades_with_slack", at(s, {"saccades_with_slack"}));
+  Headlines h = s.paradigm_figures;
   int settled = 0, failed = 0;
   std::vector<double> plan_ms;
   for (const SaccadeRow& r : read_saccade_table(dir)) {

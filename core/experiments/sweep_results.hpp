@@ -1,6 +1,6 @@
 // What a sweep found: one row per cell, its swept parameters and the headline figures of its experiment, read
-// back from the cell's folder (its summary.json and saccades.csv), as DIR/sweep.csv, sweep.json and sweep.mat,
-// and figures of every headline against every swept parameter (report/sweep_figures).
+// back from the cell's folder (its summary.json through io/summary_file, and saccades.csv), as DIR/sweep.csv,
+// sweep.json and sweep.mat, and figures of every headline against every swept parameter (report/sweep_figures).
 #pragma once
 
 #include <filesystem>
@@ -8,11 +8,10 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/experiment_results.hpp"
 #include "experiments/sweep_spec.hpp"
 
 namespace eyeplant {
-
-using Headlines = std::vector<std::pair<std::string, double>>;
 
 // A paradigm's headlines: accuracy slopes and r^2, relative error, the main sequence's e, f, k, m and saturation,
 // Listing's plane's width and tilt, straight and curved fractions, time to peak and its share of the duration by

@@ -1,5 +1,6 @@
 #include "io/analysis_json.hpp"
 
+#include <cmath>
 #include <string>
 
 namespace eyeplant {
@@ -157,6 +158,27 @@ nlohmann::json comparison_json(const std::vector<SeedComparison>& rows) {
     }
     if (!r.source.empty()) row["source"] = r.source;
     out.push_back(row);
+  }
+  return out;
+}
+
+std::vector<SeedComparison> comparison_from_json(const nlohmann::json& rows) {
+  auto text = [](const nlohmann::json& row, const char* key) {
+    return row.contains(key) && row[key].is_string() ? row[key].get<std::string>() : std::string();
+  };
+  std::vector<SeedComparison> out;
+  for (const nlohmann::json& row : rows) {
+    if (!row.is_object()) continue;
+    SeedComparison r;
+    r.property = text(row, "property");
+    r.ours = row.contains("ours") && row["ours"].is_number() ? row["ours"].get<double>() : NAN;
+    if (row.contains("seeds") && row["seeds"].is_number())
+      r.seeds = row["seeds"].get<double>();
+    else
+      r.seeds_worded = text(row, "seeds");
+    r.unit = text(row, "unit");
+    r.source = text(row, "source");
+    out.push_back(std::move(r));
   }
   return out;
 }

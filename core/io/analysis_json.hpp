@@ -15,5 +15,7 @@ nlohmann::json corrective_saccades_json(const CorrectiveSaccades& c);
 // Rows of {property, ours, seeds, gap, unit, source}; a worded bound has its words as `seeds` and no gap, a row
 // without a source no `source`.
 nlohmann::json comparison_json(const std::vector<SeedComparison>& rows);
+// Its rows back (a null `ours`, NaN when written, as NaN; the gap is ours - seeds again).
+std::vector<SeedComparison> comparison_from_json(const nlohmann::json& rows);
 
 }  // namespace eyeplant

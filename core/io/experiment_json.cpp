@@ -139,6 +139,12 @@ json headlines_json(const Headlines& h) {
   return j;
 }
 
+Headlines headlines_from_json(const json& h) {
+  Headlines out;
+  for (const auto& [name, v] : h.items()) out.emplace_back(name, v.is_number() ? v.get<double>() : NAN);
+  return out;
+}
+
 json experiment_summary_json(const std::string& name, const ExperimentData& data,
                              const std::vector<SeedComparison>& comparison, const Headlines& headlines,
                              const json& provenance) {

@@ -19,6 +19,8 @@ nlohmann::json result_json(const MotorNoiseResult& r);
 nlohmann::json result_json(const SpeedProfile& p);
 // An object, a headline's name to its value.
 nlohmann::json headlines_json(const Headlines& h);
+// Its headlines back, by name (a null value as NaN).
+Headlines headlines_from_json(const nlohmann::json& h);
 
 // summary.json of an experiment named `name`: its result (a paradigm's analysis with `paradigm`), `comparison`, the
 // headlines when there are any, and `provenance` as given.

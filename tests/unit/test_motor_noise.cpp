@@ -4,13 +4,17 @@
 // whatever the number of threads.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <random>
 
 #include "experiments/experiment.hpp"
 #include "experiments/experiment_report.hpp"
 #include "experiments/motor_noise.hpp"
+#include "experiments/sweep_results.hpp"
 #include "io/experiment_json.hpp"
+#include "io/summary_file.hpp"
 #include "linearize/linearization.hpp"
 #include "planners/cost_evaluation.hpp"
 #include "planners/duration_search.hpp"
@@ -321,4 +325,55 @@ TEST(MotorNoise, ExperimentsMonteCarloAgreesWithThePredictedSpread) {
   const nlohmann::json q = result_json(motor_noise_experiment(qs, quiet, dir, base, 5, o));
   EXPECT_EQ(q["executions"].get<int>(), 0);
   for (const auto& sac : q["saccades"]) EXPECT_TRUE(sac["monte_carlo"].empty());
+}
+
+// The report step's summary.json read back as a sweep tabulates it: the headlines and comparison rows the run returned,
+// a figure that could not be measured (no Monte Carlo without noise) written null and read back NaN.
+TEST(MotorNoise, ItsSummaryReadsBackAsTheHeadlinesAndComparisonItReturned) {
+  const PlantParams p = default_plant_params();
+  const PlantModel model(p);
+  const LinearPlanner planner(model);
+  LocalSaccades s(planner, model, 1);
+  PlanRequest base;
+  base.durations_ms = {50, 90, 130};
+  MotorNoiseOptions o;
+  o.amplitudes_deg = {10, 20};
+  const std::filesystem::path dir = ::testing::TempDir() + "/eyeplant_noise_summary";
+  std::filesystem::remove_all(dir);
+  const MotorNoiseResult m = motor_noise_experiment(s, p, dir, base, 5, o);
+  ExperimentResult r;
+  r.experiment = "motor-noise";
+  r.comparison = compare_motor_noise(m);
+  r.headlines = motor_noise_headlines(m);
+  r.data = m;
+  write_experiment_report(dir, r, {false, false, nlohmann::json::object()});
+  const SummaryFile back = read_summary_file(dir / "summary.json");
+  EXPECT_FALSE(back.planned);
+  ASSERT_TRUE(back.headlines.has_value());
+  auto by_name = [](Headlines h) {
+    std::sort(h.begin(), h.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    return h;
+  };
+  const Headlines written = by_name(r.headlines), read = by_name(*back.headlines);
+  ASSERT_EQ(read.size(), written.size());
+  int unmeasured = 0;
+  for (std::size_t i = 0; i < read.size(); ++i) {
+    EXPECT_EQ(read[i].first, written[i].first);
+    if (std::isnan(written[i].second)) {
+      ++unmeasured;
+      EXPECT_TRUE(std::isnan(read[i].second)) << read[i].first;
+    } else {
+      EXPECT_EQ(read[i].second, written[i].second) << read[i].first;
+    }
+  }
+  EXPECT_EQ(unmeasured, 3) << "end_sd_deg of H10, H20, V20: no Monte Carlo without noise";
+  ASSERT_EQ(back.comparison.size(), r.comparison.size());
+  for (std::size_t i = 0; i < back.comparison.size(); ++i) {
+    EXPECT_EQ(back.comparison[i].property, r.comparison[i].property);
+    EXPECT_EQ(back.comparison[i].ours, r.comparison[i].ours);
+    EXPECT_EQ(back.comparison[i].seeds_worded, r.comparison[i].seeds_worded);
+    EXPECT_FALSE(back.comparison[i].seeds.has_value());
+    EXPECT_EQ(back.comparison[i].unit, r.comparison[i].unit);
+  }
+  EXPECT_EQ(by_name(cell_headlines(dir)).size(), written.size()) << "a sweep's row of this cell";
 }
