@@ -188,10 +188,10 @@ ExperimentResult run_experiment(const ExperimentSetup& s, SaccadeService* saccad
   r.experiment = s.name;
   r.provenance = s.provenance;
   if (s.name == "motor-noise") {
-    const MotorNoiseResult m = motor_noise_experiment(*saccades, s.plant, s.out, s.base, s.seed, {}, progress);
+    MotorNoiseResult m = motor_noise_experiment(*saccades, s.plant, s.out, s.base, s.seed, {}, progress);
     r.comparison = compare_motor_noise(m);
     r.headlines = motor_noise_headlines(m);
-    r.data = m;
+    r.data = std::move(m);
     return r;
   }
   const PlantModel model(s.plant);
