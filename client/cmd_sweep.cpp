@@ -60,8 +60,8 @@ class Sweep {
     if (!errors_.empty())
       throw std::runtime_error(std::to_string(errors_.size()) + " cell(s) failed here: " + errors_.front() +
                                (halted_ ? "; the sweep stopped; run it again to resume" : "; run it again to retry"));
-    const nlohmann::json rows = write_sweep_results(dir_, spec_);
-    std::printf("sweep: %zu cell(s) done; %s (sweep.csv, sweep.json, sweep.mat, figures/, cells/)\n", rows.size(),
+    const std::size_t rows = write_sweep_results(dir_, spec_);
+    std::printf("sweep: %zu cell(s) done; %s (sweep.csv, sweep.json, sweep.mat, figures/, cells/)\n", rows,
                 dir_.c_str());
   }
 

@@ -6,6 +6,7 @@
 
 #include "common/atomic_file.hpp"
 #include "common/version.hpp"
+#include "io/experiment_json.hpp"
 #include "io/mat_file.hpp"
 #include "io/saccade_table.hpp"
 #include "io/summary_file.hpp"
@@ -89,39 +90,57 @@ Headlines cell_headlines(const std::filesystem::path& dir) {
   return h;
 }
 
-json write_sweep_results(const std::filesystem::path& dir, const SweepSpec& spec) {
-  json rows = json::array();
+namespace {
+// One cell's row: its headlines (NaN where a figure is absent, or the cell has none of that name).
+struct SweepRow {
+  const SweepCell& cell;
+  Headlines figures;
+  double figure(const std::string& name) const {  // the last of that name, as sweep.json's object keeps it
+    double out = NAN;
+    for (const auto& [n, v] : figures)
+      if (n == name) out = v;
+    return out;
+  }
+};
+
+json sweep_json(const SweepSpec& spec, const std::vector<SweepRow>& rows) {
+  json cells = json::array();
+  for (const SweepRow& r : rows) {
+    json row = {{"cell", r.cell.id}, {"params", r.cell.params}};
+    if (!r.figures.empty()) row["figures"] = headlines_json(r.figures);
+    cells.push_back(row);
+  }
+  return {{"version", kVersion}, {"isa", kIsa}, {"spec", spec.source}, {"swept", spec.swept}, {"cells", cells}};
+}
+
+double param(const SweepRow& r, const std::string& p) { return as_number(r.cell.params.value(p, json())); }
+}  // namespace
+
+std::size_t write_sweep_results(const std::filesystem::path& dir, const SweepSpec& spec) {
+  std::vector<SweepRow> rows;
   std::vector<std::string> headline_names;
   for (const SweepCell& c : spec.cells) {
-    const Headlines h = cell_headlines(dir / "cells" / c.id);
+    rows.push_back({c, cell_headlines(dir / "cells" / c.id)});
     if (headline_names.empty())
-      for (const auto& [name, v] : h) headline_names.push_back(name);
-    json row = {{"cell", c.id}, {"params", c.params}};
-    for (const auto& [name, v] : h) row["figures"][name] = v;
-    rows.push_back(row);
+      for (const auto& [name, v] : rows.back().figures) headline_names.push_back(name);
   }
-  write_file_atomically(
-      dir / "sweep.json",
-      json({{"version", kVersion}, {"isa", kIsa}, {"spec", spec.source}, {"swept", spec.swept}, {"cells", rows}})
-              .dump(2) +
-          "\n");
+  write_file_atomically(dir / "sweep.json", sweep_json(spec, rows).dump(2) + "\n");
   write_file_atomically(dir / "sweep.csv", [&](std::ostream& out) {
     out << "cell";
     for (const std::string& p : spec.swept) out << "," << p;
     for (const std::string& n : headline_names) out << "," << n;
     out << "\n";
     out.precision(10);
-    for (const json& r : rows) {
-      out << r["cell"].get<std::string>();
+    for (const SweepRow& r : rows) {
+      out << r.cell.id;
       for (const std::string& p : spec.swept) {
-        const json v = r["params"].value(p, json());
-        const std::string t = as_text(v);
+        const std::string t = as_text(r.cell.params.value(p, json()));
         out << "," << (t.find(',') != std::string::npos ? "\"" + t + "\"" : t);
       }
       for (const std::string& n : headline_names) {
-        const json& v = r["figures"][n];
+        const double v = r.figure(n);
         out << ",";
-        if (v.is_number() && std::isfinite(v.get<double>())) out << v.get<double>();
+        if (std::isfinite(v)) out << v;
       }
       out << "\n";
     }
@@ -130,27 +149,26 @@ json write_sweep_results(const std::filesystem::path& dir, const SweepSpec& spec
   json columns = json::object();
   for (const std::string& p : spec.swept) {
     json col = json::array();
-    for (const json& r : rows) col.push_back(as_number(r["params"].value(p, json())));
+    for (const SweepRow& r : rows) col.push_back(param(r, p));
     columns[column_name(p)] = col;
   }
   for (const std::string& n : headline_names) {
     json col = json::array();
-    for (const json& r : rows) col.push_back(r["figures"][n].is_number() ? r["figures"][n].get<double>() : NAN);
+    for (const SweepRow& r : rows) col.push_back(r.figure(n));
     columns[n] = col;
   }
   write_mat((dir / "sweep.mat").string(), columns);
   std::vector<SweepFigureCell> figure_cells;
-  for (const json& r : rows) {
+  for (const SweepRow& r : rows) {
     SweepFigureCell f;
-    for (const std::string& p : spec.swept) f.params.push_back(as_number(r["params"].value(p, json())));
-    for (const std::string& n : headline_names)
-      f.figures.push_back(r["figures"][n].is_number() ? r["figures"][n].get<double>() : NAN);
+    for (const std::string& p : spec.swept) f.params.push_back(param(r, p));
+    for (const std::string& n : headline_names) f.figures.push_back(r.figure(n));
     figure_cells.push_back(f);
   }
   if (!spec.cells.empty())
     write_sweep_figures(dir / "figures", spec.swept,
                         headline_titles(dir / "cells" / spec.cells.front().id, headline_names), figure_cells);
-  return rows;
+  return rows.size();
 }
 
 }  // namespace eyeplant

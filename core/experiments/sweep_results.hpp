@@ -19,7 +19,7 @@ namespace eyeplant {
 // comparison's figures.
 Headlines cell_headlines(const std::filesystem::path& cell_dir);
 
-// Every cell must be done. Returns the rows as JSON (what sweep.json holds).
-nlohmann::json write_sweep_results(const std::filesystem::path& dir, const SweepSpec& spec);
+// Every cell must be done. Returns how many rows (cells) it wrote.
+std::size_t write_sweep_results(const std::filesystem::path& dir, const SweepSpec& spec);
 
 }  // namespace eyeplant
