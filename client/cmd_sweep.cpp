@@ -60,8 +60,8 @@ class Sweep {
     if (!errors_.empty())
       throw std::runtime_error(std::to_string(errors_.size()) + " cell(s) failed here: " + errors_.front() +
                                (halted_ ? "; the sweep stopped; run it again to resume" : "; run it again to retry"));
-    const nlohmann::json rows = write_sweep_results(dir_, spec_);
-    std::printf("sweep: %zu cell(s) done; %s (sweep.csv, sweep.json, sweep.mat, figures/, cells/)\n", rows.size(),
+    const std::size_t rows = write_sweep_results(dir_, spec_);
+    std::printf("sweep: %zu cell(s) done; %s (sweep.csv, sweep.json, sweep.mat, figures/, cells/)\n", rows,
                 dir_.c_str());
   }
 
@@ -131,10 +131,11 @@ class Sweep {
       if (o_.local) {
         PlannerSet set(c.plant);
         LocalSaccades saccades(set.planner(c.planner), set.model());
-        run_experiment(s, &saccades, local_physics(set.model()), progress);
+        write_experiment_report(s.out, run_experiment(s, &saccades, local_physics(set.model()), progress));
       } else {
         client::RemoteSaccades saccades(*client, c.planner, o_.in_flight, c.plant_json);
-        run_experiment(s, &saccades, client::remote_physics(*client, c.plant_json), progress);
+        write_experiment_report(s.out,
+                                run_experiment(s, &saccades, client::remote_physics(*client, c.plant_json), progress));
       }
       std::lock_guard lock(m_);
       if (mine_.erase(c.id) && !claims_.finish(c.id)) spdlog::error("cell {} was done twice", c.id);

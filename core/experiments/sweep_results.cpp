@@ -1,13 +1,15 @@
 #include "experiments/sweep_results.hpp"
 
 #include <algorithm>
-#include <fstream>
+#include <cmath>
 #include <map>
 
 #include "common/atomic_file.hpp"
 #include "common/version.hpp"
+#include "io/experiment_json.hpp"
 #include "io/mat_file.hpp"
 #include "io/saccade_table.hpp"
+#include "io/summary_file.hpp"
 #include "report/sweep_figures.hpp"
 
 namespace eyeplant {
@@ -15,15 +17,6 @@ namespace eyeplant {
 using nlohmann::json;
 
 namespace {
-double at(const json& j, std::initializer_list<const char*> path) {
-  const json* p = &j;
-  for (const char* k : path) {
-    if (!p->is_object() || !p->contains(k)) return NAN;
-    p = &(*p)[k];
-  }
-  return p->is_number() ? p->get<double>() : NAN;
-}
-
 // A property as a column (CSV, MAT variable): each run of other characters one '_', none at the ends, so that
 // "accuracy slope (azimuth, eq. 6)" is accuracy_slope_azimuth_eq_6.
 std::string column_name(const std::string& s) {
@@ -37,15 +30,21 @@ std::string column_name(const std::string& s) {
   return c;
 }
 
+// What a cell's summary.json holds, or the sentence of a cell without one.
+SummaryFile read_cell(const std::filesystem::path& dir) {
+  try {
+    return read_summary_file(dir / "summary.json");
+  } catch (const std::runtime_error&) {
+    throw std::runtime_error("the cell " + dir.string() + " has no readable summary.json");
+  }
+}
+
 // The figures' titles: a comparison row's property as written (punctuation and all), else the headline's name.
 std::vector<std::string> headline_titles(const std::filesystem::path& cell, const std::vector<std::string>& names) {
-  std::ifstream in(cell / "summary.json");
-  const json s = json::parse(in, nullptr, false);
   std::map<std::string, std::string> property;
-  if (!s.is_discarded() && !s.contains("planned") && !s.contains("headlines"))
-    for (const json& row : s.value("comparison", json::array()))
-      if (row.contains("property") && row["property"].is_string())
-        property[column_name(row["property"])] = row["property"];
+  const SummaryFile s = read_cell(cell);
+  if (!s.planned && !s.headlines)
+    for (const SeedComparison& row : s.comparison) property[column_name(row.property)] = row.property;
   std::vector<std::string> titles;
   for (const std::string& n : names) titles.push_back(property.count(n) ? property[n] : n);
   return titles;
@@ -69,41 +68,15 @@ std::string as_text(const json& v) { return v.is_string() ? v.get<std::string>()
 }  // namespace
 
 Headlines cell_headlines(const std::filesystem::path& dir) {
-  std::ifstream in(dir / "summary.json");
-  const json s = json::parse(in, nullptr, false);
-  if (s.is_discarded()) throw std::runtime_error("the cell " + dir.string() + " has no readable summary.json");
-  Headlines h;
-  if (!s.contains("planned")) {  // not a paradigm: its own headlines, or its comparison's figures
-    if (s.contains("headlines")) {
-      for (const auto& [name, v] : s["headlines"].items()) h.emplace_back(name, v.is_number() ? v.get<double>() : NAN);
-      return h;
-    }
-    for (const json& row : s.value("comparison", json::array()))
-      if (row["ours"].is_number()) h.emplace_back(column_name(row["property"]), row["ours"].get<double>());
+  const SummaryFile s = read_cell(dir);
+  if (!s.planned) {  // not a paradigm: its own headlines, or its comparison's figures
+    if (s.headlines) return *s.headlines;
+    Headlines h;
+    for (const SeedComparison& row : s.comparison)
+      if (!std::isnan(row.ours)) h.emplace_back(column_name(row.property), row.ours);
     return h;
   }
-  h = {{"accuracy_slope_azimuth", at(s, {"accuracy", "azimuth", "b"})},
-       {"accuracy_r2_azimuth", at(s, {"accuracy", "azimuth", "r2"})},
-       {"accuracy_slope_elevation", at(s, {"accuracy", "elevation", "b"})},
-       {"accuracy_r2_elevation", at(s, {"accuracy", "elevation", "r2"})},
-       {"relative_error", at(s, {"accuracy", "relative_error"})},
-       {"duration_e_ms", at(s, {"main_sequence", "duration_ms", "e"})},
-       {"duration_f_ms_per_deg", at(s, {"main_sequence", "duration_ms", "f"})},
-       {"vpk_d_k_deg", at(s, {"main_sequence", "vpk_times_d_deg", "k"})},
-       {"vpk_d_m", at(s, {"main_sequence", "vpk_times_d_deg", "m"})},
-       {"saturation_deg_s", at(s, {"main_sequence", "saturation_deg_s"})},
-       {"listing_width_deg", at(s, {"listing_plane", "width_deg"})},
-       {"listing_tilt_xy_deg", at(s, {"listing_plane", "tilt_xy_deg"})},
-       {"listing_tilt_xz_deg", at(s, {"listing_plane", "tilt_xz_deg"})},
-       {"straight_fraction", at(s, {"curvature", "straight_fraction"})},
-       {"curved_fraction", at(s, {"curvature", "curved_fraction"})}};
-  for (const json& b : s["skewness"].value("by_amplitude", json::array())) {
-    const std::string deg = std::to_string(b["amplitude_deg"].get<int>());
-    const bool any = b["n"].get<int>() > 0;
-    h.emplace_back("time_to_peak_ms_" + deg, any ? b["time_to_peak_ms"].get<double>() : NAN);
-    h.emplace_back("time_to_peak_share_" + deg, any ? b["time_to_peak_over_duration"].get<double>() : NAN);
-  }
-  h.emplace_back("saccades_with_slack", at(s, {"saccades_with_slack"}));
+  Headlines h = s.paradigm_figures;
   int settled = 0, failed = 0;
   std::vector<double> plan_ms;
   for (const SaccadeRow& r : read_saccade_table(dir)) {
@@ -117,39 +90,57 @@ Headlines cell_headlines(const std::filesystem::path& dir) {
   return h;
 }
 
-json write_sweep_results(const std::filesystem::path& dir, const SweepSpec& spec) {
-  json rows = json::array();
+namespace {
+// One cell's row: its headlines (NaN where a figure is absent, or the cell has none of that name).
+struct SweepRow {
+  const SweepCell& cell;
+  Headlines figures;
+  double figure(const std::string& name) const {  // the last of that name, as sweep.json's object keeps it
+    double out = NAN;
+    for (const auto& [n, v] : figures)
+      if (n == name) out = v;
+    return out;
+  }
+};
+
+json sweep_json(const SweepSpec& spec, const std::vector<SweepRow>& rows) {
+  json cells = json::array();
+  for (const SweepRow& r : rows) {
+    json row = {{"cell", r.cell.id}, {"params", r.cell.params}};
+    if (!r.figures.empty()) row["figures"] = headlines_json(r.figures);
+    cells.push_back(row);
+  }
+  return {{"version", kVersion}, {"isa", kIsa}, {"spec", spec.source}, {"swept", spec.swept}, {"cells", cells}};
+}
+
+double param(const SweepRow& r, const std::string& p) { return as_number(r.cell.params.value(p, json())); }
+}  // namespace
+
+std::size_t write_sweep_results(const std::filesystem::path& dir, const SweepSpec& spec) {
+  std::vector<SweepRow> rows;
   std::vector<std::string> headline_names;
   for (const SweepCell& c : spec.cells) {
-    const Headlines h = cell_headlines(dir / "cells" / c.id);
+    rows.push_back({c, cell_headlines(dir / "cells" / c.id)});
     if (headline_names.empty())
-      for (const auto& [name, v] : h) headline_names.push_back(name);
-    json row = {{"cell", c.id}, {"params", c.params}};
-    for (const auto& [name, v] : h) row["figures"][name] = v;
-    rows.push_back(row);
+      for (const auto& [name, v] : rows.back().figures) headline_names.push_back(name);
   }
-  write_file_atomically(
-      dir / "sweep.json",
-      json({{"version", kVersion}, {"isa", kIsa}, {"spec", spec.source}, {"swept", spec.swept}, {"cells", rows}})
-              .dump(2) +
-          "\n");
+  write_file_atomically(dir / "sweep.json", sweep_json(spec, rows).dump(2) + "\n");
   write_file_atomically(dir / "sweep.csv", [&](std::ostream& out) {
     out << "cell";
     for (const std::string& p : spec.swept) out << "," << p;
     for (const std::string& n : headline_names) out << "," << n;
     out << "\n";
     out.precision(10);
-    for (const json& r : rows) {
-      out << r["cell"].get<std::string>();
+    for (const SweepRow& r : rows) {
+      out << r.cell.id;
       for (const std::string& p : spec.swept) {
-        const json v = r["params"].value(p, json());
-        const std::string t = as_text(v);
+        const std::string t = as_text(r.cell.params.value(p, json()));
         out << "," << (t.find(',') != std::string::npos ? "\"" + t + "\"" : t);
       }
       for (const std::string& n : headline_names) {
-        const json& v = r["figures"][n];
+        const double v = r.figure(n);
         out << ",";
-        if (v.is_number() && std::isfinite(v.get<double>())) out << v.get<double>();
+        if (std::isfinite(v)) out << v;
       }
       out << "\n";
     }
@@ -158,27 +149,26 @@ json write_sweep_results(const std::filesystem::path& dir, const SweepSpec& spec
   json columns = json::object();
   for (const std::string& p : spec.swept) {
     json col = json::array();
-    for (const json& r : rows) col.push_back(as_number(r["params"].value(p, json())));
+    for (const SweepRow& r : rows) col.push_back(param(r, p));
     columns[column_name(p)] = col;
   }
   for (const std::string& n : headline_names) {
     json col = json::array();
-    for (const json& r : rows) col.push_back(r["figures"][n].is_number() ? r["figures"][n].get<double>() : NAN);
+    for (const SweepRow& r : rows) col.push_back(r.figure(n));
     columns[n] = col;
   }
   write_mat((dir / "sweep.mat").string(), columns);
   std::vector<SweepFigureCell> figure_cells;
-  for (const json& r : rows) {
+  for (const SweepRow& r : rows) {
     SweepFigureCell f;
-    for (const std::string& p : spec.swept) f.params.push_back(as_number(r["params"].value(p, json())));
-    for (const std::string& n : headline_names)
-      f.figures.push_back(r["figures"][n].is_number() ? r["figures"][n].get<double>() : NAN);
+    for (const std::string& p : spec.swept) f.params.push_back(param(r, p));
+    for (const std::string& n : headline_names) f.figures.push_back(r.figure(n));
     figure_cells.push_back(f);
   }
   if (!spec.cells.empty())
     write_sweep_figures(dir / "figures", spec.swept,
                         headline_titles(dir / "cells" / spec.cells.front().id, headline_names), figure_cells);
-  return rows;
+  return rows.size();
 }
 
 }  // namespace eyeplant

@@ -1,5 +1,6 @@
 #include "io/analysis_json.hpp"
 
+#include <cmath>
 #include <string>
 
 namespace eyeplant {
@@ -148,19 +149,36 @@ nlohmann::json analysis_json(const SaccadeAnalysis& a) {
 nlohmann::json comparison_json(const std::vector<SeedComparison>& rows) {
   nlohmann::json out = nlohmann::json::array();
   for (const SeedComparison& r : rows) {
-    if (r.seeds)
-      out.push_back({{"property", r.property},
-                     {"ours", r.ours},
-                     {"seeds", *r.seeds},
-                     {"gap", r.ours - *r.seeds},
-                     {"unit", r.unit},
-                     {"source", r.source}});
+    nlohmann::json row = {{"property", r.property}, {"ours", r.ours}, {"unit", r.unit}};
+    if (r.seeds) {
+      row["seeds"] = *r.seeds;
+      row["gap"] = r.ours - *r.seeds;
+    } else {
+      row["seeds"] = r.seeds_worded;
+    }
+    if (!r.source.empty()) row["source"] = r.source;
+    out.push_back(row);
+  }
+  return out;
+}
+
+std::vector<SeedComparison> comparison_from_json(const nlohmann::json& rows) {
+  auto text = [](const nlohmann::json& row, const char* key) {
+    return row.contains(key) && row[key].is_string() ? row[key].get<std::string>() : std::string();
+  };
+  std::vector<SeedComparison> out;
+  for (const nlohmann::json& row : rows) {
+    if (!row.is_object()) continue;
+    SeedComparison r;
+    r.property = text(row, "property");
+    r.ours = row.contains("ours") && row["ours"].is_number() ? row["ours"].get<double>() : NAN;
+    if (row.contains("seeds") && row["seeds"].is_number())
+      r.seeds = row["seeds"].get<double>();
     else
-      out.push_back({{"property", r.property},
-                     {"ours", r.ours},
-                     {"seeds", r.seeds_worded},
-                     {"unit", r.unit},
-                     {"source", r.source}});
+      r.seeds_worded = text(row, "seeds");
+    r.unit = text(row, "unit");
+    r.source = text(row, "source");
+    out.push_back(std::move(r));
   }
   return out;
 }
