@@ -119,11 +119,10 @@ void run(const BatchCmd& o) {
   const ExperimentResult result = interrupts.keeping([&] {
     ExperimentResult r = run_experiment(s, &saccades, client::remote_physics(c, plant), progress);
     write_experiment_report(s.out, r);
-    // summary.json again, with the tally of what was planned, analysed, written and drawn, and a paradigm's count
+    // summary.json again, with the tally of what was planned, analysed, written and drawn
     with_tally = {false, false, nlohmann::json::object()};
     with_tally.extra["batch"] =
         tally.json(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    if (std::holds_alternative<SaccadeAnalysis>(r.data)) with_tally.extra["planned"] = r.planned;
     write_experiment_report(s.out, r, with_tally);
     return r;
   });

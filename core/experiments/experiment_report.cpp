@@ -71,7 +71,7 @@ ExperimentResult paradigm_result(const std::string& paradigm, std::vector<Saccad
 }
 
 nlohmann::json summary_json(const ExperimentResult& r) {
-  return experiment_summary_json(r.experiment, r.data, r.comparison, r.headlines, r.provenance);
+  return experiment_summary_json(r.experiment, r.data, r.planned, r.comparison, r.headlines, r.provenance);
 }
 
 void write_experiment_report(const std::filesystem::path& dir, const ExperimentResult& r, const ReportOptions& o) {

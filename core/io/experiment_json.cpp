@@ -145,7 +145,7 @@ Headlines headlines_from_json(const json& h) {
   return out;
 }
 
-json experiment_summary_json(const std::string& name, const ExperimentData& data,
+json experiment_summary_json(const std::string& name, const ExperimentData& data, std::size_t planned,
                              const std::vector<SeedComparison>& comparison, const Headlines& headlines,
                              const json& provenance) {
   json summary = std::visit(
@@ -153,6 +153,7 @@ json experiment_summary_json(const std::string& name, const ExperimentData& data
         if constexpr (std::is_same_v<std::decay_t<decltype(r)>, SaccadeAnalysis>) {
           json j = analysis_json(r);
           j["paradigm"] = name;
+          j["planned"] = planned;
           return j;
         } else {
           return result_json(r);

@@ -22,9 +22,9 @@ nlohmann::json headlines_json(const Headlines& h);
 // Its headlines back, by name (a null value as NaN).
 Headlines headlines_from_json(const nlohmann::json& h);
 
-// summary.json of an experiment named `name`: its result (a paradigm's analysis with `paradigm`), `comparison`, the
-// headlines when there are any, and `provenance` as given.
-nlohmann::json experiment_summary_json(const std::string& name, const ExperimentData& data,
+// summary.json of an experiment named `name`: its result (a paradigm's analysis with `paradigm` and `planned`, its
+// saccades those whose plan failed included), `comparison`, the headlines when there are any, and `provenance`.
+nlohmann::json experiment_summary_json(const std::string& name, const ExperimentData& data, std::size_t planned,
                                        const std::vector<SeedComparison>& comparison, const Headlines& headlines,
                                        const nlohmann::json& provenance);
 

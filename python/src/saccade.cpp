@@ -30,9 +30,7 @@ ExperimentSetup experiment_setup(const std::string& name, const std::string& out
 
 nlohmann::json reported(const ExperimentSetup& setup, const ExperimentResult& result) {
   write_experiment_report(setup.out, result);
-  nlohmann::json summary = summary_json(result);
-  if (std::holds_alternative<SaccadeAnalysis>(result.data)) summary["planned"] = result.planned;
-  return summary;
+  return summary_json(result);
 }
 
 }  // namespace eyeplant::py

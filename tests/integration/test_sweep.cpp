@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -139,6 +140,10 @@ TEST(Sweep, TwoSweepProcessesShareTheCellsThroughALostServerAndAKilledSweep) {
         {"--durations", "51,90", "--beta", std::to_string(beta), "--weights", "energy=" + std::to_string(energy)});
     const Headlines remote = cell_headlines(dir), here = cell_headlines(local);
     ASSERT_EQ(remote.size(), here.size());
+    // a paradigm's cell tabulates its own figures (docs/experiments.md "Sweeps"), not its comparison rows
+    const auto settled = std::find_if(remote.begin(), remote.end(), [](const auto& h) { return h.first == "settled"; });
+    ASSERT_NE(settled, remote.end()) << dir;
+    EXPECT_LE(settled->second, 24.0) << dir;
     for (std::size_t k = 0; k < remote.size(); ++k)
       if (remote[k].first != "plan_time_ms_p50" && std::isfinite(here[k].second)) {
         EXPECT_NEAR(remote[k].second, here[k].second, 1e-9 * (1.0 + std::abs(here[k].second)))

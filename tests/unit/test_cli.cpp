@@ -352,6 +352,9 @@ TEST(Cli, FigureScriptsRunWhereverTheirFolderGoes) {
     EXPECT_NE(row["property"].get<std::string>().find("straight saccades"), 0u) << "0.48 is the continuous paradigm's";
   }
   EXPECT_TRUE(summary["main_sequence"]["duration_ms"].contains("ci95_f"));
+  // README's summary.json: how many the paradigm planned, beside those analysed (as a batch's and a sweep cell's)
+  EXPECT_EQ(summary["planned"], 24);
+  EXPECT_EQ(summary["saccades"], summary["planned"]);
   EXPECT_EQ(summary["provenance"]["duration_search"], "sweep");  // the linear route's own (the nonlinear ones bracket)
   EXPECT_EQ(summary["provenance"]["durations_ms"].size(), 10u);
   // the instruction set the results were computed with, as --version states it (README "The instruction set")
