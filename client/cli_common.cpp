@@ -246,4 +246,18 @@ void add_restart_flag(CLI::App& cmd, bool& restart) {
       "results.mat, figures/) instead of resuming it; needed when the folder was made with other options");
 }
 
+void add_figures_option(CLI::App& cmd, std::optional<FigureFormats>& figures) {
+  cmd.add_option_function<std::string>(
+         "--figures",
+         [&figures](const std::string& v) {
+           figures = v == "none"  ? std::nullopt
+                     : v == "png" ? std::optional(FigureFormats::Png)
+                                  : std::optional(FigureFormats::PngAndPdf);
+         },
+         "figures/ as PNG and PDF (all), PNG alone (png: a PDF of many points costs several times its PNG) or none "
+         "(the numbers stand alone)")
+      ->check(CLI::IsMember({"all", "png", "none"}))
+      ->default_str("all");
+}
+
 }  // namespace eyeplant::cli

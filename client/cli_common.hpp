@@ -18,6 +18,7 @@
 #include "planners/planner.hpp"
 #include "plant/plant_params.hpp"
 #include "remote/remote_client.hpp"
+#include "report/gnuplot.hpp"
 
 namespace eyeplant::cli {
 
@@ -109,5 +110,9 @@ void say_resumed(std::size_t done, std::size_t total, const std::string& dir);
 
 // --restart: start a folder's run over instead of resuming it.
 void add_restart_flag(CLI::App& cmd, bool& restart);
+
+// --figures all|png|none: the report's figures as PNG and PDF (all), PNG alone, or none (summary.json, results.mat
+// and the data are written either way).
+void add_figures_option(CLI::App& cmd, std::optional<FigureFormats>& figures);
 
 }  // namespace eyeplant::cli

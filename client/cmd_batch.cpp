@@ -23,6 +23,7 @@ struct BatchCmd {
   unsigned seed = 1;
   int in_flight = 8;
   bool restart = false;
+  ReportOptions report;
   PlanOptions plan;
   client::RemoteOptions dds;
 };
@@ -118,9 +119,9 @@ void run(const BatchCmd& o) {
   ReportOptions with_tally;
   const ExperimentResult result = interrupts.keeping([&] {
     ExperimentResult r = run_experiment(s, &saccades, client::remote_physics(c, plant), progress);
-    write_experiment_report(s.out, r);
+    write_experiment_report(s.out, r, o.report);
     // summary.json again, with the tally of what was planned, analysed, written and drawn
-    with_tally = {false, false, nlohmann::json::object()};
+    with_tally = {false, std::nullopt, nlohmann::json::object()};
     with_tally.extra["batch"] =
         tally.json(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
     write_experiment_report(s.out, r, with_tally);
@@ -160,6 +161,7 @@ void add_batch_command(CLI::App& app) {
   cmd->add_option("--planner", o->planner, planner_help())->capture_default_str();
   add_plan_options(*cmd, o->plan);
   add_restart_flag(*cmd, o->restart);
+  add_figures_option(*cmd, o->report.figures);
   add_dds_options(*cmd, o->dds);
   add_config_option(*cmd, o->config,
                     "the plant every request names (sent to the servers, which train its surrogate if need be); "

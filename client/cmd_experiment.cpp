@@ -72,6 +72,7 @@ struct ExperimentCmd {
   std::string name, planner = default_planner_name(), out, surrogate, config;
   unsigned seed = 1;
   bool restart = false;
+  ReportOptions report;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   PlanOptions plan;
 };
@@ -137,7 +138,7 @@ void run(const ExperimentCmd& o) {
     const PlantModel model(s.plant);
     s.provenance = provenance(s.plant, "", "", o.seed, s.base);
     const ExperimentResult r = interrupts.keeping([&] { return run_experiment(s, nullptr, local_physics(model)); });
-    write_experiment_report(s.out, r);
+    write_experiment_report(s.out, r, o.report);
     print_comparison(r.comparison);
     std::printf("\nresults in %s (summary.json, the runs' samples as CSV, figures/)\n", s.out.c_str());
     return;
@@ -145,7 +146,7 @@ void run(const ExperimentCmd& o) {
   const InterruptReport interrupts([&] { return kept_in(s.out, saccades_planned(s), again(o, s.out)); });
   const ExperimentResult r = interrupts.keeping([&] {
     ExperimentResult run = run_saccades(o, s);
-    write_experiment_report(s.out, run);
+    write_experiment_report(s.out, run, o.report);
     return run;
   });
   print_comparison(r.comparison);
@@ -179,6 +180,7 @@ void add_experiment_command(CLI::App& app) {
   add_plan_options(*cmd, o->plan);
   add_config_option(*cmd, o->config);
   add_restart_flag(*cmd, o->restart);
+  add_figures_option(*cmd, o->report.figures);
   cmd->callback([o] { run(*o); });
 }
 

@@ -41,11 +41,11 @@ void write_results_mat(const std::filesystem::path& file, const nlohmann::json& 
   write_mat(file.string(), summary, table);
 }
 
-// The figures of `r` into DIR/figures.
-void draw(const std::filesystem::path& dir, const ExperimentResult& r) {
-  const std::filesystem::path figures = dir / "figures";
+// The figures of `r` into DIR/figures, in `formats`.
+void draw(const std::filesystem::path& dir, const ExperimentResult& r, FigureFormats formats) {
+  const FigureFolder figures(dir / "figures", formats);
   struct Draw {
-    const std::filesystem::path& figures;
+    const FigureFolder& figures;
     const ExperimentResult& r;
     void operator()(const SaccadeAnalysis& a) const { write_paradigm_figures(figures, r.records, a, r.experiment); }
     void operator()(const StimulationLrMrResult& x) const { plot_stimulation_lr_mr(figures, x, "../stimulation.csv"); }
@@ -81,7 +81,7 @@ void write_experiment_report(const std::filesystem::path& dir, const ExperimentR
   write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
   if (o.mat && std::holds_alternative<SaccadeAnalysis>(r.data))
     write_results_mat(dir / "results.mat", summary, r.records);
-  if (o.figures) draw(dir, r);
+  if (o.figures) draw(dir, r, *o.figures);
 }
 
 }  // namespace eyeplant

@@ -6,10 +6,12 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "analysis/experiment_results.hpp"
+#include "report/gnuplot.hpp"
 
 namespace eyeplant {
 
@@ -28,9 +30,9 @@ ExperimentResult paradigm_result(const std::string& paradigm, std::vector<Saccad
                                  const nlohmann::json& provenance = nlohmann::json::object());
 
 struct ReportOptions {
-  bool mat = true;      // DIR/results.mat: a paradigm's summary and per-saccade measures for MATLAB
-  bool figures = true;  // DIR/figures/*.png (gnuplot) with their data files
-  nlohmann::json extra = nlohmann::json::object();  // keys added to summary.json (batch's tally)
+  bool mat = true;  // DIR/results.mat: a paradigm's summary and per-saccade measures for MATLAB
+  std::optional<FigureFormats> figures = FigureFormats::PngAndPdf;  // DIR/figures/ (gnuplot) with their data; none
+  nlohmann::json extra = nlohmann::json::object();                  // keys added to summary.json (batch's tally)
 };
 
 // DIR/summary.json (every figure, each beside the seeds', and `provenance`), and as `o` asks results.mat and figures/.

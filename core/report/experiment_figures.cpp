@@ -24,12 +24,12 @@ std::string fit_fn(const std::string& name, const LineFit& fit) {
 }
 }  // namespace
 
-void plot_stimulation_lr_mr(const std::filesystem::path& dir, const StimulationLrMrResult& j,
-                            const std::string& traces_csv) {
+void plot_stimulation_lr_mr(const FigureFolder& folder, const StimulationLrMrResult& j, const std::string& traces_csv) {
+  const std::filesystem::path& dir = folder.dir;
   std::filesystem::create_directories(dir);
   write_series(dir / "delta_rx.dat", j.lr.start_ry, j.lr.delta_rx, j.mr.delta_rx);
   plot_figure(
-      dir, "stimulation_lr_mr",
+      folder, "stimulation_lr_mr",
       fit_fn("lr", j.lr.delta_rx_vs_ry) + fit_fn("mr", j.mr.delta_rx_vs_ry) +
           "set multiplot layout 1,2 title 'LR / MR stimulation from 13 elevations (001 Fig. 15)'\nset key top left\n"
           "set xlabel 'initial r_y (rad/2)'\nset ylabel 'torsion change {/Symbol D}r_x (rad/2)'\n"
@@ -45,21 +45,23 @@ void plot_stimulation_lr_mr(const std::filesystem::path& dir, const StimulationL
           "unset multiplot\n");
 }
 
-void plot_stimulation_so(const std::filesystem::path& dir, const StimulationSoResult& j) {
+void plot_stimulation_so(const FigureFolder& folder, const StimulationSoResult& j) {
+  const std::filesystem::path& dir = folder.dir;
   std::filesystem::create_directories(dir);
   write_series(dir / "delta_rx.dat", j.start_rz, j.delta_rx, {});
-  plot_figure(dir, "stimulation_so",
+  plot_figure(folder, "stimulation_so",
               fit_fn("so", j.delta_rx_vs_rz) +
                   "set title 'SO stimulation from 10 horizontal positions (002 Fig. S8)'\nset key top left\n"
                   "set xlabel 'initial r_z (rad/2)'\nset ylabel 'torsion change {/Symbol D}r_x (rad/2)'\n"
                   "plot 'delta_rx.dat' u 1:2 w p pt 7 t 'SO', so(x) w l t 'fit', -0.04 + 0.15*x w l dt 2 t 'seeds'\n");
 }
 
-void plot_half_angle(const std::filesystem::path& dir, const HalfAngleResult& j) {
+void plot_half_angle(const FigureFolder& folder, const HalfAngleResult& j) {
+  const std::filesystem::path& dir = folder.dir;
   std::filesystem::create_directories(dir);
   write_series(dir / "peak_wx.dat", j.lr.start_ry, j.lr.peak_wx, j.mr.peak_wx);
   plot_figure(
-      dir, "half_angle",
+      folder, "half_angle",
       fit_fn("lr", j.lr.peak_wx_vs_ry) + fit_fn("mr", j.mr.peak_wx_vs_ry) +
           "set title 'Half-angle: peak torsional velocity of the elicited movement (002 Figs. S9-S10)'\nset key top "
           "right\n"
@@ -69,7 +71,8 @@ void plot_half_angle(const std::filesystem::path& dir, const HalfAngleResult& j)
           "0.099 - 7.626*x w l dt 2 lc 3 t 'seeds, rightward', -0.095 + 3.416*x w l dt 2 lc 4 t 'seeds, leftward'\n");
 }
 
-void plot_preferred_torsion(const std::filesystem::path& dir, const PreferredTorsionResult& j) {
+void plot_preferred_torsion(const FigureFolder& folder, const PreferredTorsionResult& j) {
+  const std::filesystem::path& dir = folder.dir;
   std::filesystem::create_directories(dir);
   {  // one gnuplot data set per elevation row
     std::ostringstream dat;
@@ -84,7 +87,7 @@ void plot_preferred_torsion(const std::filesystem::path& dir, const PreferredTor
   char fit[160];
   std::snprintf(fit, sizeof fit, "fit(x) = %.6g*x\n", j.plane.alpha);
   plot_figure(
-      dir, "preferred_torsion",
+      folder, "preferred_torsion",
       std::string(fit) +
           "set title \"The torsion of least pretension effort at each gaze (min ||u||^2, 000 eq. 28)\"\nset key top "
           "right\n"
@@ -113,7 +116,8 @@ std::string write_profiles(const std::filesystem::path& file, const MotorNoiseRe
 }
 }  // namespace
 
-void plot_speed_profiles(const std::filesystem::path& dir, const MotorNoiseResult& r) {
+void plot_speed_profiles(const FigureFolder& folder, const MotorNoiseResult& r) {
+  const std::filesystem::path& dir = folder.dir;
   std::filesystem::create_directories(dir);
   const bool noisy = r.noise.has_value();
   const std::string names = write_profiles(dir / "profiles_aware.dat", r, true);
@@ -133,7 +137,7 @@ void plot_speed_profiles(const std::filesystem::path& dir, const MotorNoiseResul
       "'\n";
   script +=
       "plot " + each + "'profiles_unaware.dat' index i u 1:2 w l lw 2 lc i+1 t word(names, i+1)\nunset multiplot\n";
-  plot_figure(dir, "motor_noise_profiles", script, 1200, 500);
+  plot_figure(folder, "motor_noise_profiles", script, 1200, 500);
 }
 
 }  // namespace eyeplant

@@ -125,23 +125,26 @@ void warn(const std::filesystem::path& dir, const std::string& name, const std::
 // Draws the PNG, then (after a reset, as a fresh gnuplot would) the PDF, in one gnuplot run (each run costs its
 // start-up, a good part of a small figure's time), one after the other on its standard output: the PNG's own chunks
 // say where it ends. Each is written whole (common/atomic_file.hpp), or not with a warning; the PDF only after a
-// whole PNG.
-void draw(const std::filesystem::path& dir, const std::string& name) {
+// whole PNG; with `png_only`, the PNG alone.
+void draw(const std::filesystem::path& dir, const std::string& name, bool png_only) {
   const std::string script = name + ".gp";
-  const Drawn d =
-      run_gnuplot(dir, {"gnuplot", "-e", "format='png'; outfile='-'", script, "-e", "reset; format='pdf'", script});
+  std::vector<std::string> args = {"gnuplot", "-e", "format='png'; outfile='-'", script};
+  if (!png_only) args.insert(args.end(), {"-e", "reset; format='pdf'", script});
+  const Drawn d = run_gnuplot(dir, args);
   const std::string_view bytes = d.figure;
   const std::size_t png = png_length(bytes);
   if (png == 0) return warn(dir, name, "png", d.why.empty() ? "drew no whole figure" : d.why);
   write_file_atomically(dir / (name + ".png"), bytes.substr(0, png));  // a full disk is the command's error
+  if (png_only) return;
   if (!d.why.empty() || !whole_pdf(bytes.substr(png)))
     return warn(dir, name, "pdf", d.why.empty() ? "drew no whole figure" : d.why);
   write_file_atomically(dir / (name + ".pdf"), bytes.substr(png));
 }
 }  // namespace
 
-void plot_figure(const std::filesystem::path& dir, const std::string& name, const std::string& script, int width,
-                 int height, int font_size) {
+void plot_figure(const FigureFolder& folder, const std::string& name, const std::string& script, int width, int height,
+                 int font_size) {
+  const std::filesystem::path& dir = folder.dir;
   std::filesystem::create_directories(dir);
   const int w = width, h = height;
   std::ostringstream gp;
@@ -155,7 +158,7 @@ void plot_figure(const std::filesystem::path& dir, const std::string& name, cons
      << "if (outfile eq '-') { set output } else { set output outfile }\n"
      << script;
   write_file_atomically(dir / (name + ".gp"), gp.view());
-  draw(dir, name);
+  draw(dir, name, folder.formats == FigureFormats::Png);
 }
 
 void stop_drawing() {

@@ -86,12 +86,13 @@ void write_data(const std::filesystem::path& fig, const std::vector<SaccadeRecor
 }
 }  // namespace
 
-void write_paradigm_figures(const std::filesystem::path& fig, const std::vector<SaccadeRecord>& records,
+void write_paradigm_figures(const FigureFolder& folder, const std::vector<SaccadeRecord>& records,
                             const SaccadeAnalysis& analysis, const std::string& paradigm) {
+  const std::filesystem::path& fig = folder.dir;
   const LineFit &duration = analysis.main_sequence.duration_ms, &vpk_d = analysis.main_sequence.vpk_times_d_deg;
   std::filesystem::create_directories(fig);
   write_data(fig, records);
-  plot_figure(fig, "endpoints",
+  plot_figure(folder, "endpoints",
               "set title 'End points (o) and targets (+), deg'\nset xlabel 'azimuth (deg)'\nset ylabel 'elevation "
               "(deg)'\nset size ratio -1\n"
               "plot 'measures.dat' u 1:2 w p pt 1 ps 1.5 t 'target', '' u 3:4 w p pt 6 t 'end point'\n");
@@ -102,7 +103,7 @@ void write_paradigm_figures(const std::filesystem::path& fig, const std::vector<
                   "e = %.6g\nf = %.6g\nk = %.6g\nm = %.6g\nm_seeds = %.6g\nD(x) = e + f * x\nV(x) = (k + m * x) / (e + "
                   "f * x) * 1000\n",
                   duration.a, duration.b, vpk_d.a, vpk_d.b, zero ? 1.448 : 1.583);
-    plot_figure(fig, "main_sequence",
+    plot_figure(folder, "main_sequence",
                 std::string(fits) +
                     "set multiplot layout 1,3 title 'Main sequence (velocity threshold 10 % of peak)'\nset xlabel "
                     "'amplitude R (deg)'\n"
@@ -119,7 +120,7 @@ void write_paradigm_figures(const std::filesystem::path& fig, const std::vector<
                 1500, 550);
   }
   plot_figure(
-      fig, "listing_plane",
+      folder, "listing_plane",
       "set multiplot layout 1,2 title \"Listing's plane: torsion against vertical and horizontal, equal scales "
       "(deg)\"\n"
       "set size ratio -1\nset xrange [-40:40]\nset yrange [-10:10]\nset xtics 10\nset "
@@ -128,11 +129,11 @@ void write_paradigm_figures(const std::filesystem::path& fig, const std::vector<
       "set xlabel 'horizontal, r_z (deg)'\nplot 'samples.dat' u 3:1 w d notitle\nunset multiplot\n",
       1200, 380);
   plot_figure(
-      fig, "curvature",
+      folder, "curvature",
       "set title 'Curvature C (eq. 10)'\nset xlabel 'C'\nset ylabel 'saccades'\nbin(x)=0.05*floor(x/0.05)+0.025\n"
       "set boxwidth 0.045\nset style fill solid 0.6\nplot 'measures.dat' u (bin($8)):(1) smooth freq w boxes "
       "notitle\n");
-  plot_figure(fig, "velocity_profiles",
+  plot_figure(folder, "velocity_profiles",
               "set title 'Speed profiles from onset, coloured by amplitude'\nset xlabel 'time from onset (ms)'\n"
               "set ylabel '|omega| (deg/s)'\nset cblabel 'amplitude (deg)'\nset palette rgb 33,13,10\n"
               "plot 'velocity.dat' u 1:2:3 w l lc palette notitle\n");
@@ -142,7 +143,7 @@ void write_paradigm_figures(const std::filesystem::path& fig, const std::vector<
     std::snprintf(vpk, sizeof vpk, "V(r) = (%.6g + %.6g * r) / (%.6g + %.6g * r)\n", vpk_d.a, vpk_d.b,
                   duration.a * 1e-3, duration.b * 1e-3);
     plot_figure(
-        fig, "cross_coupling",
+        folder, "cross_coupling",
         std::string(vpk) +
             "set multiplot layout 1,2 title 'Cross-coupling (eq. 12): component peak velocity / Vpk(component)'\nset "
             "xlabel 'direction (deg)'\n"
@@ -156,18 +157,18 @@ void write_paradigm_figures(const std::filesystem::path& fig, const std::vector<
             "multiplot\n");
   }
   plot_figure(
-      fig, "by_direction",
+      folder, "by_direction",
       "set title 'Peak velocity by direction (001 Fig. 11), colour = amplitude (deg)'\nset xlabel 'direction (deg)'\n"
       "set ylabel 'peak velocity (deg/s)'\nset xrange [-180:180]\nset xtics 45\nset palette rgb 33,13,10\n"
       "plot 'measures.dat' u 9:7:5 w p pt 7 palette notitle\n");
   if (analysis.initial_position)  // eq. 16: horizontal saccades of >= 6 deg, start signed against the movement
-    plot_figure(fig, "initial_position",
+    plot_figure(folder, "initial_position",
                 "set title 'Initial position (eq. 16): horizontal saccades >= 6 deg, colour = amplitude (deg)'\n"
                 "set xlabel 'start position, positive away from the movement (deg)'\nset ylabel 'peak velocity "
                 "(deg/s)'\nset palette rgb 33,13,10\n"
                 "plot 'measures.dat' u ($10 >= 0 ? -$14 : $14):(abs(sin($9*pi/180)) < 0.17 && $5 >= 6 ? $7 : 1/0):5 w "
                 "p pt 7 palette notitle\n");
-  plot_figure(fig, "commands",
+  plot_figure(folder, "commands",
               "set title 'Motor commands of the largest saccade, change from rest (rad)'\nset xlabel 'time (ms)'\nset "
               "ylabel 'u - u_0 (rad)'\n"
               "plot for [c=2:7] 'commands.dat' u 1:c w l t word('IR MR SR LR IO SO', c-1)\n");

@@ -9,13 +9,14 @@
 #include <vector>
 
 #include "analysis/population.hpp"
+#include "report/gnuplot.hpp"
 
 namespace eyeplant {
 
-// Into DIR (created): measures.dat, samples.dat, velocity.dat, commands.dat and one NAME.gp / NAME.png per figure;
-// `analysis` is analyze_saccades of the same records (the fitted main sequence draws the common-source model);
-// `paradigm` picks the seeds' main sequence drawn beside it (zero-initial or continuous; empty: continuous).
-void write_paradigm_figures(const std::filesystem::path& dir, const std::vector<SaccadeRecord>& records,
+// Into DIR (created), in its formats: measures.dat, samples.dat, velocity.dat, commands.dat and one NAME.gp / NAME.png
+// per figure; `analysis` is analyze_saccades of the same records (the fitted main sequence draws the common-source
+// model); `paradigm` picks the seeds' main sequence drawn beside it (zero-initial or continuous; empty: continuous).
+void write_paradigm_figures(const FigureFolder& dir, const std::vector<SaccadeRecord>& records,
                             const SaccadeAnalysis& analysis, const std::string& paradigm);
 
 }  // namespace eyeplant

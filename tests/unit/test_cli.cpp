@@ -680,3 +680,25 @@ TEST(Cli, IdentifyFromRecordingWritesThePlantItFound) {
   EXPECT_FALSE(std::filesystem::exists(out));
   std::filesystem::remove(rec);
 }
+
+// --figures png draws the PNGs alone, none no figure; the numbers are the same either way.
+TEST(Cli, FiguresAreDrawnInTheFormatsAsked) {
+  const std::string all = temp("figures_all"), png = temp("figures_png"), none = temp("figures_none");
+  for (const std::string& d : {all, png, none}) std::filesystem::remove_all(d);
+  ASSERT_EQ(run("experiment half-angle --out " + all).status, 0);
+  const CliRun p = run("experiment half-angle --figures png --out " + png);
+  ASSERT_EQ(p.status, 0) << p.output;
+  EXPECT_TRUE(std::filesystem::exists(png + "/figures/half_angle.png"));
+  EXPECT_FALSE(std::filesystem::exists(png + "/figures/half_angle.pdf"));
+  EXPECT_EQ(text_of(png + "/figures/half_angle.png"), text_of(all + "/figures/half_angle.png"));
+  const CliRun n = run("experiment half-angle --figures none --out " + none);
+  ASSERT_EQ(n.status, 0) << n.output;
+  EXPECT_FALSE(std::filesystem::exists(none + "/figures"));
+  auto comparison = [](const std::string& d) {
+    return nlohmann::json::parse(text_of(d + "/summary.json"))["comparison"];
+  };
+  EXPECT_EQ(comparison(none), comparison(all));
+  const CliRun bad = run("experiment half-angle --figures pdf --out " + temp("figures_bad"));
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.output.find("--figures"), std::string::npos) << bad.output;
+}

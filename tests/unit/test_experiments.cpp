@@ -313,7 +313,7 @@ TEST(Stimulation, TheReportStepWritesWhatTheRunReturned) {
   const StimulationSoResult& so = std::get<StimulationSoResult>(r.data);
   r.comparison = compare_stimulation_with_seeds(so);
   r.provenance = {{"seed", 7}};
-  write_experiment_report(dir, r, {true, false, {{"note", "extra"}}});
+  write_experiment_report(dir, r, {true, std::nullopt, {{"note", "extra"}}});
   EXPECT_FALSE(std::filesystem::exists(dir / "figures"));
   EXPECT_FALSE(std::filesystem::exists(dir / "results.mat")) << "a paradigm's only";
   const nlohmann::json s = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
