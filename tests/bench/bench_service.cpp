@@ -284,7 +284,8 @@ int main(int argc, char** argv) {
       light[workers] = light_clients(domain + 1 + workers);
     }
     std::map<std::pair<int, bool>, std::vector<double>> rate, cpu_ms;  // (workers, batch clients) -> per round
-    std::map<int, std::vector<double>> whole, client_ms;  // workers -> batches' whole runs, their CPU per plan
+    std::map<int, std::vector<double>> whole, client_ms;    // workers -> batches' whole runs, their CPU per plan
+    std::map<std::string, std::vector<double>> whole_with;  // --figures png, none -> 2 workers' batches' whole runs
     for (int round = 1; round <= 3; ++round)
       for (int workers : {1, 2})
         for (const bool batch : {false, true}) {
@@ -295,6 +296,13 @@ int main(int argc, char** argv) {
             rate[{workers, true}].push_back(r.planning);
             whole[workers].push_back(r.whole);
             client_ms[workers].push_back(r.cpu_ms);
+            if (workers == 2)  // the same batches with fewer figures (--figures png, none)
+              for (const std::string figures : {"png", "none"}) {
+                std::vector<std::string> options = named;
+                options.insert(options.end(), {"--figures", figures});
+                whole_with[figures].push_back(
+                    batch_round(dir, figures, domain + 3, goals, requests.size(), options, failed).whole);
+              }
           } else {
             rate[{workers, false}].push_back(light_round(light[workers], requests, lost));
           }
@@ -312,8 +320,14 @@ int main(int argc, char** argv) {
           "%d worker(s), 3 batch client processes, whole runs (analysis, files and figures included): %s; the batch "
           "processes' CPU %.2f ms per plan (their gnuplot included)\n",
           workers, rates(whole[workers]).c_str(), percentile(client_ms[workers], 0.5));
+    for (const auto& [figures, v] : whole_with)
+      std::printf(
+          "2 workers, 3 batch client processes, whole runs with --figures %s: %s (%.2f of the light clients')\n",
+          figures.c_str(), rates(v).c_str(), percentile(v, 0.5) / percentile(rate[{2, false}], 0.5));
     std::printf("2 workers: batch clients until the last reply / light clients: %.2f (goal: at least 0.5)\n",
                 percentile(rate[{2, true}], 0.5) / percentile(rate[{2, false}], 0.5));
+    std::printf("2 workers: batch clients' whole runs / light clients: %.2f (all figures)\n",
+                percentile(whole[2], 0.5) / percentile(rate[{2, false}], 0.5));
   }
   // The plan atlas (issue 33): 2 workers at the planner's own durations, cold and with the narx atlas, in
   // alternating rounds. Each server has a plant cache of its own; the atlas is built in the second first.
