@@ -30,6 +30,7 @@ struct SweepCmd {
   std::string spec, out;
   int parallel = 2, in_flight = 8, claim_timeout_s = 60;
   bool local = false;
+  ReportOptions report;  // each cell's
   client::RemoteOptions dds;
 };
 
@@ -131,11 +132,11 @@ class Sweep {
       if (o_.local) {
         PlannerSet set(c.plant);
         LocalSaccades saccades(set.planner(c.planner), set.model());
-        write_experiment_report(s.out, run_experiment(s, &saccades, local_physics(set.model()), progress));
+        write_experiment_report(s.out, run_experiment(s, &saccades, local_physics(set.model()), progress), o_.report);
       } else {
         client::RemoteSaccades saccades(*client, c.planner, o_.in_flight, c.plant_json);
-        write_experiment_report(s.out,
-                                run_experiment(s, &saccades, client::remote_physics(*client, c.plant_json), progress));
+        write_experiment_report(
+            s.out, run_experiment(s, &saccades, client::remote_physics(*client, c.plant_json), progress), o_.report);
       }
       std::lock_guard lock(m_);
       if (mine_.erase(c.id) && !claims_.finish(c.id)) spdlog::error("cell {} was done twice", c.id);
@@ -227,6 +228,7 @@ void add_sweep_command(CLI::App& app) {
                   "a cell claimed by a process that has not touched its claim this long is taken over")
       ->capture_default_str()
       ->check(CLI::Range(2, 86400));
+  add_figures_option(*cmd, o->report.figures);
   cmd->add_flag("--local", o->local, "run the cells in this process instead of through the servers");
   add_dds_options(*cmd, o->dds);
   cmd->callback([o] { Sweep(*o, load_sweep_spec(o->spec)).run(); });
