@@ -72,7 +72,7 @@ eyeplant_layer(surrogate DEPENDS pretension sim
 eyeplant_layer(planners DEPENDS surrogate linearize qp
   SOURCES planners/cost_table.cpp planners/cost_evaluation.cpp planners/noise_sensitivity.cpp planners/planner.cpp planners/plan_steps.cpp planners/basis.cpp planners/basis_solve.cpp
           planners/linear/linear_planner.cpp planners/linear/linear_qp.cpp
-          planners/planner_kind.cpp planners/shooting/shooting_problem.cpp planners/shooting/shooting_planner.cpp planners/narx/narx_dynamics.cpp planners/planner_set.cpp planners/fixation.cpp
+          planners/planner_kind.cpp planners/shooting/shooting_problem.cpp planners/shooting/gauss_newton.cpp planners/shooting/shooting_planner.cpp planners/narx/narx_dynamics.cpp planners/planner_set.cpp planners/fixation.cpp
           planners/goal_torsion.cpp planners/physics/physics_dynamics.cpp planners/atlas/plan_atlas.cpp planners/atlas/atlas_file.cpp
   LIBRARIES NLopt::nlopt)
 

@@ -24,6 +24,8 @@ class NarxRollout {
   void forward(const NarxModel& m, int steps);
   // x_t, t = -2..steps (after forward).
   const Eigen::MatrixXd& state(int t) const { return states_[t + 2]; }
+  // The hidden layer's activations of step t, tanh(w1 z_t + b1) (hidden x batch, after forward).
+  const Eigen::MatrixXd& hidden(int t) const { return h_[t]; }
 
   // dL/dx_t for t = 1..steps, to be filled by the caller (zeroed by zero_state_gradients()).
   Eigen::MatrixXd& state_gradient(int t) { return gx_[t + 2]; }

@@ -9,9 +9,11 @@
 // Then the plan atlases (issue 33): build time and size, and narx and physics with and without their atlas on the 24
 // targets and the 199 zero-initial goals (p50, p95, against the recipe on the same set, accuracy, the atlas' plans
 // against the cold);
-// --warm sets the warm path's options (ShootingOptions::warm_*), --atlas-only skips all but the recipe and the atlases.
+// then the same with the Gauss-Newton inner solver (issue 33; a linearization's cost in the profile);
+// --warm sets the warm path's options (ShootingOptions::warm_*), --gauss-newton the linearizations per candidate,
+// --atlas-only skips all but the recipe and the atlases.
 //   build/bin/eyeplant_bench_narx_planner [--full] [--surrogate FILE] [--atlas START_NODES,GOAL_NODES]
-//       [--warm EVALUATIONS,REFINEMENTS,STEP_MS,LINEAR_TOO] [--atlas-only]
+//       [--warm EVALUATIONS,REFINEMENTS,STEP_MS,LINEAR_TOO] [--gauss-newton LINEARIZATIONS] [--atlas-only]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -34,6 +36,7 @@
 #include "planners/linear/linear_qp.hpp"
 #include "planners/narx/narx_planner.hpp"
 #include "planners/physics/physics_planner.hpp"
+#include "planners/shooting/gauss_newton.hpp"
 #include "plant/plant_config.hpp"
 #include "qp/box_qp.hpp"
 #include "surrogate/default_surrogate.hpp"
@@ -116,6 +119,12 @@ void profile(const PlantModel& model, const NarxModel& net, const PretensionSolv
                ng = mean_ms([&] { shooting_costs(n, mun.data(), gn.data()); });
   const double pr = mean_ms([&] { shooting_costs(p, mup.data(), nullptr); }),
                pg = mean_ms([&] { shooting_costs(p, mup.data(), gp.data()); });
+  // one Gauss-Newton linearization: the rollout with its forward sensitivities and the normal equations
+  NormalEquations nen, nep;
+  nen.resize(n.phi.rows());
+  nep.resize(p.phi.rows());
+  const double nl = mean_ms([&] { shooting_normal_equations(n, mun.data(), nen); }),
+               pl = mean_ms([&] { shooting_normal_equations(p, mup.data(), nep); });
   // the rest of one candidate: its warm start (the linear route's QP, solved) and the optimizer around 15 evaluations
   const LinearSaccade lin = linearized_saccade(model, Vec3::Zero(), goal, u0, ug);
   const CostWeights wl = default_weights(PlannerKind::Linear);
@@ -155,11 +164,16 @@ void profile(const PlantModel& model, const NarxModel& net, const PretensionSolv
       "  physics:   %d RK4 steps of 1 ms (%d rhs), rollout %.4f ms, with the discrete adjoint %.4f ms (%.1fx the "
       "rollout)\n",
       np, 4 * np * model.params().integrator.rk4_substeps, pr, pg, pg / pr);
+  std::printf(
+      "  a Gauss-Newton linearization (rollout, forward sensitivities of %zu weights, normal equations): surrogate "
+      "%.4f ms, physics %.4f ms\n",
+      static_cast<std::size_t>(mup.size()), nl, pl);
 }
 
 // The plan atlases (issue 33): each nonlinear planner's built on the grid on one core, timed, written, and the planner
 // with and without it over the 24 targets and the zero-initial set (199 goals from primary, none on the atlas' nodes),
 // each against the seeds' recipe's p50 on the same set (`recipe_24`, and planned here on zero-initial).
+// Then the Gauss-Newton inner solver (ShootingOptions::algorithm) on the same planner, with and without that atlas.
 void atlases(const PlantModel& model, const NarxModel& net, const EquilibriumMap& map, const AtlasGrid& grid,
              const ShootingOptions& options, const ShootingOptions& seeds, double recipe_24) {
   const std::vector<Target> t24 = targets_24(), zi = make_paradigm("zero-initial").goals;
@@ -168,7 +182,7 @@ void atlases(const PlantModel& model, const NarxModel& net, const EquilibriumMap
               percentile(recipe_zi.ms, 0.5), percentile(recipe_zi.ms, 0.95), recipe_24);
   std::printf("plan atlases, %d^2 starts x %d^2 goals over +-%.2f rad/2, built on one core:\n", grid.start_nodes,
               grid.goal_nodes, model.params().ranges.goal_range);
-  auto one = [&](ShootingPlanner& planner) {
+  auto one = [&](ShootingPlanner& planner, ShootingPlanner& gauss_newton) {
     PlanAtlas atlas = PlanAtlas::build(planner, grid, 1);
     const std::filesystem::path file =
         std::filesystem::temp_directory_path() / ("eyeplant-bench-atlas-" + planner.name() + ".json");
@@ -184,31 +198,47 @@ void atlases(const PlantModel& model, const NarxModel& net, const EquilibriumMap
       const Run cold = run(model, planner, *targets);
       planner.use_warm_starts(&atlas);
       const Run warm = run(model, planner, *targets);
-      std::vector<double> dd, dj;
-      for (std::size_t i = 0; i < cold.duration.size(); ++i) {
-        dd.push_back(std::abs(warm.duration[i] - cold.duration[i]));
-        dj.push_back((warm.cost[i] - cold.cost[i]) / cold.cost[i]);
-      }
-      for (const auto& [label, r] : {std::pair<const char*, const Run*>{"cold", &cold}, {"atlas", &warm}})
+      gauss_newton.use_warm_starts(nullptr);
+      const Run gn_cold = run(model, gauss_newton, *targets);
+      gauss_newton.use_warm_starts(&atlas);
+      const Run gn_warm = run(model, gauss_newton, *targets);
+      for (const auto& [label, r] : {std::pair<const char*, const Run*>{"cold", &cold},
+                                     {"atlas", &warm},
+                                     {"GN cold", &gn_cold},
+                                     {"GN atlas", &gn_warm}})
         std::printf(
-            "    %-16s %-5s p50 %6.2f ms  p95 %6.2f ms (%4.0fx the recipe) | final error p50 %.3f, max %.3f deg; "
+            "    %-16s %-8s p50 %6.2f ms  p95 %6.2f ms (%4.0fx the recipe) | final error p50 %.3f, max %.3f deg; "
             "settled %3d of %zu; %d warm\n",
             set, label, percentile(r->ms, 0.5), percentile(r->ms, 0.95), recipe_p50 / percentile(r->ms, 0.5),
             percentile(r->error, 0.5), percentile(r->error, 1.0), r->settled, r->ms.size(), r->warm);
-      std::printf(
-          "    %-16s atlas against cold: |D| difference p50 %.0f, max %.0f ms; J relative difference p50 %+.4f, "
-          "range %+.4f .. %+.4f\n",
-          set, percentile(dd, 0.5), percentile(dd, 1.0), percentile(dj, 0.5), percentile(dj, 0.0), percentile(dj, 1.0));
+      for (const auto& [label, r] :
+           {std::pair<const char*, const Run*>{"atlas", &warm}, {"GN cold", &gn_cold}, {"GN atlas", &gn_warm}}) {
+        std::vector<double> dd, dj;
+        for (std::size_t i = 0; i < cold.duration.size(); ++i) {
+          dd.push_back(std::abs(r->duration[i] - cold.duration[i]));
+          dj.push_back((r->cost[i] - cold.cost[i]) / cold.cost[i]);
+        }
+        std::printf(
+            "    %-16s %-8s against cold L-BFGS: |D| difference p50 %.0f, max %.0f ms; J relative difference p50 "
+            "%+.4f, range %+.4f .. %+.4f\n",
+            set, label, percentile(dd, 0.5), percentile(dd, 1.0), percentile(dj, 0.5), percentile(dj, 0.0),
+            percentile(dj, 1.0));
+      }
     }
     planner.use_warm_starts(nullptr);
+    gauss_newton.use_warm_starts(nullptr);
   };
   std::printf(
       "  from the atlas: %d evaluations per candidate, %d refinements, bracket step %d ms, linear start too %d\n",
       options.warm_evaluations, options.warm_refinements, options.warm_step_ms, options.warm_linear_too);
-  NarxPlanner narx(model, net, options, &map);
-  one(narx);
-  PhysicsPlanner physics(model, options, &map);
-  one(physics);
+  ShootingOptions gn = options;
+  gn.algorithm = BasisAlgorithm::GaussNewton;
+  std::printf("  Gauss-Newton: at most %d linearizations per candidate, ftol_rel %g\n", gn.gauss_newton_iterations,
+              gn.ftol_rel);
+  NarxPlanner narx(model, net, options, &map), narx_gn(model, net, gn, &map);
+  one(narx, narx_gn);
+  PhysicsPlanner physics(model, options, &map), physics_gn(model, gn, &map);
+  one(physics, physics_gn);
 }
 
 void print_training(const char* label, const TrainedSurrogate& t) {
@@ -234,6 +264,9 @@ int main(int argc, char** argv) {
                            &warm.warm_step_ms, &linear_too) == 4) {
       warm.warm_linear_too = linear_too != 0;
       ++i;
+    } else if (std::strcmp(argv[i], "--gauss-newton") == 0 && i + 1 < argc &&
+               std::sscanf(argv[i + 1], "%d", &warm.gauss_newton_iterations) == 1) {
+      ++i;
     } else if (std::strcmp(argv[i], "--atlas-only") == 0) {
       atlas_only = true;
     } else if (std::strcmp(argv[i], "--atlas") == 0 && i + 1 < argc &&
@@ -245,7 +278,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr,
                    "usage: %s [--full] [--surrogate FILE] [--atlas START_NODES,GOAL_NODES] [--warm "
                    "EVALUATIONS,REFINEMENTS,STEP_MS,LINEAR_TOO,FTOL] "
-                   "[--atlas-only]\n",
+                   "[--gauss-newton LINEARIZATIONS] [--atlas-only]\n",
                    argv[0]);
       return 2;
     }

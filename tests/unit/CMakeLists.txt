@@ -30,6 +30,7 @@ add_executable(eyeplant_unit_tests
   test_physics_planner.cpp
   test_fit.cpp
   test_plan_atlas.cpp
+  test_gauss_newton.cpp
   test_tracking_lqr.cpp
   identify_helpers.cpp
   test_identify.cpp

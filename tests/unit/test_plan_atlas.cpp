@@ -142,6 +142,32 @@ TEST(PlanAtlas, A2DGoalsSearchFromTheAtlasEndsWhereItsColdSearchDoes) {
   }
 }
 
+// The Gauss-Newton inner solver (ShootingOptions::algorithm) from the atlas ends where the cold L-BFGS path does: the
+// same optimum by another method from another start.
+TEST(PlanAtlas, GaussNewtonFromTheAtlasEndsWhereColdLbfgsDoes) {
+  Fixture& f = fixture();
+  ShootingOptions options;
+  options.algorithm = BasisAlgorithm::GaussNewton;
+  PhysicsPlanner gauss_newton(f.model, options, &f.map);
+  gauss_newton.use_warm_starts(&small_atlas());
+  f.planner.use_warm_starts(nullptr);
+  for (const auto& [az, el] : std::vector<std::pair<double, double>>{{10, 5}, {-7, 12}, {18, -14}, {-22, -3}, {3, 1}}) {
+    PlanRequest req;
+    req.goal = rvec_from_az_el_deg(az, el);
+    const Saccade warm = plan_and_execute(gauss_newton, f.model, req), cold = plan_and_execute(f.planner, f.model, req);
+    ASSERT_TRUE(warm.ok()) << warm.message;
+    ASSERT_TRUE(cold.ok()) << cold.message;
+    EXPECT_TRUE(warm.plan.warm_started);
+    SCOPED_TRACE(std::to_string(az) + ", " + std::to_string(el) + " deg: D " + std::to_string(warm.plan.duration_ms) +
+                 " / " + std::to_string(cold.plan.duration_ms) + " ms, J " + std::to_string(warm.plan.costs.total) +
+                 " / " + std::to_string(cold.plan.costs.total));
+    EXPECT_NEAR(warm.plan.duration_ms, cold.plan.duration_ms, 10);
+    EXPECT_LT(warm.plan.costs.total, 1.02 * cold.plan.costs.total);
+    EXPECT_LT(warm.execution.metrics.final_error_deg, 0.05);
+    EXPECT_NEAR(warm.execution.metrics.final_error_deg, cold.execution.metrics.final_error_deg, 0.02);
+  }
+}
+
 TEST(PlanAtlas, WhatTheAtlasDoesNotCoverPlansCold) {
   Fixture& f = fixture();
   f.planner.use_warm_starts(&small_atlas());

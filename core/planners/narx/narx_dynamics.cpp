@@ -1,5 +1,6 @@
 #include "planners/narx/narx_dynamics.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -10,8 +11,9 @@ namespace eyeplant {
 
 namespace {
 struct NarxData final : RolloutData {
-  NarxData(int hidden, int max_steps) : rollout(hidden, 1, max_steps) {}
+  NarxData(int hidden, int max_steps) : rollout(hidden, 1, max_steps), scaled(hidden, kNarxInputs) {}
   NarxRollout rollout;
+  Eigen::MatrixXd scaled;  // (1 - h_t^2) w1 / in_scale, one step's
   int steps = 0;
 };
 }  // namespace
@@ -49,6 +51,29 @@ void NarxDynamics::backward(RolloutData& data, std::span<const Vec6> dy, std::sp
   for (int t = 1; t <= d.steps; ++t) d.rollout.state_gradient(t).col(0) = dy[t];
   d.rollout.backward(net_, d.steps, nullptr);
   for (std::size_t t = 0; t < du.size(); ++t) du[t] += d.rollout.command_gradient(static_cast<int>(t)).col(0);
+}
+
+// x_{t+1} = x_t + out_scale (w2 tanh(w1 (z_t - in_mean) / in_scale + b1) + b2), z_t = [x_t, x_{t-1}, x_{t-2}, u_t]
+// (002 eq. S11): dx_{t+1} = dx_t + J_t dz_t, J_t = out_scale w2 (1 - h_t^2) w1 / in_scale, the resting history's
+// sensitivities zero, du_t(c)/dmu(c n + i) = phi(i, t). The cost's state is the surrogate's, sy the tangents.
+void NarxDynamics::sensitivities(RolloutData& data, const Eigen::MatrixXd& phi, std::span<StateSensitivity> sy) const {
+  NarxData& d = static_cast<NarxData&>(data);
+  const Eigen::Index n = phi.rows();
+  Eigen::Matrix<double, 6, kNarxInputs> j;
+  sy[0].setZero();
+  for (int t = 0; t < d.steps; ++t) {
+    const auto slope = 1.0 - d.rollout.hidden(t).col(0).array().square();
+    d.scaled = ((net_.w1.array().rowwise() / net_.in_scale.transpose().array()).colwise() * slope).matrix();
+    j.noalias() = net_.w2 * d.scaled;
+    j = net_.out_scale.asDiagonal() * j;
+    StateSensitivity& next = sy[static_cast<std::size_t>(t + 1)];
+    const StateSensitivity& now = sy[static_cast<std::size_t>(t)];
+    next.noalias() = now + j.leftCols<6>() * now;
+    for (int lag = 1; lag <= std::min(t, 2); ++lag)
+      next.noalias() += j.middleCols<6>(6 * lag) * sy[static_cast<std::size_t>(t - lag)];
+    if (t < phi.cols())
+      for (int c = 0; c < kCables; ++c) next.middleCols(c * n, n).noalias() += j.col(18 + c) * phi.col(t).transpose();
+  }
 }
 
 }  // namespace eyeplant

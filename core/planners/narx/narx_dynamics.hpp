@@ -1,5 +1,5 @@
 // The NARX surrogate as the shooting planner's dynamics (002 S11, 000 eqs. 17-19): a rollout of 3 ms steps from the
-// resting history, and backpropagation through time for dJ/du (surrogate/rollout.hpp).
+// resting history, backpropagation through time for dJ/du (surrogate/rollout.hpp), and its forward sensitivities.
 #pragma once
 
 #include "planners/shooting/dynamics.hpp"
@@ -19,6 +19,7 @@ class NarxDynamics final : public ShootingDynamics {
   void forward(RolloutData& data, const Vec3& start, std::span<const Vec6> u, std::span<Vec6> y,
                bool keep) const override;
   void backward(RolloutData& data, std::span<const Vec6> dy, std::span<Vec6> du) const override;
+  void sensitivities(RolloutData& data, const Eigen::MatrixXd& phi, std::span<StateSensitivity> sy) const override;
   const NarxModel& surrogate() const { return net_; }
 
  private:

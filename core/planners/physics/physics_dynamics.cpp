@@ -1,20 +1,54 @@
 #include "planners/physics/physics_dynamics.hpp"
 
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "linearize/rk4_linearization.hpp"
+#include "planners/basis.hpp"
 #include "plant/plant_config.hpp"
 
 namespace eyeplant {
 
 namespace {
-// The flat states, each substep's stage Jacobians, and the states after the substeps before renormalizing.
+using FlatSensitivity = Eigen::Matrix<double, kStateDim, Eigen::Dynamic>;
+
+// The flat states, each substep's stage Jacobians, the states after the substeps before renormalizing, and the
+// forward sensitivities' dx_t/dmu (two, for t and t + 1; as many columns as the longest basis needs).
 struct PhysicsData final : RolloutData {
   std::vector<StateVec> x, pre_norm;  // x_{t+1} = N(pre_norm_t)
   std::vector<Rk4Stage> stages;       // 4 per substep
+  FlatSensitivity s, next;
   int steps = 0;
 };
+
+// One sample's linearization before the renormalization, T = [Phi Psi] = d pre_norm_t / d(x_t, u_t): RK4's stages
+// composed from T = [I 0] as identification's sensitivities compose them (identify/trajectory_residuals.cpp),
+// dk_i = A_i (T + shift_i h dk_{i-1}) + [0 B_i], T += h sum_i weight_i dk_i. N: the state entries that move.
+template <int N>
+using SampleLinearization = Eigen::Matrix<double, N, N + kCables>;
+
+template <int N>
+void sample_linearization(std::span<const Rk4Stage> stages, double h, SampleLinearization<N>& t) {
+  SampleLinearization<N> dk[4], at;
+  t.setZero();
+  t.template leftCols<N>().setIdentity();
+  for (std::size_t j = 0; j < stages.size(); j += 4) {
+    for (int i = 0; i < 4; ++i) {
+      const Rk4Stage& st = stages[j + static_cast<std::size_t>(i)];
+      at = i == 0 ? t : SampleLinearization<N>(t + (kRk4Shift[i] * h) * dk[i - 1]);
+      dk[i].noalias() = st.a.template topLeftCorner<N, N>() * at;
+      dk[i].template rightCols<kCables>() += st.b.template topRows<N>();
+    }
+    t += h * (kRk4Weight[0] * dk[0] + kRk4Weight[1] * dk[1] + kRk4Weight[2] * dk[2] + kRk4Weight[3] * dk[3]);
+  }
+}
+
+// S_{t+1} = dN (Phi S_t + Psi du_t/dmu) over the rollout (the identification's S_{k+1} = Phi_k S_k + Psi_k), and
+// dy_t/dmu = dy/dx S_t; du_t(c)/dmu(c n + i) = phi(i, t), so Psi's column c spreads over channel c's weights.
+template <int N>
+void forward_sensitivities(PhysicsData& d, const PlantModel& model, const Eigen::MatrixXd& phi,
+                           std::span<StateSensitivity> sy);
 
 // d y / d x of physics_cost_state (6 x kStateDim)
 Eigen::Matrix<double, 6, kStateDim> cost_state_jacobian(const StateVec& x, bool head) {
@@ -51,6 +85,9 @@ std::unique_ptr<RolloutData> PhysicsDynamics::create_data(int max_steps) const {
   auto d = std::make_unique<PhysicsData>();
   d->x.reserve(static_cast<std::size_t>(max_steps) + 1);
   d->pre_norm.reserve(static_cast<std::size_t>(max_steps));
+  const Eigen::Index columns = kCables * basis_size(max_steps * step_ms());
+  d->s.setZero(kStateDim, columns);
+  d->next.setZero(kStateDim, columns);
   return d;
 }
 
@@ -104,6 +141,45 @@ void PhysicsDynamics::backward(RolloutData& data, std::span<const Vec6> dy, std:
       du[t] += gu;  // after K the commands are the goal's pretension, no variable
     if (t > 0) lambda += cost_state_jacobian(d.x[t], head).transpose() * dy[t];
   }
+}
+
+namespace {
+template <int N>
+void forward_sensitivities(PhysicsData& d, const PlantModel& model, const Eigen::MatrixXd& phi,
+                           std::span<StateSensitivity> sy) {
+  const Eigen::Index n = phi.rows(), m = kCables * n;
+  const int sub = model.params().integrator.rk4_substeps;
+  const double h = model.params().integrator.sample_time / sub;
+  if (m > d.s.cols()) throw std::logic_error("a basis longer than the physics' sensitivity workspace");
+  FlatSensitivity *s = &d.s, *next = &d.next;  // S_t and S_{t+1}, swapped after each sample
+  s->leftCols(m).setZero();
+  next->bottomRows(kStateDim - N).setZero();
+  sy[0].setZero();
+  SampleLinearization<N> t;
+  for (int k = 0; k < d.steps; ++k) {
+    sample_linearization<N>(std::span<const Rk4Stage>(d.stages).subspan(static_cast<std::size_t>(k * sub * 4),
+                                                                        static_cast<std::size_t>(sub * 4)),
+                            h, t);
+    auto top = next->topRows<N>().leftCols(m);
+    top.noalias() = t.template leftCols<N>() * s->topRows<N>().leftCols(m);
+    if (k < phi.cols())
+      for (int c = 0; c < kCables; ++c) top.middleCols(c * n, n).noalias() += t.col(N + c) * phi.col(k).transpose();
+    auto full = next->leftCols(m);
+    normalization_tangent(d.pre_norm[static_cast<std::size_t>(k)], full);
+    std::swap(s, next);
+    sy[static_cast<std::size_t>(k + 1)].noalias() =
+        cost_state_jacobian(d.x[k + 1], N == kStateDim).leftCols<N>() * s->topRows<N>().leftCols(m);
+  }
+}
+}  // namespace
+
+void PhysicsDynamics::sensitivities(RolloutData& data, const Eigen::MatrixXd& phi,
+                                    std::span<StateSensitivity> sy) const {
+  PhysicsData& d = static_cast<PhysicsData&>(data);
+  if (model_.has_head())
+    forward_sensitivities<kStateDim>(d, model_, phi, sy);
+  else
+    forward_sensitivities<kEyeDim>(d, model_, phi, sy);
 }
 
 }  // namespace eyeplant

@@ -1,8 +1,8 @@
 // The physics itself as the shooting planner's dynamics: the plant's RK4 at its sample time (the command held per
-// sample, as `simulate` runs it), and dJ/du by the discrete adjoint of that scheme: the exact transpose of each RK4
-// step's linearization (its four stages and the quaternions' renormalization after the sample), the sample and its
-// linearization being linearize/rk4_linearization.hpp's (identification's sensitivities run them forwards). Any plant
-// the configuration allows (wrapping, pulleys, the head).
+// sample, as `simulate` runs it), and dJ/du by the discrete adjoint of that scheme (and its forward sensitivities for
+// Gauss-Newton): the exact transpose of each RK4 step's linearization (its four stages and the quaternions'
+// renormalization after the sample), the sample and its linearization being linearize/rk4_linearization.hpp's
+// (identification's sensitivities run them forwards). Any plant the configuration allows (wrapping, pulleys, the head).
 #pragma once
 
 #include "planners/shooting/dynamics.hpp"
@@ -20,6 +20,7 @@ class PhysicsDynamics final : public ShootingDynamics {
   void forward(RolloutData& data, const Vec3& start, std::span<const Vec6> u, std::span<Vec6> y,
                bool keep) const override;
   void backward(RolloutData& data, std::span<const Vec6> dy, std::span<Vec6> du) const override;
+  void sensitivities(RolloutData& data, const Eigen::MatrixXd& phi, std::span<StateSensitivity> sy) const override;
   // The flat states x_0..x_N of the last forward (for tests).
   static std::span<const StateVec> states(const RolloutData& data);
 

@@ -1,11 +1,14 @@
 // What the shooting planner needs of a dynamics, as Crocoddyl's solvers need of an action model: its command grid, a
 // rollout of the cost's state y_t = [r (rad/2), w (rad/s)] under commands held one step each, and the backward pass
-// that turns the cost's dJ/dy_t into dJ/du_t. The dynamics is an immutable model shared by every thread; what one
-// rollout keeps for its backward pass lives in a RolloutData made by create_data(), one per thread or session.
-// Implementations: the NARX surrogate with BPTT (planners/narx/narx_dynamics.hpp) and the physics with RK4's discrete
-// adjoint (planners/physics/physics_dynamics.hpp); an identified plant is the physics of another PlantModel.
+// that turns the cost's dJ/dy_t into dJ/du_t, or the forward pass of the sensitivities dy_t/dmu along the commands'
+// basis weights (for the Gauss-Newton solver, shooting/gauss_newton.hpp). The dynamics is an immutable model shared by
+// every thread; what one rollout keeps for its backward pass lives in a RolloutData made by create_data(), one per
+// thread or session. Implementations: the NARX surrogate with BPTT (planners/narx/narx_dynamics.hpp) and the physics
+// with RK4's discrete adjoint (planners/physics/physics_dynamics.hpp); an identified plant is the physics of another
+// PlantModel.
 #pragma once
 
+#include <Eigen/Core>
 #include <memory>
 #include <span>
 #include <string>
@@ -14,6 +17,9 @@
 #include "common/types.hpp"
 
 namespace eyeplant {
+
+// dy_t/dmu: 6 x 6n, the columns in the basis weights' order mu(c n + i) (planners/basis.hpp).
+using StateSensitivity = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 
 // The workspace of one rollout and its backward pass.
 class RolloutData {
@@ -39,6 +45,10 @@ class ShootingDynamics {
                        bool keep) const = 0;
   // After a forward with keep: given dJ/dy_t for t = 0..N (y_0 is fixed), adds dJ/du_t to du[t] for t < du.size().
   virtual void backward(RolloutData& data, std::span<const Vec6> dy, std::span<Vec6> du) const = 0;
+  // After a forward with keep whose commands are u_t(c) = sum_i mu(c n + i) phi(i, t) for t < phi.cols() (n =
+  // phi.rows(), 000 eq. 26; the later commands fixed): the forward sensitivities dy_t/dmu, t = 0..N, into sy (each
+  // 6 x 6n; sy[0] = 0, the start is fixed). No allocation for a basis of a duration within create_data's max_steps.
+  virtual void sensitivities(RolloutData& data, const Eigen::MatrixXd& phi, std::span<StateSensitivity> sy) const = 0;
 };
 
 }  // namespace eyeplant

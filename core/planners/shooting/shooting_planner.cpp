@@ -131,7 +131,12 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
     } else if (!linear_start) {
       c.mu = initial_weights(previous ? &*previous : nullptr, n, res.rest_start, res.rest_goal);
     }
-    if (std::string failure = solve_basis_weights(shooting_objective, &p, model_.params().ranges, how, d, c.mu);
+    if (options_.algorithm == BasisAlgorithm::GaussNewton) ws.gauss_newton.resize(n);
+    if (std::string failure =
+            options_.algorithm == BasisAlgorithm::GaussNewton
+                ? solve_gauss_newton(p, model_.params().ranges, {options_.gauss_newton_iterations, options_.ftol_rel},
+                                     d, c.mu, ws.gauss_newton)
+                : solve_basis_weights(shooting_objective, &p, model_.params().ranges, how, d, c.mu);
         !failure.empty())
       return {std::nullopt, failure};
     c.costs = shooting_costs(p, c.mu.data(), nullptr);

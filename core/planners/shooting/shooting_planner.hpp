@@ -14,6 +14,7 @@
 #include "common/workspace_pool.hpp"
 #include "planners/duration_search.hpp"
 #include "planners/planner.hpp"
+#include "planners/shooting/gauss_newton.hpp"
 #include "planners/shooting/shooting_problem.hpp"
 #include "planners/shooting/warm_start.hpp"
 #include "pretension/equilibrium_map.hpp"
@@ -21,7 +22,9 @@
 
 namespace eyeplant {
 
-enum class BasisAlgorithm { Lbfgs, Slsqp };
+// The inner solver of each candidate: NLopt's L-BFGS or SLSQP on the cost and its adjoint gradient
+// (basis_solve.hpp), or Levenberg-Marquardt on the residuals' normal equations (gauss_newton.hpp).
+enum class BasisAlgorithm { Lbfgs, Slsqp, GaussNewton };
 
 struct ShootingOptions {
   BasisAlgorithm algorithm = BasisAlgorithm::Lbfgs;
@@ -30,7 +33,8 @@ struct ShootingOptions {
   // there 15 evaluations reach errors at most 0.21 deg on the 24 targets with narx, where a warm start from the
   // previous duration needed 60 (docs/model.md "Nonlinear planner").
   bool linear_warm_start = true;
-  int max_evaluations = 15;  // objective evaluations per duration
+  int max_evaluations = 15;         // objective evaluations per duration
+  int gauss_newton_iterations = 8;  // linearizations per duration, GaussNewton
   double ftol_rel = 1e-6;
   // The outer loop's candidates; empty: the planner's own (planner_kind.hpp). Refined on the dynamics' grid either way.
   std::optional<DurationStrategy> duration_strategy;
@@ -70,6 +74,7 @@ class ShootingPlanner : public Planner {
     std::unique_ptr<RolloutData> data;
     ShootingProblem problem;
     BoxQp box_qp;
+    GaussNewtonWorkspace gauss_newton;
   };
   PlannerKind kind_;
   const PlantModel& model_;

@@ -20,6 +20,11 @@ void ShootingProblem::set_duration(int k_steps, int basis_functions) {
   y.assign(steps + 1, Vec6::Zero());
   dy.assign(steps + 1, Vec6::Zero());
   du.assign(static_cast<std::size_t>(k_steps + 1), Vec6::Zero());
+  sy.assign(steps + 1, StateSensitivity::Zero(6, kCables * basis_functions));
+}
+
+void ShootingProblem::set_commands(const double* mu) {
+  for (int t = 0; t < static_cast<int>(u.size()); ++t) u[t] = t <= setup.k ? basis_command(phi, mu, t) : setup.u_goal;
 }
 
 Vec6 basis_command(const Eigen::MatrixXd& phi, const double* mu, int k) {
@@ -32,7 +37,7 @@ Vec6 basis_command(const Eigen::MatrixXd& phi, const double* mu, int k) {
 namespace {
 Costs exact_costs(ShootingProblem& p, const double* mu, double* grad) {
   const int k = p.setup.k;
-  for (int t = 0; t < static_cast<int>(p.u.size()); ++t) p.u[t] = t <= k ? basis_command(p.phi, mu, t) : p.setup.u_goal;
+  p.set_commands(mu);
   p.dynamics->forward(*p.data, p.start, p.u, p.y, grad != nullptr);
   const std::span<const Vec6> planned(p.u.data(), static_cast<std::size_t>(k + 1));  // the cost's u_0..u_K
   if (!grad) return evaluate_costs(*p.w, p.setup, p.y, planned);

@@ -24,9 +24,12 @@ struct ShootingProblem {
   // sized by set_duration: u_0..u_{K+W-1} as the dynamics holds them (after K the goal's pretension), y_0..y_{K+W},
   // and the cost's gradient with respect to y and to u_0..u_K
   std::vector<Vec6> u, y, dy, du;
+  std::vector<StateSensitivity> sy;  // dy_t/dmu, t = 0..K+W, for Gauss-Newton (gauss_newton.hpp)
 
   // Sizes the basis and the buffers for K steps (outside the optimizer's iterations).
   void set_duration(int k_steps, int basis_functions);
+  // u at the weights mu: the basis' commands for t <= K, then the goal's pretension.
+  void set_commands(const double* mu);
 };
 
 // The command of step k at the weights mu on the basis phi (000 eq. 26).
