@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <exception>
 #include <filesystem>
 #include <vector>
@@ -51,16 +52,26 @@ double percentile(std::vector<double> v, double p) {
 }
 
 struct Run {
-  std::vector<double> ms, error, duration, cost;
+  std::vector<double> ms, cpu_ms, error, duration, cost;  // cpu_ms: the plan's thread CPU time, less hurt by load
   int settled = 0, warm = 0;
 };
+
+double thread_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
+}
 
 Run run(const PlantModel& model, const Planner& planner, const std::vector<Target>& targets = targets_24()) {
   Run r;
   for (const Target& t : targets) {
     PlanRequest req;
     req.goal = t.goal;
-    const Saccade p = plan_and_execute(planner, model, req);
+    const double cpu0 = thread_cpu_ms();
+    Plan plan = planner.plan(req);
+    r.cpu_ms.push_back(thread_cpu_ms() - cpu0);
+    Execution execution = execute_plan(model, req, plan);
+    const Saccade p = join(std::move(plan), std::move(execution));
     r.ms.push_back(p.plan.plan_time_ms);
     r.error.push_back(p.execution.metrics.final_error_deg);
     r.settled += p.execution.metrics.settles;
@@ -207,10 +218,11 @@ void atlases(const PlantModel& model, const NarxModel& net, const EquilibriumMap
                                      {"GN cold", &gn_cold},
                                      {"GN atlas", &gn_warm}})
         std::printf(
-            "    %-16s %-8s p50 %6.2f ms  p95 %6.2f ms (%4.0fx the recipe) | final error p50 %.3f, max %.3f deg; "
-            "settled %3d of %zu; %d warm\n",
+            "    %-16s %-8s p50 %6.2f ms  p95 %6.2f ms (%4.0fx the recipe; CPU p50 %6.2f ms) | final error p50 %.3f, "
+            "max %.3f deg; settled %3d of %zu; %d warm\n",
             set, label, percentile(r->ms, 0.5), percentile(r->ms, 0.95), recipe_p50 / percentile(r->ms, 0.5),
-            percentile(r->error, 0.5), percentile(r->error, 1.0), r->settled, r->ms.size(), r->warm);
+            percentile(r->cpu_ms, 0.5), percentile(r->error, 0.5), percentile(r->error, 1.0), r->settled, r->ms.size(),
+            r->warm);
       for (const auto& [label, r] :
            {std::pair<const char*, const Run*>{"atlas", &warm}, {"GN cold", &gn_cold}, {"GN atlas", &gn_warm}}) {
         std::vector<double> dd, dj;

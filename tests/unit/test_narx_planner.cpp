@@ -6,6 +6,7 @@
 
 #include "common/rotation.hpp"
 #include "common/spare_threads.hpp"
+#include "execution/execution.hpp"
 #include "execution/saccade.hpp"
 #include "planners/basis.hpp"
 #include "planners/duration_search.hpp"
@@ -122,6 +123,28 @@ TEST(NarxPlanner, DurationsSolvedAheadOnASpareCoreGiveTheSamePlan) {
   req.goal = rvec_from_az_el_deg(10.0, 5.0);
   EXPECT_TRUE(two_cores.plan(req).ok());
   EXPECT_EQ(spare.lent(), lent);
+}
+
+// The Gauss-Newton inner solver (ShootingOptions::algorithm) plans on the surrogate to the optimum L-BFGS plans to: the
+// same duration within 10 ms (J(D) is flat near its minimum), a cost never 2 % above L-BFGS's (15 evaluations do not
+// quite converge, so Gauss-Newton may end lower), the surrogate's predicted end as near the goal.
+TEST(NarxPlanner, GaussNewtonPlansToTheOptimumLbfgsPlansTo) {
+  ShootingOptions options;
+  options.algorithm = BasisAlgorithm::GaussNewton;
+  const NarxPlanner lbfgs(test::default_model(), test::small_surrogate(test::default_model())),
+      gauss_newton(test::default_model(), test::small_surrogate(test::default_model()), options);
+  for (const auto& [az, el] : {std::pair{15.0, 10.0}, std::pair{-4.0, 2.0}, std::pair{-25.0, -20.0}}) {
+    PlanRequest req;
+    req.goal = rvec_from_az_el_deg(az, el);
+    const Plan a = lbfgs.plan(req), b = gauss_newton.plan(req);
+    ASSERT_TRUE(a.ok() && b.ok()) << a.message << b.message;
+    SCOPED_TRACE(std::to_string(az) + ", " + std::to_string(el) + " deg: D " + std::to_string(b.duration_ms) + " / " +
+                 std::to_string(a.duration_ms) + " ms, J " + std::to_string(b.costs.total) + " / " +
+                 std::to_string(a.costs.total));
+    EXPECT_NEAR(b.duration_ms, a.duration_ms, 10);
+    EXPECT_LT(b.costs.total, 1.02 * a.costs.total);
+    EXPECT_LT(rotation_between_deg(b.predicted_end, req.goal), rotation_between_deg(a.predicted_end, req.goal) + 0.05);
+  }
 }
 
 TEST(NarxPlanner, RefusesASurrogateOfAnotherPlant) {

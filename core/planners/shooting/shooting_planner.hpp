@@ -33,8 +33,10 @@ struct ShootingOptions {
   // there 15 evaluations reach errors at most 0.21 deg on the 24 targets with narx, where a warm start from the
   // previous duration needed 60 (docs/model.md "Nonlinear planner").
   bool linear_warm_start = true;
-  int max_evaluations = 15;         // objective evaluations per duration
-  int gauss_newton_iterations = 8;  // linearizations per duration, GaussNewton
+  int max_evaluations = 15;  // objective evaluations per duration
+  // GaussNewton: linearizations per duration (4 end the 24 targets and the zero-initial set at the costs that 8 reach,
+  // to 1e-4: docs/model.md "Gauss-Newton")
+  int gauss_newton_iterations = 4;
   double ftol_rel = 1e-6;
   // The outer loop's candidates; empty: the planner's own (planner_kind.hpp). Refined on the dynamics' grid either way.
   std::optional<DurationStrategy> duration_strategy;
