@@ -10,10 +10,11 @@
 // targets and the 199 zero-initial goals (p50, p95, against the recipe on the same set, accuracy, the atlas' plans
 // against the cold);
 // then the same with the Gauss-Newton inner solver (issue 33; a linearization's cost in the profile);
-// --warm sets the warm path's options (ShootingOptions::warm_*), --gauss-newton the linearizations per candidate,
+// --warm sets the warm path's options (ShootingOptions::warm_*), --gauss-newton the linearizations per candidate (cold,
+// from the atlas),
 // --atlas-only skips all but the recipe and the atlases.
 //   build/bin/eyeplant_bench_narx_planner [--full] [--surrogate FILE] [--atlas START_NODES,GOAL_NODES]
-//       [--warm EVALUATIONS,REFINEMENTS,STEP_MS,LINEAR_TOO] [--gauss-newton LINEARIZATIONS] [--atlas-only]
+//       [--warm EVALUATIONS,REFINEMENTS,STEP_MS,LINEAR_TOO] [--gauss-newton COLD,WARM] [--atlas-only]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -245,8 +246,8 @@ void atlases(const PlantModel& model, const NarxModel& net, const EquilibriumMap
       options.warm_evaluations, options.warm_refinements, options.warm_step_ms, options.warm_linear_too);
   ShootingOptions gn = options;
   gn.algorithm = BasisAlgorithm::GaussNewton;
-  std::printf("  Gauss-Newton: at most %d linearizations per candidate, ftol_rel %g\n", gn.gauss_newton_iterations,
-              gn.ftol_rel);
+  std::printf("  Gauss-Newton: at most %d linearizations per candidate cold, %d from the atlas, ftol_rel %g\n",
+              gn.gauss_newton_iterations, gn.warm_gauss_newton_iterations, gn.ftol_rel);
   NarxPlanner narx(model, net, options, &map), narx_gn(model, net, gn, &map);
   one(narx, narx_gn);
   PhysicsPlanner physics(model, options, &map), physics_gn(model, gn, &map);
@@ -277,7 +278,8 @@ int main(int argc, char** argv) {
       warm.warm_linear_too = linear_too != 0;
       ++i;
     } else if (std::strcmp(argv[i], "--gauss-newton") == 0 && i + 1 < argc &&
-               std::sscanf(argv[i + 1], "%d", &warm.gauss_newton_iterations) == 1) {
+               std::sscanf(argv[i + 1], "%d,%d", &warm.gauss_newton_iterations, &warm.warm_gauss_newton_iterations) ==
+                   2) {
       ++i;
     } else if (std::strcmp(argv[i], "--atlas-only") == 0) {
       atlas_only = true;
@@ -290,7 +292,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr,
                    "usage: %s [--full] [--surrogate FILE] [--atlas START_NODES,GOAL_NODES] [--warm "
                    "EVALUATIONS,REFINEMENTS,STEP_MS,LINEAR_TOO,FTOL] "
-                   "[--gauss-newton LINEARIZATIONS] [--atlas-only]\n",
+                   "[--gauss-newton COLD,WARM] [--atlas-only]\n",
                    argv[0]);
       return 2;
     }

@@ -173,7 +173,7 @@ std::string solve_gauss_newton(ShootingProblem& p, const RangeParams& ranges, co
     const bool converged = f - trial <= how.ftol_rel * std::abs(f);
     mu = ws.trial;
     f = trial;
-    if (converged || linearizations == how.max_iterations) break;
+    if (converged || linearizations >= how.max_iterations) break;  // at least one linearization
     lambda = std::max(lambda / kDampingDown, 1e-9);
     shooting_normal_equations(p, mu.data(), ws.ne);
     ++linearizations;

@@ -106,6 +106,8 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
   std::optional<Eigen::VectorXd> previous;  // the start of the next candidate without the linear warm start
   const BasisSolve how{options_.algorithm == BasisAlgorithm::Slsqp ? NLOPT_LD_SLSQP : NLOPT_LD_LBFGS,
                        warm ? options_.warm_evaluations : options_.max_evaluations, options_.ftol_rel};
+  const GaussNewtonSolve gauss_newton{warm ? options_.warm_gauss_newton_iterations : options_.gauss_newton_iterations,
+                                      options_.ftol_rel};
   // d: a whole number of the dynamics' steps, in ms
   auto solve_in = [&](int d, int slot) -> Solved<ShootingCandidate> {
     Workspace& ws = workspace(slot);
@@ -134,8 +136,7 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
     if (options_.algorithm == BasisAlgorithm::GaussNewton) ws.gauss_newton.resize(n);
     if (std::string failure =
             options_.algorithm == BasisAlgorithm::GaussNewton
-                ? solve_gauss_newton(p, model_.params().ranges, {options_.gauss_newton_iterations, options_.ftol_rel},
-                                     d, c.mu, ws.gauss_newton)
+                ? solve_gauss_newton(p, model_.params().ranges, gauss_newton, d, c.mu, ws.gauss_newton)
                 : solve_basis_weights(shooting_objective, &p, model_.params().ranges, how, d, c.mu);
         !failure.empty())
       return {std::nullopt, failure};

@@ -34,9 +34,9 @@ struct ShootingOptions {
   // previous duration needed 60 (docs/model.md "Nonlinear planner").
   bool linear_warm_start = true;
   int max_evaluations = 15;  // objective evaluations per duration
-  // GaussNewton: linearizations per duration (4 end the 24 targets and the zero-initial set at the costs that 8 reach,
-  // to 1e-4: docs/model.md "Gauss-Newton")
-  int gauss_newton_iterations = 4;
+  // GaussNewton: linearizations per duration, cold (with 2, the 24 targets' and the zero-initial set's J p50 came
+  // within 0.4 % of those with 4 or 8, as accurate, in half the time: docs/model.md "Gauss-Newton")
+  int gauss_newton_iterations = 2;
   double ftol_rel = 1e-6;
   // The outer loop's candidates; empty: the planner's own (planner_kind.hpp). Refined on the dynamics' grid either way.
   std::optional<DurationStrategy> duration_strategy;
@@ -44,6 +44,7 @@ struct ShootingOptions {
   // evaluations per candidate from its weights, and the parabolic refinements after the bracket.
   int warm_step_ms = 6;
   int warm_evaluations = 15;
+  int warm_gauss_newton_iterations = 1;  // ... and its linearizations per candidate (GaussNewton)
   int warm_refinements = kDurationRefinements;
   // ... and whether each candidate then also tries the linear route's optimum, starting from the cheaper of the two
   // (docs/model.md "Plan atlas": what these cost and save, measured).
