@@ -44,12 +44,6 @@ void sample_linearization(std::span<const Rk4Stage> stages, double h, SampleLine
   }
 }
 
-// S_{t+1} = dN (Phi S_t + Psi du_t/dmu) over the rollout (the identification's S_{k+1} = Phi_k S_k + Psi_k), and
-// dy_t/dmu = dy/dx S_t; du_t(c)/dmu(c n + i) = phi(i, t), so Psi's column c spreads over channel c's weights.
-template <int N>
-void forward_sensitivities(PhysicsData& d, const PlantModel& model, const Eigen::MatrixXd& phi,
-                           std::span<StateSensitivity> sy);
-
 // d y / d x of physics_cost_state (6 x kStateDim)
 Eigen::Matrix<double, 6, kStateDim> cost_state_jacobian(const StateVec& x, bool head) {
   Eigen::Matrix<double, 6, kStateDim> h = Eigen::Matrix<double, 6, kStateDim>::Zero();
@@ -144,6 +138,8 @@ void PhysicsDynamics::backward(RolloutData& data, std::span<const Vec6> dy, std:
 }
 
 namespace {
+// S_{t+1} = dN (Phi S_t + Psi du_t/dmu) over the rollout (the identification's S_{k+1} = Phi_k S_k + Psi_k), and
+// dy_t/dmu = dy/dx S_t; du_t(c)/dmu(c n + i) = phi(i, t), so Psi's column c spreads over channel c's weights.
 template <int N>
 void forward_sensitivities(PhysicsData& d, const PlantModel& model, const Eigen::MatrixXd& phi,
                            std::span<StateSensitivity> sy) {
