@@ -14,6 +14,7 @@
 #include "common/workspace_pool.hpp"
 #include "planners/duration_search.hpp"
 #include "planners/planner.hpp"
+#include "planners/shooting/gauss_newton.hpp"
 #include "planners/shooting/shooting_problem.hpp"
 #include "planners/shooting/warm_start.hpp"
 #include "pretension/equilibrium_map.hpp"
@@ -21,7 +22,9 @@
 
 namespace eyeplant {
 
-enum class BasisAlgorithm { Lbfgs, Slsqp };
+// The inner solver of each candidate: NLopt's L-BFGS or SLSQP on the cost and its adjoint gradient
+// (basis_solve.hpp), or Levenberg-Marquardt on the residuals' normal equations (gauss_newton.hpp).
+enum class BasisAlgorithm { Lbfgs, Slsqp, GaussNewton };
 
 struct ShootingOptions {
   BasisAlgorithm algorithm = BasisAlgorithm::Lbfgs;
@@ -31,6 +34,9 @@ struct ShootingOptions {
   // previous duration needed 60 (docs/model.md "Nonlinear planner").
   bool linear_warm_start = true;
   int max_evaluations = 15;  // objective evaluations per duration
+  // GaussNewton: linearizations per duration, cold (with 2, the 24 targets' and the zero-initial set's J p50 came
+  // within 0.4 % of those with 4 or 8, as accurate, in half the time: docs/model.md "Gauss-Newton")
+  int gauss_newton_iterations = 2;
   double ftol_rel = 1e-6;
   // The outer loop's candidates; empty: the planner's own (planner_kind.hpp). Refined on the dynamics' grid either way.
   std::optional<DurationStrategy> duration_strategy;
@@ -38,6 +44,7 @@ struct ShootingOptions {
   // evaluations per candidate from its weights, and the parabolic refinements after the bracket.
   int warm_step_ms = 6;
   int warm_evaluations = 15;
+  int warm_gauss_newton_iterations = 1;  // ... and its linearizations per candidate (GaussNewton)
   int warm_refinements = kDurationRefinements;
   // ... and whether each candidate then also tries the linear route's optimum, starting from the cheaper of the two
   // (docs/model.md "Plan atlas": what these cost and save, measured).
@@ -70,6 +77,7 @@ class ShootingPlanner : public Planner {
     std::unique_ptr<RolloutData> data;
     ShootingProblem problem;
     BoxQp box_qp;
+    GaussNewtonWorkspace gauss_newton;
   };
   PlannerKind kind_;
   const PlantModel& model_;
