@@ -17,6 +17,10 @@ inline constexpr int kPlannerKinds = 3;
 enum class DurationStrategy { Sweep, Bracket };
 inline constexpr std::array<std::string_view, 2> kDurationStrategyNames = {"sweep", "bracket"};
 
+// The inner solver of each candidate of a shooting planner: NLopt's L-BFGS or SLSQP on the cost and its adjoint
+// gradient (basis_solve.hpp), or Levenberg-Marquardt on the residuals' normal equations (shooting/gauss_newton.hpp).
+enum class BasisAlgorithm { Lbfgs, Slsqp, GaussNewton };
+
 struct PlannerTraits {
   PlannerKind kind;
   std::string_view name;     // on the command line, in JSON, on the wire, in Python
@@ -25,15 +29,19 @@ struct PlannerTraits {
   // Its own duration search: the linear route sweeps (a QP costs 0.1 ms, a whole sweep 2 ms), the nonlinear ones
   // bracket (a candidate costs 0.2-4 ms; docs/model.md "Duration search").
   DurationStrategy duration_strategy;
+  // A shooting planner's inner solver (none: not a shooting planner). The physics: Gauss-Newton, 3.7x faster than
+  // L-BFGS and nearer the optimum (it has no model error to exploit); narx keeps L-BFGS, the seeds' fmincon's kind,
+  // whose plans the validation reports (docs/model.md "Gauss-Newton").
+  std::optional<BasisAlgorithm> basis_algorithm;
 };
 
 inline constexpr std::array<PlannerTraits, kPlannerKinds> kPlanners = {{
     {PlannerKind::Linear, "linear", "a QP on the plant linearized at the start (000 eq. 23)", false,
-     DurationStrategy::Sweep},
+     DurationStrategy::Sweep, std::nullopt},
     {PlannerKind::Narx, "narx", "the Gaussian basis on the NARX surrogate (000 Alg. 1-2)", true,
-     DurationStrategy::Bracket},
-    {PlannerKind::Physics, "physics", "the Gaussian basis on the physics itself (RK4 and its adjoint)", false,
-     DurationStrategy::Bracket},
+     DurationStrategy::Bracket, BasisAlgorithm::Lbfgs},
+    {PlannerKind::Physics, "physics", "the Gaussian basis on the physics itself (RK4 and its sensitivities)", false,
+     DurationStrategy::Bracket, BasisAlgorithm::GaussNewton},
 }};
 
 // The planner of every command, every Python call and every service request that names none: the seeds' own route.

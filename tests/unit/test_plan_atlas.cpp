@@ -142,19 +142,21 @@ TEST(PlanAtlas, A2DGoalsSearchFromTheAtlasEndsWhereItsColdSearchDoes) {
   }
 }
 
-// The Gauss-Newton inner solver (ShootingOptions::algorithm) from the atlas ends where the cold L-BFGS path does: the
-// same optimum by another method from another start.
+// The Gauss-Newton inner solver (ShootingOptions::algorithm, the physics's own) from the atlas ends where the cold
+// L-BFGS path does: the same optimum by another method from another start.
 TEST(PlanAtlas, GaussNewtonFromTheAtlasEndsWhereColdLbfgsDoes) {
   Fixture& f = fixture();
-  ShootingOptions options;
+  ShootingOptions options, lbfgs;
   options.algorithm = BasisAlgorithm::GaussNewton;
-  PhysicsPlanner gauss_newton(f.model, options, &f.map);
+  lbfgs.algorithm = BasisAlgorithm::Lbfgs;
+  PhysicsPlanner gauss_newton(f.model, options, &f.map), cold_lbfgs(f.model, lbfgs, &f.map);
+  ASSERT_EQ(f.planner.algorithm(), BasisAlgorithm::GaussNewton);  // the physics's default (planner_kind.hpp)
   gauss_newton.use_warm_starts(&small_atlas());
-  f.planner.use_warm_starts(nullptr);
   for (const auto& [az, el] : std::vector<std::pair<double, double>>{{10, 5}, {-7, 12}, {18, -14}, {-22, -3}, {3, 1}}) {
     PlanRequest req;
     req.goal = rvec_from_az_el_deg(az, el);
-    const Saccade warm = plan_and_execute(gauss_newton, f.model, req), cold = plan_and_execute(f.planner, f.model, req);
+    const Saccade warm = plan_and_execute(gauss_newton, f.model, req),
+                  cold = plan_and_execute(cold_lbfgs, f.model, req);
     ASSERT_TRUE(warm.ok()) << warm.message;
     ASSERT_TRUE(cold.ok()) << cold.message;
     EXPECT_TRUE(warm.plan.warm_started);

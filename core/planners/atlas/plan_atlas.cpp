@@ -49,13 +49,14 @@ std::string atlas_key_text(const ShootingPlanner& planner, const AtlasGrid& grid
   std::ostringstream t;
   t.precision(17);
   t << kAtlasVersion << "; planner " << planner.name() << "; " << planner.dynamics().identity() << "; algorithm "
-    << static_cast<int>(o.algorithm) << "; finite differences " << o.finite_differences << "; linear start "
+    << static_cast<int>(planner.algorithm()) << "; finite differences " << o.finite_differences << "; linear start "
     << o.linear_warm_start << "; evaluations " << o.max_evaluations << "; ftol " << o.ftol_rel << "; durations "
     << kDurationStrategyNames[static_cast<std::size_t>(strategy)] << "; pretension " << o.pretension.theta << ","
     << o.pretension.torque_tol << "," << o.pretension.max_evaluations << "; weights";
   for (double l : w.lambda) t << " " << l;
   t << " beta " << w.beta << " window " << w.window << "; range " << model.params().ranges.goal_range << "; grid "
     << grid.start_nodes << "x" << grid.goal_nodes;
+  if (planner.algorithm() == BasisAlgorithm::GaussNewton) t << "; linearizations " << o.gauss_newton_iterations;
   return t.str();
 }
 

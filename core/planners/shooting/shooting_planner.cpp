@@ -104,7 +104,7 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
     return *leases[slot];
   };
   std::optional<Eigen::VectorXd> previous;  // the start of the next candidate without the linear warm start
-  const BasisSolve how{options_.algorithm == BasisAlgorithm::Slsqp ? NLOPT_LD_SLSQP : NLOPT_LD_LBFGS,
+  const BasisSolve how{algorithm() == BasisAlgorithm::Slsqp ? NLOPT_LD_SLSQP : NLOPT_LD_LBFGS,
                        warm ? options_.warm_evaluations : options_.max_evaluations, options_.ftol_rel};
   const GaussNewtonSolve gauss_newton{warm ? options_.warm_gauss_newton_iterations : options_.gauss_newton_iterations,
                                       options_.ftol_rel};
@@ -133,9 +133,9 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
     } else if (!linear_start) {
       c.mu = initial_weights(previous ? &*previous : nullptr, n, res.rest_start, res.rest_goal);
     }
-    if (options_.algorithm == BasisAlgorithm::GaussNewton) ws.gauss_newton.resize(n);
+    if (algorithm() == BasisAlgorithm::GaussNewton) ws.gauss_newton.resize(n);
     if (std::string failure =
-            options_.algorithm == BasisAlgorithm::GaussNewton
+            algorithm() == BasisAlgorithm::GaussNewton
                 ? solve_gauss_newton(p, model_.params().ranges, gauss_newton, d, c.mu, ws.gauss_newton)
                 : solve_basis_weights(shooting_objective, &p, model_.params().ranges, how, d, c.mu);
         !failure.empty())

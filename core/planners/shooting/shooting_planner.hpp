@@ -22,13 +22,9 @@
 
 namespace eyeplant {
 
-// The inner solver of each candidate: NLopt's L-BFGS or SLSQP on the cost and its adjoint gradient
-// (basis_solve.hpp), or Levenberg-Marquardt on the residuals' normal equations (gauss_newton.hpp).
-enum class BasisAlgorithm { Lbfgs, Slsqp, GaussNewton };
-
 struct ShootingOptions {
-  BasisAlgorithm algorithm = BasisAlgorithm::Lbfgs;
-  bool finite_differences = false;  // forward-difference gradients, as the seeds' fmincon did (benchmark only)
+  std::optional<BasisAlgorithm> algorithm;  // the inner solver; empty: the planner's own (planner_kind.hpp)
+  bool finite_differences = false;          // forward-difference gradients, as the seeds' fmincon did (benchmark only)
   // Each duration starts from the linear route's optimum for it (a QP of ~0.1 ms, resampled onto the basis); from
   // there 15 evaluations reach errors at most 0.21 deg on the 24 targets with narx, where a warm start from the
   // previous duration needed 60 (docs/model.md "Nonlinear planner").
@@ -64,6 +60,8 @@ class ShootingPlanner : public Planner {
   const PretensionSolver& pretension() const override { return pretension_; }
   const EquilibriumMap* equilibrium_map() const override { return map_; }
   const ShootingOptions& options() const { return options_; }
+  // The inner solver it plans with: the options', else its kind's (planner_kind.hpp).
+  BasisAlgorithm algorithm() const { return options_.algorithm.value_or(*planner_traits(kind_).basis_algorithm); }
   const ShootingDynamics& dynamics() const { return *dynamics_; }
   // Plans that the provider (not owned; it must outlive the planner or be replaced first) has a warm start for start
   // from it: requests at the default weights and durations; the others, and every plan while there is none, plan
