@@ -244,13 +244,14 @@ void atlases(const PlantModel& model, const NarxModel& net, const EquilibriumMap
   std::printf(
       "  from the atlas: %d evaluations per candidate, %d refinements, bracket step %d ms, linear start too %d\n",
       options.warm_evaluations, options.warm_refinements, options.warm_step_ms, options.warm_linear_too);
-  ShootingOptions gn = options;
+  ShootingOptions gn = options, lbfgs = options;
   gn.algorithm = BasisAlgorithm::GaussNewton;
+  lbfgs.algorithm = BasisAlgorithm::Lbfgs;  // the rows "cold" and "atlas" (the physics's own is Gauss-Newton)
   std::printf("  Gauss-Newton: at most %d linearizations per candidate cold, %d from the atlas, ftol_rel %g\n",
               gn.gauss_newton_iterations, gn.warm_gauss_newton_iterations, gn.ftol_rel);
-  NarxPlanner narx(model, net, options, &map), narx_gn(model, net, gn, &map);
+  NarxPlanner narx(model, net, lbfgs, &map), narx_gn(model, net, gn, &map);
   one(narx, narx_gn);
-  PhysicsPlanner physics(model, options, &map), physics_gn(model, gn, &map);
+  PhysicsPlanner physics(model, lbfgs, &map), physics_gn(model, gn, &map);
   one(physics, physics_gn);
 }
 
@@ -341,7 +342,10 @@ int main(int argc, char** argv) {
   no_warm.max_evaluations = 60;
   const Run ours = run(model, net, {}, map), before = run(model, net, swept, map), cold = run(model, net, no_warm, map),
             exact_slsqp = run(model, net, slsqp, map), recipe = run(model, net, seeds, map);
-  const Run linear = run(model, LinearPlanner(model, {}, &map)), physics = run(model, PhysicsPlanner(model, {}, &map));
+  ShootingOptions physics_lbfgs;
+  physics_lbfgs.algorithm = BasisAlgorithm::Lbfgs;
+  const Run linear = run(model, LinearPlanner(model, {}, &map)), physics = run(model, PhysicsPlanner(model, {}, &map)),
+            physics_by_lbfgs = run(model, PhysicsPlanner(model, physics_lbfgs, &map));
   // the same on two threads: a second core lent to solve the duration the search asks for next
   SpareThreads spare(2, 1);
   const SpareThreads::Busy busy = spare.busy();
@@ -365,8 +369,9 @@ int main(int argc, char** argv) {
   line("narx: SLSQP, exact gradients, bracket", exact_slsqp);
   line("seeds' recipe: SLSQP, finite differences, sweep", recipe);
   line("linear (QP on the linearized plant, sweep + 2)", linear);
-  line("physics (L-BFGS, discrete adjoint of RK4, bracket)", physics);
+  line("physics (its own: Gauss-Newton, RK4's sensitivities)", physics);
   line("physics on 2 threads (durations ahead)", physics2);
+  line("physics: L-BFGS, discrete adjoint of RK4, bracket", physics_by_lbfgs);
   std::printf(
       "  narx p50 against itself before 019: %.2fx faster on one thread, %.2fx on two; physics against narx: %.1fx "
       "slower\n",
