@@ -82,6 +82,16 @@ function(eyeplant_folder_uses target folder)
   set_property(GLOBAL APPEND PROPERTY EYEPLANT_FOLDERS "${folder}:${target}:${uses}")
 endfunction()
 
+# The installed headers' namespace folder, laid out in the build tree too: build/include/eyeplant/<layer> links to
+# core/<layer> (and wire to idl/wire, remote to client/remote, eyeplant.h to idlc's output), so that every file
+# includes "eyeplant/plant/plant_model.hpp" as a project built against the installed package does, and a user's own
+# common/ or io/ cannot clash (eyeplant_include_link).
+set(EYEPLANT_INCLUDE_ROOT ${CMAKE_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${EYEPLANT_INCLUDE_ROOT}/eyeplant)
+function(eyeplant_include_link from name)
+  file(CREATE_LINK ${from} ${EYEPLANT_INCLUDE_ROOT}/eyeplant/${name} SYMBOLIC)
+endfunction()
+
 include(GNUInstallDirs)
 add_subdirectory(core)
 add_subdirectory(idl)

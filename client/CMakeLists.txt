@@ -1,6 +1,7 @@
 # The `eyeplant` command-line tool: local science commands and the DDS clients (plan --remote, step, batch).
 add_library(eyeplant_remote STATIC remote/remote_client.cpp remote/remote_saccades.cpp)
-target_include_directories(eyeplant_remote PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/eyeplant>)
+target_include_directories(eyeplant_remote PUBLIC $<BUILD_INTERFACE:${EYEPLANT_INCLUDE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+eyeplant_include_link(${CMAKE_CURRENT_SOURCE_DIR}/remote remote)
 target_link_libraries(eyeplant_remote PRIVATE $<BUILD_INTERFACE:eyeplant_warnings> spdlog::spdlog)
 eyeplant_build_cheaply(eyeplant_remote)
 eyeplant_folder_uses(eyeplant_remote client/remote wire wire_service experiments)

@@ -9,14 +9,14 @@
 #include <filesystem>
 #include <sstream>
 
-#include "common/atomic_file.hpp"
-#include "common/version.hpp"
-#include "io/plan_json.hpp"
-#include "io/saccade_table.hpp"
-#include "planners/duration_search.hpp"
-#include "plant/plant_config.hpp"
-#include "plant/plant_ranges.hpp"
-#include "report/gnuplot.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/common/version.hpp"
+#include "eyeplant/io/plan_json.hpp"
+#include "eyeplant/io/saccade_table.hpp"
+#include "eyeplant/planners/duration_search.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/plant/plant_ranges.hpp"
+#include "eyeplant/report/gnuplot.hpp"
 
 namespace eyeplant::cli {
 

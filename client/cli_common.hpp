@@ -11,14 +11,14 @@
 #include <string>
 #include <thread>
 
-#include "common/atomic_file.hpp"
-#include "common/types.hpp"
-#include "io/provenance.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/common/types.hpp"
+#include "eyeplant/io/provenance.hpp"
+#include "eyeplant/planners/planner.hpp"
+#include "eyeplant/plant/plant_params.hpp"
+#include "eyeplant/remote/remote_client.hpp"
+#include "eyeplant/report/gnuplot.hpp"
 #include "options/cli_options.hpp"
-#include "planners/planner.hpp"
-#include "plant/plant_params.hpp"
-#include "remote/remote_client.hpp"
-#include "report/gnuplot.hpp"
 
 namespace eyeplant::cli {
 

@@ -6,7 +6,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "planners/planner_set.hpp"
+#include "eyeplant/planners/planner_set.hpp"
 
 namespace eyeplant::cli {
 

@@ -12,8 +12,8 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "experiments/experiment_run.hpp"
-#include "remote/remote_saccades.hpp"
+#include "eyeplant/experiments/experiment_run.hpp"
+#include "eyeplant/remote/remote_saccades.hpp"
 
 namespace eyeplant::cli {
 

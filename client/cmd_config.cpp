@@ -3,7 +3,7 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "plant/plant_config.hpp"
+#include "eyeplant/plant/plant_config.hpp"
 
 namespace eyeplant::cli {
 

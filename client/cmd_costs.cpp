@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "planners/cost_table.hpp"
+#include "eyeplant/planners/cost_table.hpp"
 
 namespace eyeplant::cli {
 

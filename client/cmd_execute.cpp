@@ -7,14 +7,14 @@
 #include <cstdio>
 #include <utility>
 
-#include "analysis/saccade_measures.hpp"
-#include "analysis/velocity_filter.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "common/rotation.hpp"
 #include "controller/robot_run.hpp"
-#include "experiments/experiment_run.hpp"
-#include "io/csv.hpp"
+#include "eyeplant/analysis/saccade_measures.hpp"
+#include "eyeplant/analysis/velocity_filter.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/experiments/experiment_run.hpp"
+#include "eyeplant/io/csv.hpp"
 
 namespace eyeplant::cli {
 

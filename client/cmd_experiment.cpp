@@ -9,9 +9,9 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "common/printed.hpp"
-#include "experiments/experiment_run.hpp"
-#include "planners/planner_set.hpp"
+#include "eyeplant/common/printed.hpp"
+#include "eyeplant/experiments/experiment_run.hpp"
+#include "eyeplant/planners/planner_set.hpp"
 
 namespace eyeplant::cli {
 

@@ -14,9 +14,9 @@
 #include "bridge/trajectory_player.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "common/clock.hpp"
-#include "pretension/pretension.hpp"
-#include "robot/emulated_robot.hpp"
+#include "eyeplant/common/clock.hpp"
+#include "eyeplant/pretension/pretension.hpp"
+#include "eyeplant/robot/emulated_robot.hpp"
 
 namespace eyeplant::cli {
 

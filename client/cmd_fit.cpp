@@ -8,10 +8,10 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "experiments/fit.hpp"
-#include "planners/planner_set.hpp"
-#include "remote/remote_saccades.hpp"
-#include "surrogate/narx.hpp"
+#include "eyeplant/experiments/fit.hpp"
+#include "eyeplant/planners/planner_set.hpp"
+#include "eyeplant/remote/remote_saccades.hpp"
+#include "eyeplant/surrogate/narx.hpp"
 
 namespace eyeplant::cli {
 

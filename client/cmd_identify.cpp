@@ -10,12 +10,12 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "common/atomic_file.hpp"
 #include "controller/excitation_run.hpp"
-#include "identify/excitation.hpp"
-#include "identify/plant_fit.hpp"
-#include "plant/plant_config.hpp"
-#include "report/held_out_figure.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/identify/excitation.hpp"
+#include "eyeplant/identify/plant_fit.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/report/held_out_figure.hpp"
 
 namespace eyeplant::cli {
 

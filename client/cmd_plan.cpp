@@ -7,10 +7,10 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "common/printed.hpp"
-#include "io/csv.hpp"
-#include "io/plan_json.hpp"
-#include "planners/planner_set.hpp"
+#include "eyeplant/common/printed.hpp"
+#include "eyeplant/io/csv.hpp"
+#include "eyeplant/io/plan_json.hpp"
+#include "eyeplant/planners/planner_set.hpp"
 
 namespace eyeplant::cli {
 

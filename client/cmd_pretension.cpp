@@ -4,8 +4,8 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "common/printed.hpp"
-#include "pretension/pretension.hpp"
+#include "eyeplant/common/printed.hpp"
+#include "eyeplant/pretension/pretension.hpp"
 
 namespace eyeplant::cli {
 

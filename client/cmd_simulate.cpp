@@ -6,12 +6,12 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "common/printed.hpp"
-#include "common/version.hpp"
-#include "io/csv.hpp"
-#include "plant/plant_config.hpp"
-#include "sim/motor_noise.hpp"
-#include "sim/simulation.hpp"
+#include "eyeplant/common/printed.hpp"
+#include "eyeplant/common/version.hpp"
+#include "eyeplant/io/csv.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/sim/motor_noise.hpp"
+#include "eyeplant/sim/simulation.hpp"
 
 namespace eyeplant::cli {
 

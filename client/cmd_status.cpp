@@ -7,10 +7,10 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "robot/safety.hpp"
-#include "wire/reader_writer.hpp"
-#include "wire/robot_convert.hpp"
-#include "wire/service/convert.hpp"
+#include "eyeplant/robot/safety.hpp"
+#include "eyeplant/wire/reader_writer.hpp"
+#include "eyeplant/wire/robot_convert.hpp"
+#include "eyeplant/wire/service/convert.hpp"
 
 namespace eyeplant::cli {
 

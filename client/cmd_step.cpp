@@ -3,9 +3,9 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "common/version.hpp"
-#include "io/csv.hpp"
-#include "plant/plant_config.hpp"
+#include "eyeplant/common/version.hpp"
+#include "eyeplant/io/csv.hpp"
+#include "eyeplant/plant/plant_config.hpp"
 
 namespace eyeplant::cli {
 

@@ -5,10 +5,10 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "plant/plant_config.hpp"
-#include "surrogate/default_surrogate.hpp"
-#include "surrogate/narx_file.hpp"
-#include "surrogate/recorded_data.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/surrogate/default_surrogate.hpp"
+#include "eyeplant/surrogate/narx_file.hpp"
+#include "eyeplant/surrogate/recorded_data.hpp"
 
 namespace eyeplant::cli {
 

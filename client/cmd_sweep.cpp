@@ -15,13 +15,13 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "common/atomic_file.hpp"
-#include "experiments/experiment_run.hpp"
-#include "experiments/sweep_claims.hpp"
-#include "experiments/sweep_results.hpp"
-#include "planners/planner_set.hpp"
-#include "remote/remote_saccades.hpp"
-#include "surrogate/narx.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/experiments/experiment_run.hpp"
+#include "eyeplant/experiments/sweep_claims.hpp"
+#include "eyeplant/experiments/sweep_results.hpp"
+#include "eyeplant/planners/planner_set.hpp"
+#include "eyeplant/remote/remote_saccades.hpp"
+#include "eyeplant/surrogate/narx.hpp"
 
 namespace eyeplant::cli {
 

@@ -8,10 +8,10 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "common/data_dir.hpp"
-#include "io/csv.hpp"
-#include "io/view_scene.hpp"
-#include "planners/planner_set.hpp"
+#include "eyeplant/common/data_dir.hpp"
+#include "eyeplant/io/csv.hpp"
+#include "eyeplant/io/view_scene.hpp"
+#include "eyeplant/planners/planner_set.hpp"
 #include "view/live_feed.hpp"
 #include "view/view_server.hpp"
 

@@ -4,7 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <vector>
 
-#include "analysis/population.hpp"
+#include "eyeplant/analysis/population.hpp"
 
 namespace eyeplant::cli {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "commands.hpp"
-#include "common/version.hpp"
+#include "eyeplant/common/version.hpp"
 
 namespace {
 // Edit distance, for "did you mean".

@@ -7,7 +7,7 @@ find_package(Threads REQUIRED)
 include(GNUInstallDirs)
 
 # The version, from project(), for every program and output that states it.
-configure_file(common/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/common/version.hpp @ONLY)
+configure_file(common/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/eyeplant/common/version.hpp @ONLY)
 
 # eyeplant_layer(NAME SOURCES ... DEPENDS ... [LIBRARIES ...]): the library eyeplant_NAME of core/NAME/.
 function(eyeplant_layer name)
@@ -22,6 +22,7 @@ function(eyeplant_layer name)
   target_link_libraries(${target} PUBLIC ${deps} PRIVATE $<BUILD_INTERFACE:eyeplant_warnings> ${L_LIBRARIES})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
   set_property(GLOBAL APPEND PROPERTY EYEPLANT_LAYER_TARGETS ${target})
+  eyeplant_include_link(${CMAKE_CURRENT_SOURCE_DIR}/${name} ${name})
   # the link check: every object of this layer, and only the layers it depends on
   add_executable(${target}_link_check ${PROJECT_SOURCE_DIR}/core/link_check.cpp)
   target_link_libraries(${target}_link_check PRIVATE "$<LINK_LIBRARY:WHOLE_ARCHIVE,${target}>")
@@ -34,8 +35,8 @@ eyeplant_layer(common SOURCES common/rotation.cpp common/clock.cpp common/hash.c
   common/spare_threads.cpp)
 set_property(SOURCE common/data_dir.cpp APPEND PROPERTY COMPILE_DEFINITIONS
   EYEPLANT_INSTALLED_DATA_DIR="${CMAKE_INSTALL_FULL_DATADIR}/eyeplant")
-target_include_directories(eyeplant_common PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/eyeplant>)
+target_include_directories(eyeplant_common PUBLIC $<BUILD_INTERFACE:${EYEPLANT_INCLUDE_ROOT}>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(eyeplant_common PUBLIC Eigen3::Eigen Threads::Threads)
 target_compile_features(eyeplant_common PUBLIC cxx_std_20)
 # a project built against the installed libraries compiles for their instruction set, and is marked with it
@@ -112,4 +113,4 @@ set_target_properties(eyeplant_core PROPERTIES EXPORT_NAME core)
 get_property(layer_targets GLOBAL PROPERTY EYEPLANT_LAYER_TARGETS)
 install(TARGETS ${layer_targets} eyeplant_core EXPORT eyeplantTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
 install(DIRECTORY ./ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/eyeplant COMPONENT dev FILES_MATCHING PATTERN "*.hpp")
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/common/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/eyeplant/common COMPONENT dev)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/eyeplant/common/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/eyeplant/common COMPONENT dev)

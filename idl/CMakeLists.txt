@@ -4,7 +4,8 @@
 idlc_generate(TARGET eyeplant_idl_generated FILES eyeplant.idl DEFAULT_EXTENSIBILITY final)
 add_library(eyeplant_idl STATIC)
 target_link_libraries(eyeplant_idl PRIVATE $<BUILD_INTERFACE:eyeplant_idl_generated> PUBLIC CycloneDDS::ddsc)
-target_include_directories(eyeplant_idl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/eyeplant>)
+target_include_directories(eyeplant_idl PUBLIC $<BUILD_INTERFACE:${EYEPLANT_INCLUDE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+eyeplant_include_link(${CMAKE_CURRENT_BINARY_DIR}/eyeplant.h eyeplant.h)
 # wire: what every peer shares (entities, typed readers and writers, topics and QoS, the DDS configuration) and the
 # robot streams' messages, which the bridge needs alone; wire/service: the service's messages (plan, step, status)
 # to and from the planners' and the execution's types, for the server and its clients.
@@ -16,7 +17,8 @@ add_library(eyeplant_wire STATIC
   wire/robot_convert.cpp
   wire/dds_config.cpp
 )
-target_include_directories(eyeplant_wire PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/eyeplant>)
+target_include_directories(eyeplant_wire PUBLIC $<BUILD_INTERFACE:${EYEPLANT_INCLUDE_ROOT}> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+eyeplant_include_link(${CMAKE_CURRENT_SOURCE_DIR}/wire wire)
 target_link_libraries(eyeplant_wire PUBLIC eyeplant_idl CycloneDDS::ddsc PRIVATE $<BUILD_INTERFACE:eyeplant_warnings>)
 eyeplant_build_cheaply(eyeplant_wire)
 eyeplant_folder_uses(eyeplant_wire idl/wire robot linearize)

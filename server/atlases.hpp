@@ -10,7 +10,7 @@
 #include <string>
 #include <thread>
 
-#include "planners/planner_set.hpp"
+#include "eyeplant/planners/planner_set.hpp"
 
 namespace eyeplant::server {
 

@@ -22,9 +22,9 @@
 #include <unordered_map>
 #include <variant>
 
+#include "eyeplant/wire/reader_writer.hpp"
+#include "eyeplant/wire/service/convert.hpp"
 #include "sessions.hpp"
-#include "wire/reader_writer.hpp"
-#include "wire/service/convert.hpp"
 
 namespace eyeplant::server {
 

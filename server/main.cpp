@@ -9,9 +9,9 @@
 #include <cstdlib>
 #include <iostream>
 
-#include "common/version.hpp"
+#include "eyeplant/common/version.hpp"
+#include "eyeplant/wire/dds_config.hpp"
 #include "server.hpp"
-#include "wire/dds_config.hpp"
 
 namespace {
 std::atomic<bool> g_stop{false};

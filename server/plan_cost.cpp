@@ -2,7 +2,7 @@
 
 #include <numeric>
 
-#include "planners/planner_kind.hpp"
+#include "eyeplant/planners/planner_kind.hpp"
 
 namespace eyeplant::server {
 

@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "wire/service/convert.hpp"
+#include "eyeplant/wire/service/convert.hpp"
 
 namespace eyeplant::server {
 

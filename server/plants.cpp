@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <set>
 
-#include "plant/cache.hpp"
-#include "plant/plant_config.hpp"
+#include "eyeplant/plant/cache.hpp"
+#include "eyeplant/plant/plant_config.hpp"
 
 namespace eyeplant::server {
 

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "common/spare_threads.hpp"
-#include "planners/planner_set.hpp"
-#include "wire/service/convert.hpp"
+#include "eyeplant/common/spare_threads.hpp"
+#include "eyeplant/planners/planner_set.hpp"
+#include "eyeplant/wire/service/convert.hpp"
 
 namespace eyeplant::server {
 

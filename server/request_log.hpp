@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "wire/service/status.hpp"
+#include "eyeplant/wire/service/status.hpp"
 
 namespace eyeplant::server {
 

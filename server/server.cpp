@@ -10,15 +10,15 @@
 #include <thread>
 
 #include "atlases.hpp"
-#include "common/version.hpp"
 #include "dispatcher.hpp"
+#include "eyeplant/common/version.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/surrogate/narx.hpp"
+#include "eyeplant/wire/entity.hpp"
+#include "eyeplant/wire/reader_writer.hpp"
+#include "eyeplant/wire/topics.hpp"
 #include "plan_cost.hpp"
-#include "plant/plant_config.hpp"
 #include "service_manager.hpp"
-#include "surrogate/narx.hpp"
-#include "wire/entity.hpp"
-#include "wire/reader_writer.hpp"
-#include "wire/topics.hpp"
 
 namespace eyeplant::server {
 

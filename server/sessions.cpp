@@ -1,7 +1,7 @@
 #include "sessions.hpp"
 
-#include "plant/plant_config.hpp"
-#include "plant/plant_ranges.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/plant/plant_ranges.hpp"
 
 namespace eyeplant::server {
 

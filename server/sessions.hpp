@@ -15,13 +15,13 @@
 #include <string>
 #include <vector>
 
-#include "integrate/integrator.hpp"
-#include "linearize/tracking_feedback.hpp"
-#include "planners/planner_set.hpp"
-#include "sim/motor_noise.hpp"
-#include "sim/simulation.hpp"
-#include "surrogate/narx_stepper.hpp"
-#include "wire/service/status.hpp"
+#include "eyeplant/integrate/integrator.hpp"
+#include "eyeplant/linearize/tracking_feedback.hpp"
+#include "eyeplant/planners/planner_set.hpp"
+#include "eyeplant/sim/motor_noise.hpp"
+#include "eyeplant/sim/simulation.hpp"
+#include "eyeplant/surrogate/narx_stepper.hpp"
+#include "eyeplant/wire/service/status.hpp"
 
 namespace eyeplant::server {
 

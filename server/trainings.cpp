@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <exception>
 
-#include "plant/plant_config.hpp"
+#include "eyeplant/plant/plant_config.hpp"
 
 namespace eyeplant::server {
 

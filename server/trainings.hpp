@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-#include "planners/planner_set.hpp"
+#include "eyeplant/planners/planner_set.hpp"
 
 namespace eyeplant::server {
 

@@ -1,5 +1,5 @@
 # The layers of core/ as the build declares them (core/CMakeLists.txt writes them to LAYERS, one "layer:uses,..."
-# per line): every #include "folder/..." in core/<layer>/ must name the layer itself or one it uses, directly or
+# per line): every #include "eyeplant/folder/..." (the installed headers' namespace folder) in core/<layer>/ must name the layer itself or one it uses, directly or
 # through others, and every folder of core/ must be a layer. The folders above core (FOLDERS, one
 # "folder:target:uses,..." per line from eyeplant_folder_uses) likewise: a file of idl/wire, server, client/<lib>, client or python may include the
 # core layers its folder uses (and what they use), the libraries it names (wire, remote, bridge, view) and its own
@@ -68,9 +68,9 @@ foreach(name IN LISTS names)
   add_used(allowed ${direct_${name}})
   file(GLOB_RECURSE files ${SOURCE}/core/${name}/*.hpp ${SOURCE}/core/${name}/*.cpp)
   foreach(f IN LISTS files)
-    file(STRINGS ${f} includes REGEX "^#include \"[a-z_]+/")
+    file(STRINGS ${f} includes REGEX "^#include \"(eyeplant/)?[a-z_]+/")
     foreach(inc IN LISTS includes)
-      string(REGEX REPLACE "^#include \"([a-z_]+)/.*" "\\1" folder "${inc}")
+      string(REGEX REPLACE "^#include \"(eyeplant/)?([a-z_]+)/.*" "\\2" folder "${inc}")
       if((folder IN_LIST names OR folder IN_LIST libraries) AND NOT folder IN_LIST allowed)
         file(RELATIVE_PATH rel ${SOURCE} ${f})
         string(REPLACE ";" ", " may "${allowed}")
@@ -111,9 +111,9 @@ foreach(folder IN LISTS folders)
     if(deeper)
       continue()
     endif()
-    file(STRINGS ${f} includes REGEX "^#include \"[a-z_]+/")
+    file(STRINGS ${f} includes REGEX "^#include \"(eyeplant/)?[a-z_]+/")
     foreach(inc IN LISTS includes)
-      string(REGEX REPLACE "^#include \"([a-z_]+)/.*" "\\1" inc_folder "${inc}")
+      string(REGEX REPLACE "^#include \"(eyeplant/)?([a-z_]+)/.*" "\\2" inc_folder "${inc}")
       if(inc_folder IN_LIST checked AND NOT inc_folder IN_LIST allowed)
         file(RELATIVE_PATH rel ${SOURCE} ${f})
         string(REPLACE ";" ", " may "${allowed}")

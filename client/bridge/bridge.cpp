@@ -12,8 +12,8 @@
 #include "bridge/bridge_streams.hpp"
 #include "bridge/recorder.hpp"
 #include "bridge/trajectory_run.hpp"
-#include "common/clock.hpp"
-#include "pretension/pretension.hpp"
+#include "eyeplant/common/clock.hpp"
+#include "eyeplant/pretension/pretension.hpp"
 
 namespace eyeplant::bridge {
 

@@ -10,9 +10,9 @@
 #include <string>
 
 #include "bridge/feedback.hpp"
-#include "robot/emulated_robot.hpp"
-#include "robot/safety.hpp"
-#include "wire/robot_topics.hpp"
+#include "eyeplant/robot/emulated_robot.hpp"
+#include "eyeplant/robot/safety.hpp"
+#include "eyeplant/wire/robot_topics.hpp"
 
 namespace eyeplant::bridge {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "wire/reader_writer.hpp"
-#include "wire/robot_convert.hpp"
-#include "wire/robot_topics.hpp"
+#include "eyeplant/wire/reader_writer.hpp"
+#include "eyeplant/wire/robot_convert.hpp"
+#include "eyeplant/wire/robot_topics.hpp"
 
 namespace eyeplant::bridge {
 

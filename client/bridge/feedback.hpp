@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "linearize/tracking_feedback.hpp"
-#include "wire/robot_convert.hpp"
+#include "eyeplant/linearize/tracking_feedback.hpp"
+#include "eyeplant/wire/robot_convert.hpp"
 
 namespace eyeplant::bridge {
 

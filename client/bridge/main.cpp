@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "bridge/bridge_command.hpp"
-#include "common/version.hpp"
+#include "eyeplant/common/version.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{

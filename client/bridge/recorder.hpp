@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <string>
 
-#include "robot/recording.hpp"
-#include "wire/robot_convert.hpp"
+#include "eyeplant/robot/recording.hpp"
+#include "eyeplant/wire/robot_convert.hpp"
 
 namespace eyeplant::bridge {
 

@@ -38,7 +38,7 @@
 #include <span>
 #include <vector>
 
-#include "common/types.hpp"
+#include "eyeplant/common/types.hpp"
 
 namespace eyeplant::bridge {
 

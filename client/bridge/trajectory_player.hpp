@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "bridge/serial_frame.hpp"
-#include "robot/emulated_robot.hpp"
+#include "eyeplant/robot/emulated_robot.hpp"
 
 namespace eyeplant::bridge {
 

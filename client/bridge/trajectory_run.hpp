@@ -12,7 +12,7 @@
 
 #include "bridge/feedback.hpp"
 #include "bridge/transport.hpp"
-#include "robot/safety.hpp"
+#include "eyeplant/robot/safety.hpp"
 
 namespace eyeplant::bridge {
 

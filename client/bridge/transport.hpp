@@ -9,7 +9,7 @@
 
 #include "bridge/serial_frame.hpp"
 #include "bridge/serial_port.hpp"
-#include "robot/emulated_robot.hpp"
+#include "eyeplant/robot/emulated_robot.hpp"
 
 namespace eyeplant::bridge {
 

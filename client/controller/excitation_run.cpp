@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <thread>
 
-#include "robot/recording.hpp"
+#include "eyeplant/robot/recording.hpp"
 
 namespace eyeplant::controller {
 

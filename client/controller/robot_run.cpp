@@ -4,7 +4,7 @@
 #include <cmath>
 #include <thread>
 
-#include "execution/execution.hpp"
+#include "eyeplant/execution/execution.hpp"
 
 namespace eyeplant::controller {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "controller/robot_stream.hpp"
-#include "execution/saccade.hpp"
+#include "eyeplant/execution/saccade.hpp"
 
 namespace eyeplant::controller {
 

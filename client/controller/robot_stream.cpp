@@ -3,7 +3,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "common/clock.hpp"
+#include "eyeplant/common/clock.hpp"
 
 namespace eyeplant::controller {
 

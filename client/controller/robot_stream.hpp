@@ -12,9 +12,9 @@
 #include <thread>
 #include <vector>
 
-#include "common/types.hpp"
-#include "wire/reader_writer.hpp"
-#include "wire/robot_convert.hpp"
+#include "eyeplant/common/types.hpp"
+#include "eyeplant/wire/reader_writer.hpp"
+#include "eyeplant/wire/robot_convert.hpp"
 
 namespace eyeplant::controller {
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <csignal>
 
-#include "plant/plant_config.hpp"
-#include "wire/dds_config.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/wire/dds_config.hpp"
 
 namespace eyeplant::cli {
 

@@ -1,4 +1,4 @@
-#include "remote/remote_client.hpp"
+#include "eyeplant/remote/remote_client.hpp"
 
 #include <spdlog/spdlog.h>
 
@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "plant/plant_config.hpp"
+#include "eyeplant/plant/plant_config.hpp"
 
 namespace eyeplant::client {
 

@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
-#include "execution/saccade.hpp"
-#include "wire/reader_writer.hpp"
-#include "wire/service/convert.hpp"
+#include "eyeplant/execution/saccade.hpp"
+#include "eyeplant/wire/reader_writer.hpp"
+#include "eyeplant/wire/service/convert.hpp"
 
 namespace eyeplant::client {
 

@@ -1,4 +1,4 @@
-#include "remote/remote_saccades.hpp"
+#include "eyeplant/remote/remote_saccades.hpp"
 
 #include <stdexcept>
 

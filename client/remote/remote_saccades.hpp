@@ -3,9 +3,9 @@
 // executed on a server's physics.
 #pragma once
 
-#include "experiments/saccade_service.hpp"
-#include "experiments/stimulation.hpp"
-#include "remote/remote_client.hpp"
+#include "eyeplant/experiments/saccade_service.hpp"
+#include "eyeplant/experiments/stimulation.hpp"
+#include "eyeplant/remote/remote_client.hpp"
 
 namespace eyeplant::client {
 

@@ -1,10 +1,10 @@
 #include "view/live_feed.hpp"
 
-#include "io/view_scene.hpp"
-#include "wire/robot_convert.hpp"
-#include "wire/robot_topics.hpp"
-#include "wire/service/convert.hpp"
-#include "wire/topics.hpp"
+#include "eyeplant/io/view_scene.hpp"
+#include "eyeplant/wire/robot_convert.hpp"
+#include "eyeplant/wire/robot_topics.hpp"
+#include "eyeplant/wire/service/convert.hpp"
+#include "eyeplant/wire/topics.hpp"
 
 namespace eyeplant::view {
 

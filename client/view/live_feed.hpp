@@ -8,12 +8,12 @@
 #include <mutex>
 #include <thread>
 
-#include "plant/plant_model.hpp"
-#include "sim/simulation.hpp"
+#include "eyeplant/plant/plant_model.hpp"
+#include "eyeplant/sim/simulation.hpp"
+#include "eyeplant/wire/reader_writer.hpp"
+#include "eyeplant/wire/robot_topics.hpp"
+#include "eyeplant/wire/topics.hpp"
 #include "view/view_server.hpp"
-#include "wire/reader_writer.hpp"
-#include "wire/robot_topics.hpp"
-#include "wire/topics.hpp"
 
 namespace eyeplant::view {
 

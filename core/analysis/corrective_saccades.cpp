@@ -2,8 +2,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "analysis/population.hpp"
-#include "common/rotation.hpp"
+#include "eyeplant/analysis/population.hpp"
+#include "eyeplant/common/rotation.hpp"
 
 namespace eyeplant {
 

@@ -1,9 +1,9 @@
-#include "analysis/cross_coupling.hpp"
+#include "eyeplant/analysis/cross_coupling.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "analysis/regression.hpp"
+#include "eyeplant/analysis/regression.hpp"
 
 namespace eyeplant {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/saccade_measures.hpp"
+#include "eyeplant/analysis/saccade_measures.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "analysis/direction.hpp"
+#include "eyeplant/analysis/direction.hpp"
 
 #include <array>
 #include <cmath>

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "analysis/saccade_measures.hpp"
+#include "eyeplant/analysis/saccade_measures.hpp"
 
 namespace eyeplant {
 

@@ -9,10 +9,10 @@
 #include <variant>
 #include <vector>
 
-#include "analysis/main_sequence.hpp"
-#include "analysis/population.hpp"
-#include "analysis/regression.hpp"
-#include "plant/plant_params.hpp"
+#include "eyeplant/analysis/main_sequence.hpp"
+#include "eyeplant/analysis/population.hpp"
+#include "eyeplant/analysis/regression.hpp"
+#include "eyeplant/plant/plant_params.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "analysis/main_sequence.hpp"
+#include "eyeplant/analysis/main_sequence.hpp"
 
 #include <vector>
 

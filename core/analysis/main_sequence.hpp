@@ -5,7 +5,7 @@
 #include <optional>
 #include <span>
 
-#include "analysis/regression.hpp"
+#include "eyeplant/analysis/regression.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "analysis/population.hpp"
+#include "eyeplant/analysis/population.hpp"
 
 #include <gsl/gsl_cdf.h>
 
@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "analysis/regression.hpp"
-#include "common/rotation.hpp"
+#include "eyeplant/analysis/regression.hpp"
+#include "eyeplant/common/rotation.hpp"
 
 namespace eyeplant {
 

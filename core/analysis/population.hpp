@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "analysis/cross_coupling.hpp"
-#include "analysis/direction.hpp"
-#include "analysis/main_sequence.hpp"
-#include "analysis/saccade_measures.hpp"
+#include "eyeplant/analysis/cross_coupling.hpp"
+#include "eyeplant/analysis/direction.hpp"
+#include "eyeplant/analysis/main_sequence.hpp"
+#include "eyeplant/analysis/saccade_measures.hpp"
 
 namespace eyeplant {
 

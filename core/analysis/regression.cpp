@@ -1,4 +1,4 @@
-#include "analysis/regression.hpp"
+#include "eyeplant/analysis/regression.hpp"
 
 #include <gsl/gsl_cdf.h>
 

@@ -1,9 +1,9 @@
-#include "analysis/saccade_measures.hpp"
+#include "eyeplant/analysis/saccade_measures.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "analysis/regression.hpp"
+#include "eyeplant/analysis/regression.hpp"
 
 namespace eyeplant {
 

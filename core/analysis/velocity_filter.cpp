@@ -1,4 +1,4 @@
-#include "analysis/velocity_filter.hpp"
+#include "eyeplant/analysis/velocity_filter.hpp"
 
 #include <Eigen/Dense>
 

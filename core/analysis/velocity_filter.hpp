@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "sim/simulation.hpp"
+#include "eyeplant/sim/simulation.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "common/atomic_file.hpp"
+#include "eyeplant/common/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <sys/statvfs.h>

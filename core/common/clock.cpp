@@ -1,4 +1,4 @@
-#include "common/clock.hpp"
+#include "eyeplant/common/clock.hpp"
 
 #include <sys/prctl.h>
 #include <time.h>

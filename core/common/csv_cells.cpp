@@ -1,4 +1,4 @@
-#include "common/csv_cells.hpp"
+#include "eyeplant/common/csv_cells.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "common/data_dir.hpp"
+#include "eyeplant/common/data_dir.hpp"
 
 #include <system_error>
 

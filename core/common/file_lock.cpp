@@ -1,4 +1,4 @@
-#include "common/file_lock.hpp"
+#include "eyeplant/common/file_lock.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>

@@ -1,4 +1,4 @@
-#include "common/hash.hpp"
+#include "eyeplant/common/hash.hpp"
 
 #include <cstdio>
 

@@ -1,4 +1,4 @@
-#include "common/rotation.hpp"
+#include "eyeplant/common/rotation.hpp"
 
 #include <cmath>
 

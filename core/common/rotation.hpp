@@ -2,7 +2,7 @@
 // ("half-radians"), head-fixed frame x forward, y left, z up.
 #pragma once
 
-#include "common/types.hpp"
+#include "eyeplant/common/types.hpp"
 
 namespace eyeplant {
 

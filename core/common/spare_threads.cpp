@@ -1,4 +1,4 @@
-#include "common/spare_threads.hpp"
+#include "eyeplant/common/spare_threads.hpp"
 
 #include <sys/resource.h>
 #include <unistd.h>

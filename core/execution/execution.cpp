@@ -1,4 +1,4 @@
-#include "execution/execution.hpp"
+#include "eyeplant/execution/execution.hpp"
 
 #include <algorithm>
 #include <cmath>

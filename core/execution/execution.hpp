@@ -3,7 +3,7 @@
 
 #include <vector>
 
-#include "sim/simulation.hpp"
+#include "eyeplant/sim/simulation.hpp"
 
 namespace eyeplant {
 

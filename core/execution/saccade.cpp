@@ -1,10 +1,10 @@
-#include "execution/saccade.hpp"
+#include "eyeplant/execution/saccade.hpp"
 
 #include <stdexcept>
 #include <string>
 
-#include "integrate/integrator.hpp"
-#include "sim/motor_noise.hpp"
+#include "eyeplant/integrate/integrator.hpp"
+#include "eyeplant/sim/motor_noise.hpp"
 
 namespace eyeplant {
 

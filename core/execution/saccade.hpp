@@ -2,10 +2,10 @@
 // bridge's robot_run). The plan stays what the planner returned; the run is measured on its own.
 #pragma once
 
-#include "execution/execution.hpp"
-#include "linearize/tracking_feedback.hpp"
-#include "planners/planner.hpp"
-#include "planners/planner_set.hpp"
+#include "eyeplant/execution/execution.hpp"
+#include "eyeplant/linearize/tracking_feedback.hpp"
+#include "eyeplant/planners/planner.hpp"
+#include "eyeplant/planners/planner_set.hpp"
 
 namespace eyeplant {
 

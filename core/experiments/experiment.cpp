@@ -1,4 +1,4 @@
-#include "experiments/experiment.hpp"
+#include "eyeplant/experiments/experiment.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -6,8 +6,8 @@
 #include <map>
 #include <sstream>
 
-#include "io/csv.hpp"
-#include "sim/motor_noise.hpp"
+#include "eyeplant/io/csv.hpp"
+#include "eyeplant/sim/motor_noise.hpp"
 
 namespace eyeplant {
 

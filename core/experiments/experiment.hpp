@@ -7,10 +7,10 @@
 #include <functional>
 #include <vector>
 
-#include "analysis/population.hpp"
-#include "experiments/saccade_service.hpp"
-#include "io/saccade_table.hpp"
-#include "paradigms/paradigms.hpp"
+#include "eyeplant/analysis/population.hpp"
+#include "eyeplant/experiments/saccade_service.hpp"
+#include "eyeplant/io/saccade_table.hpp"
+#include "eyeplant/paradigms/paradigms.hpp"
 
 namespace eyeplant {
 

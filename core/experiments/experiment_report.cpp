@@ -1,12 +1,12 @@
-#include "experiments/experiment_report.hpp"
+#include "eyeplant/experiments/experiment_report.hpp"
 
 #include <cmath>
 
-#include "common/atomic_file.hpp"
-#include "io/experiment_json.hpp"
-#include "io/mat_file.hpp"
-#include "report/experiment_figures.hpp"
-#include "report/paradigm_figures.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/io/experiment_json.hpp"
+#include "eyeplant/io/mat_file.hpp"
+#include "eyeplant/report/experiment_figures.hpp"
+#include "eyeplant/report/paradigm_figures.hpp"
 
 namespace eyeplant {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/experiment_results.hpp"
-#include "report/gnuplot.hpp"
+#include "eyeplant/analysis/experiment_results.hpp"
+#include "eyeplant/report/gnuplot.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "experiments/experiment_run.hpp"
+#include "eyeplant/experiments/experiment_run.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,12 +7,12 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "common/atomic_file.hpp"
-#include "common/hash.hpp"
-#include "experiments/motor_noise.hpp"
-#include "experiments/preferred_torsion.hpp"
-#include "io/csv.hpp"
-#include "io/saccade_table.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/common/hash.hpp"
+#include "eyeplant/experiments/motor_noise.hpp"
+#include "eyeplant/experiments/preferred_torsion.hpp"
+#include "eyeplant/io/csv.hpp"
+#include "eyeplant/io/saccade_table.hpp"
 
 namespace eyeplant {
 

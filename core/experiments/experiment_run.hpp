@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "analysis/velocity_filter.hpp"
-#include "experiments/experiment.hpp"
-#include "experiments/experiment_report.hpp"
-#include "experiments/stimulation.hpp"
+#include "eyeplant/analysis/velocity_filter.hpp"
+#include "eyeplant/experiments/experiment.hpp"
+#include "eyeplant/experiments/experiment_report.hpp"
+#include "eyeplant/experiments/stimulation.hpp"
 
 namespace eyeplant {
 

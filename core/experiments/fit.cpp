@@ -1,4 +1,4 @@
-#include "experiments/fit.hpp"
+#include "eyeplant/experiments/fit.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -13,10 +13,10 @@
 #include <set>
 #include <sstream>
 
-#include "analysis/saccade_measures.hpp"
-#include "common/atomic_file.hpp"
-#include "common/hash.hpp"
-#include "common/rotation.hpp"
+#include "eyeplant/analysis/saccade_measures.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/common/hash.hpp"
+#include "eyeplant/common/rotation.hpp"
 
 namespace eyeplant {
 

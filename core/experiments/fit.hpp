@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "experiments/fit_spec.hpp"
-#include "experiments/saccade_service.hpp"
+#include "eyeplant/experiments/fit_spec.hpp"
+#include "eyeplant/experiments/saccade_service.hpp"
 
 namespace eyeplant {
 

@@ -3,11 +3,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "analysis/population.hpp"
-#include "common/atomic_file.hpp"
-#include "experiments/fit.hpp"
-#include "report/gnuplot.hpp"
-#include "report/paradigm_figures.hpp"
+#include "eyeplant/analysis/population.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/experiments/fit.hpp"
+#include "eyeplant/report/gnuplot.hpp"
+#include "eyeplant/report/paradigm_figures.hpp"
 
 namespace eyeplant {
 

@@ -10,7 +10,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "experiments/fit.hpp"
+#include "eyeplant/experiments/fit.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "experiments/fit_spec.hpp"
+#include "eyeplant/experiments/fit_spec.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -7,10 +7,10 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "common/csv_cells.hpp"
-#include "common/hash.hpp"
-#include "common/rotation.hpp"
-#include "plant/plant_config.hpp"
+#include "eyeplant/common/csv_cells.hpp"
+#include "eyeplant/common/hash.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/plant/plant_config.hpp"
 
 namespace eyeplant {
 

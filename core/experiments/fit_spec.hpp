@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "experiments/sweep_spec.hpp"
+#include "eyeplant/experiments/sweep_spec.hpp"
 
 namespace eyeplant {
 

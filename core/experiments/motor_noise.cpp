@@ -1,15 +1,15 @@
-#include "experiments/motor_noise.hpp"
+#include "eyeplant/experiments/motor_noise.hpp"
 
 #include <array>
 #include <cmath>
 #include <sstream>
 
-#include "analysis/main_sequence.hpp"
-#include "analysis/saccade_measures.hpp"
-#include "common/atomic_file.hpp"
-#include "integrate/integrator.hpp"
-#include "planners/noise_sensitivity.hpp"
-#include "sim/motor_noise.hpp"
+#include "eyeplant/analysis/main_sequence.hpp"
+#include "eyeplant/analysis/saccade_measures.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/integrate/integrator.hpp"
+#include "eyeplant/planners/noise_sensitivity.hpp"
+#include "eyeplant/sim/motor_noise.hpp"
 
 namespace eyeplant {
 

@@ -10,8 +10,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "analysis/experiment_results.hpp"
-#include "experiments/experiment.hpp"
+#include "eyeplant/analysis/experiment_results.hpp"
+#include "eyeplant/experiments/experiment.hpp"
 
 namespace eyeplant {
 

@@ -1,12 +1,12 @@
-#include "experiments/preferred_torsion.hpp"
+#include "eyeplant/experiments/preferred_torsion.hpp"
 
 #include <cmath>
 #include <limits>
 #include <sstream>
 
-#include "analysis/population.hpp"
-#include "common/atomic_file.hpp"
-#include "planners/goal_torsion.hpp"
+#include "eyeplant/analysis/population.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/planners/goal_torsion.hpp"
 
 namespace eyeplant {
 

@@ -10,8 +10,8 @@
 #include <filesystem>
 #include <vector>
 
-#include "analysis/experiment_results.hpp"
-#include "pretension/pretension.hpp"
+#include "eyeplant/analysis/experiment_results.hpp"
+#include "eyeplant/pretension/pretension.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "experiments/saccade_service.hpp"
+#include "eyeplant/experiments/saccade_service.hpp"
 
 #include <algorithm>
 #include <atomic>

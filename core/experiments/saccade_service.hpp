@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "execution/saccade.hpp"
+#include "eyeplant/execution/saccade.hpp"
 
 namespace eyeplant {
 

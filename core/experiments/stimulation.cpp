@@ -1,13 +1,13 @@
-#include "experiments/stimulation.hpp"
+#include "eyeplant/experiments/stimulation.hpp"
 
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "analysis/regression.hpp"
-#include "common/atomic_file.hpp"
-#include "integrate/integrator.hpp"
-#include "sim/simulation.hpp"
+#include "eyeplant/analysis/regression.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/integrate/integrator.hpp"
+#include "eyeplant/sim/simulation.hpp"
 
 namespace eyeplant {
 

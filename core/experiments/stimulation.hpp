@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "analysis/experiment_results.hpp"
-#include "pretension/pretension.hpp"
-#include "sim/simulation.hpp"
+#include "eyeplant/analysis/experiment_results.hpp"
+#include "eyeplant/pretension/pretension.hpp"
+#include "eyeplant/sim/simulation.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "experiments/sweep_claims.hpp"
+#include "eyeplant/experiments/sweep_claims.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -1,16 +1,16 @@
-#include "experiments/sweep_results.hpp"
+#include "eyeplant/experiments/sweep_results.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 
-#include "common/atomic_file.hpp"
-#include "common/version.hpp"
-#include "io/experiment_json.hpp"
-#include "io/mat_file.hpp"
-#include "io/saccade_table.hpp"
-#include "io/summary_file.hpp"
-#include "report/sweep_figures.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/common/version.hpp"
+#include "eyeplant/io/experiment_json.hpp"
+#include "eyeplant/io/mat_file.hpp"
+#include "eyeplant/io/saccade_table.hpp"
+#include "eyeplant/io/summary_file.hpp"
+#include "eyeplant/report/sweep_figures.hpp"
 
 namespace eyeplant {
 

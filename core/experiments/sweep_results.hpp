@@ -8,8 +8,8 @@
 #include <utility>
 #include <vector>
 
-#include "analysis/experiment_results.hpp"
-#include "experiments/sweep_spec.hpp"
+#include "eyeplant/analysis/experiment_results.hpp"
+#include "eyeplant/experiments/sweep_spec.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "experiments/sweep_spec.hpp"
+#include "eyeplant/experiments/sweep_spec.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -6,10 +6,10 @@
 #include <set>
 #include <stdexcept>
 
-#include "common/atomic_file.hpp"
-#include "common/hash.hpp"
-#include "experiments/experiment_run.hpp"
-#include "plant/plant_config.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/common/hash.hpp"
+#include "eyeplant/experiments/experiment_run.hpp"
+#include "eyeplant/plant/plant_config.hpp"
 
 namespace eyeplant {
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "planners/planner.hpp"
+#include "eyeplant/planners/planner.hpp"
 
 namespace eyeplant {
 

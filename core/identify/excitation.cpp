@@ -1,12 +1,12 @@
-#include "identify/excitation.hpp"
+#include "eyeplant/identify/excitation.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <random>
 #include <stdexcept>
 
-#include "common/rotation.hpp"
-#include "pretension/pretension.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/pretension/pretension.hpp"
 
 namespace eyeplant {
 

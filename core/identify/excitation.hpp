@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "identify/identification_data.hpp"
-#include "plant/plant_model.hpp"
+#include "eyeplant/identify/identification_data.hpp"
+#include "eyeplant/plant/plant_model.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "identify/fit_parameters.hpp"
+#include "eyeplant/identify/fit_parameters.hpp"
 
 #include <array>
 #include <cmath>

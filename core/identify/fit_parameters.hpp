@@ -3,7 +3,7 @@
 // on the globe (azimuth and elevation).
 #pragma once
 
-#include "plant/plant_params.hpp"
+#include "eyeplant/plant/plant_params.hpp"
 
 namespace eyeplant {
 

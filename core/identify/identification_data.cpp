@@ -1,4 +1,4 @@
-#include "identify/identification_data.hpp"
+#include "eyeplant/identify/identification_data.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "common/csv_cells.hpp"
+#include "eyeplant/common/csv_cells.hpp"
 
 namespace eyeplant {
 

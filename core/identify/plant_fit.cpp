@@ -1,4 +1,4 @@
-#include "identify/plant_fit.hpp"
+#include "eyeplant/identify/plant_fit.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <chrono>

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "identify/trajectory_residuals.hpp"
+#include "eyeplant/identify/trajectory_residuals.hpp"
 
 namespace eyeplant {
 

@@ -1,13 +1,13 @@
-#include "identify/trajectory_residuals.hpp"
+#include "eyeplant/identify/trajectory_residuals.hpp"
 
 #include <array>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "common/rotation.hpp"
-#include "linearize/rk4_linearization.hpp"
-#include "plant/plant_ranges.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/linearize/rk4_linearization.hpp"
+#include "eyeplant/plant/plant_ranges.hpp"
 
 namespace eyeplant {
 

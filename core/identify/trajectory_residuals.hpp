@@ -11,9 +11,9 @@
 #include <Eigen/Core>
 #include <span>
 
-#include "identify/fit_parameters.hpp"
-#include "identify/identification_data.hpp"
-#include "plant/plant_model.hpp"
+#include "eyeplant/identify/fit_parameters.hpp"
+#include "eyeplant/identify/identification_data.hpp"
+#include "eyeplant/plant/plant_model.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "integrate/cvode.hpp"
+#include "eyeplant/integrate/cvode.hpp"
 
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "integrate/integrator.hpp"
+#include "eyeplant/integrate/integrator.hpp"
 
 struct _generic_N_Vector;
 struct _generic_SUNMatrix;

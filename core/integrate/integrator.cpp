@@ -1,7 +1,7 @@
-#include "integrate/integrator.hpp"
+#include "eyeplant/integrate/integrator.hpp"
 
-#include "integrate/cvode.hpp"
-#include "integrate/rk4.hpp"
+#include "eyeplant/integrate/cvode.hpp"
+#include "eyeplant/integrate/rk4.hpp"
 
 namespace eyeplant {
 

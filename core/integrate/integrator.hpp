@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "plant/plant_model.hpp"
+#include "eyeplant/plant/plant_model.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "integrate/rk4.hpp"
+#include "eyeplant/integrate/rk4.hpp"
 
 namespace eyeplant {
 

@@ -1,7 +1,7 @@
 // The fast path: classical fixed-step Runge-Kutta 4, rk4_substeps steps per sample.
 #pragma once
 
-#include "integrate/integrator.hpp"
+#include "eyeplant/integrate/integrator.hpp"
 
 namespace eyeplant {
 

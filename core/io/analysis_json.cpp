@@ -1,4 +1,4 @@
-#include "io/analysis_json.hpp"
+#include "eyeplant/io/analysis_json.hpp"
 
 #include <cmath>
 #include <string>

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "analysis/population.hpp"
+#include "eyeplant/analysis/population.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "io/csv.hpp"
+#include "eyeplant/io/csv.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -9,8 +9,8 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "common/atomic_file.hpp"
-#include "common/csv_cells.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/common/csv_cells.hpp"
 
 namespace eyeplant {
 

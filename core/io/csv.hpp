@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/simulation.hpp"
+#include "eyeplant/sim/simulation.hpp"
 
 namespace eyeplant {
 

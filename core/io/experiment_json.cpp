@@ -1,9 +1,9 @@
-#include "io/experiment_json.hpp"
+#include "eyeplant/io/experiment_json.hpp"
 
 #include <cmath>
 #include <type_traits>
 
-#include "io/analysis_json.hpp"
+#include "eyeplant/io/analysis_json.hpp"
 
 namespace eyeplant {
 

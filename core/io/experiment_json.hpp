@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/experiment_results.hpp"
+#include "eyeplant/analysis/experiment_results.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "io/mat_file.hpp"
+#include "eyeplant/io/mat_file.hpp"
 
 #include <matio.h>
 
@@ -8,7 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "common/atomic_file.hpp"
+#include "eyeplant/common/atomic_file.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "io/plan_json.hpp"
+#include "eyeplant/io/plan_json.hpp"
 
 #include <cmath>
 

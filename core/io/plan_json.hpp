@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "execution/saccade.hpp"
+#include "eyeplant/execution/saccade.hpp"
 
 namespace eyeplant {
 

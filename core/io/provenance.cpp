@@ -1,9 +1,9 @@
-#include "io/provenance.hpp"
+#include "eyeplant/io/provenance.hpp"
 
-#include "common/version.hpp"
-#include "io/plan_json.hpp"
-#include "planners/duration_search.hpp"
-#include "plant/plant_config.hpp"
+#include "eyeplant/common/version.hpp"
+#include "eyeplant/io/plan_json.hpp"
+#include "eyeplant/planners/duration_search.hpp"
+#include "eyeplant/plant/plant_config.hpp"
 
 namespace eyeplant {
 

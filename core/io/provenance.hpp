@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "planners/planner.hpp"
-#include "plant/plant_params.hpp"
+#include "eyeplant/planners/planner.hpp"
+#include "eyeplant/plant/plant_params.hpp"
 
 namespace eyeplant {
 

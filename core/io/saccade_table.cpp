@@ -1,4 +1,4 @@
-#include "io/saccade_table.hpp"
+#include "eyeplant/io/saccade_table.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -7,9 +7,9 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "common/atomic_file.hpp"
-#include "common/printed.hpp"
-#include "io/csv.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/common/printed.hpp"
+#include "eyeplant/io/csv.hpp"
 
 namespace eyeplant {
 

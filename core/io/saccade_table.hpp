@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "execution/saccade.hpp"
+#include "eyeplant/execution/saccade.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "io/summary_file.hpp"
+#include "eyeplant/io/summary_file.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -6,8 +6,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "io/analysis_json.hpp"
-#include "io/experiment_json.hpp"
+#include "eyeplant/io/analysis_json.hpp"
+#include "eyeplant/io/experiment_json.hpp"
 
 namespace eyeplant {
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "analysis/experiment_results.hpp"
+#include "eyeplant/analysis/experiment_results.hpp"
 
 namespace eyeplant {
 

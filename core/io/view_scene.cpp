@@ -1,10 +1,10 @@
-#include "io/view_scene.hpp"
+#include "eyeplant/io/view_scene.hpp"
 
 #include <cmath>
 
-#include "common/rotation.hpp"
-#include "plant/cable_path.hpp"
-#include "plant/pulley.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/plant/cable_path.hpp"
+#include "eyeplant/plant/pulley.hpp"
 
 namespace eyeplant {
 

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "analysis/population.hpp"
-#include "plant/plant_model.hpp"
+#include "eyeplant/analysis/population.hpp"
+#include "eyeplant/plant/plant_model.hpp"
 
 namespace eyeplant {
 

@@ -1,10 +1,10 @@
-#include "linearize/linearization.hpp"
+#include "eyeplant/linearize/linearization.hpp"
 
 #include <Eigen/Geometry>
 #include <cmath>
 #include <unsupported/Eigen/MatrixFunctions>
 
-#include "common/rotation.hpp"
+#include "eyeplant/common/rotation.hpp"
 
 namespace eyeplant {
 

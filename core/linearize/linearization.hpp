@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "plant/plant_model.hpp"
+#include "eyeplant/plant/plant_model.hpp"
 
 namespace eyeplant {
 

@@ -1,6 +1,6 @@
-#include "linearize/rhs_jacobian.hpp"
+#include "eyeplant/linearize/rhs_jacobian.hpp"
 
-#include "linearize/linearization.hpp"
+#include "eyeplant/linearize/linearization.hpp"
 
 namespace eyeplant {
 

@@ -5,7 +5,7 @@
 // the whole rhs. A slack cable contributes nothing to either (the kink's one-sided derivative on the slack side).
 #pragma once
 
-#include "plant/plant_model.hpp"
+#include "eyeplant/plant/plant_model.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "linearize/rk4_linearization.hpp"
+#include "eyeplant/linearize/rk4_linearization.hpp"
 
 namespace eyeplant {
 

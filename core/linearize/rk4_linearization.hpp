@@ -6,7 +6,7 @@
 
 #include <span>
 
-#include "linearize/rhs_jacobian.hpp"
+#include "eyeplant/linearize/rhs_jacobian.hpp"
 
 namespace eyeplant {
 

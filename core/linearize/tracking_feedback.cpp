@@ -1,4 +1,4 @@
-#include "linearize/tracking_feedback.hpp"
+#include "eyeplant/linearize/tracking_feedback.hpp"
 
 #include <algorithm>
 #include <cstdio>

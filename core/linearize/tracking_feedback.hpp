@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "linearize/tracking_lqr.hpp"
+#include "eyeplant/linearize/tracking_lqr.hpp"
 
 namespace eyeplant {
 

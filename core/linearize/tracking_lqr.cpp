@@ -1,10 +1,10 @@
-#include "linearize/tracking_lqr.hpp"
+#include "eyeplant/linearize/tracking_lqr.hpp"
 
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <stdexcept>
 
-#include "linearize/rhs_jacobian.hpp"
+#include "eyeplant/linearize/rhs_jacobian.hpp"
 
 namespace eyeplant {
 

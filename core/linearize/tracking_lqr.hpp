@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "linearize/linearization.hpp"
+#include "eyeplant/linearize/linearization.hpp"
 
 namespace eyeplant {
 

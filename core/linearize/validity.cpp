@@ -1,4 +1,4 @@
-#include "linearize/validity.hpp"
+#include "eyeplant/linearize/validity.hpp"
 
 #include <algorithm>
 #include <random>

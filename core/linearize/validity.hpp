@@ -5,7 +5,7 @@
 // both the magnitude error and the direction error (asin 0.05 = 2.9 deg at 5 %).
 #pragma once
 
-#include "linearize/linearization.hpp"
+#include "eyeplant/linearize/linearization.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "paradigms/paradigms.hpp"
+#include "eyeplant/paradigms/paradigms.hpp"
 
 #include <cstdio>
 #include <random>

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "paradigms/targets.hpp"
+#include "eyeplant/paradigms/targets.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "paradigms/targets.hpp"
+#include "eyeplant/paradigms/targets.hpp"
 
 namespace eyeplant {
 

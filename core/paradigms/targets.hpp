@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "common/types.hpp"
+#include "eyeplant/common/types.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "planners/basis.hpp"
+#include "eyeplant/planners/basis.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <span>
 
-#include "common/types.hpp"
+#include "eyeplant/common/types.hpp"
 
 namespace eyeplant {
 

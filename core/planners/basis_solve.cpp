@@ -1,4 +1,4 @@
-#include "planners/basis_solve.hpp"
+#include "eyeplant/planners/basis_solve.hpp"
 
 #include <vector>
 

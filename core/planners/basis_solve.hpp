@@ -8,7 +8,7 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "plant/plant_params.hpp"
+#include "eyeplant/plant/plant_params.hpp"
 
 namespace eyeplant {
 

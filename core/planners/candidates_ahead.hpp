@@ -16,8 +16,8 @@
 #include <utility>
 #include <vector>
 
-#include "common/spare_threads.hpp"
-#include "planners/duration_search.hpp"
+#include "eyeplant/common/spare_threads.hpp"
+#include "eyeplant/planners/duration_search.hpp"
 
 namespace eyeplant {
 

@@ -1,9 +1,9 @@
-#include "planners/cost_evaluation.hpp"
+#include "eyeplant/planners/cost_evaluation.hpp"
 
 #include <Eigen/LU>
 
-#include "common/rotation.hpp"
-#include "linearize/linearization.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/linearize/linearization.hpp"
 
 namespace eyeplant {
 

@@ -5,7 +5,7 @@
 
 #include <span>
 
-#include "planners/cost_residuals.hpp"
+#include "eyeplant/planners/cost_residuals.hpp"
 
 namespace eyeplant {
 

@@ -10,8 +10,8 @@
 #include <optional>
 #include <span>
 
-#include "planners/cost_table.hpp"
-#include "planners/noise_sensitivity.hpp"
+#include "eyeplant/planners/cost_table.hpp"
+#include "eyeplant/planners/noise_sensitivity.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "planners/cost_table.hpp"
+#include "eyeplant/planners/cost_table.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "planners/cost_residuals.hpp"
+#include "eyeplant/planners/cost_residuals.hpp"
 
 namespace eyeplant {
 

@@ -10,8 +10,8 @@
 #include <string>
 #include <string_view>
 
-#include "common/types.hpp"
-#include "planners/planner_kind.hpp"
+#include "eyeplant/common/types.hpp"
+#include "eyeplant/planners/planner_kind.hpp"
 
 namespace eyeplant {
 

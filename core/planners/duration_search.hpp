@@ -17,7 +17,7 @@
 #include <utility>
 #include <vector>
 
-#include "planners/cost_table.hpp"
+#include "eyeplant/planners/cost_table.hpp"
 
 namespace eyeplant {
 

@@ -1,9 +1,9 @@
-#include "planners/fixation.hpp"
+#include "eyeplant/planners/fixation.hpp"
 
 #include <Eigen/QR>
 
-#include "common/rotation.hpp"
-#include "linearize/linearization.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/linearize/linearization.hpp"
 
 namespace eyeplant {
 

@@ -8,7 +8,7 @@
 // cables, central differences of the torque for wrapped cables and pulleys.
 #pragma once
 
-#include "pretension/pretension.hpp"
+#include "eyeplant/pretension/pretension.hpp"
 
 namespace eyeplant {
 

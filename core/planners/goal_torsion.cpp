@@ -1,4 +1,4 @@
-#include "planners/goal_torsion.hpp"
+#include "eyeplant/planners/goal_torsion.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -6,11 +6,11 @@
 #include <map>
 #include <sstream>
 
-#include "common/printed.hpp"
-#include "common/rotation.hpp"
-#include "planners/duration_search.hpp"
-#include "planners/fixation.hpp"
-#include "pretension/equilibrium_map.hpp"
+#include "eyeplant/common/printed.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/planners/duration_search.hpp"
+#include "eyeplant/planners/fixation.hpp"
+#include "eyeplant/pretension/equilibrium_map.hpp"
 
 namespace eyeplant {
 

@@ -7,7 +7,7 @@
 // while its best end is an edge, and refines by parabolic steps, as the duration's search does.
 #pragma once
 
-#include "planners/planner.hpp"
+#include "eyeplant/planners/planner.hpp"
 
 namespace eyeplant {
 

@@ -1,9 +1,9 @@
-#include "planners/noise_sensitivity.hpp"
+#include "eyeplant/planners/noise_sensitivity.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "linearize/linearization.hpp"
+#include "eyeplant/linearize/linearization.hpp"
 
 namespace eyeplant {
 

@@ -12,7 +12,7 @@
 #include <span>
 #include <vector>
 
-#include "plant/plant_model.hpp"
+#include "eyeplant/plant/plant_model.hpp"
 
 namespace eyeplant {
 

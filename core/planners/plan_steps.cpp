@@ -1,4 +1,4 @@
-#include "planners/plan_steps.hpp"
+#include "eyeplant/planners/plan_steps.hpp"
 
 namespace eyeplant {
 

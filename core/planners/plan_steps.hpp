@@ -2,8 +2,8 @@
 // against the planner's defaults, and solve the pretension at its start and goal (000 eq. 28).
 #pragma once
 
-#include "planners/planner.hpp"
-#include "pretension/equilibrium_map.hpp"
+#include "eyeplant/planners/planner.hpp"
+#include "eyeplant/pretension/equilibrium_map.hpp"
 
 namespace eyeplant {
 

@@ -1,12 +1,12 @@
-#include "planners/planner.hpp"
+#include "eyeplant/planners/planner.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "planners/duration_search.hpp"
-#include "planners/goal_torsion.hpp"
-#include "plant/plant_ranges.hpp"
+#include "eyeplant/planners/duration_search.hpp"
+#include "eyeplant/planners/goal_torsion.hpp"
+#include "eyeplant/plant/plant_ranges.hpp"
 
 namespace eyeplant {
 

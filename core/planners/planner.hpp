@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "planners/cost_table.hpp"
-#include "plant/plant_model.hpp"
+#include "eyeplant/planners/cost_table.hpp"
+#include "eyeplant/plant/plant_model.hpp"
 
 namespace eyeplant {
 

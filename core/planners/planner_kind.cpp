@@ -1,4 +1,4 @@
-#include "planners/planner_kind.hpp"
+#include "eyeplant/planners/planner_kind.hpp"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "planners/planner_set.hpp"
+#include "eyeplant/planners/planner_set.hpp"
 
 #include <algorithm>
 #include <optional>

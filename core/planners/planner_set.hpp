@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "planners/atlas/atlas_file.hpp"
-#include "planners/linear/linear_planner.hpp"
-#include "planners/narx/narx_planner.hpp"
-#include "planners/physics/physics_planner.hpp"
-#include "surrogate/default_surrogate.hpp"
+#include "eyeplant/planners/atlas/atlas_file.hpp"
+#include "eyeplant/planners/linear/linear_planner.hpp"
+#include "eyeplant/planners/narx/narx_planner.hpp"
+#include "eyeplant/planners/physics/physics_planner.hpp"
+#include "eyeplant/surrogate/default_surrogate.hpp"
 
 namespace eyeplant {
 

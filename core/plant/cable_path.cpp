@@ -1,4 +1,4 @@
-#include "plant/cable_path.hpp"
+#include "eyeplant/plant/cable_path.hpp"
 
 #include <cmath>
 

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "common/types.hpp"
+#include "eyeplant/common/types.hpp"
 
 namespace eyeplant {
 

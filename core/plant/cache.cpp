@@ -1,4 +1,4 @@
-#include "plant/cache.hpp"
+#include "eyeplant/plant/cache.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "plant/plant_config.hpp"
+#include "eyeplant/plant/plant_config.hpp"
 
 namespace eyeplant {
 

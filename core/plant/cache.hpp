@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "plant/plant_params.hpp"
+#include "eyeplant/plant/plant_params.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "plant/plant_config.hpp"
+#include "eyeplant/plant/plant_config.hpp"
 
 #include <cstdio>
 #include <cstdlib>
@@ -7,8 +7,8 @@
 #include <map>
 #include <stdexcept>
 
-#include "common/hash.hpp"
-#include "plant/plant_validation.hpp"
+#include "eyeplant/common/hash.hpp"
+#include "eyeplant/plant/plant_validation.hpp"
 
 namespace eyeplant {
 

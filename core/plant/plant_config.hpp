@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "plant/plant_params.hpp"
+#include "eyeplant/plant/plant_params.hpp"
 
 namespace eyeplant {
 

@@ -1,10 +1,10 @@
-#include "plant/plant_model.hpp"
+#include "eyeplant/plant/plant_model.hpp"
 
 #include <algorithm>
 
-#include "plant/cable_path.hpp"
-#include "plant/plant_validation.hpp"
-#include "plant/pulley.hpp"
+#include "eyeplant/plant/cable_path.hpp"
+#include "eyeplant/plant/plant_validation.hpp"
+#include "eyeplant/plant/pulley.hpp"
 
 namespace eyeplant {
 

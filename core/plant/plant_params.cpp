@@ -1,8 +1,8 @@
-#include "plant/plant_params.hpp"
+#include "eyeplant/plant/plant_params.hpp"
 
 #include <cmath>
 
-#include "plant/cable_path.hpp"
+#include "eyeplant/plant/cable_path.hpp"
 
 namespace eyeplant {
 

@@ -4,7 +4,7 @@
 
 #include <array>
 
-#include "common/types.hpp"
+#include "eyeplant/common/types.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "plant/plant_perturbation.hpp"
+#include "eyeplant/plant/plant_perturbation.hpp"
 
 #include <algorithm>
 #include <numeric>

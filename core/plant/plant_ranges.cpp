@@ -1,4 +1,4 @@
-#include "plant/plant_ranges.hpp"
+#include "eyeplant/plant/plant_ranges.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "plant/plant_params.hpp"
-#include "plant/plant_state.hpp"
+#include "eyeplant/plant/plant_params.hpp"
+#include "eyeplant/plant/plant_state.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "plant/plant_state.hpp"
+#include "eyeplant/plant/plant_state.hpp"
 
 namespace eyeplant {
 

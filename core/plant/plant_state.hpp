@@ -2,8 +2,8 @@
 // absolute angular velocity in the eye frame, and the head's orientation and angular velocity.
 #pragma once
 
-#include "common/rotation.hpp"
-#include "common/types.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/common/types.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "plant/plant_validation.hpp"
+#include "eyeplant/plant/plant_validation.hpp"
 
 #include <cmath>
 #include <sstream>

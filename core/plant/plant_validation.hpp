@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include "plant/plant_params.hpp"
+#include "eyeplant/plant/plant_params.hpp"
 
 namespace eyeplant {
 

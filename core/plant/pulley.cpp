@@ -1,4 +1,4 @@
-#include "plant/pulley.hpp"
+#include "eyeplant/plant/pulley.hpp"
 
 namespace eyeplant {
 

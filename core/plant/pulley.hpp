@@ -6,7 +6,7 @@
 // "Pulleys").
 #pragma once
 
-#include "common/types.hpp"
+#include "eyeplant/common/types.hpp"
 
 namespace eyeplant {
 

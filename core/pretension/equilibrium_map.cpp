@@ -1,12 +1,12 @@
-#include "pretension/equilibrium_map.hpp"
+#include "eyeplant/pretension/equilibrium_map.hpp"
 
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "common/atomic_file.hpp"
-#include "plant/cache.hpp"
-#include "plant/plant_config.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/plant/cache.hpp"
+#include "eyeplant/plant/plant_config.hpp"
 
 namespace eyeplant {
 

@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "pretension/pretension.hpp"
+#include "eyeplant/pretension/pretension.hpp"
 
 namespace eyeplant {
 

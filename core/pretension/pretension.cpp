@@ -1,12 +1,12 @@
-#include "pretension/pretension.hpp"
+#include "eyeplant/pretension/pretension.hpp"
 
 #include <nlopt.h>
 
 #include <cmath>
 #include <sstream>
 
-#include "common/rotation.hpp"
-#include "plant/plant_ranges.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/plant/plant_ranges.hpp"
 
 namespace eyeplant {
 

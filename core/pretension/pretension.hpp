@@ -5,7 +5,7 @@
 
 #include <stdexcept>
 
-#include "plant/plant_model.hpp"
+#include "eyeplant/plant/plant_model.hpp"
 
 namespace eyeplant {
 

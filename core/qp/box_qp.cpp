@@ -1,4 +1,4 @@
-#include "qp/box_qp.hpp"
+#include "eyeplant/qp/box_qp.hpp"
 
 #include <Eigen/Cholesky>
 #include <cmath>

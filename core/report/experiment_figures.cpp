@@ -1,11 +1,11 @@
-#include "report/experiment_figures.hpp"
+#include "eyeplant/report/experiment_figures.hpp"
 
 #include <cstdio>
 #include <sstream>
 #include <vector>
 
-#include "common/atomic_file.hpp"
-#include "report/gnuplot.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/report/gnuplot.hpp"
 
 namespace eyeplant {
 

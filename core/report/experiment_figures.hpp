@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <string>
 
-#include "analysis/experiment_results.hpp"
-#include "report/gnuplot.hpp"
+#include "eyeplant/analysis/experiment_results.hpp"
+#include "eyeplant/report/gnuplot.hpp"
 
 namespace eyeplant {
 

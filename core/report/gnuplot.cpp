@@ -1,4 +1,4 @@
-#include "report/gnuplot.hpp"
+#include "eyeplant/report/gnuplot.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -14,7 +14,7 @@
 #include <string_view>
 #include <vector>
 
-#include "common/atomic_file.hpp"
+#include "eyeplant/common/atomic_file.hpp"
 
 extern char** environ;
 

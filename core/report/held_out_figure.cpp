@@ -1,11 +1,11 @@
-#include "report/held_out_figure.hpp"
+#include "eyeplant/report/held_out_figure.hpp"
 
 #include <cstdio>
 #include <sstream>
 
-#include "common/atomic_file.hpp"
-#include "common/rotation.hpp"
-#include "report/gnuplot.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/report/gnuplot.hpp"
 
 namespace eyeplant {
 

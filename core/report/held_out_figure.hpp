@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "common/types.hpp"
+#include "eyeplant/common/types.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "report/paradigm_figures.hpp"
+#include "eyeplant/report/paradigm_figures.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -8,8 +8,8 @@
 #include <string>
 #include <string_view>
 
-#include "common/atomic_file.hpp"
-#include "report/gnuplot.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/report/gnuplot.hpp"
 
 namespace eyeplant {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/population.hpp"
-#include "report/gnuplot.hpp"
+#include "eyeplant/analysis/population.hpp"
+#include "eyeplant/report/gnuplot.hpp"
 
 namespace eyeplant {
 

@@ -1,12 +1,12 @@
-#include "report/sweep_figures.hpp"
+#include "eyeplant/report/sweep_figures.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
 
-#include "common/atomic_file.hpp"
-#include "report/gnuplot.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/report/gnuplot.hpp"
 
 namespace eyeplant {
 

@@ -1,10 +1,10 @@
-#include "robot/emulated_robot.hpp"
+#include "eyeplant/robot/emulated_robot.hpp"
 
 #include <stdexcept>
 #include <string>
 
-#include "plant/plant_ranges.hpp"
-#include "sim/simulation.hpp"
+#include "eyeplant/plant/plant_ranges.hpp"
+#include "eyeplant/sim/simulation.hpp"
 
 namespace eyeplant {
 

@@ -11,9 +11,9 @@
 #include <optional>
 #include <random>
 
-#include "integrate/integrator.hpp"
-#include "plant/plant_perturbation.hpp"
-#include "sim/motor_noise.hpp"
+#include "eyeplant/integrate/integrator.hpp"
+#include "eyeplant/plant/plant_perturbation.hpp"
+#include "eyeplant/sim/motor_noise.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "robot/recording.hpp"
+#include "eyeplant/robot/recording.hpp"
 
 #include <cstdio>
 

@@ -7,8 +7,8 @@
 #include <optional>
 #include <string>
 
-#include "robot/emulated_robot.hpp"
-#include "robot/safety.hpp"
+#include "eyeplant/robot/emulated_robot.hpp"
+#include "eyeplant/robot/safety.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "robot/safety.hpp"
+#include "eyeplant/robot/safety.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -6,7 +6,7 @@
 
 #include <cstdint>
 
-#include "common/types.hpp"
+#include "eyeplant/common/types.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "sim/motor_noise.hpp"
+#include "eyeplant/sim/motor_noise.hpp"
 
 #include <algorithm>
 #include <cmath>

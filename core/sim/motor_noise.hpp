@@ -10,7 +10,7 @@
 #include <span>
 #include <vector>
 
-#include "plant/plant_params.hpp"
+#include "eyeplant/plant/plant_params.hpp"
 
 namespace eyeplant {
 

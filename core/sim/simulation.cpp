@@ -1,9 +1,9 @@
-#include "sim/simulation.hpp"
+#include "eyeplant/sim/simulation.hpp"
 
 #include <cstdio>
 #include <stdexcept>
 
-#include "plant/plant_ranges.hpp"
+#include "eyeplant/plant/plant_ranges.hpp"
 
 namespace eyeplant {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "integrate/integrator.hpp"
+#include "eyeplant/integrate/integrator.hpp"
 
 namespace eyeplant {
 

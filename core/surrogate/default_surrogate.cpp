@@ -1,4 +1,4 @@
-#include "surrogate/default_surrogate.hpp"
+#include "eyeplant/surrogate/default_surrogate.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,11 +7,11 @@
 #include <optional>
 #include <stdexcept>
 
-#include "common/file_lock.hpp"
-#include "plant/cache.hpp"
-#include "plant/plant_config.hpp"
-#include "surrogate/narx_file.hpp"
-#include "surrogate/physics_check.hpp"
+#include "eyeplant/common/file_lock.hpp"
+#include "eyeplant/plant/cache.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/surrogate/narx_file.hpp"
+#include "eyeplant/surrogate/physics_check.hpp"
 
 namespace eyeplant {
 

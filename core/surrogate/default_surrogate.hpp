@@ -9,10 +9,10 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "plant/plant_model.hpp"
-#include "surrogate/evaluation.hpp"
-#include "surrogate/narx.hpp"
-#include "surrogate/training.hpp"
+#include "eyeplant/plant/plant_model.hpp"
+#include "eyeplant/surrogate/evaluation.hpp"
+#include "eyeplant/surrogate/narx.hpp"
+#include "eyeplant/surrogate/training.hpp"
 
 namespace eyeplant {
 

@@ -1,8 +1,8 @@
-#include "surrogate/evaluation.hpp"
+#include "eyeplant/surrogate/evaluation.hpp"
 
 #include <cmath>
 
-#include "common/rotation.hpp"
+#include "eyeplant/common/rotation.hpp"
 
 namespace eyeplant {
 

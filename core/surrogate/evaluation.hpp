@@ -5,8 +5,8 @@
 #include <array>
 #include <string>
 
-#include "surrogate/narx.hpp"
-#include "surrogate/training_data.hpp"
+#include "eyeplant/surrogate/narx.hpp"
+#include "eyeplant/surrogate/training_data.hpp"
 
 namespace eyeplant {
 

@@ -1,10 +1,10 @@
-#include "surrogate/narx.hpp"
+#include "eyeplant/surrogate/narx.hpp"
 
 #include <cmath>
 #include <random>
 #include <stdexcept>
 
-#include "common/hash.hpp"
+#include "eyeplant/common/hash.hpp"
 
 namespace eyeplant {
 

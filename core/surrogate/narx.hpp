@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "common/types.hpp"
+#include "eyeplant/common/types.hpp"
 
 namespace eyeplant {
 

@@ -1,10 +1,10 @@
-#include "surrogate/narx_file.hpp"
+#include "eyeplant/surrogate/narx_file.hpp"
 
 #include <fstream>
 #include <stdexcept>
 
-#include "common/atomic_file.hpp"
-#include "common/hash.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/common/hash.hpp"
 
 namespace eyeplant {
 

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include "surrogate/narx.hpp"
+#include "eyeplant/surrogate/narx.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "surrogate/narx_stepper.hpp"
+#include "eyeplant/surrogate/narx_stepper.hpp"
 
 namespace eyeplant {
 

@@ -3,7 +3,7 @@
 // model is shared.
 #pragma once
 
-#include "surrogate/narx.hpp"
+#include "eyeplant/surrogate/narx.hpp"
 
 namespace eyeplant {
 

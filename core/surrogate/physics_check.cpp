@@ -1,7 +1,7 @@
-#include "surrogate/physics_check.hpp"
+#include "eyeplant/surrogate/physics_check.hpp"
 
-#include "surrogate/evaluation.hpp"
-#include "surrogate/training_data.hpp"
+#include "eyeplant/surrogate/evaluation.hpp"
+#include "eyeplant/surrogate/training_data.hpp"
 
 namespace eyeplant {
 

@@ -7,8 +7,8 @@
 
 #include <optional>
 
-#include "plant/plant_model.hpp"
-#include "surrogate/narx.hpp"
+#include "eyeplant/plant/plant_model.hpp"
+#include "eyeplant/surrogate/narx.hpp"
 
 namespace eyeplant {
 

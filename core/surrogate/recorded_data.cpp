@@ -1,10 +1,10 @@
-#include "surrogate/recorded_data.hpp"
+#include "eyeplant/surrogate/recorded_data.hpp"
 
 #include <cmath>
 #include <fstream>
 #include <stdexcept>
 
-#include "common/csv_cells.hpp"
+#include "eyeplant/common/csv_cells.hpp"
 
 namespace eyeplant {
 

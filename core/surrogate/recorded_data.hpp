@@ -7,7 +7,7 @@
 
 #include <string>
 
-#include "surrogate/training_data.hpp"
+#include "eyeplant/surrogate/training_data.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "surrogate/rollout.hpp"
+#include "eyeplant/surrogate/rollout.hpp"
 
 namespace eyeplant {
 

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "surrogate/narx.hpp"
+#include "eyeplant/surrogate/narx.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "surrogate/training.hpp"
+#include "eyeplant/surrogate/training.hpp"
 
 #include <nlopt.h>
 
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "surrogate/rollout.hpp"
+#include "eyeplant/surrogate/rollout.hpp"
 
 namespace eyeplant {
 

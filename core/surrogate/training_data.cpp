@@ -1,4 +1,4 @@
-#include "surrogate/training_data.hpp"
+#include "eyeplant/surrogate/training_data.hpp"
 
 #include <atomic>
 #include <chrono>
@@ -9,9 +9,9 @@
 #include <stdexcept>
 #include <thread>
 
-#include "integrate/rk4.hpp"
-#include "pretension/pretension.hpp"
-#include "sim/simulation.hpp"
+#include "eyeplant/integrate/rk4.hpp"
+#include "eyeplant/pretension/pretension.hpp"
+#include "eyeplant/sim/simulation.hpp"
 
 namespace eyeplant {
 

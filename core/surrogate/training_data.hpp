@@ -16,7 +16,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "plant/plant_model.hpp"
+#include "eyeplant/plant/plant_model.hpp"
 
 namespace eyeplant {
 

@@ -1,9 +1,9 @@
-#include "wire/dds_config.hpp"
+#include "eyeplant/wire/dds_config.hpp"
 
 #include <cstdlib>
 #include <filesystem>
 
-#include "common/data_dir.hpp"
+#include "eyeplant/common/data_dir.hpp"
 
 namespace eyeplant::wire {
 

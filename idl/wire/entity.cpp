@@ -1,4 +1,4 @@
-#include "wire/entity.hpp"
+#include "eyeplant/wire/entity.hpp"
 
 #include <algorithm>
 #include <cstring>

@@ -1,4 +1,4 @@
-#include "wire/fields.hpp"
+#include "eyeplant/wire/fields.hpp"
 
 namespace eyeplant::wire {
 

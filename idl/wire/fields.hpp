@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "eyeplant.h"
-#include "linearize/tracking_feedback.hpp"
-#include "sim/simulation.hpp"
+#include "eyeplant/eyeplant.h"
+#include "eyeplant/linearize/tracking_feedback.hpp"
+#include "eyeplant/sim/simulation.hpp"
 
 namespace eyeplant::wire {
 

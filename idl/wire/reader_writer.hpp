@@ -7,7 +7,7 @@
 #include <string>
 #include <utility>
 
-#include "wire/entity.hpp"
+#include "eyeplant/wire/entity.hpp"
 
 namespace eyeplant::wire {
 

@@ -1,8 +1,8 @@
-#include "wire/robot_convert.hpp"
+#include "eyeplant/wire/robot_convert.hpp"
 
 #include <stdexcept>
 
-#include "wire/fields.hpp"
+#include "eyeplant/wire/fields.hpp"
 
 namespace eyeplant::wire {
 

@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "linearize/tracking_feedback.hpp"
-#include "robot/emulated_robot.hpp"
-#include "robot/safety.hpp"
-#include "wire/robot_topics.hpp"
+#include "eyeplant/linearize/tracking_feedback.hpp"
+#include "eyeplant/robot/emulated_robot.hpp"
+#include "eyeplant/robot/safety.hpp"
+#include "eyeplant/wire/robot_topics.hpp"
 
 namespace eyeplant::wire {
 

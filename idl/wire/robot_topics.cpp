@@ -1,4 +1,4 @@
-#include "wire/robot_topics.hpp"
+#include "eyeplant/wire/robot_topics.hpp"
 
 #include <time.h>
 

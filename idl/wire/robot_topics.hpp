@@ -1,8 +1,8 @@
 // The robot streams' topics and QoS (ROS 2 names: rt/ prefix, sensor-data style QoS for the 1 kHz streams).
 #pragma once
 
-#include "eyeplant.h"
-#include "wire/entity.hpp"
+#include "eyeplant/eyeplant.h"
+#include "eyeplant/wire/entity.hpp"
 
 namespace eyeplant::wire {
 

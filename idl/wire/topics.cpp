@@ -1,4 +1,4 @@
-#include "wire/topics.hpp"
+#include "eyeplant/wire/topics.hpp"
 
 namespace eyeplant::wire {
 

@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "eyeplant.h"
-#include "wire/entity.hpp"
+#include "eyeplant/eyeplant.h"
+#include "eyeplant/wire/entity.hpp"
 
 namespace eyeplant::wire {
 

@@ -2,15 +2,15 @@
 // on arrays (001 eqs. 6-11).
 #include <pybind11/stl.h>
 
-#include "analysis/population.hpp"
-#include "analysis/regression.hpp"
-#include "analysis/saccade_measures.hpp"
 #include "bindings.hpp"
 #include "convert.hpp"
-#include "linearize/linearization.hpp"
-#include "plant/plant_config.hpp"
-#include "pretension/pretension.hpp"
-#include "sim/motor_noise.hpp"
+#include "eyeplant/analysis/population.hpp"
+#include "eyeplant/analysis/regression.hpp"
+#include "eyeplant/analysis/saccade_measures.hpp"
+#include "eyeplant/linearize/linearization.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/pretension/pretension.hpp"
+#include "eyeplant/sim/motor_noise.hpp"
 
 namespace eyeplant::py {
 

@@ -8,14 +8,14 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
-#include "experiments/experiment_run.hpp"
-#include "planners/planner_set.hpp"
-#include "plant/plant_config.hpp"
+#include "eyeplant/experiments/experiment_run.hpp"
+#include "eyeplant/planners/planner_set.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/surrogate/default_surrogate.hpp"
+#include "eyeplant/surrogate/evaluation.hpp"
+#include "eyeplant/surrogate/narx_file.hpp"
+#include "eyeplant/surrogate/training_data.hpp"
 #include "saccade.hpp"
-#include "surrogate/default_surrogate.hpp"
-#include "surrogate/evaluation.hpp"
-#include "surrogate/narx_file.hpp"
-#include "surrogate/training_data.hpp"
 
 namespace eyeplant::py {
 

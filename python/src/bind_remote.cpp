@@ -8,12 +8,12 @@
 
 #include "bindings.hpp"
 #include "convert.hpp"
-#include "experiments/experiment_run.hpp"
-#include "plant/plant_config.hpp"
-#include "remote/remote_client.hpp"
-#include "remote/remote_saccades.hpp"
+#include "eyeplant/experiments/experiment_run.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/remote/remote_client.hpp"
+#include "eyeplant/remote/remote_saccades.hpp"
+#include "eyeplant/wire/service/status.hpp"
 #include "saccade.hpp"
-#include "wire/service/status.hpp"
 
 namespace eyeplant::py {
 

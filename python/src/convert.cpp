@@ -6,10 +6,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "common/rotation.hpp"
-#include "planners/cost_table.hpp"
-#include "plant/plant_config.hpp"
-#include "plant/plant_ranges.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/planners/cost_table.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/plant/plant_ranges.hpp"
 
 namespace eyeplant::py {
 

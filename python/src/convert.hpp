@@ -8,10 +8,10 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "linearize/tracking_feedback.hpp"
-#include "planners/planner.hpp"
-#include "plant/plant_params.hpp"
-#include "sim/simulation.hpp"
+#include "eyeplant/linearize/tracking_feedback.hpp"
+#include "eyeplant/planners/planner.hpp"
+#include "eyeplant/plant/plant_params.hpp"
+#include "eyeplant/sim/simulation.hpp"
 
 namespace eyeplant::py {
 

@@ -2,7 +2,7 @@
 // client of client/remote. C++ exceptions arrive with their sentence: std::invalid_argument as ValueError, the
 // rest as RuntimeError. Long calls release the GIL.
 #include "bindings.hpp"
-#include "common/version.hpp"
+#include "eyeplant/common/version.hpp"
 
 PYBIND11_MODULE(_eyeplant, m) {
   m.doc() = "eyeplant: the six-cable robotic eye's plant, planners and analyses (see the README)";

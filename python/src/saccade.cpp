@@ -1,7 +1,7 @@
 #include "saccade.hpp"
 
-#include "io/plan_json.hpp"
-#include "io/provenance.hpp"
+#include "eyeplant/io/plan_json.hpp"
+#include "eyeplant/io/provenance.hpp"
 
 namespace eyeplant::py {
 

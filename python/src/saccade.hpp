@@ -2,8 +2,8 @@
 #pragma once
 
 #include "convert.hpp"
-#include "execution/saccade.hpp"
-#include "experiments/experiment_run.hpp"
+#include "eyeplant/execution/saccade.hpp"
+#include "eyeplant/experiments/experiment_run.hpp"
 
 namespace eyeplant::py {
 

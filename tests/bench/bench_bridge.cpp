@@ -18,8 +18,8 @@
 #include <vector>
 
 #include "controller/robot_run.hpp"
+#include "eyeplant/sim/simulation.hpp"
 #include "process.hpp"
-#include "sim/simulation.hpp"
 
 using namespace eyeplant;
 

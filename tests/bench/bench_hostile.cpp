@@ -9,9 +9,9 @@
 #include <set>
 #include <string>
 
+#include "eyeplant/remote/remote_client.hpp"
 #include "process.hpp"
 #include "raw_participant.hpp"
-#include "remote/remote_client.hpp"
 #include "request_fuzzer.hpp"
 
 using namespace eyeplant;

@@ -10,9 +10,9 @@
 #include <cstdlib>
 #include <vector>
 
-#include "identify/plant_fit.hpp"
+#include "eyeplant/identify/plant_fit.hpp"
+#include "eyeplant/plant/plant_perturbation.hpp"
 #include "identify_helpers.hpp"
-#include "plant/plant_perturbation.hpp"
 
 using namespace eyeplant;
 

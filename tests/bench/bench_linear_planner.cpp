@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <vector>
 
-#include "execution/saccade.hpp"
-#include "paradigms/targets.hpp"
-#include "planners/linear/linear_planner.hpp"
+#include "eyeplant/execution/saccade.hpp"
+#include "eyeplant/paradigms/targets.hpp"
+#include "eyeplant/planners/linear/linear_planner.hpp"
 
 using namespace eyeplant;
 

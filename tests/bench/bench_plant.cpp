@@ -3,8 +3,8 @@
 
 #include <random>
 
-#include "integrate/integrator.hpp"
-#include "sim/simulation.hpp"
+#include "eyeplant/integrate/integrator.hpp"
+#include "eyeplant/sim/simulation.hpp"
 
 using namespace eyeplant;
 

@@ -10,8 +10,8 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "eyeplant/remote/remote_client.hpp"
 #include "process.hpp"
-#include "remote/remote_client.hpp"
 
 using namespace eyeplant;
 using Clock = std::chrono::steady_clock;

@@ -25,11 +25,11 @@
 #include <sstream>
 #include <thread>
 
-#include "common/rotation.hpp"
-#include "plant/cache.hpp"
-#include "plant/plant_params.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/plant/cache.hpp"
+#include "eyeplant/plant/plant_params.hpp"
+#include "eyeplant/remote/remote_client.hpp"
 #include "process.hpp"
-#include "remote/remote_client.hpp"
 
 using namespace eyeplant;
 using eyeplant::test::Process;

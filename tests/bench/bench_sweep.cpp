@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "experiments/experiment_run.hpp"
-#include "planners/planner_set.hpp"
+#include "eyeplant/experiments/experiment_run.hpp"
+#include "eyeplant/planners/planner_set.hpp"
 #include "process.hpp"
 
 using namespace eyeplant;

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "wire/reader_writer.hpp"
-#include "wire/service/convert.hpp"
+#include "eyeplant/wire/reader_writer.hpp"
+#include "eyeplant/wire/service/convert.hpp"
 
 namespace eyeplant::test {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "eyeplant/remote/remote_client.hpp"
 #include "process.hpp"
-#include "remote/remote_client.hpp"
 
 namespace eyeplant::test {
 

@@ -14,7 +14,7 @@
 #include <set>
 #include <thread>
 
-#include "plant/plant_ranges.hpp"
+#include "eyeplant/plant/plant_ranges.hpp"
 #include "raw_participant.hpp"
 #include "request_fuzzer.hpp"
 #include "service_env.hpp"

@@ -14,19 +14,19 @@
 #include <sstream>
 #include <thread>
 
-#include "analysis/population.hpp"
 #include "bridge/serial_frame.hpp"
 #include "bridge/serial_port.hpp"
-#include "common/rotation.hpp"
 #include "controller/robot_stream.hpp"
-#include "identify/identification_data.hpp"
-#include "io/analysis_json.hpp"
-#include "io/csv.hpp"
-#include "io/saccade_table.hpp"
-#include "plant/plant_config.hpp"
-#include "plant/plant_perturbation.hpp"
+#include "eyeplant/analysis/population.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/identify/identification_data.hpp"
+#include "eyeplant/io/analysis_json.hpp"
+#include "eyeplant/io/csv.hpp"
+#include "eyeplant/io/saccade_table.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/plant/plant_perturbation.hpp"
+#include "eyeplant/sim/simulation.hpp"
 #include "robot_env.hpp"
-#include "sim/simulation.hpp"
 
 using namespace eyeplant;
 using eyeplant::test::dds;

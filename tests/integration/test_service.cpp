@@ -13,9 +13,9 @@
 #include <set>
 #include <thread>
 
-#include "io/csv.hpp"
-#include "plant/plant_config.hpp"
-#include "plant/plant_perturbation.hpp"
+#include "eyeplant/io/csv.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/plant/plant_perturbation.hpp"
 #include "raw_participant.hpp"
 #include "service_env.hpp"
 

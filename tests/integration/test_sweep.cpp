@@ -11,8 +11,8 @@
 #include <set>
 #include <sstream>
 
-#include "experiments/sweep_results.hpp"
-#include "io/saccade_table.hpp"
+#include "eyeplant/experiments/sweep_results.hpp"
+#include "eyeplant/io/saccade_table.hpp"
 #include "service_env.hpp"
 
 using namespace eyeplant;

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <fstream>
 
-#include "robot/emulated_robot.hpp"
-#include "robot/recording.hpp"
+#include "eyeplant/robot/emulated_robot.hpp"
+#include "eyeplant/robot/recording.hpp"
 
 namespace eyeplant {
 

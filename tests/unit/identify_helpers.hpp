@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "identify/excitation.hpp"
-#include "identify/identification_data.hpp"
-#include "plant/plant_params.hpp"
+#include "eyeplant/identify/excitation.hpp"
+#include "eyeplant/identify/identification_data.hpp"
+#include "eyeplant/plant/plant_params.hpp"
 
 namespace eyeplant {
 

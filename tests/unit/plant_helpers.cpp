@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "common/rotation.hpp"
+#include "eyeplant/common/rotation.hpp"
 
 namespace eyeplant::test {
 

@@ -1,7 +1,7 @@
 // Helpers shared by the plant tests: rest orientations found independently of any integrator.
 #pragma once
 
-#include "plant/plant_model.hpp"
+#include "eyeplant/plant/plant_model.hpp"
 
 namespace eyeplant::test {
 

@@ -2,10 +2,10 @@
 
 #include <filesystem>
 
-#include "plant/cache.hpp"
-#include "plant/plant_config.hpp"
-#include "surrogate/narx_file.hpp"
-#include "surrogate/training.hpp"
+#include "eyeplant/plant/cache.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/surrogate/narx_file.hpp"
+#include "eyeplant/surrogate/training.hpp"
 
 namespace eyeplant::test {
 

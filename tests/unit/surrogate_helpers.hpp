@@ -1,8 +1,8 @@
 // A small surrogate trained on little data, so that the tests that plan on one stay fast.
 #pragma once
 
-#include "plant/plant_model.hpp"
-#include "surrogate/narx.hpp"
+#include "eyeplant/plant/plant_model.hpp"
+#include "eyeplant/surrogate/narx.hpp"
 
 namespace eyeplant::test {
 

@@ -4,14 +4,14 @@
 #include <Eigen/Dense>
 #include <random>
 
-#include "analysis/cross_coupling.hpp"
-#include "analysis/direction.hpp"
-#include "analysis/main_sequence.hpp"
-#include "analysis/population.hpp"
-#include "analysis/regression.hpp"
-#include "analysis/velocity_filter.hpp"
-#include "common/rotation.hpp"
-#include "io/analysis_json.hpp"
+#include "eyeplant/analysis/cross_coupling.hpp"
+#include "eyeplant/analysis/direction.hpp"
+#include "eyeplant/analysis/main_sequence.hpp"
+#include "eyeplant/analysis/population.hpp"
+#include "eyeplant/analysis/regression.hpp"
+#include "eyeplant/analysis/velocity_filter.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/io/analysis_json.hpp"
 
 using namespace eyeplant;
 

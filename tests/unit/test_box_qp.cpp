@@ -4,7 +4,7 @@
 #include <Eigen/Cholesky>
 #include <random>
 
-#include "qp/box_qp.hpp"
+#include "eyeplant/qp/box_qp.hpp"
 
 using namespace eyeplant;
 

@@ -7,12 +7,12 @@
 #include <cstdio>
 #include <random>
 
-#include "common/rotation.hpp"
-#include "integrate/rk4.hpp"
-#include "linearize/linearization.hpp"
-#include "plant/cable_path.hpp"
-#include "pretension/pretension.hpp"
-#include "sim/simulation.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/integrate/rk4.hpp"
+#include "eyeplant/linearize/linearization.hpp"
+#include "eyeplant/plant/cable_path.hpp"
+#include "eyeplant/pretension/pretension.hpp"
+#include "eyeplant/sim/simulation.hpp"
 
 using namespace eyeplant;
 

@@ -16,11 +16,11 @@
 #include <sstream>
 #include <thread>
 
-#include "identify/plant_fit.hpp"
+#include "eyeplant/identify/plant_fit.hpp"
+#include "eyeplant/io/csv.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/plant/plant_perturbation.hpp"
 #include "identify_helpers.hpp"
-#include "io/csv.hpp"
-#include "plant/plant_config.hpp"
-#include "plant/plant_perturbation.hpp"
 
 using namespace eyeplant;
 

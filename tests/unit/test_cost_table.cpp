@@ -6,7 +6,7 @@
 #include <random>
 #include <set>
 
-#include "planners/cost_evaluation.hpp"
+#include "eyeplant/planners/cost_evaluation.hpp"
 
 using namespace eyeplant;
 

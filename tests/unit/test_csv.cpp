@@ -9,7 +9,7 @@
 #include <random>
 #include <sstream>
 
-#include "io/csv.hpp"
+#include "eyeplant/io/csv.hpp"
 
 using namespace eyeplant;
 

@@ -8,16 +8,16 @@
 #include <fstream>
 #include <sstream>
 
-#include "analysis/population.hpp"
-#include "experiments/experiment.hpp"
-#include "experiments/experiment_report.hpp"
-#include "experiments/preferred_torsion.hpp"
-#include "experiments/stimulation.hpp"
-#include "io/analysis_json.hpp"
-#include "io/experiment_json.hpp"
-#include "planners/goal_torsion.hpp"
-#include "planners/linear/linear_planner.hpp"
-#include "plant/plant_perturbation.hpp"
+#include "eyeplant/analysis/population.hpp"
+#include "eyeplant/experiments/experiment.hpp"
+#include "eyeplant/experiments/experiment_report.hpp"
+#include "eyeplant/experiments/preferred_torsion.hpp"
+#include "eyeplant/experiments/stimulation.hpp"
+#include "eyeplant/io/analysis_json.hpp"
+#include "eyeplant/io/experiment_json.hpp"
+#include "eyeplant/planners/goal_torsion.hpp"
+#include "eyeplant/planners/linear/linear_planner.hpp"
+#include "eyeplant/plant/plant_perturbation.hpp"
 
 using namespace eyeplant;
 

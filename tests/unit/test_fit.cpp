@@ -13,9 +13,9 @@
 #include <sstream>
 #include <thread>
 
-#include "analysis/saccade_measures.hpp"
-#include "experiments/fit.hpp"
-#include "planners/planner_set.hpp"
+#include "eyeplant/analysis/saccade_measures.hpp"
+#include "eyeplant/experiments/fit.hpp"
+#include "eyeplant/planners/planner_set.hpp"
 
 using namespace eyeplant;
 using nlohmann::json;

@@ -4,15 +4,15 @@
 // a 2D goal and a plant with motor noise (every residual kind of the cost table).
 #include <gtest/gtest.h>
 
-#include "common/rotation.hpp"
-#include "planners/basis.hpp"
-#include "planners/narx/narx_dynamics.hpp"
-#include "planners/noise_sensitivity.hpp"
-#include "planners/physics/physics_dynamics.hpp"
-#include "planners/shooting/gauss_newton.hpp"
-#include "plant/plant_config.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/planners/basis.hpp"
+#include "eyeplant/planners/narx/narx_dynamics.hpp"
+#include "eyeplant/planners/noise_sensitivity.hpp"
+#include "eyeplant/planners/physics/physics_dynamics.hpp"
+#include "eyeplant/planners/shooting/gauss_newton.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/pretension/pretension.hpp"
 #include "plant_helpers.hpp"
-#include "pretension/pretension.hpp"
 #include "surrogate_helpers.hpp"
 
 using namespace eyeplant;

@@ -2,16 +2,16 @@
 // ignores a turn about it, the fixation cost's gradient is exact, and the planners choose the end torsion.
 #include <gtest/gtest.h>
 
-#include "analysis/population.hpp"
-#include "common/rotation.hpp"
-#include "execution/saccade.hpp"
-#include "planners/basis.hpp"
-#include "planners/cost_evaluation.hpp"
-#include "planners/fixation.hpp"
-#include "planners/goal_torsion.hpp"
-#include "planners/linear/linear_planner.hpp"
-#include "planners/narx/narx_dynamics.hpp"
-#include "planners/shooting/shooting_problem.hpp"
+#include "eyeplant/analysis/population.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/execution/saccade.hpp"
+#include "eyeplant/planners/basis.hpp"
+#include "eyeplant/planners/cost_evaluation.hpp"
+#include "eyeplant/planners/fixation.hpp"
+#include "eyeplant/planners/goal_torsion.hpp"
+#include "eyeplant/planners/linear/linear_planner.hpp"
+#include "eyeplant/planners/narx/narx_dynamics.hpp"
+#include "eyeplant/planners/shooting/shooting_problem.hpp"
 #include "plant_helpers.hpp"
 #include "surrogate_helpers.hpp"
 

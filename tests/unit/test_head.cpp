@@ -1,9 +1,9 @@
 // The head on the neck (003 eqs. 3.11-3.23): the eye's torques react on the head, and the head carries the eye.
 #include <gtest/gtest.h>
 
-#include "integrate/cvode.hpp"
+#include "eyeplant/integrate/cvode.hpp"
+#include "eyeplant/sim/simulation.hpp"
 #include "plant_helpers.hpp"
-#include "sim/simulation.hpp"
 
 using namespace eyeplant;
 using eyeplant::test::rest_orientation;

@@ -8,14 +8,14 @@
 #include <random>
 
 #include "bridge/bridge.hpp"
-#include "common/rotation.hpp"
-#include "identify/excitation.hpp"
-#include "identify/plant_fit.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/identify/excitation.hpp"
+#include "eyeplant/identify/plant_fit.hpp"
+#include "eyeplant/integrate/integrator.hpp"
+#include "eyeplant/plant/plant_perturbation.hpp"
+#include "eyeplant/pretension/pretension.hpp"
+#include "eyeplant/robot/emulated_robot.hpp"
 #include "identify_helpers.hpp"
-#include "integrate/integrator.hpp"
-#include "plant/plant_perturbation.hpp"
-#include "pretension/pretension.hpp"
-#include "robot/emulated_robot.hpp"
 
 using namespace eyeplant;
 

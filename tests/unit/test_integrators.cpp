@@ -3,9 +3,9 @@
 
 #include <random>
 
-#include "integrate/cvode.hpp"
-#include "integrate/rk4.hpp"
-#include "sim/simulation.hpp"
+#include "eyeplant/integrate/cvode.hpp"
+#include "eyeplant/integrate/rk4.hpp"
+#include "eyeplant/sim/simulation.hpp"
 
 using namespace eyeplant;
 

@@ -3,16 +3,16 @@
 
 #include <random>
 
-#include "common/rotation.hpp"
-#include "execution/saccade.hpp"
-#include "integrate/rk4.hpp"
-#include "linearize/linearization.hpp"
-#include "planners/basis.hpp"
-#include "planners/duration_search.hpp"
-#include "planners/linear/linear_planner.hpp"
-#include "planners/linear/linear_qp.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/execution/saccade.hpp"
+#include "eyeplant/integrate/rk4.hpp"
+#include "eyeplant/linearize/linearization.hpp"
+#include "eyeplant/planners/basis.hpp"
+#include "eyeplant/planners/duration_search.hpp"
+#include "eyeplant/planners/linear/linear_planner.hpp"
+#include "eyeplant/planners/linear/linear_qp.hpp"
+#include "eyeplant/qp/box_qp.hpp"
 #include "plant_helpers.hpp"
-#include "qp/box_qp.hpp"
 
 using namespace eyeplant;
 

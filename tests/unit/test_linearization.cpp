@@ -2,10 +2,10 @@
 // the nonlinear right-hand side in the same local coordinates, and the exact zero-order hold.
 #include <gtest/gtest.h>
 
-#include "common/rotation.hpp"
-#include "integrate/rk4.hpp"
-#include "linearize/linearization.hpp"
-#include "pretension/pretension.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/integrate/rk4.hpp"
+#include "eyeplant/linearize/linearization.hpp"
+#include "eyeplant/pretension/pretension.hpp"
 
 using namespace eyeplant;
 

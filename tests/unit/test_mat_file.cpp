@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 #include <matio.h>
 
-#include "io/mat_file.hpp"
+#include "eyeplant/io/mat_file.hpp"
 
 using namespace eyeplant;
 

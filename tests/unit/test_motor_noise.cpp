@@ -9,19 +9,19 @@
 #include <functional>
 #include <random>
 
-#include "experiments/experiment.hpp"
-#include "experiments/experiment_report.hpp"
-#include "experiments/motor_noise.hpp"
-#include "experiments/sweep_results.hpp"
-#include "io/experiment_json.hpp"
-#include "io/summary_file.hpp"
-#include "linearize/linearization.hpp"
-#include "planners/cost_evaluation.hpp"
-#include "planners/duration_search.hpp"
-#include "planners/linear/linear_planner.hpp"
-#include "planners/noise_sensitivity.hpp"
-#include "pretension/pretension.hpp"
-#include "sim/motor_noise.hpp"
+#include "eyeplant/experiments/experiment.hpp"
+#include "eyeplant/experiments/experiment_report.hpp"
+#include "eyeplant/experiments/motor_noise.hpp"
+#include "eyeplant/experiments/sweep_results.hpp"
+#include "eyeplant/io/experiment_json.hpp"
+#include "eyeplant/io/summary_file.hpp"
+#include "eyeplant/linearize/linearization.hpp"
+#include "eyeplant/planners/cost_evaluation.hpp"
+#include "eyeplant/planners/duration_search.hpp"
+#include "eyeplant/planners/linear/linear_planner.hpp"
+#include "eyeplant/planners/noise_sensitivity.hpp"
+#include "eyeplant/pretension/pretension.hpp"
+#include "eyeplant/sim/motor_noise.hpp"
 
 using namespace eyeplant;
 

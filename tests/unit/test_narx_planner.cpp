@@ -4,15 +4,15 @@
 #include <algorithm>
 #include <thread>
 
-#include "common/rotation.hpp"
-#include "common/spare_threads.hpp"
-#include "execution/execution.hpp"
-#include "execution/saccade.hpp"
-#include "planners/basis.hpp"
-#include "planners/duration_search.hpp"
-#include "planners/narx/narx_planner.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/common/spare_threads.hpp"
+#include "eyeplant/execution/execution.hpp"
+#include "eyeplant/execution/saccade.hpp"
+#include "eyeplant/planners/basis.hpp"
+#include "eyeplant/planners/duration_search.hpp"
+#include "eyeplant/planners/narx/narx_planner.hpp"
+#include "eyeplant/pretension/pretension.hpp"
 #include "plant_helpers.hpp"
-#include "pretension/pretension.hpp"
 #include "surrogate_helpers.hpp"
 
 using namespace eyeplant;

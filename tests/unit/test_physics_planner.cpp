@@ -2,13 +2,13 @@
 // differences of the whole objective (smooth, and through slack), and plans that work.
 #include <gtest/gtest.h>
 
-#include "common/rotation.hpp"
-#include "execution/saccade.hpp"
-#include "linearize/rhs_jacobian.hpp"
-#include "planners/basis.hpp"
-#include "planners/physics/physics_planner.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/execution/saccade.hpp"
+#include "eyeplant/linearize/rhs_jacobian.hpp"
+#include "eyeplant/planners/basis.hpp"
+#include "eyeplant/planners/physics/physics_planner.hpp"
+#include "eyeplant/pretension/pretension.hpp"
 #include "plant_helpers.hpp"
-#include "pretension/pretension.hpp"
 
 using namespace eyeplant;
 

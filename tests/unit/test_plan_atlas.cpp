@@ -8,12 +8,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/rotation.hpp"
-#include "execution/saccade.hpp"
-#include "planners/atlas/atlas_file.hpp"
-#include "planners/physics/physics_planner.hpp"
-#include "planners/planner_set.hpp"
-#include "plant/plant_config.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/execution/saccade.hpp"
+#include "eyeplant/planners/atlas/atlas_file.hpp"
+#include "eyeplant/planners/physics/physics_planner.hpp"
+#include "eyeplant/planners/planner_set.hpp"
+#include "eyeplant/plant/plant_config.hpp"
 
 using namespace eyeplant;
 

@@ -7,11 +7,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/file_lock.hpp"
-#include "plant/cache.hpp"
-#include "plant/plant_config.hpp"
-#include "plant/plant_model.hpp"
-#include "plant/plant_validation.hpp"
+#include "eyeplant/common/file_lock.hpp"
+#include "eyeplant/plant/cache.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/plant/plant_model.hpp"
+#include "eyeplant/plant/plant_validation.hpp"
 
 using namespace eyeplant;
 using nlohmann::json;

@@ -3,12 +3,12 @@
 
 #include <random>
 
-#include "integrate/cvode.hpp"
-#include "integrate/rk4.hpp"
-#include "plant/plant_config.hpp"
-#include "plant/plant_ranges.hpp"
+#include "eyeplant/integrate/cvode.hpp"
+#include "eyeplant/integrate/rk4.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/plant/plant_ranges.hpp"
+#include "eyeplant/sim/simulation.hpp"
 #include "plant_helpers.hpp"
-#include "sim/simulation.hpp"
 
 using namespace eyeplant;
 using eyeplant::test::rest_orientation;

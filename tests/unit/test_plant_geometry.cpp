@@ -1,7 +1,7 @@
 // The insertion table in the head-fixed frame (PHYSICS.md), cable lengths and tensions (002 eqs. S3-S5).
 #include <gtest/gtest.h>
 
-#include "plant/plant_model.hpp"
+#include "eyeplant/plant/plant_model.hpp"
 
 using namespace eyeplant;
 

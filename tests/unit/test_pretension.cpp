@@ -4,11 +4,11 @@
 #include <fstream>
 #include <random>
 
-#include "common/rotation.hpp"
-#include "integrate/cvode.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/integrate/cvode.hpp"
+#include "eyeplant/pretension/equilibrium_map.hpp"
+#include "eyeplant/sim/simulation.hpp"
 #include "plant_helpers.hpp"
-#include "pretension/equilibrium_map.hpp"
-#include "sim/simulation.hpp"
 
 using namespace eyeplant;
 

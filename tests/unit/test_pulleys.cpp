@@ -3,13 +3,13 @@
 // linearization, and the configuration (off by default and out of the hash).
 #include <gtest/gtest.h>
 
-#include "common/rotation.hpp"
-#include "io/view_scene.hpp"
-#include "linearize/linearization.hpp"
-#include "plant/cable_path.hpp"
-#include "plant/plant_config.hpp"
-#include "plant/pulley.hpp"
-#include "pretension/pretension.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/io/view_scene.hpp"
+#include "eyeplant/linearize/linearization.hpp"
+#include "eyeplant/plant/cable_path.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/plant/pulley.hpp"
+#include "eyeplant/pretension/pretension.hpp"
 
 using namespace eyeplant;
 

@@ -12,15 +12,15 @@
 #include "bridge/serial_port.hpp"
 #include "bridge/trajectory_player.hpp"
 #include "bridge/transport.hpp"
-#include "plant/plant_config.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/pretension/pretension.hpp"
+#include "eyeplant/robot/emulated_robot.hpp"
+#include "eyeplant/robot/safety.hpp"
+#include "eyeplant/sim/simulation.hpp"
+#include "eyeplant/surrogate/evaluation.hpp"
+#include "eyeplant/surrogate/narx_file.hpp"
+#include "eyeplant/surrogate/recorded_data.hpp"
 #include "plant_helpers.hpp"
-#include "pretension/pretension.hpp"
-#include "robot/emulated_robot.hpp"
-#include "robot/safety.hpp"
-#include "sim/simulation.hpp"
-#include "surrogate/evaluation.hpp"
-#include "surrogate/narx_file.hpp"
-#include "surrogate/recorded_data.hpp"
 
 using namespace eyeplant;
 using namespace eyeplant::bridge;

@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "common/rotation.hpp"
+#include "eyeplant/common/rotation.hpp"
 
 using namespace eyeplant;
 

@@ -9,10 +9,10 @@
 #include <set>
 #include <thread>
 
-#include "integrate/rk4.hpp"
+#include "eyeplant/integrate/rk4.hpp"
+#include "eyeplant/surrogate/narx_file.hpp"
 #include "job_queue.hpp"
 #include "sessions.hpp"
-#include "surrogate/narx_file.hpp"
 #include "surrogate_helpers.hpp"
 
 using namespace eyeplant;

@@ -7,14 +7,14 @@
 #include <random>
 #include <thread>
 
-#include "plant/plant_config.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/surrogate/default_surrogate.hpp"
+#include "eyeplant/surrogate/evaluation.hpp"
+#include "eyeplant/surrogate/narx_file.hpp"
+#include "eyeplant/surrogate/physics_check.hpp"
+#include "eyeplant/surrogate/rollout.hpp"
+#include "eyeplant/surrogate/training.hpp"
 #include "plant_helpers.hpp"
-#include "surrogate/default_surrogate.hpp"
-#include "surrogate/evaluation.hpp"
-#include "surrogate/narx_file.hpp"
-#include "surrogate/physics_check.hpp"
-#include "surrogate/rollout.hpp"
-#include "surrogate/training.hpp"
 #include "surrogate_helpers.hpp"
 
 using namespace eyeplant;

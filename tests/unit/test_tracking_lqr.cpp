@@ -6,10 +6,10 @@
 
 #include <random>
 
-#include "linearize/tracking_lqr.hpp"
-#include "plant/plant_perturbation.hpp"
-#include "pretension/pretension.hpp"
-#include "sim/simulation.hpp"
+#include "eyeplant/linearize/tracking_lqr.hpp"
+#include "eyeplant/plant/plant_perturbation.hpp"
+#include "eyeplant/pretension/pretension.hpp"
+#include "eyeplant/sim/simulation.hpp"
 
 using namespace eyeplant;
 

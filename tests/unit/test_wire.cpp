@@ -2,8 +2,8 @@
 // bound named, and the status and mode maps are explicit and total.
 #include <gtest/gtest.h>
 
-#include "wire/robot_convert.hpp"
-#include "wire/service/convert.hpp"
+#include "eyeplant/wire/robot_convert.hpp"
+#include "eyeplant/wire/service/convert.hpp"
 
 using namespace eyeplant;
 using namespace eyeplant::wire;

@@ -3,9 +3,9 @@
 
 #include <cstdio>
 
-#include "common/rotation.hpp"
-#include "linearize/validity.hpp"
-#include "pretension/pretension.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/linearize/validity.hpp"
+#include "eyeplant/pretension/pretension.hpp"
 
 using namespace eyeplant;
 

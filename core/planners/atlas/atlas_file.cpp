@@ -1,4 +1,4 @@
-#include "planners/atlas/atlas_file.hpp"
+#include "eyeplant/planners/atlas/atlas_file.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -6,11 +6,11 @@
 #include <optional>
 #include <stdexcept>
 
-#include "common/atomic_file.hpp"
-#include "common/file_lock.hpp"
-#include "common/hash.hpp"
-#include "planners/basis.hpp"
-#include "plant/cache.hpp"
+#include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/common/file_lock.hpp"
+#include "eyeplant/common/hash.hpp"
+#include "eyeplant/planners/basis.hpp"
+#include "eyeplant/plant/cache.hpp"
 
 namespace eyeplant {
 

@@ -9,7 +9,7 @@
 #include <functional>
 #include <string>
 
-#include "planners/atlas/plan_atlas.hpp"
+#include "eyeplant/planners/atlas/plan_atlas.hpp"
 
 namespace eyeplant {
 

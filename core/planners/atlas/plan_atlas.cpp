@@ -1,4 +1,4 @@
-#include "planners/atlas/plan_atlas.hpp"
+#include "eyeplant/planners/atlas/plan_atlas.hpp"
 
 #include <algorithm>
 #include <array>
@@ -10,8 +10,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "common/hash.hpp"
-#include "planners/basis.hpp"
+#include "eyeplant/common/hash.hpp"
+#include "eyeplant/planners/basis.hpp"
 
 namespace eyeplant {
 

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "planners/shooting/shooting_planner.hpp"
+#include "eyeplant/planners/shooting/shooting_planner.hpp"
 
 namespace eyeplant {
 

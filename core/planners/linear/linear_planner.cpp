@@ -1,13 +1,13 @@
-#include "planners/linear/linear_planner.hpp"
+#include "eyeplant/planners/linear/linear_planner.hpp"
 
 #include <chrono>
 
-#include "common/rotation.hpp"
-#include "planners/basis.hpp"
-#include "planners/duration_search.hpp"
-#include "planners/linear/linear_qp.hpp"
-#include "planners/plan_steps.hpp"
-#include "qp/box_qp.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/planners/basis.hpp"
+#include "eyeplant/planners/duration_search.hpp"
+#include "eyeplant/planners/linear/linear_qp.hpp"
+#include "eyeplant/planners/plan_steps.hpp"
+#include "eyeplant/qp/box_qp.hpp"
 
 namespace eyeplant {
 

@@ -5,9 +5,9 @@
 // weights are the cost table's "linear" column.
 #pragma once
 
-#include "linearize/linearization.hpp"
-#include "planners/planner.hpp"
-#include "pretension/equilibrium_map.hpp"
+#include "eyeplant/linearize/linearization.hpp"
+#include "eyeplant/planners/planner.hpp"
+#include "eyeplant/pretension/equilibrium_map.hpp"
 
 namespace eyeplant {
 

@@ -1,12 +1,12 @@
-#include "planners/linear/linear_qp.hpp"
+#include "eyeplant/planners/linear/linear_qp.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "common/rotation.hpp"
-#include "linearize/linearization.hpp"
-#include "planners/basis.hpp"
-#include "planners/cost_evaluation.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/linearize/linearization.hpp"
+#include "eyeplant/planners/basis.hpp"
+#include "eyeplant/planners/cost_evaluation.hpp"
 
 namespace eyeplant {
 

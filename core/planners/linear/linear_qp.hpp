@@ -7,9 +7,9 @@
 #include <optional>
 #include <vector>
 
-#include "planners/cost_residuals.hpp"
-#include "planners/noise_sensitivity.hpp"
-#include "plant/plant_model.hpp"
+#include "eyeplant/planners/cost_residuals.hpp"
+#include "eyeplant/planners/noise_sensitivity.hpp"
+#include "eyeplant/plant/plant_model.hpp"
 
 namespace eyeplant {
 

@@ -1,11 +1,11 @@
-#include "planners/narx/narx_dynamics.hpp"
+#include "eyeplant/planners/narx/narx_dynamics.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 #include <string>
 
-#include "plant/plant_config.hpp"
-#include "surrogate/rollout.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/surrogate/rollout.hpp"
 
 namespace eyeplant {
 

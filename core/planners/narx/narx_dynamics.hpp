@@ -2,9 +2,9 @@
 // resting history, backpropagation through time for dJ/du (surrogate/rollout.hpp), and its forward sensitivities.
 #pragma once
 
-#include "planners/shooting/dynamics.hpp"
-#include "plant/plant_model.hpp"
-#include "surrogate/narx.hpp"
+#include "eyeplant/planners/shooting/dynamics.hpp"
+#include "eyeplant/plant/plant_model.hpp"
+#include "eyeplant/surrogate/narx.hpp"
 
 namespace eyeplant {
 

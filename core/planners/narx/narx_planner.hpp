@@ -3,8 +3,8 @@
 // the cost table's "narx" column.
 #pragma once
 
-#include "planners/narx/narx_dynamics.hpp"
-#include "planners/shooting/shooting_planner.hpp"
+#include "eyeplant/planners/narx/narx_dynamics.hpp"
+#include "eyeplant/planners/shooting/shooting_planner.hpp"
 
 namespace eyeplant {
 

@@ -1,12 +1,12 @@
-#include "planners/physics/physics_dynamics.hpp"
+#include "eyeplant/planners/physics/physics_dynamics.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
-#include "linearize/rk4_linearization.hpp"
-#include "planners/basis.hpp"
-#include "plant/plant_config.hpp"
+#include "eyeplant/linearize/rk4_linearization.hpp"
+#include "eyeplant/planners/basis.hpp"
+#include "eyeplant/plant/plant_config.hpp"
 
 namespace eyeplant {
 

@@ -5,8 +5,8 @@
 // (identification's sensitivities run them forwards). Any plant the configuration allows (wrapping, pulleys, the head).
 #pragma once
 
-#include "planners/shooting/dynamics.hpp"
-#include "plant/plant_model.hpp"
+#include "eyeplant/planners/shooting/dynamics.hpp"
+#include "eyeplant/plant/plant_model.hpp"
 
 namespace eyeplant {
 

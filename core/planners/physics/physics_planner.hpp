@@ -4,8 +4,8 @@
 // weights are the cost table's "physics" column (narx's: the same state units).
 #pragma once
 
-#include "planners/physics/physics_dynamics.hpp"
-#include "planners/shooting/shooting_planner.hpp"
+#include "eyeplant/planners/physics/physics_dynamics.hpp"
+#include "eyeplant/planners/shooting/shooting_planner.hpp"
 
 namespace eyeplant {
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <string_view>
 
-#include "common/types.hpp"
+#include "eyeplant/common/types.hpp"
 
 namespace eyeplant {
 

@@ -1,9 +1,9 @@
-#include "planners/shooting/gauss_newton.hpp"
+#include "eyeplant/planners/shooting/gauss_newton.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "planners/cost_evaluation.hpp"
+#include "eyeplant/planners/cost_evaluation.hpp"
 
 namespace eyeplant {
 

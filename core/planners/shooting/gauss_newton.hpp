@@ -11,9 +11,9 @@
 #include <Eigen/Core>
 #include <string>
 
-#include "planners/shooting/shooting_problem.hpp"
-#include "plant/plant_params.hpp"
-#include "qp/box_qp.hpp"
+#include "eyeplant/planners/shooting/shooting_problem.hpp"
+#include "eyeplant/plant/plant_params.hpp"
+#include "eyeplant/qp/box_qp.hpp"
 
 namespace eyeplant {
 

@@ -1,4 +1,4 @@
-#include "planners/shooting/shooting_planner.hpp"
+#include "eyeplant/planners/shooting/shooting_planner.hpp"
 
 #include <algorithm>
 #include <array>
@@ -6,14 +6,14 @@
 #include <cmath>
 #include <string>
 
-#include "common/rotation.hpp"
-#include "planners/basis.hpp"
-#include "planners/basis_solve.hpp"
-#include "planners/candidates_ahead.hpp"
-#include "planners/duration_search.hpp"
-#include "planners/linear/linear_qp.hpp"
-#include "planners/noise_sensitivity.hpp"
-#include "planners/plan_steps.hpp"
+#include "eyeplant/common/rotation.hpp"
+#include "eyeplant/planners/basis.hpp"
+#include "eyeplant/planners/basis_solve.hpp"
+#include "eyeplant/planners/candidates_ahead.hpp"
+#include "eyeplant/planners/duration_search.hpp"
+#include "eyeplant/planners/linear/linear_qp.hpp"
+#include "eyeplant/planners/noise_sensitivity.hpp"
+#include "eyeplant/planners/plan_steps.hpp"
 
 namespace eyeplant {
 

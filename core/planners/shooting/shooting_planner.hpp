@@ -10,15 +10,15 @@
 #include <memory>
 #include <optional>
 
-#include "common/spare_threads.hpp"
-#include "common/workspace_pool.hpp"
-#include "planners/duration_search.hpp"
-#include "planners/planner.hpp"
-#include "planners/shooting/gauss_newton.hpp"
-#include "planners/shooting/shooting_problem.hpp"
-#include "planners/shooting/warm_start.hpp"
-#include "pretension/equilibrium_map.hpp"
-#include "qp/box_qp.hpp"
+#include "eyeplant/common/spare_threads.hpp"
+#include "eyeplant/common/workspace_pool.hpp"
+#include "eyeplant/planners/duration_search.hpp"
+#include "eyeplant/planners/planner.hpp"
+#include "eyeplant/planners/shooting/gauss_newton.hpp"
+#include "eyeplant/planners/shooting/shooting_problem.hpp"
+#include "eyeplant/planners/shooting/warm_start.hpp"
+#include "eyeplant/pretension/equilibrium_map.hpp"
+#include "eyeplant/qp/box_qp.hpp"
 
 namespace eyeplant {
 

@@ -1,10 +1,10 @@
-#include "planners/shooting/shooting_problem.hpp"
+#include "eyeplant/planners/shooting/shooting_problem.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-#include "planners/basis.hpp"
-#include "planners/cost_evaluation.hpp"
+#include "eyeplant/planners/basis.hpp"
+#include "eyeplant/planners/cost_evaluation.hpp"
 
 namespace eyeplant {
 

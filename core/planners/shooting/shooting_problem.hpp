@@ -7,8 +7,8 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "planners/cost_residuals.hpp"
-#include "planners/shooting/dynamics.hpp"
+#include "eyeplant/planners/cost_residuals.hpp"
+#include "eyeplant/planners/shooting/dynamics.hpp"
 
 namespace eyeplant {
 

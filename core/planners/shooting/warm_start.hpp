@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <optional>
 
-#include "planners/cost_table.hpp"
+#include "eyeplant/planners/cost_table.hpp"
 
 namespace eyeplant {
 

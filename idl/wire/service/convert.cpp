@@ -1,4 +1,4 @@
-#include "wire/service/convert.hpp"
+#include "eyeplant/wire/service/convert.hpp"
 
 #include <stdexcept>
 

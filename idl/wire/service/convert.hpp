@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "execution/saccade.hpp"
-#include "linearize/tracking_feedback.hpp"
-#include "wire/fields.hpp"
-#include "wire/service/status.hpp"
-#include "wire/topics.hpp"
+#include "eyeplant/execution/saccade.hpp"
+#include "eyeplant/linearize/tracking_feedback.hpp"
+#include "eyeplant/wire/fields.hpp"
+#include "eyeplant/wire/service/status.hpp"
+#include "eyeplant/wire/topics.hpp"
 
 namespace eyeplant::wire {
 

@@ -1,4 +1,4 @@
-#include "wire/service/status.hpp"
+#include "eyeplant/wire/service/status.hpp"
 
 namespace eyeplant::wire {
 

@@ -3,8 +3,8 @@
 
 #include <cstdint>
 
-#include "eyeplant.h"
-#include "planners/planner.hpp"
+#include "eyeplant/eyeplant.h"
+#include "eyeplant/planners/planner.hpp"
 
 namespace eyeplant::wire {
 

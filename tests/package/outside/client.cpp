@@ -4,8 +4,8 @@
 #include <exception>
 #include <string>
 
-#include "remote/remote_client.hpp"
-#include "wire/dds_config.hpp"
+#include "eyeplant/remote/remote_client.hpp"
+#include "eyeplant/wire/dds_config.hpp"
 
 int main(int argc, char** argv) {
   eyeplant::client::RemoteOptions o;

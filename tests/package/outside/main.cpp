@@ -1,10 +1,10 @@
 // Holds the seeds' eye at rest for 100 ms at its pretension and prints where it ended (it must stay put).
 #include <cstdio>
 
-#include "common/version.hpp"
-#include "plant/plant_config.hpp"
-#include "pretension/pretension.hpp"
-#include "sim/simulation.hpp"
+#include "eyeplant/common/version.hpp"
+#include "eyeplant/plant/plant_config.hpp"
+#include "eyeplant/pretension/pretension.hpp"
+#include "eyeplant/sim/simulation.hpp"
 
 int main() {
   const eyeplant::PlantModel model(eyeplant::default_plant_params());
