@@ -71,6 +71,22 @@ std::pair<Saccade, Saccade> warm_and_cold(const PlanRequest& req) {
   Saccade cold = plan_and_execute(f.planner, f.model, req);
   return {std::move(warm), std::move(cold)};
 }
+
+// A plan from the atlas ends where the cold one does (the goal at az, el deg, for the message): J(D) is flat near its
+// minimum (docs/model.md "Duration search"), so the durations agree to 10 ms; 15 L-BFGS evaluations per candidate do
+// not quite converge, so the atlas' plan may end lower than the cold one, never 2 % higher.
+void expect_same_optimum(const Saccade& warm, const Saccade& cold, double az, double el) {
+  ASSERT_TRUE(warm.ok()) << warm.message;
+  ASSERT_TRUE(cold.ok()) << cold.message;
+  EXPECT_TRUE(warm.plan.warm_started);
+  SCOPED_TRACE(std::to_string(az) + ", " + std::to_string(el) + " deg: D " + std::to_string(warm.plan.duration_ms) +
+               " / " + std::to_string(cold.plan.duration_ms) + " ms, J " + std::to_string(warm.plan.costs.total) +
+               " / " + std::to_string(cold.plan.costs.total));
+  EXPECT_NEAR(warm.plan.duration_ms, cold.plan.duration_ms, 10);
+  EXPECT_LT(warm.plan.costs.total, 1.02 * cold.plan.costs.total);
+  EXPECT_LT(warm.execution.metrics.final_error_deg, 0.05);
+  EXPECT_NEAR(warm.execution.metrics.final_error_deg, cold.execution.metrics.final_error_deg, 0.02);
+}
 }  // namespace
 
 TEST(PlanAtlas, EveryNodeIsSolvedAndGivesBackItsOwnPlan) {
@@ -99,19 +115,8 @@ TEST(PlanAtlas, PlansFromTheAtlasEndWhereTheColdPathDoes) {
     PlanRequest req;
     req.goal = rvec_from_az_el_deg(az, el);
     const auto [warm, cold] = warm_and_cold(req);
-    ASSERT_TRUE(warm.ok()) << warm.message;
-    ASSERT_TRUE(cold.ok()) << cold.message;
-    EXPECT_TRUE(warm.plan.warm_started);
     EXPECT_FALSE(cold.plan.warm_started);
-    SCOPED_TRACE(std::to_string(az) + ", " + std::to_string(el) + " deg: D " + std::to_string(warm.plan.duration_ms) +
-                 " / " + std::to_string(cold.plan.duration_ms) + " ms, J " + std::to_string(warm.plan.costs.total) +
-                 " / " + std::to_string(cold.plan.costs.total));
-    // J(D) is flat near its minimum (docs/model.md "Duration search"): the durations agree to 10 ms; 15 evaluations
-    // per candidate do not quite converge, so the atlas' plan may end lower than the cold one, never 2 % higher
-    EXPECT_NEAR(warm.plan.duration_ms, cold.plan.duration_ms, 10);
-    EXPECT_LT(warm.plan.costs.total, 1.02 * cold.plan.costs.total);
-    EXPECT_LT(warm.execution.metrics.final_error_deg, 0.05);
-    EXPECT_NEAR(warm.execution.metrics.final_error_deg, cold.execution.metrics.final_error_deg, 0.02);
+    expect_same_optimum(warm, cold, az, el);
   }
 }
 
@@ -155,18 +160,8 @@ TEST(PlanAtlas, GaussNewtonFromTheAtlasEndsWhereColdLbfgsDoes) {
   for (const auto& [az, el] : std::vector<std::pair<double, double>>{{10, 5}, {-7, 12}, {18, -14}, {-22, -3}, {3, 1}}) {
     PlanRequest req;
     req.goal = rvec_from_az_el_deg(az, el);
-    const Saccade warm = plan_and_execute(gauss_newton, f.model, req),
-                  cold = plan_and_execute(cold_lbfgs, f.model, req);
-    ASSERT_TRUE(warm.ok()) << warm.message;
-    ASSERT_TRUE(cold.ok()) << cold.message;
-    EXPECT_TRUE(warm.plan.warm_started);
-    SCOPED_TRACE(std::to_string(az) + ", " + std::to_string(el) + " deg: D " + std::to_string(warm.plan.duration_ms) +
-                 " / " + std::to_string(cold.plan.duration_ms) + " ms, J " + std::to_string(warm.plan.costs.total) +
-                 " / " + std::to_string(cold.plan.costs.total));
-    EXPECT_NEAR(warm.plan.duration_ms, cold.plan.duration_ms, 10);
-    EXPECT_LT(warm.plan.costs.total, 1.02 * cold.plan.costs.total);
-    EXPECT_LT(warm.execution.metrics.final_error_deg, 0.05);
-    EXPECT_NEAR(warm.execution.metrics.final_error_deg, cold.execution.metrics.final_error_deg, 0.02);
+    expect_same_optimum(plan_and_execute(gauss_newton, f.model, req), plan_and_execute(cold_lbfgs, f.model, req), az,
+                        el);
   }
 }
 
