@@ -9,6 +9,7 @@
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "eyeplant/experiments/fit.hpp"
+#include "eyeplant/io/fit_json.hpp"
 #include "eyeplant/planners/planner_set.hpp"
 #include "eyeplant/remote/remote_saccades.hpp"
 #include "eyeplant/surrogate/narx.hpp"
@@ -93,7 +94,7 @@ void run(const FitCmd& o) {
   });
   nlohmann::json prov = provenance(best.plant, best.planner, local ? local->surrogate_hash_of(best) : "", 1, best.base);
   prov["servers"] = servers;
-  const nlohmann::json j = write_fit_results(dir, spec, result, prov);
+  write_fit_results(dir, spec, result, spec.source, prov);
   write_fit_figures(dir, spec, result, requests, saccades);
   std::printf("fit: objective %.6g at the start, %.6g at the optimum, after %zu evaluation(s) (%zu reused)\n",
               result.objective_start, result.objective_optimum, result.calls + result.calls_for_intervals,
@@ -104,9 +105,10 @@ void run(const FitCmd& o) {
       std::printf("  (95 %% profile interval %.6g .. %.6g)", result.intervals[k].low, result.intervals[k].high);
     std::printf("\n");
   }
-  for (const auto& [name, c] : j["columns"].items())
-    std::printf("  %-22s %-9s rms relative error %s over %d row(s)\n", name.c_str(),
-                c["role"].get<std::string>().c_str(), c["rms_relative_error"].dump().c_str(), c["rows"].get<int>());
+  for (const FitColumnError& c : fit_column_errors(spec, result))
+    std::printf("  %-22s %-9s rms relative error %s over %d row(s)\n", kFitColumns[c.column],
+                c.fitted ? "fitted" : "predicted",
+                c.rms_relative_error ? nlohmann::json(*c.rms_relative_error).dump().c_str() : "null", c.rows);
   std::printf("results in %s (fit.json, table.csv, evaluations.jsonl, figures/)\n", dir.c_str());
 }
 }  // namespace

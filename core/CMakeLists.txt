@@ -83,11 +83,12 @@ eyeplant_layer(paradigms DEPENDS common SOURCES paradigms/targets.cpp paradigms/
 
 eyeplant_layer(analysis DEPENDS sim
   SOURCES analysis/regression.cpp analysis/saccade_measures.cpp analysis/population.cpp analysis/cross_coupling.cpp
-          analysis/direction.cpp analysis/velocity_filter.cpp analysis/main_sequence.cpp analysis/corrective_saccades.cpp)
+          analysis/direction.cpp analysis/velocity_filter.cpp analysis/main_sequence.cpp analysis/corrective_saccades.cpp
+          analysis/fit_results.cpp)
 target_link_libraries(eyeplant_analysis PRIVATE GSL::gsl)
 
 eyeplant_layer(io DEPENDS execution analysis
-  SOURCES io/csv.cpp io/plan_json.cpp io/saccade_table.cpp io/mat_file.cpp io/view_scene.cpp io/analysis_json.cpp io/experiment_json.cpp io/summary_file.cpp io/provenance.cpp
+  SOURCES io/csv.cpp io/plan_json.cpp io/saccade_table.cpp io/mat_file.cpp io/view_scene.cpp io/analysis_json.cpp io/experiment_json.cpp io/summary_file.cpp io/provenance.cpp io/fit_json.cpp
   LIBRARIES PkgConfig::MATIO)
 
 eyeplant_layer(report DEPENDS analysis SOURCES report/gnuplot.cpp report/paradigm_figures.cpp report/experiment_figures.cpp report/sweep_figures.cpp report/held_out_figure.cpp)

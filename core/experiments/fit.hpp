@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <functional>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 #include <vector>
@@ -22,16 +21,6 @@ namespace eyeplant {
 // Plans and executes one evaluation's requests with the cell's settings: in this process or through the servers.
 using FitService =
     std::function<void(const SweepCell& cell, const std::vector<PlanRequest>& requests, const SaccadeService::Done&)>;
-
-struct FitPrediction {
-  std::string status = "ok";   // the plan's status, or why it has no measures
-  double amplitude_deg = 0.0;  // of the executed movement, from the start to the run's end
-  FitMeasures predicted{};     // NaN when the saccade failed
-};
-
-// A failed saccade counts as this relative error in every fitted column (a finite penalty, so that the optimizer
-// moves away from failures without leaving NLopt's arithmetic).
-inline constexpr double kFailedSaccadeError = 10.0;
 
 // A saccade whose movement between the 10 % thresholds covers less than this share of its whole movement (start to
 // the run's end) is not one movement (noise or a slack cable split it): it fails, as its measures are a piece's.
@@ -72,30 +61,9 @@ class FitEvaluations {
   double seconds_ = 0.0, best_ = 0.0;
 };
 
-struct FitInterval {
-  double low = 0.0, high = 0.0;
-  bool at_low_bound = false, at_high_bound = false;  // the profile stayed below the threshold up to that bound
-};
-
-struct FitResult {
-  std::vector<double> start, optimum;
-  double objective_start = 0.0, objective_optimum = 0.0;
-  std::vector<FitPrediction> predictions;  // at the optimum
-  int residuals = 0;                       // N: the measured values the objective compares
-  std::string intervals_note;              // why there are none, when there are none
-  double threshold = 0.0;                  // the profile's: J* (1 + F(0.95; 1, N - p) / (N - p))
-  std::vector<FitInterval> intervals;      // per free parameter (empty without)
-  std::size_t calls = 0, reused = 0, computed = 0, calls_for_intervals = 0;
-  double seconds_computing = 0.0;
-};
-
 // Fits the spec's free parameters. `evaluations` holds the cache (and counts the calls).
 FitResult run_fit(const FitSpec& spec, FitEvaluations& evaluations);
 
-// DIR/fit.json (fitted values, intervals, objective at start and optimum, evaluations, provenance) and DIR/table.csv
-// (every row, measured and predicted of every column); returns fit.json's content. `provenance` is added as given.
-nlohmann::json write_fit_results(const std::filesystem::path& dir, const FitSpec& spec, const FitResult& result,
-                                 const nlohmann::json& provenance);
 // DIR/figures/: the data and the fitted model against amplitude (fit_data_model: duration, peak velocity, time to
 // peak), and the fitted model's saccades drawn as a paradigm's figures (main sequence, velocity profiles, ...).
 // `saccades`: the optimum's saccades, by row (failed ones left out of the paradigm figures).

@@ -9,12 +9,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
 
 #include "eyeplant/analysis/saccade_measures.hpp"
 #include "eyeplant/experiments/fit.hpp"
+#include "eyeplant/io/fit_json.hpp"
 #include "eyeplant/planners/planner_set.hpp"
 
 using namespace eyeplant;
@@ -208,4 +210,61 @@ TEST(Fit, TheProfileIntervalHoldsTheOptimumAndEndsAtTheThreshold) {
   }
   EXPECT_LE(e.objective(std::vector<double>{0.5 * (i.low + r.optimum[0])}), r.threshold);
   EXPECT_LE(e.objective(std::vector<double>{0.5 * (i.high + r.optimum[0])}), r.threshold);
+}
+
+// fit.json and table.csv (io/fit_json) state the typed result: each column's RMS relative error over the rows that
+// measure it (computed here by hand), failures counted apart, a whole-numbered parameter as a whole number, the
+// intervals with the bounds they reach, and the provenance as given with the spec and the data's hash.
+TEST(Fit, TheResultFilesStateTheTypedResult) {
+  const std::filesystem::path dir = fit_temp("result_files");
+  FitProblem p;
+  p.data_hash = "0123abcd";
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  p.rows = {{5, 0, 0, 0, {40, nan, 20}}, {10, 90, 1, 2, {50, 300, nan}}, {20, 0, 0, 0, {60, 400, 30}}};
+  p.fitted = {0};
+  p.free = {{"beta", 0.002, 0.05, 0.01, false}, {"window", 2, 10, 5, true}};
+  FitResult r;
+  r.start = {0.01, 5};
+  r.optimum = {0.0123, 7.0};
+  r.objective_start = 2.0, r.objective_optimum = 0.5;
+  r.predictions = {{"ok", 5.1, {44, 250, 22}}, {"ok", 9.9, {45, 330, 25}}, {"no plan", nan, {nan, nan, nan}}};
+  r.residuals = 3;
+  r.threshold = 0.9;
+  r.intervals = {{0.01, 0.05, false, true}, {6, 8, false, false}};
+  r.calls = 11, r.calls_for_intervals = 4, r.computed = 9, r.reused = 6;
+  write_fit_results(dir, p, r, json{{"data", "d.csv"}}, json{{"planner", "linear"}});
+
+  std::ifstream in(dir / "fit.json");
+  const json j = json::parse(in);
+  EXPECT_DOUBLE_EQ(j["fitted"]["beta"].get<double>(), 0.0123);
+  EXPECT_TRUE(j["fitted"]["window"].is_number_integer()) << j["fitted"].dump();
+  EXPECT_EQ(j["fitted"]["window"].get<int>(), 7);
+  EXPECT_EQ(j["bounds"]["window"], json({2.0, 10.0}));
+  const json& d = j["columns"]["duration_ms"];
+  EXPECT_EQ(d["role"], "fitted");
+  EXPECT_EQ(d["rows"].get<int>(), 3);
+  EXPECT_EQ(d["failed"].get<int>(), 1);
+  EXPECT_NEAR(d["rms_relative_error"].get<double>(), std::sqrt((0.1 * 0.1 + 0.1 * 0.1) / 2), 1e-12);
+  const json& v = j["columns"]["peak_velocity_deg_s"];
+  EXPECT_EQ(v["role"], "predicted");
+  EXPECT_EQ(v["rows"].get<int>(), 2);
+  EXPECT_EQ(v["failed"].get<int>(), 1);
+  EXPECT_NEAR(v["rms_relative_error"].get<double>(), 30.0 / 300, 1e-12);  // row 2 alone: row 1 unmeasured, row 3 failed
+  const json& t = j["columns"]["time_to_peak_ms"];                        // measured by rows 1 and 3; row 3 failed
+  EXPECT_EQ(t["rows"].get<int>(), 2);
+  EXPECT_NEAR(t["rms_relative_error"].get<double>(), 2.0 / 20, 1e-12);
+  EXPECT_EQ(j["failed_saccades_at_optimum"].get<int>(), 1);
+  EXPECT_EQ(j["evaluations"]["calls"].get<int>(), 15);
+  EXPECT_EQ(j["intervals"]["ci95"]["beta"], json({0.01, 0.05}));
+  EXPECT_EQ(j["intervals"]["reaches_bound"], json({{"beta", {false, true}}})) << j["intervals"].dump();
+  EXPECT_EQ(j["provenance"]["planner"], "linear");
+  EXPECT_EQ(j["provenance"]["spec"]["data"], "d.csv");
+  EXPECT_EQ(j["provenance"]["data_hash"], "0123abcd");
+
+  std::ifstream table(dir / "table.csv");
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(table, l);) lines.push_back(l);
+  ASSERT_EQ(lines.size(), 4u);
+  EXPECT_EQ(lines[2], "1,10,90,1,2,ok,9.9,50,45,300,330,,25,,0.55555556");
+  EXPECT_EQ(lines[3].substr(0, 19), "2,20,0,0,0,no plan,");
 }
