@@ -12,7 +12,9 @@
 
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "eyeplant/common/atomic_file.hpp"
 #include "eyeplant/experiments/experiment_run.hpp"
+#include "eyeplant/io/experiment_json.hpp"
 #include "eyeplant/remote/remote_saccades.hpp"
 
 namespace eyeplant::cli {
@@ -107,7 +109,7 @@ void run(const BatchCmd& o) {
   client::RemoteClient c(o.dds);
   c.wait_for_servers();
   client::RemoteSaccades saccades(c, o.planner, o.in_flight, plant);
-  s.provenance["servers"] = c.live_servers();
+  s.provenance.servers = c.live_servers();
   tally.clock = ProgressClock(total);
   say_resumed(tally.resumed, total, o.out);
   spdlog::info("{} server(s) found; {} with '{}', {} in flight", c.live_servers().size(), name, o.planner, o.in_flight);
@@ -116,18 +118,18 @@ void run(const BatchCmd& o) {
     if (r) tally.add(saccade, *r, server);  // an earlier run's are counted in tally.resumed
   };
   const auto t0 = tally.start = tally.last_reply = std::chrono::steady_clock::now();
-  ReportOptions with_tally;
+  nlohmann::json batch;
   const ExperimentResult result = interrupts.keeping([&] {
     ExperimentResult r = run_experiment(s, &saccades, client::remote_physics(c, plant), progress);
     write_experiment_report(s.out, r, o.report);
     // summary.json again, with the tally of what was planned, analysed, written and drawn
-    with_tally = {false, std::nullopt, nlohmann::json::object()};
-    with_tally.extra["batch"] =
-        tally.json(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    write_experiment_report(s.out, r, with_tally);
+    batch = tally.json(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    nlohmann::json summary = experiment_summary_json(r, r.provenance);
+    summary["batch"] = batch;
+    write_file_atomically(s.out / "summary.json", summary.dump(2) + "\n");
     return r;
   });
-  const double wall = with_tally.extra["batch"]["wall_s"], planning = with_tally.extra["batch"]["planning_s"];
+  const double wall = batch["wall_s"], planning = batch["planning_s"];
   if (total > 0 && tally.resumed >= total)
     std::printf(
         "%s was finished already: nothing planned now (--restart plans it again); its %zu saccades analysed again\n",

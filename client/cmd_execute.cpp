@@ -15,6 +15,7 @@
 #include "eyeplant/common/rotation.hpp"
 #include "eyeplant/experiments/experiment_run.hpp"
 #include "eyeplant/io/csv.hpp"
+#include "eyeplant/io/experiment_json.hpp"
 
 namespace eyeplant::cli {
 
@@ -237,7 +238,7 @@ void run(ExecuteCmd o) {
     setup.base = plan_base(o.plan);
     setup.plant = plant;
     setup.provenance = provenance(plant, o.planner, "", o.seed, setup.base);
-    setup.provenance["robot"] = st.robot;
+    setup.provenance.robot = st.robot;
     setup.measured_filter = {o.filter_window, o.filter_order};
     const ExperimentResult result = run_experiment(
         setup, &service, {}, [&](std::size_t i, const std::string& name, const Saccade* r, const std::string&) {
@@ -246,7 +247,7 @@ void run(ExecuteCmd o) {
                          r->execution.metrics.final_error_deg);
         });
     write_experiment_report(setup.out, result);
-    const nlohmann::json summary = summary_json(result);
+    const nlohmann::json summary = experiment_summary_json(result, result.provenance);
     print_comparison(result.comparison);
     print_corrective(summary);
     std::printf("\n%zu of %zu saccades executed on the robot; results in %s\n",
@@ -260,7 +261,7 @@ void run(ExecuteCmd o) {
   j["closed_loop"] = closed_loop_json(res);
   if (!o.out.empty()) {
     write_trajectory_csv(o.out, res.execution.trajectory, 0.0, false, res.driving_commands());
-    write_provenance_beside(o.out, provenance(plant, o.planner, "", 0, req));
+    write_provenance_beside(o.out, provenance_json(provenance(plant, o.planner, "", 0, req)));
   }
   if (o.json)
     std::printf("%s\n", j.dump().c_str());

@@ -92,8 +92,8 @@ void run(const FitCmd& o) {
     saccades[i] = std::move(s);
     servers.insert(source);
   });
-  nlohmann::json prov = provenance(best.plant, best.planner, local ? local->surrogate_hash_of(best) : "", 1, best.base);
-  prov["servers"] = servers;
+  Provenance prov = provenance(best.plant, best.planner, local ? local->surrogate_hash_of(best) : "", 1, best.base);
+  prov.servers.emplace(servers.begin(), servers.end());
   write_fit_results(dir, spec, result, spec.source, prov);
   write_fit_figures(dir, spec, result, requests, saccades);
   std::printf("fit: objective %.6g at the start, %.6g at the optimum, after %zu evaluation(s) (%zu reused)\n",

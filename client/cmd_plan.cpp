@@ -67,7 +67,8 @@ void run(const PlanCmd& o) {
     throw std::runtime_error(std::string(to_string(res.status)) + ": " + res.message);
   // what made the plan (a remote plan's surrogate is the server's: its hash is in `eyeplant status`)
   const std::string narx_hash = !o.remote && needs_surrogate(o.planner) ? surrogate_hash(set->surrogate()) : "";
-  const nlohmann::json made_by = provenance(plant_params_or_default(o.config), o.planner, narx_hash, 0, req);
+  const nlohmann::json made_by =
+      provenance_json(provenance(plant_params_or_default(o.config), o.planner, narx_hash, 0, req));
   if (!o.out.empty()) {
     write_trajectory_csv(o.out, res.execution.trajectory, 0.0, head);
     write_provenance_beside(o.out, made_by);

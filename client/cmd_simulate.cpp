@@ -54,7 +54,7 @@ void run(const SimulateOptions& o) {
       });
   write_trajectory_csv(o.out, traj, seq.t0_ms, model.has_head(),
                        params.motor_noise.on() ? std::span<const Vec6>(delivered) : std::span<const Vec6>());
-  nlohmann::json made_by = provenance(params, o.seed);
+  nlohmann::json made_by = provenance_json(provenance(params, o.seed));
   made_by["commands"] = o.commands;
   made_by["initial_rvec"] = {r0.x(), r0.y(), r0.z()};
   write_provenance_beside(o.out, made_by);

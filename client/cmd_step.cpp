@@ -30,7 +30,7 @@ void run(const StepCmd& o) {
   states.samples = r.states;
   write_trajectory_csv(o.out, states, seq.t0_ms, false, {}, !o.surrogate);  // the surrogate predicts no tensions
   const PlantParams params = plant_params_or_default(o.config);
-  nlohmann::json made_by = provenance(params);
+  nlohmann::json made_by = provenance_json(provenance(params));
   made_by["server"] = server;
   made_by["commands"] = o.commands;
   made_by["surrogate"] = o.surrogate;

@@ -119,9 +119,9 @@ class Sweep {
     s.base = c.base;
     s.plant = c.plant;
     s.provenance = provenance(c.plant, c.planner, "", c.seed, c.base);
-    s.provenance["sweep_cell"] = c.id;
-    s.provenance["sweep_params"] = c.params;
-    s.provenance["claimed_by"] = claims_.owner();
+    s.provenance.sweep_cell = c.id;
+    s.provenance.sweep_params = c.params.dump();
+    s.provenance.claimed_by = claims_.owner();
     // a claim lost to a takeover stops the cell's work here: the other process does it
     const ExperimentProgress progress = [&](std::size_t, const std::string&, const Saccade* r, const std::string&) {
       if (r) ++plans_;

@@ -77,7 +77,7 @@ eyeplant_layer(planners DEPENDS surrogate linearize qp
           planners/goal_torsion.cpp planners/physics/physics_dynamics.cpp planners/atlas/plan_atlas.cpp planners/atlas/atlas_file.cpp
   LIBRARIES NLopt::nlopt)
 
-eyeplant_layer(execution DEPENDS planners SOURCES execution/execution.cpp execution/saccade.cpp)
+eyeplant_layer(execution DEPENDS planners SOURCES execution/execution.cpp execution/saccade.cpp execution/provenance.cpp)
 
 eyeplant_layer(paradigms DEPENDS common SOURCES paradigms/targets.cpp paradigms/paradigms.cpp)
 
@@ -88,7 +88,7 @@ eyeplant_layer(analysis DEPENDS sim
 target_link_libraries(eyeplant_analysis PRIVATE GSL::gsl)
 
 eyeplant_layer(io DEPENDS execution analysis
-  SOURCES io/csv.cpp io/plan_json.cpp io/saccade_table.cpp io/mat_file.cpp io/view_scene.cpp io/analysis_json.cpp io/experiment_json.cpp io/summary_file.cpp io/provenance.cpp io/fit_json.cpp
+  SOURCES io/csv.cpp io/plan_json.cpp io/saccade_table.cpp io/mat_file.cpp io/view_scene.cpp io/analysis_json.cpp io/experiment_json.cpp io/summary_file.cpp io/provenance.cpp io/fit_json.cpp io/run_options.cpp
   LIBRARIES PkgConfig::MATIO)
 
 eyeplant_layer(report DEPENDS analysis SOURCES report/gnuplot.cpp report/paradigm_figures.cpp report/experiment_figures.cpp report/sweep_figures.cpp report/held_out_figure.cpp)

@@ -96,4 +96,15 @@ struct MotorNoiseResult {
 using ExperimentData = std::variant<SaccadeAnalysis, StimulationLrMrResult, StimulationSoResult, HalfAngleResult,
                                     PreferredTorsionResult, MotorNoiseResult>;
 
+// What an experiment finds, as summary.json states it (io/experiment_json); core/experiments' ExperimentResult adds
+// what made the run.
+struct ExperimentFindings {
+  std::string experiment;                  // its name, or "goals" (a goals file)
+  ExperimentData data;                     // a paradigm's SaccadeAnalysis of `records`, or the experiment's own result
+  std::vector<SeedComparison> comparison;  // beside the seeds
+  Headlines headlines;                     // what a sweep tabulates, when the experiment names its own (motor-noise)
+  std::size_t planned = 0;                 // a paradigm's saccades, those whose plan failed included
+  std::vector<SaccadeRecord> records;      // a paradigm's, as analysed (a measured run's filtered)
+};
+
 }  // namespace eyeplant

@@ -59,7 +59,7 @@ void draw(const std::filesystem::path& dir, const ExperimentResult& r, FigureFor
 }  // namespace
 
 ExperimentResult paradigm_result(const std::string& paradigm, std::vector<SaccadeRecord> records,
-                                 const nlohmann::json& provenance) {
+                                 const Provenance& provenance) {
   ExperimentResult r;
   r.experiment = paradigm;
   const SaccadeAnalysis analysis = analyze_saccades(records);
@@ -70,14 +70,9 @@ ExperimentResult paradigm_result(const std::string& paradigm, std::vector<Saccad
   return r;
 }
 
-nlohmann::json summary_json(const ExperimentResult& r) {
-  return experiment_summary_json(r.experiment, r.data, r.planned, r.comparison, r.headlines, r.provenance);
-}
-
 void write_experiment_report(const std::filesystem::path& dir, const ExperimentResult& r, const ReportOptions& o) {
   std::filesystem::create_directories(dir);
-  nlohmann::json summary = summary_json(r);
-  for (const auto& [k, v] : o.extra.items()) summary[k] = v;
+  const nlohmann::json summary = experiment_summary_json(r, r.provenance);
   write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");
   if (o.mat && std::holds_alternative<SaccadeAnalysis>(r.data))
     write_results_mat(dir / "results.mat", summary, r.records);

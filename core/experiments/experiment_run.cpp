@@ -12,9 +12,17 @@
 #include "eyeplant/experiments/motor_noise.hpp"
 #include "eyeplant/experiments/preferred_torsion.hpp"
 #include "eyeplant/io/csv.hpp"
+#include "eyeplant/io/run_options.hpp"
 #include "eyeplant/io/saccade_table.hpp"
 
 namespace eyeplant {
+
+namespace {
+std::optional<FilterProvenance> filter_provenance(const VelocityFilter& f) {
+  if (!f.on()) return std::nullopt;
+  return FilterProvenance{f.window, f.order};
+}
+}  // namespace
 
 const std::vector<std::string>& experiment_names() {
   static const std::vector<std::string> names = [] {
@@ -71,40 +79,15 @@ std::size_t saccades_planned(const ExperimentSetup& s) {
   return is_paradigm(s.name) ? make_paradigm(s.name, s.seed).goals.size() : 0;
 }
 
+namespace {
+// What decides the run's saccades, as DIR/run.json holds it (io/run_options.hpp).
 nlohmann::json run_options(const ExperimentSetup& s) {
-  nlohmann::json o = {{"experiment", s.name}};
-  // what made the run and decides its plans; not the version, instruction set, servers or sweep claim, which may
-  // differ between the processes that do one run's saccades
-  for (const char* key : {"planner", "plant_hash", "surrogate_hash", "seed", "goal", "hold_ms", "durations_ms",
-                          "duration_search", "weights", "robot"})
-    if (s.provenance.contains(key)) o[key] = s.provenance[key];
+  std::string goals_hash;
   if (!s.goals_file.empty()) {
     std::ifstream in(s.goals_file, std::ios::binary);
-    o["goals_hash"] = hash_hex(std::string(std::istreambuf_iterator<char>(in), {}));
+    goals_hash = hash_hex(std::string(std::istreambuf_iterator<char>(in), {}));
   }
-  if (s.measured_filter.on()) o["velocity_filter"] = {s.measured_filter.window, s.measured_filter.order};
-  return o;
-}
-
-namespace {
-void add_differences(const nlohmann::json& held, const nlohmann::json& now, const std::string& prefix,
-                     std::string& out) {
-  std::vector<std::string> keys;
-  for (const auto& [k, v] : held.items()) keys.push_back(k);
-  for (const auto& [k, v] : now.items())
-    if (!held.contains(k)) keys.push_back(k);
-  for (const std::string& k : keys) {
-    const nlohmann::json a = held.value(k, nlohmann::json()), b = now.value(k, nlohmann::json());
-    if (a == b) continue;
-    if (a.is_object() && b.is_object()) {
-      add_differences(a, b, prefix + k + ".", out);
-      continue;
-    }
-    auto text = [](const nlohmann::json& v) {
-      return v.is_null() ? std::string("none") : v.is_string() ? v.get<std::string>() : v.dump();
-    };
-    out += (out.empty() ? "" : "; ") + prefix + k + " " + text(a) + " (now " + text(b) + ")";
-  }
+  return run_options_json(s.name, s.provenance, goals_hash, filter_provenance(s.measured_filter));
 }
 
 // The files a run writes into its folder, removed by --restart (nothing else in the folder is touched).
@@ -113,12 +96,6 @@ void remove_results(const std::filesystem::path& dir) {
     std::filesystem::remove_all(dir / f);
 }
 }  // namespace
-
-std::string options_differences(const nlohmann::json& held, const nlohmann::json& now) {
-  std::string out;
-  add_differences(held, now, "", out);
-  return out;
-}
 
 namespace {
 const char* const kStartOver = "; run with --restart to start it over (its results are removed), or give another --out";
@@ -171,14 +148,13 @@ ExperimentResult run_experiment(const ExperimentSetup& s, SaccadeService* saccad
   if (s.name == "goals" || is_paradigm(s.name)) {
     const Paradigm p = s.name == "goals" ? goals_paradigm(s.goals_file) : make_paradigm(s.name, s.seed);
     std::vector<SaccadeRecord> records = run_paradigm(*saccades, p, s.out, progress, s.base);
-    nlohmann::json provenance = s.provenance;
+    Provenance provenance = s.provenance;
     if (s.measured_filter.on()) {
       for (SaccadeRecord& r : records) {
         r.samples = filtered_samples(r.samples, s.measured_filter);
         for (SaccadeRecord& c : r.corrections) c.samples = filtered_samples(c.samples, s.measured_filter);
       }
-      provenance["velocity_filter"] = {
-          {"kind", "savitzky-golay"}, {"window_samples", s.measured_filter.window}, {"order", s.measured_filter.order}};
+      provenance.velocity_filter = filter_provenance(s.measured_filter);
     }
     ExperimentResult r = paradigm_result(s.name, std::move(records), provenance);
     r.planned = p.goals.size();

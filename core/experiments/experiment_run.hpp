@@ -4,7 +4,6 @@
 #pragma once
 
 #include <filesystem>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -33,10 +32,10 @@ struct ExperimentSetup {
   std::string goals_file;
   unsigned seed = 1;  // of a paradigm's goals
   std::filesystem::path out;
-  PlanRequest base;   // durations, weights and hold of every saccade
-  PlantParams plant;  // the pretension of the static experiments (stimulation holds, preferred torsion), the
-                      // motor noise of motor-noise (the plant its saccades are planned on)
-  nlohmann::json provenance = nlohmann::json::object();
+  PlanRequest base;       // durations, weights and hold of every saccade
+  PlantParams plant;      // the pretension of the static experiments (stimulation holds, preferred torsion), the
+                          // motor noise of motor-noise (the plant its saccades are planned on)
+  Provenance provenance;  // what made the run
   // Measured runs (a robot's): the analyses and figures see the samples through this filter (the trajectory files
   // keep what was measured); physics runs leave it off.
   VelocityFilter measured_filter;
@@ -49,13 +48,8 @@ struct ExperimentSetup {
 // one table's (motor-noise) or that plan none.
 std::size_t saccades_planned(const ExperimentSetup& setup);
 
-// What decides an experiment's saccades (the experiment, its goals, the planner, plant, surrogate, seed, weights,
-// durations, hold, goal kind, filter): the part of the provenance that a resumed run must share, kept in DIR/run.json.
-nlohmann::json run_options(const ExperimentSetup& setup);
-// The differences between the options a folder was made with and `now`, as "planner narx (now linear)", joined by
-// "; "; empty when there are none.
-std::string options_differences(const nlohmann::json& held, const nlohmann::json& now);
-// Makes setup.out this run's: writes DIR/run.json for a new folder, removes the results first with restart, and
+// Makes setup.out this run's: writes DIR/run.json (what decides its saccades, the part of the provenance a resumed
+// run must share: io/run_options.hpp) for a new folder, removes the results first with restart, and
 // throws std::invalid_argument naming the differences (or the missing record of an older folder) when it holds
 // saccades of a run with other options. Returns how many saccades an earlier run already did there.
 std::size_t own_run_directory(const ExperimentSetup& setup);

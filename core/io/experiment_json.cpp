@@ -4,6 +4,7 @@
 #include <type_traits>
 
 #include "eyeplant/io/analysis_json.hpp"
+#include "eyeplant/io/provenance.hpp"
 
 namespace eyeplant {
 
@@ -145,24 +146,22 @@ Headlines headlines_from_json(const json& h) {
   return out;
 }
 
-json experiment_summary_json(const std::string& name, const ExperimentData& data, std::size_t planned,
-                             const std::vector<SeedComparison>& comparison, const Headlines& headlines,
-                             const json& provenance) {
+json experiment_summary_json(const ExperimentFindings& f, const Provenance& provenance) {
   json summary = std::visit(
       [&](const auto& r) {
         if constexpr (std::is_same_v<std::decay_t<decltype(r)>, SaccadeAnalysis>) {
           json j = analysis_json(r);
-          j["paradigm"] = name;
-          j["planned"] = planned;
+          j["paradigm"] = f.experiment;
+          j["planned"] = f.planned;
           return j;
         } else {
           return result_json(r);
         }
       },
-      data);
-  summary["comparison"] = comparison_json(comparison);
-  if (!headlines.empty()) summary["headlines"] = headlines_json(headlines);
-  summary["provenance"] = provenance;
+      f.data);
+  summary["comparison"] = comparison_json(f.comparison);
+  if (!f.headlines.empty()) summary["headlines"] = headlines_json(f.headlines);
+  summary["provenance"] = provenance_json(provenance);
   return summary;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "eyeplant/analysis/experiment_results.hpp"
+#include "eyeplant/execution/provenance.hpp"
 
 namespace eyeplant {
 
@@ -22,10 +23,8 @@ nlohmann::json headlines_json(const Headlines& h);
 // Its headlines back, by name (a null value as NaN).
 Headlines headlines_from_json(const nlohmann::json& h);
 
-// summary.json of an experiment named `name`: its result (a paradigm's analysis with `paradigm` and `planned`, its
-// saccades those whose plan failed included), `comparison`, the headlines when there are any, and `provenance`.
-nlohmann::json experiment_summary_json(const std::string& name, const ExperimentData& data, std::size_t planned,
-                                       const std::vector<SeedComparison>& comparison, const Headlines& headlines,
-                                       const nlohmann::json& provenance);
+// summary.json of an experiment: what it found (a paradigm's analysis with `paradigm` and `planned`, its saccades those
+// whose plan failed included), `comparison`, the headlines when there are any, and what made it (`provenance`).
+nlohmann::json experiment_summary_json(const ExperimentFindings& findings, const Provenance& provenance);
 
 }  // namespace eyeplant

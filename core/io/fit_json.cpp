@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/io/provenance.hpp"
 
 namespace eyeplant {
 
@@ -67,7 +68,7 @@ void write_table(const std::filesystem::path& file, const FitProblem& s, const F
 }
 }  // namespace
 
-json fit_json(const FitProblem& s, const FitResult& r, const json& spec, const json& provenance) {
+json fit_json(const FitProblem& s, const FitResult& r, const json& spec, const Provenance& provenance) {
   json j;
   j["fitted"] = json::object();
   j["start"] = json::object();
@@ -94,14 +95,14 @@ json fit_json(const FitProblem& s, const FitResult& r, const json& spec, const j
   j["optimizer"] = "NLopt LN_BOBYQA on the continuous parameters scaled to [0, 1] (LN_COBYLA for a single one), xtol " +
                    std::to_string(s.xtol) +
                    "; whole-numbered parameters a step at a time, each value with the continuous fitted";
-  j["provenance"] = provenance;
+  j["provenance"] = provenance_json(provenance);
   j["provenance"]["spec"] = spec;
   j["provenance"]["data_hash"] = s.data_hash;
   return j;
 }
 
 void write_fit_results(const std::filesystem::path& dir, const FitProblem& s, const FitResult& r, const json& spec,
-                       const json& provenance) {
+                       const Provenance& provenance) {
   write_file_atomically(dir / "fit.json", fit_json(s, r, spec, provenance).dump(2) + "\n");
   write_table(dir / "table.csv", s, r);
 }

@@ -1,34 +1,35 @@
 #include "eyeplant/io/provenance.hpp"
 
-#include "eyeplant/common/version.hpp"
 #include "eyeplant/io/plan_json.hpp"
-#include "eyeplant/planners/duration_search.hpp"
 #include "eyeplant/plant/plant_config.hpp"
 
 namespace eyeplant {
 
-nlohmann::json provenance(const PlantParams& plant, std::optional<unsigned> seed) {
-  nlohmann::json j = {
-      {"version", kVersion}, {"isa", kIsa}, {"plant_hash", plant_hash(plant)}, {"plant", plant_params_to_json(plant)}};
-  if (seed) j["seed"] = *seed;
-  return j;
-}
-
-nlohmann::json provenance(const PlantParams& plant, const std::string& planner, const std::string& surrogate_hash,
-                          unsigned seed, const PlanRequest& base) {
-  nlohmann::json j = provenance(plant, seed);
-  j["hold_ms"] = base.execution.hold_ms;
-  if (!planner.empty()) j["planner"] = planner;
-  if (!surrogate_hash.empty()) j["surrogate_hash"] = surrogate_hash;
-  j["goal"] = kGoalKindNames[static_cast<std::size_t>(base.goal_kind)];
-  // the durations named, or the range the planner's own search (sweep or bracket, then refined) covers
-  j["durations_ms"] = candidate_durations_ms(base.durations_ms);
-  if (const std::optional<PlannerKind> k = planner_kind(planner)) {
-    j["weights"] =
-        weights_to_json(base.weights.applied_to(default_weights(*k, plant.motor_noise.on(), base.goal_kind)));
-    const DurationStrategy own = planner_traits(*k).duration_strategy;
-    j["duration_search"] = base.durations_ms.empty() ? kDurationStrategyNames[static_cast<std::size_t>(own)] : "named";
+nlohmann::json provenance_json(const Provenance& p) {
+  nlohmann::json j = {{"version", p.version},
+                      {"isa", p.isa},
+                      {"plant_hash", plant_hash(p.plant)},
+                      {"plant", plant_params_to_json(p.plant)}};
+  if (p.seed) j["seed"] = *p.seed;
+  if (p.plan) {
+    j["hold_ms"] = p.plan->hold_ms;
+    if (!p.plan->planner.empty()) j["planner"] = p.plan->planner;
+    j["goal"] = kGoalKindNames[static_cast<std::size_t>(p.plan->goal)];
+    j["durations_ms"] = p.plan->durations_ms;
+    if (p.plan->weights) j["weights"] = weights_to_json(*p.plan->weights);
+    if (!p.plan->duration_search.empty()) j["duration_search"] = p.plan->duration_search;
   }
+  if (!p.surrogate_hash.empty()) j["surrogate_hash"] = p.surrogate_hash;
+  if (!p.from.empty()) j["from"] = p.from;
+  if (p.servers) j["servers"] = *p.servers;
+  if (!p.robot.empty()) j["robot"] = p.robot;
+  if (!p.sweep_cell.empty()) j["sweep_cell"] = p.sweep_cell;
+  if (!p.sweep_params.empty()) j["sweep_params"] = nlohmann::json::parse(p.sweep_params);
+  if (!p.claimed_by.empty()) j["claimed_by"] = p.claimed_by;
+  if (p.velocity_filter)
+    j["velocity_filter"] = {{"kind", "savitzky-golay"},
+                            {"window_samples", p.velocity_filter->window_samples},
+                            {"order", p.velocity_filter->order}};
   return j;
 }
 

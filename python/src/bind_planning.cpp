@@ -194,7 +194,7 @@ void bind_planning(pyb::module_& m) {
           } else {
             PlannerSet set(s.plant, path);
             const Planner& p = set.planner(planner);
-            if (needs_surrogate(planner)) s.provenance["surrogate_hash"] = surrogate_hash(set.surrogate());
+            if (needs_surrogate(planner)) s.provenance.surrogate_hash = surrogate_hash(set.surrogate());
             LocalSaccades saccades(p, set.model(), threads);
             summary = reported(s, run_experiment(s, &saccades, local_physics(set.model())));
           }

@@ -168,7 +168,7 @@ void bind_remote(pyb::module_& m) {
              const pyb::handle& beta, const pyb::handle& window, const std::string& goal, bool restart) {
             ExperimentSetup s = experiment_setup(name, out, planner, seed, plant, weights, beta, window, goal);
             s.restart = restart;
-            s.provenance["servers"] = c.live_servers();
+            s.provenance.servers = c.live_servers();
             const std::string config = plant_json(plant);
             nlohmann::json summary;
             {

@@ -1,5 +1,6 @@
 #include "saccade.hpp"
 
+#include "eyeplant/io/experiment_json.hpp"
 #include "eyeplant/io/plan_json.hpp"
 #include "eyeplant/io/provenance.hpp"
 
@@ -24,13 +25,13 @@ ExperimentSetup experiment_setup(const std::string& name, const std::string& out
   s.base = plan_request(pyb::make_tuple(0, 0), pyb::make_tuple(0, 0), weights, beta, window, pyb::none(), 150, goal,
                         s.plant.ranges);
   s.provenance = provenance(s.plant, planner, "", seed, s.base);
-  s.provenance["from"] = "python";
+  s.provenance.from = "python";
   return s;
 }
 
 nlohmann::json reported(const ExperimentSetup& setup, const ExperimentResult& result) {
   write_experiment_report(setup.out, result);
-  return summary_json(result);
+  return experiment_summary_json(result, result.provenance);
 }
 
 }  // namespace eyeplant::py

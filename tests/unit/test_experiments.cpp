@@ -312,8 +312,8 @@ TEST(Stimulation, TheReportStepWritesWhatTheRunReturned) {
   EXPECT_FALSE(std::filesystem::exists(dir / "summary.json")) << "the run renders nothing";
   const StimulationSoResult& so = std::get<StimulationSoResult>(r.data);
   r.comparison = compare_stimulation_with_seeds(so);
-  r.provenance = {{"seed", 7}};
-  write_experiment_report(dir, r, {true, std::nullopt, {{"note", "extra"}}});
+  r.provenance.seed = 7;
+  write_experiment_report(dir, r, {true, std::nullopt});
   EXPECT_FALSE(std::filesystem::exists(dir / "figures"));
   EXPECT_FALSE(std::filesystem::exists(dir / "results.mat")) << "a paradigm's only";
   const nlohmann::json s = nlohmann::json::parse(std::ifstream(dir / "summary.json"));
@@ -332,7 +332,6 @@ TEST(Stimulation, TheReportStepWritesWhatTheRunReturned) {
   EXPECT_NEAR(s["comparison"][1]["gap"].get<double>(), so.delta_rx_vs_rz.b - 0.15, 1e-15);
   EXPECT_FALSE(s["comparison"][1].contains("source"));
   EXPECT_EQ(s["provenance"]["seed"], 7);
-  EXPECT_EQ(s["note"], "extra");
   EXPECT_FALSE(s.contains("headlines"));
   write_experiment_report(dir, r);
   EXPECT_TRUE(std::filesystem::exists(dir / "figures" / "stimulation_so.gp"));

@@ -232,7 +232,9 @@ TEST(Fit, TheResultFilesStateTheTypedResult) {
   r.threshold = 0.9;
   r.intervals = {{0.01, 0.05, false, true}, {6, 8, false, false}};
   r.calls = 11, r.calls_for_intervals = 4, r.computed = 9, r.reused = 6;
-  write_fit_results(dir, p, r, json{{"data", "d.csv"}}, json{{"planner", "linear"}});
+  Provenance made_by = provenance(default_plant_params(), "linear", "", 1, PlanRequest{});
+  made_by.servers = std::vector<std::string>{"s1"};
+  write_fit_results(dir, p, r, json{{"data", "d.csv"}}, made_by);
 
   std::ifstream in(dir / "fit.json");
   const json j = json::parse(in);
@@ -258,6 +260,7 @@ TEST(Fit, TheResultFilesStateTheTypedResult) {
   EXPECT_EQ(j["intervals"]["ci95"]["beta"], json({0.01, 0.05}));
   EXPECT_EQ(j["intervals"]["reaches_bound"], json({{"beta", {false, true}}})) << j["intervals"].dump();
   EXPECT_EQ(j["provenance"]["planner"], "linear");
+  EXPECT_EQ(j["provenance"]["servers"], json({"s1"}));
   EXPECT_EQ(j["provenance"]["spec"]["data"], "d.csv");
   EXPECT_EQ(j["provenance"]["data_hash"], "0123abcd");
 

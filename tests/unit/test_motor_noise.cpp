@@ -346,7 +346,7 @@ TEST(MotorNoise, ItsSummaryReadsBackAsTheHeadlinesAndComparisonItReturned) {
   r.comparison = compare_motor_noise(m);
   r.headlines = motor_noise_headlines(m);
   r.data = m;
-  write_experiment_report(dir, r, {false, std::nullopt, nlohmann::json::object()});
+  write_experiment_report(dir, r, {false, std::nullopt});
   const SummaryFile back = read_summary_file(dir / "summary.json");
   EXPECT_FALSE(back.planned);
   ASSERT_TRUE(back.headlines.has_value());
