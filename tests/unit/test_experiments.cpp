@@ -15,8 +15,11 @@
 #include "eyeplant/experiments/stimulation.hpp"
 #include "eyeplant/io/analysis_json.hpp"
 #include "eyeplant/io/experiment_json.hpp"
+#include "eyeplant/io/provenance.hpp"
+#include "eyeplant/io/run_options.hpp"
 #include "eyeplant/planners/goal_torsion.hpp"
 #include "eyeplant/planners/linear/linear_planner.hpp"
+#include "eyeplant/plant/plant_config.hpp"
 #include "eyeplant/plant/plant_perturbation.hpp"
 
 using namespace eyeplant;
@@ -375,4 +378,48 @@ TEST(PreferredTorsion, EachGazeHoldsCheapestAtItsPreferredTorsion) {
   EXPECT_LT(plane.width_deg, 1.0);
   const nlohmann::json rows = comparison_json(compare_preferred_torsion_with_seeds(result));
   EXPECT_NEAR(rows[1]["ours"].get<double>(), std::atan(plane.alpha) * 180.0 / kPi, 1e-9);
+}
+
+// A provenance (execution/provenance) as io writes it: the plant's hash, the planner's effective weights (its
+// defaults with the request's changes), the durations named, and who ran it; run.json's options (io/run_options) are
+// the part that decides the saccades, without the version, servers or claim, and their differences are named.
+TEST(Provenance, ItsJsonStatesThePlanAndRunJsonKeepsWhatDecidesTheSaccades) {
+  const PlantParams plant = default_plant_params();
+  PlanRequest base;
+  base.durations_ms = {51, 90};
+  base.weights.set("energy", 0.5);
+  Provenance p = provenance(plant, "linear", "", 3, base);
+  p.servers = std::vector<std::string>{"s1", "s2"};
+  p.claimed_by = "vm:1";
+  p.sweep_params = R"({"beta": 0.01, "plant.head.enabled": true})";
+  p.velocity_filter = FilterProvenance{9, 3};
+  const nlohmann::json j = provenance_json(p);
+  EXPECT_EQ(j["plant_hash"], plant_hash(plant));
+  EXPECT_EQ(j["seed"], 3);
+  EXPECT_EQ(j["planner"], "linear");
+  EXPECT_EQ(j["durations_ms"], nlohmann::json({51, 90}));
+  EXPECT_EQ(j["duration_search"], "named");
+  EXPECT_EQ(j["weights"]["energy"].get<double>(), 0.5);
+  const CostWeights defaults = default_weights(PlannerKind::Linear, false, GoalKind::Orientation);
+  EXPECT_EQ(j["weights"]["accuracy"].get<double>(), defaults[CostTerm::Accuracy]);
+  EXPECT_EQ(j["weights"]["window"].get<int>(), defaults.window);
+  EXPECT_EQ(j["servers"], nlohmann::json({"s1", "s2"}));
+  EXPECT_EQ(j["sweep_params"]["plant.head.enabled"], true);
+  EXPECT_EQ(j["velocity_filter"]["window_samples"], 9);
+  EXPECT_FALSE(j.contains("surrogate_hash") || j.contains("robot") || j.contains("from")) << j.dump();
+
+  const nlohmann::json run = run_options_json("targets-24", p, "", std::nullopt);
+  EXPECT_EQ(run["experiment"], "targets-24");
+  for (const char* key : {"planner", "plant_hash", "seed", "goal", "hold_ms", "durations_ms", "weights"})
+    EXPECT_EQ(run[key], j[key]) << key;
+  for (const char* key : {"version", "isa", "servers", "claimed_by", "sweep_params", "plant", "velocity_filter"})
+    EXPECT_FALSE(run.contains(key)) << key;
+  base.weights.set("energy", 0.7);
+  const nlohmann::json now = run_options_json("targets-24", provenance(plant, "linear", "", 3, base), "", {{9, 3}});
+  EXPECT_EQ(options_differences(run, now), "weights.energy 0.5 (now 0.7); velocity_filter none (now [9,3])");
+
+  // a run that plans nothing states no planner, weights or search
+  const nlohmann::json none = provenance_json(provenance(plant, "", "", 1, PlanRequest{}));
+  EXPECT_FALSE(none.contains("planner") || none.contains("weights") || none.contains("duration_search"));
+  EXPECT_EQ(none["hold_ms"], PlanRequest{}.execution.hold_ms);
 }
