@@ -1,4 +1,4 @@
-// `eyeplant sweep SPEC.json --out DIR`: one experiment in every cell of a spec (experiments/sweep_spec.hpp), each
+// `eyeplant sweep SPEC.json --out DIR`: one experiment in every cell of a spec (io/sweep_spec_json.hpp), each
 // cell the files of `eyeplant experiment` in DIR/cells/<id>/, through the servers (or in this process with
 // --local), then DIR/sweep.csv, sweep.json, sweep.mat and the figures. Several sweep processes on one DIR share the
 // cells (experiments/sweep_claims.hpp): each claims cells, a killed one's are taken over, a rerun resumes, and
@@ -231,7 +231,7 @@ void add_sweep_command(CLI::App& app) {
   add_figures_option(*cmd, o->report.figures);
   cmd->add_flag("--local", o->local, "run the cells in this process instead of through the servers");
   add_dds_options(*cmd, o->dds);
-  cmd->callback([o] { Sweep(*o, load_sweep_spec(o->spec)).run(); });
+  cmd->callback([o] { Sweep(*o, load_sweep_spec(o->spec, experiment_names())).run(); });
 }
 
 }  // namespace eyeplant::cli

@@ -88,15 +88,15 @@ eyeplant_layer(analysis DEPENDS sim
 target_link_libraries(eyeplant_analysis PRIVATE GSL::gsl)
 
 eyeplant_layer(io DEPENDS execution analysis
-  SOURCES io/csv.cpp io/plan_json.cpp io/saccade_table.cpp io/mat_file.cpp io/view_scene.cpp io/analysis_json.cpp io/experiment_json.cpp io/summary_file.cpp io/provenance.cpp io/fit_json.cpp io/run_options.cpp
+  SOURCES io/csv.cpp io/plan_json.cpp io/saccade_table.cpp io/mat_file.cpp io/view_scene.cpp io/analysis_json.cpp io/experiment_json.cpp io/summary_file.cpp io/provenance.cpp io/fit_json.cpp io/run_options.cpp io/sweep_spec_json.cpp io/fit_spec_json.cpp
   LIBRARIES PkgConfig::MATIO)
 
 eyeplant_layer(report DEPENDS analysis SOURCES report/gnuplot.cpp report/paradigm_figures.cpp report/experiment_figures.cpp report/sweep_figures.cpp report/held_out_figure.cpp)
 
 eyeplant_layer(experiments DEPENDS io report paradigms
   SOURCES experiments/experiment.cpp experiments/saccade_service.cpp experiments/experiment_run.cpp experiments/experiment_report.cpp experiments/preferred_torsion.cpp experiments/motor_noise.cpp
-          experiments/stimulation.cpp experiments/sweep_spec.cpp experiments/sweep_claims.cpp experiments/sweep_results.cpp
-          experiments/fit_spec.cpp experiments/fit.cpp experiments/fit_search.cpp experiments/fit_results.cpp
+          experiments/stimulation.cpp experiments/sweep_claims.cpp experiments/sweep_results.cpp
+          experiments/fit.cpp experiments/fit_search.cpp experiments/fit_results.cpp
   LIBRARIES NLopt::nlopt GSL::gsl)
 
 # The layers and what each may use, for the test that checks every #include against them (tests/layers.cmake).

@@ -32,7 +32,7 @@ struct FitParameter {
   bool whole = false;  // the window, or a plant field the seeds' configuration holds as a whole number
 };
 
-// What a fit compares and how it searches (the typed part of its spec, core/experiments/fit_spec.hpp).
+// What a fit compares and how it searches (the typed part of its spec, core/io/fit_spec_json.hpp).
 struct FitProblem {
   std::string data_file, data_hash;  // the hash of the data's bytes
   std::vector<FitRow> rows;          // every column read; the fit's objective reads only `fitted`

@@ -14,6 +14,7 @@
 #include "eyeplant/io/csv.hpp"
 #include "eyeplant/io/run_options.hpp"
 #include "eyeplant/io/saccade_table.hpp"
+#include "eyeplant/io/sweep_spec_json.hpp"
 
 namespace eyeplant {
 
@@ -41,13 +42,7 @@ bool is_paradigm(const std::string& name) {
 
 bool plans_saccades(const std::string& name) { return name == "goals" || name == "motor-noise" || is_paradigm(name); }
 
-void check_experiment_name(const std::string& name) {
-  const auto& all = experiment_names();
-  if (std::find(all.begin(), all.end(), name) != all.end()) return;
-  std::string known;
-  for (const auto& n : all) known += (known.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown experiment '" + name + "' (known: " + known + ")");
-}
+void check_experiment_name(const std::string& name) { check_experiment_name(name, experiment_names()); }
 
 Paradigm goals_paradigm(const std::string& path) {
   const CsvTable t = read_csv(path);

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "eyeplant/experiments/fit_spec.hpp"
 #include "eyeplant/experiments/saccade_service.hpp"
+#include "eyeplant/io/fit_spec_json.hpp"
 
 namespace eyeplant {
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "eyeplant/analysis/experiment_results.hpp"
-#include "eyeplant/experiments/sweep_spec.hpp"
+#include "eyeplant/io/sweep_spec_json.hpp"
 
 namespace eyeplant {
 

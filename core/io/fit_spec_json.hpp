@@ -1,6 +1,6 @@
 // What `eyeplant fit SPEC.json` fits (docs/fit.md): a table of measured saccades, the columns the fit uses, the
 // planner, the free parameters with their bounds and the fixed ones, by the names a sweep's grid uses
-// (experiments/sweep_spec.hpp, whose sweep_cell makes each evaluation's settings):
+// (io/sweep_spec_json.hpp, whose sweep_cell makes each evaluation's settings):
 //   {"data": "human_duration.csv", "fit": ["duration_ms"], "planner": "narx",
 //    "free": {"beta": [0.002, 0.02], "window": [2, 10]}, "fixed": {"weights.energy": 0.05}}
 // The whole spec is checked before any work: names, bounds (each free parameter at both its bounds is a cell the
@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "eyeplant/analysis/fit_results.hpp"
-#include "eyeplant/experiments/sweep_spec.hpp"
+#include "eyeplant/io/sweep_spec_json.hpp"
 
 namespace eyeplant {
 

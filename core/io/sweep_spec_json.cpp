@@ -1,5 +1,6 @@
-#include "eyeplant/experiments/sweep_spec.hpp"
+#include "eyeplant/io/sweep_spec_json.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -8,7 +9,6 @@
 
 #include "eyeplant/common/atomic_file.hpp"
 #include "eyeplant/common/hash.hpp"
-#include "eyeplant/experiments/experiment_run.hpp"
 #include "eyeplant/plant/plant_config.hpp"
 
 namespace eyeplant {
@@ -135,7 +135,14 @@ void hold_spec_in(const std::filesystem::path& dir, const json& source, const st
   write_file_atomically(file, source.dump(2) + "\n");
 }
 
-SweepSpec parse_sweep_spec(const json& j) {
+void check_experiment_name(const std::string& name, const std::vector<std::string>& experiments) {
+  if (std::find(experiments.begin(), experiments.end(), name) != experiments.end()) return;
+  std::string known;
+  for (const auto& n : experiments) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown experiment '" + name + "' (known: " + known + ")");
+}
+
+SweepSpec parse_sweep_spec(const json& j, const std::vector<std::string>& experiments) {
   if (!j.is_object()) refuse_sweep_spec("must be a JSON object");
   static const std::set<std::string> top = {"experiment", "goals", "planner", "seeds", "fixed", "grid", "cells"};
   for (auto it = j.begin(); it != j.end(); ++it)
@@ -150,7 +157,7 @@ SweepSpec parse_sweep_spec(const json& j) {
   if (j.contains("experiment")) {
     if (!j["experiment"].is_string()) refuse_sweep_spec("'experiment' must be a name");
     experiment = j["experiment"];
-    check_experiment_name(experiment);
+    check_experiment_name(experiment, experiments);
   } else {
     if (!j["goals"].is_string()) refuse_sweep_spec("'goals' must be a file name");
     goals = j["goals"];
@@ -205,7 +212,7 @@ SweepSpec parse_sweep_spec(const json& j) {
   return spec;
 }
 
-SweepSpec load_sweep_spec(const std::string& path) {
+SweepSpec load_sweep_spec(const std::string& path, const std::vector<std::string>& experiments) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument("cannot read the sweep spec '" + path + "'");
   json j = json::parse(in, nullptr, false);
@@ -215,7 +222,7 @@ SweepSpec load_sweep_spec(const std::string& path) {
     if (goals.is_relative())
       j["goals"] = (std::filesystem::absolute(path).parent_path() / goals).lexically_normal().string();
   }
-  return parse_sweep_spec(j);
+  return parse_sweep_spec(j, experiments);
 }
 
 }  // namespace eyeplant

@@ -37,9 +37,13 @@ struct SweepSpec {
 };
 
 // Throws std::invalid_argument with a sentence (which key, which cell) for anything that would fail later.
-SweepSpec parse_sweep_spec(const nlohmann::json& spec);
+// `experiments`: the names the spec's "experiment" may give (core/experiments' experiment_names(), passed in since
+// the experiments lie above io).
+SweepSpec parse_sweep_spec(const nlohmann::json& spec, const std::vector<std::string>& experiments);
 // A goals file the spec names is found relative to the spec's folder.
-SweepSpec load_sweep_spec(const std::string& path);
+SweepSpec load_sweep_spec(const std::string& path, const std::vector<std::string>& experiments);
+// Throws std::invalid_argument "unknown experiment 'NAME' (known: ...)" unless `name` is one of `experiments`.
+void check_experiment_name(const std::string& name, const std::vector<std::string>& experiments);
 
 // One cell's settings: `fixed`, then `params` over it (the parameters above, by the same names), on `planner`; its
 // plant configuration and weights checked as --config and a request are. Throws std::invalid_argument with a sentence

@@ -1,4 +1,4 @@
-#include "eyeplant/experiments/fit_spec.hpp"
+#include "eyeplant/io/fit_spec_json.hpp"
 
 #include <cmath>
 #include <fstream>
