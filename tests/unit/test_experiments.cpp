@@ -11,12 +11,14 @@
 #include "eyeplant/analysis/population.hpp"
 #include "eyeplant/experiments/experiment.hpp"
 #include "eyeplant/experiments/experiment_report.hpp"
+#include "eyeplant/experiments/experiment_run.hpp"
 #include "eyeplant/experiments/preferred_torsion.hpp"
 #include "eyeplant/experiments/stimulation.hpp"
 #include "eyeplant/io/analysis_json.hpp"
 #include "eyeplant/io/experiment_json.hpp"
 #include "eyeplant/io/provenance.hpp"
 #include "eyeplant/io/run_options.hpp"
+#include "eyeplant/io/sweep_spec_json.hpp"
 #include "eyeplant/planners/goal_torsion.hpp"
 #include "eyeplant/planners/linear/linear_planner.hpp"
 #include "eyeplant/plant/plant_config.hpp"
@@ -422,4 +424,19 @@ TEST(Provenance, ItsJsonStatesThePlanAndRunJsonKeepsWhatDecidesTheSaccades) {
   const nlohmann::json none = provenance_json(provenance(plant, "", "", 1, PlanRequest{}));
   EXPECT_FALSE(none.contains("planner") || none.contains("weights") || none.contains("duration_search"));
   EXPECT_EQ(none["hold_ms"], PlanRequest{}.execution.hold_ms);
+}
+
+// The sweep spec's reader (io/sweep_spec_json) accepts the experiments it is given, and refuses another naming them.
+TEST(SweepSpec, TheExperimentNamesItIsGivenDecideWhatItAccepts) {
+  const nlohmann::json spec = {{"experiment", "targets-24"}, {"grid", {{"beta", {0.01, 0.02}}}}};
+  const SweepSpec s = parse_sweep_spec(spec, experiment_names());
+  ASSERT_EQ(s.cells.size(), 2u);
+  EXPECT_EQ(s.cells[1].experiment, "targets-24");
+  EXPECT_EQ(s.cells[1].base.weights.beta.value_or(0.0), 0.02);
+  try {
+    parse_sweep_spec(spec, {"zero-initial", "continuous"});
+    ADD_FAILURE() << "an experiment not among the names given was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "unknown experiment 'targets-24' (known: zero-initial, continuous)");
+  }
 }
