@@ -14,7 +14,8 @@
 // from the atlas),
 // --atlas-only skips all but the recipe and the atlases.
 //   build/bin/eyeplant_bench_narx_planner [--full] [--surrogate FILE] [--atlas START_NODES,GOAL_NODES]
-//       [--warm EVALUATIONS,REFINEMENTS,STEP_MS,LINEAR_TOO] [--gauss-newton COLD,WARM] [--atlas-only]
+//       [--warm EVALUATIONS,REFINEMENTS,STEP_MS,LINEAR_TOO] [--gauss-newton COLD,WARM] [--atlas-only] [--physics-only
+//       REPEAT]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -255,6 +256,27 @@ void atlases(const PlantModel& model, const NarxModel& net, const EquilibriumMap
   one(physics, physics_gn);
 }
 
+// Physics by its own solver alone (for profiles: `perf record -g` on it): the 24 targets `repeat` times cold and from
+// an atlas of the grid, p50 and worst final error of each.
+void physics_only(const PlantModel& model, const EquilibriumMap& map, const AtlasGrid& grid,
+                  const ShootingOptions& options, int repeat) {
+  PhysicsPlanner physics(model, options, &map);
+  const PlanAtlas atlas = PlanAtlas::build(physics, grid, 1);
+  std::printf("physics atlas %d^2 x %d^2 built in %.1f s\n", grid.start_nodes, grid.goal_nodes, atlas.build_seconds());
+  for (const PlanAtlas* a : {static_cast<const PlanAtlas*>(nullptr), &atlas}) {
+    physics.use_warm_starts(a);
+    Run all;
+    for (int i = 0; i < repeat; ++i) {
+      const Run r = run(model, physics);
+      all.ms.insert(all.ms.end(), r.ms.begin(), r.ms.end());
+      all.error.insert(all.error.end(), r.error.begin(), r.error.end());
+    }
+    std::printf("  physics %-5s p50 %.3f ms  p95 %.3f ms | final error max %.4f deg\n", a ? "atlas" : "cold",
+                percentile(all.ms, 0.5), percentile(all.ms, 0.95), percentile(all.error, 1.0));
+  }
+  physics.use_warm_starts(nullptr);
+}
+
 void print_training(const char* label, const TrainedSurrogate& t) {
   std::printf(
       "  %s: data %.1f s + training %.1f s; free-run R^2 r_y %.4f, r_z %.4f; RMSE r_y %.4f rad/2; worst %s %.2f deg\n",
@@ -269,6 +291,7 @@ int main(int argc, char** argv) {
   AtlasGrid atlas_grid;
   ShootingOptions warm;  // the warm path's options of both planners (--warm EVALUATIONS,REFINEMENTS,STEP_MS,LINEAR_TOO)
   bool atlas_only = false;
+  int physics_repeat = 0;
   int linear_too = 1;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--full") == 0) {
@@ -282,6 +305,9 @@ int main(int argc, char** argv) {
                std::sscanf(argv[i + 1], "%d,%d", &warm.gauss_newton_iterations, &warm.warm_gauss_newton_iterations) ==
                    2) {
       ++i;
+    } else if (std::strcmp(argv[i], "--physics-only") == 0 && i + 1 < argc &&
+               std::sscanf(argv[i + 1], "%d", &physics_repeat) == 1) {
+      ++i;
     } else if (std::strcmp(argv[i], "--atlas-only") == 0) {
       atlas_only = true;
     } else if (std::strcmp(argv[i], "--atlas") == 0 && i + 1 < argc &&
@@ -293,12 +319,17 @@ int main(int argc, char** argv) {
       std::fprintf(stderr,
                    "usage: %s [--full] [--surrogate FILE] [--atlas START_NODES,GOAL_NODES] [--warm "
                    "EVALUATIONS,REFINEMENTS,STEP_MS,LINEAR_TOO,FTOL] "
-                   "[--gauss-newton COLD,WARM] [--atlas-only]\n",
+                   "[--gauss-newton COLD,WARM] [--atlas-only] [--physics-only REPEAT]\n",
                    argv[0]);
       return 2;
     }
   }
   const PlantModel model(default_plant_params());
+  if (physics_repeat > 0) {
+    const PretensionSolver pretension(model);
+    physics_only(model, EquilibriumMap::build(pretension), atlas_grid, warm, physics_repeat);
+    return 0;
+  }
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "eyeplant-bench";
   std::printf("eyeplant %s built for %s (README \"The instruction set\")\n", kVersion, kIsa);
   NarxModel net;

@@ -46,15 +46,16 @@ struct SensitivityCandidate {
   }
 };
 
-// dy_t/dmu against central differences of the rollout, every second weight, at every t.
-void expect_forward_sensitivities(SensitivityCandidate& cd, double tol) {
+// dy_t/dmu against central differences of the rollout, every second weight, at every t from `first` (the states
+// before it asked for none: the physics reaches first's by reverse accumulation, then runs forwards).
+void expect_forward_sensitivities(SensitivityCandidate& cd, double tol, std::size_t first = 0) {
   ShootingProblem& p = cd.p;
   p.set_commands(cd.mu.data());
   p.dynamics->forward(*p.data, p.start, p.u, p.y, true);
-  p.dynamics->sensitivities(*p.data, p.phi, p.sy);
+  p.dynamics->sensitivities(*p.data, p.phi, static_cast<int>(first), p.sy);
   std::vector<Vec6> yp(p.y.size()), ym(p.y.size());
   double largest = 0.0;
-  for (const StateSensitivity& s : p.sy) largest = std::max(largest, s.cwiseAbs().maxCoeff());
+  for (std::size_t t = first; t < p.sy.size(); ++t) largest = std::max(largest, p.sy[t].cwiseAbs().maxCoeff());
   ASSERT_GT(largest, 0.0);
   for (Eigen::Index i = 0; i < cd.mu.size(); i += 2) {
     const double h = 1e-6;
@@ -65,7 +66,7 @@ void expect_forward_sensitivities(SensitivityCandidate& cd, double tol) {
     p.dynamics->forward(*p.data, p.start, p.u, yp, false);
     p.set_commands(b.data());
     p.dynamics->forward(*p.data, p.start, p.u, ym, false);
-    for (std::size_t t = 0; t < p.y.size(); ++t) {
+    for (std::size_t t = first; t < p.y.size(); ++t) {
       const Vec6 fd = (yp[t] - ym[t]) / (2 * h);
       EXPECT_LT((p.sy[t].col(i) - fd).norm(), tol * (fd.norm() + 1e-3 * largest)) << "weight " << i << ", t " << t;
     }
@@ -106,6 +107,20 @@ TEST(ForwardSensitivities, ThePhysicsWithTheHeadMatchDifferencesOfItsRollout) {
   const PhysicsDynamics physics(model);
   SensitivityCandidate cd(model, physics, PlannerKind::Physics, 25, rvec_from_az_el_deg(-10.0, 6.0));
   expect_forward_sensitivities(cd, 1e-5);
+}
+
+TEST(ForwardSensitivities, ThePhysicsFromTheWindowOnMatchDifferencesOfItsRollout) {
+  const PhysicsDynamics physics(test::default_model());
+  SensitivityCandidate cd(test::default_model(), physics, PlannerKind::Physics, 40, rvec_from_az_el_deg(14.0, -8.0));
+  expect_forward_sensitivities(cd, 1e-5, 41);  // the accuracy's window, t = K + 1..K + W
+  expect_forward_sensitivities(cd, 1e-5, 20);  // and from within the commands
+}
+
+TEST(ForwardSensitivities, ThePhysicsWithTheHeadFromTheWindowOnMatchDifferencesOfItsRollout) {
+  const PlantModel model = plant_with_head();
+  const PhysicsDynamics physics(model);
+  SensitivityCandidate cd(model, physics, PlannerKind::Physics, 25, rvec_from_az_el_deg(-10.0, 6.0));
+  expect_forward_sensitivities(cd, 1e-5, 26);
 }
 
 TEST(ForwardSensitivities, TheSurrogatesMatchDifferencesOfItsRollout) {

@@ -55,8 +55,10 @@ void NarxDynamics::backward(RolloutData& data, std::span<const Vec6> dy, std::sp
 
 // x_{t+1} = x_t + out_scale (w2 tanh(w1 (z_t - in_mean) / in_scale + b1) + b2), z_t = [x_t, x_{t-1}, x_{t-2}, u_t]
 // (002 eq. S11): dx_{t+1} = dx_t + J_t dz_t, J_t = out_scale w2 (1 - h_t^2) w1 / in_scale, the resting history's
-// sensitivities zero, du_t(c)/dmu(c n + i) = phi(i, t). The cost's state is the surrogate's, sy the tangents.
-void NarxDynamics::sensitivities(RolloutData& data, const Eigen::MatrixXd& phi, std::span<StateSensitivity> sy) const {
+// sensitivities zero, du_t(c)/dmu(c n + i) = phi(i, t). The cost's state is the surrogate's, sy the tangents: each
+// t's are its lags', so every t is filled, whatever `first`.
+void NarxDynamics::sensitivities(RolloutData& data, const Eigen::MatrixXd& phi, int,
+                                 std::span<StateSensitivity> sy) const {
   NarxData& d = static_cast<NarxData&>(data);
   const Eigen::Index n = phi.rows();
   Eigen::Matrix<double, 6, kNarxInputs> j;

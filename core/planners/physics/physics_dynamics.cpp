@@ -1,5 +1,6 @@
 #include "eyeplant/planners/physics/physics_dynamics.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -138,24 +139,61 @@ void PhysicsDynamics::backward(RolloutData& data, std::span<const Vec6> dy, std:
 }
 
 namespace {
-// S_{t+1} = dN (Phi S_t + Psi du_t/dmu) over the rollout (the identification's S_{k+1} = Phi_k S_k + Psi_k), and
-// dy_t/dmu = dy/dx S_t; du_t(c)/dmu(c n + i) = phi(i, t), so Psi's column c spreads over channel c's weights.
 template <int N>
-void forward_sensitivities(PhysicsData& d, const PlantModel& model, const Eigen::MatrixXd& phi,
+void sample_linearization_at(const PhysicsData& d, int k, int sub, double h, SampleLinearization<N>& t) {
+  sample_linearization<N>(std::span<const Rk4Stage>(d.stages).subspan(static_cast<std::size_t>(k * sub * 4),
+                                                                      static_cast<std::size_t>(sub * 4)),
+                          h, t);
+}
+
+// S_f = dx_f/dmu by reverse accumulation, the states before f being unread: the forward recursion below unrolled,
+// S_f = sum_{k<f} P_k Psi_k du_k/dmu with P_k = M_{k+1} dN_k, M_k = P_k Phi_k from M_f = I; an N x N product per
+// sample where the forward recursion carries N x 6n (dN is symmetric, so M' is what is carried: dN M').
+template <int N>
+void reverse_sensitivity(const PhysicsData& d, const Eigen::MatrixXd& phi, int f, int sub, double h,
+                         FlatSensitivity& s) {
+  const Eigen::Index n = phi.rows();
+  Eigen::Matrix<double, kStateDim, N> mt = Eigen::Matrix<double, kStateDim, N>::Zero(), pt;
+  mt.template topRows<N>().setIdentity();
+  SampleLinearization<N> t;
+  for (int k = f - 1; k >= 0; --k) {
+    sample_linearization_at<N>(d, k, sub, h, t);
+    pt = mt;
+    normalization_tangent(d.pre_norm[static_cast<std::size_t>(k)], pt);  // (M_{k+1} dN_k)'
+    if (k < phi.cols()) {
+      const Eigen::Matrix<double, N, kCables> g =
+          pt.template topRows<N>().transpose() * t.template rightCols<kCables>();
+      for (int c = 0; c < kCables; ++c)
+        s.template topRows<N>().middleCols(c * n, n).noalias() += g.col(c) * phi.col(k).transpose();
+    }
+    mt.template topRows<N>().noalias() = t.template leftCols<N>().transpose() * pt.template topRows<N>();
+  }
+}
+
+// S_{t+1} = dN (Phi S_t + Psi du_t/dmu) over the rollout (the identification's S_{k+1} = Phi_k S_k + Psi_k) from
+// t = first (S_first by reverse accumulation), and dy_t/dmu = dy/dx S_t; du_t(c)/dmu(c n + i) = phi(i, t), so Psi's
+// column c spreads over channel c's weights.
+template <int N>
+void forward_sensitivities(PhysicsData& d, const PlantModel& model, const Eigen::MatrixXd& phi, int first,
                            std::span<StateSensitivity> sy) {
   const Eigen::Index n = phi.rows(), m = kCables * n;
   const int sub = model.params().integrator.rk4_substeps;
   const double h = model.params().integrator.sample_time / sub;
   if (m > d.s.cols()) throw std::logic_error("a basis longer than the physics' sensitivity workspace");
+  first = std::clamp(first, 0, d.steps);
   FlatSensitivity *s = &d.s, *next = &d.next;  // S_t and S_{t+1}, swapped after each sample
   s->leftCols(m).setZero();
   next->bottomRows(kStateDim - N).setZero();
-  sy[0].setZero();
+  reverse_sensitivity<N>(d, phi, first, sub, h, *s);
+  if (first == 0)
+    sy[0].setZero();
+  else
+    sy[static_cast<std::size_t>(first)].noalias() =
+        cost_state_jacobian(d.x[static_cast<std::size_t>(first)], N == kStateDim).leftCols<N>() *
+        s->topRows<N>().leftCols(m);
   SampleLinearization<N> t;
-  for (int k = 0; k < d.steps; ++k) {
-    sample_linearization<N>(std::span<const Rk4Stage>(d.stages).subspan(static_cast<std::size_t>(k * sub * 4),
-                                                                        static_cast<std::size_t>(sub * 4)),
-                            h, t);
+  for (int k = first; k < d.steps; ++k) {
+    sample_linearization_at<N>(d, k, sub, h, t);
     auto top = next->topRows<N>().leftCols(m);
     top.noalias() = t.template leftCols<N>() * s->topRows<N>().leftCols(m);
     if (k < phi.cols())
@@ -169,13 +207,13 @@ void forward_sensitivities(PhysicsData& d, const PlantModel& model, const Eigen:
 }
 }  // namespace
 
-void PhysicsDynamics::sensitivities(RolloutData& data, const Eigen::MatrixXd& phi,
+void PhysicsDynamics::sensitivities(RolloutData& data, const Eigen::MatrixXd& phi, int first,
                                     std::span<StateSensitivity> sy) const {
   PhysicsData& d = static_cast<PhysicsData&>(data);
   if (model_.has_head())
-    forward_sensitivities<kStateDim>(d, model_, phi, sy);
+    forward_sensitivities<kStateDim>(d, model_, phi, first, sy);
   else
-    forward_sensitivities<kEyeDim>(d, model_, phi, sy);
+    forward_sensitivities<kEyeDim>(d, model_, phi, first, sy);
 }
 
 }  // namespace eyeplant

@@ -20,7 +20,8 @@ class PhysicsDynamics final : public ShootingDynamics {
   void forward(RolloutData& data, const Vec3& start, std::span<const Vec6> u, std::span<Vec6> y,
                bool keep) const override;
   void backward(RolloutData& data, std::span<const Vec6> dy, std::span<Vec6> du) const override;
-  void sensitivities(RolloutData& data, const Eigen::MatrixXd& phi, std::span<StateSensitivity> sy) const override;
+  void sensitivities(RolloutData& data, const Eigen::MatrixXd& phi, int first,
+                     std::span<StateSensitivity> sy) const override;
   // The flat states x_0..x_N of the last forward (for tests).
   static std::span<const StateVec> states(const RolloutData& data);
 

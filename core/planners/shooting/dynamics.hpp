@@ -46,9 +46,11 @@ class ShootingDynamics {
   // After a forward with keep: given dJ/dy_t for t = 0..N (y_0 is fixed), adds dJ/du_t to du[t] for t < du.size().
   virtual void backward(RolloutData& data, std::span<const Vec6> dy, std::span<Vec6> du) const = 0;
   // After a forward with keep whose commands are u_t(c) = sum_i mu(c n + i) phi(i, t) for t < phi.cols() (n =
-  // phi.rows(), 000 eq. 26; the later commands fixed): the forward sensitivities dy_t/dmu, t = 0..N, into sy (each
-  // 6 x 6n; sy[0] = 0, the start is fixed). No allocation for a basis of a duration within create_data's max_steps.
-  virtual void sensitivities(RolloutData& data, const Eigen::MatrixXd& phi, std::span<StateSensitivity> sy) const = 0;
+  // phi.rows(), 000 eq. 26; the later commands fixed): the sensitivities dy_t/dmu for t = first..N into sy (each
+  // 6 x 6n; sy[0] = 0, the start is fixed; sy[t] for t < first may hold anything: the cost reads only the states of
+  // its window). No allocation for a basis of a duration within create_data's max_steps.
+  virtual void sensitivities(RolloutData& data, const Eigen::MatrixXd& phi, int first,
+                             std::span<StateSensitivity> sy) const = 0;
 };
 
 }  // namespace eyeplant

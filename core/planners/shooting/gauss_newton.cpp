@@ -101,6 +101,28 @@ class NormalEquationsSink final : public ResidualSink {
   NormalEquations& out_;
   double weight_ = 0.0, value_ = 0.0;
 };
+
+// The first state the terms of nonzero weight read (the accuracy's window, after D): their Jacobian needs dy_t/dmu
+// from there on, and the dynamics' sensitivities skip the rest (ShootingDynamics::sensitivities).
+class FirstStateSink final : public ResidualSink {
+ public:
+  explicit FirstStateSink(int last) : first(last) {}
+  void constant(double) override {}
+  void state(int t, const Vec6&) override { first = std::min(first, t); }
+  void state_change(int t) override { first = std::min(first, t - 1); }
+  void gaze(int t) override { first = std::min(first, t); }
+  void command(int, const Vec6&) override {}
+  void command_change(int) override {}
+  void channel_commands(int, int, std::span<const Vec6>, double, const Vec6&) override {}
+  int first;
+};
+
+int first_state_read(const CostWeights& w, const CostSetup& setup) {
+  FirstStateSink sink(setup.k + setup.window);
+  for (const CostTermSpec& term : cost_terms())
+    if (w[term.term] != 0.0) term.residuals(setup, sink);
+  return sink.first;
+}
 }  // namespace
 
 void NormalEquations::resize(Eigen::Index n_basis) {
@@ -133,7 +155,7 @@ Costs shooting_normal_equations(ShootingProblem& p, const double* mu, NormalEqua
   p.set_commands(mu);
   p.dynamics->forward(*p.data, p.start, p.u, p.y, true);
   ++p.evaluations;
-  p.dynamics->sensitivities(*p.data, p.phi, p.sy);
+  p.dynamics->sensitivities(*p.data, p.phi, first_state_read(*p.w, p.setup), p.sy);
   const std::span<const Vec6> planned(p.u.data(), static_cast<std::size_t>(p.setup.k + 1));
   return evaluate_normal_equations(*p.w, p.setup, p.y, planned, p.sy, p.phi, out);
 }
@@ -153,8 +175,9 @@ std::string solve_gauss_newton(ShootingProblem& p, const RangeParams& ranges, co
   const std::string at = " at D = " + std::to_string(duration_ms) + " ms";
   const double upper = ranges.motor_max + ranges.command_margin;
   mu = mu.cwiseMax(0.0).cwiseMin(upper);
-  double f = shooting_normal_equations(p, mu.data(), ws.ne).total;
-  if (!std::isfinite(f)) return "the cost is not finite at the start" + at;
+  ws.costs = shooting_normal_equations(p, mu.data(), ws.ne);
+  if (!std::isfinite(ws.costs.total)) return "the cost is not finite at the start" + at;
+  bool rolled_at_mu = true;  // p.y is mu's rollout (not a refused trial's)
   double lambda = kInitialDamping;
   for (int linearizations = 1; lambda <= kMaxDamping;) {
     // min 1/2 d'(H + lambda diag H)d + g'd, mu + d >= 0, then mu + d projected onto mu <= upper
@@ -165,20 +188,24 @@ std::string solve_gauss_newton(ShootingProblem& p, const RangeParams& ranges, co
     ws.qp.solve(ws.damped, ws.ne.g, ws.lower, ws.step);
     ws.trial = (mu + ws.step).cwiseMax(0.0).cwiseMin(upper);
     ++p.evaluations;
-    const double trial = shooting_costs(p, ws.trial.data(), nullptr).total;
-    if (!(trial < f)) {
+    const Costs trial = shooting_costs(p, ws.trial.data(), nullptr);
+    const double f = ws.costs.total;
+    if (!(trial.total < f)) {
       lambda *= kDampingUp;
+      rolled_at_mu = false;
       continue;
     }
-    const bool converged = f - trial <= how.ftol_rel * std::abs(f);
+    const bool converged = f - trial.total <= how.ftol_rel * std::abs(f);
     mu = ws.trial;
-    f = trial;
+    ws.costs = trial;
+    rolled_at_mu = true;
     if (converged || linearizations >= how.max_iterations) break;  // at least one linearization
     lambda = std::max(lambda / kDampingDown, 1e-9);
     shooting_normal_equations(p, mu.data(), ws.ne);
     ++linearizations;
   }
   if (!mu.allFinite() || mu.minCoeff() < 0.0 || mu.maxCoeff() > upper) return "the optimizer left the bounds" + at;
+  if (!rolled_at_mu) ws.costs = shooting_costs(p, mu.data(), nullptr);  // the end's rollout, for the caller
   return {};
 }
 

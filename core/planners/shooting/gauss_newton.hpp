@@ -45,11 +45,12 @@ struct GaussNewtonWorkspace {
   Eigen::MatrixXd damped;
   Eigen::VectorXd step, lower, trial;
   BoxQp qp;
+  Costs costs;  // after a solve: the costs at its mu, whose rollout the problem's y then holds
   void resize(Eigen::Index n_basis);
 };
 
 // Optimizes mu in place from its start (clamped into the bounds first); p.evaluations counts the rollouts. Returns why
-// the solve failed at D = duration_ms, or empty.
+// the solve failed at D = duration_ms, or empty; after a solve, ws.costs and p.y are mu's (no rollout needed after).
 std::string solve_gauss_newton(ShootingProblem& p, const RangeParams& ranges, const GaussNewtonSolve& how,
                                int duration_ms, Eigen::VectorXd& mu, GaussNewtonWorkspace& ws);
 

@@ -133,14 +133,13 @@ Plan ShootingPlanner::plan_at(const PlanRequest& req) const {
     } else if (!linear_start) {
       c.mu = initial_weights(previous ? &*previous : nullptr, n, res.rest_start, res.rest_goal);
     }
-    if (algorithm() == BasisAlgorithm::GaussNewton) ws.gauss_newton.resize(n);
-    if (std::string failure =
-            algorithm() == BasisAlgorithm::GaussNewton
-                ? solve_gauss_newton(p, model_.params().ranges, gauss_newton, d, c.mu, ws.gauss_newton)
-                : solve_basis_weights(shooting_objective, &p, model_.params().ranges, how, d, c.mu);
+    const bool gn = algorithm() == BasisAlgorithm::GaussNewton;
+    if (gn) ws.gauss_newton.resize(n);
+    if (std::string failure = gn ? solve_gauss_newton(p, model_.params().ranges, gauss_newton, d, c.mu, ws.gauss_newton)
+                                 : solve_basis_weights(shooting_objective, &p, model_.params().ranges, how, d, c.mu);
         !failure.empty())
       return {std::nullopt, failure};
-    c.costs = shooting_costs(p, c.mu.data(), nullptr);
+    c.costs = gn ? ws.gauss_newton.costs : shooting_costs(p, c.mu.data(), nullptr);  // p.y at c.mu either way
     if (!std::isfinite(c.costs.total))
       return {std::nullopt, std::string(dynamics_->name()) + " left the range at D = " + std::to_string(d) + " ms"};
     c.predicted_end = p.y.back();
