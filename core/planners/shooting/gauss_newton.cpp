@@ -86,12 +86,11 @@ class NormalEquationsSink final : public ResidualSink {
     out_.h.selfadjointView<Eigen::Lower>().rankUpdate(out_.j.transpose(), 2.0 * weight_);
     out_.g.noalias() += (2.0 * weight_) * (out_.j.transpose() * r);
   }
-  // r = u_t - ..., its Jacobian out_.dphi' in each motor's weights
+  // r = u_t - ..., its Jacobian out_.dphi' in each motor's weights: the same J'J in every motor's block, summed once
+  // (out_.commands) and added to each at the end
   void add_command_block(const Vec6& r) {
-    for (int c = 0; c < kCables; ++c) {
-      out_.h.block(c * n_, c * n_, n_, n_).selfadjointView<Eigen::Lower>().rankUpdate(out_.dphi, 2.0 * weight_);
-      out_.g.segment(c * n_, n_) += (2.0 * weight_ * r(c)) * out_.dphi;
-    }
+    out_.commands.selfadjointView<Eigen::Lower>().rankUpdate(out_.dphi, 2.0 * weight_);
+    for (int c = 0; c < kCables; ++c) out_.g.segment(c * n_, n_) += (2.0 * weight_ * r(c)) * out_.dphi;
   }
   const CostSetup& s_;
   std::span<const Vec6> x_, u_;
@@ -131,6 +130,7 @@ void NormalEquations::resize(Eigen::Index n_basis) {
   g.resize(m);
   j.resize(6, m);
   dphi.resize(n_basis);
+  commands.resize(n_basis, n_basis);
 }
 
 Costs evaluate_normal_equations(const CostWeights& w, const CostSetup& setup, std::span<const Vec6> y,
@@ -138,6 +138,7 @@ Costs evaluate_normal_equations(const CostWeights& w, const CostSetup& setup, st
                                 const Eigen::MatrixXd& phi, NormalEquations& out) {
   out.h.setZero();
   out.g.setZero();
+  out.commands.setZero();
   NormalEquationsSink sink(setup, y, u, sy, phi, out);
   Costs c;
   for (const CostTermSpec& term : cost_terms()) {
@@ -146,6 +147,8 @@ Costs evaluate_normal_equations(const CostWeights& w, const CostSetup& setup, st
     c[term.term] = sink.value();
     c.total += w[term.term] * sink.value();
   }
+  const Eigen::Index n = phi.rows();
+  for (int m = 0; m < kCables; ++m) out.h.block(m * n, m * n, n, n).triangularView<Eigen::Lower>() += out.commands;
   for (Eigen::Index col = 1; col < out.h.cols(); ++col)  // the upper triangle from the lower
     for (Eigen::Index row = 0; row < col; ++row) out.h(row, col) = out.h(col, row);
   return c;

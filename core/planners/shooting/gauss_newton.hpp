@@ -23,6 +23,7 @@ struct NormalEquations {
   Eigen::VectorXd g;                  // 6n, 2 sum w J'r = dJ/dmu
   StateSensitivity j;                 // one residual block's Jacobian (workspace)
   Eigen::VectorXd dphi;               // one command change's basis difference (workspace)
+  Eigen::MatrixXd commands;           // n x n: the command residuals' J'J, the same in each motor's block (workspace)
   void resize(Eigen::Index n_basis);  // outside the iterations
 };
 
