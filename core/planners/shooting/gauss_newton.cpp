@@ -154,13 +154,20 @@ Costs evaluate_normal_equations(const CostWeights& w, const CostSetup& setup, st
   return c;
 }
 
+namespace {
+// The normal equations at the commands and the kept rollout the problem holds.
+Costs rolled_normal_equations(ShootingProblem& p, NormalEquations& out) {
+  p.dynamics->sensitivities(*p.data, p.phi, first_state_read(*p.w, p.setup), p.sy);
+  const std::span<const Vec6> planned(p.u.data(), static_cast<std::size_t>(p.setup.k + 1));
+  return evaluate_normal_equations(*p.w, p.setup, p.y, planned, p.sy, p.phi, out);
+}
+}  // namespace
+
 Costs shooting_normal_equations(ShootingProblem& p, const double* mu, NormalEquations& out) {
   p.set_commands(mu);
   p.dynamics->forward(*p.data, p.start, p.u, p.y, true);
   ++p.evaluations;
-  p.dynamics->sensitivities(*p.data, p.phi, first_state_read(*p.w, p.setup), p.sy);
-  const std::span<const Vec6> planned(p.u.data(), static_cast<std::size_t>(p.setup.k + 1));
-  return evaluate_normal_equations(*p.w, p.setup, p.y, planned, p.sy, p.phi, out);
+  return rolled_normal_equations(p, out);
 }
 
 void GaussNewtonWorkspace::resize(Eigen::Index n_basis) {
@@ -191,7 +198,9 @@ std::string solve_gauss_newton(ShootingProblem& p, const RangeParams& ranges, co
     ws.qp.solve(ws.damped, ws.ne.g, ws.lower, ws.step);
     ws.trial = (mu + ws.step).cwiseMax(0.0).cwiseMin(upper);
     ++p.evaluations;
-    const Costs trial = shooting_costs(p, ws.trial.data(), nullptr);
+    // a trial that another linearization may follow keeps its rollout, which that linearization then starts from
+    const bool more = linearizations < how.max_iterations;
+    const Costs trial = rollout_costs(p, ws.trial.data(), more);
     const double f = ws.costs.total;
     if (!(trial.total < f)) {
       lambda *= kDampingUp;
@@ -204,7 +213,7 @@ std::string solve_gauss_newton(ShootingProblem& p, const RangeParams& ranges, co
     rolled_at_mu = true;
     if (converged || linearizations >= how.max_iterations) break;  // at least one linearization
     lambda = std::max(lambda / kDampingDown, 1e-9);
-    shooting_normal_equations(p, mu.data(), ws.ne);
+    rolled_normal_equations(p, ws.ne);  // at mu, the trial's kept rollout
     ++linearizations;
   }
   if (!mu.allFinite() || mu.minCoeff() < 0.0 || mu.maxCoeff() > upper) return "the optimizer left the bounds" + at;

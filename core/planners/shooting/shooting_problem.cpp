@@ -34,13 +34,20 @@ Vec6 basis_command(const Eigen::MatrixXd& phi, const double* mu, int k) {
   return u;
 }
 
+Costs rollout_costs(ShootingProblem& p, const double* mu, bool keep) {
+  p.set_commands(mu);
+  p.dynamics->forward(*p.data, p.start, p.u, p.y, keep);
+  const std::span<const Vec6> planned(p.u.data(), static_cast<std::size_t>(p.setup.k + 1));  // the cost's u_0..u_K
+  return evaluate_costs(*p.w, p.setup, p.y, planned);
+}
+
 namespace {
 Costs exact_costs(ShootingProblem& p, const double* mu, double* grad) {
+  if (!grad) return rollout_costs(p, mu, false);
   const int k = p.setup.k;
   p.set_commands(mu);
-  p.dynamics->forward(*p.data, p.start, p.u, p.y, grad != nullptr);
+  p.dynamics->forward(*p.data, p.start, p.u, p.y, true);
   const std::span<const Vec6> planned(p.u.data(), static_cast<std::size_t>(k + 1));  // the cost's u_0..u_K
-  if (!grad) return evaluate_costs(*p.w, p.setup, p.y, planned);
   std::fill(p.dy.begin(), p.dy.end(), Vec6::Zero());
   std::fill(p.du.begin(), p.du.end(), Vec6::Zero());
   CostGradient g{p.dy, p.du};

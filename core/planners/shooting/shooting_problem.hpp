@@ -34,6 +34,8 @@ struct ShootingProblem {
 
 // The command of step k at the weights mu on the basis phi (000 eq. 26).
 Vec6 basis_command(const Eigen::MatrixXd& phi, const double* mu, int k);
+// Costs at the weights mu from one rollout, kept for the dynamics' backward pass or sensitivities when `keep`.
+Costs rollout_costs(ShootingProblem& p, const double* mu, bool keep);
 // Costs at the weights mu; with grad (6 N entries), also dJ/dmu (exact, or forward differences when
 // p.finite_differences).
 Costs shooting_costs(ShootingProblem& p, const double* mu, double* grad);
