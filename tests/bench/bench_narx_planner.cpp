@@ -12,10 +12,11 @@
 // then the same with the Gauss-Newton inner solver (issue 33; a linearization's cost in the profile);
 // --warm sets the warm path's options (ShootingOptions::warm_*), --gauss-newton the linearizations per candidate (cold,
 // from the atlas),
-// --atlas-only skips all but the recipe and the atlases.
+// --atlas-only skips all but the recipe and the atlases; --physics-only REPEAT plans only the physics by its own solver
+// (the 24 targets REPEAT times, cold and from an atlas of --atlas's grid), for profiles.
 //   build/bin/eyeplant_bench_narx_planner [--full] [--surrogate FILE] [--atlas START_NODES,GOAL_NODES]
-//       [--warm EVALUATIONS,REFINEMENTS,STEP_MS,LINEAR_TOO] [--gauss-newton COLD,WARM] [--atlas-only] [--physics-only
-//       REPEAT]
+//       [--warm EVALUATIONS,REFINEMENTS,STEP_MS,LINEAR_TOO] [--gauss-newton COLD,WARM] [--atlas-only]
+//       [--physics-only REPEAT]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
