@@ -49,7 +49,9 @@ void cable_jacobians_numeric(const PlantModel& model, const Mat3& r_bar, const V
 }
 }  // namespace
 
-// tau = sum_m Q_m x f_m with f_m = T_m(L_m) phi_m, d_m = R^T P_m - Q_m, and R^T P = (I - eta^) R_bar^T P.
+// tau = sum_m Q_m x f_m with f_m = T_m(L_m) phi_m, d_m = R^T P_m - Q_m, and R^T P = (I - eta^) R_bar^T P:
+// dtau/deta = sum_m Q^ (df/dd) p^ with df/dd = a phi phi' + b I (a = k/L0 - T/|d|, b = T/|d|), and by
+// Q^ phi = Q x phi, phi' p^ = (phi x p)', Q^ p^ = p Q' - (Q.p) I, each cable's term in closed form.
 void cable_jacobians(const PlantModel& model, const Mat3& r_bar, const Vec6& u, Mat3& k_eta,
                      Eigen::Matrix<double, 3, 6>& b_u) {
   const PlantParams& p = model.params();
@@ -65,8 +67,10 @@ void cable_jacobians(const PlantModel& model, const Mat3& r_bar, const Vec6& u, 
     const double kl = p.cable_stiffness / c.rest_length;
     const double t = kl * (len + p.spindle_radius * u(m) - c.rest_length);
     if (t <= 0.0) continue;  // a slack cable contributes nothing (and is not differentiable at zero)
-    const Mat3 df_dd = kl * phi * phi.transpose() + (t / len) * (Mat3::Identity() - phi * phi.transpose());
-    k_eta += skew(c.eye_insertion) * df_dd * skew(p_body);
+    const double b = t / len, a = kl - b;
+    const Vec3& q = c.eye_insertion;
+    k_eta.noalias() += (a * q.cross(phi)) * phi.cross(p_body).transpose() + b * p_body * q.transpose();
+    k_eta.diagonal().array() -= b * q.dot(p_body);
     b_u.col(m) = c.eye_insertion.cross(phi) * (kl * p.spindle_radius);
   }
 }
