@@ -1,6 +1,7 @@
 // What a sweep found: one row per cell, its swept parameters and the headline figures of its experiment, read
 // back from the cell's folder (its summary.json through io/summary_file, and saccades.csv), as DIR/sweep.csv,
-// sweep.json and sweep.mat, and figures of every headline against every swept parameter (report/sweep_figures).
+// sweep.json and sweep.mat (io/sweep_json), and figures of every headline against every swept parameter
+// (report/sweep_figures).
 #pragma once
 
 #include <filesystem>
