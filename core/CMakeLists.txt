@@ -88,7 +88,7 @@ eyeplant_layer(analysis DEPENDS sim
 target_link_libraries(eyeplant_analysis PRIVATE GSL::gsl)
 
 eyeplant_layer(io DEPENDS execution analysis
-  SOURCES io/csv.cpp io/plan_json.cpp io/saccade_table.cpp io/mat_file.cpp io/view_scene.cpp io/analysis_json.cpp io/experiment_json.cpp io/summary_file.cpp io/provenance.cpp io/fit_json.cpp io/run_options.cpp io/sweep_spec_json.cpp io/sweep_json.cpp io/fit_spec_json.cpp
+  SOURCES io/csv.cpp io/plan_json.cpp io/saccade_table.cpp io/mat_file.cpp io/view_scene.cpp io/analysis_json.cpp io/experiment_json.cpp io/experiment_files.cpp io/summary_file.cpp io/provenance.cpp io/fit_json.cpp io/run_options.cpp io/sweep_spec_json.cpp io/sweep_json.cpp io/fit_spec_json.cpp
   LIBRARIES PkgConfig::MATIO)
 
 eyeplant_layer(report DEPENDS analysis SOURCES report/gnuplot.cpp report/paradigm_figures.cpp report/experiment_figures.cpp report/sweep_figures.cpp report/held_out_figure.cpp)
