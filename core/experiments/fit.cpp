@@ -15,18 +15,13 @@
 
 #include "eyeplant/analysis/saccade_measures.hpp"
 #include "eyeplant/common/atomic_file.hpp"
-#include "eyeplant/common/hash.hpp"
 #include "eyeplant/common/rotation.hpp"
+#include "eyeplant/io/fit_json.hpp"
 
 namespace eyeplant {
 
-using nlohmann::json;
-
 namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(); }
-double number_of(const json& v) { return v.is_number() ? v.get<double>() : kNaN; }
 
 FitPrediction predicted(const Saccade& s) {
   FitPrediction p;
@@ -90,49 +85,18 @@ double fit_objective(const FitSpec& s, const std::vector<FitPrediction>& rows, s
 FitEvaluations::FitEvaluations(std::filesystem::path file, const FitSpec& spec, FitService service, Say say)
     : file_(std::move(file)), spec_(spec), service_(std::move(service)), say_(std::move(say)) {
   std::ifstream in(file_);
-  for (std::string line; std::getline(in, line);) {
-    const json j = json::parse(line, nullptr, false);  // a line a killed fit left half-written is not JSON
-    if (j.is_discarded() || !j.contains("key") || !j.contains("rows") || j["rows"].size() != spec_.rows.size())
-      continue;
-    std::vector<FitPrediction> rows;
-    try {
-      for (const json& r : j["rows"]) {
-        FitPrediction p;
-        p.status = r.at("status").get<std::string>();
-        p.amplitude_deg = number_of(r.at("amplitude_deg"));
-        for (int c = 0; c < kFitColumnCount; ++c) p.predicted[c] = number_of(r.at(kFitColumns[c]));
-        rows.push_back(p);
-      }
-    } catch (const json::exception&) {  // a line of another layout: evaluated again
-      continue;
+  for (std::string line; std::getline(in, line);)
+    if (std::optional<HeldEvaluation> e = parse_evaluation_line(line, spec_.rows.size())) {
+      loaded_.insert(e->key);
+      held_[e->key] = std::move(e->rows);
     }
-    held_[j["key"].get<std::string>()] = std::move(rows);
-    loaded_.insert(j["key"].get<std::string>());
-  }
   held_at_start_ = held_.size();
   if (held_at_start_ > 0)
     say_(std::to_string(held_at_start_) + " evaluation(s) kept in " + file_.string() + " to reuse");
 }
 
-std::string FitEvaluations::key(std::span<const double> x) const {
-  // what decides the predictions: the settings of the evaluation and the rows' starts and goals (not the measures)
-  json k = {{"planner", spec_.planner},
-            {"fixed", spec_.fixed},
-            {"free", fit_parameters(spec_, x)},
-            {"measures", "10 % threshold, one movement 0.8"}};
-  std::string geometry;
-  for (const FitRow& r : spec_.rows) {
-    char b[128];
-    std::snprintf(b, sizeof b, "%.17g,%.17g,%.17g,%.17g;", r.amplitude_deg, r.direction_deg, r.start_az_deg,
-                  r.start_el_deg);
-    geometry += b;
-  }
-  k["rows"] = hash_hex(geometry);
-  return hash_hex(k.dump());
-}
-
 const std::vector<FitPrediction>& FitEvaluations::at(std::span<const double> x) {
-  const std::string k = key(x);
+  const std::string k = evaluation_key(spec_, x);
   if (auto it = held_.find(k); it != held_.end()) {
     reused_ += loaded_.erase(k);  // an earlier run's, counted once
     return it->second;
@@ -152,13 +116,7 @@ const std::vector<FitPrediction>& FitEvaluations::at(std::span<const double> x) 
   if (answered != requests.size())
     throw std::runtime_error("an evaluation was answered for " + std::to_string(answered) + " of " +
                              std::to_string(requests.size()) + " saccades");
-  json line = {{"key", k}, {"params", fit_parameters(spec_, x)}, {"sources", sources}, {"rows", json::array()}};
-  for (const FitPrediction& p : rows) {
-    json r = {{"status", p.status}, {"amplitude_deg", number_or_null(p.amplitude_deg)}};
-    for (int c = 0; c < kFitColumnCount; ++c) r[kFitColumns[c]] = number_or_null(p.predicted[c]);
-    line["rows"].push_back(r);
-  }
-  const std::string text = line.dump() + "\n";
+  const std::string text = evaluation_line(k, spec_, x, sources, rows);
   // one write of the whole line, appended: a kill leaves the file's earlier lines whole
   // (a line cut short by a full disk is skipped when the file is read again)
   const int fd = ::open(file_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);

@@ -30,8 +30,8 @@ inline constexpr double kOneMovementShare = 0.8;
 // error (predicted - measured) / measured. `residuals` (if given) receives the relative errors, column by column.
 double fit_objective(const FitSpec& spec, const std::vector<FitPrediction>& rows, std::vector<double>* residuals = {});
 
-// The evaluations of one fit, kept in a file of one JSON line each (key, parameters, predictions): an evaluation
-// found there is reused, a new one appended whole.
+// The evaluations of one fit, kept in a file of one line each (io/fit_json.hpp: key, parameters, predictions): an
+// evaluation found there is reused, a new one appended whole.
 class FitEvaluations {
  public:
   using Say = std::function<void(const std::string&)>;
@@ -49,7 +49,6 @@ class FitEvaluations {
   void expect_calls(std::size_t total) { expected_ = total; }
 
  private:
-  std::string key(std::span<const double> values) const;
   std::filesystem::path file_;
   const FitSpec& spec_;
   FitService service_;

@@ -1,9 +1,12 @@
 #include "eyeplant/io/fit_json.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <sstream>
 
 #include "eyeplant/common/atomic_file.hpp"
+#include "eyeplant/common/hash.hpp"
 #include "eyeplant/io/provenance.hpp"
 
 namespace eyeplant {
@@ -18,6 +21,9 @@ std::string cell(double v) {
   o << v;
   return o.str();
 }
+
+json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(); }
+double number_of(const json& v) { return v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN(); }
 
 double share(const FitMeasures& m) { return m[2] / m[0]; }  // time to peak over duration
 
@@ -105,6 +111,52 @@ void write_fit_results(const std::filesystem::path& dir, const FitProblem& s, co
                        const Provenance& provenance) {
   write_file_atomically(dir / "fit.json", fit_json(s, r, spec, provenance).dump(2) + "\n");
   write_table(dir / "table.csv", s, r);
+}
+
+std::string evaluation_key(const FitSpec& spec, std::span<const double> x) {
+  json k = {{"planner", spec.planner},
+            {"fixed", spec.fixed},
+            {"free", fit_parameters(spec, x)},
+            {"measures", "10 % threshold, one movement 0.8"}};
+  std::string geometry;
+  for (const FitRow& r : spec.rows) {
+    char b[128];
+    std::snprintf(b, sizeof b, "%.17g,%.17g,%.17g,%.17g;", r.amplitude_deg, r.direction_deg, r.start_az_deg,
+                  r.start_el_deg);
+    geometry += b;
+  }
+  k["rows"] = hash_hex(geometry);
+  return hash_hex(k.dump());
+}
+
+std::string evaluation_line(const std::string& key, const FitSpec& spec, std::span<const double> x,
+                            const std::set<std::string>& sources, const std::vector<FitPrediction>& rows) {
+  json line = {{"key", key}, {"params", fit_parameters(spec, x)}, {"sources", sources}, {"rows", json::array()}};
+  for (const FitPrediction& p : rows) {
+    json r = {{"status", p.status}, {"amplitude_deg", number_or_null(p.amplitude_deg)}};
+    for (int c = 0; c < kFitColumnCount; ++c) r[kFitColumns[c]] = number_or_null(p.predicted[c]);
+    line["rows"].push_back(r);
+  }
+  return line.dump() + "\n";
+}
+
+std::optional<HeldEvaluation> parse_evaluation_line(const std::string& line, std::size_t rows) {
+  const json j = json::parse(line, nullptr, false);
+  if (j.is_discarded() || !j.contains("key") || !j.contains("rows") || j["rows"].size() != rows) return std::nullopt;
+  HeldEvaluation e;
+  try {
+    for (const json& r : j["rows"]) {
+      FitPrediction p;
+      p.status = r.at("status").get<std::string>();
+      p.amplitude_deg = number_of(r.at("amplitude_deg"));
+      for (int c = 0; c < kFitColumnCount; ++c) p.predicted[c] = number_of(r.at(kFitColumns[c]));
+      e.rows.push_back(p);
+    }
+    e.key = j["key"].get<std::string>();
+  } catch (const json::exception&) {
+    return std::nullopt;
+  }
+  return e;
 }
 
 }  // namespace eyeplant
