@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "eyeplant/common/atomic_file.hpp"
 #include "eyeplant/common/hash.hpp"
 #include "eyeplant/experiments/motor_noise.hpp"
 #include "eyeplant/experiments/preferred_torsion.hpp"
@@ -76,13 +75,13 @@ std::size_t saccades_planned(const ExperimentSetup& s) {
 
 namespace {
 // What decides the run's saccades, as DIR/run.json holds it (io/run_options.hpp).
-nlohmann::json run_options(const ExperimentSetup& s) {
+RunOptions run_options(const ExperimentSetup& s) {
   std::string goals_hash;
   if (!s.goals_file.empty()) {
     std::ifstream in(s.goals_file, std::ios::binary);
     goals_hash = hash_hex(std::string(std::istreambuf_iterator<char>(in), {}));
   }
-  return run_options_json(s.name, s.provenance, goals_hash, filter_provenance(s.measured_filter));
+  return {s.name, s.provenance, goals_hash, filter_provenance(s.measured_filter)};
 }
 
 // The files a run writes into its folder, removed by --restart (nothing else in the folder is touched).
@@ -106,12 +105,10 @@ void refuse_other_options(const ExperimentSetup& s, std::size_t done, const std:
           kStartOver);
     return;
   }
-  std::ifstream in(file);
-  nlohmann::json held = nlohmann::json::parse(in, nullptr, false), now = run_options(s);
-  if (held.is_discarded()) throw std::invalid_argument("'" + file.string() + "' is not JSON" + kStartOver);
-  for (const std::string& k : unknown) held.erase(k), now.erase(k);
-  if (const std::string diff = options_differences(held, now); !diff.empty())
-    throw std::invalid_argument("'" + s.out.string() + "' holds a run made with other options: " + diff + kStartOver);
+  const std::optional<std::string> diff = run_options_differences(file, run_options(s), unknown);
+  if (!diff) throw std::invalid_argument("'" + file.string() + "' is not JSON" + kStartOver);
+  if (!diff->empty())
+    throw std::invalid_argument("'" + s.out.string() + "' holds a run made with other options: " + *diff + kStartOver);
 }
 
 std::size_t rows_done(const std::filesystem::path& dir) {
@@ -128,8 +125,7 @@ std::size_t own_run_directory(const ExperimentSetup& s) {
   std::filesystem::create_directories(s.out);
   const std::size_t done = rows_done(s.out);
   refuse_other_options(s, done, {});
-  if (!std::filesystem::exists(s.out / "run.json"))
-    write_file_atomically(s.out / "run.json", run_options(s).dump(2) + "\n");
+  if (!std::filesystem::exists(s.out / "run.json")) write_run_options(s.out / "run.json", run_options(s));
   return done;
 }
 

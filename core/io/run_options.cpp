@@ -1,7 +1,8 @@
 #include "eyeplant/io/run_options.hpp"
 
-#include <vector>
+#include <fstream>
 
+#include "eyeplant/common/atomic_file.hpp"
 #include "eyeplant/io/provenance.hpp"
 
 namespace eyeplant {
@@ -46,6 +47,23 @@ std::string options_differences(const json& held, const json& now) {
   std::string out;
   add_differences(held, now, "", out);
   return out;
+}
+
+namespace {
+json options_json(const RunOptions& o) { return run_options_json(o.experiment, o.provenance, o.goals_hash, o.filter); }
+}  // namespace
+
+void write_run_options(const std::filesystem::path& file, const RunOptions& options) {
+  write_file_atomically(file, options_json(options).dump(2) + "\n");
+}
+
+std::optional<std::string> run_options_differences(const std::filesystem::path& file, const RunOptions& now,
+                                                   const std::vector<std::string>& unknown) {
+  std::ifstream in(file);
+  json held = json::parse(in, nullptr, false), options = options_json(now);
+  if (held.is_discarded()) return std::nullopt;
+  for (const std::string& k : unknown) held.erase(k), options.erase(k);
+  return options_differences(held, options);
 }
 
 }  // namespace eyeplant
