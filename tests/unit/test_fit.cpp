@@ -271,3 +271,44 @@ TEST(Fit, TheResultFilesStateTheTypedResult) {
   EXPECT_EQ(lines[2], "1,10,90,1,2,ok,9.9,50,45,300,330,,25,,0.55555556");
   EXPECT_EQ(lines[3].substr(0, 19), "2,20,0,0,0,no plan,");
 }
+
+// evaluations.jsonl's lines (io/fit_json): a line reads back as the rows it was written from (a measure it lacks as
+// NaN, a status as given); a line cut short (a killed fit's, a full disk's), one of another row count and one whose
+// rows lack a field are not read; the key is the same for the same values and differs for others.
+TEST(Fit, AnEvaluationLineReadsBackAndACutOrForeignOneIsNot) {
+  const std::filesystem::path dir = fit_temp("evaluation_line");
+  const std::string data = dir / "d.csv";
+  std::ofstream(data) << "amplitude_deg,direction_deg,duration_ms\n5,0,32\n10,90,43\n";
+  const FitSpec spec = parse_fit_spec(
+      {{"data", data}, {"fit", {"duration_ms"}}, {"planner", "linear"}, {"free", {{"beta", {0.002, 0.05}}}}});
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<FitPrediction> rows(2);
+  rows[0].amplitude_deg = 5.02;
+  rows[0].predicted = {41.0, 310.5, 19.25};
+  rows[1].status = "not one movement: the speed fell below 10 % of its peak after 3 of 10 deg";
+  rows[1].amplitude_deg = 9.5;
+  rows[1].predicted = {nan, nan, nan};
+  const std::vector<double> x = {0.01}, other = {0.02};
+  const std::string key = evaluation_key(spec, x);
+  EXPECT_EQ(key, evaluation_key(spec, std::vector<double>{0.01}));
+  EXPECT_NE(key, evaluation_key(spec, other));
+  const std::string line = evaluation_line(key, spec, x, {"local"}, rows);
+  ASSERT_EQ(line.back(), '\n');
+  const std::optional<HeldEvaluation> e = parse_evaluation_line(line.substr(0, line.size() - 1), rows.size());
+  ASSERT_TRUE(e);
+  EXPECT_EQ(e->key, key);
+  ASSERT_EQ(e->rows.size(), rows.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_EQ(e->rows[i].status, rows[i].status) << i;
+    EXPECT_EQ(e->rows[i].amplitude_deg, rows[i].amplitude_deg) << i;
+    for (int c = 0; c < kFitColumnCount; ++c)
+      EXPECT_TRUE(e->rows[i].predicted[c] == rows[i].predicted[c] ||
+                  (std::isnan(e->rows[i].predicted[c]) && std::isnan(rows[i].predicted[c])))
+          << i << " " << kFitColumns[c];
+  }
+  EXPECT_FALSE(parse_evaluation_line(line.substr(0, line.size() / 2), rows.size()));
+  EXPECT_FALSE(parse_evaluation_line(line, rows.size() + 1));
+  json foreign = json::parse(line);
+  foreign["rows"][1].erase("status");
+  EXPECT_FALSE(parse_evaluation_line(foreign.dump(), rows.size()));
+}
