@@ -273,8 +273,9 @@ TEST(Fit, TheResultFilesStateTheTypedResult) {
 }
 
 // evaluations.jsonl's lines (io/fit_json): a line reads back as the rows it was written from (a measure it lacks as
-// NaN, a status as given); a line cut short (a killed fit's, a full disk's), one of another row count and one whose
-// rows lack a field are not read; the key is the same for the same values and differs for others.
+// NaN, a status as given); a line cut short (a killed fit's, a full disk's), one of another row count, one whose
+// rows lack a field and one whose key is no text are not read; the key is the same for the same values and differs for
+// others.
 TEST(Fit, AnEvaluationLineReadsBackAndACutOrForeignOneIsNot) {
   const std::filesystem::path dir = fit_temp("evaluation_line");
   const std::string data = dir / "d.csv";
@@ -311,4 +312,7 @@ TEST(Fit, AnEvaluationLineReadsBackAndACutOrForeignOneIsNot) {
   json foreign = json::parse(line);
   foreign["rows"][1].erase("status");
   EXPECT_FALSE(parse_evaluation_line(foreign.dump(), rows.size()));
+  json numbered = json::parse(line);
+  numbered["key"] = 5;
+  EXPECT_FALSE(parse_evaluation_line(numbered.dump(), rows.size()));
 }
