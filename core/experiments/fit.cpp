@@ -91,6 +91,11 @@ FitEvaluations::FitEvaluations(std::filesystem::path file, const FitSpec& spec, 
       held_[e->key] = std::move(e->rows);
     }
   held_at_start_ = held_.size();
+  std::ifstream tail(file_, std::ios::binary | std::ios::ate);
+  if (tail && tail.tellg() > 0) {
+    tail.seekg(-1, std::ios::end);
+    ends_mid_line_ = tail.get() != '\n';
+  }
   if (held_at_start_ > 0)
     say_(std::to_string(held_at_start_) + " evaluation(s) kept in " + file_.string() + " to reuse");
 }
@@ -116,15 +121,16 @@ const std::vector<FitPrediction>& FitEvaluations::at(std::span<const double> x) 
   if (answered != requests.size())
     throw std::runtime_error("an evaluation was answered for " + std::to_string(answered) + " of " +
                              std::to_string(requests.size()) + " saccades");
-  const std::string text = evaluation_line(k, spec_, x, sources, rows);
+  const std::string text = (ends_mid_line_ ? "\n" : "") + evaluation_line(k, spec_, x, sources, rows);
   // one write of the whole line, appended: a kill leaves the file's earlier lines whole
-  // (a line cut short by a full disk is skipped when the file is read again)
+  // (a line cut short by a full disk is skipped when the file is read again, and the next starts on its own line)
   const int fd = ::open(file_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd < 0) throw WriteError(file_, errno);
   const ssize_t wrote = ::write(fd, text.data(), text.size());
   const int error = wrote < 0 ? errno : ENOSPC;  // a short write: the disk filled
   ::close(fd);
   if (wrote != static_cast<ssize_t>(text.size())) throw WriteError(file_, error);
+  ends_mid_line_ = false;
   ++computed_;
   seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return held_[k] = std::move(rows);

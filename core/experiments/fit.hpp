@@ -58,6 +58,7 @@ class FitEvaluations {
   std::vector<std::pair<std::vector<double>, double>> history_;
   std::size_t calls_ = 0, reused_ = 0, computed_ = 0, expected_ = 0, held_at_start_ = 0;
   double seconds_ = 0.0, best_ = 0.0;
+  bool ends_mid_line_ = false;  // the file's last line was cut short: the next starts on a line of its own
 };
 
 // Fits the spec's free parameters. `evaluations` holds the cache (and counts the calls).

@@ -316,3 +316,32 @@ TEST(Fit, AnEvaluationLineReadsBackAndACutOrForeignOneIsNot) {
   numbered["key"] = 5;
   EXPECT_FALSE(parse_evaluation_line(numbered.dump(), rows.size()));
 }
+
+// A line a kill or a full disk cut short stays unread, and the evaluation appended after it starts a line of its own:
+// a third run reads it back instead of evaluating it again.
+TEST(Fit, AnEvaluationAfterALineCutShortIsReadBack) {
+  const std::filesystem::path dir = fit_temp("cut_line");
+  const std::string data = dir / "d.csv";
+  std::ofstream(data) << "amplitude_deg,direction_deg,duration_ms\n5,0,32\n10,0,43\n20,0,65\n";
+  const FitSpec spec = parse_fit_spec(
+      {{"data", data}, {"fit", {"duration_ms"}}, {"planner", "linear"}, {"free", {{"beta", {0.002, 0.05}}}}});
+  PlannerSet set(default_plant_params());
+  const std::filesystem::path file = dir / "evaluations.jsonl";
+  auto quiet = [](const std::string&) {};
+  {
+    FitEvaluations e(file, spec, local_service(set), quiet);
+    e.objective(std::vector<double>{0.01});
+    e.objective(std::vector<double>{0.02});
+  }
+  std::filesystem::resize_file(file, std::filesystem::file_size(file) - 40);  // the second line cut short
+  {
+    FitEvaluations e(file, spec, local_service(set), quiet);
+    e.objective(std::vector<double>{0.03});
+    e.objective(std::vector<double>{0.02});
+    EXPECT_EQ(e.computed(), 2u);  // the cut line is evaluated again
+  }
+  FitEvaluations e(file, spec, local_service(set), quiet);
+  for (double beta : {0.01, 0.02, 0.03}) e.objective(std::vector<double>{beta});
+  EXPECT_EQ(e.computed(), 0u);
+  EXPECT_EQ(e.reused(), 3u);
+}
