@@ -47,10 +47,17 @@ class Sweep {
     spdlog::info("sweep of {} cell(s) into {} ({} done already); this process ({}) runs {} at a time {}",
                  spec_.cells.size(), dir_.string(), done, claims_.owner(), o_.parallel,
                  o_.local ? "in process" : "through the servers");
+    // each worker's client, its servers found before any thread starts: no server is the command's error
+    std::vector<std::unique_ptr<client::RemoteClient>> clients(static_cast<std::size_t>(o_.parallel));
+    if (!o_.local)
+      for (auto& c : clients) {
+        c = std::make_unique<client::RemoteClient>(o_.dds);
+        c->wait_for_servers();
+      }
     started_ = std::chrono::steady_clock::now();
     std::thread keeper([this] { keep(); });
     std::vector<std::thread> workers;
-    for (int i = 0; i < o_.parallel; ++i) workers.emplace_back([this] { work(); });
+    for (auto& c : clients) workers.emplace_back([this, client = c.get()] { work(client); });
     for (auto& t : workers) t.join();
     {
       std::lock_guard lock(m_);
@@ -70,12 +77,7 @@ class Sweep {
   // Until every cell is done or failed here: claim one and run it; when none is open, wait for the others' (or take
   // theirs over). A cell that failed here is not tried again by this process (a rerun does); an error that is not a
   // cell's own (a full disk) stops every worker.
-  void work() {
-    std::unique_ptr<client::RemoteClient> client;
-    if (!o_.local) {
-      client = std::make_unique<client::RemoteClient>(o_.dds);
-      client->wait_for_servers();
-    }
+  void work(client::RemoteClient* client) {
     for (;;) {
       bool all_done = true, claimed = false;
       for (const SweepCell& c : spec_.cells) {
@@ -83,7 +85,7 @@ class Sweep {
         all_done = false;
         if (!claim(c.id)) continue;
         claimed = true;
-        run_cell(c, client.get());
+        run_cell(c, client);
         break;
       }
       if (all_done || halted()) return;

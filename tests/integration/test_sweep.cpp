@@ -178,3 +178,14 @@ TEST(Sweep, AMalformedSpecIsRefusedBeforeAnyWork) {
     EXPECT_FALSE(std::filesystem::exists(out)) << "work started for " << bad[i].first;
   }
 }
+
+// Through the servers with none in the domain: the command's sentence and exit 1 (a worker thread's error, once).
+TEST(Sweep, NoServerAnsweringIsASentenceAndExitOne) {
+  const Env env("sweep_no_server", 186);
+  const std::string spec = env.dir + "/spec.json", out = env.dir + "/out";
+  std::ofstream(spec) << R"({"experiment": "targets-24", "planner": "linear", "grid": {"beta": [0.01, 0.02]}})";
+  const auto [rc, log] =
+      test::run(env.client({"sweep", spec, "--out", out, "--discovery-timeout-s", "0.5"}), out + ".log");
+  EXPECT_EQ(rc, 1) << log;
+  EXPECT_NE(log.find("no eyeplant server answered"), std::string::npos) << log;
+}
