@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
@@ -98,7 +99,13 @@ int main(int argc, char** argv) {
                  "trace, debug (a line per request), info (a summary per minute), warn, error or off; "
                  "default info, or $SPDLOG_LEVEL")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::fprintf(stderr, "eyeplant-server: %s\nRun with --help for the options.\n", e.what());
+    return 1;
+  }
   spdlog::set_default_logger(spdlog::stderr_color_mt("eyeplant-server"));
   spdlog::set_pattern("%Y-%m-%d %H:%M:%S.%e %^%l%$: %v");
   spdlog::cfg::load_env_levels();  // SPDLOG_LEVEL=debug

@@ -553,3 +553,22 @@ TEST(Service, BuildsItsPlanAtlasesInTheBackgroundAndLoadsThemWhenRestarted) {
   EXPECT_NE(rc, 0);
   EXPECT_NE(out.find("an atlas grid is START,GOAL nodes per axis"), std::string::npos) << out;
 }
+
+// The server's own options: a typo, a domain beyond Cyclone's, a missing file, no workers; each a sentence naming the
+// program and exit 1 (CLI11's own exit codes were 105-109), before any DDS participant.
+TEST(Service, TheServerProgramRefusesBadOptionsWithASentence) {
+  const std::string dir = test::test_dir("server_options");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--domian", "226"}, "eyeplant-server: The following arguments were not expected: 226 --domian"},
+      {{"--domain", "231"}, "eyeplant-server: --domain: Value 231 not in range 0 to 230"},
+      {{"--dds-config", dir + "/none.xml"}, "eyeplant-server: --dds-config: File does not exist"},
+      {{"--workers", "0"}, "eyeplant-server: --workers: Value 0 not in range 1 to 64"}};
+  int k = 0;
+  for (const auto& [args, said] : cases) {
+    std::vector<std::string> argv = {EYEPLANT_SERVER_BIN};
+    argv.insert(argv.end(), args.begin(), args.end());
+    const auto [rc, out] = test::run(argv, dir + "/case" + std::to_string(k++) + ".log");
+    EXPECT_EQ(rc, 1) << out;
+    EXPECT_NE(out.find(said), std::string::npos) << out;
+  }
+}
