@@ -76,13 +76,14 @@ void run(const PlanCmd& o) {
   if (o.json) {
     nlohmann::json j = saccade_to_json(req, res, o.planner);
     j["provenance"] = made_by;
+    if (!o.remote) j["warm_started"] = res.plan.warm_started;  // from the cache's plan atlas (a server's is not told)
     std::printf("%s\n", j.dump().c_str());
   } else {
     const SaccadeMetrics& m = res.execution.metrics;
-    std::printf("%s plan from (%.2f, %.2f) to (%.2f, %.2f) deg: duration %d ms, planned in %.1f ms\n",
+    std::printf("%s plan from (%.2f, %.2f) to (%.2f, %.2f) deg: duration %d ms, planned in %.1f ms%s\n",
                 o.planner.c_str(), printed(azimuth_deg(req.start), 2), printed(elevation_deg(req.start), 2),
                 printed(azimuth_deg(req.goal), 2), printed(elevation_deg(req.goal), 2), res.plan.duration_ms,
-                res.plan.plan_time_ms);
+                res.plan.plan_time_ms, res.plan.warm_started ? " from the plan atlas" : "");
     if (req.goal_kind == GoalKind::Gaze)
       std::printf("2D goal: end torsion %.3f deg chosen by the costs (fixation cost %.4f rad^2%s)\n",
                   printed(torsion_deg(res.plan.goal), 3), res.plan.costs[CostTerm::Fixation],

@@ -702,3 +702,33 @@ TEST(Cli, FiguresAreDrawnInTheFormatsAsked) {
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.output.find("--figures"), std::string::npos) << bad.output;
 }
+
+// Issue 33: a command's plan starts from the plan atlas its cache holds (`eyeplant atlas`), and says so, in its line
+// and its JSON; it ends where the cold plan does (within the atlas tests' 10 ms).
+TEST(Cli, APlanSaysWhetherItStartedFromTheCachesPlanAtlas) {
+  const std::string cache = temp("atlas_cache");
+  std::filesystem::remove_all(cache);
+  const char* before = std::getenv("XDG_CACHE_HOME");
+  const std::string saved = before ? before : "";
+  setenv("XDG_CACHE_HOME", cache.c_str(), 1);
+  const auto plan_json = [] {
+    const CliRun r = run("plan --planner physics --goal-deg 12,-4 --json");
+    EXPECT_EQ(r.status, 0) << r.output;
+    const std::size_t line = r.output.rfind("\n{");  // the JSON is the last line; the log's lines come before it
+    return nlohmann::json::parse(line == std::string::npos ? r.output : r.output.substr(line + 1));
+  };
+  const nlohmann::json cold = plan_json();
+  EXPECT_FALSE(cold.at("warm_started").get<bool>());
+  EXPECT_EQ(run("plan --planner physics --goal-deg 12,-4").output.find("from the plan atlas"), std::string::npos);
+  const CliRun built = run("atlas --planner physics");
+  ASSERT_EQ(built.status, 0) << built.output;
+  const nlohmann::json warm = plan_json();
+  EXPECT_TRUE(warm.at("warm_started").get<bool>());
+  EXPECT_NEAR(warm.at("duration_ms").get<int>(), cold.at("duration_ms").get<int>(), 10);
+  EXPECT_LT(warm.at("final_error_deg").get<double>(), 0.05);
+  EXPECT_NE(run("plan --planner physics --goal-deg 12,-4").output.find("from the plan atlas"), std::string::npos);
+  if (before)
+    setenv("XDG_CACHE_HOME", saved.c_str(), 1);
+  else
+    unsetenv("XDG_CACHE_HOME");
+}
