@@ -86,8 +86,10 @@ void add_cost_options(CLI::App& cmd, CostOptions& o) {
   cmd.add_option("--beta", o.beta, "the duration cost's discount beta, 1/ms (000 eq. 20; default 1/147)")
       ->check(non_negative());
   cmd.add_option("--window", o.window,
-                 "the accuracy window W, samples of the planner's grid after D (000 eq. 21; default 5)")
-      ->check(CLI::Range(1, 100));
+                 "the accuracy window W, samples of the planner's grid after D (000 eq. 21; default " +
+                     std::to_string(kDefaultWindow) + ", physics " + std::to_string(kPhysicsWindow) +
+                     " of its 1 ms grid)")
+      ->check(CLI::Range(1, kMaxWindow));
 }
 
 CostOverrides cost_overrides(const CostOptions& o) {

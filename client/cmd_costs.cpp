@@ -38,11 +38,13 @@ void run(const CostsCmd& o) {
                    {"source", t.source},
                    {"measures", t.measures},
                    {"default_weight", defaults},
+                   {"gaze_goals_only", t.gaze_goals_only},
                    {"why", t.why}});
     }
-    std::printf(
-        "%s\n",
-        nlohmann::json({{"terms", j}, {"beta_per_ms", kDefaultBeta}, {"window", kDefaultWindow}}).dump(2).c_str());
+    nlohmann::json windows;
+    for (const PlannerTraits& p : kPlanners) windows[std::string(p.name)] = default_weights(p.kind).window;
+    std::printf("%s\n",
+                nlohmann::json({{"terms", j}, {"beta_per_ms", kDefaultBeta}, {"window", windows}}).dump(2).c_str());
     return;
   }
   if (o.markdown) {
@@ -66,10 +68,14 @@ void run(const CostsCmd& o) {
     std::printf("%-12s %-12s %-24s", std::string(t.name).c_str(), std::string(t.symbol).c_str(),
                 std::string(t.source).c_str());
     for (double w : t.default_weight) std::printf(" %8s", weight(w).c_str());
-    std::printf("\n    %s\n", std::string(t.measures).c_str());
+    std::printf("\n    %s%s\n", std::string(t.measures).c_str(),
+                t.gaze_goals_only ? "; a 2D goal's only (--goal-2d): 0 for a 3D goal" : "");
   }
-  std::printf("beta %.6g per ms (--beta), window W %d samples (--window), for every planner\n", kDefaultBeta,
-              kDefaultWindow);
+  std::printf("beta %.6g per ms (--beta), for every planner; window W (--window), samples of the planner's grid:",
+              kDefaultBeta);
+  for (const PlannerTraits& p : kPlanners)
+    std::printf(" %s %d%s", std::string(p.name).c_str(), default_weights(p.kind).window,
+                &p == &kPlanners.back() ? "\n" : ",");
 }
 }  // namespace
 

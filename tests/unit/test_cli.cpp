@@ -232,6 +232,21 @@ TEST(Cli, CostTableIsTheDocsAndWeightsAreCheckedAgainstIt) {
   EXPECT_EQ(j["weights"]["energy"], 0.1);
   EXPECT_EQ(j["weights"]["accuracy"], 0.33);  // the linear default stays
   EXPECT_EQ(j["weights"]["window"], 3);
+  // each planner's window and what a 3D goal weighs, as `costs` states them, are what its plans are given
+  const CliRun listed = run("costs --json");
+  ASSERT_EQ(listed.status, 0) << listed.output;
+  const auto costs = nlohmann::json::parse(listed.output);
+  for (const char* planner : {"linear", "physics"}) {
+    const CliRun p = run(std::string("plan --planner ") + planner + " --goal-deg 10,0 --json");
+    ASSERT_EQ(p.status, 0) << p.output;
+    const auto w = nlohmann::json::parse(p.output.substr(p.output.find('{')))["weights"];
+    EXPECT_EQ(w["window"], costs["window"][planner]) << planner;
+    for (const auto& t : costs["terms"]) {
+      if (t["gaze_goals_only"].get<bool>()) {
+        EXPECT_EQ(w[t["name"].get<std::string>()], 0.0) << planner << t["name"];
+      }
+    }
+  }
 }
 
 // 020: angles that would wrap are refused in degrees, and a step file beyond the wire's bound names the bound
