@@ -43,7 +43,8 @@ void add_atlas_command(CLI::App& app) {
   cmd->add_option("--threads", o->threads, "threads that plan the nodes")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
-  cmd->add_option("--surrogate", o->surrogate, "the narx planner's surrogate file (default: the plant's cached one)");
+  cmd->add_option("--surrogate", o->surrogate, "the narx planner's surrogate file (default: the plant's cached one)")
+      ->check(CLI::ExistingFile);
   add_config_option(*cmd, o->config);
   cmd->callback([o] { run(*o); });
 }

@@ -173,7 +173,8 @@ void add_experiment_command(CLI::App& app) {
   cmd->add_option("--planner", o->planner, planner_help())->capture_default_str();
   cmd->add_option("--out", o->out, "output directory (default experiment-NAME); an existing one is resumed");
   cmd->add_option("--seed", o->seed, "seed of the paradigm's goals")->capture_default_str();
-  cmd->add_option("--surrogate", o->surrogate, "surrogate model file (default: the plant's cached one)");
+  cmd->add_option("--surrogate", o->surrogate, "surrogate model file (default: the plant's cached one)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--threads", o->threads, "saccades planned at once (the results do not depend on it)")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));

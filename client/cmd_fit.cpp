@@ -128,7 +128,8 @@ void add_fit_command(CLI::App& app) {
   cmd->add_option("--threads", o->threads, "with --local: saccades planned at once")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
-  cmd->add_option("--surrogate", o->surrogate, "with --local: surrogate model file (default: the plant's cached one)");
+  cmd->add_option("--surrogate", o->surrogate, "with --local: surrogate model file (default: the plant's cached one)")
+      ->check(CLI::ExistingFile);
   add_dds_options(*cmd, o->dds);
   cmd->callback([o] { run(*o); });
 }

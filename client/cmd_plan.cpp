@@ -104,7 +104,8 @@ void add_plan_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("plan", "Plan a saccade, execute it on the physics plant and report the physics");
   cmd->add_option("--planner", o->planner, planner_help())->capture_default_str();
   cmd->add_option("--surrogate", o->surrogate,
-                  "surrogate model file (default: the plant's cached one, trained on first use)");
+                  "surrogate model file (default: the plant's cached one, trained on first use)")
+      ->check(CLI::ExistingFile);
   auto* goal =
       cmd->add_option("--goal-deg", o->goal_deg, "goal AZ,EL in deg (rightward and upward positive, zero torsion)");
   auto* goal_2d = cmd->add_option("--goal-2d", o->goal_2d,
@@ -112,6 +113,7 @@ void add_plan_command(CLI::App& app) {
   goal->excludes(goal_2d);
   cmd->add_option("--from-deg", o->from_deg, "start AZ,EL in deg, at rest")->capture_default_str();
   add_plan_options(*cmd, o->plan);
+  goal_2d->excludes(cmd->get_option("--goal"));  // it is --goal-deg with --goal 2d: a --goal beside it says twice
   cmd->add_option(
          "--threads", o->threads,
          "threads of a local plan: 2 solves the next candidate duration ahead (the plan does not depend on it)")

@@ -99,7 +99,8 @@ void add_view_command(CLI::App& app) {
   cmd->add_option("--goal-deg", o->goal_deg, "plan a saccade to AZ,EL deg, execute it on the physics and replay it");
   cmd->add_option("--from-deg", o->from_deg, "the plan's start AZ,EL in deg")->capture_default_str();
   cmd->add_option("--planner", o->planner, "the plan's planner: " + planner_help())->capture_default_str();
-  cmd->add_option("--surrogate", o->surrogate, "the narx planner's surrogate file (default: the plant's cached one)");
+  cmd->add_option("--surrogate", o->surrogate, "the narx planner's surrogate file (default: the plant's cached one)")
+      ->check(CLI::ExistingFile);
   add_plan_options(*cmd, o->plan);
   cmd->add_flag("--live", o->live, "follow the robot bridge's eye_state and every step session in the DDS domain");
   add_dds_options(*cmd, o->dds);

@@ -51,6 +51,7 @@ Paradigm goals_paradigm(const std::string& path) {
   if (saz >= 0 || sel >= 0)
     throw std::invalid_argument(
         "'" + path + "': a start per goal is not supported; the saccades of a goals file start at primary position");
+  if (t.rows.empty()) throw std::invalid_argument("'" + path + "' holds no goals (a header and no rows)");
   Paradigm p;
   p.name = "goals";
   for (std::size_t i = 0; i < t.rows.size(); ++i) {
@@ -58,7 +59,7 @@ Paradigm goals_paradigm(const std::string& path) {
       if (std::abs(t.rows[i][c]) >= 90.0) {
         std::ostringstream why;
         why << "'" << path << "' row " << i + 2 << ": " << t.header[c] << " = " << t.rows[i][c]
-            << " deg is not a gaze angle (beyond +-90 deg)";
+            << " deg is not a gaze angle (within +-90 deg)";
         throw std::invalid_argument(why.str());
       }
     std::string name = "g";

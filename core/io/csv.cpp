@@ -57,6 +57,10 @@ CsvTable read_csv(const std::string& path) {
   std::string line;
   if (!std::getline(in, line)) throw std::invalid_argument("'" + path + "' is empty: a header line is expected");
   t.header = csv_header(line);
+  for (std::size_t c = 0; c < t.header.size(); ++c)  // which of two columns of one name is meant: neither
+    if (std::find(t.header.begin(), t.header.begin() + static_cast<std::ptrdiff_t>(c), t.header[c]) !=
+        t.header.begin() + static_cast<std::ptrdiff_t>(c))
+      throw std::invalid_argument("'" + path + "': the header names the column '" + t.header[c] + "' twice");
   for (std::size_t line_no = 2; std::getline(in, line); ++line_no) {
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const auto cells = split_csv_line(line);

@@ -747,3 +747,25 @@ TEST(Cli, APlanSaysWhetherItStartedFromTheCachesPlanAtlas) {
   else
     unsetenv("XDG_CACHE_HOME");
 }
+
+// Inputs that say two things or nothing are refused with a sentence and exit 1, never read one way silently: a goal
+// kind beside --goal-2d, a surrogate file that is not there, a goals file of a header alone (before any server is
+// sought), a CSV header naming a column twice.
+TEST(Cli, ContradictoryOrEmptyInputsAreRefusedWithASentence) {
+  const std::string empty = temp("empty_goals.csv"), twice = temp("twice.csv");
+  std::ofstream(empty) << "goal_az_deg,goal_el_deg\n";
+  std::ofstream(twice) << "t_ms,u_IR,u_MR,u_SR,u_LR,u_IO,u_SO,u_IR\n0,1,1,1,1,1,1,1\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"plan --goal-2d 0,15 --goal 3d", "--goal-2d excludes --goal"},
+      {"plan --planner linear --goal-deg 10,0 --surrogate " + temp("no_such_surrogate.json"),
+       "--surrogate: File does not exist"},
+      {"batch --goals " + empty + " --out " + temp("empty_batch") + " --domain 187 --discovery-timeout-s 1",
+       "holds no goals (a header and no rows)"},
+      {"simulate --commands " + twice + " --out " + temp("twice_out.csv"), "the header names the column 'u_IR' twice"}};
+  for (const auto& [args, said] : cases) {
+    const CliRun r = run(args);
+    EXPECT_EQ(r.status, 1) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find(said), std::string::npos) << args << "\n" << r.output;
+  }
+  EXPECT_FALSE(std::filesystem::exists(temp("empty_batch")));
+}
