@@ -169,8 +169,7 @@ void add_batch_command(CLI::App& app) {
                     "the plant every request names (sent to the servers, which train its surrogate if need be); "
                     "default: each server's own");
   cmd->callback([o, ex, goals] {
-    if (ex->count() + goals->count() == 0)
-      throw CLI::ValidationError("batch", "give --experiment NAME or --goals FILE.csv");
+    if (ex->count() + goals->count() == 0) throw CLI::ValidationError("give --experiment NAME or --goals FILE.csv");
     run(*o);
   });
 }

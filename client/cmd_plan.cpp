@@ -36,7 +36,7 @@ Saccade plan_remote(const PlanCmd& o, const PlanRequest& req) {
 
 void run(const PlanCmd& o) {
   if (o.goal_deg.empty() == o.goal_2d.empty())
-    throw CLI::ValidationError("plan", "give one of --goal-deg AZ,EL or --goal-2d AZ,EL");
+    throw CLI::ValidationError("give one of --goal-deg AZ,EL or --goal-2d AZ,EL");
   PlanOptions plan = o.plan;
   if (!o.goal_2d.empty()) plan.goal = kGoalKindNames[static_cast<std::size_t>(GoalKind::Gaze)];
   PlanRequest req =

@@ -51,7 +51,7 @@ void locate_files(view::ViewOptions& o) {
 
 void run(ViewCmd o) {
   if (int(!o.trajectory.empty()) + int(!o.goal_deg.empty()) + int(o.live) != 1)
-    throw CLI::ValidationError("view", "give one of --trajectory FILE, --goal-deg AZ,EL (a plan) or --live");
+    throw CLI::ValidationError("give one of --trajectory FILE, --goal-deg AZ,EL (a plan) or --live");
   locate_files(o.server);
   const PlantParams params = plant_params_or_default(o.config);
   const PlantModel model(params);
